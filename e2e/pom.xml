@@ -1,0 +1,59 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<project xmlns="http://maven.apache.org/POM/4.0.0"
+         xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+         xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
+  <modelVersion>4.0.0</modelVersion>
+  <parent>
+    <groupId>org.netconsole</groupId>
+    <artifactId>netconsole-parent</artifactId>
+    <version>0.1.0-SNAPSHOT</version>
+  </parent>
+  <artifactId>e2e</artifactId>
+  <name>NetConsole end-to-end tests (sources in the top-level src/test)</name>
+
+  <dependencies>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>dr-core</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>simulator</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>maps</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>netconsole</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>listener</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.assertj</groupId>
+      <artifactId>assertj-swing-junit</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>net.jqwik</groupId>
+      <artifactId>jqwik</artifactId>
+      <scope>test</scope>
+    </dependency>
+  </dependencies>
+  <build>
+    <!-- Cross-module tests live at the top level of the repository. -->
+    <testSourceDirectory>${project.basedir}/../src/test/java</testSourceDirectory>
+    <testResources>
+      <testResource>
+        <directory>${project.basedir}/../src/test/resources</directory>
+      </testResource>
+    </testResources>
+  </build>
+</project>

@@ -1,0 +1,30 @@
+package org.netconsole.app;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/**
+ * One jar for GUI and CLI (as JOSM does): with no subcommand the operator GUI opens,
+ * otherwise the named headless tool runs.
+ */
+@Command(name = "netconsole", mixinStandardHelpOptions = true, version = "NetConsole 0.1.0",
+        description = "NavMote dead-reckoning console: GUI (no arguments) and headless tools.",
+        subcommands = {
+                CommandLine.HelpCommand.class,
+        })
+public final class Main implements Runnable {
+
+    public static void main(String[] args) {
+        System.exit(run(args));
+    }
+
+    /** Runs the command line and returns the exit code, for tests. */
+    public static int run(String... args) {
+        return Cli.newCommandLine(new Main()).execute(args);
+    }
+
+    @Override
+    public void run() {
+        new CommandLine(this).usage(System.out);
+    }
+}
