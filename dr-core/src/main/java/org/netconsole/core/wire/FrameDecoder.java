@@ -1,0 +1,192 @@
+package org.netconsole.core.wire;
+
+/**
+ * Streaming decoder for the TinyOS HDLC-like serial framing, both dialects on one stream.
+ * Feed it arbitrary chunks; a frame may span chunks. Every flag byte closes the frame in
+ * progress and opens the next, so noise, truncation and oversize frames cost at most the
+ * frame they hit. Not thread-safe: one decoder per byte stream, fed from one thread.
+ */
+public final class FrameDecoder {
+    /** Largest frame, in unescaped bytes between the flags, that is kept (PROTOCOL.md section 2). */
+    public static final int MAX_FRAME = 256;
+    static final int FLAG = 0x7E;
+    static final int ESCAPE = 0x7D;
+    private static final int MIN_FRAME = 4;
+
+    private final FrameListener listener;
+    private final byte[] buf = new byte[MAX_FRAME];
+    private int len;
+    private boolean inFrame;
+    private boolean escape;
+    private boolean overflow;
+    private long frameStart;
+    private long position;
+
+    private long frames;
+    private long packets;
+    private long crcErrors;
+    private long oversize;
+    private long unknownProtocol;
+    private long malformed;
+    private long shortFrames;
+    private long noiseBytes;
+
+    public FrameDecoder(FrameListener listener) {
+        this.listener = listener;
+    }
+
+    public void feed(byte[] data) {
+        feed(data, 0, data.length, 0L);
+    }
+
+    /**
+     * Decodes {@code n} bytes from {@code off}; frames completed by them go to the listener,
+     * stamped with {@code timeMicros} (the time the source read these bytes).
+     */
+    public void feed(byte[] data, int off, int n, long timeMicros) {
+        // Locals keep the hot loop in registers; fields are written back at the end.
+        int len = this.len;
+        boolean inFrame = this.inFrame;
+        boolean escape = this.escape;
+        boolean overflow = this.overflow;
+        long base = position - off;
+        final byte[] buf = this.buf;
+        for (int i = off, end = off + n; i < end; i++) {
+            int b = data[i] & 0xFF;
+            if (b == FLAG) {
+                if (inFrame) {
+                    this.len = len;
+                    this.escape = escape;
+                    this.overflow = overflow;
+                    finishFrame(timeMicros);
+                }
+                inFrame = true;
+                frameStart = base + i;
+                len = 0;
+                escape = false;
+                overflow = false;
+            } else if (!inFrame) {
+                noiseBytes++;
+            } else if (overflow) {
+                // discard until the next flag
+            } else if (b == ESCAPE && !escape) {
+                escape = true;
+            } else {
+                if (escape) {
+                    b ^= 0x20;
+                    escape = false;
+                }
+                if (len == MAX_FRAME) {
+                    overflow = true;
+                } else {
+                    buf[len++] = (byte) b;
+                }
+            }
+        }
+        this.len = len;
+        this.inFrame = inFrame;
+        this.escape = escape;
+        this.overflow = overflow;
+        position += n;
+    }
+
+    private void finishFrame(long timeMicros) {
+        if (overflow) {
+            oversize++;
+            listener.onRejected(frameStart, FrameListener.Rejection.OVERSIZE);
+            return;
+        }
+        if (len == 0) {
+            return; // back-to-back flags
+        }
+        if (len < MIN_FRAME) {
+            shortFrames++;
+            return;
+        }
+        int crc = (buf[len - 2] & 0xFF) | (buf[len - 1] & 0xFF) << 8;
+        if (escape || Crc16.of(buf, 0, len - 2) != crc) {
+            crcErrors++;
+            listener.onRejected(frameStart, FrameListener.Rejection.CRC);
+            return;
+        }
+        int end = len - 2;
+        int proto = buf[0] & 0xFF;
+        Frame frame = switch (proto) {
+            case 0x42 -> packetFrame(Dialect.TINYOS1, Frame.Kind.PACKET, -1, 1, end, timeMicros);
+            case 0x41 -> end < 2 ? null
+                    : packetFrame(Dialect.TINYOS1, Frame.Kind.PACKET_ACK, buf[1] & 0xFF, 2, end, timeMicros);
+            case 0x40 -> ackFrame(Dialect.TINYOS1, end, timeMicros);
+            case 0x45 -> packetFrame(Dialect.TINYOS2, Frame.Kind.PACKET, -1, 1, end, timeMicros);
+            case 0x44 -> end < 2 ? null
+                    : packetFrame(Dialect.TINYOS2, Frame.Kind.PACKET_ACK, buf[1] & 0xFF, 2, end, timeMicros);
+            case 0x43 -> ackFrame(Dialect.TINYOS2, end, timeMicros);
+            default -> {
+                unknownProtocol++;
+                listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
+                yield null;
+            }
+        };
+        if (frame != null) {
+            frames++;
+            if (frame.hasPacket()) {
+                packets++;
+            }
+            listener.onFrame(frame);
+        }
+    }
+
+    private Frame ackFrame(Dialect dialect, int end, long timeMicros) {
+        if (end != 2) {
+            return malformed();
+        }
+        return new Frame(frameStart, timeMicros, Frame.Kind.ACK, dialect, buf[1] & 0xFF, null);
+    }
+
+    private Frame packetFrame(Dialect dialect, Frame.Kind kind, int token, int p, int end, long timeMicros) {
+        Packet packet;
+        if (dialect == Dialect.TINYOS1) {
+            if (end - p < 5) {
+                return malformed();
+            }
+            int length = buf[p + 4] & 0xFF;
+            if (length != end - p - 5 || length > Dialect.TINYOS1_MAX_PAYLOAD) {
+                return malformed();
+            }
+            packet = new Packet(dialect, buf[p + 2] & 0xFF, (buf[p] & 0xFF) | (buf[p + 1] & 0xFF) << 8,
+                    Packet.NO_SRC, buf[p + 3] & 0xFF, java.util.Arrays.copyOfRange(buf, p + 5, end));
+        } else {
+            if (end - p < 8) {
+                return malformed();
+            }
+            if (buf[p] != 0x00) {
+                unknownProtocol++; // a dispatch other than AM: not ours to read
+                listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
+                return null;
+            }
+            int length = buf[p + 5] & 0xFF;
+            if (length != end - p - 8) {
+                return malformed();
+            }
+            packet = new Packet(dialect, buf[p + 7] & 0xFF, (buf[p + 1] & 0xFF) << 8 | (buf[p + 2] & 0xFF),
+                    (buf[p + 3] & 0xFF) << 8 | (buf[p + 4] & 0xFF), buf[p + 6] & 0xFF,
+                    java.util.Arrays.copyOfRange(buf, p + 8, end));
+        }
+        return new Frame(frameStart, timeMicros, kind, dialect, token, packet);
+    }
+
+    private Frame malformed() {
+        malformed++;
+        listener.onRejected(frameStart, FrameListener.Rejection.MALFORMED);
+        return null;
+    }
+
+    /** Bytes fed so far: the stream offset of the next byte. */
+    public long position() {
+        return position;
+    }
+
+    public DecoderCounters counters() {
+        return new DecoderCounters(position, frames, packets, crcErrors, oversize, unknownProtocol, malformed,
+                shortFrames, noiseBytes);
+    }
+}

@@ -1,0 +1,17 @@
+package org.netconsole.core.wire;
+
+/**
+ * Receives what a {@link FrameDecoder} finds. Called on the thread that calls
+ * {@link FrameDecoder#feed}, in stream order; implementations must not block for long.
+ */
+public interface FrameListener {
+
+    /** Why a frame candidate was thrown away. */
+    enum Rejection { CRC, OVERSIZE, UNKNOWN_PROTOCOL, MALFORMED }
+
+    void onFrame(Frame frame);
+
+    /** A frame candidate that was dropped; by default ignored (the counters keep the tally). */
+    default void onRejected(long offset, Rejection why) {
+    }
+}
