@@ -1,0 +1,181 @@
+package org.netconsole.app.cli;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.netconsole.app.Cli;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.sim.SimulationResult;
+import org.netconsole.sim.output.GroundTruth;
+import org.netconsole.sim.site.Vec2;
+import org.netconsole.sim.walker.Placement;
+import org.netconsole.sim.walker.Subject;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+
+/** {@code netconsole simulate}: a simulated field test written as capture.uart, listener.uart and truth.json. */
+@Command(name = "simulate", mixinStandardHelpOptions = true,
+        description = {"Simulate a NavMote field test: writes DIR/capture.uart (RelayMote UART),",
+                "DIR/listener.uart (Listener UART) and DIR/truth.json (ground truth, docs/SIMULATOR.md)."})
+public final class SimulateCommand implements Callable<Integer> {
+
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "SCENARIO",
+            description = "straight, track, building, lowerback or polyline")
+    String scenario;
+
+    @Option(names = "--seed", required = true, description = "random seed (same seed => identical output)")
+    long seed;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "output directory")
+    Path out;
+
+    @Option(names = "--dialect", defaultValue = "tinyos1", description = "tinyos1 or tinyos2 (default: ${DEFAULT-VALUE})")
+    String dialect;
+
+    @Option(names = "--loss-profile", defaultValue = "field",
+            description = "clean, field or harsh (default: ${DEFAULT-VALUE})")
+    String lossProfile;
+
+    @Option(names = "--laps", description = "track: number of 400 m laps (default 3)")
+    Integer laps;
+
+    @Option(names = "--length", paramLabel = "M",
+            description = "straight: walk length (default 75); lowerback: leg length (default 10)")
+    Double length;
+
+    @Option(names = "--points", paramLabel = "E,N;E,N;...",
+            description = "polyline: waypoints in metres east,north of the test-area origin")
+    String points;
+
+    @Option(names = "--subject", defaultValue = "B", description = "paper Table II subject A, B or C (default: ${DEFAULT-VALUE})")
+    String subject;
+
+    @Option(names = "--k", description = "Weinberg K of the subject (default: Table II value)")
+    Double k;
+
+    @Option(names = "--cadence", paramLabel = "HZ", description = "steps per second at normal pace")
+    Double cadence;
+
+    @Option(names = "--step-length", paramLabel = "M", description = "step length at normal pace")
+    Double stepLength;
+
+    @Option(names = "--pace", defaultValue = "1.0", description = "speed factor, 1 = normal (default: ${DEFAULT-VALUE})")
+    double pace;
+
+    @Option(names = "--placement", description = "waist or lower-back (lowerback scenario: lower-back)")
+    String placement;
+
+    @Option(names = "--surface-gain", defaultValue = "1.0",
+            description = "vertical amplitude factor of the surface (paper: track ~1.05) (default: ${DEFAULT-VALUE})")
+    double surfaceGain;
+
+    @Option(names = "--no-calibration-walk", description = "do not walk the calibration circle at the start")
+    boolean noCalibration;
+
+    @Option(names = "--raw", description = "raw mode: the NavMote records every sample as an 'R' line")
+    boolean raw;
+
+    @Option(names = "--navmote", defaultValue = "0x8001", description = "NavMote address (default: ${DEFAULT-VALUE})")
+    String navmote;
+
+    @Option(names = "--session", defaultValue = "1", description = "session number 0..255 (default: ${DEFAULT-VALUE})")
+    int session;
+
+    @Option(names = "--declination", paramLabel = "DEG", description = "magnetic declination, east positive (default -3.5)")
+    Double declination;
+
+    @Override
+    public Integer call() throws IOException {
+        ScenarioSpec s = buildSpec();
+        LossProfile profile;
+        Dialect d;
+        try {
+            profile = LossProfile.byName(lossProfile);
+            d = Dialect.fromId(dialect);
+        } catch (IllegalArgumentException e) {
+            throw new Cli.UserException(e.getMessage());
+        }
+        SimulationResult r = FieldTest.run(s, seed, profile, d);
+        try {
+            r.writeTo(out);
+        } catch (IOException e) {
+            throw new Cli.UserException("cannot write " + out + ": " + e.getMessage());
+        }
+        GroundTruth t = r.truth();
+        spec.commandLine().getOut().printf("%s: %d steps, %.1f m, %.0f s; %d lines, %d reached the relay (%.1f%% lost);"
+                        + " wrote %s%n", t.scenario(), t.stepCount(), t.totalDistanceM(), t.durationS(),
+                t.summary().lines(), t.summary().linesReached(), 100 * t.summary().lossShare(), out);
+        return 0;
+    }
+
+    ScenarioSpec buildSpec() {
+        try {
+            ScenarioSpec s = switch (ScenarioSpec.Scenario.fromId(scenario)) {
+                case STRAIGHT -> ScenarioSpec.straight(length != null ? length : 75);
+                case TRACK -> ScenarioSpec.track(laps != null ? laps : 3);
+                case BUILDING -> ScenarioSpec.building();
+                case LOWER_BACK -> ScenarioSpec.lowerBack().withLength(length != null ? length : 10);
+                case POLYLINE -> {
+                    if (points == null) {
+                        throw new Cli.UserException("polyline needs --points E,N;E,N;...");
+                    }
+                    yield ScenarioSpec.polyline(parsePoints(points));
+                }
+            };
+            Subject subj = Subject.tableII(subject).withPlacement(s.subject().placement());
+            if (placement != null) {
+                subj = subj.withPlacement(Placement.fromId(placement));
+            }
+            if (k != null) {
+                subj = subj.withK(k);
+            }
+            if (cadence != null) {
+                subj = subj.withCadence(cadence);
+            }
+            if (stepLength != null) {
+                subj = subj.withStepLength(stepLength);
+            }
+            s = s.withSubject(subj).withPace(pace).withSurfaceGain(surfaceGain).withRawMode(raw)
+                    .withNavMote(Integer.decode(navmote), session);
+            if (noCalibration) {
+                s = s.withCalibrationWalk(false);
+            }
+            if (declination != null) {
+                var f = s.field();
+                s = s.withField(new org.netconsole.sim.sensor.EarthField(declination, f.inclinationDeg(), f.totalUt()));
+            }
+            return s;
+        } catch (NumberFormatException e) {
+            throw new Cli.UserException("bad number: " + e.getMessage());
+        } catch (IllegalArgumentException e) {
+            throw new Cli.UserException(e.getMessage());
+        }
+    }
+
+    static List<Vec2> parsePoints(String text) {
+        List<Vec2> pts = new ArrayList<>();
+        for (String p : text.split(";")) {
+            String[] xy = p.trim().split(",");
+            if (xy.length != 2) {
+                throw new Cli.UserException("bad point '" + p + "' (expected E,N)");
+            }
+            try {
+                pts.add(new Vec2(Double.parseDouble(xy[0].trim()), Double.parseDouble(xy[1].trim())));
+            } catch (NumberFormatException e) {
+                throw new Cli.UserException("bad point '" + p + "' (expected E,N)");
+            }
+        }
+        return pts;
+    }
+}

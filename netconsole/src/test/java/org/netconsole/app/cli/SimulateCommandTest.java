@@ -1,0 +1,67 @@
+package org.netconsole.app.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.app.Main;
+import org.netconsole.sim.output.GroundTruth;
+import org.netconsole.sim.output.TruthJson;
+
+class SimulateCommandTest {
+
+    @Test
+    void writesTheThreeFilesDeterministically(@TempDir Path dir) throws Exception {
+        Path a = dir.resolve("a");
+        Path b = dir.resolve("b");
+        assertThat(Main.run("simulate", "straight", "--seed", "5", "--out", a.toString(), "--length", "30",
+                "--loss-profile", "harsh", "--dialect", "tinyos2")).isZero();
+        assertThat(Main.run("simulate", "straight", "--seed", "5", "--out", b.toString(), "--length", "30",
+                "--loss-profile", "harsh", "--dialect", "tinyos2")).isZero();
+        for (String f : new String[] {"capture.uart", "listener.uart", "truth.json"}) {
+            assertThat(Files.size(a.resolve(f))).as(f).isPositive();
+            assertThat(Files.readAllBytes(a.resolve(f))).as(f).isEqualTo(Files.readAllBytes(b.resolve(f)));
+        }
+        GroundTruth t = TruthJson.read(a.resolve("truth.json"));
+        assertThat(t.scenario()).isEqualTo("straight");
+        assertThat(t.profile()).isEqualTo("harsh");
+        assertThat(t.dialect()).isEqualTo("tinyos2");
+        assertThat(t.walkDistanceM()).isCloseTo(30, org.assertj.core.data.Offset.offset(1e-3));
+    }
+
+    @Test
+    void optionsReachTheSpec(@TempDir Path dir) throws Exception {
+        assertThat(Main.run("simulate", "track", "--seed", "1", "--out", dir.toString(), "--laps", "1", "--k", "0.52",
+                "--loss-profile", "clean", "--subject", "A", "--no-calibration-walk")).isZero();
+        GroundTruth t = TruthJson.read(dir.resolve("truth.json"));
+        assertThat(t.subject().k()).isEqualTo(0.52);
+        assertThat(t.subject().name()).isEqualTo("A");
+        assertThat(t.calibration().present()).isFalse();
+        assertThat(t.totalDistanceM()).isCloseTo(400, org.assertj.core.data.Offset.offset(0.05));
+        assertThat(t.summary().linesMissing()).isZero();
+    }
+
+    @Test
+    void badArgumentsAreOneLineAndExitTwo(@TempDir Path dir) {
+        PrintStream old = System.err;
+        ByteArrayOutputStream err = new ByteArrayOutputStream();
+        System.setErr(new PrintStream(err, true));
+        try {
+            assertThat(Main.run("simulate", "moon", "--seed", "1", "--out", dir.toString())).isEqualTo(2);
+            assertThat(Main.run("simulate", "track", "--seed", "1", "--out", dir.toString(), "--loss-profile", "x"))
+                    .isEqualTo(2);
+            assertThat(Main.run("simulate", "track", "--seed", "1", "--out", dir.toString(), "--k", "7")).isEqualTo(2);
+            assertThat(Main.run("simulate", "polyline", "--seed", "1", "--out", dir.toString(), "--points", "1,2;x"))
+                    .isEqualTo(2);
+        } finally {
+            System.setErr(old);
+        }
+        String[] lines = err.toString().strip().split("\n");
+        assertThat(lines).hasSize(4);
+        assertThat(lines).allSatisfy(l -> assertThat(l).startsWith("simulate: ").doesNotContain("Exception"));
+    }
+}

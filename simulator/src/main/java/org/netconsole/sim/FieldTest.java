@@ -1,0 +1,262 @@
+package org.netconsole.sim;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.netconsole.core.msg.Line;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.sim.firmware.NavLine;
+import org.netconsole.sim.firmware.NavMoteFirmware;
+import org.netconsole.sim.listener.ListenerView;
+import org.netconsole.sim.network.Backbone;
+import org.netconsole.sim.network.DumpResult;
+import org.netconsole.sim.network.DumpSimulator;
+import org.netconsole.sim.network.EepromFaults;
+import org.netconsole.sim.network.ExfilSimulator;
+import org.netconsole.sim.network.RelayArrival;
+import org.netconsole.sim.network.UartWriter;
+import org.netconsole.sim.output.GroundTruth;
+import org.netconsole.sim.sensor.BodyIron;
+import org.netconsole.sim.sensor.Mounting;
+import org.netconsole.sim.sensor.RawSamples;
+import org.netconsole.sim.sensor.SensorConfig;
+import org.netconsole.sim.sensor.SensorModel;
+import org.netconsole.sim.sensor.WeinbergCalibration;
+import org.netconsole.sim.site.NetMoteGrid;
+import org.netconsole.sim.site.Vec2;
+import org.netconsole.sim.walker.GaitShape;
+import org.netconsole.sim.walker.Placement;
+import org.netconsole.sim.walker.Subject;
+import org.netconsole.sim.walker.Walk;
+
+/**
+ * A whole simulated field test, deterministic for a seed: walker, sensor physics, NavMote firmware,
+ * dump, EEPROM faults, exfil and telemetry, the RelayMote and Listener UARTs, and the ground truth.
+ * Each concern draws from its own random stream, so e.g. a raw-mode run sees the same sensor samples
+ * as an extremum run with the same seed.
+ */
+public final class FieldTest {
+    /** The AM group of the deployment (TinyOS 1.x default). */
+    public static final int GROUP = Dialect.DEFAULT_GROUP;
+    /** Truth path sampling: every 3rd tick (0.1 s at 30 Hz). */
+    public static final int PATH_EVERY_TICKS = 3;
+
+    private FieldTest() {
+    }
+
+    public static SimulationResult run(ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect) {
+        Scenarios.Layout layout = Scenarios.layout(spec);
+        Subject subject = spec.subject();
+        GaitShape shape = GaitShape.typical(subject.placement(), Rng.stream(seed, "shape"));
+        Walk walk = Walk.generate(layout.plan(), subject, shape, Rng.stream(seed, "gait"));
+
+        // Weinberg: the true step length is K * (Amax - Amin)^(1/4) * (1 + e) per step.
+        double rate = 30.0;
+        Rng wr = Rng.stream(seed, "weinberg");
+        double[] target = new double[walk.steps().size()];
+        for (int i = 0; i < target.length; i++) {
+            double l = walk.steps().get(i).length();
+            double e = subject.weinbergScatter() * wr.gaussian();
+            target[i] = spec.surfaceGain() * Math.pow(l / (subject.k() * (1 + e)), 4);
+        }
+        double[] achieved = WeinbergCalibration.calibrate(walk, rate, target);
+
+        Rng body = Rng.stream(seed, "body");
+        BodyIron iron = spec.iron() != null ? spec.iron() : BodyIron.typical(body);
+        Mounting mounting = spec.mounting() != null ? spec.mounting() : typicalMounting(subject.placement(), body);
+        SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting);
+        RawSamples samples = SensorModel.simulate(walk, sensor, Rng.stream(seed, "sensor-noise"));
+
+        long globalAtZero = 3_600_000L + Rng.stream(seed, "clock").nextInt(600_000);
+        Vec2 start = layout.start();
+        NavMoteFirmware.Session session = new NavMoteFirmware.Session(spec.navmote(), 3000,
+                (int) Math.round(start.east() * 10), (int) Math.round(start.north() * 10), globalAtZero,
+                spec.rawMode());
+        List<NavMoteFirmware.EventMark> marks = new ArrayList<>();
+        int calStartTick = -1;
+        int calEndTick = -1;
+        if (walk.calibrationStartT() >= 0) {
+            calStartTick = (int) Math.ceil(walk.calibrationStartT() * rate);
+            calEndTick = (int) Math.ceil(walk.calibrationEndT() * rate);
+            marks.add(new NavMoteFirmware.EventMark(calStartTick, Line.Event.CALIBRATION_START));
+            marks.add(new NavMoteFirmware.EventMark(calEndTick, Line.Event.CALIBRATION_END));
+        }
+        List<NavLine> lines = NavMoteFirmware.run(samples, session, marks);
+        double sessionEnd = (samples.size() - 1) / rate;
+
+        var deployment = layout.site().deployment();
+        DumpResult dump = DumpSimulator.run(lines, spec.navmote(), spec.session(),
+                t -> walk.positionAt(Math.min(t, walk.duration())), sessionEnd, deployment, profile,
+                Rng.stream(seed, "dump"));
+        EepromFaults.Outcome eeprom = EepromFaults.apply(dump.stores(), dump.storedBy(), profile,
+                Rng.stream(seed, "eeprom"));
+        Backbone backbone = new Backbone(deployment);
+        List<RelayArrival> arrivals = ExfilSimulator.run(eeprom.stores(), dump, backbone, spec.navmote(),
+                spec.session(), globalAtZero, profile, Rng.stream(seed, "exfil"));
+
+        List<UartWriter.Outgoing> out = new ArrayList<>(arrivals.size());
+        for (RelayArrival a : arrivals) {
+            out.add(UartWriter.Outgoing.of(a.t(), a.lastHop(), Backbone.RELAY, a.message()));
+        }
+        UartWriter.Result relay = UartWriter.write(out, dialect, GROUP, profile.uartCorruptFrames(),
+                profile.uartNoisePerMinute(), profile.truncatedStart(), Rng.stream(seed, "relay-uart"));
+        ListenerView.Capture listener = ListenerView.capture(dump.air(), dialect, GROUP, profile,
+                Rng.stream(seed, "listener"));
+
+        GroundTruth truth = truth(spec, seed, profile, dialect, layout, walk, achieved, iron, mounting, calStartTick,
+                calEndTick, lines, dump, eeprom, backbone, arrivals, relay, listener, globalAtZero, rate);
+        return new SimulationResult(relay.bytes(), listener.bytes(), truth);
+    }
+
+    /**
+     * Mounting offsets: a belt-worn box is never exactly aligned. Waist: yaw within a few degrees of
+     * the walking direction, a few degrees of pitch and roll. Lower back: the belt on the sacrum sits
+     * on a surface inclined forward, about 8 deg of nose-down pitch.
+     */
+    static Mounting typicalMounting(Placement placement, Rng rng) {
+        double pitch = placement == Placement.LOWER_BACK ? -8 : 2;
+        return new Mounting(rng.gaussian(0, 3), pitch + rng.gaussian(0, 2), rng.gaussian(0, 2));
+    }
+
+    private static GroundTruth truth(ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect,
+                                     Scenarios.Layout layout, Walk walk, double[] achieved, BodyIron iron,
+                                     Mounting mounting, int calStartTick, int calEndTick, List<NavLine> lines,
+                                     DumpResult dump, EepromFaults.Outcome eeprom, Backbone backbone,
+                                     List<RelayArrival> arrivals, UartWriter.Result relay,
+                                     ListenerView.Capture listener, long globalAtZero, double rate) {
+        Subject s = spec.subject();
+        var plan = layout.plan();
+        var path = plan.path();
+        List<GroundTruth.StepTruth> steps = new ArrayList<>();
+        double total = 0;
+        double walkDist = 0;
+        for (Walk.Step st : walk.steps()) {
+            Vec2 a = path.pointAt(st.sStart());
+            Vec2 b = path.pointAt(st.sEnd());
+            steps.add(new GroundTruth.StepTruth(st.index(), r4(st.tStart()), r4(st.tEnd()),
+                    (int) Math.round(st.tStart() * rate), (int) Math.round(st.tEnd() * rate), r4(a.east()),
+                    r4(a.north()), r4(b.east()), r4(b.north()), r4(b.minus(a).headingDeg()), r4(st.length()),
+                    r4(st.pace()), st.calibration(), r4(achieved[st.index()])));
+            total += st.length();
+            if (!st.calibration()) {
+                walkDist += st.length();
+            }
+        }
+        List<GroundTruth.StopTruth> stops = new ArrayList<>();
+        for (Walk.Stand st : walk.stands()) {
+            Vec2 p = path.pointAt(st.s());
+            stops.add(new GroundTruth.StopTruth(r4(st.tStart()), r4(st.tEnd()), r4(p.east()), r4(p.north()),
+                    st.reason()));
+        }
+        List<GroundTruth.PathPoint> pathPts = new ArrayList<>();
+        int nTicks = (int) Math.floor(walk.duration() * rate) + 1;
+        for (int k = 0; k < nTicks; k += PATH_EVERY_TICKS) {
+            double t = k / rate;
+            Vec2 p = walk.positionAt(t);
+            pathPts.add(new GroundTruth.PathPoint(r4(t), r4(p.east()), r4(p.north())));
+        }
+
+        // Fate of every line.
+        int n = lines.size();
+        int[] copies = new int[n];
+        boolean[] corrupted = new boolean[n];
+        int exfilPackets = 0;
+        int telemetryPackets = 0;
+        byte[][] original = new byte[n][];
+        for (int i = 0; i < n; i++) {
+            original[i] = lines.get(i).line().encode();
+        }
+        for (int i = 0; i < arrivals.size(); i++) {
+            if (!relay.delivered()[i]) {
+                continue;
+            }
+            RelayArrival a = arrivals.get(i);
+            if (a.message() instanceof Message.Exfil x) {
+                exfilPackets++;
+                copies[a.lineIndex()]++;
+                if (!Arrays.equals(x.line().encode(), original[a.lineIndex()])) {
+                    corrupted[a.lineIndex()] = true;
+                }
+            } else {
+                telemetryPackets++;
+            }
+        }
+        List<GroundTruth.LineTruth> lt = new ArrayList<>(n);
+        int reached = 0;
+        int dupCopies = 0;
+        int corruptCount = 0;
+        for (int i = 0; i < n; i++) {
+            NavLine l = lines.get(i);
+            if (copies[i] > 0) {
+                reached++;
+                dupCopies += copies[i] - 1;
+            }
+            if (corrupted[i]) {
+                corruptCount++;
+            }
+            lt.add(new GroundTruth.LineTruth(i, l.lineSeq(), String.valueOf(l.line().kind()), l.line().tick(),
+                    r4(l.createdS()), List.copyOf(dump.storedBy().get(i)), dump.ackedBy()[i],
+                    eeprom.lostIndices().contains(i), copies[i], copies[i] > 0, corrupted[i]));
+        }
+        var dep = layout.site().deployment();
+        List<GroundTruth.NodeTruth> nodes = new ArrayList<>();
+        for (int id : dep.netmotes()) {
+            Vec2 p = dep.position(id);
+            nodes.add(new GroundTruth.NodeTruth(id, NetMoteGrid.col(id), NetMoteGrid.row(id), r4(p.east()),
+                    r4(p.north()), backbone.connected(id) ? backbone.parent(id) : -1, backbone.hops(id)));
+        }
+        GroundTruth.NetworkTruth network = new GroundTruth.NetworkTruth(dep.grid().spacingM(), dep.relay().east(),
+                dep.relay().north(), dep.backboneRangeM(), dep.dumpRangeM(), nodes);
+        int delivered = 0;
+        for (boolean d : relay.delivered()) {
+            if (d) {
+                delivered++;
+            }
+        }
+        GroundTruth.Summary summary = new GroundTruth.Summary(n, reached, n - reached, r6((n - reached) / (double) n),
+                dupCopies, corruptCount, eeprom.lostIndices().size(), delivered, relay.corruptedFrames(),
+                relay.noiseBytes(), exfilPackets, telemetryPackets, listener.heard(), PATH_EVERY_TICKS / rate);
+        var field = spec.field();
+        GroundTruth.Magnetic magnetic = new GroundTruth.Magnetic(field.declinationDeg(), field.inclinationDeg(),
+                field.totalUt(), r6(field.horizontalUt()), round(iron.hardIronUt().toArray()),
+                roundAll(iron.softIron().toArray()));
+        GroundTruth.MountingInfo mi = new GroundTruth.MountingInfo(r4(mounting.yawDeg()), r4(mounting.pitchDeg()),
+                r4(mounting.rollDeg()), r4(mounting.headingCorrectionDeg()));
+        double calLen = layout.calibrationLengthM();
+        GroundTruth.Calibration cal = new GroundTruth.Calibration(calStartTick >= 0, calStartTick, calEndTick, 0,
+                r4(calLen), calLen > 0 ? Scenarios.CALIBRATION_RADIUS_M : 0, r4(calLen));
+        GroundTruth.SubjectInfo si = new GroundTruth.SubjectInfo(s.name(), s.k(), r4(s.cadenceHz()),
+                r4(s.stepLengthM()), s.legLengthM(), s.placement().id(), spec.pace(), spec.surfaceGain(),
+                s.weinbergScatter(), s.stepLengthCv(), s.stepTimeCv());
+        return new GroundTruth(GroundTruth.FORMAT_VERSION, spec.scenario().id(), seed, profile.name(), dialect.id(),
+                layout.site().name(), si, rate, spec.navmote(), spec.session(), globalAtZero,
+                layout.start().east(), layout.start().north(), layout.startHeadingDeg(), magnetic, mi, cal,
+                r4(total), r4(walkDist), r4(walk.duration()), steps.size(), steps, stops, pathPts, lt, network,
+                summary);
+    }
+
+    static double r4(double v) {
+        return Math.round(v * 1e4) / 1e4;
+    }
+
+    static double r6(double v) {
+        return Math.round(v * 1e6) / 1e6;
+    }
+
+    private static double[] round(double[] v) {
+        double[] r = new double[v.length];
+        for (int i = 0; i < v.length; i++) {
+            r[i] = r6(v[i]);
+        }
+        return r;
+    }
+
+    private static double[][] roundAll(double[][] m) {
+        double[][] r = new double[m.length][];
+        for (int i = 0; i < m.length; i++) {
+            r[i] = round(m[i]);
+        }
+        return r;
+    }
+}

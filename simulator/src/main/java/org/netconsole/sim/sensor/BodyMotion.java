@@ -1,0 +1,61 @@
+package org.netconsole.sim.sensor;
+
+import org.netconsole.sim.site.Vec2;
+import org.netconsole.sim.walker.GaitShape;
+import org.netconsole.sim.walker.Walk;
+
+/**
+ * Trunk kinematics at an instant, from a {@link Walk}: the kinematic acceleration in NED (m/s^2)
+ * and the body attitude. Horizontal acceleration is the second difference of the centre-of-mass
+ * ground track (path, speed changes, curvature and lateral sway all included consistently);
+ * vertical acceleration is the walk's calibrated waveform.
+ */
+public final class BodyMotion {
+    /** Step for the finite differences: small against the ~0.5 s step, large against rounding. */
+    private static final double H = 1.0 / 240;
+
+    private BodyMotion() {
+    }
+
+    /** Kinematic acceleration (north, east, down), m/s^2. */
+    public static Vec3 accelerationNed(Walk walk, double t) {
+        Vec2 a = walk.comAt(t - H);
+        Vec2 b = walk.comAt(t);
+        Vec2 c = walk.comAt(t + H);
+        double ae = (a.east() - 2 * b.east() + c.east()) / (H * H);
+        double an = (a.north() - 2 * b.north() + c.north()) / (H * H);
+        return new Vec3(an, ae, -walk.verticalAccel(t));
+    }
+
+    /** Speed along the path, m/s. */
+    public static double speed(Walk walk, double t) {
+        return (walk.sAt(t + H) - walk.sAt(t - H)) / (2 * H);
+    }
+
+    /**
+     * Body-to-NED rotation: yaw = direction of travel + pelvic rotation, pitch = forward lean + pelvic
+     * tilt, roll = pelvic obliquity + leaning into turns. Pelvic rotation is extreme at heel strike
+     * (the leading leg's hip forward), obliquity at mid-stance (the swing side drops).
+     */
+    public static Mat3 bodyToNed(Walk walk, double t) {
+        GaitShape g = walk.shape();
+        double e = walk.envelopeAt(t);
+        double ph = walk.phaseAt(t);
+        double yaw = walk.headingAt(t);
+        double pitch = 0;
+        double roll = 0;
+        if (e > 0) {
+            yaw += -g.pelvisYawDeg() * e * Math.cos(Math.PI * ph);
+            double v = speed(walk, t);
+            double vNominal = walk.subject().speed();
+            pitch = g.forwardLeanDeg() * e * Math.min(1.5, v / vNominal)
+                    + g.pelvisPitchDeg() * e * Math.cos(2 * Math.PI * (ph - g.peakDelay()));
+            roll = g.pelvisRollDeg() * e * Math.sin(Math.PI * ph);
+            // Walkers lean into a turn, but less than a rigid inverted pendulum would (the feet steer):
+            // half the equilibrium angle atan(v^2 * curvature / g).
+            double kappa = walk.path().curvatureAt(walk.sAt(t));
+            roll += 0.5 * Math.toDegrees(Math.atan(v * v * kappa / SensorConfig.G));
+        }
+        return Mat3.fromEuler(Math.toRadians(yaw), Math.toRadians(pitch), Math.toRadians(roll));
+    }
+}

@@ -1,0 +1,417 @@
+package org.netconsole.sim.walker;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.netconsole.sim.Rng;
+import org.netconsole.sim.site.Path;
+import org.netconsole.sim.site.Vec2;
+
+/**
+ * The subject's motion over time, generated from a {@link WalkPlan}: standing periods and walking
+ * bouts made of steps. Within a step, the distance along the path follows a quintic Hermite curve
+ * between heel strikes (continuous position, speed and acceleration, speed fastest at heel strike),
+ * and the gait phase (0 at a heel strike, +1 per step) is likewise smooth, so that finite
+ * differences of the position give bounded, physical accelerations.
+ */
+public final class Walk {
+    /** A true step: from heel strike {@code tStart} for {@code duration} s, from sStart along the path. */
+    public record Step(int index, double tStart, double duration, double sStart, double length, double pace,
+                       boolean calibration, int bout) {
+        public double tEnd() {
+            return tStart + duration;
+        }
+
+        public double sEnd() {
+            return sStart + length;
+        }
+    }
+
+    /** A stand-still period (the start, a stop, the end). */
+    public record Stand(double tStart, double tEnd, double s, String reason) {
+    }
+
+    private static final int STAND = 0;
+    private static final int LEAD_IN = 1;
+    private static final int STEP = 2;
+    private static final int LEAD_OUT = 3;
+    /** Gait initiation and termination: the sway starts before the first heel strike (fraction of a step). */
+    private static final double LEAD = 0.25;
+    /** First and last steps of a bout are shorter than steady ones (gait initiation/termination). */
+    private static final double END_STEP_FRACTION = 0.65;
+
+    private final Path path;
+    private final WalkPlan plan;
+    private final Subject subject;
+    private final GaitShape shape;
+    private final List<Step> steps;
+    private final List<Stand> stands;
+    private final double[] pieceT0;
+    private final int[] pieceKind;
+    private final int[] pieceStep;
+    private final double[] pieceS;
+    private final double[] piecePhase0;
+    private final double[] pieceRate;
+    private final double[] v0;
+    private final double[] v1;
+    private final double[] f0;
+    private final double[] f1;
+    private final int[] boutFirst;
+    private final int[] boutLast;
+    private final double end;
+    private final double calibrationStartT;
+    private final double calibrationEndT;
+    private final double[] amplitude;
+
+    private Walk(WalkPlan plan, Subject subject, GaitShape shape, Rng rng) {
+        this.path = plan.path();
+        this.plan = plan;
+        this.subject = subject;
+        this.shape = shape;
+        List<Step> st = new ArrayList<>();
+        List<Stand> sd = new ArrayList<>();
+        List<double[]> pieces = new ArrayList<>(); // t0, kind, step, s, phase0, rate
+        List<int[]> bouts = new ArrayList<>();
+        double t = 0;
+        double calStart = -1;
+        double calEnd = -1;
+        sd.add(new Stand(0, plan.initialStandS(), 0, "start"));
+        pieces.add(new double[] {0, STAND, -1, 0, -LEAD, 0});
+        t = plan.initialStandS();
+        List<Double> ends = new ArrayList<>();
+        List<Double> pauses = new ArrayList<>();
+        List<String> reasons = new ArrayList<>();
+        for (WalkPlan.Stop s : plan.stops()) {
+            ends.add(s.atS());
+            pauses.add(s.durationS());
+            reasons.add(s.reason());
+        }
+        ends.add(path.length());
+        pauses.add(plan.finalStandS());
+        reasons.add("end");
+        double sA = 0;
+        for (int b = 0; b < ends.size(); b++) {
+            double sB = ends.get(b);
+            boolean calibration = plan.calibrationEndS() > 0 && sB <= plan.calibrationEndS() + 1e-9;
+            int first = st.size();
+            List<double[]> ls = stepLengths(sA, sB, rng);
+            double leadDur = LEAD * ls.get(0)[1];
+            if (calibration && calStart < 0) {
+                calStart = t;
+            }
+            pieces.add(new double[] {t, LEAD_IN, first, sA, first - LEAD, 1 / ls.get(0)[1]});
+            t += leadDur;
+            double s = sA;
+            for (int i = 0; i < ls.size(); i++) {
+                double len = ls.get(i)[0];
+                double dur = ls.get(i)[1];
+                st.add(new Step(st.size(), t, dur, s, len, plan.paceAt(s), calibration, b));
+                pieces.add(new double[] {t, STEP, st.size() - 1, s, st.size() - 1, 0});
+                t += dur;
+                s += len;
+            }
+            int last = st.size() - 1;
+            bouts.add(new int[] {first, last});
+            double outDur = LEAD * st.get(last).duration();
+            pieces.add(new double[] {t, LEAD_OUT, last, sB, last + 1, 1 / st.get(last).duration()});
+            t += outDur;
+            if (calibration) {
+                calEnd = t;
+            }
+            double pause = Math.max(0.1, pauses.get(b) - outDur);
+            sd.add(new Stand(t, t + pause, sB, reasons.get(b)));
+            pieces.add(new double[] {t, STAND, -1, sB, last + 1 + LEAD, 0});
+            t += pause;
+            sA = sB;
+        }
+        end = t;
+        steps = List.copyOf(st);
+        stands = List.copyOf(sd);
+        int n = pieces.size();
+        pieceT0 = new double[n];
+        pieceKind = new int[n];
+        pieceStep = new int[n];
+        pieceS = new double[n];
+        piecePhase0 = new double[n];
+        pieceRate = new double[n];
+        for (int i = 0; i < n; i++) {
+            double[] p = pieces.get(i);
+            pieceT0[i] = p[0];
+            pieceKind[i] = (int) p[1];
+            pieceStep[i] = (int) p[2];
+            pieceS[i] = p[3];
+            piecePhase0[i] = p[4];
+            pieceRate[i] = p[5];
+        }
+        boutFirst = new int[steps.size()];
+        boutLast = new int[steps.size()];
+        for (int[] bt : bouts) {
+            for (int i = bt[0]; i <= bt[1]; i++) {
+                boutFirst[i] = bt[0];
+                boutLast[i] = bt[1];
+            }
+        }
+        // Per step: speed and phase rate at its start and end heel strikes. Speed is zero where a
+        // bout starts or ends, else the mean of both steps' speeds, raised because the body is
+        // fastest in double support. The phase rate is continuous across heel strikes.
+        int n2 = steps.size();
+        v0 = new double[n2];
+        v1 = new double[n2];
+        f0 = new double[n2];
+        f1 = new double[n2];
+        for (int j = 0; j < n2; j++) {
+            Step cur = steps.get(j);
+            boolean boutStart = boutFirst[j] == j;
+            boolean boutEnd = boutLast[j] == j;
+            double speed = cur.length() / cur.duration();
+            v0[j] = boutStart ? 0 : (1 + shape.speedFluctuation()) * 0.5
+                    * (speed + steps.get(j - 1).length() / steps.get(j - 1).duration());
+            v1[j] = boutEnd ? 0 : (1 + shape.speedFluctuation()) * 0.5
+                    * (speed + steps.get(j + 1).length() / steps.get(j + 1).duration());
+            f0[j] = boutStart ? 1 / cur.duration() : 0.5 * (1 / cur.duration() + 1 / steps.get(j - 1).duration());
+            f1[j] = boutEnd ? 1 / cur.duration() : 0.5 * (1 / cur.duration() + 1 / steps.get(j + 1).duration());
+        }
+        calibrationStartT = calStart;
+        calibrationEndT = calEnd;
+        amplitude = new double[steps.size()];
+    }
+
+    /** Generates the walk; {@code rng} draws the step-to-step variability. */
+    public static Walk generate(WalkPlan plan, Subject subject, GaitShape shape, Rng rng) {
+        return new Walk(plan, subject, shape, rng);
+    }
+
+    /** Lengths and durations of the steps covering [sA, sB]. */
+    private List<double[]> stepLengths(double sA, double sB, Rng rng) {
+        double d = sB - sA;
+        List<double[]> out = new ArrayList<>();
+        double paceA = plan.paceAt(sA);
+        double lA = subject.stepLengthM() * Math.sqrt(paceA);
+        if (d <= END_STEP_FRACTION * lA * 1.5) {
+            out.add(new double[] {d, duration(paceA, rng)});
+            return out;
+        }
+        double sum = END_STEP_FRACTION * lA * (1 + subject.stepLengthCv() * rng.gaussian());
+        out.add(new double[] {sum, duration(paceA, rng)});
+        while (true) {
+            double pace = plan.paceAt(sA + sum);
+            double l = subject.stepLengthM() * Math.sqrt(pace);
+            if (sum + l * (1 + END_STEP_FRACTION / 2) >= d) {
+                double last = END_STEP_FRACTION * l * (1 + subject.stepLengthCv() * rng.gaussian());
+                out.add(new double[] {last, duration(pace, rng)});
+                sum += last;
+                break;
+            }
+            double li = l * (1 + subject.stepLengthCv() * rng.gaussian());
+            out.add(new double[] {li, duration(pace, rng)});
+            sum += li;
+        }
+        double scale = d / sum;
+        for (double[] x : out) {
+            x[0] *= scale;
+        }
+        return out;
+    }
+
+    private double duration(double pace, Rng rng) {
+        double f = subject.cadenceHz() * Math.sqrt(pace);
+        return (1 + subject.stepTimeCv() * rng.gaussian()) / f;
+    }
+
+    public List<Step> steps() {
+        return steps;
+    }
+
+    public List<Stand> stands() {
+        return stands;
+    }
+
+    public Path path() {
+        return path;
+    }
+
+    public Subject subject() {
+        return subject;
+    }
+
+    public GaitShape shape() {
+        return shape;
+    }
+
+    /** Time the walk (including the final stand) ends, s. */
+    public double duration() {
+        return end;
+    }
+
+    /** Time the calibration walk starts (-1 if none). */
+    public double calibrationStartT() {
+        return calibrationStartT;
+    }
+
+    /** Time the calibration walk ends (-1 if none). */
+    public double calibrationEndT() {
+        return calibrationEndT;
+    }
+
+    /** Per-step vertical acceleration amplitude scale (set by the sensor model's Weinberg calibration). */
+    public double[] amplitudes() {
+        return amplitude;
+    }
+
+    private int piece(double t) {
+        int lo = 0;
+        int hi = pieceT0.length - 1;
+        while (lo < hi) {
+            int mid = (lo + hi + 1) >>> 1;
+            if (pieceT0[mid] <= t) {
+                lo = mid;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        return lo;
+    }
+
+    private double pieceEnd(int i) {
+        return i + 1 < pieceT0.length ? pieceT0[i + 1] : end;
+    }
+
+    /** Distance along the path at time t. */
+    public double sAt(double t) {
+        int i = piece(t);
+        if (pieceKind[i] != STEP) {
+            return pieceS[i];
+        }
+        Step st = steps.get(pieceStep[i]);
+        double u = Math.max(0, Math.min(1, (t - st.tStart()) / st.duration()));
+        int j = st.index();
+        return st.sStart() + quintic(0, v0[j] * st.duration(), st.length(), v1[j] * st.duration(), u);
+    }
+
+    /** Gait phase at t: 0 at the first heel strike, +1 per step, frozen while standing. */
+    public double phaseAt(double t) {
+        int i = piece(t);
+        return switch (pieceKind[i]) {
+            case STAND -> piecePhase0[i];
+            case LEAD_IN, LEAD_OUT -> piecePhase0[i] + pieceRate[i] * (t - pieceT0[i]);
+            default -> {
+                Step st = steps.get(pieceStep[i]);
+                double u = Math.max(0, Math.min(1, (t - st.tStart()) / st.duration()));
+                int j = st.index();
+                yield j + quintic(0, f0[j] * st.duration(), 1, f1[j] * st.duration(), u);
+            }
+        };
+    }
+
+    /** Gait envelope: 0 standing, 1 walking, smooth (C2) ramps at gait initiation and termination. */
+    public double envelopeAt(double t) {
+        int i = piece(t);
+        return switch (pieceKind[i]) {
+            case STAND -> 0;
+            case STEP -> 1;
+            case LEAD_IN -> smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
+            default -> 1 - smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
+        };
+    }
+
+    /** The step being walked at t (or the one just finished / about to start in a lead), -1 standing. */
+    public int stepAt(double t) {
+        int i = piece(t);
+        return pieceKind[i] == STAND ? -1 : pieceStep[i];
+    }
+
+    /**
+     * Vertical waveform of the body's upward acceleration for the step amplitudes, without the
+     * envelope: fundamental at step frequency peaking {@code peakDelay} after heel strike, plus 2nd
+     * and 3rd harmonics (the double/triple peaks of the paper's Fig. 9).
+     */
+    public double waveform(double phase) {
+        double x = 2 * Math.PI * (phase - shape.peakDelay());
+        return Math.cos(x) + shape.second() * Math.cos(2 * (x - 2 * Math.PI * shape.secondPhase()))
+                + shape.third() * Math.cos(3 * (x - 2 * Math.PI * shape.thirdPhase()));
+    }
+
+    /**
+     * Step amplitude at this phase: step j's amplitude holds from just before its maximum to just
+     * after its minimum, with a short cross-fade in between (at phase j + peakDelay - 0.25).
+     */
+    public double amplitudeAt(double phase) {
+        if (steps.isEmpty()) {
+            return 0;
+        }
+        double x = phase - shape.peakDelay() + 0.25;
+        int j = (int) Math.round(x);
+        double d = x - j;
+        int near = clampStep((int) Math.floor(x), phase);
+        if (Math.abs(d) >= 0.15) {
+            return amplitude[near];
+        }
+        double w = smoother((d + 0.15) / 0.3);
+        return amplitude[clampStep(j - 1, phase)] * (1 - w) + amplitude[clampStep(j, phase)] * w;
+    }
+
+    private int clampStep(int j, double phase) {
+        int ref = (int) Math.max(0, Math.min(steps.size() - 1, Math.floor(phase)));
+        return Math.max(boutFirst[ref], Math.min(boutLast[ref], Math.max(0, Math.min(steps.size() - 1, j))));
+    }
+
+    /** Upward kinematic acceleration of the trunk, m/s^2. */
+    public double verticalAccel(double t) {
+        double e = envelopeAt(t);
+        if (e == 0) {
+            return 0;
+        }
+        double ph = phaseAt(t);
+        return e * amplitudeAt(ph) * waveform(ph);
+    }
+
+    /** Lateral offset of the centre of mass from the path centre line (right positive), m. */
+    public double lateralOffset(double t) {
+        double e = envelopeAt(t);
+        return e == 0 ? 0 : shape.lateralSwayM() * e * Math.sin(Math.PI * phaseAt(t));
+    }
+
+    /** The centre-of-mass ground position at t, including the lateral sway. */
+    public Vec2 comAt(double t) {
+        double s = sAt(t);
+        Vec2 p = path.pointAt(s);
+        double lat = lateralOffset(t);
+        if (lat == 0) {
+            return p;
+        }
+        double h = Math.toRadians(path.headingAt(s));
+        return p.plus(new Vec2(Math.cos(h), -Math.sin(h)).times(lat));
+    }
+
+    /** The true position at t (path centre line, no sway). */
+    public Vec2 positionAt(double t) {
+        return path.pointAt(sAt(t));
+    }
+
+    /** Direction of travel at t, degrees clockwise from north (the path tangent). */
+    public double headingAt(double t) {
+        return path.headingAt(sAt(t));
+    }
+
+    /** Quintic Hermite with zero end accelerations, on u in [0, 1]. */
+    static double quintic(double p0, double v0, double p1, double v1, double u) {
+        double u2 = u * u;
+        double u3 = u2 * u;
+        double u4 = u3 * u;
+        double u5 = u4 * u;
+        double h0 = 1 - 10 * u3 + 15 * u4 - 6 * u5;
+        double h1 = u - 6 * u3 + 8 * u4 - 3 * u5;
+        double h4 = -4 * u3 + 7 * u4 - 3 * u5;
+        double h5 = 10 * u3 - 15 * u4 + 6 * u5;
+        return p0 * h0 + v0 * h1 + v1 * h4 + p1 * h5;
+    }
+
+    static double smoother(double x) {
+        if (x <= 0) {
+            return 0;
+        }
+        if (x >= 1) {
+            return 1;
+        }
+        return x * x * x * (x * (6 * x - 15) + 10);
+    }
+}

@@ -1,0 +1,166 @@
+package org.netconsole.sim;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.TreeMap;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.msg.Line;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.sim.output.GroundTruth;
+import org.netconsole.sim.sensor.BodyIron;
+import org.netconsole.sim.sensor.Mounting;
+
+/** The simulated signals obey the physics the PC side relies on. */
+class PhysicsTest {
+    private static final double G = 9.80665;
+
+    /** All lines of a clean run by lineSeq (the clean profile delivers every line). */
+    static TreeMap<Integer, Line> lines(SimulationResult r) {
+        TreeMap<Integer, Line> m = new TreeMap<>();
+        for (Message.Exfil x : CaptureDecoding.of(r.relayCapture()).of(Message.Exfil.class)) {
+            m.put(x.lineSeq(), x.line());
+        }
+        return m;
+    }
+
+    static List<Line.Sample> extrema(SimulationResult r, Line.SampleKind kind) {
+        List<Line.Sample> out = new ArrayList<>();
+        for (Line l : lines(r).values()) {
+            if (l instanceof Line.Sample s && s.sampleKind() == kind) {
+                out.add(s);
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void weinbergHoldsOnAverageOverTheTrueSteps() {
+        ScenarioSpec spec = ScenarioSpec.straight(100);
+        SimulationResult r = FieldTest.run(spec, 5, LossProfile.CLEAN, Dialect.TINYOS1);
+        GroundTruth t = r.truth();
+        List<Line.Sample> max = extrema(r, Line.SampleKind.MAX);
+        List<Line.Sample> min = extrema(r, Line.SampleKind.MIN);
+        double sum = 0;
+        double dist = 0;
+        int matched = 0;
+        for (GroundTruth.StepTruth st : t.steps()) {
+            if (st.calibration()) {
+                continue;
+            }
+            int dur = st.endTick() - st.tick();
+            // the moving average lags by 3.5 samples; the maximum is in the first half of the step
+            int a0 = st.tick() - 2;
+            int a1 = st.tick() + dur / 2 + 4;
+            double amax = max.stream().filter(s -> s.tick() >= a0 && s.tick() <= a1).mapToInt(Line.Sample::az)
+                    .max().orElse(Integer.MIN_VALUE);
+            int m0 = st.tick() + dur / 4 + 2;
+            int m1 = st.endTick() + 4;
+            double amin = min.stream().filter(s -> s.tick() >= m0 && s.tick() <= m1).mapToInt(Line.Sample::az)
+                    .min().orElse(Integer.MAX_VALUE);
+            dist += st.lengthM();
+            if (amax > Integer.MIN_VALUE && amin < Integer.MAX_VALUE && amax > amin) {
+                sum += t.subject().k() * Math.pow((amax - amin) * G / 1000, 0.25);
+                matched++;
+            }
+        }
+        assertThat(matched).isGreaterThan(t.steps().size() * 8 / 10);
+        // steps whose extrema were not found contribute nothing: compare per matched step
+        assertThat(sum / matched).isCloseTo(dist / t.steps().stream().filter(s -> !s.calibration()).count(),
+                org.assertj.core.data.Percentage.withPercentage(3));
+        // the truth's own noise-free amplitudes satisfy it closely
+        double truthSum = t.steps().stream().filter(s -> !s.calibration())
+                .mapToDouble(s -> t.subject().k() * Math.pow(s.amplitudeMs2(), 0.25)).sum();
+        assertThat(truthSum).isCloseTo(dist, org.assertj.core.data.Percentage.withPercentage(2));
+    }
+
+    @Test
+    void verticalExcursionIsPhysical() {
+        // Waist-worn accelerometers show about 0.1..0.4 g peak-to-peak of filtered vertical
+        // acceleration in normal walking; cadence 1.6..2.1 steps/s.
+        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1).truth();
+        double[] amps = t.steps().stream().filter(s -> !s.calibration() && s.lengthM() > 0.6)
+                .mapToDouble(GroundTruth.StepTruth::amplitudeMs2).sorted().toArray();
+        double median = amps[amps.length / 2] / G;
+        assertThat(median).isBetween(0.1, 0.4);
+        double cadence = 1 / t.steps().stream().filter(s -> !s.calibration())
+                .mapToDouble(s -> s.tEndS() - s.tStartS()).average().orElseThrow();
+        assertThat(cadence).isBetween(1.6, 2.1);
+    }
+
+    static double tiltCompensatedHeading(Line.Sample s, GroundTruth t) {
+        double ax = s.ax();
+        double ay = s.ay();
+        double az = s.az();
+        double n = Math.sqrt(ax * ax + ay * ay + az * az);
+        double wx = ax / n;
+        double wy = ay / n;
+        double wz = az / n;
+        double hz = wx * s.mx() + wy * s.my() + wz * s.mz();
+        double hy = wy * s.mz() - wz * s.my();
+        double hx = s.mx() - wx * hz;
+        double h = Math.toDegrees(Math.atan2(hy, hx)) + t.magnetic().declinationDeg()
+                + t.mounting().headingCorrectionDeg();
+        return ((h % 360) + 360) % 360;
+    }
+
+    static double[] headingErrors(SimulationResult r) {
+        GroundTruth t = r.truth();
+        // extrema during the straight walk itself (after the calibration circle, away from the stops)
+        GroundTruth.StepTruth first = t.steps().stream().filter(s -> !s.calibration()).findFirst().orElseThrow();
+        GroundTruth.StepTruth last = t.steps().get(t.steps().size() - 1);
+        List<Double> err = new ArrayList<>();
+        for (Line l : lines(r).values()) {
+            if (l instanceof Line.Sample s && s.isExtremum() && s.tick() > first.endTick() + 30
+                    && s.tick() < last.tick() - 30) {
+                double e = tiltCompensatedHeading(s, t) - 90; // the walk heads east
+                err.add(((e + 540) % 360) - 180);
+            }
+        }
+        return err.stream().mapToDouble(Double::doubleValue).toArray();
+    }
+
+    static double median(double[] v) {
+        double[] c = v.clone();
+        Arrays.sort(c);
+        return c[c.length / 2];
+    }
+
+    @Test
+    void tiltCompensationRecoversTheHeadingWithoutBodyIron() {
+        ScenarioSpec spec = ScenarioSpec.straight(75).withIron(BodyIron.none());
+        double[] err = headingErrors(FieldTest.run(spec, 9, LossProfile.CLEAN, Dialect.TINYOS1));
+        // Per extremum the gait (pelvic yaw, walking accelerations in the 8-sample mean) moves the
+        // heading by a few degrees, but it averages out over the walk.
+        double mean = Arrays.stream(err).average().orElseThrow();
+        assertThat(mean).isBetween(-1.5, 1.5);
+        double[] abs = Arrays.stream(err).map(Math::abs).toArray();
+        assertThat(median(abs)).isLessThan(6);
+    }
+
+    @Test
+    void bodyIronBiasesTheUncalibratedHeadingAsTheDistortionPredicts() {
+        // 2.5 uT of hard iron along the forward axis and 4 % soft iron: facing east, the forward axis
+        // sees little of the Earth field, so this shifts the heading by several degrees.
+        BodyIron iron = new BodyIron(new org.netconsole.sim.sensor.Vec3(2.5, -1.0, 0.5),
+                new org.netconsole.sim.sensor.Mat3(1.04, 0.01, 0, 0.01, 0.98, 0, 0, 0, 1.0));
+        ScenarioSpec spec = ScenarioSpec.straight(75).withMounting(new Mounting(0, 0, 0)).withIron(iron);
+        SimulationResult r = FieldTest.run(spec, 9, LossProfile.CLEAN, Dialect.TINYOS1);
+        GroundTruth t = r.truth();
+        // A level sensor facing east sees softIron * field + hardIron; the tilt compensation then
+        // yields this heading error.
+        org.netconsole.sim.sensor.Mat3 soft = org.netconsole.sim.sensor.Mat3.of(t.magnetic().softIron());
+        double[] hard = t.magnetic().hardIronUt();
+        var field = new org.netconsole.sim.sensor.EarthField(t.magnetic().declinationDeg(),
+                t.magnetic().inclinationDeg(), t.magnetic().totalFieldUt()).ned();
+        var body = org.netconsole.sim.sensor.Mat3.rotZ(Math.toRadians(90)).transposeTimes(field);
+        var m = soft.times(body).plus(new org.netconsole.sim.sensor.Vec3(hard[0], hard[1], hard[2]));
+        double predicted = Math.toDegrees(Math.atan2(-m.y(), m.x())) + t.magnetic().declinationDeg() - 90;
+        double mean = Arrays.stream(headingErrors(r)).average().orElseThrow();
+        assertThat(Math.abs(predicted)).as("this seed's iron must matter").isGreaterThan(3.0);
+        assertThat(mean).isCloseTo(predicted, org.assertj.core.data.Offset.offset(1.5));
+    }
+}
