@@ -1,0 +1,142 @@
+package org.netconsole.core.dr;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Optional;
+import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.msg.Line;
+import org.netconsole.core.reassembly.ReassemblyReport;
+import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.DetectedSteps;
+import org.netconsole.core.trajectory.StepTable;
+import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.core.trajectory.TrajectoryParams;
+
+/**
+ * The expensive part of a reconstruction, done once per session: reassembly, step detection,
+ * tilt-compensated Hx/Hy per extremum, the gap layout. Re-running steps 3-6 with other knobs is
+ * {@link #trajectory(TrajectoryParams)} (or {@link #table()}'s computeInto for no allocation at
+ * all). Immutable; safe to share between threads (e.g. built on a worker, re-run on the EDT).
+ */
+public final class PreparedSession {
+    /** Sample rate assumed when the header line was lost (PROTOCOL.md: 3000 centi-Hz is the usual). */
+    public static final double DEFAULT_RATE_HZ = 30.0;
+
+    private final SessionLines lines;
+    private final DetectedSteps steps;
+    private final StepTable table;
+    private final double[] hx; // per step extremum, 2i max, 2i+1 min
+    private final double[] hy;
+    private final double sampleRateHz;
+    private final boolean headerReceived;
+    private final double calibStartS;
+    private final double calibEndS;
+
+    PreparedSession(SessionLines lines, DetectedSteps steps, StepTable table, double[] hx, double[] hy,
+                    double sampleRateHz, boolean headerReceived, double calibStartS, double calibEndS) {
+        this.lines = lines;
+        this.steps = steps;
+        this.table = table;
+        this.hx = hx;
+        this.hy = hy;
+        this.sampleRateHz = sampleRateHz;
+        this.headerReceived = headerReceived;
+        this.calibStartS = calibStartS;
+        this.calibEndS = calibEndS;
+    }
+
+    public SessionKey key() {
+        return lines.key();
+    }
+
+    public ReassemblyReport report() {
+        return lines.report();
+    }
+
+    public SessionLines lines() {
+        return lines;
+    }
+
+    public DetectedSteps steps() {
+        return steps;
+    }
+
+    public StepTable table() {
+        return table;
+    }
+
+    public double sampleRateHz() {
+        return sampleRateHz;
+    }
+
+    /** False if line 0 was lost: the rate is then assumed ({@value #DEFAULT_RATE_HZ} Hz) and the start is the origin. */
+    public boolean headerReceived() {
+        return headerReceived;
+    }
+
+    /** The calibration walk ('E' code 1 to code 2), seconds, if the session marks one. */
+    public Optional<double[]> calibrationSpanS() {
+        return Double.isNaN(calibStartS) ? Optional.empty() : Optional.of(new double[] {calibStartS, calibEndS});
+    }
+
+    /** Steps 3-6 for these knobs. */
+    public Trajectory trajectory(TrajectoryParams p) {
+        return table.compute(p);
+    }
+
+    /**
+     * Static calibration from the step extrema between {@code fromS} and {@code toS} (seconds since
+     * the session started). Throws {@link CalibrationException} if the span cannot calibrate.
+     */
+    public CompassCalibration calibrate(double fromS, double toS, CompassCalibrator.Method method) {
+        double[] x = new double[hx.length];
+        double[] y = new double[hy.length];
+        int c = 0;
+        for (int i = 0; i < steps.count(); i++) {
+            for (int j = 0; j < 2; j++) {
+                int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
+                double t = tick / sampleRateHz;
+                if (t >= fromS && t <= toS) {
+                    x[c] = hx[2 * i + j];
+                    y[c] = hy[2 * i + j];
+                    c++;
+                }
+            }
+        }
+        return CompassCalibrator.calibrate(x, y, c, method);
+    }
+
+    /** Calibration from the session's own calibration walk. */
+    public CompassCalibration calibrateFromWalk(CompassCalibrator.Method method) {
+        double[] span = calibrationSpanS().orElseThrow(() -> new CalibrationException(
+                "session " + key().label() + " has no calibration walk ('E' lines code 1 and 2); give --from/--to"));
+        return calibrate(span[0], span[1], method);
+    }
+
+    /** Tilt-compensated (Hx, Hy), microtesla, of every step extremum: [2i] maximum, [2i+1] minimum of step i. */
+    public double[][] horizontalField() {
+        return new double[][] {hx.clone(), hy.clone()};
+    }
+
+    static double[] findCalibrationSpan(List<Line> lines, double rate) {
+        double start = Double.NaN;
+        double end = Double.NaN;
+        List<double[]> spans = new ArrayList<>();
+        for (Line l : lines) {
+            if (l instanceof Line.Event e) {
+                if (e.code() == Line.Event.CALIBRATION_START) {
+                    start = e.tick() / rate;
+                } else if (e.code() == Line.Event.CALIBRATION_END && !Double.isNaN(start)) {
+                    end = e.tick() / rate;
+                    spans.add(new double[] {start, end});
+                    start = Double.NaN;
+                }
+            }
+        }
+        // the last complete walk: a re-done calibration replaces a bad one
+        return spans.isEmpty() ? new double[] {Double.NaN, Double.NaN} : spans.get(spans.size() - 1);
+    }
+}

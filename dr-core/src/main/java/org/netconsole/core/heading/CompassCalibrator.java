@@ -1,0 +1,165 @@
+package org.netconsole.core.heading;
+
+import java.util.Arrays;
+
+/**
+ * Static calibration from the tilt-compensated (Hx, Hy) of a calibration walk (the subject
+ * walks a small circle). Two methods:
+ * <ul>
+ * <li>{@link Method#PERCENTILE} (default), the paper's with ALGORITHM.md's corrected offset:
+ * {@code Xsf = max(1, (Hy95-Hy05)/(Hx95-Hx05))}, {@code Xoff = 0.8*((Hx95-Hx05)/2 - Hx95)*Xsf}, and
+ * the same for y;</li>
+ * <li>{@link Method#ELLIPSE}: least-squares fit of an axis-aligned ellipse
+ * {@code A x^2 + B y^2 + C x + D y = 1} (the model the calibration can undo: scale and offset
+ * per axis), centre and semi-axes from it, the shorter axis scaled up as above, offsets
+ * undamped (a least-squares centre is unbiased; the 0.8 of the percentile method guards against
+ * percentiles that overshoot).</li>
+ * </ul>
+ * Both refuse a span whose headings, seen from the provisional centre, leave a gap wider than
+ * {@link #MAX_HEADING_GAP_DEG}: a partial arc says nothing about the far side of the circle.
+ */
+public final class CompassCalibrator {
+    /** Widest heading sector the calibration walk may leave out, degrees. */
+    public static final double MAX_HEADING_GAP_DEG = 45.0;
+    /** Fewest samples a calibration needs (a circle of about 10 steps). */
+    public static final int MIN_SAMPLES = 16;
+
+    public enum Method { PERCENTILE, ELLIPSE }
+
+    private CompassCalibrator() {
+    }
+
+    public static CompassCalibration calibrate(double[] hx, double[] hy, int n, Method method) {
+        if (n < MIN_SAMPLES) {
+            throw new CalibrationException("calibration span has " + n + " extrema, at least " + MIN_SAMPLES
+                    + " needed (walk a full small circle between the calibration marks)");
+        }
+        double[] x = Arrays.copyOf(hx, n);
+        double[] y = Arrays.copyOf(hy, n);
+        double[] sx = x.clone();
+        double[] sy = y.clone();
+        Arrays.sort(sx);
+        Arrays.sort(sy);
+        double x95 = percentile(sx, 0.95);
+        double x05 = percentile(sx, 0.05);
+        double y95 = percentile(sy, 0.95);
+        double y05 = percentile(sy, 0.05);
+        if (!(x95 - x05 > 0) || !(y95 - y05 > 0)) {
+            throw new CalibrationException("calibration span does not cover all headings (the field does not turn)");
+        }
+        checkCoverage(x, y, (x95 + x05) / 2, (y95 + y05) / 2, x95 - x05, y95 - y05);
+        return switch (method) {
+            case PERCENTILE -> {
+                double xsf = Math.max(1, (y95 - y05) / (x95 - x05));
+                double ysf = Math.max(1, (x95 - x05) / (y95 - y05));
+                double xoff = 0.8 * ((x95 - x05) / 2 - x95) * xsf;
+                double yoff = 0.8 * ((y95 - y05) / 2 - y95) * ysf;
+                yield new CompassCalibration(xsf, ysf, xoff, yoff, "percentile");
+            }
+            case ELLIPSE -> ellipse(x, y);
+        };
+    }
+
+    /** Linear interpolation between order statistics of sorted data. */
+    static double percentile(double[] sorted, double p) {
+        double pos = p * (sorted.length - 1);
+        int i = (int) Math.floor(pos);
+        int j = Math.min(i + 1, sorted.length - 1);
+        return sorted[i] + (pos - i) * (sorted[j] - sorted[i]);
+    }
+
+    private static void checkCoverage(double[] x, double[] y, double cx, double cy, double rx, double ry) {
+        double[] a = new double[x.length];
+        for (int i = 0; i < x.length; i++) {
+            a[i] = Math.atan2((y[i] - cy) / ry, (x[i] - cx) / rx);
+        }
+        Arrays.sort(a);
+        double gap = a[0] + 2 * Math.PI - a[a.length - 1];
+        for (int i = 1; i < a.length; i++) {
+            gap = Math.max(gap, a[i] - a[i - 1]);
+        }
+        double gapDeg = Math.toDegrees(gap);
+        if (gapDeg > MAX_HEADING_GAP_DEG) {
+            throw new CalibrationException(String.format(java.util.Locale.ROOT,
+                    "calibration span does not cover all headings: %.0f degrees of the circle are missing "
+                            + "(at most %.0f allowed); walk a full small circle", gapDeg, MAX_HEADING_GAP_DEG));
+        }
+    }
+
+    private static CompassCalibration ellipse(double[] x, double[] y) {
+        // Centre and scale the data first so the normal equations are well conditioned.
+        double mx = 0;
+        double my = 0;
+        for (int i = 0; i < x.length; i++) {
+            mx += x[i];
+            my += y[i];
+        }
+        mx /= x.length;
+        my /= y.length;
+        double s = 0;
+        for (int i = 0; i < x.length; i++) {
+            s += Math.hypot(x[i] - mx, y[i] - my);
+        }
+        s /= x.length;
+        double[][] m = new double[4][5];
+        for (int i = 0; i < x.length; i++) {
+            double u = (x[i] - mx) / s;
+            double v = (y[i] - my) / s;
+            double[] r = {u * u, v * v, u, v};
+            for (int p = 0; p < 4; p++) {
+                for (int q = 0; q < 4; q++) {
+                    m[p][q] += r[p] * r[q];
+                }
+                m[p][4] += r[p];
+            }
+        }
+        double[] c = solve(m);
+        if (c == null || !(c[0] > 0) || !(c[1] > 0)) {
+            throw new CalibrationException("calibration span does not fit an ellipse (field disturbed during the walk?)");
+        }
+        double a = c[0];
+        double b = c[1];
+        double u0 = -c[2] / (2 * a);
+        double v0 = -c[3] / (2 * b);
+        double rhs = 1 + a * u0 * u0 + b * v0 * v0;
+        double ru = Math.sqrt(rhs / a) * s;
+        double rv = Math.sqrt(rhs / b) * s;
+        double x0 = mx + u0 * s;
+        double y0 = my + v0 * s;
+        double xsf = Math.max(1, rv / ru);
+        double ysf = Math.max(1, ru / rv);
+        return new CompassCalibration(xsf, ysf, -x0 * xsf, -y0 * ysf, "ellipse");
+    }
+
+    /** Gauss-Jordan with partial pivoting on an n x (n+1) augmented matrix; null if singular. */
+    private static double[] solve(double[][] m) {
+        int n = m.length;
+        for (int col = 0; col < n; col++) {
+            int piv = col;
+            for (int r = col + 1; r < n; r++) {
+                if (Math.abs(m[r][col]) > Math.abs(m[piv][col])) {
+                    piv = r;
+                }
+            }
+            if (Math.abs(m[piv][col]) < 1e-12) {
+                return null;
+            }
+            double[] t = m[col];
+            m[col] = m[piv];
+            m[piv] = t;
+            for (int r = 0; r < n; r++) {
+                if (r != col) {
+                    double f = m[r][col] / m[col][col];
+                    for (int k = col; k <= n; k++) {
+                        m[r][k] -= f * m[col][k];
+                    }
+                }
+            }
+        }
+        double[] x = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = m[i][n] / m[i][i];
+        }
+        return x;
+    }
+}

@@ -1,0 +1,37 @@
+package org.netconsole.core.step;
+
+import java.util.EnumMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Result of step detection: steps in time order, each a maximum and the minimum that follows it.
+ *
+ * @param maxima     the step's maximum, one per step
+ * @param minima     the step's minimum, one per step
+ * @param candidates candidate extrema examined
+ * @param rejected   candidates that did not become part of a step, by reason
+ */
+public record DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long candidates,
+                            Map<RejectReason, Long> rejected) {
+    public DetectedSteps {
+        maxima = List.copyOf(maxima);
+        minima = List.copyOf(minima);
+        EnumMap<RejectReason, Long> r = new EnumMap<>(RejectReason.class);
+        for (RejectReason why : RejectReason.values()) {
+            r.put(why, rejected.getOrDefault(why, 0L));
+        }
+        rejected = java.util.Collections.unmodifiableMap(r);
+        if (maxima.size() != minima.size()) {
+            throw new IllegalArgumentException("maxima and minima differ in count");
+        }
+    }
+
+    public int count() {
+        return maxima.size();
+    }
+
+    public long rejectedTotal() {
+        return rejected.values().stream().mapToLong(Long::longValue).sum();
+    }
+}

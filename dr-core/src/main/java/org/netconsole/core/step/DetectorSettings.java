@@ -1,0 +1,41 @@
+package org.netconsole.core.step;
+
+/**
+ * Step detection knobs (ALGORITHM.md section 2). Thresholds adapt to the signal: an extremum
+ * must stand out from the baseline (midway between the median of the last candidate maxima and
+ * that of the last candidate minima, which tracks g*cos(tilt) for a tilted sensor) by {@code max(minDelta, relativeThreshold * S)}, where S is
+ * the median half-swing (Amax-Amin)/2 of the last steps. A slow walker with a lower-back sensor
+ * swings a few tenths of m/s^2 after the 8-sample mean, a fast one several m/s^2, so no single
+ * fixed threshold fits both; S is forgotten at every stop, so a new bout starts at the floor.
+ *
+ * @param minDelta          absolute floor of the threshold, m/s^2. Default 0.15 (about 15 mg): above what
+ *                          the 8-sample mean of a standing subject wanders (sensor noise plus sway, a few mg),
+ *                          below the smallest swings of a slow walk measured at the lower back.
+ * @param relativeThreshold fraction of the recent median half-swing an extremum must reach beyond the
+ *                          baseline. Default 0.25: the double peaks that survive the average are far smaller
+ *                          than the step's own swing, while the shortened steps of a turn stay above it.
+ * @param minPeriodS        least time between two accepted extrema of one kind, s. Default 0.25: walking
+ *                          stays below 3 steps/s (paper III-B.3), with margin.
+ * @param periodFraction    the minimum period also grows to this fraction of the recent median step
+ *                          period (default 0.5), so one step cannot be counted twice at slow cadence.
+ * @param maxHalfStepS      a maximum and the minimum that closes its step must be closer than this, s.
+ *                          Default 1.0: twice the half-period of a very slow (1 step/s) walk.
+ * @param stopMinS          a pause between steps longer than this (and than {@code stopFactor} step periods) is a
+ *                          stop, s. Default 1.5.
+ * @param stopFactor        default 3 step periods ("a few step periods", ALGORITHM.md section 2).
+ * @param baselineWindow    candidates (half maxima, half minima) behind the baseline. Default 16 (about 4 s of walking).
+ * @param swingWindow       steps in the running median swing S. Default 8.
+ */
+public record DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
+                               double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
+                               int swingWindow) {
+    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.25, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8);
+
+    public DetectorSettings {
+        if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)
+                || !(periodFraction >= 0 && periodFraction < 1) || !(maxHalfStepS > 0) || !(stopMinS > 0)
+                || !(stopFactor >= 1) || baselineWindow < 1 || swingWindow < 1) {
+            throw new IllegalArgumentException("detector settings out of range: " + this);
+        }
+    }
+}

@@ -1,0 +1,140 @@
+package org.netconsole.core.step;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.EnumMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Step detection (ALGORITHM.md section 2, paper eq. 7 and its three rules) over candidate
+ * extrema in time order. See {@link DetectorSettings} for how the thresholds adapt. Rule (c) is
+ * applied as "keep the more extreme": of two maxima with no accepted minimum between, the higher
+ * stays, so a double peak or a lost line costs the weaker extremum, not the step. Pure function.
+ */
+public final class StepDetector {
+    private final DetectorSettings settings;
+
+    public StepDetector(DetectorSettings settings) {
+        this.settings = settings;
+    }
+
+    public DetectedSteps detect(List<Extremum> candidates, double sampleRateHz) {
+        DetectorSettings s = settings;
+        Map<RejectReason, Long> rejected = new EnumMap<>(RejectReason.class);
+        // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
+        // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
+        Ring maxLevels = new Ring(Math.max(1, s.baselineWindow() / 2));
+        Ring minLevels = new Ring(Math.max(1, s.baselineWindow() / 2));
+        Ring swing = new Ring(s.swingWindow());
+        Ring period = new Ring(s.swingWindow());
+        double minPeriodTicks = s.minPeriodS() * sampleRateHz;
+        double maxHalfTicks = s.maxHalfStepS() * sampleRateHz;
+        double stopMinTicks = s.stopMinS() * sampleRateHz;
+        List<Extremum> accepted = new ArrayList<>();
+        int lastStepMaxTick = Integer.MIN_VALUE;
+        for (Extremum c : candidates) {
+            (c.max() ? maxLevels : minLevels).add(c.az());
+            double b;
+            if (maxLevels.size() > 0 && minLevels.size() > 0) {
+                b = (maxLevels.median() + minLevels.median()) / 2;
+            } else {
+                // first candidates: the acceleration's direction is roughly gravity's, so g*cos(tilt)
+                double norm = Math.sqrt(c.ax() * c.ax() + c.ay() * c.ay() + c.az() * c.az());
+                b = norm > 0 ? Extremum.G * c.az() / norm : Extremum.G;
+            }
+            Extremum last = accepted.isEmpty() ? null : accepted.get(accepted.size() - 1);
+            double medPeriod = period.median();
+            if (last != null && c.tick() - last.tick() > Math.max(stopMinTicks, s.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
+                swing.clear(); // a stop: the next bout may walk differently
+                period.clear();
+                medPeriod = Double.NaN;
+                lastStepMaxTick = Integer.MIN_VALUE;
+            }
+            double sw = swing.median();
+            double d = Math.max(s.minDelta(), Double.isNaN(sw) ? 0 : s.relativeThreshold() * sw);
+            if (c.max() ? c.az() < b + d : c.az() > b - d) {
+                inc(rejected, RejectReason.THRESHOLD);
+                continue;
+            }
+            if (last != null && last.max() == c.max()) {
+                boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+                if (moreExtreme) {
+                    accepted.set(accepted.size() - 1, c);
+                }
+                inc(rejected, RejectReason.ALTERNATION);
+                continue;
+            }
+            Extremum prevSame = accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
+            double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
+            if (prevSame != null && c.tick() - prevSame.tick() < minP) {
+                inc(rejected, RejectReason.MIN_PERIOD);
+                continue;
+            }
+            accepted.add(c);
+            if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
+                swing.add((last.az() - c.az()) / 2);
+                if (lastStepMaxTick != Integer.MIN_VALUE && last.tick() - lastStepMaxTick <= stopMinTicks) {
+                    period.add(last.tick() - lastStepMaxTick);
+                }
+                lastStepMaxTick = last.tick();
+            }
+        }
+        List<Extremum> maxima = new ArrayList<>();
+        List<Extremum> minima = new ArrayList<>();
+        int j = 0;
+        while (j < accepted.size()) {
+            Extremum e = accepted.get(j);
+            if (e.max() && j + 1 < accepted.size() && accepted.get(j + 1).tick() - e.tick() <= maxHalfTicks) {
+                maxima.add(e);
+                minima.add(accepted.get(j + 1));
+                j += 2;
+            } else {
+                inc(rejected, RejectReason.UNPAIRED);
+                j++;
+            }
+        }
+        return new DetectedSteps(maxima, minima, candidates.size(), rejected);
+    }
+
+    private static void inc(Map<RejectReason, Long> m, RejectReason r) {
+        m.merge(r, 1L, Long::sum);
+    }
+
+    /** Fixed-size window with a median; small windows, so sorting a copy is cheap. */
+    private static final class Ring {
+        private final double[] v;
+        private final double[] scratch;
+        private int n;
+        private int next;
+
+        Ring(int size) {
+            v = new double[size];
+            scratch = new double[size];
+        }
+
+        void add(double x) {
+            v[next] = x;
+            next = (next + 1) % v.length;
+            n = Math.min(n + 1, v.length);
+        }
+
+        int size() {
+            return n;
+        }
+
+        void clear() {
+            n = 0;
+            next = 0;
+        }
+
+        double median() {
+            if (n == 0) {
+                return Double.NaN;
+            }
+            System.arraycopy(v, 0, scratch, 0, n);
+            Arrays.sort(scratch, 0, n);
+            return n % 2 == 1 ? scratch[n / 2] : (scratch[n / 2 - 1] + scratch[n / 2]) / 2;
+        }
+    }
+}

@@ -1,0 +1,363 @@
+package org.netconsole.core.trajectory;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.netconsole.core.heading.Angles;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.reassembly.SeqRange;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.DetectedSteps;
+import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Extremum;
+
+/**
+ * The cached result of the expensive stages, laid out so that steps 3-6 (length, heading,
+ * gap compensation, positions) are a few passes over primitive arrays: {@link #compute} allocates
+ * nothing per step, and {@link #computeInto} nothing at all. Immutable once built; safe to share
+ * between threads.
+ *
+ * <p>Slots are the received steps plus the steps inferred over gaps of lost lines (ALGORITHM.md
+ * section 5). Between two received steps a and b (times of their minima, Δ apart) with lines
+ * missing between their minima, the number of lost steps is
+ * {@code min(round(Δ/P) - 1, ceil(missing/2), round(W/P))}: P the local cadence (median step
+ * period of up to 5 gap-free neighbours on each side), each lost step needs at least one lost
+ * line of its own pair of extrema, and W the time span the holes cover, so a stop next to a hole
+ * is not filled with steps. Inferred steps get the median Weinberg factor of the neighbouring
+ * received steps and, at re-run, headings interpolated along the shorter arc.
+ */
+public final class StepTable {
+    private static final int NEIGHBOURS = 5;
+
+    final int n;
+    final int received;
+    final double sampleRateHz;
+    final double headerEast;
+    final double headerNorth;
+    final double[] timeS;
+    final double[] factor; // (Amax - Amin)^(1/4); length = K * factor
+    final boolean[] interpolated;
+    final double[] hxMax;
+    final double[] hyMax;
+    final double[] hxMin;
+    final double[] hyMin;
+    final int[] prev; // for inferred slots: the received slots around the gap
+    final int[] next;
+    final double[] frac;
+    final List<Stop> stops;
+
+    private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
+                      boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
+                      int[] prev, int[] next, double[] frac, List<Stop> stops) {
+        this.n = n;
+        this.received = received;
+        this.sampleRateHz = rate;
+        this.headerEast = e;
+        this.headerNorth = no;
+        this.timeS = timeS;
+        this.factor = factor;
+        this.interpolated = interpolated;
+        this.hxMax = hxMax;
+        this.hyMax = hyMax;
+        this.hxMin = hxMin;
+        this.hyMin = hyMin;
+        this.prev = prev;
+        this.next = next;
+        this.frac = frac;
+        this.stops = List.copyOf(stops);
+    }
+
+    /**
+     * @param steps   detected steps
+     * @param hx      tilt-compensated Hx per step extremum: index 2i for step i's maximum, 2i+1 for its minimum
+     * @param hy      likewise Hy
+     * @param session the reassembled lines (for the gaps)
+     */
+    public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
+                                  DetectorSettings settings, double sampleRateHz, double startEast, double startNorth) {
+        int m = steps.count();
+        long[] minSeq = new long[m];
+        double[] minTick = new double[m];
+        double[] f = new double[m];
+        for (int i = 0; i < m; i++) {
+            Extremum mx = steps.maxima().get(i);
+            Extremum mn = steps.minima().get(i);
+            minSeq[i] = mn.seq();
+            minTick[i] = mn.tick();
+            f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
+        }
+        Gaps gaps = new Gaps(session);
+        double stopMinTicks = settings.stopMinS() * sampleRateHz;
+        // gap-free step periods, for the local cadence
+        double[] delta = new double[m];
+        boolean[] clean = new boolean[m];
+        for (int i = 1; i < m; i++) {
+            delta[i] = minTick[i] - minTick[i - 1];
+            clean[i] = gaps.missingBetween(minSeq[i - 1], minSeq[i]) == 0 && delta[i] <= stopMinTicks;
+        }
+        double globalP = medianOf(delta, clean, 1, m);
+        if (Double.isNaN(globalP)) {
+            globalP = 0.55 * sampleRateHz; // no two consecutive steps: a typical walking step period
+        }
+        int[] inferredAfter = new int[m]; // lost steps between step i-1 and step i, stored at i
+        double[] wStart = new double[m];
+        double[] wEnd = new double[m];
+        List<Stop> stops = new ArrayList<>();
+        int total = m;
+        for (int i = 1; i < m; i++) {
+            double p = localPeriod(delta, clean, i, m, globalP);
+            double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
+            long missing = gaps.missingBetween(minSeq[i - 1], minSeq[i]);
+            int k = 0;
+            if (missing > 0) {
+                double[] w = gaps.window(minSeq[i - 1], minSeq[i]);
+                double wSpan = Math.max(0, w[1] - w[0]);
+                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (missing + 1) / 2), Math.round(wSpan / p));
+                k = Math.max(0, k);
+                wStart[i] = Math.max(minTick[i - 1], w[0]);
+                wEnd[i] = Math.min(minTick[i], w[1]);
+            }
+            inferredAfter[i] = k;
+            total += k;
+            if (delta[i] - (k + 1) * p > stopTicks) {
+                stops.add(new Stop(minTick[i - 1] / sampleRateHz, minTick[i] / sampleRateHz));
+            }
+        }
+        double[] timeS = new double[total];
+        double[] factor = new double[total];
+        boolean[] interp = new boolean[total];
+        double[] hxMax = new double[total];
+        double[] hyMax = new double[total];
+        double[] hxMin = new double[total];
+        double[] hyMin = new double[total];
+        int[] prev = new int[total];
+        int[] next = new int[total];
+        double[] frac = new double[total];
+        Arrays.fill(prev, -1);
+        Arrays.fill(next, -1);
+        int s = 0;
+        int lastReceivedSlot = -1;
+        for (int i = 0; i < m; i++) {
+            int k = inferredAfter[i];
+            if (k > 0) {
+                double med = neighbourMedian(f, i - 1, i);
+                for (int j = 1; j <= k; j++) {
+                    timeS[s] = (wStart[i] + j * (wEnd[i] - wStart[i]) / (k + 1)) / sampleRateHz;
+                    factor[s] = med;
+                    interp[s] = true;
+                    prev[s] = lastReceivedSlot;
+                    next[s] = s + (k - j) + 1; // the received slot that follows the run
+                    frac[s] = (double) j / (k + 1);
+                    hxMax[s] = hyMax[s] = hxMin[s] = hyMin[s] = Double.NaN;
+                    s++;
+                }
+            }
+            timeS[s] = minTick[i] / sampleRateHz;
+            factor[s] = f[i];
+            hxMax[s] = hx[2 * i];
+            hyMax[s] = hy[2 * i];
+            hxMin[s] = hx[2 * i + 1];
+            hyMin[s] = hy[2 * i + 1];
+            lastReceivedSlot = s;
+            s++;
+        }
+        return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
+                hxMin, hyMin, prev, next, frac, stops);
+    }
+
+    private static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
+        double[] buf = new double[2 * NEIGHBOURS];
+        int c = 0;
+        for (int j = i - 1, got = 0; j >= 1 && got < NEIGHBOURS; j--) {
+            if (clean[j]) {
+                buf[c++] = delta[j];
+                got++;
+            }
+        }
+        for (int j = i + 1, got = 0; j < m && got < NEIGHBOURS; j++) {
+            if (clean[j]) {
+                buf[c++] = delta[j];
+                got++;
+            }
+        }
+        if (c == 0) {
+            return fallback;
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+
+    /** Median of f over up to NEIGHBOURS steps ending at {@code before} and starting at {@code after}. */
+    private static double neighbourMedian(double[] f, int before, int after) {
+        double[] buf = new double[2 * NEIGHBOURS];
+        int c = 0;
+        for (int j = before; j >= 0 && j > before - NEIGHBOURS; j--) {
+            buf[c++] = f[j];
+        }
+        for (int j = after; j < f.length && j < after + NEIGHBOURS; j++) {
+            buf[c++] = f[j];
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+
+    private static double medianOf(double[] v, boolean[] use, int from, int to) {
+        double[] buf = new double[Math.max(0, to - from)];
+        int c = 0;
+        for (int i = from; i < to; i++) {
+            if (use[i]) {
+                buf[c++] = v[i];
+            }
+        }
+        if (c == 0) {
+            return Double.NaN;
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+
+    /** Missing lineSeq ranges with the ticks of the received lines around each, for quick queries. */
+    private static final class Gaps {
+        final long[] first;
+        final long[] last;
+        final double[] tickBefore;
+        final double[] tickAfter;
+        final long[] cumMissing; // missing lines in ranges [0, i)
+
+        Gaps(SessionLines session) {
+            List<SeqRange> r = session.report().missingRanges();
+            int g = r.size();
+            first = new long[g];
+            last = new long[g];
+            tickBefore = new double[g];
+            tickAfter = new double[g];
+            cumMissing = new long[g + 1];
+            long[] seq = session.seq();
+            for (int i = 0; i < g; i++) {
+                first[i] = r.get(i).first();
+                last[i] = r.get(i).last();
+                cumMissing[i + 1] = cumMissing[i] + r.get(i).count();
+                int before = Arrays.binarySearch(seq, first[i] - 1);
+                int after = Arrays.binarySearch(seq, last[i] + 1);
+                tickBefore[i] = before >= 0 ? session.lines().get(before).tick() : 0;
+                tickAfter[i] = after >= 0 ? session.lines().get(after).tick() : tickBefore[i];
+            }
+        }
+
+        /** Index of the first range whose first > seq. */
+        private int upper(long seq) {
+            int lo = 0;
+            int hi = first.length;
+            while (lo < hi) {
+                int mid = (lo + hi) >>> 1;
+                if (first[mid] > seq) {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
+            }
+            return lo;
+        }
+
+        /** Missing lines with lineSeq strictly between a and b (a, b received). */
+        long missingBetween(long a, long b) {
+            return cumMissing[upper(b)] - cumMissing[upper(a)];
+        }
+
+        /** Tick span [start, end] covered by the holes strictly between a and b. */
+        double[] window(long a, long b) {
+            int i = upper(a);
+            int j = upper(b) - 1;
+            return new double[] {tickBefore[i], tickAfter[j]};
+        }
+    }
+
+    /** Steps 3-6 with fresh arrays. */
+    public Trajectory compute(TrajectoryParams p) {
+        return computeInto(p, new double[n], new double[n], new double[n], new double[n], new double[n]);
+    }
+
+    /**
+     * Steps 3-6 into caller-owned arrays of at least {@link #size()} entries (the GUI keeps one set
+     * and re-runs on every knob move without allocating). The time and interpolated arrays of the
+     * result are this table's own.
+     */
+    public Trajectory computeInto(TrajectoryParams p, double[] east, double[] north, double[] headingDeg,
+                                  double[] lengthM, double[] headingRad) {
+        CompassCalibration c = p.calibration();
+        double xsf = c.xsf();
+        double ysf = c.ysf();
+        double xoff = c.xoff();
+        double yoff = c.yoff();
+        double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
+        double k = p.k();
+        for (int i = 0; i < n; i++) {
+            lengthM[i] = k * factor[i];
+            if (!interpolated[i]) {
+                double a = Math.atan2(ysf * hyMax[i] + yoff, xsf * hxMax[i] + xoff);
+                double b = Math.atan2(ysf * hyMin[i] + yoff, xsf * hxMin[i] + xoff);
+                headingRad[i] = Angles.mean2(a, b) + turn;
+            }
+        }
+        double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
+        double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
+        double x = e;
+        double y = no;
+        double dist = 0;
+        for (int i = 0; i < n; i++) {
+            double h = headingRad[i];
+            if (interpolated[i]) {
+                double h0 = headingRad[prev[i]];
+                h = h0 + frac[i] * Angles.shortestArc(h0, headingRad[next[i]]);
+                headingRad[i] = h;
+            }
+            double len = lengthM[i];
+            x += len * Math.sin(h);
+            y += len * Math.cos(h);
+            east[i] = x;
+            north[i] = y;
+            dist += len;
+            double deg = Math.toDegrees(h) % 360.0;
+            headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
+        }
+        return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist);
+    }
+
+    /** Number of step slots, received and inferred. */
+    public int size() {
+        return n;
+    }
+
+    public int receivedSteps() {
+        return received;
+    }
+
+    public int inferredSteps() {
+        return n - received;
+    }
+
+    public double sampleRateHz() {
+        return sampleRateHz;
+    }
+
+    public List<Stop> stops() {
+        return stops;
+    }
+
+    /** Sum of Weinberg factors (Amax-Amin)^(1/4) over all slots: distance = K * this. */
+    public double factorSum() {
+        double s = 0;
+        for (int i = 0; i < n; i++) {
+            s += factor[i];
+        }
+        return s;
+    }
+
+    public double headerEast() {
+        return headerEast;
+    }
+
+    public double headerNorth() {
+        return headerNorth;
+    }
+}

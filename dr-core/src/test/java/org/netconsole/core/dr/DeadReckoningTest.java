@@ -1,0 +1,124 @@
+package org.netconsole.core.dr;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.testing.SyntheticWalk;
+import org.netconsole.core.testing.SyntheticWalk.Gait;
+import org.netconsole.core.testing.SyntheticWalk.Segment;
+import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.core.trajectory.TrajectoryParams;
+
+class DeadReckoningTest {
+
+    private static PreparedSession prepare(List<Message> msgs) {
+        List<SessionLines> s = DeadReckoning.reassemble(msgs);
+        assertThat(s).hasSize(1);
+        return DeadReckoning.prepare(s.get(0), DetectorSettings.DEFAULTS);
+    }
+
+    private static double kFromStraight(Gait g) {
+        SyntheticWalk.Result cal = SyntheticWalk.straight(75, 30, g, 1);
+        return DeadReckoning.calibrateK(prepare(cal.exfil(0x8001, 1)), cal.trueDistance());
+    }
+
+    @Test
+    void straightWalkGivesStepsDistanceAndHeading() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.straight(100, 60, g, 7);
+        PreparedSession s = prepare(w.exfil(0x8001, 1));
+        assertThat(s.steps().count()).isBetween(w.trueSteps() - 1, w.trueSteps() + 1);
+        double k = kFromStraight(g);
+        Trajectory t = s.trajectory(TrajectoryParams.defaults().withK(k));
+        assertThat(t.distanceM()).isCloseTo(w.trueDistance(), within(0.01 * w.trueDistance()));
+        double meanHeading = Math.toDegrees(Math.atan2(t.endEast(), t.endNorth()));
+        assertThat(meanHeading).isCloseTo(60, within(1.0));
+    }
+
+    @Test
+    void tiltWithWalkingAccelerationsStaysOutOfTheHeading() {
+        // strong forward acceleration in phase with the vertical one: the extremum's own mean would tilt w
+        Gait g = Gait.normal().withAmplitude(3.0, 2.5, 1.2).withTilt(12, -8);
+        for (double heading : new double[] {0, 45, 90, 135, 180, 225, 270, 315}) {
+            SyntheticWalk.Result w = SyntheticWalk.straight(40, heading, g, 3);
+            Trajectory t = prepare(w.exfil(0x8001, 1)).trajectory(TrajectoryParams.defaults());
+            double h = Math.toDegrees(Math.atan2(t.endEast(), t.endNorth()));
+            assertThat(Math.abs(Math.IEEEremainder(h - heading, 360))).as("heading %s", heading).isLessThan(1.0);
+        }
+    }
+
+    @Test
+    void lostLinesAreCompensatedAndMarked() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 3, true),
+                new Segment(1, 0, false)), 0, g, false, 11, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        List<Message> lossy = new ArrayList<>(all);
+        // a 40-line contiguous gap in the middle and every 37th line elsewhere
+        int mid = all.size() / 2;
+        lossy.subList(mid, mid + 40).clear();
+        for (int i = lossy.size() - 1; i > 0; i--) {
+            if (i % 37 == 0) {
+                lossy.remove(i);
+            }
+        }
+        double k = kFromStraight(g);
+        PreparedSession full = prepare(all);
+        PreparedSession lost = prepare(lossy);
+        Trajectory tf = full.trajectory(TrajectoryParams.defaults().withK(k));
+        Trajectory tl = lost.trajectory(TrajectoryParams.defaults().withK(k));
+        assertThat(lost.report().missing()).isGreaterThan(40);
+        assertThat(tl.interpolatedCount()).isGreaterThan(20);
+        assertThat(tl.count()).isCloseTo(tf.count(), within(3));
+        assertThat(tl.distanceM()).isCloseTo(w.trueDistance(), within(0.02 * w.trueDistance()));
+        double endErr = Math.hypot(tl.endEast() - w.east()[w.east().length - 1], tl.endNorth() - w.north()[w.north().length - 1]);
+        assertThat(endErr).isLessThan(0.02 * w.trueDistance());
+    }
+
+    @Test
+    void standingMakesNoStepsAndNoDistance() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(20, 0, true), new Segment(30, 0, false),
+                new Segment(20, 0, true)), 90, g, false, 5, 0, 0, null);
+        PreparedSession s = prepare(w.exfil(0x8001, 1));
+        assertThat(s.steps().count()).isBetween(w.trueSteps() - 2, w.trueSteps() + 1);
+        assertThat(s.steps().rejectedTotal()).isGreaterThan(0);
+        assertThat(s.table().stops()).hasSize(1);
+        assertThat(s.table().stops().get(0).durationS()).isGreaterThan(25);
+    }
+
+    @Test
+    void rawModeDetectsTheSameStepsAsOnBoardExtrema() {
+        Gait g = Gait.normal();
+        List<Segment> segs = List.of(new Segment(1, 0, false), new Segment(30, 0, true), new Segment(1, 0, false));
+        SyntheticWalk.Result ext = SyntheticWalk.generate(segs, 10, g, false, 9, 0, 0, null);
+        SyntheticWalk.Result raw = SyntheticWalk.generate(segs, 10, g, true, 9, 0, 0, null);
+        PreparedSession a = prepare(ext.exfil(0x8001, 1));
+        PreparedSession b = prepare(raw.exfil(0x8001, 1));
+        assertThat(b.steps().count()).isEqualTo(a.steps().count());
+        assertThat(b.table().factorSum()).isCloseTo(a.table().factorSum(), within(0.01 * a.table().factorSum()));
+    }
+
+    @Test
+    void knobsChangeOnlyWhatTheyShould() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(50, 0, Gait.normal(), 2);
+        PreparedSession s = prepare(w.exfil(0x8001, 1));
+        Trajectory a = s.trajectory(TrajectoryParams.defaults());
+        Trajectory b = s.trajectory(TrajectoryParams.defaults().withK(0.55 * 2));
+        assertThat(b.distanceM()).isCloseTo(2 * a.distanceM(), within(1e-9));
+        Trajectory c = s.trajectory(TrajectoryParams.defaults().withAngles(10, 80));
+        assertThat(c.headingDeg()[5]).isCloseTo(org.netconsole.core.heading.Angles.deg360(a.headingDeg()[5] + 90), within(1e-6));
+        Trajectory d = s.trajectory(TrajectoryParams.defaults().withStart(100, -50));
+        assertThat(d.east()[0] - a.east()[0]).isCloseTo(100, within(1e-9));
+        assertThat(d.north()[0] - a.north()[0]).isCloseTo(-50, within(1e-9));
+        assertThat(s.trajectory(TrajectoryParams.defaults().withCalibration(new CompassCalibration(1, 1, 0, 0, "x"))).east())
+                .containsExactly(a.east());
+    }
+}
