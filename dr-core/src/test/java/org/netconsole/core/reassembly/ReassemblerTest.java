@@ -1,0 +1,81 @@
+package org.netconsole.core.reassembly;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.msg.Line;
+
+class ReassemblerTest {
+
+    private static Line sample(int tick, int az) {
+        return new Line.Sample(Line.SampleKind.RAW, tick, 0, 0, az, 0, 0, 0);
+    }
+
+    @Test
+    void groupsBySessionOrdersAndFindsGaps() {
+        Reassembler r = new Reassembler();
+        r.add(0x8002, 1, 0, new Line.Header(0, 0x8002, 3000, 0, 0, 0));
+        r.add(0x8001, 4, 2, sample(2, 1));
+        r.add(0x8001, 4, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 0));
+        r.add(0x8001, 4, 5, sample(5, 1));
+        r.add(0x8001, 4, 1, sample(1, 1));
+        List<SessionLines> s = r.finish();
+        assertThat(s).extracting(SessionLines::key).containsExactly(new SessionKey(0x8001, 4), new SessionKey(0x8002, 1));
+        SessionLines a = s.get(0);
+        assertThat(a.seq()).containsExactly(0, 1, 2, 5);
+        assertThat(a.header()).isPresent();
+        ReassemblyReport rep = a.report();
+        assertThat(rep.expected()).isEqualTo(6);
+        assertThat(rep.received()).isEqualTo(4);
+        assertThat(rep.missingRanges()).containsExactly(new SeqRange(3, 4));
+        assertThat(rep.shareLost()).isEqualTo(2.0 / 6);
+    }
+
+    @Test
+    void duplicatesDropAndConflictsGoToTheMajorityOrTheFirst() {
+        Reassembler r = new Reassembler();
+        r.add(1, 0, 0, sample(0, 5));
+        r.add(1, 0, 0, sample(0, 5)); // plain duplicate
+        r.add(1, 0, 1, sample(1, 7)); // first copy, outvoted
+        r.add(1, 0, 1, sample(1, 8));
+        r.add(1, 0, 1, sample(1, 8));
+        r.add(1, 0, 2, sample(2, 9)); // tie: the first wins
+        r.add(1, 0, 2, sample(2, 10));
+        SessionLines s = r.finish().get(0);
+        assertThat(s.lines()).containsExactly(sample(0, 5), sample(1, 8), sample(2, 9));
+        assertThat(s.report().duplicates()).isEqualTo(4);
+        assertThat(s.report().conflicts()).containsExactly(new Conflict(1, 3, 2, 2, true), new Conflict(2, 2, 2, 1, false));
+    }
+
+    @Test
+    void unwrapsLineSeqAcrossSeveralWrapsInAnyArrivalOrder() {
+        int n = 200_000; // three wraps
+        List<int[]> arrivals = new ArrayList<>();
+        Random rnd = new Random(1);
+        for (int i = 0; i < n; i++) {
+            if (rnd.nextDouble() < 0.05 || (i > 70_000 && i < 70_300)) {
+                continue; // lost, including a long run right after a wrap
+            }
+            arrivals.add(new int[] {i, 2 * i}); // seq, tick
+            if (rnd.nextDouble() < 0.02) {
+                arrivals.add(new int[] {i, 2 * i});
+            }
+        }
+        Collections.shuffle(arrivals, rnd);
+        Reassembler r = new Reassembler();
+        for (int[] a : arrivals) {
+            r.add(0x8001, 1, a[0] & 0xFFFF, sample(a[1], 0));
+        }
+        SessionLines s = r.finish().get(0);
+        for (int i = 0; i < s.size(); i++) {
+            assertThat(s.lines().get(i).tick()).isEqualTo(2 * s.seq()[i]);
+        }
+        assertThat(s.report().conflicts()).isEmpty();
+        assertThat(s.report().received() + s.report().missing()).isEqualTo(s.report().expected());
+        assertThat(s.report().missingRanges()).contains(new SeqRange(70_001, 70_299));
+    }
+}
