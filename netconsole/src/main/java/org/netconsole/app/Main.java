@@ -11,6 +11,7 @@ import picocli.CommandLine.Command;
         description = "NavMote dead-reckoning console: GUI (no arguments) and headless tools.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                org.netconsole.app.cli.DecodeCommand.class,
         })
 public final class Main implements Runnable {
 

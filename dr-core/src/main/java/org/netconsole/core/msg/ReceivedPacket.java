@@ -1,0 +1,23 @@
+package org.netconsole.core.msg;
+
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.Packet;
+
+/**
+ * A packet as it came off the stream, with where and when, and what it means.
+ *
+ * @param offset     byte offset of the frame's opening flag in the stream (or as recorded in a dump)
+ * @param timeMicros when it was read (0 when the input carries no time, e.g. a bare capture file)
+ * @param kind       PACKET or PACKET_ACK
+ * @param token      the ack token of a PACKET_ACK frame, else -1
+ * @param packet     the packet itself
+ * @param message    its decoded payload (never null; {@link Message.Raw} / {@link Message.Malformed} when not ours)
+ */
+public record ReceivedPacket(long offset, long timeMicros, Frame.Kind kind, int token, Packet packet,
+                             Message message) {
+
+    public static ReceivedPacket of(Frame frame) {
+        return new ReceivedPacket(frame.offset(), frame.timeMicros(), frame.kind(), frame.token(), frame.packet(),
+                MessageCodec.decode(frame.packet()));
+    }
+}

@@ -1,0 +1,178 @@
+package org.netconsole.app.io;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.HexFormat;
+import java.util.function.Consumer;
+import java.util.function.LongConsumer;
+import org.netconsole.core.msg.MessageCodec;
+import org.netconsole.core.msg.PacketDecoder;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.DecoderCounters;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.Packet;
+
+/**
+ * Reads what the field team brings back: a raw UART capture or a JSON Lines decoded dump
+ * (told apart by the first non-blank byte), delivering packets in stream order on the caller's thread.
+ */
+public final class PacketInput {
+    private static final int CHUNK = 1 << 16;
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private PacketInput() {
+    }
+
+    public enum Format { CAPTURE, JSONL }
+
+    /**
+     * What a read found.
+     *
+     * @param frames   frame-level counters (captures) or zero (dumps)
+     * @param packets  packets delivered
+     * @param badLines dump lines that were not a valid packet object (dumps only)
+     * @param malformedMessages packets of a known type whose payload did not fit
+     */
+    public record Summary(Format format, long bytes, DecoderCounters frames, long packets, long badLines,
+                          long malformedMessages) {
+    }
+
+    /** A file that cannot be read as input; the message is one line for the user. */
+    public static final class InputException extends IOException {
+        public InputException(String message) {
+            super(message);
+        }
+    }
+
+    public static Summary read(Path path, Consumer<ReceivedPacket> out) throws IOException {
+        return read(path, out, b -> { });
+    }
+
+    /** Reads {@code path}; {@code progress} gets the bytes read so far, now and then. */
+    public static Summary read(Path path, Consumer<ReceivedPacket> out, LongConsumer progress) throws IOException {
+        if (Files.isDirectory(path)) {
+            throw new InputException(path + ": is a directory");
+        }
+        long size;
+        try {
+            size = Files.size(path);
+        } catch (NoSuchFileException e) {
+            throw new InputException(path + ": no such file");
+        }
+        if (size == 0) {
+            throw new InputException(path + ": empty file");
+        }
+        return detect(path) == Format.JSONL ? readDump(path, size, out, progress) : readCapture(path, out, progress);
+    }
+
+    public static Format detect(Path path) throws IOException {
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] head = in.readNBytes(64);
+            for (byte b : head) {
+                if (b == '{') {
+                    return Format.JSONL;
+                }
+                if (b != ' ' && b != '\n' && b != '\r' && b != '\t') {
+                    return Format.CAPTURE;
+                }
+            }
+            return Format.CAPTURE;
+        }
+    }
+
+    private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, LongConsumer progress)
+            throws IOException {
+        long[] packets = {0};
+        PacketDecoder decoder = new PacketDecoder(p -> {
+            packets[0]++;
+            out.accept(p);
+        });
+        long total = 0;
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] buf = new byte[CHUNK];
+            int n;
+            while ((n = in.read(buf)) > 0) {
+                decoder.onBytes(buf, 0, n, 0L);
+                total += n;
+                progress.accept(total);
+            }
+        }
+        return new Summary(Format.CAPTURE, total, decoder.frameCounters(), packets[0], 0,
+                decoder.malformedMessages());
+    }
+
+    private static Summary readDump(Path path, long size, Consumer<ReceivedPacket> out, LongConsumer progress)
+            throws IOException {
+        long packets = 0;
+        long bad = 0;
+        long malformed = 0;
+        long read = 0;
+        try (BufferedReader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
+            String line;
+            while ((line = r.readLine()) != null) {
+                read += line.length() + 1;
+                if (line.isBlank()) {
+                    continue;
+                }
+                ReceivedPacket p = parseDumpLine(line);
+                if (p == null) {
+                    bad++;
+                    continue;
+                }
+                if (p.message() instanceof org.netconsole.core.msg.Message.Malformed) {
+                    malformed++;
+                }
+                packets++;
+                out.accept(p);
+                if ((packets & 1023) == 0) {
+                    progress.accept(Math.min(read, size));
+                }
+            }
+        }
+        progress.accept(size);
+        return new Summary(Format.JSONL, size, DecoderCounters.ZERO, packets, bad, malformed);
+    }
+
+    /** One dump line back to a packet, or null when the line is not a valid packet object. */
+    public static ReceivedPacket parseDumpLine(String line) {
+        try {
+            JsonNode n = JSON.readTree(line);
+            if (n == null || !n.isObject()) {
+                return null;
+            }
+            Dialect d = Dialect.fromId(n.path("dialect").asText(""));
+            int am = intField(n, "am");
+            int dest = intField(n, "dest");
+            int group = intField(n, "group");
+            JsonNode srcNode = n.get("src");
+            int src = srcNode == null || srcNode.isNull() ? Packet.NO_SRC : srcNode.asInt();
+            if (d == Dialect.TINYOS2 && src == Packet.NO_SRC) {
+                return null;
+            }
+            byte[] payload = HexFormat.of().parseHex(n.path("payload").asText(""));
+            Packet p = new Packet(d, am, dest, src, group, payload);
+            JsonNode token = n.get("ackToken");
+            Frame.Kind kind = token == null ? Frame.Kind.PACKET : Frame.Kind.PACKET_ACK;
+            return new ReceivedPacket(n.path("offset").asLong(-1), n.path("t_us").asLong(0), kind,
+                    token == null ? -1 : token.asInt(), p, MessageCodec.decode(p));
+        } catch (IOException | IllegalArgumentException e) {
+            return null;
+        }
+    }
+
+    private static int intField(JsonNode n, String name) {
+        JsonNode v = n.get(name);
+        if (v == null || !v.canConvertToInt()) {
+            throw new IllegalArgumentException("missing " + name);
+        }
+        return v.asInt();
+    }
+}
