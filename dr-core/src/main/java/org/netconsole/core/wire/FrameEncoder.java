@@ -55,7 +55,8 @@ public final class FrameEncoder {
 
     /**
      * Appends the CRC, escapes and adds both flags. {@code extraEscape} names further byte values
-     * to escape (the spec allows escaping any byte; 0x7E and 0x7D always are).
+     * to escape (the spec allows escaping any byte; 0x7E and 0x7D always are). 0x5E is never
+     * escaped: its escaped form would put a literal flag on the wire.
      */
     public static byte[] frame(byte[] content, IntPredicate extraEscape) {
         int crc = Crc16.of(content);
@@ -71,7 +72,7 @@ public final class FrameEncoder {
     }
 
     private static void put(ByteArrayOutputStream out, int b, IntPredicate extraEscape) {
-        if (b == FrameDecoder.FLAG || b == FrameDecoder.ESCAPE || extraEscape.test(b)) {
+        if (b == FrameDecoder.FLAG || b == FrameDecoder.ESCAPE || (b != (FrameDecoder.FLAG ^ 0x20) && extraEscape.test(b))) {
             out.write(FrameDecoder.ESCAPE);
             out.write(b ^ 0x20);
         } else {
