@@ -21,7 +21,12 @@ public final class Main implements Runnable {
 
     /** Runs the command line and returns the exit code, for tests. */
     public static int run(String... args) {
-        return Cli.newCommandLine(new Main()).execute(args);
+        return commandLine().execute(args);
+    }
+
+    /** The configured command line, so tests can redirect its output. */
+    public static CommandLine commandLine() {
+        return Cli.newCommandLine(new Main());
     }
 
     @Override

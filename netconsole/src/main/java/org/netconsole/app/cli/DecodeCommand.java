@@ -1,14 +1,10 @@
 package org.netconsole.app.cli;
 
-import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.core.util.MinimalPrettyPrinter;
-import java.io.BufferedOutputStream;
-import java.io.FileOutputStream;
-import java.io.FileDescriptor;
 import java.io.IOException;
-import java.io.OutputStream;
+import java.io.PrintWriter;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.List;
@@ -17,7 +13,9 @@ import org.netconsole.app.Cli;
 import org.netconsole.app.io.DumpFormat;
 import org.netconsole.app.io.PacketInput;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
 
 /** {@code decode CAPTURE...}: one JSON object per valid packet on stdout, counters on stderr. */
 @Command(name = "decode", mixinStandardHelpOptions = true,
@@ -28,15 +26,19 @@ public final class DecodeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
 
+    @Spec
+    CommandSpec spec;
+
     @Override
     public Integer call() throws IOException {
-        JsonFactory factory = new JsonFactory();
-        OutputStream stdout = new BufferedOutputStream(new FileOutputStream(FileDescriptor.out), 1 << 16);
+        JsonFactory factory = new JsonFactory().disable(JsonGenerator.Feature.AUTO_CLOSE_TARGET);
+        PrintWriter stdout = spec.commandLine().getOut();
+        PrintWriter stderr = spec.commandLine().getErr();
         long packets = 0;
         long bad = 0;
         long malformed = 0;
         var frames = org.netconsole.core.wire.DecoderCounters.ZERO;
-        try (JsonGenerator g = factory.createGenerator(stdout, JsonEncoding.UTF8)) {
+        try (JsonGenerator g = factory.createGenerator(stdout)) {
             g.setPrettyPrinter(new MinimalPrettyPrinter("\n"));
             for (Path in : inputs) {
                 PacketInput.Summary s;
@@ -57,7 +59,7 @@ public final class DecodeCommand implements Callable<Integer> {
                 frames = frames.plus(s.frames());
                 if (s.packets() == 0 && s.frames().frames() == 0) {
                     g.flush();
-                    System.err.println(countersJson(frames, packets, malformed, bad));
+                    stderr.println(countersJson(frames, packets, malformed, bad));
                     throw new Cli.UserException(in + ": not a RelayMote capture or a NetConsole dump"
                             + " (no valid frame in " + s.bytes() + " bytes)", 1);
                 }
@@ -67,7 +69,7 @@ public final class DecodeCommand implements Callable<Integer> {
             }
         }
         stdout.flush();
-        System.err.println(countersJson(frames, packets, malformed, bad));
+        stderr.println(countersJson(frames, packets, malformed, bad));
         return 0;
     }
 
