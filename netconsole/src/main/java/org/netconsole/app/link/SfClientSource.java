@@ -1,0 +1,275 @@
+package org.netconsole.app.link;
+
+import org.netconsole.app.sf.SfConnection;
+import org.netconsole.app.sf.SfHandshake;
+import org.netconsole.app.sf.SfPackets;
+import org.netconsole.app.sf.SfPlatform;
+import org.netconsole.app.sf.SfProtocolException;
+import org.netconsole.app.sf.SfVersion;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.ByteSource;
+import org.netconsole.core.source.SourceStatus;
+import org.netconsole.core.source.SourceStatus.State;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameEncoder;
+
+import java.io.IOException;
+import java.net.ConnectException;
+import java.net.InetSocketAddress;
+import java.net.Socket;
+import java.net.SocketTimeoutException;
+import java.net.UnknownHostException;
+import java.time.Clock;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ConcurrentLinkedQueue;
+
+/**
+ * A TinyOS SerialForwarder ({@code sf@HOST:PORT}), 1.x or 2.x: the version is read from the
+ * server's opening bytes (every TinyOS SerialForwarder sends them first).
+ *
+ * <p><b>One decode path.</b> A SerialForwarder carries bare packets, without the serial framing.
+ * This source re-frames each one with {@link FrameEncoder} (protocol byte "packet, no ack" of the
+ * version's dialect, CRC, escapes, flags) and delivers those bytes, so its consumers run the same
+ * {@link FrameDecoder}, counters and recorder as for a serial port, and a capture recorded from it
+ * replays like a serial capture. The bytes are not checked on the way: a packet the decoder cannot
+ * read is counted there as malformed.
+ *
+ * <p><b>Writes.</b> {@link #write} takes serial-framed bytes, as for a serial port; every packet
+ * frame in them is sent as an SF packet (converted to the forwarder's dialect). The link-level ack
+ * with the mote is the forwarder's job (TinyOS's SerialForwarder sends packet-with-ack to the mote
+ * itself and reports nothing back), so for a packet-with-ack frame this source delivers the ack as
+ * soon as the packet is on the socket, which stops an {@code AckingSender} from resending it through
+ * the forwarder. End-to-end confirmation comes from the application (CONTROL_ACK).
+ *
+ * <p><b>Reconnect.</b> {@link #start} connects once so an unreachable forwarder is a clear error;
+ * afterwards a lost connection is retried with backoff (RECONNECTING, then CONNECTED).
+ *
+ * <p>Threads: the sink is called on the reader thread ("sf-reader HOST:PORT") only, acks included;
+ * {@link #write} may be called from any thread.
+ */
+public final class SfClientSource implements ByteSource {
+    /** How long the server may take to send its handshake. */
+    public static final Duration HANDSHAKE_TIMEOUT = Duration.ofSeconds(5);
+    // The reader wakes this often to deliver synthesized acks and notice close().
+    private static final Duration POLL = Duration.ofMillis(50);
+
+    private final String host;
+    private final int port;
+    private final ReconnectPolicy reconnect;
+    private final Clock clock;
+    private final ConcurrentLinkedQueue<byte[]> acks = new ConcurrentLinkedQueue<>();
+    private final Object writeLock = new Object();
+
+    private volatile SfConnection conn;
+    private volatile boolean closed;
+    private Thread reader;
+
+    public SfClientSource(String host, int port) {
+        this(host, port, ReconnectPolicy.DEFAULT, Clock.systemUTC());
+    }
+
+    public SfClientSource(String host, int port, ReconnectPolicy reconnect, Clock clock) {
+        this.host = host;
+        this.port = port;
+        this.reconnect = reconnect;
+        this.clock = clock;
+    }
+
+    @Override
+    public String describe() {
+        return "sf@" + (host.contains(":") ? "[" + host + "]" : host) + ":" + port;
+    }
+
+    /** The protocol of the current connection, or null while disconnected. */
+    public SfVersion version() {
+        SfConnection c = conn;
+        return c == null ? null : c.version();
+    }
+
+    @Override
+    public synchronized void start(ByteSink sink) throws IOException {
+        if (reader != null) {
+            throw new IllegalStateException(describe() + " already started");
+        }
+        if (closed) {
+            throw new IOException(describe() + " is closed");
+        }
+        conn = open();
+        reader = new Thread(() -> run(sink), "sf-reader " + host + ":" + port);
+        reader.setDaemon(true);
+        reader.start();
+    }
+
+    @Override
+    public void write(byte[] data) throws IOException {
+        List<Frame> frames = new ArrayList<>();
+        FrameDecoder d = new FrameDecoder(frames::add);
+        d.feed(data, 0, data.length, 0);
+        synchronized (writeLock) {
+            SfConnection c = conn;
+            if (c == null) {
+                throw new IOException(describe() + ": not connected (reconnecting)");
+            }
+            for (Frame f : frames) {
+                if (!f.hasPacket()) {
+                    continue; // acks are between the forwarder and the mote
+                }
+                byte[] sf;
+                try {
+                    sf = SfPackets.toSf(f.packet().inDialect(c.version().dialect(), 0));
+                } catch (IllegalArgumentException e) {
+                    throw new IOException(describe() + ": packet does not fit the " + c.version().label()
+                            + " SerialForwarder: " + e.getMessage());
+                }
+                c.writePacket(sf, true);
+                if (f.kind() == Frame.Kind.PACKET_ACK) {
+                    acks.add(FrameEncoder.encodeAck(f.dialect(), f.token()));
+                }
+            }
+        }
+    }
+
+    @Override
+    public void close() {
+        Thread r;
+        synchronized (this) {
+            if (closed) {
+                return;
+            }
+            closed = true;
+            r = reader;
+        }
+        SfConnection c = conn;
+        if (c != null) {
+            c.close();
+        }
+        if (r != null && r != Thread.currentThread()) {
+            r.interrupt();
+            try {
+                r.join(2000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+    }
+
+    private void run(ByteSink sink) {
+        sink.onStatus(status(State.CONNECTED, connectedMessage(conn, false)));
+        while (!closed) {
+            SfConnection c = conn;
+            try {
+                byte[] sf = c.readPacket();
+                deliverAcks(sink);
+                if (sf != null && sf.length > 0) {
+                    byte[] frame = SfPackets.toFrame(c.version(), sf);
+                    sink.onBytes(frame, 0, frame.length, Micros.now(clock));
+                }
+            } catch (IOException e) {
+                if (closed) {
+                    break;
+                }
+                conn = null;
+                c.close();
+                acks.clear();
+                sink.onStatus(status(State.RECONNECTING, describe() + ": connection lost ("
+                        + e.getMessage() + "), reconnecting"));
+                if (!reconnect(sink)) {
+                    break;
+                }
+            }
+        }
+        SfConnection c = conn;
+        conn = null;
+        if (c != null) {
+            c.close();
+        }
+        sink.onStatus(status(State.DISCONNECTED, describe() + ": closed"));
+    }
+
+    private void deliverAcks(ByteSink sink) {
+        for (byte[] a; (a = acks.poll()) != null; ) {
+            sink.onBytes(a, 0, a.length, Micros.now(clock));
+        }
+    }
+
+    private boolean reconnect(ByteSink sink) {
+        String lastError = null;
+        for (int attempt = 0; !closed; attempt++) {
+            try {
+                Thread.sleep(reconnect.delay(attempt).toMillis());
+            } catch (InterruptedException e) {
+                if (closed) {
+                    return false;
+                }
+            }
+            if (closed) {
+                return false;
+            }
+            try {
+                SfConnection c = open();
+                synchronized (this) {
+                    if (closed) {
+                        c.close();
+                        return false;
+                    }
+                    conn = c;
+                }
+                sink.onStatus(status(State.CONNECTED, connectedMessage(c, true)));
+                return true;
+            } catch (IOException e) {
+                if (!e.getMessage().equals(lastError)) {
+                    lastError = e.getMessage();
+                    sink.onStatus(status(State.RECONNECTING, lastError + "; retrying"));
+                }
+            }
+        }
+        return false;
+    }
+
+    private SfConnection open() throws IOException {
+        Socket s = new Socket();
+        try {
+            s.connect(new InetSocketAddress(host, port), (int) HANDSHAKE_TIMEOUT.toMillis());
+        } catch (UnknownHostException e) {
+            s.close();
+            throw new IOException(describe() + ": unknown host " + host);
+        } catch (ConnectException e) {
+            s.close();
+            throw new IOException(describe() + ": connection refused (is the SerialForwarder running?)");
+        } catch (SocketTimeoutException e) {
+            s.close();
+            throw new IOException(describe() + ": no answer from " + host + ":" + port + " within "
+                    + HANDSHAKE_TIMEOUT.toSeconds() + " s");
+        } catch (IOException e) {
+            s.close();
+            throw new IOException(describe() + ": " + e.getMessage());
+        }
+        try {
+            SfConnection c = SfConnection.connect(s, SfPlatform.MICA2, HANDSHAKE_TIMEOUT);
+            c.setReadTimeout(POLL);
+            return c;
+        } catch (SfProtocolException e) {
+            throw new IOException(describe() + ": " + e.getMessage());
+        }
+    }
+
+    private String connectedMessage(SfConnection c, boolean again) {
+        SfHandshake.Negotiated n = c.negotiated();
+        StringBuilder b = new StringBuilder(describe()).append(again ? ": reconnected, " : ": connected, ")
+                .append(n.version().label()).append(" SerialForwarder");
+        if (n.version() == SfVersion.V1 && n.subVersion() == SfHandshake.V1_PLATFORM_VERSION) {
+            b.append(", platform ").append(SfPlatform.name(n.peerPlatform()));
+            if (!SfPlatform.hasMica2Layout(n.peerPlatform())) {
+                b.append(" (warning: not the mica2 TOS_Msg layout of PROTOCOL.md; packets may not decode)");
+            }
+        }
+        return b.toString();
+    }
+
+    private SourceStatus status(State s, String msg) {
+        return new SourceStatus(s, msg, Micros.now(clock));
+    }
+}
