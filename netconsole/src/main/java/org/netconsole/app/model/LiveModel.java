@@ -8,16 +8,13 @@ import java.util.TreeMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
-import org.netconsole.core.msg.MessageCodec;
+import org.netconsole.core.msg.PacketDecoder;
+import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.SourceStatus;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameListener;
-import org.netconsole.core.wire.Packet;
 
 /**
- * The headless live model: bytes -> {@link FrameDecoder} -> packets -> network model, packet log
+ * The headless live model: bytes -> {@link PacketDecoder} -> packets -> network model, packet log
  * and per-session line collection. Fed on the byte source's thread through {@link ByteSink};
  * read through {@link #snapshot()}, which any thread may call (the state is guarded by this object's lock).
  */
@@ -35,7 +32,7 @@ public final class LiveModel implements ByteSink {
     private final AppendOnlyLog<PacketRecord> log = new AppendOnlyLog<>();
     private final List<PacketListener> packetListeners = new CopyOnWriteArrayList<>();
     private final ArrayDeque<long[]> rateWindow = new ArrayDeque<>(); // {timeMicros, bytes, packets}
-    private FrameDecoder decoder;
+    private PacketDecoder decoder;
     private DialectChoice dialect = DialectChoice.AUTO;
     private long foreignDialect;
     private long nowMicros;
@@ -47,7 +44,7 @@ public final class LiveModel implements ByteSink {
     private long clockChangeMicros;
 
     public LiveModel() {
-        decoder = new FrameDecoder(new Listener());
+        decoder = new PacketDecoder(this::onPacket);
     }
 
     public void addPacketListener(PacketListener l) {
@@ -65,7 +62,7 @@ public final class LiveModel implements ByteSink {
 
     /** Forgets everything (a replay seeking backwards, a new source). */
     public synchronized void reset() {
-        decoder = new FrameDecoder(new Listener());
+        decoder = new PacketDecoder(this::onPacket);
         network.clear();
         sessions.clear();
         log.clear();
@@ -82,7 +79,7 @@ public final class LiveModel implements ByteSink {
     public synchronized void onBytes(byte[] data, int off, int len, long timeMicros) {
         advance(timeMicros);
         pendingPackets = 0;
-        decoder.feed(data, off, len, timeMicros);
+        decoder.onBytes(data, off, len, timeMicros);
         rateWindow.addLast(new long[] {timeMicros, len, pendingPackets});
         changes++;
     }
@@ -142,7 +139,7 @@ public final class LiveModel implements ByteSink {
             packets += r[2];
         }
         double seconds = RATE_WINDOW_MICROS / 1e6;
-        return new ModelSnapshot(generation, nowMicros, decoder.counters(), foreignDialect, net, log.view(), ss,
+        return new ModelSnapshot(generation, nowMicros, decoder.frameCounters(), foreignDialect, net, log.view(), ss,
                 status, bytes / seconds, packets / seconds);
     }
 
@@ -152,27 +149,18 @@ public final class LiveModel implements ByteSink {
         return c == null ? List.of() : c.lines();
     }
 
-    private final class Listener implements FrameListener {
-        /** Called inside {@link #onBytes}, on the source's thread, with the lock held. */
-        @Override
-        public void onFrame(Frame frame) {
-            if (!frame.hasPacket()) {
-                return;
-            }
-            Packet p = frame.packet();
-            if (!dialect.accepts(p.dialect())) {
-                foreignDialect++;
-                return;
-            }
-            Message m = MessageCodec.decode(p);
-            long t = frame.timeMicros();
-            int node = apply(m, t);
-            PacketRecord r = new PacketRecord(log.size(), t, p, m, node);
-            log.add(r);
-            pendingPackets++;
-            for (PacketListener l : packetListeners) {
-                l.onPacket(r);
-            }
+    /** Called inside {@link #onBytes}, on the source's thread, with the lock held. */
+    private void onPacket(ReceivedPacket rp) {
+        if (!dialect.accepts(rp.packet().dialect())) {
+            foreignDialect++;
+            return;
+        }
+        int node = apply(rp.message(), rp.timeMicros());
+        PacketRecord r = new PacketRecord(log.size(), rp, node);
+        log.add(r);
+        pendingPackets++;
+        for (PacketListener l : packetListeners) {
+            l.onPacket(r);
         }
     }
 

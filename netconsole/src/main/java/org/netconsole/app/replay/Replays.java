@@ -1,0 +1,29 @@
+package org.netconsole.app.replay;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import org.netconsole.app.io.PacketInput;
+
+/** Opens a recorded file for replay, whichever of the two formats it is. */
+public final class Replays {
+    private Replays() {
+    }
+
+    /**
+     * A timeline for {@code file}: a JSON Lines dump keeps its recorded times, a raw capture is
+     * timed by {@code baud} (8N1). Throws {@link PacketInput.InputException} with a one-line reason.
+     */
+    public static Timeline open(Path file, int baud) throws IOException {
+        if (java.nio.file.Files.isDirectory(file)) {
+            throw new PacketInput.InputException(file + ": is a directory");
+        }
+        if (!java.nio.file.Files.isReadable(file)) {
+            throw new PacketInput.InputException(file + ": no such file or not readable");
+        }
+        if (java.nio.file.Files.size(file) == 0) {
+            throw new PacketInput.InputException(file + ": empty file");
+        }
+        return PacketInput.detect(file) == PacketInput.Format.JSONL ? DumpTimeline.read(file, baud)
+                : CaptureTimeline.read(file, baud);
+    }
+}
