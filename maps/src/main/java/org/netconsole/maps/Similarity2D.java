@@ -1,0 +1,66 @@
+package org.netconsole.maps;
+
+import java.util.List;
+
+/**
+ * A planar similarity {@code q = scale * R(angle) * p + (tx, ty)} with {@code angle} counter-clockwise
+ * in the (x, y) = (east, north) plane, and its closed-form least-squares fit.
+ *
+ * <p>The fit is Umeyama's (IEEE PAMI 13(4), 1991) restricted to proper rotations. In two dimensions
+ * the SVD of the 2x2 cross-covariance reduces to one atan2: with centred point sets p', q',
+ * {@code a = sum(p'.q')}, {@code b = sum(p' x q')}, the optimal angle is {@code atan2(b, a)} and the
+ * optimal scale {@code hypot(a, b) / sum|p'|^2}.
+ */
+public record Similarity2D(double scale, double angleRad, double tx, double ty) {
+
+    public static final Similarity2D IDENTITY = new Similarity2D(1, 0, 0, 0);
+
+    public LocalPoint apply(LocalPoint p) {
+        double c = Math.cos(angleRad) * scale, s = Math.sin(angleRad) * scale;
+        return new LocalPoint(c * p.east() - s * p.north() + tx, s * p.east() + c * p.north() + ty);
+    }
+
+    /**
+     * Least-squares similarity taking {@code from.get(i)} onto {@code to.get(i)}.
+     *
+     * @throws IllegalArgumentException with fewer than 2 pairs or when all {@code from} points coincide
+     */
+    public static Similarity2D fit(List<LocalPoint> from, List<LocalPoint> to) {
+        int n = from.size();
+        if (n != to.size()) {
+            throw new IllegalArgumentException("point lists differ in length: " + n + " vs " + to.size());
+        }
+        if (n < 2) {
+            throw new IllegalArgumentException("a similarity needs at least 2 point pairs, got " + n);
+        }
+        double mpx = 0, mpy = 0, mqx = 0, mqy = 0;
+        for (int i = 0; i < n; i++) {
+            mpx += from.get(i).east();
+            mpy += from.get(i).north();
+            mqx += to.get(i).east();
+            mqy += to.get(i).north();
+        }
+        mpx /= n;
+        mpy /= n;
+        mqx /= n;
+        mqy /= n;
+        double a = 0, b = 0, pp = 0;
+        for (int i = 0; i < n; i++) {
+            double px = from.get(i).east() - mpx, py = from.get(i).north() - mpy;
+            double qx = to.get(i).east() - mqx, qy = to.get(i).north() - mqy;
+            a += px * qx + py * qy;
+            b += px * qy - py * qx;
+            pp += px * px + py * py;
+        }
+        double spread = Math.sqrt(pp / n);
+        if (!(spread > 1e-9 * (1 + Math.hypot(mpx, mpy)))) {
+            throw new IllegalArgumentException("the points to fit coincide: scale and rotation are undetermined");
+        }
+        double angle = Math.atan2(b, a);
+        double scale = Math.hypot(a, b) / pp;
+        double c = Math.cos(angle) * scale, s = Math.sin(angle) * scale;
+        double tx = mqx - (c * mpx - s * mpy);
+        double ty = mqy - (s * mpx + c * mpy);
+        return new Similarity2D(scale, angle, tx, ty);
+    }
+}
