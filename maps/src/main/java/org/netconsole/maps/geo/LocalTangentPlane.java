@@ -103,6 +103,8 @@ public record LocalTangentPlane(GeodeticPoint anchor) {
         double sl = Math.sin(lat);
         double nRadius = A / Math.sqrt(1 - E2 * sl * sl);
         double h = p * Math.cos(lat) + (z + E2 * nRadius * sl) * sl - nRadius;
-        return new GeodeticPoint(Math.toDegrees(lat), Math.toDegrees(lon), h);
+        double lonDeg = Math.toDegrees(lon);
+        // GPX and most readers want longitude in [-180, 180)
+        return new GeodeticPoint(Math.toDegrees(lat), lonDeg >= 180 ? lonDeg - 360 : lonDeg, h);
     }
 }
