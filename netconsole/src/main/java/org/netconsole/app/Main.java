@@ -12,6 +12,9 @@ import picocli.CommandLine.Command;
         subcommands = {
                 CommandLine.HelpCommand.class,
                 org.netconsole.app.cli.DecodeCommand.class,
+                org.netconsole.app.cli.ProcessCommand.class,
+                org.netconsole.app.cli.CalibrateKCommand.class,
+                org.netconsole.app.cli.CalibrateCompassCommand.class,
         })
 public final class Main implements Runnable {
 

@@ -23,6 +23,11 @@ public final class CompassCalibrator {
     public static final double MAX_HEADING_GAP_DEG = 45.0;
     /** Fewest samples a calibration needs (a circle of about 10 steps). */
     public static final int MIN_SAMPLES = 16;
+    /**
+     * Largest share of points allowed within half the radius of the provisional centre. On a ring
+     * there are none (noise aside); a uniform blob has about 20%, a straight walk's arc over 30%.
+     */
+    static final double MAX_INSIDE_SHARE = 0.05;
 
     public enum Method { PERCENTILE, ELLIPSE }
 
@@ -70,8 +75,21 @@ public final class CompassCalibrator {
 
     private static void checkCoverage(double[] x, double[] y, double cx, double cy, double rx, double ry) {
         double[] a = new double[x.length];
+        int inside = 0;
         for (int i = 0; i < x.length; i++) {
-            a[i] = Math.atan2((y[i] - cy) / ry, (x[i] - cx) / rx);
+            double u = (x[i] - cx) / (rx / 2);
+            double v = (y[i] - cy) / (ry / 2);
+            a[i] = Math.atan2(v, u);
+            if (u * u + v * v < 0.25) {
+                inside++;
+            }
+        }
+        // Turning through all headings puts the points on a ring; walking one way (with its yaw sway)
+        // gives a blob or a short arc, whose angles seen from its own middle go all round too.
+        if (inside > MAX_INSIDE_SHARE * x.length) {
+            throw new CalibrationException(String.format(java.util.Locale.ROOT,
+                    "calibration span does not cover all headings: the field does not trace a circle "
+                            + "(%.0f%% of the points near its centre); walk a full small circle", 100.0 * inside / x.length));
         }
         Arrays.sort(a);
         double gap = a[0] + 2 * Math.PI - a[a.length - 1];

@@ -70,4 +70,20 @@ class CompassCalibratorTest {
         assertThatThrownBy(() -> CompassCalibrator.calibrate(d[0], d[1], 5, CompassCalibrator.Method.ELLIPSE))
                 .isInstanceOf(CalibrationException.class).hasMessageContaining("at least");
     }
+
+    @Test
+    void refusesAStraightWalkWhoseNoiseSurroundsItsOwnCentre() {
+        Random rnd = new Random(4);
+        double[] x = new double[100];
+        double[] y = new double[100];
+        for (int i = 0; i < 100; i++) {
+            double a = Math.toRadians(30 + 4 * Math.sin(i * 1.7)); // yaw sway around one heading
+            x[i] = 20 * Math.cos(a) + 0.3 * rnd.nextGaussian();
+            y[i] = 20 * Math.sin(a) + 0.3 * rnd.nextGaussian();
+        }
+        for (CompassCalibrator.Method m : CompassCalibrator.Method.values()) {
+            assertThatThrownBy(() -> CompassCalibrator.calibrate(x, y, 100, m))
+                    .isInstanceOf(CalibrationException.class).hasMessageContaining("does not cover all headings");
+        }
+    }
 }

@@ -1,0 +1,97 @@
+package org.netconsole.app.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.netconsole.app.Cli;
+import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.step.DetectorSettings;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code calibrate-compass CAPTURE [--from T --to T]}: Xsf, Ysf, Xoff, Yoff from a calibration walk. */
+@Command(name = "calibrate-compass", mixinStandardHelpOptions = true,
+        description = {"Static compass calibration (Xsf, Ysf, Xoff, Yoff) from a calibration walk: the span between",
+                "the session's 'E' lines code 1 and 2, or --from/--to (seconds since the session started).",
+                "Prints JSON usable by process --calibration FILE; refuses a span that does not cover all headings."})
+public final class CalibrateCompassCommand implements Callable<Integer> {
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
+    List<Path> inputs;
+
+    @Option(names = "--from", paramLabel = "T", description = "span start, s since the session started")
+    Double from;
+
+    @Option(names = "--to", paramLabel = "T", description = "span end, s since the session started")
+    Double to;
+
+    @Option(names = "--method", paramLabel = "percentile|ellipse", description = "default ${DEFAULT-VALUE}")
+    String method = "percentile";
+
+    @Option(names = {"-o", "--save"}, paramLabel = "FILE", description = "also write the JSON to FILE")
+    Path save;
+
+    @Mixin
+    SessionOption session;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        if ((from == null) != (to == null)) {
+            throw new Cli.UserException("give both --from and --to, or neither (then the calibration marks are used)");
+        }
+        if (from != null && !(to > from)) {
+            throw new Cli.UserException("--to must be after --from");
+        }
+        CompassCalibrator.Method m = switch (method.toLowerCase(Locale.ROOT)) {
+            case "percentile" -> CompassCalibrator.Method.PERCENTILE;
+            case "ellipse" -> CompassCalibrator.Method.ELLIPSE;
+            default -> throw new Cli.UserException("--method must be percentile or ellipse, not " + method);
+        };
+        DrInputs.Loaded loaded = DrInputs.load(inputs, null);
+        PreparedSession s = DeadReckoning.prepare(session.pick(loaded.sessions()), DetectorSettings.DEFAULTS);
+        CompassCalibration c;
+        double[] span;
+        try {
+            if (from != null) {
+                span = new double[] {from, to};
+            } else {
+                span = s.calibrationSpanS().orElseThrow(() -> new Cli.UserException("session " + s.key().label()
+                        + " has no calibration walk ('E' lines code 1 and 2): give --from and --to"));
+            }
+            c = s.calibrate(span[0], span[1], m);
+        } catch (CalibrationException e) {
+            throw new Cli.UserException("session " + s.key().label() + ": " + e.getMessage());
+        }
+        ObjectNode n = CalibrationFiles.toJson(c);
+        n.put("session", s.key().label());
+        n.put("from_s", span[0]);
+        n.put("to_s", span[1]);
+        String text = JSON.writeValueAsString(n);
+        spec.commandLine().getOut().println(text);
+        if (save != null) {
+            try {
+                java.nio.file.Files.writeString(save, text + "\n");
+            } catch (IOException e) {
+                throw new Cli.UserException(save + ": cannot write (" + e.getMessage() + ")");
+            }
+        }
+        return 0;
+    }
+}

@@ -1,0 +1,62 @@
+package org.netconsole.app.cli;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.nio.file.Path;
+import org.netconsole.app.Cli;
+import org.netconsole.core.heading.CompassCalibration;
+
+/** The compass calibration JSON that calibrate-compass writes and --calibration FILE reads. */
+public final class CalibrationFiles {
+    private static final ObjectMapper JSON = new ObjectMapper();
+
+    private CalibrationFiles() {
+    }
+
+    public static ObjectNode toJson(CompassCalibration c) {
+        ObjectNode n = JSON.createObjectNode();
+        n.put("xsf", c.xsf());
+        n.put("ysf", c.ysf());
+        n.put("xoff", c.xoff());
+        n.put("yoff", c.yoff());
+        n.put("method", c.method());
+        n.put("units", "microtesla");
+        return n;
+    }
+
+    public static CompassCalibration read(Path file) {
+        JsonNode n;
+        try {
+            n = JSON.readTree(file.toFile());
+        } catch (IOException e) {
+            throw new Cli.UserException(file + ": not a compass calibration file (" + firstLine(e.getMessage()) + ")");
+        }
+        if (n == null || !n.isObject()) {
+            throw new Cli.UserException(file + ": not a compass calibration file (expected a JSON object)");
+        }
+        try {
+            return new CompassCalibration(number(n, "xsf", file), number(n, "ysf", file), number(n, "xoff", file),
+                    number(n, "yoff", file), "file");
+        } catch (IllegalArgumentException e) {
+            throw new Cli.UserException(file + ": " + e.getMessage());
+        }
+    }
+
+    private static double number(JsonNode n, String field, Path file) {
+        JsonNode v = n.get(field);
+        if (v == null || !v.isNumber()) {
+            throw new Cli.UserException(file + ": compass calibration needs a number \"" + field + "\"");
+        }
+        return v.asDouble();
+    }
+
+    static String firstLine(String s) {
+        if (s == null) {
+            return "unreadable";
+        }
+        int i = s.indexOf('\n');
+        return i < 0 ? s : s.substring(0, i);
+    }
+}

@@ -1,0 +1,255 @@
+package org.netconsole.app.cli;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SerializationFeature;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.time.Instant;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.Callable;
+import org.netconsole.app.Cli;
+import org.netconsole.app.io.PacketInput;
+import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.DrParameters;
+import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.reassembly.Conflict;
+import org.netconsole.core.reassembly.ReassemblyReport;
+import org.netconsole.core.reassembly.SeqRange;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.RejectReason;
+import org.netconsole.core.trajectory.Stop;
+import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.maps.TrackPoint;
+import org.netconsole.maps.export.ExportTrack;
+import org.netconsole.maps.export.GeoJsonWriter;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** {@code process CAPTURE... --out DIR}: headless reconstruction of every NavMote session in the inputs. */
+@Command(name = "process", mixinStandardHelpOptions = true,
+        description = {"Reconstructs the trajectory of every (navmote, session) in RelayMote captures or JSON Lines",
+                "dumps: DIR/<navmote>-<session>.csv (one row per step), .geojson (local metres) and DIR/summary.json."})
+public final class ProcessCommand implements Callable<Integer> {
+    static final String CSV_HEADER = "step,t_s,east_m,north_m,heading_deg,length_m,interpolated";
+    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
+    List<Path> inputs;
+
+    @Option(names = "--out", required = true, paramLabel = "DIR", description = "output directory (created if missing)")
+    Path out;
+
+    @Option(names = "--format", split = ",", paramLabel = "csv,geojson",
+            description = "trajectory files to write (default csv,geojson)")
+    List<String> formats = List.of("csv", "geojson");
+
+    @Mixin
+    DrOptions dr;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        Set<String> fmt = new LinkedHashSet<>();
+        for (String f : formats) {
+            String v = f.trim().toLowerCase(Locale.ROOT);
+            if (!v.equals("csv") && !v.equals("geojson")) {
+                throw new Cli.UserException("--format takes csv and/or geojson, not " + f);
+            }
+            fmt.add(v);
+        }
+        DrParameters params = dr.parameters();
+        PrintWriter err = spec.commandLine().getErr();
+        DrInputs.Loaded loaded = DrInputs.load(inputs, err);
+        try {
+            Files.createDirectories(out);
+        } catch (IOException e) {
+            throw new Cli.UserException(out + ": cannot create the output directory (" + e.getMessage() + ")");
+        }
+        Instant t0 = Files.getLastModifiedTime(inputs.get(0)).toInstant();
+        List<SessionResult> results = new ArrayList<>();
+        for (SessionLines sl : loaded.sessions()) {
+            SessionResult r = DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector()), params);
+            results.add(r);
+            String base = sl.key().label();
+            if (fmt.contains("csv")) {
+                writeCsv(out.resolve(base + ".csv"), r.trajectory());
+            }
+            if (fmt.contains("geojson")) {
+                writeGeoJson(out.resolve(base + ".geojson"), base, t0, r.trajectory());
+            }
+        }
+        JSON.writeValue(out.resolve("summary.json").toFile(), summary(loaded, params, results));
+        PrintWriter o = spec.commandLine().getOut();
+        for (SessionResult r : results) {
+            Trajectory t = r.trajectory();
+            o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost, calibration %s",
+                    r.session().key().label(), t.count(), t.interpolatedCount(), t.distanceM(),
+                    100 * r.session().report().shareLost(), r.calibration().method()));
+        }
+        o.flush();
+        return 0;
+    }
+
+    static void writeCsv(Path file, Trajectory t) throws IOException {
+        try (BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+            w.write(CSV_HEADER);
+            w.write('\n');
+            StringBuilder sb = new StringBuilder(64);
+            for (int i = 0; i < t.count(); i++) {
+                sb.setLength(0);
+                sb.append(i + 1).append(',');
+                fixed(sb, t.timeS()[i], 3).append(',');
+                fixed(sb, t.east()[i], 3).append(',');
+                fixed(sb, t.north()[i], 3).append(',');
+                fixed(sb, t.headingDeg()[i], 2).append(',');
+                fixed(sb, t.lengthM()[i], 3).append(',');
+                sb.append(t.interpolated()[i]).append('\n');
+                w.append(sb);
+            }
+        }
+    }
+
+    /** Fixed-point formatting without String.format's cost (a 24-hour session has 350,000 rows). */
+    static StringBuilder fixed(StringBuilder sb, double v, int decimals) {
+        long scale = decimals == 2 ? 100 : 1000;
+        long r = Math.round(Math.abs(v) * scale);
+        if (v < 0 && r != 0) {
+            sb.append('-');
+        }
+        sb.append(r / scale).append('.');
+        String frac = Long.toString(r % scale);
+        for (int i = frac.length(); i < decimals; i++) {
+            sb.append('0');
+        }
+        return sb.append(frac);
+    }
+
+    static void writeGeoJson(Path file, String name, Instant t0, Trajectory t) throws IOException {
+        List<TrackPoint> pts = new ArrayList<>(t.count() + 1);
+        pts.add(new TrackPoint(0, t.startEast(), t.startNorth(), false));
+        for (int i = 0; i < t.count(); i++) {
+            pts.add(new TrackPoint(Math.max(0, t.timeS()[i]), t.east()[i], t.north()[i], t.interpolated()[i]));
+        }
+        try (OutputStream os = Files.newOutputStream(file)) {
+            GeoJsonWriter.write(new ExportTrack("NavMote " + name, t0, pts, null), os);
+        }
+    }
+
+    static ObjectNode summary(DrInputs.Loaded loaded, DrParameters p, List<SessionResult> results) {
+        ObjectNode root = JSON.createObjectNode();
+        ArrayNode in = root.putArray("inputs");
+        for (int i = 0; i < loaded.paths().size(); i++) {
+            PacketInput.Summary s = loaded.summaries().get(i);
+            ObjectNode n = in.addObject();
+            n.put("path", loaded.paths().get(i).toString());
+            n.put("format", s.format().name().toLowerCase(Locale.ROOT));
+            n.put("bytes", s.bytes());
+            n.put("packets", s.packets());
+            n.put("badFrames", s.frames().badFrames());
+            n.put("crcErrors", s.frames().crcErrors());
+            n.put("badDumpLines", s.badLines());
+            n.put("malformedMessages", s.malformedMessages());
+        }
+        ObjectNode par = root.putObject("parameters");
+        par.put("k", p.k());
+        par.put("declination_deg", p.declinationDeg());
+        par.put("rotation_deg", p.rotationDeg());
+        if (!Double.isNaN(p.startEast())) {
+            par.put("start_east_m", p.startEast());
+            par.put("start_north_m", p.startNorth());
+        }
+        par.put("calibration", p.calibration().mode().name().toLowerCase(Locale.ROOT));
+        par.put("calibration_method", p.calibration().method().name().toLowerCase(Locale.ROOT));
+        ObjectNode det = par.putObject("detector");
+        det.put("minDelta_ms2", p.detector().minDelta());
+        det.put("relativeThreshold", p.detector().relativeThreshold());
+        det.put("minPeriod_s", p.detector().minPeriodS());
+        det.put("periodFraction", p.detector().periodFraction());
+        det.put("maxHalfStep_s", p.detector().maxHalfStepS());
+        det.put("stopMin_s", p.detector().stopMinS());
+        det.put("stopFactor", p.detector().stopFactor());
+        det.put("baselineWindow", p.detector().baselineWindow());
+        det.put("swingWindow", p.detector().swingWindow());
+        ArrayNode ss = root.putArray("sessions");
+        for (SessionResult r : results) {
+            ss.add(sessionJson(r));
+        }
+        return root;
+    }
+
+    static ObjectNode sessionJson(SessionResult r) {
+        PreparedSession s = r.session();
+        Trajectory t = r.trajectory();
+        ObjectNode n = JSON.createObjectNode();
+        n.put("navmote", String.format("0x%04x", s.key().navmote()));
+        n.put("session", s.key().session());
+        n.put("file", s.key().label());
+        n.put("headerReceived", s.headerReceived());
+        n.put("sampleRate_hz", s.sampleRateHz());
+        ReassemblyReport rep = s.report();
+        ObjectNode ra = n.putObject("reassembly");
+        ra.put("copies", rep.copies());
+        ra.put("received", rep.received());
+        ra.put("expected", rep.expected());
+        ra.put("missing", rep.missing());
+        ra.put("shareLost", rep.shareLost());
+        ra.put("duplicates", rep.duplicates());
+        ArrayNode mr = ra.putArray("missingRanges");
+        for (SeqRange g : rep.missingRanges()) {
+            mr.addArray().add(g.first()).add(g.last());
+        }
+        ArrayNode cf = ra.putArray("conflicts");
+        for (Conflict c : rep.conflicts()) {
+            ObjectNode o = cf.addObject();
+            o.put("seq", c.seq());
+            o.put("copies", c.copies());
+            o.put("variants", c.variants());
+            o.put("kept", c.byMajority() ? "majority" : "first");
+        }
+        ObjectNode st = n.putObject("steps");
+        st.put("total", t.count());
+        st.put("received", s.table().receivedSteps());
+        st.put("interpolated", t.interpolatedCount());
+        st.put("candidateExtrema", s.steps().candidates());
+        ObjectNode rej = st.putObject("rejectedExtrema");
+        for (Map.Entry<RejectReason, Long> e : s.steps().rejected().entrySet()) {
+            rej.put(e.getKey().name().toLowerCase(Locale.ROOT), e.getValue());
+        }
+        n.put("distance_m", t.distanceM());
+        n.put("duration_s", t.count() == 0 ? 0 : t.timeS()[t.count() - 1]);
+        ArrayNode stops = n.putArray("stops");
+        for (Stop stop : s.table().stops()) {
+            stops.addArray().add(stop.startS()).add(stop.endS());
+        }
+        ObjectNode pos = n.putObject("start");
+        pos.put("east_m", t.startEast());
+        pos.put("north_m", t.startNorth());
+        ObjectNode end = n.putObject("end");
+        end.put("east_m", t.endEast());
+        end.put("north_m", t.endNorth());
+        ObjectNode cal = n.putObject("calibration");
+        cal.setAll(CalibrationFiles.toJson(r.calibration()));
+        cal.put("note", r.calibrationNote());
+        s.calibrationSpanS().ifPresent(sp -> cal.putArray("walk_s").add(sp[0]).add(sp[1]));
+        return n;
+    }
+}

@@ -1,0 +1,30 @@
+package org.netconsole.app.cli;
+
+import java.util.List;
+import org.netconsole.app.Cli;
+import org.netconsole.core.reassembly.SessionLines;
+import picocli.CommandLine.Option;
+
+/** {@code --session 8001-1}: which (navmote, session) a calibration command uses when the input holds several. */
+public final class SessionOption {
+    @Option(names = "--session", paramLabel = "NAVMOTE-SESSION",
+            description = "the session to use, as in process's file names (e.g. 8001-1); needed when the input has several")
+    String session;
+
+    public SessionLines pick(List<SessionLines> sessions) {
+        if (session != null) {
+            return sessions.stream().filter(s -> s.key().label().equalsIgnoreCase(session)).findFirst()
+                    .orElseThrow(() -> new Cli.UserException("no session " + session + " in the input (it has "
+                            + labels(sessions) + ")"));
+        }
+        if (sessions.size() > 1) {
+            throw new Cli.UserException("the input has " + sessions.size() + " sessions (" + labels(sessions)
+                    + "): choose one with --session");
+        }
+        return sessions.get(0);
+    }
+
+    private static String labels(List<SessionLines> s) {
+        return String.join(", ", s.stream().map(x -> x.key().label()).toList());
+    }
+}
