@@ -21,4 +21,37 @@ public final class Angles {
         double d = deg % 360.0;
         return d < 0 ? d + 360.0 : d;
     }
+
+    private static final double TAN_PI_8 = Math.sqrt(2) - 1;
+
+    /**
+     * atan2 to within 1e-8 rad, several times faster than {@link Math#atan2} (the re-run of a
+     * 25,000-step session calls it per step on every knob move). Range reduction to |t| <= tan(pi/8),
+     * then the odd Taylor series to t^17, whose remainder is below 3e-9 there.
+     */
+    public static double fastAtan2(double y, double x) {
+        double ax = Math.abs(x);
+        double ay = Math.abs(y);
+        if (ax == 0 && ay == 0) {
+            return 0;
+        }
+        boolean swap = ay > ax;
+        double z = swap ? ax / ay : ay / ax; // [0, 1]
+        double base = 0;
+        if (z > TAN_PI_8) {
+            z = (z - 1) / (z + 1);
+            base = Math.PI / 4;
+        }
+        double z2 = z * z;
+        double p = z * (1 + z2 * (-1.0 / 3 + z2 * (1.0 / 5 + z2 * (-1.0 / 7 + z2 * (1.0 / 9 + z2 * (-1.0 / 11
+                + z2 * (1.0 / 13 + z2 * (-1.0 / 15 + z2 * (1.0 / 17)))))))));
+        double a = base + p;
+        if (swap) {
+            a = Math.PI / 2 - a;
+        }
+        if (x < 0) {
+            a = Math.PI - a;
+        }
+        return y < 0 ? -a : a;
+    }
 }

@@ -272,31 +272,58 @@ public final class StepTable {
         }
     }
 
-    /** Steps 3-6 with fresh arrays. */
+    /** Steps 3-6 into fresh arrays. */
     public Trajectory compute(TrajectoryParams p) {
-        return computeInto(p, new double[n], new double[n], new double[n], new double[n], new double[n]);
+        return computeInto(p, new TrajectoryBuffer());
     }
 
     /**
-     * Steps 3-6 into caller-owned arrays of at least {@link #size()} entries (the GUI keeps one set
-     * and re-runs on every knob move without allocating). The time and interpolated arrays of the
-     * result are this table's own.
+     * Steps 3-6 into a caller-owned buffer (grown if needed, never shrunk); no allocation once the
+     * buffer is big enough. The time and interpolated arrays of the result are this table's own.
+     *
+     * <p>Headings are kept as unit vectors: the circular mean of the two extremum headings is the
+     * direction of the sum of their unit vectors, and declination plus rotation is one precomputed
+     * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
      */
-    public Trajectory computeInto(TrajectoryParams p, double[] east, double[] north, double[] headingDeg,
-                                  double[] lengthM, double[] headingRad) {
+    public Trajectory computeInto(TrajectoryParams p, TrajectoryBuffer buf) {
+        buf.ensure(n);
+        final double[] east = buf.east;
+        final double[] north = buf.north;
+        final double[] headingDeg = buf.headingDeg;
+        final double[] lengthM = buf.lengthM;
+        final double[] cos = buf.cos;
+        final double[] sin = buf.sin;
         CompassCalibration c = p.calibration();
-        double xsf = c.xsf();
-        double ysf = c.ysf();
-        double xoff = c.xoff();
-        double yoff = c.yoff();
+        final double xsf = c.xsf();
+        final double ysf = c.ysf();
+        final double xoff = c.xoff();
+        final double yoff = c.yoff();
         double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
-        double k = p.k();
+        final double ct = Math.cos(turn);
+        final double st = Math.sin(turn);
+        final double k = p.k();
         for (int i = 0; i < n; i++) {
             lengthM[i] = k * factor[i];
             if (!interpolated[i]) {
-                double a = Math.atan2(ysf * hyMax[i] + yoff, xsf * hxMax[i] + xoff);
-                double b = Math.atan2(ysf * hyMin[i] + yoff, xsf * hxMin[i] + xoff);
-                headingRad[i] = Angles.mean2(a, b) + turn;
+                double ax = xsf * hxMax[i] + xoff;
+                double ay = ysf * hyMax[i] + yoff;
+                double bx = xsf * hxMin[i] + xoff;
+                double by = ysf * hyMin[i] + yoff;
+                double na = 1 / Math.sqrt(ax * ax + ay * ay);
+                double nb = 1 / Math.sqrt(bx * bx + by * by);
+                double mx = ax * na + bx * nb;
+                double my = ay * na + by * nb;
+                double nm = Math.sqrt(mx * mx + my * my);
+                if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
+                    mx = ax * na;
+                    my = ay * na;
+                    nm = 1;
+                }
+                mx /= nm;
+                my /= nm;
+                // azimuth = atan2(Hy', Hx') + turn: (cos, sin) of the sum
+                cos[i] = mx * ct - my * st;
+                sin[i] = my * ct + mx * st;
             }
         }
         double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
@@ -305,19 +332,23 @@ public final class StepTable {
         double y = no;
         double dist = 0;
         for (int i = 0; i < n; i++) {
-            double h = headingRad[i];
+            double h;
             if (interpolated[i]) {
-                double h0 = headingRad[prev[i]];
-                h = h0 + frac[i] * Angles.shortestArc(h0, headingRad[next[i]]);
-                headingRad[i] = h;
+                double h0 = Angles.fastAtan2(sin[prev[i]], cos[prev[i]]);
+                double h1 = Angles.fastAtan2(sin[next[i]], cos[next[i]]);
+                h = h0 + frac[i] * Angles.shortestArc(h0, h1);
+                cos[i] = Math.cos(h);
+                sin[i] = Math.sin(h);
+            } else {
+                h = Angles.fastAtan2(sin[i], cos[i]);
             }
             double len = lengthM[i];
-            x += len * Math.sin(h);
-            y += len * Math.cos(h);
+            x += len * sin[i];
+            y += len * cos[i];
             east[i] = x;
             north[i] = y;
             dist += len;
-            double deg = Math.toDegrees(h) % 360.0;
+            double deg = h * (180 / Math.PI);
             headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
         }
         return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist);

@@ -1,0 +1,26 @@
+package org.netconsole.core.trajectory;
+
+/**
+ * Reusable arrays for {@link StepTable#computeInto}: the GUI keeps one per view and re-runs
+ * steps 3-6 into it on every knob move without allocating. Not thread-safe: one buffer per
+ * thread (the EDT, typically); a {@link Trajectory} computed into it is overwritten by the next run.
+ */
+public final class TrajectoryBuffer {
+    double[] east = new double[0];
+    double[] north = new double[0];
+    double[] headingDeg = new double[0];
+    double[] lengthM = new double[0];
+    double[] cos = new double[0];
+    double[] sin = new double[0];
+
+    void ensure(int n) {
+        if (east.length < n) {
+            east = new double[n];
+            north = new double[n];
+            headingDeg = new double[n];
+            lengthM = new double[n];
+            cos = new double[n];
+            sin = new double[n];
+        }
+    }
+}
