@@ -55,6 +55,10 @@ public final class LiveModel implements ByteSink {
         packetListeners.remove(l);
     }
 
+    public void clearPacketListeners() {
+        packetListeners.clear();
+    }
+
     public synchronized void setDialect(DialectChoice d) {
         dialect = d;
         changes++;

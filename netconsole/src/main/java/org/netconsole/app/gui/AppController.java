@@ -1,0 +1,163 @@
+package org.netconsole.app.gui;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.function.Consumer;
+import javax.swing.SwingUtilities;
+import org.netconsole.app.io.SessionRecorder;
+import org.netconsole.app.model.DialectChoice;
+import org.netconsole.app.model.LiveModel;
+import org.netconsole.app.model.ModelSnapshot;
+import org.netconsole.app.model.SnapshotPublisher;
+import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.app.replay.Timeline;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.ByteSource;
+import org.netconsole.core.source.SourceStatus;
+
+/**
+ * Wires one byte source at a time to the model, the recorder and the window; no Swing
+ * components, so it is tested without a display. A live source is recorded (capture + JSON Lines,
+ * flushed per packet, in a new folder per connection); a replay is not, its file is the record.
+ */
+public final class AppController implements AutoCloseable {
+
+    /** What the window shows about the source; immutable. */
+    public record SourceInfo(String description, boolean live, ReplaySource replay, Path recordingFolder,
+                             String recordingError) {
+    }
+
+    private final LiveModel model = new LiveModel();
+    private final Path recordingBase;
+    private final Consumer<ModelSnapshot> edtSnapshots;
+    private final AtomicReference<ModelSnapshot> pending = new AtomicReference<>();
+    private final SnapshotPublisher publisher;
+    private volatile SourceInfo info = new SourceInfo("no source", false, null, null, null);
+    private ByteSource source;
+    private SessionRecorder recorder;
+    private volatile boolean live;
+
+    /**
+     * @param recordingBase folder under which each live connection gets its own recording folder;
+     *                      null records nothing (tests of replay only)
+     * @param edtSnapshots  called on the EDT with the newest snapshot, at most 30 times a second
+     */
+    public AppController(Path recordingBase, Consumer<ModelSnapshot> edtSnapshots) {
+        this.recordingBase = recordingBase;
+        this.edtSnapshots = edtSnapshots;
+        this.publisher = new SnapshotPublisher(model, SnapshotPublisher.MAX_HZ,
+                () -> live ? System.currentTimeMillis() * 1000 : Long.MIN_VALUE, this::publish);
+    }
+
+    /** Called on the publisher thread; hands the EDT only the newest snapshot, never a queue of them. */
+    private void publish(ModelSnapshot s) {
+        if (pending.getAndSet(s) == null) {
+            SwingUtilities.invokeLater(() -> {
+                ModelSnapshot latest = pending.getAndSet(null);
+                if (latest != null) {
+                    edtSnapshots.accept(latest);
+                }
+            });
+        }
+    }
+
+    public LiveModel model() {
+        return model;
+    }
+
+    public SourceInfo sourceInfo() {
+        return info;
+    }
+
+    public void setDialect(DialectChoice d) {
+        model.setDialect(d);
+    }
+
+    /** Replays a recorded timeline at {@code speed}; the model starts afresh. */
+    public synchronized ReplaySource replay(Timeline timeline, double speed) throws IOException {
+        stop();
+        model.reset();
+        ReplaySource r = new ReplaySource(timeline, speed);
+        r.setRewindListener(model::reset);
+        source = r;
+        live = false;
+        info = new SourceInfo(timeline.describe(), false, r, null, null);
+        r.start(model);
+        return r;
+    }
+
+    /** Connects a live source; everything it delivers is recorded in a new folder. */
+    public synchronized void connect(ByteSource s) throws IOException {
+        stop();
+        model.reset();
+        SessionRecorder rec = recordingBase == null ? null : SessionRecorder.inNewFolder(recordingBase);
+        recorder = rec;
+        source = s;
+        live = true;
+        info = new SourceInfo(s.describe(), true, null, rec == null ? null : rec.folder(), null);
+        if (rec != null) {
+            model.addPacketListener(r -> {
+                try {
+                    rec.onPacket(r.received());
+                } catch (UncheckedIOException e) {
+                    recordingFailed(e);
+                }
+            });
+        }
+        s.start(new ByteSink() {
+            /** Called on the source's reader thread: record first, so a crash in the model loses nothing. */
+            @Override
+            public void onBytes(byte[] data, int off, int len, long timeMicros) {
+                if (rec != null) {
+                    try {
+                        rec.onBytes(data, off, len);
+                    } catch (UncheckedIOException e) {
+                        recordingFailed(e);
+                    }
+                }
+                model.onBytes(data, off, len, timeMicros);
+            }
+
+            /** Called on the source's reader thread. */
+            @Override
+            public void onStatus(SourceStatus status) {
+                model.onStatus(status);
+            }
+        });
+    }
+
+    private void recordingFailed(UncheckedIOException e) {
+        SourceInfo i = info;
+        if (i.recordingError() == null) {
+            info = new SourceInfo(i.description(), i.live(), i.replay(), i.recordingFolder(), e.getMessage());
+        }
+    }
+
+    /** Closes the current source and its recording (flushed to disk). */
+    public synchronized void stop() {
+        if (source != null) {
+            source.close();
+            source = null;
+        }
+        live = false;
+        if (recorder != null) {
+            try {
+                recorder.close();
+            } catch (IOException e) {
+                recordingFailed(new UncheckedIOException(e));
+            }
+            recorder = null;
+        }
+        model.clearPacketListeners();
+        SourceInfo i = info;
+        info = new SourceInfo(i.description(), false, null, i.recordingFolder(), i.recordingError());
+    }
+
+    @Override
+    public void close() {
+        stop();
+        publisher.close();
+    }
+}

@@ -1,0 +1,55 @@
+package org.netconsole.app.gui;
+
+import java.time.Instant;
+import java.time.ZoneId;
+import java.time.format.DateTimeFormatter;
+
+/** Numbers with their units, the same way in every view. */
+public final class Format {
+    private static final DateTimeFormatter CLOCK = DateTimeFormatter.ofPattern("HH:mm:ss.SSS")
+            .withZone(ZoneId.systemDefault());
+
+    private Format() {
+    }
+
+    public static String bytes(long b) {
+        if (b < 1000) {
+            return b + " B";
+        } else if (b < 1_000_000) {
+            return String.format("%.1f kB", b / 1e3);
+        }
+        return String.format("%.2f MB", b / 1e6);
+    }
+
+    public static String clock(long timeMicros) {
+        return CLOCK.format(Instant.ofEpochMilli(timeMicros / 1000));
+    }
+
+    /** A duration in seconds as "1 h 02 min", "3 min 04 s", "12.3 s". */
+    public static String duration(double seconds) {
+        if (seconds < 0) {
+            return "--";
+        } else if (seconds < 60) {
+            return String.format("%.1f s", seconds);
+        } else if (seconds < 3600) {
+            return String.format("%d min %02d s", (long) seconds / 60, (long) seconds % 60);
+        }
+        return String.format("%d h %02d min", (long) seconds / 3600, (long) seconds % 3600 / 60);
+    }
+
+    /** "12 s ago" relative to the model clock. */
+    public static String ago(long thenMicros, long nowMicros) {
+        if (thenMicros < 0) {
+            return "never";
+        }
+        return duration(Math.max(0, nowMicros - thenMicros) / 1e6) + " ago";
+    }
+
+    public static String percent(double share) {
+        return String.format("%.1f %%", 100 * share);
+    }
+
+    public static String metres(double m) {
+        return Math.abs(m) >= 1000 ? String.format("%.2f km", m / 1000) : String.format("%.1f m", m);
+    }
+}

@@ -1,0 +1,551 @@
+package org.netconsole.app.gui;
+
+import java.awt.BasicStroke;
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.geom.AffineTransform;
+import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Point2D;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.IntConsumer;
+import javax.swing.BorderFactory;
+import javax.swing.JComponent;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
+import javax.swing.JTable;
+import javax.swing.JTextArea;
+import javax.swing.ListSelectionModel;
+import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.model.ModelSnapshot;
+import org.netconsole.app.model.NavMoteInfo;
+import org.netconsole.app.model.NetworkSnapshot;
+import org.netconsole.app.model.NodeInfo;
+import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.core.msg.Message;
+
+/**
+ * Network tab: the backbone over the map (parent links as arrows, neighbour links by quality,
+ * NavMotes near the NetMotes that hear them, stale nodes grey), node details on click, and a
+ * sortable node table. All methods run on the EDT.
+ */
+public final class NetworkView extends JPanel {
+    private final Canvas canvas = new Canvas();
+    private final NodeTableModel tableModel = new NodeTableModel();
+    private final JTable table = new JTable(tableModel);
+    private final JTextArea details = new JTextArea();
+    private NetworkSnapshot net = NetworkSnapshot.EMPTY;
+    private NetworkLayout layout = new NetworkLayout(NetworkSnapshot.EMPTY, NetworkLayout.DEFAULT_SPACING_M);
+    private Palette palette = Palette.LIGHT;
+    private MapBackdrop map;
+    private int selected = -1;
+    private IntConsumer selectionListener = id -> { };
+    private boolean syncing;
+
+    public NetworkView() {
+        super(new BorderLayout());
+        table.setAutoCreateRowSorter(true);
+        table.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        table.setFillsViewportHeight(true);
+        table.setName("nodeTable");
+        table.getSelectionModel().addListSelectionListener(e -> {
+            if (!e.getValueIsAdjusting() && !syncing && table.getSelectedRow() >= 0) {
+                int row = table.convertRowIndexToModel(table.getSelectedRow());
+                select(tableModel.rows.get(row).id(), true);
+            }
+        });
+        details.setEditable(false);
+        details.setFont(new Font(Font.MONOSPACED, Font.PLAIN, details.getFont().getSize()));
+        details.setBorder(BorderFactory.createEmptyBorder(8, 10, 8, 10));
+        details.setText("Click a node for its details.");
+        details.setName("nodeDetails");
+        JScrollPane detailScroll = new JScrollPane(details);
+        detailScroll.setPreferredSize(new Dimension(260, 200));
+        JSplitPane top = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, canvas, detailScroll);
+        top.setResizeWeight(1.0);
+        top.setBorder(null);
+        JScrollPane tableScroll = new JScrollPane(table);
+        tableScroll.setPreferredSize(new Dimension(400, 170));
+        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, top, tableScroll);
+        split.setResizeWeight(0.72);
+        split.setBorder(null);
+        add(split, BorderLayout.CENTER);
+        canvas.setName("networkCanvas");
+    }
+
+    /** Called on the EDT when the user selects a node here; the id of the node. */
+    public void setSelectionListener(IntConsumer l) {
+        selectionListener = l;
+    }
+
+    public void setPalette(Palette p) {
+        palette = p;
+        canvas.repaint();
+    }
+
+    public void setMap(MapBackdrop m) {
+        map = m;
+        canvas.fitPending = true;
+        canvas.repaint();
+    }
+
+    public void update(ModelSnapshot s) {
+        boolean firstNodes = net.nodes().isEmpty() && !s.network().nodes().isEmpty();
+        net = s.network();
+        layout = new NetworkLayout(net, NetworkLayout.DEFAULT_SPACING_M);
+        if (firstNodes || net.nodes().size() != tableModel.rows.size()) {
+            canvas.fitPending = true;
+        }
+        syncing = true;
+        try {
+            tableModel.set(net);
+            restoreTableSelection();
+        } finally {
+            syncing = false;
+        }
+        updateDetails();
+        canvas.repaint();
+    }
+
+    /** Selects node {@code id} (from the left panel or a click). */
+    public void select(int id, boolean fromUser) {
+        selected = id;
+        syncing = true;
+        try {
+            restoreTableSelection();
+        } finally {
+            syncing = false;
+        }
+        updateDetails();
+        canvas.repaint();
+        if (fromUser) {
+            selectionListener.accept(id);
+        }
+    }
+
+    public int selected() {
+        return selected;
+    }
+
+    private void restoreTableSelection() {
+        for (int i = 0; i < tableModel.rows.size(); i++) {
+            if (tableModel.rows.get(i).id() == selected) {
+                int v = table.convertRowIndexToView(i);
+                if (v >= 0 && table.getSelectedRow() != v) {
+                    table.setRowSelectionInterval(v, v);
+                }
+                return;
+            }
+        }
+        table.clearSelection();
+    }
+
+    private void updateDetails() {
+        NodeInfo n = net.node(selected);
+        if (n == null) {
+            NavMoteInfo nav = net.navMotes().stream().filter(x -> x.id() == selected).findFirst().orElse(null);
+            details.setText(nav == null ? "Click a node for its details." : navDetails(nav));
+            return;
+        }
+        details.setText(nodeDetails(n, net.nowMicros()));
+        details.setCaretPosition(0);
+    }
+
+    static String nodeDetails(NodeInfo n, long now) {
+        StringBuilder b = new StringBuilder();
+        b.append(n.isRelay() ? "RelayMote " : "NetMote ").append(n.id()).append('\n');
+        b.append(String.format("grid cell  col %d, row %d%n", n.gridCol(), n.gridRow()));
+        b.append("state      ").append(n.stale() ? "stale (silent)" : "ok").append('\n');
+        b.append("last heard ").append(Format.ago(n.lastHeardMicros(), now)).append('\n');
+        b.append("interval   ").append(n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "--")
+                .append('\n');
+        b.append("telemetry  ").append(n.telemetryCount()).append(" packets\n");
+        b.append("all        ").append(n.packetCount()).append(" packets\n");
+        Message.Telemetry t = n.telemetry();
+        if (t != null) {
+            b.append("parent     ").append(t.hasParent() ? PacketSummaries.id(t.parent()) : "none").append('\n');
+            b.append("hops       ").append(t.hops()).append('\n');
+            b.append(String.format("RF power   0x%02X (PA_POW)%n", t.rfPower()));
+            b.append(String.format("position   %.1f m E, %.1f m N%n", t.xDm() / 10.0, t.yDm() / 10.0));
+            b.append("flags      ").append(flags(t)).append('\n');
+            b.append("neighbours\n");
+            for (Message.Neighbour nb : t.neighbours()) {
+                b.append(String.format("  %-7s q %3d/255%n", PacketSummaries.id(nb.id()), nb.quality()));
+            }
+        } else {
+            b.append("no telemetry yet (known as a parent or neighbour)\n");
+        }
+        return b.toString();
+    }
+
+    private static String navDetails(NavMoteInfo nav) {
+        StringBuilder b = new StringBuilder("NavMote ").append(PacketSummaries.id(nav.id())).append('\n');
+        b.append(nav.stale() ? "not heard by any NetMote now\n" : "heard by\n");
+        for (NavMoteInfo.Sighting s : nav.heardBy()) {
+            b.append(String.format("  %-5d q %3d/255%n", s.netmote(), s.quality()));
+        }
+        return b.toString();
+    }
+
+    static String flags(Message.Telemetry t) {
+        List<String> f = new ArrayList<>();
+        if (t.flag(Message.Telemetry.FLAG_RECEIVING_DUMP)) {
+            f.add("receiving dump");
+        }
+        if (t.flag(Message.Telemetry.FLAG_EXFILTRATING)) {
+            f.add("exfiltrating");
+        }
+        if (t.flag(Message.Telemetry.FLAG_EEPROM_FULL)) {
+            f.add("EEPROM full");
+        }
+        if (t.flag(Message.Telemetry.FLAG_LOW_BATTERY)) {
+            f.add("low battery");
+        }
+        return f.isEmpty() ? "-" : String.join(", ", f);
+    }
+
+    /** Paints the network; the viewport is kept across snapshots so the operator's zoom stays. */
+    private final class Canvas extends JComponent {
+        private Viewport vp = Viewport.IDENTITY;
+        private boolean fitPending = true;
+        private Point2D dragFrom;
+
+        Canvas() {
+            setPreferredSize(new Dimension(640, 420));
+            MouseAdapter m = new MouseAdapter() {
+                @Override
+                public void mousePressed(MouseEvent e) {
+                    dragFrom = e.getPoint();
+                    int hit = hit(e.getX(), e.getY());
+                    if (hit != Integer.MIN_VALUE) {
+                        select(hit, true);
+                    }
+                }
+
+                @Override
+                public void mouseDragged(MouseEvent e) {
+                    if (dragFrom != null) {
+                        vp = vp.pan(e.getX() - dragFrom.getX(), e.getY() - dragFrom.getY());
+                        dragFrom = e.getPoint();
+                        repaint();
+                    }
+                }
+
+                @Override
+                public void mouseWheelMoved(MouseWheelEvent e) {
+                    vp = vp.zoomAt(e.getX(), e.getY(), Math.pow(1.15, -e.getPreciseWheelRotation()));
+                    repaint();
+                }
+
+                @Override
+                public void mouseClicked(MouseEvent e) {
+                    if (e.getClickCount() == 2) {
+                        fitPending = true;
+                        repaint();
+                    }
+                }
+            };
+            addMouseListener(m);
+            addMouseMotionListener(m);
+            addMouseWheelListener(m);
+            setToolTipText("Drag to pan, wheel to zoom, double-click to fit");
+        }
+
+        int hit(int x, int y) {
+            double best = 14;
+            int id = Integer.MIN_VALUE;
+            for (var e : layout.nodes().entrySet()) {
+                double d = Point2D.distance(x, y, vp.toScreenX(e.getValue().getX()), vp.toScreenY(e.getValue().getY()));
+                if (d < best) {
+                    best = d;
+                    id = e.getKey();
+                }
+            }
+            for (NavMoteInfo nav : net.navMotes()) {
+                Point2D p = navScreen(nav.id());
+                if (p != null && p.distance(x, y) < best) {
+                    best = p.distance(x, y);
+                    id = nav.id();
+                }
+            }
+            return id;
+        }
+
+        /** NavMotes sit beside the centroid of their NetMotes, so they never cover a node. */
+        Point2D navScreen(int id) {
+            Point2D w = layout.navMote(id);
+            return w == null ? null : new Point2D.Double(vp.toScreenX(w.getX()) + 16, vp.toScreenY(w.getY()) - 16);
+        }
+
+        @Override
+        protected void paintComponent(Graphics g0) {
+            Graphics2D g = (Graphics2D) g0.create();
+            g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+            g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+            g.setColor(palette.background());
+            g.fillRect(0, 0, getWidth(), getHeight());
+            if (fitPending && getWidth() > 0) {
+                var b = layout.bounds();
+                if (map != null) {
+                    b.add(map.world());
+                }
+                vp = Viewport.fit(b, getWidth(), getHeight(), 48);
+                fitPending = false;
+            }
+            if (map != null) {
+                map.paint(g, vp, palette);
+            } else {
+                paintGrid(g);
+            }
+            if (net.nodes().isEmpty()) {
+                g.setColor(palette.textDim());
+                String s = "No nodes yet: connect a RelayMote or open a capture.";
+                g.drawString(s, (getWidth() - g.getFontMetrics().stringWidth(s)) / 2, getHeight() / 2);
+                g.dispose();
+                return;
+            }
+            paintNeighbourLinks(g);
+            paintParentLinks(g);
+            paintNavMotes(g);
+            paintNodes(g);
+            MapDecorations.scaleBar(g, vp, palette, getHeight());
+            MapDecorations.northArrow(g, palette, getWidth());
+            paintLegend(g);
+            g.dispose();
+        }
+
+        private void paintGrid(Graphics2D g) {
+            double spacing = NetworkLayout.DEFAULT_SPACING_M;
+            while (spacing * vp.scale() < 24) {
+                spacing *= 5;
+            }
+            g.setColor(palette.grid());
+            g.setStroke(new BasicStroke(1f));
+            Point2D tl = vp.toWorld(0, 0);
+            Point2D br = vp.toWorld(getWidth(), getHeight());
+            for (double e = Math.floor(tl.getX() / spacing) * spacing; e <= br.getX(); e += spacing) {
+                int x = (int) Math.round(vp.toScreenX(e));
+                g.drawLine(x, 0, x, getHeight());
+            }
+            for (double n = Math.floor(br.getY() / spacing) * spacing; n <= tl.getY(); n += spacing) {
+                int y = (int) Math.round(vp.toScreenY(n));
+                g.drawLine(0, y, getWidth(), y);
+            }
+        }
+
+        private Point2D screen(int id) {
+            Point2D w = layout.node(id);
+            return w == null ? null : new Point2D.Double(vp.toScreenX(w.getX()), vp.toScreenY(w.getY()));
+        }
+
+        private void paintNeighbourLinks(Graphics2D g) {
+            for (NodeInfo n : net.nodes()) {
+                Point2D a = screen(n.id());
+                for (Message.Neighbour nb : n.neighbours()) {
+                    Point2D b = nb.isNavMote() ? null : screen(nb.id());
+                    if (a == null || b == null || nb.id() == n.parent()) {
+                        continue;
+                    }
+                    double q = nb.quality() / 255.0;
+                    g.setColor(Palette.alpha(palette.neighbour(), 0.25 + 0.6 * q));
+                    g.setStroke(Palette.solid((float) (0.8 + 2.2 * q)));
+                    g.draw(new Line2D.Double(a, b));
+                }
+            }
+        }
+
+        private void paintParentLinks(Graphics2D g) {
+            for (NodeInfo n : net.nodes()) {
+                Point2D a = screen(n.id());
+                Point2D b = n.parent() >= 0 ? screen(n.parent()) : null;
+                if (a == null || b == null) {
+                    continue;
+                }
+                g.setColor(n.stale() ? palette.stale() : palette.parentLink());
+                g.setStroke(Palette.solid(1.6f));
+                arrow(g, a, b, 11);
+            }
+        }
+
+        private void arrow(Graphics2D g, Point2D from, Point2D to, double inset) {
+            double dx = to.getX() - from.getX();
+            double dy = to.getY() - from.getY();
+            double len = Math.hypot(dx, dy);
+            if (len < 2 * inset) {
+                return;
+            }
+            double ux = dx / len;
+            double uy = dy / len;
+            Point2D a = new Point2D.Double(from.getX() + ux * inset, from.getY() + uy * inset);
+            Point2D b = new Point2D.Double(to.getX() - ux * inset, to.getY() - uy * inset);
+            g.draw(new Line2D.Double(a, b));
+            Path2D head = new Path2D.Double();
+            head.moveTo(0, 0);
+            head.lineTo(-9, -4);
+            head.lineTo(-9, 4);
+            head.closePath();
+            AffineTransform at = AffineTransform.getTranslateInstance(b.getX(), b.getY());
+            at.rotate(Math.atan2(uy, ux));
+            g.fill(at.createTransformedShape(head));
+        }
+
+        private void paintNavMotes(Graphics2D g) {
+            for (NavMoteInfo nav : net.navMotes()) {
+                Point2D p = navScreen(nav.id());
+                if (p == null) {
+                    continue;
+                }
+                g.setStroke(Palette.dashed(1f));
+                g.setColor(Palette.alpha(palette.navMote(), 0.7));
+                for (NavMoteInfo.Sighting s : nav.heardBy()) {
+                    Point2D q = screen(s.netmote());
+                    if (q != null) {
+                        g.draw(new Line2D.Double(p, q));
+                    }
+                }
+                Path2D d = new Path2D.Double();
+                d.moveTo(p.getX(), p.getY() - 8);
+                d.lineTo(p.getX() + 8, p.getY());
+                d.lineTo(p.getX(), p.getY() + 8);
+                d.lineTo(p.getX() - 8, p.getY());
+                d.closePath();
+                g.setColor(palette.navMote());
+                g.fill(d);
+                if (nav.id() == selected) {
+                    g.setColor(palette.selection());
+                    g.setStroke(Palette.solid(2.5f));
+                    g.draw(d);
+                }
+                g.setColor(palette.text());
+                label(g, PacketSummaries.id(nav.id()), p.getX() + 11, p.getY() + 4, false);
+            }
+        }
+
+        private void paintNodes(Graphics2D g) {
+            for (NodeInfo n : net.nodes()) {
+                Point2D p = screen(n.id());
+                if (p == null) {
+                    continue;
+                }
+                Color fill = n.stale() ? palette.stale() : n.isRelay() ? palette.relay() : palette.healthy();
+                int r = n.isRelay() ? 8 : 7;
+                g.setColor(fill);
+                if (n.isRelay()) {
+                    g.fillRect((int) p.getX() - r, (int) p.getY() - r, 2 * r, 2 * r);
+                } else {
+                    g.fillOval((int) p.getX() - r, (int) p.getY() - r, 2 * r, 2 * r);
+                }
+                g.setColor(palette.background());
+                g.setStroke(Palette.solid(1.5f));
+                if (n.isRelay()) {
+                    g.drawRect((int) p.getX() - r, (int) p.getY() - r, 2 * r, 2 * r);
+                } else {
+                    g.drawOval((int) p.getX() - r, (int) p.getY() - r, 2 * r, 2 * r);
+                }
+                if (n.id() == selected) {
+                    g.setColor(palette.selection());
+                    g.setStroke(Palette.solid(2.5f));
+                    g.drawOval((int) p.getX() - r - 4, (int) p.getY() - r - 4, 2 * r + 8, 2 * r + 8);
+                }
+                g.setColor(n.stale() ? palette.textDim() : palette.text());
+                String hops = n.hops() >= 0 ? " · " + n.hops() + " hop" + (n.hops() == 1 ? "" : "s") : "";
+                label(g, (n.isRelay() ? "Relay " : "") + n.id() + hops, p.getX(), p.getY() - r - 5, true);
+            }
+        }
+
+        private void label(Graphics2D g, String s, double x, double y, boolean centred) {
+            FontMetrics fm = g.getFontMetrics();
+            int w = fm.stringWidth(s);
+            int lx = (int) (centred ? x - w / 2.0 : x);
+            Color c = g.getColor();
+            g.setColor(Palette.alpha(palette.background(), 0.75));
+            g.fillRoundRect(lx - 3, (int) y - fm.getAscent(), w + 6, fm.getHeight(), 6, 6);
+            g.setColor(c);
+            g.drawString(s, lx, (int) y - fm.getDescent() + 2);
+        }
+
+        private void paintLegend(Graphics2D g) {
+            int x = 12;
+            int y = 20;
+            long stale = net.nodes().stream().filter(NodeInfo::stale).count();
+            g.setFont(g.getFont().deriveFont(Font.PLAIN));
+            g.setColor(palette.textDim());
+            g.drawString(String.format("%d nodes (%d stale), %d NavMotes · arrows: parent · amber: neighbour quality",
+                    net.nodes().size(), stale, net.navMotes().size()), x, y);
+        }
+    }
+
+    /** Node table rows; columns sort by value, not by text. */
+    private final class NodeTableModel extends AbstractTableModel {
+        private static final String[] COLS = {"Node", "Grid", "Parent", "Hops", "RF", "Neighbours", "Flags",
+            "Last heard", "Interval", "Telemetry", "Packets", "State"};
+        private List<NodeInfo> rows = List.of();
+
+        void set(NetworkSnapshot s) {
+            boolean sameShape = s.nodes().size() == rows.size();
+            rows = s.nodes();
+            if (sameShape) {
+                if (!rows.isEmpty()) {
+                    fireTableRowsUpdated(0, rows.size() - 1);
+                }
+            } else {
+                fireTableDataChanged();
+            }
+        }
+
+        @Override
+        public int getRowCount() {
+            return rows.size();
+        }
+
+        @Override
+        public int getColumnCount() {
+            return COLS.length;
+        }
+
+        @Override
+        public String getColumnName(int c) {
+            return COLS[c];
+        }
+
+        @Override
+        public Class<?> getColumnClass(int c) {
+            return switch (c) {
+                case 0, 3, 9, 10 -> Integer.class;
+                default -> String.class;
+            };
+        }
+
+        @Override
+        public Object getValueAt(int r, int c) {
+            NodeInfo n = rows.get(r);
+            Message.Telemetry t = n.telemetry();
+            return switch (c) {
+                case 0 -> n.id();
+                case 1 -> n.gridCol() + "," + n.gridRow();
+                case 2 -> n.parent() >= 0 ? PacketSummaries.id(n.parent()) : "-";
+                case 3 -> n.hops() >= 0 ? n.hops() : null;
+                case 4 -> t != null ? String.format("0x%02X", t.rfPower()) : "-";
+                case 5 -> t != null ? t.neighbours().stream().map(nb -> PacketSummaries.id(nb.id()) + " q" + nb.quality())
+                        .reduce((a, b) -> a + ", " + b).orElse("-") : "-";
+                case 6 -> t != null ? flags(t) : "-";
+                case 7 -> Format.ago(n.lastHeardMicros(), net.nowMicros());
+                case 8 -> n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "-";
+                case 9 -> (int) n.telemetryCount();
+                case 10 -> (int) n.packetCount();
+                default -> n.stale() ? "stale" : "ok";
+            };
+        }
+    }
+}

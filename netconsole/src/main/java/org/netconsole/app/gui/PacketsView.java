@@ -1,0 +1,227 @@
+package org.netconsole.app.gui;
+
+import java.awt.BorderLayout;
+import java.awt.FlowLayout;
+import java.awt.Font;
+import java.awt.Rectangle;
+import java.awt.Toolkit;
+import java.awt.datatransfer.StringSelection;
+import java.util.Arrays;
+import java.util.List;
+import java.util.TreeSet;
+import javax.swing.BorderFactory;
+import javax.swing.DefaultComboBoxModel;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JComboBox;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JTable;
+import javax.swing.JTextField;
+import javax.swing.JToggleButton;
+import javax.swing.event.DocumentEvent;
+import javax.swing.event.DocumentListener;
+import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.model.ModelSnapshot;
+import org.netconsole.app.model.PacketRecord;
+import org.netconsole.app.model.PacketSummaries;
+
+/**
+ * Packets tab: the live packet table (time, dialect, AM type, source, destination, summary) with
+ * a type and node filter, pause, copy, and counters. Filtering is incremental: each snapshot only
+ * the new packets are tested. All methods run on the EDT.
+ */
+public final class PacketsView extends JPanel {
+    private static final String ALL = "all types";
+
+    private final PacketModel model = new PacketModel();
+    private final JTable table = new JTable(model);
+    private final JComboBox<String> type = new JComboBox<>(new String[] {ALL});
+    private final JTextField node = new JTextField(7);
+    private final JToggleButton pause = new JToggleButton("Pause");
+    private final JCheckBox follow = new JCheckBox("Follow", true);
+    private final JLabel counters = new JLabel(" ");
+    private final TreeSet<String> typesSeen = new TreeSet<>();
+    private ModelSnapshot snapshot = ModelSnapshot.EMPTY;
+    private PacketFilter filter = PacketFilter.ALL;
+
+    public PacketsView() {
+        super(new BorderLayout());
+        JPanel bar = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
+        bar.add(new JLabel("Type"));
+        type.setName("packetType");
+        bar.add(type);
+        bar.add(new JLabel("Node"));
+        node.setName("packetNode");
+        node.setToolTipText("SerialID (101) or address (0x8001); empty for all");
+        bar.add(node);
+        pause.setName("packetPause");
+        pause.setToolTipText("Freeze the table; packets are still received, counted and recorded");
+        bar.add(pause);
+        bar.add(follow);
+        JButton copy = new JButton("Copy rows");
+        copy.setToolTipText("Copy the selected rows (or all shown) as tab-separated text");
+        copy.addActionListener(e -> copyRows());
+        bar.add(copy);
+        bar.add(counters);
+        add(bar, BorderLayout.NORTH);
+        table.setName("packetTable");
+        table.setFillsViewportHeight(true);
+        table.setAutoResizeMode(JTable.AUTO_RESIZE_LAST_COLUMN);
+        int[] widths = {100, 70, 130, 70, 80, 700};
+        for (int i = 0; i < widths.length; i++) {
+            table.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
+        }
+        table.setFont(new Font(Font.MONOSPACED, Font.PLAIN, table.getFont().getSize()));
+        add(new JScrollPane(table), BorderLayout.CENTER);
+        type.addActionListener(e -> refilter());
+        node.getDocument().addDocumentListener(new DocumentListener() {
+            @Override
+            public void insertUpdate(DocumentEvent e) {
+                refilter();
+            }
+
+            @Override
+            public void removeUpdate(DocumentEvent e) {
+                refilter();
+            }
+
+            @Override
+            public void changedUpdate(DocumentEvent e) {
+                refilter();
+            }
+        });
+        pause.addActionListener(e -> {
+            if (!pause.isSelected()) {
+                show(snapshot);
+            }
+        });
+    }
+
+    public void update(ModelSnapshot s) {
+        snapshot = s;
+        for (int i = s.packets().size() - 1, n = 0; i >= 0 && n < 256; i--, n++) {
+            if (typesSeen.add(s.packets().get(i).typeName())) {
+                String sel = (String) type.getSelectedItem();
+                DefaultComboBoxModel<String> m = new DefaultComboBoxModel<>();
+                m.addElement(ALL);
+                typesSeen.forEach(m::addElement);
+                m.setSelectedItem(sel);
+                type.setModel(m);
+            }
+        }
+        counters.setText(String.format("%d packets · %d shown · %d CRC errors · %d malformed · %.1f pkt/s",
+                s.packets().size(), model.count, s.counters().crcErrors(), s.counters().malformed(),
+                s.packetsPerSecond()));
+        if (!pause.isSelected()) {
+            show(s);
+        }
+    }
+
+    private void show(ModelSnapshot s) {
+        if (s.packets().size() < model.scanned) {
+            model.reset(); // a rewind or a new source
+        }
+        model.extend(s.packets());
+        if (follow.isSelected() && model.count > 0) {
+            Rectangle r = table.getCellRect(model.count - 1, 0, true);
+            table.scrollRectToVisible(r);
+        }
+    }
+
+    private void refilter() {
+        String t = (String) type.getSelectedItem();
+        int n;
+        try {
+            n = PacketFilter.parseNode(node.getText());
+            node.putClientProperty("JComponent.outline", null);
+        } catch (NumberFormatException e) {
+            node.putClientProperty("JComponent.outline", "error");
+            return;
+        }
+        filter = new PacketFilter(ALL.equals(t) ? null : t, n);
+        model.reset();
+        model.extend(snapshot.packets());
+    }
+
+    private void copyRows() {
+        int[] rows = table.getSelectedRows();
+        if (rows.length == 0) {
+            rows = java.util.stream.IntStream.range(0, model.count).toArray();
+        }
+        StringBuilder b = new StringBuilder(String.join("\t", PacketModel.COLS)).append('\n');
+        for (int r : rows) {
+            for (int c = 0; c < PacketModel.COLS.length; c++) {
+                b.append(c > 0 ? "\t" : "").append(model.getValueAt(r, c));
+            }
+            b.append('\n');
+        }
+        Toolkit.getDefaultToolkit().getSystemClipboard().setContents(new StringSelection(b.toString()), null);
+    }
+
+    /** Rows are indexes into the snapshot's packet log that pass the filter. */
+    private final class PacketModel extends AbstractTableModel {
+        static final String[] COLS = {"Time", "Dialect", "Type", "Source", "Dest", "Summary"};
+        private List<PacketRecord> log = List.of();
+        private int[] rows = new int[1024];
+        private int count;
+        private int scanned;
+
+        void reset() {
+            count = 0;
+            scanned = 0;
+            fireTableDataChanged();
+        }
+
+        void extend(List<PacketRecord> packets) {
+            log = packets;
+            int before = count;
+            for (int i = scanned; i < packets.size(); i++) {
+                if (filter.test(packets.get(i))) {
+                    if (count == rows.length) {
+                        rows = Arrays.copyOf(rows, rows.length * 2);
+                    }
+                    rows[count++] = i;
+                }
+            }
+            scanned = packets.size();
+            if (count > before) {
+                fireTableRowsInserted(before, count - 1);
+            }
+        }
+
+        @Override
+        public int getRowCount() {
+            return count;
+        }
+
+        @Override
+        public int getColumnCount() {
+            return COLS.length;
+        }
+
+        @Override
+        public String getColumnName(int c) {
+            return COLS[c];
+        }
+
+        @Override
+        public Object getValueAt(int r, int c) {
+            PacketRecord p = log.get(rows[r]);
+            return switch (c) {
+                case 0 -> Format.clock(p.timeMicros());
+                case 1 -> p.packet().dialect() == org.netconsole.core.wire.Dialect.TINYOS1 ? "1.x" : "2.x";
+                case 2 -> p.typeName();
+                case 3 -> p.packet().hasSrc() ? PacketSummaries.id(p.packet().src())
+                        : p.node() >= 0 ? PacketSummaries.id(p.node()) : "-";
+                case 4 -> PacketSummaries.id(p.packet().dest());
+                default -> p.summary();
+            };
+        }
+    }
+
+    JTable table() {
+        return table;
+    }
+}
