@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         subcommands = {
                 CommandLine.HelpCommand.class,
                 org.netconsole.app.cli.DecodeCommand.class,
+                org.netconsole.app.gui.GuiCommand.class,
         })
 public final class Main implements Runnable {
 
@@ -29,8 +30,13 @@ public final class Main implements Runnable {
         return Cli.newCommandLine(new Main());
     }
 
+    /** No subcommand: the operator GUI, as {@code netconsole gui}. */
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        try {
+            new org.netconsole.app.gui.GuiCommand().call();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }

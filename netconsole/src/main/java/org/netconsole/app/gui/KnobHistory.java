@@ -5,25 +5,22 @@ import java.util.Deque;
 
 /**
  * Undo/redo of knob edits as command objects (GpsPrune's way): each edit knows its inverse.
- * A slider drag is many small changes; {@link #edit} merges a change into the previous edit of
- * the same knob while {@code merge} is set, so one drag is one undo step. Used on the EDT only.
+ * A slider drag is many small changes; while an edit is still {@code adjusting}, the next change
+ * of the same kind folds into it, so one drag is one undo step. Used on the EDT only.
  */
 public final class KnobHistory {
 
-    /** Setting {@code knob} from {@code before} to {@code after}; its inverse swaps them. */
-    public record Edit(Knobs.Knob knob, double before, double after) {
-        public Knobs apply(Knobs k) {
-            return k.with(knob, after);
-        }
-
+    /** Knob values before and after one edit named {@code what} ("K", "start"); the inverse swaps them. */
+    public record Edit(String what, Knobs before, Knobs after) {
         public Edit inverse() {
-            return new Edit(knob, after, before);
+            return new Edit(what, after, before);
         }
     }
 
     private final Deque<Edit> undo = new ArrayDeque<>();
     private final Deque<Edit> redo = new ArrayDeque<>();
     private Knobs current;
+    private boolean open;
 
     public KnobHistory(Knobs initial) {
         current = initial;
@@ -33,21 +30,31 @@ public final class KnobHistory {
         return current;
     }
 
-    /** Sets {@code knob} to {@code value}; {@code merge} folds it into a running edit of the same knob. */
-    public Knobs edit(Knobs.Knob knob, double value, boolean merge) {
-        double before = current.get(knob);
-        if (before == value) {
+    /** Sets one knob. */
+    public Knobs edit(Knobs.Knob knob, double value, boolean adjusting) {
+        return edit(knob.label, current.with(knob, value), adjusting);
+    }
+
+    /**
+     * Moves to {@code next} as edit {@code what}. While the previous edit of the same name is still
+     * adjusting, this one folds into it; {@code adjusting == false} closes it.
+     */
+    public Knobs edit(String what, Knobs next, boolean adjusting) {
+        Edit last = undo.peek();
+        if (open && last != null && last.what().equals(what)) {
+            undo.pop();
+            if (!last.before().equals(next)) {
+                undo.push(new Edit(what, last.before(), next));
+            }
+        } else if (!next.equals(current)) {
+            undo.push(new Edit(what, current, next));
+        } else {
+            open = false;
             return current;
         }
-        Edit last = undo.peek();
-        if (merge && last != null && last.knob() == knob) {
-            undo.pop();
-            undo.push(new Edit(knob, last.before(), value));
-        } else {
-            undo.push(new Edit(knob, before, value));
-        }
         redo.clear();
-        current = current.with(knob, value);
+        open = adjusting;
+        current = next;
         return current;
     }
 
@@ -55,6 +62,7 @@ public final class KnobHistory {
     public void reset(Knobs k) {
         undo.clear();
         redo.clear();
+        open = false;
         current = k;
     }
 
@@ -67,18 +75,20 @@ public final class KnobHistory {
     }
 
     public Knobs undo() {
+        open = false;
         if (!undo.isEmpty()) {
             Edit e = undo.pop();
-            current = e.inverse().apply(current);
+            current = e.before();
             redo.push(e);
         }
         return current;
     }
 
     public Knobs redo() {
+        open = false;
         if (!redo.isEmpty()) {
             Edit e = redo.pop();
-            current = e.apply(current);
+            current = e.after();
             undo.push(e);
         }
         return current;

@@ -159,6 +159,7 @@ public final class LiveModel implements ByteSink {
             foreignDialect++;
             return;
         }
+        network.onRelayForwarded(rp.timeMicros());
         int node = apply(rp.message(), rp.timeMicros());
         PacketRecord r = new PacketRecord(log.size(), rp, node);
         log.add(r);

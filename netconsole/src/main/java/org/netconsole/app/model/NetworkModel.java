@@ -82,6 +82,12 @@ final class NetworkModel {
         heard(node(id), timeMicros);
     }
 
+    /** Every packet on the UART came through the RelayMote: it is alive whenever anything arrives. */
+    void onRelayForwarded(long timeMicros) {
+        NodeState relay = node(0);
+        relay.lastHeard = Math.max(relay.lastHeard, timeMicros);
+    }
+
     /** A NavMote named in a packet (EXFIL of its lines, a ping the RelayMote overheard). */
     void onNavMoteNamed(int id) {
         navLastHeard.putIfAbsent(id, -1L);

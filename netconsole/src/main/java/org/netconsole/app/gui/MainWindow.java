@@ -1,0 +1,754 @@
+package org.netconsole.app.gui;
+
+import com.formdev.flatlaf.FlatDarkLaf;
+import com.formdev.flatlaf.FlatLaf;
+import com.formdev.flatlaf.FlatLightLaf;
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.FlowLayout;
+import java.awt.Rectangle;
+import java.awt.event.KeyEvent;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Objects;
+import java.util.concurrent.ExecutionException;
+import javax.swing.AbstractAction;
+import javax.swing.BorderFactory;
+import javax.swing.Box;
+import javax.swing.BoxLayout;
+import javax.swing.ButtonGroup;
+import javax.swing.DefaultListCellRenderer;
+import javax.swing.DefaultListModel;
+import javax.swing.JButton;
+import javax.swing.JCheckBoxMenuItem;
+import javax.swing.JComboBox;
+import javax.swing.JComponent;
+import javax.swing.JFileChooser;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JList;
+import javax.swing.JMenu;
+import javax.swing.JMenuBar;
+import javax.swing.JMenuItem;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSlider;
+import javax.swing.JSplitPane;
+import javax.swing.JTabbedPane;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.KeyStroke;
+import javax.swing.ListSelectionModel;
+import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
+import javax.swing.Timer;
+import org.netconsole.app.link.SerialPorts;
+import org.netconsole.app.link.SourceSpec;
+import org.netconsole.app.link.Sources;
+import org.netconsole.app.model.DialectChoice;
+import org.netconsole.app.model.ModelSnapshot;
+import org.netconsole.app.model.NodeInfo;
+import org.netconsole.app.model.SessionKey;
+import org.netconsole.app.model.SessionSummary;
+import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.app.replay.Replays;
+import org.netconsole.app.replay.Timeline;
+import org.netconsole.core.source.ByteSource;
+import org.netconsole.core.source.SourceStatus;
+
+/**
+ * The operator's window: toolbar (source, port, baud, dialect, connect, replay controls), left
+ * panel (sessions, nodes), tabs (Network, Packets, Data, Trajectory, Plots), the map-matching
+ * knobs on the right, the status bar. Created and used on the EDT only; model snapshots arrive
+ * on the EDT through {@link AppController}.
+ */
+public final class MainWindow extends JFrame {
+    /** How the window is started. */
+    public record Options(Path recordingBase, Settings settings, String source, boolean demo) {
+    }
+
+    private static final double[] SPEEDS = {1, 10, ReplaySource.FULL_SPEED};
+    private static final String[] SPEED_LABELS = {"1x", "10x", "Full"};
+
+    private final Options options;
+    private final Settings settings;
+    private final AppController controller;
+    private final JComboBox<String> source = new JComboBox<>();
+    private final JComboBox<SerialPorts.PortInfo> ports = new JComboBox<>();
+    private final JComboBox<String> baud = new JComboBox<>(new String[] {"57600", "19200", "38400", "115200"});
+    private final JComboBox<DialectChoice> dialect = new JComboBox<>(DialectChoice.values());
+    private final JButton connect = new JButton("Connect");
+    private final JLabel link = new JLabel("no source");
+    private final JToggleButton play = new JToggleButton("Pause");
+    private final JToggleButton[] speed = new JToggleButton[SPEEDS.length];
+    private final JSlider seek = new JSlider(0, 1000, 0);
+    private final JLabel position = new JLabel("--");
+    private final DefaultListModel<SessionSummary> sessionItems = new DefaultListModel<>();
+    private final JList<SessionSummary> sessions = new JList<>(sessionItems);
+    private final DefaultListModel<NodeInfo> nodeItems = new DefaultListModel<>();
+    private final JList<NodeInfo> nodes = new JList<>(nodeItems);
+    private final JTabbedPane tabs = new JTabbedPane();
+    private final NetworkView network = new NetworkView();
+    private final PacketsView packets = new PacketsView();
+    private final DataView data = new DataView();
+    private final KnobPanel knobs = new KnobPanel();
+    private final StatusBar status = new StatusBar();
+    private final JSplitPane leftSplit;
+    private final JSplitPane rightSplit;
+    private final Timer replayTimer;
+    private ModelSnapshot snapshot = ModelSnapshot.EMPTY;
+    private boolean syncing;
+    private boolean seeking;
+    private SessionKey selectedSession;
+
+    public MainWindow(Options options) {
+        super("NetConsole");
+        this.options = options;
+        this.settings = options.settings();
+        this.controller = new AppController(options.recordingBase(), this::onSnapshot);
+        setDefaultCloseOperation(DISPOSE_ON_CLOSE);
+        setJMenuBar(menus());
+        JPanel root = new JPanel(new BorderLayout());
+        root.add(toolbar(), BorderLayout.NORTH);
+        tabs.setName("tabs");
+        tabs.addTab("Network", network);
+        tabs.addTab("Packets", packets);
+        tabs.addTab("Data", data);
+        JScrollPane knobScroll = new JScrollPane(knobs);
+        knobScroll.setBorder(BorderFactory.createMatteBorder(0, 1, 0, 0, separatorColor()));
+        knobScroll.setPreferredSize(new Dimension(250, 400));
+        knobScroll.setMinimumSize(new Dimension(200, 100));
+        rightSplit = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, tabs, knobScroll);
+        rightSplit.setResizeWeight(1.0);
+        rightSplit.setBorder(null);
+        leftSplit = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, leftPanel(), rightSplit);
+        leftSplit.setBorder(null);
+        leftSplit.setDividerLocation(230);
+        root.add(leftSplit, BorderLayout.CENTER);
+        root.add(status, BorderLayout.SOUTH);
+        setContentPane(root);
+        tabs.addChangeListener(e -> updateKnobVisibility());
+        network.setSelectionListener(id -> selectNodeInList(id));
+        data.setSelectionListener(this::selectSession);
+        replayTimer = new Timer(200, e -> updateReplayControls());
+        replayTimer.start();
+        addWindowListener(new WindowAdapter() {
+            @Override
+            public void windowClosed(WindowEvent e) {
+                saveLayout();
+                controller.close();
+                replayTimer.stop();
+            }
+        });
+        setPalette(settings.dark() ? Palette.DARK : Palette.LIGHT);
+        restoreLayout();
+        updateKnobVisibility();
+        updateReplayControls();
+    }
+
+    /** Called on the EDT once the window is visible: connects to the given source. */
+    public void start() {
+        if (options.source() != null && !options.source().isBlank()) {
+            connectToSource();
+        }
+    }
+
+    private static Color separatorColor() {
+        Color c = javax.swing.UIManager.getColor("Separator.foreground");
+        return c != null ? c : Color.LIGHT_GRAY;
+    }
+
+    // ---------------------------------------------------------------- construction
+
+    private JMenuBar menus() {
+        JMenuBar bar = new JMenuBar();
+        JMenu file = new JMenu("File");
+        JMenuItem open = new JMenuItem("Open capture...");
+        open.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_O, java.awt.event.InputEvent.CTRL_DOWN_MASK));
+        open.addActionListener(e -> chooseCapture());
+        file.add(open);
+        JMenuItem folder = new JMenuItem("Recording folder...");
+        folder.addActionListener(e -> chooseRecordingFolder());
+        file.add(folder);
+        file.addSeparator();
+        JMenuItem quit = new JMenuItem("Quit");
+        quit.addActionListener(e -> dispose());
+        file.add(quit);
+        bar.add(file);
+        JMenu edit = new JMenu("Edit");
+        JMenuItem undo = new JMenuItem(new AbstractAction("Undo knob edit") {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                knobs.history();
+                clickIfEnabled("undo");
+            }
+        });
+        undo.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Z, java.awt.event.InputEvent.CTRL_DOWN_MASK));
+        edit.add(undo);
+        JMenuItem redo = new JMenuItem(new AbstractAction("Redo knob edit") {
+            @Override
+            public void actionPerformed(java.awt.event.ActionEvent e) {
+                clickIfEnabled("redo");
+            }
+        });
+        redo.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Y, java.awt.event.InputEvent.CTRL_DOWN_MASK));
+        edit.add(redo);
+        bar.add(edit);
+        JMenu view = new JMenu("View");
+        JCheckBoxMenuItem dark = new JCheckBoxMenuItem("Dark mode", settings.dark());
+        dark.setName("darkMode");
+        dark.addActionListener(e -> setDark(dark.isSelected()));
+        view.add(dark);
+        bar.add(view);
+        return bar;
+    }
+
+    private void clickIfEnabled(String name) {
+        for (Component c : knobs.getComponents()) {
+            if (c instanceof JPanel p) {
+                for (Component b : p.getComponents()) {
+                    if (b instanceof JButton jb && name.equals(jb.getName()) && jb.isEnabled()) {
+                        jb.doClick();
+                    }
+                }
+            }
+        }
+    }
+
+    private JComponent toolbar() {
+        JToolBar bar = new JToolBar();
+        bar.setFloatable(false);
+        bar.setLayout(new FlowLayout(FlowLayout.LEFT, 5, 3));
+        bar.add(new JLabel("Source"));
+        source.setEditable(true);
+        source.setName("source");
+        source.setToolTipText("serial@PORT:BAUD, sf@HOST:PORT, or a capture / JSON Lines file");
+        source.setPrototypeDisplayValue("serial@/dev/ttyUSB0:57600");
+        if (!settings.lastSource().isEmpty()) {
+            source.addItem(settings.lastSource());
+        }
+        source.setSelectedItem(options.source() != null ? options.source() : settings.lastSource());
+        bar.add(source);
+        ports.setName("ports");
+        ports.setPrototypeDisplayValue(new SerialPorts.PortInfo("/dev/ttyUSB0", "FT232R", ""));
+        ports.setToolTipText("Serial ports with their descriptions; pick one to use it");
+        ports.setRenderer(new DefaultListCellRenderer() {
+            @Override
+            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
+                super.getListCellRendererComponent(l, v, i, s, f);
+                setText(v instanceof SerialPorts.PortInfo p ? p.label() : "no serial port");
+                return this;
+            }
+        });
+        ports.addActionListener(e -> {
+            if (!syncing && ports.getSelectedItem() instanceof SerialPorts.PortInfo p) {
+                source.setSelectedItem("serial@" + p.path() + ":" + baudValue());
+            }
+        });
+        bar.add(ports);
+        JButton refresh = new JButton("\u27F3");
+        refresh.setToolTipText("Refresh the port list");
+        refresh.addActionListener(e -> refreshPorts());
+        bar.add(refresh);
+        bar.add(new JLabel("Baud"));
+        baud.setEditable(true);
+        baud.setName("baud");
+        baud.setSelectedItem(Integer.toString(settings.baud()));
+        baud.setPrototypeDisplayValue("115200");
+        baud.addActionListener(e -> {
+            Object s = source.getSelectedItem();
+            if (s instanceof String str && str.startsWith("serial@")) {
+                int colon = str.lastIndexOf(':');
+                String port = colon > "serial@".length() ? str.substring("serial@".length(), colon) : str.substring(7);
+                source.setSelectedItem("serial@" + port + ":" + baudValue());
+            }
+        });
+        bar.add(baud);
+        dialect.setName("dialect");
+        dialect.setToolTipText("Framing: auto accepts TinyOS 1.x and 2.x frame by frame");
+        dialect.addActionListener(e -> controller.setDialect((DialectChoice) dialect.getSelectedItem()));
+        bar.add(dialect);
+        connect.setName("connect");
+        connect.addActionListener(e -> {
+            if (controller.sourceInfo().live()) {
+                disconnect();
+            } else {
+                connectToSource();
+            }
+        });
+        bar.add(connect);
+        link.setName("link");
+        bar.add(link);
+        bar.addSeparator();
+        JButton open = new JButton("Open capture...");
+        open.setName("openCapture");
+        open.addActionListener(e -> chooseCapture());
+        bar.add(open);
+        play.setName("pause");
+        play.setToolTipText("Pause / resume the replay");
+        play.addActionListener(e -> {
+            ReplaySource r = controller.sourceInfo().replay();
+            if (r != null) {
+                r.setPaused(play.isSelected());
+            }
+        });
+        bar.add(play);
+        ButtonGroup g = new ButtonGroup();
+        for (int i = 0; i < SPEEDS.length; i++) {
+            double s = SPEEDS[i];
+            speed[i] = new JToggleButton(SPEED_LABELS[i]);
+            speed[i].setName("speed" + SPEED_LABELS[i]);
+            speed[i].addActionListener(e -> {
+                ReplaySource r = controller.sourceInfo().replay();
+                if (r != null) {
+                    r.setSpeed(s);
+                }
+            });
+            g.add(speed[i]);
+            bar.add(speed[i]);
+        }
+        speed[0].setSelected(true);
+        seek.setName("seek");
+        seek.setPreferredSize(new Dimension(150, seek.getPreferredSize().height));
+        seek.setToolTipText("Seek in the replay");
+        seek.addChangeListener(e -> {
+            ReplaySource r = controller.sourceInfo().replay();
+            if (r != null && !seeking && !seek.getValueIsAdjusting()) {
+                r.seek(r.startMicros() + (r.endMicros() - r.startMicros()) * seek.getValue() / 1000);
+            }
+        });
+        bar.add(seek);
+        position.setName("position");
+        bar.add(position);
+        refreshPorts();
+        return bar;
+    }
+
+    private JComponent leftPanel() {
+        JPanel p = new JPanel();
+        p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
+        JLabel st = new JLabel("Sessions");
+        st.putClientProperty("FlatLaf.styleClass", "h4");
+        st.setBorder(BorderFactory.createEmptyBorder(6, 8, 2, 8));
+        st.setAlignmentX(0);
+        p.add(st);
+        sessions.setName("sessions");
+        sessions.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        sessions.setCellRenderer(new DefaultListCellRenderer() {
+            @Override
+            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
+                super.getListCellRendererComponent(l, v, i, s, f);
+                SessionSummary ss = (SessionSummary) v;
+                setText(String.format("<html>%s s%d &nbsp;<b>%s</b>%s</html>",
+                        org.netconsole.app.model.PacketSummaries.id(ss.key().navmote()), ss.key().session(),
+                        Format.percent(ss.completeness()), ss.exfiltrating() ? " &nbsp;\u25BC" : ""));
+                setToolTipText(ss.received() + " of " + ss.expected() + " lines"
+                        + (ss.exfiltrating() ? ", exfiltration running" : ""));
+                return this;
+            }
+        });
+        sessions.addListSelectionListener(e -> {
+            if (!syncing && !e.getValueIsAdjusting() && sessions.getSelectedValue() != null) {
+                selectSession(sessions.getSelectedValue().key());
+            }
+        });
+        JScrollPane ss = new JScrollPane(sessions);
+        ss.setAlignmentX(0);
+        ss.setPreferredSize(new Dimension(220, 160));
+        p.add(ss);
+        JLabel nt = new JLabel("Nodes");
+        nt.putClientProperty("FlatLaf.styleClass", "h4");
+        nt.setBorder(BorderFactory.createEmptyBorder(8, 8, 2, 8));
+        nt.setAlignmentX(0);
+        p.add(nt);
+        nodes.setName("nodes");
+        nodes.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        nodes.setCellRenderer(new DefaultListCellRenderer() {
+            @Override
+            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
+                super.getListCellRendererComponent(l, v, i, s, f);
+                NodeInfo n = (NodeInfo) v;
+                String hops = n.hops() >= 0 ? "hop " + n.hops() : "hop ?";
+                String state = n.stale() ? "stale" : "ok";
+                setText(String.format("<html>%s%d &nbsp; %s &nbsp; %s</html>", n.isRelay() ? "Relay " : "", n.id(),
+                        hops, state));
+                if (n.stale() && !s) {
+                    setForeground(palette.stale());
+                }
+                return this;
+            }
+        });
+        nodes.addListSelectionListener(e -> {
+            if (!syncing && !e.getValueIsAdjusting() && nodes.getSelectedValue() != null) {
+                network.select(nodes.getSelectedValue().id(), false);
+            }
+        });
+        JScrollPane ns = new JScrollPane(nodes);
+        ns.setAlignmentX(0);
+        p.add(ns);
+        p.setMinimumSize(new Dimension(160, 100));
+        return p;
+    }
+
+    // ---------------------------------------------------------------- sources
+
+    private int baudValue() {
+        Object v = baud.getEditor().getItem();
+        try {
+            int b = Integer.parseInt(Objects.toString(v, "").trim());
+            if (b > 0) {
+                return b;
+            }
+        } catch (NumberFormatException e) {
+            // fall through
+        }
+        status.setMessage("baud '" + v + "' is not a positive number; using " + Settings.DEFAULT_BAUD);
+        return Settings.DEFAULT_BAUD;
+    }
+
+    private void refreshPorts() {
+        syncing = true;
+        try {
+            ports.removeAllItems();
+            for (SerialPorts.PortInfo p : SerialPorts.list()) {
+                ports.addItem(p);
+            }
+            ports.setSelectedIndex(-1);
+        } finally {
+            syncing = false;
+        }
+    }
+
+    /** Connects to what the source field names: a live link, or a file to replay. */
+    public void connectToSource() {
+        String text = Objects.toString(source.getEditor().getItem(), "").trim();
+        SourceSpec spec;
+        try {
+            spec = SourceSpec.parse(text);
+        } catch (IllegalArgumentException e) {
+            status.setMessage(e.getMessage());
+            return;
+        }
+        if (spec instanceof SourceSpec.Replay r) {
+            openCapture(r.path());
+            return;
+        }
+        try {
+            ByteSource s = Sources.live().open(spec);
+            controller.connect(s);
+            settings.setLastSource(spec.text());
+            settings.setBaud(baudValue());
+            status.setMessage("connecting to " + s.describe());
+        } catch (IOException | IllegalArgumentException e) {
+            status.setMessage("cannot connect: " + e.getMessage());
+        }
+        updateSourceControls();
+    }
+
+    public void disconnect() {
+        controller.stop();
+        status.setMessage("disconnected; recording closed");
+        updateSourceControls();
+    }
+
+    private void chooseCapture() {
+        JFileChooser fc = new JFileChooser(settings.lastSource().startsWith("file:")
+                ? Path.of(settings.lastSource().substring(5)).getParent() == null ? null
+                : Path.of(settings.lastSource().substring(5)).getParent().toFile() : null);
+        fc.setDialogTitle("Open a capture or JSON Lines dump");
+        if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            openCapture(fc.getSelectedFile().toPath());
+        }
+    }
+
+    private void chooseRecordingFolder() {
+        JFileChooser fc = new JFileChooser(settings.recordingBase().toFile());
+        fc.setFileSelectionMode(JFileChooser.DIRECTORIES_ONLY);
+        if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            settings.setRecordingBase(fc.getSelectedFile().toPath());
+            status.setMessage("new connections record under " + fc.getSelectedFile() + " (after a restart)");
+        }
+    }
+
+    /** Opens a recorded file off the EDT and replays it at the chosen speed. */
+    public void openCapture(Path file) {
+        int b = baudValue();
+        status.setMessage("reading " + file.getFileName() + "...");
+        new SwingWorker<Timeline, Void>() {
+            @Override
+            protected Timeline doInBackground() throws IOException {
+                return Replays.open(file, b);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    replay(get(), "file:" + file);
+                } catch (ExecutionException e) {
+                    status.setMessage("cannot open: " + e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    /** Replays {@code timeline}; {@code sourceText} goes into the source field. Called on the EDT. */
+    public void replay(Timeline timeline, String sourceText) {
+        try {
+            controller.replay(timeline, selectedSpeed());
+            play.setSelected(false);
+            if (sourceText != null) {
+                source.setSelectedItem(sourceText);
+                settings.setLastSource(sourceText);
+            }
+            status.setMessage("replaying " + timeline.describe());
+        } catch (IOException e) {
+            status.setMessage("cannot replay: " + e.getMessage());
+        }
+        updateSourceControls();
+    }
+
+    private double selectedSpeed() {
+        for (int i = 0; i < SPEEDS.length; i++) {
+            if (speed[i].isSelected()) {
+                return SPEEDS[i];
+            }
+        }
+        return 1;
+    }
+
+    private void updateSourceControls() {
+        AppController.SourceInfo info = controller.sourceInfo();
+        connect.setText(info.live() ? "Disconnect" : "Connect");
+        updateReplayControls();
+        status.update(snapshot, info);
+    }
+
+    private void updateReplayControls() {
+        ReplaySource r = controller.sourceInfo().replay();
+        boolean on = r != null;
+        play.setEnabled(on);
+        seek.setEnabled(on);
+        for (JToggleButton b : speed) {
+            b.setEnabled(on);
+        }
+        if (on) {
+            long span = Math.max(1, r.endMicros() - r.startMicros());
+            seeking = true;
+            try {
+                if (!seek.getValueIsAdjusting()) {
+                    seek.setValue((int) (1000 * (r.positionMicros() - r.startMicros()) / span));
+                }
+            } finally {
+                seeking = false;
+            }
+            position.setText(Format.duration((r.positionMicros() - r.startMicros()) / 1e6) + " / "
+                    + Format.duration(span / 1e6) + (r.atEnd() ? " (end)" : ""));
+        } else {
+            position.setText("--");
+        }
+    }
+
+    // ---------------------------------------------------------------- snapshots
+
+    /** Called on the EDT with the newest model snapshot, at most 30 times a second. */
+    private void onSnapshot(ModelSnapshot s) {
+        snapshot = s;
+        network.update(s);
+        packets.update(s);
+        data.update(s);
+        updateLists(s);
+        updateLink(s.status());
+        status.update(s, controller.sourceInfo());
+    }
+
+    private void updateLink(SourceStatus st) {
+        if (st == null) {
+            link.setText(controller.sourceInfo().description());
+            link.setForeground(palette.textDim());
+            return;
+        }
+        String text;
+        Color c;
+        switch (st.state()) {
+            case CONNECTED -> {
+                text = controller.sourceInfo().live() ? "\u25CF live" : "\u25CF replay";
+                c = palette.healthy();
+            }
+            case CONNECTING -> {
+                text = "\u25CB connecting";
+                c = palette.textDim();
+            }
+            case RECONNECTING -> {
+                text = "\u25D0 reconnecting";
+                c = palette.stop();
+            }
+            case ENDED -> {
+                text = "\u25A0 replay ended";
+                c = palette.textDim();
+            }
+            default -> {
+                text = "\u25CB " + st.state().name().toLowerCase();
+                c = palette.end();
+            }
+        }
+        link.setText(text);
+        link.setForeground(c);
+        link.setToolTipText(st.message());
+    }
+
+    private void updateLists(ModelSnapshot s) {
+        syncing = true;
+        try {
+            SessionSummary selS = sessions.getSelectedValue();
+            replaceItems(sessionItems, s.sessions());
+            if (selectedSession == null && !s.sessions().isEmpty()) {
+                selectedSession = s.sessions().get(0).key();
+                SwingUtilities.invokeLater(() -> selectSession(selectedSession));
+            }
+            for (int i = 0; i < sessionItems.size(); i++) {
+                if (sessionItems.get(i).key().equals(selectedSession)
+                        || selS != null && sessionItems.get(i).key().equals(selS.key())) {
+                    sessions.setSelectedIndex(i);
+                }
+            }
+            replaceItems(nodeItems, s.network().nodes());
+            int sel = network.selected();
+            for (int i = 0; i < nodeItems.size(); i++) {
+                if (nodeItems.get(i).id() == sel) {
+                    nodes.setSelectedIndex(i);
+                }
+            }
+        } finally {
+            syncing = false;
+        }
+    }
+
+    private static <T> void replaceItems(DefaultListModel<T> m, List<T> items) {
+        for (int i = 0; i < items.size(); i++) {
+            if (i < m.size()) {
+                if (!m.get(i).equals(items.get(i))) {
+                    m.set(i, items.get(i));
+                }
+            } else {
+                m.addElement(items.get(i));
+            }
+        }
+        while (m.size() > items.size()) {
+            m.remove(m.size() - 1);
+        }
+    }
+
+    private void selectNodeInList(int id) {
+        syncing = true;
+        try {
+            nodes.clearSelection();
+            for (int i = 0; i < nodeItems.size(); i++) {
+                if (nodeItems.get(i).id() == id) {
+                    nodes.setSelectedIndex(i);
+                    nodes.ensureIndexIsVisible(i);
+                }
+            }
+        } finally {
+            syncing = false;
+        }
+    }
+
+    /** The session that drives Data, Trajectory and Plots. */
+    public void selectSession(SessionKey key) {
+        selectedSession = key;
+        data.select(key, false);
+        onSessionSelected(key);
+    }
+
+    /** Hook for the analysis tabs. */
+    private void onSessionSelected(SessionKey key) {
+    }
+
+    // ---------------------------------------------------------------- look
+
+    private Palette palette = Palette.LIGHT;
+
+    private void setDark(boolean dark) {
+        settings.setDark(dark);
+        if (dark) {
+            FlatDarkLaf.setup();
+        } else {
+            FlatLightLaf.setup();
+        }
+        FlatLaf.updateUI();
+        setPalette(dark ? Palette.DARK : Palette.LIGHT);
+    }
+
+    private void setPalette(Palette p) {
+        palette = p;
+        network.setPalette(p);
+        repaint();
+    }
+
+    public Palette palette() {
+        return palette;
+    }
+
+    private void updateKnobVisibility() {
+        String t = tabs.getSelectedIndex() < 0 ? "" : tabs.getTitleAt(tabs.getSelectedIndex());
+        boolean show = t.equals("Trajectory") || t.equals("Plots");
+        Component right = rightSplit.getRightComponent();
+        right.setVisible(show);
+        rightSplit.setDividerSize(show ? 6 : 0);
+        if (show) {
+            rightSplit.setDividerLocation(rightSplit.getWidth() - 260);
+        }
+        rightSplit.revalidate();
+    }
+
+    private void restoreLayout() {
+        String[] p = settings.layout().split(",");
+        if (p.length == 5) {
+            try {
+                setBounds(new Rectangle(Integer.parseInt(p[0]), Integer.parseInt(p[1]), Integer.parseInt(p[2]),
+                        Integer.parseInt(p[3])));
+                leftSplit.setDividerLocation(Integer.parseInt(p[4]));
+                return;
+            } catch (NumberFormatException e) {
+                // a damaged value: use the default layout
+            }
+        }
+        setSize(1440, 900);
+        setLocationRelativeTo(null);
+    }
+
+    private void saveLayout() {
+        Rectangle b = getBounds();
+        settings.setLayout(b.x + "," + b.y + "," + b.width + "," + b.height + "," + leftSplit.getDividerLocation());
+        settings.flush();
+    }
+
+    // ---------------------------------------------------------------- for tests and screenshots
+
+    public AppController controller() {
+        return controller;
+    }
+
+    public ModelSnapshot snapshot() {
+        return snapshot;
+    }
+
+    public JTabbedPane tabs() {
+        return tabs;
+    }
+
+    public KnobPanel knobs() {
+        return knobs;
+    }
+
+    static Box.Filler gap() {
+        return (Box.Filler) Box.createHorizontalStrut(8);
+    }
+}

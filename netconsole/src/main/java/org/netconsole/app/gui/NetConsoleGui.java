@@ -1,0 +1,60 @@
+package org.netconsole.app.gui;
+
+import com.formdev.flatlaf.FlatDarkLaf;
+import com.formdev.flatlaf.FlatLightLaf;
+import java.awt.GraphicsEnvironment;
+import java.awt.Font;
+import javax.swing.SwingUtilities;
+import javax.swing.UIManager;
+
+/** Starts the window: look and feel (FlatLaf, light or dark, HiDPI-aware), then the frame on the EDT. */
+public final class NetConsoleGui {
+    private NetConsoleGui() {
+    }
+
+    /** Installs FlatLaf; call on the EDT before creating components. */
+    public static void installLookAndFeel(boolean dark) {
+        if (dark) {
+            FlatDarkLaf.setup();
+        } else {
+            FlatLightLaf.setup();
+        }
+        // a field laptop is read at arm's length: one point larger than the platform default
+        Font f = UIManager.getFont("defaultFont");
+        if (f != null) {
+            UIManager.put("defaultFont", f.deriveFont(f.getSize2D() + 1f));
+        }
+        UIManager.put("Table.showHorizontalLines", true);
+        UIManager.put("TabbedPane.showTabSeparators", true);
+    }
+
+    /** Opens the window and waits until it is closed. */
+    public static void launchAndWait(MainWindow.Options options) throws InterruptedException {
+        java.util.concurrent.CountDownLatch closed = new java.util.concurrent.CountDownLatch(1);
+        launch(options, w -> w.addWindowListener(new java.awt.event.WindowAdapter() {
+            @Override
+            public void windowClosed(java.awt.event.WindowEvent e) {
+                closed.countDown();
+            }
+        }));
+        closed.await();
+    }
+
+    /**
+     * Opens the window; returns at once. {@code created} is called on the EDT with the new window
+     * before it starts. Fails with a one-line message when there is no display.
+     */
+    public static void launch(MainWindow.Options options, java.util.function.Consumer<MainWindow> created) {
+        if (GraphicsEnvironment.isHeadless()) {
+            throw new org.netconsole.app.Cli.UserException("no display for the GUI (DISPLAY is not set); "
+                    + "use a subcommand, e.g. 'netconsole decode', or run under xvfb-run");
+        }
+        SwingUtilities.invokeLater(() -> {
+            installLookAndFeel(options.settings().dark());
+            MainWindow w = new MainWindow(options);
+            created.accept(w);
+            w.setVisible(true);
+            w.start();
+        });
+    }
+}

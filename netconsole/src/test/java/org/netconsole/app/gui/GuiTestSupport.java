@@ -1,0 +1,89 @@
+package org.netconsole.app.gui;
+
+import static org.junit.jupiter.api.Assumptions.assumeFalse;
+
+import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.prefs.Preferences;
+import javax.imageio.ImageIO;
+import javax.swing.JComponent;
+import javax.swing.SwingUtilities;
+
+/** Opens real windows under a display (xvfb-run in CI); skips when there is none. */
+final class GuiTestSupport {
+    private GuiTestSupport() {
+    }
+
+    static void assumeDisplay() {
+        assumeFalse(GraphicsEnvironment.isHeadless(), "no display: run under xvfb-run -a");
+    }
+
+    /** Fresh preferences per test, so runs do not see each other's settings. */
+    static Settings freshSettings(String name) {
+        Preferences p = Preferences.userRoot().node("org/netconsole/test/" + name + "-" + System.nanoTime());
+        return new Settings(p);
+    }
+
+    static MainWindow open(Path recordings, String name, boolean dark) throws Exception {
+        Settings s = freshSettings(name);
+        s.setDark(dark);
+        return onEdt(() -> {
+            NetConsoleGui.installLookAndFeel(dark);
+            MainWindow w = new MainWindow(new MainWindow.Options(recordings, s, null, false));
+            w.setSize(1440, 900);
+            w.setVisible(true);
+            return w;
+        });
+    }
+
+    static <T> T onEdt(Callable<T> c) throws Exception {
+        AtomicReference<T> r = new AtomicReference<>();
+        AtomicReference<Exception> err = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            try {
+                r.set(c.call());
+            } catch (Exception e) {
+                err.set(e);
+            }
+        });
+        if (err.get() != null) {
+            throw err.get();
+        }
+        return r.get();
+    }
+
+    static void await(String what, Callable<Boolean> cond, long seconds) throws Exception {
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(seconds);
+        while (System.nanoTime() < deadline) {
+            if (onEdt(cond)) {
+                return;
+            }
+            Thread.sleep(20);
+        }
+        throw new AssertionError("timed out waiting for " + what);
+    }
+
+    /** Paints {@code c} as it is on screen into a PNG. */
+    static Path png(JComponent c, Path file) throws Exception {
+        BufferedImage img = onEdt(() -> {
+            BufferedImage b = new BufferedImage(c.getWidth(), c.getHeight(), BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = b.createGraphics();
+            c.paint(g);
+            g.dispose();
+            return b;
+        });
+        Files.createDirectories(file.getParent());
+        try {
+            ImageIO.write(img, "png", file.toFile());
+        } catch (IOException e) {
+            throw new AssertionError("cannot write " + file, e);
+        }
+        return file;
+    }
+}

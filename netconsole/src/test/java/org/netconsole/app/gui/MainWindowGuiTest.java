@@ -1,0 +1,78 @@
+package org.netconsole.app.gui;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.app.gui.GuiTestSupport.await;
+import static org.netconsole.app.gui.GuiTestSupport.onEdt;
+
+import java.nio.file.Path;
+import javax.swing.JTable;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.app.replay.CaptureTimeline;
+import org.netconsole.app.replay.ReplaySource;
+
+/** Drives the real window under a display: replay a capture and see the network and sessions appear. */
+class MainWindowGuiTest {
+    @TempDir
+    Path dir;
+    MainWindow w;
+
+    @BeforeEach
+    void display() {
+        GuiTestSupport.assumeDisplay();
+    }
+
+    @AfterEach
+    void close() throws Exception {
+        if (w != null) {
+            onEdt(() -> {
+                w.dispose();
+                return null;
+            });
+        }
+    }
+
+    @Test
+    void replayingACaptureMakesNodesAndTheSessionAppear() throws Exception {
+        w = GuiTestSupport.open(dir, "replay", false);
+        byte[] capture = FieldCapture.build(12, 40, 55);
+        onEdt(() -> {
+            w.replay(new CaptureTimeline("field.uart", capture, 57600, 1_700_000_000_000_000L), "file:field.uart");
+            return null;
+        });
+        // 1x replay at 57600 baud: nodes show up as their telemetry arrives, well before the end
+        await("first nodes", () -> w.snapshot().network().nodes().size() >= 3, 10);
+        onEdt(() -> {
+            w.controller().sourceInfo().replay().setSpeed(ReplaySource.FULL_SPEED);
+            return null;
+        });
+        await("all 13 nodes", () -> w.snapshot().network().nodes().size() == 13, 10);
+        await("the session", () -> !w.snapshot().sessions().isEmpty()
+                && w.snapshot().sessions().get(0).received() == 144 - 16, 10);
+        JTable nodeTable = onEdt(() -> (JTable) find(w, "nodeTable"));
+        assertThat(onEdt(nodeTable::getRowCount)).isEqualTo(13);
+        JTable packets = onEdt(() -> (JTable) find(w, "packetTable"));
+        await("packet rows", () -> packets.getRowCount() == w.snapshot().packets().size(), 5);
+        assertThat(onEdt(() -> w.snapshot().sessions().get(0).missing().toString())).contains("40", "55");
+    }
+
+    static java.awt.Component find(java.awt.Container c, String name) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (name.equals(k.getName())) {
+                return k;
+            }
+            if (k instanceof java.awt.Container cc) {
+                java.awt.Component f = find(cc, name);
+                if (f != null) {
+                    return f;
+                }
+            }
+        }
+        if (c instanceof javax.swing.JFrame f) {
+            return find(f.getContentPane(), name);
+        }
+        return null;
+    }
+}
