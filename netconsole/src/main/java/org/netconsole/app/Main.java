@@ -12,6 +12,7 @@ import picocli.CommandLine.Command;
         subcommands = {
                 CommandLine.HelpCommand.class,
                 org.netconsole.app.cli.DecodeCommand.class,
+                org.netconsole.app.cli.GatewayCommand.class,
         })
 public final class Main implements Runnable {
 

@@ -1,0 +1,56 @@
+package org.netconsole.app.gateway;
+
+import org.netconsole.app.sf.SfVersion;
+import org.netconsole.core.source.SourceStatus;
+import org.netconsole.core.wire.DecoderCounters;
+
+import java.util.List;
+
+/**
+ * A gateway's state at one moment, immutable, for the CLI's status line and the GUI's panel.
+ *
+ * @param serial          the serial link's last status (null before the first)
+ * @param decoder         what the frame decoder has seen on the serial stream
+ * @param forwarded       packets handed to client sockets, all clients, since start
+ * @param dropped         packets dropped because a client's queue was full, all clients, since start
+ * @param untranslatable  serial packets one dialect cannot carry (a 2.x payload over 29 bytes for 1.x)
+ * @param fromClients     packets clients sent
+ * @param writesRefused   client packets not written: read-only gateway, bad packet or write queue full
+ * @param writesAcked     client packets written to the serial port and acknowledged by the mote
+ * @param writesFailed    client packets written but never acknowledged, or not writable
+ * @param refused         connections refused: wrong version, no handshake, too many clients
+ * @param clients         clients connected now
+ */
+public record GatewayStatus(SourceStatus serial, DecoderCounters decoder, long forwarded, long dropped,
+                            long untranslatable, long fromClients, long writesRefused, long writesAcked,
+                            long writesFailed, long refused, List<Client> clients) {
+
+    /**
+     * One connected client.
+     *
+     * @param id         number in connection order, as the log names it ("client #3")
+     * @param peer       its address and port
+     * @param version    the SerialForwarder version it speaks
+     * @param sinceMicros when it connected (wall clock, microseconds since the epoch)
+     * @param sent       packets written to its socket
+     * @param dropped    packets dropped for it (queue full)
+     * @param queued     packets waiting in its queue now
+     * @param received   packets it sent
+     */
+    public record Client(long id, String peer, SfVersion version, long sinceMicros, long sent, long dropped,
+                         int queued, long received) {
+    }
+
+    public GatewayStatus {
+        clients = List.copyOf(clients);
+    }
+
+    /** One line: "serial CONNECTED | 2 clients | 1234 packets in | 2468 forwarded | 0 dropped | ...". */
+    public String line() {
+        return "serial " + (serial == null ? "?" : serial.state()) + " | " + clients.size() + " client"
+                + (clients.size() == 1 ? "" : "s") + " | " + decoder.packets() + " packets in | "
+                + forwarded + " forwarded | " + dropped + " dropped | " + decoder.crcErrors() + " CRC errors"
+                + (fromClients > 0 ? " | client writes: " + writesAcked + " acked, " + writesFailed + " failed, "
+                + writesRefused + " refused" : "");
+    }
+}
