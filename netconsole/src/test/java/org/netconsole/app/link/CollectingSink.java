@@ -7,14 +7,13 @@ import org.netconsole.core.wire.FrameDecoder;
 
 import java.io.ByteArrayOutputStream;
 import java.util.List;
-import java.util.concurrent.CopyOnWriteArrayList;
 
 /** Keeps what a source delivers: bytes, decoded frames, statuses, the threads and times seen. */
 public final class CollectingSink implements ByteSink {
-    public final List<Frame> frames = new CopyOnWriteArrayList<>();
-    public final List<SourceStatus> statuses = new CopyOnWriteArrayList<>();
-    public final List<Long> times = new CopyOnWriteArrayList<>();
-    public final List<String> threads = new CopyOnWriteArrayList<>();
+    public final List<Frame> frames = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
+    public final List<SourceStatus> statuses = new java.util.concurrent.CopyOnWriteArrayList<>();
+    public final List<Long> times = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
+    public final List<String> threads = java.util.Collections.synchronizedList(new java.util.ArrayList<>());
     private final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
     private final FrameDecoder decoder = new FrameDecoder(frames::add);
 

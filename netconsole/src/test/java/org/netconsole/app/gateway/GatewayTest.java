@@ -1,0 +1,217 @@
+package org.netconsole.app.gateway;
+
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.netconsole.app.link.Await;
+import org.netconsole.app.sf.SfConnection;
+import org.netconsole.app.sf.SfPackets;
+import org.netconsole.app.sf.SfVersion;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.Packet;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.net.InetAddress;
+import java.net.ServerSocket;
+import java.net.Socket;
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.TimeUnit;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+/** The gateway fed directly with serial bytes (no pty): fan-out, translation, refusals, slow clients. */
+@Timeout(value = 60, unit = TimeUnit.SECONDS)
+class GatewayTest {
+    static final Duration WAIT = Duration.ofSeconds(10);
+
+    final List<String> log = new CopyOnWriteArrayList<>();
+    final List<AutoCloseable> open = new ArrayList<>();
+
+    @AfterEach
+    void closeAll() throws Exception {
+        for (int i = open.size() - 1; i >= 0; i--) {
+            open.get(i).close();
+        }
+    }
+
+    Gateway gateway(GatewayConfig cfg) throws IOException {
+        Gateway g = new Gateway(cfg, null, log::add);
+        g.start();
+        open.add(g);
+        return g;
+    }
+
+    static GatewayConfig ephemeral() {
+        return GatewayConfig.defaults().withPorts(0, 0);
+    }
+
+    RawSfClient client(Gateway g, SfVersion v) throws IOException {
+        int before = g.status().clients().size();
+        RawSfClient c = new RawSfClient(g.port(v));
+        open.add(c);
+        Await.until("client registered", WAIT, () -> g.status().clients().size() > before);
+        return c;
+    }
+
+    static Packet v1(int i) {
+        return Packet.tinyos1(0x34, 0x007E, 0x7D, new byte[] {(byte) i, (byte) (i >> 8), 0x7E, 0x7D});
+    }
+
+    static Packet v2(int i) {
+        return Packet.tinyos2(0x35, 0x007E, 0x0102 + i % 50, 0x7D, new byte[] {(byte) i, (byte) (i >> 8), 3});
+    }
+
+    static void feed(Gateway g, byte[] bytes) {
+        g.onBytes(bytes, 0, bytes.length, 1_000_000L);
+    }
+
+    @Test
+    void everyClientGetsEveryPacketInItsOwnVersion() throws Exception {
+        Gateway g = gateway(ephemeral());
+        RawSfClient a1 = client(g, SfVersion.V1);
+        RawSfClient b1 = client(g, SfVersion.V1);
+        RawSfClient a2 = client(g, SfVersion.V2);
+        RawSfClient b2 = client(g, SfVersion.V2);
+        List<Packet> sent = new ArrayList<>();
+        ByteArrayOutputStream serial = new ByteArrayOutputStream();
+        for (int i = 0; i < 300; i++) {
+            Packet p = i % 2 == 0 ? v1(i) : v2(i);
+            sent.add(p);
+            serial.writeBytes(FrameEncoder.encode(p));
+            serial.write(0x55); // line noise between frames
+        }
+        byte[] bytes = serial.toByteArray();
+        for (int off = 0; off < bytes.length; off += 7) { // odd chunks: frames span reads
+            g.onBytes(bytes, off, Math.min(7, bytes.length - off), 1_000_000L);
+        }
+        for (RawSfClient c : List.of(a1, b1, a2, b2)) {
+            Await.until("300 packets", WAIT, () -> c.packets.size() == 300, () -> "got " + c.packets.size());
+        }
+        for (int i = 0; i < 300; i++) {
+            Packet p = sent.get(i);
+            byte[] as1 = SfPackets.toSf(p.inDialect(Dialect.TINYOS1, 0));
+            byte[] as2 = SfPackets.toSf(p.inDialect(Dialect.TINYOS2, 0));
+            assertThat(a1.packets.get(i)).isEqualTo(as1);
+            assertThat(b1.packets.get(i)).isEqualTo(as1);
+            assertThat(a2.packets.get(i)).isEqualTo(as2);
+            assertThat(b2.packets.get(i)).isEqualTo(as2);
+        }
+        // A 1.x packet seen by a 2.x client comes from the RelayMote (src 0x0000).
+        assertThat(SfPackets.parse(SfVersion.V2, a2.packets.get(0)).src()).isZero();
+        GatewayStatus st = g.status();
+        assertThat(st.decoder().packets()).isEqualTo(300);
+        assertThat(st.forwarded()).isEqualTo(1200);
+        assertThat(st.dropped()).isZero();
+        assertThat(st.clients()).extracting(GatewayStatus.Client::version)
+                .containsExactlyInAnyOrder(SfVersion.V1, SfVersion.V1, SfVersion.V2, SfVersion.V2);
+        assertThat(st.line()).contains("4 clients", "300 packets in", "1200 forwarded", "0 dropped");
+    }
+
+    @Test
+    void a2xPacketTooBigFor1xIsCountedNotSent() throws Exception {
+        Gateway g = gateway(ephemeral());
+        RawSfClient c1 = client(g, SfVersion.V1);
+        RawSfClient c2 = client(g, SfVersion.V2);
+        feed(g, FrameEncoder.encode(Packet.tinyos2(0x35, 0, 1, 0x7D, new byte[40])));
+        feed(g, FrameEncoder.encode(v1(1)));
+        Await.until("both packets at the 2.x client", WAIT, () -> c2.packets.size() == 2);
+        Await.until("the small one at the 1.x client", WAIT, () -> c1.packets.size() == 1);
+        assertThat(g.status().untranslatable()).isEqualTo(1);
+    }
+
+    @Test
+    void wrongVersionClientIsRefusedWithAHint() throws Exception {
+        Gateway g = gateway(ephemeral());
+        try (Socket s = new Socket(InetAddress.getLoopbackAddress(), g.port(SfVersion.V1))) {
+            s.getOutputStream().write(new byte[] {'U', ' '});
+            InputStream in = s.getInputStream();
+            assertThat(in.readNBytes(2)).containsExactly('T', '!');
+            assertThat(in.read()).as("gateway hangs up").isEqualTo(-1);
+        }
+        Await.until("refusal logged", WAIT, () -> g.status().refused() == 1);
+        assertThat(log).anySatisfy(l -> assertThat(l).contains(
+                "refused: client speaks the TinyOS 2.x SerialForwarder protocol on a TinyOS 1.x port; connect it to port "
+                        + g.port(SfVersion.V2)));
+        assertThat(g.status().clients()).isEmpty();
+    }
+
+    @Test
+    void silentClientTimesOutInTheHandshake() throws Exception {
+        Gateway g = gateway(ephemeral().withTimeouts(Duration.ofMillis(200), Duration.ofSeconds(30)));
+        try (Socket s = new Socket(InetAddress.getLoopbackAddress(), g.port(SfVersion.V2))) {
+            Await.until("refusal", WAIT, () -> g.status().refused() == 1);
+        }
+        assertThat(log).anySatisfy(l -> assertThat(l).contains("sent no SerialForwarder handshake in time"));
+    }
+
+    @Test
+    void readOnlyGatewayDropsClientPackets() throws Exception {
+        Gateway g = gateway(ephemeral());
+        RawSfClient c = client(g, SfVersion.V2);
+        c.conn.writePacket(SfPackets.toSf(v2(7)), true);
+        Await.until("refused write", WAIT, () -> g.status().writesRefused() == 1);
+        assertThat(g.status().fromClients()).isEqualTo(1);
+        assertThat(log).anySatisfy(l -> assertThat(l).contains("read-only", "--allow-write"));
+    }
+
+    @Test
+    void portTakenIsAClearError() throws Exception {
+        try (ServerSocket taken = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+            Gateway g = new Gateway(GatewayConfig.defaults().withPorts(0, taken.getLocalPort()), null, log::add);
+            assertThatThrownBy(g::start).isInstanceOfSatisfying(Gateway.BindFailure.class, e -> {
+                assertThat(e.version()).isEqualTo(SfVersion.V2);
+                assertThat(e.getMessage()).isEqualTo("TinyOS 2.x SerialForwarder port 127.0.0.1:" + taken.getLocalPort()
+                        + " is taken (another SerialForwarder or gateway running?)");
+            });
+            g.close();
+        }
+    }
+
+    @Test
+    void deadClientNeverStallsTheReaderNorTheOthers() throws Exception {
+        // A client that never reads: once its socket buffers are full its packets
+        // are dropped, and after the stall timeout it is disconnected. The live client gets all.
+        Gateway g = gateway(ephemeral().withTimeouts(Duration.ofSeconds(5), Duration.ofMillis(500)));
+        RawSfClient live = client(g, SfVersion.V1);
+        SfConnection dead = RawSfClient.silent(g.port(SfVersion.V2), 4096);
+        open.add(dead);
+        Await.until("both clients", WAIT, () -> g.status().clients().size() == 2);
+        int total = 0;
+        byte[] chunk;
+        {
+            ByteArrayOutputStream b = new ByteArrayOutputStream();
+            for (int i = 0; i < 2000; i++) {
+                b.writeBytes(FrameEncoder.encode(Packet.tinyos1(0x34, 0x7E, 0x7D, new byte[29])));
+            }
+            chunk = b.toByteArray();
+        }
+        // Feed until the dead client has lost packets and, with traffic going on, has been
+        // disconnected for not reading; each chunk waits for the live client only.
+        long droppedDead = 0;
+        while (g.status().clients().size() == 2) {
+            feed(g, chunk);
+            total += 2000;
+            int expect = total;
+            Await.until("live client keeps up", WAIT, () -> live.packets.size() == expect);
+            droppedDead = Math.max(droppedDead, droppedFor(g, SfVersion.V2));
+            assertThat(total).as("dead client should be dropped").isLessThan(2_000_000);
+        }
+        assertThat(droppedDead).isPositive();
+        assertThat(droppedFor(g, SfVersion.V1)).isZero();
+        assertThat(log).anySatisfy(l -> assertThat(l).contains("left (not reading for"));
+        GatewayStatus st = g.status();
+        assertThat(st.dropped()).isPositive();
+        assertThat(st.clients().get(0).sent()).isEqualTo(total);
+    }
+
+    private static long droppedFor(Gateway g, SfVersion v) {
+        return g.status().clients().stream().filter(c -> c.version() == v).mapToLong(GatewayStatus.Client::dropped).sum();
+    }
+}
