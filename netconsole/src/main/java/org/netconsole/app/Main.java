@@ -16,6 +16,7 @@ import picocli.CommandLine.Command;
                 org.netconsole.app.cli.CalibrateKCommand.class,
                 org.netconsole.app.cli.CalibrateCompassCommand.class,
                 org.netconsole.app.gui.GuiCommand.class,
+                org.netconsole.app.cli.GatewayCommand.class,
         })
 public final class Main implements Runnable {
 
