@@ -26,6 +26,14 @@ public record Similarity2D(double scale, double angleRad, double tx, double ty) 
      * @throws IllegalArgumentException with fewer than 2 pairs or when all {@code from} points coincide
      */
     public static Similarity2D fit(List<LocalPoint> from, List<LocalPoint> to) {
+        return fit(from, to, true);
+    }
+
+    /**
+     * @param withScale false for a rigid fit (rotation and translation only, scale fixed at 1), the
+     *        Umeyama solution with the scale constrained
+     */
+    public static Similarity2D fit(List<LocalPoint> from, List<LocalPoint> to, boolean withScale) {
         int n = from.size();
         if (n != to.size()) {
             throw new IllegalArgumentException("point lists differ in length: " + n + " vs " + to.size());
@@ -57,7 +65,7 @@ public record Similarity2D(double scale, double angleRad, double tx, double ty) 
             throw new IllegalArgumentException("the points to fit coincide: scale and rotation are undetermined");
         }
         double angle = Math.atan2(b, a);
-        double scale = Math.hypot(a, b) / pp;
+        double scale = withScale ? Math.hypot(a, b) / pp : 1.0;
         double c = Math.cos(angle) * scale, s = Math.sin(angle) * scale;
         double tx = mqx - (c * mpx - s * mpy);
         double ty = mqy - (s * mpx + c * mpy);
