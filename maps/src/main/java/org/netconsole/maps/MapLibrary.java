@@ -58,6 +58,8 @@ public final class MapLibrary {
                 }
             }
             return ids;
+        } catch (MapException e) {
+            throw e;
         } catch (IOException e) {
             throw new MapException("cannot read the bundled map index: " + e.getMessage(), e);
         }
@@ -232,6 +234,8 @@ public final class MapLibrary {
                 throw new MapException(what + " (" + name + ") is missing from the classpath");
             }
             return in.readAllBytes();
+        } catch (MapException e) {
+            throw e;
         } catch (IOException e) {
             throw new MapException("cannot read " + what + ": " + e.getMessage(), e);
         }

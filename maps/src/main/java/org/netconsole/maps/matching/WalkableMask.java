@@ -1,0 +1,89 @@
+package org.netconsole.maps.matching;
+
+import java.awt.image.BufferedImage;
+import java.util.BitSet;
+import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.PixelPoint;
+import org.netconsole.maps.PixelTransform;
+
+/**
+ * Which places of a map a person can walk: every image pixel classed walkable or wall, queried in
+ * local metres. Walls are the dark pixels (luminance below a threshold), which fits both the bundled
+ * plans (walls drawn near-black) and scanned floor plans (black lines on white paper); door gaps are
+ * then walkable by construction. Outside the image counts as walkable (nothing known there).
+ * Immutable after construction; safe to share between threads.
+ */
+public final class WalkableMask {
+
+    /** Default wall threshold: below 35% luminance. Bundled plans draw walls at about 15%. */
+    public static final double DEFAULT_WALL_LUMINANCE = 0.35;
+
+    private final int width;
+    private final int height;
+    private final BitSet wall;
+    private final PixelTransform transform;
+    private final double sampleM;
+
+    private WalkableMask(int width, int height, BitSet wall, PixelTransform transform) {
+        this.width = width;
+        this.height = height;
+        this.wall = wall;
+        this.transform = transform;
+        // sample segments every half pixel so a wall one pixel thick is never stepped over
+        this.sampleM = 0.5 * Math.min(transform.metresPerPixelX(), transform.metresPerPixelY());
+    }
+
+    /** Classes every pixel of {@code image}: luminance (Rec. 709) below {@code wallLuminance} is wall. */
+    public static WalkableMask fromImage(BufferedImage image, PixelTransform transform, double wallLuminance) {
+        int w = image.getWidth(), h = image.getHeight();
+        BitSet wall = new BitSet(w * h);
+        int[] row = new int[w];
+        for (int y = 0; y < h; y++) {
+            image.getRGB(0, y, w, 1, row, 0, w);
+            for (int x = 0; x < w; x++) {
+                int rgb = row[x];
+                double alpha = ((rgb >>> 24) & 0xff) / 255.0;
+                double lum = (0.2126 * ((rgb >> 16) & 0xff) + 0.7152 * ((rgb >> 8) & 0xff) + 0.0722 * (rgb & 0xff)) / 255.0;
+                if (alpha > 0.5 && lum < wallLuminance) {
+                    wall.set(y * w + x);
+                }
+            }
+        }
+        return new WalkableMask(w, h, wall, transform);
+    }
+
+    public static WalkableMask fromImage(BufferedImage image, PixelTransform transform) {
+        return fromImage(image, transform, DEFAULT_WALL_LUMINANCE);
+    }
+
+    public boolean walkable(LocalPoint p) {
+        return walkable(p.east(), p.north());
+    }
+
+    public boolean walkable(double east, double north) {
+        PixelPoint px = transform.toPixel(east, north);
+        int x = (int) Math.floor(px.x()), y = (int) Math.floor(px.y());
+        if (x < 0 || y < 0 || x >= width || y >= height) {
+            return true;
+        }
+        return !wall.get(y * width + x);
+    }
+
+    /** True when the straight walk from a to b touches no wall pixel. */
+    public boolean clear(double e0, double n0, double e1, double n1) {
+        double d = Math.hypot(e1 - e0, n1 - n0);
+        int samples = Math.max(1, (int) Math.ceil(d / sampleM));
+        for (int i = 0; i <= samples; i++) {
+            double f = (double) i / samples;
+            if (!walkable(e0 + f * (e1 - e0), n0 + f * (n1 - n0))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Share of the image classed wall, a sanity check for the threshold (a plan is mostly walkable). */
+    public double wallShare() {
+        return (double) wall.cardinality() / ((long) width * height);
+    }
+}
