@@ -1,0 +1,150 @@
+package org.netconsole.maps.draw;
+
+import java.awt.Color;
+import java.awt.Shape;
+import java.awt.geom.Area;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Rectangle2D;
+import java.util.Locale;
+import org.netconsole.maps.LocalPoint;
+
+/**
+ * Draws a standard athletics track as a surveyed plan: apron, polyurethane lanes with white lane
+ * lines, kerb, infield grass with mowing stripes and a football pitch, finish line and lane numbers,
+ * the lane-1 measuring line with 50 m marks (good control points), a coordinate grid and a title
+ * block. North arrow and scale bar are the GUI's.
+ */
+public final class TrackRenderer {
+
+    private TrackRenderer() {
+    }
+
+    public static PlanCanvas render(TrackLayout t, double metresPerPixel, double marginM, String title) {
+        // bounding box of the rotated stadium: enough for any axis bearing
+        double b = Math.toRadians(t.axisBearingDeg());
+        double halfU = t.straightM() / 2 + t.outerRadiusM() + marginM, halfV = t.outerRadiusM() + marginM;
+        double hx = Math.abs(Math.sin(b)) * halfU + Math.abs(Math.cos(b)) * halfV;
+        double hy = Math.abs(Math.cos(b)) * halfU + Math.abs(Math.sin(b)) * halfV;
+        double titleM = 14; // room for the title block under the track
+        PlanCanvas c = new PlanCanvas(round(t.centre().east() - hx), round(t.centre().north() - hy - titleM),
+                round(t.centre().east() + hx), round(t.centre().north() + hy), metresPerPixel);
+        c.background(Palette.PAPER);
+        c.grid(10, Palette.GRID, 1.6);
+
+        // apron and track surface
+        c.fill(t.outline(t.outerRadiusM() + 2.0), Palette.PAVING);
+        c.stroke(t.outline(t.outerRadiusM() + 2.0), Palette.PAVING_EDGE, 0.15);
+        c.fill(t.outline(t.outerRadiusM()), Palette.TRACK);
+
+        // infield grass, mown in 6 m stripes across the axis
+        Shape infield = t.outline(t.kerbRadiusM());
+        c.fill(infield, Palette.GRASS);
+        Area inner = new Area(infield);
+        for (double u = -t.straightM() / 2 - t.kerbRadiusM(); u < t.straightM() / 2 + t.kerbRadiusM(); u += 12) {
+            Area stripe = new Area(t.toLocal().createTransformedShape(
+                    new Rectangle2D.Double(u, -t.kerbRadiusM(), 6, 2 * t.kerbRadiusM())));
+            stripe.intersect(inner);
+            c.fill(stripe, Palette.GRASS_STRIPE);
+        }
+        pitch(c, t);
+
+        // lane lines (outer edge of every lane) and the kerb
+        for (int i = 1; i <= t.lanes(); i++) {
+            c.stroke(t.outline(t.kerbRadiusM() + i * t.laneWidthM()), Palette.TRACK_LINE, 0.05);
+        }
+        c.stroke(infield, Palette.KERB, 0.12);
+
+        // finish line across all lanes, lane numbers just after it
+        double[] f = t.alongLane1(0);
+        c.line(t.at(f[0], -t.kerbRadiusM()), t.at(f[0], -t.outerRadiusM()), Palette.TRACK_LINE, 0.05);
+        for (int i = 1; i <= t.lanes(); i++) {
+            double v = -(t.kerbRadiusM() + (i - 0.5) * t.laneWidthM());
+            c.labelRotated(Integer.toString(i), t.at(f[0] + 2.2, v), 0.9, Palette.TRACK_LINE, true,
+                    -t.axisBearingDeg()); // upright for a runner arriving: text up = running direction
+        }
+
+        // lane-1 measuring line and its 50 m marks
+        Path2D ml = new Path2D.Double();
+        int n = 800;
+        for (int i = 0; i <= n; i++) {
+            double[] p = t.alongLane1(t.lane1LengthM() * i / n);
+            LocalPoint q = t.at(p[0], p[1]);
+            if (i == 0) {
+                ml.moveTo(q.east(), q.north());
+            } else {
+                ml.lineTo(q.east(), q.north());
+            }
+        }
+        c.stroke(ml, Palette.MEASURING_LINE, 0.06, new float[] {1.0f, 0.6f});
+        for (int d = 50; d < t.lane1LengthM() - 1; d += 50) {
+            double[] p = t.alongLane1(d), p2 = t.alongLane1(d + 0.5);
+            double du = p2[0] - p[0], dv = p2[1] - p[1], len = Math.hypot(du, dv);
+            // tick across the lane (normal to the running direction), label on the infield side
+            double nu = -dv / len, nv = du / len;
+            c.line(t.at(p[0] - 0.5 * nu, p[1] - 0.5 * nv), t.at(p[0] + 0.5 * nu, p[1] + 0.5 * nv), Palette.MEASURING_LINE, 0.12);
+            c.label(d + " m", t.at(p[0] + 2.6 * nu, p[1] + 2.6 * nv), 1.3, Palette.MEASURING_LINE, true,
+                    PlanCanvas.Anchor.CENTER, Palette.GRASS);
+        }
+        c.label("FINISH", t.at(f[0] - 4, -t.outerRadiusM() - 1.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER, null);
+
+        origin(c);
+        titleBlock(c, title, new String[] {
+            String.format(Locale.ROOT, "Lane 1 measuring line: straights %.2f m, radius %.2f m, lap %.2f m",
+                    t.straightM(), t.lane1RadiusM(), t.lane1LengthM()),
+            String.format(Locale.ROOT, "%d lanes of %.2f m; kerb radius %.2f m; running anticlockwise",
+                    t.lanes(), t.laneWidthM(), t.kerbRadiusM()),
+            String.format(Locale.ROOT, "Local frame: metres east/north of the deployment origin; %.2f m per pixel",
+                    c.metresPerPixel())
+        });
+        return c;
+    }
+
+    private static void pitch(PlanCanvas c, TrackLayout t) {
+        // a 100 m x 64 m pitch fits inside the kerb of a standard track
+        double l = 100, w = 64;
+        Color line = new Color(255, 255, 255, 200);
+        Shape outline = t.toLocal().createTransformedShape(new Rectangle2D.Double(-l / 2, -w / 2, l, w));
+        c.stroke(outline, line, 0.12);
+        c.line(t.at(0, -w / 2), t.at(0, w / 2), line, 0.12);
+        c.stroke(t.toLocal().createTransformedShape(new Ellipse2D.Double(-9.15, -9.15, 18.3, 18.3)), line, 0.12);
+        for (int s = -1; s <= 1; s += 2) {
+            double x0 = s * l / 2, x1 = s * (l / 2 - 16.5);
+            Path2D box = new Path2D.Double();
+            box.moveTo(x0, -20.16);
+            box.lineTo(x1, -20.16);
+            box.lineTo(x1, 20.16);
+            box.lineTo(x0, 20.16);
+            c.stroke(t.toLocal().createTransformedShape(box), line, 0.12);
+        }
+    }
+
+    static void origin(PlanCanvas c) {
+        c.stroke(new Ellipse2D.Double(-0.8, -0.8, 1.6, 1.6), Palette.INK, 0.1);
+        c.line(new LocalPoint(-1.6, 0), new LocalPoint(1.6, 0), Palette.INK, 0.1);
+        c.line(new LocalPoint(0, -1.6), new LocalPoint(0, 1.6), Palette.INK, 0.1);
+        c.label("origin (0, 0)", new LocalPoint(2.0, 1.2), 1.2, Palette.INK, false, PlanCanvas.Anchor.LEFT, Palette.PAPER);
+    }
+
+    static void titleBlock(PlanCanvas c, String title, String[] lines) {
+        int w = c.image().getWidth(), h = c.image().getHeight();
+        int lineH = Math.max(14, (int) Math.round(1.5 / c.metresPerPixel()));
+        int bw = Math.min(w - 20, (int) Math.round(lineH * 34.0));
+        int bh = lineH * (lines.length + 2) + lineH / 2;
+        int x = w - bw - 10, y = h - bh - 10;
+        c.fillPx(x, y, bw, bh, Palette.TITLE_FILL, Palette.INK);
+        c.labelPx(title, new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + lineH * 1.0), lineH * 1.1f,
+                Palette.INK, true, PlanCanvas.Anchor.LEFT, null, 0);
+        for (int i = 0; i < lines.length; i++) {
+            c.labelPx(lines[i], new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + lineH * (2.2 + i)), lineH * 0.75f,
+                    Palette.INK_SOFT, false, PlanCanvas.Anchor.LEFT, null, 0);
+        }
+        c.labelPx("NetConsole bundled map, drawn from the simulator's site geometry",
+                new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + bh - lineH * 0.6), lineH * 0.6f,
+                Palette.INK_SOFT, false, PlanCanvas.Anchor.LEFT, null, 0);
+    }
+
+    private static double round(double v) {
+        return Math.round(v);
+    }
+}
