@@ -6,12 +6,13 @@ import org.netconsole.maps.geo.LocalTangentPlane;
 /**
  * Everything a sidecar says about a map image: its name, the image file (relative to the sidecar),
  * the image size the transform was made for, the pixel/metre transform, the optional geodetic anchor
- * (lat/lon of the local origin, needed for GPX/KML and lat/lon GeoJSON) and the control points the
- * transform was fitted from (kept so the fit can be reviewed and redone).
+ * (lat/lon of the local origin, needed for GPX/KML and lat/lon GeoJSON), the control points the
+ * transform was fitted from (kept so the fit can be reviewed and redone) and named landmarks.
  */
 public record MapDefinition(String id, String name, String description, String imageFile,
                             int imageWidth, int imageHeight, PixelTransform transform,
-                            LocalTangentPlane anchor, List<PixelControlPoint> controlPoints) {
+                            LocalTangentPlane anchor, List<PixelControlPoint> controlPoints,
+                            List<Landmark> landmarks) {
 
     public MapDefinition {
         if (id == null || !id.matches("[A-Za-z0-9][A-Za-z0-9._-]*")) {
@@ -29,6 +30,7 @@ public record MapDefinition(String id, String name, String description, String i
         name = name == null || name.isBlank() ? id : name;
         description = description == null ? "" : description;
         controlPoints = controlPoints == null ? List.of() : List.copyOf(controlPoints);
+        landmarks = landmarks == null ? List.of() : List.copyOf(landmarks);
     }
 
     public boolean hasAnchor() {
@@ -44,10 +46,11 @@ public record MapDefinition(String id, String name, String description, String i
     }
 
     public MapDefinition withTransform(PixelTransform t, List<PixelControlPoint> points) {
-        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, t, anchor, points);
+        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, t, anchor, points, landmarks);
     }
 
     public MapDefinition withAnchor(LocalTangentPlane a) {
-        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, transform, a, controlPoints);
+        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, transform, a, controlPoints,
+                landmarks);
     }
 }

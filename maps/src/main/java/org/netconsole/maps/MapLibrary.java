@@ -162,7 +162,7 @@ public final class MapLibrary {
         MapDefinition d;
         try {
             d = new MapDefinition(id, name, "imported from " + image.getFileName(), id + ext,
-                    img.getWidth(), img.getHeight(), transform, anchor, controlPoints);
+                    img.getWidth(), img.getHeight(), transform, anchor, controlPoints, List.of());
         } catch (IllegalArgumentException e) {
             throw new MapException(e.getMessage(), e);
         }

@@ -41,8 +41,11 @@ public final class MapSidecar {
 
     record Cp(String label, Xy pixel, En local, Geo geodetic) { }
 
+    record Lm(String label, Double east, Double north) { }
+
     record Json(String format, Integer version, String id, String name, String description, String image,
-                Integer imageWidth, Integer imageHeight, Transform transform, Geo anchor, List<Cp> controlPoints) { }
+                Integer imageWidth, Integer imageHeight, Transform transform, Geo anchor, List<Cp> controlPoints,
+                List<Lm> landmarks) { }
 
     private MapSidecar() {
     }
@@ -64,7 +67,9 @@ public final class MapSidecar {
         }
         Json j = new Json(FORMAT, VERSION, d.id(), d.name(), d.description(), d.imageFile(),
                 d.imageWidth(), d.imageHeight(), tj, d.anchor() == null ? null : geo(d.anchor().anchor()),
-                cps.isEmpty() ? null : cps);
+                cps.isEmpty() ? null : cps,
+                d.landmarks().isEmpty() ? null : d.landmarks().stream()
+                        .map(l -> new Lm(l.label(), l.position().east(), l.position().north())).toList());
         JSON.writeValue(out, j);
     }
 
@@ -114,9 +119,16 @@ public final class MapSidecar {
                     cps.add(new PixelControlPoint(c.label(), px, local, g));
                 }
             }
+            List<Landmark> lms = new ArrayList<>();
+            if (j.landmarks() != null) {
+                for (Lm l : j.landmarks()) {
+                    lms.add(new Landmark(l.label(), new LocalPoint(need(l.east(), "landmarks.east"),
+                            need(l.north(), "landmarks.north"))));
+                }
+            }
             return new MapDefinition(j.id(), j.name(), j.description(), j.image(),
                     j.imageWidth() == null ? 0 : j.imageWidth(), j.imageHeight() == null ? 0 : j.imageHeight(),
-                    t, anchor, cps);
+                    t, anchor, cps, lms);
         } catch (IllegalArgumentException e) {
             throw new MapException("map sidecar " + where + ": " + e.getMessage(), e);
         }

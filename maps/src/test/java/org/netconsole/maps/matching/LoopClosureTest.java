@@ -97,6 +97,16 @@ class LoopClosureTest {
     }
 
     @Test
+    void closureAloneLeavesTheKnobsAndReportsTheGap() {
+        List<TrackPoint> rec = LAPS.reconstruct(LAPS.start, 1.0, 0, 0.03, 1, 2, 30, new Random(8));
+        LoopClosure lc = LoopClosure.wholeWalk(rec);
+        MapMatcher.Result r = MapMatcher.fit(rec, LAPS.start, List.of(), lc);
+        assertThat(r.correction()).isEqualTo(KnobCorrection.none(LAPS.start));
+        assertThat(r.misclosure()).isEqualTo(lc.misclosure(rec, LAPS.start));
+        assertThat(r.apply(rec, LAPS.start)).isEqualTo(lc.apply(rec, LAPS.start));
+    }
+
+    @Test
     void spanClosureLeavesPointsBeforeItAndShiftsPointsAfterIt() {
         List<TrackPoint> rec = LAPS.reconstruct(LAPS.start, 1.0, 0, 0.03, 1, 2, 30, new Random(7));
         double t = LAPS.durationS();
