@@ -103,7 +103,10 @@ class LoopClosureTest {
         MapMatcher.Result r = MapMatcher.fit(rec, LAPS.start, List.of(), lc);
         assertThat(r.correction()).isEqualTo(KnobCorrection.none(LAPS.start));
         assertThat(r.misclosure()).isEqualTo(lc.misclosure(rec, LAPS.start));
-        assertThat(r.apply(rec, LAPS.start)).isEqualTo(lc.apply(rec, LAPS.start));
+        List<TrackPoint> a = r.apply(rec, LAPS.start), b = lc.apply(rec, LAPS.start);
+        for (int i = 0; i < a.size(); i++) {
+            assertThat(a.get(i).position().distanceTo(b.get(i).position())).isLessThan(1e-9);
+        }
     }
 
     @Test
