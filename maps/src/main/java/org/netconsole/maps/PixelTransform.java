@@ -59,6 +59,14 @@ public record PixelTransform(double ex, double ey, double e0, double nx, double 
         return new PixelPoint((ny * de - ey * dn) / det, (-nx * de + ex * dn) / det);
     }
 
+    /**
+     * The same map as a Java2D transform from pixels to local metres, for drawing the image under a
+     * trajectory: concatenate the view's metres-to-screen transform with this one.
+     */
+    public java.awt.geom.AffineTransform toAffineTransform() {
+        return new java.awt.geom.AffineTransform(ex, nx, ey, ny, e0, n0);
+    }
+
     /** The pixel where the local origin lies. */
     public PixelPoint originPixel() {
         return toPixel(0, 0);

@@ -48,6 +48,15 @@ class PixelTransformTest {
     }
 
     @Test
+    void java2dTransformAgreesWithToLocal() {
+        PixelTransform t = new PixelTransform(0.1, 0.02, -3, -0.01, -0.09, 7);
+        java.awt.geom.Point2D p = t.toAffineTransform().transform(new java.awt.geom.Point2D.Double(40, 25), null);
+        LocalPoint q = t.toLocal(40, 25);
+        assertThat(p.getX()).isCloseTo(q.east(), within(1e-12));
+        assertThat(p.getY()).isCloseTo(q.north(), within(1e-12));
+    }
+
+    @Test
     void rejectsDegenerateTransforms() {
         assertThatThrownBy(() -> new PixelTransform(1, 2, 0, 2, 4, 0)).hasMessageContaining("degenerate");
         assertThatThrownBy(() -> PixelTransform.similarity(new PixelPoint(0, 0), 0, 0))
