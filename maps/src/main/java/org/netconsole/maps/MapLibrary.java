@@ -58,6 +58,8 @@ public final class MapLibrary {
                 }
             }
             return ids;
+        } catch (MapException e) {
+            throw e;
         } catch (IOException e) {
             throw new MapException("cannot read the bundled map index: " + e.getMessage(), e);
         }
@@ -160,7 +162,7 @@ public final class MapLibrary {
         MapDefinition d;
         try {
             d = new MapDefinition(id, name, "imported from " + image.getFileName(), id + ext,
-                    img.getWidth(), img.getHeight(), transform, anchor, controlPoints);
+                    img.getWidth(), img.getHeight(), transform, anchor, controlPoints, List.of());
         } catch (IllegalArgumentException e) {
             throw new MapException(e.getMessage(), e);
         }
@@ -232,6 +234,8 @@ public final class MapLibrary {
                 throw new MapException(what + " (" + name + ") is missing from the classpath");
             }
             return in.readAllBytes();
+        } catch (MapException e) {
+            throw e;
         } catch (IOException e) {
             throw new MapException("cannot read " + what + ": " + e.getMessage(), e);
         }
