@@ -9,6 +9,9 @@ import picocli.CommandLine.Command;
         description = "Sniffs the NavMote dump, compares it with what reached the RelayMote, controls NetMotes.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                org.netconsole.listener.cli.CaptureCommand.class,
+                org.netconsole.listener.cli.StatsCommand.class,
+                org.netconsole.listener.cli.ControlCommand.class,
         })
 public final class ListenerMain implements Runnable {
 

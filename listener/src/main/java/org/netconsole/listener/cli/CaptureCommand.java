@@ -1,0 +1,107 @@
+package org.netconsole.listener.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.netconsole.app.Cli;
+import org.netconsole.app.io.SessionRecorder;
+import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.source.ByteSource;
+import org.netconsole.core.source.SourceStatus;
+import org.netconsole.listener.ListenerLink;
+import org.netconsole.listener.dump.DumpTracker;
+import org.netconsole.listener.dump.StatsFormat;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * `listener capture --source SPEC`: records what the sniffer hears (capture + JSON Lines, flushed per
+ * packet), prints each packet, and at the end the per-session dump statistics. Ends on Ctrl-C, after
+ * {@code --seconds}, or when a replayed file ends.
+ */
+@Command(name = "capture", mixinStandardHelpOptions = true,
+        description = "Records the NavMote dump traffic the sniffer hears and prints the per-session statistics.")
+public final class CaptureCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Mixin
+    SourceOptions sourceOptions;
+
+    @Option(names = "--out", defaultValue = "recordings", paramLabel = "DIR",
+            description = "recordings go to DIR/<date-time>/ (capture.uart, packets.jsonl); default ${DEFAULT-VALUE}")
+    Path out;
+
+    @Option(names = "--seconds", paramLabel = "N", description = "stop after N seconds (default: until Ctrl-C)")
+    Long seconds;
+
+    @Option(names = "--quiet", description = "do not print each packet")
+    boolean quiet;
+
+    @Override
+    public Integer call() throws Exception {
+        ByteSource source = sourceOptions.open();
+        SessionRecorder recorder;
+        try {
+            recorder = SessionRecorder.inNewFolder(out);
+        } catch (IOException e) {
+            source.close();
+            throw new Cli.UserException("cannot record to " + out + ": " + e.getMessage());
+        }
+        PrintWriter o = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        DumpTracker tracker = new DumpTracker();
+        ListenerLink link = new ListenerLink(source, recorder, tracker);
+        CountDownLatch ended = new CountDownLatch(1);
+        if (!quiet) {
+            link.addPacketListener(p -> {
+                Message m = p.message();
+                String type = m.typeName() != null ? m.typeName() : String.format("AM 0x%02X", p.packet().am());
+                o.printf("%10d %-14s to %-9s %s%n", p.offset(), type, PacketSummaries.id(p.packet().dest()),
+                        PacketSummaries.summary(m));
+                o.flush();
+            });
+        }
+        link.addStatusListener(s -> {
+            err.println(source.describe() + ": " + s.message());
+            err.flush();
+            if (s.state() == SourceStatus.State.ENDED || s.state() == SourceStatus.State.FAILED) {
+                ended.countDown();
+            }
+        });
+        Thread hook = new Thread(() -> finish(link, err, tracker), "listener-capture-exit");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try {
+            link.start();
+        } catch (IOException e) {
+            Runtime.getRuntime().removeShutdownHook(hook);
+            link.close();
+            throw new Cli.UserException(e.getMessage());
+        }
+        err.println("recording to " + recorder.folder());
+        err.flush();
+        if (seconds != null) {
+            ended.await(seconds, TimeUnit.SECONDS);
+        } else {
+            ended.await();
+        }
+        Runtime.getRuntime().removeShutdownHook(hook);
+        finish(link, err, tracker);
+        return 0;
+    }
+
+    private static void finish(ListenerLink link, PrintWriter err, DumpTracker tracker) {
+        link.close();
+        err.print(StatsFormat.text(tracker));
+        err.println("recorded " + link.recorder().bytes() + " bytes, " + link.recorder().packets() + " packets in "
+                + link.recorder().folder());
+        err.flush();
+    }
+}

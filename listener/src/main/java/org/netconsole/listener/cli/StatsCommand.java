@@ -1,0 +1,44 @@
+package org.netconsole.listener.cli;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.netconsole.app.Cli;
+import org.netconsole.app.io.PacketInput;
+import org.netconsole.listener.dump.DumpTracker;
+import org.netconsole.listener.dump.StatsFormat;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+
+/** `listener stats INPUT`: the per-session dump statistics of a listener recording. */
+@Command(name = "stats", mixinStandardHelpOptions = true,
+        description = "Per NavMote session: lines offered, acknowledged, retransmitted, and by which NetMote,"
+                + " from a listener capture or JSON Lines dump.")
+public final class StatsCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(paramLabel = "INPUT", description = "the listener's capture or dump")
+    Path input;
+
+    @Option(names = "--json", description = "print one JSON object")
+    boolean json;
+
+    @Override
+    public Integer call() throws Exception {
+        DumpTracker t = new DumpTracker();
+        try {
+            PacketInput.Summary s = PacketInput.read(input, t);
+            if (s.packets() == 0) {
+                throw new Cli.UserException(input + ": no valid packets (" + s.bytes() + " bytes read)");
+            }
+        } catch (PacketInput.InputException e) {
+            throw new Cli.UserException(e.getMessage());
+        }
+        spec.commandLine().getOut().print(json ? StatsFormat.json(t) + System.lineSeparator() : StatsFormat.text(t));
+        spec.commandLine().getOut().flush();
+        return 0;
+    }
+}

@@ -1,0 +1,81 @@
+package org.netconsole.listener.compare;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.netconsole.app.Cli;
+import org.netconsole.app.io.PacketInput;
+import org.netconsole.core.msg.Message;
+import org.netconsole.listener.dump.DumpTracker;
+
+/**
+ * Reads a listener recording and a RelayMote recording (each a raw capture or a JSON Lines dump)
+ * and compares them. Runs on the caller's thread. Bad input is a {@link Cli.UserException} with one line.
+ */
+public final class Compare {
+    private final RelayUnwrapper unwrapper;
+
+    public Compare(RelayUnwrapper unwrapper) {
+        this.unwrapper = unwrapper;
+    }
+
+    public CompareReport run(Path listenerInput, Path relayInput) throws IOException {
+        DumpTracker tracker = new DumpTracker();
+        long[] used = {0, 0};
+        long[] exfilOnListener = {0};
+        PacketInput.Summary ls = read(listenerInput, p -> {
+            if (p.message() instanceof Message.NavDump || p.message() instanceof Message.NavDumpAck) {
+                used[0]++;
+            } else if (p.message() instanceof Message.Exfil) {
+                exfilOnListener[0]++;
+            }
+            tracker.accept(p);
+        });
+        if (used[0] == 0) {
+            throw new Cli.UserException(listenerInput + ": no NAV_DUMP or NAV_DUMP_ACK packets"
+                    + (exfilOnListener[0] > 0 ? " but " + exfilOnListener[0]
+                    + " EXFIL: is this the RelayMote recording? (the listener recording comes first)"
+                    : " (" + ls.packets() + " packets): not a listener recording"));
+        }
+        List<RelayUnwrapper.Arrival> arrivals = new ArrayList<>();
+        long[] dumpOnRelay = {0};
+        PacketInput.Summary rs = read(relayInput, p -> {
+            if (p.message() instanceof Message.Exfil e) {
+                arrivals.add(new RelayUnwrapper.Arrival(e, p.offset()));
+            } else if (p.message() instanceof Message.NavDump) {
+                dumpOnRelay[0]++;
+            }
+        });
+        if (rs.packets() == 0) {
+            throw new Cli.UserException(relayInput + ": no valid packets: not a RelayMote recording");
+        }
+        if (arrivals.isEmpty() && dumpOnRelay[0] > 0) {
+            throw new Cli.UserException(relayInput + ": no EXFIL but " + dumpOnRelay[0]
+                    + " NAV_DUMP: is this the listener recording? (the RelayMote recording comes second)");
+        }
+        List<SessionComparison> sessions = DumpComparison.compare(tracker.lines(), unwrapper.unwrap(arrivals));
+        return new CompareReport(summary(listenerInput, ls, used[0]), summary(relayInput, rs, arrivals.size()), sessions);
+    }
+
+    private static PacketInput.Summary read(Path path, java.util.function.Consumer<org.netconsole.core.msg.ReceivedPacket> out)
+            throws IOException {
+        try {
+            PacketInput.Summary s = PacketInput.read(path, out);
+            if (s.packets() == 0) {
+                throw new Cli.UserException(path + ": no valid packets (" + s.bytes() + " bytes read)"
+                        + (s.format() == PacketInput.Format.JSONL ? ", " + s.badLines() + " unreadable dump lines" : ""));
+            }
+            return s;
+        } catch (PacketInput.InputException e) {
+            throw new Cli.UserException(e.getMessage());
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new Cli.UserException(path + ": permission denied");
+        }
+    }
+
+    private static CompareReport.InputSummary summary(Path p, PacketInput.Summary s, long used) {
+        return new CompareReport.InputSummary(p.toString(), s.format() == PacketInput.Format.JSONL ? "jsonl" : "capture",
+                s.packets(), used);
+    }
+}

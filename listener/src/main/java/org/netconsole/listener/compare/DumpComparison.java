@@ -1,0 +1,176 @@
+package org.netconsole.listener.compare;
+
+import java.util.ArrayList;
+import java.util.HexFormat;
+import java.util.List;
+import java.util.Map;
+import java.util.SortedMap;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import org.netconsole.app.model.SessionKey;
+import org.netconsole.listener.dump.HeardLine;
+
+/**
+ * The diagnostic of the paper: what the NavMote downloaded (as the listener heard it) against what
+ * reached the RelayMote. Pure: the same inputs give the same report. Definitions in docs/LISTENER.md;
+ * the key ones:
+ * <ul>
+ *   <li>missing = heard acknowledged by a NetMote, not received. A line whose ack the listener did not
+ *       hear is never called missing (it may still be on the NavMote); it shows as notAcknowledged.</li>
+ *   <li>duplicate = more than one copy reached the RelayMote, counted on the relay side only: a line
+ *       the NavMote sent twice because an ack was lost is not a duplicate unless two copies arrive.</li>
+ *   <li>mismatched = some copy at the RelayMote differs from the bytes the NavMote sent, per lineSeq.</li>
+ * </ul>
+ */
+public final class DumpComparison {
+    private static final HexFormat HEX = HexFormat.of();
+
+    private DumpComparison() {
+    }
+
+    public static List<SessionComparison> compare(Map<SessionKey, SortedMap<Long, HeardLine>> heard,
+                                                  Map<SessionKey, List<RelayCopy>> relay) {
+        TreeSet<SessionKey> keys = new TreeSet<>(heard.keySet());
+        keys.addAll(relay.keySet());
+        List<SessionComparison> out = new ArrayList<>();
+        for (SessionKey k : keys) {
+            out.add(compareSession(k, heard.getOrDefault(k, new TreeMap<>()), relay.getOrDefault(k, List.of())));
+        }
+        return out;
+    }
+
+    static SessionComparison compareSession(SessionKey key, SortedMap<Long, HeardLine> heard, List<RelayCopy> copies) {
+        TreeMap<Long, List<RelayCopy>> bySeq = new TreeMap<>();
+        for (RelayCopy c : copies) {
+            bySeq.computeIfAbsent(c.seq(), s -> new ArrayList<>(1)).add(c);
+        }
+        // The NavMote dumps its lines in order and sends each until a NetMote acknowledges it, so every
+        // line below the highest one heard (sent or acknowledged) was stored by some NetMote, heard or not.
+        long maxHeard = heard.isEmpty() ? -1 : heard.lastKey();
+        long maxReceived = bySeq.isEmpty() ? -1 : bySeq.lastKey();
+
+        long offered = 0;
+        long downloaded = 0;
+        List<Long> missing = new ArrayList<>();
+        List<Long> unattributed = new ArrayList<>();
+        List<Long> notAcked = new ArrayList<>();
+        List<Long> unheard = new ArrayList<>();
+        long inferred = 0;
+        Map<Integer, long[]> perNetMote = new TreeMap<>(); // {acknowledged, exfiltrated, missing}
+        Map<Integer, List<Long>> missingPerNetMote = new TreeMap<>();
+        for (HeardLine l : heard.values()) {
+            if (l.offered()) {
+                offered++;
+            }
+            for (Integer n : l.ackedBy().keySet()) {
+                perNetMote.computeIfAbsent(n, x -> new long[3])[0]++;
+            }
+        }
+        for (long seq = 0; seq <= Math.max(maxHeard, maxReceived); seq++) {
+            HeardLine l = heard.get(seq);
+            boolean received = bySeq.containsKey(seq);
+            boolean ackHeard = l != null && l.acked();
+            boolean isDownloaded = ackHeard || received || seq < maxHeard;
+            if (l == null) {
+                unheard.add(seq);
+            }
+            if (isDownloaded) {
+                downloaded++;
+            } else if (l != null && l.offered()) {
+                notAcked.add(seq);
+            }
+            if (isDownloaded && !received) {
+                missing.add(seq);
+                if (!ackHeard) {
+                    inferred++;
+                }
+                List<Integer> where = storedAt(heard, seq);
+                if (where.isEmpty()) {
+                    unattributed.add(seq);
+                }
+                for (int n : where) {
+                    perNetMote.computeIfAbsent(n, x -> new long[3])[2]++;
+                    missingPerNetMote.computeIfAbsent(n, x -> new ArrayList<>()).add(seq);
+                }
+            }
+        }
+
+        List<Long> duplicates = new ArrayList<>();
+        Map<Long, Integer> duplicateCopies = new TreeMap<>();
+        List<Long> mismatched = new ArrayList<>();
+        List<SessionComparison.Mismatch> mismatches = new ArrayList<>();
+        long unverified = 0;
+        for (Map.Entry<Long, List<RelayCopy>> e : bySeq.entrySet()) {
+            long seq = e.getKey();
+            List<RelayCopy> cs = e.getValue();
+            if (cs.size() > 1) {
+                duplicates.add(seq);
+                duplicateCopies.put(seq, cs.size());
+            }
+            for (Integer origin : new TreeSet<>(cs.stream().map(RelayCopy::origin).toList())) {
+                perNetMote.computeIfAbsent(origin, x -> new long[3])[1]++;
+            }
+            HeardLine l = heard.get(seq);
+            if (l == null || l.bytes() == null) {
+                unverified++;
+                continue;
+            }
+            byte[] sent = l.bytes();
+            List<String> bad = new ArrayList<>();
+            List<Integer> badOrigins = new ArrayList<>();
+            for (RelayCopy c : cs) {
+                if (!c.sameBytes(sent)) {
+                    bad.add(HEX.formatHex(c.bytes()));
+                    badOrigins.add(c.origin());
+                }
+            }
+            if (!bad.isEmpty()) {
+                mismatched.add(seq);
+                mismatches.add(new SessionComparison.Mismatch(seq, HEX.formatHex(sent), bad, badOrigins,
+                        cs.size() - bad.size()));
+            }
+        }
+
+        Map<Integer, SessionComparison.NetMoteBreakdown> byNetMote = new TreeMap<>();
+        perNetMote.forEach((n, c) -> byNetMote.put(n, new SessionComparison.NetMoteBreakdown(c[0], c[1], c[2],
+                LineRange.runs(missingPerNetMote.getOrDefault(n, List.of())))));
+        return new SessionComparison(key, offered, downloaded, bySeq.size(), copies.size(),
+                LineRange.runs(missing), inferred, LineRange.runs(unattributed), duplicates, duplicateCopies,
+                mismatched, mismatches, unverified, LineRange.runs(unheard), LineRange.runs(notAcked), byNetMote,
+                !heard.isEmpty(), !copies.isEmpty());
+    }
+
+    /**
+     * Where a line was stored, as far as the listener can tell: the NetMotes heard acknowledging it;
+     * else the NetMote its last NAV_DUMP heard went to (the NavMote moved on, so that one answered);
+     * else, when the listener heard nothing of it, the NetMote of its nearest heard neighbours if
+     * both sides agree (the NavMote keeps one NetMote until the stream breaks); else none.
+     */
+    static List<Integer> storedAt(SortedMap<Long, HeardLine> heard, long seq) {
+        HeardLine l = heard.get(seq);
+        if (l != null) {
+            return storeOf(l);
+        }
+        SortedMap<Long, HeardLine> below = heard.headMap(seq);
+        SortedMap<Long, HeardLine> above = heard.tailMap(seq);
+        if (below.isEmpty() || above.isEmpty()) {
+            return List.of();
+        }
+        List<Integer> a = storeOf(below.get(below.lastKey()));
+        List<Integer> b = storeOf(above.get(above.firstKey()));
+        return a.size() == 1 && a.equals(b) ? a : List.of();
+    }
+
+    private static List<Integer> storeOf(HeardLine l) {
+        if (l.acked()) {
+            return List.copyOf(l.ackedBy().keySet());
+        }
+        if (!l.destinations().isEmpty()) {
+            int d = l.destinations().get(l.destinations().size() - 1);
+            if (d >= 1 && d <= 9999) {
+                return List.of(d);
+            }
+        }
+        return List.of();
+    }
+}

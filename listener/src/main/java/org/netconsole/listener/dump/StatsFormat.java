@@ -1,0 +1,74 @@
+package org.netconsole.listener.dump;
+
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.core.JsonGenerator;
+import java.io.IOException;
+import java.io.StringWriter;
+import java.util.Map;
+import java.util.TreeMap;
+import org.netconsole.app.model.PacketSummaries;
+
+/** Per-session dump statistics as text (for people) or one JSON object (for tools). */
+public final class StatsFormat {
+    private StatsFormat() {
+    }
+
+    public static String text(DumpTracker t) {
+        StringBuilder b = new StringBuilder();
+        b.append(String.format("%d packets heard:", t.packets()));
+        new TreeMap<>(t.packetsByType()).forEach((k, v) -> b.append(' ').append(k).append(' ').append(v));
+        b.append(System.lineSeparator());
+        for (SessionStats s : t.sessionStats()) {
+            b.append(String.format("NavMote %s session %d: offered %d lines (%d NAV_DUMP, %d retransmitted),"
+                            + " acknowledged %d, not acknowledged %d, lineSeq %d..%d%s%n",
+                    PacketSummaries.id(s.key().navmote()), s.key().session(), s.offered(), s.transmissions(),
+                    s.retransmitted(), s.acknowledged(), s.unacknowledged(), s.firstSeq(), s.lastSeq(),
+                    s.linesPending() >= 0 ? String.format(", %d lines pending at its last ping", s.linesPending()) : ""));
+            if (!s.ackedByNetMote().isEmpty()) {
+                b.append("  acknowledged by");
+                new TreeMap<>(s.ackedByNetMote()).forEach((n, c) -> b.append(String.format(" NetMote %d: %d lines;", n, c)));
+                b.setLength(b.length() - 1);
+                b.append(System.lineSeparator());
+            }
+        }
+        return b.toString();
+    }
+
+    public static String json(DumpTracker t) {
+        StringWriter w = new StringWriter();
+        try (JsonGenerator g = new JsonFactory().createGenerator(w)) {
+            g.writeStartObject();
+            g.writeNumberField("packets", t.packets());
+            g.writeObjectFieldStart("packetsByType");
+            for (Map.Entry<String, Long> e : new TreeMap<>(t.packetsByType()).entrySet()) {
+                g.writeNumberField(e.getKey(), e.getValue());
+            }
+            g.writeEndObject();
+            g.writeArrayFieldStart("sessions");
+            for (SessionStats s : t.sessionStats()) {
+                g.writeStartObject();
+                g.writeNumberField("navmote", s.key().navmote());
+                g.writeNumberField("session", s.key().session());
+                g.writeNumberField("offered", s.offered());
+                g.writeNumberField("transmissions", s.transmissions());
+                g.writeNumberField("retransmitted", s.retransmitted());
+                g.writeNumberField("acknowledged", s.acknowledged());
+                g.writeNumberField("unacknowledged", s.unacknowledged());
+                g.writeNumberField("firstSeq", s.firstSeq());
+                g.writeNumberField("lastSeq", s.lastSeq());
+                g.writeNumberField("linesPending", s.linesPending());
+                g.writeObjectFieldStart("ackedByNetMote");
+                for (Map.Entry<Integer, Long> e : new TreeMap<>(s.ackedByNetMote()).entrySet()) {
+                    g.writeNumberField(Integer.toString(e.getKey()), e.getValue());
+                }
+                g.writeEndObject();
+                g.writeEndObject();
+            }
+            g.writeEndArray();
+            g.writeEndObject();
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException(e);
+        }
+        return w.toString();
+    }
+}
