@@ -11,6 +11,12 @@ import picocli.CommandLine.Command;
         description = "NavMote dead-reckoning console: GUI (no arguments) and headless tools.",
         subcommands = {
                 CommandLine.HelpCommand.class,
+                org.netconsole.app.cli.DecodeCommand.class,
+                org.netconsole.app.cli.ProcessCommand.class,
+                org.netconsole.app.cli.CalibrateKCommand.class,
+                org.netconsole.app.cli.CalibrateCompassCommand.class,
+                org.netconsole.app.gui.GuiCommand.class,
+                org.netconsole.app.cli.GatewayCommand.class,
                 org.netconsole.app.cli.SimulateCommand.class,
         })
 public final class Main implements Runnable {
@@ -21,11 +27,21 @@ public final class Main implements Runnable {
 
     /** Runs the command line and returns the exit code, for tests. */
     public static int run(String... args) {
-        return Cli.newCommandLine(new Main()).execute(args);
+        return commandLine().execute(args);
     }
 
+    /** The configured command line, so tests can redirect its output. */
+    public static CommandLine commandLine() {
+        return Cli.newCommandLine(new Main());
+    }
+
+    /** No subcommand: the operator GUI, as {@code netconsole gui}. */
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        try {
+            new org.netconsole.app.gui.GuiCommand().call();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }
