@@ -51,21 +51,22 @@ public final class FieldTest {
         GaitShape shape = GaitShape.typical(subject.placement(), Rng.stream(seed, "shape"));
         Walk walk = Walk.generate(layout.plan(), subject, shape, Rng.stream(seed, "gait"));
 
-        // Weinberg: the true step length is K * (Amax - Amin)^(1/4) * (1 + e) per step.
+        // Weinberg: K * (Amax - Amin)^(1/4) = true length * (1 + e) * (1 + pace bias) per step.
         double rate = 30.0;
         Rng wr = Rng.stream(seed, "weinberg");
         double[] target = new double[walk.steps().size()];
         for (int i = 0; i < target.length; i++) {
             double l = walk.steps().get(i).length();
             double e = subject.weinbergScatter() * wr.gaussian();
-            target[i] = spec.surfaceGain() * Math.pow(l / (subject.k() * (1 + e)), 4);
+            double bias = subject.weinbergBias(walk.steps().get(i).pace());
+            target[i] = spec.surfaceGain() * StrictMath.pow(l * (1 + e) * (1 + bias) / subject.k(), 4);
         }
         double[] achieved = WeinbergCalibration.calibrate(walk, rate, target);
 
         Rng body = Rng.stream(seed, "body");
         BodyIron iron = spec.iron() != null ? spec.iron() : BodyIron.typical(body);
         Mounting mounting = spec.mounting() != null ? spec.mounting() : typicalMounting(subject.placement(), body);
-        SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting);
+        SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting, layout.site().anomalies());
         RawSamples samples = SensorModel.simulate(walk, sensor, Rng.stream(seed, "sensor-noise"));
 
         long globalAtZero = 3_600_000L + Rng.stream(seed, "clock").nextInt(600_000);

@@ -6,6 +6,8 @@ import java.util.SplittableRandom;
  * Deterministic random streams: one independent stream per named concern (sensor noise, gait,
  * network, ...), so that changing how one concern draws numbers never changes another's output,
  * and the same seed gives byte-identical results (raw and extremum runs share sensor samples).
+ * The simulator uses StrictMath for transcendental functions, so the output does not depend on the
+ * JVM's intrinsics either.
  */
 public final class Rng {
     private final SplittableRandom random;
@@ -36,7 +38,7 @@ public final class Rng {
     public double gaussian() {
         double u1 = random.nextDouble();
         double u2 = random.nextDouble();
-        return Math.sqrt(-2 * Math.log(1 - u1)) * Math.cos(2 * Math.PI * u2);
+        return Math.sqrt(-2 * StrictMath.log(1 - u1)) * StrictMath.cos(2 * Math.PI * u2);
     }
 
     public double gaussian(double mean, double sd) {

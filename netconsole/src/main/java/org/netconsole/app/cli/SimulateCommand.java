@@ -73,6 +73,10 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--pace", defaultValue = "1.0", description = "speed factor, 1 = normal (default: ${DEFAULT-VALUE})")
     double pace;
 
+    @Option(names = "--pace-change", paramLabel = "S:PACE",
+            description = "from S metres along the scenario path (after the calibration walk) walk at PACE; repeatable")
+    List<String> paceChanges = new ArrayList<>();
+
     @Option(names = "--placement", description = "waist or lower-back (lowerback scenario: lower-back)")
     String placement;
 
@@ -146,6 +150,16 @@ public final class SimulateCommand implements Callable<Integer> {
             if (stepLength != null) {
                 subj = subj.withStepLength(stepLength);
             }
+            List<org.netconsole.sim.walker.WalkPlan.PaceChange> changes = new ArrayList<>();
+            for (String c : paceChanges) {
+                String[] sp = c.split(":");
+                if (sp.length != 2) {
+                    throw new Cli.UserException("bad --pace-change '" + c + "' (expected S:PACE, e.g. 40:1.3)");
+                }
+                changes.add(new org.netconsole.sim.walker.WalkPlan.PaceChange(Double.parseDouble(sp[0]),
+                        Double.parseDouble(sp[1])));
+            }
+            s = s.withPaceChanges(changes);
             s = s.withSubject(subj).withPace(pace).withSurfaceGain(surfaceGain).withRawMode(raw)
                     .withNavMote(Integer.decode(navmote), session);
             if (noCalibration) {

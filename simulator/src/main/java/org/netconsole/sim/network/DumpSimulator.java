@@ -28,7 +28,10 @@ public final class DumpSimulator {
     public static final double PING_INTERVAL_S = 1.0;
     /** Consecutive missed acks after which the dump stream is considered interrupted. */
     public static final int MAX_MISSES = 3;
-    /** After the session, the NavMote keeps trying this long before giving up. */
+    /**
+     * After the session the subject waits by the last NetMote while the NavMote dumps the rest; it
+     * gives up when no line has been acknowledged for this long (no NetMote in range).
+     */
     public static final double GIVE_UP_S = 120;
     /** MICA2 EEPROM logger: 512 kB of 16-byte lines. */
     public static final int EEPROM_LINES = 32768;
@@ -70,8 +73,8 @@ public final class DumpSimulator {
         int current = -1;
         int misses = 0;
         double t = 0;
-        double deadline = sessionEnd + GIVE_UP_S;
-        while (next < lines.size() && t < deadline) {
+        double lastProgress = sessionEnd;
+        while (next < lines.size() && t < Math.max(sessionEnd, lastProgress) + GIVE_UP_S) {
             if (lines.get(next).createdS() > t) {
                 t = lines.get(next).createdS();
                 continue;
@@ -132,6 +135,7 @@ public final class DumpSimulator {
             }
             if (acked) {
                 ackedBy[line.index()] = current;
+                lastProgress = t;
                 next++;
                 misses = 0;
             } else if (++misses >= MAX_MISSES) {

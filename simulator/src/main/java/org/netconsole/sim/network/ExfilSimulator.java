@@ -75,11 +75,14 @@ public final class ExfilSimulator {
         }
         // Telemetry generation events: message == null means "make a TELEMETRY now".
         Map<Integer, Integer> seq = new HashMap<>();
+        // The clock synchronisation service keeps NetMote clocks within a few milliseconds.
+        Map<Integer, Long> clockError = new HashMap<>();
         double firstT = -TELEMETRY_MARGIN_S;
         for (int n : backbone.deployment().netmotes()) {
             if (backbone.connected(n)) {
                 pq.add(new Item(firstT + rng.uniform(0, TELEMETRY_INTERVAL_S), order[0]++, n, null, -1, true));
                 seq.put(n, rng.nextInt(0, 1000));
+                clockError.put(n, (long) rng.nextInt(-5, 6));
             }
         }
         Map<Integer, Double> linkFree = new HashMap<>();
@@ -94,8 +97,9 @@ public final class ExfilSimulator {
                     continue; // this NetMote's telemetry stops once everything is out
                 }
                 int s = seq.merge(n, 1, Integer::sum) & 0xFFFF;
-                m = telemetry(n, s, it.t(), backbone, dump, navmote, globalAtZeroMs,
-                        lastOwnDeparture.getOrDefault(n, Double.NEGATIVE_INFINITY) > it.t());
+                boolean eepromFull = stores.getOrDefault(n, List.of()).size() >= DumpSimulator.EEPROM_LINES;
+                m = telemetry(n, s, it.t(), backbone, dump, navmote, globalAtZeroMs + clockError.get(n),
+                        lastOwnDeparture.getOrDefault(n, Double.NEGATIVE_INFINITY) > it.t(), eepromFull);
                 pq.add(new Item(it.t() + TELEMETRY_INTERVAL_S, order[0]++, n, null, -1, true));
             }
             double start = Math.max(it.t(), linkFree.getOrDefault(n, Double.NEGATIVE_INFINITY));
@@ -143,8 +147,9 @@ public final class ExfilSimulator {
     }
 
     private static Message.Telemetry telemetry(int n, int seq, double t, Backbone backbone, DumpResult dump,
-                                               int navmote, long globalAtZeroMs, boolean exfiltrating) {
-        int flags = 0;
+                                               int navmote, long globalAtZeroMs, boolean exfiltrating,
+                                               boolean eepromFull) {
+        int flags = eepromFull ? Message.Telemetry.FLAG_EEPROM_FULL : 0;
         double from = t - TELEMETRY_INTERVAL_S;
         boolean dumping = dump.dumpTimes().get(n).stream().anyMatch(x -> x > from && x <= t);
         if (dumping) {

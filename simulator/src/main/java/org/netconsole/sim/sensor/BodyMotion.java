@@ -44,17 +44,26 @@ public final class BodyMotion {
         double yaw = walk.headingAt(t);
         double pitch = 0;
         double roll = 0;
+        // Quiet-standing postural sway (and its residue while walking): a few tenths of a degree at
+        // 0.1..0.6 Hz.
+        double[] sway = g.sway();
+        for (int i = 0; i < sway.length; i += 5) {
+            double w = StrictMath.sin(2 * Math.PI * sway[i + 1] * t + sway[i + 2]);
+            yaw += sway[i] * w * sway[i + 3];
+            pitch += sway[i] * w;
+            roll += sway[i] * w * sway[i + 4];
+        }
         if (e > 0) {
-            yaw += -g.pelvisYawDeg() * e * Math.cos(Math.PI * ph);
+            yaw += -g.pelvisYawDeg() * e * StrictMath.cos(Math.PI * ph);
             double v = speed(walk, t);
             double vNominal = walk.subject().speed();
-            pitch = g.forwardLeanDeg() * e * Math.min(1.5, v / vNominal)
-                    + g.pelvisPitchDeg() * e * Math.cos(2 * Math.PI * (ph - g.peakDelay()));
-            roll = g.pelvisRollDeg() * e * Math.sin(Math.PI * ph);
+            pitch += g.forwardLeanDeg() * e * Math.min(1.5, v / vNominal)
+                    + g.pelvisPitchDeg() * e * StrictMath.cos(2 * Math.PI * (ph - g.peakDelay()));
+            roll += g.pelvisRollDeg() * e * StrictMath.sin(Math.PI * ph);
             // Walkers lean into a turn, but less than a rigid inverted pendulum would (the feet steer):
             // half the equilibrium angle atan(v^2 * curvature / g).
             double kappa = walk.path().curvatureAt(walk.sAt(t));
-            roll += 0.5 * Math.toDegrees(Math.atan(v * v * kappa / SensorConfig.G));
+            roll += 0.5 * Math.toDegrees(StrictMath.atan(v * v * kappa / SensorConfig.G));
         }
         return Mat3.fromEuler(Math.toRadians(yaw), Math.toRadians(pitch), Math.toRadians(roll));
     }

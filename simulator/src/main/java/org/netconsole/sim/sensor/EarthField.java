@@ -21,11 +21,11 @@ public record EarthField(double declinationDeg, double inclinationDeg, double to
     public Vec3 ned() {
         double i = Math.toRadians(inclinationDeg);
         double d = Math.toRadians(declinationDeg);
-        double h = totalUt * Math.cos(i);
-        return new Vec3(h * Math.cos(d), h * Math.sin(d), totalUt * Math.sin(i));
+        double h = totalUt * StrictMath.cos(i);
+        return new Vec3(h * StrictMath.cos(d), h * StrictMath.sin(d), totalUt * StrictMath.sin(i));
     }
 
     public double horizontalUt() {
-        return totalUt * Math.cos(Math.toRadians(inclinationDeg));
+        return totalUt * StrictMath.cos(Math.toRadians(inclinationDeg));
     }
 }

@@ -11,20 +11,20 @@ public record Mat3(double m00, double m01, double m02, double m10, double m11, d
     public static final Mat3 IDENTITY = new Mat3(1, 0, 0, 0, 1, 0, 0, 0, 1);
 
     public static Mat3 rotZ(double a) {
-        double c = Math.cos(a);
-        double s = Math.sin(a);
+        double c = StrictMath.cos(a);
+        double s = StrictMath.sin(a);
         return new Mat3(c, -s, 0, s, c, 0, 0, 0, 1);
     }
 
     public static Mat3 rotY(double a) {
-        double c = Math.cos(a);
-        double s = Math.sin(a);
+        double c = StrictMath.cos(a);
+        double s = StrictMath.sin(a);
         return new Mat3(c, 0, s, 0, 1, 0, -s, 0, c);
     }
 
     public static Mat3 rotX(double a) {
-        double c = Math.cos(a);
-        double s = Math.sin(a);
+        double c = StrictMath.cos(a);
+        double s = StrictMath.sin(a);
         return new Mat3(1, 0, 0, 0, c, -s, 0, s, c);
     }
 

@@ -31,8 +31,9 @@ public final class SensorModel {
         double rate = cfg.sampleRateHz();
         int n = (int) Math.floor(walk.duration() * rate) + 1;
         int[][] ch = new int[6][n];
-        Vec3 bNed = cfg.field().ned();
-        double rho = Math.exp(-1 / (rate * JITTER_TAU_S));
+        Vec3 bEarth = cfg.field().ned();
+        boolean local = !cfg.anomalies().isEmpty();
+        double rho = StrictMath.exp(-1 / (rate * JITTER_TAU_S));
         double innov = Math.sqrt(1 - rho * rho);
         double jx = 0;
         double jy = 0;
@@ -43,6 +44,7 @@ public final class SensorModel {
             Mat3 r = sensorToNed(walk, cfg.mounting(), t);
             Vec3 a = BodyMotion.accelerationNed(walk, t);
             Vec3 f = r.transposeTimes(new Vec3(-a.x(), -a.y(), SensorConfig.G - a.z()));
+            Vec3 bNed = local ? cfg.fieldAt(walk.comAt(t)) : bEarth;
             Vec3 m = cfg.iron().apply(r.transposeTimes(bNed));
             jx = rho * jx + innov * rng.gaussian();
             jy = rho * jy + innov * rng.gaussian();

@@ -40,7 +40,7 @@ public final class Path {
 
         private static Vec2 right(double headingDeg) {
             double h = Math.toRadians(headingDeg);
-            return new Vec2(Math.cos(h), -Math.sin(h));
+            return new Vec2(StrictMath.cos(h), -StrictMath.sin(h));
         }
     }
 
@@ -147,7 +147,7 @@ public final class Path {
         double[] legLength = new double[n - 1];
         for (int i = 0; i < n - 1; i++) {
             Vec2 d = points.get(i + 1).minus(points.get(i));
-            legLength[i] = Math.hypot(d.east(), d.north());
+            legLength[i] = StrictMath.hypot(d.east(), d.north());
             if (legLength[i] < 1e-6) {
                 throw new IllegalArgumentException("polyline has two equal consecutive points " + points.get(i));
             }
@@ -163,7 +163,7 @@ public final class Path {
                 throw new IllegalArgumentException("polyline reverses at " + points.get(i) + "; use an explicit turn");
             }
             turn[i] = t;
-            double tan = Math.tan(Math.toRadians(Math.abs(t) / 2));
+            double tan = StrictMath.tan(Math.toRadians(Math.abs(t) / 2));
             double r = filletRadius;
             double maxCut = Math.min(legLength[i - 1], legLength[i]) / 2;
             if (r * tan > maxCut) {

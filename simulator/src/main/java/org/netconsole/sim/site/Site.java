@@ -10,8 +10,9 @@ import java.util.Optional;
  * up with the simulated data.
  */
 public record Site(String name, Rect bounds, Deployment deployment, Optional<StadiumTrack> track,
-                   Optional<Building> building, List<Rect> openAreas) {
+                   Optional<Building> building, List<Rect> openAreas, List<MagneticAnomaly> anomalies) {
     public Site {
         openAreas = List.copyOf(openAreas);
+        anomalies = List.copyOf(anomalies);
     }
 }

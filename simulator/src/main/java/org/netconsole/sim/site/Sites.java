@@ -32,7 +32,7 @@ public final class Sites {
         }
         Deployment d = new Deployment(grid, ids, new Vec2(30, 10), BACKBONE_RANGE_M, DUMP_RANGE_M);
         Rect bounds = new Rect(0, 0, 180, 110);
-        return new Site("stadium", bounds, d, Optional.of(track), Optional.empty(), List.of());
+        return new Site("stadium", bounds, d, Optional.of(track), Optional.empty(), List.of(), List.of());
     }
 
     /**
@@ -50,18 +50,20 @@ public final class Sites {
         Deployment d = new Deployment(grid, ids, new Vec2(0, 20), BACKBONE_RANGE_M, DUMP_RANGE_M);
         Rect walkway = new Rect(5, 17, 125, 23);
         return new Site("test-area", new Rect(0, 0, 130, 40), d, Optional.empty(), Optional.empty(),
-                List.of(walkway));
+                List.of(walkway), List.of());
     }
 
     /** Start of the walks in the test area. */
     public static final Vec2 TEST_AREA_START = new Vec2(10, 20);
 
     /**
-     * One building floor: a 3 m main corridor along north = 18..21 m from east = 2 to 68 m, a room
+     * One building floor: a lobby (-2..10 x 14..25, where the calibration circle is walked), a 3 m
+     * main corridor along north = 18..21 m from east = 10 to 68 m, a room
      * ("Room 120", 20..28 x 21..29) with its door at (24, 21), fire doors across the corridor at
      * east = 30 and 45 m, and a side corridor going south at east = 58.5..61.5 m behind a door at
      * (60, 18). NetMotes along the corridor centre on grid row 2 (cols 1..6) and in the side
-     * corridor at 601; the RelayMote is in the lobby at (0, 20).
+     * corridor at 601; the RelayMote is in the lobby at (0, 20). Steel fire doors and radiators
+     * disturb the magnetic field locally.
      */
     public static Site building() {
         NetMoteGrid grid = NetMoteGrid.standard();
@@ -74,12 +76,19 @@ public final class Sites {
         Rect outline = new Rect(-2, 0, 70, 31);
         Building b = new Building("Hall",
                 outline,
-                List.of(new Rect(-2, 18, 68, 21), new Rect(58.5, 2, 61.5, 18)),
+                List.of(new Rect(-2, 14, 10, 25), new Rect(10, 18, 68, 21), new Rect(58.5, 2, 61.5, 18)),
                 List.of(new Building.Room("Room 120", new Rect(20, 21, 28, 29))),
                 List.of(new Building.Door("room-120", new Vec2(24, 21), 0.9, 0),
                         new Building.Door("fire-door-1", new Vec2(30, 19.5), 1.6, 90),
                         new Building.Door("fire-door-2", new Vec2(45, 19.5), 1.6, 90),
                         new Building.Door("side-corridor", new Vec2(60, 18), 1.2, 180)));
-        return new Site("building", new Rect(-5, -2, 75, 33), d, Optional.empty(), Optional.of(b), List.of());
+        // Steel fire doors and their frames, radiators under the room's window and at the corridor end:
+        // a few uT within a metre or so (sigma), mostly in the vertical and along the steel.
+        List<MagneticAnomaly> steel = List.of(
+                new MagneticAnomaly(new Vec2(30, 19.5), 3.0, -2.0, 4.0, 1.0),
+                new MagneticAnomaly(new Vec2(45, 19.5), -2.5, 2.0, 3.5, 1.0),
+                new MagneticAnomaly(new Vec2(24, 28.5), 1.5, 1.5, -3.0, 1.2),
+                new MagneticAnomaly(new Vec2(67, 19.5), -2.0, -1.5, 5.0, 1.5));
+        return new Site("building", new Rect(-5, -2, 75, 33), d, Optional.empty(), Optional.of(b), List.of(), steel);
     }
 }

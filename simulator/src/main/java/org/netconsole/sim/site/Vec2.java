@@ -15,18 +15,18 @@ public record Vec2(double east, double north) {
     }
 
     public double distance(Vec2 o) {
-        return Math.hypot(east - o.east, north - o.north);
+        return StrictMath.hypot(east - o.east, north - o.north);
     }
 
     /** Unit vector along a heading (degrees clockwise from true north): east = sin h, north = cos h. */
     public static Vec2 ofHeading(double headingDeg) {
         double h = Math.toRadians(headingDeg);
-        return new Vec2(Math.sin(h), Math.cos(h));
+        return new Vec2(StrictMath.sin(h), StrictMath.cos(h));
     }
 
     /** Heading of this offset in degrees clockwise from north, in [0, 360). */
     public double headingDeg() {
-        double h = Math.toDegrees(Math.atan2(east, north));
+        double h = Math.toDegrees(StrictMath.atan2(east, north));
         return h < 0 ? h + 360 : h;
     }
 }

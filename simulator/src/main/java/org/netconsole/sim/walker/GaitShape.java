@@ -21,10 +21,28 @@ import org.netconsole.sim.Rng;
  * @param pelvisRollDeg      pelvic obliquity amplitude at stride frequency (about +/-3.5 deg)
  * @param forwardLeanDeg     trunk forward lean while walking at normal pace (a few degrees)
  * @param softTissueMg       RMS of the non-periodic jitter of a strapped sensor (skin, clothing) while walking
+ * @param sway               postural sway terms (see {@link #sway()}); quiet standing sways the trunk by
+ *                           a few tenths of a degree at 0.1..0.6 Hz
  */
 public record GaitShape(double peakDelay, double second, double secondPhase, double third, double thirdPhase,
                         double speedFluctuation, double lateralSwayM, double pelvisYawDeg, double pelvisPitchDeg,
-                        double pelvisRollDeg, double forwardLeanDeg, double softTissueMg) {
+                        double pelvisRollDeg, double forwardLeanDeg, double softTissueMg, double[] sway) {
+
+    public GaitShape {
+        sway = sway.clone();
+        if (sway.length % 5 != 0) {
+            throw new IllegalArgumentException("sway terms come in fives");
+        }
+    }
+
+    /**
+     * Postural sway terms, five numbers each: amplitude (deg, on pitch), frequency (Hz), phase (rad),
+     * yaw share, roll share.
+     */
+    @Override
+    public double[] sway() {
+        return sway.clone();
+    }
 
     /** Typical values with a per-subject spread drawn from {@code rng}. */
     public static GaitShape typical(Placement placement, Rng rng) {
@@ -41,6 +59,19 @@ public record GaitShape(double peakDelay, double second, double secondPhase, dou
                 pitchAmp * rng.uniform(0.8, 1.2),
                 rng.uniform(2.5, 4.5),
                 rng.uniform(1.5, 3.5),
-                rng.uniform(8, 15));
+                rng.uniform(8, 15),
+                swayTerms(rng));
+    }
+
+    private static double[] swayTerms(Rng rng) {
+        double[] s = new double[15];
+        for (int i = 0; i < 15; i += 5) {
+            s[i] = rng.uniform(0.1, 0.3);
+            s[i + 1] = rng.uniform(0.1, 0.6);
+            s[i + 2] = rng.uniform(0, 2 * Math.PI);
+            s[i + 3] = rng.uniform(-1, 1);
+            s[i + 4] = rng.uniform(-1, 1);
+        }
+        return s;
     }
 }

@@ -11,12 +11,17 @@ package org.netconsole.sim.walker;
  * @param stepLengthCv    step-to-step coefficient of variation of the true step length
  *                        (healthy adults: 2..4 %)
  * @param stepTimeCv      step-to-step coefficient of variation of the step time (healthy adults: 1..3 %)
- * @param weinbergScatter per-step relative scatter of the Weinberg model: the true step length is
- *                        {@code K*(Amax-Amin)^(1/4) * (1 + e)}, e ~ N(0, weinbergScatter)
+ * @param weinbergScatter per-step relative scatter of the Weinberg model:
+ *                        {@code K*(Amax-Amin)^(1/4) = true length * (1 + e)}, e ~ N(0, weinbergScatter)
  * @param placement       where the NavMote is worn
+ * @param fastPaceBias    relative error of the Weinberg estimate per unit of pace above normal
+ *                        (paper Table III: with the same K, fast walks come out 2..3 % short for all
+ *                        three subjects, slow walks show no consistent bias; -0.08 per unit pace gives
+ *                        -2.4 % at 1.3x normal speed)
  */
 public record Subject(String name, double legLengthM, double k, double cadenceHz, double stepLengthM,
-                      double stepLengthCv, double stepTimeCv, double weinbergScatter, Placement placement) {
+                      double stepLengthCv, double stepTimeCv, double weinbergScatter, Placement placement,
+                      double fastPaceBias) {
     public Subject {
         if (!(k > 0.2 && k < 1.5)) {
             throw new IllegalArgumentException("Weinberg K " + k + " is implausible (paper: 0.50..0.57)");
@@ -57,24 +62,29 @@ public record Subject(String name, double legLengthM, double k, double cadenceHz
             default -> throw new IllegalArgumentException("Table II has subjects A, B and C, not " + id);
         }
         return new Subject(id.toUpperCase(), leg, k, 1.9 * Math.sqrt(1.0 / leg), 0.70 * leg, 0.03, 0.02, 0.03,
-                Placement.WAIST);
+                Placement.WAIST, -0.08);
     }
 
     public Subject withK(double newK) {
         return new Subject(name, legLengthM, newK, cadenceHz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter,
-                placement);
+                placement, fastPaceBias);
     }
 
     public Subject withPlacement(Placement p) {
-        return new Subject(name, legLengthM, k, cadenceHz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, p);
+        return new Subject(name, legLengthM, k, cadenceHz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, p, fastPaceBias);
     }
 
     public Subject withCadence(double hz) {
-        return new Subject(name, legLengthM, k, hz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, placement);
+        return new Subject(name, legLengthM, k, hz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, placement, fastPaceBias);
     }
 
     public Subject withStepLength(double m) {
-        return new Subject(name, legLengthM, k, cadenceHz, m, stepLengthCv, stepTimeCv, weinbergScatter, placement);
+        return new Subject(name, legLengthM, k, cadenceHz, m, stepLengthCv, stepTimeCv, weinbergScatter, placement, fastPaceBias);
+    }
+
+    /** Relative error of K * (Amax - Amin)^(1/4) against the true step length at this pace. */
+    public double weinbergBias(double pace) {
+        return fastPaceBias * Math.max(0, pace - 1);
     }
 
     /** Normal walking speed in m/s. */

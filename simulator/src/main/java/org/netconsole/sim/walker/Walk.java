@@ -326,8 +326,8 @@ public final class Walk {
      */
     public double waveform(double phase) {
         double x = 2 * Math.PI * (phase - shape.peakDelay());
-        return Math.cos(x) + shape.second() * Math.cos(2 * (x - 2 * Math.PI * shape.secondPhase()))
-                + shape.third() * Math.cos(3 * (x - 2 * Math.PI * shape.thirdPhase()));
+        return StrictMath.cos(x) + shape.second() * StrictMath.cos(2 * (x - 2 * Math.PI * shape.secondPhase()))
+                + shape.third() * StrictMath.cos(3 * (x - 2 * Math.PI * shape.thirdPhase()));
     }
 
     /**
@@ -367,7 +367,7 @@ public final class Walk {
     /** Lateral offset of the centre of mass from the path centre line (right positive), m. */
     public double lateralOffset(double t) {
         double e = envelopeAt(t);
-        return e == 0 ? 0 : shape.lateralSwayM() * e * Math.sin(Math.PI * phaseAt(t));
+        return e == 0 ? 0 : shape.lateralSwayM() * e * StrictMath.sin(Math.PI * phaseAt(t));
     }
 
     /** The centre-of-mass ground position at t, including the lateral sway. */
@@ -379,7 +379,7 @@ public final class Walk {
             return p;
         }
         double h = Math.toRadians(path.headingAt(s));
-        return p.plus(new Vec2(Math.cos(h), -Math.sin(h)).times(lat));
+        return p.plus(new Vec2(StrictMath.cos(h), -StrictMath.sin(h)).times(lat));
     }
 
     /** The true position at t (path centre line, no sway). */
