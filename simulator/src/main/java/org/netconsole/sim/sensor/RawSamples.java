@@ -3,7 +3,6 @@ package org.netconsole.sim.sensor;
 /**
  * The sensor's output, one row per 30 Hz tick: ax, ay, az in mg (gravity-positive), mx, my, mz in
  * units of 10 nT, already quantised, in the NavMote body frame (X forward, Y right, Z down).
- * Also the noise-free true vertical specific force, for the truth and tests.
  */
 public final class RawSamples {
     private final int[][] channels;
@@ -12,6 +11,21 @@ public final class RawSamples {
     RawSamples(int[][] channels, double rate) {
         this.channels = channels;
         this.rate = rate;
+    }
+
+    /** Samples from six equally long channel arrays (copied), e.g. a recording or a test signal. */
+    public static RawSamples of(int[][] channels, double rate) {
+        if (channels.length != 6) {
+            throw new IllegalArgumentException("six channels needed");
+        }
+        int[][] c = new int[6][];
+        for (int i = 0; i < 6; i++) {
+            if (channels[i].length != channels[0].length) {
+                throw new IllegalArgumentException("channels differ in length");
+            }
+            c[i] = channels[i].clone();
+        }
+        return new RawSamples(c, rate);
     }
 
     public int size() {
