@@ -16,6 +16,7 @@ import org.netconsole.sim.network.EepromFaults;
 import org.netconsole.sim.network.ExfilSimulator;
 import org.netconsole.sim.network.RelayArrival;
 import org.netconsole.sim.network.UartWriter;
+import org.netconsole.sim.output.CaptureTimeline;
 import org.netconsole.sim.output.GroundTruth;
 import org.netconsole.sim.sensor.BodyIron;
 import org.netconsole.sim.sensor.Mounting;
@@ -107,7 +108,12 @@ public final class FieldTest {
 
         GroundTruth truth = truth(spec, seed, profile, dialect, layout, walk, achieved, iron, mounting, calStartTick,
                 calEndTick, lines, dump, eeprom, backbone, arrivals, relay, listener, globalAtZero, rate);
-        return new SimulationResult(relay.bytes(), listener.bytes(), truth);
+        double[] times = new double[arrivals.size()];
+        for (int i = 0; i < times.length; i++) {
+            times[i] = arrivals.get(i).t();
+        }
+        CaptureTimeline relayTimeline = new CaptureTimeline(times, relay.offsets(), relay.bytes().length);
+        return new SimulationResult(relay.bytes(), listener.bytes(), truth, relayTimeline, listener.timeline());
     }
 
     /**

@@ -51,4 +51,25 @@ class FieldTestTest {
             }
         }
     }
+
+    @Test
+    void timelineTellsWhenTheBytesLeftTheUart() {
+        SimulationResult r = FieldTest.run(ScenarioSpec.straight(30), 3, LossProfile.FIELD, Dialect.TINYOS1);
+        var tl = r.relayTimeline();
+        double[] times = tl.timesS();
+        int[] offsets = tl.offsets();
+        for (int i = 1; i < times.length; i++) {
+            assertThat(times[i]).isGreaterThanOrEqualTo(times[i - 1]);
+            assertThat(offsets[i]).isGreaterThan(offsets[i - 1]);
+        }
+        assertThat(tl.totalBytes()).isEqualTo(r.relayCapture().length);
+        assertThat(tl.bytesBy(times[times.length - 1])).isEqualTo(r.relayCapture().length);
+        double mid = times[times.length / 2];
+        int cut = tl.bytesBy(mid);
+        long before = java.util.Arrays.stream(times).filter(t -> t <= mid).count();
+        // the prefix holds the frames sent by then (a corrupted one among them decodes to nothing)
+        long decoded = CaptureDecoding.of(java.util.Arrays.copyOf(r.relayCapture(), cut)).counters().packets();
+        assertThat(decoded).isBetween(before - 10, before);
+        assertThat(r.listenerTimeline().totalBytes()).isEqualTo(r.listenerCapture().length);
+    }
 }

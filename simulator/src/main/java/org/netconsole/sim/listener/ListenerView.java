@@ -7,6 +7,7 @@ import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.Rng;
 import org.netconsole.sim.network.AirPacket;
 import org.netconsole.sim.network.UartWriter;
+import org.netconsole.sim.output.CaptureTimeline;
 
 /**
  * The Listener (paper section III-B.2): a base station that eavesdrops on the dump traffic
@@ -15,8 +16,8 @@ import org.netconsole.sim.network.UartWriter;
  * capture can be compared with the RelayMote's. It misses a fraction of the packets.
  */
 public final class ListenerView {
-    /** The capture and how many air packets it carries. */
-    public record Capture(byte[] bytes, int heard, int sent) {
+    /** The capture, how many air packets it carries intact, and when its frames were sent. */
+    public record Capture(byte[] bytes, int heard, int sent, CaptureTimeline timeline) {
     }
 
     private ListenerView() {
@@ -37,6 +38,10 @@ public final class ListenerView {
                 ok++;
             }
         }
-        return new Capture(r.bytes(), ok, air.size());
+        double[] times = new double[heard.size()];
+        for (int i = 0; i < times.length; i++) {
+            times[i] = heard.get(i).t();
+        }
+        return new Capture(r.bytes(), ok, air.size(), new CaptureTimeline(times, r.offsets(), r.bytes().length));
     }
 }

@@ -25,8 +25,11 @@ public final class UartWriter {
         }
     }
 
-    /** The capture bytes and, per outgoing packet, whether its frame is intact. */
-    public record Result(byte[] bytes, boolean[] delivered, long noiseBytes, int corruptedFrames) {
+    /**
+     * The capture bytes and, per outgoing packet, whether its frame is intact and the offset where
+     * its frame (with any noise burst before it) starts.
+     */
+    public record Result(byte[] bytes, boolean[] delivered, int[] offsets, long noiseBytes, int corruptedFrames) {
     }
 
     private UartWriter() {
@@ -36,16 +39,19 @@ public final class UartWriter {
                                double noisePerMinute, boolean truncatedStart, Rng rng) {
         ByteArrayOutputStream out = new ByteArrayOutputStream(packets.size() * 40 + 64);
         boolean[] delivered = new boolean[packets.size()];
+        int[] offsets = new int[packets.size()];
         long noise = 0;
         int corrupted = 0;
         if (truncatedStart && !packets.isEmpty()) {
             byte[] f = frame(packets.get(0), dialect, group);
             int cut = 2 + rng.nextInt(Math.max(1, f.length - 3));
             out.write(f, cut, f.length - cut); // the tail of a frame that began before the capture
+            // (counted with the first frame's bytes in the timeline)
         }
         double span = packets.isEmpty() ? 0 : packets.get(packets.size() - 1).t() - packets.get(0).t();
         double noisePerFrame = packets.isEmpty() ? 0 : noisePerMinute * (span / 60) / packets.size();
         for (int i = 0; i < packets.size(); i++) {
+            offsets[i] = out.size();
             if (rng.chance(noisePerFrame)) {
                 byte[] n = noise(rng);
                 out.writeBytes(n);
@@ -60,7 +66,7 @@ public final class UartWriter {
             }
             out.writeBytes(f);
         }
-        return new Result(out.toByteArray(), delivered, noise, corrupted);
+        return new Result(out.toByteArray(), delivered, offsets, noise, corrupted);
     }
 
     public static byte[] frame(Outgoing o, Dialect dialect, int group) {
