@@ -94,15 +94,17 @@ public final class FieldTest {
         EepromFaults.Outcome eeprom = EepromFaults.apply(dump.stores(), dump.storedBy(), profile,
                 Rng.stream(seed, "eeprom"));
         Backbone backbone = new Backbone(deployment);
-        List<RelayArrival> arrivals = ExfilSimulator.run(eeprom.stores(), dump, backbone, spec.navmote(),
-                spec.session(), globalAtZero, profile, Rng.stream(seed, "exfil"));
+        List<RelayArrival> arrivals = new ArrayList<>(ExfilSimulator.run(eeprom.stores(), dump, backbone,
+                spec.navmote(), spec.session(), globalAtZero, profile, Rng.stream(seed, "exfil")));
+        addForeignTraffic(arrivals, deployment.netmotes(), profile, Rng.stream(seed, "foreign"));
 
         List<UartWriter.Outgoing> out = new ArrayList<>(arrivals.size());
         for (RelayArrival a : arrivals) {
-            out.add(UartWriter.Outgoing.of(a.t(), a.lastHop(), Backbone.RELAY, a.message()));
+            int dest = a.message() instanceof Message.Raw ? 0xFFFF : Backbone.RELAY;
+            out.add(UartWriter.Outgoing.of(a.t(), a.lastHop(), dest, a.message()));
         }
         UartWriter.Result relay = UartWriter.write(out, dialect, GROUP, profile.uartCorruptFrames(),
-                profile.uartNoisePerMinute(), profile.truncatedStart(), Rng.stream(seed, "relay-uart"));
+                profile.uartNoisePerMinute(), profile.truncatedEnds(), Rng.stream(seed, "relay-uart"));
         ListenerView.Capture listener = ListenerView.capture(dump.air(), dialect, GROUP, profile,
                 Rng.stream(seed, "listener"));
 
@@ -114,6 +116,29 @@ public final class FieldTest {
         }
         CaptureTimeline relayTimeline = new CaptureTimeline(times, relay.offsets(), relay.bytes().length);
         return new SimulationResult(relay.bytes(), listener.bytes(), truth, relayTimeline, listener.timeline());
+    }
+
+    /**
+     * Other traffic the RelayMote forwards: routing beacons of the backbone (MintRoute's AM 0xFA
+     * multihop and AM 0x11 route updates in TinyOS 1.x), broadcast, with payloads of 10..20 bytes.
+     */
+    static void addForeignTraffic(List<RelayArrival> arrivals, List<Integer> netmotes, LossProfile profile, Rng rng) {
+        if (arrivals.isEmpty() || profile.foreignPerMinute() <= 0) {
+            return;
+        }
+        double t0 = arrivals.get(0).t();
+        double t1 = arrivals.get(arrivals.size() - 1).t();
+        int n = (int) Math.round(profile.foreignPerMinute() * (t1 - t0) / 60);
+        for (int i = 0; i < n; i++) {
+            byte[] payload = new byte[10 + rng.nextInt(11)];
+            for (int j = 0; j < payload.length; j++) {
+                payload[j] = (byte) rng.nextInt(256);
+            }
+            int am = rng.chance(0.5) ? 0xFA : 0x11;
+            arrivals.add(new RelayArrival(rng.uniform(t0, t1), netmotes.get(rng.nextInt(netmotes.size())),
+                    new Message.Raw(am, payload), -1));
+        }
+        arrivals.sort(java.util.Comparator.comparingDouble(RelayArrival::t));
     }
 
     /**
@@ -170,6 +195,7 @@ public final class FieldTest {
         boolean[] corrupted = new boolean[n];
         int exfilPackets = 0;
         int telemetryPackets = 0;
+        int foreignPackets = 0;
         byte[][] original = new byte[n][];
         for (int i = 0; i < n; i++) {
             original[i] = lines.get(i).line().encode();
@@ -185,8 +211,10 @@ public final class FieldTest {
                 if (!Arrays.equals(x.line().encode(), original[a.lineIndex()])) {
                     corrupted[a.lineIndex()] = true;
                 }
-            } else {
+            } else if (a.message() instanceof Message.Telemetry) {
                 telemetryPackets++;
+            } else {
+                foreignPackets++;
             }
         }
         List<GroundTruth.LineTruth> lt = new ArrayList<>(n);
@@ -223,7 +251,8 @@ public final class FieldTest {
         }
         GroundTruth.Summary summary = new GroundTruth.Summary(n, reached, n - reached, r6((n - reached) / (double) n),
                 dupCopies, corruptCount, eeprom.lostIndices().size(), delivered, relay.corruptedFrames(),
-                relay.noiseBytes(), exfilPackets, telemetryPackets, listener.heard(), PATH_EVERY_TICKS / rate);
+                relay.noiseBytes(), exfilPackets, telemetryPackets, foreignPackets, listener.heard(),
+                PATH_EVERY_TICKS / rate);
         var field = spec.field();
         GroundTruth.Magnetic magnetic = new GroundTruth.Magnetic(field.declinationDeg(), field.inclinationDeg(),
                 field.totalUt(), r6(field.horizontalUt()), round(iron.hardIronUt().toArray()),

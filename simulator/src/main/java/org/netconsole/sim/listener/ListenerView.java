@@ -31,7 +31,7 @@ public final class ListenerView {
             }
         }
         UartWriter.Result r = UartWriter.write(heard, dialect, group, profile.uartCorruptFrames(),
-                profile.uartNoisePerMinute(), profile.truncatedStart(), rng);
+                profile.uartNoisePerMinute(), profile.truncatedEnds(), rng);
         int ok = 0;
         for (boolean d : r.delivered()) {
             if (d) {

@@ -12,7 +12,7 @@ import org.netconsole.sim.Rng;
 /**
  * A base station's UART: every packet it forwards becomes one frame of the chosen dialect
  * (FrameEncoder). Line noise may sit between frames and a frame may be corrupted (bit errors:
- * the CRC rejects it, so that copy never reaches the PC); the capture may start mid-frame.
+ * the CRC rejects it, so that copy never reaches the PC); the capture may start and end mid-frame.
  * Noise bytes never contain the flag and corrupted frames are checked to decode to nothing, so the
  * packets the PC decodes are exactly the ones reported as delivered.
  */
@@ -36,13 +36,15 @@ public final class UartWriter {
     }
 
     public static Result write(List<Outgoing> packets, Dialect dialect, int group, double corruptFraction,
-                               double noisePerMinute, boolean truncatedStart, Rng rng) {
+                               double noisePerMinute, boolean truncatedEnds, Rng rng) {
+        // (the capture may also start with the tail of a frame sent before it began)
         ByteArrayOutputStream out = new ByteArrayOutputStream(packets.size() * 40 + 64);
         boolean[] delivered = new boolean[packets.size()];
         int[] offsets = new int[packets.size()];
         long noise = 0;
         int corrupted = 0;
-        if (truncatedStart && !packets.isEmpty()) {
+        int lastFrameLength = 0;
+        if (truncatedEnds && !packets.isEmpty()) {
             byte[] f = frame(packets.get(0), dialect, group);
             int cut = 2 + rng.nextInt(Math.max(1, f.length - 3));
             out.write(f, cut, f.length - cut); // the tail of a frame that began before the capture
@@ -65,8 +67,16 @@ public final class UartWriter {
                 delivered[i] = true;
             }
             out.writeBytes(f);
+            lastFrameLength = f.length;
         }
-        return new Result(out.toByteArray(), delivered, offsets, noise, corrupted);
+        byte[] bytes = out.toByteArray();
+        if (truncatedEnds && !packets.isEmpty()) {
+            // the capture stopped while the last frame was on the wire
+            int keep = 1 + rng.nextInt(lastFrameLength - 2);
+            bytes = java.util.Arrays.copyOf(bytes, bytes.length - lastFrameLength + keep);
+            delivered[packets.size() - 1] = false;
+        }
+        return new Result(bytes, delivered, offsets, noise, corrupted);
     }
 
     public static byte[] frame(Outgoing o, Dialect dialect, int group) {

@@ -80,10 +80,13 @@ public record GroundTruth(int formatVersion, String scenario, long seed, String 
     public record NodeTruth(int id, int col, int row, double east, double north, int parent, int hops) {
     }
 
-    /** Counts. {@code lossShare} = linesMissing / lines. */
+    /**
+     * Counts. {@code lossShare} = linesMissing / lines; packet counts are of intact frames in
+     * capture.uart; {@code foreignPackets} are AM types the protocol does not define.
+     */
     public record Summary(int lines, int linesReached, int linesMissing, double lossShare, int duplicateCopies,
                           int corruptedLines, int eepromLostLines, int relayPackets, int relayFramesCorrupted,
-                          long relayNoiseBytes, int exfilPackets, int telemetryPackets, int listenerPackets,
-                          double pathIntervalS) {
+                          long relayNoiseBytes, int exfilPackets, int telemetryPackets, int foreignPackets,
+                          int listenerPackets, double pathIntervalS) {
     }
 }
