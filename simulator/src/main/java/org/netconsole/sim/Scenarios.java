@@ -11,9 +11,17 @@ import org.netconsole.sim.walker.WalkPlan;
 /** Turns a {@link ScenarioSpec} into a site and a walk plan. */
 public final class Scenarios {
     /** Calibration circle: "the subject walks a small circle" (paper section III-B.3). */
-    public static final double CALIBRATION_RADIUS_M = 1.5;
-    /** People walk a tight circle slower than they walk straight. */
-    public static final double CALIBRATION_PACE = 0.8;
+    public static final double CALIBRATION_RADIUS_M = 2.0;
+    /**
+     * Turns of the calibration circle: one turn of a small circle is only ~18 steps (~36 extremum
+     * lines, some 20 deg apart); two turns give every heading several samples.
+     */
+    public static final int CALIBRATION_TURNS = 2;
+    /**
+     * People walk a tight circle slower than they walk straight: ~0.95 m/s, i.e. ~0.45 m/s^2 of
+     * centripetal acceleration on a 2 m radius.
+     */
+    public static final double CALIBRATION_PACE = 0.7;
     /** Standing after the calibration circle before setting off. */
     public static final double CALIBRATION_PAUSE_S = 3.0;
     /** U-turn radius of the lower-back walk: turning on the spot, the trunk follows a tight curve. */
@@ -86,7 +94,7 @@ public final class Scenarios {
         double calLen = 0;
         Path path = main;
         if (spec.calibrationWalk()) {
-            Path circle = Path.from(start, heading).arc(CALIBRATION_RADIUS_M, 360).build();
+            Path circle = Path.from(start, heading).arc(CALIBRATION_RADIUS_M, 360.0 * CALIBRATION_TURNS).build();
             calLen = circle.length();
             path = circle.then(main);
         }

@@ -67,7 +67,8 @@ class PhysicsTest {
                 matched++;
             }
         }
-        assertThat(matched).isGreaterThan(t.steps().size() * 8 / 10);
+        long walkSteps = t.steps().stream().filter(s -> !s.calibration()).count();
+        assertThat(matched).isGreaterThan((int) (walkSteps * 8 / 10));
         // steps whose extrema were not found contribute nothing: compare per matched step
         assertThat(sum / matched).isCloseTo(dist / t.steps().stream().filter(s -> !s.calibration()).count(),
                 org.assertj.core.data.Percentage.withPercentage(3));
