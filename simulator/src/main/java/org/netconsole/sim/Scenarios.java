@@ -45,7 +45,7 @@ public final class Scenarios {
         List<WalkPlan.PaceChange> paces = new ArrayList<>();
         switch (spec.scenario()) {
             case STRAIGHT -> {
-                site = Sites.testArea();
+                site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
                 main = Path.from(Sites.TEST_AREA_START, 90).straight(spec.lengthM()).build();
             }
             case TRACK -> {
@@ -53,7 +53,7 @@ public final class Scenarios {
                 main = site.track().orElseThrow().laps(spec.laps());
             }
             case LOWER_BACK -> {
-                site = Sites.testArea();
+                site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
                 double l = spec.lengthM();
                 main = Path.from(Sites.TEST_AREA_START, 90).straight(l).arc(U_TURN_RADIUS_M, -180).straight(l)
                         .build();
@@ -62,7 +62,7 @@ public final class Scenarios {
                 paces.add(new WalkPlan.PaceChange(l + turnLen + 0.5, 1.0));
             }
             case POLYLINE -> {
-                site = Sites.testArea();
+                site = Sites.testArea(spec.points().stream().mapToDouble(Vec2::east).max().orElse(0) + 10);
                 main = Path.polyline(spec.points(), 1.0);
             }
             case BUILDING -> {

@@ -40,16 +40,26 @@ public final class Sites {
      * on grid rows 1 and 3 (10 m either side of the walk), cols 1..12; RelayMote at (0, 20).
      */
     public static Site testArea() {
+        return testArea(120);
+    }
+
+    /**
+     * The test area with NetMotes out to at least {@code eastM} (cols 1..ceil(eastM/10), at most 99,
+     * at least 12), for longer walks.
+     */
+    public static Site testArea(double eastM) {
         NetMoteGrid grid = NetMoteGrid.standard();
+        int lastCol = (int) Math.max(12, Math.min(99, Math.ceil(eastM / grid.spacingM())));
         List<Integer> ids = new ArrayList<>();
         for (int row : new int[] {1, 3}) {
-            for (int col = 1; col <= 12; col++) {
+            for (int col = 1; col <= lastCol; col++) {
                 ids.add(NetMoteGrid.serialId(col, row));
             }
         }
         Deployment d = new Deployment(grid, ids, new Vec2(0, 20), BACKBONE_RANGE_M, DUMP_RANGE_M);
-        Rect walkway = new Rect(5, 17, 125, 23);
-        return new Site("test-area", new Rect(0, 0, 130, 40), d, Optional.empty(), Optional.empty(),
+        double east = lastCol * grid.spacingM();
+        Rect walkway = new Rect(5, 17, east + 5, 23);
+        return new Site("test-area", new Rect(0, 0, east + 10, 40), d, Optional.empty(), Optional.empty(),
                 List.of(walkway), List.of());
     }
 
