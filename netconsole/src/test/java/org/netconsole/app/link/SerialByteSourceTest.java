@@ -81,8 +81,8 @@ class SerialByteSourceTest {
         Process holder = new ProcessBuilder("flock", "--exclusive", "--close", pty.a().toRealPath().toString(), "sleep", "30")
                 .start();
         try {
-            SerialByteSource s = open(pty.a());
             Await.until("the lock holder", Duration.ofSeconds(5), () -> {
+                SerialByteSource s = open(pty.a()); // a source starts once: a fresh one per try
                 try {
                     s.start(new CollectingSink());
                     s.close();
