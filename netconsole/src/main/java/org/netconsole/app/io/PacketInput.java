@@ -73,18 +73,31 @@ public final class PacketInput {
         return detect(path) == Format.JSONL ? readDump(path, size, out, progress) : readCapture(path, out, progress);
     }
 
+    /**
+     * A dump when its first line is a JSON object; anything else is a capture. A capture may
+     * begin with any byte, '{' included (it starts mid-frame), so one byte does not decide.
+     */
     public static Format detect(Path path) throws IOException {
         try (InputStream in = Files.newInputStream(path)) {
-            byte[] head = in.readNBytes(64);
-            for (byte b : head) {
-                if (b == '{') {
-                    return Format.JSONL;
-                }
-                if (b != ' ' && b != '\n' && b != '\r' && b != '\t') {
-                    return Format.CAPTURE;
-                }
+            byte[] head = in.readNBytes(1 << 16);
+            int start = 0;
+            while (start < head.length && (head[start] == ' ' || head[start] == '\n' || head[start] == '\r'
+                    || head[start] == '\t')) {
+                start++;
             }
-            return Format.CAPTURE;
+            if (start == head.length || head[start] != '{') {
+                return Format.CAPTURE;
+            }
+            int end = start;
+            while (end < head.length && head[end] != '\n') {
+                end++;
+            }
+            try {
+                JsonNode first = JSON.readTree(new String(head, start, end - start, StandardCharsets.UTF_8));
+                return first != null && first.isObject() ? Format.JSONL : Format.CAPTURE;
+            } catch (IOException e) {
+                return Format.CAPTURE;
+            }
         }
     }
 
@@ -115,7 +128,10 @@ public final class PacketInput {
         long bad = 0;
         long malformed = 0;
         long read = 0;
-        try (BufferedReader r = Files.newBufferedReader(path, StandardCharsets.UTF_8)) {
+        // Malformed UTF-8 (a damaged dump) becomes U+FFFD and fails that line only.
+        try (BufferedReader r = new BufferedReader(new java.io.InputStreamReader(Files.newInputStream(path),
+                StandardCharsets.UTF_8.newDecoder().onMalformedInput(java.nio.charset.CodingErrorAction.REPLACE)
+                        .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPLACE)), 1 << 16)) {
             String line;
             while ((line = r.readLine()) != null) {
                 read += line.length() + 1;

@@ -155,4 +155,20 @@ class DecodeCommandTest {
         Files.writeString(json, "{\"hello\": 1}\n{\"no\": 2}\n");
         assertThat(decode(json.toString()).code()).isEqualTo(1);
     }
+
+    @Test
+    void aCaptureThatStartsMidFrameWithABraceIsStillACapture() throws Exception {
+        byte[] frame = java.util.HexFormat.of().parseHex("7e42ffff0a2202341272817e");
+        Path f = dir.resolve("mid.uart");
+        Files.write(f, concat("{\"x".getBytes(), frame));
+        Run r = decode(f.toString());
+        assertThat(r.code()).isZero();
+        assertThat(r.lines()).hasSize(1);
+    }
+
+    static byte[] concat(byte[] a, byte[] b) {
+        byte[] c = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, c, a.length, b.length);
+        return c;
+    }
 }
