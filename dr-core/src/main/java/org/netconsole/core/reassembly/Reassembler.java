@@ -2,7 +2,6 @@ package org.netconsole.core.reassembly;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Comparator;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -26,9 +25,8 @@ public final class Reassembler {
     private static final long WRAP = 1L << 16;
 
     private final Map<SessionKey, List<Copy>> copies = new HashMap<>();
-    private long arrivals;
 
-    private record Copy(int seq16, Line line, long arrival) {
+    private record Copy(int seq16, Line line) {
     }
 
     public void add(Message.Exfil exfil) {
@@ -40,7 +38,7 @@ public final class Reassembler {
             throw new IllegalArgumentException("lineSeq " + lineSeq16 + " is not 16-bit");
         }
         copies.computeIfAbsent(new SessionKey(navmote, session), k -> new ArrayList<>())
-                .add(new Copy(lineSeq16, line, arrivals++));
+                .add(new Copy(lineSeq16, line));
     }
 
     /** The sessions seen so far, in (navmote, session) order. */
@@ -54,28 +52,34 @@ public final class Reassembler {
 
     /** Reassembles one session from its copies, in arrival order. */
     static SessionLines reassemble(SessionKey key, List<Copy> arrived) {
-        Copy[] byTick = arrived.toArray(new Copy[0]);
-        // Same tick (header and an event at tick 0, retransmissions): keep lineSeq order modulo wrap
-        // by sorting on arrival as a tie-break; unwrapping below orders them properly.
-        Arrays.sort(byTick, Comparator.comparingInt((Copy c) -> c.line.tick()).thenComparingLong(c -> c.arrival));
-        long[] unwrapped = new long[byTick.length];
+        int n = arrived.size();
+        if (n >= 1L << 24) {
+            throw new IllegalArgumentException("session " + key.label() + " has too many copies to reassemble");
+        }
+        // Primitive sorts (a 24-hour session has 350,000 copies): tick (24 bits) above the arrival index.
+        long[] keys = new long[n];
+        for (int i = 0; i < n; i++) {
+            keys[i] = (long) arrived.get(i).line.tick() << 24 | i;
+        }
+        Arrays.sort(keys);
+        long[] unwrapped = new long[n];
         long prevSeq = -1;
         int prevTick = 0;
         long firstSeq = -1;
         int firstTick = 0;
-        for (int i = 0; i < byTick.length; i++) {
-            Copy c = byTick[i];
+        for (int r = 0; r < n; r++) {
+            int i = (int) (keys[r] & 0xFFFFFF);
+            Copy c = arrived.get(i);
+            int tick = c.line.tick();
             long u;
             if (prevSeq < 0) {
                 u = c.seq16; // the first copy in tick order: assume no wrap before it
                 firstSeq = u;
-                firstTick = c.line.tick();
+                firstTick = tick;
             } else {
                 // lines per tick so far: at most one per sample, events aside
-                double rate = c.line.tick() > firstTick && prevSeq > firstSeq
-                        ? Math.min(1.0, (double) (prevSeq - firstSeq) / (prevTick - firstTick == 0 ? 1 : prevTick - firstTick))
-                        : 0.0;
-                double predicted = prevSeq + rate * (c.line.tick() - prevTick);
+                double rate = prevTick > firstTick ? Math.min(1.0, (double) (prevSeq - firstSeq) / (prevTick - firstTick)) : 0.0;
+                double predicted = prevSeq + rate * (tick - prevTick);
                 long base = Math.floorDiv((long) Math.floor(predicted), WRAP) * WRAP + c.seq16;
                 u = base;
                 for (long cand = base - WRAP; cand <= base + WRAP; cand += WRAP) {
@@ -83,37 +87,33 @@ public final class Reassembler {
                         u = cand;
                     }
                 }
-                if (u < 0) {
-                    u += WRAP;
-                }
             }
             unwrapped[i] = u;
             if (u >= prevSeq) {
                 prevSeq = u;
-                prevTick = c.line.tick();
+                prevTick = tick;
             }
         }
-        // group copies of one unwrapped lineSeq
-        Integer[] order = new Integer[byTick.length];
-        for (int i = 0; i < order.length; i++) {
-            order[i] = i;
+        // group copies of one unwrapped lineSeq, in arrival order within the group
+        for (int i = 0; i < n; i++) {
+            keys[i] = unwrapped[i] << 24 | i;
         }
-        Arrays.sort(order, Comparator.comparingLong((Integer i) -> unwrapped[i]).thenComparingLong(i -> byTick[i].arrival));
+        Arrays.sort(keys);
         List<Line> lines = new ArrayList<>();
-        long[] seqs = new long[order.length];
+        long[] seqs = new long[n];
         List<Conflict> conflicts = new ArrayList<>();
         List<SeqRange> gaps = new ArrayList<>();
         long expectedNext = 0;
-        int i = 0;
-        while (i < order.length) {
-            long s = unwrapped[order[i]];
-            int j = i;
-            while (j < order.length && unwrapped[order[j]] == s) {
+        int r = 0;
+        while (r < n) {
+            long s = keys[r] >>> 24;
+            int j = r;
+            while (j < n && keys[j] >>> 24 == s) {
                 j++;
             }
-            Line kept = byTick[order[i]].line;
-            if (j - i > 1) {
-                kept = vote(s, byTick, order, i, j, conflicts);
+            Line kept = arrived.get((int) (keys[r] & 0xFFFFFF)).line;
+            if (j - r > 1) {
+                kept = vote(s, arrived, keys, r, j, conflicts);
             }
             if (s > expectedNext) {
                 gaps.add(new SeqRange(expectedNext, s - 1));
@@ -121,23 +121,27 @@ public final class Reassembler {
             seqs[lines.size()] = s;
             lines.add(kept);
             expectedNext = s + 1;
-            i = j;
+            r = j;
         }
         long received = lines.size();
-        long expected = expectedNext;
-        ReassemblyReport report = new ReassemblyReport(key, byTick.length, received, expected, expected - received,
-                gaps, byTick.length - received, conflicts);
+        ReassemblyReport report = new ReassemblyReport(key, n, received, expectedNext, expectedNext - received,
+                gaps, n - received, conflicts);
         return new SessionLines(key, lines, Arrays.copyOf(seqs, lines.size()), report);
     }
 
-    /** Majority of the copies in order[i..j) (sorted by arrival); the first-arrived content wins a tie. */
-    private static Line vote(long seq, Copy[] byTick, Integer[] order, int i, int j, List<Conflict> conflicts) {
+    /** Majority of the copies keys[i..j) (sorted by arrival); the first-arrived content wins a tie. */
+    private static Line vote(long seq, List<Copy> arrived, long[] keys, int i, int j, List<Conflict> conflicts) {
+        Line first = arrived.get((int) (keys[i] & 0xFFFFFF)).line;
+        boolean same = true;
+        for (int k = i + 1; k < j && same; k++) {
+            same = first.equals(arrived.get((int) (keys[k] & 0xFFFFFF)).line);
+        }
+        if (same) {
+            return first; // plain duplicates, the common case
+        }
         Map<Line, int[]> votes = new java.util.LinkedHashMap<>(); // records compare by content; insertion = arrival
         for (int k = i; k < j; k++) {
-            votes.computeIfAbsent(byTick[order[k]].line, l -> new int[1])[0]++;
-        }
-        if (votes.size() == 1) {
-            return byTick[order[i]].line;
+            votes.computeIfAbsent(arrived.get((int) (keys[k] & 0xFFFFFF)).line, l -> new int[1])[0]++;
         }
         Line best = null;
         int bestVotes = -1;
