@@ -15,6 +15,8 @@ import picocli.CommandLine.Command;
                 org.netconsole.app.cli.ProcessCommand.class,
                 org.netconsole.app.cli.CalibrateKCommand.class,
                 org.netconsole.app.cli.CalibrateCompassCommand.class,
+                org.netconsole.app.gui.GuiCommand.class,
+                org.netconsole.app.cli.GatewayCommand.class,
         })
 public final class Main implements Runnable {
 
@@ -32,8 +34,13 @@ public final class Main implements Runnable {
         return Cli.newCommandLine(new Main());
     }
 
+    /** No subcommand: the operator GUI, as {@code netconsole gui}. */
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        try {
+            new org.netconsole.app.gui.GuiCommand().call();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }
