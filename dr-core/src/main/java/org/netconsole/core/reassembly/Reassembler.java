@@ -25,6 +25,9 @@ public final class Reassembler {
     private static final long WRAP = 1L << 16;
 
     private final Map<SessionKey, List<Copy>> copies = new HashMap<>();
+    private int lastNavmote = -1;
+    private int lastSession = -1;
+    private List<Copy> lastList;
 
     private record Copy(int seq16, Line line) {
     }
@@ -37,8 +40,12 @@ public final class Reassembler {
         if (lineSeq16 < 0 || lineSeq16 > 0xFFFF) {
             throw new IllegalArgumentException("lineSeq " + lineSeq16 + " is not 16-bit");
         }
-        copies.computeIfAbsent(new SessionKey(navmote, session), k -> new ArrayList<>())
-                .add(new Copy(lineSeq16, line));
+        if (navmote != lastNavmote || session != lastSession) { // lines come in runs of one session
+            lastList = copies.computeIfAbsent(new SessionKey(navmote, session), k -> new ArrayList<>());
+            lastNavmote = navmote;
+            lastSession = session;
+        }
+        lastList.add(new Copy(lineSeq16, line));
     }
 
     /** The sessions seen so far, in (navmote, session) order. */

@@ -21,7 +21,7 @@ public final class StepDetector {
 
     public DetectedSteps detect(List<Extremum> candidates, double sampleRateHz) {
         DetectorSettings s = settings;
-        Map<RejectReason, Long> rejected = new EnumMap<>(RejectReason.class);
+        long[] rejected = new long[RejectReason.values().length];
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
         Ring maxLevels = new Ring(Math.max(1, s.baselineWindow() / 2));
@@ -94,11 +94,15 @@ public final class StepDetector {
                 j++;
             }
         }
-        return new DetectedSteps(maxima, minima, candidates.size(), rejected);
+        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
+        for (RejectReason r : RejectReason.values()) {
+            byReason.put(r, rejected[r.ordinal()]);
+        }
+        return new DetectedSteps(maxima, minima, candidates.size(), byReason);
     }
 
-    private static void inc(Map<RejectReason, Long> m, RejectReason r) {
-        m.merge(r, 1L, Long::sum);
+    private static void inc(long[] counts, RejectReason r) {
+        counts[r.ordinal()]++;
     }
 
     /** Fixed-size window with a median; small windows, so sorting a copy is cheap. */
@@ -107,6 +111,8 @@ public final class StepDetector {
         private final double[] scratch;
         private int n;
         private int next;
+        private double cached = Double.NaN;
+        private boolean dirty;
 
         Ring(int size) {
             v = new double[size];
@@ -117,6 +123,7 @@ public final class StepDetector {
             v[next] = x;
             next = (next + 1) % v.length;
             n = Math.min(n + 1, v.length);
+            dirty = true;
         }
 
         int size() {
@@ -126,15 +133,19 @@ public final class StepDetector {
         void clear() {
             n = 0;
             next = 0;
+            cached = Double.NaN;
+            dirty = false;
         }
 
+        /** Median of the window; recomputed only after a change (most windows change once per step). */
         double median() {
-            if (n == 0) {
-                return Double.NaN;
+            if (dirty) {
+                System.arraycopy(v, 0, scratch, 0, n);
+                Arrays.sort(scratch, 0, n);
+                cached = n % 2 == 1 ? scratch[n / 2] : (scratch[n / 2 - 1] + scratch[n / 2]) / 2;
+                dirty = false;
             }
-            System.arraycopy(v, 0, scratch, 0, n);
-            Arrays.sort(scratch, 0, n);
-            return n % 2 == 1 ? scratch[n / 2] : (scratch[n / 2 - 1] + scratch[n / 2]) / 2;
+            return cached;
         }
     }
 }

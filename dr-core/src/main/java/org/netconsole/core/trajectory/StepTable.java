@@ -105,6 +105,9 @@ public final class StepTable {
         List<Stop> stops = new ArrayList<>();
         int total = m;
         for (int i = 1; i < m; i++) {
+            if (clean[i]) {
+                continue; // consecutive steps, nothing lost, no pause: the common case
+            }
             double p = localPeriod(delta, clean, i, m, globalP);
             double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
             long missing = gaps.missingBetween(minSeq[i - 1], minSeq[i]);
