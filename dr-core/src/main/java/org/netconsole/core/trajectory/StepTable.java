@@ -23,8 +23,10 @@ import org.netconsole.core.step.Extremum;
  * {@code min(round(Δ/P) - 1, ceil(missing/2), round(W/P))}: P the local cadence (median step
  * period of up to 5 gap-free neighbours on each side), each lost step needs at least one lost
  * line of its own pair of extrema, and W the time span the holes cover, so a stop next to a hole
- * is not filled with steps. Inferred steps get the median Weinberg factor of the neighbouring
- * received steps and, at re-run, headings interpolated along the shorter arc.
+ * is not filled with steps. Holes whose received neighbours both show standing count for
+ * nothing, half if one side does (see {@code Gaps.walkingWindow}). Inferred steps get the median
+ * Weinberg factor of the neighbouring received steps and, at re-run, headings interpolated along
+ * the shorter arc.
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
@@ -87,6 +89,7 @@ public final class StepTable {
             f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
         }
         Gaps gaps = new Gaps(session);
+        WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
         // gap-free step periods, for the local cadence
         double[] delta = new double[m];
@@ -113,9 +116,8 @@ public final class StepTable {
             long missing = gaps.missingBetween(minSeq[i - 1], minSeq[i]);
             int k = 0;
             if (missing > 0) {
-                double[] w = gaps.window(minSeq[i - 1], minSeq[i]);
-                double wSpan = Math.max(0, w[1] - w[0]);
-                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (missing + 1) / 2), Math.round(wSpan / p));
+                double[] w = gaps.walkingWindow(minSeq[i - 1], minSeq[i], walking);
+                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (long) Math.ceil(w[2] / 2)), Math.round(w[3] / p));
                 k = Math.max(0, k);
                 wStart[i] = Math.max(minTick[i - 1], w[0]);
                 wEnd[i] = Math.min(minTick[i], w[1]);
@@ -267,11 +269,48 @@ public final class StepTable {
             return cumMissing[upper(b)] - cumMissing[upper(a)];
         }
 
-        /** Tick span [start, end] covered by the holes strictly between a and b. */
-        double[] window(long a, long b) {
+        /**
+         * For the holes strictly between received lines a and b: {start tick, end tick, lost lines,
+         * lost time} counting only what may have been walked. A hole whose received neighbours both
+         * show the subject standing (no step extremum near them) is taken as standing: the NavMote
+         * makes noise extrema while the subject stands, and losing some of them loses no step. A hole
+         * with walking on one side only (a start or a stop inside it) counts half.
+         */
+        double[] walkingWindow(long a, long b, WalkingTest walking) {
             int i = upper(a);
             int j = upper(b) - 1;
-            return new double[] {tickBefore[i], tickAfter[j]};
+            double lines = 0;
+            double time = 0;
+            for (int h = i; h <= j; h++) {
+                int ends = (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
+                lines += (last[h] - first[h] + 1) * ends / 2.0;
+                time += (tickAfter[h] - tickBefore[h]) * ends / 2.0;
+            }
+            return new double[] {tickBefore[i], tickAfter[j], lines, time};
+        }
+    }
+
+    /** Whether a tick lies within half a step of a step extremum: the subject was walking then. */
+    private static final class WalkingTest {
+        private final int[] ticks;
+        private final double reach;
+
+        WalkingTest(DetectedSteps steps, double reach) {
+            ticks = new int[2 * steps.count()];
+            for (int i = 0; i < steps.count(); i++) {
+                ticks[2 * i] = steps.maxima().get(i).tick();
+                ticks[2 * i + 1] = steps.minima().get(i).tick();
+            }
+            this.reach = reach;
+        }
+
+        boolean near(double tick) {
+            int k = Arrays.binarySearch(ticks, (int) Math.round(tick));
+            if (k >= 0) {
+                return true;
+            }
+            int ins = -k - 1;
+            return (ins < ticks.length && ticks[ins] - tick <= reach) || (ins > 0 && tick - ticks[ins - 1] <= reach);
         }
     }
 

@@ -121,4 +121,33 @@ class DeadReckoningTest {
         assertThat(s.trajectory(TrajectoryParams.defaults().withCalibration(new CompassCalibration(1, 1, 0, 0, "x"))).east())
                 .containsExactly(a.east());
     }
+
+    @Test
+    void linesLostWhileStandingAreNotFilledWithSteps() {
+        Gaps g = new Gaps();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(20, 0, true), new Segment(30, 0, false),
+                new Segment(20, 0, true)), 0, Gait.normal(), false, 5, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        int standing = g.firstLineAfter(w, 35.0);
+        List<Message> lossy = new ArrayList<>(all);
+        lossy.subList(standing, standing + 30).clear(); // 30 noise extrema lost in the middle of the stand
+        PreparedSession full = prepare(all);
+        PreparedSession lost = prepare(lossy);
+        assertThat(lost.report().missing()).isEqualTo(30);
+        assertThat(lost.table().inferredSteps()).isZero();
+        assertThat(lost.table().receivedSteps()).isEqualTo(full.table().receivedSteps());
+        assertThat(lost.table().stops()).hasSize(1);
+    }
+
+    /** Finds lines by time in a synthetic walk. */
+    private static final class Gaps {
+        int firstLineAfter(SyntheticWalk.Result w, double seconds) {
+            for (int i = 0; i < w.lines().size(); i++) {
+                if (w.lines().get(i).tick() >= seconds * SyntheticWalk.RATE) {
+                    return i;
+                }
+            }
+            throw new IllegalArgumentException("no line after " + seconds + " s");
+        }
+    }
 }
