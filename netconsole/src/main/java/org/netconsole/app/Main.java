@@ -15,6 +15,7 @@ import picocli.CommandLine.Command;
                 org.netconsole.app.cli.ProcessCommand.class,
                 org.netconsole.app.cli.CalibrateKCommand.class,
                 org.netconsole.app.cli.CalibrateCompassCommand.class,
+                org.netconsole.app.cli.AccuracyCommand.class,
                 org.netconsole.app.gui.GuiCommand.class,
                 org.netconsole.app.cli.GatewayCommand.class,
                 org.netconsole.app.cli.SimulateCommand.class,

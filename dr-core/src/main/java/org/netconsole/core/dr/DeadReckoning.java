@@ -104,12 +104,39 @@ public final class DeadReckoning {
     /**
      * K from a walk of known length (ALGORITHM.md section 3), with lost steps filled in by gap
      * compensation so that lost lines do not inflate K: {@code K = D / sum((Amax-Amin)^(1/4))}.
+     * Steps of the session's calibration walk (between 'E' lines 1 and 2), if it has one, are left
+     * out: D is the length of the walk proper.
      */
     public static double calibrateK(PreparedSession s, double distanceM) {
-        double sum = s.table().factorSum();
+        double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
+        double sum = s.table().factorSumOutside(span[0], span[1]);
         if (!(sum > 0)) {
             throw new IllegalArgumentException("no steps detected in session " + s.key().label() + ": cannot calibrate K");
         }
         return distanceM / sum;
+    }
+
+    /**
+     * The heading rotation (mounting offset) that turns a straight walk of known direction onto it:
+     * {@code directionDeg} minus the direction of the walk's net displacement with rotation 0,
+     * leaving out the calibration walk. {@code p} supplies K, declination and the compass calibration.
+     */
+    public static double calibrateRotation(PreparedSession s, TrajectoryParams p, double directionDeg) {
+        org.netconsole.core.trajectory.Trajectory t = s.trajectory(p.withAngles(p.declinationDeg(), 0));
+        double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
+        double e = 0;
+        double n = 0;
+        for (int i = 0; i < t.count(); i++) {
+            if (!(t.timeS()[i] >= span[0] && t.timeS()[i] <= span[1])) {
+                double h = Math.toRadians(t.headingDeg()[i]);
+                e += t.lengthM()[i] * Math.sin(h);
+                n += t.lengthM()[i] * Math.cos(h);
+            }
+        }
+        if (e == 0 && n == 0) {
+            throw new IllegalArgumentException("no steps detected in session " + s.key().label()
+                    + ": cannot calibrate the rotation");
+        }
+        return org.netconsole.core.heading.Angles.deg360(directionDeg - Math.toDegrees(Math.atan2(e, n)) + 180) - 180;
     }
 }

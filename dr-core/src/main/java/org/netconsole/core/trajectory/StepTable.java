@@ -426,6 +426,22 @@ public final class StepTable {
         return s;
     }
 
+    /** Like {@link #factorSum()} but leaving out the steps timed within [fromS, toS] (a calibration walk). */
+    public double factorSumOutside(double fromS, double toS) {
+        double s = 0;
+        for (int i = 0; i < n; i++) {
+            if (!(timeS[i] >= fromS && timeS[i] <= toS)) {
+                s += factor[i];
+            }
+        }
+        return s;
+    }
+
+    /** Step time of slot i, seconds. */
+    public double timeS(int i) {
+        return timeS[i];
+    }
+
     public double headerEast() {
         return headerEast;
     }

@@ -6,6 +6,8 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.Cli;
 import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.DrParameters;
+import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.step.DetectorSettings;
 import picocli.CommandLine.Command;
@@ -26,27 +28,52 @@ public final class CalibrateKCommand implements Callable<Integer> {
     @Option(names = "--distance", required = true, paramLabel = "METRES", description = "the walked distance")
     double distance;
 
+    @Option(names = "--direction", paramLabel = "DEG",
+            description = "the walk's true direction (degrees from true north): also print the heading rotation "
+                    + "(mounting offset) for process --rotation")
+    Double direction;
+
+    @Option(names = "--declination", paramLabel = "DEG", description = "magnetic declination for --direction (default 0)")
+    double declination;
+
+    @Option(names = "--calibration", paramLabel = "auto|none|FILE",
+            description = "compass calibration for --direction (default auto: the session's calibration walk)")
+    String calibration = "auto";
+
     @Mixin
     SessionOption session;
 
     @Spec
     CommandSpec spec;
 
-    /** What calibrate-k found. */
-    public record KResult(String session, double k, int steps, int interpolated) {
+    /** What calibrate-k found; rotation is NaN unless a direction was given. */
+    public record KResult(String session, double k, double rotationDeg, int steps, int interpolated,
+                          boolean calibrationWalkLeftOut) {
     }
 
     @Override
     public Integer call() {
-        KResult r = calibrate(inputs, distance, session, DetectorSettings.DEFAULTS);
+        DrOptions o = new DrOptions();
+        o.declination = declination;
+        o.calibration = calibration;
+        KResult r = calibrate(inputs, distance, session, DetectorSettings.DEFAULTS, direction, o);
         spec.commandLine().getOut().println(String.format(Locale.ROOT, "%.4f", r.k()));
-        spec.commandLine().getErr().println(String.format(Locale.ROOT, "session %s: %d steps (%d interpolated) over %.2f m",
-                r.session(), r.steps(), r.interpolated(), distance));
+        if (direction != null) {
+            spec.commandLine().getOut().println(String.format(Locale.ROOT, "%.2f", r.rotationDeg()));
+        }
+        spec.commandLine().getErr().println(String.format(Locale.ROOT,
+                "session %s: K %.4f from %d steps (%d interpolated) over %.2f m%s%s", r.session(), r.k(), r.steps(),
+                r.interpolated(), distance, r.calibrationWalkLeftOut() ? ", calibration walk left out" : "",
+                direction == null ? "" : String.format(Locale.ROOT, "; rotation %.2f deg", r.rotationDeg())));
         return 0;
     }
 
-    /** The calibrate-k code path, also used by the accuracy benchmark. */
-    public static KResult calibrate(List<Path> inputs, double distance, SessionOption which, DetectorSettings detector) {
+    /**
+     * The calibrate-k code path, also used by the accuracy benchmark. {@code direction} (nullable)
+     * asks for the rotation too, with the declination and compass calibration of {@code knobs}.
+     */
+    public static KResult calibrate(List<Path> inputs, double distance, SessionOption which, DetectorSettings detector,
+                                    Double direction, DrOptions knobs) {
         if (!(distance > 0) || !Double.isFinite(distance)) {
             throw new Cli.UserException("--distance must be a positive number of metres, not " + distance);
         }
@@ -55,7 +82,14 @@ public final class CalibrateKCommand implements Callable<Integer> {
         if (s.table().size() == 0) {
             throw new Cli.UserException("session " + s.key().label() + ": no steps detected, cannot calibrate K");
         }
-        return new KResult(s.key().label(), DeadReckoning.calibrateK(s, distance), s.table().size(),
-                s.table().inferredSteps());
+        double k = DeadReckoning.calibrateK(s, distance);
+        double rotation = Double.NaN;
+        if (direction != null) {
+            DrParameters p = knobs.parameters().withK(k);
+            SessionResult r = DeadReckoning.reconstruct(s, p);
+            rotation = DeadReckoning.calibrateRotation(s, r.params(), direction);
+        }
+        return new KResult(s.key().label(), k, rotation, s.table().size(), s.table().inferredSteps(),
+                s.calibrationSpanS().isPresent());
     }
 }

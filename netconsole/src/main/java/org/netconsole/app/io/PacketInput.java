@@ -78,7 +78,8 @@ public final class PacketInput {
             byte[] head = in.readNBytes(64);
             for (byte b : head) {
                 if (b == '{') {
-                    return Format.JSONL;
+                    // A capture may start mid-frame on a 0x7B byte: a dump's head is plain text, a capture's is not.
+                    return isText(head) ? Format.JSONL : Format.CAPTURE;
                 }
                 if (b != ' ' && b != '\n' && b != '\r' && b != '\t') {
                     return Format.CAPTURE;
@@ -86,6 +87,16 @@ public final class PacketInput {
             }
             return Format.CAPTURE;
         }
+    }
+
+    private static boolean isText(byte[] head) {
+        for (byte b : head) {
+            int c = b & 0xFF;
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F || c == 0x7E) {
+                return false; // control bytes or the frame flag, which a JSON Lines dump never has
+            }
+        }
+        return true;
     }
 
     private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, LongConsumer progress)

@@ -1,0 +1,86 @@
+package org.netconsole.app.accuracy;
+
+import java.util.Arrays;
+import java.util.List;
+import org.netconsole.core.heading.Angles;
+import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.sim.output.GroundTruth;
+
+/**
+ * The paper's figures for one reconstruction against the simulator's ground truth.
+ *
+ * @param trueSteps        heel strikes in the truth
+ * @param steps            steps reconstructed (received + interpolated)
+ * @param trueDistanceM    walked distance, calibration walk included (the trajectory includes it too)
+ * @param distanceM        reconstructed distance
+ * @param distanceErrPct   (distance - true) / true, %
+ * @param headingMedianDeg median |heading - true direction of travel| over received steps outside the
+ *                         calibration walk
+ * @param endErrPct        |end - true end| / true distance, %
+ * @param pathRmsPct       RMS over steps of |position(t) - true position(t)| / true distance, %
+ * @param lossPct          share of lines lost, %
+ */
+public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, double distanceM, double distanceErrPct,
+                              double headingMedianDeg, double endErrPct, double pathRmsPct, double lossPct) {
+
+    public static AccuracyMetrics of(Trajectory t, GroundTruth truth, double lossShare) {
+        double trueDist = truth.totalDistanceM();
+        List<GroundTruth.StepTruth> ts = truth.steps();
+        double calFrom = truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
+        double calTo = truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
+        double[] herr = new double[t.count()];
+        int nh = 0;
+        double sq = 0;
+        int j = 0;
+        for (int i = 0; i < t.count(); i++) {
+            double time = t.timeS()[i];
+            double[] p = positionAt(truth.path(), time);
+            double de = t.east()[i] - p[0];
+            double dn = t.north()[i] - p[1];
+            sq += de * de + dn * dn;
+            if (t.interpolated()[i] || (time >= calFrom && time <= calTo)) {
+                continue;
+            }
+            while (j < ts.size() - 1 && ts.get(j).tEndS() < time) {
+                j++;
+            }
+            GroundTruth.StepTruth st = ts.get(j);
+            if (time >= st.tStartS() && time <= st.tEndS() && !st.calibration()) {
+                herr[nh++] = Math.abs(Math.toDegrees(Angles.shortestArc(Math.toRadians(st.headingDeg()),
+                        Math.toRadians(t.headingDeg()[i]))));
+            }
+        }
+        Arrays.sort(herr, 0, nh);
+        double median = nh == 0 ? Double.NaN : nh % 2 == 1 ? herr[nh / 2] : (herr[nh / 2 - 1] + herr[nh / 2]) / 2;
+        GroundTruth.PathPoint end = truth.path().get(truth.path().size() - 1);
+        double endErr = Math.hypot(t.endEast() - end.east(), t.endNorth() - end.north());
+        double rms = t.count() == 0 ? Double.NaN : Math.sqrt(sq / t.count());
+        return new AccuracyMetrics(truth.stepCount(), t.count(), trueDist, t.distanceM(),
+                100 * (t.distanceM() - trueDist) / trueDist, median, 100 * endErr / trueDist, 100 * rms / trueDist,
+                100 * lossShare);
+    }
+
+    /** The true position at time t, linear between the truth path's samples. */
+    static double[] positionAt(List<GroundTruth.PathPoint> path, double t) {
+        int lo = 0;
+        int hi = path.size() - 1;
+        if (t <= path.get(0).t()) {
+            return new double[] {path.get(0).east(), path.get(0).north()};
+        }
+        if (t >= path.get(hi).t()) {
+            return new double[] {path.get(hi).east(), path.get(hi).north()};
+        }
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (path.get(mid).t() <= t) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        GroundTruth.PathPoint a = path.get(lo);
+        GroundTruth.PathPoint b = path.get(hi);
+        double f = (t - a.t()) / (b.t() - a.t());
+        return new double[] {a.east() + f * (b.east() - a.east()), a.north() + f * (b.north() - a.north())};
+    }
+}

@@ -1,0 +1,195 @@
+package org.netconsole.app.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.netconsole.app.Cli;
+import org.netconsole.app.accuracy.AccuracyMetrics;
+import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.DrParameters;
+import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.sim.SimulationResult;
+import org.netconsole.sim.output.GroundTruth;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+
+/**
+ * {@code accuracy}: the paper's figures over simulated field tests and seeds. Per seed, K and the
+ * heading rotation come from a simulated 75 m straight walk through calibrate-k's code path (the
+ * capture written to a file and read back, as an operator would); then the scenario's capture
+ * goes through process's code path with that K, the declination (known, as from NGDC) and the
+ * automatic compass calibration from the session's own calibration walk.
+ */
+@Command(name = "accuracy", mixinStandardHelpOptions = true,
+        description = {"Dead-reckoning accuracy against simulated ground truth: distance, heading, end-point and",
+                "path RMS errors for 3 track laps (field and harsh loss), step counts for lower-back walks."})
+public final class AccuracyCommand implements Callable<Integer> {
+    @Option(names = "--seeds", paramLabel = "N", description = "seeds per scenario (default ${DEFAULT-VALUE})")
+    int seeds = 5;
+
+    @Option(names = "--first-seed", paramLabel = "S", description = "first seed (default ${DEFAULT-VALUE})")
+    long firstSeed = 1;
+
+    @Option(names = "--lowerback-trials", paramLabel = "N", description = "lower-back walks (default ${DEFAULT-VALUE})")
+    int lowerBackTrials = 20;
+
+    @Option(names = "--calibration-method", paramLabel = "percentile|ellipse", description = "default ${DEFAULT-VALUE}")
+    String method = "percentile";
+
+    @Option(names = "--markdown", paramLabel = "FILE", description = "also write the tables as Markdown")
+    Path markdown;
+
+    @Option(names = "--work", paramLabel = "DIR", description = "where the simulated captures go (default: a temp dir)")
+    Path work;
+
+    @Spec
+    CommandSpec spec;
+
+    /** One trial's outcome. */
+    public record Trial(String scenario, long seed, double k, double rotationDeg, AccuracyMetrics m) {
+    }
+
+    @Override
+    public Integer call() throws IOException {
+        if (seeds < 1 || lowerBackTrials < 0) {
+            throw new Cli.UserException("--seeds must be at least 1 and --lowerback-trials not negative");
+        }
+        Path dir = work != null ? Files.createDirectories(work) : Files.createTempDirectory("netconsole-accuracy");
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        List<Trial> trials = new ArrayList<>();
+        String[][] scenarios = {{"track3-field", "field"}, {"track3-harsh", "harsh"}};
+        for (String[] sc : scenarios) {
+            LossProfile profile = LossProfile.byName(sc[1]);
+            for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                Trial t = trackTrial(sc[0], ScenarioSpec.track(3), profile, seed, dir);
+                trials.add(t);
+                err.println(line(t));
+                err.flush();
+            }
+        }
+        List<int[]> lowerBack = new ArrayList<>();
+        for (long seed = firstSeed; seed < firstSeed + lowerBackTrials; seed++) {
+            SimulationResult r = FieldTest.run(ScenarioSpec.lowerBack(), seed, LossProfile.FIELD, Dialect.TINYOS1);
+            Path cap = write(dir, "lowerback-" + seed, r);
+            PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                    DetectorSettings.DEFAULTS);
+            lowerBack.add(new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
+        }
+        String md = markdown(trials, lowerBack);
+        out.print(md);
+        out.flush();
+        if (markdown != null) {
+            Files.writeString(markdown, md);
+        }
+        return 0;
+    }
+
+    Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir) throws IOException {
+        // K and rotation: the 75 m straight walk of the same subject, through calibrate-k
+        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed + 1000,
+                profile, Dialect.TINYOS1);
+        Path calCap = write(dir, name + "-k-" + seed, cal);
+        DrOptions knobs = new DrOptions();
+        knobs.declination = cal.truth().magnetic().declinationDeg();
+        knobs.method = method;
+        CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(List.of(calCap), 75.0, new SessionOption(),
+                DetectorSettings.DEFAULTS, straightDirection(cal.truth()), knobs);
+        // the scenario, through process
+        SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1);
+        Path cap = write(dir, name + "-" + seed, run);
+        DrOptions o = new DrOptions();
+        o.k = k.k();
+        o.declination = run.truth().magnetic().declinationDeg();
+        o.rotation = k.rotationDeg();
+        o.method = method;
+        DrParameters p = o.parameters();
+        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector());
+        SessionResult r = DeadReckoning.reconstruct(s, p);
+        return new Trial(name, seed, k.k(), k.rotationDeg(),
+                AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost()));
+    }
+
+    /** The straight leg's true direction: what the operator reads off the map. */
+    static double straightDirection(GroundTruth t) {
+        List<GroundTruth.StepTruth> walk = t.steps().stream().filter(s -> !s.calibration()).toList();
+        GroundTruth.StepTruth a = walk.get(0);
+        GroundTruth.StepTruth b = walk.get(walk.size() - 1);
+        return Math.toDegrees(Math.atan2(b.east() - a.startEast(), b.north() - a.startNorth()));
+    }
+
+    private static Path write(Path dir, String name, SimulationResult r) throws IOException {
+        Path p = dir.resolve(name + ".uart");
+        Files.write(p, r.relayCapture());
+        return p;
+    }
+
+    private static String line(Trial t) {
+        AccuracyMetrics m = t.m();
+        return String.format(Locale.ROOT, "%s seed %d: K %.4f rot %.2f loss %.1f%% steps %d/%d dist %+.2f%% "
+                        + "heading %.2f deg end %.2f%% rms %.2f%%", t.scenario(), t.seed(), t.k(), t.rotationDeg(),
+                m.lossPct(), m.steps(), m.trueSteps(), m.distanceErrPct(), m.headingMedianDeg(), m.endErrPct(),
+                m.pathRmsPct());
+    }
+
+    static String markdown(List<Trial> trials, List<int[]> lowerBack) {
+        StringBuilder sb = new StringBuilder();
+        sb.append("| scenario | seed | K | rotation deg | lines lost % | steps / true | distance err % "
+                + "| heading median deg | end err % of dist | path RMS % of dist |\n");
+        sb.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+        for (Trial t : trials) {
+            AccuracyMetrics m = t.m();
+            sb.append(String.format(Locale.ROOT, "| %s | %d | %.4f | %.2f | %.1f | %d / %d | %+.2f | %.2f | %.2f | %.2f |%n",
+                    t.scenario(), t.seed(), t.k(), t.rotationDeg(), m.lossPct(), m.steps(), m.trueSteps(),
+                    m.distanceErrPct(), m.headingMedianDeg(), m.endErrPct(), m.pathRmsPct()));
+        }
+        sb.append('\n');
+        sb.append("| scenario | trials | worst abs distance err % | median abs distance err % | worst heading median deg "
+                + "| worst path RMS % |\n| --- | --- | --- | --- | --- | --- |\n");
+        for (String name : trials.stream().map(Trial::scenario).distinct().toList()) {
+            List<AccuracyMetrics> ms = trials.stream().filter(t -> t.scenario().equals(name)).map(Trial::m).toList();
+            double[] d = ms.stream().mapToDouble(m -> Math.abs(m.distanceErrPct())).sorted().toArray();
+            sb.append(String.format(Locale.ROOT, "| %s | %d | %.2f | %.2f | %.2f | %.2f |%n", name, ms.size(),
+                    d[d.length - 1], d[d.length / 2], ms.stream().mapToDouble(AccuracyMetrics::headingMedianDeg).max()
+                            .orElse(Double.NaN), ms.stream().mapToDouble(AccuracyMetrics::pathRmsPct).max()
+                            .orElse(Double.NaN)));
+        }
+        if (!lowerBack.isEmpty()) {
+            int within = 0;
+            StringBuilder rows = new StringBuilder();
+            for (int[] lb : lowerBack) {
+                double err = 100.0 * (lb[2] - lb[1]) / lb[1];
+                if (Math.abs(err) <= 5) {
+                    within++;
+                }
+                rows.append(String.format(Locale.ROOT, "| %d | %d | %d | %+.1f |%n", lb[0], lb[1], lb[2], err));
+            }
+            sb.append(String.format(Locale.ROOT, "%nLower-back 10 m / U-turn / 10 m (field loss): step count within 5%% "
+                    + "of the true heel strikes in %d of %d trials (%.0f%%).%n%n", within, lowerBack.size(),
+                    100.0 * within / lowerBack.size()));
+            sb.append("| seed | true heel strikes | steps counted | error % |\n| --- | --- | --- | --- |\n");
+            sb.append(rows);
+        }
+        return sb.toString();
+    }
+
+    static double[] sorted(double[] v) {
+        double[] c = v.clone();
+        Arrays.sort(c);
+        return c;
+    }
+}
