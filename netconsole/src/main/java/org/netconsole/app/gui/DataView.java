@@ -20,7 +20,7 @@ import javax.swing.ListSelectionModel;
 import javax.swing.table.AbstractTableModel;
 import javax.swing.table.TableCellRenderer;
 import org.netconsole.app.model.ModelSnapshot;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.app.model.SessionSummary;
 
 /**
@@ -131,7 +131,7 @@ public final class DataView extends JPanel {
             return;
         }
         StringBuilder b = new StringBuilder();
-        b.append("NavMote ").append(s.key()).append('\n');
+        b.append("NavMote ").append(Format.session(s.key())).append('\n');
         if (s.header() != null) {
             b.append(String.format("header       %.2f Hz, start %.1f m E, %.1f m N%n", s.header().sampleRateHz(),
                     s.header().startXDm() / 10.0, s.header().startYDm() / 10.0));
@@ -196,7 +196,7 @@ public final class DataView extends JPanel {
         public Object getValueAt(int r, int c) {
             SessionSummary s = rows.get(r);
             return switch (c) {
-                case 0 -> s.key().toString();
+                case 0 -> Format.session(s.key());
                 case 1 -> s;
                 case 2 -> s.received() + " / " + s.expected();
                 case 3 -> Format.percent(1 - s.completeness());

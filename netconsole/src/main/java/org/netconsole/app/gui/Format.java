@@ -49,6 +49,11 @@ public final class Format {
         return String.format("%.1f %%", 100 * share);
     }
 
+    /** "0x8001 session 3". */
+    public static String session(org.netconsole.core.reassembly.SessionKey k) {
+        return org.netconsole.app.model.PacketSummaries.id(k.navmote()) + " session " + k.session();
+    }
+
     public static String metres(double m) {
         return Math.abs(m) >= 1000 ? String.format("%.2f km", m / 1000) : String.format("%.1f m", m);
     }

@@ -19,7 +19,7 @@ import javax.swing.SpinnerNumberModel;
  * to the computed default; Undo / Redo of knob edits (command objects, {@link KnobHistory}).
  * All methods run on the EDT; the listener is called on the EDT.
  */
-public final class KnobPanel extends JPanel {
+public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
     private static final int SLIDER_STEPS = 2000;
 
     /** Called on the EDT after every knob change (also undo/redo); {@code adjusting} while a slider is dragged. */
@@ -60,9 +60,10 @@ public final class KnobPanel extends JPanel {
             c.gridx = 1;
             SpinnerNumberModel sm = new SpinnerNumberModel(k.min, k.min, k.max, k.step);
             JSpinner sp = new JSpinner(sm);
-            sp.setEditor(new JSpinner.NumberEditor(sp, k.step < 0.01 ? "0.000" : "0.0"));
+            JSpinner.NumberEditor ed = new JSpinner.NumberEditor(sp, k.step < 0.01 ? "0.000" : "0.0");
+            ed.getTextField().setColumns(6);
+            sp.setEditor(ed);
             sp.setName("spinner." + k.name());
-            sp.setPreferredSize(new Dimension(92, sp.getPreferredSize().height));
             add(sp, c);
             c.gridx = 2;
             JButton reset = new JButton("\u21BA");
@@ -114,6 +115,32 @@ public final class KnobPanel extends JPanel {
         c.weighty = 1;
         add(new JPanel(), c);
         refresh();
+    }
+
+    /** The panel is as wide as its scroll pane: sliders fill the width, only the height scrolls. */
+    @Override
+    public Dimension getPreferredScrollableViewportSize() {
+        return getPreferredSize();
+    }
+
+    @Override
+    public int getScrollableUnitIncrement(java.awt.Rectangle r, int orientation, int direction) {
+        return 16;
+    }
+
+    @Override
+    public int getScrollableBlockIncrement(java.awt.Rectangle r, int orientation, int direction) {
+        return r.height;
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportWidth() {
+        return true;
+    }
+
+    @Override
+    public boolean getScrollableTracksViewportHeight() {
+        return false;
     }
 
     public void setListener(Listener l) {

@@ -53,7 +53,7 @@ import org.netconsole.app.link.Sources;
 import org.netconsole.app.model.DialectChoice;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NodeInfo;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.app.model.SessionSummary;
 import org.netconsole.app.replay.ReplaySource;
 import org.netconsole.app.replay.Replays;
@@ -96,7 +96,16 @@ public final class MainWindow extends JFrame {
     private final NetworkView network = new NetworkView();
     private final PacketsView packets = new PacketsView();
     private final DataView data = new DataView();
+    private final TrajectoryView trajectory = new TrajectoryView();
+    private final PlotsView plots = new PlotsView();
     private final KnobPanel knobs = new KnobPanel();
+    private final javax.swing.JMenu mapMenu = new javax.swing.JMenu("Map");
+    private final Timer followTimer;
+    private SessionAnalysis analysis;
+    private SwingWorker<SessionAnalysis, Void> worker;
+    private long analysedLines = -1;
+    private boolean plotsDirty;
+    private long lastReconstructNanos;
     private final StatusBar status = new StatusBar();
     private final JSplitPane leftSplit;
     private final JSplitPane rightSplit;
@@ -119,9 +128,12 @@ public final class MainWindow extends JFrame {
         tabs.addTab("Network", network);
         tabs.addTab("Packets", packets);
         tabs.addTab("Data", data);
+        tabs.addTab("Trajectory", trajectory);
+        tabs.addTab("Plots", plots);
         JScrollPane knobScroll = new JScrollPane(knobs);
         knobScroll.setBorder(BorderFactory.createMatteBorder(0, 1, 0, 0, separatorColor()));
-        knobScroll.setPreferredSize(new Dimension(250, 400));
+        knobScroll.setPreferredSize(new Dimension(270, 400));
+        knobScroll.setHorizontalScrollBarPolicy(JScrollPane.HORIZONTAL_SCROLLBAR_NEVER);
         knobScroll.setMinimumSize(new Dimension(200, 100));
         rightSplit = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, tabs, knobScroll);
         rightSplit.setResizeWeight(1.0);
@@ -132,9 +144,25 @@ public final class MainWindow extends JFrame {
         root.add(leftSplit, BorderLayout.CENTER);
         root.add(status, BorderLayout.SOUTH);
         setContentPane(root);
-        tabs.addChangeListener(e -> updateKnobVisibility());
+        tabs.addChangeListener(e -> {
+            updateKnobVisibility();
+            if (isPlotsTab()) {
+                updatePlots();
+            }
+        });
         network.setSelectionListener(id -> selectNodeInList(id));
         data.setSelectionListener(this::selectSession);
+        data.setReconstructAction(this::reconstruct);
+        knobs.setListener(this::onKnobs);
+        trajectory.setStartDragListener(knobs::editStart);
+        plots.setCursorListener(trajectory::setCursorTime);
+        JButton export = new JButton("Export \u25BE");
+        export.setName("export");
+        export.addActionListener(e -> exportMenu().show(export, 0, export.getHeight()));
+        trajectory.addAction(export);
+        // follow-live: reconstruct again once the lines have stopped changing for a moment
+        followTimer = new Timer(1500, e -> followLive());
+        followTimer.setRepeats(false);
         replayTimer = new Timer(200, e -> updateReplayControls());
         replayTimer.start();
         addWindowListener(new WindowAdapter() {
@@ -143,9 +171,14 @@ public final class MainWindow extends JFrame {
                 saveLayout();
                 controller.close();
                 replayTimer.stop();
+                followTimer.stop();
+                if (worker != null) {
+                    worker.cancel(false);
+                }
             }
         });
         setPalette(settings.dark() ? Palette.DARK : Palette.LIGHT);
+        buildMapMenu();
         restoreLayout();
         updateKnobVisibility();
         updateReplayControls();
@@ -153,6 +186,13 @@ public final class MainWindow extends JFrame {
 
     /** Called on the EDT once the window is visible: connects to the given source. */
     public void start() {
+        String m = settings.map();
+        if (m.startsWith("file:")) {
+            Path p = Path.of(m.substring(5));
+            loadMap(() -> org.netconsole.maps.MapLibrary.loadFile(p), m);
+        } else if (!m.isEmpty()) {
+            loadMap(() -> new org.netconsole.maps.MapLibrary(org.netconsole.maps.MapLibrary.defaultUserDir()).load(m), m);
+        }
         if (options.source() != null && !options.source().isBlank()) {
             connectToSource();
         }
@@ -204,6 +244,7 @@ public final class MainWindow extends JFrame {
         dark.setName("darkMode");
         dark.addActionListener(e -> setDark(dark.isSelected()));
         view.add(dark);
+        view.add(mapMenu);
         bar.add(view);
         return bar;
     }
@@ -564,6 +605,7 @@ public final class MainWindow extends JFrame {
         packets.update(s);
         data.update(s);
         updateLists(s);
+        maybeFollow(s);
         updateLink(s.status());
         status.update(s, controller.sourceInfo());
     }
@@ -667,8 +709,279 @@ public final class MainWindow extends JFrame {
         onSessionSelected(key);
     }
 
-    /** Hook for the analysis tabs. */
     private void onSessionSelected(SessionKey key) {
+        if (analysis == null || !analysis.key().equals(key)) {
+            reconstruct(key);
+        }
+    }
+
+    // ---------------------------------------------------------------- reconstruction
+
+    /**
+     * Reconstructs {@code key} from the packets received so far, in a SwingWorker (OpenRocket's way:
+     * progress shown, a newer request cancels the running one).
+     */
+    public void reconstruct(SessionKey key) {
+        if (worker != null) {
+            worker.cancel(false);
+        }
+        lastReconstructNanos = System.nanoTime();
+        List<org.netconsole.app.model.PacketRecord> log = snapshot.packets();
+        SessionSummary summary = snapshot.session(key);
+        long lines = summary == null ? 0 : summary.received();
+        data.setHint("reconstructing " + Format.session(key) + "...");
+        SwingWorker<SessionAnalysis, Void> w = new SwingWorker<>() {
+            @Override
+            protected SessionAnalysis doInBackground() {
+                return SessionAnalysis.prepare(() -> log.stream().map(org.netconsole.app.model.PacketRecord::message)
+                        .iterator(), key, org.netconsole.core.step.DetectorSettings.DEFAULTS, this::setProgress,
+                        this::isCancelled);
+            }
+
+            @Override
+            protected void done() {
+                if (isCancelled() || worker != this) {
+                    return;
+                }
+                worker = null;
+                try {
+                    SessionAnalysis a = get();
+                    if (a != null) {
+                        analysedLines = lines;
+                        showAnalysis(a);
+                    }
+                } catch (ExecutionException e) {
+                    String m = e.getCause().getMessage();
+                    data.setHint("cannot reconstruct: " + m);
+                    trajectory.setMessage("Cannot reconstruct " + Format.session(key) + ": " + m);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        };
+        w.addPropertyChangeListener(ev -> {
+            if ("progress".equals(ev.getPropertyName()) && worker == w) {
+                data.setHint("reconstructing " + Format.session(key) + ": " + ev.getNewValue() + " %");
+            }
+        });
+        worker = w;
+        w.execute();
+    }
+
+    private void showAnalysis(SessionAnalysis a) {
+        boolean newSession = analysis == null || !analysis.key().equals(a.key());
+        Knobs current = knobs.knobs();
+        analysis = a;
+        Knobs saved = settings.knobs(a.key().label());
+        if (newSession) {
+            knobs.load(a.defaults(), saved != null ? saved : a.defaults());
+        } else {
+            knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
+        }
+        var steps = a.prepared().steps();
+        data.setHint(String.format("%s: %d steps from %d candidate extrema (%d rejected); %s",
+                Format.session(a.key()), steps.count(), steps.candidates(), steps.rejectedTotal(),
+                a.calibrationNote()));
+        knobs.setNote("<html>" + a.calibrationNote() + "</html>");
+        plots.setAnalysis(a);
+        recompute(knobs.knobs(), false, newSession);
+    }
+
+    /** Called on the EDT by the knob panel, the start marker and undo/redo. */
+    private void onKnobs(Knobs k, boolean adjusting) {
+        if (analysis == null) {
+            return;
+        }
+        recompute(k, adjusting, false);
+        if (!adjusting) {
+            settings.setKnobs(analysis.key().label(), k);
+        }
+    }
+
+    private void recompute(Knobs k, boolean adjusting, boolean newSession) {
+        var t = analysis.compute(k);
+        trajectory.setTrajectory(t, analysis.prepared().table().stops(), analysis.params(k).calibration().method()
+                .equals("none") ? "compass uncalibrated" : "compass " + analysis.params(k).calibration().method(),
+                newSession);
+        plotsDirty = true;
+        if (!adjusting && isPlotsTab()) {
+            updatePlots();
+        }
+    }
+
+    private boolean isPlotsTab() {
+        return tabs.getSelectedComponent() == plots;
+    }
+
+    private void updatePlots() {
+        if (analysis != null && plotsDirty) {
+            plots.setTrajectory(analysis.compute(knobs.knobs()), analysis.prepared().table().stops(),
+                    analysis.calibration(knobs.knobs()));
+            plotsDirty = false;
+        }
+    }
+
+    /** Snapshot hook: a growing session is reconstructed again when follow-live is on. */
+    private void maybeFollow(ModelSnapshot s) {
+        if (analysis == null || !trajectory.followLive()) {
+            return;
+        }
+        SessionSummary ss = s.session(analysis.key());
+        if (ss != null && ss.received() != analysedLines) {
+            // while lines stream in, catch up every 2 s; the timer takes the final state once they stop
+            if (worker == null && System.nanoTime() - lastReconstructNanos > 2_000_000_000L) {
+                reconstruct(analysis.key());
+            }
+            followTimer.restart();
+        }
+    }
+
+    private void followLive() {
+        if (analysis != null && worker == null) {
+            reconstruct(analysis.key());
+        }
+    }
+
+    // ---------------------------------------------------------------- maps and export
+
+    private void buildMapMenu() {
+        mapMenu.removeAll();
+        JMenuItem none = new JMenuItem("No map");
+        none.addActionListener(e -> setMap(null));
+        mapMenu.add(none);
+        try {
+            org.netconsole.maps.MapLibrary lib = new org.netconsole.maps.MapLibrary(
+                    org.netconsole.maps.MapLibrary.defaultUserDir());
+            for (org.netconsole.maps.MapLibrary.Entry en : lib.list()) {
+                JMenuItem it = new JMenuItem(en.name() + (en.bundled() ? " (bundled)" : ""));
+                it.addActionListener(e -> loadMap(() -> lib.load(en.id()), en.id()));
+                mapMenu.add(it);
+            }
+        } catch (org.netconsole.maps.MapException e) {
+            status.setMessage("maps: " + e.getMessage());
+        }
+        mapMenu.addSeparator();
+        JMenuItem open = new JMenuItem("Open map sidecar (.map.json)...");
+        open.addActionListener(e -> {
+            JFileChooser fc = new JFileChooser();
+            if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+                Path p = fc.getSelectedFile().toPath();
+                loadMap(() -> org.netconsole.maps.MapLibrary.loadFile(p), "file:" + p);
+            }
+        });
+        mapMenu.add(open);
+    }
+
+    /** Loads a map off the EDT (decoding a large image takes a while). */
+    public void loadMap(java.util.concurrent.Callable<org.netconsole.maps.GeoMap> loader, String id) {
+        new SwingWorker<org.netconsole.maps.GeoMap, Void>() {
+            @Override
+            protected org.netconsole.maps.GeoMap doInBackground() throws Exception {
+                return loader.call();
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    setMap(new MapBackdrop(get()));
+                    settings.setMap(id);
+                } catch (ExecutionException e) {
+                    status.setMessage("cannot load the map: " + e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    private void setMap(MapBackdrop m) {
+        network.setMap(m);
+        trajectory.setMap(m);
+        if (m == null) {
+            settings.setMap("");
+        }
+        status.setMessage(m == null ? "no map" : "map: " + m.name()
+                + (m.map().definition().hasAnchor() ? " (georeferenced)" : " (local metres only)"));
+    }
+
+    private javax.swing.JPopupMenu exportMenu() {
+        javax.swing.JPopupMenu menu = new javax.swing.JPopupMenu();
+        boolean geo = trajectory.map() != null && trajectory.map().map().definition().hasAnchor();
+        for (org.netconsole.maps.export.ExportFormat f : org.netconsole.maps.export.ExportFormat.values()) {
+            JMenuItem it = new JMenuItem(f.name() + " (." + f.extension() + ")");
+            it.setEnabled(analysis != null && (!f.needsAnchor() || geo));
+            if (f.needsAnchor() && !geo) {
+                it.setToolTipText("needs a georeferenced map (one with a lat/lon anchor)");
+            }
+            it.addActionListener(e -> exportTrack(f));
+            menu.add(it);
+        }
+        JMenuItem png = new JMenuItem("PNG of the view (.png)");
+        png.addActionListener(e -> exportPng());
+        menu.add(png);
+        return menu;
+    }
+
+    private Path chooseSaveFile(String suggested) {
+        JFileChooser fc = new JFileChooser();
+        fc.setSelectedFile(new java.io.File(suggested));
+        return fc.showSaveDialog(this) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+    }
+
+    private void exportTrack(org.netconsole.maps.export.ExportFormat f) {
+        if (analysis == null) {
+            return;
+        }
+        Path file = chooseSaveFile("trajectory-" + analysis.key().label() + "." + f.extension());
+        if (file == null) {
+            return;
+        }
+        try (var out = java.nio.file.Files.newOutputStream(file)) {
+            f.write(exportTrack(), out);
+            status.setMessage("exported " + file);
+        } catch (IOException | RuntimeException e) {
+            status.setMessage("export failed: " + e.getMessage());
+        }
+    }
+
+    /** The current trajectory as the maps module exports it, timed from the session start. */
+    public org.netconsole.maps.export.ExportTrack exportTrack() {
+        var t = analysis.compute(knobs.knobs());
+        List<org.netconsole.maps.TrackPoint> pts = new java.util.ArrayList<>(t.count() + 1);
+        pts.add(new org.netconsole.maps.TrackPoint(0, t.startEast(), t.startNorth(), false));
+        for (int i = 0; i < t.count(); i++) {
+            pts.add(new org.netconsole.maps.TrackPoint(Math.max(0, t.timeS()[i]), t.east()[i], t.north()[i],
+                    t.interpolated()[i]));
+        }
+        var anchor = trajectory.map() != null ? trajectory.map().map().definition().anchor() : null;
+        return new org.netconsole.maps.export.ExportTrack("NavMote " + Format.session(analysis.key()),
+                sessionStart(analysis.key()), pts, anchor);
+    }
+
+    /**
+     * Wall-clock start of a session: its header's global start time moved by the network's global
+     * clock offset (from telemetry); without either, the arrival of its first line.
+     */
+    java.time.Instant sessionStart(SessionKey key) {
+        SessionSummary s = snapshot.session(key);
+        if (s != null && s.header() != null && snapshot.network().hasGlobalOffset()) {
+            return java.time.Instant.EPOCH.plus(s.header().sessionStartGlobalMs() * 1000
+                    + snapshot.network().globalOffsetMicros(), java.time.temporal.ChronoUnit.MICROS);
+        }
+        long first = s != null && s.firstMicros() > 0 ? s.firstMicros() : snapshot.nowMicros();
+        return java.time.Instant.EPOCH.plus(first, java.time.temporal.ChronoUnit.MICROS);
+    }
+
+    private void exportPng() {
+        Path file = chooseSaveFile("trajectory.png");
+        if (file != null) {
+            try {
+                javax.imageio.ImageIO.write(trajectory.image(), "png", file.toFile());
+                status.setMessage("saved " + file);
+            } catch (IOException e) {
+                status.setMessage("cannot save the PNG: " + e.getMessage());
+            }
+        }
     }
 
     // ---------------------------------------------------------------- look
@@ -689,6 +1002,8 @@ public final class MainWindow extends JFrame {
     private void setPalette(Palette p) {
         palette = p;
         network.setPalette(p);
+        trajectory.setPalette(p);
+        plots.setPalette(p);
         repaint();
     }
 
@@ -703,7 +1018,7 @@ public final class MainWindow extends JFrame {
         right.setVisible(show);
         rightSplit.setDividerSize(show ? 6 : 0);
         if (show) {
-            rightSplit.setDividerLocation(rightSplit.getWidth() - 260);
+            rightSplit.setDividerLocation(rightSplit.getWidth() - 280);
         }
         rightSplit.revalidate();
     }
@@ -746,6 +1061,18 @@ public final class MainWindow extends JFrame {
 
     public KnobPanel knobs() {
         return knobs;
+    }
+
+    public TrajectoryView trajectoryView() {
+        return trajectory;
+    }
+
+    public PlotsView plotsView() {
+        return plots;
+    }
+
+    public SessionAnalysis analysis() {
+        return analysis;
     }
 
     static Box.Filler gap() {

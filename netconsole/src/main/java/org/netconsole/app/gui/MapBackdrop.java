@@ -1,34 +1,82 @@
 package org.netconsole.app.gui;
 
 import java.awt.AlphaComposite;
-import java.awt.Color;
 import java.awt.Composite;
 import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.AffineTransform;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
+import org.netconsole.maps.GeoMap;
+import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.PixelTransform;
 
 /**
- * A map image placed in world metres (its sidecar's transform), drawn under a view. In dark mode
- * it is dimmed with a translucent veil of the background, never inverted, so its colours still read.
- *
- * @param image the bitmap
- * @param world the rectangle it covers, metres east/north (x = west edge, y = south edge)
- * @param name  shown in the legend
+ * A map image placed by its sidecar's pixel/metre transform, drawn under a view. The drawn layer
+ * is cached per viewport, size and theme (GpsPrune's way): a knob change repaints only the overlay.
+ * In dark mode the image is dimmed with a veil of the background, never inverted. EDT only.
  */
-public record MapBackdrop(BufferedImage image, Rectangle2D world, String name) {
+public final class MapBackdrop {
+    private final GeoMap map;
+    private final Rectangle2D world;
+    private BufferedImage cache;
+    private Viewport cachedVp;
+    private Palette cachedPalette;
 
-    public void paint(Graphics2D g, Viewport vp, Palette p) {
-        int x0 = (int) Math.round(vp.toScreenX(world.getMinX()));
-        int y0 = (int) Math.round(vp.toScreenY(world.getMaxY()));
-        int x1 = (int) Math.round(vp.toScreenX(world.getMaxX()));
-        int y1 = (int) Math.round(vp.toScreenY(world.getMinY()));
-        g.drawImage(image, x0, y0, x1 - x0, y1 - y0, null);
+    public MapBackdrop(GeoMap map) {
+        this.map = map;
+        Rectangle2D r = null;
+        for (LocalPoint c : map.definition().corners()) {
+            if (r == null) {
+                r = new Rectangle2D.Double(c.east(), c.north(), 0, 0);
+            } else {
+                r.add(c.east(), c.north());
+            }
+        }
+        this.world = r;
+    }
+
+    public GeoMap map() {
+        return map;
+    }
+
+    public String name() {
+        return map.definition().name();
+    }
+
+    /** The metres the image covers (its corners' bounding box). */
+    public Rectangle2D world() {
+        return (Rectangle2D) world.clone();
+    }
+
+    public void paint(Graphics2D g, Viewport vp, Palette p, int width, int height) {
+        if (cache == null || cache.getWidth() != width || cache.getHeight() != height || !vp.equals(cachedVp)
+                || p != cachedPalette) {
+            cache = render(vp, p, width, height);
+            cachedVp = vp;
+            cachedPalette = p;
+        }
+        g.drawImage(cache, 0, 0, null);
+    }
+
+    private BufferedImage render(Viewport vp, Palette p, int width, int height) {
+        BufferedImage out = new BufferedImage(Math.max(1, width), Math.max(1, height), BufferedImage.TYPE_INT_ARGB);
+        Graphics2D g = out.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
+        PixelTransform t = map.transform();
+        double s = vp.scale();
+        // pixel -> metres (sidecar) -> screen (viewport, y down)
+        AffineTransform at = new AffineTransform(s * t.ex(), -s * t.nx(), s * t.ey(), -s * t.ny(),
+                vp.originX() + s * t.e0(), vp.originY() - s * t.n0());
+        g.drawImage(map.image(), at, null);
         if (p.mapDim() > 0) {
             Composite c = g.getComposite();
-            g.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_OVER, p.mapDim()));
-            g.setColor(new Color(p.background().getRGB()));
-            g.fillRect(x0, y0, x1 - x0, y1 - y0);
+            g.setComposite(AlphaComposite.getInstance(AlphaComposite.SRC_ATOP, p.mapDim()));
+            g.setColor(p.background());
+            g.fillRect(0, 0, width, height);
             g.setComposite(c);
         }
+        g.dispose();
+        return out;
     }
 }

@@ -304,7 +304,7 @@ public final class NetworkView extends JPanel {
                 fitPending = false;
             }
             if (map != null) {
-                map.paint(g, vp, palette);
+                map.paint(g, vp, palette, getWidth(), getHeight());
             } else {
                 paintGrid(g);
             }

@@ -1,5 +1,6 @@
 package org.netconsole.app.model;
 
+import org.netconsole.core.reassembly.SessionKey;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;

@@ -128,7 +128,10 @@ final class NetworkModel {
             }
             navs.add(new NavMoteInfo(e.getKey(), heardBy, e.getValue(), heardBy.isEmpty()));
         }
-        return new NetworkSnapshot(nowMicros, out, navs);
+        long[] offsets = nodes.values().stream().filter(s -> s.telemetry != null)
+                .mapToLong(s -> s.lastTelemetry - s.telemetry.globalTimeMs() * 1000).sorted().toArray();
+        long offset = offsets.length == 0 ? Long.MIN_VALUE : offsets[offsets.length / 2];
+        return new NetworkSnapshot(nowMicros, out, navs, offset);
     }
 
     /** Median of the nodes' telemetry intervals: the fallback for a node heard only once. */

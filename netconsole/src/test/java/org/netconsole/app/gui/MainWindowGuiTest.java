@@ -58,6 +58,39 @@ class MainWindowGuiTest {
         assertThat(onEdt(() -> w.snapshot().sessions().get(0).missing().toString())).contains("40", "55");
     }
 
+    @Test
+    void movingTheKSliderChangesTheTrajectoryLengthAndUndoRestoresIt() throws Exception {
+        w = GuiTestSupport.open(dir, "kslider", false);
+        byte[] capture = FieldCapture.build(12, 40, 55);
+        onEdt(() -> {
+            w.replay(new CaptureTimeline("field.uart", capture, 57600, 1_700_000_000_000_000L), null);
+            w.controller().sourceInfo().replay().setSpeed(ReplaySource.FULL_SPEED);
+            w.tabs().setSelectedIndex(3);
+            return null;
+        });
+        await("the reconstruction", () -> w.analysis() != null && w.trajectoryView().trajectory() != null
+                && w.analysis().prepared().lines().size() == 144 - 16, 15);
+        double before = onEdt(() -> w.trajectoryView().trajectory().distanceM());
+        assertThat(before).isPositive();
+        org.assertj.swing.fixture.FrameFixture f = new org.assertj.swing.fixture.FrameFixture(w);
+        try {
+            javax.swing.JSlider k = f.slider("slider.K").target();
+            int from = onEdt(k::getValue);
+            f.slider("slider.K").slideTo(Math.min(k.getMaximum(), from + 500)); // drives the real slider
+            await("K applied", () -> w.knobs().knobs().k() > 0.55, 5);
+            double kNew = onEdt(() -> w.knobs().knobs().k());
+            double after = onEdt(() -> w.trajectoryView().trajectory().distanceM());
+            // L = K * (Amax - Amin)^(1/4): the distance scales with K exactly
+            assertThat(after / before).isCloseTo(kNew / 0.55, org.assertj.core.data.Offset.offset(1e-9));
+            f.button("undo").click();
+            await("undo", () -> w.knobs().knobs().k() == 0.55, 5);
+            assertThat(onEdt(() -> w.trajectoryView().trajectory().distanceM())).isEqualTo(before);
+        } finally {
+            f.cleanUp();
+            w = null;
+        }
+    }
+
     static java.awt.Component find(java.awt.Container c, String name) {
         for (java.awt.Component k : c.getComponents()) {
             if (name.equals(k.getName())) {

@@ -3,6 +3,7 @@ package org.netconsole.app.model;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
+import org.netconsole.core.reassembly.SessionKey;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;

@@ -1,0 +1,420 @@
+package org.netconsole.app.gui;
+
+import java.awt.BasicStroke;
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Font;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Shape;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Rectangle2D;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.function.DoubleConsumer;
+import javax.swing.BorderFactory;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import org.jfree.chart.ChartMouseEvent;
+import org.jfree.chart.ChartMouseListener;
+import org.jfree.chart.ChartPanel;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.NumberAxis;
+import org.jfree.chart.axis.NumberTickUnit;
+import org.jfree.chart.plot.CombinedDomainXYPlot;
+import org.jfree.chart.plot.IntervalMarker;
+import org.jfree.chart.plot.PlotOrientation;
+import org.jfree.chart.plot.ValueMarker;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.chart.title.LegendTitle;
+import org.jfree.chart.ui.RectangleEdge;
+import org.jfree.data.xy.DefaultXYDataset;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.step.Extremum;
+import org.netconsole.core.trajectory.Stop;
+import org.netconsole.core.trajectory.Trajectory;
+
+/**
+ * Plots tab, in the paper's vocabulary: filtered vertical acceleration with accepted and rejected
+ * extrema (Figs. 9-10), heading over time (Fig. 12) and step length with stops as notches
+ * (Figs. 11, 16) on one shared, zoomable time axis with a linked cursor; and the Hx-Hy scatter
+ * before and after static calibration with the fitted circle (Fig. 13). EDT only.
+ */
+public final class PlotsView extends JPanel {
+    private final DefaultXYDataset az = new DefaultXYDataset();
+    private final DefaultXYDataset heading = new DefaultXYDataset();
+    private final DefaultXYDataset steps = new DefaultXYDataset();
+    private final DefaultXYDataset field = new DefaultXYDataset();
+    private final XYPlot azPlot;
+    private final XYPlot headingPlot;
+    private final XYPlot stepPlot;
+    private final XYPlot fieldPlot;
+    private final CombinedDomainXYPlot timePlots;
+    private final JFreeChart timeChart;
+    private final JFreeChart fieldChart;
+    private final ChartPanel timePanel;
+    private final ChartPanel fieldPanel;
+    private final JLabel readout = new JLabel(" ");
+    private final List<ValueMarker> cursors = new ArrayList<>();
+    private DoubleConsumer cursorListener = t -> { };
+    private Palette palette = Palette.LIGHT;
+    private SessionAnalysis analysis;
+
+    public PlotsView() {
+        super(new BorderLayout());
+        NumberAxis time = new NumberAxis("time since session start (s)");
+        timePlots = new CombinedDomainXYPlot(time);
+        timePlots.setGap(8);
+        azPlot = plot(az, "a_z filtered (m/s²)");
+        headingPlot = plot(heading, "heading (° from N)");
+        ((NumberAxis) headingPlot.getRangeAxis()).setRange(0, 360);
+        ((NumberAxis) headingPlot.getRangeAxis()).setTickUnit(new NumberTickUnit(90));
+        stepPlot = plot(steps, "step length (m)");
+        ((NumberAxis) stepPlot.getRangeAxis()).setAutoRangeIncludesZero(true); // the stop notches go to 0
+        ((NumberAxis) stepPlot.getRangeAxis()).setNumberFormatOverride(new java.text.DecimalFormat("0.00"));
+        ((NumberAxis) azPlot.getRangeAxis()).setNumberFormatOverride(new java.text.DecimalFormat("0.0"));
+        timePlots.add(azPlot, 3);
+        timePlots.add(headingPlot, 2);
+        timePlots.add(stepPlot, 2);
+        timeChart = new JFreeChart(null, JFreeChart.DEFAULT_TITLE_FONT, timePlots, true);
+        fieldPlot = new XYPlot(field, new NumberAxis("Hx (µT)"), new NumberAxis("Hy (µT)"), new XYLineAndShapeRenderer());
+        fieldPlot.setOrientation(PlotOrientation.VERTICAL);
+        fieldChart = new JFreeChart("Hx-Hy before / after calibration", JFreeChart.DEFAULT_TITLE_FONT, fieldPlot, true);
+        timePanel = panel(timeChart);
+        timePanel.setName("timePlots");
+        fieldPanel = panel(fieldChart);
+        fieldPanel.setName("fieldPlot");
+        for (XYPlot p : new XYPlot[] {azPlot, headingPlot, stepPlot}) {
+            ValueMarker m = new ValueMarker(Double.NaN);
+            cursors.add(m);
+            p.addDomainMarker(m);
+        }
+        timePanel.addChartMouseListener(new ChartMouseListener() {
+            /** Called on the EDT. */
+            @Override
+            public void chartMouseClicked(ChartMouseEvent e) {
+                double t = timeAt(e);
+                if (!Double.isNaN(t)) {
+                    setCursorTime(t);
+                    cursorListener.accept(t);
+                }
+            }
+
+            /** Called on the EDT. */
+            @Override
+            public void chartMouseMoved(ChartMouseEvent e) {
+                readout.setText(readoutAt(e));
+            }
+        });
+        JPanel grid = new JPanel(new GridBagLayout());
+        GridBagConstraints c = new GridBagConstraints();
+        c.fill = GridBagConstraints.BOTH;
+        c.weighty = 1;
+        c.weightx = 0.64;
+        grid.add(timePanel, c);
+        c.weightx = 0.36;
+        // Hx-Hy keeps a square plot, so a circle looks like one
+        JPanel square = new JPanel(null) {
+            @Override
+            public void doLayout() {
+                int side = Math.min(getWidth(), getHeight());
+                fieldPanel.setBounds((getWidth() - side) / 2, (getHeight() - side) / 2, side, side);
+            }
+        };
+        square.add(fieldPanel);
+        square.setPreferredSize(new java.awt.Dimension(420, 420));
+        grid.add(square, c);
+        readout.setBorder(BorderFactory.createEmptyBorder(4, 10, 4, 10));
+        readout.setName("plotReadout");
+        readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, readout.getFont().getSize()));
+        add(readout, BorderLayout.NORTH);
+        add(grid, BorderLayout.CENTER);
+        setPalette(palette);
+    }
+
+    private static XYPlot plot(DefaultXYDataset d, String label) {
+        NumberAxis y = new NumberAxis(label);
+        y.setAutoRangeIncludesZero(false);
+        return new XYPlot(d, null, y, new XYLineAndShapeRenderer());
+    }
+
+    private static ChartPanel panel(JFreeChart chart) {
+        ChartPanel p = new ChartPanel(chart, false, true, false, true, true);
+        p.setMouseWheelEnabled(true);
+        p.setMouseZoomable(true);
+        p.setMaximumDrawWidth(4000);
+        p.setMaximumDrawHeight(3000);
+        p.setMinimumDrawWidth(10);
+        p.setMinimumDrawHeight(10);
+        return p;
+    }
+
+    /** Called on the EDT when the user clicks a time on a plot. */
+    public void setCursorListener(DoubleConsumer l) {
+        cursorListener = l;
+    }
+
+    public void setCursorTime(double t) {
+        for (ValueMarker m : cursors) {
+            m.setValue(t);
+        }
+    }
+
+    private XYPlot subplotAt(ChartMouseEvent e) {
+        var info = timePanel.getChartRenderingInfo().getPlotInfo();
+        var pt = timePanel.translateScreenToJava2D(e.getTrigger().getPoint());
+        for (int i = 0; i < info.getSubplotCount(); i++) {
+            if (info.getSubplotInfo(i).getDataArea().contains(pt)) {
+                return (XYPlot) timePlots.getSubplots().get(i);
+            }
+        }
+        return null;
+    }
+
+    private double timeAt(ChartMouseEvent e) {
+        var info = timePanel.getChartRenderingInfo().getPlotInfo();
+        var pt = timePanel.translateScreenToJava2D(e.getTrigger().getPoint());
+        Rectangle2D area = info.getDataArea();
+        if (!area.contains(pt)) {
+            return Double.NaN;
+        }
+        return timePlots.getDomainAxis().java2DToValue(pt.getX(), area, RectangleEdge.BOTTOM);
+    }
+
+    private String readoutAt(ChartMouseEvent e) {
+        double t = timeAt(e);
+        XYPlot p = subplotAt(e);
+        if (Double.isNaN(t) || p == null) {
+            return " ";
+        }
+        var info = timePanel.getChartRenderingInfo().getPlotInfo();
+        int idx = timePlots.getSubplots().indexOf(p);
+        Rectangle2D area = info.getSubplotInfo(idx).getDataArea();
+        var pt = timePanel.translateScreenToJava2D(e.getTrigger().getPoint());
+        double v = p.getRangeAxis().java2DToValue(pt.getY(), area, RectangleEdge.LEFT);
+        String unit = p == azPlot ? "m/s²" : p == headingPlot ? "°" : "m";
+        String name = p == azPlot ? "a_z" : p == headingPlot ? "heading" : "step length";
+        return String.format("t = %.2f s   %s = %.2f %s   (click: set the time cursor, drag: zoom, wheel: zoom)", t,
+                name, v, unit);
+    }
+
+    public void setPalette(Palette p) {
+        palette = p;
+        for (JFreeChart ch : new JFreeChart[] {timeChart, fieldChart}) {
+            ch.setBackgroundPaint(p.background());
+            if (ch.getTitle() != null) {
+                ch.getTitle().setPaint(p.text());
+                ch.getTitle().setFont(getFont().deriveFont(Font.BOLD));
+            }
+            LegendTitle l = ch.getLegend();
+            if (l != null) {
+                l.setBackgroundPaint(p.background());
+                l.setItemPaint(p.text());
+                l.setItemFont(getFont());
+            }
+        }
+        for (XYPlot x : new XYPlot[] {azPlot, headingPlot, stepPlot, fieldPlot}) {
+            x.setBackgroundPaint(p.background());
+            x.setDomainGridlinePaint(p.grid());
+            x.setRangeGridlinePaint(p.grid());
+            x.setOutlinePaint(p.grid());
+            for (var a : new org.jfree.chart.axis.ValueAxis[] {x.getRangeAxis(), x.getDomainAxis()}) {
+                if (a != null) {
+                    a.setLabelPaint(p.text());
+                    a.setTickLabelPaint(p.textDim());
+                    a.setAxisLinePaint(p.grid());
+                    a.setLabelFont(getFont());
+                    a.setTickLabelFont(getFont().deriveFont(getFont().getSize2D() - 1));
+                }
+            }
+        }
+        var da = timePlots.getDomainAxis();
+        da.setLabelPaint(p.text());
+        da.setTickLabelPaint(p.textDim());
+        da.setLabelFont(getFont());
+        for (ValueMarker m : cursors) {
+            m.setPaint(p.cursor());
+            m.setStroke(new BasicStroke(1.5f));
+        }
+        styleRenderers();
+    }
+
+    /** A new session: the extrema do not depend on the knobs, so they are set once. */
+    public void setAnalysis(SessionAnalysis a) {
+        analysis = a;
+        for (String k : new String[] {"all extrema", "accepted maxima", "accepted minima", "rejected"}) {
+            az.removeSeries(k);
+        }
+        if (a == null) {
+            return;
+        }
+        List<Extremum> c = a.candidates();
+        double rate = a.sampleRateHz();
+        double[][] all = new double[2][c.size()];
+        List<double[]> max = new ArrayList<>();
+        List<double[]> min = new ArrayList<>();
+        List<double[]> rej = new ArrayList<>();
+        for (int i = 0; i < c.size(); i++) {
+            Extremum e = c.get(i);
+            double t = e.tick() / rate;
+            all[0][i] = t;
+            all[1][i] = e.az();
+            double[] pt = {t, e.az()};
+            if (!a.isAccepted(e)) {
+                rej.add(pt);
+            } else if (e.max()) {
+                max.add(pt);
+            } else {
+                min.add(pt);
+            }
+        }
+        az.addSeries("all extrema", all);
+        az.addSeries("accepted maxima", columns(max));
+        az.addSeries("accepted minima", columns(min));
+        az.addSeries("rejected", columns(rej));
+        styleRenderers();
+    }
+
+    /** The knob-dependent plots: heading, step length, calibrated field. */
+    public void setTrajectory(Trajectory t, List<Stop> stops, CompassCalibration cal) {
+        for (String k : new String[] {"heading", "heading (interpolated)"}) {
+            heading.removeSeries(k);
+        }
+        for (String k : new String[] {"step length", "interpolated"}) {
+            steps.removeSeries(k);
+        }
+        for (String k : new String[] {"before", "after", "fitted circle"}) {
+            field.removeSeries(k);
+        }
+        stepPlot.clearDomainMarkers();
+        for (ValueMarker m : cursors.subList(2, 3)) {
+            stepPlot.addDomainMarker(m);
+        }
+        if (t == null || analysis == null) {
+            return;
+        }
+        List<double[]> hr = new ArrayList<>();
+        List<double[]> hi = new ArrayList<>();
+        for (int i = 0; i < t.count(); i++) {
+            (t.interpolated()[i] ? hi : hr).add(new double[] {t.timeS()[i], t.headingDeg()[i]});
+        }
+        heading.addSeries("heading", columns(hr));
+        heading.addSeries("heading (interpolated)", columns(hi));
+        // step length with the stops as notches down to 0
+        List<double[]> len = new ArrayList<>();
+        List<double[]> li = new ArrayList<>();
+        int s = 0;
+        for (int i = 0; i < t.count(); i++) {
+            while (s < stops.size() && stops.get(s).startS() <= t.timeS()[i]) {
+                len.add(new double[] {stops.get(s).startS(), 0});
+                len.add(new double[] {stops.get(s).endS(), 0});
+                IntervalMarker im = new IntervalMarker(stops.get(s).startS(), stops.get(s).endS());
+                im.setPaint(Palette.alpha(palette.stop(), 0.18));
+                stepPlot.addDomainMarker(im, org.jfree.chart.ui.Layer.BACKGROUND);
+                s++;
+            }
+            len.add(new double[] {t.timeS()[i], t.lengthM()[i]});
+            if (t.interpolated()[i]) {
+                li.add(new double[] {t.timeS()[i], t.lengthM()[i]});
+            }
+        }
+        steps.addSeries("step length", columns(len));
+        steps.addSeries("interpolated", columns(li));
+        double[][] hxy = analysis.prepared().horizontalField();
+        int n = hxy[0].length;
+        double[][] after = new double[2][n];
+        double[] radius = new double[n];
+        for (int i = 0; i < n; i++) {
+            after[0][i] = cal.xsf() * hxy[0][i] + cal.xoff();
+            after[1][i] = cal.ysf() * hxy[1][i] + cal.yoff();
+            radius[i] = Math.hypot(after[0][i], after[1][i]);
+        }
+        Arrays.sort(radius);
+        double r = n == 0 ? 0 : radius[n / 2];
+        double[][] circle = new double[2][181];
+        for (int i = 0; i <= 180; i++) {
+            circle[0][i] = r * Math.cos(Math.toRadians(2 * i));
+            circle[1][i] = r * Math.sin(Math.toRadians(2 * i));
+        }
+        field.addSeries("before", hxy);
+        field.addSeries("after", after);
+        field.addSeries("fitted circle", circle);
+        double span = 1;
+        for (double[] a : new double[][] {hxy[0], hxy[1], after[0], after[1]}) {
+            for (double v : a) {
+                span = Math.max(span, Math.abs(v));
+            }
+        }
+        span *= 1.1;
+        fieldPlot.getDomainAxis().setRange(-span, span);
+        fieldPlot.getRangeAxis().setRange(-span, span);
+        styleRenderers();
+    }
+
+    private static double[][] columns(List<double[]> pts) {
+        double[][] c = new double[2][pts.size()];
+        for (int i = 0; i < pts.size(); i++) {
+            c[0][i] = pts.get(i)[0];
+            c[1][i] = pts.get(i)[1];
+        }
+        return c;
+    }
+
+    /** One hue per meaning, as on the map: accepted solid in their colours, rejected grey crosses. */
+    private void styleRenderers() {
+        Shape dot = new Ellipse2D.Double(-1.5, -1.5, 3, 3);
+        Shape up = triangle(true);
+        Shape down = triangle(false);
+        Shape cross = cross();
+        style(azPlot, az, "all extrema", palette.textDim(), null, new BasicStroke(0.6f), true);
+        style(azPlot, az, "accepted maxima", palette.maxima(), up, null, false);
+        style(azPlot, az, "accepted minima", palette.minima(), down, null, false);
+        style(azPlot, az, "rejected", palette.rejected(), cross, null, false);
+        style(headingPlot, heading, "heading", palette.received(), dot, null, false);
+        style(headingPlot, heading, "heading (interpolated)", palette.interpolated(), dot, null, false);
+        style(stepPlot, steps, "step length", palette.received(), null, new BasicStroke(1.2f), true);
+        style(stepPlot, steps, "interpolated", palette.interpolated(), dot, null, false);
+        style(fieldPlot, field, "before", palette.rejected(), dot, null, false);
+        style(fieldPlot, field, "after", palette.received(), dot, null, false);
+        style(fieldPlot, field, "fitted circle", palette.maxima(), null, new BasicStroke(1.5f), true);
+    }
+
+    private static void style(XYPlot plot, DefaultXYDataset d, String key, Color c, Shape shape,
+                              java.awt.Stroke stroke, boolean line) {
+        int i = d.indexOf(key);
+        if (i < 0) {
+            return;
+        }
+        XYLineAndShapeRenderer r = (XYLineAndShapeRenderer) plot.getRenderer();
+        r.setSeriesPaint(i, c);
+        r.setSeriesLinesVisible(i, line);
+        r.setSeriesShapesVisible(i, shape != null);
+        if (shape != null) {
+            r.setSeriesShape(i, shape);
+        }
+        if (stroke != null) {
+            r.setSeriesStroke(i, stroke);
+        }
+    }
+
+    private static Shape triangle(boolean up) {
+        Path2D p = new Path2D.Double();
+        double s = up ? -1 : 1;
+        p.moveTo(0, 4 * s);
+        p.lineTo(3.5, -2.5 * s);
+        p.lineTo(-3.5, -2.5 * s);
+        p.closePath();
+        return p;
+    }
+
+    private static Shape cross() {
+        Path2D p = new Path2D.Double();
+        p.append(new Line2D.Double(-3, -3, 3, 3), false);
+        p.append(new Line2D.Double(-3, 3, 3, -3), false);
+        return new BasicStroke(1.3f).createStrokedShape(p);
+    }
+}

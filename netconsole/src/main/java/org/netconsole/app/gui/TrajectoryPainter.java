@@ -1,0 +1,211 @@
+package org.netconsole.app.gui;
+
+import java.awt.BasicStroke;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.Path2D;
+import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.util.List;
+import org.netconsole.core.trajectory.Stop;
+import org.netconsole.core.trajectory.Trajectory;
+
+/**
+ * Draws a trajectory over its map with plain Java2D (no Swing), so the window, PNG export and
+ * the knob-to-repaint benchmark share one painter. Received steps solid, interpolated steps
+ * dashed and lighter, stops marked, start and end markers, scale bar, north arrow. Points closer
+ * than half a pixel to the last drawn one are skipped: a 2-hour walk is ~13 000 steps, far more
+ * than a view has pixels along the path.
+ */
+public final class TrajectoryPainter {
+    private static final double MIN_PX = 0.5;
+
+    private TrajectoryPainter() {
+    }
+
+    /** World bounds of the trajectory (start included), metres. */
+    public static Rectangle2D bounds(Trajectory t) {
+        Rectangle2D r = new Rectangle2D.Double(t.startEast(), t.startNorth(), 0, 0);
+        for (int i = 0; i < t.count(); i++) {
+            r.add(t.east()[i], t.north()[i]);
+        }
+        return r;
+    }
+
+    /** The index of the last step at or before {@code timeS}, or -1 before the first step. */
+    public static int stepAt(Trajectory t, double timeS) {
+        int lo = 0;
+        int hi = t.count() - 1;
+        int best = -1;
+        while (lo <= hi) {
+            int mid = (lo + hi) >>> 1;
+            if (t.timeS()[mid] <= timeS) {
+                best = mid;
+                lo = mid + 1;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        return best;
+    }
+
+    public static Point2D positionAt(Trajectory t, double timeS) {
+        int i = stepAt(t, timeS);
+        return i < 0 ? new Point2D.Double(t.startEast(), t.startNorth())
+                : new Point2D.Double(t.east()[i], t.north()[i]);
+    }
+
+    /**
+     * @param cursorTimeS the linked time cursor, s since the session start, or NaN for none
+     */
+    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
+                             List<Stop> stops, MapBackdrop map, double cursorTimeS) {
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
+        g.setColor(p.background());
+        g.fillRect(0, 0, width, height);
+        if (map != null) {
+            map.paint(g, vp, p, width, height);
+        } else {
+            grid(g, width, height, vp, p);
+        }
+        if (t == null) {
+            return;
+        }
+        Path2D.Float solid = new Path2D.Float(Path2D.WIND_NON_ZERO, t.count() + 8);
+        Path2D.Float dashed = new Path2D.Float();
+        float lx = (float) vp.toScreenX(t.startEast());
+        float ly = (float) vp.toScreenY(t.startNorth());
+        boolean solidOpen = false;
+        boolean dashedOpen = false;
+        double[] e = t.east();
+        double[] n = t.north();
+        boolean[] interp = t.interpolated();
+        for (int i = 0; i < t.count(); i++) {
+            float x = (float) vp.toScreenX(e[i]);
+            float y = (float) vp.toScreenY(n[i]);
+            boolean last = i == t.count() - 1;
+            boolean styleChange = !last && interp[i + 1] != interp[i];
+            if (!last && !styleChange && Math.abs(x - lx) < MIN_PX && Math.abs(y - ly) < MIN_PX) {
+                continue;
+            }
+            if (interp[i]) {
+                if (!dashedOpen) {
+                    dashed.moveTo(lx, ly);
+                    dashedOpen = true;
+                }
+                dashed.lineTo(x, y);
+                solidOpen = false;
+            } else {
+                if (!solidOpen) {
+                    solid.moveTo(lx, ly);
+                    solidOpen = true;
+                }
+                solid.lineTo(x, y);
+                dashedOpen = false;
+            }
+            lx = x;
+            ly = y;
+        }
+        g.setColor(Palette.alpha(p.background(), 0.7));
+        g.setStroke(Palette.solid(5f));
+        g.draw(solid); // a halo keeps the line readable over a busy map
+        g.setColor(p.received());
+        g.setStroke(Palette.solid(2.2f));
+        g.draw(solid);
+        g.setColor(p.interpolated());
+        g.setStroke(Palette.dashed(2.2f));
+        g.draw(dashed);
+        paintStops(g, vp, p, t, stops);
+        marker(g, vp.toScreenX(t.startEast()), vp.toScreenY(t.startNorth()), p, true);
+        marker(g, vp.toScreenX(t.endEast()), vp.toScreenY(t.endNorth()), p, false);
+        if (!Double.isNaN(cursorTimeS)) {
+            Point2D c = positionAt(t, cursorTimeS);
+            double cx = vp.toScreenX(c.getX());
+            double cy = vp.toScreenY(c.getY());
+            g.setColor(p.cursor());
+            g.setStroke(Palette.solid(2f));
+            g.draw(new Ellipse2D.Double(cx - 9, cy - 9, 18, 18));
+            g.drawLine((int) cx - 13, (int) cy, (int) cx - 5, (int) cy);
+            g.drawLine((int) cx + 5, (int) cy, (int) cx + 13, (int) cy);
+        }
+        MapDecorations.scaleBar(g, vp, p, height);
+        MapDecorations.northArrow(g, p, width);
+    }
+
+    private static void paintStops(Graphics2D g, Viewport vp, Palette p, Trajectory t, List<Stop> stops) {
+        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
+        FontMetrics fm = g.getFontMetrics();
+        for (Stop s : stops) {
+            Point2D w = positionAt(t, s.startS());
+            double x = vp.toScreenX(w.getX());
+            double y = vp.toScreenY(w.getY());
+            double r = 4 + Math.min(6, Math.sqrt(s.durationS()) / 2);
+            g.setColor(Palette.alpha(p.stop(), 0.85));
+            g.fill(new Ellipse2D.Double(x - r, y - r, 2 * r, 2 * r));
+            g.setColor(p.background());
+            g.setStroke(new BasicStroke(1.2f));
+            g.draw(new Ellipse2D.Double(x - r, y - r, 2 * r, 2 * r));
+            if (s.durationS() >= 10) {
+                String label = Format.duration(s.durationS());
+                g.setColor(Palette.alpha(p.background(), 0.75));
+                g.fillRoundRect((int) (x + r + 2), (int) y - fm.getAscent() + 3, fm.stringWidth(label) + 6,
+                        fm.getHeight() - 2, 6, 6);
+                g.setColor(p.text());
+                g.drawString(label, (int) (x + r + 5), (int) y + 3);
+            }
+        }
+    }
+
+    private static void marker(Graphics2D g, double x, double y, Palette p, boolean start) {
+        int r = 8;
+        g.setColor(start ? p.start() : p.end());
+        if (start) {
+            g.fillOval((int) x - r, (int) y - r, 2 * r, 2 * r);
+        } else {
+            g.fillRect((int) x - r + 1, (int) y - r + 1, 2 * r - 2, 2 * r - 2);
+        }
+        g.setColor(p.background());
+        g.setStroke(new BasicStroke(2f));
+        if (start) {
+            g.drawOval((int) x - r, (int) y - r, 2 * r, 2 * r);
+        } else {
+            g.drawRect((int) x - r + 1, (int) y - r + 1, 2 * r - 2, 2 * r - 2);
+        }
+        g.setFont(g.getFont().deriveFont(Font.BOLD, 10f));
+        String s = start ? "S" : "E";
+        FontMetrics fm = g.getFontMetrics();
+        g.drawString(s, (int) x - fm.stringWidth(s) / 2, (int) y + fm.getAscent() / 2 - 1);
+    }
+
+    /** The smallest 1-2-5 step of at least {@code min}. */
+    static double niceStep(double min) {
+        double pow = Math.pow(10, Math.floor(Math.log10(Math.max(min, 1e-6))));
+        for (double m : new double[] {1, 2, 5, 10}) {
+            if (m * pow >= min) {
+                return m * pow;
+            }
+        }
+        return 10 * pow;
+    }
+
+    private static void grid(Graphics2D g, int width, int height, Viewport vp, Palette p) {
+        double spacing = niceStep(40 / vp.scale());
+        g.setColor(p.grid());
+        g.setStroke(new BasicStroke(1f));
+        Point2D tl = vp.toWorld(0, 0);
+        Point2D br = vp.toWorld(width, height);
+        for (double e = Math.floor(tl.getX() / spacing) * spacing; e <= br.getX(); e += spacing) {
+            int x = (int) Math.round(vp.toScreenX(e));
+            g.drawLine(x, 0, x, height);
+        }
+        for (double n = Math.floor(br.getY() / spacing) * spacing; n <= tl.getY(); n += spacing) {
+            int y = (int) Math.round(vp.toScreenY(n));
+            g.drawLine(0, y, width, y);
+        }
+    }
+}

@@ -1,0 +1,244 @@
+package org.netconsole.app.gui;
+
+import java.awt.BorderLayout;
+import java.awt.Cursor;
+import java.awt.FlowLayout;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.image.BufferedImage;
+import java.util.List;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JComponent;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import org.netconsole.core.trajectory.Stop;
+import org.netconsole.core.trajectory.Trajectory;
+
+/**
+ * Trajectory tab: the walk over the map image, re-drawn on every knob move (the map layer is
+ * cached, only the overlay is redrawn). Drag the start marker to move the start; drag elsewhere
+ * to pan, wheel to zoom, double-click to fit. All methods run on the EDT.
+ */
+public final class TrajectoryView extends JPanel {
+
+    /** Called on the EDT while the start marker is dragged (adjusting) and when it is dropped. */
+    public interface StartDragListener {
+        void onStartDragged(double east, double north, boolean adjusting);
+    }
+
+    private final Canvas canvas = new Canvas();
+    private final JLabel info = new JLabel(" ");
+    private final JCheckBox follow = new JCheckBox("Follow live", true);
+    private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
+    private Trajectory trajectory;
+    private List<Stop> stops = List.of();
+    private MapBackdrop map;
+    private Palette palette = Palette.LIGHT;
+    private double cursorTimeS = Double.NaN;
+    private String message = "Select a session and press Reconstruct (Data tab), or open the demo.";
+    private StartDragListener startListener = (e, n, a) -> { };
+    private long lastPaintNanos;
+
+    public TrajectoryView() {
+        super(new BorderLayout());
+        JButton fit = new JButton("Fit view");
+        fit.addActionListener(e -> {
+            canvas.fitPending = true;
+            canvas.repaint();
+        });
+        follow.setName("followLive");
+        follow.setToolTipText("Keep the end of a growing walk in view and reconstruct as lines arrive");
+        actions.add(fit);
+        actions.add(follow);
+        info.setName("trajectoryInfo");
+        JPanel top = new JPanel(new BorderLayout());
+        top.add(actions, BorderLayout.WEST);
+        top.add(info, BorderLayout.CENTER);
+        add(top, BorderLayout.NORTH);
+        canvas.setName("trajectoryCanvas");
+        add(canvas, BorderLayout.CENTER);
+    }
+
+    public void addAction(JComponent c) {
+        actions.add(c);
+        actions.revalidate();
+    }
+
+    public void setStartDragListener(StartDragListener l) {
+        startListener = l;
+    }
+
+    public boolean followLive() {
+        return follow.isSelected();
+    }
+
+    public void setPalette(Palette p) {
+        palette = p;
+        canvas.repaint();
+    }
+
+    public void setMap(MapBackdrop m) {
+        map = m;
+        canvas.fitPending = true;
+        canvas.repaint();
+    }
+
+    public MapBackdrop map() {
+        return map;
+    }
+
+    public void setMessage(String m) {
+        message = m;
+        canvas.repaint();
+    }
+
+    /** A new or re-computed trajectory (its arrays may be reused by the next computation). */
+    public void setTrajectory(Trajectory t, List<Stop> stops, String note, boolean newSession) {
+        boolean grew = trajectory != null && t != null && t.count() > trajectory.count();
+        trajectory = t;
+        this.stops = stops;
+        if (newSession || canvas.vp == null) {
+            canvas.fitPending = true;
+        } else if (grew && follow.isSelected()) {
+            canvas.keepEndInView = true;
+        }
+        if (t != null) {
+            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stops · %s · %s",
+                    Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
+                    Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]), note));
+        } else {
+            info.setText(" ");
+        }
+        canvas.repaint();
+    }
+
+    public Trajectory trajectory() {
+        return trajectory;
+    }
+
+    /** The linked time cursor from the plots, s since the session start (NaN: none). */
+    public void setCursorTime(double t) {
+        cursorTimeS = t;
+        canvas.repaint();
+    }
+
+    /** Nanoseconds the last paint took (shown in the tooltip; the benchmark measures properly). */
+    public long lastPaintNanos() {
+        return lastPaintNanos;
+    }
+
+    /** The view as a picture, for PNG export. */
+    public BufferedImage image() {
+        BufferedImage img = new BufferedImage(Math.max(1, canvas.getWidth()), Math.max(1, canvas.getHeight()),
+                BufferedImage.TYPE_INT_RGB);
+        Graphics2D g = img.createGraphics();
+        g.setFont(getFont());
+        canvas.paintAll(g);
+        g.dispose();
+        return img;
+    }
+
+    private final class Canvas extends JComponent {
+        private Viewport vp;
+        private boolean fitPending = true;
+        private boolean keepEndInView;
+        private Point2D dragFrom;
+        private boolean draggingStart;
+
+        Canvas() {
+            MouseAdapter m = new MouseAdapter() {
+                @Override
+                public void mousePressed(MouseEvent e) {
+                    dragFrom = e.getPoint();
+                    draggingStart = trajectory != null && vp != null && Point2D.distance(e.getX(), e.getY(),
+                            vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth())) < 12;
+                }
+
+                @Override
+                public void mouseDragged(MouseEvent e) {
+                    if (dragFrom == null || vp == null) {
+                        return;
+                    }
+                    if (draggingStart) {
+                        Point2D w = vp.toWorld(e.getX(), e.getY());
+                        startListener.onStartDragged(w.getX(), w.getY(), true);
+                    } else {
+                        vp = vp.pan(e.getX() - dragFrom.getX(), e.getY() - dragFrom.getY());
+                        dragFrom = e.getPoint();
+                        repaint();
+                    }
+                }
+
+                @Override
+                public void mouseReleased(MouseEvent e) {
+                    if (draggingStart && vp != null) {
+                        Point2D w = vp.toWorld(e.getX(), e.getY());
+                        startListener.onStartDragged(w.getX(), w.getY(), false);
+                    }
+                    draggingStart = false;
+                    dragFrom = null;
+                }
+
+                @Override
+                public void mouseMoved(MouseEvent e) {
+                    boolean onStart = trajectory != null && vp != null && Point2D.distance(e.getX(), e.getY(),
+                            vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth())) < 12;
+                    setCursor(Cursor.getPredefinedCursor(onStart ? Cursor.MOVE_CURSOR : Cursor.DEFAULT_CURSOR));
+                }
+
+                @Override
+                public void mouseWheelMoved(MouseWheelEvent e) {
+                    if (vp != null) {
+                        vp = vp.zoomAt(e.getX(), e.getY(), Math.pow(1.15, -e.getPreciseWheelRotation()));
+                        repaint();
+                    }
+                }
+
+                @Override
+                public void mouseClicked(MouseEvent e) {
+                    if (e.getClickCount() == 2) {
+                        fitPending = true;
+                        repaint();
+                    }
+                }
+            };
+            addMouseListener(m);
+            addMouseMotionListener(m);
+            addMouseWheelListener(m);
+        }
+
+        @Override
+        protected void paintComponent(Graphics g0) {
+            long t0 = System.nanoTime();
+            Graphics2D g = (Graphics2D) g0.create();
+            if (fitPending || vp == null) {
+                Rectangle2D b = trajectory != null ? TrajectoryPainter.bounds(trajectory)
+                        : map != null ? map.world() : new Rectangle2D.Double(-50, -50, 100, 100);
+                vp = Viewport.fit(b, getWidth(), getHeight(), 40);
+                fitPending = false;
+            } else if (keepEndInView && trajectory != null) {
+                double x = vp.toScreenX(trajectory.endEast());
+                double y = vp.toScreenY(trajectory.endNorth());
+                double margin = 40;
+                double dx = x < margin ? margin - x : x > getWidth() - margin ? getWidth() - margin - x : 0;
+                double dy = y < margin ? margin - y : y > getHeight() - margin ? getHeight() - margin - y : 0;
+                vp = vp.pan(dx, dy);
+            }
+            keepEndInView = false;
+            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS);
+            if (trajectory == null) {
+                g.setColor(palette.textDim());
+                int w = g.getFontMetrics().stringWidth(message);
+                g.drawString(message, (getWidth() - w) / 2, getHeight() / 2);
+            }
+            g.dispose();
+            lastPaintNanos = System.nanoTime() - t0;
+        }
+    }
+}
