@@ -38,6 +38,8 @@ public final class AppController implements AutoCloseable {
     private ByteSource source;
     private SessionRecorder recorder;
     private volatile boolean live;
+    private final java.util.List<ByteSink> extraSinks = new java.util.concurrent.CopyOnWriteArrayList<>();
+    private org.netconsole.app.gateway.Gateway gateway;
 
     /**
      * @param recordingBase folder under which each live connection gets its own recording folder;
@@ -118,12 +120,18 @@ public final class AppController implements AutoCloseable {
                     }
                 }
                 model.onBytes(data, off, len, timeMicros);
+                for (ByteSink x : extraSinks) {
+                    x.onBytes(data, off, len, timeMicros);
+                }
             }
 
             /** Called on the source's reader thread. */
             @Override
             public void onStatus(SourceStatus status) {
                 model.onStatus(status);
+                for (ByteSink x : extraSinks) {
+                    x.onStatus(status);
+                }
             }
         });
     }
@@ -135,8 +143,45 @@ public final class AppController implements AutoCloseable {
         }
     }
 
+    /**
+     * "Share this connection": serves the live link to SerialForwarder clients (TinyOS 1.x and 2.x
+     * on their default ports, loopback, read-only, so no client can write to the motes).
+     * Returns a one-line description of what is served.
+     */
+    public synchronized String share(boolean on, java.util.function.Consumer<String> log) throws IOException {
+        if (!on) {
+            if (gateway != null) {
+                extraSinks.remove(gateway);
+                gateway.close();
+                gateway = null;
+            }
+            return "not shared";
+        }
+        if (!live) {
+            throw new IOException("only a live link can be shared");
+        }
+        if (gateway == null) {
+            var cfg = org.netconsole.app.gateway.GatewayConfig.defaults();
+            org.netconsole.app.gateway.Gateway g = new org.netconsole.app.gateway.Gateway(cfg, null, log);
+            g.start();
+            gateway = g;
+            extraSinks.add(g);
+        }
+        return "shared read-only on sf@localhost:" + gateway.port(org.netconsole.app.sf.SfVersion.V1) + " (1.x) and "
+                + gateway.port(org.netconsole.app.sf.SfVersion.V2) + " (2.x)";
+    }
+
+    public synchronized boolean sharing() {
+        return gateway != null;
+    }
+
     /** Closes the current source and its recording (flushed to disk). */
     public synchronized void stop() {
+        try {
+            share(false, m -> { });
+        } catch (IOException e) {
+            // closing never fails
+        }
         if (source != null) {
             source.close();
             source = null;

@@ -84,6 +84,7 @@ public final class MainWindow extends JFrame {
     private final JComboBox<DialectChoice> dialect = new JComboBox<>(DialectChoice.values());
     private final JButton connect = new JButton("Connect");
     private final JLabel link = new JLabel("no source");
+    private final JToggleButton share = new JToggleButton("Share");
     private final JToggleButton play = new JToggleButton("Pause");
     private final JToggleButton[] speed = new JToggleButton[SPEEDS.length];
     private final JSlider seek = new JSlider(0, 1000, 0);
@@ -181,7 +182,7 @@ public final class MainWindow extends JFrame {
         buildMapMenu();
         restoreLayout();
         updateKnobVisibility();
-        updateReplayControls();
+        updateSourceControls();
     }
 
     /** Called on the EDT once the window is visible: connects to the given source. */
@@ -325,6 +326,18 @@ public final class MainWindow extends JFrame {
         bar.add(connect);
         link.setName("link");
         bar.add(link);
+        share.setName("share");
+        share.setToolTipText("Share this connection with SerialForwarder clients (read-only, this machine only)");
+        share.addActionListener(e -> {
+            try {
+                status.setMessage(controller.share(share.isSelected(), m -> SwingUtilities.invokeLater(
+                        () -> status.setMessage("share: " + m))));
+            } catch (IOException ex) {
+                share.setSelected(false);
+                status.setMessage("cannot share: " + ex.getMessage());
+            }
+        });
+        bar.add(share);
         bar.addSeparator();
         JButton open = new JButton("Open capture...");
         open.setName("openCapture");
@@ -567,6 +580,8 @@ public final class MainWindow extends JFrame {
     private void updateSourceControls() {
         AppController.SourceInfo info = controller.sourceInfo();
         connect.setText(info.live() ? "Disconnect" : "Connect");
+        share.setEnabled(info.live());
+        share.setSelected(controller.sharing());
         updateReplayControls();
         status.update(snapshot, info);
     }
@@ -802,7 +817,7 @@ public final class MainWindow extends JFrame {
         var t = analysis.compute(k);
         trajectory.setTrajectory(t, analysis.prepared().table().stops(), analysis.params(k).calibration().method()
                 .equals("none") ? "compass uncalibrated" : "compass " + analysis.params(k).calibration().method(),
-                newSession);
+                newSession, adjusting);
         plotsDirty = true;
         if (!adjusting && isPlotsTab()) {
             updatePlots();

@@ -17,11 +17,15 @@ import org.netconsole.core.trajectory.Trajectory;
  * Draws a trajectory over its map with plain Java2D (no Swing), so the window, PNG export and
  * the knob-to-repaint benchmark share one painter. Received steps solid, interpolated steps
  * dashed and lighter, stops marked, start and end markers, scale bar, north arrow. Points closer
- * than half a pixel to the last drawn one are skipped: a 2-hour walk is ~13 000 steps, far more
- * than a view has pixels along the path.
+ * than a pixel to the last drawn one are skipped: a 2-hour walk is up to 25 000 steps, far more
+ * than a view has pixels along the path. Joins are bevelled: between sub-pixel segments a round
+ * join costs the stroker time and shows nothing.
  */
 public final class TrajectoryPainter {
-    private static final double MIN_PX = 0.5;
+    /** Points nearer than this to the last drawn one are skipped: invisible under a 2.2 px line. */
+    private static final double MIN_PX = 1.0;
+    /** While a knob is dragged: coarser, and no halo; the full drawing follows on release. */
+    private static final double DRAFT_MIN_PX = 2.0;
 
     private TrajectoryPainter() {
     }
@@ -63,6 +67,13 @@ public final class TrajectoryPainter {
      */
     public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
                              List<Stop> stops, MapBackdrop map, double cursorTimeS) {
+        paint(g, width, height, vp, p, t, stops, map, cursorTimeS, false);
+    }
+
+    /** {@code draft}: the quicker drawing used while a knob is being dragged. */
+    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
+                             List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft) {
+        double minPx = draft ? DRAFT_MIN_PX : MIN_PX;
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
@@ -90,7 +101,7 @@ public final class TrajectoryPainter {
             float y = (float) vp.toScreenY(n[i]);
             boolean last = i == t.count() - 1;
             boolean styleChange = !last && interp[i + 1] != interp[i];
-            if (!last && !styleChange && Math.abs(x - lx) < MIN_PX && Math.abs(y - ly) < MIN_PX) {
+            if (!last && !styleChange && Math.abs(x - lx) < minPx && Math.abs(y - ly) < minPx) {
                 continue;
             }
             if (interp[i]) {
@@ -111,14 +122,16 @@ public final class TrajectoryPainter {
             lx = x;
             ly = y;
         }
-        g.setColor(Palette.alpha(p.background(), 0.7));
-        g.setStroke(Palette.solid(5f));
-        g.draw(solid); // a halo keeps the line readable over a busy map
+        if (map != null && !draft) {
+            g.setColor(Palette.alpha(p.background(), 0.7));
+            g.setStroke(new BasicStroke(5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL));
+            g.draw(solid); // a halo keeps the line readable over a busy map
+        }
         g.setColor(p.received());
-        g.setStroke(Palette.solid(2.2f));
+        g.setStroke(new BasicStroke(2.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL));
         g.draw(solid);
         g.setColor(p.interpolated());
-        g.setStroke(Palette.dashed(2.2f));
+        g.setStroke(new BasicStroke(2.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL, 10f, new float[] {8f, 6f}, 0f));
         g.draw(dashed);
         paintStops(g, vp, p, t, stops);
         marker(g, vp.toScreenX(t.startEast()), vp.toScreenY(t.startNorth()), p, true);

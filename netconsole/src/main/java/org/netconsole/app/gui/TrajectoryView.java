@@ -44,6 +44,7 @@ public final class TrajectoryView extends JPanel {
     private String message = "Select a session and press Reconstruct (Data tab), or open the demo.";
     private StartDragListener startListener = (e, n, a) -> { };
     private long lastPaintNanos;
+    private boolean draft;
 
     public TrajectoryView() {
         super(new BorderLayout());
@@ -100,6 +101,12 @@ public final class TrajectoryView extends JPanel {
 
     /** A new or re-computed trajectory (its arrays may be reused by the next computation). */
     public void setTrajectory(Trajectory t, List<Stop> stops, String note, boolean newSession) {
+        setTrajectory(t, stops, note, newSession, false);
+    }
+
+    /** {@code draft} while a knob is dragged: drawn quicker, redrawn in full on release. */
+    public void setTrajectory(Trajectory t, List<Stop> stops, String note, boolean newSession, boolean draft) {
+        this.draft = draft;
         boolean grew = trajectory != null && t != null && t.count() > trajectory.count();
         trajectory = t;
         this.stops = stops;
@@ -231,7 +238,7 @@ public final class TrajectoryView extends JPanel {
                 vp = vp.pan(dx, dy);
             }
             keepEndInView = false;
-            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS);
+            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft);
             if (trajectory == null) {
                 g.setColor(palette.textDim());
                 int w = g.getFontMetrics().stringWidth(message);
