@@ -17,6 +17,7 @@ import picocli.CommandLine.Command;
                 org.netconsole.app.cli.CalibrateCompassCommand.class,
                 org.netconsole.app.gui.GuiCommand.class,
                 org.netconsole.app.cli.GatewayCommand.class,
+                org.netconsole.app.cli.SimulateCommand.class,
         })
 public final class Main implements Runnable {
 
