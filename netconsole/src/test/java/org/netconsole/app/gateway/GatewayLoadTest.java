@@ -137,7 +137,7 @@ class GatewayLoadTest {
                       serial in : %d packets, %d bytes written (%.0f packets/s, %.0f bytes/s); gateway decoded %d, CRC errors %d
                       delivered : %d packets to clients (%.0f packets/s), lost %d, dropped %d, out of order %d
                       latency   : p50 %.2f ms, p99 %.2f ms, p99.9 %.2f ms, max %.2f ms (pty write -> client socket read)
-                      heap used after GC: start %.1f MiB, max %.1f MiB, end %.1f MiB
+                      heap used after GC: start %.1f MiB, max after any GC during the run %.1f MiB, end %.1f MiB
                       process CPU: %.0f%% of one core (gateway, %d clients and the feeder in one JVM; socat not counted)
                     """, clients, line ? "line rate (57600 baud 8N1, 5760 bytes/s)" : "unpaced (as fast as the pty takes it)",
                     seconds, elapsedS, sent, bytes, sent / elapsedS, bytes / elapsedS, decoded, crcErrors, delivered, delivered / elapsedS,
@@ -228,9 +228,10 @@ class GatewayLoadTest {
                     sent += chunkSeqs.size();
                     bytes += chunk.size();
                     if (now > nextGc) {
-                        System.gc();
-                        heapMax = Math.max(heapMax, mem.getHeapMemoryUsage().getUsed());
-                        nextGc = now + Duration.ofSeconds(5).toNanos();
+                        // Live heap as the last collection left it; forcing a GC here would add
+                        // its pause to the latency being measured.
+                        heapMax = Math.max(heapMax, heapAfterLastGc());
+                        nextGc = now + Duration.ofSeconds(1).toNanos();
                     }
                 }
                 long totalSent = sent;
@@ -273,6 +274,16 @@ class GatewayLoadTest {
                         100.0 * cpu / (elapsed * 1e9));
             }
         }
+    }
+
+    private static long heapAfterLastGc() {
+        long used = 0;
+        for (var pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == java.lang.management.MemoryType.HEAP && pool.getCollectionUsage() != null) {
+                used += pool.getCollectionUsage().getUsed();
+            }
+        }
+        return used;
     }
 
     private static double pct(int[] h, double q) {

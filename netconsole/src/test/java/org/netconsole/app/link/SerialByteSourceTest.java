@@ -77,21 +77,17 @@ class SerialByteSourceTest {
 
     @Test
     void busyPortIsOneClearLine() throws Exception {
-        // Another process holding the port's lock, as a running SerialForwarder would.
-        Process holder = new ProcessBuilder("flock", "--exclusive", "--close", pty.a().toRealPath().toString(), "sleep", "30")
-                .start();
+        // Another process holding the port's lock, as a running SerialForwarder would; it says
+        // "locked" once it holds it.
+        Process holder = new ProcessBuilder("flock", "--exclusive", "--close", pty.a().toRealPath().toString(),
+                "sh", "-c", "echo locked; exec sleep 30").start();
         try {
-            SerialByteSource s = open(pty.a());
-            Await.until("the lock holder", Duration.ofSeconds(5), () -> {
-                try {
-                    s.start(new CollectingSink());
-                    s.close();
-                    return false;
-                } catch (IOException e) {
-                    assertThat(e.getMessage()).contains("is busy: another program has it open");
-                    return true;
-                }
-            });
+            assertThat(new java.io.BufferedReader(new java.io.InputStreamReader(holder.getInputStream())).readLine())
+                    .isEqualTo("locked");
+            assertThatThrownBy(() -> open(pty.a()).start(new CollectingSink()))
+                    .isInstanceOf(IOException.class)
+                    .hasMessage("serial@" + pty.a() + ":57600: port " + pty.a()
+                            + " is busy: another program has it open (a SerialForwarder, a terminal, ModemManager?)");
         } finally {
             holder.destroy();
             holder.waitFor();
