@@ -36,9 +36,10 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * TinyOS 1.x and 2.x SerialForwarder at once. Runs until interrupted (Ctrl-C) or for --duration.
  */
 @Command(name = "gateway", mixinStandardHelpOptions = true,
-        description = {"Serves one serial link to many consoles as a TinyOS SerialForwarder, 1.x and 2.x at once.",
-                "Read-only unless --allow-write. Exit status: 0 after a clean stop, 1 when the port or a TCP",
-                "port cannot be opened, 2 on bad arguments."})
+        description = {"Serves one serial link to many consoles as a TinyOS SerialForwarder,",
+                "1.x and 2.x at once. Read-only unless --allow-write.",
+                "Exit status: 0 after a clean stop, 1 when the serial port or a TCP port",
+                "cannot be opened, 2 on bad arguments."})
 public final class GatewayCommand implements Callable<Integer> {
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS");
 
@@ -139,6 +140,11 @@ public final class GatewayCommand implements Callable<Integer> {
                     + config.bind().getHostAddress() + (config.allowWrite()
                     ? ", client writes go to the motes as " + config.writeDialect().id() : ", read-only")
                     + (recorder != null ? ", recording to " + recorder.folder() : ""));
+            if (!config.bind().isLoopbackAddress()) {
+                log.accept("gateway: warning: listening on " + config.bind().getHostAddress()
+                        + ", so other machines can read the motes' traffic"
+                        + (config.allowWrite() ? " and send them commands" : ""));
+            }
             runUntilStopped(gateway, log);
             log.accept("gateway: stopped; " + gateway.status().line());
             return 0;

@@ -30,9 +30,9 @@ final class ClientSession {
     private final ArrayBlockingQueue<byte[]> queue;
     private final AtomicBoolean closed = new AtomicBoolean();
     private volatile long lastWriteNanos = System.nanoTime();
-    // Touched by the gateway's timer thread only.
+    // Touched by the gateway's timer thread only; the first drop is reported at once.
     long reportedDrops;
-    long reportNanos = System.nanoTime();
+    long reportNanos = System.nanoTime() - Gateway.DROP_REPORT_NANOS;
 
     ClientSession(long id, SfConnection conn, int capacity, long sinceMicros) {
         this.id = id;

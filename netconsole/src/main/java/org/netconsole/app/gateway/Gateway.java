@@ -63,7 +63,7 @@ public final class Gateway implements ByteSink, AutoCloseable {
     /** Serial packets to send pending at once per gateway; beyond this client writes are refused. */
     private static final int MAX_PENDING_WRITES = 64;
     // How often the timer logs a client's new drops, at most.
-    private static final long DROP_REPORT_NANOS = TimeUnit.SECONDS.toNanos(10);
+    static final long DROP_REPORT_NANOS = TimeUnit.SECONDS.toNanos(10);
 
     private final GatewayConfig config;
     private final AckingSender.Transport serial;
