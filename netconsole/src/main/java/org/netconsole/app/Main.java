@@ -12,7 +12,12 @@ import picocli.CommandLine.Command;
         subcommands = {
                 CommandLine.HelpCommand.class,
                 org.netconsole.app.cli.DecodeCommand.class,
+                org.netconsole.app.cli.ProcessCommand.class,
+                org.netconsole.app.cli.CalibrateKCommand.class,
+                org.netconsole.app.cli.CalibrateCompassCommand.class,
+                org.netconsole.app.gui.GuiCommand.class,
                 org.netconsole.app.cli.GatewayCommand.class,
+                org.netconsole.app.cli.SimulateCommand.class,
         })
 public final class Main implements Runnable {
 
@@ -30,8 +35,13 @@ public final class Main implements Runnable {
         return Cli.newCommandLine(new Main());
     }
 
+    /** No subcommand: the operator GUI, as {@code netconsole gui}. */
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        try {
+            new org.netconsole.app.gui.GuiCommand().call();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
     }
 }

@@ -55,6 +55,10 @@ public final class LiveModel implements ByteSink {
         packetListeners.remove(l);
     }
 
+    public void clearPacketListeners() {
+        packetListeners.clear();
+    }
+
     public synchronized void setDialect(DialectChoice d) {
         dialect = d;
         changes++;
@@ -155,6 +159,7 @@ public final class LiveModel implements ByteSink {
             foreignDialect++;
             return;
         }
+        network.onRelayForwarded(rp.timeMicros());
         int node = apply(rp.message(), rp.timeMicros());
         PacketRecord r = new PacketRecord(log.size(), rp, node);
         log.add(r);
