@@ -2,7 +2,9 @@ package org.netconsole.maps.export;
 
 import java.time.Instant;
 import java.util.List;
+import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.TrackPoint;
+import org.netconsole.maps.matching.Trajectories;
 import org.netconsole.maps.geo.LocalTangentPlane;
 
 /**
@@ -24,6 +26,11 @@ public record ExportTrack(String name, Instant start, List<TrackPoint> points, L
                 throw new IllegalArgumentException("track points must be in time order (point " + i + ")");
             }
         }
+    }
+
+    /** A dr-core trajectory, its start point first (at t = 0), then every step. */
+    public static ExportTrack of(String name, Instant start, Trajectory t, LocalTangentPlane anchor) {
+        return new ExportTrack(name, start, Trajectories.withStart(t), anchor);
     }
 
     public boolean geodetic() {

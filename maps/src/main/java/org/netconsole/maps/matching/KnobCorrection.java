@@ -2,6 +2,7 @@ package org.netconsole.maps.matching;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 
@@ -36,6 +37,15 @@ public record KnobCorrection(double startEast, double startNorth, double kMultip
     public double applyToRotation(double rotationDeg) {
         double d = (rotationDeg + this.rotationDeg) % 360;
         return d > 180 ? d - 360 : d <= -180 ? d + 360 : d;
+    }
+
+    /**
+     * The dead-reckoning knobs after the fit: K multiplied, the rotation knob turned, the start
+     * set; declination and compass calibration unchanged. Keep {@code p} for Undo.
+     */
+    public TrajectoryParams applyTo(TrajectoryParams p) {
+        return p.withK(applyToK(p.k())).withStart(startEast, startNorth)
+                .withAngles(p.declinationDeg(), applyToRotation(p.rotationDeg()));
     }
 
     /** Position a point of the old reconstruction takes after the correction. */

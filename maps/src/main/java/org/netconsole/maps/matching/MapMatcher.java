@@ -2,6 +2,7 @@ package org.netconsole.maps.matching;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.Similarity2D;
 import org.netconsole.maps.TrackPoint;
@@ -10,11 +11,12 @@ import org.netconsole.maps.TrackPoint;
  * Automatic map matching: from control points (and optionally a loop closure) to knob values.
  * Pure, Swing-free and cheap (O(steps + points)); safe to call from any thread.
  *
- * <p>Typical GUI use: take the trajectory as currently reconstructed (current knobs), call
- * {@link #fit}, then set the start knob to {@code correction().start()}, K to
- * {@code correction().applyToK(K)}, rotation to {@code correction().applyToRotation(rot)}, re-run
- * dead reckoning, and, when loop closure is on, pass the result through
- * {@link LoopClosure#apply}. Undo = restore the previous knob values.
+ * <p>Typical GUI use: take the trajectory as currently reconstructed (current knobs),
+ * {@code Result r = MapMatcher.fit(trajectory, controlPoints, closureOrNull)}, then
+ * {@code params = r.correction().applyTo(params)} (K, rotation and start set), re-run dead
+ * reckoning, and, when loop closure is on, pass the re-run through {@link LoopClosure#apply}
+ * (it commutes with the knobs, so applying it after every re-run is right). Undo = restore the
+ * previous {@code TrajectoryParams}.
  */
 public final class MapMatcher {
 
@@ -62,6 +64,11 @@ public final class MapMatcher {
     }
 
     private MapMatcher() {
+    }
+
+    /** Fits a dr-core trajectory with {@link Mode#forPoints}; the start is the one it was computed from. */
+    public static Result fit(Trajectory t, List<ControlPoint> points, LoopClosure closure) {
+        return fit(Trajectories.steps(t), Trajectories.start(t), points, closure);
     }
 
     /** Fits with {@link Mode#forPoints}. */

@@ -1,6 +1,8 @@
 package org.netconsole.maps.matching;
 
+import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 
@@ -8,6 +10,33 @@ import org.netconsole.maps.TrackPoint;
 public final class Trajectories {
 
     private Trajectories() {
+    }
+
+    /** The steps of a dead-reckoning trajectory (dr-core) as track points, one per step. */
+    public static List<TrackPoint> steps(Trajectory t) {
+        List<TrackPoint> out = new ArrayList<>(t.count());
+        for (int i = 0; i < t.count(); i++) {
+            out.add(new TrackPoint(t.timeS()[i], t.east()[i], t.north()[i], t.interpolated()[i]));
+        }
+        return out;
+    }
+
+    /** The start knob a dead-reckoning trajectory was computed with. */
+    public static LocalPoint start(Trajectory t) {
+        return new LocalPoint(t.startEast(), t.startNorth());
+    }
+
+    /**
+     * The trajectory as exports want it: the start at t = 0 (the subject stood there until the first
+     * step), then every step. No start point is added if the first step is at t = 0.
+     */
+    public static List<TrackPoint> withStart(Trajectory t) {
+        List<TrackPoint> out = new ArrayList<>(t.count() + 1);
+        if (t.count() == 0 || t.timeS()[0] > 0) {
+            out.add(new TrackPoint(0, t.startEast(), t.startNorth(), false));
+        }
+        out.addAll(steps(t));
+        return out;
     }
 
     /**
