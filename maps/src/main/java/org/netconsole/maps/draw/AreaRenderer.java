@@ -16,7 +16,7 @@ public final class AreaRenderer {
     }
 
     public static PlanCanvas render(AreaPlan a, double metresPerPixel, String[] notes) {
-        double titleM = 1.6 * (notes.length + 2) * 1.4;
+        double titleM = (notes.length + 3) * 24 * metresPerPixel + 4;
         PlanCanvas c = new PlanCanvas(a.min().east(), a.min().north() - titleM, a.max().east(), a.max().north(),
                 metresPerPixel);
         c.background(Palette.PAPER);
@@ -26,7 +26,7 @@ public final class AreaRenderer {
         for (AreaPlan.Polygon p : a.water()) {
             c.fill(PlanCanvas.polygon(p.outline()), Palette.WATER);
         }
-        c.grid(10, Palette.GRID, 1.4);
+        c.grid(10, Palette.GRID);
         for (AreaPlan.Walkway w : a.walkways()) {
             Path2D line = polyline(w.line());
             // kerb lines: the path drawn wider in the edge colour, then the surface on top

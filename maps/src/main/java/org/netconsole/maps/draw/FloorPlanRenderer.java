@@ -36,11 +36,12 @@ public final class FloorPlanRenderer {
                 maxN = Math.max(maxN, p.north());
             }
         }
-        double titleM = 2.2 * (notes.length + 2) * 0.9;
+        // title block height: (notes + 3) lines of about 23 px
+        double titleM = (notes.length + 3) * 24 * metresPerPixel + marginM;
         PlanCanvas c = new PlanCanvas(Math.floor(minE - marginM), Math.floor(minN - marginM - titleM),
                 Math.ceil(maxE + marginM), Math.ceil(maxN + marginM), metresPerPixel);
         c.background(Palette.PAPER);
-        c.grid(5, Palette.GRID, 0.8);
+        c.grid(5, Palette.GRID);
 
         for (FloorPlan.Space s : plan.spaces()) {
             c.fill(PlanCanvas.polygon(s.outline()), s.corridor() ? Palette.FLOOR_CORRIDOR : Palette.FLOOR_ROOM);

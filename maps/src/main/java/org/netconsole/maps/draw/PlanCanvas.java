@@ -168,14 +168,15 @@ public final class PlanCanvas implements AutoCloseable {
      * Survey-style grid: small crosses every {@code stepM} metres and coordinate labels along the
      * bottom and left edges, so positions can be read off the plan.
      */
-    public void grid(double stepM, Color c, double labelSizeM) {
+    public void grid(double stepM, Color c) {
+        double labelSizeM = textPx() * metresPerPixel;
         LocalPoint lo = transform.toLocal(0, image.getHeight());
         LocalPoint hi = transform.toLocal(image.getWidth(), 0);
-        double arm = 0.6;
+        double arm = 6 * metresPerPixel;
         for (double e = Math.ceil(lo.east() / stepM) * stepM; e <= hi.east(); e += stepM) {
             for (double n = Math.ceil(lo.north() / stepM) * stepM; n <= hi.north(); n += stepM) {
-                line(new LocalPoint(e - arm, n), new LocalPoint(e + arm, n), c, 0.06);
-                line(new LocalPoint(e, n - arm), new LocalPoint(e, n + arm), c, 0.06);
+                line(new LocalPoint(e - arm, n), new LocalPoint(e + arm, n), c, metresPerPixel);
+                line(new LocalPoint(e, n - arm), new LocalPoint(e, n + arm), c, metresPerPixel);
             }
         }
         for (double e = Math.ceil(lo.east() / stepM) * stepM; e <= hi.east() - stepM / 2; e += stepM) {
@@ -184,6 +185,11 @@ public final class PlanCanvas implements AutoCloseable {
         for (double n = Math.ceil(lo.north() / stepM) * stepM + stepM; n <= hi.north(); n += stepM) {
             label(fmt(n) + " N", new LocalPoint(lo.east() + 0.4 * labelSizeM, n), labelSizeM, c, false, Anchor.LEFT, null);
         }
+    }
+
+    /** Size of annotation text in pixels: readable at 100 % zoom whatever the plan's scale. */
+    public float textPx() {
+        return (float) Math.max(12, Math.min(18, image.getWidth() / 80.0));
     }
 
     private static String fmt(double v) {

@@ -26,11 +26,11 @@ public final class TrackRenderer {
         double halfU = t.straightM() / 2 + t.outerRadiusM() + marginM, halfV = t.outerRadiusM() + marginM;
         double hx = Math.abs(Math.sin(b)) * halfU + Math.abs(Math.cos(b)) * halfV;
         double hy = Math.abs(Math.cos(b)) * halfU + Math.abs(Math.sin(b)) * halfV;
-        double titleM = 14; // room for the title block under the track
+        double titleM = 6 * 24 * metresPerPixel; // room for the title block under the track
         PlanCanvas c = new PlanCanvas(round(t.centre().east() - hx), round(t.centre().north() - hy - titleM),
                 round(t.centre().east() + hx), round(t.centre().north() + hy), metresPerPixel);
         c.background(Palette.PAPER);
-        c.grid(10, Palette.GRID, 1.6);
+        c.grid(10, Palette.GRID);
 
         // apron and track surface
         c.fill(t.outline(t.outerRadiusM() + 2.0), Palette.PAVING);
@@ -119,16 +119,21 @@ public final class TrackRenderer {
         }
     }
 
+    /** The deployment origin as a surveyor's station mark, sized in pixels. */
     static void origin(PlanCanvas c) {
-        c.stroke(new Ellipse2D.Double(-0.8, -0.8, 1.6, 1.6), Palette.INK, 0.1);
-        c.line(new LocalPoint(-1.6, 0), new LocalPoint(1.6, 0), Palette.INK, 0.1);
-        c.line(new LocalPoint(0, -1.6), new LocalPoint(0, 1.6), Palette.INK, 0.1);
-        c.label("origin (0, 0)", new LocalPoint(2.0, 1.2), 1.2, Palette.INK, false, PlanCanvas.Anchor.LEFT, Palette.PAPER);
+        double m = c.metresPerPixel();
+        double r = 7 * m, arm = 13 * m;
+        c.stroke(new Ellipse2D.Double(-r, -r, 2 * r, 2 * r), Palette.INK, 1.5 * m);
+        c.line(new LocalPoint(-arm, 0), new LocalPoint(arm, 0), Palette.INK, 1.5 * m);
+        c.line(new LocalPoint(0, -arm), new LocalPoint(0, arm), Palette.INK, 1.5 * m);
+        c.labelPx("origin (0, 0)", new org.netconsole.maps.PixelPoint(c.transform().originPixel().x() + 16,
+                c.transform().originPixel().y() - 12), c.textPx(), Palette.INK, false, PlanCanvas.Anchor.LEFT,
+                Palette.PAPER, 0);
     }
 
     static void titleBlock(PlanCanvas c, String title, String[] lines) {
         int w = c.image().getWidth(), h = c.image().getHeight();
-        int lineH = Math.max(14, (int) Math.round(1.5 / c.metresPerPixel()));
+        int lineH = Math.round(c.textPx() * 1.3f);
         int bw = Math.min(w - 20, (int) Math.round(lineH * 34.0));
         int bh = lineH * (lines.length + 2) + lineH / 2;
         int x = w - bw - 10, y = h - bh - 10;
