@@ -20,6 +20,13 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>
+    <!-- test scope only: the bundled-map generator and the accuracy runs read the simulator's site
+         geometry and scenarios; the maps library itself does not depend on the simulator -->
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>simulator</artifactId>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>net.jqwik</groupId>
       <artifactId>jqwik</artifactId>

@@ -30,9 +30,9 @@ public final class AreaRenderer {
         for (AreaPlan.Walkway w : a.walkways()) {
             Path2D line = polyline(w.line());
             // kerb lines: the path drawn wider in the edge colour, then the surface on top
-            c.fill(new BasicStroke((float) (w.widthM() + 0.3), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND)
+            c.fill(new BasicStroke((float) (w.widthM() + 0.3), BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND)
                     .createStrokedShape(line), Palette.PATH_EDGE);
-            c.fill(new BasicStroke((float) w.widthM(), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND)
+            c.fill(new BasicStroke((float) w.widthM(), BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND)
                     .createStrokedShape(line), Palette.PATH);
         }
         for (AreaPlan.Polygon p : a.buildings()) {

@@ -9,9 +9,11 @@ import org.netconsole.maps.LocalPoint;
  * architectural swing symbol). Walls are drawn near-black and doors as gaps, so the rendered plan
  * doubles as the walkable mask for the wall particle filter.
  */
-public record FloorPlan(String title, List<Space> spaces, List<Wall> walls, List<Door> doors) {
+public record FloorPlan(String title, List<LocalPoint> outline, List<Space> spaces, List<Wall> walls, List<Door> doors) {
 
+    /** {@code outline}: the building's footprint; what no space covers is drawn as not surveyed. */
     public FloorPlan {
+        outline = List.copyOf(outline);
         spaces = List.copyOf(spaces);
         walls = List.copyOf(walls);
         doors = List.copyOf(doors);

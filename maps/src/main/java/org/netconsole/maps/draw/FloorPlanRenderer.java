@@ -29,7 +29,7 @@ public final class FloorPlanRenderer {
             }
         }
         for (FloorPlan.Space s : plan.spaces()) {
-            for (LocalPoint p : s.outline()) {
+            for (LocalPoint p : concat(s.outline(), plan.outline())) {
                 minE = Math.min(minE, p.east());
                 minN = Math.min(minN, p.north());
                 maxE = Math.max(maxE, p.east());
@@ -43,6 +43,9 @@ public final class FloorPlanRenderer {
         c.background(Palette.PAPER);
         c.grid(5, Palette.GRID);
 
+        if (!plan.outline().isEmpty()) {
+            c.fill(PlanCanvas.polygon(plan.outline()), Palette.BUILDING);
+        }
         for (FloorPlan.Space s : plan.spaces()) {
             c.fill(PlanCanvas.polygon(s.outline()), s.corridor() ? Palette.FLOOR_CORRIDOR : Palette.FLOOR_ROOM);
         }
@@ -62,7 +65,8 @@ public final class FloorPlanRenderer {
         for (FloorPlan.Space s : plan.spaces()) {
             LocalPoint ctr = centroid(s);
             double area = Math.abs(signedArea(s));
-            c.label(s.label(), new LocalPoint(ctr.east(), ctr.north() + 0.35), s.corridor() ? 0.7 : 0.85, Palette.INK,
+            // labels in mid grey: lighter than the wall threshold, so walks through a room's middle stay walkable
+            c.label(s.label(), new LocalPoint(ctr.east(), ctr.north() + 0.35), s.corridor() ? 0.7 : 0.85, Palette.INK_SOFT,
                     true, PlanCanvas.Anchor.CENTER, null);
             if (!s.corridor()) {
                 c.label(String.format(Locale.ROOT, "%.1f m\u00b2", area), new LocalPoint(ctr.east(), ctr.north() - 0.6),
@@ -83,21 +87,39 @@ public final class FloorPlanRenderer {
         return t.createTransformedShape(new Rectangle2D.Double(-d.widthM() / 2, -depth / 2, d.widthM(), depth));
     }
 
+    /** Doors of 1.2 m and more are drawn as double doors (two leaves), as fire doors are. */
     private static void door(PlanCanvas c, FloorPlan.Door d) {
         double b = Math.toRadians(d.wallBearingDeg());
         double ue = Math.sin(b), un = Math.cos(b);
-        double side = d.swingLeft() ? 1 : -1;
-        double ve = -un * side, vn = ue * side;
         double hw = d.widthM() / 2;
-        LocalPoint hinge = new LocalPoint(d.centre().east() - ue * hw, d.centre().north() - un * hw);
-        LocalPoint tip = new LocalPoint(hinge.east() + ve * d.widthM(), hinge.north() + vn * d.widthM());
+        LocalPoint j0 = new LocalPoint(d.centre().east() - ue * hw, d.centre().north() - un * hw);
+        LocalPoint j1 = new LocalPoint(d.centre().east() + ue * hw, d.centre().north() + un * hw);
+        if (d.widthM() >= 1.2) {
+            leaf(c, j0, ue, un, hw, d.swingLeft());
+            leaf(c, j1, -ue, -un, hw, !d.swingLeft());
+        } else {
+            leaf(c, j0, ue, un, d.widthM(), d.swingLeft());
+        }
+    }
+
+    /** One leaf hinged at {@code hinge}, closed along (ue, un), drawn open 90 deg with its swing arc. */
+    private static void leaf(PlanCanvas c, LocalPoint hinge, double ue, double un, double len, boolean left) {
+        double side = left ? 1 : -1;
+        double ve = -un * side, vn = ue * side;
+        LocalPoint tip = new LocalPoint(hinge.east() + ve * len, hinge.north() + vn * len);
         c.line(hinge, tip, Palette.DOOR, 0.05);
-        // swing arc from the open leaf to the closed position at the far jamb
         double startDeg = Math.toDegrees(Math.atan2(vn, ve));
         double endDeg = Math.toDegrees(Math.atan2(un, ue));
         double extent = ((endDeg - startDeg + 540) % 360) - 180;
-        c.stroke(new Arc2D.Double(hinge.east() - d.widthM(), hinge.north() - d.widthM(), 2 * d.widthM(), 2 * d.widthM(),
+        // Arc2D measures angles with y down; the world transform flips y, hence the negations
+        c.stroke(new Arc2D.Double(hinge.east() - len, hinge.north() - len, 2 * len, 2 * len,
                 -startDeg, -extent, Arc2D.OPEN), Palette.DOOR, 0.03, new float[] {0.12f, 0.08f});
+    }
+
+    private static java.util.List<LocalPoint> concat(java.util.List<LocalPoint> a, java.util.List<LocalPoint> b) {
+        java.util.List<LocalPoint> out = new java.util.ArrayList<>(a);
+        out.addAll(b);
+        return out;
     }
 
     static double signedArea(FloorPlan.Space s) {

@@ -152,6 +152,13 @@ public final class PlanCanvas implements AutoCloseable {
         g.setTransform(new AffineTransform());
     }
 
+    /** Width in pixels of {@code text} at {@code sizePx}. */
+    public int textWidthPx(String text, float sizePx, boolean bold) {
+        g.setTransform(new AffineTransform());
+        g.setFont(new Font(Font.SANS_SERIF, bold ? Font.BOLD : Font.PLAIN, 1).deriveFont(sizePx));
+        return g.getFontMetrics().stringWidth(text);
+    }
+
     /** Fills a rectangle in pixel space (title blocks). */
     public void fillPx(int x, int y, int w, int h, Color fill, Color border) {
         g.setTransform(new AffineTransform());

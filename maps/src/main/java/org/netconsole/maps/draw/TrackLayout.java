@@ -15,11 +15,19 @@ import org.netconsole.maps.LocalPoint;
  *
  * @param measuringOffsetM lane 1's measuring line lies this far outside the kerb (World Athletics:
  *        0.30 m with a raised kerb), so the kerb radius is {@code lane1RadiusM - measuringOffsetM}
- * @param finishFromBendM where the finish line is, measured back along the home straight from its
- *        end (0 = at the start of the first bend, the usual place)
+ * @param zeroFromBendM where distance 0 of the lane-1 marks is (the walk's start line), measured
+ *        back along the home straight from its end; the finish line itself is drawn at the end of
+ *        the home straight, as in competition
  */
 public record TrackLayout(LocalPoint centre, double axisBearingDeg, double straightM, double lane1RadiusM,
-                          int lanes, double laneWidthM, double measuringOffsetM, double finishFromBendM) {
+                          int lanes, double laneWidthM, double measuringOffsetM, double zeroFromBendM) {
+
+    /** World Athletics: lane 1 is measured 0.30 m outside a raised kerb. */
+    public static final double KERB_TO_MEASURING_LINE_M = 0.30;
+    /** World Athletics: lanes are 1.22 m wide (including the 50 mm line on the right). */
+    public static final double LANE_WIDTH_M = 1.22;
+    /** A standard track has 8 lanes. */
+    public static final int LANES = 8;
 
     public double kerbRadiusM() {
         return lane1RadiusM - measuringOffsetM;
@@ -54,15 +62,15 @@ public record TrackLayout(LocalPoint centre, double axisBearingDeg, double strai
     }
 
     /**
-     * Point on the lane-1 measuring line {@code d} metres after the finish line in the running
+     * Point on the lane-1 measuring line {@code d} metres after the zero (start line) in the running
      * direction, in track coordinates {u, v}.
      */
     public double[] alongLane1(double d) {
         double r = lane1RadiusM, s = straightM;
         double x = ((d % lane1LengthM()) + lane1LengthM()) % lane1LengthM();
-        // start at the finish: home straight at v = -r, u = s/2 - finishFromBend
-        double u0 = s / 2 - finishFromBendM;
-        double rest = finishFromBendM;
+        // start at the zero: home straight at v = -r, u = s/2 - zeroFromBend
+        double u0 = s / 2 - zeroFromBendM;
+        double rest = zeroFromBendM;
         if (x <= rest) {
             return new double[] {u0 + x, -r};
         }
@@ -83,5 +91,11 @@ public record TrackLayout(LocalPoint centre, double axisBearingDeg, double strai
         }
         x -= bend;
         return new double[] {-s / 2 + x, -r};
+    }
+
+    /** {@link #alongLane1} in local metres. */
+    public LocalPoint lane1Point(double d) {
+        double[] p = alongLane1(d);
+        return at(p[0], p[1]);
     }
 }

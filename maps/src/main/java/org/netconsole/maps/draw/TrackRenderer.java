@@ -20,15 +20,23 @@ public final class TrackRenderer {
     private TrackRenderer() {
     }
 
-    public static PlanCanvas render(TrackLayout t, double metresPerPixel, double marginM, String title) {
-        // bounding box of the rotated stadium: enough for any axis bearing
+    /**
+     * The smallest north-up box holding the track, its 2 m apron and {@code marginM} around it,
+     * with room for the title block below.
+     */
+    public static LocalPoint[] extent(TrackLayout t, double marginM, double metresPerPixel) {
         double b = Math.toRadians(t.axisBearingDeg());
-        double halfU = t.straightM() / 2 + t.outerRadiusM() + marginM, halfV = t.outerRadiusM() + marginM;
+        double halfU = t.straightM() / 2 + t.outerRadiusM() + 2 + marginM, halfV = t.outerRadiusM() + 2 + marginM;
         double hx = Math.abs(Math.sin(b)) * halfU + Math.abs(Math.cos(b)) * halfV;
         double hy = Math.abs(Math.cos(b)) * halfU + Math.abs(Math.sin(b)) * halfV;
-        double titleM = 6 * 24 * metresPerPixel; // room for the title block under the track
-        PlanCanvas c = new PlanCanvas(round(t.centre().east() - hx), round(t.centre().north() - hy - titleM),
-                round(t.centre().east() + hx), round(t.centre().north() + hy), metresPerPixel);
+        double titleM = 6 * 24 * metresPerPixel;
+        return new LocalPoint[] {new LocalPoint(Math.floor(t.centre().east() - hx), Math.floor(t.centre().north() - hy - titleM)),
+            new LocalPoint(Math.ceil(t.centre().east() + hx), Math.ceil(t.centre().north() + hy))};
+    }
+
+    /** Draws the track on a canvas covering {@code min}..{@code max} (see {@link #extent}). */
+    public static PlanCanvas render(TrackLayout t, double metresPerPixel, LocalPoint min, LocalPoint max, String title) {
+        PlanCanvas c = new PlanCanvas(min.east(), min.north(), max.east(), max.north(), metresPerPixel);
         c.background(Palette.PAPER);
         c.grid(10, Palette.GRID);
 
@@ -55,13 +63,22 @@ public final class TrackRenderer {
         }
         c.stroke(infield, Palette.KERB, 0.12);
 
-        // finish line across all lanes, lane numbers just after it
-        double[] f = t.alongLane1(0);
-        c.line(t.at(f[0], -t.kerbRadiusM()), t.at(f[0], -t.outerRadiusM()), Palette.TRACK_LINE, 0.05);
+        // finish line across all lanes at the end of the home straight, lane numbers before it
+        double uf = t.straightM() / 2;
+        c.line(t.at(uf, -t.kerbRadiusM()), t.at(uf, -t.outerRadiusM()), Palette.TRACK_LINE, 0.05);
         for (int i = 1; i <= t.lanes(); i++) {
             double v = -(t.kerbRadiusM() + (i - 0.5) * t.laneWidthM());
-            c.labelRotated(Integer.toString(i), t.at(f[0] + 2.2, v), 0.9, Palette.TRACK_LINE, true,
-                    -t.axisBearingDeg()); // upright for a runner arriving: text up = running direction
+            // upright for a runner arriving: text up = running direction
+            c.labelRotated(Integer.toString(i), t.at(uf - 1.6, v), 0.9, Palette.TRACK_LINE, true, -t.axisBearingDeg());
+        }
+        c.label("FINISH", t.at(uf, -t.outerRadiusM() - 3.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER,
+                Palette.PAPER);
+        // the walk's start line (distance 0 of the marks), if not at the finish
+        double[] z = t.alongLane1(0);
+        if (Math.abs(z[0] - uf) > 0.5) {
+            c.line(t.at(z[0], -t.kerbRadiusM()), t.at(z[0], -t.outerRadiusM()), Palette.TRACK_LINE, 0.05);
+            c.label("START", t.at(z[0], -t.outerRadiusM() - 3.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER,
+                    Palette.PAPER);
         }
 
         // lane-1 measuring line and its 50 m marks
@@ -86,7 +103,6 @@ public final class TrackRenderer {
             c.label(d + " m", t.at(p[0] + 2.6 * nu, p[1] + 2.6 * nv), 1.3, Palette.MEASURING_LINE, true,
                     PlanCanvas.Anchor.CENTER, Palette.GRASS);
         }
-        c.label("FINISH", t.at(f[0] - 4, -t.outerRadiusM() - 1.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER, null);
 
         origin(c);
         titleBlock(c, title, new String[] {
@@ -134,7 +150,13 @@ public final class TrackRenderer {
     static void titleBlock(PlanCanvas c, String title, String[] lines) {
         int w = c.image().getWidth(), h = c.image().getHeight();
         int lineH = Math.round(c.textPx() * 1.3f);
-        int bw = Math.min(w - 20, (int) Math.round(lineH * 34.0));
+        String footer = "NetConsole bundled map, drawn from the simulator's site geometry";
+        int textW = c.textWidthPx(title, lineH * 1.1f, true);
+        for (String l : lines) {
+            textW = Math.max(textW, c.textWidthPx(l, lineH * 0.75f, false));
+        }
+        textW = Math.max(textW, c.textWidthPx(footer, lineH * 0.6f, false));
+        int bw = Math.min(w - 20, textW + (int) (lineH * 1.2));
         int bh = lineH * (lines.length + 2) + lineH / 2;
         int x = w - bw - 10, y = h - bh - 10;
         c.fillPx(x, y, bw, bh, Palette.TITLE_FILL, Palette.INK);
@@ -144,12 +166,7 @@ public final class TrackRenderer {
             c.labelPx(lines[i], new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + lineH * (2.2 + i)), lineH * 0.75f,
                     Palette.INK_SOFT, false, PlanCanvas.Anchor.LEFT, null, 0);
         }
-        c.labelPx("NetConsole bundled map, drawn from the simulator's site geometry",
-                new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + bh - lineH * 0.6), lineH * 0.6f,
+        c.labelPx(footer, new org.netconsole.maps.PixelPoint(x + lineH * 0.6, y + bh - lineH * 0.6), lineH * 0.6f,
                 Palette.INK_SOFT, false, PlanCanvas.Anchor.LEFT, null, 0);
-    }
-
-    private static double round(double v) {
-        return Math.round(v);
     }
 }
