@@ -11,6 +11,7 @@ import picocli.CommandLine.Command;
                 CommandLine.HelpCommand.class,
                 org.netconsole.listener.cli.CaptureCommand.class,
                 org.netconsole.listener.cli.StatsCommand.class,
+                org.netconsole.listener.cli.CompareCommand.class,
                 org.netconsole.listener.cli.ControlCommand.class,
         })
 public final class ListenerMain implements Runnable {

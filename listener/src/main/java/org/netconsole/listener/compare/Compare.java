@@ -20,6 +20,11 @@ public final class Compare {
         this.unwrapper = unwrapper;
     }
 
+    /** With the shared dr-core reassembly. */
+    public static Compare standard() {
+        return new Compare(new ReassemblyUnwrapper());
+    }
+
     public CompareReport run(Path listenerInput, Path relayInput) throws IOException {
         DumpTracker tracker = new DumpTracker();
         long[] used = {0, 0};
