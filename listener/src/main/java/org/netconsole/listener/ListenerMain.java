@@ -1,8 +1,17 @@
 package org.netconsole.listener;
 
+import com.formdev.flatlaf.FlatLightLaf;
+import java.nio.file.Path;
+import javax.swing.SwingUtilities;
 import org.netconsole.app.Cli;
+import org.netconsole.listener.gui.ListenerFrame;
+import org.netconsole.listener.map.Deployment;
+import org.netconsole.maps.GeoMap;
+import org.netconsole.maps.MapException;
+import org.netconsole.maps.MapLibrary;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
 
 /** The Listener: GUI with no arguments, otherwise the named headless tool. */
 @Command(name = "listener", mixinStandardHelpOptions = true, version = "NetConsole Listener 0.1.0",
@@ -16,8 +25,29 @@ import picocli.CommandLine.Command;
         })
 public final class ListenerMain implements Runnable {
 
+    @Option(names = "--deployment", paramLabel = "FILE",
+            description = "deployment file (JSON: origin, spacing, netmotes, map); default a 10 m grid at the origin")
+    Path deployment;
+
+    @Option(names = "--map", paramLabel = "SIDECAR", description = "a map sidecar (maps module) to draw under the NetMotes")
+    Path map;
+
+    @Option(names = "--record", paramLabel = "DIR", defaultValue = "recordings",
+            description = "live sessions are recorded to DIR/<date-time>/; default ${DEFAULT-VALUE}")
+    Path record;
+
+    @Option(names = "--source", paramLabel = "SPEC", description = "connect at start (serial@..., sf@..., or a file)")
+    String source;
+
     public static void main(String[] args) {
-        System.exit(run(args));
+        CommandLine cl = Cli.newCommandLine(new ListenerMain());
+        int code = cl.execute(args);
+        CommandLine.ParseResult pr = cl.getParseResult();
+        boolean gui = code == 0 && pr != null && !pr.hasSubcommand() && !pr.isUsageHelpRequested()
+                && !pr.isVersionHelpRequested();
+        if (!gui) {
+            System.exit(code); // the GUI's window ends the JVM itself when it closes
+        }
     }
 
     public static int run(String... args) {
@@ -26,6 +56,26 @@ public final class ListenerMain implements Runnable {
 
     @Override
     public void run() {
-        new CommandLine(this).usage(System.out);
+        Deployment dep = deployment == null ? Deployment.DEFAULT : Deployment.read(deployment);
+        Path mapFile = map != null ? map : dep.map();
+        GeoMap geo = null;
+        if (mapFile != null) {
+            try {
+                geo = MapLibrary.loadFile(mapFile);
+            } catch (MapException e) {
+                throw new Cli.UserException(mapFile + ": " + e.getMessage());
+            }
+        }
+        GeoMap g = geo;
+        FlatLightLaf.setup();
+        SwingUtilities.invokeLater(() -> {
+            ListenerFrame f = new ListenerFrame(dep, g, record);
+            f.exitOnClose();
+            f.setLocationByPlatform(true);
+            f.setVisible(true);
+            if (source != null) {
+                f.connect(source);
+            }
+        });
     }
 }

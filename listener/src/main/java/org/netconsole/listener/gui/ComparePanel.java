@@ -1,0 +1,267 @@
+package org.netconsole.listener.gui;
+
+import java.awt.BorderLayout;
+import java.awt.FlowLayout;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ExecutionException;
+import java.util.stream.Collectors;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JFileChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
+import javax.swing.JTable;
+import javax.swing.JTextArea;
+import javax.swing.JTextField;
+import javax.swing.ListSelectionModel;
+import javax.swing.SwingWorker;
+import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.listener.compare.Compare;
+import org.netconsole.listener.compare.CompareReport;
+import org.netconsole.listener.compare.LineRange;
+import org.netconsole.listener.compare.SessionComparison;
+
+/**
+ * The compare report (the paper's diagnostic) as a panel: pick the listener's and the RelayMote's
+ * recordings, compare off the EDT, then one row per session and the details of the selected one.
+ */
+final class ComparePanel extends JPanel {
+    private final JTextField listenerFile = new JTextField(40);
+    private final JTextField relayFile = new JTextField(40);
+    private final JLabel verdict = new JLabel(" ");
+    private final SessionsModel sessions = new SessionsModel();
+    private final JTable table = new JTable(sessions);
+    private final NetMotesModel netmotes = new NetMotesModel();
+    private final JTextArea details = new JTextArea();
+    private final JButton run = new JButton("Compare");
+
+    ComparePanel() {
+        super(new BorderLayout(0, 8));
+        setBorder(BorderFactory.createEmptyBorder(10, 10, 10, 10));
+        JPanel files = new JPanel(new GridBagLayout());
+        GridBagConstraints c = new GridBagConstraints();
+        c.insets = new Insets(3, 3, 3, 3);
+        c.fill = GridBagConstraints.HORIZONTAL;
+        row(files, c, 0, "Listener recording (what the NavMote sent)", listenerFile);
+        row(files, c, 1, "RelayMote recording (what reached the PC)", relayFile);
+        JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
+        actions.add(run);
+        actions.add(javax.swing.Box.createHorizontalStrut(12));
+        verdict.setFont(verdict.getFont().deriveFont(java.awt.Font.BOLD));
+        actions.add(verdict);
+        c.gridx = 1;
+        c.gridy = 2;
+        c.gridwidth = 2;
+        files.add(actions, c);
+        add(files, BorderLayout.NORTH);
+        run.addActionListener(e -> compare(Path.of(listenerFile.getText().strip()), Path.of(relayFile.getText().strip())));
+
+        table.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
+        table.setAutoCreateRowSorter(true);
+        table.getSelectionModel().addListSelectionListener(e -> showSelected());
+        JTable nm = new JTable(netmotes);
+        details.setEditable(false);
+        details.setLineWrap(true);
+        details.setWrapStyleWord(true);
+        JScrollPane nmScroll = new JScrollPane(nm);
+        nmScroll.setBorder(BorderFactory.createTitledBorder("Where the lines were stored (per NetMote)"));
+        JScrollPane detailScroll = new JScrollPane(details);
+        detailScroll.setBorder(BorderFactory.createTitledBorder("Lines"));
+        JSplitPane bottom = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, nmScroll, detailScroll);
+        bottom.setResizeWeight(0.45);
+        JScrollPane top = new JScrollPane(table);
+        top.setBorder(BorderFactory.createTitledBorder("Sessions"));
+        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, top, bottom);
+        split.setResizeWeight(0.4);
+        add(split, BorderLayout.CENTER);
+    }
+
+    private void row(JPanel p, GridBagConstraints c, int y, String label, JTextField field) {
+        c.gridy = y;
+        c.gridx = 0;
+        c.weightx = 0;
+        p.add(new JLabel(label), c);
+        c.gridx = 1;
+        c.weightx = 1;
+        p.add(field, c);
+        c.gridx = 2;
+        c.weightx = 0;
+        JButton browse = new JButton("Browse\u2026");
+        browse.addActionListener(e -> {
+            JFileChooser fc = new JFileChooser(field.getText().isBlank() ? null : Path.of(field.getText()).toFile());
+            if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+                field.setText(fc.getSelectedFile().getPath());
+            }
+        });
+        p.add(browse, c);
+    }
+
+    /** Runs the compare off the EDT; the result lands in the tables. */
+    void compare(Path listener, Path relay) {
+        listenerFile.setText(listener.toString());
+        relayFile.setText(relay.toString());
+        run.setEnabled(false);
+        verdict.setText("comparing\u2026");
+        new SwingWorker<CompareReport, Void>() {
+            @Override
+            protected CompareReport doInBackground() throws Exception {
+                return Compare.standard().run(listener, relay);
+            }
+
+            @Override
+            protected void done() {
+                run.setEnabled(true);
+                try {
+                    show(get());
+                } catch (ExecutionException e) {
+                    verdict.setForeground(new java.awt.Color(0xC0392B));
+                    verdict.setText(e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    void show(CompareReport r) {
+        sessions.set(r.sessions());
+        verdict.setForeground(r.anyMissing() ? new java.awt.Color(0xC0392B) : new java.awt.Color(0x1E8449));
+        long dups = r.sessions().stream().mapToLong(s -> s.duplicates().size()).sum();
+        long mism = r.sessions().stream().mapToLong(s -> s.mismatched().size()).sum();
+        verdict.setText((r.anyMissing() ? r.totalMissing() + " lines missing" : "Nothing missing")
+                + String.format("  \u00b7  %d duplicated  \u00b7  %d mismatched  \u00b7  %d session%s", dups, mism,
+                r.sessions().size(), r.sessions().size() == 1 ? "" : "s"));
+        if (!r.sessions().isEmpty()) {
+            table.setRowSelectionInterval(0, 0);
+        }
+    }
+
+    private void showSelected() {
+        int v = table.getSelectedRow();
+        if (v < 0) {
+            return;
+        }
+        SessionComparison s = sessions.rows.get(table.convertRowIndexToModel(v));
+        netmotes.set(s.byNetMote());
+        StringBuilder b = new StringBuilder();
+        b.append("Missing: ").append(ranges(s.missing())).append('\n');
+        if (s.missingInferred() > 0) {
+            b.append("  (").append(s.missingInferred()).append(" with no ack heard: the NavMote was heard moving on past them)\n");
+        }
+        b.append("Duplicated: ").append(list(s.duplicates())).append('\n');
+        b.append("Mismatched: ").append(list(s.mismatched())).append('\n');
+        s.mismatches().stream().limit(20).forEach(m -> b.append(String.format("  line %d sent %s%n       got  %s from %s%n",
+                m.seq(), m.sent(), String.join(", ", m.received()), m.origins())));
+        b.append("Not heard by the listener: ").append(ranges(s.unheard())).append('\n');
+        b.append("Offered, no ack heard, not received: ").append(ranges(s.notAcknowledged())).append('\n');
+        b.append("Unverified (NAV_DUMP not heard): ").append(s.unverified()).append(" lines\n");
+        details.setText(b.toString());
+        details.setCaretPosition(0);
+    }
+
+    private static String ranges(List<LineRange> rs) {
+        if (rs.isEmpty()) {
+            return "none";
+        }
+        return LineRange.total(rs) + " lines: " + rs.stream().limit(40).map(LineRange::toString)
+                .collect(Collectors.joining(", ")) + (rs.size() > 40 ? ", \u2026" : "");
+    }
+
+    private static String list(List<Long> v) {
+        if (v.isEmpty()) {
+            return "none";
+        }
+        return v.size() + " lines: " + v.stream().limit(60).map(String::valueOf).collect(Collectors.joining(", "))
+                + (v.size() > 60 ? ", \u2026" : "");
+    }
+
+    private static final class SessionsModel extends AbstractTableModel {
+        private static final String[] COLS = {"NavMote", "session", "downloaded", "received", "missing", "duplicated",
+                "mismatched", "not heard by listener"};
+        List<SessionComparison> rows = List.of();
+
+        void set(List<SessionComparison> r) {
+            rows = r;
+            fireTableDataChanged();
+        }
+
+        public int getRowCount() {
+            return rows.size();
+        }
+
+        public int getColumnCount() {
+            return COLS.length;
+        }
+
+        @Override
+        public String getColumnName(int c) {
+            return COLS[c];
+        }
+
+        @Override
+        public Class<?> getColumnClass(int c) {
+            return c == 0 ? String.class : Long.class;
+        }
+
+        public Object getValueAt(int r, int c) {
+            SessionComparison s = rows.get(r);
+            return switch (c) {
+                case 0 -> PacketSummaries.id(s.key().navmote());
+                case 1 -> (long) s.key().session();
+                case 2 -> s.downloaded();
+                case 3 -> s.received();
+                case 4 -> s.missingCount();
+                case 5 -> (long) s.duplicates().size();
+                case 6 -> (long) s.mismatched().size();
+                default -> LineRange.total(s.unheard());
+            };
+        }
+    }
+
+    private static final class NetMotesModel extends AbstractTableModel {
+        private static final String[] COLS = {"NetMote", "acknowledged", "exfiltrated", "missing", "missing lines"};
+        private List<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> rows = List.of();
+
+        void set(Map<Integer, SessionComparison.NetMoteBreakdown> m) {
+            rows = List.copyOf(m.entrySet());
+            fireTableDataChanged();
+        }
+
+        public int getRowCount() {
+            return rows.size();
+        }
+
+        public int getColumnCount() {
+            return COLS.length;
+        }
+
+        @Override
+        public String getColumnName(int c) {
+            return COLS[c];
+        }
+
+        @Override
+        public Class<?> getColumnClass(int c) {
+            return c == 4 ? String.class : Long.class;
+        }
+
+        public Object getValueAt(int r, int c) {
+            var e = rows.get(r);
+            return switch (c) {
+                case 0 -> (long) e.getKey();
+                case 1 -> e.getValue().acknowledged();
+                case 2 -> e.getValue().exfiltrated();
+                case 3 -> e.getValue().missing();
+                default -> e.getValue().missingRanges().stream().map(LineRange::toString).collect(Collectors.joining(", "));
+            };
+        }
+    }
+}

@@ -1,0 +1,274 @@
+package org.netconsole.listener.gui;
+
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Font;
+import java.awt.FontMetrics;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.RenderingHints;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.geom.AffineTransform;
+import java.awt.geom.Ellipse2D;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.IntConsumer;
+import javax.swing.JComponent;
+import javax.swing.UIManager;
+import org.netconsole.listener.control.PaPower;
+import org.netconsole.listener.dump.NetMoteActivity;
+import org.netconsole.listener.map.Deployment;
+import org.netconsole.maps.GeoMap;
+import org.netconsole.maps.PixelTransform;
+
+/**
+ * NetMotes on the deployment grid (SerialID id = 100*col + row), optionally over a map image; each
+ * shows what it was last heard doing and its RF power. North is up. Click a NetMote to select it.
+ * EDT only.
+ */
+final class NetMoteMap extends JComponent {
+    private static final Color STORING = new Color(0x1F77B4);
+    private static final Color EXFIL = new Color(0x2CA02C);
+    private static final Color OTHER = new Color(0x7F7F7F);
+    private static final int R = 9;
+
+    private Deployment deployment;
+    private GeoMap map;
+    private Map<Integer, NetMoteActivity> nodes = new LinkedHashMap<>();
+    private int selected = -1;
+    private final List<IntConsumer> selectionListeners = new ArrayList<>();
+    // metres -> screen, recomputed on paint
+    private double scale = 1;
+    private double offX;
+    private double offY;
+
+    NetMoteMap(Deployment deployment, GeoMap map) {
+        this.deployment = deployment;
+        this.map = map;
+        setPreferredSize(new Dimension(640, 480));
+        setToolTipText("");
+        addMouseListener(new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                int hit = hit(e.getX(), e.getY());
+                select(hit);
+            }
+        });
+    }
+
+    void onSelect(IntConsumer l) {
+        selectionListeners.add(l);
+    }
+
+    void select(int id) {
+        selected = id;
+        selectionListeners.forEach(l -> l.accept(id));
+        repaint();
+    }
+
+    int selected() {
+        return selected;
+    }
+
+    void setNodes(List<NetMoteActivity> heard) {
+        Map<Integer, NetMoteActivity> m = new LinkedHashMap<>();
+        for (int id : deployment.netmotes()) {
+            m.put(id, null);
+        }
+        for (NetMoteActivity a : heard) {
+            m.put(a.id(), a);
+        }
+        nodes = m;
+        repaint();
+    }
+
+    NetMoteActivity activity(int id) {
+        return nodes.get(id);
+    }
+
+    private int hit(int x, int y) {
+        for (int id : nodes.keySet()) {
+            double sx = sx(deployment.east(id));
+            double sy = sy(deployment.north(id));
+            if ((x - sx) * (x - sx) + (y - sy) * (y - sy) <= (R + 4) * (R + 4)) {
+                return id;
+            }
+        }
+        return -1;
+    }
+
+    private double sx(double east) {
+        return offX + east * scale;
+    }
+
+    private double sy(double north) {
+        return offY - north * scale;
+    }
+
+    @Override
+    public String getToolTipText(MouseEvent e) {
+        int id = hit(e.getX(), e.getY());
+        if (id < 0) {
+            return null;
+        }
+        NetMoteActivity a = nodes.get(id);
+        return String.format("<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>", id, id / 100,
+                id % 100, a == null ? "not heard" : a.lastActivity(), a == null ? "unknown" : PaPower.describe(a.rfPower()));
+    }
+
+    @Override
+    protected void paintComponent(Graphics g0) {
+        Graphics2D g = (Graphics2D) g0.create();
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        Color bg = UIManager.getColor("Panel.background");
+        Color fg = UIManager.getColor("Label.foreground");
+        g.setColor(bg == null ? Color.WHITE : bg);
+        g.fillRect(0, 0, getWidth(), getHeight());
+        fit();
+        if (map != null) {
+            drawMap(g);
+        }
+        drawGrid(g, fg);
+        Font base = getFont() == null ? new Font(Font.SANS_SERIF, Font.PLAIN, 12) : getFont();
+        Font small = base.deriveFont(base.getSize2D() - 1f);
+        for (Map.Entry<Integer, NetMoteActivity> e : nodes.entrySet()) {
+            drawNode(g, e.getKey(), e.getValue(), base, small, fg);
+        }
+        drawScaleBar(g, fg, small);
+        if (nodes.isEmpty()) {
+            g.setColor(OTHER);
+            g.setFont(base);
+            String msg = "No NetMote heard yet. Connect to the sniffer or open a capture.";
+            FontMetrics fm = g.getFontMetrics();
+            g.drawString(msg, (getWidth() - fm.stringWidth(msg)) / 2, getHeight() / 2);
+        }
+        g.dispose();
+    }
+
+    /** Fits the grid cells in use (plus a margin cell) into the component. */
+    private void fit() {
+        double minE = deployment.originEast();
+        double maxE = minE + deployment.spacing();
+        double minN = deployment.originNorth();
+        double maxN = minN + deployment.spacing();
+        boolean first = true;
+        for (int id : nodes.keySet()) {
+            double e = deployment.east(id);
+            double n = deployment.north(id);
+            if (first) {
+                minE = maxE = e;
+                minN = maxN = n;
+                first = false;
+            }
+            minE = Math.min(minE, e);
+            maxE = Math.max(maxE, e);
+            minN = Math.min(minN, n);
+            maxN = Math.max(maxN, n);
+        }
+        double margin = deployment.spacing();
+        minE -= margin;
+        maxE += margin;
+        minN -= margin;
+        maxN += margin;
+        double w = Math.max(1, getWidth() - 40);
+        double h = Math.max(1, getHeight() - 60);
+        scale = Math.min(w / (maxE - minE), h / (maxN - minN));
+        offX = 20 + (w - (maxE - minE) * scale) / 2 - minE * scale;
+        offY = 20 + (h + (maxN - minN) * scale) / 2 + minN * scale;
+    }
+
+    private void drawMap(Graphics2D g) {
+        PixelTransform t = map.transform();
+        // image pixel -> metres is affine (east = ex*x + ey*y + e0, north = nx*x + ny*y + n0); then metres -> screen
+        AffineTransform toMetres = new AffineTransform(t.ex(), t.nx(), t.ey(), t.ny(), t.e0(), t.n0());
+        AffineTransform toScreen = new AffineTransform(scale, 0, 0, -scale, offX, offY);
+        toScreen.concatenate(toMetres);
+        java.awt.Composite c = g.getComposite();
+        g.setComposite(java.awt.AlphaComposite.getInstance(java.awt.AlphaComposite.SRC_OVER, 0.55f));
+        g.drawImage(map.image(), toScreen, null);
+        g.setComposite(c);
+    }
+
+    private void drawGrid(Graphics2D g, Color fg) {
+        Color line = new Color(fg.getRed(), fg.getGreen(), fg.getBlue(), 28);
+        g.setColor(line);
+        g.setStroke(new BasicStroke(1f));
+        double s = deployment.spacing();
+        double e0 = (0 - offX) / scale;
+        double e1 = (getWidth() - offX) / scale;
+        double n1 = offY / scale;
+        double n0 = (offY - getHeight()) / scale;
+        for (double e = deployment.originEast() + Math.floor((e0 - deployment.originEast()) / s) * s; e <= e1; e += s) {
+            g.drawLine((int) Math.round(sx(e)), 0, (int) Math.round(sx(e)), getHeight());
+        }
+        for (double n = deployment.originNorth() + Math.floor((n0 - deployment.originNorth()) / s) * s; n <= n1; n += s) {
+            g.drawLine(0, (int) Math.round(sy(n)), getWidth(), (int) Math.round(sy(n)));
+        }
+    }
+
+    private void drawNode(Graphics2D g, int id, NetMoteActivity a, Font base, Font small, Color fg) {
+        double x = sx(deployment.east(id));
+        double y = sy(deployment.north(id));
+        Color c = a == null ? OTHER : a.lastActivity().startsWith("stored") || a.lastActivity().startsWith("receiving")
+                ? STORING : a.lastActivity().startsWith("exfil") ? EXFIL : OTHER;
+        Ellipse2D dot = new Ellipse2D.Double(x - R, y - R, 2 * R, 2 * R);
+        if (id == selected) {
+            g.setColor(new Color(c.getRed(), c.getGreen(), c.getBlue(), 60));
+            g.fill(new Ellipse2D.Double(x - R - 6, y - R - 6, 2 * R + 12, 2 * R + 12));
+        }
+        if (a == null) {
+            g.setColor(OTHER);
+            g.setStroke(new BasicStroke(1.5f));
+            g.draw(dot);
+        } else {
+            g.setColor(c);
+            g.fill(dot);
+        }
+        g.setFont(base.deriveFont(Font.BOLD));
+        g.setColor(fg);
+        g.drawString(Integer.toString(id), (float) (x + R + 4), (float) (y - 2));
+        g.setFont(small);
+        g.setColor(OTHER.darker());
+        String rf = a == null ? "not heard" : PaPower.describe(a.rfPower());
+        g.drawString(rf, (float) (x + R + 4), (float) (y + small.getSize2D() + 1));
+        if (a != null) {
+            String act = a.lastActivity();
+            if (act.length() > 34) {
+                act = act.substring(0, 33) + "\u2026";
+            }
+            g.drawString(act, (float) (x + R + 4), (float) (y + 2 * small.getSize2D() + 3));
+        }
+    }
+
+    private void drawScaleBar(Graphics2D g, Color fg, Font small) {
+        double metres = deployment.spacing();
+        int px = (int) Math.round(metres * scale);
+        int x = 16;
+        int y = getHeight() - 16;
+        g.setColor(fg);
+        g.setStroke(new BasicStroke(2f));
+        g.drawLine(x, y, x + px, y);
+        g.drawLine(x, y - 4, x, y + 1);
+        g.drawLine(x + px, y - 4, x + px, y + 1);
+        g.setFont(small);
+        g.drawString(String.format("%.0f m (grid spacing)", metres), x + px + 8, y + 4);
+        // legend
+        int lx = getWidth() - 300;
+        legend(g, lx, y, STORING, "storing dump lines", small);
+        legend(g, lx + 130, y, EXFIL, "exfiltrating", small);
+        legend(g, lx + 220, y, OTHER, "other", small);
+    }
+
+    private static void legend(Graphics2D g, int x, int y, Color c, String text, Font f) {
+        g.setColor(c);
+        g.fill(new Ellipse2D.Double(x, y - 8, 9, 9));
+        g.setColor(OTHER.darker());
+        g.setFont(f);
+        g.drawString(text, x + 13, y + 1);
+    }
+}
