@@ -49,6 +49,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         long offset;
         int rfPower = -1;
         long packets;
+        long linesStored;
         int xDm = NetMoteActivity.NO_POSITION;
         int yDm = NetMoteActivity.NO_POSITION;
     }
@@ -88,8 +89,11 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         } else if (m instanceof Message.NavDumpAck a) {
             SessionState s = session(a.navmote(), a.session());
             long seq = s.unwrapper.unwrap(a.lineSeq());
-            s.lines.computeIfAbsent(seq, k -> new LineState()).ackedBy.merge(a.netmote(), 1, Integer::sum);
-            netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
+            Integer before = s.lines.computeIfAbsent(seq, k -> new LineState()).ackedBy.merge(a.netmote(), 1, Integer::sum);
+            NetMoteState n = netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
+            if (n != null && before == 1) {
+                n.linesStored++;
+            }
         } else if (m instanceof Message.NavPing ping) {
             SessionState s = session(ping.navmote(), ping.session());
             s.linesPending = ping.linesPending();
@@ -204,7 +208,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
     public synchronized List<NetMoteActivity> netmotes() {
         List<NetMoteActivity> out = new ArrayList<>();
         netmotes.forEach((id, n) -> out.add(new NetMoteActivity(id, n.activity, n.micros, n.offset, n.rfPower, n.packets,
-                n.xDm, n.yDm)));
+                n.linesStored, n.xDm, n.yDm)));
         return out;
     }
 }

@@ -9,11 +9,12 @@ package org.netconsole.listener.dump;
  * @param lastOffset     stream offset of that packet
  * @param rfPower        last known CC1000 PA_POW value (TELEMETRY or an acknowledged SET_RF_POWER), or -1
  * @param packets        packets heard that speak for this NetMote
+ * @param linesStored    distinct NavMote lines it was heard acknowledging (all sessions)
  * @param xDm            position from its last TELEMETRY (decimetres east), or Integer.MIN_VALUE
  * @param yDm            position from its last TELEMETRY (decimetres north), or Integer.MIN_VALUE
  */
 public record NetMoteActivity(int id, String lastActivity, long lastHeardMicros, long lastOffset, int rfPower,
-                              long packets, int xDm, int yDm) {
+                              long packets, long linesStored, int xDm, int yDm) {
     public static final int NO_POSITION = Integer.MIN_VALUE;
 
     public int col() {

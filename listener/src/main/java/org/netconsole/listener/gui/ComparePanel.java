@@ -80,7 +80,8 @@ final class ComparePanel extends JPanel {
         JScrollPane top = new JScrollPane(table);
         top.setBorder(BorderFactory.createTitledBorder("Sessions"));
         JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, top, bottom);
-        split.setResizeWeight(0.4);
+        split.setResizeWeight(0.3);
+        nm.getColumnModel().getColumn(4).setPreferredWidth(180);
         add(split, BorderLayout.CENTER);
     }
 
@@ -227,7 +228,7 @@ final class ComparePanel extends JPanel {
     }
 
     private static final class NetMotesModel extends AbstractTableModel {
-        private static final String[] COLS = {"NetMote", "acknowledged", "exfiltrated", "missing", "missing lines"};
+        private static final String[] COLS = {"NetMote", "acked", "exfiltrated", "missing", "missing lines"};
         private List<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> rows = List.of();
 
         void set(Map<Integer, SessionComparison.NetMoteBreakdown> m) {

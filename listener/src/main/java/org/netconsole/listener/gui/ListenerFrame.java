@@ -60,6 +60,8 @@ public final class ListenerFrame extends JFrame {
     private final ControlPanel controls;
     private final ComparePanel compare = new ComparePanel();
     private final JTabbedPane tabs = new JTabbedPane();
+    private final SessionStrip strip = new SessionStrip();
+    private int selectedSession = -1;
     private volatile ListenerLink link;
     private DumpTracker tracker = new DumpTracker();
     private long shownChanges = -1;
@@ -119,16 +121,31 @@ public final class ListenerFrame extends JFrame {
         packetTable.getColumnModel().getColumn(3).setPreferredWidth(80);
         packetTable.getColumnModel().getColumn(4).setPreferredWidth(700);
         JTable sessionTable = new JTable(sessions);
-        sessionTable.getColumnModel().getColumn(8).setPreferredWidth(260);
+        sessionTable.getColumnModel().getColumn(8).setPreferredWidth(360);
+        sessionTable.setSelectionMode(javax.swing.ListSelectionModel.SINGLE_SELECTION);
+        sessionTable.getSelectionModel().addListSelectionListener(e -> {
+            if (!e.getValueIsAdjusting()) {
+                selectedSession = sessionTable.getSelectedRow();
+                shownChanges = -1;
+            }
+        });
+        JScrollPane sessionScroll = new JScrollPane(sessionTable);
+        sessionScroll.setBorder(BorderFactory.createTitledBorder("NavMote sessions heard"));
+        JPanel stripPanel = new JPanel(new BorderLayout());
+        stripPanel.setBorder(BorderFactory.createTitledBorder("Lines of the selected session"));
+        stripPanel.add(strip, BorderLayout.CENTER);
+        JSplitPane sessionsView = new JSplitPane(JSplitPane.VERTICAL_SPLIT, sessionScroll, stripPanel);
+        sessionsView.setResizeWeight(0.35);
 
         JSplitPane netmotes = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, map, controls);
         netmotes.setResizeWeight(1.0);
         map.onSelect(id -> controls.select(id, map.activity(id)));
 
         tabs.addTab("Packets", new JScrollPane(packetTable));
-        tabs.addTab("Dump sessions", new JScrollPane(sessionTable));
+        tabs.addTab("Dump sessions", sessionsView);
         tabs.addTab("NetMotes", netmotes);
         tabs.addTab("Compare", compare);
+        tabs.addChangeListener(e -> shownChanges = -1);
 
         JPanel status = new JPanel(new FlowLayout(FlowLayout.LEFT, 14, 3));
         status.setBorder(BorderFactory.createMatteBorder(1, 0, 0, 0, new Color(0, 0, 0, 40)));
@@ -209,6 +226,7 @@ public final class ListenerFrame extends JFrame {
                 try {
                     link = get();
                     connect.setText("Disconnect");
+                    tabs.requestFocusInWindow();
                     recording.setText(link.recorder() == null ? "replay (not recorded again)"
                             : "rec: " + link.recorder().folder());
                     if (link.status() == null) {
@@ -251,7 +269,22 @@ public final class ListenerFrame extends JFrame {
         if (ch != shownChanges) {
             shownChanges = ch;
             List<SessionStats> st = t.sessionStats();
+            int keep = selectedSession;
             sessions.set(st);
+            if (!st.isEmpty()) {
+                int row = keep >= 0 && keep < st.size() ? keep : 0;
+                JTable table = findSessionTable();
+                if (table != null && table.getSelectedRow() != row) {
+                    table.setRowSelectionInterval(row, row);
+                }
+                SessionStats sel = st.get(row);
+                if (tabs.getSelectedIndex() == 1) {
+                    // the per-line view costs a copy of the session's lines: only while it is visible
+                    strip.set(String.format("NavMote %s session %d: %,d lines offered, %,d acknowledged",
+                            org.netconsole.app.model.PacketSummaries.id(sel.key().navmote()), sel.key().session(),
+                            sel.offered(), sel.acknowledged()), t.lines().get(sel.key()));
+                }
+            }
             map.setNodes(t.netmotes());
             if (map.selected() >= 0) {
                 controls.select(map.selected(), map.activity(map.selected()));
@@ -270,6 +303,12 @@ public final class ListenerFrame extends JFrame {
             counters.setText(String.format("%,d bytes  |  %,d packets  |  CRC errors %d  |  lines offered %,d, acknowledged %,d",
                     c.bytes(), t.packets(), c.crcErrors(), offered, acked));
         }
+    }
+
+    private JTable findSessionTable() {
+        java.awt.Component c = tabs.getComponentAt(1);
+        return c instanceof JSplitPane sp && sp.getTopComponent() instanceof JScrollPane scroll
+                && scroll.getViewport().getView() instanceof JTable table ? table : null;
     }
 
     private List<SessionStats> sessions() {

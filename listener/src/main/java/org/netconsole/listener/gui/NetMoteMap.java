@@ -214,8 +214,8 @@ final class NetMoteMap extends JComponent {
     private void drawNode(Graphics2D g, int id, NetMoteActivity a, Font base, Font small, Color fg) {
         double x = sx(deployment.east(id));
         double y = sy(deployment.north(id));
-        Color c = a == null ? OTHER : a.lastActivity().startsWith("stored") || a.lastActivity().startsWith("receiving")
-                ? STORING : a.lastActivity().startsWith("exfil") ? EXFIL : OTHER;
+        Color c = a == null ? OTHER : a.lastActivity().startsWith("exfil") ? EXFIL
+                : a.linesStored() > 0 || a.lastActivity().startsWith("receiving") ? STORING : OTHER;
         Ellipse2D dot = new Ellipse2D.Double(x - R, y - R, 2 * R, 2 * R);
         if (id == selected) {
             g.setColor(new Color(c.getRed(), c.getGreen(), c.getBlue(), 60));
@@ -231,17 +231,15 @@ final class NetMoteMap extends JComponent {
         }
         g.setFont(base.deriveFont(Font.BOLD));
         g.setColor(fg);
-        g.drawString(Integer.toString(id), (float) (x + R + 4), (float) (y - 2));
+        g.drawString(Integer.toString(id), (float) (x + R + 4), (float) (y - 1));
         g.setFont(small);
         g.setColor(OTHER.darker());
+        // short labels so neighbours 10 m apart stay readable; the tooltip and the side panel say more
         String rf = a == null ? "not heard" : PaPower.describe(a.rfPower());
         g.drawString(rf, (float) (x + R + 4), (float) (y + small.getSize2D() + 1));
-        if (a != null) {
-            String act = a.lastActivity();
-            if (act.length() > 34) {
-                act = act.substring(0, 33) + "\u2026";
-            }
-            g.drawString(act, (float) (x + R + 4), (float) (y + 2 * small.getSize2D() + 3));
+        if (a != null && a.linesStored() > 0) {
+            g.drawString(String.format("%,d lines", a.linesStored()), (float) (x + R + 4),
+                    (float) (y + 2 * small.getSize2D() + 3));
         }
     }
 
@@ -257,18 +255,34 @@ final class NetMoteMap extends JComponent {
         g.drawLine(x + px, y - 4, x + px, y + 1);
         g.setFont(small);
         g.drawString(String.format("%.0f m (grid spacing)", metres), x + px + 8, y + 4);
-        // legend
-        int lx = getWidth() - 300;
-        legend(g, lx, y, STORING, "storing dump lines", small);
-        legend(g, lx + 130, y, EXFIL, "exfiltrating", small);
-        legend(g, lx + 220, y, OTHER, "other", small);
+        // legend, right-aligned
+        g.setFont(small);
+        FontMetrics fm = g.getFontMetrics();
+        String[] texts = {"stored dump lines", "exfiltrating", "heard, no dump", "not heard"};
+        Color[] colors = {STORING, EXFIL, OTHER, null};
+        int total = 0;
+        for (String t : texts) {
+            total += 13 + fm.stringWidth(t) + 18;
+        }
+        int lx = getWidth() - total - 8;
+        int ly = 22;
+        for (int i = 0; i < texts.length; i++) {
+            lx = legend(g, lx, ly, colors[i], texts[i], fm);
+        }
     }
 
-    private static void legend(Graphics2D g, int x, int y, Color c, String text, Font f) {
-        g.setColor(c);
-        g.fill(new Ellipse2D.Double(x, y - 8, 9, 9));
+    private static int legend(Graphics2D g, int x, int y, Color c, String text, FontMetrics fm) {
+        Ellipse2D dot = new Ellipse2D.Double(x, y - 8, 9, 9);
+        if (c == null) {
+            g.setColor(OTHER);
+            g.setStroke(new BasicStroke(1.2f));
+            g.draw(dot);
+        } else {
+            g.setColor(c);
+            g.fill(dot);
+        }
         g.setColor(OTHER.darker());
-        g.setFont(f);
         g.drawString(text, x + 13, y + 1);
+        return x + 13 + fm.stringWidth(text) + 18;
     }
 }
