@@ -99,7 +99,7 @@ public final class DumpComparison {
         Map<Long, Integer> duplicateCopies = new TreeMap<>();
         List<Long> mismatched = new ArrayList<>();
         List<SessionComparison.Mismatch> mismatches = new ArrayList<>();
-        long unverified = 0;
+        List<Long> unverified = new ArrayList<>();
         for (Map.Entry<Long, List<RelayCopy>> e : bySeq.entrySet()) {
             long seq = e.getKey();
             List<RelayCopy> cs = e.getValue();
@@ -112,7 +112,7 @@ public final class DumpComparison {
             }
             HeardLine l = heard.get(seq);
             if (l == null || l.bytes() == null) {
-                unverified++;
+                unverified.add(seq);
                 continue;
             }
             byte[] sent = l.bytes();
@@ -136,7 +136,7 @@ public final class DumpComparison {
                 LineRange.runs(missingPerNetMote.getOrDefault(n, List.of())))));
         return new SessionComparison(key, offered, downloaded, bySeq.size(), copies.size(),
                 LineRange.runs(missing), inferred, LineRange.runs(unattributed), duplicates, duplicateCopies,
-                mismatched, mismatches, unverified, LineRange.runs(unheard), LineRange.runs(notAcked), byNetMote,
+                mismatched, mismatches, LineRange.runs(unverified), LineRange.runs(unheard), LineRange.runs(notAcked), byNetMote,
                 !heard.isEmpty(), !copies.isEmpty());
     }
 

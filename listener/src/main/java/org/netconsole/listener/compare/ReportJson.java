@@ -103,7 +103,8 @@ public final class ReportJson {
             g.writeEndObject();
         }
         g.writeEndArray();
-        g.writeNumberField("unverified", s.unverified());
+        g.writeNumberField("unverifiedCount", s.unverifiedCount());
+        ranges(g, "unverified", s.unverified());
         ranges(g, "unheard", s.unheard());
         ranges(g, "notAcknowledged", s.notAcknowledged());
         g.writeObjectFieldStart("byNetMote");

@@ -34,12 +34,12 @@ public final class ReportText {
             }
             b.append(String.format("  duplicates   %d lines%s%n", s.duplicates().size(), list(s.duplicates())));
             b.append(String.format("  mismatched   %d lines%s%n", s.mismatched().size(), list(s.mismatched())));
-            if (s.unverified() > 0) {
-                b.append(String.format("  unverified   %d lines received whose NAV_DUMP the listener did not hear%n",
-                        s.unverified()));
+            if (!s.unverified().isEmpty()) {
+                b.append(String.format("  unverified   %d lines received whose NAV_DUMP the listener did not hear%s%n",
+                        s.unverifiedCount(), list(s.unverified())));
             }
             if (!s.unheard().isEmpty()) {
-                b.append(String.format("  unheard      %d lines received that the listener heard nothing of%s%n",
+                b.append(String.format("  unheard      %d lines the listener heard nothing of%s%n",
                         LineRange.total(s.unheard()), list(s.unheard())));
             }
             if (!s.notAcknowledged().isEmpty()) {

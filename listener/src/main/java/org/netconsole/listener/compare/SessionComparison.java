@@ -33,7 +33,7 @@ import org.netconsole.app.model.SessionKey;
 public record SessionComparison(SessionKey key, long offered, long downloaded, long received, long copies,
                                 List<LineRange> missing, long missingInferred, List<LineRange> missingUnattributed,
                                 List<Long> duplicates, Map<Long, Integer> duplicateCopies,
-                                List<Long> mismatched, List<Mismatch> mismatches, long unverified,
+                                List<Long> mismatched, List<Mismatch> mismatches, List<LineRange> unverified,
                                 List<LineRange> unheard, List<LineRange> notAcknowledged,
                                 Map<Integer, NetMoteBreakdown> byNetMote, boolean listenerHeard, boolean relayHeard) {
     public SessionComparison {
@@ -43,9 +43,14 @@ public record SessionComparison(SessionKey key, long offered, long downloaded, l
         duplicateCopies = java.util.Collections.unmodifiableMap(new java.util.TreeMap<>(duplicateCopies));
         mismatched = List.copyOf(mismatched);
         mismatches = List.copyOf(mismatches);
+        unverified = List.copyOf(unverified);
         unheard = List.copyOf(unheard);
         notAcknowledged = List.copyOf(notAcknowledged);
         byNetMote = java.util.Collections.unmodifiableMap(new java.util.TreeMap<>(byNetMote));
+    }
+
+    public long unverifiedCount() {
+        return LineRange.total(unverified);
     }
 
     public long missingCount() {

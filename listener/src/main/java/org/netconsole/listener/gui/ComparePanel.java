@@ -163,7 +163,7 @@ final class ComparePanel extends JPanel {
                 m.seq(), m.sent(), String.join(", ", m.received()), m.origins())));
         b.append("Not heard by the listener: ").append(ranges(s.unheard())).append('\n');
         b.append("Offered, no ack heard, not received: ").append(ranges(s.notAcknowledged())).append('\n');
-        b.append("Unverified (NAV_DUMP not heard): ").append(s.unverified()).append(" lines\n");
+        b.append("Unverified (NAV_DUMP not heard): ").append(ranges(s.unverified())).append("\n");
         details.setText(b.toString());
         details.setCaretPosition(0);
     }

@@ -202,7 +202,8 @@ class CompareTest {
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("missing")).isEmpty();
         assertThat(s.get("unheard").toString()).isEqualTo("[[10,14]]");
-        assertThat(s.get("unverified").asLong()).isEqualTo(5);
+        assertThat(s.get("unverifiedCount").asLong()).isEqualTo(5);
+        assertThat(s.get("unverified").toString()).isEqualTo("[[10,14]]");
         assertThat(run.exit()).isZero();
     }
 
@@ -311,7 +312,9 @@ class CompareTest {
         assertThat(notAcked).containsAll(undecided);
         // mismatched: exact where the listener heard the NAV_DUMP; the rest are reported unverified
         assertThat(f.mismatched()).containsAll(s.mismatched());
-        assertThat(f.mismatched().size() - s.mismatched().size()).isLessThanOrEqualTo((int) s.unverified());
+        TreeSet<Long> unchecked = new TreeSet<>(f.mismatched());
+        unchecked.removeAll(s.mismatched());
+        assertThat(expand(s.unverified())).containsAll(unchecked);
     }
 
     @Test

@@ -70,38 +70,73 @@ class SimulatorCompareTest {
                 Arguments.of("building", 6L, LossProfile.HARSH, Dialect.TINYOS1));
     }
 
+    /** How a compare relates to the truth. */
+    enum Verdict { EXACT, EXACT_WHERE_DECIDABLE, WRONG }
+
+    /**
+     * EXACT: the three sets equal the truth. EXACT_WHERE_DECIDABLE: duplicates equal, and every
+     * difference is a line the report itself marks undecidable (a corrupted line whose NAV_DUMP the
+     * listener never heard is in {@code unverified}; a stored line after the last one heard is in
+     * {@code notAcknowledged}), with nothing reported that the truth does not have. Else WRONG.
+     */
+    static Verdict verdict(SessionComparison s, Truth t) {
+        TreeSet<Long> missing = expand(s.missing());
+        TreeSet<Long> mism = new TreeSet<>(s.mismatched());
+        boolean dups = new TreeSet<>(s.duplicates()).equals(t.duplicates());
+        if (dups && missing.equals(t.missing()) && mism.equals(t.mismatched())) {
+            return Verdict.EXACT;
+        }
+        TreeSet<Long> missedMissing = new TreeSet<>(t.missing());
+        missedMissing.removeAll(missing);
+        TreeSet<Long> missedMism = new TreeSet<>(t.mismatched());
+        missedMism.removeAll(mism);
+        boolean ok = dups && t.missing().containsAll(missing) && t.mismatched().containsAll(mism)
+                && expand(s.notAcknowledged()).containsAll(missedMissing) && expand(s.unverified()).containsAll(missedMism);
+        return ok ? Verdict.EXACT_WHERE_DECIDABLE : Verdict.WRONG;
+    }
+
     /**
      * The figure for docs/LISTENER.md: {@code -Dlistener.sweep=N} compares N simulator captures per profile
-     * (seeds 100..) and prints how many equal the truth exactly; without the property it does not run.
+     * (seeds 100..) and prints the verdicts; without the property it does not run.
      */
     @org.junit.jupiter.api.Test
     void sweep() throws Exception {
         String n = System.getProperty("listener.sweep");
         org.junit.jupiter.api.Assumptions.assumeTrue(n != null, "set -Dlistener.sweep=N to run the sweep");
         for (LossProfile profile : new LossProfile[] {LossProfile.CLEAN, LossProfile.FIELD, LossProfile.HARSH}) {
-            int exact = 0;
-            int total = 0;
+            java.util.Map<Verdict, Integer> count = new java.util.EnumMap<>(Verdict.class);
+            StringBuilder notes = new StringBuilder();
             long lines = 0;
-            StringBuilder misses = new StringBuilder();
             for (long seed = 100; seed < 100 + Integer.parseInt(n); seed++) {
                 String scenario = seed % 3 == 0 ? "track" : seed % 3 == 1 ? "straight" : "building";
                 Dialect d = seed % 2 == 0 ? Dialect.TINYOS1 : Dialect.TINYOS2;
-                try {
-                    compareEqualsGroundTruth(scenario, seed, profile, d);
-                    exact++;
-                } catch (AssertionError e) {
-                    misses.append(String.format("  %s seed %d: %s%n", scenario, seed,
-                            e.getMessage().lines().findFirst().orElse("")));
+                Object[] r = compare(scenario, seed, profile, d);
+                Verdict v = verdict((SessionComparison) r[0], (Truth) r[1]);
+                lines += ((SessionComparison) r[0]).downloaded();
+                count.merge(v, 1, Integer::sum);
+                if (v != Verdict.EXACT) {
+                    notes.append(String.format("  %s seed %d: %s%n", scenario, seed, v));
                 }
-                total++;
             }
-            System.out.printf("SWEEP %s: %d of %d captures equal the truth exactly%n%s", profile.name(), exact, total, misses);
+            System.out.printf("SWEEP %s: %s over %d captures, %d lines%n%s", profile.name(), count,
+                    Integer.parseInt(n), lines, notes);
+            assertThat(count.getOrDefault(Verdict.WRONG, 0)).isZero();
         }
     }
 
     @ParameterizedTest(name = "{0} seed {1} {2}")
     @MethodSource("fields")
     void compareEqualsGroundTruth(String scenario, long seed, LossProfile profile, Dialect dialect) throws Exception {
+        Object[] r = compare(scenario, seed, profile, dialect);
+        SessionComparison s = (SessionComparison) r[0];
+        Truth t = (Truth) r[1];
+        assertThat(new TreeSet<>(s.duplicates())).isEqualTo(t.duplicates());
+        assertThat(expand(s.missing())).isEqualTo(t.missing());
+        assertThat(new TreeSet<>(s.mismatched())).isEqualTo(t.mismatched());
+        assertThat(verdict(s, t)).isEqualTo(Verdict.EXACT);
+    }
+
+    Object[] compare(String scenario, long seed, LossProfile profile, Dialect dialect) throws Exception {
         ScenarioSpec spec = switch (scenario) {
             case "track" -> ScenarioSpec.track(1);
             case "building" -> ScenarioSpec.building();
@@ -115,13 +150,11 @@ class SimulatorCompareTest {
         assertThat(rep.sessions()).hasSize(1);
         SessionComparison s = rep.sessions().get(0);
         Truth t = Truth.of(sim.truth());
+        assertThat(rep.anyMissing()).isEqualTo(!t.missing().isEmpty());
         System.out.printf("%s seed %d %s: lines %d, missing %d/%d, dup %d/%d, mismatched %d/%d, unheard %d, unverified %d%n",
                 scenario, seed, profile.name(), sim.truth().lines().size(), s.missingCount(), t.missing().size(),
                 s.duplicates().size(), t.duplicates().size(), s.mismatched().size(), t.mismatched().size(),
-                LineRange.total(s.unheard()), s.unverified());
-        assertThat(new TreeSet<>(s.duplicates())).isEqualTo(t.duplicates());
-        assertThat(expand(s.missing())).isEqualTo(t.missing());
-        assertThat(new TreeSet<>(s.mismatched())).isEqualTo(t.mismatched());
-        assertThat(rep.anyMissing()).isEqualTo(!t.missing().isEmpty());
+                LineRange.total(s.unheard()), s.unverifiedCount());
+        return new Object[] {s, t};
     }
 }
