@@ -1,0 +1,68 @@
+package org.netconsole.listener.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.app.Cli;
+import org.netconsole.app.io.PacketInput;
+import org.netconsole.listener.ListenerMain;
+import org.netconsole.listener.field.ProtocolField;
+import picocli.CommandLine;
+
+class CaptureCommandTest {
+    @TempDir
+    Path dir;
+
+    record Run(int exit, String out, String err) {
+    }
+
+    static Run cli(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        CommandLine cl = Cli.newCommandLine(new ListenerMain());
+        cl.setOut(new PrintWriter(out));
+        cl.setErr(new PrintWriter(err));
+        return new Run(cl.execute(args), out.toString(), err.toString());
+    }
+
+    @Test
+    void recordsEveryByteAndEveryPacketAndPrintsTheSessionStatistics() throws Exception {
+        ProtocolField.Result f = ProtocolField.run(new ProtocolField.Params(3, 400, 0, 0x8001, 4, List.of(101, 102),
+                0.05, 0.05, 2, true, 0, 0, 0, 0, 0, 0.02, 0, false));
+        Path in = Files.write(dir.resolve("listener.uart"), f.listenerCapture());
+        Run r = cli("capture", "--source", "file:" + in, "--out", dir.resolve("rec").toString(), "--seconds", "60");
+        assertThat(r.exit()).as(r.err()).isZero();
+        Path folder;
+        try (Stream<Path> s = Files.list(dir.resolve("rec"))) {
+            folder = s.findFirst().orElseThrow();
+        }
+        assertThat(Files.readAllBytes(folder.resolve("capture.uart"))).isEqualTo(f.listenerCapture());
+        long packets = PacketInput.read(in, p -> { }).packets();
+        assertThat(Files.readAllLines(folder.resolve("packets.jsonl"))).hasSize((int) packets);
+        assertThat(r.out().lines().count()).isEqualTo(packets); // one line per packet heard
+        assertThat(r.err()).contains("NavMote 0x8001 session 4: offered").contains("acknowledged by NetMote 101");
+        Run stats = cli("stats", folder.resolve("packets.jsonl").toString());
+        assertThat(stats.exit()).isZero();
+        assertThat(r.err()).contains(stats.out().lines().skip(1).findFirst().orElseThrow());
+    }
+
+    @Test
+    void badSourcesAreOneLine() {
+        for (String[] args : List.of(new String[] {"capture", "--source", "bogus@x"},
+                new String[] {"capture", "--source", dir.resolve("none.uart").toString()},
+                new String[] {"capture", "--source", "serial@" + dir.resolve("nope") + ":57600", "--out", dir.toString()},
+                new String[] {"stats", dir.resolve("none").toString()})) {
+            Run r = cli(args);
+            assertThat(r.exit()).as(String.join(" ", args) + r.err()).isEqualTo(2);
+            assertThat(r.err()).doesNotContain("Exception").doesNotContain("\tat ");
+            assertThat(r.err().lines().count()).as(r.err()).isBetween(1L, 2L);
+        }
+    }
+}
