@@ -5,7 +5,7 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.Reassembler;
 import org.netconsole.core.reassembly.SessionLines;

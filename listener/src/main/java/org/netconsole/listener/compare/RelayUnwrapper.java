@@ -2,7 +2,7 @@ package org.netconsole.listener.compare;
 
 import java.util.List;
 import java.util.Map;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Message;
 
 /**

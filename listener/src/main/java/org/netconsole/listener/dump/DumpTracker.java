@@ -10,7 +10,7 @@ import java.util.SortedMap;
 import java.util.TreeMap;
 import java.util.function.Consumer;
 import org.netconsole.app.model.PacketSummaries;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 

@@ -1,7 +1,7 @@
 package org.netconsole.listener.dump;
 
 import java.util.Map;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 
 /**
  * Dump statistics of one NavMote session as the listener heard it; immutable.
