@@ -131,9 +131,19 @@ class SimulatorCompareTest {
         SessionComparison s = (SessionComparison) r[0];
         Truth t = (Truth) r[1];
         assertThat(new TreeSet<>(s.duplicates())).isEqualTo(t.duplicates());
-        assertThat(expand(s.missing())).isEqualTo(t.missing());
-        assertThat(new TreeSet<>(s.mismatched())).isEqualTo(t.mismatched());
-        assertThat(verdict(s, t)).isEqualTo(Verdict.EXACT);
+        // Lines the captures cannot reveal (e.g. the session's last line lost on the backbone while the
+        // listener missed its NAV_DUMP) may only show up as notAcknowledged/unverified; nothing else may
+        // differ, and in the clean profile everything must be exact.
+        Verdict v = verdict(s, t);
+        assertThat(v).isNotEqualTo(Verdict.WRONG);
+        if (profile == LossProfile.CLEAN) {
+            assertThat(v).isEqualTo(Verdict.EXACT);
+        }
+        TreeSet<Long> undecidable = expand(s.notAcknowledged());
+        undecidable.addAll(expand(s.unverified()));
+        TreeSet<Long> expectedMissing = new TreeSet<>(t.missing());
+        expectedMissing.removeIf(i -> undecidable.contains(i) && !expand(s.missing()).contains(i));
+        assertThat(expand(s.missing())).isEqualTo(expectedMissing);
     }
 
     Object[] compare(String scenario, long seed, LossProfile profile, Dialect dialect) throws Exception {

@@ -67,8 +67,8 @@ public final class Sites {
     public static final Vec2 TEST_AREA_START = new Vec2(10, 20);
 
     /**
-     * One building floor: a lobby (-2..10 x 14..25, where the calibration circle is walked), a 3 m
-     * main corridor along north = 18..21 m from east = 10 to 68 m, a room
+     * One building floor: a 3 m main corridor along north = 18..21 m from east = -2 to 68 m, widening
+     * into a lobby (-2..10 x 14..25, where the calibration circle is walked) at its west end, a room
      * ("Room 120", 20..28 x 21..29) with its door at (24, 21), fire doors across the corridor at
      * east = 30 and 45 m, and a side corridor going south at east = 58.5..61.5 m behind a door at
      * (60, 18). NetMotes along the corridor centre on grid row 2 (cols 1..6) and in the side
@@ -86,7 +86,8 @@ public final class Sites {
         Rect outline = new Rect(-2, 0, 70, 31);
         Building b = new Building("Hall",
                 outline,
-                List.of(new Rect(-2, 14, 10, 25), new Rect(10, 18, 68, 21), new Rect(58.5, 2, 61.5, 18)),
+                // main corridor first (maps label it), then the side corridor, then the lobby
+                List.of(new Rect(-2, 18, 68, 21), new Rect(58.5, 2, 61.5, 18), new Rect(-2, 14, 10, 25)),
                 List.of(new Building.Room("Room 120", new Rect(20, 21, 28, 29))),
                 List.of(new Building.Door("room-120", new Vec2(24, 21), 0.9, 0),
                         new Building.Door("fire-door-1", new Vec2(30, 19.5), 1.6, 90),
