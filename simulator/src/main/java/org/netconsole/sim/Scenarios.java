@@ -26,8 +26,8 @@ public final class Scenarios {
     public static final double CALIBRATION_PAUSE_S = 3.0;
     /** U-turn radius of the lower-back walk: turning on the spot, the trunk follows a tight curve. */
     public static final double U_TURN_RADIUS_M = 0.5;
-    /** Walkers slow down to about half speed through a U-turn. */
-    public static final double U_TURN_PACE = 0.5;
+    /** Walkers slow down through a U-turn (shorter, slower steps): about 60 % of their speed. */
+    public static final double U_TURN_PACE = 0.6;
     /** Corner radius of indoor walks. */
     public static final double INDOOR_CORNER_M = 0.6;
 

@@ -36,8 +36,12 @@ public final class Walk {
     private static final int LEAD_OUT = 3;
     /** Gait initiation and termination: the sway starts before the first heel strike (fraction of a step). */
     private static final double LEAD = 0.25;
-    /** First and last steps of a bout are shorter than steady ones (gait initiation/termination). */
-    private static final double END_STEP_FRACTION = 0.65;
+    /**
+     * First and last steps of a bout are shorter than steady ones (gait initiation/termination: the
+     * first step reaches roughly 80 % of the steady step length, steady state follows within a step
+     * or two).
+     */
+    private static final double END_STEP_FRACTION = 0.8;
 
     private final Path path;
     private final WalkPlan plan;
