@@ -99,6 +99,19 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--declination", paramLabel = "DEG", description = "magnetic declination, east positive (default -3.5)")
     Double declination;
 
+    @Option(names = "--inclination", paramLabel = "DEG", description = "magnetic inclination (dip), down positive (default 65)")
+    Double inclination;
+
+    @Option(names = "--total-field", paramLabel = "UT", description = "Earth field intensity in uT (default 50)")
+    Double totalField;
+
+    @Option(names = "--no-body-iron", description = "no hard/soft iron distortion (an ideal compass mounting)")
+    boolean noIron;
+
+    @Option(names = "--mounting", paramLabel = "YAW,PITCH,ROLL",
+            description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
+    String mounting;
+
     @Override
     public Integer call() throws IOException {
         ScenarioSpec s = buildSpec();
@@ -165,9 +178,23 @@ public final class SimulateCommand implements Callable<Integer> {
             if (noCalibration) {
                 s = s.withCalibrationWalk(false);
             }
-            if (declination != null) {
+            if (declination != null || inclination != null || totalField != null) {
                 var f = s.field();
-                s = s.withField(new org.netconsole.sim.sensor.EarthField(declination, f.inclinationDeg(), f.totalUt()));
+                s = s.withField(new org.netconsole.sim.sensor.EarthField(
+                        declination != null ? declination : f.declinationDeg(),
+                        inclination != null ? inclination : f.inclinationDeg(),
+                        totalField != null ? totalField : f.totalUt()));
+            }
+            if (noIron) {
+                s = s.withIron(org.netconsole.sim.sensor.BodyIron.none());
+            }
+            if (mounting != null) {
+                String[] m = mounting.split(",");
+                if (m.length != 3) {
+                    throw new Cli.UserException("bad --mounting '" + mounting + "' (expected YAW,PITCH,ROLL in degrees)");
+                }
+                s = s.withMounting(new org.netconsole.sim.sensor.Mounting(Double.parseDouble(m[0].trim()),
+                        Double.parseDouble(m[1].trim()), Double.parseDouble(m[2].trim())));
             }
             return s;
         } catch (NumberFormatException e) {

@@ -46,6 +46,22 @@ class SimulateCommandTest {
     }
 
     @Test
+    void magneticAndMountingOptions(@TempDir Path dir) throws Exception {
+        assertThat(Main.run("simulate", "straight", "--seed", "2", "--out", dir.toString(), "--length", "20",
+                "--declination", "2.5", "--inclination", "60", "--total-field", "48", "--no-body-iron",
+                "--mounting", "3,-1,0.5", "--raw", "--pace-change", "5:1.3")).isZero();
+        GroundTruth t = TruthJson.read(dir.resolve("truth.json"));
+        assertThat(t.magnetic().declinationDeg()).isEqualTo(2.5);
+        assertThat(t.magnetic().inclinationDeg()).isEqualTo(60);
+        assertThat(t.magnetic().totalFieldUt()).isEqualTo(48);
+        assertThat(t.magnetic().hardIronUt()).containsExactly(0, 0, 0);
+        assertThat(t.mounting().yawDeg()).isEqualTo(3);
+        assertThat(t.mounting().headingCorrectionDeg()).isEqualTo(-3);
+        assertThat(t.lines()).anyMatch(l -> l.kind().equals("R"));
+        assertThat(t.steps()).anyMatch(s -> s.pace() > 1.2);
+    }
+
+    @Test
     void badArgumentsAreOneLineAndExitTwo(@TempDir Path dir) {
         PrintStream old = System.err;
         ByteArrayOutputStream err = new ByteArrayOutputStream();
