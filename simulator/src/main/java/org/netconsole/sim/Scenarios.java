@@ -107,7 +107,8 @@ public final class Scenarios {
             shifted.add(new WalkPlan.Stop(s.atS() + offset, s.durationS(), s.reason()));
         }
         List<WalkPlan.PaceChange> allPaces = new ArrayList<>();
-        allPaces.add(new WalkPlan.PaceChange(0, spec.calibrationWalk() ? CALIBRATION_PACE * spec.pace() : spec.pace()));
+        allPaces.add(new WalkPlan.PaceChange(0, spec.calibrationWalk()
+                ? Math.max(0.4, CALIBRATION_PACE * spec.pace()) : spec.pace()));
         if (spec.calibrationWalk()) {
             allPaces.add(new WalkPlan.PaceChange(calLen, spec.pace()));
         }
