@@ -38,6 +38,12 @@ public final class BodyMotion {
      * (the leading leg's hip forward), obliquity at mid-stance (the swing side drops).
      */
     public static Mat3 bodyToNed(Walk walk, double t) {
+        double[] a = attitudeDeg(walk, t);
+        return Mat3.fromEuler(Math.toRadians(a[0]), Math.toRadians(a[1]), Math.toRadians(a[2]));
+    }
+
+    /** Body yaw, pitch, roll in degrees at t (yaw continuous, not wrapped). */
+    static double[] attitudeDeg(Walk walk, double t) {
         GaitShape g = walk.shape();
         double e = walk.envelopeAt(t);
         double ph = walk.phaseAt(t);
@@ -65,6 +71,25 @@ public final class BodyMotion {
             double kappa = walk.path().curvatureAt(walk.sAt(t));
             roll += 0.5 * Math.toDegrees(StrictMath.atan(v * v * kappa / SensorConfig.G));
         }
-        return Mat3.fromEuler(Math.toRadians(yaw), Math.toRadians(pitch), Math.toRadians(roll));
+        return new double[] {yaw, pitch, roll};
+    }
+
+    /**
+     * Lever-arm acceleration (NED, m/s^2) of a sensor {@code forwardM} in front of the trunk's
+     * vertical axis of rotation: the pelvis turning (gait rotation, turns) swings it sideways
+     * (tangential, alpha * r) and pulls it inwards (centripetal, omega^2 * r). Pitch and roll rates
+     * are left out: their lever arms (the sensor's height above the hip) act mostly along the
+     * vertical the Weinberg amplitude already describes.
+     */
+    public static Vec3 leverArmNed(Walk walk, double t, double forwardM, Mat3 bodyToNed) {
+        if (forwardM == 0) {
+            return Vec3.ZERO;
+        }
+        double y0 = Math.toRadians(attitudeDeg(walk, t - H)[0]);
+        double y1 = Math.toRadians(attitudeDeg(walk, t)[0]);
+        double y2 = Math.toRadians(attitudeDeg(walk, t + H)[0]);
+        double omega = (y2 - y0) / (2 * H);
+        double alpha = (y2 - 2 * y1 + y0) / (H * H);
+        return bodyToNed.times(new Vec3(-omega * omega * forwardM, alpha * forwardM, 0));
     }
 }

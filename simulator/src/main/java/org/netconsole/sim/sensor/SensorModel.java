@@ -22,9 +22,11 @@ public final class SensorModel {
 
     /** Noise-free specific force (gravity-positive) in the sensor frame, m/s^2. */
     public static Vec3 specificForce(Walk walk, Mounting mounting, double t) {
-        Vec3 a = BodyMotion.accelerationNed(walk, t);
+        Mat3 body = BodyMotion.bodyToNed(walk, t);
+        Vec3 a = BodyMotion.accelerationNed(walk, t)
+                .plus(BodyMotion.leverArmNed(walk, t, walk.subject().placement().leverArmM(), body));
         Vec3 rn = new Vec3(-a.x(), -a.y(), SensorConfig.G - a.z());
-        return sensorToNed(walk, mounting, t).transposeTimes(rn);
+        return body.times(mounting.bodyToSensor()).transposeTimes(rn);
     }
 
     public static RawSamples simulate(Walk walk, SensorConfig cfg, Rng rng) {
@@ -39,10 +41,13 @@ public final class SensorModel {
         double jy = 0;
         double jz = 0;
         double tissue = walk.shape().softTissueMg();
+        Mat3 mountToSensor = cfg.mounting().bodyToSensor();
+        double lever = walk.subject().placement().leverArmM();
         for (int k = 0; k < n; k++) {
             double t = k / rate;
-            Mat3 r = sensorToNed(walk, cfg.mounting(), t);
-            Vec3 a = BodyMotion.accelerationNed(walk, t);
+            Mat3 body = BodyMotion.bodyToNed(walk, t);
+            Mat3 r = body.times(mountToSensor);
+            Vec3 a = BodyMotion.accelerationNed(walk, t).plus(BodyMotion.leverArmNed(walk, t, lever, body));
             Vec3 f = r.transposeTimes(new Vec3(-a.x(), -a.y(), SensorConfig.G - a.z()));
             Vec3 bNed = local ? cfg.fieldAt(walk.comAt(t)) : bEarth;
             Vec3 m = cfg.iron().apply(r.transposeTimes(bNed));
