@@ -82,6 +82,51 @@ public final class WalkableMask {
         return true;
     }
 
+    /**
+     * Walkable places reachable from {@code from} without crossing a wall, within {@code radiusM}
+     * of walking (breadth-first over pixels, 8-connected; distance counted in pixel steps, so a
+     * little longer than the true geodesic on diagonals). Returns pixel centres in local metres,
+     * every {@code stridePx}-th pixel in each axis; empty when {@code from} is in a wall or outside
+     * the image.
+     */
+    public java.util.List<LocalPoint> reachable(LocalPoint from, double radiusM, int stridePx) {
+        java.util.List<LocalPoint> out = new java.util.ArrayList<>();
+        PixelPoint p0 = transform.toPixel(from);
+        int x0 = (int) Math.floor(p0.x()), y0 = (int) Math.floor(p0.y());
+        if (x0 < 0 || y0 < 0 || x0 >= width || y0 >= height || wall.get(y0 * width + x0)) {
+            return out;
+        }
+        int maxSteps = (int) Math.ceil(radiusM / Math.min(transform.metresPerPixelX(), transform.metresPerPixelY()));
+        java.util.HashMap<Integer, Integer> dist = new java.util.HashMap<>();
+        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
+        int start = y0 * width + x0;
+        dist.put(start, 0);
+        queue.add(start);
+        while (!queue.isEmpty()) {
+            int cur = queue.poll();
+            int cx = cur % width, cy = cur / width, d = dist.get(cur);
+            if (cx % stridePx == 0 && cy % stridePx == 0) {
+                out.add(transform.toLocal(cx + 0.5, cy + 0.5));
+            }
+            if (d >= maxSteps) {
+                continue;
+            }
+            for (int dy = -1; dy <= 1; dy++) {
+                for (int dx = -1; dx <= 1; dx++) {
+                    int nx = cx + dx, ny = cy + dy;
+                    if ((dx != 0 || dy != 0) && nx >= 0 && ny >= 0 && nx < width && ny < height) {
+                        int idx = ny * width + nx;
+                        if (!wall.get(idx) && !dist.containsKey(idx)) {
+                            dist.put(idx, d + 1);
+                            queue.add(idx);
+                        }
+                    }
+                }
+            }
+        }
+        return out;
+    }
+
     /** Share of the image classed wall, a sanity check for the threshold (a plan is mostly walkable). */
     public double wallShare() {
         return (double) wall.cardinality() / ((long) width * height);

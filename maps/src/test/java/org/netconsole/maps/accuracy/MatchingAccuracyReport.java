@@ -17,6 +17,9 @@ import org.netconsole.maps.MapLibrary;
 import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.maps.matching.LoopClosure;
+import org.netconsole.maps.matching.LoopClosureTest;
+import org.netconsole.maps.matching.MapMatcherTest;
+import org.netconsole.maps.matching.SyntheticWalk;
 import org.netconsole.maps.matching.MapMatcher;
 import org.netconsole.maps.matching.Trajectories;
 import org.netconsole.maps.matching.WalkableMask;
@@ -46,6 +49,7 @@ class MatchingAccuracyReport {
     @Test
     void report() throws Exception {
         assumeTrue(Boolean.getBoolean("netconsole.accuracy"), "set -Dnetconsole.accuracy=true to run");
+        synthetic();
         double[] spread = {1 / 3.0, 2 / 3.0, 1.0};
         double[] fromStart = {0.0, 0.5, 1.0};
         knobFit("test-area free walk, control points at 1/3, 2/3 and the end", ScenarioSpec.polyline(ROUTE), spread);
@@ -57,6 +61,53 @@ class MatchingAccuracyReport {
         Path file = Path.of("target/matching-accuracy.md");
         Files.writeString(file, out);
         System.out.println(out);
+    }
+
+    /** The unit tests' synthetic walks (MapMatcherTest, LoopClosureTest), 20 seeds, as numbers. */
+    void synthetic() {
+        SyntheticWalk w = SyntheticWalk.along(MapMatcherTest.ROUTE, 0.7, 0.55);
+        List<TrackPoint> truth = w.truth();
+        List<Double> se = new ArrayList<>(), ke = new ArrayList<>(), re = new ArrayList<>();
+        for (int seed = 0; seed < 20; seed++) {
+            List<TrackPoint> rec = w.reconstruct(new LocalPoint(3, 4), 1.10, 8.0, 0.04, 2.0, 0, 0, new java.util.Random(seed));
+            List<ControlPoint> cps = new ArrayList<>();
+            for (double f : new double[] {0.25, 0.6, 1.0}) {
+                double t = f * w.durationS();
+                cps.add(new ControlPoint("", t, Trajectories.positionAt(truth, w.start, t)));
+            }
+            MapMatcher.Result r = MapMatcher.fit(rec, new LocalPoint(3, 4), cps, null);
+            se.add(r.correction().start().distanceTo(w.start));
+            ke.add(Math.abs(100 * (r.correction().applyToK(1.10) - 1)));
+            re.add(Math.abs(r.correction().applyToRotation(8.0)));
+        }
+        row("\n### Synthetic walk (%.0f m, 2 deg / 4 %% per-step noise), 5 m + K +10 %% + 8 deg, 3 control points, 20 seeds\n",
+                truth.size() * 0.7);
+        row("| | median | max |");
+        row("|---|---|---|");
+        row("| start error m | %.2f | %.2f |", median(se), max(se));
+        row("| K error %% | %.2f | %.2f |", median(ke), max(ke));
+        row("| rotation error deg | %.2f | %.2f |", median(re), max(re));
+
+        SyntheticWalk laps = SyntheticWalk.along(LoopClosureTest.stadiumLaps(3), 0.75, 0.55);
+        List<TrackPoint> lt = laps.truth();
+        List<Double> ratio = new ArrayList<>();
+        for (int seed = 0; seed < 20; seed++) {
+            List<TrackPoint> rec = laps.reconstruct(laps.start, 1.0, 0, 0.03, 1, 2, 30 * seed, new java.util.Random(seed));
+            List<TrackPoint> closed = LoopClosure.wholeWalk(rec).apply(rec, laps.start);
+            ratio.add(Trajectories.pathRms(closed, lt, laps.start) / Trajectories.pathRms(rec, lt, laps.start));
+        }
+        row("\nSynthetic 3 laps (2 deg heading-dependent compass residual, 1 deg / 3 %% noise), 20 seeds: "
+                + "closed / plain path RMS median %.2f, max %.2f\n", median(ratio), max(ratio));
+    }
+
+    static double median(List<Double> v) {
+        List<Double> s = new ArrayList<>(v);
+        s.sort(null);
+        return s.get(s.size() / 2);
+    }
+
+    static double max(List<Double> v) {
+        return v.stream().mapToDouble(Double::doubleValue).max().orElse(0);
     }
 
     /**
@@ -119,14 +170,14 @@ class MatchingAccuracyReport {
     void walls() throws Exception {
         GeoMap m = new MapLibrary(null).load("building");
         WalkableMask mask = WalkableMask.fromImage(m.image(), m.transform());
-        row("\n### Walls: building scenario (profile %s), true knobs, after the calibration walk\n", PROFILE.name());
+        row("\n### Walls: building scenario (profile %s), true knobs, after the calibration walk and its stand\n", PROFILE.name());
         row("| seed | steps | path RMS plain m | particle filter m | blocked steps | mean ESS |");
         row("|---|---|---|---|---|---|");
         for (long seed : SEEDS) {
             SimulatedWalk w = new SimulatedWalk(ScenarioSpec.building(), seed, PROFILE);
             SessionResult ref = w.reconstruct(w.trueKnobs());
             List<TrackPoint> all = Trajectories.steps(ref.trajectory());
-            double tc = w.calibrationEndS();
+            double tc = w.walkStartS();
             List<TrackPoint> truth = w.truePath();
             LocalPoint trueAtTc = Trajectories.positionAt(truth, w.trueStart(), tc);
             LocalPoint recAtTc = Trajectories.positionAt(all, Trajectories.start(ref.trajectory()), tc);

@@ -75,6 +75,15 @@ final class SimulatedWalk {
         return out;
     }
 
+    /**
+     * When the walk proper starts: the end of the stand after the calibration circle (the subject is
+     * back at the start then), 0 without a calibration walk.
+     */
+    double walkStartS() {
+        return truth.stops().stream().filter(s -> s.reason().startsWith("calibration"))
+                .mapToDouble(GroundTruth.StopTruth::tEndS).findFirst().orElse(calibrationEndS());
+    }
+
     /** When the calibration walk ended (0 without one). */
     double calibrationEndS() {
         return truth.calibration().present() ? truth.calibration().endS() : 0;

@@ -10,13 +10,13 @@ import org.junit.jupiter.api.Test;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 
-class LoopClosureTest {
+public class LoopClosureTest {
 
     /**
      * Lane 1 of a standard 400 m track (World Athletics: 84.39 m straights, 36.80 m measuring-line
      * radius), anticlockwise from the start of the home straight on x = +r, as polylines.
      */
-    static List<LocalPoint> stadiumLaps(int laps) {
+    public static List<LocalPoint> stadiumLaps(int laps) {
         double s = 84.39, r = 36.8;
         List<LocalPoint> pts = new ArrayList<>();
         pts.add(new LocalPoint(r, 0));

@@ -11,10 +11,10 @@ import org.junit.jupiter.api.Test;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 
-class MapMatcherTest {
+public class MapMatcherTest {
 
     /** An outdoor walk of about 700 m with six turns. */
-    static final List<LocalPoint> ROUTE = List.of(new LocalPoint(0, 0), new LocalPoint(0, 120),
+    public static final List<LocalPoint> ROUTE = List.of(new LocalPoint(0, 0), new LocalPoint(0, 120),
             new LocalPoint(80, 120), new LocalPoint(80, 40), new LocalPoint(160, 40), new LocalPoint(160, 160),
             new LocalPoint(20, 200));
     static final double STEP_M = 0.7;

@@ -10,13 +10,13 @@ import org.netconsole.maps.TrackPoint;
  * Test-side walker: true steps along a polyline, and a dead-reckoning reconstruction of them with
  * the knob errors (start, K, rotation) and per-step noise a real compass and Weinberg estimate have.
  */
-final class SyntheticWalk {
+public final class SyntheticWalk {
 
     /** One true step: when it ended, its length and heading (deg, clockwise from north). */
-    record Step(double timeS, double lengthM, double headingDeg) { }
+    public record Step(double timeS, double lengthM, double headingDeg) { }
 
-    final LocalPoint start;
-    final List<Step> steps;
+    public final LocalPoint start;
+    public final List<Step> steps;
 
     private SyntheticWalk(LocalPoint start, List<Step> steps) {
         this.start = start;
@@ -28,7 +28,7 @@ final class SyntheticWalk {
      * exactly at the polyline's end), one per {@code periodS}; each step is the chord between
      * consecutive foot positions.
      */
-    static SyntheticWalk along(List<LocalPoint> polyline, double stepM, double periodS) {
+    public static SyntheticWalk along(List<LocalPoint> polyline, double stepM, double periodS) {
         double[] cum = new double[polyline.size()];
         for (int i = 1; i < cum.length; i++) {
             cum[i] = cum[i - 1] + polyline.get(i).distanceTo(polyline.get(i - 1));
@@ -57,7 +57,7 @@ final class SyntheticWalk {
         return new SyntheticWalk(polyline.get(0), out);
     }
 
-    List<TrackPoint> truth() {
+    public List<TrackPoint> truth() {
         return reconstruct(start, 1, 0, 0, 0, 0, 0, new Random(0));
     }
 
@@ -67,7 +67,7 @@ final class SyntheticWalk {
      * {@code headingSigmaDeg} and a heading-dependent compass residual
      * {@code compassAmpDeg * sin(h + compassPhaseDeg)} (what an imperfect hard-iron calibration leaves).
      */
-    List<TrackPoint> reconstruct(LocalPoint s, double kFactor, double rotationDeg, double lengthSigma,
+    public List<TrackPoint> reconstruct(LocalPoint s, double kFactor, double rotationDeg, double lengthSigma,
                                  double headingSigmaDeg, double compassAmpDeg, double compassPhaseDeg, Random rnd) {
         List<TrackPoint> out = new ArrayList<>();
         double e = s.east(), n = s.north();
@@ -82,7 +82,7 @@ final class SyntheticWalk {
         return out;
     }
 
-    double durationS() {
+    public double durationS() {
         return steps.get(steps.size() - 1).timeS();
     }
 }
