@@ -171,8 +171,8 @@ class MatchingAccuracyReport {
         GeoMap m = new MapLibrary(null).load("building");
         WalkableMask mask = WalkableMask.fromImage(m.image(), m.transform());
         row("\n### Walls: building scenario (profile %s), true knobs, after the calibration walk and its stand\n", PROFILE.name());
-        row("| seed | steps | path RMS plain m | particle filter m | blocked steps | mean ESS |");
-        row("|---|---|---|---|---|---|");
+        row("| seed | steps | path RMS plain m | particle filter m | blocked steps | mean ESS | filter time ms |");
+        row("|---|---|---|---|---|---|---|");
         for (long seed : SEEDS) {
             SimulatedWalk w = new SimulatedWalk(ScenarioSpec.building(), seed, PROFILE);
             SessionResult ref = w.reconstruct(w.trueKnobs());
@@ -189,9 +189,11 @@ class MatchingAccuracyReport {
                             p.north() - recAtTc.north() + trueAtTc.north(), p.interpolated()));
                 }
             }
+            long t0 = System.nanoTime();
             WallParticleFilter.Result pf = WallParticleFilter.run(plain, trueAtTc, mask, WallParticleFilter.Config.defaults(seed));
-            row("| %d | %d | %.2f | %.2f | %d | %.2f |", seed, plain.size(), Trajectories.pathRms(plain, truth, w.trueStart()),
-                    Trajectories.pathRms(pf.path(), truth, w.trueStart()), pf.blockedSteps(), pf.meanEss());
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            row("| %d | %d | %.2f | %.2f | %d | %.2f | %d |", seed, plain.size(), Trajectories.pathRms(plain, truth, w.trueStart()),
+                    Trajectories.pathRms(pf.path(), truth, w.trueStart()), pf.blockedSteps(), pf.meanEss(), ms);
         }
     }
 
