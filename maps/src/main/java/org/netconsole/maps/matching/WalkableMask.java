@@ -127,6 +127,57 @@ public final class WalkableMask {
         return out;
     }
 
+    /**
+     * The same mask without the small dark blobs a scanned plan has besides walls (room names,
+     * dimensions, furniture symbols): every 8-connected wall component whose bounding box fits in
+     * {@code maxSizeM} x {@code maxSizeM} becomes walkable. Walls are long, so they survive any
+     * size below a room's width; 0.6 m removes lettering up to about that height, as long as the
+     * letters do not touch (a run of touching letters is one long blob and stays a wall).
+     */
+    public WalkableMask withoutSpecks(double maxSizeM) {
+        int maxPx = (int) Math.ceil(maxSizeM / Math.min(transform.metresPerPixelX(), transform.metresPerPixelY()));
+        BitSet out = (BitSet) wall.clone();
+        BitSet seen = new BitSet(width * height);
+        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
+        java.util.List<Integer> comp = new java.util.ArrayList<>();
+        for (int start = wall.nextSetBit(0); start >= 0; start = wall.nextSetBit(start + 1)) {
+            if (seen.get(start)) {
+                continue;
+            }
+            comp.clear();
+            queue.add(start);
+            seen.set(start);
+            int minX = Integer.MAX_VALUE, minY = Integer.MAX_VALUE, maxX = -1, maxY = -1;
+            while (!queue.isEmpty()) {
+                int cur = queue.poll();
+                comp.add(cur);
+                int cx = cur % width, cy = cur / width;
+                minX = Math.min(minX, cx);
+                maxX = Math.max(maxX, cx);
+                minY = Math.min(minY, cy);
+                maxY = Math.max(maxY, cy);
+                for (int dy = -1; dy <= 1; dy++) {
+                    for (int dx = -1; dx <= 1; dx++) {
+                        int nx = cx + dx, ny = cy + dy;
+                        if (nx >= 0 && ny >= 0 && nx < width && ny < height) {
+                            int idx = ny * width + nx;
+                            if (wall.get(idx) && !seen.get(idx)) {
+                                seen.set(idx);
+                                queue.add(idx);
+                            }
+                        }
+                    }
+                }
+            }
+            if (maxX - minX < maxPx && maxY - minY < maxPx) {
+                for (int idx : comp) {
+                    out.clear(idx);
+                }
+            }
+        }
+        return new WalkableMask(width, height, out, transform);
+    }
+
     /** Share of the image classed wall, a sanity check for the threshold (a plan is mostly walkable). */
     public double wallShare() {
         return (double) wall.cardinality() / ((long) width * height);

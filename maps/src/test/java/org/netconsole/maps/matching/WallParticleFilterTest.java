@@ -60,6 +60,27 @@ class WallParticleFilterTest {
     }
 
     @Test
+    void specksLikeLetteringAreRemovedButWallsStay() {
+        BufferedImage img = plan();
+        Graphics2D g = img.createGraphics();
+        g.setColor(Color.BLACK);
+        g.setFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.BOLD, 5)); // 0.5 m lettering
+        String text = "ROOM 12";
+        for (int i = 0; i < text.length(); i++) {
+            // letters 0.6 m apart, as a plan's lettering is at this scale
+            PixelPoint at = T.toPixel(20 + 0.6 * i, 4.8);
+            g.drawString(text.substring(i, i + 1), (float) at.x(), (float) at.y());
+        }
+        g.dispose();
+        WalkableMask raw = WalkableMask.fromImage(img, T);
+        assertThat(raw.clear(18, 5, 30, 5)).isFalse();
+        WalkableMask clean = raw.withoutSpecks(0.6);
+        assertThat(clean.clear(18, 5, 30, 5)).isTrue();
+        assertThat(clean.clear(10, 5, 10, 2)).isFalse();
+        assertThat(clean.clear(5, 5, 5, 35)).isFalse();
+    }
+
+    @Test
     void filterKeepsABiasedWalkInsideTheCorridorsAndReducesItsError() {
         SyntheticWalk w = SyntheticWalk.along(ROUTE, 0.7, 0.55);
         List<TrackPoint> truth = w.truth();
