@@ -53,10 +53,11 @@ public final class DeadReckoning {
         }
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
-        TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, hx, hy);
+        double[] hz = new double[ext.size()];
+        TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, hx, hy, hz);
         StepTable table = StepTable.build(steps, hx, hy, session, settings, rate, startE, startN);
         double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate);
-        return new PreparedSession(session, steps, table, hx, hy, rate, header != null, span[0], span[1]);
+        return new PreparedSession(session, steps, table, hx, hy, hz, rate, header != null, span[0], span[1]);
     }
 
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */

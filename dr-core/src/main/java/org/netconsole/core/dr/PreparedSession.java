@@ -30,18 +30,20 @@ public final class PreparedSession {
     private final StepTable table;
     private final double[] hx; // per step extremum, 2i max, 2i+1 min
     private final double[] hy;
+    private final double[] hz;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
     private final double calibEndS;
 
-    PreparedSession(SessionLines lines, DetectedSteps steps, StepTable table, double[] hx, double[] hy,
+    PreparedSession(SessionLines lines, DetectedSteps steps, StepTable table, double[] hx, double[] hy, double[] hz,
                     double sampleRateHz, boolean headerReceived, double calibStartS, double calibEndS) {
         this.lines = lines;
         this.steps = steps;
         this.table = table;
         this.hx = hx;
         this.hy = hy;
+        this.hz = hz;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
@@ -94,6 +96,7 @@ public final class PreparedSession {
     public CompassCalibration calibrate(double fromS, double toS, CompassCalibrator.Method method) {
         double[] x = new double[hx.length];
         double[] y = new double[hy.length];
+        double[] z = new double[hz.length];
         int c = 0;
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
@@ -102,11 +105,12 @@ public final class PreparedSession {
                 if (t >= fromS && t <= toS) {
                     x[c] = hx[2 * i + j];
                     y[c] = hy[2 * i + j];
+                    z[c] = hz[2 * i + j];
                     c++;
                 }
             }
         }
-        return CompassCalibrator.calibrate(x, y, c, method);
+        return CompassCalibrator.calibrate(x, y, z, c, method);
     }
 
     /** Calibration from the session's own calibration walk. */

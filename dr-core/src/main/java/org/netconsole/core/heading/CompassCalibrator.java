@@ -20,7 +20,7 @@ import java.util.Arrays;
  */
 public final class CompassCalibrator {
     /** Widest heading sector the calibration walk may leave out, degrees. */
-    public static final double MAX_HEADING_GAP_DEG = 45.0;
+    public static final double MAX_HEADING_GAP_DEG = 90.0;
     /** Fewest samples a calibration needs (a circle of about 10 steps). */
     public static final int MIN_SAMPLES = 16;
     /**
@@ -34,7 +34,21 @@ public final class CompassCalibrator {
     private CompassCalibrator() {
     }
 
+    /** Calibration from (Hx, Hy) alone, with no tilt-bias correction. */
     public static CompassCalibration calibrate(double[] hx, double[] hy, int n, Method method) {
+        return calibrate(hx, hy, null, n, method);
+    }
+
+    /**
+     * Calibration from (Hx, Hy) and the vertical field Hz of the same samples (null: none). With Hz,
+     * a tilt bias the calibration walk itself causes (walking a tight circle is not walking straight:
+     * slower, leaning, turning) is removed first. Such a bias is constant in the body frame and shifts
+     * (Hx, Hy) by {@code -Bv * tilt}, exactly like hard iron, so the ring alone cannot tell them apart;
+     * but it also makes Hz swing with heading, {@code Hz = Bv + Bh * (dy cos psi + dx sin psi)}, which
+     * hard iron does not. A least-squares fit of Hz against the provisional heading gives the bias and
+     * (Hx, Hy) are corrected by {@code Bv/Bh} times the fitted swing before calibrating.
+     */
+    public static CompassCalibration calibrate(double[] hx, double[] hy, double[] hz, int n, Method method) {
         if (n < MIN_SAMPLES) {
             throw new CalibrationException("calibration span has " + n + " extrema, at least " + MIN_SAMPLES
                     + " needed (walk a full small circle between the calibration marks)");
@@ -53,6 +67,17 @@ public final class CompassCalibrator {
             throw new CalibrationException("calibration span does not cover all headings (the field does not turn)");
         }
         checkCoverage(x, y, (x95 + x05) / 2, (y95 + y05) / 2, x95 - x05, y95 - y05);
+        if (hz != null) {
+            removeTiltBias(x, y, Arrays.copyOf(hz, n), (x95 + x05) / 2, (y95 + y05) / 2, (x95 - x05 + y95 - y05) / 4);
+            sx = x.clone();
+            sy = y.clone();
+            Arrays.sort(sx);
+            Arrays.sort(sy);
+            x95 = percentile(sx, 0.95);
+            x05 = percentile(sx, 0.05);
+            y95 = percentile(sy, 0.95);
+            y05 = percentile(sy, 0.05);
+        }
         return switch (method) {
             case PERCENTILE -> {
                 double xsf = Math.max(1, (y95 - y05) / (x95 - x05));
@@ -63,6 +88,30 @@ public final class CompassCalibrator {
             }
             case ELLIPSE -> ellipse(x, y);
         };
+    }
+
+    /** Fits Hz = c0 + c1 cos(psi) + c2 sin(psi) and moves (x, y) by (c0/R) (c1, c2); see {@link #calibrate}. */
+    static void removeTiltBias(double[] x, double[] y, double[] z, double cx, double cy, double r) {
+        double[][] m = new double[3][4];
+        for (int i = 0; i < x.length; i++) {
+            double psi = Math.atan2(y[i] - cy, x[i] - cx);
+            double[] row = {1, Math.cos(psi), Math.sin(psi)};
+            for (int p = 0; p < 3; p++) {
+                for (int q = 0; q < 3; q++) {
+                    m[p][q] += row[p] * row[q];
+                }
+                m[p][3] += row[p] * z[i];
+            }
+        }
+        double[] c = solve(m);
+        if (c == null || !(r > 0)) {
+            return;
+        }
+        double f = c[0] / r;
+        for (int i = 0; i < x.length; i++) {
+            x[i] += f * c[1];
+            y[i] += f * c[2];
+        }
     }
 
     /** Linear interpolation between order statistics of sorted data. */

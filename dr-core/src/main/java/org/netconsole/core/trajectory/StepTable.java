@@ -43,6 +43,7 @@ public final class StepTable {
     final double[] hyMax;
     final double[] hxMin;
     final double[] hyMin;
+    final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
     final double[] frac;
@@ -50,7 +51,7 @@ public final class StepTable {
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
                       boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
-                      int[] prev, int[] next, double[] frac, List<Stop> stops) {
+                      boolean[] stride, int[] prev, int[] next, double[] frac, List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -63,6 +64,7 @@ public final class StepTable {
         this.hyMax = hyMax;
         this.hxMin = hxMin;
         this.hyMin = hyMin;
+        this.stride = stride;
         this.prev = prev;
         this.next = next;
         this.frac = frac;
@@ -135,6 +137,7 @@ public final class StepTable {
         double[] hyMax = new double[total];
         double[] hxMin = new double[total];
         double[] hyMin = new double[total];
+        boolean[] stride = new boolean[total];
         int[] prev = new int[total];
         int[] next = new int[total];
         double[] frac = new double[total];
@@ -163,11 +166,12 @@ public final class StepTable {
             hyMax[s] = hy[2 * i];
             hxMin[s] = hx[2 * i + 1];
             hyMin[s] = hy[2 * i + 1];
+            stride[s] = i > 0 && i + 1 < m && clean[i] && clean[i + 1];
             lastReceivedSlot = s;
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
-                hxMin, hyMin, prev, next, frac, stops);
+                hxMin, hyMin, stride, prev, next, frac, stops);
     }
 
     private static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
@@ -323,8 +327,13 @@ public final class StepTable {
      * Steps 3-6 into a caller-owned buffer (grown if needed, never shrunk); no allocation once the
      * buffer is big enough. The time and interpolated arrays of the result are this table's own.
      *
-     * <p>Headings are kept as unit vectors: the circular mean of the two extremum headings is the
-     * direction of the sum of their unit vectors, and declination plus rotation is one precomputed
+     * <p>A step's heading is the circular mean of its two extremum headings, widened to one whole
+     * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
+     * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
+     * (towards the leading leg at each heel strike), so single steps point alternately left and right
+     * of the direction walked, and four extrema a quarter-stride apart cancel that swing.
+     *
+     * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
      * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
      */
     public Trajectory computeInto(TrajectoryParams p, TrajectoryBuffer buf) {
@@ -344,6 +353,10 @@ public final class StepTable {
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
         final double k = p.k();
+        final double[] ux = buf.ux;
+        final double[] uy = buf.uy;
+        final double[] vx = buf.vx;
+        final double[] vy = buf.vy;
         for (int i = 0; i < n; i++) {
             lengthM[i] = k * factor[i];
             if (!interpolated[i]) {
@@ -353,12 +366,24 @@ public final class StepTable {
                 double by = ysf * hyMin[i] + yoff;
                 double na = 1 / Math.sqrt(ax * ax + ay * ay);
                 double nb = 1 / Math.sqrt(bx * bx + by * by);
-                double mx = ax * na + bx * nb;
-                double my = ay * na + by * nb;
+                ux[i] = ax * na; // unit vector of the maximum's azimuth
+                uy[i] = ay * na;
+                vx[i] = bx * nb; // and of the minimum's
+                vy[i] = by * nb;
+            }
+        }
+        for (int i = 0; i < n; i++) {
+            if (!interpolated[i]) {
+                double mx = ux[i] + vx[i];
+                double my = uy[i] + vy[i];
+                if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
+                    mx += vx[i - 1] + ux[i + 1];
+                    my += vy[i - 1] + uy[i + 1];
+                }
                 double nm = Math.sqrt(mx * mx + my * my);
                 if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
-                    mx = ax * na;
-                    my = ay * na;
+                    mx = ux[i];
+                    my = uy[i];
                     nm = 1;
                 }
                 mx /= nm;

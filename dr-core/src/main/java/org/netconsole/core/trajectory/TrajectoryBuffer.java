@@ -12,6 +12,10 @@ public final class TrajectoryBuffer {
     double[] lengthM = new double[0];
     double[] cos = new double[0];
     double[] sin = new double[0];
+    double[] ux = new double[0];
+    double[] uy = new double[0];
+    double[] vx = new double[0];
+    double[] vy = new double[0];
 
     void ensure(int n) {
         if (east.length < n) {
@@ -21,6 +25,10 @@ public final class TrajectoryBuffer {
             lengthM = new double[n];
             cos = new double[n];
             sin = new double[n];
+            ux = new double[n];
+            uy = new double[n];
+            vx = new double[n];
+            vy = new double[n];
         }
     }
 }

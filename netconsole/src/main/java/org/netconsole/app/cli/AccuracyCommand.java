@@ -29,8 +29,9 @@ import picocli.CommandLine.Spec;
 
 /**
  * {@code accuracy}: the paper's figures over simulated field tests and seeds. Per seed, K and the
- * heading rotation come from a simulated 75 m straight walk through calibrate-k's code path (the
- * capture written to a file and read back, as an operator would); then the scenario's capture
+ * heading rotation (mounting offset) come from a simulated 75 m straight walk of the same subject
+ * and NavMote through calibrate-k's code path (the capture written to a file and read back, as an
+ * operator would); then the scenario's capture
  * goes through process's code path with that K, the declination (known, as from NGDC) and the
  * automatic compass calibration from the session's own calibration walk.
  */
@@ -100,9 +101,12 @@ public final class AccuracyCommand implements Callable<Integer> {
     }
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir) throws IOException {
-        // K and rotation: the 75 m straight walk of the same subject, through calibrate-k
-        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed + 1000,
-                profile, Dialect.TINYOS1);
+        // K and rotation: a 75 m straight walk of the same subject with the same sensor and mounting (the
+        // simulator draws gait shape, body iron and mounting from the seed, each from its own stream, so
+        // the same seed is the same person and NavMote on another walk), recorded with field loss: a
+        // calibration walk the operator would repeat if it came back badly damaged.
+        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed,
+                LossProfile.FIELD, Dialect.TINYOS1);
         Path calCap = write(dir, name + "-k-" + seed, cal);
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
