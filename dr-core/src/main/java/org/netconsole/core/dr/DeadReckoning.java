@@ -56,7 +56,7 @@ public final class DeadReckoning {
         double[] hz = new double[ext.size()];
         TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, hx, hy, hz);
         StepTable table = StepTable.build(steps, hx, hy, session, settings, rate, startE, startN);
-        double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate);
+        double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
         return new PreparedSession(session, steps, table, hx, hy, hz, rate, header != null, span[0], span[1]);
     }
 

@@ -3,6 +3,7 @@ package org.netconsole.core.dr;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Optional;
+import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
@@ -125,22 +126,89 @@ public final class PreparedSession {
         return new double[][] {hx.clone(), hy.clone()};
     }
 
-    static double[] findCalibrationSpan(List<Line> lines, double rate) {
+    /** Longest a calibration circle may take, s: a small circle is walked in well under half a minute. */
+    static final double MAX_CIRCLE_S = 40.0;
+
+    /**
+     * The calibration walk: the last span from an 'E' code 1 to the next code 2. When only one of the
+     * two marks arrived (each is one line, and lines get lost), the other end is found from the
+     * headings: the walk is over once the (uncalibrated) heading has turned through a full circle
+     * from the mark that arrived, within {@link #MAX_CIRCLE_S}. Hard iron smaller than the horizontal
+     * field leaves the origin inside the ring, so the turn still counts one revolution per circle.
+     * Returns {NaN, NaN} when there is no mark, or the turn is not found.
+     */
+    static double[] findCalibrationSpan(List<Line> lines, double rate, DetectedSteps steps, double[] hx, double[] hy) {
         double start = Double.NaN;
-        double end = Double.NaN;
+        double loneStart = Double.NaN;
+        double loneEnd = Double.NaN;
         List<double[]> spans = new ArrayList<>();
         for (Line l : lines) {
             if (l instanceof Line.Event e) {
                 if (e.code() == Line.Event.CALIBRATION_START) {
+                    if (!Double.isNaN(start)) {
+                        loneStart = start; // a start whose end was lost
+                    }
                     start = e.tick() / rate;
-                } else if (e.code() == Line.Event.CALIBRATION_END && !Double.isNaN(start)) {
-                    end = e.tick() / rate;
-                    spans.add(new double[] {start, end});
-                    start = Double.NaN;
+                } else if (e.code() == Line.Event.CALIBRATION_END) {
+                    if (!Double.isNaN(start)) {
+                        spans.add(new double[] {start, e.tick() / rate});
+                        start = Double.NaN;
+                    } else {
+                        loneEnd = e.tick() / rate; // an end whose start was lost
+                    }
                 }
             }
         }
-        // the last complete walk: a re-done calibration replaces a bad one
-        return spans.isEmpty() ? new double[] {Double.NaN, Double.NaN} : spans.get(spans.size() - 1);
+        if (!Double.isNaN(start)) {
+            loneStart = start;
+        }
+        if (!spans.isEmpty()) {
+            return spans.get(spans.size() - 1); // a re-done calibration replaces a bad one
+        }
+        int n = hx.length;
+        double[] t = new double[n];
+        for (int i = 0; i < steps.count(); i++) {
+            t[2 * i] = steps.maxima().get(i).tick() / rate;
+            t[2 * i + 1] = steps.minima().get(i).tick() / rate;
+        }
+        if (!Double.isNaN(loneStart)) {
+            double turn = 0;
+            int i0 = -1;
+            for (int k = 0; k < n; k++) {
+                if (t[k] < loneStart) {
+                    continue;
+                }
+                if (t[k] > loneStart + MAX_CIRCLE_S) {
+                    break;
+                }
+                if (i0 >= 0) {
+                    turn += Angles.shortestArc(Math.atan2(hy[k - 1], hx[k - 1]), Math.atan2(hy[k], hx[k]));
+                    if (Math.abs(turn) >= 2 * Math.PI) {
+                        return new double[] {loneStart, t[k]};
+                    }
+                }
+                i0 = k;
+            }
+        }
+        if (!Double.isNaN(loneEnd)) {
+            double turn = 0;
+            int i0 = -1;
+            for (int k = n - 1; k >= 0; k--) {
+                if (t[k] > loneEnd) {
+                    continue;
+                }
+                if (t[k] < loneEnd - MAX_CIRCLE_S) {
+                    break;
+                }
+                if (i0 >= 0) {
+                    turn += Angles.shortestArc(Math.atan2(hy[k + 1], hx[k + 1]), Math.atan2(hy[k], hx[k]));
+                    if (Math.abs(turn) >= 2 * Math.PI) {
+                        return new double[] {t[k], loneEnd};
+                    }
+                }
+                i0 = k;
+            }
+        }
+        return new double[] {Double.NaN, Double.NaN};
     }
 }

@@ -29,7 +29,7 @@ package org.netconsole.core.step;
 public record DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
                                double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
                                int swingWindow) {
-    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.25, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8);
+    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.10, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8);
 
     public DetectorSettings {
         if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)

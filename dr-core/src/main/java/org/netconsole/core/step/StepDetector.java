@@ -50,6 +50,7 @@ public final class StepDetector {
                 period.clear();
                 medPeriod = Double.NaN;
                 lastStepMaxTick = Integer.MIN_VALUE;
+                last = null; // and alternation starts afresh: what came before the stop cannot pair across it
             }
             double sw = swing.median();
             double d = Math.max(s.minDelta(), Double.isNaN(sw) ? 0 : s.relativeThreshold() * sw);
@@ -65,7 +66,7 @@ public final class StepDetector {
                 inc(rejected, RejectReason.ALTERNATION);
                 continue;
             }
-            Extremum prevSame = accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
+            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
                 inc(rejected, RejectReason.MIN_PERIOD);

@@ -11,10 +11,13 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.Cli;
 import org.netconsole.app.accuracy.AccuracyMetrics;
+import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
@@ -33,7 +36,8 @@ import picocli.CommandLine.Spec;
  * and NavMote through calibrate-k's code path (the capture written to a file and read back, as an
  * operator would); then the scenario's capture
  * goes through process's code path with that K, the declination (known, as from NGDC) and the
- * automatic compass calibration from the session's own calibration walk.
+ * automatic compass calibration from the session's own calibration walk (the K walk's when the
+ * session's was lost).
  */
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
         description = {"Dead-reckoning accuracy against simulated ground truth: distance, heading, end-point and",
@@ -124,6 +128,17 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrParameters p = o.parameters();
         PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector());
         SessionResult r = DeadReckoning.reconstruct(s, p);
+        if (r.calibration() == CompassCalibration.NONE) {
+            // the session's own calibration walk was lost: use the one of the K walk (same subject and
+            // NavMote), as an operator would with calibrate-compass and --calibration FILE
+            PreparedSession ks = DeadReckoning.prepare(DrInputs.load(List.of(calCap), null).sessions().get(0),
+                    p.detector());
+            try {
+                r = DeadReckoning.reconstruct(s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));
+            } catch (CalibrationException e) {
+                // neither walk can calibrate: stay uncalibrated
+            }
+        }
         return new Trial(name, seed, k.k(), k.rotationDeg(),
                 AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost()));
     }
