@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
@@ -149,5 +150,26 @@ class DeadReckoningTest {
             }
             throw new IllegalArgumentException("no line after " + seconds + " s");
         }
+    }
+
+    @Test
+    void aLostCalibrationEndIsFoundFromTheTurn() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        // a little more than one turn (390 degrees), as a walker closing the circle does
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(26, 15, true), new Segment(1, 0, false),
+                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {28 * 30, Line.Event.CALIBRATION_END});
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks);
+        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        PreparedSession both = prepare(msgs);
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
+                && e.code() == Line.Event.CALIBRATION_END);
+        PreparedSession lone = prepare(msgs);
+        double[] a = both.calibrationSpanS().orElseThrow();
+        double[] b = lone.calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(a[0]);
+        assertThat(b[1]).isBetween(a[0] + 23, a[1]); // one full turn at 15 deg/s takes 24 s
+        assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff())
+                .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
     }
 }

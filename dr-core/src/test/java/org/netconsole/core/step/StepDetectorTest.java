@@ -84,4 +84,16 @@ class StepDetectorTest {
         assertThat(s.count()).isBetween(19, 21);
         assertThat(s.rejected().get(RejectReason.MIN_PERIOD) + s.rejected().get(RejectReason.ALTERNATION)).isGreaterThan(15);
     }
+
+    @Test
+    void aBoutStartsAfreshAfterAStop() {
+        // the first bout ends on a strong maximum with no minimum; the second starts with a weaker one
+        List<Extremum> c = new ArrayList<>(walk(10, 1.8, 2.5, 0, false));
+        c.add(ext(true, (int) (6.0 * RATE), Extremum.G + 3.0));
+        c.addAll(standing(6.5, 20, 0.03, 5));
+        c.addAll(walk(10, 1.8, 0.6, 21, false));
+        DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(20);
+        assertThat(s.rejected().get(RejectReason.UNPAIRED)).isEqualTo(1);
+    }
 }
