@@ -171,10 +171,19 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
         ranges.put(Knobs.Knob.START_E, new double[] {computedDefaults.startEast() - 500, computedDefaults.startEast() + 500});
         ranges.put(Knobs.Knob.START_N, new double[] {computedDefaults.startNorth() - 500,
             computedDefaults.startNorth() + 500});
-        for (Knobs.Knob k : new Knobs.Knob[] {Knobs.Knob.START_E, Knobs.Knob.START_N}) {
-            double[] r = ranges.get(k);
-            ((SpinnerNumberModel) spinners.get(k).getModel()).setMinimum(r[0]);
-            ((SpinnerNumberModel) spinners.get(k).getModel()).setMaximum(r[1]);
+        updating = true; // changing a spinner's bounds fires its listener: not an edit
+        try {
+            for (Knobs.Knob k : new Knobs.Knob[] {Knobs.Knob.START_E, Knobs.Knob.START_N}) {
+                double[] r = ranges.get(k);
+                SpinnerNumberModel m = (SpinnerNumberModel) spinners.get(k).getModel();
+                m.setMinimum(Math.min(r[0], ((Number) m.getValue()).doubleValue()));
+                m.setMaximum(Math.max(r[1], ((Number) m.getValue()).doubleValue()));
+                m.setValue(values.get(k));
+                m.setMinimum(r[0]);
+                m.setMaximum(r[1]);
+            }
+        } finally {
+            updating = false;
         }
         refresh();
     }

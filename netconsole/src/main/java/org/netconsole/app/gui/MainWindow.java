@@ -104,7 +104,8 @@ public final class MainWindow extends JFrame {
     private final Timer followTimer;
     private SessionAnalysis analysis;
     private SwingWorker<SessionAnalysis, Void> worker;
-    private long analysedLines = -1;
+    private SessionKey requestedKey;
+    private long requestedLines = -1;
     private boolean plotsDirty;
     private long lastReconstructNanos;
     private final StatusBar status = new StatusBar();
@@ -196,6 +197,50 @@ public final class MainWindow extends JFrame {
         }
         if (options.source() != null && !options.source().isBlank()) {
             connectToSource();
+        } else if (options.demo()) {
+            openDemo();
+        }
+    }
+
+    /** Generates the demo field test in a background worker and replays it at 1x. */
+    public void openDemo() {
+        status.setMessage("no port chosen: generating the demo field test...");
+        long now = System.currentTimeMillis() * 1000;
+        new SwingWorker<Timeline, Void>() {
+            @Override
+            protected Timeline doInBackground() {
+                return Demo.timeline(now);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    replay(get(), null);
+                    status.setMessage(Demo.NAME + " (simulated; choose a port or open a capture for real data)");
+                    loadBundledMap("stadium");
+                } catch (ExecutionException e) {
+                    status.setMessage("cannot generate the demo: " + e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    /** Loads the first bundled map whose id contains {@code word}, if the maps module ships one. */
+    private void loadBundledMap(String word) {
+        if (!settings.map().isEmpty()) {
+            return; // the operator chose a map; keep it
+        }
+        try {
+            for (String id : org.netconsole.maps.MapLibrary.bundledIds()) {
+                if (id.contains(word)) {
+                    loadMap(() -> new org.netconsole.maps.MapLibrary(null).load(id), id);
+                    return;
+                }
+            }
+        } catch (org.netconsole.maps.MapException e) {
+            // no bundled maps in this build: the demo runs over the grid
         }
     }
 
@@ -213,6 +258,9 @@ public final class MainWindow extends JFrame {
         open.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_O, java.awt.event.InputEvent.CTRL_DOWN_MASK));
         open.addActionListener(e -> chooseCapture());
         file.add(open);
+        JMenuItem demo = new JMenuItem("Open the demo field test");
+        demo.addActionListener(e -> openDemo());
+        file.add(demo);
         JMenuItem folder = new JMenuItem("Recording folder...");
         folder.addActionListener(e -> chooseRecordingFolder());
         file.add(folder);
@@ -744,6 +792,8 @@ public final class MainWindow extends JFrame {
         List<org.netconsole.app.model.PacketRecord> log = snapshot.packets();
         SessionSummary summary = snapshot.session(key);
         long lines = summary == null ? 0 : summary.received();
+        requestedKey = key;
+        requestedLines = lines;
         data.setHint("reconstructing " + Format.session(key) + "...");
         SwingWorker<SessionAnalysis, Void> w = new SwingWorker<>() {
             @Override
@@ -762,10 +812,10 @@ public final class MainWindow extends JFrame {
                 try {
                     SessionAnalysis a = get();
                     if (a != null) {
-                        analysedLines = lines;
                         showAnalysis(a);
                     }
                 } catch (ExecutionException e) {
+                    worker = null;
                     String m = e.getCause().getMessage();
                     data.setHint("cannot reconstruct: " + m);
                     trajectory.setMessage("Cannot reconstruct " + Format.session(key) + ": " + m);
@@ -836,24 +886,32 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    /** Snapshot hook: a growing session is reconstructed again when follow-live is on. */
+    /**
+     * Snapshot hook: the selected session is reconstructed again as its lines arrive (follow-live),
+     * and until a first reconstruction has succeeded (a session seen with too few lines fails).
+     */
     private void maybeFollow(ModelSnapshot s) {
-        if (analysis == null || !trajectory.followLive()) {
+        SessionKey key = selectedSession;
+        if (key == null || !(trajectory.followLive() || analysis == null || !analysis.key().equals(key))) {
             return;
         }
-        SessionSummary ss = s.session(analysis.key());
-        if (ss != null && ss.received() != analysedLines) {
-            // while lines stream in, catch up every 2 s; the timer takes the final state once they stop
-            if (worker == null && System.nanoTime() - lastReconstructNanos > 2_000_000_000L) {
-                reconstruct(analysis.key());
-            }
-            followTimer.restart();
+        SessionSummary ss = s.session(key);
+        if (ss == null || (key.equals(requestedKey) && ss.received() == requestedLines)) {
+            return;
         }
+        // while lines stream in, catch up every 2 s; the timer takes the final state once they stop
+        if (worker == null && System.nanoTime() - lastReconstructNanos > 2_000_000_000L) {
+            reconstruct(key);
+        }
+        followTimer.restart();
     }
 
     private void followLive() {
-        if (analysis != null && worker == null) {
-            reconstruct(analysis.key());
+        if (selectedSession != null && worker == null) {
+            SessionSummary ss = snapshot.session(selectedSession);
+            if (ss != null && !(selectedSession.equals(requestedKey) && ss.received() == requestedLines)) {
+                reconstruct(selectedSession);
+            }
         }
     }
 
@@ -873,7 +931,9 @@ public final class MainWindow extends JFrame {
                 mapMenu.add(it);
             }
         } catch (org.netconsole.maps.MapException e) {
-            status.setMessage("maps: " + e.getMessage());
+            JMenuItem none2 = new JMenuItem("(no bundled maps: " + e.getMessage() + ")");
+            none2.setEnabled(false);
+            mapMenu.add(none2);
         }
         mapMenu.addSeparator();
         JMenuItem open = new JMenuItem("Open map sidecar (.map.json)...");

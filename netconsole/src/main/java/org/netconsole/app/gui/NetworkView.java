@@ -66,6 +66,8 @@ public final class NetworkView extends JPanel {
             }
         });
         details.setEditable(false);
+        details.setLineWrap(true);
+        details.setWrapStyleWord(true);
         details.setFont(new Font(Font.MONOSPACED, Font.PLAIN, details.getFont().getSize()));
         details.setBorder(BorderFactory.createEmptyBorder(8, 10, 8, 10));
         details.setText("Click a node for its details.");
@@ -191,7 +193,7 @@ public final class NetworkView extends JPanel {
 
     private static String navDetails(NavMoteInfo nav) {
         StringBuilder b = new StringBuilder("NavMote ").append(PacketSummaries.id(nav.id())).append('\n');
-        b.append(nav.stale() ? "not heard by any NetMote now\n" : "heard by\n");
+        b.append(nav.stale() ? "not heard by any NetMote now; last heard by\n" : "heard by\n");
         for (NavMoteInfo.Sighting s : nav.heardBy()) {
             b.append(String.format("  %-5d q %3d/255%n", s.netmote(), s.quality()));
         }
@@ -300,7 +302,7 @@ public final class NetworkView extends JPanel {
                 if (map != null) {
                     b.add(map.world());
                 }
-                vp = Viewport.fit(b, getWidth(), getHeight(), 48);
+                vp = Viewport.fit(b, getWidth(), getHeight(), 72);
                 fitPending = false;
             }
             if (map != null) {
@@ -315,10 +317,11 @@ public final class NetworkView extends JPanel {
                 g.dispose();
                 return;
             }
+            labels.clear();
             paintNeighbourLinks(g);
             paintParentLinks(g);
-            paintNavMotes(g);
             paintNodes(g);
+            paintNavMotes(g);
             MapDecorations.scaleBar(g, vp, palette, getHeight());
             MapDecorations.northArrow(g, palette, getWidth());
             paintLegend(g);
@@ -407,7 +410,7 @@ public final class NetworkView extends JPanel {
                     continue;
                 }
                 g.setStroke(Palette.dashed(1f));
-                g.setColor(Palette.alpha(palette.navMote(), 0.7));
+                g.setColor(Palette.alpha(nav.stale() ? palette.stale() : palette.navMote(), 0.7));
                 for (NavMoteInfo.Sighting s : nav.heardBy()) {
                     Point2D q = screen(s.netmote());
                     if (q != null) {
@@ -420,7 +423,7 @@ public final class NetworkView extends JPanel {
                 d.lineTo(p.getX(), p.getY() + 8);
                 d.lineTo(p.getX() - 8, p.getY());
                 d.closePath();
-                g.setColor(palette.navMote());
+                g.setColor(nav.stale() ? palette.stale() : palette.navMote());
                 g.fill(d);
                 if (nav.id() == selected) {
                     g.setColor(palette.selection());
@@ -459,15 +462,28 @@ public final class NetworkView extends JPanel {
                     g.drawOval((int) p.getX() - r - 4, (int) p.getY() - r - 4, 2 * r + 8, 2 * r + 8);
                 }
                 g.setColor(n.stale() ? palette.textDim() : palette.text());
-                String hops = n.hops() >= 0 ? " · " + n.hops() + " hop" + (n.hops() == 1 ? "" : "s") : "";
-                label(g, (n.isRelay() ? "Relay " : "") + n.id() + hops, p.getX(), p.getY() - r - 5, true);
+                label(g, (n.isRelay() ? "Relay " : "") + n.id(), p.getX(), p.getY() - r - 5, true);
+                if (n.hops() > 0) {
+                    g.setColor(palette.textDim());
+                    label(g, "h" + n.hops(), p.getX(), p.getY() + r + 15, true);
+                }
             }
         }
+
+        /** Labels drawn this paint; a label that would overlap one is left out (zoom in to see it). */
+        private final List<java.awt.Rectangle> labels = new ArrayList<>();
 
         private void label(Graphics2D g, String s, double x, double y, boolean centred) {
             FontMetrics fm = g.getFontMetrics();
             int w = fm.stringWidth(s);
             int lx = (int) (centred ? x - w / 2.0 : x);
+            java.awt.Rectangle box = new java.awt.Rectangle(lx - 3, (int) y - fm.getAscent(), w + 6, fm.getHeight());
+            for (java.awt.Rectangle o : labels) {
+                if (o.intersects(box)) {
+                    return;
+                }
+            }
+            labels.add(box);
             Color c = g.getColor();
             g.setColor(Palette.alpha(palette.background(), 0.75));
             g.fillRoundRect(lx - 3, (int) y - fm.getAscent(), w + 6, fm.getHeight(), 6, 6);

@@ -370,7 +370,7 @@ public final class PlotsView extends JPanel {
         Shape up = triangle(true);
         Shape down = triangle(false);
         Shape cross = cross();
-        style(azPlot, az, "all extrema", palette.textDim(), null, new BasicStroke(0.6f), true);
+        style(azPlot, az, "all extrema", Palette.alpha(palette.textDim(), 0.35), null, new BasicStroke(0.5f), true);
         style(azPlot, az, "accepted maxima", palette.maxima(), up, null, false);
         style(azPlot, az, "accepted minima", palette.minima(), down, null, false);
         style(azPlot, az, "rejected", palette.rejected(), cross, null, false);

@@ -116,8 +116,9 @@ public final class TrajectoryView extends JPanel {
             canvas.keepEndInView = true;
         }
         if (t != null) {
-            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stops · %s · %s",
+            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
+                    stops.size() == 1 ? "" : "s",
                     Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]), note));
         } else {
             info.setText(" ");

@@ -6,7 +6,8 @@ import java.util.List;
  * A NavMote and the NetMotes that heard it in their latest telemetry; immutable.
  *
  * @param id              its address (bit 15 set)
- * @param heardBy         the NetMotes whose latest TELEMETRY lists it, with the link quality
+ * @param heardBy         the NetMotes whose latest TELEMETRY lists it, with the link quality; when stale,
+ *                        the NetMotes that heard it last (where it was last seen)
  * @param lastHeardMicros data time it was last reported or sent anything that reached the PC
  * @param stale           no backbone node currently reports hearing it
  */

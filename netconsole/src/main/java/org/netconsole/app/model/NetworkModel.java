@@ -22,6 +22,8 @@ final class NetworkModel {
 
     private final Map<Integer, NodeState> nodes = new TreeMap<>();
     private final Map<Integer, Long> navLastHeard = new TreeMap<>();
+    /** Per NavMote, the NetMotes that listed it in their latest telemetry that did: where it was last. */
+    private final Map<Integer, Map<Integer, NavMoteInfo.Sighting>> navLastSeen = new TreeMap<>();
 
     private static final class NodeState {
         final int id;
@@ -67,6 +69,8 @@ final class NetworkModel {
         for (Message.Neighbour n : t.neighbours()) {
             if (n.isNavMote()) {
                 navLastHeard.merge(n.id(), timeMicros, Math::max);
+                navLastSeen.computeIfAbsent(n.id(), k -> new TreeMap<>())
+                        .put(t.node(), new NavMoteInfo.Sighting(t.node(), n.quality(), timeMicros));
             } else {
                 node(n.id());
             }
@@ -86,6 +90,7 @@ final class NetworkModel {
     void onRelayForwarded(long timeMicros) {
         NodeState relay = node(0);
         relay.lastHeard = Math.max(relay.lastHeard, timeMicros);
+        relay.packetCount++;
     }
 
     /** A NavMote named in a packet (EXFIL of its lines, a ping the RelayMote overheard). */
@@ -101,6 +106,7 @@ final class NetworkModel {
     void clear() {
         nodes.clear();
         navLastHeard.clear();
+        navLastSeen.clear();
     }
 
     NetworkSnapshot snapshot(long nowMicros) {
@@ -126,7 +132,18 @@ final class NetworkModel {
                     }
                 }
             }
-            navs.add(new NavMoteInfo(e.getKey(), heardBy, e.getValue(), heardBy.isEmpty()));
+            boolean stale = heardBy.isEmpty();
+            if (stale) {
+                // place it where it was last heard: the most recent sightings, by the latest reporting time
+                Map<Integer, NavMoteInfo.Sighting> seen = navLastSeen.getOrDefault(e.getKey(), Map.of());
+                long latest = seen.values().stream().mapToLong(NavMoteInfo.Sighting::timeMicros).max().orElse(-1);
+                for (NavMoteInfo.Sighting s : seen.values()) {
+                    if (latest - s.timeMicros() <= Math.max(0, networkInterval)) {
+                        heardBy.add(s);
+                    }
+                }
+            }
+            navs.add(new NavMoteInfo(e.getKey(), heardBy, e.getValue(), stale));
         }
         long[] offsets = nodes.values().stream().filter(s -> s.telemetry != null)
                 .mapToLong(s -> s.lastTelemetry - s.telemetry.globalTimeMs() * 1000).sorted().toArray();

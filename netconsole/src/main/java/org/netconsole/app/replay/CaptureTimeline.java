@@ -13,6 +13,8 @@ import java.nio.file.Path;
 public final class CaptureTimeline implements Timeline {
     /** Start bit + 8 data bits + stop bit. */
     public static final int BITS_PER_BYTE_8N1 = 10;
+    /** The RelayMote's MICA2 UART (PROTOCOL.md section 1). */
+    public static final int BAUD_57600 = 57600;
     /** Replay granularity: 64 bytes is about 11 ms at 57600 baud, finer than a 30 Hz repaint. */
     static final int CHUNK = 64;
 
@@ -46,7 +48,7 @@ public final class CaptureTimeline implements Timeline {
 
     @Override
     public String describe() {
-        return "file:" + name + " (capture, " + baud + " baud)";
+        return (name.startsWith("demo") ? name : "file:" + name) + " (capture, " + baud + " baud)";
     }
 
     @Override

@@ -31,15 +31,35 @@ final class GuiTestSupport {
     }
 
     static MainWindow open(Path recordings, String name, boolean dark) throws Exception {
+        return open(recordings, name, dark, false);
+    }
+
+    /** A window as the GUI command opens it; with {@code demo} it starts on the demo field test. */
+    static MainWindow open(Path recordings, String name, boolean dark, boolean demo) throws Exception {
         Settings s = freshSettings(name);
         s.setDark(dark);
         return onEdt(() -> {
             NetConsoleGui.installLookAndFeel(dark);
-            MainWindow w = new MainWindow(new MainWindow.Options(recordings, s, null, false));
+            MainWindow w = new MainWindow(new MainWindow.Options(recordings, s, null, demo));
             w.setSize(1440, 900);
             w.setVisible(true);
+            w.start();
             return w;
         });
+    }
+
+    /** Waits for the demo replay to start, runs it at full speed and waits for its whole session. */
+    static void demoToTheEnd(MainWindow w) throws Exception {
+        await("the demo replay", () -> w.controller().sourceInfo().replay() != null, 20);
+        onEdt(() -> {
+            w.controller().sourceInfo().replay().setSpeed(org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+            return null;
+        });
+        await("the end of the demo", () -> w.controller().sourceInfo().replay().atEnd()
+                && w.snapshot().status() != null
+                && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
+        await("the demo session reconstructed", () -> w.analysis() != null && !w.snapshot().sessions().isEmpty()
+                && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
     }
 
     static <T> T onEdt(Callable<T> c) throws Exception {

@@ -59,17 +59,14 @@ class MainWindowGuiTest {
     }
 
     @Test
-    void movingTheKSliderChangesTheTrajectoryLengthAndUndoRestoresIt() throws Exception {
-        w = GuiTestSupport.open(dir, "kslider", false);
-        byte[] capture = FieldCapture.build(12, 40, 55);
+    void theDemoOpensAndMovingTheKSliderChangesTheTrajectoryLengthAndUndoRestoresIt() throws Exception {
+        w = GuiTestSupport.open(dir, "kslider", false, true);
+        GuiTestSupport.demoToTheEnd(w);
         onEdt(() -> {
-            w.replay(new CaptureTimeline("field.uart", capture, 57600, 1_700_000_000_000_000L), null);
-            w.controller().sourceInfo().replay().setSpeed(ReplaySource.FULL_SPEED);
             w.tabs().setSelectedIndex(3);
             return null;
         });
-        await("the reconstruction", () -> w.analysis() != null && w.trajectoryView().trajectory() != null
-                && w.analysis().prepared().lines().size() == 144 - 16, 15);
+        assertThat(onEdt(() -> w.snapshot().network().nodes().size())).isGreaterThan(3);
         double before = onEdt(() -> w.trajectoryView().trajectory().distanceM());
         assertThat(before).isPositive();
         org.assertj.swing.fixture.FrameFixture f = new org.assertj.swing.fixture.FrameFixture(w);

@@ -6,10 +6,8 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.replay.CaptureTimeline;
-import org.netconsole.app.replay.ReplaySource;
 
-/** Writes a PNG of every tab, light and dark, to target/screenshots/ (look at them). */
+/** Writes a PNG of every tab on the demo field test, light and dark, to target/screenshots/ (look at them). */
 class ScreenshotsGuiTest {
     @TempDir
     Path dir;
@@ -18,15 +16,9 @@ class ScreenshotsGuiTest {
     void everyViewLightAndDark() throws Exception {
         GuiTestSupport.assumeDisplay();
         for (boolean dark : new boolean[] {false, true}) {
-            MainWindow w = GuiTestSupport.open(dir, "shots", dark);
+            MainWindow w = GuiTestSupport.open(dir, "shots", dark, true);
             try {
-                byte[] capture = FieldCapture.build(12, 40, 55);
-                onEdt(() -> {
-                    w.replay(new CaptureTimeline("field.uart", capture, 57600, 1_700_000_000_000_000L), null);
-                    w.controller().sourceInfo().replay().setSpeed(ReplaySource.FULL_SPEED);
-                    return null;
-                });
-                await("data", () -> w.snapshot().network().nodes().size() == 13, 10);
+                GuiTestSupport.demoToTheEnd(w);
                 Thread.sleep(300);
                 int n = onEdt(() -> w.tabs().getTabCount());
                 for (int i = 0; i < n; i++) {
