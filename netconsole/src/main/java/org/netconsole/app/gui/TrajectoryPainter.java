@@ -22,10 +22,10 @@ import org.netconsole.core.trajectory.Trajectory;
  * join costs the stroker time and shows nothing.
  */
 public final class TrajectoryPainter {
-    /** Points nearer than this to the last drawn one are skipped: invisible under a 2.2 px line. */
-    private static final double MIN_PX = 1.0;
+    /** Drawn path within this of every step position: invisible under a 2.2 px line. */
+    private static final double TOLERANCE_PX = 0.35;
     /** While a knob is dragged: coarser, and no halo; the full drawing follows on release. */
-    private static final double DRAFT_MIN_PX = 2.0;
+    private static final double DRAFT_TOLERANCE_PX = 0.8;
 
     private TrajectoryPainter() {
     }
@@ -73,7 +73,6 @@ public final class TrajectoryPainter {
     /** {@code draft}: the quicker drawing used while a knob is being dragged. */
     public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
                              List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft) {
-        double minPx = draft ? DRAFT_MIN_PX : MIN_PX;
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
@@ -87,41 +86,9 @@ public final class TrajectoryPainter {
         if (t == null) {
             return;
         }
-        Path2D.Float solid = new Path2D.Float(Path2D.WIND_NON_ZERO, t.count() + 8);
+        Path2D.Float solid = new Path2D.Float(Path2D.WIND_NON_ZERO, 1024);
         Path2D.Float dashed = new Path2D.Float();
-        float lx = (float) vp.toScreenX(t.startEast());
-        float ly = (float) vp.toScreenY(t.startNorth());
-        boolean solidOpen = false;
-        boolean dashedOpen = false;
-        double[] e = t.east();
-        double[] n = t.north();
-        boolean[] interp = t.interpolated();
-        for (int i = 0; i < t.count(); i++) {
-            float x = (float) vp.toScreenX(e[i]);
-            float y = (float) vp.toScreenY(n[i]);
-            boolean last = i == t.count() - 1;
-            boolean styleChange = !last && interp[i + 1] != interp[i];
-            if (!last && !styleChange && Math.abs(x - lx) < minPx && Math.abs(y - ly) < minPx) {
-                continue;
-            }
-            if (interp[i]) {
-                if (!dashedOpen) {
-                    dashed.moveTo(lx, ly);
-                    dashedOpen = true;
-                }
-                dashed.lineTo(x, y);
-                solidOpen = false;
-            } else {
-                if (!solidOpen) {
-                    solid.moveTo(lx, ly);
-                    solidOpen = true;
-                }
-                solid.lineTo(x, y);
-                dashedOpen = false;
-            }
-            lx = x;
-            ly = y;
-        }
+        simplify(t, vp, draft ? DRAFT_TOLERANCE_PX : TOLERANCE_PX, solid, dashed);
         if (map != null && !draft) {
             g.setColor(Palette.alpha(p.background(), 0.7));
             g.setStroke(new BasicStroke(5f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL));
@@ -193,6 +160,101 @@ public final class TrajectoryPainter {
         String s = start ? "S" : "E";
         FontMetrics fm = g.getFontMetrics();
         g.drawString(s, (int) x - fm.stringWidth(s) / 2, (int) y + fm.getAscent() / 2 - 1);
+    }
+
+    /**
+     * Builds the screen paths, received steps into {@code solid} and interpolated ones into
+     * {@code dashed}, keeping only the vertices needed to stay within {@code tol} pixels of every
+     * step position (a streaming "cone" simplification: a point is skipped while some ray from the
+     * last kept vertex passes within {@code tol / 2} of all points since and the walk keeps moving
+     * away from that vertex; the segment then drawn to the last such point stays within {@code tol}
+     * of them). A smooth walk of 25 000 steps becomes a few hundred segments, which is what makes a
+     * repaint per knob move cheap.
+     */
+    static void simplify(Trajectory t, Viewport vp, double tol, Path2D.Float solid, Path2D.Float dashed) {
+        int n = t.count();
+        double[] e = t.east();
+        double[] no = t.north();
+        boolean[] interp = t.interpolated();
+        double ax = vp.toScreenX(t.startEast());
+        double ay = vp.toScreenY(t.startNorth());
+        double px = ax;
+        double py = ay;
+        double lo = Double.NEGATIVE_INFINITY;
+        double hi = Double.POSITIVE_INFINITY;
+        double far = 0;
+        double half0 = tol / 2;
+        boolean open = false;
+        for (int i = 0; i < n; i++) {
+            double x = vp.toScreenX(e[i]);
+            double y = vp.toScreenY(no[i]);
+            Path2D.Float path = interp[i] ? dashed : solid;
+            boolean styleEnds = i == n - 1 || interp[i + 1] != interp[i];
+            double dx = x - ax;
+            double dy = y - ay;
+            double d = Math.hypot(dx, dy);
+            boolean fits = d >= far;
+            if (fits && d > half0) {
+                double ang = Math.atan2(dy, dx);
+                double half = Math.asin(half0 / d);
+                double base = Double.isInfinite(lo) ? ang : (lo + hi) / 2;
+                // unwrap the angle next to the current cone
+                while (ang - base > Math.PI) {
+                    ang -= 2 * Math.PI;
+                }
+                while (ang - base < -Math.PI) {
+                    ang += 2 * Math.PI;
+                }
+                double nlo = Math.max(lo, ang - half);
+                double nhi = Math.min(hi, ang + half);
+                if (nlo > nhi) {
+                    fits = false;
+                } else {
+                    lo = nlo;
+                    hi = nhi;
+                }
+            }
+            if (!fits) {
+                // the previous point becomes a vertex; the cone restarts from it
+                if (!open) {
+                    path.moveTo((float) ax, (float) ay);
+                    open = true;
+                }
+                path.lineTo((float) px, (float) py);
+                ax = px;
+                ay = py;
+                dx = x - ax;
+                dy = y - ay;
+                d = Math.hypot(dx, dy);
+                if (d > half0) {
+                    double ang = Math.atan2(dy, dx);
+                    double half = Math.asin(half0 / d);
+                    lo = ang - half;
+                    hi = ang + half;
+                } else {
+                    lo = Double.NEGATIVE_INFINITY;
+                    hi = Double.POSITIVE_INFINITY;
+                }
+            }
+            far = Math.max(far, d);
+            if (!fits) {
+                far = d;
+            }
+            px = x;
+            py = y;
+            if (styleEnds) {
+                if (!open) {
+                    path.moveTo((float) ax, (float) ay);
+                }
+                path.lineTo((float) x, (float) y);
+                open = false;
+                ax = x;
+                ay = y;
+                far = 0;
+                lo = Double.NEGATIVE_INFINITY;
+                hi = Double.POSITIVE_INFINITY;
+            }
+        }
     }
 
     /** The smallest 1-2-5 step of at least {@code min}. */
