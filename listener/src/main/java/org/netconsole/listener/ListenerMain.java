@@ -1,6 +1,5 @@
 package org.netconsole.listener;
 
-import com.formdev.flatlaf.FlatLightLaf;
 import java.nio.file.Path;
 import javax.swing.SwingUtilities;
 import org.netconsole.app.Cli;
@@ -67,8 +66,8 @@ public final class ListenerMain implements Runnable {
             }
         }
         GeoMap g = geo;
-        FlatLightLaf.setup();
         SwingUtilities.invokeLater(() -> {
+            org.netconsole.app.gui.NetConsoleGui.installLookAndFeel(false); // the same look as NetConsole
             ListenerFrame f = new ListenerFrame(dep, g, record);
             f.exitOnClose();
             f.setLocationByPlatform(true);

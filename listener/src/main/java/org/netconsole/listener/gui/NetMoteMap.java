@@ -31,9 +31,10 @@ import org.netconsole.maps.PixelTransform;
  * EDT only.
  */
 final class NetMoteMap extends JComponent {
-    private static final Color STORING = new Color(0x1F77B4);
-    private static final Color EXFIL = new Color(0x2CA02C);
-    private static final Color OTHER = new Color(0x7F7F7F);
+    // NetConsole's hues: received data, healthy link, stale / quiet node
+    private static final Color STORING = org.netconsole.app.gui.Palette.LIGHT.received();
+    private static final Color EXFIL = org.netconsole.app.gui.Palette.LIGHT.healthy();
+    private static final Color OTHER = org.netconsole.app.gui.Palette.LIGHT.stale();
     private static final int R = 9;
 
     private Deployment deployment;
@@ -229,17 +230,33 @@ final class NetMoteMap extends JComponent {
             g.setColor(c);
             g.fill(dot);
         }
-        g.setFont(base.deriveFont(Font.BOLD));
-        g.setColor(fg);
-        g.drawString(Integer.toString(id), (float) (x + R + 4), (float) (y - 1));
-        g.setFont(small);
-        g.setColor(OTHER.darker());
-        // short labels so neighbours 10 m apart stay readable; the tooltip and the side panel say more
-        String rf = a == null ? "not heard" : PaPower.describe(a.rfPower());
-        g.drawString(rf, (float) (x + R + 4), (float) (y + small.getSize2D() + 1));
-        if (a != null && a.linesStored() > 0) {
-            g.drawString(String.format("%,d lines", a.linesStored()), (float) (x + R + 4),
-                    (float) (y + 2 * small.getSize2D() + 3));
+        // short labels so neighbours stay readable; the tooltip and the side panel say more
+        String[] text = {Integer.toString(id), a == null ? "not heard" : "RF " + (a.rfPower() < 0 ? "?" : PaPower.describe(a.rfPower())),
+                a != null && a.linesStored() > 0 ? String.format("%,d lines", a.linesStored()) : null};
+        Font[] fonts = {base.deriveFont(Font.BOLD), small, small};
+        Color[] colors = {fg, OTHER.darker(), OTHER.darker()};
+        double cellPx = deployment.spacing() * scale;
+        boolean crowded = cellPx < 110;
+        float lh = small.getSize2D() + 3;
+        if (!crowded) {
+            for (int i = 0; i < text.length; i++) {
+                if (text[i] != null) {
+                    g.setFont(fonts[i]);
+                    g.setColor(colors[i]);
+                    g.drawString(text[i], (float) (x + R + 4), (float) (y - 1 + i * lh));
+                }
+            }
+            return;
+        }
+        // crowded grid: labels centred on the dot, above and below in turn along the row and column
+        boolean below = ((id / 100) + (id % 100)) % 2 == 1;
+        int lines = text[2] == null ? 2 : 3;
+        float top = below ? (float) (y + R + 4 + lh) : (float) (y - R - 6 - (lines - 1) * lh);
+        for (int i = 0; i < lines; i++) {
+            g.setFont(fonts[i]);
+            g.setColor(colors[i]);
+            FontMetrics fm = g.getFontMetrics();
+            g.drawString(text[i], (float) (x - fm.stringWidth(text[i]) / 2.0), top + i * lh);
         }
     }
 

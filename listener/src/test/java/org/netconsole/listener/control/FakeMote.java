@@ -23,17 +23,17 @@ import org.netconsole.core.wire.Packet;
  * link-acks every packet-with-ack frame (optionally not the first few, to exercise the retries)
  * and answers each CONTROL with the CONTROL_ACKs {@code answer} returns.
  */
-final class FakeMote implements AutoCloseable {
+public final class FakeMote implements AutoCloseable {
     private final Process socat;
     final Path pcSide;
     private final FileOutputStream out;
     private final Thread reader;
-    final List<Message.Control> received = new CopyOnWriteArrayList<>();
+    public final List<Message.Control> received = new CopyOnWriteArrayList<>();
     volatile int linkAcksToDrop;
-    volatile Function<Message.Control, List<Message.ControlAck>> answer =
+    public volatile Function<Message.Control, List<Message.ControlAck>> answer =
             c -> List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), Message.ControlAck.OK));
 
-    FakeMote(Path dir) throws Exception {
+    public FakeMote(Path dir) throws Exception {
         pcSide = dir.resolve("ttyPC");
         Path moteSide = dir.resolve("ttyMOTE");
         socat = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + pcSide, "pty,raw,echo=0,link=" + moteSide)
@@ -95,7 +95,7 @@ final class FakeMote implements AutoCloseable {
         }
     }
 
-    String source() {
+    public String source() {
         return "serial@" + pcSide + ":57600";
     }
 

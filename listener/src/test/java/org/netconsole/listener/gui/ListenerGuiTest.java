@@ -3,7 +3,13 @@ package org.netconsole.listener.gui;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
-import com.formdev.flatlaf.FlatLightLaf;
+import org.netconsole.app.gui.NetConsoleGui;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.sim.SimulationResult;
+import org.netconsole.sim.output.GroundTruth;
 import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.event.MouseEvent;
@@ -22,7 +28,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.io.PacketInput;
 import org.netconsole.listener.compare.Compare;
 import org.netconsole.listener.compare.CompareReport;
-import org.netconsole.listener.field.ProtocolField;
+import org.netconsole.listener.control.FakeMote;
+import org.netconsole.core.msg.Message;
 import org.netconsole.listener.map.Deployment;
 
 /** Drives the Listener window under Xvfb and writes a screenshot of each view to target/screenshots/. */
@@ -81,15 +88,16 @@ class ListenerGuiTest {
     @Test
     void everyViewWithAFieldRecording() throws Exception {
         assumeFalse(GraphicsEnvironment.isHeadless(), "needs a display: run under xvfb-run -a");
-        ProtocolField.Result f = ProtocolField.run(new ProtocolField.Params(7, 1500, 0, 0x8001, 2,
-                List.of(101, 102, 203, 204, 305), 0.05, 0.05, 2, true, 30, 0.01, 0.01, 0.01, 0.01, 0.01, 3, false));
-        Path l = Files.write(dir.resolve("listener.uart"), f.listenerCapture());
-        Path r = Files.write(dir.resolve("capture.uart"), f.relayCapture());
+        SimulationResult sim = FieldTest.run(ScenarioSpec.track(1), 4, LossProfile.HARSH, Dialect.TINYOS1);
+        Path l = Files.write(dir.resolve("listener.uart"), sim.listenerCapture());
+        Path r = Files.write(dir.resolve("capture.uart"), sim.relayCapture());
         long expected = PacketInput.read(l, p -> { }).packets();
-        Deployment dep = new Deployment(0, 0, 10, List.of(101, 102, 103, 201, 202, 203, 204, 301, 302, 303, 304, 305),
-                null);
+        GroundTruth.NetworkTruth net = sim.truth().network();
+        Deployment dep = new Deployment(0, 0, net.gridSpacingM(),
+                net.netmotes().stream().map(GroundTruth.NodeTruth::id).toList(), null);
+        int someNetMote = net.netmotes().get(net.netmotes().size() / 2).id();
         SwingUtilities.invokeAndWait(() -> {
-            FlatLightLaf.setup();
+            NetConsoleGui.installLookAndFeel(false);
             frame = new ListenerFrame(dep, null, dir.resolve("rec"));
             frame.setSize(1280, 800);
             frame.setVisible(true);
@@ -107,20 +115,20 @@ class ListenerGuiTest {
         assertThat(onEdt(sessions::getRowCount)).isEqualTo(1);
         assertThat(onEdt(() -> sessions.getValueAt(0, 0))).isEqualTo("0x8001");
 
-        // click NetMote 203 on the map: the controls follow
+        // click a NetMote on the map: the controls follow
         onEdt(() -> {
             frame.tabs().setSelectedIndex(2);
             return null;
         });
         Thread.sleep(300);
         NetMoteMap map = onEdt(() -> find(frame.tabs().getSelectedComponent(), NetMoteMap.class));
-        Point p = onEdt(() -> locate(map, 203));
+        Point p = onEdt(() -> locate(map, someNetMote));
         onEdt(() -> {
             map.dispatchEvent(new MouseEvent(map, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), 0, p.x, p.y, 1,
                     false, MouseEvent.BUTTON1));
             return null;
         });
-        assertThat(onEdt(map::selected)).isEqualTo(203);
+        assertThat(onEdt(map::selected)).isEqualTo(someNetMote);
         shot("listener-netmotes");
 
         onEdt(() -> {
@@ -140,6 +148,104 @@ class ListenerGuiTest {
         assertThat(onEdt(() -> compared.getValueAt(0, 4))).isEqualTo(expect.sessions().get(0).missingCount());
         assertThat(expect.sessions().get(0).missingCount()).isPositive();
         shot("listener-compare");
+    }
+
+    @Test
+    void controlsOverASerialLinkWithConfirmationForBroadcasts() throws Exception {
+        assumeFalse(GraphicsEnvironment.isHeadless(), "needs a display: run under xvfb-run -a");
+        try (FakeMote mote = new FakeMote(dir)) {
+            mote.answer = c -> c.target() == 0xFFFF
+                    ? List.of(new Message.ControlAck(101, c.seq(), c.command(), 0), new Message.ControlAck(102, c.seq(), c.command(), 0))
+                    : List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), 0));
+            Deployment dep = new Deployment(0, 0, 10, List.of(101, 102, 201, 202), null);
+            SwingUtilities.invokeAndWait(() -> {
+                NetConsoleGui.installLookAndFeel(false);
+                frame = new ListenerFrame(dep, null, dir.resolve("rec"));
+                frame.setSize(1280, 800);
+                frame.setVisible(true);
+                frame.connect(mote.source());
+                frame.tabs().setSelectedIndex(2);
+            });
+            waitFor(() -> frame.link() != null, 10_000, "the serial link");
+            onEdt(() -> {
+                frame.selectNetMote(102);
+                return null;
+            });
+            ControlPanel cp = frame.controlPanel();
+            javax.swing.JButton restart = onEdt(() -> button(cp, "Restart"));
+            onEdt(() -> {
+                restart.doClick();
+                return null;
+            });
+            javax.swing.JTextArea log = onEdt(() -> find(cp, javax.swing.JTextArea.class));
+            waitFor(() -> log.getText().contains("CONTROL_ACK from 102: ok"), 10_000, "the CONTROL_ACK");
+            assertThat(mote.received.get(0).target()).isEqualTo(102);
+
+            // a broadcast asks first; cancel sends nothing, OK sends it
+            javax.swing.JCheckBox all = onEdt(() -> find(cp, javax.swing.JCheckBox.class));
+            onEdt(() -> {
+                all.setSelected(true);
+                return null;
+            });
+            SwingUtilities.invokeLater(restart::doClick);
+            answerDialog("Cancel");
+            waitFor(() -> log.getText().contains("Cancelled"), 5_000, "the cancel");
+            assertThat(mote.received).hasSize(1);
+            SwingUtilities.invokeLater(restart::doClick);
+            shotOfDialog("listener-broadcast-confirm");
+            answerDialog("OK");
+            waitFor(() -> log.getText().contains("CONTROL_ACK from 101: ok"), 10_000, "the broadcast acks");
+            assertThat(mote.received.get(1).target()).isEqualTo(0xFFFF);
+            shot("listener-controls");
+            assertThat(Files.list(dir.resolve("rec")).count()).as("live links are recorded").isEqualTo(1);
+        }
+    }
+
+    static javax.swing.JButton button(java.awt.Container c, String text) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (k instanceof javax.swing.JButton b && text.equals(b.getText())) {
+                return b;
+            }
+            if (k instanceof java.awt.Container cc) {
+                javax.swing.JButton b = button(cc, text);
+                if (b != null) {
+                    return b;
+                }
+            }
+        }
+        return null;
+    }
+
+    static javax.swing.JDialog dialog() {
+        for (java.awt.Window w : java.awt.Window.getWindows()) {
+            if (w instanceof javax.swing.JDialog d && d.isShowing()) {
+                return d;
+            }
+        }
+        return null;
+    }
+
+    void shotOfDialog(String name) throws Exception {
+        waitFor(() -> dialog() != null, 5_000, "the confirmation dialog");
+        Thread.sleep(300);
+        javax.swing.JDialog d = dialog();
+        BufferedImage img = onEdt(() -> {
+            BufferedImage i = new BufferedImage(d.getWidth(), d.getHeight(), BufferedImage.TYPE_INT_RGB);
+            d.getRootPane().paint(i.getGraphics());
+            return i;
+        });
+        Files.createDirectories(SHOTS);
+        ImageIO.write(img, "png", SHOTS.resolve(name + ".png").toFile());
+    }
+
+    static void answerDialog(String text) throws Exception {
+        waitFor(() -> dialog() != null, 5_000, "the confirmation dialog");
+        javax.swing.JDialog d = dialog();
+        onEdt(() -> {
+            button(d.getContentPane(), text).doClick();
+            return null;
+        });
+        waitFor(() -> dialog() == null, 5_000, "the dialog to close");
     }
 
     /** Where NetMote {@code id} is drawn: scan for the pixel that selects it. */
