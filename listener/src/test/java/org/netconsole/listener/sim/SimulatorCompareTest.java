@@ -134,6 +134,17 @@ class SimulatorCompareTest {
         assertThat(expand(s.missing())).isEqualTo(t.missing());
         assertThat(new TreeSet<>(s.mismatched())).isEqualTo(t.mismatched());
         assertThat(verdict(s, t)).isEqualTo(Verdict.EXACT);
+        // and where each missing line was stored (GroundTruth storedBy)
+        java.util.Map<Long, java.util.Set<Integer>> ours = new java.util.TreeMap<>();
+        s.byNetMote().forEach((n, b) -> expand(b.missingRanges()).forEach(v ->
+                ours.computeIfAbsent(v, k -> new java.util.TreeSet<>()).add(n)));
+        java.util.Map<Long, java.util.Set<Integer>> truth = new java.util.TreeMap<>();
+        for (GroundTruth.LineTruth line : ((GroundTruth) r[2]).lines()) {
+            if (t.missing().contains((long) line.index())) {
+                truth.put((long) line.index(), new java.util.TreeSet<>(line.storedBy()));
+            }
+        }
+        assertThat(ours).isEqualTo(truth);
     }
 
     Object[] compare(String scenario, long seed, LossProfile profile, Dialect dialect) throws Exception {
@@ -155,6 +166,6 @@ class SimulatorCompareTest {
                 scenario, seed, profile.name(), sim.truth().lines().size(), s.missingCount(), t.missing().size(),
                 s.duplicates().size(), t.duplicates().size(), s.mismatched().size(), t.mismatched().size(),
                 LineRange.total(s.unheard()), s.unverifiedCount());
-        return new Object[] {s, t};
+        return new Object[] {s, t, sim.truth()};
     }
 }
