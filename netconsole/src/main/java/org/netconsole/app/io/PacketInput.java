@@ -101,6 +101,7 @@ public final class PacketInput {
         }
     }
 
+
     private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, LongConsumer progress)
             throws IOException {
         long[] packets = {0};
