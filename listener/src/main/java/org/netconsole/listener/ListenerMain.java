@@ -28,8 +28,9 @@ public final class ListenerMain implements Runnable {
             description = "deployment file (JSON: origin, spacing, netmotes, map); default a 10 m grid at the origin")
     Path deployment;
 
-    @Option(names = "--map", paramLabel = "SIDECAR", description = "a map sidecar (maps module) to draw under the NetMotes")
-    Path map;
+    @Option(names = "--map", paramLabel = "SIDECAR|ID",
+            description = "a map to draw under the NetMotes: a sidecar file, or a bundled map id (stadium, building, test-area)")
+    String map;
 
     @Option(names = "--record", paramLabel = "DIR", defaultValue = "recordings",
             description = "live sessions are recorded to DIR/<date-time>/; default ${DEFAULT-VALUE}")
@@ -56,14 +57,15 @@ public final class ListenerMain implements Runnable {
     @Override
     public void run() {
         Deployment dep = deployment == null ? Deployment.DEFAULT : Deployment.read(deployment);
-        Path mapFile = map != null ? map : dep.map();
         GeoMap geo = null;
-        if (mapFile != null) {
-            try {
-                geo = MapLibrary.loadFile(mapFile);
-            } catch (MapException e) {
-                throw new Cli.UserException(mapFile + ": " + e.getMessage());
+        try {
+            if (map != null && !map.endsWith(".json") && MapLibrary.bundledIds().contains(map)) {
+                geo = new MapLibrary(null).load(map);
+            } else if (map != null || dep.map() != null) {
+                geo = MapLibrary.loadFile(map != null ? Path.of(map) : dep.map());
             }
+        } catch (MapException e) {
+            throw new Cli.UserException((map != null ? map : dep.map()) + ": " + e.getMessage());
         }
         GeoMap g = geo;
         SwingUtilities.invokeLater(() -> {

@@ -171,6 +171,24 @@ final class NetMoteMap extends JComponent {
             minN = Math.min(minN, n);
             maxN = Math.max(maxN, n);
         }
+        if (map != null) {
+            // the whole map image in view, so the NetMotes are seen in their place
+            PixelTransform t = map.transform();
+            int w = map.image().getWidth();
+            int h = map.image().getHeight();
+            for (int[] c : new int[][] {{0, 0}, {w, 0}, {0, h}, {w, h}}) {
+                var p = t.toLocal(c[0], c[1]);
+                if (first) {
+                    minE = maxE = p.east();
+                    minN = maxN = p.north();
+                    first = false;
+                }
+                minE = Math.min(minE, p.east());
+                maxE = Math.max(maxE, p.east());
+                minN = Math.min(minN, p.north());
+                maxN = Math.max(maxN, p.north());
+            }
+        }
         double margin = deployment.spacing();
         minE -= margin;
         maxE += margin;
@@ -248,15 +266,23 @@ final class NetMoteMap extends JComponent {
             }
             return;
         }
-        // crowded grid: labels centred on the dot, above and below in turn along the row and column
+        // crowded grid: labels centred on the dot, above and below in turn along the row and column;
+        // very crowded: the SerialID only (hover or select for the rest)
         boolean below = ((id / 100) + (id % 100)) % 2 == 1;
-        int lines = text[2] == null ? 2 : 3;
+        int lines = cellPx < 48 ? 1 : text[2] == null ? 2 : 3;
         float top = below ? (float) (y + R + 4 + lh) : (float) (y - R - 6 - (lines - 1) * lh);
+        Color bg = UIManager.getColor("Panel.background");
         for (int i = 0; i < lines; i++) {
             g.setFont(fonts[i]);
-            g.setColor(colors[i]);
             FontMetrics fm = g.getFontMetrics();
-            g.drawString(text[i], (float) (x - fm.stringWidth(text[i]) / 2.0), top + i * lh);
+            float tx = (float) (x - fm.stringWidth(text[i]) / 2.0);
+            if (map != null && bg != null) {
+                g.setColor(new Color(bg.getRed(), bg.getGreen(), bg.getBlue(), 200));
+                g.fillRoundRect((int) tx - 3, (int) (top + i * lh - fm.getAscent()), fm.stringWidth(text[i]) + 6,
+                        fm.getAscent() + fm.getDescent(), 6, 6);
+            }
+            g.setColor(colors[i]);
+            g.drawString(text[i], tx, top + i * lh);
         }
     }
 

@@ -96,9 +96,10 @@ class ListenerGuiTest {
         Deployment dep = new Deployment(0, 0, net.gridSpacingM(),
                 net.netmotes().stream().map(GroundTruth.NodeTruth::id).toList(), null);
         int someNetMote = net.netmotes().get(net.netmotes().size() / 2).id();
+        org.netconsole.maps.GeoMap stadium = new org.netconsole.maps.MapLibrary(null).load("stadium");
         SwingUtilities.invokeAndWait(() -> {
             NetConsoleGui.installLookAndFeel(false);
-            frame = new ListenerFrame(dep, null, dir.resolve("rec"));
+            frame = new ListenerFrame(dep, stadium, dir.resolve("rec"));
             frame.setSize(1280, 800);
             frame.setVisible(true);
             frame.connect("file:" + l);
