@@ -26,6 +26,10 @@ public final class StatsCommand implements Callable<Integer> {
     @Option(names = "--json", description = "print one JSON object")
     boolean json;
 
+    @Option(names = "--lines", description = "print one CSV row per line heard instead: navmote,session,lineSeq,"
+            + "tick,kind,transmissions,sentTo,ackedBy (NetMotes separated by ';', lineSeq unwrapped)")
+    boolean lines;
+
     @Override
     public Integer call() throws Exception {
         DumpTracker t = new DumpTracker();
@@ -37,7 +41,11 @@ public final class StatsCommand implements Callable<Integer> {
         } catch (PacketInput.InputException e) {
             throw new Cli.UserException(e.getMessage());
         }
-        spec.commandLine().getOut().print(json ? StatsFormat.json(t) + System.lineSeparator() : StatsFormat.text(t));
+        if (lines) {
+            StatsFormat.linesCsv(t, spec.commandLine().getOut());
+        } else {
+            spec.commandLine().getOut().print(json ? StatsFormat.json(t) + System.lineSeparator() : StatsFormat.text(t));
+        }
         spec.commandLine().getOut().flush();
         return 0;
     }

@@ -34,6 +34,23 @@ public final class StatsFormat {
         return b.toString();
     }
 
+    /** One CSV row per line heard, per session, in lineSeq order: who was sent it and who acknowledged it. */
+    public static void linesCsv(DumpTracker t, java.io.PrintWriter out) {
+        out.println("navmote,session,lineSeq,tick,kind,transmissions,sentTo,ackedBy");
+        t.lines().forEach((key, lines) -> {
+            for (HeardLine l : lines.values()) {
+                out.printf("%s,%d,%d,%s,%s,%d,%s,%s%n", PacketSummaries.id(key.navmote()), key.session(), l.seq(),
+                        l.tick() < 0 ? "" : Integer.toString(l.tick()), l.bytes() == null ? "" : String.valueOf((char) l.bytes()[0]),
+                        l.transmissions(), join(l.destinations()), join(l.ackedBy().keySet()));
+            }
+        });
+        out.flush();
+    }
+
+    private static String join(java.util.Collection<Integer> ids) {
+        return ids.stream().map(PacketSummaries::id).collect(java.util.stream.Collectors.joining(";"));
+    }
+
     public static String json(DumpTracker t) {
         StringWriter w = new StringWriter();
         try (JsonGenerator g = new JsonFactory().createGenerator(w)) {

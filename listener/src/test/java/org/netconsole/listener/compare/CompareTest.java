@@ -160,6 +160,8 @@ class CompareTest {
         assertThat(st.get("transmissions").asLong()).isEqualTo(13);
         assertThat(st.get("ackedByNetMote").get("101").asLong()).isEqualTo(7);
         assertThat(st.get("ackedByNetMote").get("102").asLong()).isEqualTo(4);
+        Run perLine = cli("stats", dir.resolve("l").toString(), "--lines");
+        assertThat(perLine.out().lines()).contains("0x8001,2,5,35,M,3,101;101;102,101;102", "0x8001,2,6,42,M,2,101;101,101");
     }
 
     @Test
