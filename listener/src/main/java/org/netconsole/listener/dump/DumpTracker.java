@@ -70,7 +70,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         packetsByType.merge(type, 1L, Long::sum);
         if (m instanceof Message.NavDump d) {
             SessionState s = session(d.navmote(), d.session());
-            long seq = s.unwrapper.unwrap(d.lineSeq());
+            long seq = s.unwrapper.unwrap(d.lineSeq(), d.line().tick());
             LineState l = s.lines.computeIfAbsent(seq, k -> new LineState());
             byte[] bytes = d.line().encode();
             if (l.bytes == null) {

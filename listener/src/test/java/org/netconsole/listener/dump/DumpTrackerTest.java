@@ -75,6 +75,23 @@ class DumpTrackerTest {
     }
 
     @Test
+    void aLongSilenceOfTheListenerIsBridgedByTheTicks() {
+        // raw mode (one line per sample): the listener hears 0..99, then nothing until line 69,900, then 110,000
+        DumpTracker t = new DumpTracker();
+        long[][] heard = {{0, 99}, {69_900, 69_950}, {110_000, 110_010}};
+        for (long[] run : heard) {
+            for (long seq = run[0]; seq <= run[1]; seq++) {
+                Line l = new Line.Sample(Line.SampleKind.RAW, (int) seq + 5, 0, 0, 1000, 0, 0, 0);
+                t.accept(rp(101, new Message.NavDump(0x8001, 1, (int) (seq & 0xFFFF), l)));
+                t.accept(rp(0x8001, new Message.NavDumpAck(101, 0x8001, 1, (int) (seq & 0xFFFF))));
+            }
+        }
+        var lines = t.lines().values().iterator().next();
+        assertThat(lines.keySet()).contains(0L, 99L, 69_900L, 69_950L, 110_000L, 110_010L).hasSize(100 + 51 + 11);
+        assertThat(lines.get(110_005L).ackedBy()).containsKey(101);
+    }
+
+    @Test
     void unknownAndMalformedPacketsAreCounted() {
         DumpTracker t = new DumpTracker();
         Packet raw = Packet.tinyos1(0x10, 1, 0x7D, new byte[] {1, 2});
