@@ -111,8 +111,16 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                 n.yDm = t.yDm();
             }
         } else if (m instanceof Message.ControlAck a) {
-            netmote(a.node(), p, "acknowledged command 0x" + String.format("%02X", a.command())
-                    + (a.status() == Message.ControlAck.OK ? "" : " (status " + a.status() + ")"));
+            String cmd = switch (a.command()) {
+                case Message.Control.RESTART -> "RESTART";
+                case Message.Control.SET_RF_POWER -> "SET_RF_POWER";
+                case Message.Control.NAV_RESET -> "NAV_RESET";
+                case Message.Control.TELEMETRY_INTERVAL -> "TELEMETRY_INTERVAL";
+                default -> String.format("command 0x%02X", a.command());
+            };
+            netmote(a.node(), p, "acknowledged " + cmd + (a.status() == Message.ControlAck.OK ? ""
+                    : a.status() == Message.ControlAck.UNKNOWN_COMMAND ? " (unknown command)"
+                    : a.status() == Message.ControlAck.BAD_ARGUMENT ? " (bad argument)" : " (status " + a.status() + ")"));
         }
     }
 

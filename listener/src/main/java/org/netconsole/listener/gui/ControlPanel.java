@@ -128,9 +128,19 @@ final class ControlPanel extends JPanel {
             detail.setText("Click a NetMote on the map, or tick All NetMotes.");
         } else {
             target.setText("NetMote " + id);
-            detail.setText(String.format("grid col %d, row %d  |  RF %s  |  %s", id / 100, id % 100,
-                    a == null ? "unknown" : PaPower.describe(a.rfPower()), a == null ? "not heard" : a.lastActivity()));
+            detail.setText(String.format("<html>grid col %d, row %d  |  RF %s<br>%s</html>", id / 100, id % 100,
+                    a == null ? "unknown" : PaPower.describe(a.rfPower()), a == null ? "not heard yet"
+                            : "last heard " + when(a) + ": " + a.lastActivity()));
         }
+    }
+
+    /** Wall-clock time for live data; the byte offset for a capture, which carries no time. */
+    static String when(NetMoteActivity a) {
+        if (a.lastHeardMicros() > 0) {
+            return java.time.Instant.ofEpochMilli(a.lastHeardMicros() / 1000).atZone(java.time.ZoneId.systemDefault())
+                    .toLocalTime().format(HMS);
+        }
+        return String.format("at byte %,d", a.lastOffset());
     }
 
     void setNavMotes(List<Integer> ids) {

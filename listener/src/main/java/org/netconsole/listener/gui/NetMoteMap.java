@@ -118,7 +118,8 @@ final class NetMoteMap extends JComponent {
         }
         NetMoteActivity a = nodes.get(id);
         return String.format("<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>", id, id / 100,
-                id % 100, a == null ? "not heard" : a.lastActivity(), a == null ? "unknown" : PaPower.describe(a.rfPower()));
+                id % 100, a == null ? "not heard" : "last heard " + ControlPanel.when(a) + ": " + a.lastActivity(),
+                a == null ? "unknown" : PaPower.describe(a.rfPower()));
     }
 
     @Override
