@@ -1,0 +1,150 @@
+package org.netconsole.e2e.independent;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Disabled;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Issue 3's accuracy targets on the independent generator, with our CLIs run as an operator would:
+ * K and the heading rotation from calibrate-k on the 75 m walk, then process on the track.
+ */
+class IndependentDrTest {
+    @TempDir
+    Path dir;
+
+    /** calibrate-k on the subject's 75 m walk (field losses), as the operator does before the track. */
+    static double[] operatorK(Subject u, long seed, Path dir) throws Exception {
+        Trials.Trial k = Trials.kTrial(u, Network.Config.field(), seed);
+        Path kd = k.write(dir.resolve("k-walk"));
+        return Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
+    }
+
+    static Operator.Figures processTrack(Trials.Trial t, double[] kr, Path dir, String input) throws Exception {
+        Path d = t.write(dir.resolve(t.name()));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve(input).toString(), "--out", out.toString(), "--k", Operator.fmt(kr[0]),
+                "--rotation", Operator.fmt(kr[1]), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        Trials.Session s = t.sessions().get(0);
+        return Operator.score(s.walk(), Operator.csv(out.resolve(label(s) + ".csv")));
+    }
+
+    static String label(Trials.Session s) {
+        return String.format("%04x-%d", s.navmote(), s.session());
+    }
+
+    @Test
+    @Disabled("fails: distance +5.2% (target 1%), path RMS 5.0% (0.5%), heading median 5.1 deg (1.0) on seed 12; see docs/INDEPENDENT.md")
+    void trackThreeLapsFieldLosses() throws Exception {
+        Subject u = Subject.waistNormal();
+        double[] kr = operatorK(u, 11, dir);
+        Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12);
+        Operator.Figures f = processTrack(t, kr, dir, "relay.uart");
+        System.out.println("INDEPENDENT track field: K " + kr[0] + " rot " + kr[1] + " " + f
+                + " lost " + lostShare(t));
+        assertThat(Math.abs(f.distanceErrPct())).as("distance error %").isLessThanOrEqualTo(1.0);
+        assertThat(f.rmsPct()).as("path RMS %").isLessThanOrEqualTo(0.5);
+        assertThat(f.headingMedianDeg()).as("heading median deg").isLessThanOrEqualTo(1.0);
+    }
+
+    @Test
+    @Disabled("fails: path RMS 5.4% (target 1%), heading median 6.3 deg; distance +0.4% passes; see docs/INDEPENDENT.md")
+    void trackFivePercentWithFortyLineGap() throws Exception {
+        Subject u = Subject.waistNormal();
+        double[] kr = operatorK(u, 21, dir);
+        Trials.Trial t = Trials.track(u, 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), 22);
+        Operator.Figures f = processTrack(t, kr, dir, "relay.uart");
+        System.out.println("INDEPENDENT track harsh: K " + kr[0] + " rot " + kr[1] + " " + f + " lost " + lostShare(t));
+        assertThat(Math.abs(f.distanceErrPct())).as("distance error %").isLessThanOrEqualTo(2.0);
+        assertThat(f.rmsPct()).as("path RMS %").isLessThanOrEqualTo(1.0);
+    }
+
+    static double lostShare(Trials.Trial t) {
+        Trials.Sets s = t.sets(0);
+        return (double) s.missing.size() / t.sessions().get(0).lines().size();
+    }
+
+    @Test
+    @Disabled("fails: 0 of 10 lower-back trials within 5% of the true step count (all under-counted by 12-29%); see docs/INDEPENDENT.md")
+    void lowerBackStepCounts() throws Exception {
+        List<Subject> subjects = List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
+                Subject.lowerBackShuffle(), Subject.waistNormal());
+        List<Trials.Session> sessions = new ArrayList<>();
+        int n = 1;
+        for (Subject u : subjects) {
+            for (double pace : new double[] {0.9, 1.1}) {
+                sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(u, pace, 100 + n), false));
+                n++;
+            }
+        }
+        List<double[]> times = new ArrayList<>();
+        List<List<Integer>> range = new ArrayList<>();
+        for (int i = 0; i < sessions.size(); i++) {
+            times.add(new double[] {i, Double.POSITIVE_INFINITY});
+            range.add(List.of(101));
+        }
+        Trials.Trial t = Trials.network("lowerback", sessions, times, range, Network.Config.lossless(), 5);
+        Path d = t.write(dir.resolve("lowerback"));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+        int within = 0;
+        StringBuilder report = new StringBuilder();
+        for (int i = 0; i < sessions.size(); i++) {
+            Trials.Session s = sessions.get(i);
+            int est = Operator.csv(out.resolve(label(s) + ".csv")).size();
+            int truth = s.walk().steps.size();
+            double err = 100.0 * (est - truth) / truth;
+            if (Math.abs(err) <= 5) {
+                within++;
+            }
+            report.append(String.format(" %s:%d/%d", s.walk().subject.name(), est, truth));
+        }
+        System.out.println("INDEPENDENT lowerback: " + within + "/" + sessions.size() + " within 5%:" + report);
+        assertThat(within).as("trials within 5%% of the true step count:" + report).isGreaterThanOrEqualTo(
+                (int) Math.ceil(0.9 * sessions.size()));
+    }
+
+    @Test
+    void standingStillGivesNoSteps() throws Exception {
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);
+        Trials.Trial t = Trials.network("standing", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101)), Network.Config.lossless(), 9);
+        Path d = t.write(dir.resolve("standing"));
+        Path out = d.resolve("out");
+        Operator.Run r = Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString());
+        System.out.println("INDEPENDENT standing: exit " + r.exit() + " " + r.out().trim() + r.err().trim());
+        assertThat(r.exit()).isZero();
+        List<Operator.Row> rows = Operator.csv(out.resolve(label(s) + ".csv"));
+        assertThat(rows).as("steps while standing still").isEmpty();
+    }
+
+    @Test
+    void stopsProduceNoDistance() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 8, Trials.stopsWalk(u, 31), false);
+        Trials.Trial t = Trials.network("stops", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)), Network.Config.field(), 31);
+        Path d = t.write(dir.resolve("stops"));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
+                Operator.fmt(u.k()), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        List<Operator.Row> rows = Operator.csv(out.resolve(label(s) + ".csv"));
+        Operator.Figures f = Operator.score(s.walk(), rows);
+        double inStops = 0;
+        for (double[] st : s.walk().stands) {
+            for (Operator.Row r : rows) {
+                if (r.t() > st[0] + 1.0 && r.t() < st[1] - 0.5) {
+                    inStops += r.length();
+                }
+            }
+        }
+        System.out.println("INDEPENDENT stops: " + f + ", distance inside stops " + inStops);
+        assertThat(inStops).as("metres walked while standing").isZero();
+    }
+}

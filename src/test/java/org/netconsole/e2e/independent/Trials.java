@@ -1,0 +1,221 @@
+package org.netconsole.e2e.independent;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.TreeSet;
+
+/** The field-test scenarios: what was walked, what the motes did, and the files an operator gets. */
+final class Trials {
+    static final int NAVMOTE = 0x8005;
+    static final double START_E = 120.0;
+    static final double START_N = 45.0;
+    static final double TRACK_AXIS_DEG = 28.0;
+    static final double K_WALK_DIRECTION_DEG = 72.0;
+    static final double DECLINATION_DEG = -6.0;
+    static final double CIRCLE_R = 2.0;
+
+    private Trials() {
+    }
+
+    /** One session with its walk and its lines. */
+    record Session(int navmote, int session, FieldWalk walk, List<byte[]> lines) {
+        /** Index of the first line recorded after time t (what the NavMote holds at t). */
+        int linesUpTo(double t) {
+            int tick = (int) Math.floor(t * FieldWalk.FS);
+            int n = 0;
+            for (byte[] l : lines) {
+                int lt = (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
+                if (lt > tick && l[0] != 'H') {
+                    break;
+                }
+                n++;
+            }
+            return n;
+        }
+    }
+
+    /** A capture set: sessions, the network outcome and the generator's truth. */
+    record Trial(String name, List<Session> sessions, Network.Result net) {
+        Path write(Path dir) throws IOException {
+            Files.createDirectories(dir);
+            Files.write(dir.resolve("relay.uart"), net.relay);
+            Files.write(dir.resolve("listener.uart"), net.listener);
+            net.writeRelayJsonl(dir.resolve("relay.jsonl"));
+            return dir;
+        }
+
+        /** Truth sets of session i (unwrapped lineSeq). */
+        Sets sets(int i) {
+            Network.LineTruth[] t = net.truth.get(i);
+            Sets s = new Sets();
+            int lastHeard = -1;
+            for (int q = 0; q < t.length; q++) {
+                if (t[q].dumpHeard || t[q].ackHeard) {
+                    lastHeard = q;
+                }
+            }
+            byte[][] orig = sessions.get(i).lines().toArray(new byte[0][]);
+            for (int i2 = 0; i2 < t.length; i2++) {
+                final int q = i2;
+                boolean stored = !t[q].storedBy.isEmpty();
+                int copies = t[q].relayCopies.size();
+                if (stored && copies == 0) {
+                    s.missing.add((long) q);
+                    if (!t[q].ackHeard && q >= lastHeard) {
+                        s.undecidableMissing.add((long) q);
+                    }
+                }
+                if (copies >= 2) {
+                    s.duplicates.add((long) q);
+                }
+                boolean differs = t[q].relayCopies.stream().anyMatch(c -> !Arrays.equals(c, orig[q]));
+                if (differs) {
+                    s.mismatched.add((long) q);
+                    if (!t[q].dumpHeard) {
+                        s.unverifiableMismatched.add((long) q);
+                    }
+                }
+                if (copies > 0) {
+                    s.received++;
+                }
+            }
+            return s;
+        }
+    }
+
+    /** The generator's truth for compare. */
+    static final class Sets {
+        final TreeSet<Long> missing = new TreeSet<>();
+        final TreeSet<Long> undecidableMissing = new TreeSet<>();
+        final TreeSet<Long> duplicates = new TreeSet<>();
+        final TreeSet<Long> mismatched = new TreeSet<>();
+        final TreeSet<Long> unverifiableMismatched = new TreeSet<>();
+        long received;
+    }
+
+    /** 3 (or n) laps of lane 1 after a calibration circle at the start line. */
+    static FieldWalk trackWalk(Subject u, int laps, long seed) {
+        Path2D p = new Path2D(START_E, START_N, TRACK_AXIS_DEG).arc(CIRCLE_R, 360);
+        double circle = p.length();
+        for (int i = 0; i < laps; i++) {
+            p.straight(84.39).arc(36.8, -180).straight(84.39).arc(36.8, -180);
+        }
+        double lap = 2 * 84.39 + 2 * Math.PI * 36.8;
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(5).event(1).walk(circle, 0.8).event(2).stand(3);
+        // pace changes: lap 1 normal, lap 2 brisk, lap 3 slow, then normal again, 20 m transitions
+        double[] paces = {1.0, 1.15, 0.85, 1.0, 1.1};
+        plan.walk(p.length(), s -> {
+            double x = (s - circle) / lap;
+            int i = (int) Math.floor(Math.max(0, x));
+            double f = x - i;
+            double a = paces[i % paces.length];
+            double b = paces[(i + 1) % paces.length];
+            double w = Math.max(0, (f * lap - (lap - 20)) / 20);
+            return a + (b - a) * w;
+        });
+        plan.stand(4);
+        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    /** The 75 m straight walk for K, after the calibration circle. */
+    static FieldWalk kWalk(Subject u, long seed) {
+        Path2D p = new Path2D(START_E, START_N, K_WALK_DIRECTION_DEG).arc(CIRCLE_R, 360);
+        double circle = p.length();
+        p.straight(75.0);
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(5).event(1).walk(circle, 0.8).event(2).stand(3)
+                .walk(p.length(), s -> 1.0 + 0.05 * Math.sin((s - circle) / 12)).stand(4);
+        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    /** 10 m, U-turn, 10 m back (no calibration circle), as the lower-back trials were walked. */
+    static FieldWalk lowerBackWalk(Subject u, double pace, long seed) {
+        double turnR = 0.35;
+        Path2D p = new Path2D(START_E, START_N, 200.0).straight(10).arc(turnR, 180).straight(10);
+        double turn = Math.PI * turnR;
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(4)
+                .walk(10, s -> s < 1.2 ? pace * (0.75 + 0.25 * s / 1.2) : s > 8.8 ? pace * 0.8 : pace)
+                .walk(10 + turn, 0.5 * pace)
+                .walk(p.length(), s -> s < 10 + turn + 1.2 ? pace * 0.8 : pace).stand(4);
+        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    /** An L-shaped walk with three stops (fidgeting while standing). */
+    static FieldWalk stopsWalk(Subject u, long seed) {
+        Path2D p = new Path2D(START_E, START_N, 140.0).arc(CIRCLE_R, 360);
+        double c = p.length();
+        p.straight(30).arc(1.0, 90).straight(30);
+        double turn = Math.PI / 2;
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(5).event(1).walk(c, 0.8).event(2).stand(3)
+                .walk(c + 12, 1.0).stand(8).walk(c + 30 + turn + 1.5, 0.95).stand(6).walk(c + 50, 1.05).stand(10)
+                .walk(p.length(), 1.0).stand(4);
+        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    /** Standing still for a minute: noise only. */
+    static FieldWalk standing(Subject u, long seed) {
+        Path2D p = new Path2D(START_E, START_N, 0).straight(1);
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(60);
+        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    static Session session(int navmote, int session, FieldWalk w, boolean raw) {
+        return new Session(navmote, session, w, w.lines(navmote, (int) Math.round(START_E * 10),
+                (int) Math.round(START_N * 10), 3_600_000L * session, raw));
+    }
+
+    /** Dumps: contacts at the given times (the NavMote passes the NetMotes), NetMotes in range per contact. */
+    static Trial network(String name, List<Session> sessions, List<double[]> contactTimes, List<List<Integer>> inRange,
+                         Network.Config cfg, long seed) {
+        List<Network.SessionData> sd = new ArrayList<>();
+        for (Session s : sessions) {
+            sd.add(new Network.SessionData(s.navmote(), s.session(), s.lines()));
+        }
+        List<Network.Contact> contacts = new ArrayList<>();
+        for (int i = 0; i < contactTimes.size(); i++) {
+            int si = (int) contactTimes.get(i)[0];
+            double t = contactTimes.get(i)[1];
+            Session s = sessions.get(si);
+            int upTo = Double.isInfinite(t) ? s.lines().size() : s.linesUpTo(t);
+            contacts.add(new Network.Contact(si, upTo, inRange.get(i)));
+        }
+        return new Trial(name, sessions, new Network(cfg, seed).run(sd, contacts));
+    }
+
+    /** Time at which the walk reaches distance s. */
+    static double timeAt(FieldWalk w, double s) {
+        for (FieldWalk.Step st : w.steps) {
+            if (st.sEnd() >= s) {
+                return st.tEnd();
+            }
+        }
+        return w.duration();
+    }
+
+    /** The track session dumped after each lap to the NetMotes near the start line. */
+    static Trial track(Subject u, int laps, Network.Config cfg, long seed) {
+        FieldWalk w = trackWalk(u, laps, seed);
+        Session s = session(NAVMOTE, 7, w, false);
+        double circle = 2 * Math.PI * CIRCLE_R;
+        double lap = 2 * 84.39 + 2 * Math.PI * 36.8;
+        List<double[]> times = new ArrayList<>();
+        List<List<Integer>> range = new ArrayList<>();
+        List<List<Integer>> pattern = List.of(List.of(101, 102, 203), List.of(203, 410), List.of(410, 101, 102));
+        for (int i = 1; i < laps; i++) {
+            times.add(new double[] {0, timeAt(w, circle + i * lap)});
+            range.add(pattern.get((i - 1) % pattern.size()));
+        }
+        times.add(new double[] {0, Double.POSITIVE_INFINITY});
+        range.add(pattern.get((laps - 1) % pattern.size()));
+        return network("track", List.of(s), times, range, cfg, seed * 31 + 7);
+    }
+
+    static Trial kTrial(Subject u, Network.Config cfg, long seed) {
+        Session s = session(NAVMOTE, 3, kWalk(u, seed), false);
+        return network("k-walk", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)), cfg, seed * 17 + 3);
+    }
+}
