@@ -6,7 +6,6 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.BufferedWriter;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -32,9 +31,6 @@ import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.RejectReason;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
-import org.netconsole.maps.TrackPoint;
-import org.netconsole.maps.export.ExportTrack;
-import org.netconsole.maps.export.GeoJsonWriter;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -136,21 +132,66 @@ public final class ProcessCommand implements Callable<Integer> {
             sb.append('-');
         }
         sb.append(r / scale).append('.');
-        String frac = Long.toString(r % scale);
-        for (int i = frac.length(); i < decimals; i++) {
+        long frac = r % scale;
+        for (long p = scale / 10; p > 1 && frac < p; p /= 10) {
             sb.append('0');
         }
         return sb.append(frac);
     }
 
+    /**
+     * The trajectory as a GeoJSON FeatureCollection with one LineString in local metres: the same
+     * layout as maps' {@code GeoJsonWriter} without a geodetic anchor (start point, then one position per
+     * step; per-position {@code t_s} and {@code interpolated} arrays; the {@code netconsole_frame}
+     * marker), written directly because a 24-hour session has 350,000 positions and the general writer's
+     * decimal rounding costs more than the whole reconstruction.
+     */
     static void writeGeoJson(Path file, String name, Instant t0, Trajectory t) throws IOException {
-        List<TrackPoint> pts = new ArrayList<>(t.count() + 1);
-        pts.add(new TrackPoint(0, t.startEast(), t.startNorth(), false));
-        for (int i = 0; i < t.count(); i++) {
-            pts.add(new TrackPoint(Math.max(0, t.timeS()[i]), t.east()[i], t.north()[i], t.interpolated()[i]));
+        try (BufferedWriter w = Files.newBufferedWriter(file, StandardCharsets.UTF_8)) {
+            StringBuilder sb = new StringBuilder(1 << 16);
+            sb.append("{\n  \"type\" : \"FeatureCollection\",\n  \"netconsole_frame\" : \"local-metres\",\n")
+                    .append("  \"features\" : [ {\n    \"type\" : \"Feature\",\n    \"geometry\" : {\n")
+                    .append("      \"type\" : \"").append(t.count() == 0 ? "Point" : "LineString")
+                    .append("\",\n      \"coordinates\" : ");
+            if (t.count() == 0) {
+                sb.append('[');
+                fixed(sb, t.startEast(), 3).append(", ");
+                fixed(sb, t.startNorth(), 3).append(']');
+            } else {
+                sb.append("[ [");
+                fixed(sb, t.startEast(), 3).append(", ");
+                fixed(sb, t.startNorth(), 3).append(']');
+                for (int i = 0; i < t.count(); i++) {
+                    sb.append(", [");
+                    fixed(sb, t.east()[i], 3).append(", ");
+                    fixed(sb, t.north()[i], 3).append(']');
+                    flushIfLarge(w, sb);
+                }
+                sb.append(" ]");
+            }
+            sb.append("\n    },\n    \"properties\" : {\n      \"name\" : \"NavMote ").append(name)
+                    .append("\",\n      \"start_time\" : \"").append(t0).append("\",\n")
+                    .append("      \"frame\" : \"local-metres\",\n      \"distance_m\" : ");
+            fixed(sb, t.distanceM(), 3).append(",\n      \"t_s\" : [ 0.000");
+            for (int i = 0; i < t.count(); i++) {
+                sb.append(", ");
+                fixed(sb, Math.max(0, t.timeS()[i]), 3);
+                flushIfLarge(w, sb);
+            }
+            sb.append(" ],\n      \"interpolated\" : [ false");
+            for (int i = 0; i < t.count(); i++) {
+                sb.append(", ").append(t.interpolated()[i]);
+                flushIfLarge(w, sb);
+            }
+            sb.append(" ]\n    }\n  } ]\n}\n");
+            w.append(sb);
         }
-        try (OutputStream os = Files.newOutputStream(file)) {
-            GeoJsonWriter.write(new ExportTrack("NavMote " + name, t0, pts, null), os);
+    }
+
+    private static void flushIfLarge(BufferedWriter w, StringBuilder sb) throws IOException {
+        if (sb.length() > 60_000) {
+            w.append(sb);
+            sb.setLength(0);
         }
     }
 

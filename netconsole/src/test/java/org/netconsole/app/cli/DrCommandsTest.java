@@ -190,4 +190,35 @@ class DrCommandsTest {
         assertThat(run("process", telemetryOnly.toString(), "--out", out).err()).contains("no NavMote data");
         assertThat(run("process", empty.toString(), "--out", out).err()).contains("empty");
     }
+
+    @Test
+    void geoJsonMatchesTheMapsWriterLayout() throws Exception {
+        Path cap = write("g.uart", capture(SyntheticWalk.straight(15, 30, SyntheticWalk.Gait.normal(), 6).exfil(0x8001, 1), 0));
+        Path out = dir.resolve("g");
+        assertThat(run("process", cap.toString(), "--out", out.toString(), "--format", "geojson").code()).isZero();
+        JsonNode ours = JSON.readTree(out.resolve("8001-1.geojson").toFile());
+        List<org.netconsole.maps.TrackPoint> pts = new ArrayList<>();
+        JsonNode coords = ours.at("/features/0/geometry/coordinates");
+        JsonNode ts = ours.at("/features/0/properties/t_s");
+        JsonNode in = ours.at("/features/0/properties/interpolated");
+        for (int i = 0; i < coords.size(); i++) {
+            pts.add(new org.netconsole.maps.TrackPoint(ts.get(i).asDouble(), coords.get(i).get(0).asDouble(),
+                    coords.get(i).get(1).asDouble(), in.get(i).asBoolean()));
+        }
+        ByteArrayOutputStream ref = new ByteArrayOutputStream();
+        org.netconsole.maps.export.GeoJsonWriter.write(new org.netconsole.maps.export.ExportTrack("NavMote 8001-1",
+                java.time.Instant.parse(ours.at("/features/0/properties/start_time").asText()), pts, null), ref);
+        JsonNode theirs = JSON.readTree(ref.toByteArray());
+        assertThat(fieldNames(ours)).isEqualTo(fieldNames(theirs));
+        assertThat(fieldNames(ours.at("/features/0/properties"))).isEqualTo(fieldNames(theirs.at("/features/0/properties")));
+        assertThat(ours.at("/features/0/geometry/coordinates").size()).isEqualTo(theirs.at("/features/0/geometry/coordinates").size());
+        assertThat(ours.at("/features/0/properties/distance_m").asDouble())
+                .isCloseTo(theirs.at("/features/0/properties/distance_m").asDouble(), within(0.01));
+    }
+
+    private static List<String> fieldNames(JsonNode n) {
+        List<String> names = new ArrayList<>();
+        n.fieldNames().forEachRemaining(names::add);
+        return names;
+    }
 }
