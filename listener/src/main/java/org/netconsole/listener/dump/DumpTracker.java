@@ -10,7 +10,7 @@ import java.util.SortedMap;
 import java.util.TreeMap;
 import java.util.function.Consumer;
 import org.netconsole.app.model.PacketSummaries;
-import org.netconsole.app.model.SessionKey;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 
@@ -49,6 +49,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         long offset;
         int rfPower = -1;
         long packets;
+        long linesStored;
         int xDm = NetMoteActivity.NO_POSITION;
         int yDm = NetMoteActivity.NO_POSITION;
     }
@@ -69,7 +70,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         packetsByType.merge(type, 1L, Long::sum);
         if (m instanceof Message.NavDump d) {
             SessionState s = session(d.navmote(), d.session());
-            long seq = s.unwrapper.unwrap(d.lineSeq());
+            long seq = s.unwrapper.unwrap(d.lineSeq(), d.line().tick());
             LineState l = s.lines.computeIfAbsent(seq, k -> new LineState());
             byte[] bytes = d.line().encode();
             if (l.bytes == null) {
@@ -88,8 +89,11 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         } else if (m instanceof Message.NavDumpAck a) {
             SessionState s = session(a.navmote(), a.session());
             long seq = s.unwrapper.unwrap(a.lineSeq());
-            s.lines.computeIfAbsent(seq, k -> new LineState()).ackedBy.merge(a.netmote(), 1, Integer::sum);
-            netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
+            Integer before = s.lines.computeIfAbsent(seq, k -> new LineState()).ackedBy.merge(a.netmote(), 1, Integer::sum);
+            NetMoteState n = netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
+            if (n != null && before == 1) {
+                n.linesStored++;
+            }
         } else if (m instanceof Message.NavPing ping) {
             SessionState s = session(ping.navmote(), ping.session());
             s.linesPending = ping.linesPending();
@@ -107,8 +111,16 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                 n.yDm = t.yDm();
             }
         } else if (m instanceof Message.ControlAck a) {
-            netmote(a.node(), p, "acknowledged command 0x" + String.format("%02X", a.command())
-                    + (a.status() == Message.ControlAck.OK ? "" : " (status " + a.status() + ")"));
+            String cmd = switch (a.command()) {
+                case Message.Control.RESTART -> "RESTART";
+                case Message.Control.SET_RF_POWER -> "SET_RF_POWER";
+                case Message.Control.NAV_RESET -> "NAV_RESET";
+                case Message.Control.TELEMETRY_INTERVAL -> "TELEMETRY_INTERVAL";
+                default -> String.format("command 0x%02X", a.command());
+            };
+            netmote(a.node(), p, "acknowledged " + cmd + (a.status() == Message.ControlAck.OK ? ""
+                    : a.status() == Message.ControlAck.UNKNOWN_COMMAND ? " (unknown command)"
+                    : a.status() == Message.ControlAck.BAD_ARGUMENT ? " (bad argument)" : " (status " + a.status() + ")"));
         }
     }
 
@@ -204,7 +216,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
     public synchronized List<NetMoteActivity> netmotes() {
         List<NetMoteActivity> out = new ArrayList<>();
         netmotes.forEach((id, n) -> out.add(new NetMoteActivity(id, n.activity, n.micros, n.offset, n.rfPower, n.packets,
-                n.xDm, n.yDm)));
+                n.linesStored, n.xDm, n.yDm)));
         return out;
     }
 }
