@@ -212,6 +212,17 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
         }
     }
 
+    /** Several knobs set as one undoable edit named {@code what} (a map-matching fit). */
+    public void apply(String what, Knobs next) {
+        Knobs clamped = next;
+        for (Knobs.Knob k : Knobs.Knob.values()) {
+            clamped = clamped.with(k, clamp(k, next.get(k)));
+        }
+        history.edit(what, clamped, false);
+        refresh();
+        listener.onKnobs(history.current(), false);
+    }
+
     /** Several knobs at once (the start marker moves E and N together). */
     public void editStart(double east, double north, boolean adjusting) {
         Knobs before = history.current();

@@ -162,6 +162,16 @@ public final class MainWindow extends JFrame {
         export.setName("export");
         export.addActionListener(e -> exportMenu().show(export, 0, export.getHeight()));
         trajectory.addAction(export);
+        JButton fit = new JButton("Fit");
+        fit.setName("fit");
+        fit.setToolTipText("Fit start, rotation and K to the control points (one point: start only); undoable");
+        fit.addActionListener(e -> fitToControlPoints());
+        JButton clear = new JButton("Clear points");
+        clear.addActionListener(e -> trajectory.clearControlPoints());
+        knobs.addAction(fit);
+        knobs.addAction(clear);
+        trajectory.setControlPointsListener(() -> status.setMessage(trajectory.controlPoints().size()
+                + " control point(s); press Fit (right panel) to match the walk to them"));
         // follow-live: reconstruct again once the lines have stopped changing for a moment
         followTimer = new Timer(1500, e -> followLive());
         followTimer.setRepeats(false);
@@ -839,6 +849,7 @@ public final class MainWindow extends JFrame {
         analysis = a;
         Knobs saved = settings.knobs(a.key().label());
         if (newSession) {
+            trajectory.clearControlPoints();
             knobs.load(a.defaults(), saved != null ? saved : a.defaults());
         } else {
             knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
@@ -850,6 +861,31 @@ public final class MainWindow extends JFrame {
         knobs.setNote("<html>" + a.calibrationNote() + "</html>");
         plots.setAnalysis(a);
         recompute(knobs.knobs(), false, newSession);
+    }
+
+    /**
+     * Map matching from the control points with the maps module's matcher: the resulting start,
+     * rotation and K become one undoable knob edit.
+     */
+    public void fitToControlPoints() {
+        if (analysis == null) {
+            return;
+        }
+        var pts = trajectory.controlPoints();
+        try {
+            var t = analysis.compute(knobs.knobs());
+            var r = org.netconsole.maps.matching.MapMatcher.fit(t, pts, null);
+            var c = r.correction();
+            Knobs k = knobs.knobs();
+            Knobs next = k.with(Knobs.Knob.START_E, c.startEast()).with(Knobs.Knob.START_N, c.startNorth())
+                    .with(Knobs.Knob.K, c.applyToK(k.k())).with(Knobs.Knob.ROTATION, c.applyToRotation(k.rotationDeg()));
+            knobs.apply("fit", next);
+            status.setMessage(String.format("fit to %d control point(s) (%s): K x%.3f, rotation %+.1f°, "
+                    + "RMS %.2f m%s", pts.size(), r.mode(), c.kMultiplier(), c.rotationDeg(), r.rmsM(),
+                    r.redundancy() > 0 ? "" : " (no redundancy: residuals are zero by construction)"));
+        } catch (IllegalArgumentException e) {
+            status.setMessage("cannot fit: " + e.getMessage());
+        }
     }
 
     /** Called on the EDT by the knob panel, the start marker and undo/redo. */

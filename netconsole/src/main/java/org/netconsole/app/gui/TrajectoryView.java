@@ -33,6 +33,9 @@ public final class TrajectoryView extends JPanel {
     }
 
     private final Canvas canvas = new Canvas();
+    private final javax.swing.JToggleButton cpTool = new javax.swing.JToggleButton("Control points");
+    private final List<org.netconsole.maps.matching.ControlPoint> controlPoints = new java.util.ArrayList<>();
+    private Runnable controlPointsChanged = () -> { };
     private final JLabel info = new JLabel(" ");
     private final JCheckBox follow = new JCheckBox("Follow live", true);
     private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
@@ -57,6 +60,9 @@ public final class TrajectoryView extends JPanel {
         follow.setToolTipText("Keep the end of a growing walk in view and reconstruct as lines arrive");
         actions.add(fit);
         actions.add(follow);
+        cpTool.setName("controlPointTool");
+        cpTool.setToolTipText("Drag from a point of the walk to where it really was on the map; then Fit");
+        actions.add(cpTool);
         info.setName("trajectoryInfo");
         JPanel top = new JPanel(new BorderLayout());
         top.add(actions, BorderLayout.WEST);
@@ -64,6 +70,22 @@ public final class TrajectoryView extends JPanel {
         add(top, BorderLayout.NORTH);
         canvas.setName("trajectoryCanvas");
         add(canvas, BorderLayout.CENTER);
+    }
+
+    /** The operator's control points (time on the walk, true position); EDT only. */
+    public List<org.netconsole.maps.matching.ControlPoint> controlPoints() {
+        return List.copyOf(controlPoints);
+    }
+
+    public void clearControlPoints() {
+        controlPoints.clear();
+        controlPointsChanged.run();
+        canvas.repaint();
+    }
+
+    /** Called on the EDT when a control point is added or the list cleared. */
+    public void setControlPointsListener(Runnable r) {
+        controlPointsChanged = r;
     }
 
     public void addAction(JComponent c) {
@@ -136,6 +158,15 @@ public final class TrajectoryView extends JPanel {
         canvas.repaint();
     }
 
+    /** Screen point (canvas coordinates) of a world position, for tests driving the mouse. */
+    Point2D screenOf(double east, double north) {
+        return canvas.vp == null ? null : new Point2D.Double(canvas.vp.toScreenX(east), canvas.vp.toScreenY(north));
+    }
+
+    JComponent canvas() {
+        return canvas;
+    }
+
     /** Nanoseconds the last paint took (shown in the tooltip; the benchmark measures properly). */
     public long lastPaintNanos() {
         return lastPaintNanos;
@@ -158,12 +189,62 @@ public final class TrajectoryView extends JPanel {
         private boolean keepEndInView;
         private Point2D dragFrom;
         private boolean draggingStart;
+        private int pendingStep = -1;
+        private Point2D pendingTo;
+
+        /** The step drawn nearest to screen (x, y) within 15 px, or -1. */
+        int nearestStep(int x, int y) {
+            int best = -1;
+            double bd = 15;
+            for (int i = 0; i < trajectory.count(); i++) {
+                double d = Point2D.distance(x, y, vp.toScreenX(trajectory.east()[i]), vp.toScreenY(trajectory.north()[i]));
+                if (d < bd) {
+                    bd = d;
+                    best = i;
+                }
+            }
+            return best;
+        }
+
+        private void paintControlPoints(Graphics2D g) {
+            if (trajectory == null) {
+                return;
+            }
+            g.setColor(palette.cursor());
+            for (var cp : controlPoints) {
+                Point2D from = TrajectoryPainter.positionAt(trajectory, cp.timeS());
+                link(g, from, new Point2D.Double(cp.position().east(), cp.position().north()));
+            }
+            if (pendingStep >= 0 && pendingTo != null) {
+                link(g, new Point2D.Double(trajectory.east()[pendingStep], trajectory.north()[pendingStep]), pendingTo);
+            }
+        }
+
+        private void link(Graphics2D g, Point2D fromW, Point2D toW) {
+            double fx = vp.toScreenX(fromW.getX());
+            double fy = vp.toScreenY(fromW.getY());
+            double tx = vp.toScreenX(toW.getX());
+            double ty = vp.toScreenY(toW.getY());
+            g.setStroke(Palette.dashed(1.5f));
+            g.draw(new java.awt.geom.Line2D.Double(fx, fy, tx, ty));
+            g.setStroke(Palette.solid(2f));
+            g.draw(new java.awt.geom.Ellipse2D.Double(fx - 4, fy - 4, 8, 8));
+            g.draw(new java.awt.geom.Line2D.Double(tx - 7, ty, tx + 7, ty));
+            g.draw(new java.awt.geom.Line2D.Double(tx, ty - 7, tx, ty + 7));
+        }
 
         Canvas() {
             MouseAdapter m = new MouseAdapter() {
                 @Override
                 public void mousePressed(MouseEvent e) {
                     dragFrom = e.getPoint();
+                    if (cpTool.isSelected() && trajectory != null && vp != null) {
+                        pendingStep = nearestStep(e.getX(), e.getY());
+                        pendingTo = pendingStep >= 0 ? vp.toWorld(e.getX(), e.getY()) : null;
+                        if (pendingStep >= 0) {
+                            return;
+                        }
+                    }
                     draggingStart = trajectory != null && vp != null && Point2D.distance(e.getX(), e.getY(),
                             vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth())) < 12;
                 }
@@ -173,7 +254,10 @@ public final class TrajectoryView extends JPanel {
                     if (dragFrom == null || vp == null) {
                         return;
                     }
-                    if (draggingStart) {
+                    if (pendingStep >= 0) {
+                        pendingTo = vp.toWorld(e.getX(), e.getY());
+                        repaint();
+                    } else if (draggingStart) {
                         Point2D w = vp.toWorld(e.getX(), e.getY());
                         startListener.onStartDragged(w.getX(), w.getY(), true);
                     } else {
@@ -185,6 +269,17 @@ public final class TrajectoryView extends JPanel {
 
                 @Override
                 public void mouseReleased(MouseEvent e) {
+                    if (pendingStep >= 0 && trajectory != null && vp != null) {
+                        Point2D w = vp.toWorld(e.getX(), e.getY());
+                        controlPoints.add(org.netconsole.maps.matching.ControlPoint.at(
+                                Math.max(0, trajectory.timeS()[pendingStep]), w.getX(), w.getY()));
+                        pendingStep = -1;
+                        pendingTo = null;
+                        controlPointsChanged.run();
+                        repaint();
+                        dragFrom = null;
+                        return;
+                    }
                     if (draggingStart && vp != null) {
                         Point2D w = vp.toWorld(e.getX(), e.getY());
                         startListener.onStartDragged(w.getX(), w.getY(), false);
@@ -240,6 +335,7 @@ public final class TrajectoryView extends JPanel {
             }
             keepEndInView = false;
             TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft);
+            paintControlPoints(g);
             if (trajectory == null) {
                 g.setColor(palette.textDim());
                 int w = g.getFontMetrics().stringWidth(message);

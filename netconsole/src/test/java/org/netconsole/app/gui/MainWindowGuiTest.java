@@ -6,6 +6,7 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
 import java.nio.file.Path;
 import javax.swing.JTable;
+import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -69,7 +70,7 @@ class MainWindowGuiTest {
         assertThat(onEdt(() -> w.snapshot().network().nodes().size())).isGreaterThan(3);
         double before = onEdt(() -> w.trajectoryView().trajectory().distanceM());
         assertThat(before).isPositive();
-        org.assertj.swing.fixture.FrameFixture f = new org.assertj.swing.fixture.FrameFixture(w);
+        FrameFixture f = new FrameFixture(w);
         try {
             javax.swing.JSlider k = f.slider("slider.K").target();
             int from = onEdt(k::getValue);
@@ -82,6 +83,59 @@ class MainWindowGuiTest {
             f.button("undo").click();
             await("undo", () -> w.knobs().knobs().k() == 0.55, 5);
             assertThat(onEdt(() -> w.trajectoryView().trajectory().distanceM())).isEqualTo(before);
+        } finally {
+            f.cleanUp();
+            w = null;
+        }
+    }
+
+    @Test
+    void draggingTwoControlPointsAndFitBringsAMisturnedWalkBack() throws Exception {
+        w = GuiTestSupport.open(dir, "fit", false, true);
+        GuiTestSupport.demoToTheEnd(w);
+        onEdt(() -> {
+            w.tabs().setSelectedIndex(3);
+            return null;
+        });
+        Thread.sleep(300);
+        // where the walk is with the computed knobs at two times: the "truth" the operator knows
+        double[][] truth = onEdt(() -> {
+            var t = w.analysis().compute(w.knobs().knobs());
+            int a = t.count() / 4;
+            int b = 3 * t.count() / 4;
+            return new double[][] {{t.east()[a], t.north()[a], t.timeS()[a]}, {t.east()[b], t.north()[b], t.timeS()[b]}};
+        });
+        Knobs good = onEdt(() -> w.knobs().knobs());
+        // the operator's knobs drift: 15 degrees of rotation and K too large
+        onEdt(() -> {
+            w.knobs().apply("drift", good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60));
+            return null;
+        });
+        Thread.sleep(200);
+        FrameFixture f = new FrameFixture(w);
+        try {
+            f.toggleButton("controlPointTool").click();
+            javax.swing.JComponent canvas = onEdt(() -> w.trajectoryView().canvas());
+            for (double[] p : truth) {
+                java.awt.geom.Point2D from = onEdt(() -> {
+                    var t = w.trajectoryView().trajectory();
+                    var pos = TrajectoryPainter.positionAt(t, p[2]);
+                    return w.trajectoryView().screenOf(pos.getX(), pos.getY());
+                });
+                java.awt.geom.Point2D to = onEdt(() -> w.trajectoryView().screenOf(p[0], p[1]));
+                f.robot().pressMouse(canvas, new java.awt.Point((int) from.getX(), (int) from.getY()));
+                f.robot().moveMouse(canvas, (int) ((from.getX() + to.getX()) / 2), (int) ((from.getY() + to.getY()) / 2));
+                f.robot().moveMouse(canvas, (int) to.getX(), (int) to.getY());
+                f.robot().releaseMouseButtons();
+            }
+            await("two control points", () -> w.trajectoryView().controlPoints().size() == 2, 5);
+            f.button("fit").click();
+            Knobs fitted = onEdt(() -> w.knobs().knobs());
+            // pixel-precision clicks over a ~200 m walk: a few tenths of a degree, a few per cent of K
+            assertThat(fitted.rotationDeg()).isCloseTo(0, org.assertj.core.data.Offset.offset(2.0));
+            assertThat(fitted.k()).isCloseTo(good.k(), org.assertj.core.data.Offset.offset(0.03));
+            f.button("undo").click();
+            assertThat(onEdt(() -> w.knobs().knobs().rotationDeg())).isEqualTo(15.0);
         } finally {
             f.cleanUp();
             w = null;
