@@ -170,8 +170,13 @@ public final class MainWindow extends JFrame {
         clear.addActionListener(e -> trajectory.clearControlPoints());
         knobs.addAction(fit);
         knobs.addAction(clear);
-        trajectory.setControlPointsListener(() -> status.setMessage(trajectory.controlPoints().size()
-                + " control point(s); press Fit (right panel) to match the walk to them"));
+        trajectory.setControlPointsListener(() -> {
+            int n = trajectory.controlPoints().size();
+            if (n > 0) {
+                status.setMessage(n + " control point" + (n == 1 ? "" : "s")
+                        + "; press Fit (right panel) to match the walk to them");
+            }
+        });
         // follow-live: reconstruct again once the lines have stopped changing for a moment
         followTimer = new Timer(1500, e -> followLive());
         followTimer.setRepeats(false);

@@ -69,7 +69,7 @@ public final class PacketsView extends JPanel {
         table.setName("packetTable");
         table.setFillsViewportHeight(true);
         table.setAutoResizeMode(JTable.AUTO_RESIZE_LAST_COLUMN);
-        int[] widths = {100, 70, 130, 70, 80, 700};
+        int[] widths = {120, 60, 130, 70, 80, 700};
         for (int i = 0; i < widths.length; i++) {
             table.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
         }
@@ -111,12 +111,12 @@ public final class PacketsView extends JPanel {
                 type.setModel(m);
             }
         }
-        counters.setText(String.format("%d packets · %d shown · %d CRC errors · %d malformed · %.1f pkt/s",
-                s.packets().size(), model.count, s.counters().crcErrors(), s.counters().malformed(),
-                s.packetsPerSecond()));
         if (!pause.isSelected()) {
             show(s);
         }
+        counters.setText(String.format("%d packets · %d shown%s · %d CRC errors · %d malformed · %.1f pkt/s",
+                s.packets().size(), model.count, pause.isSelected() ? " (paused)" : "", s.counters().crcErrors(),
+                s.counters().malformed(), s.packetsPerSecond()));
     }
 
     private void show(ModelSnapshot s) {

@@ -23,11 +23,12 @@ public final class PacketSummaries {
             return String.format("NetMote %s stored NavMote %s session %d line %d",
                     id(a.netmote()), id(a.navmote()), a.session(), a.lineSeq());
         } else if (m instanceof Message.Exfil e) {
-            return String.format("NavMote %s session %d line %d from %s (%d hops): %s",
-                    id(e.navmote()), e.session(), e.lineSeq(), id(e.origin()), e.hops(), line(e.line()));
+            return String.format("NavMote %s session %d line %d from %s (%d hop%s): %s",
+                    id(e.navmote()), e.session(), e.lineSeq(), id(e.origin()), e.hops(), e.hops() == 1 ? "" : "s",
+                    line(e.line()));
         } else if (m instanceof Message.Telemetry t) {
-            return String.format("node %s parent %s, %d hops, RF 0x%02X, (%.1f m, %.1f m)%s%s",
-                    id(t.node()), t.hasParent() ? id(t.parent()) : "none", t.hops(), t.rfPower(), t.xDm() / 10.0,
+            return String.format("node %s parent %s, %d hop%s, RF 0x%02X, (%.1f m, %.1f m)%s%s",
+                    id(t.node()), t.hasParent() ? id(t.parent()) : "none", t.hops(), t.hops() == 1 ? "" : "s", t.rfPower(), t.xDm() / 10.0,
                     t.yDm() / 10.0, flags(t), t.neighbours().isEmpty() ? "" : ", hears " + t.neighbours().stream()
                             .map(n -> id(n.id()) + " q" + n.quality()).collect(Collectors.joining(" ")));
         } else if (m instanceof Message.Control c) {

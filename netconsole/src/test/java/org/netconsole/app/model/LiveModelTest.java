@@ -39,7 +39,7 @@ class LiveModelTest {
         assertThat(s.packets()).hasSize(2);
         assertThat(s.packets().get(0).typeName()).isEqualTo("TELEMETRY");
         assertThat(s.packets().get(0).node()).isEqualTo(101);
-        assertThat(s.packets().get(0).summary()).contains("node 101", "parent 0", "1 hops", "0x8001 q120");
+        assertThat(s.packets().get(0).summary()).contains("node 101", "parent 0", "1 hop,", "0x8001 q120");
     }
 
     @Test
