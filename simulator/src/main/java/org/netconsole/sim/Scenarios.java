@@ -11,9 +11,17 @@ import org.netconsole.sim.walker.WalkPlan;
 /** Turns a {@link ScenarioSpec} into a site and a walk plan. */
 public final class Scenarios {
     /** Calibration circle: "the subject walks a small circle" (paper section III-B.3). */
-    public static final double CALIBRATION_RADIUS_M = 1.5;
-    /** People walk a tight circle slower than they walk straight. */
-    public static final double CALIBRATION_PACE = 0.8;
+    public static final double CALIBRATION_RADIUS_M = 2.0;
+    /**
+     * Turns of the calibration circle: one turn of a small circle is only ~18 steps (~36 extremum
+     * lines, some 20 deg apart); two turns give every heading several samples.
+     */
+    public static final int CALIBRATION_TURNS = 2;
+    /**
+     * People walk a tight circle slower than they walk straight: ~0.95 m/s, i.e. ~0.45 m/s^2 of
+     * centripetal acceleration on a 2 m radius.
+     */
+    public static final double CALIBRATION_PACE = 0.7;
     /** Standing after the calibration circle before setting off. */
     public static final double CALIBRATION_PAUSE_S = 3.0;
     /** U-turn radius of the lower-back walk: turning on the spot, the trunk follows a tight curve. */
@@ -37,7 +45,7 @@ public final class Scenarios {
         List<WalkPlan.PaceChange> paces = new ArrayList<>();
         switch (spec.scenario()) {
             case STRAIGHT -> {
-                site = Sites.testArea();
+                site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
                 main = Path.from(Sites.TEST_AREA_START, 90).straight(spec.lengthM()).build();
             }
             case TRACK -> {
@@ -45,7 +53,7 @@ public final class Scenarios {
                 main = site.track().orElseThrow().laps(spec.laps());
             }
             case LOWER_BACK -> {
-                site = Sites.testArea();
+                site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
                 double l = spec.lengthM();
                 main = Path.from(Sites.TEST_AREA_START, 90).straight(l).arc(U_TURN_RADIUS_M, -180).straight(l)
                         .build();
@@ -54,7 +62,7 @@ public final class Scenarios {
                 paces.add(new WalkPlan.PaceChange(l + turnLen + 0.5, 1.0));
             }
             case POLYLINE -> {
-                site = Sites.testArea();
+                site = Sites.testArea(spec.points().stream().mapToDouble(Vec2::east).max().orElse(0) + 10);
                 main = Path.polyline(spec.points(), 1.0);
             }
             case BUILDING -> {
@@ -86,7 +94,7 @@ public final class Scenarios {
         double calLen = 0;
         Path path = main;
         if (spec.calibrationWalk()) {
-            Path circle = Path.from(start, heading).arc(CALIBRATION_RADIUS_M, 360).build();
+            Path circle = Path.from(start, heading).arc(CALIBRATION_RADIUS_M, 360.0 * CALIBRATION_TURNS).build();
             calLen = circle.length();
             path = circle.then(main);
         }

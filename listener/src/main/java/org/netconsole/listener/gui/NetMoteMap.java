@@ -31,9 +31,10 @@ import org.netconsole.maps.PixelTransform;
  * EDT only.
  */
 final class NetMoteMap extends JComponent {
-    private static final Color STORING = new Color(0x1F77B4);
-    private static final Color EXFIL = new Color(0x2CA02C);
-    private static final Color OTHER = new Color(0x7F7F7F);
+    // NetConsole's hues: received data, healthy link, stale / quiet node
+    private static final Color STORING = org.netconsole.app.gui.Palette.LIGHT.received();
+    private static final Color EXFIL = org.netconsole.app.gui.Palette.LIGHT.healthy();
+    private static final Color OTHER = org.netconsole.app.gui.Palette.LIGHT.stale();
     private static final int R = 9;
 
     private Deployment deployment;
@@ -117,7 +118,8 @@ final class NetMoteMap extends JComponent {
         }
         NetMoteActivity a = nodes.get(id);
         return String.format("<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>", id, id / 100,
-                id % 100, a == null ? "not heard" : a.lastActivity(), a == null ? "unknown" : PaPower.describe(a.rfPower()));
+                id % 100, a == null ? "not heard" : "last heard " + ControlPanel.when(a) + ": " + a.lastActivity(),
+                a == null ? "unknown" : PaPower.describe(a.rfPower()));
     }
 
     @Override
@@ -169,6 +171,24 @@ final class NetMoteMap extends JComponent {
             maxE = Math.max(maxE, e);
             minN = Math.min(minN, n);
             maxN = Math.max(maxN, n);
+        }
+        if (map != null) {
+            // the whole map image in view, so the NetMotes are seen in their place
+            PixelTransform t = map.transform();
+            int w = map.image().getWidth();
+            int h = map.image().getHeight();
+            for (int[] c : new int[][] {{0, 0}, {w, 0}, {0, h}, {w, h}}) {
+                var p = t.toLocal(c[0], c[1]);
+                if (first) {
+                    minE = maxE = p.east();
+                    minN = maxN = p.north();
+                    first = false;
+                }
+                minE = Math.min(minE, p.east());
+                maxE = Math.max(maxE, p.east());
+                minN = Math.min(minN, p.north());
+                maxN = Math.max(maxN, p.north());
+            }
         }
         double margin = deployment.spacing();
         minE -= margin;
@@ -229,17 +249,41 @@ final class NetMoteMap extends JComponent {
             g.setColor(c);
             g.fill(dot);
         }
-        g.setFont(base.deriveFont(Font.BOLD));
-        g.setColor(fg);
-        g.drawString(Integer.toString(id), (float) (x + R + 4), (float) (y - 1));
-        g.setFont(small);
-        g.setColor(OTHER.darker());
-        // short labels so neighbours 10 m apart stay readable; the tooltip and the side panel say more
-        String rf = a == null ? "not heard" : PaPower.describe(a.rfPower());
-        g.drawString(rf, (float) (x + R + 4), (float) (y + small.getSize2D() + 1));
-        if (a != null && a.linesStored() > 0) {
-            g.drawString(String.format("%,d lines", a.linesStored()), (float) (x + R + 4),
-                    (float) (y + 2 * small.getSize2D() + 3));
+        // short labels so neighbours stay readable; the tooltip and the side panel say more
+        String[] text = {Integer.toString(id), a == null ? "not heard" : "RF " + (a.rfPower() < 0 ? "?" : PaPower.describe(a.rfPower())),
+                a != null && a.linesStored() > 0 ? String.format("%,d lines", a.linesStored()) : null};
+        Font[] fonts = {base.deriveFont(Font.BOLD), small, small};
+        Color[] colors = {fg, OTHER.darker(), OTHER.darker()};
+        double cellPx = deployment.spacing() * scale;
+        boolean crowded = cellPx < 110;
+        float lh = small.getSize2D() + 3;
+        if (!crowded) {
+            for (int i = 0; i < text.length; i++) {
+                if (text[i] != null) {
+                    g.setFont(fonts[i]);
+                    g.setColor(colors[i]);
+                    g.drawString(text[i], (float) (x + R + 4), (float) (y - 1 + i * lh));
+                }
+            }
+            return;
+        }
+        // crowded grid: labels centred on the dot, above and below in turn along the row and column;
+        // very crowded: the SerialID only (hover or select for the rest)
+        boolean below = ((id / 100) + (id % 100)) % 2 == 1;
+        int lines = cellPx < 48 ? 1 : text[2] == null ? 2 : 3;
+        float top = below ? (float) (y + R + 4 + lh) : (float) (y - R - 6 - (lines - 1) * lh);
+        Color bg = UIManager.getColor("Panel.background");
+        for (int i = 0; i < lines; i++) {
+            g.setFont(fonts[i]);
+            FontMetrics fm = g.getFontMetrics();
+            float tx = (float) (x - fm.stringWidth(text[i]) / 2.0);
+            if (map != null && bg != null) {
+                g.setColor(new Color(bg.getRed(), bg.getGreen(), bg.getBlue(), 200));
+                g.fillRoundRect((int) tx - 3, (int) (top + i * lh - fm.getAscent()), fm.stringWidth(text[i]) + 6,
+                        fm.getAscent() + fm.getDescent(), 6, 6);
+            }
+            g.setColor(colors[i]);
+            g.drawString(text[i], tx, top + i * lh);
         }
     }
 

@@ -11,10 +11,13 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.Cli;
 import org.netconsole.app.accuracy.AccuracyMetrics;
+import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
@@ -29,10 +32,12 @@ import picocli.CommandLine.Spec;
 
 /**
  * {@code accuracy}: the paper's figures over simulated field tests and seeds. Per seed, K and the
- * heading rotation come from a simulated 75 m straight walk through calibrate-k's code path (the
- * capture written to a file and read back, as an operator would); then the scenario's capture
+ * heading rotation (mounting offset) come from a simulated 75 m straight walk of the same subject
+ * and NavMote through calibrate-k's code path (the capture written to a file and read back, as an
+ * operator would); then the scenario's capture
  * goes through process's code path with that K, the declination (known, as from NGDC) and the
- * automatic compass calibration from the session's own calibration walk.
+ * automatic compass calibration from the session's own calibration walk (the K walk's when the
+ * session's was lost).
  */
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
         description = {"Dead-reckoning accuracy against simulated ground truth: distance, heading, end-point and",
@@ -100,9 +105,12 @@ public final class AccuracyCommand implements Callable<Integer> {
     }
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir) throws IOException {
-        // K and rotation: the 75 m straight walk of the same subject, through calibrate-k
-        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed + 1000,
-                profile, Dialect.TINYOS1);
+        // K and rotation: a 75 m straight walk of the same subject with the same sensor and mounting (the
+        // simulator draws gait shape, body iron and mounting from the seed, each from its own stream, so
+        // the same seed is the same person and NavMote on another walk), recorded with field loss: a
+        // calibration walk the operator would repeat if it came back badly damaged.
+        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed,
+                LossProfile.FIELD, Dialect.TINYOS1);
         Path calCap = write(dir, name + "-k-" + seed, cal);
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
@@ -120,6 +128,17 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrParameters p = o.parameters();
         PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector());
         SessionResult r = DeadReckoning.reconstruct(s, p);
+        if (r.calibration() == CompassCalibration.NONE) {
+            // the session's own calibration walk was lost: use the one of the K walk (same subject and
+            // NavMote), as an operator would with calibrate-compass and --calibration FILE
+            PreparedSession ks = DeadReckoning.prepare(DrInputs.load(List.of(calCap), null).sessions().get(0),
+                    p.detector());
+            try {
+                r = DeadReckoning.reconstruct(s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));
+            } catch (CalibrationException e) {
+                // neither walk can calibrate: stay uncalibrated
+            }
+        }
         return new Trial(name, seed, k.k(), k.rotationDeg(),
                 AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost()));
     }
