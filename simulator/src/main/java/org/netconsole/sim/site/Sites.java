@@ -40,16 +40,26 @@ public final class Sites {
      * on grid rows 1 and 3 (10 m either side of the walk), cols 1..12; RelayMote at (0, 20).
      */
     public static Site testArea() {
+        return testArea(120);
+    }
+
+    /**
+     * The test area with NetMotes out to at least {@code eastM} (cols 1..ceil(eastM/10), at most 99,
+     * at least 12), for longer walks.
+     */
+    public static Site testArea(double eastM) {
         NetMoteGrid grid = NetMoteGrid.standard();
+        int lastCol = (int) Math.max(12, Math.min(99, Math.ceil(eastM / grid.spacingM())));
         List<Integer> ids = new ArrayList<>();
         for (int row : new int[] {1, 3}) {
-            for (int col = 1; col <= 12; col++) {
+            for (int col = 1; col <= lastCol; col++) {
                 ids.add(NetMoteGrid.serialId(col, row));
             }
         }
         Deployment d = new Deployment(grid, ids, new Vec2(0, 20), BACKBONE_RANGE_M, DUMP_RANGE_M);
-        Rect walkway = new Rect(5, 17, 125, 23);
-        return new Site("test-area", new Rect(0, 0, 130, 40), d, Optional.empty(), Optional.empty(),
+        double east = lastCol * grid.spacingM();
+        Rect walkway = new Rect(5, 17, east + 5, 23);
+        return new Site("test-area", new Rect(0, 0, east + 10, 40), d, Optional.empty(), Optional.empty(),
                 List.of(walkway), List.of());
     }
 
@@ -57,8 +67,8 @@ public final class Sites {
     public static final Vec2 TEST_AREA_START = new Vec2(10, 20);
 
     /**
-     * One building floor: a lobby (-2..10 x 14..25, where the calibration circle is walked), a 3 m
-     * main corridor along north = 18..21 m from east = 10 to 68 m, a room
+     * One building floor: a 3 m main corridor along north = 18..21 m from east = -2 to 68 m, widening
+     * into a lobby (-2..10 x 14..25, where the calibration circle is walked) at its west end, a room
      * ("Room 120", 20..28 x 21..29) with its door at (24, 21), fire doors across the corridor at
      * east = 30 and 45 m, and a side corridor going south at east = 58.5..61.5 m behind a door at
      * (60, 18). NetMotes along the corridor centre on grid row 2 (cols 1..6) and in the side
@@ -76,7 +86,8 @@ public final class Sites {
         Rect outline = new Rect(-2, 0, 70, 31);
         Building b = new Building("Hall",
                 outline,
-                List.of(new Rect(-2, 14, 10, 25), new Rect(10, 18, 68, 21), new Rect(58.5, 2, 61.5, 18)),
+                // main corridor first (maps label it), then the side corridor, then the lobby
+                List.of(new Rect(-2, 18, 68, 21), new Rect(58.5, 2, 61.5, 18), new Rect(-2, 14, 10, 25)),
                 List.of(new Building.Room("Room 120", new Rect(20, 21, 28, 29))),
                 List.of(new Building.Door("room-120", new Vec2(24, 21), 0.9, 0),
                         new Building.Door("fire-door-1", new Vec2(30, 19.5), 1.6, 90),
