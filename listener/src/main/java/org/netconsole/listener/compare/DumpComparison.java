@@ -70,7 +70,7 @@ public final class DumpComparison {
             HeardLine l = heard.get(seq);
             boolean received = bySeq.containsKey(seq);
             boolean ackHeard = l != null && l.acked();
-            boolean isDownloaded = ackHeard || received || seq < maxHeard;
+            boolean isDownloaded = ackHeard || received || seq < maxHeard || l != null && l.settled();
             if (l == null) {
                 unheard.add(seq);
             }

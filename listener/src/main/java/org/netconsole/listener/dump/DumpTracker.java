@@ -27,11 +27,12 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         byte[] bytes;
         boolean bytesDiffer;
         int transmissions;
+        long lastDumpOrder = -1;
         final List<Integer> destinations = new ArrayList<>(2);
         final Map<Integer, Integer> ackedBy = new LinkedHashMap<>(2);
 
-        HeardLine freeze(long seq) {
-            return new HeardLine(seq, tick, bytes, transmissions, destinations, ackedBy, bytesDiffer);
+        HeardLine freeze(long seq, boolean settled) {
+            return new HeardLine(seq, tick, bytes, transmissions, destinations, ackedBy, bytesDiffer, settled);
         }
     }
 
@@ -39,6 +40,8 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         final SeqUnwrapper unwrapper = new SeqUnwrapper();
         final TreeMap<Long, LineState> lines = new TreeMap<>();
         long transmissions;
+        long lastOrder = -1;        // order of the session's latest packet heard
+        long settledUpTo = -1;      // a NAV_PING with nothing pending came after this line
         int linesPending = -1;
         int battery = -1;
     }
@@ -80,6 +83,8 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                 l.bytesDiffer = true;
             }
             l.transmissions++;
+            l.lastDumpOrder = packets;
+            s.lastOrder = packets;
             l.destinations.add(p.packet().dest());
             s.transmissions++;
             if (isNetMote(p.packet().dest())) {
@@ -90,6 +95,7 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
             SessionState s = session(a.navmote(), a.session());
             long seq = s.unwrapper.unwrap(a.lineSeq());
             Integer before = s.lines.computeIfAbsent(seq, k -> new LineState()).ackedBy.merge(a.netmote(), 1, Integer::sum);
+            s.lastOrder = packets;
             NetMoteState n = netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
             if (n != null && before == 1) {
                 n.linesStored++;
@@ -98,6 +104,10 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
             SessionState s = session(ping.navmote(), ping.session());
             s.linesPending = ping.linesPending();
             s.battery = ping.batteryDeciVolt();
+            s.lastOrder = packets;
+            if (ping.linesPending() == 0 && !s.lines.isEmpty()) {
+                s.settledUpTo = s.lines.lastKey(); // every line sent so far was acknowledged by someone
+            }
         } else if (m instanceof Message.NavPingReply r) {
             netmote(r.netmote(), p, "offered room for " + r.freeLines() + " lines");
         } else if (m instanceof Message.Exfil e) {
@@ -207,7 +217,13 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         Map<SessionKey, SortedMap<Long, HeardLine>> out = new TreeMap<>();
         for (Map.Entry<SessionKey, SessionState> e : sessions.entrySet()) {
             TreeMap<Long, HeardLine> m = new TreeMap<>();
-            e.getValue().lines.forEach((seq, l) -> m.put(seq, l.freeze(seq)));
+            SessionState s = e.getValue();
+            long lastSeq = s.lines.isEmpty() ? -1 : s.lines.lastKey();
+            s.lines.forEach((seq, l) -> {
+                boolean settled = l.ackedBy.isEmpty() && (seq <= s.settledUpTo
+                        || seq == lastSeq && l.transmissions == 1 && l.lastDumpOrder == s.lastOrder);
+                m.put(seq, l.freeze(seq, settled));
+            });
             out.put(e.getKey(), Collections.unmodifiableSortedMap(m));
         }
         return out;

@@ -14,9 +14,12 @@ import java.util.Map;
  * @param destinations  NetMotes the NAV_DUMP copies were addressed to, in the order heard
  * @param ackedBy       NetMote to number of NAV_DUMP_ACKs heard from it for this line, in the order first heard
  * @param bytesDiffer   two NAV_DUMP copies heard with different bytes (the listener's own reception is suspect)
+ * @param settled       no ack was heard, but the NavMote behaved as if it got one: a later NAV_PING said no
+ *                      line is pending, or this is the last line heard, sent once, and nothing of the session
+ *                      was heard after it (a NavMote that misses an ack sends the line again at once)
  */
 public record HeardLine(long seq, int tick, byte[] bytes, int transmissions, List<Integer> destinations,
-                        Map<Integer, Integer> ackedBy, boolean bytesDiffer) {
+                        Map<Integer, Integer> ackedBy, boolean bytesDiffer, boolean settled) {
     public HeardLine {
         bytes = bytes == null ? null : bytes.clone();
         destinations = List.copyOf(destinations);

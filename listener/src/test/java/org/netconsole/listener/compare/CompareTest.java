@@ -209,6 +209,30 @@ class CompareTest {
         assertThat(run.exit()).isZero();
     }
 
+    @Test
+    void theLastLineSentOnceThenSilenceWasAcknowledged() throws Exception {
+        // line 9's ack was not heard, but the NavMote did not send it again: it got the ack
+        Air l = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9));
+        Air r = exfilAll(new Air(), 101, 0, 8);
+        JsonNode s = json(cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s.get("missing").toString()).isEqualTo("[[9,9]]");
+        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString()).isEqualTo("[[9,9]]");
+
+        // sent three times without an ack: still on the NavMote
+        Air l2 = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9)).dump(101, 9, line(9)).dump(101, 9, line(9));
+        JsonNode s2 = json(cli("compare", l2.write(dir.resolve("l2")).toString(), dir.resolve("r").toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s2.get("missing")).isEmpty();
+        assertThat(s2.get("notAcknowledged").toString()).isEqualTo("[[9,9]]");
+
+        // ...unless a later NAV_PING says nothing is pending
+        l2.put(Message.AM_NAV_PING, 0xFFFF, new Message.NavPing(NAV, SESSION, 0, 80));
+        JsonNode s3 = json(cli("compare", l2.write(dir.resolve("l3")).toString(), dir.resolve("r").toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s3.get("missing").toString()).isEqualTo("[[9,9]]");
+    }
+
     // ---- bad input ------------------------------------------------------------------------------
 
     @Test
