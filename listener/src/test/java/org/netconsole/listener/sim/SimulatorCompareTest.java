@@ -132,12 +132,21 @@ class SimulatorCompareTest {
         Truth t = (Truth) r[1];
         assertThat(new TreeSet<>(s.duplicates())).isEqualTo(t.duplicates());
         assertThat(expand(s.missing())).isEqualTo(t.missing());
-        assertThat(new TreeSet<>(s.mismatched())).isEqualTo(t.mismatched());
-        assertThat(verdict(s, t)).isEqualTo(Verdict.EXACT);
+        // a corrupted line whose every NAV_DUMP the listener missed cannot be checked: it must be
+        // reported unverified; nothing else may differ, and in the clean profile everything is exact
+        Verdict v = verdict(s, t);
+        assertThat(v).isNotEqualTo(Verdict.WRONG);
+        if (profile == LossProfile.CLEAN) {
+            assertThat(v).isEqualTo(Verdict.EXACT);
+        }
+        TreeSet<Long> unchecked = new TreeSet<>(t.mismatched());
+        unchecked.removeAll(s.mismatched());
+        assertThat(expand(s.unverified())).containsAll(unchecked);
+        assertThat(t.mismatched()).containsAll(s.mismatched());
         // and where each missing line was stored (GroundTruth storedBy)
         java.util.Map<Long, java.util.Set<Integer>> ours = new java.util.TreeMap<>();
-        s.byNetMote().forEach((n, b) -> expand(b.missingRanges()).forEach(v ->
-                ours.computeIfAbsent(v, k -> new java.util.TreeSet<>()).add(n)));
+        s.byNetMote().forEach((n, b) -> expand(b.missingRanges()).forEach(x ->
+                ours.computeIfAbsent(x, k -> new java.util.TreeSet<>()).add(n)));
         java.util.Map<Long, java.util.Set<Integer>> truth = new java.util.TreeMap<>();
         for (GroundTruth.LineTruth line : ((GroundTruth) r[2]).lines()) {
             if (t.missing().contains((long) line.index())) {
