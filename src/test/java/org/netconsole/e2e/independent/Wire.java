@@ -69,7 +69,8 @@ final class Wire {
         ByteArrayOutputStream o = new ByteArrayOutputStream();
         for (byte x : all) {
             int v = x & 0xFF;
-            if (v == FLAG || v == ESC || (rnd != null && rnd.nextDouble() < extraEscapes)) {
+            // 0x5E cannot be escaped: 0x5E ^ 0x20 is the flag itself
+            if (v == FLAG || v == ESC || (v != 0x5E && rnd != null && rnd.nextDouble() < extraEscapes)) {
                 o.write(ESC);
                 o.write(v ^ 0x20);
             } else {
