@@ -99,7 +99,15 @@ final class Trials {
 
     /** 3 (or n) laps of lane 1 after a calibration circle at the start line. */
     static FieldWalk trackWalk(Subject u, int laps, long seed) {
-        Path2D p = new Path2D(START_E, START_N, TRACK_AXIS_DEG).arc(CIRCLE_R, 360);
+        return trackWalk(u, laps, seed, FieldWalk.Environment.field(DECLINATION_DEG));
+    }
+
+    static FieldWalk trackWalk(Subject u, int laps, long seed, FieldWalk.Environment env) {
+        return trackWalk(u, laps, seed, env, CIRCLE_R);
+    }
+
+    static FieldWalk trackWalk(Subject u, int laps, long seed, FieldWalk.Environment env, double circleR) {
+        Path2D p = new Path2D(START_E, START_N, TRACK_AXIS_DEG).arc(circleR, 360);
         double circle = p.length();
         for (int i = 0; i < laps; i++) {
             p.straight(84.39).arc(36.8, -180).straight(84.39).arc(36.8, -180);
@@ -118,17 +126,17 @@ final class Trials {
             return a + (b - a) * w;
         });
         plan.stand(4);
-        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+        return new FieldWalk(plan, env, seed);
     }
 
     /** The 75 m straight walk for K, after the calibration circle. */
-    static FieldWalk kWalk(Subject u, long seed) {
-        Path2D p = new Path2D(START_E, START_N, K_WALK_DIRECTION_DEG).arc(CIRCLE_R, 360);
+    static FieldWalk kWalk(Subject u, long seed, FieldWalk.Environment env, double circleR) {
+        Path2D p = new Path2D(START_E, START_N, K_WALK_DIRECTION_DEG).arc(circleR, 360);
         double circle = p.length();
         p.straight(75.0);
         FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(5).event(1).walk(circle, 0.8).event(2).stand(3)
                 .walk(p.length(), s -> 1.0 + 0.05 * Math.sin((s - circle) / 12)).stand(4);
-        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+        return new FieldWalk(plan, env, seed);
     }
 
     /** 10 m, U-turn, 10 m back (no calibration circle), as the lower-back trials were walked. */
@@ -197,9 +205,17 @@ final class Trials {
 
     /** The track session dumped after each lap to the NetMotes near the start line. */
     static Trial track(Subject u, int laps, Network.Config cfg, long seed) {
-        FieldWalk w = trackWalk(u, laps, seed);
+        return track(u, laps, cfg, seed, FieldWalk.Environment.field(DECLINATION_DEG));
+    }
+
+    static Trial track(Subject u, int laps, Network.Config cfg, long seed, FieldWalk.Environment env) {
+        return track(u, laps, cfg, seed, env, CIRCLE_R);
+    }
+
+    static Trial track(Subject u, int laps, Network.Config cfg, long seed, FieldWalk.Environment env, double circleR) {
+        FieldWalk w = trackWalk(u, laps, seed, env, circleR);
         Session s = session(NAVMOTE, 7, w, false);
-        double circle = 2 * Math.PI * CIRCLE_R;
+        double circle = 2 * Math.PI * circleR;
         double lap = 2 * 84.39 + 2 * Math.PI * 36.8;
         List<double[]> times = new ArrayList<>();
         List<List<Integer>> range = new ArrayList<>();
@@ -214,7 +230,11 @@ final class Trials {
     }
 
     static Trial kTrial(Subject u, Network.Config cfg, long seed) {
-        Session s = session(NAVMOTE, 3, kWalk(u, seed), false);
+        return kTrial(u, cfg, seed, FieldWalk.Environment.field(DECLINATION_DEG), CIRCLE_R);
+    }
+
+    static Trial kTrial(Subject u, Network.Config cfg, long seed, FieldWalk.Environment env, double circleR) {
+        Session s = session(NAVMOTE, 3, kWalk(u, seed, env, circleR), false);
         return network("k-walk", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
                 List.of(List.of(101, 102)), cfg, seed * 17 + 3);
     }

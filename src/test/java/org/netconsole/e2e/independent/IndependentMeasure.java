@@ -1,0 +1,104 @@
+package org.netconsole.e2e.independent;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
+ * input feature switched off at a time (sensitivity), so a failing figure can be traced to what
+ * causes it. Run: {@code mvn -B -o -pl e2e -am test -Dtest=IndependentMeasure -Dindependent.measure=true
+ * -Dsurefire.failIfNoSpecifiedTests=false}; prints MEASURE lines.
+ */
+@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
+class IndependentMeasure {
+    @TempDir
+    Path dir;
+
+    /** Heading diagnostics: signed mean error, and the median error of a 4-step running mean. */
+    static String headingDetail(FieldWalk w, List<Operator.Row> rows) {
+        List<Double> err = new ArrayList<>();
+        double prevT = 0;
+        for (Operator.Row r : rows) {
+            double s0 = w.sAtTime(prevT);
+            double s1 = w.sAtTime(r.t());
+            if (!r.interpolated() && s1 - s0 > 0.2) {
+                err.add(Operator.wrap(r.heading() - w.path.at((s0 + s1) / 2)[2]));
+            }
+            prevT = r.t();
+        }
+        double mean = err.stream().mapToDouble(Double::doubleValue).average().orElse(Double.NaN);
+        double[] smooth = new double[Math.max(0, err.size() - 3)];
+        for (int i = 0; i < smooth.length; i++) {
+            smooth[i] = Math.abs((err.get(i) + err.get(i + 1) + err.get(i + 2) + err.get(i + 3)) / 4);
+        }
+        double[] abs = err.stream().mapToDouble(Math::abs).toArray();
+        double[] dev = err.stream().mapToDouble(e -> Math.abs(e - mean)).toArray();
+        return String.format(Locale.ROOT, "heading signed mean %+.2f, median |err| %.2f, median |err - mean| %.2f, "
+                        + "median |4-step mean| %.2f", mean, Operator.median(abs), Operator.median(dev),
+                smooth.length == 0 ? Double.NaN : Operator.median(smooth));
+    }
+
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK) throws Exception {
+        track(name, u, env, seed, trueK, Trials.CIRCLE_R);
+    }
+
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK, double circleR) throws Exception {
+        double[] kr;
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed, env, circleR);
+        Path kd = kt.write(dir.resolve(name + "-k"));
+        kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
+        Path kout = kd.resolve("out");
+        Operator.netconsole("process", kd.resolve("relay.uart").toString(), "--out", kout.toString()).ok();
+        List<Operator.Row> krows = Operator.csv(kout.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+        FieldWalk kw = kt.sessions().get(0).walk();
+        double e2 = kw.events.get(1)[0];
+        long kSteps = krows.stream().filter(r -> r.t() > e2).count();
+        long kTrue = kw.steps.stream().filter(st -> st.tStart() >= e2).count();
+        StringBuilder lost = new StringBuilder();
+        for (FieldWalk.Step st : kw.steps) {
+            if (st.tStart() >= e2 && krows.stream().noneMatch(r -> Math.abs(r.t() - st.tEnd()) < 0.45 * (st.tEnd() - st.tStart()) + 0.25)) {
+                lost.append(String.format(Locale.ROOT, " %.2f", st.tEnd()));
+            }
+        }
+        if (lost.length() > 0) {
+            System.out.println("MEASURE " + name + " seed " + seed + " K-walk true steps (end s) with no step nearby:" + lost
+                    + "; E2 at " + e2 + ", walk starts " + kw.steps.stream().filter(st -> st.tStart() >= e2).findFirst().get().tStart()
+                    + ", ends " + kw.steps.get(kw.steps.size() - 1).tEnd());
+        }
+        if (trueK) {
+            kr[0] = u.k();
+        }
+        Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circleR);
+        Path d = t.write(dir.resolve(name));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
+                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
+        FieldWalk w = t.sessions().get(0).walk();
+        System.out.println(String.format(Locale.ROOT, "MEASURE %-22s seed %d K %.4f%s rot %+.2f (K walk: %d of %d steps after E2) %s; %s",
+                name, seed, kr[0], trueK ? " (true)" : "", kr[1], kSteps, kTrue, Operator.score(w, rows),
+                headingDetail(w, rows)));
+    }
+
+    @Test
+    void sensitivity() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        for (long seed : new long[] {11, 21, 31, 41, 51}) {
+            track("baseline", u, env, seed, false);
+        }
+        track("circle r 6 m", u, env, 11, false, 6.0);
+        track("circle r 6 m", u, env, 21, false, 6.0);
+        track("baseline true K", u, env, 11, true);
+        track("no yaw oscillation", u.withYawOsc(0), env, 11, false);
+        track("no walking sway", u.withSway(0), env, 11, false);
+        track("no soft-iron xy", u, env.withSoftIronXY(0), 11, false);
+        track("none of the three", u.withYawOsc(0).withSway(0), env.withSoftIronXY(0), 11, false);
+    }
+}
