@@ -110,6 +110,55 @@ class IndependentDrTest {
                 (int) Math.ceil(0.9 * sessions.size()));
     }
 
+    /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
+    @Test
+    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4676 vs 0.5427 (-13.8%), "
+            + "the calibration circle counted into the 75 m, no warning; see docs/INDEPENDENT.md")
+    void calibrateKSurvivesALostCalibrationStartLine() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Trial full = Trials.kTrial(u, Network.Config.lossless(), 21);
+        int e1 = -1;
+        List<byte[]> lines = full.sessions().get(0).lines();
+        for (int q = 0; q < lines.size() && e1 < 0; q++) {
+            if (lines.get(q)[0] == 'E' && lines.get(q)[4] == 1) {
+                e1 = q;
+            }
+        }
+        Trials.Trial gap = Trials.kTrial(u, Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, e1, 1})), 21);
+        double kFull = Operator.calibrateK(full.write(dir.resolve("kfull")).resolve("relay.uart"), 75.0,
+                Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+        Operator.Run r = Operator.netconsole("calibrate-k", gap.write(dir.resolve("kgap")).resolve("relay.uart").toString(),
+                "--distance", "75");
+        System.out.println("INDEPENDENT calibrate-k, line E1 (seq " + e1 + ") lost: exit " + r.exit() + " K "
+                + r.out().trim() + " (" + r.err().trim() + "); with E1: " + kFull);
+        if (r.exit() == 0) {
+            double kGap = Double.parseDouble(r.out().trim().split("\\s+")[0]);
+            assertThat(Math.abs(kGap - kFull) / kFull).as("relative K change from one lost line").isLessThanOrEqualTo(0.02);
+        }
+    }
+
+    /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
+    @Test
+    @Disabled("fails: seed 11, 19 lines lost: K 0.5707 vs 0.5485 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
+    void calibrateKUnmovedByFieldLosses() throws Exception {
+        Subject u = Subject.waistNormal();
+        StringBuilder sb = new StringBuilder();
+        double worst = 0;
+        for (long seed : new long[] {11, 41, 51}) {
+            double kClean = Operator.calibrateK(Trials.kTrial(u, Network.Config.lossless(), seed)
+                    .write(dir.resolve("kc" + seed)).resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+                    Trials.DECLINATION_DEG)[0];
+            Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
+            double kField = Operator.calibrateK(ft.write(dir.resolve("kf" + seed)).resolve("relay.uart"), 75.0,
+                    Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+            worst = Math.max(worst, Math.abs(kField - kClean) / kClean);
+            sb.append(String.format(java.util.Locale.ROOT, " seed %d: lossless %.4f, field %.4f (%d lines lost);", seed,
+                    kClean, kField, ft.sets(0).missing.size()));
+        }
+        System.out.println("INDEPENDENT calibrate-k lossless vs field:" + sb);
+        assertThat(worst).as("relative K change from field losses:" + sb).isLessThanOrEqualTo(0.02);
+    }
+
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);

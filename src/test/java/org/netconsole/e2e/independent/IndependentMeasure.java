@@ -70,6 +70,14 @@ class IndependentMeasure {
                     + "; E2 at " + e2 + ", walk starts " + kw.steps.stream().filter(st -> st.tStart() >= e2).findFirst().get().tStart()
                     + ", ends " + kw.steps.get(kw.steps.size() - 1).tEnd());
         }
+        StringBuilder ev = new StringBuilder();
+        for (int q = 0; q < kt.sessions().get(0).lines().size(); q++) {
+            byte[] l = kt.sessions().get(0).lines().get(q);
+            if (l[0] == 'E') {
+                ev.append(" E").append(l[4]).append(kt.net().truth.get(0)[q].relayCopies.isEmpty() ? " lost" : " received");
+            }
+        }
+        System.out.println("MEASURE " + name + " seed " + seed + " K-walk event lines:" + ev);
         if (trueK) {
             kr[0] = u.k();
         }
@@ -84,6 +92,63 @@ class IndependentMeasure {
         System.out.println(String.format(Locale.ROOT, "MEASURE %-22s seed %d K %.4f%s rot %+.2f (K walk: %d of %d steps after E2) %s; %s",
                 name, seed, kr[0], trueK ? " (true)" : "", kr[1], kSteps, kTrue, Operator.score(w, rows),
                 headingDetail(w, rows)));
+    }
+
+    @Test
+    void circleAndLowerBack() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        track("circle r 6 m", u, env, 21, false, 6.0);
+        track("r 6 m, none of three", u.withYawOsc(0).withSway(0), env.withSoftIronXY(0), 11, false, 6.0);
+        track("r 6 m, no sway", u.withSway(0), env, 11, false, 6.0);
+        track("r 20 m", u, env, 11, false, 20.0);
+        track("r 20 m", u, env, 41, false, 20.0);
+        for (double turnPace : new double[] {0.5, 0.8, 1.0}) {
+            List<Trials.Session> sessions = new ArrayList<>();
+            int n = 1;
+            for (Subject s : List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
+                    Subject.lowerBackShuffle(), Subject.waistNormal())) {
+                for (double pace : new double[] {0.9, 1.1}) {
+                    sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(s, pace, turnPace, 100 + n), false));
+                    n++;
+                }
+            }
+            List<double[]> times = new ArrayList<>();
+            List<List<Integer>> range = new ArrayList<>();
+            for (int i = 0; i < sessions.size(); i++) {
+                times.add(new double[] {i, Double.POSITIVE_INFINITY});
+                range.add(List.of(101));
+            }
+            Trials.Trial t = Trials.network("lowerback", sessions, times, range, Network.Config.lossless(), 5);
+            Path d = t.write(dir.resolve("lb" + turnPace));
+            Path out = d.resolve("out");
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+            StringBuilder sb = new StringBuilder();
+            int within = 0;
+            for (Trials.Session s : sessions) {
+                List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", s.navmote(), s.session())));
+                int est = rows.size();
+                if (turnPace == 1.0) {
+                    StringBuilder lost = new StringBuilder();
+                    for (FieldWalk.Step st : s.walk().steps) {
+                        double half = 0.5 * (st.tEnd() - st.tStart());
+                        if (rows.stream().noneMatch(r -> r.t() > st.tStart() - 0.1 && r.t() <= st.tEnd() + half)) {
+                            lost.append(String.format(Locale.ROOT, " %.2f-%.2f@%.1fm", st.tStart(), st.tEnd(), st.sStart()));
+                        }
+                    }
+                    StringBuilder got = new StringBuilder();
+                    rows.forEach(r -> got.append(String.format(Locale.ROOT, " %.2f", r.t())));
+                    System.out.println("MEASURE lowerback " + s.walk().subject.name() + " s" + s.session() + " true steps "
+                            + s.walk().steps.size() + " [" + s.walk().steps.get(0).tStart() + " .. "
+                            + s.walk().steps.get(s.walk().steps.size() - 1).tEnd() + "] without a detected step:" + lost
+                            + " | detected:" + got);
+                }
+                int tr = s.walk().steps.size();
+                within += Math.abs(est - tr) <= 0.05 * tr ? 1 : 0;
+                sb.append(' ').append(s.walk().subject.name()).append(':').append(est).append('/').append(tr);
+            }
+            System.out.println("MEASURE lowerback turn pace " + turnPace + ": " + within + "/10 within 5%:" + sb);
+        }
     }
 
     @Test

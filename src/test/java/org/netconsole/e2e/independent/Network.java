@@ -59,6 +59,12 @@ final class Network {
                     corruptInEeprom, eepromGaps, relayV2Share, noise, badFrames, sharedFlags, extraEscapes, miss, d);
         }
 
+        Config withGaps(List<int[]> gaps) {
+            return new Config(dumpLoss, ackLoss, storesRepeats, gbEnter, gbLeave, lossGood, lossBad, hopDuplicate,
+                    corruptInEeprom, gaps, relayV2Share, noise, badFrames, sharedFlags, extraEscapes, snifferMiss,
+                    snifferDialect);
+        }
+
         Config withV2Share(double share) {
             return new Config(dumpLoss, ackLoss, storesRepeats, gbEnter, gbLeave, lossGood, lossBad, hopDuplicate,
                     corruptInEeprom, eepromGaps, share, noise, badFrames, sharedFlags, extraEscapes, snifferMiss,

@@ -141,12 +141,17 @@ final class Trials {
 
     /** 10 m, U-turn, 10 m back (no calibration circle), as the lower-back trials were walked. */
     static FieldWalk lowerBackWalk(Subject u, double pace, long seed) {
+        return lowerBackWalk(u, pace, 0.5, seed);
+    }
+
+    /** {@code turnPace}: pace in the U-turn relative to the walk's. */
+    static FieldWalk lowerBackWalk(Subject u, double pace, double turnPace, long seed) {
         double turnR = 0.35;
         Path2D p = new Path2D(START_E, START_N, 200.0).straight(10).arc(turnR, 180).straight(10);
         double turn = Math.PI * turnR;
         FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(4)
                 .walk(10, s -> s < 1.2 ? pace * (0.75 + 0.25 * s / 1.2) : s > 8.8 ? pace * 0.8 : pace)
-                .walk(10 + turn, 0.5 * pace)
+                .walk(10 + turn, turnPace * pace)
                 .walk(p.length(), s -> s < 10 + turn + 1.2 ? pace * 0.8 : pace).stand(4);
         return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
     }
