@@ -159,6 +159,50 @@ class IndependentDrTest {
         assertThat(worst).as("relative K change from field losses:" + sb).isLessThanOrEqualTo(0.02);
     }
 
+    /** Raw mode: the PC applies the firmware's moving average and rule itself, so the steps must be the same. */
+    @Test
+    void rawModeGivesTheSameStepsAsExtremumMode() throws Exception {
+        FieldWalk w = Trials.lowerBackWalk(Subject.lowerBackTriple(), 1.0, 61);
+        List<List<Operator.Row>> rows = new ArrayList<>();
+        for (boolean raw : new boolean[] {false, true}) {
+            Trials.Session s = Trials.session(Trials.NAVMOTE, 12, w, raw);
+            Trials.Trial t = Trials.network(raw ? "raw" : "ext", List.of(s),
+                    List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101)),
+                    Network.Config.lossless(), 61);
+            Path d = t.write(dir.resolve(t.name()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            rows.add(Operator.csv(d.resolve("out").resolve(label(s) + ".csv")));
+        }
+        List<Operator.Row> ext = rows.get(0);
+        List<Operator.Row> raw = rows.get(1);
+        double worstLen = 0;
+        double worstHead = 0;
+        for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
+            assertThat(raw.get(i).t()).as("step %d time", i + 1).isEqualTo(ext.get(i).t());
+            worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            worstHead = Math.max(worstHead, Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
+        }
+        System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
+                + worstLen + ", worst heading " + worstHead);
+        assertThat(raw).hasSameSizeAs(ext);
+        // the firmware's integer mean (a shift) and the PC's mean differ by under 1 mg / 10 nT
+        assertThat(worstLen).isLessThanOrEqualTo(0.003);
+        assertThat(worstHead).isLessThanOrEqualTo(0.3);
+    }
+
+    /** A RelayMote speaking TinyOS 2.x only: reassembly must see exactly the lines that arrived. */
+    @Test
+    void tinyos2RelayCaptureReassemblesExactly() throws Exception {
+        Trials.Trial t = Trials.kTrial(Subject.waistNormal(), Network.Config.field().withV2Share(1.0), 71);
+        Path d = t.write(dir.resolve("v2"));
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        JsonNode rep = Operator.summary(d.resolve("out")).get("sessions").get(0).get("reassembly");
+        Trials.Sets truth = t.sets(0);
+        assertThat(rep.get("received").asLong()).isEqualTo(truth.received);
+        assertThat(rep.get("missing").asLong()).isEqualTo(truth.missing.size());
+        assertThat(rep.get("duplicates").asLong()).isEqualTo(truth.duplicates.size());
+    }
+
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);
