@@ -95,6 +95,52 @@ class IndependentMeasure {
     }
 
     @Test
+    void headingResidual() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        FieldWalk.Environment clean = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, env.hardIronUt(),
+                env.withSoftIronXY(0).softIron(), 4.0, new double[3], 0.06);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        Subject u = Subject.waistNormal();
+        Subject calm = u.withYawOsc(0).withSway(0);
+        track("r20 calm, no xy/bias", calm, clean, 11, false, 20.0);
+        track("r20 calm, no tilt osc", calm.withoutTiltOsc(), clean, 11, false, 20.0);
+        track("r20 calm, level mount", calm.withoutTiltOsc().withMountTilt(0, 0), clean, 11, false, 20.0);
+        track("r20 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 20.0);
+        track("r20 no iron only", u, noIron, 11, false, 20.0);
+        track("r2 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 2.0);
+    }
+
+    @Test
+    void kWalkLosses() throws Exception {
+        Subject u = Subject.waistNormal();
+        for (long seed : new long[] {11, 41}) {
+            Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
+            Path d = ft.write(dir.resolve("kf" + seed));
+            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75");
+            Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
+            Path c = ct.write(dir.resolve("kc" + seed));
+            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75");
+            StringBuilder kinds = new StringBuilder();
+            for (long q : ft.sets(0).missing) {
+                byte[] l = ft.sessions().get(0).lines().get((int) q);
+                int tick = (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
+                short az = (short) ((l[8] & 0xFF) | (l[9] & 0xFF) << 8);
+                kinds.append(String.format(Locale.ROOT, " %d:%c@%.2fs/%d", q, (char) l[0], tick / 30.0, az));
+            }
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("o").toString()).ok();
+            Operator.netconsole("process", c.resolve("relay.uart").toString(), "--out", c.resolve("o").toString()).ok();
+            List<Operator.Row> fr = Operator.csv(d.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            List<Operator.Row> cr = Operator.csv(c.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            StringBuilder ft2 = new StringBuilder();
+            fr.stream().filter(Operator.Row::interpolated).forEach(x -> ft2.append(String.format(Locale.ROOT, " %.2f", x.t())));
+            System.out.println("MEASURE kwalk seed " + seed + ": field " + r.err().trim() + " | lossless " + rc.err().trim()
+                    + " | process steps field " + fr.size() + " lossless " + cr.size() + " interpolated at" + ft2
+                    + " | lost lines" + kinds);
+        }
+    }
+
+    @Test
     void circleAndLowerBack() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();

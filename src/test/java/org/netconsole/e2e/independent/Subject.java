@@ -66,6 +66,18 @@ record Subject(String name, double k, double stepLength, double cadence,
                 deg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym);
     }
 
+    /** The same subject with another mounting tilt (sensitivity runs). */
+    Subject withMountTilt(double pitchDeg, double rollDeg) {
+        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, pitchOscDeg, rollOscDeg,
+                yawOscDeg, pitchDeg, rollDeg, mountYawDeg, scatter, asym);
+    }
+
+    /** The same subject with no pitch/roll oscillation (sensitivity runs). */
+    Subject withoutTiltOsc() {
+        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, 0, 0,
+                yawOscDeg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym);
+    }
+
     /** The same subject with the horizontal walking accelerations scaled (sensitivity runs). */
     Subject withSway(double factor) {
         return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd * factor, pf, lat * factor, pl,
