@@ -110,6 +110,99 @@ class IndependentDrTest {
                 (int) Math.ceil(0.9 * sessions.size()));
     }
 
+    /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
+    @Test
+    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4676 vs 0.5427 (-13.8%), "
+            + "the calibration circle counted into the 75 m, no warning; see docs/INDEPENDENT.md")
+    void calibrateKSurvivesALostCalibrationStartLine() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Trial full = Trials.kTrial(u, Network.Config.lossless(), 21);
+        int e1 = -1;
+        List<byte[]> lines = full.sessions().get(0).lines();
+        for (int q = 0; q < lines.size() && e1 < 0; q++) {
+            if (lines.get(q)[0] == 'E' && lines.get(q)[4] == 1) {
+                e1 = q;
+            }
+        }
+        Trials.Trial gap = Trials.kTrial(u, Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, e1, 1})), 21);
+        double kFull = Operator.calibrateK(full.write(dir.resolve("kfull")).resolve("relay.uart"), 75.0,
+                Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+        Operator.Run r = Operator.netconsole("calibrate-k", gap.write(dir.resolve("kgap")).resolve("relay.uart").toString(),
+                "--distance", "75");
+        System.out.println("INDEPENDENT calibrate-k, line E1 (seq " + e1 + ") lost: exit " + r.exit() + " K "
+                + r.out().trim() + " (" + r.err().trim() + "); with E1: " + kFull);
+        if (r.exit() == 0) {
+            double kGap = Double.parseDouble(r.out().trim().split("\\s+")[0]);
+            assertThat(Math.abs(kGap - kFull) / kFull).as("relative K change from one lost line").isLessThanOrEqualTo(0.02);
+        }
+    }
+
+    /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
+    @Test
+    @Disabled("fails: seed 11, 19 lines lost: K 0.5707 vs 0.5485 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
+    void calibrateKUnmovedByFieldLosses() throws Exception {
+        Subject u = Subject.waistNormal();
+        StringBuilder sb = new StringBuilder();
+        double worst = 0;
+        for (long seed : new long[] {11, 41, 51}) {
+            double kClean = Operator.calibrateK(Trials.kTrial(u, Network.Config.lossless(), seed)
+                    .write(dir.resolve("kc" + seed)).resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+                    Trials.DECLINATION_DEG)[0];
+            Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
+            double kField = Operator.calibrateK(ft.write(dir.resolve("kf" + seed)).resolve("relay.uart"), 75.0,
+                    Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+            worst = Math.max(worst, Math.abs(kField - kClean) / kClean);
+            sb.append(String.format(java.util.Locale.ROOT, " seed %d: lossless %.4f, field %.4f (%d lines lost);", seed,
+                    kClean, kField, ft.sets(0).missing.size()));
+        }
+        System.out.println("INDEPENDENT calibrate-k lossless vs field:" + sb);
+        assertThat(worst).as("relative K change from field losses:" + sb).isLessThanOrEqualTo(0.02);
+    }
+
+    /** Raw mode: the PC applies the firmware's moving average and rule itself, so the steps must be the same. */
+    @Test
+    void rawModeGivesTheSameStepsAsExtremumMode() throws Exception {
+        FieldWalk w = Trials.lowerBackWalk(Subject.lowerBackTriple(), 1.0, 61);
+        List<List<Operator.Row>> rows = new ArrayList<>();
+        for (boolean raw : new boolean[] {false, true}) {
+            Trials.Session s = Trials.session(Trials.NAVMOTE, 12, w, raw);
+            Trials.Trial t = Trials.network(raw ? "raw" : "ext", List.of(s),
+                    List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101)),
+                    Network.Config.lossless(), 61);
+            Path d = t.write(dir.resolve(t.name()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            rows.add(Operator.csv(d.resolve("out").resolve(label(s) + ".csv")));
+        }
+        List<Operator.Row> ext = rows.get(0);
+        List<Operator.Row> raw = rows.get(1);
+        double worstLen = 0;
+        double worstHead = 0;
+        for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
+            assertThat(raw.get(i).t()).as("step %d time", i + 1).isEqualTo(ext.get(i).t());
+            worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            worstHead = Math.max(worstHead, Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
+        }
+        System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
+                + worstLen + ", worst heading " + worstHead);
+        assertThat(raw).hasSameSizeAs(ext);
+        // the firmware's integer mean (a shift) and the PC's mean differ by under 1 mg / 10 nT
+        assertThat(worstLen).isLessThanOrEqualTo(0.003);
+        assertThat(worstHead).isLessThanOrEqualTo(0.3);
+    }
+
+    /** A RelayMote speaking TinyOS 2.x only: reassembly must see exactly the lines that arrived. */
+    @Test
+    void tinyos2RelayCaptureReassemblesExactly() throws Exception {
+        Trials.Trial t = Trials.kTrial(Subject.waistNormal(), Network.Config.field().withV2Share(1.0), 71);
+        Path d = t.write(dir.resolve("v2"));
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        JsonNode rep = Operator.summary(d.resolve("out")).get("sessions").get(0).get("reassembly");
+        Trials.Sets truth = t.sets(0);
+        assertThat(rep.get("received").asLong()).isEqualTo(truth.received);
+        assertThat(rep.get("missing").asLong()).isEqualTo(truth.missing.size());
+        assertThat(rep.get("duplicates").asLong()).isEqualTo(truth.duplicates.size());
+    }
+
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);

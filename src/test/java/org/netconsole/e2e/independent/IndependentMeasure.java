@@ -1,0 +1,215 @@
+package org.netconsole.e2e.independent;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
+ * input feature switched off at a time (sensitivity), so a failing figure can be traced to what
+ * causes it. Run: {@code mvn -B -o -pl e2e -am test -Dtest=IndependentMeasure -Dindependent.measure=true
+ * -Dsurefire.failIfNoSpecifiedTests=false}; prints MEASURE lines.
+ */
+@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
+class IndependentMeasure {
+    @TempDir
+    Path dir;
+
+    /** Heading diagnostics: signed mean error, and the median error of a 4-step running mean. */
+    static String headingDetail(FieldWalk w, List<Operator.Row> rows) {
+        List<Double> err = new ArrayList<>();
+        double prevT = 0;
+        for (Operator.Row r : rows) {
+            double s0 = w.sAtTime(prevT);
+            double s1 = w.sAtTime(r.t());
+            if (!r.interpolated() && s1 - s0 > 0.2) {
+                err.add(Operator.wrap(r.heading() - w.path.at((s0 + s1) / 2)[2]));
+            }
+            prevT = r.t();
+        }
+        double mean = err.stream().mapToDouble(Double::doubleValue).average().orElse(Double.NaN);
+        double[] smooth = new double[Math.max(0, err.size() - 3)];
+        for (int i = 0; i < smooth.length; i++) {
+            smooth[i] = Math.abs((err.get(i) + err.get(i + 1) + err.get(i + 2) + err.get(i + 3)) / 4);
+        }
+        double[] abs = err.stream().mapToDouble(Math::abs).toArray();
+        double[] dev = err.stream().mapToDouble(e -> Math.abs(e - mean)).toArray();
+        return String.format(Locale.ROOT, "heading signed mean %+.2f, median |err| %.2f, median |err - mean| %.2f, "
+                        + "median |4-step mean| %.2f", mean, Operator.median(abs), Operator.median(dev),
+                smooth.length == 0 ? Double.NaN : Operator.median(smooth));
+    }
+
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK) throws Exception {
+        track(name, u, env, seed, trueK, Trials.CIRCLE_R);
+    }
+
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK, double circleR) throws Exception {
+        double[] kr;
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed, env, circleR);
+        Path kd = kt.write(dir.resolve(name + "-k"));
+        kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
+        Path kout = kd.resolve("out");
+        Operator.netconsole("process", kd.resolve("relay.uart").toString(), "--out", kout.toString()).ok();
+        List<Operator.Row> krows = Operator.csv(kout.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+        FieldWalk kw = kt.sessions().get(0).walk();
+        double e2 = kw.events.get(1)[0];
+        long kSteps = krows.stream().filter(r -> r.t() > e2).count();
+        long kTrue = kw.steps.stream().filter(st -> st.tStart() >= e2).count();
+        StringBuilder lost = new StringBuilder();
+        for (FieldWalk.Step st : kw.steps) {
+            if (st.tStart() >= e2 && krows.stream().noneMatch(r -> Math.abs(r.t() - st.tEnd()) < 0.45 * (st.tEnd() - st.tStart()) + 0.25)) {
+                lost.append(String.format(Locale.ROOT, " %.2f", st.tEnd()));
+            }
+        }
+        if (lost.length() > 0) {
+            System.out.println("MEASURE " + name + " seed " + seed + " K-walk true steps (end s) with no step nearby:" + lost
+                    + "; E2 at " + e2 + ", walk starts " + kw.steps.stream().filter(st -> st.tStart() >= e2).findFirst().get().tStart()
+                    + ", ends " + kw.steps.get(kw.steps.size() - 1).tEnd());
+        }
+        StringBuilder ev = new StringBuilder();
+        for (int q = 0; q < kt.sessions().get(0).lines().size(); q++) {
+            byte[] l = kt.sessions().get(0).lines().get(q);
+            if (l[0] == 'E') {
+                ev.append(" E").append(l[4]).append(kt.net().truth.get(0)[q].relayCopies.isEmpty() ? " lost" : " received");
+            }
+        }
+        System.out.println("MEASURE " + name + " seed " + seed + " K-walk event lines:" + ev);
+        if (trueK) {
+            kr[0] = u.k();
+        }
+        Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circleR);
+        Path d = t.write(dir.resolve(name));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
+                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
+        FieldWalk w = t.sessions().get(0).walk();
+        System.out.println(String.format(Locale.ROOT, "MEASURE %-22s seed %d K %.4f%s rot %+.2f (K walk: %d of %d steps after E2) %s; %s",
+                name, seed, kr[0], trueK ? " (true)" : "", kr[1], kSteps, kTrue, Operator.score(w, rows),
+                headingDetail(w, rows)));
+    }
+
+    @Test
+    void headingResidual() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        FieldWalk.Environment clean = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, env.hardIronUt(),
+                env.withSoftIronXY(0).softIron(), 4.0, new double[3], 0.06);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        Subject u = Subject.waistNormal();
+        Subject calm = u.withYawOsc(0).withSway(0);
+        track("r20 calm, no xy/bias", calm, clean, 11, false, 20.0);
+        track("r20 calm, no tilt osc", calm.withoutTiltOsc(), clean, 11, false, 20.0);
+        track("r20 calm, level mount", calm.withoutTiltOsc().withMountTilt(0, 0), clean, 11, false, 20.0);
+        track("r20 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 20.0);
+        track("r20 no iron only", u, noIron, 11, false, 20.0);
+        track("r2 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 2.0);
+    }
+
+    @Test
+    void kWalkLosses() throws Exception {
+        Subject u = Subject.waistNormal();
+        for (long seed : new long[] {11, 41}) {
+            Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
+            Path d = ft.write(dir.resolve("kf" + seed));
+            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75");
+            Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
+            Path c = ct.write(dir.resolve("kc" + seed));
+            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75");
+            StringBuilder kinds = new StringBuilder();
+            for (long q : ft.sets(0).missing) {
+                byte[] l = ft.sessions().get(0).lines().get((int) q);
+                int tick = (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
+                short az = (short) ((l[8] & 0xFF) | (l[9] & 0xFF) << 8);
+                kinds.append(String.format(Locale.ROOT, " %d:%c@%.2fs/%d", q, (char) l[0], tick / 30.0, az));
+            }
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("o").toString()).ok();
+            Operator.netconsole("process", c.resolve("relay.uart").toString(), "--out", c.resolve("o").toString()).ok();
+            List<Operator.Row> fr = Operator.csv(d.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            List<Operator.Row> cr = Operator.csv(c.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            StringBuilder ft2 = new StringBuilder();
+            fr.stream().filter(Operator.Row::interpolated).forEach(x -> ft2.append(String.format(Locale.ROOT, " %.2f", x.t())));
+            System.out.println("MEASURE kwalk seed " + seed + ": field " + r.err().trim() + " | lossless " + rc.err().trim()
+                    + " | process steps field " + fr.size() + " lossless " + cr.size() + " interpolated at" + ft2
+                    + " | lost lines" + kinds);
+        }
+    }
+
+    @Test
+    void circleAndLowerBack() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        track("circle r 6 m", u, env, 21, false, 6.0);
+        track("r 6 m, none of three", u.withYawOsc(0).withSway(0), env.withSoftIronXY(0), 11, false, 6.0);
+        track("r 6 m, no sway", u.withSway(0), env, 11, false, 6.0);
+        track("r 20 m", u, env, 11, false, 20.0);
+        track("r 20 m", u, env, 41, false, 20.0);
+        for (double turnPace : new double[] {0.5, 0.8, 1.0}) {
+            List<Trials.Session> sessions = new ArrayList<>();
+            int n = 1;
+            for (Subject s : List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
+                    Subject.lowerBackShuffle(), Subject.waistNormal())) {
+                for (double pace : new double[] {0.9, 1.1}) {
+                    sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(s, pace, turnPace, 100 + n), false));
+                    n++;
+                }
+            }
+            List<double[]> times = new ArrayList<>();
+            List<List<Integer>> range = new ArrayList<>();
+            for (int i = 0; i < sessions.size(); i++) {
+                times.add(new double[] {i, Double.POSITIVE_INFINITY});
+                range.add(List.of(101));
+            }
+            Trials.Trial t = Trials.network("lowerback", sessions, times, range, Network.Config.lossless(), 5);
+            Path d = t.write(dir.resolve("lb" + turnPace));
+            Path out = d.resolve("out");
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+            StringBuilder sb = new StringBuilder();
+            int within = 0;
+            for (Trials.Session s : sessions) {
+                List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", s.navmote(), s.session())));
+                int est = rows.size();
+                if (turnPace == 1.0) {
+                    StringBuilder lost = new StringBuilder();
+                    for (FieldWalk.Step st : s.walk().steps) {
+                        double half = 0.5 * (st.tEnd() - st.tStart());
+                        if (rows.stream().noneMatch(r -> r.t() > st.tStart() - 0.1 && r.t() <= st.tEnd() + half)) {
+                            lost.append(String.format(Locale.ROOT, " %.2f-%.2f@%.1fm", st.tStart(), st.tEnd(), st.sStart()));
+                        }
+                    }
+                    StringBuilder got = new StringBuilder();
+                    rows.forEach(r -> got.append(String.format(Locale.ROOT, " %.2f", r.t())));
+                    System.out.println("MEASURE lowerback " + s.walk().subject.name() + " s" + s.session() + " true steps "
+                            + s.walk().steps.size() + " [" + s.walk().steps.get(0).tStart() + " .. "
+                            + s.walk().steps.get(s.walk().steps.size() - 1).tEnd() + "] without a detected step:" + lost
+                            + " | detected:" + got);
+                }
+                int tr = s.walk().steps.size();
+                within += Math.abs(est - tr) <= 0.05 * tr ? 1 : 0;
+                sb.append(' ').append(s.walk().subject.name()).append(':').append(est).append('/').append(tr);
+            }
+            System.out.println("MEASURE lowerback turn pace " + turnPace + ": " + within + "/10 within 5%:" + sb);
+        }
+    }
+
+    @Test
+    void sensitivity() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        for (long seed : new long[] {11, 21, 31, 41, 51}) {
+            track("baseline", u, env, seed, false);
+        }
+        track("circle r 6 m", u, env, 11, false, 6.0);
+        track("circle r 6 m", u, env, 21, false, 6.0);
+        track("baseline true K", u, env, 11, true);
+        track("no yaw oscillation", u.withYawOsc(0), env, 11, false);
+        track("no walking sway", u.withSway(0), env, 11, false);
+        track("no soft-iron xy", u, env.withSoftIronXY(0), 11, false);
+        track("none of the three", u.withYawOsc(0).withSway(0), env.withSoftIronXY(0), 11, false);
+    }
+}
