@@ -129,7 +129,12 @@ public final class ListenerFrame extends JFrame {
                 shownChanges = -1;
             }
         });
+        for (int c = 2; c <= 7; c++) {
+            sessionTable.getColumnModel().getColumn(c).setPreferredWidth(110);
+        }
         JScrollPane sessionScroll = new JScrollPane(sessionTable);
+        sessionScroll.setPreferredSize(new Dimension(800, 170));
+        strip.setPreferredSize(new Dimension(800, 320));
         sessionScroll.setBorder(BorderFactory.createTitledBorder("NavMote sessions heard"));
         JPanel stripPanel = new JPanel(new BorderLayout());
         stripPanel.setBorder(BorderFactory.createTitledBorder("Lines of the selected session"));

@@ -9,8 +9,8 @@ import org.netconsole.listener.dump.SessionStats;
 
 /** Per-session dump statistics as the listener hears them; set on the EDT. */
 final class SessionTableModel extends AbstractTableModel {
-    private static final String[] COLUMNS = {"NavMote", "session", "offered", "NAV_DUMP sent", "retransmitted",
-            "acknowledged", "not acked", "pending", "acknowledged by NetMote"};
+    private static final String[] COLUMNS = {"NavMote", "session", "offered", "NAV_DUMPs", "retransmitted",
+            "acknowledged", "not acked", "pending", "lines acknowledged by NetMote"};
     private List<SessionStats> rows = List.of();
 
     void set(List<SessionStats> s) {
