@@ -55,7 +55,7 @@ class ConformanceTest {
         for (byte x : withCrc) {
             int v = x & 0xFF;
             boolean must = v == 0x7E || v == 0x7D;
-            boolean may = escapeOthers && v != 0x5E && rnd.nextInt(10) == 0;
+            boolean may = escapeOthers && rnd.nextInt(10) == 0; // 0x5E too: 7D 7E on the wire
             if (must || may) {
                 out.write(0x7D);
                 out.write(v ^ 0x20);

@@ -5,6 +5,13 @@ package org.netconsole.core.wire;
  * Feed it arbitrary chunks; a frame may span chunks. Every flag byte closes the frame in
  * progress and opens the next, so noise, truncation and oversize frames cost at most the
  * frame they hit. Not thread-safe: one decoder per byte stream, fed from one thread.
+ *
+ * <p>One sequence is read two ways: {@code 7D 7E}. PROTOCOL.md lets an encoder escape any
+ * byte, and an encoder that escapes 0x5E puts exactly that on the wire; a frame cut right after
+ * an escape byte does too, just before the next frame's opening flag. The decoder first reads it
+ * as an escaped 0x5E; if the frame then fails its CRC, it reads the 0x7E as a flag instead: the
+ * part before it is a broken frame and a new frame starts there. The CRC decides, so neither
+ * reading can let a corrupted frame through, and neither kind of capture loses a good frame.
  */
 public final class FrameDecoder {
     /** Largest frame, in unescaped bytes between the flags, that is kept (PROTOCOL.md section 2). */
@@ -12,6 +19,8 @@ public final class FrameDecoder {
     static final int FLAG = 0x7E;
     static final int ESCAPE = 0x7D;
     private static final int MIN_FRAME = 4;
+    /** Pending {@code 7D 7E} readings per frame; past this a {@code 7D 7E} is a flag at once. */
+    private static final int MAX_AMBIGUOUS = 8;
 
     private final FrameListener listener;
     private final byte[] buf = new byte[MAX_FRAME];
@@ -21,6 +30,10 @@ public final class FrameDecoder {
     private boolean overflow;
     private long frameStart;
     private long position;
+    // Where each 7D 7E read as 0x5E sits in buf, and the stream offset of its 7E.
+    private final int[] ambiguousAt = new int[MAX_AMBIGUOUS];
+    private final long[] ambiguousOffset = new long[MAX_AMBIGUOUS];
+    private int ambiguous;
 
     private long frames;
     private long packets;
@@ -54,6 +67,19 @@ public final class FrameDecoder {
         for (int i = off, end = off + n; i < end; i++) {
             int b = data[i] & 0xFF;
             if (b == FLAG) {
+                if (escape && !overflow && ambiguous < MAX_AMBIGUOUS && (len < MAX_FRAME || ambiguous > 0)) {
+                    // 7D 7E: an escaped 0x5E for now; finishFrame may read it as a flag after all.
+                    escape = false;
+                    if (len == MAX_FRAME) {
+                        this.len = len;
+                        splitAtFirstAmbiguity();
+                        len = this.len;
+                    }
+                    ambiguousAt[ambiguous] = len;
+                    ambiguousOffset[ambiguous++] = base + i;
+                    buf[len++] = (byte) 0x5E;
+                    continue;
+                }
                 if (inFrame) {
                     this.len = len;
                     this.escape = escape;
@@ -65,6 +91,7 @@ public final class FrameDecoder {
                 len = 0;
                 escape = false;
                 overflow = false;
+                ambiguous = 0;
             } else if (!inFrame) {
                 noiseBytes++;
             } else if (overflow) {
@@ -75,6 +102,12 @@ public final class FrameDecoder {
                 if (escape) {
                     b ^= 0x20;
                     escape = false;
+                }
+                if (len == MAX_FRAME && ambiguous > 0) {
+                    // Too long as one frame: it was two, split where the 7E was a flag.
+                    this.len = len;
+                    splitAtFirstAmbiguity();
+                    len = this.len;
                 }
                 if (len == MAX_FRAME) {
                     overflow = true;
@@ -91,22 +124,30 @@ public final class FrameDecoder {
     }
 
     private void finishFrame(long timeMicros) {
-        if (overflow) {
-            oversize++;
-            listener.onRejected(frameStart, FrameListener.Rejection.OVERSIZE);
-            return;
-        }
-        if (len == 0) {
-            return; // back-to-back flags
-        }
-        if (len < MIN_FRAME) {
-            shortFrames++;
-            return;
-        }
-        int crc = (buf[len - 2] & 0xFF) | (buf[len - 1] & 0xFF) << 8;
-        if (escape || Crc16.of(buf, 0, len - 2) != crc) {
-            crcErrors++;
-            listener.onRejected(frameStart, FrameListener.Rejection.CRC);
+        while (true) {
+            if (overflow) {
+                oversize++;
+                listener.onRejected(frameStart, FrameListener.Rejection.OVERSIZE);
+                return;
+            }
+            if (len == 0) {
+                return; // back-to-back flags
+            }
+            boolean crcOk = !escape && len >= MIN_FRAME
+                    && Crc16.of(buf, 0, len - 2) == ((buf[len - 2] & 0xFF) | (buf[len - 1] & 0xFF) << 8);
+            if (crcOk) {
+                break;
+            }
+            if (ambiguous > 0) {
+                splitAtFirstAmbiguity(); // read the first 7D 7E as "broken frame, flag" and try the rest
+                continue;
+            }
+            if (len < MIN_FRAME) {
+                shortFrames++;
+            } else {
+                crcErrors++;
+                listener.onRejected(frameStart, FrameListener.Rejection.CRC);
+            }
             return;
         }
         int end = len - 2;
@@ -133,6 +174,29 @@ public final class FrameDecoder {
             }
             listener.onFrame(frame);
         }
+    }
+
+    /**
+     * Takes the first pending {@code 7D 7E} as an escape cut short by a flag: the bytes before it
+     * are a broken frame (counted), and the frame in progress restarts at that flag.
+     */
+    private void splitAtFirstAmbiguity() {
+        int at = ambiguousAt[0];
+        if (at >= MIN_FRAME) {
+            crcErrors++;
+            listener.onRejected(frameStart, FrameListener.Rejection.CRC);
+        } else if (at > 0) {
+            shortFrames++;
+        }
+        int keep = len - at - 1;
+        System.arraycopy(buf, at + 1, buf, 0, keep);
+        len = keep;
+        frameStart = ambiguousOffset[0];
+        for (int k = 1; k < ambiguous; k++) {
+            ambiguousAt[k - 1] = ambiguousAt[k] - at - 1;
+            ambiguousOffset[k - 1] = ambiguousOffset[k];
+        }
+        ambiguous--;
     }
 
     private Frame ackFrame(Dialect dialect, int end, long timeMicros) {

@@ -48,9 +48,11 @@ class FrameCodecPropertiesTest {
                 rnd.nextBytes(noise);
                 stream.writeBytes(noise);
             }
-            stream.writeBytes(rnd.nextBoolean() ? FrameEncoder.encode(p)
-                    : FrameEncoder.frame(FrameEncoder.content(p.dialect().packetNoAckByte(), -1, p),
-                    b -> rnd.nextInt(8) == 0));
+            int style = rnd.nextInt(3);
+            stream.writeBytes(style == 0 ? FrameEncoder.encode(p)
+                    : style == 1 ? FrameEncoder.frame(FrameEncoder.content(p.dialect().packetNoAckByte(), -1, p),
+                    b -> rnd.nextInt(8) == 0)
+                    : FrameCodecTest.escapeEverything(FrameEncoder.encode(p)));
         }
         byte[] bytes = stream.toByteArray();
         List<Packet> got = new ArrayList<>();

@@ -171,4 +171,55 @@ class FrameCodecTest {
         }
         return out;
     }
+
+    /** Escapes every byte of the frame body, 0x5E included (7D 7E on the wire), as some encoders may. */
+    static byte[] escapeEverything(byte[] wire) {
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+        out.write(0x7E);
+        byte[] body = java.util.Arrays.copyOfRange(wire, 1, wire.length - 1);
+        java.util.List<Integer> plain = new java.util.ArrayList<>();
+        for (int i = 0; i < body.length; i++) {
+            int b = body[i] & 0xFF;
+            plain.add(b == 0x7D ? (body[++i] & 0xFF) ^ 0x20 : b);
+        }
+        for (int b : plain) {
+            out.write(0x7D);
+            out.write(b ^ 0x20);
+        }
+        out.write(0x7E);
+        return out.toByteArray();
+    }
+
+    @Test
+    void anEscaped5EWhichPutsA7EOnTheWireIsStillData() {
+        Packet p = Packet.tinyos1(0x5E, 0x5E5E, 0x5E, hex("5e7e5e7d5e"));
+        byte[] wire = escapeEverything(FrameEncoder.encode(p));
+        assertThat(wire).containsSequence(0x7D, 0x7E);
+        FrameDecoder[] d = new FrameDecoder[1];
+        List<Frame> frames = decodeAll(concat(wire, wire), d);
+        assertThat(frames).extracting(Frame::packet).containsExactly(p, p);
+        assertThat(frames.get(1).offset()).isEqualTo(wire.length);
+        assertThat(d[0].counters().crcErrors()).isZero();
+    }
+
+    @Test
+    void aFrameCutRightAfterAnEscapeLosesOnlyItself() {
+        byte[] good = hex("7E 45 00 BE EF 00 00 05 7D 5D 06 01 02 03 04 05 B6 8B 7E");
+        int cut = 9; // ... 7D | (5D never came): the next frame's flag follows the escape
+        byte[] stream = concat(java.util.Arrays.copyOf(good, cut), good, good);
+        FrameDecoder[] d = new FrameDecoder[1];
+        List<Frame> frames = decodeAll(stream, d);
+        assertThat(frames).hasSize(2);
+        assertThat(frames).extracting(Frame::offset).containsExactly((long) cut, (long) cut + good.length);
+        assertThat(d[0].counters().crcErrors()).isEqualTo(1);
+    }
+
+    @Test
+    void aCutEscapeBeforeAMaximalFrameStillYieldsTheFrame() {
+        Packet big = Packet.tinyos2(0x40, 1, 2, 0x11, new byte[245]); // 256 unescaped bytes
+        byte[] wire = FrameEncoder.encode(big);
+        byte[] stream = concat(hex("7E 45 00 01 7D"), wire);
+        List<Frame> frames = decodeAll(stream, null);
+        assertThat(frames).extracting(Frame::packet).containsExactly(big);
+    }
 }
