@@ -158,6 +158,10 @@ public final class MainWindow extends JFrame {
         knobs.setListener(this::onKnobs);
         trajectory.setStartDragListener(knobs::editStart);
         plots.setCursorListener(trajectory::setCursorTime);
+        trajectory.setCursorListener(t -> {
+            plots.setCursorTime(t);
+            status.setMessage(String.format("time cursor at %.1f s", t));
+        });
         JButton export = new JButton("Export \u25BE");
         export.setName("export");
         export.addActionListener(e -> exportMenu().show(export, 0, export.getHeight()));

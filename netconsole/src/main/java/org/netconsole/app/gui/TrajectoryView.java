@@ -36,6 +36,7 @@ public final class TrajectoryView extends JPanel {
     private final javax.swing.JToggleButton cpTool = new javax.swing.JToggleButton("Control points");
     private final List<org.netconsole.maps.matching.ControlPoint> controlPoints = new java.util.ArrayList<>();
     private Runnable controlPointsChanged = () -> { };
+    private java.util.function.DoubleConsumer cursorListener = t -> { };
     private final JLabel info = new JLabel(" ");
     private final JCheckBox follow = new JCheckBox("Follow live", true);
     private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
@@ -138,10 +139,10 @@ public final class TrajectoryView extends JPanel {
             canvas.keepEndInView = true;
         }
         if (t != null) {
-            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s · %s",
+            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
-                    stops.size() == 1 ? "" : "s",
-                    Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]), note));
+                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1])));
+            info.setToolTipText(note);
         } else {
             info.setText(" ");
         }
@@ -150,6 +151,11 @@ public final class TrajectoryView extends JPanel {
 
     public Trajectory trajectory() {
         return trajectory;
+    }
+
+    /** Called on the EDT when the operator clicks a point of the walk: its time, s since the session start. */
+    public void setCursorListener(java.util.function.DoubleConsumer l) {
+        cursorListener = l;
     }
 
     /** The linked time cursor from the plots, s since the session start (NaN: none). */
@@ -308,6 +314,12 @@ public final class TrajectoryView extends JPanel {
                     if (e.getClickCount() == 2) {
                         fitPending = true;
                         repaint();
+                    } else if (!cpTool.isSelected() && trajectory != null && vp != null) {
+                        int i = nearestStep(e.getX(), e.getY());
+                        if (i >= 0) {
+                            setCursorTime(trajectory.timeS()[i]);
+                            cursorListener.accept(trajectory.timeS()[i]);
+                        }
                     }
                 }
             };
