@@ -1,8 +1,6 @@
 package org.netconsole.app.gui;
 
-import com.formdev.flatlaf.FlatDarkLaf;
 import com.formdev.flatlaf.FlatLaf;
-import com.formdev.flatlaf.FlatLightLaf;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Component;
@@ -1110,11 +1108,7 @@ public final class MainWindow extends JFrame {
 
     private void setDark(boolean dark) {
         settings.setDark(dark);
-        if (dark) {
-            FlatDarkLaf.setup();
-        } else {
-            FlatLightLaf.setup();
-        }
+        NetConsoleGui.installLookAndFeel(dark);
         FlatLaf.updateUI();
         setPalette(dark ? Palette.DARK : Palette.LIGHT);
     }

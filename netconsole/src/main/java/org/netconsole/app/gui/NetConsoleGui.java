@@ -19,8 +19,9 @@ public final class NetConsoleGui {
         } else {
             FlatLightLaf.setup();
         }
-        // a field laptop is read at arm's length: one point larger than the platform default
-        Font f = UIManager.getFont("defaultFont");
+        // a field laptop is read at arm's length: one point larger than the look and feel's own
+        // default (taken from its defaults, so switching themes does not grow it again)
+        Font f = UIManager.getLookAndFeelDefaults().getFont("defaultFont");
         if (f != null) {
             UIManager.put("defaultFont", f.deriveFont(f.getSize2D() + 1f));
         }

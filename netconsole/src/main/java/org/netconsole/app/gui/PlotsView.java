@@ -83,6 +83,7 @@ public final class PlotsView extends JPanel {
         timeChart = new JFreeChart(null, JFreeChart.DEFAULT_TITLE_FONT, timePlots, true);
         fieldPlot = new XYPlot(field, new NumberAxis("Hx (µT)"), new NumberAxis("Hy (µT)"), new XYLineAndShapeRenderer());
         fieldPlot.setOrientation(PlotOrientation.VERTICAL);
+        fieldPlot.setSeriesRenderingOrder(org.jfree.chart.plot.SeriesRenderingOrder.FORWARD);
         fieldChart = new JFreeChart("Hx-Hy before / after calibration", JFreeChart.DEFAULT_TITLE_FONT, fieldPlot, true);
         timePanel = panel(timeChart);
         timePanel.setName("timePlots");
@@ -139,7 +140,10 @@ public final class PlotsView extends JPanel {
     private static XYPlot plot(DefaultXYDataset d, String label) {
         NumberAxis y = new NumberAxis(label);
         y.setAutoRangeIncludesZero(false);
-        return new XYPlot(d, null, y, new XYLineAndShapeRenderer());
+        XYPlot p = new XYPlot(d, null, y, new XYLineAndShapeRenderer());
+        // later series on top: markers over the thin line, rejected crosses over all
+        p.setSeriesRenderingOrder(org.jfree.chart.plot.SeriesRenderingOrder.FORWARD);
+        return p;
     }
 
     private static ChartPanel panel(JFreeChart chart) {
