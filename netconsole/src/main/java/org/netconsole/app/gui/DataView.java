@@ -145,8 +145,10 @@ public final class DataView extends JPanel {
                 s.conflicts()));
         b.append("exfiltration ").append(s.exfiltrating() ? "running" : "idle").append('\n');
         b.append("missing      ").append(ranges(s.missing(), Integer.MAX_VALUE)).append('\n');
-        details.setText(b.toString());
-        details.setCaretPosition(0);
+        if (!b.toString().equals(details.getText())) { // unchanged text keeps the operator's selection
+            details.setText(b.toString());
+            details.setCaretPosition(0);
+        }
     }
 
     static String ranges(List<SessionSummary.Range> r, int max) {
