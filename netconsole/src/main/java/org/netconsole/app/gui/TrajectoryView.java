@@ -189,6 +189,17 @@ public final class TrajectoryView extends JPanel {
         return img;
     }
 
+    /**
+     * A walk's bounds, at least 40 m across: about what a walker covers in the first half minute,
+     * so the first reconstruction of a live session is not drawn at a few metres per screen.
+     */
+    static Rectangle2D atLeast(Rectangle2D b) {
+        double min = 40;
+        double w = Math.max(b.getWidth(), min);
+        double h = Math.max(b.getHeight(), min);
+        return new Rectangle2D.Double(b.getCenterX() - w / 2, b.getCenterY() - h / 2, w, h);
+    }
+
     private final class Canvas extends JComponent {
         private Viewport vp;
         private boolean fitPending = true;
@@ -333,7 +344,7 @@ public final class TrajectoryView extends JPanel {
             long t0 = System.nanoTime();
             Graphics2D g = (Graphics2D) g0.create();
             if (fitPending || vp == null) {
-                Rectangle2D b = trajectory != null ? TrajectoryPainter.bounds(trajectory)
+                Rectangle2D b = trajectory != null ? atLeast(TrajectoryPainter.bounds(trajectory))
                         : map != null ? map.world() : new Rectangle2D.Double(-50, -50, 100, 100);
                 vp = Viewport.fit(b, getWidth(), getHeight(), 40);
                 fitPending = false;
@@ -341,9 +352,13 @@ public final class TrajectoryView extends JPanel {
                 double x = vp.toScreenX(trajectory.endEast());
                 double y = vp.toScreenY(trajectory.endNorth());
                 double margin = 40;
-                double dx = x < margin ? margin - x : x > getWidth() - margin ? getWidth() - margin - x : 0;
-                double dy = y < margin ? margin - y : y > getHeight() - margin ? getHeight() - margin - y : 0;
-                vp = vp.pan(dx, dy);
+                if (x < margin || y < margin || x > getWidth() - margin || y > getHeight() - margin) {
+                    // the walk left the view: zoom out to what was shown plus the whole walk, never in
+                    Rectangle2D shown = new Rectangle2D.Double();
+                    shown.setFrameFromDiagonal(vp.toWorld(0, 0), vp.toWorld(getWidth(), getHeight()));
+                    shown.add(TrajectoryPainter.bounds(trajectory));
+                    vp = Viewport.fit(shown, getWidth(), getHeight(), 40);
+                }
             }
             keepEndInView = false;
             TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft);
