@@ -1,8 +1,6 @@
 package org.netconsole.app.gui;
 
-import com.formdev.flatlaf.FlatDarkLaf;
 import com.formdev.flatlaf.FlatLaf;
-import com.formdev.flatlaf.FlatLightLaf;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Component;
@@ -158,6 +156,10 @@ public final class MainWindow extends JFrame {
         knobs.setListener(this::onKnobs);
         trajectory.setStartDragListener(knobs::editStart);
         plots.setCursorListener(trajectory::setCursorTime);
+        trajectory.setCursorListener(t -> {
+            plots.setCursorTime(t);
+            status.setMessage(String.format("time cursor at %.1f s", t));
+        });
         JButton export = new JButton("Export \u25BE");
         export.setName("export");
         export.addActionListener(e -> exportMenu().show(export, 0, export.getHeight()));
@@ -1106,11 +1108,7 @@ public final class MainWindow extends JFrame {
 
     private void setDark(boolean dark) {
         settings.setDark(dark);
-        if (dark) {
-            FlatDarkLaf.setup();
-        } else {
-            FlatLightLaf.setup();
-        }
+        NetConsoleGui.installLookAndFeel(dark);
         FlatLaf.updateUI();
         setPalette(dark ? Palette.DARK : Palette.LIGHT);
     }

@@ -36,6 +36,7 @@ public final class TrajectoryView extends JPanel {
     private final javax.swing.JToggleButton cpTool = new javax.swing.JToggleButton("Control points");
     private final List<org.netconsole.maps.matching.ControlPoint> controlPoints = new java.util.ArrayList<>();
     private Runnable controlPointsChanged = () -> { };
+    private java.util.function.DoubleConsumer cursorListener = t -> { };
     private final JLabel info = new JLabel(" ");
     private final JCheckBox follow = new JCheckBox("Follow live", true);
     private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
@@ -138,10 +139,10 @@ public final class TrajectoryView extends JPanel {
             canvas.keepEndInView = true;
         }
         if (t != null) {
-            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s · %s",
+            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
-                    stops.size() == 1 ? "" : "s",
-                    Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]), note));
+                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1])));
+            info.setToolTipText(note);
         } else {
             info.setText(" ");
         }
@@ -150,6 +151,11 @@ public final class TrajectoryView extends JPanel {
 
     public Trajectory trajectory() {
         return trajectory;
+    }
+
+    /** Called on the EDT when the operator clicks a point of the walk: its time, s since the session start. */
+    public void setCursorListener(java.util.function.DoubleConsumer l) {
+        cursorListener = l;
     }
 
     /** The linked time cursor from the plots, s since the session start (NaN: none). */
@@ -181,6 +187,17 @@ public final class TrajectoryView extends JPanel {
         canvas.paintAll(g);
         g.dispose();
         return img;
+    }
+
+    /**
+     * A walk's bounds, at least 40 m across: about what a walker covers in the first half minute,
+     * so the first reconstruction of a live session is not drawn at a few metres per screen.
+     */
+    static Rectangle2D atLeast(Rectangle2D b) {
+        double min = 40;
+        double w = Math.max(b.getWidth(), min);
+        double h = Math.max(b.getHeight(), min);
+        return new Rectangle2D.Double(b.getCenterX() - w / 2, b.getCenterY() - h / 2, w, h);
     }
 
     private final class Canvas extends JComponent {
@@ -308,6 +325,12 @@ public final class TrajectoryView extends JPanel {
                     if (e.getClickCount() == 2) {
                         fitPending = true;
                         repaint();
+                    } else if (!cpTool.isSelected() && trajectory != null && vp != null) {
+                        int i = nearestStep(e.getX(), e.getY());
+                        if (i >= 0) {
+                            setCursorTime(trajectory.timeS()[i]);
+                            cursorListener.accept(trajectory.timeS()[i]);
+                        }
                     }
                 }
             };
@@ -321,7 +344,7 @@ public final class TrajectoryView extends JPanel {
             long t0 = System.nanoTime();
             Graphics2D g = (Graphics2D) g0.create();
             if (fitPending || vp == null) {
-                Rectangle2D b = trajectory != null ? TrajectoryPainter.bounds(trajectory)
+                Rectangle2D b = trajectory != null ? atLeast(TrajectoryPainter.bounds(trajectory))
                         : map != null ? map.world() : new Rectangle2D.Double(-50, -50, 100, 100);
                 vp = Viewport.fit(b, getWidth(), getHeight(), 40);
                 fitPending = false;
@@ -329,9 +352,13 @@ public final class TrajectoryView extends JPanel {
                 double x = vp.toScreenX(trajectory.endEast());
                 double y = vp.toScreenY(trajectory.endNorth());
                 double margin = 40;
-                double dx = x < margin ? margin - x : x > getWidth() - margin ? getWidth() - margin - x : 0;
-                double dy = y < margin ? margin - y : y > getHeight() - margin ? getHeight() - margin - y : 0;
-                vp = vp.pan(dx, dy);
+                if (x < margin || y < margin || x > getWidth() - margin || y > getHeight() - margin) {
+                    // the walk left the view: zoom out to what was shown plus the whole walk, never in
+                    Rectangle2D shown = new Rectangle2D.Double();
+                    shown.setFrameFromDiagonal(vp.toWorld(0, 0), vp.toWorld(getWidth(), getHeight()));
+                    shown.add(TrajectoryPainter.bounds(trajectory));
+                    vp = Viewport.fit(shown, getWidth(), getHeight(), 40);
+                }
             }
             keepEndInView = false;
             TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft);
