@@ -203,6 +203,47 @@ class IndependentDrTest {
         assertThat(rep.get("duplicates").asLong()).isEqualTo(truth.duplicates.size());
     }
 
+    /** A 40-line contiguous EEPROM gap in the middle of the 75 m walk: gap compensation fills it. */
+    @Test
+    void fortyLineGapIsCompensated() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
+                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+        List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
+        Trials.Trial clean = Trials.network("clean", List.of(s), once, List.of(List.of(101)), Network.Config.lossless(), 81);
+        int from = s.lines().size() / 2;
+        Trials.Trial gap = Trials.network("gap", List.of(s), once, List.of(List.of(101)),
+                Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, from, 40})), 81);
+        assertThat(gap.sets(0).missing).hasSize(40);
+        FieldWalk w = gap.sessions().get(0).walk();
+        List<byte[]> lines = gap.sessions().get(0).lines();
+        double t0 = tick(lines.get(from - 1)) / FieldWalk.FS;
+        double t1 = tick(lines.get(from + 40)) / FieldWalk.FS;
+        List<List<Operator.Row>> rows = new ArrayList<>();
+        for (Trials.Trial t : List.of(clean, gap)) {
+            Path d = t.write(dir.resolve("gap" + rows.size()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString(),
+                    "--k", Operator.fmt(u.k()), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            rows.add(Operator.csv(d.resolve("out").resolve(label(t.sessions().get(0)) + ".csv")));
+        }
+        long trueInGap = w.steps.stream().filter(st -> st.tEnd() > t0 && st.tEnd() <= t1).count();
+        long cleanInGap = rows.get(0).stream().filter(r -> r.t() > t0 && r.t() <= t1).count();
+        long interp = rows.get(1).stream().filter(Operator.Row::interpolated).count();
+        double dClean = rows.get(0).stream().mapToDouble(Operator.Row::length).sum();
+        double dGap = rows.get(1).stream().mapToDouble(Operator.Row::length).sum();
+        Operator.Figures fc = Operator.score(w, rows.get(0));
+        Operator.Figures fg = Operator.score(w, rows.get(1));
+        System.out.println("INDEPENDENT 40-line gap (" + String.format(java.util.Locale.ROOT, "%.1f-%.1f s", t0, t1)
+                + "): true steps in gap " + trueInGap + ", detected without the gap " + cleanInGap + ", interpolated "
+                + interp + "; distance " + dClean + " -> " + dGap + "; RMS " + fc.rmsPct() + "% -> " + fg.rmsPct() + "%");
+        // the tick span and local cadence resolve the step count to one step
+        assertThat(Math.abs(interp - trueInGap)).as("inferred steps vs true steps in the gap").isLessThanOrEqualTo(1);
+    }
+
+    static int tick(byte[] l) {
+        return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
+    }
+
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);

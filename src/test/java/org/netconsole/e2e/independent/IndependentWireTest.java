@@ -133,6 +133,29 @@ class IndependentWireTest {
         assertThat(t.sets(0).mismatched).isNotEmpty();
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.uart"));
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.jsonl"));
+        // process's reassembly report: conflicting duplicates are the lines whose relay copies differ
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        JsonNode rep = Operator.summary(d.resolve("out")).get("sessions").get(0).get("reassembly");
+        TreeSet<Long> conflicts = new TreeSet<>();
+        rep.get("conflicts").forEach(c -> conflicts.add(c.get("seq").asLong()));
+        TreeSet<Long> truthConflicts = new TreeSet<>();
+        Network.LineTruth[] lt = t.net().truth.get(0);
+        for (int q = 0; q < lt.length; q++) {
+            List<byte[]> c = lt[q].relayCopies;
+            if (c.stream().anyMatch(x -> !java.util.Arrays.equals(x, c.get(0)))) {
+                truthConflicts.add((long) q);
+            }
+        }
+        System.out.println("INDEPENDENT process conflicts: " + conflicts.size() + " truth " + truthConflicts.size()
+                + diff("conflicts", conflicts, truthConflicts));
+        assertThat(conflicts).isEqualTo(truthConflicts);
+        long extraCopies = 0;
+        for (Network.LineTruth x : lt) {
+            extraCopies += Math.max(0, x.relayCopies.size() - 1);
+        }
+        // summary.json's "duplicates" counts dropped copies (copies - received), not lines
+        assertThat(rep.get("duplicates").asLong()).isEqualTo(extraCopies);
+        assertThat(rep.get("missing").asLong()).isEqualTo(t.sets(0).missing.size());
     }
 
     @Test
