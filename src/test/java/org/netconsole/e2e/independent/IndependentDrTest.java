@@ -240,6 +240,36 @@ class IndependentDrTest {
         assertThat(Math.abs(interp - trueInGap)).as("inferred steps vs true steps in the gap").isLessThanOrEqualTo(1);
     }
 
+    /**
+     * Scattered losses: 8 of 11 consecutive extremum lines lost, single lines surviving between the
+     * holes (as Gilbert-Elliott bursts leave them). The step count must still come out right.
+     */
+    @Test
+    @Disabled("fails: lines 206, 209-211, 213-216 lost (single lines surviving between holes): 119 steps (3 interpolated) "
+            + "vs 121 lossless; see docs/INDEPENDENT.md")
+    void scatteredLossesAreCompensated() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
+                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+        List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
+        int q = s.lines().size() / 2;
+        List<int[]> holes = List.of(new int[] {101, q, 1}, new int[] {101, q + 3, 3}, new int[] {101, q + 7, 4});
+        List<Integer> counts = new ArrayList<>();
+        long interp = 0;
+        for (Network.Config cfg : List.of(Network.Config.lossless(), Network.Config.lossless().withGaps(holes))) {
+            Trials.Trial t = Trials.network("scatter" + counts.size(), List.of(s), once, List.of(List.of(101)), cfg, 81);
+            Path d = t.write(dir.resolve(t.name()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            List<Operator.Row> rows = Operator.csv(d.resolve("out").resolve(label(s) + ".csv"));
+            counts.add(rows.size());
+            interp = rows.stream().filter(Operator.Row::interpolated).count();
+        }
+        System.out.println("INDEPENDENT scattered losses (lines " + q + ", " + (q + 3) + "-" + (q + 5) + ", " + (q + 7) + "-"
+                + (q + 10) + " lost): steps " + counts.get(0) + " lossless, " + counts.get(1) + " with the holes ("
+                + interp + " interpolated)");
+        assertThat(Math.abs(counts.get(1) - counts.get(0))).as("step count change from scattered losses").isLessThanOrEqualTo(1);
+    }
+
     static int tick(byte[] l) {
         return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
     }
