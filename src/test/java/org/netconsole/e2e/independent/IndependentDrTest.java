@@ -274,6 +274,39 @@ class IndependentDrTest {
         return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
     }
 
+    /**
+     * Declination sign (east positive): a calm, level-mounted subject with no body iron and no mounting
+     * yaw walks 75 m due 72 deg true where the declination is 6 deg west. With {@code --declination -6}
+     * and no rotation the mean heading must be the true one; the wrong sign would be 12 deg off.
+     */
+    @Test
+    void declinationSignIsEastPositive() throws Exception {
+        Subject calm = Subject.waistNormal().withYawOsc(0).withSway(0).withoutTiltOsc().withMountTilt(0, 0).withMountYaw(0);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        Trials.Trial t = Trials.kTrial(calm, Network.Config.lossless(), 91, noIron, Trials.CIRCLE_R);
+        Path d = t.write(dir.resolve("decl"));
+        FieldWalk w = t.sessions().get(0).walk();
+        double e2 = w.events.get(1)[0];
+        StringBuilder sb = new StringBuilder();
+        double meanRight = Double.NaN;
+        for (double decl : new double[] {Trials.DECLINATION_DEG, -Trials.DECLINATION_DEG}) {
+            Path out = d.resolve("out" + decl);
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--declination",
+                    Operator.fmt(decl)).ok();
+            double mean = Operator.csv(out.resolve(label(t.sessions().get(0)) + ".csv")).stream()
+                    .filter(r -> r.t() > e2 + 2).mapToDouble(r -> Operator.wrap(r.heading() - Trials.K_WALK_DIRECTION_DEG))
+                    .average().orElse(Double.NaN);
+            sb.append(String.format(java.util.Locale.ROOT, " --declination %+.1f: mean heading error %+.2f deg;", decl, mean));
+            if (decl == Trials.DECLINATION_DEG) {
+                meanRight = mean;
+            }
+        }
+        System.out.println("INDEPENDENT declination:" + sb);
+        // a sign error shows as twice the declination (12 deg); 2 deg leaves room for the small circle's tilt bias
+        assertThat(Math.abs(meanRight)).as("mean heading error with the right declination:" + sb).isLessThanOrEqualTo(2.0);
+    }
+
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);

@@ -72,6 +72,12 @@ record Subject(String name, double k, double stepLength, double cadence,
                 yawOscDeg, pitchDeg, rollDeg, mountYawDeg, scatter, asym);
     }
 
+    /** The same subject with another mounting yaw (sensitivity runs). */
+    Subject withMountYaw(double deg) {
+        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, pitchOscDeg, rollOscDeg,
+                yawOscDeg, mountPitchDeg, mountRollDeg, deg, scatter, asym);
+    }
+
     /** The same subject with no pitch/roll oscillation (sensitivity runs). */
     Subject withoutTiltOsc() {
         return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, 0, 0,
