@@ -160,6 +160,8 @@ class CompareTest {
         assertThat(st.get("transmissions").asLong()).isEqualTo(13);
         assertThat(st.get("ackedByNetMote").get("101").asLong()).isEqualTo(7);
         assertThat(st.get("ackedByNetMote").get("102").asLong()).isEqualTo(4);
+        Run perLine = cli("stats", dir.resolve("l").toString(), "--lines");
+        assertThat(perLine.out().lines()).contains("0x8001,2,5,35,M,3,101;101;102,101;102", "0x8001,2,6,42,M,2,101;101,101");
     }
 
     @Test
@@ -205,6 +207,30 @@ class CompareTest {
         assertThat(s.get("unverifiedCount").asLong()).isEqualTo(5);
         assertThat(s.get("unverified").toString()).isEqualTo("[[10,14]]");
         assertThat(run.exit()).isZero();
+    }
+
+    @Test
+    void theLastLineSentOnceThenSilenceWasAcknowledged() throws Exception {
+        // line 9's ack was not heard, but the NavMote did not send it again: it got the ack
+        Air l = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9));
+        Air r = exfilAll(new Air(), 101, 0, 8);
+        JsonNode s = json(cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s.get("missing").toString()).isEqualTo("[[9,9]]");
+        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString()).isEqualTo("[[9,9]]");
+
+        // sent three times without an ack: still on the NavMote
+        Air l2 = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9)).dump(101, 9, line(9)).dump(101, 9, line(9));
+        JsonNode s2 = json(cli("compare", l2.write(dir.resolve("l2")).toString(), dir.resolve("r").toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s2.get("missing")).isEmpty();
+        assertThat(s2.get("notAcknowledged").toString()).isEqualTo("[[9,9]]");
+
+        // ...unless a later NAV_PING says nothing is pending
+        l2.put(Message.AM_NAV_PING, 0xFFFF, new Message.NavPing(NAV, SESSION, 0, 80));
+        JsonNode s3 = json(cli("compare", l2.write(dir.resolve("l3")).toString(), dir.resolve("r").toString(),
+                "--json")).get("sessions").get(0);
+        assertThat(s3.get("missing").toString()).isEqualTo("[[9,9]]");
     }
 
     // ---- bad input ------------------------------------------------------------------------------
