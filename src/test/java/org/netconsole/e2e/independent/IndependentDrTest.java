@@ -40,7 +40,8 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: distance +5.2% (target 1%), path RMS 5.0% (0.5%), heading median 5.1 deg (1.0) on seed 12; see docs/INDEPENDENT.md")
+    @Disabled("fails: distance +3.50% (target 1%), path RMS 1.10% (0.5%), heading median 1.07 deg (1.0); K 0.561 from a K walk "
+            + "that lost 19 lines (0.5395 lossless); see docs/INDEPENDENT.md")
     void trackThreeLapsFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         double[] kr = operatorK(u, 11, dir);
@@ -54,7 +55,6 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: path RMS 5.4% (target 1%), heading median 6.3 deg; distance +0.4% passes; see docs/INDEPENDENT.md")
     void trackFivePercentWithFortyLineGap() throws Exception {
         Subject u = Subject.waistNormal();
         double[] kr = operatorK(u, 21, dir);
@@ -71,7 +71,7 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: 0 of 10 lower-back trials within 5% of the true step count (all under-counted by 12-29%); see docs/INDEPENDENT.md")
+    @Disabled("fails: 1 of 10 lower-back trials within 5% of the true step count (the others under-counted by 7-29%); see docs/INDEPENDENT.md")
     void lowerBackStepCounts() throws Exception {
         List<Subject> subjects = List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
                 Subject.lowerBackShuffle(), Subject.waistNormal());
@@ -112,7 +112,7 @@ class IndependentDrTest {
 
     /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
     @Test
-    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4676 vs 0.5427 (-13.8%), "
+    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4654 vs 0.5397 (-13.8%), "
             + "the calibration circle counted into the 75 m, no warning; see docs/INDEPENDENT.md")
     void calibrateKSurvivesALostCalibrationStartLine() throws Exception {
         Subject u = Subject.waistNormal();
@@ -139,7 +139,7 @@ class IndependentDrTest {
 
     /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
     @Test
-    @Disabled("fails: seed 11, 19 lines lost: K 0.5707 vs 0.5485 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
+    @Disabled("fails: seed 11, 19 lines lost: K 0.5610 vs 0.5395 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
     void calibrateKUnmovedByFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         StringBuilder sb = new StringBuilder();
@@ -245,8 +245,8 @@ class IndependentDrTest {
      * holes (as Gilbert-Elliott bursts leave them). The step count must still come out right.
      */
     @Test
-    @Disabled("fails: lines 206, 209-211, 213-216 lost (single lines surviving between holes): 119 steps (3 interpolated) "
-            + "vs 121 lossless; see docs/INDEPENDENT.md")
+    @Disabled("fails: lines 206, 209-211, 213-216 lost (single lines surviving between holes): 123 steps (3 interpolated) "
+            + "vs 125 lossless; see docs/INDEPENDENT.md")
     void scatteredLossesAreCompensated() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
