@@ -40,7 +40,8 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: distance +5.2% (target 1%), path RMS 5.0% (0.5%), heading median 5.1 deg (1.0) on seed 12; see docs/INDEPENDENT.md")
+    @Disabled("fails: distance +3.50% (target 1%), path RMS 1.10% (0.5%), heading median 1.07 deg (1.0); K 0.561 from a K walk "
+            + "that lost 19 lines (0.5395 lossless); see docs/INDEPENDENT.md")
     void trackThreeLapsFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         double[] kr = operatorK(u, 11, dir);
@@ -54,7 +55,6 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: path RMS 5.4% (target 1%), heading median 6.3 deg; distance +0.4% passes; see docs/INDEPENDENT.md")
     void trackFivePercentWithFortyLineGap() throws Exception {
         Subject u = Subject.waistNormal();
         double[] kr = operatorK(u, 21, dir);
@@ -71,7 +71,7 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: 0 of 10 lower-back trials within 5% of the true step count (all under-counted by 12-29%); see docs/INDEPENDENT.md")
+    @Disabled("fails: 1 of 10 lower-back trials within 5% of the true step count (the others under-counted by 7-29%); see docs/INDEPENDENT.md")
     void lowerBackStepCounts() throws Exception {
         List<Subject> subjects = List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
                 Subject.lowerBackShuffle(), Subject.waistNormal());
@@ -112,7 +112,7 @@ class IndependentDrTest {
 
     /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
     @Test
-    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4676 vs 0.5427 (-13.8%), "
+    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4654 vs 0.5397 (-13.8%), "
             + "the calibration circle counted into the 75 m, no warning; see docs/INDEPENDENT.md")
     void calibrateKSurvivesALostCalibrationStartLine() throws Exception {
         Subject u = Subject.waistNormal();
@@ -139,7 +139,7 @@ class IndependentDrTest {
 
     /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
     @Test
-    @Disabled("fails: seed 11, 19 lines lost: K 0.5707 vs 0.5485 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
+    @Disabled("fails: seed 11, 19 lines lost: K 0.5610 vs 0.5395 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
     void calibrateKUnmovedByFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         StringBuilder sb = new StringBuilder();
@@ -201,6 +201,110 @@ class IndependentDrTest {
         assertThat(rep.get("received").asLong()).isEqualTo(truth.received);
         assertThat(rep.get("missing").asLong()).isEqualTo(truth.missing.size());
         assertThat(rep.get("duplicates").asLong()).isEqualTo(truth.duplicates.size());
+    }
+
+    /** A 40-line contiguous EEPROM gap in the middle of the 75 m walk: gap compensation fills it. */
+    @Test
+    void fortyLineGapIsCompensated() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
+                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+        List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
+        Trials.Trial clean = Trials.network("clean", List.of(s), once, List.of(List.of(101)), Network.Config.lossless(), 81);
+        int from = s.lines().size() / 2;
+        Trials.Trial gap = Trials.network("gap", List.of(s), once, List.of(List.of(101)),
+                Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, from, 40})), 81);
+        assertThat(gap.sets(0).missing).hasSize(40);
+        FieldWalk w = gap.sessions().get(0).walk();
+        List<byte[]> lines = gap.sessions().get(0).lines();
+        double t0 = tick(lines.get(from - 1)) / FieldWalk.FS;
+        double t1 = tick(lines.get(from + 40)) / FieldWalk.FS;
+        List<List<Operator.Row>> rows = new ArrayList<>();
+        for (Trials.Trial t : List.of(clean, gap)) {
+            Path d = t.write(dir.resolve("gap" + rows.size()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString(),
+                    "--k", Operator.fmt(u.k()), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            rows.add(Operator.csv(d.resolve("out").resolve(label(t.sessions().get(0)) + ".csv")));
+        }
+        long trueInGap = w.steps.stream().filter(st -> st.tEnd() > t0 && st.tEnd() <= t1).count();
+        long cleanInGap = rows.get(0).stream().filter(r -> r.t() > t0 && r.t() <= t1).count();
+        long interp = rows.get(1).stream().filter(Operator.Row::interpolated).count();
+        double dClean = rows.get(0).stream().mapToDouble(Operator.Row::length).sum();
+        double dGap = rows.get(1).stream().mapToDouble(Operator.Row::length).sum();
+        Operator.Figures fc = Operator.score(w, rows.get(0));
+        Operator.Figures fg = Operator.score(w, rows.get(1));
+        System.out.println("INDEPENDENT 40-line gap (" + String.format(java.util.Locale.ROOT, "%.1f-%.1f s", t0, t1)
+                + "): true steps in gap " + trueInGap + ", detected without the gap " + cleanInGap + ", interpolated "
+                + interp + "; distance " + dClean + " -> " + dGap + "; RMS " + fc.rmsPct() + "% -> " + fg.rmsPct() + "%");
+        // the tick span and local cadence resolve the step count to one step
+        assertThat(Math.abs(interp - trueInGap)).as("inferred steps vs true steps in the gap").isLessThanOrEqualTo(1);
+    }
+
+    /**
+     * Scattered losses: 8 of 11 consecutive extremum lines lost, single lines surviving between the
+     * holes (as Gilbert-Elliott bursts leave them). The step count must still come out right.
+     */
+    @Test
+    @Disabled("fails: lines 206, 209-211, 213-216 lost (single lines surviving between holes): 123 steps (3 interpolated) "
+            + "vs 125 lossless; see docs/INDEPENDENT.md")
+    void scatteredLossesAreCompensated() throws Exception {
+        Subject u = Subject.waistNormal();
+        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
+                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+        List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
+        int q = s.lines().size() / 2;
+        List<int[]> holes = List.of(new int[] {101, q, 1}, new int[] {101, q + 3, 3}, new int[] {101, q + 7, 4});
+        List<Integer> counts = new ArrayList<>();
+        long interp = 0;
+        for (Network.Config cfg : List.of(Network.Config.lossless(), Network.Config.lossless().withGaps(holes))) {
+            Trials.Trial t = Trials.network("scatter" + counts.size(), List.of(s), once, List.of(List.of(101)), cfg, 81);
+            Path d = t.write(dir.resolve(t.name()));
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            List<Operator.Row> rows = Operator.csv(d.resolve("out").resolve(label(s) + ".csv"));
+            counts.add(rows.size());
+            interp = rows.stream().filter(Operator.Row::interpolated).count();
+        }
+        System.out.println("INDEPENDENT scattered losses (lines " + q + ", " + (q + 3) + "-" + (q + 5) + ", " + (q + 7) + "-"
+                + (q + 10) + " lost): steps " + counts.get(0) + " lossless, " + counts.get(1) + " with the holes ("
+                + interp + " interpolated)");
+        assertThat(Math.abs(counts.get(1) - counts.get(0))).as("step count change from scattered losses").isLessThanOrEqualTo(1);
+    }
+
+    static int tick(byte[] l) {
+        return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
+    }
+
+    /**
+     * Declination sign (east positive): a calm, level-mounted subject with no body iron and no mounting
+     * yaw walks 75 m due 72 deg true where the declination is 6 deg west. With {@code --declination -6}
+     * and no rotation the mean heading must be the true one; the wrong sign would be 12 deg off.
+     */
+    @Test
+    void declinationSignIsEastPositive() throws Exception {
+        Subject calm = Subject.waistNormal().withYawOsc(0).withSway(0).withoutTiltOsc().withMountTilt(0, 0).withMountYaw(0);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        Trials.Trial t = Trials.kTrial(calm, Network.Config.lossless(), 91, noIron, Trials.CIRCLE_R);
+        Path d = t.write(dir.resolve("decl"));
+        FieldWalk w = t.sessions().get(0).walk();
+        double e2 = w.events.get(1)[0];
+        StringBuilder sb = new StringBuilder();
+        double meanRight = Double.NaN;
+        for (double decl : new double[] {Trials.DECLINATION_DEG, -Trials.DECLINATION_DEG}) {
+            Path out = d.resolve("out" + decl);
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--declination",
+                    Operator.fmt(decl)).ok();
+            double mean = Operator.csv(out.resolve(label(t.sessions().get(0)) + ".csv")).stream()
+                    .filter(r -> r.t() > e2 + 2).mapToDouble(r -> Operator.wrap(r.heading() - Trials.K_WALK_DIRECTION_DEG))
+                    .average().orElse(Double.NaN);
+            sb.append(String.format(java.util.Locale.ROOT, " --declination %+.1f: mean heading error %+.2f deg;", decl, mean));
+            if (decl == Trials.DECLINATION_DEG) {
+                meanRight = mean;
+            }
+        }
+        System.out.println("INDEPENDENT declination:" + sb);
+        // a sign error shows as twice the declination (12 deg); 2 deg leaves room for the small circle's tilt bias
+        assertThat(Math.abs(meanRight)).as("mean heading error with the right declination:" + sb).isLessThanOrEqualTo(2.0);
     }
 
     @Test
