@@ -22,7 +22,8 @@ import javax.swing.JTextArea;
 import javax.swing.JTextField;
 import javax.swing.ListSelectionModel;
 import javax.swing.SwingWorker;
-import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.app.gui.ListTableModel;
 import org.netconsole.app.model.PacketSummaries;
 import org.netconsole.listener.compare.Compare;
 import org.netconsole.listener.compare.CompareReport;
@@ -37,9 +38,9 @@ final class ComparePanel extends JPanel {
     private final JTextField listenerFile = new JTextField(40);
     private final JTextField relayFile = new JTextField(40);
     private final JLabel verdict = new JLabel(" ");
-    private final SessionsModel sessions = new SessionsModel();
+    private final ListTableModel<SessionComparison> sessions = sessionsModel();
     private final JTable table = new JTable(sessions);
-    private final NetMotesModel netmotes = new NetMotesModel();
+    private final ListTableModel<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> netmotes = netMotesModel();
     private final JTextArea details = new JTextArea();
     private final JButton run = new JButton("Compare");
 
@@ -133,7 +134,7 @@ final class ComparePanel extends JPanel {
     }
 
     void show(CompareReport r) {
-        sessions.set(r.sessions());
+        sessions.replace(r.sessions());
         verdict.setForeground(r.anyMissing() ? new java.awt.Color(0xC0392B) : new java.awt.Color(0x1E8449));
         long dups = r.sessions().stream().mapToLong(s -> s.duplicates().size()).sum();
         long mism = r.sessions().stream().mapToLong(s -> s.mismatched().size()).sum();
@@ -150,8 +151,8 @@ final class ComparePanel extends JPanel {
         if (v < 0) {
             return;
         }
-        SessionComparison s = sessions.rows.get(table.convertRowIndexToModel(v));
-        netmotes.set(s.byNetMote());
+        SessionComparison s = sessions.row(table.convertRowIndexToModel(v));
+        netmotes.replace(List.copyOf(s.byNetMote().entrySet()));
         StringBuilder b = new StringBuilder();
         b.append("Missing: ").append(ranges(s.missing())).append('\n');
         if (s.missingInferred() > 0) {
@@ -184,85 +185,25 @@ final class ComparePanel extends JPanel {
                 + (v.size() > 60 ? ", \u2026" : "");
     }
 
-    private static final class SessionsModel extends AbstractTableModel {
-        private static final String[] COLS = {"NavMote", "session", "downloaded", "received", "missing", "duplicated",
-                "mismatched", "not heard by listener"};
-        List<SessionComparison> rows = List.of();
-
-        void set(List<SessionComparison> r) {
-            rows = r;
-            fireTableDataChanged();
-        }
-
-        public int getRowCount() {
-            return rows.size();
-        }
-
-        public int getColumnCount() {
-            return COLS.length;
-        }
-
-        @Override
-        public String getColumnName(int c) {
-            return COLS[c];
-        }
-
-        @Override
-        public Class<?> getColumnClass(int c) {
-            return c == 0 ? String.class : Long.class;
-        }
-
-        public Object getValueAt(int r, int c) {
-            SessionComparison s = rows.get(r);
-            return switch (c) {
-                case 0 -> PacketSummaries.id(s.key().navmote());
-                case 1 -> (long) s.key().session();
-                case 2 -> s.downloaded();
-                case 3 -> s.received();
-                case 4 -> s.missingCount();
-                case 5 -> (long) s.duplicates().size();
-                case 6 -> (long) s.mismatched().size();
-                default -> LineRange.total(s.unheard());
-            };
-        }
+    private static ListTableModel<SessionComparison> sessionsModel() {
+        return ListTableModel.of(
+                Column.text("NavMote", s -> PacketSummaries.id(s.key().navmote())),
+                Column.of("session", Long.class, s -> (long) s.key().session()),
+                Column.of("downloaded", Long.class, SessionComparison::downloaded),
+                Column.of("received", Long.class, SessionComparison::received),
+                Column.of("missing", Long.class, SessionComparison::missingCount),
+                Column.of("duplicated", Long.class, s -> (long) s.duplicates().size()),
+                Column.of("mismatched", Long.class, s -> (long) s.mismatched().size()),
+                Column.of("not heard by listener", Long.class, s -> LineRange.total(s.unheard())));
     }
 
-    private static final class NetMotesModel extends AbstractTableModel {
-        private static final String[] COLS = {"NetMote", "acked", "exfiltrated", "missing", "missing lines"};
-        private List<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> rows = List.of();
-
-        void set(Map<Integer, SessionComparison.NetMoteBreakdown> m) {
-            rows = List.copyOf(m.entrySet());
-            fireTableDataChanged();
-        }
-
-        public int getRowCount() {
-            return rows.size();
-        }
-
-        public int getColumnCount() {
-            return COLS.length;
-        }
-
-        @Override
-        public String getColumnName(int c) {
-            return COLS[c];
-        }
-
-        @Override
-        public Class<?> getColumnClass(int c) {
-            return c == 4 ? String.class : Long.class;
-        }
-
-        public Object getValueAt(int r, int c) {
-            var e = rows.get(r);
-            return switch (c) {
-                case 0 -> (long) e.getKey();
-                case 1 -> e.getValue().acknowledged();
-                case 2 -> e.getValue().exfiltrated();
-                case 3 -> e.getValue().missing();
-                default -> e.getValue().missingRanges().stream().map(LineRange::toString).collect(Collectors.joining(", "));
-            };
-        }
+    private static ListTableModel<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> netMotesModel() {
+        return ListTableModel.of(
+                Column.of("NetMote", Long.class, e -> (long) e.getKey()),
+                Column.of("acked", Long.class, e -> e.getValue().acknowledged()),
+                Column.of("exfiltrated", Long.class, e -> e.getValue().exfiltrated()),
+                Column.of("missing", Long.class, e -> e.getValue().missing()),
+                Column.text("missing lines", e -> e.getValue().missingRanges().stream().map(LineRange::toString)
+                        .collect(Collectors.joining(", "))));
     }
 }

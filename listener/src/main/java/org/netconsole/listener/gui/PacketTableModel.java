@@ -4,7 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.gui.ColumnTableModel;
 import org.netconsole.app.model.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
@@ -13,9 +13,8 @@ import org.netconsole.core.msg.ReceivedPacket;
  * The live packet list: the reader thread {@link #offer}s packets, the EDT {@link #drain}s them in
  * batches (so a burst costs one table event); the newest {@link #CAPACITY} rows are kept.
  */
-final class PacketTableModel extends AbstractTableModel {
+final class PacketTableModel extends ColumnTableModel<PacketTableModel.Row> {
     static final int CAPACITY = 5000;
-    private static final String[] COLUMNS = {"#", "offset", "type", "to", "what"};
 
     record Row(long n, long offset, String type, String dest, String summary) {
     }
@@ -24,6 +23,15 @@ final class PacketTableModel extends AbstractTableModel {
     private final ArrayDeque<Row> rows = new ArrayDeque<>();
     private List<Row> view = new ArrayList<>();
     private long count;
+
+    PacketTableModel() {
+        super(List.of(
+                Column.of("#", Long.class, Row::n),
+                Column.of("offset", Long.class, Row::offset),
+                Column.text("type", Row::type),
+                Column.text("to", Row::dest),
+                Column.text("what", Row::summary)));
+    }
 
     /** Any thread. */
     void offer(ReceivedPacket p) {
@@ -61,34 +69,12 @@ final class PacketTableModel extends AbstractTableModel {
     }
 
     @Override
+    public Row row(int r) {
+        return view.get(r);
+    }
+
+    @Override
     public int getRowCount() {
         return view.size();
-    }
-
-    @Override
-    public int getColumnCount() {
-        return COLUMNS.length;
-    }
-
-    @Override
-    public String getColumnName(int c) {
-        return COLUMNS[c];
-    }
-
-    @Override
-    public Class<?> getColumnClass(int c) {
-        return c <= 1 ? Long.class : String.class;
-    }
-
-    @Override
-    public Object getValueAt(int r, int c) {
-        Row row = view.get(r);
-        return switch (c) {
-            case 0 -> row.n();
-            case 1 -> row.offset();
-            case 2 -> row.type();
-            case 3 -> row.dest();
-            default -> row.summary();
-        };
     }
 }

@@ -3,55 +3,28 @@ package org.netconsole.listener.gui;
 import java.util.List;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
-import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.app.gui.ListTableModel;
 import org.netconsole.app.model.PacketSummaries;
 import org.netconsole.listener.dump.SessionStats;
 
 /** Per-session dump statistics as the listener hears them; set on the EDT. */
-final class SessionTableModel extends AbstractTableModel {
-    private static final String[] COLUMNS = {"NavMote", "session", "offered", "NAV_DUMPs", "retransmitted",
-            "acknowledged", "not acked", "pending", "lines acknowledged by NetMote"};
-    private List<SessionStats> rows = List.of();
+final class SessionTableModel extends ListTableModel<SessionStats> {
+    SessionTableModel() {
+        super(List.of(
+                Column.text("NavMote", s -> PacketSummaries.id(s.key().navmote())),
+                Column.of("session", Long.class, s -> (long) s.key().session()),
+                Column.of("offered", Long.class, SessionStats::offered),
+                Column.of("NAV_DUMPs", Long.class, SessionStats::transmissions),
+                Column.of("retransmitted", Long.class, SessionStats::retransmitted),
+                Column.of("acknowledged", Long.class, SessionStats::acknowledged),
+                Column.of("not acked", Long.class, SessionStats::unacknowledged),
+                Column.of("pending", Long.class, s -> (long) s.linesPending()),
+                Column.text("lines acknowledged by NetMote", s -> new TreeMap<>(s.ackedByNetMote()).entrySet().stream()
+                        .map(e -> e.getKey() + ": " + e.getValue()).collect(Collectors.joining(",  ")))));
+    }
 
     void set(List<SessionStats> s) {
-        rows = s;
-        fireTableDataChanged();
-    }
-
-    @Override
-    public int getRowCount() {
-        return rows.size();
-    }
-
-    @Override
-    public int getColumnCount() {
-        return COLUMNS.length;
-    }
-
-    @Override
-    public String getColumnName(int c) {
-        return COLUMNS[c];
-    }
-
-    @Override
-    public Class<?> getColumnClass(int c) {
-        return c == 0 || c == 8 ? String.class : Long.class;
-    }
-
-    @Override
-    public Object getValueAt(int r, int c) {
-        SessionStats s = rows.get(r);
-        return switch (c) {
-            case 0 -> PacketSummaries.id(s.key().navmote());
-            case 1 -> (long) s.key().session();
-            case 2 -> s.offered();
-            case 3 -> s.transmissions();
-            case 4 -> s.retransmitted();
-            case 5 -> s.acknowledged();
-            case 6 -> s.unacknowledged();
-            case 7 -> (long) s.linesPending();
-            default -> new TreeMap<>(s.ackedByNetMote()).entrySet().stream()
-                    .map(e -> e.getKey() + ": " + e.getValue()).collect(Collectors.joining(",  "));
-        };
+        replace(s);
     }
 }

@@ -4,10 +4,15 @@ import java.awt.BorderLayout;
 import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.Font;
+import java.awt.Dialog;
+import java.nio.file.Path;
 import java.util.List;
+import java.util.concurrent.ExecutionException;
 import java.util.function.Consumer;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import javax.swing.JDialog;
+import javax.swing.JFileChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JProgressBar;
@@ -16,8 +21,11 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import javax.swing.table.AbstractTableModel;
+import javax.swing.SwingUtilities;
+import javax.swing.SwingWorker;
 import javax.swing.table.TableCellRenderer;
+import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.app.model.SessionSummary;
@@ -27,11 +35,13 @@ import org.netconsole.app.model.SessionSummary;
  * progress bar while exfiltration runs, and Reconstruct. All methods run on the EDT.
  */
 public final class DataView extends JPanel {
-    private final SessionTableModel model = new SessionTableModel();
+    private final ListTableModel<SessionSummary> model = sessionModel();
     private final JTable table = new JTable(model);
     private final JTextArea details = new JTextArea();
     private final JButton reconstruct = new JButton("Reconstruct");
     private final JLabel hint = new JLabel(" ");
+    private final CompareReportPanel compareReport = new CompareReportPanel();
+    private JDialog compareWindow;
     private SessionKey selected;
     private Consumer<SessionKey> selectionListener = k -> { };
     private boolean syncing;
@@ -47,7 +57,7 @@ public final class DataView extends JPanel {
         table.getColumnModel().getColumn(6).setPreferredWidth(260);
         table.getSelectionModel().addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && !syncing && table.getSelectedRow() >= 0) {
-                selected = model.rows.get(table.getSelectedRow()).key();
+                selected = model.row(table.getSelectedRow()).key();
                 showDetails();
                 selectionListener.accept(selected);
             }
@@ -66,6 +76,12 @@ public final class DataView extends JPanel {
         buttons.add(reconstruct, BorderLayout.WEST);
         hint.setName("reconstructHint");
         buttons.add(hint, BorderLayout.CENTER);
+        JButton compare = new JButton("Open compare report...");
+        compare.setName("openCompareReport");
+        compare.setToolTipText("The Listener's 'compare --json' report: what the NavMote downloaded against what "
+                + "reached the PC (docs/LISTENER.md)");
+        compare.addActionListener(e -> chooseCompareReport());
+        buttons.add(compare, BorderLayout.EAST);
         bottom.add(buttons, BorderLayout.NORTH);
         bottom.add(new JScrollPane(details), BorderLayout.CENTER);
         JScrollPane ts = new JScrollPane(table);
@@ -99,7 +115,7 @@ public final class DataView extends JPanel {
     public void update(ModelSnapshot s) {
         syncing = true;
         try {
-            model.set(s.sessions());
+            model.update(s.sessions());
             select(selected, false);
         } finally {
             syncing = false;
@@ -113,8 +129,8 @@ public final class DataView extends JPanel {
 
     public void select(SessionKey key, boolean notify) {
         selected = key;
-        for (int i = 0; i < model.rows.size(); i++) {
-            if (model.rows.get(i).key().equals(key) && table.getSelectedRow() != i) {
+        for (int i = 0; i < model.getRowCount(); i++) {
+            if (model.row(i).key().equals(key) && table.getSelectedRow() != i) {
                 table.setRowSelectionInterval(i, i);
             }
         }
@@ -125,7 +141,7 @@ public final class DataView extends JPanel {
     }
 
     private void showDetails() {
-        SessionSummary s = model.rows.stream().filter(r -> r.key().equals(selected)).findFirst().orElse(null);
+        SessionSummary s = model.rows().stream().filter(r -> r.key().equals(selected)).findFirst().orElse(null);
         if (s == null) {
             details.setText("No NavMote session yet. Lines arrive in EXFIL packets once a NavMote has dumped "
                     + "to a NetMote.");
@@ -151,6 +167,56 @@ public final class DataView extends JPanel {
         }
     }
 
+    private void chooseCompareReport() {
+        JFileChooser fc = new JFileChooser();
+        fc.setDialogTitle("Open the Listener's compare report (compare --json)");
+        fc.setFileFilter(new javax.swing.filechooser.FileNameExtensionFilter("JSON", "json"));
+        if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
+            openCompareReport(fc.getSelectedFile().toPath());
+        }
+    }
+
+    /** Reads the report off the EDT, then shows it in its own window (or the error under the table). */
+    public void openCompareReport(Path file) {
+        setHint("reading " + file.getFileName() + "...");
+        new SwingWorker<CompareReportJson.Report, Void>() {
+            @Override
+            protected CompareReportJson.Report doInBackground() throws Exception {
+                return CompareReportJson.read(file);
+            }
+
+            @Override
+            protected void done() {
+                try {
+                    showCompareReport(file, get());
+                    setHint("compare report: " + file);
+                } catch (ExecutionException e) {
+                    setHint("cannot open the compare report: " + e.getCause().getMessage());
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }.execute();
+    }
+
+    private void showCompareReport(Path file, CompareReportJson.Report r) {
+        compareReport.show(r);
+        if (compareWindow == null) {
+            compareWindow = new JDialog(SwingUtilities.getWindowAncestor(this), "Compare report",
+                    Dialog.ModalityType.MODELESS);
+            compareWindow.setContentPane(compareReport);
+            compareWindow.setSize(1000, 640);
+            compareWindow.setLocationRelativeTo(this);
+        }
+        compareWindow.setTitle("Compare report - " + file.getFileName());
+        compareWindow.setVisible(true);
+    }
+
+    /** The compare report panel (shown in its own window once a report is opened). */
+    CompareReportPanel compareReport() {
+        return compareReport;
+    }
+
     static String ranges(List<SessionSummary.Range> r, int max) {
         if (r.isEmpty()) {
             return "none";
@@ -165,49 +231,15 @@ public final class DataView extends JPanel {
         return b.toString();
     }
 
-    private static final class SessionTableModel extends AbstractTableModel {
-        private static final String[] COLS = {"Session", "Received", "Lines", "Lost", "Duplicates", "Exfiltration",
-            "Missing lineSeq"};
-        private List<SessionSummary> rows = List.of();
-
-        void set(List<SessionSummary> s) {
-            boolean same = s.size() == rows.size();
-            rows = s;
-            if (same && !rows.isEmpty()) {
-                fireTableRowsUpdated(0, rows.size() - 1);
-            } else if (!same) {
-                fireTableDataChanged();
-            }
-        }
-
-        @Override
-        public int getRowCount() {
-            return rows.size();
-        }
-
-        @Override
-        public int getColumnCount() {
-            return COLS.length;
-        }
-
-        @Override
-        public String getColumnName(int c) {
-            return COLS[c];
-        }
-
-        @Override
-        public Object getValueAt(int r, int c) {
-            SessionSummary s = rows.get(r);
-            return switch (c) {
-                case 0 -> Format.session(s.key());
-                case 1 -> s;
-                case 2 -> s.received() + " / " + s.expected();
-                case 3 -> Format.percent(1 - s.completeness());
-                case 4 -> s.duplicates() + (s.conflicts() > 0 ? " (" + s.conflicts() + " differ)" : "");
-                case 5 -> s.exfiltrating() ? "running" : "idle";
-                default -> ranges(s.missing(), 6);
-            };
-        }
+    private static ListTableModel<SessionSummary> sessionModel() {
+        return ListTableModel.of(
+                Column.text("Session", s -> Format.session(s.key())),
+                Column.of("Received", Object.class, s -> s),
+                Column.text("Lines", s -> s.received() + " / " + s.expected()),
+                Column.text("Lost", s -> Format.percent(1 - s.completeness())),
+                Column.text("Duplicates", s -> s.duplicates() + (s.conflicts() > 0 ? " (" + s.conflicts() + " differ)" : "")),
+                Column.text("Exfiltration", s -> s.exfiltrating() ? "running" : "idle"),
+                Column.text("Missing lineSeq", s -> ranges(s.missing(), 6)));
     }
 
     /** Completeness as a bar; indeterminate-looking stripes are avoided: the bar only moves when lines arrive. */

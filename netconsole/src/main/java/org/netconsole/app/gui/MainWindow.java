@@ -344,14 +344,8 @@ public final class MainWindow extends JFrame {
         ports.setName("ports");
         ports.setPrototypeDisplayValue(new SerialPorts.PortInfo("/dev/ttyUSB0", "FT232R", ""));
         ports.setToolTipText("Serial ports with their descriptions; pick one to use it");
-        ports.setRenderer(new DefaultListCellRenderer() {
-            @Override
-            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
-                super.getListCellRendererComponent(l, v, i, s, f);
-                setText(v instanceof SerialPorts.PortInfo p ? p.label() : "no serial port");
-                return this;
-            }
-        });
+        ports.setRenderer(cells((JLabel c, Object v, boolean sel) ->
+                c.setText(v instanceof SerialPorts.PortInfo p ? p.label() : "no serial port")));
         ports.addActionListener(e -> {
             if (!syncing && ports.getSelectedItem() instanceof SerialPorts.PortInfo p) {
                 source.setSelectedItem("serial@" + p.path() + ":" + baudValue());
@@ -451,26 +445,16 @@ public final class MainWindow extends JFrame {
     private JComponent leftPanel() {
         JPanel p = new JPanel();
         p.setLayout(new BoxLayout(p, BoxLayout.Y_AXIS));
-        JLabel st = new JLabel("Sessions");
-        st.putClientProperty("FlatLaf.styleClass", "h4");
-        st.setBorder(BorderFactory.createEmptyBorder(6, 8, 2, 8));
-        st.setAlignmentX(0);
-        p.add(st);
+        p.add(sectionTitle("Sessions", 6));
         sessions.setName("sessions");
         sessions.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
-        sessions.setCellRenderer(new DefaultListCellRenderer() {
-            @Override
-            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
-                super.getListCellRendererComponent(l, v, i, s, f);
-                SessionSummary ss = (SessionSummary) v;
-                setText(String.format("<html>%s s%d &nbsp;<b>%s</b>%s</html>",
-                        org.netconsole.app.model.PacketSummaries.id(ss.key().navmote()), ss.key().session(),
-                        Format.percent(ss.completeness()), ss.exfiltrating() ? " &nbsp;\u25BC" : ""));
-                setToolTipText(ss.received() + " of " + ss.expected() + " lines"
-                        + (ss.exfiltrating() ? ", exfiltration running" : ""));
-                return this;
-            }
-        });
+        sessions.setCellRenderer(cells((JLabel c, SessionSummary ss, boolean sel) -> {
+            c.setText(String.format("<html>%s s%d &nbsp;<b>%s</b>%s</html>",
+                    org.netconsole.app.model.PacketSummaries.id(ss.key().navmote()), ss.key().session(),
+                    Format.percent(ss.completeness()), ss.exfiltrating() ? " &nbsp;\u25BC" : ""));
+            c.setToolTipText(ss.received() + " of " + ss.expected() + " lines"
+                    + (ss.exfiltrating() ? ", exfiltration running" : ""));
+        }));
         sessions.addListSelectionListener(e -> {
             if (!syncing && !e.getValueIsAdjusting() && sessions.getSelectedValue() != null) {
                 selectSession(sessions.getSelectedValue().key());
@@ -480,28 +464,18 @@ public final class MainWindow extends JFrame {
         ss.setAlignmentX(0);
         ss.setPreferredSize(new Dimension(220, 160));
         p.add(ss);
-        JLabel nt = new JLabel("Nodes");
-        nt.putClientProperty("FlatLaf.styleClass", "h4");
-        nt.setBorder(BorderFactory.createEmptyBorder(8, 8, 2, 8));
-        nt.setAlignmentX(0);
-        p.add(nt);
+        p.add(sectionTitle("Nodes", 8));
         nodes.setName("nodes");
         nodes.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
-        nodes.setCellRenderer(new DefaultListCellRenderer() {
-            @Override
-            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
-                super.getListCellRendererComponent(l, v, i, s, f);
-                NodeInfo n = (NodeInfo) v;
-                String hops = n.hops() >= 0 ? "hop " + n.hops() : "hop ?";
-                String state = n.stale() ? "stale" : "ok";
-                setText(String.format("<html>%s%d &nbsp; %s &nbsp; %s</html>", n.isRelay() ? "Relay " : "", n.id(),
-                        hops, state));
-                if (n.stale() && !s) {
-                    setForeground(palette.stale());
-                }
-                return this;
+        nodes.setCellRenderer(cells((JLabel c, NodeInfo n, boolean sel) -> {
+            // fixed columns so the ids, hop counts and states line up
+            c.setText(String.format("<html><table cellpadding=0 cellspacing=0><tr><td width=64>%s%d</td>"
+                    + "<td width=52>%s</td><td>%s</td></tr></table></html>", n.isRelay() ? "Relay " : "", n.id(),
+                    n.hops() >= 0 ? "hop " + n.hops() : "hop ?", n.stale() ? "stale" : "ok"));
+            if (n.stale() && !sel) {
+                c.setForeground(palette.stale());
             }
-        });
+        }));
         nodes.addListSelectionListener(e -> {
             if (!syncing && !e.getValueIsAdjusting() && nodes.getSelectedValue() != null) {
                 network.select(nodes.getSelectedValue().id(), false);
@@ -1187,6 +1161,34 @@ public final class MainWindow extends JFrame {
 
     public SessionAnalysis analysis() {
         return analysis;
+    }
+
+    /** A bold section title over a list of the left panel. */
+    private static JLabel sectionTitle(String text, int top) {
+        JLabel l = new JLabel(text);
+        l.putClientProperty("FlatLaf.styleClass", "h4");
+        l.setBorder(BorderFactory.createEmptyBorder(top, 8, 2, 8));
+        l.setAlignmentX(0);
+        return l;
+    }
+
+    /** How a list cell shows one value: text, tooltip, colour (the label comes styled for selection). */
+    @FunctionalInterface
+    interface CellStyle<T> {
+        void style(JLabel cell, T value, boolean selected);
+    }
+
+    /** A list renderer from the default one, styled per value by {@code style}; called on the EDT. */
+    static <T> DefaultListCellRenderer cells(CellStyle<T> style) {
+        return new DefaultListCellRenderer() {
+            @Override
+            @SuppressWarnings("unchecked")
+            public Component getListCellRendererComponent(JList<?> l, Object v, int i, boolean s, boolean f) {
+                super.getListCellRendererComponent(l, v, i, s, f);
+                style.style(this, (T) v, s);
+                return this;
+            }
+        };
     }
 
     static Box.Filler gap() {

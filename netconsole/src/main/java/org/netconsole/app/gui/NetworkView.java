@@ -27,7 +27,7 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.gui.ColumnTableModel.Column;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NavMoteInfo;
 import org.netconsole.app.model.NetworkSnapshot;
@@ -42,7 +42,7 @@ import org.netconsole.core.msg.Message;
  */
 public final class NetworkView extends JPanel {
     private final Canvas canvas = new Canvas();
-    private final NodeTableModel tableModel = new NodeTableModel();
+    private final ListTableModel<NodeInfo> tableModel = nodeModel();
     private final JTable table = new JTable(tableModel);
     private final JTextArea details = new JTextArea();
     private NetworkSnapshot net = NetworkSnapshot.EMPTY;
@@ -62,7 +62,7 @@ public final class NetworkView extends JPanel {
         table.getSelectionModel().addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && !syncing && table.getSelectedRow() >= 0) {
                 int row = table.convertRowIndexToModel(table.getSelectedRow());
-                select(tableModel.rows.get(row).id(), true);
+                select(tableModel.row(row).id(), true);
             }
         });
         details.setEditable(false);
@@ -106,12 +106,12 @@ public final class NetworkView extends JPanel {
         boolean firstNodes = net.nodes().isEmpty() && !s.network().nodes().isEmpty();
         net = s.network();
         layout = new NetworkLayout(net, NetworkLayout.DEFAULT_SPACING_M);
-        if (firstNodes || net.nodes().size() != tableModel.rows.size()) {
+        if (firstNodes || net.nodes().size() != tableModel.getRowCount()) {
             canvas.fitPending = true;
         }
         syncing = true;
         try {
-            tableModel.set(net);
+            tableModel.update(net.nodes());
             restoreTableSelection();
         } finally {
             syncing = false;
@@ -141,8 +141,8 @@ public final class NetworkView extends JPanel {
     }
 
     private void restoreTableSelection() {
-        for (int i = 0; i < tableModel.rows.size(); i++) {
-            if (tableModel.rows.get(i).id() == selected) {
+        for (int i = 0; i < tableModel.getRowCount(); i++) {
+            if (tableModel.row(i).id() == selected) {
                 int v = table.convertRowIndexToView(i);
                 if (v >= 0 && table.getSelectedRow() != v) {
                     table.setRowSelectionInterval(v, v);
@@ -503,65 +503,21 @@ public final class NetworkView extends JPanel {
     }
 
     /** Node table rows; columns sort by value, not by text. */
-    private final class NodeTableModel extends AbstractTableModel {
-        private static final String[] COLS = {"Node", "Grid", "Parent", "Hops", "RF", "Neighbours", "Flags",
-            "Last heard", "Interval", "Telemetry", "Packets", "State"};
-        private List<NodeInfo> rows = List.of();
-
-        void set(NetworkSnapshot s) {
-            boolean sameShape = s.nodes().size() == rows.size();
-            rows = s.nodes();
-            if (sameShape) {
-                if (!rows.isEmpty()) {
-                    fireTableRowsUpdated(0, rows.size() - 1);
-                }
-            } else {
-                fireTableDataChanged();
-            }
-        }
-
-        @Override
-        public int getRowCount() {
-            return rows.size();
-        }
-
-        @Override
-        public int getColumnCount() {
-            return COLS.length;
-        }
-
-        @Override
-        public String getColumnName(int c) {
-            return COLS[c];
-        }
-
-        @Override
-        public Class<?> getColumnClass(int c) {
-            return switch (c) {
-                case 0, 3, 9, 10 -> Integer.class;
-                default -> String.class;
-            };
-        }
-
-        @Override
-        public Object getValueAt(int r, int c) {
-            NodeInfo n = rows.get(r);
-            Message.Telemetry t = n.telemetry();
-            return switch (c) {
-                case 0 -> n.id();
-                case 1 -> n.gridCol() + "," + n.gridRow();
-                case 2 -> n.parent() >= 0 ? PacketSummaries.id(n.parent()) : "-";
-                case 3 -> n.hops() >= 0 ? n.hops() : null;
-                case 4 -> t != null ? String.format("0x%02X", t.rfPower()) : "-";
-                case 5 -> t != null ? t.neighbours().stream().map(nb -> PacketSummaries.id(nb.id()) + " q" + nb.quality())
-                        .reduce((a, b) -> a + ", " + b).orElse("-") : "-";
-                case 6 -> t != null ? flags(t) : "-";
-                case 7 -> Format.ago(n.lastHeardMicros(), net.nowMicros());
-                case 8 -> n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "-";
-                case 9 -> (int) n.telemetryCount();
-                case 10 -> (int) n.packetCount();
-                default -> n.stale() ? "stale" : "ok";
-            };
-        }
+    private ListTableModel<NodeInfo> nodeModel() {
+        return ListTableModel.of(
+                Column.of("Node", Integer.class, NodeInfo::id),
+                Column.text("Grid", n -> n.gridCol() + "," + n.gridRow()),
+                Column.text("Parent", n -> n.parent() >= 0 ? PacketSummaries.id(n.parent()) : "-"),
+                Column.of("Hops", Integer.class, n -> n.hops() >= 0 ? n.hops() : null),
+                Column.text("RF", n -> n.telemetry() != null ? String.format("0x%02X", n.telemetry().rfPower()) : "-"),
+                Column.text("Neighbours", n -> n.telemetry() != null ? n.telemetry().neighbours().stream()
+                        .map(nb -> PacketSummaries.id(nb.id()) + " q" + nb.quality())
+                        .reduce((x, y) -> x + ", " + y).orElse("-") : "-"),
+                Column.text("Flags", n -> n.telemetry() != null ? flags(n.telemetry()) : "-"),
+                Column.text("Last heard", n -> Format.ago(n.lastHeardMicros(), net.nowMicros())),
+                Column.text("Interval", n -> n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "-"),
+                Column.of("Telemetry", Integer.class, n -> (int) n.telemetryCount()),
+                Column.of("Packets", Integer.class, n -> (int) n.packetCount()),
+                Column.text("State", n -> n.stale() ? "stale" : "ok"));
     }
 }

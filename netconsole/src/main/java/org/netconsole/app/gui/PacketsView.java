@@ -4,8 +4,6 @@ import java.awt.BorderLayout;
 import java.awt.FlowLayout;
 import java.awt.Font;
 import java.awt.Rectangle;
-import java.awt.Toolkit;
-import java.awt.datatransfer.StringSelection;
 import java.util.Arrays;
 import java.util.List;
 import java.util.TreeSet;
@@ -22,7 +20,7 @@ import javax.swing.JTextField;
 import javax.swing.JToggleButton;
 import javax.swing.event.DocumentEvent;
 import javax.swing.event.DocumentListener;
-import javax.swing.table.AbstractTableModel;
+import org.netconsole.app.gui.ColumnTableModel.Column;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.PacketRecord;
 import org.netconsole.app.model.PacketSummaries;
@@ -62,7 +60,7 @@ public final class PacketsView extends JPanel {
         bar.add(follow);
         JButton copy = new JButton("Copy rows");
         copy.setToolTipText("Copy the selected rows (or all shown) as tab-separated text");
-        copy.addActionListener(e -> copyRows());
+        copy.addActionListener(e -> Tables.copyRows(table));
         bar.add(copy);
         bar.add(counters);
         add(bar, BorderLayout.NORTH);
@@ -145,28 +143,23 @@ public final class PacketsView extends JPanel {
         model.extend(snapshot.packets());
     }
 
-    private void copyRows() {
-        int[] rows = table.getSelectedRows();
-        if (rows.length == 0) {
-            rows = java.util.stream.IntStream.range(0, model.count).toArray();
-        }
-        StringBuilder b = new StringBuilder(String.join("\t", PacketModel.COLS)).append('\n');
-        for (int r : rows) {
-            for (int c = 0; c < PacketModel.COLS.length; c++) {
-                b.append(c > 0 ? "\t" : "").append(model.getValueAt(r, c));
-            }
-            b.append('\n');
-        }
-        Toolkit.getDefaultToolkit().getSystemClipboard().setContents(new StringSelection(b.toString()), null);
-    }
-
     /** Rows are indexes into the snapshot's packet log that pass the filter. */
-    private final class PacketModel extends AbstractTableModel {
-        static final String[] COLS = {"Time", "Dialect", "Type", "Source", "Dest", "Summary"};
+    private final class PacketModel extends ColumnTableModel<PacketRecord> {
         private List<PacketRecord> log = List.of();
         private int[] rows = new int[1024];
         private int count;
         private int scanned;
+
+        PacketModel() {
+            super(List.of(
+                    Column.text("Time", p -> Format.clock(p.timeMicros())),
+                    Column.text("Dialect", p -> p.packet().dialect() == org.netconsole.core.wire.Dialect.TINYOS1 ? "1.x" : "2.x"),
+                    Column.text("Type", PacketRecord::typeName),
+                    Column.text("Source", p -> p.packet().hasSrc() ? PacketSummaries.id(p.packet().src())
+                            : p.node() >= 0 ? PacketSummaries.id(p.node()) : "-"),
+                    Column.text("Dest", p -> PacketSummaries.id(p.packet().dest())),
+                    Column.text("Summary", PacketRecord::summary)));
+        }
 
         void reset() {
             count = 0;
@@ -192,32 +185,13 @@ public final class PacketsView extends JPanel {
         }
 
         @Override
+        public PacketRecord row(int r) {
+            return log.get(rows[r]);
+        }
+
+        @Override
         public int getRowCount() {
             return count;
-        }
-
-        @Override
-        public int getColumnCount() {
-            return COLS.length;
-        }
-
-        @Override
-        public String getColumnName(int c) {
-            return COLS[c];
-        }
-
-        @Override
-        public Object getValueAt(int r, int c) {
-            PacketRecord p = log.get(rows[r]);
-            return switch (c) {
-                case 0 -> Format.clock(p.timeMicros());
-                case 1 -> p.packet().dialect() == org.netconsole.core.wire.Dialect.TINYOS1 ? "1.x" : "2.x";
-                case 2 -> p.typeName();
-                case 3 -> p.packet().hasSrc() ? PacketSummaries.id(p.packet().src())
-                        : p.node() >= 0 ? PacketSummaries.id(p.node()) : "-";
-                case 4 -> PacketSummaries.id(p.packet().dest());
-                default -> p.summary();
-            };
         }
     }
 

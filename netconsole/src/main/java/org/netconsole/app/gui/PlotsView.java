@@ -4,8 +4,6 @@ import java.awt.BasicStroke;
 import java.awt.BorderLayout;
 import java.awt.Color;
 import java.awt.Font;
-import java.awt.GridBagConstraints;
-import java.awt.GridBagLayout;
 import java.awt.Shape;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
@@ -16,6 +14,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.function.DoubleConsumer;
 import javax.swing.BorderFactory;
+import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import org.jfree.chart.ChartMouseEvent;
@@ -45,6 +44,11 @@ import org.netconsole.core.trajectory.Trajectory;
  * before and after static calibration with the fitted circle (Fig. 13). EDT only.
  */
 public final class PlotsView extends JPanel {
+    /** The time plots open on this many seconds of walking: a few dozen steps, as in Figs. 9-10. */
+    static final double FIRST_WINDOW_S = 30;
+    /** The "all extrema" line is drawn only when neighbouring extrema are at least this far apart. */
+    private static final double LINE_MIN_PX_PER_EXTREMUM = 2;
+
     private final DefaultXYDataset az = new DefaultXYDataset();
     private final DefaultXYDataset heading = new DefaultXYDataset();
     private final DefaultXYDataset steps = new DefaultXYDataset();
@@ -58,11 +62,17 @@ public final class PlotsView extends JPanel {
     private final JFreeChart fieldChart;
     private final ChartPanel timePanel;
     private final ChartPanel fieldPanel;
-    private final JLabel readout = new JLabel(" ");
+    private static final String HINT = "click: set the time cursor · drag right: zoom in · drag left: whole session · wheel: zoom";
+    private final JLabel readout = new JLabel(HINT);
+    private final JLabel fieldNote = new JLabel(" ");
     private final List<ValueMarker> cursors = new ArrayList<>();
     private DoubleConsumer cursorListener = t -> { };
     private Palette palette = Palette.LIGHT;
     private SessionAnalysis analysis;
+    /** Times of all extrema (s, ascending), to count how many the visible window holds. */
+    private double[] extremaTimes = new double[0];
+    /** The window {@link #showFirstSteps} set last, to tell it from the operator's own zoom. */
+    private org.jfree.data.Range firstWindow;
 
     public PlotsView() {
         super(new BorderLayout());
@@ -111,29 +121,42 @@ public final class PlotsView extends JPanel {
                 readout.setText(readoutAt(e));
             }
         });
-        JPanel grid = new JPanel(new GridBagLayout());
-        GridBagConstraints c = new GridBagConstraints();
-        c.fill = GridBagConstraints.BOTH;
-        c.weighty = 1;
-        c.weightx = 0.64;
-        grid.add(timePanel, c);
-        c.weightx = 0.36;
-        // Hx-Hy keeps a square plot, so a circle looks like one
-        JPanel square = new JPanel(null) {
-            @Override
-            public void doLayout() {
-                int side = Math.min(getWidth(), getHeight());
-                fieldPanel.setBounds((getWidth() - side) / 2, (getHeight() - side) / 2, side, side);
-            }
-        };
-        square.add(fieldPanel);
-        square.setPreferredSize(new java.awt.Dimension(420, 420));
-        grid.add(square, c);
+        // time plots take all the height on the left; Hx-Hy keeps a square plot on the right (a
+        // circle must look like one), at the top with the calibration note under it
+        fieldNote.setName("fieldNote");
+        fieldNote.setVerticalAlignment(JLabel.TOP);
+        fieldNote.setBorder(BorderFactory.createEmptyBorder(6, 12, 6, 12));
+        JPanel grid = new JPanel(new PlotsLayout());
+        grid.add(timePanel);
+        grid.add(fieldPanel);
+        grid.add(fieldNote);
         readout.setBorder(BorderFactory.createEmptyBorder(4, 10, 4, 10));
         readout.setName("plotReadout");
         readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, readout.getFont().getSize()));
-        add(readout, BorderLayout.NORTH);
+        JButton first = new JButton("First steps");
+        first.setName("plotsFirstSteps");
+        first.setToolTipText("the first " + (int) FIRST_WINDOW_S + " s of walking after the calibration walk");
+        first.addActionListener(e -> showFirstSteps());
+        JButton whole = new JButton("Whole session");
+        whole.setName("plotsWhole");
+        whole.setToolTipText("zoom out to everything received");
+        whole.addActionListener(e -> showWholeSession());
+        JPanel top = new JPanel(new BorderLayout());
+        JPanel buttons = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.RIGHT, 6, 2));
+        buttons.add(first);
+        buttons.add(whole);
+        top.add(readout, BorderLayout.CENTER);
+        top.add(buttons, BorderLayout.EAST);
+        add(top, BorderLayout.NORTH);
         add(grid, BorderLayout.CENTER);
+        // a zoom re-fits each value axis to what is visible (a_z of a few steps, not of the whole
+        // session), and the line through all extrema is only readable when steps span many pixels
+        timePlots.getDomainAxis().addChangeListener(e -> {
+            for (XYPlot p : new XYPlot[] {azPlot, headingPlot, stepPlot}) {
+                p.configureRangeAxes();
+            }
+            styleRenderers();
+        });
         setPalette(palette);
     }
 
@@ -193,7 +216,7 @@ public final class PlotsView extends JPanel {
         double t = timeAt(e);
         XYPlot p = subplotAt(e);
         if (Double.isNaN(t) || p == null) {
-            return " ";
+            return HINT;
         }
         var info = timePanel.getChartRenderingInfo().getPlotInfo();
         int idx = timePlots.getSubplots().indexOf(p);
@@ -202,8 +225,7 @@ public final class PlotsView extends JPanel {
         double v = p.getRangeAxis().java2DToValue(pt.getY(), area, RectangleEdge.LEFT);
         String unit = p == azPlot ? "m/s²" : p == headingPlot ? "°" : "m";
         String name = p == azPlot ? "a_z" : p == headingPlot ? "heading" : "step length";
-        return String.format("t = %.2f s   %s = %.2f %s   (click: set the time cursor, drag: zoom, wheel: zoom)", t,
-                name, v, unit);
+        return String.format("t = %.2f s   %s = %.2f %s", t, name, v, unit);
     }
 
     public void setPalette(Palette p) {
@@ -247,13 +269,20 @@ public final class PlotsView extends JPanel {
         styleRenderers();
     }
 
-    /** A new session: the extrema do not depend on the knobs, so they are set once. */
+    /**
+     * The session's extrema (they do not depend on the knobs). A new session opens on its first
+     * steps; the same session grown keeps the operator's zoom (or grows the first window while it
+     * is still shorter than {@value #FIRST_WINDOW_S} s).
+     */
     public void setAnalysis(SessionAnalysis a) {
+        boolean sameSession = analysis != null && a != null && analysis.key().equals(a.key());
+        boolean keepZoom = sameSession && (firstWindow == null || !firstWindow.equals(visibleTime()));
         analysis = a;
         for (String k : new String[] {"all extrema", "accepted maxima", "accepted minima", "rejected"}) {
             az.removeSeries(k);
         }
         if (a == null) {
+            extremaTimes = new double[0];
             return;
         }
         List<Extremum> c = a.candidates();
@@ -280,7 +309,57 @@ public final class PlotsView extends JPanel {
         az.addSeries("accepted maxima", columns(max));
         az.addSeries("accepted minima", columns(min));
         az.addSeries("rejected", columns(rej));
+        extremaTimes = all[0];
         styleRenderers();
+        if (!keepZoom) {
+            showFirstSteps();
+        }
+    }
+
+    /**
+     * Opens the time plots on the first {@value #FIRST_WINDOW_S} s of walking after the calibration
+     * walk (or from the first extremum when the session marks none): over a whole session the
+     * extrema are a solid band; "Whole session" zooms out to everything.
+     */
+    public void showFirstSteps() {
+        if (analysis == null || extremaTimes.length == 0) {
+            return;
+        }
+        double first = extremaTimes[0];
+        double last = extremaTimes[extremaTimes.length - 1];
+        double from = analysis.prepared().calibrationSpanS().map(s -> s[1]).orElse(first);
+        from = Math.max(first, Math.min(from, last - FIRST_WINDOW_S));
+        firstWindow = new org.jfree.data.Range(from, Math.min(last, from + FIRST_WINDOW_S));
+        timePlots.getDomainAxis().setRange(firstWindow);
+    }
+
+    /** Zooms the time plots out to everything received. */
+    public void showWholeSession() {
+        timePanel.restoreAutoBounds();
+    }
+
+    XYPlot azPlotForTest() {
+        return azPlot;
+    }
+
+    /** The visible time window, seconds since the session start (for tests). */
+    public org.jfree.data.Range visibleTime() {
+        return timePlots.getDomainAxis().getRange();
+    }
+
+    /** True when the visible window is sparse enough for the thin line through all extrema. */
+    boolean extremaLineVisible() {
+        if (extremaTimes.length < 2) {
+            return true;
+        }
+        org.jfree.data.Range r = timePlots.getDomainAxis().getRange();
+        int from = Arrays.binarySearch(extremaTimes, r.getLowerBound());
+        int to = Arrays.binarySearch(extremaTimes, r.getUpperBound());
+        from = from < 0 ? -from - 1 : from;
+        to = to < 0 ? -to - 1 : to;
+        int visible = Math.max(1, to - from);
+        double width = Math.max(100, timePanel.getWidth() - 80); // minus the range axis
+        return width / visible >= LINE_MIN_PX_PER_EXTREMUM;
     }
 
     /** The knob-dependent plots: heading, step length, calibrated field. */
@@ -326,6 +405,8 @@ public final class PlotsView extends JPanel {
                 li.add(new double[] {t.timeS()[i], t.lengthM()[i]});
             }
         }
+        // a step can fall inside a stop's span: keep the line in time order, not back and forth
+        len.sort(java.util.Comparator.comparingDouble(pt -> pt[0]));
         steps.addSeries("step length", columns(len));
         steps.addSeries("interpolated", columns(li));
         double[][] hxy = analysis.prepared().horizontalField();
@@ -356,6 +437,9 @@ public final class PlotsView extends JPanel {
         span *= 1.1;
         fieldPlot.getDomainAxis().setRange(-span, span);
         fieldPlot.getRangeAxis().setRange(-span, span);
+        fieldNote.setText(String.format("<html>%s<br>offsets Xoff %.1f µT, Yoff %.1f µT<br>"
+                + "circle radius %.1f µT (median of %d samples)</html>", analysis.calibrationNote(),
+                cal.xoff(), cal.yoff(), r, n));
         styleRenderers();
     }
 
@@ -374,7 +458,8 @@ public final class PlotsView extends JPanel {
         Shape up = triangle(true);
         Shape down = triangle(false);
         Shape cross = cross();
-        style(azPlot, az, "all extrema", Palette.alpha(palette.textDim(), 0.35), null, new BasicStroke(0.5f), true);
+        style(azPlot, az, "all extrema", Palette.alpha(palette.textDim(), 0.5), null, new BasicStroke(0.6f),
+                extremaLineVisible());
         style(azPlot, az, "accepted maxima", palette.maxima(), up, null, false);
         style(azPlot, az, "accepted minima", palette.minima(), down, null, false);
         style(azPlot, az, "rejected", palette.rejected(), cross, null, false);
@@ -420,5 +505,40 @@ public final class PlotsView extends JPanel {
         p.append(new Line2D.Double(-3, -3, 3, 3), false);
         p.append(new Line2D.Double(-3, 3, 3, -3), false);
         return new BasicStroke(1.3f).createStrokedShape(p);
+    }
+
+    /**
+     * Time plots on the left with all the height; the Hx-Hy chart square on the right (its side at
+     * most 40 % of the width), at the top, with the calibration note filling the rest of the column.
+     */
+    private static final class PlotsLayout implements java.awt.LayoutManager {
+        @Override
+        public void addLayoutComponent(String name, java.awt.Component c) {
+        }
+
+        @Override
+        public void removeLayoutComponent(java.awt.Component c) {
+        }
+
+        @Override
+        public java.awt.Dimension preferredLayoutSize(java.awt.Container parent) {
+            return new java.awt.Dimension(900, 600);
+        }
+
+        @Override
+        public java.awt.Dimension minimumLayoutSize(java.awt.Container parent) {
+            return new java.awt.Dimension(300, 200);
+        }
+
+        @Override
+        public void layoutContainer(java.awt.Container parent) {
+            java.awt.Insets in = parent.getInsets();
+            int w = parent.getWidth() - in.left - in.right;
+            int h = parent.getHeight() - in.top - in.bottom;
+            int side = Math.max(0, Math.min(h, (int) (w * 0.4)));
+            parent.getComponent(0).setBounds(in.left, in.top, w - side, h);
+            parent.getComponent(1).setBounds(in.left + w - side, in.top, side, side);
+            parent.getComponent(2).setBounds(in.left + w - side, in.top + side, side, h - side);
+        }
     }
 }

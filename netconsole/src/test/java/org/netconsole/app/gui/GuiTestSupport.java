@@ -62,6 +62,12 @@ final class GuiTestSupport {
                 && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
     }
 
+    /** The device scale of the screen {@code c} is on (2 under {@code -Dsun.java2d.uiScale=2}). */
+    static double screenScale(JComponent c) {
+        var gc = c.getGraphicsConfiguration();
+        return gc == null ? 1 : gc.getDefaultTransform().getScaleX();
+    }
+
     static <T> T onEdt(Callable<T> c) throws Exception {
         AtomicReference<T> r = new AtomicReference<>();
         AtomicReference<Exception> err = new AtomicReference<>();
@@ -89,11 +95,17 @@ final class GuiTestSupport {
         throw new AssertionError("timed out waiting for " + what);
     }
 
-    /** Paints {@code c} as it is on screen into a PNG. */
+    /**
+     * Paints {@code c} as it is on screen into a PNG, at the screen's scale: under
+     * {@code -Dsun.java2d.uiScale=2} the image has twice the pixels, painted as a HiDPI screen would.
+     */
     static Path png(JComponent c, Path file) throws Exception {
         BufferedImage img = onEdt(() -> {
-            BufferedImage b = new BufferedImage(c.getWidth(), c.getHeight(), BufferedImage.TYPE_INT_RGB);
+            double scale = screenScale(c);
+            BufferedImage b = new BufferedImage((int) Math.round(c.getWidth() * scale),
+                    (int) Math.round(c.getHeight() * scale), BufferedImage.TYPE_INT_RGB);
             java.awt.Graphics2D g = b.createGraphics();
+            g.scale(scale, scale);
             c.paint(g);
             g.dispose();
             return b;

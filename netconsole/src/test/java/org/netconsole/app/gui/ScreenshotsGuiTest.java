@@ -7,7 +7,10 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-/** Writes a PNG of every tab on the demo field test, light and dark, to target/screenshots/ (look at them). */
+/**
+ * Writes a PNG of every tab on the demo field test, light and dark, to target/screenshots/ (look at
+ * them). Run with {@code -DargLine=-Dsun.java2d.uiScale=2} for the HiDPI pictures ({@code *@2x.png}).
+ */
 class ScreenshotsGuiTest {
     @TempDir
     Path dir;
@@ -28,8 +31,9 @@ class ScreenshotsGuiTest {
                         return w.tabs().getTitleAt(tab).toLowerCase();
                     });
                     Thread.sleep(250);
+                    double scale = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
                     GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
-                            name + (dark ? "-dark" : "-light") + ".png"));
+                            name + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
                 }
             } finally {
                 onEdt(() -> {
