@@ -14,11 +14,12 @@ import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
 import org.netconsole.app.gui.ColumnTableModel.Column;
-import org.netconsole.app.io.CompareReportJson.LineRange;
+import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.io.CompareReportJson.NetMoteBreakdown;
 import org.netconsole.app.io.CompareReportJson.Report;
 import org.netconsole.app.io.CompareReportJson.Session;
 import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.app.model.SessionSummary;
 
 /**
  * The Listener's compare report (what the NavMote downloaded against what reached the PC) as the
@@ -27,6 +28,7 @@ import org.netconsole.app.model.PacketSummaries;
  */
 public final class CompareReportPanel extends JPanel {
     private final JLabel verdict = new JLabel(" ");
+    private final JLabel inputs = new JLabel(" ");
     private final ListTableModel<Session> sessions = ListTableModel.of(
             Column.text("NavMote", s -> PacketSummaries.id(s.navmote())),
             Column.of("Session", Long.class, s -> (long) s.session()),
@@ -52,7 +54,15 @@ public final class CompareReportPanel extends JPanel {
         setBorder(BorderFactory.createEmptyBorder(8, 8, 8, 8));
         verdict.setName("compareVerdict");
         verdict.setFont(verdict.getFont().deriveFont(Font.BOLD));
-        add(verdict, BorderLayout.NORTH);
+        inputs.setName("compareInputs");
+        JPanel head = new JPanel(new BorderLayout(0, 2));
+        head.add(verdict, BorderLayout.NORTH);
+        head.add(inputs, BorderLayout.SOUTH);
+        add(head, BorderLayout.NORTH);
+        int[] widths = {80, 60, 90, 80, 70, 80, 85, 260};
+        for (int i = 0; i < widths.length; i++) {
+            sessionTable.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
+        }
         sessionTable.setName("compareSessions");
         sessionTable.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         sessionTable.setFillsViewportHeight(true);
@@ -70,8 +80,15 @@ public final class CompareReportPanel extends JPanel {
         details.setWrapStyleWord(true);
         details.setFont(new Font(Font.MONOSPACED, Font.PLAIN, details.getFont().getSize()));
         details.setBorder(BorderFactory.createEmptyBorder(6, 8, 6, 8));
-        JSplitPane lower = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, new JScrollPane(details),
-                new JScrollPane(netmoteTable));
+        JScrollPane ds = new JScrollPane(details);
+        ds.setPreferredSize(new java.awt.Dimension(560, 240)); // a mismatch line: two 32-digit hex strings
+        JScrollPane ns = new JScrollPane(netmoteTable);
+        ns.setPreferredSize(new java.awt.Dimension(470, 240));
+        int[] nw = {65, 100, 85, 60, 160};
+        for (int i = 0; i < nw.length; i++) {
+            netmoteTable.getColumnModel().getColumn(i).setPreferredWidth(nw[i]);
+        }
+        JSplitPane lower = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, ds, ns);
         lower.setResizeWeight(0.5);
         lower.setBorder(null);
         JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(sessionTable), lower);
@@ -83,7 +100,10 @@ public final class CompareReportPanel extends JPanel {
     public void show(Report r) {
         report = r;
         verdict.setText(verdict(r));
-        verdict.setForeground(r.anyMissing() ? javax.swing.UIManager.getColor("Component.error.focusedBorderColor") : null);
+        verdict.setForeground(r.anyMissing() ? javax.swing.UIManager.getColor("Actions.Red") : null);
+        inputs.setText(String.format("listener %s (%s, %d of %d packets used)  ·  relay %s (%s, %d of %d packets used)",
+                r.listener().file(), r.listener().format(), r.listener().used(), r.listener().packets(),
+                r.relay().file(), r.relay().format(), r.relay().used(), r.relay().packets()));
         sessions.replace(r.sessions());
         if (!r.sessions().isEmpty()) {
             sessionTable.setRowSelectionInterval(0, 0);
@@ -94,11 +114,9 @@ public final class CompareReportPanel extends JPanel {
 
     static String verdict(Report r) {
         var t = r.totals();
-        return String.format("%s  ·  %d downloaded, %d received  ·  %d duplicated  ·  %d mismatched  ·  %d session%s"
-                        + "   (listener %s, relay %s)",
+        return String.format("%s  ·  %d downloaded, %d received  ·  %d duplicated  ·  %d mismatched  ·  %d session%s",
                 t.missing() > 0 ? t.missing() + " lines missing" : "Nothing missing", t.downloaded(), t.received(),
-                t.duplicates(), t.mismatched(), t.sessions(), t.sessions() == 1 ? "" : "s", r.listener().file(),
-                r.relay().file());
+                t.duplicates(), t.mismatched(), t.sessions(), t.sessions() == 1 ? "" : "s");
     }
 
     private void showSelected() {
@@ -129,7 +147,7 @@ public final class CompareReportPanel extends JPanel {
         b.append("missing      ").append(count(s.missingCount())).append(ranges(s.missing(), 40)).append('\n');
         if (s.missingInferred() > 0) {
             b.append("             ").append(s.missingInferred())
-                    .append(" of them with no ack heard (the NavMote moved on past them)\n");
+                    .append(" of them: no ack heard, the NavMote moved on\n");
         }
         if (!s.missingUnattributed().isEmpty()) {
             b.append("unattributed ").append(ranges(s.missingUnattributed(), 40)).append('\n');
@@ -139,30 +157,26 @@ public final class CompareReportPanel extends JPanel {
         s.mismatches().stream().limit(20).forEach(m -> b.append(String.format("  line %d sent %s%n         got  %s from %s%n",
                 m.lineSeq(), m.sent(), String.join(", ", m.received()), m.origins())));
         b.append("unverified   ").append(count(s.unverifiedCount())).append(ranges(s.unverified(), 40)).append('\n');
-        b.append("unheard      ").append(count(LineRange.total(s.unheard()))).append(ranges(s.unheard(), 40))
+        b.append("unheard      ").append(count(CompareReportJson.total(s.unheard()))).append(ranges(s.unheard(), 40))
                 .append('\n');
-        b.append("not acked    ").append(count(LineRange.total(s.notAcknowledged())))
+        b.append("not acked    ").append(count(CompareReportJson.total(s.notAcknowledged())))
                 .append(ranges(s.notAcknowledged(), 40)).append('\n');
         return b.toString();
     }
 
     private static String count(long n) {
-        return n == 0 ? "" : n + " lines: ";
+        return n == 0 ? "" : n + (n == 1 ? " line: " : " lines: ");
     }
 
-    static String ranges(List<LineRange> r, int max) {
-        if (r.isEmpty()) {
-            return "none";
-        }
-        return r.stream().limit(max).map(LineRange::toString).collect(Collectors.joining(", "))
-                + (r.size() > max ? ", ... (" + (r.size() - max) + " more)" : "");
+    private static String ranges(List<SessionSummary.Range> r, int max) {
+        return DataView.ranges(r, max);
     }
 
     private static String list(List<Long> v) {
         if (v.isEmpty()) {
             return "none";
         }
-        return v.size() + " lines: " + v.stream().limit(60).map(String::valueOf).collect(Collectors.joining(", "))
+        return count(v.size()) + v.stream().limit(60).map(String::valueOf).collect(Collectors.joining(", "))
                 + (v.size() > 60 ? ", ..." : "");
     }
 
@@ -180,5 +194,9 @@ public final class CompareReportPanel extends JPanel {
 
     String verdictText() {
         return verdict.getText();
+    }
+
+    String inputsText() {
+        return inputs.getText();
     }
 }

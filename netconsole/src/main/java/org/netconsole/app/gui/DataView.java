@@ -53,8 +53,11 @@ public final class DataView extends JPanel {
         table.setFillsViewportHeight(true);
         table.setRowHeight(Math.max(table.getRowHeight(), 24));
         table.getColumnModel().getColumn(1).setCellRenderer(new ProgressRenderer());
-        table.getColumnModel().getColumn(1).setPreferredWidth(160);
-        table.getColumnModel().getColumn(6).setPreferredWidth(260);
+        // widths for "0x8001 session 1", the bar and the counts; the missing ranges take the rest
+        int[] widths = {150, 160, 110, 60, 110, 90, 420};
+        for (int i = 0; i < widths.length; i++) {
+            table.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
+        }
         table.getSelectionModel().addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && !syncing && table.getSelectedRow() >= 0) {
                 selected = model.row(table.getSelectedRow()).key();
@@ -75,7 +78,9 @@ public final class DataView extends JPanel {
         reconstruct.setEnabled(false);
         buttons.add(reconstruct, BorderLayout.WEST);
         hint.setName("reconstructHint");
-        buttons.add(hint, BorderLayout.CENTER);
+        // the hint gets a row of its own: it names the steps, extrema and the compass calibration
+        hint.setBorder(BorderFactory.createEmptyBorder(4, 2, 0, 0));
+        buttons.add(hint, BorderLayout.SOUTH);
         JButton compare = new JButton("Open compare report...");
         compare.setName("openCompareReport");
         compare.setToolTipText("The Listener's 'compare --json' report: what the NavMote downloaded against what "
@@ -85,9 +90,9 @@ public final class DataView extends JPanel {
         bottom.add(buttons, BorderLayout.NORTH);
         bottom.add(new JScrollPane(details), BorderLayout.CENTER);
         JScrollPane ts = new JScrollPane(table);
-        ts.setPreferredSize(new Dimension(600, 220));
+        ts.setPreferredSize(new Dimension(600, 160));
         JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, ts, bottom);
-        split.setResizeWeight(0.5);
+        split.setResizeWeight(0.3); // a few sessions; the details below are the long part
         split.setBorder(null);
         add(split, BorderLayout.CENTER);
         showDetails();
@@ -110,6 +115,7 @@ public final class DataView extends JPanel {
 
     public void setHint(String s) {
         hint.setText(s);
+        hint.setToolTipText(s);
     }
 
     public void update(ModelSnapshot s) {
@@ -205,7 +211,7 @@ public final class DataView extends JPanel {
             compareWindow = new JDialog(SwingUtilities.getWindowAncestor(this), "Compare report",
                     Dialog.ModalityType.MODELESS);
             compareWindow.setContentPane(compareReport);
-            compareWindow.setSize(1000, 640);
+            compareWindow.setSize(1100, 640);
             compareWindow.setLocationRelativeTo(this);
         }
         compareWindow.setTitle("Compare report - " + file.getFileName());
@@ -215,6 +221,11 @@ public final class DataView extends JPanel {
     /** The compare report panel (shown in its own window once a report is opened). */
     CompareReportPanel compareReport() {
         return compareReport;
+    }
+
+    /** The compare report's window, once one was opened. */
+    JDialog compareWindow() {
+        return compareWindow;
     }
 
     static String ranges(List<SessionSummary.Range> r, int max) {

@@ -1159,6 +1159,10 @@ public final class MainWindow extends JFrame {
         return plots;
     }
 
+    public DataView dataView() {
+        return data;
+    }
+
     public SessionAnalysis analysis() {
         return analysis;
     }

@@ -50,18 +50,22 @@ public final class MapBackdrop {
     }
 
     public void paint(Graphics2D g, Viewport vp, Palette p, int width, int height) {
-        if (cache == null || cache.getWidth() != width || cache.getHeight() != height || !vp.equals(cachedVp)
-                || p != cachedPalette) {
-            cache = render(vp, p, width, height);
+        // the layer is drawn at the device's pixels (2 per unit under uiScale 2), not stretched
+        double dev = Math.max(1, g.getTransform().getScaleX());
+        if (cache == null || cache.getWidth() != (int) Math.ceil(width * dev)
+                || cache.getHeight() != (int) Math.ceil(height * dev) || !vp.equals(cachedVp) || p != cachedPalette) {
+            cache = render(vp, p, width, height, dev);
             cachedVp = vp;
             cachedPalette = p;
         }
-        g.drawImage(cache, 0, 0, null);
+        g.drawImage(cache, 0, 0, width, height, null);
     }
 
-    private BufferedImage render(Viewport vp, Palette p, int width, int height) {
-        BufferedImage out = new BufferedImage(Math.max(1, width), Math.max(1, height), BufferedImage.TYPE_INT_ARGB);
+    private BufferedImage render(Viewport vp, Palette p, int width, int height, double dev) {
+        BufferedImage out = new BufferedImage(Math.max(1, (int) Math.ceil(width * dev)),
+                Math.max(1, (int) Math.ceil(height * dev)), BufferedImage.TYPE_INT_ARGB);
         Graphics2D g = out.createGraphics();
+        g.scale(dev, dev);
         g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
         PixelTransform t = map.transform();
         double s = vp.scale();

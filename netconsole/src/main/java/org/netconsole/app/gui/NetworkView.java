@@ -59,6 +59,11 @@ public final class NetworkView extends JPanel {
         table.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         table.setFillsViewportHeight(true);
         table.setName("nodeTable");
+        // the neighbour list is the long one; the numbers need little
+        int[] widths = {60, 55, 65, 45, 50, 300, 80, 85, 70, 75, 70, 55};
+        for (int i = 0; i < widths.length; i++) {
+            table.getColumnModel().getColumn(i).setPreferredWidth(widths[i]);
+        }
         table.getSelectionModel().addListSelectionListener(e -> {
             if (!e.getValueIsAdjusting() && !syncing && table.getSelectedRow() >= 0) {
                 int row = table.convertRowIndexToModel(table.getSelectedRow());

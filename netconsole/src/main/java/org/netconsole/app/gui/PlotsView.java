@@ -62,7 +62,7 @@ public final class PlotsView extends JPanel {
     private final JFreeChart fieldChart;
     private final ChartPanel timePanel;
     private final ChartPanel fieldPanel;
-    private static final String HINT = "click: set the time cursor · drag right: zoom in · drag left: whole session · wheel: zoom";
+    private static final String HINT = "click: time cursor · drag right: zoom in · drag left: whole session · wheel: zoom";
     private final JLabel readout = new JLabel(HINT);
     private final JLabel fieldNote = new JLabel(" ");
     private final List<ValueMarker> cursors = new ArrayList<>();
@@ -132,7 +132,7 @@ public final class PlotsView extends JPanel {
         grid.add(fieldNote);
         readout.setBorder(BorderFactory.createEmptyBorder(4, 10, 4, 10));
         readout.setName("plotReadout");
-        readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, readout.getFont().getSize()));
+
         JButton first = new JButton("First steps");
         first.setName("plotsFirstSteps");
         first.setToolTipText("the first " + (int) FIRST_WINDOW_S + " s of walking after the calibration walk");

@@ -65,6 +65,7 @@ public final class TrajectoryView extends JPanel {
         cpTool.setToolTipText("Drag from a point of the walk to where it really was on the map; then Fit");
         actions.add(cpTool);
         info.setName("trajectoryInfo");
+        info.setBorder(javax.swing.BorderFactory.createEmptyBorder(0, 6, 0, 6));
         JPanel top = new JPanel(new BorderLayout());
         top.add(actions, BorderLayout.WEST);
         top.add(info, BorderLayout.CENTER);
@@ -139,10 +140,12 @@ public final class TrajectoryView extends JPanel {
             canvas.keepEndInView = true;
         }
         if (t != null) {
-            info.setText(String.format("  %s walked · %d steps (%d interpolated) · %d stop%s · %s",
+            // short enough for the header beside the buttons at the default window size
+            String text = String.format("%s · %d steps, %d interpolated · %d stop%s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
-                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1])));
-            info.setToolTipText(note);
+                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
+            info.setText(text);
+            info.setToolTipText("<html>" + text + " walked<br>" + note + "</html>");
         } else {
             info.setText(" ");
         }

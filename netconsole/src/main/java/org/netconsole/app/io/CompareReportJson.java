@@ -11,6 +11,7 @@ import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
+import org.netconsole.app.model.SessionSummary;
 
 /**
  * Reads the Listener's {@code compare --json} report (docs/LISTENER.md, "--json"). NetConsole
@@ -30,20 +31,9 @@ public final class CompareReportJson {
         }
     }
 
-    /** Inclusive range of unwrapped lineSeq. */
-    public record LineRange(long from, long to) {
-        public long count() {
-            return to - from + 1;
-        }
-
-        @Override
-        public String toString() {
-            return from == to ? Long.toString(from) : from + "-" + to;
-        }
-
-        public static long total(List<LineRange> rs) {
-            return rs.stream().mapToLong(LineRange::count).sum();
-        }
+    /** The lines in inclusive lineSeq ranges (the Data view's {@link SessionSummary.Range}). */
+    public static long total(List<SessionSummary.Range> rs) {
+        return rs.stream().mapToLong(SessionSummary.Range::count).sum();
     }
 
     /** One input of the compare: the listener's recording or the RelayMote's. */
@@ -55,15 +45,15 @@ public final class CompareReportJson {
     }
 
     /** Where the lines of a session were stored and what reached the PC from there. */
-    public record NetMoteBreakdown(long acknowledged, long exfiltrated, long missing, List<LineRange> missingRanges) {
+    public record NetMoteBreakdown(long acknowledged, long exfiltrated, long missing, List<SessionSummary.Range> missingRanges) {
     }
 
     /** One NavMote session as the two recordings show it. */
     public record Session(int navmote, int session, long offered, long downloaded, long received, long copies,
-                          List<LineRange> missing, long missingCount, long missingInferred,
-                          List<LineRange> missingUnattributed, List<Long> duplicates, List<Long> mismatched,
-                          List<Mismatch> mismatches, long unverifiedCount, List<LineRange> unverified,
-                          List<LineRange> unheard, List<LineRange> notAcknowledged,
+                          List<SessionSummary.Range> missing, long missingCount, long missingInferred,
+                          List<SessionSummary.Range> missingUnattributed, List<Long> duplicates, List<Long> mismatched,
+                          List<Mismatch> mismatches, long unverifiedCount, List<SessionSummary.Range> unverified,
+                          List<SessionSummary.Range> unheard, List<SessionSummary.Range> notAcknowledged,
                           Map<Integer, NetMoteBreakdown> byNetMote, boolean listenerHeard, boolean relayHeard) {
     }
 
@@ -203,14 +193,14 @@ public final class CompareReportJson {
         return List.copyOf(out);
     }
 
-    private static List<LineRange> ranges(JsonNode n, String name) {
-        List<LineRange> out = new ArrayList<>();
+    private static List<SessionSummary.Range> ranges(JsonNode n, String name) {
+        List<SessionSummary.Range> out = new ArrayList<>();
         for (JsonNode r : array(n, name)) {
             if (!r.isArray() || r.size() != 2 || !r.get(0).isIntegralNumber() || !r.get(1).isIntegralNumber()
                     || r.get(0).asLong() > r.get(1).asLong()) {
                 throw new IllegalArgumentException("'" + name + "' holds " + r + ", not a [from, to] range");
             }
-            out.add(new LineRange(r.get(0).asLong(), r.get(1).asLong()));
+            out.add(new SessionSummary.Range(r.get(0).asLong(), r.get(1).asLong()));
         }
         return List.copyOf(out);
     }

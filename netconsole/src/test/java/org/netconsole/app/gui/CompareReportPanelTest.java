@@ -9,7 +9,7 @@ import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.io.CompareReportJson;
-import org.netconsole.app.io.CompareReportJson.LineRange;
+import org.netconsole.app.model.SessionSummary.Range;
 import org.netconsole.app.io.CompareReportJson.Report;
 
 /**
@@ -34,8 +34,8 @@ class CompareReportPanelTest {
         assertThat(r.sessions()).hasSize(3);
         var s = r.sessions().get(0);
         assertThat(s.navmote()).isEqualTo(0x8001);
-        assertThat(s.missing()).containsExactly(new LineRange(1, 1), new LineRange(13, 52), new LineRange(74, 74));
-        assertThat(LineRange.total(s.missing())).isEqualTo(s.missingCount());
+        assertThat(s.missing()).containsExactly(new Range(1, 1), new Range(13, 52), new Range(74, 74));
+        assertThat(CompareReportJson.total(s.missing())).isEqualTo(s.missingCount());
         assertThat(s.duplicates()).containsExactly(2L, 3L, 10L);
         assertThat(s.mismatches().get(0).origins()).containsExactly(101);
         assertThat(s.byNetMote().keySet()).containsExactly(101, 201);
@@ -54,6 +54,8 @@ class CompareReportPanelTest {
             p.show(r);
             assertThat(p.verdictText()).startsWith("42 lines missing").contains("649 downloaded, 622 received")
                     .contains("3 duplicated").contains("1 mismatched").contains("3 sessions");
+            assertThat(p.inputsText()).isEqualTo("listener listener.uart (capture, 1262 of 1310 packets used)  ·  "
+                    + "relay capture.uart (capture, 527 of 702 packets used)");
             var t = p.sessionTable();
             assertThat(t.getRowCount()).isEqualTo(3);
             assertThat(t.getValueAt(0, 0)).isEqualTo("0x8001");
@@ -64,7 +66,7 @@ class CompareReportPanelTest {
             assertThat(t.getValueAt(0, 6)).isEqualTo(1L);
             assertThat(t.getValueAt(0, 7)).isEqualTo("1, 13-52, 74");
             assertThat(p.detailsText()).contains("missing      42 lines: 1, 13-52, 74")
-                    .contains("3 of them with no ack heard").contains("duplicates   3 lines: 2, 3, 10")
+                    .contains("3 of them: no ack heard").contains("duplicates   3 lines: 2, 3, 10")
                     .contains("line 84 sent 4dd800009dffa5ff4a0476f5fbfce10f").contains("from [101]");
             assertThat(p.netmoteTable().getRowCount()).isEqualTo(2);
             assertThat(p.netmoteTable().getModel().getValueAt(0, 0)).isEqualTo(101);
@@ -76,7 +78,7 @@ class CompareReportPanelTest {
                     .contains("missing      none");
             assertThat(p.netmoteTable().getModel().getValueAt(0, 2)).isEqualTo(15L);
             t.setRowSelectionInterval(2, 2);
-            assertThat(p.detailsText()).contains("unheard      2 lines: 40-41").contains("not acked    1 lines: 120");
+            assertThat(p.detailsText()).contains("unheard      2 lines: 40-41").contains("not acked    1 line: 120");
         });
     }
 

@@ -35,6 +35,18 @@ class ScreenshotsGuiTest {
                     GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                             name + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
                 }
+                // the Listener's compare report opened from the Data view (the test fixture)
+                onEdt(() -> {
+                    w.dataView().openCompareReport(CompareReportPanelTest.fixture());
+                    return null;
+                });
+                await("the compare report window", () -> w.dataView().compareWindow() != null
+                        && w.dataView().compareWindow().isShowing(), 10);
+                Thread.sleep(250);
+                double scale = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
+                GuiTestSupport.png(w.dataView().compareWindow().getRootPane(), Path.of("target", "screenshots",
+                        "compare-report" + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "")
+                                + ".png"));
             } finally {
                 onEdt(() -> {
                     w.dispose();
