@@ -3,9 +3,6 @@ package org.netconsole.app.link;
 import com.fazecast.jSerialComm.SerialPort;
 import com.fazecast.jSerialComm.SerialPortInvalidPortException;
 import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.ByteSource;
-import org.netconsole.core.source.SourceStatus;
-import org.netconsole.core.source.SourceStatus.State;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -19,7 +16,8 @@ import java.util.stream.Collectors;
  * <p>{@link #start} opens the port at once, so a missing or busy port is a clear error there. After
  * that the reader thread owns the link: when the port disappears or a read fails (USB unplug) it
  * reports {@code RECONNECTING}, retries with {@link ReconnectPolicy} backoff and reports
- * {@code CONNECTED} again when the port comes back; bytes received meanwhile are simply not there.
+ * {@code CONNECTED} again when the port comes back; bytes received meanwhile are simply not there
+ * (the loop is {@link ReconnectingSource}, shared with the SerialForwarder client).
  * The port is looked up by name on every attempt, because a re-plugged adapter, or a restarted
  * socat, may put the same name on a different device node (jSerialComm resolves symlinks such as
  * /tmp/ttyV0 to /dev/pts/N when it opens them).
@@ -27,7 +25,7 @@ import java.util.stream.Collectors;
  * <p>Threads: the sink is called on the reader thread ("serial-reader PORT") only. {@link #write}
  * may be called from any thread; it fails while the link is down.
  */
-public final class SerialByteSource implements ByteSource {
+public final class SerialByteSource extends ReconnectingSource<SerialPort> {
     // VTIME has 100 ms resolution: the reader wakes at least this often to notice close().
     private static final int READ_TIMEOUT_MS = 100;
     // A write that cannot drain in this long means nothing is reading the other end.
@@ -43,26 +41,21 @@ public final class SerialByteSource implements ByteSource {
 
     private final String portName;
     private final int baud;
-    private final ReconnectPolicy reconnect;
-    private final Clock clock;
     private final Object writeLock = new Object();
-
-    private volatile SerialPort port;
-    private volatile boolean closed;
-    private Thread reader;
+    private final byte[] buf = new byte[4096]; // reader thread only
+    private int idle; // reader thread only: reads in a row that returned nothing
 
     public SerialByteSource(String portName, int baud) {
         this(portName, baud, ReconnectPolicy.DEFAULT, Clock.systemUTC());
     }
 
     public SerialByteSource(String portName, int baud, ReconnectPolicy reconnect, Clock clock) {
+        super("serial-reader " + portName, reconnect, clock);
         if (baud <= 0) {
             throw new IllegalArgumentException("baud rate must be positive, not " + baud);
         }
         this.portName = portName;
         this.baud = baud;
-        this.reconnect = reconnect;
-        this.clock = clock;
     }
 
     @Override
@@ -80,27 +73,13 @@ public final class SerialByteSource implements ByteSource {
 
     /** Whether the port is open right now. */
     public boolean isConnected() {
-        return port != null;
-    }
-
-    @Override
-    public synchronized void start(ByteSink sink) throws IOException {
-        if (reader != null) {
-            throw new IllegalStateException(describe() + " already started");
-        }
-        if (closed) {
-            throw new IOException(describe() + " is closed");
-        }
-        port = open();
-        reader = new Thread(() -> run(sink), "serial-reader " + portName);
-        reader.setDaemon(true);
-        reader.start();
+        return link() != null;
     }
 
     @Override
     public void write(byte[] data) throws IOException {
         synchronized (writeLock) {
-            SerialPort p = port;
+            SerialPort p = link();
             if (p == null) {
                 throw new IOException(describe() + ": not connected (waiting for the port to come back)");
             }
@@ -118,107 +97,47 @@ public final class SerialByteSource implements ByteSource {
     }
 
     @Override
-    public void close() {
-        Thread r;
-        synchronized (this) {
-            if (closed) {
-                return;
-            }
-            closed = true;
-            r = reader;
+    protected String readOnce(SerialPort p, ByteSink sink) {
+        int n = p.readBytes(buf, buf.length);
+        if (isClosed()) {
+            return null;
         }
-        SerialPort p = port;
-        if (p != null) {
-            p.closePort();
+        if (n > 0) {
+            idle = 0;
+            sink.onBytes(buf, 0, n, nowMicros());
+            return null;
         }
-        if (r != null && r != Thread.currentThread()) {
-            r.interrupt();
-            try {
-                r.join(2000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
+        if (n < 0) {
+            return "port lost (read error " + p.getLastErrorCode() + ")";
         }
+        if (++idle % IDLE_READS_PER_CHECK == 0 && isPath() && !Files.exists(Path.of(portName))) {
+            return "port lost (" + portName + " disappeared)";
+        }
+        return null;
     }
 
-    private void run(ByteSink sink) {
-        sink.onStatus(status(State.CONNECTED, describe() + ": connected"));
-        byte[] buf = new byte[4096];
-        int idle = 0;
-        while (!closed) {
-            SerialPort p = port;
-            int n = p.readBytes(buf, buf.length);
-            if (closed) {
-                break;
-            }
-            if (n > 0) {
-                idle = 0;
-                sink.onBytes(buf, 0, n, Micros.now(clock));
-                continue;
-            }
-            String lost = null;
-            if (n < 0) {
-                lost = "read error " + p.getLastErrorCode();
-            } else if (++idle % IDLE_READS_PER_CHECK == 0 && isPath() && !Files.exists(Path.of(portName))) {
-                lost = portName + " disappeared";
-            }
-            if (lost != null) {
-                port = null;
-                p.closePort();
-                sink.onStatus(status(State.RECONNECTING, describe() + ": port lost (" + lost + "), reconnecting"));
-                if (!reconnect(sink)) {
-                    break;
-                }
-                idle = 0;
-            }
-        }
-        SerialPort p = port;
-        port = null;
-        if (p != null) {
-            p.closePort();
-        }
-        sink.onStatus(status(State.DISCONNECTED, describe() + ": closed"));
+    @Override
+    protected void linkLost() {
+        idle = 0;
     }
 
-    // Returns true once the port is back, false when closed meanwhile.
-    private boolean reconnect(ByteSink sink) {
-        long since = System.nanoTime();
-        String lastError = null;
-        for (int attempt = 0; !closed; attempt++) {
-            try {
-                Thread.sleep(reconnect.delay(attempt).toMillis());
-            } catch (InterruptedException e) {
-                if (closed) {
-                    return false;
-                }
-            }
-            if (closed) {
-                return false;
-            }
-            try {
-                SerialPort p = open();
-                synchronized (this) {
-                    if (closed) {
-                        p.closePort();
-                        return false;
-                    }
-                    port = p;
-                }
-                long ms = (System.nanoTime() - since) / 1_000_000;
-                sink.onStatus(status(State.CONNECTED, describe() + ": reconnected after "
-                        + String.format("%.1f", ms / 1000.0) + " s"));
-                return true;
-            } catch (IOException e) {
-                if (!e.getMessage().equals(lastError)) {
-                    lastError = e.getMessage();
-                    sink.onStatus(status(State.RECONNECTING, lastError + "; retrying"));
-                }
-            }
-        }
-        return false;
+    @Override
+    protected void closeLink(SerialPort p) {
+        p.closePort();
     }
 
-    private SerialPort open() throws IOException {
+    @Override
+    protected String connectedMessage(SerialPort p) {
+        return describe() + ": connected";
+    }
+
+    @Override
+    protected String reconnectedMessage(SerialPort p, long downMillis) {
+        return describe() + ": reconnected after " + String.format("%.1f", downMillis / 1000.0) + " s";
+    }
+
+    @Override
+    protected SerialPort open() throws IOException {
         if (isPath() && !Files.exists(Path.of(portName))) {
             throw missing();
         }
@@ -260,9 +179,5 @@ public final class SerialByteSource implements ByteSource {
 
     private boolean isPath() {
         return portName.indexOf('/') >= 0;
-    }
-
-    private SourceStatus status(State s, String msg) {
-        return new SourceStatus(s, msg, Micros.now(clock));
     }
 }

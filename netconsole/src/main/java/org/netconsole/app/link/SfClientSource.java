@@ -7,9 +7,6 @@ import org.netconsole.app.sf.SfPlatform;
 import org.netconsole.app.sf.SfProtocolException;
 import org.netconsole.app.sf.SfVersion;
 import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.ByteSource;
-import org.netconsole.core.source.SourceStatus;
-import org.netconsole.core.source.SourceStatus.State;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.FrameEncoder;
@@ -45,12 +42,13 @@ import java.util.concurrent.ConcurrentLinkedQueue;
  * the forwarder. End-to-end confirmation comes from the application (CONTROL_ACK).
  *
  * <p><b>Reconnect.</b> {@link #start} connects once so an unreachable forwarder is a clear error;
- * afterwards a lost connection is retried with backoff (RECONNECTING, then CONNECTED).
+ * afterwards a lost connection is retried with backoff (RECONNECTING, then CONNECTED), by the
+ * reader loop shared with the serial port ({@link ReconnectingSource}).
  *
  * <p>Threads: the sink is called on the reader thread ("sf-reader HOST:PORT") only, acks included;
  * {@link #write} may be called from any thread.
  */
-public final class SfClientSource implements ByteSource {
+public final class SfClientSource extends ReconnectingSource<SfConnection> {
     /** How long the server may take to send its handshake. */
     public static final Duration HANDSHAKE_TIMEOUT = Duration.ofSeconds(5);
     // The reader wakes this often to deliver synthesized acks and notice close().
@@ -58,24 +56,17 @@ public final class SfClientSource implements ByteSource {
 
     private final String host;
     private final int port;
-    private final ReconnectPolicy reconnect;
-    private final Clock clock;
     private final ConcurrentLinkedQueue<byte[]> acks = new ConcurrentLinkedQueue<>();
     private final Object writeLock = new Object();
-
-    private volatile SfConnection conn;
-    private volatile boolean closed;
-    private Thread reader;
 
     public SfClientSource(String host, int port) {
         this(host, port, ReconnectPolicy.DEFAULT, Clock.systemUTC());
     }
 
     public SfClientSource(String host, int port, ReconnectPolicy reconnect, Clock clock) {
+        super("sf-reader " + host + ":" + port, reconnect, clock);
         this.host = host;
         this.port = port;
-        this.reconnect = reconnect;
-        this.clock = clock;
     }
 
     @Override
@@ -85,22 +76,8 @@ public final class SfClientSource implements ByteSource {
 
     /** The protocol of the current connection, or null while disconnected. */
     public SfVersion version() {
-        SfConnection c = conn;
+        SfConnection c = link();
         return c == null ? null : c.version();
-    }
-
-    @Override
-    public synchronized void start(ByteSink sink) throws IOException {
-        if (reader != null) {
-            throw new IllegalStateException(describe() + " already started");
-        }
-        if (closed) {
-            throw new IOException(describe() + " is closed");
-        }
-        conn = open();
-        reader = new Thread(() -> run(sink), "sf-reader " + host + ":" + port);
-        reader.setDaemon(true);
-        reader.start();
     }
 
     @Override
@@ -109,7 +86,7 @@ public final class SfClientSource implements ByteSource {
         FrameDecoder d = new FrameDecoder(frames::add);
         d.feed(data, 0, data.length, 0);
         synchronized (writeLock) {
-            SfConnection c = conn;
+            SfConnection c = link();
             if (c == null) {
                 throw new IOException(describe() + ": not connected (reconnecting)");
             }
@@ -133,103 +110,38 @@ public final class SfClientSource implements ByteSource {
     }
 
     @Override
-    public void close() {
-        Thread r;
-        synchronized (this) {
-            if (closed) {
-                return;
+    protected String readOnce(SfConnection c, ByteSink sink) {
+        try {
+            byte[] sf = c.readPacket();
+            deliverAcks(sink);
+            if (sf != null && sf.length > 0) {
+                byte[] frame = SfPackets.toFrame(c.version(), sf);
+                sink.onBytes(frame, 0, frame.length, nowMicros());
             }
-            closed = true;
-            r = reader;
+            return null;
+        } catch (IOException e) {
+            return "connection lost (" + e.getMessage() + ")";
         }
-        SfConnection c = conn;
-        if (c != null) {
-            c.close();
-        }
-        if (r != null && r != Thread.currentThread()) {
-            r.interrupt();
-            try {
-                r.join(2000);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }
-    }
-
-    private void run(ByteSink sink) {
-        sink.onStatus(status(State.CONNECTED, connectedMessage(conn, false)));
-        while (!closed) {
-            SfConnection c = conn;
-            try {
-                byte[] sf = c.readPacket();
-                deliverAcks(sink);
-                if (sf != null && sf.length > 0) {
-                    byte[] frame = SfPackets.toFrame(c.version(), sf);
-                    sink.onBytes(frame, 0, frame.length, Micros.now(clock));
-                }
-            } catch (IOException e) {
-                if (closed) {
-                    break;
-                }
-                conn = null;
-                c.close();
-                acks.clear();
-                sink.onStatus(status(State.RECONNECTING, describe() + ": connection lost ("
-                        + e.getMessage() + "), reconnecting"));
-                if (!reconnect(sink)) {
-                    break;
-                }
-            }
-        }
-        SfConnection c = conn;
-        conn = null;
-        if (c != null) {
-            c.close();
-        }
-        sink.onStatus(status(State.DISCONNECTED, describe() + ": closed"));
     }
 
     private void deliverAcks(ByteSink sink) {
         for (byte[] a; (a = acks.poll()) != null; ) {
-            sink.onBytes(a, 0, a.length, Micros.now(clock));
+            sink.onBytes(a, 0, a.length, nowMicros());
         }
     }
 
-    private boolean reconnect(ByteSink sink) {
-        String lastError = null;
-        for (int attempt = 0; !closed; attempt++) {
-            try {
-                Thread.sleep(reconnect.delay(attempt).toMillis());
-            } catch (InterruptedException e) {
-                if (closed) {
-                    return false;
-                }
-            }
-            if (closed) {
-                return false;
-            }
-            try {
-                SfConnection c = open();
-                synchronized (this) {
-                    if (closed) {
-                        c.close();
-                        return false;
-                    }
-                    conn = c;
-                }
-                sink.onStatus(status(State.CONNECTED, connectedMessage(c, true)));
-                return true;
-            } catch (IOException e) {
-                if (!e.getMessage().equals(lastError)) {
-                    lastError = e.getMessage();
-                    sink.onStatus(status(State.RECONNECTING, lastError + "; retrying"));
-                }
-            }
-        }
-        return false;
+    @Override
+    protected void linkLost() {
+        acks.clear();
     }
 
-    private SfConnection open() throws IOException {
+    @Override
+    protected void closeLink(SfConnection c) {
+        c.close();
+    }
+
+    @Override
+    protected SfConnection open() throws IOException {
         Socket s = new Socket();
         try {
             s.connect(new InetSocketAddress(host, port), (int) HANDSHAKE_TIMEOUT.toMillis());
@@ -256,7 +168,17 @@ public final class SfClientSource implements ByteSource {
         }
     }
 
-    private String connectedMessage(SfConnection c, boolean again) {
+    @Override
+    protected String connectedMessage(SfConnection c) {
+        return connectionMessage(c, false);
+    }
+
+    @Override
+    protected String reconnectedMessage(SfConnection c, long downMillis) {
+        return connectionMessage(c, true);
+    }
+
+    private String connectionMessage(SfConnection c, boolean again) {
         SfHandshake.Negotiated n = c.negotiated();
         StringBuilder b = new StringBuilder(describe()).append(again ? ": reconnected, " : ": connected, ")
                 .append(n.version().label()).append(" SerialForwarder");
@@ -267,9 +189,5 @@ public final class SfClientSource implements ByteSource {
             }
         }
         return b.toString();
-    }
-
-    private SourceStatus status(State s, String msg) {
-        return new SourceStatus(s, msg, Micros.now(clock));
     }
 }
