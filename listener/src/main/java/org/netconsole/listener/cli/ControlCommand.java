@@ -1,6 +1,5 @@
 package org.netconsole.listener.cli;
 
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.time.Duration;
 import java.util.Locale;
@@ -58,12 +57,11 @@ public final class ControlCommand implements Runnable {
     }
 
     static int parseNode(String s) {
-        String v = s.strip().toLowerCase(Locale.ROOT);
-        if (v.equals("all")) {
+        if (s.strip().toLowerCase(Locale.ROOT).equals("all")) {
             return ControlRequest.BROADCAST;
         }
         try {
-            int id = v.startsWith("0x") ? Integer.parseInt(v.substring(2), 16) : Integer.parseInt(v);
+            int id = parseHexOrDecimal(s);
             if (id < 0 || id > 9999) {
                 throw new Cli.UserException("node " + s + " is not a NetMote SerialID (0..9999, id = 100*col + row) or 'all'");
             }
@@ -71,6 +69,30 @@ public final class ControlCommand implements Runnable {
         } catch (NumberFormatException e) {
             throw new Cli.UserException("bad node '" + s + "' (a SerialID such as 101, or 'all')");
         }
+    }
+
+    /** "0x1F" or "31"; callers turn the NumberFormatException into their own message. */
+    static int parseHexOrDecimal(String s) {
+        String v = s.strip().toLowerCase(Locale.ROOT);
+        return v.startsWith("0x") ? Integer.parseInt(v.substring(2), 16) : Integer.parseInt(v);
+    }
+
+    /** What every subcommand has: the shared options and sending one request. */
+    abstract static class Subcommand implements Callable<Integer> {
+        @Spec
+        CommandSpec spec;
+        @Mixin
+        Common common;
+
+        int send(ControlRequest r) throws InterruptedException {
+            return ControlCommand.send(spec, common, r);
+        }
+    }
+
+    /** A subcommand addressed to one NetMote or all ({@code --node}). */
+    abstract static class NodeSubcommand extends Subcommand {
+        @Option(names = "--node", required = true, paramLabel = "ID|all", description = "SerialID, or all")
+        String node;
     }
 
     static int send(CommandSpec spec, Common c, ControlRequest r) throws InterruptedException {
@@ -83,12 +105,7 @@ public final class ControlCommand implements Runnable {
         }
         ListenerLink link = new ListenerLink(c.source.open(), null, new DumpTracker(), c.source.dialect(),
                 Duration.ofMillis(c.ackWaitMs), c.resends);
-        try {
-            link.start();
-        } catch (IOException e) {
-            link.close();
-            throw new Cli.UserException(e.getMessage());
-        }
+        SourceOptions.start(link);
         try {
             long t0 = System.nanoTime();
             ControlOutcome o;
@@ -117,29 +134,16 @@ public final class ControlCommand implements Runnable {
     }
 
     @Command(name = "restart", mixinStandardHelpOptions = true, description = "Restarts one NetMote or all.")
-    static final class Restart implements Callable<Integer> {
-        @Spec
-        CommandSpec spec;
-        @Mixin
-        Common common;
-        @Option(names = "--node", required = true, paramLabel = "ID|all", description = "SerialID, or all")
-        String node;
-
+    static final class Restart extends NodeSubcommand {
         @Override
         public Integer call() throws Exception {
-            return send(spec, common, ControlRequest.restart(parseNode(node)));
+            return send(ControlRequest.restart(parseNode(node)));
         }
     }
 
     @Command(name = "rf-power", mixinStandardHelpOptions = true,
             description = "Sets the CC1000 RF output power (433 MHz labels; see docs/LISTENER.md).")
-    static final class RfPower implements Callable<Integer> {
-        @Spec
-        CommandSpec spec;
-        @Mixin
-        Common common;
-        @Option(names = "--node", required = true, paramLabel = "ID|all", description = "SerialID, or all")
-        String node;
+    static final class RfPower extends NodeSubcommand {
         @Option(names = "--dbm", paramLabel = "DBM", description = "output power in dBm, one of the table's values")
         Integer dbm;
         @Option(names = "--pa", paramLabel = "0xNN", description = "raw PA_POW register value 0x01..0xFF instead of --dbm")
@@ -157,8 +161,7 @@ public final class ControlCommand implements Runnable {
                                 + " dBm, or give --pa 0xNN")).paPow();
             } else {
                 try {
-                    String v = pa.strip().toLowerCase(Locale.ROOT);
-                    reg = v.startsWith("0x") ? Integer.parseInt(v.substring(2), 16) : Integer.parseInt(v);
+                    reg = parseHexOrDecimal(pa);
                 } catch (NumberFormatException e) {
                     throw new Cli.UserException("bad --pa '" + pa + "' (expected 0x01..0xFF)");
                 }
@@ -166,19 +169,13 @@ public final class ControlCommand implements Runnable {
                     throw new Cli.UserException("--pa must be 0x01..0xFF, not " + pa);
                 }
             }
-            return send(spec, common, ControlRequest.rfPower(parseNode(node), reg));
+            return send(ControlRequest.rfPower(parseNode(node), reg));
         }
     }
 
     @Command(name = "telemetry-interval", mixinStandardHelpOptions = true,
             description = "Sets how often NetMotes send TELEMETRY.")
-    static final class TelemetryInterval implements Callable<Integer> {
-        @Spec
-        CommandSpec spec;
-        @Mixin
-        Common common;
-        @Option(names = "--node", required = true, paramLabel = "ID|all", description = "SerialID, or all")
-        String node;
+    static final class TelemetryInterval extends NodeSubcommand {
         @Option(names = "--seconds", required = true, paramLabel = "S", description = "interval, 1..255 s")
         int seconds;
 
@@ -187,17 +184,13 @@ public final class ControlCommand implements Runnable {
             if (seconds < 1 || seconds > 255) {
                 throw new Cli.UserException("--seconds must be 1..255 (one byte), not " + seconds);
             }
-            return send(spec, common, ControlRequest.telemetryInterval(parseNode(node), seconds));
+            return send(ControlRequest.telemetryInterval(parseNode(node), seconds));
         }
     }
 
     @Command(name = "nav-reset", mixinStandardHelpOptions = true,
             description = "Starts a new tracking session on a NavMote at a start position.")
-    static final class NavReset implements Callable<Integer> {
-        @Spec
-        CommandSpec spec;
-        @Mixin
-        Common common;
+    static final class NavReset extends Subcommand {
         @Option(names = "--navmote", required = true, paramLabel = "0x80NN", description = "NavMote address, e.g. 0x8001")
         String navmote;
         @Option(names = "--start", required = true, paramLabel = "E,N",
@@ -208,8 +201,7 @@ public final class ControlCommand implements Runnable {
         public Integer call() throws Exception {
             int addr;
             try {
-                String v = navmote.strip().toLowerCase(Locale.ROOT);
-                addr = v.startsWith("0x") ? Integer.parseInt(v.substring(2), 16) : Integer.parseInt(v);
+                addr = parseHexOrDecimal(navmote);
             } catch (NumberFormatException e) {
                 throw new Cli.UserException("bad --navmote '" + navmote + "' (e.g. 0x8001)");
             }
@@ -233,7 +225,7 @@ public final class ControlCommand implements Runnable {
             if (Math.abs(xDm) > Short.MAX_VALUE || Math.abs(yDm) > Short.MAX_VALUE || !Double.isFinite(e) || !Double.isFinite(n)) {
                 throw new Cli.UserException("--start must be within +-3276.7 m (16-bit decimetres)");
             }
-            return send(spec, common, ControlRequest.navReset(addr, (int) xDm, (int) yDm));
+            return send(ControlRequest.navReset(addr, (int) xDm, (int) yDm));
         }
     }
 }
