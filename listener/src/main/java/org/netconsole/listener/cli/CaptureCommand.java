@@ -79,11 +79,10 @@ public final class CaptureCommand implements Callable<Integer> {
         Thread hook = new Thread(() -> finish(link, err, tracker), "listener-capture-exit");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
-            link.start();
-        } catch (IOException e) {
+            SourceOptions.start(link);
+        } catch (Cli.UserException e) {
             Runtime.getRuntime().removeShutdownHook(hook);
-            link.close();
-            throw new Cli.UserException(e.getMessage());
+            throw e;
         }
         err.println("recording to " + recorder.folder());
         err.flush();

@@ -7,6 +7,7 @@ import org.netconsole.app.replay.ReplaySource;
 import org.netconsole.app.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.wire.Dialect;
+import org.netconsole.listener.ListenerLink;
 import picocli.CommandLine.Option;
 
 /** The source options every live command shares (same spec strings as NetConsole). */
@@ -24,6 +25,16 @@ public final class SourceOptions {
             return Dialect.fromId(dialect);
         } catch (IllegalArgumentException e) {
             throw new Cli.UserException("unknown dialect '" + dialect + "' (expected tinyos1 or tinyos2)");
+        }
+    }
+
+    /** Starts {@code link}; a source that cannot start is one line for the user, with the link closed. */
+    static void start(ListenerLink link) {
+        try {
+            link.start();
+        } catch (IOException e) {
+            link.close();
+            throw new Cli.UserException(e.getMessage());
         }
     }
 
