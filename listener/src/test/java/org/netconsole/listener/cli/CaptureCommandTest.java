@@ -1,36 +1,21 @@
 package org.netconsole.listener.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.listener.ListenerCli.cli;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.Cli;
 import org.netconsole.app.io.PacketInput;
-import org.netconsole.listener.ListenerMain;
+import org.netconsole.listener.ListenerCli.Run;
 import org.netconsole.listener.field.ProtocolField;
-import picocli.CommandLine;
 
 class CaptureCommandTest {
     @TempDir
     Path dir;
-
-    record Run(int exit, String out, String err) {
-    }
-
-    static Run cli(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        CommandLine cl = Cli.newCommandLine(new ListenerMain());
-        cl.setOut(new PrintWriter(out));
-        cl.setErr(new PrintWriter(err));
-        return new Run(cl.execute(args), out.toString(), err.toString());
-    }
 
     @Test
     void recordsEveryByteAndEveryPacketAndPrintsTheSessionStatistics() throws Exception {

@@ -1,12 +1,11 @@
 package org.netconsole.listener.compare;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.listener.ListenerCli.cli;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.ByteArrayOutputStream;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -16,14 +15,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
-import org.netconsole.app.Cli;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
-import org.netconsole.listener.ListenerMain;
+import org.netconsole.listener.ListenerCli.Run;
 import org.netconsole.listener.field.ProtocolField;
-import picocli.CommandLine;
 
 class CompareTest {
     private static final int NAV = 0x8001;
@@ -81,19 +78,6 @@ class CompareTest {
             a.exfil(origin, (int) (s & 0xFFFF), line(s));
         }
         return a;
-    }
-
-    record Run(int exit, String out, String err) {
-    }
-
-    static Run cli(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        CommandLine cl = Cli.newCommandLine(new ListenerMain());
-        cl.setOut(new PrintWriter(out));
-        cl.setErr(new PrintWriter(err));
-        int exit = cl.execute(args);
-        return new Run(exit, out.toString(), err.toString());
     }
 
     static JsonNode json(Run r) throws Exception {

@@ -2,37 +2,22 @@ package org.netconsole.listener.control;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
+import static org.netconsole.listener.ListenerCli.cli;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.Cli;
 import org.netconsole.core.msg.Message;
-import org.netconsole.listener.ListenerMain;
-import picocli.CommandLine;
+import org.netconsole.listener.ListenerCli.Run;
 
 /** `listener control ...` over a socat pty pair with a fake base station and motes on the other end. */
 class ControlCommandTest {
     @TempDir
     Path dir;
     FakeMote mote;
-
-    record Run(int exit, String out, String err) {
-    }
-
-    static Run cli(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        CommandLine cl = Cli.newCommandLine(new ListenerMain());
-        cl.setOut(new PrintWriter(out));
-        cl.setErr(new PrintWriter(err));
-        return new Run(cl.execute(args), out.toString(), err.toString());
-    }
 
     @BeforeEach
     void start() throws Exception {
