@@ -13,9 +13,10 @@ import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
 
 class DumpTrackerTest {
-    static long offset;
+    // capture offsets of the packets this test fed in (JUnit makes a new instance per test)
+    private long offset;
 
-    static ReceivedPacket rp(int dest, Message m) {
+    ReceivedPacket rp(int dest, Message m) {
         Packet p = Packet.tinyos1(m.am(), dest, 0x7D, m.encodePayload());
         return new ReceivedPacket(offset++, 0, Frame.Kind.PACKET, -1, p, MessageCodec.decode(p));
     }
