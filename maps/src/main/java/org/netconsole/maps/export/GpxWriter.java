@@ -4,8 +4,6 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.time.format.DateTimeFormatter;
 import java.time.temporal.ChronoUnit;
-import javax.xml.stream.XMLStreamException;
-import javax.xml.stream.XMLStreamWriter;
 import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.geo.GeodeticPoint;
 import org.netconsole.maps.geo.LocalTangentPlane;
@@ -25,8 +23,7 @@ public final class GpxWriter {
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.requireAnchor("GPX");
-        try {
-            XMLStreamWriter w = Xml.open(out);
+        Xml.write(out, "GPX", w -> {
             w.setDefaultNamespace(NS);
             w.writeStartElement(NS, "gpx");
             w.writeDefaultNamespace(NS);
@@ -76,13 +73,7 @@ public final class GpxWriter {
             w.writeEndElement();
             w.writeEndElement();
             w.writeEndElement();
-            w.writeCharacters("\n");
-            w.writeEndDocument();
-            w.flush();
-            out.flush();
-        } catch (XMLStreamException e) {
-            throw new IOException("cannot write GPX: " + e.getMessage(), e);
-        }
+        });
     }
 
     static String time(java.time.Instant t) {

@@ -24,8 +24,7 @@ public final class KmlWriter {
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.requireAnchor("KML");
         List<TrackPoint> pts = track.points();
-        try {
-            XMLStreamWriter w = Xml.open(out);
+        Xml.write(out, "KML", w -> {
             w.setDefaultNamespace(NS);
             w.writeStartElement(NS, "kml");
             w.writeDefaultNamespace(NS);
@@ -70,13 +69,7 @@ public final class KmlWriter {
             }
             w.writeEndElement();
             w.writeEndElement();
-            w.writeCharacters("\n");
-            w.writeEndDocument();
-            w.flush();
-            out.flush();
-        } catch (XMLStreamException e) {
-            throw new IOException("cannot write KML: " + e.getMessage(), e);
-        }
+        });
     }
 
     private static void point(XMLStreamWriter w, LocalTangentPlane plane, ExportTrack track, TrackPoint p, String name)

@@ -13,7 +13,7 @@ final class Xml {
     private Xml() {
     }
 
-    static XMLStreamWriter open(OutputStream out) throws IOException {
+    private static XMLStreamWriter open(OutputStream out) throws IOException {
         try {
             XMLStreamWriter w = XMLOutputFactory.newFactory().createXMLStreamWriter(out, "UTF-8");
             w.writeStartDocument("UTF-8", "1.0");
@@ -21,6 +21,28 @@ final class Xml {
             return w;
         } catch (XMLStreamException e) {
             throw new IOException("cannot start XML output: " + e.getMessage(), e);
+        }
+    }
+
+    /** What writes one document's root element, everything in it included. */
+    interface Body {
+        void write(XMLStreamWriter w) throws XMLStreamException;
+    }
+
+    /**
+     * One whole document: declaration, {@code body}, a final newline, flushed to {@code out}
+     * (which stays open). {@code format} names the document in the error ("cannot write GPX: ...").
+     */
+    static void write(OutputStream out, String format, Body body) throws IOException {
+        XMLStreamWriter w = open(out);
+        try {
+            body.write(w);
+            w.writeCharacters("\n");
+            w.writeEndDocument();
+            w.flush();
+            out.flush();
+        } catch (XMLStreamException e) {
+            throw new IOException("cannot write " + format + ": " + e.getMessage(), e);
         }
     }
 
