@@ -90,12 +90,55 @@ public final class CompassCalibrator {
         };
     }
 
-    /** Fits Hz = c0 + c1 cos(psi) + c2 sin(psi) and moves (x, y) by (c0/R) (c1, c2); see {@link #calibrate}. */
+    /**
+     * Fits Hz = c0 + c1 cos(psi) + c2 sin(psi) and moves (x, y) by (c0/R) (c1, c2); see {@link #calibrate}.
+     * Least squares twice: the second time without the samples whose residual exceeds 3 median absolute
+     * residuals (a line corrupted in EEPROM arrives with a good CRC and wild field values, and one such
+     * sample would otherwise move the whole correction).
+     */
     static void removeTiltBias(double[] x, double[] y, double[] z, double cx, double cy, double r) {
-        double[][] m = new double[3][4];
-        for (int i = 0; i < x.length; i++) {
+        int n = x.length;
+        double[] cos = new double[n];
+        double[] sin = new double[n];
+        boolean[] use = new boolean[n];
+        for (int i = 0; i < n; i++) {
             double psi = Math.atan2(y[i] - cy, x[i] - cx);
-            double[] row = {1, Math.cos(psi), Math.sin(psi)};
+            cos[i] = Math.cos(psi);
+            sin[i] = Math.sin(psi);
+            use[i] = true;
+        }
+        double[] c = fitHz(z, cos, sin, use);
+        if (c == null || !(r > 0)) {
+            return;
+        }
+        double[] res = new double[n];
+        for (int i = 0; i < n; i++) {
+            res[i] = Math.abs(z[i] - c[0] - c[1] * cos[i] - c[2] * sin[i]);
+        }
+        double[] sorted = res.clone();
+        Arrays.sort(sorted);
+        double mad = sorted[n / 2];
+        for (int i = 0; i < n; i++) {
+            use[i] = res[i] <= 3 * mad;
+        }
+        c = fitHz(z, cos, sin, use);
+        if (c == null) {
+            return;
+        }
+        double f = c[0] / r;
+        for (int i = 0; i < n; i++) {
+            x[i] += f * c[1];
+            y[i] += f * c[2];
+        }
+    }
+
+    private static double[] fitHz(double[] z, double[] cos, double[] sin, boolean[] use) {
+        double[][] m = new double[3][4];
+        for (int i = 0; i < z.length; i++) {
+            if (!use[i]) {
+                continue;
+            }
+            double[] row = {1, cos[i], sin[i]};
             for (int p = 0; p < 3; p++) {
                 for (int q = 0; q < 3; q++) {
                     m[p][q] += row[p] * row[q];
@@ -103,15 +146,7 @@ public final class CompassCalibrator {
                 m[p][3] += row[p] * z[i];
             }
         }
-        double[] c = solve(m);
-        if (c == null || !(r > 0)) {
-            return;
-        }
-        double f = c[0] / r;
-        for (int i = 0; i < x.length; i++) {
-            x[i] += f * c[1];
-            y[i] += f * c[2];
-        }
+        return solve(m);
     }
 
     /** Linear interpolation between order statistics of sorted data. */

@@ -86,4 +86,30 @@ class CompassCalibratorTest {
                     .isInstanceOf(CalibrationException.class).hasMessageContaining("does not cover all headings");
         }
     }
+
+    @Test
+    void tiltBiasFromHzIsRemovedAndOneCorruptedSampleDoesNotMoveIt() {
+        // a body-frame tilt of 0.05 rad during the circle: Hz swings by Bh*0.05 with heading and the ring
+        // shifts by -Bv*0.05 (ALGORITHM.md's projection), which is no hard iron and must not be calibrated in
+        int n = 120;
+        double bh = 20;
+        double bv = 45;
+        double dx = 0.05;
+        double[] x = new double[n];
+        double[] y = new double[n];
+        double[] z = new double[n];
+        for (int i = 0; i < n; i++) {
+            double psi = 2 * Math.PI * i / n;
+            x[i] = bh * Math.cos(psi);
+            y[i] = bh * Math.sin(psi) - dx * bv;
+            z[i] = bv + dx * bh * Math.sin(psi);
+        }
+        CompassCalibration plain = CompassCalibrator.calibrate(x, y, n, CompassCalibrator.Method.PERCENTILE);
+        assertThat(plain.yoff()).isCloseTo(0.8 * dx * bv, within(0.1)); // fooled without Hz
+        z[7] = 900; // a corrupted line
+        x[7] = 300;
+        CompassCalibration withHz = CompassCalibrator.calibrate(x, y, z, n, CompassCalibrator.Method.PERCENTILE);
+        assertThat(withHz.yoff()).isCloseTo(0, within(0.15));
+        assertThat(withHz.xoff()).isCloseTo(0, within(0.3));
+    }
 }
