@@ -133,7 +133,8 @@ public final class PreparedSession {
      * The calibration walk: the last span from an 'E' code 1 to the next code 2. When only one of the
      * two marks arrived (each is one line, and lines get lost), the other end is found from the
      * headings: the walk is over once the (uncalibrated) heading has turned through a full circle
-     * from the mark that arrived, within {@link #MAX_CIRCLE_S}. Hard iron smaller than the horizontal
+     * from the mark that arrived, within {@link #MAX_CIRCLE_S}, or where that walking bout ends after
+     * at least {@link #MIN_CIRCLE_TURN}. Hard iron smaller than the horizontal
      * field leaves the origin inside the ring, so the turn still counts one revolution per circle.
      * Returns {NaN, NaN} when there is no mark, or the turn is not found.
      */
@@ -172,43 +173,57 @@ public final class PreparedSession {
             t[2 * i + 1] = steps.minima().get(i).tick() / rate;
         }
         if (!Double.isNaN(loneStart)) {
-            double turn = 0;
-            int i0 = -1;
-            for (int k = 0; k < n; k++) {
-                if (t[k] < loneStart) {
-                    continue;
-                }
-                if (t[k] > loneStart + MAX_CIRCLE_S) {
-                    break;
-                }
-                if (i0 >= 0) {
-                    turn += Angles.shortestArc(Math.atan2(hy[k - 1], hx[k - 1]), Math.atan2(hy[k], hx[k]));
-                    if (Math.abs(turn) >= 2 * Math.PI) {
-                        return new double[] {loneStart, t[k]};
-                    }
-                }
-                i0 = k;
+            double[] span = turnSpan(t, hx, hy, loneStart, +1);
+            if (span != null) {
+                return span;
             }
         }
         if (!Double.isNaN(loneEnd)) {
-            double turn = 0;
-            int i0 = -1;
-            for (int k = n - 1; k >= 0; k--) {
-                if (t[k] > loneEnd) {
-                    continue;
-                }
-                if (t[k] < loneEnd - MAX_CIRCLE_S) {
-                    break;
-                }
-                if (i0 >= 0) {
-                    turn += Angles.shortestArc(Math.atan2(hy[k + 1], hx[k + 1]), Math.atan2(hy[k], hx[k]));
-                    if (Math.abs(turn) >= 2 * Math.PI) {
-                        return new double[] {t[k], loneEnd};
-                    }
-                }
-                i0 = k;
+            double[] span = turnSpan(t, hx, hy, loneEnd, -1);
+            if (span != null) {
+                return span;
             }
         }
         return new double[] {Double.NaN, Double.NaN};
+    }
+
+    /** Least turn that counts as the calibration circle when the walk around it stops or pauses. */
+    static final double MIN_CIRCLE_TURN = Math.toRadians(300);
+    /** A pause between extrema longer than this ends the circle's walking bout, s. */
+    static final double BOUT_GAP_S = 2.0;
+
+    /**
+     * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the
+     * span ends where the heading has turned a full circle, or, if the walking bout ends first (a
+     * pause) after at least {@link #MIN_CIRCLE_TURN}, where the bout ends: a circle of one turn shows
+     * a little less than 360 degrees between its first and last extremum.
+     */
+    private static double[] turnSpan(double[] t, double[] hx, double[] hy, double from, int dir) {
+        int n = t.length;
+        double turn = 0;
+        int prev = -1;
+        for (int i = 0; i < n; i++) {
+            int k = dir > 0 ? i : n - 1 - i;
+            if (dir > 0 ? t[k] < from : t[k] > from) {
+                continue;
+            }
+            if (Math.abs(t[k] - from) > MAX_CIRCLE_S) {
+                break;
+            }
+            if (prev >= 0) {
+                if (Math.abs(t[k] - t[prev]) > BOUT_GAP_S) {
+                    break;
+                }
+                turn += Angles.shortestArc(Math.atan2(hy[prev], hx[prev]), Math.atan2(hy[k], hx[k]));
+                if (Math.abs(turn) >= 2 * Math.PI) {
+                    return dir > 0 ? new double[] {from, t[k]} : new double[] {t[k], from};
+                }
+            }
+            prev = k;
+        }
+        if (prev >= 0 && Math.abs(turn) >= MIN_CIRCLE_TURN) {
+            return dir > 0 ? new double[] {from, t[prev]} : new double[] {t[prev], from};
+        }
+        return null;
     }
 }
