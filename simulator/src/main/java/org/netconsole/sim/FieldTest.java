@@ -260,8 +260,10 @@ public final class FieldTest {
         GroundTruth.MountingInfo mi = new GroundTruth.MountingInfo(r4(mounting.yawDeg()), r4(mounting.pitchDeg()),
                 r4(mounting.rollDeg()), r4(mounting.headingCorrectionDeg()));
         double calLen = layout.calibrationLengthM();
-        GroundTruth.Calibration cal = new GroundTruth.Calibration(calStartTick >= 0, calStartTick, calEndTick, 0,
-                r4(calLen), calLen > 0 ? Scenarios.CALIBRATION_RADIUS_M : 0, r4(calLen));
+        // Times from the ticks that bracket the circle (the 'E' lines), not from its length.
+        GroundTruth.Calibration cal = new GroundTruth.Calibration(calStartTick >= 0, calStartTick, calEndTick,
+                calStartTick >= 0 ? r4(calStartTick / rate) : 0, calEndTick >= 0 ? r4(calEndTick / rate) : 0,
+                calLen > 0 ? Scenarios.CALIBRATION_RADIUS_M : 0, r4(calLen));
         GroundTruth.SubjectInfo si = new GroundTruth.SubjectInfo(s.name(), s.k(), r4(s.cadenceHz()),
                 r4(s.stepLengthM()), s.legLengthM(), s.placement().id(), spec.pace(), spec.surfaceGain(),
                 s.weinbergScatter(), s.stepLengthCv(), s.stepTimeCv());
