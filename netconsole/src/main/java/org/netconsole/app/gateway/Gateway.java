@@ -310,8 +310,8 @@ public final class Gateway implements ByteSink, AutoCloseable {
             }
             String peer = s.getInetAddress().getHostAddress() + ":" + s.getPort();
             if (sessions.size() >= config.maxClients()) {
-                refused.incrementAndGet();
                 log.accept("client " + peer + " refused: already " + config.maxClients() + " clients");
+                refused.incrementAndGet(); // after the log line, so whoever sees the count sees why
                 closeQuietly(s);
                 continue;
             }
@@ -324,12 +324,12 @@ public final class Gateway implements ByteSink, AutoCloseable {
         try {
             conn = SfConnection.accept(socket, v, config.platform(), config.handshakeTimeout());
         } catch (SfProtocolException e) {
-            refused.incrementAndGet();
             log.accept("client " + peer + " refused: " + e.getMessage() + hint(v, e));
+            refused.incrementAndGet(); // after the log line, so whoever sees the count sees why
             return;
         } catch (IOException e) {
-            refused.incrementAndGet();
             log.accept("client " + peer + " refused: " + e.getMessage());
+            refused.incrementAndGet(); // after the log line, so whoever sees the count sees why
             return;
         }
         if (closed) {
