@@ -15,6 +15,13 @@
     <dependency>
       <groupId>org.netconsole</groupId>
       <artifactId>dr-core</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>dr-core</artifactId>
     </dependency>
     <dependency>
       <groupId>org.netconsole</groupId>

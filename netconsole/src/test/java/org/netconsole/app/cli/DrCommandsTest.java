@@ -1,5 +1,7 @@
 package org.netconsole.app.cli;
 
+import org.netconsole.core.testing.SyntheticWalk;
+
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 
