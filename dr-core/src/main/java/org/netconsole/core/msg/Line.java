@@ -1,6 +1,5 @@
 package org.netconsole.core.msg;
 
-import java.util.Arrays;
 import java.util.HexFormat;
 
 /**
@@ -146,23 +145,23 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         if (b.length - off < SIZE) {
             throw new MalformedException("line needs 16 bytes, got " + (b.length - off));
         }
-        byte[] l = Arrays.copyOfRange(b, off, off + SIZE);
-        int tick = Bytes.u24(l, 1);
-        char kind = (char) (l[0] & 0xFF);
+        // Fields are read in place: no copy per line on the decode path.
+        int tick = Bytes.u24(b, off + 1);
+        char kind = (char) (b[off] & 0xFF);
         try {
             return switch (kind) {
-                case 'H' -> new Header(tick, Bytes.u16(l, 4), Bytes.u16(l, 6), Bytes.i16(l, 8), Bytes.i16(l, 10),
-                        Bytes.u32(l, 12));
+                case 'H' -> new Header(tick, Bytes.u16(b, off + 4), Bytes.u16(b, off + 6), Bytes.i16(b, off + 8),
+                        Bytes.i16(b, off + 10), Bytes.u32(b, off + 12));
                 case 'M', 'm', 'R' -> new Sample(kind == 'M' ? SampleKind.MAX : kind == 'm' ? SampleKind.MIN
-                        : SampleKind.RAW, tick, Bytes.i16(l, 4), Bytes.i16(l, 6), Bytes.i16(l, 8),
-                        Bytes.i16(l, 10), Bytes.i16(l, 12), Bytes.i16(l, 14));
+                        : SampleKind.RAW, tick, Bytes.i16(b, off + 4), Bytes.i16(b, off + 6), Bytes.i16(b, off + 8),
+                        Bytes.i16(b, off + 10), Bytes.i16(b, off + 12), Bytes.i16(b, off + 14));
                 case 'E' -> {
                     for (int i = 5; i < SIZE; i++) {
-                        if (l[i] != 0) {
+                        if (b[off + i] != 0) {
                             throw new MalformedException("event line has non-zero padding");
                         }
                     }
-                    yield new Event(tick, l[4] & 0xFF);
+                    yield new Event(tick, b[off + 4] & 0xFF);
                 }
                 default -> throw new MalformedException("unknown line kind 0x" + HexFormat.of().toHexDigits((byte) kind));
             };

@@ -65,6 +65,22 @@ public final class FrameDecoder {
         long base = position - off;
         final byte[] buf = this.buf;
         for (int i = off, end = off + n; i < end; i++) {
+            if (inFrame && !escape && !overflow) {
+                // Fast path: plain frame bytes go straight to the buffer until a flag or an escape.
+                int room = MAX_FRAME - len;
+                int stop = end - i < room ? end : i + room;
+                while (i < stop) {
+                    byte x = data[i];
+                    if (x == (byte) FLAG || x == (byte) ESCAPE) {
+                        break;
+                    }
+                    buf[len++] = x;
+                    i++;
+                }
+                if (i == end) {
+                    break;
+                }
+            }
             int b = data[i] & 0xFF;
             if (b == FLAG) {
                 if (escape && !overflow && ambiguous < MAX_AMBIGUOUS && (len < MAX_FRAME || ambiguous > 0)) {
