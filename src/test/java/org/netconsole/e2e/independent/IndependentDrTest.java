@@ -112,8 +112,6 @@ class IndependentDrTest {
 
     /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
     @Test
-    @Disabled("fails: with line 'E' 1 lost (E2 received) calibrate-k exits 0 with K 0.4654 vs 0.5397 (-13.8%), "
-            + "the calibration circle counted into the 75 m, no warning; see docs/INDEPENDENT.md")
     void calibrateKSurvivesALostCalibrationStartLine() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Trial full = Trials.kTrial(u, Network.Config.lossless(), 21);
@@ -139,7 +137,6 @@ class IndependentDrTest {
 
     /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
     @Test
-    @Disabled("fails: seed 11, 19 lines lost: K 0.5610 vs 0.5395 lossless (+4.0%); seeds 41, 51 within 1%; see docs/INDEPENDENT.md")
     void calibrateKUnmovedByFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         StringBuilder sb = new StringBuilder();
@@ -245,8 +242,6 @@ class IndependentDrTest {
      * holes (as Gilbert-Elliott bursts leave them). The step count must still come out right.
      */
     @Test
-    @Disabled("fails: lines 206, 209-211, 213-216 lost (single lines surviving between holes): 123 steps (3 interpolated) "
-            + "vs 125 lossless; see docs/INDEPENDENT.md")
     void scatteredLossesAreCompensated() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(

@@ -11,12 +11,21 @@ import java.util.Map;
  * @param minima     the step's minimum, one per step
  * @param candidates candidate extrema examined
  * @param rejected   candidates that did not become part of a step, by reason
+ * @param orphans    walking extrema that are not half of a step, in time order: left
+ *                   {@link RejectReason#UNPAIRED}, or dropped by rule (b)/(c) while reaching half the
+ *                   bout's typical excursion. Mostly extrema whose partner line was lost, so gap
+ *                   compensation can see that the subject walked there
  */
 public record DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long candidates,
-                            Map<RejectReason, Long> rejected) {
+                            Map<RejectReason, Long> rejected, List<Extremum> orphans) {
+    public DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long candidates, Map<RejectReason, Long> rejected) {
+        this(maxima, minima, candidates, rejected, List.of());
+    }
+
     public DetectedSteps {
         maxima = List.copyOf(maxima);
         minima = List.copyOf(minima);
+        orphans = List.copyOf(orphans);
         EnumMap<RejectReason, Long> r = new EnumMap<>(RejectReason.class);
         for (RejectReason why : RejectReason.values()) {
             r.put(why, rejected.getOrDefault(why, 0L));

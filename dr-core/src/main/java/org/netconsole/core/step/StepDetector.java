@@ -13,6 +13,13 @@ import java.util.Map;
  * stays, so a double peak or a lost line costs the weaker extremum, not the step. Pure function.
  */
 public final class StepDetector {
+    /**
+     * A candidate dropped by rule (b) or (c) is still evidence of walking (an extremum whose partner
+     * line was lost, or a double peak) when it reaches half the typical step excursion from the
+     * baseline during a walking bout; standing noise after a stop (swing reset) never qualifies.
+     */
+    private static final double ORPHAN_SWING = 0.5;
+
     private final DetectorSettings settings;
 
     public StepDetector(DetectorSettings settings) {
@@ -32,6 +39,7 @@ public final class StepDetector {
         double maxHalfTicks = s.maxHalfStepS() * sampleRateHz;
         double stopMinTicks = s.stopMinS() * sampleRateHz;
         List<Extremum> accepted = new ArrayList<>();
+        List<Extremum> orphans = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
         for (Extremum c : candidates) {
             (c.max() ? maxLevels : minLevels).add(c.az());
@@ -63,12 +71,19 @@ public final class StepDetector {
                 if (moreExtreme) {
                     accepted.set(accepted.size() - 1, c);
                 }
+                Extremum weaker = moreExtreme ? last : c;
+                if (!Double.isNaN(sw) && Math.abs(weaker.az() - b) >= ORPHAN_SWING * sw) {
+                    orphans.add(weaker);
+                }
                 inc(rejected, RejectReason.ALTERNATION);
                 continue;
             }
             Extremum prevSame = last == null ? null : accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
+                if (!Double.isNaN(sw) && Math.abs(c.az() - b) >= ORPHAN_SWING * sw) {
+                    orphans.add(c);
+                }
                 inc(rejected, RejectReason.MIN_PERIOD);
                 continue;
             }
@@ -92,6 +107,7 @@ public final class StepDetector {
                 j += 2;
             } else {
                 inc(rejected, RejectReason.UNPAIRED);
+                orphans.add(e);
                 j++;
             }
         }
@@ -99,7 +115,8 @@ public final class StepDetector {
         for (RejectReason r : RejectReason.values()) {
             byReason.put(r, rejected[r.ordinal()]);
         }
-        return new DetectedSteps(maxima, minima, candidates.size(), byReason);
+        orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
+        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
     }
 
     private static void inc(long[] counts, RejectReason r) {

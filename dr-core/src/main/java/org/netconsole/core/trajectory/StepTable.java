@@ -119,7 +119,9 @@ public final class StepTable {
             int k = 0;
             if (missing > 0) {
                 double[] w = gaps.walkingWindow(minSeq[i - 1], minSeq[i], walking);
-                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (long) Math.ceil(w[2] / 2)), Math.round(w[3] / p));
+                // each lost step has two extrema, each either lost or received as an orphan
+                double extrema = w[2] + walking.orphansBetween(minTick[i - 1], minTick[i]);
+                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (long) Math.ceil(extrema / 2)), Math.round(w[3] / p));
                 k = Math.max(0, k);
                 wStart[i] = Math.max(minTick[i - 1], w[0]);
                 wEnd[i] = Math.min(minTick[i], w[1]);
@@ -294,17 +296,30 @@ public final class StepTable {
         }
     }
 
-    /** Whether a tick lies within half a step of a step extremum: the subject was walking then. */
+    /**
+     * Whether a tick lies within half a step of a walking extremum: one of a step, or an orphan
+     * (see {@link DetectedSteps#orphans()}: mostly one whose partner line was lost). Without the
+     * orphans, a single line surviving between two holes would make both holes look like standing.
+     */
     private static final class WalkingTest {
         private final int[] ticks;
+        private final int[] orphans;
         private final double reach;
 
         WalkingTest(DetectedSteps steps, double reach) {
-            ticks = new int[2 * steps.count()];
-            for (int i = 0; i < steps.count(); i++) {
+            int m = steps.count();
+            orphans = new int[steps.orphans().size()];
+            for (int i = 0; i < orphans.length; i++) {
+                orphans[i] = steps.orphans().get(i).tick();
+            }
+            ticks = new int[2 * m + orphans.length];
+            for (int i = 0; i < m; i++) {
                 ticks[2 * i] = steps.maxima().get(i).tick();
                 ticks[2 * i + 1] = steps.minima().get(i).tick();
             }
+            System.arraycopy(orphans, 0, ticks, 2 * m, orphans.length);
+            Arrays.sort(ticks);
+            Arrays.sort(orphans);
             this.reach = reach;
         }
 
@@ -315,6 +330,25 @@ public final class StepTable {
             }
             int ins = -k - 1;
             return (ins < ticks.length && ticks[ins] - tick <= reach) || (ins > 0 && tick - ticks[ins - 1] <= reach);
+        }
+
+        /** Orphan extrema with a < tick < b. */
+        int orphansBetween(double a, double b) {
+            return firstAbove(b - 0.5) - firstAbove(a + 0.5);
+        }
+
+        private int firstAbove(double t) {
+            int lo = 0;
+            int hi = orphans.length;
+            while (lo < hi) {
+                int mid = (lo + hi) >>> 1;
+                if (orphans[mid] > t) {
+                    hi = mid;
+                } else {
+                    lo = mid + 1;
+                }
+            }
+            return lo;
         }
     }
 

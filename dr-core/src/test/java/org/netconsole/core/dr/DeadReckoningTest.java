@@ -84,6 +84,38 @@ class DeadReckoningTest {
     }
 
     @Test
+    void scatteredLossesWithSingleSurvivorsKeepTheStepCount() {
+        // Bursty links lose runs of lines and let single lines through between them; a surviving
+        // extremum whose partner is lost pairs with nothing, yet the subject walked across the holes.
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 2, true),
+                new Segment(1, 0, false)), 0, g, false, 13, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        int full = prepare(all).table().size();
+        int[][] patterns = {{1, -2, 3, -1, 4}, {2, -1, 2, -1, 2, -1, 2}, {3, -1, 3, -1, 3}, {1, -1, 1, -1, 1, -1, 1}};
+        for (int[] pattern : patterns) {
+            for (double at : new double[] {15, 30.3, 45.6}) {
+                List<Message> lossy = new ArrayList<>(all);
+                int i = new Gaps().firstLineAfter(w, at);
+                List<Integer> drop = new ArrayList<>();
+                for (int run : pattern) {
+                    for (int j = 0; j < Math.abs(run); j++, i++) {
+                        if (run > 0) {
+                            drop.add(i); // positive: lost lines, negative: surviving lines
+                        }
+                    }
+                }
+                for (int d = drop.size() - 1; d >= 0; d--) {
+                    lossy.remove((int) drop.get(d));
+                }
+                PreparedSession lost = prepare(lossy);
+                assertThat(lost.table().size()).as("pattern %s at %s s", java.util.Arrays.toString(pattern), at)
+                        .isBetween(full - 1, full + 1);
+            }
+        }
+    }
+
+    @Test
     void standingMakesNoStepsAndNoDistance() {
         Gait g = Gait.normal();
         SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(20, 0, true), new Segment(30, 0, false),
