@@ -20,11 +20,12 @@ import org.netconsole.core.step.Extremum;
  * <p>Slots are the received steps plus the steps inferred over gaps of lost lines (ALGORITHM.md
  * section 5). Between two received steps a and b (times of their minima, Δ apart) with lines
  * missing between their minima, the number of lost steps is
- * {@code min(round(Δ/P) - 1, ceil(missing/2), round(W/P))}: P the local cadence (median step
- * period of up to 5 gap-free neighbours on each side), each lost step needs at least one lost
- * line of its own pair of extrema, and W the time span the holes cover, so a stop next to a hole
- * is not filled with steps. Holes whose received neighbours both show standing count for
- * nothing, half if one side does (see {@code Gaps.walkingWindow}). Inferred steps get the median
+ * {@code min(round(Δ/P) - 1, ceil((missing + orphans)/2), round(W/P))}: P the local cadence
+ * (median step period of up to 5 gap-free neighbours on each side), each lost step had two
+ * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
+ * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
+ * received neighbours both show standing (no step or orphan extremum near) count for nothing,
+ * half if one side does (see {@code Gaps.walkingWindow}). Inferred steps get the median
  * Weinberg factor of the neighbouring received steps and, at re-run, headings interpolated along
  * the shorter arc.
  */
