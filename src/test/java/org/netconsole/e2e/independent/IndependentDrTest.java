@@ -40,8 +40,8 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: distance +3.50% (target 1%), path RMS 1.10% (0.5%), heading median 1.07 deg (1.0); K 0.561 from a K walk "
-            + "that lost 19 lines (0.5395 lossless); see docs/INDEPENDENT.md")
+    @Disabled("fails: path RMS 0.89% (target 0.5%), heading median 1.06 deg (1.0); distance -0.33% passes since the "
+            + "gap-inference fix; see docs/INDEPENDENT.md and docs/ACCURACY.md")
     void trackThreeLapsFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         double[] kr = operatorK(u, 11, dir);
