@@ -7,6 +7,7 @@ import java.util.Map;
 import java.util.SortedMap;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.listener.dump.HeardLine;
 
@@ -133,10 +134,10 @@ public final class DumpComparison {
 
         Map<Integer, SessionComparison.NetMoteBreakdown> byNetMote = new TreeMap<>();
         perNetMote.forEach((n, c) -> byNetMote.put(n, new SessionComparison.NetMoteBreakdown(c[0], c[1], c[2],
-                LineRange.runs(missingPerNetMote.getOrDefault(n, List.of())))));
+                SeqRange.runs(missingPerNetMote.getOrDefault(n, List.of())))));
         return new SessionComparison(key, offered, downloaded, bySeq.size(), copies.size(),
-                LineRange.runs(missing), inferred, LineRange.runs(unattributed), duplicates, duplicateCopies,
-                mismatched, mismatches, LineRange.runs(unverified), LineRange.runs(unheard), LineRange.runs(notAcked), byNetMote,
+                SeqRange.runs(missing), inferred, SeqRange.runs(unattributed), duplicates, duplicateCopies,
+                mismatched, mismatches, SeqRange.runs(unverified), SeqRange.runs(unheard), SeqRange.runs(notAcked), byNetMote,
                 !heard.isEmpty(), !copies.isEmpty());
     }
 

@@ -7,6 +7,7 @@ import java.io.StringWriter;
 import java.io.Writer;
 import java.util.List;
 import java.util.Map;
+import org.netconsole.core.reassembly.SeqRange;
 
 /** The compare report as one JSON object (`compare --json`); the schema is in docs/LISTENER.md. */
 public final class ReportJson {
@@ -123,12 +124,12 @@ public final class ReportJson {
         g.writeEndObject();
     }
 
-    private static void ranges(JsonGenerator g, String name, List<LineRange> rs) throws IOException {
+    private static void ranges(JsonGenerator g, String name, List<SeqRange> rs) throws IOException {
         g.writeArrayFieldStart(name);
-        for (LineRange r : rs) {
+        for (SeqRange r : rs) {
             g.writeStartArray();
-            g.writeNumber(r.from());
-            g.writeNumber(r.to());
+            g.writeNumber(r.first());
+            g.writeNumber(r.last());
             g.writeEndArray();
         }
         g.writeEndArray();

@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.stream.Collectors;
 import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.core.reassembly.SeqRange;
 
 /** The compare report for a person: one block per session, every count with what it counts. */
 public final class ReportText {
@@ -40,11 +41,11 @@ public final class ReportText {
             }
             if (!s.unheard().isEmpty()) {
                 b.append(String.format("  unheard      %d lines the listener heard nothing of%s%n",
-                        LineRange.total(s.unheard()), list(s.unheard())));
+                        SeqRange.total(s.unheard()), list(s.unheard())));
             }
             if (!s.notAcknowledged().isEmpty()) {
                 b.append(String.format("  not acked    %d lines offered, no ack heard, not received%s%n",
-                        LineRange.total(s.notAcknowledged()), list(s.notAcknowledged())));
+                        SeqRange.total(s.notAcknowledged()), list(s.notAcknowledged())));
             }
             if (!s.byNetMote().isEmpty()) {
                 b.append("  NetMote   acked  exfil  missing\n");

@@ -2,6 +2,7 @@ package org.netconsole.listener.compare;
 
 import java.util.List;
 import java.util.Map;
+import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionKey;
 
 /**
@@ -31,10 +32,10 @@ import org.netconsole.core.reassembly.SessionKey;
  * @param relayHeard       anything of this session reached the RelayMote
  */
 public record SessionComparison(SessionKey key, long offered, long downloaded, long received, long copies,
-                                List<LineRange> missing, long missingInferred, List<LineRange> missingUnattributed,
+                                List<SeqRange> missing, long missingInferred, List<SeqRange> missingUnattributed,
                                 List<Long> duplicates, Map<Long, Integer> duplicateCopies,
-                                List<Long> mismatched, List<Mismatch> mismatches, List<LineRange> unverified,
-                                List<LineRange> unheard, List<LineRange> notAcknowledged,
+                                List<Long> mismatched, List<Mismatch> mismatches, List<SeqRange> unverified,
+                                List<SeqRange> unheard, List<SeqRange> notAcknowledged,
                                 Map<Integer, NetMoteBreakdown> byNetMote, boolean listenerHeard, boolean relayHeard) {
     public SessionComparison {
         missing = List.copyOf(missing);
@@ -50,11 +51,11 @@ public record SessionComparison(SessionKey key, long offered, long downloaded, l
     }
 
     public long unverifiedCount() {
-        return LineRange.total(unverified);
+        return SeqRange.total(unverified);
     }
 
     public long missingCount() {
-        return LineRange.total(missing);
+        return SeqRange.total(missing);
     }
 
     /**
@@ -81,7 +82,7 @@ public record SessionComparison(SessionKey key, long offered, long downloaded, l
      * @param missing      of the lines it acknowledged, those that never reached the RelayMote
      * @param missingRanges the same as ranges
      */
-    public record NetMoteBreakdown(long acknowledged, long exfiltrated, long missing, List<LineRange> missingRanges) {
+    public record NetMoteBreakdown(long acknowledged, long exfiltrated, long missing, List<SeqRange> missingRanges) {
         public NetMoteBreakdown {
             missingRanges = List.copyOf(missingRanges);
         }

@@ -25,9 +25,9 @@ import javax.swing.SwingWorker;
 import org.netconsole.app.gui.ColumnTableModel.Column;
 import org.netconsole.app.gui.ListTableModel;
 import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.listener.compare.Compare;
 import org.netconsole.listener.compare.CompareReport;
-import org.netconsole.listener.compare.LineRange;
 import org.netconsole.listener.compare.SessionComparison;
 
 /**
@@ -169,11 +169,11 @@ final class ComparePanel extends JPanel {
         details.setCaretPosition(0);
     }
 
-    private static String ranges(List<LineRange> rs) {
+    private static String ranges(List<SeqRange> rs) {
         if (rs.isEmpty()) {
             return "none";
         }
-        return LineRange.total(rs) + " lines: " + rs.stream().limit(40).map(LineRange::toString)
+        return SeqRange.total(rs) + " lines: " + rs.stream().limit(40).map(SeqRange::toString)
                 .collect(Collectors.joining(", ")) + (rs.size() > 40 ? ", \u2026" : "");
     }
 
@@ -194,7 +194,7 @@ final class ComparePanel extends JPanel {
                 Column.of("missing", Long.class, SessionComparison::missingCount),
                 Column.of("duplicated", Long.class, s -> (long) s.duplicates().size()),
                 Column.of("mismatched", Long.class, s -> (long) s.mismatched().size()),
-                Column.of("not heard by listener", Long.class, s -> LineRange.total(s.unheard())));
+                Column.of("not heard by listener", Long.class, s -> SeqRange.total(s.unheard())));
     }
 
     private static ListTableModel<Map.Entry<Integer, SessionComparison.NetMoteBreakdown>> netMotesModel() {
@@ -203,7 +203,7 @@ final class ComparePanel extends JPanel {
                 Column.of("acked", Long.class, e -> e.getValue().acknowledged()),
                 Column.of("exfiltrated", Long.class, e -> e.getValue().exfiltrated()),
                 Column.of("missing", Long.class, e -> e.getValue().missing()),
-                Column.text("missing lines", e -> e.getValue().missingRanges().stream().map(LineRange::toString)
+                Column.text("missing lines", e -> e.getValue().missingRanges().stream().map(SeqRange::toString)
                         .collect(Collectors.joining(", "))));
     }
 }

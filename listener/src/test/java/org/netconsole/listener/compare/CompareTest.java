@@ -17,6 +17,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
+import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
 import org.netconsole.listener.ListenerCli.Run;
@@ -272,10 +273,10 @@ class CompareTest {
         return Compare.standard().run(l, r);
     }
 
-    static TreeSet<Long> expand(List<LineRange> ranges) {
+    static TreeSet<Long> expand(List<SeqRange> ranges) {
         TreeSet<Long> s = new TreeSet<>();
-        for (LineRange r : ranges) {
-            for (long v = r.from(); v <= r.to(); v++) {
+        for (SeqRange r : ranges) {
+            for (long v = r.first(); v <= r.last(); v++) {
                 s.add(v);
             }
         }
@@ -350,7 +351,7 @@ class CompareTest {
         assertThat(rep.anyMissing()).isFalse();
         // the NavMote stopped dumping with 5 lines to go: the one it kept trying is not acknowledged
         assertThat(f.missing()).isEmpty();
-        assertThat(s.notAcknowledged()).containsExactly(new LineRange(495, 495));
+        assertThat(s.notAcknowledged()).containsExactly(new SeqRange(495, 495));
         assertThat(s.downloaded()).isEqualTo(495);
     }
 }

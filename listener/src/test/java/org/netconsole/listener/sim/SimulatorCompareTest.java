@@ -10,10 +10,10 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.listener.compare.Compare;
 import org.netconsole.listener.compare.CompareReport;
-import org.netconsole.listener.compare.LineRange;
 import org.netconsole.listener.compare.SessionComparison;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
@@ -50,10 +50,10 @@ class SimulatorCompareTest {
         }
     }
 
-    static TreeSet<Long> expand(java.util.List<LineRange> ranges) {
+    static TreeSet<Long> expand(java.util.List<SeqRange> ranges) {
         TreeSet<Long> s = new TreeSet<>();
         ranges.forEach(r -> {
-            for (long v = r.from(); v <= r.to(); v++) {
+            for (long v = r.first(); v <= r.last(); v++) {
                 s.add(v);
             }
         });
@@ -174,7 +174,7 @@ class SimulatorCompareTest {
         System.out.printf("%s seed %d %s: lines %d, missing %d/%d, dup %d/%d, mismatched %d/%d, unheard %d, unverified %d%n",
                 scenario, seed, profile.name(), sim.truth().lines().size(), s.missingCount(), t.missing().size(),
                 s.duplicates().size(), t.duplicates().size(), s.mismatched().size(), t.mismatched().size(),
-                LineRange.total(s.unheard()), s.unverifiedCount());
+                SeqRange.total(s.unheard()), s.unverifiedCount());
         return new Object[] {s, t, sim.truth()};
     }
 }
