@@ -16,6 +16,8 @@ import java.awt.geom.AffineTransform;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
+import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.IntConsumer;
@@ -322,11 +324,14 @@ public final class NetworkView extends JPanel {
                 g.dispose();
                 return;
             }
-            labels.clear();
+            placer = new LabelPlacer();
             paintNeighbourLinks(g);
             paintParentLinks(g);
             paintNodes(g);
             paintNavMotes(g);
+            // labels last, so that every marker is known before any label claims space
+            paintNodeLabels(g);
+            paintNavMoteLabels(g);
             MapDecorations.scaleBar(g, vp, palette, getHeight());
             MapDecorations.northArrow(g, palette, getWidth());
             paintLegend(g);
@@ -435,8 +440,21 @@ public final class NetworkView extends JPanel {
                     g.setStroke(Palette.solid(2.5f));
                     g.draw(d);
                 }
-                g.setColor(palette.text());
-                label(g, PacketSummaries.id(nav.id()), p.getX() + 11, p.getY() + 4, false);
+                placer.block(new Rectangle2D.Double(p.getX() - 9, p.getY() - 9, 18, 18));
+            }
+        }
+
+        private void paintNavMoteLabels(Graphics2D g) {
+            for (NavMoteInfo nav : net.navMotes()) {
+                Point2D p = navScreen(nav.id());
+                if (p == null) {
+                    continue;
+                }
+                List<Point2D> ends = new ArrayList<>();
+                for (NavMoteInfo.Sighting s : nav.heardBy()) {
+                    ends.add(screen(s.netmote()));
+                }
+                label(g, p, 8, angles(p, ends), new String[] {PacketSummaries.id(nav.id())}, palette.text());
             }
         }
 
@@ -466,34 +484,69 @@ public final class NetworkView extends JPanel {
                     g.setStroke(Palette.solid(2.5f));
                     g.drawOval((int) p.getX() - r - 4, (int) p.getY() - r - 4, 2 * r + 8, 2 * r + 8);
                 }
-                g.setColor(n.stale() ? palette.textDim() : palette.text());
-                label(g, (n.isRelay() ? "Relay " : "") + n.id(), p.getX(), p.getY() - r - 5, true);
-                if (n.hops() > 0) {
-                    g.setColor(palette.textDim());
-                    label(g, "h" + n.hops(), p.getX(), p.getY() + r + 15, true);
+                placer.block(new Rectangle2D.Double(p.getX() - r - 2, p.getY() - r - 2, 2 * r + 4, 2 * r + 4));
+            }
+        }
+
+        /**
+         * Each node's id, with its hop count on a second line, on the side away from its links; when
+         * that does not fit anywhere the id alone, else nothing (zoom in, or read the node table).
+         */
+        private void paintNodeLabels(Graphics2D g) {
+            for (NodeInfo n : net.nodes()) {
+                Point2D p = screen(n.id());
+                if (p == null) {
+                    continue;
+                }
+                List<Point2D> ends = new ArrayList<>();
+                ends.add(n.parent() >= 0 ? screen(n.parent()) : null);
+                for (NodeInfo c : net.nodes()) {
+                    if (c.parent() == n.id()) {
+                        ends.add(screen(c.id()));
+                    }
+                }
+                for (Message.Neighbour nb : n.neighbours()) {
+                    ends.add(nb.isNavMote() ? null : screen(nb.id()));
+                }
+                String name = (n.isRelay() ? "Relay " : "") + n.id();
+                double[] links = angles(p, ends);
+                int r = n.isRelay() ? 8 : 7;
+                Color c = n.stale() ? palette.textDim() : palette.text();
+                if (n.hops() <= 0 || !label(g, p, r, links, new String[] {name, "hop " + n.hops()}, c)) {
+                    label(g, p, r, links, new String[] {name}, c);
                 }
             }
         }
 
-        /** Labels drawn this paint; a label that would overlap one is left out (zoom in to see it). */
-        private final List<java.awt.Rectangle> labels = new ArrayList<>();
+        /** Screen angles from {@code p} to each of {@code ends} (nulls skipped). */
+        private double[] angles(Point2D p, List<Point2D> ends) {
+            return ends.stream().filter(e -> e != null && e.distance(p) > 1)
+                    .mapToDouble(e -> Math.atan2(e.getY() - p.getY(), e.getX() - p.getX())).toArray();
+        }
 
-        private void label(Graphics2D g, String s, double x, double y, boolean centred) {
+        /** Labels drawn this paint, and the markers they must not cover. */
+        private LabelPlacer placer = new LabelPlacer();
+
+        /** Draws {@code lines} (the first in {@code c}, the rest dimmer) beside a marker; false if there was no room. */
+        private boolean label(Graphics2D g, Point2D p, double r, double[] links, String[] lines, Color c) {
             FontMetrics fm = g.getFontMetrics();
-            int w = fm.stringWidth(s);
-            int lx = (int) (centred ? x - w / 2.0 : x);
-            java.awt.Rectangle box = new java.awt.Rectangle(lx - 3, (int) y - fm.getAscent(), w + 6, fm.getHeight());
-            for (java.awt.Rectangle o : labels) {
-                if (o.intersects(box)) {
-                    return;
-                }
+            int w = 0;
+            for (String s : lines) {
+                w = Math.max(w, fm.stringWidth(s));
             }
-            labels.add(box);
-            Color c = g.getColor();
+            Rectangle2D box = placer.place(p.getX(), p.getY(), r, w + 6, lines.length * fm.getHeight(),
+                    fm.getHeight(), links);
+            if (box == null) {
+                return false;
+            }
             g.setColor(Palette.alpha(palette.background(), 0.75));
-            g.fillRoundRect(lx - 3, (int) y - fm.getAscent(), w + 6, fm.getHeight(), 6, 6);
-            g.setColor(c);
-            g.drawString(s, lx, (int) y - fm.getDescent() + 2);
+            g.fill(new RoundRectangle2D.Double(box.getX(), box.getY(), box.getWidth(), box.getHeight(), 6, 6));
+            for (int i = 0; i < lines.length; i++) {
+                g.setColor(i == 0 ? c : palette.textDim());
+                float x = (float) (box.getCenterX() - fm.stringWidth(lines[i]) / 2.0);
+                g.drawString(lines[i], x, (float) (box.getY() + i * fm.getHeight() + fm.getAscent()));
+            }
+            return true;
         }
 
         private void paintLegend(Graphics2D g) {
