@@ -94,6 +94,39 @@ class IndependentMeasure {
                 headingDetail(w, rows)));
     }
 
+    /** Operator variants for the heading: the K walk's compass calibration reused, and the ellipse method. */
+    @Test
+    void calibrationTransfer() throws Exception {
+        Subject u = Subject.waistNormal();
+        for (long seed : new long[] {11, 21, 31}) {
+            Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed);
+            Path kd = kt.write(dir.resolve("ct-k" + seed));
+            Path cal = kd.resolve("cal.json");
+            Operator.netconsole("calibrate-compass", kd.resolve("relay.uart").toString(), "-o", cal.toString()).ok();
+            Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1);
+            Path d = t.write(dir.resolve("ct" + seed));
+            FieldWalk w = t.sessions().get(0).walk();
+            StringBuilder sb = new StringBuilder();
+            for (String[] variant : new String[][] {{"auto", "percentile"}, {cal.toString(), "percentile"},
+                    {"auto", "ellipse"}}) {
+                Operator.Run kr = Operator.netconsole("calibrate-k", kd.resolve("relay.uart").toString(), "--distance", "75",
+                        "--direction", Operator.fmt(Trials.K_WALK_DIRECTION_DEG), "--declination",
+                        Operator.fmt(Trials.DECLINATION_DEG), "--calibration", variant[0]).ok();
+                String[] l = kr.out().trim().split("\\s+");
+                Path out = d.resolve("out" + sb.length());
+                Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k", l[0],
+                        "--rotation", l[1], "--declination", Operator.fmt(Trials.DECLINATION_DEG), "--calibration",
+                        variant[0], "--calibration-method", variant[1]).ok();
+                List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
+                Operator.Figures f = Operator.score(w, rows);
+                sb.append(String.format(Locale.ROOT, " [%s %s: rot %s, heading %.2f, RMS %.2f%%; %s]",
+                        variant[0].equals("auto") ? "auto" : "K-walk file", variant[1], l[1], f.headingMedianDeg(), f.rmsPct(),
+                        headingDetail(w, rows)));
+            }
+            System.out.println("MEASURE calibration transfer seed " + seed + ":" + sb);
+        }
+    }
+
     @Test
     void headingResidual() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
