@@ -245,4 +245,92 @@ class IndependentMeasure {
         track("no soft-iron xy", u, env.withSoftIronXY(0), 11, false);
         track("none of the three", u.withYawOsc(0).withSway(0), env.withSoftIronXY(0), 11, false);
     }
+
+    /**
+     * Lower-back trials over several seed sets (10 trials each, as {@code IndependentDrTest.lowerBackStepCounts}
+     * with seed base 100), lossless and with field losses, plus standing and stops walks: prints per-set
+     * counts within 5 %, and the extra steps inside the stands. With {@code -Dindependent.dump=DIR} the
+     * captures and a truth file are kept there, to re-run {@code process} on them without the generator.
+     */
+    @Test
+    void lowerBackSeeds() throws Exception {
+        String keep = System.getProperty("independent.dump");
+        Path root = keep == null ? dir : Path.of(keep);
+        StringBuilder truth = new StringBuilder();
+        int allWithin = 0;
+        int all = 0;
+        for (boolean field : new boolean[] {false, true}) {
+            for (int base : new int[] {100, 200, 300, 400, 500, 600}) {
+                List<Trials.Session> sessions = new ArrayList<>();
+                int n = 1;
+                for (Subject u : List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
+                        Subject.lowerBackShuffle(), Subject.waistNormal())) {
+                    for (double pace : new double[] {0.9, 1.1}) {
+                        sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(u, pace, base + n), false));
+                        n++;
+                    }
+                }
+                List<double[]> times = new ArrayList<>();
+                List<List<Integer>> range = new ArrayList<>();
+                for (int i = 0; i < sessions.size(); i++) {
+                    times.add(new double[] {i, Double.POSITIVE_INFINITY});
+                    range.add(List.of(101));
+                }
+                String name = "lb" + base + (field ? "f" : "");
+                Trials.Trial t = Trials.network(name, sessions, times, range,
+                        field ? Network.Config.field() : Network.Config.lossless(), base / 100 + 4);
+                Path d = t.write(root.resolve(name));
+                Path out = d.resolve("out");
+                Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+                StringBuilder sb = new StringBuilder();
+                int within = 0;
+                for (Trials.Session s : sessions) {
+                    String label = String.format("%04x-%d", s.navmote(), s.session());
+                    int est = Operator.csv(out.resolve(label + ".csv")).size();
+                    int tr = s.walk().steps.size();
+                    within += Math.abs(est - tr) <= 0.05 * tr ? 1 : 0;
+                    sb.append(' ').append(s.walk().subject.name()).append(':').append(est).append('/').append(tr);
+                    truth.append(name).append(' ').append(label).append(' ').append(tr);
+                    s.walk().steps.forEach(st -> truth.append(String.format(Locale.ROOT, " %.2f", st.tEnd())));
+                    truth.append('\n');
+                }
+                allWithin += within;
+                all += sessions.size();
+                System.out.println("MEASURE lowerback " + name + ": " + within + "/10 within 5%:" + sb);
+            }
+        }
+        System.out.println("MEASURE lowerback all sets: " + allWithin + "/" + all + " within 5%");
+        List<Trials.Session> stands = new ArrayList<>();
+        int n = 40;
+        for (Subject u : List.of(Subject.lowerBackSlow(), Subject.lowerBackShuffle(), Subject.waistNormal())) {
+            stands.add(Trials.session(Trials.NAVMOTE, n++, Trials.standing(u, n), false));
+            stands.add(Trials.session(Trials.NAVMOTE, n++, Trials.stopsWalk(u, n), false));
+        }
+        List<double[]> times = new ArrayList<>();
+        List<List<Integer>> range = new ArrayList<>();
+        for (int i = 0; i < stands.size(); i++) {
+            times.add(new double[] {i, Double.POSITIVE_INFINITY});
+            range.add(List.of(101));
+        }
+        Trials.Trial t = Trials.network("stands", stands, times, range, Network.Config.lossless(), 9);
+        Path d = t.write(root.resolve("stands"));
+        Path out = d.resolve("out");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+        StringBuilder sb = new StringBuilder();
+        for (Trials.Session s : stands) {
+            String label = String.format("%04x-%d", s.navmote(), s.session());
+            List<Operator.Row> rows = Operator.csv(out.resolve(label + ".csv"));
+            int inStands = 0;
+            for (double[] st : s.walk().stands) {
+                inStands += (int) rows.stream().filter(r -> r.t() > st[0] + 1.0 && r.t() < st[1] - 0.5).count();
+            }
+            sb.append(String.format(Locale.ROOT, " %s %s: %d/%d steps, %d inside stands;", label, s.walk().subject.name(),
+                    rows.size(), s.walk().steps.size(), inStands));
+            truth.append("stands ").append(label).append(' ').append(s.walk().steps.size()).append('\n');
+        }
+        System.out.println("MEASURE stands:" + sb);
+        if (keep != null) {
+            java.nio.file.Files.writeString(root.resolve("truth.txt"), truth);
+        }
+    }
 }

@@ -12,7 +12,7 @@ package org.netconsole.core.step;
  *                          the 8-sample mean of a standing subject wanders (sensor noise plus sway, a few mg),
  *                          below the smallest swings of a slow walk measured at the lower back.
  * @param relativeThreshold fraction of the recent median half-swing an extremum must reach beyond the
- *                          baseline. Default 0.25: the double peaks that survive the average are far smaller
+ *                          baseline. Default 0.10: the double peaks that survive the average are far smaller
  *                          than the step's own swing, while the shortened steps of a turn stay above it.
  * @param minPeriodS        least time between two accepted extrema of one kind, s. Default 0.25: walking
  *                          stays below 3 steps/s (paper III-B.3), with margin.
@@ -25,17 +25,49 @@ package org.netconsole.core.step;
  * @param stopFactor        default 3 step periods ("a few step periods", ALGORITHM.md section 2).
  * @param baselineWindow    candidates (half maxima, half minima) behind the baseline. Default 16 (about 4 s of walking).
  * @param swingWindow       steps in the running median swing S. Default 8.
+ * @param turnMaxS          turn bridge (docs/DEAD_RECKONING.md section 2): longest "stop" between two walking bouts
+ *                          that may be a turn walked in short steps, s. Default 8: a U-turn takes a few seconds.
+ *                          0 switches the bridge off.
+ * @param turnMinDeg        least change of the magnetic heading across the bridged span, deg. Default 60: more than
+ *                          sway and the uncalibrated hard/soft iron can fake while standing, less than a corner.
+ * @param turnPeriodTolerance each bridged step's period (same-kind extremum spacing) within this fraction of the
+ *                          previous step's, and within its square of the bout's period. Default 0.3: cadence keeps
+ *                          on through a turn, standing noise has none.
+ * @param turnMinSwing      least peak-to-peak from the previous bridged extremum, m/s^2. Default 0.06 (6 mg):
+ *                          above the peak-to-peak of a standing subject's 8-sample-mean noise, below the 20-40 mg
+ *                          of a slow lower-back turn step.
  */
 public record DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
                                double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
-                               int swingWindow) {
-    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.10, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8);
+                               int swingWindow, double turnMaxS, double turnMinDeg, double turnPeriodTolerance,
+                               double turnMinSwing) {
+    private static final double TURN_MAX_S = 8.0;
+    private static final double TURN_MIN_DEG = 60.0;
+    private static final double TURN_PERIOD_TOLERANCE = 0.3;
+    private static final double TURN_MIN_SWING = 0.02;
+    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.10, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8,
+            TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_TOLERANCE, TURN_MIN_SWING);
 
     public DetectorSettings {
         if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)
                 || !(periodFraction >= 0 && periodFraction < 1) || !(maxHalfStepS > 0) || !(stopMinS > 0)
-                || !(stopFactor >= 1) || baselineWindow < 1 || swingWindow < 1) {
+                || !(stopFactor >= 1) || baselineWindow < 1 || swingWindow < 1 || !(turnMaxS >= 0)
+                || !(turnMinDeg >= 0 && turnMinDeg <= 180) || !(turnPeriodTolerance >= 0 && turnPeriodTolerance < 1)
+                || !(turnMinSwing >= 0)) {
             throw new IllegalArgumentException("detector settings out of range: " + this);
         }
+    }
+
+    /** The rules (a)-(c) knobs, with the default turn bridge. */
+    public DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
+                            double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow, int swingWindow) {
+        this(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS, stopFactor, baselineWindow,
+                swingWindow, TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_TOLERANCE, TURN_MIN_SWING);
+    }
+
+    /** The same settings with the turn bridge's knobs replaced ({@code turnMaxS} 0: no bridge). */
+    public DetectorSettings withTurnBridge(double maxS, double minDeg, double periodTolerance, double minSwing) {
+        return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
+                stopFactor, baselineWindow, swingWindow, maxS, minDeg, periodTolerance, minSwing);
     }
 }

@@ -21,14 +21,49 @@ public final class StepDetector {
     private static final double ORPHAN_SWING = 0.5;
 
     private final DetectorSettings settings;
+    private static final boolean DEBUG = Boolean.getBoolean("dbg");
 
     public StepDetector(DetectorSettings settings) {
         this.settings = settings;
     }
 
     public DetectedSteps detect(List<Extremum> candidates, double sampleRateHz) {
-        DetectorSettings s = settings;
+        int n = candidates.size();
+        RejectReason[] reason = new RejectReason[n]; // null: accepted
+        boolean[] orphan = new boolean[n];
+        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan);
+        double maxHalfTicks = settings.maxHalfStepS() * sampleRateHz;
+        if (settings.turnMaxS() > 0) {
+            accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan);
+        }
+        List<Extremum> maxima = new ArrayList<>();
+        List<Extremum> minima = new ArrayList<>();
+        for (int[] st : pair(candidates, accepted, maxHalfTicks, reason)) {
+            maxima.add(candidates.get(st[0]));
+            minima.add(candidates.get(st[1]));
+        }
         long[] rejected = new long[RejectReason.values().length];
+        List<Extremum> orphans = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            if (reason[i] != null) {
+                rejected[reason[i].ordinal()]++;
+            }
+            if (reason[i] == RejectReason.UNPAIRED || (orphan[i] && reason[i] != null)) {
+                orphans.add(candidates.get(i));
+            }
+        }
+        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
+        for (RejectReason r : RejectReason.values()) {
+            byReason.put(r, rejected[r.ordinal()]);
+        }
+        orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
+        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+    }
+
+    /** Rules (a)-(c) with the adaptive threshold, in one pass; returns the accepted candidates' indices. */
+    private List<Integer> applyRules(List<Extremum> candidates, double sampleRateHz, RejectReason[] reason,
+                                     boolean[] orphan) {
+        DetectorSettings s = settings;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
         Ring maxLevels = new Ring(Math.max(1, s.baselineWindow() / 2));
@@ -38,10 +73,10 @@ public final class StepDetector {
         double minPeriodTicks = s.minPeriodS() * sampleRateHz;
         double maxHalfTicks = s.maxHalfStepS() * sampleRateHz;
         double stopMinTicks = s.stopMinS() * sampleRateHz;
-        List<Extremum> accepted = new ArrayList<>();
-        List<Extremum> orphans = new ArrayList<>();
+        List<Integer> accepted = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
-        for (Extremum c : candidates) {
+        for (int i = 0; i < candidates.size(); i++) {
+            Extremum c = candidates.get(i);
             (c.max() ? maxLevels : minLevels).add(c.az());
             double b;
             if (maxLevels.size() > 0 && minLevels.size() > 0) {
@@ -51,7 +86,7 @@ public final class StepDetector {
                 double norm = Math.sqrt(c.ax() * c.ax() + c.ay() * c.ay() + c.az() * c.az());
                 b = norm > 0 ? Extremum.G * c.az() / norm : Extremum.G;
             }
-            Extremum last = accepted.isEmpty() ? null : accepted.get(accepted.size() - 1);
+            Extremum last = accepted.isEmpty() ? null : candidates.get(accepted.get(accepted.size() - 1));
             double medPeriod = period.median();
             if (last != null && c.tick() - last.tick() > Math.max(stopMinTicks, s.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
                 swing.clear(); // a stop: the next bout may walk differently
@@ -63,31 +98,31 @@ public final class StepDetector {
             double sw = swing.median();
             double d = Math.max(s.minDelta(), Double.isNaN(sw) ? 0 : s.relativeThreshold() * sw);
             if (c.max() ? c.az() < b + d : c.az() > b - d) {
-                inc(rejected, RejectReason.THRESHOLD);
+                reason[i] = RejectReason.THRESHOLD;
                 continue;
             }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+                int weaker = i;
                 if (moreExtreme) {
-                    accepted.set(accepted.size() - 1, c);
+                    weaker = accepted.set(accepted.size() - 1, i);
                 }
-                Extremum weaker = moreExtreme ? last : c;
-                if (!Double.isNaN(sw) && Math.abs(weaker.az() - b) >= ORPHAN_SWING * sw) {
-                    orphans.add(weaker);
+                if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
+                    orphan[weaker] = true;
                 }
-                inc(rejected, RejectReason.ALTERNATION);
+                reason[weaker] = RejectReason.ALTERNATION;
                 continue;
             }
-            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
+            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
                 if (!Double.isNaN(sw) && Math.abs(c.az() - b) >= ORPHAN_SWING * sw) {
-                    orphans.add(c);
+                    orphan[i] = true;
                 }
-                inc(rejected, RejectReason.MIN_PERIOD);
+                reason[i] = RejectReason.MIN_PERIOD;
                 continue;
             }
-            accepted.add(c);
+            accepted.add(i);
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
                 if (lastStepMaxTick != Integer.MIN_VALUE && last.tick() - lastStepMaxTick <= stopMinTicks) {
@@ -96,27 +131,260 @@ public final class StepDetector {
                 lastStepMaxTick = last.tick();
             }
         }
-        List<Extremum> maxima = new ArrayList<>();
-        List<Extremum> minima = new ArrayList<>();
+        return accepted;
+    }
+
+    /**
+     * Steps from accepted extrema in time order: a maximum and the minimum right after it, within
+     * {@code maxHalfTicks}; any other accepted extremum is marked {@link RejectReason#UNPAIRED}.
+     */
+    private static List<int[]> pair(List<Extremum> c, List<Integer> accepted, double maxHalfTicks, RejectReason[] reason) {
+        List<int[]> steps = new ArrayList<>();
         int j = 0;
         while (j < accepted.size()) {
-            Extremum e = accepted.get(j);
-            if (e.max() && j + 1 < accepted.size() && accepted.get(j + 1).tick() - e.tick() <= maxHalfTicks) {
-                maxima.add(e);
-                minima.add(accepted.get(j + 1));
+            int e = accepted.get(j);
+            if (c.get(e).max() && j + 1 < accepted.size() && !c.get(accepted.get(j + 1)).max()
+                    && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
+                steps.add(new int[] {e, accepted.get(j + 1)});
                 j += 2;
             } else {
-                inc(rejected, RejectReason.UNPAIRED);
-                orphans.add(e);
+                if (reason != null) {
+                    reason[e] = RejectReason.UNPAIRED;
+                }
                 j++;
             }
         }
-        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
-        for (RejectReason r : RejectReason.values()) {
-            byReason.put(r, rejected[r.ordinal()]);
+        return steps;
+    }
+
+    /**
+     * The turn bridge (docs/DEAD_RECKONING.md section 2): a "stop" of at most {@code turnMaxS} between two
+     * walking bouts is re-read as walking when (1) the magnetic heading turned by at least {@code turnMinDeg}
+     * from the last stride before it to the first stride after it, and (2) the span is covered by a chain of
+     * alternating extrema that keeps the cadence: followed forward from the bout before and backward from the
+     * bout after, each next extremum is the most extreme of its kind one step period (within
+     * {@code turnPeriodTolerance} of the previous period) after the last of its kind, at least
+     * {@code turnMinSwing} peak-to-peak from the one before, and the two chains meet within a step period.
+     * Standing noise fails (1) unless the subject turned while standing, and (2) always: its extrema sit
+     * below the swing floor or off the cadence, and a chain must cross the whole span. Extrema of the span
+     * that the chain leaves out keep their rejection.
+     */
+    private List<Integer> bridgeTurns(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
+                                      boolean[] orphan) {
+        DetectorSettings s = settings;
+        double maxHalfTicks = s.maxHalfStepS() * rate;
+        List<int[]> steps = pair(c, accepted, maxHalfTicks, null);
+        java.util.TreeSet<Integer> out = new java.util.TreeSet<>(accepted);
+        boolean changed = false;
+        for (int k = 0; k + 1 < steps.size(); k++) {
+            int[] a = steps.get(k);
+            int[] b = steps.get(k + 1);
+            double pa = boutPeriod(c, steps, k, -1, rate);
+            double pb = boutPeriod(c, steps, k + 1, +1, rate);
+            if (Double.isNaN(pa) || Double.isNaN(pb)) {
+                continue;
+            }
+            int t0 = c.get(a[1]).tick();
+            int t1 = c.get(b[0]).tick();
+            double stop = Math.max(s.stopMinS() * rate, s.stopFactor() * pa);
+            if (c.get(b[0]).tick() - c.get(a[0]).tick() <= stop || t1 - t0 > s.turnMaxS() * rate) {
+                continue; // not a stop, or too long for a turn
+            }
+            if (headingTurnDeg(c, steps, k) < s.turnMinDeg()) {
+                if (DEBUG) System.err.printf("DBG gap %.2f-%.2f turn %.0f%n", t0 / rate, t1 / rate, headingTurnDeg(c, steps, k));
+                continue;
+            }
+            List<Integer> fwd = chain(c, a, b, pa, true);
+            List<Integer> bwd = chain(c, a, b, pb, false);
+            List<Integer> span = join(c, a, b, fwd, bwd, Math.max(pa, pb));
+            if (DEBUG) {
+                StringBuilder db = new StringBuilder();
+                fwd.forEach(e -> db.append(String.format(" %.2f", c.get(e).tick() / rate)));
+                db.append(" |");
+                bwd.forEach(e -> db.append(String.format(" %.2f", c.get(e).tick() / rate)));
+                System.err.printf("DBG gap %.2f-%.2f pa %.2f pb %.2f turn %.0f chains%s span %s%n", t0 / rate, t1 / rate, pa / rate, pb / rate,
+                        headingTurnDeg(c, steps, k), db, span == null ? "null" : "" + span.size());
+            }
+            if (span == null) {
+                continue;
+            }
+            // the span's extrema are the chain's: what rules (a)-(c) accepted there and the chain left out goes
+            for (java.util.Iterator<Integer> it = out.subSet(a[0], false, b[0], false).iterator(); it.hasNext(); ) {
+                int e = it.next();
+                if (!span.contains(e)) {
+                    reason[e] = RejectReason.UNPAIRED;
+                    it.remove();
+                }
+            }
+            for (int e : span) {
+                reason[e] = null;
+                orphan[e] = false;
+                out.add(e);
+            }
+            changed = true;
         }
-        orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
-        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+        return changed ? new ArrayList<>(out) : accepted;
+    }
+
+    /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */
+    private double boutPeriod(List<Extremum> c, List<int[]> steps, int k, int dir, double rate) {
+        double stopTicks = settings.stopMinS() * rate;
+        Ring r = new Ring(settings.swingWindow());
+        for (int j = k; j + dir >= 0 && j + dir < steps.size() && r.size() < settings.swingWindow(); j += dir) {
+            int d = Math.abs(c.get(steps.get(j + dir)[0]).tick() - c.get(steps.get(j)[0]).tick());
+            if (d > stopTicks) {
+                break;
+            }
+            r.add(d);
+        }
+        return r.size() == 0 ? Double.NaN : r.median();
+    }
+
+    /**
+     * Magnetic heading change, deg, between the last stride (up to two steps) before the gap after step k and
+     * the first stride after it: the mean field of each stride projected on the plane normal to the mean
+     * acceleration of both (gravity; a stride's walking accelerations cancel in its mean). Uncalibrated, so hard
+     * iron shrinks a turn rather than inventing one.
+     */
+    private static double headingTurnDeg(List<Extremum> c, List<int[]> steps, int k) {
+        double[] g = new double[3];
+        double[] ma = new double[3];
+        double[] mb = new double[3];
+        for (int j = Math.max(0, k - 1); j <= k; j++) {
+            add(c, steps.get(j), g, ma);
+        }
+        for (int j = k + 1; j <= Math.min(steps.size() - 1, k + 2); j++) {
+            add(c, steps.get(j), g, mb);
+        }
+        double gn = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (!(gn > 0)) {
+            return 0;
+        }
+        for (int i = 0; i < 3; i++) {
+            g[i] /= gn;
+        }
+        double[] ha = horizontal(ma, g);
+        double[] hb = horizontal(mb, g);
+        double na = Math.sqrt(ha[0] * ha[0] + ha[1] * ha[1] + ha[2] * ha[2]);
+        double nb = Math.sqrt(hb[0] * hb[0] + hb[1] * hb[1] + hb[2] * hb[2]);
+        if (!(na > 0) || !(nb > 0)) {
+            return 0;
+        }
+        double cos = (ha[0] * hb[0] + ha[1] * hb[1] + ha[2] * hb[2]) / (na * nb);
+        return Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, cos))));
+    }
+
+    private static void add(List<Extremum> c, int[] step, double[] g, double[] m) {
+        for (int e : step) {
+            Extremum x = c.get(e);
+            g[0] += x.ax();
+            g[1] += x.ay();
+            g[2] += x.az();
+            m[0] += x.mx();
+            m[1] += x.my();
+            m[2] += x.mz();
+        }
+    }
+
+    private static double[] horizontal(double[] m, double[] g) {
+        double d = m[0] * g[0] + m[1] * g[1] + m[2] * g[2];
+        return new double[] {m[0] - d * g[0], m[1] - d * g[1], m[2] - d * g[2]};
+    }
+
+    /**
+     * Maxima keeping the cadence into the gap between steps a and b, forward from a's maximum or backward
+     * from b's, in search order. Heel strikes make the sharp maxima; the broad mid-stance minima wander, so
+     * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
+     */
+    private List<Integer> chain(List<Extremum> c, int[] a, int[] b, double p0, boolean forward) {
+        double tol = settings.turnPeriodTolerance();
+        double pLo = p0 / ((1 + tol) * (1 + tol));
+        double pHi = p0 * (1 + tol) * (1 + tol);
+        int ref = forward ? a[0] : b[0];
+        double per = p0;
+        List<Integer> out = new ArrayList<>();
+        while (true) {
+            double dLo = Math.max((1 - tol) * per, pLo);
+            double dHi = Math.min((1 + tol) * per, pHi);
+            int best = -1;
+            for (int j = forward ? ref + 1 : ref - 1; forward ? j < b[0] : j > a[0]; j += forward ? 1 : -1) {
+                Extremum x = c.get(j);
+                double d = Math.abs(x.tick() - c.get(ref).tick());
+                if (d > dHi) {
+                    break;
+                }
+                if (x.max() && d >= dLo && (best < 0 || x.az() > c.get(best).az())) {
+                    best = j;
+                }
+            }
+            if (best < 0 || deepestBetween(c, Math.min(ref, best), Math.max(ref, best)) < 0) {
+                return out;
+            }
+            per = Math.abs(c.get(best).tick() - c.get(ref).tick());
+            out.add(best);
+            ref = best;
+        }
+    }
+
+    /** The deepest minimum strictly between candidates i and j standing {@code turnMinSwing} below both; -1 if none. */
+    private int deepestBetween(List<Extremum> c, int i, int j) {
+        int best = -1;
+        for (int q = i + 1; q < j; q++) {
+            if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
+                best = q;
+            }
+        }
+        double floor = Math.min(c.get(i).az(), c.get(j).az()) - settings.turnMinSwing();
+        return best >= 0 && c.get(best).az() <= floor ? best : -1;
+    }
+
+    /**
+     * The bridged span's extrema (time order, maximum-minimum pairs from a's maximum up to b's maximum,
+     * exclusive of both): the forward and the backward chain of maxima joined where they meet, each step's
+     * minimum the deepest between its maximum and the next. Null when the chains do not meet within the
+     * cadence or a step lacks its minimum.
+     */
+    private List<Integer> join(List<Extremum> c, int[] a, int[] b, List<Integer> fwd, List<Integer> bwd, double p) {
+        double tol = settings.turnPeriodTolerance();
+        List<Integer> back = new ArrayList<>(bwd);
+        java.util.Collections.reverse(back); // time order
+        back.add(b[0]);
+        List<Integer> max = new ArrayList<>();
+        max.add(a[0]);
+        for (int e : fwd) {
+            if (c.get(e).tick() < c.get(back.get(0)).tick()) {
+                max.add(e);
+            }
+        }
+        // both chains may have found the same heel strike, or neighbours closer than any step period
+        int f = max.get(max.size() - 1);
+        int g = back.get(0);
+        if (f != a[0] && c.get(g).tick() - c.get(f).tick() < p / ((1 + tol) * (1 + tol))) {
+            if (g == b[0] || c.get(f).az() <= c.get(g).az()) {
+                max.remove(max.size() - 1);
+            } else {
+                back.remove(0);
+            }
+        }
+        f = max.get(max.size() - 1);
+        g = back.get(0);
+        double d = c.get(g).tick() - c.get(f).tick();
+        if (d > (1 + tol) * (1 + tol) * p || d < p / ((1 + tol) * (1 + tol))) {
+            return null;
+        }
+        max.addAll(back);
+        List<Integer> span = new ArrayList<>();
+        for (int q = 0; q + 1 < max.size(); q++) {
+            int m = deepestBetween(c, max.get(q), max.get(q + 1));
+            if (m < 0) {
+                return null;
+            }
+            if (q > 0) {
+                span.add(max.get(q));
+            }
+            span.add(m);
+        }
+        return span;
     }
 
     private static void inc(long[] counts, RejectReason r) {
