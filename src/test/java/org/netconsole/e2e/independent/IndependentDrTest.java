@@ -70,8 +70,8 @@ class IndependentDrTest {
         return (double) s.missing.size() / t.sessions().get(0).lines().size();
     }
 
+    /** 10 of 10 since the turn bridge and bout ends (docs/DEAD_RECKONING.md section 2); was 1 of 10. */
     @Test
-    @Disabled("fails: 1 of 10 lower-back trials within 5% of the true step count (the others under-counted by 7-29%); see docs/INDEPENDENT.md")
     void lowerBackStepCounts() throws Exception {
         List<Subject> subjects = List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
                 Subject.lowerBackShuffle(), Subject.waistNormal());

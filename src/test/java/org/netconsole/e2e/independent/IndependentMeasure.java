@@ -326,7 +326,9 @@ class IndependentMeasure {
             }
             sb.append(String.format(Locale.ROOT, " %s %s: %d/%d steps, %d inside stands;", label, s.walk().subject.name(),
                     rows.size(), s.walk().steps.size(), inStands));
-            truth.append("stands ").append(label).append(' ').append(s.walk().steps.size()).append('\n');
+            truth.append("stands ").append(label).append(' ').append(s.walk().steps.size());
+            s.walk().steps.forEach(st -> truth.append(String.format(Locale.ROOT, " %.2f", st.tEnd())));
+            truth.append('\n');
         }
         System.out.println("MEASURE stands:" + sb);
         if (keep != null) {

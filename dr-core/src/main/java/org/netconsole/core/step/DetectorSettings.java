@@ -30,30 +30,37 @@ package org.netconsole.core.step;
  *                          0 switches the bridge off.
  * @param turnMinDeg        least change of the magnetic heading across the bridged span, deg. Default 60: more than
  *                          sway and the uncalibrated hard/soft iron can fake while standing, less than a corner.
- * @param turnPeriodTolerance each bridged step's period (same-kind extremum spacing) within this fraction of the
- *                          previous step's, and within its square of the bout's period. Default 0.3: cadence keeps
- *                          on through a turn, standing noise has none.
- * @param turnMinSwing      least peak-to-peak from the previous bridged extremum, m/s^2. Default 0.06 (6 mg):
- *                          above the peak-to-peak of a standing subject's 8-sample-mean noise, below the 20-40 mg
- *                          of a slow lower-back turn step.
+ * @param turnPeriodRatio   each bridged (or bout-end) step period, maximum to maximum, between the bout's median
+ *                          period divided and multiplied by this. Default 1.7 = 1.3^2: cadence changes by up to
+ *                          about 30% into the slow-down and as much again into the pivot steps; standing noise
+ *                          has no cadence. The window never holds two heel strikes of a turn walked slower.
+ * @param turnMinSwing      each bridged step's minimum at least this far below both its maxima, m/s^2. Default 0.05
+ *                          (5 mg): three times the 8-sample-mean noise of a standing subject (1-1.7 mg rms), below
+ *                          the 20-40 mg of a slow lower-back turn step. Not applied where the two chains meet.
+ * @param endMaxSteps       bout ends: at most this many steps added at each end of a walking bout where rule (a)
+ *                          ended it early (gait termination and initiation take one to three). Default 3; 0: off.
+ * @param endMinSwing       their peak-to-peak floor, m/s^2. Default 0.08 (8 mg): higher than the bridge's, as no
+ *                          heading cue backs them.
  */
 public record DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
                                double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
-                               int swingWindow, double turnMaxS, double turnMinDeg, double turnPeriodTolerance,
-                               double turnMinSwing) {
+                               int swingWindow, double turnMaxS, double turnMinDeg, double turnPeriodRatio,
+                               double turnMinSwing, int endMaxSteps, double endMinSwing) {
     private static final double TURN_MAX_S = 8.0;
     private static final double TURN_MIN_DEG = 60.0;
-    private static final double TURN_PERIOD_TOLERANCE = 0.3;
-    private static final double TURN_MIN_SWING = 0.02;
+    private static final double TURN_PERIOD_RATIO = 1.7;
+    private static final double TURN_MIN_SWING = 0.05;
+    private static final int END_MAX_STEPS = 3;
+    private static final double END_MIN_SWING = 0.08;
     public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.10, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8,
-            TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_TOLERANCE, TURN_MIN_SWING);
+            TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_RATIO, TURN_MIN_SWING, END_MAX_STEPS, END_MIN_SWING);
 
     public DetectorSettings {
         if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)
                 || !(periodFraction >= 0 && periodFraction < 1) || !(maxHalfStepS > 0) || !(stopMinS > 0)
                 || !(stopFactor >= 1) || baselineWindow < 1 || swingWindow < 1 || !(turnMaxS >= 0)
-                || !(turnMinDeg >= 0 && turnMinDeg <= 180) || !(turnPeriodTolerance >= 0 && turnPeriodTolerance < 1)
-                || !(turnMinSwing >= 0)) {
+                || !(turnMinDeg >= 0 && turnMinDeg <= 180) || !(turnPeriodRatio >= 1)
+                || !(turnMinSwing >= 0) || endMaxSteps < 0 || !(endMinSwing >= 0)) {
             throw new IllegalArgumentException("detector settings out of range: " + this);
         }
     }
@@ -62,12 +69,19 @@ public record DetectorSettings(double minDelta, double relativeThreshold, double
     public DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
                             double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow, int swingWindow) {
         this(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS, stopFactor, baselineWindow,
-                swingWindow, TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_TOLERANCE, TURN_MIN_SWING);
+                swingWindow, TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_RATIO, TURN_MIN_SWING, END_MAX_STEPS, END_MIN_SWING);
     }
 
     /** The same settings with the turn bridge's knobs replaced ({@code turnMaxS} 0: no bridge). */
-    public DetectorSettings withTurnBridge(double maxS, double minDeg, double periodTolerance, double minSwing) {
+    public DetectorSettings withTurnBridge(double maxS, double minDeg, double periodRatio, double minSwing) {
         return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
-                stopFactor, baselineWindow, swingWindow, maxS, minDeg, periodTolerance, minSwing);
+                stopFactor, baselineWindow, swingWindow, maxS, minDeg, periodRatio, minSwing, endMaxSteps, endMinSwing);
+    }
+
+    /** The same settings with the bout-end knobs replaced ({@code maxSteps} 0: bouts end where rule (a) ends them). */
+    public DetectorSettings withBoutEnds(int maxSteps, double minSwing) {
+        return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
+                stopFactor, baselineWindow, swingWindow, turnMaxS, turnMinDeg, turnPeriodRatio, turnMinSwing, maxSteps,
+                minSwing);
     }
 }

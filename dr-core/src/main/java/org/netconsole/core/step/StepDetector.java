@@ -21,7 +21,6 @@ public final class StepDetector {
     private static final double ORPHAN_SWING = 0.5;
 
     private final DetectorSettings settings;
-    private static final boolean DEBUG = Boolean.getBoolean("dbg");
 
     public StepDetector(DetectorSettings settings) {
         this.settings = settings;
@@ -35,6 +34,9 @@ public final class StepDetector {
         double maxHalfTicks = settings.maxHalfStepS() * sampleRateHz;
         if (settings.turnMaxS() > 0) {
             accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan);
+        }
+        if (settings.endMaxSteps() > 0) {
+            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
         }
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
@@ -160,14 +162,13 @@ public final class StepDetector {
     /**
      * The turn bridge (docs/DEAD_RECKONING.md section 2): a "stop" of at most {@code turnMaxS} between two
      * walking bouts is re-read as walking when (1) the magnetic heading turned by at least {@code turnMinDeg}
-     * from the last stride before it to the first stride after it, and (2) the span is covered by a chain of
-     * alternating extrema that keeps the cadence: followed forward from the bout before and backward from the
-     * bout after, each next extremum is the most extreme of its kind one step period (within
-     * {@code turnPeriodTolerance} of the previous period) after the last of its kind, at least
-     * {@code turnMinSwing} peak-to-peak from the one before, and the two chains meet within a step period.
-     * Standing noise fails (1) unless the subject turned while standing, and (2) always: its extrema sit
-     * below the swing floor or off the cadence, and a chain must cross the whole span. Extrema of the span
-     * that the chain leaves out keep their rejection.
+     * from the last stride before it to the first stride after it, and (2) chains of maxima that keep the
+     * cadence cross it: forward from the bout before and backward from the bout after, each next maximum is
+     * the highest one within the bout's period divided / multiplied by {@code turnPeriodRatio}, with a minimum
+     * between the two at least {@code turnMinSwing} below both, and the two chains meet a step period apart.
+     * Standing noise fails (1) unless the subject turned on the spot, and (2) always: its extrema sit at the
+     * noise floor or off the cadence, and the chains must cross the whole stop. Extrema of the stop that the
+     * bridge leaves out keep their rejection.
      */
     private List<Integer> bridgeTurns(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
                                       boolean[] orphan) {
@@ -191,20 +192,11 @@ public final class StepDetector {
                 continue; // not a stop, or too long for a turn
             }
             if (headingTurnDeg(c, steps, k) < s.turnMinDeg()) {
-                if (DEBUG) System.err.printf("DBG gap %.2f-%.2f turn %.0f%n", t0 / rate, t1 / rate, headingTurnDeg(c, steps, k));
                 continue;
             }
             List<Integer> fwd = chain(c, a, b, pa, true);
             List<Integer> bwd = chain(c, a, b, pb, false);
             List<Integer> span = join(c, a, b, fwd, bwd, Math.max(pa, pb));
-            if (DEBUG) {
-                StringBuilder db = new StringBuilder();
-                fwd.forEach(e -> db.append(String.format(" %.2f", c.get(e).tick() / rate)));
-                db.append(" |");
-                bwd.forEach(e -> db.append(String.format(" %.2f", c.get(e).tick() / rate)));
-                System.err.printf("DBG gap %.2f-%.2f pa %.2f pb %.2f turn %.0f chains%s span %s%n", t0 / rate, t1 / rate, pa / rate, pb / rate,
-                        headingTurnDeg(c, steps, k), db, span == null ? "null" : "" + span.size());
-            }
             if (span == null) {
                 continue;
             }
@@ -222,6 +214,107 @@ public final class StepDetector {
                 out.add(e);
             }
             changed = true;
+        }
+        return changed ? new ArrayList<>(out) : accepted;
+    }
+
+    /**
+     * Bout ends (docs/DEAD_RECKONING.md section 2): a walk slows into a stop and starts out of one over a step or
+     * two whose swing fails rule (a). Up to {@code endMaxSteps} such steps are added at each end of a bout of at
+     * least two steps when they keep its cadence (the chain of maxima of the turn bridge) and swing at least
+     * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
+     */
+    private List<Integer> extendBouts(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
+                                      boolean[] orphan) {
+        DetectorSettings s = settings;
+        List<int[]> steps = pair(c, accepted, s.maxHalfStepS() * rate, null);
+        java.util.TreeSet<Integer> out = new java.util.TreeSet<>(accepted);
+        // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
+        // window of the bridge would let the first standing wiggle after a bout pass for a step
+        double ratio = Math.sqrt(s.turnPeriodRatio());
+        boolean changed = false;
+        for (int k = 0; k < steps.size(); k++) {
+            double stop = s.stopMinS() * rate;
+            boolean startsBout = k == 0 || c.get(steps.get(k)[0]).tick() - c.get(steps.get(k - 1)[0]).tick() > stop;
+            boolean endsBout = k + 1 == steps.size() || c.get(steps.get(k + 1)[0]).tick() - c.get(steps.get(k)[0]).tick() > stop;
+            if (startsBout == endsBout) {
+                continue; // inside a bout, or a lone step: no cadence to follow
+            }
+            double p = boutPeriod(c, steps, k, endsBout ? -1 : +1, rate);
+            if (Double.isNaN(p)) {
+                continue;
+            }
+            int[] st = steps.get(k);
+            List<Integer> add = new ArrayList<>();
+            if (endsBout) {
+                int hi = k + 1 < steps.size() ? steps.get(k + 1)[0] : c.size();
+                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps());
+                int prev = st[0];
+                for (int m : max) {
+                    add.add(deepestBetween(c, prev, m, s.endMinSwing()));
+                    add.add(m);
+                    prev = m;
+                }
+                // the last maximum's own minimum: the deepest within half a (tolerant) period after it
+                int last = -1;
+                for (int q = prev + 1; q < hi && c.get(q).tick() - c.get(prev).tick() <= 0.5 * ratio * p; q++) {
+                    if (!c.get(q).max() && (last < 0 || c.get(q).az() < c.get(last).az())) {
+                        last = q;
+                    }
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                if (last >= 0 && c.get(last).az() <= c.get(prev).az() - s.endMinSwing()) {
+                    add.add(last);
+                } else {
+                    add.remove(add.size() - 1); // a maximum with no minimum is no step
+                }
+                for (java.util.Iterator<Integer> it = out.subSet(st[0], false, hi, false).iterator(); it.hasNext(); ) {
+                    int e = it.next();
+                    if (!add.contains(e) && e <= add.get(add.size() - 1)) {
+                        reason[e] = RejectReason.UNPAIRED;
+                        it.remove();
+                    }
+                }
+            } else {
+                int lo = k > 0 ? steps.get(k - 1)[1] : -1;
+                List<Integer> max = new ArrayList<>(chain(c, lo, st[0], st[0], p, ratio, false, s.endMinSwing(), s.endMaxSteps()));
+                // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
+                // else it is a standing wiggle in front of the first step's deep onset minimum
+                if (!max.isEmpty()) {
+                    int first = max.get(max.size() - 1);
+                    boolean rises = false;
+                    for (int q = first - 1; q > lo && c.get(first).tick() - c.get(q).tick() <= 0.5 * ratio * p; q--) {
+                        rises |= !c.get(q).max() && c.get(q).az() <= c.get(first).az() - s.endMinSwing();
+                    }
+                    if (!rises) {
+                        max.remove(max.size() - 1);
+                    }
+                }
+                int next = st[0];
+                for (int m : max) {
+                    add.add(deepestBetween(c, m, next, s.endMinSwing()));
+                    add.add(m);
+                    next = m;
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                for (java.util.Iterator<Integer> it = out.subSet(max.get(max.size() - 1), true, st[0], false).iterator(); it.hasNext(); ) {
+                    int e = it.next();
+                    if (!add.contains(e)) {
+                        reason[e] = RejectReason.UNPAIRED;
+                        it.remove();
+                    }
+                }
+            }
+            for (int e : add) {
+                reason[e] = null;
+                orphan[e] = false;
+                out.add(e);
+            }
+            changed |= !add.isEmpty();
         }
         return changed ? new ArrayList<>(out) : accepted;
     }
@@ -297,17 +390,19 @@ public final class StepDetector {
      * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
      */
     private List<Integer> chain(List<Extremum> c, int[] a, int[] b, double p0, boolean forward) {
-        double tol = settings.turnPeriodTolerance();
-        double pLo = p0 / ((1 + tol) * (1 + tol));
-        double pHi = p0 * (1 + tol) * (1 + tol);
-        int ref = forward ? a[0] : b[0];
-        double per = p0;
+        return chain(c, a[0], b[0], forward ? a[0] : b[0], p0, settings.turnPeriodRatio(), forward, settings.turnMinSwing(),
+                Integer.MAX_VALUE);
+    }
+
+    /** Maxima at the cadence (period within p0 / ratio .. p0 * ratio) from {@code ref} strictly between lo and hi, at most {@code cap}. */
+    private List<Integer> chain(List<Extremum> c, int lo, int hi, int ref, double p0, double ratio, boolean forward,
+                                double floor, int cap) {
+        double dLo = p0 / ratio;
+        double dHi = p0 * ratio;
         List<Integer> out = new ArrayList<>();
-        while (true) {
-            double dLo = Math.max((1 - tol) * per, pLo);
-            double dHi = Math.min((1 + tol) * per, pHi);
+        while (out.size() < cap) {
             int best = -1;
-            for (int j = forward ? ref + 1 : ref - 1; forward ? j < b[0] : j > a[0]; j += forward ? 1 : -1) {
+            for (int j = forward ? ref + 1 : ref - 1; forward ? j < hi : j > lo; j += forward ? 1 : -1) {
                 Extremum x = c.get(j);
                 double d = Math.abs(x.tick() - c.get(ref).tick());
                 if (d > dHi) {
@@ -317,24 +412,28 @@ public final class StepDetector {
                     best = j;
                 }
             }
-            if (best < 0 || deepestBetween(c, Math.min(ref, best), Math.max(ref, best)) < 0) {
+            if (best < 0 || deepestBetween(c, Math.min(ref, best), Math.max(ref, best), floor) < 0) {
                 return out;
             }
-            per = Math.abs(c.get(best).tick() - c.get(ref).tick());
             out.add(best);
             ref = best;
         }
+        return out;
     }
 
     /** The deepest minimum strictly between candidates i and j standing {@code turnMinSwing} below both; -1 if none. */
     private int deepestBetween(List<Extremum> c, int i, int j) {
+        return deepestBetween(c, i, j, settings.turnMinSwing());
+    }
+
+    private static int deepestBetween(List<Extremum> c, int i, int j, double minSwing) {
         int best = -1;
         for (int q = i + 1; q < j; q++) {
             if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
                 best = q;
             }
         }
-        double floor = Math.min(c.get(i).az(), c.get(j).az()) - settings.turnMinSwing();
+        double floor = Math.min(c.get(i).az(), c.get(j).az()) - minSwing;
         return best >= 0 && c.get(best).az() <= floor ? best : -1;
     }
 
@@ -345,7 +444,8 @@ public final class StepDetector {
      * cadence or a step lacks its minimum.
      */
     private List<Integer> join(List<Extremum> c, int[] a, int[] b, List<Integer> fwd, List<Integer> bwd, double p) {
-        double tol = settings.turnPeriodTolerance();
+        double pLo = p / settings.turnPeriodRatio();
+        double pHi = p * settings.turnPeriodRatio();
         List<Integer> back = new ArrayList<>(bwd);
         java.util.Collections.reverse(back); // time order
         back.add(b[0]);
@@ -356,26 +456,58 @@ public final class StepDetector {
                 max.add(e);
             }
         }
-        // both chains may have found the same heel strike, or neighbours closer than any step period
+        // both chains may have found the same heel strike, or two peaks of one step (double and triple peaks)
+        // closer than any step period: one of the two goes, the one whose removal lets the chains meet
         int f = max.get(max.size() - 1);
         int g = back.get(0);
-        if (f != a[0] && c.get(g).tick() - c.get(f).tick() < p / ((1 + tol) * (1 + tol))) {
-            if (g == b[0] || c.get(f).az() <= c.get(g).az()) {
-                max.remove(max.size() - 1);
-            } else {
-                back.remove(0);
-            }
+        if (f != a[0] && c.get(g).tick() - c.get(f).tick() < pLo) {
+            boolean keepF = g != b[0] && c.get(f).az() > c.get(g).az();
+            List<Integer> first = meet(c, without(max, keepF ? -1 : f), without(back, keepF ? g : -1), pLo, pHi);
+            return first != null || g == b[0] ? first
+                    : meet(c, without(max, keepF ? f : -1), without(back, keepF ? -1 : g), pLo, pHi);
         }
-        f = max.get(max.size() - 1);
-        g = back.get(0);
+        return meet(c, max, back, pLo, pHi);
+    }
+
+    private static List<Integer> without(List<Integer> l, int e) {
+        List<Integer> out = new ArrayList<>(l);
+        out.remove(Integer.valueOf(e));
+        return out;
+    }
+
+    /** The span where the chain of maxima from a ({@code max}) meets the one from b ({@code back}); null if they do not. */
+    private List<Integer> meet(List<Extremum> c, List<Integer> max, List<Integer> back, double pLo, double pHi) {
+        max = new ArrayList<>(max);
+        int f = max.get(max.size() - 1);
+        int g = back.get(0);
         double d = c.get(g).tick() - c.get(f).tick();
-        if (d > (1 + tol) * (1 + tol) * p || d < p / ((1 + tol) * (1 + tol))) {
+        if (d > pHi) {
+            // the chains stopped one heel strike apart (the last pivot step's peak moves in the turn): the
+            // highest maximum that splits the hole into two periods within the bout's bounds closes it
+            int best = -1;
+            for (int q = f + 1; q < g; q++) {
+                double d1 = c.get(q).tick() - c.get(f).tick();
+                double d2 = c.get(g).tick() - c.get(q).tick();
+                if (c.get(q).max() && d1 >= pLo && d1 <= pHi && d2 >= pLo && d2 <= pHi
+                        && (best < 0 || c.get(q).az() > c.get(best).az())) {
+                    best = q;
+                }
+            }
+            if (best < 0) {
+                return null;
+            }
+            max.add(best);
+        } else if (d < pLo) {
             return null;
         }
+        int junction = max.indexOf(f); // from here to the first of the backward chain: where the chains met
         max.addAll(back);
         List<Integer> span = new ArrayList<>();
         for (int q = 0; q + 1 < max.size(); q++) {
-            int m = deepestBetween(c, max.get(q), max.get(q + 1));
+            // where the chains meet the spacing is the evidence, not the swing: the last pivot steps of a turn
+            // can swing at the noise floor, and a chain from each side had to reach them through stronger ones
+            boolean meet = q >= junction && max.get(q + 1) <= g;
+            int m = deepestBetween(c, max.get(q), max.get(q + 1), meet ? 0 : settings.turnMinSwing());
             if (m < 0) {
                 return null;
             }
@@ -385,10 +517,6 @@ public final class StepDetector {
             span.add(m);
         }
         return span;
-    }
-
-    private static void inc(long[] counts, RejectReason r) {
-        counts[r.ordinal()]++;
     }
 
     /** Fixed-size window with a median; small windows, so sorting a copy is cheap. */
