@@ -30,10 +30,11 @@ package org.netconsole.core.step;
  *                          0 switches the bridge off.
  * @param turnMinDeg        least change of the magnetic heading across the bridged span, deg. Default 60: more than
  *                          sway and the uncalibrated hard/soft iron can fake while standing, less than a corner.
- * @param turnPeriodRatio   each bridged (or bout-end) step period, maximum to maximum, between the bout's median
- *                          period divided and multiplied by this. Default 1.7 = 1.3^2: cadence changes by up to
- *                          about 30% into the slow-down and as much again into the pivot steps; standing noise
- *                          has no cadence. The window never holds two heel strikes of a turn walked slower.
+ * @param turnPeriodRatio   each bridged step period, maximum to maximum, between the bout's median period divided
+ *                          and multiplied by this; bout-end steps by its square root. Default 1.7 = 1.3^2: cadence
+ *                          changes by up to about 30% into the slow-down and as much again into the pivot steps;
+ *                          standing noise has no cadence. The window never holds two heel strikes of a turn
+ *                          walked slower.
  * @param turnMinSwing      each bridged step's minimum at least this far below both its maxima, m/s^2. Default 0.05
  *                          (5 mg): three times the 8-sample-mean noise of a standing subject (1-1.7 mg rms), below
  *                          the 20-40 mg of a slow lower-back turn step. Not applied where the two chains meet.

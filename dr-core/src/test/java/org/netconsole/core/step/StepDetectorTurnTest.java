@@ -14,8 +14,8 @@ class StepDetectorTurnTest {
     private static final double H = 20;
     private static final double V = 45;
     /**
-     * Standing: sigma of the 8-sample mean, m/s^2. A 4-5 mg rms accelerometer gives 1.4-1.8 mg; 2 mg
-     * leaves margin for sway.
+     * Standing: sigma of the 8-sample mean, m/s^2 (1.7 mg): a 5 mg rms accelerometer; the independent generator's
+     * 4 mg sensor gives 1.4 mg. The floors are set for this (docs/DEAD_RECKONING.md section 2).
      */
     private static final double NOISE = 0.017;
 
