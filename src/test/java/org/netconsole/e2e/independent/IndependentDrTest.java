@@ -19,18 +19,32 @@ class IndependentDrTest {
     @TempDir
     Path dir;
 
-    /** calibrate-k on the subject's 75 m walk (field losses), as the operator does before the track. */
-    static double[] operatorK(Subject u, long seed, Path dir) throws Exception {
+    /**
+     * calibrate-k on the subject's 75 m walk (field losses); with {@code compass} (nullable) the heading
+     * rotation is read with that calibration.
+     */
+    static double[] operatorK(Subject u, long seed, Path dir, Path compass) throws Exception {
         Trials.Trial k = Trials.kTrial(u, Network.Config.field(), seed);
         Path kd = k.write(dir.resolve("k-walk"));
-        return Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
+        return Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG,
+                compass);
     }
 
-    static Operator.Figures processTrack(Trials.Trial t, double[] kr, Path dir, String input) throws Exception {
+    /** A track through docs/ACCURACY.md's operator procedure; returns the figures, K and rotation in {@code kr}. */
+    static Operator.Figures operatorTrack(Subject u, long kSeed, Trials.Trial t, Path dir, double[] kr) throws Exception {
         Path d = t.write(dir.resolve(t.name()));
+        // 1. the compass calibration of the track session: its calibration walk, refined over the laps
+        Path compass = d.resolve("compass.json");
+        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
+                compass.toString()).ok();
+        // 2. K and the rotation from the 75 m walk, the rotation read with that calibration (same NavMote)
+        double[] k = operatorK(u, kSeed, dir, compass);
+        System.arraycopy(k, 0, kr, 0, 2);
+        // 3. process
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve(input).toString(), "--out", out.toString(), "--k", Operator.fmt(kr[0]),
-                "--rotation", Operator.fmt(kr[1]), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
+                Operator.fmt(k[0]), "--rotation", Operator.fmt(k[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG)).ok();
         Trials.Session s = t.sessions().get(0);
         return Operator.score(s.walk(), Operator.csv(out.resolve(label(s) + ".csv")));
     }
@@ -40,13 +54,13 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: path RMS 0.89% (target 0.5%), heading median 1.06 deg (1.0); distance -0.33% passes since the "
-            + "gap-inference fix; see docs/INDEPENDENT.md and docs/ACCURACY.md")
+    @Disabled("fails by a hair: heading median 1.01 deg (target 1.0); distance -0.33% and path RMS 0.14% pass; the "
+            + "rotation from this seed's 75 m walk is -2.84 deg against a mounting of about -2.5; docs/INDEPENDENT.md")
     void trackThreeLapsFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
-        double[] kr = operatorK(u, 11, dir);
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12);
-        Operator.Figures f = processTrack(t, kr, dir, "relay.uart");
+        double[] kr = new double[2];
+        Operator.Figures f = operatorTrack(u, 11, t, dir, kr);
         System.out.println("INDEPENDENT track field: K " + kr[0] + " rot " + kr[1] + " " + f
                 + " lost " + lostShare(t));
         assertThat(Math.abs(f.distanceErrPct())).as("distance error %").isLessThanOrEqualTo(1.0);
@@ -57,9 +71,9 @@ class IndependentDrTest {
     @Test
     void trackFivePercentWithFortyLineGap() throws Exception {
         Subject u = Subject.waistNormal();
-        double[] kr = operatorK(u, 21, dir);
         Trials.Trial t = Trials.track(u, 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), 22);
-        Operator.Figures f = processTrack(t, kr, dir, "relay.uart");
+        double[] kr = new double[2];
+        Operator.Figures f = operatorTrack(u, 21, t, dir, kr);
         System.out.println("INDEPENDENT track harsh: K " + kr[0] + " rot " + kr[1] + " " + f + " lost " + lostShare(t));
         assertThat(Math.abs(f.distanceErrPct())).as("distance error %").isLessThanOrEqualTo(2.0);
         assertThat(f.rmsPct()).as("path RMS %").isLessThanOrEqualTo(1.0);

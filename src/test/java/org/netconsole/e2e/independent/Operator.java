@@ -54,8 +54,18 @@ final class Operator {
 
     /** calibrate-k on the K walk: K and the heading rotation, as printed. */
     static double[] calibrateK(Path capture, double distance, double directionDeg, double declinationDeg) {
-        Run r = netconsole("calibrate-k", capture.toString(), "--distance", fmt(distance), "--direction",
-                fmt(directionDeg), "--declination", fmt(declinationDeg)).ok();
+        return calibrateK(capture, distance, directionDeg, declinationDeg, null);
+    }
+
+    /** calibrate-k with a compass calibration file for the rotation (null: the walk's own). */
+    static double[] calibrateK(Path capture, double distance, double directionDeg, double declinationDeg, Path compass) {
+        List<String> args = new ArrayList<>(List.of("calibrate-k", capture.toString(), "--distance", fmt(distance),
+                "--direction", fmt(directionDeg), "--declination", fmt(declinationDeg)));
+        if (compass != null) {
+            args.add("--calibration");
+            args.add(compass.toString());
+        }
+        Run r = netconsole(args.toArray(String[]::new)).ok();
         String[] l = r.out().trim().split("\\s+");
         return new double[] {Double.parseDouble(l[0]), Double.parseDouble(l[1])};
     }

@@ -2,7 +2,6 @@ package org.netconsole.core.dr;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
@@ -74,18 +73,9 @@ public final class DeadReckoning {
                 note = "given";
             }
             default -> {
-                if (s.calibrationSpanS().isEmpty()) {
-                    cal = CompassCalibration.NONE;
-                    note = "none: the session has no calibration walk";
-                } else {
-                    try {
-                        cal = s.calibrateFromWalk(p.calibration().method());
-                        note = "auto from the calibration walk";
-                    } catch (CalibrationException e) {
-                        cal = CompassCalibration.NONE;
-                        note = "none: " + e.getMessage();
-                    }
-                }
+                PreparedSession.AutoCalibration a = s.autoCalibration(p.calibration().method(), p.calibration().refine());
+                cal = a.calibration();
+                note = "auto: " + a.note();
             }
         }
         TrajectoryParams tp = new TrajectoryParams(p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(),

@@ -2,9 +2,11 @@ package org.netconsole.core.dr;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import java.util.Optional;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Line;
@@ -119,6 +121,61 @@ public final class PreparedSession {
         double[] span = calibrationSpanS().orElseThrow(() -> new CalibrationException(
                 "session " + key().label() + " has no calibration walk ('E' lines code 1 and 2); give --from/--to"));
         return calibrate(span[0], span[1], method);
+    }
+
+    /**
+     * The automatic compass calibration (CalibrationChoice AUTO): from the calibration walk with
+     * {@code method}, or none if there is no usable one; then, if {@code refine}, refined over the
+     * session's walking outside the calibration walk when that walking went through all headings
+     * ({@link CalibrationRefiner}). The note says in one line what was done and why.
+     */
+    public AutoCalibration autoCalibration(CompassCalibrator.Method method, boolean refine) {
+        CompassCalibration base = CompassCalibration.NONE;
+        String note;
+        if (calibrationSpanS().isEmpty()) {
+            note = "no calibration walk in the session";
+        } else {
+            try {
+                base = calibrateFromWalk(method);
+                note = String.format(Locale.ROOT, "from the calibration walk (%s)", base.method());
+            } catch (CalibrationException e) {
+                note = "calibration walk unusable: " + e.getMessage();
+            }
+        }
+        if (!refine) {
+            return new AutoCalibration(base, note);
+        }
+        CalibrationRefiner.Result r = refineOverWalk(base, calibStartS, calibEndS);
+        return new AutoCalibration(r.calibration(), r.refined() ? note + ", " + r.reason() : note + "; not refined: "
+                + r.reason());
+    }
+
+    /**
+     * {@code base} refined over the session's step extrema outside {@code [fromS, toS]} (the
+     * calibration walk; NaN: none), see {@link CalibrationRefiner}.
+     */
+    public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
+        double from = Double.isNaN(fromS) ? Double.POSITIVE_INFINITY : fromS;
+        double to = Double.isNaN(toS) ? Double.NEGATIVE_INFINITY : toS;
+        double[] x = new double[hx.length];
+        double[] y = new double[hy.length];
+        int c = 0;
+        for (int i = 0; i < steps.count(); i++) {
+            for (int j = 0; j < 2; j++) {
+                int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
+                double t = tick / sampleRateHz;
+                if (!(t >= from && t <= to)) {
+                    x[c] = hx[2 * i + j];
+                    y[c] = hy[2 * i + j];
+                    c++;
+                }
+            }
+        }
+        return CalibrationRefiner.refine(base, x, y, c);
+    }
+
+    /** An automatic calibration and how it came about. */
+    public record AutoCalibration(CompassCalibration calibration, String note) {
     }
 
     /** Tilt-compensated (Hx, Hy), microtesla, of every step extremum: [2i] maximum, [2i+1] minimum of step i. */

@@ -146,7 +146,7 @@ public final class CompassCalibrator {
                 m[p][3] += row[p] * z[i];
             }
         }
-        return solve(m);
+        return LinearSolve.solve(m);
     }
 
     /** Linear interpolation between order statistics of sorted data. */
@@ -189,79 +189,14 @@ public final class CompassCalibrator {
     }
 
     private static CompassCalibration ellipse(double[] x, double[] y) {
-        // Centre and scale the data first so the normal equations are well conditioned.
-        double mx = 0;
-        double my = 0;
-        for (int i = 0; i < x.length; i++) {
-            mx += x[i];
-            my += y[i];
-        }
-        mx /= x.length;
-        my /= y.length;
-        double s = 0;
-        for (int i = 0; i < x.length; i++) {
-            s += Math.hypot(x[i] - mx, y[i] - my);
-        }
-        s /= x.length;
-        double[][] m = new double[4][5];
-        for (int i = 0; i < x.length; i++) {
-            double u = (x[i] - mx) / s;
-            double v = (y[i] - my) / s;
-            double[] r = {u * u, v * v, u, v};
-            for (int p = 0; p < 4; p++) {
-                for (int q = 0; q < 4; q++) {
-                    m[p][q] += r[p] * r[q];
-                }
-                m[p][4] += r[p];
-            }
-        }
-        double[] c = solve(m);
-        if (c == null || !(c[0] > 0) || !(c[1] > 0)) {
+        double[] w = new double[x.length];
+        java.util.Arrays.fill(w, 1.0);
+        double[] e = EllipseFit.fit(x, y, w);
+        if (e == null) {
             throw new CalibrationException("calibration span does not fit an ellipse (field disturbed during the walk?)");
         }
-        double a = c[0];
-        double b = c[1];
-        double u0 = -c[2] / (2 * a);
-        double v0 = -c[3] / (2 * b);
-        double rhs = 1 + a * u0 * u0 + b * v0 * v0;
-        double ru = Math.sqrt(rhs / a) * s;
-        double rv = Math.sqrt(rhs / b) * s;
-        double x0 = mx + u0 * s;
-        double y0 = my + v0 * s;
-        double xsf = Math.max(1, rv / ru);
-        double ysf = Math.max(1, ru / rv);
-        return new CompassCalibration(xsf, ysf, -x0 * xsf, -y0 * ysf, "ellipse");
-    }
-
-    /** Gauss-Jordan with partial pivoting on an n x (n+1) augmented matrix; null if singular. */
-    private static double[] solve(double[][] m) {
-        int n = m.length;
-        for (int col = 0; col < n; col++) {
-            int piv = col;
-            for (int r = col + 1; r < n; r++) {
-                if (Math.abs(m[r][col]) > Math.abs(m[piv][col])) {
-                    piv = r;
-                }
-            }
-            if (Math.abs(m[piv][col]) < 1e-12) {
-                return null;
-            }
-            double[] t = m[col];
-            m[col] = m[piv];
-            m[piv] = t;
-            for (int r = 0; r < n; r++) {
-                if (r != col) {
-                    double f = m[r][col] / m[col][col];
-                    for (int k = col; k <= n; k++) {
-                        m[r][k] -= f * m[col][k];
-                    }
-                }
-            }
-        }
-        double[] x = new double[n];
-        for (int i = 0; i < n; i++) {
-            x[i] = m[i][n] / m[i][i];
-        }
-        return x;
+        double xsf = Math.max(1, e[3] / e[2]);
+        double ysf = Math.max(1, e[2] / e[3]);
+        return new CompassCalibration(xsf, ysf, -e[0] * xsf, -e[1] * ysf, "ellipse");
     }
 }

@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.junit.jupiter.api.Test;
+import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -150,12 +151,17 @@ class MatchingAccuracyReport {
     }
 
     void loopClosure() {
-        row("\n### Loop closure: stadium, 3 laps (profile %s), true knobs\n", PROFILE.name());
+        loopClosure("calibration walk alone (the paper's)", CalibrationChoice.AUTO.withRefine(false));
+        loopClosure("calibration refined over the laps (default)", CalibrationChoice.AUTO);
+    }
+
+    void loopClosure(String calibration, CalibrationChoice choice) {
+        row("\n### Loop closure: stadium, 3 laps (profile %s), true knobs, compass: %s\n", PROFILE.name(), calibration);
         row("| seed | misclosure m | path RMS m | closed m | ratio |");
         row("|---|---|---|---|---|");
         for (long seed : SEEDS) {
             SimulatedWalk w = new SimulatedWalk(ScenarioSpec.track(3), seed, PROFILE);
-            SessionResult ref = w.reconstruct(w.trueKnobs());
+            SessionResult ref = w.reconstruct(w.trueKnobs().withCalibration(choice));
             List<TrackPoint> steps = Trajectories.steps(ref.trajectory());
             LocalPoint start = Trajectories.start(ref.trajectory());
             LoopClosure lc = LoopClosure.wholeWalk(steps);

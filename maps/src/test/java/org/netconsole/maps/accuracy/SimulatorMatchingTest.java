@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -58,7 +59,9 @@ class SimulatorMatchingTest {
     @Test
     void loopClosureOnThreeStadiumLapsAtLeastHalvesThePathError() {
         SimulatedWalk w = new SimulatedWalk(ScenarioSpec.track(3), 12, LossProfile.FIELD);
-        SessionResult ref = w.reconstruct(w.trueKnobs());
+        // the paper's reconstruction (calibration walk alone), whose compass residual drifts every lap: what
+        // loop closure is for; refined over the laps, little drift is left to close
+        SessionResult ref = w.reconstruct(w.trueKnobs().withCalibration(CalibrationChoice.AUTO.withRefine(false)));
         List<TrackPoint> steps = Trajectories.steps(ref.trajectory());
         LocalPoint start = Trajectories.start(ref.trajectory());
         List<TrackPoint> closed = LoopClosure.wholeWalk(steps).apply(steps, start);

@@ -105,32 +105,45 @@ public final class AccuracyCommand implements Callable<Integer> {
     }
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir) throws IOException {
+        // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
+        // refined over the laps), saved as calibrate-compass would
+        SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1);
+        Path cap = write(dir, name + "-" + seed, run);
+        DrOptions first = new DrOptions();
+        first.method = method;
+        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                first.detector());
+        SessionResult auto = DeadReckoning.reconstruct(s, first.parameters());
         // K and rotation: a 75 m straight walk of the same subject with the same sensor and mounting (the
         // simulator draws gait shape, body iron and mounting from the seed, each from its own stream, so
         // the same seed is the same person and NavMote on another walk), recorded with field loss: a
-        // calibration walk the operator would repeat if it came back badly damaged.
+        // calibration walk the operator would repeat if it came back badly damaged. The rotation is read
+        // with the track's calibration (same NavMote, same iron): a straight walk cannot refine its own,
+        // and its circle's residual at the walk's heading would go into the rotation.
         SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed,
                 LossProfile.FIELD, Dialect.TINYOS1);
         Path calCap = write(dir, name + "-k-" + seed, cal);
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
+        if (auto.calibration() != CompassCalibration.NONE) {
+            Path file = dir.resolve(name + "-" + seed + "-compass.json");
+            Files.writeString(file, CalibrationFiles.toJson(auto.calibration()).toString());
+            knobs.calibration = file.toString();
+        }
         CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(List.of(calCap), 75.0, new SessionOption(),
                 DetectorSettings.DEFAULTS, straightDirection(cal.truth()), knobs);
-        // the scenario, through process
-        SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1);
-        Path cap = write(dir, name + "-" + seed, run);
+        // the scenario through process, with that K and rotation
         DrOptions o = new DrOptions();
         o.k = k.k();
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
         DrParameters p = o.parameters();
-        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector());
         SessionResult r = DeadReckoning.reconstruct(s, p);
         if (r.calibration() == CompassCalibration.NONE) {
-            // the session's own calibration walk was lost: use the one of the K walk (same subject and
-            // NavMote), as an operator would with calibrate-compass and --calibration FILE
+            // neither the session's calibration walk nor its laps could calibrate: use the K walk's
+            // (same subject and NavMote), as an operator would with calibrate-compass and --calibration FILE
             PreparedSession ks = DeadReckoning.prepare(DrInputs.load(List.of(calCap), null).sessions().get(0),
                     p.detector());
             try {

@@ -12,6 +12,7 @@ import org.netconsole.app.Cli;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.heading.CalibrationException;
+import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
@@ -41,6 +42,10 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
 
     @Option(names = "--method", paramLabel = "percentile|ellipse", description = "default ${DEFAULT-VALUE}")
     String method = "percentile";
+
+    @Option(names = "--refine", description = "refine over the session's walking outside the span when it goes "
+            + "through all headings (a track, a loop): the calibration to use for calibrate-k --direction")
+    boolean refine;
 
     @Option(names = {"-o", "--save"}, paramLabel = "FILE", description = "also write the JSON to FILE")
     Path save;
@@ -79,10 +84,20 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
         } catch (CalibrationException e) {
             throw new Cli.UserException("session " + s.key().label() + ": " + e.getMessage());
         }
+        String refinement = null;
+        if (refine) {
+            CalibrationRefiner.Result r = s.refineOverWalk(c, span[0], span[1]);
+            c = r.calibration();
+            refinement = r.refined() ? r.reason() : "not refined: " + r.reason();
+            spec.commandLine().getErr().println("session " + s.key().label() + ": " + refinement);
+        }
         ObjectNode n = CalibrationFiles.toJson(c);
         n.put("session", s.key().label());
         n.put("from_s", span[0]);
         n.put("to_s", span[1]);
+        if (refinement != null) {
+            n.put("refinement", refinement);
+        }
         String text = JSON.writeValueAsString(n);
         spec.commandLine().getOut().println(text);
         if (save != null) {

@@ -33,6 +33,11 @@ public final class DrOptions {
             description = "method for --calibration auto (default ${DEFAULT-VALUE})")
     String method = "percentile";
 
+    @Option(names = "--refine", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "with --calibration auto: refine the calibration over the session's own walking when it "
+                    + "goes through all headings (default; --no-refine: the calibration walk alone, as in the paper)")
+    boolean refine = true;
+
     @Option(names = "--min-delta", paramLabel = "M/S2", description = "step detection: threshold floor (default ${DEFAULT-VALUE})")
     double minDelta = DetectorSettings.DEFAULTS.minDelta();
 
@@ -64,7 +69,7 @@ public final class DrOptions {
 
     public CalibrationChoice calibrationChoice() {
         return switch (calibration.toLowerCase(Locale.ROOT)) {
-            case "auto" -> CalibrationChoice.auto(method());
+            case "auto" -> CalibrationChoice.auto(method()).withRefine(refine);
             case "none" -> CalibrationChoice.NONE;
             default -> CalibrationChoice.of(CalibrationFiles.read(Path.of(calibration)));
         };

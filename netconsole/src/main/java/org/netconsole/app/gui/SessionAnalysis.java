@@ -8,7 +8,6 @@ import java.util.function.BooleanSupplier;
 import java.util.function.IntConsumer;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
-import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Message;
@@ -39,18 +38,10 @@ public final class SessionAnalysis {
     private SessionAnalysis(PreparedSession prepared, List<Extremum> candidates) {
         this.prepared = prepared;
         this.candidates = List.copyOf(candidates);
-        CompassCalibration cal = CompassCalibration.NONE;
-        String note;
-        if (prepared.calibrationSpanS().isEmpty()) {
-            note = "compass: uncalibrated (no calibration walk in this session)";
-        } else {
-            try {
-                cal = prepared.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE);
-                note = String.format("compass: calibrated from the walk, Xsf %.2f, Ysf %.2f", cal.xsf(), cal.ysf());
-            } catch (CalibrationException e) {
-                note = "compass: uncalibrated (" + e.getMessage() + ")";
-            }
-        }
+        PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.PERCENTILE, true);
+        CompassCalibration cal = auto.calibration();
+        String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f", auto.note(), cal.xsf(),
+                cal.ysf());
         this.autoCalibration = cal;
         this.calibrationNote = note;
         var table = prepared.table();

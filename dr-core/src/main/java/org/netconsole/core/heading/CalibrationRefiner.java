@@ -1,0 +1,142 @@
+package org.netconsole.core.heading;
+
+import java.util.Arrays;
+import java.util.Locale;
+
+/**
+ * Refines a static calibration over a session's own walking, once that walking has gone through
+ * all headings (a track, a loop, a long free walk).
+ *
+ * <p>Why: the calibration walk is a small circle, walked slower, leaning into the turn, with the
+ * centripetal acceleration of a 1.5 m radius; the walk proper is none of that. A constant error in
+ * the attitude (1 deg of pitch moves Hx by {@code Bv * 1 deg}, over two degrees of heading at 65 deg
+ * inclination) is indistinguishable from hard iron and is not the same on the circle as on the
+ * walk; and the percentile method keeps 20% of the offset by design (its 0.8). What is left acts
+ * like hard iron: a heading error of one cycle per turn, which makes every lap of a loop drift by
+ * the same vector. The walk's own (Hx', Hy') lie on the same ring as the circle's, many times over,
+ * so a ring fitted to them shows the residual directly.
+ *
+ * <p>How: the extrema of the received steps are put through {@code base}; their headings must fill
+ * all {@link #SECTORS} sectors with at least {@link #MIN_PER_SECTOR} points each, else the base
+ * stands (a straight walk, a corridor, an out-and-back cannot refine). An axis-aligned ellipse (the
+ * model the calibration can undo) is fitted by least squares with every point weighted by one over
+ * its sector's count, so that the long straights of a track do not outvote the bends; a second fit
+ * leaves out points farther than {@link #OUTLIER_MADS} median absolute deviations from the ring
+ * (magnetic disturbances, lines corrupted in EEPROM). The refinement is refused when it would move
+ * the centre of a base from a calibration walk by more than {@link #MAX_SHIFT_OF_RADIUS} of the
+ * radius or change its axis ratio by more than {@link #MAX_RATIO_CHANGE}: the base then was not wrong
+ * by a residual but the walk's field is not the circle's (indoors, near steel), and the operator
+ * should look. Without a base (the session's calibration walk was lost) the walk calibrates alone.
+ */
+public final class CalibrationRefiner {
+    /** Heading sectors the walk must fill. */
+    public static final int SECTORS = 12;
+    /** Fewest points per sector. */
+    public static final int MIN_PER_SECTOR = 6;
+    static final double OUTLIER_MADS = 4.0;
+    static final double MAX_SHIFT_OF_RADIUS = 0.25;
+    static final double MAX_RATIO_CHANGE = 0.15;
+
+    /**
+     * What the refinement did.
+     *
+     * @param calibration the refined calibration, or the base when not {@code refined}
+     * @param refined     whether the walk refined the base
+     * @param points      walking extrema used
+     * @param shiftUt     how far the centre moved, microtesla (after the base)
+     * @param radiusUt    the fitted ring's mean radius, microtesla
+     * @param reason      why not, when not refined; else a one-line summary
+     */
+    public record Result(CompassCalibration calibration, boolean refined, int points, double shiftUt, double radiusUt,
+                         String reason) {
+    }
+
+    private CalibrationRefiner() {
+    }
+
+    /** Refines {@code base} with the first {@code n} walking (Hx, Hy) pairs. */
+    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n) {
+        double[] x = new double[n];
+        double[] y = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = base.xsf() * hx[i] + base.xoff();
+            y[i] = base.ysf() * hy[i] + base.yoff();
+        }
+        // a first, robust cut around the base's ring: wild values (corrupted lines) would pull an algebraic fit
+        double[] radii = new double[n];
+        for (int i = 0; i < n; i++) {
+            radii[i] = Math.hypot(x[i], y[i]);
+        }
+        double[] sortedRadii = radii.clone();
+        Arrays.sort(sortedRadii);
+        double medianRadius = n == 0 ? 0 : sortedRadii[n / 2];
+        int[] sector = new int[n];
+        int[] count = new int[SECTORS];
+        for (int i = 0; i < n; i++) {
+            if (radii[i] < 0.5 * medianRadius || radii[i] > 1.5 * medianRadius) {
+                sector[i] = -1;
+                continue;
+            }
+            double a = Math.atan2(y[i], x[i]) + Math.PI;
+            sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
+            count[sector[i]]++;
+        }
+        int least = Arrays.stream(count).min().orElse(0);
+        if (least < MIN_PER_SECTOR) {
+            return new Result(base, false, n, 0, Double.NaN, String.format(Locale.ROOT,
+                    "the walk does not go through all headings (%d of %d sectors of %d deg with %d+ extrema)",
+                    (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(), SECTORS, 360 / SECTORS,
+                    MIN_PER_SECTOR));
+        }
+        double[] w = new double[n];
+        for (int i = 0; i < n; i++) {
+            w[i] = sector[i] < 0 ? 0 : 1.0 / count[sector[i]];
+        }
+        double[] e = EllipseFit.fit(x, y, w);
+        if (e == null) {
+            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit an ellipse");
+        }
+        // second pass without the points far off the ring
+        double[] dev = new double[n];
+        double[] kept = new double[n];
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            dev[i] = Math.abs(Math.hypot((x[i] - e[0]) / e[2], (y[i] - e[1]) / e[3]) - 1);
+            if (w[i] > 0) {
+                kept[k++] = dev[i];
+            }
+        }
+        Arrays.sort(kept, 0, k);
+        double mad = Math.max(kept[k / 2], 1e-9);
+        int used = 0;
+        for (int i = 0; i < n; i++) {
+            if (w[i] == 0 || dev[i] > OUTLIER_MADS * mad) {
+                w[i] = 0;
+            } else {
+                used++;
+            }
+        }
+        e = EllipseFit.fit(x, y, w);
+        if (e == null) {
+            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit an ellipse");
+        }
+        double radius = (e[2] + e[3]) / 2;
+        double shift = Math.hypot(e[0], e[1]);
+        double ratio = e[2] / e[3];
+        // with no calibration walk to contradict, the walk's ring is all there is
+        boolean hasBase = !base.equals(CompassCalibration.NONE);
+        if (hasBase && (shift > MAX_SHIFT_OF_RADIUS * radius || Math.abs(ratio - 1) > MAX_RATIO_CHANGE)) {
+            return new Result(base, false, used, shift, radius, String.format(Locale.ROOT,
+                    "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f): kept "
+                            + "the calibration walk's", shift, ratio));
+        }
+        // x'' = sx (x' - x0): the shorter axis is scaled up to the longer, as the base methods do
+        double sx = Math.max(1, e[3] / e[2]);
+        double sy = Math.max(1, e[2] / e[3]);
+        CompassCalibration c = new CompassCalibration(base.xsf() * sx, base.ysf() * sy, sx * (base.xoff() - e[0]),
+                sy * (base.yoff() - e[1]), hasBase ? base.method() + "+walk" : "walk");
+        return new Result(c, true, used, shift, radius, String.format(Locale.ROOT,
+                "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f", used, shift,
+                ratio));
+    }
+}

@@ -1,0 +1,61 @@
+package org.netconsole.core.heading;
+
+/** Weighted least-squares fit of an axis-aligned ellipse, the model a static calibration can undo. */
+final class EllipseFit {
+    private EllipseFit() {
+    }
+
+    /**
+     * Fits {@code A u^2 + B v^2 + C u + D v = 1} to the weighted points (centred and scaled first for
+     * conditioning). Returns {x0, y0, semi-axis x, semi-axis y}, or null if degenerate.
+     */
+    static double[] fit(double[] x, double[] y, double[] w) {
+        double sw = 0;
+        double mx = 0;
+        double my = 0;
+        for (int i = 0; i < x.length; i++) {
+            sw += w[i];
+            mx += w[i] * x[i];
+            my += w[i] * y[i];
+        }
+        if (!(sw > 0)) {
+            return null;
+        }
+        mx /= sw;
+        my /= sw;
+        double s = 0;
+        for (int i = 0; i < x.length; i++) {
+            s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
+        }
+        s /= sw;
+        if (!(s > 0)) {
+            return null;
+        }
+        double[][] m = new double[4][5];
+        for (int i = 0; i < x.length; i++) {
+            if (w[i] == 0) {
+                continue;
+            }
+            double u = (x[i] - mx) / s;
+            double v = (y[i] - my) / s;
+            double[] r = {u * u, v * v, u, v};
+            for (int p = 0; p < 4; p++) {
+                for (int q = 0; q < 4; q++) {
+                    m[p][q] += w[i] * r[p] * r[q];
+                }
+                m[p][4] += w[i] * r[p];
+            }
+        }
+        double[] c = LinearSolve.solve(m);
+        if (c == null || !(c[0] > 0) || !(c[1] > 0)) {
+            return null;
+        }
+        double u0 = -c[2] / (2 * c[0]);
+        double v0 = -c[3] / (2 * c[1]);
+        double rhs = 1 + c[0] * u0 * u0 + c[1] * v0 * v0;
+        if (!(rhs > 0)) {
+            return null;
+        }
+        return new double[] {mx + u0 * s, my + v0 * s, Math.sqrt(rhs / c[0]) * s, Math.sqrt(rhs / c[1]) * s};
+    }
+}

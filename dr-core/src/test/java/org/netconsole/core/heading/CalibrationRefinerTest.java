@@ -1,0 +1,131 @@
+package org.netconsole.core.heading;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+
+class CalibrationRefinerTest {
+    static final double R = 21; // horizontal field at 65 deg inclination, uT
+
+    /**
+     * The raw (Hx, Hy) of a walk along the given headings (degrees), with hard iron (cx, cy) and axis
+     * scale (rx, ry)/R, plus noise: what a waist NavMote sees walking.
+     */
+    static double[][] walk(List<Double> headingsDeg, double cx, double cy, double rx, double ry, long seed) {
+        Random rnd = new Random(seed);
+        double[] x = new double[headingsDeg.size()];
+        double[] y = new double[headingsDeg.size()];
+        for (int i = 0; i < x.length; i++) {
+            double a = Math.toRadians(headingsDeg.get(i));
+            x[i] = cx + rx * Math.cos(a) + 0.3 * rnd.nextGaussian();
+            y[i] = cy + ry * Math.sin(a) + 0.3 * rnd.nextGaussian();
+        }
+        return new double[][] {x, y};
+    }
+
+    /**
+     * Headings of a stadium lap, sampled per step extremum: two straights (half the extrema, at two
+     * headings 180 deg apart) and two bends turning through 180 deg each.
+     */
+    static List<Double> stadiumLaps(int laps, double straightDeg) {
+        List<Double> h = new ArrayList<>();
+        for (int l = 0; l < laps; l++) {
+            for (int side = 0; side < 2; side++) {
+                double base = straightDeg + 180 * side;
+                for (int i = 0; i < 230; i++) {
+                    h.add(base + 3 * Math.sin(i)); // pelvis yaw around the straight
+                }
+                for (int i = 0; i < 200; i++) {
+                    h.add(base + 180.0 * i / 200);
+                }
+            }
+        }
+        return h;
+    }
+
+    static double maxHeadingError(CompassCalibration c, double cx, double cy, double rx, double ry) {
+        double worst = 0;
+        for (int d = 0; d < 360; d += 5) {
+            double a = Math.toRadians(d);
+            double hx = c.xsf() * (cx + rx * Math.cos(a)) + c.xoff();
+            double hy = c.ysf() * (cy + ry * Math.sin(a)) + c.yoff();
+            worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(hy, hx)))));
+        }
+        return worst;
+    }
+
+    @Test
+    void removesWhatTheCalibrationWalkLeftOnAStadiumWalk() {
+        // the percentile method left 20% of a 3 uT hard iron and a 2% scale mismatch: over 2 degrees
+        double cx = 2.5;
+        double cy = -1.8;
+        double rx = R * 1.02;
+        double ry = R;
+        CompassCalibration base = new CompassCalibration(1, 1.0, -0.8 * cx, -0.8 * cy, "percentile");
+        assertThat(maxHeadingError(base, cx, cy, rx, ry)).isGreaterThan(1.5);
+        double[][] w = walk(stadiumLaps(3, 20), cx, cy, rx, ry, 1);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.calibration().method()).isEqualTo("percentile+walk");
+        assertThat(maxHeadingError(r.calibration(), cx, cy, rx, ry)).isLessThan(0.3);
+        assertThat(r.radiusUt()).isCloseTo(R, within(1.0));
+    }
+
+    @Test
+    void aWalkThatDoesNotTurnThroughAllHeadingsKeepsTheBase() {
+        CompassCalibration base = new CompassCalibration(1, 1, -1, 1, "percentile");
+        // out and back with a U-turn: two headings and one half circle
+        List<Double> h = new ArrayList<>();
+        for (int i = 0; i < 300; i++) {
+            h.add(i < 140 ? 10.0 : i < 160 ? 10.0 + 180 * (i - 140) / 20.0 : 190.0);
+        }
+        double[][] w = walk(h, 1.2, -0.9, R, R, 3);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).isFalse();
+        assertThat(r.calibration()).isSameAs(base);
+        assertThat(r.reason()).contains("all headings");
+    }
+
+    @Test
+    void corruptedLinesDoNotMoveTheRefinement() {
+        double cx = 2;
+        double cy = 1;
+        CompassCalibration base = new CompassCalibration(1, 1, -1.6, -0.8, "percentile");
+        double[][] w = walk(stadiumLaps(2, 0), cx, cy, R, R, 4);
+        Random rnd = new Random(5);
+        for (int i = 0; i < w[0].length; i += 97) {
+            w[0][i] = 200 * (rnd.nextDouble() - 0.5); // a line corrupted in EEPROM: wild field values
+            w[1][i] = 200 * (rnd.nextDouble() - 0.5);
+        }
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.3);
+    }
+
+    @Test
+    void aWalkFieldFarFromTheCalibrationWalksIsReportedNotApplied() {
+        // the circle was walked near steel: the laps' ring sits 8 uT away from where the base put it
+        CompassCalibration base = new CompassCalibration(1, 1, 0, 0, "percentile");
+        double[][] w = walk(stadiumLaps(1, 0), 8, 0, R, R, 6);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).isFalse();
+        assertThat(r.calibration()).isSameAs(base);
+        assertThat(r.shiftUt()).isCloseTo(8, within(0.5));
+        assertThat(r.reason()).contains("differs from the calibration walk");
+    }
+
+    @Test
+    void withoutACalibrationWalkTheLapsCalibrateAlone() {
+        double cx = 7;
+        double cy = -4;
+        double[][] w = walk(stadiumLaps(1, 30), cx, cy, R * 1.04, R, 7);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.calibration().method()).isEqualTo("walk");
+        assertThat(maxHeadingError(r.calibration(), cx, cy, R * 1.04, R)).isLessThan(0.4);
+    }
+}
