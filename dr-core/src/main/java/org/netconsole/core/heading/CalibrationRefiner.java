@@ -16,10 +16,12 @@ import java.util.Locale;
  * the same vector. The walk's own (Hx', Hy') lie on the same ring as the circle's, many times over,
  * so a ring fitted to them shows the residual directly.
  *
- * <p>How: the extrema of the received steps are put through {@code base}; their headings must fill
- * all {@link #SECTORS} sectors with at least {@link #MIN_PER_SECTOR} points each, else the base
- * stands (a straight walk, a corridor, an out-and-back cannot refine). An axis-aligned ellipse (the
- * model the calibration can undo) is fitted by least squares with every point weighted by one over
+ * <p>How: the extrema of the received steps are put through {@code base}; when their headings fill
+ * all {@link #SECTORS} sectors with at least {@link #MIN_PER_SECTOR} points each, an axis-aligned
+ * ellipse (the model the calibration can undo: offsets and scales) is fitted; when they go round the
+ * compass with gaps of at most {@link #MAX_EMPTY_SECTORS} sectors (corridors, a rectangle), only a
+ * circle (the offsets); otherwise the base stands (a straight walk, out and back, an L). The fit is
+ * least squares with every point weighted by one over
  * its sector's count, so that the long straights of a track do not outvote the bends; a second fit
  * leaves out points farther than {@link #OUTLIER_MADS} median absolute deviations from the ring
  * (magnetic disturbances, lines corrupted in EEPROM). The refinement is refused when it would move
@@ -33,6 +35,12 @@ public final class CalibrationRefiner {
     public static final int SECTORS = 12;
     /** Fewest points per sector. */
     public static final int MIN_PER_SECTOR = 6;
+    /**
+     * Most consecutive sectors without {@link #MIN_PER_SECTOR} points for a centre-only refinement:
+     * walks along three or four directions (a building's corridors, a rectangle) place the ring's
+     * centre, though not its shape; two directions (out and back, an L) do not.
+     */
+    public static final int MAX_EMPTY_SECTORS = 3;
     static final double OUTLIER_MADS = 4.0;
     static final double MAX_SHIFT_OF_RADIUS = 0.25;
     static final double MAX_RATIO_CHANGE = 0.15;
@@ -52,6 +60,18 @@ public final class CalibrationRefiner {
     }
 
     private CalibrationRefiner() {
+    }
+
+    static int longestEmptyRun(int[] count) {
+        int longest = 0;
+        for (int start = 0; start < count.length; start++) {
+            int run = 0;
+            while (run < count.length && count[(start + run) % count.length] < MIN_PER_SECTOR) {
+                run++;
+            }
+            longest = Math.max(longest, run);
+        }
+        return longest;
     }
 
     /** Refines {@code base} with the first {@code n} walking (Hx, Hy) pairs. */
@@ -81,20 +101,21 @@ public final class CalibrationRefiner {
             sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
             count[sector[i]]++;
         }
-        int least = Arrays.stream(count).min().orElse(0);
-        if (least < MIN_PER_SECTOR) {
+        int emptyRun = longestEmptyRun(count);
+        boolean allHeadings = emptyRun == 0;
+        if (emptyRun > MAX_EMPTY_SECTORS) {
             return new Result(base, false, n, 0, Double.NaN, String.format(Locale.ROOT,
-                    "the walk does not go through all headings (%d of %d sectors of %d deg with %d+ extrema)",
-                    (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(), SECTORS, 360 / SECTORS,
-                    MIN_PER_SECTOR));
+                    "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
+                            + "without any)", (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(),
+                    SECTORS, 360 / SECTORS, MIN_PER_SECTOR, emptyRun * 360 / SECTORS));
         }
         double[] w = new double[n];
         for (int i = 0; i < n; i++) {
             w[i] = sector[i] < 0 ? 0 : 1.0 / count[sector[i]];
         }
-        double[] e = EllipseFit.fit(x, y, w);
+        double[] e = allHeadings ? EllipseFit.fit(x, y, w) : EllipseFit.circle(x, y, w);
         if (e == null) {
-            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit an ellipse");
+            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
         }
         // second pass without the points far off the ring
         double[] dev = new double[n];
@@ -116,9 +137,9 @@ public final class CalibrationRefiner {
                 used++;
             }
         }
-        e = EllipseFit.fit(x, y, w);
+        e = allHeadings ? EllipseFit.fit(x, y, w) : EllipseFit.circle(x, y, w);
         if (e == null) {
-            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit an ellipse");
+            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
         }
         double radius = (e[2] + e[3]) / 2;
         double shift = Math.hypot(e[0], e[1]);
@@ -135,8 +156,9 @@ public final class CalibrationRefiner {
         double sy = Math.max(1, e[2] / e[3]);
         CompassCalibration c = new CompassCalibration(base.xsf() * sx, base.ysf() * sy, sx * (base.xoff() - e[0]),
                 sy * (base.yoff() - e[1]), hasBase ? base.method() + "+walk" : "walk");
-        return new Result(c, true, used, shift, radius, String.format(Locale.ROOT,
+        return new Result(c, true, used, shift, radius, allHeadings ? String.format(Locale.ROOT,
                 "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f", used, shift,
-                ratio));
+                ratio) : String.format(Locale.ROOT, "centre refined over %d walking extrema in headings round the "
+                + "compass (at most %d deg without any): moved %.2f uT", used, emptyRun * 360 / SECTORS, shift));
     }
 }

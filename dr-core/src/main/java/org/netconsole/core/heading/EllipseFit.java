@@ -1,6 +1,6 @@
 package org.netconsole.core.heading;
 
-/** Weighted least-squares fit of an axis-aligned ellipse, the model a static calibration can undo. */
+/** Weighted least-squares rings: an axis-aligned ellipse (the model a static calibration can undo) or a circle. */
 final class EllipseFit {
     private EllipseFit() {
     }
@@ -57,5 +57,38 @@ final class EllipseFit {
             return null;
         }
         return new double[] {mx + u0 * s, my + v0 * s, Math.sqrt(rhs / c[0]) * s, Math.sqrt(rhs / c[1]) * s};
+    }
+
+    /**
+     * Fits a circle {@code u^2 + v^2 + C u + D v + E = 0} (Kasa's algebraic fit) to the weighted points.
+     * Returns {x0, y0, r, r}, or null if degenerate.
+     */
+    static double[] circle(double[] x, double[] y, double[] w) {
+        double[][] m = new double[3][4];
+        for (int i = 0; i < x.length; i++) {
+            if (w[i] == 0) {
+                continue;
+            }
+            double[] r = {x[i], y[i], 1};
+            double rhs = -(x[i] * x[i] + y[i] * y[i]);
+            for (int p = 0; p < 3; p++) {
+                for (int q = 0; q < 3; q++) {
+                    m[p][q] += w[i] * r[p] * r[q];
+                }
+                m[p][3] += w[i] * r[p] * rhs;
+            }
+        }
+        double[] c = LinearSolve.solve(m);
+        if (c == null) {
+            return null;
+        }
+        double x0 = -c[0] / 2;
+        double y0 = -c[1] / 2;
+        double rr = x0 * x0 + y0 * y0 - c[2];
+        if (!(rr > 0)) {
+            return null;
+        }
+        double r = Math.sqrt(rr);
+        return new double[] {x0, y0, r, r};
     }
 }

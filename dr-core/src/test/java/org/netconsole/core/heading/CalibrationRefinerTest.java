@@ -87,7 +87,7 @@ class CalibrationRefinerTest {
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
         assertThat(r.refined()).isFalse();
         assertThat(r.calibration()).isSameAs(base);
-        assertThat(r.reason()).contains("all headings");
+        assertThat(r.reason()).contains("does not go round the compass");
     }
 
     @Test
@@ -127,5 +127,40 @@ class CalibrationRefinerTest {
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.calibration().method()).isEqualTo("walk");
         assertThat(maxHeadingError(r.calibration(), cx, cy, R * 1.04, R)).isLessThan(0.4);
+    }
+
+    static List<Double> legs(int perLeg, double... headingsDeg) {
+        List<Double> h = new ArrayList<>();
+        for (double d : headingsDeg) {
+            for (int i = 0; i < perLeg; i++) {
+                h.add(d + 3 * Math.sin(i)); // pelvis yaw
+            }
+        }
+        return h;
+    }
+
+    @Test
+    void corridorsInFourDirectionsPlaceTheCentre() {
+        // a rectangle of corridors: four headings, nothing between them; the ring's centre is still fixed
+        double cx = 2.0;
+        double cy = -1.5;
+        CompassCalibration base = new CompassCalibration(1, 1, -0.8 * cx, -0.8 * cy, "percentile");
+        double[][] w = walk(legs(150, 15, 105, 195, 285), cx, cy, R, R, 8);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.reason()).contains("centre refined");
+        assertThat(r.calibration().xsf()).isEqualTo(1.0);
+        assertThat(r.calibration().ysf()).isEqualTo(1.0);
+        assertThat(maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
+        assertThat(maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
+    }
+
+    @Test
+    void anLShapedWalkKeepsTheBase() {
+        CompassCalibration base = new CompassCalibration(1, 1, -1, 1, "percentile");
+        double[][] w = walk(legs(200, 15, 105), 1.2, -0.9, R, R, 9);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).isFalse();
+        assertThat(r.calibration()).isSameAs(base);
     }
 }
