@@ -82,16 +82,9 @@ public final class DrOptions {
         double e = Double.NaN;
         double n = Double.NaN;
         if (start != null) {
-            String[] p = start.split(",");
-            try {
-                if (p.length != 2) {
-                    throw new NumberFormatException();
-                }
-                e = Double.parseDouble(p[0].trim());
-                n = Double.parseDouble(p[1].trim());
-            } catch (NumberFormatException ex) {
-                throw new Cli.UserException("--start needs E,N in metres, e.g. --start 12.5,-3, not " + start);
-            }
+            EastNorth en = EastNorth.parse("--start", start);
+            e = en.east();
+            n = en.north();
         }
         return new DrParameters(k, declination, rotation, e, n, calibrationChoice(), detector());
     }

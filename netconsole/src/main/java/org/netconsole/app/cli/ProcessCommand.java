@@ -31,6 +31,10 @@ import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.RejectReason;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.core.trajectory.TrajectoryParams;
+import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.maps.matching.MapMatcher;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -59,6 +63,16 @@ public final class ProcessCommand implements Callable<Integer> {
     @Mixin
     DrOptions dr;
 
+    @Option(names = "--control-point", paramLabel = "T:E,N",
+            description = {"map matching: the subject certainly was at E,N (metres) at T (s since the session started);",
+                    "repeat: one point moves the start, two or more fit start, K and rotation (Umeyama). Needs one",
+                    "session (--session when the input has several); fitted knobs and residuals go to summary.json"})
+    List<String> controlPoints = List.of();
+
+    @Option(names = "--session", paramLabel = "NAVMOTE-SESSION",
+            description = "process only this session (as in the output file names, e.g. 8001-1)")
+    String session;
+
     @Spec
     CommandSpec spec;
 
@@ -81,10 +95,29 @@ public final class ProcessCommand implements Callable<Integer> {
             throw new Cli.UserException(out + ": cannot create the output directory (" + e.getMessage() + ")");
         }
         Instant t0 = Files.getLastModifiedTime(inputs.get(0)).toInstant();
+        List<ControlPoint> cps = parseControlPoints(controlPoints);
+        List<SessionLines> sessions = loaded.sessions();
+        if (session != null || !cps.isEmpty()) {
+            SessionOption which = new SessionOption();
+            which.session = session;
+            sessions = List.of(which.pick(sessions));
+        }
         List<SessionResult> results = new ArrayList<>();
-        for (SessionLines sl : loaded.sessions()) {
+        List<MapMatcher.Result> fits = new ArrayList<>();
+        for (SessionLines sl : sessions) {
             SessionResult r = DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector()), params);
+            MapMatcher.Result fit = null;
+            if (!cps.isEmpty()) {
+                try {
+                    fit = MapMatcher.fit(r.trajectory(), cps, null);
+                } catch (IllegalArgumentException e) {
+                    throw new Cli.UserException("--control-point: " + e.getMessage());
+                }
+                TrajectoryParams fitted = fit.correction().applyTo(r.params());
+                r = new SessionResult(r.session(), fitted, r.session().trajectory(fitted), r.calibrationNote());
+            }
             results.add(r);
+            fits.add(fit);
             String base = sl.key().label();
             if (fmt.contains("csv")) {
                 writeCsv(out.resolve(base + ".csv"), r.trajectory());
@@ -93,13 +126,20 @@ public final class ProcessCommand implements Callable<Integer> {
                 writeGeoJson(out.resolve(base + ".geojson"), base, t0, r.trajectory());
             }
         }
-        JSON.writeValue(out.resolve("summary.json").toFile(), summary(loaded, params, results));
+        JSON.writeValue(out.resolve("summary.json").toFile(), summary(loaded, params, results, fits));
         PrintWriter o = spec.commandLine().getOut();
-        for (SessionResult r : results) {
+        for (int i = 0; i < results.size(); i++) {
+            SessionResult r = results.get(i);
             Trajectory t = r.trajectory();
             o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost, calibration %s",
                     r.session().key().label(), t.count(), t.interpolatedCount(), t.distanceM(),
                     100 * r.session().report().shareLost(), r.calibration().method()));
+            MapMatcher.Result f = fits.get(i);
+            if (f != null) {
+                o.println(String.format(Locale.ROOT, "  fitted to %d control points: start %.2f,%.2f, K %.4f, rotation %.2f deg,"
+                                + " residual RMS %.2f m", f.residuals().size(), r.params().startEast(),
+                        r.params().startNorth(), r.params().k(), r.params().rotationDeg(), f.rmsM()));
+            }
         }
         o.flush();
         return 0;
@@ -195,7 +235,33 @@ public final class ProcessCommand implements Callable<Integer> {
         }
     }
 
-    static ObjectNode summary(DrInputs.Loaded loaded, DrParameters p, List<SessionResult> results) {
+    /** {@code T:E,N} values of --control-point. */
+    static List<ControlPoint> parseControlPoints(List<String> values) {
+        List<ControlPoint> cps = new ArrayList<>();
+        for (String v : values) {
+            int colon = v.indexOf(':');
+            if (colon < 0) {
+                throw new Cli.UserException("--control-point needs T:E,N (seconds:metres east,north), e.g. 312.5:40,-3, "
+                        + "not '" + v + "'");
+            }
+            double t;
+            try {
+                t = Double.parseDouble(v.substring(0, colon).trim());
+            } catch (NumberFormatException e) {
+                t = Double.NaN;
+            }
+            if (!Double.isFinite(t) || t < 0) {
+                throw new Cli.UserException("--control-point time must be seconds since the session started, not '"
+                        + v.substring(0, colon) + "'");
+            }
+            EastNorth en = EastNorth.parse("--control-point", v.substring(colon + 1));
+            cps.add(new ControlPoint(v.trim(), t, new LocalPoint(en.east(), en.north())));
+        }
+        return cps;
+    }
+
+    static ObjectNode summary(DrInputs.Loaded loaded, DrParameters p, List<SessionResult> results,
+                              List<MapMatcher.Result> fits) {
         ObjectNode root = JSON.createObjectNode();
         ArrayNode in = root.putArray("inputs");
         for (int i = 0; i < loaded.paths().size(); i++) {
@@ -231,8 +297,29 @@ public final class ProcessCommand implements Callable<Integer> {
         det.put("baselineWindow", p.detector().baselineWindow());
         det.put("swingWindow", p.detector().swingWindow());
         ArrayNode ss = root.putArray("sessions");
-        for (SessionResult r : results) {
-            ss.add(sessionJson(r));
+        for (int i = 0; i < results.size(); i++) {
+            ObjectNode n = sessionJson(results.get(i));
+            MapMatcher.Result f = fits.get(i);
+            if (f != null) {
+                TrajectoryParams tp = results.get(i).params();
+                ObjectNode fit = n.putObject("fit");
+                fit.put("mode", f.mode().name().toLowerCase(Locale.ROOT));
+                fit.put("k", tp.k());
+                fit.put("rotation_deg", tp.rotationDeg());
+                fit.put("start_east_m", tp.startEast());
+                fit.put("start_north_m", tp.startNorth());
+                fit.put("residual_rms_m", f.rmsM());
+                fit.put("redundancy", f.redundancy());
+                ArrayNode res = fit.putArray("residuals");
+                for (MapMatcher.Residual r : f.residuals()) {
+                    ObjectNode o = res.addObject();
+                    o.put("t_s", r.point().timeS());
+                    o.put("east_m", r.point().position().east());
+                    o.put("north_m", r.point().position().north());
+                    o.put("error_m", r.errorM());
+                }
+            }
+            ss.add(n);
         }
         return root;
     }

@@ -207,15 +207,8 @@ public final class SimulateCommand implements Callable<Integer> {
     static List<Vec2> parsePoints(String text) {
         List<Vec2> pts = new ArrayList<>();
         for (String p : text.split(";")) {
-            String[] xy = p.trim().split(",");
-            if (xy.length != 2) {
-                throw new Cli.UserException("bad point '" + p + "' (expected E,N)");
-            }
-            try {
-                pts.add(new Vec2(Double.parseDouble(xy[0].trim()), Double.parseDouble(xy[1].trim())));
-            } catch (NumberFormatException e) {
-                throw new Cli.UserException("bad point '" + p + "' (expected E,N)");
-            }
+            EastNorth en = EastNorth.parse("--points", p);
+            pts.add(new Vec2(en.east(), en.north()));
         }
         return pts;
     }
