@@ -19,6 +19,8 @@ public final class StepDetector {
      * baseline during a walking bout; standing noise after a stop (swing reset) never qualifies.
      */
     private static final double ORPHAN_SWING = 0.5;
+    /** Largest step period, relative to the learnt median, taken as cadence rather than as a lost step. */
+    private static final double MAX_PERIOD_JUMP = 1.6;
 
     private final DetectorSettings settings;
 
@@ -90,8 +92,13 @@ public final class StepDetector {
             accepted.add(c);
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
-                if (lastStepMaxTick != Integer.MIN_VALUE && last.tick() - lastStepMaxTick <= stopMinTicks) {
-                    period.add(last.tick() - lastStepMaxTick);
+                int p = last.tick() - lastStepMaxTick;
+                // a period well over the learnt one is a step lost in between (a hole in the lines, a missed
+                // extremum), not the cadence, which does not halve from one step to the next; learnt, it would
+                // make rule (b) reject every other real step from then on
+                if (lastStepMaxTick != Integer.MIN_VALUE && p <= stopMinTicks
+                        && (period.size() < 3 || p <= MAX_PERIOD_JUMP * period.median())) {
+                    period.add(p);
                 }
                 lastStepMaxTick = last.tick();
             }

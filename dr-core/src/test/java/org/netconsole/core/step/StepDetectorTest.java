@@ -96,4 +96,27 @@ class StepDetectorTest {
         assertThat(s.count()).isEqualTo(20);
         assertThat(s.rejected().get(RejectReason.UNPAIRED)).isEqualTo(1);
     }
+
+    @Test
+    void lostLinesDoNotTeachTheDetectorHalfTheCadence() {
+        // a harsh link loses both lines of every other step for a while: each such hole looks like one step
+        // period twice as long. Learnt as the cadence, half of it becomes rule (b)'s minimum and, with the
+        // usual step-time jitter, rejects every other real step from then on (a lock-in seen on a 3-lap
+        // harsh capture: 24 steps lost over 30 s with all lines received).
+        Random rnd = new Random(7);
+        double period = RATE / 1.85;
+        List<Extremum> out = new ArrayList<>();
+        for (int i = 0; i < 80; i++) {
+            if (i >= 10 && i < 24 && i % 2 == 0) {
+                continue; // both lines of this step lost
+            }
+            int t = (int) Math.round(i * period + rnd.nextGaussian());
+            out.add(ext(true, t, Extremum.G + 1.8));
+            out.add(ext(false, (int) Math.round(t + period / 2 + 0.5 * rnd.nextGaussian()), Extremum.G - 1.8));
+        }
+        DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(out, RATE);
+        long after = s.maxima().stream().filter(e -> e.tick() > 24.5 * period).count();
+        assertThat(after).isEqualTo(55);
+        assertThat(s.count()).isEqualTo(73);
+    }
 }
