@@ -462,7 +462,7 @@ public final class Gateway implements ByteSink, AutoCloseable {
                 s.reportNanos = now;
             }
             if (s.isFull() && s.nanosSinceLastWrite() > config.stallTimeout().toNanos()) {
-                end(s, "not reading for " + config.stallTimeout().toSeconds() + " s");
+                end(s, String.format(java.util.Locale.ROOT, "not reading for %.1f s", config.stallTimeout().toMillis() / 1000.0));
             }
         }
     }

@@ -205,7 +205,8 @@ class GatewayTest {
         }
         assertThat(droppedDead).isPositive();
         assertThat(droppedFor(g, SfVersion.V1)).isZero();
-        assertThat(log).anySatisfy(l -> assertThat(l).contains("left (not reading for"));
+        // the client is gone from the status before its leaving is logged (another thread)
+        Await.until("the dead client's leaving logged", WAIT, () -> log.stream().anyMatch(l -> l.contains("left (not reading for 0.5 s)")));
         GatewayStatus st = g.status();
         assertThat(st.dropped()).isPositive();
         assertThat(st.clients().get(0).sent()).isEqualTo(total);
