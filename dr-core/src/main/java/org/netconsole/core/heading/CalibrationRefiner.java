@@ -4,8 +4,8 @@ import java.util.Arrays;
 import java.util.Locale;
 
 /**
- * Refines a static calibration over a session's own walking, once that walking has gone through
- * all headings (a track, a loop, a long free walk).
+ * Refines a static calibration over a session's own walking, once that walking has gone round the
+ * compass (a track, a loop, corridors in three or four directions).
  *
  * <p>Why: the calibration walk is a small circle, walked slower, leaning into the turn, with the
  * centripetal acceleration of a 1.5 m radius; the walk proper is none of that. A constant error in
@@ -21,10 +21,13 @@ import java.util.Locale;
  * ellipse (the model the calibration can undo: offsets and scales) is fitted; when they go round the
  * compass with gaps of at most {@link #MAX_EMPTY_SECTORS} sectors (corridors, a rectangle), only a
  * circle (the offsets); otherwise the base stands (a straight walk, out and back, an L). The fit is
- * least squares with every point weighted by one over
- * its sector's count, so that the long straights of a track do not outvote the bends; a second fit
- * leaves out points farther than {@link #OUTLIER_MADS} median absolute deviations from the ring
- * (magnetic disturbances, lines corrupted in EEPROM). The refinement is refused when it would move
+ * plain least squares over the points, which lets the steady straight walking (most points, and
+ * the walking the calibration is for) outweigh the few steps of each corner, where the subject
+ * leans into the turn; weighting each sector alike was measured worse on a walk along four
+ * directions (path error 2.1-4.4 m against 1.3-3.0 m) and no better on a track. Points beyond
+ * 0.5-1.5 times the median radius are cut first, and a second fit leaves out points farther than
+ * {@link #OUTLIER_MADS} median absolute deviations from the ring (magnetic disturbances, lines
+ * corrupted in EEPROM). The refinement is refused when it would move
  * the centre of a base from a calibration walk by more than {@link #MAX_SHIFT_OF_RADIUS} of the
  * radius or change its axis ratio by more than {@link #MAX_RATIO_CHANGE}: the base then was not wrong
  * by a residual but the walk's field is not the circle's (indoors, near steel), and the operator
@@ -111,7 +114,7 @@ public final class CalibrationRefiner {
         }
         double[] w = new double[n];
         for (int i = 0; i < n; i++) {
-            w[i] = sector[i] < 0 ? 0 : 1.0 / count[sector[i]];
+            w[i] = sector[i] < 0 ? 0 : 1.0;
         }
         double[] e = allHeadings ? EllipseFit.fit(x, y, w) : EllipseFit.circle(x, y, w);
         if (e == null) {
