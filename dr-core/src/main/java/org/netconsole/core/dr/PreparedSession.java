@@ -97,23 +97,8 @@ public final class PreparedSession {
      * the session started). Throws {@link CalibrationException} if the span cannot calibrate.
      */
     public CompassCalibration calibrate(double fromS, double toS, CompassCalibrator.Method method) {
-        double[] x = new double[hx.length];
-        double[] y = new double[hy.length];
-        double[] z = new double[hz.length];
-        int c = 0;
-        for (int i = 0; i < steps.count(); i++) {
-            for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
-                double t = tick / sampleRateHz;
-                if (t >= fromS && t <= toS) {
-                    x[c] = hx[2 * i + j];
-                    y[c] = hy[2 * i + j];
-                    z[c] = hz[2 * i + j];
-                    c++;
-                }
-            }
-        }
-        return CompassCalibrator.calibrate(x, y, z, c, method);
+        Field f = field(fromS, toS, true);
+        return CompassCalibrator.calibrate(f.hx(), f.hy(), f.hz(), f.count(), method);
     }
 
     /** Calibration from the session's own calibration walk. */
@@ -155,23 +140,36 @@ public final class PreparedSession {
      * calibration walk; NaN: none), see {@link CalibrationRefiner}.
      */
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
-        double from = Double.isNaN(fromS) ? Double.POSITIVE_INFINITY : fromS;
-        double to = Double.isNaN(toS) ? Double.NEGATIVE_INFINITY : toS;
+        Field f = field(fromS, toS, false);
+        return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count());
+    }
+
+    /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
+    private record Field(double[] hx, double[] hy, double[] hz, int count) {
+    }
+
+    /**
+     * The step extrema inside {@code [fromS, toS]} ({@code inside}) or outside it (NaN bounds: an
+     * empty span, so outside is everything).
+     */
+    private Field field(double fromS, double toS, boolean inside) {
         double[] x = new double[hx.length];
         double[] y = new double[hy.length];
+        double[] z = new double[hz.length];
         int c = 0;
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
                 int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
                 double t = tick / sampleRateHz;
-                if (!(t >= from && t <= to)) {
+                if ((t >= fromS && t <= toS) == inside) {
                     x[c] = hx[2 * i + j];
                     y[c] = hy[2 * i + j];
+                    z[c] = hz[2 * i + j];
                     c++;
                 }
             }
         }
-        return CalibrationRefiner.refine(base, x, y, c);
+        return new Field(x, y, z, c);
     }
 
     /** An automatic calibration and how it came about. */

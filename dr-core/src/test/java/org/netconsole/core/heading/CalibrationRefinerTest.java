@@ -47,17 +47,6 @@ class CalibrationRefinerTest {
         return h;
     }
 
-    static double maxHeadingError(CompassCalibration c, double cx, double cy, double rx, double ry) {
-        double worst = 0;
-        for (int d = 0; d < 360; d += 5) {
-            double a = Math.toRadians(d);
-            double hx = c.xsf() * (cx + rx * Math.cos(a)) + c.xoff();
-            double hy = c.ysf() * (cy + ry * Math.sin(a)) + c.yoff();
-            worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(hy, hx)))));
-        }
-        return worst;
-    }
-
     @Test
     void removesWhatTheCalibrationWalkLeftOnAStadiumWalk() {
         // the percentile method left 20% of a 3 uT hard iron and a 2% scale mismatch: over 2 degrees
@@ -66,12 +55,12 @@ class CalibrationRefinerTest {
         double rx = R * 1.02;
         double ry = R;
         CompassCalibration base = new CompassCalibration(1, 1.0, -0.8 * cx, -0.8 * cy, "percentile");
-        assertThat(maxHeadingError(base, cx, cy, rx, ry)).isGreaterThan(1.5);
+        assertThat(CompassCalibratorTest.maxHeadingError(base, cx, cy, rx, ry)).isGreaterThan(1.5);
         double[][] w = walk(stadiumLaps(3, 20), cx, cy, rx, ry, 1);
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.calibration().method()).isEqualTo("percentile+walk");
-        assertThat(maxHeadingError(r.calibration(), cx, cy, rx, ry)).isLessThan(0.3);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, rx, ry)).isLessThan(0.3);
         assertThat(r.radiusUt()).isCloseTo(R, within(1.0));
     }
 
@@ -103,7 +92,7 @@ class CalibrationRefinerTest {
         }
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
-        assertThat(maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.3);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.3);
     }
 
     @Test
@@ -126,7 +115,7 @@ class CalibrationRefinerTest {
         CalibrationRefiner.Result r = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.calibration().method()).isEqualTo("walk");
-        assertThat(maxHeadingError(r.calibration(), cx, cy, R * 1.04, R)).isLessThan(0.4);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R * 1.04, R)).isLessThan(0.4);
     }
 
     static List<Double> legs(int perLeg, double... headingsDeg) {
@@ -151,8 +140,8 @@ class CalibrationRefinerTest {
         assertThat(r.reason()).contains("centre refined");
         assertThat(r.calibration().xsf()).isEqualTo(1.0);
         assertThat(r.calibration().ysf()).isEqualTo(1.0);
-        assertThat(maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
-        assertThat(maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
+        assertThat(CompassCalibratorTest.maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
     }
 
     @Test

@@ -21,7 +21,7 @@ class CompassCalibratorTest {
         return new double[][] {x, y};
     }
 
-    private static double maxHeadingError(CompassCalibration c, double cx, double cy, double rx, double ry) {
+    static double maxHeadingError(CompassCalibration c, double cx, double cy, double rx, double ry) {
         double worst = 0;
         for (int d = 0; d < 360; d += 5) {
             double a = Math.toRadians(d);
