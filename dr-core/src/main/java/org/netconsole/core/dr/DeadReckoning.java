@@ -1,7 +1,9 @@
 package org.netconsole.core.dr;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
@@ -14,6 +16,7 @@ import org.netconsole.core.step.Extremum;
 import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.trajectory.StepTable;
+import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
 /**
@@ -109,25 +112,148 @@ public final class DeadReckoning {
 
     /**
      * The heading rotation (mounting offset) that turns a straight walk of known direction onto it:
-     * {@code directionDeg} minus the direction of the walk's net displacement with rotation 0,
-     * leaving out the calibration walk. {@code p} supplies K, declination and the compass calibration.
+     * {@code directionDeg} minus the walk's direction with rotation 0, leaving out the calibration
+     * walk. {@code p} supplies K, declination and the compass calibration. See {@link #estimateRotation}.
      */
     public static double calibrateRotation(PreparedSession s, TrajectoryParams p, double directionDeg) {
-        org.netconsole.core.trajectory.Trajectory t = s.trajectory(p.withAngles(p.declinationDeg(), 0));
+        return estimateRotation(s, p, directionDeg).rotationDeg();
+    }
+
+    /** Tukey biweight tuning constant, in units of the robust scatter (95% efficiency for normal scatter). */
+    static final double BIWEIGHT_C = 4.685;
+    /**
+     * Least per-step scatter the biweight scales to, degrees: only against a zero median absolute
+     * deviation of noise-free input (the magnetometer's 10 nT in a 20 uT horizontal field is 0.03 deg).
+     */
+    static final double MIN_SCATTER_DEG = 0.1;
+    /**
+     * Steps per block for the standard error: two strides, the span over which neighbouring steps'
+     * headings are correlated (the pelvis yaw alternates per step; the stride means of the tilt
+     * compensation and the step heading share extrema with the neighbours).
+     */
+    public static final int ROTATION_BLOCK_STEPS = 4;
+
+    /**
+     * The rotation of {@link #calibrateRotation} with its uncertainty. The walk's direction is a
+     * robust (Tukey biweight) length-weighted mean of the received steps' headings, not the
+     * direction of the net displacement: a straight walk by definition points one way, so a step
+     * pointing tens of degrees off is not walking along it but a disturbance of that step's heading
+     * (a line corrupted in EEPROM with a good CRC - an accelerometer byte flipped tilts the
+     * gravity of the five extrema around it -, a magnetic disturbance by the path, the last step
+     * of the calibration circle); in a net displacement a few of those move the rotation by degrees.
+     * Steps inferred over gaps are left out: their headings are interpolated, not measured.
+     * Falls back to all steps, interpolated ones too, if no received step lies outside the
+     * calibration walk.
+     */
+    public static RotationEstimate estimateRotation(PreparedSession s, TrajectoryParams p, double directionDeg) {
+        Trajectory t = s.trajectory(p.withAngles(p.declinationDeg(), 0));
         double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
-        double e = 0;
-        double n = 0;
-        for (int i = 0; i < t.count(); i++) {
-            if (!(t.timeS()[i] >= span[0] && t.timeS()[i] <= span[1])) {
-                double h = Math.toRadians(t.headingDeg()[i]);
-                e += t.lengthM()[i] * Math.sin(h);
-                n += t.lengthM()[i] * Math.cos(h);
+        int n = 0;
+        double[] h = new double[t.count()];
+        double[] len = new double[t.count()];
+        for (boolean withInferred : new boolean[] {false, true}) {
+            n = 0;
+            for (int i = 0; i < t.count(); i++) {
+                boolean inCalibration = t.timeS()[i] >= span[0] && t.timeS()[i] <= span[1];
+                if (!inCalibration && (withInferred || !t.interpolated()[i]) && t.lengthM()[i] > 0) {
+                    h[n] = Math.toRadians(t.headingDeg()[i]);
+                    len[n] = t.lengthM()[i];
+                    n++;
+                }
+            }
+            if (n > 0) {
+                break;
             }
         }
-        if (e == 0 && n == 0) {
+        if (n == 0) {
             throw new IllegalArgumentException("no steps detected in session " + s.key().label()
                     + ": cannot calibrate the rotation");
         }
-        return org.netconsole.core.heading.Angles.deg360(directionDeg - Math.toDegrees(Math.atan2(e, n)) + 180) - 180;
+        RobustDirection d = robustDirection(h, len, n);
+        double rotation = Angles.deg360(directionDeg - Math.toDegrees(d.direction) + 180) - 180;
+        return new RotationEstimate(rotation, Math.toDegrees(d.standardError), n, d.outliers, Math.toDegrees(d.scatter));
+    }
+
+    /** A robust mean direction of unit vectors, radians. */
+    record RobustDirection(double direction, double standardError, double scatter, int outliers) {
+    }
+
+    /**
+     * Tukey biweight M-estimate of the mean direction of the first {@code n} headings {@code h}
+     * (radians), each also weighted by {@code w}: start at the weighted circular median-like centre
+     * (the mean direction moved by the median deviation from it), scale from the median absolute
+     * deviation, then re-weighted circular means until the centre stops moving. The standard
+     * error is that of the means of consecutive blocks of {@link #ROTATION_BLOCK_STEPS} steps.
+     */
+    static RobustDirection robustDirection(double[] h, double[] w, int n) {
+        double se = 0;
+        double ce = 0;
+        for (int i = 0; i < n; i++) {
+            se += w[i] * Math.sin(h[i]);
+            ce += w[i] * Math.cos(h[i]);
+        }
+        double centre = Math.atan2(se, ce);
+        double[] dev = new double[n];
+        for (int pass = 0; pass < 2; pass++) { // the median deviation from a centre near the bulk
+            for (int i = 0; i < n; i++) {
+                dev[i] = Angles.shortestArc(centre, h[i]);
+            }
+            centre += median(dev, n);
+        }
+        for (int i = 0; i < n; i++) {
+            dev[i] = Math.abs(Angles.shortestArc(centre, h[i]));
+        }
+        double scatter = Math.max(Math.toRadians(MIN_SCATTER_DEG), 1.4826 * median(dev, n));
+        double c = BIWEIGHT_C * scatter;
+        double[] bw = new double[n];
+        int outliers = 0;
+        for (int iter = 0; iter < 100; iter++) {
+            double sx = 0;
+            double sy = 0;
+            outliers = 0;
+            for (int i = 0; i < n; i++) {
+                double r = Angles.shortestArc(centre, h[i]) / c;
+                double u = 1 - r * r;
+                bw[i] = Math.abs(r) < 1 ? w[i] * u * u : 0;
+                outliers += Math.abs(r) < 1 ? 0 : 1;
+                sx += bw[i] * Math.cos(h[i]);
+                sy += bw[i] * Math.sin(h[i]);
+            }
+            if (sx == 0 && sy == 0) {
+                break; // cannot happen with the centre at the median, kept against NaN
+            }
+            double next = Math.atan2(sy, sx);
+            double move = Angles.shortestArc(centre, next);
+            centre = next;
+            if (Math.abs(move) < 1e-9) {
+                break;
+            }
+        }
+        // standard error over blocks of consecutive steps (their weighted mean deviations)
+        List<Double> blocks = new ArrayList<>();
+        for (int b = 0; b + ROTATION_BLOCK_STEPS <= n; b += ROTATION_BLOCK_STEPS) {
+            double num = 0;
+            double den = 0;
+            for (int i = b; i < b + ROTATION_BLOCK_STEPS; i++) {
+                num += bw[i] * Angles.shortestArc(centre, h[i]);
+                den += bw[i];
+            }
+            if (den > 0) {
+                blocks.add(num / den);
+            }
+        }
+        double standardError = Double.NaN;
+        if (blocks.size() >= 2) {
+            double m = blocks.stream().mapToDouble(Double::doubleValue).average().orElse(0);
+            double ss = blocks.stream().mapToDouble(x -> (x - m) * (x - m)).sum();
+            standardError = Math.sqrt(ss / (blocks.size() - 1) / blocks.size());
+        }
+        return new RobustDirection(centre, standardError, scatter, outliers);
+    }
+
+    private static double median(double[] v, int n) {
+        double[] c = Arrays.copyOf(v, n);
+        Arrays.sort(c);
+        return n % 2 == 1 ? c[n / 2] : 0.5 * (c[n / 2 - 1] + c[n / 2]);
     }
 }

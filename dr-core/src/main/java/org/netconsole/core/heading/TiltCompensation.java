@@ -22,10 +22,20 @@ import org.netconsole.core.step.Extremum;
  * the neighbouring extrema and the speed v from the step lengths (K at its typical
  * {@link #TYPICAL_K}: the correction is small, 10% off in K is 10% of it), and a second pass
  * removes v*omega along the horizontal right axis before compensating.
+ *
+ * <p>An extremum whose accelerometer reads beyond the DMC-SX's range ({@link #ACC_RANGE_G} g, paper
+ * section III-A) on any axis is not a reading: an 8-sample mean of clipped samples cannot leave the
+ * range, so such a line was corrupted (a byte flipped in a NetMote's EEPROM and re-framed with a
+ * good CRC). In the stride means, where it would tilt the gravity of its neighbours by tens of
+ * degrees, its acceleration is replaced by the mean of the extrema one stride (four extrema) before
+ * and after it, which are at the same phase of the gait (forward and lateral walking accelerations
+ * alike), else one step (two extrema) away, else it is left out; it gets no centripetal correction.
  */
 public final class TiltCompensation {
     /** K used only to size the centripetal correction (paper Table II: 0.50..0.57). */
     public static final double TYPICAL_K = 0.55;
+    /** The DMC-SX accelerometer's range, g (paper section III-A: "3-D-accelerometer range of 2 g"). */
+    public static final double ACC_RANGE_G = 2.0;
 
     private TiltCompensation() {
     }
@@ -55,8 +65,13 @@ public final class TiltCompensation {
             }
             boutEnd[k] = end;
         }
+        boolean[] ok = new boolean[n];
         for (int k = 0; k < n; k++) {
-            strideMean(ext, k, boutStart[k], boutEnd[k], gx, gy, gz);
+            ok[k] = plausible(ext.get(k));
+        }
+        double[][] acc = repairedAccelerations(ext, ok, boutStart, boutEnd);
+        for (int k = 0; k < n; k++) {
+            strideMean(acc, k, boutStart[k], boutEnd[k], gx, gy, gz);
         }
         double[] psi = new double[n];
         for (int k = 0; k < n; k++) {
@@ -66,8 +81,8 @@ public final class TiltCompensation {
         for (int k = 0; k < n; k++) {
             int a = Math.max(boutStart[k], k - 2);
             int b = Math.min(boutEnd[k], k + 2);
-            if (b - a < 2) {
-                continue; // no turn rate from fewer than three extrema
+            if (b - a < 2 || !ok[k & ~1] || !ok[Math.min(n - 1, k | 1)]) {
+                continue; // no turn rate from fewer than three extrema; no step length from a corrupted az
             }
             double turn = 0;
             for (int i = a; i < b; i++) {
@@ -99,39 +114,87 @@ public final class TiltCompensation {
         }
     }
 
-    private static void strideMean(List<Extremum> ext, int k, int boutStart, int boutEnd, double[] gx, double[] gy,
+    /** Whether the extremum's accelerations lie within the sensor's range (a real 8-sample mean). */
+    static boolean plausible(Extremum e) {
+        double lim = ACC_RANGE_G * Extremum.G + 0.5 * Extremum.MS2_PER_MG; // the range plus rounding to 1 mg
+        return Math.abs(e.ax()) <= lim && Math.abs(e.ay()) <= lim && Math.abs(e.az()) <= lim;
+    }
+
+    /**
+     * The extrema's accelerations {ax, ay, az} with each implausible one replaced as the class comment
+     * says; NaN where there is nothing to replace it with (the stride means then leave it out).
+     */
+    private static double[][] repairedAccelerations(List<Extremum> ext, boolean[] ok, int[] boutStart, int[] boutEnd) {
+        int n = ext.size();
+        double[][] acc = new double[3][n];
+        for (int k = 0; k < n; k++) {
+            Extremum e = ext.get(k);
+            acc[0][k] = e.ax();
+            acc[1][k] = e.ay();
+            acc[2][k] = e.az();
+        }
+        for (int k = 0; k < n; k++) {
+            if (ok[k]) {
+                continue;
+            }
+            double[] sum = new double[3];
+            int c = 0;
+            for (int d = 4; d >= 2 && c == 0; d -= 2) { // one stride away, else one step
+                for (int j : new int[] {k - d, k + d}) {
+                    if (j >= boutStart[k] && j <= boutEnd[k] && ok[j]) {
+                        Extremum e = ext.get(j);
+                        sum[0] += e.ax();
+                        sum[1] += e.ay();
+                        sum[2] += e.az();
+                        c++;
+                    }
+                }
+            }
+            for (int a = 0; a < 3; a++) {
+                acc[a][k] = c == 0 ? Double.NaN : sum[a] / c;
+            }
+        }
+        return acc;
+    }
+
+    private static void strideMean(double[][] acc, int k, int boutStart, int boutEnd, double[] gx, double[] gy,
                                    double[] gz) {
         double x = 0;
         double y = 0;
         double z = 0;
+        double sum = 0;
         if (k - 2 >= boutStart && k + 2 <= boutEnd) {
-            for (int i = -2; i <= 2; i++) {
-                double w = (i == -2 || i == 2) ? 0.5 : 1.0;
-                Extremum e = ext.get(k + i);
-                x += w * e.ax();
-                y += w * e.ay();
-                z += w * e.az();
+            for (int i = k - 2; i <= k + 2; i++) {
+                double w = (i == k - 2 || i == k + 2) ? 0.5 : 1.0;
+                if (!Double.isNaN(acc[0][i])) {
+                    x += w * acc[0][i];
+                    y += w * acc[1][i];
+                    z += w * acc[2][i];
+                    sum += w;
+                }
             }
-            x /= 4;
-            y /= 4;
-            z /= 4;
         } else {
             // bout edge: four consecutive extrema (one stride) holding k, else whatever the bout has
             int from = Math.max(boutStart, Math.min(k - 1, boutEnd - 3));
             int to = Math.min(boutEnd, from + 3);
             for (int i = from; i <= to; i++) {
-                Extremum e = ext.get(i);
-                x += e.ax();
-                y += e.ay();
-                z += e.az();
+                if (!Double.isNaN(acc[0][i])) {
+                    x += acc[0][i];
+                    y += acc[1][i];
+                    z += acc[2][i];
+                    sum += 1;
+                }
             }
-            x /= (to - from + 1);
-            y /= (to - from + 1);
-            z /= (to - from + 1);
         }
-        gx[k] = x;
-        gy[k] = y;
-        gz[k] = z;
+        if (sum == 0) { // every extremum around is corrupted: nothing better than straight down
+            x = 0;
+            y = 0;
+            z = 1;
+            sum = 1;
+        }
+        gx[k] = x / sum;
+        gy[k] = y / sum;
+        gz[k] = z / sum;
     }
 
     /** ALGORITHM.md section 4 steps 1-2 with gravity (gx, gy, gz). */

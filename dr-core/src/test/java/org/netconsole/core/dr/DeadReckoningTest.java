@@ -43,6 +43,82 @@ class DeadReckoningTest {
         assertThat(meanHeading).isCloseTo(60, within(1.0));
     }
 
+    /** The walk's lines with the accelerometer X high byte flipped in {@code count} maxima (a NetMote EEPROM fault, good CRC). */
+    private static List<Message> withCorruptedAx(SyntheticWalk.Result w, int count) {
+        List<Line> lines = new ArrayList<>(w.lines());
+        int done = 0;
+        for (int i = lines.size() / 4; i < lines.size() && done < count; i++) {
+            if (lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX) {
+                lines.set(i, new Line.Sample(x.sampleKind(), x.tick(), (short) (x.ax() ^ 0x7F00), x.ay(), x.az(), x.mx(),
+                        x.my(), x.mz()));
+                done++;
+                i += lines.size() / (2 * count);
+            }
+        }
+        assertThat(done).isEqualTo(count);
+        List<Message> out = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            out.add(new Message.Exfil(101, 0x8001, 1, 1, i & 0xFFFF, lines.get(i)));
+        }
+        return out;
+    }
+
+    @Test
+    void anAccelerometerReadingBeyondTheSensorRangeDoesNotTiltItsNeighbours() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
+        PreparedSession clean = prepare(w.exfil(0x8001, 1));
+        PreparedSession bad = prepare(withCorruptedAx(w, 2));
+        assertThat(bad.steps().count()).isEqualTo(clean.steps().count()); // az intact: same steps
+        double[][] a = clean.horizontalField();
+        double[][] b = bad.horizontalField();
+        for (int k = 0; k < a[0].length; k++) {
+            double d = Math.toDegrees(org.netconsole.core.heading.Angles.shortestArc(Math.atan2(a[1][k], a[0][k]),
+                    Math.atan2(b[1][k], b[0][k])));
+            assertThat(Math.abs(d)).as("extremum %d", k).isLessThan(1.0);
+        }
+    }
+
+    @Test
+    void rotationFromAStraightWalkIgnoresCorruptedLines() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.straight(75, 72, g, 11);
+        PreparedSession clean = prepare(w.exfil(0x8001, 1));
+        PreparedSession bad = prepare(withCorruptedAx(w, 3));
+        TrajectoryParams p = TrajectoryParams.defaults().withK(DeadReckoning.calibrateK(clean, w.trueDistance()));
+        RotationEstimate r0 = DeadReckoning.estimateRotation(clean, p, 72);
+        RotationEstimate r1 = DeadReckoning.estimateRotation(bad, p, 72);
+        assertThat(r0.rotationDeg()).isCloseTo(0, within(1.0)); // no mounting offset in the synthetic walk
+        assertThat(r1.rotationDeg()).isCloseTo(r0.rotationDeg(), within(0.2));
+        assertThat(r0.standardErrorDeg()).isBetween(0.0, 0.5);
+        assertThat(r0.steps()).isBetween(w.trueSteps() - 2, w.trueSteps() + 1);
+    }
+
+    @Test
+    void robustDirectionLeavesOutStepsPointingOffTheWalk() {
+        java.util.Random rnd = new java.util.Random(3);
+        int n = 100;
+        double[] h = new double[n];
+        double[] len = new double[n];
+        double sx = 0;
+        double sy = 0;
+        for (int i = 0; i < n; i++) {
+            // 1 deg scatter about 30 deg; twelve steps (six disturbed pairs) 50 deg off
+            double deg = i % 16 == 5 || i % 16 == 6 ? 80 : 30 + rnd.nextGaussian();
+            h[i] = Math.toRadians(deg);
+            len[i] = 0.7 + 0.02 * rnd.nextGaussian();
+            sx += len[i] * Math.cos(h[i]);
+            sy += len[i] * Math.sin(h[i]);
+        }
+        double netDisplacement = Math.toDegrees(Math.atan2(sy, sx));
+        assertThat(netDisplacement - 30).as("what a net displacement would give").isGreaterThan(2.0);
+        DeadReckoning.RobustDirection d = DeadReckoning.robustDirection(h, len, n);
+        assertThat(Math.toDegrees(d.direction())).isCloseTo(30, within(0.3));
+        assertThat(d.outliers()).isEqualTo(12);
+        assertThat(Math.toDegrees(d.scatter())).isBetween(0.7, 1.4);
+        // independent 1 deg scatter over 88 steps: 0.11 deg
+        assertThat(Math.toDegrees(d.standardError())).isBetween(0.05, 0.2);
+    }
+
     @Test
     void tiltWithWalkingAccelerationsStaysOutOfTheHeading() {
         // strong forward acceleration in phase with the vertical one: the extremum's own mean would tilt w

@@ -9,6 +9,7 @@ import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.RotationEstimate;
 import org.netconsole.core.step.DetectorSettings;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -46,9 +47,11 @@ public final class CalibrateKCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    /** What calibrate-k found; rotation is NaN unless a direction was given. */
+    /**
+     * What calibrate-k found; rotation (and its estimate) is NaN (null) unless a direction was given.
+     */
     public record KResult(String session, double k, double rotationDeg, int steps, int interpolated,
-                          boolean calibrationWalkLeftOut) {
+                          boolean calibrationWalkLeftOut, RotationEstimate rotation) {
     }
 
     @Override
@@ -64,7 +67,10 @@ public final class CalibrateKCommand implements Callable<Integer> {
         spec.commandLine().getErr().println(String.format(Locale.ROOT,
                 "session %s: K %.4f from %d steps (%d interpolated) over %.2f m%s%s", r.session(), r.k(), r.steps(),
                 r.interpolated(), distance, r.calibrationWalkLeftOut() ? ", calibration walk left out" : "",
-                direction == null ? "" : String.format(Locale.ROOT, "; rotation %.2f deg", r.rotationDeg())));
+                direction == null ? "" : String.format(Locale.ROOT,
+                        "; rotation %.2f deg +- %.2f (standard error; %d steps, %d left out as off the walk's "
+                                + "direction, step scatter %.1f deg)", r.rotationDeg(), r.rotation().standardErrorDeg(),
+                        r.rotation().steps(), r.rotation().outliers(), r.rotation().scatterDeg())));
         return 0;
     }
 
@@ -83,13 +89,13 @@ public final class CalibrateKCommand implements Callable<Integer> {
             throw new Cli.UserException("session " + s.key().label() + ": no steps detected, cannot calibrate K");
         }
         double k = DeadReckoning.calibrateK(s, distance);
-        double rotation = Double.NaN;
+        RotationEstimate rotation = null;
         if (direction != null) {
             DrParameters p = knobs.parameters().withK(k);
             SessionResult r = DeadReckoning.reconstruct(s, p);
-            rotation = DeadReckoning.calibrateRotation(s, r.params(), direction);
+            rotation = DeadReckoning.estimateRotation(s, r.params(), direction);
         }
-        return new KResult(s.key().label(), k, rotation, s.table().size(), s.table().inferredSteps(),
-                s.calibrationSpanS().isPresent());
+        return new KResult(s.key().label(), k, rotation == null ? Double.NaN : rotation.rotationDeg(),
+                s.table().size(), s.table().inferredSteps(), s.calibrationSpanS().isPresent(), rotation);
     }
 }
