@@ -68,8 +68,9 @@ public final class CalibrateKCommand implements Callable<Integer> {
                 "session %s: K %.4f from %d steps (%d interpolated) over %.2f m%s%s", r.session(), r.k(), r.steps(),
                 r.interpolated(), distance, r.calibrationWalkLeftOut() ? ", calibration walk left out" : "",
                 direction == null ? "" : String.format(Locale.ROOT,
-                        "; rotation %.2f deg +- %.2f (standard error; %d steps, %d left out as off the walk's "
-                                + "direction, step scatter %.1f deg)", r.rotationDeg(), r.rotation().standardErrorDeg(),
+                        "; rotation %.2f deg +- %.2f (standard error from the steps' scatter, not counting the compass "
+                                + "calibration's error at this heading; %d steps, %d left out as off the walk's direction, "
+                                + "step scatter %.1f deg)", r.rotationDeg(), r.rotation().standardErrorDeg(),
                         r.rotation().steps(), r.rotation().outliers(), r.rotation().scatterDeg())));
         return 0;
     }

@@ -141,6 +141,21 @@ class DrCommandsTest {
     }
 
     @Test
+    void calibrateKWithADirectionPrintsTheRotationAndItsStandardError() throws Exception {
+        SyntheticWalk.Result w = SyntheticWalk.straight(75, 20, SyntheticWalk.Gait.normal(), 3);
+        Path cap = write("kd.uart", capture(w.exfil(0x8001, 1), 0));
+        Run r = run("calibrate-k", cap.toString(), "--distance", String.valueOf(w.trueDistance()), "--direction", "20");
+        assertThat(r.code()).as(r.err()).isZero();
+        String[] out = r.out().trim().split("\\s+");
+        assertThat(out).hasSize(2);
+        assertThat(Double.parseDouble(out[1])).isCloseTo(0, within(1.0)); // no mounting offset in the synthetic walk
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("rotation (-?[0-9.]+) deg \\+- ([0-9.]+) ").matcher(r.err());
+        assertThat(m.find()).as(r.err()).isTrue();
+        assertThat(Double.parseDouble(m.group(1))).isEqualTo(Double.parseDouble(out[1]));
+        assertThat(Double.parseDouble(m.group(2))).isGreaterThan(0).isLessThan(0.5);
+    }
+
+    @Test
     void calibrateCompassWritesAFileProcessReads() throws Exception {
         Path cap = write("c.uart", capture(calibratedWalk(5).exfil(0x8001, 1), 0));
         Path file = dir.resolve("cal.json");
