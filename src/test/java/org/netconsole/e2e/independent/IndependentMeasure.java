@@ -230,6 +230,49 @@ class IndependentMeasure {
         }
     }
 
+    /**
+     * The heading rotation calibrate-k reads from the 75 m walk of seeds 11..121 (field losses and
+     * lossless), all with one compass calibration (track seed 12's, refined over its laps, as
+     * {@code calibrate-compass --refine} writes it), against the mounting: the spread over seeds is the
+     * rotation's own error, the common offset the calibration's residual at the walk's heading.
+     */
+    @Test
+    void rotationOverSeeds() throws Exception {
+        Subject u = Subject.waistNormal();
+        for (FieldWalk.Environment env : List.of(FieldWalk.Environment.field(Trials.DECLINATION_DEG),
+                FieldWalk.Environment.field(Trials.DECLINATION_DEG).withSoftIronXY(0))) {
+            String name = env.softIron()[0][1] == 0 ? "no soft-iron xy" : "field iron";
+            Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12, env);
+            Path d = t.write(dir.resolve("rot-track-" + name.length()));
+            Path compass = d.resolve("compass.json");
+            Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
+                    compass.toString()).ok();
+            for (boolean lossy : new boolean[] {true, false}) {
+                StringBuilder sb = new StringBuilder();
+                double sum = 0;
+                double sum2 = 0;
+                double max = 0;
+                int n = 0;
+                for (long seed = 11; seed <= 121; seed += 10) {
+                    Trials.Trial kt = Trials.kTrial(u, lossy ? Network.Config.field() : Network.Config.lossless(), seed,
+                            env, Trials.CIRCLE_R);
+                    Path kd = kt.write(dir.resolve("rot-k-" + name.length() + lossy + seed));
+                    double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+                            Trials.DECLINATION_DEG, compass);
+                    double err = kr[1] + u.mountYawDeg();
+                    sb.append(String.format(Locale.ROOT, " %+.2f", err));
+                    sum += err;
+                    sum2 += err * err;
+                    max = Math.max(max, Math.abs(err));
+                    n++;
+                }
+                System.out.println(String.format(Locale.ROOT, "MEASURE rotation error (vs mounting %.1f) %s, %s, seeds "
+                                + "11..121:%s; mean %+.2f RMS %.2f max %.2f", -u.mountYawDeg(), name,
+                        lossy ? "field losses" : "lossless", sb, sum / n, Math.sqrt(sum2 / n), max));
+            }
+        }
+    }
+
     @Test
     void sensitivity() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
