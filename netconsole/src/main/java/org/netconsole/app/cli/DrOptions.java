@@ -33,6 +33,11 @@ public final class DrOptions {
             description = "method for --calibration auto (default ${DEFAULT-VALUE})")
     String method = "percentile";
 
+    @Option(names = "--refine", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "with --calibration auto: refine the calibration over the session's own walking when it "
+                    + "goes through all headings (default; --no-refine: the calibration walk alone, as in the paper)")
+    boolean refine = true;
+
     @Option(names = "--min-delta", paramLabel = "M/S2", description = "step detection: threshold floor (default ${DEFAULT-VALUE})")
     double minDelta = DetectorSettings.DEFAULTS.minDelta();
 
@@ -64,7 +69,7 @@ public final class DrOptions {
 
     public CalibrationChoice calibrationChoice() {
         return switch (calibration.toLowerCase(Locale.ROOT)) {
-            case "auto" -> CalibrationChoice.auto(method());
+            case "auto" -> CalibrationChoice.auto(method()).withRefine(refine);
             case "none" -> CalibrationChoice.NONE;
             default -> CalibrationChoice.of(CalibrationFiles.read(Path.of(calibration)));
         };
@@ -77,16 +82,9 @@ public final class DrOptions {
         double e = Double.NaN;
         double n = Double.NaN;
         if (start != null) {
-            String[] p = start.split(",");
-            try {
-                if (p.length != 2) {
-                    throw new NumberFormatException();
-                }
-                e = Double.parseDouble(p[0].trim());
-                n = Double.parseDouble(p[1].trim());
-            } catch (NumberFormatException ex) {
-                throw new Cli.UserException("--start needs E,N in metres, e.g. --start 12.5,-3, not " + start);
-            }
+            EastNorth en = EastNorth.parse("--start", start);
+            e = en.east();
+            n = en.north();
         }
         return new DrParameters(k, declination, rotation, e, n, calibrationChoice(), detector());
     }
