@@ -182,11 +182,14 @@ public final class StepDetector {
         DetectorSettings s = settings;
         double maxHalfTicks = s.maxHalfStepS() * rate;
         List<int[]> steps = pair(c, accepted, maxHalfTicks, null);
-        java.util.TreeSet<Integer> out = new java.util.TreeSet<>(accepted);
+        boolean[] acc = flags(c.size(), accepted);
         boolean changed = false;
         for (int k = 0; k + 1 < steps.size(); k++) {
             int[] a = steps.get(k);
             int[] b = steps.get(k + 1);
+            if (c.get(b[0]).tick() - c.get(a[0]).tick() <= s.stopMinS() * rate) {
+                continue; // within a bout (the cheap test first: most step pairs are)
+            }
             double pa = boutPeriod(c, steps, k, -1, rate);
             double pb = boutPeriod(c, steps, k + 1, +1, rate);
             if (Double.isNaN(pa) || Double.isNaN(pb)) {
@@ -208,21 +211,38 @@ public final class StepDetector {
                 continue;
             }
             // the span's extrema are the chain's: what rules (a)-(c) accepted there and the chain left out goes
-            for (java.util.Iterator<Integer> it = out.subSet(a[0], false, b[0], false).iterator(); it.hasNext(); ) {
-                int e = it.next();
-                if (!span.contains(e)) {
+            for (int e = a[0] + 1; e < b[0]; e++) {
+                if (acc[e] && !span.contains(e)) {
                     reason[e] = RejectReason.UNPAIRED;
-                    it.remove();
+                    acc[e] = false;
                 }
             }
             for (int e : span) {
                 reason[e] = null;
                 orphan[e] = false;
-                out.add(e);
+                acc[e] = true;
             }
             changed = true;
         }
-        return changed ? new ArrayList<>(out) : accepted;
+        return changed ? indices(acc) : accepted;
+    }
+
+    private static boolean[] flags(int n, List<Integer> accepted) {
+        boolean[] acc = new boolean[n];
+        for (int e : accepted) {
+            acc[e] = true;
+        }
+        return acc;
+    }
+
+    private static List<Integer> indices(boolean[] acc) {
+        List<Integer> out = new ArrayList<>();
+        for (int e = 0; e < acc.length; e++) {
+            if (acc[e]) {
+                out.add(e);
+            }
+        }
+        return out;
     }
 
     /**
@@ -235,7 +255,7 @@ public final class StepDetector {
                                       boolean[] orphan) {
         DetectorSettings s = settings;
         List<int[]> steps = pair(c, accepted, s.maxHalfStepS() * rate, null);
-        java.util.TreeSet<Integer> out = new java.util.TreeSet<>(accepted);
+        boolean[] acc = flags(c.size(), accepted);
         // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
         // window of the bridge would let the first standing wiggle after a bout pass for a step
         double ratio = Math.sqrt(s.turnPeriodRatio());
@@ -277,11 +297,10 @@ public final class StepDetector {
                 } else {
                     add.remove(add.size() - 1); // a maximum with no minimum is no step
                 }
-                for (java.util.Iterator<Integer> it = out.subSet(st[0], false, hi, false).iterator(); it.hasNext(); ) {
-                    int e = it.next();
-                    if (!add.contains(e) && e <= add.get(add.size() - 1)) {
+                for (int e = st[0] + 1; e <= add.get(add.size() - 1); e++) {
+                    if (acc[e] && !add.contains(e)) {
                         reason[e] = RejectReason.UNPAIRED;
-                        it.remove();
+                        acc[e] = false;
                     }
                 }
             } else {
@@ -308,22 +327,21 @@ public final class StepDetector {
                 if (max.isEmpty()) {
                     continue;
                 }
-                for (java.util.Iterator<Integer> it = out.subSet(max.get(max.size() - 1), true, st[0], false).iterator(); it.hasNext(); ) {
-                    int e = it.next();
-                    if (!add.contains(e)) {
+                for (int e = max.get(max.size() - 1); e < st[0]; e++) {
+                    if (acc[e] && !add.contains(e)) {
                         reason[e] = RejectReason.UNPAIRED;
-                        it.remove();
+                        acc[e] = false;
                     }
                 }
             }
             for (int e : add) {
                 reason[e] = null;
                 orphan[e] = false;
-                out.add(e);
+                acc[e] = true;
             }
             changed |= !add.isEmpty();
         }
-        return changed ? new ArrayList<>(out) : accepted;
+        return changed ? indices(acc) : accepted;
     }
 
     /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */
