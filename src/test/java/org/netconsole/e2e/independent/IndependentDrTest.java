@@ -54,10 +54,6 @@ class IndependentDrTest {
     }
 
     @Test
-    @Disabled("fails: heading median 1.18 deg (target 1.0); distance -0.33% and path RMS 0.16% pass. The K walk's "
-            + "rotation is now the same over seeds (-3.00..-3.16 for seeds 11..121, was -0.02..-3.23 with corrupted "
-            + "lines) but 0.55 deg off the -2.5 mounting: the compass calibration's residual at the walk's 72 deg from "
-            + "the rotated soft-iron ellipse (+0.15 without the off-diagonal term); docs/DEAD_RECKONING.md")
     void trackThreeLapsFieldLosses() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12);

@@ -17,8 +17,9 @@ import java.util.Locale;
  * so a ring fitted to them shows the residual directly.
  *
  * <p>How: the extrema of the received steps are put through {@code base}; when their headings fill
- * all {@link #SECTORS} sectors with at least {@link #MIN_PER_SECTOR} points each, an axis-aligned
- * ellipse (the model the calibration can undo: offsets and scales) is fitted; when they go round the
+ * all {@link #SECTORS} sectors with at least {@link #MIN_PER_SECTOR} points each, an ellipse of any
+ * orientation is fitted (offsets, scales and the cross term of soft iron whose axes are not the
+ * sensor's: {@link CompassCalibration#xy()}); when they go round the
  * compass with gaps of at most {@link #MAX_EMPTY_SECTORS} sectors (corridors, a rectangle), only a
  * circle (the offsets); otherwise the base stands (a straight walk, out and back, an L). The fit is
  * plain least squares over the points, which lets the steady straight walking (most points, and
@@ -65,6 +66,11 @@ public final class CalibrationRefiner {
     private CalibrationRefiner() {
     }
 
+    /** An ellipse of any orientation when the walk filled every sector, else a circle (the centre only). */
+    private static EllipseFit.Ring ring(double[] x, double[] y, double[] w, boolean allHeadings) {
+        return allHeadings ? EllipseFit.conic(x, y, w) : EllipseFit.Ring.circle(EllipseFit.circle(x, y, w));
+    }
+
     static int longestEmptyRun(int[] count) {
         int longest = 0;
         for (int start = 0; start < count.length; start++) {
@@ -82,8 +88,8 @@ public final class CalibrationRefiner {
         double[] x = new double[n];
         double[] y = new double[n];
         for (int i = 0; i < n; i++) {
-            x[i] = base.xsf() * hx[i] + base.xoff();
-            y[i] = base.ysf() * hy[i] + base.yoff();
+            x[i] = base.x(hx[i], hy[i]);
+            y[i] = base.y(hx[i], hy[i]);
         }
         // a first, robust cut around the base's ring: wild values (corrupted lines) would pull an algebraic fit
         double[] radii = new double[n];
@@ -116,7 +122,7 @@ public final class CalibrationRefiner {
         for (int i = 0; i < n; i++) {
             w[i] = sector[i] < 0 ? 0 : 1.0;
         }
-        double[] e = allHeadings ? EllipseFit.fit(x, y, w) : EllipseFit.circle(x, y, w);
+        EllipseFit.Ring e = ring(x, y, w, allHeadings);
         if (e == null) {
             return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
         }
@@ -125,7 +131,7 @@ public final class CalibrationRefiner {
         double[] kept = new double[n];
         int k = 0;
         for (int i = 0; i < n; i++) {
-            dev[i] = Math.abs(Math.hypot((x[i] - e[0]) / e[2], (y[i] - e[1]) / e[3]) - 1);
+            dev[i] = e.deviation(x[i], y[i]);
             if (w[i] > 0) {
                 kept[k++] = dev[i];
             }
@@ -140,25 +146,31 @@ public final class CalibrationRefiner {
                 used++;
             }
         }
-        e = allHeadings ? EllipseFit.fit(x, y, w) : EllipseFit.circle(x, y, w);
+        e = ring(x, y, w, allHeadings);
         if (e == null) {
             return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
         }
-        double radius = (e[2] + e[3]) / 2;
-        double shift = Math.hypot(e[0], e[1]);
-        double ratio = e[2] / e[3];
+        double radius = e.radius();
+        double shift = Math.hypot(e.cx(), e.cy());
+        double ratio = e.axisRatio();
         // with no calibration walk to contradict, the walk's ring is all there is
         boolean hasBase = !base.equals(CompassCalibration.NONE);
-        if (hasBase && (shift > MAX_SHIFT_OF_RADIUS * radius || Math.abs(ratio - 1) > MAX_RATIO_CHANGE)) {
+        if (hasBase && (shift > MAX_SHIFT_OF_RADIUS * radius || ratio - 1 > MAX_RATIO_CHANGE)) {
             return new Result(base, false, used, shift, radius, String.format(Locale.ROOT,
                     "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f): kept "
                             + "the calibration walk's", shift, ratio));
         }
-        // x'' = sx (x' - x0): the shorter axis is scaled up to the longer, as the base methods do
-        double sx = Math.max(1, e[3] / e[2]);
-        double sy = Math.max(1, e[2] / e[3]);
-        CompassCalibration c = new CompassCalibration(base.xsf() * sx, base.ysf() * sy, sx * (base.xoff() - e[0]),
-                sy * (base.yoff() - e[1]), hasBase ? base.method() + "+walk" : "walk");
+        // The ring after the base is (B h + b - c)^T Q (B h + b - c) = 1 with B the base's (symmetric)
+        // matrix: in the raw field, centre B^-1 (c - b) and shape B Q B. Its correction is the symmetric
+        // square root of that shape (soft iron is symmetric, so this is its inverse, without a rotation of
+        // its own), scaled so the longer axis keeps its length as the base methods do.
+        Sym2 b = new Sym2(base.xsf(), base.xy(), base.ysf());
+        Sym2 qRaw = b.sandwich(e.q());
+        double[] cRaw = b.solve(e.cx() - base.xoff(), e.cy() - base.yoff());
+        Sym2 t = qRaw.sqrt().scale(1 / Math.sqrt(qRaw.minEigenvalue()));
+        double[] off = t.times(-cRaw[0], -cRaw[1]);
+        CompassCalibration c = new CompassCalibration(t.a(), t.d(), off[0], off[1],
+                hasBase ? base.method() + "+walk" : "walk", t.b());
         return new Result(c, true, used, shift, radius, allHeadings ? String.format(Locale.ROOT,
                 "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f", used, shift,
                 ratio) : String.format(Locale.ROOT, "centre refined over %d walking extrema in headings round the "

@@ -91,4 +91,85 @@ final class EllipseFit {
         double r = Math.sqrt(rr);
         return new double[] {x0, y0, r, r};
     }
+
+    /** A ring {@code (p - c)^T Q (p - c) = 1}: centre and shape. */
+    record Ring(double cx, double cy, Sym2 q) {
+        /** How far p is off the ring, relative: 0 on it. */
+        double deviation(double x, double y) {
+            double[] v = q.times(x - cx, y - cy);
+            return Math.abs(Math.sqrt(Math.max(0, v[0] * (x - cx) + v[1] * (y - cy))) - 1);
+        }
+
+        /** Mean of the semi-axes. */
+        double radius() {
+            return (1 / Math.sqrt(q.minEigenvalue()) + 1 / Math.sqrt(q.maxEigenvalue())) / 2;
+        }
+
+        /** Longer over shorter semi-axis. */
+        double axisRatio() {
+            return Math.sqrt(q.maxEigenvalue() / q.minEigenvalue());
+        }
+
+        static Ring circle(double[] c) {
+            return c == null ? null : new Ring(c[0], c[1], new Sym2(1 / (c[2] * c[2]), 0, 1 / (c[2] * c[2])));
+        }
+    }
+
+    /**
+     * Fits a general ellipse {@code A u^2 + B uv + C v^2 + D u + E v = 1} (any orientation) to the
+     * weighted points; null if degenerate or not an ellipse.
+     */
+    static Ring conic(double[] x, double[] y, double[] w) {
+        double sw = 0;
+        double mx = 0;
+        double my = 0;
+        for (int i = 0; i < x.length; i++) {
+            sw += w[i];
+            mx += w[i] * x[i];
+            my += w[i] * y[i];
+        }
+        if (!(sw > 0)) {
+            return null;
+        }
+        mx /= sw;
+        my /= sw;
+        double s = 0;
+        for (int i = 0; i < x.length; i++) {
+            s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
+        }
+        s /= sw;
+        if (!(s > 0)) {
+            return null;
+        }
+        double[][] m = new double[5][6];
+        for (int i = 0; i < x.length; i++) {
+            if (w[i] == 0) {
+                continue;
+            }
+            double u = (x[i] - mx) / s;
+            double v = (y[i] - my) / s;
+            double[] r = {u * u, u * v, v * v, u, v};
+            for (int p = 0; p < 5; p++) {
+                for (int q = 0; q < 5; q++) {
+                    m[p][q] += w[i] * r[p] * r[q];
+                }
+                m[p][5] += w[i] * r[p];
+            }
+        }
+        double[] c = LinearSolve.solve(m);
+        if (c == null) {
+            return null;
+        }
+        Sym2 q = new Sym2(c[0], c[1] / 2, c[2]);
+        if (!q.positiveDefinite()) {
+            return null;
+        }
+        double[] centre = q.solve(-c[3] / 2, -c[4] / 2);
+        double[] qc = q.times(centre[0], centre[1]);
+        double g = 1 + qc[0] * centre[0] + qc[1] * centre[1];
+        if (!(g > 0)) {
+            return null;
+        }
+        return new Ring(mx + s * centre[0], my + s * centre[1], q.scale(1 / (g * s * s)));
+    }
 }

@@ -384,6 +384,7 @@ public final class StepTable {
         final double ysf = c.ysf();
         final double xoff = c.xoff();
         final double yoff = c.yoff();
+        final double xy = c.xy();
         double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
@@ -395,10 +396,10 @@ public final class StepTable {
         for (int i = 0; i < n; i++) {
             lengthM[i] = k * factor[i];
             if (!interpolated[i]) {
-                double ax = xsf * hxMax[i] + xoff;
-                double ay = ysf * hyMax[i] + yoff;
-                double bx = xsf * hxMin[i] + xoff;
-                double by = ysf * hyMin[i] + yoff;
+                double ax = xsf * hxMax[i] + xy * hyMax[i] + xoff;
+                double ay = xy * hxMax[i] + ysf * hyMax[i] + yoff;
+                double bx = xsf * hxMin[i] + xy * hyMin[i] + xoff;
+                double by = xy * hxMin[i] + ysf * hyMin[i] + yoff;
                 double na = 1 / Math.sqrt(ax * ax + ay * ay);
                 double nb = 1 / Math.sqrt(bx * bx + by * by);
                 ux[i] = ax * na; // unit vector of the maximum's azimuth

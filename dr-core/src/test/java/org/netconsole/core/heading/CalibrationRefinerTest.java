@@ -152,4 +152,55 @@ class CalibrationRefinerTest {
         assertThat(r.refined()).isFalse();
         assertThat(r.calibration()).isSameAs(base);
     }
+
+    @Test
+    void softIronAlongADiagonalIsUndoneWithTheCrossTerm() {
+        // symmetric soft iron stretching the field 6% along 30 deg: an ellipse the sensor's axes do not align
+        // with; Xsf/Ysf alone leave a two-cycles-per-turn error of about 1.7 deg
+        double phi = Math.toRadians(30);
+        double e = 0.06;
+        double c2 = Math.cos(phi) * Math.cos(phi);
+        double s2 = Math.sin(phi) * Math.sin(phi);
+        double cs = Math.cos(phi) * Math.sin(phi);
+        double[][] soft = {{1 + e * c2, e * cs}, {e * cs, 1 + e * s2}};
+        List<Double> h = stadiumLaps(3, 10);
+        Random rnd = new Random(11);
+        double[] x = new double[h.size()];
+        double[] y = new double[h.size()];
+        for (int i = 0; i < x.length; i++) {
+            double a = Math.toRadians(h.get(i));
+            double u = R * Math.cos(a);
+            double v = R * Math.sin(a);
+            x[i] = 1.5 + soft[0][0] * u + soft[0][1] * v + 0.3 * rnd.nextGaussian();
+            y[i] = -0.7 + soft[1][0] * u + soft[1][1] * v + 0.3 * rnd.nextGaussian();
+        }
+        CompassCalibration base = new CompassCalibration(1, 1.02, -1.2, 0.6, "percentile");
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, x, y, x.length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        CompassCalibration c = r.calibration();
+        assertThat(c.xy()).isNotZero();
+        double worst = 0;
+        for (int d = 0; d < 360; d += 5) {
+            double a = Math.toRadians(d);
+            double u = R * Math.cos(a);
+            double v = R * Math.sin(a);
+            double hx = 1.5 + soft[0][0] * u + soft[0][1] * v;
+            double hy = -0.7 + soft[1][0] * u + soft[1][1] * v;
+            worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(c.y(hx, hy), c.x(hx, hy))))));
+        }
+        assertThat(worst).isLessThan(0.25);
+        // the same fit without the cross term (axis-aligned) cannot get there
+        CompassCalibration aligned = new CompassCalibration(c.xsf(), c.ysf(), c.xoff(), c.yoff(), "test");
+        double worstAligned = 0;
+        for (int d = 0; d < 360; d += 5) {
+            double a = Math.toRadians(d);
+            double u = R * Math.cos(a);
+            double v = R * Math.sin(a);
+            double hx = 1.5 + soft[0][0] * u + soft[0][1] * v;
+            double hy = -0.7 + soft[1][0] * u + soft[1][1] * v;
+            worstAligned = Math.max(worstAligned, Math.abs(Math.toDegrees(Angles.shortestArc(a,
+                    Math.atan2(aligned.y(hx, hy), aligned.x(hx, hy))))));
+        }
+        assertThat(worstAligned).isGreaterThan(1.0);
+    }
 }

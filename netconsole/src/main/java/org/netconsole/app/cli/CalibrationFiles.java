@@ -21,6 +21,7 @@ public final class CalibrationFiles {
         n.put("ysf", c.ysf());
         n.put("xoff", c.xoff());
         n.put("yoff", c.yoff());
+        n.put("xy", c.xy());
         n.put("method", c.method());
         n.put("units", "microtesla");
         return n;
@@ -37,8 +38,11 @@ public final class CalibrationFiles {
             throw new Cli.UserException(file + ": not a compass calibration file (expected a JSON object)");
         }
         try {
+            // "xy" (the cross term of a rotated soft-iron ellipse) is optional: files with the paper's four
+            // numbers read as before
+            double xy = n.has("xy") ? number(n, "xy", file) : 0;
             return new CompassCalibration(number(n, "xsf", file), number(n, "ysf", file), number(n, "xoff", file),
-                    number(n, "yoff", file), "file");
+                    number(n, "yoff", file), "file", xy);
         } catch (IllegalArgumentException e) {
             throw new Cli.UserException(file + ": " + e.getMessage());
         }

@@ -414,8 +414,8 @@ public final class PlotsView extends JPanel {
         double[][] after = new double[2][n];
         double[] radius = new double[n];
         for (int i = 0; i < n; i++) {
-            after[0][i] = cal.xsf() * hxy[0][i] + cal.xoff();
-            after[1][i] = cal.ysf() * hxy[1][i] + cal.yoff();
+            after[0][i] = cal.x(hxy[0][i], hxy[1][i]);
+            after[1][i] = cal.y(hxy[0][i], hxy[1][i]);
             radius[i] = Math.hypot(after[0][i], after[1][i]);
         }
         Arrays.sort(radius);

@@ -40,8 +40,8 @@ public final class SessionAnalysis {
         this.candidates = List.copyOf(candidates);
         PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.PERCENTILE, true);
         CompassCalibration cal = auto.calibration();
-        String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f", auto.note(), cal.xsf(),
-                cal.ysf());
+        String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f%s", auto.note(), cal.xsf(),
+                cal.ysf(), cal.xy() == 0 ? "" : String.format(java.util.Locale.ROOT, ", xy %.3f", cal.xy()));
         this.autoCalibration = cal;
         this.calibrationNote = note;
         var table = prepared.table();
@@ -116,7 +116,7 @@ public final class SessionAnalysis {
     public CompassCalibration calibration(Knobs k) {
         return new CompassCalibration(autoCalibration.xsf(), autoCalibration.ysf(), k.xOff(), k.yOff(),
                 k.xOff() == autoCalibration.xoff() && k.yOff() == autoCalibration.yoff()
-                        ? autoCalibration.method() : "manual");
+                        ? autoCalibration.method() : "manual", autoCalibration.xy());
     }
 
     public TrajectoryParams params(Knobs k) {
