@@ -11,6 +11,19 @@ import java.util.Map;
  * extrema in time order. See {@link DetectorSettings} for how the thresholds adapt. Rule (c) is
  * applied as "keep the more extreme": of two maxima with no accepted minimum between, the higher
  * stays, so a double peak or a lost line costs the weaker extremum, not the step. Pure function.
+ *
+ * <p>Two guards keep the adaptive parts honest where a walking bout meets standing:
+ * <ul>
+ * <li>An extremum must also stand out from its neighbouring candidate extrema by at least
+ *     {@code minDelta} on one side. The baseline lags for a few candidates after a stop (its
+ *     window still holds walking maxima), so the noise extrema of the subject standing at g can
+ *     sit below it by more than the threshold; without this, the last heel-strike peak of a bout
+ *     pairs with such a noise minimum into a step that was never walked.</li>
+ * <li>A step period (maximum to maximum) enters the running median only when no extremum line
+ *     was lost between the two maxima: across a lost line it spans two steps, and at the start of a
+ *     bout (median just reset) one such value would set the minimum period to a whole step period,
+ *     so every other step is rejected and the periods measured then keep it there.</li>
+ * </ul>
  */
 public final class StepDetector {
     /**
@@ -41,7 +54,11 @@ public final class StepDetector {
         List<Extremum> accepted = new ArrayList<>();
         List<Extremum> orphans = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
-        for (Extremum c : candidates) {
+        int lastStepMaxAt = -1;
+        List<Integer> acceptedAt = new ArrayList<>(); // candidate index of each accepted extremum
+        int[] breaks = lineBreaks(candidates);
+        for (int ci = 0; ci < candidates.size(); ci++) {
+            Extremum c = candidates.get(ci);
             (c.max() ? maxLevels : minLevels).add(c.az());
             double b;
             if (maxLevels.size() > 0 && minLevels.size() > 0) {
@@ -58,6 +75,7 @@ public final class StepDetector {
                 period.clear();
                 medPeriod = Double.NaN;
                 lastStepMaxTick = Integer.MIN_VALUE;
+                lastStepMaxAt = -1;
                 last = null; // and alternation starts afresh: what came before the stop cannot pair across it
             }
             double sw = swing.median();
@@ -66,10 +84,15 @@ public final class StepDetector {
                 inc(rejected, RejectReason.THRESHOLD);
                 continue;
             }
+            if (excursion(candidates, ci) < s.minDelta()) {
+                inc(rejected, RejectReason.THRESHOLD); // a wiggle of the signal, not a swing
+                continue;
+            }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
                 if (moreExtreme) {
                     accepted.set(accepted.size() - 1, c);
+                    acceptedAt.set(acceptedAt.size() - 1, ci);
                 }
                 Extremum weaker = moreExtreme ? last : c;
                 if (!Double.isNaN(sw) && Math.abs(weaker.az() - b) >= ORPHAN_SWING * sw) {
@@ -88,12 +111,16 @@ public final class StepDetector {
                 continue;
             }
             accepted.add(c);
+            acceptedAt.add(ci);
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
-                if (lastStepMaxTick != Integer.MIN_VALUE && last.tick() - lastStepMaxTick <= stopMinTicks) {
+                int lastAt = acceptedAt.get(acceptedAt.size() - 2);
+                if (lastStepMaxTick != Integer.MIN_VALUE && last.tick() - lastStepMaxTick <= stopMinTicks
+                        && breaks[lastAt] == breaks[lastStepMaxAt]) {
                     period.add(last.tick() - lastStepMaxTick);
                 }
                 lastStepMaxTick = last.tick();
+                lastStepMaxAt = lastAt;
             }
         }
         List<Extremum> maxima = new ArrayList<>();
@@ -117,6 +144,42 @@ public final class StepDetector {
         }
         orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
         return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+    }
+
+    /**
+     * How far candidate i stands out from its neighbouring candidates of the other kind: the larger
+     * of the two differences (a trough beside a small bump still falls from the peak before it).
+     * Infinite when neither neighbour is of the other kind (lost lines): nothing to compare with.
+     */
+    private static double excursion(List<Extremum> candidates, int i) {
+        Extremum c = candidates.get(i);
+        double e = Double.NEGATIVE_INFINITY;
+        boolean known = false;
+        for (int j = i - 1; j <= i + 1; j += 2) {
+            if (j >= 0 && j < candidates.size() && candidates.get(j).max() != c.max()) {
+                e = Math.max(e, Math.abs(c.az() - candidates.get(j).az()));
+                known = true;
+            }
+        }
+        return known ? e : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Running count of places where extremum lines were lost: entry i counts them among candidates
+     * 0..i. Extremum lines alternate maximum/minimum and have consecutive lineSeq, so two of a kind
+     * in a row, or a lineSeq jump, means a lost line (or, rarely, an event line in between, which
+     * only costs a period sample). In raw mode the candidates' lineSeq advances with their ticks.
+     */
+    private static int[] lineBreaks(List<Extremum> candidates) {
+        int[] out = new int[candidates.size()];
+        for (int i = 1; i < out.length; i++) {
+            Extremum a = candidates.get(i - 1);
+            Extremum c = candidates.get(i);
+            long ds = c.seq() - a.seq();
+            boolean lost = a.max() == c.max() || (ds != 1 && ds != (long) c.tick() - a.tick());
+            out[i] = out[i - 1] + (lost ? 1 : 0);
+        }
+        return out;
     }
 
     private static void inc(long[] counts, RejectReason r) {

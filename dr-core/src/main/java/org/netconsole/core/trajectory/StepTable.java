@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.msg.Line;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
@@ -31,6 +32,8 @@ import org.netconsole.core.step.Extremum;
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
+    /** Extremum lines behind the standing level at a bout's edge: about a second of standing noise. */
+    private static final int STANDING_LINES = 8;
 
     final int n;
     final int received;
@@ -91,7 +94,7 @@ public final class StepTable {
             minTick[i] = mn.tick();
             f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
         }
-        Gaps gaps = new Gaps(session);
+        Gaps gaps = new Gaps(session, settings.minDelta());
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
         // gap-free step periods, for the local cadence
@@ -105,33 +108,55 @@ public final class StepTable {
         if (Double.isNaN(globalP)) {
             globalP = 0.55 * sampleRateHz; // no two consecutive steps: a typical walking step period
         }
-        int[] inferredAfter = new int[m]; // lost steps between step i-1 and step i, stored at i
-        double[] wStart = new double[m];
-        double[] wEnd = new double[m];
+        // gap g lies between step g-1 and step g; gap 0 is before the first step, gap m after the last
+        int[] inferred = new int[m + 1];
+        double[][] inferredTicks = new double[m + 1][];
         List<Stop> stops = new ArrayList<>();
         int total = m;
-        for (int i = 1; i < m; i++) {
-            if (clean[i]) {
+        for (int g = 0; g <= m; g++) {
+            boolean inner = g > 0 && g < m;
+            if (m == 0 || (inner && clean[g])) {
                 continue; // consecutive steps, nothing lost, no pause: the common case
             }
-            double p = localPeriod(delta, clean, i, m, globalP);
+            long a = g > 0 ? minSeq[g - 1] : Long.MIN_VALUE;
+            long b = g < m ? minSeq[g] : Long.MAX_VALUE;
+            double lo = g > 0 ? minTick[g - 1] : Double.NEGATIVE_INFINITY;
+            double hi = g < m ? minTick[g] : Double.POSITIVE_INFINITY;
+            double p = localPeriod(delta, clean, g, m, globalP);
             double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
-            long missing = gaps.missingBetween(minSeq[i - 1], minSeq[i]);
-            int k = 0;
-            if (missing > 0) {
-                double[] w = gaps.walkingWindow(minSeq[i - 1], minSeq[i], walking);
-                // each lost step has two extrema, each either lost or received as an orphan
-                double extrema = w[2] + walking.orphansBetween(minTick[i - 1], minTick[i]);
-                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (long) Math.ceil(extrema / 2)), Math.round(w[3] / p));
-                k = Math.max(0, k);
-                wStart[i] = Math.max(minTick[i - 1], w[0]);
-                wEnd[i] = Math.min(minTick[i], w[1]);
+            double[] ticks = null;
+            if (inner) {
+                long missing = gaps.missingBetween(a, b);
+                int k = 0;
+                if (missing > 0) {
+                    double[] w = gaps.walkingWindow(a, b, walking);
+                    // each lost step has two extrema, each either lost or received as an orphan
+                    double extrema = w[2] + walking.orphansBetween(lo, hi);
+                    k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
+                            Math.round(w[3] / p)));
+                    ticks = gaps.place(a, b, walking, k, lo, hi);
+                }
+                if (delta[g] - (k + 1) * p > stopTicks) {
+                    stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
+                    if (missing > 0) { // a stop between: the end of one bout and the start of the next
+                        long lastMax = steps.maxima().get(g - 1).seq();
+                        long nextMax = steps.maxima().get(g).seq();
+                        double[] end = edge(gaps, walking, lastMax, +1, nextMax, minTick[g - 1]);
+                        double[] start = edge(gaps, walking, minSeq[g], -1, minSeq[g - 1], minTick[g]);
+                        if (end != null && start != null) {
+                            ticks = concat(end, start);
+                        }
+                    }
+                }
+            } else if (g == m) {
+                ticks = edge(gaps, walking, steps.maxima().get(m - 1).seq(), +1, Long.MAX_VALUE, minTick[m - 1]);
+            } else {
+                ticks = edge(gaps, walking, minSeq[0], -1, Long.MIN_VALUE, minTick[0]);
             }
-            inferredAfter[i] = k;
+            int k = ticks == null ? 0 : ticks.length;
+            inferredTicks[g] = ticks;
+            inferred[g] = k;
             total += k;
-            if (delta[i] - (k + 1) * p > stopTicks) {
-                stops.add(new Stop(minTick[i - 1] / sampleRateHz, minTick[i] / sampleRateHz));
-            }
         }
         double[] timeS = new double[total];
         double[] factor = new double[total];
@@ -148,33 +173,68 @@ public final class StepTable {
         Arrays.fill(next, -1);
         int s = 0;
         int lastReceivedSlot = -1;
-        for (int i = 0; i < m; i++) {
-            int k = inferredAfter[i];
+        for (int g = 0; g <= m; g++) {
+            int k = inferred[g];
             if (k > 0) {
-                double med = neighbourMedian(f, i - 1, i);
+                double med = neighbourMedian(f, g - 1, g);
                 for (int j = 1; j <= k; j++) {
-                    timeS[s] = (wStart[i] + j * (wEnd[i] - wStart[i]) / (k + 1)) / sampleRateHz;
+                    timeS[s] = inferredTicks[g][j - 1] / sampleRateHz;
                     factor[s] = med;
                     interp[s] = true;
                     prev[s] = lastReceivedSlot;
-                    next[s] = s + (k - j) + 1; // the received slot that follows the run
+                    next[s] = g < m ? s + (k - j) + 1 : -1; // the received slot that follows the run
                     frac[s] = (double) j / (k + 1);
                     hxMax[s] = hyMax[s] = hxMin[s] = hyMin[s] = Double.NaN;
                     s++;
                 }
             }
-            timeS[s] = minTick[i] / sampleRateHz;
-            factor[s] = f[i];
-            hxMax[s] = hx[2 * i];
-            hyMax[s] = hy[2 * i];
-            hxMin[s] = hx[2 * i + 1];
-            hyMin[s] = hy[2 * i + 1];
-            stride[s] = i > 0 && i + 1 < m && clean[i] && clean[i + 1];
+            if (g == m) {
+                break;
+            }
+            timeS[s] = minTick[g] / sampleRateHz;
+            factor[s] = f[g];
+            hxMax[s] = hx[2 * g];
+            hyMax[s] = hy[2 * g];
+            hxMin[s] = hx[2 * g + 1];
+            hyMin[s] = hy[2 * g + 1];
+            stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
             lastReceivedSlot = s;
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
                 hxMin, hyMin, stride, prev, next, frac, stops);
+    }
+
+    /**
+     * Steps lost at the edge of a walking bout (before its first received step or after its last,
+     * where no received step on the far side bounds them by cadence): the walking stretch there
+     * ({@link Gaps#edgeStretch}) starts at a maximum after the last step's minimum (or ends at a
+     * minimum before the first step's maximum), so its whole steps are half of its extrema rounded
+     * down: a walk's last heel-strike peak has no trough after it. Only counted when lines were
+     * lost there. Returns the steps' ticks, spread over the stretch's holes.
+     *
+     * @param fromSeq  the last step's maximum (dir +1) or the first step's minimum (dir -1): lines lost
+     *                 inside that step count too (its extremum may have been paired across a lost
+     *                 pair: two minima in a row keep the deeper one)
+     * @param edgeTick the slot time the inferred steps must stay beyond: the minimum of that step
+     */
+    private static double[] edge(Gaps gaps, WalkingTest walking, long fromSeq, int dir, long limitSeq, double edgeTick) {
+        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking);
+        if (e[3] > 0) {
+            return null; // no standing line between two steps: not the edge of a bout
+        }
+        int k = e[0] > 0 ? (int) ((e[0] + e[1]) / 2) : 0;
+        if (k == 0) {
+            return new double[0];
+        }
+        return dir > 0 ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, edgeTick, e[2])
+                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[2], edgeTick);
+    }
+
+    private static double[] concat(double[] x, double[] y) {
+        double[] out = Arrays.copyOf(x, x.length + y.length);
+        System.arraycopy(y, 0, out, x.length, y.length);
+        return out;
     }
 
     private static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
@@ -236,7 +296,12 @@ public final class StepTable {
         final double[] tickAfter;
         final long[] cumMissing; // missing lines in ranges [0, i)
 
-        Gaps(SessionLines session) {
+        final SessionLines session;
+        final double standingWander;
+
+        Gaps(SessionLines session, double standingWander) {
+            this.session = session;
+            this.standingWander = standingWander;
             List<SeqRange> r = session.report().missingRanges();
             int g = r.size();
             first = new long[g];
@@ -289,11 +354,116 @@ public final class StepTable {
             double lines = 0;
             double time = 0;
             for (int h = i; h <= j; h++) {
-                int ends = (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
+                int ends = ends(h, walking);
                 lines += (last[h] - first[h] + 1) * ends / 2.0;
                 time += (tickAfter[h] - tickBefore[h]) * ends / 2.0;
             }
             return new double[] {tickBefore[i], tickAfter[j], lines, time};
+        }
+
+        /**
+         * The walking stretch beyond a bout's outermost received step: from the received line
+         * {@code fromSeq} (the last step's maximum, dir +1; the first step's minimum, dir -1) over
+         * the lines that are walking extrema (of a step or orphans) and the lost lines, up to the
+         * first received extremum line that is neither (the subject stands there). Returns
+         * {lost lines, orphans, tick of that standing line (or of the session's last/first line),
+         * 1 if the scan reached {@code limitSeq} (a received step beyond) instead, else 0}.
+         * Raw lines end the stretch at once: lost raw samples are not extrema.
+         */
+        double[] edgeStretch(long fromSeq, int dir, long limitSeq, WalkingTest walking) {
+            long[] seq = session.seq();
+            List<Line> lines = session.lines();
+            int i = Arrays.binarySearch(seq, fromSeq);
+            long received = 0;
+            long orphans = 0;
+            int j = i + dir;
+            boolean reachedLimit = false;
+            for (; j >= 0 && j < seq.length; j += dir) {
+                if (dir > 0 ? seq[j] >= limitSeq : seq[j] <= limitSeq) {
+                    reachedLimit = true; // the next bout's first step: no standing line in between
+                    break;
+                }
+                if (!(lines.get(j) instanceof Line.Sample sample)) {
+                    received++; // header or event line: neither walking nor standing
+                    continue;
+                }
+                if (sample.sampleKind() == Line.SampleKind.RAW
+                        || (!walking.isExtremum(sample.tick()) && standing(lines, j, dir))) {
+                    break;
+                }
+                received++;
+                if (walking.isOrphan(sample.tick())) {
+                    orphans++;
+                }
+            }
+            boolean inside = j >= 0 && j < seq.length;
+            int end = inside ? j : j - dir;
+            long span = Math.abs(seq[end] - fromSeq) - (inside ? 1 : 0);
+            return new double[] {span - received, orphans, lines.get(end).tick(), reachedLimit ? 1 : 0};
+        }
+
+        /**
+         * Whether extremum line j sits at the standing level: within {@code standingWander} of the
+         * median vertical acceleration of the extremum lines from j on (further in {@code dir}),
+         * where the subject stands. A weak last step's trough, too shallow to be an orphan, still
+         * dips below it; the standing noise does not.
+         */
+        private boolean standing(List<Line> lines, int j, int dir) {
+            double[] az = new double[STANDING_LINES];
+            int c = 0;
+            for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
+                if (lines.get(q) instanceof Line.Sample x && x.sampleKind() != Line.SampleKind.RAW) {
+                    az[c++] = x.az();
+                }
+            }
+            Arrays.sort(az, 0, c);
+            double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
+            return Math.abs(((Line.Sample) lines.get(j)).az() - level) * Extremum.MS2_PER_MG < standingWander;
+        }
+
+        /** Received neighbours of hole h that show walking: 0, 1 or 2. */
+        private int ends(int h, WalkingTest walking) {
+            return (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
+        }
+
+        /**
+         * Ticks for k steps lost in the holes strictly between received lines a and b, within
+         * (lo, hi): the steps were lost where the lines were, so they are spread evenly over the
+         * holes' walking time (weighted as in {@link #walkingWindow}), not over the whole interval:
+         * a hole at the end of one walking bout and one at the start of the next put their steps
+         * on their own side of the stop between (and of a calibration walk's end mark).
+         */
+        double[] place(long a, long b, WalkingTest walking, int k, double lo, double hi) {
+            int i = upper(a);
+            int j = upper(b) - 1;
+            double[] from = new double[j - i + 1];
+            double[] weight = new double[j - i + 1];
+            double total = 0;
+            for (int h = i; h <= j; h++) {
+                from[h - i] = Math.max(lo, tickBefore[h]);
+                weight[h - i] = Math.max(0, Math.min(hi, tickAfter[h]) - from[h - i]) * ends(h, walking) / 2.0;
+                total += weight[h - i];
+            }
+            double[] out = new double[k];
+            double start = Math.max(lo, tickBefore[i]);
+            double end = Math.min(hi, tickAfter[j]);
+            int h = 0;
+            double before = 0; // weight of the holes before h
+            for (int q = 1; q <= k; q++) {
+                if (!(total > 0)) {
+                    out[q - 1] = start + q * (end - start) / (k + 1);
+                    continue;
+                }
+                double target = q * total / (k + 1);
+                while (h < weight.length - 1 && before + weight[h] < target) {
+                    before += weight[h];
+                    h++;
+                }
+                double share = weight[h] > 0 ? (target - before) / weight[h] : 0.5;
+                double to = Math.min(hi, tickAfter[i + h]);
+                out[q - 1] = from[h] + share * (to - from[h]);
+            }
+            return out;
         }
     }
 
@@ -322,6 +492,15 @@ public final class StepTable {
             Arrays.sort(ticks);
             Arrays.sort(orphans);
             this.reach = reach;
+        }
+
+        /** Whether a step extremum or an orphan lies exactly at this tick. */
+        boolean isExtremum(int tick) {
+            return Arrays.binarySearch(ticks, tick) >= 0;
+        }
+
+        boolean isOrphan(int tick) {
+            return Arrays.binarySearch(orphans, tick) >= 0;
         }
 
         boolean near(double tick) {
@@ -436,8 +615,11 @@ public final class StepTable {
         for (int i = 0; i < n; i++) {
             double h;
             if (interpolated[i]) {
-                double h0 = Angles.fastAtan2(sin[prev[i]], cos[prev[i]]);
-                double h1 = Angles.fastAtan2(sin[next[i]], cos[next[i]]);
+                // a run before the first received step or after the last has one side to go by
+                int from = prev[i] >= 0 ? prev[i] : next[i];
+                int to = next[i] >= 0 ? next[i] : prev[i];
+                double h0 = Angles.fastAtan2(sin[from], cos[from]);
+                double h1 = Angles.fastAtan2(sin[to], cos[to]);
                 h = h0 + frac[i] * Angles.shortestArc(h0, h1);
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
