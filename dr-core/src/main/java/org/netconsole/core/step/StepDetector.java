@@ -12,18 +12,10 @@ import java.util.Map;
  * applied as "keep the more extreme": of two maxima with no accepted minimum between, the higher
  * stays, so a double peak or a lost line costs the weaker extremum, not the step. Pure function.
  *
- * <p>Two guards keep the adaptive parts honest where a walking bout meets standing:
- * <ul>
- * <li>An extremum must also stand out from its neighbouring candidate extrema by at least
- *     {@code minDelta} on one side. The baseline lags for a few candidates after a stop (its
- *     window still holds walking maxima), so the noise extrema of the subject standing at g can
- *     sit below it by more than the threshold; without this, the last heel-strike peak of a bout
- *     pairs with such a noise minimum into a step that was never walked.</li>
- * <li>A step period (maximum to maximum) enters the running median only when no extremum line
- *     was lost between the two maxima: across a lost line it spans two steps, and at the start of a
- *     bout (median just reset) one such value would set the minimum period to a whole step period,
- *     so every other step is rejected and the periods measured then keep it there.</li>
- * </ul>
+ * <p>A step period (maximum to maximum) enters the running median behind the minimum period only
+ * when no extremum line was lost between the two maxima: across a lost line it spans two steps,
+ * and at the start of a bout (median just reset) one such value sets the minimum period to a whole
+ * step period, so every other step is rejected and the periods measured then keep it there.
  */
 public final class StepDetector {
     /**
@@ -84,10 +76,6 @@ public final class StepDetector {
                 inc(rejected, RejectReason.THRESHOLD);
                 continue;
             }
-            if (excursion(candidates, ci) < s.minDelta()) {
-                inc(rejected, RejectReason.THRESHOLD); // a wiggle of the signal, not a swing
-                continue;
-            }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
                 if (moreExtreme) {
@@ -144,24 +132,6 @@ public final class StepDetector {
         }
         orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
         return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
-    }
-
-    /**
-     * How far candidate i stands out from its neighbouring candidates of the other kind: the larger
-     * of the two differences (a trough beside a small bump still falls from the peak before it).
-     * Infinite when neither neighbour is of the other kind (lost lines): nothing to compare with.
-     */
-    private static double excursion(List<Extremum> candidates, int i) {
-        Extremum c = candidates.get(i);
-        double e = Double.NEGATIVE_INFINITY;
-        boolean known = false;
-        for (int j = i - 1; j <= i + 1; j += 2) {
-            if (j >= 0 && j < candidates.size() && candidates.get(j).max() != c.max()) {
-                e = Math.max(e, Math.abs(c.az() - candidates.get(j).az()));
-                known = true;
-            }
-        }
-        return known ? e : Double.POSITIVE_INFINITY;
     }
 
     /**

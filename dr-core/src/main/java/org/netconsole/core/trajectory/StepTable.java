@@ -26,9 +26,19 @@ import org.netconsole.core.step.Extremum;
  * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
  * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
  * received neighbours both show standing (no step or orphan extremum near) count for nothing,
- * half if one side does (see {@code Gaps.walkingWindow}). Inferred steps get the median
- * Weinberg factor of the neighbouring received steps and, at re-run, headings interpolated along
- * the shorter arc.
+ * half if one side does (see {@code Gaps.walkingWindow}). The inferred steps are spread over the
+ * holes' walking time ({@code Gaps.place}), not over the whole interval between a and b.
+ *
+ * <p>Where there is no received step on one side to bound them by cadence - before a session's
+ * first received step, after its last, and on both sides of a stop - the lost steps are counted
+ * from the walking stretch at the bout's edge instead ({@code Gaps.edgeStretch}): its lost lines
+ * and walking extrema, paired maximum-then-minimum by alternation. A calibration walk's end mark
+ * usually falls in the stop after it, so a step lost at the end of the circle stays inside its
+ * span and does not count into the K walk.
+ *
+ * <p>Inferred steps get the median Weinberg factor of the neighbouring received steps and, at
+ * re-run, headings interpolated along the shorter arc (or the one received neighbour's heading
+ * at a session's edge).
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
@@ -139,19 +149,17 @@ public final class StepTable {
                 if (delta[g] - (k + 1) * p > stopTicks) {
                     stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
                     if (missing > 0) { // a stop between: the end of one bout and the start of the next
-                        long lastMax = steps.maxima().get(g - 1).seq();
-                        long nextMax = steps.maxima().get(g).seq();
-                        double[] end = edge(gaps, walking, lastMax, +1, nextMax, minTick[g - 1]);
-                        double[] start = edge(gaps, walking, minSeq[g], -1, minSeq[g - 1], minTick[g]);
+                        double[] end = edge(gaps, walking, steps, g - 1, +1, steps.maxima().get(g).seq());
+                        double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
                         if (end != null && start != null) {
                             ticks = concat(end, start);
                         }
                     }
                 }
             } else if (g == m) {
-                ticks = edge(gaps, walking, steps.maxima().get(m - 1).seq(), +1, Long.MAX_VALUE, minTick[m - 1]);
+                ticks = edge(gaps, walking, steps, m - 1, +1, Long.MAX_VALUE);
             } else {
-                ticks = edge(gaps, walking, minSeq[0], -1, Long.MIN_VALUE, minTick[0]);
+                ticks = edge(gaps, walking, steps, 0, -1, Long.MIN_VALUE);
             }
             int k = ticks == null ? 0 : ticks.length;
             inferredTicks[g] = ticks;
@@ -206,29 +214,26 @@ public final class StepTable {
     }
 
     /**
-     * Steps lost at the edge of a walking bout (before its first received step or after its last,
-     * where no received step on the far side bounds them by cadence): the walking stretch there
-     * ({@link Gaps#edgeStretch}) starts at a maximum after the last step's minimum (or ends at a
-     * minimum before the first step's maximum), so its whole steps are half of its extrema rounded
-     * down: a walk's last heel-strike peak has no trough after it. Only counted when lines were
-     * lost there. Returns the steps' ticks, spread over the stretch's holes.
-     *
-     * @param fromSeq  the last step's maximum (dir +1) or the first step's minimum (dir -1): lines lost
-     *                 inside that step count too (its extremum may have been paired across a lost
-     *                 pair: two minima in a row keep the deeper one)
-     * @param edgeTick the slot time the inferred steps must stay beyond: the minimum of that step
+     * Steps lost at the edge of a walking bout, after step {@code step} (dir +1, the bout's last
+     * received step) or before it (dir -1, its first), where no received step on the far side
+     * bounds them by cadence: counted from the walking stretch there ({@link Gaps#edgeStretch}),
+     * placed over its holes, never before (after) that step's minimum. Null if the stretch runs
+     * into the step at {@code limitSeq}: no standing in between, so not the edge of a bout.
      */
-    private static double[] edge(Gaps gaps, WalkingTest walking, long fromSeq, int dir, long limitSeq, double edgeTick) {
-        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking);
-        if (e[3] > 0) {
+    private static double[] edge(Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
+        Extremum mx = steps.maxima().get(step);
+        Extremum mn = steps.minima().get(step);
+        long fromSeq = dir > 0 ? mx.seq() : mn.seq();
+        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking, mx.tick(), mn.tick());
+        if (e[2] > 0) {
             return null; // no standing line between two steps: not the edge of a bout
         }
-        int k = e[0] > 0 ? (int) ((e[0] + e[1]) / 2) : 0;
+        int k = (int) e[0];
         if (k == 0) {
             return new double[0];
         }
-        return dir > 0 ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, edgeTick, e[2])
-                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[2], edgeTick);
+        return dir > 0 ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e[1])
+                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[1], mn.tick());
     }
 
     private static double[] concat(double[] x, double[] y) {
@@ -362,20 +367,29 @@ public final class StepTable {
         }
 
         /**
-         * The walking stretch beyond a bout's outermost received step: from the received line
-         * {@code fromSeq} (the last step's maximum, dir +1; the first step's minimum, dir -1) over
-         * the lines that are walking extrema (of a step or orphans) and the lost lines, up to the
-         * first received extremum line that is neither (the subject stands there). Returns
-         * {lost lines, orphans, tick of that standing line (or of the session's last/first line),
-         * 1 if the scan reached {@code limitSeq} (a received step beyond) instead, else 0}.
-         * Raw lines end the stretch at once: lost raw samples are not extrema.
+         * Steps lost in the walking stretch beyond a bout's outermost received step: from the
+         * received line {@code fromSeq} (the last step's maximum, dir +1; the first step's minimum,
+         * dir -1) over the lost lines and the received extremum lines that are that step's or stand
+         * out from the standing level on their own side ({@link #walkingLine}), up to the first that
+         * does not (the subject stands there). Extremum lines alternate maximum/minimum, which gives
+         * the lost lines' kinds; the stretch's steps are its maximum-then-minimum pairs, less the
+         * received step itself (a pair too, or two when it was paired across a lost pair: two
+         * minima in a row keep the deeper one). A lone maximum is the heel-strike peak that ends a
+         * walk (or a wiggle of the lead-out): no step. Returns {steps, tick of the standing line
+         * (or of the session's last/first line), 1 if the scan reached {@code limitSeq} (a
+         * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
+         * not extrema.
          */
-        double[] edgeStretch(long fromSeq, int dir, long limitSeq, WalkingTest walking) {
+        double[] edgeStretch(long fromSeq, int dir, long limitSeq, WalkingTest walking, int stepMax, int stepMin) {
             long[] seq = session.seq();
             List<Line> lines = session.lines();
             int i = Arrays.binarySearch(seq, fromSeq);
-            long received = 0;
-            long orphans = 0;
+            // kinds in scan order: 1 maximum, -1 minimum, 0 a lost line (kind from alternation below)
+            int[] kind = new int[16];
+            int n = 0;
+            long lost = 0;
+            kind[n++] = lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX ? 1 : -1;
+            long prevSeq = fromSeq;
             int j = i + dir;
             boolean reachedLimit = false;
             for (; j >= 0 && j < seq.length; j += dir) {
@@ -383,32 +397,82 @@ public final class StepTable {
                     reachedLimit = true; // the next bout's first step: no standing line in between
                     break;
                 }
-                if (!(lines.get(j) instanceof Line.Sample sample)) {
-                    received++; // header or event line: neither walking nor standing
-                    continue;
-                }
-                if (sample.sampleKind() == Line.SampleKind.RAW
-                        || (!walking.isExtremum(sample.tick()) && standing(lines, j, dir))) {
+                Line l = lines.get(j);
+                if (l instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.RAW) {
                     break;
                 }
-                received++;
-                if (walking.isOrphan(sample.tick())) {
-                    orphans++;
+                boolean sample = l instanceof Line.Sample;
+                if (sample && !walkingLine(lines, j, dir, walking, stepMax, stepMin)) {
+                    break;
+                }
+                long gap = Math.abs(seq[j] - prevSeq) - 1;
+                for (long q = 0; q < gap; q++) {
+                    kind = push(kind, n++, 0);
+                }
+                lost += gap;
+                prevSeq = seq[j];
+                if (sample) { // header and event lines: neither walking nor standing
+                    kind = push(kind, n++, ((Line.Sample) l).sampleKind() == Line.SampleKind.MAX ? 1 : -1);
                 }
             }
             boolean inside = j >= 0 && j < seq.length;
             int end = inside ? j : j - dir;
-            long span = Math.abs(seq[end] - fromSeq) - (inside ? 1 : 0);
-            return new double[] {span - received, orphans, lines.get(end).tick(), reachedLimit ? 1 : 0};
+            // At a walk's end the last step's trough may be lost just before the subject settles, so
+            // the lines lost next to the standing line count; at its start the first walking extremum
+            // is the first peak or the trough of gait initiation, and lines lost before it are standing.
+            if (inside && !reachedLimit && dir > 0) {
+                long gap = Math.abs(seq[j] - prevSeq) - 1;
+                for (long q = 0; q < gap; q++) {
+                    kind = push(kind, n++, 0);
+                }
+                lost += gap;
+            }
+            if (dir < 0) {
+                for (int a = 0, b = n - 1; a < b; a++, b--) {
+                    int t = kind[a];
+                    kind[a] = kind[b];
+                    kind[b] = t;
+                }
+            }
+            for (int q = 1; q < n; q++) {
+                if (kind[q] == 0 && kind[q - 1] != 0) {
+                    kind[q] = -kind[q - 1];
+                }
+            }
+            for (int q = n - 2; q >= 0; q--) {
+                if (kind[q] == 0) {
+                    kind[q] = -kind[q + 1];
+                }
+            }
+            int pairs = 0;
+            for (int q = 0; q + 1 < n; q++) {
+                if (kind[q] == 1 && kind[q + 1] == -1) {
+                    pairs++;
+                    q++;
+                }
+            }
+            int steps = lost > 0 ? Math.max(0, pairs - 1) : 0;
+            return new double[] {steps, lines.get(end).tick(), reachedLimit ? 1 : 0};
+        }
+
+        private static int[] push(int[] a, int at, int v) {
+            int[] out = at < a.length ? a : Arrays.copyOf(a, 2 * a.length);
+            out[at] = v;
+            return out;
         }
 
         /**
-         * Whether extremum line j sits at the standing level: within {@code standingWander} of the
-         * median vertical acceleration of the extremum lines from j on (further in {@code dir}),
-         * where the subject stands. A weak last step's trough, too shallow to be an orphan, still
-         * dips below it; the standing noise does not.
+         * Whether extremum line j is part of the walk: the edge step's own maximum or minimum, or a
+         * maximum at least {@code standingWander} above the standing level (a minimum as far below
+         * it), the level being the median vertical acceleration of the extremum lines from j on
+         * (further in {@code dir}), where the subject stands. A weak last step's trough, too
+         * shallow to be an orphan, still dips below it; the standing noise does not.
          */
-        private boolean standing(List<Line> lines, int j, int dir) {
+        private boolean walkingLine(List<Line> lines, int j, int dir, WalkingTest walking, int stepMax, int stepMin) {
+            Line.Sample line = (Line.Sample) lines.get(j);
+            if (line.tick() == stepMax || line.tick() == stepMin) {
+                return true;
+            }
             double[] az = new double[STANDING_LINES];
             int c = 0;
             for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
@@ -418,7 +482,8 @@ public final class StepTable {
             }
             Arrays.sort(az, 0, c);
             double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
-            return Math.abs(((Line.Sample) lines.get(j)).az() - level) * Extremum.MS2_PER_MG < standingWander;
+            double beyond = (line.az() - level) * Extremum.MS2_PER_MG * (line.sampleKind() == Line.SampleKind.MAX ? 1 : -1);
+            return beyond >= standingWander;
         }
 
         /** Received neighbours of hole h that show walking: 0, 1 or 2. */
@@ -492,15 +557,6 @@ public final class StepTable {
             Arrays.sort(ticks);
             Arrays.sort(orphans);
             this.reach = reach;
-        }
-
-        /** Whether a step extremum or an orphan lies exactly at this tick. */
-        boolean isExtremum(int tick) {
-            return Arrays.binarySearch(ticks, tick) >= 0;
-        }
-
-        boolean isOrphan(int tick) {
-            return Arrays.binarySearch(orphans, tick) >= 0;
         }
 
         boolean near(double tick) {

@@ -204,4 +204,55 @@ class DeadReckoningTest {
         assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff())
                 .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
     }
+
+    /**
+     * Steps whose lines are lost at the edges of walking bouts (the last step's minimum before a
+     * stop, the first step's minimum after it, the session's last) are inferred, and on their own side of
+     * the stop: a calibration walk's end mark often falls in such a stop, and calibrate-k must not
+     * count a step of the circle as one of the walk.
+     */
+    @Test
+    void stepsLostAtTheEdgesOfWalkingBoutsAreInferredOnTheirOwnSide() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(20, 0, true),
+                new Segment(6, 0, false), new Segment(20, 0, true), new Segment(4, 0, false)), 0, g, false, 21, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        PreparedSession full = prepare(all);
+        org.netconsole.core.step.DetectedSteps st = full.steps();
+        int last = st.count() - 1;
+        int endOfFirst = -1;
+        for (int i = 0; i < last; i++) {
+            if (st.minima().get(i + 1).tick() - st.minima().get(i).tick() > 3 * SyntheticWalk.RATE) {
+                endOfFirst = i;
+            }
+        }
+        assertThat(endOfFirst).isPositive();
+        // lineSeq is the index in the list of lines
+        java.util.SortedSet<Long> drop = new java.util.TreeSet<>(java.util.Comparator.reverseOrder());
+        drop.add(st.minima().get(endOfFirst).seq());
+        drop.add(st.minima().get(endOfFirst + 1).seq());
+        for (int lostEnd = 0; lostEnd < 2; lostEnd++) { // the two around the stop, then also the last
+            if (lostEnd == 1) {
+                drop.add(st.minima().get(last).seq());
+            }
+            List<Message> lossy = new ArrayList<>(all);
+            for (long q : drop) {
+                lossy.remove((int) q);
+            }
+            Trajectory t = prepare(lossy).trajectory(TrajectoryParams.defaults());
+            assertThat(t.count()).isEqualTo(full.table().size());
+            assertThat(t.interpolatedCount()).isEqualTo(2 + lostEnd);
+            assertInferredOutside(t, 22.5, 27.5);
+            assertThat(t.timeS()[t.count() - 1]).isLessThan(48.0);
+        }
+    }
+
+    private static void assertInferredOutside(Trajectory t, double fromS, double toS) {
+        for (int i = 0; i < t.count(); i++) {
+            if (t.interpolated()[i]) {
+                double ts = t.timeS()[i];
+                assertThat(ts < fromS || ts > toS).as("inferred step %d at %.2f s is not in the stop", i, ts).isTrue();
+            }
+        }
+    }
 }

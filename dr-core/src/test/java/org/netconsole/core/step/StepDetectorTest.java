@@ -96,4 +96,27 @@ class StepDetectorTest {
         assertThat(s.count()).isEqualTo(20);
         assertThat(s.rejected().get(RejectReason.UNPAIRED)).isEqualTo(1);
     }
+
+    /**
+     * With alternating left/right step durations, a step period measured across a lost maximum line
+     * (two steps) right after a stop would set the minimum period to a whole step period and reject
+     * every other step from then on; the period is only measured between maxima with no line lost.
+     */
+    @Test
+    void aLostLineAtTheStartOfABoutDoesNotHalveTheCadence() {
+        List<Extremum> c = new ArrayList<>(standing(0, 3, 0.01, 7));
+        int t = 100;
+        for (int i = 0; i < 30; i++) {
+            if (i != 1) { // the second step's maximum line is lost
+                c.add(new Extremum(true, t, 1000 + 2 * i, 0, 0, Extremum.G + 2.0, 20, 0, 45));
+            }
+            // the deeper minimum after the lost maximum is kept (rule c), as the firmware's would be
+            double depth = i == 1 ? 2.3 : 1.8;
+            c.add(new Extremum(false, t + 8, 1001 + 2 * i, 0, 0, Extremum.G - depth, 20, 0, 45));
+            t += i % 2 == 0 ? 16 : 17;
+        }
+        DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
+        assertThat(s.count()).isGreaterThanOrEqualTo(28);
+        assertThat(s.rejected().get(RejectReason.MIN_PERIOD)).isZero();
+    }
 }
