@@ -11,6 +11,11 @@ import java.util.Map;
  * extrema in time order. See {@link DetectorSettings} for how the thresholds adapt. Rule (c) is
  * applied as "keep the more extreme": of two maxima with no accepted minimum between, the higher
  * stays, so a double peak or a lost line costs the weaker extremum, not the step. Pure function.
+ *
+ * <p>A step period (maximum to maximum) enters the running median behind the minimum period only
+ * when no extremum line was lost between the two maxima: across a lost line it spans two steps,
+ * and at the start of a bout (median just reset) one such value sets the minimum period to a whole
+ * step period, so every other step is rejected and the periods measured then keep it there.
  */
 public final class StepDetector {
     /**
@@ -43,7 +48,11 @@ public final class StepDetector {
         List<Extremum> accepted = new ArrayList<>();
         List<Extremum> orphans = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
-        for (Extremum c : candidates) {
+        int lastStepMaxAt = -1;
+        List<Integer> acceptedAt = new ArrayList<>(); // candidate index of each accepted extremum
+        int[] breaks = lineBreaks(candidates);
+        for (int ci = 0; ci < candidates.size(); ci++) {
+            Extremum c = candidates.get(ci);
             (c.max() ? maxLevels : minLevels).add(c.az());
             double b;
             if (maxLevels.size() > 0 && minLevels.size() > 0) {
@@ -60,6 +69,7 @@ public final class StepDetector {
                 period.clear();
                 medPeriod = Double.NaN;
                 lastStepMaxTick = Integer.MIN_VALUE;
+                lastStepMaxAt = -1;
                 last = null; // and alternation starts afresh: what came before the stop cannot pair across it
             }
             double sw = swing.median();
@@ -72,6 +82,7 @@ public final class StepDetector {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
                 if (moreExtreme) {
                     accepted.set(accepted.size() - 1, c);
+                    acceptedAt.set(acceptedAt.size() - 1, ci);
                 }
                 Extremum weaker = moreExtreme ? last : c;
                 if (!Double.isNaN(sw) && Math.abs(weaker.az() - b) >= ORPHAN_SWING * sw) {
@@ -90,17 +101,20 @@ public final class StepDetector {
                 continue;
             }
             accepted.add(c);
+            acceptedAt.add(ci);
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
                 int p = last.tick() - lastStepMaxTick;
-                // a period well over the learnt one is a step lost in between (a hole in the lines, a missed
-                // extremum), not the cadence, which does not halve from one step to the next; learnt, it would
+                int lastAt = acceptedAt.get(acceptedAt.size() - 2);
+                // a period across a lost line, or well over the learnt one (a missed extremum), is a step lost
+                // in between, not the cadence, which does not halve from one step to the next; learnt, it would
                 // make rule (b) reject every other real step from then on
-                if (lastStepMaxTick != Integer.MIN_VALUE && p <= stopMinTicks
+                if (lastStepMaxTick != Integer.MIN_VALUE && p <= stopMinTicks && breaks[lastAt] == breaks[lastStepMaxAt]
                         && (period.size() < 3 || p <= MAX_PERIOD_JUMP * period.median())) {
                     period.add(p);
                 }
                 lastStepMaxTick = last.tick();
+                lastStepMaxAt = lastAt;
             }
         }
         List<Extremum> maxima = new ArrayList<>();
@@ -124,6 +138,24 @@ public final class StepDetector {
         }
         orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
         return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+    }
+
+    /**
+     * Running count of places where extremum lines were lost: entry i counts them among candidates
+     * 0..i. Extremum lines alternate maximum/minimum and have consecutive lineSeq, so two of a kind
+     * in a row, or a lineSeq jump, means a lost line (or, rarely, an event line in between, which
+     * only costs a period sample). In raw mode the candidates' lineSeq advances with their ticks.
+     */
+    private static int[] lineBreaks(List<Extremum> candidates) {
+        int[] out = new int[candidates.size()];
+        for (int i = 1; i < out.length; i++) {
+            Extremum a = candidates.get(i - 1);
+            Extremum c = candidates.get(i);
+            long ds = c.seq() - a.seq();
+            boolean lost = a.max() == c.max() || (ds != 1 && ds != (long) c.tick() - a.tick());
+            out[i] = out[i - 1] + (lost ? 1 : 0);
+        }
+        return out;
     }
 
     private static void inc(long[] counts, RejectReason r) {

@@ -98,25 +98,48 @@ class StepDetectorTest {
     }
 
     @Test
-    void lostLinesDoNotTeachTheDetectorHalfTheCadence() {
-        // a harsh link loses both lines of every other step for a while: each such hole looks like one step
-        // period twice as long. Learnt as the cadence, half of it becomes rule (b)'s minimum and, with the
-        // usual step-time jitter, rejects every other real step from then on (a lock-in seen on a 3-lap
-        // harsh capture: 24 steps lost over 30 s with all lines received).
+    void missedStepsDoNotTeachTheDetectorHalfTheCadence() {
+        // every other step for a while swings too little for rule (a) (shuffling, or the extrema of a harsh
+        // link's corrupted lines): each such step makes one period look twice as long. Learnt as the cadence,
+        // half of it becomes rule (b)'s minimum and, with the usual step-time jitter, rejects every other
+        // real step from then on (a lock-in seen on a 3-lap harsh capture: 24 steps over 30 s)
         Random rnd = new Random(7);
         double period = RATE / 1.85;
         List<Extremum> out = new ArrayList<>();
+        long seq = 100;
         for (int i = 0; i < 80; i++) {
-            if (i >= 10 && i < 24 && i % 2 == 0) {
-                continue; // both lines of this step lost
-            }
+            double swing = i >= 10 && i < 24 && i % 2 == 0 ? 0.05 : 1.8;
             int t = (int) Math.round(i * period + rnd.nextGaussian());
-            out.add(ext(true, t, Extremum.G + 1.8));
-            out.add(ext(false, (int) Math.round(t + period / 2 + 0.5 * rnd.nextGaussian()), Extremum.G - 1.8));
+            out.add(new Extremum(true, t, seq++, 0, 0, Extremum.G + swing, 20, 0, 45));
+            out.add(new Extremum(false, (int) Math.round(t + period / 2 + 0.5 * rnd.nextGaussian()), seq++, 0, 0,
+                    Extremum.G - swing, 20, 0, 45));
         }
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(out, RATE);
         long after = s.maxima().stream().filter(e -> e.tick() > 24.5 * period).count();
         assertThat(after).isEqualTo(55);
         assertThat(s.count()).isEqualTo(73);
+    }
+
+    /**
+     * With alternating left/right step durations, a step period measured across a lost maximum line
+     * (two steps) right after a stop would set the minimum period to a whole step period and reject
+     * every other step from then on; the period is only measured between maxima with no line lost.
+     */
+    @Test
+    void aLostLineAtTheStartOfABoutDoesNotHalveTheCadence() {
+        List<Extremum> c = new ArrayList<>(standing(0, 3, 0.01, 7));
+        int t = 100;
+        for (int i = 0; i < 30; i++) {
+            if (i != 1) { // the second step's maximum line is lost
+                c.add(new Extremum(true, t, 1000 + 2 * i, 0, 0, Extremum.G + 2.0, 20, 0, 45));
+            }
+            // the deeper minimum after the lost maximum is kept (rule c), as the firmware's would be
+            double depth = i == 1 ? 2.3 : 1.8;
+            c.add(new Extremum(false, t + 8, 1001 + 2 * i, 0, 0, Extremum.G - depth, 20, 0, 45));
+            t += i % 2 == 0 ? 16 : 17;
+        }
+        DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
+        assertThat(s.count()).isGreaterThanOrEqualTo(28);
+        assertThat(s.rejected().get(RejectReason.MIN_PERIOD)).isZero();
     }
 }
