@@ -387,26 +387,31 @@ public final class PlotsView extends JPanel {
         }
         heading.addSeries("heading", columns(hr));
         heading.addSeries("heading (interpolated)", columns(hi));
-        // step length with the stops as notches down to 0
+        // step length with the stops as notches down to 0. A stop starts at its bout's last extremum, which can
+        // be a step's maximum while the step's time is its minimum: the notch starts after the bout's last step,
+        // so the line drops at once instead of sloping down across the stop. Points are {time, length, rank}:
+        // at one time a notch's end comes before a step, the step before a notch's start
         List<double[]> len = new ArrayList<>();
         List<double[]> li = new ArrayList<>();
-        int s = 0;
         for (int i = 0; i < t.count(); i++) {
-            while (s < stops.size() && stops.get(s).startS() <= t.timeS()[i]) {
-                len.add(new double[] {stops.get(s).startS(), 0});
-                len.add(new double[] {stops.get(s).endS(), 0});
-                IntervalMarker im = new IntervalMarker(stops.get(s).startS(), stops.get(s).endS());
-                im.setPaint(Palette.alpha(palette.stop(), 0.18));
-                stepPlot.addDomainMarker(im, org.jfree.chart.ui.Layer.BACKGROUND);
-                s++;
-            }
-            len.add(new double[] {t.timeS()[i], t.lengthM()[i]});
+            len.add(new double[] {t.timeS()[i], t.lengthM()[i], 1});
             if (t.interpolated()[i]) {
                 li.add(new double[] {t.timeS()[i], t.lengthM()[i]});
             }
         }
-        // a step can fall inside a stop's span: keep the line in time order, not back and forth
-        len.sort(java.util.Comparator.comparingDouble(pt -> pt[0]));
+        int next = 0;
+        for (Stop stop : stops) {
+            while (next < t.count() && t.timeS()[next] < stop.endS()) {
+                next++;
+            }
+            double lastInside = next > 0 ? t.timeS()[next - 1] : Double.NEGATIVE_INFINITY;
+            len.add(new double[] {Math.max(stop.startS(), lastInside), 0, 2});
+            len.add(new double[] {stop.endS(), 0, 0});
+            IntervalMarker im = new IntervalMarker(stop.startS(), stop.endS());
+            im.setPaint(Palette.alpha(palette.stop(), 0.18));
+            stepPlot.addDomainMarker(im, org.jfree.chart.ui.Layer.BACKGROUND);
+        }
+        len.sort(java.util.Comparator.<double[]>comparingDouble(pt -> pt[0]).thenComparingDouble(pt -> pt[2]));
         steps.addSeries("step length", columns(len));
         steps.addSeries("interpolated", columns(li));
         double[][] hxy = analysis.prepared().horizontalField();
