@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.msg.Line;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
@@ -25,12 +26,24 @@ import org.netconsole.core.step.Extremum;
  * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
  * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
  * received neighbours both show standing (no step or orphan extremum near) count for nothing,
- * half if one side does (see {@code Gaps.walkingWindow}). Inferred steps get the median
- * Weinberg factor of the neighbouring received steps and, at re-run, headings interpolated along
- * the shorter arc.
+ * half if one side does (see {@code Gaps.walkingWindow}). The inferred steps are spread over the
+ * holes' walking time ({@code Gaps.place}), not over the whole interval between a and b.
+ *
+ * <p>Where there is no received step on one side to bound them by cadence - before a session's
+ * first received step, after its last, and on both sides of a stop - the lost steps are counted
+ * from the walking stretch at the bout's edge instead ({@code Gaps.edgeStretch}): its lost lines
+ * and walking extrema, paired maximum-then-minimum by alternation. A calibration walk's end mark
+ * usually falls in the stop after it, so a step lost at the end of the circle stays inside its
+ * span and does not count into the K walk.
+ *
+ * <p>Inferred steps get the median Weinberg factor of the neighbouring received steps and, at
+ * re-run, headings interpolated along the shorter arc (or the one received neighbour's heading
+ * at a session's edge).
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
+    /** Extremum lines behind the standing level at a bout's edge: about a second of standing noise. */
+    private static final int STANDING_LINES = 8;
 
     final int n;
     final int received;
@@ -91,7 +104,7 @@ public final class StepTable {
             minTick[i] = mn.tick();
             f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
         }
-        Gaps gaps = new Gaps(session);
+        Gaps gaps = new Gaps(session, settings.minDelta());
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
         // gap-free step periods, for the local cadence
@@ -105,33 +118,53 @@ public final class StepTable {
         if (Double.isNaN(globalP)) {
             globalP = 0.55 * sampleRateHz; // no two consecutive steps: a typical walking step period
         }
-        int[] inferredAfter = new int[m]; // lost steps between step i-1 and step i, stored at i
-        double[] wStart = new double[m];
-        double[] wEnd = new double[m];
+        // gap g lies between step g-1 and step g; gap 0 is before the first step, gap m after the last
+        int[] inferred = new int[m + 1];
+        double[][] inferredTicks = new double[m + 1][];
         List<Stop> stops = new ArrayList<>();
         int total = m;
-        for (int i = 1; i < m; i++) {
-            if (clean[i]) {
+        for (int g = 0; g <= m; g++) {
+            boolean inner = g > 0 && g < m;
+            if (m == 0 || (inner && clean[g])) {
                 continue; // consecutive steps, nothing lost, no pause: the common case
             }
-            double p = localPeriod(delta, clean, i, m, globalP);
+            long a = g > 0 ? minSeq[g - 1] : Long.MIN_VALUE;
+            long b = g < m ? minSeq[g] : Long.MAX_VALUE;
+            double lo = g > 0 ? minTick[g - 1] : Double.NEGATIVE_INFINITY;
+            double hi = g < m ? minTick[g] : Double.POSITIVE_INFINITY;
+            double p = localPeriod(delta, clean, g, m, globalP);
             double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
-            long missing = gaps.missingBetween(minSeq[i - 1], minSeq[i]);
-            int k = 0;
-            if (missing > 0) {
-                double[] w = gaps.walkingWindow(minSeq[i - 1], minSeq[i], walking);
-                // each lost step has two extrema, each either lost or received as an orphan
-                double extrema = w[2] + walking.orphansBetween(minTick[i - 1], minTick[i]);
-                k = (int) Math.min(Math.min(Math.round(delta[i] / p) - 1, (long) Math.ceil(extrema / 2)), Math.round(w[3] / p));
-                k = Math.max(0, k);
-                wStart[i] = Math.max(minTick[i - 1], w[0]);
-                wEnd[i] = Math.min(minTick[i], w[1]);
+            double[] ticks = null;
+            if (inner) {
+                long missing = gaps.missingBetween(a, b);
+                int k = 0;
+                if (missing > 0) {
+                    double[] w = gaps.walkingWindow(a, b, walking);
+                    // each lost step has two extrema, each either lost or received as an orphan
+                    double extrema = w[2] + walking.orphansBetween(lo, hi);
+                    k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
+                            Math.round(w[3] / p)));
+                    ticks = gaps.place(a, b, walking, k, lo, hi);
+                }
+                if (delta[g] - (k + 1) * p > stopTicks) {
+                    stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
+                    if (missing > 0) { // a stop between: the end of one bout and the start of the next
+                        double[] end = edge(gaps, walking, steps, g - 1, +1, steps.maxima().get(g).seq());
+                        double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
+                        if (end != null && start != null) {
+                            ticks = concat(end, start);
+                        }
+                    }
+                }
+            } else if (g == m) {
+                ticks = edge(gaps, walking, steps, m - 1, +1, Long.MAX_VALUE);
+            } else {
+                ticks = edge(gaps, walking, steps, 0, -1, Long.MIN_VALUE);
             }
-            inferredAfter[i] = k;
+            int k = ticks == null ? 0 : ticks.length;
+            inferredTicks[g] = ticks;
+            inferred[g] = k;
             total += k;
-            if (delta[i] - (k + 1) * p > stopTicks) {
-                stops.add(new Stop(minTick[i - 1] / sampleRateHz, minTick[i] / sampleRateHz));
-            }
         }
         double[] timeS = new double[total];
         double[] factor = new double[total];
@@ -148,33 +181,65 @@ public final class StepTable {
         Arrays.fill(next, -1);
         int s = 0;
         int lastReceivedSlot = -1;
-        for (int i = 0; i < m; i++) {
-            int k = inferredAfter[i];
+        for (int g = 0; g <= m; g++) {
+            int k = inferred[g];
             if (k > 0) {
-                double med = neighbourMedian(f, i - 1, i);
+                double med = neighbourMedian(f, g - 1, g);
                 for (int j = 1; j <= k; j++) {
-                    timeS[s] = (wStart[i] + j * (wEnd[i] - wStart[i]) / (k + 1)) / sampleRateHz;
+                    timeS[s] = inferredTicks[g][j - 1] / sampleRateHz;
                     factor[s] = med;
                     interp[s] = true;
                     prev[s] = lastReceivedSlot;
-                    next[s] = s + (k - j) + 1; // the received slot that follows the run
+                    next[s] = g < m ? s + (k - j) + 1 : -1; // the received slot that follows the run
                     frac[s] = (double) j / (k + 1);
                     hxMax[s] = hyMax[s] = hxMin[s] = hyMin[s] = Double.NaN;
                     s++;
                 }
             }
-            timeS[s] = minTick[i] / sampleRateHz;
-            factor[s] = f[i];
-            hxMax[s] = hx[2 * i];
-            hyMax[s] = hy[2 * i];
-            hxMin[s] = hx[2 * i + 1];
-            hyMin[s] = hy[2 * i + 1];
-            stride[s] = i > 0 && i + 1 < m && clean[i] && clean[i + 1];
+            if (g == m) {
+                break;
+            }
+            timeS[s] = minTick[g] / sampleRateHz;
+            factor[s] = f[g];
+            hxMax[s] = hx[2 * g];
+            hyMax[s] = hy[2 * g];
+            hxMin[s] = hx[2 * g + 1];
+            hyMin[s] = hy[2 * g + 1];
+            stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
             lastReceivedSlot = s;
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
                 hxMin, hyMin, stride, prev, next, frac, stops);
+    }
+
+    /**
+     * Steps lost at the edge of a walking bout, after step {@code step} (dir +1, the bout's last
+     * received step) or before it (dir -1, its first), where no received step on the far side
+     * bounds them by cadence: counted from the walking stretch there ({@link Gaps#edgeStretch}),
+     * placed over its holes, never before (after) that step's minimum. Null if the stretch runs
+     * into the step at {@code limitSeq}: no standing in between, so not the edge of a bout.
+     */
+    private static double[] edge(Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
+        Extremum mx = steps.maxima().get(step);
+        Extremum mn = steps.minima().get(step);
+        long fromSeq = dir > 0 ? mx.seq() : mn.seq();
+        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking, mx.tick(), mn.tick());
+        if (e[2] > 0) {
+            return null; // no standing line between two steps: not the edge of a bout
+        }
+        int k = (int) e[0];
+        if (k == 0) {
+            return new double[0];
+        }
+        return dir > 0 ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e[1])
+                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[1], mn.tick());
+    }
+
+    private static double[] concat(double[] x, double[] y) {
+        double[] out = Arrays.copyOf(x, x.length + y.length);
+        System.arraycopy(y, 0, out, x.length, y.length);
+        return out;
     }
 
     private static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
@@ -236,7 +301,12 @@ public final class StepTable {
         final double[] tickAfter;
         final long[] cumMissing; // missing lines in ranges [0, i)
 
-        Gaps(SessionLines session) {
+        final SessionLines session;
+        final double standingWander;
+
+        Gaps(SessionLines session, double standingWander) {
+            this.session = session;
+            this.standingWander = standingWander;
             List<SeqRange> r = session.report().missingRanges();
             int g = r.size();
             first = new long[g];
@@ -289,11 +359,176 @@ public final class StepTable {
             double lines = 0;
             double time = 0;
             for (int h = i; h <= j; h++) {
-                int ends = (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
+                int ends = ends(h, walking);
                 lines += (last[h] - first[h] + 1) * ends / 2.0;
                 time += (tickAfter[h] - tickBefore[h]) * ends / 2.0;
             }
             return new double[] {tickBefore[i], tickAfter[j], lines, time};
+        }
+
+        /**
+         * Steps lost in the walking stretch beyond a bout's outermost received step: from the
+         * received line {@code fromSeq} (the last step's maximum, dir +1; the first step's minimum,
+         * dir -1) over the lost lines and the received extremum lines that are that step's or stand
+         * out from the standing level on their own side ({@link #walkingLine}), up to the first that
+         * does not (the subject stands there). Extremum lines alternate maximum/minimum, which gives
+         * the lost lines' kinds; the stretch's steps are its maximum-then-minimum pairs, less the
+         * received step itself (a pair too, or two when it was paired across a lost pair: two
+         * minima in a row keep the deeper one). A lone maximum is the heel-strike peak that ends a
+         * walk (or a wiggle of the lead-out): no step. Returns {steps, tick of the standing line
+         * (or of the session's last/first line), 1 if the scan reached {@code limitSeq} (a
+         * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
+         * not extrema.
+         */
+        double[] edgeStretch(long fromSeq, int dir, long limitSeq, WalkingTest walking, int stepMax, int stepMin) {
+            long[] seq = session.seq();
+            List<Line> lines = session.lines();
+            int i = Arrays.binarySearch(seq, fromSeq);
+            // kinds in scan order: 1 maximum, -1 minimum, 0 a lost line (kind from alternation below)
+            int[] kind = new int[16];
+            int n = 0;
+            long lost = 0;
+            kind[n++] = lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX ? 1 : -1;
+            long prevSeq = fromSeq;
+            int j = i + dir;
+            boolean reachedLimit = false;
+            for (; j >= 0 && j < seq.length; j += dir) {
+                if (dir > 0 ? seq[j] >= limitSeq : seq[j] <= limitSeq) {
+                    reachedLimit = true; // the next bout's first step: no standing line in between
+                    break;
+                }
+                Line l = lines.get(j);
+                if (l instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.RAW) {
+                    break;
+                }
+                boolean sample = l instanceof Line.Sample;
+                if (sample && !walkingLine(lines, j, dir, walking, stepMax, stepMin)) {
+                    break;
+                }
+                long gap = Math.abs(seq[j] - prevSeq) - 1;
+                for (long q = 0; q < gap; q++) {
+                    kind = push(kind, n++, 0);
+                }
+                lost += gap;
+                prevSeq = seq[j];
+                if (sample) { // header and event lines: neither walking nor standing
+                    kind = push(kind, n++, ((Line.Sample) l).sampleKind() == Line.SampleKind.MAX ? 1 : -1);
+                }
+            }
+            boolean inside = j >= 0 && j < seq.length;
+            int end = inside ? j : j - dir;
+            // At a walk's end the last step's trough may be lost just before the subject settles, so
+            // the lines lost next to the standing line count; at its start the first walking extremum
+            // is the first peak or the trough of gait initiation, and lines lost before it are standing.
+            if (inside && !reachedLimit && dir > 0) {
+                long gap = Math.abs(seq[j] - prevSeq) - 1;
+                for (long q = 0; q < gap; q++) {
+                    kind = push(kind, n++, 0);
+                }
+                lost += gap;
+            }
+            if (dir < 0) {
+                for (int a = 0, b = n - 1; a < b; a++, b--) {
+                    int t = kind[a];
+                    kind[a] = kind[b];
+                    kind[b] = t;
+                }
+            }
+            for (int q = 1; q < n; q++) {
+                if (kind[q] == 0 && kind[q - 1] != 0) {
+                    kind[q] = -kind[q - 1];
+                }
+            }
+            for (int q = n - 2; q >= 0; q--) {
+                if (kind[q] == 0) {
+                    kind[q] = -kind[q + 1];
+                }
+            }
+            int pairs = 0;
+            for (int q = 0; q + 1 < n; q++) {
+                if (kind[q] == 1 && kind[q + 1] == -1) {
+                    pairs++;
+                    q++;
+                }
+            }
+            int steps = lost > 0 ? Math.max(0, pairs - 1) : 0;
+            return new double[] {steps, lines.get(end).tick(), reachedLimit ? 1 : 0};
+        }
+
+        private static int[] push(int[] a, int at, int v) {
+            int[] out = at < a.length ? a : Arrays.copyOf(a, 2 * a.length);
+            out[at] = v;
+            return out;
+        }
+
+        /**
+         * Whether extremum line j is part of the walk: the edge step's own maximum or minimum, or a
+         * maximum at least {@code standingWander} above the standing level (a minimum as far below
+         * it), the level being the median vertical acceleration of the extremum lines from j on
+         * (further in {@code dir}), where the subject stands. A weak last step's trough, too
+         * shallow to be an orphan, still dips below it; the standing noise does not.
+         */
+        private boolean walkingLine(List<Line> lines, int j, int dir, WalkingTest walking, int stepMax, int stepMin) {
+            Line.Sample line = (Line.Sample) lines.get(j);
+            if (line.tick() == stepMax || line.tick() == stepMin) {
+                return true;
+            }
+            double[] az = new double[STANDING_LINES];
+            int c = 0;
+            for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
+                if (lines.get(q) instanceof Line.Sample x && x.sampleKind() != Line.SampleKind.RAW) {
+                    az[c++] = x.az();
+                }
+            }
+            Arrays.sort(az, 0, c);
+            double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
+            double beyond = (line.az() - level) * Extremum.MS2_PER_MG * (line.sampleKind() == Line.SampleKind.MAX ? 1 : -1);
+            return beyond >= standingWander;
+        }
+
+        /** Received neighbours of hole h that show walking: 0, 1 or 2. */
+        private int ends(int h, WalkingTest walking) {
+            return (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
+        }
+
+        /**
+         * Ticks for k steps lost in the holes strictly between received lines a and b, within
+         * (lo, hi): the steps were lost where the lines were, so they are spread evenly over the
+         * holes' walking time (weighted as in {@link #walkingWindow}), not over the whole interval:
+         * a hole at the end of one walking bout and one at the start of the next put their steps
+         * on their own side of the stop between (and of a calibration walk's end mark).
+         */
+        double[] place(long a, long b, WalkingTest walking, int k, double lo, double hi) {
+            int i = upper(a);
+            int j = upper(b) - 1;
+            double[] from = new double[j - i + 1];
+            double[] weight = new double[j - i + 1];
+            double total = 0;
+            for (int h = i; h <= j; h++) {
+                from[h - i] = Math.max(lo, tickBefore[h]);
+                weight[h - i] = Math.max(0, Math.min(hi, tickAfter[h]) - from[h - i]) * ends(h, walking) / 2.0;
+                total += weight[h - i];
+            }
+            double[] out = new double[k];
+            double start = Math.max(lo, tickBefore[i]);
+            double end = Math.min(hi, tickAfter[j]);
+            int h = 0;
+            double before = 0; // weight of the holes before h
+            for (int q = 1; q <= k; q++) {
+                if (!(total > 0)) {
+                    out[q - 1] = start + q * (end - start) / (k + 1);
+                    continue;
+                }
+                double target = q * total / (k + 1);
+                while (h < weight.length - 1 && before + weight[h] < target) {
+                    before += weight[h];
+                    h++;
+                }
+                double share = weight[h] > 0 ? (target - before) / weight[h] : 0.5;
+                double to = Math.min(hi, tickAfter[i + h]);
+                out[q - 1] = from[h] + share * (to - from[h]);
+            }
+            return out;
         }
     }
 
@@ -384,6 +619,7 @@ public final class StepTable {
         final double ysf = c.ysf();
         final double xoff = c.xoff();
         final double yoff = c.yoff();
+        final double xy = c.xy();
         double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
@@ -395,10 +631,10 @@ public final class StepTable {
         for (int i = 0; i < n; i++) {
             lengthM[i] = k * factor[i];
             if (!interpolated[i]) {
-                double ax = xsf * hxMax[i] + xoff;
-                double ay = ysf * hyMax[i] + yoff;
-                double bx = xsf * hxMin[i] + xoff;
-                double by = ysf * hyMin[i] + yoff;
+                double ax = xsf * hxMax[i] + xy * hyMax[i] + xoff;
+                double ay = xy * hxMax[i] + ysf * hyMax[i] + yoff;
+                double bx = xsf * hxMin[i] + xy * hyMin[i] + xoff;
+                double by = xy * hxMin[i] + ysf * hyMin[i] + yoff;
                 double na = 1 / Math.sqrt(ax * ax + ay * ay);
                 double nb = 1 / Math.sqrt(bx * bx + by * by);
                 ux[i] = ax * na; // unit vector of the maximum's azimuth
@@ -436,8 +672,11 @@ public final class StepTable {
         for (int i = 0; i < n; i++) {
             double h;
             if (interpolated[i]) {
-                double h0 = Angles.fastAtan2(sin[prev[i]], cos[prev[i]]);
-                double h1 = Angles.fastAtan2(sin[next[i]], cos[next[i]]);
+                // a run before the first received step or after the last has one side to go by
+                int from = prev[i] >= 0 ? prev[i] : next[i];
+                int to = next[i] >= 0 ? next[i] : prev[i];
+                double h0 = Angles.fastAtan2(sin[from], cos[from]);
+                double h1 = Angles.fastAtan2(sin[to], cos[to]);
                 h = h0 + frac[i] * Angles.shortestArc(h0, h1);
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
