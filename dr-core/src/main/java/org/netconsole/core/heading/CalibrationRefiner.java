@@ -71,6 +71,23 @@ public final class CalibrationRefiner {
         return allHeadings ? EllipseFit.conic(x, y, w) : EllipseFit.Ring.circle(EllipseFit.circle(x, y, w));
     }
 
+    /** Most values a median is taken over; a day's walk has 700,000 extrema and an even sample suffices. */
+    static final int MEDIAN_SAMPLE = 20_001;
+
+    /** Median of the first n values (of an evenly spaced sample of them when there are many); 0 if none. */
+    static double median(double[] v, int n) {
+        if (n == 0) {
+            return 0;
+        }
+        int m = Math.min(n, MEDIAN_SAMPLE);
+        double[] s = new double[m];
+        for (int i = 0; i < m; i++) {
+            s[i] = v[(int) ((long) i * n / m)];
+        }
+        Arrays.sort(s);
+        return s[m / 2];
+    }
+
     static int longestEmptyRun(int[] count) {
         int longest = 0;
         for (int start = 0; start < count.length; start++) {
@@ -96,9 +113,7 @@ public final class CalibrationRefiner {
         for (int i = 0; i < n; i++) {
             radii[i] = Math.hypot(x[i], y[i]);
         }
-        double[] sortedRadii = radii.clone();
-        Arrays.sort(sortedRadii);
-        double medianRadius = n == 0 ? 0 : sortedRadii[n / 2];
+        double medianRadius = median(radii, n);
         int[] sector = new int[n];
         int[] count = new int[SECTORS];
         for (int i = 0; i < n; i++) {
@@ -136,8 +151,7 @@ public final class CalibrationRefiner {
                 kept[k++] = dev[i];
             }
         }
-        Arrays.sort(kept, 0, k);
-        double mad = Math.max(kept[k / 2], 1e-9);
+        double mad = Math.max(median(kept, k), 1e-9);
         int used = 0;
         for (int i = 0; i < n; i++) {
             if (w[i] == 0 || dev[i] > OUTLIER_MADS * mad) {
