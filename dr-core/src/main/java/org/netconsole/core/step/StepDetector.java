@@ -40,13 +40,14 @@ public final class StepDetector {
         int n = candidates.size();
         RejectReason[] reason = new RejectReason[n]; // null: accepted
         boolean[] orphan = new boolean[n];
-        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan);
+        int[] breaks = lineBreaks(candidates);
+        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan, breaks);
         double maxHalfTicks = settings.maxHalfStepS() * sampleRateHz;
         if (settings.turnMaxS() > 0) {
-            accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan);
+            accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan, breaks);
         }
         if (settings.endMaxSteps() > 0) {
-            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
+            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan, breaks);
         }
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
@@ -74,7 +75,7 @@ public final class StepDetector {
 
     /** Rules (a)-(c) with the adaptive threshold, in one pass; returns the accepted candidates' indices. */
     private List<Integer> applyRules(List<Extremum> candidates, double sampleRateHz, RejectReason[] reason,
-                                     boolean[] orphan) {
+                                     boolean[] orphan, int[] breaks) {
         DetectorSettings s = settings;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
@@ -88,7 +89,6 @@ public final class StepDetector {
         List<Integer> accepted = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
         int lastStepMaxAt = -1;
-        int[] breaks = lineBreaks(candidates);
         for (int i = 0; i < candidates.size(); i++) {
             Extremum c = candidates.get(i);
             (c.max() ? maxLevels : minLevels).add(c.az());
@@ -118,8 +118,13 @@ public final class StepDetector {
             }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+                // lines lost between the two: the opposite extremum between them was lost, so they are two
+                // steps' extrema, not a double peak; the later one goes on to pair with its own step's partner
+                // (the earlier, whose partner was lost, stays an orphan for gap compensation)
+                boolean partnerLost = breaks[i] != breaks[accepted.get(accepted.size() - 1)]
+                        && candidates.get(i - 1).max() == c.max();
                 int weaker = i;
-                if (moreExtreme) {
+                if (moreExtreme || partnerLost) {
                     weaker = accepted.set(accepted.size() - 1, i);
                 }
                 if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
@@ -191,8 +196,9 @@ public final class StepDetector {
      * bridge leaves out keep their rejection.
      */
     private List<Integer> bridgeTurns(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
-                                      boolean[] orphan) {
+                                      boolean[] orphan, int[] breaks) {
         DetectorSettings s = settings;
+        Lost lost = new Lost(breaks, strong(c.size(), accepted, orphan));
         double maxHalfTicks = s.maxHalfStepS() * rate;
         List<int[]> steps = pair(c, accepted, maxHalfTicks, null);
         boolean[] acc = flags(c.size(), accepted);
@@ -204,22 +210,33 @@ public final class StepDetector {
                 continue; // within a bout (the cheap test first: most step pairs are)
             }
             double pa = boutPeriod(c, steps, k, -1, rate);
-            double pb = boutPeriod(c, steps, k + 1, +1, rate);
-            if (Double.isNaN(pa) || Double.isNaN(pb)) {
+            if (Double.isNaN(pa)) {
                 continue;
             }
+            // a lone step inside the turn (one pivot step that passed rule (a), or a step whose neighbours' lines
+            // were lost) has no cadence of its own: the next bout with one is the far side
+            int kb = k + 1;
+            double pb = boutPeriod(c, steps, kb, +1, rate);
+            while (Double.isNaN(pb) && kb + 1 < steps.size()
+                    && c.get(steps.get(kb + 1)[0]).tick() - c.get(a[1]).tick() <= s.turnMaxS() * rate) {
+                pb = boutPeriod(c, steps, ++kb, +1, rate);
+            }
+            if (Double.isNaN(pb)) {
+                continue;
+            }
+            b = steps.get(kb);
             int t0 = c.get(a[1]).tick();
             int t1 = c.get(b[0]).tick();
             double stop = Math.max(s.stopMinS() * rate, s.stopFactor() * pa);
             if (c.get(b[0]).tick() - c.get(a[0]).tick() <= stop || t1 - t0 > s.turnMaxS() * rate) {
                 continue; // not a stop, or too long for a turn
             }
-            if (headingTurnDeg(c, steps, k) < s.turnMinDeg()) {
+            if (headingTurnDeg(c, steps, k, kb) < s.turnMinDeg()) {
                 continue;
             }
-            List<Integer> fwd = chain(c, a, b, pa, true);
-            List<Integer> bwd = chain(c, a, b, pb, false);
-            List<Integer> span = join(c, a, b, fwd, bwd, Math.max(pa, pb));
+            List<Integer> fwd = chain(c, a, b, pa, true, lost);
+            List<Integer> bwd = chain(c, a, b, pb, false, lost);
+            List<Integer> span = join(c, a, b, fwd, bwd, Math.max(pa, pb), lost);
             if (span == null) {
                 continue;
             }
@@ -238,6 +255,31 @@ public final class StepDetector {
             changed = true;
         }
         return changed ? indices(acc) : accepted;
+    }
+
+    /** Extrema of walking strength: accepted by rules (a)-(c), or orphans (see {@link #ORPHAN_SWING}). */
+    private static boolean[] strong(int n, List<Integer> accepted, boolean[] orphan) {
+        boolean[] out = flags(n, accepted);
+        for (int e = 0; e < n; e++) {
+            out[e] |= orphan[e];
+        }
+        return out;
+    }
+
+    /**
+     * Where extremum lines were lost ({@link #lineBreaks}), for the chains: a chain of maxima may cross a lost
+     * minimum to a maximum of walking strength (its swing cannot be measured against a minimum that never
+     * arrived, and standing noise does not reach walking strength), and the bridge may cross a hole of lost
+     * heel strikes that keeps the cadence.
+     */
+    private record Lost(int[] breaks, boolean[] strong) {
+        boolean between(int i, int j) {
+            return breaks != null && breaks[Math.max(i, j)] != breaks[Math.min(i, j)];
+        }
+
+        boolean crossable(int from, int to) {
+            return between(from, to) && strong[to];
+        }
     }
 
     private static boolean[] flags(int n, List<Integer> accepted) {
@@ -265,8 +307,9 @@ public final class StepDetector {
      * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
      */
     private List<Integer> extendBouts(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
-                                      boolean[] orphan) {
+                                      boolean[] orphan, int[] breaks) {
         DetectorSettings s = settings;
+        Lost lost = new Lost(breaks, strong(c.size(), accepted, orphan));
         List<int[]> steps = pair(c, accepted, s.maxHalfStepS() * rate, null);
         boolean[] acc = flags(c.size(), accepted);
         // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
@@ -288,10 +331,13 @@ public final class StepDetector {
             List<Integer> add = new ArrayList<>();
             if (endsBout) {
                 int hi = k + 1 < steps.size() ? steps.get(k + 1)[0] : c.size();
-                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps());
+                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps(), lost);
                 int prev = st[0];
                 for (int m : max) {
-                    add.add(deepestBetween(c, prev, m, s.endMinSwing()));
+                    int q = deepestBetween(c, prev, m, s.endMinSwing());
+                    if (q >= 0) { // else the chain crossed a lost minimum: that step's maximum stays an orphan
+                        add.add(q);
+                    }
                     add.add(m);
                     prev = m;
                 }
@@ -310,6 +356,9 @@ public final class StepDetector {
                 } else {
                     add.remove(add.size() - 1); // a maximum with no minimum is no step
                 }
+                if (add.isEmpty()) {
+                    continue;
+                }
                 for (int e = st[0] + 1; e <= add.get(add.size() - 1); e++) {
                     if (acc[e] && !add.contains(e)) {
                         reason[e] = RejectReason.UNPAIRED;
@@ -318,7 +367,8 @@ public final class StepDetector {
                 }
             } else {
                 int lo = k > 0 ? steps.get(k - 1)[1] : -1;
-                List<Integer> max = new ArrayList<>(chain(c, lo, st[0], st[0], p, ratio, false, s.endMinSwing(), s.endMaxSteps()));
+                List<Integer> max = new ArrayList<>(chain(c, lo, st[0], st[0], p, ratio, false, s.endMinSwing(), s.endMaxSteps(),
+                        lost));
                 // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
                 // else it is a standing wiggle in front of the first step's deep onset minimum
                 if (!max.isEmpty()) {
@@ -333,7 +383,10 @@ public final class StepDetector {
                 }
                 int next = st[0];
                 for (int m : max) {
-                    add.add(deepestBetween(c, m, next, s.endMinSwing()));
+                    int q = deepestBetween(c, m, next, s.endMinSwing());
+                    if (q >= 0) {
+                        add.add(q);
+                    }
                     add.add(m);
                     next = m;
                 }
@@ -377,14 +430,14 @@ public final class StepDetector {
      * acceleration of both (gravity; a stride's walking accelerations cancel in its mean). Uncalibrated, so hard
      * iron shrinks a turn rather than inventing one.
      */
-    private static double headingTurnDeg(List<Extremum> c, List<int[]> steps, int k) {
+    private static double headingTurnDeg(List<Extremum> c, List<int[]> steps, int k, int kb) {
         double[] g = new double[3];
         double[] ma = new double[3];
         double[] mb = new double[3];
         for (int j = Math.max(0, k - 1); j <= k; j++) {
             add(c, steps.get(j), g, ma);
         }
-        for (int j = k + 1; j <= Math.min(steps.size() - 1, k + 2); j++) {
+        for (int j = kb; j <= Math.min(steps.size() - 1, kb + 1); j++) {
             add(c, steps.get(j), g, mb);
         }
         double gn = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
@@ -427,14 +480,14 @@ public final class StepDetector {
      * from b's, in search order. Heel strikes make the sharp maxima; the broad mid-stance minima wander, so
      * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
      */
-    private List<Integer> chain(List<Extremum> c, int[] a, int[] b, double p0, boolean forward) {
+    private List<Integer> chain(List<Extremum> c, int[] a, int[] b, double p0, boolean forward, Lost lost) {
         return chain(c, a[0], b[0], forward ? a[0] : b[0], p0, settings.turnPeriodRatio(), forward, settings.turnMinSwing(),
-                Integer.MAX_VALUE);
+                Integer.MAX_VALUE, lost);
     }
 
     /** Maxima at the cadence (period within p0 / ratio .. p0 * ratio) from {@code ref} strictly between lo and hi, at most {@code cap}. */
     private List<Integer> chain(List<Extremum> c, int lo, int hi, int ref, double p0, double ratio, boolean forward,
-                                double floor, int cap) {
+                                double floor, int cap, Lost lost) {
         double dLo = p0 / ratio;
         double dHi = p0 * ratio;
         List<Integer> out = new ArrayList<>();
@@ -450,7 +503,8 @@ public final class StepDetector {
                     best = j;
                 }
             }
-            if (best < 0 || deepestBetween(c, Math.min(ref, best), Math.max(ref, best), floor) < 0) {
+            if (best < 0 || (deepestBetween(c, Math.min(ref, best), Math.max(ref, best), floor) < 0
+                    && !lost.crossable(ref, best))) {
                 return out;
             }
             out.add(best);
@@ -481,7 +535,8 @@ public final class StepDetector {
      * minimum the deepest between its maximum and the next. Null when the chains do not meet within the
      * cadence or a step lacks its minimum.
      */
-    private List<Integer> join(List<Extremum> c, int[] a, int[] b, List<Integer> fwd, List<Integer> bwd, double p) {
+    private List<Integer> join(List<Extremum> c, int[] a, int[] b, List<Integer> fwd, List<Integer> bwd, double p,
+                               Lost lost) {
         double pLo = p / settings.turnPeriodRatio();
         double pHi = p * settings.turnPeriodRatio();
         List<Integer> back = new ArrayList<>(bwd);
@@ -500,11 +555,11 @@ public final class StepDetector {
         int g = back.get(0);
         if (f != a[0] && c.get(g).tick() - c.get(f).tick() < pLo) {
             boolean keepF = g != b[0] && c.get(f).az() > c.get(g).az();
-            List<Integer> first = meet(c, without(max, keepF ? -1 : f), without(back, keepF ? g : -1), pLo, pHi);
+            List<Integer> first = meet(c, without(max, keepF ? -1 : f), without(back, keepF ? g : -1), p, pLo, pHi, lost);
             return first != null || g == b[0] ? first
-                    : meet(c, without(max, keepF ? f : -1), without(back, keepF ? -1 : g), pLo, pHi);
+                    : meet(c, without(max, keepF ? f : -1), without(back, keepF ? -1 : g), p, pLo, pHi, lost);
         }
-        return meet(c, max, back, pLo, pHi);
+        return meet(c, max, back, p, pLo, pHi, lost);
     }
 
     private static List<Integer> without(List<Integer> l, int e) {
@@ -514,7 +569,8 @@ public final class StepDetector {
     }
 
     /** The span where the chain of maxima from a ({@code max}) meets the one from b ({@code back}); null if they do not. */
-    private List<Integer> meet(List<Extremum> c, List<Integer> max, List<Integer> back, double pLo, double pHi) {
+    private List<Integer> meet(List<Extremum> c, List<Integer> max, List<Integer> back, double p, double pLo, double pHi,
+                               Lost lost) {
         max = new ArrayList<>(max);
         int f = max.get(max.size() - 1);
         int g = back.get(0);
@@ -531,10 +587,11 @@ public final class StepDetector {
                     best = q;
                 }
             }
-            if (best < 0) {
+            if (best >= 0) {
+                max.add(best);
+            } else if (!lostHeelStrikes(g - f - 1, d, p, pLo, pHi) || !lost.between(f, g)) {
                 return null;
-            }
-            max.add(best);
+            } // else the heel strikes between were lost: gap compensation infers their steps from the cadence
         } else if (d < pLo) {
             return null;
         }
@@ -546,15 +603,28 @@ public final class StepDetector {
             // can swing at the noise floor, and a chain from each side had to reach them through stronger ones
             boolean meet = q >= junction && max.get(q + 1) <= g;
             int m = deepestBetween(c, max.get(q), max.get(q + 1), meet ? 0 : settings.turnMinSwing());
-            if (m < 0) {
+            if (m < 0 && !lost.between(max.get(q), max.get(q + 1))) {
                 return null;
             }
             if (q > 0) {
                 span.add(max.get(q));
             }
-            span.add(m);
+            if (m >= 0) { // else its minimum was lost: the maximum stays an orphan for gap compensation
+                span.add(m);
+            }
         }
         return span;
+    }
+
+    /**
+     * Whether a hole of d ticks between two heel strikes of the chains, with {@code received} extrema inside,
+     * can be n >= 2 step periods of the cadence p whose heel strikes in between were lost (the caller checks
+     * that lines were): each period within pLo .. pHi, and no more received extrema than those n steps have
+     * (the n - 1 maxima and n minima). Standing noise makes several extrema per step period.
+     */
+    private static boolean lostHeelStrikes(int received, double d, double p, double pLo, double pHi) {
+        long n = Math.round(d / p);
+        return n >= 2 && d / n >= pLo && d / n <= pHi && received <= 2 * n - 1;
     }
 
     /**
