@@ -138,4 +138,63 @@ class StepDetectorTurnTest {
             assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).as("seed %d", seed).isEqualTo(12);
         }
     }
+
+    /**
+     * A line lost inside the U-turn: the second pivot step's heel strike. Neither chain reaches across the hole by
+     * itself; the hole is two periods of the cadence with lines lost and no more extrema than two steps have, so
+     * the bridge crosses it and leaves the lost step to gap compensation (27 of 28 steps here).
+     */
+    @Test
+    void aTurnWithALostHeelStrikeIsStillBridged() {
+        List<Extremum> c = uTurn(180);
+        c.remove(2 * 12 + 2); // the maximum of the second turn step
+        DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(27);
+        assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());
+    }
+
+    /** The same with the second pivot step's minimum lost: the chain crosses it to the next heel strike. */
+    @Test
+    void aTurnWithALostMinimumIsStillBridged() {
+        List<Extremum> c = uTurn(180);
+        c.remove(2 * 12 + 3); // the minimum of the second turn step
+        DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(27); // the second turn step's maximum is left an orphan
+        assertThat(s.orphans()).extracting(Extremum::tick).contains(c.get(2 * 12 + 2).tick());
+        assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());
+    }
+
+    /**
+     * Rule (c) across a lost minimum at a slow cadence (1.4 steps/s): the two maxima are two steps' heel strikes,
+     * not a double peak, so the later one pairs with its own minimum (the earlier, higher, one would be more than
+     * maxHalfStepS from it) and only the step whose minimum was lost is missing.
+     */
+    @Test
+    void aLostMinimumCostsOneStepNotTwo() {
+        List<Extremum> c = new ArrayList<>();
+        walk(c, 1.0, 12, 1.4, 1.0, 0, 0);
+        c.set(8, ext(true, c.get(8).tick() / RATE, Extremum.G + 0.9, 0)); // the fifth step's heel strike, a bit weaker
+        c.remove(7); // the fourth step's minimum
+        DetectedSteps s = new StepDetector(RULES_ONLY).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(11);
+        assertThat(s.orphans()).extracting(Extremum::tick).containsExactly(c.get(6).tick());
+    }
+
+    /**
+     * A U-turn of 8 pivot steps whose fourth swings like a straight step: rules (a)-(c) make it a lone step with
+     * a stop on each side and no cadence of its own, so the bridge takes the far side's bout past it.
+     */
+    @Test
+    void aLoneStepInsideTheTurnDoesNotBlockTheBridge() {
+        List<Extremum> c = new ArrayList<>();
+        double t = walk(c, 1.0, 12, 2.0, 2.0, 0, 0);
+        t = walk(c, t, 3, 1.6, 0.12, 0, 67.5);
+        t = walk(c, t, 1, 1.6, 2.0, 67.5, 90);
+        t = walk(c, t, 4, 1.6, 0.12, 90, 180);
+        walk(c, t, 12, 2.0, 2.0, 180, 180);
+        assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count()).as("rules (a)-(c) alone").isEqualTo(25);
+        DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(32);
+        assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());
+    }
 }
