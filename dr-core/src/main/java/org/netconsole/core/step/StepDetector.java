@@ -47,7 +47,7 @@ public final class StepDetector {
             accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan, breaks);
         }
         if (settings.endMaxSteps() > 0) {
-            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan, breaks);
+            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
         }
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
@@ -118,13 +118,8 @@ public final class StepDetector {
             }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
-                // lines lost between the two: the opposite extremum between them was lost, so they are two
-                // steps' extrema, not a double peak; the later one goes on to pair with its own step's partner
-                // (the earlier, whose partner was lost, stays an orphan for gap compensation)
-                boolean partnerLost = breaks[i] != breaks[accepted.get(accepted.size() - 1)]
-                        && candidates.get(i - 1).max() == c.max();
                 int weaker = i;
-                if (moreExtreme || partnerLost) {
+                if (moreExtreme) {
                     weaker = accepted.set(accepted.size() - 1, i);
                 }
                 if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
@@ -273,6 +268,9 @@ public final class StepDetector {
      * heel strikes that keeps the cadence.
      */
     private record Lost(int[] breaks, boolean[] strong) {
+        /** For the bout ends: with no heading cue there, a chain does not cross lost lines. */
+        static final Lost NONE = new Lost(null, null);
+
         boolean between(int i, int j) {
             return breaks != null && breaks[Math.max(i, j)] != breaks[Math.min(i, j)];
         }
@@ -307,9 +305,8 @@ public final class StepDetector {
      * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
      */
     private List<Integer> extendBouts(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
-                                      boolean[] orphan, int[] breaks) {
+                                      boolean[] orphan) {
         DetectorSettings s = settings;
-        Lost lost = new Lost(breaks, strong(c.size(), accepted, orphan));
         List<int[]> steps = pair(c, accepted, s.maxHalfStepS() * rate, null);
         boolean[] acc = flags(c.size(), accepted);
         // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
@@ -331,13 +328,10 @@ public final class StepDetector {
             List<Integer> add = new ArrayList<>();
             if (endsBout) {
                 int hi = k + 1 < steps.size() ? steps.get(k + 1)[0] : c.size();
-                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps(), lost);
+                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps(), Lost.NONE);
                 int prev = st[0];
                 for (int m : max) {
-                    int q = deepestBetween(c, prev, m, s.endMinSwing());
-                    if (q >= 0) { // else the chain crossed a lost minimum: that step's maximum stays an orphan
-                        add.add(q);
-                    }
+                    add.add(deepestBetween(c, prev, m, s.endMinSwing()));
                     add.add(m);
                     prev = m;
                 }
@@ -356,9 +350,6 @@ public final class StepDetector {
                 } else {
                     add.remove(add.size() - 1); // a maximum with no minimum is no step
                 }
-                if (add.isEmpty()) {
-                    continue;
-                }
                 for (int e = st[0] + 1; e <= add.get(add.size() - 1); e++) {
                     if (acc[e] && !add.contains(e)) {
                         reason[e] = RejectReason.UNPAIRED;
@@ -368,7 +359,7 @@ public final class StepDetector {
             } else {
                 int lo = k > 0 ? steps.get(k - 1)[1] : -1;
                 List<Integer> max = new ArrayList<>(chain(c, lo, st[0], st[0], p, ratio, false, s.endMinSwing(), s.endMaxSteps(),
-                        lost));
+                        Lost.NONE));
                 // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
                 // else it is a standing wiggle in front of the first step's deep onset minimum
                 if (!max.isEmpty()) {
@@ -383,10 +374,7 @@ public final class StepDetector {
                 }
                 int next = st[0];
                 for (int m : max) {
-                    int q = deepestBetween(c, m, next, s.endMinSwing());
-                    if (q >= 0) {
-                        add.add(q);
-                    }
+                    add.add(deepestBetween(c, m, next, s.endMinSwing()));
                     add.add(m);
                     next = m;
                 }

@@ -165,22 +165,6 @@ class StepDetectorTurnTest {
     }
 
     /**
-     * Rule (c) across a lost minimum at a slow cadence (1.4 steps/s): the two maxima are two steps' heel strikes,
-     * not a double peak, so the later one pairs with its own minimum (the earlier, higher, one would be more than
-     * maxHalfStepS from it) and only the step whose minimum was lost is missing.
-     */
-    @Test
-    void aLostMinimumCostsOneStepNotTwo() {
-        List<Extremum> c = new ArrayList<>();
-        walk(c, 1.0, 12, 1.4, 1.0, 0, 0);
-        c.set(8, ext(true, c.get(8).tick() / RATE, Extremum.G + 0.9, 0)); // the fifth step's heel strike, a bit weaker
-        c.remove(7); // the fourth step's minimum
-        DetectedSteps s = new StepDetector(RULES_ONLY).detect(c, RATE);
-        assertThat(s.count()).isEqualTo(11);
-        assertThat(s.orphans()).extracting(Extremum::tick).containsExactly(c.get(6).tick());
-    }
-
-    /**
      * A U-turn of 8 pivot steps whose fourth swings like a straight step: rules (a)-(c) make it a lone step with
      * a stop on each side and no cadence of its own, so the bridge takes the far side's bout past it.
      */
