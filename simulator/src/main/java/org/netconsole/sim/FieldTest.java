@@ -169,7 +169,7 @@ public final class FieldTest {
             steps.add(new GroundTruth.StepTruth(st.index(), r4(st.tStart()), r4(st.tEnd()),
                     (int) Math.round(st.tStart() * rate), (int) Math.round(st.tEnd() * rate), r4(a.east()),
                     r4(a.north()), r4(b.east()), r4(b.north()), r4(b.minus(a).headingDeg()), r4(st.length()),
-                    r4(st.pace()), st.calibration(), r4(achieved[st.index()])));
+                    r4(st.pace()), st.calibration(), r4(achieved[st.index()]), st.closing()));
             total += st.length();
             if (!st.calibration()) {
                 walkDist += st.length();

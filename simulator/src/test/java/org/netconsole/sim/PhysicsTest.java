@@ -1,6 +1,7 @@
 package org.netconsole.sim;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.data.Offset.offset;
 
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -76,6 +77,39 @@ class PhysicsTest {
         double truthSum = t.steps().stream().filter(s -> !s.calibration())
                 .mapToDouble(s -> t.subject().k() * Math.pow(s.amplitudeMs2(), 0.25)).sum();
         assertThat(truthSum).isCloseTo(dist, org.assertj.core.data.Percentage.withPercentage(2));
+    }
+
+    /**
+     * Every bout ends with a closing step: half the last step's length, the last step's duration,
+     * ending where the plan puts the stop, with the amplitude Weinberg gives a half step.
+     */
+    @Test
+    void everyBoutEndsWithAHalfStepClosingStepAtItsStop() {
+        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1).truth();
+        List<GroundTruth.StepTruth> st = t.steps();
+        int closing = 0;
+        for (int i = 0; i < st.size(); i++) {
+            GroundTruth.StepTruth c = st.get(i);
+            boolean boutEnd = i == st.size() - 1 || st.get(i + 1).tStartS() > c.tEndS() + 1e-6;
+            assertThat(c.closing()).as("step %d", i).isEqualTo(boutEnd);
+            if (!boutEnd) {
+                continue;
+            }
+            closing++;
+            GroundTruth.StepTruth last = st.get(i - 1);
+            assertThat(c.tStartS()).isEqualTo(last.tEndS());
+            assertThat(c.lengthM()).isCloseTo(0.5 * last.lengthM(), offset(1e-3));
+            assertThat(c.tEndS() - c.tStartS()).isCloseTo(last.tEndS() - last.tStartS(), offset(1e-3));
+            // the bout still ends at its stop
+            GroundTruth.StopTruth stop = t.stops().get(closing);
+            assertThat(Math.hypot(c.east() - stop.east(), c.north() - stop.north())).isLessThan(1e-3);
+            assertThat(stop.tStartS()).isGreaterThan(c.tEndS());
+            // Weinberg for half a step: (1/2)^4 of the swing, within the per-step scatter
+            assertThat(t.subject().k() * Math.pow(c.amplitudeMs2(), 0.25)).isCloseTo(c.lengthM(),
+                    org.assertj.core.data.Percentage.withPercentage(12));
+        }
+        assertThat(closing).isEqualTo(2); // the calibration circle and the walk
+        assertThat(t.stepCount()).isEqualTo(st.size());
     }
 
     @Test

@@ -50,7 +50,10 @@ public final class StepDetector {
         int lastStepMaxTick = Integer.MIN_VALUE;
         int lastStepMaxAt = -1;
         List<Integer> acceptedAt = new ArrayList<>(); // candidate index of each accepted extremum
+        List<Double> acceptedPeriod = new ArrayList<>(); // the median step period when it was accepted
+        List<Double> acceptedDelta = new ArrayList<>(); // rule (a)'s threshold when it was accepted
         int[] breaks = lineBreaks(candidates);
+        byte[] why = new byte[candidates.size()]; // reject reason (ordinal) of each rejected candidate
         for (int ci = 0; ci < candidates.size(); ci++) {
             Extremum c = candidates.get(ci);
             (c.max() ? maxLevels : minLevels).add(c.az());
@@ -76,10 +79,12 @@ public final class StepDetector {
             double d = Math.max(s.minDelta(), Double.isNaN(sw) ? 0 : s.relativeThreshold() * sw);
             if (c.max() ? c.az() < b + d : c.az() > b - d) {
                 inc(rejected, RejectReason.THRESHOLD);
+                why[ci] = (byte) RejectReason.THRESHOLD.ordinal();
                 continue;
             }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+                why[moreExtreme ? acceptedAt.get(acceptedAt.size() - 1) : ci] = (byte) RejectReason.ALTERNATION.ordinal();
                 if (moreExtreme) {
                     accepted.set(accepted.size() - 1, c);
                     acceptedAt.set(acceptedAt.size() - 1, ci);
@@ -98,10 +103,13 @@ public final class StepDetector {
                     orphans.add(c);
                 }
                 inc(rejected, RejectReason.MIN_PERIOD);
+                why[ci] = (byte) RejectReason.MIN_PERIOD.ordinal();
                 continue;
             }
             accepted.add(c);
             acceptedAt.add(ci);
+            acceptedPeriod.add(medPeriod);
+            acceptedDelta.add(d);
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
                 int p = last.tick() - lastStepMaxTick;
@@ -120,12 +128,19 @@ public final class StepDetector {
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
         int j = 0;
+        int at;
         while (j < accepted.size()) {
             Extremum e = accepted.get(j);
             if (e.max() && j + 1 < accepted.size() && accepted.get(j + 1).tick() - e.tick() <= maxHalfTicks) {
                 maxima.add(e);
                 minima.add(accepted.get(j + 1));
                 j += 2;
+            } else if (e.max() && (at = closingMin(candidates, breaks, accepted, acceptedAt, acceptedPeriod, acceptedDelta,
+                    j, maxHalfTicks)) >= 0) {
+                maxima.add(e);
+                minima.add(candidates.get(at));
+                rejected[why[at]]--; // counted as rejected when it was a candidate
+                j++;
             } else {
                 inc(rejected, RejectReason.UNPAIRED);
                 orphans.add(e);
@@ -138,6 +153,46 @@ public final class StepDetector {
         }
         orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
         return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+    }
+
+    /**
+     * The closing step. Accepted maximum {@code j} has no accepted minimum within maxHalfStepS: the
+     * body has stopped. Gait termination ends on a heel strike, after which the trailing foot is
+     * brought alongside and the body settles at g; no trough of another stride follows and the
+     * settling minima usually fail rule (a), so that last peak stayed unpaired and the closing step
+     * counted only when noise let a minimum through. When the maximum came in the walk's rhythm
+     * (within one learnt step period of the accepted minimum before it), it is paired with the
+     * lowest candidate minimum within one step period after it (where its step's trough would be;
+     * the lowest, not the first, so that sub-mg wiggles of the settling, which raw and extremum
+     * mode resolve differently, do not matter), provided the pair swings by rule (a)'s threshold
+     * (a wiggle of the standing does not) and no extremum line was lost since that minimum (across
+     * a loss the step's own trough may be what was lost: gap compensation infers it, {@code
+     * StepTable}). Returns the candidate index of that minimum, or -1: a peak out of rhythm (a bump
+     * of the settling, a fidget) stays unpaired, as before.
+     */
+    private static int closingMin(List<Extremum> candidates, int[] breaks, List<Extremum> accepted,
+                                  List<Integer> acceptedAt, List<Double> acceptedPeriod, List<Double> acceptedDelta,
+                                  int j, double maxHalfTicks) {
+        Extremum peak = accepted.get(j);
+        double period = acceptedPeriod.get(j);
+        if (j == 0 || accepted.get(j - 1).max() || Double.isNaN(period)
+                || peak.tick() - accepted.get(j - 1).tick() > period) {
+            return -1;
+        }
+        int until = j + 1 < accepted.size() ? acceptedAt.get(j + 1) : candidates.size();
+        double window = Math.min(period, maxHalfTicks);
+        int best = -1;
+        for (int ci = acceptedAt.get(j) + 1; ci < until && candidates.get(ci).tick() - peak.tick() <= window; ci++) {
+            Extremum c = candidates.get(ci);
+            if (!c.max() && (best < 0 || c.az() < candidates.get(best).az())) {
+                best = ci;
+            }
+        }
+        if (best < 0 || breaks[best] != breaks[acceptedAt.get(j - 1)]
+                || peak.az() - candidates.get(best).az() < acceptedDelta.get(j)) {
+            return -1;
+        }
+        return best;
     }
 
     /**

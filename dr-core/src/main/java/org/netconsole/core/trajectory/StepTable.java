@@ -223,7 +223,10 @@ public final class StepTable {
     private static double[] edge(Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
         Extremum mx = steps.maxima().get(step);
         Extremum mn = steps.minima().get(step);
-        long fromSeq = dir > 0 ? mx.seq() : mn.seq();
+        // a bout's end is scanned from its last step's minimum: when that step was paired across a lost
+        // line pair (its maximum, a lost minimum, a maximum dropped by alternation, its minimum), the
+        // step lost inside it is already inferred in the gap before it, bounded by cadence
+        long fromSeq = mn.seq();
         double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking, mx.tick(), mn.tick());
         if (e[2] > 0) {
             return null; // no standing line between two steps: not the edge of a bout
@@ -368,13 +371,13 @@ public final class StepTable {
 
         /**
          * Steps lost in the walking stretch beyond a bout's outermost received step: from the
-         * received line {@code fromSeq} (the last step's maximum, dir +1; the first step's minimum,
-         * dir -1) over the lost lines and the received extremum lines that are that step's or stand
+         * received line {@code fromSeq} (the edge step's minimum) over the lost lines and the received extremum lines that are that step's or stand
          * out from the standing level on their own side ({@link #walkingLine}), up to the first that
          * does not (the subject stands there). Extremum lines alternate maximum/minimum, which gives
-         * the lost lines' kinds; the stretch's steps are its maximum-then-minimum pairs, less the
-         * received step itself (a pair too, or two when it was paired across a lost pair: two
-         * minima in a row keep the deeper one). A lone maximum is the heel-strike peak that ends a
+         * the lost lines' kinds; the stretch's steps are its maximum-then-minimum pairs after the
+         * bout's last step (dir +1), or before the first step's minimum less the first step itself
+         * (dir -1: a pair too, or two when it was paired across a lost pair, two minima in a row
+         * keeping the deeper one: no gap inference covers a step lost inside the first step). A lone maximum is the heel-strike peak that ends a
          * walk (or a wiggle of the lead-out): no step. Returns {steps, tick of the standing line
          * (or of the session's last/first line), 1 if the scan reached {@code limitSeq} (a
          * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
@@ -451,7 +454,7 @@ public final class StepTable {
                     q++;
                 }
             }
-            int steps = lost > 0 ? Math.max(0, pairs - 1) : 0;
+            int steps = lost == 0 ? 0 : dir > 0 ? pairs : Math.max(0, pairs - 1);
             return new double[] {steps, lines.get(end).tick(), reachedLimit ? 1 : 0};
         }
 

@@ -97,6 +97,56 @@ class StepDetectorTest {
         assertThat(s.rejected().get(RejectReason.UNPAIRED)).isEqualTo(1);
     }
 
+    /**
+     * Gait termination: the last heel strike's peak, half a step after the last trough, then the
+     * body settles at g (no trough of another stride, the settling minima fail rule a). The closing
+     * step is counted every time, paired with the settling's lowest minimum within a step period;
+     * a bump of the settling out of the walk's rhythm, or a wiggle that swings less than rule (a)'s
+     * threshold, is no step, and the standing that follows makes none.
+     */
+    @Test
+    void theClosingStepOfABoutIsCountedWhenItsHeelStrikeComesInRhythm() {
+        double period = RATE / 1.8;
+        for (long seed = 1; seed <= 5; seed++) {
+            List<Extremum> c = new ArrayList<>(walk(10, 1.8, 2.0, 0, false));
+            int lastMin = c.get(c.size() - 1).tick();
+            int peak = (int) Math.round(lastMin + period / 2);
+            c.add(ext(true, peak, Extremum.G + 1.2));
+            // the settling: two shallow minima around a flat maximum, then standing; no minimum gets
+            // through rule (a) within maxHalfStepS of the peak (the old outcome: the peak unpaired)
+            c.add(ext(false, peak + 3, Extremum.G - 0.01 * seed));
+            c.add(ext(true, peak + 5, Extremum.G + 0.01));
+            c.add(ext(false, peak + 8, Extremum.G - 0.02));
+            c.addAll(standing((peak + 32) / RATE, 15, 0.02, seed));
+            c.addAll(walk(10, 1.8, 2.0, 16, false));
+            DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
+            assertThat(s.count()).as("seed %d", seed).isEqualTo(21);
+            assertThat(s.maxima().get(10).tick()).isEqualTo(peak);
+            // the lowest settling minimum within a step period
+            assertThat(s.minima().get(10).tick()).isEqualTo(seed >= 2 ? peak + 3 : peak + 8);
+        }
+        // a late bump (more than a step period after the last trough) stays unpaired
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(1.3 * period, 1.2), RATE).count())
+                .isEqualTo(10);
+        // a peak in rhythm whose settling swings less than rule (a)'s threshold: no step either
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 0.1), RATE).count())
+                .isEqualTo(10);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 1.2), RATE).count())
+                .isEqualTo(11);
+    }
+
+    /** Ten steps, a peak {@code after} ticks after the last trough, its settling, then standing. */
+    private static List<Extremum> settling(double after, double peakHeight) {
+        List<Extremum> c = new ArrayList<>(walk(10, 1.8, 2.0, 0, false));
+        int peak = (int) Math.round(c.get(c.size() - 1).tick() + after);
+        c.add(ext(true, peak, Extremum.G + peakHeight));
+        c.add(ext(false, peak + 3, Extremum.G - 0.01));
+        c.add(ext(true, peak + 5, Extremum.G + 0.01));
+        c.add(ext(false, peak + 8, Extremum.G - 0.02));
+        c.addAll(standing((peak + 32) / RATE, 15, 0.02, 9));
+        return c;
+    }
+
     @Test
     void missedStepsDoNotTeachTheDetectorHalfTheCadence() {
         // every other step for a while swings too little for rule (a) (shuffling, or the extrema of a harsh

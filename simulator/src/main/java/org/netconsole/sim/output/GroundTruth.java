@@ -46,11 +46,12 @@ public record GroundTruth(int formatVersion, String scenario, long seed, String 
      * One true step, heel strike to next heel strike. {@code east, north} are where it ends (the
      * position after adding this step), {@code startEast, startNorth} where it starts; heading is the
      * direction from start to end; length is the distance walked along the path;
-     * {@code amplitudeMs2} the noise-free moving-average Amax - Amin the physics produced for it.
+     * {@code amplitudeMs2} the noise-free moving-average Amax - Amin the physics produced for it;
+     * {@code closing}: a bout's closing step (the trailing foot brought alongside, half a step).
      */
     public record StepTruth(int index, double tStartS, double tEndS, int tick, int endTick, double startEast,
                             double startNorth, double east, double north, double headingDeg, double lengthM,
-                            double pace, boolean calibration, double amplitudeMs2) {
+                            double pace, boolean calibration, double amplitudeMs2, boolean closing) {
     }
 
     /** A stand-still period. */

@@ -41,7 +41,7 @@ public final class WeinbergCalibration {
         double[] v = new double[n];
         for (int iter = 0; iter < 4; iter++) {
             for (int k = 0; k < n; k++) {
-                v[k] = env[k] == 0 ? 0 : env[k] * walk.amplitudeAt(ph[k]) * wave[k];
+                v[k] = env[k] == 0 ? 0 : env[k] * walk.amplitudeAtTime(k / rateHz) * wave[k];
             }
             double[] max = new double[nSteps];
             double[] min = new double[nSteps];

@@ -14,9 +14,12 @@ import org.netconsole.sim.site.Vec2;
  * differences of the position give bounded, physical accelerations.
  */
 public final class Walk {
-    /** A true step: from heel strike {@code tStart} for {@code duration} s, from sStart along the path. */
+    /**
+     * A true step: from heel strike {@code tStart} for {@code duration} s, from sStart along the path;
+     * {@code closing} marks a bout's closing step (see {@link #CLOSING_FRACTION}).
+     */
     public record Step(int index, double tStart, double duration, double sStart, double length, double pace,
-                       boolean calibration, int bout) {
+                       boolean calibration, int bout, boolean closing) {
         public double tEnd() {
             return tStart + duration;
         }
@@ -42,6 +45,13 @@ public final class Walk {
      * or two).
      */
     private static final double END_STEP_FRACTION = 0.8;
+    /**
+     * Gait termination ends with a closing step: after the last heel strike of a bout the trailing
+     * foot is brought alongside the leading one, so the pelvis, midway between the feet at that heel
+     * strike, moves forward half the last step's length and comes to rest over both feet. It is a
+     * true step (a hand labeller counts its heel strike) with its own Weinberg amplitude.
+     */
+    static final double CLOSING_FRACTION = 0.5;
 
     private final Path path;
     private final WalkPlan plan;
@@ -108,7 +118,7 @@ public final class Walk {
             for (int i = 0; i < ls.size(); i++) {
                 double len = ls.get(i)[0];
                 double dur = ls.get(i)[1];
-                st.add(new Step(st.size(), t, dur, s, len, plan.paceAt(s), calibration, b));
+                st.add(new Step(st.size(), t, dur, s, len, plan.paceAt(s), calibration, b, i == ls.size() - 1));
                 pieces.add(new double[] {t, STEP, st.size() - 1, s, st.size() - 1, 0});
                 t += dur;
                 s += len;
@@ -184,8 +194,29 @@ public final class Walk {
         return new Walk(plan, subject, shape, rng);
     }
 
-    /** Lengths and durations of the steps covering [sA, sB]. */
+    /**
+     * Lengths and durations of the steps covering [sA, sB], the closing step last: it takes
+     * {@link #CLOSING_FRACTION} of the last regular step's length and that step's duration (the
+     * trailing leg swings at the same cadence), and the regular steps are scaled so that the bout,
+     * closing step included, ends exactly at sB.
+     */
     private List<double[]> stepLengths(double sA, double sB, Rng rng) {
+        List<double[]> out = regularSteps(sA, sB, rng);
+        double[] last = out.get(out.size() - 1);
+        double sum = 0;
+        for (double[] x : out) {
+            sum += x[0];
+        }
+        double scale = (sB - sA) / (sum + CLOSING_FRACTION * last[0]);
+        for (double[] x : out) {
+            x[0] *= scale;
+        }
+        out.add(new double[] {CLOSING_FRACTION * last[0], last[1]});
+        return out;
+    }
+
+    /** Lengths and durations of the regular steps of a bout of length sB - sA (before the closing step's share). */
+    private List<double[]> regularSteps(double sA, double sB, Rng rng) {
         double d = sB - sA;
         List<double[]> out = new ArrayList<>();
         double paceA = plan.paceAt(sA);
@@ -335,27 +366,29 @@ public final class Walk {
     }
 
     /**
-     * Step amplitude at this phase: step j's amplitude holds from just before its maximum to just
-     * after its minimum, with a short cross-fade in between (at phase j + peakDelay - 0.25).
+     * Step amplitude at time t: step j's amplitude holds from just before its maximum to just after
+     * its minimum, with a short cross-fade in between (at phase j + peakDelay - 0.25). Steps of the
+     * bout being walked only: the lead-in and lead-out of a bout keep its own first and last steps'
+     * amplitudes (phases of consecutive bouts overlap, so the phase alone cannot tell the bout).
      */
-    public double amplitudeAt(double phase) {
-        if (steps.isEmpty()) {
+    public double amplitudeAtTime(double t) {
+        int ref = stepAt(t);
+        if (ref < 0) {
             return 0;
         }
-        double x = phase - shape.peakDelay() + 0.25;
+        double x = phaseAt(t) - shape.peakDelay() + 0.25;
         int j = (int) Math.round(x);
         double d = x - j;
-        int near = clampStep((int) Math.floor(x), phase);
+        int near = clampStep((int) Math.floor(x), ref);
         if (Math.abs(d) >= 0.15) {
             return amplitude[near];
         }
         double w = smoother((d + 0.15) / 0.3);
-        return amplitude[clampStep(j - 1, phase)] * (1 - w) + amplitude[clampStep(j, phase)] * w;
+        return amplitude[clampStep(j - 1, ref)] * (1 - w) + amplitude[clampStep(j, ref)] * w;
     }
 
-    private int clampStep(int j, double phase) {
-        int ref = (int) Math.max(0, Math.min(steps.size() - 1, Math.floor(phase)));
-        return Math.max(boutFirst[ref], Math.min(boutLast[ref], Math.max(0, Math.min(steps.size() - 1, j))));
+    private int clampStep(int j, int ref) {
+        return Math.max(boutFirst[ref], Math.min(boutLast[ref], j));
     }
 
     /** Upward kinematic acceleration of the trunk, m/s^2. */
@@ -365,7 +398,7 @@ public final class Walk {
             return 0;
         }
         double ph = phaseAt(t);
-        return e * amplitudeAt(ph) * waveform(ph);
+        return e * amplitudeAtTime(t) * waveform(ph);
     }
 
     /** Lateral offset of the centre of mass from the path centre line (right positive), m. */
