@@ -57,6 +57,12 @@ class MatchingAccuracyReport {
         knobFit("stadium 1 lap, control points at 1/3, 2/3 and the end", ScenarioSpec.track(1), spread);
         knobFit("test-area free walk, control points at the start, half-way and the end", ScenarioSpec.polyline(ROUTE), fromStart);
         knobFit("stadium 1 lap, control points at the start, half-way and the end", ScenarioSpec.track(1), fromStart);
+        // the session's own start (where the subject stood before the calibration circle) is a control point an
+        // operator always has: the start mark
+        knobFit("test-area free walk, control points at the session start, half-way and the end",
+                ScenarioSpec.polyline(ROUTE), fromStart, true);
+        knobFit("stadium 1 lap, control points at the session start, half-way and the end", ScenarioSpec.track(1),
+                fromStart, true);
         loopClosure();
         walls();
         Path file = Path.of("target/matching-accuracy.md");
@@ -116,6 +122,11 @@ class MatchingAccuracyReport {
      * calibration circle (0 = where the walk proper starts, 1 = its end).
      */
     void knobFit(String name, ScenarioSpec spec, double[] fractions) {
+        knobFit(name, spec, fractions, false);
+    }
+
+    /** With {@code fromSessionStart} the fractions run from the session's start rather than the calibration's end. */
+    void knobFit(String name, ScenarioSpec spec, double[] fractions, boolean fromSessionStart) {
         row("\n### Control-point fit: %s (profile %s)\n", name, PROFILE.name());
         row("| seed | start error m | K error %% | rotation error deg | residual RMS m | path RMS spoilt m | fitted m | true knobs m | undo: start m, K %%, rot deg |");
         row("|---|---|---|---|---|---|---|---|---|");
@@ -124,7 +135,7 @@ class MatchingAccuracyReport {
             DrParameters truthKnobs = w.trueKnobs();
             SessionResult spoilt = w.reconstruct(w.spoiltKnobs(3, 4, 1.10, 8));
             List<TrackPoint> truth = w.truePath();
-            double t0 = w.calibrationEndS(), t1 = w.truth.durationS() - w.truth.stops().stream()
+            double t0 = fromSessionStart ? 0 : w.calibrationEndS(), t1 = w.truth.durationS() - w.truth.stops().stream()
                     .filter(s -> s.tEndS() >= w.truth.durationS() - 1e-6).mapToDouble(s -> s.tEndS() - s.tStartS()).sum();
             List<ControlPoint> cps = new ArrayList<>();
             for (double f : fractions) {
