@@ -16,6 +16,9 @@ import java.util.Map;
  * when no extremum line was lost between the two maxima: across a lost line it spans two steps,
  * and at the start of a bout (median just reset) one such value sets the minimum period to a whole
  * step period, so every other step is rejected and the periods measured then keep it there.
+ *
+ * <p>After rules (a)-(c), the turn bridge and the bout ends (docs/DEAD_RECKONING.md section 2) take
+ * the short, low-swing steps of a turn and of a bout's start and end that rule (a) rejected.
  */
 public final class StepDetector {
     /**
@@ -34,8 +37,51 @@ public final class StepDetector {
     }
 
     public DetectedSteps detect(List<Extremum> candidates, double sampleRateHz) {
-        DetectorSettings s = settings;
+        int n = candidates.size();
+        RejectReason[] reason = new RejectReason[n]; // null: accepted
+        boolean[] orphan = new boolean[n];
+        double[] periodAt = new double[n]; // of each candidate rules (a)-(c) accepted: the learnt step period then
+        double[] deltaAt = new double[n]; // and rule (a)'s threshold
+        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan, periodAt, deltaAt);
+        double maxHalfTicks = settings.maxHalfStepS() * sampleRateHz;
+        if (settings.turnMaxS() > 0) {
+            accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan);
+        }
+        if (settings.endMaxSteps() > 0) {
+            accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
+        }
+        List<Extremum> maxima = new ArrayList<>();
+        List<Extremum> minima = new ArrayList<>();
+        List<int[]> paired = pair(candidates, accepted, maxHalfTicks, reason);
+        if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, paired)) {
+            paired.sort(java.util.Comparator.comparingInt(st -> candidates.get(st[0]).tick()));
+        }
+        for (int[] st : paired) {
+            maxima.add(candidates.get(st[0]));
+            minima.add(candidates.get(st[1]));
+        }
         long[] rejected = new long[RejectReason.values().length];
+        List<Extremum> orphans = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            if (reason[i] != null) {
+                rejected[reason[i].ordinal()]++;
+            }
+            if (reason[i] == RejectReason.UNPAIRED || (orphan[i] && reason[i] != null)) {
+                orphans.add(candidates.get(i));
+            }
+        }
+        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
+        for (RejectReason r : RejectReason.values()) {
+            byReason.put(r, rejected[r.ordinal()]);
+        }
+        orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
+        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+    }
+
+    /** Rules (a)-(c) with the adaptive threshold, in one pass; returns the accepted candidates' indices. */
+    private List<Integer> applyRules(List<Extremum> candidates, double sampleRateHz, RejectReason[] reason,
+                                     boolean[] orphan, double[] periodAt, double[] deltaAt) {
+        DetectorSettings s = settings;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
         Ring maxLevels = new Ring(Math.max(1, s.baselineWindow() / 2));
@@ -45,17 +91,12 @@ public final class StepDetector {
         double minPeriodTicks = s.minPeriodS() * sampleRateHz;
         double maxHalfTicks = s.maxHalfStepS() * sampleRateHz;
         double stopMinTicks = s.stopMinS() * sampleRateHz;
-        List<Extremum> accepted = new ArrayList<>();
-        List<Extremum> orphans = new ArrayList<>();
+        List<Integer> accepted = new ArrayList<>();
         int lastStepMaxTick = Integer.MIN_VALUE;
         int lastStepMaxAt = -1;
-        List<Integer> acceptedAt = new ArrayList<>(); // candidate index of each accepted extremum
-        List<Double> acceptedPeriod = new ArrayList<>(); // the median step period when it was accepted
-        List<Double> acceptedDelta = new ArrayList<>(); // rule (a)'s threshold when it was accepted
         int[] breaks = lineBreaks(candidates);
-        byte[] why = new byte[candidates.size()]; // reject reason (ordinal) of each rejected candidate
-        for (int ci = 0; ci < candidates.size(); ci++) {
-            Extremum c = candidates.get(ci);
+        for (int i = 0; i < candidates.size(); i++) {
+            Extremum c = candidates.get(i);
             (c.max() ? maxLevels : minLevels).add(c.az());
             double b;
             if (maxLevels.size() > 0 && minLevels.size() > 0) {
@@ -65,7 +106,7 @@ public final class StepDetector {
                 double norm = Math.sqrt(c.ax() * c.ax() + c.ay() * c.ay() + c.az() * c.az());
                 b = norm > 0 ? Extremum.G * c.az() / norm : Extremum.G;
             }
-            Extremum last = accepted.isEmpty() ? null : accepted.get(accepted.size() - 1);
+            Extremum last = accepted.isEmpty() ? null : candidates.get(accepted.get(accepted.size() - 1));
             double medPeriod = period.median();
             if (last != null && c.tick() - last.tick() > Math.max(stopMinTicks, s.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
                 swing.clear(); // a stop: the next bout may walk differently
@@ -78,42 +119,37 @@ public final class StepDetector {
             double sw = swing.median();
             double d = Math.max(s.minDelta(), Double.isNaN(sw) ? 0 : s.relativeThreshold() * sw);
             if (c.max() ? c.az() < b + d : c.az() > b - d) {
-                inc(rejected, RejectReason.THRESHOLD);
-                why[ci] = (byte) RejectReason.THRESHOLD.ordinal();
+                reason[i] = RejectReason.THRESHOLD;
                 continue;
             }
             if (last != null && last.max() == c.max()) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
-                why[moreExtreme ? acceptedAt.get(acceptedAt.size() - 1) : ci] = (byte) RejectReason.ALTERNATION.ordinal();
+                int weaker = i;
                 if (moreExtreme) {
-                    accepted.set(accepted.size() - 1, c);
-                    acceptedAt.set(acceptedAt.size() - 1, ci);
+                    weaker = accepted.set(accepted.size() - 1, i);
                 }
-                Extremum weaker = moreExtreme ? last : c;
-                if (!Double.isNaN(sw) && Math.abs(weaker.az() - b) >= ORPHAN_SWING * sw) {
-                    orphans.add(weaker);
+                if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
+                    orphan[weaker] = true;
                 }
-                inc(rejected, RejectReason.ALTERNATION);
+                reason[weaker] = RejectReason.ALTERNATION;
                 continue;
             }
-            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : null;
+            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
                 if (!Double.isNaN(sw) && Math.abs(c.az() - b) >= ORPHAN_SWING * sw) {
-                    orphans.add(c);
+                    orphan[i] = true;
                 }
-                inc(rejected, RejectReason.MIN_PERIOD);
-                why[ci] = (byte) RejectReason.MIN_PERIOD.ordinal();
+                reason[i] = RejectReason.MIN_PERIOD;
                 continue;
             }
-            accepted.add(c);
-            acceptedAt.add(ci);
-            acceptedPeriod.add(medPeriod);
-            acceptedDelta.add(d);
+            accepted.add(i);
+            periodAt[i] = medPeriod;
+            deltaAt[i] = d;
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
                 int p = last.tick() - lastStepMaxTick;
-                int lastAt = acceptedAt.get(acceptedAt.size() - 2);
+                int lastAt = accepted.get(accepted.size() - 2);
                 // a period across a lost line, or well over the learnt one (a missed extremum), is a step lost
                 // in between, not the cadence, which does not halve from one step to the next; learnt, it would
                 // make rule (b) reject every other real step from then on
@@ -125,74 +161,460 @@ public final class StepDetector {
                 lastStepMaxAt = lastAt;
             }
         }
-        List<Extremum> maxima = new ArrayList<>();
-        List<Extremum> minima = new ArrayList<>();
-        int j = 0;
-        int at;
-        while (j < accepted.size()) {
-            Extremum e = accepted.get(j);
-            if (e.max() && j + 1 < accepted.size() && accepted.get(j + 1).tick() - e.tick() <= maxHalfTicks) {
-                maxima.add(e);
-                minima.add(accepted.get(j + 1));
-                j += 2;
-            } else if (e.max() && (at = closingMin(candidates, breaks, accepted, acceptedAt, acceptedPeriod, acceptedDelta,
-                    j, maxHalfTicks)) >= 0) {
-                maxima.add(e);
-                minima.add(candidates.get(at));
-                rejected[why[at]]--; // counted as rejected when it was a candidate
-                j++;
-            } else {
-                inc(rejected, RejectReason.UNPAIRED);
-                orphans.add(e);
-                j++;
-            }
-        }
-        Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
-        for (RejectReason r : RejectReason.values()) {
-            byReason.put(r, rejected[r.ordinal()]);
-        }
-        orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
-        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+        return accepted;
     }
 
     /**
-     * The closing step. Accepted maximum {@code j} has no accepted minimum within maxHalfStepS: the
-     * body has stopped. Gait termination ends on a heel strike, after which the trailing foot is
-     * brought alongside and the body settles at g; no trough of another stride follows and the
-     * settling minima usually fail rule (a), so that last peak stayed unpaired and the closing step
-     * counted only when noise let a minimum through. When the maximum came in the walk's rhythm
-     * (within one learnt step period of the accepted minimum before it), it is paired with the
-     * lowest candidate minimum within one step period after it (where its step's trough would be;
-     * the lowest, not the first, so that sub-mg wiggles of the settling, which raw and extremum
-     * mode resolve differently, do not matter), provided the pair swings by rule (a)'s threshold
-     * (a wiggle of the standing does not) and no extremum line was lost since that minimum (across
-     * a loss the step's own trough may be what was lost: gap compensation infers it, {@code
-     * StepTable}). Returns the candidate index of that minimum, or -1: a peak out of rhythm (a bump
-     * of the settling, a fidget) stays unpaired, as before.
+     * Steps from accepted extrema in time order: a maximum and the minimum right after it, within
+     * {@code maxHalfTicks}; any other accepted extremum is marked {@link RejectReason#UNPAIRED}.
      */
-    private static int closingMin(List<Extremum> candidates, int[] breaks, List<Extremum> accepted,
-                                  List<Integer> acceptedAt, List<Double> acceptedPeriod, List<Double> acceptedDelta,
-                                  int j, double maxHalfTicks) {
-        Extremum peak = accepted.get(j);
-        double period = acceptedPeriod.get(j);
-        if (j == 0 || accepted.get(j - 1).max() || Double.isNaN(period)
-                || peak.tick() - accepted.get(j - 1).tick() > period) {
-            return -1;
-        }
-        int until = j + 1 < accepted.size() ? acceptedAt.get(j + 1) : candidates.size();
-        double window = Math.min(period, maxHalfTicks);
-        int best = -1;
-        for (int ci = acceptedAt.get(j) + 1; ci < until && candidates.get(ci).tick() - peak.tick() <= window; ci++) {
-            Extremum c = candidates.get(ci);
-            if (!c.max() && (best < 0 || c.az() < candidates.get(best).az())) {
-                best = ci;
+    private static List<int[]> pair(List<Extremum> c, List<Integer> accepted, double maxHalfTicks, RejectReason[] reason) {
+        List<int[]> steps = new ArrayList<>();
+        int j = 0;
+        while (j < accepted.size()) {
+            int e = accepted.get(j);
+            if (c.get(e).max() && j + 1 < accepted.size() && !c.get(accepted.get(j + 1)).max()
+                    && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
+                steps.add(new int[] {e, accepted.get(j + 1)});
+                j += 2;
+            } else {
+                if (reason != null) {
+                    reason[e] = RejectReason.UNPAIRED;
+                }
+                j++;
             }
         }
-        if (best < 0 || breaks[best] != breaks[acceptedAt.get(j - 1)]
-                || peak.az() - candidates.get(best).az() < acceptedDelta.get(j)) {
-            return -1;
+        return steps;
+    }
+
+    /**
+     * The closing step. An accepted maximum left unpaired because no accepted minimum follows it
+     * within maxHalfStepS: the body has stopped. Gait termination ends on a heel strike, after which
+     * the trailing foot is brought alongside and the body settles at g; no trough of another stride
+     * follows and the settling minima usually fail rule (a), so that last peak stayed unpaired and
+     * the closing step counted only when noise let a minimum through. When the maximum came in the
+     * walk's rhythm (within one learnt step period of the paired minimum before it), it is paired
+     * with the lowest candidate minimum within one step period after it (where its step's trough
+     * would be; the lowest, not the first, so that sub-mg wiggles of the settling, which raw and
+     * extremum mode resolve differently, do not matter), provided the pair swings by rule (a)'s
+     * threshold (a wiggle of the standing does not) and no extremum line was lost since that
+     * minimum (across a loss the step's own trough may be what was lost: gap compensation infers
+     * it, {@code StepTable}). A peak out of rhythm (a bump of the settling, a fidget) stays
+     * unpaired, as before. Adds the steps to {@code paired}; true if it added any.
+     */
+    private static boolean closeBouts(List<Extremum> c, List<Integer> accepted, double maxHalfTicks,
+                                      RejectReason[] reason, double[] periodAt, double[] deltaAt, List<int[]> paired) {
+        int[] breaks = null;
+        boolean added = false;
+        for (int j = 1; j < accepted.size(); j++) {
+            int e = accepted.get(j);
+            int before = accepted.get(j - 1);
+            double period = periodAt[e];
+            if (reason[e] != RejectReason.UNPAIRED || !c.get(e).max() || c.get(before).max() || reason[before] != null
+                    || Double.isNaN(period) || period <= 0 || c.get(e).tick() - c.get(before).tick() > period) {
+                continue;
+            }
+            int until = j + 1 < accepted.size() ? accepted.get(j + 1) : c.size();
+            double window = Math.min(period, maxHalfTicks);
+            int best = -1;
+            for (int ci = e + 1; ci < until && c.get(ci).tick() - c.get(e).tick() <= window; ci++) {
+                if (!c.get(ci).max() && (best < 0 || c.get(ci).az() < c.get(best).az())) {
+                    best = ci;
+                }
+            }
+            if (best < 0 || c.get(e).az() - c.get(best).az() < deltaAt[e]) {
+                continue;
+            }
+            if (breaks == null) {
+                breaks = lineBreaks(c);
+            }
+            if (breaks[best] != breaks[before]) {
+                continue;
+            }
+            paired.add(new int[] {e, best});
+            reason[e] = null;
+            reason[best] = null;
+            added = true;
         }
-        return best;
+        return added;
+    }
+
+    /**
+     * The turn bridge (docs/DEAD_RECKONING.md section 2): a "stop" of at most {@code turnMaxS} between two
+     * walking bouts is re-read as walking when (1) the magnetic heading turned by at least {@code turnMinDeg}
+     * from the last stride before it to the first stride after it, and (2) chains of maxima that keep the
+     * cadence cross it: forward from the bout before and backward from the bout after, each next maximum is
+     * the highest one within the bout's period divided / multiplied by {@code turnPeriodRatio}, with a minimum
+     * between the two at least {@code turnMinSwing} below both, and the two chains meet a step period apart.
+     * Standing noise fails (1) unless the subject turned on the spot, and (2) always: its extrema sit at the
+     * noise floor or off the cadence, and the chains must cross the whole stop. Extrema of the stop that the
+     * bridge leaves out keep their rejection.
+     */
+    private List<Integer> bridgeTurns(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
+                                      boolean[] orphan) {
+        DetectorSettings s = settings;
+        double maxHalfTicks = s.maxHalfStepS() * rate;
+        List<int[]> steps = pair(c, accepted, maxHalfTicks, null);
+        boolean[] acc = flags(c.size(), accepted);
+        boolean changed = false;
+        for (int k = 0; k + 1 < steps.size(); k++) {
+            int[] a = steps.get(k);
+            int[] b = steps.get(k + 1);
+            if (c.get(b[0]).tick() - c.get(a[0]).tick() <= s.stopMinS() * rate) {
+                continue; // within a bout (the cheap test first: most step pairs are)
+            }
+            double pa = boutPeriod(c, steps, k, -1, rate);
+            double pb = boutPeriod(c, steps, k + 1, +1, rate);
+            if (Double.isNaN(pa) || Double.isNaN(pb)) {
+                continue;
+            }
+            int t0 = c.get(a[1]).tick();
+            int t1 = c.get(b[0]).tick();
+            double stop = Math.max(s.stopMinS() * rate, s.stopFactor() * pa);
+            if (c.get(b[0]).tick() - c.get(a[0]).tick() <= stop || t1 - t0 > s.turnMaxS() * rate) {
+                continue; // not a stop, or too long for a turn
+            }
+            if (headingTurnDeg(c, steps, k) < s.turnMinDeg()) {
+                continue;
+            }
+            List<Integer> fwd = chain(c, a, b, pa, true);
+            List<Integer> bwd = chain(c, a, b, pb, false);
+            List<Integer> span = join(c, a, b, fwd, bwd, Math.max(pa, pb));
+            if (span == null) {
+                continue;
+            }
+            // the span's extrema are the chain's: what rules (a)-(c) accepted there and the chain left out goes
+            for (int e = a[0] + 1; e < b[0]; e++) {
+                if (acc[e] && !span.contains(e)) {
+                    reason[e] = RejectReason.UNPAIRED;
+                    acc[e] = false;
+                }
+            }
+            for (int e : span) {
+                reason[e] = null;
+                orphan[e] = false;
+                acc[e] = true;
+            }
+            changed = true;
+        }
+        return changed ? indices(acc) : accepted;
+    }
+
+    private static boolean[] flags(int n, List<Integer> accepted) {
+        boolean[] acc = new boolean[n];
+        for (int e : accepted) {
+            acc[e] = true;
+        }
+        return acc;
+    }
+
+    private static List<Integer> indices(boolean[] acc) {
+        List<Integer> out = new ArrayList<>();
+        for (int e = 0; e < acc.length; e++) {
+            if (acc[e]) {
+                out.add(e);
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Bout ends (docs/DEAD_RECKONING.md section 2): a walk slows into a stop and starts out of one over a step or
+     * two whose swing fails rule (a). Up to {@code endMaxSteps} such steps are added at each end of a bout of at
+     * least two steps when they keep its cadence (the chain of maxima of the turn bridge) and swing at least
+     * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
+     */
+    private List<Integer> extendBouts(List<Extremum> c, List<Integer> accepted, double rate, RejectReason[] reason,
+                                      boolean[] orphan) {
+        DetectorSettings s = settings;
+        List<int[]> steps = pair(c, accepted, s.maxHalfStepS() * rate, null);
+        boolean[] acc = flags(c.size(), accepted);
+        // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
+        // window of the bridge would let the first standing wiggle after a bout pass for a step
+        double ratio = Math.sqrt(s.turnPeriodRatio());
+        boolean changed = false;
+        for (int k = 0; k < steps.size(); k++) {
+            double stop = s.stopMinS() * rate;
+            boolean startsBout = k == 0 || c.get(steps.get(k)[0]).tick() - c.get(steps.get(k - 1)[0]).tick() > stop;
+            boolean endsBout = k + 1 == steps.size() || c.get(steps.get(k + 1)[0]).tick() - c.get(steps.get(k)[0]).tick() > stop;
+            if (startsBout == endsBout) {
+                continue; // inside a bout, or a lone step: no cadence to follow
+            }
+            double p = boutPeriod(c, steps, k, endsBout ? -1 : +1, rate);
+            if (Double.isNaN(p)) {
+                continue;
+            }
+            int[] st = steps.get(k);
+            List<Integer> add = new ArrayList<>();
+            if (endsBout) {
+                int hi = k + 1 < steps.size() ? steps.get(k + 1)[0] : c.size();
+                List<Integer> max = chain(c, st[0], hi, st[0], p, ratio, true, s.endMinSwing(), s.endMaxSteps());
+                int prev = st[0];
+                for (int m : max) {
+                    add.add(deepestBetween(c, prev, m, s.endMinSwing()));
+                    add.add(m);
+                    prev = m;
+                }
+                // the last maximum's own minimum: the deepest within half a (tolerant) period after it
+                int last = -1;
+                for (int q = prev + 1; q < hi && c.get(q).tick() - c.get(prev).tick() <= 0.5 * ratio * p; q++) {
+                    if (!c.get(q).max() && (last < 0 || c.get(q).az() < c.get(last).az())) {
+                        last = q;
+                    }
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                if (last >= 0 && c.get(last).az() <= c.get(prev).az() - s.endMinSwing()) {
+                    add.add(last);
+                } else {
+                    add.remove(add.size() - 1); // a maximum with no minimum is no step
+                }
+                for (int e = st[0] + 1; e <= add.get(add.size() - 1); e++) {
+                    if (acc[e] && !add.contains(e)) {
+                        reason[e] = RejectReason.UNPAIRED;
+                        acc[e] = false;
+                    }
+                }
+            } else {
+                int lo = k > 0 ? steps.get(k - 1)[1] : -1;
+                List<Integer> max = new ArrayList<>(chain(c, lo, st[0], st[0], p, ratio, false, s.endMinSwing(), s.endMaxSteps()));
+                // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
+                // else it is a standing wiggle in front of the first step's deep onset minimum
+                if (!max.isEmpty()) {
+                    int first = max.get(max.size() - 1);
+                    boolean rises = false;
+                    for (int q = first - 1; q > lo && c.get(first).tick() - c.get(q).tick() <= 0.5 * ratio * p; q--) {
+                        rises |= !c.get(q).max() && c.get(q).az() <= c.get(first).az() - s.endMinSwing();
+                    }
+                    if (!rises) {
+                        max.remove(max.size() - 1);
+                    }
+                }
+                int next = st[0];
+                for (int m : max) {
+                    add.add(deepestBetween(c, m, next, s.endMinSwing()));
+                    add.add(m);
+                    next = m;
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                for (int e = max.get(max.size() - 1); e < st[0]; e++) {
+                    if (acc[e] && !add.contains(e)) {
+                        reason[e] = RejectReason.UNPAIRED;
+                        acc[e] = false;
+                    }
+                }
+            }
+            for (int e : add) {
+                reason[e] = null;
+                orphan[e] = false;
+                acc[e] = true;
+            }
+            changed |= !add.isEmpty();
+        }
+        return changed ? indices(acc) : accepted;
+    }
+
+    /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */
+    private double boutPeriod(List<Extremum> c, List<int[]> steps, int k, int dir, double rate) {
+        double stopTicks = settings.stopMinS() * rate;
+        Ring r = new Ring(settings.swingWindow());
+        for (int j = k; j + dir >= 0 && j + dir < steps.size() && r.size() < settings.swingWindow(); j += dir) {
+            int d = Math.abs(c.get(steps.get(j + dir)[0]).tick() - c.get(steps.get(j)[0]).tick());
+            if (d > stopTicks) {
+                break;
+            }
+            r.add(d);
+        }
+        return r.size() == 0 ? Double.NaN : r.median();
+    }
+
+    /**
+     * Magnetic heading change, deg, between the last stride (up to two steps) before the gap after step k and
+     * the first stride after it: the mean field of each stride projected on the plane normal to the mean
+     * acceleration of both (gravity; a stride's walking accelerations cancel in its mean). Uncalibrated, so hard
+     * iron shrinks a turn rather than inventing one.
+     */
+    private static double headingTurnDeg(List<Extremum> c, List<int[]> steps, int k) {
+        double[] g = new double[3];
+        double[] ma = new double[3];
+        double[] mb = new double[3];
+        for (int j = Math.max(0, k - 1); j <= k; j++) {
+            add(c, steps.get(j), g, ma);
+        }
+        for (int j = k + 1; j <= Math.min(steps.size() - 1, k + 2); j++) {
+            add(c, steps.get(j), g, mb);
+        }
+        double gn = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (!(gn > 0)) {
+            return 0;
+        }
+        for (int i = 0; i < 3; i++) {
+            g[i] /= gn;
+        }
+        double[] ha = horizontal(ma, g);
+        double[] hb = horizontal(mb, g);
+        double na = Math.sqrt(ha[0] * ha[0] + ha[1] * ha[1] + ha[2] * ha[2]);
+        double nb = Math.sqrt(hb[0] * hb[0] + hb[1] * hb[1] + hb[2] * hb[2]);
+        if (!(na > 0) || !(nb > 0)) {
+            return 0;
+        }
+        double cos = (ha[0] * hb[0] + ha[1] * hb[1] + ha[2] * hb[2]) / (na * nb);
+        return Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, cos))));
+    }
+
+    private static void add(List<Extremum> c, int[] step, double[] g, double[] m) {
+        for (int e : step) {
+            Extremum x = c.get(e);
+            g[0] += x.ax();
+            g[1] += x.ay();
+            g[2] += x.az();
+            m[0] += x.mx();
+            m[1] += x.my();
+            m[2] += x.mz();
+        }
+    }
+
+    private static double[] horizontal(double[] m, double[] g) {
+        double d = m[0] * g[0] + m[1] * g[1] + m[2] * g[2];
+        return new double[] {m[0] - d * g[0], m[1] - d * g[1], m[2] - d * g[2]};
+    }
+
+    /**
+     * Maxima keeping the cadence into the gap between steps a and b, forward from a's maximum or backward
+     * from b's, in search order. Heel strikes make the sharp maxima; the broad mid-stance minima wander, so
+     * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
+     */
+    private List<Integer> chain(List<Extremum> c, int[] a, int[] b, double p0, boolean forward) {
+        return chain(c, a[0], b[0], forward ? a[0] : b[0], p0, settings.turnPeriodRatio(), forward, settings.turnMinSwing(),
+                Integer.MAX_VALUE);
+    }
+
+    /** Maxima at the cadence (period within p0 / ratio .. p0 * ratio) from {@code ref} strictly between lo and hi, at most {@code cap}. */
+    private List<Integer> chain(List<Extremum> c, int lo, int hi, int ref, double p0, double ratio, boolean forward,
+                                double floor, int cap) {
+        double dLo = p0 / ratio;
+        double dHi = p0 * ratio;
+        List<Integer> out = new ArrayList<>();
+        while (out.size() < cap) {
+            int best = -1;
+            for (int j = forward ? ref + 1 : ref - 1; forward ? j < hi : j > lo; j += forward ? 1 : -1) {
+                Extremum x = c.get(j);
+                double d = Math.abs(x.tick() - c.get(ref).tick());
+                if (d > dHi) {
+                    break;
+                }
+                if (x.max() && d >= dLo && (best < 0 || x.az() > c.get(best).az())) {
+                    best = j;
+                }
+            }
+            if (best < 0 || deepestBetween(c, Math.min(ref, best), Math.max(ref, best), floor) < 0) {
+                return out;
+            }
+            out.add(best);
+            ref = best;
+        }
+        return out;
+    }
+
+    /** The deepest minimum strictly between candidates i and j standing {@code turnMinSwing} below both; -1 if none. */
+    private int deepestBetween(List<Extremum> c, int i, int j) {
+        return deepestBetween(c, i, j, settings.turnMinSwing());
+    }
+
+    private static int deepestBetween(List<Extremum> c, int i, int j, double minSwing) {
+        int best = -1;
+        for (int q = i + 1; q < j; q++) {
+            if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
+                best = q;
+            }
+        }
+        double floor = Math.min(c.get(i).az(), c.get(j).az()) - minSwing;
+        return best >= 0 && c.get(best).az() <= floor ? best : -1;
+    }
+
+    /**
+     * The bridged span's extrema (time order, maximum-minimum pairs from a's maximum up to b's maximum,
+     * exclusive of both): the forward and the backward chain of maxima joined where they meet, each step's
+     * minimum the deepest between its maximum and the next. Null when the chains do not meet within the
+     * cadence or a step lacks its minimum.
+     */
+    private List<Integer> join(List<Extremum> c, int[] a, int[] b, List<Integer> fwd, List<Integer> bwd, double p) {
+        double pLo = p / settings.turnPeriodRatio();
+        double pHi = p * settings.turnPeriodRatio();
+        List<Integer> back = new ArrayList<>(bwd);
+        java.util.Collections.reverse(back); // time order
+        back.add(b[0]);
+        List<Integer> max = new ArrayList<>();
+        max.add(a[0]);
+        for (int e : fwd) {
+            if (c.get(e).tick() < c.get(back.get(0)).tick()) {
+                max.add(e);
+            }
+        }
+        // both chains may have found the same heel strike, or two peaks of one step (double and triple peaks)
+        // closer than any step period: one of the two goes, the one whose removal lets the chains meet
+        int f = max.get(max.size() - 1);
+        int g = back.get(0);
+        if (f != a[0] && c.get(g).tick() - c.get(f).tick() < pLo) {
+            boolean keepF = g != b[0] && c.get(f).az() > c.get(g).az();
+            List<Integer> first = meet(c, without(max, keepF ? -1 : f), without(back, keepF ? g : -1), pLo, pHi);
+            return first != null || g == b[0] ? first
+                    : meet(c, without(max, keepF ? f : -1), without(back, keepF ? -1 : g), pLo, pHi);
+        }
+        return meet(c, max, back, pLo, pHi);
+    }
+
+    private static List<Integer> without(List<Integer> l, int e) {
+        List<Integer> out = new ArrayList<>(l);
+        out.remove(Integer.valueOf(e));
+        return out;
+    }
+
+    /** The span where the chain of maxima from a ({@code max}) meets the one from b ({@code back}); null if they do not. */
+    private List<Integer> meet(List<Extremum> c, List<Integer> max, List<Integer> back, double pLo, double pHi) {
+        max = new ArrayList<>(max);
+        int f = max.get(max.size() - 1);
+        int g = back.get(0);
+        double d = c.get(g).tick() - c.get(f).tick();
+        if (d > pHi) {
+            // the chains stopped one heel strike apart (the last pivot step's peak moves in the turn): the
+            // highest maximum that splits the hole into two periods within the bout's bounds closes it
+            int best = -1;
+            for (int q = f + 1; q < g; q++) {
+                double d1 = c.get(q).tick() - c.get(f).tick();
+                double d2 = c.get(g).tick() - c.get(q).tick();
+                if (c.get(q).max() && d1 >= pLo && d1 <= pHi && d2 >= pLo && d2 <= pHi
+                        && (best < 0 || c.get(q).az() > c.get(best).az())) {
+                    best = q;
+                }
+            }
+            if (best < 0) {
+                return null;
+            }
+            max.add(best);
+        } else if (d < pLo) {
+            return null;
+        }
+        int junction = max.indexOf(f); // from here to the first of the backward chain: where the chains met
+        max.addAll(back);
+        List<Integer> span = new ArrayList<>();
+        for (int q = 0; q + 1 < max.size(); q++) {
+            // where the chains meet the spacing is the evidence, not the swing: the last pivot steps of a turn
+            // can swing at the noise floor, and a chain from each side had to reach them through stronger ones
+            boolean meet = q >= junction && max.get(q + 1) <= g;
+            int m = deepestBetween(c, max.get(q), max.get(q + 1), meet ? 0 : settings.turnMinSwing());
+            if (m < 0) {
+                return null;
+            }
+            if (q > 0) {
+                span.add(max.get(q));
+            }
+            span.add(m);
+        }
+        return span;
     }
 
     /**
@@ -211,10 +633,6 @@ public final class StepDetector {
             out[i] = out[i - 1] + (lost ? 1 : 0);
         }
         return out;
-    }
-
-    private static void inc(long[] counts, RejectReason r) {
-        counts[r.ordinal()]++;
     }
 
     /** Fixed-size window with a median; small windows, so sorting a copy is cheap. */

@@ -128,8 +128,9 @@ class StepDetectorTest {
         // a late bump (more than a step period after the last trough) stays unpaired
         assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(1.3 * period, 1.2), RATE).count())
                 .isEqualTo(10);
-        // a peak in rhythm whose settling swings less than rule (a)'s threshold: no step either
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 0.1), RATE).count())
+        // a peak in rhythm whose settling swings less than rule (a)'s threshold (and the bout ends' floor,
+        // DetectorSettings.endMinSwing): no step either
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 0.05), RATE).count())
                 .isEqualTo(10);
         assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 1.2), RATE).count())
                 .isEqualTo(11);
