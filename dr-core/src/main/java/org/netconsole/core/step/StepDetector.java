@@ -41,7 +41,9 @@ public final class StepDetector {
         RejectReason[] reason = new RejectReason[n]; // null: accepted
         boolean[] orphan = new boolean[n];
         int[] breaks = lineBreaks(candidates);
-        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan, breaks);
+        double[] periodAt = new double[n]; // of each candidate rules (a)-(c) accepted: the learnt step period then
+        double[] deltaAt = new double[n]; // and rule (a)'s threshold
+        List<Integer> accepted = applyRules(candidates, sampleRateHz, reason, orphan, periodAt, deltaAt, breaks);
         double maxHalfTicks = settings.maxHalfStepS() * sampleRateHz;
         if (settings.turnMaxS() > 0) {
             accepted = bridgeTurns(candidates, accepted, sampleRateHz, reason, orphan, breaks);
@@ -51,7 +53,11 @@ public final class StepDetector {
         }
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
-        for (int[] st : pair(candidates, accepted, maxHalfTicks, reason)) {
+        List<int[]> paired = pair(candidates, accepted, maxHalfTicks, reason);
+        if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, paired)) {
+            paired.sort(java.util.Comparator.comparingInt(st -> candidates.get(st[0]).tick()));
+        }
+        for (int[] st : paired) {
             maxima.add(candidates.get(st[0]));
             minima.add(candidates.get(st[1]));
         }
@@ -75,7 +81,7 @@ public final class StepDetector {
 
     /** Rules (a)-(c) with the adaptive threshold, in one pass; returns the accepted candidates' indices. */
     private List<Integer> applyRules(List<Extremum> candidates, double sampleRateHz, RejectReason[] reason,
-                                     boolean[] orphan, int[] breaks) {
+                                     boolean[] orphan, double[] periodAt, double[] deltaAt, int[] breaks) {
         DetectorSettings s = settings;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
@@ -138,6 +144,8 @@ public final class StepDetector {
                 continue;
             }
             accepted.add(i);
+            periodAt[i] = medPeriod;
+            deltaAt[i] = d;
             if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
                 swing.add((last.az() - c.az()) / 2);
                 int p = last.tick() - lastStepMaxTick;
@@ -177,6 +185,58 @@ public final class StepDetector {
             }
         }
         return steps;
+    }
+
+    /**
+     * The closing step. An accepted maximum left unpaired because no accepted minimum follows it
+     * within maxHalfStepS: the body has stopped. Gait termination ends on a heel strike, after which
+     * the trailing foot is brought alongside and the body settles at g; no trough of another stride
+     * follows and the settling minima usually fail rule (a), so that last peak stayed unpaired and
+     * the closing step counted only when noise let a minimum through. When the maximum came in the
+     * walk's rhythm (within one learnt step period of the paired minimum before it), it is paired
+     * with the lowest candidate minimum within one step period after it (where its step's trough
+     * would be; the lowest, not the first, so that sub-mg wiggles of the settling, which raw and
+     * extremum mode resolve differently, do not matter), provided the pair swings by rule (a)'s
+     * threshold (a wiggle of the standing does not) and no extremum line was lost since that
+     * minimum (across a loss the step's own trough may be what was lost: gap compensation infers
+     * it, {@code StepTable}). A peak out of rhythm (a bump of the settling, a fidget) stays
+     * unpaired, as before. Adds the steps to {@code paired}; true if it added any.
+     */
+    private static boolean closeBouts(List<Extremum> c, List<Integer> accepted, double maxHalfTicks,
+                                      RejectReason[] reason, double[] periodAt, double[] deltaAt, List<int[]> paired) {
+        int[] breaks = null;
+        boolean added = false;
+        for (int j = 1; j < accepted.size(); j++) {
+            int e = accepted.get(j);
+            int before = accepted.get(j - 1);
+            double period = periodAt[e];
+            if (reason[e] != RejectReason.UNPAIRED || !c.get(e).max() || c.get(before).max() || reason[before] != null
+                    || Double.isNaN(period) || period <= 0 || c.get(e).tick() - c.get(before).tick() > period) {
+                continue;
+            }
+            int until = j + 1 < accepted.size() ? accepted.get(j + 1) : c.size();
+            double window = Math.min(period, maxHalfTicks);
+            int best = -1;
+            for (int ci = e + 1; ci < until && c.get(ci).tick() - c.get(e).tick() <= window; ci++) {
+                if (!c.get(ci).max() && (best < 0 || c.get(ci).az() < c.get(best).az())) {
+                    best = ci;
+                }
+            }
+            if (best < 0 || c.get(e).az() - c.get(best).az() < deltaAt[e]) {
+                continue;
+            }
+            if (breaks == null) {
+                breaks = lineBreaks(c);
+            }
+            if (breaks[best] != breaks[before]) {
+                continue;
+            }
+            paired.add(new int[] {e, best});
+            reason[e] = null;
+            reason[best] = null;
+            added = true;
+        }
+        return added;
     }
 
     /**
