@@ -95,13 +95,7 @@ class IndependentDrTest {
                 n++;
             }
         }
-        List<double[]> times = new ArrayList<>();
-        List<List<Integer>> range = new ArrayList<>();
-        for (int i = 0; i < sessions.size(); i++) {
-            times.add(new double[] {i, Double.POSITIVE_INFINITY});
-            range.add(List.of(101));
-        }
-        Trials.Trial t = Trials.network("lowerback", sessions, times, range, Network.Config.lossless(), 5);
+        Trials.Trial t = Trials.oneAfterAnother("lowerback", sessions, Network.Config.lossless(), 5);
         Path d = t.write(dir.resolve("lowerback"));
         Path out = d.resolve("out");
         Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();

@@ -192,13 +192,7 @@ class IndependentMeasure {
                     n++;
                 }
             }
-            List<double[]> times = new ArrayList<>();
-            List<List<Integer>> range = new ArrayList<>();
-            for (int i = 0; i < sessions.size(); i++) {
-                times.add(new double[] {i, Double.POSITIVE_INFINITY});
-                range.add(List.of(101));
-            }
-            Trials.Trial t = Trials.network("lowerback", sessions, times, range, Network.Config.lossless(), 5);
+            Trials.Trial t = Trials.oneAfterAnother("lowerback", sessions, Network.Config.lossless(), 5);
             Path d = t.write(dir.resolve("lb" + turnPace));
             Path out = d.resolve("out");
             Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
@@ -313,14 +307,8 @@ class IndependentMeasure {
                         n++;
                     }
                 }
-                List<double[]> times = new ArrayList<>();
-                List<List<Integer>> range = new ArrayList<>();
-                for (int i = 0; i < sessions.size(); i++) {
-                    times.add(new double[] {i, Double.POSITIVE_INFINITY});
-                    range.add(List.of(101));
-                }
                 String name = "lb" + base + (field ? "f" : "");
-                Trials.Trial t = Trials.network(name, sessions, times, range,
+                Trials.Trial t = Trials.oneAfterAnother(name, sessions,
                         field ? Network.Config.field() : Network.Config.lossless(), base / 100 + 4);
                 Path d = t.write(root.resolve(name));
                 Path out = d.resolve("out");
@@ -349,13 +337,7 @@ class IndependentMeasure {
             stands.add(Trials.session(Trials.NAVMOTE, n++, Trials.standing(u, n), false));
             stands.add(Trials.session(Trials.NAVMOTE, n++, Trials.stopsWalk(u, n), false));
         }
-        List<double[]> times = new ArrayList<>();
-        List<List<Integer>> range = new ArrayList<>();
-        for (int i = 0; i < stands.size(); i++) {
-            times.add(new double[] {i, Double.POSITIVE_INFINITY});
-            range.add(List.of(101));
-        }
-        Trials.Trial t = Trials.network("stands", stands, times, range, Network.Config.lossless(), 9);
+        Trials.Trial t = Trials.oneAfterAnother("stands", stands, Network.Config.lossless(), 9);
         Path d = t.write(root.resolve("stands"));
         Path out = d.resolve("out");
         Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();

@@ -234,6 +234,17 @@ final class Trials {
         return network("track", List.of(s), times, range, cfg, seed * 31 + 7);
     }
 
+    /** Sessions walked one after another, each dumped to NetMote 101 when it ends. */
+    static Trial oneAfterAnother(String name, List<Session> sessions, Network.Config cfg, long seed) {
+        List<double[]> times = new ArrayList<>();
+        List<List<Integer>> range = new ArrayList<>();
+        for (int i = 0; i < sessions.size(); i++) {
+            times.add(new double[] {i, Double.POSITIVE_INFINITY});
+            range.add(List.of(101));
+        }
+        return network(name, sessions, times, range, cfg, seed);
+    }
+
     static Trial kTrial(Subject u, Network.Config cfg, long seed) {
         return kTrial(u, cfg, seed, FieldWalk.Environment.field(DECLINATION_DEG), CIRCLE_R);
     }

@@ -5,48 +5,76 @@ final class EllipseFit {
     private EllipseFit() {
     }
 
+    /** The regressors of one point in the frame. */
+    private interface Terms {
+        void fill(double u, double v, double[] r);
+    }
+
+    /**
+     * The weighted centroid and mean distance from it: the fits work in this frame, where the normal
+     * equations are well conditioned whatever the field's offset and size.
+     */
+    private record Frame(double mx, double my, double s) {
+        static Frame of(double[] x, double[] y, double[] w) {
+            double sw = 0;
+            double mx = 0;
+            double my = 0;
+            for (int i = 0; i < x.length; i++) {
+                sw += w[i];
+                mx += w[i] * x[i];
+                my += w[i] * y[i];
+            }
+            if (!(sw > 0)) {
+                return null;
+            }
+            mx /= sw;
+            my /= sw;
+            double s = 0;
+            for (int i = 0; i < x.length; i++) {
+                s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
+            }
+            s /= sw;
+            return s > 0 ? new Frame(mx, my, s) : null;
+        }
+
+        /** Weighted least squares of {@code sum c_k r_k(u, v) = 1}; null if singular. */
+        double[] solveForOnes(double[] x, double[] y, double[] w, int n, Terms terms) {
+            double[][] m = new double[n][n + 1];
+            double[] r = new double[n];
+            for (int i = 0; i < x.length; i++) {
+                if (w[i] == 0) {
+                    continue;
+                }
+                terms.fill((x[i] - mx) / s, (y[i] - my) / s, r);
+                for (int p = 0; p < n; p++) {
+                    for (int q = 0; q < n; q++) {
+                        m[p][q] += w[i] * r[p] * r[q];
+                    }
+                    m[p][n] += w[i] * r[p];
+                }
+            }
+            return LinearSolve.solve(m);
+        }
+    }
+
     /**
      * Fits {@code A u^2 + B v^2 + C u + D v = 1} to the weighted points (centred and scaled first for
      * conditioning). Returns {x0, y0, semi-axis x, semi-axis y}, or null if degenerate.
      */
     static double[] fit(double[] x, double[] y, double[] w) {
-        double sw = 0;
-        double mx = 0;
-        double my = 0;
-        for (int i = 0; i < x.length; i++) {
-            sw += w[i];
-            mx += w[i] * x[i];
-            my += w[i] * y[i];
-        }
-        if (!(sw > 0)) {
+        Frame f = Frame.of(x, y, w);
+        if (f == null) {
             return null;
         }
-        mx /= sw;
-        my /= sw;
-        double s = 0;
-        for (int i = 0; i < x.length; i++) {
-            s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
-        }
-        s /= sw;
-        if (!(s > 0)) {
-            return null;
-        }
-        double[][] m = new double[4][5];
-        for (int i = 0; i < x.length; i++) {
-            if (w[i] == 0) {
-                continue;
-            }
-            double u = (x[i] - mx) / s;
-            double v = (y[i] - my) / s;
-            double[] r = {u * u, v * v, u, v};
-            for (int p = 0; p < 4; p++) {
-                for (int q = 0; q < 4; q++) {
-                    m[p][q] += w[i] * r[p] * r[q];
-                }
-                m[p][4] += w[i] * r[p];
-            }
-        }
-        double[] c = LinearSolve.solve(m);
+        double mx = f.mx();
+        double my = f.my();
+        double s = f.s();
+        double[] c = f.solveForOnes(x, y, w, 4, (u, v, r) -> {
+            r[0] = u * u;
+            r[1] = v * v;
+            r[2] = u;
+            r[3] = v;
+        });
         if (c == null || !(c[0] > 0) || !(c[1] > 0)) {
             return null;
         }
@@ -120,43 +148,20 @@ final class EllipseFit {
      * weighted points; null if degenerate or not an ellipse.
      */
     static Ring conic(double[] x, double[] y, double[] w) {
-        double sw = 0;
-        double mx = 0;
-        double my = 0;
-        for (int i = 0; i < x.length; i++) {
-            sw += w[i];
-            mx += w[i] * x[i];
-            my += w[i] * y[i];
-        }
-        if (!(sw > 0)) {
+        Frame f = Frame.of(x, y, w);
+        if (f == null) {
             return null;
         }
-        mx /= sw;
-        my /= sw;
-        double s = 0;
-        for (int i = 0; i < x.length; i++) {
-            s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
-        }
-        s /= sw;
-        if (!(s > 0)) {
-            return null;
-        }
-        double[][] m = new double[5][6];
-        for (int i = 0; i < x.length; i++) {
-            if (w[i] == 0) {
-                continue;
-            }
-            double u = (x[i] - mx) / s;
-            double v = (y[i] - my) / s;
-            double[] r = {u * u, u * v, v * v, u, v};
-            for (int p = 0; p < 5; p++) {
-                for (int q = 0; q < 5; q++) {
-                    m[p][q] += w[i] * r[p] * r[q];
-                }
-                m[p][5] += w[i] * r[p];
-            }
-        }
-        double[] c = LinearSolve.solve(m);
+        double mx = f.mx();
+        double my = f.my();
+        double s = f.s();
+        double[] c = f.solveForOnes(x, y, w, 5, (u, v, r) -> {
+            r[0] = u * u;
+            r[1] = u * v;
+            r[2] = v * v;
+            r[3] = u;
+            r[4] = v;
+        });
         if (c == null) {
             return null;
         }

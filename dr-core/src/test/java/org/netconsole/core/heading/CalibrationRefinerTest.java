@@ -179,28 +179,24 @@ class CalibrationRefinerTest {
         assertThat(r.refined()).as(r.reason()).isTrue();
         CompassCalibration c = r.calibration();
         assertThat(c.xy()).isNotZero();
+        assertThat(worstWithSoftIron(c, soft, 1.5, -0.7)).isLessThan(0.25);
+        // the same fit without the cross term (axis-aligned) cannot get there
+        CompassCalibration aligned = new CompassCalibration(c.xsf(), c.ysf(), c.xoff(), c.yoff(), "test");
+        double worstAligned = worstWithSoftIron(aligned, soft, 1.5, -0.7);
+        assertThat(worstAligned).isGreaterThan(1.0);
+    }
+
+    /** Largest heading error round the compass of {@code c} on a field through soft iron and hard iron (hx, hy). */
+    static double worstWithSoftIron(CompassCalibration c, double[][] soft, double hx0, double hy0) {
         double worst = 0;
         for (int d = 0; d < 360; d += 5) {
             double a = Math.toRadians(d);
             double u = R * Math.cos(a);
             double v = R * Math.sin(a);
-            double hx = 1.5 + soft[0][0] * u + soft[0][1] * v;
-            double hy = -0.7 + soft[1][0] * u + soft[1][1] * v;
+            double hx = hx0 + soft[0][0] * u + soft[0][1] * v;
+            double hy = hy0 + soft[1][0] * u + soft[1][1] * v;
             worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(c.y(hx, hy), c.x(hx, hy))))));
         }
-        assertThat(worst).isLessThan(0.25);
-        // the same fit without the cross term (axis-aligned) cannot get there
-        CompassCalibration aligned = new CompassCalibration(c.xsf(), c.ysf(), c.xoff(), c.yoff(), "test");
-        double worstAligned = 0;
-        for (int d = 0; d < 360; d += 5) {
-            double a = Math.toRadians(d);
-            double u = R * Math.cos(a);
-            double v = R * Math.sin(a);
-            double hx = 1.5 + soft[0][0] * u + soft[0][1] * v;
-            double hy = -0.7 + soft[1][0] * u + soft[1][1] * v;
-            worstAligned = Math.max(worstAligned, Math.abs(Math.toDegrees(Angles.shortestArc(a,
-                    Math.atan2(aligned.y(hx, hy), aligned.x(hx, hy))))));
-        }
-        assertThat(worstAligned).isGreaterThan(1.0);
+        return worst;
     }
 }
