@@ -11,6 +11,9 @@ import org.netconsole.maps.TrackPoint;
  * Automatic map matching: from control points (and optionally a loop closure) to knob values.
  * Pure, Swing-free and cheap (O(steps + points)); safe to call from any thread.
  *
+ * <p>A control point placed before the first step (the start mark) fixes the start exactly; see
+ * {@link #anchoredAtStartMark}.
+ *
  * <p>Typical GUI use: take the trajectory as currently reconstructed (current knobs),
  * {@code Result r = MapMatcher.fit(trajectory, controlPoints, closureOrNull)}, then
  * {@code params = r.correction().applyTo(params)} (K, rotation and start set), re-run dead
@@ -116,17 +119,19 @@ public final class MapMatcher {
             corr = new KnobCorrection(start.east() + de / from.size(), start.north() + dn / from.size(), 1, 0);
             unknowns = 2;
         } else {
-            Similarity2D s;
-            try {
-                s = Similarity2D.fit(from, to, mode == Mode.START_ROTATION_K);
-            } catch (IllegalArgumentException e) {
-                throw new IllegalArgumentException("the control points fall on one place of the reconstructed walk:"
-                        + " rotation and K are undetermined; use points at different places or fit the start only");
+            boolean withK = mode == Mode.START_ROTATION_K;
+            corr = anchoredAtStartMark(base, start, points, to, from, withK);
+            if (corr == null) {
+                Similarity2D s;
+                try {
+                    s = Similarity2D.fit(from, to, withK);
+                } catch (IllegalArgumentException e) {
+                    throw undetermined();
+                }
+                LocalPoint newStart = s.apply(start);
+                corr = new KnobCorrection(newStart.east(), newStart.north(), s.scale(), -Math.toDegrees(s.angleRad()));
             }
-            LocalPoint newStart = s.apply(start);
-            double rot = -Math.toDegrees(s.angleRad());
-            corr = new KnobCorrection(newStart.east(), newStart.north(), s.scale(), rot);
-            unknowns = mode == Mode.START_ROTATION_K ? 4 : 3;
+            unknowns = withK ? 4 : 3;
         }
         List<Residual> res = new ArrayList<>();
         double ss = 0;
@@ -139,5 +144,53 @@ public final class MapMatcher {
         LocalPoint mis = closure == null ? null : closure.misclosure(corr.apply(steps, start), corr.start());
         double rms = points.isEmpty() ? 0 : Math.sqrt(ss / points.size());
         return new Result(corr, mode, res, rms, 2 * points.size() - unknowns, closure, mis);
+    }
+
+    private static IllegalArgumentException undetermined() {
+        return new IllegalArgumentException("the control points fall on one place of the reconstructed walk:"
+                + " rotation and K are undetermined; use points at different places or fit the start only");
+    }
+
+    /**
+     * Control points placed before the first step (the start mark, where the subject stood when the
+     * session began) are where the reconstruction has no dead-reckoning error at all: it is the start
+     * knob itself. They fix the start exactly (their mean), and rotation and K about it come from the
+     * other points by least squares, {@code a = sum conj(d) e / sum |d|^2} with d, e the points relative
+     * to the old and new start as complex numbers (the scale |a| is K's multiplier, arg a the turn).
+     * A plain fit would instead move the start by a share of the later points' dead-reckoning error.
+     * Returns null when no point lies before the first step (the plain Umeyama fit applies).
+     */
+    private static KnobCorrection anchoredAtStartMark(List<TrackPoint> steps, LocalPoint start, List<ControlPoint> points,
+                                                      List<LocalPoint> to, List<LocalPoint> from, boolean withK) {
+        double firstStep = steps.isEmpty() ? Double.POSITIVE_INFINITY : steps.get(0).timeS();
+        double se = 0, sn = 0;
+        int anchors = 0;
+        for (int i = 0; i < points.size(); i++) {
+            if (points.get(i).timeS() < firstStep) {
+                se += to.get(i).east();
+                sn += to.get(i).north();
+                anchors++;
+            }
+        }
+        if (anchors == 0) {
+            return null;
+        }
+        LocalPoint newStart = new LocalPoint(se / anchors, sn / anchors);
+        double re = 0, im = 0, dd = 0;
+        for (int i = 0; i < points.size(); i++) {
+            if (points.get(i).timeS() < firstStep) {
+                continue;
+            }
+            double dx = from.get(i).east() - start.east(), dy = from.get(i).north() - start.north();
+            double ex = to.get(i).east() - newStart.east(), ey = to.get(i).north() - newStart.north();
+            re += dx * ex + dy * ey;
+            im += dx * ey - dy * ex;
+            dd += dx * dx + dy * dy;
+        }
+        if (!(dd > 1e-12) || !(Math.hypot(re, im) > 0)) {
+            throw undetermined();
+        }
+        double scale = withK ? Math.hypot(re, im) / dd : 1.0;
+        return new KnobCorrection(newStart.east(), newStart.north(), scale, -Math.toDegrees(Math.atan2(im, re)));
     }
 }

@@ -141,4 +141,33 @@ public class MapMatcherTest {
         assertThat(Trajectories.positionAt(steps, start, 1.5)).isEqualTo(new LocalPoint(0, 2));
         assertThat(Trajectories.positionAt(steps, start, 9)).isEqualTo(new LocalPoint(0, 3));
     }
+
+    @Test
+    void aControlPointAtTheStartMarkFixesTheStartExactly() {
+        // before the first step the reconstruction is the start knob itself, with no dead-reckoning error:
+        // the start mark pins it, and rotation and K come from the later points
+        SyntheticWalk w = SyntheticWalk.along(ROUTE, STEP_M, PERIOD_S);
+        List<ControlPoint> cps = controlPoints(w, 0.0, 0.6, 1.0);
+        // rotation and K now rest on the later points alone: bounded by 3 sigma of the random walk there,
+        // as an angle and a ratio seen from the start
+        int n = (int) Math.round(0.6 * w.steps.size());
+        double sigmaRw = STEP_M * Math.sqrt(n) * Math.hypot(0.04, Math.toRadians(2.0));
+        double lever = cps.get(1).position().distanceTo(w.start);
+        double angleBoundDeg = Math.toDegrees(3 * sigmaRw / lever);
+        double kBound = 3 * sigmaRw / lever;
+        for (int seed = 0; seed < 20; seed++) {
+            List<TrackPoint> rec = w.reconstruct(WRONG_START, 1.10, 8.0, 0.04, 2.0, 0, 0, new Random(seed));
+            assertThat(cps.get(0).timeS()).isLessThan(rec.get(0).timeS());
+            MapMatcher.Result r = MapMatcher.fit(rec, WRONG_START, cps, null);
+            assertThat(r.correction().start().distanceTo(w.start)).as("start, seed %d", seed).isLessThan(1e-9);
+            assertThat(r.correction().applyToK(1.10)).as("K, seed %d", seed).isCloseTo(1.0, within(kBound));
+            assertThat(r.correction().applyToRotation(8.0)).as("rotation, seed %d", seed)
+                    .isCloseTo(0.0, within(angleBoundDeg));
+            // the knobs it lands on do not depend on the knobs it started from
+            List<TrackPoint> right = w.reconstruct(w.start, 1.0, 0.0, 0.04, 2.0, 0, 0, new Random(seed));
+            MapMatcher.Result r2 = MapMatcher.fit(right, w.start, cps, null);
+            assertThat(r2.correction().applyToK(1.0)).isCloseTo(r.correction().applyToK(1.10), within(1e-9));
+            assertThat(r2.correction().applyToRotation(0.0)).isCloseTo(r.correction().applyToRotation(8.0), within(1e-9));
+        }
+    }
 }
