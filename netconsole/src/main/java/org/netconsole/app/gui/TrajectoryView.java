@@ -209,10 +209,33 @@ public final class TrajectoryView extends JPanel {
         private boolean keepEndInView;
         private Point2D dragFrom;
         private boolean draggingStart;
-        private int pendingStep = -1;
+        /** The control point being placed: its time and where the walk is then (world), or NaN / null. */
+        private double pendingTime = Double.NaN;
+        private Point2D pendingFrom;
         private Point2D pendingTo;
 
         /** The step drawn nearest to screen (x, y) within 15 px, or -1. */
+        /**
+         * Where a control point drag starts: the nearest step within 15 px, or the start marker when it is
+         * nearer (time 0, before the first step: the start mark, which the fit keeps exact).
+         */
+        void pickControlPointOrigin(int x, int y) {
+            int i = nearestStep(x, y);
+            double ds = Point2D.distance(x, y, vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth()));
+            double di = i < 0 ? Double.POSITIVE_INFINITY
+                    : Point2D.distance(x, y, vp.toScreenX(trajectory.east()[i]), vp.toScreenY(trajectory.north()[i]));
+            if (ds < 15 && ds <= di && (trajectory.count() == 0 || trajectory.timeS()[0] > 0)) {
+                pendingTime = 0;
+                pendingFrom = new Point2D.Double(trajectory.startEast(), trajectory.startNorth());
+            } else if (i >= 0) {
+                pendingTime = Math.max(0, trajectory.timeS()[i]);
+                pendingFrom = new Point2D.Double(trajectory.east()[i], trajectory.north()[i]);
+            } else {
+                pendingTime = Double.NaN;
+                pendingFrom = null;
+            }
+        }
+
         int nearestStep(int x, int y) {
             int best = -1;
             double bd = 15;
@@ -235,8 +258,8 @@ public final class TrajectoryView extends JPanel {
                 Point2D from = TrajectoryPainter.positionAt(trajectory, cp.timeS());
                 link(g, from, new Point2D.Double(cp.position().east(), cp.position().north()));
             }
-            if (pendingStep >= 0 && pendingTo != null) {
-                link(g, new Point2D.Double(trajectory.east()[pendingStep], trajectory.north()[pendingStep]), pendingTo);
+            if (pendingFrom != null && pendingTo != null) {
+                link(g, pendingFrom, pendingTo);
             }
         }
 
@@ -259,9 +282,9 @@ public final class TrajectoryView extends JPanel {
                 public void mousePressed(MouseEvent e) {
                     dragFrom = e.getPoint();
                     if (cpTool.isSelected() && trajectory != null && vp != null) {
-                        pendingStep = nearestStep(e.getX(), e.getY());
-                        pendingTo = pendingStep >= 0 ? vp.toWorld(e.getX(), e.getY()) : null;
-                        if (pendingStep >= 0) {
+                        pickControlPointOrigin(e.getX(), e.getY());
+                        pendingTo = pendingFrom != null ? vp.toWorld(e.getX(), e.getY()) : null;
+                        if (pendingFrom != null) {
                             return;
                         }
                     }
@@ -274,7 +297,7 @@ public final class TrajectoryView extends JPanel {
                     if (dragFrom == null || vp == null) {
                         return;
                     }
-                    if (pendingStep >= 0) {
+                    if (pendingFrom != null) {
                         pendingTo = vp.toWorld(e.getX(), e.getY());
                         repaint();
                     } else if (draggingStart) {
@@ -289,11 +312,11 @@ public final class TrajectoryView extends JPanel {
 
                 @Override
                 public void mouseReleased(MouseEvent e) {
-                    if (pendingStep >= 0 && trajectory != null && vp != null) {
+                    if (pendingFrom != null && trajectory != null && vp != null) {
                         Point2D w = vp.toWorld(e.getX(), e.getY());
-                        controlPoints.add(org.netconsole.maps.matching.ControlPoint.at(
-                                Math.max(0, trajectory.timeS()[pendingStep]), w.getX(), w.getY()));
-                        pendingStep = -1;
+                        controlPoints.add(org.netconsole.maps.matching.ControlPoint.at(pendingTime, w.getX(), w.getY()));
+                        pendingTime = Double.NaN;
+                        pendingFrom = null;
                         pendingTo = null;
                         controlPointsChanged.run();
                         repaint();

@@ -129,11 +129,25 @@ class MainWindowGuiTest {
                 f.robot().releaseMouseButtons();
             }
             await("two control points", () -> w.trajectoryView().controlPoints().size() == 2, 5);
+            // and the start mark: a drag from the start marker is a control point before the first step
+            java.awt.geom.Point2D mark = onEdt(() -> {
+                var t = w.trajectoryView().trajectory();
+                return w.trajectoryView().screenOf(t.startEast(), t.startNorth());
+            });
+            f.robot().pressMouse(canvas, new java.awt.Point((int) mark.getX(), (int) mark.getY()));
+            f.robot().moveMouse(canvas, (int) mark.getX() + 3, (int) mark.getY() + 3);
+            f.robot().moveMouse(canvas, (int) mark.getX(), (int) mark.getY());
+            f.robot().releaseMouseButtons();
+            await("the start mark", () -> w.trajectoryView().controlPoints().size() == 3, 5);
+            assertThat(onEdt(() -> w.trajectoryView().controlPoints().get(2).timeS())).isZero();
+            double startEast = onEdt(() -> w.knobs().knobs().startEast());
             f.button("fit").click();
             Knobs fitted = onEdt(() -> w.knobs().knobs());
             // pixel-precision clicks over a ~200 m walk: a few tenths of a degree, a few per cent of K
             assertThat(fitted.rotationDeg()).isCloseTo(0, org.assertj.core.data.Offset.offset(2.0));
             assertThat(fitted.k()).isCloseTo(good.k(), org.assertj.core.data.Offset.offset(0.03));
+            // the start mark was placed where the start already was (to a pixel): the fit keeps it there
+            assertThat(fitted.startEast()).isCloseTo(startEast, org.assertj.core.data.Offset.offset(1.0));
             f.button("undo").click();
             assertThat(onEdt(() -> w.knobs().knobs().rotationDeg())).isEqualTo(15.0);
         } finally {
