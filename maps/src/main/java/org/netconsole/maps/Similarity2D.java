@@ -52,18 +52,52 @@ public record Similarity2D(double scale, double angleRad, double tx, double ty) 
         mpy /= n;
         mqx /= n;
         mqy /= n;
+        double[] sums = crossSums(from, to, mpx, mpy, mqx, mqy);
+        double a = sums[0], b = sums[1], pp = sums[2];
+        double spread = Math.sqrt(pp / n);
+        if (!(spread > 1e-9 * (1 + Math.hypot(mpx, mpy)))) {
+            throw new IllegalArgumentException("the points to fit coincide: scale and rotation are undetermined");
+        }
+        return solve(a, b, pp, mpx, mpy, mqx, mqy, withScale);
+    }
+
+    /**
+     * The least-squares similarity that takes {@code p0} exactly onto {@code q0} and the pairs as
+     * near as it can: the closed form above with the centres fixed at p0 and q0 instead of the
+     * centroids (used where one point is known exactly, as a map matcher's start mark).
+     *
+     * @throws IllegalArgumentException when the {@code from} points all lie at p0 (or the cross-covariance
+     *         vanishes): rotation and scale are undetermined
+     */
+    public static Similarity2D fitAbout(LocalPoint p0, LocalPoint q0, List<LocalPoint> from, List<LocalPoint> to,
+                                        boolean withScale) {
+        if (from.size() != to.size()) {
+            throw new IllegalArgumentException("point lists differ in length: " + from.size() + " vs " + to.size());
+        }
+        double[] sums = crossSums(from, to, p0.east(), p0.north(), q0.east(), q0.north());
+        if (!(sums[2] > 1e-12) || !(Math.hypot(sums[0], sums[1]) > 0)) {
+            throw new IllegalArgumentException("the points to fit lie at the fixed point: scale and rotation are undetermined");
+        }
+        return solve(sums[0], sums[1], sums[2], p0.east(), p0.north(), q0.east(), q0.north(), withScale);
+    }
+
+    /** {sum p'.q', sum p' x q', sum |p'|^2} of the pairs relative to the centres (mpx, mpy) and (mqx, mqy). */
+    private static double[] crossSums(List<LocalPoint> from, List<LocalPoint> to, double mpx, double mpy, double mqx,
+                                      double mqy) {
         double a = 0, b = 0, pp = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < from.size(); i++) {
             double px = from.get(i).east() - mpx, py = from.get(i).north() - mpy;
             double qx = to.get(i).east() - mqx, qy = to.get(i).north() - mqy;
             a += px * qx + py * qy;
             b += px * qy - py * qx;
             pp += px * px + py * py;
         }
-        double spread = Math.sqrt(pp / n);
-        if (!(spread > 1e-9 * (1 + Math.hypot(mpx, mpy)))) {
-            throw new IllegalArgumentException("the points to fit coincide: scale and rotation are undetermined");
-        }
+        return new double[] {a, b, pp};
+    }
+
+    /** The similarity from the sums, taking the centre (mpx, mpy) onto (mqx, mqy). */
+    private static Similarity2D solve(double a, double b, double pp, double mpx, double mpy, double mqx, double mqy,
+                                      boolean withScale) {
         double angle = Math.atan2(b, a);
         double scale = withScale ? Math.hypot(a, b) / pp : 1.0;
         double c = Math.cos(angle) * scale, s = Math.sin(angle) * scale;

@@ -54,7 +54,7 @@ public final class StepDetector {
         List<Extremum> maxima = new ArrayList<>();
         List<Extremum> minima = new ArrayList<>();
         List<int[]> paired = pair(candidates, accepted, maxHalfTicks, reason);
-        if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, paired)) {
+        if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, breaks, paired)) {
             paired.sort(java.util.Comparator.comparingInt(st -> candidates.get(st[0]).tick()));
         }
         for (int[] st : paired) {
@@ -203,8 +203,8 @@ public final class StepDetector {
      * unpaired, as before. Adds the steps to {@code paired}; true if it added any.
      */
     private static boolean closeBouts(List<Extremum> c, List<Integer> accepted, double maxHalfTicks,
-                                      RejectReason[] reason, double[] periodAt, double[] deltaAt, List<int[]> paired) {
-        int[] breaks = null;
+                                      RejectReason[] reason, double[] periodAt, double[] deltaAt, int[] breaks,
+                                      List<int[]> paired) {
         boolean added = false;
         for (int j = 1; j < accepted.size(); j++) {
             int e = accepted.get(j);
@@ -224,9 +224,6 @@ public final class StepDetector {
             }
             if (best < 0 || c.get(e).az() - c.get(best).az() < deltaAt[e]) {
                 continue;
-            }
-            if (breaks == null) {
-                breaks = lineBreaks(c);
             }
             if (breaks[best] != breaks[before]) {
                 continue;
@@ -561,11 +558,7 @@ public final class StepDetector {
         return out;
     }
 
-    /** The deepest minimum strictly between candidates i and j standing {@code turnMinSwing} below both; -1 if none. */
-    private int deepestBetween(List<Extremum> c, int i, int j) {
-        return deepestBetween(c, i, j, settings.turnMinSwing());
-    }
-
+    /** The deepest minimum strictly between candidates i and j standing {@code minSwing} below both; -1 if none. */
     private static int deepestBetween(List<Extremum> c, int i, int j, double minSwing) {
         int best = -1;
         for (int q = i + 1; q < j; q++) {

@@ -227,7 +227,7 @@ public final class StepTable {
         // line pair (its maximum, a lost minimum, a maximum dropped by alternation, its minimum), the
         // step lost inside it is already inferred in the gap before it, bounded by cadence
         long fromSeq = mn.seq();
-        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, walking, mx.tick(), mn.tick());
+        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick());
         if (e[2] > 0) {
             return null; // no standing line between two steps: not the edge of a bout
         }
@@ -383,7 +383,7 @@ public final class StepTable {
          * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
          * not extrema.
          */
-        double[] edgeStretch(long fromSeq, int dir, long limitSeq, WalkingTest walking, int stepMax, int stepMin) {
+        double[] edgeStretch(long fromSeq, int dir, long limitSeq, int stepMax, int stepMin) {
             long[] seq = session.seq();
             List<Line> lines = session.lines();
             int i = Arrays.binarySearch(seq, fromSeq);
@@ -405,7 +405,7 @@ public final class StepTable {
                     break;
                 }
                 boolean sample = l instanceof Line.Sample;
-                if (sample && !walkingLine(lines, j, dir, walking, stepMax, stepMin)) {
+                if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                     break;
                 }
                 long gap = Math.abs(seq[j] - prevSeq) - 1;
@@ -471,7 +471,7 @@ public final class StepTable {
          * (further in {@code dir}), where the subject stands. A weak last step's trough, too
          * shallow to be an orphan, still dips below it; the standing noise does not.
          */
-        private boolean walkingLine(List<Line> lines, int j, int dir, WalkingTest walking, int stepMax, int stepMin) {
+        private boolean walkingLine(List<Line> lines, int j, int dir, int stepMax, int stepMin) {
             Line.Sample line = (Line.Sample) lines.get(j);
             if (line.tick() == stepMax || line.tick() == stepMin) {
                 return true;

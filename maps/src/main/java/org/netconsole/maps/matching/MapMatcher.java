@@ -155,9 +155,8 @@ public final class MapMatcher {
      * Control points placed before the first step (the start mark, where the subject stood when the
      * session began) are where the reconstruction has no dead-reckoning error at all: it is the start
      * knob itself. They fix the start exactly (their mean), and rotation and K about it come from the
-     * other points by least squares, {@code a = sum conj(d) e / sum |d|^2} with d, e the points relative
-     * to the old and new start as complex numbers (the scale |a| is K's multiplier, arg a the turn).
-     * A plain fit would instead move the start by a share of the later points' dead-reckoning error.
+     * other points by least squares ({@link Similarity2D#fitAbout}: the scale is K's multiplier, its angle
+     * the turn). A plain fit would instead move the start by a share of the later points' dead-reckoning error.
      * Returns null when no point lies before the first step (the plain Umeyama fit applies).
      */
     private static KnobCorrection anchoredAtStartMark(List<TrackPoint> steps, LocalPoint start, List<ControlPoint> points,
@@ -176,21 +175,20 @@ public final class MapMatcher {
             return null;
         }
         LocalPoint newStart = new LocalPoint(se / anchors, sn / anchors);
-        double re = 0, im = 0, dd = 0;
+        List<LocalPoint> others = new ArrayList<>();
+        List<LocalPoint> targets = new ArrayList<>();
         for (int i = 0; i < points.size(); i++) {
-            if (points.get(i).timeS() < firstStep) {
-                continue;
+            if (points.get(i).timeS() >= firstStep) {
+                others.add(from.get(i));
+                targets.add(to.get(i));
             }
-            double dx = from.get(i).east() - start.east(), dy = from.get(i).north() - start.north();
-            double ex = to.get(i).east() - newStart.east(), ey = to.get(i).north() - newStart.north();
-            re += dx * ex + dy * ey;
-            im += dx * ey - dy * ex;
-            dd += dx * dx + dy * dy;
         }
-        if (!(dd > 1e-12) || !(Math.hypot(re, im) > 0)) {
+        Similarity2D s;
+        try {
+            s = Similarity2D.fitAbout(start, newStart, others, targets, withK);
+        } catch (IllegalArgumentException e) {
             throw undetermined();
         }
-        double scale = withK ? Math.hypot(re, im) / dd : 1.0;
-        return new KnobCorrection(newStart.east(), newStart.north(), scale, -Math.toDegrees(Math.atan2(im, re)));
+        return new KnobCorrection(newStart.east(), newStart.north(), s.scale(), -Math.toDegrees(s.angleRad()));
     }
 }
