@@ -12,6 +12,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
@@ -33,8 +34,11 @@ import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.maps.matching.LoopClosure;
 import org.netconsole.maps.matching.MapMatcher;
+import org.netconsole.maps.matching.Trajectories;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -68,6 +72,13 @@ public final class ProcessCommand implements Callable<Integer> {
                     "repeat: one point moves the start, two or more fit start, K and rotation (Umeyama). Needs one",
                     "session (--session when the input has several); fitted knobs and residuals go to summary.json"})
     List<String> controlPoints = List.of();
+
+    @Option(names = "--close-loop",
+            description = {"map matching: the walk ended where it started; the misclosure (end minus start) is removed",
+                    "along the walk in proportion to the distance walked (compass rule). Every processed session is",
+                    "closed; the CSV/GeoJSON are the closed walk, summary.json has the misclosure. With",
+                    "--control-point the walk is closed first and the knobs fitted to the closed walk"})
+    boolean closeLoop;
 
     @Option(names = "--session", paramLabel = "NAVMOTE-SESSION",
             description = "process only this session (as in the output file names, e.g. 8001-1)")
@@ -104,29 +115,46 @@ public final class ProcessCommand implements Callable<Integer> {
         }
         List<SessionResult> results = new ArrayList<>();
         List<MapMatcher.Result> fits = new ArrayList<>();
+        List<Closed> closures = new ArrayList<>();
+        // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (SessionLines sl : sessions) {
             SessionResult r = DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector()), params);
+            LoopClosure lc = null;
+            if (closeLoop) {
+                if (r.trajectory().count() == 0) {
+                    throw new Cli.UserException("--close-loop: session " + sl.key().label()
+                            + " has no steps, there is no walk to close" + (sessions.size() > 1
+                            ? " (pick the sessions to close with --session)" : ""));
+                }
+                lc = LoopClosure.wholeWalk(Trajectories.steps(r.trajectory()));
+            }
             MapMatcher.Result fit = null;
             if (!cps.isEmpty()) {
                 try {
-                    fit = MapMatcher.fit(r.trajectory(), cps, null);
+                    fit = MapMatcher.fit(r.trajectory(), cps, lc);
                 } catch (IllegalArgumentException e) {
                     throw new Cli.UserException("--control-point: " + e.getMessage());
                 }
                 TrajectoryParams fitted = fit.correction().applyTo(r.params());
                 r = new SessionResult(r.session(), fitted, r.session().trajectory(fitted), r.calibrationNote());
             }
+            // the closure is applied after the knobs (it commutes with them): on the re-run it removes the
+            // misclosure the fit reports
+            closures.add(lc == null ? null : Closed.of(r.trajectory(), lc));
             results.add(r);
             fits.add(fit);
-            String base = sl.key().label();
+        }
+        for (int i = 0; i < sessions.size(); i++) {
+            String base = sessions.get(i).key().label();
+            Trajectory t = closures.get(i) == null ? results.get(i).trajectory() : closures.get(i).trajectory();
             if (fmt.contains("csv")) {
-                writeCsv(out.resolve(base + ".csv"), r.trajectory());
+                writeCsv(out.resolve(base + ".csv"), t);
             }
             if (fmt.contains("geojson")) {
-                writeGeoJson(out.resolve(base + ".geojson"), base, t0, r.trajectory());
+                writeGeoJson(out.resolve(base + ".geojson"), base, t0, t);
             }
         }
-        JSON.writeValue(out.resolve("summary.json").toFile(), summary(loaded, params, results, fits));
+        JSON.writeValue(out.resolve("summary.json").toFile(), summary(loaded, params, results, fits, closures));
         PrintWriter o = spec.commandLine().getOut();
         for (int i = 0; i < results.size(); i++) {
             SessionResult r = results.get(i);
@@ -134,6 +162,12 @@ public final class ProcessCommand implements Callable<Integer> {
             o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost, calibration %s",
                     r.session().key().label(), t.count(), t.interpolatedCount(), t.distanceM(),
                     100 * r.session().report().shareLost(), r.calibration().method()));
+            Closed c = closures.get(i);
+            if (c != null) {
+                o.println(String.format(Locale.ROOT, "  loop closed: misclosure %.2f m (east %.2f, north %.2f), %.2f%% of"
+                                + " %.1f m walked", c.misclosureM(), c.misclosure().east(), c.misclosure().north(),
+                        c.misclosurePct(), c.spanM()));
+            }
             MapMatcher.Result f = fits.get(i);
             if (f != null) {
                 o.println(String.format(Locale.ROOT, "  fitted to %d control points: start %.2f,%.2f, K %.4f, rotation %.2f deg,"
@@ -260,8 +294,57 @@ public final class ProcessCommand implements Callable<Integer> {
         return cps;
     }
 
+    /**
+     * A session's walk after {@code --close-loop}: the closed trajectory and the misclosure removed.
+     *
+     * @param trajectory the closed walk; each step's heading and length are those of the closed step
+     *        vector (previous closed position to this one), so positions stay the sum of the steps
+     * @param misclosure reconstructed end minus start, metres east/north, before the closure
+     * @param spanM distance walked between start and end before the closure
+     */
+    record Closed(Trajectory trajectory, LocalPoint misclosure, double spanM) {
+        static Closed of(Trajectory t, LoopClosure lc) {
+            List<TrackPoint> steps = Trajectories.steps(t);
+            LocalPoint start = Trajectories.start(t);
+            LocalPoint mis = lc.misclosure(steps, start);
+            double span = lc.spanLength(steps, start);
+            List<TrackPoint> closed = lc.apply(steps, start);
+            int n = closed.size();
+            double[] e = new double[n];
+            double[] nn = new double[n];
+            double[] h = new double[n];
+            double[] len = new double[n];
+            double pe = t.startEast();
+            double pn = t.startNorth();
+            double dist = 0;
+            for (int i = 0; i < n; i++) {
+                e[i] = closed.get(i).east();
+                nn[i] = closed.get(i).north();
+                double de = e[i] - pe;
+                double dn = nn[i] - pn;
+                len[i] = Math.hypot(de, dn);
+                // a zero-length step keeps its dead-reckoning direction (atan2(0, 0) would say north)
+                h[i] = len[i] > 0 ? (Math.toDegrees(Math.atan2(de, dn)) + 360) % 360 : t.headingDeg()[i];
+                dist += len[i];
+                pe = e[i];
+                pn = nn[i];
+            }
+            Trajectory out = new Trajectory(n, Arrays.copyOf(t.timeS(), n), e, nn, h, len,
+                    Arrays.copyOf(t.interpolated(), n), t.startEast(), t.startNorth(), dist);
+            return new Closed(out, mis, span);
+        }
+
+        double misclosureM() {
+            return Math.hypot(misclosure.east(), misclosure.north());
+        }
+
+        double misclosurePct() {
+            return spanM > 0 ? 100 * misclosureM() / spanM : 0;
+        }
+    }
+
     static ObjectNode summary(DrInputs.Loaded loaded, DrParameters p, List<SessionResult> results,
-                              List<MapMatcher.Result> fits) {
+                              List<MapMatcher.Result> fits, List<Closed> closures) {
         ObjectNode root = JSON.createObjectNode();
         ArrayNode in = root.putArray("inputs");
         for (int i = 0; i < loaded.paths().size(); i++) {
@@ -298,7 +381,19 @@ public final class ProcessCommand implements Callable<Integer> {
         det.put("swingWindow", p.detector().swingWindow());
         ArrayNode ss = root.putArray("sessions");
         for (int i = 0; i < results.size(); i++) {
-            ObjectNode n = sessionJson(results.get(i));
+            Closed c = closures.get(i);
+            ObjectNode n = sessionJson(results.get(i), c == null ? results.get(i).trajectory() : c.trajectory());
+            if (c != null) {
+                ObjectNode lc = n.putObject("loop_closure");
+                lc.put("from", "start");
+                lc.put("to_s", c.trajectory().timeS()[c.trajectory().count() - 1]);
+                lc.put("misclosure_m", c.misclosureM());
+                lc.put("misclosure_east_m", c.misclosure().east());
+                lc.put("misclosure_north_m", c.misclosure().north());
+                lc.put("walked_m", c.spanM());
+                lc.put("misclosure_pct", c.misclosurePct());
+                lc.put("distance_before_m", results.get(i).trajectory().distanceM());
+            }
             MapMatcher.Result f = fits.get(i);
             if (f != null) {
                 TrajectoryParams tp = results.get(i).params();
@@ -324,9 +419,9 @@ public final class ProcessCommand implements Callable<Integer> {
         return root;
     }
 
-    static ObjectNode sessionJson(SessionResult r) {
+    /** {@code t}: the walk as written (the reconstruction, or its loop closure). */
+    static ObjectNode sessionJson(SessionResult r, Trajectory t) {
         PreparedSession s = r.session();
-        Trajectory t = r.trajectory();
         ObjectNode n = JSON.createObjectNode();
         n.put("navmote", String.format("0x%04x", s.key().navmote()));
         n.put("session", s.key().session());
