@@ -360,4 +360,119 @@ class IndependentMeasure {
             java.nio.file.Files.writeString(root.resolve("truth.txt"), truth);
         }
     }
+
+    /**
+     * The reconstruction's error split (rows against the walk's truth, both from the true start): the best
+     * similarity about the start (what K and rotation can fix, fitted to the truth itself), the RMS left
+     * after it, and the gap from start to end. Returns {K factor - 1 in %, rotation in deg (compass sense),
+     * RMS after it in m, misclosure in m}.
+     */
+    static double[] errorSplit(FieldWalk w, List<Operator.Row> rows) {
+        double sx = 0, sy = 0, zz = 0;
+        for (Operator.Row r : rows) {
+            double ze = r.east() - Trials.START_E, zn = r.north() - Trials.START_N;
+            double[] p = w.positionAt(r.t());
+            double we = p[0] - Trials.START_E, wn = p[1] - Trials.START_N;
+            // sum conj(z) w with z = e + i n
+            sx += ze * we + zn * wn;
+            sy += ze * wn - zn * we;
+            zz += ze * ze + zn * zn;
+        }
+        double ar = sx / zz, ai = sy / zz;
+        double ss = 0;
+        for (Operator.Row r : rows) {
+            double ze = r.east() - Trials.START_E, zn = r.north() - Trials.START_N;
+            double[] p = w.positionAt(r.t());
+            ss += Math.pow(Trials.START_E + ar * ze - ai * zn - p[0], 2) + Math.pow(Trials.START_N + ai * ze + ar * zn - p[1], 2);
+        }
+        Operator.Row end = rows.get(rows.size() - 1);
+        double[] trueEnd = w.positionAt(end.t());
+        double mis = Math.hypot(end.east() - trueEnd[0], end.north() - trueEnd[1]);
+        return new double[] {100 * (Math.hypot(ar, ai) - 1), -Math.toDegrees(Math.atan2(ai, ar)), Math.sqrt(ss / rows.size()),
+                mis};
+    }
+
+    /** Bearing (deg, compass sense: reconstruction minus truth) and range (%) error of the position at time t, from the start. */
+    static double[] bearingAt(FieldWalk w, List<Operator.Row> rows, double t) {
+        Operator.Row at = rows.get(0);
+        for (Operator.Row r : rows) {
+            if (Math.abs(r.t() - t) < Math.abs(at.t() - t)) {
+                at = r;
+            }
+        }
+        double[] p = w.positionAt(at.t());
+        double be = Math.toDegrees(Math.atan2(at.east() - Trials.START_E, at.north() - Trials.START_N));
+        double bt = Math.toDegrees(Math.atan2(p[0] - Trials.START_E, p[1] - Trials.START_N));
+        double re = Math.hypot(at.east() - Trials.START_E, at.north() - Trials.START_N);
+        double rt = Math.hypot(p[0] - Trials.START_E, p[1] - Trials.START_N);
+        return new double[] {Operator.wrap(be - bt), 100 * (re / rt - 1)};
+    }
+
+    /**
+     * Issue 7 over seeds (docs/INDEPENDENT.md, "Map matching"): per track seed (K walk seed one less),
+     * the 3-control-point fit on 1 lap for both placements, with the unspoilt reconstruction's figures
+     * that explain the fit's departures from the operator's knobs, and --close-loop on 3 laps, for the
+     * operator procedure (compass refined over the laps) and the paper's (calibration walk alone).
+     * Prints MEASURE rows (markdown).
+     */
+    @Test
+    void matching() throws Exception {
+        Subject u = Subject.waistNormal();
+        StringBuilder fits = new StringBuilder();
+        StringBuilder diag = new StringBuilder();
+        StringBuilder laps = new StringBuilder();
+        for (long seed = 12; seed <= 102; seed += 10) {
+            Trials.Trial t = Trials.track(u, 1, Network.Config.field(), seed);
+            Path d = t.write(dir.resolve("m1-" + seed));
+            double[] kr = IndependentMatchingTest.operatorKnobs(u, seed - 1, d, dir);
+            Trials.Session s = t.sessions().get(0);
+            FieldWalk w = s.walk();
+            Path plain = d.resolve("plain");
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
+                    Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                    Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(s) + ".csv"));
+            Operator.Figures f = Operator.score(w, rows);
+            double[] split = errorSplit(w, rows);
+            double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+            double[] third = bearingAt(w, rows, IndependentMatchingTest.Placement.THIRDS.times(w)[0]);
+            diag.append(String.format(Locale.ROOT, "MEASURE matching-diag | %d | %+.2f%% | %d/%d | %.2f | %+.2f / %+.2f%% | "
+                            + "%+.2f / %+.2f%% | %+.2f%% / %+.2f | %.2f |%n", seed, f.distanceErrPct(), f.steps(), f.trueSteps(),
+                    split[3], half[0], half[1], third[0], third[1], split[0], split[1], split[2]));
+            for (IndependentMatchingTest.Placement pl : IndependentMatchingTest.Placement.values()) {
+                IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, pl);
+                fits.append(String.format(Locale.ROOT, "MEASURE matching | %d | %s | %.4f | %+.2f | %.2f | %+.2f | %+.2f | "
+                                + "%+.2f | %+.2f | %.2f |%n", seed, pl == IndependentMatchingTest.Placement.SESSION_START
+                                ? "start mark" : "thirds", kr[0], kr[1], fit.startErrM(), fit.kErrPct(),
+                        100 * (fit.k() / u.k() - 1), fit.rotErrDeg(), fit.rotErrMountDeg(), fit.residualRmsM()));
+            }
+            Trials.Trial t3 = Trials.track(u, 3, Network.Config.field(), seed);
+            Path d3 = t3.write(dir.resolve("m3-" + seed));
+            FieldWalk w3 = t3.sessions().get(0).walk();
+            String label = IndependentDrTest.label(t3.sessions().get(0)) + ".csv";
+            for (boolean refine : new boolean[] {true, false}) {
+                double[] kr3 = IndependentMatchingTest.operatorKnobs(u, seed - 1, d3, dir, refine);
+                double[] c = IndependentMatchingTest.closure(t3, d3, kr3, refine);
+                String sfx = refine ? "" : "-walk";
+                List<Operator.Row> p3 = Operator.csv(d3.resolve("plain" + sfx).resolve(label));
+                List<Operator.Row> c3 = Operator.csv(d3.resolve("closed" + sfx).resolve(label));
+                double[] sp = errorSplit(w3, p3);
+                double[] sc = errorSplit(w3, c3);
+                laps.append(String.format(Locale.ROOT, "MEASURE closure | %d | %s | %.4f | %+.2f | %.2f | %.2f | %.2f | %.2f "
+                                + "| %+.2f%% | %+.2f%% / %+.2f / %.2f | %.2f |%n", seed, refine ? "refined (default)" : "walk alone",
+                        kr3[0], kr3[1], c[2], c[0], c[1], c[1] / c[0], Operator.score(w3, p3).distanceErrPct(), sp[0], sp[1],
+                        sp[2], sc[2]));
+            }
+        }
+        System.out.println("MEASURE matching | track seed | control points | operator K | operator rot | start err m "
+                + "| K err vs operator % | K err vs true % | rot err vs operator deg | rot err vs mounting deg "
+                + "| residual RMS m |");
+        System.out.print(fits);
+        System.out.println("MEASURE matching-diag | track seed | distance err | steps | misclosure m | half-way bearing / "
+                + "range err | 1/3 bearing / range err | best similarity K / rot | RMS after it m |");
+        System.out.print(diag);
+        System.out.println("MEASURE closure | track seed | compass | operator K | operator rot | misclosure m | path RMS m "
+                + "| closed m | ratio | distance err | best similarity K / rot / RMS after it m | closed, after it m |");
+        System.out.print(laps);
+    }
 }
