@@ -475,4 +475,81 @@ class IndependentMeasure {
                 + "| closed m | ratio | distance err | best similarity K / rot / RMS after it m | closed, after it m |");
         System.out.print(laps);
     }
+
+    /**
+     * Where the start-mark fit's rotation comes from: the 1-lap reconstruction's signed heading error
+     * per piece of the lap (first straight, first bend, second straight, second bend), its position error
+     * where the calibration circle ends, and the half-way bearing error, for the baseline and with one
+     * generator feature off at a time (sensitivity; nothing here is tuned).
+     */
+    @Test
+    void matchingHeading() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        System.out.println("MEASURE matching-heading | variant | track seed | circle end err m | heading signed mean, "
+                + "straight 1 / bend 1 / straight 2 / bend 2 deg | half-way bearing deg | start-mark fit rotation vs "
+                + "operator / mounting deg |");
+        for (long seed : new long[] {12, 22, 42, 82}) {
+            matchingHeading("baseline", u, env, seed);
+        }
+        for (long seed : new long[] {22, 42}) {
+            matchingHeading("no soft-iron xy", u, env.withSoftIronXY(0), seed);
+            matchingHeading("no pelvis yaw osc", u.withYawOsc(0), env, seed);
+            matchingHeading("no walking sway", u.withSway(0), env, seed);
+            matchingHeading("no tilt osc", u.withoutTiltOsc(), env, seed);
+            matchingHeading("none of the four", u.withYawOsc(0).withSway(0).withoutTiltOsc(), env.withSoftIronXY(0), seed);
+        }
+    }
+
+    void matchingHeading(String name, Subject u, FieldWalk.Environment env, long seed) throws Exception {
+        Trials.Trial t = Trials.track(u, 1, Network.Config.field(), seed, env);
+        Path d = t.write(dir.resolve("mh-" + name.replace(' ', '_') + seed));
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed - 1, env, Trials.CIRCLE_R);
+        Path kd = kt.write(dir.resolve("mhk-" + name.replace(' ', '_') + seed));
+        Path compass = d.resolve("compass.json");
+        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
+                compass.toString()).ok();
+        double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+                Trials.DECLINATION_DEG, compass);
+        FieldWalk w = t.sessions().get(0).walk();
+        Path plain = d.resolve("plain");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
+                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
+        double circle = 2 * Math.PI * Trials.CIRCLE_R;
+        double[] bounds = {circle, circle + 84.39, circle + 84.39 + Math.PI * 36.8, circle + 2 * 84.39 + Math.PI * 36.8,
+                circle + 2 * 84.39 + 2 * Math.PI * 36.8};
+        double[] sum = new double[4];
+        int[] n = new int[4];
+        double prevT = 0;
+        for (Operator.Row r : rows) {
+            double s0 = w.sAtTime(prevT);
+            double s1 = w.sAtTime(r.t());
+            double mid = (s0 + s1) / 2;
+            if (!r.interpolated() && s1 - s0 > 0.2) {
+                for (int p = 0; p < 4; p++) {
+                    if (mid > bounds[p] && mid <= bounds[p + 1]) {
+                        sum[p] += Operator.wrap(r.heading() - w.path.at(mid)[2]);
+                        n[p]++;
+                    }
+                }
+            }
+            prevT = r.t();
+        }
+        double e2 = w.events.get(1)[0];
+        Operator.Row atE2 = rows.get(0);
+        for (Operator.Row r : rows) {
+            if (r.t() <= e2 + 0.5) {
+                atE2 = r;
+            }
+        }
+        double[] trueE2 = w.positionAt(atE2.t());
+        double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+        IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, IndependentMatchingTest.Placement.SESSION_START);
+        System.out.println(String.format(Locale.ROOT, "MEASURE matching-heading | %s | %d | %.2f | %+.2f / %+.2f / %+.2f / "
+                        + "%+.2f | %+.2f | %+.2f / %+.2f |", name, seed, Math.hypot(atE2.east() - trueE2[0],
+                        atE2.north() - trueE2[1]), sum[0] / n[0], sum[1] / n[1], sum[2] / n[2], sum[3] / n[3], half[0],
+                fit.rotErrDeg(), fit.rotErrMountDeg()));
+    }
 }
