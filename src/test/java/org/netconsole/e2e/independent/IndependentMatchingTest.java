@@ -187,7 +187,7 @@ class IndependentMatchingTest {
      * 3 laps, track seed 12. With the paper's compass calibration (the calibration walk alone) the residual
      * adds the same drift every lap and closing the loop removes it: the issue's figure holds (ratio 0.10
      * here, 0.07-0.49 over 10 seeds). With the operator's calibration refined over the laps there is little
-     * drift left (misclosure 1.23 m over 1.27 km): ratio 0.97 here, 0.45-1.20 over 10 seeds, so the figure is
+     * drift left (misclosure 1.23 m over 1.21 km): ratio 0.97 here, 0.45-1.20 over 10 seeds, so the figure is
      * not met; both end near the same floor (closed RMS 0.89-1.85 m over the 10 seeds), the part of the
      * error that is not drift from start to end.
      */

@@ -458,10 +458,20 @@ class IndependentMeasure {
                 List<Operator.Row> c3 = Operator.csv(d3.resolve("closed" + sfx).resolve(label));
                 double[] sp = errorSplit(w3, p3);
                 double[] sc = errorSplit(w3, c3);
+                // distance error per lap (the laps are walked at paces 1.0, 1.15, 0.85)
+                double circle = 2 * Math.PI * Trials.CIRCLE_R;
+                double lap = 2 * 84.39 + 2 * Math.PI * 36.8;
+                StringBuilder perLap = new StringBuilder();
+                for (int i = 0; i < 3; i++) {
+                    double ta = Trials.timeAt(w3, circle + i * lap), tb = Trials.timeAt(w3, circle + (i + 1) * lap);
+                    double sum = p3.stream().filter(r -> r.t() > ta && r.t() <= tb).mapToDouble(Operator.Row::length).sum();
+                    perLap.append(String.format(Locale.ROOT, "%s%+.2f%%", i == 0 ? "" : " / ",
+                            100 * (sum / (w3.sAtTime(tb) - w3.sAtTime(ta)) - 1)));
+                }
                 laps.append(String.format(Locale.ROOT, "MEASURE closure | %d | %s | %.4f | %+.2f | %.2f | %.2f | %.2f | %.2f "
-                                + "| %+.2f%% | %+.2f%% / %+.2f / %.2f | %.2f |%n", seed, refine ? "refined (default)" : "walk alone",
-                        kr3[0], kr3[1], c[2], c[0], c[1], c[1] / c[0], Operator.score(w3, p3).distanceErrPct(), sp[0], sp[1],
-                        sp[2], sc[2]));
+                                + "| %+.2f%% | %s | %+.2f%% / %+.2f / %.2f | %.2f |%n", seed, refine ? "refined (default)" : "walk alone",
+                        kr3[0], kr3[1], c[2], c[0], c[1], c[1] / c[0], Operator.score(w3, p3).distanceErrPct(), perLap,
+                        sp[0], sp[1], sp[2], sc[2]));
             }
         }
         System.out.println("MEASURE matching | track seed | control points | operator K | operator rot | start err m "
@@ -472,7 +482,7 @@ class IndependentMeasure {
                 + "range err | 1/3 bearing / range err | best similarity K / rot | RMS after it m |");
         System.out.print(diag);
         System.out.println("MEASURE closure | track seed | compass | operator K | operator rot | misclosure m | path RMS m "
-                + "| closed m | ratio | distance err | best similarity K / rot / RMS after it m | closed, after it m |");
+                + "| closed m | ratio | distance err | per lap | best similarity K / rot / RMS after it m | closed, after it m |");
         System.out.print(laps);
     }
 
