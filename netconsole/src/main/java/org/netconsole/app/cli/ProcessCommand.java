@@ -74,10 +74,13 @@ public final class ProcessCommand implements Callable<Integer> {
     List<String> controlPoints = List.of();
 
     @Option(names = "--close-loop",
-            description = {"map matching: the walk ended where it started; the misclosure (end minus start) is removed",
-                    "along the walk in proportion to the distance walked (compass rule). Every processed session is",
-                    "closed; the CSV/GeoJSON are the closed walk, summary.json has the misclosure. With",
-                    "--control-point the walk is closed first and the knobs fitted to the closed walk"})
+            description = {"map matching: the walk ended where it started. The",
+                    "misclosure (end minus start) is removed along the",
+                    "walk in proportion to the distance walked (compass",
+                    "rule), in every session processed; the CSV/GeoJSON",
+                    "are the closed walk, summary.json has the misclosure.",
+                    "With --control-point: closed first, then the knobs",
+                    "are fitted to the closed walk"})
     boolean closeLoop;
 
     @Option(names = "--session", paramLabel = "NAVMOTE-SESSION",
