@@ -23,6 +23,14 @@ import org.netconsole.core.step.Extremum;
  * {@link #TYPICAL_K}: the correction is small, 10% off in K is 10% of it), and a second pass
  * removes v*omega along the horizontal right axis before compensating.
  *
+ * <p>Starting and stopping are not steady either: a walker gets from standing to walking speed
+ * (about 1.3 m/s) within the first two steps and back within the last two, a forward acceleration
+ * of about 1 m/s^2 that no window inside those steps can cancel (6 degrees of pitch, up to 12 of
+ * heading; measured on the simulator, the first step of a bout was 15-20 degrees off). The body's
+ * attitude hardly changes in two steps, so the extrema whose stride means reach into the
+ * {@link #EDGE_EXTREMA} at each end of a bout take the gravity of the nearest stride mean clear of
+ * them; bouts too short to have one keep their own.
+ *
  * <p>An extremum whose accelerometer reads beyond the DMC-SX's range ({@link #ACC_RANGE_G} g, paper
  * section III-A) on any axis is not a reading: an 8-sample mean of clipped samples cannot leave the
  * range, so such a line was corrupted (a byte flipped in a NetMote's EEPROM and re-framed with a
@@ -34,6 +42,11 @@ import org.netconsole.core.step.Extremum;
 public final class TiltCompensation {
     /** K used only to size the centripetal correction (paper Table II: 0.50..0.57). */
     public static final double TYPICAL_K = 0.55;
+    /**
+     * Extrema at each end of a bout (two steps) whose own stride means hold the speeding up or slowing
+     * down of starting and stopping.
+     */
+    public static final int EDGE_EXTREMA = 4;
     /** The DMC-SX accelerometer's range, g (paper section III-A: "3-D-accelerometer range of 2 g"). */
     public static final double ACC_RANGE_G = 2.0;
 
@@ -73,11 +86,20 @@ public final class TiltCompensation {
         for (int k = 0; k < n; k++) {
             strideMean(acc, k, boutStart[k], boutEnd[k], gx, gy, gz);
         }
+        // first pass, for the turn rates: the stride means, steady at the bout edges
+        double[] ux = gx.clone();
+        double[] uy = gy.clone();
+        double[] uz = gz.clone();
+        steadyGravityAtBoutEdges(boutStart, boutEnd, ux, uy, uz);
         double[] psi = new double[n];
         for (int k = 0; k < n; k++) {
-            project(ext.get(k), gx[k], gy[k], gz[k], hx, hy, hz, k);
+            project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
             psi[k] = Math.atan2(hy[k], hx[k]);
         }
+        // second pass: each stride mean without its own centripetal part, then the edges' from the steady ones
+        System.arraycopy(gx, 0, ux, 0, n);
+        System.arraycopy(gy, 0, uy, 0, n);
+        System.arraycopy(gz, 0, uz, 0, n);
         for (int k = 0; k < n; k++) {
             int a = Math.max(boutStart[k], k - 2);
             int b = Math.min(boutEnd[k], k + 2);
@@ -110,7 +132,34 @@ public final class TiltCompensation {
                 continue; // X axis vertical: no forward direction
             }
             // reading = gravity - acceleration; the centripetal part points right when turning clockwise
-            project(ext.get(k), gx[k] + ac * rx / rn, gy[k] + ac * ry / rn, gz[k] + ac * rz / rn, hx, hy, hz, k);
+            ux[k] = gx[k] + ac * rx / rn;
+            uy[k] = gy[k] + ac * ry / rn;
+            uz[k] = gz[k] + ac * rz / rn;
+        }
+        steadyGravityAtBoutEdges(boutStart, boutEnd, ux, uy, uz);
+        for (int k = 0; k < n; k++) {
+            project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
+        }
+    }
+
+    /**
+     * Gravity of the extrema whose stride means reach into the {@link #EDGE_EXTREMA} at a bout's start
+     * or end taken from the first (last) stride mean clear of them, in bouts long enough to have one.
+     */
+    private static void steadyGravityAtBoutEdges(int[] boutStart, int[] boutEnd, double[] gx, double[] gy,
+                                                 double[] gz) {
+        int n = gx.length;
+        for (int k = 0; k < n; k++) {
+            // a stride mean spans two extrema either side
+            int first = boutStart[k] + EDGE_EXTREMA + 2;
+            int last = boutEnd[k] - EDGE_EXTREMA - 2;
+            if (first > last || (k >= first && k <= last)) {
+                continue;
+            }
+            int from = k < first ? first : last;
+            gx[k] = gx[from];
+            gy[k] = gy[from];
+            gz[k] = gz[from];
         }
     }
 

@@ -26,6 +26,8 @@ public final class TrajectoryPainter {
     private static final double TOLERANCE_PX = 0.35;
     /** While a knob is dragged: coarser, and no halo; the full drawing follows on release. */
     private static final double DRAFT_TOLERANCE_PX = 0.8;
+    /** The start and end markers' radius, pixels. */
+    static final int MARKER_RADIUS_PX = 8;
 
     private TrajectoryPainter() {
     }
@@ -142,7 +144,7 @@ public final class TrajectoryPainter {
     }
 
     private static void marker(Graphics2D g, double x, double y, Palette p, boolean start) {
-        int r = 8;
+        int r = MARKER_RADIUS_PX;
         g.setColor(start ? p.start() : p.end());
         if (start) {
             g.fillOval((int) x - r, (int) y - r, 2 * r, 2 * r);

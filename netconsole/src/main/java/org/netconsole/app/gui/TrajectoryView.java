@@ -214,17 +214,19 @@ public final class TrajectoryView extends JPanel {
         private Point2D pendingFrom;
         private Point2D pendingTo;
 
-        /** The step drawn nearest to screen (x, y) within 15 px, or -1. */
         /**
-         * Where a control point drag starts: the nearest step within 15 px, or the start marker when it is
-         * nearer (time 0, before the first step: the start mark, which the fit keeps exact).
+         * Where a control point drag starts: the start marker when the press is on it (it is drawn over
+         * the steps, and a walk that ends where it started has steps under it) or nearer than any step
+         * (time 0, before the first step: the start mark, which the fit keeps exact), else the nearest
+         * step within 15 px.
          */
         void pickControlPointOrigin(int x, int y) {
             int i = nearestStep(x, y);
             double ds = Point2D.distance(x, y, vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth()));
             double di = i < 0 ? Double.POSITIVE_INFINITY
                     : Point2D.distance(x, y, vp.toScreenX(trajectory.east()[i]), vp.toScreenY(trajectory.north()[i]));
-            if (ds < 15 && ds <= di && (trajectory.count() == 0 || trajectory.timeS()[0] > 0)) {
+            if ((ds <= TrajectoryPainter.MARKER_RADIUS_PX || ds < 15 && ds <= di)
+                    && (trajectory.count() == 0 || trajectory.timeS()[0] > 0)) {
                 pendingTime = 0;
                 pendingFrom = new Point2D.Double(trajectory.startEast(), trajectory.startNorth());
             } else if (i >= 0) {
@@ -236,6 +238,7 @@ public final class TrajectoryView extends JPanel {
             }
         }
 
+        /** The step drawn nearest to screen (x, y) within 15 px, or -1. */
         int nearestStep(int x, int y) {
             int best = -1;
             double bd = 15;
