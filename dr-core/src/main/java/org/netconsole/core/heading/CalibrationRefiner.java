@@ -25,7 +25,12 @@ import java.util.Locale;
  * plain least squares over the points, which lets the steady straight walking (most points, and
  * the walking the calibration is for) outweigh the few steps of each corner, where the subject
  * leans into the turn; weighting each sector alike was measured worse on a walk along four
- * directions (path error 2.1-4.4 m against 1.3-3.0 m) and no better on a track. Points beyond
+ * directions (path error 2.1-4.4 m against 1.3-3.0 m) and no better on a track. For the centre
+ * alone (a few directions), though, each sector weighs no more than the sector opposite it: a walk
+ * with a long leg east and a short one back west would otherwise pull the centre towards the
+ * long leg wherever the ring is not quite a circle, and that is a heading error of one cycle per
+ * turn on the whole walk (on the simulator's four-direction walk, path error 3.3 m mean over 20
+ * seeds, 1.9 m with the balance). Points beyond
  * 0.5-1.5 times the median radius are cut first, and a second fit leaves out points farther than
  * {@link #OUTLIER_MADS} median absolute deviations from the ring (magnetic disturbances, lines
  * corrupted in EEPROM). The refinement is refused when it would move
@@ -136,6 +141,15 @@ public final class CalibrationRefiner {
         double[] w = new double[n];
         for (int i = 0; i < n; i++) {
             w[i] = sector[i] < 0 ? 0 : 1.0;
+        }
+        if (!allHeadings) {
+            // a centre from a few directions: each sector weighs no more than the one opposite it
+            for (int i = 0; i < n; i++) {
+                if (sector[i] >= 0) {
+                    int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
+                    w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+                }
+            }
         }
         EllipseFit.Ring e = ring(x, y, w, allHeadings);
         if (e == null) {

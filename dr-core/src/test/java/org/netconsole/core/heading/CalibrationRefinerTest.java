@@ -145,6 +145,27 @@ class CalibrationRefinerTest {
     }
 
     @Test
+    void unevenLegsDoNotPullTheCentreOfAnEllipticRing() {
+        // four directions, 600 extrema out, 250 back, 60 each across, on a ring 6% wider than tall (soft iron
+        // the base's circle did not take out): a plain circle fit shifts its centre towards the long leg
+        // (it trades the long leg's residual for the short one's); opposite headings weighed alike do not
+        double cx = 2.0;
+        double cy = -1.5;
+        CompassCalibration base = new CompassCalibration(1, 1, -0.8 * cx, -0.8 * cy, "percentile");
+        List<Double> h = new ArrayList<>(legs(600, 0));
+        h.addAll(legs(60, 90));
+        h.addAll(legs(250, 180));
+        h.addAll(legs(60, 270));
+        double[][] w = walk(h, cx, cy, 1.06 * R, R, 10);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.reason()).contains("centre refined");
+        CompassCalibration c = r.calibration();
+        // where the raw centre lands after the refined calibration: the ring's centre (measured 0.015 uT;
+        // 0.061 uT with every extremum weighed alike)
+        assertThat(Math.hypot(c.x(cx, cy), c.y(cx, cy))).isLessThan(0.03);
+    }
+
+    @Test
     void anLShapedWalkKeepsTheBase() {
         CompassCalibration base = new CompassCalibration(1, 1, -1, 1, "percentile");
         double[][] w = walk(legs(200, 15, 105), 1.2, -0.9, R, R, 9);

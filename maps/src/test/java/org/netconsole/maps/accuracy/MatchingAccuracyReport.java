@@ -35,7 +35,7 @@ import org.netconsole.sim.site.Vec2;
  */
 class MatchingAccuracyReport {
 
-    static final long[] SEEDS = {1, 2, 3, 4, 5};
+    static final long[] SEEDS = java.util.stream.LongStream.rangeClosed(1, 20).toArray();
     static final LossProfile PROFILE = LossProfile.FIELD;
     /** An outdoor free walk of about 480 m inside the test area. */
     static final List<Vec2> ROUTE = List.of(new Vec2(10, 20), new Vec2(120, 20), new Vec2(120, 35), new Vec2(20, 35),
