@@ -46,7 +46,9 @@ public final class DeadReckoning {
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;
         double startN = header != null ? header.startYDm() / 10.0 : 0;
-        List<Extremum> candidates = ExtremumExtractor.extract(session.lines(), session.seq());
+        // corrupted lines (values the sensor cannot report) are lost lines for steps and gap compensation
+        SessionLines seen = session.implausibleAsLost();
+        List<Extremum> candidates = ExtremumExtractor.extract(seen.lines(), seen.seq());
         DetectedSteps steps = new StepDetector(settings).detect(candidates, rate);
         List<Extremum> ext = new ArrayList<>(2 * steps.count());
         for (int i = 0; i < steps.count(); i++) {
@@ -57,9 +59,10 @@ public final class DeadReckoning {
         double[] hy = new double[ext.size()];
         double[] hz = new double[ext.size()];
         TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, hx, hy, hz);
-        StepTable table = StepTable.build(steps, hx, hy, session, settings, rate, startE, startN);
+        StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
         double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
-        return new PreparedSession(session, steps, table, hx, hy, hz, rate, header != null, span[0], span[1]);
+        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, rate, header != null,
+                span[0], span[1]);
     }
 
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */

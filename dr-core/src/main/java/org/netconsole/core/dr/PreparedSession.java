@@ -29,6 +29,7 @@ public final class PreparedSession {
     public static final double DEFAULT_RATE_HZ = 30.0;
 
     private final SessionLines lines;
+    private final List<Long> implausible;
     private final DetectedSteps steps;
     private final StepTable table;
     private final double[] hx; // per step extremum, 2i max, 2i+1 min
@@ -39,9 +40,11 @@ public final class PreparedSession {
     private final double calibStartS;
     private final double calibEndS;
 
-    PreparedSession(SessionLines lines, DetectedSteps steps, StepTable table, double[] hx, double[] hy, double[] hz,
-                    double sampleRateHz, boolean headerReceived, double calibStartS, double calibEndS) {
+    PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
+                    double[] hy, double[] hz, double sampleRateHz, boolean headerReceived, double calibStartS,
+                    double calibEndS) {
         this.lines = lines;
+        this.implausible = List.copyOf(implausible);
         this.steps = steps;
         this.table = table;
         this.hx = hx;
@@ -63,6 +66,15 @@ public final class PreparedSession {
 
     public SessionLines lines() {
         return lines;
+    }
+
+    /**
+     * lineSeq of the received sample lines with values the sensor cannot report (corrupted after the
+     * NavMote wrote them, {@link org.netconsole.core.msg.SensorRange}), ascending. Step detection and gap
+     * compensation treat them as lost; {@link #report()} still counts them as received.
+     */
+    public List<Long> implausibleLines() {
+        return implausible;
     }
 
     public DetectedSteps steps() {

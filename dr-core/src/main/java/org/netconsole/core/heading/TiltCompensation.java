@@ -23,19 +23,19 @@ import org.netconsole.core.step.Extremum;
  * {@link #TYPICAL_K}: the correction is small, 10% off in K is 10% of it), and a second pass
  * removes v*omega along the horizontal right axis before compensating.
  *
- * <p>An extremum whose accelerometer reads beyond the DMC-SX's range ({@link #ACC_RANGE_G} g, paper
- * section III-A) on any axis is not a reading: an 8-sample mean of clipped samples cannot leave the
- * range, so such a line was corrupted (a byte flipped in a NetMote's EEPROM and re-framed with a
- * good CRC). In the stride means, where it would tilt the gravity of its neighbours by tens of
- * degrees, its acceleration is replaced by the mean of the extrema one stride (four extrema) before
- * and after it, which are at the same phase of the gait (forward and lateral walking accelerations
- * alike), else one step (two extrema) away, else it is left out; it gets no centripetal correction.
+ * <p>An extremum with a channel beyond the DMC-SX's range ({@link Extremum#plausible()}, the rule of
+ * {@link org.netconsole.core.msg.SensorRange}) is not a reading: an 8-sample mean of clipped samples
+ * cannot leave the range, so such a line was corrupted (a byte flipped in a NetMote's EEPROM and
+ * re-framed with a good CRC). The reconstruction never gets here with one (step detection counts such
+ * a line as lost, docs/DEAD_RECKONING.md), but a caller passing extrema of its own may: in the stride
+ * means, where it would tilt the gravity of its neighbours by tens of degrees, its acceleration is
+ * replaced by the mean of the extrema one stride (four extrema) before and after it, which are at the
+ * same phase of the gait (forward and lateral walking accelerations alike), else one step (two
+ * extrema) away, else it is left out; it gets no centripetal correction.
  */
 public final class TiltCompensation {
     /** K used only to size the centripetal correction (paper Table II: 0.50..0.57). */
     public static final double TYPICAL_K = 0.55;
-    /** The DMC-SX accelerometer's range, g (paper section III-A: "3-D-accelerometer range of 2 g"). */
-    public static final double ACC_RANGE_G = 2.0;
 
     private TiltCompensation() {
     }
@@ -67,7 +67,7 @@ public final class TiltCompensation {
         }
         boolean[] ok = new boolean[n];
         for (int k = 0; k < n; k++) {
-            ok[k] = plausible(ext.get(k));
+            ok[k] = ext.get(k).plausible();
         }
         double[][] acc = repairedAccelerations(ext, ok, boutStart, boutEnd);
         for (int k = 0; k < n; k++) {
@@ -112,12 +112,6 @@ public final class TiltCompensation {
             // reading = gravity - acceleration; the centripetal part points right when turning clockwise
             project(ext.get(k), gx[k] + ac * rx / rn, gy[k] + ac * ry / rn, gz[k] + ac * rz / rn, hx, hy, hz, k);
         }
-    }
-
-    /** Whether the extremum's accelerations lie within the sensor's range (a real 8-sample mean). */
-    static boolean plausible(Extremum e) {
-        double lim = ACC_RANGE_G * Extremum.G + 0.5 * Extremum.MS2_PER_MG; // the range plus rounding to 1 mg
-        return Math.abs(e.ax()) <= lim && Math.abs(e.ay()) <= lim && Math.abs(e.az()) <= lim;
     }
 
     /**

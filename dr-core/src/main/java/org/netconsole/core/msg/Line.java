@@ -96,6 +96,11 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             return sampleKind != SampleKind.RAW;
         }
 
+        /** Whether every channel is a value the sensor can report ({@link SensorRange}); else the line was corrupted. */
+        public boolean plausible() {
+            return SensorRange.plausible(ax, ay, az, mx, my, mz);
+        }
+
         @Override
         public byte[] encode() {
             byte[] b = start(sampleKind.code(), tick);

@@ -1,5 +1,7 @@
 package org.netconsole.core.step;
 
+import org.netconsole.core.msg.SensorRange;
+
 /**
  * A candidate extremum of the 8-sample moving average of az, with the six channels averaged
  * over the same 8 samples. Accelerations in m/s^2 (gravity-positive, body axes X forward,
@@ -17,4 +19,10 @@ public record Extremum(boolean max, int tick, long seq, double ax, double ay, do
     public static final double MS2_PER_MG = G / 1000.0;
     /** microtesla per line unit (10 nT). */
     public static final double UT_PER_UNIT = 0.01;
+
+    /** Whether every channel is a value the sensor can report ({@link SensorRange}, the same rule as for lines). */
+    public boolean plausible() {
+        return SensorRange.plausible(ax / MS2_PER_MG, ay / MS2_PER_MG, az / MS2_PER_MG, mx / UT_PER_UNIT,
+                my / UT_PER_UNIT, mz / UT_PER_UNIT);
+    }
 }

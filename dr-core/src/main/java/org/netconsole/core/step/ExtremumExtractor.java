@@ -10,6 +10,11 @@ import org.netconsole.core.msg.Line;
  * PC (PROTOCOL.md section 5): 8-sample moving average, sign of its backward difference (zero keeps
  * the previous sign), + to - emits a maximum for the previous sample, - to + a minimum.
  * A raw sample missing from the stream restarts the average, so no mean spans lost data.
+ *
+ * <p>A sample line with a value the sensor cannot report ({@link Line.Sample#plausible()}) was corrupted
+ * after the NavMote wrote it; it is skipped, which makes it a lost line for everything downstream (the
+ * lineSeq jumps, a raw average restarts). {@code SessionLines.implausibleAsLost()} is the same for gap
+ * compensation.
  */
 public final class ExtremumExtractor {
     static final int WINDOW = 8;
@@ -21,7 +26,7 @@ public final class ExtremumExtractor {
         List<Extremum> out = new ArrayList<>();
         RawState raw = new RawState();
         for (int i = 0; i < lines.size(); i++) {
-            if (lines.get(i) instanceof Line.Sample s) {
+            if (lines.get(i) instanceof Line.Sample s && s.plausible()) {
                 switch (s.sampleKind()) {
                     case MAX, MIN -> out.add(new Extremum(s.sampleKind() == Line.SampleKind.MAX, s.tick(), seq[i],
                             s.ax() * Extremum.MS2_PER_MG, s.ay() * Extremum.MS2_PER_MG, s.az() * Extremum.MS2_PER_MG,

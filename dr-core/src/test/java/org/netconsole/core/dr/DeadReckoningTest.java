@@ -5,12 +5,15 @@ import static org.assertj.core.api.Assertions.within;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.testing.SyntheticWalk;
 import org.netconsole.core.testing.SyntheticWalk.Gait;
 import org.netconsole.core.testing.SyntheticWalk.Segment;
@@ -63,19 +66,110 @@ class DeadReckoningTest {
         return out;
     }
 
-    @Test
-    void anAccelerometerReadingBeyondTheSensorRangeDoesNotTiltItsNeighbours() {
-        SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
-        PreparedSession clean = prepare(w.exfil(0x8001, 1));
-        PreparedSession bad = prepare(withCorruptedAx(w, 2));
-        assertThat(bad.steps().count()).isEqualTo(clean.steps().count()); // az intact: same steps
-        double[][] a = clean.horizontalField();
-        double[][] b = bad.horizontalField();
-        for (int k = 0; k < a[0].length; k++) {
-            double d = Math.toDegrees(org.netconsole.core.heading.Angles.shortestArc(Math.atan2(a[1][k], a[0][k]),
-                    Math.atan2(b[1][k], b[0][k])));
-            assertThat(Math.abs(d)).as("extremum %d", k).isLessThan(1.0);
+    /** EXFIL messages of {@code lines} (lineSeq = index), with the lines at {@code corrupt} replaced or, if {@code drop}, left out. */
+    private static List<Message> exfil(List<Line> lines, Map<Integer, Line> corrupt, boolean drop) {
+        List<Message> out = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            Line l = corrupt.containsKey(i) ? corrupt.get(i) : lines.get(i);
+            if (!(drop && corrupt.containsKey(i))) {
+                out.add(new Message.Exfil(101, 0x8001, 1, 1, i & 0xFFFF, l));
+            }
         }
+        return out;
+    }
+
+    /** The first sample line of {@code kind} at or after index {@code from}. */
+    private static int nextSample(List<Line> lines, int from, Line.SampleKind kind) {
+        for (int i = from; i < lines.size(); i++) {
+            if (lines.get(i) instanceof Line.Sample x && x.sampleKind() == kind) {
+                return i;
+            }
+        }
+        throw new AssertionError("no " + kind + " line after " + from);
+    }
+
+    private static Line.Sample with(Line l, int channel, int value) {
+        Line.Sample x = (Line.Sample) l;
+        int[] v = {x.ax(), x.ay(), x.az(), x.mx(), x.my(), x.mz()};
+        v[channel] = value;
+        Line.Sample out = new Line.Sample(x.sampleKind(), x.tick(), v[0], v[1], v[2], v[3], v[4], v[5]);
+        assertThat(out.plausible()).as("%s", out).isFalse();
+        return out;
+    }
+
+    /** Everything step detection, gap compensation and steps 3-6 produce, for an exact comparison. */
+    private static void assertSameReconstruction(PreparedSession a, PreparedSession b) {
+        assertThat(a.steps().maxima()).isEqualTo(b.steps().maxima());
+        assertThat(a.steps().minima()).isEqualTo(b.steps().minima());
+        assertThat(a.steps().candidates()).isEqualTo(b.steps().candidates());
+        assertThat(a.steps().rejected()).isEqualTo(b.steps().rejected());
+        assertThat(a.steps().orphans()).isEqualTo(b.steps().orphans());
+        assertThat(a.table().size()).isEqualTo(b.table().size());
+        assertThat(a.table().inferredSteps()).isEqualTo(b.table().inferredSteps());
+        assertThat(a.table().stops()).isEqualTo(b.table().stops());
+        assertThat(a.horizontalField()).isDeepEqualTo(b.horizontalField());
+        TrajectoryParams p = TrajectoryParams.defaults().withK(0.53);
+        Trajectory ta = a.trajectory(p);
+        Trajectory tb = b.trajectory(p);
+        assertThat(ta.count()).isEqualTo(tb.count());
+        for (int i = 0; i < ta.count(); i++) {
+            assertThat(new double[] {ta.east()[i], ta.north()[i], ta.headingDeg()[i], ta.lengthM()[i], ta.timeS()[i]})
+                    .as("step %d", i)
+                    .containsExactly(tb.east()[i], tb.north()[i], tb.headingDeg()[i], tb.lengthM()[i], tb.timeS()[i]);
+            assertThat(ta.interpolated()[i]).isEqualTo(tb.interpolated()[i]);
+        }
+    }
+
+    @Test
+    void aLineBeyondTheSensorRangeIsALostLine() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
+        List<Line> lines = w.lines();
+        int n = lines.size();
+        // a NetMote EEPROM fault re-framed with a good CRC: ax high byte flipped (-32473 mg and the like) in a
+        // maximum, a -24 g minimum, a field beyond 100 uT in another maximum
+        int m1 = nextSample(lines, n / 4, Line.SampleKind.MAX);
+        int m2 = nextSample(lines, n / 2, Line.SampleKind.MIN);
+        int m3 = nextSample(lines, 3 * n / 4, Line.SampleKind.MAX);
+        Map<Integer, Line> corrupt = Map.of(
+                m1, with(lines.get(m1), 0, (short) (((Line.Sample) lines.get(m1)).ax() ^ 0x7F00)),
+                m2, with(lines.get(m2), 2, -24000),
+                m3, with(lines.get(m3), 3, 10001));
+        PreparedSession clean = prepare(w.exfil(0x8001, 1));
+        PreparedSession bad = prepare(exfil(lines, corrupt, false));
+        PreparedSession lost = prepare(exfil(lines, corrupt, true));
+        assertSameReconstruction(bad, lost);
+        assertThat(bad.steps().candidates()).isEqualTo(clean.steps().candidates() - 3);
+        assertThat(lost.table().inferredSteps()).isPositive(); // the lost-line rules did act
+        // the count is reported; reassembly still says what the radio delivered
+        assertThat(bad.implausibleLines()).containsExactly((long) m1, (long) m2, (long) m3);
+        assertThat(lost.implausibleLines()).isEmpty();
+        assertThat(bad.report().missing()).isZero();
+        assertThat(bad.report().received()).isEqualTo(n);
+        assertThat(lost.report().missing()).isEqualTo(3);
+    }
+
+    @Test
+    void aRawSampleBeyondTheSensorRangeIsALostSample() {
+        List<Segment> segs = List.of(new Segment(1.0, 0, false), new Segment(20, 0, true), new Segment(1.0, 0, false));
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 72, Gait.normal(), true, 5, 0, 0, null);
+        List<Line> lines = w.lines();
+        int r = nextSample(lines, lines.size() / 2, Line.SampleKind.RAW);
+        Map<Integer, Line> corrupt = Map.of(r, with(lines.get(r), 2, 2001)); // just beyond the 2 g range
+        PreparedSession bad = prepare(exfil(lines, corrupt, false));
+        PreparedSession lost = prepare(exfil(lines, corrupt, true));
+        assertSameReconstruction(bad, lost);
+        assertThat(bad.implausibleLines()).containsExactly((long) r);
+        assertThat(bad.steps().candidates()).isLessThan(prepare(w.exfil(0x8001, 1)).steps().candidates()); // mean restarted
+    }
+
+    @Test
+    void valuesAtTheSensorsFullScaleArePlausible() {
+        Line.Sample full = new Line.Sample(Line.SampleKind.MAX, 10, 2000, -2000, 2000, 10_000, -10_000, 10_000);
+        assertThat(full.plausible()).isTrue();
+        assertThat(with(full, 1, -2001).plausible()).isFalse();
+        assertThat(with(full, 5, 10_001).plausible()).isFalse();
+        Extremum e = ExtremumExtractor.extract(List.of(full), new long[] {1}).get(0);
+        assertThat(e.plausible()).isTrue(); // the same rule after the conversion to m/s^2 and microtesla
     }
 
     @Test

@@ -36,6 +36,25 @@ class ReassemblerTest {
     }
 
     @Test
+    void implausibleLinesBecomeMissingLinesNextToTheLostOnes() {
+        Reassembler r = new Reassembler();
+        r.add(0x8001, 4, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 0));
+        for (int seq : new int[] {1, 2, 5, 6, 7, 8}) {
+            r.add(0x8001, 4, seq, sample(seq, seq == 2 || seq == 7 ? -24000 : 1000)); // 2 next to the hole 3-4
+        }
+        SessionLines a = r.finish().get(0);
+        assertThat(a.implausibleSeqs()).containsExactly(2L, 7L);
+        SessionLines seen = a.implausibleAsLost();
+        assertThat(seen.seq()).containsExactly(0, 1, 5, 6, 8);
+        assertThat(seen.report().missingRanges()).containsExactly(new SeqRange(2, 4), new SeqRange(7, 7));
+        assertThat(seen.report().missing()).isEqualTo(4);
+        assertThat(seen.report().received()).isEqualTo(5);
+        assertThat(seen.report().expected()).isEqualTo(9);
+        assertThat(a.report().missing()).isEqualTo(2); // the reassembly's own report is unchanged
+        assertThat(seen.implausibleAsLost()).isSameAs(seen);
+    }
+
+    @Test
     void duplicatesDropAndConflictsGoToTheMajorityOrTheFirst() {
         Reassembler r = new Reassembler();
         r.add(1, 0, 0, sample(0, 5));

@@ -131,9 +131,12 @@ public final class ProcessCommand implements Callable<Integer> {
         for (int i = 0; i < results.size(); i++) {
             SessionResult r = results.get(i);
             Trajectory t = r.trajectory();
-            o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost, calibration %s",
+            int implausible = r.session().implausibleLines().size();
+            o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost%s, calibration %s",
                     r.session().key().label(), t.count(), t.interpolatedCount(), t.distanceM(),
-                    100 * r.session().report().shareLost(), r.calibration().method()));
+                    100 * r.session().report().shareLost(),
+                    implausible == 0 ? "" : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
+                    r.calibration().method()));
             MapMatcher.Result f = fits.get(i);
             if (f != null) {
                 o.println(String.format(Locale.ROOT, "  fitted to %d control points: start %.2f,%.2f, K %.4f, rotation %.2f deg,"
@@ -345,6 +348,10 @@ public final class ProcessCommand implements Callable<Integer> {
         for (SeqRange g : rep.missingRanges()) {
             mr.addArray().add(g.first()).add(g.last());
         }
+        // received, but with values the sensor cannot report: lost lines for steps and gap compensation
+        ra.put("implausible", s.implausibleLines().size());
+        ArrayNode ip = ra.putArray("implausibleSeq");
+        s.implausibleLines().forEach(ip::add);
         ArrayNode cf = ra.putArray("conflicts");
         for (Conflict c : rep.conflicts()) {
             ObjectNode o = cf.addObject();

@@ -836,8 +836,11 @@ public final class MainWindow extends JFrame {
             knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
         }
         var steps = a.prepared().steps();
-        data.setHint(String.format("%s: %d steps from %d candidate extrema (%d rejected); %s",
+        int implausible = a.prepared().implausibleLines().size();
+        data.setHint(String.format("%s: %d steps from %d candidate extrema (%d rejected)%s; %s",
                 Format.session(a.key()), steps.count(), steps.candidates(), steps.rejectedTotal(),
+                implausible == 0 ? "" : String.format(", %d implausible line%s taken as lost", implausible,
+                        implausible == 1 ? "" : "s"),
                 a.calibrationNote()));
         knobs.setNote("<html>" + a.calibrationNote() + "</html>");
         plots.setAnalysis(a);

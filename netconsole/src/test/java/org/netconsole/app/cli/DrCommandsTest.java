@@ -109,6 +109,31 @@ class DrCommandsTest {
     }
 
     @Test
+    void processReportsImplausibleLinesTakenAsLost() throws Exception {
+        SyntheticWalk.Result w = SyntheticWalk.straight(30, 0, SyntheticWalk.Gait.normal(), 2);
+        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        List<Long> bad = new ArrayList<>();
+        for (int i = msgs.size() / 3; bad.size() < 2; i += msgs.size() / 4) {
+            Message.Exfil x = (Message.Exfil) msgs.get(i);
+            if (x.line() instanceof Line.Sample s && s.isExtremum()) { // az high byte flipped in EEPROM
+                msgs.set(i, new Message.Exfil(x.origin(), x.navmote(), x.session(), x.hops(), x.lineSeq(),
+                        new Line.Sample(s.sampleKind(), s.tick(), s.ax(), s.ay(), (short) (s.az() ^ 0x6000), s.mx(),
+                                s.my(), s.mz())));
+                bad.add((long) x.lineSeq());
+            }
+        }
+        Path out = dir.resolve("o");
+        Run r = run("process", write("c.uart", capture(msgs, 0)).toString(), "--out", out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("0.0% lines lost (+2 implausible, taken as lost)");
+        JsonNode s0 = JSON.readTree(out.resolve("summary.json").toFile()).at("/sessions/0");
+        assertThat(s0.at("/reassembly/implausible").asInt()).isEqualTo(2);
+        assertThat(s0.at("/reassembly/implausibleSeq").get(0).asLong()).isEqualTo(bad.get(0));
+        assertThat(s0.at("/reassembly/implausibleSeq").get(1).asLong()).isEqualTo(bad.get(1));
+        assertThat(s0.at("/reassembly/missing").asInt()).isZero(); // the radio lost nothing
+    }
+
+    @Test
     void processFormatAndKnobs() throws Exception {
         Path cap = write("s.uart", capture(SyntheticWalk.straight(30, 0, SyntheticWalk.Gait.normal(), 2).exfil(0x8001, 1), 0));
         Path out = dir.resolve("o");
