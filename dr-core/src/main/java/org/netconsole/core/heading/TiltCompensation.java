@@ -23,15 +23,15 @@ import org.netconsole.core.step.Extremum;
  * {@link #TYPICAL_K}: the correction is small, 10% off in K is 10% of it), and a second pass
  * removes v*omega along the horizontal right axis before compensating.
  *
- * <p>An extremum with a channel beyond the DMC-SX's range ({@link Extremum#plausible()}, the rule of
- * {@link org.netconsole.core.msg.SensorRange}) is not a reading: an 8-sample mean of clipped samples
- * cannot leave the range, so such a line was corrupted (a byte flipped in a NetMote's EEPROM and
- * re-framed with a good CRC). The reconstruction never gets here with one (step detection counts such
- * a line as lost, docs/DEAD_RECKONING.md), but a caller passing extrema of its own may: in the stride
- * means, where it would tilt the gravity of its neighbours by tens of degrees, its acceleration is
- * replaced by the mean of the extrema one stride (four extrema) before and after it, which are at the
- * same phase of the gait (forward and lateral walking accelerations alike), else one step (two
- * extrema) away, else it is left out; it gets no centripetal correction.
+ * <p>An extremum whose accelerometer reads beyond the DMC-SX's range on any axis
+ * ({@link Extremum#accelerationPlausible()}, the rule of {@link org.netconsole.core.msg.SensorRange}) is not a
+ * reading: an 8-sample mean of clipped samples cannot leave the range, so such a line was corrupted (a byte
+ * flipped in a NetMote's EEPROM and re-framed with a good CRC). The reconstruction never hands over one whose
+ * az is the bad channel (step detection takes that line as lost); for ax or ay, in the stride means, where it
+ * would tilt the gravity of its neighbours by tens of degrees, its acceleration is replaced by the mean of the
+ * extrema one stride (four extrema) before and after it, which are at the same phase of the gait (forward and
+ * lateral walking accelerations alike), else one step (two extrema) away, else it is left out; it gets no
+ * centripetal correction.
  */
 public final class TiltCompensation {
     /** K used only to size the centripetal correction (paper Table II: 0.50..0.57). */
@@ -67,7 +67,7 @@ public final class TiltCompensation {
         }
         boolean[] ok = new boolean[n];
         for (int k = 0; k < n; k++) {
-            ok[k] = ext.get(k).plausible();
+            ok[k] = ext.get(k).accelerationPlausible();
         }
         double[][] acc = repairedAccelerations(ext, ok, boutStart, boutEnd);
         for (int k = 0; k < n; k++) {

@@ -96,9 +96,12 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             return sampleKind != SampleKind.RAW;
         }
 
-        /** Whether every channel is a value the sensor can report ({@link SensorRange}); else the line was corrupted. */
-        public boolean plausible() {
-            return SensorRange.plausible(ax, ay, az, mx, my, mz);
+        /**
+         * Whether az and the field are values the sensor can report ({@link SensorRange#stepReading}); else the
+         * line was corrupted after the NavMote wrote it, and step detection and gap compensation take it as lost.
+         */
+        public boolean readable() {
+            return SensorRange.stepReading(az, mx, my, mz);
         }
 
         @Override

@@ -2,16 +2,25 @@ package org.netconsole.core.msg;
 
 /**
  * What the NavMote's sensor, the Leica DMC-SX, can report (paper section III-A: "3-D-accelerometer
- * range of 2 g; 3-D-magnetometer range +-100 uT"). The one place that says whether a sample line's
- * values are physically possible; used by step detection ({@code ExtremumExtractor}, via
- * {@link Line.Sample#plausible()}) and by the tilt compensation ({@code Extremum.plausible()}).
+ * range of 2 g; 3-D-magnetometer range +-100 uT"), and what follows for a line that reports more.
+ * The one place for both: step detection ({@code ExtremumExtractor}, {@code SessionLines.implausibleAsLost()},
+ * via {@link Line.Sample#readable()}) and the tilt compensation (via {@code Extremum.accelerationPlausible()})
+ * use it.
  *
- * <p>A raw sample is clipped to the range by the sensor, and an 'M'/'m' line is the mean of eight
- * such samples, so no channel of a real line can lie outside it. A line that does was corrupted
- * after the NavMote wrote it (a byte flipped in a NetMote's EEPROM and re-framed with a good CRC:
- * ax = -32473 mg, a maximum of -24 g): it is no reading, and since any of its bytes may be the bad
- * one, none of its channels can be trusted. A flip that stays inside the range cannot be told from
- * data here.
+ * <p>The sensor clips each raw sample to its range and an 'M'/'m' line is the mean of eight such samples,
+ * so no channel of a real line lies outside it. One that does was corrupted after the NavMote wrote it (a
+ * byte flipped in a NetMote's EEPROM and re-framed with a good CRC: ax = -32473 mg, a maximum of -24 g).
+ * A byte belongs to one channel, so the channel beyond the range is the bad one:
+ * <ul>
+ *   <li>az or a field component: what a step takes from the line itself (rule (a) and the Weinberg
+ *   length; the heading). There is no reading of its own to put in its place, so the line is a lost
+ *   line for step detection and gap compensation, exactly as if the radio had lost it.</li>
+ *   <li>ax or ay only: they enter the step only through gravity, a stride mean over five extrema; the
+ *   tilt compensation puts the same-phase neighbours' accelerations in its place and the line keeps its
+ *   step (measured: taking it as lost instead loses its step and tilts the stride means of its neighbours
+ *   across the hole, 4-6 deg of heading on three steps, docs/DEAD_RECKONING.md).</li>
+ * </ul>
+ * A flip that stays inside the range cannot be told from data here.
  */
 public final class SensorRange {
     /** Accelerometer full scale per axis, milli-g (2 g). */
@@ -19,22 +28,29 @@ public final class SensorRange {
     /** Magnetometer full scale per axis, line units of 10 nT (100 uT). */
     public static final int FIELD_RANGE_UNITS = 10_000;
     /**
-     * Slack for a mean computed by the PC in floating point (raw mode, unit conversions): half a
-     * line unit, so that exactly the integer values within the range pass.
+     * Slack for a value the PC computed in floating point (raw-mode means, unit conversions): half a line
+     * unit, so that exactly the integer values within the range pass.
      */
     private static final double ROUNDING = 0.5;
 
     private SensorRange() {
     }
 
+    /** Whether an acceleration along one body axis, milli-g, is a value the sensor can report. */
+    public static boolean accelerationInRange(double mg) {
+        return Math.abs(mg) <= ACC_RANGE_MG + ROUNDING;
+    }
+
+    /** Whether a field component along one body axis, units of 10 nT, is a value the sensor can report. */
+    public static boolean fieldInRange(double units) {
+        return Math.abs(units) <= FIELD_RANGE_UNITS + ROUNDING;
+    }
+
     /**
-     * Whether accelerations (milli-g) and field (10 nT units), each per body axis, are values the
-     * sensor can report: every axis within its full scale.
+     * Whether a sample is a reading a step can use: its az (milli-g) and its field (10 nT units) within the
+     * range. Else it is taken as lost (class comment).
      */
-    public static boolean plausible(double axMg, double ayMg, double azMg, double mx, double my, double mz) {
-        double a = ACC_RANGE_MG + ROUNDING;
-        double m = FIELD_RANGE_UNITS + ROUNDING;
-        return Math.abs(axMg) <= a && Math.abs(ayMg) <= a && Math.abs(azMg) <= a
-                && Math.abs(mx) <= m && Math.abs(my) <= m && Math.abs(mz) <= m;
+    public static boolean stepReading(double azMg, double mx, double my, double mz) {
+        return accelerationInRange(azMg) && fieldInRange(mx) && fieldInRange(my) && fieldInRange(mz);
     }
 }

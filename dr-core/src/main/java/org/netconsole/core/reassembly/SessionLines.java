@@ -27,11 +27,14 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
         return lines.size();
     }
 
-    /** lineSeq of the sample lines whose values the sensor cannot report ({@link Line.Sample#plausible()}), ascending. */
+    /**
+     * lineSeq of the implausible sample lines: az or the field beyond what the sensor can report
+     * ({@link Line.Sample#readable()}, {@link org.netconsole.core.msg.SensorRange}), ascending.
+     */
     public List<Long> implausibleSeqs() {
         List<Long> out = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
-            if (lines.get(i) instanceof Line.Sample s && !s.plausible()) {
+            if (lines.get(i) instanceof Line.Sample s && !s.readable()) {
                 out.add(seq[i]);
             }
         }

@@ -20,9 +20,9 @@ public record Extremum(boolean max, int tick, long seq, double ax, double ay, do
     /** microtesla per line unit (10 nT). */
     public static final double UT_PER_UNIT = 0.01;
 
-    /** Whether every channel is a value the sensor can report ({@link SensorRange}, the same rule as for lines). */
-    public boolean plausible() {
-        return SensorRange.plausible(ax / MS2_PER_MG, ay / MS2_PER_MG, az / MS2_PER_MG, mx / UT_PER_UNIT,
-                my / UT_PER_UNIT, mz / UT_PER_UNIT);
+    /** Whether all three accelerations are values the sensor can report ({@link SensorRange}, the rule for lines). */
+    public boolean accelerationPlausible() {
+        return SensorRange.accelerationInRange(ax / MS2_PER_MG) && SensorRange.accelerationInRange(ay / MS2_PER_MG)
+                && SensorRange.accelerationInRange(az / MS2_PER_MG);
     }
 }

@@ -11,7 +11,7 @@ import org.netconsole.core.msg.Line;
  * the previous sign), + to - emits a maximum for the previous sample, - to + a minimum.
  * A raw sample missing from the stream restarts the average, so no mean spans lost data.
  *
- * <p>A sample line with a value the sensor cannot report ({@link Line.Sample#plausible()}) was corrupted
+ * <p>A sample line whose az or field the sensor cannot report ({@link Line.Sample#readable()}) was corrupted
  * after the NavMote wrote it; it is skipped, which makes it a lost line for everything downstream (the
  * lineSeq jumps, a raw average restarts). {@code SessionLines.implausibleAsLost()} is the same for gap
  * compensation.
@@ -26,7 +26,7 @@ public final class ExtremumExtractor {
         List<Extremum> out = new ArrayList<>();
         RawState raw = new RawState();
         for (int i = 0; i < lines.size(); i++) {
-            if (lines.get(i) instanceof Line.Sample s && s.plausible()) {
+            if (lines.get(i) instanceof Line.Sample s && s.readable()) {
                 switch (s.sampleKind()) {
                     case MAX, MIN -> out.add(new Extremum(s.sampleKind() == Line.SampleKind.MAX, s.tick(), seq[i],
                             s.ax() * Extremum.MS2_PER_MG, s.ay() * Extremum.MS2_PER_MG, s.az() * Extremum.MS2_PER_MG,

@@ -88,13 +88,12 @@ class DeadReckoningTest {
         throw new AssertionError("no " + kind + " line after " + from);
     }
 
+    /** The sample with one channel (0..5: ax, ay, az, mx, my, mz) set to {@code value}. */
     private static Line.Sample with(Line l, int channel, int value) {
         Line.Sample x = (Line.Sample) l;
         int[] v = {x.ax(), x.ay(), x.az(), x.mx(), x.my(), x.mz()};
         v[channel] = value;
-        Line.Sample out = new Line.Sample(x.sampleKind(), x.tick(), v[0], v[1], v[2], v[3], v[4], v[5]);
-        assertThat(out.plausible()).as("%s", out).isFalse();
-        return out;
+        return new Line.Sample(x.sampleKind(), x.tick(), v[0], v[1], v[2], v[3], v[4], v[5]);
     }
 
     /** Everything step detection, gap compensation and steps 3-6 produce, for an exact comparison. */
@@ -125,15 +124,16 @@ class DeadReckoningTest {
         SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
         List<Line> lines = w.lines();
         int n = lines.size();
-        // a NetMote EEPROM fault re-framed with a good CRC: ax high byte flipped (-32473 mg and the like) in a
-        // maximum, a -24 g minimum, a field beyond 100 uT in another maximum
+        // NetMote EEPROM faults re-framed with a good CRC, in the middle of the walk: a maximum's az high byte
+        // flipped, a -24 g minimum, a field component beyond 100 uT in another maximum
         int m1 = nextSample(lines, n / 4, Line.SampleKind.MAX);
         int m2 = nextSample(lines, n / 2, Line.SampleKind.MIN);
         int m3 = nextSample(lines, 3 * n / 4, Line.SampleKind.MAX);
         Map<Integer, Line> corrupt = Map.of(
-                m1, with(lines.get(m1), 0, (short) (((Line.Sample) lines.get(m1)).ax() ^ 0x7F00)),
+                m1, with(lines.get(m1), 2, (short) (((Line.Sample) lines.get(m1)).az() ^ 0x7F00)),
                 m2, with(lines.get(m2), 2, -24000),
                 m3, with(lines.get(m3), 3, 10001));
+        corrupt.values().forEach(l -> assertThat(((Line.Sample) l).readable()).as("%s", l).isFalse());
         PreparedSession clean = prepare(w.exfil(0x8001, 1));
         PreparedSession bad = prepare(exfil(lines, corrupt, false));
         PreparedSession lost = prepare(exfil(lines, corrupt, true));
@@ -163,13 +163,33 @@ class DeadReckoningTest {
     }
 
     @Test
-    void valuesAtTheSensorsFullScaleArePlausible() {
+    void valuesAtTheSensorsFullScaleAreReadings() {
         Line.Sample full = new Line.Sample(Line.SampleKind.MAX, 10, 2000, -2000, 2000, 10_000, -10_000, 10_000);
-        assertThat(full.plausible()).isTrue();
-        assertThat(with(full, 1, -2001).plausible()).isFalse();
-        assertThat(with(full, 5, 10_001).plausible()).isFalse();
+        assertThat(full.readable()).isTrue();
+        assertThat(with(full, 2, -2001).readable()).isFalse();
+        assertThat(with(full, 5, 10_001).readable()).isFalse();
+        assertThat(with(full, 0, -2001).readable()).isTrue(); // ax, ay: the tilt compensation stands in for them
         Extremum e = ExtremumExtractor.extract(List.of(full), new long[] {1}).get(0);
-        assertThat(e.plausible()).isTrue(); // the same rule after the conversion to m/s^2 and microtesla
+        assertThat(e.accelerationPlausible()).isTrue(); // the same range after the conversion to m/s^2
+        assertThat(ExtremumExtractor.extract(List.of(with(full, 0, -2001)), new long[] {1}).get(0).accelerationPlausible())
+                .isFalse();
+    }
+
+    @Test
+    void anAxBeyondTheSensorRangeKeepsItsStepAndDoesNotTiltItsNeighbours() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
+        PreparedSession clean = prepare(w.exfil(0x8001, 1));
+        PreparedSession bad = prepare(withCorruptedAx(w, 2));
+        assertThat(bad.implausibleLines()).isEmpty();
+        assertThat(bad.steps().maxima()).extracting(Extremum::tick)
+                .isEqualTo(clean.steps().maxima().stream().map(Extremum::tick).toList()); // az intact: same steps
+        double[][] a = clean.horizontalField();
+        double[][] b = bad.horizontalField();
+        for (int k = 0; k < a[0].length; k++) {
+            double d = Math.toDegrees(org.netconsole.core.heading.Angles.shortestArc(Math.atan2(a[1][k], a[0][k]),
+                    Math.atan2(b[1][k], b[0][k])));
+            assertThat(Math.abs(d)).as("extremum %d", k).isLessThan(1.0);
+        }
     }
 
     @Test

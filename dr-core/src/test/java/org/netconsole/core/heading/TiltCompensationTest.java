@@ -14,10 +14,7 @@ import org.netconsole.core.testing.SyntheticWalk;
 
 class TiltCompensationTest {
 
-    /**
-     * The reconstruction takes corrupted lines out before (they are lost lines), but compensate() is public:
-     * an extremum beyond the sensor's range handed to it must not tilt the gravity of its neighbours.
-     */
+    /** An extremum with ax beyond the sensor's range (an EEPROM byte error) must not tilt the gravity of its neighbours. */
     @Test
     void anAccelerationBeyondTheSensorRangeDoesNotTiltItsNeighbours() {
         SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, SyntheticWalk.Gait.normal(), 5);
@@ -34,7 +31,7 @@ class TiltCompensationTest {
             Extremum e = ext.get(k);
             bad.set(k, new Extremum(e.max(), e.tick(), e.seq(), -32473 * Extremum.MS2_PER_MG, e.ay(), e.az(), e.mx(),
                     e.my(), e.mz()));
-            assertThat(bad.get(k).plausible()).isFalse();
+            assertThat(bad.get(k).accelerationPlausible()).isFalse();
         }
         int n = ext.size();
         double gap = DetectorSettings.DEFAULTS.maxHalfStepS() * s.sampleRateHz();
