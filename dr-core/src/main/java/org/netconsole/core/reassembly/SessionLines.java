@@ -44,8 +44,8 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
     /**
      * These lines as step detection and gap compensation see them: the {@link #implausibleSeqs()} lines
      * taken out and counted as missing (in {@code missing} and {@code missingRanges}), exactly as if the
-     * radio had lost them, so the lost-line rules apply to them. A corrupted line is no reading, and any of
-     * its bytes may be the bad one. This object itself when there are none.
+     * radio had lost them, so the lost-line rules apply to them: a corrupted az or field is nothing a step
+     * can use ({@link org.netconsole.core.msg.SensorRange}). This object itself when there are none.
      */
     public SessionLines implausibleAsLost() {
         List<Long> bad = implausibleSeqs();
