@@ -360,4 +360,206 @@ class IndependentMeasure {
             java.nio.file.Files.writeString(root.resolve("truth.txt"), truth);
         }
     }
+
+    /**
+     * The reconstruction's error split (rows against the walk's truth, both from the true start): the best
+     * similarity about the start (what K and rotation can fix, fitted to the truth itself), the RMS left
+     * after it, and the gap from start to end. Returns {K factor - 1 in %, rotation in deg (compass sense),
+     * RMS after it in m, misclosure in m}.
+     */
+    static double[] errorSplit(FieldWalk w, List<Operator.Row> rows) {
+        double sx = 0, sy = 0, zz = 0;
+        for (Operator.Row r : rows) {
+            double ze = r.east() - Trials.START_E, zn = r.north() - Trials.START_N;
+            double[] p = w.positionAt(r.t());
+            double we = p[0] - Trials.START_E, wn = p[1] - Trials.START_N;
+            // sum conj(z) w with z = e + i n
+            sx += ze * we + zn * wn;
+            sy += ze * wn - zn * we;
+            zz += ze * ze + zn * zn;
+        }
+        double ar = sx / zz, ai = sy / zz;
+        double ss = 0;
+        for (Operator.Row r : rows) {
+            double ze = r.east() - Trials.START_E, zn = r.north() - Trials.START_N;
+            double[] p = w.positionAt(r.t());
+            ss += Math.pow(Trials.START_E + ar * ze - ai * zn - p[0], 2) + Math.pow(Trials.START_N + ai * ze + ar * zn - p[1], 2);
+        }
+        Operator.Row end = rows.get(rows.size() - 1);
+        double[] trueEnd = w.positionAt(end.t());
+        double mis = Math.hypot(end.east() - trueEnd[0], end.north() - trueEnd[1]);
+        return new double[] {100 * (Math.hypot(ar, ai) - 1), -Math.toDegrees(Math.atan2(ai, ar)), Math.sqrt(ss / rows.size()),
+                mis};
+    }
+
+    /** Bearing (deg, compass sense: reconstruction minus truth) and range (%) error of the position at time t, from the start. */
+    static double[] bearingAt(FieldWalk w, List<Operator.Row> rows, double t) {
+        Operator.Row at = rows.get(0);
+        for (Operator.Row r : rows) {
+            if (Math.abs(r.t() - t) < Math.abs(at.t() - t)) {
+                at = r;
+            }
+        }
+        double[] p = w.positionAt(at.t());
+        double be = Math.toDegrees(Math.atan2(at.east() - Trials.START_E, at.north() - Trials.START_N));
+        double bt = Math.toDegrees(Math.atan2(p[0] - Trials.START_E, p[1] - Trials.START_N));
+        double re = Math.hypot(at.east() - Trials.START_E, at.north() - Trials.START_N);
+        double rt = Math.hypot(p[0] - Trials.START_E, p[1] - Trials.START_N);
+        return new double[] {Operator.wrap(be - bt), 100 * (re / rt - 1)};
+    }
+
+    /**
+     * Issue 7 over seeds (docs/INDEPENDENT.md, "Map matching"): per track seed (K walk seed one less),
+     * the 3-control-point fit on 1 lap for both placements, with the unspoilt reconstruction's figures
+     * that explain the fit's departures from the operator's knobs, and --close-loop on 3 laps, for the
+     * operator procedure (compass refined over the laps) and the paper's (calibration walk alone).
+     * Prints MEASURE rows (markdown).
+     */
+    @Test
+    void matching() throws Exception {
+        Subject u = Subject.waistNormal();
+        StringBuilder fits = new StringBuilder();
+        StringBuilder diag = new StringBuilder();
+        StringBuilder laps = new StringBuilder();
+        for (long seed = 12; seed <= 102; seed += 10) {
+            Trials.Trial t = Trials.track(u, 1, Network.Config.field(), seed);
+            Path d = t.write(dir.resolve("m1-" + seed));
+            double[] kr = IndependentMatchingTest.operatorKnobs(u, seed - 1, d, dir);
+            Trials.Session s = t.sessions().get(0);
+            FieldWalk w = s.walk();
+            Path plain = d.resolve("plain");
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
+                    Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                    Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(s) + ".csv"));
+            Operator.Figures f = Operator.score(w, rows);
+            double[] split = errorSplit(w, rows);
+            double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+            double[] third = bearingAt(w, rows, IndependentMatchingTest.Placement.THIRDS.times(w)[0]);
+            diag.append(String.format(Locale.ROOT, "MEASURE matching-diag | %d | %+.2f%% | %d/%d | %.2f | %+.2f / %+.2f%% | "
+                            + "%+.2f / %+.2f%% | %+.2f%% / %+.2f | %.2f |%n", seed, f.distanceErrPct(), f.steps(), f.trueSteps(),
+                    split[3], half[0], half[1], third[0], third[1], split[0], split[1], split[2]));
+            for (IndependentMatchingTest.Placement pl : IndependentMatchingTest.Placement.values()) {
+                IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, pl);
+                fits.append(String.format(Locale.ROOT, "MEASURE matching | %d | %s | %.4f | %+.2f | %.2f | %+.2f | %+.2f | "
+                                + "%+.2f | %+.2f | %.2f |%n", seed, pl == IndependentMatchingTest.Placement.SESSION_START
+                                ? "start mark" : "thirds", kr[0], kr[1], fit.startErrM(), fit.kErrPct(),
+                        100 * (fit.k() / u.k() - 1), fit.rotErrDeg(), fit.rotErrMountDeg(), fit.residualRmsM()));
+            }
+            Trials.Trial t3 = Trials.track(u, 3, Network.Config.field(), seed);
+            Path d3 = t3.write(dir.resolve("m3-" + seed));
+            FieldWalk w3 = t3.sessions().get(0).walk();
+            String label = IndependentDrTest.label(t3.sessions().get(0)) + ".csv";
+            for (boolean refine : new boolean[] {true, false}) {
+                double[] kr3 = IndependentMatchingTest.operatorKnobs(u, seed - 1, d3, dir, refine);
+                double[] c = IndependentMatchingTest.closure(t3, d3, kr3, refine);
+                String sfx = refine ? "" : "-walk";
+                List<Operator.Row> p3 = Operator.csv(d3.resolve("plain" + sfx).resolve(label));
+                List<Operator.Row> c3 = Operator.csv(d3.resolve("closed" + sfx).resolve(label));
+                double[] sp = errorSplit(w3, p3);
+                double[] sc = errorSplit(w3, c3);
+                // distance error per lap (the laps are walked at paces 1.0, 1.15, 0.85)
+                double circle = 2 * Math.PI * Trials.CIRCLE_R;
+                double lap = 2 * 84.39 + 2 * Math.PI * 36.8;
+                StringBuilder perLap = new StringBuilder();
+                for (int i = 0; i < 3; i++) {
+                    double ta = Trials.timeAt(w3, circle + i * lap), tb = Trials.timeAt(w3, circle + (i + 1) * lap);
+                    double sum = p3.stream().filter(r -> r.t() > ta && r.t() <= tb).mapToDouble(Operator.Row::length).sum();
+                    perLap.append(String.format(Locale.ROOT, "%s%+.2f%%", i == 0 ? "" : " / ",
+                            100 * (sum / (w3.sAtTime(tb) - w3.sAtTime(ta)) - 1)));
+                }
+                laps.append(String.format(Locale.ROOT, "MEASURE closure | %d | %s | %.4f | %+.2f | %.2f | %.2f | %.2f | %.2f "
+                                + "| %+.2f%% | %s | %+.2f%% / %+.2f / %.2f | %.2f |%n", seed, refine ? "refined (default)" : "walk alone",
+                        kr3[0], kr3[1], c[2], c[0], c[1], c[1] / c[0], Operator.score(w3, p3).distanceErrPct(), perLap,
+                        sp[0], sp[1], sp[2], sc[2]));
+            }
+        }
+        System.out.println("MEASURE matching | track seed | control points | operator K | operator rot | start err m "
+                + "| K err vs operator % | K err vs true % | rot err vs operator deg | rot err vs mounting deg "
+                + "| residual RMS m |");
+        System.out.print(fits);
+        System.out.println("MEASURE matching-diag | track seed | distance err | steps | misclosure m | half-way bearing / "
+                + "range err | 1/3 bearing / range err | best similarity K / rot | RMS after it m |");
+        System.out.print(diag);
+        System.out.println("MEASURE closure | track seed | compass | operator K | operator rot | misclosure m | path RMS m "
+                + "| closed m | ratio | distance err | per lap | best similarity K / rot / RMS after it m | closed, after it m |");
+        System.out.print(laps);
+    }
+
+    /**
+     * Where the start-mark fit's rotation comes from: the 1-lap reconstruction's signed heading error
+     * per piece of the lap (first straight, first bend, second straight, second bend), its position error
+     * where the calibration circle ends, and the half-way bearing error, for the baseline and with one
+     * generator feature off at a time (sensitivity; nothing here is tuned).
+     */
+    @Test
+    void matchingHeading() throws Exception {
+        FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
+        Subject u = Subject.waistNormal();
+        System.out.println("MEASURE matching-heading | variant | track seed | circle end err m | heading signed mean, "
+                + "straight 1 / bend 1 / straight 2 / bend 2 deg | half-way bearing deg | start-mark fit rotation vs "
+                + "operator / mounting deg |");
+        for (long seed : new long[] {12, 22, 42, 82}) {
+            matchingHeading("baseline", u, env, seed);
+        }
+        for (long seed : new long[] {22, 42}) {
+            matchingHeading("no soft-iron xy", u, env.withSoftIronXY(0), seed);
+            matchingHeading("no pelvis yaw osc", u.withYawOsc(0), env, seed);
+            matchingHeading("no walking sway", u.withSway(0), env, seed);
+            matchingHeading("no tilt osc", u.withoutTiltOsc(), env, seed);
+            matchingHeading("none of the four", u.withYawOsc(0).withSway(0).withoutTiltOsc(), env.withSoftIronXY(0), seed);
+        }
+    }
+
+    void matchingHeading(String name, Subject u, FieldWalk.Environment env, long seed) throws Exception {
+        Trials.Trial t = Trials.track(u, 1, Network.Config.field(), seed, env);
+        Path d = t.write(dir.resolve("mh-" + name.replace(' ', '_') + seed));
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed - 1, env, Trials.CIRCLE_R);
+        Path kd = kt.write(dir.resolve("mhk-" + name.replace(' ', '_') + seed));
+        Path compass = d.resolve("compass.json");
+        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
+                compass.toString()).ok();
+        double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+                Trials.DECLINATION_DEG, compass);
+        FieldWalk w = t.sessions().get(0).walk();
+        Path plain = d.resolve("plain");
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
+                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
+        double circle = 2 * Math.PI * Trials.CIRCLE_R;
+        double[] bounds = {circle, circle + 84.39, circle + 84.39 + Math.PI * 36.8, circle + 2 * 84.39 + Math.PI * 36.8,
+                circle + 2 * 84.39 + 2 * Math.PI * 36.8};
+        double[] sum = new double[4];
+        int[] n = new int[4];
+        double prevT = 0;
+        for (Operator.Row r : rows) {
+            double s0 = w.sAtTime(prevT);
+            double s1 = w.sAtTime(r.t());
+            double mid = (s0 + s1) / 2;
+            if (!r.interpolated() && s1 - s0 > 0.2) {
+                for (int p = 0; p < 4; p++) {
+                    if (mid > bounds[p] && mid <= bounds[p + 1]) {
+                        sum[p] += Operator.wrap(r.heading() - w.path.at(mid)[2]);
+                        n[p]++;
+                    }
+                }
+            }
+            prevT = r.t();
+        }
+        double e2 = w.events.get(1)[0];
+        Operator.Row atE2 = rows.get(0);
+        for (Operator.Row r : rows) {
+            if (r.t() <= e2 + 0.5) {
+                atE2 = r;
+            }
+        }
+        double[] trueE2 = w.positionAt(atE2.t());
+        double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+        IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, IndependentMatchingTest.Placement.SESSION_START);
+        System.out.println(String.format(Locale.ROOT, "MEASURE matching-heading | %s | %d | %.2f | %+.2f / %+.2f / %+.2f / "
+                        + "%+.2f | %+.2f | %+.2f / %+.2f |", name, seed, Math.hypot(atE2.east() - trueE2[0],
+                        atE2.north() - trueE2[1]), sum[0] / n[0], sum[1] / n[1], sum[2] / n[2], sum[3] / n[3], half[0],
+                fit.rotErrDeg(), fit.rotErrMountDeg()));
+    }
 }
