@@ -46,7 +46,7 @@ public final class DeadReckoning {
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;
         double startN = header != null ? header.startYDm() / 10.0 : 0;
-        // corrupted lines (az or field beyond the sensor's range) are lost lines for steps and gap compensation
+        // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
         List<Extremum> candidates = ExtremumExtractor.extract(seen.lines(), seen.seq());
         DetectedSteps steps = new StepDetector(settings).detect(candidates, rate);

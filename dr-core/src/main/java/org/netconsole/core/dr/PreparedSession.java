@@ -69,7 +69,7 @@ public final class PreparedSession {
     }
 
     /**
-     * lineSeq of the received sample lines whose az or field the sensor cannot report (corrupted after the
+     * lineSeq of the received sample lines whose az the sensor cannot report (corrupted after the
      * NavMote wrote them, {@link org.netconsole.core.msg.SensorRange}), ascending. Step detection and gap
      * compensation treat them as lost; {@link #report()} still counts them as received.
      */

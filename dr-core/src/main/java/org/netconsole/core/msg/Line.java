@@ -97,11 +97,11 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         }
 
         /**
-         * Whether az and the field are values the sensor can report ({@link SensorRange#stepReading}); else the
-         * line was corrupted after the NavMote wrote it, and step detection and gap compensation take it as lost.
+         * Whether az is a value the sensor can report ({@link SensorRange#stepReading}); else the line was
+         * corrupted after the NavMote wrote it, and step detection and gap compensation take it as lost.
          */
         public boolean readable() {
-            return SensorRange.stepReading(az, mx, my, mz);
+            return SensorRange.stepReading(az);
         }
 
         @Override

@@ -2,7 +2,7 @@ package org.netconsole.core.msg;
 
 /**
  * What the NavMote's sensor, the Leica DMC-SX, can report (paper section III-A: "3-D-accelerometer
- * range of 2 g; 3-D-magnetometer range +-100 uT"), and what follows for a line that reports more.
+ * range of 2 g"), and what follows for a line that reports more.
  * The one place for both: step detection ({@code ExtremumExtractor}, {@code SessionLines.implausibleAsLost()},
  * via {@link Line.Sample#readable()}) and the tilt compensation (via {@code Extremum.accelerationPlausible()})
  * use it.
@@ -12,21 +12,21 @@ package org.netconsole.core.msg;
  * byte flipped in a NetMote's EEPROM and re-framed with a good CRC: ax = -32473 mg, a maximum of -24 g).
  * A byte belongs to one channel, so the channel beyond the range is the bad one:
  * <ul>
- *   <li>az or a field component: what a step takes from the line itself (rule (a) and the Weinberg
- *   length; the heading). There is no reading of its own to put in its place, so the line is a lost
- *   line for step detection and gap compensation, exactly as if the radio had lost it.</li>
- *   <li>ax or ay only: they enter the step only through gravity, a stride mean over five extrema; the
- *   tilt compensation puts the same-phase neighbours' accelerations in its place and the line keeps its
- *   step (measured: taking it as lost instead loses its step and tilts the stride means of its neighbours
- *   across the hole, 4-6 deg of heading on three steps, docs/DEAD_RECKONING.md).</li>
+ *   <li>az: what step detection takes from the line (rule (a), the Weinberg length). There is no reading
+ *   of its own to put in its place, so the line is a lost line for step detection and gap compensation,
+ *   exactly as if the radio had lost it.</li>
+ *   <li>ax or ay: they enter the step only through gravity, a stride mean over five extrema; the tilt
+ *   compensation puts the same-phase neighbours' accelerations in their place and the line keeps its step
+ *   (measured: taking it as lost instead loses its step and tilts the stride means of its neighbours
+ *   across the hole, 4-6 deg of heading on three steps, docs/DEAD_RECKONING.md section 1b).</li>
  * </ul>
- * A flip that stays inside the range cannot be told from data here.
+ * The magnetometer's +-100 uT would allow the same test on the field; it is not applied (measured and
+ * left to decide, docs/DEAD_RECKONING.md section 1b). A flip that stays inside the range cannot be told
+ * from data here.
  */
 public final class SensorRange {
     /** Accelerometer full scale per axis, milli-g (2 g). */
     public static final int ACC_RANGE_MG = 2000;
-    /** Magnetometer full scale per axis, line units of 10 nT (100 uT). */
-    public static final int FIELD_RANGE_UNITS = 10_000;
     /**
      * Slack for a value the PC computed in floating point (raw-mode means, unit conversions): half a line
      * unit, so that exactly the integer values within the range pass.
@@ -41,16 +41,8 @@ public final class SensorRange {
         return Math.abs(mg) <= ACC_RANGE_MG + ROUNDING;
     }
 
-    /** Whether a field component along one body axis, units of 10 nT, is a value the sensor can report. */
-    public static boolean fieldInRange(double units) {
-        return Math.abs(units) <= FIELD_RANGE_UNITS + ROUNDING;
-    }
-
-    /**
-     * Whether a sample is a reading a step can use: its az (milli-g) and its field (10 nT units) within the
-     * range. Else it is taken as lost (class comment).
-     */
-    public static boolean stepReading(double azMg, double mx, double my, double mz) {
-        return accelerationInRange(azMg) && fieldInRange(mx) && fieldInRange(my) && fieldInRange(mz);
+    /** Whether a sample is a reading step detection can use: its az (milli-g) within the range. Else it is taken as lost. */
+    public static boolean stepReading(double azMg) {
+        return accelerationInRange(azMg);
     }
 }

@@ -28,7 +28,7 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
     }
 
     /**
-     * lineSeq of the implausible sample lines: az or the field beyond what the sensor can report
+     * lineSeq of the implausible sample lines: az beyond what the sensor can report
      * ({@link Line.Sample#readable()}, {@link org.netconsole.core.msg.SensorRange}), ascending.
      */
     public List<Long> implausibleSeqs() {
@@ -44,7 +44,7 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
     /**
      * These lines as step detection and gap compensation see them: the {@link #implausibleSeqs()} lines
      * taken out and counted as missing (in {@code missing} and {@code missingRanges}), exactly as if the
-     * radio had lost them, so the lost-line rules apply to them: a corrupted az or field is nothing a step
+     * radio had lost them, so the lost-line rules apply to them: a corrupted az is nothing a step
      * can use ({@link org.netconsole.core.msg.SensorRange}). This object itself when there are none.
      */
     public SessionLines implausibleAsLost() {

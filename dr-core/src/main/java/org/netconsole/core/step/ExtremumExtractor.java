@@ -11,7 +11,7 @@ import org.netconsole.core.msg.Line;
  * the previous sign), + to - emits a maximum for the previous sample, - to + a minimum.
  * A raw sample missing from the stream restarts the average, so no mean spans lost data.
  *
- * <p>A sample line whose az or field the sensor cannot report ({@link Line.Sample#readable()}) was corrupted
+ * <p>A sample line whose az the sensor cannot report ({@link Line.Sample#readable()}) was corrupted
  * after the NavMote wrote it; it is skipped, which makes it a lost line for everything downstream (the
  * lineSeq jumps, a raw average restarts). {@code SessionLines.implausibleAsLost()} is the same for gap
  * compensation.

@@ -125,14 +125,14 @@ class DeadReckoningTest {
         List<Line> lines = w.lines();
         int n = lines.size();
         // NetMote EEPROM faults re-framed with a good CRC, in the middle of the walk: a maximum's az high byte
-        // flipped, a -24 g minimum, a field component beyond 100 uT in another maximum
+        // flipped, a -24 g minimum, another maximum just beyond the 2 g range
         int m1 = nextSample(lines, n / 4, Line.SampleKind.MAX);
         int m2 = nextSample(lines, n / 2, Line.SampleKind.MIN);
         int m3 = nextSample(lines, 3 * n / 4, Line.SampleKind.MAX);
         Map<Integer, Line> corrupt = Map.of(
                 m1, with(lines.get(m1), 2, (short) (((Line.Sample) lines.get(m1)).az() ^ 0x7F00)),
                 m2, with(lines.get(m2), 2, -24000),
-                m3, with(lines.get(m3), 3, 10001));
+                m3, with(lines.get(m3), 2, 2001));
         corrupt.values().forEach(l -> assertThat(((Line.Sample) l).readable()).as("%s", l).isFalse());
         PreparedSession clean = prepare(w.exfil(0x8001, 1));
         PreparedSession bad = prepare(exfil(lines, corrupt, false));
@@ -167,8 +167,8 @@ class DeadReckoningTest {
         Line.Sample full = new Line.Sample(Line.SampleKind.MAX, 10, 2000, -2000, 2000, 10_000, -10_000, 10_000);
         assertThat(full.readable()).isTrue();
         assertThat(with(full, 2, -2001).readable()).isFalse();
-        assertThat(with(full, 5, 10_001).readable()).isFalse();
         assertThat(with(full, 0, -2001).readable()).isTrue(); // ax, ay: the tilt compensation stands in for them
+        assertThat(with(full, 5, 10_001).readable()).isTrue(); // the field is not tested (docs/DEAD_RECKONING.md 1b)
         Extremum e = ExtremumExtractor.extract(List.of(full), new long[] {1}).get(0);
         assertThat(e.accelerationPlausible()).isTrue(); // the same range after the conversion to m/s^2
         assertThat(ExtremumExtractor.extract(List.of(with(full, 0, -2001)), new long[] {1}).get(0).accelerationPlausible())
