@@ -96,6 +96,14 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             return sampleKind != SampleKind.RAW;
         }
 
+        /**
+         * Whether az is a value the sensor can report ({@link SensorRange#stepReading}); else the line was
+         * corrupted after the NavMote wrote it, and step detection and gap compensation take it as lost.
+         */
+        public boolean readable() {
+            return SensorRange.stepReading(az);
+        }
+
         @Override
         public byte[] encode() {
             byte[] b = start(sampleKind.code(), tick);

@@ -1,5 +1,7 @@
 package org.netconsole.core.step;
 
+import org.netconsole.core.msg.SensorRange;
+
 /**
  * A candidate extremum of the 8-sample moving average of az, with the six channels averaged
  * over the same 8 samples. Accelerations in m/s^2 (gravity-positive, body axes X forward,
@@ -17,4 +19,10 @@ public record Extremum(boolean max, int tick, long seq, double ax, double ay, do
     public static final double MS2_PER_MG = G / 1000.0;
     /** microtesla per line unit (10 nT). */
     public static final double UT_PER_UNIT = 0.01;
+
+    /** Whether all three accelerations are values the sensor can report ({@link SensorRange}, the rule for lines). */
+    public boolean accelerationPlausible() {
+        return SensorRange.accelerationInRange(ax / MS2_PER_MG) && SensorRange.accelerationInRange(ay / MS2_PER_MG)
+                && SensorRange.accelerationInRange(az / MS2_PER_MG);
+    }
 }

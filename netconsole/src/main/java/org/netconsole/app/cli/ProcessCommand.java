@@ -162,9 +162,12 @@ public final class ProcessCommand implements Callable<Integer> {
         for (int i = 0; i < results.size(); i++) {
             SessionResult r = results.get(i);
             Trajectory t = r.trajectory();
-            o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost, calibration %s",
+            int implausible = r.session().implausibleLines().size();
+            o.println(String.format(Locale.ROOT, "%s: %d steps (%d interpolated), %.1f m, %.1f%% lines lost%s, calibration %s",
                     r.session().key().label(), t.count(), t.interpolatedCount(), t.distanceM(),
-                    100 * r.session().report().shareLost(), r.calibration().method()));
+                    100 * r.session().report().shareLost(),
+                    implausible == 0 ? "" : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
+                    r.calibration().method()));
             Closed c = closures.get(i);
             if (c != null) {
                 o.println(String.format(Locale.ROOT, "  loop closed: misclosure %.2f m (east %.2f, north %.2f), %.2f%% of"
@@ -443,6 +446,10 @@ public final class ProcessCommand implements Callable<Integer> {
         for (SeqRange g : rep.missingRanges()) {
             mr.addArray().add(g.first()).add(g.last());
         }
+        // received, but with values the sensor cannot report: lost lines for steps and gap compensation
+        ra.put("implausible", s.implausibleLines().size());
+        ArrayNode ip = ra.putArray("implausibleSeq");
+        s.implausibleLines().forEach(ip::add);
         ArrayNode cf = ra.putArray("conflicts");
         for (Conflict c : rep.conflicts()) {
             ObjectNode o = cf.addObject();
