@@ -58,11 +58,24 @@ public final class DeadReckoning {
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
         double[] hz = new double[ext.size()];
-        TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, hx, hy, hz);
+        TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, lostBefore(ext, seen.seq()), hx, hy, hz);
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
         double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
         return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, rate, header != null,
                 span[0], span[1]);
+    }
+
+    /** For each extremum, whether lines are missing between the previous one and it ({@code seq}: the lines received, sorted). */
+    static boolean[] lostBefore(List<Extremum> ext, long[] seq) {
+        boolean[] lost = new boolean[ext.size()];
+        for (int k = 1; k < ext.size(); k++) {
+            long a = ext.get(k - 1).seq();
+            long b = ext.get(k).seq();
+            int ia = Arrays.binarySearch(seq, a);
+            int ib = Arrays.binarySearch(seq, b);
+            lost[k] = ia >= 0 && ib >= 0 && ib - ia < b - a;
+        }
+        return lost;
     }
 
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */

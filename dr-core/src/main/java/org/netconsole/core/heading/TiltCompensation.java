@@ -53,13 +53,21 @@ public final class TiltCompensation {
     private TiltCompensation() {
     }
 
+    /** {@link #compensate(List, double, double, boolean[], double[], double[], double[])} with no line lost. */
+    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double[] hx, double[] hy,
+                                  double[] hz) {
+        compensate(ext, maxGapTicks, sampleRateHz, new boolean[ext.size()], hx, hy, hz);
+    }
+
     /**
      * Tilt-compensated horizontal field (Hx, Hy) and vertical field Hz in microtesla for the extrema of consecutive steps
      * (index 2i a step's maximum, 2i+1 its minimum), in time order. {@code maxGapTicks}: extrema
      * further apart than this belong to different walking bouts; no window spans two bouts.
+     * {@code lostBefore[k]}: lines were lost between extremum k-1 and k, so a gap there is the radio's,
+     * not a stop (the walker did not start or stop there).
      */
-    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double[] hx, double[] hy,
-                                  double[] hz) {
+    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, boolean[] lostBefore,
+                                  double[] hx, double[] hy, double[] hz) {
         int n = ext.size();
         double[] gx = new double[n];
         double[] gy = new double[n];
@@ -90,7 +98,7 @@ public final class TiltCompensation {
         double[] ux = gx.clone();
         double[] uy = gy.clone();
         double[] uz = gz.clone();
-        steadyGravityAtBoutEdges(boutStart, boutEnd, ux, uy, uz);
+        steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
         double[] psi = new double[n];
         for (int k = 0; k < n; k++) {
             project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
@@ -136,7 +144,7 @@ public final class TiltCompensation {
             uy[k] = gy[k] + ac * ry / rn;
             uz[k] = gz[k] + ac * rz / rn;
         }
-        steadyGravityAtBoutEdges(boutStart, boutEnd, ux, uy, uz);
+        steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
         for (int k = 0; k < n; k++) {
             project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
         }
@@ -146,13 +154,16 @@ public final class TiltCompensation {
      * Gravity of the extrema whose stride means reach into the {@link #EDGE_EXTREMA} at a bout's start
      * or end taken from the first (last) stride mean clear of them, in bouts long enough to have one.
      */
-    private static void steadyGravityAtBoutEdges(int[] boutStart, int[] boutEnd, double[] gx, double[] gy,
-                                                 double[] gz) {
+    private static void steadyGravityAtBoutEdges(boolean[] lostBefore, int[] boutStart, int[] boutEnd, double[] gx,
+                                                 double[] gy, double[] gz) {
         int n = gx.length;
         for (int k = 0; k < n; k++) {
+            // a bout the radio cut (lines lost across the gap) did not start or stop there
+            boolean started = !lostBefore[boutStart[k]];
+            boolean stopped = boutEnd[k] == n - 1 || !lostBefore[boutEnd[k] + 1];
             // a stride mean spans two extrema either side
-            int first = boutStart[k] + EDGE_EXTREMA + 2;
-            int last = boutEnd[k] - EDGE_EXTREMA - 2;
+            int first = started ? boutStart[k] + EDGE_EXTREMA + 2 : boutStart[k];
+            int last = stopped ? boutEnd[k] - EDGE_EXTREMA - 2 : boutEnd[k];
             if (first > last || (k >= first && k <= last)) {
                 continue;
             }
