@@ -12,7 +12,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
@@ -34,9 +33,10 @@ import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.LocalPoint;
-import org.netconsole.maps.TrackPoint;
+import org.netconsole.maps.matching.ClosedWalk;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.maps.matching.LoopClosure;
+import org.netconsole.maps.matching.LoopClosureBuffer;
 import org.netconsole.maps.matching.MapMatcher;
 import org.netconsole.maps.matching.Trajectories;
 import picocli.CommandLine.Command;
@@ -307,34 +307,9 @@ public final class ProcessCommand implements Callable<Integer> {
      */
     record Closed(Trajectory trajectory, LocalPoint misclosure, double spanM) {
         static Closed of(Trajectory t, LoopClosure lc) {
-            List<TrackPoint> steps = Trajectories.steps(t);
-            LocalPoint start = Trajectories.start(t);
-            LocalPoint mis = lc.misclosure(steps, start);
-            double span = lc.spanLength(steps, start);
-            List<TrackPoint> closed = lc.apply(steps, start);
-            int n = closed.size();
-            double[] e = new double[n];
-            double[] nn = new double[n];
-            double[] h = new double[n];
-            double[] len = new double[n];
-            double pe = t.startEast();
-            double pn = t.startNorth();
-            double dist = 0;
-            for (int i = 0; i < n; i++) {
-                e[i] = closed.get(i).east();
-                nn[i] = closed.get(i).north();
-                double de = e[i] - pe;
-                double dn = nn[i] - pn;
-                len[i] = Math.hypot(de, dn);
-                // a zero-length step keeps its dead-reckoning direction (atan2(0, 0) would say north)
-                h[i] = len[i] > 0 ? (Math.toDegrees(Math.atan2(de, dn)) + 360) % 360 : t.headingDeg()[i];
-                dist += len[i];
-                pe = e[i];
-                pn = nn[i];
-            }
-            Trajectory out = new Trajectory(n, Arrays.copyOf(t.timeS(), n), e, nn, h, len,
-                    Arrays.copyOf(t.interpolated(), n), t.startEast(), t.startNorth(), dist);
-            return new Closed(out, mis, span);
+            // a buffer per session: the closed walk's arrays must outlive the next session's closure
+            ClosedWalk c = new LoopClosureBuffer().close(t, lc);
+            return new Closed(c.trajectory(), c.misclosure(), c.spanM());
         }
 
         double misclosureM() {

@@ -8,6 +8,7 @@ import java.util.EnumMap;
 import java.util.Map;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
+import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
@@ -147,13 +148,23 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
         listener = l;
     }
 
-    /** Adds a button under the knobs (Fit, K from distance...). */
-    public void addAction(JButton b) {
+    /** Adds a button (or a row of them) under the knobs (Fit, Close loop, K from distance...). */
+    public void addAction(JComponent b) {
+        addRow(b, GridBagConstraints.NONE);
+    }
+
+    /** Adds a line of text under the actions, as wide as the panel (a readout that wraps). */
+    public void addReadout(JLabel l) {
+        addRow(l, GridBagConstraints.HORIZONTAL);
+    }
+
+    private void addRow(JComponent b, int fill) {
         GridBagConstraints c = new GridBagConstraints();
         c.gridx = 0;
         c.gridy = 100 + getComponentCount();
         c.gridwidth = 3;
         c.anchor = GridBagConstraints.WEST;
+        c.fill = fill;
         c.insets = new Insets(2, 2, 2, 2);
         add(b, c);
         revalidate();

@@ -10,9 +10,19 @@ package org.netconsole.app.gui;
  * @param yOff        static-calibration offset of Hy, microtesla
  * @param rotationDeg heading rotation (mounting offset), degrees
  * @param declinationDeg magnetic declination, degrees east positive
+ * @param loopClosed  the constraint "this walk ended where it started" (issue 7): not a knob of steps 3-6
+ *                    but a correction after them (the compass rule of {@code LoopClosure}, which no knob
+ *                    can express), kept here so that closing the loop is one undoable edit among the
+ *                    knob edits and is saved with them
  */
 public record Knobs(double startEast, double startNorth, double k, double xOff, double yOff, double rotationDeg,
-                    double declinationDeg) {
+                    double declinationDeg, boolean loopClosed) {
+
+    /** The knobs with the loop open (the walk as dead reckoning gives it). */
+    public Knobs(double startEast, double startNorth, double k, double xOff, double yOff, double rotationDeg,
+                 double declinationDeg) {
+        this(startEast, startNorth, k, xOff, yOff, rotationDeg, declinationDeg, false);
+    }
 
     /** One knob: its label, unit, range and step for the slider and spinner. */
     public enum Knob {
@@ -51,15 +61,20 @@ public record Knobs(double startEast, double startNorth, double k, double xOff, 
         };
     }
 
+    /** One knob set; the loop closure stays as it is. */
     public Knobs with(Knob knob, double v) {
         return switch (knob) {
-            case START_E -> new Knobs(v, startNorth, k, xOff, yOff, rotationDeg, declinationDeg);
-            case START_N -> new Knobs(startEast, v, k, xOff, yOff, rotationDeg, declinationDeg);
-            case K -> new Knobs(startEast, startNorth, v, xOff, yOff, rotationDeg, declinationDeg);
-            case X_OFF -> new Knobs(startEast, startNorth, k, v, yOff, rotationDeg, declinationDeg);
-            case Y_OFF -> new Knobs(startEast, startNorth, k, xOff, v, rotationDeg, declinationDeg);
-            case ROTATION -> new Knobs(startEast, startNorth, k, xOff, yOff, v, declinationDeg);
-            case DECLINATION -> new Knobs(startEast, startNorth, k, xOff, yOff, rotationDeg, v);
+            case START_E -> new Knobs(v, startNorth, k, xOff, yOff, rotationDeg, declinationDeg, loopClosed);
+            case START_N -> new Knobs(startEast, v, k, xOff, yOff, rotationDeg, declinationDeg, loopClosed);
+            case K -> new Knobs(startEast, startNorth, v, xOff, yOff, rotationDeg, declinationDeg, loopClosed);
+            case X_OFF -> new Knobs(startEast, startNorth, k, v, yOff, rotationDeg, declinationDeg, loopClosed);
+            case Y_OFF -> new Knobs(startEast, startNorth, k, xOff, v, rotationDeg, declinationDeg, loopClosed);
+            case ROTATION -> new Knobs(startEast, startNorth, k, xOff, yOff, v, declinationDeg, loopClosed);
+            case DECLINATION -> new Knobs(startEast, startNorth, k, xOff, yOff, rotationDeg, v, loopClosed);
         };
+    }
+
+    public Knobs withLoopClosed(boolean closed) {
+        return new Knobs(startEast, startNorth, k, xOff, yOff, rotationDeg, declinationDeg, closed);
     }
 }

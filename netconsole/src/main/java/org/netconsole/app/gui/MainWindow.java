@@ -58,6 +58,7 @@ import org.netconsole.app.replay.Replays;
 import org.netconsole.app.replay.Timeline;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
+import org.netconsole.core.trajectory.Trajectory;
 
 /**
  * The operator's window: toolbar (source, port, baud, dialect, connect, replay controls), left
@@ -99,12 +100,19 @@ public final class MainWindow extends JFrame {
     private final PlotsView plots = new PlotsView();
     private final KnobPanel knobs = new KnobPanel();
     private final javax.swing.JMenu mapMenu = new javax.swing.JMenu("Map");
+    /** "This walk ended where it started" (issue 7): the right panel's toggle and its Edit menu twin. */
+    private final JToggleButton closeLoop = new JToggleButton("Close loop");
+    private final JCheckBoxMenuItem closeLoopItem = new JCheckBoxMenuItem("Close loop");
+    /** What the closure removes (or would remove), under the map-matching actions. */
+    private final JLabel loopReadout = new JLabel(" ");
     private final Timer followTimer;
     private SessionAnalysis analysis;
     private SwingWorker<SessionAnalysis, Void> worker;
     private SessionKey requestedKey;
     private long requestedLines = -1;
     private boolean plotsDirty;
+    /** Whether the walk last drawn was closed (to say so when undo / redo toggles it). */
+    private boolean shownClosed;
     private long lastReconstructNanos;
     private final StatusBar status = new StatusBar();
     private final JSplitPane leftSplit;
@@ -166,12 +174,24 @@ public final class MainWindow extends JFrame {
         trajectory.addAction(export);
         JButton fit = new JButton("Fit");
         fit.setName("fit");
-        fit.setToolTipText("Fit start, rotation and K to the control points (one point: start only); undoable");
-        fit.addActionListener(e -> fitToControlPoints());
+        fit.setToolTipText("Fit start, rotation and K to the control points (one point: start only);"
+                + " to the closed walk when the loop is closed; undoable");
+        fit.addActionListener(e -> fitToControlPoints()); // EDT
+        closeLoop.setName("closeLoop");
+        closeLoop.setToolTipText("<html>This walk ended where it started: the misclosure (end minus start) is"
+                + "<br>removed along the walk by the compass rule, again after every knob change;"
+                + "<br>Fit then fits the knobs to the closed walk. Undoable (Ctrl+Z), Ctrl+L</html>");
+        closeLoop.addActionListener(e -> setLoopClosed(closeLoop.isSelected())); // EDT
+        JPanel matching = new JPanel(new FlowLayout(FlowLayout.LEFT, 0, 0));
+        matching.add(fit);
+        matching.add(Box.createHorizontalStrut(6));
+        matching.add(closeLoop);
         JButton clear = new JButton("Clear points");
         clear.addActionListener(e -> trajectory.clearControlPoints());
-        knobs.addAction(fit);
+        knobs.addAction(matching);
         knobs.addAction(clear);
+        loopReadout.setName("loopReadout");
+        knobs.addReadout(loopReadout);
         trajectory.setControlPointsListener(() -> {
             int n = trajectory.controlPoints().size();
             if (n > 0) {
@@ -304,6 +324,15 @@ public final class MainWindow extends JFrame {
         });
         redo.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_Y, java.awt.event.InputEvent.CTRL_DOWN_MASK));
         edit.add(redo);
+        edit.addSeparator();
+        closeLoopItem.setName("closeLoopItem");
+        closeLoopItem.setAccelerator(KeyStroke.getKeyStroke(KeyEvent.VK_L, java.awt.event.InputEvent.CTRL_DOWN_MASK));
+        closeLoopItem.setToolTipText("This walk ended where it started (undoable)");
+        closeLoopItem.addActionListener(e -> setLoopClosed(closeLoopItem.isSelected())); // EDT
+        edit.add(closeLoopItem);
+        JMenuItem fitItem = new JMenuItem("Fit to control points");
+        fitItem.addActionListener(e -> fitToControlPoints()); // EDT
+        edit.add(fitItem);
         bar.add(edit);
         JMenu view = new JMenu("View");
         JCheckBoxMenuItem dark = new JCheckBoxMenuItem("Dark mode", settings.dark());
@@ -846,7 +875,8 @@ public final class MainWindow extends JFrame {
 
     /**
      * Map matching from the control points with the maps module's matcher: the resulting start,
-     * rotation and K become one undoable knob edit.
+     * rotation and K become one undoable knob edit. With the loop closed the knobs are fitted to the
+     * closed walk (as {@code process --close-loop --control-point}), and the residuals drawn are its.
      */
     public void fitToControlPoints() {
         if (analysis == null) {
@@ -854,18 +884,64 @@ public final class MainWindow extends JFrame {
         }
         var pts = trajectory.controlPoints();
         try {
-            var t = analysis.compute(knobs.knobs());
-            var r = org.netconsole.maps.matching.MapMatcher.fit(t, pts, null);
-            var c = r.correction();
             Knobs k = knobs.knobs();
-            Knobs next = k.with(Knobs.Knob.START_E, c.startEast()).with(Knobs.Knob.START_N, c.startNorth())
-                    .with(Knobs.Knob.K, c.applyToK(k.k())).with(Knobs.Knob.ROTATION, c.applyToRotation(k.rotationDeg()));
-            knobs.apply("fit", next);
-            status.setMessage(String.format("fit to %d control point(s) (%s): K x%.3f, rotation %+.1f°, "
-                    + "RMS %.2f m%s", pts.size(), r.mode(), c.kMultiplier(), c.rotationDeg(), r.rmsM(),
+            var r = analysis.fit(k, pts);
+            var c = r.correction();
+            knobs.apply("fit", SessionAnalysis.fitted(k, r));
+            status.setMessage(String.format("fit to %d control point(s)%s (%s): K x%.3f, rotation %+.1f°, "
+                    + "RMS %.2f m%s", pts.size(), r.closure() != null ? " on the closed walk" : "", r.mode(),
+                    c.kMultiplier(), c.rotationDeg(), r.rmsM(),
                     r.redundancy() > 0 ? "" : " (no redundancy: residuals are zero by construction)"));
         } catch (IllegalArgumentException e) {
             status.setMessage("cannot fit: " + e.getMessage());
+        }
+    }
+
+    /**
+     * Turns the constraint "this walk ended where it started" on or off for the selected session: one
+     * undoable edit among the knob edits (the knobs carry it), so undo and redo take it in order with
+     * slider moves and Fit. Called on the EDT (the Close loop toggle, Edit > Close loop, tests).
+     */
+    public void setLoopClosed(boolean closed) {
+        Knobs k = knobs.knobs();
+        if (analysis == null || closed == k.loopClosed()) {
+            if (analysis == null && closed) {
+                status.setMessage("no walk to close: select a session and reconstruct it first");
+            }
+            updateLoopControls(null);
+            return;
+        }
+        if (closed && analysis.compute(k).count() == 0) {
+            status.setMessage("cannot close the loop: " + Format.session(analysis.key()) + " has no steps yet");
+            updateLoopControls(null);
+            return;
+        }
+        knobs.apply(closed ? "close loop" : "open loop", k.withLoopClosed(closed));
+    }
+
+    /** The toggle, the menu item and the readout after a recomputation ({@code w} null: no walk). */
+    private void updateLoopControls(SessionAnalysis.Walk w) {
+        boolean on = knobs.knobs().loopClosed() && analysis != null;
+        closeLoop.setSelected(on);
+        closeLoopItem.setSelected(on);
+        closeLoop.setEnabled(analysis != null);
+        closeLoopItem.setEnabled(analysis != null);
+        if (w == null) {
+            if (analysis == null) {
+                loopReadout.setText(" ");
+            }
+            return;
+        }
+        var c = w.closure();
+        Trajectory open = w.open();
+        if (c != null) {
+            loopReadout.setText(String.format("<html>loop closed: <b>%.2f m</b> misclosure removed<br>"
+                    + "(%.2f %% of %s walked)</html>", c.misclosureM(), c.misclosurePct(), Format.metres(c.spanM())));
+        } else if (open.count() > 0) {
+            loopReadout.setText(String.format("<html>loop open: the walk ends %.2f m<br>from its start</html>",
+                    Math.hypot(open.endEast() - open.startEast(), open.endNorth() - open.startNorth())));
+        } else {
+            loopReadout.setText("loop open (no steps yet)");
         }
     }
 
@@ -874,21 +950,40 @@ public final class MainWindow extends JFrame {
         if (analysis == null) {
             return;
         }
-        recompute(k, adjusting, false);
+        boolean toggled = k.loopClosed() != shownClosed;
+        SessionAnalysis.Walk w = recompute(k, adjusting, false);
+        if (toggled) {
+            // also after undo / redo: say what the walk on screen now is
+            status.setMessage(w.closure() != null
+                    ? String.format("loop closed: %.2f m misclosure removed (%.2f %% of %s walked)",
+                            w.closure().misclosureM(), w.closure().misclosurePct(), Format.metres(w.closure().spanM()))
+                    : "loop open: the walk as dead reckoning gives it");
+        }
         if (!adjusting) {
             settings.setKnobs(analysis.key().label(), k);
         }
     }
 
-    private void recompute(Knobs k, boolean adjusting, boolean newSession) {
-        var t = analysis.compute(k);
-        trajectory.setTrajectory(t, analysis.prepared().table().stops(), analysis.params(k).calibration().method()
-                .equals("none") ? "compass uncalibrated" : "compass " + analysis.params(k).calibration().method(),
+    /**
+     * Steps 3-6 for {@code k} and, with the loop closed, the closure; the Trajectory view draws the walk
+     * shown (closed or open) with the misclosure mark. The plots keep the dead-reckoning steps (headings
+     * and lengths as the NavMote's data gave them, not the closure's corrections).
+     */
+    private SessionAnalysis.Walk recompute(Knobs k, boolean adjusting, boolean newSession) {
+        SessionAnalysis.Walk w = analysis.walk(k);
+        var c = w.closure();
+        trajectory.setLoopMark(c == null ? null
+                : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
+        trajectory.setTrajectory(w.shown(), analysis.prepared().table().stops(), analysis.params(k).calibration()
+                .method().equals("none") ? "compass uncalibrated" : "compass " + analysis.params(k).calibration().method(),
                 newSession, adjusting);
+        shownClosed = k.loopClosed();
+        updateLoopControls(w);
         plotsDirty = true;
         if (!adjusting && isPlotsTab()) {
             updatePlots();
         }
+        return w;
     }
 
     private boolean isPlotsTab() {
@@ -1036,9 +1131,12 @@ public final class MainWindow extends JFrame {
         }
     }
 
-    /** The current trajectory as the maps module exports it, timed from the session start. */
+    /**
+     * The current trajectory as the maps module exports it, timed from the session start: the walk shown,
+     * so closed when the loop is closed.
+     */
     public org.netconsole.maps.export.ExportTrack exportTrack() {
-        var t = analysis.compute(knobs.knobs());
+        var t = analysis.walk(knobs.knobs()).shown();
         List<org.netconsole.maps.TrackPoint> pts = new java.util.ArrayList<>(t.count() + 1);
         pts.add(new org.netconsole.maps.TrackPoint(0, t.startEast(), t.startNorth(), false));
         for (int i = 0; i < t.count(); i++) {

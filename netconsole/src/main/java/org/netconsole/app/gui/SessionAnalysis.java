@@ -19,12 +19,17 @@ import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
+import org.netconsole.maps.matching.ClosedWalk;
+import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.maps.matching.LoopClosure;
+import org.netconsole.maps.matching.LoopClosureBuffer;
+import org.netconsole.maps.matching.MapMatcher;
 
 /**
  * One session prepared for the Trajectory and Plots tabs: the expensive stages (reassembly, step
  * detection, tilt compensation, calibration from the walk) done once off the EDT, then steps 3-6
  * re-run into reused arrays on every knob move. Display-free, so it is tested and benchmarked
- * without a window. {@link #compute} is for one thread at a time (the EDT).
+ * without a window. {@link #compute}, {@link #walk} and {@link #fit} are for one thread at a time (the EDT).
  */
 public final class SessionAnalysis {
     private final PreparedSession prepared;
@@ -34,6 +39,19 @@ public final class SessionAnalysis {
     private final List<Extremum> candidates;
     private final Set<Long> accepted = new HashSet<>();
     private final TrajectoryBuffer buffer = new TrajectoryBuffer();
+    private final LoopClosureBuffer closer = new LoopClosureBuffer();
+
+    /**
+     * The walk for one set of knobs: {@code open} as steps 3-6 give it and, when the loop closure is on
+     * (and there are steps), {@code closure}: the closed walk and the misclosure removed. Both are
+     * valid until the next {@link #walk} or {@link #compute} (their arrays are reused).
+     */
+    public record Walk(Trajectory open, ClosedWalk closure) {
+        /** What the operator sees and exports: the closed walk when the loop is closed. */
+        public Trajectory shown() {
+            return closure == null ? open : closure.trajectory();
+        }
+    }
 
     private SessionAnalysis(PreparedSession prepared, List<Extremum> candidates) {
         this.prepared = prepared;
@@ -130,6 +148,42 @@ public final class SessionAnalysis {
      */
     public Trajectory compute(Knobs k) {
         return prepared.table().computeInto(params(k), buffer);
+    }
+
+    /**
+     * Steps 3-6 for {@code k}, then the loop closure when {@code k} asks for it: the closure is O(n)
+     * into its own reused arrays, so a knob move still repaints at once. EDT only.
+     */
+    public Walk walk(Knobs k) {
+        Trajectory open = compute(k);
+        if (!k.loopClosed() || open.count() == 0) {
+            return new Walk(open, null);
+        }
+        return new Walk(open, closer.close(open, LoopClosureBuffer.wholeWalk(open)));
+    }
+
+    /**
+     * Map matching of the walk for {@code k} to {@code points}, as {@code process --control-point} does:
+     * with the loop closed, the knobs are fitted to the closed walk ({@link MapMatcher#fit} closes it
+     * first), so the residuals are those of the walk the operator will see after the fit.
+     *
+     * @throws IllegalArgumentException with no control points, or when they cannot determine the fit
+     */
+    public MapMatcher.Result fit(Knobs k, List<ControlPoint> points) {
+        if (points.isEmpty()) {
+            throw new IllegalArgumentException("no control points: drag from the walk to where it was with the"
+                    + " Control points tool first");
+        }
+        Trajectory open = compute(k);
+        LoopClosure closure = k.loopClosed() && open.count() > 0 ? LoopClosureBuffer.wholeWalk(open) : null;
+        return MapMatcher.fit(open, points, closure);
+    }
+
+    /** The knobs after a fit: start, K and rotation set; offsets, declination and the loop closure kept. */
+    public static Knobs fitted(Knobs k, MapMatcher.Result r) {
+        var c = r.correction();
+        return k.with(Knobs.Knob.START_E, c.startEast()).with(Knobs.Knob.START_N, c.startNorth())
+                .with(Knobs.Knob.K, c.applyToK(k.k())).with(Knobs.Knob.ROTATION, c.applyToRotation(k.rotationDeg()));
     }
 
     /** Every candidate extremum the NavMote reported (accepted and rejected), in time order. */

@@ -78,7 +78,8 @@ public final class Settings {
             return null;
         }
         String[] p = v.split(",");
-        if (p.length != 7) {
+        // 7 knob values, then "closed" or "open" (the loop closure; absent in values saved before it)
+        if (p.length != 7 && !(p.length == 8 && (p[7].equals("closed") || p[7].equals("open")))) {
             return null;
         }
         try {
@@ -86,7 +87,7 @@ public final class Settings {
             for (int i = 0; i < 7; i++) {
                 d[i] = Double.parseDouble(p[i]);
             }
-            return new Knobs(d[0], d[1], d[2], d[3], d[4], d[5], d[6]);
+            return new Knobs(d[0], d[1], d[2], d[3], d[4], d[5], d[6], p.length == 8 && p[7].equals("closed"));
         } catch (NumberFormatException e) {
             return null; // a hand-edited value: fall back to the computed defaults
         }
@@ -94,7 +95,7 @@ public final class Settings {
 
     public void setKnobs(String session, Knobs k) {
         prefs.node("knobs").put(session, k.startEast() + "," + k.startNorth() + "," + k.k() + "," + k.xOff() + ","
-                + k.yOff() + "," + k.rotationDeg() + "," + k.declinationDeg());
+                + k.yOff() + "," + k.rotationDeg() + "," + k.declinationDeg() + "," + (k.loopClosed() ? "closed" : "open"));
     }
 
     public void flush() {

@@ -1,14 +1,17 @@
 package org.netconsole.app.gui;
 
 import java.awt.BasicStroke;
+import java.awt.Color;
 import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.Ellipse2D;
+import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
+import java.awt.geom.RoundRectangle2D;
 import java.util.List;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
@@ -28,6 +31,13 @@ public final class TrajectoryPainter {
     private static final double DRAFT_TOLERANCE_PX = 0.8;
 
     private TrajectoryPainter() {
+    }
+
+    /**
+     * What a loop closure removed, for the map: where the open walk ended (local metres) and the
+     * misclosure's length. Drawn as the end marker's outline there and an arrow to the start.
+     */
+    public record LoopMark(double openEndEast, double openEndNorth, double misclosureM) {
     }
 
     /** World bounds of the trajectory (start included), metres. */
@@ -73,6 +83,12 @@ public final class TrajectoryPainter {
     /** {@code draft}: the quicker drawing used while a knob is being dragged. */
     public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
                              List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft) {
+        paint(g, width, height, vp, p, t, stops, map, cursorTimeS, draft, null);
+    }
+
+    /** {@code loop}: the misclosure a loop closure removed from {@code t}, or null when the loop is open. */
+    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
+                             List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft, LoopMark loop) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
@@ -101,8 +117,26 @@ public final class TrajectoryPainter {
         g.setStroke(new BasicStroke(2.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL, 10f, new float[] {8f, 6f}, 0f));
         g.draw(dashed);
         paintStops(g, vp, p, t, stops);
-        marker(g, vp.toScreenX(t.startEast()), vp.toScreenY(t.startNorth()), p, true);
-        marker(g, vp.toScreenX(t.endEast()), vp.toScreenY(t.endNorth()), p, false);
+        double sx = vp.toScreenX(t.startEast());
+        double sy = vp.toScreenY(t.startNorth());
+        double ex = vp.toScreenX(t.endEast());
+        double ey = vp.toScreenY(t.endNorth());
+        if (loop != null) {
+            misclosure(g, vp, p, loop, sx, sy);
+        }
+        if (Math.hypot(ex - sx, ey - sy) < 1.5) {
+            // the walk ends where it starts (a closed loop): one marker, S ringed in the end's colour
+            marker(g, sx, sy, p, true);
+            g.setColor(p.background());
+            g.setStroke(new BasicStroke(4.5f));
+            g.draw(new Ellipse2D.Double(sx - 12, sy - 12, 24, 24));
+            g.setColor(p.end());
+            g.setStroke(new BasicStroke(2.5f));
+            g.draw(new Ellipse2D.Double(sx - 12, sy - 12, 24, 24));
+        } else {
+            marker(g, sx, sy, p, true);
+            marker(g, ex, ey, p, false);
+        }
         if (!Double.isNaN(cursorTimeS)) {
             Point2D c = positionAt(t, cursorTimeS);
             double cx = vp.toScreenX(c.getX());
@@ -139,6 +173,68 @@ public final class TrajectoryPainter {
                 g.drawString(label, (int) (x + r + 5), (int) y + 3);
             }
         }
+    }
+
+    /**
+     * The loop closure's correction: the end marker's square outlined where the open walk ended, an arrow
+     * from there to the start (when there is room for one between the markers) and the misclosure's length.
+     */
+    private static void misclosure(Graphics2D g, Viewport vp, Palette p, LoopMark m, double sx, double sy) {
+        double ox = vp.toScreenX(m.openEndEast());
+        double oy = vp.toScreenY(m.openEndNorth());
+        double dx = sx - ox;
+        double dy = sy - oy;
+        double d = Math.hypot(dx, dy);
+        // unit vector from the open end to the start; a gap under a pixel has no direction: label up-right
+        double ux = d >= 1 ? dx / d : -Math.sqrt(0.5);
+        double uy = d >= 1 ? dy / d : Math.sqrt(0.5);
+        Color c = p.end();
+        Rectangle2D box = new Rectangle2D.Double(ox - 6, oy - 6, 12, 12);
+        g.setColor(Palette.alpha(p.background(), 0.8));
+        g.setStroke(new BasicStroke(4f));
+        g.draw(box);
+        g.setColor(c);
+        g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
+        g.draw(box);
+        double x0 = ox + ux * 9;
+        double y0 = oy + uy * 9;
+        double x1 = sx - ux * 14; // the start marker with its ring is 12 px in radius
+        double y1 = sy - uy * 14;
+        if (d > 9 + 14 + 8) {
+            Line2D shaft = new Line2D.Double(x0, y0, x1 - ux * 6, y1 - uy * 6);
+            g.setColor(Palette.alpha(p.background(), 0.8));
+            g.setStroke(new BasicStroke(4f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            g.draw(shaft);
+            g.setColor(c);
+            g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER));
+            g.draw(shaft);
+            Path2D.Double head = new Path2D.Double();
+            head.moveTo(x1, y1);
+            head.lineTo(x1 - ux * 8 - uy * 4, y1 - uy * 8 + ux * 4);
+            head.lineTo(x1 - ux * 8 + uy * 4, y1 - uy * 8 - ux * 4);
+            head.closePath();
+            g.fill(head);
+        }
+        // the label on the far side of the open end from the start, clear of both markers
+        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
+        FontMetrics fm = g.getFontMetrics();
+        String text = String.format("misclosure %.2f m removed", m.misclosureM());
+        int w = fm.stringWidth(text) + 8;
+        int h = fm.getHeight();
+        double ax = ox - ux * 16;
+        double ay = oy - uy * 16;
+        double bx = ux <= 0 ? ax : ax - w;
+        double by = Math.abs(uy) < 0.35 ? ay - h / 2.0 : uy <= 0 ? ay : ay - h;
+        if (Math.hypot(bx + w / 2.0 - sx, by + h / 2.0 - sy) < 14 + h) {
+            by = sy - 18 - h; // a tiny gap: keep the label above the start marker
+        }
+        g.setColor(Palette.alpha(p.background(), 0.85));
+        g.fill(new RoundRectangle2D.Double(bx, by, w, h, 6, 6));
+        g.setColor(c);
+        g.setStroke(new BasicStroke(1f));
+        g.draw(new RoundRectangle2D.Double(bx, by, w, h, 6, 6));
+        g.setColor(p.text());
+        g.drawString(text, (float) bx + 4, (float) by + fm.getAscent());
     }
 
     private static void marker(Graphics2D g, double x, double y, Palette p, boolean start) {

@@ -49,6 +49,7 @@ public final class TrajectoryView extends JPanel {
     private StartDragListener startListener = (e, n, a) -> { };
     private long lastPaintNanos;
     private boolean draft;
+    private TrajectoryPainter.LoopMark loopMark;
 
     public TrajectoryView() {
         super(new BorderLayout());
@@ -77,6 +78,20 @@ public final class TrajectoryView extends JPanel {
     /** The operator's control points (time on the walk, true position); EDT only. */
     public List<org.netconsole.maps.matching.ControlPoint> controlPoints() {
         return List.copyOf(controlPoints);
+    }
+
+    /**
+     * The residual drawn beside each control point, metres: from the walk shown (the closed walk when the
+     * loop is closed) at the point's time to where the operator put it. EDT only.
+     */
+    public double[] residualsM() {
+        double[] r = new double[trajectory == null ? 0 : controlPoints.size()];
+        for (int i = 0; i < r.length; i++) {
+            var cp = controlPoints.get(i);
+            r[i] = TrajectoryPainter.positionAt(trajectory, cp.timeS())
+                    .distance(cp.position().east(), cp.position().north());
+        }
+        return r;
     }
 
     public void clearControlPoints() {
@@ -123,6 +138,18 @@ public final class TrajectoryView extends JPanel {
         canvas.repaint();
     }
 
+    /**
+     * What the loop closure removed from the walk set next (the mark drawn from the open end to the
+     * start), or null when the loop is open. Set it before {@link #setTrajectory}, which repaints.
+     */
+    public void setLoopMark(TrajectoryPainter.LoopMark m) {
+        loopMark = m;
+    }
+
+    public TrajectoryPainter.LoopMark loopMark() {
+        return loopMark;
+    }
+
     /** A new or re-computed trajectory (its arrays may be reused by the next computation). */
     public void setTrajectory(Trajectory t, List<Stop> stops, String note, boolean newSession) {
         setTrajectory(t, stops, note, newSession, false);
@@ -143,7 +170,8 @@ public final class TrajectoryView extends JPanel {
             // short enough for the header beside the buttons at the default window size
             String text = String.format("%s · %d steps, %d interpolated · %d stop%s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
-                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
+                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]))
+                    + (loopMark == null ? "" : " · loop closed");
             info.setText(text);
             info.setToolTipText("<html>" + text + " walked<br>" + note + "</html>");
         } else {
@@ -154,6 +182,11 @@ public final class TrajectoryView extends JPanel {
 
     public Trajectory trajectory() {
         return trajectory;
+    }
+
+    /** The one-line summary above the map (distance, steps, stops, duration, "loop closed"). */
+    public String trajectoryInfo() {
+        return info.getText();
     }
 
     /** Called on the EDT when the operator clicks a point of the walk: its time, s since the session start. */
@@ -256,11 +289,32 @@ public final class TrajectoryView extends JPanel {
             g.setColor(palette.cursor());
             for (var cp : controlPoints) {
                 Point2D from = TrajectoryPainter.positionAt(trajectory, cp.timeS());
-                link(g, from, new Point2D.Double(cp.position().east(), cp.position().north()));
+                Point2D to = new Point2D.Double(cp.position().east(), cp.position().north());
+                link(g, from, to);
+                residualLabel(g, to, from.distance(to));
             }
             if (pendingFrom != null && pendingTo != null) {
                 link(g, pendingFrom, pendingTo);
             }
+        }
+
+        /**
+         * The residual beside a control point's cross: how far the walk drawn (closed, when the loop is) is
+         * from where the operator put it, at the point's time.
+         */
+        private void residualLabel(Graphics2D g, Point2D toW, double metres) {
+            java.awt.Font f = g.getFont();
+            g.setFont(f.deriveFont(java.awt.Font.PLAIN, f.getSize2D() - 1f));
+            java.awt.FontMetrics fm = g.getFontMetrics();
+            String s = String.format("%.2f m", metres);
+            int x = (int) vp.toScreenX(toW.getX()) + 10;
+            int y = (int) vp.toScreenY(toW.getY()) - 8;
+            java.awt.Color c = g.getColor();
+            g.setColor(Palette.alpha(palette.background(), 0.85));
+            g.fillRoundRect(x - 3, y - fm.getAscent(), fm.stringWidth(s) + 6, fm.getHeight(), 6, 6);
+            g.setColor(c);
+            g.drawString(s, x, y);
+            g.setFont(f);
         }
 
         private void link(Graphics2D g, Point2D fromW, Point2D toW) {
@@ -387,7 +441,8 @@ public final class TrajectoryView extends JPanel {
                 }
             }
             keepEndInView = false;
-            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft);
+            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft,
+                    loopMark);
             paintControlPoints(g);
             if (trajectory == null) {
                 g.setColor(palette.textDim());

@@ -156,6 +156,94 @@ class MainWindowGuiTest {
         }
     }
 
+    /** The drawn walk's end, start and distance: {endE, endN, startE, startN, distance}. */
+    private double[] drawn() throws Exception {
+        return onEdt(() -> {
+            var t = w.trajectoryView().trajectory();
+            return new double[] {t.endEast(), t.endNorth(), t.startEast(), t.startNorth(), t.distanceM()};
+        });
+    }
+
+    private static double gap(double[] d) {
+        return Math.hypot(d[0] - d[2], d[1] - d[3]);
+    }
+
+    @Test
+    void closeLoopClosesTheDrawnWalkShowsTheMisclosureAndUndoRedoTakeItInOrderWithKnobEdits() throws Exception {
+        w = GuiTestSupport.open(dir, "loop", false, true);
+        GuiTestSupport.demoToTheEnd(w);
+        onEdt(() -> {
+            w.tabs().setSelectedIndex(3);
+            return null;
+        });
+        double[] open = drawn();
+        double misclosure = gap(open);
+        // three simulated laps with compass and step-length error do not end exactly at the start
+        assertThat(misclosure).isGreaterThan(0.1);
+        FrameFixture f = new FrameFixture(w);
+        try {
+            assertThat(onEdt(() -> w.trajectoryView().loopMark())).isNull();
+            f.label("loopReadout").requireText(java.util.regex.Pattern.compile(".*loop open: the walk ends "
+                    + String.format("%.2f", misclosure) + " m.*"));
+            f.toggleButton("closeLoop").click();
+            await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
+            double[] closed = drawn();
+            assertThat(gap(closed)).isLessThan(1e-9); // the drawn walk ends where it started
+            assertThat(closed[4]).isNotEqualTo(open[4]); // and it is another walk than the open one
+            TrajectoryPainter.LoopMark mark = onEdt(() -> w.trajectoryView().loopMark());
+            assertThat(mark.misclosureM()).isCloseTo(misclosure, org.assertj.core.data.Offset.offset(1e-9));
+            assertThat(mark.openEndEast()).isEqualTo(open[0]);
+            assertThat(mark.openEndNorth()).isEqualTo(open[1]);
+            String shown = String.format("%.2f m", misclosure);
+            f.label("loopReadout").requireText(java.util.regex.Pattern.compile(
+                    ".*loop closed: <b>" + shown + "</b> misclosure removed.*"));
+            assertThat(f.label("status.message").text()).startsWith("loop closed: " + shown + " misclosure removed");
+            assertThat(onEdt(() -> w.trajectoryView().trajectoryInfo())).endsWith("loop closed");
+            f.toggleButton("closeLoop").requireSelected();
+            assertThat(onEdt(() -> w.knobs().knobs().loopClosed())).isTrue();
+            // a knob change keeps the walk closed; the misclosure it removes scales with K (a similarity about the start)
+            javax.swing.JSlider k = f.slider("slider.K").target();
+            f.slider("slider.K").slideTo(Math.min(k.getMaximum(), onEdt(k::getValue) + 400));
+            await("K applied", () -> w.knobs().knobs().k() > 0.55, 5);
+            double kNew = onEdt(() -> w.knobs().knobs().k());
+            assertThat(gap(drawn())).isLessThan(1e-9);
+            assertThat(onEdt(() -> w.trajectoryView().loopMark().misclosureM()))
+                    .isCloseTo(misclosure * kNew / 0.55, org.assertj.core.data.Offset.offset(1e-6));
+            // undo takes the K move back first, the walk still closed ...
+            f.button("undo").click();
+            await("undo of K", () -> w.knobs().knobs().k() == 0.55, 5);
+            assertThat(gap(drawn())).isLessThan(1e-9);
+            assertThat(drawn()[4]).isEqualTo(closed[4]);
+            // ... then the closure: the open walk exactly as it was
+            f.button("undo").click();
+            await("undo of the closure", () -> w.trajectoryView().loopMark() == null, 5);
+            assertThat(drawn()).containsExactly(open);
+            f.toggleButton("closeLoop").requireNotSelected();
+            assertThat(f.label("status.message").text()).startsWith("loop open");
+            // redo closes it again, redo once more brings the K move back on the closed walk
+            f.button("redo").click();
+            await("redo of the closure", () -> w.trajectoryView().loopMark() != null, 5);
+            assertThat(drawn()).containsExactly(closed);
+            f.toggleButton("closeLoop").requireSelected();
+            f.button("redo").click();
+            await("redo of K", () -> w.knobs().knobs().k() == kNew, 5);
+            assertThat(gap(drawn())).isLessThan(1e-9);
+            // Edit > Close loop is the same constraint (and undoable like the toggle)
+            f.menuItemWithPath("Edit", "Close loop").click();
+            await("opened from the menu", () -> !w.knobs().knobs().loopClosed(), 5);
+            assertThat(gap(drawn())).isCloseTo(misclosure * kNew / 0.55, org.assertj.core.data.Offset.offset(1e-6));
+            f.button("undo").click();
+            await("undo of the menu's edit", () -> w.knobs().knobs().loopClosed(), 5);
+            // the export writes the walk drawn: closed
+            var track = onEdt(() -> w.exportTrack());
+            var last = track.points().get(track.points().size() - 1);
+            assertThat(Math.hypot(last.east() - open[2], last.north() - open[3])).isLessThan(1e-9);
+        } finally {
+            f.cleanUp();
+            w = null;
+        }
+    }
+
     static java.awt.Component find(java.awt.Container c, String name) {
         for (java.awt.Component k : c.getComponents()) {
             if (name.equals(k.getName())) {
