@@ -861,6 +861,10 @@ public final class MainWindow extends JFrame {
         if (newSession) {
             trajectory.clearControlPoints();
             knobs.load(a.defaults(), saved != null ? saved : a.defaults());
+        } else if (current.withLoopClosed(false).equals(knobs.defaults())) {
+            // the same session grew and the operator has not turned a knob: the new defaults (the compass
+            // offsets of a calibration walk that was still arriving change), the loop closure kept
+            knobs.load(a.defaults(), a.defaults().withLoopClosed(current.loopClosed()));
         } else {
             knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
         }
@@ -935,10 +939,10 @@ public final class MainWindow extends JFrame {
         var c = w.closure();
         Trajectory open = w.open();
         if (c != null) {
-            loopReadout.setText(String.format("<html>loop closed: <b>%.2f m</b> misclosure removed<br>"
+            loopReadout.setText(String.format("<html>loop closed: <b>%.2f m</b> misclosure removed "
                     + "(%.2f %% of %s walked)</html>", c.misclosureM(), c.misclosurePct(), Format.metres(c.spanM())));
         } else if (open.count() > 0) {
-            loopReadout.setText(String.format("<html>loop open: the walk ends %.2f m<br>from its start</html>",
+            loopReadout.setText(String.format("<html>loop open: the walk ends %.2f m from its start</html>",
                     Math.hypot(open.endEast() - open.startEast(), open.endNorth() - open.startNorth())));
         } else {
             loopReadout.setText("loop open (no steps yet)");

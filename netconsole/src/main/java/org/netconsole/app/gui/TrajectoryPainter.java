@@ -6,6 +6,7 @@ import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
+import java.awt.Stroke;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
@@ -122,7 +123,7 @@ public final class TrajectoryPainter {
         double ex = vp.toScreenX(t.endEast());
         double ey = vp.toScreenY(t.endNorth());
         if (loop != null) {
-            misclosure(g, vp, p, loop, sx, sy);
+            misclosure(g, vp, p, loop, sx, sy, width, height);
         }
         if (Math.hypot(ex - sx, ey - sy) < 1.5) {
             // the walk ends where it starts (a closed loop): one marker, S ringed in the end's colour
@@ -176,34 +177,47 @@ public final class TrajectoryPainter {
     }
 
     /**
-     * The loop closure's correction: the end marker's square outlined where the open walk ended, an arrow
-     * from there to the start (when there is room for one between the markers) and the misclosure's length.
+     * The loop closure's correction: the end marker's square outlined where the open walk ended and an
+     * arrow from there to the start, with the misclosure's length beyond the open end. A gap too small
+     * for an arrow between the markers (a few metres over a whole stadium) gets its label up-right of the
+     * start instead, on a leader line, and the outline only where the start's ring does not hide it.
      */
-    private static void misclosure(Graphics2D g, Viewport vp, Palette p, LoopMark m, double sx, double sy) {
+    private static void misclosure(Graphics2D g, Viewport vp, Palette p, LoopMark m, double sx, double sy,
+                                   int width, int height) {
         double ox = vp.toScreenX(m.openEndEast());
         double oy = vp.toScreenY(m.openEndNorth());
         double dx = sx - ox;
         double dy = sy - oy;
         double d = Math.hypot(dx, dy);
-        // unit vector from the open end to the start; a gap under a pixel has no direction: label up-right
-        double ux = d >= 1 ? dx / d : -Math.sqrt(0.5);
-        double uy = d >= 1 ? dy / d : Math.sqrt(0.5);
         Color c = p.end();
-        Rectangle2D box = new Rectangle2D.Double(ox - 6, oy - 6, 12, 12);
-        g.setColor(Palette.alpha(p.background(), 0.8));
-        g.setStroke(new BasicStroke(4f));
-        g.draw(box);
-        g.setColor(c);
-        g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
-        g.draw(box);
-        double x0 = ox + ux * 9;
-        double y0 = oy + uy * 9;
-        double x1 = sx - ux * 14; // the start marker with its ring is 12 px in radius
-        double y1 = sy - uy * 14;
-        if (d > 9 + 14 + 8) {
+        Stroke halo = new BasicStroke(4f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND);
+        double ring = 14; // the start marker with its "closed" ring, plus a pixel
+        if (d > ring) {
+            Rectangle2D box = new Rectangle2D.Double(ox - 6, oy - 6, 12, 12);
+            g.setColor(Palette.alpha(p.background(), 0.8));
+            g.setStroke(halo);
+            g.draw(box);
+            g.setColor(c);
+            g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
+            g.draw(box);
+        }
+        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
+        FontMetrics fm = g.getFontMetrics();
+        String text = String.format("misclosure %.2f m removed", m.misclosureM());
+        int w = fm.stringWidth(text) + 10;
+        int h = fm.getHeight() + 2;
+        double bx;
+        double by;
+        if (d > 9 + ring + 10) {
+            double ux = dx / d;
+            double uy = dy / d;
+            double x0 = ox + ux * 9;
+            double y0 = oy + uy * 9;
+            double x1 = sx - ux * ring;
+            double y1 = sy - uy * ring;
             Line2D shaft = new Line2D.Double(x0, y0, x1 - ux * 6, y1 - uy * 6);
             g.setColor(Palette.alpha(p.background(), 0.8));
-            g.setStroke(new BasicStroke(4f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+            g.setStroke(halo);
             g.draw(shaft);
             g.setColor(c);
             g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER));
@@ -214,27 +228,33 @@ public final class TrajectoryPainter {
             head.lineTo(x1 - ux * 8 + uy * 4, y1 - uy * 8 - ux * 4);
             head.closePath();
             g.fill(head);
+            // beyond the open end, away from the start
+            double ax = ox - ux * 14;
+            double ay = oy - uy * 14;
+            bx = ux <= 0 ? ax : ax - w;
+            by = Math.abs(uy) < 0.4 ? ay - h / 2.0 : uy <= 0 ? ay : ay - h;
+        } else {
+            // up-right of the start, on a leader from its ring
+            bx = sx + 26;
+            by = sy - 26 - h;
+            g.setColor(Palette.alpha(p.background(), 0.8));
+            g.setStroke(halo);
+            g.draw(new Line2D.Double(sx + ring * 0.71, sy - ring * 0.71, bx, by + h));
+            g.setColor(c);
+            g.setStroke(new BasicStroke(1.2f));
+            g.draw(new Line2D.Double(sx + ring * 0.71, sy - ring * 0.71, bx, by + h));
         }
-        // the label on the far side of the open end from the start, clear of both markers
-        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
-        FontMetrics fm = g.getFontMetrics();
-        String text = String.format("misclosure %.2f m removed", m.misclosureM());
-        int w = fm.stringWidth(text) + 8;
-        int h = fm.getHeight();
-        double ax = ox - ux * 16;
-        double ay = oy - uy * 16;
-        double bx = ux <= 0 ? ax : ax - w;
-        double by = Math.abs(uy) < 0.35 ? ay - h / 2.0 : uy <= 0 ? ay : ay - h;
-        if (Math.hypot(bx + w / 2.0 - sx, by + h / 2.0 - sy) < 14 + h) {
-            by = sy - 18 - h; // a tiny gap: keep the label above the start marker
-        }
-        g.setColor(Palette.alpha(p.background(), 0.85));
-        g.fill(new RoundRectangle2D.Double(bx, by, w, h, 6, 6));
+        // inside the view, even when the open end is near its edge
+        bx = Math.max(4, Math.min(width - w - 4, bx));
+        by = Math.max(4, Math.min(height - h - 4, by));
+        RoundRectangle2D label = new RoundRectangle2D.Double(bx, by, w, h, 6, 6);
+        g.setColor(Palette.alpha(p.background(), 0.9));
+        g.fill(label);
         g.setColor(c);
-        g.setStroke(new BasicStroke(1f));
-        g.draw(new RoundRectangle2D.Double(bx, by, w, h, 6, 6));
+        g.setStroke(new BasicStroke(1.2f));
+        g.draw(label);
         g.setColor(p.text());
-        g.drawString(text, (float) bx + 4, (float) by + fm.getAscent());
+        g.drawString(text, (float) bx + 5, (float) by + 1 + fm.getAscent());
     }
 
     private static void marker(Graphics2D g, double x, double y, Palette p, boolean start) {

@@ -170,10 +170,10 @@ public final class TrajectoryView extends JPanel {
             // short enough for the header beside the buttons at the default window size
             String text = String.format("%s · %d steps, %d interpolated · %d stop%s · %s",
                     Format.metres(t.distanceM()), t.count(), t.interpolatedCount(), stops.size(),
-                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]))
-                    + (loopMark == null ? "" : " · loop closed");
+                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
             info.setText(text);
-            info.setToolTipText("<html>" + text + " walked<br>" + note + "</html>");
+            info.setToolTipText("<html>" + text + " walked" + (loopMark == null ? "" : String.format(
+                    "<br>loop closed: %.2f m misclosure removed", loopMark.misclosureM())) + "<br>" + note + "</html>");
         } else {
             info.setText(" ");
         }
@@ -184,9 +184,9 @@ public final class TrajectoryView extends JPanel {
         return trajectory;
     }
 
-    /** The one-line summary above the map (distance, steps, stops, duration, "loop closed"). */
+    /** The summary above the map: its tooltip (distance, steps, stops, duration, loop closure, compass). */
     public String trajectoryInfo() {
-        return info.getText();
+        return info.getToolTipText();
     }
 
     /** Called on the EDT when the operator clicks a point of the walk: its time, s since the session start. */

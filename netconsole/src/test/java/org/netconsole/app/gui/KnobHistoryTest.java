@@ -48,4 +48,28 @@ class KnobHistoryTest {
         h.edit(Knobs.Knob.K, 0.55, false);
         assertThat(h.canUndo()).isFalse();
     }
+
+    @Test
+    void closingTheLoopIsOneEditUndoneInOrderWithKnobEditsAndAFit() {
+        KnobHistory h = new KnobHistory(START);
+        h.edit(Knobs.Knob.K, 0.58, false);
+        h.edit("close loop", h.current().withLoopClosed(true), false);
+        h.edit(Knobs.Knob.ROTATION, 4, true); // a drag on the closed walk
+        h.edit(Knobs.Knob.ROTATION, 5, false);
+        h.edit("fit", h.current().with(Knobs.Knob.START_E, 3).with(Knobs.Knob.K, 0.54), false);
+        assertThat(h.current().loopClosed()).isTrue(); // knob edits keep the closure
+        assertThat(h.undo()).isEqualTo(START.with(Knobs.Knob.K, 0.58).withLoopClosed(true).with(Knobs.Knob.ROTATION, 5));
+        assertThat(h.undo().rotationDeg()).isZero();
+        assertThat(h.current().loopClosed()).isTrue();
+        Knobs open = h.undo();
+        assertThat(open.loopClosed()).isFalse();
+        assertThat(open.k()).isEqualTo(0.58);
+        assertThat(h.redo().loopClosed()).isTrue();
+        assertThat(h.redo().rotationDeg()).isEqualTo(5);
+        assertThat(h.redo().startEast()).isEqualTo(3);
+        assertThat(h.current().loopClosed()).isTrue();
+        // closing a closed loop again records nothing
+        h.edit("close loop", h.current().withLoopClosed(true), false);
+        assertThat(h.undo().startEast()).isZero();
+    }
 }

@@ -198,7 +198,8 @@ class MainWindowGuiTest {
             f.label("loopReadout").requireText(java.util.regex.Pattern.compile(
                     ".*loop closed: <b>" + shown + "</b> misclosure removed.*"));
             assertThat(f.label("status.message").text()).startsWith("loop closed: " + shown + " misclosure removed");
-            assertThat(onEdt(() -> w.trajectoryView().trajectoryInfo())).endsWith("loop closed");
+            assertThat(onEdt(() -> w.trajectoryView().trajectoryInfo()))
+                    .contains("loop closed: " + shown + " misclosure removed");
             f.toggleButton("closeLoop").requireSelected();
             assertThat(onEdt(() -> w.knobs().knobs().loopClosed())).isTrue();
             // a knob change keeps the walk closed; the misclosure it removes scales with K (a similarity about the start)

@@ -78,6 +78,13 @@ class PresenterLogicTest {
             Knobs k = new Knobs(1.5, -2, 0.52, -1.7, -1.3, 3, -4.5);
             s.setKnobs("8001-1", k);
             assertThat(new Settings(p).knobs("8001-1")).isEqualTo(k);
+            Knobs closed = k.withLoopClosed(true);
+            s.setKnobs("8001-4", closed);
+            assertThat(new Settings(p).knobs("8001-4")).isEqualTo(closed);
+            p.node("knobs").put("8001-5", "1.5,-2,0.52,-1.7,-1.3,3,-4.5"); // saved before the loop closure
+            assertThat(s.knobs("8001-5")).isEqualTo(k);
+            p.node("knobs").put("8001-6", "1.5,-2,0.52,-1.7,-1.3,3,-4.5,maybe");
+            assertThat(s.knobs("8001-6")).isNull();
             p.node("knobs").put("8001-2", "1,2,x,4,5,6,7");
             assertThat(s.knobs("8001-2")).isNull();
             assertThat(s.knobs("8001-3")).isNull();

@@ -35,6 +35,17 @@ class ScreenshotsGuiTest {
                     GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                             name + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
                 }
+                // the Trajectory view with the loop closed (issue 7): the closed walk, the misclosure removed
+                onEdt(() -> {
+                    w.tabs().setSelectedIndex(w.tabs().indexOfTab("Trajectory"));
+                    w.setLoopClosed(true);
+                    return null;
+                });
+                await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
+                Thread.sleep(250);
+                double s0 = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
+                GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
+                        "trajectory-closed" + (dark ? "-dark" : "-light") + (s0 != 1 ? "@" + (int) s0 + "x" : "") + ".png"));
                 // the Listener's compare report opened from the Data view (the test fixture)
                 onEdt(() -> {
                     w.dataView().openCompareReport(CompareReportPanelTest.fixture());

@@ -2,6 +2,7 @@ package org.netconsole.app.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.offset;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -15,6 +16,11 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.maps.matching.LoopClosure;
+import org.netconsole.maps.matching.MapMatcher;
+import org.netconsole.maps.matching.Trajectories;
 
 /** The Trajectory/Plots presenter on the demo field test, without a display. */
 class SessionAnalysisTest {
@@ -62,6 +68,74 @@ class SessionAnalysisTest {
         long accepted = a.candidates().stream().filter(a::isAccepted).count();
         assertThat(accepted).isEqualTo(2L * a.prepared().steps().count());
         assertThat(a.candidates().size()).isGreaterThan((int) accepted);
+    }
+
+    @Test
+    void theClosedWalkEndsAtTheStartIsTheMapsClosureAndStaysClosedAsTheKnobsMove() {
+        SessionAnalysis a = SessionAnalysis.prepare(messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS,
+                p -> { }, () -> false);
+        Knobs k = a.defaults().withLoopClosed(true);
+        SessionAnalysis.Walk open = a.walk(a.defaults());
+        assertThat(open.closure()).isNull();
+        assertThat(open.shown()).isSameAs(open.open());
+        double endE = open.open().endEast(), endN = open.open().endNorth();
+        SessionAnalysis.Walk w = a.walk(k);
+        Trajectory closed = w.shown();
+        assertThat(closed.count()).isEqualTo(w.open().count());
+        assertThat(closed.endEast()).isCloseTo(closed.startEast(), offset(1e-9));
+        assertThat(closed.endNorth()).isCloseTo(closed.startNorth(), offset(1e-9));
+        assertThat(w.closure().openEnd()).isEqualTo(new LocalPoint(endE, endN));
+        assertThat(w.closure().misclosure().east()).isCloseTo(endE - k.startEast(), offset(1e-9));
+        assertThat(w.closure().misclosure().north()).isCloseTo(endN - k.startNorth(), offset(1e-9));
+        // exactly the maps module's compass rule on the same walk
+        var steps = Trajectories.steps(w.open());
+        var expected = LoopClosure.wholeWalk(steps).apply(steps, Trajectories.start(w.open()));
+        for (int i = 0; i < closed.count(); i += 97) {
+            assertThat(closed.east()[i]).isEqualTo(expected.get(i).east());
+            assertThat(closed.north()[i]).isEqualTo(expected.get(i).north());
+        }
+        // a knob move re-applies it: still closed, and the misclosure a similarity about the start scales
+        // by K and turns with the rotation
+        double mis = w.closure().misclosureM();
+        SessionAnalysis.Walk moved = a.walk(k.with(Knobs.Knob.K, 0.6).with(Knobs.Knob.ROTATION, 10));
+        assertThat(moved.shown().endEast()).isCloseTo(k.startEast(), offset(1e-9));
+        assertThat(moved.shown().endNorth()).isCloseTo(k.startNorth(), offset(1e-9));
+        assertThat(moved.closure().misclosureM()).isCloseTo(mis * 0.6 / 0.55, offset(1e-6));
+    }
+
+    @Test
+    void withTheLoopClosedFitMatchesTheClosedWalkAsTheCliDoesAndItsResidualsAreTheWalkShownAfterIt() {
+        SessionAnalysis a = SessionAnalysis.prepare(messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS,
+                p -> { }, () -> false);
+        // the truth at three times: the closed walk with the computed knobs; the operator's knobs are off
+        Knobs good = a.defaults().withLoopClosed(true);
+        Trajectory t = a.walk(good).shown();
+        List<ControlPoint> pts = new ArrayList<>();
+        for (int i : new int[] {t.count() / 5, t.count() / 2, 4 * t.count() / 5}) {
+            pts.add(ControlPoint.at(t.timeS()[i], t.east()[i] + 0.3 * (i % 3), t.north()[i] - 0.2));
+        }
+        Knobs off = good.with(Knobs.Knob.K, 0.6).with(Knobs.Knob.ROTATION, 7).with(Knobs.Knob.START_E, good.startEast() + 4);
+        MapMatcher.Result r = a.fit(off, pts);
+        assertThat(r.closure()).isNotNull();
+        // the CLI's call (process --close-loop --control-point): closure of the whole walk, then the fit
+        Trajectory openOff = a.compute(off);
+        MapMatcher.Result cli = MapMatcher.fit(openOff, pts, LoopClosure.wholeWalk(Trajectories.steps(openOff)));
+        assertThat(r.correction()).isEqualTo(cli.correction());
+        Knobs fitted = SessionAnalysis.fitted(off, r);
+        assertThat(fitted.loopClosed()).isTrue();
+        assertThat(fitted.xOff()).isEqualTo(off.xOff());
+        assertThat(fitted.k()).isCloseTo(good.k(), offset(0.005));
+        assertThat(fitted.rotationDeg()).isCloseTo(0, offset(0.5));
+        // the residuals the fit reports are those of the closed walk drawn with the fitted knobs
+        Trajectory after = a.walk(fitted).shown();
+        for (MapMatcher.Residual res : r.residuals()) {
+            var drawn = TrajectoryPainter.positionAt(after, res.point().timeS());
+            assertThat(drawn.distance(res.point().position().east(), res.point().position().north()))
+                    .isCloseTo(res.errorM(), offset(1e-6));
+        }
+        // with the loop open the same points give another fit: the closure is part of it
+        assertThat(a.fit(off.withLoopClosed(false), pts).correction()).isNotEqualTo(r.correction());
+        assertThatThrownBy(() -> a.fit(off, List.of())).hasMessageContaining("no control points");
     }
 
     @Test

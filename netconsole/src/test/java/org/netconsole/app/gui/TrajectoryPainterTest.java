@@ -90,4 +90,72 @@ class TrajectoryPainterTest {
         TrajectoryPainter.simplify(t, new Viewport(0.6, 600, 400), 0.35, solid, new Path2D.Float());
         assertThat(segments(solid).size()).isLessThan(n / 10);
     }
+
+    /**
+     * Pixels in the square of side 2r about (x, y) that are {@code c} or a blend of it with the light
+     * background (antialiased lines): the channel where {@code c} is strongest stays 50 above the others'.
+     */
+    private static int count(java.awt.image.BufferedImage img, java.awt.Color c, int x, int y, int r) {
+        int n = 0;
+        int[] cc = {c.getRed(), c.getGreen(), c.getBlue()};
+        int top = cc[0] >= cc[1] && cc[0] >= cc[2] ? 0 : cc[1] >= cc[2] ? 1 : 2;
+        for (int j = Math.max(0, y - r); j < Math.min(img.getHeight(), y + r); j++) {
+            for (int i = Math.max(0, x - r); i < Math.min(img.getWidth(), x + r); i++) {
+                int rgb = img.getRGB(i, j);
+                int[] p = {rgb >> 16 & 0xFF, rgb >> 8 & 0xFF, rgb & 0xFF};
+                n += p[top] > p[(top + 1) % 3] + 50 && p[top] > p[(top + 2) % 3] + 50 ? 1 : 0;
+            }
+        }
+        return n;
+    }
+
+    private static java.awt.image.BufferedImage paint(Trajectory t, Viewport vp, TrajectoryPainter.LoopMark m) {
+        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(600, 400,
+                java.awt.image.BufferedImage.TYPE_INT_RGB);
+        java.awt.Graphics2D g = img.createGraphics();
+        g.setFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
+        TrajectoryPainter.paint(g, 600, 400, vp, Palette.LIGHT, t, List.of(), null, Double.NaN, false, m);
+        g.dispose();
+        return img;
+    }
+
+    /** A square walk that ends where it started, as the loop closure leaves it. */
+    private static Trajectory closedSquare() {
+        int n = 40;
+        double[] t = new double[n], e = new double[n], no = new double[n], h = new double[n], l = new double[n];
+        for (int i = 0; i < n; i++) {
+            int side = i / 10;
+            double f = (i % 10 + 1) / 10.0;
+            double[][] c = {{0, 0}, {0, 20}, {20, 20}, {20, 0}, {0, 0}};
+            e[i] = c[side][0] + f * (c[side + 1][0] - c[side][0]);
+            no[i] = c[side][1] + f * (c[side + 1][1] - c[side][1]);
+            t[i] = i;
+            l[i] = 2;
+        }
+        return new Trajectory(n, t, e, no, h, l, new boolean[n], 0, 0, 2.0 * n);
+    }
+
+    @org.junit.jupiter.api.Test
+    void theLoopMarkShowsTheOpenEndAnArrowToTheStartAndTheClosedEndAsARingedStart() {
+        Trajectory t = closedSquare();
+        Viewport vp = new Viewport(10, 150, 300); // 10 px/m, world origin at (150, 300)
+        java.awt.Color end = Palette.LIGHT.end();
+        int ox = (int) vp.toScreenX(-8), oy = (int) vp.toScreenY(-6); // the open walk ended 10 m off
+        int mx = (int) vp.toScreenX(-4), my = (int) vp.toScreenY(-3); // half-way to the start
+        java.awt.image.BufferedImage open = paint(t, vp, null);
+        java.awt.image.BufferedImage marked = paint(t, vp, new TrajectoryPainter.LoopMark(-8, -6, 10));
+        assertThat(count(open, end, ox, oy, 8)).isZero();
+        assertThat(count(marked, end, ox, oy, 8)).as("the open end's outline").isPositive();
+        assertThat(count(open, end, mx, my, 3)).isZero();
+        assertThat(count(marked, end, mx, my, 3)).as("the arrow").isPositive();
+        // the walk ends on its start: no E square, the S marker ringed in the end's colour
+        int sx = (int) vp.toScreenX(0), sy = (int) vp.toScreenY(0);
+        assertThat(count(open, end, sx, sy, 14)).isPositive();
+        assertThat(count(open, Palette.LIGHT.start(), sx, sy, 6)).isPositive();
+        // an open end off the view still gets its label inside it
+        java.awt.image.BufferedImage edge = paint(t, vp, new TrajectoryPainter.LoopMark(-400, 0, 400));
+        // (its frame's top edge, above the arrow's shaft along y = 300)
+        assertThat(count(edge, end, 40, 290, 4)).as("the label's frame at the left edge").isPositive();
+        assertThat(count(marked, end, 40, 290, 4)).isZero();
+    }
 }
