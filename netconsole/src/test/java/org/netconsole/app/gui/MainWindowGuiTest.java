@@ -150,6 +150,32 @@ class MainWindowGuiTest {
             assertThat(fitted.startEast()).isCloseTo(startEast, org.assertj.core.data.Offset.offset(1.0));
             f.button("undo").click();
             assertThat(onEdt(() -> w.knobs().knobs().rotationDeg())).isEqualTo(15.0);
+            // the same points with the loop closed: Fit fits the knobs to the closed walk, and the residuals
+            // drawn beside the points are those of the closed walk after the fit
+            f.toggleButton("closeLoop").click();
+            await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
+            var expected = onEdt(() -> w.analysis().fit(w.knobs().knobs(), w.trajectoryView().controlPoints()));
+            assertThat(expected.closure()).isNotNull();
+            Knobs beforeFit = onEdt(() -> w.knobs().knobs());
+            f.button("fit").click();
+            Knobs closedFit = onEdt(() -> w.knobs().knobs());
+            assertThat(closedFit.loopClosed()).isTrue();
+            assertThat(closedFit.rotationDeg()).isCloseTo(0, org.assertj.core.data.Offset.offset(2.0));
+            assertThat(closedFit).isEqualTo(SessionAnalysis.fitted(beforeFit, expected));
+            double[] shown = onEdt(() -> w.trajectoryView().residualsM());
+            assertThat(shown).hasSize(3);
+            for (int i = 0; i < 3; i++) {
+                assertThat(shown[i]).isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(1e-6));
+            }
+            double[] end = drawn();
+            assertThat(gap(end)).isLessThan(1e-9);
+            assertThat(f.label("status.message").text()).contains("on the closed walk");
+            // undo takes the fit back, then the closure
+            f.button("undo").click();
+            assertThat(onEdt(() -> w.knobs().knobs().rotationDeg())).isEqualTo(15.0);
+            assertThat(onEdt(() -> w.knobs().knobs().loopClosed())).isTrue();
+            f.button("undo").click();
+            assertThat(onEdt(() -> w.knobs().knobs().loopClosed())).isFalse();
         } finally {
             f.cleanUp();
             w = null;
