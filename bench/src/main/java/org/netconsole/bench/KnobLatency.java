@@ -18,7 +18,8 @@ import org.netconsole.core.trajectory.Trajectory;
  * Benchmark command for the knob-to-repaint latency (issue 4: <= 16 ms for a 2-hour session):
  * the same work as {@link KnobRepaintBenchmark#knobToFullRepaint} (steps 3-6 into the reused
  * buffer, then the Trajectory view's painter into a 1200 x 800 image), repeated, reporting the
- * median and 95th percentile of both wall time and the thread's CPU time. On a machine shared
+ * median and 95th percentile of both wall time and the thread's CPU time; then the same with the
+ * loop closed (issue 7: the closure re-applied after steps 3-6, the misclosure mark drawn). On a machine shared
  * with other builds the wall time includes waiting for a core; the CPU time is the work itself,
  * what one free core would take. Usage: {@code java -cp bench/target/benchmarks.jar
  * org.netconsole.bench.KnobLatency [steps] [moves]}.
@@ -38,17 +39,21 @@ public final class KnobLatency {
         Trajectory first = a.compute(base);
         Viewport vp = Viewport.fit(TrajectoryPainter.bounds(first), 1200, 800, 40);
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
-        for (boolean draft : new boolean[] {true, false}) {
+        for (int run = 0; run < 4; run++) {
+            boolean draft = run % 2 == 0;
+            boolean closed = run >= 2;
             double[] wall = new double[moves];
             double[] cpu = new double[moves];
             for (int i = -moves / 2; i < moves; i++) { // the first half-run warms the JIT up
                 long c0 = mx.getCurrentThreadCpuTime();
                 long w0 = System.nanoTime();
                 Knobs k = base.with(Knobs.Knob.K, 0.50 + (i & 63) * 0.001).with(Knobs.Knob.ROTATION, (i & 7) * 0.5);
-                Trajectory t = a.compute(k);
+                SessionAnalysis.Walk w = a.walk(k.withLoopClosed(closed));
+                var c = w.closure();
                 Graphics2D g = screen.createGraphics();
-                TrajectoryPainter.paint(g, 1200, 800, vp, Palette.LIGHT, t, a.prepared().table().stops(), null,
-                        Double.NaN, draft);
+                TrajectoryPainter.paint(g, 1200, 800, vp, Palette.LIGHT, w.shown(), a.prepared().table().stops(), null,
+                        Double.NaN, draft, c == null ? null
+                                : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
                 g.dispose();
                 if (i >= 0) {
                     wall[i] = (System.nanoTime() - w0) / 1e6;
@@ -57,9 +62,9 @@ public final class KnobLatency {
             }
             Arrays.sort(wall);
             Arrays.sort(cpu);
-            System.out.printf("%s repaint, %d steps (%.0f m): wall median %.1f ms, p95 %.1f ms; "
+            System.out.printf("%s repaint%s, %d steps (%.0f m): wall median %.1f ms, p95 %.1f ms; "
                             + "CPU median %.1f ms, p95 %.1f ms (%d knob moves)%n", draft ? "draft (while dragging)"
-                            : "full (on release)", first.count(), first.distanceM(), wall[moves / 2],
+                            : "full (on release)", closed ? " with the loop closed" : "", first.count(), first.distanceM(), wall[moves / 2],
                     wall[moves * 95 / 100], cpu[moves / 2], cpu[moves * 95 / 100], moves);
         }
     }

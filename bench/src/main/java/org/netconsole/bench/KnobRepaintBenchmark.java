@@ -102,15 +102,27 @@ public class KnobRepaintBenchmark {
         return repaint(false);
     }
 
+    /** The full drawing with the loop closed (issue 7): the closure after steps 3-6, and its mark. */
+    @Benchmark
+    public int knobToFullRepaintClosed() {
+        return repaint(false, true);
+    }
+
     private int repaint(boolean draft) {
+        return repaint(draft, false);
+    }
+
+    private int repaint(boolean draft, boolean closed) {
         tick++;
         Knobs k = base.with(Knobs.Knob.K, 0.50 + (tick % 100) * 0.001)
                 .with(Knobs.Knob.X_OFF, (tick % 7) * 0.1)
-                .with(Knobs.Knob.ROTATION, tick % 360);
-        Trajectory t = analysis.compute(k);
+                .with(Knobs.Knob.ROTATION, tick % 360).withLoopClosed(closed);
+        SessionAnalysis.Walk w = analysis.walk(k);
+        var c = w.closure();
         Graphics2D g = screen.createGraphics();
-        TrajectoryPainter.paint(g, screen.getWidth(), screen.getHeight(), vp, Palette.LIGHT, t,
-                analysis.prepared().table().stops(), backdrop, Double.NaN, draft);
+        TrajectoryPainter.paint(g, screen.getWidth(), screen.getHeight(), vp, Palette.LIGHT, w.shown(),
+                analysis.prepared().table().stops(), backdrop, Double.NaN, draft, c == null ? null
+                        : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
         g.dispose();
         return screen.getRGB(600, 400);
     }

@@ -7,8 +7,9 @@ import org.netconsole.maps.LocalPoint;
  * {@link LoopClosure#apply} on a dr-core {@link Trajectory}, into arrays this buffer keeps and reuses:
  * the GUI closes the walk again after every knob move (steps 3-6, then this: O(n), no allocation per
  * step once the arrays have grown), and {@code process --close-loop} writes the same closed walk. The
- * positions are exactly those of {@code lc.apply(Trajectories.steps(t), Trajectories.start(t))} (same
- * arithmetic, tested). Not thread-safe: one buffer per thread (the EDT, typically).
+ * positions are those of {@code lc.apply(Trajectories.steps(t), Trajectories.start(t))} to rounding (the
+ * same rule in the same order; distances by a plain square root instead of {@code Math.hypot}; tested).
+ * Not thread-safe: one buffer per thread (the EDT, typically).
  */
 public final class LoopClosureBuffer {
     private double[] east = new double[0];
@@ -54,12 +55,12 @@ public final class LoopClosureBuffer {
         double pe = ae, pn = an;
         for (int i = 0; i < n; i++) {
             if (ts[i] > from && ts[i] <= to) {
-                total += Math.hypot(pe - e[i], pn - no[i]);
+                total += dist(pe - e[i], pn - no[i]);
                 pe = e[i];
                 pn = no[i];
             }
         }
-        total += Math.hypot(pe - be, pn - bn);
+        total += dist(pe - be, pn - bn);
         // the compass rule, as LoopClosure.apply
         pe = ae;
         pn = an;
@@ -71,7 +72,7 @@ public final class LoopClosureBuffer {
             } else if (ts[i] > to) {
                 f = 1;
             } else {
-                walked += Math.hypot(pe - e[i], pn - no[i]);
+                walked += dist(pe - e[i], pn - no[i]);
                 pe = e[i];
                 pn = no[i];
                 f = total > 0 ? Math.min(1, walked / total) : 1;
@@ -84,7 +85,7 @@ public final class LoopClosureBuffer {
         double dist = 0;
         for (int i = 0; i < n; i++) {
             double de = east[i] - qe, dn = north[i] - qn;
-            length[i] = Math.hypot(de, dn);
+            length[i] = dist(de, dn);
             // a zero-length step keeps its dead-reckoning direction (atan2(0, 0) would say north)
             heading[i] = length[i] > 0 ? (Math.toDegrees(Math.atan2(de, dn)) + 360) % 360 : t.headingDeg()[i];
             dist += length[i];
@@ -94,6 +95,15 @@ public final class LoopClosureBuffer {
         Trajectory closed = new Trajectory(n, ts, east, north, heading, length, t.interpolated(), t.startEast(),
                 t.startNorth(), dist);
         return new ClosedWalk(closed, new LocalPoint(be, bn), new LocalPoint(me, mn), total);
+    }
+
+    /**
+     * Euclidean length. Not Math.hypot: its care against overflow costs about 20 ns a call, three calls
+     * a step, which would be most of the closure's time on a 25 000-step walk; step vectors of metres
+     * cannot overflow a square.
+     */
+    private static double dist(double dx, double dy) {
+        return Math.sqrt(dx * dx + dy * dy);
     }
 
     // Trajectories.positionAt on the arrays: the start before the first step, linear between steps,

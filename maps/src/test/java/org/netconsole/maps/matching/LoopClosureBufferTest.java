@@ -40,9 +40,9 @@ class LoopClosureBufferTest {
     private static void assertSamePositions(Trajectory closed, List<TrackPoint> expected) {
         assertThat(closed.count()).isEqualTo(expected.size());
         for (int i = 0; i < expected.size(); i++) {
-            // the same arithmetic in the same order: bit for bit
-            assertThat(closed.east()[i]).as("east of step %d", i).isEqualTo(expected.get(i).east());
-            assertThat(closed.north()[i]).as("north of step %d", i).isEqualTo(expected.get(i).north());
+            // the same rule in the same order, to rounding (a square root where LoopClosure has Math.hypot)
+            assertThat(closed.east()[i]).as("east of step %d", i).isCloseTo(expected.get(i).east(), within(1e-9));
+            assertThat(closed.north()[i]).as("north of step %d", i).isCloseTo(expected.get(i).north(), within(1e-9));
             assertThat(closed.timeS()[i]).isEqualTo(expected.get(i).timeS());
             assertThat(closed.interpolated()[i]).isEqualTo(expected.get(i).interpolated());
         }
@@ -58,7 +58,7 @@ class LoopClosureBufferTest {
         assertSamePositions(c.trajectory(), lc.apply(rec, LAPS.start));
         assertThat(c.misclosure()).isEqualTo(lc.misclosure(rec, LAPS.start));
         assertThat(c.misclosureM()).isGreaterThan(1);
-        assertThat(c.spanM()).isEqualTo(lc.spanLength(rec, LAPS.start));
+        assertThat(c.spanM()).isCloseTo(lc.spanLength(rec, LAPS.start), within(1e-9));
         assertThat(c.openEnd()).isEqualTo(rec.get(rec.size() - 1).position());
         assertThat(c.misclosurePct()).isCloseTo(100 * c.misclosureM() / c.spanM(), within(1e-12));
         Trajectory closed = c.trajectory();
@@ -87,7 +87,7 @@ class LoopClosureBufferTest {
         List<TrackPoint> expected = lc.apply(rec, LAPS.start);
         assertSamePositions(c.trajectory(), expected);
         assertThat(c.misclosure()).isEqualTo(lc.misclosure(rec, LAPS.start));
-        assertThat(c.spanM()).isEqualTo(lc.spanLength(rec, LAPS.start));
+        assertThat(c.spanM()).isCloseTo(lc.spanLength(rec, LAPS.start), within(1e-9));
         // before the span nothing moves; after it every position moves by the whole misclosure
         assertThat(c.trajectory().east()[50]).isEqualTo(rec.get(50).east());
         int last = rec.size() - 1;

@@ -87,12 +87,12 @@ class SessionAnalysisTest {
         assertThat(w.closure().openEnd()).isEqualTo(new LocalPoint(endE, endN));
         assertThat(w.closure().misclosure().east()).isCloseTo(endE - k.startEast(), offset(1e-9));
         assertThat(w.closure().misclosure().north()).isCloseTo(endN - k.startNorth(), offset(1e-9));
-        // exactly the maps module's compass rule on the same walk
+        // the maps module's compass rule on the same walk
         var steps = Trajectories.steps(w.open());
         var expected = LoopClosure.wholeWalk(steps).apply(steps, Trajectories.start(w.open()));
         for (int i = 0; i < closed.count(); i += 97) {
-            assertThat(closed.east()[i]).isEqualTo(expected.get(i).east());
-            assertThat(closed.north()[i]).isEqualTo(expected.get(i).north());
+            assertThat(closed.east()[i]).isCloseTo(expected.get(i).east(), offset(1e-9));
+            assertThat(closed.north()[i]).isCloseTo(expected.get(i).north(), offset(1e-9));
         }
         // a knob move re-applies it: still closed, and the misclosure a similarity about the start scales
         // by K and turns with the rotation
