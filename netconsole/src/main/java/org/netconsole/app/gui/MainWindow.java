@@ -221,6 +221,7 @@ public final class MainWindow extends JFrame {
         restoreLayout();
         updateKnobVisibility();
         updateSourceControls();
+        updateLoopControls(null); // nothing to close before a session is reconstructed
     }
 
     /** Called on the EDT once the window is visible: connects to the given source. */
