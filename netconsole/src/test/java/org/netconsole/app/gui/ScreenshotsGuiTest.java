@@ -46,6 +46,23 @@ class ScreenshotsGuiTest {
                 double s0 = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
                 GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                         "trajectory-closed" + (dark ? "-dark" : "-light") + (s0 != 1 ? "@" + (int) s0 + "x" : "") + ".png"));
+                if (!dark) {
+                    // zoomed on the start, as an operator inspects the closure: the open end and the arrow
+                    onEdt(() -> {
+                        var t = w.trajectoryView().trajectory();
+                        var at = w.trajectoryView().screenOf(t.startEast(), t.startNorth());
+                        var c = w.trajectoryView().canvas();
+                        for (int i = 0; i < 13; i++) {
+                            c.dispatchEvent(new java.awt.event.MouseWheelEvent(c, java.awt.event.MouseEvent.MOUSE_WHEEL,
+                                    System.currentTimeMillis(), 0, (int) at.getX(), (int) at.getY(), 0, false,
+                                    java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL, 1, -1));
+                        }
+                        return null;
+                    });
+                    Thread.sleep(250);
+                    GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
+                            "trajectory-closed-zoom-light" + (s0 != 1 ? "@" + (int) s0 + "x" : "") + ".png"));
+                }
                 // the Listener's compare report opened from the Data view (the test fixture)
                 onEdt(() -> {
                     w.dataView().openCompareReport(CompareReportPanelTest.fixture());
