@@ -21,6 +21,17 @@ import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
 class DeadReckoningTest {
+    @Test
+    void linesLostBetweenTwoExtremaAreFoundFromTheReceivedSeqs() {
+        List<Extremum> ext = new ArrayList<>();
+        for (long seq : new long[] {10, 11, 14, 15, 19}) {
+            ext.add(new Extremum(seq % 2 == 0, (int) seq * 8, seq, 0, 0, 9.8, 20, 0, 40));
+        }
+        // 12 and 13 are received candidates the detector rejected (no loss); 16 and 17 received, 18 lost
+        long[] received = {10, 11, 12, 13, 14, 15, 16, 17, 19};
+        assertThat(DeadReckoning.lostBefore(ext, received)).containsExactly(false, false, false, false, true);
+    }
+
 
     private static PreparedSession prepare(List<Message> msgs) {
         List<SessionLines> s = DeadReckoning.reassemble(msgs);

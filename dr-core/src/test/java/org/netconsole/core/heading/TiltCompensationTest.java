@@ -80,6 +80,35 @@ class TiltCompensationTest {
         assertThat(Math.abs(h[0] - 90)).isGreaterThan(3);
     }
 
+    @Test
+    void aBoutTheRadioCutKeepsItsOwnMeansAtTheCut() {
+        // 40 extrema with 40 ticks between the 20th and 21st: two bouts by the ticks; a forward reading
+        // around the gap that the steady edges would hide
+        double[] a = new double[40];
+        for (int k = 16; k < 24; k++) {
+            a[k] = 1.0;
+        }
+        List<Extremum> ext = new ArrayList<>();
+        for (Extremum e : walkEast(a)) {
+            int k = (int) e.seq();
+            ext.add(new Extremum(e.max(), e.tick() + (k >= 20 ? 40 : 0), e.seq(), e.ax(), e.ay(), e.az(), e.mx(), e.my(),
+                    e.mz()));
+        }
+        int n = ext.size();
+        double[][] stop = new double[3][n];
+        double[][] cut = new double[3][n];
+        boolean[] lost = new boolean[n];
+        TiltCompensation.compensate(ext, 30, 30, lost, stop[0], stop[1], stop[2]);
+        lost[20] = true; // lines lost between the 20th and 21st: the walker went on
+        TiltCompensation.compensate(ext, 30, 30, lost, cut[0], cut[1], cut[2]);
+        // a stop: the extrema by the gap take the steady gravity (level, 90 deg); a cut: their own means
+        assertThat(Math.toDegrees(Math.atan2(stop[1][20], stop[0][20]))).isCloseTo(90.0,
+                org.assertj.core.data.Offset.offset(0.05));
+        assertThat(Math.abs(Math.toDegrees(Math.atan2(cut[1][20], cut[0][20])) - 90)).isGreaterThan(3);
+        // away from the gap both are the same
+        assertThat(cut[0][5]).isEqualTo(stop[0][5]);
+    }
+
     /** An extremum with ax beyond the sensor's range (an EEPROM byte error) must not tilt the gravity of its neighbours. */
     @Test
     void anAccelerationBeyondTheSensorRangeDoesNotTiltItsNeighbours() {
