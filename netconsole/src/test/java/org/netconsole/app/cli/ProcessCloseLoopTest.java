@@ -14,11 +14,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.testing.SyntheticWalk;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.sim.FieldTest;
-import org.netconsole.sim.LossProfile;
-import org.netconsole.sim.ScenarioSpec;
-import org.netconsole.sim.SimulationResult;
 import org.netconsole.sim.output.GroundTruth;
 
 /** {@code process --close-loop}: "this walk ended where it started", headless. */
@@ -71,11 +66,10 @@ class ProcessCloseLoopTest {
 
     @Test
     void closesATrackLapThatDoesNotClose() throws Exception {
-        SimulationResult sim = FieldTest.run(ScenarioSpec.track(1), 3, LossProfile.FIELD, Dialect.TINYOS1);
-        Path cap = dir.resolve("track.uart");
-        Files.write(cap, sim.relayCapture());
-        GroundTruth t = sim.truth();
-        String file = String.format("%04x-%d", t.navmote(), t.session());
+        SimulatedLap lap = SimulatedLap.write(dir, 3);
+        Path cap = lap.capture();
+        GroundTruth t = lap.truth();
+        String file = lap.label();
         // the true knobs but the compass left uncalibrated: a heading-dependent error, so the lap does not close
         List<String> knobs = List.of("--k", Double.toString(t.subject().k()), "--rotation",
                 Double.toString(t.mounting().headingCorrectionDeg()), "--declination",
@@ -133,11 +127,10 @@ class ProcessCloseLoopTest {
     /** Closure first, then the fit: the residuals are those of the walk as written (fitted and closed). */
     @Test
     void controlPointsAreFittedToTheClosedWalk() throws Exception {
-        SimulationResult sim = FieldTest.run(ScenarioSpec.track(1), 4, LossProfile.FIELD, Dialect.TINYOS1);
-        Path cap = dir.resolve("track.uart");
-        Files.write(cap, sim.relayCapture());
-        GroundTruth t = sim.truth();
-        String file = String.format("%04x-%d", t.navmote(), t.session());
+        SimulatedLap lap = SimulatedLap.write(dir, 4);
+        Path cap = lap.capture();
+        GroundTruth t = lap.truth();
+        String file = lap.label();
         double t0 = t.calibration().endS();
         List<String> args = new ArrayList<>(List.of("--k", Double.toString(t.subject().k() * 1.1), "--rotation",
                 Double.toString(t.mounting().headingCorrectionDeg() + 8), "--declination",

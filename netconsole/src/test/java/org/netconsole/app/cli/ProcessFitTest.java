@@ -52,10 +52,9 @@ class ProcessFitTest {
 
     @Test
     void threeControlPointsUndoASpoiltStartKAndRotation() throws Exception {
-        SimulationResult sim = FieldTest.run(ScenarioSpec.track(1), 3, LossProfile.FIELD, Dialect.TINYOS1);
-        Path cap = dir.resolve("track.uart");
-        Files.write(cap, sim.relayCapture());
-        GroundTruth t = sim.truth();
+        SimulatedLap lap = SimulatedLap.write(dir, 3);
+        Path cap = lap.capture();
+        GroundTruth t = lap.truth();
         double t0 = t.calibration().endS();
         List<String> cps = new ArrayList<>();
         for (double f : new double[] {0.05, 0.5, 0.95}) {
@@ -88,8 +87,7 @@ class ProcessFitTest {
                 b.get("start_north_m").asDouble() - t.startNorth())).isLessThan(2.0);
         assertThat(b.get("residuals")).hasSize(3);
         // the CSV is the fitted trajectory
-        List<String> csv = Files.readAllLines(dir.resolve("spoilt").resolve(String.format("%04x-%d.csv",
-                t.navmote(), t.session())));
+        List<String> csv = Files.readAllLines(dir.resolve("spoilt").resolve(lap.label() + ".csv"));
         String[] last = csv.get(csv.size() - 1).split(",");
         double[] end = truePosition(t, Double.parseDouble(last[1]));
         assertThat(Math.hypot(Double.parseDouble(last[2]) - end[0], Double.parseDouble(last[3]) - end[1])).isLessThan(3.0);

@@ -35,6 +35,17 @@ class MainWindowGuiTest {
         }
     }
 
+    /** The demo replayed to its end, the Trajectory tab shown ({@link #w}, closed after each test). */
+    MainWindow demoOnTheTrajectoryTab(String name) throws Exception {
+        w = GuiTestSupport.open(dir, name, false, true);
+        GuiTestSupport.demoToTheEnd(w);
+        onEdt(() -> {
+            w.tabs().setSelectedIndex(3);
+            return null;
+        });
+        return w;
+    }
+
     @Test
     void replayingACaptureMakesNodesAndTheSessionAppear() throws Exception {
         w = GuiTestSupport.open(dir, "replay", false);
@@ -61,12 +72,7 @@ class MainWindowGuiTest {
 
     @Test
     void theDemoOpensAndMovingTheKSliderChangesTheTrajectoryLengthAndUndoRestoresIt() throws Exception {
-        w = GuiTestSupport.open(dir, "kslider", false, true);
-        GuiTestSupport.demoToTheEnd(w);
-        onEdt(() -> {
-            w.tabs().setSelectedIndex(3);
-            return null;
-        });
+        w = demoOnTheTrajectoryTab("kslider");
         assertThat(onEdt(() -> w.snapshot().network().nodes().size())).isGreaterThan(3);
         double before = onEdt(() -> w.trajectoryView().trajectory().distanceM());
         assertThat(before).isPositive();
@@ -91,12 +97,7 @@ class MainWindowGuiTest {
 
     @Test
     void draggingTwoControlPointsAndFitBringsAMisturnedWalkBack() throws Exception {
-        w = GuiTestSupport.open(dir, "fit", false, true);
-        GuiTestSupport.demoToTheEnd(w);
-        onEdt(() -> {
-            w.tabs().setSelectedIndex(3);
-            return null;
-        });
+        w = demoOnTheTrajectoryTab("fit");
         Thread.sleep(300);
         // where the walk is with the computed knobs at two times: the "truth" the operator knows
         double[][] truth = onEdt(() -> {
@@ -196,12 +197,7 @@ class MainWindowGuiTest {
 
     @Test
     void closeLoopClosesTheDrawnWalkShowsTheMisclosureAndUndoRedoTakeItInOrderWithKnobEdits() throws Exception {
-        w = GuiTestSupport.open(dir, "loop", false, true);
-        GuiTestSupport.demoToTheEnd(w);
-        onEdt(() -> {
-            w.tabs().setSelectedIndex(3);
-            return null;
-        });
+        w = demoOnTheTrajectoryTab("loop");
         double[] open = drawn();
         double misclosure = gap(open);
         // three simulated laps with compass and step-length error do not end exactly at the start
