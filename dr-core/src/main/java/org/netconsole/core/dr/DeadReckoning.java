@@ -65,7 +65,12 @@ public final class DeadReckoning {
                 span[0], span[1]);
     }
 
-    /** For each extremum, whether lines are missing between the previous one and it ({@code seq}: the lines received, sorted). */
+    /**
+     * For each extremum, whether the radio rather than a stop made the gap before it: at least as many
+     * lines lost as received between the previous extremum and it ({@code seq}: the lines received,
+     * sorted). A stand keeps sending its small extrema (tens of lines in a few seconds) and under loss
+     * one or two of them are missing; a walk cut by the radio is mostly missing.
+     */
     static boolean[] lostBefore(List<Extremum> ext, long[] seq) {
         boolean[] lost = new boolean[ext.size()];
         for (int k = 1; k < ext.size(); k++) {
@@ -73,7 +78,11 @@ public final class DeadReckoning {
             long b = ext.get(k).seq();
             int ia = Arrays.binarySearch(seq, a);
             int ib = Arrays.binarySearch(seq, b);
-            lost[k] = ia >= 0 && ib >= 0 && ib - ia < b - a;
+            if (ia >= 0 && ib >= 0) {
+                long received = ib - ia - 1;
+                long missing = b - a - 1 - received;
+                lost[k] = missing > 0 && missing >= received;
+            }
         }
         return lost;
     }

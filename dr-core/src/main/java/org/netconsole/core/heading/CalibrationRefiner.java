@@ -143,11 +143,14 @@ public final class CalibrationRefiner {
             w[i] = sector[i] < 0 ? 0 : 1.0;
         }
         if (!allHeadings) {
-            // a centre from a few directions: each sector weighs no more than the one opposite it
+            // a centre from a few directions: each sector weighs no more than a walked sector opposite it
+            // (three directions 120 deg apart have none: their legs keep their weight)
             for (int i = 0; i < n; i++) {
                 if (sector[i] >= 0) {
                     int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
-                    w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+                    if (opp >= MIN_PER_SECTOR) {
+                        w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+                    }
                 }
             }
         }

@@ -24,12 +24,15 @@ class DeadReckoningTest {
     @Test
     void linesLostBetweenTwoExtremaAreFoundFromTheReceivedSeqs() {
         List<Extremum> ext = new ArrayList<>();
-        for (long seq : new long[] {10, 11, 14, 15, 19}) {
+        for (long seq : new long[] {10, 11, 14, 15, 19, 24, 40}) {
             ext.add(new Extremum(seq % 2 == 0, (int) seq * 8, seq, 0, 0, 9.8, 20, 0, 40));
         }
-        // 12 and 13 are received candidates the detector rejected (no loss); 16 and 17 received, 18 lost
-        long[] received = {10, 11, 12, 13, 14, 15, 16, 17, 19};
-        assertThat(DeadReckoning.lostBefore(ext, received)).containsExactly(false, false, false, false, true);
+        // 12, 13: received candidates the detector rejected (no loss); 16, 17 received and 18 lost: a stand
+        // that lost a line; 20-23 all lost: the radio; 25-39: 14 received, 1 lost (a stand)
+        long[] received = {10, 11, 12, 13, 14, 15, 16, 17, 19, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36,
+                37, 38, 40};
+        assertThat(DeadReckoning.lostBefore(ext, received)).containsExactly(false, false, false, false, false, true,
+                false);
     }
 
 

@@ -166,6 +166,20 @@ class CalibrationRefinerTest {
     }
 
     @Test
+    void threeDirectionsWithNoLegOppositePlaceTheCentre() {
+        // legs 120 deg apart: no heading sector has a walked one opposite, so nothing is balanced away
+        double cx = 2.0;
+        double cy = -1.5;
+        CompassCalibration base = new CompassCalibration(1, 1, -0.8 * cx, -0.8 * cy, "percentile");
+        double[][] w = walk(legs(150, 15, 135, 255), cx, cy, R, R, 11);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.points()).isGreaterThan(400);
+        assertThat(CompassCalibratorTest.maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
+    }
+
+    @Test
     void anLShapedWalkKeepsTheBase() {
         CompassCalibration base = new CompassCalibration(1, 1, -1, 1, "percentile");
         double[][] w = walk(legs(200, 15, 105), 1.2, -0.9, R, R, 9);

@@ -866,6 +866,8 @@ public final class MainWindow extends JFrame {
             // the same session grew and the operator has not turned a knob: the new defaults (the compass
             // offsets of a calibration walk that was still arriving change), the loop closure kept
             knobs.load(a.defaults(), a.defaults().withLoopClosed(current.loopClosed()));
+            // and remembered so: the offsets saved with the closure were the incomplete walk's
+            settings.setKnobs(a.key().label(), knobs.knobs());
         } else {
             knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
         }
