@@ -58,11 +58,16 @@ public final class DeadReckoning {
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
         double[] hz = new double[ext.size()];
-        TiltCompensation.compensate(ext, settings.maxHalfStepS() * rate, rate, lostBefore(ext, seen.seq()), hx, hy, hz);
+        boolean[] lost = lostBefore(ext, seen.seq());
+        double maxGap = settings.maxHalfStepS() * rate;
+        TiltCompensation.compensate(ext, maxGap, rate, lost, hx, hy, hz);
+        // the walk's refinement fits its ring to stride means (TiltCompensation.strideMeans says why)
+        double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
+        double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
         double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
-        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, rate, header != null,
-                span[0], span[1]);
+        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, rate,
+                header != null, span[0], span[1]);
     }
 
     /** For each extremum, whether lines are missing between the previous one and it ({@code seq}: the lines received, sorted). */

@@ -35,14 +35,16 @@ public final class PreparedSession {
     private final double[] hx; // per step extremum, 2i max, 2i+1 min
     private final double[] hy;
     private final double[] hz;
+    private final double[] hxStride; // stride means of hx, hy (NaN without a whole stride around)
+    private final double[] hyStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
     private final double calibEndS;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double sampleRateHz, boolean headerReceived, double calibStartS,
-                    double calibEndS) {
+                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
+                    boolean headerReceived, double calibStartS, double calibEndS) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
         this.steps = steps;
@@ -50,6 +52,8 @@ public final class PreparedSession {
         this.hx = hx;
         this.hy = hy;
         this.hz = hz;
+        this.hxStride = hxStride;
+        this.hyStride = hyStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
@@ -149,10 +153,13 @@ public final class PreparedSession {
 
     /**
      * {@code base} refined over the session's step extrema outside {@code [fromS, toS]} (the
-     * calibration walk; NaN: none), see {@link CalibrationRefiner}.
+     * calibration walk; NaN: none), see {@link CalibrationRefiner}: over their stride means, which
+     * cancel the gait's attitude oscillation that spreads single extrema across the ring
+     * ({@link org.netconsole.core.heading.TiltCompensation#strideMeans}); extrema without a whole
+     * stride of walking around them are left out.
      */
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
-        Field f = field(fromS, toS, false);
+        Field f = field(fromS, toS, false, hxStride, hyStride);
         return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count());
     }
 
@@ -165,17 +172,22 @@ public final class PreparedSession {
      * empty span, so outside is everything).
      */
     private Field field(double fromS, double toS, boolean inside) {
-        double[] x = new double[hx.length];
-        double[] y = new double[hy.length];
+        return field(fromS, toS, inside, hx, hy);
+    }
+
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy), leaving out NaN ones. */
+    private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
+        double[] x = new double[fx.length];
+        double[] y = new double[fy.length];
         double[] z = new double[hz.length];
         int c = 0;
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
                 int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
                 double t = tick / sampleRateHz;
-                if ((t >= fromS && t <= toS) == inside) {
-                    x[c] = hx[2 * i + j];
-                    y[c] = hy[2 * i + j];
+                if ((t >= fromS && t <= toS) == inside && !Double.isNaN(fx[2 * i + j])) {
+                    x[c] = fx[2 * i + j];
+                    y[c] = fy[2 * i + j];
                     z[c] = hz[2 * i + j];
                     c++;
                 }

@@ -151,6 +151,41 @@ public final class TiltCompensation {
     }
 
     /**
+     * The stride mean of a per-extremum quantity {@code v} (the tilt-compensated Hx or Hy): the same
+     * window as the gravity's, weights (1/2, 1, 1, 1, 1/2)/4 over the five extrema centred on k, which
+     * spans one stride; NaN where those five are not one stretch of walking (a bout's first or last two
+     * extrema, a pause longer than {@code maxGapTicks} or lines lost inside the window).
+     *
+     * <p>Why: the gravity a stride mean gives is the stride's mean attitude, but each extremum's
+     * magnetometer reading was taken at its own phase of the gait, where the pelvis is rolled (pelvic
+     * obliquity, stride frequency) and pitched (step frequency) by a few degrees off that mean. With a
+     * vertical field twice the horizontal one, 2 deg of roll moves Hy by about 1.6 uT (8% of the ring's
+     * radius) and alternates from one stride's maximum to the next's: the step heading, a mean over a
+     * stride, cancels it, but the single extrema of a straight walk lie spread along the sensor's Y (and,
+     * maxima against minima, X) axis across the ring. A ring fitted to single extrema
+     * ({@link CalibrationRefiner}) turns its tangent towards those spreads where the walk dwells, which
+     * is a wrong axis ratio: a heading error of two cycles per turn. The same window cancels the spread.
+     */
+    public static double[] strideMeans(List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, double[] v) {
+        int n = ext.size();
+        double[] out = new double[n];
+        for (int k = 0; k < n; k++) {
+            out[k] = Double.NaN;
+            if (k < 2 || k + 2 >= n) {
+                continue;
+            }
+            boolean walking = true;
+            for (int i = k - 1; i <= k + 2 && walking; i++) {
+                walking = !lostBefore[i] && ext.get(i).tick() - ext.get(i - 1).tick() <= maxGapTicks;
+            }
+            if (walking) {
+                out[k] = (0.5 * v[k - 2] + v[k - 1] + v[k] + v[k + 1] + 0.5 * v[k + 2]) / 4;
+            }
+        }
+        return out;
+    }
+
+    /**
      * Gravity of the extrema whose stride means reach into the {@link #EDGE_EXTREMA} at a bout's start
      * or end taken from the first (last) stride mean clear of them, in bouts long enough to have one.
      */

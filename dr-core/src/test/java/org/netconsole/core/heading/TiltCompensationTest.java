@@ -141,4 +141,106 @@ class TiltCompensationTest {
         }
         assertThat(worst).isLessThan(1.0);
     }
+
+    @Test
+    void strideMeansSpanOneStrideOfWalkingOnly() {
+        double[] a = new double[12];
+        List<Extremum> ext = new ArrayList<>();
+        for (Extremum e : walkEast(a)) {
+            int k = (int) e.seq();
+            ext.add(new Extremum(e.max(), e.tick() + (k >= 8 ? 40 : 0), e.seq(), 0, 0, G, 0, 0, 0)); // a pause before 8
+        }
+        double[] v = new double[12];
+        for (int k = 0; k < v.length; k++) {
+            v[k] = k * k;
+        }
+        boolean[] lost = new boolean[12];
+        lost[3] = true; // lines lost between extrema 2 and 3
+        double[] m = TiltCompensation.strideMeans(ext, 30, lost, v);
+        // weights (1/2, 1, 1, 1, 1/2)/4 over k-2..k+2: of k^2 that is k^2 + 3/2
+        assertThat(m[5]).isEqualTo(26.5);
+        for (int k : new int[] {0, 1, 2, 3, 4, 6, 7, 8, 9, 10, 11}) {
+            assertThat(m[k]).as("extremum %d", k).isNaN(); // bout edges, the pause and the lost lines
+        }
+    }
+
+    /**
+     * A stadium lap, the sensor level on average but rolled by {@code rollDeg} at the stride frequency
+     * (pelvic obliquity: extremum k a quarter stride after k-1), headings per extremum as
+     * {@link CalibrationRefinerTest#stadiumLaps}, soft iron scaling Y by {@code ysf}.
+     */
+    static List<Extremum> stadiumWithRoll(double rollDeg, double ysf) {
+        List<Double> h = CalibrationRefinerTest.stadiumLaps(1, 30);
+        List<Extremum> ext = new ArrayList<>();
+        for (int k = 0; k < h.size(); k++) {
+            double yaw = Math.toRadians(h.get(k));
+            double r = Math.toRadians(rollDeg) * Math.sin(Math.PI / 2 * k + 0.6);
+            double g = G + (k % 2 == 0 ? 2 : -2);
+            // field north, down in NED; to the body: yaw, then roll about forward
+            double x1 = Math.cos(yaw) * BH;
+            double y1 = -Math.sin(yaw) * BH;
+            double my = Math.cos(r) * y1 + Math.sin(r) * BZ;
+            double mz = -Math.sin(r) * y1 + Math.cos(r) * BZ;
+            ext.add(new Extremum(k % 2 == 0, 100 + 8 * k, k, 0, Math.sin(r) * g, Math.cos(r) * g, x1, ysf * my, mz));
+        }
+        return ext;
+    }
+
+    /** Mean error (deg) over the first straight of the step headings (4-extremum circular means), calibrated by c. */
+    static double firstStraightError(CompassCalibration c, double[] hx, double[] hy) {
+        double sum = 0;
+        int n = 0;
+        for (int k = 2; k + 2 < 230; k += 2) {
+            double x = 0;
+            double y = 0;
+            for (int i = k - 1; i <= k + 2; i++) {
+                double cx = c.x(hx[i], hy[i]);
+                double cy = c.y(hx[i], hy[i]);
+                x += cx / Math.hypot(cx, cy);
+                y += cy / Math.hypot(cx, cy);
+            }
+            sum += Math.toDegrees(Math.atan2(y, x)) - 30;
+            n++;
+        }
+        return sum / n;
+    }
+
+    /** The walk's ring fitted to the single extrema of {@code ext} or to their stride means; {hx, hy} and its calibration. */
+    static Object[] refined(List<Extremum> ext, boolean strideMeans) {
+        int n = ext.size();
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        boolean[] lost = new boolean[n];
+        TiltCompensation.compensate(ext, 30, 30, lost, hx, hy, new double[n]);
+        double[] x = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hx) : hx;
+        double[] y = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hy) : hy;
+        double[] px = new double[n];
+        double[] py = new double[n];
+        int c = 0;
+        for (int k = 0; k < n; k++) {
+            if (!Double.isNaN(x[k])) {
+                px[c] = x[k];
+                py[c++] = y[k];
+            }
+        }
+        return new Object[] {hx, hy, CalibrationRefiner.refine(CompassCalibration.NONE, px, py, c).calibration()};
+    }
+
+    static double firstStraightError(Object[] r) {
+        return firstStraightError((CompassCalibration) r[2], (double[]) r[0], (double[]) r[1]);
+    }
+
+    @Test
+    void theWalksRingFromStrideMeansIsNotBentByPelvicRoll() {
+        // 2.5 deg of roll off the stride's mean attitude at each extremum is up to 1.9 uT of Hy, alternating
+        // from one stride to the next: the step heading cancels it, but a ring through the single extrema
+        // follows it along the straights. Against the same walk without the roll (the synthetic turns
+        // have no centripetal acceleration, so the turns' correction leaves a residual of its own):
+        List<Extremum> rolled = stadiumWithRoll(2.5, 1.1);
+        List<Extremum> calm = stadiumWithRoll(0, 1.1);
+        double reference = firstStraightError(refined(calm, false));
+        assertThat(firstStraightError(refined(calm, true))).isCloseTo(reference, org.assertj.core.data.Offset.offset(0.05));
+        assertThat(Math.abs(firstStraightError(refined(rolled, false)) - reference)).isGreaterThan(0.3);
+        assertThat(firstStraightError(refined(rolled, true))).isCloseTo(reference, org.assertj.core.data.Offset.offset(0.1));
+    }
 }
