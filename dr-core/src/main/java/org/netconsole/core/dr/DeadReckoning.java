@@ -61,7 +61,7 @@ public final class DeadReckoning {
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
         TiltCompensation.compensate(ext, maxGap, rate, lost, hx, hy, hz);
-        // the walk's refinement fits its ring to stride means (TiltCompensation.strideMeans says why)
+        // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);

@@ -153,14 +153,14 @@ public final class PreparedSession {
 
     /**
      * {@code base} refined over the session's step extrema outside {@code [fromS, toS]} (the
-     * calibration walk; NaN: none), see {@link CalibrationRefiner}: over their stride means, which
-     * cancel the gait's attitude oscillation that spreads single extrema across the ring
-     * ({@link org.netconsole.core.heading.TiltCompensation#strideMeans}); extrema without a whole
-     * stride of walking around them are left out.
+     * calibration walk; NaN: none), see {@link CalibrationRefiner}; an ellipse over all headings is
+     * fitted to their stride means, which cancel the gait's attitude oscillation that spreads single
+     * extrema across the ring ({@link org.netconsole.core.heading.TiltCompensation#strideMeans}).
      */
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
-        Field f = field(fromS, toS, false, hxStride, hyStride);
-        return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count());
+        Field f = field(fromS, toS, false, hx, hy);
+        Field s = field(fromS, toS, false, hxStride, hyStride);
+        return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count(), s.hx(), s.hy());
     }
 
     /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
@@ -175,7 +175,7 @@ public final class PreparedSession {
         return field(fromS, toS, inside, hx, hy);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy), leaving out NaN ones. */
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy). */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
         double[] x = new double[fx.length];
         double[] y = new double[fy.length];
@@ -185,7 +185,7 @@ public final class PreparedSession {
             for (int j = 0; j < 2; j++) {
                 int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
                 double t = tick / sampleRateHz;
-                if ((t >= fromS && t <= toS) == inside && !Double.isNaN(fx[2 * i + j])) {
+                if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
                     y[c] = fy[2 * i + j];
                     z[c] = hz[2 * i + j];

@@ -107,6 +107,22 @@ public final class CalibrationRefiner {
 
     /** Refines {@code base} with the first {@code n} walking (Hx, Hy) pairs. */
     public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n) {
+        return refine(base, hx, hy, n, null, null);
+    }
+
+    /**
+     * Refines {@code base} with the first {@code n} walking (Hx, Hy) pairs, fitting the ellipse of a walk in
+     * all headings to their stride means {@code (sx, sy)} ({@link TiltCompensation#strideMeans}; NaN where an
+     * extremum has no whole stride of walking around it, left out) when given. Single extrema carry the
+     * gait's roll and pitch off the stride's mean attitude, which spreads each steady stretch's points along
+     * the sensor's Y and X axes across the ring; an ellipse, free in its axes, turns its tangent towards those
+     * spreads where the walk dwells, a wrong axis ratio (measured: 1.7% on a stadium lap, a heading error of
+     * two cycles per turn, -0.5 deg on both straights). The coverage test and the centre-only fit keep the
+     * single extrema: a circle has no axis ratio to get wrong, and a walk along a few directions fills the
+     * sectors between them with its corners, where a stride mean cuts the chord of the turn (3% inside the
+     * ring for 45 deg a stride).
+     */
+    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy) {
         double[] x = new double[n];
         double[] y = new double[n];
         for (int i = 0; i < n; i++) {
@@ -137,6 +153,25 @@ public final class CalibrationRefiner {
                     "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
                             + "without any)", (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(),
                     SECTORS, 360 / SECTORS, MIN_PER_SECTOR, emptyRun * 360 / SECTORS));
+        }
+        if (allHeadings && sx != null) {
+            // the ellipse from the stride means, cut around the base's ring as the single extrema were
+            for (int i = 0; i < n; i++) {
+                x[i] = Double.isNaN(sx[i]) ? 0 : base.x(sx[i], sy[i]);
+                y[i] = Double.isNaN(sx[i]) ? 0 : base.y(sx[i], sy[i]);
+                radii[i] = Double.isNaN(sx[i]) ? Double.NaN : Math.hypot(x[i], y[i]);
+            }
+            int m = 0;
+            double[] kept = new double[n];
+            for (int i = 0; i < n; i++) {
+                if (!Double.isNaN(radii[i])) {
+                    kept[m++] = radii[i];
+                }
+            }
+            double r = median(kept, m);
+            for (int i = 0; i < n; i++) {
+                sector[i] = Double.isNaN(radii[i]) || radii[i] < 0.5 * r || radii[i] > 1.5 * r ? -1 : 0;
+            }
         }
         double[] w = new double[n];
         for (int i = 0; i < n; i++) {

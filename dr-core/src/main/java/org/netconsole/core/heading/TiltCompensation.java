@@ -162,7 +162,7 @@ public final class TiltCompensation {
      * vertical field twice the horizontal one, 2 deg of roll moves Hy by about 1.6 uT (8% of the ring's
      * radius) and alternates from one stride's maximum to the next's: the step heading, a mean over a
      * stride, cancels it, but the single extrema of a straight walk lie spread along the sensor's Y (and,
-     * maxima against minima, X) axis across the ring. A ring fitted to single extrema
+     * maxima against minima, X) axis across the ring. An ellipse fitted to single extrema
      * ({@link CalibrationRefiner}) turns its tangent towards those spreads where the walk dwells, which
      * is a wrong axis ratio: a heading error of two cycles per turn. The same window cancels the spread.
      */

@@ -220,4 +220,44 @@ class CalibrationRefinerTest {
         }
         return worst;
     }
+
+    @Test
+    void theCentreOfAWalkAlongFourDirectionsComesFromTheSingleExtrema() {
+        // corridors east, north, west, south: centre only; stride means (here: anything) are for the ellipse
+        List<Double> h = new ArrayList<>();
+        for (int d = 0; d < 4; d++) {
+            for (int i = 0; i < 150; i++) {
+                h.add(90.0 * d + 3 * Math.sin(i));
+            }
+        }
+        double[][] w = walk(h, 2.0, -1.5, R, R, 3);
+        double[] sx = new double[w[0].length];
+        double[] sy = new double[w[0].length];
+        java.util.Arrays.fill(sx, 5 * R);
+        java.util.Arrays.fill(sy, Double.NaN);
+        CalibrationRefiner.Result plain = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length);
+        CalibrationRefiner.Result withStride = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length,
+                sx, sy);
+        assertThat(plain.refined()).isTrue();
+        assertThat(plain.reason()).startsWith("centre refined");
+        assertThat(withStride).isEqualTo(plain);
+    }
+
+    @Test
+    void theEllipseOfAWalkInAllHeadingsComesFromTheStrideMeans() {
+        double[][] w = walk(stadiumLaps(2, 20), 2.5, -1.8, R * 1.02, R, 4);
+        int n = w[0].length;
+        // stride means: the same ring without the noise; the first and last two have none
+        List<Double> h = stadiumLaps(2, 20);
+        double[] sx = new double[n];
+        double[] sy = new double[n];
+        for (int i = 0; i < n; i++) {
+            double a = Math.toRadians(h.get(i));
+            sx[i] = i < 2 || i >= n - 2 ? Double.NaN : 2.5 + R * 1.02 * Math.cos(a);
+            sy[i] = i < 2 || i >= n - 2 ? Double.NaN : -1.8 + R * Math.sin(a);
+        }
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], n, sx, sy);
+        assertThat(r.reason()).startsWith("refined over " + (n - 4) + " walking extrema in all headings");
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2.5, -1.8, R * 1.02, R)).isLessThan(0.01);
+    }
 }

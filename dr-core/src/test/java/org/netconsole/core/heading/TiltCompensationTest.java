@@ -212,18 +212,9 @@ class TiltCompensationTest {
         double[] hy = new double[n];
         boolean[] lost = new boolean[n];
         TiltCompensation.compensate(ext, 30, 30, lost, hx, hy, new double[n]);
-        double[] x = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hx) : hx;
-        double[] y = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hy) : hy;
-        double[] px = new double[n];
-        double[] py = new double[n];
-        int c = 0;
-        for (int k = 0; k < n; k++) {
-            if (!Double.isNaN(x[k])) {
-                px[c] = x[k];
-                py[c++] = y[k];
-            }
-        }
-        return new Object[] {hx, hy, CalibrationRefiner.refine(CompassCalibration.NONE, px, py, c).calibration()};
+        double[] sx = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hx) : null;
+        double[] sy = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hy) : null;
+        return new Object[] {hx, hy, CalibrationRefiner.refine(CompassCalibration.NONE, hx, hy, n, sx, sy).calibration()};
     }
 
     static double firstStraightError(Object[] r) {
