@@ -176,8 +176,20 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
 
     /** A new session: its computed defaults, the saved values (or the defaults), no history. */
     public void load(Knobs computedDefaults, Knobs values) {
-        defaults = computedDefaults;
         history = new KnobHistory(values);
+        setDefaults(computedDefaults, values);
+    }
+
+    /**
+     * The same session grew (a live session's lines keep arriving): new computed defaults, the
+     * operator's knobs and their undo history kept.
+     */
+    public void regrow(Knobs computedDefaults) {
+        setDefaults(computedDefaults, history.current());
+    }
+
+    private void setDefaults(Knobs computedDefaults, Knobs values) {
+        defaults = computedDefaults;
         // start point sliders span 500 m either side of the computed start
         ranges.put(Knobs.Knob.START_E, new double[] {computedDefaults.startEast() - 500, computedDefaults.startEast() + 500});
         ranges.put(Knobs.Knob.START_N, new double[] {computedDefaults.startNorth() - 500,

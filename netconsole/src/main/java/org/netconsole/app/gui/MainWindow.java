@@ -869,7 +869,7 @@ public final class MainWindow extends JFrame {
             // and remembered so: the offsets saved with the closure were the incomplete walk's
             settings.setKnobs(a.key().label(), knobs.knobs());
         } else {
-            knobs.load(a.defaults(), current); // the same session grew: keep the operator's knobs
+            knobs.regrow(a.defaults()); // the same session grew: keep the operator's knobs and their undo
         }
         var steps = a.prepared().steps();
         int implausible = a.prepared().implausibleLines().size();

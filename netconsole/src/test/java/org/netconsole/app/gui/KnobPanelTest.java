@@ -34,6 +34,28 @@ class KnobPanelTest {
         });
     }
 
+    @Test
+    void aGrowingSessionKeepsTheOperatorsKnobsAndTheirUndo() throws Exception {
+        SwingUtilities.invokeAndWait(() -> {
+            KnobPanel p = new KnobPanel();
+            Knobs d = new Knobs(40, 20, 0.55, -1.5, 0.5, 0, 0);
+            p.load(d, d);
+            spinner(p, "spinner.START_E").setValue(42.5);
+            Knobs edited = p.knobs();
+            // more lines arrived: the computed defaults move, the operator's edit and its undo stay
+            Knobs grown = new Knobs(40, 20, 0.55, -1.2, 0.7, 0, 0);
+            p.regrow(grown);
+            assertThat(p.defaults()).isEqualTo(grown);
+            assertThat(p.knobs()).isEqualTo(edited);
+            assertThat(p.history().canUndo()).isTrue();
+            p.history().undo();
+            assertThat(p.knobs()).isEqualTo(d);
+            // a new session starts a new history
+            p.load(grown, grown);
+            assertThat(p.history().canUndo()).isFalse();
+        });
+    }
+
     private static JSpinner spinner(KnobPanel p, String name) {
         for (java.awt.Component c : p.getComponents()) {
             if (c instanceof JSpinner s && name.equals(s.getName())) {
