@@ -97,11 +97,12 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         }
 
         /**
-         * Whether az is a value the sensor can report ({@link SensorRange#stepReading}); else the line was
-         * corrupted after the NavMote wrote it, and step detection and gap compensation take it as lost.
+         * Whether az (for a raw sample every accelerometer axis, {@link SensorRange#rawReading}) is a value
+         * the sensor can report ({@link SensorRange#stepReading}); else the line was corrupted after the
+         * NavMote wrote it, and step detection and gap compensation take it as lost.
          */
         public boolean readable() {
-            return SensorRange.stepReading(az);
+            return sampleKind == SampleKind.RAW ? SensorRange.rawReading(ax, ay, az) : SensorRange.stepReading(az);
         }
 
         @Override

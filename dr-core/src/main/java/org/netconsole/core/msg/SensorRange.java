@@ -18,7 +18,9 @@ package org.netconsole.core.msg;
  *   <li>ax or ay: they enter the step only through gravity, a stride mean over five extrema; the tilt
  *   compensation puts the same-phase neighbours' accelerations in their place and the line keeps its step
  *   (measured: taking it as lost instead loses its step and tilts the stride means of its neighbours
- *   across the hole, 4-6 deg of heading on three steps, docs/DEAD_RECKONING.md section 1b).</li>
+ *   across the hole, 4-6 deg of heading on three steps, docs/DEAD_RECKONING.md section 1b). A raw 'R'
+ *   sample is different: the PC averages it itself, so any axis beyond the range makes it a lost sample
+ *   ({@link #rawReading}).</li>
  * </ul>
  * The magnetometer's +-100 uT would allow the same test on the field; it is not applied (measured and
  * left to decide, docs/DEAD_RECKONING.md section 1b). A flip that stays inside the range cannot be told
@@ -44,5 +46,14 @@ public final class SensorRange {
     /** Whether a sample is a reading step detection can use: its az (milli-g) within the range. Else it is taken as lost. */
     public static boolean stepReading(double azMg) {
         return accelerationInRange(azMg);
+    }
+
+    /**
+     * Whether a raw 'R' sample is a reading: every accelerometer axis within the range. A raw sample enters the
+     * PC's own 8-sample mean, where a corrupted ax or ay would stand at an eighth, inside the range, and tilt the
+     * gravity of the extrema around it; so the whole sample is taken as lost (the mean restarts).
+     */
+    public static boolean rawReading(double axMg, double ayMg, double azMg) {
+        return accelerationInRange(axMg) && accelerationInRange(ayMg) && accelerationInRange(azMg);
     }
 }

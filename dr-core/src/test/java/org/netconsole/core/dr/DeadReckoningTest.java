@@ -177,6 +177,20 @@ class DeadReckoningTest {
     }
 
     @Test
+    void aRawSampleWithAnAxBeyondTheSensorRangeIsALostSampleToo() {
+        // on the PC's own 8-sample mean the bad ax would stand at an eighth, inside the range
+        List<Segment> segs = List.of(new Segment(1.0, 0, false), new Segment(20, 0, true), new Segment(1.0, 0, false));
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 72, Gait.normal(), true, 5, 0, 0, null);
+        List<Line> lines = w.lines();
+        int r = nextSample(lines, lines.size() / 2, Line.SampleKind.RAW);
+        Map<Integer, Line> corrupt = Map.of(r, with(lines.get(r), 0, -8192));
+        PreparedSession bad = prepare(exfil(lines, corrupt, false));
+        PreparedSession lost = prepare(exfil(lines, corrupt, true));
+        assertSameReconstruction(bad, lost);
+        assertThat(bad.implausibleLines()).containsExactly((long) r);
+    }
+
+    @Test
     void valuesAtTheSensorsFullScaleAreReadings() {
         Line.Sample full = new Line.Sample(Line.SampleKind.MAX, 10, 2000, -2000, 2000, 10_000, -10_000, 10_000);
         assertThat(full.readable()).isTrue();
