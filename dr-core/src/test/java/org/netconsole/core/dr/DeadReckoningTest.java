@@ -162,32 +162,38 @@ class DeadReckoningTest {
         assertThat(lost.report().missing()).isEqualTo(3);
     }
 
-    @Test
-    void aRawSampleBeyondTheSensorRangeIsALostSample() {
+    /** A 20 m raw-mode walk (lossless). */
+    private static SyntheticWalk.Result rawWalk() {
         List<Segment> segs = List.of(new Segment(1.0, 0, false), new Segment(20, 0, true), new Segment(1.0, 0, false));
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 72, Gait.normal(), true, 5, 0, 0, null);
+        return SyntheticWalk.generate(segs, 72, Gait.normal(), true, 5, 0, 0, null);
+    }
+
+    /**
+     * The raw walk with one mid-walk 'R' sample's {@code channel} set to {@code value}: reconstructed as if
+     * that sample was lost, and reported as implausible. Returns the corrupted session.
+     */
+    private static PreparedSession rawSampleCorruptedIsLost(SyntheticWalk.Result w, int channel, int value) {
         List<Line> lines = w.lines();
         int r = nextSample(lines, lines.size() / 2, Line.SampleKind.RAW);
-        Map<Integer, Line> corrupt = Map.of(r, with(lines.get(r), 2, 2001)); // just beyond the 2 g range
+        Map<Integer, Line> corrupt = Map.of(r, with(lines.get(r), channel, value));
         PreparedSession bad = prepare(exfil(lines, corrupt, false));
         PreparedSession lost = prepare(exfil(lines, corrupt, true));
         assertSameReconstruction(bad, lost);
         assertThat(bad.implausibleLines()).containsExactly((long) r);
+        return bad;
+    }
+
+    @Test
+    void aRawSampleBeyondTheSensorRangeIsALostSample() {
+        SyntheticWalk.Result w = rawWalk();
+        PreparedSession bad = rawSampleCorruptedIsLost(w, 2, 2001); // az just beyond the 2 g range
         assertThat(bad.steps().candidates()).isLessThan(prepare(w.exfil(0x8001, 1)).steps().candidates()); // mean restarted
     }
 
     @Test
     void aRawSampleWithAnAxBeyondTheSensorRangeIsALostSampleToo() {
         // on the PC's own 8-sample mean the bad ax would stand at an eighth, inside the range
-        List<Segment> segs = List.of(new Segment(1.0, 0, false), new Segment(20, 0, true), new Segment(1.0, 0, false));
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 72, Gait.normal(), true, 5, 0, 0, null);
-        List<Line> lines = w.lines();
-        int r = nextSample(lines, lines.size() / 2, Line.SampleKind.RAW);
-        Map<Integer, Line> corrupt = Map.of(r, with(lines.get(r), 0, -8192));
-        PreparedSession bad = prepare(exfil(lines, corrupt, false));
-        PreparedSession lost = prepare(exfil(lines, corrupt, true));
-        assertSameReconstruction(bad, lost);
-        assertThat(bad.implausibleLines()).containsExactly((long) r);
+        rawSampleCorruptedIsLost(rawWalk(), 0, -8192);
     }
 
     @Test
