@@ -60,24 +60,102 @@ public record LoopClosure(double fromTimeS, double toTimeS) {
 
     /** The closed trajectory (same times and interpolated flags). */
     public List<TrackPoint> apply(List<TrackPoint> steps, LocalPoint start) {
-        LocalPoint m = misclosure(steps, start);
-        double total = spanLength(steps, start);
-        List<TrackPoint> out = new ArrayList<>(steps.size());
-        LocalPoint prev = Trajectories.positionAt(steps, start, fromTimeS);
-        double walked = 0;
-        for (TrackPoint p : steps) {
-            double f;
-            if (p.timeS() <= fromTimeS) {
-                f = 0;
-            } else if (p.timeS() > toTimeS) {
-                f = 1;
-            } else {
-                walked += prev.distanceTo(p.position());
-                prev = p.position();
-                f = total > 0 ? Math.min(1, walked / total) : 1;
-            }
-            out.add(new TrackPoint(p.timeS(), p.east() - f * m.east(), p.north() - f * m.north(), p.interpolated()));
+        int n = steps.size();
+        double[] ts = new double[n];
+        double[] e = new double[n];
+        double[] no = new double[n];
+        for (int i = 0; i < n; i++) {
+            TrackPoint p = steps.get(i);
+            ts[i] = p.timeS();
+            e[i] = p.east();
+            no[i] = p.north();
+        }
+        double[] oe = new double[n];
+        double[] on = new double[n];
+        compassRule(ts, e, no, n, start.east(), start.north(), oe, on);
+        List<TrackPoint> out = new ArrayList<>(n);
+        for (int i = 0; i < n; i++) {
+            out.add(new TrackPoint(ts[i], oe[i], on[i], steps.get(i).interpolated()));
         }
         return out;
+    }
+
+    /**
+     * The compass rule on the first {@code n} positions {@code (e, no)} at times {@code ts} of a walk
+     * starting at {@code (startE, startN)}: the closed positions into {@code (outE, outN)}; returns what was
+     * removed. The one
+     * implementation, for lists ({@link #apply}) and for a dr-core trajectory's arrays
+     * ({@link LoopClosureBuffer}, after every knob move: no allocation).
+     */
+    Gap compassRule(double[] ts, double[] e, double[] no, int n, double startE, double startN, double[] outE,
+                         double[] outN) {
+        double ae = at(ts, e, n, startE, fromTimeS), an = at(ts, no, n, startN, fromTimeS);
+        double be = at(ts, e, n, startE, toTimeS), bn = at(ts, no, n, startN, toTimeS);
+        double me = be - ae, mn = bn - an;
+        // path length of the span
+        double total = 0;
+        double pe = ae, pn = an;
+        for (int i = 0; i < n; i++) {
+            if (ts[i] > fromTimeS && ts[i] <= toTimeS) {
+                total += dist(pe - e[i], pn - no[i]);
+                pe = e[i];
+                pn = no[i];
+            }
+        }
+        total += dist(pe - be, pn - bn);
+        pe = ae;
+        pn = an;
+        double walked = 0;
+        for (int i = 0; i < n; i++) {
+            double f;
+            if (ts[i] <= fromTimeS) {
+                f = 0;
+            } else if (ts[i] > toTimeS) {
+                f = 1;
+            } else {
+                walked += dist(pe - e[i], pn - no[i]);
+                pe = e[i];
+                pn = no[i];
+                f = total > 0 ? Math.min(1, walked / total) : 1;
+            }
+            outE[i] = e[i] - f * me;
+            outN[i] = no[i] - f * mn;
+        }
+        return new Gap(new LocalPoint(be, bn), new LocalPoint(me, mn), total);
+    }
+
+    /** What {@link #compassRule} removed: the open end of the span, the misclosure, the span's path length. */
+    record Gap(LocalPoint openEnd, LocalPoint misclosure, double spanM) {
+    }
+
+    /**
+     * Euclidean length. Not Math.hypot: its care against overflow costs about 20 ns a call, three calls
+     * a step, which would be most of the closure's time on a 25 000-step walk; step vectors of metres
+     * cannot overflow a square.
+     */
+    static double dist(double dx, double dy) {
+        return Math.sqrt(dx * dx + dy * dy);
+    }
+
+    /** {@link Trajectories#positionAt} on one coordinate's array. */
+    private static double at(double[] ts, double[] v, int n, double start, double time) {
+        if (n == 0 || time <= ts[0]) {
+            return n == 0 || time < ts[0] ? start : v[0];
+        }
+        int lo = 0, hi = n - 1;
+        if (time >= ts[hi]) {
+            return v[hi];
+        }
+        while (hi - lo > 1) {
+            int mid = (lo + hi) >>> 1;
+            if (ts[mid] <= time) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        double span = ts[hi] - ts[lo];
+        double f = span <= 0 ? 1 : (time - ts[lo]) / span;
+        return v[lo] + f * (v[hi] - v[lo]);
     }
 }

@@ -40,7 +40,7 @@ class LoopClosureBufferTest {
     private static void assertSamePositions(Trajectory closed, List<TrackPoint> expected) {
         assertThat(closed.count()).isEqualTo(expected.size());
         for (int i = 0; i < expected.size(); i++) {
-            // the same rule in the same order, to rounding (a square root where LoopClosure has Math.hypot)
+            // the same rule (LoopClosure.compassRule) on the list and on the arrays
             assertThat(closed.east()[i]).as("east of step %d", i).isCloseTo(expected.get(i).east(), within(1e-9));
             assertThat(closed.north()[i]).as("north of step %d", i).isCloseTo(expected.get(i).north(), within(1e-9));
             assertThat(closed.timeS()[i]).isEqualTo(expected.get(i).timeS());
