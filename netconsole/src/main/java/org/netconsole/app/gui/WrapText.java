@@ -1,9 +1,11 @@
 package org.netconsole.app.gui;
 
 import java.awt.Dimension;
+import java.awt.Insets;
 import javax.swing.JTextArea;
 import javax.swing.SwingUtilities;
 import javax.swing.UIManager;
+import javax.swing.text.View;
 
 /**
  * A label that wraps its text at the width it is given and asks for the height of all its lines (an
@@ -42,10 +44,15 @@ final class WrapText extends JTextArea {
     @Override
     public Dimension getPreferredSize() {
         int w = getWidth() > 0 ? getWidth() : initialWidth;
-        if (getWidth() <= 0) {
-            setSize(w, Short.MAX_VALUE); // wraps at w for the height asked below
-        }
-        return new Dimension(Math.min(w, initialWidth), super.getPreferredSize().height);
+        return new Dimension(Math.min(w, initialWidth), heightAt(w));
+    }
+
+    /** The height of the text wrapped at {@code width}, from the text's own view (no resize of the component). */
+    private int heightAt(int width) {
+        Insets in = getInsets();
+        View root = getUI().getRootView(this);
+        root.setSize(Math.max(1, width - in.left - in.right), Integer.MAX_VALUE);
+        return (int) Math.ceil(root.getPreferredSpan(View.Y_AXIS)) + in.top + in.bottom;
     }
 
     @Override
@@ -56,11 +63,11 @@ final class WrapText extends JTextArea {
     @Override
     public void setBounds(int x, int y, int width, int height) {
         super.setBounds(x, y, width, height);
-        if (width != laidOutWidth) {
+        if (width > 0 && width != laidOutWidth) {
             laidOutWidth = width;
             // the height of the wrapped text changes with the width: lay the parent out again once
             SwingUtilities.invokeLater(() -> {
-                if (getParent() != null && getPreferredSize().height != getHeight()) {
+                if (getParent() != null && isShowing() && heightAt(getWidth()) != getHeight()) {
                     getParent().revalidate();
                 }
             });
