@@ -3,10 +3,11 @@ package org.netconsole.core.trajectory;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.disturbance.DisturbanceCheck;
+import org.netconsole.core.disturbance.DisturbanceReport;
+import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
-import org.netconsole.core.msg.Line;
-import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
@@ -42,8 +43,8 @@ import org.netconsole.core.step.Extremum;
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
-    /** Extremum lines behind the standing level at a bout's edge: about a second of standing noise. */
-    private static final int STANDING_LINES = 8;
+    /** Lost lines from which walked holes and their survivors count as one stretch (a 40-line EEPROM gap; bursts of the radio are a few lines). */
+    private static final int LONG_HOLE_LINES = 12;
 
     final int n;
     final int received;
@@ -62,6 +63,7 @@ public final class StepTable {
     final int[] next;
     final double[] frac;
     final List<Stop> stops;
+    final DisturbanceCheck.Slots fieldSlots; // null: no disturbance check
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
                       boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
@@ -83,6 +85,40 @@ public final class StepTable {
         this.next = next;
         this.frac = frac;
         this.stops = List.copyOf(stops);
+        this.fieldSlots = null;
+    }
+
+    private StepTable(StepTable t, FieldTrack perStep) {
+        this.n = t.n;
+        this.received = t.received;
+        this.sampleRateHz = t.sampleRateHz;
+        this.headerEast = t.headerEast;
+        this.headerNorth = t.headerNorth;
+        this.timeS = t.timeS;
+        this.factor = t.factor;
+        this.interpolated = t.interpolated;
+        this.hxMax = t.hxMax;
+        this.hyMax = t.hyMax;
+        this.hxMin = t.hxMin;
+        this.hyMin = t.hyMin;
+        this.stride = t.stride;
+        this.prev = t.prev;
+        this.next = t.next;
+        this.frac = t.frac;
+        this.stops = t.stops;
+        this.fieldSlots = new DisturbanceCheck.Slots(n, interpolated, stride, timeS, perStep.bySlot(interpolated, n),
+                stops);
+    }
+
+    /**
+     * This table with the magnetic disturbance check ({@link DisturbanceCheck}) in its steps 3-6:
+     * {@code perStep} holds the received steps' vertical field and lateral force, in step order.
+     */
+    public StepTable withFieldTrack(FieldTrack perStep) {
+        if (perStep.steps() != received) {
+            throw new IllegalArgumentException("field track of " + perStep.steps() + " steps for " + received);
+        }
+        return new StepTable(this, perStep);
     }
 
     /**
@@ -142,8 +178,12 @@ public final class StepTable {
                     double[] w = gaps.walkingWindow(a, b, walking);
                     // each lost step has two extrema, each either lost or received as an orphan
                     double extrema = w[2] + walking.orphansBetween(lo, hi);
+                    // many lines lost in holes that were all walked (walking at both ends, as many lines as walking
+                    // writes), with walking lines surviving between them, are one walked stretch: the cadence counts
+                    // its steps (the holes' own time misses the survivors' share; for a few lost lines it is exact)
+                    long byTime = w[4] >= 1 && missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round(w[3] / p);
                     k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
-                            Math.round(w[3] / p)));
+                            byTime));
                     ticks = gaps.place(a, b, walking, k, lo, hi);
                 }
                 if (delta[g] - (k + 1) * p > stopTicks) {
@@ -227,7 +267,7 @@ public final class StepTable {
         // line pair (its maximum, a lost minimum, a maximum dropped by alternation, its minimum), the
         // step lost inside it is already inferred in the gap before it, bounded by cadence
         long fromSeq = mn.seq();
-        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick());
+        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick(), walking);
         if (e[2] > 0) {
             return null; // no standing line between two steps: not the edge of a bout
         }
@@ -296,301 +336,6 @@ public final class StepTable {
         return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
     }
 
-    /** Missing lineSeq ranges with the ticks of the received lines around each, for quick queries. */
-    private static final class Gaps {
-        final long[] first;
-        final long[] last;
-        final double[] tickBefore;
-        final double[] tickAfter;
-        final long[] cumMissing; // missing lines in ranges [0, i)
-
-        final SessionLines session;
-        final double standingWander;
-
-        Gaps(SessionLines session, double standingWander) {
-            this.session = session;
-            this.standingWander = standingWander;
-            List<SeqRange> r = session.report().missingRanges();
-            int g = r.size();
-            first = new long[g];
-            last = new long[g];
-            tickBefore = new double[g];
-            tickAfter = new double[g];
-            cumMissing = new long[g + 1];
-            long[] seq = session.seq();
-            for (int i = 0; i < g; i++) {
-                first[i] = r.get(i).first();
-                last[i] = r.get(i).last();
-                cumMissing[i + 1] = cumMissing[i] + r.get(i).count();
-                int before = Arrays.binarySearch(seq, first[i] - 1);
-                int after = Arrays.binarySearch(seq, last[i] + 1);
-                tickBefore[i] = before >= 0 ? session.lines().get(before).tick() : 0;
-                tickAfter[i] = after >= 0 ? session.lines().get(after).tick() : tickBefore[i];
-            }
-        }
-
-        /** Index of the first range whose first > seq. */
-        private int upper(long seq) {
-            int lo = 0;
-            int hi = first.length;
-            while (lo < hi) {
-                int mid = (lo + hi) >>> 1;
-                if (first[mid] > seq) {
-                    hi = mid;
-                } else {
-                    lo = mid + 1;
-                }
-            }
-            return lo;
-        }
-
-        /** Missing lines with lineSeq strictly between a and b (a, b received). */
-        long missingBetween(long a, long b) {
-            return cumMissing[upper(b)] - cumMissing[upper(a)];
-        }
-
-        /**
-         * For the holes strictly between received lines a and b: {start tick, end tick, lost lines,
-         * lost time} counting only what may have been walked. A hole whose received neighbours both
-         * show the subject standing (no step extremum near them) is taken as standing: the NavMote
-         * makes noise extrema while the subject stands, and losing some of them loses no step. A hole
-         * with walking on one side only (a start or a stop inside it) counts half.
-         */
-        double[] walkingWindow(long a, long b, WalkingTest walking) {
-            int i = upper(a);
-            int j = upper(b) - 1;
-            double lines = 0;
-            double time = 0;
-            for (int h = i; h <= j; h++) {
-                int ends = ends(h, walking);
-                lines += (last[h] - first[h] + 1) * ends / 2.0;
-                time += (tickAfter[h] - tickBefore[h]) * ends / 2.0;
-            }
-            return new double[] {tickBefore[i], tickAfter[j], lines, time};
-        }
-
-        /**
-         * Steps lost in the walking stretch beyond a bout's outermost received step: from the
-         * received line {@code fromSeq} (the edge step's minimum) over the lost lines and the received extremum lines that are that step's or stand
-         * out from the standing level on their own side ({@link #walkingLine}), up to the first that
-         * does not (the subject stands there). Extremum lines alternate maximum/minimum, which gives
-         * the lost lines' kinds; the stretch's steps are its maximum-then-minimum pairs after the
-         * bout's last step (dir +1), or before the first step's minimum less the first step itself
-         * (dir -1: a pair too, or two when it was paired across a lost pair, two minima in a row
-         * keeping the deeper one: no gap inference covers a step lost inside the first step). A lone maximum is the heel-strike peak that ends a
-         * walk (or a wiggle of the lead-out): no step. Returns {steps, tick of the standing line
-         * (or of the session's last/first line), 1 if the scan reached {@code limitSeq} (a
-         * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
-         * not extrema.
-         */
-        double[] edgeStretch(long fromSeq, int dir, long limitSeq, int stepMax, int stepMin) {
-            long[] seq = session.seq();
-            List<Line> lines = session.lines();
-            int i = Arrays.binarySearch(seq, fromSeq);
-            // kinds in scan order: 1 maximum, -1 minimum, 0 a lost line (kind from alternation below)
-            int[] kind = new int[16];
-            int n = 0;
-            long lost = 0;
-            kind[n++] = lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX ? 1 : -1;
-            long prevSeq = fromSeq;
-            int j = i + dir;
-            boolean reachedLimit = false;
-            for (; j >= 0 && j < seq.length; j += dir) {
-                if (dir > 0 ? seq[j] >= limitSeq : seq[j] <= limitSeq) {
-                    reachedLimit = true; // the next bout's first step: no standing line in between
-                    break;
-                }
-                Line l = lines.get(j);
-                if (l instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.RAW) {
-                    break;
-                }
-                boolean sample = l instanceof Line.Sample;
-                if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
-                    break;
-                }
-                long gap = Math.abs(seq[j] - prevSeq) - 1;
-                for (long q = 0; q < gap; q++) {
-                    kind = push(kind, n++, 0);
-                }
-                lost += gap;
-                prevSeq = seq[j];
-                if (sample) { // header and event lines: neither walking nor standing
-                    kind = push(kind, n++, ((Line.Sample) l).sampleKind() == Line.SampleKind.MAX ? 1 : -1);
-                }
-            }
-            boolean inside = j >= 0 && j < seq.length;
-            int end = inside ? j : j - dir;
-            // At a walk's end the last step's trough may be lost just before the subject settles, so
-            // the lines lost next to the standing line count; at its start the first walking extremum
-            // is the first peak or the trough of gait initiation, and lines lost before it are standing.
-            if (inside && !reachedLimit && dir > 0) {
-                long gap = Math.abs(seq[j] - prevSeq) - 1;
-                for (long q = 0; q < gap; q++) {
-                    kind = push(kind, n++, 0);
-                }
-                lost += gap;
-            }
-            if (dir < 0) {
-                for (int a = 0, b = n - 1; a < b; a++, b--) {
-                    int t = kind[a];
-                    kind[a] = kind[b];
-                    kind[b] = t;
-                }
-            }
-            for (int q = 1; q < n; q++) {
-                if (kind[q] == 0 && kind[q - 1] != 0) {
-                    kind[q] = -kind[q - 1];
-                }
-            }
-            for (int q = n - 2; q >= 0; q--) {
-                if (kind[q] == 0) {
-                    kind[q] = -kind[q + 1];
-                }
-            }
-            int pairs = 0;
-            for (int q = 0; q + 1 < n; q++) {
-                if (kind[q] == 1 && kind[q + 1] == -1) {
-                    pairs++;
-                    q++;
-                }
-            }
-            int steps = lost == 0 ? 0 : dir > 0 ? pairs : Math.max(0, pairs - 1);
-            return new double[] {steps, lines.get(end).tick(), reachedLimit ? 1 : 0};
-        }
-
-        private static int[] push(int[] a, int at, int v) {
-            int[] out = at < a.length ? a : Arrays.copyOf(a, 2 * a.length);
-            out[at] = v;
-            return out;
-        }
-
-        /**
-         * Whether extremum line j is part of the walk: the edge step's own maximum or minimum, or a
-         * maximum at least {@code standingWander} above the standing level (a minimum as far below
-         * it), the level being the median vertical acceleration of the extremum lines from j on
-         * (further in {@code dir}), where the subject stands. A weak last step's trough, too
-         * shallow to be an orphan, still dips below it; the standing noise does not.
-         */
-        private boolean walkingLine(List<Line> lines, int j, int dir, int stepMax, int stepMin) {
-            Line.Sample line = (Line.Sample) lines.get(j);
-            if (line.tick() == stepMax || line.tick() == stepMin) {
-                return true;
-            }
-            double[] az = new double[STANDING_LINES];
-            int c = 0;
-            for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
-                if (lines.get(q) instanceof Line.Sample x && x.sampleKind() != Line.SampleKind.RAW) {
-                    az[c++] = x.az();
-                }
-            }
-            Arrays.sort(az, 0, c);
-            double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
-            double beyond = (line.az() - level) * Extremum.MS2_PER_MG * (line.sampleKind() == Line.SampleKind.MAX ? 1 : -1);
-            return beyond >= standingWander;
-        }
-
-        /** Received neighbours of hole h that show walking: 0, 1 or 2. */
-        private int ends(int h, WalkingTest walking) {
-            return (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
-        }
-
-        /**
-         * Ticks for k steps lost in the holes strictly between received lines a and b, within
-         * (lo, hi): the steps were lost where the lines were, so they are spread evenly over the
-         * holes' walking time (weighted as in {@link #walkingWindow}), not over the whole interval:
-         * a hole at the end of one walking bout and one at the start of the next put their steps
-         * on their own side of the stop between (and of a calibration walk's end mark).
-         */
-        double[] place(long a, long b, WalkingTest walking, int k, double lo, double hi) {
-            int i = upper(a);
-            int j = upper(b) - 1;
-            double[] from = new double[j - i + 1];
-            double[] weight = new double[j - i + 1];
-            double total = 0;
-            for (int h = i; h <= j; h++) {
-                from[h - i] = Math.max(lo, tickBefore[h]);
-                weight[h - i] = Math.max(0, Math.min(hi, tickAfter[h]) - from[h - i]) * ends(h, walking) / 2.0;
-                total += weight[h - i];
-            }
-            double[] out = new double[k];
-            double start = Math.max(lo, tickBefore[i]);
-            double end = Math.min(hi, tickAfter[j]);
-            int h = 0;
-            double before = 0; // weight of the holes before h
-            for (int q = 1; q <= k; q++) {
-                if (!(total > 0)) {
-                    out[q - 1] = start + q * (end - start) / (k + 1);
-                    continue;
-                }
-                double target = q * total / (k + 1);
-                while (h < weight.length - 1 && before + weight[h] < target) {
-                    before += weight[h];
-                    h++;
-                }
-                double share = weight[h] > 0 ? (target - before) / weight[h] : 0.5;
-                double to = Math.min(hi, tickAfter[i + h]);
-                out[q - 1] = from[h] + share * (to - from[h]);
-            }
-            return out;
-        }
-    }
-
-    /**
-     * Whether a tick lies within half a step of a walking extremum: one of a step, or an orphan
-     * (see {@link DetectedSteps#orphans()}: mostly one whose partner line was lost). Without the
-     * orphans, a single line surviving between two holes would make both holes look like standing.
-     */
-    private static final class WalkingTest {
-        private final int[] ticks;
-        private final int[] orphans;
-        private final double reach;
-
-        WalkingTest(DetectedSteps steps, double reach) {
-            int m = steps.count();
-            orphans = new int[steps.orphans().size()];
-            for (int i = 0; i < orphans.length; i++) {
-                orphans[i] = steps.orphans().get(i).tick();
-            }
-            ticks = new int[2 * m + orphans.length];
-            for (int i = 0; i < m; i++) {
-                ticks[2 * i] = steps.maxima().get(i).tick();
-                ticks[2 * i + 1] = steps.minima().get(i).tick();
-            }
-            System.arraycopy(orphans, 0, ticks, 2 * m, orphans.length);
-            Arrays.sort(ticks);
-            Arrays.sort(orphans);
-            this.reach = reach;
-        }
-
-        boolean near(double tick) {
-            int k = Arrays.binarySearch(ticks, (int) Math.round(tick));
-            if (k >= 0) {
-                return true;
-            }
-            int ins = -k - 1;
-            return (ins < ticks.length && ticks[ins] - tick <= reach) || (ins > 0 && tick - ticks[ins - 1] <= reach);
-        }
-
-        /** Orphan extrema with a < tick < b. */
-        int orphansBetween(double a, double b) {
-            return firstAbove(b - 0.5) - firstAbove(a + 0.5);
-        }
-
-        private int firstAbove(double t) {
-            int lo = 0;
-            int hi = orphans.length;
-            while (lo < hi) {
-                int mid = (lo + hi) >>> 1;
-                if (orphans[mid] > t) {
-                    hi = mid;
-                } else {
-                    lo = mid + 1;
-                }
-            }
-            return lo;
-        }
-    }
-
     /** Steps 3-6 into fresh arrays. */
     public Trajectory compute(TrajectoryParams p) {
         return computeInto(p, new TrajectoryBuffer());
@@ -638,8 +383,12 @@ public final class StepTable {
                 double ay = xy * hxMax[i] + ysf * hyMax[i] + yoff;
                 double bx = xsf * hxMin[i] + xy * hyMin[i] + xoff;
                 double by = xy * hxMin[i] + ysf * hyMin[i] + yoff;
-                double na = 1 / Math.sqrt(ax * ax + ay * ay);
-                double nb = 1 / Math.sqrt(bx * bx + by * by);
+                double ha = Math.sqrt(ax * ax + ay * ay);
+                double hb = Math.sqrt(bx * bx + by * by);
+                buf.hMax[i] = ha;
+                buf.hMin[i] = hb;
+                double na = 1 / ha;
+                double nb = 1 / hb;
                 ux[i] = ax * na; // unit vector of the maximum's azimuth
                 uy[i] = ay * na;
                 vx[i] = bx * nb; // and of the minimum's
@@ -666,6 +415,11 @@ public final class StepTable {
                 cos[i] = mx * ct - my * st;
                 sin[i] = my * ct + mx * st;
             }
+        }
+        if (fieldSlots == null) {
+            DisturbanceCheck.clear(n, buf.field);
+        } else { // flags disturbed steps, bridges short straight ones (their cos, sin)
+            DisturbanceCheck.apply(fieldSlots, lengthM, buf.hMax, buf.hMin, cos, sin, p.bridge(), buf.field, c);
         }
         double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
         double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
@@ -695,7 +449,20 @@ public final class StepTable {
             double deg = h * (180 / Math.PI);
             headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
         }
-        return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist);
+        return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist,
+                buf.field.disturbed(), buf.field.bridged());
+    }
+
+    /** The disturbed stretches for these knobs ({@link DisturbanceCheck}); none without field data. */
+    public DisturbanceReport disturbances(TrajectoryParams p) {
+        TrajectoryBuffer b = new TrajectoryBuffer();
+        computeInto(p, b);
+        return disturbances(b);
+    }
+
+    /** The disturbed stretches of the last {@link #computeInto} of this table into {@code b}. */
+    public DisturbanceReport disturbances(TrajectoryBuffer b) {
+        return DisturbanceCheck.report(b.field, n, timeS);
     }
 
     /** Number of step slots, received and inferred. */

@@ -28,7 +28,10 @@ import picocli.CommandLine.Spec;
  * {@code --seconds}, or when a replayed file ends.
  */
 @Command(name = "capture", mixinStandardHelpOptions = true,
-        description = "Records the NavMote dump traffic the sniffer hears and prints the per-session statistics.")
+        description = "Records the NavMote dump traffic the sniffer hears and prints the per-session statistics.",
+        exitCodeListHeading = "%nExit status:%n",
+        exitCodeList = {"0:recorded", "1:the source cannot be opened", "2:bad input",
+                "3:the recording could not be written completely (holes marked in it)"})
 public final class CaptureCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -59,6 +62,10 @@ public final class CaptureCommand implements Callable<Integer> {
         PrintWriter o = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         DumpTracker tracker = new DumpTracker();
+        recorder.addHealthListener(h -> {
+            err.println(h.changeLine());
+            err.flush();
+        });
         ListenerLink link = new ListenerLink(source, recorder, tracker);
         CountDownLatch ended = new CountDownLatch(1);
         if (!quiet) {
@@ -94,7 +101,7 @@ public final class CaptureCommand implements Callable<Integer> {
         }
         Runtime.getRuntime().removeShutdownHook(hook);
         finish(link, err, tracker);
-        return 0;
+        return recorder.health().ok() ? 0 : Cli.EXIT_WRITE_FAILED;
     }
 
     private static void finish(ListenerLink link, PrintWriter err, DumpTracker tracker) {
@@ -102,7 +109,8 @@ public final class CaptureCommand implements Callable<Integer> {
         err.print(StatsFormat.text(tracker));
         err.println("recorded " + Plural.of(link.recorder().bytes(), "byte") + ", "
                 + Plural.of(link.recorder().packets(), "packet") + " in "
-                + link.recorder().folder());
+                + link.recorder().folder() + (link.recorder().health().ok() ? ""
+                : "; INCOMPLETE: " + link.recorder().health().line()));
         err.flush();
     }
 }

@@ -38,12 +38,12 @@ public final class StatsFormat {
     /** One CSV row per line heard, per session, in lineSeq order: who was sent it and who acknowledged it. */
     public static void linesCsv(DumpTracker t, java.io.PrintWriter out) {
         out.println("navmote,session,lineSeq,tick,kind,transmissions,sentTo,ackedBy");
-        t.lines().forEach((key, lines) -> {
-            for (HeardLine l : lines.values()) {
+        t.sessions().forEach((key, lines) -> {
+            lines.forEach(l -> {
                 out.printf("%s,%d,%d,%s,%s,%d,%s,%s%n", PacketSummaries.id(key.navmote()), key.session(), l.seq(),
                         l.tick() < 0 ? "" : Integer.toString(l.tick()), l.bytes() == null ? "" : String.valueOf((char) l.bytes()[0]),
                         l.transmissions(), join(l.destinations()), join(l.ackedBy().keySet()));
-            }
+            });
         });
         out.flush();
     }
@@ -53,6 +53,11 @@ public final class StatsFormat {
     }
 
     public static String json(DumpTracker t) {
+        return json(t, java.util.List.of());
+    }
+
+    /** With the holes the recorder marked in the input ({@code recordingGaps}, only when there are some). */
+    public static String json(DumpTracker t, java.util.List<org.netconsole.app.io.RecordingGap> gaps) {
         StringWriter w = new StringWriter();
         try (JsonGenerator g = new JsonFactory().createGenerator(w)) {
             g.writeStartObject();
@@ -83,6 +88,13 @@ public final class StatsFormat {
                 g.writeEndObject();
             }
             g.writeEndArray();
+            if (!gaps.isEmpty()) {
+                g.writeArrayFieldStart("recordingGaps");
+                for (org.netconsole.app.io.RecordingGap gap : gaps) {
+                    gap.write(g);
+                }
+                g.writeEndArray();
+            }
             g.writeEndObject();
         } catch (IOException e) {
             throw new java.io.UncheckedIOException(e);

@@ -2,6 +2,7 @@ package org.netconsole.app.cli;
 
 import org.netconsole.app.cli.types.ParsingConverter;
 import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.MagneticDisturbances;
 import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.walker.Placement;
 import org.netconsole.sim.walker.Subject;
@@ -22,6 +23,14 @@ final class SimTypes {
         @Override
         protected LossProfile parse(String text) {
             return LossProfile.byName(text);
+        }
+    }
+
+    /** Magnetic environment: none, site or strong. */
+    static final class DisturbancesConverter extends ParsingConverter<MagneticDisturbances> {
+        @Override
+        protected MagneticDisturbances parse(String text) {
+            return MagneticDisturbances.fromId(text);
         }
     }
 

@@ -1,11 +1,11 @@
 package org.netconsole.app.gui;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
+import org.netconsole.app.io.RecorderHealth;
 import org.netconsole.app.io.SessionRecorder;
 import org.netconsole.app.model.DialectChoice;
 import org.netconsole.app.model.LiveModel;
@@ -43,6 +43,7 @@ public final class AppController implements AutoCloseable {
             new AtomicReference<>(new SourceInfo("no source", false, null, null, null));
     private ByteSource source;
     private Recording recorder;
+    private volatile RecorderHealth recorderHealth;
     private volatile boolean live;
     private final java.util.List<ByteSink> extraSinks = new java.util.concurrent.CopyOnWriteArrayList<>();
     // volatile: the EDT asks sharing() while a connect may hold the lock for seconds
@@ -101,6 +102,7 @@ public final class AppController implements AutoCloseable {
         r.setRewindListener(model::reset);
         source = r;
         live = false;
+        recorderHealth = null;
         info.set(new SourceInfo(timeline.describe(), false, r, null, null));
         r.start(model);
         return r;
@@ -119,6 +121,7 @@ public final class AppController implements AutoCloseable {
         }
         Recording rec = base == null ? null : new Recording(base);
         recorder = rec;
+        recorderHealth = null;
         source = s;
         live = true;
         if (rec != null) {
@@ -155,7 +158,7 @@ public final class AppController implements AutoCloseable {
             @Override
             public void onBytes(byte[] data, int off, int len, long timeMicros) {
                 if (rec != null) {
-                    rec.onBytes(data, off, len);
+                    rec.onBytes(data, off, len, timeMicros);
                 }
                 model.onBytes(data, off, len, timeMicros);
                 for (ByteSink x : extraSinks) {
@@ -172,6 +175,22 @@ public final class AppController implements AutoCloseable {
                 }
             }
         });
+    }
+
+    /** Called on the recording thread; a recording that failed once keeps its error shown (the hole stays). */
+    private void recorderHealthChanged(RecorderHealth h) {
+        recorderHealth = h;
+        if (!h.ok()) {
+            String why = h.state() == RecorderHealth.State.FAILING ? h.error() + "; received data is being lost"
+                    : String.format(java.util.Locale.ROOT, "%s, then resumed; %,d bytes and %,d packets missed, "
+                    + "the hole is marked in the recording", h.error(), h.bytesMissed(), h.packetsMissed());
+            info.updateAndGet(i -> new SourceInfo(i.description(), i.live(), i.replay(), i.recordingFolder(), why));
+        }
+    }
+
+    /** The current (or last) recording's health, for the status bar's badge; null when nothing is recorded. */
+    public RecorderHealth recorderHealth() {
+        return recorderHealth;
     }
 
     private void recordingFailed(String message) {
@@ -211,10 +230,12 @@ public final class AppController implements AutoCloseable {
         }
 
         /** Called on the reader thread. */
-        synchronized void onBytes(byte[] data, int off, int len) {
+        synchronized void onBytes(byte[] data, int off, int len, long timeMicros) {
             if (recorder == null && !failed) {
                 try {
                     recorder = SessionRecorder.inNewFolder(base);
+                    recorderHealth = recorder.health();
+                    recorder.addHealthListener(AppController.this::recorderHealthChanged);
                     Path dir = recorder.folder();
                     info.updateAndGet(i -> i.live() || i.replay() == null
                             ? new SourceInfo(i.description(), i.live(), i.replay(), dir, i.recordingError()) : i);
@@ -224,22 +245,14 @@ public final class AppController implements AutoCloseable {
                 }
             }
             if (recorder != null) {
-                try {
-                    recorder.onBytes(data, off, len);
-                } catch (UncheckedIOException e) {
-                    failed(e.getMessage());
-                }
+                recorder.onBytes(data, off, len, timeMicros); // never throws: a failure shows in its health
             }
         }
 
         /** Called on the reader thread, after the bytes the packet came in. */
         synchronized void onPacket(org.netconsole.core.msg.ReceivedPacket p) {
             if (recorder != null) {
-                try {
-                    recorder.onPacket(p);
-                } catch (UncheckedIOException e) {
-                    failed(e.getMessage());
-                }
+                recorder.onPacket(p); // never throws: a failure shows in its health
             }
         }
 

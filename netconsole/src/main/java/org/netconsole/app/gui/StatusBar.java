@@ -42,6 +42,7 @@ public final class StatusBar extends JPanel {
     private final JLabel crc = label("crc");
     private final JLabel lines = label("lines");
     private final JLabel message = label("message");
+    private final RecorderBadge recorder = new RecorderBadge();
     private Runnable openLog = () -> { };
     private EventLog.Level level = EventLog.Level.INFO;
 
@@ -58,6 +59,7 @@ public final class StatusBar extends JPanel {
             }
             add(c);
         }
+        add(recorder, 0); // hidden while nothing is recorded, so no separator of its own
         message.setToolTipText("Click for the event log (every connect, disconnect, warning and error)");
         message.addMouseListener(new MouseAdapter() {
             /** Called on the EDT. */
@@ -113,6 +115,11 @@ public final class StatusBar extends JPanel {
         long exp = s.linesExpected();
         lines.setText(exp == 0 ? "lines 0" : String.format("lines %d/%d (%s lost)", received, exp,
                 Format.percent(1 - (double) received / exp)));
+    }
+
+    /** The recorder's health badge; null: nothing is being recorded. */
+    public void showRecorder(org.netconsole.app.io.RecorderHealth h) {
+        recorder.setHealth(h);
     }
 
     /** A passing message (a cursor time, a map chosen): shown, not logged. */
