@@ -375,6 +375,11 @@ public final class MainWindow extends JFrame {
         return sessions == null ? null : sessions.analysis(); // null while the presenters are built
     }
 
+    /** No session reconstruction running or due; EDT only (tests wait for it). */
+    boolean sessionsSettled() {
+        return sessions == null || sessions.settled();
+    }
+
     MatchingPresenter matching() {
         return matching;
     }

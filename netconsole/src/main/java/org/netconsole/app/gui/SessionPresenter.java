@@ -120,6 +120,11 @@ final class SessionPresenter {
         return analysis;
     }
 
+    /** No reconstruction running or due (the follow-live timer idle); EDT only. */
+    boolean settled() {
+        return worker == null && !followTimer.isRunning();
+    }
+
     SessionKey selected() {
         return selected;
     }

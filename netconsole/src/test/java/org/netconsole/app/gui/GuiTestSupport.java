@@ -95,6 +95,8 @@ final class GuiTestSupport {
         await("the session of " + name + " reconstructed", () -> w.analysis() != null
                 && !w.snapshot().sessions().isEmpty()
                 && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        // the follow-live timer's last reconstruction may still be due: an edit before it would race it
+        await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
 
     /** Waits for the demo replay to start, runs it at full speed and waits for its whole session. */
@@ -109,6 +111,7 @@ final class GuiTestSupport {
                 && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
         await("the demo session reconstructed", () -> w.analysis() != null && !w.snapshot().sessions().isEmpty()
                 && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
 
     /** The screen's usable area (the whole Xvfb screen). */
