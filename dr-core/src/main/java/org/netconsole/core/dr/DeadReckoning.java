@@ -3,6 +3,7 @@ package org.netconsole.core.dr;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.TiltCompensation;
@@ -17,6 +18,7 @@ import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.trajectory.StepTable;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
 /**
@@ -65,6 +67,7 @@ public final class DeadReckoning {
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
+        table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
         double[] span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, hx, hy);
         return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, rate,
                 header != null, span[0], span[1]);
@@ -112,8 +115,10 @@ public final class DeadReckoning {
             }
         }
         TrajectoryParams tp = new TrajectoryParams(p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(),
-                p.startNorth(), cal);
-        return new SessionResult(s, tp, s.trajectory(tp), note);
+                p.startNorth(), cal, p.bridge());
+        TrajectoryBuffer buf = new TrajectoryBuffer(); // one run of steps 3-6 gives the walk and its disturbances
+        Trajectory t = s.table().computeInto(tp, buf);
+        return new SessionResult(s, tp, t, note, s.table().disturbances(buf));
     }
 
     /** The whole pipeline: one result per (navmote, session), in key order. */

@@ -16,6 +16,7 @@ import org.netconsole.app.cli.types.YawPitchRoll;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.MagneticDisturbances;
 import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.SimulationResult;
 import org.netconsole.sim.output.GroundTruth;
@@ -134,10 +135,16 @@ public final class SimulateCommand implements Callable<Integer> {
             description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
     YawPitchRoll mounting;
 
+    @Option(names = "--disturbances", paramLabel = "none|site|strong", defaultValue = "site",
+            converter = SimTypes.DisturbancesConverter.class,
+            description = {"magnetic environment: the site's own mild steel (default), none at all, or strong steel",
+                    "along the walk (columns, radiators, a steel-framed wall: 15-85 uT where the walk passes)"})
+    MagneticDisturbances disturbances;
+
     @Override
     public Integer call() throws IOException {
         ScenarioSpec s = buildSpec();
-        SimulationResult r = FieldTest.run(s, seed, lossProfile, dialect);
+        SimulationResult r = FieldTest.run(s, seed, lossProfile, dialect, disturbances);
         try {
             r.writeTo(out);
         } catch (IOException e) {

@@ -32,7 +32,8 @@ import org.netconsole.core.trajectory.Trajectory;
 /**
  * The paper's figures as JFreeChart charts, with no Swing: filtered vertical acceleration at the
  * reported extrema with the accepted maxima and minima and the rejected extrema (Figs. 9-10), heading
- * over time (Fig. 12) and step length with the stops as notches to 0 (Figs. 11, 16) on one time axis,
+ * over time (Fig. 12, magnetically disturbed stretches shaded, bridged headings in the disturbance hue) and
+ * step length with the stops as notches to 0 (Figs. 11, 16) on one time axis,
  * and Hx-Hy before and after the static calibration with the fitted circle (Fig. 13). The Plots tab
  * wraps one in chart panels; the field-test report draws its own into images. Data and styling live
  * here only, so both look the same. Not thread-safe: one thread at a time (the EDT for the tab).
@@ -296,9 +297,11 @@ public final class PaperCharts {
      * @return the calibrated circle, or null when cleared
      */
     public Circle setTrajectory(Trajectory t, List<Stop> stops, double[][] hxy, CompassCalibration cal) {
-        for (String k : new String[] {"heading", "heading (interpolated)"}) {
+        for (String k : new String[] {"heading", "heading (interpolated)", "heading (bridged)"}) {
             heading.removeSeries(k);
         }
+        headingPlot.clearDomainMarkers();
+        headingPlot.addDomainMarker(cursors.get(1));
         for (String k : new String[] {"step length", "interpolated"}) {
             steps.removeSeries(k);
         }
@@ -313,11 +316,16 @@ public final class PaperCharts {
         int stride = Math.max(1, (int) Math.ceil(Math.max(t.count(), hxy[0].length) / (double) maxScatter));
         List<double[]> hr = new ArrayList<>();
         List<double[]> hi = new ArrayList<>();
+        List<double[]> hb = new ArrayList<>();
         for (int i = 0; i < t.count(); i += stride) {
-            (t.interpolated()[i] ? hi : hr).add(new double[] {t.timeS()[i], t.headingDeg()[i]});
+            (t.interpolated()[i] ? hi : t.bridged()[i] ? hb : hr).add(new double[] {t.timeS()[i], t.headingDeg()[i]});
         }
         heading.addSeries("heading", columns(hr));
         heading.addSeries("heading (interpolated)", columns(hi));
+        if (!hb.isEmpty()) {
+            heading.addSeries("heading (bridged)", columns(hb));
+        }
+        shadeDisturbances(t);
         // step length with the stops as notches down to 0. A stop starts at its bout's last extremum, which can
         // be a step's maximum while the step's time is its minimum: the notch starts after the bout's last step,
         // so the line drops at once instead of sloping down across the stop. Points are {time, length, rank}:
@@ -376,6 +384,49 @@ public final class PaperCharts {
         return new Circle(r, n, stride);
     }
 
+    /**
+     * The magnetically disturbed stretches shaded on the heading plot, from the step before each run (its
+     * heading window reaches back there; at most a step's time, not across a stop) to its last step.
+     */
+    private void shadeDisturbances(Trajectory t) {
+        boolean[] d = t.disturbed();
+        for (int i = 0; i < t.count(); i++) {
+            if (!d[i]) {
+                continue;
+            }
+            int j = i;
+            while (j + 1 < t.count() && d[j + 1]) {
+                j++;
+            }
+            double from = Math.max(i > 0 ? t.timeS()[i - 1] : Double.NEGATIVE_INFINITY, t.timeS()[i] - 0.6);
+            IntervalMarker im = new IntervalMarker(from, t.timeS()[j]);
+            im.setPaint(Palette.alpha(palette.disturbed(), palette.dark() ? 0.30 : 0.20));
+            im.setOutlinePaint(null); // a band, not a box: the edges are where the steps are
+            headingPlot.addDomainMarker(im, org.jfree.chart.ui.Layer.BACKGROUND);
+            i = j;
+        }
+    }
+
+    /** The heading plot's shaded disturbed stretches, {from, to} seconds. */
+    public List<double[]> disturbanceShading() {
+        List<double[]> out = new ArrayList<>();
+        var markers = headingPlot.getDomainMarkers(org.jfree.chart.ui.Layer.BACKGROUND);
+        if (markers != null) {
+            for (Object m : markers) {
+                if (m instanceof IntervalMarker im) {
+                    out.add(new double[] {im.getStartValue(), im.getEndValue()});
+                }
+            }
+        }
+        return out;
+    }
+
+    /** Points in the heading plot's series {@code key} (0 when it is not shown). */
+    public int headingSeriesCount(String key) {
+        int i = heading.indexOf(key);
+        return i < 0 ? 0 : heading.getItemCount(i);
+    }
+
     private static double[][] every(double[][] xy, int stride) {
         if (stride == 1) {
             return xy;
@@ -410,6 +461,7 @@ public final class PaperCharts {
         style(azPlot, az, "rejected", palette.rejected(), cross, null, false);
         style(headingPlot, heading, "heading", palette.received(), dot, null, false);
         style(headingPlot, heading, "heading (interpolated)", palette.interpolated(), dot, null, false);
+        style(headingPlot, heading, "heading (bridged)", palette.disturbed(), dot, null, false);
         style(stepPlot, steps, "step length", palette.received(), null, new BasicStroke(1.2f), true);
         style(stepPlot, steps, "interpolated", palette.interpolated(), dot, null, false);
         style(fieldPlot, field, "before", palette.rejected(), dot, null, false);

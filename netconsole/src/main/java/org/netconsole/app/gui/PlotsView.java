@@ -21,7 +21,8 @@ import org.netconsole.app.session.SessionAnalysis;
 
 /**
  * Plots tab, in the paper's vocabulary: filtered vertical acceleration with accepted and rejected
- * extrema (Figs. 9-10), heading over time (Fig. 12) and step length with stops as notches
+ * extrema (Figs. 9-10), heading over time (Fig. 12, magnetically disturbed stretches shaded, bridged
+ * headings in the disturbance hue) and step length with stops as notches
  * (Figs. 11, 16) on one shared, zoomable time axis with a linked cursor; and the Hx-Hy scatter
  * before and after static calibration with the fitted circle (Fig. 13). The charts themselves are
  * {@link PaperCharts} (the field-test report draws the same); this view adds the panels, mouse,
@@ -196,9 +197,24 @@ public final class PlotsView extends JPanel {
         charts.timePlots().getDomainAxis().setRange(firstWindow);
     }
 
+    /** Shows the time plots from {@code fromS} to {@code toS}, seconds since the session start. */
+    public void showTime(double fromS, double toS) {
+        charts.timePlots().getDomainAxis().setRange(new org.jfree.data.Range(fromS, toS));
+    }
+
     /** Zooms the time plots out to everything received. */
     public void showWholeSession() {
         timePanel.restoreAutoBounds();
+    }
+
+    /** The heading plot's shaded disturbed stretches, {from, to} seconds (for tests). */
+    List<double[]> disturbanceShading() {
+        return charts.disturbanceShading();
+    }
+
+    /** Points in the heading plot's series {@code key} (0 when it is not shown; for tests). */
+    int headingSeriesCount(String key) {
+        return charts.headingSeriesCount(key);
     }
 
     XYPlot azPlotForTest() {
