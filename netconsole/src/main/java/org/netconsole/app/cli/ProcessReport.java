@@ -117,7 +117,7 @@ final class ProcessReport {
                     fit.redundancy(), before);
         }
         return new ReportModel(id, session, Extrema.of(session), r.params(), r.calibrationNote(), detector,
-                r.trajectory(), closure, f, origins.rows(session.lines()), map, null, warnings);
+                r.trajectory(), closure, f, origins.rows(session.lines()), map, null, r.disturbances(), warnings);
     }
 
     /**
@@ -135,9 +135,7 @@ final class ProcessReport {
         SessionKey key = m.identity().key();
         CompareReportJson.Session s = r.sessions().stream()
                 .filter(x -> x.navmote() == key.navmote() && x.session() == key.session()).findFirst().orElse(null);
-        return new ReportModel(m.identity(), m.session(), m.extrema(), m.params(), m.calibrationNote(), m.detector(),
-                m.walk(), m.closure(), m.fit(), m.netMotes(), m.map(), new ReportModel.Listener(r.listener(), r.relay(), s),
-                m.warnings());
+        return m.withListener(new ReportModel.Listener(r.listener(), r.relay(), s));
     }
 
     /**

@@ -25,13 +25,18 @@ final class MapDecorations {
         int px = (int) Math.round(len * vp.scale());
         int x = 14;
         int y = height - 18;
+        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1));
+        FontMetrics fm = g.getFontMetrics();
+        String label = Format.metres(len);
+        // on a veil of the background: a map's own grid labels may lie under the bar
+        g.setColor(Palette.alpha(p.background(), 0.85));
+        g.fillRoundRect(x - 6, y - fm.getAscent() - 2, px + fm.stringWidth(label) + 18, fm.getAscent() + 10, 6, 6);
         g.setStroke(new BasicStroke(2f));
         g.setColor(p.text());
         g.drawLine(x, y, x + px, y);
         g.drawLine(x, y - 5, x, y + 1);
         g.drawLine(x + px, y - 5, x + px, y + 1);
-        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1));
-        g.drawString(Format.metres(len), x + px + 6, y + 4);
+        g.drawString(label, x + px + 6, y + 4);
     }
 
     static void northArrow(Graphics2D g, Palette p, int width) {

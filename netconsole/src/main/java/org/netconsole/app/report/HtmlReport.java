@@ -46,6 +46,7 @@ public final class HtmlReport {
         ReportTables.matching(h, m);
         ReportTables.reassembly(h, m);
         ReportTables.listener(h, m);
+        ReportTables.disturbances(h, m);
         steps(h, m, f);
         heading(h, m, f);
         parameters(h, m);
@@ -90,6 +91,7 @@ public final class HtmlReport {
                 .raw("<li><a href=\"#summary\">Summary</a></li><li><a href=\"#trajectory\">Trajectory</a></li>")
                 .raw("<li><a href=\"#matching\">Map matching</a></li><li><a href=\"#reassembly\">Data received</a></li>")
                 .raw(m.listener() != null ? "<li><a href=\"#listener\">Listener comparison</a></li>" : "")
+                .raw("<li><a href=\"#disturbances\">Magnetic disturbances</a></li>")
                 .raw("<li><a href=\"#steps\">Steps</a></li><li><a href=\"#heading\">Heading and compass</a></li>")
                 .raw("<li><a href=\"#parameters\">Parameters</a></li></ol></nav>\n</header>\n");
     }
@@ -148,6 +150,8 @@ public final class HtmlReport {
                 .raw("<li><span class=\"sw dot\"></span>stops (labelled from 10 s)</li>")
                 .raw("<li><span class=\"sw start\"></span>start S</li><li><span class=\"sw end\"></span>end E</li>")
                 .raw(m.fit() != null ? "<li><span class=\"sw cp\"></span>control points with residuals</li>" : "")
+                .raw(m.disturbances().spans().isEmpty() ? "" : "<li><span class=\"sw disturbed\"></span>magnetically "
+                        + "disturbed (shaded; bridged steps dotted)</li>")
                 .raw("</ul></figcaption></figure>\n")
                 .raw("<table class=\"kv\"><caption>Positions (local metres east, north of the deployment origin)</caption><tbody>")
                 .raw("<tr><th scope=\"row\">Start</th><td class=\"num\">").raw(Html.q("start-east", t.startEast(), 2, "m E"))
@@ -221,7 +225,10 @@ public final class HtmlReport {
         h.raw("<section id=\"heading\" aria-labelledby=\"heading-h\">\n<h2 id=\"heading-h\">Heading and compass</h2>\n")
                 .raw("<figure>").raw(Html.img(f.heading(), "fig-heading", "Heading of every step over the session"))
                 .raw("<figcaption><b>Figure 4.</b> Heading of each step, degrees clockwise from true north, after tilt "
-                        + "compensation and calibration (cf. the paper's Fig. 12).").raw(thinned(f)).raw("</figcaption></figure>\n")
+                        + "compensation and calibration (cf. the paper's Fig. 12).")
+                .raw(m.disturbances().spans().isEmpty() ? "" : " Shaded: the magnetically disturbed stretches (see "
+                        + "<a href=\"#disturbances\">Magnetic disturbances</a>); bridged headings in the shading's hue.")
+                .raw(thinned(f)).raw("</figcaption></figure>\n")
                 .raw("<div class=\"two\"><figure>").raw(Html.img(f.field(), "fig-field",
                         "Horizontal field Hx against Hy before and after calibration, with the fitted circle"))
                 .raw("<figcaption><b>Figure 5.</b> Hx-Hy before (grey) and after (blue) the static calibration, with the "

@@ -4,6 +4,7 @@ import java.time.Instant;
 import java.util.List;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.session.Extrema;
+import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
@@ -29,15 +30,22 @@ import org.netconsole.maps.matching.ControlPoint;
  * @param netMotes        per NetMote, what reached the PC from its EEPROM
  * @param map             the map drawn under the walk, or null
  * @param listener        the listener comparison of this session, or null when no listener capture was given
+ * @param disturbances    the magnetically disturbed stretches of {@code walk} (docs/DEAD_RECKONING.md)
  * @param warnings        plausibility warnings about the knobs or the fit (empty: none)
  */
 public record ReportModel(Identity identity, PreparedSession session, Extrema extrema, TrajectoryParams params,
                           String calibrationNote, DetectorSettings detector, Trajectory walk, ClosedWalk closure,
                           Fit fit, List<NetMoteOrigins.Row> netMotes, GeoMap map, Listener listener,
-                          List<String> warnings) {
+                          DisturbanceReport disturbances, List<String> warnings) {
     public ReportModel {
         netMotes = List.copyOf(netMotes);
         warnings = List.copyOf(warnings);
+    }
+
+    /** The same report with the listener comparison {@code l}. */
+    public ReportModel withListener(Listener l) {
+        return new ReportModel(identity, session, extrema, params, calibrationNote, detector, walk, closure, fit, netMotes,
+                map, l, disturbances, warnings);
     }
 
     /** The walk drawn on the map: closed when the loop is closed. */

@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Map;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.model.SessionSummary;
+import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.reassembly.Conflict;
 import org.netconsole.core.reassembly.ReassemblyReport;
 import org.netconsole.core.reassembly.SeqRange;
@@ -189,6 +190,64 @@ final class ReportTables {
             h.raw("</tbody></table>\n");
         }
         h.raw("</section>\n");
+    }
+
+    static void disturbances(Html h, ReportModel m) {
+        DisturbanceReport d = m.disturbances();
+        h.raw("<section id=\"disturbances\" aria-labelledby=\"disturbances-h\">\n<h2 id=\"disturbances-h\">Magnetic "
+                + "disturbances</h2>\n");
+        if (d.judged() == 0) {
+            h.raw("<p class=\"na\">Too few steps to judge the magnetic field.</p>\n</section>\n");
+            return;
+        }
+        h.raw("<table class=\"kv\"><caption>The session's field and the thresholds</caption><tbody>")
+                .raw(HtmlReport.row("Steps judged", Html.n("dist-judged", d.judged(), "step", "steps")))
+                .raw(HtmlReport.row("Reference field", Html.q(d.referenceFieldUt(), 2, "µT") + ", noise "
+                        + Html.q(d.fieldNoiseUt(), 3, "µT")))
+                .raw(HtmlReport.row("Reference dip", Html.q(d.referenceDipDeg(), 2, "°") + ", noise "
+                        + Html.q(d.dipNoiseDeg(), 3, "°")))
+                .raw(HtmlReport.row("Disturbed beyond", Html.q(d.fieldThresholdUt(), 2, "µT") + " or "
+                        + Html.q(d.dipThresholdDeg(), 2, "°")))
+                .raw(HtmlReport.row("Disturbed steps", Html.n("dist-steps", d.disturbedSteps(), "step", "steps") + " in "
+                        + Html.n("dist-spans", d.spans().size(), "span", "spans")))
+                .raw(HtmlReport.row("Bridged steps", Html.n("dist-bridged", d.bridgedSteps(), "step", "steps")
+                        + (m.params().bridge() ? "" : " (bridging off)")))
+                .raw("</tbody></table>\n");
+        if (d.spans().isEmpty()) {
+            h.raw("<p>No step's field departed from the session's: the compass headings stand.</p>\n</section>\n");
+            return;
+        }
+        h.raw("<table id=\"disturbance-spans\"><caption>Disturbed stretches</caption><thead><tr>")
+                .raw("<th scope=\"col\" class=\"num\">from</th><th scope=\"col\" class=\"num\">to</th>")
+                .raw("<th scope=\"col\" class=\"num\">steps</th><th scope=\"col\" class=\"num\">worst field</th>")
+                .raw("<th scope=\"col\" class=\"num\">worst dip</th><th scope=\"col\">heading</th></tr></thead><tbody>");
+        for (DisturbanceReport.Span s : d.spans().subList(0, Math.min(MAX_RANGES, d.spans().size()))) {
+            h.raw("<tr><td class=\"num\">").raw(Html.q(s.fromS(), 1, "s")).raw("</td><td class=\"num\">")
+                    .raw(Html.q(s.toS(), 1, "s")).raw("</td><td class=\"num\">").raw(Html.n(s.steps(), "step", "steps"))
+                    .raw("</td><td class=\"num\">").raw(Html.q(s.worstFieldUt(), 1, "µT")).raw("</td><td class=\"num\">")
+                    .raw(Html.q(s.worstDipDeg(), 1, "°")).raw("</td><td>").raw(bridge(s)).raw("</td></tr>");
+        }
+        if (d.spans().size() > MAX_RANGES) {
+            h.raw("<tr><td colspan=\"6\" class=\"note\">and " + (d.spans().size() - MAX_RANGES) + " more</td></tr>");
+        }
+        h.raw("</tbody></table>\n<p class=\"note\">A step is disturbed when its calibrated field's magnitude or dip "
+                + "departs from the session's by more than the thresholds (steel, a cabinet, rails). A short straight "
+                + "stretch is bridged: its headings are the undisturbed neighbours'. Figure 1 shades the stretches under "
+                + "the walk, Figure 4 on the heading plot.</p>\n</section>\n");
+    }
+
+    private static String bridge(DisturbanceReport.Span s) {
+        String why = switch (s.bridge()) {
+            case BRIDGED -> "bridged (" + s.bridgedSteps() + (s.bridgedSteps() == 1 ? " step)" : " steps)");
+            case OFF -> "compass kept (bridging off)";
+            case EDGE -> "compass kept: at the walk's edge or next to another stretch";
+            case LONG -> "compass kept: too long to bridge";
+            case HEADINGS -> "compass kept: the walk turned (headings either side differ)";
+            case TURN -> "compass kept: the accelerometer shows a turn"
+                    + (Double.isNaN(s.turnDeg()) ? "" : " of " + Math.round(Math.abs(s.turnDeg())) + "\u00a0°");
+            case BLIND -> "compass kept: too many lines lost to see a turn";
+        };
+        return Html.esc(why);
     }
 
     private static String ranges(List<SessionSummary.Range> rs) {

@@ -83,6 +83,6 @@ public record SessionReports(PreparedSession session, Extrema extrema, DetectorS
                     .filter(x -> x.navmote() == key.navmote() && x.session() == key.session()).findFirst().orElse(null));
         }
         return new ReportModel(id, session, extrema, params, calibrationNote, detector, walk, closure, fit,
-                origins.rows(session.lines()), map, listener, warnings);
+                origins.rows(session.lines()), map, listener, session.table().disturbances(params), warnings);
     }
 }

@@ -301,6 +301,72 @@ class ProcessReportTest {
     }
 
     @Test
+    void theMagneticDisturbancesAreSummaryJsonsAndTheFiguresShadeThem() throws Exception {
+        Path steel = ReportFixture.buildingPastSteel(dir);
+        Path html = dir.resolve("steel.html");
+        var r = DrCommandsTest.run("process", steel.toString(), "--out", dir.resolve("steel").toString(), "--report",
+                html.toString(), "--map", "building");
+        assertThat(r.code()).as(r.err()).isZero();
+        Document d = Jsoup.parse(html.toFile(), "UTF-8");
+        JsonNode md = JSON.readTree(dir.resolve("steel/summary.json").toFile()).path("sessions").get(0)
+                .path("magnetic_disturbances");
+        assertThat(md.path("spans").size()).as("the steel disturbs the walk").isPositive();
+        assertThat(Double.parseDouble(d.getElementById("dist-judged").attr("value"))).isEqualTo(md.path("judged_steps").asDouble());
+        assertThat(Double.parseDouble(d.getElementById("dist-steps").attr("value")))
+                .isEqualTo(md.path("disturbed_steps").asDouble());
+        assertThat(Double.parseDouble(d.getElementById("dist-bridged").attr("value")))
+                .isEqualTo(md.path("bridged_steps").asDouble());
+        var rows = d.select("#disturbance-spans tbody tr");
+        assertThat(rows).hasSize(md.path("spans").size());
+        for (int i = 0; i < rows.size(); i++) {
+            JsonNode span = md.path("spans").get(i);
+            var cells = rows.get(i).select("data");
+            assertThat(Double.parseDouble(cells.get(0).attr("value"))).isCloseTo(span.path("from_s").asDouble(), within(5e-4));
+            assertThat(Double.parseDouble(cells.get(2).attr("value"))).isEqualTo(span.path("steps").asDouble());
+            assertThat(rows.get(i).text()).contains(span.path("bridged").asBoolean() ? "bridged" : "compass kept");
+        }
+        assertThat(d.select("#trajectory .legend").text()).contains("magnetically disturbed");
+        assertThat(d.select("#heading figcaption").first().text()).contains("Shaded: the magnetically disturbed");
+        // the figures draw them: the shading's light raspberry on the heading plot, the bridged steps' dots on the walk
+        assertThat(pixels(d, "fig-heading", ProcessReportTest::shading)).as("shaded heading plot").isGreaterThan(20_000);
+        assertThat(pixels(d, "fig-trajectory", ProcessReportTest::raspberry)).as("bridged steps").isGreaterThan(100);
+        // and a clean walk says so, with nothing shaded
+        assertThat(report.getElementById("disturbances").text()).contains("No step's field departed");
+        assertThat(report.select("#heading figcaption").first().text()).doesNotContain("Shaded");
+        assertThat(pixels(report, "fig-heading", ProcessReportTest::shading)).isZero();
+        assertThat(pixels(report, "fig-trajectory", ProcessReportTest::raspberry)).as("antialiased edges only").isLessThan(20);
+    }
+
+    /** Pixels of the embedded image {@code id} whose colour passes {@code test}. */
+    static int pixels(Document d, String id, java.util.function.IntPredicate test) throws Exception {
+        String src = d.getElementById(id).attr("src");
+        BufferedImage b = ImageIO.read(new ByteArrayInputStream(Base64.getDecoder().decode(src.substring(src.indexOf(',') + 1))));
+        int n = 0;
+        for (int y = 0; y < b.getHeight(); y++) {
+            for (int x = 0; x < b.getWidth(); x++) {
+                n += test.test(b.getRGB(x, y)) ? 1 : 0;
+            }
+        }
+        return n;
+    }
+
+    /** The disturbance hue (Palette.disturbed, 0xC2185B) lightly over the plot's background. */
+    private static boolean shading(int rgb) {
+        int r = rgb >> 16 & 0xFF;
+        int g = rgb >> 8 & 0xFF;
+        int b = rgb & 0xFF;
+        return r > 225 && r - g >= 18 && b - g >= 5 && r > b;
+    }
+
+    /** The disturbance hue itself, as the bridged steps are drawn. */
+    private static boolean raspberry(int rgb) {
+        int r = rgb >> 16 & 0xFF;
+        int g = rgb >> 8 & 0xFF;
+        int b = rgb & 0xFF;
+        return r > 160 && g < 70 && b > 60 && b < 130;
+    }
+
+    @Test
     void textFromTheInputsIsEscaped() throws Exception {
         Path odd = dir.resolve("<b>&\"'odd.uart");
         Files.copy(lap.capture(), odd);

@@ -8,8 +8,8 @@ public final class ReportFixture {
     }
 
     /**
-     * Three reports of a simulated stadium lap: over the stadium map with control points fitted, with the loop
-     * closed over no map, and with the Listener's recording compared (harsh losses).
+     * Four reports: a simulated stadium lap over the stadium map with control points fitted, the same with the loop
+     * closed over no map, a harsh lap with the Listener's recording compared, a building walk past steel.
      */
     public static Path[] reports(Path dir) throws Exception {
         SimulatedLap lap = SimulatedLap.write(dir, 5);
@@ -22,7 +22,19 @@ public final class ReportFixture {
         Path[] harsh = harshLapWithListener(dir);
         run("process", harsh[0].toString(), "--report", compared.toString(), "--listener", harsh[1].toString(),
                 "--map", "stadium");
-        return new Path[] {fitted, closed, compared};
+        Path steel = dir.resolve("steel.html");
+        run("process", buildingPastSteel(dir).toString(), "--report", steel.toString(), "--map", "building");
+        return new Path[] {fitted, closed, compared, steel};
+    }
+
+    /** A building walk past strong steel (disturbed stretches, some bridged): its RelayMote capture. */
+    static Path buildingPastSteel(Path dir) throws Exception {
+        var sim = org.netconsole.sim.FieldTest.run(org.netconsole.sim.ScenarioSpec.building(), 3,
+                org.netconsole.sim.LossProfile.FIELD, org.netconsole.core.wire.Dialect.TINYOS1,
+                org.netconsole.sim.MagneticDisturbances.STRONG);
+        Path relay = dir.resolve("building-steel.uart");
+        java.nio.file.Files.write(relay, sim.relayCapture());
+        return relay;
     }
 
     /** A stadium lap under harsh losses: the RelayMote's capture and the Listener's. */

@@ -43,14 +43,20 @@ class DisturbanceGuiTest {
         Settings s = GuiTestSupport.freshSettings("disturbed");
         s.setDark(dark);
         s.setMap("building");
-        MainWindow w = onEdt(() -> {
+        // building and first painting the window, as GuiTestSupport.open: not timed by the watchdog
+        MainWindow w = EdtWatchdog.exempt("building the window", () -> {
             NetConsoleGui.installLookAndFeel(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(dir, s, null, false));
             m.setSize(width, height);
             m.setVisible(true);
-            m.start();
-            m.openCapture(capture);
+            m.validate();
+            m.getRootPane().paintImmediately(m.getRootPane().getBounds());
             return m;
+        });
+        onEdt(() -> {
+            w.start();
+            w.openCapture(capture);
+            return null;
         });
         try {
             await("the replay", () -> w.controller().sourceInfo().replay() != null, 20);

@@ -125,6 +125,7 @@ class ExportReportGuiTest {
         assertThat(c.select("#netmotes").text()).isEqualTo(d.select("#netmotes").text());
         assertThat(c.select("#reassembly table.kv").text()).isEqualTo(d.select("#reassembly table.kv").text());
         assertThat(c.select("#listener table").text()).isEqualTo(d.select("#listener table").text());
+        assertThat(c.select("#disturbances").text()).isEqualTo(d.select("#disturbances").text()).contains("Steps judged");
 
         // a report that cannot be written says so, and leaves nothing
         Path nowhere = dir.resolve("missing/report.html");
