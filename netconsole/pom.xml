@@ -74,6 +74,16 @@
       <scope>test</scope>
     </dependency>
     <dependency>
+      <groupId>org.jsoup</groupId>
+      <artifactId>jsoup</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>nu.validator</groupId>
+      <artifactId>validator</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <!-- runs a test class inside a test: proves the EDT watchdog fails a test that blocks the EDT -->
       <groupId>org.junit.platform</groupId>
       <artifactId>junit-platform-testkit</artifactId>

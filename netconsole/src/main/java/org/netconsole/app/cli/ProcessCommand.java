@@ -57,7 +57,8 @@ import picocli.CommandLine.Spec;
 /** {@code process CAPTURE... --out DIR}: headless reconstruction of every NavMote session in the inputs. */
 @Command(name = "process", mixinStandardHelpOptions = true,
         description = {"Reconstructs the trajectory of every NavMote session in captures or dumps.",
-                "Writes DIR/<navmote>-<session>.csv (one row per step), .geojson (local metres) and DIR/summary.json.",
+                "Writes DIR/<navmote>-<session>.csv (one row per step), .geojson (local metres) and DIR/summary.json,",
+                "and with --report a self-contained HTML field-test report of the session.",
                 "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr.",
                 "Steps whose magnetic field departs from the session's are flagged (disturbed) and short straight",
                 "stretches of them bridged (--no-bridge to keep their compass headings)."})
@@ -69,8 +70,23 @@ public final class ProcessCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
 
-    @Option(names = "--out", required = true, paramLabel = "DIR", description = "output directory (created if missing)")
+    @Option(names = "--out", paramLabel = "DIR", description = "output directory (created if missing); needed unless --report is given")
     Path out;
+
+    @Option(names = "--report", paramLabel = "FILE.html",
+            description = {"write the field-test report: one HTML file with the walk over the map, the paper's plots,",
+                    "the reassembly per NetMote, calibration, knobs, fit and loop closure (one session: --session",
+                    "when the input has several)"})
+    Path report;
+
+    @Option(names = "--listener", paramLabel = "LISTENER_CAPTURE", converter = InputFile.Converter.class,
+            description = {"with --report: the Listener's recording of the dump (capture or JSON Lines), compared with the",
+                    "one CAPTURE as the Listener's compare does (downloaded, received, missing, per NetMote)"})
+    Path listener;
+
+    @Option(names = "--map", paramLabel = "ID|FILE.map.json",
+            description = "the map the report draws the walk on: a bundled or user map id (stadium, building, test-area) or a sidecar")
+    String map;
 
     @Option(names = "--format", split = ",", paramLabel = "csv,geojson", converter = TrajectoryFormat.Converter.class,
             description = "trajectory files to write (default csv,geojson)")
@@ -104,31 +120,47 @@ public final class ProcessCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    /** The warnings printed, for the report. */
+    private final List<String> warnings = new ArrayList<>();
+
     @Override
     public Integer call() throws IOException {
         InputFile.checkAll(inputs);
+        if (out == null && report == null) {
+            throw new Cli.UserException("nothing to write: give --out DIR, --report FILE.html or both");
+        }
+        if (listener != null && (report == null || inputs.size() != 1)) {
+            throw new Cli.UserException("--listener: compares the Listener's recording with one RelayMote CAPTURE for the"
+                    + " report: give --report and one CAPTURE");
+        }
+        org.netconsole.maps.GeoMap reportMap = map == null ? null : ProcessReport.loadMap(map);
+        ProcessReport reporter = report == null ? null : new ProcessReport();
         Set<TrajectoryFormat> fmt = EnumSet.copyOf(formats);
         DrParameters params = dr.parameters();
         PrintWriter err = spec.commandLine().getErr();
         for (String w : dr.warnings()) {
             warn(w);
         }
-        DrInputs.Loaded loaded = DrInputs.load(inputs, Terminal.progressTo(err));
+        DrInputs.Loaded loaded = DrInputs.load(inputs, Terminal.progressTo(err),
+                reporter == null ? (f, p) -> { } : reporter.tap());
         for (int i = 0; i < loaded.paths().size(); i++) {
             for (RecordingGap g : loaded.summaries().get(i).gaps()) {
-                err.println("process: " + loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
-                        + "; lines in it were received but not recorded");
+                String gap = loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
+                        + "; lines in it were received but not recorded";
+                err.println("process: " + gap);
+                warnings.add(gap);
             }
         }
         Instant t0 = Files.getLastModifiedTime(inputs.get(0)).toInstant();
         List<ControlPoint> cps = controlPoints(controlPoints);
         List<SessionLines> sessions = loaded.sessions();
-        if (session != null || !cps.isEmpty()) {
+        if (session != null || !cps.isEmpty() || report != null) {
             sessions = List.of(SessionOption.pick(session, sessions));
         }
         List<SessionResult> results = new ArrayList<>();
         List<MapMatcher.Result> fits = new ArrayList<>();
         List<Closed> closures = new ArrayList<>();
+        List<TrajectoryParams> befores = new ArrayList<>();
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (SessionLines sl : sessions) {
             PreparedSession prepared = DeadReckoning.prepare(sl, params.detector());
@@ -153,6 +185,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 TrajectoryParams fitted = fit.correction().applyTo(r.params());
                 String label = sl.key().label();
                 TrajectoryParams before = r.params();
+                befores.add(before);
                 Plausibility.fit(before.k(), fitted.k(), before.rotationDeg(), fitted.rotationDeg())
                         .ifPresent(f -> warn(label + ": " + f.message()));
                 r = new SessionResult(r.session(), fitted, r.session().trajectory(fitted), r.calibrationNote());
@@ -162,16 +195,22 @@ public final class ProcessCommand implements Callable<Integer> {
             closures.add(lc == null ? null : Closed.of(r.trajectory(), lc));
             results.add(r);
             fits.add(fit);
+            if (fit == null) {
+                befores.add(null);
+            }
         }
         List<DisturbanceReport> disturbances = results.stream().map(SessionResult::disturbances).toList();
-        List<String> others;
+        List<String> others = List.of();
         try {
             // no reader ever sees half a file: each is written aside and renamed, summary.json last
-            OutputFolder folder = new OutputFolder(out, SUMMARY);
+            OutputFolder folder = out == null ? null : new OutputFolder(out, SUMMARY);
             for (int i = 0; i < sessions.size(); i++) {
                 String base = sessions.get(i).key().label();
                 Trajectory t = closures.get(i) == null ? results.get(i).trajectory() : closures.get(i).trajectory();
                 warnSteps(base, t, fits.get(i) != null);
+                if (folder == null) {
+                    continue;
+                }
                 if (fmt.contains(TrajectoryFormat.CSV)) {
                     folder.write(base + ".csv", w -> writeCsv(w, t));
                 }
@@ -179,14 +218,16 @@ public final class ProcessCommand implements Callable<Integer> {
                     folder.write(base + ".geojson", w -> writeGeoJson(w, base, t0, t));
                 }
             }
-            others = folder.others();
-            ObjectNode summary = summary(loaded, params, results, fits, closures);
-            for (int i = 0; i < results.size(); i++) {
-                DisturbanceJson.put((ObjectNode) summary.get("sessions").get(i), disturbances.get(i), params.bridge());
+            if (folder != null) {
+                others = folder.others();
+                ObjectNode summary = summary(loaded, params, results, fits, closures);
+                for (int i = 0; i < results.size(); i++) {
+                    DisturbanceJson.put((ObjectNode) summary.get("sessions").get(i), disturbances.get(i), params.bridge());
+                }
+                summary.putPOJO("files", folder.written());
+                summary.putPOJO("other_files", others);
+                folder.writeRecord(w -> JSON.writeValue(w, summary));
             }
-            summary.putPOJO("files", folder.written());
-            summary.putPOJO("other_files", others);
-            folder.writeRecord(w -> JSON.writeValue(w, summary));
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(e.getMessage() + "; " + out + " holds no complete run (no " + SUMMARY + ")",
                     Cli.EXIT_WRITE_FAILED);
@@ -194,6 +235,15 @@ public final class ProcessCommand implements Callable<Integer> {
         if (!others.isEmpty()) {
             err.println("process: " + out + ": " + others.size() + " file" + (others.size() == 1 ? "" : "s")
                     + " from an earlier run kept, not part of this one: " + String.join(", ", others));
+        }
+        if (reporter != null) {
+            var model = reporter.model(inputs, results.get(0), befores.get(0), closures.get(0), fits.get(0),
+                    params.detector(), reportMap, warnings, "netconsole "
+                            + String.join(" ", spec.commandLine().getParseResult().originalArgs()));
+            if (listener != null) {
+                model = ProcessReport.withListener(model, listener, inputs.get(0));
+            }
+            ProcessReport.write(report, model);
         }
         PrintWriter o = spec.commandLine().getOut();
         for (int i = 0; i < results.size(); i++) {
@@ -353,6 +403,7 @@ public final class ProcessCommand implements Callable<Integer> {
     }
 
     private void warn(String message) {
+        warnings.add(message);
         PrintWriter err = spec.commandLine().getErr();
         err.println("process: warning: " + message);
         err.flush();

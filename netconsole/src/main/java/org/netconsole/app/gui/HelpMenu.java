@@ -13,7 +13,6 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Properties;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JDialog;
@@ -70,16 +69,8 @@ final class HelpMenu {
 
     /** NetConsole's version from the build ("0.1.0-SNAPSHOT"). */
     static String version() {
-        try (InputStream in = HelpMenu.class.getResourceAsStream("version.properties")) {
-            Properties p = new Properties();
-            if (in != null) {
-                p.load(in);
-            }
-            String v = p.getProperty("version", "");
-            return v.isEmpty() || v.startsWith("${") ? "(development build)" : v;
-        } catch (IOException e) {
-            return "(unknown)";
-        }
+        String v = org.netconsole.app.Version.number();
+        return v.equals("unknown") ? "(development build)" : v;
     }
 
     /** The bundled libraries (licences.tsv). */
