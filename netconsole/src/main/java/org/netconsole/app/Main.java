@@ -1,5 +1,6 @@
 package org.netconsole.app;
 
+import java.io.PrintWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
@@ -23,7 +24,53 @@ import picocli.CommandLine.Command;
 public final class Main implements Runnable {
 
     public static void main(String[] args) {
-        System.exit(Cli.runMain("netconsole", commandLine(), args));
+        System.exit(Cli.runMain("netconsole", Main::execute, args));
+    }
+
+    /**
+     * Runs {@code args} as {@link #main} does, against {@code out} and {@code err}: plain
+     * {@code decode FILE...} without picocli ({@link org.netconsole.app.cli.DecodeCommand#runPlain}),
+     * {@code NAME ...} with only that subcommand's model, anything else with the whole command line.
+     * Returns the exit code; tests run it in process.
+     */
+    public static int execute(String[] args, PrintWriter out, PrintWriter err) {
+        if (args.length > 0 && args[0].equals("decode")) {
+            Integer rc = org.netconsole.app.cli.DecodeCommand.runPlain(args, out, err);
+            if (rc != null) {
+                return rc;
+            }
+        }
+        CommandLine cl = args.length > 0 ? single(args[0]) : null;
+        return (cl != null ? cl : commandLine()).setOut(out).setErr(err).execute(args);
+    }
+
+    /**
+     * For {@code netconsole NAME ...}: a command line with only that subcommand, so start-up does
+     * not build every command's model (a third of a second before `decode` reads a byte). Null
+     * when NAME is not a subcommand.
+     */
+    static CommandLine single(String name) {
+        for (Class<?> c : Main.class.getAnnotation(Command.class).subcommands()) {
+            Command cmd = c.getAnnotation(Command.class);
+            if (cmd != null && cmd.name().equals(name) && c != CommandLine.HelpCommand.class) {
+                CommandLine cl = new CommandLine(new Root());
+                try {
+                    cl.addSubcommand(name, CommandLine.defaultFactory().create(c));
+                } catch (Exception e) {
+                    return null;
+                }
+                return Cli.configure(cl);
+            }
+        }
+        return null;
+    }
+
+    /** The root of {@link #single}: the same name, version and help as this one. */
+    @Command(name = "netconsole", mixinStandardHelpOptions = true, version = "NetConsole 0.1.0")
+    static final class Root implements Runnable {
+        @Override
+        public void run() {
+        }
     }
 
     /** Runs the command line and returns the exit code, for tests. */

@@ -6,6 +6,7 @@ import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.RawFrame;
 
 /**
  * Bytes in, typed packets out: the one decode path that live sources and replays share.
@@ -24,10 +25,24 @@ public final class PacketDecoder implements ByteSink {
     /**
      * @param packets  every valid packet, in stream order
      * @param acks     every ack frame
-     * @param rejected every dropped frame candidate (may be null)
+     * @param rejected every dropped frame candidate, and every good-CRC frame that is not a packet
+     *                 ({@link FrameListener#onRawFrame}); may be null
      */
     public PacketDecoder(Consumer<ReceivedPacket> packets, Consumer<Frame> acks, FrameListener rejected) {
-        this.frames = new FrameDecoder(new FrameListener() {
+        this(packets, acks, rejected, -1);
+    }
+
+    /**
+     * A decoder for one block of a capture that starts with a flag at stream offset
+     * {@code flagOffset} (FrameDecoder#lastBlockStart): feed it the bytes after that flag.
+     */
+    public static PacketDecoder fromFlag(long flagOffset, Consumer<ReceivedPacket> packets, FrameListener rejected) {
+        return new PacketDecoder(packets, f -> { }, rejected, flagOffset);
+    }
+
+    private PacketDecoder(Consumer<ReceivedPacket> packets, Consumer<Frame> acks, FrameListener rejected,
+                          long flagOffset) {
+        FrameListener listener = new FrameListener() {
             @Override
             public void onFrame(Frame frame) {
                 if (!frame.hasPacket()) {
@@ -49,7 +64,15 @@ public final class PacketDecoder implements ByteSink {
                     rejected.onRejected(offset, why);
                 }
             }
-        });
+
+            @Override
+            public void onRawFrame(RawFrame frame) {
+                if (rejected != null) {
+                    rejected.onRawFrame(frame);
+                }
+            }
+        };
+        this.frames = flagOffset < 0 ? new FrameDecoder(listener) : new FrameDecoder(listener, flagOffset);
     }
 
     @Override

@@ -38,11 +38,14 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * TinyOS 1.x and 2.x SerialForwarder at once. Runs until interrupted (Ctrl-C) or for --duration.
  */
 @Command(name = "gateway", mixinStandardHelpOptions = true,
-        description = {"Serves one serial link to many consoles as a TinyOS 1.x and 2.x SerialForwarder.",
-                "Read-only unless --allow-write.",
-                "Exit status: 0 after a clean stop, 1 when the serial port or a TCP port",
-                "cannot be opened, 2 on bad arguments, 3 when --record could not write",
-                "everything received (a full disk: the holes are marked in the recording)."})
+        description = {"Serves one serial link to many consoles as a TinyOS SerialForwarder,",
+                "1.x and 2.x at once. Read-only unless --allow-write (the link-level acks",
+                "motes ask for are answered either way, as SerialForwarder does).",
+                "Exit status: 0 after a clean stop (--duration, Ctrl-C or SIGTERM: the",
+                "recording is flushed to disk and a final status line printed), 1 when the",
+                "serial port or a TCP port cannot be opened, 2 on bad arguments, 3 when",
+                "--record could not write everything received (a full disk: the holes are",
+                "marked in the recording)."})
 public final class GatewayCommand implements Callable<Integer> {
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS");
 
@@ -105,25 +108,28 @@ public final class GatewayCommand implements Callable<Integer> {
             }
         };
         ByteSource link = Sources.live().open(sourceSpec);
-        Gateway gateway = new Gateway(config, config.allowWrite() ? link::write : null, log);
-        SessionRecorder recorder = null;
+        // The transport also carries the link-level acks a read-only gateway gives the motes.
+        Gateway gateway = new Gateway(config, link::write, log);
+        SessionRecorder[] recorder = {null};
+        Stopper stopper = new Stopper(link, gateway, recorder, log);
         try {
             try {
                 gateway.start();
             } catch (Gateway.BindFailure e) {
-                throw new Cli.UserException(e.getMessage() + "; choose another with "
-                        + (e.version() == SfVersion.V1 ? "--sf1" : "--sf2") + " PORT or turn it off", 1);
+                throw new Cli.UserException(e.getMessage() + (e.getMessage().contains(" is taken")
+                        ? "; choose another with " + (e.version() == SfVersion.V1 ? "--sf1" : "--sf2")
+                        + " PORT or turn it off" : ""), 1);
             }
             List<ByteSink> sinks = new ArrayList<>();
             sinks.add(gateway);
             if (record != null) {
                 try {
-                    recorder = SessionRecorder.inNewFolder(record);
+                    recorder[0] = SessionRecorder.inNewFolder(record);
                 } catch (IOException e) {
                     throw new Cli.UserException("cannot record under " + record + ": " + e.getMessage(), 1);
                 }
-                sinks.add(new RecordingSink(recorder));
-                recorder.addHealthListener(h -> log.accept(h.changeLine()));
+                sinks.add(new RecordingSink(recorder[0]));
+                recorder[0].addHealthListener(h -> log.accept(h.changeLine()));
             }
             AtomicBoolean recordFailed = new AtomicBoolean();
             FanOutSink fan = new FanOutSink((sink, e) -> {
@@ -139,32 +145,74 @@ public final class GatewayCommand implements Callable<Integer> {
             log.accept("gateway: " + link.describe() + " served as " + served(gateway) + " on "
                     + config.bind().getHostAddress() + (config.allowWrite()
                     ? ", client writes go to the motes as " + config.writeDialect().id() : ", read-only")
-                    + (recorder != null ? ", recording to " + recorder.folder() : ""));
+                    + (recorder[0] != null ? ", recording to " + recorder[0].folder() : ""));
             if (!config.bind().isLoopbackAddress()) {
                 log.accept("gateway: warning: listening on " + config.bind().getHostAddress()
                         + ", so other machines can read the motes' traffic"
                         + (config.allowWrite() ? " and send them commands" : ""));
             }
-            SessionRecorder rec = recorder;
-            runUntilStopped(gateway, () -> gateway.status().line() + recorderPart(rec), log);
-            // Input first, so nothing arrives at a closed gateway or recorder; closing marks an open hole.
-            link.close();
-            gateway.close();
-            if (recorder != null) {
-                recorder.close();
-            }
-            log.accept("gateway: stopped; " + gateway.status().line() + recorderPart(recorder));
-            if (recorder != null && !recorder.health().ok()) {
-                log.accept("gateway: the recording in " + recorder.folder() + " is incomplete: " + recorder.health().line());
-                return Cli.EXIT_WRITE_FAILED;
-            }
-            return 0;
+            SessionRecorder rec = recorder[0];
+            runUntilStopped(stopper, () -> gateway.status().line() + recorderPart(rec), log);
+            return stopper.exitCode();
         } finally {
+            stopper.stop(null);
+        }
+    }
+
+    /**
+     * The one way the gateway stops, whoever asks (the end of --duration, Ctrl-C or SIGTERM, the
+     * JVM shutting down): the link first, so nothing arrives at a closed gateway or recorder; then
+     * the gateway (no more accepts, clients told); then the recording, flushed and fsynced (closing
+     * marks a hole still open); then the final status line with the recording's state. Once only.
+     */
+    private static final class Stopper {
+        private final ByteSource link;
+        private final Gateway gateway;
+        private final SessionRecorder[] recorder;
+        private final java.util.function.Consumer<String> log;
+        private boolean stopped;
+        private boolean recordingIncomplete;
+
+        Stopper(ByteSource link, Gateway gateway, SessionRecorder[] recorder, java.util.function.Consumer<String> log) {
+            this.link = link;
+            this.gateway = gateway;
+            this.recorder = recorder;
+            this.log = log;
+        }
+
+        /** @param why a note for the final line ("SIGTERM"), or null */
+        synchronized void stop(String why) {
+            if (stopped) {
+                return;
+            }
+            stopped = true;
+            boolean wasStarted = gateway.port(SfVersion.V1) > 0 || gateway.port(SfVersion.V2) > 0;
             link.close();
             gateway.close();
-            if (recorder != null) {
-                recorder.close();
+            SessionRecorder r = recorder[0];
+            String recording = "";
+            if (r != null) {
+                try {
+                    r.close();
+                    recording = "; recording flushed to " + r.folder();
+                } catch (IOException e) {
+                    recording = "; recording NOT flushed: " + e.getMessage();
+                    recordingIncomplete = true;
+                }
             }
+            if (wasStarted) {
+                log.accept("gateway: stopped" + (why != null ? " (" + why + ")" : "") + recording + "; "
+                        + gateway.status().line() + recorderPart(r));
+            }
+            if (r != null && !r.health().ok()) {
+                recordingIncomplete = true;
+                log.accept("gateway: the recording in " + r.folder() + " is incomplete: " + r.health().line());
+            }
+        }
+
+        /** 0, or {@link Cli#EXIT_WRITE_FAILED} when the recording missed data or could not be synced. */
+        synchronized int exitCode() {
+            return recordingIncomplete ? Cli.EXIT_WRITE_FAILED : 0;
         }
     }
 
@@ -173,10 +221,18 @@ public final class GatewayCommand implements Callable<Integer> {
         return r == null ? "" : " | " + r.health().line();
     }
 
-    private void runUntilStopped(Gateway gateway, java.util.function.Supplier<String> statusLine,
+    private void runUntilStopped(Stopper stopper, java.util.function.Supplier<String> statusLine,
                                  java.util.function.Consumer<String> log) throws InterruptedException {
         CountDownLatch stop = new CountDownLatch(1);
-        Thread hook = new Thread(stop::countDown, "gateway-shutdown");
+        String[] why = {null};
+        // Ctrl-C and SIGTERM end the wait below, so the stop runs here and the exit status is the
+        // command's (0, or 3 for an incomplete recording); a JVM shutting down for another reason
+        // still stops through the hook.
+        List<Runnable> restore = Signals.onInterrupt(name -> {
+            why[0] = name;
+            stop.countDown();
+        });
+        Thread hook = new Thread(() -> stopper.stop("JVM shutting down"), "gateway-shutdown");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
             long end = duration > 0 ? System.nanoTime() + TimeUnit.SECONDS.toNanos(duration) : Long.MAX_VALUE;
@@ -186,21 +242,23 @@ public final class GatewayCommand implements Callable<Integer> {
                 long now = System.nanoTime();
                 long wake = Math.min(end, next);
                 if (now >= end) {
-                    return;
+                    break;
                 }
                 if (stop.await(Math.max(1, wake - now), TimeUnit.NANOSECONDS)) {
-                    return;
+                    break;
                 }
                 if (System.nanoTime() >= next) {
                     log.accept(statusLine.get());
                     next += every;
                 }
             }
+            stopper.stop(why[0]);
         } finally {
+            restore.forEach(Runnable::run);
             try {
                 Runtime.getRuntime().removeShutdownHook(hook);
             } catch (IllegalStateException shuttingDown) {
-                // the hook is running: we are stopping because of it
+                // the hook is running or has run
             }
         }
     }
@@ -216,8 +274,9 @@ public final class GatewayCommand implements Callable<Integer> {
     }
 
     private GatewayConfig config() {
-        if (queue < 1) {
-            throw new Cli.UserException("--queue: " + queue + " is not a queue length (1 or more packets)");
+        if (queue < 1 || queue > GatewayConfig.MAX_QUEUE) {
+            throw new Cli.UserException("--queue: expected 1.." + GatewayConfig.MAX_QUEUE + " packets per client, not "
+                    + queue);
         }
         if (statusEvery < 0) {
             throw new Cli.UserException("--status-every: " + statusEvery + " is negative (0: no status lines)");

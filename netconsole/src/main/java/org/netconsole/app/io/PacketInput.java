@@ -17,12 +17,16 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.DecoderCounters;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.RawFrame;
 
 /**
  * Reads what the field team brings back: a raw UART capture or a JSON Lines decoded dump (told
  * apart by their first lines, {@link #detect}), delivering packets in stream order on the caller's
- * thread. Dump lines are read strictly ({@link DumpLineReader}); rejected lines are counted by
- * reason. Holes the recorder marked (a gap line in a dump, the sidecar {@code X.gaps} of a capture
+ * thread; good-CRC frames that are not packets (a capture's, or a dump's raw-frame lines) go to
+ * their own callback. Dump lines are read strictly ({@link DumpLineReader}); rejected lines are
+ * counted by reason. Holes the recorder marked (a gap line in a dump, the sidecar {@code X.gaps} of a capture
  * {@code X}) are reported in the summary.
  */
 public final class PacketInput {
@@ -44,11 +48,13 @@ public final class PacketInput {
      * @param packets  packets delivered
      * @param badLines dump lines that were not a valid packet object (dumps only)
      * @param malformedMessages packets of a known type whose payload did not fit
+     * @param rawFrames good-CRC frames that are not packets (captures), or dump lines recording one
      * @param badLineReasons    badLines by reason ("bad am", "crc mismatch", "trailing data", ...), sorted
      * @param gaps     holes in the recording, as the recorder marked them
      */
     public record Summary(Format format, long bytes, DecoderCounters frames, long packets, long badLines,
-                          long malformedMessages, Map<String, Long> badLineReasons, List<RecordingGap> gaps) {
+                          long malformedMessages, long rawFrames, Map<String, Long> badLineReasons,
+                          List<RecordingGap> gaps) {
         public Summary {
             badLineReasons = java.util.Collections.unmodifiableMap(new TreeMap<>(badLineReasons));
             gaps = List.copyOf(gaps);
@@ -68,6 +74,12 @@ public final class PacketInput {
 
     /** Reads {@code path}; {@code progress} gets the bytes read so far, now and then. */
     public static Summary read(Path path, Consumer<ReceivedPacket> out, LongConsumer progress) throws IOException {
+        return read(path, out, f -> { }, progress);
+    }
+
+    /** Reads {@code path}; {@code raw} gets the good-CRC frames that are not packets, in stream order with the packets. */
+    public static Summary read(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw, LongConsumer progress)
+            throws IOException {
         if (Files.isDirectory(path)) {
             throw new InputException(path + ": is a directory");
         }
@@ -81,9 +93,19 @@ public final class PacketInput {
             throw new InputException(path + ": empty file");
         }
         try {
-            return detect(path) == Format.JSONL ? readDump(path, size, out, progress) : readCapture(path, out, progress);
+            return detect(path) == Format.JSONL ? readDump(path, size, out, raw, progress)
+                    : readCapture(path, out, raw, progress);
         } catch (java.nio.file.AccessDeniedException e) {
             throw new InputException(path + ": permission denied");
+        }
+    }
+
+    /** Whether {@code path} is a readable, non-empty capture (not a dump); false lets {@link #read} say what is wrong. */
+    public static boolean isCapture(Path path) {
+        try {
+            return Files.isRegularFile(path) && Files.size(path) > 0 && detect(path) == Format.CAPTURE;
+        } catch (IOException e) {
+            return false;
         }
     }
 
@@ -143,12 +165,23 @@ public final class PacketInput {
         return true;
     }
 
-    private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, LongConsumer progress)
-            throws IOException {
+    private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
+                                       LongConsumer progress) throws IOException {
         long[] packets = {0};
+        long[] rawFrames = {0};
         PacketDecoder decoder = new PacketDecoder(p -> {
             packets[0]++;
             out.accept(p);
+        }, f -> { }, new FrameListener() {
+            @Override
+            public void onFrame(Frame frame) {
+            }
+
+            @Override
+            public void onRawFrame(RawFrame frame) {
+                rawFrames[0]++;
+                raw.accept(frame);
+            }
         });
         long total = 0;
         try (InputStream in = Files.newInputStream(path)) {
@@ -161,7 +194,7 @@ public final class PacketInput {
             }
         }
         return new Summary(Format.CAPTURE, total, decoder.frameCounters(), packets[0], 0,
-                decoder.malformedMessages(), Map.of(), sidecarGaps(path));
+                decoder.malformedMessages(), rawFrames[0], Map.of(), sidecarGaps(path));
     }
 
     /** The holes the recorder noted for capture {@code path} in its sidecar, if there is one. */
@@ -189,17 +222,20 @@ public final class PacketInput {
     private static final class DumpLines {
         final DumpLineReader reader = new DumpLineReader();
         final Consumer<ReceivedPacket> out;
+        final Consumer<RawFrame> raw;
         final Map<String, Long> reasons = new TreeMap<>();
         final List<RecordingGap> gaps = new ArrayList<>();
         long packets;
         long bad;
         long malformed;
+        long rawFrames;
         byte[] carry = new byte[1024];
         int carried;
         boolean tooLong;
 
-        DumpLines(Consumer<ReceivedPacket> out) {
+        DumpLines(Consumer<ReceivedPacket> out, Consumer<RawFrame> raw) {
             this.out = out;
+            this.raw = raw;
         }
 
         void bytes(byte[] b, int off, int len) {
@@ -259,6 +295,9 @@ public final class PacketInput {
                 }
                 packets++;
                 out.accept(r.packet());
+            } else if (r.raw() != null) {
+                rawFrames++;
+                raw.accept(r.raw());
             } else if (r.gap() != null) {
                 gaps.add(r.gap());
             } else {
@@ -272,9 +311,9 @@ public final class PacketInput {
         }
     }
 
-    private static Summary readDump(Path path, long size, Consumer<ReceivedPacket> out, LongConsumer progress)
-            throws IOException {
-        DumpLines lines = new DumpLines(out);
+    private static Summary readDump(Path path, long size, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
+                                    LongConsumer progress) throws IOException {
+        DumpLines lines = new DumpLines(out, raw);
         long read = 0;
         try (InputStream in = Files.newInputStream(path)) {
             byte[] buf = new byte[CHUNK];
@@ -291,7 +330,7 @@ public final class PacketInput {
         lines.endCarried(); // a last line without its newline
         progress.accept(size);
         return new Summary(Format.JSONL, size, DecoderCounters.ZERO, lines.packets, lines.bad, lines.malformed,
-                lines.reasons, lines.gaps);
+                lines.rawFrames, lines.reasons, lines.gaps);
     }
 
     /**

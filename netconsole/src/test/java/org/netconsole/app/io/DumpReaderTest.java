@@ -10,6 +10,8 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
@@ -20,6 +22,7 @@ import org.netconsole.core.msg.MessageCodec;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.core.wire.RawFrame;
 
 /** The JSON Lines dump reader: found by more than its first line, strict, and checked by its CRC. */
 class DumpReaderTest {
@@ -124,6 +127,40 @@ class DumpReaderTest {
         }
         assertThat(changed).as("flips read as a different packet, of %d accepted", accepted).isZero();
         assertThat(reader.read(line, 0, line.length).packet().packet()).isEqualTo(rp.packet());
+    }
+
+    @Test
+    void aRawFrameLineIsReadStrictlyAndCheckedByItsCrc() {
+        RawFrame f = new RawFrame(1234, 1_765_000_000_000_001L, HexFormat.of().parseHex("4501ffff000002220601"),
+                "dispatch byte 0x01 is not an AM packet (0x00)");
+        AsciiBuffer b = new AsciiBuffer(64);
+        DumpFormat.append(b, f);
+        String line = b.toString();
+        DumpLineReader reader = new DumpLineReader();
+        assertThat(reader.read(line).raw()).isEqualTo(f);
+        byte[] bytes = line.getBytes(StandardCharsets.UTF_8);
+        int changed = 0;
+        for (int bit = 0; bit < bytes.length * 8; bit++) {
+            byte[] x = bytes.clone();
+            x[bit / 8] ^= (byte) (1 << (bit % 8));
+            RawFrame q = reader.read(x, 0, x.length).raw();
+            if (q != null && !(q.offset() == f.offset() && q.timeMicros() == f.timeMicros()
+                    && Arrays.equals(q.content(), f.content()))) {
+                changed++;
+            }
+        }
+        assertThat(changed).as("flips read as another frame").isZero();
+        assertThat(reader.read(line.replace("tinyos2", "tinyos1")).rejected()).isEqualTo("bad dialect");
+        assertThat(reader.read(line.replace(",\"error\"", ",\"am\":1,\"error\"")).rejected())
+                .isEqualTo("packet key in a frame line");
+        assertThat(reader.read(line.replace("4501ffff000002220601", "")).rejected()).isEqualTo("bad frame");
+        assertThat(reader.read(line.replaceFirst(",\"error\":\"[^\"]*\"", "")).rejected()).isEqualTo("missing error");
+        // an unknown protocol byte names no dialect
+        RawFrame unknown = new RawFrame(0, 0, new byte[] {(byte) 0xFF, 0x42}, "unknown protocol byte 0xff");
+        b.reset();
+        DumpFormat.append(b, unknown);
+        assertThat(b.toString()).contains("\"dialect\":null");
+        assertThat(reader.read(b.toString()).raw()).isEqualTo(unknown);
     }
 
     @Test
