@@ -47,6 +47,12 @@ public final class DrOptions {
                     + "goes through all headings (default; --no-refine: the calibration walk alone, as in the paper)")
     boolean refine = true;
 
+    @Option(names = "--bridge", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = {"magnetic disturbances: walk a short disturbed stretch straight with the heading of the",
+                    "undisturbed steps around it when both sides agree and the accelerometer shows no turn",
+                    "(default; --no-bridge: keep the compass headings, still flagged)"})
+    boolean bridge = TrajectoryParams.DEFAULT_BRIDGE;
+
     @Option(names = "--min-delta", paramLabel = "M/S2", converter = Numbers.NonNegative.class,
             description = "step detection: threshold floor, 0 or more (default ${DEFAULT-VALUE})")
     double minDelta = DetectorSettings.DEFAULTS.minDelta();
@@ -84,7 +90,7 @@ public final class DrOptions {
         refuse("--rotation", Plausibility.angle(rotation));
         double e = start == null ? Double.NaN : start.east();
         double n = start == null ? Double.NaN : start.north();
-        return new DrParameters(k, declination, rotation, e, n, calibrationChoice(), detector());
+        return new DrParameters(k, declination, rotation, e, n, calibrationChoice(), detector(), bridge);
     }
 
     /** The knobs' warnings (implausible, not refused), one line each, for stderr. */

@@ -30,6 +30,7 @@ import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.reassembly.Conflict;
 import org.netconsole.core.reassembly.ReassemblyReport;
@@ -57,9 +58,11 @@ import picocli.CommandLine.Spec;
 @Command(name = "process", mixinStandardHelpOptions = true,
         description = {"Reconstructs the trajectory of every NavMote session in captures or dumps.",
                 "Writes DIR/<navmote>-<session>.csv (one row per step), .geojson (local metres) and DIR/summary.json.",
-                "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr."})
+                "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr.",
+                "Steps whose magnetic field departs from the session's are flagged (disturbed) and short straight",
+                "stretches of them bridged (--no-bridge to keep their compass headings)."})
 public final class ProcessCommand implements Callable<Integer> {
-    static final String CSV_HEADER = "step,t_s,east_m,north_m,heading_deg,length_m,interpolated";
+    static final String CSV_HEADER = "step,t_s,east_m,north_m,heading_deg,length_m,interpolated,disturbed,bridged";
     static final String SUMMARY = "summary.json";
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
 
@@ -160,6 +163,7 @@ public final class ProcessCommand implements Callable<Integer> {
             results.add(r);
             fits.add(fit);
         }
+        List<DisturbanceReport> disturbances = results.stream().map(SessionResult::disturbances).toList();
         List<String> others;
         try {
             // no reader ever sees half a file: each is written aside and renamed, summary.json last
@@ -177,6 +181,9 @@ public final class ProcessCommand implements Callable<Integer> {
             }
             others = folder.others();
             ObjectNode summary = summary(loaded, params, results, fits, closures);
+            for (int i = 0; i < results.size(); i++) {
+                DisturbanceJson.put((ObjectNode) summary.get("sessions").get(i), disturbances.get(i), params.bridge());
+            }
             summary.putPOJO("files", folder.written());
             summary.putPOJO("other_files", others);
             folder.writeRecord(w -> JSON.writeValue(w, summary));
@@ -198,6 +205,7 @@ public final class ProcessCommand implements Callable<Integer> {
                     100 * r.session().report().shareLost(),
                     implausible == 0 ? "" : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
                     r.calibration().method()));
+            o.println(DisturbanceJson.line(disturbances.get(i)));
             Closed c = closures.get(i);
             if (c != null) {
                 o.println(String.format(Locale.ROOT, "  loop closed: misclosure %.2f m (east %.2f, north %.2f), %.2f%% of"
@@ -227,7 +235,8 @@ public final class ProcessCommand implements Callable<Integer> {
             fixed(sb, t.north()[i], 3).append(',');
             fixed(sb, t.headingDeg()[i], 2).append(',');
             fixed(sb, t.lengthM()[i], 3).append(',');
-            sb.append(t.interpolated()[i]).append('\n');
+            sb.append(t.interpolated()[i]).append(',').append(t.disturbed()[i]).append(',').append(t.bridged()[i])
+                    .append('\n');
             w.append(sb);
         }
     }
@@ -289,6 +298,20 @@ public final class ProcessCommand implements Callable<Integer> {
         for (int i = 0; i < t.count(); i++) {
             sb.append(", ").append(t.interpolated()[i]);
             flushIfLarge(w, sb);
+        }
+        // magnetic disturbances, only when there are any (absent: none; a 24-hour session writes 350,000
+        // booleans less): the start (before the first step) is neither
+        if (t.disturbedCount() > 0) {
+            sb.append(" ],\n      \"disturbed\" : [ false");
+            for (int i = 0; i < t.count(); i++) {
+                sb.append(", ").append(t.disturbed()[i]);
+                flushIfLarge(w, sb);
+            }
+            sb.append(" ],\n      \"bridged\" : [ false");
+            for (int i = 0; i < t.count(); i++) {
+                sb.append(", ").append(t.bridged()[i]);
+                flushIfLarge(w, sb);
+            }
         }
         sb.append(" ]\n    }\n  } ]\n}\n");
         w.append(sb);
@@ -395,6 +418,7 @@ public final class ProcessCommand implements Callable<Integer> {
         }
         par.put("calibration", p.calibration().mode().name().toLowerCase(Locale.ROOT));
         par.put("calibration_method", p.calibration().method().name().toLowerCase(Locale.ROOT));
+        par.put("bridge_disturbances", p.bridge());
         ObjectNode det = par.putObject("detector");
         det.put("minDelta_ms2", p.detector().minDelta());
         det.put("relativeThreshold", p.detector().relativeThreshold());
