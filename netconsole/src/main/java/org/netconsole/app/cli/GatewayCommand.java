@@ -38,9 +38,9 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * TinyOS 1.x and 2.x SerialForwarder at once. Runs until interrupted (Ctrl-C) or for --duration.
  */
 @Command(name = "gateway", mixinStandardHelpOptions = true,
-        description = {"Serves one serial link to many consoles as a TinyOS SerialForwarder,",
-                "1.x and 2.x at once. Read-only unless --allow-write (the link-level acks",
-                "motes ask for are answered either way, as SerialForwarder does).",
+        description = {"Serves one serial link to many consoles as a TinyOS 1.x and 2.x SerialForwarder.",
+                "Read-only unless --allow-write (the link-level acks motes ask for are",
+                "answered either way, as SerialForwarder does).",
                 "Exit status: 0 after a clean stop (--duration, Ctrl-C or SIGTERM: the",
                 "recording is flushed to disk and a final status line printed), 1 when the",
                 "serial port or a TCP port cannot be opened, 2 on bad arguments, 3 when",

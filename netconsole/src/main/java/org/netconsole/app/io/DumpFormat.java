@@ -164,20 +164,10 @@ public final class DumpFormat {
      * A dump line's {@code crc}: CRC-32C of the frame content as it was on the wire, unescaped and
      * without its CRC-16 (protocol byte, the token of a packet-with-ack frame, the dialect's header,
      * the payload; a raw frame's {@code frame} bytes), then {@code offset} and {@code t_us} (0 when
-     * absent) as 8-byte big-endian integers; 8 lowercase hex digits. Everything a reader takes from
-     * the line is covered (docs/DUMP_FORMAT.md).
+     * absent) as 8-byte big-endian integers; written as 8 lowercase hex digits. Everything a reader
+     * takes from the line is covered (docs/DUMP_FORMAT.md). {@code scratch} holds at least
+     * {@link #MAX_CRC_INPUT} bytes: no array per line.
      */
-    public static String crcHex(ReceivedPacket rp) {
-        return java.util.HexFormat.of().toHexDigits(crc(rp.kind(), rp.token(), rp.packet(), rp.offset(),
-                rp.timeMicros()));
-    }
-
-    /** {@link #crcHex} as a number. */
-    public static int crc(Frame.Kind kind, int token, Packet p, long offset, long timeMicros) {
-        return crc(kind, token, p, offset, timeMicros, new byte[MAX_CRC_INPUT]);
-    }
-
-    /** The same in {@code scratch} (at least {@link #MAX_CRC_INPUT} bytes): no array per line. */
     static int crc(Frame.Kind kind, int token, Packet p, long offset, long timeMicros, byte[] scratch) {
         int n = 0;
         boolean ack = kind == Frame.Kind.PACKET_ACK;
