@@ -1,16 +1,8 @@
 package org.netconsole.bench;
 
-import java.io.ByteArrayOutputStream;
-import java.util.List;
-import java.util.SplittableRandom;
 import java.util.concurrent.TimeUnit;
-import org.netconsole.core.msg.Line;
-import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.PacketDecoder;
-import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.Packet;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -26,9 +18,16 @@ import org.openjdk.jmh.annotations.Warmup;
 import org.openjdk.jmh.infra.Blackhole;
 
 /**
- * Decode throughput on one thread over a RelayMote-like capture: mostly EXFIL lines, some
- * TELEMETRY, both dialects, a little line noise and a few corrupted frames. Throughput in MB/s is
- * {@code captureBytes / (time per op)}; the capture size is printed by {@link #captureBytes()}.
+ * Decode throughput on one thread over a RelayMote-like capture ({@link WireCapture}: mostly EXFIL
+ * lines, some TELEMETRY, a little line noise and a few corrupted frames; {@code mix} picks the
+ * dialects). Throughput in MB/s is {@code captureBytes / (time per op)}; the capture size is
+ * printed at the start.
+ *
+ * <p>{@link #packetizer} runs TinyOS's own Packetizer framing over the same capture, for the
+ * side-by-side figure: its classes are not part of this project, so it needs {@code -p
+ * tinyos=DIR}, a directory of TinyOS 1.x Java classes built as docs/PERFORMANCE.md describes
+ * (with {@code mix=tinyos1}: the 1.x Packetizer reads 1.x frames only). Without it that benchmark
+ * fails at its setup and the others run.
  */
 @State(Scope.Benchmark)
 @BenchmarkMode(Mode.AverageTime)
@@ -41,11 +40,19 @@ public class DecodeBenchmark {
     @Param("16")
     public int mib;
 
+    /** tinyos1, tinyos2 or mixed (a quarter 2.x frames). */
+    @Param("mixed")
+    public String mix;
+
+    /** Directory of TinyOS 1.x Java classes, for {@link #packetizer} only. */
+    @Param("")
+    public String tinyos;
+
     private byte[] capture;
 
     @Setup(Level.Trial)
     public void makeCapture() {
-        capture = realisticCapture(mib * 1024 * 1024, 7);
+        capture = WireCapture.capture(mib * 1024 * 1024, 7, WireCapture.Mix.valueOf(mix.toUpperCase()));
         System.out.println("\ncapture bytes: " + capture.length);
     }
 
@@ -65,37 +72,24 @@ public class DecodeBenchmark {
         return d.frameCounters().packets();
     }
 
-    static byte[] realisticCapture(int size, long seed) {
-        SplittableRandom rnd = new SplittableRandom(seed);
-        ByteArrayOutputStream out = new ByteArrayOutputStream(size + 64);
-        int seq = 0;
-        while (out.size() < size) {
-            Message m;
-            if (rnd.nextInt(20) == 0) {
-                m = new Message.Telemetry(101 + rnd.nextInt(5), 0, 1, 0x0F, seq & 0xFFFF, seq * 100L, 100, 200, 2,
-                        List.of(new Message.Neighbour(0, 200), new Message.Neighbour(0x8001, 90)));
-            } else {
-                Line l = new Line.Sample(rnd.nextBoolean() ? Line.SampleKind.MAX : Line.SampleKind.MIN, seq * 7,
-                        rnd.nextInt(-300, 300), rnd.nextInt(-300, 300), 1000 + rnd.nextInt(-400, 400),
-                        rnd.nextInt(-2000, 2000), rnd.nextInt(-2000, 2000), rnd.nextInt(-5000, 5000));
-                m = new Message.Exfil(101, 0x8001, 1, 2, seq & 0xFFFF, l);
-            }
-            seq++;
-            Packet p = rnd.nextInt(4) == 0
-                    ? Packet.tinyos2(m.am(), 0, 101, Dialect.DEFAULT_GROUP, m.encodePayload())
-                    : Packet.tinyos1(m.am(), 0, Dialect.DEFAULT_GROUP, m.encodePayload());
-            byte[] f = FrameEncoder.encode(p);
-            if (rnd.nextInt(200) == 0) {
-                f[2 + rnd.nextInt(f.length - 3)] ^= 0x10; // a corrupted frame
-            }
-            out.writeBytes(f);
-            if (rnd.nextInt(100) == 0) {
-                byte[] noise = new byte[rnd.nextInt(1, 12)];
-                rnd.nextBytes(noise);
-                out.writeBytes(noise);
-            }
-        }
-        return out.toByteArray();
+    /**
+     * TinyOS 1.x's Packetizer on the same bytes: its (private) framing loop {@code readFramedPacket},
+     * called on this thread as its reader thread would (no queue hand-off), each packet copied out
+     * as {@code Packetizer.run} does. It decodes no messages: this is its whole decode.
+     */
+    @Benchmark
+    public long packetizer(TinyOsPacketizer t, Blackhole bh) throws Exception {
+        return t.readAll(bh);
+    }
+
+    /** The same Packetizer as Listen and SerialForwarder run it: its reader thread, a queue, readPacket. */
+    @Benchmark
+    public long packetizerThreaded(TinyOsPacketizer t, Blackhole bh) throws Exception {
+        return t.readThreaded(bh);
+    }
+
+    byte[] captureBytesArray() {
+        return capture;
     }
 
     public long captureBytes() {

@@ -39,21 +39,30 @@ public final class Cli {
 
 
     public static CommandLine newCommandLine(Object command) {
-        CommandLine cl = new CommandLine(command);
+        return configure(new CommandLine(command));
+    }
+
+    /** Sets the converters and the error handling on a command line and the subcommands it has now. */
+    public static CommandLine configure(CommandLine cl) {
         // picocli's own double converter takes NaN and reads 1e309 as Infinity; no knob is meant to be either
         cl.registerConverter(Double.class, new Numbers.Finite());
         cl.registerConverter(double.class, new Numbers.Finite());
-        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) -> {
-            String msg = ex.getMessage() == null ? ex.getClass().getSimpleName() : ex.getMessage();
-            commandLine.getErr().println(commandLine.getCommandName() + ": " + msg);
-            return ex instanceof UserException ue ? ue.exitCode() : EXIT_BAD_INPUT;
-        });
+        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) ->
+                report(commandLine.getErr(), commandLine.getCommandName(), ex));
         cl.setParameterExceptionHandler((ex, args) -> {
             CommandLine c = ex.getCommandLine();
             c.getErr().println(c.getCommandName() + ": " + oneLine(ex));
             return EXIT_BAD_INPUT;
         });
         return cl;
+    }
+
+    /** The one line for a command that failed, and its exit code (the same with or without picocli). */
+    public static int report(PrintWriter err, String command, Exception ex) {
+        String msg = ex.getMessage() == null ? ex.getClass().getSimpleName() : ex.getMessage();
+        err.println(command + ": " + msg);
+        err.flush();
+        return ex instanceof UserException ue ? ue.exitCode() : EXIT_BAD_INPUT;
     }
 
     /**
@@ -72,15 +81,25 @@ public final class Cli {
                 + " --help')";
     }
 
+    /** A program's arguments run against standard output and error; returns the exit code. */
+    @FunctionalInterface
+    public interface Program {
+        int run(String[] args, PrintWriter out, PrintWriter err);
+    }
+
+    /** {@link #runMain(String, Program, String...)} for a command line. */
+    public static int runMain(String program, CommandLine cl, String... args) {
+        return runMain(program, (a, out, err) -> cl.setOut(out).setErr(err).execute(a), args);
+    }
+
     /**
      * Runs {@code args} as the process's main: standard output is the process's own (so commands can
      * check their writes, {@link #stdout}), and an OutOfMemoryError on any thread ends the process with
      * one line and {@link #EXIT_NO_MEMORY}, never a stack trace. Returns the exit code.
      */
-    public static int runMain(String program, CommandLine cl, String... args) {
+    public static int runMain(String program, Program run, String... args) {
         String command = args.length > 0 && !args[0].startsWith("-") ? program + " " + args[0] : program;
         String rest = String.join(" ", java.util.Arrays.asList(args).subList(command.equals(program) ? 0 : 1, args.length));
-        cl.setOut(new Stdout());
         Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
             if (e instanceof OutOfMemoryError) {
                 System.exit(outOfMemory(program, command, rest)); // a half-done job must not go on
@@ -88,8 +107,14 @@ public final class Cli {
             System.err.print("Exception in thread \"" + t.getName() + "\" ");
             e.printStackTrace();
         });
+        Stdout out = new Stdout();
+        PrintWriter err = new PrintWriter(new OutputStreamWriter(System.err, java.nio.charset.Charset.defaultCharset()),
+                true);
         try {
-            return cl.execute(args);
+            int code = run.run(args, out, err);
+            out.flush();
+            err.flush();
+            return code;
         } catch (OutOfMemoryError e) {
             return outOfMemory(program, command, rest);
         }
@@ -113,10 +138,10 @@ public final class Cli {
     /**
      * Standard output for a command that must know whether its writes arrived: the process's
      * stdout itself (unbuffered; wrap it) when the command line writes there, else the command line's
-     * writer (tests), whose swallowed errors are turned back into an IOException.
+     * writer (tests), whose swallowed errors are turned back into an IOException. {@code w} is a
+     * command line's {@code getOut()} or the writer {@link #runMain} hands a {@link Program}.
      */
-    public static OutputStream stdout(CommandLine cl) {
-        PrintWriter w = cl.getOut();
+    public static OutputStream stdout(PrintWriter w) {
         w.flush();
         if (w instanceof Stdout s) {
             return s.raw;
@@ -163,8 +188,8 @@ public final class Cli {
     }
 
     /** What standard output is, for a message: its file ("/dev/full", "out/packets.jsonl") or "standard output". */
-    public static String stdoutName(CommandLine cl) {
-        if (!(cl.getOut() instanceof Stdout)) {
+    public static String stdoutName(PrintWriter out) {
+        if (!(out instanceof Stdout)) {
             return "standard output";
         }
         try {

@@ -24,14 +24,15 @@ import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
 import picocli.CommandLine;
 
-class DecodeCommandTest {
+public class DecodeCommandTest {
     private static final ObjectMapper JSON = new ObjectMapper();
 
     @TempDir
     Path dir;
 
-    record Run(int code, String out, String err) {
-        List<JsonNode> lines() throws Exception {
+    /** A decode run: exit code, stdout, stderr. */
+    public record Run(int code, String out, String err) {
+        public List<JsonNode> lines() throws Exception {
             List<JsonNode> l = new ArrayList<>();
             for (String s : out.split("\n")) {
                 if (!s.isBlank()) {
@@ -42,17 +43,42 @@ class DecodeCommandTest {
         }
     }
 
-    static Run decode(String... files) {
+    /**
+     * {@code decode ARGS} as the jar runs it ({@link Main#execute}: plain {@code decode FILE...}
+     * without picocli), checked to give the same exit code, output and messages through picocli's
+     * whole command line.
+     */
+    public static Run decode(String... files) {
+        String[] args = new String[files.length + 1];
+        args[0] = "decode";
+        System.arraycopy(files, 0, args, 1, files.length);
+        return bothPaths(args);
+    }
+
+    /** Runs {@code args} through {@link Main#execute} and through {@link Main#commandLine}; they must agree. */
+    public static Run bothPaths(String... args) {
+        Run jar = asTheJar(args);
+        assertThat(jar).as("%s as the jar runs it and through picocli", String.join(" ", args))
+                .isEqualTo(throughPicocli(args));
+        return jar;
+    }
+
+    /** As {@link Main#main} runs it, in process. */
+    public static Run asTheJar(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.execute(args, new PrintWriter(out, true), new PrintWriter(err, true));
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    /** Through picocli's whole command line. */
+    public static Run throughPicocli(String... args) {
         CommandLine cl = Main.commandLine();
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         cl.setOut(new PrintWriter(out));
         cl.setErr(new PrintWriter(err));
-        String[] args = new String[files.length + 1];
-        args[0] = "decode";
-        System.arraycopy(files, 0, args, 1, files.length);
-        int code = cl.execute(args);
-        return new Run(code, out.toString(), err.toString());
+        return new Run(cl.execute(args), out.toString(), err.toString());
     }
 
     @Test

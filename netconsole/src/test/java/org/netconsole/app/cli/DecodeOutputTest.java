@@ -10,40 +10,59 @@ import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import org.netconsole.app.ChildJvm;
 import org.netconsole.app.Main;
+import org.netconsole.app.io.AsciiBuffer;
+import org.netconsole.app.io.DumpFormat;
+import org.netconsole.app.io.RecordingGap;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.msg.MessageCodec;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.Packet;
 import picocli.CommandLine;
 
-/** decode checks every write: a full disk is one line naming the file and exit 3, a closed pipe ends quietly. */
+/**
+ * decode checks every write: a full disk is one line naming the file and exit 3, a closed pipe ends
+ * quietly, no memory is one line and exit 4. Each case runs both ways the jar runs decode: plain
+ * {@code decode FILE} (no picocli) and through picocli ({@code decode -- FILE}).
+ */
 @Timeout(value = 120, unit = TimeUnit.SECONDS)
 class DecodeOutputTest {
     @TempDir
     Path dir;
 
-    private String decodeCmd(Path cap) {
-        return ChildJvm.shell(ChildJvm.java(Main.class.getName(), "decode", cap.toString()));
+    private static String decodeCmd(Path cap, boolean picocli) {
+        return ChildJvm.shell(picocli ? ChildJvm.java(Main.class.getName(), "decode", "--", cap.toString())
+                : ChildJvm.java(Main.class.getName(), "decode", cap.toString()));
     }
 
-    @Test
-    void devFullIsExit3WithOneLineNamingIt() throws Exception {
+    @ParameterizedTest(name = "through picocli: {0}")
+    @ValueSource(booleans = {false, true})
+    void devFullIsExit3WithOneLineNamingIt(boolean picocli) throws Exception {
         Path cap = SimulatedLap.write(dir, 1).capture();
-        ChildJvm.Result r = ChildJvm.sh(decodeCmd(cap) + " > /dev/full", Duration.ofSeconds(60));
+        ChildJvm.Result r = ChildJvm.sh(decodeCmd(cap, picocli) + " > /dev/full", Duration.ofSeconds(60));
         assertThat(r.code()).isEqualTo(3);
         assertThat(r.err().strip()).isEqualTo("decode: cannot write to /dev/full: No space left on device"
                 + " (the output is incomplete)");
     }
 
-    @Test
-    void aFullSmallFilesystemIsExit3NamingTheFile() throws Exception {
+    @ParameterizedTest(name = "through picocli: {0}")
+    @ValueSource(booleans = {false, true})
+    void aFullSmallFilesystemIsExit3NamingTheFile(boolean picocli) throws Exception {
         assumeTrue(ChildJvm.canMountTmpfs(), "needs root and unshare -m for a small tmpfs");
         Path cap = SimulatedLap.write(dir, 1).capture();
         Path mnt = Files.createDirectories(dir.resolve("small"));
         Path out = mnt.resolve("packets.jsonl");
-        String body = decodeCmd(cap) + " > " + ChildJvm.quote(out.toString()) + "; code=$?; tail -c 1 "
+        String body = decodeCmd(cap, picocli) + " > " + ChildJvm.quote(out.toString()) + "; code=$?; tail -c 1 "
                 + ChildJvm.quote(out.toString()) + " | od -An -c; (exit $code)";
         ChildJvm.Result r = ChildJvm.sh(ChildJvm.inSmallTmpfs(mnt, 32, body), Duration.ofSeconds(60));
         assertThat(r.out()).contains("exit 3");
@@ -51,12 +70,13 @@ class DecodeOutputTest {
                 + " (the output is incomplete)");
     }
 
-    @Test
-    void aClosedPipeEndsQuietlyWith141() throws Exception {
+    @ParameterizedTest(name = "through picocli: {0}")
+    @ValueSource(booleans = {false, true})
+    void aClosedPipeEndsQuietlyWith141(boolean picocli) throws Exception {
         Path cap = SimulatedLap.write(dir, 1).capture();
         Path code = dir.resolve("code");
         Path err = dir.resolve("err");
-        ChildJvm.Result r = ChildJvm.sh("{ " + decodeCmd(cap) + " 2> " + ChildJvm.quote(err.toString()) + "; echo $? > "
+        ChildJvm.Result r = ChildJvm.sh("{ " + decodeCmd(cap, picocli) + " 2> " + ChildJvm.quote(err.toString()) + "; echo $? > "
                 + ChildJvm.quote(code.toString()) + "; } | head -n 1", Duration.ofSeconds(60));
         assertThat(r.out().lines()).hasSize(1);
         assertThat(r.out()).startsWith("{\"offset\":");
@@ -64,13 +84,12 @@ class DecodeOutputTest {
         assertThat(Files.readString(err)).isEmpty();
     }
 
-    @Test
-    void aWriterThatFailsIsExit3InProcessToo() throws Exception {
+    @ParameterizedTest(name = "through picocli: {0}")
+    @ValueSource(booleans = {false, true})
+    void aWriterThatFailsIsExit3InProcessToo(boolean picocli) throws Exception {
         Path cap = SimulatedLap.write(dir, 1).capture();
-        CommandLine cl = Main.commandLine();
         StringWriter err = new StringWriter();
-        cl.setErr(new PrintWriter(err, true));
-        cl.setOut(new PrintWriter(new OutputStream() {
+        PrintWriter out = new PrintWriter(new OutputStream() {
             private long n;
 
             @Override
@@ -79,14 +98,48 @@ class DecodeOutputTest {
                     throw new IOException("No space left on device");
                 }
             }
-        }));
-        assertThat(cl.execute("decode", cap.toString())).isEqualTo(3);
+        });
+        int code;
+        if (picocli) {
+            CommandLine cl = Main.commandLine();
+            cl.setErr(new PrintWriter(err, true));
+            cl.setOut(out);
+            code = cl.execute("decode", cap.toString());
+        } else {
+            code = Main.execute(new String[] {"decode", cap.toString()}, out, new PrintWriter(err, true));
+        }
+        assertThat(code).isEqualTo(3);
         assertThat(err.toString().strip()).isEqualTo("decode: cannot write to standard output: write error"
                 + " (the output is incomplete)");
     }
 
+    @ParameterizedTest(name = "through picocli: {0}")
+    @ValueSource(booleans = {false, true})
+    void runningOutOfMemoryIsOneLineAndExit4(boolean picocli) throws Exception {
+        // a dump of a packet and 300,000 recording gaps: decode keeps the gaps to report them
+        Path dump = dir.resolve("gaps.jsonl");
+        Packet p = Packet.tinyos1(0x35, 0, 0x7D, new Message.Telemetry(101, 0, 1, 15, 1, 99, 100, 0, 0, List.of())
+                .encodePayload());
+        AsciiBuffer line = new AsciiBuffer(256);
+        DumpFormat.LINES.packet(line, new ReceivedPacket(0, 0, Frame.Kind.PACKET, -1, p, MessageCodec.decode(p)));
+        try (var w = Files.newBufferedWriter(dump)) {
+            w.write(line.toString());
+            for (int i = 0; i < 300_000; i++) {
+                w.write(new RecordingGap(-1, i, i + 1, 100, 1, "No space left on device " + i).toJsonLine());
+                w.write('\n');
+            }
+        }
+        List<String> cmd = new ArrayList<>(picocli ? ChildJvm.java(Main.class.getName(), "decode", "--", dump.toString())
+                : ChildJvm.java(Main.class.getName(), "decode", dump.toString()));
+        cmd.add(1, "-Xmx16m");
+        ChildJvm.Result r = ChildJvm.run(cmd, Duration.ofSeconds(60));
+        assertThat(r.code()).as(r.err()).isEqualTo(4);
+        assertThat(r.err().lines()).hasSize(1).allMatch(l -> l.startsWith("netconsole decode: not enough memory for ")
+                && l.contains(dump.toString()) && l.contains("try java -Xmx"));
+    }
+
     @Test
-    void decodeAndProcessAgreeOnABadFile() throws Exception {
+    void decodeAndProcessAgreeOnABadFile() throws Exception { // DrCommandsTest.run: decode both ways
         Path bad = Files.write(dir.resolve("noise.bin"), new byte[] {1, 2, 3, 4, 5, 6, 7, 8, 9});
         DrCommandsTest.Run d = DrCommandsTest.run("decode", bad.toString());
         DrCommandsTest.Run p = DrCommandsTest.run("process", bad.toString(), "--out", dir.resolve("o").toString());
