@@ -76,10 +76,8 @@ public final class ListenerFrame extends JFrame {
         addWindowListener(new java.awt.event.WindowAdapter() {
             @Override
             public void windowClosed(java.awt.event.WindowEvent e) {
-                disconnect(); // the recorder has written every packet already; close syncs it
-                if (exitOnClose) {
-                    System.exit(0);
-                }
+                // the recorder has written every packet already; its close syncs it, off the EDT, before an exit
+                disconnect(exitOnClose ? () -> System.exit(0) : null);
             }
         });
 
@@ -192,7 +190,11 @@ public final class ListenerFrame extends JFrame {
 
     /** Opens and starts a source (off the EDT: a serial port can take a moment); live sources are recorded. */
     public void connect(String spec) {
-        disconnect();
+        // the link closes first (a serial port is free again only then), off the EDT
+        disconnect(() -> open(spec));
+    }
+
+    private void open(String spec) {
         SourceSpec parsed;
         try {
             parsed = SourceSpec.parse(spec);
@@ -247,13 +249,41 @@ public final class ListenerFrame extends JFrame {
     }
 
     public void disconnect() {
+        disconnect(null);
+    }
+
+    /**
+     * Closes the link on a worker thread (joining its reader and syncing the recording can take longer than
+     * the EDT may wait), then runs {@code then} on the EDT; EDT only.
+     */
+    private void disconnect(Runnable then) {
         ListenerLink l = link;
         link = null;
-        if (l != null) {
-            l.close();
-            connect.setText("Connect");
-            showStatus(SourceStatus.State.DISCONNECTED, "disconnected from " + l.source().describe());
+        if (l == null) {
+            if (then != null) {
+                then.run();
+            }
+            return;
         }
+        connect.setText("Connect");
+        connect.setEnabled(false);
+        showStatus(SourceStatus.State.DISCONNECTED, "disconnecting from " + l.source().describe());
+        new SwingWorker<Void, Void>() {
+            @Override
+            protected Void doInBackground() {
+                l.close();
+                return null;
+            }
+
+            @Override
+            protected void done() {
+                connect.setEnabled(true);
+                showStatus(SourceStatus.State.DISCONNECTED, "disconnected from " + l.source().describe());
+                if (then != null) {
+                    then.run();
+                }
+            }
+        }.execute();
     }
 
     private void showStatus(SourceStatus.State s, String message) {
