@@ -170,7 +170,14 @@ public final class OutputFolder {
         }
     }
 
+    /** In words: the JDK's message is often only the path of our temporary file. */
     private static String reason(IOException e) {
+        if (e instanceof java.nio.file.NoSuchFileException) {
+            return "no such folder";
+        }
+        if (e instanceof java.nio.file.AccessDeniedException) {
+            return "permission denied";
+        }
         if (e instanceof java.nio.file.FileSystemException f && f.getReason() != null) {
             return f.getReason();
         }

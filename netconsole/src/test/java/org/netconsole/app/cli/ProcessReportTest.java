@@ -235,8 +235,7 @@ class ProcessReportTest {
         Path missing = dir.resolve("no-such-folder/r.html");
         var r = DrCommandsTest.run("process", lap.capture().toString(), "--report", missing.toString());
         assertThat(r.code()).isEqualTo(org.netconsole.app.Cli.EXIT_WRITE_FAILED);
-        assertThat(r.err().strip()).startsWith("process: --report: cannot write " + missing + ": ")
-                .doesNotContain("\n").doesNotContain("Exception");
+        assertThat(r.err().strip()).isEqualTo("process: --report: cannot write " + missing + ": no such folder");
         Path folder = dir.resolve("is-a-folder.html");
         Files.createDirectories(folder.resolve("inside"));
         r = DrCommandsTest.run("process", lap.capture().toString(), "--report", folder.toString());
