@@ -220,6 +220,9 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
             boolean primitive = io;
             for (StackTraceElement e : where) {
                 String c = e.getClassName();
+                if (c.equals("javax.swing.AbstractButton") && e.getMethodName().equals("doClick")) {
+                    return false; // Swing's own press feedback (68 ms at a menu accelerator), stretched by a busy machine
+                }
                 if (c.startsWith("org.netconsole.")) {
                     return primitive;
                 }

@@ -91,12 +91,12 @@ class ScreenshotsGuiTest {
                     m.doClick(0);
                     return m;
                 });
-                await("the View menu", () -> view.getPopupMenu().isShowing(), 5);
+                await("the View menu", () -> view.getPopupMenu().isShowing(), 20);
                 onEdt(() -> {
                     ((JMenu) view.getItem(1)).doClick(0);
                     return null;
                 });
-                await("the Map menu", () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(), 5);
+                await("the Map menu", () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(), 20);
                 Thread.sleep(300);
                 screenShot(w, "view-menu" + theme);
                 onEdt(() -> {
