@@ -131,7 +131,7 @@
             <goals><goal>test</goal></goals>
             <configuration>
               <skip>${gui.small.skip}</skip>
-              <jvm>${project.basedir}/src/test/xvfb/java-on-screen</jvm>
+              <jvm>${project.basedir}/src/test/xvfb/bin/java</jvm>
               <environmentVariables>
                 <NETCONSOLE_JAVA>${java.home}/bin/java</NETCONSOLE_JAVA>
                 <XVFB_SCREEN>1366x768x24</XVFB_SCREEN>
