@@ -34,10 +34,19 @@
     <flatlaf.version>3.8</flatlaf.version>
     <jfreechart.version>1.5.6</jfreechart.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
+    <commonmark.version>0.33.0</commonmark.version>
+    <!-- brought by jackson-bom and flatlaf-extras; named here only for Help > About (ConsoleDetailsTest checks them) -->
+    <jackson.annotations.version>2.21</jackson.annotations.version>
+    <jsvg.version>2.2.0</jsvg.version>
     <assertj-swing.version>3.17.1</assertj-swing.version>
+    <!-- tests of the field-test report: jsoup reads it, the W3C Nu validator checks it is valid HTML5 -->
+    <jsoup.version>1.24.1</jsoup.version>
+    <nu-validator.version>20.7.2</nu-validator.version>
     <!-- Long-running tests (tag "load") are left out of the normal suite; -Pload runs only them. -->
     <test.groups></test.groups>
     <test.excludedGroups>load</test.excludedGroups>
+    <!-- netconsole's second GUI run on a 1366 x 768 screen; true leaves it out -->
+    <gui.small.skip>false</gui.small.skip>
   </properties>
 
   <dependencyManagement>
@@ -94,6 +103,16 @@
         <version>${jqwik.version}</version>
       </dependency>
       <dependency>
+        <groupId>org.jsoup</groupId>
+        <artifactId>jsoup</artifactId>
+        <version>${jsoup.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>nu.validator</groupId>
+        <artifactId>validator</artifactId>
+        <version>${nu-validator.version}</version>
+      </dependency>
+      <dependency>
         <groupId>org.openjdk.jmh</groupId>
         <artifactId>jmh-core</artifactId>
         <version>${jmh.version}</version>
@@ -127,6 +146,17 @@
         <groupId>com.fazecast</groupId>
         <artifactId>jSerialComm</artifactId>
         <version>${jserialcomm.version}</version>
+      </dependency>
+      <dependency>
+        <!-- Help > Documentation: the bundled docs rendered from Markdown -->
+        <groupId>org.commonmark</groupId>
+        <artifactId>commonmark</artifactId>
+        <version>${commonmark.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.commonmark</groupId>
+        <artifactId>commonmark-ext-gfm-tables</artifactId>
+        <version>${commonmark.version}</version>
       </dependency>
       <dependency>
         <groupId>org.assertj</groupId>

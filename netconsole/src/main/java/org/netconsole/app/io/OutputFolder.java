@@ -82,10 +82,18 @@ public final class OutputFolder {
 
     /** Writes {@code name} in full, synced, then renames it into place. */
     public void write(String name, Content content) throws WriteException {
-        Path target = dir.resolve(name);
+        writeFile(dir.resolve(name), content);
+        written.add(name);
+    }
+
+    /**
+     * Writes one file outside a run's folder the same way (the field-test report): in full to a new temporary
+     * file beside it, synced, then renamed over its name; on failure nothing is left but what was there before.
+     */
+    public static void writeFile(Path target, Content content) throws WriteException {
         Path tmp = null;
         try {
-            tmp = createTemp(name);
+            tmp = createTemp(target.toAbsolutePath().getParent(), target.getFileName().toString());
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE);
                  Writer w = new BufferedWriter(new OutputStreamWriter(Channels.newOutputStream(ch),
                          StandardCharsets.UTF_8), 1 << 16)) {
@@ -100,7 +108,6 @@ public final class OutputFolder {
             }
             Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             tmp = null;
-            written.add(name);
         } catch (IOException e) {
             throw new WriteException("cannot write " + target + ": " + reason(e), e);
         } finally {
@@ -141,7 +148,7 @@ public final class OutputFolder {
         return out;
     }
 
-    private Path createTemp(String name) throws IOException {
+    private static Path createTemp(Path dir, String name) throws IOException {
         for (int i = 0; ; i++) {
             Path p = dir.resolve(TEMP_PREFIX + name + "-" + Long.toHexString(ThreadLocalRandom.current().nextLong())
                     + TEMP_SUFFIX);
@@ -163,7 +170,14 @@ public final class OutputFolder {
         }
     }
 
+    /** In words: the JDK's message is often only the path of our temporary file. */
     private static String reason(IOException e) {
+        if (e instanceof java.nio.file.NoSuchFileException) {
+            return "no such folder";
+        }
+        if (e instanceof java.nio.file.AccessDeniedException) {
+            return "permission denied";
+        }
         if (e instanceof java.nio.file.FileSystemException f && f.getReason() != null) {
             return f.getReason();
         }

@@ -1,9 +1,7 @@
 package org.netconsole.app.session;
 
 import java.util.ArrayList;
-import java.util.HashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.function.BooleanSupplier;
 import java.util.function.IntConsumer;
 import org.netconsole.core.dr.DeadReckoning;
@@ -15,7 +13,6 @@ import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
-import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -36,8 +33,8 @@ public final class SessionAnalysis {
     private final CompassCalibration autoCalibration;
     private final String calibrationNote;
     private final Knobs defaults;
-    private final List<Extremum> candidates;
-    private final Set<Long> accepted = new HashSet<>();
+    private final SessionIdentity identity;
+    private final Extrema extrema;
     private final TrajectoryBuffer buffer = new TrajectoryBuffer();
     private final LoopClosureBuffer closer = new LoopClosureBuffer();
 
@@ -53,9 +50,10 @@ public final class SessionAnalysis {
         }
     }
 
-    private SessionAnalysis(PreparedSession prepared, List<Extremum> candidates) {
+    private SessionAnalysis(PreparedSession prepared, Extrema extrema) {
         this.prepared = prepared;
-        this.candidates = List.copyOf(candidates);
+        this.extrema = extrema;
+        this.identity = SessionIdentity.of(prepared.lines());
         PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.PERCENTILE, true);
         CompassCalibration cal = auto.calibration();
         String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f%s", auto.note(), cal.xsf(),
@@ -65,14 +63,6 @@ public final class SessionAnalysis {
         var table = prepared.table();
         this.defaults = new Knobs(table.headerEast(), table.headerNorth(), TrajectoryParams.DEFAULT_K, cal.xoff(),
                 cal.yoff(), 0, 0);
-        for (int i = 0; i < prepared.steps().count(); i++) {
-            accepted.add(key(prepared.steps().maxima().get(i)));
-            accepted.add(key(prepared.steps().minima().get(i)));
-        }
-    }
-
-    private static long key(Extremum e) {
-        return (long) e.tick() << 1 | (e.max() ? 1 : 0);
     }
 
     /**
@@ -104,9 +94,9 @@ public final class SessionAnalysis {
             return null;
         }
         progress.accept(85);
-        List<Extremum> cands = ExtremumExtractor.extract(lines.lines(), lines.seq());
+        Extrema extrema = Extrema.of(p);
         progress.accept(100);
-        return new SessionAnalysis(p, cands);
+        return new SessionAnalysis(p, extrema);
     }
 
     public PreparedSession prepared() {
@@ -115,6 +105,11 @@ public final class SessionAnalysis {
 
     public SessionKey key() {
         return prepared.key();
+    }
+
+    /** Which capture this is (header start time and a digest of its first lines): the key of saved knobs. */
+    public SessionIdentity identity() {
+        return identity;
     }
 
     /** The knobs' computed defaults: header start, K 0.55, offsets from the calibration walk, no turn. */
@@ -183,16 +178,28 @@ public final class SessionAnalysis {
     public static Knobs fitted(Knobs k, MapMatcher.Result r) {
         var c = r.correction();
         return k.with(Knobs.Knob.START_E, c.startEast()).with(Knobs.Knob.START_N, c.startNorth())
-                .with(Knobs.Knob.K, c.applyToK(k.k())).with(Knobs.Knob.ROTATION, c.applyToRotation(k.rotationDeg()));
+                .with(Knobs.Knob.K, c.applyToK(k.k()))
+                .with(Knobs.Knob.ROTATION, wrap180(c.applyToRotation(k.rotationDeg())));
+    }
+
+    /** An angle in (-180, 180]: the rotation knob's span, so a fit's rotation is never clamped. */
+    static double wrap180(double deg) {
+        double d = deg % 360;
+        return d > 180 ? d - 360 : d <= -180 ? d + 360 : d;
     }
 
     /** Every candidate extremum the NavMote reported (accepted and rejected), in time order. */
     public List<Extremum> candidates() {
-        return candidates;
+        return extrema.candidates();
     }
 
     public boolean isAccepted(Extremum e) {
-        return accepted.contains(key(e));
+        return extrema.isAccepted(e);
+    }
+
+    /** The candidate extrema with what step detection accepted (Figs. 9-10). */
+    public Extrema extrema() {
+        return extrema;
     }
 
     public double sampleRateHz() {

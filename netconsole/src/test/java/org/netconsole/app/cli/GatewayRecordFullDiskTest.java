@@ -94,6 +94,8 @@ class GatewayRecordFullDiskTest {
                 "No space left on device", "recording resumed in", "| REC FAILING", "| REC 1 gap:",
                 "the recording in " + mnt.resolve("rec")).doesNotContain("Exception");
         assertThat(out.lines().filter(l -> l.contains("FAILING: cannot write"))).hasSize(1); // loud once, not per packet
+        assertThat(out.lines().filter(l -> l.contains("gateway: stopped"))).as("the final status line")
+                .singleElement().asString().contains("recording flushed to " + mnt.resolve("rec"), "| REC 1 gap:");
         Path rec;
         try (var folders = Files.list(copy)) {
             rec = folders.findFirst().orElseThrow();

@@ -54,7 +54,7 @@ class RecorderBadgeTest {
         Files.createDirectories(png.getParent());
         SwingUtilities.invokeAndWait(() -> {
             NetConsoleGui.installLookAndFeel(false);
-            StatusBar bar = new StatusBar();
+            StatusBar bar = new StatusBar(new EventLog(java.time.Clock.systemUTC()));
             bar.update(ModelSnapshot.EMPTY, new AppController.SourceInfo("serial@/dev/ttyUSB0", true, null, dir,
                     "cannot write packets.jsonl: No space left on device; received data is being lost"));
             bar.showRecorder(new RecorderHealth(RecorderHealth.State.FAILING, dir,
@@ -76,7 +76,10 @@ class RecorderBadgeTest {
     void theControllerExposesTheRecordersHealth() throws Exception {
         try (AppController c = new AppController(dir, s -> { })) {
             assertThat(c.recorderHealth()).isNull();
-            c.connect(new AppControllerTest.TestSource());
+            AppControllerTest.TestSource src = new AppControllerTest.TestSource();
+            c.connect(src);
+            assertThat(c.recorderHealth()).as("no recording before the first byte").isNull();
+            src.sink.onBytes(new byte[] {0x7e}, 0, 1, 0);
             assertThat(c.recorderHealth().state()).isEqualTo(RecorderHealth.State.OK);
             assertThat(c.recorderHealth().folder()).isEqualTo(c.sourceInfo().recordingFolder());
         }
