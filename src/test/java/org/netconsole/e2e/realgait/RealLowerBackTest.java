@@ -126,12 +126,12 @@ class RealLowerBackTest {
     }
 
     /**
-     * Measured 2026-12-20 (docs/ACCURACY.md): 10/10, 10/9, 10/10, 11/9 (2 of 4; main counted 13, 10, 12, 14: none),
-     * 2 steps before the walk (HA001-Test5-Trial2 and the daily-activities trial: a weight shift; the issue's target
-     * is none).
+     * Measured 2026-12-20 (docs/ACCURACY.md): 10/10, 9/9, 10/10, 10/9 (3 of 4: MS001-Test5-Trial2 keeps a last pair in
+     * the walk's beat with lateral sway after the reference's last heel strike, which we take for a closing step), no
+     * step before the walk (branch dr-gait: 2 of 4 and 2 steps; main: none and 3).
      */
-    static final int WITHIN_STRAIGHT = 2;
-    static final int BEFORE_STRAIGHT = 2;
+    static final int WITHIN_STRAIGHT = 3;
+    static final int BEFORE_STRAIGHT = 0;
 
     /** The daily-activities trial: steps per walking bout against its footsteps. */
     @Test
@@ -146,7 +146,12 @@ class RealLowerBackTest {
         assertThat(within).as(s.line()).isGreaterThanOrEqualTo(WITHIN_BOUTS);
     }
 
-    static final int WITHIN_BOUTS = 3;
+    /**
+     * 2 of 6 (7/7 4/6 18/18 14/17 8/9 7/8; branch dr-gait 3 of 6): the bouts at 93.8 s and 119.9 s lost a pair that had
+     * stood in for a heel strike the lower back does not show (a weight shift 1.1 s, 1.7 periods, before the walk's
+     * next step; a lone pair after sitting down), 28.7 s a faint first heel strike.
+     */
+    static final int WITHIN_BOUTS = 2;
 
     /** Every converted trial in {@code -Drealgait.dir} (the converter's output): prints REALGAIT rows. */
     @Test

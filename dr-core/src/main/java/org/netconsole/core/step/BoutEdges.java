@@ -45,6 +45,9 @@ final class BoutEdges {
     /** A pair of walking size swings at least this share of its bout's median (a weight-shift dip can reach half). */
     static final double WALKING = 0.6;
     static final int BEAT_MAX = 4;
+    /** A faint heel strike (real gait initiation: 0.28 of the walk's rise) counts when it comes within FAINT_BEAT periods. */
+    static final double FAINT = 0.2;
+    static final double FAINT_BEAT = 1.2;
     /** The beat before a walk's first pair of walking size: at most this many of the bout's step periods apart. */
     static final double START_BEAT = 1.35;
     /** A pair this late after the last heel strike ({@link #LATE_FAR} periods) and under this share of its bout's swing is settling. */
@@ -200,7 +203,9 @@ final class BoutEdges {
         double mid = (top + median(bottoms)) / 2; // g cos(tilt): the walk's mean az, the standing level
         for (int q = first - 1; q >= k; q--) {
             double d = c.get(paired.get(q + 1)[0]).tick() - c.get(paired.get(q)[0]).tick();
-            boolean strike = az(c, paired.get(q)[0]) - mid >= IMPACT * (top - mid);
+            // a heel strike rises over IMPACT of the walk's; a weaker one (gait initiation) must come right in the beat
+            double rise = (az(c, paired.get(q)[0]) - mid) / (top - mid);
+            boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period;
             if (d > START_BEAT * period || d < period / START_BEAT || !strike) {
                 for (int r = k; r <= q; r++) {
                     drop[r] = true;
