@@ -7,7 +7,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -91,10 +90,10 @@ class IndependentDrTest {
     /**
      * Issue 12 section 2: 3 laps with 5 % loss and a 40-line gap, K and rotation from a 75 m walk that lost 5 % and a
      * 40-line gap in the walk itself (lines 300-339, about 12 s into the walk, on both NetMotes it dumped to).
+     * Measured 2026-12-20: +1.23 % (K 0.5465 against 0.5397 from the field walk), path RMS 0.20 %, heading 0.42 deg;
+     * +2.12 % before two of a kind across a lost line kept the second's step (docs/DEAD_RECKONING.md section 2).
      */
     @Test
-    @Disabled("fails: distance +2.12% (target 1.5%); K 0.5514 from the harsh K walk against 0.5397 from the field one:"
-            + " steps missed in the walk's many small holes (docs/ACCURACY.md, issue 12 s2-3); RMS 0.21%, heading 0.42 deg pass")
     void trackHarshWithKFromAHarshWalk() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Trial t = Trials.track(u, 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), 22);

@@ -275,6 +275,11 @@ public final class PreparedSession {
     static final double MIN_CIRCLE_TURN = Math.toRadians(300);
     /** A pause between extrema longer than this ends the circle's walking bout, s. */
     static final double BOUT_GAP_S = 2.0;
+    /** A hole whose far side lies this close to the next bout's first extremum ends in that bout's walking, s. */
+    static final double WALKING_AFTER_HOLE_S = 1.0;
+    /** Walking that turns less than this a step is no calibration circle (r = 1.5 m: about 27 deg a step). */
+    static final double STRAIGHT_TURN = Math.toRadians(10);
+    static final int STRAIGHT_STEPS = 4;
 
     /**
      * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the
@@ -316,7 +321,18 @@ public final class PreparedSession {
         if (prev >= 0) {
             int next = dir > 0 ? prev + 1 : prev - 1; // the first extremum after the pause, if any
             long farSeq = next >= 0 && next < n ? es[next] : dir > 0 ? Long.MAX_VALUE : Long.MIN_VALUE;
-            double edge = holes.acrossLargest(es[prev], farSeq, dir, Double.NaN);
+            double[] hole = holes.largest(es[prev], farSeq, dir);
+            double edge = hole == null ? Double.NaN : hole[1];
+            int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
+            if (hole != null && next >= 0 && next < n && ahead >= 0 && ahead < n
+                    && Math.abs(t[next] - hole[1]) < WALKING_AFTER_HOLE_S && noPause(t, next, ahead)
+                    && Math.abs(Angles.shortestArc(Math.atan2(hy[next], hx[next]), Math.atan2(hy[ahead], hx[ahead])))
+                    < STRAIGHT_STEPS * STRAIGHT_TURN) {
+                // the hole runs into walking that goes straight, not round the circle: the next walk's start; the hole
+                // holds the circle's end, the stand and that start, so the lost mark lies inside it and its middle is
+                // the stand (the steps inferred there are placed at each bout's own side of it)
+                edge = (hole[0] + hole[1]) / 2;
+            }
             // a bout that ends in a hole ends where the lost mark is, however little of its turn arrived
             if (!Double.isNaN(edge) || Math.abs(turn) >= MIN_CIRCLE_TURN) {
                 edge = Double.isNaN(edge) ? t[prev] : edge;
@@ -329,21 +345,31 @@ public final class PreparedSession {
         return null;
     }
 
+    /** Whether the extrema from index a to b (either order) follow each other within {@link #BOUT_GAP_S}. */
+    private static boolean noPause(double[] t, int a, int b) {
+        for (int i = Math.min(a, b); i < Math.max(a, b); i++) {
+            if (t[i + 1] - t[i] > BOUT_GAP_S) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     /** Holes of lost lines in the received lineSeq, for the calibration walk's edges. */
     private record Holes(List<Line> lines, long[] seq, double rate) {
         /**
-         * Time of the far side of the largest hole (most lines lost) between the bout edge at lineSeq
-         * {@code edgeSeq} and {@code farSeq}, in direction dir: the tick of the received line beyond it. The
+         * The largest hole (most lines lost) between the bout edge at lineSeq {@code edgeSeq} and
+         * {@code farSeq}, in direction dir: {time of its near side, time of the received line beyond it}. The
          * lost mark is most likely there; smaller holes in the pause are the circle's or the stand's random
-         * losses. {@code fallback} when no line was lost there.
+         * losses. Null when no line was lost there.
          */
-        double acrossLargest(long edgeSeq, long farSeq, int dir, double fallback) {
+        double[] largest(long edgeSeq, long farSeq, int dir) {
             int i = java.util.Arrays.binarySearch(seq, edgeSeq);
             if (i < 0) {
-                return fallback;
+                return null;
             }
             long most = 0;
-            double at = fallback;
+            double[] at = null;
             for (int j = i; j + dir >= 0 && j + dir < seq.length; j += dir) {
                 if (dir > 0 ? seq[j] >= farSeq : seq[j] <= farSeq) {
                     break;
@@ -351,7 +377,7 @@ public final class PreparedSession {
                 long lost = Math.abs(seq[j + dir] - seq[j]) - 1;
                 if (lost > most) {
                     most = lost;
-                    at = lines.get(j + dir).tick() / rate;
+                    at = new double[] {lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate};
                 }
             }
             return at;

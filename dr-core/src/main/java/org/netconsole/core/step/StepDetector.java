@@ -151,7 +151,10 @@ public final class StepDetector {
                 reason[i] = RejectReason.THRESHOLD;
                 continue;
             }
-            if (last != null && last.max() == c.max()) {
+            // the firmware's extrema alternate: two of a kind next to each other are a lost line between them
+            boolean lostBetween = last != null && last.max() == c.max() && accepted.get(accepted.size() - 1) == i - 1
+                    && breaks[i - 1] != breaks[i];
+            if (last != null && last.max() == c.max() && !lostBetween) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
                 int weaker = i;
                 if (moreExtreme) {
@@ -163,7 +166,10 @@ public final class StepDetector {
                 reason[weaker] = RejectReason.ALTERNATION;
                 continue;
             }
-            Extremum prevSame = last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
+            // two of a kind across lost lines: the extremum between them was lost; the first stays accepted, left
+            // unpaired (an orphan for gap compensation), and this one pairs with what follows
+            Extremum prevSame = lostBetween ? last
+                    : last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : s.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
                 if (swing.size() >= 2 && Math.abs(c.az() - b) > 2 * SWING_JUMP * sw) {

@@ -462,6 +462,46 @@ class DeadReckoningTest {
         assertThat(DeadReckoning.calibrateK(lone, 50)).isCloseTo(kBoth, within(0.01 * kBoth));
     }
 
+    /** A circle, a stand, a straight walk, both marks: the K walk of the two tests below, and its 40-line hole. */
+    private static List<Message> circleStandWalk() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, 15, true), new Segment(1.5, 0, false),
+                new Segment(30, 0, true), new Segment(3, 0, false));
+        List<int[]> marks = List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
+        return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks).exfil(0x8001, 1));
+    }
+
+    private static int endMark(List<Message> msgs) {
+        for (int i = 0; i < msgs.size(); i++) {
+            if (msgs.get(i) instanceof Message.Exfil x && x.line() instanceof Line.Event e
+                    && e.code() == Line.Event.CALIBRATION_END) {
+                return i;
+            }
+        }
+        throw new IllegalStateException("no end mark");
+    }
+
+    /**
+     * Issue 12 section 2: a 40-line hole took the circle's last steps, its end mark, the stand and the straight
+     * walk's first steps. The mark lies inside the hole, not beyond it: the steps inferred at the walk's side of the
+     * hole are the walk's (before, the span ran to the hole's far side and left them out of K).
+     */
+    @Test
+    void anEndMarkLostInAHoleThatRunsIntoTheWalkEndsTheCircleInsideIt() {
+        List<Message> msgs = circleStandWalk();
+        PreparedSession both = prepare(msgs);
+        int mark = endMark(msgs);
+        List<Message> lossy = new ArrayList<>(msgs);
+        lossy.subList(mark - 8, mark + 32).clear();
+        PreparedSession lone = prepare(lossy);
+        double[] a = both.calibrationSpanS().orElseThrow();
+        double[] b = lone.calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(a[0]);
+        assertThat(b[1]).as("span end, the mark at %.2f s", a[1]).isBetween(a[1] - 1.5, a[1] + 3.0);
+        double kBoth = DeadReckoning.calibrateK(both, 21);
+        assertThat(DeadReckoning.calibrateK(lone, 21)).isCloseTo(kBoth, within(0.02 * kBoth));
+    }
+
     /**
      * Issue 12 section 2: a 40-line hole swallowed the end of a stand and the first seconds of the walk
      * after it. Its lost lines are more than walking writes in that time and fewer than standing does, so

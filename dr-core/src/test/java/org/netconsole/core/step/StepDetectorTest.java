@@ -48,6 +48,24 @@ class StepDetectorTest {
         assertThat(d.detect(walk(40, 2.4, 4.0, 0, true), RATE).count()).isEqualTo(40);
     }
 
+    /**
+     * Issue 12 section 2: a step's minimum lost mid-walk leaves two maxima next to each other. The second is the next
+     * step's heel strike even when it is the weaker: it pairs with its own minimum, the first is left unpaired (an
+     * orphan for gap compensation). Before, alternation kept the stronger and the next step was lost with its
+     * neighbour's minimum.
+     */
+    @Test
+    void twoMaximaAcrossALostMinimumKeepTheSecondStep() {
+        List<Extremum> c = new ArrayList<>(walk(20, 1.8, 1.5, 0, false));
+        c.remove(2 * 9 + 1); // step 9's minimum
+        Extremum next = c.get(2 * 9 + 1); // step 10's maximum, weaker than step 9's
+        c.set(2 * 9 + 1, ext(true, next.tick(), Extremum.G + 1.2));
+        DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
+        assertThat(s.count()).isEqualTo(19);
+        assertThat(s.maxima()).extracting(Extremum::tick).contains(next.tick());
+        assertThat(s.orphans()).extracting(Extremum::tick).contains(c.get(2 * 9).tick());
+    }
+
     @Test
     void doublePeaksAreRejectedByAlternation() {
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(walk(30, 2.0, 2.5, 0, true), RATE);
