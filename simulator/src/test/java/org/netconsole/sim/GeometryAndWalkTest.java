@@ -98,4 +98,41 @@ class GeometryAndWalkTest {
                 .mapToDouble(x -> x.length() / x.duration()).average().orElseThrow();
         assertThat(fast / normal).isCloseTo(1.4, offset(0.1));
     }
+
+    /**
+     * Issue 12 section 3: standing next to walking moves as real lower backs show it. The weight shift before a bout
+     * drops the pelvis about 70 mg and moves it sideways; after a bout the body settles, about 30 mg peak to peak, dying
+     * out within a second, with no lateral motion; the middle of a stand is still.
+     */
+    @Test
+    void weightShiftBeforeAndSettlingAfterABout() {
+        Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();
+        WalkPlan plan = new WalkPlan(path, List.of(new WalkPlan.Stop(10, 4, "look")),
+                List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
+        Subject subj = Subject.tableII("A");
+        Walk w = Walk.generate(plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")),
+                Rng.stream(1, "gait"));
+        Walk.Stand look = w.stands().get(1);
+        double dip = 0;
+        double lateral = 0;
+        for (double t = look.tEnd() - 0.5; t < look.tEnd(); t += 0.01) {
+            dip = Math.min(dip, w.verticalAccel(t));
+            lateral = Math.max(lateral, Math.abs(w.lateralOffset(t)));
+        }
+        assertThat(dip / 9.80665).isBetween(-0.08, -0.06);
+        assertThat(lateral).isGreaterThan(0.015);
+        double hi = Double.NEGATIVE_INFINITY;
+        double lo = Double.POSITIVE_INFINITY;
+        for (double t = look.tStart(); t < look.tStart() + 1.0; t += 0.01) {
+            hi = Math.max(hi, w.verticalAccel(t));
+            lo = Math.min(lo, w.verticalAccel(t));
+            assertThat(w.lateralOffset(t)).isZero();
+        }
+        assertThat((hi - lo) / 9.80665).isBetween(0.025, 0.035); // 10-20 mg after the 8-sample mean
+        double mid = 0;
+        for (double t = look.tStart() + 2.0; t < look.tEnd() - 0.6; t += 0.01) {
+            mid = Math.max(mid, Math.abs(w.verticalAccel(t)));
+        }
+        assertThat(mid / 9.80665).isLessThan(0.001);
+    }
 }

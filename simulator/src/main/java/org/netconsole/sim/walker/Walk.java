@@ -52,6 +52,18 @@ public final class Walk {
      * true step (a hand labeller counts its heel strike) with its own Weinberg amplitude.
      */
     static final double CLOSING_FRACTION = 0.5;
+    private static final double G = 9.80665;
+    /** Weight shift before a bout: the last 0.5 s of the stand, pelvis 70 mg down, 2 cm sideways (real: +27 / -75 mg). */
+    static final double SHIFT_S = 0.5;
+    static final double SHIFT_DIP_G = 0.07;
+    static final double SHIFT_LATERAL_M = 0.02;
+    /**
+     * Settling after a bout: 30 mg amplitude at 2.5 Hz, time constant 0.25 s: 29 mg peak to peak, 13.5 mg in the
+     * NavMote's 8-sample mean (real lower backs: 16-31 mg at the lines; issue 12: 10-20 mg).
+     */
+    static final double SETTLE_G = 0.03;
+    static final double SETTLE_HZ = 2.5;
+    static final double SETTLE_TAU_S = 0.25;
 
     private final Path path;
     private final WalkPlan plan;
@@ -395,16 +407,50 @@ public final class Walk {
     public double verticalAccel(double t) {
         double e = envelopeAt(t);
         if (e == 0) {
-            return 0;
+            return standingVertical(t);
         }
         double ph = phaseAt(t);
         return e * amplitudeAtTime(t) * waveform(ph);
     }
 
+    /**
+     * A stand's own vertical motion next to walking (issue 12 section 3, as real lower-back recordings show it:
+     * docs/SIMULATOR.md): in the {@link #SHIFT_S} before a bout the pelvis drops as the weight goes onto the stance leg
+     * ({@link #SHIFT_DIP_G}, no heel strike), and after a bout the body settles, a vertical oscillation of
+     * {@link #SETTLE_G} amplitude at {@link #SETTLE_HZ} dying out in about half a second, without lateral sway.
+     */
+    private double standingVertical(double t) {
+        int i = piece(t);
+        if (pieceKind[i] != STAND) {
+            return 0;
+        }
+        double out = 0;
+        double before = pieceEnd(i) - t;
+        if (i + 1 < pieceT0.length && before < SHIFT_S) {
+            double w = StrictMath.sin(Math.PI * (SHIFT_S - before) / SHIFT_S);
+            out -= SHIFT_DIP_G * G * w * w;
+        }
+        double after = t - pieceT0[i];
+        if (i > 0) {
+            out += SETTLE_G * G * StrictMath.exp(-after / SETTLE_TAU_S) * StrictMath.sin(2 * Math.PI * SETTLE_HZ * after);
+        }
+        return out;
+    }
+
     /** Lateral offset of the centre of mass from the path centre line (right positive), m. */
     public double lateralOffset(double t) {
         double e = envelopeAt(t);
-        return e == 0 ? 0 : shape.lateralSwayM() * e * StrictMath.sin(Math.PI * phaseAt(t));
+        if (e == 0) {
+            // the weight shift before a bout moves the pelvis over the stance foot
+            int i = piece(t);
+            double before = pieceEnd(i) - t;
+            if (pieceKind[i] == STAND && i + 1 < pieceT0.length && before < SHIFT_S) {
+                double w = StrictMath.sin(Math.PI * (SHIFT_S - before) / SHIFT_S);
+                return SHIFT_LATERAL_M * w * w;
+            }
+            return 0;
+        }
+        return shape.lateralSwayM() * e * StrictMath.sin(Math.PI * phaseAt(t));
     }
 
     /** The centre-of-mass ground position at t, including the lateral sway. */
