@@ -138,6 +138,20 @@ def exfil_jsonl(lines, session):
     return "\n".join(rows) + "\n"
 
 
+def write_trial(out_dir, name, lines, session, ref):
+    """The trial as a NetConsole JSON Lines dump (name.jsonl) and its reference (name.json)."""
+    with open(os.path.join(out_dir, name + '.jsonl'), 'w') as f:
+        f.write(exfil_jsonl(lines, session))
+    with open(os.path.join(out_dir, name + '.json'), 'w') as f:
+        json.dump(ref, f, indent=1)
+
+
+def run(argv, usage, main):
+    if len(argv) != 3:
+        sys.exit(usage)
+    main(argv[1], argv[2])
+
+
 def ics_of(wb):
     return [float(x) for x in np.atleast_1d(np.asarray(wb['InitialContact_Event'], dtype=float))]
 
@@ -202,21 +216,16 @@ def main(lab, out_dir):
                         samples = navmote_samples(np.asarray(su['Acc'], float), field, rng)
                         lines = [header_bytes(3_600_000 * session)]
                         lines += [line_bytes(k, t, v) for k, t, v in extrema(samples)]
-                        with open(os.path.join(out_dir, name + '.jsonl'), 'w') as f:
-                            f.write(exfil_jsonl(lines, session))
                         ref = {"trial": name, "source": "mobilise-d/mobgap example_data/data/lab (Apache-2.0), "
                                                      "McRoberts DynaPort MM+ lower back, INDIP reference",
                                "navmote": NAVMOTE, "session": session, "rate_hz": FS,
                                "duration_s": round(len(samples) / FS, 3), "bouts": wbs,
                                "reference_steps": sum(w['steps'] for w in wbs)}
-                        with open(os.path.join(out_dir, name + '.json'), 'w') as f:
-                            json.dump(ref, f, indent=1)
+                        write_trial(out_dir, name, lines, session, ref)
                         print(f"{name}: {len(samples)} samples, {len(lines)} lines, {len(wbs)} bouts, "
                               f"{ref['reference_steps']} reference steps")
                         session += 1
 
 
 if __name__ == '__main__':
-    if len(sys.argv) != 3:
-        sys.exit("usage: mobgap_to_navmote.py LAB_DIR OUT_DIR")
-    main(sys.argv[1], sys.argv[2])
+    run(sys.argv, "usage: mobgap_to_navmote.py LAB_DIR OUT_DIR", main)

@@ -23,7 +23,6 @@ one shank heel strike within 0.2 s (the json's "mat_check").
 
 Usage: uniss_to_navmote.py DATA_DIR OUT_DIR   (DATA_DIR: Attachments/01_data). Needs numpy and scipy.
 """
-import json
 import os
 import sys
 
@@ -32,7 +31,7 @@ import scipy.io as sio
 from scipy.signal import butter, filtfilt, find_peaks, resample_poly
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from mobgap_to_navmote import FS, extrema, line_bytes, header_bytes, exfil_jsonl  # noqa: E402
+from mobgap_to_navmote import FS, extrema, line_bytes, header_bytes, run, write_trial  # noqa: E402
 
 SWING_MIN_DPS = 30.0
 
@@ -87,8 +86,6 @@ def main(data, out_dir):
         samples = navmote_samples(np.asarray(lb['acc'], float), np.asarray(lb['mag'], float), fs)
         lines = [header_bytes(3_600_000 * session)]
         lines += [line_bytes(k, t, v) for k, t, v in extrema(samples)]
-        with open(os.path.join(out_dir, f'UNISS-{name}.jsonl'), 'w') as f:
-            f.write(exfil_jsonl(lines, session))
         steps = shank_footsteps(mimu, fs)
         ics = [round(s[1], 3) for s in steps]
         mat = [float(x) for ic in mats[pop][idx]['Initial_Contact'] for x in np.atleast_1d(ic)]
@@ -100,14 +97,11 @@ def main(data, out_dir):
                "bouts": [{"start": ics[0], "end": ics[-1], "ics": ics, "steps": len(ics)}],
                "reference_steps": len(ics),
                "mat_check": {"gaitrite_ics": len(mat), "matched_within_0.2s": matched}}
-        with open(os.path.join(out_dir, f'UNISS-{name}.json'), 'w') as f:
-            json.dump(ref, f, indent=1)
+        write_trial(out_dir, f'UNISS-{name}', lines, session, ref)
         print(f"UNISS-{name} ({pop}): {len(samples) / FS:.1f} s, {len(lines)} lines, {len(ics)} footsteps, "
               f"mat {matched}/{len(mat)} matched")
         session += 1
 
 
 if __name__ == '__main__':
-    if len(sys.argv) != 3:
-        sys.exit("usage: uniss_to_navmote.py DATA_DIR OUT_DIR")
-    main(sys.argv[1], sys.argv[2])
+    run(sys.argv, "usage: uniss_to_navmote.py DATA_DIR OUT_DIR", main)

@@ -436,49 +436,42 @@ class DeadReckoningTest {
      */
     @Test
     void aStartMarkLostInAHoleKeepsTheWholeTwoTurnCircle() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
-        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, 30, true), new Segment(3, 0, false),
-                new Segment(30, 0, true), new Segment(3, 0, false));
-        List<int[]> marks = List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
-        PreparedSession both = prepare(msgs);
         // the hole: 40 consecutive lines from just before the start mark
-        int startMark = -1;
-        for (int i = 0; i < msgs.size(); i++) {
-            if (msgs.get(i) instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                    && e.code() == Line.Event.CALIBRATION_START) {
-                startMark = i;
-            }
-        }
-        List<Message> lossy = new ArrayList<>(msgs);
-        lossy.subList(startMark - 5, startMark + 35).clear();
-        PreparedSession lone = prepare(lossy);
-        double[] a = both.calibrationSpanS().orElseThrow();
-        double[] b = lone.calibrationSpanS().orElseThrow();
-        assertThat(b[1]).isEqualTo(a[1]);
-        assertThat(b[0]).as("span start").isLessThanOrEqualTo(a[0] + 0.1).isGreaterThan(a[0] - 2);
-        double kBoth = DeadReckoning.calibrateK(both, 50);
-        assertThat(DeadReckoning.calibrateK(lone, 50)).isCloseTo(kBoth, within(0.01 * kBoth));
+        MarkHole h = MarkHole.of(circleStandWalk(30, 3), Line.Event.CALIBRATION_START, -5);
+        assertThat(h.holed()[1]).isEqualTo(h.span()[1]);
+        assertThat(h.holed()[0]).as("span start").isLessThanOrEqualTo(h.span()[0] + 0.1).isGreaterThan(h.span()[0] - 2);
+        assertThat(h.kRatio(50)).isCloseTo(1, within(0.01));
     }
 
-    /** A circle, a stand, a straight walk, both marks: the K walk of the two tests below, and its 40-line hole. */
-    private static List<Message> circleStandWalk() {
+    /** A 24 s calibration circle turning at {@code turnDegS}, a stand, a 30 s straight walk, both marks. */
+    private static List<Message> circleStandWalk(double turnDegS, double standS) {
         Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
-        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, 15, true), new Segment(1.5, 0, false),
+        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, turnDegS, true), new Segment(standS, 0, false),
                 new Segment(30, 0, true), new Segment(3, 0, false));
         List<int[]> marks = List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
         return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks).exfil(0x8001, 1));
     }
 
-    private static int endMark(List<Message> msgs) {
-        for (int i = 0; i < msgs.size(); i++) {
-            if (msgs.get(i) instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                    && e.code() == Line.Event.CALIBRATION_END) {
-                return i;
+    /** A session with both marks, and the same with a 40-line hole over the mark {@code code}; their spans. */
+    private record MarkHole(PreparedSession both, PreparedSession lone, double[] span, double[] holed) {
+        static MarkHole of(List<Message> msgs, int code, int from) {
+            int at = -1;
+            for (int i = 0; i < msgs.size(); i++) {
+                if (msgs.get(i) instanceof Message.Exfil x && x.line() instanceof Line.Event e && e.code() == code) {
+                    at = i;
+                }
             }
+            List<Message> lossy = new ArrayList<>(msgs);
+            lossy.subList(at + from, at + from + 40).clear();
+            PreparedSession both = prepare(msgs);
+            PreparedSession lone = prepare(lossy);
+            return new MarkHole(both, lone, both.calibrationSpanS().orElseThrow(), lone.calibrationSpanS().orElseThrow());
         }
-        throw new IllegalStateException("no end mark");
+
+        /** K of the holed session over K of the whole one, for a walk of {@code metres}. */
+        double kRatio(double metres) {
+            return DeadReckoning.calibrateK(lone, metres) / DeadReckoning.calibrateK(both, metres);
+        }
     }
 
     /**
@@ -488,18 +481,12 @@ class DeadReckoningTest {
      */
     @Test
     void anEndMarkLostInAHoleThatRunsIntoTheWalkEndsTheCircleInsideIt() {
-        List<Message> msgs = circleStandWalk();
-        PreparedSession both = prepare(msgs);
-        int mark = endMark(msgs);
-        List<Message> lossy = new ArrayList<>(msgs);
-        lossy.subList(mark - 8, mark + 32).clear();
-        PreparedSession lone = prepare(lossy);
-        double[] a = both.calibrationSpanS().orElseThrow();
-        double[] b = lone.calibrationSpanS().orElseThrow();
-        assertThat(b[0]).isEqualTo(a[0]);
-        assertThat(b[1]).as("span end, the mark at %.2f s", a[1]).isBetween(a[1] - 1.5, a[1] + 3.0);
-        double kBoth = DeadReckoning.calibrateK(both, 21);
-        assertThat(DeadReckoning.calibrateK(lone, 21)).isCloseTo(kBoth, within(0.02 * kBoth));
+        // a short stand (1.5 s), so that the hole runs into the walk
+        MarkHole h = MarkHole.of(circleStandWalk(15, 1.5), Line.Event.CALIBRATION_END, -8);
+        assertThat(h.holed()[0]).isEqualTo(h.span()[0]);
+        assertThat(h.holed()[1]).as("span end, the mark at %.2f s", h.span()[1])
+                .isBetween(h.span()[1] - 1.5, h.span()[1] + 3.0);
+        assertThat(h.kRatio(21)).isCloseTo(1, within(0.02));
     }
 
     /**
