@@ -18,8 +18,12 @@ Reference footsteps: the GAITRite mat sees only the straight middle of each pass
 footsteps (first toe-off to last heel strike: U-turns, pivot steps, the first and last steps included) are the
 mid-swing peaks of the shanks' sagittal angular velocity (8 Hz low-pass, peaks over 30 deg/s at least 0.5 s
 apart per leg; the heel strike is the minimum after it), the classic shank-gyroscope method (Aminian 2002,
-Salarian 2004; Trojaniello 2014 on this data set). Checked against the mat: every GAITRite initial contact has
-one shank heel strike within 0.2 s (the json's "mat_check").
+Salarian 2004; Trojaniello 2014 on this data set). Checked against the mat: the GAITRite initial contacts with a
+shank heel strike within 0.2 s (the json's "mat_check": all for the healthy elderly, 36-57 of 43-59 after a stroke),
+and the other way: within each pass over the mat the shank
+heel strikes should number about the mat's contacts ("shank_ics_on_mat" against "gaitrite_ics"; the shank finds 0.9-1.0
+of them, the mat's first and last contacts lying at its edges). S023 has 85 against 59: a paretic shank's second
+swing peak makes extra footsteps there, so its reference overcounts (by about 40 %).
 
 Usage: uniss_to_navmote.py DATA_DIR OUT_DIR   (DATA_DIR: Attachments/01_data). Needs numpy and scipy.
 """
@@ -49,6 +53,17 @@ def shank_footsteps(mimu, fs):
             m = p + int(np.argmin(g[p:p + int(0.4 * fs)]))
             out.append((p / fs, m / fs, leg[0]))
     return sorted(out)
+
+
+def mat_passes(mat):
+    """The mat's contacts grouped by pass (over 2.5 s between two contacts: the subject turned at the walkway's end)."""
+    passes = [[mat[0]]]
+    for x in mat[1:]:
+        if x - passes[-1][-1] > 2.5:
+            passes.append([x])
+        else:
+            passes[-1].append(x)
+    return passes
 
 
 def navmote_samples(acc_g, mag_ut, fs):
@@ -90,16 +105,17 @@ def main(data, out_dir):
         ics = [round(s[1], 3) for s in steps]
         mat = [float(x) for ic in mats[pop][idx]['Initial_Contact'] for x in np.atleast_1d(ic)]
         matched = sum(1 for x in mat if any(abs(x - y) <= 0.2 for y in ics))
+        on_mat = sum(1 for p in mat_passes(sorted(mat)) for x in ics if p[0] - 0.1 <= x <= p[-1] + 0.1)
         ref = {"trial": f"UNISS-{name}", "population": pop,
                "source": "bckxpsq/Gait-Temporal-Parameters-Estimation-on-Accelerometry-Data-in-Hemiplegic-Subjects "
                          "(MIT), UNISS-UNIGE, APDM Opal lower back and shanks, GAITRite",
                "navmote": 0x8010, "session": session, "rate_hz": FS, "duration_s": round(len(samples) / FS, 3),
                "bouts": [{"start": ics[0], "end": ics[-1], "ics": ics, "steps": len(ics)}],
                "reference_steps": len(ics),
-               "mat_check": {"gaitrite_ics": len(mat), "matched_within_0.2s": matched}}
+               "mat_check": {"gaitrite_ics": len(mat), "matched_within_0.2s": matched, "shank_ics_on_mat": on_mat}}
         write_trial(out_dir, f'UNISS-{name}', lines, session, ref)
         print(f"UNISS-{name} ({pop}): {len(samples) / FS:.1f} s, {len(lines)} lines, {len(ics)} footsteps, "
-              f"mat {matched}/{len(mat)} matched")
+              f"mat {matched}/{len(mat)} matched, {on_mat} shank footsteps on the mat")
         session += 1
 
 
