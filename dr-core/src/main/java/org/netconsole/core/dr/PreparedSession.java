@@ -7,6 +7,7 @@ import java.util.Optional;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CalibrationRefiner;
+import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Line;
@@ -35,15 +36,16 @@ public final class PreparedSession {
     private final double[] hx; // per step extremum, 2i max, 2i+1 min
     private final double[] hy;
     private final double[] hz;
-    private final double[] hxStride; // stride means of hx, hy (NaN without a whole stride around)
+    private final double[] hxStride; // stride means of hx, hy, hz (NaN without a whole stride around)
     private final double[] hyStride;
+    private final double[] hzStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
     private final double calibEndS;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
+                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double[] hzStride, double sampleRateHz,
                     boolean headerReceived, double calibStartS, double calibEndS) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
@@ -54,6 +56,7 @@ public final class PreparedSession {
         this.hz = hz;
         this.hxStride = hxStride;
         this.hyStride = hyStride;
+        this.hzStride = hzStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
@@ -160,7 +163,28 @@ public final class PreparedSession {
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
         Field f = field(fromS, toS, false, hx, hy);
         Field s = field(fromS, toS, false, hxStride, hyStride);
-        return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count(), s.hx(), s.hy());
+        CircleRefit.Result circle = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
+        CompassCalibration b = circle != null ? circle.calibration() : base;
+        int evidence = Double.isNaN(fromS) ? 0 : field(fromS, toS, true).count();
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
+                evidence);
+        if (circle == null || (r.refined() && r.allHeadings())) {
+            return r; // the walk's own ellipse stands on its own: the circle only placed the cut around it
+        }
+        return new CalibrationRefiner.Result(r.calibration(), true, r.points(), r.shiftUt(), r.radiusUt(),
+                r.allHeadings(), circle.note() + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
+    }
+
+    /**
+     * The calibration walk between {@code fromS} and {@code toS} re-fitted as {@link CircleRefit} does: a conic
+     * through its stride means, its pitch against the walk's Hz outside the span; null if it has too few.
+     */
+    public CircleRefit.Result refitCircle(double fromS, double toS) {
+        Field in = field(fromS, toS, true, hxStride, hyStride, hzStride);
+        Field single = field(fromS, toS, true, hx, hy, hz);
+        Field out = field(fromS, toS, false, hxStride, hyStride, hzStride);
+        return CircleRefit.refit(in.hx(), in.hy(), single.hx(), single.hy(), single.hz(), in.count(), out.hx(),
+                out.hy(), out.hz(), out.count());
     }
 
     /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
@@ -172,11 +196,16 @@ public final class PreparedSession {
      * empty span, so outside is everything).
      */
     private Field field(double fromS, double toS, boolean inside) {
-        return field(fromS, toS, inside, hx, hy);
+        return field(fromS, toS, inside, hx, hy, hz);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy). */
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy); Hz the single extrema's. */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
+        return field(fromS, toS, inside, fx, fy, hz);
+    }
+
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz). */
+    private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy, double[] fz) {
         double[] x = new double[fx.length];
         double[] y = new double[fy.length];
         double[] z = new double[hz.length];
@@ -188,7 +217,7 @@ public final class PreparedSession {
                 if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
                     y[c] = fy[2 * i + j];
-                    z[c] = hz[2 * i + j];
+                    z[c] = fz[2 * i + j];
                     c++;
                 }
             }

@@ -53,6 +53,16 @@ public final class CalibrationRefiner {
     static final double OUTLIER_MADS = 4.0;
     static final double MAX_SHIFT_OF_RADIUS = 0.25;
     static final double MAX_RATIO_CHANGE = 0.15;
+    /**
+     * A walk in all headings whose ring is fitted to this many times the calibration walk's extrema outweighs it,
+     * however far the two differ, as long as its own field lies cleanly on its ring ({@link #MAX_CLEAN_SCATTER}).
+     */
+    static final int EVIDENCE_FACTOR = 10;
+    /**
+     * Median relative distance of the walk's points from its ring for it to count as clean: on a stadium lap it is
+     * about 1% (stride means, the walking attitude's residue); a field disturbed by steel scatters far more.
+     */
+    static final double MAX_CLEAN_SCATTER = 0.03;
 
     /**
      * What the refinement did.
@@ -62,10 +72,11 @@ public final class CalibrationRefiner {
      * @param points      walking extrema used
      * @param shiftUt     how far the centre moved, microtesla (after the base)
      * @param radiusUt    the fitted ring's mean radius, microtesla
+     * @param allHeadings whether the walk filled every heading (an ellipse of its own), not only a centre
      * @param reason      why not, when not refined; else a one-line summary
      */
     public record Result(CompassCalibration calibration, boolean refined, int points, double shiftUt, double radiusUt,
-                         String reason) {
+                         boolean allHeadings, String reason) {
     }
 
     private CalibrationRefiner() {
@@ -110,6 +121,14 @@ public final class CalibrationRefiner {
         return refine(base, hx, hy, n, null, null);
     }
 
+    /** {@link #refine(CompassCalibration, double[], double[], int, double[], double[], int)}, the base's evidence unknown. */
+    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy) {
+        return refine(base, hx, hy, n, sx, sy, UNKNOWN_EVIDENCE);
+    }
+
+    /** The base's evidence when the caller does not say: no walk outweighs it. */
+    static final int UNKNOWN_EVIDENCE = Integer.MAX_VALUE / EVIDENCE_FACTOR;
+
     /**
      * Refines {@code base} with the first {@code n} walking (Hx, Hy) pairs, fitting the ellipse of a walk in
      * all headings to their stride means {@code (sx, sy)} ({@link TiltCompensation#strideMeans}; NaN where an
@@ -122,7 +141,8 @@ public final class CalibrationRefiner {
      * sectors between them with its corners, where a stride mean cuts the chord of the turn (3% inside the
      * ring for 45 deg a stride).
      */
-    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy) {
+    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy,
+                                int baseEvidence) {
         double[] x = new double[n];
         double[] y = new double[n];
         for (int i = 0; i < n; i++) {
@@ -149,7 +169,7 @@ public final class CalibrationRefiner {
         int emptyRun = longestEmptyRun(count);
         boolean allHeadings = emptyRun == 0;
         if (emptyRun > MAX_EMPTY_SECTORS) {
-            return new Result(base, false, n, 0, Double.NaN, String.format(Locale.ROOT,
+            return new Result(base, false, n, 0, Double.NaN, false, String.format(Locale.ROOT,
                     "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
                             + "without any)", (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(),
                     SECTORS, 360 / SECTORS, MIN_PER_SECTOR, emptyRun * 360 / SECTORS));
@@ -191,7 +211,7 @@ public final class CalibrationRefiner {
         }
         EllipseFit.Ring e = ring(x, y, w, allHeadings);
         if (e == null) {
-            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
+            return new Result(base, false, n, 0, Double.NaN, allHeadings, "the walk's field does not fit a ring");
         }
         // second pass without the points far off the ring
         double[] dev = new double[n];
@@ -214,17 +234,23 @@ public final class CalibrationRefiner {
         }
         e = ring(x, y, w, allHeadings);
         if (e == null) {
-            return new Result(base, false, n, 0, Double.NaN, "the walk's field does not fit a ring");
+            return new Result(base, false, n, 0, Double.NaN, allHeadings, "the walk's field does not fit a ring");
         }
         double radius = e.radius();
         double shift = Math.hypot(e.cx(), e.cy());
         double ratio = e.axisRatio();
         // with no calibration walk to contradict, the walk's ring is all there is
         boolean hasBase = !base.equals(CompassCalibration.NONE);
-        if (hasBase && (shift > MAX_SHIFT_OF_RADIUS * radius || ratio - 1 > MAX_RATIO_CHANGE)) {
-            return new Result(base, false, used, shift, radius, String.format(Locale.ROOT,
-                    "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f): kept "
-                            + "the calibration walk's", shift, ratio));
+        boolean differs = shift > MAX_SHIFT_OF_RADIUS * radius || ratio - 1 > MAX_RATIO_CHANGE;
+        double scatter = ringScatter(e, x, y, w);
+        boolean outweighs = allHeadings && used >= EVIDENCE_FACTOR * baseEvidence && scatter <= MAX_CLEAN_SCATTER;
+        if (hasBase && differs && !outweighs) {
+            String evidence = baseEvidence < UNKNOWN_EVIDENCE ? String.format(Locale.ROOT, "%d walking extrema against "
+                    + "%d, ", used, baseEvidence) : "";
+            return new Result(base, false, used, shift, radius, allHeadings, String.format(Locale.ROOT,
+                    "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f, %sits "
+                            + "scatter %.1f%% of the radius): kept the calibration walk's", shift, ratio, evidence,
+                    100 * scatter));
         }
         // The ring after the base is (B h + b - c)^T Q (B h + b - c) = 1 with B the base's (symmetric)
         // matrix: in the raw field, centre B^-1 (c - b) and shape B Q B. Its correction is the symmetric
@@ -237,9 +263,23 @@ public final class CalibrationRefiner {
         double[] off = t.times(-cRaw[0], -cRaw[1]);
         CompassCalibration c = new CompassCalibration(t.a(), t.d(), off[0], off[1],
                 hasBase ? base.method() + "+walk" : "walk", t.b());
-        return new Result(c, true, used, shift, radius, allHeadings ? String.format(Locale.ROOT,
-                "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f", used, shift,
-                ratio) : String.format(Locale.ROOT, "centre refined over %d walking extrema in headings round the "
-                + "compass (at most %d deg without any): moved %.2f uT", used, emptyRun * 360 / SECTORS, shift));
+        return new Result(c, true, used, shift, radius, allHeadings, allHeadings ? String.format(Locale.ROOT,
+                "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f%s", used, shift,
+                ratio, differs ? String.format(Locale.ROOT, " (against %d on the calibration walk: the walk's evidence "
+                        + "outweighs it)", baseEvidence) : "") : String.format(Locale.ROOT, "centre refined over %d "
+                + "walking extrema in headings round the compass (at most %d deg without any): moved %.2f uT", used,
+                emptyRun * 360 / SECTORS, shift));
+    }
+
+    /** Median relative distance of the weighted points from the ring: a clean walk's field lies on it. */
+    static double ringScatter(EllipseFit.Ring e, double[] x, double[] y, double[] w) {
+        double[] dev = new double[x.length];
+        int k = 0;
+        for (int i = 0; i < x.length; i++) {
+            if (w[i] > 0) {
+                dev[k++] = e.deviation(x[i], y[i]);
+            }
+        }
+        return median(dev, k);
     }
 }

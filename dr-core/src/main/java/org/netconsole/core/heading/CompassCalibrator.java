@@ -149,6 +149,31 @@ public final class CompassCalibrator {
         return LinearSolve.solve(m);
     }
 
+    /**
+     * The ring through the points {@code from..to-1} of (hx, hy) as a calibration that makes it a circle centred
+     * on the origin: a conic of any orientation (the symmetric square root of its shape, as
+     * {@link CalibrationRefiner} does for a walk), a circle when the points do not fit an ellipse; null if
+     * neither fits. What it is for is reading turn rates off the ring (its centre matters, its shape a little).
+     */
+    public static CompassCalibration ring(double[] hx, double[] hy, int from, int to) {
+        double[] x = Arrays.copyOfRange(hx, from, to);
+        double[] y = Arrays.copyOfRange(hy, from, to);
+        double[] w = new double[x.length];
+        Arrays.fill(w, 1.0);
+        EllipseFit.Ring e = EllipseFit.conic(x, y, w);
+        if (e == null || !(e.axisRatio() < 2)) {
+            e = EllipseFit.Ring.circle(EllipseFit.circle(x, y, w));
+        }
+        return e == null ? null : e.calibration("ring");
+    }
+
+    /** Distance between the ring centres of two calibrations (where each maps to the origin), uT. */
+    public static double centreDistance(CompassCalibration a, CompassCalibration b) {
+        double[] ca = new Sym2(a.xsf(), a.xy(), a.ysf()).solve(-a.xoff(), -a.yoff());
+        double[] cb = new Sym2(b.xsf(), b.xy(), b.ysf()).solve(-b.xoff(), -b.yoff());
+        return Math.hypot(ca[0] - cb[0], ca[1] - cb[1]);
+    }
+
     /** Linear interpolation between order statistics of sorted data. */
     static double percentile(double[] sorted, double p) {
         double pos = p * (sorted.length - 1);

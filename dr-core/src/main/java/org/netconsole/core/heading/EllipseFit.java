@@ -138,6 +138,16 @@ final class EllipseFit {
             return Math.sqrt(q.maxEigenvalue() / q.minEigenvalue());
         }
 
+        /**
+         * The calibration that maps this ring onto a circle centred on the origin: the symmetric square root of
+         * its shape, scaled so the longer axis keeps its length, and the offsets that centre it.
+         */
+        CompassCalibration calibration(String method) {
+            Sym2 t = q.sqrt().scale(1 / Math.sqrt(q.minEigenvalue()));
+            double[] off = t.times(-cx, -cy);
+            return new CompassCalibration(t.a(), t.d(), off[0], off[1], method, t.b());
+        }
+
         static Ring circle(double[] c) {
             return c == null ? null : new Ring(c[0], c[1], new Sym2(1 / (c[2] * c[2]), 0, 1 / (c[2] * c[2])));
         }

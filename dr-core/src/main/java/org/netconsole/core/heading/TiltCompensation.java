@@ -18,10 +18,19 @@ import org.netconsole.core.step.Extremum;
  * <p>What a stride mean cannot cancel is the steady centripetal acceleration of a turn, v*omega
  * towards the centre: the accelerometer then reads gravity tilted inwards by atan(v*omega/g), about
  * 5 degrees on a 1.5 m calibration circle, and that error looks like a hard-iron offset to the
- * calibration. So a first pass estimates the turn rate omega from the (uncalibrated) headings of
- * the neighbouring extrema and the speed v from the step lengths (K at its typical
- * {@link #TYPICAL_K}: the correction is small, 10% off in K is 10% of it), and a second pass
- * removes v*omega along the horizontal right axis before compensating.
+ * calibration. So a first pass estimates the turn rate omega from the headings of the neighbouring
+ * extrema and the speed v from the step lengths (Weinberg with the subject's K when the caller knows it,
+ * else {@link #TYPICAL_K}: 4% off in K is 4% of the correction, on a tight fast circle 0.3 deg of tilt),
+ * and a second pass removes v*omega along the horizontal right axis before compensating.
+ *
+ * <p>The headings that give omega must not carry the error being corrected: uncalibrated, or read from
+ * a field still tilted by the turn, they are off by up to c/R once per turn (c the offset of the ring,
+ * hard iron plus 5-7 uT of centripetal tilt on a tight fast circle, R its radius: 30-40%), so the
+ * correction is wrong by as much once per turn and the calibration circle's ring comes out stretched
+ * 5-10% across. {@link #compensate(List, double, double, double, boolean[], double[], double[], double[], double[])}
+ * therefore takes the headings for the turn rates from the caller, who reads them off the corrected
+ * field through the circle's own ring and repeats until the ring stops moving
+ * ({@code DeadReckoning.prepare}).
  *
  * <p>Starting and stopping are not steady either: a walker gets from standing to walking speed
  * (about 1.3 m/s) within the first two steps and back within the last two, a forward acceleration
@@ -68,6 +77,18 @@ public final class TiltCompensation {
      */
     public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, boolean[] lostBefore,
                                   double[] hx, double[] hy, double[] hz) {
+        compensate(ext, maxGapTicks, sampleRateHz, TYPICAL_K, lostBefore, null, hx, hy, hz);
+    }
+
+    /**
+     * As {@link #compensate(List, double, double, boolean[], double[], double[], double[])}, with the step lengths
+     * that size the centripetal correction from Weinberg {@code weinbergK}, and its turn rates taken from {@code psi}
+     * (radians, per extremum: headings read off a field the correction has already been applied to, through a
+     * calibration that centres its ring); null: from a first pass of uncalibrated headings, tilted by the very
+     * turn being corrected.
+     */
+    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double weinbergK,
+                                  boolean[] lostBefore, double[] psi, double[] hx, double[] hy, double[] hz) {
         int n = ext.size();
         double[] gx = new double[n];
         double[] gy = new double[n];
@@ -94,20 +115,22 @@ public final class TiltCompensation {
         for (int k = 0; k < n; k++) {
             strideMean(acc, k, boutStart[k], boutEnd[k], gx, gy, gz);
         }
-        // first pass, for the turn rates: the stride means, steady at the bout edges
         double[] ux = gx.clone();
         double[] uy = gy.clone();
         double[] uz = gz.clone();
-        steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
-        double[] psi = new double[n];
-        for (int k = 0; k < n; k++) {
-            project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
-            psi[k] = Math.atan2(hy[k], hx[k]);
+        if (psi == null) {
+            // first pass, for the turn rates: the stride means, steady at the bout edges
+            steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
+            psi = new double[n];
+            for (int j = 0; j < n; j++) {
+                project(ext.get(j), ux[j], uy[j], uz[j], hx, hy, hz, j);
+                psi[j] = Math.atan2(hy[j], hx[j]);
+            }
+            System.arraycopy(gx, 0, ux, 0, n);
+            System.arraycopy(gy, 0, uy, 0, n);
+            System.arraycopy(gz, 0, uz, 0, n);
         }
         // second pass: each stride mean without its own centripetal part, then the edges' from the steady ones
-        System.arraycopy(gx, 0, ux, 0, n);
-        System.arraycopy(gy, 0, uy, 0, n);
-        System.arraycopy(gz, 0, uz, 0, n);
         for (int k = 0; k < n; k++) {
             int a = Math.max(boutStart[k], k - 2);
             int b = Math.min(boutEnd[k], k + 2);
@@ -120,7 +143,7 @@ public final class TiltCompensation {
             }
             double dt = (ext.get(b).tick() - ext.get(a).tick()) / sampleRateHz;
             double omega = turn / dt; // rad/s, clockwise positive
-            double stepLength = TYPICAL_K * Math.pow(Math.max(0, ext.get(k & ~1).az()
+            double stepLength = weinbergK * Math.pow(Math.max(0, ext.get(k & ~1).az()
                     - ext.get(Math.min(n - 1, k | 1)).az()), 0.25);
             double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
             double ac = v * omega;

@@ -1,0 +1,194 @@
+package org.netconsole.core.heading;
+
+import java.util.Arrays;
+import java.util.Locale;
+
+/**
+ * The calibration circle re-fitted for a walk that does not go round the compass, where the circle alone
+ * decides the heading.
+ *
+ * <p>Shape and centre: a conic of any orientation (soft iron whose axes are not the sensor's) through the
+ * stride means of the circle's extrema, undamped. The stride means cancel the gait's roll and pitch at each
+ * extremum's phase (the same window as the gravity, {@link TiltCompensation#strideMeans}); on a circle walked
+ * at a steady pace they only shrink the ring evenly, which moves neither its centre nor its axis ratio.
+ *
+ * <p>Attitude: the gravity of a stride mean is not quite the vertical. The forward accelerations of the gait
+ * sampled at the extrema's phases do not cancel (the heel-strike braking and the push-off are not half a step
+ * apart, and their size goes with the walking speed), so the estimate is pitched by a few tenths of a degree
+ * that depend on how fast the subject walks; the circle is walked slower than the walk. A constant pitch
+ * error p moves the ring's centre by {@code -Bv p} along the sensor's X axis, exactly like hard iron, and
+ * makes Hz swing with heading, {@code Bh p cos(psi)}. Soft iron that couples the horizontal field into the
+ * sensor's Z axis makes Hz swing as well, without any tilt, so the circle's own swing cannot tell the two
+ * apart (removing it as a tilt doubles that soft iron's offset: 1-3 deg of heading). The walk can: it carries
+ * the same soft iron and the walk's own attitude, so the circle's swing less the walk's, at the walk's
+ * headings, is the circle's pitch relative to the walk's. Its X part is taken out of the circle's centre
+ * ({@code Bv / Bh} times the swing, as for a tilt). The sideways (roll) part is left alone: walking a tight
+ * circle the trunk leans into the turn, which turns the body's iron with it and moves Hz without tilting
+ * the estimate, and the roll is the centripetal correction's business.
+ */
+public final class CircleRefit {
+    /** Fewest stride means on the circle for a conic (five parameters). */
+    public static final int MIN_POINTS = 12;
+    /** Heading sectors for the walk's Hz, and the fewest stride means that make one count. */
+    static final int SECTORS = 12;
+    static final int MIN_PER_SECTOR = 6;
+    /** Largest pitch shift taken, as a share of the ring's radius (1.5 deg of pitch is about 5%). */
+    static final double MAX_SHIFT_OF_RADIUS = 0.10;
+    /** Least spread of the walk's headings along the sensor's X axis (sector-weighted variance of cos psi). */
+    static final double MIN_COS_SPREAD = 0.05;
+
+    /**
+     * What the re-fit did.
+     *
+     * @param calibration  the circle's conic, its centre moved by the pitch shift
+     * @param shiftUt      the pitch shift of the centre along X, uT (0: none)
+     * @param walkSectors  the walk's heading sectors that took part
+     * @param note         one line for the operator
+     */
+    public record Result(CompassCalibration calibration, double shiftUt, int walkSectors, String note) {
+    }
+
+    private CircleRefit() {
+    }
+
+    /**
+     * The circle's calibration from its stride means {@code (sx, sy)} (first {@code nc}; NaN: none) with the
+     * single extrema {@code (hx, hy, hz)} for its Hz swing and radius, and the walk's stride means
+     * {@code (wx, wy, wz)} (first {@code nw}) for its pitch; null when the circle has too few stride means or
+     * they fit no ellipse.
+     */
+    public static Result refit(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
+                               double[] wy, double[] wz, int nw) {
+        double[][] p = finite(sx, sy, nc);
+        if (p[0].length < MIN_POINTS) {
+            return null;
+        }
+        EllipseFit.Ring ring = robustConic(p[0], p[1]);
+        if (ring == null) {
+            return null;
+        }
+        CompassCalibration cal = ring.calibration("circle");
+        // the circle's Hz swing from its single extrema (a stride mean of Hz would shrink it with the ring)
+        double[] cos = new double[nc];
+        double[] sin = new double[nc];
+        double radius = 0;
+        for (int i = 0; i < nc; i++) {
+            double a = Math.atan2(cal.y(hx[i], hy[i]), cal.x(hx[i], hy[i]));
+            cos[i] = Math.cos(a);
+            sin[i] = Math.sin(a);
+            radius += Math.hypot(hx[i] - ring.cx(), hy[i] - ring.cy()) / nc;
+        }
+        double[] swing = fitSwing(hz, cos, sin, nc);
+        if (swing == null) {
+            return new Result(cal, 0, 0, "calibration circle re-fitted (conic); its Hz does not fit a swing");
+        }
+        // the walk's Hz against that swing, per heading sector
+        double[] sum = new double[SECTORS];
+        int[] count = new int[SECTORS];
+        for (int j = 0; j < nw; j++) {
+            if (Double.isNaN(wx[j]) || Double.isNaN(wz[j])) {
+                continue;
+            }
+            double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
+            int k = Math.min(SECTORS - 1, (int) ((a + Math.PI) / (2 * Math.PI) * SECTORS));
+            sum[k] += wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
+            count[k]++;
+        }
+        // residual = dc0 + e cos(psi) per sector, each sector weighing alike (a long leg is not more evidence
+        // of the pitch than a short one); dc0 only when two sectors differ along X
+        double s1 = 0;
+        double sc = 0;
+        double scc = 0;
+        double sr = 0;
+        double src = 0;
+        int sectors = 0;
+        for (int k = 0; k < SECTORS; k++) {
+            if (count[k] < MIN_PER_SECTOR) {
+                continue;
+            }
+            double c = Math.cos(-Math.PI + (k + 0.5) * 2 * Math.PI / SECTORS);
+            double r = sum[k] / count[k];
+            s1++;
+            sc += c;
+            scc += c * c;
+            sr += r;
+            src += r * c;
+            sectors++;
+        }
+        if (sectors == 0) {
+            return new Result(cal, 0, 0, "calibration circle re-fitted (conic); no walking to compare its pitch with");
+        }
+        double spread = scc / s1 - (sc / s1) * (sc / s1);
+        double e;
+        if (sectors >= 2 && spread >= MIN_COS_SPREAD) {
+            e = (s1 * src - sc * sr) / (s1 * scc - sc * sc);
+        } else if (scc / s1 >= 0.25) {
+            e = src / scc; // one direction: the field's vertical taken as the circle's
+        } else {
+            return new Result(cal, 0, sectors, "calibration circle re-fitted (conic); the walk's headings do not "
+                    + "show its pitch");
+        }
+        double shift = -swing[0] / radius * e;
+        if (!(Math.abs(shift) <= MAX_SHIFT_OF_RADIUS * radius)) {
+            return new Result(cal, 0, sectors, String.format(Locale.ROOT, "calibration circle re-fitted (conic); "
+                    + "its pitch against the walk's (%.2f uT) is implausible: not taken", shift));
+        }
+        EllipseFit.Ring moved = new EllipseFit.Ring(ring.cx() + shift, ring.cy(), ring.q());
+        return new Result(moved.calibration("circle"), shift, sectors, String.format(Locale.ROOT,
+                "calibration circle re-fitted (conic, %d stride means), its pitch against the walk's Hz in %d "
+                        + "heading sectors: centre moved %+.2f uT along X", p[0].length, sectors, shift));
+    }
+
+    /** A conic through the points, then again without those beyond 4 median absolute deviations off it. */
+    static EllipseFit.Ring robustConic(double[] x, double[] y) {
+        double[] w = new double[x.length];
+        Arrays.fill(w, 1.0);
+        EllipseFit.Ring e = EllipseFit.conic(x, y, w);
+        if (e == null) {
+            return null;
+        }
+        double[] dev = new double[x.length];
+        for (int i = 0; i < x.length; i++) {
+            dev[i] = e.deviation(x[i], y[i]);
+        }
+        double mad = Math.max(CalibrationRefiner.median(dev.clone(), dev.length), 1e-9);
+        int kept = 0;
+        for (int i = 0; i < x.length; i++) {
+            w[i] = dev[i] <= CalibrationRefiner.OUTLIER_MADS * mad ? 1 : 0;
+            kept += (int) w[i];
+        }
+        EllipseFit.Ring f = kept >= MIN_POINTS ? EllipseFit.conic(x, y, w) : e;
+        return f != null && f.axisRatio() < 1.5 ? f : null;
+    }
+
+    /** Least squares of {@code z = c0 + c1 cos + c2 sin}; null if singular. */
+    private static double[] fitSwing(double[] z, double[] cos, double[] sin, int n) {
+        double[][] m = new double[3][4];
+        for (int i = 0; i < n; i++) {
+            if (Double.isNaN(z[i])) {
+                continue;
+            }
+            double[] r = {1, cos[i], sin[i]};
+            for (int a = 0; a < 3; a++) {
+                for (int b = 0; b < 3; b++) {
+                    m[a][b] += r[a] * r[b];
+                }
+                m[a][3] += r[a] * z[i];
+            }
+        }
+        return LinearSolve.solve(m);
+    }
+
+    private static double[][] finite(double[] x, double[] y, int n) {
+        double[] fx = new double[n];
+        double[] fy = new double[n];
+        int m = 0;
+        for (int i = 0; i < n; i++) {
+            if (!Double.isNaN(x[i]) && !Double.isNaN(y[i])) {
+                fx[m] = x[i];
+                fy[m++] = y[i];
+            }
+        }
+        return new double[][] {Arrays.copyOf(fx, m), Arrays.copyOf(fy, m)};
+    }
+}
