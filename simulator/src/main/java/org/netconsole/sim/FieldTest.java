@@ -68,7 +68,8 @@ public final class FieldTest {
         Rng body = Rng.stream(seed, "body");
         BodyIron iron = spec.iron() != null ? spec.iron() : BodyIron.typical(body);
         Mounting mounting = spec.mounting() != null ? spec.mounting() : typicalMounting(subject.placement(), body);
-        SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting, layout.site().anomalies());
+        SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting,
+                spec.anomalies() ? layout.site().anomalies() : List.of());
         RawSamples samples = SensorModel.simulate(walk, sensor, Rng.stream(seed, "sensor-noise"));
 
         long globalAtZero = 3_600_000L + Rng.stream(seed, "clock").nextInt(600_000);

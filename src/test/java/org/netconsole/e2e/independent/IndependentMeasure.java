@@ -567,4 +567,42 @@ class IndependentMeasure {
                         atE2.north() - trueE2[1]), sum[0] / n[0], sum[1] / n[1], sum[2] / n[2], sum[3] / n[3], half[0],
                 fit.rotErrDeg(), fit.rotErrMountDeg()));
     }
+
+    /**
+     * Issue 12's walks that do not go round the compass, 10 seeds each, operator procedure and reference
+     * calibration ({@link IndependentWalksTest#run}); seeds from {@code -Dindependent.seeds} (default 1..10).
+     */
+    @Test
+    void walks() throws Exception {
+        Subject u = Subject.waistNormal();
+        int seeds = Integer.getInteger("independent.seeds", 10);
+        for (Trials.Walk kind : Trials.Walk.values()) {
+            StringBuilder sb = new StringBuilder();
+            double[][] f = new double[6][seeds];
+            for (int i = 0; i < seeds; i++) {
+                long seed = i + 1;
+                Operator.Figures op = IndependentWalksTest.run(kind, u, seed, dir, false);
+                Operator.Figures ref = IndependentWalksTest.run(kind, u, seed, dir, true);
+                Trials.Circle c = Trials.Circle.drawn(u, seed);
+                sb.append(String.format(Locale.ROOT, "%n  seed %d circle r %.2f v %.2f: %+.2f%% %.2f deg %.2f%% | ref "
+                        + "%+.2f%% %.2f deg %.2f%%", seed, c.radiusM(), c.speedMs(), op.distanceErrPct(),
+                        op.headingMedianDeg(), op.rmsPct(), ref.distanceErrPct(), ref.headingMedianDeg(), ref.rmsPct()));
+                f[0][i] = Math.abs(op.distanceErrPct());
+                f[1][i] = op.headingMedianDeg();
+                f[2][i] = op.rmsPct();
+                f[3][i] = Math.abs(ref.distanceErrPct());
+                f[4][i] = ref.headingMedianDeg();
+                f[5][i] = ref.rmsPct();
+            }
+            System.out.println(String.format(Locale.ROOT, "MEASURE walk %s (worst / median): |distance| %s %%, heading "
+                    + "%s deg, path RMS %s %% | reference %s %%, %s deg, %s %%", kind, wm(f[0]), wm(f[1]), wm(f[2]),
+                    wm(f[3]), wm(f[4]), wm(f[5])) + sb);
+        }
+    }
+
+    static String wm(double[] v) {
+        double[] s = v.clone();
+        java.util.Arrays.sort(s);
+        return String.format(Locale.ROOT, "%.2f / %.2f", s[s.length - 1], s[s.length / 2]);
+    }
 }

@@ -111,6 +111,11 @@ final class Operator {
     }
 
     static Figures score(FieldWalk w, List<Row> rows) {
+        return score(w, rows, 0);
+    }
+
+    /** {@link #score(FieldWalk, List)} with the heading median over the steps after {@code headingFromS} only. */
+    static Figures score(FieldWalk w, List<Row> rows, double headingFromS) {
         double dTrue = w.distance();
         double d = rows.stream().mapToDouble(Row::length).sum();
         double[] end = w.positionAt(w.duration());
@@ -125,7 +130,7 @@ final class Operator {
             sq += Math.pow(r.east() - p[0], 2) + Math.pow(r.north() - p[1], 2);
             double s0 = w.sAtTime(prevT);
             double s1 = w.sAtTime(r.t());
-            if (!r.interpolated() && s1 - s0 > 0.2) {
+            if (!r.interpolated() && s1 - s0 > 0.2 && prevT >= headingFromS) {
                 double trueDir = w.path.at((s0 + s1) / 2)[2];
                 headErr.add(Math.abs(wrap(r.heading() - trueDir)));
             }

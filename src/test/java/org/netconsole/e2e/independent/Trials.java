@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.TreeSet;
+import java.util.function.DoubleUnaryOperator;
 
 /** The field-test scenarios: what was walked, what the motes did, and the files an operator gets. */
 final class Trials {
@@ -211,6 +212,91 @@ final class Trials {
                 .walk(c + 12, 1.0).stand(8).walk(c + 30 + turn + 1.5, 0.95).stand(6).walk(c + 50, 1.05).stand(10)
                 .walk(p.length(), 1.0).stand(4);
         return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
+    }
+
+    /** Corner radius of the letters and corridors: a sharp turn, walked at {@link #CORNER_PACE}. */
+    static final double CORNER_R = 0.7;
+    /** People slow down into a sharp corner, from a metre before it to a metre after. */
+    static final double CORNER_PACE = 0.75;
+
+    /** The walks of issue 12 that do not go round the compass, each after its calibration circle. */
+    enum Walk { LETTER_N, LETTER_D, CIRCLE, CORRIDORS }
+
+    /**
+     * A walk that does not go round the compass, after the seed's calibration circle (field losses, dumped once
+     * at the end): the letters N (20 m up, back down the diagonal, 20 m up again: two directions) and D (20 m
+     * up, the bowl of 10 m radius clockwise back to the start), one lap of a 4 m circle (anticlockwise), or
+     * corridors with stops and a room (east, north, round a room, west).
+     */
+    static Trial walk(Walk kind, Subject u, Network.Config cfg, long seed) {
+        Circle c = Circle.drawn(u, seed);
+        double heading = switch (kind) {
+            case LETTER_N, LETTER_D -> 0;
+            case CIRCLE -> 60;
+            case CORRIDORS -> 110;
+        };
+        Path2D p = new Path2D(START_E, START_N, heading).arc(c.radiusM(), 360 * c.turns());
+        double circle = p.length();
+        List<double[]> stops = new ArrayList<>(); // {distance along the walk proper, seconds}
+        List<double[]> corners = new ArrayList<>(); // {from, to} along the walk proper
+        switch (kind) {
+            case LETTER_N -> {
+                double turn = 180 - Math.toDegrees(Math.atan2(15, 20)); // up, then down the diagonal 15 m across
+                corner(p.straight(20 - CORNER_R), corners, circle).arc(CORNER_R, turn);
+                corners.get(corners.size() - 1)[1] = p.length() - circle;
+                corner(p.straight(25 - 2 * CORNER_R), corners, circle).arc(CORNER_R, -turn);
+                corners.get(corners.size() - 1)[1] = p.length() - circle;
+                p.straight(20 - CORNER_R);
+            }
+            case LETTER_D -> {
+                corner(p.straight(20 - CORNER_R), corners, circle).arc(CORNER_R, 90);
+                corners.get(corners.size() - 1)[1] = p.length() - circle;
+                p.straight(4).arc(10 - CORNER_R / 2, 180).straight(4 + CORNER_R);
+            }
+            case CIRCLE -> p.arc(4, -360);
+            case CORRIDORS -> {
+                // a corridor with a door halfway, a left turn, a room walked round, out, and west
+                double[][] legs = {{26, -90}, {14, 90}, {4, 90}, {5, 90}, {4, 90}, {8, -90}, {30, 0}};
+                for (int i = 0; i < legs.length; i++) {
+                    if (i == 0 || i == legs.length - 1) {
+                        stops.add(new double[] {p.length() - circle + legs[i][0] / 2, 3});
+                    }
+                    if (legs[i][1] == 0) {
+                        p.straight(legs[i][0]);
+                    } else {
+                        corner(p.straight(legs[i][0] - 2 * CORNER_R), corners, circle).arc(CORNER_R, legs[i][1]);
+                        corners.get(corners.size() - 1)[1] = p.length() - circle;
+                    }
+                }
+                stops.add(new double[] {circle + 26 + 14 + 2 - circle, 2}); // the room's door
+            }
+            default -> throw new IllegalStateException();
+        }
+        stops.sort((x, y) -> Double.compare(x[0], y[0]));
+        DoubleUnaryOperator pace = s -> {
+            for (double[] cr : corners) {
+                if (s - circle > cr[0] - 1 && s - circle < cr[1] + 1) {
+                    return CORNER_PACE;
+                }
+            }
+            return 1.0;
+        };
+        FieldWalk.Plan plan = circleStart(new FieldWalk.Plan(u, p, seed), u, c);
+        for (double[] st : stops) {
+            plan.walk(circle + st[0], pace).stand(st[1]);
+        }
+        plan.walk(p.length(), pace).stand(4);
+        Session s = session(NAVMOTE, 20 + kind.ordinal(), new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG),
+                seed), false);
+        return network(kind.name().toLowerCase(java.util.Locale.ROOT), List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101, 102)), cfg,
+                seed * 13 + kind.ordinal());
+    }
+
+    /** Marks a corner starting where the path now ends (its end is set once the arc is added). */
+    private static Path2D corner(Path2D p, List<double[]> corners, double circle) {
+        corners.add(new double[] {p.length() - circle, p.length() - circle});
+        return p;
     }
 
     /** Standing still for a minute: noise only. */

@@ -5,7 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
-import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
@@ -72,91 +72,19 @@ public final class DeadReckoning {
         double maxGap = settings.maxHalfStepS() * rate;
         TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
         double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
-        selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz);
+        CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz);
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         double[] sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
+        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, span, hx, hy, hz, sx, sy, sz);
+        if (pitch.radians() != 0) {
+            sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
+            sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
+        }
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
         return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, sz, rate,
-                header != null, span[0], span[1]);
-    }
-
-    /** Most re-runs of the calibration circle's centripetal correction. */
-    static final int MAX_TURN_PASSES = 8;
-    /** The circle's ring has stopped moving when its centre moves less than this between passes, uT. */
-    static final double TURN_CONVERGED_UT = 0.005;
-
-    /**
-     * Makes the centripetal correction of the tilt compensation self-consistent (TiltCompensation says why):
-     * the turn rates are read off the corrected field through the calibration circle's own ring (centre and
-     * shape, {@link CompassCalibrator#ring}), the circle is compensated again with them, and so on until the
-     * ring stops moving; then the whole session once more with that ring's headings (a corner or U-turn of
-     * the walk gets the right turn rate too). Only the circle's walking bouts are iterated, so a day's session
-     * costs one pass more than before. Without a calibration span the first pass stands.
-     */
-    static void selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK, boolean[] lost,
-                                    double[] span, double[] hx, double[] hy, double[] hz) {
-        int n = ext.size();
-        if (Double.isNaN(span[0]) || n == 0) {
-            return;
-        }
-        // the circle's bouts: from its first extremum back, and its last forward, to a pause
-        int first = -1;
-        int last = -1;
-        for (int k = 0; k < n; k++) {
-            double t = ext.get(k).tick() / rate;
-            if (t >= span[0] && t <= span[1]) {
-                first = first < 0 ? k : first;
-                last = k;
-            }
-        }
-        if (first < 0 || last - first < CompassCalibrator.MIN_SAMPLES) {
-            return;
-        }
-        int a = first;
-        while (a > 0 && ext.get(a).tick() - ext.get(a - 1).tick() <= maxGap) {
-            a--;
-        }
-        int b = last;
-        while (b < n - 1 && ext.get(b + 1).tick() - ext.get(b).tick() <= maxGap) {
-            b++;
-        }
-        List<Extremum> bout = ext.subList(a, b + 1);
-        int m = bout.size();
-        boolean[] lostIn = Arrays.copyOfRange(lost, a, b + 1);
-        lostIn[0] = false; // the bout starts here whatever came before
-        double[] bx = Arrays.copyOfRange(hx, a, b + 1);
-        double[] by = Arrays.copyOfRange(hy, a, b + 1);
-        double[] bz = Arrays.copyOfRange(hz, a, b + 1);
-        double[] psi = new double[m];
-        CompassCalibration ring = null;
-        for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
-            CompassCalibration next = CompassCalibrator.ring(bx, by, first - a, last - a + 1);
-            if (next == null) {
-                break;
-            }
-            boolean converged = ring != null && CompassCalibrator.centreDistance(ring, next) < TURN_CONVERGED_UT;
-            ring = next;
-            if (converged) {
-                break;
-            }
-            headings(ring, bx, by, psi);
-            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
-        }
-        if (ring == null) {
-            return;
-        }
-        double[] all = new double[n];
-        headings(ring, hx, hy, all);
-        System.arraycopy(psi, 0, all, a, m); // the circle's own, from its converged field
-        TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, all, hx, hy, hz);
-    }
-
-    private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {
-        for (int k = 0; k < psi.length; k++) {
-            psi[k] = Math.atan2(c.y(hx[k], hy[k]), c.x(hx[k], hy[k]));
-        }
+                header != null, span[0], span[1], pitch);
     }
 
     /**

@@ -43,10 +43,11 @@ public final class PreparedSession {
     private final boolean headerReceived;
     private final double calibStartS;
     private final double calibEndS;
+    private final CircleRefit.Pitch circlePitch;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
                     double[] hy, double[] hz, double[] hxStride, double[] hyStride, double[] hzStride, double sampleRateHz,
-                    boolean headerReceived, double calibStartS, double calibEndS) {
+                    boolean headerReceived, double calibStartS, double calibEndS, CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
         this.steps = steps;
@@ -61,6 +62,7 @@ public final class PreparedSession {
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
         this.calibEndS = calibEndS;
+        this.circlePitch = circlePitch;
     }
 
     public SessionKey key() {
@@ -163,28 +165,32 @@ public final class PreparedSession {
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
         Field f = field(fromS, toS, false, hx, hy);
         Field s = field(fromS, toS, false, hxStride, hyStride);
-        CircleRefit.Result circle = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
-        CompassCalibration b = circle != null ? circle.calibration() : base;
+        CompassCalibration circle = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
+        CompassCalibration b = circle != null ? circle : base;
         int evidence = Double.isNaN(fromS) ? 0 : field(fromS, toS, true).count();
         CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
                 evidence);
         if (circle == null || (r.refined() && r.allHeadings())) {
             return r; // the walk's own ellipse stands on its own: the circle only placed the cut around it
         }
+        String note = String.format(Locale.ROOT, "calibration circle re-fitted (a conic through its stride means%s)",
+                circlePitch.radians() != 0 ? ", " + circlePitch.note() : "; " + circlePitch.note());
         return new CalibrationRefiner.Result(r.calibration(), true, r.points(), r.shiftUt(), r.radiusUt(),
-                r.allHeadings(), circle.note() + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
+                r.allHeadings(), note + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
     }
 
     /**
-     * The calibration walk between {@code fromS} and {@code toS} re-fitted as {@link CircleRefit} does: a conic
-     * through its stride means, its pitch against the walk's Hz outside the span; null if it has too few.
+     * The calibration walk between {@code fromS} and {@code toS} re-fitted as a conic through its stride means
+     * ({@link CircleRefit#refit}), its pitch already levelled with the walk's (prepare); null if it has too few.
      */
-    public CircleRefit.Result refitCircle(double fromS, double toS) {
-        Field in = field(fromS, toS, true, hxStride, hyStride, hzStride);
-        Field single = field(fromS, toS, true, hx, hy, hz);
-        Field out = field(fromS, toS, false, hxStride, hyStride, hzStride);
-        return CircleRefit.refit(in.hx(), in.hy(), single.hx(), single.hy(), single.hz(), in.count(), out.hx(),
-                out.hy(), out.hz(), out.count());
+    public CompassCalibration refitCircle(double fromS, double toS) {
+        Field in = field(fromS, toS, true, hxStride, hyStride);
+        return CircleRefit.refit(in.hx(), in.hy(), in.count());
+    }
+
+    /** The calibration circle's pitch against the walk's, taken out of its extrema when the session was prepared. */
+    public CircleRefit.Pitch circlePitch() {
+        return circlePitch;
     }
 
     /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
@@ -234,16 +240,19 @@ public final class PreparedSession {
         return new double[][] {hx.clone(), hy.clone()};
     }
 
-    /** Longest a calibration circle may take, s: a small circle is walked in well under half a minute. */
-    static final double MAX_CIRCLE_S = 40.0;
+    /**
+     * Longest a calibration circle may take, s: two turns of a 3 m circle at 0.8 m/s take 47 s.
+     */
+    static final double MAX_CIRCLE_S = 90.0;
 
     /**
      * The calibration walk: the last span from an 'E' code 1 to the next code 2. When only one of the
      * two marks arrived (each is one line, and lines get lost), the other end is found from the
-     * headings: the walk is over once the (uncalibrated) heading has turned through a full circle
-     * from the mark that arrived, within {@link #MAX_CIRCLE_S}, or where that walking bout ends after
-     * at least {@link #MIN_CIRCLE_TURN}. Hard iron smaller than the horizontal
-     * field leaves the origin inside the ring, so the turn still counts one revolution per circle.
+     * headings: the walking bout from the mark that arrived, when it ends (a pause) within
+     * {@link #MAX_CIRCLE_S} after at least {@link #MIN_CIRCLE_TURN}; else, when the subject walked on
+     * without a pause, where the (uncalibrated) heading last completed a whole turn (a circle is often
+     * walked twice: the first whole turn is not its end). Hard iron smaller than the horizontal field
+     * leaves the origin inside the ring, so the turn counts one revolution per circle.
      * Returns {NaN, NaN} when there is no mark, or the turn is not found.
      */
     static double[] findCalibrationSpan(List<Line> lines, double rate, DetectedSteps steps, double[] hx, double[] hy) {
@@ -301,15 +310,18 @@ public final class PreparedSession {
     static final double BOUT_GAP_S = 2.0;
 
     /**
-     * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the
-     * span ends where the heading has turned a full circle, or, if the walking bout ends first (a
-     * pause) after at least {@link #MIN_CIRCLE_TURN}, where the bout ends: a circle of one turn shows
-     * a little less than 360 degrees between its first and last extremum.
+     * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the walking bout
+     * from the mark if it ends (a pause) within {@link #MAX_CIRCLE_S} having turned at least
+     * {@link #MIN_CIRCLE_TURN} (a circle of one turn shows a little less than 360 degrees between its first and
+     * last extremum); else (the subject walked on, or the session ended) up to where the heading last completed a
+     * whole turn within that time.
      */
     private static double[] turnSpan(double[] t, double[] hx, double[] hy, double from, int dir) {
         int n = t.length;
         double turn = 0;
         int prev = -1;
+        int wholeAt = -1;
+        boolean paused = false; // the bout ended in a pause (not by the time limit or the end of the session)
         for (int i = 0; i < n; i++) {
             int k = dir > 0 ? i : n - 1 - i;
             if (dir > 0 ? t[k] < from : t[k] > from) {
@@ -320,18 +332,21 @@ public final class PreparedSession {
             }
             if (prev >= 0) {
                 if (Math.abs(t[k] - t[prev]) > BOUT_GAP_S) {
+                    paused = true;
                     break;
                 }
+                double before = Math.abs(turn);
                 turn += Angles.shortestArc(Math.atan2(hy[prev], hx[prev]), Math.atan2(hy[k], hx[k]));
-                if (Math.abs(turn) >= 2 * Math.PI) {
-                    return dir > 0 ? new double[] {from, t[k]} : new double[] {t[k], from};
+                if (Math.floor(Math.abs(turn) / (2 * Math.PI)) > Math.floor(before / (2 * Math.PI))) {
+                    wholeAt = k; // one more whole turn
                 }
             }
             prev = k;
         }
-        if (prev >= 0 && Math.abs(turn) >= MIN_CIRCLE_TURN) {
-            return dir > 0 ? new double[] {from, t[prev]} : new double[] {t[prev], from};
+        int end = paused && Math.abs(turn) >= MIN_CIRCLE_TURN ? prev : wholeAt;
+        if (end < 0) {
+            return null;
         }
-        return null;
+        return dir > 0 ? new double[] {from, t[end]} : new double[] {t[end], from};
     }
 }

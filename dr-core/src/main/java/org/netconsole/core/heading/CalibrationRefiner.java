@@ -241,6 +241,14 @@ public final class CalibrationRefiner {
         double ratio = e.axisRatio();
         // with no calibration walk to contradict, the walk's ring is all there is
         boolean hasBase = !base.equals(CompassCalibration.NONE);
+        if (hasBase && !allHeadings && baseEvidence < UNKNOWN_EVIDENCE) {
+            double z = centreSignificance(e, x, y, w, radius);
+            if (z < MIN_CENTRE_SIGNIFICANCE) {
+                return new Result(base, false, used, shift, radius, false, String.format(Locale.ROOT,
+                        "the walk's centre (%.2f uT from the calibration circle's) is within its own scatter (%.1f "
+                                + "standard errors): kept the circle's", shift, z));
+            }
+        }
         boolean differs = shift > MAX_SHIFT_OF_RADIUS * radius || ratio - 1 > MAX_RATIO_CHANGE;
         double scatter = ringScatter(e, x, y, w);
         boolean outweighs = allHeadings && used >= EVIDENCE_FACTOR * baseEvidence && scatter <= MAX_CLEAN_SCATTER;
@@ -270,6 +278,51 @@ public final class CalibrationRefiner {
                 + "walking extrema in headings round the compass (at most %d deg without any): moved %.2f uT", used,
                 emptyRun * 360 / SECTORS, shift));
     }
+
+    /**
+     * How far the walk's centre lies from the base's (the origin, after the base), in standard errors of the walk's
+     * own fit: the points' radial scatter over the information their radial directions carry, counting one point per
+     * stride (the four extrema of a stride scatter together with the gait's attitude).
+     */
+    static double centreSignificance(EllipseFit.Ring e, double[] x, double[] y, double[] w, double radius) {
+        double sxx = 0;
+        double sxy = 0;
+        double syy = 0;
+        double[] dev = new double[x.length];
+        int k = 0;
+        for (int i = 0; i < x.length; i++) {
+            if (w[i] > 0) {
+                double ux = x[i] - e.cx();
+                double uy = y[i] - e.cy();
+                double r = Math.hypot(ux, uy);
+                sxx += w[i] * ux * ux / (r * r);
+                sxy += w[i] * ux * uy / (r * r);
+                syy += w[i] * uy * uy / (r * r);
+                dev[k++] = (r - radius);
+            }
+        }
+        double sigma = 1.4826 * median(absolute(dev, k), k); // a robust radial scatter, uT
+        double det = (sxx * syy - sxy * sxy) / (STRIDE_EXTREMA * STRIDE_EXTREMA);
+        if (!(det > 0) || !(sigma > 0)) {
+            return 0;
+        }
+        // shift' * information * shift / sigma^2, information = sum of u u' per stride
+        double m = (e.cx() * e.cx() * sxx + 2 * e.cx() * e.cy() * sxy + e.cy() * e.cy() * syy) / STRIDE_EXTREMA;
+        return Math.sqrt(m) / sigma;
+    }
+
+    private static double[] absolute(double[] v, int n) {
+        double[] a = new double[n];
+        for (int i = 0; i < n; i++) {
+            a[i] = Math.abs(v[i]);
+        }
+        return a;
+    }
+
+    /** Extrema per stride: the gait's attitude at each phase makes a stride's four scatter together. */
+    static final int STRIDE_EXTREMA = 4;
+    /** A centre from a walk in a few directions moves the circle's only when this many standard errors away. */
+    static final double MIN_CENTRE_SIGNIFICANCE = 3.0;
 
     /** Median relative distance of the weighted points from the ring: a clean walk's field lies on it. */
     static double ringScatter(EllipseFit.Ring e, double[] x, double[] y, double[] w) {

@@ -38,34 +38,43 @@ public final class CircleRefit {
     static final double MIN_COS_SPREAD = 0.05;
 
     /**
-     * What the re-fit did.
+     * The circle's pitch relative to the walk's.
      *
-     * @param calibration  the circle's conic, its centre moved by the pitch shift
-     * @param shiftUt      the pitch shift of the centre along X, uT (0: none)
-     * @param walkSectors  the walk's heading sectors that took part
-     * @param note         one line for the operator
+     * @param radians     the pitch to take out of the circle's extrema ({@link #apply})
+     * @param shiftUt     what it moves the circle's centre by along X, uT
+     * @param walkSectors the walk's heading sectors that took part
+     * @param note        one line for the operator
      */
-    public record Result(CompassCalibration calibration, double shiftUt, int walkSectors, String note) {
+    public record Pitch(double radians, double shiftUt, int walkSectors, String note) {
+        public static Pitch none(int sectors, String why) {
+            return new Pitch(0, 0, sectors, why);
+        }
     }
 
     private CircleRefit() {
     }
 
-    /**
-     * The circle's calibration from its stride means {@code (sx, sy)} (first {@code nc}; NaN: none) with the
-     * single extrema {@code (hx, hy, hz)} for its Hz swing and radius, and the walk's stride means
-     * {@code (wx, wy, wz)} (first {@code nw}) for its pitch; null when the circle has too few stride means or
-     * they fit no ellipse.
-     */
-    public static Result refit(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
-                               double[] wy, double[] wz, int nw) {
-        double[][] p = finite(sx, sy, nc);
+    /** The circle's ring through its stride means (first {@code n}; NaN: none) as a calibration; null if none fits. */
+    public static CompassCalibration refit(double[] sx, double[] sy, int n) {
+        double[][] p = finite(sx, sy, n);
         if (p[0].length < MIN_POINTS) {
             return null;
         }
         EllipseFit.Ring ring = robustConic(p[0], p[1]);
+        return ring == null ? null : ring.calibration("circle");
+    }
+
+    /**
+     * The circle's pitch relative to the walk's, from the circle's stride means {@code (sx, sy)} (its ring) and
+     * single extrema {@code (hx, hy, hz)} (its Hz swing and radius; first {@code nc} of each), and the walk's
+     * stride means {@code (wx, wy, wz)} (first {@code nw}).
+     */
+    public static Pitch pitch(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
+                              double[] wy, double[] wz, int nw) {
+        double[][] p = finite(sx, sy, nc);
+        EllipseFit.Ring ring = p[0].length < MIN_POINTS ? null : robustConic(p[0], p[1]);
         if (ring == null) {
-            return null;
+            return Pitch.none(0, "the calibration circle has too few strides for its pitch");
         }
         CompassCalibration cal = ring.calibration("circle");
         // the circle's Hz swing from its single extrema (a stride mean of Hz would shrink it with the ring)
@@ -79,11 +88,13 @@ public final class CircleRefit {
             radius += Math.hypot(hx[i] - ring.cx(), hy[i] - ring.cy()) / nc;
         }
         double[] swing = fitSwing(hz, cos, sin, nc);
-        if (swing == null) {
-            return new Result(cal, 0, 0, "calibration circle re-fitted (conic); its Hz does not fit a swing");
+        if (swing == null || !(swing[0] > 0)) {
+            return Pitch.none(0, "the calibration circle's Hz does not fit a swing");
         }
-        // the walk's Hz against that swing, per heading sector
-        double[] sum = new double[SECTORS];
+        // the walk's Hz against that swing: the median per heading sector (steel by the walk bends Hz for a few
+        // steps; the median of a sector is the walk's field there)
+        double[][] res = new double[SECTORS][nw];
+        double[] cosSum = new double[SECTORS];
         int[] count = new int[SECTORS];
         for (int j = 0; j < nw; j++) {
             if (Double.isNaN(wx[j]) || Double.isNaN(wz[j])) {
@@ -91,11 +102,11 @@ public final class CircleRefit {
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
             int k = Math.min(SECTORS - 1, (int) ((a + Math.PI) / (2 * Math.PI) * SECTORS));
-            sum[k] += wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
-            count[k]++;
+            res[k][count[k]++] = wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
+            cosSum[k] += Math.cos(a);
         }
         // residual = dc0 + e cos(psi) per sector, each sector weighing alike (a long leg is not more evidence
-        // of the pitch than a short one); dc0 only when two sectors differ along X
+        // of the pitch than a short one); dc0 only when the sectors differ along X
         double s1 = 0;
         double sc = 0;
         double scc = 0;
@@ -106,8 +117,8 @@ public final class CircleRefit {
             if (count[k] < MIN_PER_SECTOR) {
                 continue;
             }
-            double c = Math.cos(-Math.PI + (k + 0.5) * 2 * Math.PI / SECTORS);
-            double r = sum[k] / count[k];
+            double c = cosSum[k] / count[k];
+            double r = CalibrationRefiner.median(Arrays.copyOf(res[k], count[k]), count[k]);
             s1++;
             sc += c;
             scc += c * c;
@@ -116,7 +127,7 @@ public final class CircleRefit {
             sectors++;
         }
         if (sectors == 0) {
-            return new Result(cal, 0, 0, "calibration circle re-fitted (conic); no walking to compare its pitch with");
+            return Pitch.none(0, "no walking to compare the calibration circle's pitch with");
         }
         double spread = scc / s1 - (sc / s1) * (sc / s1);
         double e;
@@ -125,18 +136,36 @@ public final class CircleRefit {
         } else if (scc / s1 >= 0.25) {
             e = src / scc; // one direction: the field's vertical taken as the circle's
         } else {
-            return new Result(cal, 0, sectors, "calibration circle re-fitted (conic); the walk's headings do not "
-                    + "show its pitch");
+            return Pitch.none(sectors, "the walk's headings do not show the calibration circle's pitch");
         }
         double shift = -swing[0] / radius * e;
         if (!(Math.abs(shift) <= MAX_SHIFT_OF_RADIUS * radius)) {
-            return new Result(cal, 0, sectors, String.format(Locale.ROOT, "calibration circle re-fitted (conic); "
-                    + "its pitch against the walk's (%.2f uT) is implausible: not taken", shift));
+            return Pitch.none(sectors, String.format(Locale.ROOT, "the calibration circle's pitch against the walk's "
+                    + "(%.2f uT) is implausible: not taken", shift));
         }
-        EllipseFit.Ring moved = new EllipseFit.Ring(ring.cx() + shift, ring.cy(), ring.q());
-        return new Result(moved.calibration("circle"), shift, sectors, String.format(Locale.ROOT,
-                "calibration circle re-fitted (conic, %d stride means), its pitch against the walk's Hz in %d "
-                        + "heading sectors: centre moved %+.2f uT along X", p[0].length, sectors, shift));
+        return new Pitch(shift / swing[0], shift, sectors, String.format(Locale.ROOT, "calibration circle pitched "
+                + "%+.2f deg against the walk (its Hz in %d heading sectors): centre %+.2f uT along X",
+                Math.toDegrees(shift / swing[0]), sectors, shift));
+    }
+
+    /**
+     * Takes {@code pitch} out of the extrema marked in {@code which}: their (Hx, Hz) turned by it in the vertical
+     * plane of the sensor's X axis, as the gravity estimate turned by it would give (first order: Hx moves by
+     * {@code pitch * Bv}).
+     */
+    public static void apply(double pitch, double[] hx, double[] hz, boolean[] which) {
+        if (pitch == 0) {
+            return;
+        }
+        double c = Math.cos(pitch);
+        double s = Math.sin(pitch);
+        for (int k = 0; k < hx.length; k++) {
+            if (which[k]) {
+                double x = hx[k];
+                hx[k] = c * x + s * hz[k];
+                hz[k] = c * hz[k] - s * x;
+            }
+        }
     }
 
     /** A conic through the points, then again without those beyond 4 median absolute deviations off it. */

@@ -147,25 +147,39 @@ public final class TiltCompensation {
                     - ext.get(Math.min(n - 1, k | 1)).az()), 0.25);
             double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
             double ac = v * omega;
-            // horizontal right axis in the sensor frame: w x (X projected on the horizontal plane)
-            double norm = Math.sqrt(gx[k] * gx[k] + gy[k] * gy[k] + gz[k] * gz[k]);
-            double wx = gx[k] / norm;
-            double wy = gy[k] / norm;
-            double wz = gz[k] / norm;
-            double fx = 1 - wx * wx;
-            double fy = -wx * wy;
-            double fz = -wx * wz;
-            double rx = wy * fz - wz * fy;
-            double ry = wz * fx - wx * fz;
-            double rz = wx * fy - wy * fx;
-            double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
-            if (rn < 1e-9) {
-                continue; // X axis vertical: no forward direction
+            // reading = gravity - acceleration; the centripetal part points right when turning clockwise, along the
+            // horizontal right axis w x (X projected on the horizontal plane). That axis is taken from the corrected
+            // vertical, so once more from the first correction: from the reading itself it is tilted by the very
+            // turn (0.15 deg of tilt left at 1.7 m/s^2, 0.5% of the ring's radius)
+            double cx = gx[k];
+            double cy = gy[k];
+            double cz = gz[k];
+            boolean done = false;
+            for (int pass = 0; pass < 2; pass++) {
+                double norm = Math.sqrt(cx * cx + cy * cy + cz * cz);
+                double wx = cx / norm;
+                double wy = cy / norm;
+                double wz = cz / norm;
+                double fx = 1 - wx * wx;
+                double fy = -wx * wy;
+                double fz = -wx * wz;
+                double rx = wy * fz - wz * fy;
+                double ry = wz * fx - wx * fz;
+                double rz = wx * fy - wy * fx;
+                double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
+                if (rn < 1e-9) {
+                    break; // X axis vertical: no forward direction
+                }
+                cx = gx[k] + ac * rx / rn;
+                cy = gy[k] + ac * ry / rn;
+                cz = gz[k] + ac * rz / rn;
+                done = true;
             }
-            // reading = gravity - acceleration; the centripetal part points right when turning clockwise
-            ux[k] = gx[k] + ac * rx / rn;
-            uy[k] = gy[k] + ac * ry / rn;
-            uz[k] = gz[k] + ac * rz / rn;
+            if (done) {
+                ux[k] = cx;
+                uy[k] = cy;
+                uz[k] = cz;
+            }
         }
         steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
         for (int k = 0; k < n; k++) {

@@ -429,6 +429,22 @@ class DeadReckoningTest {
                 .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
     }
 
+    @Test
+    void aLostEndOfACircleWalkedTwiceIsFoundAtThePauseAfterIt() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        // two turns at 20 deg/s (36 s), a 3 s pause, then straight on: the first whole turn is not the end
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
+                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 9, 0, 0, marks);
+        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
+                && e.code() == Line.Event.CALIBRATION_END);
+        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(2.0);
+        assertThat(b[1]).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
+    }
+
     /**
      * Steps whose lines are lost at the edges of walking bouts (the last step's minimum before a
      * stop, the first step's minimum after it, the session's last) are inferred, and on their own side of

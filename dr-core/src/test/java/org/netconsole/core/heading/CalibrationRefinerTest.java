@@ -96,6 +96,51 @@ class CalibrationRefinerTest {
     }
 
     @Test
+    void thousandsOfExtremaInAllHeadingsOutweighAShortCircle() {
+        // the circle (40 extrema) left its ring stretched 20% across: a refusal by shape alone, but three clean laps
+        // (2580 extrema, their field on one ring) are the better evidence
+        CompassCalibration base = new CompassCalibration(1.2, 1, -2.4, 0, "circle");
+        double[][] w = walk(stadiumLaps(3, 0), 2, 0, R, R, 8);
+        CalibrationRefiner.Result refused = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null,
+                w[0].length / 5);
+        assertThat(refused.refined()).as(refused.reason()).isFalse();
+        assertThat(refused.reason()).contains("differs from the calibration walk").contains("against " + w[0].length / 5);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.reason()).contains("outweighs");
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2, 0, R, R)).isLessThan(0.3);
+        // a field that does not lie on one ring (steel by the walk) is not clean evidence, however much of it
+        Random rnd = new Random(9);
+        for (int i = 0; i < w[0].length; i++) {
+            w[0][i] += 2.5 * rnd.nextGaussian();
+            w[1][i] += 2.5 * rnd.nextGaussian();
+        }
+        assertThat(CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40).refined()).isFalse();
+    }
+
+    @Test
+    void aFewDirectionsMoveTheCirclesCentreOnlyWhenTheyAgreeOnADifferentOne() {
+        // corridors east, north, west, south, 120 extrema each, noise 0.3 uT
+        List<Double> h = new ArrayList<>();
+        for (double d : new double[] {90, 0, 270, 180}) {
+            for (int i = 0; i < 120; i++) {
+                h.add(d + 3 * Math.sin(i));
+            }
+        }
+        CompassCalibration base = new CompassCalibration(1, 1, -2, -1, "circle");
+        // the walk's ring centred where the circle's is, within the noise: the circle's stands
+        double[][] same = walk(h, 2.02, 0.98, R, R, 10);
+        CalibrationRefiner.Result kept = CalibrationRefiner.refine(base, same[0], same[1], same[0].length, null, null, 80);
+        assertThat(kept.refined()).as(kept.reason()).isFalse();
+        assertThat(kept.reason()).contains("within its own scatter");
+        // 1.5 uT away (7% of the radius): the walk's
+        double[][] off = walk(h, 3.5, 0.98, R, R, 10);
+        CalibrationRefiner.Result moved = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80);
+        assertThat(moved.refined()).as(moved.reason()).isTrue();
+        assertThat(moved.shiftUt()).isCloseTo(1.5, within(0.2));
+    }
+
+    @Test
     void aWalkFieldFarFromTheCalibrationWalksIsReportedNotApplied() {
         // the circle was walked near steel: the laps' ring sits 8 uT away from where the base put it
         CompassCalibration base = new CompassCalibration(1, 1, 0, 0, "percentile");

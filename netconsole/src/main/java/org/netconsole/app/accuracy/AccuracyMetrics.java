@@ -19,9 +19,14 @@ import org.netconsole.sim.output.GroundTruth;
  * @param endErrPct        |end - true end| / true distance, %
  * @param pathRmsPct       RMS over steps of |position(t) - true position(t)| / true distance, %
  * @param lossPct          share of lines lost, %
+ * @param chordHeadingMedianDeg median |heading - direction of the true displacement since the previous step's time|
+ *                         over received steps outside the calibration walk (the heading that, with the step's
+ *                         length, moves the reconstruction from one step's time to the next: in a tight turn the
+ *                         true step spanning the step's time points half a step further round)
  */
 public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, double distanceM, double distanceErrPct,
-                              double headingMedianDeg, double endErrPct, double pathRmsPct, double lossPct) {
+                              double headingMedianDeg, double endErrPct, double pathRmsPct, double lossPct,
+                              double chordHeadingMedianDeg) {
 
     public static AccuracyMetrics of(Trajectory t, GroundTruth truth, double lossShare) {
         double trueDist = truth.totalDistanceM();
@@ -50,14 +55,35 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
                         Math.toRadians(t.headingDeg()[i]))));
             }
         }
-        Arrays.sort(herr, 0, nh);
-        double median = nh == 0 ? Double.NaN : nh % 2 == 1 ? herr[nh / 2] : (herr[nh / 2 - 1] + herr[nh / 2]) / 2;
+        double median = median(herr, nh);
+        double[] cerr = new double[t.count()];
+        int nc = 0;
+        for (int i = 1; i < t.count(); i++) {
+            double t0 = t.timeS()[i - 1];
+            double t1 = t.timeS()[i];
+            if (t.interpolated()[i] || (t1 >= calFrom && t0 <= calTo)) {
+                continue;
+            }
+            double[] a = positionAt(truth.path(), t0);
+            double[] b = positionAt(truth.path(), t1);
+            if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
+                continue; // standing, or a step too short to have a direction
+            }
+            cerr[nc++] = Math.abs(Math.toDegrees(Angles.shortestArc(Math.atan2(b[0] - a[0], b[1] - a[1]),
+                    Math.toRadians(t.headingDeg()[i]))));
+        }
+        double chord = median(cerr, nc);
         GroundTruth.PathPoint end = truth.path().get(truth.path().size() - 1);
         double endErr = Math.hypot(t.endEast() - end.east(), t.endNorth() - end.north());
         double rms = t.count() == 0 ? Double.NaN : Math.sqrt(sq / t.count());
         return new AccuracyMetrics(truth.stepCount(), t.count(), trueDist, t.distanceM(),
                 100 * (t.distanceM() - trueDist) / trueDist, median, 100 * endErr / trueDist, 100 * rms / trueDist,
-                100 * lossShare);
+                100 * lossShare, chord);
+    }
+
+    private static double median(double[] v, int n) {
+        Arrays.sort(v, 0, n);
+        return n == 0 ? Double.NaN : n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
     }
 
     /** The true position at time t, linear between the truth path's samples. */

@@ -18,6 +18,7 @@ import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
@@ -61,6 +62,16 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--work", paramLabel = "DIR", description = "where the simulated captures go (default: a temp dir)")
     Path work;
 
+    @Option(names = "--tracks", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "the 3-lap track trials (default; --no-tracks: only --walks and the lower-back walks)")
+    boolean tracks = true;
+
+    @Option(names = "--walks", split = ",", paramLabel = "WALK",
+            description = "also walks that do not go round the compass, field loss, with the operator procedure and "
+                    + "with the reference calibration: building, building-clean (no steel), letter-n, letter-d, circle "
+                    + "(comma separated)")
+    List<String> walks = new ArrayList<>();
+
     @Spec
     CommandSpec spec;
 
@@ -77,13 +88,31 @@ public final class AccuracyCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         List<Trial> trials = new ArrayList<>();
-        String[][] scenarios = {{"track3-field", "field"}, {"track3-harsh", "harsh"}};
+        String[][] scenarios = tracks ? new String[][] {{"track3-field", "field"}, {"track3-harsh", "harsh"}}
+                : new String[0][];
+        List<ScenarioSpec> walkSpecs = new ArrayList<>();
+        for (String w : walks) {
+            walkSpecs.add(walkSpec(w));
+        }
         for (String[] sc : scenarios) {
             LossProfile profile = LossProfile.byName(sc[1]);
             for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
                 Trial t = trackTrial(sc[0], ScenarioSpec.track(3), profile, seed, dir);
                 trials.add(t);
                 err.println(line(t));
+                err.flush();
+            }
+        }
+        List<Trial[]> walkTrials = new ArrayList<>();
+        for (int i = 0; i < walkSpecs.size(); i++) {
+            ScenarioSpec w = walkSpecs.get(i);
+            for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                String name = walks.get(i).toLowerCase(Locale.ROOT);
+                Trial t = trial(name, w, LossProfile.FIELD, seed, dir, null);
+                Trial ref = trial(name + "-ref", w, LossProfile.FIELD, seed, dir, referenceCalibration(w, seed, dir));
+                walkTrials.add(new Trial[] {t, ref});
+                err.println(line(t) + String.format(Locale.ROOT, " chord heading %.2f deg", t.m().chordHeadingMedianDeg()));
+                err.println(line(ref) + String.format(Locale.ROOT, " chord heading %.2f deg", ref.m().chordHeadingMedianDeg()));
                 err.flush();
             }
         }
@@ -95,7 +124,7 @@ public final class AccuracyCommand implements Callable<Integer> {
                     DetectorSettings.DEFAULTS);
             lowerBack.add(new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
         }
-        String md = markdown(trials, lowerBack);
+        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack)) + WalkTables.markdown(walkTrials);
         out.print(md);
         out.flush();
         if (markdown != null) {
@@ -104,7 +133,42 @@ public final class AccuracyCommand implements Callable<Integer> {
         return 0;
     }
 
+    static ScenarioSpec walkSpec(String name) {
+        return switch (name.toLowerCase(Locale.ROOT)) {
+            case "building" -> ScenarioSpec.building();
+            case "building-clean" -> ScenarioSpec.building().withAnomalies(false);
+            case "letter-n" -> ScenarioSpec.letterN(20);
+            case "letter-d" -> ScenarioSpec.letterD(20);
+            case "circle" -> ScenarioSpec.circle(4, 1);
+            default -> throw new Cli.UserException("--walks: unknown walk '" + name
+                    + "' (building, building-clean, letter-n, letter-d or circle)");
+        };
+    }
+
+    /**
+     * The reference calibration for the subject and NavMote of {@code spec} and {@code seed} (the same iron,
+     * mounting and gait: the simulator draws them per seed): a lap of the stadium's, refined over the lap, which
+     * fills every heading, clean.
+     */
+    static CompassCalibration referenceCalibration(ScenarioSpec spec, long seed, Path dir) throws IOException {
+        SimulationResult lap = FieldTest.run(ScenarioSpec.track(1).withSubject(spec.subject()), seed, LossProfile.CLEAN,
+                Dialect.TINYOS1);
+        Path cap = write(dir, "reference-" + seed, lap);
+        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                DetectorSettings.DEFAULTS);
+        return s.autoCalibration(CompassCalibrator.Method.PERCENTILE, true).calibration();
+    }
+
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir) throws IOException {
+        return trial(name, spec, profile, seed, dir, null);
+    }
+
+    /**
+     * The operator procedure on {@code spec}: its compass calibration as process finds it (or {@code fixed}, given
+     * to calibrate-k and process as a file, when not null), K and the rotation from a 75 m walk, then process.
+     */
+    Trial trial(String name, ScenarioSpec spec, LossProfile profile, long seed, Path dir, CompassCalibration fixed)
+            throws IOException {
         // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
         // refined over the laps), saved as calibrate-compass would
         SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1);
@@ -126,9 +190,11 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
-        if (auto.calibration() != CompassCalibration.NONE) {
-            Path file = dir.resolve(name + "-" + seed + "-compass.json");
-            Files.writeString(file, CalibrationFiles.toJson(auto.calibration()).toString());
+        CompassCalibration compass = fixed != null ? fixed : auto.calibration();
+        Path file = null;
+        if (compass != CompassCalibration.NONE) {
+            file = dir.resolve(name + "-" + seed + "-compass.json");
+            Files.writeString(file, CalibrationFiles.toJson(compass).toString());
             knobs.calibration = file.toString();
         }
         CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(List.of(calCap), 75.0, new SessionOption(),
@@ -139,6 +205,13 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
+        if (fixed != null || spec.scenario() != ScenarioSpec.Scenario.TRACK) {
+            // the walks start at a mark the operator knows (a lost header line would put them at the origin)
+            o.start = run.truth().startEast() + "," + run.truth().startNorth();
+        }
+        if (fixed != null && file != null) {
+            o.calibration = file.toString();
+        }
         DrParameters p = o.parameters();
         // process prepares with the operator's K (it sizes the tilt compensation's centripetal correction)
         s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector(), p.k());

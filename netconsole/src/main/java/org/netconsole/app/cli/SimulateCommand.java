@@ -120,6 +120,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--no-body-iron", description = "no hard/soft iron distortion (an ideal compass mounting)")
     boolean noIron;
 
+    @Option(names = "--no-anomalies", description = "no magnetic anomalies of the site (the building's steel doors, radiators)")
+    boolean noAnomalies;
+
     @Option(names = "--mounting", paramLabel = "YAW,PITCH,ROLL",
             description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
     String mounting;
@@ -205,6 +208,9 @@ public final class SimulateCommand implements Callable<Integer> {
                         declination != null ? declination : f.declinationDeg(),
                         inclination != null ? inclination : f.inclinationDeg(),
                         totalField != null ? totalField : f.totalUt()));
+            }
+            if (noAnomalies) {
+                s = s.withAnomalies(false);
             }
             if (noIron) {
                 s = s.withIron(org.netconsole.sim.sensor.BodyIron.none());

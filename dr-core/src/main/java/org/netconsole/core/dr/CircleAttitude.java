@@ -1,0 +1,132 @@
+package org.netconsole.core.dr;
+
+import java.util.Arrays;
+import java.util.List;
+import org.netconsole.core.heading.CircleRefit;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.heading.TiltCompensation;
+import org.netconsole.core.step.Extremum;
+
+/**
+ * The calibration circle's attitude, made right before anything is calibrated on it: its centripetal
+ * correction self-consistent ({@link #selfConsistentTurns}) and its pitch levelled with the walk's
+ * ({@link #levelWithWalk}).
+ */
+final class CircleAttitude {
+    private CircleAttitude() {
+    }
+
+    /** Most re-runs of the calibration circle's centripetal correction. */
+    static final int MAX_TURN_PASSES = 8;
+    /** The circle's ring has stopped moving when its centre moves less than this between passes, uT. */
+    static final double TURN_CONVERGED_UT = 0.005;
+
+    /**
+     * Makes the centripetal correction of the tilt compensation self-consistent (TiltCompensation says why):
+     * the turn rates are read off the corrected field through the calibration circle's own ring (centre and
+     * shape, {@link CompassCalibrator#ring}), the circle is compensated again with them, and so on until the
+     * ring stops moving; then the whole session once more with that ring's headings (a corner or U-turn of
+     * the walk gets the right turn rate too). Only the circle's walking bouts are iterated, so a day's session
+     * costs one pass more than before. Without a calibration span the first pass stands.
+     */
+    static void selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK, boolean[] lost,
+                                    double[] span, double[] hx, double[] hy, double[] hz) {
+        int n = ext.size();
+        if (Double.isNaN(span[0]) || n == 0) {
+            return;
+        }
+        // the circle's bouts: from its first extremum back, and its last forward, to a pause
+        int first = -1;
+        int last = -1;
+        for (int k = 0; k < n; k++) {
+            double t = ext.get(k).tick() / rate;
+            if (t >= span[0] && t <= span[1]) {
+                first = first < 0 ? k : first;
+                last = k;
+            }
+        }
+        if (first < 0 || last - first < CompassCalibrator.MIN_SAMPLES) {
+            return;
+        }
+        int a = first;
+        while (a > 0 && ext.get(a).tick() - ext.get(a - 1).tick() <= maxGap) {
+            a--;
+        }
+        int b = last;
+        while (b < n - 1 && ext.get(b + 1).tick() - ext.get(b).tick() <= maxGap) {
+            b++;
+        }
+        List<Extremum> bout = ext.subList(a, b + 1);
+        int m = bout.size();
+        boolean[] lostIn = Arrays.copyOfRange(lost, a, b + 1);
+        lostIn[0] = false; // the bout starts here whatever came before
+        double[] bx = Arrays.copyOfRange(hx, a, b + 1);
+        double[] by = Arrays.copyOfRange(hy, a, b + 1);
+        double[] bz = Arrays.copyOfRange(hz, a, b + 1);
+        double[] psi = new double[m];
+        CompassCalibration ring = null;
+        for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
+            CompassCalibration next = CompassCalibrator.ring(bx, by, first - a, last - a + 1);
+            if (next == null) {
+                break;
+            }
+            boolean converged = ring != null && CompassCalibrator.centreDistance(ring, next) < TURN_CONVERGED_UT;
+            ring = next;
+            if (converged) {
+                break;
+            }
+            headings(ring, bx, by, psi);
+            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+        }
+        if (ring == null) {
+            return;
+        }
+        double[] all = new double[n];
+        headings(ring, hx, hy, all);
+        System.arraycopy(psi, 0, all, a, m); // the circle's own, from its converged field
+        TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, all, hx, hy, hz);
+    }
+
+    private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {
+        for (int k = 0; k < psi.length; k++) {
+            psi[k] = Math.atan2(c.y(hx[k], hy[k]), c.x(hx[k], hy[k]));
+        }
+    }
+
+    /**
+     * Levels the calibration circle's extrema with the walk's attitude: the pitch {@link CircleRefit#pitch} finds
+     * between them is taken out of the circle's (Hx, Hz) ({@link CircleRefit#apply}), so one calibration serves both
+     * the circle's own steps and the walk. Returns that pitch (zero when there is no circle or nothing to compare).
+     */
+    static CircleRefit.Pitch levelWithWalk(List<Extremum> ext, double rate, double[] span, double[] hx, double[] hy,
+                                           double[] hz, double[] sx, double[] sy, double[] sz) {
+        int n = ext.size();
+        if (Double.isNaN(span[0])) {
+            return CircleRefit.Pitch.none(0, "no calibration circle");
+        }
+        boolean[] in = new boolean[n];
+        double[][] c = new double[5][n];
+        double[][] w = new double[3][n];
+        int nc = 0;
+        int nw = 0;
+        for (int k = 0; k < n; k++) {
+            double t = ext.get(k).tick() / rate;
+            in[k] = t >= span[0] && t <= span[1];
+            if (in[k]) {
+                c[0][nc] = sx[k];
+                c[1][nc] = sy[k];
+                c[2][nc] = hx[k];
+                c[3][nc] = hy[k];
+                c[4][nc++] = hz[k];
+            } else {
+                w[0][nw] = sx[k];
+                w[1][nw] = sy[k];
+                w[2][nw++] = sz[k];
+            }
+        }
+        CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, w[0], w[1], w[2], nw);
+        CircleRefit.apply(p.radians(), hx, hz, in);
+        return p;
+    }
+}

@@ -1,0 +1,104 @@
+package org.netconsole.core.dr;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.heading.TiltCompensation;
+import org.netconsole.core.step.Extremum;
+
+/**
+ * The calibration circle's centripetal correction made self-consistent: a level sensor walking a tight circle
+ * fast, with a large hard iron, must give a round ring centred on the hard iron.
+ */
+class CircleAttitudeTest {
+    static final double G = Extremum.G;
+    static final double RATE = 30;
+    /** Horizontal and vertical (down) field, microtesla: 65 deg inclination. */
+    static final double BH = 20;
+    static final double BV = BH * Math.tan(Math.toRadians(65));
+    /** Hard iron, microtesla: (6, -4) is 36% of the ring's radius away from its centre. */
+    static final double[] HARD = {6, -4, 2};
+
+    /**
+     * Two turns clockwise of a circle of {@code radius} m with steps of {@code period} s whose Weinberg length
+     * at {@link TiltCompensation#TYPICAL_K} gives the speed; each extremum's accelerometer mean holds gravity,
+     * the step's swing and the centripetal acceleration v^2/r to the right, its magnetometer the field at the
+     * heading reached plus {@link #HARD}.
+     */
+    static List<Extremum> circle(double radius, double period, double swing) {
+        double length = TiltCompensation.TYPICAL_K * Math.pow(swing, 0.25);
+        double v = length / period;
+        double omega = v / radius;
+        double ac = v * omega;
+        int n = (int) Math.round(2 * 2 * Math.PI / omega / (period / 2));
+        List<Extremum> ext = new ArrayList<>();
+        for (int k = 0; k < n; k++) {
+            double t = k * period / 2;
+            double psi = omega * t;
+            boolean max = k % 2 == 0;
+            double az = G + (max ? swing / 2 : -swing / 2);
+            ext.add(new Extremum(max, (int) Math.round(100 + t * RATE), k, 0, -ac, az,
+                    BH * Math.cos(psi) + HARD[0], -BH * Math.sin(psi) + HARD[1], BV + HARD[2]));
+        }
+        return ext;
+    }
+
+    /** Where the ring of a level sensor's (Hx, Hy) is centred: Hy is the field to the right, -my. */
+    static final double[] CENTRE = {HARD[0], -HARD[1]};
+
+    /** {axis ratio, centre x, centre y} of the ring the compensated points trace. */
+    static double[] ring(double[] hx, double[] hy) {
+        CompassCalibration c = CompassCalibrator.ring(hx, hy, 0, hx.length);
+        double a = c.xsf();
+        double b = c.xy();
+        double d = c.ysf();
+        double root = Math.sqrt((a - d) * (a - d) / 4 + b * b);
+        double ratio = ((a + d) / 2 + root) / ((a + d) / 2 - root);
+        double det = a * d - b * b;
+        return new double[] {ratio, (-d * c.xoff() + b * c.yoff()) / det, (-a * c.yoff() + b * c.xoff()) / det};
+    }
+
+    @Test
+    void aTightFastCircleComesOutRoundAndCentredOnTheHardIron() {
+        // r 1 m at 1.3 m/s: 1.7 m/s^2 of centripetal acceleration, 10 deg of apparent tilt
+        List<Extremum> ext = circle(1.0, 0.5, 2.0);
+        int n = ext.size();
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        double[] hz = new double[n];
+        boolean[] lost = new boolean[n];
+        TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
+        double[] before = ring(hx, hy);
+        double t0 = ext.get(0).tick() / RATE;
+        double t1 = ext.get(n - 1).tick() / RATE;
+        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost, new double[] {t0, t1}, hx,
+                hy, hz);
+        double[] after = ring(hx, hy);
+        // turn rates from uncalibrated, still tilted headings: the correction is wrong once per turn
+        assertThat(before[0]).as("axis ratio, turn rates from the raw headings").isGreaterThan(1.05);
+        assertThat(after[0]).as("axis ratio, self-consistent").isLessThan(1.005);
+        assertThat(Math.hypot(after[1] - CENTRE[0], after[2] - CENTRE[1])).as("centre off the hard iron, uT")
+                .isLessThan(0.1);
+    }
+
+    @Test
+    void aSlowWideCircleIsAlreadyRoundAndStaysSo() {
+        // r 3 m at 0.9 m/s: 0.27 m/s^2, the raw headings' error is small
+        List<Extremum> ext = circle(3.0, 0.6, 1.2);
+        int n = ext.size();
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        double[] hz = new double[n];
+        boolean[] lost = new boolean[n];
+        TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
+        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost,
+                new double[] {0, ext.get(n - 1).tick() / RATE}, hx, hy, hz);
+        double[] after = ring(hx, hy);
+        assertThat(after[0]).isLessThan(1.002);
+        assertThat(Math.hypot(after[1] - CENTRE[0], after[2] - CENTRE[1])).isLessThan(0.05);
+    }
+}

@@ -1,0 +1,100 @@
+package org.netconsole.core.heading;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
+
+import org.junit.jupiter.api.Test;
+
+/**
+ * The calibration circle's pitch against the walk's, from Hz: a pitch of the circle's gravity estimate and soft
+ * iron coupling the horizontal field into the sensor's Z both make Hz swing with heading; only the pitch differs
+ * between the circle and the walk.
+ */
+class CircleRefitTest {
+    static final double BH = 20;
+    static final double BV = BH * Math.tan(Math.toRadians(65));
+    static final double HX = 1.5;
+    static final double HY = -2.0;
+
+    /**
+     * Tilt-compensated (Hx, Hy, Hz) at headings {@code psi} (rad), linearised: a pitch {@code p} (rad) of the
+     * gravity estimate moves Hx by {@code -Bv p} and adds {@code Bh p cos psi} to Hz; soft iron {@code s}
+     * coupling X into Z moves Hx by {@code +Bv s} and adds {@code Bh s cos psi} to Hz.
+     */
+    static double[][] points(double[] psi, double p, double s) {
+        int n = psi.length;
+        double[][] h = new double[3][n];
+        for (int i = 0; i < n; i++) {
+            h[0][i] = BH * Math.cos(psi[i]) + HX + BV * (s - p);
+            h[1][i] = BH * Math.sin(psi[i]) + HY;
+            h[2][i] = BV + BH * (s + p) * Math.cos(psi[i]);
+        }
+        return h;
+    }
+
+    static double[] circle(int n) {
+        double[] psi = new double[n];
+        for (int i = 0; i < n; i++) {
+            psi[i] = 2 * 2 * Math.PI * i / n;
+        }
+        return psi;
+    }
+
+    /** {@code per} steps each at the given headings (deg), with a little heading scatter. */
+    static double[] legs(int per, double... deg) {
+        double[] psi = new double[per * deg.length];
+        for (int j = 0; j < deg.length; j++) {
+            for (int i = 0; i < per; i++) {
+                psi[j * per + i] = Math.toRadians(deg[j] + 3 * Math.sin(i));
+            }
+        }
+        return psi;
+    }
+
+    static CircleRefit.Pitch pitch(double p, double s, double[] walk) {
+        double[][] c = points(circle(60), p, s);
+        double[][] w = points(walk, 0, s);
+        return CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], walk.length);
+    }
+
+    @Test
+    void theCirclesPitchIsFoundWhateverTheSoftIronAlongZ() {
+        double p = Math.toRadians(0.8);
+        // an N: up and back down the diagonal; then corridors; both with 2% soft iron into Z
+        for (double[] walk : new double[][] {legs(40, 0, 143), legs(30, 90, 0, 180)}) {
+            CircleRefit.Pitch found = pitch(p, 0.02, walk);
+            assertThat(found.radians()).isCloseTo(p, within(Math.toRadians(0.02)));
+            assertThat(found.shiftUt()).isCloseTo(BV * p, within(0.02));
+        }
+        // the same walk, no pitch: nothing to take out, whatever the soft iron
+        assertThat(pitch(0, 0.02, legs(40, 0, 143)).radians()).isCloseTo(0, within(Math.toRadians(0.02)));
+    }
+
+    @Test
+    void takingThePitchOutPutsTheCircleOnTheWalksRing() {
+        double p = Math.toRadians(-0.6);
+        double[][] c = points(circle(60), p, 0.015);
+        double[][] w = points(legs(40, 0, 143), 0, 0.015);
+        CircleRefit.Pitch found = CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], 80);
+        boolean[] all = new boolean[60];
+        java.util.Arrays.fill(all, true);
+        CircleRefit.apply(found.radians(), c[0], c[2], all);
+        CompassCalibration cal = CircleRefit.refit(c[0], c[1], 60);
+        // the walk's points, through the circle's calibration, point where they were walked
+        for (int i = 0; i < 80; i += 7) {
+            double expected = Math.atan2(w[1][i] - HY, w[0][i] - HX - BV * 0.015);
+            double got = Math.atan2(cal.y(w[0][i], w[1][i]), cal.x(w[0][i], w[1][i]));
+            assertThat(Math.toDegrees(Angles.shortestArc(expected, got))).isCloseTo(0, within(0.05));
+        }
+    }
+
+    @Test
+    void withoutWalkingAlongTheSensorsXThereIsNoPitchToTake() {
+        // walking east-west only: the walk's Hz says nothing about the pitch
+        assertThat(pitch(Math.toRadians(0.8), 0.02, legs(40, 90, 270)).radians()).isZero();
+        // no walk at all
+        double[][] c = points(circle(60), 0.01, 0);
+        assertThat(CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, new double[0], new double[0], new double[0], 0)
+                .radians()).isZero();
+    }
+}

@@ -1,0 +1,72 @@
+package org.netconsole.e2e.independent;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * Issue 12's walks that do not go round the compass (the letters N and D, a 4 m circle, corridors with stops
+ * and a room), each after the seed's calibration circle walked at 0.8-1.4 m/s on 1-3 m, field losses, through
+ * the README's operator procedure: {@code calibrate-compass WALK --refine}, K and the rotation from
+ * {@code calibrate-k} on the subject's 75 m walk read with that calibration, {@code process} with the known
+ * declination and the start mark. The reference run takes the calibration of a clean stadium lap of the same
+ * subject and NavMote instead. Heading: median over the steps after the calibration circle; distance and path
+ * RMS over the whole session. The figures over 10 seeds: {@link IndependentMeasure#walks}.
+ */
+class IndependentWalksTest {
+    @TempDir
+    Path dir;
+
+    /** One walk's figures, operator procedure or with the reference calibration. */
+    static Operator.Figures run(Trials.Walk kind, Subject u, long seed, Path dir, boolean reference) throws Exception {
+        Trials.Trial t = Trials.walk(kind, u, Network.Config.field(), seed);
+        String tag = kind.name().toLowerCase(Locale.ROOT) + seed + (reference ? "-ref" : "");
+        Path d = t.write(dir.resolve(tag));
+        Path compass = d.resolve("compass.json");
+        if (reference) {
+            Trials.Trial lap = Trials.track(u, 1, Network.Config.lossless(), seed + 500);
+            Path ld = lap.write(dir.resolve(tag + "-lap"));
+            Operator.netconsole("calibrate-compass", ld.resolve("relay.uart").toString(), "--refine", "-o",
+                    compass.toString()).ok();
+        } else {
+            Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
+                    compass.toString()).ok();
+        }
+        double[] kr = IndependentDrTest.operatorK(u, seed + 1000, dir.resolve(tag + "-k"), compass);
+        Path out = d.resolve("out");
+        List<String> args = new ArrayList<>(List.of("process", d.resolve("relay.uart").toString(), "--out",
+                out.toString(), "--k", Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG), "--start", Trials.START_E + "," + Trials.START_N));
+        if (reference) {
+            args.add("--calibration");
+            args.add(compass.toString());
+        }
+        Operator.netconsole(args.toArray(String[]::new)).ok();
+        if (Boolean.getBoolean("independent.verbose")) {
+            System.out.println("  " + tag + ": K " + kr[0] + " rot " + kr[1] + " " + Operator.summary(out).toString());
+        }
+        Trials.Session s = t.sessions().get(0);
+        FieldWalk w = s.walk();
+        return Operator.score(w, Operator.csv(out.resolve(IndependentDrTest.label(s) + ".csv")), w.events.get(1)[0]);
+    }
+
+    @Test
+    void lettersAndCorridorsAfterACircleAtWalkingSpeed() throws Exception {
+        Subject u = Subject.waistNormal();
+        StringBuilder sb = new StringBuilder();
+        for (Trials.Walk kind : Trials.Walk.values()) {
+            Operator.Figures f = run(kind, u, 7, dir, false);
+            sb.append(String.format(Locale.ROOT, " %s: %+.2f%% %.2f deg %.2f%%;", kind, f.distanceErrPct(),
+                    f.headingMedianDeg(), f.rmsPct()));
+            assertThat(Math.abs(f.distanceErrPct())).as(kind + " distance error %").isLessThanOrEqualTo(1.0);
+            assertThat(f.rmsPct()).as(kind + " path RMS %").isLessThanOrEqualTo(0.8);
+            assertThat(f.headingMedianDeg()).as(kind + " heading median deg").isLessThanOrEqualTo(0.8);
+        }
+        System.out.println("INDEPENDENT walks, seed 7:" + sb);
+    }
+}
