@@ -7,6 +7,7 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
 import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.dr.PreparedSession;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
@@ -580,7 +581,7 @@ class IndependentMeasure {
             StringBuilder sb = new StringBuilder();
             double[][] f = new double[6][seeds];
             for (int i = 0; i < seeds; i++) {
-                long seed = i + 1;
+                long seed = i + Integer.getInteger("independent.firstSeed", 1);
                 Operator.Figures op = IndependentWalksTest.run(kind, u, seed, dir, false);
                 Operator.Figures ref = IndependentWalksTest.run(kind, u, seed, dir, true);
                 Trials.Circle c = Trials.Circle.drawn(u, seed);
@@ -598,6 +599,40 @@ class IndependentMeasure {
                     + "%s deg, path RMS %s %% | reference %s %%, %s deg, %s %%", kind, wm(f[0]), wm(f[1]), wm(f[2]),
                     wm(f[3]), wm(f[4]), wm(f[5])) + sb);
         }
+    }
+
+    /**
+     * The calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s, followed by a clean stadium lap whose own
+     * ellipse is the truth ({@link org.netconsole.app.accuracy.CircleMetrics}); 3 seeds each (-Dindependent.seeds).
+     */
+    @Test
+    void circles() throws Exception {
+        Subject u = Subject.waistNormal();
+        int seeds = Integer.getInteger("independent.seeds", 3);
+        StringBuilder sb = new StringBuilder();
+        for (double r : new double[] {1.0, 1.5, 2.0, 3.0}) {
+            for (double v : new double[] {0.8, 1.1, 1.4}) {
+                double[] m = new double[10];
+                for (int seed = 1; seed <= seeds; seed++) {
+                    Trials.Trial t = Trials.track(u, 1, Network.Config.lossless(), 100 + seed,
+                            FieldWalk.Environment.field(Trials.DECLINATION_DEG), Trials.Circle.of(r, v));
+                    PreparedSession ps = IndependentStrideSpread.prepare(t, dir.resolve("c" + r + v + seed));
+                    FieldWalk w = t.sessions().get(0).walk();
+                    org.netconsole.app.accuracy.CircleMetrics c = org.netconsole.app.accuracy.CircleMetrics.of(ps,
+                            w::positionAt, Trials.DECLINATION_DEG, -u.mountYawDeg());
+                    double[] f = {c.ratioBefore(), c.ratioAfter(), c.ratioTrue(), c.centreBeforePct(),
+                            c.centreAfterPct(), c.headingPercentile(), c.headingCircle(), c.headingTrue(),
+                            c.cyclePercentile(), c.cycleCircle()};
+                    for (int i = 0; i < f.length; i++) {
+                        m[i] += f[i] / seeds;
+                    }
+                }
+                sb.append(String.format(Locale.ROOT, "%n| %.1f | %.1f | %.3f / %.3f / %.3f | %.1f / %.1f | %.2f / %.2f / "
+                        + "%.2f | %.2f / %.2f |", r, v, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9]));
+            }
+        }
+        System.out.println("MEASURE circles (r, v, axis ratio before / after / lap, centre % of R before / re-fitted, "
+                + "heading median percentile / re-fitted / lap, one-cycle amplitude percentile / re-fitted):" + sb);
     }
 
     static String wm(double[] v) {

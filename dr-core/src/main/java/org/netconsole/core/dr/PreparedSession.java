@@ -169,7 +169,7 @@ public final class PreparedSession {
         CompassCalibration b = circle != null ? circle : base;
         int evidence = Double.isNaN(fromS) ? 0 : field(fromS, toS, true).count();
         CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
-                evidence);
+                evidence, circle != null);
         if (circle == null || (r.refined() && r.allHeadings())) {
             return r; // the walk's own ellipse stands on its own: the circle only placed the cut around it
         }

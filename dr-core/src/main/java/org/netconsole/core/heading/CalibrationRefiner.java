@@ -63,6 +63,8 @@ public final class CalibrationRefiner {
      * about 1% (stride means, the walking attitude's residue); a field disturbed by steel scatters far more.
      */
     static final double MAX_CLEAN_SCATTER = 0.03;
+    /** How many times the levelled calibration circle's extrema a walk in all headings needs to replace it. */
+    static final int LEVELLED_EVIDENCE_FACTOR = 3;
 
     /**
      * What the refinement did.
@@ -143,6 +145,19 @@ public final class CalibrationRefiner {
      */
     public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy,
                                 int baseEvidence) {
+        return refine(base, hx, hy, n, sx, sy, baseEvidence, false);
+    }
+
+    /**
+     * {@link #refine(CompassCalibration, double[], double[], int, double[], double[], int)}; {@code levelledCircle}: the
+     * base is the calibration circle re-fitted and levelled with the walk ({@link CircleRefit}). A walk round the
+     * compass in a few directions then leaves its centre alone (a few corridors' single extrema, their corners walked
+     * leaning, are the noisier estimate), and a walk in all headings replaces it only with at least
+     * {@link #LEVELLED_EVIDENCE_FACTOR} times its extrema (one lap of a small circle is no better evidence than the
+     * calibration circle, and it is walked leaning all the way).
+     */
+    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy,
+                                int baseEvidence, boolean levelledCircle) {
         double[] x = new double[n];
         double[] y = new double[n];
         for (int i = 0; i < n; i++) {
@@ -168,6 +183,16 @@ public final class CalibrationRefiner {
         }
         int emptyRun = longestEmptyRun(count);
         boolean allHeadings = emptyRun == 0;
+        if (levelledCircle && allHeadings && n < LEVELLED_EVIDENCE_FACTOR * baseEvidence) {
+            return new Result(base, false, n, 0, Double.NaN, true, String.format(Locale.ROOT, "the walk goes through "
+                    + "every heading but with %d extrema against the calibration circle's %d: the circle, levelled "
+                    + "with the walk, stands", n, baseEvidence));
+        }
+        if (!allHeadings && emptyRun <= MAX_EMPTY_SECTORS && levelledCircle) {
+            return new Result(base, false, n, 0, Double.NaN, false, String.format(Locale.ROOT, "the walk goes round "
+                    + "the compass in a few directions (at most %d deg without any), not every heading: the calibration "
+                    + "circle, levelled with the walk, stands", emptyRun * 360 / SECTORS));
+        }
         if (emptyRun > MAX_EMPTY_SECTORS) {
             return new Result(base, false, n, 0, Double.NaN, false, String.format(Locale.ROOT,
                     "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
@@ -241,14 +266,6 @@ public final class CalibrationRefiner {
         double ratio = e.axisRatio();
         // with no calibration walk to contradict, the walk's ring is all there is
         boolean hasBase = !base.equals(CompassCalibration.NONE);
-        if (hasBase && !allHeadings && baseEvidence < UNKNOWN_EVIDENCE) {
-            double z = centreSignificance(e, x, y, w, radius);
-            if (z < MIN_CENTRE_SIGNIFICANCE) {
-                return new Result(base, false, used, shift, radius, false, String.format(Locale.ROOT,
-                        "the walk's centre (%.2f uT from the calibration circle's) is within its own scatter (%.1f "
-                                + "standard errors): kept the circle's", shift, z));
-            }
-        }
         boolean differs = shift > MAX_SHIFT_OF_RADIUS * radius || ratio - 1 > MAX_RATIO_CHANGE;
         double scatter = ringScatter(e, x, y, w);
         boolean outweighs = allHeadings && used >= EVIDENCE_FACTOR * baseEvidence && scatter <= MAX_CLEAN_SCATTER;
@@ -278,51 +295,6 @@ public final class CalibrationRefiner {
                 + "walking extrema in headings round the compass (at most %d deg without any): moved %.2f uT", used,
                 emptyRun * 360 / SECTORS, shift));
     }
-
-    /**
-     * How far the walk's centre lies from the base's (the origin, after the base), in standard errors of the walk's
-     * own fit: the points' radial scatter over the information their radial directions carry, counting one point per
-     * stride (the four extrema of a stride scatter together with the gait's attitude).
-     */
-    static double centreSignificance(EllipseFit.Ring e, double[] x, double[] y, double[] w, double radius) {
-        double sxx = 0;
-        double sxy = 0;
-        double syy = 0;
-        double[] dev = new double[x.length];
-        int k = 0;
-        for (int i = 0; i < x.length; i++) {
-            if (w[i] > 0) {
-                double ux = x[i] - e.cx();
-                double uy = y[i] - e.cy();
-                double r = Math.hypot(ux, uy);
-                sxx += w[i] * ux * ux / (r * r);
-                sxy += w[i] * ux * uy / (r * r);
-                syy += w[i] * uy * uy / (r * r);
-                dev[k++] = (r - radius);
-            }
-        }
-        double sigma = 1.4826 * median(absolute(dev, k), k); // a robust radial scatter, uT
-        double det = (sxx * syy - sxy * sxy) / (STRIDE_EXTREMA * STRIDE_EXTREMA);
-        if (!(det > 0) || !(sigma > 0)) {
-            return 0;
-        }
-        // shift' * information * shift / sigma^2, information = sum of u u' per stride
-        double m = (e.cx() * e.cx() * sxx + 2 * e.cx() * e.cy() * sxy + e.cy() * e.cy() * syy) / STRIDE_EXTREMA;
-        return Math.sqrt(m) / sigma;
-    }
-
-    private static double[] absolute(double[] v, int n) {
-        double[] a = new double[n];
-        for (int i = 0; i < n; i++) {
-            a[i] = Math.abs(v[i]);
-        }
-        return a;
-    }
-
-    /** Extrema per stride: the gait's attitude at each phase makes a stride's four scatter together. */
-    static final int STRIDE_EXTREMA = 4;
-    /** A centre from a walk in a few directions moves the circle's only when this many standard errors away. */
-    static final double MIN_CENTRE_SIGNIFICANCE = 3.0;
 
     /** Median relative distance of the weighted points from the ring: a clean walk's field lies on it. */
     static double ringScatter(EllipseFit.Ring e, double[] x, double[] y, double[] w) {

@@ -93,17 +93,31 @@ public final class CircleRefit {
         }
         // the walk's Hz against that swing: the median per heading sector (steel by the walk bends Hz for a few
         // steps; the median of a sector is the walk's field there)
-        double[][] res = new double[SECTORS][nw];
+        int[] sectorOf = new int[nw];
+        double[] resid = new double[nw];
         double[] cosSum = new double[SECTORS];
         int[] count = new int[SECTORS];
         for (int j = 0; j < nw; j++) {
+            sectorOf[j] = -1;
             if (Double.isNaN(wx[j]) || Double.isNaN(wz[j])) {
                 continue;
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
             int k = Math.min(SECTORS - 1, (int) ((a + Math.PI) / (2 * Math.PI) * SECTORS));
-            res[k][count[k]++] = wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
+            sectorOf[j] = k;
+            resid[j] = wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
             cosSum[k] += Math.cos(a);
+            count[k]++;
+        }
+        double[][] res = new double[SECTORS][];
+        int[] fill = new int[SECTORS];
+        for (int k = 0; k < SECTORS; k++) {
+            res[k] = new double[count[k]];
+        }
+        for (int j = 0; j < nw; j++) {
+            if (sectorOf[j] >= 0) {
+                res[sectorOf[j]][fill[sectorOf[j]]++] = resid[j];
+            }
         }
         // residual = dc0 + e cos(psi) per sector, each sector weighing alike (a long leg is not more evidence
         // of the pitch than a short one); dc0 only when the sectors differ along X
@@ -118,7 +132,7 @@ public final class CircleRefit {
                 continue;
             }
             double c = cosSum[k] / count[k];
-            double r = CalibrationRefiner.median(Arrays.copyOf(res[k], count[k]), count[k]);
+            double r = CalibrationRefiner.median(res[k], count[k]);
             s1++;
             sc += c;
             scc += c * c;

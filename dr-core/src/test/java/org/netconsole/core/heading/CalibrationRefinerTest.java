@@ -119,8 +119,8 @@ class CalibrationRefinerTest {
     }
 
     @Test
-    void aFewDirectionsMoveTheCirclesCentreOnlyWhenTheyAgreeOnADifferentOne() {
-        // corridors east, north, west, south, 120 extrema each, noise 0.3 uT
+    void aFewDirectionsLeaveALevelledCircleAlone() {
+        // corridors east, north, west, south: a centre of their own, 1.5 uT from the base's
         List<Double> h = new ArrayList<>();
         for (double d : new double[] {90, 0, 270, 180}) {
             for (int i = 0; i < 120; i++) {
@@ -128,16 +128,27 @@ class CalibrationRefinerTest {
             }
         }
         CompassCalibration base = new CompassCalibration(1, 1, -2, -1, "circle");
-        // the walk's ring centred where the circle's is, within the noise: the circle's stands
-        double[][] same = walk(h, 2.02, 0.98, R, R, 10);
-        CalibrationRefiner.Result kept = CalibrationRefiner.refine(base, same[0], same[1], same[0].length, null, null, 80);
-        assertThat(kept.refined()).as(kept.reason()).isFalse();
-        assertThat(kept.reason()).contains("within its own scatter");
-        // 1.5 uT away (7% of the radius): the walk's
         double[][] off = walk(h, 3.5, 0.98, R, R, 10);
         CalibrationRefiner.Result moved = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80);
         assertThat(moved.refined()).as(moved.reason()).isTrue();
         assertThat(moved.shiftUt()).isCloseTo(1.5, within(0.2));
+        CalibrationRefiner.Result kept = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80,
+                true);
+        assertThat(kept.refined()).isFalse();
+        assertThat(kept.calibration()).isSameAs(base);
+        assertThat(kept.reason()).contains("levelled with the walk");
+        // every heading, but one small lap's worth against the circle's: the circle stands; three laps replace it
+        List<Double> small = new ArrayList<>();
+        for (int i = 0; i < 120; i++) {
+            small.add(360.0 * i / 120); // a lap of a small circle: 10 extrema per sector
+        }
+        double[][] lap = walk(small, 3.5, 0.98, R, R, 11);
+        CalibrationRefiner.Result one = CalibrationRefiner.refine(base, lap[0], lap[1], 120, null, null, 80, true);
+        assertThat(one.refined()).isFalse();
+        assertThat(one.reason()).contains("every heading but with 120 extrema");
+        double[][] laps = walk(stadiumLaps(3, 0), 3.5, 0.98, R, R, 11);
+        assertThat(CalibrationRefiner.refine(base, laps[0], laps[1], laps[0].length, null, null, 80, true).refined())
+                .isTrue();
     }
 
     @Test

@@ -86,6 +86,11 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
         return n == 0 ? Double.NaN : n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
     }
 
+    /** The true {east, north} of a simulated walk at time t. */
+    public static double[] truePosition(GroundTruth truth, double t) {
+        return positionAt(truth.path(), t);
+    }
+
     /** The true position at time t, linear between the truth path's samples. */
     static double[] positionAt(List<GroundTruth.PathPoint> path, double t) {
         int lo = 0;

@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.Cli;
 import org.netconsole.app.accuracy.AccuracyMetrics;
+import org.netconsole.app.accuracy.CircleMetrics;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
@@ -65,6 +66,10 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--tracks", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "the 3-lap track trials (default; --no-tracks: only --walks and the lower-back walks)")
     boolean tracks = true;
+
+    @Option(names = "--circles", description = "also the calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s "
+            + "against the ring of a stadium lap after it (--seeds sessions each, clean)")
+    boolean circles;
 
     @Option(names = "--walks", split = ",", paramLabel = "WALK",
             description = "also walks that do not go round the compass, field loss, with the operator procedure and "
@@ -124,13 +129,51 @@ public final class AccuracyCommand implements Callable<Integer> {
                     DetectorSettings.DEFAULTS);
             lowerBack.add(new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
         }
-        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack)) + WalkTables.markdown(walkTrials);
+        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack)) + WalkTables.markdown(walkTrials)
+                + (circles ? WalkTables.circles(circleTable(dir, err)) : "");
         out.print(md);
         out.flush();
         if (markdown != null) {
             Files.writeString(markdown, md);
         }
         return 0;
+    }
+
+    /** Radii and speeds of {@code --circles}. */
+    static final double[] CIRCLE_RADII = {1.0, 1.5, 2.0, 3.0};
+    static final double[] CIRCLE_SPEEDS = {0.8, 1.1, 1.4};
+
+    /** Per radius and speed the mean of {@link CircleMetrics} over the seeds: {r, v, the ten figures}. */
+    List<double[]> circleTable(Path dir, PrintWriter err) throws IOException {
+        List<double[]> rows = new ArrayList<>();
+        for (double r : CIRCLE_RADII) {
+            for (double v : CIRCLE_SPEEDS) {
+                double[] mean = new double[12];
+                mean[0] = r;
+                mean[1] = v;
+                for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                    SimulationResult run = FieldTest.run(ScenarioSpec.track(1).withCircle(new ScenarioSpec.Circle(r, v)),
+                            seed, LossProfile.CLEAN, Dialect.TINYOS1);
+                    Path cap = write(dir, "circle-" + r + "-" + v + "-" + seed, run);
+                    PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                            DetectorSettings.DEFAULTS);
+                    GroundTruth t = run.truth();
+                    CircleMetrics m = CircleMetrics.of(s, time -> AccuracyMetrics.truePosition(t, time),
+                            t.magnetic().declinationDeg(), t.mounting().headingCorrectionDeg());
+                    double[] f = {m.ratioBefore(), m.ratioAfter(), m.ratioTrue(), m.centreBeforePct(),
+                            m.centreAfterPct(), m.headingPercentile(), m.headingCircle(), m.headingTrue(),
+                            m.cyclePercentile(), m.cycleCircle()};
+                    for (int i = 0; i < f.length; i++) {
+                        mean[2 + i] += f[i] / seeds;
+                    }
+                }
+                err.printf(Locale.ROOT, "circle r %.1f v %.1f: ratio %.3f -> %.3f (lap %.3f)%n", r, v, mean[2], mean[3],
+                        mean[4]);
+                err.flush();
+                rows.add(mean);
+            }
+        }
+        return rows;
     }
 
     static ScenarioSpec walkSpec(String name) {
@@ -205,10 +248,8 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
-        if (fixed != null || spec.scenario() != ScenarioSpec.Scenario.TRACK) {
-            // the walks start at a mark the operator knows (a lost header line would put them at the origin)
-            o.start = run.truth().startEast() + "," + run.truth().startNorth();
-        }
+        // the walk starts at a mark the operator knows (a lost header line would put it at the origin)
+        o.start = run.truth().startEast() + "," + run.truth().startNorth();
         if (fixed != null && file != null) {
             o.calibration = file.toString();
         }

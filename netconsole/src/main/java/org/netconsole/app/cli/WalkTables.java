@@ -43,6 +43,18 @@ final class WalkTables {
         return sb.toString();
     }
 
+    /** The {@code --circles} table: rows {r, v, CircleMetrics' ten figures}. */
+    static String circles(List<double[]> rows) {
+        StringBuilder sb = new StringBuilder("\n| r m | v m/s | axis ratio before / after / lap | centre off the lap's, "
+                + "% of R: before / re-fitted | heading median on the lap deg: percentile / re-fitted / lap's own "
+                + "| one-cycle amplitude deg: percentile / re-fitted |\n| --- | --- | --- | --- | --- | --- |\n");
+        for (double[] r : rows) {
+            sb.append(String.format(Locale.ROOT, "| %.1f | %.1f | %.3f / %.3f / %.3f | %.1f / %.1f | %.2f / %.2f / %.2f "
+                    + "| %.2f / %.2f |%n", r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10], r[11]));
+        }
+        return sb.toString();
+    }
+
     private static String worstMedian(double[] v) {
         double[] s = v.clone();
         Arrays.sort(s);
