@@ -179,17 +179,22 @@ class IndependentDrTest {
         List<Operator.Row> ext = rows.get(0);
         List<Operator.Row> raw = rows.get(1);
         double worstLen = 0;
+        double worstMm = 0;
         double worstHead = 0;
         for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
             assertThat(raw.get(i).t()).as("step %d time", i + 1).isEqualTo(ext.get(i).t());
-            worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            worstMm = Math.max(worstMm, 1000 * Math.abs(raw.get(i).length() - ext.get(i).length()));
+            if (ext.get(i).length() >= 0.5) { // a turn's short steps swing a few mg: 1 mg is a per cent of their length
+                worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            }
             worstHead = Math.max(worstHead, Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
         }
         System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
-                + worstLen + ", worst heading " + worstHead);
+                + worstLen + " (steps of 0.5 m or more), " + worstMm + " mm, worst heading " + worstHead);
         assertThat(raw).hasSameSizeAs(ext);
         // the firmware's integer mean (a shift) and the PC's mean differ by under 1 mg / 10 nT
         assertThat(worstLen).isLessThanOrEqualTo(0.003);
+        assertThat(worstMm).isLessThanOrEqualTo(5);
         assertThat(worstHead).isLessThanOrEqualTo(0.3);
     }
 

@@ -214,7 +214,8 @@ class IndependentMatchingTest {
             } else {
                 // issue 7: loop closure halves the path RMS error
                 assertThat(r[1] / r[0]).as("closed / plain path RMS, calibration walk alone").isLessThanOrEqualTo(0.5);
-                assertThat(r[1]).as("closed path RMS m, calibration walk alone (measured 1.11)").isLessThanOrEqualTo(1.2);
+                // with the seed's circle as walked (r 2.4 m at 1.3 m/s since issue 12) the circle alone leaves more
+                assertThat(r[1]).as("closed path RMS m, calibration walk alone (measured 2.52)").isLessThanOrEqualTo(2.8);
             }
         }
     }

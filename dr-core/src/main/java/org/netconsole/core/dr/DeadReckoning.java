@@ -41,17 +41,13 @@ public final class DeadReckoning {
         return r.finish();
     }
 
-    /** The expensive stages for one session, the centripetal correction sized with a typical K. */
-    public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
-        return prepare(session, settings, TiltCompensation.TYPICAL_K);
-    }
-
     /**
-     * The expensive stages for one session; {@code k}, the subject's Weinberg K if known (else
-     * {@link TiltCompensation#TYPICAL_K}), sizes the speed in the tilt compensation's centripetal correction (the
-     * step lengths' K knob later does not re-run it).
+     * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
+     * Weinberg with {@link TiltCompensation#TYPICAL_K}, not the K knob: steps 3-6 stay a function of the knobs alone
+     * (the GUI's K slider and {@code process --k} give the same headings).
      */
-    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double k) {
+    public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
+        double k = TiltCompensation.TYPICAL_K;
         Line.Header header = session.header().orElse(null);
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;
@@ -137,7 +133,7 @@ public final class DeadReckoning {
     public static List<SessionResult> run(Iterable<? extends Message> messages, DrParameters p) {
         List<SessionResult> out = new ArrayList<>();
         for (SessionLines sl : reassemble(messages)) {
-            out.add(reconstruct(prepare(sl, p.detector(), p.k()), p));
+            out.add(reconstruct(prepare(sl, p.detector()), p));
         }
         return out;
     }

@@ -165,7 +165,9 @@ public final class PreparedSession {
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
         Field f = field(fromS, toS, false, hx, hy);
         Field s = field(fromS, toS, false, hxStride, hyStride);
-        CompassCalibration circle = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
+        CompassCalibration fit = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
+        CompassCalibration circle = fit == null ? null : new CompassCalibration(fit.xsf(), fit.ysf(), fit.xoff(),
+                fit.yoff(), base.method() + "+circle", fit.xy());
         CompassCalibration b = circle != null ? circle : base;
         int evidence = Double.isNaN(fromS) ? 0 : field(fromS, toS, true).count();
         CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
@@ -248,10 +250,10 @@ public final class PreparedSession {
     /**
      * The calibration walk: the last span from an 'E' code 1 to the next code 2. When only one of the
      * two marks arrived (each is one line, and lines get lost), the other end is found from the
-     * headings: the walking bout from the mark that arrived, when it ends (a pause) within
-     * {@link #MAX_CIRCLE_S} after at least {@link #MIN_CIRCLE_TURN}; else, when the subject walked on
-     * without a pause, where the (uncalibrated) heading last completed a whole turn (a circle is often
-     * walked twice: the first whole turn is not its end). Hard iron smaller than the horizontal field
+     * headings: the walking bout from the mark that arrived, up to its end if it was still turning there
+     * and turned at least {@link #MIN_CIRCLE_TURN}; else, when the subject walked on straight, where the
+     * (uncalibrated) heading last completed a whole turn (a circle is often walked twice: the first whole
+     * turn is not its end). Hard iron smaller than the horizontal field
      * leaves the origin inside the ring, so the turn counts one revolution per circle.
      * Returns {NaN, NaN} when there is no mark, or the turn is not found.
      */
@@ -311,17 +313,19 @@ public final class PreparedSession {
 
     /**
      * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the walking bout
-     * from the mark if it ends (a pause) within {@link #MAX_CIRCLE_S} having turned at least
-     * {@link #MIN_CIRCLE_TURN} (a circle of one turn shows a little less than 360 degrees between its first and
-     * last extremum); else (the subject walked on, or the session ended) up to where the heading last completed a
-     * whole turn within that time.
+     * from the mark up to its end (a pause, the session's start or end, or {@link #MAX_CIRCLE_S}) when it was still
+     * turning in its last {@link #TURNING_S} and turned at least {@link #MIN_CIRCLE_TURN} in all (a circle of one turn
+     * shows a little less than 360 degrees between its first and last extremum); when it had stopped turning (the
+     * subject walked on), up to where the heading last completed a whole turn.
      */
     private static double[] turnSpan(double[] t, double[] hx, double[] hy, double from, int dir) {
         int n = t.length;
+        double[] turnAt = new double[n];
+        int[] order = new int[n];
+        int m = 0;
         double turn = 0;
         int prev = -1;
         int wholeAt = -1;
-        boolean paused = false; // the bout ended in a pause (not by the time limit or the end of the session)
         for (int i = 0; i < n; i++) {
             int k = dir > 0 ? i : n - 1 - i;
             if (dir > 0 ? t[k] < from : t[k] > from) {
@@ -332,7 +336,6 @@ public final class PreparedSession {
             }
             if (prev >= 0) {
                 if (Math.abs(t[k] - t[prev]) > BOUT_GAP_S) {
-                    paused = true;
                     break;
                 }
                 double before = Math.abs(turn);
@@ -341,12 +344,27 @@ public final class PreparedSession {
                     wholeAt = k; // one more whole turn
                 }
             }
+            turnAt[m] = turn;
+            order[m++] = k;
             prev = k;
         }
-        int end = paused && Math.abs(turn) >= MIN_CIRCLE_TURN ? prev : wholeAt;
+        if (prev < 0) {
+            return null;
+        }
+        // still turning at the bout's end: the turn over its last TURNING_S
+        int back = m - 1;
+        while (back > 0 && Math.abs(t[order[m - 1]] - t[order[back - 1]]) <= TURNING_S) {
+            back--;
+        }
+        boolean turning = Math.abs(turnAt[m - 1] - turnAt[back]) >= Math.toRadians(TURNING_MIN_DEG);
+        int end = turning && Math.abs(turn) >= MIN_CIRCLE_TURN ? prev : wholeAt;
         if (end < 0) {
             return null;
         }
         return dir > 0 ? new double[] {from, t[end]} : new double[] {t[end], from};
     }
+
+    /** The end of a bout is the circle's when the heading turned at least {@link #TURNING_MIN_DEG} in its last this, s. */
+    static final double TURNING_S = 3.0;
+    static final double TURNING_MIN_DEG = 30.0;
 }

@@ -99,7 +99,7 @@ public final class CircleRefit {
         int[] count = new int[SECTORS];
         for (int j = 0; j < nw; j++) {
             sectorOf[j] = -1;
-            if (Double.isNaN(wx[j]) || Double.isNaN(wz[j])) {
+            if (Double.isNaN(wx[j]) || Double.isNaN(wz[j]) || turning(cal, wx, wy, j)) {
                 continue;
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
@@ -160,6 +160,25 @@ public final class CircleRefit {
         return new Pitch(shift / swing[0], shift, sectors, String.format(Locale.ROOT, "calibration circle pitched "
                 + "%+.2f deg against the walk (its Hz in %d heading sectors): centre %+.2f uT along X",
                 Math.toDegrees(shift / swing[0]), sectors, shift));
+    }
+
+    /** Most a walk's heading may turn over a stride for its Hz to be the walk's attitude's (a bend of 7 m). */
+    static final double MAX_STRIDE_TURN_DEG = 10;
+
+    /**
+     * Whether the walk turns by more than {@link #MAX_STRIDE_TURN_DEG} between the stride means a stride before and
+     * after {@code j} (or either is missing): walking a bend the trunk leans into it, which turns the body's iron and
+     * moves Hz as no pitch would (a walk round a 4 m circle read as 1.6 deg of pitch).
+     */
+    static boolean turning(CompassCalibration cal, double[] wx, double[] wy, int j) {
+        int a = j - 4;
+        int b = j + 4;
+        if (a < 0 || b >= wx.length || Double.isNaN(wx[a]) || Double.isNaN(wx[b])) {
+            return true;
+        }
+        double d = Angles.shortestArc(Math.atan2(cal.y(wx[a], wy[a]), cal.x(wx[a], wy[a])),
+                Math.atan2(cal.y(wx[b], wy[b]), cal.x(wx[b], wy[b])));
+        return Math.abs(Math.toDegrees(d)) > 2 * MAX_STRIDE_TURN_DEG;
     }
 
     /**

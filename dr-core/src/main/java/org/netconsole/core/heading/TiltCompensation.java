@@ -19,9 +19,9 @@ import org.netconsole.core.step.Extremum;
  * towards the centre: the accelerometer then reads gravity tilted inwards by atan(v*omega/g), about
  * 5 degrees on a 1.5 m calibration circle, and that error looks like a hard-iron offset to the
  * calibration. So a first pass estimates the turn rate omega from the headings of the neighbouring
- * extrema and the speed v from the step lengths (Weinberg with the subject's K when the caller knows it,
- * else {@link #TYPICAL_K}: 4% off in K is 4% of the correction, on a tight fast circle 0.3 deg of tilt),
- * and a second pass removes v*omega along the horizontal right axis before compensating.
+ * extrema and the speed v from the step lengths (Weinberg at the typical {@link #TYPICAL_K}: 4% off in K is
+ * 4% of the correction, on a tight fast circle 0.3 deg of tilt), and a second pass removes v*omega along the
+ * horizontal right axis before compensating.
  *
  * <p>The headings that give omega must not carry the error being corrected: uncalibrated, or read from
  * a field still tilted by the turn, they are off by up to c/R once per turn (c the offset of the ring,

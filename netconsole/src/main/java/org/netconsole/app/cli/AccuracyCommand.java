@@ -254,8 +254,6 @@ public final class AccuracyCommand implements Callable<Integer> {
             o.calibration = file.toString();
         }
         DrParameters p = o.parameters();
-        // process prepares with the operator's K (it sizes the tilt compensation's centripetal correction)
-        s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector(), p.k());
         SessionResult r = DeadReckoning.reconstruct(s, p);
         if (r.calibration() == CompassCalibration.NONE) {
             // neither the session's calibration walk nor its laps could calibrate: use the K walk's

@@ -121,7 +121,7 @@ public final class ProcessCommand implements Callable<Integer> {
         List<Closed> closures = new ArrayList<>();
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (SessionLines sl : sessions) {
-            SessionResult r = DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector(), params.k()), params);
+            SessionResult r = DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector()), params);
             LoopClosure lc = null;
             if (closeLoop) {
                 if (r.trajectory().count() == 0) {
