@@ -57,18 +57,18 @@ class IndependentWalksTest {
 
     /**
      * Seed 7 (its circle: r 2.78 m at 1.30 m/s), each walk against bounds a little above what it measured (in the
-     * message); issue 12's targets are |distance| 1%, path RMS 0.8%, heading 0.5 deg, which the corridors' heading
-     * and the circle walk's path miss (docs/ACCURACY.md "Issue 12 section 1").
+     * comments); issue 12's targets are |distance| 1%, path RMS 0.8%, heading 0.5 deg, which the letters' and the
+     * corridors' heading and the letters' and circle walk's path miss (docs/ACCURACY.md "Issue 12 section 1").
      */
     @Test
     void lettersCircleAndCorridorsAfterACircleAtWalkingSpeed() throws Exception {
         Subject u = Subject.waistNormal();
         // walk: {|distance| %, path RMS %, heading median deg} bounds; measured in the comments
         double[][] bounds = {
-            {1.0, 1.0, 0.8}, // N: -0.57%, 0.82%, 0.65 deg
-            {1.2, 0.8, 0.7}, // D: -0.87%, 0.65%, 0.55 deg
-            {0.5, 2.5, 0.7}, // circle: +0.12%, 2.23%, 0.54 deg
-            {0.5, 0.5, 1.4}, // corridors: +0.02%, 0.32%, 1.23 deg
+            {1.0, 1.0, 0.85}, // N: -0.57%, 0.87%, 0.73 deg
+            {1.0, 0.8, 0.75}, // D: -0.87%, 0.65%, 0.65 deg
+            {0.5, 1.4, 0.6}, // circle: +0.12%, 1.27%, 0.48 deg
+            {0.5, 0.5, 1.4}, // corridors: +0.02%, 0.32%, 1.25 deg
         };
         StringBuilder sb = new StringBuilder();
         for (Trials.Walk kind : Trials.Walk.values()) {

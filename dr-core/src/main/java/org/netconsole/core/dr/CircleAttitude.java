@@ -26,9 +26,8 @@ final class CircleAttitude {
      * Makes the centripetal correction of the tilt compensation self-consistent (TiltCompensation says why):
      * the turn rates are read off the corrected field through the calibration circle's own ring (centre and
      * shape, {@link CompassCalibrator#ring}), the circle is compensated again with them, and so on until the
-     * ring stops moving; then the whole session once more with that ring's headings (a corner or U-turn of
-     * the walk gets the right turn rate too). Only the circle's walking bouts are iterated, so a day's session
-     * costs one pass more than before. Without a calibration span the first pass stands.
+     * ring stops moving. Only the circle's walking bouts are re-run (a day's session costs next to nothing more);
+     * elsewhere, and without a calibration span, the first pass stands.
      */
     static void selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK, boolean[] lost,
                                     double[] span, double[] hx, double[] hy, double[] hz) {
@@ -60,7 +59,6 @@ final class CircleAttitude {
         List<Extremum> bout = ext.subList(a, b + 1);
         int m = bout.size();
         boolean[] lostIn = Arrays.copyOfRange(lost, a, b + 1);
-        lostIn[0] = false; // the bout starts here whatever came before
         double[] bx = Arrays.copyOfRange(hx, a, b + 1);
         double[] by = Arrays.copyOfRange(hy, a, b + 1);
         double[] bz = Arrays.copyOfRange(hz, a, b + 1);
@@ -79,13 +77,12 @@ final class CircleAttitude {
             headings(ring, bx, by, psi);
             TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
         }
-        if (ring == null) {
-            return;
+        if (ring != null) {
+            // the circle's bouts only: elsewhere a turn is brief and the raw headings' rate error is the turn's own
+            System.arraycopy(bx, 0, hx, a, m);
+            System.arraycopy(by, 0, hy, a, m);
+            System.arraycopy(bz, 0, hz, a, m);
         }
-        double[] all = new double[n];
-        headings(ring, hx, hy, all);
-        System.arraycopy(psi, 0, all, a, m); // the circle's own, from its converged field
-        TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, all, hx, hy, hz);
     }
 
     private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {
@@ -106,26 +103,23 @@ final class CircleAttitude {
             return CircleRefit.Pitch.none(0, "no calibration circle");
         }
         boolean[] in = new boolean[n];
-        double[][] c = new double[5][n];
-        double[][] w = new double[3][n];
         int nc = 0;
-        int nw = 0;
         for (int k = 0; k < n; k++) {
             double t = ext.get(k).tick() / rate;
             in[k] = t >= span[0] && t <= span[1];
+            nc += in[k] ? 1 : 0;
+        }
+        double[][] c = new double[5][nc];
+        for (int k = 0, i = 0; k < n; k++) {
             if (in[k]) {
-                c[0][nc] = sx[k];
-                c[1][nc] = sy[k];
-                c[2][nc] = hx[k];
-                c[3][nc] = hy[k];
-                c[4][nc++] = hz[k];
-            } else {
-                w[0][nw] = sx[k];
-                w[1][nw] = sy[k];
-                w[2][nw++] = sz[k];
+                c[0][i] = sx[k];
+                c[1][i] = sy[k];
+                c[2][i] = hx[k];
+                c[3][i] = hy[k];
+                c[4][i++] = hz[k];
             }
         }
-        CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, w[0], w[1], w[2], nw);
+        CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, sx, sy, sz, in, n);
         CircleRefit.apply(p.radians(), hx, hz, in);
         return p;
     }

@@ -71,6 +71,19 @@ public final class CircleRefit {
      */
     public static Pitch pitch(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
                               double[] wy, double[] wz, int nw) {
+        return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, new boolean[wx.length], nw);
+    }
+
+    /** Most walking stride means the pitch is read from: a day's session has 700,000; an even sample suffices. */
+    static final int WALK_SAMPLE = 60_000;
+
+    /**
+     * {@link #pitch(double[], double[], double[], double[], double[], int, double[], double[], double[], int)} with the
+     * walk's stride means the first {@code nw} of {@code (wx, wy, wz)} not marked in {@code skip} (the circle's own),
+     * evenly sampled down to {@link #WALK_SAMPLE}.
+     */
+    public static Pitch pitch(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
+                              double[] wy, double[] wz, boolean[] skip, int nw) {
         double[][] p = finite(sx, sy, nc);
         EllipseFit.Ring ring = p[0].length < MIN_POINTS ? null : robustConic(p[0], p[1]);
         if (ring == null) {
@@ -97,9 +110,10 @@ public final class CircleRefit {
         double[] resid = new double[nw];
         double[] cosSum = new double[SECTORS];
         int[] count = new int[SECTORS];
+        int step = Math.max(1, nw / WALK_SAMPLE);
         for (int j = 0; j < nw; j++) {
             sectorOf[j] = -1;
-            if (Double.isNaN(wx[j]) || Double.isNaN(wz[j]) || turning(cal, wx, wy, j)) {
+            if (j % step != 0 || skip[j] || Double.isNaN(wx[j]) || Double.isNaN(wz[j]) || turning(cal, wx, wy, skip, j)) {
                 continue;
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
@@ -170,10 +184,10 @@ public final class CircleRefit {
      * after {@code j} (or either is missing): walking a bend the trunk leans into it, which turns the body's iron and
      * moves Hz as no pitch would (a walk round a 4 m circle read as 1.6 deg of pitch).
      */
-    static boolean turning(CompassCalibration cal, double[] wx, double[] wy, int j) {
+    static boolean turning(CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, int j) {
         int a = j - 4;
         int b = j + 4;
-        if (a < 0 || b >= wx.length || Double.isNaN(wx[a]) || Double.isNaN(wx[b])) {
+        if (a < 0 || b >= wx.length || skip[a] || skip[b] || Double.isNaN(wx[a]) || Double.isNaN(wx[b])) {
             return true;
         }
         double d = Angles.shortestArc(Math.atan2(cal.y(wx[a], wy[a]), cal.x(wx[a], wy[a])),
