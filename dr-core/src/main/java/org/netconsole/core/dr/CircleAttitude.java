@@ -26,14 +26,15 @@ final class CircleAttitude {
      * Makes the centripetal correction of the tilt compensation self-consistent (TiltCompensation says why):
      * the turn rates are read off the corrected field through the calibration circle's own ring (centre and
      * shape, {@link CompassCalibrator#ring}), the circle is compensated again with them, and so on until the
-     * ring stops moving. Only the circle's walking bouts are re-run (a day's session costs next to nothing more);
-     * elsewhere, and without a calibration span, the first pass stands.
+     * ring stops moving, on the circle's own bouts; then the whole session once, its turn rates read through that
+     * ring (a day's session costs about what it did: the one full pass there always was). Returns false, having
+     * compensated nothing, when there is no circle to do it with.
      */
-    static void selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK, boolean[] lost,
-                                    double[] span, double[] hx, double[] hy, double[] hz) {
+    static boolean selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK,
+                                       boolean[] lost, double[] span, double[] hx, double[] hy, double[] hz) {
         int n = ext.size();
         if (Double.isNaN(span[0]) || n == 0) {
-            return;
+            return false;
         }
         // the circle's bouts: from its first extremum back, and its last forward, to a pause
         int first = -1;
@@ -46,7 +47,7 @@ final class CircleAttitude {
             }
         }
         if (first < 0 || last - first < CompassCalibrator.MIN_SAMPLES) {
-            return;
+            return false;
         }
         int a = first;
         while (a > 0 && ext.get(a).tick() - ext.get(a - 1).tick() <= maxGap) {
@@ -59,9 +60,10 @@ final class CircleAttitude {
         List<Extremum> bout = ext.subList(a, b + 1);
         int m = bout.size();
         boolean[] lostIn = Arrays.copyOfRange(lost, a, b + 1);
-        double[] bx = Arrays.copyOfRange(hx, a, b + 1);
-        double[] by = Arrays.copyOfRange(hy, a, b + 1);
-        double[] bz = Arrays.copyOfRange(hz, a, b + 1);
+        double[] bx = new double[m];
+        double[] by = new double[m];
+        double[] bz = new double[m];
+        TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, null, bx, by, bz); // raw turn rates
         double[] psi = new double[m];
         CompassCalibration ring = null;
         for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
@@ -77,12 +79,18 @@ final class CircleAttitude {
             headings(ring, bx, by, psi);
             TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
         }
-        if (ring != null) {
-            // the circle's bouts only: elsewhere a turn is brief and the raw headings' rate error is the turn's own
-            System.arraycopy(bx, 0, hx, a, m);
-            System.arraycopy(by, 0, hy, a, m);
-            System.arraycopy(bz, 0, hz, a, m);
+        if (ring == null) {
+            return false;
         }
+        {
+            // the whole session with the ring's headings (a corner or U-turn of the walk gets its turn rate right
+            // too), the circle's own from its converged field: the one full pass there is, as without a circle
+            double[] all = new double[n];
+            Arrays.fill(all, Double.NaN);
+            System.arraycopy(psi, 0, all, a, m);
+            TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, ring, all, hx, hy, hz);
+        }
+        return true;
     }
 
     private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {

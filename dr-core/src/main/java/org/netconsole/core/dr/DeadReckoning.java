@@ -66,9 +66,17 @@ public final class DeadReckoning {
         double[] hz = new double[ext.size()];
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
-        TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
-        double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
-        CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz);
+        // the calibration marks; a lone one needs the headings to find the circle's other end
+        double[] span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, null, null);
+        boolean compensated = false;
+        if (Double.isNaN(span[0]) && session.lines().stream().anyMatch(l -> l instanceof Line.Event)) {
+            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+            compensated = true;
+            span = PreparedSession.findCalibrationSpan(session.lines(), rate, steps, hx, hy);
+        }
+        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz) && !compensated) {
+            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+        }
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);

@@ -169,7 +169,7 @@ public final class PreparedSession {
         CompassCalibration circle = fit == null ? null : new CompassCalibration(fit.xsf(), fit.ysf(), fit.xoff(),
                 fit.yoff(), base.method() + "+circle", fit.xy());
         CompassCalibration b = circle != null ? circle : base;
-        int evidence = Double.isNaN(fromS) ? 0 : field(fromS, toS, true).count();
+        int evidence = Double.isNaN(fromS) ? 0 : count(fromS, toS, true);
         CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
                 evidence, circle != null);
         if (circle == null || (r.refined() && r.allHeadings())) {
@@ -214,9 +214,10 @@ public final class PreparedSession {
 
     /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz). */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy, double[] fz) {
-        double[] x = new double[fx.length];
-        double[] y = new double[fy.length];
-        double[] z = new double[hz.length];
+        int size = count(fromS, toS, inside);
+        double[] x = new double[size];
+        double[] y = new double[size];
+        double[] z = new double[size];
         int c = 0;
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
@@ -231,6 +232,17 @@ public final class PreparedSession {
             }
         }
         return new Field(x, y, z, c);
+    }
+
+    /** How many step extrema lie inside {@code [fromS, toS]} ({@code inside}) or outside it. */
+    private int count(double fromS, double toS, boolean inside) {
+        int c = 0;
+        for (int i = 0; i < steps.count(); i++) {
+            double a = steps.maxima().get(i).tick() / sampleRateHz;
+            double b = steps.minima().get(i).tick() / sampleRateHz;
+            c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
+        }
+        return c;
     }
 
     /** An automatic calibration and how it came about. */
@@ -255,7 +267,8 @@ public final class PreparedSession {
      * (uncalibrated) heading last completed a whole turn (a circle is often walked twice: the first whole
      * turn is not its end). Hard iron smaller than the horizontal field
      * leaves the origin inside the ring, so the turn counts one revolution per circle.
-     * Returns {NaN, NaN} when there is no mark, or the turn is not found.
+     * Returns {NaN, NaN} when there is no mark, or the turn is not found, or a lone mark and no headings
+     * ({@code hx} null).
      */
     static double[] findCalibrationSpan(List<Line> lines, double rate, DetectedSteps steps, double[] hx, double[] hy) {
         double start = Double.NaN;
@@ -284,6 +297,9 @@ public final class PreparedSession {
         }
         if (!spans.isEmpty()) {
             return spans.get(spans.size() - 1); // a re-done calibration replaces a bad one
+        }
+        if (hx == null) {
+            return new double[] {Double.NaN, Double.NaN}; // the caller has no headings yet
         }
         int n = hx.length;
         double[] t = new double[n];

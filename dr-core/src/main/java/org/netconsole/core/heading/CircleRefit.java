@@ -100,7 +100,11 @@ public final class CircleRefit {
             sin[i] = Math.sin(a);
             radius += Math.hypot(hx[i] - ring.cx(), hy[i] - ring.cy()) / nc;
         }
-        double[] swing = fitSwing(hz, cos, sin, nc);
+        boolean[] use = new boolean[nc];
+        for (int i = 0; i < nc; i++) {
+            use[i] = !Double.isNaN(hz[i]);
+        }
+        double[] swing = CompassCalibrator.fitHz(Arrays.copyOf(hz, nc), cos, sin, use);
         if (swing == null || !(swing[0] > 0)) {
             return Pitch.none(0, "the calibration circle's Hz does not fit a swing");
         }
@@ -235,24 +239,6 @@ public final class CircleRefit {
         }
         EllipseFit.Ring f = kept >= MIN_POINTS ? EllipseFit.conic(x, y, w) : e;
         return f != null && f.axisRatio() < 1.5 ? f : null;
-    }
-
-    /** Least squares of {@code z = c0 + c1 cos + c2 sin}; null if singular. */
-    private static double[] fitSwing(double[] z, double[] cos, double[] sin, int n) {
-        double[][] m = new double[3][4];
-        for (int i = 0; i < n; i++) {
-            if (Double.isNaN(z[i])) {
-                continue;
-            }
-            double[] r = {1, cos[i], sin[i]};
-            for (int a = 0; a < 3; a++) {
-                for (int b = 0; b < 3; b++) {
-                    m[a][b] += r[a] * r[b];
-                }
-                m[a][3] += r[a] * z[i];
-            }
-        }
-        return LinearSolve.solve(m);
     }
 
     private static double[][] finite(double[] x, double[] y, int n) {

@@ -132,7 +132,8 @@ public final class CompassCalibrator {
         }
     }
 
-    private static double[] fitHz(double[] z, double[] cos, double[] sin, boolean[] use) {
+    /** Least squares of {@code z = c0 + c1 cos + c2 sin} over the samples in {@code use}; null if singular. */
+    static double[] fitHz(double[] z, double[] cos, double[] sin, boolean[] use) {
         double[][] m = new double[3][4];
         for (int i = 0; i < z.length; i++) {
             if (!use[i]) {

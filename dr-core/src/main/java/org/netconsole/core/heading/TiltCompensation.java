@@ -89,7 +89,20 @@ public final class TiltCompensation {
      */
     public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double weinbergK,
                                   boolean[] lostBefore, double[] psi, double[] hx, double[] hy, double[] hz) {
+        compensate(ext, maxGapTicks, sampleRateHz, weinbergK, lostBefore, null, psi, hx, hy, hz);
+    }
+
+    /**
+     * As {@link #compensate(List, double, double, double, boolean[], double[], double[], double[], double[])} with the
+     * first pass's headings read through {@code turnCal} (a ring that centres them: the calibration circle's) and
+     * replaced by {@code psi} wherever that is given and not NaN (the circle's own, converged); with
+     * {@code turnCal} null, {@code psi} (if given) stands for all and there is no first pass.
+     */
+    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double weinbergK,
+                                  boolean[] lostBefore, CompassCalibration turnCal, double[] psiGiven, double[] hx,
+                                  double[] hy, double[] hz) {
         int n = ext.size();
+        double[] psi = turnCal == null ? psiGiven : null;
         double[] gx = new double[n];
         double[] gy = new double[n];
         double[] gz = new double[n];
@@ -122,9 +135,11 @@ public final class TiltCompensation {
             // first pass, for the turn rates: the stride means, steady at the bout edges
             steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
             psi = new double[n];
+            CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
             for (int j = 0; j < n; j++) {
                 project(ext.get(j), ux[j], uy[j], uz[j], hx, hy, hz, j);
-                psi[j] = Math.atan2(hy[j], hx[j]);
+                psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j]) ? psiGiven[j]
+                        : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
             }
             System.arraycopy(gx, 0, ux, 0, n);
             System.arraycopy(gy, 0, uy, 0, n);

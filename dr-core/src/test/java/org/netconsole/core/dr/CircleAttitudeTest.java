@@ -62,10 +62,8 @@ class CircleAttitudeTest {
         return new double[] {ratio, (-d * c.xoff() + b * c.yoff()) / det, (-a * c.yoff() + b * c.xoff()) / det};
     }
 
-    @Test
-    void aTightFastCircleComesOutRoundAndCentredOnTheHardIron() {
-        // r 1 m at 1.3 m/s: 1.7 m/s^2 of centripetal acceleration, 10 deg of apparent tilt
-        List<Extremum> ext = circle(1.0, 0.5, 2.0);
+    /** {before, after}: the rings of {@code ext} with turn rates from the raw headings, and self-consistent. */
+    static double[][] rings(List<Extremum> ext) {
         int n = ext.size();
         double[] hx = new double[n];
         double[] hy = new double[n];
@@ -73,32 +71,27 @@ class CircleAttitudeTest {
         boolean[] lost = new boolean[n];
         TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
         double[] before = ring(hx, hy);
-        double t0 = ext.get(0).tick() / RATE;
-        double t1 = ext.get(n - 1).tick() / RATE;
-        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost, new double[] {t0, t1}, hx,
-                hy, hz);
-        double[] after = ring(hx, hy);
+        double[] span = {ext.get(0).tick() / RATE, ext.get(n - 1).tick() / RATE};
+        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost, span, hx, hy, hz);
+        return new double[][] {before, ring(hx, hy)};
+    }
+
+    @Test
+    void aTightFastCircleComesOutRoundAndCentredOnTheHardIron() {
+        // r 1 m at 1.3 m/s: 1.7 m/s^2 of centripetal acceleration, 10 deg of apparent tilt
+        double[][] r = rings(circle(1.0, 0.5, 2.0));
         // turn rates from uncalibrated, still tilted headings: the correction is wrong once per turn
-        assertThat(before[0]).as("axis ratio, turn rates from the raw headings").isGreaterThan(1.05);
-        assertThat(after[0]).as("axis ratio, self-consistent").isLessThan(1.005);
-        assertThat(Math.hypot(after[1] - CENTRE[0], after[2] - CENTRE[1])).as("centre off the hard iron, uT")
+        assertThat(r[0][0]).as("axis ratio, turn rates from the raw headings").isGreaterThan(1.05);
+        assertThat(r[1][0]).as("axis ratio, self-consistent").isLessThan(1.005);
+        assertThat(Math.hypot(r[1][1] - CENTRE[0], r[1][2] - CENTRE[1])).as("centre off the hard iron, uT")
                 .isLessThan(0.1);
     }
 
     @Test
     void aSlowWideCircleIsAlreadyRoundAndStaysSo() {
         // r 3 m at 0.9 m/s: 0.27 m/s^2, the raw headings' error is small
-        List<Extremum> ext = circle(3.0, 0.6, 1.2);
-        int n = ext.size();
-        double[] hx = new double[n];
-        double[] hy = new double[n];
-        double[] hz = new double[n];
-        boolean[] lost = new boolean[n];
-        TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
-        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost,
-                new double[] {0, ext.get(n - 1).tick() / RATE}, hx, hy, hz);
-        double[] after = ring(hx, hy);
-        assertThat(after[0]).isLessThan(1.002);
-        assertThat(Math.hypot(after[1] - CENTRE[0], after[2] - CENTRE[1])).isLessThan(0.05);
+        double[][] r = rings(circle(3.0, 0.6, 1.2));
+        assertThat(r[1][0]).isLessThan(1.002);
+        assertThat(Math.hypot(r[1][1] - CENTRE[0], r[1][2] - CENTRE[1])).isLessThan(0.05);
     }
 }
