@@ -7,6 +7,7 @@ import java.util.Locale;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
 import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.dr.PreparedSession;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
@@ -43,13 +44,18 @@ class IndependentMeasure {
                 smooth.length == 0 ? Double.NaN : Operator.median(smooth));
     }
 
-    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK) throws Exception {
-        track(name, u, env, seed, trueK, Trials.CIRCLE_R);
+    static Trials.Circle circle(Subject u, long seed, double radiusM) {
+        return Double.isNaN(radiusM) ? Trials.Circle.drawn(u, seed) : Trials.Circle.legacy(u, radiusM);
     }
 
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK) throws Exception {
+        track(name, u, env, seed, trueK, Double.NaN);
+    }
+
+    /** {@code circleR}: the calibration circle's radius, walked at 0.8 pace once (NaN: each seed's own circle). */
     void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK, double circleR) throws Exception {
         double[] kr;
-        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed, env, circleR);
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed, env, circle(u, seed, circleR));
         Path kd = kt.write(dir.resolve(name + "-k"));
         kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
         Path kout = kd.resolve("out");
@@ -81,7 +87,7 @@ class IndependentMeasure {
         if (trueK) {
             kr[0] = u.k();
         }
-        Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circleR);
+        Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circle(u, seed + 1, circleR));
         Path d = t.write(dir.resolve(name));
         Path out = d.resolve("out");
         Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
@@ -372,7 +378,7 @@ class IndependentMeasure {
                 int n = 0;
                 for (long seed = 11; seed <= 121; seed += 10) {
                     Trials.Trial kt = Trials.kTrial(u, lossy ? Network.Config.field() : Network.Config.lossless(), seed,
-                            env, Trials.CIRCLE_R);
+                            env, Trials.Circle.drawn(u, seed));
                     Path kd = kt.write(dir.resolve("rot-k-" + name.length() + lossy + seed));
                     double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
                             Trials.DECLINATION_DEG, compass);
@@ -637,7 +643,7 @@ class IndependentMeasure {
     void matchingHeading(String name, Subject u, FieldWalk.Environment env, long seed) throws Exception {
         Trials.Trial t = Trials.track(u, 1, Network.Config.field(), seed, env);
         Path d = t.write(dir.resolve("mh-" + name.replace(' ', '_') + seed));
-        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed - 1, env, Trials.CIRCLE_R);
+        Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed - 1, env, Trials.Circle.drawn(u, seed - 1));
         Path kd = kt.write(dir.resolve("mhk-" + name.replace(' ', '_') + seed));
         Path compass = d.resolve("compass.json");
         Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
@@ -684,5 +690,77 @@ class IndependentMeasure {
                         + "%+.2f | %+.2f | %+.2f / %+.2f |", name, seed, Math.hypot(atE2.east() - trueE2[0],
                         atE2.north() - trueE2[1]), sum[0] / n[0], sum[1] / n[1], sum[2] / n[2], sum[3] / n[3], half[0],
                 fit.rotErrDeg(), fit.rotErrMountDeg()));
+    }
+
+    /**
+     * Issue 12's walks that do not go round the compass, 10 seeds each, operator procedure and reference
+     * calibration ({@link IndependentWalksTest#run}); seeds from {@code -Dindependent.seeds} (default 1..10).
+     */
+    @Test
+    void walks() throws Exception {
+        Subject u = Subject.waistNormal();
+        int seeds = Integer.getInteger("independent.seeds", 10);
+        for (Trials.Walk kind : Trials.Walk.values()) {
+            StringBuilder sb = new StringBuilder();
+            double[][] f = new double[6][seeds];
+            for (int i = 0; i < seeds; i++) {
+                long seed = i + Integer.getInteger("independent.firstSeed", 1);
+                Operator.Figures op = IndependentWalksTest.run(kind, u, seed, dir, false);
+                Operator.Figures ref = IndependentWalksTest.run(kind, u, seed, dir, true);
+                Trials.Circle c = Trials.Circle.drawn(u, seed);
+                sb.append(String.format(Locale.ROOT, "%n  seed %d circle r %.2f v %.2f: %+.2f%% %.2f deg %.2f%% | ref "
+                        + "%+.2f%% %.2f deg %.2f%%", seed, c.radiusM(), c.speedMs(), op.distanceErrPct(),
+                        op.headingMedianDeg(), op.rmsPct(), ref.distanceErrPct(), ref.headingMedianDeg(), ref.rmsPct()));
+                f[0][i] = Math.abs(op.distanceErrPct());
+                f[1][i] = op.headingMedianDeg();
+                f[2][i] = op.rmsPct();
+                f[3][i] = Math.abs(ref.distanceErrPct());
+                f[4][i] = ref.headingMedianDeg();
+                f[5][i] = ref.rmsPct();
+            }
+            System.out.println(String.format(Locale.ROOT, "MEASURE walk %s (worst / median): |distance| %s %%, heading "
+                    + "%s deg, path RMS %s %% | reference %s %%, %s deg, %s %%", kind, wm(f[0]), wm(f[1]), wm(f[2]),
+                    wm(f[3]), wm(f[4]), wm(f[5])) + sb);
+        }
+    }
+
+    /**
+     * The calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s, followed by a clean stadium lap whose own
+     * ellipse is the truth ({@link org.netconsole.app.accuracy.CircleMetrics}); 3 seeds each (-Dindependent.seeds).
+     */
+    @Test
+    void circles() throws Exception {
+        Subject u = Subject.waistNormal();
+        int seeds = Integer.getInteger("independent.seeds", 3);
+        StringBuilder sb = new StringBuilder();
+        for (double r : new double[] {1.0, 1.5, 2.0, 3.0}) {
+            for (double v : new double[] {0.8, 1.1, 1.4}) {
+                double[] m = new double[10];
+                for (int seed = 1; seed <= seeds; seed++) {
+                    Trials.Trial t = Trials.track(u, 1, Network.Config.lossless(), 100 + seed,
+                            FieldWalk.Environment.field(Trials.DECLINATION_DEG), Trials.Circle.of(r, v));
+                    PreparedSession ps = IndependentStrideSpread.prepare(t, dir.resolve("c" + r + v + seed));
+                    FieldWalk w = t.sessions().get(0).walk();
+                    org.netconsole.app.accuracy.CircleMetrics c = org.netconsole.app.accuracy.CircleMetrics.of(ps,
+                            w::positionAt, Trials.DECLINATION_DEG, -u.mountYawDeg());
+                    double[] f = {c.ratioBefore(), c.ratioAfter(), c.ratioTrue(), c.centreBeforePct(),
+                            c.centreAfterPct(), c.headingPercentile(), c.headingCircle(), c.headingTrue(),
+                            c.cyclePercentile(), c.cycleCircle()};
+                    for (int i = 0; i < f.length; i++) {
+                        m[i] += f[i] / seeds;
+                    }
+                }
+                sb.append(String.format(Locale.ROOT, "%n| %.1f | %.1f | %.3f / %.3f / %.3f | %.1f / %.1f | %.2f / %.2f / "
+                        + "%.2f | %.2f / %.2f |", r, v, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9]));
+            }
+        }
+        System.out.println("MEASURE circles (r, v, axis ratio before / after / lap, centre % of R before / re-fitted, "
+                + "heading median percentile / re-fitted / lap, one-cycle amplitude percentile / re-fitted):" + sb);
+    }
+
+    static String wm(double[] v) {
+        double[] s = v.clone();
+        java.util.Arrays.sort(s);
+        return String.format(Locale.ROOT, "%.2f / %.2f", s[s.length - 1], s[s.length / 2]);
     }
 }

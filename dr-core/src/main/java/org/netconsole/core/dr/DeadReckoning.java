@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
@@ -40,8 +41,13 @@ public final class DeadReckoning {
         return r.finish();
     }
 
-    /** The expensive stages for one session. */
+    /**
+     * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
+     * Weinberg with {@link TiltCompensation#TYPICAL_K}, not the K knob: steps 3-6 stay a function of the knobs alone
+     * (the GUI's K slider and {@code process --k} give the same headings).
+     */
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
+        double k = TiltCompensation.TYPICAL_K;
         Line.Header header = session.header().orElse(null);
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;
@@ -60,14 +66,29 @@ public final class DeadReckoning {
         double[] hz = new double[ext.size()];
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
-        TiltCompensation.compensate(ext, maxGap, rate, lost, hx, hy, hz);
+        // the calibration marks; a lone one needs the headings to find the circle's other end
+        double[] span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, null, null);
+        boolean compensated = false;
+        if (Double.isNaN(span[0]) && session.lines().stream().anyMatch(l -> l instanceof Line.Event)) {
+            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+            compensated = true;
+            span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, hx, hy);
+        }
+        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz) && !compensated) {
+            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+        }
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
+        double[] sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
+        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, span, hx, hy, hz, sx, sy, sz);
+        if (pitch.radians() != 0) {
+            sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
+            sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
+        }
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
-        double[] span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, hx, hy);
-        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, rate,
-                header != null, span[0], span[1]);
+        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, sz, rate,
+                header != null, span[0], span[1], pitch);
     }
 
     /**

@@ -7,6 +7,7 @@ import java.util.Optional;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CalibrationRefiner;
+import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Line;
@@ -35,16 +36,18 @@ public final class PreparedSession {
     private final double[] hx; // per step extremum, 2i max, 2i+1 min
     private final double[] hy;
     private final double[] hz;
-    private final double[] hxStride; // stride means of hx, hy (NaN without a whole stride around)
+    private final double[] hxStride; // stride means of hx, hy, hz (NaN without a whole stride around)
     private final double[] hyStride;
+    private final double[] hzStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
     private final double calibEndS;
+    private final CircleRefit.Pitch circlePitch;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
-                    boolean headerReceived, double calibStartS, double calibEndS) {
+                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double[] hzStride, double sampleRateHz,
+                    boolean headerReceived, double calibStartS, double calibEndS, CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
         this.steps = steps;
@@ -54,10 +57,12 @@ public final class PreparedSession {
         this.hz = hz;
         this.hxStride = hxStride;
         this.hyStride = hyStride;
+        this.hzStride = hzStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
         this.calibEndS = calibEndS;
+        this.circlePitch = circlePitch;
     }
 
     public SessionKey key() {
@@ -160,7 +165,34 @@ public final class PreparedSession {
     public CalibrationRefiner.Result refineOverWalk(CompassCalibration base, double fromS, double toS) {
         Field f = field(fromS, toS, false, hx, hy);
         Field s = field(fromS, toS, false, hxStride, hyStride);
-        return CalibrationRefiner.refine(base, f.hx(), f.hy(), f.count(), s.hx(), s.hy());
+        CompassCalibration fit = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
+        CompassCalibration circle = fit == null ? null : new CompassCalibration(fit.xsf(), fit.ysf(), fit.xoff(),
+                fit.yoff(), base.method() + "+circle", fit.xy());
+        CompassCalibration b = circle != null ? circle : base;
+        int evidence = Double.isNaN(fromS) ? 0 : count(fromS, toS, true);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
+                evidence, circle != null);
+        if (circle == null || (r.refined() && r.allHeadings())) {
+            return r; // the walk's own ellipse stands on its own: the circle only placed the cut around it
+        }
+        String note = String.format(Locale.ROOT, "calibration circle re-fitted (a conic through its stride means%s)",
+                circlePitch.radians() != 0 ? ", " + circlePitch.note() : "; " + circlePitch.note());
+        return new CalibrationRefiner.Result(r.calibration(), true, r.points(), r.shiftUt(), r.radiusUt(),
+                r.allHeadings(), note + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
+    }
+
+    /**
+     * The calibration walk between {@code fromS} and {@code toS} re-fitted as a conic through its stride means
+     * ({@link CircleRefit#refit}), its pitch already levelled with the walk's (prepare); null if it has too few.
+     */
+    public CompassCalibration refitCircle(double fromS, double toS) {
+        Field in = field(fromS, toS, true, hxStride, hyStride);
+        return CircleRefit.refit(in.hx(), in.hy(), in.count());
+    }
+
+    /** The calibration circle's pitch against the walk's, taken out of its extrema when the session was prepared. */
+    public CircleRefit.Pitch circlePitch() {
+        return circlePitch;
     }
 
     /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
@@ -172,14 +204,20 @@ public final class PreparedSession {
      * empty span, so outside is everything).
      */
     private Field field(double fromS, double toS, boolean inside) {
-        return field(fromS, toS, inside, hx, hy);
+        return field(fromS, toS, inside, hx, hy, hz);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy). */
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy); Hz the single extrema's. */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
-        double[] x = new double[fx.length];
-        double[] y = new double[fy.length];
-        double[] z = new double[hz.length];
+        return field(fromS, toS, inside, fx, fy, hz);
+    }
+
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz). */
+    private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy, double[] fz) {
+        int size = count(fromS, toS, inside);
+        double[] x = new double[size];
+        double[] y = new double[size];
+        double[] z = new double[size];
         int c = 0;
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
@@ -188,12 +226,23 @@ public final class PreparedSession {
                 if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
                     y[c] = fy[2 * i + j];
-                    z[c] = hz[2 * i + j];
+                    z[c] = fz[2 * i + j];
                     c++;
                 }
             }
         }
         return new Field(x, y, z, c);
+    }
+
+    /** How many step extrema lie inside {@code [fromS, toS]} ({@code inside}) or outside it. */
+    private int count(double fromS, double toS, boolean inside) {
+        int c = 0;
+        for (int i = 0; i < steps.count(); i++) {
+            double a = steps.maxima().get(i).tick() / sampleRateHz;
+            double b = steps.minima().get(i).tick() / sampleRateHz;
+            c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
+        }
+        return c;
     }
 
     /** An automatic calibration and how it came about. */
@@ -205,17 +254,18 @@ public final class PreparedSession {
         return new double[][] {hx.clone(), hy.clone()};
     }
 
-    /** Longest a calibration circle may take, s: a small circle is walked in well under half a minute. */
-    static final double MAX_CIRCLE_S = 40.0;
+    /**
+     * Longest a calibration circle may take, s: two turns of a 3 m circle at 0.8 m/s take 47 s.
+     */
+    static final double MAX_CIRCLE_S = 90.0;
 
     /**
      * The calibration walk: the last span from an 'E' code 1 to the next code 2. When only one of the
      * two marks arrived (each is one line, and lines get lost), the other end is found from the
-     * headings: the walk is over once the (uncalibrated) heading has turned through a full circle
-     * from the mark that arrived, within {@link #MAX_CIRCLE_S}, or where that walking bout ends after
-     * at least {@link #MIN_CIRCLE_TURN}. Hard iron smaller than the horizontal
-     * field leaves the origin inside the ring, so the turn still counts one revolution per circle.
-     * Returns {NaN, NaN} when there is no mark, or the turn is not found.
+     * headings ({@link #turnSpan}). Hard iron smaller than the horizontal field leaves the origin inside
+     * the ring, so the (uncalibrated) heading counts one revolution per circle.
+     * Returns {NaN, NaN} when there is no mark, or the turn is not found, or a lone mark and no headings
+     * ({@code hx} null).
      */
     static double[] findCalibrationSpan(List<Line> lines, long[] seq, double rate, DetectedSteps steps, double[] hx,
                                         double[] hy) {
@@ -245,6 +295,9 @@ public final class PreparedSession {
         }
         if (!spans.isEmpty()) {
             return spans.get(spans.size() - 1); // a re-done calibration replaces a bad one
+        }
+        if (hx == null) {
+            return new double[] {Double.NaN, Double.NaN}; // the caller has no headings yet
         }
         int n = hx.length;
         double[] t = new double[n];
@@ -279,27 +332,33 @@ public final class PreparedSession {
     /**
      * From the mark at {@code from}, forwards (dir +1) or backwards (-1) over the step extrema: the
      * calibration walk is the whole walking bout the mark ends, however many turns it took (one, or
-     * two as a careful operator walks it): it ends at the first pause over {@link #BOUT_GAP_S}. The
-     * other mark was lost, so it lies in a hole of lost lines: when that pause holds one, the span
-     * reaches across the largest hole in the pause (what was lost there before the mark is the circle, or
-     * the stand before it, and a step inferred in it belongs to the circle, not to the walk after it),
-     * however little of the circle's turn arrived; without a hole the bout must have turned at least
-     * {@link #MIN_CIRCLE_TURN}. A bout that goes on beyond {@link #MAX_CIRCLE_S}
-     * (no pause: the subject walked on) ends where the heading first turned a full circle.
+     * two as a careful operator walks it), when that bout ends (a pause over {@link #BOUT_GAP_S}, or the
+     * session's edge) within {@link #MAX_CIRCLE_S} while still turning ({@link #TURNING_MIN_DEG} in its
+     * last {@link #TURNING_S}). The other mark was lost, so it lies in a hole of lost lines: when the
+     * pause holds one, the span reaches across the largest hole in the pause (what was lost there is the
+     * circle, or the stand next to it, and a step inferred in it belongs to the circle, not to the walk
+     * beyond it), however little of the circle's turn arrived; without a hole the bout must have turned
+     * at least {@link #MIN_CIRCLE_TURN}. When the subject walked on (no pause within the longest circle,
+     * or no longer turning at the bout's end) the circle ends where the heading last completed a whole
+     * turn: a circle walked twice is not cut at its first.
      */
     private static double[] turnSpan(double[] t, long[] es, double[] hx, double[] hy, double from, int dir,
                                      Holes holes) {
         int n = t.length;
+        double[] turnAt = new double[n];
+        double[] timeAt = new double[n];
+        int m = 0;
         double turn = 0;
         int prev = -1;
-        double fullAt = Double.NaN;
+        double most = 0;
+        boolean walkedOn = false;
         for (int i = 0; i < n; i++) {
             int k = dir > 0 ? i : n - 1 - i;
             if (dir > 0 ? t[k] < from : t[k] > from) {
                 continue;
             }
             if (Math.abs(t[k] - from) > MAX_CIRCLE_S) {
-                prev = -1; // no pause within the longest circle: not a bout of its own
+                walkedOn = true; // no pause within the longest circle
                 break;
             }
             if (prev >= 0) {
@@ -307,13 +366,21 @@ public final class PreparedSession {
                     break;
                 }
                 turn += Angles.shortestArc(Math.atan2(hy[prev], hx[prev]), Math.atan2(hy[k], hx[k]));
-                if (Double.isNaN(fullAt) && Math.abs(turn) >= 2 * Math.PI) {
-                    fullAt = t[k];
-                }
+                most = Math.max(most, Math.abs(turn));
             }
+            turnAt[m] = turn;
+            timeAt[m++] = t[k];
             prev = k;
         }
-        if (prev >= 0) {
+        if (prev < 0) {
+            return null;
+        }
+        int back = m - 1;
+        while (back > 0 && Math.abs(timeAt[m - 1] - timeAt[back - 1]) <= TURNING_S) {
+            back--;
+        }
+        boolean turning = Math.abs(turnAt[m - 1] - turnAt[back]) >= Math.toRadians(TURNING_MIN_DEG);
+        if (!walkedOn && turning) {
             int next = dir > 0 ? prev + 1 : prev - 1; // the first extremum after the pause, if any
             long farSeq = next >= 0 && next < n ? es[next] : dir > 0 ? Long.MAX_VALUE : Long.MIN_VALUE;
             double edge = holes.acrossLargest(es[prev], farSeq, dir, Double.NaN);
@@ -323,11 +390,27 @@ public final class PreparedSession {
                 return dir > 0 ? new double[] {from, edge} : new double[] {edge, from};
             }
         }
-        if (!Double.isNaN(fullAt)) {
-            return dir > 0 ? new double[] {from, fullAt} : new double[] {fullAt, from};
+        // whole turns walked: a turn of n circles shows a little less than n * 360 deg between its extrema
+        double whole = Math.floor((most + 2 * Math.PI - MIN_CIRCLE_TURN) / (2 * Math.PI));
+        if (whole < 1) {
+            return null;
+        }
+        // where the last of them was complete (less a little: the heading's per-extremum scatter)
+        double target = Math.min(whole * 2 * Math.PI, most) - Math.toRadians(WHOLE_TURN_SLACK_DEG);
+        for (int j = 0; j < m; j++) {
+            if (Math.abs(turnAt[j]) >= target) {
+                return dir > 0 ? new double[] {from, timeAt[j]} : new double[] {timeAt[j], from};
+            }
         }
         return null;
     }
+
+    /** The per-extremum heading scatter a whole turn's end allows for, deg. */
+    static final double WHOLE_TURN_SLACK_DEG = 10.0;
+
+    /** The end of a bout is the circle's when the heading turned at least {@link #TURNING_MIN_DEG} in its last this, s. */
+    static final double TURNING_S = 3.0;
+    static final double TURNING_MIN_DEG = 30.0;
 
     /** Holes of lost lines in the received lineSeq, for the calibration walk's edges. */
     private record Holes(List<Line> lines, long[] seq, double rate) {

@@ -429,6 +429,42 @@ class DeadReckoningTest {
                 .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
     }
 
+    @Test
+    void aLostEndOfACircleWalkedTwiceIsFoundAtThePauseAfterIt() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        // two turns at 20 deg/s (36 s), a 3 s pause, then straight on: the first whole turn is not the end
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
+                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 9, 0, 0, marks);
+        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
+                && e.code() == Line.Event.CALIBRATION_END);
+        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(2.0);
+        assertThat(b[1]).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
+    }
+
+    /**
+     * A circle walked twice and the walk straight on from it without a pause, its end mark lost: the circle
+     * ends where the heading last completed a whole turn, not at the first (half the circle) nor at the bout's
+     * end (the straight walk in the circle).
+     */
+    @Test
+    void aLostEndOfACircleWalkedOnWithoutAPauseIsItsLastWholeTurn() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(30, 0, true),
+                new Segment(2, 0, false));
+        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
+        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 9, 0, 0, marks);
+        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
+                && e.code() == Line.Event.CALIBRATION_END);
+        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(2.0);
+        assertThat(b[1]).isBetween(36.5, 39.5);
+    }
+
     /**
      * Issue 12 section 2: a 40-line hole took the start mark and the first seconds of a two-turn circle.
      * The calibration walk is still the whole bout up to the end mark, hole included (the start mark lies

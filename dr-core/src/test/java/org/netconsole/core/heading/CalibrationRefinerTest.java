@@ -96,6 +96,62 @@ class CalibrationRefinerTest {
     }
 
     @Test
+    void thousandsOfExtremaInAllHeadingsOutweighAShortCircle() {
+        // the circle (40 extrema) left its ring stretched 20% across: a refusal by shape alone, but three clean laps
+        // (2580 extrema, their field on one ring) are the better evidence
+        CompassCalibration base = new CompassCalibration(1.2, 1, -2.4, 0, "circle");
+        double[][] w = walk(stadiumLaps(3, 0), 2, 0, R, R, 8);
+        CalibrationRefiner.Result refused = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null,
+                w[0].length / 5);
+        assertThat(refused.refined()).as(refused.reason()).isFalse();
+        assertThat(refused.reason()).contains("differs from the calibration walk").contains("against " + w[0].length / 5);
+        CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40);
+        assertThat(r.refined()).as(r.reason()).isTrue();
+        assertThat(r.reason()).contains("outweighs");
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2, 0, R, R)).isLessThan(0.3);
+        // a field that does not lie on one ring (steel by the walk) is not clean evidence, however much of it
+        Random rnd = new Random(9);
+        for (int i = 0; i < w[0].length; i++) {
+            w[0][i] += 2.5 * rnd.nextGaussian();
+            w[1][i] += 2.5 * rnd.nextGaussian();
+        }
+        assertThat(CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40).refined()).isFalse();
+    }
+
+    @Test
+    void aFewDirectionsLeaveALevelledCircleAlone() {
+        // corridors east, north, west, south: a centre of their own, 1.5 uT from the base's
+        List<Double> h = new ArrayList<>();
+        for (double d : new double[] {90, 0, 270, 180}) {
+            for (int i = 0; i < 120; i++) {
+                h.add(d + 3 * Math.sin(i));
+            }
+        }
+        CompassCalibration base = new CompassCalibration(1, 1, -2, -1, "circle");
+        double[][] off = walk(h, 3.5, 0.98, R, R, 10);
+        CalibrationRefiner.Result moved = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80);
+        assertThat(moved.refined()).as(moved.reason()).isTrue();
+        assertThat(moved.shiftUt()).isCloseTo(1.5, within(0.2));
+        CalibrationRefiner.Result kept = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80,
+                true);
+        assertThat(kept.refined()).isFalse();
+        assertThat(kept.calibration()).isSameAs(base);
+        assertThat(kept.reason()).contains("levelled with the walk");
+        // every heading, but one small lap's worth against the circle's: the circle stands; three laps replace it
+        List<Double> small = new ArrayList<>();
+        for (int i = 0; i < 120; i++) {
+            small.add(360.0 * i / 120); // a lap of a small circle: 10 extrema per sector
+        }
+        double[][] lap = walk(small, 3.5, 0.98, R, R, 11);
+        CalibrationRefiner.Result one = CalibrationRefiner.refine(base, lap[0], lap[1], 120, null, null, 80, true);
+        assertThat(one.refined()).isFalse();
+        assertThat(one.reason()).contains("every heading but with 120 extrema");
+        double[][] laps = walk(stadiumLaps(3, 0), 3.5, 0.98, R, R, 11);
+        assertThat(CalibrationRefiner.refine(base, laps[0], laps[1], laps[0].length, null, null, 80, true).refined())
+                .isTrue();
+    }
+
+    @Test
     void aWalkFieldFarFromTheCalibrationWalksIsReportedNotApplied() {
         // the circle was walked near steel: the laps' ring sits 8 uT away from where the base put it
         CompassCalibration base = new CompassCalibration(1, 1, 0, 0, "percentile");

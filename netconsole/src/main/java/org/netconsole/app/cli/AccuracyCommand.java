@@ -11,8 +11,10 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.Cli;
 import org.netconsole.app.accuracy.AccuracyMetrics;
+import org.netconsole.app.accuracy.CircleMetrics;
 import org.netconsole.app.cli.types.CalibrationArg;
 import org.netconsole.app.cli.types.Choices;
+import org.netconsole.app.cli.types.EastNorth;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
@@ -66,6 +68,20 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--work", paramLabel = "DIR", description = "where the simulated captures go (default: a temp dir)")
     Path work;
 
+    @Option(names = "--tracks", negatable = true, defaultValue = "true", fallbackValue = "true",
+            description = "the 3-lap track trials (default; --no-tracks: only --walks and the lower-back walks)")
+    boolean tracks = true;
+
+    @Option(names = "--circles", description = "also the calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s "
+            + "against the ring of a stadium lap after it (--seeds sessions each, clean)")
+    boolean circles;
+
+    @Option(names = "--walks", split = ",", paramLabel = "WALK",
+            description = "also walks that do not go round the compass, field loss, with the operator procedure and "
+                    + "with the reference calibration: building, building-clean (no steel), letter-n, letter-d, circle "
+                    + "(comma separated)")
+    List<String> walks = new ArrayList<>();
+
     @Spec
     CommandSpec spec;
 
@@ -87,14 +103,32 @@ public final class AccuracyCommand implements Callable<Integer> {
         List<Trial> trials = new ArrayList<>();
         // the K walk is recorded with field loss (an operator repeats a badly damaged one), except in the last
         // scenario (issue 12 section 2): K from a harsh 75 m walk, 5 % loss and a 40-line EEPROM gap
-        String[][] scenarios = {{"track3-field", "field", "field"}, {"track3-harsh", "harsh", "field"},
-            {"track3-harsh-kharsh", "harsh", "harsh"}};
+        String[][] scenarios = tracks ? new String[][] {{"track3-field", "field", "field"},
+            {"track3-harsh", "harsh", "field"}, {"track3-harsh-kharsh", "harsh", "harsh"}} : new String[0][];
+        List<ScenarioSpec> walkSpecs = new ArrayList<>();
+        for (String w : walks) {
+            walkSpecs.add(walkSpec(w));
+        }
         for (String[] sc : scenarios) {
             LossProfile profile = LossProfile.byName(sc[1]);
             for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
                 Trial t = trackTrial(sc[0], ScenarioSpec.track(3), profile, LossProfile.byName(sc[2]), seed, dir);
                 trials.add(t);
                 err.println(line(t));
+                err.flush();
+            }
+        }
+        List<Trial[]> walkTrials = new ArrayList<>();
+        for (int i = 0; i < walkSpecs.size(); i++) {
+            ScenarioSpec w = walkSpecs.get(i);
+            for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                String name = walks.get(i).toLowerCase(Locale.ROOT);
+                Trial t = trial(name, w, LossProfile.FIELD, LossProfile.FIELD, seed, dir, null);
+                Trial ref = trial(name + "-ref", w, LossProfile.FIELD, LossProfile.FIELD, seed, dir,
+                        referenceCalibration(w, seed, dir));
+                walkTrials.add(new Trial[] {t, ref});
+                err.println(line(t) + String.format(Locale.ROOT, " chord heading %.2f deg", t.m().chordHeadingMedianDeg()));
+                err.println(line(ref) + String.format(Locale.ROOT, " chord heading %.2f deg", ref.m().chordHeadingMedianDeg()));
                 err.flush();
             }
         }
@@ -106,7 +140,8 @@ public final class AccuracyCommand implements Callable<Integer> {
                     DetectorSettings.DEFAULTS);
             lowerBack.add(new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
         }
-        String md = markdown(trials, lowerBack);
+        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack)) + WalkTables.markdown(walkTrials)
+                + (circles ? WalkTables.circles(circleTable(dir, err)) : "");
         out.print(md);
         out.flush();
         if (markdown != null) {
@@ -119,7 +154,81 @@ public final class AccuracyCommand implements Callable<Integer> {
         return 0;
     }
 
+    /** Radii and speeds of {@code --circles}. */
+    static final double[] CIRCLE_RADII = {1.0, 1.5, 2.0, 3.0};
+    static final double[] CIRCLE_SPEEDS = {0.8, 1.1, 1.4};
+
+    /** Per radius and speed the mean of {@link CircleMetrics} over the seeds: {r, v, the ten figures}. */
+    List<double[]> circleTable(Path dir, PrintWriter err) throws IOException {
+        List<double[]> rows = new ArrayList<>();
+        for (double r : CIRCLE_RADII) {
+            for (double v : CIRCLE_SPEEDS) {
+                double[] mean = new double[12];
+                mean[0] = r;
+                mean[1] = v;
+                for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
+                    SimulationResult run = FieldTest.run(ScenarioSpec.track(1).withCircle(new ScenarioSpec.Circle(r, v)),
+                            seed, LossProfile.CLEAN, Dialect.TINYOS1);
+                    Path cap = write(dir, "circle-" + r + "-" + v + "-" + seed, run);
+                    PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                            DetectorSettings.DEFAULTS);
+                    GroundTruth t = run.truth();
+                    CircleMetrics m = CircleMetrics.of(s, time -> AccuracyMetrics.truePosition(t, time),
+                            t.magnetic().declinationDeg(), t.mounting().headingCorrectionDeg());
+                    double[] f = {m.ratioBefore(), m.ratioAfter(), m.ratioTrue(), m.centreBeforePct(),
+                            m.centreAfterPct(), m.headingPercentile(), m.headingCircle(), m.headingTrue(),
+                            m.cyclePercentile(), m.cycleCircle()};
+                    for (int i = 0; i < f.length; i++) {
+                        mean[2 + i] += f[i] / seeds;
+                    }
+                }
+                err.printf(Locale.ROOT, "circle r %.1f v %.1f: ratio %.3f -> %.3f (lap %.3f)%n", r, v, mean[2], mean[3],
+                        mean[4]);
+                err.flush();
+                rows.add(mean);
+            }
+        }
+        return rows;
+    }
+
+    static ScenarioSpec walkSpec(String name) {
+        return switch (name.toLowerCase(Locale.ROOT)) {
+            case "building" -> ScenarioSpec.building();
+            case "building-clean" -> ScenarioSpec.building().withAnomalies(false);
+            case "letter-n" -> ScenarioSpec.letterN(20);
+            case "letter-d" -> ScenarioSpec.letterD(20);
+            case "circle" -> ScenarioSpec.circle(4, 1);
+            default -> throw new Cli.UserException("--walks: unknown walk '" + name
+                    + "' (building, building-clean, letter-n, letter-d or circle)");
+        };
+    }
+
+    /**
+     * The reference calibration for the subject and NavMote of {@code spec} and {@code seed} (the same iron,
+     * mounting and gait: the simulator draws them per seed): a lap of the stadium's, refined over the lap, which
+     * fills every heading, clean.
+     */
+    static CompassCalibration referenceCalibration(ScenarioSpec spec, long seed, Path dir) throws IOException {
+        SimulationResult lap = FieldTest.run(ScenarioSpec.track(1).withSubject(spec.subject()), seed, LossProfile.CLEAN,
+                Dialect.TINYOS1);
+        Path cap = write(dir, "reference-" + seed, lap);
+        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+                DetectorSettings.DEFAULTS);
+        return s.autoCalibration(CompassCalibrator.Method.PERCENTILE, true).calibration();
+    }
+
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir)
+            throws IOException {
+        return trial(name, spec, profile, kProfile, seed, dir, null);
+    }
+
+    /**
+     * The operator procedure on {@code spec}: its compass calibration as process finds it (or {@code fixed}, given
+     * to calibrate-k and process as a file, when not null), K and the rotation from a 75 m walk recorded with
+     * {@code kProfile}, then process.
+     */
+    Trial trial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir,
+                CompassCalibration fixed)
             throws IOException {
         // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
         // refined over the laps), saved as calibrate-compass would
@@ -142,9 +251,11 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
-        if (auto.calibration() != CompassCalibration.NONE) {
-            Path file = dir.resolve(name + "-" + seed + "-compass.json");
-            Files.writeString(file, CalibrationFiles.toJson(auto.calibration()).toString());
+        CompassCalibration compass = fixed != null ? fixed : auto.calibration();
+        Path file = null;
+        if (compass != CompassCalibration.NONE) {
+            file = dir.resolve(name + "-" + seed + "-compass.json");
+            Files.writeString(file, CalibrationFiles.toJson(compass).toString());
             knobs.calibration = new CalibrationArg(CalibrationArg.Mode.FILE, file);
         }
         CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(List.of(calCap), 75.0, new SessionOption(),
@@ -155,6 +266,11 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
+        // the walk starts at a mark the operator knows (a lost header line would put it at the origin)
+        o.start = new EastNorth(run.truth().startEast(), run.truth().startNorth());
+        if (fixed != null && file != null) {
+            o.calibration = new CalibrationArg(CalibrationArg.Mode.FILE, file);
+        }
         DrParameters p = o.parameters();
         SessionResult r = DeadReckoning.reconstruct(s, p);
         if (r.calibration() == CompassCalibration.NONE) {

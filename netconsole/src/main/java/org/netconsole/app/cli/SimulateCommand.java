@@ -42,7 +42,7 @@ public final class SimulateCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Parameters(index = "0", paramLabel = "SCENARIO", converter = SimTypes.ScenarioConverter.class,
-            description = "straight, track, building, lowerback or polyline")
+            description = "straight, track, building, lowerback, polyline, letter-n, letter-d or circle")
     ScenarioSpec.Scenario scenario;
 
     @Option(names = "--seed", required = true, description = "random seed (same seed => identical output)")
@@ -59,12 +59,26 @@ public final class SimulateCommand implements Callable<Integer> {
             description = "clean, field or harsh (default: ${DEFAULT-VALUE})")
     LossProfile lossProfile;
 
-    @Option(names = "--laps", description = "track: number of 400 m laps (default 3)")
+    @Option(names = "--laps", description = "track: number of 400 m laps (default 3); circle: laps (default 1)")
     Integer laps;
 
     @Option(names = "--length", paramLabel = "M", converter = Numbers.Positive.class,
-            description = "straight: walk length (default 75); lowerback: leg length (default 10)")
+            description = "straight: walk length (default 75); lowerback: leg length (default 10); "
+                    + "letter-n, letter-d: the letter's height (default 20)")
     Double length;
+
+    @Option(names = "--radius", paramLabel = "M", converter = Numbers.Positive.class,
+            description = "circle: the circle's radius (default 4)")
+    Double radius;
+
+    @Option(names = "--circle-radius", paramLabel = "M", converter = Numbers.Positive.class,
+            description = "radius of the calibration circle, 0.5..20 (default: drawn per seed, 1.0..3.0)")
+    Double circleRadius;
+
+    @Option(names = "--circle-speed", paramLabel = "M/S", converter = Numbers.Positive.class,
+            description = "walking speed on the calibration circle, 0.4..2.0 (default: drawn per seed, 0.8..1.4, "
+                    + "at most the walk's)")
+    Double circleSpeed;
 
     @Option(names = "--points", paramLabel = "E,N;E,N;...", split = ";", converter = EastNorth.Converter.class,
             description = "polyline: waypoints in metres east,north of the test-area origin")
@@ -130,6 +144,9 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--no-body-iron", description = "no hard/soft iron distortion (an ideal compass mounting)")
     boolean noIron;
 
+    @Option(names = "--no-anomalies", description = "no magnetic anomalies of the site (the building's steel doors, radiators)")
+    boolean noAnomalies;
+
     @Option(names = "--mounting", paramLabel = "YAW,PITCH,ROLL", converter = YawPitchRoll.Converter.class,
             description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
     YawPitchRoll mounting;
@@ -144,9 +161,12 @@ public final class SimulateCommand implements Callable<Integer> {
             throw new Cli.UserException("cannot write " + out + ": " + e.getMessage(), Cli.EXIT_WRITE_FAILED);
         }
         GroundTruth t = r.truth();
-        spec.commandLine().getOut().printf("%s: %s, %.1f m, %.0f s; %s, %d reached the relay (%.1f%% lost);"
+        String circle = t.calibration().present() ? String.format(java.util.Locale.ROOT,
+                " (calibration circle r %.2f m at %.2f m/s)", t.calibration().radiusM(), t.calibration().speedMs()) : "";
+        spec.commandLine().getOut().printf("%s: %s, %.1f m, %.0f s%s; %s, %d reached the relay (%.1f%% lost);"
                         + " wrote %s%n", t.scenario(), Plural.of(t.stepCount(), "step"), t.totalDistanceM(), t.durationS(),
-                Plural.of(t.summary().lines(), "line"), t.summary().linesReached(), 100 * t.summary().lossShare(), out);
+                circle, Plural.of(t.summary().lines(), "line"), t.summary().linesReached(), 100 * t.summary().lossShare(),
+                out);
         return 0;
     }
 
@@ -163,6 +183,10 @@ public final class SimulateCommand implements Callable<Integer> {
                 yield option("--points", () -> ScenarioSpec.polyline(points.stream()
                         .map(p -> new Vec2(p.east(), p.north())).toList()));
             }
+            case LETTER_N -> option("--length", () -> ScenarioSpec.letterN(length != null ? length : 20));
+            case LETTER_D -> option("--length", () -> ScenarioSpec.letterD(length != null ? length : 20));
+            case CIRCLE -> option("--radius/--laps", () -> ScenarioSpec.circle(radius != null ? radius : 4,
+                    laps != null ? laps : 1));
         };
         Subject subj = subject.withPlacement(base.subject().placement());
         if (placement != null) {
@@ -185,6 +209,11 @@ public final class SimulateCommand implements Callable<Integer> {
         if (noCalibration) {
             s = s.withCalibrationWalk(false);
         }
+        if (circleRadius != null || circleSpeed != null) {
+            ScenarioSpec s4 = s;
+            s = option("--circle-radius/--circle-speed", () -> s4.withCircle(new ScenarioSpec.Circle(
+                    circleRadius != null ? circleRadius : Double.NaN, circleSpeed != null ? circleSpeed : Double.NaN)));
+        }
         if (declination != null || inclination != null || totalField != null) {
             var f = s.field();
             ScenarioSpec s3 = s;
@@ -192,6 +221,9 @@ public final class SimulateCommand implements Callable<Integer> {
                     declination != null ? declination : f.declinationDeg(),
                     inclination != null ? inclination : f.inclinationDeg(),
                     totalField != null ? totalField : f.totalUt())));
+        }
+        if (noAnomalies) {
+            s = s.withAnomalies(false);
         }
         if (noIron) {
             s = s.withIron(org.netconsole.sim.sensor.BodyIron.none());
