@@ -3,6 +3,7 @@ package org.netconsole.core.dr;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CircleRefit;
@@ -18,6 +19,7 @@ import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.trajectory.StepTable;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
 /**
@@ -87,6 +89,7 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
         }
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
+        table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
         return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, sz, rate,
                 header != null, span[0], span[1], pitch);
     }
@@ -133,8 +136,10 @@ public final class DeadReckoning {
             }
         }
         TrajectoryParams tp = new TrajectoryParams(p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(),
-                p.startNorth(), cal);
-        return new SessionResult(s, tp, s.trajectory(tp), note);
+                p.startNorth(), cal, p.bridge());
+        TrajectoryBuffer buf = new TrajectoryBuffer(); // one run of steps 3-6 gives the walk and its disturbances
+        Trajectory t = s.table().computeInto(tp, buf);
+        return new SessionResult(s, tp, t, note, s.table().disturbances(buf));
     }
 
     /** The whole pipeline: one result per (navmote, session), in key order. */
