@@ -203,12 +203,17 @@ class IndependentMatchingTest {
         Subject u = Subject.waistNormal();
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12);
         Path d = t.write(dir.resolve("laps"));
+        double[][] rs = new double[2][];
         for (boolean refine : new boolean[] {true, false}) {
             double[] kr = operatorKnobs(u, 11, d, dir, refine);
             double[] r = closure(t, d, kr, refine);
+            rs[refine ? 0 : 1] = r;
             System.out.println(String.format(Locale.ROOT, "INDEPENDENT matching 3 laps --close-loop, compass %s: "
                             + "misclosure %.2f m, path RMS %.2f -> %.2f m (ratio %.2f)", refine ? "refined" : "walk alone",
                     r[2], r[0], r[1], r[1] / r[0]));
+        }
+        for (boolean refine : new boolean[] {true, false}) {
+            double[] r = rs[refine ? 0 : 1];
             if (refine) {
                 assertThat(r[1]).as("closed path RMS m, refined compass (measured 1.08)").isLessThanOrEqualTo(1.2);
             } else {

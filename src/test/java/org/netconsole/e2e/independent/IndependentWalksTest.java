@@ -71,15 +71,20 @@ class IndependentWalksTest {
             {0.5, 0.5, 1.4}, // corridors: +0.02%, 0.32%, 1.25 deg
         };
         StringBuilder sb = new StringBuilder();
+        List<Operator.Figures> figures = new ArrayList<>();
         for (Trials.Walk kind : Trials.Walk.values()) {
             Operator.Figures f = run(kind, u, 7, dir, false);
+            figures.add(f);
             sb.append(String.format(Locale.ROOT, " %s: %+.2f%% %.2f%% %.2f deg;", kind, f.distanceErrPct(), f.rmsPct(),
                     f.headingMedianDeg()));
+        }
+        System.out.println("INDEPENDENT walks, seed 7:" + sb); // every walk's figures before any bound fails
+        for (Trials.Walk kind : Trials.Walk.values()) {
+            Operator.Figures f = figures.get(kind.ordinal());
             double[] b = bounds[kind.ordinal()];
             assertThat(Math.abs(f.distanceErrPct())).as(kind + " distance error %").isLessThanOrEqualTo(b[0]);
             assertThat(f.rmsPct()).as(kind + " path RMS %").isLessThanOrEqualTo(b[1]);
             assertThat(f.headingMedianDeg()).as(kind + " heading median deg").isLessThanOrEqualTo(b[2]);
         }
-        System.out.println("INDEPENDENT walks, seed 7:" + sb);
     }
 }

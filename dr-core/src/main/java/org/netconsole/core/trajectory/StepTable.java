@@ -178,10 +178,12 @@ public final class StepTable {
                     double[] w = gaps.walkingWindow(a, b, walking);
                     // each lost step has two extrema, each either lost or received as an orphan
                     double extrema = w[2] + walking.orphansBetween(lo, hi);
-                    // many lines lost in holes that were all walked (walking at both ends, as many lines as walking
-                    // writes), with walking lines surviving between them, are one walked stretch: the cadence counts
-                    // its steps (the holes' own time misses the survivors' share; for a few lost lines it is exact)
-                    long byTime = w[4] >= 1 && missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round(w[3] / p);
+                    // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
+                    // from the first's start to the last's end, the walking lines surviving between them included (the
+                    // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
+                    // steps the cadence counts
+                    long byTime = w[4] < 1 ? Math.round(w[3] / p)
+                            : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w[1] - w[0]) / p);
                     k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
                             byTime));
                     ticks = gaps.place(a, b, walking, k, lo, hi);

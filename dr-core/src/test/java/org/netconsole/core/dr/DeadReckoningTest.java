@@ -339,6 +339,43 @@ class DeadReckoningTest {
         }
     }
 
+    /**
+     * Holes walked through with a whole step and a lone extremum surviving between them (the independent
+     * generator's field K walk: lines 164, 167-169 and 171-174 lost): fewer lines lost than a long hole, yet the
+     * survivors' time is walked too; counting the holes' own time alone gave one step too few there (K +1%).
+     */
+    @Test
+    void holesWithWalkingSurvivorsBetweenThemAreWalkedAcrossTheSurvivorsToo() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 2, true),
+                new Segment(1, 0, false)), 0, g, false, 13, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        int full = prepare(all).table().size();
+        int[] pattern = {1, -2, 3, -1, 4};
+        int shortBy = 0;
+        for (double at : new double[] {15, 15.3, 30.3, 30.6, 45.6, 45.9}) {
+            List<Message> lossy = new ArrayList<>(all);
+            int i = new Gaps().firstLineAfter(w, at);
+            List<Integer> drop = new ArrayList<>();
+            for (int run : pattern) {
+                for (int j = 0; j < Math.abs(run); j++, i++) {
+                    if (run > 0) {
+                        drop.add(i);
+                    }
+                }
+            }
+            for (int d = drop.size() - 1; d >= 0; d--) {
+                lossy.remove((int) drop.get(d));
+            }
+            int n = prepare(lossy).table().size();
+            assertThat(n).as("at %s s", at).isBetween(full - 1, full);
+            shortBy += full - n;
+        }
+        // one phase of six still one short (the holes' edges: an orphan maximum before, a minimum after); the
+        // holes' own time alone left four of six short
+        assertThat(shortBy).as("phases one step short").isLessThanOrEqualTo(1);
+    }
+
     @Test
     void standingMakesNoStepsAndNoDistance() {
         Gait g = Gait.normal();
