@@ -38,8 +38,8 @@ import org.netconsole.core.step.Extremum;
  * span and does not count into the K walk.
  *
  * <p>Inferred steps get the median Weinberg factor of the neighbouring received steps and, at
- * re-run, headings interpolated along the shorter arc (or the one received neighbour's heading
- * at a session's edge).
+ * re-run, headings interpolated along the shorter arc, or on turning the way both sides turn steadily (a
+ * circle walked through a hole), or the one received neighbour's heading at a session's edge.
  */
 public final class StepTable {
     private static final int NEIGHBOURS = 5;
@@ -436,7 +436,7 @@ public final class StepTable {
                 int to = next[i] >= 0 ? next[i] : prev[i];
                 double h0 = Angles.fastAtan2(sin[from], cos[from]);
                 double h1 = Angles.fastAtan2(sin[to], cos[to]);
-                h = h0 + frac[i] * Angles.shortestArc(h0, h1);
+                h = h0 + frac[i] * (from == to ? 0 : continuedArc(cos, sin, from, to));
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
             } else {
@@ -453,6 +453,50 @@ public final class StepTable {
         }
         return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist,
                 buf.field.disturbed(), buf.field.bridged());
+    }
+
+    /** Least turn rate on both sides of a gap for its lost steps to keep turning, rad/s (a 3 m circle at 0.8 m/s: 0.27). */
+    static final double MIN_TURN_RATE = 0.2;
+    /** Received steps each side that give a gap's turn rates. */
+    private static final int TURN_STEPS = 2;
+
+    /**
+     * The turn from received slot {@code from} to {@code to} across the lost steps between them: the shorter arc,
+     * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
+     * kept turning, and the shorter arc would walk them straight across it).
+     */
+    private double continuedArc(double[] cos, double[] sin, int from, int to) {
+        double h0 = Angles.fastAtan2(sin[from], cos[from]);
+        double h1 = Angles.fastAtan2(sin[to], cos[to]);
+        double arc = Angles.shortestArc(h0, h1);
+        int a = from;
+        while (a > 0 && from - a < TURN_STEPS && !interpolated[a - 1]) {
+            a--;
+        }
+        int b = to;
+        while (b < n - 1 && b - to < TURN_STEPS && !interpolated[b + 1]) {
+            b++;
+        }
+        if (a == from || b == to) {
+            return arc;
+        }
+        double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
+        double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
+        if (!(w0 * w1 > 0) || Math.min(Math.abs(w0), Math.abs(w1)) < MIN_TURN_RATE
+                || Math.abs(w0 - w1) > 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
+            return arc;
+        }
+        double expected = 0.5 * (w0 + w1) * (timeS[to] - timeS[from]);
+        return arc + 2 * Math.PI * Math.rint((expected - arc) / (2 * Math.PI));
+    }
+
+    /** Heading turned from received slot a to received slot b, step by step, rad. */
+    private static double turn(double[] cos, double[] sin, int a, int b) {
+        double t = 0;
+        for (int k = a; k < b; k++) {
+            t += Angles.shortestArc(Angles.fastAtan2(sin[k], cos[k]), Angles.fastAtan2(sin[k + 1], cos[k + 1]));
+        }
+        return t;
     }
 
     /** The disturbed stretches for these knobs ({@link DisturbanceCheck}); none without field data. */

@@ -376,6 +376,26 @@ class DeadReckoningTest {
         assertThat(shortBy).as("phases one step short").isLessThanOrEqualTo(1);
     }
 
+    /**
+     * A 40-line hole in a circle walked at 20 deg/s (about 200 deg of it lost): the lost steps keep turning the way
+     * the steps around the hole turn, so the walk after the circle starts where it should; along the shorter arc
+     * they walked a chord across the circle and shifted all that followed by metres.
+     */
+    @Test
+    void stepsLostInACircleKeepTurning() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
+                new Segment(20, 0, true), new Segment(2, 0, false)), 0, g, false, 9, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        List<Message> lossy = new ArrayList<>(all);
+        int at = new Gaps().firstLineAfter(w, 18);
+        lossy.subList(at, at + 40).clear();
+        Trajectory full = prepare(all).trajectory(TrajectoryParams.defaults());
+        Trajectory lost = prepare(lossy).trajectory(TrajectoryParams.defaults());
+        assertThat(lost.interpolatedCount()).isGreaterThan(15);
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(1.5);
+    }
+
     @Test
     void standingMakesNoStepsAndNoDistance() {
         Gait g = Gait.normal();
