@@ -215,16 +215,14 @@ class IndependentMatchingTest {
         for (boolean refine : new boolean[] {true, false}) {
             double[] r = rs[refine ? 0 : 1];
             if (refine) {
-                assertThat(r[1]).as("closed path RMS m, refined compass (measured 1.08)").isLessThanOrEqualTo(1.2);
+                assertThat(r[1]).as("closed path RMS m, refined compass (measured 0.86)").isLessThanOrEqualTo(1.2);
             } else {
                 // issue 7: loop closure halves the path RMS error
                 assertThat(r[1] / r[0]).as("closed / plain path RMS, calibration walk alone").isLessThanOrEqualTo(0.5);
-                // measured 1.11 before the magnetic disturbance check; 1.31 since: the line at 105.8 s whose
-                // magnetometer bytes an EEPROM flipped (+35 uT) is flagged and its step bridged, so the two steps
-                // it turned by 18-33 deg are within 4 deg of the truth, and the westward drift of the first lap
-                // they had cancelled by chance is back (open path RMS 11.07 -> 11.50 m; as in docs/DEAD_RECKONING.md
-                // section 1b). The lead decides whether this bound may move.
-                assertThat(r[1]).as("closed path RMS m, calibration walk alone (measured 1.31)").isLessThanOrEqualTo(1.4);
+                // measured 1.31 with the circle of 2 m walked at 0.8 pace and the percentile calibration; its circle
+                // at walking speed (r 2.48 m at 1.16 m/s, the trunk leaning into it) gave 2.36 with that calibration,
+                // 0.77 with the calibration walk's stride means through a conic (the default since)
+                assertThat(r[1]).as("closed path RMS m, calibration walk alone (measured 0.77)").isLessThanOrEqualTo(1.0);
             }
         }
     }

@@ -16,7 +16,7 @@ import org.netconsole.core.heading.CompassCalibrator;
 public record CalibrationChoice(Mode mode, CompassCalibration fixed, CompassCalibrator.Method method, boolean refine) {
     public enum Mode { AUTO, NONE, FIXED }
 
-    public static final CalibrationChoice AUTO = auto(CompassCalibrator.Method.PERCENTILE);
+    public static final CalibrationChoice AUTO = auto(CompassCalibrator.Method.CIRCLE);
     public static final CalibrationChoice NONE = new CalibrationChoice(Mode.NONE, null, CompassCalibrator.Method.PERCENTILE,
             false);
 
@@ -25,7 +25,7 @@ public record CalibrationChoice(Mode mode, CompassCalibration fixed, CompassCali
             throw new IllegalArgumentException("a FIXED calibration needs one, the other modes none");
         }
         if (method == null) {
-            method = CompassCalibrator.Method.PERCENTILE;
+            method = CompassCalibrator.Method.CIRCLE;
         }
         refine = refine && mode == Mode.AUTO;
     }

@@ -118,6 +118,13 @@ public final class PreparedSession {
      * the session started). Throws {@link CalibrationException} if the span cannot calibrate.
      */
     public CompassCalibration calibrate(double fromS, double toS, CompassCalibrator.Method method) {
+        if (method == CompassCalibrator.Method.CIRCLE) {
+            CompassCalibration circle = refitCircle(fromS, toS);
+            if (circle != null) {
+                return circle;
+            }
+            method = CompassCalibrator.Method.PERCENTILE; // too few strides for a conic
+        }
         Field f = field(fromS, toS, true);
         return CompassCalibrator.calibrate(f.hx(), f.hy(), f.hz(), f.count(), method);
     }
@@ -167,7 +174,7 @@ public final class PreparedSession {
         Field s = field(fromS, toS, false, hxStride, hyStride);
         CompassCalibration fit = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
         CompassCalibration circle = fit == null ? null : new CompassCalibration(fit.xsf(), fit.ysf(), fit.xoff(),
-                fit.yoff(), base.method() + "+circle", fit.xy());
+                fit.yoff(), base.method().equals("circle") ? "circle" : base.method() + "+circle", fit.xy());
         CompassCalibration b = circle != null ? circle : base;
         int evidence = Double.isNaN(fromS) ? 0 : count(fromS, toS, true);
         CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),

@@ -4,9 +4,10 @@ import java.util.Arrays;
 
 /**
  * Static calibration from the tilt-compensated (Hx, Hy) of a calibration walk (the subject
- * walks a small circle). Two methods:
+ * walks a small circle). Two methods here ({@link Method#CIRCLE}, the default, needs the walk's stride
+ * means: {@code PreparedSession.calibrate}, which falls back to the percentile one):
  * <ul>
- * <li>{@link Method#PERCENTILE} (default), the paper's with ALGORITHM.md's corrected offset:
+ * <li>{@link Method#PERCENTILE}, the paper's with ALGORITHM.md's corrected offset:
  * {@code Xsf = max(1, (Hy95-Hy05)/(Hx95-Hx05))}, {@code Xoff = 0.8*((Hx95-Hx05)/2 - Hx95)*Xsf}, and
  * the same for y;</li>
  * <li>{@link Method#ELLIPSE}: least-squares fit of an axis-aligned ellipse
@@ -29,7 +30,12 @@ public final class CompassCalibrator {
      */
     static final double MAX_INSIDE_SHARE = 0.05;
 
-    public enum Method { PERCENTILE, ELLIPSE }
+    /**
+     * PERCENTILE and ELLIPSE over the walk's single extrema; CIRCLE: a conic through its stride means, its pitch
+     * levelled with the walk's ({@link CircleRefit}): the gait's attitude cancelled, which a circle at walking speed
+     * needs (docs/ACCURACY.md "Issue 12 section 1"); here, without stride means, it is the percentile method.
+     */
+    public enum Method { PERCENTILE, ELLIPSE, CIRCLE }
 
     private CompassCalibrator() {
     }
@@ -79,7 +85,7 @@ public final class CompassCalibrator {
             y05 = percentile(sy, 0.05);
         }
         return switch (method) {
-            case PERCENTILE -> {
+            case PERCENTILE, CIRCLE -> {
                 double xsf = Math.max(1, (y95 - y05) / (x95 - x05));
                 double ysf = Math.max(1, (x95 - x05) / (y95 - y05));
                 double xoff = 0.8 * ((x95 - x05) / 2 - x95) * xsf;

@@ -58,9 +58,9 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--lowerback-trials", paramLabel = "N", description = "lower-back walks (default ${DEFAULT-VALUE})")
     int lowerBackTrials = 20;
 
-    @Option(names = "--calibration-method", paramLabel = "percentile|ellipse", converter = Choices.MethodConverter.class,
-            description = "default percentile")
-    CompassCalibrator.Method method = CompassCalibrator.Method.PERCENTILE;
+    @Option(names = "--calibration-method", paramLabel = "circle|percentile|ellipse", converter = Choices.MethodConverter.class,
+            description = "circle (default), percentile (the paper's) or ellipse; see process --calibration-method")
+    CompassCalibrator.Method method = CompassCalibrator.Method.CIRCLE;
 
     @Option(names = "--markdown", paramLabel = "FILE", description = "also write the tables as Markdown")
     Path markdown;
@@ -214,7 +214,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         Path cap = write(dir, "reference-" + seed, lap);
         PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
                 DetectorSettings.DEFAULTS);
-        return s.autoCalibration(CompassCalibrator.Method.PERCENTILE, true).calibration();
+        return s.autoCalibration(CompassCalibrator.Method.CIRCLE, true).calibration();
     }
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir)

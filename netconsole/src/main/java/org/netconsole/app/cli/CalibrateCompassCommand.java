@@ -46,9 +46,9 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
             description = "span end, s since the session started")
     Double to;
 
-    @Option(names = "--method", paramLabel = "percentile|ellipse", converter = Choices.MethodConverter.class,
-            description = "default percentile")
-    CompassCalibrator.Method method = CompassCalibrator.Method.PERCENTILE;
+    @Option(names = "--method", paramLabel = "circle|percentile|ellipse", converter = Choices.MethodConverter.class,
+            description = "circle (default), percentile (the paper's) or ellipse; see process --calibration-method")
+    CompassCalibrator.Method method = CompassCalibrator.Method.CIRCLE;
 
     @Option(names = "--refine", description = "refine over the session's walking outside the span when it goes "
             + "through all headings (a track, a loop): the calibration to use for calibrate-k --direction")

@@ -38,9 +38,10 @@ public final class DrOptions {
             description = "compass calibration: from the session's calibration walk (default), none, or a calibrate-compass JSON file")
     CalibrationArg calibration = CalibrationArg.AUTO;
 
-    @Option(names = "--calibration-method", paramLabel = "percentile|ellipse", converter = Choices.MethodConverter.class,
-            description = "method for --calibration auto (default percentile)")
-    CompassCalibrator.Method method = CompassCalibrator.Method.PERCENTILE;
+    @Option(names = "--calibration-method", paramLabel = "circle|percentile|ellipse", converter = Choices.MethodConverter.class,
+            description = "method for --calibration auto: circle (default: a conic through the calibration walk's stride "
+                    + "means, levelled with the walk; percentile when it has too few), percentile (the paper's) or ellipse")
+    CompassCalibrator.Method method = CompassCalibrator.Method.CIRCLE;
 
     @Option(names = "--refine", negatable = true, defaultValue = "true", fallbackValue = "true",
             description = "with --calibration auto: refine the calibration over the session's own walking when it "

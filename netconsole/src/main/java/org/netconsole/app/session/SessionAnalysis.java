@@ -56,7 +56,7 @@ public final class SessionAnalysis {
     private SessionAnalysis(PreparedSession prepared, List<Extremum> candidates) {
         this.prepared = prepared;
         this.candidates = List.copyOf(candidates);
-        PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.PERCENTILE, true);
+        PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.CIRCLE, true);
         CompassCalibration cal = auto.calibration();
         String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f%s", auto.note(), cal.xsf(),
                 cal.ysf(), cal.xy() == 0 ? "" : String.format(java.util.Locale.ROOT, ", xy %.3f", cal.xy()));

@@ -101,8 +101,8 @@ class DrCommandsTest {
         assertThat(s0.at("/reassembly/missing").asLong()).isGreaterThan(5);
         assertThat(s0.at("/reassembly/duplicates").asLong()).isGreaterThan(5);
         assertThat(s0.at("/reassembly/missingRanges").size()).isGreaterThan(5);
-        // the calibration walk's, re-fitted as a circle levelled with the walk (docs/DEAD_RECKONING.md)
-        assertThat(s0.at("/calibration/method").asText()).isEqualTo("percentile+circle");
+        // the calibration walk's stride means through a conic, levelled with the walk (docs/DEAD_RECKONING.md)
+        assertThat(s0.at("/calibration/method").asText()).isEqualTo("circle");
         assertThat(s0.at("/steps/rejectedExtrema/threshold").asLong()).isGreaterThan(0);
         assertThat(s0.at("/steps/interpolated").asInt()).isGreaterThan(0);
         assertThat(sum.at("/parameters/k").asDouble()).isEqualTo(0.6);

@@ -199,8 +199,8 @@ class OptionValidationTest {
                 "simulate: --declination: ", "NaN");
         refused(DrCommandsTest.run("calibrate-compass", straight.toString(), "--from", "5000", "--to", "6000"),
                 "calibrate-compass: --from (session 8001-1): ", "after the session ended");
-        refused(DrCommandsTest.run("calibrate-compass", straight.toString(), "--method", "circle"),
-                "calibrate-compass: --method: ", "circle", "percentile or ellipse");
+        refused(DrCommandsTest.run("calibrate-compass", straight.toString(), "--method", "conic"),
+                "calibrate-compass: --method: ", "conic", "circle, percentile or ellipse");
         refused(DrCommandsTest.run("accuracy", "--seeds", "0"), "accuracy: --seeds: ", "0");
         refused(DrCommandsTest.run("process", straight.toString(), "--out", out, "--session", "8001"),
                 "process: --session: ", "8001-1");

@@ -17,15 +17,16 @@ public final class Choices {
         }
     }
 
-    /** "percentile|ellipse" (--calibration-method, calibrate-compass --method). */
+    /** "circle|percentile|ellipse" (--calibration-method, calibrate-compass --method). */
     public static final class MethodConverter extends ParsingConverter<CompassCalibrator.Method> {
         @Override
         protected CompassCalibrator.Method parse(String text) {
             return switch (text.toLowerCase(Locale.ROOT)) {
+                case "circle" -> CompassCalibrator.Method.CIRCLE;
                 case "percentile" -> CompassCalibrator.Method.PERCENTILE;
                 case "ellipse" -> CompassCalibrator.Method.ELLIPSE;
                 default -> throw new IllegalArgumentException("unknown method '" + text
-                        + "' (expected percentile or ellipse)");
+                        + "' (expected circle, percentile or ellipse)");
             };
         }
     }

@@ -120,7 +120,8 @@ class TypesTest {
         bad(new TrajectoryFormat.Converter(), "kml", "expected csv or geojson");
         assertThat(new Choices.DialectConverter().convert("TinyOS2")).isEqualTo(org.netconsole.core.wire.Dialect.TINYOS2);
         bad(new Choices.DialectConverter(), "tinyos3", "expected tinyos1 or tinyos2");
-        bad(new Choices.MethodConverter(), "circle", "expected percentile or ellipse");
+        assertThat(new Choices.MethodConverter().convert("Circle")).isEqualTo(org.netconsole.core.heading.CompassCalibrator.Method.CIRCLE);
+        bad(new Choices.MethodConverter(), "conic", "expected circle, percentile or ellipse");
         assertThat(new CalibrationArg.Converter().convert("AUTO")).isEqualTo(CalibrationArg.AUTO);
         assertThat(new CalibrationArg.Converter().convert("none")).isEqualTo(CalibrationArg.NONE);
         bad(new CalibrationArg.Converter(), "/nonexistent/compass.json", "/nonexistent/compass.json: no such file");
