@@ -119,11 +119,10 @@ public final class PreparedSession {
      */
     public CompassCalibration calibrate(double fromS, double toS, CompassCalibrator.Method method) {
         if (method == CompassCalibrator.Method.CIRCLE) {
+            // the percentile method's checks refuse what is no circle (a partial arc, a straight walk)
+            CompassCalibration percentile = calibrate(fromS, toS, CompassCalibrator.Method.PERCENTILE);
             CompassCalibration circle = refitCircle(fromS, toS);
-            if (circle != null) {
-                return circle;
-            }
-            method = CompassCalibrator.Method.PERCENTILE; // too few strides for a conic
+            return circle != null ? circle : percentile; // too few strides for a conic
         }
         Field f = field(fromS, toS, true);
         return CompassCalibrator.calibrate(f.hx(), f.hy(), f.hz(), f.count(), method);

@@ -2,12 +2,14 @@ package org.netconsole.core.dr;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionLines;
@@ -394,6 +396,26 @@ class DeadReckoningTest {
         Trajectory lost = prepare(lossy).trajectory(TrajectoryParams.defaults());
         assertThat(lost.interpolatedCount()).isGreaterThan(15);
         assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(1.5);
+    }
+
+    /**
+     * The default method: the calibration walk's stride means through a conic; what the percentile method refuses
+     * as no circle (a third of a turn) it refuses too.
+     */
+    @Test
+    void theCircleMethodFitsTheStrideMeansAndFallsBackToPercentile() {
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
+                new Segment(2, 0, false), new Segment(20, 0, true), new Segment(2, 0, false)), 0, g, false, 9, 0, 0, marks);
+        PreparedSession s = prepare(w.exfil(0x8001, 1));
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE).method()).isEqualTo("percentile");
+        assertThat(s.calibrate(2, 20, CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
+        assertThatThrownBy(() -> s.calibrate(2, 8.5, CompassCalibrator.Method.PERCENTILE))
+                .isInstanceOf(org.netconsole.core.heading.CalibrationException.class);
+        assertThatThrownBy(() -> s.calibrate(2, 8.5, CompassCalibrator.Method.CIRCLE))
+                .isInstanceOf(org.netconsole.core.heading.CalibrationException.class);
     }
 
     @Test
