@@ -321,20 +321,7 @@ class DeadReckoningTest {
         int[][] patterns = {{1, -2, 3, -1, 4}, {2, -1, 2, -1, 2, -1, 2}, {3, -1, 3, -1, 3}, {1, -1, 1, -1, 1, -1, 1}};
         for (int[] pattern : patterns) {
             for (double at : new double[] {15, 30.3, 45.6}) {
-                List<Message> lossy = new ArrayList<>(all);
-                int i = new Gaps().firstLineAfter(w, at);
-                List<Integer> drop = new ArrayList<>();
-                for (int run : pattern) {
-                    for (int j = 0; j < Math.abs(run); j++, i++) {
-                        if (run > 0) {
-                            drop.add(i); // positive: lost lines, negative: surviving lines
-                        }
-                    }
-                }
-                for (int d = drop.size() - 1; d >= 0; d--) {
-                    lossy.remove((int) drop.get(d));
-                }
-                PreparedSession lost = prepare(lossy);
+                PreparedSession lost = prepare(lose(all, w, at, pattern));
                 assertThat(lost.table().size()).as("pattern %s at %s s", java.util.Arrays.toString(pattern), at)
                         .isBetween(full - 1, full + 1);
             }
@@ -356,20 +343,7 @@ class DeadReckoningTest {
         int[] pattern = {1, -2, 3, -1, 4};
         int shortBy = 0;
         for (double at : new double[] {15, 15.3, 30.3, 30.6, 45.6, 45.9}) {
-            List<Message> lossy = new ArrayList<>(all);
-            int i = new Gaps().firstLineAfter(w, at);
-            List<Integer> drop = new ArrayList<>();
-            for (int run : pattern) {
-                for (int j = 0; j < Math.abs(run); j++, i++) {
-                    if (run > 0) {
-                        drop.add(i);
-                    }
-                }
-            }
-            for (int d = drop.size() - 1; d >= 0; d--) {
-                lossy.remove((int) drop.get(d));
-            }
-            int n = prepare(lossy).table().size();
+            int n = prepare(lose(all, w, at, pattern)).table().size();
             assertThat(n).as("at %s s", at).isBetween(full - 1, full);
             shortBy += full - n;
         }
@@ -403,12 +377,9 @@ class DeadReckoningTest {
      * as no circle (a third of a turn) it refuses too.
      */
     @Test
-    void theCircleMethodFitsTheStrideMeansAndFallsBackToPercentile() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
-        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
-                new Segment(2, 0, false), new Segment(20, 0, true), new Segment(2, 0, false)), 0, g, false, 9, 0, 0, marks);
-        PreparedSession s = prepare(w.exfil(0x8001, 1));
+    void theCircleMethodFitsTheStrideMeansAndRefusesWhatPercentileRefuses() {
+        PreparedSession s = prepare(markedCircleWalk(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
+                new Segment(2, 0, false), new Segment(20, 0, true), new Segment(2, 0, false)), 60, 38 * 30, 9));
         assertThat(s.calibrateFromWalk(CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
         assertThat(s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE).method()).isEqualTo("percentile");
         assertThat(s.calibrate(2, 20, CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
@@ -475,6 +446,36 @@ class DeadReckoningTest {
         assertThat(lost.table().stops()).hasSize(1);
     }
 
+    /** {@code all} from the first line after {@code at} s on: runs of lost (positive) and surviving (negative) lines. */
+    private static List<Message> lose(List<Message> all, SyntheticWalk.Result w, double at, int[] pattern) {
+        List<Message> lossy = new ArrayList<>(all);
+        int i = new Gaps().firstLineAfter(w, at);
+        List<Integer> drop = new ArrayList<>();
+        for (int run : pattern) {
+            for (int j = 0; j < Math.abs(run); j++, i++) {
+                if (run > 0) {
+                    drop.add(i);
+                }
+            }
+        }
+        for (int d = drop.size() - 1; d >= 0; d--) {
+            lossy.remove((int) drop.get(d));
+        }
+        return lossy;
+    }
+
+    /** A walk of {@code segs} with 5/-3/1 uT of hard iron, its calibration marks at ticks {@code start} and {@code end}. */
+    private static List<Message> markedCircleWalk(List<Segment> segs, int start, int end, long seed) {
+        List<int[]> marks = List.of(new int[] {start, Line.Event.CALIBRATION_START}, new int[] {end, Line.Event.CALIBRATION_END});
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, seed, 0, 0, marks).exfil(0x8001, 1));
+    }
+
+    /** Loses the 'E' lines of this code. */
+    private static void dropMarks(List<Message> msgs, int code) {
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e && e.code() == code);
+    }
+
     /** Finds lines by time in a synthetic walk. */
     private static final class Gaps {
         int firstLineAfter(SyntheticWalk.Result w, double seconds) {
@@ -489,16 +490,12 @@ class DeadReckoningTest {
 
     @Test
     void aLostCalibrationEndIsFoundFromTheTurn() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
         // a little more than one turn (390 degrees), as a walker closing the circle does
         List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(26, 15, true), new Segment(1, 0, false),
                 new Segment(30, 0, true), new Segment(2, 0, false));
-        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {28 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        List<Message> msgs = markedCircleWalk(segs, 60, 28 * 30, 8);
         PreparedSession both = prepare(msgs);
-        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                && e.code() == Line.Event.CALIBRATION_END);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
         PreparedSession lone = prepare(msgs);
         double[] a = both.calibrationSpanS().orElseThrow();
         double[] b = lone.calibrationSpanS().orElseThrow();
@@ -510,15 +507,11 @@ class DeadReckoningTest {
 
     @Test
     void aLostEndOfACircleWalkedTwiceIsFoundAtThePauseAfterIt() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
         // two turns at 20 deg/s (36 s), a 3 s pause, then straight on: the first whole turn is not the end
         List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
                 new Segment(30, 0, true), new Segment(2, 0, false));
-        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 9, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
-        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                && e.code() == Line.Event.CALIBRATION_END);
+        List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
         double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
         assertThat(b[0]).isEqualTo(2.0);
         assertThat(b[1]).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
@@ -531,14 +524,10 @@ class DeadReckoningTest {
      */
     @Test
     void aLostEndOfACircleWalkedOnWithoutAPauseIsItsLastWholeTurn() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
         List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(30, 0, true),
                 new Segment(2, 0, false));
-        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {38 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 9, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
-        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                && e.code() == Line.Event.CALIBRATION_END);
+        List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
         double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
         assertThat(b[0]).isEqualTo(2.0);
         assertThat(b[1]).isBetween(36.5, 39.5);
@@ -551,12 +540,9 @@ class DeadReckoningTest {
      */
     @Test
     void aStartMarkLostInAHoleKeepsTheWholeTwoTurnCircle() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
         List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, 30, true), new Segment(3, 0, false),
                 new Segment(30, 0, true), new Segment(3, 0, false));
-        List<int[]> marks = List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        List<Message> msgs = markedCircleWalk(segs, 90, 27 * 30, 8);
         PreparedSession both = prepare(msgs);
         // the hole: 40 consecutive lines from just before the start mark
         int startMark = -1;
