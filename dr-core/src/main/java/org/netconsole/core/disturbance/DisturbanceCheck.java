@@ -340,6 +340,14 @@ public final class DisturbanceCheck {
                 w.disturbed[i] = Math.abs(w.fieldDevUt[i]) > FLANK * tf || Math.abs(w.dipDevDeg[i]) > FLANK * td;
             }
         }
+        // a lone received step between two disturbed stretches (two sources a few metres apart) is in both flanks:
+        // their fields can cancel in F and the dip there and still turn the compass, and it anchors nothing
+        for (int i = 1; i < n - 1; i++) {
+            if (!w.disturbed[i] && !interp[i] && w.disturbed[i - 1] && w.disturbed[i + 1] && !interp[i - 1]
+                    && !interp[i + 1]) {
+                w.disturbed[i] = true;
+            }
+        }
         // an inferred step inside a disturbed stretch (lost lines there) belongs to it
         for (int i = 0; i < n; i++) {
             if (interp[i]) {

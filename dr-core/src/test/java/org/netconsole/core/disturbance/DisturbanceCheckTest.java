@@ -119,6 +119,21 @@ class DisturbanceCheckTest {
         assertThat(Math.abs(off.heading()[102] - 90)).isGreaterThan(15);
     }
 
+    /**
+     * Two sources a few metres apart, opposite in sign: F passes through the reference on the one step between them
+     * (our simulator's two beams, seed 3), whose compass is still turned. It joins the two stretches, which are
+     * bridged as one; as two, each had that step for an anchor and differed from the other side's by 20 deg.
+     */
+    @Test
+    void aLoneStepBetweenTwoSourcesJoinsTheirStretches() {
+        Walk walk = new Walk(2).steel(100, 104, 6, 25).steel(106, 110, -6, -25);
+        walk.heading[105] += 20;
+        Result r = walk.run(true, List.of());
+        assertThat(r.report().spans()).hasSize(1);
+        assertThat(r.report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.BRIDGED);
+        assertThat(r.heading()[105]).isCloseTo(90, within(1.5));
+    }
+
     @Test
     void aDipChangeAloneNeedsTwoStepsAndItsOwnFloor() {
         // one step whose tilt estimate is off (the dip moves, the magnitude does not): not steel

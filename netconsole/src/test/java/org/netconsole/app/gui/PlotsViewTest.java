@@ -91,7 +91,10 @@ class PlotsViewTest {
             assertThat(shaded).hasSize(1);
             assertThat(shaded.get(0)[0]).isLessThan(t.timeS()[300]).isGreaterThanOrEqualTo(t.timeS()[299]);
             assertThat(shaded.get(0)[1]).isEqualTo(t.timeS()[311]);
-            assertThat(v.headingSeriesCount("heading (bridged)")).isEqualTo(7);
+            // an inferred step among them is drawn as interpolated, not bridged
+            long bridgedReceived = java.util.stream.IntStream.rangeClosed(305, 311).filter(i -> !t.interpolated()[i]).count();
+            assertThat(bridgedReceived).isGreaterThanOrEqualTo(5);
+            assertThat(v.headingSeriesCount("heading (bridged)")).isEqualTo((int) bridgedReceived);
             // and gone again with an undisturbed walk
             v.setTrajectory(t, a.prepared().table().stops(), a.calibration(a.defaults()));
             assertThat(v.disturbanceShading()).isEmpty();
