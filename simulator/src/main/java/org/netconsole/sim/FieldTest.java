@@ -82,7 +82,7 @@ public final class FieldTest {
             dipoles.addAll(MagneticDisturbances.alongPath(path, layout.calibrationLengthM(), path.length(), spec.field(),
                     Rng.stream(seed, "magnetic")));
         }
-        List<LocalField> local = new ArrayList<>(magnetics.siteSteel() && spec.anomalies() ? layout.site().anomalies() : List.of());
+        List<LocalField> local = new ArrayList<>(magnetics.siteSteel() ? layout.site().anomalies() : List.of());
         local.addAll(dipoles);
         SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting, local);
         RawSamples samples = SensorModel.simulate(walk, sensor, Rng.stream(seed, "sensor-noise"));

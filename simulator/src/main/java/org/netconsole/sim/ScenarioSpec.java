@@ -35,13 +35,12 @@ import org.netconsole.sim.walker.WalkPlan;
  * @param finalStandS     standing still at the end (the NavMote keeps recording)
  * @param radiusM         circle walk: the circle's radius
  * @param circle          the calibration circle's radius and speed ({@link Circle#DRAWN}: drawn per seed)
- * @param anomalies       the site's magnetic anomalies (steel doors, radiators) disturb the field
  */
 public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec2> points, Subject subject, double pace,
                            List<WalkPlan.PaceChange> paceChanges, double surfaceGain, boolean calibrationWalk,
                            boolean rawMode, int navmote, int session, EarthField field, BodyIron iron,
                            Mounting mounting, double initialStandS, double finalStandS, double radiusM,
-                           Circle circle, boolean anomalies) {
+                           Circle circle) {
 
     /** The scenario kinds. */
     public enum Scenario {
@@ -142,7 +141,7 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
     private static ScenarioSpec base(Scenario s, double length, int laps, List<Vec2> points, boolean calibration,
                                      Subject subject) {
         return new ScenarioSpec(s, length, laps, points, subject, 1.0, List.of(), 1.0, calibration, false,
-                DEFAULT_NAVMOTE, 1, EarthField.midLatitude(), null, null, 5.0, 15.0, 4.0, Circle.DRAWN, true);
+                DEFAULT_NAVMOTE, 1, EarthField.midLatitude(), null, null, 5.0, 15.0, 4.0, Circle.DRAWN);
     }
 
     public static ScenarioSpec straight(double lengthM) {
@@ -184,24 +183,19 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
 
     public ScenarioSpec withRadius(double m) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, m, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, m, circle);
     }
 
     /** The calibration circle's radius and speed ({@link Circle#DRAWN}: drawn per seed). */
     public ScenarioSpec withCircle(Circle c) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, c, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, c);
     }
 
-    /** With or without the site's magnetic anomalies (to tell the calibration's share of an error from steel's). */
-    public ScenarioSpec withAnomalies(boolean a) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, a);
-    }
 
     public ScenarioSpec withSubject(Subject s) {
         return new ScenarioSpec(scenario, lengthM, laps, points, s, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withK(double k) {
@@ -210,61 +204,61 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
 
     public ScenarioSpec withLength(double m) {
         return new ScenarioSpec(scenario, m, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withLaps(int n) {
         return new ScenarioSpec(scenario, lengthM, n, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withPace(double p) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, p, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withPaceChanges(List<WalkPlan.PaceChange> changes) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, changes, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withSurfaceGain(double g) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, g, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withCalibrationWalk(boolean c) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, c,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withRawMode(boolean raw) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, raw, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                calibrationWalk, raw, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withNavMote(int id, int sessionNo) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, id, sessionNo, field, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                calibrationWalk, rawMode, id, sessionNo, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withField(EarthField f) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, f, iron, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                calibrationWalk, rawMode, navmote, session, f, iron, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withIron(BodyIron i) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, i, mounting, initialStandS, finalStandS, radiusM, circle, anomalies);
+                calibrationWalk, rawMode, navmote, session, field, i, mounting, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withMounting(Mounting m) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, iron, m, initialStandS, finalStandS, radiusM, circle, anomalies);
+                calibrationWalk, rawMode, navmote, session, field, iron, m, initialStandS, finalStandS, radiusM, circle);
     }
 
     public ScenarioSpec withStands(double initialS, double finalS) {
         return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, iron, mounting, initialS, finalS, radiusM, circle, anomalies);
+                calibrationWalk, rawMode, navmote, session, field, iron, mounting, initialS, finalS, radiusM, circle);
     }
 }

@@ -27,6 +27,7 @@ import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.MagneticDisturbances;
 import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.SimulationResult;
 import org.netconsole.sim.output.GroundTruth;
@@ -123,8 +124,9 @@ public final class AccuracyCommand implements Callable<Integer> {
             ScenarioSpec w = walkSpecs.get(i);
             for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
                 String name = walks.get(i).toLowerCase(Locale.ROOT);
-                Trial t = trial(name, w, LossProfile.FIELD, LossProfile.FIELD, seed, dir, null);
-                Trial ref = trial(name + "-ref", w, LossProfile.FIELD, LossProfile.FIELD, seed, dir,
+                MagneticDisturbances m = walkMagnetics(name);
+                Trial t = trial(name, w, m, LossProfile.FIELD, LossProfile.FIELD, seed, dir, null);
+                Trial ref = trial(name + "-ref", w, m, LossProfile.FIELD, LossProfile.FIELD, seed, dir,
                         referenceCalibration(w, seed, dir));
                 walkTrials.add(new Trial[] {t, ref});
                 err.println(line(t) + String.format(Locale.ROOT, " chord heading %.2f deg", t.m().chordHeadingMedianDeg()));
@@ -194,13 +196,18 @@ public final class AccuracyCommand implements Callable<Integer> {
     static ScenarioSpec walkSpec(String name) {
         return switch (name.toLowerCase(Locale.ROOT)) {
             case "building" -> ScenarioSpec.building();
-            case "building-clean" -> ScenarioSpec.building().withAnomalies(false);
+            case "building-clean" -> ScenarioSpec.building(); // without its steel: walkMagnetics
             case "letter-n" -> ScenarioSpec.letterN(20);
             case "letter-d" -> ScenarioSpec.letterD(20);
             case "circle" -> ScenarioSpec.circle(4, 1);
             default -> throw new Cli.UserException("--walks: unknown walk '" + name
                     + "' (building, building-clean, letter-n, letter-d or circle)");
         };
+    }
+
+    /** The magnetic environment of a --walks walk: building-clean has not even the site's steel. */
+    static MagneticDisturbances walkMagnetics(String name) {
+        return name.equalsIgnoreCase("building-clean") ? MagneticDisturbances.NONE : MagneticDisturbances.SITE;
     }
 
     /**
@@ -219,7 +226,7 @@ public final class AccuracyCommand implements Callable<Integer> {
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir)
             throws IOException {
-        return trial(name, spec, profile, kProfile, seed, dir, null);
+        return trial(name, spec, MagneticDisturbances.SITE, profile, kProfile, seed, dir, null);
     }
 
     /**
@@ -227,12 +234,12 @@ public final class AccuracyCommand implements Callable<Integer> {
      * to calibrate-k and process as a file, when not null), K and the rotation from a 75 m walk recorded with
      * {@code kProfile}, then process.
      */
-    Trial trial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir,
-                CompassCalibration fixed)
+    Trial trial(String name, ScenarioSpec spec, MagneticDisturbances magnetics, LossProfile profile,
+                LossProfile kProfile, long seed, Path dir, CompassCalibration fixed)
             throws IOException {
         // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
         // refined over the laps), saved as calibrate-compass would
-        SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1);
+        SimulationResult run = FieldTest.run(spec, seed, profile, Dialect.TINYOS1, magnetics);
         Path cap = write(dir, name + "-" + seed, run);
         DrOptions first = new DrOptions();
         first.method = method;

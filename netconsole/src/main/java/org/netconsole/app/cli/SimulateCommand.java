@@ -145,9 +145,6 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--no-body-iron", description = "no hard/soft iron distortion (an ideal compass mounting)")
     boolean noIron;
 
-    @Option(names = "--no-anomalies", description = "no magnetic anomalies of the site (the building's steel doors, radiators)")
-    boolean noAnomalies;
-
     @Option(names = "--mounting", paramLabel = "YAW,PITCH,ROLL", converter = YawPitchRoll.Converter.class,
             description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
     YawPitchRoll mounting;
@@ -228,9 +225,6 @@ public final class SimulateCommand implements Callable<Integer> {
                     declination != null ? declination : f.declinationDeg(),
                     inclination != null ? inclination : f.inclinationDeg(),
                     totalField != null ? totalField : f.totalUt())));
-        }
-        if (noAnomalies) {
-            s = s.withAnomalies(false);
         }
         if (noIron) {
             s = s.withIron(org.netconsole.sim.sensor.BodyIron.none());
