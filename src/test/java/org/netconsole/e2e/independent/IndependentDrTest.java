@@ -208,17 +208,22 @@ class IndependentDrTest {
         List<Operator.Row> ext = rows.get(0);
         List<Operator.Row> raw = rows.get(1);
         double worstLen = 0;
+        double worstMm = 0;
         double worstHead = 0;
         for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
             assertThat(raw.get(i).t()).as("step %d time", i + 1).isEqualTo(ext.get(i).t());
-            worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            worstMm = Math.max(worstMm, 1000 * Math.abs(raw.get(i).length() - ext.get(i).length()));
+            if (ext.get(i).length() >= 0.5) { // a turn's short steps swing a few mg: 1 mg is a per cent of their length
+                worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+            }
             worstHead = Math.max(worstHead, Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
         }
         System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
-                + worstLen + ", worst heading " + worstHead);
+                + worstLen + " (steps of 0.5 m or more), " + worstMm + " mm, worst heading " + worstHead);
         assertThat(raw).hasSameSizeAs(ext);
         // the firmware's integer mean (a shift) and the PC's mean differ by under 1 mg / 10 nT
         assertThat(worstLen).isLessThanOrEqualTo(0.003);
+        assertThat(worstMm).isLessThanOrEqualTo(5);
         assertThat(worstHead).isLessThanOrEqualTo(0.3);
     }
 
@@ -240,7 +245,7 @@ class IndependentDrTest {
     void fortyLineGapIsCompensated() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
-                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+                Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)), false);
         List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
         Trials.Trial clean = Trials.network("clean", List.of(s), once, List.of(List.of(101)), Network.Config.lossless(), 81);
         int from = s.lines().size() / 2;
@@ -280,7 +285,7 @@ class IndependentDrTest {
     void scatteredLossesAreCompensated() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
-                Trials.DECLINATION_DEG), Trials.CIRCLE_R), false);
+                Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)), false);
         List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
         int q = s.lines().size() / 2;
         List<int[]> holes = List.of(new int[] {101, q, 1}, new int[] {101, q + 3, 3}, new int[] {101, q + 7, 4});
@@ -314,7 +319,7 @@ class IndependentDrTest {
         Subject calm = Subject.waistNormal().withYawOsc(0).withSway(0).withoutTiltOsc().withMountTilt(0, 0).withMountYaw(0);
         FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
                 new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
-        Trials.Trial t = Trials.kTrial(calm, Network.Config.lossless(), 91, noIron, Trials.CIRCLE_R);
+        Trials.Trial t = Trials.kTrial(calm, Network.Config.lossless(), 91, noIron, Trials.Circle.drawn(calm, 91));
         Path d = t.write(dir.resolve("decl"));
         FieldWalk w = t.sessions().get(0).walk();
         double e2 = w.events.get(1)[0];

@@ -4,9 +4,10 @@ import java.util.Arrays;
 
 /**
  * Static calibration from the tilt-compensated (Hx, Hy) of a calibration walk (the subject
- * walks a small circle). Two methods:
+ * walks a small circle). Two methods here ({@link Method#CIRCLE}, the default, needs the walk's stride
+ * means: {@code PreparedSession.calibrate}, which falls back to the percentile one):
  * <ul>
- * <li>{@link Method#PERCENTILE} (default), the paper's with ALGORITHM.md's corrected offset:
+ * <li>{@link Method#PERCENTILE}, the paper's with ALGORITHM.md's corrected offset:
  * {@code Xsf = max(1, (Hy95-Hy05)/(Hx95-Hx05))}, {@code Xoff = 0.8*((Hx95-Hx05)/2 - Hx95)*Xsf}, and
  * the same for y;</li>
  * <li>{@link Method#ELLIPSE}: least-squares fit of an axis-aligned ellipse
@@ -29,7 +30,12 @@ public final class CompassCalibrator {
      */
     static final double MAX_INSIDE_SHARE = 0.05;
 
-    public enum Method { PERCENTILE, ELLIPSE }
+    /**
+     * PERCENTILE and ELLIPSE over the walk's single extrema; CIRCLE: a conic through its stride means, its pitch
+     * levelled with the walk's ({@link CircleRefit}): the gait's attitude cancelled, which a circle at walking speed
+     * needs (docs/ACCURACY.md "Issue 12 section 1"); here, without stride means, it is the percentile method.
+     */
+    public enum Method { PERCENTILE, ELLIPSE, CIRCLE }
 
     private CompassCalibrator() {
     }
@@ -79,7 +85,7 @@ public final class CompassCalibrator {
             y05 = percentile(sy, 0.05);
         }
         return switch (method) {
-            case PERCENTILE -> {
+            case PERCENTILE, CIRCLE -> {
                 double xsf = Math.max(1, (y95 - y05) / (x95 - x05));
                 double ysf = Math.max(1, (x95 - x05) / (y95 - y05));
                 double xoff = 0.8 * ((x95 - x05) / 2 - x95) * xsf;
@@ -132,7 +138,8 @@ public final class CompassCalibrator {
         }
     }
 
-    private static double[] fitHz(double[] z, double[] cos, double[] sin, boolean[] use) {
+    /** Least squares of {@code z = c0 + c1 cos + c2 sin} over the samples in {@code use}; null if singular. */
+    static double[] fitHz(double[] z, double[] cos, double[] sin, boolean[] use) {
         double[][] m = new double[3][4];
         for (int i = 0; i < z.length; i++) {
             if (!use[i]) {
@@ -147,6 +154,31 @@ public final class CompassCalibrator {
             }
         }
         return LinearSolve.solve(m);
+    }
+
+    /**
+     * The ring through the points {@code from..to-1} of (hx, hy) as a calibration that makes it a circle centred
+     * on the origin: a conic of any orientation (the symmetric square root of its shape, as
+     * {@link CalibrationRefiner} does for a walk), a circle when the points do not fit an ellipse; null if
+     * neither fits. What it is for is reading turn rates off the ring (its centre matters, its shape a little).
+     */
+    public static CompassCalibration ring(double[] hx, double[] hy, int from, int to) {
+        double[] x = Arrays.copyOfRange(hx, from, to);
+        double[] y = Arrays.copyOfRange(hy, from, to);
+        double[] w = new double[x.length];
+        Arrays.fill(w, 1.0);
+        EllipseFit.Ring e = EllipseFit.conic(x, y, w);
+        if (e == null || !(e.axisRatio() < 2)) {
+            e = EllipseFit.Ring.circle(EllipseFit.circle(x, y, w));
+        }
+        return e == null ? null : e.calibration("ring");
+    }
+
+    /** Distance between the ring centres of two calibrations (where each maps to the origin), uT. */
+    public static double centreDistance(CompassCalibration a, CompassCalibration b) {
+        double[] ca = new Sym2(a.xsf(), a.xy(), a.ysf()).solve(-a.xoff(), -a.yoff());
+        double[] cb = new Sym2(b.xsf(), b.xy(), b.ysf()).solve(-b.xoff(), -b.yoff());
+        return Math.hypot(ca[0] - cb[0], ca[1] - cb[1]);
     }
 
     /** Linear interpolation between order statistics of sorted data. */

@@ -2,12 +2,14 @@ package org.netconsole.core.dr;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionLines;
@@ -319,24 +321,72 @@ class DeadReckoningTest {
         int[][] patterns = {{1, -2, 3, -1, 4}, {2, -1, 2, -1, 2, -1, 2}, {3, -1, 3, -1, 3}, {1, -1, 1, -1, 1, -1, 1}};
         for (int[] pattern : patterns) {
             for (double at : new double[] {15, 30.3, 45.6}) {
-                List<Message> lossy = new ArrayList<>(all);
-                int i = new Gaps().firstLineAfter(w, at);
-                List<Integer> drop = new ArrayList<>();
-                for (int run : pattern) {
-                    for (int j = 0; j < Math.abs(run); j++, i++) {
-                        if (run > 0) {
-                            drop.add(i); // positive: lost lines, negative: surviving lines
-                        }
-                    }
-                }
-                for (int d = drop.size() - 1; d >= 0; d--) {
-                    lossy.remove((int) drop.get(d));
-                }
-                PreparedSession lost = prepare(lossy);
+                PreparedSession lost = prepare(lose(all, w, at, pattern));
                 assertThat(lost.table().size()).as("pattern %s at %s s", java.util.Arrays.toString(pattern), at)
                         .isBetween(full - 1, full + 1);
             }
         }
+    }
+
+    /**
+     * Holes walked through with a whole step and a lone extremum surviving between them (the independent
+     * generator's field K walk: lines 164, 167-169 and 171-174 lost): fewer lines lost than a long hole, yet the
+     * survivors' time is walked too; counting the holes' own time alone gave one step too few there (K +1%).
+     */
+    @Test
+    void holesWithWalkingSurvivorsBetweenThemAreWalkedAcrossTheSurvivorsToo() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 2, true),
+                new Segment(1, 0, false)), 0, g, false, 13, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        int full = prepare(all).table().size();
+        int[] pattern = {1, -2, 3, -1, 4};
+        int shortBy = 0;
+        for (double at : new double[] {15, 15.3, 30.3, 30.6, 45.6, 45.9}) {
+            int n = prepare(lose(all, w, at, pattern)).table().size();
+            assertThat(n).as("at %s s", at).isBetween(full - 1, full);
+            shortBy += full - n;
+        }
+        // one phase of six still one short (the holes' edges: an orphan maximum before, a minimum after); the
+        // holes' own time alone left four of six short
+        assertThat(shortBy).as("phases one step short").isLessThanOrEqualTo(1);
+    }
+
+    /**
+     * A 40-line hole in a circle walked at 20 deg/s (about 200 deg of it lost): the lost steps keep turning the way
+     * the steps around the hole turn, so the walk after the circle starts where it should; along the shorter arc
+     * they walked a chord across the circle and shifted all that followed by metres.
+     */
+    @Test
+    void stepsLostInACircleKeepTurning() {
+        Gait g = Gait.normal();
+        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
+                new Segment(20, 0, true), new Segment(2, 0, false)), 0, g, false, 9, 0, 0, null);
+        List<Message> all = w.exfil(0x8001, 1);
+        List<Message> lossy = new ArrayList<>(all);
+        int at = new Gaps().firstLineAfter(w, 18);
+        lossy.subList(at, at + 40).clear();
+        Trajectory full = prepare(all).trajectory(TrajectoryParams.defaults());
+        Trajectory lost = prepare(lossy).trajectory(TrajectoryParams.defaults());
+        assertThat(lost.interpolatedCount()).isGreaterThan(15);
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(1.5);
+    }
+
+    /**
+     * The default method: the calibration walk's stride means through a conic; what the percentile method refuses
+     * as no circle (a third of a turn) it refuses too.
+     */
+    @Test
+    void theCircleMethodFitsTheStrideMeansAndRefusesWhatPercentileRefuses() {
+        PreparedSession s = prepare(markedCircleWalk(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
+                new Segment(2, 0, false), new Segment(20, 0, true), new Segment(2, 0, false)), 60, 38 * 30, 9));
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE).method()).isEqualTo("percentile");
+        assertThat(s.calibrate(2, 20, CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
+        assertThatThrownBy(() -> s.calibrate(2, 8.5, CompassCalibrator.Method.PERCENTILE))
+                .isInstanceOf(org.netconsole.core.heading.CalibrationException.class);
+        assertThatThrownBy(() -> s.calibrate(2, 8.5, CompassCalibrator.Method.CIRCLE))
+                .isInstanceOf(org.netconsole.core.heading.CalibrationException.class);
     }
 
     @Test
@@ -396,6 +446,36 @@ class DeadReckoningTest {
         assertThat(lost.table().stops()).hasSize(1);
     }
 
+    /** {@code all} from the first line after {@code at} s on: runs of lost (positive) and surviving (negative) lines. */
+    private static List<Message> lose(List<Message> all, SyntheticWalk.Result w, double at, int[] pattern) {
+        List<Message> lossy = new ArrayList<>(all);
+        int i = new Gaps().firstLineAfter(w, at);
+        List<Integer> drop = new ArrayList<>();
+        for (int run : pattern) {
+            for (int j = 0; j < Math.abs(run); j++, i++) {
+                if (run > 0) {
+                    drop.add(i);
+                }
+            }
+        }
+        for (int d = drop.size() - 1; d >= 0; d--) {
+            lossy.remove((int) drop.get(d));
+        }
+        return lossy;
+    }
+
+    /** A walk of {@code segs} with 5/-3/1 uT of hard iron, its calibration marks at ticks {@code start} and {@code end}. */
+    private static List<Message> markedCircleWalk(List<Segment> segs, int start, int end, long seed) {
+        List<int[]> marks = List.of(new int[] {start, Line.Event.CALIBRATION_START}, new int[] {end, Line.Event.CALIBRATION_END});
+        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
+        return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, seed, 0, 0, marks).exfil(0x8001, 1));
+    }
+
+    /** Loses the 'E' lines of this code. */
+    private static void dropMarks(List<Message> msgs, int code) {
+        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e && e.code() == code);
+    }
+
     /** Finds lines by time in a synthetic walk. */
     private static final class Gaps {
         int firstLineAfter(SyntheticWalk.Result w, double seconds) {
@@ -410,16 +490,12 @@ class DeadReckoningTest {
 
     @Test
     void aLostCalibrationEndIsFoundFromTheTurn() {
-        Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
         // a little more than one turn (390 degrees), as a walker closing the circle does
         List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(26, 15, true), new Segment(1, 0, false),
                 new Segment(30, 0, true), new Segment(2, 0, false));
-        List<int[]> marks = List.of(new int[] {60, Line.Event.CALIBRATION_START}, new int[] {28 * 30, Line.Event.CALIBRATION_END});
-        SyntheticWalk.Result w = SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks);
-        List<Message> msgs = new ArrayList<>(w.exfil(0x8001, 1));
+        List<Message> msgs = markedCircleWalk(segs, 60, 28 * 30, 8);
         PreparedSession both = prepare(msgs);
-        msgs.removeIf(m -> m instanceof Message.Exfil x && x.line() instanceof Line.Event e
-                && e.code() == Line.Event.CALIBRATION_END);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
         PreparedSession lone = prepare(msgs);
         double[] a = both.calibrationSpanS().orElseThrow();
         double[] b = lone.calibrationSpanS().orElseThrow();
@@ -427,6 +503,34 @@ class DeadReckoningTest {
         assertThat(b[1]).isBetween(a[0] + 23, a[1]); // one full turn at 15 deg/s takes 24 s
         assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff())
                 .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
+    }
+
+    @Test
+    void aLostEndOfACircleWalkedTwiceIsFoundAtThePauseAfterIt() {
+        // two turns at 20 deg/s (36 s), a 3 s pause, then straight on: the first whole turn is not the end
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
+                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
+        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(2.0);
+        assertThat(b[1]).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
+    }
+
+    /**
+     * A circle walked twice and the walk straight on from it without a pause, its end mark lost: the circle
+     * ends where the heading last completed a whole turn, not at the first (half the circle) nor at the bout's
+     * end (the straight walk in the circle).
+     */
+    @Test
+    void aLostEndOfACircleWalkedOnWithoutAPauseIsItsLastWholeTurn() {
+        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(30, 0, true),
+                new Segment(2, 0, false));
+        List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
+        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b[0]).isEqualTo(2.0);
+        assertThat(b[1]).isBetween(36.5, 39.5);
     }
 
     /**

@@ -54,7 +54,7 @@ public final class SessionAnalysis {
         this.prepared = prepared;
         this.extrema = extrema;
         this.identity = SessionIdentity.of(prepared.lines());
-        PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.PERCENTILE, true);
+        PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.CIRCLE, true);
         CompassCalibration cal = auto.calibration();
         String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f%s", auto.note(), cal.xsf(),
                 cal.ysf(), cal.xy() == 0 ? "" : String.format(java.util.Locale.ROOT, ", xy %.3f", cal.xy()));
