@@ -15,6 +15,8 @@
     <module>dr-core</module>
     <module>simulator</module>
     <module>maps</module>
+    <module>link</module>
+    <module>toolkit</module>
     <module>netconsole</module>
     <module>listener</module>
     <module>bench</module>
@@ -85,6 +87,16 @@
       <dependency>
         <groupId>org.netconsole</groupId>
         <artifactId>maps</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.netconsole</groupId>
+        <artifactId>link</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.netconsole</groupId>
+        <artifactId>toolkit</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

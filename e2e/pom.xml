@@ -33,6 +33,14 @@
       <artifactId>listener</artifactId>
     </dependency>
     <dependency>
+      <!-- child JVMs -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>link</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>

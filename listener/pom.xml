@@ -14,12 +14,38 @@
   <dependencies>
     <dependency>
       <groupId>org.netconsole</groupId>
-      <artifactId>netconsole</artifactId>
+      <artifactId>dr-core</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>maps</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>link</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>toolkit</artifactId>
+    </dependency>
+    <dependency>
+      <!-- test data: simulated field tests -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>simulator</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- child JVMs and a small tmpfs -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>link</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <!-- the EDT watchdog for the GUI tests -->
       <groupId>org.netconsole</groupId>
-      <artifactId>netconsole</artifactId>
+      <artifactId>toolkit</artifactId>
       <version>${project.version}</version>
       <type>test-jar</type>
       <scope>test</scope>

@@ -32,6 +32,28 @@
       <artifactId>maps</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>link</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>toolkit</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>link</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.netconsole</groupId>
+      <artifactId>toolkit</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.function.Supplier;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.netconsole.app.Cli;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Main;
 import org.netconsole.listener.ListenerMain;
 import picocli.CommandLine;

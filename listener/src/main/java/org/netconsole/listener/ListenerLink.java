@@ -5,7 +5,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.function.Consumer;
-import org.netconsole.app.io.SessionRecorder;
+import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.source.ByteSink;
@@ -14,7 +14,7 @@ import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.listener.control.ControlClient;
-import org.netconsole.listener.dump.DumpTracker;
+import org.netconsole.link.heard.DumpTracker;
 
 /**
  * The sniffer base station's link, wired once for the GUI and the CLI: bytes from the source go to

@@ -2,10 +2,10 @@ package org.netconsole.listener;
 
 import java.nio.file.Path;
 import javax.swing.SwingUtilities;
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.InputFile;
-import org.netconsole.app.cli.types.SourceArg;
-import org.netconsole.app.link.SourceSpec;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.InputFile;
+import org.netconsole.link.cli.types.SourceArg;
+import org.netconsole.link.source.SourceSpec;
 import org.netconsole.listener.gui.ListenerFrame;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
@@ -73,7 +73,7 @@ public final class ListenerMain implements Runnable {
         }
         GeoMap g = geo;
         SwingUtilities.invokeLater(() -> {
-            org.netconsole.app.gui.NetConsoleGui.installLookAndFeel(false); // the same look as NetConsole
+            org.netconsole.toolkit.LookAndFeel.install(false); // the same look as NetConsole
             ListenerFrame f = new ListenerFrame(dep, g, record);
             f.exitOnClose();
             f.setLocationByPlatform(true);

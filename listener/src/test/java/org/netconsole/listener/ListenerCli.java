@@ -2,7 +2,7 @@ package org.netconsole.listener;
 
 import java.io.PrintWriter;
 import java.io.StringWriter;
-import org.netconsole.app.Cli;
+import org.netconsole.link.cli.Cli;
 import picocli.CommandLine;
 
 /** Runs the `listener` command line in this JVM, as the jar would, and keeps what it printed. */

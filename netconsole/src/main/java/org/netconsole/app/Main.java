@@ -1,6 +1,7 @@
 package org.netconsole.app;
 
 import java.io.PrintWriter;
+import org.netconsole.link.cli.Cli;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 

@@ -11,7 +11,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import org.netconsole.app.Cli;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Main;
 import org.netconsole.listener.ListenerMain;
 import picocli.CommandLine;

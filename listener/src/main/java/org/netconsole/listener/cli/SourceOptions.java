@@ -1,13 +1,13 @@
 package org.netconsole.listener.cli;
 
 import java.io.IOException;
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.Choices;
-import org.netconsole.app.cli.types.SourceArg;
-import org.netconsole.app.link.SourceSpec;
-import org.netconsole.app.link.Sources;
-import org.netconsole.app.replay.ReplaySource;
-import org.netconsole.app.replay.Replays;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.SourceArg;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.listener.ListenerLink;

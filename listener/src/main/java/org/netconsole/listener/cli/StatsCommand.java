@@ -3,12 +3,12 @@ package org.netconsole.listener.cli;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.InputFile;
-import org.netconsole.app.cli.types.Plural;
-import org.netconsole.app.io.PacketInput;
-import org.netconsole.listener.dump.DumpTracker;
-import org.netconsole.listener.dump.StatsFormat;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.InputFile;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.dump.PacketInput;
+import org.netconsole.link.heard.DumpTracker;
+import org.netconsole.link.heard.StatsFormat;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -50,7 +50,7 @@ public final class StatsCommand implements Callable<Integer> {
         if (s.badLines() > 0) {
             err.println("stats: " + input + ": " + s.badLines() + " dump lines rejected " + s.badLineReasons());
         }
-        for (org.netconsole.app.io.RecordingGap gap : s.gaps()) {
+        for (org.netconsole.link.record.RecordingGap gap : s.gaps()) {
             err.println("stats: " + input + ": RECORDING GAP: " + gap.describe()
                     + "; what the listener heard then is not in the recording");
         }

@@ -134,7 +134,7 @@ public final class ControlClient {
             }
             again = p.sends <= resends;
             if (!again) {
-                finish(p, "no CONTROL_ACK from " + org.netconsole.app.model.PacketSummaries.id(p.request.target())
+                finish(p, "no CONTROL_ACK from " + org.netconsole.link.dump.PacketSummaries.id(p.request.target())
                         + " after " + p.sends + " sends, " + millis(ackWait) + " each");
                 return;
             }

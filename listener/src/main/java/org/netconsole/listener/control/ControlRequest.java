@@ -67,6 +67,6 @@ public record ControlRequest(int target, int command, int arg, int xDm, int yDm)
             case Message.Control.TELEMETRY_INTERVAL -> "TELEMETRY_INTERVAL " + arg + " s";
             default -> String.format("command 0x%02X", command);
         };
-        return what + " to " + (isBroadcast() ? "all (0xFFFF)" : org.netconsole.app.model.PacketSummaries.id(target));
+        return what + " to " + (isBroadcast() ? "all (0xFFFF)" : org.netconsole.link.dump.PacketSummaries.id(target));
     }
 }

@@ -22,13 +22,13 @@ import javax.swing.JTextArea;
 import javax.swing.JTextField;
 import javax.swing.ListSelectionModel;
 import javax.swing.SwingWorker;
-import org.netconsole.app.gui.ColumnTableModel.Column;
-import org.netconsole.app.gui.ListTableModel;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.reassembly.SeqRange;
-import org.netconsole.listener.compare.Compare;
-import org.netconsole.listener.compare.CompareReport;
-import org.netconsole.listener.compare.SessionComparison;
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.compare.SessionComparison;
 
 /**
  * The compare report (the paper's diagnostic) as a panel: pick the listener's and the RelayMote's

@@ -23,13 +23,13 @@ import javax.swing.JSpinner;
 import javax.swing.JTextArea;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.listener.ListenerLink;
 import org.netconsole.listener.control.ControlOutcome;
 import org.netconsole.listener.control.ControlRequest;
 import org.netconsole.listener.control.PaPower;
-import org.netconsole.listener.dump.NetMoteActivity;
+import org.netconsole.link.heard.NetMoteActivity;
 
 /**
  * The controls beside the NetMote map: restart, RF power, telemetry interval for the selected

@@ -23,18 +23,18 @@ import javax.swing.JToolBar;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import javax.swing.Timer;
-import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.SerialPorts;
-import org.netconsole.app.link.SourceSpec;
-import org.netconsole.app.link.Sources;
-import org.netconsole.app.replay.ReplaySource;
-import org.netconsole.app.replay.Replays;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.source.SerialPorts;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.listener.ListenerLink;
-import org.netconsole.listener.dump.DumpTracker;
-import org.netconsole.listener.dump.SessionStats;
+import org.netconsole.link.heard.DumpTracker;
+import org.netconsole.link.heard.SessionStats;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
 
@@ -316,7 +316,7 @@ public final class ListenerFrame extends JFrame {
                 if (tabs.getSelectedIndex() == 1) {
                     // the per-line view costs a copy of the session's lines: only while it is visible
                     strip.set(String.format("NavMote %s session %d: %,d lines offered, %,d acknowledged",
-                            org.netconsole.app.model.PacketSummaries.id(sel.key().navmote()), sel.key().session(),
+                            org.netconsole.link.dump.PacketSummaries.id(sel.key().navmote()), sel.key().session(),
                             sel.offered(), sel.acknowledged()), t.lines().get(sel.key()));
                 }
             }
@@ -339,9 +339,9 @@ public final class ListenerFrame extends JFrame {
                     c.bytes(), t.packets(), c.crcErrors(), offered, acked));
             if (l.recorder() != null) {
                 // a recording that failed once stays marked: its hole is permanent
-                org.netconsole.app.io.RecorderHealth h = l.recorder().health();
+                org.netconsole.link.record.RecorderHealth h = l.recorder().health();
                 recording.setText(h.ok() ? "rec: " + l.recorder().folder() : h.line());
-                recording.setForeground(h.ok() ? null : h.state() == org.netconsole.app.io.RecorderHealth.State.FAILING
+                recording.setForeground(h.ok() ? null : h.state() == org.netconsole.link.record.RecorderHealth.State.FAILING
                         ? new Color(0xC62828) : new Color(0xB26A00));
             }
         }

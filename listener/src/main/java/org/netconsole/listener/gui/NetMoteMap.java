@@ -12,6 +12,7 @@ import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.geom.AffineTransform;
 import java.awt.geom.Ellipse2D;
+import java.awt.geom.Rectangle2D;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -20,38 +21,41 @@ import java.util.function.IntConsumer;
 import javax.swing.JComponent;
 import javax.swing.UIManager;
 import org.netconsole.listener.control.PaPower;
-import org.netconsole.listener.dump.NetMoteActivity;
+import org.netconsole.link.heard.NetMoteActivity;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.PixelTransform;
+import org.netconsole.toolkit.PanZoom;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * NetMotes on the deployment grid (SerialID id = 100*col + row), optionally over a map image; each
- * shows what it was last heard doing and its RF power. North is up. Click a NetMote to select it.
+ * shows what it was last heard doing and its RF power. North is up. Click a NetMote to select it; drag to pan,
+ * wheel to zoom, double-click to fit (the toolkit's {@link PanZoom}, as NetConsole's map views).
  * EDT only.
  */
 final class NetMoteMap extends JComponent {
     // NetConsole's hues: received data, healthy link, stale / quiet node
-    private static final Color STORING = org.netconsole.app.gui.Palette.LIGHT.received();
-    private static final Color EXFIL = org.netconsole.app.gui.Palette.LIGHT.healthy();
-    private static final Color OTHER = org.netconsole.app.gui.Palette.LIGHT.stale();
+    private static final Color STORING = org.netconsole.toolkit.Palette.LIGHT.received();
+    private static final Color EXFIL = org.netconsole.toolkit.Palette.LIGHT.healthy();
+    private static final Color OTHER = org.netconsole.toolkit.Palette.LIGHT.stale();
     private static final int R = 9;
 
-    private Deployment deployment;
-    private GeoMap map;
+    private final Deployment deployment;
+    private final GeoMap map;
     private Map<Integer, NetMoteActivity> nodes = new LinkedHashMap<>();
     private int selected = -1;
     private final List<IntConsumer> selectionListeners = new ArrayList<>();
-    // metres -> screen, recomputed on paint
-    private double scale = 1;
-    private double offX;
-    private double offY;
+    private final PanZoom panZoom;
+    // metres -> screen: fitted to the grid and the map, or as the operator panned and zoomed
+    private Viewport vp = Viewport.IDENTITY;
 
     NetMoteMap(Deployment deployment, GeoMap map) {
         this.deployment = deployment;
         this.map = map;
         setPreferredSize(new Dimension(640, 480));
         setToolTipText("");
+        panZoom = PanZoom.install(this);
         addMouseListener(new MouseAdapter() {
             @Override
             public void mousePressed(MouseEvent e) {
@@ -83,6 +87,9 @@ final class NetMoteMap extends JComponent {
         for (NetMoteActivity a : heard) {
             m.put(a.id(), a);
         }
+        if (!m.keySet().equals(nodes.keySet())) {
+            panZoom.refit(); // new NetMotes heard: show them all
+        }
         nodes = m;
         repaint();
     }
@@ -102,19 +109,24 @@ final class NetMoteMap extends JComponent {
         return -1;
     }
 
+    /** Where NetMote {@code id} is drawn now, in pixels. */
+    java.awt.Point screen(int id) {
+        return new java.awt.Point((int) Math.round(sx(deployment.east(id))), (int) Math.round(sy(deployment.north(id))));
+    }
+
     private double sx(double east) {
-        return offX + east * scale;
+        return vp.toScreenX(east);
     }
 
     private double sy(double north) {
-        return offY - north * scale;
+        return vp.toScreenY(north);
     }
 
     @Override
     public String getToolTipText(MouseEvent e) {
         int id = hit(e.getX(), e.getY());
         if (id < 0) {
-            return null;
+            return PanZoom.TOOLTIP;
         }
         NetMoteActivity a = nodes.get(id);
         return String.format("<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>", id, id / 100,
@@ -131,7 +143,7 @@ final class NetMoteMap extends JComponent {
         Color fg = UIManager.getColor("Label.foreground");
         g.setColor(bg == null ? Color.WHITE : bg);
         g.fillRect(0, 0, getWidth(), getHeight());
-        fit();
+        vp = panZoom.fit(this::world, 30);
         if (map != null) {
             drawMap(g);
         }
@@ -152,8 +164,8 @@ final class NetMoteMap extends JComponent {
         g.dispose();
     }
 
-    /** Fits the grid cells in use (plus a margin cell) into the component. */
-    private void fit() {
+    /** The grid cells in use (plus a margin cell) and the whole map image, in metres. */
+    private Rectangle2D world() {
         double minE = deployment.originEast();
         double maxE = minE + deployment.spacing();
         double minN = deployment.originNorth();
@@ -195,18 +207,14 @@ final class NetMoteMap extends JComponent {
         maxE += margin;
         minN -= margin;
         maxN += margin;
-        double w = Math.max(1, getWidth() - 40);
-        double h = Math.max(1, getHeight() - 60);
-        scale = Math.min(w / (maxE - minE), h / (maxN - minN));
-        offX = 20 + (w - (maxE - minE) * scale) / 2 - minE * scale;
-        offY = 20 + (h + (maxN - minN) * scale) / 2 + minN * scale;
+        return new Rectangle2D.Double(minE, minN, maxE - minE, maxN - minN);
     }
 
     private void drawMap(Graphics2D g) {
         PixelTransform t = map.transform();
         // image pixel -> metres is affine (east = ex*x + ey*y + e0, north = nx*x + ny*y + n0); then metres -> screen
         AffineTransform toMetres = new AffineTransform(t.ex(), t.nx(), t.ey(), t.ny(), t.e0(), t.n0());
-        AffineTransform toScreen = new AffineTransform(scale, 0, 0, -scale, offX, offY);
+        AffineTransform toScreen = new AffineTransform(vp.scale(), 0, 0, -vp.scale(), vp.originX(), vp.originY());
         toScreen.concatenate(toMetres);
         java.awt.Composite c = g.getComposite();
         g.setComposite(java.awt.AlphaComposite.getInstance(java.awt.AlphaComposite.SRC_OVER, 0.55f));
@@ -219,10 +227,10 @@ final class NetMoteMap extends JComponent {
         g.setColor(line);
         g.setStroke(new BasicStroke(1f));
         double s = deployment.spacing();
-        double e0 = (0 - offX) / scale;
-        double e1 = (getWidth() - offX) / scale;
-        double n1 = offY / scale;
-        double n0 = (offY - getHeight()) / scale;
+        double e0 = vp.toWorld(0, 0).getX();
+        double e1 = vp.toWorld(getWidth(), 0).getX();
+        double n1 = vp.toWorld(0, 0).getY();
+        double n0 = vp.toWorld(0, getHeight()).getY();
         for (double e = deployment.originEast() + Math.floor((e0 - deployment.originEast()) / s) * s; e <= e1; e += s) {
             g.drawLine((int) Math.round(sx(e)), 0, (int) Math.round(sx(e)), getHeight());
         }
@@ -254,7 +262,7 @@ final class NetMoteMap extends JComponent {
                 a != null && a.linesStored() > 0 ? String.format("%,d lines", a.linesStored()) : null};
         Font[] fonts = {base.deriveFont(Font.BOLD), small, small};
         Color[] colors = {fg, OTHER.darker(), OTHER.darker()};
-        double cellPx = deployment.spacing() * scale;
+        double cellPx = deployment.spacing() * vp.scale();
         boolean crowded = cellPx < 110;
         float lh = small.getSize2D() + 3;
         if (!crowded) {
@@ -289,7 +297,7 @@ final class NetMoteMap extends JComponent {
 
     private void drawScaleBar(Graphics2D g, Color fg, Font small) {
         double metres = deployment.spacing();
-        int px = (int) Math.round(metres * scale);
+        int px = (int) Math.round(metres * vp.scale());
         int x = 16;
         int y = getHeight() - 16;
         g.setColor(fg);

@@ -4,8 +4,8 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import org.netconsole.app.gui.ColumnTableModel;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 

@@ -10,7 +10,7 @@ import java.awt.RenderingHints;
 import java.util.SortedMap;
 import javax.swing.JComponent;
 import javax.swing.UIManager;
-import org.netconsole.listener.dump.HeardLine;
+import org.netconsole.link.heard.HeardLine;
 
 /**
  * One NavMote session's lines as the listener heard them, lineSeq from left to right: acknowledged,
@@ -18,7 +18,7 @@ import org.netconsole.listener.dump.HeardLine;
  * covers several lines shows the worst of them, so a single problem line stays visible. EDT only.
  */
 final class SessionStrip extends JComponent {
-    static final Color ACKED = org.netconsole.app.gui.Palette.LIGHT.received();
+    static final Color ACKED = org.netconsole.toolkit.Palette.LIGHT.received();
     static final Color RETRANSMITTED = new Color(0x9467BD);
     static final Color NOT_ACKED = new Color(0xFF7F0E);
     static final Color UNHEARD = new Color(0xD0D0D0);

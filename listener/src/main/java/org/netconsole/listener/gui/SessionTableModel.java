@@ -3,10 +3,10 @@ package org.netconsole.listener.gui;
 import java.util.List;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
-import org.netconsole.app.gui.ColumnTableModel.Column;
-import org.netconsole.app.gui.ListTableModel;
-import org.netconsole.app.model.PacketSummaries;
-import org.netconsole.listener.dump.SessionStats;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.link.heard.SessionStats;
 
 /** Per-session dump statistics as the listener hears them; set on the EDT. */
 final class SessionTableModel extends ListTableModel<SessionStats> {

@@ -8,7 +8,7 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.app.Cli;
+import org.netconsole.link.BadInputException;
 
 /**
  * The deployment grid NetMotes stand on (PROTOCOL.md section 3): a NetMote's surveyed position is
@@ -45,18 +45,18 @@ public record Deployment(double originEast, double originNorth, double spacing, 
         return originNorth + (id % 100) * spacing;
     }
 
-    /** Reads a deployment file; a bad file is a {@link Cli.UserException} with one line. */
+    /** Reads a deployment file; a bad file is a {@link BadInputException} with one line. */
     public static Deployment read(Path file) {
         JsonNode n;
         try {
             n = new ObjectMapper().readTree(Files.readString(file));
         } catch (NoSuchFileException e) {
-            throw new Cli.UserException(file + ": no such file");
+            throw new BadInputException(file + ": no such file");
         } catch (IOException e) {
-            throw new Cli.UserException(file + ": not a JSON deployment file (" + firstLine(e.getMessage()) + ")");
+            throw new BadInputException(file + ": not a JSON deployment file (" + firstLine(e.getMessage()) + ")");
         }
         if (n == null || !n.isObject()) {
-            throw new Cli.UserException(file + ": a deployment file is one JSON object");
+            throw new BadInputException(file + ": a deployment file is one JSON object");
         }
         try {
             JsonNode origin = n.path("origin");
@@ -68,7 +68,7 @@ public record Deployment(double originEast, double originNorth, double spacing, 
             return new Deployment(origin.path("east").asDouble(0), origin.path("north").asDouble(0),
                     n.path("spacing").asDouble(DEFAULT_SPACING_M), ids, map);
         } catch (IllegalArgumentException e) {
-            throw new Cli.UserException(file + ": " + e.getMessage());
+            throw new BadInputException(file + ": " + e.getMessage());
         }
     }
 

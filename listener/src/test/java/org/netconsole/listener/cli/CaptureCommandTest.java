@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.PacketInput;
+import org.netconsole.link.dump.PacketInput;
 import org.netconsole.listener.ListenerCli.Run;
 import org.netconsole.listener.field.ProtocolField;
 

@@ -3,6 +3,9 @@ package org.netconsole.listener.compare;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.netconsole.listener.ListenerCli.cli;
 
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.compare.SessionComparison;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.ByteArrayOutputStream;
@@ -250,11 +253,11 @@ class CompareTest {
         // a dump of each, as `decode` / SessionRecorder write it
         Path lj = dir.resolve("l.jsonl");
         Path rj = dir.resolve("r.jsonl");
-        try (var rec = new org.netconsole.app.io.SessionRecorder(dir.resolve("lrec"))) {
-            org.netconsole.app.io.PacketInput.read(l, rec::onPacket);
+        try (var rec = new org.netconsole.link.record.SessionRecorder(dir.resolve("lrec"))) {
+            org.netconsole.link.dump.PacketInput.read(l, rec::onPacket);
         }
-        try (var rec = new org.netconsole.app.io.SessionRecorder(dir.resolve("rrec"))) {
-            org.netconsole.app.io.PacketInput.read(r, rec::onPacket);
+        try (var rec = new org.netconsole.link.record.SessionRecorder(dir.resolve("rrec"))) {
+            org.netconsole.link.dump.PacketInput.read(r, rec::onPacket);
         }
         Files.move(dir.resolve("lrec/packets.jsonl"), lj);
         Files.move(dir.resolve("rrec/packets.jsonl"), rj);

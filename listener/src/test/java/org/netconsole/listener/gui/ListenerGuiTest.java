@@ -3,8 +3,8 @@ package org.netconsole.listener.gui;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
-import org.netconsole.app.gui.EdtWatchdog;
-import org.netconsole.app.gui.NetConsoleGui;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
@@ -26,9 +26,9 @@ import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.PacketInput;
-import org.netconsole.listener.compare.Compare;
-import org.netconsole.listener.compare.CompareReport;
+import org.netconsole.link.dump.PacketInput;
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
 import org.netconsole.listener.control.FakeMote;
 import org.netconsole.core.msg.Message;
 import org.netconsole.listener.map.Deployment;
@@ -100,7 +100,7 @@ class ListenerGuiTest {
         int someNetMote = net.netmotes().get(net.netmotes().size() / 2).id();
         org.netconsole.maps.GeoMap stadium = new org.netconsole.maps.MapLibrary(null).load("stadium");
         frame = EdtWatchdog.exempt("building the window", () -> {
-            NetConsoleGui.installLookAndFeel(false);
+            LookAndFeel.install(false);
             ListenerFrame f = new ListenerFrame(dep, stadium, dir.resolve("rec"));
             f.setSize(1280, 800);
             f.setVisible(true);
@@ -163,7 +163,7 @@ class ListenerGuiTest {
                     : List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), 0));
             Deployment dep = new Deployment(0, 0, 10, List.of(101, 102, 201, 202), null);
             frame = EdtWatchdog.exempt("building the window", () -> {
-                NetConsoleGui.installLookAndFeel(false);
+                LookAndFeel.install(false);
                 ListenerFrame f = new ListenerFrame(dep, null, dir.resolve("rec"));
                 f.setSize(1280, 800);
                 f.setVisible(true);
@@ -255,18 +255,12 @@ class ListenerGuiTest {
         waitFor(() -> dialog() == null, 5_000, "the dialog to close");
     }
 
-    /** Where NetMote {@code id} is drawn: scan for the pixel that selects it. */
+    /** Where NetMote {@code id} is drawn, checked against what its tooltip names there. */
     static Point locate(NetMoteMap map, int id) {
-        for (int y = 0; y < map.getHeight(); y += 3) {
-            for (int x = 0; x < map.getWidth(); x += 3) {
-                MouseEvent e = new MouseEvent(map, MouseEvent.MOUSE_MOVED, 0, 0, x, y, 0, false);
-                String tip = map.getToolTipText(e);
-                if (tip != null && tip.contains("NetMote " + id + "</b>")) {
-                    return new Point(x, y);
-                }
-            }
-        }
-        throw new AssertionError("NetMote " + id + " is not on the map");
+        Point p = map.screen(id);
+        String tip = map.getToolTipText(new MouseEvent(map, MouseEvent.MOUSE_MOVED, 0, 0, p.x, p.y, 0, false));
+        assertThat(tip).as("NetMote " + id + " on the map").contains("NetMote " + id + "</b>");
+        return p;
     }
 
     static JTable findTable(java.awt.Component c) {

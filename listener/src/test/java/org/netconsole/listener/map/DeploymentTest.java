@@ -7,7 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.Cli;
+import org.netconsole.link.BadInputException;
 import org.netconsole.listener.control.PaPower;
 
 class DeploymentTest {
@@ -29,12 +29,12 @@ class DeploymentTest {
 
     @Test
     void badFilesAreOneLine() throws Exception {
-        assertThatThrownBy(() -> Deployment.read(dir.resolve("none.json"))).isInstanceOf(Cli.UserException.class)
+        assertThatThrownBy(() -> Deployment.read(dir.resolve("none.json"))).isInstanceOf(BadInputException.class)
                 .hasMessageContaining("no such file");
         Path bad = Files.writeString(dir.resolve("bad.json"), "{\"spacing\": -1}");
-        assertThatThrownBy(() -> Deployment.read(bad)).isInstanceOf(Cli.UserException.class).hasMessageContaining("spacing");
+        assertThatThrownBy(() -> Deployment.read(bad)).isInstanceOf(BadInputException.class).hasMessageContaining("spacing");
         Path junk = Files.writeString(dir.resolve("junk.json"), "not json");
-        assertThatThrownBy(() -> Deployment.read(junk)).isInstanceOf(Cli.UserException.class)
+        assertThatThrownBy(() -> Deployment.read(junk)).isInstanceOf(BadInputException.class)
                 .hasMessageContaining("not a JSON deployment file");
         Path id = Files.writeString(dir.resolve("id.json"), "{\"netmotes\": [0]}");
         assertThatThrownBy(() -> Deployment.read(id)).hasMessageContaining("1..9999");

@@ -5,7 +5,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
-import org.netconsole.app.Cli;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.core.heading.CompassCalibration;
 
 /** The compass calibration JSON that calibrate-compass writes and --calibration FILE reads. */

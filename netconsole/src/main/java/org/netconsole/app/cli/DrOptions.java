@@ -2,11 +2,11 @@ package org.netconsole.app.cli;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.CalibrationArg;
-import org.netconsole.app.cli.types.Choices;
-import org.netconsole.app.cli.types.EastNorth;
-import org.netconsole.app.cli.types.Numbers;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.CalibrationArg;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.EastNorth;
+import org.netconsole.link.cli.types.Numbers;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;

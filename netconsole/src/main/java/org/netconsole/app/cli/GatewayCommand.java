@@ -1,17 +1,17 @@
 package org.netconsole.app.cli;
 
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.Choices;
-import org.netconsole.app.cli.types.PortOrOff;
-import org.netconsole.app.cli.types.SourceArg;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.PortOrOff;
+import org.netconsole.link.cli.types.SourceArg;
 import org.netconsole.app.gateway.Gateway;
 import org.netconsole.app.gateway.GatewayConfig;
-import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.FanOutSink;
-import org.netconsole.app.link.RecordingSink;
-import org.netconsole.app.link.SourceSpec;
-import org.netconsole.app.link.Sources;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.source.FanOutSink;
+import org.netconsole.link.source.RecordingSink;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.wire.Dialect;

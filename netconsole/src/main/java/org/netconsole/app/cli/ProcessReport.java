@@ -8,15 +8,16 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.BiConsumer;
-import org.netconsole.app.replay.CaptureTimeline;
-import org.netconsole.app.Cli;
+import org.netconsole.link.replay.CaptureTimeline;
+import org.netconsole.link.BadInputException;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Version;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.io.OutputFolder;
 import org.netconsole.core.reassembly.SessionKey;
-import org.netconsole.listener.compare.Compare;
-import org.netconsole.listener.compare.CompareReport;
-import org.netconsole.listener.compare.ReportJson;
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.compare.ReportJson;
 import org.netconsole.app.report.Digests;
 import org.netconsole.app.report.HtmlReport;
 import org.netconsole.app.report.NetMoteOrigins;
@@ -128,8 +129,8 @@ final class ProcessReport {
         CompareReport c;
         try {
             c = Compare.standard().run(listenerCapture, relayCapture);
-        } catch (Cli.UserException e) {
-            throw new Cli.UserException("--listener: " + e.getMessage(), e.exitCode());
+        } catch (BadInputException e) {
+            throw new Cli.UserException("--listener: " + e.getMessage());
         }
         CompareReportJson.Report r = CompareReportJson.report(JSON.readTree(ReportJson.toJson(c)));
         SessionKey key = m.identity().key();

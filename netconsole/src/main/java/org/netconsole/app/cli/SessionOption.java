@@ -1,8 +1,8 @@
 package org.netconsole.app.cli;
 
 import java.util.List;
-import org.netconsole.app.Cli;
-import org.netconsole.app.cli.types.SessionId;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.SessionId;
 import org.netconsole.core.reassembly.SessionLines;
 import picocli.CommandLine.Option;
 

@@ -1,6 +1,6 @@
 package org.netconsole.app.cli;
 
-import org.netconsole.app.cli.types.ParsingConverter;
+import org.netconsole.link.cli.types.ParsingConverter;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
 import org.netconsole.sim.ScenarioSpec;

@@ -1,7 +1,7 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfConnection;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfVersion;
 
 import java.io.IOException;
 import java.util.concurrent.LinkedBlockingQueue;

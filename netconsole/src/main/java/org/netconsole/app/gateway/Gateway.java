@@ -1,10 +1,10 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfConnection;
-import org.netconsole.app.sf.SfHandshake;
-import org.netconsole.app.sf.SfPackets;
-import org.netconsole.app.sf.SfProtocolException;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfProtocolException;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.AckingSender;
@@ -432,10 +432,10 @@ public final class Gateway implements ByteSink, AutoCloseable {
         if (n.version() != SfVersion.V1) {
             return "";
         }
-        if (n.subVersion() != org.netconsole.app.sf.SfHandshake.V1_PLATFORM_VERSION) {
+        if (n.subVersion() != org.netconsole.link.sf.SfHandshake.V1_PLATFORM_VERSION) {
             return ", version ' ', no platform exchange";
         }
-        String p = org.netconsole.app.sf.SfPlatform.name(n.peerPlatform());
+        String p = org.netconsole.link.sf.SfPlatform.name(n.peerPlatform());
         return ", client platform " + p;
     }
 

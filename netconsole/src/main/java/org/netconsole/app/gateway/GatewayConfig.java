@@ -1,7 +1,7 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfPlatform;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.wire.Dialect;
 
 import java.net.InetAddress;

@@ -1,6 +1,6 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
 

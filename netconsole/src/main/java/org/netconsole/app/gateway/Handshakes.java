@@ -1,8 +1,8 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfHandshake;
-import org.netconsole.app.sf.SfProtocolException;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfProtocolException;
+import org.netconsole.link.sf.SfVersion;
 
 import java.io.IOException;
 import java.net.BindException;

@@ -5,14 +5,14 @@ import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
-import org.netconsole.app.io.RecorderHealth;
-import org.netconsole.app.io.SessionRecorder;
+import org.netconsole.link.record.RecorderHealth;
+import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.app.model.DialectChoice;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.SnapshotPublisher;
-import org.netconsole.app.replay.ReplaySource;
-import org.netconsole.app.replay.Timeline;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Timeline;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
@@ -287,8 +287,8 @@ public final class AppController implements AutoCloseable {
             gateway = g;
             extraSinks.add(g);
         }
-        return "shared read-only on sf@localhost:" + gateway.port(org.netconsole.app.sf.SfVersion.V1) + " (1.x) and "
-                + gateway.port(org.netconsole.app.sf.SfVersion.V2) + " (2.x)";
+        return "shared read-only on sf@localhost:" + gateway.port(org.netconsole.link.sf.SfVersion.V1) + " (1.x) and "
+                + gateway.port(org.netconsole.link.sf.SfVersion.V2) + " (2.x)";
     }
 
     /** Any thread; never waits for a connect or disconnect in progress. */

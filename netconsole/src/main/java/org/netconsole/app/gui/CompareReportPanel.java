@@ -13,12 +13,13 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.toolkit.ColumnTableModel.Column;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.io.CompareReportJson.NetMoteBreakdown;
 import org.netconsole.app.io.CompareReportJson.Report;
 import org.netconsole.app.io.CompareReportJson.Session;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.model.SessionSummary;
 
 /**

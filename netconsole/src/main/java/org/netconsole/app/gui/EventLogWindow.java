@@ -15,7 +15,8 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTable;
 import javax.swing.table.DefaultTableCellRenderer;
-import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.toolkit.ColumnTableModel.Column;
 
 /**
  * View > Event log: every event of the {@link EventLog} with its date and time, newest at the bottom

@@ -24,7 +24,8 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTable;
 import javax.swing.KeyStroke;
-import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.toolkit.ColumnTableModel.Column;
 
 /**
  * Help: Documentation (the bundled pages, F1), Keyboard shortcuts (read from the menus' own

@@ -1,5 +1,7 @@
 package org.netconsole.app.gui;
 
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.LookAndFeel;
 import com.formdev.flatlaf.FlatLaf;
 import java.awt.BorderLayout;
 import java.awt.Color;
@@ -25,7 +27,7 @@ import javax.swing.JSplitPane;
 import javax.swing.JTabbedPane;
 import javax.swing.JToolBar;
 import org.netconsole.app.model.ModelSnapshot;
-import org.netconsole.app.replay.Timeline;
+import org.netconsole.link.replay.Timeline;
 import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.Settings;
@@ -231,7 +233,7 @@ public final class MainWindow extends JFrame {
         // Network view's details pane took half the view): every split keeps the place it had
         java.util.Map<JSplitPane, int[]> dividers = new java.util.HashMap<>();
         splits(getRootPane(), dividers);
-        NetConsoleGui.installLookAndFeel(on);
+        LookAndFeel.install(on);
         FlatLaf.updateUI();
         dividers.forEach(MainWindow::keepDivider);
         layout.updateKnobVisibility();

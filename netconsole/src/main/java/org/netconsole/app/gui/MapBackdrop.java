@@ -7,6 +7,8 @@ import java.awt.RenderingHints;
 import java.awt.geom.AffineTransform;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.PixelTransform;

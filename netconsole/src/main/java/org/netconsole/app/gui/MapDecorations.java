@@ -10,6 +10,8 @@ import java.awt.geom.Rectangle2D;
 import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 import org.netconsole.app.session.Format;
 
 /**

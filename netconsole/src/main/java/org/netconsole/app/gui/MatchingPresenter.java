@@ -5,7 +5,7 @@ import java.util.function.Supplier;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JToggleButton;
-import org.netconsole.app.cli.types.Plural;
+import org.netconsole.link.cli.types.Plural;
 import org.netconsole.app.session.Format;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;

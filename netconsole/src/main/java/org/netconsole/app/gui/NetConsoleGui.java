@@ -1,32 +1,13 @@
 package org.netconsole.app.gui;
 
-import com.formdev.flatlaf.FlatDarkLaf;
-import com.formdev.flatlaf.FlatLightLaf;
 import java.awt.GraphicsEnvironment;
-import java.awt.Font;
 import javax.swing.SwingUtilities;
-import javax.swing.UIManager;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.toolkit.LookAndFeel;
 
-/** Starts the window: look and feel (FlatLaf, light or dark, HiDPI-aware), then the frame on the EDT. */
+/** Starts the window: the shared look and feel ({@link LookAndFeel}), then the frame on the EDT. */
 public final class NetConsoleGui {
     private NetConsoleGui() {
-    }
-
-    /** Installs FlatLaf; call on the EDT before creating components. */
-    public static void installLookAndFeel(boolean dark) {
-        if (dark) {
-            FlatDarkLaf.setup();
-        } else {
-            FlatLightLaf.setup();
-        }
-        // a field laptop is read at arm's length: one point larger than the look and feel's own
-        // default (taken from its defaults, so switching themes does not grow it again)
-        Font f = UIManager.getLookAndFeelDefaults().getFont("defaultFont");
-        if (f != null) {
-            UIManager.put("defaultFont", f.deriveFont(f.getSize2D() + 1f));
-        }
-        UIManager.put("Table.showHorizontalLines", true);
-        UIManager.put("TabbedPane.showTabSeparators", true);
     }
 
     /** Opens the window and waits until it is closed and its link and recording are closed. */
@@ -47,11 +28,11 @@ public final class NetConsoleGui {
      */
     public static void launch(MainWindow.Options options, java.util.function.Consumer<MainWindow> created) {
         if (GraphicsEnvironment.isHeadless()) {
-            throw new org.netconsole.app.Cli.UserException("no display for the GUI (DISPLAY is not set); "
+            throw new Cli.UserException("no display for the GUI (DISPLAY is not set); "
                     + "use a subcommand, e.g. 'netconsole decode', or run under xvfb-run");
         }
         SwingUtilities.invokeLater(() -> {
-            installLookAndFeel(options.settings().dark());
+            LookAndFeel.install(options.settings().dark());
             MainWindow w = new MainWindow(options);
             created.accept(w);
             w.setVisible(true);

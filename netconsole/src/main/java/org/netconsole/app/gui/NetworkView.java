@@ -11,7 +11,6 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
-import java.awt.event.MouseWheelEvent;
 import java.awt.geom.AffineTransform;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
@@ -29,13 +28,17 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import org.netconsole.app.cli.types.Plural;
-import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.PanZoom;
+import org.netconsole.toolkit.Viewport;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NavMoteInfo;
 import org.netconsole.app.model.NetworkSnapshot;
 import org.netconsole.app.model.NodeInfo;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.app.session.Format;
 
@@ -109,8 +112,7 @@ public final class NetworkView extends JPanel {
 
     public void setMap(MapBackdrop m) {
         map = m;
-        canvas.fitPending = true;
-        canvas.repaint();
+        canvas.panZoom.refit();
     }
 
     public void update(ModelSnapshot s) {
@@ -118,7 +120,7 @@ public final class NetworkView extends JPanel {
         net = s.network();
         layout = new NetworkLayout(net, NetworkLayout.DEFAULT_SPACING_M);
         if (firstNodes || net.nodes().size() != tableModel.getRowCount()) {
-            canvas.fitPending = true;
+            canvas.panZoom.refit();
         }
         syncing = true;
         try {
@@ -230,55 +232,22 @@ public final class NetworkView extends JPanel {
 
     /** Paints the network; the viewport is kept across snapshots so the operator's zoom stays. */
     private final class Canvas extends JComponent {
+        private final PanZoom panZoom;
         private Viewport vp = Viewport.IDENTITY;
-        private boolean fitPending = true;
-        /** The operator panned or zoomed since the last fit: a resize keeps the view. */
-        private boolean moved;
-        private int fittedWidth;
-        private int fittedHeight;
-        private Point2D dragFrom;
 
         Canvas() {
             setPreferredSize(new Dimension(640, 420));
-            MouseAdapter m = new MouseAdapter() {
+            panZoom = PanZoom.install(this);
+            addMouseListener(new MouseAdapter() {
                 @Override
                 public void mousePressed(MouseEvent e) {
-                    dragFrom = e.getPoint();
                     int hit = hit(e.getX(), e.getY());
                     if (hit != Integer.MIN_VALUE) {
                         select(hit, true);
                     }
                 }
-
-                @Override
-                public void mouseDragged(MouseEvent e) {
-                    if (dragFrom != null) {
-                        vp = vp.pan(e.getX() - dragFrom.getX(), e.getY() - dragFrom.getY());
-                        moved = true;
-                        dragFrom = e.getPoint();
-                        repaint();
-                    }
-                }
-
-                @Override
-                public void mouseWheelMoved(MouseWheelEvent e) {
-                    vp = vp.zoomAt(e.getX(), e.getY(), Math.pow(1.15, -e.getPreciseWheelRotation()));
-                    moved = true;
-                    repaint();
-                }
-
-                @Override
-                public void mouseClicked(MouseEvent e) {
-                    if (e.getClickCount() == 2) {
-                        fitPending = true;
-                        repaint();
-                    }
-                }
-            };
-            addMouseListener(m);
-            addMouseMotionListener(m);
-            addMouseWheelListener(m);
-            setToolTipText("Drag to pan, wheel to zoom, double-click to fit");
+            });
+            setToolTipText(PanZoom.TOOLTIP);
         }
 
         int hit(int x, int y) {
@@ -314,20 +283,13 @@ public final class NetworkView extends JPanel {
             g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g.setColor(palette.background());
             g.fillRect(0, 0, getWidth(), getHeight());
-            if (!moved && getWidth() > 0 && (getWidth() != fittedWidth || getHeight() != fittedHeight)) {
-                fitPending = true; // the window was resized: fit again, unless the operator moved the view
-            }
-            if (fitPending && getWidth() > 0) {
+            vp = panZoom.fit(() -> {
                 var b = layout.bounds();
                 if (map != null) {
                     b.add(map.world());
                 }
-                vp = Viewport.fit(b, getWidth(), getHeight(), 72);
-                fitPending = false;
-                moved = false;
-                fittedWidth = getWidth();
-                fittedHeight = getHeight();
-            }
+                return b;
+            }, 72);
             if (map != null) {
                 map.paint(g, vp, palette, getWidth(), getHeight());
             } else {

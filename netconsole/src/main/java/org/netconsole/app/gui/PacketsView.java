@@ -20,11 +20,12 @@ import javax.swing.JTextField;
 import javax.swing.JToggleButton;
 import javax.swing.event.DocumentEvent;
 import javax.swing.event.DocumentListener;
-import org.netconsole.app.cli.types.Plural;
-import org.netconsole.app.gui.ColumnTableModel.Column;
+import org.netconsole.toolkit.ColumnTableModel;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.toolkit.ColumnTableModel.Column;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.PacketRecord;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.session.Format;
 
 /**

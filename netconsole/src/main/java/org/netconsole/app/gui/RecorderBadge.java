@@ -4,7 +4,7 @@ import java.awt.Color;
 import java.awt.Font;
 import javax.swing.BorderFactory;
 import javax.swing.JLabel;
-import org.netconsole.app.io.RecorderHealth;
+import org.netconsole.link.record.RecorderHealth;
 
 /**
  * A status-bar badge for the recorder: green REC while every byte is written, red REC FAILING while

@@ -8,7 +8,7 @@ import javax.swing.JSlider;
 import javax.swing.JToggleButton;
 import javax.swing.JPanel;
 import javax.swing.Timer;
-import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.app.session.Format;
 
 /**

@@ -1,5 +1,6 @@
 package org.netconsole.app.gui;
 
+import org.netconsole.toolkit.Palette;
 import com.formdev.flatlaf.util.UIScale;
 import java.awt.Component;
 import java.awt.Dimension;
@@ -22,7 +23,7 @@ import javax.swing.UIManager;
 import javax.swing.border.Border;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NodeInfo;
-import org.netconsole.app.model.PacketSummaries;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.model.SessionSummary;
 import org.netconsole.app.session.Format;
 import org.netconsole.core.reassembly.SessionKey;

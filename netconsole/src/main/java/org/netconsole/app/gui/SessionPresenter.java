@@ -17,7 +17,7 @@ import org.netconsole.app.session.SessionCommand;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.SessionIdentity;
 import org.netconsole.app.session.Settings;
-import org.netconsole.app.cli.types.Plural;
+import org.netconsole.link.cli.types.Plural;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.reassembly.SessionKey;

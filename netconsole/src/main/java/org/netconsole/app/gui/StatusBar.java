@@ -118,7 +118,7 @@ public final class StatusBar extends JPanel {
     }
 
     /** The recorder's health badge; null: nothing is being recorded. */
-    public void showRecorder(org.netconsole.app.io.RecorderHealth h) {
+    public void showRecorder(org.netconsole.link.record.RecorderHealth h) {
         recorder.setHealth(h);
     }
 

@@ -17,6 +17,8 @@ import javax.swing.JCheckBox;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.app.session.Format;
 import org.netconsole.core.trajectory.Trajectory;

@@ -1,5 +1,6 @@
 package org.netconsole.app.model;
 
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Packet;

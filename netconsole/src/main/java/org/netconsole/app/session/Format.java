@@ -61,7 +61,7 @@ public final class Format {
 
     /** "0x8001 session 3". */
     public static String session(org.netconsole.core.reassembly.SessionKey k) {
-        return org.netconsole.app.model.PacketSummaries.id(k.navmote()) + " session " + k.session();
+        return org.netconsole.link.dump.PacketSummaries.id(k.navmote()) + " session " + k.session();
     }
 
     public static String metres(double m) {

@@ -6,9 +6,9 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.gateway.Gateway;
 import org.netconsole.app.gateway.GatewayConfig;
-import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.Await;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.source.Await;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
 

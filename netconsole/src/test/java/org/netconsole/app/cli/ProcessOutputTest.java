@@ -19,7 +19,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.ChildJvm;
+import org.netconsole.link.ChildJvm;
 import org.netconsole.app.Main;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.testing.SyntheticWalk;

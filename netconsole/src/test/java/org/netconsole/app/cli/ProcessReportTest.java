@@ -23,7 +23,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Version;
-import org.netconsole.app.io.PacketInput;
+import org.netconsole.link.dump.PacketInput;
 import org.netconsole.core.msg.Message;
 
 /**
@@ -234,13 +234,13 @@ class ProcessReportTest {
         // the exit code of every other output that cannot be written (README, exit status)
         Path missing = dir.resolve("no-such-folder/r.html");
         var r = DrCommandsTest.run("process", lap.capture().toString(), "--report", missing.toString());
-        assertThat(r.code()).isEqualTo(org.netconsole.app.Cli.EXIT_WRITE_FAILED);
+        assertThat(r.code()).isEqualTo(org.netconsole.link.cli.Cli.EXIT_WRITE_FAILED);
         assertThat(r.err().strip()).startsWith("process: --report: cannot write " + missing + ": ")
                 .doesNotContain("\n").doesNotContain("Exception");
         Path folder = dir.resolve("is-a-folder.html");
         Files.createDirectories(folder.resolve("inside"));
         r = DrCommandsTest.run("process", lap.capture().toString(), "--report", folder.toString());
-        assertThat(r.code()).isEqualTo(org.netconsole.app.Cli.EXIT_WRITE_FAILED);
+        assertThat(r.code()).isEqualTo(org.netconsole.link.cli.Cli.EXIT_WRITE_FAILED);
         assertThat(r.err().strip()).startsWith("process: --report: cannot write " + folder).doesNotContain("\n");
         assertThat(folder.resolve("inside")).isDirectory();
         try (var files = Files.list(dir)) {
@@ -276,7 +276,7 @@ class ProcessReportTest {
                 harsh[1].toString());
         assertThat(r.code()).as(r.err()).isZero();
         Document d = Jsoup.parse(html.toFile(), "UTF-8");
-        var c = org.netconsole.listener.compare.Compare.standard().run(harsh[1], harsh[0]).sessions().get(0);
+        var c = org.netconsole.link.compare.Compare.standard().run(harsh[1], harsh[0]).sessions().get(0);
         assertThat(c.missingCount()).as("harsh losses lose downloaded lines").isPositive();
         assertThat(d.getElementById("listener")).isNotNull();
         assertThat(d.select("nav a[href=#listener]")).hasSize(1);

@@ -1,8 +1,8 @@
 package org.netconsole.app.gateway;
 
 import org.junit.jupiter.api.AfterEach;
-import org.netconsole.app.link.Await;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.source.Await;
+import org.netconsole.link.sf.SfVersion;
 
 import java.io.IOException;
 import java.time.Duration;

@@ -3,18 +3,18 @@ package org.netconsole.app.gateway;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.link.Await;
-import org.netconsole.app.link.ReconnectPolicy;
-import org.netconsole.app.link.SerialByteSource;
-import org.netconsole.app.link.SocatPty;
-import org.netconsole.app.sf.SfConnection;
-import org.netconsole.app.sf.SfPlatform;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.source.Await;
+import org.netconsole.link.source.ReconnectPolicy;
+import org.netconsole.link.source.SerialByteSource;
+import org.netconsole.link.source.SocatPty;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.Packet;
-import org.netconsole.app.sf.SfPackets;
+import org.netconsole.link.sf.SfPackets;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.ScenarioSpec;
@@ -248,7 +248,7 @@ class GatewayLoadTest {
             try (link; feeder; g) {
                 g.start();
                 link.start(g);
-                feeder.start(new org.netconsole.app.link.CollectingSink());
+                feeder.start(new org.netconsole.link.source.CollectingSink());
                 List<Client> clients = new ArrayList<>();
                 for (int i = 0; i < nClients; i++) {
                     Client c = new Client(g.port(i % 2 == 0 ? SfVersion.V1 : SfVersion.V2), sendNanos, capture, i);

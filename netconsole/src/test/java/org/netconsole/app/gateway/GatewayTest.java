@@ -2,10 +2,10 @@ package org.netconsole.app.gateway;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
-import org.netconsole.app.link.Await;
-import org.netconsole.app.sf.SfConnection;
-import org.netconsole.app.sf.SfPackets;
-import org.netconsole.app.sf.SfVersion;
+import org.netconsole.link.source.Await;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;

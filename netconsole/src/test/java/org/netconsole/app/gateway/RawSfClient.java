@@ -1,7 +1,7 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.app.sf.SfConnection;
-import org.netconsole.app.sf.SfPlatform;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPlatform;
 
 import java.io.IOException;
 import java.net.InetAddress;

@@ -10,6 +10,7 @@ import java.awt.geom.Point2D;
 import java.nio.file.Path;
 import javax.swing.AbstractButton;
 import javax.swing.JComponent;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;

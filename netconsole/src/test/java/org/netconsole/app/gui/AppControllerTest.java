@@ -9,7 +9,7 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.SessionRecorder;
+import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.TestFrames;
 import org.netconsole.core.source.ByteSink;
@@ -100,8 +100,8 @@ class AppControllerTest {
         long start = 1_600_000_000_000_000L; // September 2020: far from the wall clock
         byte[] capture = FieldCapture.build(6, 40, 55);
         try (AppController c = new AppController(null, last::set)) {
-            var r = c.replay(new org.netconsole.app.replay.CaptureTimeline("old.uart", capture, 57600, start),
-                    org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+            var r = c.replay(new org.netconsole.link.replay.CaptureTimeline("old.uart", capture, 57600, start),
+                    org.netconsole.link.replay.ReplaySource.FULL_SPEED);
             long deadline = System.nanoTime() + 10_000_000_000L;
             while (!(r.atEnd() && last.get() != null && last.get().status() != null
                     && last.get().status().state() == SourceStatus.State.ENDED) && System.nanoTime() < deadline) {

@@ -10,6 +10,7 @@ import java.net.Socket;
 import java.nio.file.Path;
 import javax.swing.AbstractButton;
 import javax.swing.JLabel;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;

@@ -20,13 +20,14 @@ import javax.swing.JMenuItem;
 import javax.swing.JPanel;
 import javax.swing.JTextField;
 import javax.swing.SwingUtilities;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.PacketInput;
+import org.netconsole.link.dump.PacketInput;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.TestFrames;
-import org.netconsole.app.replay.Replays;
+import org.netconsole.link.replay.Replays;
 import org.netconsole.core.msg.Message;
 import org.netconsole.maps.export.ExportFormat;
 

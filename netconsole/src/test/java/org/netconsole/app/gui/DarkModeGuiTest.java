@@ -9,13 +9,14 @@ import java.nio.file.Path;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JSplitPane;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.replay.CaptureTimeline;
-import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.link.replay.CaptureTimeline;
+import org.netconsole.link.replay.ReplaySource;
 
 /**
  * View > Dark mode while the window runs: every split keeps its place (the Network view's details pane

@@ -6,6 +6,8 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.session.Settings;
@@ -45,7 +47,7 @@ class DisturbanceGuiTest {
         s.setMap("building");
         // building and first painting the window, as GuiTestSupport.open: not timed by the watchdog
         MainWindow w = EdtWatchdog.exempt("building the window", () -> {
-            NetConsoleGui.installLookAndFeel(dark);
+            LookAndFeel.install(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(dir, s, null, false));
             m.setSize(width, height);
             m.setVisible(true);
@@ -61,7 +63,7 @@ class DisturbanceGuiTest {
         try {
             await("the replay", () -> w.controller().sourceInfo().replay() != null, 20);
             onEdt(() -> {
-                w.controller().sourceInfo().replay().setSpeed(org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+                w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
                 return null;
             });
             await("the end of the replay", () -> w.controller().sourceInfo().replay().atEnd()

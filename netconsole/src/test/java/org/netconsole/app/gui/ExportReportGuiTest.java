@@ -12,13 +12,14 @@ import java.security.MessageDigest;
 import java.util.HexFormat;
 import javax.swing.JLabel;
 import javax.swing.JMenuItem;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.jsoup.Jsoup;
 import org.jsoup.nodes.Document;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.sim.FieldTest;
@@ -59,8 +60,8 @@ class ExportReportGuiTest {
         Files.write(listener, sim.listenerCapture());
         // the Listener's compare report, as Data > Open compare report... shows it
         var compare = org.netconsole.app.io.CompareReportJson.report(new com.fasterxml.jackson.databind.ObjectMapper()
-                .readTree(org.netconsole.listener.compare.ReportJson.toJson(
-                        org.netconsole.listener.compare.Compare.standard().run(listener, capture))));
+                .readTree(org.netconsole.link.compare.ReportJson.toJson(
+                        org.netconsole.link.compare.Compare.standard().run(listener, capture))));
         w = GuiTestSupport.open(dir, "report", false);
         onEdt(() -> {
             w.openCapture(capture);

@@ -14,6 +14,8 @@ import java.util.prefs.Preferences;
 import javax.imageio.ImageIO;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 import org.netconsole.app.session.Settings;
 
 /** Opens real windows under a display (xvfb-run in CI); skips when there is none. */
@@ -57,7 +59,7 @@ final class GuiTestSupport {
         boolean dark = s.dark();
         // building and first painting the window: before the operator sees it, so not timed by the watchdog
         MainWindow w = EdtWatchdog.exempt("building the window", () -> {
-            NetConsoleGui.installLookAndFeel(dark);
+            LookAndFeel.install(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(recordings, s, null, demo));
             if (size != null) {
                 m.setSize(size);
@@ -80,14 +82,14 @@ final class GuiTestSupport {
      */
     static void replayToTheEnd(MainWindow w, byte[] capture, String name) throws Exception {
         onEdt(() -> {
-            w.replay(new org.netconsole.app.replay.CaptureTimeline(name, capture, 57600, 1_700_000_000_000_000L),
+            w.replay(new org.netconsole.link.replay.CaptureTimeline(name, capture, 57600, 1_700_000_000_000_000L),
                     "file:" + name);
             return null;
         });
         await("the replay of " + name, () -> w.controller().sourceInfo().replay() != null
                 && w.controller().sourceInfo().description().contains(name), 20);
         onEdt(() -> {
-            w.controller().sourceInfo().replay().setSpeed(org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+            w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
             return null;
         });
         await("the end of " + name, () -> w.controller().sourceInfo().replay().atEnd() && w.snapshot().status() != null
@@ -103,7 +105,7 @@ final class GuiTestSupport {
     static void demoToTheEnd(MainWindow w) throws Exception {
         await("the demo replay", () -> w.controller().sourceInfo().replay() != null, 20);
         onEdt(() -> {
-            w.controller().sourceInfo().replay().setSpeed(org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+            w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
             return null;
         });
         await("the end of the demo", () -> w.controller().sourceInfo().replay().atEnd()

@@ -6,13 +6,14 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
 import java.nio.file.Path;
 import javax.swing.JTable;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.replay.CaptureTimeline;
-import org.netconsole.app.replay.ReplaySource;
+import org.netconsole.link.replay.CaptureTimeline;
+import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;
 

@@ -6,6 +6,7 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
+import org.netconsole.toolkit.Viewport;
 import org.junit.jupiter.api.Test;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.PacketRecord;

@@ -9,9 +9,10 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
 import javax.swing.SwingUtilities;
+import org.netconsole.toolkit.LookAndFeel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.RecorderHealth;
+import org.netconsole.link.record.RecorderHealth;
 import org.netconsole.app.model.ModelSnapshot;
 
 /** The recorder's badge: green while every byte is written, red while writes fail, amber for a hole. */
@@ -53,7 +54,7 @@ class RecorderBadgeTest {
         Path png = Path.of("target", "screenshots", "statusbar-recorder.png");
         Files.createDirectories(png.getParent());
         SwingUtilities.invokeAndWait(() -> {
-            NetConsoleGui.installLookAndFeel(false);
+            LookAndFeel.install(false);
             StatusBar bar = new StatusBar(new EventLog(java.time.Clock.systemUTC()));
             bar.update(ModelSnapshot.EMPTY, new AppController.SourceInfo("serial@/dev/ttyUSB0", true, null, dir,
                     "cannot write packets.jsonl: No space left on device; received data is being lost"));

@@ -7,6 +7,7 @@ import java.awt.Dimension;
 import java.nio.file.Path;
 import javax.swing.JComponent;
 import javax.swing.JMenu;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 

@@ -11,11 +11,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import javax.swing.JLabel;
+import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.SocatPty;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.source.SocatPty;
 import org.netconsole.app.model.TestFrames;
 
 /** A socat pty pair as the RelayMote's cable: connect from the toolbar, unplug, see the reconnect. */

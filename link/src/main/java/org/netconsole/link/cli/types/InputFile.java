@@ -1,0 +1,71 @@
+package org.netconsole.link.cli.types;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+
+/**
+ * A file the command will read (captures, dumps, calibration and deployment files), checked before any
+ * work: a file that cannot be opened is one line naming it and why. Options take the {@link Converter}.
+ */
+public final class InputFile {
+    private InputFile() {
+    }
+
+    /** {@code path} if it can be opened for reading; otherwise "path: why". */
+    public static Path check(Path path) {
+        if (Files.isDirectory(path)) {
+            throw new IllegalArgumentException(path + ": is a directory, not a file");
+        }
+        try (InputStream in = Files.newInputStream(path)) {
+            return path;
+        } catch (IOException e) {
+            throw new IllegalArgumentException(path + ": " + reason(e));
+        }
+    }
+
+    /**
+     * Checks the input files of a command's positional parameters before any work: one line naming
+     * the first that cannot be opened, exit 2. (Positional files are checked here rather than by a
+     * converter, so that an unknown option before them is reported as such, not as a missing file.)
+     */
+    public static void checkAll(java.util.List<Path> paths) {
+        for (Path p : paths) {
+            try {
+                check(p);
+            } catch (IllegalArgumentException e) {
+                throw new org.netconsole.link.cli.Cli.UserException(e.getMessage());
+            }
+        }
+    }
+
+    /** Why a file could not be opened, in words (the JDK's FileSystemException message is often the path alone). */
+    public static String reason(IOException e) {
+        if (e instanceof NoSuchFileException) {
+            return "no such file";
+        }
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof FileSystemException f && f.getReason() != null) {
+            return f.getReason().toLowerCase(java.util.Locale.ROOT);
+        }
+        String m = e.getMessage();
+        return m == null || m.isBlank() ? e.getClass().getSimpleName() : m;
+    }
+
+    public static final class Converter extends ParsingConverter<Path> {
+        @Override
+        protected Path parse(String text) {
+            try {
+                return check(Path.of(text));
+            } catch (java.nio.file.InvalidPathException e) {
+                throw new IllegalArgumentException("'" + text + "' is not a file name (" + e.getReason() + ")");
+            }
+        }
+    }
+}

@@ -1,0 +1,251 @@
+package org.netconsole.link.dump;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayDeque;
+import java.util.Arrays;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.LinkedBlockingQueue;
+import org.netconsole.core.msg.PacketDecoder;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.DecoderCounters;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.RawFrame;
+
+/**
+ * Decodes and formats a capture file on several threads: the file is cut into blocks of about a
+ * mebibyte at flags where a decoder's state does not depend on what came before
+ * (FrameDecoder#lastBlockStart), each block is decoded and formatted on a worker into its own
+ * buffer, and the buffers are written in stream order, on the caller's thread only (so the caller
+ * sees every write that fails). The output is byte for byte that of one decoder over the whole
+ * file. Memory: a few blocks in flight.
+ */
+public final class CaptureBlocks {
+    static final int BLOCK = 1 << 18;
+    // A region this long with no flag to cut at (line noise, a dead link) is decoded in one piece.
+    private static final int MAX_BLOCK = 64 << 20;
+
+    /** How one packet or raw frame becomes output bytes; called on worker threads. */
+    public interface Format {
+        void packet(AsciiBuffer b, ReceivedPacket p);
+
+        void raw(AsciiBuffer b, RawFrame f);
+    }
+
+    private record Block(byte[] in, AsciiBuffer out, DecoderCounters counters, long packets, long malformed,
+                         long raw) {
+    }
+
+    private CaptureBlocks() {
+    }
+
+    /**
+     * How many of {@code wanted} workers fit in a quarter of the heap, each with a few blocks in
+     * flight (input and about ten times that of output); below 2 a capture is better decoded on one
+     * thread, streaming, so a small heap ({@code -Xmx32m}) still decodes any capture.
+     */
+    public static int workersFor(int wanted) {
+        long perWorker = 14L * BLOCK;
+        return (int) Math.max(0, Math.min(wanted, Runtime.getRuntime().maxMemory() / 4 / perWorker - 2));
+    }
+
+    /** Decodes {@code path} (a capture) with {@code workers} threads, writing the formatted output to {@code out}. */
+    public static PacketInput.Summary decode(Path path, int workers, Format format, OutputStream out)
+            throws IOException {
+        return decode(path, workers, format, out, BLOCK, MAX_BLOCK);
+    }
+
+    static PacketInput.Summary decode(Path path, int workers, Format format, OutputStream out, int blockBytes,
+                                      int maxBlockBytes) throws IOException {
+        ExecutorService pool = Executors.newFixedThreadPool(workers, r -> {
+            Thread t = new Thread(r, "decode-block");
+            t.setDaemon(true);
+            return t;
+        });
+        ArrayDeque<Future<Block>> pending = new ArrayDeque<>();
+        // Output buffers go round: a block's buffer is reused once written (no fresh 10 MB per block).
+        BlockingQueue<AsciiBuffer> buffers = new LinkedBlockingQueue<>();
+        // Input arrays go round too; a carry that grew past half of one (no flag to cut at) gets its own.
+        BlockingQueue<byte[]> inputs = new LinkedBlockingQueue<>();
+        for (int i = 0; i < workers + 2; i++) {
+            buffers.add(new AsciiBuffer(12 * blockBytes)); // JSON is about ten times the capture
+            inputs.add(new byte[2 * blockBytes]);
+        }
+        Totals totals = new Totals(buffers, inputs, 2 * blockBytes);
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] carry = new byte[0];
+            long carryOffset = 0;
+            boolean first = true;
+            while (true) {
+                // The bytes carried over (from the last cut on), then a block's worth read after them.
+                byte[] data = carry.length + blockBytes <= 2 * blockBytes ? take(inputs)
+                        : new byte[carry.length + blockBytes];
+                System.arraycopy(carry, 0, data, 0, carry.length);
+                int got = in.readNBytes(data, carry.length, blockBytes);
+                int size = carry.length + got;
+                boolean last = got < blockBytes;
+                int cut = last ? -1 : FrameDecoder.lastBlockStart(data, 1, size);
+                if (cut < 0 && !last) {
+                    if (size < maxBlockBytes) {
+                        carry = Arrays.copyOf(data, size);
+                        totals.giveBack(data);
+                        continue;
+                    }
+                    // Nowhere to cut in maxBlockBytes: the rest of the file goes to one decoder, here.
+                    while (!pending.isEmpty()) {
+                        totals.add(get(pending.poll()), out);
+                    }
+                    BlockTask t = new BlockTask(carryOffset, !first, format, take(buffers), data);
+                    t.feed(data, size);
+                    byte[] more = new byte[blockBytes];
+                    for (int n; (n = in.readNBytes(more, 0, blockBytes)) > 0; ) {
+                        t.feed(more, n);
+                        t.out.writeTo(out);
+                    }
+                    totals.add(t.result(), out);
+                    break;
+                }
+                int end = cut < 0 ? size : cut + 1;
+                long offset = carryOffset;
+                boolean atFlag = !first;
+                AsciiBuffer buffer = take(buffers);
+                pending.add(pool.submit(() -> {
+                    BlockTask t = new BlockTask(offset, atFlag, format, buffer, data);
+                    t.feed(data, end);
+                    return t.result();
+                }));
+                while (pending.size() > workers + 1) {
+                    totals.add(get(pending.poll()), out);
+                }
+                if (cut < 0) {
+                    break;
+                }
+                carry = Arrays.copyOfRange(data, cut, size);
+                carryOffset += cut;
+                first = false;
+            }
+            while (!pending.isEmpty()) {
+                totals.add(get(pending.poll()), out);
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+        return new PacketInput.Summary(PacketInput.Format.CAPTURE, totals.counters.bytes(), totals.counters,
+                totals.packets, 0, totals.malformed, totals.raw, java.util.Map.of(), PacketInput.sidecarGaps(path));
+    }
+
+    private static <T> T take(BlockingQueue<T> buffers) throws IOException {
+        try {
+            return buffers.take();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IOException("interrupted");
+        }
+    }
+
+    /** Sums of the blocks written so far (main thread only). */
+    private static final class Totals {
+        final BlockingQueue<AsciiBuffer> buffers;
+        final BlockingQueue<byte[]> inputs;
+        final int inputSize;
+        DecoderCounters counters = DecoderCounters.ZERO;
+        long packets;
+        long malformed;
+        long raw;
+
+        Totals(BlockingQueue<AsciiBuffer> buffers, BlockingQueue<byte[]> inputs, int inputSize) {
+            this.buffers = buffers;
+            this.inputs = inputs;
+            this.inputSize = inputSize;
+        }
+
+        void giveBack(byte[] input) {
+            if (input.length == inputSize) {
+                inputs.add(input);
+            }
+        }
+
+        void add(Block b, OutputStream out) throws IOException {
+            b.out.writeTo(out);
+            buffers.add(b.out);
+            giveBack(b.in);
+            packets += b.packets;
+            malformed += b.malformed;
+            raw += b.raw;
+            counters = counters.plus(b.counters);
+        }
+    }
+
+    private static Block get(Future<Block> f) throws IOException {
+        try {
+            return f.get();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IOException("interrupted");
+        } catch (ExecutionException e) {
+            // a worker's failure is the caller's: an OutOfMemoryError stays one (one line, exit 4)
+            if (e.getCause() instanceof RuntimeException r) {
+                throw r;
+            }
+            if (e.getCause() instanceof Error err) {
+                throw err;
+            }
+            throw new IOException(e.getCause());
+        }
+    }
+
+    /** One block's decoder and output; the first block starts the stream, the others at a flag. */
+    private static final class BlockTask implements FrameListener {
+        final AsciiBuffer out;
+        final byte[] in;
+        final Format format;
+        final PacketDecoder decoder;
+        boolean skipFlag;
+        long packets;
+        long raw;
+
+        BlockTask(long offset, boolean atFlag, Format format, AsciiBuffer out, byte[] in) {
+            this.out = out;
+            this.in = in;
+            this.format = format;
+            this.skipFlag = atFlag;
+            this.decoder = atFlag ? PacketDecoder.fromFlag(offset, this::packet, this)
+                    : new PacketDecoder(this::packet, f -> { }, this);
+        }
+
+        /** The first {@code n} bytes of {@code data}. */
+        void feed(byte[] data, int n) {
+            int from = skipFlag ? 1 : 0; // that flag is the decoder's starting state
+            skipFlag = false;
+            decoder.onBytes(data, from, n - from, 0L);
+        }
+
+        private void packet(ReceivedPacket p) {
+            packets++;
+            format.packet(out, p);
+        }
+
+        @Override
+        public void onFrame(Frame frame) {
+        }
+
+        @Override
+        public void onRawFrame(RawFrame frame) {
+            raw++;
+            format.raw(out, frame);
+        }
+
+        Block result() {
+            return new Block(in, out, decoder.frameCounters(), packets, decoder.malformedMessages(), raw);
+        }
+    }
+}

@@ -1,0 +1,357 @@
+package org.netconsole.link.dump;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.function.Consumer;
+import java.util.function.LongConsumer;
+import org.netconsole.link.record.RecordingGap;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.msg.PacketDecoder;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.DecoderCounters;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.RawFrame;
+
+/**
+ * Reads what the field team brings back: a raw UART capture or a JSON Lines decoded dump (told
+ * apart by their first lines, {@link #detect}), delivering packets in stream order on the caller's
+ * thread; good-CRC frames that are not packets (a capture's, or a dump's raw-frame lines) go to
+ * their own callback. Dump lines are read strictly ({@link DumpLineReader}); rejected lines are
+ * counted by reason. Holes the recorder marked (a gap line in a dump, the sidecar {@code X.gaps} of a capture
+ * {@code X}) are reported in the summary.
+ */
+public final class PacketInput {
+    private static final int CHUNK = 1 << 16;
+    /** How much of a file {@link #detect} looks at. */
+    private static final int HEAD = 1 << 20;
+    /** A dump line longer than this is not one of ours (ours are under 1 kB). */
+    private static final int MAX_LINE = 1 << 16;
+
+    private PacketInput() {
+    }
+
+    public enum Format { CAPTURE, JSONL }
+
+    /**
+     * What a read found.
+     *
+     * @param frames   frame-level counters (captures) or zero (dumps)
+     * @param packets  packets delivered
+     * @param badLines dump lines that were not a valid packet object (dumps only)
+     * @param malformedMessages packets of a known type whose payload did not fit
+     * @param rawFrames good-CRC frames that are not packets (captures), or dump lines recording one
+     * @param badLineReasons    badLines by reason ("bad am", "crc mismatch", "trailing data", ...), sorted
+     * @param gaps     holes in the recording, as the recorder marked them
+     */
+    public record Summary(Format format, long bytes, DecoderCounters frames, long packets, long badLines,
+                          long malformedMessages, long rawFrames, Map<String, Long> badLineReasons,
+                          List<RecordingGap> gaps) {
+        public Summary {
+            badLineReasons = java.util.Collections.unmodifiableMap(new TreeMap<>(badLineReasons));
+            gaps = List.copyOf(gaps);
+        }
+    }
+
+    /** A file that cannot be read as input; the message is one line for the user. */
+    public static final class InputException extends IOException {
+        public InputException(String message) {
+            super(message);
+        }
+    }
+
+    public static Summary read(Path path, Consumer<ReceivedPacket> out) throws IOException {
+        return read(path, out, b -> { });
+    }
+
+    /** Reads {@code path}; {@code progress} gets the bytes read so far, now and then. */
+    public static Summary read(Path path, Consumer<ReceivedPacket> out, LongConsumer progress) throws IOException {
+        return read(path, out, f -> { }, progress);
+    }
+
+    /** Reads {@code path}; {@code raw} gets the good-CRC frames that are not packets, in stream order with the packets. */
+    public static Summary read(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw, LongConsumer progress)
+            throws IOException {
+        if (Files.isDirectory(path)) {
+            throw new InputException(path + ": is a directory");
+        }
+        long size;
+        try {
+            size = Files.size(path);
+        } catch (NoSuchFileException e) {
+            throw new InputException(path + ": no such file");
+        }
+        if (size == 0) {
+            throw new InputException(path + ": empty file");
+        }
+        try {
+            return detect(path) == Format.JSONL ? readDump(path, size, out, raw, progress)
+                    : readCapture(path, out, raw, progress);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new InputException(path + ": permission denied");
+        }
+    }
+
+    /** Whether {@code path} is a readable, non-empty capture (not a dump); false lets {@link #read} say what is wrong. */
+    public static boolean isCapture(Path path) {
+        try {
+            return Files.isRegularFile(path) && Files.size(path) > 0 && detect(path) == Format.CAPTURE;
+        } catch (IOException e) {
+            return false;
+        }
+    }
+
+    /**
+     * A dump when, in the first 64 kB that hold a valid dump line or a valid frame (the first megabyte
+     * at most; after a UTF-8 byte-order mark, if any), at least one line is a valid dump line and there
+     * are at least as many of them as valid frames; anything else is a capture. A capture may begin with any byte, '{' included (it starts mid-frame), and a dump's
+     * first line may be damaged, so neither one byte nor one line decides.
+     */
+    public static Format detect(Path path) throws IOException {
+        byte[] head;
+        long size;
+        try (InputStream in = Files.newInputStream(path)) {
+            head = in.readNBytes(HEAD);
+            size = Files.size(path);
+        }
+        int start = bomLength(head);
+        DumpLineReader reader = new DumpLineReader();
+        long valid = 0;
+        long[] frames = {0};
+        org.netconsole.core.wire.FrameDecoder decoder = new org.netconsole.core.wire.FrameDecoder(f -> frames[0]++);
+        int from = start;
+        int judged = start; // bytes given to the frame decoder so far
+        for (int i = start; i <= head.length; i++) {
+            boolean end = i == head.length;
+            if (end && head.length < size) {
+                break; // a line cut by the end of the head is not judged
+            }
+            if (end || head[i] == '\n') {
+                if (i - from < MAX_LINE && !blank(head, from, i)
+                        && reader.read(head, from, i - from).rejected() == null) {
+                    valid++;
+                }
+                from = i + 1;
+                if (i - judged >= 1 << 16 || end) { // decide on 64 kB when it can be decided there
+                    decoder.feed(head, judged, i - judged, 0);
+                    judged = i;
+                    if (valid > 0 || frames[0] > 0) {
+                        break;
+                    }
+                }
+            }
+        }
+        return valid > 0 && valid >= frames[0] ? Format.JSONL : Format.CAPTURE;
+    }
+
+    private static int bomLength(byte[] b) {
+        return b.length >= 3 && (b[0] & 0xFF) == 0xEF && (b[1] & 0xFF) == 0xBB && (b[2] & 0xFF) == 0xBF ? 3 : 0;
+    }
+
+    private static boolean blank(byte[] b, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (b[i] != ' ' && b[i] != '\t' && b[i] != '\r') {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
+                                       LongConsumer progress) throws IOException {
+        long[] packets = {0};
+        long[] rawFrames = {0};
+        PacketDecoder decoder = new PacketDecoder(p -> {
+            packets[0]++;
+            out.accept(p);
+        }, f -> { }, new FrameListener() {
+            @Override
+            public void onFrame(Frame frame) {
+            }
+
+            @Override
+            public void onRawFrame(RawFrame frame) {
+                rawFrames[0]++;
+                raw.accept(frame);
+            }
+        });
+        long total = 0;
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] buf = new byte[CHUNK];
+            int n;
+            while ((n = in.read(buf)) > 0) {
+                decoder.onBytes(buf, 0, n, 0L);
+                total += n;
+                progress.accept(total);
+            }
+        }
+        return new Summary(Format.CAPTURE, total, decoder.frameCounters(), packets[0], 0,
+                decoder.malformedMessages(), rawFrames[0], Map.of(), sidecarGaps(path));
+    }
+
+    /** The holes the recorder noted for capture {@code path} in its sidecar, if there is one. */
+    static List<RecordingGap> sidecarGaps(Path path) {
+        Path sidecar = path.resolveSibling(RecordingGap.sidecarName(path.getFileName().toString()));
+        List<RecordingGap> gaps = new ArrayList<>();
+        if (!Files.isRegularFile(sidecar)) {
+            return gaps;
+        }
+        DumpLineReader reader = new DumpLineReader();
+        try {
+            for (String line : Files.readAllLines(sidecar, StandardCharsets.UTF_8)) {
+                RecordingGap g = line.isBlank() ? null : reader.read(line).gap();
+                if (g != null) {
+                    gaps.add(g);
+                }
+            }
+        } catch (IOException e) {
+            // an unreadable sidecar: the capture itself is still read
+        }
+        return gaps;
+    }
+
+    /** Splits the dump into lines on '\n' (no copy for lines inside one buffer) and reads each strictly. */
+    private static final class DumpLines {
+        final DumpLineReader reader = new DumpLineReader();
+        final Consumer<ReceivedPacket> out;
+        final Consumer<RawFrame> raw;
+        final Map<String, Long> reasons = new TreeMap<>();
+        final List<RecordingGap> gaps = new ArrayList<>();
+        long packets;
+        long bad;
+        long malformed;
+        long rawFrames;
+        byte[] carry = new byte[1024];
+        int carried;
+        boolean tooLong;
+
+        DumpLines(Consumer<ReceivedPacket> out, Consumer<RawFrame> raw) {
+            this.out = out;
+            this.raw = raw;
+        }
+
+        void bytes(byte[] b, int off, int len) {
+            int from = off;
+            for (int i = off; i < off + len; i++) {
+                if (b[i] == '\n') {
+                    if (carried == 0 && !tooLong) {
+                        line(b, from, i - from);
+                    } else {
+                        keep(b, from, i - from);
+                        endCarried();
+                    }
+                    from = i + 1;
+                }
+            }
+            keep(b, from, off + len - from);
+        }
+
+        private void keep(byte[] b, int from, int len) {
+            if (tooLong || len == 0) {
+                return;
+            }
+            if (carried + len > MAX_LINE) {
+                tooLong = true;
+                carried = 0;
+                return;
+            }
+            if (carried + len > carry.length) {
+                carry = java.util.Arrays.copyOf(carry, Math.max(carried + len, 2 * carry.length));
+            }
+            System.arraycopy(b, from, carry, carried, len);
+            carried += len;
+        }
+
+        void endCarried() {
+            if (tooLong) {
+                reject("line too long");
+            } else if (carried > 0) {
+                line(carry, 0, carried);
+            }
+            carried = 0;
+            tooLong = false;
+        }
+
+        private void line(byte[] b, int from, int len) {
+            if (len > MAX_LINE) {
+                reject("line too long");
+                return;
+            }
+            if (blank(b, from, from + len)) {
+                return;
+            }
+            DumpLineReader.Result r = reader.read(b, from, len);
+            if (r.packet() != null) {
+                if (r.packet().message() instanceof Message.Malformed) {
+                    malformed++;
+                }
+                packets++;
+                out.accept(r.packet());
+            } else if (r.raw() != null) {
+                rawFrames++;
+                raw.accept(r.raw());
+            } else if (r.gap() != null) {
+                gaps.add(r.gap());
+            } else {
+                reject(r.rejected());
+            }
+        }
+
+        private void reject(String why) {
+            bad++;
+            reasons.merge(why, 1L, Long::sum);
+        }
+    }
+
+    private static Summary readDump(Path path, long size, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
+                                    LongConsumer progress) throws IOException {
+        DumpLines lines = new DumpLines(out, raw);
+        long read = 0;
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] buf = new byte[CHUNK];
+            int n;
+            boolean first = true;
+            while ((n = in.readNBytes(buf, 0, buf.length)) > 0) {
+                int skip = first ? bomLength(n >= 3 ? buf : java.util.Arrays.copyOf(buf, n)) : 0;
+                first = false;
+                lines.bytes(buf, skip, n - skip);
+                read += n;
+                progress.accept(Math.min(read, size));
+            }
+        }
+        lines.endCarried(); // a last line without its newline
+        progress.accept(size);
+        return new Summary(Format.JSONL, size, DecoderCounters.ZERO, lines.packets, lines.bad, lines.malformed,
+                lines.rawFrames, lines.reasons, lines.gaps);
+    }
+
+    /**
+     * The one line for an input without a single valid packet, the same in every command:
+     * "x.uart: not a RelayMote capture or a NetConsole dump (no valid packet in 1,234 bytes)", with
+     * the reasons its dump lines were rejected when it was taken for a dump.
+     */
+    public static String notOurs(Path path, Summary s) {
+        StringBuilder why = new StringBuilder();
+        if (s.format() == Format.JSONL && s.badLines() > 0) {
+            why.append("; ").append(Plural.of(s.badLines(), "dump line")).append(" rejected: ");
+            s.badLineReasons().forEach((k, v) -> why.append(v).append(' ').append(k).append(", "));
+            why.setLength(why.length() - 2);
+        }
+        return path + ": not a RelayMote capture or a NetConsole dump (no valid packet in "
+                + Plural.of(s.bytes(), "byte") + why + ")";
+    }
+
+    /** One dump line back to a packet, or null when the line is not a valid packet object. */
+    public static ReceivedPacket parseDumpLine(String line) {
+        return new DumpLineReader().read(line).packet();
+    }
+}
