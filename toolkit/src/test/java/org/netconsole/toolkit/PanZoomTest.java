@@ -15,8 +15,7 @@ class PanZoomTest {
 
     @Test
     void fitsThenKeepsTheOperatorsViewAcrossAResize() {
-        JComponent c = new JPanel();
-        c.setSize(400, 300);
+        JComponent c = canvas();
         PanZoom p = PanZoom.install(c);
         Viewport v = p.fit(() -> world, 20);
         assertThat(v.scale()).isCloseTo(3.6, within(1e-9)); // (400 - 40) / 100
@@ -33,8 +32,7 @@ class PanZoomTest {
 
     @Test
     void aResizeFitsAgainWhenTheViewWasNotMoved() {
-        JComponent c = new JPanel();
-        c.setSize(400, 300);
+        JComponent c = canvas();
         PanZoom p = PanZoom.install(c);
         p.fit(() -> world, 20);
         c.setSize(800, 600);
@@ -43,8 +41,7 @@ class PanZoomTest {
 
     @Test
     void theWheelZoomsAboutThePointer() {
-        JComponent c = new JPanel();
-        c.setSize(400, 300);
+        JComponent c = canvas();
         PanZoom p = PanZoom.install(c);
         Viewport before = p.fit(() -> world, 20);
         var under = before.toWorld(120, 80);
@@ -54,6 +51,12 @@ class PanZoomTest {
         assertThat(after.scale()).isCloseTo(before.scale() * PanZoom.WHEEL_STEP, within(1e-9));
         assertThat(after.toScreenX(under.getX())).isCloseTo(120, within(1e-9));
         assertThat(after.toScreenY(under.getY())).isCloseTo(80, within(1e-9));
+    }
+
+    private static JComponent canvas() {
+        JComponent c = new JPanel();
+        c.setSize(400, 300);
+        return c;
     }
 
     private static void drag(JComponent c, int x0, int y0, int x1, int y1) {
