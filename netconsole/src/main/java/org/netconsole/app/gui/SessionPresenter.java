@@ -135,7 +135,7 @@ final class SessionPresenter {
 
     /** Called on the EDT with each new snapshot: the first session is selected, a growing one followed. */
     void onSnapshot(ModelSnapshot s) {
-        if (s.generation() < snapshot.generation()) {
+        if (s.epoch() != snapshot.epoch()) {
             // the model started afresh (another capture, a new connection, a replay seeking back): the session
             // shown next is another capture's, even under the same NavMote and session number
             epoch++;

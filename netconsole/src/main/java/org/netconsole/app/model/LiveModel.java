@@ -38,6 +38,7 @@ public final class LiveModel implements ByteSink {
     private long foreignDialect;
     private long nowMicros;
     private long generation;
+    private long epoch;
     private long changes;
     private long publishedChanges = -1;
     private SourceStatus status;
@@ -75,6 +76,7 @@ public final class LiveModel implements ByteSink {
         foreignDialect = 0;
         nowMicros = 0;
         generation = 0;
+        epoch++;
         changes++;
         publishedChanges = -1;
     }
@@ -148,7 +150,7 @@ public final class LiveModel implements ByteSink {
             packets += r[2];
         }
         double seconds = RATE_WINDOW_MICROS / 1e6;
-        return new ModelSnapshot(generation, nowMicros, decoder.frameCounters(), foreignDialect, net, log.view(), ss,
+        return new ModelSnapshot(generation, epoch, nowMicros, decoder.frameCounters(), foreignDialect, net, log.view(), ss,
                 status, bytes / seconds, packets / seconds);
     }
 

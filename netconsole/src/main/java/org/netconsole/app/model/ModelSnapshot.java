@@ -9,6 +9,8 @@ import org.netconsole.core.wire.DecoderCounters;
  * Everything the window shows, as of one moment; immutable, so the EDT reads it without locks.
  *
  * @param generation      increases with every published snapshot; restarts after a reset
+ * @param epoch           counts the model's fresh starts (another capture, a new connection, a seek back):
+ *                        a snapshot of another epoch shows other data, whichever snapshots the EDT skipped
  * @param nowMicros       the model's clock: the latest data time (or the live wall clock when later)
  * @param counters        frame decoder counters
  * @param foreignDialect  packets dropped because their dialect is not the one chosen
@@ -19,11 +21,11 @@ import org.netconsole.core.wire.DecoderCounters;
  * @param bytesPerSecond  bytes per second over the last {@link LiveModel#RATE_WINDOW_MICROS} of data time
  * @param packetsPerSecond packets per second over the same window
  */
-public record ModelSnapshot(long generation, long nowMicros, DecoderCounters counters, long foreignDialect,
+public record ModelSnapshot(long generation, long epoch, long nowMicros, DecoderCounters counters, long foreignDialect,
                             NetworkSnapshot network, List<PacketRecord> packets, List<SessionSummary> sessions,
                             SourceStatus status, double bytesPerSecond, double packetsPerSecond) {
 
-    public static final ModelSnapshot EMPTY = new ModelSnapshot(0, 0, DecoderCounters.ZERO, 0,
+    public static final ModelSnapshot EMPTY = new ModelSnapshot(0, 0, 0, DecoderCounters.ZERO, 0,
             NetworkSnapshot.EMPTY, List.of(), List.of(), null, 0, 0);
 
     public ModelSnapshot {

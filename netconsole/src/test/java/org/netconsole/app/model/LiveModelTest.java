@@ -15,6 +15,27 @@ class LiveModelTest {
         m.onBytes(b, 0, b.length, t);
     }
 
+    /**
+     * The window sees only the newest snapshot: after a reset the generation may already have passed the last one it
+     * saw, so a fresh start (another capture of the same NavMote session) is told by the epoch, not by the generation.
+     */
+    @Test
+    void aResetStartsANewEpochWhateverTheGenerationReached() {
+        LiveModel m = new LiveModel();
+        ModelSnapshot before = null;
+        for (int i = 0; i < 3; i++) {
+            before = m.snapshot();
+        }
+        m.reset();
+        ModelSnapshot after = null;
+        for (int i = 0; i < 5; i++) {
+            after = m.snapshot();
+        }
+        assertThat(after.generation()).isGreaterThan(before.generation());
+        assertThat(after.epoch()).isNotEqualTo(before.epoch());
+        assertThat(m.snapshot().epoch()).isEqualTo(after.epoch());
+    }
+
     @Test
     void telemetryBuildsTheNetworkWithParentsHopsAndNavMotes() {
         LiveModel m = new LiveModel();
