@@ -35,6 +35,7 @@
     <jfreechart.version>1.5.6</jfreechart.version>
     <jserialcomm.version>2.11.4</jserialcomm.version>
     <assertj-swing.version>3.17.1</assertj-swing.version>
+    <awaitility.version>4.3.0</awaitility.version>
     <!-- Long-running tests (tag "load") are left out of the normal suite; -Pload runs only them. -->
     <test.groups></test.groups>
     <test.excludedGroups>load</test.excludedGroups>
@@ -132,6 +133,11 @@
         <groupId>org.assertj</groupId>
         <artifactId>assertj-swing-junit</artifactId>
         <version>${assertj-swing.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.awaitility</groupId>
+        <artifactId>awaitility</artifactId>
+        <version>${awaitility.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>

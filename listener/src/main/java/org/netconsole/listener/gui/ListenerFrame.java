@@ -266,13 +266,17 @@ public final class ListenerFrame extends JFrame {
         });
     }
 
+    /** EDT: whether the views show everything collected so far (a test waits on it before a picture). */
+    boolean viewsCurrent() {
+        return shownChanges == tracker.changes() && packets.drained();
+    }
+
     /** Timer tick on the EDT: moves what the reader thread collected into the views. */
     private void refresh() {
         packets.drain();
         DumpTracker t = tracker;
         long ch = t.changes();
         if (ch != shownChanges) {
-            shownChanges = ch;
             List<SessionStats> st = t.sessionStats();
             int keep = selectedSession;
             sessions.set(st);
@@ -295,6 +299,9 @@ public final class ListenerFrame extends JFrame {
                 controls.select(map.selected(), map.activity(map.selected()));
             }
             controls.setNavMotes(List.copyOf(new TreeSet<>(st.stream().map(s -> s.key().navmote()).toList())));
+            // last: re-selecting the session row above resets it (the selection listener), and every
+            // tick would rebuild the views again
+            shownChanges = ch;
         }
         ListenerLink l = link;
         if (l != null) {

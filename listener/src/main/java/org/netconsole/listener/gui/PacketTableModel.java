@@ -66,6 +66,11 @@ final class PacketTableModel extends ColumnTableModel<PacketTableModel.Row> {
         return any;
     }
 
+    /** Whether every offered packet is in the table. */
+    boolean drained() {
+        return incoming.isEmpty();
+    }
+
     void clear() {
         incoming.clear();
         rows.clear();

@@ -1,10 +1,13 @@
 package org.netconsole.listener.control;
 
+import static org.awaitility.Awaitility.await;
+
 import java.io.FileInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
@@ -38,13 +41,9 @@ public final class FakeMote implements AutoCloseable {
         Path moteSide = dir.resolve("ttyMOTE");
         socat = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + pcSide, "pty,raw,echo=0,link=" + moteSide)
                 .redirectErrorStream(true).redirectOutput(dir.resolve("socat.log").toFile()).start();
-        long end = System.currentTimeMillis() + 5000;
-        while (!(Files.exists(pcSide) && Files.exists(moteSide))) {
-            if (System.currentTimeMillis() > end) {
-                throw new IllegalStateException("socat did not create the pty pair");
-            }
-            Thread.sleep(20);
-        }
+        // socat creates the links once both ptys exist; there is no event to wait on.
+        await("socat's pty pair").atMost(Duration.ofSeconds(5)).pollInterval(Duration.ofMillis(10))
+                .until(() -> Files.exists(pcSide) && Files.exists(moteSide));
         FileInputStream in = new FileInputStream(moteSide.toFile());
         out = new FileOutputStream(moteSide.toFile());
         FrameDecoder dec = new FrameDecoder(new FrameListener() {

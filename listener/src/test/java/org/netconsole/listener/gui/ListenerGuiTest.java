@@ -1,6 +1,7 @@
 package org.netconsole.listener.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
 import org.netconsole.app.gui.EdtWatchdog;
@@ -17,6 +18,7 @@ import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.BooleanSupplier;
@@ -50,13 +52,16 @@ class ListenerGuiTest {
         }
     }
 
-    static void waitFor(BooleanSupplier cond, long timeoutMs, String what) throws Exception {
-        long end = System.currentTimeMillis() + timeoutMs;
-        while (!cond.getAsBoolean()) {
-            if (System.currentTimeMillis() > end) {
-                throw new AssertionError("timed out waiting for " + what);
-            }
-            Thread.sleep(50);
+    static void waitFor(BooleanSupplier cond, long timeoutMs, String what) {
+        await(what).atMost(Duration.ofMillis(timeoutMs)).until(cond::getAsBoolean);
+    }
+
+    /** {@link #onEdt} for a condition: a failure on the EDT fails the wait. */
+    static <T> T onEdtUnchecked(java.util.concurrent.Callable<T> c) {
+        try {
+            return onEdt(c);
+        } catch (Exception e) {
+            throw new IllegalStateException(e);
         }
     }
 
@@ -77,7 +82,7 @@ class ListenerGuiTest {
     }
 
     void shot(String name) throws Exception {
-        Thread.sleep(400); // two refresh ticks
+        waitFor(() -> onEdtUnchecked(frame::viewsCurrent), 5_000, "the views to show what was collected");
         Files.createDirectories(SHOTS);
         BufferedImage img = onEdt(() -> {
             BufferedImage i = new BufferedImage(frame.getWidth(), frame.getHeight(), BufferedImage.TYPE_INT_RGB);
@@ -124,8 +129,9 @@ class ListenerGuiTest {
             frame.tabs().setSelectedIndex(2);
             return null;
         });
-        Thread.sleep(300);
         NetMoteMap map = onEdt(() -> find(frame.tabs().getSelectedComponent(), NetMoteMap.class));
+        waitFor(() -> onEdtUnchecked(() -> frame.viewsCurrent() && map.isShowing() && map.getWidth() > 0), 5_000,
+                "the NetMote map laid out with the nodes");
         Point p = onEdt(() -> locate(map, someNetMote));
         onEdt(() -> {
             map.dispatchEvent(new MouseEvent(map, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), 0, p.x, p.y, 1,
@@ -142,13 +148,7 @@ class ListenerGuiTest {
         });
         CompareReport expect = Compare.standard().run(l, r);
         JTable compared = onEdt(() -> findTable(frame.comparePanel()));
-        waitFor(() -> {
-            try {
-                return onEdt(compared::getRowCount) == 1;
-            } catch (Exception e) {
-                return false;
-            }
-        }, 20_000, "the compare");
+        waitFor(() -> onEdtUnchecked(compared::getRowCount) == 1, 20_000, "the compare");
         assertThat(onEdt(() -> compared.getValueAt(0, 4))).isEqualTo(expect.sessions().get(0).missingCount());
         assertThat(expect.sessions().get(0).missingCount()).isPositive();
         shot("listener-compare");
@@ -233,9 +233,8 @@ class ListenerGuiTest {
     }
 
     void shotOfDialog(String name) throws Exception {
-        waitFor(() -> dialog() != null, 5_000, "the confirmation dialog");
-        Thread.sleep(300);
-        javax.swing.JDialog d = dialog();
+        waitFor(() -> onEdtUnchecked(() -> dialog() != null && dialog().isValid()), 5_000, "the confirmation dialog laid out");
+        javax.swing.JDialog d = onEdt(ListenerGuiTest::dialog);
         BufferedImage img = onEdt(() -> {
             BufferedImage i = new BufferedImage(d.getWidth(), d.getHeight(), BufferedImage.TYPE_INT_RGB);
             d.getRootPane().paint(i.getGraphics());

@@ -5,7 +5,6 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Main;
 import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.Await;
 import org.netconsole.app.link.CollectingSink;
 import org.netconsole.app.link.SerialByteSource;
 import org.netconsole.app.link.SfClientSource;
@@ -29,6 +28,7 @@ import java.util.regex.Pattern;
 import java.util.stream.Stream;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -93,7 +93,7 @@ class GatewayCommandTest {
                     "--source", "serial@" + pty.a() + ":57600", "--sf1", "0", "--sf2", "off", "--record", rec.toString(),
                     "--duration", "3", "--status-every", "1"));
             Pattern port = Pattern.compile("TinyOS 1.x SerialForwarder port (\\d+)");
-            Await.until("banner", Duration.ofSeconds(10), () -> port.matcher(out.toString()).find());
+            await("banner").atMost(Duration.ofSeconds(10)).until(() -> port.matcher(out.toString()).find());
             Matcher m = port.matcher(out.toString());
             assertThat(m.find()).isTrue();
             assertThat(out.toString()).contains("read-only", "recording to " + rec);
@@ -103,9 +103,9 @@ class GatewayCommandTest {
                  SerialByteSource mote = new SerialByteSource(pty.b().toString(), 57600)) {
                 sf.start(client);
                 mote.start(new CollectingSink());
-                Await.until("client registered", Duration.ofSeconds(10), () -> out.toString().contains("client #1"));
+                await("client registered").atMost(Duration.ofSeconds(10)).until(() -> out.toString().contains("client #1"));
                 mote.write(frame);
-                Await.until("packet through the gateway", Duration.ofSeconds(10), () -> client.frames.size() == 1);
+                await("packet through the gateway").atMost(Duration.ofSeconds(10)).until(() -> client.frames.size() == 1);
             }
             assertThat(code.get(20, TimeUnit.SECONDS)).isZero();
             assertThat(out.toString()).contains("1 packets in", "gateway: stopped");

@@ -1,6 +1,7 @@
 package org.netconsole.app.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.net.InetAddress;
@@ -20,7 +21,6 @@ import org.netconsole.app.Main;
 import org.netconsole.app.io.PacketInput;
 import org.netconsole.app.io.RecordingGap;
 import org.netconsole.app.io.SessionRecorder;
-import org.netconsole.app.link.Await;
 import org.netconsole.app.sf.SfConnection;
 import org.netconsole.app.sf.SfPackets;
 import org.netconsole.app.sf.SfVersion;
@@ -69,20 +69,20 @@ class GatewayRecordFullDiskTest {
                 for (int i = 0; i < 50; i++) {
                     sf.writePacket(exfil(i), true);
                 }
-                Await.until("50 packets recorded", wait, () -> read(log).contains("| 50 packets in"), () -> read(log));
+                await("50 packets recorded").atMost(wait).untilAsserted(() -> assertThat(read(log)).contains("| 50 packets in"));
                 Files.createFile(dir.resolve("fill"));
-                Await.until("the disk full", wait, () -> Files.exists(dir.resolve("filled")));
+                await("the disk full").atMost(wait).until(() -> Files.exists(dir.resolve("filled")));
                 for (int i = 50; i < 350; i++) { // more than the slack in the files' last pages
                     sf.writePacket(exfil(i), true);
                 }
-                Await.until("the failure logged", wait, () -> read(log).contains("FAILING"), () -> read(log));
-                Await.until("350 packets in", wait, () -> read(log).contains("| 350 packets in"), () -> read(log));
+                await("the failure logged").atMost(wait).untilAsserted(() -> assertThat(read(log)).contains("FAILING"));
+                await("350 packets in").atMost(wait).untilAsserted(() -> assertThat(read(log)).contains("| 350 packets in"));
                 Files.createFile(dir.resolve("free"));
-                Await.until("the disk freed", wait, () -> Files.exists(dir.resolve("freed")));
+                await("the disk freed").atMost(wait).until(() -> Files.exists(dir.resolve("freed")));
                 for (int i = 350; i < 400; i++) {
                     sf.writePacket(exfil(i), true);
                 }
-                Await.until("recording resumed", wait, () -> read(log).contains("recording resumed"), () -> read(log));
+                await("recording resumed").atMost(wait).untilAsserted(() -> assertThat(read(log)).contains("recording resumed"));
                 assertThat(shell.waitFor(60, TimeUnit.SECONDS)).isTrue();
             } finally {
                 shell.destroyForcibly();

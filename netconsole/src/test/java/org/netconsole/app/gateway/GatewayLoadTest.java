@@ -3,7 +3,6 @@ package org.netconsole.app.gateway;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.link.Await;
 import org.netconsole.app.link.ReconnectPolicy;
 import org.netconsole.app.link.SerialByteSource;
 import org.netconsole.app.link.SocatPty;
@@ -36,6 +35,7 @@ import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.concurrent.locks.LockSupport;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /**
@@ -255,7 +255,7 @@ class GatewayLoadTest {
                     clients.add(c);
                     c.thread.start();
                 }
-                Await.until("clients", Duration.ofSeconds(10), () -> g.status().clients().size() == nClients);
+                await("clients").atMost(Duration.ofSeconds(10)).until(() -> g.status().clients().size() == nClients);
                 System.gc();
                 long heapStart = mem.getHeapMemoryUsage().getUsed();
                 long heapMax = heapStart;
@@ -312,12 +312,10 @@ class GatewayLoadTest {
                 }
                 long totalSent = sent;
                 try {
-                    Await.until("clients drain", Duration.ofSeconds(30),
-                            () -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent))
+                    await("clients drain").atMost(Duration.ofSeconds(30)).until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent))
                                     || g.status().dropped() > 0);
-                    Await.until("last packets", Duration.ofSeconds(2),
-                            () -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent)));
-                } catch (AssertionError timedOut) {
+                    await("last packets").atMost(Duration.ofSeconds(2)).until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent)));
+                } catch (org.awaitility.core.ConditionTimeoutException timedOut) {
                     // lost packets are counted below
                 }
                 double elapsed = (System.nanoTime() - t0) / 1e9;

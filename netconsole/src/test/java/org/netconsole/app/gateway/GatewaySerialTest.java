@@ -5,7 +5,6 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.link.Await;
 import org.netconsole.app.link.CollectingSink;
 import org.netconsole.app.link.ReconnectPolicy;
 import org.netconsole.app.link.SerialByteSource;
@@ -30,6 +29,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /** The gateway on a real (pty) serial link: clients across an unplug, and the write path with acks. */
@@ -98,26 +98,26 @@ class GatewaySerialTest {
         link.start(g);
         RawSfClient c1 = keep(new RawSfClient(g.port(SfVersion.V1)));
         RawSfClient c2 = keep(new RawSfClient(g.port(SfVersion.V2)));
-        Await.until("2 clients", WAIT, () -> g.status().clients().size() == 2);
+        await("2 clients").atMost(WAIT).until(() -> g.status().clients().size() == 2);
 
         SerialByteSource mote = serial(pty.b());
         mote.start(new CollectingSink());
         Packet before = Packet.tinyos1(0x35, 0x7E, 0x7D, new byte[] {1, 2, 3});
         mote.write(FrameEncoder.encode(before));
-        Await.until("packet before unplug", WAIT, () -> c1.packets.size() == 1 && c2.packets.size() == 1);
+        await("packet before unplug").atMost(WAIT).until(() -> c1.packets.size() == 1 && c2.packets.size() == 1);
         mote.close();
 
         pty.unplug();
-        Await.until("serial RECONNECTING", WAIT, () -> g.status().serial().state() == SourceStatus.State.RECONNECTING);
+        await("serial RECONNECTING").atMost(WAIT).until(() -> g.status().serial().state() == SourceStatus.State.RECONNECTING);
         assertThat(g.status().clients()).hasSize(2);
         pty.replug();
-        Await.until("serial CONNECTED", WAIT, () -> g.status().serial().state() == SourceStatus.State.CONNECTED);
+        await("serial CONNECTED").atMost(WAIT).until(() -> g.status().serial().state() == SourceStatus.State.CONNECTED);
 
         SerialByteSource mote2 = serial(pty.b());
         mote2.start(new CollectingSink());
         Packet after = Packet.tinyos2(0x35, 0x7E, 0x0065, 0x7D, new byte[] {4, 5});
         mote2.write(FrameEncoder.encode(after));
-        Await.until("packet after replug", WAIT, () -> c1.packets.size() == 2 && c2.packets.size() == 2);
+        await("packet after replug").atMost(WAIT).until(() -> c1.packets.size() == 2 && c2.packets.size() == 2);
         assertThat(c1.packets.get(1)).isEqualTo(SfPackets.toSf(after.inDialect(Dialect.TINYOS1, 0)));
         assertThat(c2.packets.get(1)).isEqualTo(SfPackets.toSf(after));
         assertThat(c1.failure).isNull();
@@ -138,12 +138,13 @@ class GatewaySerialTest {
         moteSink.port = mote;
         mote.start(moteSink);
         RawSfClient c2 = keep(new RawSfClient(g.port(SfVersion.V2)));
-        Await.until("client", WAIT, () -> g.status().clients().size() == 1);
+        await("client").atMost(WAIT).until(() -> g.status().clients().size() == 1);
 
         // A 2.x CONTROL from the client goes to the 1.x mote as a 1.x packet-with-ack.
         Packet control = Packet.tinyos2(0x36, 0x0065, 0x0000, 0x7D, new byte[] {0x65, 0, 1, 0, 7, 0, 0, 0, 0, 0});
         c2.conn.writePacket(SfPackets.toSf(control), true);
-        Await.until("write acked", WAIT, () -> g.status().writesAcked() == 1, () -> log.toString());
+        await("write acked").atMost(WAIT).untilAsserted(
+                () -> assertThat(g.status().writesAcked()).as("writes acked; log: %s", log).isEqualTo(1));
         assertThat(moteSink.frames).hasSize(1);
         Frame f = moteSink.frames.get(0);
         assertThat(f.kind()).isEqualTo(Frame.Kind.PACKET_ACK);

@@ -3,7 +3,6 @@ package org.netconsole.app.gateway;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
-import org.netconsole.app.link.Await;
 import org.netconsole.app.sf.SfConnection;
 import org.netconsole.app.sf.SfPackets;
 import org.netconsole.app.sf.SfVersion;
@@ -25,6 +24,7 @@ import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 /** The gateway fed directly with serial bytes (no pty): fan-out, translation, refusals, slow clients. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -56,7 +56,7 @@ class GatewayTest {
         int before = g.status().clients().size();
         RawSfClient c = new RawSfClient(g.port(v));
         open.add(c);
-        Await.until("client registered", WAIT, () -> g.status().clients().size() > before);
+        await("client registered").atMost(WAIT).until(() -> g.status().clients().size() > before);
         return c;
     }
 
@@ -92,7 +92,7 @@ class GatewayTest {
             g.onBytes(bytes, off, Math.min(7, bytes.length - off), 1_000_000L);
         }
         for (RawSfClient c : List.of(a1, b1, a2, b2)) {
-            Await.until("300 packets", WAIT, () -> c.packets.size() == 300, () -> "got " + c.packets.size());
+            await("300 packets").atMost(WAIT).untilAsserted(() -> assertThat(c.packets.size()).isEqualTo(300));
         }
         for (int i = 0; i < 300; i++) {
             Packet p = sent.get(i);
@@ -121,8 +121,8 @@ class GatewayTest {
         RawSfClient c2 = client(g, SfVersion.V2);
         feed(g, FrameEncoder.encode(Packet.tinyos2(0x35, 0, 1, 0x7D, new byte[40])));
         feed(g, FrameEncoder.encode(v1(1)));
-        Await.until("both packets at the 2.x client", WAIT, () -> c2.packets.size() == 2);
-        Await.until("the small one at the 1.x client", WAIT, () -> c1.packets.size() == 1);
+        await("both packets at the 2.x client").atMost(WAIT).until(() -> c2.packets.size() == 2);
+        await("the small one at the 1.x client").atMost(WAIT).until(() -> c1.packets.size() == 1);
         assertThat(g.status().untranslatable()).isEqualTo(1);
     }
 
@@ -135,7 +135,7 @@ class GatewayTest {
             assertThat(in.readNBytes(2)).containsExactly('T', '!');
             assertThat(in.read()).as("gateway hangs up").isEqualTo(-1);
         }
-        Await.until("refusal logged", WAIT, () -> g.status().refused() == 1);
+        await("refusal logged").atMost(WAIT).until(() -> g.status().refused() == 1);
         assertThat(log).anySatisfy(l -> assertThat(l).contains(
                 "refused: client speaks the TinyOS 2.x SerialForwarder protocol on a TinyOS 1.x port; connect it to port "
                         + g.port(SfVersion.V2)));
@@ -146,7 +146,7 @@ class GatewayTest {
     void silentClientTimesOutInTheHandshake() throws Exception {
         Gateway g = gateway(ephemeral().withTimeouts(Duration.ofMillis(200), Duration.ofSeconds(30)));
         try (Socket s = new Socket(InetAddress.getLoopbackAddress(), g.port(SfVersion.V2))) {
-            Await.until("refusal", WAIT, () -> g.status().refused() == 1);
+            await("refusal").atMost(WAIT).until(() -> g.status().refused() == 1);
         }
         assertThat(log).anySatisfy(l -> assertThat(l).contains("sent no SerialForwarder handshake in time"));
     }
@@ -156,7 +156,7 @@ class GatewayTest {
         Gateway g = gateway(ephemeral());
         RawSfClient c = client(g, SfVersion.V2);
         c.conn.writePacket(SfPackets.toSf(v2(7)), true);
-        Await.until("refused write", WAIT, () -> g.status().writesRefused() == 1);
+        await("refused write").atMost(WAIT).until(() -> g.status().writesRefused() == 1);
         assertThat(g.status().fromClients()).isEqualTo(1);
         assertThat(log).anySatisfy(l -> assertThat(l).contains("read-only", "--allow-write"));
     }
@@ -182,7 +182,7 @@ class GatewayTest {
         RawSfClient live = client(g, SfVersion.V1);
         SfConnection dead = RawSfClient.silent(g.port(SfVersion.V2), 4096);
         open.add(dead);
-        Await.until("both clients", WAIT, () -> g.status().clients().size() == 2);
+        await("both clients").atMost(WAIT).until(() -> g.status().clients().size() == 2);
         int total = 0;
         byte[] chunk;
         {
@@ -199,14 +199,14 @@ class GatewayTest {
             feed(g, chunk);
             total += 2000;
             int expect = total;
-            Await.until("live client keeps up", WAIT, () -> live.packets.size() == expect);
+            await("live client keeps up").atMost(WAIT).until(() -> live.packets.size() == expect);
             droppedDead = Math.max(droppedDead, droppedFor(g, SfVersion.V2));
             assertThat(total).as("dead client should be dropped").isLessThan(2_000_000);
         }
         assertThat(droppedDead).isPositive();
         assertThat(droppedFor(g, SfVersion.V1)).isZero();
         // the client is gone from the status before its leaving is logged (another thread)
-        Await.until("the dead client's leaving logged", WAIT, () -> log.stream().anyMatch(l -> l.contains("left (not reading for 0.5 s)")));
+        await("the dead client's leaving logged").atMost(WAIT).until(() -> log.stream().anyMatch(l -> l.contains("left (not reading for 0.5 s)")));
         GatewayStatus st = g.status();
         assertThat(st.dropped()).isPositive();
         assertThat(st.clients().get(0).sent()).isEqualTo(total);

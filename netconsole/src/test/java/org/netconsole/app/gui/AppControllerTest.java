@@ -1,10 +1,12 @@
 package org.netconsole.app.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
@@ -57,10 +59,8 @@ class AppControllerTest {
             // flushed per packet: the files hold everything before the source is even closed
             assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(bytes);
             assertThat(Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE))).hasSize(20);
-            long deadline = System.nanoTime() + 5_000_000_000L;
-            while ((last.get() == null || last.get().packets().size() < 20) && System.nanoTime() < deadline) {
-                Thread.sleep(10);
-            }
+            await("a snapshot with the 20 packets").atMost(Duration.ofSeconds(5))
+                    .until(() -> last.get() != null && last.get().packets().size() >= 20);
             assertThat(last.get().packets()).hasSize(20);
             assertThat(last.get().status().state()).isEqualTo(SourceStatus.State.CONNECTED);
             assertThat(c.sourceInfo().live()).isTrue();

@@ -77,7 +77,7 @@ class DisturbanceGuiTest {
                 w.tabs().setSelectedIndex(w.tabs().indexOfTab("Trajectory"));
                 return null;
             });
-            Thread.sleep(300);
+            GuiTestSupport.awaitSettled(w, "the Trajectory tab");
             GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "trajectory-disturbed" + tag + ".png"));
             // the heading plot around the first disturbed stretches
             double first = firstDisturbedS(t);
@@ -86,8 +86,8 @@ class DisturbanceGuiTest {
                 w.plotsView().showTime(first - 8, first + 32);
                 return null;
             });
-            Thread.sleep(300);
-            assertThat(onEdt(() -> w.plotsView().disturbanceShading())).isNotEmpty();
+            await("the disturbance shading on the plots", () -> !w.plotsView().disturbanceShading().isEmpty(), 10);
+            GuiTestSupport.awaitSettled(w, "the Plots tab");
             GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "plots-disturbed" + tag + ".png"));
         } finally {
             onEdt(() -> {

@@ -7,13 +7,15 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.concurrent.Callable;
-import java.util.concurrent.TimeUnit;
+
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.prefs.Preferences;
 import javax.imageio.ImageIO;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
+import org.awaitility.Awaitility;
 import org.netconsole.app.session.Settings;
 
 /** Opens real windows under a display (xvfb-run in CI); skips when there is none. */
@@ -102,15 +104,45 @@ final class GuiTestSupport {
         return r.get();
     }
 
-    static void await(String what, Callable<Boolean> cond, long seconds) throws Exception {
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(seconds);
-        while (System.nanoTime() < deadline) {
-            if (onEdt(cond)) {
-                return;
+    /** Waits until {@code cond}, evaluated on the EDT (where the GUI's state lives), holds. */
+    static void await(String what, Callable<Boolean> cond, long seconds) {
+        Awaitility.await(what).atMost(Duration.ofSeconds(seconds)).pollInterval(Duration.ofMillis(20))
+                .until(() -> onEdt(cond));
+    }
+
+    /**
+     * Waits until the window can be pictured as the operator sees it: the selected view shown and laid
+     * out, no background task on screen, and the replay position (a 200 ms timer) showing the end.
+     */
+    static void awaitSettled(MainWindow w, String what) {
+        await(what + " settled", () -> {
+            java.awt.Component view = w.tabs().getSelectedComponent();
+            var replay = w.controller().sourceInfo().replay();
+            javax.swing.JLabel position = find(w.getRootPane(), javax.swing.JLabel.class, "position");
+            return view != null && view.isShowing() && view.isValid() && view.getWidth() > 0
+                    && !isVisible(find(w.getRootPane(), TaskStrip.class, null))
+                    && (replay == null || !replay.atEnd() || position == null || position.getText().endsWith("(end)"));
+        }, 10);
+    }
+
+    private static boolean isVisible(java.awt.Component c) {
+        return c != null && c.isVisible();
+    }
+
+    /** The first component of {@code type} (named {@code name} unless null) under {@code c}, or null. */
+    static <T> T find(java.awt.Container c, Class<T> type, String name) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (type.isInstance(k) && (name == null || name.equals(k.getName()))) {
+                return type.cast(k);
             }
-            Thread.sleep(20);
+            if (k instanceof java.awt.Container cc) {
+                T found = find(cc, type, name);
+                if (found != null) {
+                    return found;
+                }
+            }
         }
-        throw new AssertionError("timed out waiting for " + what);
+        return null;
     }
 
     /**

@@ -46,6 +46,7 @@ class MainWindowGuiTest {
             w.tabs().setSelectedIndex(3);
             return null;
         });
+        GuiTestSupport.awaitSettled(w, "the Trajectory tab");
         return w;
     }
 
@@ -101,7 +102,6 @@ class MainWindowGuiTest {
     @Test
     void draggingTwoControlPointsAndFitBringsAMisturnedWalkBack() throws Exception {
         w = demoOnTheTrajectoryTab("fit");
-        Thread.sleep(300);
         // where the walk is with the computed knobs at two times: the "truth" the operator knows
         double[][] truth = onEdt(() -> {
             var t = w.analysis().compute(w.document().knobs());
@@ -115,7 +115,7 @@ class MainWindowGuiTest {
             w.document().editKnobs("drift", good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60), false);
             return null;
         });
-        Thread.sleep(200);
+        // the knobs recompute the walk on the EDT: it is drawn once the edit has returned
         FrameFixture f = new FrameFixture(w);
         try {
             f.toggleButton("controlPointTool").click();

@@ -23,7 +23,6 @@ class ScreenshotsGuiTest {
             MainWindow w = GuiTestSupport.open(dir, "shots", dark, true);
             try {
                 GuiTestSupport.demoToTheEnd(w);
-                Thread.sleep(300);
                 int n = onEdt(() -> w.tabs().getTabCount());
                 for (int i = 0; i < n; i++) {
                     int tab = i;
@@ -31,7 +30,7 @@ class ScreenshotsGuiTest {
                         w.tabs().setSelectedIndex(tab);
                         return w.tabs().getTitleAt(tab).toLowerCase();
                     });
-                    Thread.sleep(250);
+                    GuiTestSupport.awaitSettled(w, "the " + name + " tab");
                     double scale = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
                     GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                             name + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
@@ -43,7 +42,7 @@ class ScreenshotsGuiTest {
                     return null;
                 });
                 await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
-                Thread.sleep(250);
+                GuiTestSupport.awaitSettled(w, "the closed loop");
                 double s0 = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
                 GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                         "trajectory-closed" + (dark ? "-dark" : "-light") + (s0 != 1 ? "@" + (int) s0 + "x" : "") + ".png"));
@@ -60,7 +59,7 @@ class ScreenshotsGuiTest {
                         }
                         return null;
                     });
-                    Thread.sleep(250);
+                    GuiTestSupport.awaitSettled(w, "the zoom on the start");
                     GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots",
                             "trajectory-closed-zoom-light" + (s0 != 1 ? "@" + (int) s0 + "x" : "") + ".png"));
                 }
@@ -69,9 +68,8 @@ class ScreenshotsGuiTest {
                     w.dataView().openCompareReport(CompareReportPanelTest.fixture());
                     return null;
                 });
-                await("the compare report window", () -> w.dataView().compareWindow() != null
-                        && w.dataView().compareWindow().isShowing(), 10);
-                Thread.sleep(250);
+                await("the compare report window laid out", () -> w.dataView().compareWindow() != null
+                        && w.dataView().compareWindow().isShowing() && w.dataView().compareWindow().isValid(), 10);
                 double scale = onEdt(() -> GuiTestSupport.screenScale(w.getRootPane()));
                 GuiTestSupport.png(w.dataView().compareWindow().getRootPane(), Path.of("target", "screenshots",
                         "compare-report" + (dark ? "-dark" : "-light") + (scale != 1 ? "@" + (int) scale + "x" : "")

@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 /** SerialByteSource on a socat pty pair (the ptys are reached through symlinks, as jSerialComm allows). */
@@ -55,9 +56,9 @@ class SerialByteSourceTest {
             b.start(mote);
             assertThat(a.describe()).isEqualTo("serial@" + pty.a() + ":57600");
             b.write(frame);
-            Await.until("frame at the PC end", Duration.ofSeconds(5), () -> pc.frames.size() == 1);
+            await("frame at the PC end").atMost(Duration.ofSeconds(5)).until(() -> pc.frames.size() == 1);
             a.write(new byte[] {0x7E, 0x40, 0x05, 0x00, 0x00, 0x7E});
-            Await.until("bytes at the mote end", Duration.ofSeconds(5), () -> mote.size() == 6);
+            await("bytes at the mote end").atMost(Duration.ofSeconds(5)).until(() -> mote.size() == 6);
         }
         assertThat(pc.bytes()).containsExactly(frame);
         assertThat(pc.times).allSatisfy(t -> assertThat(t).isBetween(before, System.currentTimeMillis() * 1000 + 1));
@@ -107,18 +108,18 @@ class SerialByteSourceTest {
             try (SerialByteSource b = open(pty.b())) {
                 b.start(new CollectingSink());
                 b.write(new byte[] {1, 2, 3});
-                Await.until("first bytes", Duration.ofSeconds(5), () -> pc.size() == 3);
+                await("first bytes").atMost(Duration.ofSeconds(5)).until(() -> pc.size() == 3);
             }
             pty.unplug();
-            Await.until("RECONNECTING", Duration.ofSeconds(5), () -> pc.count(State.RECONNECTING) > 0);
+            await("RECONNECTING").atMost(Duration.ofSeconds(5)).until(() -> pc.count(State.RECONNECTING) > 0);
             assertThat(a.isConnected()).isFalse();
             assertThatThrownBy(() -> a.write(new byte[] {1})).hasMessageContaining("not connected");
             pty.replug();
-            Await.until("CONNECTED again", Duration.ofSeconds(5), () -> pc.count(State.CONNECTED) == 2);
+            await("CONNECTED again").atMost(Duration.ofSeconds(5)).until(() -> pc.count(State.CONNECTED) == 2);
             try (SerialByteSource b = open(pty.b())) {
                 b.start(new CollectingSink());
                 b.write(new byte[] {4, 5});
-                Await.until("bytes after replug", Duration.ofSeconds(5), () -> pc.size() == 5);
+                await("bytes after replug").atMost(Duration.ofSeconds(5)).until(() -> pc.size() == 5);
             }
         }
         assertThat(pc.bytes()).containsExactly(1, 2, 3, 4, 5);

@@ -31,6 +31,7 @@ import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 /** SfClientSource against our gateway (both versions) and against things that are not SerialForwarders. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -73,12 +74,12 @@ class SfClientSourceTest {
         s2.start(k2);
         assertThat(s1.version()).isEqualTo(SfVersion.V1);
         assertThat(s2.version()).isEqualTo(SfVersion.V2);
-        Await.until("clients", WAIT, () -> g.status().clients().size() == 2);
+        await("clients").atMost(WAIT).until(() -> g.status().clients().size() == 2);
         Packet p1 = Packet.tinyos1(0x34, 0x7E, 0x7D, new byte[] {0x7E, 0x7D, 1});
         Packet p2 = Packet.tinyos2(0x35, 0x7E, 0x0065, 0x7D, new byte[] {9});
         byte[] bytes = concat(FrameEncoder.encode(p1), FrameEncoder.encode(p2));
         g.onBytes(bytes, 0, bytes.length, 1);
-        Await.until("2 frames each", WAIT, () -> k1.frames.size() == 2 && k2.frames.size() == 2);
+        await("2 frames each").atMost(WAIT).until(() -> k1.frames.size() == 2 && k2.frames.size() == 2);
         assertThat(k1.frames).extracting(Frame::packet).containsExactly(p1, p2.inDialect(Dialect.TINYOS1, 0));
         assertThat(k2.frames).extracting(Frame::packet).containsExactly(p1.inDialect(Dialect.TINYOS2, 0), p2);
         assertThat(k1.bytes()).as("the bytes a 1.x serial line would carry")
@@ -102,12 +103,12 @@ class SfClientSourceTest {
                 d.feed(data, off, len, t);
             }
         });
-        Await.until("client", WAIT, () -> g.status().clients().size() == 1);
+        await("client").atMost(WAIT).until(() -> g.status().clients().size() == 1);
         Packet control = Packet.tinyos1(0x36, 0x0065, 0x7D, new byte[] {0x65, 0, 1, 0, 1, 0, 0, 0, 0, 0});
         CompletableFuture<AckingSender.Result> r = sender.send(control);
         assertThat(r.get(5, TimeUnit.SECONDS).acked()).isTrue();
         assertThat(r.get().attempts()).isEqualTo(1);
-        Await.until("gateway wrote it to the serial port", WAIT, () -> !serialWrites.isEmpty());
+        await("gateway wrote it to the serial port").atMost(WAIT).until(() -> !serialWrites.isEmpty());
         List<Frame> written = new ArrayList<>();
         new FrameDecoder(written::add).feed(serialWrites.get(0));
         assertThat(written.get(0).kind()).isEqualTo(Frame.Kind.PACKET_ACK);
@@ -122,13 +123,13 @@ class SfClientSourceTest {
         CollectingSink k = new CollectingSink();
         s.start(k);
         g.close();
-        Await.until("RECONNECTING", WAIT, () -> k.count(State.RECONNECTING) > 0);
+        await("RECONNECTING").atMost(WAIT).until(() -> k.count(State.RECONNECTING) > 0);
         Gateway g2 = gateway(port, GatewayConfig.OFF);
-        Await.until("CONNECTED again", WAIT, () -> k.count(State.CONNECTED) == 2);
-        Await.until("registered", WAIT, () -> g2.status().clients().size() == 1);
+        await("CONNECTED again").atMost(WAIT).until(() -> k.count(State.CONNECTED) == 2);
+        await("registered").atMost(WAIT).until(() -> g2.status().clients().size() == 1);
         byte[] f = FrameEncoder.encode(Packet.tinyos1(1, 2, 3, new byte[] {4}));
         g2.onBytes(f, 0, f.length, 1);
-        Await.until("packet after reconnect", WAIT, () -> k.frames.size() == 1);
+        await("packet after reconnect").atMost(WAIT).until(() -> k.frames.size() == 1);
         assertThat(k.last().message()).contains("reconnected");
     }
 

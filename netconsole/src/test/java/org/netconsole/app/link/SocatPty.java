@@ -1,10 +1,13 @@
 package org.netconsole.app.link;
 
+import static org.awaitility.Awaitility.await;
+
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.concurrent.TimeUnit;
+import org.awaitility.core.ConditionTimeoutException;
 
 /**
  * A socat pseudo-terminal pair standing in for a serial cable: whatever is written to one end
@@ -50,18 +53,16 @@ public final class SocatPty implements AutoCloseable {
         process = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + a, "pty,raw,echo=0,link=" + b)
                 .redirectErrorStream(true).redirectOutput(dir.resolve("socat.log").toFile()).start();
         // socat creates the links once both ptys exist; there is no event to wait on.
-        long deadline = System.nanoTime() + Duration.ofSeconds(5).toNanos();
-        while (!(Files.exists(a) && Files.exists(b))) {
-            if (!process.isAlive() || System.nanoTime() > deadline) {
-                throw new IOException("socat did not create " + a + " and " + b + ": "
-                        + Files.readString(dir.resolve("socat.log")));
-            }
-            try {
-                Thread.sleep(10);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IOException("interrupted");
-            }
+        Process p = process;
+        try {
+            await("socat's links " + a + " and " + b).atMost(Duration.ofSeconds(5)).pollInterval(Duration.ofMillis(10))
+                    .until(() -> !p.isAlive() || Files.exists(a) && Files.exists(b));
+        } catch (ConditionTimeoutException e) {
+            // reported below with socat's own words
+        }
+        if (!(Files.exists(a) && Files.exists(b))) {
+            throw new IOException("socat did not create " + a + " and " + b + ": "
+                    + Files.readString(dir.resolve("socat.log")));
         }
     }
 

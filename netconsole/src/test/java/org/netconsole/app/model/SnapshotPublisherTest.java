@@ -1,10 +1,11 @@
 package org.netconsole.app.model;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 
 class SnapshotPublisherTest {
@@ -17,16 +18,14 @@ class SnapshotPublisherTest {
             for (int i = 0; i < 2000; i++) {
                 m.onBytes(b, 0, b.length, i);
             }
-            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
-            while ((got.isEmpty() || got.get(got.size() - 1).packets().size() < 2000) && System.nanoTime() < deadline) {
-                Thread.sleep(10);
-            }
+            await("a snapshot with all 2000 packets").atMost(Duration.ofSeconds(5))
+                    .until(() -> !got.isEmpty() && got.get(got.size() - 1).packets().size() >= 2000);
             int n = got.size();
             assertThat(got.get(n - 1).packets()).hasSize(2000);
             // 2000 packets did not cause 2000 snapshots
             assertThat(n).isLessThan(2000);
-            Thread.sleep(200); // no data: nothing more is published
-            assertThat(got).hasSize(n);
+            await("no data: nothing more published for 0.2 s").during(Duration.ofMillis(200))
+                    .atMost(Duration.ofSeconds(2)).until(() -> got.size() == n);
         }
     }
 }

@@ -1,10 +1,11 @@
 package org.netconsole.app.replay;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.io.SessionRecorder;
@@ -37,10 +38,8 @@ class DumpTimelineTest {
         LiveModel replayed = new LiveModel();
         try (ReplaySource r = new ReplaySource(dump, ReplaySource.FULL_SPEED)) {
             r.start(replayed);
-            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
-            while (replayed.snapshot().packets().size() < 30 && System.nanoTime() < deadline) {
-                Thread.sleep(5);
-            }
+            await("30 packets replayed").atMost(Duration.ofSeconds(5))
+                    .until(() -> replayed.snapshot().packets().size() >= 30);
         }
         ModelSnapshot a = live.snapshot();
         ModelSnapshot b = replayed.snapshot();

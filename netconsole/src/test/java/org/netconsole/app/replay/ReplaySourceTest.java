@@ -1,10 +1,12 @@
 package org.netconsole.app.replay;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.FileTime;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -65,10 +67,10 @@ class ReplaySourceTest {
         LiveModel m = new LiveModel();
         try (ReplaySource r = new ReplaySource(new CaptureTimeline("t", data, 5760, 0), 1.0)) {
             r.start(m);
-            Thread.sleep(300);
-            long seen = m.snapshot().counters().bytes();
-            // after 0.3 s at 576 bytes/s about 170 bytes, far from all of them
-            assertThat(seen).isGreaterThan(0).isLessThan(data.length / 2);
+            await("the first bytes").atMost(Duration.ofSeconds(5)).until(() -> m.snapshot().counters().bytes() > 0);
+            // 0.3 s at 576 bytes/s are about 170 bytes, far from all of them
+            await("real-time pacing: under half the capture for 0.3 s").during(Duration.ofMillis(300))
+                    .atMost(Duration.ofSeconds(2)).until(() -> m.snapshot().counters().bytes() < data.length / 2);
             r.setSpeed(ReplaySource.FULL_SPEED);
             awaitBytes(m, data.length);
         }
@@ -84,28 +86,21 @@ class ReplaySourceTest {
             awaitBytes(m, data.length);
             r.setPaused(true);
             r.seek(r.startMicros() + (r.endMicros() - r.startMicros()) / 2);
-            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(5);
-            while (m.snapshot().counters().bytes() >= data.length && System.nanoTime() < deadline) {
-                Thread.sleep(5);
-            }
-            Thread.sleep(50);
+            await("the rewind to half-way").atMost(Duration.ofSeconds(5)).untilAsserted(() -> assertThat(
+                    m.snapshot().counters().bytes()).isBetween(data.length / 2L - 64, data.length / 2L + 64));
             long half = m.snapshot().counters().bytes();
-            assertThat(half).isBetween(data.length / 2L - 64, data.length / 2L + 64);
             assertThat(r.isPaused()).isTrue();
-            Thread.sleep(100);
-            assertThat(m.snapshot().counters().bytes()).isEqualTo(half); // paused: nothing more
+            await("paused: nothing more for 0.1 s").during(Duration.ofMillis(100)).atMost(Duration.ofSeconds(2))
+                    .until(() -> m.snapshot().counters().bytes() == half);
             r.setPaused(false);
             awaitBytes(m, data.length);
             assertThat(m.snapshot().packets()).hasSize(100); // not 150: the rewind forgot the first pass
         }
     }
 
-    private static void awaitBytes(LiveModel m, long n) throws InterruptedException {
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
-        while (m.snapshot().counters().bytes() < n && System.nanoTime() < deadline) {
-            Thread.sleep(5);
-        }
-        assertThat(m.snapshot().counters().bytes()).isEqualTo(n);
+    private static void awaitBytes(LiveModel m, long n) {
+        await(n + " bytes replayed").atMost(Duration.ofSeconds(10))
+                .untilAsserted(() -> assertThat(m.snapshot().counters().bytes()).isEqualTo(n));
     }
 
     private static ByteSink endSignal(LiveModel m, CountDownLatch ended) {
