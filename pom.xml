@@ -36,6 +36,7 @@
     <jserialcomm.version>2.11.4</jserialcomm.version>
     <assertj-swing.version>3.17.1</assertj-swing.version>
     <awaitility.version>4.3.0</awaitility.version>
+    <archunit.version>1.5.0</archunit.version>
     <!-- Long-running tests (tag "load") are left out of the normal suite; -Pload runs only them. -->
     <test.groups></test.groups>
     <test.excludedGroups>load</test.excludedGroups>
@@ -138,6 +139,11 @@
         <groupId>org.awaitility</groupId>
         <artifactId>awaitility</artifactId>
         <version>${awaitility.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.tngtech.archunit</groupId>
+        <artifactId>archunit-junit5</artifactId>
+        <version>${archunit.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>
