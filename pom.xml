@@ -232,11 +232,44 @@
           <artifactId>exec-maven-plugin</artifactId>
           <version>3.5.0</version>
         </plugin>
+        <plugin>
+          <groupId>org.jacoco</groupId>
+          <artifactId>jacoco-maven-plugin</artifactId>
+          <version>0.8.14</version>
+        </plugin>
       </plugins>
     </pluginManagement>
   </build>
 
   <profiles>
+    <profile>
+      <!-- mvn -B -Pcoverage verify: tests run with the JaCoCo agent; e2e writes the report across
+           modules to e2e/target/site/jacoco-aggregate (docs/COVERAGE.md). No threshold fails the build. -->
+      <id>coverage</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.jacoco</groupId>
+            <artifactId>jacoco-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>agent</id>
+                <goals>
+                  <goal>prepare-agent</goal>
+                </goals>
+                <configuration>
+                  <!-- our classes only: instrumenting the libraries as they load slowed the GUI tests'
+                       first windows past the EDT watchdog's 100 ms -->
+                  <includes>
+                    <include>org/netconsole/**</include>
+                  </includes>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <profile>
       <!-- mvn -B -Pload verify: only the long-running load tests (.ci/run runs it after the suite). -->
       <id>load</id>

@@ -69,7 +69,8 @@ public final class SessionRecorder implements Closeable {
     private final List<RecordingGap> pendingNotes = new ArrayList<>();
     private final ByteArrayOutputStream line = new ByteArrayOutputStream(512);
     private final List<Consumer<RecorderHealth>> healthListeners = new CopyOnWriteArrayList<>();
-    private RecorderHealth health;
+    /** Volatile, read without the lock: the GUI's refresh must not wait for a write in progress. */
+    private volatile RecorderHealth health;
     private long bytes;
     private long packets;
     private long streamBytes;
@@ -152,7 +153,7 @@ public final class SessionRecorder implements Closeable {
         healthListeners.remove(l);
     }
 
-    public synchronized RecorderHealth health() {
+    public RecorderHealth health() {
         return health;
     }
 

@@ -43,14 +43,18 @@ class DisturbanceGuiTest {
         Settings s = GuiTestSupport.freshSettings("disturbed");
         s.setDark(dark);
         s.setMap("building");
-        MainWindow w = onEdt(() -> {
+        // building the window comes before the operator sees it: not timed by the watchdog (as GuiTestSupport.open)
+        MainWindow w = EdtWatchdog.exempt("building the window", () -> {
             NetConsoleGui.installLookAndFeel(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(dir, s, null, false));
             m.setSize(width, height);
             m.setVisible(true);
-            m.start();
-            m.openCapture(capture);
             return m;
+        });
+        onEdt(() -> {
+            w.start();
+            w.openCapture(capture);
+            return null;
         });
         try {
             await("the replay", () -> w.controller().sourceInfo().replay() != null, 20);
