@@ -165,10 +165,11 @@ class IndependentDrTest {
                 "--distance", "75");
         System.out.println("INDEPENDENT calibrate-k, line E1 (seq " + e1 + ") lost: exit " + r.exit() + " K "
                 + r.out().trim() + " (" + r.err().trim() + "); with E1: " + kFull);
-        if (r.exit() == 0) {
-            double kGap = Double.parseDouble(r.out().trim().split("\\s+")[0]);
-            assertThat(Math.abs(kGap - kFull) / kFull).as("relative K change from one lost line").isLessThanOrEqualTo(0.02);
-        }
+        assertThat(e1).as("line E1 in the lossless K walk").isNotNegative();
+        assertThat(r.exit()).as("calibrate-k with line E1 lost: %s", r.err()).isZero();
+        assertThat(r.out().trim()).as("calibrate-k prints K").matches("\\d+\\.\\d+");
+        double kGap = Double.parseDouble(r.out().trim());
+        assertThat(Math.abs(kGap - kFull) / kFull).as("relative K change from one lost line").isLessThanOrEqualTo(0.02);
     }
 
     /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */

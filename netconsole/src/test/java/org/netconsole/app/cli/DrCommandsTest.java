@@ -155,6 +155,7 @@ class DrCommandsTest {
         Run a = run("calibrate-k", full.toString(), "--distance", String.valueOf(w.trueDistance()));
         Run b = run("calibrate-k", lossy.toString(), "--distance", String.valueOf(w.trueDistance()));
         assertThat(a.code()).as(a.err()).isZero();
+        assertThat(b.code()).as(b.err()).isZero();
         double ka = Double.parseDouble(a.out().trim());
         double kb = Double.parseDouble(b.out().trim());
         assertThat(kb).isCloseTo(ka, within(0.02 * ka));
