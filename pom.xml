@@ -40,6 +40,8 @@
     <!-- Long-running tests (tag "load") are left out of the normal suite; -Pload runs only them. -->
     <test.groups></test.groups>
     <test.excludedGroups>load</test.excludedGroups>
+    <!-- -Dmeasure.args="<measurement> ...": which measurements of a measurement command to run (all when empty) -->
+    <measure.args></measure.args>
   </properties>
 
   <dependencyManagement>
@@ -231,6 +233,18 @@
           <groupId>org.codehaus.mojo</groupId>
           <artifactId>exec-maven-plugin</artifactId>
           <version>3.5.0</version>
+          <configuration>
+            <!-- the measurement commands (a module's measure profile, -Dmeasure=<Class>) run from test code -->
+            <classpathScope>test</classpathScope>
+            <commandlineArgs>${measure.args}</commandlineArgs>
+            <cleanupDaemonThreads>false</cleanupDaemonThreads>
+            <systemProperties>
+              <systemProperty>
+                <key>measure.dir</key>
+                <value>${project.build.directory}</value>
+              </systemProperty>
+            </systemProperties>
+          </configuration>
         </plugin>
         <plugin>
           <groupId>org.jacoco</groupId>

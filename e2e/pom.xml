@@ -52,6 +52,14 @@
       <artifactId>archunit-junit5</artifactId>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- Measurements: runs the measurement commands -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>dr-core</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
   <build>
     <!-- Cross-module tests live at the top level of the repository. -->
@@ -78,6 +86,35 @@
                 <goals>
                   <goal>report-aggregate</goal>
                 </goals>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+    <profile>
+      <!-- mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <id>measure</id>
+      <activation>
+        <property>
+          <name>measure</name>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>measure</id>
+                <phase>test</phase>
+                <goals>
+                  <goal>java</goal>
+                </goals>
+                <configuration>
+                  <mainClass>org.netconsole.e2e.independent.${measure}</mainClass>
+                </configuration>
               </execution>
             </executions>
           </plugin>

@@ -32,6 +32,46 @@
       <artifactId>jqwik</artifactId>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- Measurements: runs the measurement commands -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>dr-core</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
+  <profiles>
+    <profile>
+      <!-- mvn -B -q -pl maps -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <id>measure</id>
+      <activation>
+        <property>
+          <name>measure</name>
+          <value>MatchingAccuracyReport</value>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>measure</id>
+                <phase>test</phase>
+                <goals>
+                  <goal>java</goal>
+                </goals>
+                <configuration>
+                  <mainClass>org.netconsole.maps.accuracy.MatchingAccuracyReport</mainClass>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

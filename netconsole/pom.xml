@@ -129,4 +129,36 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <profile>
+      <!-- mvn -B -q -pl netconsole -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <id>measure</id>
+      <activation>
+        <property>
+          <name>measure</name>
+          <value>MagneticDisturbanceMeasure</value>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>measure</id>
+                <phase>test</phase>
+                <goals>
+                  <goal>java</goal>
+                </goals>
+                <configuration>
+                  <mainClass>org.netconsole.app.cli.MagneticDisturbanceMeasure</mainClass>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

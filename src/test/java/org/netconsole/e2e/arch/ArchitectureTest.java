@@ -34,6 +34,8 @@ class ArchitectureTest {
 
     private final JavaClasses main = new ClassFileImporter()
             .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+            // under verify a module's test classes come as its -tests.jar (dr-core's, for Measurements)
+            .withImportOption(location -> !location.contains("-tests.jar"))
             .importPackages("org.netconsole");
 
     /** The brief: dr-core is JDK only (no GUI, no serial library, no other module). */

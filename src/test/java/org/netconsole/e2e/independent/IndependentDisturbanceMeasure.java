@@ -4,9 +4,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
-import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.core.testing.Measurements;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.matching.ControlPoint;
@@ -15,16 +14,22 @@ import org.netconsole.maps.matching.MapMatcher;
 
 /**
  * The measurements behind docs/ACCURACY.md "Issue 12 section 4" on the independent generator's building loop
- * (prints MEASURE lines): {@code mvn -B -o -pl e2e -am test -Dtest=IndependentDisturbanceMeasure
- * -Dindependent.measure=true -Dsurefire.failIfNoSpecifiedTests=false}. The fit and closure run the maps
+ * (prints MEASURE lines; a measurement command, asserts nothing): {@code mvn -B -q -pl e2e -am test -DskipTests
+ * -Dmeasure=IndependentDisturbanceMeasure}. The fit and closure run the maps
  * module's matcher on process's CSV, with its disturbance flags (weighted) and without them (plain).
  */
-@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
-class IndependentDisturbanceMeasure {
+public class IndependentDisturbanceMeasure {
     static final int SEEDS = Integer.getInteger("magdist.seeds", 10);
 
-    @TempDir
-    Path dir;
+    final Path dir;
+
+    IndependentDisturbanceMeasure(Path dir) {
+        this.dir = dir;
+    }
+
+    public static void main(String[] args) throws Exception {
+        Measurements.run(IndependentDisturbanceMeasure.class, args);
+    }
 
     static List<TrackPoint> points(List<Operator.Row> rows, boolean flags) {
         List<TrackPoint> out = new ArrayList<>();
@@ -44,7 +49,7 @@ class IndependentDisturbanceMeasure {
         return Math.sqrt(ss / pts.size());
     }
 
-    @Test
+    @Measurement
     void buildingLoopWithSteel() throws Exception {
         double[] kr = new double[2];
         double[] sum = new double[10];
@@ -98,7 +103,7 @@ class IndependentDisturbanceMeasure {
                 sum[5] / SEEDS, sum[6] / SEEDS, sum[7] / SEEDS, sum[8] / SEEDS, sum[9] / SEEDS));
     }
 
-    @Test
+    @Measurement
     void cleanBuildingLoop() throws Exception {
         double[] kr = new double[2];
         int flagged = 0;

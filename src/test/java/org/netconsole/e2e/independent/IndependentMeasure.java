@@ -4,20 +4,26 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
-import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.core.testing.Measurements;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
  * input feature switched off at a time (sensitivity), so a failing figure can be traced to what
- * causes it. Run: {@code mvn -B -pl e2e -am test -Dtest=IndependentMeasure -Dindependent.measure=true
- * -Dsurefire.failIfNoSpecifiedTests=false}; prints MEASURE lines.
+ * causes it. A measurement command (asserts nothing; the targets are in the Independent*Test classes):
+ * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentMeasure [-Dmeasure.args="lowerBackSeeds
+ * matching*"]}; prints MEASURE lines.
  */
-@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
-class IndependentMeasure {
-    @TempDir
-    Path dir;
+public class IndependentMeasure {
+    final Path dir;
+
+    IndependentMeasure(Path dir) {
+        this.dir = dir;
+    }
+
+    public static void main(String[] args) throws Exception {
+        Measurements.run(IndependentMeasure.class, args);
+    }
 
     /** Heading diagnostics: signed mean error, and the median error of a 4-step running mean. */
     static String headingDetail(FieldWalk w, List<Operator.Row> rows) {
@@ -95,7 +101,7 @@ class IndependentMeasure {
     }
 
     /** Operator variants for the heading: the K walk's compass calibration reused, and the ellipse method. */
-    @Test
+    @Measurement
     void calibrationTransfer() throws Exception {
         Subject u = Subject.waistNormal();
         for (long seed : new long[] {11, 21, 31}) {
@@ -127,7 +133,7 @@ class IndependentMeasure {
         }
     }
 
-    @Test
+    @Measurement
     void headingResidual() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         FieldWalk.Environment clean = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, env.hardIronUt(),
@@ -144,16 +150,16 @@ class IndependentMeasure {
         track("r2 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 2.0);
     }
 
-    @Test
+    @Measurement
     void kWalkLosses() throws Exception {
         Subject u = Subject.waistNormal();
         for (long seed : new long[] {11, 41}) {
             Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
             Path d = ft.write(dir.resolve("kf" + seed));
-            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75");
+            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75").ok();
             Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
             Path c = ct.write(dir.resolve("kc" + seed));
-            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75");
+            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75").ok();
             StringBuilder kinds = new StringBuilder();
             for (long q : ft.sets(0).missing) {
                 byte[] l = ft.sessions().get(0).lines().get((int) q);
@@ -179,7 +185,7 @@ class IndependentMeasure {
      * positions drawn over the whole session (circle, stands, walk). Prints one MEASURE row per trial and
      * the summary.
      */
-    @Test
+    @Measurement
     void kWalkHarshSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         int seeds = Integer.getInteger("independent.kseeds", 20);
@@ -270,7 +276,7 @@ class IndependentMeasure {
      * 20 (harsh, gap on NetMote 410), K walk seed one less with harsh loss and a 40-line gap on both its NetMotes at
      * a drawn position over the whole session. Prints MEASURE rows.
      */
-    @Test
+    @Measurement
     void trackHarshKHarshSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         java.util.Random pick = new java.util.Random(22);
@@ -296,7 +302,7 @@ class IndependentMeasure {
         return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
     }
 
-    @Test
+    @Measurement
     void circleAndLowerBack() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
@@ -353,7 +359,7 @@ class IndependentMeasure {
      * {@code calibrate-compass --refine} writes it), against the mounting: the spread over seeds is the
      * rotation's own error, the common offset the calibration's residual at the walk's heading.
      */
-    @Test
+    @Measurement
     void rotationOverSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         for (FieldWalk.Environment env : List.of(FieldWalk.Environment.field(Trials.DECLINATION_DEG),
@@ -390,7 +396,7 @@ class IndependentMeasure {
         }
     }
 
-    @Test
+    @Measurement
     void sensitivity() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
@@ -412,7 +418,7 @@ class IndependentMeasure {
      * counts within 5 %, and the extra steps inside the stands. With {@code -Dindependent.dump=DIR} the
      * captures and a truth file are kept there, to re-run {@code process} on them without the generator.
      */
-    @Test
+    @Measurement
     void lowerBackSeeds() throws Exception {
         String keep = System.getProperty("independent.dump");
         Path root = keep == null ? dir : Path.of(keep);
@@ -538,7 +544,7 @@ class IndependentMeasure {
      * operator procedure (compass refined over the laps) and the paper's (calibration walk alone).
      * Prints MEASURE rows (markdown).
      */
-    @Test
+    @Measurement
     void matching() throws Exception {
         Subject u = Subject.waistNormal();
         StringBuilder fits = new StringBuilder();
@@ -615,7 +621,7 @@ class IndependentMeasure {
      * where the calibration circle ends, and the half-way bearing error, for the baseline and with one
      * generator feature off at a time (sensitivity; nothing here is tuned).
      */
-    @Test
+    @Measurement
     void matchingHeading() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();

@@ -5,9 +5,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.io.PacketInput;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
@@ -17,6 +14,8 @@ import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.core.testing.Measurements;
 
 /**
  * The measurement behind docs/DEAD_RECKONING.md "Heading bias on straights" (the walk's ellipse from
@@ -24,14 +23,20 @@ import org.netconsole.core.step.Extremum;
  * heading error (4-extremum circular means, against the direction walked plus the mounting yaw) on both
  * straights and on the K walk's straight, with the walk's ellipse fitted to the single extrema, to their
  * stride means (what {@code process} does), and to the single extrema tilt-compensated with the
- * generator's true attitude (the reference), with one generator feature at a time. Run: {@code mvn -B
- * -pl e2e -am test -Dtest=IndependentStrideSpread -Dindependent.measure=true
- * -Dsurefire.failIfNoSpecifiedTests=false}; prints SPREAD lines.
+ * generator's true attitude (the reference), with one generator feature at a time. A measurement command
+ * (asserts nothing): {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentStrideSpread};
+ * prints SPREAD lines.
  */
-@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
-class IndependentStrideSpread {
-    @TempDir
-    Path dir;
+public class IndependentStrideSpread {
+    final Path dir;
+
+    IndependentStrideSpread(Path dir) {
+        this.dir = dir;
+    }
+
+    public static void main(String[] args) throws Exception {
+        Measurements.run(IndependentStrideSpread.class, args);
+    }
 
     static PreparedSession prepare(Trials.Trial t, Path d) throws Exception {
         Path p = t.write(d);
@@ -178,7 +183,7 @@ class IndependentStrideSpread {
         System.out.println(String.format(Locale.ROOT, "SPREAD | %s | %d%s |", name, seed, sb));
     }
 
-    @Test
+    @Measurement
     void strideSpread() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();

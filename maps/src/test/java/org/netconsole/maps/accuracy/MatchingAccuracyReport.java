@@ -1,16 +1,15 @@
 package org.netconsole.maps.accuracy;
 
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
-
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.testing.Measurements;
+import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.LocalPoint;
@@ -30,10 +29,14 @@ import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.site.Vec2;
 
 /**
- * The map-matching figures of docs/ACCURACY.md on simulator output (not a unit test: run with
- * {@code -Dnetconsole.accuracy=true}; the table goes to stdout and maps/target/matching-accuracy.md).
+ * The map-matching figures of docs/ACCURACY.md on simulator output, a measurement command (not a test: the
+ * targets are asserted by the matching tests): {@code mvn -B -q -pl maps -am test -DskipTests
+ * -Dmeasure=MatchingAccuracyReport}; the table goes to stdout and maps/target/matching-accuracy.md.
  */
-class MatchingAccuracyReport {
+public class MatchingAccuracyReport {
+    public static void main(String[] args) throws Exception {
+        Measurements.run(MatchingAccuracyReport.class, args);
+    }
 
     static final long[] SEEDS = java.util.stream.LongStream.rangeClosed(1, 20).toArray();
     static final LossProfile PROFILE = LossProfile.FIELD;
@@ -47,9 +50,8 @@ class MatchingAccuracyReport {
         out.append(String.format(Locale.ROOT, fmt, args)).append('\n');
     }
 
-    @Test
+    @Measurement
     void report() throws Exception {
-        assumeTrue(Boolean.getBoolean("netconsole.accuracy"), "set -Dnetconsole.accuracy=true to run");
         synthetic();
         double[] spread = {1 / 3.0, 2 / 3.0, 1.0};
         double[] fromStart = {0.0, 0.5, 1.0};
@@ -65,7 +67,7 @@ class MatchingAccuracyReport {
                 fromStart, true);
         loopClosure();
         walls();
-        Path file = Path.of("target/matching-accuracy.md");
+        Path file = Path.of(System.getProperty("measure.dir", "target"), "matching-accuracy.md");
         Files.writeString(file, out);
         System.out.println(out);
     }

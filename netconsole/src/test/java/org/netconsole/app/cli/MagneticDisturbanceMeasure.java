@@ -4,9 +4,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
-import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.core.testing.Measurements;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
@@ -20,19 +19,24 @@ import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.output.GroundTruth;
 
 /**
- * The measurements behind docs/ACCURACY.md "Issue 12 section 4" on our simulator (prints MEASURE lines):
- * {@code mvn -B -o -pl netconsole -am test -Dtest=MagneticDisturbanceMeasure -Dmagdist.measure=true
- * -Dsurefire.failIfNoSpecifiedTests=false}, then {@code grep -h MEASURE
- * netconsole/target/surefire-reports/*MagneticDisturbanceMeasure-output.txt}.
+ * The measurements behind docs/ACCURACY.md "Issue 12 section 4" on our simulator, a measurement command
+ * (prints MEASURE lines, asserts nothing): {@code mvn -B -q -pl netconsole -am test -DskipTests
+ * -Dmeasure=MagneticDisturbanceMeasure [-Dmeasure.args=<measurement>] [-Dmagdist.seeds=N] | grep MEASURE}.
  */
-@EnabledIfSystemProperty(named = "magdist.measure", matches = "true")
-class MagneticDisturbanceMeasure {
+public class MagneticDisturbanceMeasure {
     static final int SEEDS = Integer.getInteger("magdist.seeds", 10);
 
-    @TempDir
-    Path dir;
+    final Path dir;
 
-    @Test
+    MagneticDisturbanceMeasure(Path dir) {
+        this.dir = dir;
+    }
+
+    public static void main(String[] args) throws Exception {
+        Measurements.run(MagneticDisturbanceMeasure.class, args);
+    }
+
+    @Measurement
     void detectionAndBridging() throws Exception {
         for (String name : new String[] {"building", "straight150"}) {
             ScenarioSpec spec = name.equals("building") ? ScenarioSpec.building() : ScenarioSpec.straight(150);
@@ -65,7 +69,7 @@ class MagneticDisturbanceMeasure {
         }
     }
 
-    @Test
+    @Measurement
     void falseAlarmsOnCleanWalks() throws Exception {
         record W(String name, ScenarioSpec spec, MagneticDisturbances m) {
         }
@@ -120,7 +124,7 @@ class MagneticDisturbanceMeasure {
         return new double[] {p.east(), p.north()};
     }
 
-    @Test
+    @Measurement
     void fitAndClosureWithAndWithoutWeights() throws Exception {
         // the control-point fit on the building walk: start mark, half-way and end (true positions)
         double[] acc = new double[4];
