@@ -132,7 +132,7 @@ class ListenerGuiTest {
         NetMoteMap map = onEdt(() -> find(frame.tabs().getSelectedComponent(), NetMoteMap.class));
         waitFor(() -> onEdtUnchecked(() -> frame.viewsCurrent() && map.isShowing() && map.getWidth() > 0), 5_000,
                 "the NetMote map laid out with the nodes");
-        Point p = onEdt(() -> locate(map, someNetMote));
+        Point p = locate(map, someNetMote);
         onEdt(() -> {
             map.dispatchEvent(new MouseEvent(map, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), 0, p.x, p.y, 1,
                     false, MouseEvent.BUTTON1));
@@ -254,15 +254,26 @@ class ListenerGuiTest {
         waitFor(() -> dialog() == null, 5_000, "the dialog to close");
     }
 
-    /** Where NetMote {@code id} is drawn: scan for the pixel that selects it. */
-    static Point locate(NetMoteMap map, int id) {
-        for (int y = 0; y < map.getHeight(); y += 3) {
-            for (int x = 0; x < map.getWidth(); x += 3) {
-                MouseEvent e = new MouseEvent(map, MouseEvent.MOUSE_MOVED, 0, 0, x, y, 0, false);
-                String tip = map.getToolTipText(e);
-                if (tip != null && tip.contains("NetMote " + id + "</b>")) {
-                    return new Point(x, y);
+    /**
+     * Where NetMote {@code id} is drawn: scan for the pixel that selects it, one row per EDT event (the
+     * whole scan in one event held the EDT for up to half a second on a loaded machine).
+     */
+    static Point locate(NetMoteMap map, int id) throws Exception {
+        int h = onEdt(map::getHeight);
+        for (int y = 0; y < h; y += 3) {
+            int row = y;
+            Point p = onEdt(() -> {
+                for (int x = 0; x < map.getWidth(); x += 3) {
+                    MouseEvent e = new MouseEvent(map, MouseEvent.MOUSE_MOVED, 0, 0, x, row, 0, false);
+                    String tip = map.getToolTipText(e);
+                    if (tip != null && tip.contains("NetMote " + id + "</b>")) {
+                        return new Point(x, row);
+                    }
                 }
+                return null;
+            });
+            if (p != null) {
+                return p;
             }
         }
         throw new AssertionError("NetMote " + id + " is not on the map");
