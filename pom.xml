@@ -236,7 +236,6 @@
           <configuration>
             <!-- the measurement commands (a module's measure profile, -Dmeasure=<Class>) run from test code -->
             <classpathScope>test</classpathScope>
-            <commandlineArgs>${measure.args}</commandlineArgs>
             <cleanupDaemonThreads>false</cleanupDaemonThreads>
             <systemProperties>
               <systemProperty>

@@ -113,7 +113,8 @@
                   <goal>java</goal>
                 </goals>
                 <configuration>
-                  <mainClass>org.netconsole.e2e.independent.${measure}</mainClass>
+                  <mainClass>org.netconsole.core.testing.Measurements</mainClass>
+                  <commandlineArgs>org.netconsole.e2e.independent.${measure} ${measure.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

@@ -65,7 +65,8 @@
                   <goal>java</goal>
                 </goals>
                 <configuration>
-                  <mainClass>org.netconsole.maps.accuracy.MatchingAccuracyReport</mainClass>
+                  <mainClass>org.netconsole.core.testing.Measurements</mainClass>
+                  <commandlineArgs>org.netconsole.maps.accuracy.MatchingAccuracyReport ${measure.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

@@ -152,7 +152,8 @@
                   <goal>java</goal>
                 </goals>
                 <configuration>
-                  <mainClass>org.netconsole.app.cli.MagneticDisturbanceMeasure</mainClass>
+                  <mainClass>org.netconsole.core.testing.Measurements</mainClass>
+                  <commandlineArgs>org.netconsole.app.cli.MagneticDisturbanceMeasure ${measure.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

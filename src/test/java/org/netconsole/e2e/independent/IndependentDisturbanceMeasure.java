@@ -5,7 +5,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.netconsole.core.testing.Measurements.Measurement;
-import org.netconsole.core.testing.Measurements;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.matching.ControlPoint;
@@ -18,17 +17,13 @@ import org.netconsole.maps.matching.MapMatcher;
  * -Dmeasure=IndependentDisturbanceMeasure}. The fit and closure run the maps
  * module's matcher on process's CSV, with its disturbance flags (weighted) and without them (plain).
  */
-public class IndependentDisturbanceMeasure {
+class IndependentDisturbanceMeasure {
     static final int SEEDS = Integer.getInteger("magdist.seeds", 10);
 
     final Path dir;
 
     IndependentDisturbanceMeasure(Path dir) {
         this.dir = dir;
-    }
-
-    public static void main(String[] args) throws Exception {
-        Measurements.run(IndependentDisturbanceMeasure.class, args);
     }
 
     static List<TrackPoint> points(List<Operator.Row> rows, boolean flags) {

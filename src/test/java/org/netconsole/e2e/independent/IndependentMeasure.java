@@ -5,7 +5,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.netconsole.core.testing.Measurements.Measurement;
-import org.netconsole.core.testing.Measurements;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
@@ -14,15 +13,11 @@ import org.netconsole.core.testing.Measurements;
  * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentMeasure [-Dmeasure.args="lowerBackSeeds
  * matching*"]}; prints MEASURE lines.
  */
-public class IndependentMeasure {
+class IndependentMeasure {
     final Path dir;
 
     IndependentMeasure(Path dir) {
         this.dir = dir;
-    }
-
-    public static void main(String[] args) throws Exception {
-        Measurements.run(IndependentMeasure.class, args);
     }
 
     /** Heading diagnostics: signed mean error, and the median error of a 4-step running mean. */

@@ -15,7 +15,6 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.testing.Measurements.Measurement;
-import org.netconsole.core.testing.Measurements;
 
 /**
  * The measurement behind docs/DEAD_RECKONING.md "Heading bias on straights" (the walk's ellipse from
@@ -27,15 +26,11 @@ import org.netconsole.core.testing.Measurements;
  * (asserts nothing): {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentStrideSpread};
  * prints SPREAD lines.
  */
-public class IndependentStrideSpread {
+class IndependentStrideSpread {
     final Path dir;
 
     IndependentStrideSpread(Path dir) {
         this.dir = dir;
-    }
-
-    public static void main(String[] args) throws Exception {
-        Measurements.run(IndependentStrideSpread.class, args);
     }
 
     static PreparedSession prepare(Trials.Trial t, Path d) throws Exception {

@@ -33,6 +33,14 @@ public final class Measurements {
     public @interface Measurement {
     }
 
+    /** {@code <class> [<measurement> ...]}: the exec:java entry point of the measure profiles. */
+    public static void main(String[] args) throws Exception {
+        if (args.length == 0) {
+            throw new IllegalArgumentException("usage: Measurements <class> [<measurement> ...]");
+        }
+        run(Class.forName(args[0]), Arrays.copyOfRange(args, 1, args.length));
+    }
+
     /** Runs the measurements of {@code type} named in {@code names} (all when none), in that order. */
     public static void run(Class<?> type, String... names) throws Exception {
         List<Method> all = Arrays.stream(type.getDeclaredMethods())

@@ -8,7 +8,6 @@ import java.util.Locale;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.SessionResult;
-import org.netconsole.core.testing.Measurements;
 import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.GeoMap;
@@ -33,11 +32,7 @@ import org.netconsole.sim.site.Vec2;
  * targets are asserted by the matching tests): {@code mvn -B -q -pl maps -am test -DskipTests
  * -Dmeasure=MatchingAccuracyReport}; the table goes to stdout and maps/target/matching-accuracy.md.
  */
-public class MatchingAccuracyReport {
-    public static void main(String[] args) throws Exception {
-        Measurements.run(MatchingAccuracyReport.class, args);
-    }
-
+class MatchingAccuracyReport {
     static final long[] SEEDS = java.util.stream.LongStream.rangeClosed(1, 20).toArray();
     static final LossProfile PROFILE = LossProfile.FIELD;
     /** An outdoor free walk of about 480 m inside the test area. */

@@ -5,7 +5,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import org.netconsole.core.testing.Measurements.Measurement;
-import org.netconsole.core.testing.Measurements;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.TrackPoint;
@@ -23,17 +22,13 @@ import org.netconsole.sim.output.GroundTruth;
  * (prints MEASURE lines, asserts nothing): {@code mvn -B -q -pl netconsole -am test -DskipTests
  * -Dmeasure=MagneticDisturbanceMeasure [-Dmeasure.args=<measurement>] [-Dmagdist.seeds=N] | grep MEASURE}.
  */
-public class MagneticDisturbanceMeasure {
+class MagneticDisturbanceMeasure {
     static final int SEEDS = Integer.getInteger("magdist.seeds", 10);
 
     final Path dir;
 
     MagneticDisturbanceMeasure(Path dir) {
         this.dir = dir;
-    }
-
-    public static void main(String[] args) throws Exception {
-        Measurements.run(MagneticDisturbanceMeasure.class, args);
     }
 
     @Measurement
