@@ -59,8 +59,24 @@ class ExitStatusTest {
         }
     }
 
+    /**
+     * A netconsole command runs as the jar runs it ({@link Main#execute}: plain decode without
+     * picocli, another command with only its own model) and through picocli's whole command line:
+     * both must end alike.
+     */
     private static Run run(boolean netconsole, String... args) {
-        CommandLine cl = netconsole ? Main.commandLine() : Cli.newCommandLine(new ListenerMain());
+        Run r = run(netconsole ? Main.commandLine() : Cli.newCommandLine(new ListenerMain()), args);
+        if (netconsole) {
+            StringWriter out = new StringWriter();
+            StringWriter err = new StringWriter();
+            int code = Main.execute(args, new PrintWriter(out, true), new PrintWriter(err, true));
+            assertThat(code).as("%s as the jar runs it", String.join(" ", args)).isEqualTo(r.code());
+            assertThat(err.toString()).as("%s as the jar runs it", String.join(" ", args)).isEqualTo(r.err());
+        }
+        return r;
+    }
+
+    private static Run run(CommandLine cl, String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         cl.setOut(new PrintWriter(out, true));

@@ -11,7 +11,8 @@ import org.netconsole.maps.LocalPoint;
 
 /**
  * Draws a {@link FloorPlan} as an architect's plan: room and corridor floors, solid walls, door
- * openings with leaf and swing arc, room labels with their floor area, a grid and a title block.
+ * openings with leaf and swing arc, room labels with their floor area and a grid of crosses (the views draw coordinates and the
+ * map's name at screen size; {@code notes} only size the room left for that legend).
  */
 public final class FloorPlanRenderer {
 
@@ -36,7 +37,7 @@ public final class FloorPlanRenderer {
                 maxN = Math.max(maxN, p.north());
             }
         }
-        // title block height: (notes + 3) lines of about 23 px
+        // room for a legend: (notes + 3) lines of about 23 px
         double titleM = (notes.length + 3) * 24 * metresPerPixel + marginM;
         PlanCanvas c = new PlanCanvas(Math.floor(minE - marginM), Math.floor(minN - marginM - titleM),
                 Math.ceil(maxE + marginM), Math.ceil(maxN + marginM), metresPerPixel);
@@ -58,6 +59,15 @@ public final class FloorPlanRenderer {
         for (FloorPlan.Door d : plan.doors()) {
             walls.subtract(new Area(opening(d, 1.0)));
         }
+        // corridors are open where they meet: another space's wall across a corridor's floor is not drawn
+        double thickest = plan.walls().stream().mapToDouble(FloorPlan.Wall::thicknessM).max().orElse(0);
+        for (FloorPlan.Space s : plan.spaces()) {
+            if (s.corridor()) {
+                java.awt.geom.Rectangle2D r = PlanCanvas.polygon(s.outline()).getBounds2D();
+                walls.subtract(new Area(new java.awt.geom.Rectangle2D.Double(r.getX() + thickest, r.getY() + thickest,
+                        r.getWidth() - 2 * thickest, r.getHeight() - 2 * thickest)));
+            }
+        }
         c.fill(walls, Palette.WALL);
         for (FloorPlan.Door d : plan.doors()) {
             door(c, d);
@@ -74,7 +84,6 @@ public final class FloorPlanRenderer {
             }
         }
         TrackRenderer.origin(c);
-        TrackRenderer.titleBlock(c, plan.title(), notes);
         return c;
     }
 

@@ -17,6 +17,7 @@ import java.util.List;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.app.session.Format;
+import org.netconsole.maps.matching.ControlPoint;
 
 /**
  * Draws a trajectory over its map with plain Java2D (no Swing), so the window, PNG export and
@@ -52,6 +53,17 @@ public final class TrajectoryPainter {
             r.add(t.east()[i], t.north()[i]);
         }
         return r;
+    }
+
+    /**
+     * A walk's bounds, at least 40 m across: about what a walker covers in the first half minute,
+     * so the first reconstruction of a live session is not drawn at a few metres per screen.
+     */
+    public static Rectangle2D atLeast(Rectangle2D b) {
+        double min = 40;
+        double w = Math.max(b.getWidth(), min);
+        double h = Math.max(b.getHeight(), min);
+        return new Rectangle2D.Double(b.getCenterX() - w / 2, b.getCenterY() - h / 2, w, h);
     }
 
     /** The index of the last step at or before {@code timeS}, or -1 before the first step. */
@@ -99,12 +111,14 @@ public final class TrajectoryPainter {
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
         g.setColor(p.background());
         g.fillRect(0, 0, width, height);
+        Font base = g.getFont();
         if (map != null) {
             map.paint(g, vp, p, width, height);
         } else {
             grid(g, width, height, vp, p);
         }
         if (t == null) {
+            decorations(g, width, height, vp, p, map);
             return;
         }
         Path2D.Float solid = new Path2D.Float(Path2D.WIND_NON_ZERO, 1024);
@@ -128,12 +142,14 @@ public final class TrajectoryPainter {
         g.setStroke(new BasicStroke(2.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_BEVEL, 10f, new float[] {3f, 3f}, 0f));
         g.draw(bridged);
         paintStops(g, vp, p, t, stops);
+        g.setFont(base);
         double sx = vp.toScreenX(t.startEast());
         double sy = vp.toScreenY(t.startNorth());
         double ex = vp.toScreenX(t.endEast());
         double ey = vp.toScreenY(t.endNorth());
         if (loop != null) {
             misclosure(g, vp, p, loop, sx, sy, width, height);
+            g.setFont(base);
         }
         if (Math.hypot(ex - sx, ey - sy) < 1.5) {
             // the walk ends where it starts (a closed loop): one marker, S ringed in the end's colour
@@ -158,8 +174,63 @@ public final class TrajectoryPainter {
             g.drawLine((int) cx - 13, (int) cy, (int) cx - 5, (int) cy);
             g.drawLine((int) cx + 5, (int) cy, (int) cx + 13, (int) cy);
         }
-        MapDecorations.scaleBar(g, vp, p, height);
-        MapDecorations.northArrow(g, p, width);
+        g.setFont(base);
+        decorations(g, width, height, vp, p, map);
+    }
+
+    /** Scale bar, north arrow, the map's name and the coordinates along the edges, at screen size. */
+    static void decorations(Graphics2D g, int width, int height, Viewport vp, Palette p, MapBackdrop map) {
+        List<Rectangle2D> corners = new java.util.ArrayList<>();
+        corners.add(MapDecorations.scaleBar(g, vp, p, height));
+        corners.add(MapDecorations.northArrow(g, p, width));
+        if (map != null) {
+            corners.add(MapDecorations.legend(g, p, width, height, map.name(), map.detail()));
+        }
+        MapDecorations.coordinates(g, vp, p, width, height, corners);
+    }
+
+    /**
+     * The control points over the walk {@code t}: a dashed link from where the walk is at each point's time
+     * to the cross where the operator put it, with the residual (metres between the two) beside the cross.
+     */
+    public static void controlPoints(Graphics2D g, Viewport vp, Palette p, Trajectory t, List<ControlPoint> points) {
+        g.setColor(p.cursor());
+        for (ControlPoint cp : points) {
+            Point2D from = positionAt(t, cp.timeS());
+            Point2D to = new Point2D.Double(cp.position().east(), cp.position().north());
+            controlPointLink(g, vp, from, to);
+            residualLabel(g, vp, p, to, from.distance(to));
+        }
+    }
+
+    /** The residual beside a control point's cross, in the current colour on a veil of the background. */
+    private static void residualLabel(Graphics2D g, Viewport vp, Palette p, Point2D toW, double metres) {
+        Font f = g.getFont();
+        g.setFont(f.deriveFont(Font.PLAIN, f.getSize2D() - 1f));
+        FontMetrics fm = g.getFontMetrics();
+        String s = String.format("%.2f m", metres);
+        int x = (int) vp.toScreenX(toW.getX()) + 10;
+        int y = (int) vp.toScreenY(toW.getY()) - 8;
+        Color c = g.getColor();
+        g.setColor(Palette.alpha(p.background(), 0.85));
+        g.fillRoundRect(x - 3, y - fm.getAscent(), fm.stringWidth(s) + 6, fm.getHeight(), 6, 6);
+        g.setColor(c);
+        g.drawString(s, x, y);
+        g.setFont(f);
+    }
+
+    /** A control point's link, in the current colour: a ring on the walk, a dashed line, the cross (world points). */
+    public static void controlPointLink(Graphics2D g, Viewport vp, Point2D fromW, Point2D toW) {
+        double fx = vp.toScreenX(fromW.getX());
+        double fy = vp.toScreenY(fromW.getY());
+        double tx = vp.toScreenX(toW.getX());
+        double ty = vp.toScreenY(toW.getY());
+        g.setStroke(Palette.dashed(1.5f));
+        g.draw(new Line2D.Double(fx, fy, tx, ty));
+        g.setStroke(Palette.solid(2f));
+        g.draw(new Ellipse2D.Double(fx - 4, fy - 4, 8, 8));
+        g.draw(new Line2D.Double(tx - 7, ty, tx + 7, ty));
+        g.draw(new Line2D.Double(tx, ty - 7, tx, ty + 7));
     }
 
     /** Band under a disturbed stretch, px: wide enough to see under the 2.2 px line at any zoom. */
@@ -208,7 +279,7 @@ public final class TrajectoryPainter {
     }
 
     private static void paintStops(Graphics2D g, Viewport vp, Palette p, Trajectory t, List<Stop> stops) {
-        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
+        g.setFont(MapDecorations.text(g.getFont()));
         FontMetrics fm = g.getFontMetrics();
         for (Stop s : stops) {
             Point2D w = positionAt(t, s.startS());
@@ -256,7 +327,7 @@ public final class TrajectoryPainter {
             g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
             g.draw(box);
         }
-        g.setFont(g.getFont().deriveFont(Font.PLAIN, g.getFont().getSize2D() - 1f));
+        g.setFont(MapDecorations.text(g.getFont()));
         FontMetrics fm = g.getFontMetrics();
         String text = String.format("misclosure %.2f m removed", m.misclosureM());
         int w = fm.stringWidth(text) + 10;
@@ -327,10 +398,12 @@ public final class TrajectoryPainter {
         } else {
             g.drawRect((int) x - r + 1, (int) y - r + 1, 2 * r - 2, 2 * r - 2);
         }
-        g.setFont(g.getFont().deriveFont(Font.BOLD, 10f));
+        Font base = g.getFont();
+        g.setFont(base.deriveFont(Font.BOLD, 11f));
         String s = start ? "S" : "E";
         FontMetrics fm = g.getFontMetrics();
         g.drawString(s, (int) x - fm.stringWidth(s) / 2, (int) y + fm.getAscent() / 2 - 1);
+        g.setFont(base);
     }
 
     /**

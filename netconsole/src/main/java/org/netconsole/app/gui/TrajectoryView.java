@@ -96,6 +96,7 @@ public final class TrajectoryView extends JPanel {
                 + "<br>Drag a cross to move it, right-click it to remove it (undoable)</html>");
         actions.add(cpTool);
         info.setName("trajectoryInfo");
+        info.setMinimumSize(new java.awt.Dimension(40, info.getPreferredSize().height)); // elided, whole in its tooltip
         info.setBorder(javax.swing.BorderFactory.createEmptyBorder(0, 6, 0, 6));
         JPanel top = new JPanel(new BorderLayout());
         top.add(actions, BorderLayout.WEST);
@@ -265,20 +266,18 @@ public final class TrajectoryView extends JPanel {
         return img;
     }
 
-    /**
-     * A walk's bounds, at least 40 m across: about what a walker covers in the first half minute,
-     * so the first reconstruction of a live session is not drawn at a few metres per screen.
-     */
+    /** A walk's bounds, at least 40 m across ({@link TrajectoryPainter#atLeast}). */
     static Rectangle2D atLeast(Rectangle2D b) {
-        double min = 40;
-        double w = Math.max(b.getWidth(), min);
-        double h = Math.max(b.getHeight(), min);
-        return new Rectangle2D.Double(b.getCenterX() - w / 2, b.getCenterY() - h / 2, w, h);
+        return TrajectoryPainter.atLeast(b);
     }
 
     private final class Canvas extends JComponent {
         private Viewport vp;
         private boolean fitPending = true;
+        /** The operator panned or zoomed since the last fit: a resize keeps the view. */
+        private boolean moved;
+        private int fittedWidth;
+        private int fittedHeight;
         private boolean keepEndInView;
         private Point2D dragFrom;
         private boolean draggingStart;
@@ -349,48 +348,11 @@ public final class TrajectoryView extends JPanel {
             if (trajectory == null) {
                 return;
             }
-            g.setColor(palette.cursor());
-            for (var cp : controlPoints) {
-                Point2D from = TrajectoryPainter.positionAt(trajectory, cp.timeS());
-                Point2D to = new Point2D.Double(cp.position().east(), cp.position().north());
-                link(g, from, to);
-                residualLabel(g, to, from.distance(to));
-            }
+            TrajectoryPainter.controlPoints(g, vp, palette, trajectory, controlPoints);
             if (pendingFrom != null && pendingTo != null) {
-                link(g, pendingFrom, pendingTo);
+                g.setColor(palette.cursor());
+                TrajectoryPainter.controlPointLink(g, vp, pendingFrom, pendingTo);
             }
-        }
-
-        /**
-         * The residual beside a control point's cross: how far the walk drawn (closed, when the loop is) is
-         * from where the operator put it, at the point's time.
-         */
-        private void residualLabel(Graphics2D g, Point2D toW, double metres) {
-            java.awt.Font f = g.getFont();
-            g.setFont(f.deriveFont(java.awt.Font.PLAIN, f.getSize2D() - 1f));
-            java.awt.FontMetrics fm = g.getFontMetrics();
-            String s = String.format("%.2f m", metres);
-            int x = (int) vp.toScreenX(toW.getX()) + 10;
-            int y = (int) vp.toScreenY(toW.getY()) - 8;
-            java.awt.Color c = g.getColor();
-            g.setColor(Palette.alpha(palette.background(), 0.85));
-            g.fillRoundRect(x - 3, y - fm.getAscent(), fm.stringWidth(s) + 6, fm.getHeight(), 6, 6);
-            g.setColor(c);
-            g.drawString(s, x, y);
-            g.setFont(f);
-        }
-
-        private void link(Graphics2D g, Point2D fromW, Point2D toW) {
-            double fx = vp.toScreenX(fromW.getX());
-            double fy = vp.toScreenY(fromW.getY());
-            double tx = vp.toScreenX(toW.getX());
-            double ty = vp.toScreenY(toW.getY());
-            g.setStroke(Palette.dashed(1.5f));
-            g.draw(new java.awt.geom.Line2D.Double(fx, fy, tx, ty));
-            g.setStroke(Palette.solid(2f));
-            g.draw(new java.awt.geom.Ellipse2D.Double(fx - 4, fy - 4, 8, 8));
-            g.draw(new java.awt.geom.Line2D.Double(tx - 7, ty, tx + 7, ty));
-            g.draw(new java.awt.geom.Line2D.Double(tx, ty - 7, tx, ty + 7));
         }
 
         Canvas() {
@@ -434,6 +396,7 @@ public final class TrajectoryView extends JPanel {
                         startListener.onStartDragged(w.getX(), w.getY(), true);
                     } else {
                         vp = vp.pan(e.getX() - dragFrom.getX(), e.getY() - dragFrom.getY());
+                        moved = true;
                         dragFrom = e.getPoint();
                         repaint();
                     }
@@ -478,6 +441,7 @@ public final class TrajectoryView extends JPanel {
                 public void mouseWheelMoved(MouseWheelEvent e) {
                     if (vp != null) {
                         vp = vp.zoomAt(e.getX(), e.getY(), Math.pow(1.15, -e.getPreciseWheelRotation()));
+                        moved = true;
                         repaint();
                     }
                 }
@@ -505,11 +469,17 @@ public final class TrajectoryView extends JPanel {
         protected void paintComponent(Graphics g0) {
             long t0 = System.nanoTime();
             Graphics2D g = (Graphics2D) g0.create();
+            if (!moved && getWidth() > 0 && (getWidth() != fittedWidth || getHeight() != fittedHeight)) {
+                fitPending = true; // the window was resized: fit again, unless the operator moved the view
+            }
             if (fitPending || vp == null) {
                 Rectangle2D b = trajectory != null ? atLeast(TrajectoryPainter.bounds(trajectory))
                         : map != null ? map.world() : new Rectangle2D.Double(-50, -50, 100, 100);
                 vp = Viewport.fit(b, getWidth(), getHeight(), 40);
                 fitPending = false;
+                moved = false;
+                fittedWidth = getWidth();
+                fittedHeight = getHeight();
             } else if (keepEndInView && trajectory != null) {
                 double x = vp.toScreenX(trajectory.endEast());
                 double y = vp.toScreenY(trajectory.endNorth());

@@ -13,22 +13,28 @@ import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.core.wire.RawFrame;
 
 /**
  * Reads one JSON Lines dump line strictly (docs/DUMP_FORMAT.md): one object, known keys only, each
  * once, integers where integers belong and in range, nothing after the object, and the {@code crc}
- * checked when the line has one. A line that is not right is rejected with a short reason, never
- * read as something close to it ({@code "am":52.7} is not AM 52). Not thread-safe: one per reader.
+ * checked when the line has one. A line is a packet, a frame that is not a packet (raw: its
+ * {@code frame} bytes) or a recording gap. A line that is not right is rejected with a short reason,
+ * never read as something close to it ({@code "am":52.7} is not AM 52). Not thread-safe: one per reader.
  */
 public final class DumpLineReader {
     private static final JsonFactory FACTORY = new JsonFactory();
-    private static final ObjectMapper GAPS = new ObjectMapper().enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
+    // Only gap records need databind; a capture is told from a dump without loading it (decode's start-up time).
+    private static final class Gaps {
+        static final ObjectMapper MAPPER = new ObjectMapper().enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
+    }
     private static final HexFormat HEX = HexFormat.of();
+    private final byte[] scratch = new byte[DumpFormat.MAX_CRC_INPUT];
 
-    /** What one line held: a packet, a recording gap, or the reason it was rejected. */
-    public record Result(ReceivedPacket packet, RecordingGap gap, String rejected) {
+    /** What one line held: a packet, a raw frame, a recording gap, or the reason it was rejected. */
+    public record Result(ReceivedPacket packet, RawFrame raw, RecordingGap gap, String rejected) {
         static Result reject(String why) {
-            return new Result(null, null, why);
+            return new Result(null, null, null, why);
         }
     }
 
@@ -45,6 +51,9 @@ public final class DumpLineReader {
     private static final int FIELDS = 1 << 10;
     private static final int ERROR = 1 << 11;
     private static final int CRC = 1 << 12;
+    private static final int FRAME = 1 << 13;
+    // the keys of a packet line that a raw-frame line does not have
+    private static final int PACKET_ONLY = ACK | AM | DEST | SRC | GROUP | PAYLOAD | TYPE | FIELDS;
 
     /** A reject inside the parse, with the reason as its message; no stack trace is filled in. */
     private static final class Reject extends Exception {
@@ -91,6 +100,8 @@ public final class DumpLineReader {
         int src = Packet.NO_SRC;
         int group = -1;
         byte[] payload = null;
+        byte[] frame = null;
+        String error = null;
         String crc = null;
         JsonToken t;
         while ((t = p.nextToken()) != JsonToken.END_OBJECT) {
@@ -110,7 +121,7 @@ public final class DumpLineReader {
             switch (bit) {
                 case OFFSET -> offset = integer(p, "offset", 0, Long.MAX_VALUE);
                 case T_US -> tUs = integer(p, "t_us", 0, Long.MAX_VALUE);
-                case DIALECT -> dialect = dialect(p);
+                case DIALECT -> dialect = p.currentToken() == JsonToken.VALUE_NULL ? null : dialect(p);
                 case ACK -> token = (int) integer(p, "ackToken", 0, 0xFF);
                 case AM -> am = (int) integer(p, "am", 0, 0xFF);
                 case DEST -> dest = (int) integer(p, "dest", 0, 0xFFFF);
@@ -118,7 +129,14 @@ public final class DumpLineReader {
                         : (int) integer(p, "src", 0, 0xFFFF);
                 case GROUP -> group = (int) integer(p, "group", 0, 0xFF);
                 case PAYLOAD -> payload = hex(p, "payload");
-                case TYPE, ERROR -> text(p, bit == TYPE ? "type" : "error", bit == TYPE);
+                case TYPE -> text(p, "type", true);
+                case ERROR -> error = text(p, "error", false);
+                case FRAME -> {
+                    frame = hex(p, "frame");
+                    if (frame.length == 0) {
+                        throw new Reject("bad frame");
+                    }
+                }
                 case FIELDS -> {
                     if (p.currentToken() != JsonToken.START_OBJECT && p.currentToken() != JsonToken.VALUE_NULL) {
                         throw new Reject("bad fields");
@@ -141,10 +159,16 @@ public final class DumpLineReader {
         } catch (IOException e) {
             throw new Reject("trailing data");
         }
+        if ((seen & FRAME) != 0) {
+            return raw(seen, offset, tUs, dialect, frame, error, crc);
+        }
         for (int required : new int[] {OFFSET, DIALECT, AM, DEST, GROUP, PAYLOAD}) {
             if ((seen & required) == 0) {
                 throw new Reject("missing " + nameOf(required));
             }
+        }
+        if (dialect == null) {
+            throw new Reject("bad dialect");
         }
         if (dialect == Dialect.TINYOS2 && src == Packet.NO_SRC) {
             throw new Reject((seen & SRC) == 0 ? "missing src" : "bad src");
@@ -159,10 +183,32 @@ public final class DumpLineReader {
             throw new Reject("bad payload");
         }
         Frame.Kind kind = token < 0 ? Frame.Kind.PACKET : Frame.Kind.PACKET_ACK;
-        if (crc != null && DumpFormat.crc(kind, token, packet, offset, tUs) != (int) Long.parseLong(crc, 16)) {
+        if (crc != null && DumpFormat.crc(kind, token, packet, offset, tUs, scratch) != (int) Long.parseLong(crc, 16)) {
             throw new Reject("crc mismatch");
         }
-        return new Result(new ReceivedPacket(offset, tUs, kind, token, packet, MessageCodec.decode(packet)), null, null);
+        return new Result(new ReceivedPacket(offset, tUs, kind, token, packet, MessageCodec.decode(packet)), null, null,
+                null);
+    }
+
+    /** A raw-frame line: offset, frame, error and the dialect its protocol byte names (null for none). */
+    private static Result raw(int seen, long offset, long tUs, Dialect dialect, byte[] frame, String error, String crc)
+            throws Reject {
+        if ((seen & PACKET_ONLY) != 0) {
+            throw new Reject("packet key in a frame line");
+        }
+        for (int required : new int[] {OFFSET, DIALECT, ERROR}) {
+            if ((seen & required) == 0) {
+                throw new Reject("missing " + nameOf(required));
+            }
+        }
+        RawFrame f = new RawFrame(offset, tUs, frame, error);
+        if (f.dialect() != dialect) {
+            throw new Reject("bad dialect");
+        }
+        if (crc != null && DumpFormat.crc(frame, frame.length, offset, tUs) != (int) Long.parseLong(crc, 16)) {
+            throw new Reject("crc mismatch");
+        }
+        return new Result(null, f, null, null);
     }
 
     private static boolean startsJson(byte b) {
@@ -171,9 +217,9 @@ public final class DumpLineReader {
 
     private static Result gap(byte[] buf, int off, int len) {
         try {
-            JsonNode n = GAPS.readTree(FACTORY.createParser(buf, off, len));
+            JsonNode n = Gaps.MAPPER.readTree(FACTORY.createParser(buf, off, len));
             RecordingGap g = RecordingGap.fromJson(n);
-            return g == null ? Result.reject("bad gap record") : new Result(null, g, null);
+            return g == null ? Result.reject("bad gap record") : new Result(null, null, g, null);
         } catch (IOException e) {
             return Result.reject("not JSON");
         }
@@ -194,12 +240,13 @@ public final class DumpLineReader {
             case "fields" -> FIELDS;
             case "error" -> ERROR;
             case "crc" -> CRC;
+            case "frame" -> FRAME;
             default -> 0;
         };
     }
 
     private static String nameOf(int bit) {
-        for (String n : new String[] {"offset", "dialect", "am", "dest", "group", "payload"}) {
+        for (String n : new String[] {"offset", "dialect", "am", "dest", "group", "payload", "error"}) {
             if (bit(n) == bit) {
                 return n;
             }
@@ -242,11 +289,12 @@ public final class DumpLineReader {
         return HEX.parseHex(s);
     }
 
-    private static void text(JsonParser p, String name, boolean nullable) throws Reject {
+    private static String text(JsonParser p, String name, boolean nullable) throws IOException, Reject {
         JsonToken t = p.currentToken();
         if (t != JsonToken.VALUE_STRING && !(nullable && t == JsonToken.VALUE_NULL)) {
             throw new Reject("bad " + name);
         }
+        return p.getValueAsString();
     }
 
     private static boolean isHex(String s) {

@@ -34,14 +34,19 @@ class DrCommandsTest {
     record Run(int code, String out, String err) {
     }
 
+    /**
+     * Runs {@code args} as the jar does ({@link Main#execute}: plain decode without picocli, other
+     * commands with only their own model); a decode and every refusal (cheap) also through picocli's
+     * whole command line, which must give the same exit code, output and messages.
+     */
     static Run run(String... args) {
-        CommandLine cl = Main.commandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        cl.setOut(new PrintWriter(out));
-        cl.setErr(new PrintWriter(err));
-        int code = cl.execute(args);
-        return new Run(code, out.toString(), err.toString());
+        boolean decode = args.length > 0 && args[0].equals("decode");
+        DecodeCommandTest.Run r = decode ? DecodeCommandTest.bothPaths(args) : DecodeCommandTest.asTheJar(args);
+        if (!decode && r.code() != 0) {
+            assertThat(r).as("%s as the jar runs it and through picocli", String.join(" ", args))
+                    .isEqualTo(DecodeCommandTest.throughPicocli(args));
+        }
+        return new Run(r.code(), r.out(), r.err());
     }
 
     static byte[] capture(List<Message> msgs, int dropEvery) {

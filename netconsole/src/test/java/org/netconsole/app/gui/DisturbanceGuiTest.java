@@ -43,12 +43,14 @@ class DisturbanceGuiTest {
         Settings s = GuiTestSupport.freshSettings("disturbed");
         s.setDark(dark);
         s.setMap("building");
-        // building the window comes before the operator sees it: not timed by the watchdog (as GuiTestSupport.open)
+        // building and first painting the window, as GuiTestSupport.open: not timed by the watchdog
         MainWindow w = EdtWatchdog.exempt("building the window", () -> {
             NetConsoleGui.installLookAndFeel(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(dir, s, null, false));
             m.setSize(width, height);
             m.setVisible(true);
+            m.validate();
+            m.getRootPane().paintImmediately(m.getRootPane().getBounds());
             return m;
         });
         onEdt(() -> {

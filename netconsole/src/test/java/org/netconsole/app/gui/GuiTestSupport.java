@@ -25,6 +25,7 @@ final class GuiTestSupport {
 
     static void assumeDisplay() {
         assumeFalse(GraphicsEnvironment.isHeadless(), "no display: run under xvfb-run -a");
+        intendedScreen();
     }
 
     /** Fresh preferences per test, so runs do not see each other's settings. */
@@ -37,15 +38,32 @@ final class GuiTestSupport {
         return open(recordings, name, dark, false);
     }
 
-    /** A window as the GUI command opens it; with {@code demo} it starts on the demo field test. */
+    /**
+     * A window as the GUI command opens it, sized from the screen as it sizes itself; with {@code demo} it
+     * starts on the demo field test.
+     */
     static MainWindow open(Path recordings, String name, boolean dark, boolean demo) throws Exception {
+        return open(recordings, name, dark, demo, null);
+    }
+
+    /** As {@link #open(Path, String, boolean, boolean)}, at {@code size} when not null. */
+    static MainWindow open(Path recordings, String name, boolean dark, boolean demo, java.awt.Dimension size)
+            throws Exception {
         Settings s = freshSettings(name);
         s.setDark(dark);
+        return open(recordings, s, demo, size);
+    }
+
+    /** A window on {@code s} (settings kept from an earlier window: a second run of the console). */
+    static MainWindow open(Path recordings, Settings s, boolean demo, java.awt.Dimension size) throws Exception {
+        boolean dark = s.dark();
         // building and first painting the window: before the operator sees it, so not timed by the watchdog
         MainWindow w = EdtWatchdog.exempt("building the window", () -> {
             NetConsoleGui.installLookAndFeel(dark);
             MainWindow m = new MainWindow(new MainWindow.Options(recordings, s, null, demo));
-            m.setSize(windowSize());
+            if (size != null) {
+                m.setSize(size);
+            }
             m.setVisible(true);
             m.validate();
             m.getRootPane().paintImmediately(m.getRootPane().getBounds());
@@ -56,6 +74,31 @@ final class GuiTestSupport {
             return null;
         });
         return w;
+    }
+
+    /**
+     * Replays {@code capture} at full speed and waits until its first session is reconstructed from all its
+     * lines (the window's own replay path, as Open capture does).
+     */
+    static void replayToTheEnd(MainWindow w, byte[] capture, String name) throws Exception {
+        onEdt(() -> {
+            w.replay(new org.netconsole.app.replay.CaptureTimeline(name, capture, 57600, 1_700_000_000_000_000L),
+                    "file:" + name);
+            return null;
+        });
+        await("the replay of " + name, () -> w.controller().sourceInfo().replay() != null
+                && w.controller().sourceInfo().description().contains(name), 20);
+        onEdt(() -> {
+            w.controller().sourceInfo().replay().setSpeed(org.netconsole.app.replay.ReplaySource.FULL_SPEED);
+            return null;
+        });
+        await("the end of " + name, () -> w.controller().sourceInfo().replay().atEnd() && w.snapshot().status() != null
+                && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
+        await("the session of " + name + " reconstructed", () -> w.analysis() != null
+                && !w.snapshot().sessions().isEmpty()
+                && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        // the follow-live timer's last reconstruction may still be due: an edit before it would race it
+        await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
 
     /** Waits for the demo replay to start, runs it at full speed and waits for its whole session. */
@@ -70,12 +113,29 @@ final class GuiTestSupport {
                 && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
         await("the demo session reconstructed", () -> w.analysis() != null && !w.snapshot().sessions().isEmpty()
                 && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
 
-    /** The window's test size: 1440 x 900, or the screen when it is smaller (a 1366 x 768 laptop). */
-    static java.awt.Dimension windowSize() {
-        java.awt.Rectangle screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
-        return new java.awt.Dimension(Math.min(1440, screen.width), Math.min(900, screen.height));
+    /** The screen's usable area (the whole Xvfb screen). */
+    static java.awt.Rectangle screen() {
+        return java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+    }
+
+    /**
+     * The screen the test run is for ({@code -Dnetconsole.screen=1366x768} in the small-screen run), or null;
+     * a run for a screen the display does not have is skipped (the run's xvfb-run wrapper is missing).
+     */
+    static java.awt.Dimension intendedScreen() {
+        String v = System.getProperty("netconsole.screen", "");
+        if (v.isEmpty()) {
+            return null;
+        }
+        String[] wh = v.split("x");
+        java.awt.Dimension d = new java.awt.Dimension(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]));
+        java.awt.Rectangle s = screen();
+        org.junit.jupiter.api.Assumptions.assumeTrue(s.width == d.width && s.height == d.height,
+                "this run is for a " + v + " screen; the display is " + s.width + "x" + s.height);
+        return d;
     }
 
     /** The device scale of the screen {@code c} is on (2 under {@code -Dsun.java2d.uiScale=2}). */

@@ -155,6 +155,32 @@ class SfClientSourceTest {
         }
     }
 
+    @Test
+    void anUpstreamThatFallsSilentIsReconnectedAndTheStatusSaysWhy() throws Exception {
+        Gateway g = gateway(GatewayConfig.OFF, 0);
+        SilencePolicy quick = new SilencePolicy(Duration.ofMillis(300), 4, 5, Duration.ofMillis(600),
+                Duration.ofSeconds(3));
+        SfClientSource s = new SfClientSource("127.0.0.1", g.port(SfVersion.V2), FAST, Clock.systemUTC(), quick);
+        open.add(s);
+        CollectingSink k = new CollectingSink();
+        s.start(k);
+        await("client").atMost(WAIT).until(() -> g.status().clients().size() == 1);
+        ScheduledExecutorService feeder = Executors.newSingleThreadScheduledExecutor();
+        open.add(feeder::shutdownNow);
+        byte[] f = FrameEncoder.encode(Packet.tinyos2(0x35, 0, 101, 0x7D, new byte[] {1}));
+        var ticks = feeder.scheduleAtFixedRate(() -> g.onBytes(f, 0, f.length, 1), 0, 20, TimeUnit.MILLISECONDS);
+        await("traffic learnt").atMost(WAIT).until(() -> k.frames.size() >= 20);
+        ticks.cancel(false); // the upstream keeps its socket open and sends nothing more
+        await("silence taken for a lost link").atMost(WAIT).untilAsserted(() -> assertThat(k.statuses.stream().anyMatch(
+                st -> st.state() == State.RECONNECTING && st.message().contains("upstream silent: no packet for"))).as(() -> k.statuses.toString()).isTrue());
+        await("reconnected").atMost(WAIT).untilAsserted(() -> assertThat(k.statuses.stream().anyMatch(
+                st -> st.state() == State.CONNECTED && st.message().contains("after the upstream went silent"))).as(() -> k.statuses.toString()).isTrue());
+        int before = k.frames.size();
+        await("the new connection registered").atMost(WAIT).until(() -> g.status().clients().size() == 1);
+        g.onBytes(f, 0, f.length, 1);
+        await("packets again").atMost(WAIT).until(() -> k.frames.size() > before);
+    }
+
     private static byte[] concat(byte[] a, byte[] b) {
         byte[] r = new byte[a.length + b.length];
         System.arraycopy(a, 0, r, 0, a.length);
