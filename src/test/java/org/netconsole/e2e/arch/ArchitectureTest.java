@@ -94,10 +94,14 @@ class ArchitectureTest {
             .orShould().dependOnClassesThat().resideInAnyPackage("org.netconsole.app..", "org.netconsole.listener..")
             .because("the simulator is the headless source of test data");
 
-    /** Only the entry point (Main) knows the GUI command; gateway, CLI, links, replay, session... do not. */
+    /**
+     * Only the entry point (Main) knows the GUI command; gateway, CLI, links, replay, session... do not.
+     * One known exception: app.report draws the field-test report's figures with the GUI's painters
+     * (MapBackdrop, PaperCharts, Palette) and JFreeChart, until they move to the toolkit module (issue 16 §1).
+     */
     static final ArchRule NETCONSOLE_NON_GUI_PACKAGES_USE_NO_GUI = noClasses()
             .that().resideInAPackage("org.netconsole.app..")
-            .and().resideOutsideOfPackage("org.netconsole.app.gui..")
+            .and().resideOutsideOfPackages("org.netconsole.app.gui..", "org.netconsole.app.report..")
             .and().doNotHaveFullyQualifiedName("org.netconsole.app.Main")
             .should().dependOnClassesThat().resideInAPackage("org.netconsole.app.gui..")
             .orShould().dependOnClassesThat().resideInAnyPackage(GUI_LIBRARIES);

@@ -171,18 +171,33 @@ final class GuiTestSupport {
     }
 
     /**
-     * Waits until the window can be pictured as the operator sees it: the selected view shown and laid
-     * out, no background task on screen, and the replay position (a 200 ms timer) showing the end.
+     * Waits until the window can be pictured as the operator sees it: the selected view shown (and laid
+     * out), no background task on screen, and the replay position (a 200 ms timer) showing the end.
      */
     static void awaitSettled(MainWindow w, String what) {
-        await(what + " settled", () -> {
-            java.awt.Component view = w.tabs().getSelectedComponent();
-            var replay = w.controller().sourceInfo().replay();
-            javax.swing.JLabel position = find(w.getRootPane(), javax.swing.JLabel.class, "position");
-            return view != null && view.isShowing() && view.isValid() && view.getWidth() > 0
-                    && !isVisible(find(w.getRootPane(), TaskStrip.class, null))
-                    && (replay == null || !replay.atEnd() || position == null || position.getText().endsWith("(end)"));
-        }, 10);
+        Awaitility.await(what + " settled").atMost(Duration.ofSeconds(10)).pollInterval(Duration.ofMillis(20))
+                .untilAsserted(() -> org.assertj.core.api.Assertions.assertThat(onEdt(() -> unsettled(w)))
+                        .as("what is not settled yet").isEmpty());
+    }
+
+    /** What keeps {@code w} from its final picture (empty: nothing). */
+    private static String unsettled(MainWindow w) {
+        java.awt.Component view = w.tabs().getSelectedComponent();
+        var replay = w.controller().sourceInfo().replay();
+        javax.swing.JLabel position = find(w.getRootPane(), javax.swing.JLabel.class, "position");
+        StringBuilder sb = new StringBuilder();
+        // laid out now, as the next paint would (some views revalidate on every refresh tick)
+        w.validate();
+        if (view == null || !view.isShowing() || view.getWidth() == 0) {
+            sb.append("the view is not shown; ");
+        }
+        if (isVisible(find(w.getRootPane(), TaskStrip.class, null))) {
+            sb.append("a background task is shown; ");
+        }
+        if (replay != null && replay.atEnd() && position != null && !position.getText().contains("end")) {
+            sb.append("the replay position says ").append(position.getText()).append("; ");
+        }
+        return sb.toString();
     }
 
     private static boolean isVisible(java.awt.Component c) {

@@ -115,7 +115,10 @@ class MainWindowGuiTest {
             w.document().editKnobs("drift", good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60), false);
             return null;
         });
-        // the knobs recompute the walk on the EDT: it is drawn once the edit has returned
+        Knobs drift = good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60);
+        await("the drifted walk drawn", () -> w.document().knobs().equals(drift)
+                && w.trajectoryView().trajectory().distanceM() == w.analysis().compute(drift).distanceM(), 5);
+        GuiTestSupport.awaitSettled(w, "the drifted walk");
         FrameFixture f = new FrameFixture(w);
         try {
             f.toggleButton("controlPointTool").click();
