@@ -41,6 +41,8 @@
     <jackson.annotations.version>2.21</jackson.annotations.version>
     <jsvg.version>2.2.0</jsvg.version>
     <assertj-swing.version>3.17.1</assertj-swing.version>
+    <awaitility.version>4.3.0</awaitility.version>
+    <archunit.version>1.5.0</archunit.version>
     <!-- tests of the field-test report: jsoup reads it, the W3C Nu validator checks it is valid HTML5 -->
     <jsoup.version>1.24.1</jsoup.version>
     <nu-validator.version>20.7.2</nu-validator.version>
@@ -49,6 +51,8 @@
     <test.excludedGroups>load</test.excludedGroups>
     <!-- netconsole's second GUI run on a 1366 x 768 screen; true leaves it out -->
     <gui.small.skip>false</gui.small.skip>
+    <!-- -Dmeasure.args="<measurement> ...": which measurements of a measurement command to run (all when empty) -->
+    <measure.args></measure.args>
   </properties>
 
   <dependencyManagement>
@@ -175,6 +179,16 @@
         <artifactId>assertj-swing-junit</artifactId>
         <version>${assertj-swing.version}</version>
       </dependency>
+      <dependency>
+        <groupId>org.awaitility</groupId>
+        <artifactId>awaitility</artifactId>
+        <version>${awaitility.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.tngtech.archunit</groupId>
+        <artifactId>archunit-junit5</artifactId>
+        <version>${archunit.version}</version>
+      </dependency>
     </dependencies>
   </dependencyManagement>
 
@@ -261,12 +275,56 @@
           <groupId>org.codehaus.mojo</groupId>
           <artifactId>exec-maven-plugin</artifactId>
           <version>3.5.0</version>
+          <configuration>
+            <!-- the measurement commands (a module's measure profile, -Dmeasure=<Class>) run from test code -->
+            <classpathScope>test</classpathScope>
+            <cleanupDaemonThreads>false</cleanupDaemonThreads>
+            <systemProperties>
+              <systemProperty>
+                <key>measure.dir</key>
+                <value>${project.build.directory}</value>
+              </systemProperty>
+            </systemProperties>
+          </configuration>
+        </plugin>
+        <plugin>
+          <groupId>org.jacoco</groupId>
+          <artifactId>jacoco-maven-plugin</artifactId>
+          <version>0.8.14</version>
         </plugin>
       </plugins>
     </pluginManagement>
   </build>
 
   <profiles>
+    <profile>
+      <!-- mvn -B -Pcoverage verify: tests run with the JaCoCo agent; e2e writes the report across
+           modules to e2e/target/site/jacoco-aggregate (docs/COVERAGE.md). No threshold fails the build. -->
+      <id>coverage</id>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.jacoco</groupId>
+            <artifactId>jacoco-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>agent</id>
+                <goals>
+                  <goal>prepare-agent</goal>
+                </goals>
+                <configuration>
+                  <!-- our classes only: instrumenting the libraries as they load slowed the GUI tests'
+                       first windows past the EDT watchdog's 100 ms -->
+                  <includes>
+                    <include>org/netconsole/**</include>
+                  </includes>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
     <profile>
       <!-- mvn -B -Pload verify: only the long-running load tests (.ci/run runs it after the suite). -->
       <id>load</id>

@@ -111,6 +111,12 @@
       <artifactId>junit-platform-testkit</artifactId>
       <scope>test</scope>
     </dependency>
+    <dependency>
+      <!-- waits on a condition in tests (instead of fixed sleeps) -->
+      <groupId>org.awaitility</groupId>
+      <artifactId>awaitility</artifactId>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
   <build>
     <resources>
@@ -220,4 +226,37 @@
       </plugin>
     </plugins>
   </build>
+  <profiles>
+    <profile>
+      <!-- mvn -B -q -pl netconsole -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <id>measure</id>
+      <activation>
+        <property>
+          <name>measure</name>
+          <value>MagneticDisturbanceMeasure</value>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>measure</id>
+                <phase>test</phase>
+                <goals>
+                  <goal>java</goal>
+                </goals>
+                <configuration>
+                  <mainClass>org.netconsole.core.testing.Measurements</mainClass>
+                  <commandlineArgs>org.netconsole.app.cli.MagneticDisturbanceMeasure ${measure.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

@@ -4,21 +4,22 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.condition.EnabledIfSystemProperty;
-import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.dr.PreparedSession;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
  * input feature switched off at a time (sensitivity), so a failing figure can be traced to what
- * causes it. Run: {@code mvn -B -pl e2e -am test -Dtest=IndependentMeasure -Dindependent.measure=true
- * -Dsurefire.failIfNoSpecifiedTests=false}; prints MEASURE lines.
+ * causes it. A measurement command (asserts nothing; the targets are in the Independent*Test classes):
+ * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentMeasure [-Dmeasure.args="lowerBackSeeds
+ * matching*"]}; prints MEASURE lines.
  */
-@EnabledIfSystemProperty(named = "independent.measure", matches = "true")
 class IndependentMeasure {
-    @TempDir
-    Path dir;
+    final Path dir;
+
+    IndependentMeasure(Path dir) {
+        this.dir = dir;
+    }
 
     /** Heading diagnostics: signed mean error, and the median error of a 4-step running mean. */
     static String headingDetail(FieldWalk w, List<Operator.Row> rows) {
@@ -101,7 +102,7 @@ class IndependentMeasure {
     }
 
     /** Operator variants for the heading: the K walk's compass calibration reused, and the ellipse method. */
-    @Test
+    @Measurement
     void calibrationTransfer() throws Exception {
         Subject u = Subject.waistNormal();
         for (long seed : new long[] {11, 21, 31}) {
@@ -133,7 +134,7 @@ class IndependentMeasure {
         }
     }
 
-    @Test
+    @Measurement
     void headingResidual() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         FieldWalk.Environment clean = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, env.hardIronUt(),
@@ -150,16 +151,16 @@ class IndependentMeasure {
         track("r2 calm, no iron", calm.withoutTiltOsc().withMountTilt(0, 0), noIron, 11, false, 2.0);
     }
 
-    @Test
+    @Measurement
     void kWalkLosses() throws Exception {
         Subject u = Subject.waistNormal();
         for (long seed : new long[] {11, 41}) {
             Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
             Path d = ft.write(dir.resolve("kf" + seed));
-            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75");
+            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75").ok();
             Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
             Path c = ct.write(dir.resolve("kc" + seed));
-            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75");
+            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75").ok();
             StringBuilder kinds = new StringBuilder();
             for (long q : ft.sets(0).missing) {
                 byte[] l = ft.sessions().get(0).lines().get((int) q);
@@ -185,7 +186,7 @@ class IndependentMeasure {
      * positions drawn over the whole session (circle, stands, walk). Prints one MEASURE row per trial and
      * the summary.
      */
-    @Test
+    @Measurement
     void kWalkHarshSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         int seeds = Integer.getInteger("independent.kseeds", 20);
@@ -276,7 +277,7 @@ class IndependentMeasure {
      * 20 (harsh, gap on NetMote 410), K walk seed one less with harsh loss and a 40-line gap on both its NetMotes at
      * a drawn position over the whole session. Prints MEASURE rows.
      */
-    @Test
+    @Measurement
     void trackHarshKHarshSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         java.util.Random pick = new java.util.Random(22);
@@ -302,7 +303,7 @@ class IndependentMeasure {
         return (l[1] & 0xFF) | (l[2] & 0xFF) << 8 | (l[3] & 0xFF) << 16;
     }
 
-    @Test
+    @Measurement
     void circleAndLowerBack() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
@@ -359,7 +360,7 @@ class IndependentMeasure {
      * {@code calibrate-compass --refine} writes it), against the mounting: the spread over seeds is the
      * rotation's own error, the common offset the calibration's residual at the walk's heading.
      */
-    @Test
+    @Measurement
     void rotationOverSeeds() throws Exception {
         Subject u = Subject.waistNormal();
         for (FieldWalk.Environment env : List.of(FieldWalk.Environment.field(Trials.DECLINATION_DEG),
@@ -396,7 +397,7 @@ class IndependentMeasure {
         }
     }
 
-    @Test
+    @Measurement
     void sensitivity() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
@@ -418,7 +419,7 @@ class IndependentMeasure {
      * counts within 5 %, and the extra steps inside the stands. With {@code -Dindependent.dump=DIR} the
      * captures and a truth file are kept there, to re-run {@code process} on them without the generator.
      */
-    @Test
+    @Measurement
     void lowerBackSeeds() throws Exception {
         String keep = System.getProperty("independent.dump");
         Path root = keep == null ? dir : Path.of(keep);
@@ -544,7 +545,7 @@ class IndependentMeasure {
      * operator procedure (compass refined over the laps) and the paper's (calibration walk alone).
      * Prints MEASURE rows (markdown).
      */
-    @Test
+    @Measurement
     void matching() throws Exception {
         Subject u = Subject.waistNormal();
         StringBuilder fits = new StringBuilder();
@@ -621,7 +622,7 @@ class IndependentMeasure {
      * where the calibration circle ends, and the half-way bearing error, for the baseline and with one
      * generator feature off at a time (sensitivity; nothing here is tuned).
      */
-    @Test
+    @Measurement
     void matchingHeading() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
@@ -696,7 +697,7 @@ class IndependentMeasure {
      * Issue 12's walks that do not go round the compass, 10 seeds each, operator procedure and reference
      * calibration ({@link IndependentWalksTest#run}); seeds from {@code -Dindependent.seeds} (default 1..10).
      */
-    @Test
+    @Measurement
     void walks() throws Exception {
         Subject u = Subject.waistNormal();
         int seeds = Integer.getInteger("independent.seeds", 10);
@@ -728,7 +729,7 @@ class IndependentMeasure {
      * The calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s, followed by a clean stadium lap whose own
      * ellipse is the truth ({@link org.netconsole.app.accuracy.CircleMetrics}); 3 seeds each (-Dindependent.seeds).
      */
-    @Test
+    @Measurement
     void circles() throws Exception {
         Subject u = Subject.waistNormal();
         int seeds = Integer.getInteger("independent.seeds", 3);

@@ -7,7 +7,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.gateway.Gateway;
 import org.netconsole.app.gateway.GatewayConfig;
 import org.netconsole.link.record.SessionRecorder;
-import org.netconsole.link.source.Await;
 import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
@@ -24,6 +23,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 /**
  * The gateway command in a child JVM stopped by a real SIGTERM or SIGINT (Ctrl-C): it stops
@@ -108,14 +108,14 @@ class GatewayShutdownTest {
         pb.redirectErrorStream(true);
         child = pb.start();
         Output out = new Output(child.getInputStream());
-        Await.until("child serving", WAIT, () -> out.text().contains("served as"), out::text);
-        Await.until("child connected upstream", WAIT, () -> upstream.status().clients().size() == 1, out::text);
+        await("child serving").atMost(WAIT).untilAsserted(() -> assertThat(out.text().contains("served as")).as(out::text).isTrue());
+        await("child connected upstream").atMost(WAIT).untilAsserted(() -> assertThat(upstream.status().clients().size() == 1).as(out::text).isTrue());
         int n = 50;
         for (int i = 0; i < n; i++) {
             byte[] f = FrameEncoder.encode(Packet.tinyos2(0x35, 0, 101, 0x7D, new byte[] {(byte) i, 2, 3}));
             upstream.onBytes(f, 0, f.length, 1);
         }
-        Await.until("all packets recorded", WAIT, () -> recorded(rec) == n, out::text);
+        await("all packets recorded").atMost(WAIT).untilAsserted(() -> assertThat(recorded(rec) == n).as(out::text).isTrue());
         Path dump;
         try (Stream<Path> s = Files.list(rec)) {
             dump = s.findFirst().orElseThrow().resolve(SessionRecorder.DUMP_FILE);

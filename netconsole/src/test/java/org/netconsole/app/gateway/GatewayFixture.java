@@ -1,7 +1,8 @@
 package org.netconsole.app.gateway;
 
+import static org.awaitility.Awaitility.await;
+
 import org.junit.jupiter.api.AfterEach;
-import org.netconsole.link.source.Await;
 import org.netconsole.link.sf.SfVersion;
 
 import java.io.IOException;
@@ -36,7 +37,7 @@ abstract class GatewayFixture {
         int before = g.status().clients().size();
         RawSfClient c = new RawSfClient(g.port(v));
         open.add(c);
-        Await.until("client registered", WAIT, () -> g.status().clients().size() > before);
+        await("client registered").atMost(WAIT).until(() -> g.status().clients().size() > before);
         return c;
     }
 

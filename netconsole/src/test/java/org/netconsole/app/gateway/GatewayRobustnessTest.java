@@ -2,7 +2,6 @@ package org.netconsole.app.gateway;
 
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
-import org.netconsole.link.source.Await;
 import org.netconsole.link.sf.SfConnection;
 import org.netconsole.link.sf.SfHandshake;
 import org.netconsole.link.sf.SfPlatform;
@@ -25,6 +24,7 @@ import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 /** Issue 13 section 3, case by case on loopback: clients that try to push the gateway over. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -54,7 +54,7 @@ class GatewayRobustnessTest extends GatewayFixture {
         for (int i = 0; i < 12; i++) {
             sockets.add(raw(g.port(SfVersion.V2))); // none has handshaken yet
         }
-        Await.until("7 refused at accept", WAIT, () -> g.status().refused() == 7, () -> "refused " + g.status().refused());
+        await("7 refused at accept").atMost(WAIT).untilAsserted(() -> assertThat(g.status().refused() == 7).as(() -> "refused " + g.status().refused()).isTrue());
         List<Socket> admitted = new ArrayList<>();
         for (Socket s : sockets) {
             byte[] opening = s.getInputStream().readNBytes(2);
@@ -67,14 +67,14 @@ class GatewayRobustnessTest extends GatewayFixture {
         for (Socket s : admitted) {
             s.getOutputStream().write(new byte[] {'U', ' '});
         }
-        Await.until("the 5 handshaken", WAIT, () -> g.status().clients().size() == 5);
+        await("the 5 handshaken").atMost(WAIT).until(() -> g.status().clients().size() == 5);
         Socket sixth = raw(g.port(SfVersion.V1));
         assertThat(sixth.getInputStream().read()).as("closed at once, no opening").isEqualTo(-1);
         assertThat(g.status().clients()).hasSize(5);
         assertThat(log).anySatisfy(l -> assertThat(l).contains("refused: already 5 clients"));
         // One leaves: its place is free again.
         admitted.get(0).close();
-        Await.until("a place free", WAIT, () -> g.status().clients().size() == 4);
+        await("a place free").atMost(WAIT).until(() -> g.status().clients().size() == 4);
         Socket again = raw(g.port(SfVersion.V2));
         assertThat(again.getInputStream().readNBytes(2)).containsExactly('U', ' ');
     }
@@ -86,8 +86,7 @@ class GatewayRobustnessTest extends GatewayFixture {
         for (int i = 0; i < 300; i++) {
             raw(i % 2 == 0 ? g.port(SfVersion.V1) : g.port(SfVersion.V2)); // connect, say nothing
         }
-        Await.until("236 refused over the limit", WAIT, () -> g.status().refused() == 236,
-                () -> "refused " + g.status().refused());
+        await("236 refused over the limit").atMost(WAIT).untilAsserted(() -> assertThat(g.status().refused() == 236).as(() -> "refused " + g.status().refused()).isTrue());
         // The accept/handshake thread and the timer: not one thread per connection.
         assertThat(gatewayThreads() - before).isLessThanOrEqualTo(2);
         assertThat(log.stream().filter(l -> l.contains("refused"))).hasSizeLessThanOrEqualTo(2);
@@ -99,13 +98,13 @@ class GatewayRobustnessTest extends GatewayFixture {
         Gateway g = gateway(config(64, Duration.ofSeconds(5)));
         try (Socket wrong = raw(g.port(SfVersion.V1))) {
             wrong.getOutputStream().write(new byte[] {'U', ' '});
-            Await.until("wrong version refused", WAIT, () -> g.status().refused() == 1);
+            await("wrong version refused").atMost(WAIT).until(() -> g.status().refused() == 1);
         }
         try (Socket garbage = raw(g.port(SfVersion.V2))) {
             garbage.getOutputStream().write("GET / HTTP/1.0\r\n\r\n".getBytes());
-            Await.until("garbage refused", WAIT, () -> g.status().refused() == 2);
+            await("garbage refused").atMost(WAIT).until(() -> g.status().refused() == 2);
         }
-        Await.until("both reasons in the log", WAIT, () -> log.stream().filter(l -> l.contains("refused")).count() == 2);
+        await("both reasons in the log").atMost(WAIT).until(() -> log.stream().filter(l -> l.contains("refused")).count() == 2);
         assertThat(log).anySatisfy(l -> assertThat(l).contains("speaks the TinyOS 2.x SerialForwarder protocol"))
                 .anySatisfy(l -> assertThat(l).contains("not speaking a SerialForwarder protocol (first bytes 0x47 0x45"));
     }
@@ -129,7 +128,7 @@ class GatewayRobustnessTest extends GatewayFixture {
         } catch (IOException closed) {
             // the gateway hung up first
         }
-        Await.until("refused", WAIT, () -> g.status().refused() == 1);
+        await("refused").atMost(WAIT).until(() -> g.status().refused() == 1);
         assertThat(g.status().clients()).isEmpty();
         assertThat(log).anySatisfy(l -> assertThat(l).contains("sent no SerialForwarder handshake in time"));
     }
@@ -173,11 +172,11 @@ class GatewayRobustnessTest extends GatewayFixture {
         open.add(g);
         RawSfClient c = new RawSfClient(g.port(SfVersion.V2));
         open.add(c);
-        Await.until("the client sees its socket closed", WAIT, () -> c.failure != null);
-        Await.until("the place is free", WAIT, () -> g.status().clients().isEmpty());
+        await("the client sees its socket closed").atMost(WAIT).until(() -> c.failure != null);
+        await("the place is free").atMost(WAIT).until(() -> g.status().clients().isEmpty());
         // the session leaves the status before its leaving is logged (another thread)
-        Await.until("the leaving logged", WAIT, () -> lines.stream().anyMatch(
-                l -> l.contains("internal error") && l.contains("log sink broken")), lines::toString);
+        await("the leaving logged").atMost(WAIT).untilAsserted(() -> assertThat(lines.stream().anyMatch(
+                l -> l.contains("internal error") && l.contains("log sink broken"))).as(lines::toString).isTrue());
         Socket next = raw(g.port(SfVersion.V2));
         assertThat(next.getInputStream().readNBytes(2)).as("the one place is free again").containsExactly('U', ' ');
     }
@@ -190,7 +189,7 @@ class GatewayRobustnessTest extends GatewayFixture {
         Socket s = new Socket(InetAddress.getLoopbackAddress(), g.port(SfVersion.V2));
         open.add(s);
         SfConnection flood = SfConnection.connect(s, SfPlatform.MICA2, Duration.ofSeconds(5));
-        Await.until("both clients", WAIT, () -> g.status().clients().size() == 2);
+        await("both clients").atMost(WAIT).until(() -> g.status().clients().size() == 2);
         byte[] packet = new byte[20];
         int sent = 0;
         try {
@@ -201,12 +200,12 @@ class GatewayRobustnessTest extends GatewayFixture {
         } catch (IOException e) {
             // the gateway hung up on it
         }
-        Await.until("the flooding client dropped", WAIT, () -> g.status().clients().size() == 1);
-        Await.until("its dropping logged", WAIT, () -> log.stream().anyMatch(
-                l -> l.contains("packets at once") && l.contains("disconnected")), log::toString);
+        await("the flooding client dropped").atMost(WAIT).until(() -> g.status().clients().size() == 1);
+        await("its dropping logged").atMost(WAIT).untilAsserted(() -> assertThat(log.stream().anyMatch(
+                l -> l.contains("packets at once") && l.contains("disconnected"))).as(log::toString).isTrue());
         assertThat(g.status().fromClients()).as("counted, then cut off").isLessThan(sent).isGreaterThan(1000);
         feed(g, FrameEncoder.encode(GatewayTest.v1(1)));
-        Await.until("the other client still served", WAIT, () -> listener.packets.size() == 1);
+        await("the other client still served").atMost(WAIT).until(() -> listener.packets.size() == 1);
     }
 
     @Test

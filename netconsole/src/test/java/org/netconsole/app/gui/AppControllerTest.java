@@ -1,10 +1,12 @@
 package org.netconsole.app.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
@@ -62,10 +64,8 @@ class AppControllerTest {
             // flushed per packet: the files hold everything before the source is even closed
             assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(bytes);
             assertThat(Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE))).hasSize(20);
-            long deadline = System.nanoTime() + 5_000_000_000L;
-            while ((last.get() == null || last.get().packets().size() < 20) && System.nanoTime() < deadline) {
-                Thread.sleep(10);
-            }
+            await("a snapshot with the 20 packets").atMost(Duration.ofSeconds(5))
+                    .until(() -> last.get() != null && last.get().packets().size() >= 20);
             assertThat(last.get().packets()).hasSize(20);
             assertThat(last.get().status().state()).isEqualTo(SourceStatus.State.CONNECTED);
             assertThat(c.sourceInfo().live()).isTrue();
@@ -102,11 +102,8 @@ class AppControllerTest {
         try (AppController c = new AppController(null, last::set)) {
             var r = c.replay(new org.netconsole.link.replay.CaptureTimeline("old.uart", capture, 57600, start),
                     org.netconsole.link.replay.ReplaySource.FULL_SPEED);
-            long deadline = System.nanoTime() + 10_000_000_000L;
-            while (!(r.atEnd() && last.get() != null && last.get().status() != null
-                    && last.get().status().state() == SourceStatus.State.ENDED) && System.nanoTime() < deadline) {
-                Thread.sleep(10);
-            }
+            await("the replay ended").atMost(Duration.ofSeconds(10)).until(() -> r.atEnd() && last.get() != null
+                    && last.get().status() != null && last.get().status().state() == SourceStatus.State.ENDED);
             // nodes go stale by the replay's time: the publisher never moves a replay's clock to now
             assertThat(last.get().nowMicros()).isEqualTo(r.endMicros());
             assertThat(last.get().network().nodes()).noneMatch(n -> n.stale() && n.telemetry() != null);

@@ -103,7 +103,7 @@ class GuardRailsGuiTest {
             w.tabs().setSelectedIndex(w.tabs().indexOfTab("Trajectory"));
             return null;
         });
-        Thread.sleep(300);
+        GuiTestSupport.awaitSettled(w, "the Trajectory tab");
         Knobs before = onEdt(() -> w.document().knobs());
         FrameFixture f = new FrameFixture(w);
         try {

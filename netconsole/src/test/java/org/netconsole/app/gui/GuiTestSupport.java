@@ -7,8 +7,9 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.concurrent.Callable;
-import java.util.concurrent.TimeUnit;
+
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.prefs.Preferences;
 import javax.imageio.ImageIO;
@@ -16,6 +17,7 @@ import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.netconsole.toolkit.EdtWatchdog;
 import org.netconsole.toolkit.LookAndFeel;
+import org.awaitility.Awaitility;
 import org.netconsole.app.session.Settings;
 
 /** Opens real windows under a display (xvfb-run in CI); skips when there is none. */
@@ -164,15 +166,60 @@ final class GuiTestSupport {
         return r.get();
     }
 
-    static void await(String what, Callable<Boolean> cond, long seconds) throws Exception {
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(seconds);
-        while (System.nanoTime() < deadline) {
-            if (onEdt(cond)) {
-                return;
-            }
-            Thread.sleep(20);
+    /** Waits until {@code cond}, evaluated on the EDT (where the GUI's state lives), holds. */
+    static void await(String what, Callable<Boolean> cond, long seconds) {
+        Awaitility.await(what).atMost(Duration.ofSeconds(seconds)).pollInterval(Duration.ofMillis(20))
+                .until(() -> onEdt(cond));
+    }
+
+    /**
+     * Waits until the window can be pictured as the operator sees it: the selected view shown (and laid
+     * out), no background task on screen, and the replay position (a 200 ms timer) showing the end.
+     */
+    static void awaitSettled(MainWindow w, String what) {
+        Awaitility.await(what + " settled").atMost(Duration.ofSeconds(10)).pollInterval(Duration.ofMillis(20))
+                .untilAsserted(() -> org.assertj.core.api.Assertions.assertThat(onEdt(() -> unsettled(w)))
+                        .as("what is not settled yet").isEmpty());
+    }
+
+    /** What keeps {@code w} from its final picture (empty: nothing). */
+    private static String unsettled(MainWindow w) {
+        java.awt.Component view = w.tabs().getSelectedComponent();
+        var replay = w.controller().sourceInfo().replay();
+        javax.swing.JLabel position = find(w.getRootPane(), javax.swing.JLabel.class, "position");
+        StringBuilder sb = new StringBuilder();
+        // laid out now, as the next paint would (some views revalidate on every refresh tick)
+        w.validate();
+        if (view == null || !view.isShowing() || view.getWidth() == 0) {
+            sb.append("the view is not shown; ");
         }
-        throw new AssertionError("timed out waiting for " + what);
+        if (isVisible(find(w.getRootPane(), TaskStrip.class, null))) {
+            sb.append("a background task is shown; ");
+        }
+        if (replay != null && replay.atEnd() && position != null && !position.getText().contains("end")) {
+            sb.append("the replay position says ").append(position.getText()).append("; ");
+        }
+        return sb.toString();
+    }
+
+    private static boolean isVisible(java.awt.Component c) {
+        return c != null && c.isVisible();
+    }
+
+    /** The first component of {@code type} (named {@code name} unless null) under {@code c}, or null. */
+    static <T> T find(java.awt.Container c, Class<T> type, String name) {
+        for (java.awt.Component k : c.getComponents()) {
+            if (type.isInstance(k) && (name == null || name.equals(k.getName()))) {
+                return type.cast(k);
+            }
+            if (k instanceof java.awt.Container cc) {
+                T found = find(cc, type, name);
+                if (found != null) {
+                    return found;
+                }
+            }
+        }
+        return null;
     }
 
     /**

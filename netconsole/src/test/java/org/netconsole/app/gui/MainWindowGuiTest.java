@@ -47,6 +47,7 @@ class MainWindowGuiTest {
             w.tabs().setSelectedIndex(3);
             return null;
         });
+        GuiTestSupport.awaitSettled(w, "the Trajectory tab");
         return w;
     }
 
@@ -102,7 +103,6 @@ class MainWindowGuiTest {
     @Test
     void draggingTwoControlPointsAndFitBringsAMisturnedWalkBack() throws Exception {
         w = demoOnTheTrajectoryTab("fit");
-        Thread.sleep(300);
         // where the walk is with the computed knobs at two times: the "truth" the operator knows
         double[][] truth = onEdt(() -> {
             var t = w.analysis().compute(w.document().knobs());
@@ -116,7 +116,10 @@ class MainWindowGuiTest {
             w.document().editKnobs("drift", good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60), false);
             return null;
         });
-        Thread.sleep(200);
+        Knobs drift = good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60);
+        await("the drifted walk drawn", () -> w.document().knobs().equals(drift)
+                && w.trajectoryView().trajectory().distanceM() == w.analysis().compute(drift).distanceM(), 5);
+        GuiTestSupport.awaitSettled(w, "the drifted walk");
         FrameFixture f = new FrameFixture(w);
         try {
             f.toggleButton("controlPointTool").click();

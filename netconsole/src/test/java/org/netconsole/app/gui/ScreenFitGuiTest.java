@@ -9,6 +9,7 @@ import java.awt.Dimension;
 import java.awt.Rectangle;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import javax.swing.JComponent;
@@ -174,14 +175,17 @@ class ScreenFitGuiTest {
             List<String> names = new ArrayList<>(List.of(p).subList(1, p.length));
             names.addAll(List.of("seek", "position", "connect", "status.message"));
             // usable once the tab's layout has settled (a wrapped row asks for its height after a first layout)
-            long deadline = System.nanoTime() + 5_000_000_000L;
+            java.util.concurrent.Callable<List<String>> check = () -> onEdt(() -> {
+                w.validate();
+                return unusable(at + " " + p[0], names);
+            });
             List<String> found;
-            do {
-                found = onEdt(() -> {
-                    w.validate();
-                    return unusable(at + " " + p[0], names);
-                });
-            } while (!found.isEmpty() && System.nanoTime() < deadline && pause());
+            try {
+                found = org.awaitility.Awaitility.await(at + " " + p[0] + " usable").atMost(Duration.ofSeconds(5))
+                        .pollInterval(Duration.ofMillis(50)).until(check, List::isEmpty);
+            } catch (org.awaitility.core.ConditionTimeoutException e) {
+                found = check.call();
+            }
             if (!found.isEmpty()) { // what it looked like, for the report
                 problems.addAll(found);
                 GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "fit-problem-"
@@ -200,10 +204,6 @@ class ScreenFitGuiTest {
         assertThat(canvas.width).as(at + " trajectory canvas width").isGreaterThan(500);
     }
 
-    private static boolean pause() throws InterruptedException {
-        Thread.sleep(50);
-        return true;
-    }
 
     /** The named parts that are not shown with room to use them. EDT only. */
     private List<String> unusable(String where, List<String> names) {

@@ -45,7 +45,6 @@ class ScreenshotsGuiTest {
                         w.setLoopClosed(false);
                         return null;
                     });
-                    Thread.sleep(300);
                     int n = onEdt(() -> w.tabs().getTabCount());
                     for (int i = 0; i < n; i++) {
                         int tab = i;
@@ -53,7 +52,7 @@ class ScreenshotsGuiTest {
                             w.tabs().setSelectedIndex(tab);
                             return w.tabs().getTitleAt(tab).toLowerCase();
                         });
-                        Thread.sleep(250);
+                        GuiTestSupport.awaitSettled(w, "the " + name + " tab");
                         shot(w.getRootPane(), name + suffix);
                     }
                     // the Trajectory view with the loop closed (issue 7): the closed walk, the misclosure removed
@@ -63,7 +62,7 @@ class ScreenshotsGuiTest {
                         return null;
                     });
                     await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
-                    Thread.sleep(250);
+                    GuiTestSupport.awaitSettled(w, "the closed loop");
                     shot(w.getRootPane(), "trajectory-closed" + suffix);
                 }
                 onEdt(() -> {
@@ -80,7 +79,7 @@ class ScreenshotsGuiTest {
                         return null;
                     });
                     DarkModeGuiTest.switchTheme(w, true);
-                    Thread.sleep(300);
+                    GuiTestSupport.awaitSettled(w, "the switch to dark");
                     shot(w.getRootPane(), "network-switched-to-dark");
                     DarkModeGuiTest.switchTheme(w, false);
                 }
@@ -98,6 +97,7 @@ class ScreenshotsGuiTest {
                     return null;
                 });
                 await("the Map menu", () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(), 20);
+                // a screen capture: the X server must have drawn the popups, which nothing here can await
                 Thread.sleep(300);
                 screenShot(w, "view-menu" + theme);
                 onEdt(() -> {
@@ -105,8 +105,8 @@ class ScreenshotsGuiTest {
                     w.eventWindow().show();
                     return null;
                 });
-                await("the event log", () -> w.eventWindow().dialog().isShowing(), 5);
-                Thread.sleep(250);
+                await("the event log laid out", () -> w.eventWindow().dialog().isShowing()
+                        && w.eventWindow().dialog().isValid(), 5);
                 shot(w.eventWindow().dialog().getRootPane(), "event-log" + theme);
                 // the Listener's compare report opened from the Data view (the test fixture)
                 onEdt(() -> {
@@ -114,9 +114,8 @@ class ScreenshotsGuiTest {
                     w.dataView().openCompareReport(CompareReportPanelTest.fixture());
                     return null;
                 });
-                await("the compare report window", () -> w.dataView().compareWindow() != null
-                        && w.dataView().compareWindow().isShowing(), 10);
-                Thread.sleep(250);
+                await("the compare report window laid out", () -> w.dataView().compareWindow() != null
+                        && w.dataView().compareWindow().isShowing() && w.dataView().compareWindow().isValid(), 10);
                 shot(w.dataView().compareWindow().getRootPane(), "compare-report" + theme);
             } finally {
                 onEdt(() -> {
@@ -135,7 +134,7 @@ class ScreenshotsGuiTest {
             return null;
         });
         await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
-        Thread.sleep(250);
+        GuiTestSupport.awaitSettled(w, "the closed loop");
         onEdt(() -> {
             var t = w.trajectoryView().trajectory();
             var at = w.trajectoryView().screenOf(t.startEast(), t.startNorth());
@@ -147,7 +146,7 @@ class ScreenshotsGuiTest {
             }
             return null;
         });
-        Thread.sleep(250);
+        GuiTestSupport.awaitSettled(w, "the zoom on the start");
     }
 
     /** The window as the screen shows it, popups included. */
