@@ -5,16 +5,11 @@ import static org.netconsole.app.gui.GuiTestSupport.await;
 import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
 import java.awt.Component;
-import java.nio.file.Path;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JSplitPane;
 import org.netconsole.toolkit.EdtWatchdog;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.extension.ExtendWith;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.link.replay.CaptureTimeline;
 import org.netconsole.link.replay.ReplaySource;
 
@@ -23,26 +18,9 @@ import org.netconsole.link.replay.ReplaySource;
  * and node table stayed, the knob panel stays hidden off its tabs), and the menu item carries the check
  * mark of the theme shown.
  */
-@ExtendWith(EdtWatchdog.class)
-class DarkModeGuiTest {
-    @TempDir
-    Path dir;
-    MainWindow w;
+class DarkModeGuiTest extends WindowTest {
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        if (w != null) {
-            onEdt(() -> {
-                w.dispose();
-                return null;
-            });
-        }
-    }
 
     /**
      * Switches the theme as View > Dark mode does. Every component's UI is rebuilt on the EDT (FlatLaf), like

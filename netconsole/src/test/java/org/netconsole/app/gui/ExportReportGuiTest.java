@@ -12,13 +12,9 @@ import java.security.MessageDigest;
 import java.util.HexFormat;
 import javax.swing.JLabel;
 import javax.swing.JMenuItem;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.jsoup.Jsoup;
 import org.jsoup.nodes.Document;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.maps.matching.ControlPoint;
@@ -30,26 +26,9 @@ import org.netconsole.sim.ScenarioSpec;
  * File > Export report: the report of the session on screen, as the operator left it (knobs, loop closed,
  * control point, map), written in a background task; its numbers are the window's.
  */
-@org.junit.jupiter.api.extension.ExtendWith(EdtWatchdog.class)
-class ExportReportGuiTest {
-    @TempDir
-    Path dir;
-    MainWindow w;
+class ExportReportGuiTest extends WindowTest {
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        if (w != null) {
-            onEdt(() -> {
-                w.dispose();
-                return null;
-            });
-        }
-    }
 
     @Test
     void theReportIsTheSessionAsShown() throws Exception {

@@ -8,13 +8,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Random;
 import javax.swing.JRadioButtonMenuItem;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.extension.ExtendWith;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.maps.matching.ControlPoint;
 
@@ -24,26 +19,9 @@ import org.netconsole.maps.matching.ControlPoint;
  * moves the start as one undo step, View > Map marks the map shown, Help > About lists the libraries,
  * and a file of random bytes replayed says it is not a capture.
  */
-@ExtendWith(EdtWatchdog.class)
-class GuardRailsGuiTest {
-    @TempDir
-    Path dir;
-    MainWindow w;
+class GuardRailsGuiTest extends WindowTest {
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        if (w != null) {
-            onEdt(() -> {
-                w.dispose();
-                return null;
-            });
-        }
-    }
 
     @Test
     void implausibleValuesGetABadgeAndALineInTheEventLog() throws Exception {

@@ -4,15 +4,9 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.netconsole.app.gui.GuiTestSupport.await;
 import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
-import java.nio.file.Path;
 import java.util.Arrays;
 import javax.swing.JButton;
-import org.netconsole.toolkit.EdtWatchdog;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.extension.ExtendWith;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Demo;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.Settings;
@@ -27,32 +21,10 @@ import org.netconsole.sim.ScenarioSpec;
  * values; another day's session of the same NavMote and session number inherits nothing; a session that
  * grows (a partial capture, then the full one) never saves the computed values as the operator's.
  */
-@ExtendWith(EdtWatchdog.class)
-class KnobMemoryGuiTest {
-    @TempDir
-    Path dir;
-    MainWindow w;
+class KnobMemoryGuiTest extends WindowTest {
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        dispose();
-    }
 
-    private void dispose() throws Exception {
-        if (w != null) {
-            MainWindow x = w;
-            onEdt(() -> {
-                x.dispose();
-                return null;
-            });
-            w = null;
-        }
-    }
 
     @Test
     void knobsTurnedOnACaptureComeBackForThatCaptureOnlyWithANoticeAndOneClickBack() throws Exception {

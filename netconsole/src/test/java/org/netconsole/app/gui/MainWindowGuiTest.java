@@ -4,40 +4,18 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.netconsole.app.gui.GuiTestSupport.await;
 import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
-import java.nio.file.Path;
 import javax.swing.JTable;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.link.replay.CaptureTimeline;
 import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;
 
 /** Drives the real window under a display: replay a capture and see the network and sessions appear. */
-@org.junit.jupiter.api.extension.ExtendWith(EdtWatchdog.class)
-class MainWindowGuiTest {
-    @TempDir
-    Path dir;
-    MainWindow w;
+class MainWindowGuiTest extends WindowTest {
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        if (w != null) {
-            onEdt(() -> {
-                w.dispose();
-                return null;
-            });
-        }
-    }
 
     /** The demo replayed to its end, the Trajectory tab shown ({@link #w}, closed after each test). */
     MainWindow demoOnTheTrajectoryTab(String name) throws Exception {

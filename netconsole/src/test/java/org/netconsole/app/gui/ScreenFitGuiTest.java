@@ -14,12 +14,7 @@ import java.util.ArrayList;
 import java.util.List;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.EdtWatchdog;
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.extension.ExtendWith;
-import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The window on the screens people have (issue 15 section 2): it fits the screen it opens on, every view
@@ -28,29 +23,12 @@ import org.junit.jupiter.api.io.TempDir;
  * 1366 x 768 Xvfb screen of its own; at the laptop sizes it also fits the window into 1280 x 720,
  * 1366 x 768 and 1440 x 900.
  */
-@ExtendWith(EdtWatchdog.class)
-class ScreenFitGuiTest {
+class ScreenFitGuiTest extends WindowTest {
     /** The laptop screens of the issue; each is tried when the display is at least that large. */
     static final Dimension[] LAPTOPS = {new Dimension(1280, 720), new Dimension(1366, 768), new Dimension(1440, 900)};
 
-    @TempDir
-    Path dir;
-    MainWindow w;
 
-    @BeforeEach
-    void display() {
-        GuiTestSupport.assumeDisplay();
-    }
 
-    @AfterEach
-    void close() throws Exception {
-        if (w != null) {
-            onEdt(() -> {
-                w.dispose();
-                return null;
-            });
-        }
-    }
 
     @Test
     void theWindowSizesItselfToTheScreenAndEveryViewIsUsableThere() throws Exception {
