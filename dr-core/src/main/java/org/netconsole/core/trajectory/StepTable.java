@@ -181,8 +181,10 @@ public final class StepTable {
                     // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
                     // from the first's start to the last's end, the walking lines surviving between them included (the
                     // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
-                    // steps the cadence counts
-                    long byTime = w[4] < 1 ? Math.round(w[3] / p)
+                    // steps the cadence counts. Only where the link lost at least as many lines as got through: a
+                    // stand after a walk writes noise lines between single lost ones, and those are not walking
+                    long received = b - a - 1 - missing;
+                    long byTime = w[4] < 1 || missing < received ? Math.round(w[3] / p)
                             : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w[1] - w[0]) / p);
                     k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
                             byTime));
