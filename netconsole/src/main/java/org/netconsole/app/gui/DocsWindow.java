@@ -1,7 +1,6 @@
 package org.netconsole.app.gui;
 
 import java.awt.BorderLayout;
-import java.awt.Dialog;
 import java.awt.FlowLayout;
 import java.awt.Window;
 import java.io.IOException;
@@ -10,7 +9,6 @@ import java.io.StringReader;
 import java.nio.charset.StandardCharsets;
 import java.util.List;
 import javax.swing.BorderFactory;
-import javax.swing.JButton;
 import javax.swing.JComboBox;
 import javax.swing.JDialog;
 import javax.swing.JEditorPane;
@@ -64,7 +62,6 @@ final class DocsWindow {
 
     void show() {
         if (dialog == null) {
-            dialog = new JDialog(owner, "NetConsole documentation", Dialog.ModalityType.MODELESS);
             JPanel root = new JPanel(new BorderLayout());
             JPanel top = new JPanel(new FlowLayout(FlowLayout.LEFT, 8, 4));
             top.add(new JLabel("Page"));
@@ -74,15 +71,7 @@ final class DocsWindow {
             JScrollPane sp = new JScrollPane(page);
             sp.setBorder(BorderFactory.createEmptyBorder());
             root.add(sp, BorderLayout.CENTER);
-            JPanel bottom = new JPanel(new FlowLayout(FlowLayout.RIGHT, 8, 6));
-            JButton close = new JButton("Close");
-            close.addActionListener(e -> dialog.setVisible(false));
-            bottom.add(close);
-            root.add(bottom, BorderLayout.SOUTH);
-            dialog.setContentPane(root);
-            java.awt.Rectangle screen = owner.getGraphicsConfiguration().getBounds();
-            dialog.setSize(Math.min(980, screen.width - 40), Math.min(760, screen.height - 60));
-            dialog.setLocationRelativeTo(owner);
+            dialog = HelpMenu.closableDialog(owner, "NetConsole documentation", root, 980, 760);
         }
         if (shown < 0) {
             load(0);

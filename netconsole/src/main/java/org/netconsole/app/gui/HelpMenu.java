@@ -180,6 +180,11 @@ final class HelpMenu {
     }
 
     private JDialog dialog(String title, java.awt.Component content, int w, int h) {
+        return closableDialog(owner, title, content, w, h);
+    }
+
+    /** A modeless dialog of {@code owner}: {@code content} above a Close button, w x h or less on a small screen. */
+    static JDialog closableDialog(Window owner, String title, java.awt.Component content, int w, int h) {
         JDialog d = new JDialog(owner, title, Dialog.ModalityType.MODELESS);
         JPanel root = new JPanel(new BorderLayout());
         root.add(content, BorderLayout.CENTER);
