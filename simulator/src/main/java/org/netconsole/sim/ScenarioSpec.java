@@ -111,8 +111,8 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
         if (!(lengthM > 0 && lengthM <= 5000)) {
             throw new IllegalArgumentException("length " + lengthM + " m outside 0..5000");
         }
-        if (laps < 1 || laps > 50) {
-            throw new IllegalArgumentException("laps " + laps + " outside 1..50");
+        if (laps < 1 || laps > 300) { // 300 laps: a 24-hour walk
+            throw new IllegalArgumentException("laps " + laps + " outside 1..300");
         }
         if (!(pace >= 0.4 && pace <= 2.0)) {
             throw new IllegalArgumentException("pace " + pace + " outside 0.4..2.0");

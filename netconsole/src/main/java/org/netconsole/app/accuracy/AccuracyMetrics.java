@@ -29,8 +29,29 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
                               double chordHeadingMedianDeg) {
 
     public static AccuracyMetrics of(Trajectory t, GroundTruth truth, double lossShare) {
-        double trueDist = truth.totalDistanceM();
+        return of(t, truth, lossShare, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * As {@link #of(Trajectory, GroundTruth, double)} for the walk up to {@code untilS} only: when the NetMotes'
+     * EEPROMs fill up (a long session), the lines written after that never reach the relay, and what is
+     * measured is the reconstruction of what did. Distance, steps and the end point are the truth's at
+     * {@code untilS}.
+     */
+    public static AccuracyMetrics of(Trajectory t, GroundTruth truth, double lossShare, double untilS) {
         List<GroundTruth.StepTruth> ts = truth.steps();
+        double trueDist = truth.totalDistanceM();
+        int trueSteps = truth.stepCount();
+        if (untilS < ts.get(ts.size() - 1).tEndS()) {
+            trueDist = 0;
+            trueSteps = 0;
+            for (GroundTruth.StepTruth st : ts) {
+                if (st.tEndS() <= untilS) {
+                    trueDist += st.lengthM();
+                    trueSteps++;
+                }
+            }
+        }
         double calFrom = truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
         double calTo = truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
         double[] herr = new double[t.count()];
@@ -73,10 +94,10 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
                     Math.toRadians(t.headingDeg()[i]))));
         }
         double chord = median(cerr, nc);
-        GroundTruth.PathPoint end = truth.path().get(truth.path().size() - 1);
-        double endErr = Math.hypot(t.endEast() - end.east(), t.endNorth() - end.north());
+        double[] end = positionAt(truth.path(), untilS);
+        double endErr = Math.hypot(t.endEast() - end[0], t.endNorth() - end[1]);
         double rms = t.count() == 0 ? Double.NaN : Math.sqrt(sq / t.count());
-        return new AccuracyMetrics(truth.stepCount(), t.count(), trueDist, t.distanceM(),
+        return new AccuracyMetrics(trueSteps, t.count(), trueDist, t.distanceM(),
                 100 * (t.distanceM() - trueDist) / trueDist, median, 100 * endErr / trueDist, 100 * rms / trueDist,
                 100 * lossShare, chord);
     }

@@ -83,6 +83,13 @@ public final class AccuracyCommand implements Callable<Integer> {
                     + "(comma separated)")
     List<String> walks = new ArrayList<>();
 
+    @Option(names = "--day", description = "also a 24-hour session: 295 laps of the track (118 km) with field loss, "
+            + "seed --first-seed, the operator procedure as for the 3 laps (several minutes and a few GB of heap)")
+    boolean day;
+
+    /** Laps of the 400 m track in the 24-hour session: 118 km at the simulator's walking speeds. */
+    static final int DAY_LAPS = 295;
+
     @Spec
     CommandSpec spec;
 
@@ -118,6 +125,13 @@ public final class AccuracyCommand implements Callable<Integer> {
                 err.println(line(t));
                 err.flush();
             }
+        }
+        if (day) {
+            Trial t = trial("day24h-field", ScenarioSpec.track(DAY_LAPS), MagneticDisturbances.SITE, LossProfile.FIELD,
+                    LossProfile.FIELD, firstSeed, dir, null, true);
+            trials.add(t);
+            err.println(line(t));
+            err.flush();
         }
         List<Trial[]> walkTrials = new ArrayList<>();
         for (int i = 0; i < walkSpecs.size(); i++) {
@@ -226,7 +240,7 @@ public final class AccuracyCommand implements Callable<Integer> {
 
     Trial trackTrial(String name, ScenarioSpec spec, LossProfile profile, LossProfile kProfile, long seed, Path dir)
             throws IOException {
-        return trial(name, spec, MagneticDisturbances.SITE, profile, kProfile, seed, dir, null);
+        return trial(name, spec, MagneticDisturbances.SITE, profile, kProfile, seed, dir, null, false);
     }
 
     /**
@@ -236,6 +250,16 @@ public final class AccuracyCommand implements Callable<Integer> {
      */
     Trial trial(String name, ScenarioSpec spec, MagneticDisturbances magnetics, LossProfile profile,
                 LossProfile kProfile, long seed, Path dir, CompassCalibration fixed)
+            throws IOException {
+        return trial(name, spec, magnetics, profile, kProfile, seed, dir, fixed, false);
+    }
+
+    /**
+     * {@code receivedSpan}: measure the walk up to the last line that reached the relay (a 24-hour session
+     * fills the NetMotes' EEPROMs; what was never received cannot be reconstructed).
+     */
+    Trial trial(String name, ScenarioSpec spec, MagneticDisturbances magnetics, LossProfile profile,
+                LossProfile kProfile, long seed, Path dir, CompassCalibration fixed, boolean receivedSpan)
             throws IOException {
         // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
         // refined over the laps), saved as calibrate-compass would
@@ -291,8 +315,15 @@ public final class AccuracyCommand implements Callable<Integer> {
                 // neither walk can calibrate: stay uncalibrated
             }
         }
+        double until = !receivedSpan ? Double.POSITIVE_INFINITY : run.truth().lines().stream()
+                .filter(GroundTruth.LineTruth::reached).mapToDouble(GroundTruth.LineTruth::createdS).max()
+                .orElse(Double.POSITIVE_INFINITY);
+        if (receivedSpan) {
+            this.spec.commandLine().getErr().printf(Locale.ROOT, "%s seed %d: lines reached the relay up to %.2f h of %.2f h%n",
+                    name, seed, until / 3600, run.truth().durationS() / 3600);
+        }
         return new Trial(name, seed, k.k(), k.rotationDeg(),
-                AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost()));
+                AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost(), until));
     }
 
     /** The straight leg's true direction: what the operator reads off the map. */
