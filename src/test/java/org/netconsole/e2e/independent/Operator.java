@@ -82,18 +82,24 @@ final class Operator {
         }
     }
 
+    /** The steps of process's CSV, read by column name; point 0, the start, is no step. */
     static List<Row> csv(Path file) throws IOException {
         List<String> lines = Files.readAllLines(file);
-        if (!lines.get(0).startsWith("step,t_s,east_m,north_m,heading_deg,length_m,interpolated")) {
-            throw new AssertionError("bad CSV header " + lines.get(0));
+        List<String> header = List.of(lines.get(0).split(","));
+        if (!header.subList(0, 2).equals(List.of("point", "t_s")) || !lines.get(1).startsWith("0,")) {
+            throw new AssertionError("bad CSV header " + lines.get(0) + " or no start row");
+        }
+        int[] c = List.of("point", "t_s", "east_m", "north_m", "heading_deg", "length_m", "interpolated", "disturbed",
+                "bridged").stream().mapToInt(header::indexOf).toArray();
+        if (Arrays.stream(c).anyMatch(i -> i < 0)) {
+            throw new AssertionError("CSV lacks a column: " + lines.get(0));
         }
         List<Row> rows = new ArrayList<>();
-        for (String l : lines.subList(1, lines.size())) {
-            String[] c = l.split(",");
-            rows.add(new Row(Integer.parseInt(c[0]), Double.parseDouble(c[1]), Double.parseDouble(c[2]),
-                    Double.parseDouble(c[3]), Double.parseDouble(c[4]), Double.parseDouble(c[5]),
-                    Boolean.parseBoolean(c[6]), c.length > 7 && Boolean.parseBoolean(c[7]),
-                    c.length > 8 && Boolean.parseBoolean(c[8])));
+        for (String l : lines.subList(2, lines.size())) {
+            String[] v = l.split(",");
+            rows.add(new Row(Integer.parseInt(v[c[0]]), Double.parseDouble(v[c[1]]), Double.parseDouble(v[c[2]]),
+                    Double.parseDouble(v[c[3]]), Double.parseDouble(v[c[4]]), Double.parseDouble(v[c[5]]),
+                    Boolean.parseBoolean(v[c[6]]), Boolean.parseBoolean(v[c[7]]), Boolean.parseBoolean(v[c[8]])));
         }
         return rows;
     }

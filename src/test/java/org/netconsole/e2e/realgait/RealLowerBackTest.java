@@ -65,7 +65,7 @@ class RealLowerBackTest {
         try (Stream<Path> files = Files.list(out)) {
             Path csv = files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow();
             List<String> rows = Files.readAllLines(csv);
-            for (String r : rows.subList(1, rows.size())) {
+            for (String r : rows.subList(2, rows.size())) { // after the header and the start (point 0)
                 t.add(Double.parseDouble(r.split(",")[1]));
             }
         }

@@ -25,6 +25,7 @@ public final class GpxWriter {
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.requireAnchor("GPX");
+        java.util.List<TrackPoint> pts = track.points();
         Xml.write(out, "GPX", w -> {
             w.setDefaultNamespace(NS);
             w.writeStartElement(NS, "gpx");
@@ -35,9 +36,9 @@ public final class GpxWriter {
             w.writeAttribute(XSI, "schemaLocation", NS + " http://www.topografix.com/GPX/1/1/gpx.xsd");
 
             double minLat = 90, maxLat = -90, minLon = 180, maxLon = -180;
-            GeodeticPoint[] geo = new GeodeticPoint[track.points().size()];
+            GeodeticPoint[] geo = new GeodeticPoint[pts.size()];
             for (int i = 0; i < geo.length; i++) {
-                geo[i] = plane.toGeodetic(track.points().get(i).position());
+                geo[i] = plane.toGeodetic(pts.get(i).position());
                 minLat = Math.min(minLat, geo[i].latDeg());
                 maxLat = Math.max(maxLat, geo[i].latDeg());
                 minLon = Math.min(minLon, geo[i].lonDeg());
@@ -62,7 +63,7 @@ public final class GpxWriter {
             Xml.text(w, "type", "walking");
             w.writeStartElement(NS, "trkseg");
             for (int i = 0; i < geo.length; i++) {
-                TrackPoint p = track.points().get(i);
+                TrackPoint p = pts.get(i);
                 w.writeStartElement(NS, "trkpt");
                 w.writeAttribute("lat", Xml.deg(geo[i].latDeg()));
                 w.writeAttribute("lon", Xml.deg(geo[i].lonDeg()));

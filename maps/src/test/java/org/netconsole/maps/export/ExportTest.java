@@ -154,11 +154,15 @@ class ExportTest {
     @Test
     void csvHasOneRowPerPointAndLatLonWhenAnchored() throws Exception {
         String[] rows = new String(write(ExportFormat.CSV, track(ANCHOR)), StandardCharsets.UTF_8).split("\n");
-        assertThat(rows[0]).isEqualTo("point,t_s,time_utc,east_m,north_m,interpolated,disturbed,bridged,lat_deg,lon_deg");
+        assertThat(rows[0]).isEqualTo("point,t_s,time_utc,east_m,north_m,heading_deg,length_m,interpolated,disturbed,"
+                + "bridged,lat_deg,lon_deg");
         assertThat(rows).hasSize(42);
-        assertThat(rows[26]).startsWith("25,37.500,2026-12-13T10:42:37.500Z,15.000,30.000,true,");
+        // the start: no step, so no heading and no length; every time with its milliseconds
+        assertThat(rows[1]).startsWith("0,0.000,2026-12-13T10:42:00.000Z,0.000,0.000,,0.000,false,false,false,47.37690000,");
+        // point 25 is step 25, 3 m west of point 24
+        assertThat(rows[26]).startsWith("25,37.500,2026-12-13T10:42:37.500Z,15.000,30.000,270.00,3.000,true,");
         String[] local = new String(write(ExportFormat.CSV, track(null)), StandardCharsets.UTF_8).split("\n");
-        assertThat(local[0]).isEqualTo("point,t_s,time_utc,east_m,north_m,interpolated,disturbed,bridged");
+        assertThat(local[0]).isEqualTo(String.join(",", CsvWriter.COLUMNS));
     }
 
     /** The same square with steps 11-13 magnetically disturbed, 12 and 13 of them bridged. */

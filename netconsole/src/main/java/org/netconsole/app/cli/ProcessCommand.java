@@ -6,7 +6,6 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.io.Writer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Instant;
@@ -41,6 +40,8 @@ import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import org.netconsole.maps.LocalPoint;
+import org.netconsole.maps.export.ExportFormat;
+import org.netconsole.maps.export.ExportTrack;
 import org.netconsole.maps.matching.ClosedWalk;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.maps.matching.LoopClosure;
@@ -57,13 +58,12 @@ import picocli.CommandLine.Spec;
 /** {@code process CAPTURE... --out DIR}: headless reconstruction of every NavMote session in the inputs. */
 @Command(name = "process", mixinStandardHelpOptions = true,
         description = {"Reconstructs the trajectory of every NavMote session in captures or dumps.",
-                "Writes DIR/<navmote>-<session>.csv (one row per step), .geojson (local metres) and DIR/summary.json,",
+                "Writes DIR/<navmote>-<session>.csv (the start, then one row per step), .geojson (local metres) and DIR/summary.json,",
                 "and with --report a self-contained HTML field-test report of the session.",
                 "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr.",
                 "Steps whose magnetic field departs from the session's are flagged (disturbed) and short straight",
                 "stretches of them bridged (--no-bridge to keep their compass headings)."})
 public final class ProcessCommand implements Callable<Integer> {
-    static final String CSV_HEADER = "step,t_s,east_m,north_m,heading_deg,length_m,interpolated,disturbed,bridged";
     static final String SUMMARY = "summary.json";
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
 
@@ -211,11 +211,13 @@ public final class ProcessCommand implements Callable<Integer> {
                 if (folder == null) {
                     continue;
                 }
+                // the GUI's export writers: one layout per format (docs/MAPS.md, "Trajectory files")
+                ExportTrack track = ExportTrack.of("NavMote " + base, t0, t, null);
                 if (fmt.contains(TrajectoryFormat.CSV)) {
-                    folder.write(base + ".csv", w -> writeCsv(w, t));
+                    folder.write(base + ".csv", o -> ExportFormat.CSV.write(track, o));
                 }
                 if (fmt.contains(TrajectoryFormat.GEOJSON)) {
-                    folder.write(base + ".geojson", w -> writeGeoJson(w, base, t0, t));
+                    folder.write(base + ".geojson", o -> ExportFormat.GEOJSON.write(track, o));
                 }
             }
             if (folder != null) {
@@ -226,7 +228,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
-                folder.writeRecord(w -> JSON.writeValue(w, summary));
+                folder.writeRecord(o -> JSON.writeValue(o, summary));
             }
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(e.getMessage() + "; " + out + " holds no complete run (no " + SUMMARY + ")",
@@ -271,107 +273,6 @@ public final class ProcessCommand implements Callable<Integer> {
         }
         o.flush();
         return 0;
-    }
-
-    static void writeCsv(Writer w, Trajectory t) throws IOException {
-        w.write(CSV_HEADER);
-        w.write('\n');
-        StringBuilder sb = new StringBuilder(64);
-        for (int i = 0; i < t.count(); i++) {
-            sb.setLength(0);
-            sb.append(i + 1).append(',');
-            fixed(sb, t.timeS()[i], 3).append(',');
-            fixed(sb, t.east()[i], 3).append(',');
-            fixed(sb, t.north()[i], 3).append(',');
-            fixed(sb, t.headingDeg()[i], 2).append(',');
-            fixed(sb, t.lengthM()[i], 3).append(',');
-            sb.append(t.interpolated()[i]).append(',').append(t.disturbed()[i]).append(',').append(t.bridged()[i])
-                    .append('\n');
-            w.append(sb);
-        }
-    }
-
-    /** Fixed-point formatting without String.format's cost (a 24-hour session has 350,000 rows). */
-    static StringBuilder fixed(StringBuilder sb, double v, int decimals) {
-        long scale = decimals == 2 ? 100 : 1000;
-        long r = Math.round(Math.abs(v) * scale);
-        if (v < 0 && r != 0) {
-            sb.append('-');
-        }
-        sb.append(r / scale).append('.');
-        long frac = r % scale;
-        for (long p = scale / 10; p > 1 && frac < p; p /= 10) {
-            sb.append('0');
-        }
-        return sb.append(frac);
-    }
-
-    /**
-     * The trajectory as a GeoJSON FeatureCollection with one LineString in local metres: the same
-     * layout as maps' {@code GeoJsonWriter} without a geodetic anchor (start point, then one position per
-     * step; per-position {@code t_s} and {@code interpolated} arrays; the {@code netconsole_frame}
-     * marker), written directly because a 24-hour session has 350,000 positions and the general writer's
-     * decimal rounding costs more than the whole reconstruction.
-     */
-    static void writeGeoJson(Writer w, String name, Instant t0, Trajectory t) throws IOException {
-        StringBuilder sb = new StringBuilder(1 << 16);
-        sb.append("{\n  \"type\" : \"FeatureCollection\",\n  \"netconsole_frame\" : \"local-metres\",\n")
-                .append("  \"features\" : [ {\n    \"type\" : \"Feature\",\n    \"geometry\" : {\n")
-                .append("      \"type\" : \"").append(t.count() == 0 ? "Point" : "LineString")
-                .append("\",\n      \"coordinates\" : ");
-        if (t.count() == 0) {
-            sb.append('[');
-            fixed(sb, t.startEast(), 3).append(", ");
-            fixed(sb, t.startNorth(), 3).append(']');
-        } else {
-            sb.append("[ [");
-            fixed(sb, t.startEast(), 3).append(", ");
-            fixed(sb, t.startNorth(), 3).append(']');
-            for (int i = 0; i < t.count(); i++) {
-                sb.append(", [");
-                fixed(sb, t.east()[i], 3).append(", ");
-                fixed(sb, t.north()[i], 3).append(']');
-                flushIfLarge(w, sb);
-            }
-            sb.append(" ]");
-        }
-        sb.append("\n    },\n    \"properties\" : {\n      \"name\" : \"NavMote ").append(name)
-                .append("\",\n      \"start_time\" : \"").append(t0).append("\",\n")
-                .append("      \"frame\" : \"local-metres\",\n      \"distance_m\" : ");
-        fixed(sb, t.distanceM(), 3).append(",\n      \"t_s\" : [ 0.000");
-        for (int i = 0; i < t.count(); i++) {
-            sb.append(", ");
-            fixed(sb, Math.max(0, t.timeS()[i]), 3);
-            flushIfLarge(w, sb);
-        }
-        sb.append(" ],\n      \"interpolated\" : [ false");
-        for (int i = 0; i < t.count(); i++) {
-            sb.append(", ").append(t.interpolated()[i]);
-            flushIfLarge(w, sb);
-        }
-        // magnetic disturbances, only when there are any (absent: none; a 24-hour session writes 350,000
-        // booleans less): the start (before the first step) is neither
-        if (t.disturbedCount() > 0) {
-            sb.append(" ],\n      \"disturbed\" : [ false");
-            for (int i = 0; i < t.count(); i++) {
-                sb.append(", ").append(t.disturbed()[i]);
-                flushIfLarge(w, sb);
-            }
-            sb.append(" ],\n      \"bridged\" : [ false");
-            for (int i = 0; i < t.count(); i++) {
-                sb.append(", ").append(t.bridged()[i]);
-                flushIfLarge(w, sb);
-            }
-        }
-        sb.append(" ]\n    }\n  } ]\n}\n");
-        w.append(sb);
-    }
-
-    private static void flushIfLarge(Writer w, StringBuilder sb) throws IOException {
-        if (sb.length() > 60_000) {
-            w.append(sb);
-            sb.setLength(0);
-        }
     }
 
     /** The --control-point values as the matcher takes them. */

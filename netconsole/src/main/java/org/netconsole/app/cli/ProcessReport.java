@@ -145,7 +145,11 @@ final class ProcessReport {
      */
     static void write(Path file, ReportModel m) {
         try {
-            OutputFolder.writeFile(file, w -> HtmlReport.write(m, w));
+            OutputFolder.writeFile(file, o -> {
+                java.io.Writer w = new java.io.OutputStreamWriter(o, java.nio.charset.StandardCharsets.UTF_8);
+                HtmlReport.write(m, w);
+                w.flush();
+            });
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException("--report: " + e.getMessage(), Cli.EXIT_WRITE_FAILED);
         }

@@ -33,7 +33,6 @@ import org.netconsole.app.report.SessionClock;
 import org.netconsole.app.report.SessionReports;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
-import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.export.ExportFormat;
 import org.netconsole.maps.export.ExportTrack;
 
@@ -239,18 +238,13 @@ final class ExportPresenter {
 
     /**
      * The current trajectory as the maps module exports it, timed from the session start: the walk shown,
-     * so closed when the loop is closed. EDT only.
+     * so closed when the loop is closed, with its magnetic disturbance flags. EDT only.
      */
     ExportTrack exportTrack() {
         SessionAnalysis a = analysis.get();
-        var t = a.walk(doc.knobs()).shown();
-        List<TrackPoint> pts = new ArrayList<>(t.count() + 1);
-        pts.add(new TrackPoint(0, t.startEast(), t.startNorth(), false));
-        for (int i = 0; i < t.count(); i++) {
-            pts.add(new TrackPoint(Math.max(0, t.timeS()[i]), t.east()[i], t.north()[i], t.interpolated()[i]));
-        }
         var anchor = trajectory.map() != null ? trajectory.map().map().definition().anchor() : null;
-        return new ExportTrack("NavMote " + Format.session(a.key()), sessionStart(a.key()), pts, anchor);
+        return ExportTrack.of("NavMote " + Format.session(a.key()), sessionStart(a.key()), a.walk(doc.knobs()).shown(),
+                anchor).detached(); // the walk's buffer is the next knob move's; the file is written off the EDT
     }
 
     /**

@@ -1,12 +1,11 @@
 package org.netconsole.app.io;
 
-import java.io.BufferedWriter;
+import java.io.BufferedOutputStream;
+import java.io.FilterOutputStream;
 import java.io.IOException;
-import java.io.OutputStreamWriter;
-import java.io.Writer;
+import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -32,10 +31,10 @@ public final class OutputFolder {
     private static final String TEMP_PREFIX = ".netconsole-";
     private static final String TEMP_SUFFIX = ".tmp";
 
-    /** Writes a file's content. */
+    /** Writes a file's content (UTF-8 text, by the formats' own writers). */
     @FunctionalInterface
     public interface Content {
-        void write(Writer w) throws IOException;
+        void write(OutputStream out) throws IOException;
     }
 
     /** A file that could not be written; the message names it and says why. */
@@ -95,15 +94,19 @@ public final class OutputFolder {
         try {
             tmp = createTemp(target.toAbsolutePath().getParent(), target.getFileName().toString());
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE);
-                 Writer w = new BufferedWriter(new OutputStreamWriter(Channels.newOutputStream(ch),
-                         StandardCharsets.UTF_8), 1 << 16)) {
-                content.write(new java.io.FilterWriter(w) {
+                 OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), 1 << 16)) {
+                content.write(new FilterOutputStream(out) {
+                    @Override
+                    public void write(byte[] b, int off, int len) throws IOException {
+                        out.write(b, off, len);
+                    }
+
                     @Override
                     public void close() throws IOException {
                         flush(); // the content's writer (Jackson's, say) must not close the file before its sync
                     }
                 });
-                w.flush();
+                out.flush();
                 ch.force(true);
             }
             Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);

@@ -90,16 +90,24 @@ class DrCommandsTest {
         Run r = run("process", cap.toString(), "--out", out.toString(), "--k", "0.6");
         assertThat(r.code()).as(r.err()).isZero();
         List<String> csv = Files.readAllLines(out.resolve("8001-2.csv"));
-        assertThat(csv.get(0)).isEqualTo("step,t_s,east_m,north_m,heading_deg,length_m,interpolated,disturbed,bridged");
+        // the GUI export's columns: point 0 is the start (no heading), point i step i (docs/MAPS.md)
+        assertThat(csv.get(0)).isEqualTo("point,t_s,time_utc,east_m,north_m,heading_deg,length_m,interpolated,disturbed,"
+                + "bridged");
         assertThat(csv).hasSizeGreaterThan(100);
-        String[] first = csv.get(1).split(",");
+        String[] start = csv.get(1).split(",", -1);
+        assertThat(start[0]).isEqualTo("0");
+        assertThat(start[1]).isEqualTo("0.000");
+        assertThat(start[5]).isEmpty();
+        String[] first = csv.get(2).split(",");
         assertThat(first[0]).isEqualTo("1");
-        assertThat(Double.parseDouble(first[2])).isCloseTo(30, within(2.0)); // header start 30,40
-        assertThat(csv.stream().skip(1).filter(l -> l.split(",")[6].equals("true"))).isNotEmpty(); // lost lines interpolated
+        assertThat(java.time.Instant.parse(first[2])).isEqualTo(Files.getLastModifiedTime(cap).toInstant()
+                .truncatedTo(java.time.temporal.ChronoUnit.MILLIS).plusMillis(Math.round(Double.parseDouble(first[1]) * 1000)));
+        assertThat(Double.parseDouble(first[3])).isCloseTo(30, within(2.0)); // header start 30,40
+        assertThat(csv.stream().skip(2).filter(l -> l.split(",")[7].equals("true"))).isNotEmpty(); // lost lines interpolated
         assertThat(Files.exists(out.resolve("8003-1.csv"))).isTrue();
         JsonNode geo = JSON.readTree(out.resolve("8001-2.geojson").toFile());
         assertThat(geo.at("/features/0/geometry/type").asText()).isEqualTo("LineString");
-        assertThat(geo.at("/features/0/geometry/coordinates").size()).isEqualTo(csv.size()); // start + steps
+        assertThat(geo.at("/features/0/geometry/coordinates").size()).isEqualTo(csv.size() - 1); // start + steps
         JsonNode sum = JSON.readTree(out.resolve("summary.json").toFile());
         JsonNode s0 = sum.at("/sessions/0");
         assertThat(s0.path("file").asText()).isEqualTo("8001-2");
@@ -148,9 +156,9 @@ class DrCommandsTest {
         assertThat(Files.exists(out.resolve("8001-1.geojson"))).isFalse();
         List<String> csv = Files.readAllLines(out.resolve("8001-1.csv"));
         String[] last = csv.get(csv.size() - 1).split(",");
-        assertThat(Double.parseDouble(last[2])).isGreaterThan(120); // walked north, rotated 90: east
-        assertThat(Double.parseDouble(last[3])).isCloseTo(-20, within(1.5));
-        assertThat(Double.parseDouble(last[4])).isCloseTo(90, within(2.0));
+        assertThat(Double.parseDouble(last[3])).isGreaterThan(120); // walked north, rotated 90: east
+        assertThat(Double.parseDouble(last[4])).isCloseTo(-20, within(1.5));
+        assertThat(Double.parseDouble(last[5])).isCloseTo(90, within(2.0));
     }
 
     @Test
@@ -238,36 +246,5 @@ class DrCommandsTest {
         }
         assertThat(run("process", telemetryOnly.toString(), "--out", out).err()).contains("no NavMote data");
         assertThat(run("process", empty.toString(), "--out", out).err()).contains("empty");
-    }
-
-    @Test
-    void geoJsonMatchesTheMapsWriterLayout() throws Exception {
-        Path cap = write("g.uart", capture(SyntheticWalk.straight(15, 30, SyntheticWalk.Gait.normal(), 6).exfil(0x8001, 1), 0));
-        Path out = dir.resolve("g");
-        assertThat(run("process", cap.toString(), "--out", out.toString(), "--format", "geojson").code()).isZero();
-        JsonNode ours = JSON.readTree(out.resolve("8001-1.geojson").toFile());
-        List<org.netconsole.maps.TrackPoint> pts = new ArrayList<>();
-        JsonNode coords = ours.at("/features/0/geometry/coordinates");
-        JsonNode ts = ours.at("/features/0/properties/t_s");
-        JsonNode in = ours.at("/features/0/properties/interpolated");
-        for (int i = 0; i < coords.size(); i++) {
-            pts.add(new org.netconsole.maps.TrackPoint(ts.get(i).asDouble(), coords.get(i).get(0).asDouble(),
-                    coords.get(i).get(1).asDouble(), in.get(i).asBoolean()));
-        }
-        ByteArrayOutputStream ref = new ByteArrayOutputStream();
-        org.netconsole.maps.export.GeoJsonWriter.write(new org.netconsole.maps.export.ExportTrack("NavMote 8001-1",
-                java.time.Instant.parse(ours.at("/features/0/properties/start_time").asText()), pts, null), ref);
-        JsonNode theirs = JSON.readTree(ref.toByteArray());
-        assertThat(fieldNames(ours)).isEqualTo(fieldNames(theirs));
-        assertThat(fieldNames(ours.at("/features/0/properties"))).isEqualTo(fieldNames(theirs.at("/features/0/properties")));
-        assertThat(ours.at("/features/0/geometry/coordinates").size()).isEqualTo(theirs.at("/features/0/geometry/coordinates").size());
-        assertThat(ours.at("/features/0/properties/distance_m").asDouble())
-                .isCloseTo(theirs.at("/features/0/properties/distance_m").asDouble(), within(0.01));
-    }
-
-    private static List<String> fieldNames(JsonNode n) {
-        List<String> names = new ArrayList<>();
-        n.fieldNames().forEachRemaining(names::add);
-        return names;
     }
 }

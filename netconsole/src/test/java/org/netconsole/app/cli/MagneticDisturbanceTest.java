@@ -163,19 +163,19 @@ class MagneticDisturbanceTest {
             assertThat(m.path("disturbed_steps").asInt()).isEqualTo(steps);
             assertThat(m.path("bridged_steps").asInt() > 0).isEqualTo(bridge);
             List<String> csv = Files.readAllLines(out.resolve("8001-1.csv"));
-            long flagged = csv.stream().skip(1).filter(r -> r.split(",")[7].equals("true")).count();
-            long bridgedRows = csv.stream().skip(1).filter(r -> r.split(",")[8].equals("true")).count();
+            long flagged = csv.stream().skip(2).filter(r -> r.split(",")[8].equals("true")).count();
+            long bridgedRows = csv.stream().skip(2).filter(r -> r.split(",")[9].equals("true")).count();
             assertThat(flagged).isEqualTo(steps);
             assertThat(bridgedRows).isEqualTo(m.path("bridged_steps").asInt());
             JsonNode geo = new ObjectMapper().readTree(out.resolve("8001-1.geojson").toFile());
             JsonNode props = geo.at("/features/0/properties");
-            assertThat(props.path("disturbed").size()).isEqualTo(csv.size()); // the start, then every step
+            assertThat(props.path("disturbed").size()).isEqualTo(csv.size() - 1); // the start, then every step, as the CSV
             int g = 0;
             for (JsonNode b : props.path("disturbed")) {
                 g += b.asBoolean() ? 1 : 0;
             }
             assertThat(g).isEqualTo(steps);
-            assertThat(props.path("bridged").size()).isEqualTo(csv.size());
+            assertThat(props.path("bridged").size()).isEqualTo(csv.size() - 1);
         }
     }
 }

@@ -23,13 +23,14 @@ class ProcessCloseLoopTest {
     @TempDir
     Path dir;
 
-    /** One CSV row: t, east, north, heading, length. */
+    /** One CSV row per step (after the header and the start): t, east, north, heading, length. */
     static List<double[]> csv(Path file) throws Exception {
         List<double[]> rows = new ArrayList<>();
-        for (String l : Files.readAllLines(file).subList(1, Files.readAllLines(file).size())) {
+        List<String> lines = Files.readAllLines(file);
+        for (String l : lines.subList(2, lines.size())) {
             String[] c = l.split(",");
-            rows.add(new double[] {Double.parseDouble(c[1]), Double.parseDouble(c[2]), Double.parseDouble(c[3]),
-                    Double.parseDouble(c[4]), Double.parseDouble(c[5])});
+            rows.add(new double[] {Double.parseDouble(c[1]), Double.parseDouble(c[3]), Double.parseDouble(c[4]),
+                    Double.parseDouble(c[5]), Double.parseDouble(c[6])});
         }
         return rows;
     }

@@ -90,7 +90,7 @@ class ProcessFitTest {
         List<String> csv = Files.readAllLines(dir.resolve("spoilt").resolve(lap.label() + ".csv"));
         String[] last = csv.get(csv.size() - 1).split(",");
         double[] end = truePosition(t, Double.parseDouble(last[1]));
-        assertThat(Math.hypot(Double.parseDouble(last[2]) - end[0], Double.parseDouble(last[3]) - end[1])).isLessThan(3.0);
+        assertThat(Math.hypot(Double.parseDouble(last[3]) - end[0], Double.parseDouble(last[4]) - end[1])).isLessThan(3.0);
     }
 
     @Test

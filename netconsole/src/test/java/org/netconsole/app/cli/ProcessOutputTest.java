@@ -54,7 +54,7 @@ class ProcessOutputTest {
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(Files.readString(victim)).isEqualTo("keep me\n");
         assertThat(Files.isSymbolicLink(out.resolve(label + ".csv"))).isFalse();
-        assertThat(Files.readAllLines(out.resolve(label + ".csv")).get(0)).startsWith("step,t_s");
+        assertThat(Files.readAllLines(out.resolve(label + ".csv")).get(0)).startsWith("point,t_s");
         assertThat(Files.isSymbolicLink(out.resolve("summary.json"))).isFalse();
     }
 
@@ -77,8 +77,8 @@ class ProcessOutputTest {
         assertThat(r.err()).contains("1 file from an earlier run kept, not part of this one: 8002-7.csv");
         assertThat(names(out)).containsExactly(label + ".csv", label + ".geojson", "8002-7.csv", "notes.txt",
                 "summary.json");
-        assertThat(Files.readAllLines(out.resolve(label + ".csv")).size())
-                .isEqualTo(sum.at("/sessions/0/steps/total").asInt() + 1);
+        assertThat(Files.readAllLines(out.resolve(label + ".csv")).size()) // the header, the start, the steps
+                .isEqualTo(sum.at("/sessions/0/steps/total").asInt() + 2);
     }
 
     /** Every output present is whole, and summary.json, when present, names files that are all there. */
@@ -101,10 +101,10 @@ class ProcessOutputTest {
             if (n.endsWith(".csv")) {
                 String csv = Files.readString(p);
                 assertThat(csv).as(n + " is whole").endsWith("\n");
-                int columns = ProcessCommand.CSV_HEADER.split(",").length;
+                int columns = org.netconsole.maps.export.CsvWriter.COLUMNS.size();
                 assertThat(csv.lines().skip(1)).as(n).allMatch(l -> l.split(",").length == columns);
                 if (listed.contains(n)) {
-                    assertThat(csv.lines().count()).as(n).isEqualTo(sum.at("/sessions/0/steps/total").asLong() + 1);
+                    assertThat(csv.lines().count()).as(n).isEqualTo(sum.at("/sessions/0/steps/total").asLong() + 2);
                 }
             } else if (n.endsWith(".geojson")) {
                 assertThat(JSON.readTree(p.toFile()).at("/features/0/geometry/type").asText()).as(n).isNotEmpty();
