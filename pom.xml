@@ -185,6 +185,12 @@
         <version>${awaitility.version}</version>
       </dependency>
       <dependency>
+        <!-- 2.0.x: on Jackson 2 like the rest (3.x brings Jackson 3 beside it) -->
+        <groupId>com.networknt</groupId>
+        <artifactId>json-schema-validator</artifactId>
+        <version>2.0.8</version>
+      </dependency>
+      <dependency>
         <groupId>com.tngtech.archunit</groupId>
         <artifactId>archunit-junit5</artifactId>
         <version>${archunit.version}</version>

@@ -82,7 +82,7 @@ class RecordingGapReportTest {
         assertThat(p[0]).as(p[2]).isEqualTo("0");
         assertThat(p[2]).contains("RECORDING GAP: 1,988 packets (61,234 bytes) missed");
         JsonNode sum = JSON.readTree(dir.resolve("out").resolve("summary.json").toFile());
-        assertThat(sum.at("/inputs/0/recordingGaps/0/packets").asLong()).isEqualTo(1_988);
+        assertThat(sum.at("/inputs/0/recording_gaps/0/packets").asLong()).isEqualTo(1_988);
 
         String[] s = run(false, "stats", listener.resolve(SessionRecorder.DUMP_FILE).toString(), "--json");
         assertThat(s[2]).contains("RECORDING GAP: 1,988 packets");

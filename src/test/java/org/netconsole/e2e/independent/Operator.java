@@ -35,8 +35,16 @@ final class Operator {
     private Operator() {
     }
 
+    private static final org.netconsole.link.testing.JsonSchemas SUMMARY_SCHEMA =
+            org.netconsole.link.testing.JsonSchemas.docs("summary.schema.json");
+
+    /** netconsole; a {@code process --out DIR} that succeeds has its summary.json checked against the schema. */
     static Run netconsole(String... args) {
-        return run(Main.commandLine(), args);
+        Run r = run(Main.commandLine(), args);
+        if (r.exit() == 0) {
+            SUMMARY_SCHEMA.checkOutput("process", "summary.json", args);
+        }
+        return r;
     }
 
     static Run listener(String... args) {

@@ -345,12 +345,12 @@ public final class ProcessCommand implements Callable<Integer> {
             n.put("format", s.format().name().toLowerCase(Locale.ROOT));
             n.put("bytes", s.bytes());
             n.put("packets", s.packets());
-            n.put("badFrames", s.frames().badFrames());
-            n.put("crcErrors", s.frames().crcErrors());
-            n.put("badDumpLines", s.badLines());
-            ObjectNode why = n.putObject("badDumpLineReasons");
+            n.put("bad_frames", s.frames().badFrames());
+            n.put("crc_errors", s.frames().crcErrors());
+            n.put("bad_dump_lines", s.badLines());
+            ObjectNode why = n.putObject("bad_dump_line_reasons");
             s.badLineReasons().forEach(why::put);
-            ArrayNode gaps = n.putArray("recordingGaps");
+            ArrayNode gaps = n.putArray("recording_gaps");
             for (RecordingGap g : s.gaps()) {
                 try {
                     gaps.add(JSON.readTree(g.toJsonLine()).get(RecordingGap.KEY));
@@ -358,7 +358,7 @@ public final class ProcessCommand implements Callable<Integer> {
                     throw new IllegalStateException("a gap's own JSON does not parse", e);
                 }
             }
-            n.put("malformedMessages", s.malformedMessages());
+            n.put("malformed_messages", s.malformedMessages());
         }
         ObjectNode par = root.putObject("parameters");
         par.put("k", p.k());
@@ -372,15 +372,15 @@ public final class ProcessCommand implements Callable<Integer> {
         par.put("calibration_method", p.calibration().method().name().toLowerCase(Locale.ROOT));
         par.put("bridge_disturbances", p.bridge());
         ObjectNode det = par.putObject("detector");
-        det.put("minDelta_ms2", p.detector().minDelta());
-        det.put("relativeThreshold", p.detector().relativeThreshold());
-        det.put("minPeriod_s", p.detector().minPeriodS());
-        det.put("periodFraction", p.detector().periodFraction());
-        det.put("maxHalfStep_s", p.detector().maxHalfStepS());
-        det.put("stopMin_s", p.detector().stopMinS());
-        det.put("stopFactor", p.detector().stopFactor());
-        det.put("baselineWindow", p.detector().baselineWindow());
-        det.put("swingWindow", p.detector().swingWindow());
+        det.put("min_delta_ms2", p.detector().minDelta());
+        det.put("relative_threshold", p.detector().relativeThreshold());
+        det.put("min_period_s", p.detector().minPeriodS());
+        det.put("period_fraction", p.detector().periodFraction());
+        det.put("max_half_step_s", p.detector().maxHalfStepS());
+        det.put("stop_min_s", p.detector().stopMinS());
+        det.put("stop_factor", p.detector().stopFactor());
+        det.put("baseline_window", p.detector().baselineWindow());
+        det.put("swing_window", p.detector().swingWindow());
         ArrayNode ss = root.putArray("sessions");
         for (int i = 0; i < results.size(); i++) {
             Closed c = closures.get(i);
@@ -428,23 +428,23 @@ public final class ProcessCommand implements Callable<Integer> {
         n.put("navmote", String.format("0x%04x", s.key().navmote()));
         n.put("session", s.key().session());
         n.put("file", s.key().label());
-        n.put("headerReceived", s.headerReceived());
-        n.put("sampleRate_hz", s.sampleRateHz());
+        n.put("header_received", s.headerReceived());
+        n.put("sample_rate_hz", s.sampleRateHz());
         ReassemblyReport rep = s.report();
         ObjectNode ra = n.putObject("reassembly");
         ra.put("copies", rep.copies());
         ra.put("received", rep.received());
         ra.put("expected", rep.expected());
         ra.put("missing", rep.missing());
-        ra.put("shareLost", rep.shareLost());
+        ra.put("share_lost", rep.shareLost());
         ra.put("duplicates", rep.duplicates());
-        ArrayNode mr = ra.putArray("missingRanges");
+        ArrayNode mr = ra.putArray("missing_ranges");
         for (SeqRange g : rep.missingRanges()) {
             mr.addArray().add(g.first()).add(g.last());
         }
         // received, but with values the sensor cannot report: lost lines for steps and gap compensation
         ra.put("implausible", s.implausibleLines().size());
-        ArrayNode ip = ra.putArray("implausibleSeq");
+        ArrayNode ip = ra.putArray("implausible_seq");
         s.implausibleLines().forEach(ip::add);
         ArrayNode cf = ra.putArray("conflicts");
         for (Conflict c : rep.conflicts()) {
@@ -458,8 +458,8 @@ public final class ProcessCommand implements Callable<Integer> {
         st.put("total", t.count());
         st.put("received", s.table().receivedSteps());
         st.put("interpolated", t.interpolatedCount());
-        st.put("candidateExtrema", s.steps().candidates());
-        ObjectNode rej = st.putObject("rejectedExtrema");
+        st.put("candidate_extrema", s.steps().candidates());
+        ObjectNode rej = st.putObject("rejected_extrema");
         for (Map.Entry<RejectReason, Long> e : s.steps().rejected().entrySet()) {
             rej.put(e.getKey().name().toLowerCase(Locale.ROOT), e.getValue());
         }

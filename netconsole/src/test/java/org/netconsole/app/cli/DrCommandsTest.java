@@ -46,8 +46,14 @@ class DrCommandsTest {
             assertThat(r).as("%s as the jar runs it and through picocli", String.join(" ", args))
                     .isEqualTo(DecodeCommandTest.throughPicocli(args));
         }
+        if (r.code() == 0) { // every summary.json a test's process writes follows docs/summary.schema.json
+            SUMMARY_SCHEMA.checkOutput("process", ProcessCommand.SUMMARY, args);
+        }
         return new Run(r.code(), r.out(), r.err());
     }
+
+    static final org.netconsole.link.testing.JsonSchemas SUMMARY_SCHEMA =
+            org.netconsole.link.testing.JsonSchemas.docs("summary.schema.json");
 
     static byte[] capture(List<Message> msgs, int dropEvery) {
         ByteArrayOutputStream b = new ByteArrayOutputStream();
@@ -113,10 +119,10 @@ class DrCommandsTest {
         assertThat(s0.path("file").asText()).isEqualTo("8001-2");
         assertThat(s0.at("/reassembly/missing").asLong()).isGreaterThan(5);
         assertThat(s0.at("/reassembly/duplicates").asLong()).isGreaterThan(5);
-        assertThat(s0.at("/reassembly/missingRanges").size()).isGreaterThan(5);
+        assertThat(s0.at("/reassembly/missing_ranges").size()).isGreaterThan(5);
         // the calibration walk's stride means through a conic, levelled with the walk (docs/DEAD_RECKONING.md)
         assertThat(s0.at("/calibration/method").asText()).isEqualTo("circle");
-        assertThat(s0.at("/steps/rejectedExtrema/threshold").asLong()).isGreaterThan(0);
+        assertThat(s0.at("/steps/rejected_extrema/threshold").asLong()).isGreaterThan(0);
         assertThat(s0.at("/steps/interpolated").asInt()).isGreaterThan(0);
         assertThat(sum.at("/parameters/k").asDouble()).isEqualTo(0.6);
         assertThat(sum.at("/sessions").size()).isEqualTo(2);
@@ -142,8 +148,8 @@ class DrCommandsTest {
         assertThat(r.out()).contains("0.0% lines lost (+2 implausible, taken as lost)");
         JsonNode s0 = JSON.readTree(out.resolve("summary.json").toFile()).at("/sessions/0");
         assertThat(s0.at("/reassembly/implausible").asInt()).isEqualTo(2);
-        assertThat(s0.at("/reassembly/implausibleSeq").get(0).asLong()).isEqualTo(bad.get(0));
-        assertThat(s0.at("/reassembly/implausibleSeq").get(1).asLong()).isEqualTo(bad.get(1));
+        assertThat(s0.at("/reassembly/implausible_seq").get(0).asLong()).isEqualTo(bad.get(0));
+        assertThat(s0.at("/reassembly/implausible_seq").get(1).asLong()).isEqualTo(bad.get(1));
         assertThat(s0.at("/reassembly/missing").asInt()).isZero(); // the radio lost nothing
     }
 

@@ -134,18 +134,18 @@ class ProcessReportTest {
         assertThat(value("conflicts")).isEqualTo(ra.path("conflicts").size());
         assertThat(value("implausible")).isEqualTo(ra.path("implausible").asDouble());
         StringBuilder ranges = new StringBuilder();
-        for (JsonNode r : ra.path("missingRanges")) {
+        for (JsonNode r : ra.path("missing_ranges")) {
             ranges.append(ranges.length() == 0 ? "" : ", ").append(r.get(0).asLong() == r.get(1).asLong()
                     ? r.get(0).asText() : r.get(0).asText() + "\u2013" + r.get(1).asText());
         }
-        assertThat(ra.path("missingRanges").size()).isPositive();
+        assertThat(ra.path("missing_ranges").size()).isPositive();
         assertThat(report.getElementById("missing-ranges").text()).isEqualTo(ranges.toString());
         assertThat(value("distance")).isEqualTo(summary.path("distance_m").asDouble());
         assertThat(value("steps-total")).isEqualTo(summary.path("steps").path("total").asDouble());
         assertThat(value("steps-received")).isEqualTo(summary.path("steps").path("received").asDouble());
         assertThat(value("steps-interpolated")).isEqualTo(summary.path("steps").path("interpolated").asDouble());
-        assertThat(value("candidates")).isEqualTo(summary.path("steps").path("candidateExtrema").asDouble());
-        summary.path("steps").path("rejectedExtrema").fields().forEachRemaining(e ->
+        assertThat(value("candidates")).isEqualTo(summary.path("steps").path("candidate_extrema").asDouble());
+        summary.path("steps").path("rejected_extrema").fields().forEachRemaining(e ->
                 assertThat(value("rejected-" + e.getKey())).isEqualTo(e.getValue().asDouble()));
         assertThat(value("start-east")).isEqualTo(summary.path("start").path("east_m").asDouble());
         assertThat(value("end-north")).isEqualTo(summary.path("end").path("north_m").asDouble());
