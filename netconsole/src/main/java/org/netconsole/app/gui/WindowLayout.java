@@ -48,17 +48,12 @@ final class WindowLayout {
     void restore() {
         frame.setMinimumSize(MINIMUM);
         List<Rectangle> screens = usableScreens();
-        String[] p = settings.layout().split(",");
-        if (p.length == 5) {
-            try {
-                Rectangle saved = new Rectangle(Integer.parseInt(p[0]), Integer.parseInt(p[1]), Integer.parseInt(p[2]),
-                        Integer.parseInt(p[3]));
-                frame.setBounds(clamp(saved, screens));
-                leftSplit.setDividerLocation(Math.max(160, Math.min(Integer.parseInt(p[4]), frame.getWidth() / 3)));
-                return;
-            } catch (NumberFormatException e) {
-                // a damaged value: use the default layout
-            }
+        var saved = settings.layout();
+        if (saved.isPresent()) {
+            Settings.Layout l = saved.get();
+            frame.setBounds(clamp(new Rectangle(l.x(), l.y(), l.width(), l.height()), screens));
+            leftSplit.setDividerLocation(Math.max(160, Math.min(l.leftDivider(), frame.getWidth() / 3)));
+            return;
         }
         frame.setBounds(defaultBounds(screens.isEmpty() ? new Rectangle(0, 0, 1440, 900) : screens.get(0)));
     }
@@ -128,7 +123,7 @@ final class WindowLayout {
     /** Remembers the bounds and the divider (in memory; written out with the other settings on close). */
     void save() {
         Rectangle b = frame.getBounds();
-        settings.setLayout(b.x + "," + b.y + "," + b.width + "," + b.height + "," + leftSplit.getDividerLocation());
+        settings.setLayout(new Settings.Layout(b.x, b.y, b.width, b.height, leftSplit.getDividerLocation()));
     }
 
     /** The knobs appear on the Trajectory and Plots tabs only. */

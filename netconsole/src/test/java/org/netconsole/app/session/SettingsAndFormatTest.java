@@ -61,6 +61,50 @@ class SettingsAndFormatTest {
     }
 
     @Test
+    void knobsAndLayoutAreStoredAsJsonAndTheOldPositionalValuesAreMigratedOnce() throws Exception {
+        Preferences p = Preferences.userRoot().node("org/netconsole/test/settings-json-" + System.nanoTime());
+        com.fasterxml.jackson.databind.ObjectMapper json = new com.fasterxml.jackson.databind.ObjectMapper();
+        try {
+            Settings s = new Settings(p);
+            SessionIdentity id = new SessionIdentity(new SessionKey(0x8001, 1), 5_000, "0123456789ab");
+            Instant at = Instant.parse("2026-12-13T14:05:00Z");
+            s.saveKnobs(id, new SessionIdentity.Saved(java.util.Map.of(Knobs.Knob.K, 0.5438), true, at));
+            var stored = json.readTree(p.node("savedKnobs").get(id.storageKey(), null));
+            assertThat(stored.path("saved").asText()).isEqualTo("2026-12-13T14:05:00Z");
+            assertThat(stored.path("knobs").path("K").asDouble()).isEqualTo(0.5438);
+            assertThat(stored.path("loop_closed").asBoolean()).isTrue();
+
+            // the format before JSON: read once, stored again as JSON
+            p.node("savedKnobs").put(id.storageKey(), "saved=2026-12-13T14:05:00Z;K=0.5438;ROTATION=1.25;loop=closed");
+            SessionIdentity.Saved old = s.savedKnobs(id);
+            assertThat(old).isEqualTo(new SessionIdentity.Saved(java.util.Map.of(Knobs.Knob.K, 0.5438,
+                    Knobs.Knob.ROTATION, 1.25), true, at));
+            assertThat(json.readTree(p.node("savedKnobs").get(id.storageKey(), null)).path("knobs").path("ROTATION")
+                    .asDouble()).isEqualTo(1.25);
+            assertThat(new Settings(p).savedKnobs(id)).isEqualTo(old);
+            // damaged JSON, an unknown knob, a bad time: the computed values
+            for (String bad : new String[] {"{\"saved\":", "{\"saved\":\"2026-12-13T14:05:00Z\",\"knobs\":{\"KAY\":1}}",
+                    "{\"saved\":\"yesterday\",\"knobs\":{}}", "{\"knobs\":{\"K\":0.5}}"}) {
+                p.node("savedKnobs").put(id.storageKey(), bad);
+                assertThat(s.savedKnobs(id)).as(bad).isNull();
+            }
+
+            assertThat(s.layout()).isEmpty();
+            p.put("layout", "10,20,1200,800,300"); // x,y,w,h,left before JSON
+            assertThat(s.layout()).contains(new Settings.Layout(10, 20, 1200, 800, 300));
+            assertThat(json.readTree(p.get("layout", "")).path("left_divider").asInt()).isEqualTo(300);
+            s.setLayout(new Settings.Layout(-5, 0, 1366, 768, 240));
+            assertThat(new Settings(p).layout()).contains(new Settings.Layout(-5, 0, 1366, 768, 240));
+            p.put("layout", "10,20,1200");
+            assertThat(s.layout()).isEmpty();
+            p.put("layout", "{\"x\":1}");
+            assertThat(s.layout()).isEmpty(); // a field missing: the default layout
+        } finally {
+            p.removeNode();
+        }
+    }
+
+    @Test
     void aCapturesIdentityIsItsHeaderTimeAndItsFirstLinesNotItsLength() {
         Line.Header h1 = new Line.Header(0, 0x8001, 3000, 400, 200, 5_000);
         Line.Header h2 = new Line.Header(0, 0x8001, 3000, 400, 200, 86_405_000); // the next day
