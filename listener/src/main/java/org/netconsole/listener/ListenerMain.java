@@ -1,11 +1,11 @@
 package org.netconsole.listener;
 
+import org.netconsole.link.cli.LinkOptions;
+import picocli.CommandLine.Mixin;
 import java.nio.file.Path;
 import javax.swing.SwingUtilities;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.InputFile;
-import org.netconsole.link.cli.types.SourceArg;
-import org.netconsole.link.source.SourceSpec;
 import org.netconsole.listener.gui.ListenerFrame;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
@@ -39,9 +39,8 @@ public final class ListenerMain implements Runnable {
             description = "live sessions are recorded to DIR/<date-time>/; default ${DEFAULT-VALUE}")
     Path record;
 
-    @Option(names = "--source", paramLabel = "SPEC", converter = SourceArg.Converter.class,
-            description = "connect at start (serial@..., sf@..., or a file)")
-    SourceSpec source;
+    @Mixin
+    LinkOptions.OptionalSource source;
 
     public static void main(String[] args) {
         CommandLine cl = Cli.newCommandLine(new ListenerMain());
@@ -78,8 +77,8 @@ public final class ListenerMain implements Runnable {
             f.exitOnClose();
             f.setLocationByPlatform(true);
             f.setVisible(true);
-            if (source != null) {
-                f.connect(source.text());
+            if (source.spec() != null) {
+                f.connect(source.spec().text());
             }
         });
     }

@@ -1,5 +1,6 @@
 package org.netconsole.link.record;
 
+import org.netconsole.link.IoReason;
 import org.netconsole.link.dump.DumpFormat;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
@@ -214,11 +215,11 @@ public final class SessionRecorder implements Closeable {
             }
             return true;
         } catch (IOException e) {
-            String why = reason(e);
+            String why = IoReason.ofWrite(e);
             try {
                 f.file.truncate(f.good); // no torn line, no partial chunk: the file stays an exact prefix
             } catch (IOException again) {
-                why = why + "; cannot cut back " + f.name + ": " + reason(again);
+                why = why + "; cannot cut back " + f.name + ": " + IoReason.ofWrite(again);
             }
             if (!f.failing) {
                 if (!capture.failing && !dump.failing) {
@@ -313,10 +314,6 @@ public final class SessionRecorder implements Closeable {
     private long nowMicros() {
         Instant i = clock.instant();
         return i.getEpochSecond() * 1_000_000L + i.getNano() / 1_000;
-    }
-
-    private static String reason(IOException e) {
-        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 
     public synchronized long bytes() {

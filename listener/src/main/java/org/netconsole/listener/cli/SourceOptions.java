@@ -2,8 +2,7 @@ package org.netconsole.listener.cli;
 
 import java.io.IOException;
 import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Choices;
-import org.netconsole.link.cli.types.SourceArg;
+import org.netconsole.link.cli.LinkOptions;
 import org.netconsole.link.source.SourceSpec;
 import org.netconsole.link.source.Sources;
 import org.netconsole.link.replay.ReplaySource;
@@ -11,21 +10,18 @@ import org.netconsole.link.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.listener.ListenerLink;
-import picocli.CommandLine.Option;
+import picocli.CommandLine.Mixin;
 
 /** The source options every live command shares (same spec strings as NetConsole). */
 public final class SourceOptions {
-    @Option(names = "--source", required = true, paramLabel = "SPEC", converter = SourceArg.Converter.class,
-            description = "serial@PORT[:BAUD] (57600 default), sf@HOST[:PORT], or a capture file to replay")
-    SourceSpec source;
+    @Mixin
+    LinkOptions.Source source;
 
-    @Option(names = "--dialect", defaultValue = "tinyos1", paramLabel = "tinyos1|tinyos2",
-            converter = Choices.DialectConverter.class,
-            description = "dialect of the frames we send (both are decoded); default ${DEFAULT-VALUE}")
-    Dialect dialect;
+    @Mixin
+    LinkOptions.DialectOption dialect;
 
     Dialect dialect() {
-        return dialect;
+        return dialect.dialect();
     }
 
     /**
@@ -45,7 +41,7 @@ public final class SourceOptions {
     ByteSource open() {
         try {
             return Sources.withReplay(p -> new ReplaySource(Replays.open(p, SourceSpec.DEFAULT_BAUD),
-                    ReplaySource.FULL_SPEED)).open(source);
+                    ReplaySource.FULL_SPEED)).open(source.spec());
         } catch (IllegalArgumentException | IOException e) {
             throw new Cli.UserException(e.getMessage());
         }

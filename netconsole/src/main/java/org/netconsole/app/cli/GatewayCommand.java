@@ -1,9 +1,10 @@
 package org.netconsole.app.cli;
 
+import org.netconsole.link.cli.LinkOptions;
+import picocli.CommandLine.Mixin;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.PortOrOff;
-import org.netconsole.link.cli.types.SourceArg;
 import org.netconsole.app.gateway.Gateway;
 import org.netconsole.app.gateway.GatewayConfig;
 import org.netconsole.link.record.SessionRecorder;
@@ -14,7 +15,6 @@ import org.netconsole.link.source.Sources;
 import org.netconsole.link.sf.SfVersion;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
-import org.netconsole.core.wire.Dialect;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -49,9 +49,8 @@ import java.util.concurrent.atomic.AtomicBoolean;
 public final class GatewayCommand implements Callable<Integer> {
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS");
 
-    @Option(names = "--source", required = true, paramLabel = "SPEC", converter = SourceArg.Converter.class,
-            description = "serial@PORT[:BAUD] (baud default 57600) or sf@HOST[:PORT]")
-    SourceSpec source;
+    @Mixin
+    LinkOptions.Source source;
 
     @Option(names = "--sf1", paramLabel = "PORT|off", defaultValue = "9001", converter = PortOrOff.Converter.class,
             description = "TinyOS 1.x SerialForwarder port (default ${DEFAULT-VALUE}; 0 = any free port; off)")
@@ -68,10 +67,8 @@ public final class GatewayCommand implements Callable<Integer> {
     @Option(names = "--allow-write", description = "pass packets from clients to the serial port (packet-with-ack, retried)")
     boolean allowWrite;
 
-    @Option(names = "--dialect", paramLabel = "tinyos1|tinyos2", defaultValue = "tinyos1",
-            converter = Choices.DialectConverter.class,
-            description = "dialect of frames written to the motes (default ${DEFAULT-VALUE})")
-    Dialect dialect;
+    @Mixin
+    LinkOptions.DialectOption dialect;
 
     @Option(names = "--queue", paramLabel = "PACKETS", defaultValue = "" + GatewayConfig.DEFAULT_QUEUE,
             description = "per-client queue; a client that falls this far behind loses packets (default ${DEFAULT-VALUE})")
@@ -96,7 +93,7 @@ public final class GatewayCommand implements Callable<Integer> {
     public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         GatewayConfig config = config();
-        SourceSpec sourceSpec = source;
+        SourceSpec sourceSpec = source.spec();
         if (sourceSpec instanceof SourceSpec.Replay) {
             throw new Cli.UserException("--source must be a live link (serial@PORT[:BAUD] or sf@HOST[:PORT]), not a file");
         }
@@ -291,7 +288,7 @@ public final class GatewayCommand implements Callable<Integer> {
         if (!sf1.off() && sf1.port() > 0 && sf1.equals(sf2)) {
             throw new Cli.UserException("--sf2: " + sf2 + " is --sf1's port too; the two versions need their own ports");
         }
-        return GatewayConfig.defaults().withBind(bind).withPorts(sf1.port(), sf2.port()).withWrite(allowWrite, dialect)
+        return GatewayConfig.defaults().withBind(bind).withPorts(sf1.port(), sf2.port()).withWrite(allowWrite, dialect.dialect())
                 .withQueue(queue);
     }
 }

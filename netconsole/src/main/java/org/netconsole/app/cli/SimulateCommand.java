@@ -1,19 +1,19 @@
 package org.netconsole.app.cli;
 
+import org.netconsole.link.cli.LinkOptions;
+import picocli.CommandLine.Mixin;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.link.cli.types.NavMoteId;
 import org.netconsole.link.cli.types.Numbers;
 import org.netconsole.link.cli.types.PaceChangeArg;
 import org.netconsole.link.cli.types.Plural;
 import org.netconsole.link.cli.types.YawPitchRoll;
-import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
@@ -52,9 +52,8 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "DIR", description = "output directory")
     Path out;
 
-    @Option(names = "--dialect", defaultValue = "tinyos1", converter = Choices.DialectConverter.class,
-            description = "tinyos1 or tinyos2 (default: ${DEFAULT-VALUE})")
-    Dialect dialect;
+    @Mixin
+    LinkOptions.DialectOption dialect;
 
     @Option(names = "--loss-profile", defaultValue = "field", converter = SimTypes.LossProfileConverter.class,
             description = "clean, field or harsh (default: ${DEFAULT-VALUE})")
@@ -158,7 +157,7 @@ public final class SimulateCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         ScenarioSpec s = buildSpec();
-        SimulationResult r = FieldTest.run(s, seed, lossProfile, dialect, disturbances);
+        SimulationResult r = FieldTest.run(s, seed, lossProfile, dialect.dialect(), disturbances);
         try {
             r.writeTo(out);
         } catch (IOException e) {

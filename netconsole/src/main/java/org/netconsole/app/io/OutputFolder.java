@@ -17,6 +17,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ThreadLocalRandom;
 import java.util.regex.Pattern;
+import org.netconsole.link.IoReason;
 
 /**
  * An output folder written so that no reader ever sees half a file (docs/DEAD_RECKONING.md,
@@ -59,7 +60,7 @@ public final class OutputFolder {
         try {
             Files.createDirectories(dir);
         } catch (IOException e) {
-            throw new WriteException(dir + ": cannot create the output folder (" + reason(e) + ")", e);
+            throw new WriteException(dir + ": cannot create the output folder (" + IoReason.ofWrite(e) + ")", e);
         }
         try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, TEMP_PREFIX + "*" + TEMP_SUFFIX)) {
             for (Path p : s) {
@@ -71,7 +72,7 @@ public final class OutputFolder {
         try {
             Files.deleteIfExists(dir.resolve(record)); // a symlink is removed itself, never its target
         } catch (IOException e) {
-            throw new WriteException(dir.resolve(record) + ": cannot replace (" + reason(e) + ")", e);
+            throw new WriteException(dir.resolve(record) + ": cannot replace (" + IoReason.ofWrite(e) + ")", e);
         }
     }
 
@@ -112,7 +113,7 @@ public final class OutputFolder {
             Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             tmp = null;
         } catch (IOException e) {
-            throw new WriteException("cannot write " + target + ": " + reason(e), e);
+            throw new WriteException("cannot write " + target + ": " + IoReason.ofWrite(e), e);
         } finally {
             if (tmp != null) {
                 try {
@@ -171,19 +172,5 @@ public final class OutputFolder {
         } catch (IOException e) {
             // some platforms cannot sync a directory; the files themselves are synced
         }
-    }
-
-    /** In words: the JDK's message is often only the path of our temporary file. */
-    private static String reason(IOException e) {
-        if (e instanceof java.nio.file.NoSuchFileException) {
-            return "no such folder";
-        }
-        if (e instanceof java.nio.file.AccessDeniedException) {
-            return "permission denied";
-        }
-        if (e instanceof java.nio.file.FileSystemException f && f.getReason() != null) {
-            return f.getReason();
-        }
-        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 }

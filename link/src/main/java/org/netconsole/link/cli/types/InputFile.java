@@ -24,7 +24,7 @@ public final class InputFile {
         try (InputStream in = Files.newInputStream(path)) {
             return path;
         } catch (IOException e) {
-            throw new IllegalArgumentException(path + ": " + reason(e));
+            throw new IllegalArgumentException(path + ": " + org.netconsole.link.IoReason.of(e));
         }
     }
 
@@ -41,21 +41,6 @@ public final class InputFile {
                 throw new org.netconsole.link.cli.Cli.UserException(e.getMessage());
             }
         }
-    }
-
-    /** Why a file could not be opened, in words (the JDK's FileSystemException message is often the path alone). */
-    public static String reason(IOException e) {
-        if (e instanceof NoSuchFileException) {
-            return "no such file";
-        }
-        if (e instanceof AccessDeniedException) {
-            return "permission denied";
-        }
-        if (e instanceof FileSystemException f && f.getReason() != null) {
-            return f.getReason().toLowerCase(java.util.Locale.ROOT);
-        }
-        String m = e.getMessage();
-        return m == null || m.isBlank() ? e.getClass().getSimpleName() : m;
     }
 
     public static final class Converter extends ParsingConverter<Path> {

@@ -1,5 +1,7 @@
 package org.netconsole.link.cli.types;
 
+import org.netconsole.link.IoReason;
+
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
@@ -129,10 +131,16 @@ class TypesTest {
 
     @Test
     void whyAFileCannotBeRead() {
-        assertThat(InputFile.reason(new AccessDeniedException("a.uart"))).isEqualTo("permission denied");
-        assertThat(InputFile.reason(new NoSuchFileException("a.uart"))).isEqualTo("no such file");
-        assertThat(InputFile.reason(new FileSystemException("a.uart", null, "Input/output error")))
+        assertThat(IoReason.of(new AccessDeniedException("a.uart"))).isEqualTo("permission denied");
+        assertThat(IoReason.of(new NoSuchFileException("a.uart"))).isEqualTo("no such file");
+        assertThat(IoReason.of(new FileSystemException("a.uart", null, "Input/output error")))
                 .isEqualTo("input/output error");
+        // writing: what is missing is the folder; a write that fails says why in the system's words
+        assertThat(IoReason.ofWrite(new NoSuchFileException("/data/out/.netconsole-x.tmp"))).isEqualTo("no such folder");
+        assertThat(IoReason.ofWrite(new java.io.IOException("No space left on device"))).isEqualTo("No space left on device");
+        assertThat(IoReason.ofWrite(new FileSystemException("/data/x.tmp", null, "Read-only file system")))
+                .isEqualTo("Read-only file system");
+        assertThat(IoReason.ofWrite(new java.io.IOException())).isEqualTo("IOException");
     }
 
     @Test
