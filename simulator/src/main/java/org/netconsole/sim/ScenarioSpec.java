@@ -12,7 +12,8 @@ import org.netconsole.sim.walker.WalkPlan;
 /**
  * What to simulate: the scenario and everything about the subject, the NavMote and the magnetic
  * environment. Build one with a factory ({@link #straight}, {@link #track}, {@link #building},
- * {@link #lowerBack}, {@link #polyline}) and adjust it with the {@code with...} methods.
+ * {@link #lowerBack}, {@link #polyline}) and adjust it by name: {@code spec.toBuilder().pace(1.2).laps(3).build()}
+ * (or one value with a {@code with...} method), or from scratch with {@link #builder}.
  *
  * @param scenario        which walk
  * @param lengthM         straight and lower-back walks: the length of a leg
@@ -140,8 +141,170 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
 
     private static ScenarioSpec base(Scenario s, double length, int laps, List<Vec2> points, boolean calibration,
                                      Subject subject) {
-        return new ScenarioSpec(s, length, laps, points, subject, 1.0, List.of(), 1.0, calibration, false,
-                DEFAULT_NAVMOTE, 1, EarthField.midLatitude(), null, null, 5.0, 15.0, 4.0, Circle.DRAWN);
+        return builder(s).lengthM(length).laps(laps).points(points).calibrationWalk(calibration).subject(subject).build();
+    }
+
+    /** A spec of {@code scenario} with the defaults of the factories (subject B, pace 1, calibration walk, ...). */
+    public static Builder builder(Scenario scenario) {
+        return new Builder(scenario);
+    }
+
+    /** A builder holding this spec's values, to change some by name. */
+    public Builder toBuilder() {
+        return new Builder(this);
+    }
+
+    /**
+     * Builds a spec by named values; {@link #build} checks them (the record's constructor). Not thread-safe,
+     * one spec at a time.
+     */
+    public static final class Builder {
+        private Scenario scenario;
+        private double lengthM = 75;
+        private int laps = 1;
+        private List<Vec2> points = List.of();
+        private Subject subject = Subject.tableII("B");
+        private double pace = 1.0;
+        private List<WalkPlan.PaceChange> paceChanges = List.of();
+        private double surfaceGain = 1.0;
+        private boolean calibrationWalk = true;
+        private boolean rawMode;
+        private int navmote = DEFAULT_NAVMOTE;
+        private int session = 1;
+        private EarthField field = EarthField.midLatitude();
+        private BodyIron iron;
+        private Mounting mounting;
+        private double initialStandS = 5.0;
+        private double finalStandS = 15.0;
+        private double radiusM = 4.0;
+        private Circle circle = Circle.DRAWN;
+
+        private Builder(Scenario scenario) {
+            this.scenario = scenario;
+        }
+
+        private Builder(ScenarioSpec s) {
+            scenario = s.scenario;
+            lengthM = s.lengthM;
+            laps = s.laps;
+            points = s.points;
+            subject = s.subject;
+            pace = s.pace;
+            paceChanges = s.paceChanges;
+            surfaceGain = s.surfaceGain;
+            calibrationWalk = s.calibrationWalk;
+            rawMode = s.rawMode;
+            navmote = s.navmote;
+            session = s.session;
+            field = s.field;
+            iron = s.iron;
+            mounting = s.mounting;
+            initialStandS = s.initialStandS;
+            finalStandS = s.finalStandS;
+            radiusM = s.radiusM;
+            circle = s.circle;
+        }
+
+        public Builder scenario(Scenario v) {
+            scenario = v;
+            return this;
+        }
+
+        public Builder lengthM(double v) {
+            lengthM = v;
+            return this;
+        }
+
+        public Builder laps(int v) {
+            laps = v;
+            return this;
+        }
+
+        public Builder points(List<Vec2> v) {
+            points = v;
+            return this;
+        }
+
+        public Builder subject(Subject v) {
+            subject = v;
+            return this;
+        }
+
+        public Builder pace(double v) {
+            pace = v;
+            return this;
+        }
+
+        public Builder paceChanges(List<WalkPlan.PaceChange> v) {
+            paceChanges = v;
+            return this;
+        }
+
+        public Builder surfaceGain(double v) {
+            surfaceGain = v;
+            return this;
+        }
+
+        public Builder calibrationWalk(boolean v) {
+            calibrationWalk = v;
+            return this;
+        }
+
+        public Builder rawMode(boolean v) {
+            rawMode = v;
+            return this;
+        }
+
+        public Builder navmote(int v) {
+            navmote = v;
+            return this;
+        }
+
+        public Builder session(int v) {
+            session = v;
+            return this;
+        }
+
+        public Builder field(EarthField v) {
+            field = v;
+            return this;
+        }
+
+        public Builder iron(BodyIron v) {
+            iron = v;
+            return this;
+        }
+
+        public Builder mounting(Mounting v) {
+            mounting = v;
+            return this;
+        }
+
+        public Builder initialStandS(double v) {
+            initialStandS = v;
+            return this;
+        }
+
+        public Builder finalStandS(double v) {
+            finalStandS = v;
+            return this;
+        }
+
+        public Builder radiusM(double v) {
+            radiusM = v;
+            return this;
+        }
+
+        public Builder circle(Circle v) {
+            circle = v;
+            return this;
+        }
+
+        public ScenarioSpec build() {
+            return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
+                    calibrationWalk, rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS,
+                    radiusM, circle);
+        }
     }
 
     public static ScenarioSpec straight(double lengthM) {
@@ -182,20 +345,16 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
     }
 
     public ScenarioSpec withRadius(double m) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, m, circle);
+        return toBuilder().radiusM(m).build();
     }
 
     /** The calibration circle's radius and speed ({@link Circle#DRAWN}: drawn per seed). */
     public ScenarioSpec withCircle(Circle c) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, c);
+        return toBuilder().circle(c).build();
     }
 
-
     public ScenarioSpec withSubject(Subject s) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, s, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().subject(s).build();
     }
 
     public ScenarioSpec withK(double k) {
@@ -203,62 +362,50 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
     }
 
     public ScenarioSpec withLength(double m) {
-        return new ScenarioSpec(scenario, m, laps, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().lengthM(m).build();
     }
 
     public ScenarioSpec withLaps(int n) {
-        return new ScenarioSpec(scenario, lengthM, n, points, subject, pace, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().laps(n).build();
     }
 
     public ScenarioSpec withPace(double p) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, p, paceChanges, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().pace(p).build();
     }
 
     public ScenarioSpec withPaceChanges(List<WalkPlan.PaceChange> changes) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, changes, surfaceGain, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().paceChanges(changes).build();
     }
 
     public ScenarioSpec withSurfaceGain(double g) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, g, calibrationWalk,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().surfaceGain(g).build();
     }
 
     public ScenarioSpec withCalibrationWalk(boolean c) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain, c,
-                rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().calibrationWalk(c).build();
     }
 
     public ScenarioSpec withRawMode(boolean raw) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, raw, navmote, session, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().rawMode(raw).build();
     }
 
     public ScenarioSpec withNavMote(int id, int sessionNo) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, id, sessionNo, field, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().navmote(id).session(sessionNo).build();
     }
 
     public ScenarioSpec withField(EarthField f) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, f, iron, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().field(f).build();
     }
 
     public ScenarioSpec withIron(BodyIron i) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, i, mounting, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().iron(i).build();
     }
 
     public ScenarioSpec withMounting(Mounting m) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, iron, m, initialStandS, finalStandS, radiusM, circle);
+        return toBuilder().mounting(m).build();
     }
 
     public ScenarioSpec withStands(double initialS, double finalS) {
-        return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                calibrationWalk, rawMode, navmote, session, field, iron, mounting, initialS, finalS, radiusM, circle);
+        return toBuilder().initialStandS(initialS).finalStandS(finalS).build();
     }
 }
