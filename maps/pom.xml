@@ -20,11 +20,6 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>
-    <dependency>
-      <!-- the trajectory CSV -->
-      <groupId>com.fasterxml.jackson.dataformat</groupId>
-      <artifactId>jackson-dataformat-csv</artifactId>
-    </dependency>
     <!-- test scope only: the bundled-map generator and the accuracy runs read the simulator's site
          geometry and scenarios; the maps library itself does not depend on the simulator -->
     <dependency>
