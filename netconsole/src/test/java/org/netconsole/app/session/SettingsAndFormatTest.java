@@ -18,7 +18,7 @@ class SettingsAndFormatTest {
 
     @Test
     void savedKnobsAreKeyedByTheCapturesIdentityKeepOnlyWhatTheOperatorChangedAndIgnoreDamagedValues() throws Exception {
-        Preferences p = Preferences.userRoot().node("org/netconsole/test/settings-" + System.nanoTime());
+        Preferences p = new MemoryPreferences().node("org/netconsole/test/settings");
         try {
             Settings s = new Settings(p);
             assertThat(s.baud()).isEqualTo(57600);
@@ -62,7 +62,7 @@ class SettingsAndFormatTest {
 
     @Test
     void knobsAndLayoutAreStoredAsJsonAndTheOldPositionalValuesAreMigratedOnce() throws Exception {
-        Preferences p = Preferences.userRoot().node("org/netconsole/test/settings-json-" + System.nanoTime());
+        Preferences p = new MemoryPreferences().node("org/netconsole/test/settings-json");
         com.fasterxml.jackson.databind.ObjectMapper json = new com.fasterxml.jackson.databind.ObjectMapper();
         try {
             Settings s = new Settings(p);
