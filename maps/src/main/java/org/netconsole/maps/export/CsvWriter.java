@@ -4,41 +4,89 @@ import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.OutputStreamWriter;
+import java.io.Writer;
 import java.nio.charset.StandardCharsets;
+import java.time.Instant;
+import java.time.ZoneOffset;
+import java.time.format.DateTimeFormatter;
 import java.util.List;
-import org.netconsole.maps.TrackPoint;
 import org.netconsole.maps.geo.GeodeticPoint;
 import org.netconsole.maps.geo.LocalTangentPlane;
 
 /**
- * CSV, one row per position: {@code point,t_s,time_utc,east_m,north_m,interpolated,disturbed,bridged}, plus
- * {@code lat_deg,lon_deg} when the map has a geodetic anchor (QGIS "delimited text" picks these up
- * as X = lon_deg, Y = lat_deg; GpsPrune maps the columns on import). Dot decimals, no quoting needed.
+ * The trajectory CSV, the one of the GUI's export and of {@code process}: one row per position, point 0 the
+ * start, point i where step i ended ({@link #COLUMNS}, plus {@code lat_deg,lon_deg} when the map has a
+ * geodetic anchor: QGIS "delimited text" takes them as X = lon_deg, Y = lat_deg; GpsPrune maps the columns
+ * on import). Dot decimals, nothing quoted (no value can hold a comma, a quote or a line break); the start's
+ * {@code heading_deg} is empty (no step). Columns: docs/MAPS.md, "Trajectory files". Written row by row into
+ * one buffer rather than through jackson-dataformat-csv: its per-value calls made a 24-hour session's CSV
+ * (175,000 rows) about 3x slower to write.
  */
 public final class CsvWriter {
+    /** The columns, in order, without the geodetic pair. */
+    public static final List<String> COLUMNS = List.of("point", "t_s", "time_utc", "east_m", "north_m", "heading_deg",
+            "length_m", "interpolated", "disturbed", "bridged");
+    private static final DateTimeFormatter SECOND = DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:ss")
+            .withZone(ZoneOffset.UTC);
 
     private CsvWriter() {
     }
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
-        BufferedWriter w = new BufferedWriter(new OutputStreamWriter(out, StandardCharsets.UTF_8));
-        w.write("point,t_s,time_utc,east_m,north_m,interpolated,disturbed,bridged");
+        Writer w = new BufferedWriter(new OutputStreamWriter(out, StandardCharsets.UTF_8), 1 << 16);
+        w.write(String.join(",", COLUMNS));
         w.write(plane == null ? "\n" : ",lat_deg,lon_deg\n");
-        List<TrackPoint> pts = track.points();
-        for (int i = 0; i < pts.size(); i++) {
-            TrackPoint p = pts.get(i);
-            StringBuilder sb = new StringBuilder();
-            sb.append(i).append(',').append(Xml.num(p.timeS(), 3)).append(',')
-                    .append(GpxWriter.time(track.timeOf(p))).append(',')
-                    .append(Xml.num(p.east(), 3)).append(',').append(Xml.num(p.north(), 3)).append(',')
-                    .append(p.interpolated()).append(',').append(p.disturbed()).append(',').append(p.bridged());
-            if (plane != null) {
-                GeodeticPoint g = plane.toGeodetic(p.position());
-                sb.append(',').append(Xml.deg(g.latDeg())).append(',').append(Xml.deg(g.lonDeg()));
+        UtcMillis utc = new UtcMillis(track.start());
+        StringBuilder sb = new StringBuilder(128);
+        for (int i = 0; i < track.size(); i++) {
+            sb.setLength(0);
+            double t = track.timeS(i);
+            sb.append(i).append(',');
+            Decimals.fixed(sb, t, 3).append(',');
+            utc.append(sb, t).append(',');
+            Decimals.fixed(sb, track.east(i), 3).append(',');
+            Decimals.fixed(sb, track.north(i), 3).append(',');
+            if (i > 0) { // the start has no step: no heading
+                Decimals.fixed(sb, track.headingDeg(i), 2);
             }
-            w.write(sb.append('\n').toString());
+            sb.append(',');
+            Decimals.fixed(sb, track.lengthM(i), 3).append(',');
+            sb.append(track.interpolated(i)).append(',').append(track.disturbed(i)).append(',').append(track.bridged(i));
+            if (plane != null) {
+                GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
+                sb.append(',');
+                Decimals.fixed(sb, geo.latDeg(), 8).append(',');
+                Decimals.fixed(sb, geo.lonDeg(), 8);
+            }
+            w.append(sb.append('\n'));
         }
         w.flush();
+    }
+
+    /** ISO 8601 UTC with milliseconds ("2026-12-13T10:42:37.500Z"); the second's text is formatted once. */
+    private static final class UtcMillis {
+        private final long startMs;
+        private long second = Long.MIN_VALUE;
+        private String secondText;
+
+        UtcMillis(Instant start) {
+            this.startMs = start.toEpochMilli();
+        }
+
+        StringBuilder append(StringBuilder sb, double timeS) {
+            long ms = startMs + Math.round(timeS * 1000);
+            long s = Math.floorDiv(ms, 1000);
+            if (s != second) {
+                second = s;
+                secondText = SECOND.format(Instant.ofEpochSecond(s));
+            }
+            int milli = (int) Math.floorMod(ms, 1000);
+            sb.append(secondText).append('.');
+            if (milli < 100) {
+                sb.append(milli < 10 ? "00" : "0");
+            }
+            return sb.append(milli).append('Z');
+        }
     }
 }

@@ -1,12 +1,11 @@
 package org.netconsole.app.io;
 
-import java.io.BufferedWriter;
+import java.io.BufferedOutputStream;
+import java.io.FilterOutputStream;
 import java.io.IOException;
-import java.io.OutputStreamWriter;
-import java.io.Writer;
+import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
@@ -18,6 +17,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ThreadLocalRandom;
 import java.util.regex.Pattern;
+import org.netconsole.link.IoReason;
 
 /**
  * An output folder written so that no reader ever sees half a file (docs/DEAD_RECKONING.md,
@@ -32,10 +32,10 @@ public final class OutputFolder {
     private static final String TEMP_PREFIX = ".netconsole-";
     private static final String TEMP_SUFFIX = ".tmp";
 
-    /** Writes a file's content. */
+    /** Writes a file's content (UTF-8 text, by the formats' own writers). */
     @FunctionalInterface
     public interface Content {
-        void write(Writer w) throws IOException;
+        void write(OutputStream out) throws IOException;
     }
 
     /** A file that could not be written; the message names it and says why. */
@@ -60,7 +60,7 @@ public final class OutputFolder {
         try {
             Files.createDirectories(dir);
         } catch (IOException e) {
-            throw new WriteException(dir + ": cannot create the output folder (" + reason(e) + ")", e);
+            throw new WriteException(dir + ": cannot create the output folder (" + IoReason.ofWrite(e) + ")", e);
         }
         try (DirectoryStream<Path> s = Files.newDirectoryStream(dir, TEMP_PREFIX + "*" + TEMP_SUFFIX)) {
             for (Path p : s) {
@@ -72,7 +72,7 @@ public final class OutputFolder {
         try {
             Files.deleteIfExists(dir.resolve(record)); // a symlink is removed itself, never its target
         } catch (IOException e) {
-            throw new WriteException(dir.resolve(record) + ": cannot replace (" + reason(e) + ")", e);
+            throw new WriteException(dir.resolve(record) + ": cannot replace (" + IoReason.ofWrite(e) + ")", e);
         }
     }
 
@@ -95,21 +95,25 @@ public final class OutputFolder {
         try {
             tmp = createTemp(target.toAbsolutePath().getParent(), target.getFileName().toString());
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE);
-                 Writer w = new BufferedWriter(new OutputStreamWriter(Channels.newOutputStream(ch),
-                         StandardCharsets.UTF_8), 1 << 16)) {
-                content.write(new java.io.FilterWriter(w) {
+                 OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), 1 << 16)) {
+                content.write(new FilterOutputStream(out) {
+                    @Override
+                    public void write(byte[] b, int off, int len) throws IOException {
+                        out.write(b, off, len);
+                    }
+
                     @Override
                     public void close() throws IOException {
                         flush(); // the content's writer (Jackson's, say) must not close the file before its sync
                     }
                 });
-                w.flush();
+                out.flush();
                 ch.force(true);
             }
             Files.move(tmp, target, StandardCopyOption.ATOMIC_MOVE, StandardCopyOption.REPLACE_EXISTING);
             tmp = null;
         } catch (IOException e) {
-            throw new WriteException("cannot write " + target + ": " + reason(e), e);
+            throw new WriteException("cannot write " + target + ": " + IoReason.ofWrite(e), e);
         } finally {
             if (tmp != null) {
                 try {
@@ -168,19 +172,5 @@ public final class OutputFolder {
         } catch (IOException e) {
             // some platforms cannot sync a directory; the files themselves are synced
         }
-    }
-
-    /** In words: the JDK's message is often only the path of our temporary file. */
-    private static String reason(IOException e) {
-        if (e instanceof java.nio.file.NoSuchFileException) {
-            return "no such folder";
-        }
-        if (e instanceof java.nio.file.AccessDeniedException) {
-            return "permission denied";
-        }
-        if (e instanceof java.nio.file.FileSystemException f && f.getReason() != null) {
-            return f.getReason();
-        }
-        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 }

@@ -18,7 +18,7 @@ class SettingsAndFormatTest {
 
     @Test
     void savedKnobsAreKeyedByTheCapturesIdentityKeepOnlyWhatTheOperatorChangedAndIgnoreDamagedValues() throws Exception {
-        Preferences p = Preferences.userRoot().node("org/netconsole/test/settings-" + System.nanoTime());
+        Preferences p = new MemoryPreferences().node("org/netconsole/test/settings");
         try {
             Settings s = new Settings(p);
             assertThat(s.baud()).isEqualTo(57600);
@@ -55,6 +55,50 @@ class SettingsAndFormatTest {
             assertThat(s.exportFolder()).isNull();
             s.setExportFolder(Path.of("/data/exports"));
             assertThat(new Settings(p).exportFolder()).isEqualTo(Path.of("/data/exports"));
+        } finally {
+            p.removeNode();
+        }
+    }
+
+    @Test
+    void knobsAndLayoutAreStoredAsJsonAndTheOldPositionalValuesAreMigratedOnce() throws Exception {
+        Preferences p = new MemoryPreferences().node("org/netconsole/test/settings-json");
+        com.fasterxml.jackson.databind.ObjectMapper json = new com.fasterxml.jackson.databind.ObjectMapper();
+        try {
+            Settings s = new Settings(p);
+            SessionIdentity id = new SessionIdentity(new SessionKey(0x8001, 1), 5_000, "0123456789ab");
+            Instant at = Instant.parse("2026-12-13T14:05:00Z");
+            s.saveKnobs(id, new SessionIdentity.Saved(java.util.Map.of(Knobs.Knob.K, 0.5438), true, at));
+            var stored = json.readTree(p.node("savedKnobs").get(id.storageKey(), null));
+            assertThat(stored.path("saved").asText()).isEqualTo("2026-12-13T14:05:00Z");
+            assertThat(stored.path("knobs").path("K").asDouble()).isEqualTo(0.5438);
+            assertThat(stored.path("loop_closed").asBoolean()).isTrue();
+
+            // the format before JSON: read once, stored again as JSON
+            p.node("savedKnobs").put(id.storageKey(), "saved=2026-12-13T14:05:00Z;K=0.5438;ROTATION=1.25;loop=closed");
+            SessionIdentity.Saved old = s.savedKnobs(id);
+            assertThat(old).isEqualTo(new SessionIdentity.Saved(java.util.Map.of(Knobs.Knob.K, 0.5438,
+                    Knobs.Knob.ROTATION, 1.25), true, at));
+            assertThat(json.readTree(p.node("savedKnobs").get(id.storageKey(), null)).path("knobs").path("ROTATION")
+                    .asDouble()).isEqualTo(1.25);
+            assertThat(new Settings(p).savedKnobs(id)).isEqualTo(old);
+            // damaged JSON, an unknown knob, a bad time: the computed values
+            for (String bad : new String[] {"{\"saved\":", "{\"saved\":\"2026-12-13T14:05:00Z\",\"knobs\":{\"KAY\":1}}",
+                    "{\"saved\":\"yesterday\",\"knobs\":{}}", "{\"knobs\":{\"K\":0.5}}"}) {
+                p.node("savedKnobs").put(id.storageKey(), bad);
+                assertThat(s.savedKnobs(id)).as(bad).isNull();
+            }
+
+            assertThat(s.layout()).isEmpty();
+            p.put("layout", "10,20,1200,800,300"); // x,y,w,h,left before JSON
+            assertThat(s.layout()).contains(new Settings.Layout(10, 20, 1200, 800, 300));
+            assertThat(json.readTree(p.get("layout", "")).path("left_divider").asInt()).isEqualTo(300);
+            s.setLayout(new Settings.Layout(-5, 0, 1366, 768, 240));
+            assertThat(new Settings(p).layout()).contains(new Settings.Layout(-5, 0, 1366, 768, 240));
+            p.put("layout", "10,20,1200");
+            assertThat(s.layout()).isEmpty();
+            p.put("layout", "{\"x\":1}");
+            assertThat(s.layout()).isEmpty(); // a field missing: the default layout
         } finally {
             p.removeNode();
         }
