@@ -3,6 +3,7 @@ package org.netconsole.core.disturbance;
 import java.util.List;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumColumns;
 
 /**
  * What the disturbance check needs of each step besides its calibrated horizontal field, none of it
@@ -31,9 +32,10 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
      */
     public static FieldTrack of(List<Extremum> ext, double[] hz, double maxGapTicks, boolean[] lostBefore) {
         int m = ext.size() / 2;
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] ay = new double[ext.size()];
         for (int k = 0; k < ext.size(); k++) {
-            ay[k] = ext.get(k).accelerationPlausible() ? ext.get(k).ay() : Double.NaN;
+            ay[k] = cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
         }
         double[] sm = strideMeans(ext, maxGapTicks, lostBefore, ay);
         double[] zMax = new double[m];
@@ -73,8 +75,9 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
     }
 
     private static boolean contiguous(List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, int from, int to) {
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         for (int i = from + 1; i <= to; i++) {
-            if (lostBefore[i] || ext.get(i).tick() - ext.get(i - 1).tick() > maxGapTicks) {
+            if (lostBefore[i] || cols.tick(i) - cols.tick(i - 1) > maxGapTicks) {
                 return false;
             }
         }

@@ -7,6 +7,7 @@ import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumColumns;
 
 /**
  * The calibration circle's attitude, made right before anything is calibrated on it: its centripetal
@@ -33,6 +34,7 @@ final class CircleAttitude {
     static boolean selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK,
                                        boolean[] lost, double[] span, double[] hx, double[] hy, double[] hz) {
         int n = ext.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (Double.isNaN(span[0]) || n == 0) {
             return false;
         }
@@ -40,7 +42,7 @@ final class CircleAttitude {
         int first = -1;
         int last = -1;
         for (int k = 0; k < n; k++) {
-            double t = ext.get(k).tick() / rate;
+            double t = cols.tick(k) / rate;
             if (t >= span[0] && t <= span[1]) {
                 first = first < 0 ? k : first;
                 last = k;
@@ -50,11 +52,11 @@ final class CircleAttitude {
             return false;
         }
         int a = first;
-        while (a > 0 && ext.get(a).tick() - ext.get(a - 1).tick() <= maxGap) {
+        while (a > 0 && cols.tick(a) - cols.tick(a - 1) <= maxGap) {
             a--;
         }
         int b = last;
-        while (b < n - 1 && ext.get(b + 1).tick() - ext.get(b).tick() <= maxGap) {
+        while (b < n - 1 && cols.tick(b + 1) - cols.tick(b) <= maxGap) {
             b++;
         }
         List<Extremum> bout = ext.subList(a, b + 1);
@@ -107,13 +109,14 @@ final class CircleAttitude {
     static CircleRefit.Pitch levelWithWalk(List<Extremum> ext, double rate, double[] span, double[] hx, double[] hy,
                                            double[] hz, double[] sx, double[] sy, double[] sz) {
         int n = ext.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (Double.isNaN(span[0])) {
             return CircleRefit.Pitch.none(0, "no calibration circle");
         }
         boolean[] in = new boolean[n];
         int nc = 0;
         for (int k = 0; k < n; k++) {
-            double t = ext.get(k).tick() / rate;
+            double t = cols.tick(k) / rate;
             in[k] = t >= span[0] && t <= span[1];
             nc += in[k] ? 1 : 0;
         }

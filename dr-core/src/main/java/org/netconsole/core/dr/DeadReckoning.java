@@ -15,6 +15,7 @@ import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumColumns;
 import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.trajectory.StepTable;
@@ -58,11 +59,7 @@ public final class DeadReckoning {
         SessionLines seen = session.implausibleAsLost();
         List<Extremum> candidates = ExtremumExtractor.extract(seen.lines(), seen.seq());
         DetectedSteps steps = new StepDetector(settings).detect(candidates, rate);
-        List<Extremum> ext = new ArrayList<>(2 * steps.count());
-        for (int i = 0; i < steps.count(); i++) {
-            ext.add(steps.maxima().get(i));
-            ext.add(steps.minima().get(i));
-        }
+        ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
         double[] hz = new double[ext.size()];
@@ -100,11 +97,12 @@ public final class DeadReckoning {
      * sorted). A stand keeps sending its small extrema (tens of lines in a few seconds) and under loss
      * one or two of them are missing; a walk cut by the radio is mostly missing.
      */
-    static boolean[] lostBefore(List<Extremum> ext, long[] seq) {
+    static boolean[] lostBefore(List<Extremum> extrema, long[] seq) {
+        ExtremumColumns ext = ExtremumColumns.copyOf(extrema);
         boolean[] lost = new boolean[ext.size()];
         for (int k = 1; k < ext.size(); k++) {
-            long a = ext.get(k - 1).seq();
-            long b = ext.get(k).seq();
+            long a = ext.seq(k - 1);
+            long b = ext.seq(k);
             int ia = Arrays.binarySearch(seq, a);
             int ib = Arrays.binarySearch(seq, b);
             if (ia >= 0 && ib >= 0) {

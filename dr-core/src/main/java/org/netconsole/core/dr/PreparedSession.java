@@ -15,6 +15,7 @@ import org.netconsole.core.reassembly.ReassemblyReport;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
+import org.netconsole.core.step.ExtremumColumns;
 import org.netconsole.core.trajectory.StepTable;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -225,9 +226,11 @@ public final class PreparedSession {
         double[] y = new double[size];
         double[] z = new double[size];
         int c = 0;
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
+                int tick = j == 0 ? max.tick(i) : min.tick(i);
                 double t = tick / sampleRateHz;
                 if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
@@ -243,9 +246,11 @@ public final class PreparedSession {
     /** How many step extrema lie inside {@code [fromS, toS]} ({@code inside}) or outside it. */
     private int count(double fromS, double toS, boolean inside) {
         int c = 0;
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
-            double a = steps.maxima().get(i).tick() / sampleRateHz;
-            double b = steps.minima().get(i).tick() / sampleRateHz;
+            double a = max.tick(i) / sampleRateHz;
+            double b = min.tick(i) / sampleRateHz;
             c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
         }
         return c;
@@ -308,11 +313,13 @@ public final class PreparedSession {
         int n = hx.length;
         double[] t = new double[n];
         long[] es = new long[n];
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
-            t[2 * i] = steps.maxima().get(i).tick() / rate;
-            t[2 * i + 1] = steps.minima().get(i).tick() / rate;
-            es[2 * i] = steps.maxima().get(i).seq();
-            es[2 * i + 1] = steps.minima().get(i).seq();
+            t[2 * i] = max.tick(i) / rate;
+            t[2 * i + 1] = min.tick(i) / rate;
+            es[2 * i] = max.seq(i);
+            es[2 * i + 1] = min.seq(i);
         }
         Holes holes = new Holes(lines, seq, rate);
         if (!Double.isNaN(loneStart)) {

@@ -2,6 +2,7 @@ package org.netconsole.core.heading;
 
 import java.util.List;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumColumns;
 
 /**
  * Tilt compensation of ALGORITHM.md section 4, with gravity taken over a stride instead of the
@@ -102,6 +103,7 @@ public final class TiltCompensation {
                                   boolean[] lostBefore, CompassCalibration turnCal, double[] psiGiven, double[] hx,
                                   double[] hy, double[] hz) {
         int n = ext.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext); // read in place: a day's walk has 700,000
         double[] psi = turnCal == null ? psiGiven : null;
         double[] gx = new double[n];
         double[] gy = new double[n];
@@ -109,20 +111,20 @@ public final class TiltCompensation {
         int[] boutStart = new int[n];
         int[] boutEnd = new int[n];
         for (int k = 0, start = 0; k < n; k++) {
-            if (k > 0 && ext.get(k).tick() - ext.get(k - 1).tick() > maxGapTicks) {
+            if (k > 0 && cols.tick(k) - cols.tick(k - 1) > maxGapTicks) {
                 start = k;
             }
             boutStart[k] = start;
         }
         for (int k = n - 1, end = n - 1; k >= 0; k--) {
-            if (k < n - 1 && ext.get(k + 1).tick() - ext.get(k).tick() > maxGapTicks) {
+            if (k < n - 1 && cols.tick(k + 1) - cols.tick(k) > maxGapTicks) {
                 end = k;
             }
             boutEnd[k] = end;
         }
         boolean[] ok = new boolean[n];
         for (int k = 0; k < n; k++) {
-            ok[k] = ext.get(k).accelerationPlausible();
+            ok[k] = cols.accelerationPlausible(k);
         }
         double[][] acc = repairedAccelerations(ext, ok, boutStart, boutEnd);
         for (int k = 0; k < n; k++) {
@@ -156,10 +158,10 @@ public final class TiltCompensation {
             for (int i = a; i < b; i++) {
                 turn += Angles.shortestArc(psi[i], psi[i + 1]);
             }
-            double dt = (ext.get(b).tick() - ext.get(a).tick()) / sampleRateHz;
+            double dt = (cols.tick(b) - cols.tick(a)) / sampleRateHz;
             double omega = turn / dt; // rad/s, clockwise positive
-            double stepLength = weinbergK * Math.pow(Math.max(0, ext.get(k & ~1).az()
-                    - ext.get(Math.min(n - 1, k | 1)).az()), 0.25);
+            double stepLength = weinbergK * Math.pow(Math.max(0, cols.az(k & ~1)
+                    - cols.az(Math.min(n - 1, k | 1))), 0.25);
             double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
             double ac = v * omega;
             // reading = gravity - acceleration; the centripetal part points right when turning clockwise, along the
@@ -220,6 +222,7 @@ public final class TiltCompensation {
      */
     public static double[] strideMeans(List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, double[] v) {
         int n = ext.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] out = new double[n];
         for (int k = 0; k < n; k++) {
             out[k] = Double.NaN;
@@ -228,7 +231,7 @@ public final class TiltCompensation {
             }
             boolean walking = true;
             for (int i = k - 1; i <= k + 2 && walking; i++) {
-                walking = !lostBefore[i] && ext.get(i).tick() - ext.get(i - 1).tick() <= maxGapTicks;
+                walking = !lostBefore[i] && cols.tick(i) - cols.tick(i - 1) <= maxGapTicks;
             }
             if (walking) {
                 out[k] = (0.5 * v[k - 2] + v[k - 1] + v[k] + v[k + 1] + 0.5 * v[k + 2]) / 4;
@@ -268,11 +271,11 @@ public final class TiltCompensation {
     private static double[][] repairedAccelerations(List<Extremum> ext, boolean[] ok, int[] boutStart, int[] boutEnd) {
         int n = ext.size();
         double[][] acc = new double[3][n];
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         for (int k = 0; k < n; k++) {
-            Extremum e = ext.get(k);
-            acc[0][k] = e.ax();
-            acc[1][k] = e.ay();
-            acc[2][k] = e.az();
+            acc[0][k] = cols.ax(k);
+            acc[1][k] = cols.ay(k);
+            acc[2][k] = cols.az(k);
         }
         for (int k = 0; k < n; k++) {
             if (ok[k]) {

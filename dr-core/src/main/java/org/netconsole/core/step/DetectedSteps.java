@@ -23,9 +23,9 @@ public record DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long c
     }
 
     public DetectedSteps {
-        maxima = List.copyOf(maxima);
-        minima = List.copyOf(minima);
-        orphans = List.copyOf(orphans);
+        maxima = ExtremumColumns.copyOf(maxima); // immutable, and compact: a day's walk has 350,000 steps
+        minima = ExtremumColumns.copyOf(minima);
+        orphans = ExtremumColumns.copyOf(orphans);
         EnumMap<RejectReason, Long> r = new EnumMap<>(RejectReason.class);
         for (RejectReason why : RejectReason.values()) {
             r.put(why, rejected.getOrDefault(why, 0L));

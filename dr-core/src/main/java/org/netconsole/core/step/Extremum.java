@@ -22,6 +22,10 @@ public record Extremum(boolean max, int tick, long seq, double ax, double ay, do
 
     /** Whether all three accelerations are values the sensor can report ({@link SensorRange}, the rule for lines). */
     public boolean accelerationPlausible() {
+        return accelerationPlausible(ax, ay, az);
+    }
+
+    static boolean accelerationPlausible(double ax, double ay, double az) {
         return SensorRange.accelerationInRange(ax / MS2_PER_MG) && SensorRange.accelerationInRange(ay / MS2_PER_MG)
                 && SensorRange.accelerationInRange(az / MS2_PER_MG);
     }

@@ -57,16 +57,15 @@ public final class StepDetector {
         if (settings.endMaxSteps() > 0) {
             accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
         }
-        List<Extremum> maxima = new ArrayList<>();
-        List<Extremum> minima = new ArrayList<>();
+        ExtremumColumns.Builder pairs = new ExtremumColumns.Builder(); // compact: a day's walk has 350,000 steps
         List<int[]> paired = pair(candidates, accepted, maxHalfTicks, reason);
         if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, breaks, paired)) {
             paired.sort(java.util.Comparator.comparingInt(st -> candidates.get(st[0]).tick()));
         }
         paired = BoutEdges.trim(candidates, paired, bouts(candidates, paired, sampleRateHz), reason, orphan, sampleRateHz);
         for (int[] st : paired) {
-            maxima.add(candidates.get(st[0]));
-            minima.add(candidates.get(st[1]));
+            pairs.add(candidates.get(st[0]));
+            pairs.add(candidates.get(st[1]));
         }
         long[] rejected = new long[RejectReason.values().length];
         List<Extremum> orphans = new ArrayList<>();
@@ -83,7 +82,8 @@ public final class StepDetector {
             byReason.put(r, rejected[r.ordinal()]);
         }
         orphans.sort(java.util.Comparator.comparingInt(Extremum::tick));
-        return new DetectedSteps(maxima, minima, candidates.size(), byReason, orphans);
+        ExtremumColumns both = pairs.build();
+        return new DetectedSteps(both.everyOther(0), both.everyOther(1), candidates.size(), byReason, orphans);
     }
 
     /** Bout index of each pair: a new bout after a stop (max-to-max over the stop time of the median period). */
