@@ -57,8 +57,8 @@ public final class DeadReckoning {
         double startN = header != null ? header.startYDm() / 10.0 : 0;
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
-        List<Extremum> candidates = ExtremumExtractor.extract(seen.lines(), seen.seq());
-        DetectedSteps steps = new StepDetector(settings).detect(candidates, rate);
+        // no local holds the candidates: their records would stay reachable for the rest of prepare
+        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extract(seen.lines(), seen.seq()), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
@@ -87,7 +87,7 @@ public final class DeadReckoning {
         }
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
-        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, sz, rate,
+        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, rate,
                 header != null, span[0], span[1], pitch);
     }
 

@@ -39,7 +39,6 @@ public final class PreparedSession {
     private final double[] hz;
     private final double[] hxStride; // stride means of hx, hy, hz (NaN without a whole stride around)
     private final double[] hyStride;
-    private final double[] hzStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
@@ -47,7 +46,7 @@ public final class PreparedSession {
     private final CircleRefit.Pitch circlePitch;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double[] hzStride, double sampleRateHz,
+                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
                     boolean headerReceived, double calibStartS, double calibEndS, CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
@@ -58,7 +57,6 @@ public final class PreparedSession {
         this.hz = hz;
         this.hxStride = hxStride;
         this.hyStride = hyStride;
-        this.hzStride = hzStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
@@ -214,17 +212,23 @@ public final class PreparedSession {
         return field(fromS, toS, inside, hx, hy, hz);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy); Hz the single extrema's. */
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy), without Hz. */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
-        return field(fromS, toS, inside, fx, fy, hz);
+        return field(fromS, toS, inside, fx, fy, null);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz). */
+    /**
+     * {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz; null: none). The arrays
+     * themselves when every extremum is picked: the callers only read them, and a day's walk has 700,000.
+     */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy, double[] fz) {
         int size = count(fromS, toS, inside);
+        if (size == fx.length) {
+            return new Field(fx, fy, fz, size);
+        }
         double[] x = new double[size];
         double[] y = new double[size];
-        double[] z = new double[size];
+        double[] z = fz == null ? null : new double[size];
         int c = 0;
         ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
         ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
@@ -235,7 +239,9 @@ public final class PreparedSession {
                 if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
                     y[c] = fy[2 * i + j];
-                    z[c] = fz[2 * i + j];
+                    if (z != null) {
+                        z[c] = fz[2 * i + j];
+                    }
                     c++;
                 }
             }

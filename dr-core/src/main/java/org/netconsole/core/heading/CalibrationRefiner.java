@@ -239,7 +239,7 @@ public final class CalibrationRefiner {
             return new Result(base, false, n, 0, Double.NaN, allHeadings, "the walk's field does not fit a ring");
         }
         // second pass without the points far off the ring
-        double[] dev = new double[n];
+        double[] dev = radii; // the radii are done with: a day's walk has 700,000 points
         double[] kept = new double[n];
         int k = 0;
         for (int i = 0; i < n; i++) {

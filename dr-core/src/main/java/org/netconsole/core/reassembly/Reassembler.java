@@ -46,15 +46,10 @@ public final class Reassembler {
         int size;
         long total;
         int[] index = new int[128]; // entry + 1, 0 free
-        final byte[] scratch = new byte[Line.SIZE];
 
         void add(int seq, byte[] line) {
-            long l = 0;
-            long h = 0;
-            for (int i = 0; i < 8; i++) {
-                l = l << 8 | (line[i] & 0xFF);
-                h = h << 8 | (line[8 + i] & 0xFF);
-            }
+            long l = LineColumns.high(line, 0);
+            long h = LineColumns.high(line, 8);
             total++;
             int mask = index.length - 1;
             for (int slot = hash(seq, l, h) & mask; ; slot = (slot + 1) & mask) {
@@ -107,19 +102,9 @@ public final class Reassembler {
             return (int) (x ^ x >>> 32);
         }
 
-        /** The 16 bytes of entry {@code e}, in {@link #scratch}. */
-        byte[] bytes(int e) {
-            for (int i = 0; i < 8; i++) {
-                scratch[i] = (byte) (lo[e] >>> (56 - 8 * i));
-                scratch[8 + i] = (byte) (hi[e] >>> (56 - 8 * i));
-            }
-            return scratch;
-        }
-
         /** Entry {@code e}'s tick: line bytes 1..3, little-endian (PROTOCOL.md section 5). */
         int tick(int e) {
-            long l = lo[e];
-            return (int) (l >>> 48 & 0xFF | (l >>> 40 & 0xFF) << 8 | (l >>> 32 & 0xFF) << 16);
+            return LineColumns.tickOf(lo[e]);
         }
     }
 
@@ -196,7 +181,7 @@ public final class Reassembler {
             keys[i] = unwrapped[i] << 24 | i;
         }
         Arrays.sort(keys);
-        List<Line> lines = new ArrayList<>(n);
+        LineColumns.Builder lines = new LineColumns.Builder(n); // a line that was decoded once decodes again
         long[] seqs = new long[n];
         int kept = 0;
         List<Conflict> conflicts = new ArrayList<>();
@@ -217,13 +202,13 @@ public final class Reassembler {
                 gaps.add(new SeqRange(expectedNext, s - 1));
             }
             seqs[kept++] = s;
-            lines.add(Line.decode(c.bytes(best), 0)); // a line that was decoded once decodes again
+            lines.add(c.lo[best], c.hi[best]);
             expectedNext = s + 1;
             r = j;
         }
         ReassemblyReport report = new ReassemblyReport(key, c.total, kept, expectedNext, expectedNext - kept,
                 gaps, c.total - kept, conflicts);
-        return new SessionLines(key, lines, Arrays.copyOf(seqs, kept), report);
+        return new SessionLines(key, lines.build(), Arrays.copyOf(seqs, kept), report);
     }
 
     /**

@@ -11,7 +11,7 @@ import org.netconsole.core.msg.Line;
  */
 public record SessionLines(SessionKey key, List<Line> lines, long[] seq, ReassemblyReport report) {
     public SessionLines {
-        lines = List.copyOf(lines);
+        lines = LineColumns.copyOf(lines); // immutable, and compact: a day's session has 350,000 lines
         if (seq.length != lines.size()) {
             throw new IllegalArgumentException("seq and lines differ in length");
         }

@@ -1,0 +1,111 @@
+package org.netconsole.core.reassembly;
+
+import java.util.AbstractList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.RandomAccess;
+import org.netconsole.core.msg.Line;
+
+/**
+ * An immutable list of lines held as their 16 bytes (two longs, 16 bytes a line against 52 for a {@link Line}
+ * record and its reference: a day's session has 350,000 lines), each decoded again when read. Only lines that
+ * decode back to themselves are held so, which every line that came off the wire does ({@link #copyOf}).
+ */
+final class LineColumns extends AbstractList<Line> implements RandomAccess {
+    private final long[] lo;
+    private final long[] hi;
+
+    private LineColumns(long[] lo, long[] hi) {
+        this.lo = lo;
+        this.hi = hi;
+    }
+
+    /**
+     * {@code lines} as columns (itself if it is already), or {@code List.copyOf(lines)} when a line does not
+     * decode back to itself.
+     */
+    static List<Line> copyOf(List<Line> lines) {
+        if (lines instanceof LineColumns c) {
+            return c;
+        }
+        Builder b = new Builder(lines.size());
+        for (Line l : lines) {
+            byte[] bytes = l.encode();
+            try {
+                if (!Line.decode(bytes, 0).equals(l)) {
+                    return List.copyOf(lines);
+                }
+            } catch (RuntimeException e) {
+                return List.copyOf(lines);
+            }
+            b.add(bytes);
+        }
+        return b.build();
+    }
+
+    @Override
+    public Line get(int i) {
+        return Line.decode(bytes(lo[i], hi[i]), 0);
+    }
+
+    @Override
+    public int size() {
+        return lo.length;
+    }
+
+    /** Line {@code i}'s tick without decoding it (bytes 1..3, little-endian; PROTOCOL.md section 5). */
+    int tick(int i) {
+        return tickOf(lo[i]);
+    }
+
+    static int tickOf(long lo) {
+        return (int) (lo >>> 48 & 0xFF | (lo >>> 40 & 0xFF) << 8 | (lo >>> 32 & 0xFF) << 16);
+    }
+
+    static long high(byte[] line, int off) {
+        long v = 0;
+        for (int i = 0; i < 8; i++) {
+            v = v << 8 | (line[off + i] & 0xFF);
+        }
+        return v;
+    }
+
+    static byte[] bytes(long lo, long hi) {
+        byte[] b = new byte[Line.SIZE];
+        for (int i = 0; i < 8; i++) {
+            b[i] = (byte) (lo >>> (56 - 8 * i));
+            b[8 + i] = (byte) (hi >>> (56 - 8 * i));
+        }
+        return b;
+    }
+
+    /** Lines appended as their bytes (already known to decode), then {@link #build()}. */
+    static final class Builder {
+        private long[] lo;
+        private long[] hi;
+        private int size;
+
+        Builder(int capacity) {
+            lo = new long[Math.max(1, capacity)];
+            hi = new long[Math.max(1, capacity)];
+        }
+
+        void add(byte[] line) {
+            add(high(line, 0), high(line, 8));
+        }
+
+        void add(long l, long h) {
+            if (size == lo.length) {
+                lo = Arrays.copyOf(lo, 2 * size);
+                hi = Arrays.copyOf(hi, 2 * size);
+            }
+            lo[size] = l;
+            hi[size++] = h;
+        }
+
+        LineColumns build() {
+            return new LineColumns(size == lo.length ? lo : Arrays.copyOf(lo, size),
+                    size == hi.length ? hi : Arrays.copyOf(hi, size));
+        }
+    }
+}
