@@ -7,7 +7,7 @@ import java.util.RandomAccess;
 
 /**
  * An immutable list of extrema held as columns instead of one {@link Extremum} record each: a day's walk has
- * 700,000 candidate extrema, 84 bytes each as records and 37 here. Each channel is kept in line units (an int)
+ * 700,000 candidate extrema, 84 bytes each as records and 33 here. Each channel is kept in line units (an int)
  * whenever that gives back its double bit for bit: an extremum made from lines is a sum of integer line units
  * times a constant ({@link ExtremumExtractor}), so every value of a session round-trips and {@link #get} returns
  * records equal to those that went in. A channel holding any other value (a test's, a NaN) is kept as doubles.
@@ -16,14 +16,20 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     /** The least unit of each channel: a raw 8-sample sum's (a single line's value is 8 of them, exactly). */
     private static final double ACC_UNIT = Extremum.MS2_PER_MG / ExtremumExtractor.WINDOW;
     private static final double MAG_UNIT = Extremum.UT_PER_UNIT / ExtremumExtractor.WINDOW;
+    private static final int SLICES = 8;
+    private static final int SEQ_SLICE = 7;
     private static final ExtremumColumns EMPTY = new Builder(0).build();
 
     private final int size;
     private final int from; // entry i is the columns' from + i * step
     private final int step;
     private final boolean[] max;
-    private final int[] tick;
-    private final long[] seq;
+    private final int entries; // in the columns (a view may show fewer)
+    // one array of SLICES slices of entries: tick, the six channels in units, lineSeq - seqBase (a heap of 1 MB
+    // regions holds a 1.4 MB array in two)
+    private final int[] block;
+    private final long seqBase;
+    private final long[] seq; // null while lineSeq - seqBase fits the block
     private final Channel ax;
     private final Channel ay;
     private final Channel az;
@@ -32,18 +38,22 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     private final Channel mz;
 
     private ExtremumColumns(Builder b) {
+        b.trim();
         size = b.size;
         from = 0;
         step = 1;
-        max = Arrays.copyOf(b.max, size);
-        tick = Arrays.copyOf(b.tick, size);
-        seq = Arrays.copyOf(b.seq, size);
-        ax = b.ax.trimmed(size);
-        ay = b.ay.trimmed(size);
-        az = b.az.trimmed(size);
-        mx = b.mx.trimmed(size);
-        my = b.my.trimmed(size);
-        mz = b.mz.trimmed(size);
+        entries = b.size;
+        max = b.max;
+        block = b.block;
+        seqBase = b.seqBase;
+        seq = b.seq;
+        ax = b.ax;
+        ay = b.ay;
+        az = b.az;
+        mx = b.mx;
+        my = b.my;
+        mz = b.mz;
+        b.block = null; // the builder is spent: these are the columns now
     }
 
     private ExtremumColumns(ExtremumColumns c, int from, int step, int size) {
@@ -51,7 +61,9 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         this.from = from;
         this.step = step;
         max = c.max;
-        tick = c.tick;
+        entries = c.entries;
+        block = c.block;
+        seqBase = c.seqBase;
         seq = c.seq;
         ax = c.ax;
         ay = c.ay;
@@ -92,9 +104,9 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
      * they are {@link #everyOther} of one list, else a copy.
      */
     public static ExtremumColumns pairs(List<Extremum> maxima, List<Extremum> minima) {
-        if (maxima instanceof ExtremumColumns a && minima instanceof ExtremumColumns b && a.tick == b.tick
+        if (maxima instanceof ExtremumColumns a && minima instanceof ExtremumColumns b && a.block == b.block
                 && a.step == 2 && b.step == 2 && a.from == 0 && b.from == 1 && a.size == b.size
-                && a.tick.length == 2 * a.size) {
+                && a.entries == 2 * a.size) {
             return new ExtremumColumns(a, 0, 1, 2 * a.size);
         }
         Builder out = new Builder(2 * maxima.size());
@@ -108,7 +120,12 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     @Override
     public Extremum get(int i) {
         int k = at(i);
-        return new Extremum(max[k], tick[k], seq[k], ax.get(k), ay.get(k), az.get(k), mx.get(k), my.get(k), mz.get(k));
+        return new Extremum(max[k], block[k], seqAt(k), ax.get(k), ay.get(k), az.get(k), mx.get(k), my.get(k),
+                mz.get(k));
+    }
+
+    private long seqAt(int k) {
+        return seq != null ? seq[k] : seqBase + block[SEQ_SLICE * entries + k];
     }
 
     private int at(int i) {
@@ -129,11 +146,11 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     }
 
     public int tick(int i) {
-        return tick[at(i)];
+        return block[at(i)];
     }
 
     public long seq(int i) {
-        return seq[at(i)];
+        return seqAt(at(i));
     }
 
     public double ax(int i) {
@@ -165,34 +182,61 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         return Extremum.accelerationPlausible(ax.get(k), ay.get(k), az.get(k));
     }
 
-    /** Extrema appended one by one, then {@link #build()}. */
+    /**
+     * Extrema appended one by one, then {@link #build()}; written in the columns' own layout, so a builder made
+     * with the right capacity builds without a copy.
+     */
     public static final class Builder {
         private int size;
+        private int capacity;
         private boolean[] max;
-        private int[] tick;
+        private int[] block;
+        private long seqBase;
         private long[] seq;
-        private final Channel ax;
-        private final Channel ay;
-        private final Channel az;
-        private final Channel mx;
-        private final Channel my;
-        private final Channel mz;
+        private final Channel ax = new Channel(ACC_UNIT);
+        private final Channel ay = new Channel(ACC_UNIT);
+        private final Channel az = new Channel(ACC_UNIT);
+        private final Channel mx = new Channel(MAG_UNIT);
+        private final Channel my = new Channel(MAG_UNIT);
+        private final Channel mz = new Channel(MAG_UNIT);
 
         public Builder() {
             this(16);
         }
 
         public Builder(int capacity) {
-            int c = Math.max(1, capacity);
-            max = new boolean[c];
-            tick = new int[c];
-            seq = new long[c];
-            ax = new Channel(ACC_UNIT, c);
-            ay = new Channel(ACC_UNIT, c);
-            az = new Channel(ACC_UNIT, c);
-            mx = new Channel(MAG_UNIT, c);
-            my = new Channel(MAG_UNIT, c);
-            mz = new Channel(MAG_UNIT, c);
+            resize(Math.max(0, capacity));
+        }
+
+        private Channel[] channels() {
+            return new Channel[] {ax, ay, az, mx, my, mz};
+        }
+
+        /** The same entries in columns of {@code n} entries. */
+        private void resize(int n) {
+            int[] b = new int[SLICES * n];
+            if (block != null) {
+                for (int s = 0; s < SLICES; s++) {
+                    System.arraycopy(block, s * capacity, b, s * n, size);
+                }
+            }
+            Channel[] ch = channels();
+            for (int c = 0; c < ch.length; c++) {
+                ch[c].moveTo(b, (c + 1) * n, size, n);
+            }
+            block = b;
+            max = max == null ? new boolean[n] : Arrays.copyOf(max, n);
+            seq = seq == null ? null : Arrays.copyOf(seq, n);
+            capacity = n;
+        }
+
+        void trim() {
+            if (block == null) {
+                throw new IllegalStateException("built already");
+            }
+            if (size != capacity) {
+                resize(size);
+            }
         }
 
         public Builder add(Extremum e) {
@@ -202,21 +246,35 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         /** The components of an {@link Extremum}, without making one. */
         public Builder add(boolean isMax, int t, long s, double vax, double vay, double vaz, double vmx, double vmy,
                            double vmz) {
-            if (size == tick.length) {
-                int n = 2 * size;
-                max = Arrays.copyOf(max, n);
-                tick = Arrays.copyOf(tick, n);
-                seq = Arrays.copyOf(seq, n);
+            if (block == null) {
+                throw new IllegalStateException("built already");
             }
-            max[size] = isMax;
-            tick[size] = t;
-            seq[size] = s;
-            ax.set(size, vax);
-            ay.set(size, vay);
-            az.set(size, vaz);
-            mx.set(size, vmx);
-            my.set(size, vmy);
-            mz.set(size, vmz);
+            if (size == capacity) {
+                resize(Math.max(16, 2 * capacity));
+            }
+            int i = size;
+            max[i] = isMax;
+            block[i] = t;
+            if (i == 0) {
+                seqBase = s;
+            }
+            if (seq == null && s - seqBase != (int) (s - seqBase)) {
+                seq = new long[capacity]; // lineSeq too far from the first for an int: longs from here on
+                for (int j = 0; j < i; j++) {
+                    seq[j] = seqBase + block[SEQ_SLICE * capacity + j];
+                }
+            }
+            if (seq != null) {
+                seq[i] = s;
+            } else {
+                block[SEQ_SLICE * capacity + i] = (int) (s - seqBase);
+            }
+            ax.set(i, vax);
+            ay.set(i, vay);
+            az.set(i, vaz);
+            mx.set(i, vmx);
+            my.set(i, vmy);
+            mz.set(i, vmz);
             size++;
             return this;
         }
@@ -225,59 +283,54 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
             return size;
         }
 
+        /** The columns; the builder cannot be used after. */
         public ExtremumColumns build() {
             return new ExtremumColumns(this);
         }
     }
 
-    /** One channel: whole units of {@code unit} while every value is one exactly, else the doubles themselves. */
+    /** One channel: whole units of {@code unit} (a slice of the block) while every value is one exactly, else doubles. */
     private static final class Channel {
         private final double unit;
-        private int[] units;
+        private int[] units; // from base
+        private int base;
         private double[] values; // non-null once a value was not a whole number of units
 
-        Channel(double unit, int capacity) {
+        Channel(double unit) {
             this.unit = unit;
-            this.units = new int[capacity];
-        }
-
-        private Channel(double unit, int[] units, double[] values) {
-            this.unit = unit;
-            this.units = units;
-            this.values = values;
         }
 
         double get(int i) {
-            return values != null ? values[i] : units[i] * unit;
+            return values != null ? values[i] : units[base + i] * unit;
+        }
+
+        /** Into a block of columns of {@code n} entries at {@code at} (the builder copied the slice already). */
+        void moveTo(int[] block, int at, int size, int n) {
+            if (values != null) {
+                values = Arrays.copyOf(values, n);
+            } else {
+                units = block;
+                base = at;
+            }
         }
 
         void set(int i, double v) {
             if (values == null) {
-                if (i >= units.length) {
-                    units = Arrays.copyOf(units, Math.max(2 * units.length, i + 1));
-                }
                 double k = Math.rint(v / unit);
                 // the same bits back (so no -0.0 becomes 0.0), within an int
                 if (Math.abs(k) <= Integer.MAX_VALUE && Double.doubleToRawLongBits((int) k * unit)
                         == Double.doubleToRawLongBits(v)) {
-                    units[i] = (int) k;
+                    units[base + i] = (int) k;
                     return;
                 }
-                values = new double[units.length];
+                int n = units.length / SLICES;
+                values = new double[n];
                 for (int j = 0; j < i; j++) {
-                    values[j] = units[j] * unit;
+                    values[j] = units[base + j] * unit;
                 }
                 units = null;
             }
-            if (i >= values.length) {
-                values = Arrays.copyOf(values, Math.max(2 * values.length, i + 1));
-            }
             values[i] = v;
-        }
-
-        Channel trimmed(int size) {
-            return values != null ? new Channel(unit, null, Arrays.copyOf(values, size))
-                    : new Channel(unit, Arrays.copyOf(units, size), null);
         }
     }
 }

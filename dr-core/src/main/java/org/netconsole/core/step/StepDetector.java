@@ -57,12 +57,12 @@ public final class StepDetector {
         if (settings.endMaxSteps() > 0) {
             accepted = extendBouts(candidates, accepted, sampleRateHz, reason, orphan);
         }
-        ExtremumColumns.Builder pairs = new ExtremumColumns.Builder(); // compact: a day's walk has 350,000 steps
         List<int[]> paired = pair(candidates, accepted, maxHalfTicks, reason);
         if (closeBouts(candidates, accepted, maxHalfTicks, reason, periodAt, deltaAt, breaks, paired)) {
             paired.sort(java.util.Comparator.comparingInt(st -> candidates.get(st[0]).tick()));
         }
         paired = BoutEdges.trim(candidates, paired, bouts(candidates, paired, sampleRateHz), reason, orphan, sampleRateHz);
+        ExtremumColumns.Builder pairs = new ExtremumColumns.Builder(2 * paired.size()); // a day's walk: 350,000 steps
         for (int[] st : paired) {
             pairs.add(candidates.get(st[0]));
             pairs.add(candidates.get(st[1]));

@@ -54,10 +54,9 @@ public final class StepTable {
     final double[] timeS;
     final double[] factor; // (Amax - Amin)^(1/4); length = K * factor
     final boolean[] interpolated;
-    final double[] hxMax;
-    final double[] hyMax;
-    final double[] hxMin;
-    final double[] hyMin;
+    final double[] hx; // per step extremum (2g the maximum, 2g+1 the minimum of received step g), the caller's
+    final double[] hy;
+    final int[] receivedStep; // per slot: its received step g, -1 for inferred slots
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
@@ -66,8 +65,8 @@ public final class StepTable {
     final DisturbanceCheck.Slots fieldSlots; // null: no disturbance check
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
-                      boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
-                      boolean[] stride, int[] prev, int[] next, double[] frac, List<Stop> stops) {
+                      boolean[] interpolated, double[] hx, double[] hy, int[] receivedStep, boolean[] stride,
+                      int[] prev, int[] next, double[] frac, List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -76,10 +75,9 @@ public final class StepTable {
         this.timeS = timeS;
         this.factor = factor;
         this.interpolated = interpolated;
-        this.hxMax = hxMax;
-        this.hyMax = hyMax;
-        this.hxMin = hxMin;
-        this.hyMin = hyMin;
+        this.hx = hx;
+        this.hy = hy;
+        this.receivedStep = receivedStep;
         this.stride = stride;
         this.prev = prev;
         this.next = next;
@@ -97,10 +95,9 @@ public final class StepTable {
         this.timeS = t.timeS;
         this.factor = t.factor;
         this.interpolated = t.interpolated;
-        this.hxMax = t.hxMax;
-        this.hyMax = t.hyMax;
-        this.hxMin = t.hxMin;
-        this.hyMin = t.hyMin;
+        this.hx = t.hx;
+        this.hy = t.hy;
+        this.receivedStep = t.receivedStep;
         this.stride = t.stride;
         this.prev = t.prev;
         this.next = t.next;
@@ -213,10 +210,7 @@ public final class StepTable {
         double[] timeS = new double[total];
         double[] factor = new double[total];
         boolean[] interp = new boolean[total];
-        double[] hxMax = new double[total];
-        double[] hyMax = new double[total];
-        double[] hxMin = new double[total];
-        double[] hyMin = new double[total];
+        int[] receivedStep = new int[total]; // the extrema's (Hx, Hy) stay in hx, hy: a day's walk has 700,000
         boolean[] stride = new boolean[total];
         int[] prev = new int[total];
         int[] next = new int[total];
@@ -236,7 +230,7 @@ public final class StepTable {
                     prev[s] = lastReceivedSlot;
                     next[s] = g < m ? s + (k - j) + 1 : -1; // the received slot that follows the run
                     frac[s] = (double) j / (k + 1);
-                    hxMax[s] = hyMax[s] = hxMin[s] = hyMin[s] = Double.NaN;
+                    receivedStep[s] = -1;
                     s++;
                 }
             }
@@ -245,16 +239,13 @@ public final class StepTable {
             }
             timeS[s] = minTick[g] / sampleRateHz;
             factor[s] = f[g];
-            hxMax[s] = hx[2 * g];
-            hyMax[s] = hy[2 * g];
-            hxMin[s] = hx[2 * g + 1];
-            hyMin[s] = hy[2 * g + 1];
+            receivedStep[s] = g;
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
             lastReceivedSlot = s;
             s++;
         }
-        return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
-                hxMin, hyMin, stride, prev, next, frac, stops);
+        return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hx, hy,
+                receivedStep, stride, prev, next, frac, stops);
     }
 
     /**
@@ -383,10 +374,11 @@ public final class StepTable {
         for (int i = 0; i < n; i++) {
             lengthM[i] = k * factor[i];
             if (!interpolated[i]) {
-                double ax = xsf * hxMax[i] + xy * hyMax[i] + xoff;
-                double ay = xy * hxMax[i] + ysf * hyMax[i] + yoff;
-                double bx = xsf * hxMin[i] + xy * hyMin[i] + xoff;
-                double by = xy * hxMin[i] + ysf * hyMin[i] + yoff;
+                int a = 2 * receivedStep[i]; // the step's maximum, a + 1 its minimum
+                double ax = xsf * hx[a] + xy * hy[a] + xoff;
+                double ay = xy * hx[a] + ysf * hy[a] + yoff;
+                double bx = xsf * hx[a + 1] + xy * hy[a + 1] + xoff;
+                double by = xy * hx[a + 1] + ysf * hy[a + 1] + yoff;
                 double ha = Math.sqrt(ax * ax + ay * ay);
                 double hb = Math.sqrt(bx * bx + by * by);
                 buf.hMax[i] = ha;
