@@ -33,6 +33,13 @@
       <artifactId>listener</artifactId>
     </dependency>
     <dependency>
+      <!-- the 24-hour SyntheticSession of docs/PERFORMANCE.md (LargeCaptureMemoryTest) -->
+      <groupId>org.netconsole</groupId>
+      <artifactId>bench</artifactId>
+      <version>${project.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <!-- child JVMs -->
       <groupId>org.netconsole</groupId>
       <artifactId>link</artifactId>

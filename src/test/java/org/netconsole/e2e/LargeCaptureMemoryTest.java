@@ -16,6 +16,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.link.ChildJvm;
 import org.netconsole.app.Main;
+import org.netconsole.bench.SyntheticSession;
 import org.netconsole.listener.ListenerMain;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
@@ -81,6 +82,20 @@ class LargeCaptureMemoryTest {
                 dir.resolve("out").toString());
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("steps");
+    }
+
+    /**
+     * A day's session (350,000 lines, 175,000 steps; docs/PERFORMANCE.md's 24-hour capture): its lines, step extrema
+     * and per-extremum arrays are held compactly enough to reconstruct it in 96 MB (issue 13).
+     */
+    @Test
+    void processOfA24HourSessionCompletesWith96Mb() throws Exception {
+        Path day = dir.resolve("dr24h.uart");
+        Files.write(day, SyntheticSession.capture(SyntheticSession.exfil(175_000, 0.02, 0.05, 1)));
+        ChildJvm.Result r = run("-Xmx96m", Main.class.getName(), "process", day.toString(), "--out",
+                dir.resolve("day").toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.out()).contains("174998 steps");
     }
 
     @Test
