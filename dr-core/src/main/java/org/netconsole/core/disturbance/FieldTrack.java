@@ -60,12 +60,13 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
      */
     static double[] strideMeans(List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, double[] v) {
         int n = ext.size();
-        double[] five = TiltCompensation.strideMeans(ext, maxGapTicks, lostBefore, v);
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
+        double[] five = TiltCompensation.strideMeans(cols, maxGapTicks, lostBefore, v);
         double[] out = new double[n];
         for (int k = 0; k < n; k++) {
             out[k] = five[k];
             for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
-                if (from >= 0 && from + 3 < n && contiguous(ext, maxGapTicks, lostBefore, from, from + 3)) {
+                if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
                     double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
                     out[k] = sum / 4; // NaN if one of them is not a reading
                 }
@@ -74,8 +75,7 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         return out;
     }
 
-    private static boolean contiguous(List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, int from, int to) {
-        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
+    private static boolean contiguous(ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, int from, int to) {
         for (int i = from + 1; i <= to; i++) {
             if (lostBefore[i] || cols.tick(i) - cols.tick(i - 1) > maxGapTicks) {
                 return false;
