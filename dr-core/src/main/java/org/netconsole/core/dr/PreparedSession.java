@@ -15,6 +15,7 @@ import org.netconsole.core.reassembly.ReassemblyReport;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
+import org.netconsole.core.step.ExtremumColumns;
 import org.netconsole.core.trajectory.StepTable;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -38,7 +39,6 @@ public final class PreparedSession {
     private final double[] hz;
     private final double[] hxStride; // stride means of hx, hy, hz (NaN without a whole stride around)
     private final double[] hyStride;
-    private final double[] hzStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
     private final double calibStartS;
@@ -46,7 +46,7 @@ public final class PreparedSession {
     private final CircleRefit.Pitch circlePitch;
 
     PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double[] hzStride, double sampleRateHz,
+                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
                     boolean headerReceived, double calibStartS, double calibEndS, CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
@@ -57,7 +57,6 @@ public final class PreparedSession {
         this.hz = hz;
         this.hxStride = hxStride;
         this.hyStride = hyStride;
-        this.hzStride = hzStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
         this.calibStartS = calibStartS;
@@ -213,26 +212,36 @@ public final class PreparedSession {
         return field(fromS, toS, inside, hx, hy, hz);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy); Hz the single extrema's. */
+    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy), without Hz. */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy) {
-        return field(fromS, toS, inside, fx, fy, hz);
+        return field(fromS, toS, inside, fx, fy, null);
     }
 
-    /** {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz). */
+    /**
+     * {@link #field(double, double, boolean)} of the given per-extremum (Hx, Hy, Hz; null: none). The arrays
+     * themselves when every extremum is picked: the callers only read them, and a day's walk has 700,000.
+     */
     private Field field(double fromS, double toS, boolean inside, double[] fx, double[] fy, double[] fz) {
         int size = count(fromS, toS, inside);
+        if (size == fx.length) {
+            return new Field(fx, fy, fz, size);
+        }
         double[] x = new double[size];
         double[] y = new double[size];
-        double[] z = new double[size];
+        double[] z = fz == null ? null : new double[size];
         int c = 0;
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
             for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? steps.maxima().get(i).tick() : steps.minima().get(i).tick();
+                int tick = j == 0 ? max.tick(i) : min.tick(i);
                 double t = tick / sampleRateHz;
                 if ((t >= fromS && t <= toS) == inside) {
                     x[c] = fx[2 * i + j];
                     y[c] = fy[2 * i + j];
-                    z[c] = fz[2 * i + j];
+                    if (z != null) {
+                        z[c] = fz[2 * i + j];
+                    }
                     c++;
                 }
             }
@@ -243,9 +252,11 @@ public final class PreparedSession {
     /** How many step extrema lie inside {@code [fromS, toS]} ({@code inside}) or outside it. */
     private int count(double fromS, double toS, boolean inside) {
         int c = 0;
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
-            double a = steps.maxima().get(i).tick() / sampleRateHz;
-            double b = steps.minima().get(i).tick() / sampleRateHz;
+            double a = max.tick(i) / sampleRateHz;
+            double b = min.tick(i) / sampleRateHz;
             c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
         }
         return c;
@@ -308,11 +319,13 @@ public final class PreparedSession {
         int n = hx.length;
         double[] t = new double[n];
         long[] es = new long[n];
+        ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < steps.count(); i++) {
-            t[2 * i] = steps.maxima().get(i).tick() / rate;
-            t[2 * i + 1] = steps.minima().get(i).tick() / rate;
-            es[2 * i] = steps.maxima().get(i).seq();
-            es[2 * i + 1] = steps.minima().get(i).seq();
+            t[2 * i] = max.tick(i) / rate;
+            t[2 * i + 1] = min.tick(i) / rate;
+            es[2 * i] = max.seq(i);
+            es[2 * i + 1] = min.seq(i);
         }
         Holes holes = new Holes(lines, seq, rate);
         if (!Double.isNaN(loneStart)) {
