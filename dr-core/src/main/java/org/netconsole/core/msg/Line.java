@@ -1,7 +1,5 @@
 package org.netconsole.core.msg;
 
-import java.util.HexFormat;
-
 /**
  * The 16-byte NavMote line (PROTOCOL.md section 5), the unit of trajectory data.
  * Decoding is strict, so {@link #encode()} gives back exactly the bytes a line was decoded from.
@@ -36,18 +34,23 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         public char code() {
             return code;
         }
+
+        LineLayout layout() {
+            return this == MAX ? LineLayout.MAX : this == MIN ? LineLayout.MIN : LineLayout.RAW;
+        }
     }
 
     /** Session header, lineSeq 0. */
     record Header(int tick, int navmote, int rateCentiHz, int startXDm, int startYDm, long sessionStartGlobalMs)
             implements Line {
         public Header {
-            Bytes.check("tick", tick, 0, MAX_TICK);
-            Bytes.check("navmote", navmote, 0, 0xFFFF);
-            Bytes.check("rateCentiHz", rateCentiHz, 1, 0xFFFF);
-            Bytes.check("startXDm", startXDm, Short.MIN_VALUE, Short.MAX_VALUE);
-            Bytes.check("startYDm", startYDm, Short.MIN_VALUE, Short.MAX_VALUE);
-            Bytes.check("sessionStartGlobalMs", sessionStartGlobalMs, 0, 0xFFFFFFFFL);
+            LineLayout.TICK.check(tick);
+            LineLayout l = LineLayout.HEADER;
+            l.check(0, navmote);
+            l.check(1, rateCentiHz);
+            l.check(2, startXDm);
+            l.check(3, startYDm);
+            l.check(4, sessionStartGlobalMs);
         }
 
         @Override
@@ -62,13 +65,7 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
 
         @Override
         public byte[] encode() {
-            byte[] b = start('H', tick);
-            Bytes.put16(b, 4, navmote);
-            Bytes.put16(b, 6, rateCentiHz);
-            Bytes.put16(b, 8, startXDm);
-            Bytes.put16(b, 10, startYDm);
-            Bytes.put32(b, 12, sessionStartGlobalMs);
-            return b;
+            return LineLayout.HEADER.encode(tick, navmote, rateCentiHz, startXDm, startYDm, sessionStartGlobalMs);
         }
     }
 
@@ -81,7 +78,7 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             if (sampleKind == null) {
                 throw new IllegalArgumentException("sample kind is required");
             }
-            Bytes.check("tick", tick, 0, MAX_TICK);
+            LineLayout.TICK.check(tick);
             // One test, no array: this runs for every line decoded, before the JIT has optimised it.
             if ((short) ax != ax || (short) ay != ay || (short) az != az || (short) mx != mx || (short) my != my
                     || (short) mz != mz) {
@@ -111,14 +108,7 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
 
         @Override
         public byte[] encode() {
-            byte[] b = start(sampleKind.code(), tick);
-            Bytes.put16(b, 4, ax);
-            Bytes.put16(b, 6, ay);
-            Bytes.put16(b, 8, az);
-            Bytes.put16(b, 10, mx);
-            Bytes.put16(b, 12, my);
-            Bytes.put16(b, 14, mz);
-            return b;
+            return sampleKind.layout().encode(tick, ax, ay, az, mx, my, mz);
         }
     }
 
@@ -129,8 +119,8 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         public static final int OPERATOR_MARK = 3;
 
         public Event {
-            Bytes.check("tick", tick, 0, MAX_TICK);
-            Bytes.check("event code", code, CALIBRATION_START, OPERATOR_MARK);
+            LineLayout.TICK.check(tick);
+            LineLayout.EVENT.check(0, code);
         }
 
         @Override
@@ -140,17 +130,8 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
 
         @Override
         public byte[] encode() {
-            byte[] b = start('E', tick);
-            b[4] = (byte) code;
-            return b;
+            return LineLayout.EVENT.encode(tick, code);
         }
-    }
-
-    private static byte[] start(char kind, int tick) {
-        byte[] b = new byte[SIZE];
-        b[0] = (byte) kind;
-        Bytes.put24(b, 1, tick);
-        return b;
     }
 
     /** Decodes 16 bytes at {@code off}; throws {@link MalformedException} with the reason. */
@@ -158,29 +139,21 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         if (b.length - off < SIZE) {
             throw new MalformedException("line needs 16 bytes, got " + (b.length - off));
         }
-        // Fields are read in place: no copy per line on the decode path.
-        int tick = Bytes.u24(b, off + 1);
-        char kind = (char) (b[off] & 0xFF);
-        try {
-            return switch (kind) {
-                case 'H' -> new Header(tick, Bytes.u16(b, off + 4), Bytes.u16(b, off + 6), Bytes.i16(b, off + 8),
-                        Bytes.i16(b, off + 10), Bytes.u32(b, off + 12));
-                case 'M', 'm', 'R' -> new Sample(kind == 'M' ? SampleKind.MAX : kind == 'm' ? SampleKind.MIN
-                        : SampleKind.RAW, tick, Bytes.i16(b, off + 4), Bytes.i16(b, off + 6), Bytes.i16(b, off + 8),
-                        Bytes.i16(b, off + 10), Bytes.i16(b, off + 12), Bytes.i16(b, off + 14));
-                case 'E' -> {
-                    for (int i = 5; i < SIZE; i++) {
-                        if (b[off + i] != 0) {
-                            throw new MalformedException("event line has non-zero padding");
-                        }
-                    }
-                    yield new Event(tick, b[off + 4] & 0xFF);
-                }
-                default -> throw new MalformedException("unknown line kind 0x" + HexFormat.of().toHexDigits((byte) kind));
-            };
-        } catch (IllegalArgumentException e) {
-            throw new MalformedException("bad line: " + e.getMessage());
+        String why = LineLayout.problem(b, off);
+        if (why != null) {
+            throw new MalformedException("bad line: " + why);
         }
+        // Fields are read in place: no copy per line on the decode path.
+        int tick = LineLayout.TICK.readInt(b, off);
+        LineLayout l = LineLayout.of(b[off]);
+        return switch (l) {
+            case HEADER -> new Header(tick, l.read(0, b, off), l.read(1, b, off), l.read(2, b, off), l.read(3, b, off),
+                    l.field(4).read(b, off));
+            case MAX, MIN, RAW -> new Sample(l == LineLayout.MAX ? SampleKind.MAX : l == LineLayout.MIN ? SampleKind.MIN
+                    : SampleKind.RAW, tick, l.read(0, b, off), l.read(1, b, off), l.read(2, b, off), l.read(3, b, off),
+                    l.read(4, b, off), l.read(5, b, off));
+            case EVENT -> new Event(tick, l.read(0, b, off));
+        };
     }
 
     /** Decodes one 16-byte line. */

@@ -32,10 +32,11 @@ public sealed interface Message {
     /** NavMote -> broadcast: looking for a NetMote to dump to. */
     record NavPing(int navmote, int session, int linesPending, int batteryDeciVolt) implements Message {
         public NavPing {
-            Bytes.check("navmote", navmote, 0, 0xFFFF);
-            Bytes.check("session", session, 0, 0xFF);
-            Bytes.check("linesPending", linesPending, 0, 0xFFFF);
-            Bytes.check("batteryDeciVolt", batteryDeciVolt, 0, 0xFF);
+            MessageType t = MessageType.NAV_PING;
+            t.check(0, navmote);
+            t.check(1, session);
+            t.check(2, linesPending);
+            t.check(3, batteryDeciVolt);
         }
 
         public int am() {
@@ -43,25 +44,21 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "NAV_PING";
+            return MessageType.NAV_PING.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[6];
-            Bytes.put16(b, 0, navmote);
-            Bytes.put8(b, 2, session);
-            Bytes.put16(b, 3, linesPending);
-            Bytes.put8(b, 5, batteryDeciVolt);
-            return b;
+            return MessageType.NAV_PING.encode(0, navmote, session, linesPending, batteryDeciVolt);
         }
     }
 
     /** NetMote -> NavMote: I can take {@code freeLines} lines. */
     record NavPingReply(int netmote, int freeLines, int linkQuality) implements Message {
         public NavPingReply {
-            Bytes.check("netmote", netmote, 0, 0xFFFF);
-            Bytes.check("freeLines", freeLines, 0, 0xFFFF);
-            Bytes.check("linkQuality", linkQuality, 0, 0xFF);
+            MessageType t = MessageType.NAV_PING_REPLY;
+            t.check(0, netmote);
+            t.check(1, freeLines);
+            t.check(2, linkQuality);
         }
 
         public int am() {
@@ -69,24 +66,21 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "NAV_PING_REPLY";
+            return MessageType.NAV_PING_REPLY.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[5];
-            Bytes.put16(b, 0, netmote);
-            Bytes.put16(b, 2, freeLines);
-            Bytes.put8(b, 4, linkQuality);
-            return b;
+            return MessageType.NAV_PING_REPLY.encode(0, netmote, freeLines, linkQuality);
         }
     }
 
     /** NavMote -> NetMote: one line of the session's dump. */
     record NavDump(int navmote, int session, int lineSeq, Line line) implements Message {
         public NavDump {
-            Bytes.check("navmote", navmote, 0, 0xFFFF);
-            Bytes.check("session", session, 0, 0xFF);
-            Bytes.check("lineSeq", lineSeq, 0, 0xFFFF);
+            MessageType t = MessageType.NAV_DUMP;
+            t.check(0, navmote);
+            t.check(1, session);
+            t.check(3, lineSeq);
             if (line == null) {
                 throw new IllegalArgumentException("line is required");
             }
@@ -97,16 +91,12 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "NAV_DUMP";
+            return MessageType.NAV_DUMP.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[22];
-            Bytes.put16(b, 0, navmote);
-            Bytes.put8(b, 2, session);
-            // byte 3 reserved, 0
-            Bytes.put16(b, 4, lineSeq);
-            System.arraycopy(line.encode(), 0, b, 6, Line.SIZE);
+            byte[] b = MessageType.NAV_DUMP.encode(0, navmote, session, 0, lineSeq);
+            System.arraycopy(line.encode(), 0, b, MessageType.NAV_DUMP.lineAt(), Line.SIZE);
             return b;
         }
     }
@@ -114,10 +104,11 @@ public sealed interface Message {
     /** NetMote -> NavMote: line {@code lineSeq} is stored. */
     record NavDumpAck(int netmote, int navmote, int session, int lineSeq) implements Message {
         public NavDumpAck {
-            Bytes.check("netmote", netmote, 0, 0xFFFF);
-            Bytes.check("navmote", navmote, 0, 0xFFFF);
-            Bytes.check("session", session, 0, 0xFF);
-            Bytes.check("lineSeq", lineSeq, 0, 0xFFFF);
+            MessageType t = MessageType.NAV_DUMP_ACK;
+            t.check(0, netmote);
+            t.check(1, navmote);
+            t.check(2, session);
+            t.check(3, lineSeq);
         }
 
         public int am() {
@@ -125,27 +116,23 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "NAV_DUMP_ACK";
+            return MessageType.NAV_DUMP_ACK.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[7];
-            Bytes.put16(b, 0, netmote);
-            Bytes.put16(b, 2, navmote);
-            Bytes.put8(b, 4, session);
-            Bytes.put16(b, 5, lineSeq);
-            return b;
+            return MessageType.NAV_DUMP_ACK.encode(0, netmote, navmote, session, lineSeq);
         }
     }
 
     /** NetMote -> ... -> RelayMote: a stored line on its way out; {@code origin} is the NetMote that held it. */
     record Exfil(int origin, int navmote, int session, int hops, int lineSeq, Line line) implements Message {
         public Exfil {
-            Bytes.check("origin", origin, 0, 0xFFFF);
-            Bytes.check("navmote", navmote, 0, 0xFFFF);
-            Bytes.check("session", session, 0, 0xFF);
-            Bytes.check("hops", hops, 0, 0xFF);
-            Bytes.check("lineSeq", lineSeq, 0, 0xFFFF);
+            MessageType t = MessageType.EXFIL;
+            t.check(0, origin);
+            t.check(1, navmote);
+            t.check(2, session);
+            t.check(3, hops);
+            t.check(4, lineSeq);
             if (line == null) {
                 throw new IllegalArgumentException("line is required");
             }
@@ -156,17 +143,12 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "EXFIL";
+            return MessageType.EXFIL.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[24];
-            Bytes.put16(b, 0, origin);
-            Bytes.put16(b, 2, navmote);
-            Bytes.put8(b, 4, session);
-            Bytes.put8(b, 5, hops);
-            Bytes.put16(b, 6, lineSeq);
-            System.arraycopy(line.encode(), 0, b, 8, Line.SIZE);
+            byte[] b = MessageType.EXFIL.encode(0, origin, navmote, session, hops, lineSeq);
+            System.arraycopy(line.encode(), 0, b, MessageType.EXFIL.lineAt(), Line.SIZE);
             return b;
         }
     }
@@ -174,8 +156,8 @@ public sealed interface Message {
     /** One neighbour in a TELEMETRY packet; an id with bit 15 set is a NavMote heard. */
     record Neighbour(int id, int quality) {
         public Neighbour {
-            Bytes.check("neighbour id", id, 0, 0xFFFF);
-            Bytes.check("quality", quality, 0, 0xFF);
+            MessageType.NEIGHBOUR.get(0).check(id);
+            MessageType.NEIGHBOUR.get(1).check(quality);
         }
 
         public boolean isNavMote() {
@@ -194,17 +176,18 @@ public sealed interface Message {
         public static final int MAX_NEIGHBOURS = 3;
 
         public Telemetry {
-            Bytes.check("node", node, 0, 0xFFFF);
-            Bytes.check("parent", parent, 0, 0xFFFF);
-            Bytes.check("hops", hops, 0, 0xFF);
-            Bytes.check("rfPower", rfPower, 0, 0xFF);
-            Bytes.check("seq", seq, 0, 0xFFFF);
-            Bytes.check("globalTimeMs", globalTimeMs, 0, 0xFFFFFFFFL);
-            Bytes.check("xDm", xDm, Short.MIN_VALUE, Short.MAX_VALUE);
-            Bytes.check("yDm", yDm, Short.MIN_VALUE, Short.MAX_VALUE);
-            Bytes.check("flags", flags, 0, 0xFF);
+            MessageType t = MessageType.TELEMETRY;
+            t.check(0, node);
+            t.check(1, parent);
+            t.check(2, hops);
+            t.check(3, rfPower);
+            t.check(4, seq);
+            t.check(5, globalTimeMs);
+            t.check(6, xDm);
+            t.check(7, yDm);
+            t.check(8, flags);
             neighbours = List.copyOf(neighbours);
-            Bytes.check("neighbour count", neighbours.size(), 0, MAX_NEIGHBOURS);
+            t.check(9, neighbours.size());
         }
 
         public int am() {
@@ -212,7 +195,7 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "TELEMETRY";
+            return MessageType.TELEMETRY.name();
         }
 
         public boolean hasParent() {
@@ -224,20 +207,14 @@ public sealed interface Message {
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[18 + 3 * neighbours.size()];
-            Bytes.put16(b, 0, node);
-            Bytes.put16(b, 2, parent);
-            Bytes.put8(b, 4, hops);
-            Bytes.put8(b, 5, rfPower);
-            Bytes.put16(b, 6, seq);
-            Bytes.put32(b, 8, globalTimeMs);
-            Bytes.put16(b, 12, xDm);
-            Bytes.put16(b, 14, yDm);
-            Bytes.put8(b, 16, flags);
-            Bytes.put8(b, 17, neighbours.size());
-            for (int i = 0; i < neighbours.size(); i++) {
-                Bytes.put16(b, 18 + 3 * i, neighbours.get(i).id());
-                Bytes.put8(b, 20 + 3 * i, neighbours.get(i).quality());
+            MessageType t = MessageType.TELEMETRY;
+            int n = neighbours.size();
+            byte[] b = t.encode(MessageType.NEIGHBOUR_SIZE * n, node, parent, hops, rfPower, seq, globalTimeMs, xDm,
+                    yDm, flags, n);
+            for (int i = 0; i < n; i++) {
+                int at = t.length() + MessageType.NEIGHBOUR_SIZE * i;
+                MessageType.NEIGHBOUR.get(0).write(b, at, neighbours.get(i).id());
+                MessageType.NEIGHBOUR.get(1).write(b, at, neighbours.get(i).quality());
             }
             return b;
         }
@@ -251,12 +228,13 @@ public sealed interface Message {
         public static final int TELEMETRY_INTERVAL = 0x04;
 
         public Control {
-            Bytes.check("target", target, 0, 0xFFFF);
-            Bytes.check("command", command, 0, 0xFF);
-            Bytes.check("arg", arg, 0, 0xFF);
-            Bytes.check("seq", seq, 0, 0xFFFF);
-            Bytes.check("xDm", xDm, Short.MIN_VALUE, Short.MAX_VALUE);
-            Bytes.check("yDm", yDm, Short.MIN_VALUE, Short.MAX_VALUE);
+            MessageType t = MessageType.CONTROL;
+            t.check(0, target);
+            t.check(1, command);
+            t.check(2, arg);
+            t.check(3, seq);
+            t.check(4, xDm);
+            t.check(5, yDm);
         }
 
         public int am() {
@@ -264,18 +242,11 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "CONTROL";
+            return MessageType.CONTROL.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[10];
-            Bytes.put16(b, 0, target);
-            Bytes.put8(b, 2, command);
-            Bytes.put8(b, 3, arg);
-            Bytes.put16(b, 4, seq);
-            Bytes.put16(b, 6, xDm);
-            Bytes.put16(b, 8, yDm);
-            return b;
+            return MessageType.CONTROL.encode(0, target, command, arg, seq, xDm, yDm);
         }
     }
 
@@ -286,10 +257,11 @@ public sealed interface Message {
         public static final int BAD_ARGUMENT = 2;
 
         public ControlAck {
-            Bytes.check("node", node, 0, 0xFFFF);
-            Bytes.check("seq", seq, 0, 0xFFFF);
-            Bytes.check("command", command, 0, 0xFF);
-            Bytes.check("status", status, 0, 0xFF);
+            MessageType t = MessageType.CONTROL_ACK;
+            t.check(0, node);
+            t.check(1, seq);
+            t.check(2, command);
+            t.check(3, status);
         }
 
         public int am() {
@@ -297,16 +269,11 @@ public sealed interface Message {
         }
 
         public String typeName() {
-            return "CONTROL_ACK";
+            return MessageType.CONTROL_ACK.name();
         }
 
         public byte[] encodePayload() {
-            byte[] b = new byte[6];
-            Bytes.put16(b, 0, node);
-            Bytes.put16(b, 2, seq);
-            Bytes.put8(b, 4, command);
-            Bytes.put8(b, 5, status);
-            return b;
+            return MessageType.CONTROL_ACK.encode(0, node, seq, command, status);
         }
     }
 

@@ -4,24 +4,19 @@ import java.util.ArrayList;
 import java.util.List;
 import org.netconsole.core.wire.Packet;
 
-/** Payload bytes to typed messages and back. Never throws on bad input: it returns {@link Message.Malformed}. */
+/**
+ * Payload bytes to typed messages, by the layouts of {@link MessageType} (records encode with the
+ * same). Never throws on bad input: it returns {@link Message.Malformed} with the reason
+ * {@link MessageType#problem} gives.
+ */
 public final class MessageCodec {
     private MessageCodec() {
     }
 
     /** The PROTOCOL.md name of an AM type, or null when the protocol does not define it. */
     public static String typeName(int am) {
-        return switch (am) {
-            case Message.AM_NAV_PING -> "NAV_PING";
-            case Message.AM_NAV_PING_REPLY -> "NAV_PING_REPLY";
-            case Message.AM_NAV_DUMP -> "NAV_DUMP";
-            case Message.AM_NAV_DUMP_ACK -> "NAV_DUMP_ACK";
-            case Message.AM_EXFIL -> "EXFIL";
-            case Message.AM_TELEMETRY -> "TELEMETRY";
-            case Message.AM_CONTROL -> "CONTROL";
-            case Message.AM_CONTROL_ACK -> "CONTROL_ACK";
-            default -> null;
-        };
+        MessageType t = MessageType.of(am);
+        return t == null ? null : t.name();
     }
 
     public static Message decode(Packet packet) {
@@ -30,69 +25,45 @@ public final class MessageCodec {
     }
 
     public static Message decode(int am, byte[] p) {
+        MessageType t = MessageType.of(am);
+        if (t == null) {
+            return new Message.Raw(am, p);
+        }
+        String why = t.problem(p, 0, p.length);
+        if (why != null) {
+            return new Message.Malformed(am, p, why);
+        }
         try {
-            return switch (am) {
-                case Message.AM_NAV_PING -> {
-                    need(p, 6);
-                    yield new Message.NavPing(Bytes.u16(p, 0), Bytes.u8(p, 2), Bytes.u16(p, 3), Bytes.u8(p, 5));
-                }
-                case Message.AM_NAV_PING_REPLY -> {
-                    need(p, 5);
-                    yield new Message.NavPingReply(Bytes.u16(p, 0), Bytes.u16(p, 2), Bytes.u8(p, 4));
-                }
-                case Message.AM_NAV_DUMP -> {
-                    need(p, 22);
-                    if (p[3] != 0) {
-                        throw new MalformedException("reserved byte is not 0");
-                    }
-                    yield new Message.NavDump(Bytes.u16(p, 0), Bytes.u8(p, 2), Bytes.u16(p, 4), Line.decode(p, 6));
-                }
-                case Message.AM_NAV_DUMP_ACK -> {
-                    need(p, 7);
-                    yield new Message.NavDumpAck(Bytes.u16(p, 0), Bytes.u16(p, 2), Bytes.u8(p, 4), Bytes.u16(p, 5));
-                }
-                case Message.AM_EXFIL -> {
-                    need(p, 24);
-                    yield new Message.Exfil(Bytes.u16(p, 0), Bytes.u16(p, 2), Bytes.u8(p, 4), Bytes.u8(p, 5),
-                            Bytes.u16(p, 6), Line.decode(p, 8));
-                }
-                case Message.AM_TELEMETRY -> decodeTelemetry(p);
-                case Message.AM_CONTROL -> {
-                    need(p, 10);
-                    yield new Message.Control(Bytes.u16(p, 0), Bytes.u8(p, 2), Bytes.u8(p, 3), Bytes.u16(p, 4),
-                            Bytes.i16(p, 6), Bytes.i16(p, 8));
-                }
-                case Message.AM_CONTROL_ACK -> {
-                    need(p, 6);
-                    yield new Message.ControlAck(Bytes.u16(p, 0), Bytes.u16(p, 2), Bytes.u8(p, 4), Bytes.u8(p, 5));
-                }
-                default -> new Message.Raw(am, p);
+            return switch (t) {
+                case NAV_PING -> new Message.NavPing(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0));
+                case NAV_PING_REPLY -> new Message.NavPingReply(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0));
+                case NAV_DUMP -> new Message.NavDump(t.read(0, p, 0), t.read(1, p, 0), t.read(3, p, 0),
+                        Line.decode(p, t.lineAt()));
+                case NAV_DUMP_ACK -> new Message.NavDumpAck(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0),
+                        t.read(3, p, 0));
+                case EXFIL -> new Message.Exfil(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0),
+                        t.read(4, p, 0), Line.decode(p, t.lineAt()));
+                case TELEMETRY -> telemetry(t, p);
+                case CONTROL -> new Message.Control(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0),
+                        t.read(4, p, 0), t.read(5, p, 0));
+                case CONTROL_ACK -> new Message.ControlAck(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0),
+                        t.read(3, p, 0));
             };
-        } catch (IllegalArgumentException e) { // includes MalformedException
+        } catch (IllegalArgumentException e) { // a record's own check; the table's should have caught it
             return new Message.Malformed(am, p, e.getMessage());
         }
     }
 
-    private static Message.Telemetry decodeTelemetry(byte[] p) {
-        if (p.length < 18) {
-            throw new MalformedException("TELEMETRY needs at least 18 bytes, got " + p.length);
-        }
-        int n = Bytes.u8(p, 17);
-        if (n > Message.Telemetry.MAX_NEIGHBOURS) {
-            throw new MalformedException("TELEMETRY lists " + n + " neighbours, at most 3 allowed");
-        }
-        need(p, 18 + 3 * n);
+    private static Message.Telemetry telemetry(MessageType t, byte[] p) {
+        int n = t.read(9, p, 0);
         List<Message.Neighbour> neighbours = new ArrayList<>(n);
+        Field id = MessageType.NEIGHBOUR.get(0);
+        Field quality = MessageType.NEIGHBOUR.get(1);
         for (int i = 0; i < n; i++) {
-            neighbours.add(new Message.Neighbour(Bytes.u16(p, 18 + 3 * i), Bytes.u8(p, 20 + 3 * i)));
+            int at = t.length() + MessageType.NEIGHBOUR_SIZE * i;
+            neighbours.add(new Message.Neighbour(id.readInt(p, at), quality.readInt(p, at)));
         }
-        return new Message.Telemetry(Bytes.u16(p, 0), Bytes.u16(p, 2), Bytes.u8(p, 4), Bytes.u8(p, 5),
-                Bytes.u16(p, 6), Bytes.u32(p, 8), Bytes.i16(p, 12), Bytes.i16(p, 14), Bytes.u8(p, 16), neighbours);
-    }
-
-    private static void need(byte[] p, int n) {
-        if (p.length != n) {
-            throw new MalformedException("payload of " + p.length + " bytes, expected " + n);
-        }
+        return new Message.Telemetry(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0),
+                t.read(4, p, 0), t.field(5).read(p, 0), t.read(6, p, 0), t.read(7, p, 0), t.read(8, p, 0), neighbours);
     }
 }

@@ -6,6 +6,7 @@ import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.PacketView;
 import org.netconsole.core.wire.RawFrame;
 
 /**
@@ -49,7 +50,15 @@ public final class PacketDecoder implements ByteSink {
                     acks.accept(frame);
                     return;
                 }
-                ReceivedPacket p = ReceivedPacket.of(frame);
+                received(ReceivedPacket.of(frame));
+            }
+
+            @Override
+            public void onPacket(PacketView packet) {
+                received(ReceivedPacket.of(packet)); // no Frame record in between
+            }
+
+            private void received(ReceivedPacket p) {
                 if (p.message() instanceof Message.Malformed) {
                     malformedMessages++;
                 } else if (p.message() instanceof Message.Raw) {

@@ -2,6 +2,7 @@ package org.netconsole.core.msg;
 
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.core.wire.PacketView;
 
 /**
  * A packet as it came off the stream, with where and when, and what it means.
@@ -19,5 +20,10 @@ public record ReceivedPacket(long offset, long timeMicros, Frame.Kind kind, int 
     public static ReceivedPacket of(Frame frame) {
         return new ReceivedPacket(frame.offset(), frame.timeMicros(), frame.kind(), frame.token(), frame.packet(),
                 MessageCodec.decode(frame.packet()));
+    }
+
+    public static ReceivedPacket of(PacketView v) {
+        Packet p = v.packet();
+        return new ReceivedPacket(v.offset(), v.timeMicros(), v.kind(), v.token(), p, MessageCodec.decode(p));
     }
 }

@@ -35,6 +35,7 @@ public final class FrameDecoder {
 
     private final FrameListener listener;
     private final byte[] buf = new byte[MAX_FRAME];
+    private final PacketView view = new PacketView();
     private int len;
     private boolean inFrame;
     private boolean escape;
@@ -241,7 +242,7 @@ public final class FrameDecoder {
             return;
         }
         int end = from + n - 2;
-        Frame frame = switch (src[from] & 0xFF) {
+        switch (src[from] & 0xFF) {
             case 0x42 -> packetFrame(src, from, Dialect.TINYOS1, Frame.Kind.PACKET, -1, from + 1, end, timeMicros);
             case 0x41 -> packetFrame(src, from, Dialect.TINYOS1, Frame.Kind.PACKET_ACK, src[from + 1] & 0xFF, from + 2,
                     end, timeMicros);
@@ -254,15 +255,7 @@ public final class FrameDecoder {
                 unknownProtocol++;
                 listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
                 raw(src, from, end, timeMicros, "unknown protocol byte 0x" + hex2(src[from]));
-                yield null;
             }
-        };
-        if (frame != null) {
-            frames++;
-            if (frame.hasPacket()) {
-                packets++;
-            }
-            listener.onFrame(frame);
         }
     }
 
@@ -289,61 +282,68 @@ public final class FrameDecoder {
         ambiguous--;
     }
 
-    private Frame ackFrame(byte[] src, int from, Dialect dialect, int end, long timeMicros) {
+    private void ackFrame(byte[] src, int from, Dialect dialect, int end, long timeMicros) {
         if (end - from != 2) {
-            return malformed(src, from, end, timeMicros, dialect.id() + " ack frame of " + (end - from)
+            malformed(src, from, end, timeMicros, dialect.id() + " ack frame of " + (end - from)
                     + " bytes, expected protocol byte and token");
+            return;
         }
-        return new Frame(frameStart, timeMicros, Frame.Kind.ACK, dialect, src[from + 1] & 0xFF, null);
+        frames++;
+        listener.onFrame(new Frame(frameStart, timeMicros, Frame.Kind.ACK, dialect, src[from + 1] & 0xFF, null));
     }
 
-    private Frame packetFrame(byte[] src, int from, Dialect dialect, Frame.Kind kind, int token, int p, int end,
-                              long timeMicros) {
-        Packet packet;
+    private void packetFrame(byte[] src, int from, Dialect dialect, Frame.Kind kind, int token, int p, int end,
+                             long timeMicros) {
         if (dialect == Dialect.TINYOS1) {
             if (end - p < 5) {
-                return malformed(src, from, end, timeMicros, "TOS_Msg of " + (end - p)
+                malformed(src, from, end, timeMicros, "TOS_Msg of " + (end - p)
                         + " bytes is shorter than its 5-byte header");
+                return;
             }
             int length = src[p + 4] & 0xFF;
             if (length != end - p - 5) {
-                return malformed(src, from, end, timeMicros, "TOS_Msg length field " + length
+                malformed(src, from, end, timeMicros, "TOS_Msg length field " + length
                         + " does not match its " + (end - p - 5) + " data bytes");
+                return;
             }
             if (length > Dialect.TINYOS1_MAX_PAYLOAD) {
-                return malformed(src, from, end, timeMicros, "TOS_Msg of " + length + " data bytes, more than the "
+                malformed(src, from, end, timeMicros, "TOS_Msg of " + length + " data bytes, more than the "
                         + Dialect.TINYOS1_MAX_PAYLOAD + " of PROTOCOL.md");
+                return;
             }
-            packet = new Packet(dialect, src[p + 2] & 0xFF, (src[p] & 0xFF) | (src[p + 1] & 0xFF) << 8,
-                    Packet.NO_SRC, src[p + 3] & 0xFF, Arrays.copyOfRange(src, p + 5, end));
+            view.set(frameStart, timeMicros, kind, dialect, token, src, from, p + 5, end, src[p + 2] & 0xFF,
+                    (src[p] & 0xFF) | (src[p + 1] & 0xFF) << 8, Packet.NO_SRC, src[p + 3] & 0xFF);
         } else {
             if (end - p < 8) {
-                return malformed(src, from, end, timeMicros, "serial packet of " + (end - p)
+                malformed(src, from, end, timeMicros, "serial packet of " + (end - p)
                         + " bytes is shorter than its dispatch byte and 7-byte AM header");
+                return;
             }
             if (src[p] != 0x00) {
                 unknownProtocol++; // a dispatch other than AM: not ours to read
                 listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
                 raw(src, from, end, timeMicros, "dispatch byte 0x" + hex2(src[p]) + " is not an AM packet (0x00)");
-                return null;
+                return;
             }
             int length = src[p + 5] & 0xFF;
             if (length != end - p - 8) {
-                return malformed(src, from, end, timeMicros, "serial AM length field " + length
+                malformed(src, from, end, timeMicros, "serial AM length field " + length
                         + " does not match its " + (end - p - 8) + " payload bytes");
+                return;
             }
-            packet = new Packet(dialect, src[p + 7] & 0xFF, (src[p + 1] & 0xFF) << 8 | (src[p + 2] & 0xFF),
-                    (src[p + 3] & 0xFF) << 8 | (src[p + 4] & 0xFF), src[p + 6] & 0xFF,
-                    Arrays.copyOfRange(src, p + 8, end));
+            view.set(frameStart, timeMicros, kind, dialect, token, src, from, p + 8, end, src[p + 7] & 0xFF,
+                    (src[p + 1] & 0xFF) << 8 | (src[p + 2] & 0xFF), (src[p + 3] & 0xFF) << 8 | (src[p + 4] & 0xFF),
+                    src[p + 6] & 0xFF);
         }
-        return new Frame(frameStart, timeMicros, kind, dialect, token, packet);
+        frames++;
+        packets++;
+        listener.onPacket(view);
     }
 
-    private Frame malformed(byte[] src, int from, int end, long timeMicros, String reason) {
+    private void malformed(byte[] src, int from, int end, long timeMicros, String reason) {
         malformed++;
         listener.onRejected(frameStart, FrameListener.Rejection.MALFORMED);
         raw(src, from, end, timeMicros, reason);
-        return null;
     }
 
     private void raw(byte[] src, int from, int end, long timeMicros, String reason) {

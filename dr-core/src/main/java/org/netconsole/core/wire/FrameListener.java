@@ -11,6 +11,15 @@ public interface FrameListener {
 
     void onFrame(Frame frame);
 
+    /**
+     * A packet frame, before any record is made: by default its {@link Frame} goes to {@link #onFrame}.
+     * A listener that formats or decodes the bytes itself overrides this (the view is valid during
+     * the call only).
+     */
+    default void onPacket(PacketView packet) {
+        onFrame(packet.frame());
+    }
+
     /** A frame candidate that was dropped; by default ignored (the counters keep the tally). */
     default void onRejected(long offset, Rejection why) {
     }

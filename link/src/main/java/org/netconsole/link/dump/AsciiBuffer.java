@@ -4,6 +4,9 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
+import java.util.zip.CRC32C;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.PacketView;
 
 /**
  * A growable byte buffer for text output written byte by byte: constants, decimal numbers, hex and
@@ -11,10 +14,16 @@ import java.util.Arrays;
  */
 public final class AsciiBuffer {
     private static final byte[] HEX_LOWER = "0123456789abcdef".getBytes(StandardCharsets.US_ASCII);
+    // Both hex digits of each byte value: one table look-up per byte.
+    private static final byte[] HEX_PAIRS = new byte[512];
     // Two ASCII digits for each of 0..99: half as many divisions as one digit at a time.
     private static final byte[] PAIRS = new byte[200];
 
     static {
+        for (int i = 0; i < 256; i++) {
+            HEX_PAIRS[2 * i] = HEX_LOWER[i >>> 4];
+            HEX_PAIRS[2 * i + 1] = HEX_LOWER[i & 0xF];
+        }
         for (int i = 0; i < 100; i++) {
             PAIRS[2 * i] = (byte) ('0' + i / 10);
             PAIRS[2 * i + 1] = (byte) ('0' + i % 10);
@@ -23,8 +32,10 @@ public final class AsciiBuffer {
 
     private byte[] buf;
     private int size;
-    private final long[] values = new long[16];
-    private byte[] scratch = new byte[0];
+    private final PacketView view = new PacketView();
+    private final byte[] content = new byte[PacketView.MAX_CONTENT];
+    private final CRC32C crc = new CRC32C();
+    private final byte[] tail = new byte[16];
 
     public AsciiBuffer(int capacity) {
         buf = new byte[Math.max(64, capacity)];
@@ -94,28 +105,19 @@ public final class AsciiBuffer {
         return this;
     }
 
-    /** A scratch array for {@link #appendPairs}: fill it, then write the key/value pairs in one loop. */
-    public long[] values() {
-        return values;
+    /** The view {@link DumpFormat} and {@link ListenFormat} write a packet held as records through (its bytes in a scratch array). */
+    PacketView view(ReceivedPacket p) {
+        return view.of(p.offset(), p.timeMicros(), p.kind(), p.token(), p.packet(), content);
     }
 
-    /** A scratch array of at least {@code n} bytes for a writer's own use within one append (a line's crc input). */
-    public byte[] scratch(int n) {
-        if (scratch.length < n) {
-            scratch = new byte[n];
-        }
-        return scratch;
+    /** A CRC-32C for a writer's use within one append, reset by the writer. */
+    CRC32C crc32c() {
+        return crc;
     }
 
-    /**
-     * {@code keys[from + i]} then {@code values()[i]} in decimal, for i in 0..n-1: one loop for a
-     * message's fields instead of a number writer inlined at each, so the JIT has less to compile.
-     */
-    public AsciiBuffer appendPairs(byte[][] keys, int from, int n) {
-        for (int i = 0; i < n; i++) {
-            append(keys[from + i]).append(values[i]);
-        }
-        return this;
+    /** Sixteen scratch bytes for a writer's use within one append (a line crc's offset and time). */
+    byte[] tail() {
+        return tail;
     }
 
     /** One byte as two lowercase hex digits. */
@@ -127,11 +129,21 @@ public final class AsciiBuffer {
     }
 
     public AsciiBuffer appendHex(byte[] bytes) {
-        ensure(2 * bytes.length);
-        for (byte b : bytes) {
-            buf[size++] = HEX_LOWER[(b >>> 4) & 0xF];
-            buf[size++] = HEX_LOWER[b & 0xF];
+        return appendHex(bytes, 0, bytes.length);
+    }
+
+    /** {@code n} bytes from {@code bytes[off]} as lowercase hex. */
+    public AsciiBuffer appendHex(byte[] bytes, int off, int n) {
+        ensure(2 * n);
+        byte[] out = buf;
+        int at = size;
+        for (int i = off, end = off + n; i < end; i++) {
+            int x = 2 * (bytes[i] & 0xFF);
+            out[at] = HEX_PAIRS[x];
+            out[at + 1] = HEX_PAIRS[x + 1];
+            at += 2;
         }
+        size = at;
         return this;
     }
 

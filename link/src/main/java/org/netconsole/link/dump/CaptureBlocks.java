@@ -13,12 +13,13 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.LinkedBlockingQueue;
-import org.netconsole.core.msg.PacketDecoder;
+import org.netconsole.core.msg.MessageType;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.PacketView;
 import org.netconsole.core.wire.RawFrame;
 
 /**
@@ -36,9 +37,15 @@ public final class CaptureBlocks {
 
     /** How one packet or raw frame becomes output bytes; called on worker threads. */
     public interface Format {
-        void packet(AsciiBuffer b, ReceivedPacket p);
+        /** A packet where its bytes lie (valid during the call only). */
+        void packet(AsciiBuffer b, PacketView p);
 
         void raw(AsciiBuffer b, RawFrame f);
+
+        /** A packet held as records: the same bytes as {@link #packet(AsciiBuffer, PacketView)} of its frame. */
+        default void packet(AsciiBuffer b, ReceivedPacket p) {
+            packet(b, b.view(p));
+        }
     }
 
     private record Block(byte[] in, AsciiBuffer out, DecoderCounters counters, long packets, long malformed,
@@ -203,14 +210,18 @@ public final class CaptureBlocks {
         }
     }
 
-    /** One block's decoder and output; the first block starts the stream, the others at a flag. */
+    /**
+     * One block's decoder and output; the first block starts the stream, the others at a flag. Packets
+     * are formatted from the decoder's view of their bytes: no record per packet.
+     */
     private static final class BlockTask implements FrameListener {
         final AsciiBuffer out;
         final byte[] in;
         final Format format;
-        final PacketDecoder decoder;
+        final FrameDecoder decoder;
         boolean skipFlag;
         long packets;
+        long malformed;
         long raw;
 
         BlockTask(long offset, boolean atFlag, Format format, AsciiBuffer out, byte[] in) {
@@ -218,19 +229,23 @@ public final class CaptureBlocks {
             this.in = in;
             this.format = format;
             this.skipFlag = atFlag;
-            this.decoder = atFlag ? PacketDecoder.fromFlag(offset, this::packet, this)
-                    : new PacketDecoder(this::packet, f -> { }, this);
+            this.decoder = atFlag ? new FrameDecoder(this, offset) : new FrameDecoder(this);
         }
 
         /** The first {@code n} bytes of {@code data}. */
         void feed(byte[] data, int n) {
             int from = skipFlag ? 1 : 0; // that flag is the decoder's starting state
             skipFlag = false;
-            decoder.onBytes(data, from, n - from, 0L);
+            decoder.feed(data, from, n - from, 0L);
         }
 
-        private void packet(ReceivedPacket p) {
+        @Override
+        public void onPacket(PacketView p) {
             packets++;
+            MessageType t = MessageType.of(p.am());
+            if (t != null && t.problem(p.bytes(), p.payloadStart(), p.payloadLength()) != null) {
+                malformed++;
+            }
             format.packet(out, p);
         }
 
@@ -245,7 +260,7 @@ public final class CaptureBlocks {
         }
 
         Block result() {
-            return new Block(in, out, decoder.frameCounters(), packets, decoder.malformedMessages(), raw);
+            return new Block(in, out, decoder.counters(), packets, malformed, raw);
         }
     }
 }

@@ -2,7 +2,7 @@ package org.netconsole.link.dump;
 
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.Packet;
+import org.netconsole.core.wire.PacketView;
 import org.netconsole.core.wire.RawFrame;
 
 /**
@@ -24,7 +24,7 @@ public final class ListenFormat {
     /** TinyOS Listen's lines, for {@link CaptureBlocks}. */
     public static final CaptureBlocks.Format LINES = new CaptureBlocks.Format() {
         @Override
-        public void packet(AsciiBuffer b, ReceivedPacket p) {
+        public void packet(AsciiBuffer b, PacketView p) {
             append(b, p);
         }
 
@@ -36,27 +36,17 @@ public final class ListenFormat {
 
     /** The line of a packet. */
     public static void append(AsciiBuffer b, ReceivedPacket rp) {
-        Packet p = rp.packet();
-        int n = p.payloadLength();
-        b.ensure(3 * (n + 8) + 1);
-        if (p.dialect() == Dialect.TINYOS1) {
-            put(b, p.dest() & 0xFF);
-            put(b, p.dest() >>> 8);
-            put(b, p.am());
-            put(b, p.group());
-            put(b, n);
-        } else {
-            put(b, 0);
-            put(b, p.dest() >>> 8);
-            put(b, p.dest() & 0xFF);
-            put(b, p.src() >>> 8);
-            put(b, p.src() & 0xFF);
-            put(b, n);
-            put(b, p.group());
-            put(b, p.am());
-        }
-        for (int i = 0; i < n; i++) {
-            put(b, p.payloadByte(i));
+        append(b, b.view(rp));
+    }
+
+    /** The line of a packet where its bytes lie: the dialect's header and the payload, as they came. */
+    public static void append(AsciiBuffer b, PacketView p) {
+        byte[] bytes = p.bytes();
+        int from = p.headerStart();
+        int n = p.payloadEnd() - from;
+        b.ensure(3 * n + 1);
+        for (int i = from, end = p.payloadEnd(); i < end; i++) {
+            put(b, bytes[i] & 0xFF);
         }
         b.append('\n');
     }

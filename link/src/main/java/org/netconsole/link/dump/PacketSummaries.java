@@ -1,18 +1,26 @@
 package org.netconsole.link.dump;
 
 import java.util.stream.Collectors;
+import org.netconsole.core.msg.Field;
 import org.netconsole.core.msg.Line;
+import org.netconsole.core.msg.LineLayout;
 import org.netconsole.core.msg.Message;
+import org.netconsole.core.msg.MessageType;
 
-/** One-line human summaries of messages for the packet table; ids in the paper's terms. */
+/**
+ * One-line human summaries of messages for the packet table; ids in the paper's terms, scaled
+ * values (volts, metres, hertz) by the scales and units of the layouts ({@link MessageType}).
+ */
 public final class PacketSummaries {
+    private static final Field BATTERY = MessageType.NAV_PING.field(3);
+
     private PacketSummaries() {
     }
 
     public static String summary(Message m) {
         if (m instanceof Message.NavPing p) {
-            return String.format("NavMote %s session %d, %d lines pending, battery %.1f V",
-                    id(p.navmote()), p.session(), p.linesPending(), p.batteryDeciVolt() / 10.0);
+            return String.format("NavMote %s session %d, %d lines pending, battery %.1f %s",
+                    id(p.navmote()), p.session(), p.linesPending(), BATTERY.physical(p.batteryDeciVolt()), BATTERY.unit());
         } else if (m instanceof Message.NavPingReply r) {
             return String.format("NetMote %s has room for %d lines, link quality %d/255",
                     id(r.netmote()), r.freeLines(), r.linkQuality());
@@ -27,13 +35,13 @@ public final class PacketSummaries {
                     id(e.navmote()), e.session(), e.lineSeq(), id(e.origin()), e.hops(), e.hops() == 1 ? "" : "s",
                     line(e.line()));
         } else if (m instanceof Message.Telemetry t) {
-            return String.format("node %s parent %s, %d hop%s, RF 0x%02X, (%.1f m, %.1f m)%s%s",
-                    id(t.node()), t.hasParent() ? id(t.parent()) : "none", t.hops(), t.hops() == 1 ? "" : "s", t.rfPower(), t.xDm() / 10.0,
-                    t.yDm() / 10.0, flags(t), t.neighbours().isEmpty() ? "" : ", hears " + t.neighbours().stream()
+            return String.format("node %s parent %s, %d hop%s, RF 0x%02X, %s%s%s",
+                    id(t.node()), t.hasParent() ? id(t.parent()) : "none", t.hops(), t.hops() == 1 ? "" : "s", t.rfPower(),
+                    position(MessageType.TELEMETRY, 6, t.xDm(), t.yDm()), flags(t), t.neighbours().isEmpty() ? "" : ", hears " + t.neighbours().stream()
                             .map(n -> id(n.id()) + " q" + n.quality()).collect(Collectors.joining(" ")));
         } else if (m instanceof Message.Control c) {
-            return String.format("to %s: command 0x%02X arg 0x%02X seq %d (%.1f m, %.1f m)",
-                    id(c.target()), c.command(), c.arg(), c.seq(), c.xDm() / 10.0, c.yDm() / 10.0);
+            return String.format("to %s: command 0x%02X arg 0x%02X seq %d %s",
+                    id(c.target()), c.command(), c.arg(), c.seq(), position(MessageType.CONTROL, 4, c.xDm(), c.yDm()));
         } else if (m instanceof Message.ControlAck a) {
             String st = a.status() == 0 ? "ok" : a.status() == 1 ? "unknown command"
                     : a.status() == 2 ? "bad argument" : "status " + a.status();
@@ -42,6 +50,13 @@ public final class PacketSummaries {
             return "malformed: " + x.reason();
         }
         return m.encodePayload().length + " bytes";
+    }
+
+    /** Fields {@code i} and {@code i + 1} of {@code t}, east and north, in their unit: "(12.5 m, -3.0 m)". */
+    private static String position(MessageType t, int i, int x, int y) {
+        Field e = t.field(i);
+        Field n = t.field(i + 1);
+        return String.format("(%.1f %s, %.1f %s)", e.physical(x), e.unit(), n.physical(y), n.unit());
     }
 
     /** Node ids as the field team says them: NetMotes in decimal (SerialID), NavMotes in hex. */
@@ -71,8 +86,10 @@ public final class PacketSummaries {
 
     static String line(Line l) {
         if (l instanceof Line.Header h) {
-            return String.format("header, %.2f Hz, start (%.1f m, %.1f m)", h.sampleRateHz(),
-                    h.startXDm() / 10.0, h.startYDm() / 10.0);
+            LineLayout hl = LineLayout.HEADER;
+            return String.format("header, %.2f %s, start (%.1f %s, %.1f %s)", hl.field(1).physical(h.rateCentiHz()),
+                    hl.field(1).unit(), hl.field(2).physical(h.startXDm()), hl.field(2).unit(),
+                    hl.field(3).physical(h.startYDm()), hl.field(3).unit());
         } else if (l instanceof Line.Sample s) {
             return String.format("%c tick %d az %d mg", s.kind(), s.tick(), s.az());
         }
