@@ -227,6 +227,8 @@
             <release>17</release>
             <compilerArgs>
               <arg>-Xlint:all,-serial,-processing</arg>
+              <!-- string concatenation without invokedynamic: its bootstrap costs every CLI command tens of ms at start -->
+              <arg>-XDstringConcat=inline</arg>
             </compilerArgs>
           </configuration>
         </plugin>

@@ -3,6 +3,7 @@ package org.netconsole.bench;
 import java.util.concurrent.TimeUnit;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.link.dump.AsciiBuffer;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -49,6 +50,7 @@ public class DecodeBenchmark {
     public String tinyos;
 
     private byte[] capture;
+    private final AsciiBuffer json = new AsciiBuffer(1 << 19);
 
     @Setup(Level.Trial)
     public void makeCapture() {
@@ -64,12 +66,24 @@ public class DecodeBenchmark {
         return d.counters().packets();
     }
 
-    /** Frames plus typed messages and lines: what `decode` and the GUI run. */
+    /** Frames plus typed messages and lines as records: what the GUI, the recorder and `process` run. */
     @Benchmark
     public long packets(Blackhole bh) {
         PacketDecoder d = new PacketDecoder(bh::consume);
         d.onBytes(capture, 0, capture.length, 0);
         return d.frameCounters().packets();
+    }
+
+    /** Frames plus messages decoded by the layout table where the bytes lie, no record: what `decode` runs. */
+    @Benchmark
+    public long messages(Blackhole bh) {
+        return ViewDecodes.messages(capture, bh);
+    }
+
+    /** {@link #messages} and their JSON Lines written into a buffer: `decode`'s whole work on one thread. */
+    @Benchmark
+    public long jsonLines() {
+        return ViewDecodes.jsonLines(capture, json);
     }
 
     /**

@@ -4,10 +4,11 @@ import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.link.dump.AsciiBuffer;
 import org.openjdk.jmh.infra.Blackhole;
 
 /**
- * DecodeBenchmark's three decodes (frames; frames and messages; TinyOS's Packetizer) timed by this
+ * DecodeBenchmark's decodes (frames; message records; table-decoded messages; JSON Lines; TinyOS's Packetizer) timed by this
  * thread's CPU time, best of N runs, warmed: on a machine shared with other work the CPU time is
  * what the code costs, where wall time also counts the waits for a core.
  *
@@ -29,15 +30,20 @@ public final class DecodeCpuTime {
                 mix.name().toLowerCase(), runs);
         long frames = best(mx, runs, () -> new FrameDecoder(bh::consume).feed(capture, 0, capture.length, 0));
         long packets = best(mx, runs, () -> new PacketDecoder(bh::consume).onBytes(capture, 0, capture.length, 0));
+        long messages = best(mx, runs, () -> ViewDecodes.messages(capture, bh));
+        AsciiBuffer out = new AsciiBuffer(1 << 19);
+        long json = best(mx, runs, () -> ViewDecodes.jsonLines(capture, out));
         report("frames (framing, CRC, header)", frames, capture.length);
-        report("packets (frames + messages + lines)", packets, capture.length);
+        report("packets (frames + message records)", packets, capture.length);
+        report("messages (frames + table, no record)", messages, capture.length);
+        report("jsonLines (messages + JSON Lines)", json, capture.length);
         if (!tinyos.isEmpty()) {
             TinyOsPacketizer t = new TinyOsPacketizer();
             t.load(tinyos, capture);
             long p = best(mx, Math.max(3, runs / 4), () -> t.readAll(bh));
             report("TinyOS 1.x Packetizer framing", p, capture.length);
-            System.out.printf("packets / Packetizer: %.1fx, frames / Packetizer: %.1fx%n", (double) p / packets,
-                    (double) p / frames);
+            System.out.printf("Packetizer / packets: %.1fx, / messages: %.1fx, / frames: %.1fx, / jsonLines: %.1fx%n",
+                    (double) p / packets, (double) p / messages, (double) p / frames, (double) p / json);
             t.close();
         }
     }

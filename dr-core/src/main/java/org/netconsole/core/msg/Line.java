@@ -143,6 +143,11 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         if (why != null) {
             throw new MalformedException("bad line: " + why);
         }
+        return decodeValid(b, off);
+    }
+
+    /** Decodes 16 bytes at {@code off} that {@link LineLayout#problem} found nothing wrong with. */
+    static Line decodeValid(byte[] b, int off) {
         // Fields are read in place: no copy per line on the decode path.
         int tick = LineLayout.TICK.readInt(b, off);
         LineLayout l = LineLayout.of(b[off]);

@@ -38,11 +38,11 @@ public final class MessageCodec {
                 case NAV_PING -> new Message.NavPing(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0));
                 case NAV_PING_REPLY -> new Message.NavPingReply(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0));
                 case NAV_DUMP -> new Message.NavDump(t.read(0, p, 0), t.read(1, p, 0), t.read(3, p, 0),
-                        Line.decode(p, t.lineAt()));
+                        Line.decodeValid(p, t.lineAt()));
                 case NAV_DUMP_ACK -> new Message.NavDumpAck(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0),
                         t.read(3, p, 0));
                 case EXFIL -> new Message.Exfil(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0),
-                        t.read(4, p, 0), Line.decode(p, t.lineAt()));
+                        t.read(4, p, 0), Line.decodeValid(p, t.lineAt()));
                 case TELEMETRY -> telemetry(t, p);
                 case CONTROL -> new Message.Control(t.read(0, p, 0), t.read(1, p, 0), t.read(2, p, 0), t.read(3, p, 0),
                         t.read(4, p, 0), t.read(5, p, 0));

@@ -104,12 +104,16 @@ public final class Cli {
     public static int runMain(String program, Program run, String... args) {
         String command = args.length > 0 && !args[0].startsWith("-") ? program + " " + args[0] : program;
         String rest = String.join(" ", java.util.Arrays.asList(args).subList(command.equals(program) ? 0 : 1, args.length));
-        Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
-            if (e instanceof OutOfMemoryError) {
-                System.exit(outOfMemory(program, command, rest)); // a half-done job must not go on
+        // Not a lambda: its bootstrap is start-up time of every command (decode's is a third of a second).
+        Thread.setDefaultUncaughtExceptionHandler(new Thread.UncaughtExceptionHandler() {
+            @Override
+            public void uncaughtException(Thread t, Throwable e) {
+                if (e instanceof OutOfMemoryError) {
+                    System.exit(outOfMemory(program, command, rest)); // a half-done job must not go on
+                }
+                System.err.print("Exception in thread \"" + t.getName() + "\" ");
+                e.printStackTrace();
             }
-            System.err.print("Exception in thread \"" + t.getName() + "\" ");
-            e.printStackTrace();
         });
         Stdout out = new Stdout();
         PrintWriter err = new PrintWriter(new OutputStreamWriter(System.err, java.nio.charset.Charset.defaultCharset()),

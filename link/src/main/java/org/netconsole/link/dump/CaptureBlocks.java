@@ -8,11 +8,13 @@ import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.ThreadFactory;
 import org.netconsole.core.msg.MessageType;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.DecoderCounters;
@@ -73,10 +75,14 @@ public final class CaptureBlocks {
 
     static PacketInput.Summary decode(Path path, int workers, Format format, OutputStream out, int blockBytes,
                                       int maxBlockBytes) throws IOException {
-        ExecutorService pool = Executors.newFixedThreadPool(workers, r -> {
-            Thread t = new Thread(r, "decode-block");
-            t.setDaemon(true);
-            return t;
+        // Inner classes, not lambdas, on this path: a lambda's first bootstrap costs decode's start-up.
+        ExecutorService pool = Executors.newFixedThreadPool(workers, new ThreadFactory() {
+            @Override
+            public Thread newThread(Runnable r) {
+                Thread t = new Thread(r, "decode-block");
+                t.setDaemon(true);
+                return t;
+            }
         });
         ArrayDeque<Future<Block>> pending = new ArrayDeque<>();
         // Output buffers go round: a block's buffer is reused once written (no fresh 10 MB per block).
@@ -125,10 +131,13 @@ public final class CaptureBlocks {
                 long offset = carryOffset;
                 boolean atFlag = !first;
                 AsciiBuffer buffer = take(buffers);
-                pending.add(pool.submit(() -> {
-                    BlockTask t = new BlockTask(offset, atFlag, format, buffer, data);
-                    t.feed(data, end);
-                    return t.result();
+                pending.add(pool.submit(new Callable<Block>() {
+                    @Override
+                    public Block call() {
+                        BlockTask t = new BlockTask(offset, atFlag, format, buffer, data);
+                        t.feed(data, end);
+                        return t.result();
+                    }
                 }));
                 while (pending.size() > workers + 1) {
                     totals.add(get(pending.poll()), out);

@@ -24,8 +24,12 @@ import org.netconsole.core.wire.RawFrame;
  * never read as something close to it ({@code "am":52.7} is not AM 52). Not thread-safe: one per reader.
  */
 public final class DumpLineReader {
-    private static final JsonFactory FACTORY = new JsonFactory();
-    // Only gap records need databind; a capture is told from a dump without loading it (decode's start-up time).
+    // Jackson is loaded when a line is parsed, not with this class: a capture is told from a dump
+    // without it, and only gap records need databind (decode's start-up time).
+    private static final class Json {
+        static final JsonFactory FACTORY = new JsonFactory();
+    }
+
     private static final class Gaps {
         static final ObjectMapper MAPPER = new ObjectMapper().enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
     }
@@ -72,7 +76,7 @@ public final class DumpLineReader {
         if (first == off + len || !startsJson(buf[first])) {
             return Result.reject("not JSON"); // binary data, at no parser's cost (detect looks at captures too)
         }
-        try (JsonParser p = FACTORY.createParser(buf, off, len)) {
+        try (JsonParser p = Json.FACTORY.createParser(buf, off, len)) {
             if (p.nextToken() != JsonToken.START_OBJECT) {
                 return Result.reject("not an object");
             }
@@ -218,7 +222,7 @@ public final class DumpLineReader {
 
     private static Result gap(byte[] buf, int off, int len) {
         try {
-            JsonNode n = Gaps.MAPPER.readTree(FACTORY.createParser(buf, off, len));
+            JsonNode n = Gaps.MAPPER.readTree(Json.FACTORY.createParser(buf, off, len));
             RecordingGap g = RecordingGap.fromJson(n);
             return g == null ? Result.reject("bad gap record") : new Result(null, null, g, null);
         } catch (IOException e) {

@@ -127,7 +127,13 @@ public final class PacketInput {
         DumpLineReader reader = new DumpLineReader();
         long valid = 0;
         long[] frames = {0};
-        org.netconsole.core.wire.FrameDecoder decoder = new org.netconsole.core.wire.FrameDecoder(f -> frames[0]++);
+        org.netconsole.core.wire.FrameDecoder decoder = new org.netconsole.core.wire.FrameDecoder(
+                new org.netconsole.core.wire.FrameListener() { // not a lambda: decode's start-up
+                    @Override
+                    public void onFrame(org.netconsole.core.wire.Frame f) {
+                        frames[0]++;
+                    }
+                });
         int from = start;
         int judged = start; // bytes given to the frame decoder so far
         for (int i = start; i <= head.length; i++) {
@@ -136,7 +142,7 @@ public final class PacketInput {
                 break; // a line cut by the end of the head is not judged
             }
             if (end || head[i] == '\n') {
-                if (i - from < MAX_LINE && !blank(head, from, i)
+                if (i - from < MAX_LINE && couldBeObject(head, from, i)
                         && reader.read(head, from, i - from).rejected() == null) {
                     valid++;
                 }
@@ -155,6 +161,20 @@ public final class PacketInput {
 
     private static int bomLength(byte[] b) {
         return b.length >= 3 && (b[0] & 0xFF) == 0xEF && (b[1] & 0xFF) == 0xBB && (b[2] & 0xFF) == 0xBF ? 3 : 0;
+    }
+
+    /**
+     * Whether {@code b[from, to)} opens with '{' and closes with '}' (blanks aside), as every valid dump
+     * line does: other lines are not given to the JSON parser, so a capture is told without loading it.
+     */
+    private static boolean couldBeObject(byte[] b, int from, int to) {
+        while (from < to && (b[from] == ' ' || b[from] == '\t' || b[from] == '\r')) {
+            from++;
+        }
+        while (to > from && (b[to - 1] == ' ' || b[to - 1] == '\t' || b[to - 1] == '\r')) {
+            to--;
+        }
+        return to - from >= 2 && b[from] == '{' && b[to - 1] == '}';
     }
 
     private static boolean blank(byte[] b, int from, int to) {

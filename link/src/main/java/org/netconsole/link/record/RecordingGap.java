@@ -25,9 +25,12 @@ import java.util.Locale;
  * @param error      why, as the operating system said it
  */
 public record RecordingGap(long fileOffset, long fromMicros, long toMicros, long bytes, long packets, String error) {
-    private static final JsonFactory JSON = new JsonFactory();
-    private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss")
-            .withZone(ZoneId.systemDefault());
+    /** Made on first use, not with the record: decode of a capture names the sidecar and loads neither. */
+    private static final class Lazy {
+        static final JsonFactory JSON = new JsonFactory();
+        static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss")
+                .withZone(ZoneId.systemDefault());
+    }
 
     /** The key that makes a JSON line a gap record rather than a packet. */
     public static final String KEY = "gap";
@@ -40,7 +43,7 @@ public record RecordingGap(long fileOffset, long fromMicros, long toMicros, long
     /** One JSON line (no newline): {@code {"gap":{"file_offset":..,"from_us":..,...}}}. */
     public String toJsonLine() {
         StringWriter w = new StringWriter(160);
-        try (JsonGenerator g = JSON.createGenerator(w)) {
+        try (JsonGenerator g = Lazy.JSON.createGenerator(w)) {
             g.writeStartObject();
             g.writeFieldName(KEY);
             write(g);
@@ -93,6 +96,6 @@ public record RecordingGap(long fileOffset, long fromMicros, long toMicros, long
     }
 
     private static String time(long micros) {
-        return TIME.format(Instant.ofEpochSecond(micros / 1_000_000, micros % 1_000_000 * 1000));
+        return Lazy.TIME.format(Instant.ofEpochSecond(micros / 1_000_000, micros % 1_000_000 * 1000));
     }
 }

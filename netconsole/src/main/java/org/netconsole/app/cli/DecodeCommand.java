@@ -180,7 +180,9 @@ public final class DecodeCommand implements Callable<Integer> {
                 bad += s.badLines();
                 malformed += s.malformedMessages();
                 raw += s.rawFrames();
-                s.badLineReasons().forEach((k, v) -> reasons.merge(k, v, Long::sum));
+                for (Map.Entry<String, Long> e : s.badLineReasons().entrySet()) { // loops, not lambdas: start-up
+                    reasons.merge(e.getKey(), e.getValue(), Long::sum);
+                }
                 frames = frames.plus(s.frames());
                 for (RecordingGap gap : s.gaps()) {
                     gaps.add(gap);
@@ -229,10 +231,16 @@ public final class DecodeCommand implements Callable<Integer> {
     static String countersJson(DecoderCounters c, long packets, long malformed, long bad, Map<String, Long> reasons,
                                List<RecordingGap> gaps, long raw) {
         StringBuilder r = new StringBuilder("{");
-        reasons.forEach((k, v) -> r.append(r.length() > 1 ? "," : "").append('"').append(k).append("\":").append(v));
+        for (Map.Entry<String, Long> e : reasons.entrySet()) {
+            r.append(r.length() > 1 ? "," : "").append('"').append(e.getKey()).append("\":").append(e.getValue());
+        }
         r.append('}');
-        long gapPackets = gaps.stream().mapToLong(x -> Math.max(0, x.packets())).sum();
-        long gapBytes = gaps.stream().mapToLong(RecordingGap::bytes).sum();
+        long gapPackets = 0;
+        long gapBytes = 0;
+        for (RecordingGap x : gaps) {
+            gapPackets += Math.max(0, x.packets());
+            gapBytes += x.bytes();
+        }
         return "{\"bytes\":" + c.bytes() + ",\"frames\":" + c.frames() + ",\"packets\":" + packets
                 + ",\"crcErrors\":" + c.crcErrors() + ",\"oversize\":" + c.oversize()
                 + ",\"unknownProtocol\":" + c.unknownProtocol() + ",\"malformedFrames\":" + c.malformed()

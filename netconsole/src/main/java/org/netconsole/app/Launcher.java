@@ -1,0 +1,31 @@
+package org.netconsole.app;
+
+import java.io.PrintWriter;
+import org.netconsole.app.cli.DecodeCommand;
+import org.netconsole.link.cli.Cli;
+
+/**
+ * The jar's entry point: plain {@code decode FILE...} runs without picocli or the command classes
+ * being loaded ({@link DecodeCommand#runPlain}; a 25 MB capture decodes in about the time the JVM
+ * takes to load picocli and build its model), anything else is {@link Main#main}.
+ */
+public final class Launcher {
+    private Launcher() {
+    }
+
+    public static void main(String[] args) {
+        if (args.length > 0 && args[0].equals("decode")) {
+            System.exit(Cli.runMain("netconsole", new PlainDecode(), args));
+        }
+        Main.main(args);
+    }
+
+    /** Not a lambda: its bootstrap would cost decode's start-up. */
+    private static final class PlainDecode implements Cli.Program {
+        @Override
+        public int run(String[] args, PrintWriter out, PrintWriter err) {
+            Integer rc = DecodeCommand.runPlain(args, out, err);
+            return rc != null ? rc : Main.execute(args, out, err);
+        }
+    }
+}
