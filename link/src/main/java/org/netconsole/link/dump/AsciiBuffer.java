@@ -76,6 +76,9 @@ public final class AsciiBuffer {
 
     /** Decimal, as Long.toString writes it. */
     public AsciiBuffer append(long v) {
+        if (v == (int) v) {
+            return append((int) v); // nearly every field: int arithmetic, digits counted by comparisons
+        }
         ensure(20);
         if (v < 0) {
             if (v == Long.MIN_VALUE) {
@@ -102,6 +105,38 @@ public final class AsciiBuffer {
         } else {
             buf[--at] = (byte) ('0' + v);
         }
+        return this;
+    }
+
+    /** Decimal, as Integer.toString writes it. */
+    public AsciiBuffer append(int v) {
+        if (v == Integer.MIN_VALUE) {
+            return append(ascii(Integer.toString(v)));
+        }
+        ensure(11);
+        byte[] out = buf;
+        int at = size;
+        if (v < 0) {
+            out[at++] = '-';
+            v = -v;
+        }
+        int end = at + (v < 100000 ? v < 100 ? v < 10 ? 1 : 2 : v < 1000 ? 3 : v < 10000 ? 4 : 5
+                : v < 10000000 ? v < 1000000 ? 6 : 7 : v < 100000000 ? 8 : v < 1000000000 ? 9 : 10);
+        int p = end;
+        while (v >= 100) {
+            int q = v / 100;
+            int r = 2 * (v - 100 * q);
+            v = q;
+            out[--p] = PAIRS[r + 1];
+            out[--p] = PAIRS[r];
+        }
+        if (v >= 10) {
+            out[--p] = PAIRS[2 * v + 1];
+            out[--p] = PAIRS[2 * v];
+        } else {
+            out[--p] = (byte) ('0' + v);
+        }
+        size = end;
         return this;
     }
 
