@@ -30,19 +30,6 @@ public final class PacketDecoder implements ByteSink {
      *                 ({@link FrameListener#onRawFrame}); may be null
      */
     public PacketDecoder(Consumer<ReceivedPacket> packets, Consumer<Frame> acks, FrameListener rejected) {
-        this(packets, acks, rejected, -1);
-    }
-
-    /**
-     * A decoder for one block of a capture that starts with a flag at stream offset
-     * {@code flagOffset} (FrameDecoder#lastBlockStart): feed it the bytes after that flag.
-     */
-    public static PacketDecoder fromFlag(long flagOffset, Consumer<ReceivedPacket> packets, FrameListener rejected) {
-        return new PacketDecoder(packets, f -> { }, rejected, flagOffset);
-    }
-
-    private PacketDecoder(Consumer<ReceivedPacket> packets, Consumer<Frame> acks, FrameListener rejected,
-                          long flagOffset) {
         FrameListener listener = new FrameListener() {
             @Override
             public void onFrame(Frame frame) {
@@ -81,7 +68,7 @@ public final class PacketDecoder implements ByteSink {
                 }
             }
         };
-        this.frames = flagOffset < 0 ? new FrameDecoder(listener) : new FrameDecoder(listener, flagOffset);
+        this.frames = new FrameDecoder(listener);
     }
 
     @Override
