@@ -41,18 +41,18 @@ final class ViewDecodes {
                     return;
                 }
                 long sum = 0;
-                for (int i = 0, n = t.fieldCount(); i < n; i++) {
-                    sum += t.field(i).read(b, p);
+                for (int i = 0, n = t.fields().count(); i < n; i++) {
+                    sum += t.fields().get(i).read(b, p);
                 }
                 if (t.lineAt() >= 0) {
                     int at = p + t.lineAt();
                     LineLayout line = LineLayout.of(b[at]);
                     sum += LineLayout.TICK.read(b, at);
-                    for (int i = 0, n = line.fieldCount(); i < n; i++) {
-                        sum += line.field(i).read(b, at);
+                    for (int i = 0, n = line.fields().count(); i < n; i++) {
+                        sum += line.fields().get(i).read(b, at);
                     }
                 } else if (t == MessageType.TELEMETRY) {
-                    int count = (int) t.field(t.fieldCount() - 1).read(b, p);
+                    int count = (int) t.fields().get(t.fields().count() - 1).read(b, p);
                     for (int k = 0; k < count; k++) {
                         for (Field f : MessageType.NEIGHBOUR) {
                             sum += f.read(b, p + t.length() + MessageType.NEIGHBOUR_SIZE * k);

@@ -45,12 +45,7 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             implements Line {
         public Header {
             LineLayout.TICK.check(tick);
-            LineLayout l = LineLayout.HEADER;
-            l.check(0, navmote);
-            l.check(1, rateCentiHz);
-            l.check(2, startXDm);
-            l.check(3, startYDm);
-            l.check(4, sessionStartGlobalMs);
+            LineLayout.HEADER.fields().checkAll(navmote, rateCentiHz, startXDm, startYDm, sessionStartGlobalMs);
         }
 
         @Override
@@ -120,7 +115,7 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
 
         public Event {
             LineLayout.TICK.check(tick);
-            LineLayout.EVENT.check(0, code);
+            LineLayout.EVENT.fields().check(0, code);
         }
 
         @Override
@@ -152,12 +147,12 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         int tick = LineLayout.TICK.readInt(b, off);
         LineLayout l = LineLayout.of(b[off]);
         return switch (l) {
-            case HEADER -> new Header(tick, l.read(0, b, off), l.read(1, b, off), l.read(2, b, off), l.read(3, b, off),
-                    l.field(4).read(b, off));
+            case HEADER -> new Header(tick, l.fields().read(0, b, off), l.fields().read(1, b, off), l.fields().read(2, b, off), l.fields().read(3, b, off),
+                    l.fields().get(4).read(b, off));
             case MAX, MIN, RAW -> new Sample(l == LineLayout.MAX ? SampleKind.MAX : l == LineLayout.MIN ? SampleKind.MIN
-                    : SampleKind.RAW, tick, l.read(0, b, off), l.read(1, b, off), l.read(2, b, off), l.read(3, b, off),
-                    l.read(4, b, off), l.read(5, b, off));
-            case EVENT -> new Event(tick, l.read(0, b, off));
+                    : SampleKind.RAW, tick, l.fields().read(0, b, off), l.fields().read(1, b, off), l.fields().read(2, b, off), l.fields().read(3, b, off),
+                    l.fields().read(4, b, off), l.fields().read(5, b, off));
+            case EVENT -> new Event(tick, l.fields().read(0, b, off));
         };
     }
 

@@ -6,8 +6,6 @@ import static org.netconsole.core.msg.Field.u24;
 import static org.netconsole.core.msg.Field.u32;
 import static org.netconsole.core.msg.Field.u8;
 
-import java.util.List;
-
 /**
  * The 16-byte line of PROTOCOL.md section 5, one layout per kind byte: after the kind (byte 0) and
  * {@link #TICK} (1..3), the kind's fields in wire order (the order of the record's components and
@@ -36,11 +34,11 @@ public enum LineLayout {
     }
 
     private final char kind;
-    private final Field[] fields;
+    private final Fields fields;
 
     LineLayout(char kind, Field... fields) {
         this.kind = kind;
-        this.fields = fields;
+        this.fields = new Fields(fields);
     }
 
     /** ax, ay, az in milli-g, mx, my, mz in units of 10 nT. */
@@ -59,24 +57,8 @@ public enum LineLayout {
         return kind;
     }
 
-    public List<Field> fields() {
-        return List.of(fields);
-    }
-
-    public Field field(int i) {
-        return fields[i];
-    }
-
-    public int fieldCount() {
-        return fields.length;
-    }
-
-    int read(int i, byte[] b, int off) {
-        return fields[i].readInt(b, off);
-    }
-
-    void check(int i, long v) {
-        fields[i].check(v);
+    public Fields fields() {
+        return fields;
     }
 
     /** Why the 16 bytes at {@code b[off]} are not a valid line, or null when they are. */
@@ -92,15 +74,7 @@ public enum LineLayout {
                 }
             }
         }
-        if (l == HEADER || l == EVENT) {
-            for (Field f : l.fields) {
-                String why = f.problem(f.read(b, off));
-                if (why != null) {
-                    return why;
-                }
-            }
-        }
-        return null;
+        return l.fields.problem(b, off);
     }
 
     /** A line of this kind at {@code tick} with {@code values} in wire order. */
@@ -109,7 +83,7 @@ public enum LineLayout {
         b[0] = (byte) kind;
         TICK.write(b, 0, tick);
         for (int i = 0; i < values.length; i++) {
-            fields[i].write(b, 0, values[i]);
+            fields.get(i).write(b, 0, values[i]);
         }
         return b;
     }

@@ -32,11 +32,7 @@ public sealed interface Message {
     /** NavMote -> broadcast: looking for a NetMote to dump to. */
     record NavPing(int navmote, int session, int linesPending, int batteryDeciVolt) implements Message {
         public NavPing {
-            MessageType t = MessageType.NAV_PING;
-            t.check(0, navmote);
-            t.check(1, session);
-            t.check(2, linesPending);
-            t.check(3, batteryDeciVolt);
+            MessageType.NAV_PING.fields().checkAll(navmote, session, linesPending, batteryDeciVolt);
         }
 
         public int am() {
@@ -55,10 +51,7 @@ public sealed interface Message {
     /** NetMote -> NavMote: I can take {@code freeLines} lines. */
     record NavPingReply(int netmote, int freeLines, int linkQuality) implements Message {
         public NavPingReply {
-            MessageType t = MessageType.NAV_PING_REPLY;
-            t.check(0, netmote);
-            t.check(1, freeLines);
-            t.check(2, linkQuality);
+            MessageType.NAV_PING_REPLY.fields().checkAll(netmote, freeLines, linkQuality);
         }
 
         public int am() {
@@ -77,10 +70,7 @@ public sealed interface Message {
     /** NavMote -> NetMote: one line of the session's dump. */
     record NavDump(int navmote, int session, int lineSeq, Line line) implements Message {
         public NavDump {
-            MessageType t = MessageType.NAV_DUMP;
-            t.check(0, navmote);
-            t.check(1, session);
-            t.check(3, lineSeq);
+            MessageType.NAV_DUMP.fields().checkAll(navmote, session, 0, lineSeq);
             if (line == null) {
                 throw new IllegalArgumentException("line is required");
             }
@@ -104,11 +94,7 @@ public sealed interface Message {
     /** NetMote -> NavMote: line {@code lineSeq} is stored. */
     record NavDumpAck(int netmote, int navmote, int session, int lineSeq) implements Message {
         public NavDumpAck {
-            MessageType t = MessageType.NAV_DUMP_ACK;
-            t.check(0, netmote);
-            t.check(1, navmote);
-            t.check(2, session);
-            t.check(3, lineSeq);
+            MessageType.NAV_DUMP_ACK.fields().checkAll(netmote, navmote, session, lineSeq);
         }
 
         public int am() {
@@ -127,12 +113,7 @@ public sealed interface Message {
     /** NetMote -> ... -> RelayMote: a stored line on its way out; {@code origin} is the NetMote that held it. */
     record Exfil(int origin, int navmote, int session, int hops, int lineSeq, Line line) implements Message {
         public Exfil {
-            MessageType t = MessageType.EXFIL;
-            t.check(0, origin);
-            t.check(1, navmote);
-            t.check(2, session);
-            t.check(3, hops);
-            t.check(4, lineSeq);
+            MessageType.EXFIL.fields().checkAll(origin, navmote, session, hops, lineSeq);
             if (line == null) {
                 throw new IllegalArgumentException("line is required");
             }
@@ -176,18 +157,9 @@ public sealed interface Message {
         public static final int MAX_NEIGHBOURS = 3;
 
         public Telemetry {
-            MessageType t = MessageType.TELEMETRY;
-            t.check(0, node);
-            t.check(1, parent);
-            t.check(2, hops);
-            t.check(3, rfPower);
-            t.check(4, seq);
-            t.check(5, globalTimeMs);
-            t.check(6, xDm);
-            t.check(7, yDm);
-            t.check(8, flags);
+            MessageType.TELEMETRY.fields().checkAll(node, parent, hops, rfPower, seq, globalTimeMs, xDm, yDm, flags);
             neighbours = List.copyOf(neighbours);
-            t.check(9, neighbours.size());
+            MessageType.TELEMETRY.fields().check(9, neighbours.size());
         }
 
         public int am() {
@@ -228,13 +200,7 @@ public sealed interface Message {
         public static final int TELEMETRY_INTERVAL = 0x04;
 
         public Control {
-            MessageType t = MessageType.CONTROL;
-            t.check(0, target);
-            t.check(1, command);
-            t.check(2, arg);
-            t.check(3, seq);
-            t.check(4, xDm);
-            t.check(5, yDm);
+            MessageType.CONTROL.fields().checkAll(target, command, arg, seq, xDm, yDm);
         }
 
         public int am() {
@@ -257,11 +223,7 @@ public sealed interface Message {
         public static final int BAD_ARGUMENT = 2;
 
         public ControlAck {
-            MessageType t = MessageType.CONTROL_ACK;
-            t.check(0, node);
-            t.check(1, seq);
-            t.check(2, command);
-            t.check(3, status);
+            MessageType.CONTROL_ACK.fields().checkAll(node, seq, command, status);
         }
 
         public int am() {

@@ -53,19 +53,13 @@ public enum MessageType {
     private final int am;
     private final int length;
     private final int lineAt;
-    private final Field[] fields;
-    private final boolean narrowed;
+    private final Fields fields;
 
     MessageType(int am, int length, int lineAt, Field... fields) {
         this.am = am;
         this.length = length;
         this.lineAt = lineAt;
-        this.fields = fields;
-        boolean n = false;
-        for (Field f : fields) {
-            n |= f.narrowed();
-        }
-        this.narrowed = n;
+        this.fields = new Fields(fields);
     }
 
     /** The layout of AM type {@code am}, or null when the protocol does not define it. */
@@ -87,26 +81,8 @@ public enum MessageType {
         return lineAt;
     }
 
-    public List<Field> fields() {
-        return List.of(fields);
-    }
-
-    /** Field {@code i} (wire order), without a list. */
-    public Field field(int i) {
-        return fields[i];
-    }
-
-    public int fieldCount() {
-        return fields.length;
-    }
-
-    /** Field {@code i}'s value in the payload at {@code p[off]}. */
-    int read(int i, byte[] p, int off) {
-        return fields[i].readInt(p, off);
-    }
-
-    void check(int i, long v) {
-        fields[i].check(v);
+    public Fields fields() {
+        return fields;
     }
 
     /**
@@ -127,16 +103,12 @@ public enum MessageType {
         if (len != length) {
             return lengthProblem(len, length);
         }
-        if (narrowed) {
-            for (Field f : fields) {
-                String why = f.problem(f.read(p, off));
-                if (why != null) {
-                    return why;
-                }
-            }
+        String why = fields.problem(p, off);
+        if (why != null) {
+            return why;
         }
         if (lineAt >= 0) {
-            String why = LineLayout.problem(p, off + lineAt);
+            why = LineLayout.problem(p, off + lineAt);
             if (why != null) {
                 return "bad line: " + why;
             }
@@ -151,8 +123,8 @@ public enum MessageType {
     /** A payload of this type's length (TELEMETRY's fixed part: add the neighbours) with {@code values} in wire order. */
     byte[] encode(int extra, long... values) {
         byte[] b = new byte[length + extra];
-        for (int i = 0; i < fields.length; i++) {
-            fields[i].write(b, 0, values[i]);
+        for (int i = 0; i < fields.count(); i++) {
+            fields.get(i).write(b, 0, values[i]);
         }
         return b;
     }

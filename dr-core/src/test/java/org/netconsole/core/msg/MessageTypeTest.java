@@ -29,7 +29,7 @@ class MessageTypeTest {
                 18, MessageType.CONTROL, 10, MessageType.CONTROL_ACK, 6);
         for (MessageType t : MessageType.values()) {
             int at = 0;
-            for (Field f : t.fields()) {
+            for (Field f : t.fields().list()) {
                 assertThat(f.offset()).as("%s.%s", t, f.name()).isEqualTo(at);
                 at += f.width();
             }
@@ -43,7 +43,7 @@ class MessageTypeTest {
         }
         for (LineLayout l : LineLayout.values()) {
             int at = LineLayout.TICK.offset() + LineLayout.TICK.width();
-            for (Field f : l.fields()) {
+            for (Field f : l.fields().list()) {
                 assertThat(f.offset()).as("%s.%s", l, f.name()).isEqualTo(at);
                 at += f.width();
             }
@@ -56,7 +56,7 @@ class MessageTypeTest {
     void theRecordsComponentsAreTheTablesFieldsInItsOrder() {
         for (MessageType t : MessageType.values()) {
             List<String> names = new ArrayList<>();
-            for (Field f : t.fields()) {
+            for (Field f : t.fields().list()) {
                 if (f.min() != f.max() && !(t == MessageType.TELEMETRY && f.name().equals("n"))) {
                     names.add(f.name()); // a reserved byte and the neighbour count are no components
                 }
@@ -89,7 +89,7 @@ class MessageTypeTest {
         if (second != null) {
             n.add(second);
         }
-        l.fields().forEach(f -> n.add(f.name()));
+        l.fields().list().forEach(f -> n.add(f.name()));
         return n;
     }
 
@@ -104,12 +104,12 @@ class MessageTypeTest {
             byte[] p = x.encodePayload();
             long[] expected = {x.origin(), x.navmote(), x.session(), x.hops(), x.lineSeq()};
             for (int k = 0; k < expected.length; k++) {
-                assertThat(MessageType.EXFIL.field(k).read(p, 0)).isEqualTo(expected[k]);
+                assertThat(MessageType.EXFIL.fields().get(k).read(p, 0)).isEqualTo(expected[k]);
             }
             Line.Sample s = (Line.Sample) x.line();
             long[] channels = {s.ax(), s.ay(), s.az(), s.mx(), s.my(), s.mz()};
             for (int k = 0; k < channels.length; k++) {
-                assertThat(LineLayout.RAW.field(k).read(p, MessageType.EXFIL.lineAt())).isEqualTo(channels[k]);
+                assertThat(LineLayout.RAW.fields().get(k).read(p, MessageType.EXFIL.lineAt())).isEqualTo(channels[k]);
             }
             assertThat(LineLayout.TICK.read(p, MessageType.EXFIL.lineAt())).isEqualTo(s.tick());
             assertThat(MessageCodec.decode(MessageType.EXFIL.am(), p)).isEqualTo(x);
@@ -117,9 +117,9 @@ class MessageTypeTest {
         Message.Telemetry t = new Message.Telemetry(7, 0xFFFF, 2, 0x0F, 9, 0xFFFFFFFFL, -32768, 32767, 5,
                 List.of(new Message.Neighbour(0x8001, 200), new Message.Neighbour(3, 0)));
         byte[] p = t.encodePayload();
-        assertThat(MessageType.TELEMETRY.field(5).read(p, 0)).isEqualTo(0xFFFFFFFFL);
-        assertThat(MessageType.TELEMETRY.field(6).read(p, 0)).isEqualTo(-32768);
-        assertThat(MessageType.TELEMETRY.field(9).read(p, 0)).isEqualTo(2);
+        assertThat(MessageType.TELEMETRY.fields().get(5).read(p, 0)).isEqualTo(0xFFFFFFFFL);
+        assertThat(MessageType.TELEMETRY.fields().get(6).read(p, 0)).isEqualTo(-32768);
+        assertThat(MessageType.TELEMETRY.fields().get(9).read(p, 0)).isEqualTo(2);
         assertThat(MessageType.NEIGHBOUR.get(0).read(p, 18 + 3)).isEqualTo(3);
         assertThat(MessageCodec.decode(t.am(), p)).isEqualTo(t);
     }

@@ -66,10 +66,10 @@ public final class DumpFormat {
             TYPES[am] = t == null ? TYPE_NULL : ascii("\",\"type\":\"" + t.name() + "\"");
         }
         for (MessageType t : MessageType.values()) {
-            KEYS[t.ordinal()] = keys(t.fields(), true);
+            KEYS[t.ordinal()] = keys(t.fields().list(), true);
         }
         for (LineLayout l : LineLayout.values()) {
-            LINE_KEYS[l.ordinal()] = keys(l.fields(), false);
+            LINE_KEYS[l.ordinal()] = keys(l.fields().list(), false);
         }
     }
 
@@ -198,14 +198,14 @@ public final class DumpFormat {
     /** A valid payload's {@code fields} object, by its type's layout. */
     private static void appendFields(AsciiBuffer b, MessageType t, byte[] bytes, int p) {
         byte[][] keys = KEYS[t.ordinal()];
-        for (int i = 0, n = t.fieldCount(); i < n; i++) {
-            b.append(keys[i]).append(t.field(i).read(bytes, p));
+        for (int i = 0, n = t.fields().count(); i < n; i++) {
+            b.append(keys[i]).append(t.fields().get(i).read(bytes, p));
         }
         if (t.lineAt() >= 0) {
             appendLine(b, bytes, p + t.lineAt());
         } else if (t == MessageType.TELEMETRY) {
             b.append(NEIGHBOURS);
-            int count = (int) t.field(t.fieldCount() - 1).read(bytes, p);
+            int count = (int) t.fields().get(t.fields().count() - 1).read(bytes, p);
             for (int k = 0; k < count; k++) {
                 if (k > 0) {
                     b.append(',');
@@ -226,8 +226,8 @@ public final class DumpFormat {
         LineLayout l = LineLayout.of(bytes[at]);
         b.append(LINE_KIND).append(l.kind()).append(TICK).append(LineLayout.TICK.read(bytes, at));
         byte[][] keys = LINE_KEYS[l.ordinal()];
-        for (int i = 0, n = l.fieldCount(); i < n; i++) {
-            b.append(keys[i]).append(l.field(i).read(bytes, at));
+        for (int i = 0, n = l.fields().count(); i < n; i++) {
+            b.append(keys[i]).append(l.fields().get(i).read(bytes, at));
         }
         b.append('}');
     }

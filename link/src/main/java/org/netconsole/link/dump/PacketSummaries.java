@@ -12,7 +12,7 @@ import org.netconsole.core.msg.MessageType;
  * values (volts, metres, hertz) by the scales and units of the layouts ({@link MessageType}).
  */
 public final class PacketSummaries {
-    private static final Field BATTERY = MessageType.NAV_PING.field(3);
+    private static final Field BATTERY = MessageType.NAV_PING.fields().get(3);
 
     private PacketSummaries() {
     }
@@ -54,8 +54,8 @@ public final class PacketSummaries {
 
     /** Fields {@code i} and {@code i + 1} of {@code t}, east and north, in their unit: "(12.5 m, -3.0 m)". */
     private static String position(MessageType t, int i, int x, int y) {
-        Field e = t.field(i);
-        Field n = t.field(i + 1);
+        Field e = t.fields().get(i);
+        Field n = t.fields().get(i + 1);
         return String.format("(%.1f %s, %.1f %s)", e.physical(x), e.unit(), n.physical(y), n.unit());
     }
 
@@ -87,9 +87,9 @@ public final class PacketSummaries {
     static String line(Line l) {
         if (l instanceof Line.Header h) {
             LineLayout hl = LineLayout.HEADER;
-            return String.format("header, %.2f %s, start (%.1f %s, %.1f %s)", hl.field(1).physical(h.rateCentiHz()),
-                    hl.field(1).unit(), hl.field(2).physical(h.startXDm()), hl.field(2).unit(),
-                    hl.field(3).physical(h.startYDm()), hl.field(3).unit());
+            return String.format("header, %.2f %s, start (%.1f %s, %.1f %s)", hl.fields().get(1).physical(h.rateCentiHz()),
+                    hl.fields().get(1).unit(), hl.fields().get(2).physical(h.startXDm()), hl.fields().get(2).unit(),
+                    hl.fields().get(3).physical(h.startYDm()), hl.fields().get(3).unit());
         } else if (l instanceof Line.Sample s) {
             return String.format("%c tick %d az %d mg", s.kind(), s.tick(), s.az());
         }
