@@ -4,6 +4,9 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
+import java.util.zip.CRC32C;
+import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.wire.PacketView;
 
 /**
  * A growable byte buffer for text output written byte by byte: constants, decimal numbers, hex and
@@ -11,10 +14,16 @@ import java.util.Arrays;
  */
 public final class AsciiBuffer {
     private static final byte[] HEX_LOWER = "0123456789abcdef".getBytes(StandardCharsets.US_ASCII);
+    // Both hex digits of each byte value: one table look-up per byte.
+    private static final byte[] HEX_PAIRS = new byte[512];
     // Two ASCII digits for each of 0..99: half as many divisions as one digit at a time.
     private static final byte[] PAIRS = new byte[200];
 
     static {
+        for (int i = 0; i < 256; i++) {
+            HEX_PAIRS[2 * i] = HEX_LOWER[i >>> 4];
+            HEX_PAIRS[2 * i + 1] = HEX_LOWER[i & 0xF];
+        }
         for (int i = 0; i < 100; i++) {
             PAIRS[2 * i] = (byte) ('0' + i / 10);
             PAIRS[2 * i + 1] = (byte) ('0' + i % 10);
@@ -23,8 +32,10 @@ public final class AsciiBuffer {
 
     private byte[] buf;
     private int size;
-    private final long[] values = new long[16];
-    private byte[] scratch = new byte[0];
+    private final PacketView view = new PacketView();
+    private final byte[] content = new byte[PacketView.MAX_CONTENT];
+    private final CRC32C crc = new CRC32C();
+    private final byte[] tail = new byte[16];
 
     public AsciiBuffer(int capacity) {
         buf = new byte[Math.max(64, capacity)];
@@ -65,6 +76,9 @@ public final class AsciiBuffer {
 
     /** Decimal, as Long.toString writes it. */
     public AsciiBuffer append(long v) {
+        if (v == (int) v) {
+            return append((int) v); // nearly every field: int arithmetic, digits counted by comparisons
+        }
         ensure(20);
         if (v < 0) {
             if (v == Long.MIN_VALUE) {
@@ -94,28 +108,51 @@ public final class AsciiBuffer {
         return this;
     }
 
-    /** A scratch array for {@link #appendPairs}: fill it, then write the key/value pairs in one loop. */
-    public long[] values() {
-        return values;
-    }
-
-    /** A scratch array of at least {@code n} bytes for a writer's own use within one append (a line's crc input). */
-    public byte[] scratch(int n) {
-        if (scratch.length < n) {
-            scratch = new byte[n];
+    /** Decimal, as Integer.toString writes it. */
+    public AsciiBuffer append(int v) {
+        if (v == Integer.MIN_VALUE) {
+            return append(ascii(Integer.toString(v)));
         }
-        return scratch;
-    }
-
-    /**
-     * {@code keys[from + i]} then {@code values()[i]} in decimal, for i in 0..n-1: one loop for a
-     * message's fields instead of a number writer inlined at each, so the JIT has less to compile.
-     */
-    public AsciiBuffer appendPairs(byte[][] keys, int from, int n) {
-        for (int i = 0; i < n; i++) {
-            append(keys[from + i]).append(values[i]);
+        ensure(11);
+        byte[] out = buf;
+        int at = size;
+        if (v < 0) {
+            out[at++] = '-';
+            v = -v;
         }
+        int end = at + (v < 100000 ? v < 100 ? v < 10 ? 1 : 2 : v < 1000 ? 3 : v < 10000 ? 4 : 5
+                : v < 10000000 ? v < 1000000 ? 6 : 7 : v < 100000000 ? 8 : v < 1000000000 ? 9 : 10);
+        int p = end;
+        while (v >= 100) {
+            int q = v / 100;
+            int r = 2 * (v - 100 * q);
+            v = q;
+            out[--p] = PAIRS[r + 1];
+            out[--p] = PAIRS[r];
+        }
+        if (v >= 10) {
+            out[--p] = PAIRS[2 * v + 1];
+            out[--p] = PAIRS[2 * v];
+        } else {
+            out[--p] = (byte) ('0' + v);
+        }
+        size = end;
         return this;
+    }
+
+    /** The view {@link DumpFormat} and {@link ListenFormat} write a packet held as records through (its bytes in a scratch array). */
+    PacketView view(ReceivedPacket p) {
+        return view.of(p.offset(), p.timeMicros(), p.kind(), p.token(), p.packet(), content);
+    }
+
+    /** A CRC-32C for a writer's use within one append, reset by the writer. */
+    CRC32C crc32c() {
+        return crc;
+    }
+
+    /** Sixteen scratch bytes for a writer's use within one append (a line crc's offset and time). */
+    byte[] tail() {
+        return tail;
     }
 
     /** One byte as two lowercase hex digits. */
@@ -127,11 +164,21 @@ public final class AsciiBuffer {
     }
 
     public AsciiBuffer appendHex(byte[] bytes) {
-        ensure(2 * bytes.length);
-        for (byte b : bytes) {
-            buf[size++] = HEX_LOWER[(b >>> 4) & 0xF];
-            buf[size++] = HEX_LOWER[b & 0xF];
+        return appendHex(bytes, 0, bytes.length);
+    }
+
+    /** {@code n} bytes from {@code bytes[off]} as lowercase hex. */
+    public AsciiBuffer appendHex(byte[] bytes, int off, int n) {
+        ensure(2 * n);
+        byte[] out = buf;
+        int at = size;
+        for (int i = off, end = off + n; i < end; i++) {
+            int x = 2 * (bytes[i] & 0xFF);
+            out[at] = HEX_PAIRS[x];
+            out[at + 1] = HEX_PAIRS[x + 1];
+            at += 2;
         }
+        size = at;
         return this;
     }
 
