@@ -17,6 +17,7 @@ import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.StepTable;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryBuffer;
@@ -45,11 +46,11 @@ public final class DeadReckoning {
 
     /**
      * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
-     * Weinberg with {@link TiltCompensation#TYPICAL_K}, not the K knob: steps 3-6 stay a function of the knobs alone
+     * Weinberg with {@link Weinberg#DEFAULT_K}, not the K knob: steps 3-6 stay a function of the knobs alone
      * (the GUI's K slider and {@code process --k} give the same headings).
      */
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
-        double k = TiltCompensation.TYPICAL_K;
+        double k = Weinberg.DEFAULT_K;
         Line.Header header = session.header().orElse(null);
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;

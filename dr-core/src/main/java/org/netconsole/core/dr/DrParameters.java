@@ -1,6 +1,7 @@
 package org.netconsole.core.dr;
 
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
 /**
@@ -34,7 +35,7 @@ public record DrParameters(double k, double declinationDeg, double rotationDeg, 
     }
 
     public static DrParameters defaults() {
-        return new DrParameters(TrajectoryParams.DEFAULT_K, 0, 0, Double.NaN, Double.NaN,
+        return new DrParameters(Weinberg.DEFAULT_K, 0, 0, Double.NaN, Double.NaN,
                 CalibrationChoice.AUTO, DetectorSettings.DEFAULTS);
     }
 

@@ -2,6 +2,7 @@ package org.netconsole.core.heading;
 
 import java.util.List;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 
 /**
  * Tilt compensation of ALGORITHM.md section 4, with gravity taken over a stride instead of the
@@ -19,7 +20,7 @@ import org.netconsole.core.step.Extremum;
  * towards the centre: the accelerometer then reads gravity tilted inwards by atan(v*omega/g), about
  * 5 degrees on a 1.5 m calibration circle, and that error looks like a hard-iron offset to the
  * calibration. So a first pass estimates the turn rate omega from the headings of the neighbouring
- * extrema and the speed v from the step lengths (Weinberg at the typical {@link #TYPICAL_K}: 4% off in K is
+ * extrema and the speed v from the step lengths (Weinberg at the typical {@link Weinberg#DEFAULT_K}: 4% off in K is
  * 4% of the correction, on a tight fast circle 0.3 deg of tilt), and a second pass removes v*omega along the
  * horizontal right axis before compensating.
  *
@@ -51,8 +52,6 @@ import org.netconsole.core.step.Extremum;
  * centripetal correction.
  */
 public final class TiltCompensation {
-    /** K used only to size the centripetal correction (paper Table II: 0.50..0.57). */
-    public static final double TYPICAL_K = 0.55;
     /**
      * Extrema at each end of a bout (two steps) whose own stride means hold the speeding up or slowing
      * down of starting and stopping.
@@ -77,7 +76,7 @@ public final class TiltCompensation {
      */
     public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, boolean[] lostBefore,
                                   double[] hx, double[] hy, double[] hz) {
-        compensate(ext, maxGapTicks, sampleRateHz, TYPICAL_K, lostBefore, null, hx, hy, hz);
+        compensate(ext, maxGapTicks, sampleRateHz, Weinberg.DEFAULT_K, lostBefore, null, hx, hy, hz);
     }
 
     /**
@@ -158,8 +157,7 @@ public final class TiltCompensation {
             }
             double dt = (ext.get(b).tick() - ext.get(a).tick()) / sampleRateHz;
             double omega = turn / dt; // rad/s, clockwise positive
-            double stepLength = weinbergK * Math.pow(Math.max(0, ext.get(k & ~1).az()
-                    - ext.get(Math.min(n - 1, k | 1)).az()), 0.25);
+            double stepLength = Weinberg.length(weinbergK, ext.get(k & ~1).az(), ext.get(Math.min(n - 1, k | 1)).az());
             double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
             double ac = v * omega;
             // reading = gravity - acceleration; the centripetal part points right when turning clockwise, along the

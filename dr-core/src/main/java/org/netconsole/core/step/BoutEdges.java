@@ -7,7 +7,7 @@ import java.util.List;
 /**
  * Issue 12 section 3: steps at a walking bout's edges that real lower-back recordings show are not
  * steps, recognised by what every walking step carries and they lack (docs/DEAD_RECKONING.md section 2,
- * "Bout edges"). Runs on the final pairs.
+ * "Bout edges"). The last pass of {@link StepDetector}: runs on the final pairs.
  *
  * <ul>
  *   <li>Before the first heel strike the pelvis drops as the weight shifts onto the stance leg (gait
@@ -65,8 +65,9 @@ final class BoutEdges {
     }
 
     /** The pairs kept; those dropped get {@link RejectReason#STANDING}. {@code bout[k]}: the bout index of pair k. */
-    static List<int[]> trim(List<Extremum> c, List<int[]> paired, int[] bout, RejectReason[] reason, boolean[] orphan,
-                            double rate) {
+    static List<StepPair> trim(Candidates s, List<StepPair> paired, int[] bout) {
+        List<Extremum> c = s.c;
+        double rate = s.rate;
         int n = paired.size();
         if (n < MIN_STEPS) {
             return paired;
@@ -83,7 +84,7 @@ final class BoutEdges {
         List<Double> sw = new ArrayList<>();
         List<Double> sy = new ArrayList<>();
         for (int k = 0; k < n; k++) {
-            swing[k] = az(c, paired.get(k)[0]) - az(c, paired.get(k)[1]);
+            swing[k] = az(c, paired.get(k).max()) - az(c, paired.get(k).min());
             sway[k] = sway(c, paired, bout, k);
             if (!edge[k]) {
                 sw.add(swing[k]);
@@ -98,7 +99,7 @@ final class BoutEdges {
         List<Double> per = new ArrayList<>();
         for (int k = 1; k < n; k++) {
             if (!edge[k] && bout[k - 1] == bout[k]) {
-                per.add((double) c.get(paired.get(k)[0]).tick() - c.get(paired.get(k - 1)[0]).tick());
+                per.add((double) c.get(paired.get(k).max()).tick() - c.get(paired.get(k - 1).max()).tick());
             }
         }
         double period = per.isEmpty() ? 0 : median(per);
@@ -133,11 +134,11 @@ final class BoutEdges {
                 while (strike > k && swing[strike] < 0.5 * boutSwing) {
                     strike--;
                 }
-                double spacing = c.get(paired.get(q)[0]).tick() - c.get(paired.get(strike)[0]).tick();
+                double spacing = c.get(paired.get(q).max()).tick() - c.get(paired.get(strike).max()).tick();
                 boolean all = !(spacing <= LATE * period);
                 // so late after the step before and so small it is no walking step, sway or not (the pelvis coming back
                 // over both feet sways too: a real lower back, 76 mg, 1.4 periods late)
-                boolean small = !(c.get(paired.get(q)[0]).tick() - c.get(paired.get(q - 1)[0]).tick() <= LATE_FAR * period);
+                boolean small = !(c.get(paired.get(q).max()).tick() - c.get(paired.get(q - 1).max()).tick() <= LATE_FAR * period);
                 for (int r = q; r <= e && (all || small); r++) {
                     all &= swing[r] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
                             && (r > q || Double.isNaN(sway[r]) || !(sway[r] >= SETTLE_SWAY * swayMed));
@@ -152,12 +153,12 @@ final class BoutEdges {
             }
             k = e + 1;
         }
-        List<int[]> out = new ArrayList<>(n);
+        List<StepPair> out = new ArrayList<>(n);
         for (int q = 0; q < n; q++) {
             if (drop[q]) {
-                for (int x : paired.get(q)) {
-                    reason[x] = RejectReason.STANDING;
-                    orphan[x] = false;
+                for (int x : new int[] {paired.get(q).max(), paired.get(q).min()}) {
+                    s.reason[x] = RejectReason.STANDING;
+                    s.orphan[x] = false;
                 }
             } else {
                 out.add(paired.get(q));
@@ -174,7 +175,7 @@ final class BoutEdges {
      * it and all before it are standing (weight shifts and fidgets come at their own
      * slow pace, 1.2 s apart on a real lower back walking 0.57 s steps; gait initiation keeps the beat).
      */
-    private static void offBeatStart(List<Extremum> c, List<int[]> paired, int k, int e, double[] swing, double boutSwing,
+    private static void offBeatStart(List<Extremum> c, List<StepPair> paired, int k, int e, double[] swing, double boutSwing,
                                      double period, boolean[] drop) {
         if (!(period > 0)) {
             return;
@@ -190,10 +191,10 @@ final class BoutEdges {
         List<Double> tops = new ArrayList<>();
         List<Double> bottoms = new ArrayList<>();
         for (int q = first; q <= e && tops.size() < 16; q++) {
-            tops.add(az(c, paired.get(q)[0]));
-            bottoms.add(az(c, paired.get(q)[1]));
+            tops.add(az(c, paired.get(q).max()));
+            bottoms.add(az(c, paired.get(q).min()));
             if (q > first) {
-                beat.add((double) c.get(paired.get(q)[0]).tick() - c.get(paired.get(q - 1)[0]).tick());
+                beat.add((double) c.get(paired.get(q).max()).tick() - c.get(paired.get(q - 1).max()).tick());
             }
         }
         if (beat.size() >= 3) {
@@ -202,9 +203,9 @@ final class BoutEdges {
         double top = median(tops);
         double mid = (top + median(bottoms)) / 2; // g cos(tilt): the walk's mean az, the standing level
         for (int q = first - 1; q >= k; q--) {
-            double d = c.get(paired.get(q + 1)[0]).tick() - c.get(paired.get(q)[0]).tick();
+            double d = c.get(paired.get(q + 1).max()).tick() - c.get(paired.get(q).max()).tick();
             // a heel strike rises over IMPACT of the walk's; a weaker one (gait initiation) must come right in the beat
-            double rise = (az(c, paired.get(q)[0]) - mid) / (top - mid);
+            double rise = (az(c, paired.get(q).max()) - mid) / (top - mid);
             boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period;
             if (d > START_BEAT * period || d < period / START_BEAT || !strike) {
                 for (int r = k; r <= q; r++) {
@@ -221,7 +222,7 @@ final class BoutEdges {
      * sides (pivot steps of a turn that the turn bridge could not join stay): weight shifts before a walk, turning in
      * place after it, fidgets during a long stop.
      */
-    private static boolean standingBout(List<Extremum> c, List<int[]> paired, int[] bout, int k, int e, double[] swing,
+    private static boolean standingBout(List<Extremum> c, List<StepPair> paired, int[] bout, int k, int e, double[] swing,
                                         double swingMed, double rate) {
         if (e - k + 1 > STAND_MAX) {
             return false;
@@ -231,30 +232,30 @@ final class BoutEdges {
                 return false;
             }
         }
-        boolean before = k > 0 && c.get(paired.get(k)[0]).tick() - c.get(paired.get(k - 1)[1]).tick() <= TURN_S * rate;
+        boolean before = k > 0 && c.get(paired.get(k).max()).tick() - c.get(paired.get(k - 1).min()).tick() <= TURN_S * rate;
         boolean after = e + 1 < paired.size()
-                && c.get(paired.get(e + 1)[0]).tick() - c.get(paired.get(e)[1]).tick() <= TURN_S * rate;
+                && c.get(paired.get(e + 1).max()).tick() - c.get(paired.get(e).min()).tick() <= TURN_S * rate;
         return !(before && after);
     }
 
     /** Drops up to START_MAX pairs at the start of bout [k, e] whose maximum shows no heel-strike impact. */
-    private static void trimStart(List<Extremum> c, List<int[]> paired, int k, int e, boolean[] drop) {
-        int first = paired.get(k)[0];
+    private static void trimStart(List<Extremum> c, List<StepPair> paired, int k, int e, boolean[] drop) {
+        int first = paired.get(k).max();
         double level = standingLevel(c, first);
         if (Double.isNaN(level) || e - k + 1 < 2 * START_MAX + 2) {
             return;
         }
         List<Double> rise = new ArrayList<>();
         for (int q = k + START_MAX; q <= e; q++) {
-            rise.add(az(c, paired.get(q)[0]) - level);
+            rise.add(az(c, paired.get(q).max()) - level);
         }
         double med = median(rise);
         if (!(med > 0)) {
             return;
         }
         for (int q = k; q < k + START_MAX; q++) {
-            double up = az(c, paired.get(q)[0]) - level;
-            double dip = level - az(c, paired.get(q)[1]);
+            double up = az(c, paired.get(q).max()) - level;
+            double dip = level - az(c, paired.get(q).min());
             if (!(up < IMPACT * med && up < DIP_RATIO * dip)) {
                 break;
             }
@@ -282,13 +283,13 @@ final class BoutEdges {
      * when the three alternate (walking sways left and right, so it lies far on one side), 0 when they drift one
      * way; NaN without two such minima.
      */
-    private static double sway(List<Extremum> c, List<int[]> paired, int[] bout, int k) {
+    private static double sway(List<Extremum> c, List<StepPair> paired, int[] bout, int k) {
         if (k < 2 || bout[k - 1] != bout[k] || bout[k - 2] != bout[k]) {
             return Double.NaN;
         }
-        double a = c.get(paired.get(k)[1]).ay();
-        double b = c.get(paired.get(k - 1)[1]).ay();
-        double d = c.get(paired.get(k - 2)[1]).ay();
+        double a = c.get(paired.get(k).min()).ay();
+        double b = c.get(paired.get(k - 1).min()).ay();
+        double d = c.get(paired.get(k - 2).min()).ay();
         // a drift to one side (the pelvis coming back over both feet) is no sway: walking turns back
         return Math.signum(a - b) == Math.signum(b - d) ? 0 : Math.abs(a - (b + d) / 2);
     }

@@ -47,14 +47,7 @@ public record DetectorSettings(double minDelta, double relativeThreshold, double
                                double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
                                int swingWindow, double turnMaxS, double turnMinDeg, double turnPeriodRatio,
                                double turnMinSwing, int endMaxSteps, double endMinSwing) {
-    private static final double TURN_MAX_S = 8.0;
-    private static final double TURN_MIN_DEG = 60.0;
-    private static final double TURN_PERIOD_RATIO = 1.7;
-    private static final double TURN_MIN_SWING = 0.05;
-    private static final int END_MAX_STEPS = 3;
-    private static final double END_MIN_SWING = 0.08;
-    public static final DetectorSettings DEFAULTS = new DetectorSettings(0.15, 0.10, 0.25, 0.5, 1.0, 1.5, 3.0, 16, 8,
-            TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_RATIO, TURN_MIN_SWING, END_MAX_STEPS, END_MIN_SWING);
+    public static final DetectorSettings DEFAULTS = new Builder().build();
 
     public DetectorSettings {
         if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)
@@ -66,23 +59,121 @@ public record DetectorSettings(double minDelta, double relativeThreshold, double
         }
     }
 
-    /** The rules (a)-(c) knobs, with the default turn bridge. */
-    public DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
-                            double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow, int swingWindow) {
-        this(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS, stopFactor, baselineWindow,
-                swingWindow, TURN_MAX_S, TURN_MIN_DEG, TURN_PERIOD_RATIO, TURN_MIN_SWING, END_MAX_STEPS, END_MIN_SWING);
+    /** A builder holding the defaults. */
+    public static Builder builder() {
+        return new Builder();
     }
 
-    /** The same settings with the turn bridge's knobs replaced ({@code turnMaxS} 0: no bridge). */
-    public DetectorSettings withTurnBridge(double maxS, double minDeg, double periodRatio, double minSwing) {
-        return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
-                stopFactor, baselineWindow, swingWindow, maxS, minDeg, periodRatio, minSwing, endMaxSteps, endMinSwing);
+    /** A builder holding these settings. */
+    public Builder toBuilder() {
+        return new Builder(this);
     }
 
-    /** The same settings with the bout-end knobs replaced ({@code maxSteps} 0: bouts end where rule (a) ends them). */
-    public DetectorSettings withBoutEnds(int maxSteps, double minSwing) {
-        return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
-                stopFactor, baselineWindow, swingWindow, turnMaxS, turnMinDeg, turnPeriodRatio, turnMinSwing, maxSteps,
-                minSwing);
+    /** Named construction of {@link DetectorSettings}; unset knobs keep their defaults (or the copied settings'). */
+    public static final class Builder {
+        private double minDelta = 0.15;
+        private double relativeThreshold = 0.10;
+        private double minPeriodS = 0.25;
+        private double periodFraction = 0.5;
+        private double maxHalfStepS = 1.0;
+        private double stopMinS = 1.5;
+        private double stopFactor = 3.0;
+        private int baselineWindow = 16;
+        private int swingWindow = 8;
+        private double turnMaxS = 8.0;
+        private double turnMinDeg = 60.0;
+        private double turnPeriodRatio = 1.7;
+        private double turnMinSwing = 0.05;
+        private int endMaxSteps = 3;
+        private double endMinSwing = 0.08;
+
+        private Builder() {
+        }
+
+        private Builder(DetectorSettings d) {
+            minDelta = d.minDelta;
+            relativeThreshold = d.relativeThreshold;
+            minPeriodS = d.minPeriodS;
+            periodFraction = d.periodFraction;
+            maxHalfStepS = d.maxHalfStepS;
+            stopMinS = d.stopMinS;
+            stopFactor = d.stopFactor;
+            baselineWindow = d.baselineWindow;
+            swingWindow = d.swingWindow;
+            turnMaxS = d.turnMaxS;
+            turnMinDeg = d.turnMinDeg;
+            turnPeriodRatio = d.turnPeriodRatio;
+            turnMinSwing = d.turnMinSwing;
+            endMaxSteps = d.endMaxSteps;
+            endMinSwing = d.endMinSwing;
+        }
+
+        public Builder minDelta(double v) {
+            minDelta = v;
+            return this;
+        }
+
+        public Builder relativeThreshold(double v) {
+            relativeThreshold = v;
+            return this;
+        }
+
+        public Builder minPeriodS(double v) {
+            minPeriodS = v;
+            return this;
+        }
+
+        public Builder periodFraction(double v) {
+            periodFraction = v;
+            return this;
+        }
+
+        public Builder maxHalfStepS(double v) {
+            maxHalfStepS = v;
+            return this;
+        }
+
+        public Builder stopMinS(double v) {
+            stopMinS = v;
+            return this;
+        }
+
+        public Builder stopFactor(double v) {
+            stopFactor = v;
+            return this;
+        }
+
+        public Builder baselineWindow(int v) {
+            baselineWindow = v;
+            return this;
+        }
+
+        public Builder swingWindow(int v) {
+            swingWindow = v;
+            return this;
+        }
+
+        /** The turn bridge's knobs ({@code maxS} 0: no bridge). */
+        public Builder turnBridge(double maxS, double minDeg, double periodRatio, double minSwing) {
+            turnMaxS = maxS;
+            turnMinDeg = minDeg;
+            turnPeriodRatio = periodRatio;
+            turnMinSwing = minSwing;
+            return this;
+        }
+
+        /** The bout-end knobs ({@code maxSteps} 0: bouts end where rule (a) ends them). */
+        public Builder boutEnds(int maxSteps, double minSwing) {
+            endMaxSteps = maxSteps;
+            endMinSwing = minSwing;
+            return this;
+        }
+
+        /** The settings; out-of-range knobs throw {@link IllegalArgumentException}. */
+        public DetectorSettings build() {
+            return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
+                    stopFactor, baselineWindow, swingWindow, turnMaxS, turnMinDeg, turnPeriodRatio, turnMinSwing,
+                    endMaxSteps, endMinSwing);
+        }
     }
 }

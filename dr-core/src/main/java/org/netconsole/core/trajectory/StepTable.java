@@ -12,6 +12,7 @@ import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 
 /**
  * The cached result of the expensive stages, laid out so that steps 3-6 (length, heading,
@@ -138,7 +139,7 @@ public final class StepTable {
             Extremum mn = steps.minima().get(i);
             minSeq[i] = mn.seq();
             minTick[i] = mn.tick();
-            f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
+            f[i] = Weinberg.factor(mx.az(), mn.az());
         }
         Gaps gaps = new Gaps(session, settings.minDelta());
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);

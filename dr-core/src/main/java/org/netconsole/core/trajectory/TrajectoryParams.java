@@ -1,6 +1,7 @@
 package org.netconsole.core.trajectory;
 
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.step.Weinberg;
 
 /**
  * The operator's knobs (ALGORITHM.md section 6): everything steps 3-6 depend on.
@@ -16,7 +17,6 @@ import org.netconsole.core.heading.CompassCalibration;
  */
 public record TrajectoryParams(double k, double declinationDeg, double rotationDeg, double startEast,
                                double startNorth, CompassCalibration calibration, boolean bridge) {
-    public static final double DEFAULT_K = 0.55;
     /** Bridging of disturbed stretches unless asked otherwise ({@code --no-bridge}). */
     public static final boolean DEFAULT_BRIDGE = true;
 
@@ -36,7 +36,7 @@ public record TrajectoryParams(double k, double declinationDeg, double rotationD
     }
 
     public static TrajectoryParams defaults() {
-        return new TrajectoryParams(DEFAULT_K, 0, 0, Double.NaN, Double.NaN, CompassCalibration.NONE);
+        return new TrajectoryParams(Weinberg.DEFAULT_K, 0, 0, Double.NaN, Double.NaN, CompassCalibration.NONE);
     }
 
     public TrajectoryParams withK(double newK) {

@@ -9,6 +9,7 @@ import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 
 /**
  * The calibration circle's centripetal correction made self-consistent: a level sensor walking a tight circle
@@ -25,12 +26,12 @@ class CircleAttitudeTest {
 
     /**
      * Two turns clockwise of a circle of {@code radius} m with steps of {@code period} s whose Weinberg length
-     * at {@link TiltCompensation#TYPICAL_K} gives the speed; each extremum's accelerometer mean holds gravity,
+     * at {@link Weinberg#DEFAULT_K} gives the speed; each extremum's accelerometer mean holds gravity,
      * the step's swing and the centripetal acceleration v^2/r to the right, its magnetometer the field at the
      * heading reached plus {@link #HARD}.
      */
     static List<Extremum> circle(double radius, double period, double swing) {
-        double length = TiltCompensation.TYPICAL_K * Math.pow(swing, 0.25);
+        double length = Weinberg.length(Weinberg.DEFAULT_K, swing, 0);
         double v = length / period;
         double omega = v / radius;
         double ac = v * omega;
@@ -72,7 +73,7 @@ class CircleAttitudeTest {
         TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
         double[] before = ring(hx, hy);
         double[] span = {ext.get(0).tick() / RATE, ext.get(n - 1).tick() / RATE};
-        CircleAttitude.selfConsistentTurns(ext, 30, RATE, TiltCompensation.TYPICAL_K, lost, span, hx, hy, hz);
+        CircleAttitude.selfConsistentTurns(ext, 30, RATE, Weinberg.DEFAULT_K, lost, span, hx, hy, hz);
         return new double[][] {before, ring(hx, hy)};
     }
 

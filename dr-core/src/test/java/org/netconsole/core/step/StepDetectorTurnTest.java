@@ -50,9 +50,9 @@ class StepDetectorTurnTest {
         return end;
     }
 
-    private static final DetectorSettings RULES_ONLY = DetectorSettings.DEFAULTS.withTurnBridge(0, 60, 1.7, 0.02)
-            .withBoutEnds(0, 0.08);
-    private static final DetectorSettings BRIDGE_ONLY = DetectorSettings.DEFAULTS.withBoutEnds(0, 0.08);
+    private static final DetectorSettings RULES_ONLY = DetectorSettings.builder().turnBridge(0, 60, 1.7, 0.02)
+            .boutEnds(0, 0.08).build();
+    private static final DetectorSettings BRIDGE_ONLY = DetectorSettings.builder().boutEnds(0, 0.08).build();
 
     /** 12 steps, a U-turn of 4 short slow steps (12 mg half-swing, below the 15 mg floor), 12 steps back. */
     private static List<Extremum> uTurn(double turnHeadingDeg) {

@@ -12,6 +12,7 @@ import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
 
@@ -115,7 +116,7 @@ public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioT
      */
     static double[] heading(PreparedSession s, CompassCalibration cal, DoubleFunction<double[]> truePosition,
                             double declinationDeg, double rotationDeg, double fromS) {
-        Trajectory t = s.trajectory(new TrajectoryParams(TrajectoryParams.DEFAULT_K, declinationDeg, rotationDeg,
+        Trajectory t = s.trajectory(new TrajectoryParams(Weinberg.DEFAULT_K, declinationDeg, rotationDeg,
                 Double.NaN, Double.NaN, cal));
         double[] err = new double[t.count()];
         int m = 0;

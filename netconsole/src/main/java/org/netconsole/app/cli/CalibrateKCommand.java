@@ -19,6 +19,7 @@ import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.RotationEstimate;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -105,8 +106,8 @@ public final class CalibrateKCommand implements Callable<Integer> {
                 Plural.of(r.walkSteps(), "step"));
         if (s.isPresent() && s.get().impossible()) {
             throw new Cli.UserException(over + " gives " + s.get().message() + ": the capture holds another walk (about "
-                    + Plausibility.num(TrajectoryParams.DEFAULT_K / r.k() * distance) + " m at K "
-                    + Plausibility.num(TrajectoryParams.DEFAULT_K) + ") or the distance is wrong");
+                    + Plausibility.num(Weinberg.DEFAULT_K / r.k() * distance) + " m at K "
+                    + Plausibility.num(Weinberg.DEFAULT_K) + ") or the distance is wrong");
         }
         List<String> w = new ArrayList<>();
         s.ifPresent(f -> w.add(over + " gives " + f.message()));

@@ -12,6 +12,7 @@ import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.TrajectoryParams;
 import picocli.CommandLine.Option;
 
@@ -20,7 +21,7 @@ public final class DrOptions {
     @Option(names = "--k", paramLabel = "K", converter = Numbers.WeinbergK.class,
             description = "Weinberg K, 0 < K <= 3 (default ${DEFAULT-VALUE}; calibrate with calibrate-k; a warning "
                     + "outside the usual 0.3-0.8)")
-    double k = TrajectoryParams.DEFAULT_K;
+    double k = Weinberg.DEFAULT_K;
 
     @Option(names = "--declination", paramLabel = "DEG", converter = Numbers.Angle.class,
             description = "magnetic declination, east positive, -180..360 (default 0)")
@@ -67,9 +68,7 @@ public final class DrOptions {
     double minPeriod = DetectorSettings.DEFAULTS.minPeriodS();
 
     public DetectorSettings detector() {
-        DetectorSettings d = DetectorSettings.DEFAULTS;
-        return new DetectorSettings(minDelta, relative, minPeriod, d.periodFraction(), d.maxHalfStepS(),
-                d.stopMinS(), d.stopFactor(), d.baselineWindow(), d.swingWindow());
+        return DetectorSettings.builder().minDelta(minDelta).relativeThreshold(relative).minPeriodS(minPeriod).build();
     }
 
     public CompassCalibrator.Method method() {

@@ -13,6 +13,7 @@ import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -61,7 +62,7 @@ public final class SessionAnalysis {
         this.autoCalibration = cal;
         this.calibrationNote = note;
         var table = prepared.table();
-        this.defaults = new Knobs(table.headerEast(), table.headerNorth(), TrajectoryParams.DEFAULT_K, cal.xoff(),
+        this.defaults = new Knobs(table.headerEast(), table.headerNorth(), Weinberg.DEFAULT_K, cal.xoff(),
                 cal.yoff(), 0, 0);
     }
 
@@ -112,7 +113,7 @@ public final class SessionAnalysis {
         return identity;
     }
 
-    /** The knobs' computed defaults: header start, K 0.55, offsets from the calibration walk, no turn. */
+    /** The knobs' computed defaults: header start, K {@link Weinberg#DEFAULT_K}, offsets from the calibration walk, no turn. */
     public Knobs defaults() {
         return defaults;
     }

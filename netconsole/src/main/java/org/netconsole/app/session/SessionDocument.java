@@ -4,6 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.maps.matching.ControlPoint;
 
 /**
@@ -44,7 +45,7 @@ public final class SessionDocument {
         void changed(SessionDocument doc, Change change);
     }
 
-    private static final Knobs NO_SESSION = new Knobs(0, 0, 0.55, 0, 0, 0, 0);
+    private static final Knobs NO_SESSION = new Knobs(0, 0, Weinberg.DEFAULT_K, 0, 0, 0, 0);
     /** Start E and N knobs span this far either side of the computed start. */
     private static final double START_SPAN_M = 500;
 
@@ -93,7 +94,7 @@ public final class SessionDocument {
         return state.export();
     }
 
-    /** The knobs' computed defaults for the session open (header start, K 0.55, the calibration's offsets). */
+    /** The knobs' computed defaults for the session open (header start, K {@link Weinberg#DEFAULT_K}, the calibration's offsets). */
     public Knobs defaults() {
         return defaults;
     }

@@ -1,0 +1,152 @@
+package org.netconsole.core.step;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The passes of {@link StepDetector} at the ends of walking bouts where rule (a) ended them early: steps added
+ * while they keep the bout's cadence ({@link #extend}) and the closing step of a bout ({@link #close}).
+ */
+final class BoutEnds {
+    private BoutEnds() {
+    }
+
+    /**
+     * Bout ends (docs/DEAD_RECKONING.md section 2): a walk slows into a stop and starts out of one over a step or
+     * two whose swing fails rule (a). Up to {@code endMaxSteps} such steps are added at each end of a bout of at
+     * least two steps when they keep its cadence (the chain of maxima of the turn bridge) and swing at least
+     * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
+     * Rewrites {@code s.accepted}.
+     */
+    static void extend(Candidates s) {
+        DetectorSettings set = s.settings;
+        double rate = s.rate;
+        List<StepPair> steps = s.pairs(false);
+        boolean[] acc = s.acceptedFlags();
+        // one cadence change only (into the slow-down, about 30%): without the turn's heading cue, the wide
+        // window of the bridge would let the first standing wiggle after a bout pass for a step
+        double ratio = Math.sqrt(set.turnPeriodRatio());
+        double floor = set.endMinSwing();
+        boolean changed = false;
+        for (int k = 0; k < steps.size(); k++) {
+            double stop = set.stopMinS() * rate;
+            boolean startsBout = k == 0 || s.tick(steps.get(k).max()) - s.tick(steps.get(k - 1).max()) > stop;
+            boolean endsBout = k + 1 == steps.size() || s.tick(steps.get(k + 1).max()) - s.tick(steps.get(k).max()) > stop;
+            if (startsBout == endsBout) {
+                continue; // inside a bout, or a lone step: no cadence to follow
+            }
+            double p = s.boutPeriod(steps, k, endsBout ? -1 : +1);
+            if (Double.isNaN(p)) {
+                continue;
+            }
+            StepPair st = steps.get(k);
+            List<Integer> add = new ArrayList<>();
+            if (endsBout) {
+                int hi = k + 1 < steps.size() ? steps.get(k + 1).max() : s.size();
+                List<Integer> max = s.chain(st.max(), hi, st.max(), p, ratio, true, floor, set.endMaxSteps(), Lost.NONE);
+                int prev = st.max();
+                for (int m : max) {
+                    add.add(s.deepestBetween(prev, m, floor));
+                    add.add(m);
+                    prev = m;
+                }
+                // the last maximum's own minimum: the deepest within half a (tolerant) period after it
+                int last = -1;
+                for (int q = prev + 1; q < hi && s.tick(q) - s.tick(prev) <= 0.5 * ratio * p; q++) {
+                    if (!s.at(q).max() && (last < 0 || s.at(q).az() < s.at(last).az())) {
+                        last = q;
+                    }
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                if (last >= 0 && s.at(last).az() <= s.at(prev).az() - floor) {
+                    add.add(last);
+                } else {
+                    add.remove(add.size() - 1); // a maximum with no minimum is no step
+                }
+                s.unpairExcept(acc, st.max() + 1, add.get(add.size() - 1), add);
+            } else {
+                int lo = k > 0 ? steps.get(k - 1).min() : -1;
+                List<Integer> max = new ArrayList<>(s.chain(lo, st.max(), st.max(), p, ratio, false, floor,
+                        set.endMaxSteps(), Lost.NONE));
+                // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
+                // else it is a standing wiggle in front of the first step's deep onset minimum
+                if (!max.isEmpty()) {
+                    int first = max.get(max.size() - 1);
+                    boolean rises = false;
+                    for (int q = first - 1; q > lo && s.tick(first) - s.tick(q) <= 0.5 * ratio * p; q--) {
+                        rises |= !s.at(q).max() && s.at(q).az() <= s.at(first).az() - floor;
+                    }
+                    if (!rises) {
+                        max.remove(max.size() - 1);
+                    }
+                }
+                int next = st.max();
+                for (int m : max) {
+                    add.add(s.deepestBetween(m, next, floor));
+                    add.add(m);
+                    next = m;
+                }
+                if (max.isEmpty()) {
+                    continue;
+                }
+                s.unpairExcept(acc, max.get(max.size() - 1), st.max() - 1, add);
+            }
+            s.accept(acc, add);
+            changed |= !add.isEmpty();
+        }
+        if (changed) {
+            s.accepted = Candidates.indices(acc);
+        }
+    }
+
+    /**
+     * The closing step. An accepted maximum left unpaired because no accepted minimum follows it
+     * within maxHalfStepS: the body has stopped. Gait termination ends on a heel strike, after which
+     * the trailing foot is brought alongside and the body settles at g; no trough of another stride
+     * follows and the settling minima usually fail rule (a), so that last peak stayed unpaired and
+     * the closing step counted only when noise let a minimum through. When the maximum came in the
+     * walk's rhythm (within one learnt step period of the paired minimum before it), it is paired
+     * with the lowest candidate minimum within one step period after it (where its step's trough
+     * would be; the lowest, not the first, so that sub-mg wiggles of the settling, which raw and
+     * extremum mode resolve differently, do not matter), provided the pair swings by rule (a)'s
+     * threshold (a wiggle of the standing does not) and no extremum line was lost since that
+     * minimum (across a loss the step's own trough may be what was lost: gap compensation infers
+     * it, {@code StepTable}). A peak out of rhythm (a bump of the settling, a fidget) stays
+     * unpaired, as before. Adds the steps to {@code paired}; true if it added any.
+     */
+    static boolean close(Candidates s, List<StepPair> paired) {
+        List<Integer> accepted = s.accepted;
+        double maxHalfTicks = s.maxHalfTicks();
+        boolean added = false;
+        for (int j = 1; j < accepted.size(); j++) {
+            int e = accepted.get(j);
+            int before = accepted.get(j - 1);
+            double period = s.periodAt[e];
+            if (s.reason[e] != RejectReason.UNPAIRED || !s.at(e).max() || s.at(before).max() || s.reason[before] != null
+                    || Double.isNaN(period) || period <= 0 || s.tick(e) - s.tick(before) > period) {
+                continue;
+            }
+            int until = j + 1 < accepted.size() ? accepted.get(j + 1) : s.size();
+            double window = Math.min(period, maxHalfTicks);
+            int best = -1;
+            for (int ci = e + 1; ci < until && s.tick(ci) - s.tick(e) <= window; ci++) {
+                if (!s.at(ci).max() && (best < 0 || s.at(ci).az() < s.at(best).az())) {
+                    best = ci;
+                }
+            }
+            if (best < 0 || s.at(e).az() - s.at(best).az() < s.deltaAt[e]) {
+                continue;
+            }
+            if (s.breaks[best] != s.breaks[before]) {
+                continue;
+            }
+            paired.add(new StepPair(e, best));
+            s.reason[e] = null;
+            s.reason[best] = null;
+            added = true;
+        }
+        return added;
+    }
+}

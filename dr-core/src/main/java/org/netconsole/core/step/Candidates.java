@@ -1,0 +1,225 @@
+package org.netconsole.core.step;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * The candidate extrema and what the detector's passes have decided about them so far: each pass
+ * ({@link Rules}, {@link TurnBridge}, {@link BoutEnds}, {@link BoutEdges}) reads and rewrites this state, and the
+ * cadence helpers they share live here.
+ */
+final class Candidates {
+    final List<Extremum> c;
+    final DetectorSettings settings;
+    final double rate;
+    /** Per candidate, why it is not part of a step; null: accepted. */
+    final RejectReason[] reason;
+    /** Per candidate: dropped by rule (b) or (c) while reaching walking strength ({@link Rules#ORPHAN_SWING}). */
+    final boolean[] orphan;
+    /** Running count of places where extremum lines were lost ({@link #lineBreaks}). */
+    final int[] breaks;
+    /** Of each candidate rules (a)-(c) accepted: the learnt step period then, ticks. */
+    final double[] periodAt;
+    /** And rule (a)'s threshold then, m/s^2. */
+    final double[] deltaAt;
+    /** Indices of the accepted candidates, in time order. */
+    List<Integer> accepted = new ArrayList<>();
+
+    Candidates(List<Extremum> candidates, DetectorSettings settings, double rate) {
+        int n = candidates.size();
+        this.c = candidates;
+        this.settings = settings;
+        this.rate = rate;
+        reason = new RejectReason[n];
+        orphan = new boolean[n];
+        breaks = lineBreaks(candidates);
+        periodAt = new double[n];
+        deltaAt = new double[n];
+    }
+
+    int size() {
+        return c.size();
+    }
+
+    Extremum at(int i) {
+        return c.get(i);
+    }
+
+    int tick(int i) {
+        return c.get(i).tick();
+    }
+
+    double maxHalfTicks() {
+        return settings.maxHalfStepS() * rate;
+    }
+
+    /**
+     * Steps from the accepted extrema in time order: a maximum and the minimum right after it, within
+     * maxHalfStepS; with {@code mark}, any other accepted extremum is marked {@link RejectReason#UNPAIRED}.
+     */
+    List<StepPair> pairs(boolean mark) {
+        double maxHalfTicks = maxHalfTicks();
+        List<StepPair> steps = new ArrayList<>();
+        int j = 0;
+        while (j < accepted.size()) {
+            int e = accepted.get(j);
+            if (c.get(e).max() && j + 1 < accepted.size() && !c.get(accepted.get(j + 1)).max()
+                    && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
+                steps.add(new StepPair(e, accepted.get(j + 1)));
+                j += 2;
+            } else {
+                if (mark) {
+                    reason[e] = RejectReason.UNPAIRED;
+                }
+                j++;
+            }
+        }
+        return steps;
+    }
+
+    /** Bout index of each pair: a new bout after a stop (max-to-max over the stop time of the median period). */
+    int[] bouts(List<StepPair> paired) {
+        int n = paired.size();
+        int[] out = new int[n];
+        double[] gaps = new double[Math.max(0, n - 1)];
+        int g = 0;
+        for (int k = 1; k < n; k++) {
+            double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
+            if (d <= settings.stopMinS() * rate) {
+                gaps[g++] = d;
+            }
+        }
+        Arrays.sort(gaps, 0, g);
+        double p = g == 0 ? 0 : gaps[g / 2];
+        double stop = Math.max(settings.stopMinS() * rate, settings.stopFactor() * p);
+        for (int k = 1; k < n; k++) {
+            double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
+            out[k] = out[k - 1] + (d > stop ? 1 : 0);
+        }
+        return out;
+    }
+
+    /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */
+    double boutPeriod(List<StepPair> steps, int k, int dir) {
+        double stopTicks = settings.stopMinS() * rate;
+        Ring r = new Ring(settings.swingWindow());
+        for (int j = k; j + dir >= 0 && j + dir < steps.size() && r.size() < settings.swingWindow(); j += dir) {
+            int d = Math.abs(tick(steps.get(j + dir).max()) - tick(steps.get(j).max()));
+            if (d > stopTicks) {
+                break;
+            }
+            r.add(d);
+        }
+        return r.size() == 0 ? Double.NaN : r.median();
+    }
+
+    /**
+     * Maxima at the cadence (period within p0 / ratio .. p0 * ratio) from {@code ref} strictly between lo and hi, at
+     * most {@code cap}, in search order. Heel strikes make the sharp maxima; the broad mid-stance minima wander, so
+     * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
+     */
+    List<Integer> chain(int lo, int hi, int ref, double p0, double ratio, boolean forward, double floor, int cap,
+                        Lost lost) {
+        double dLo = p0 / ratio;
+        double dHi = p0 * ratio;
+        List<Integer> out = new ArrayList<>();
+        while (out.size() < cap) {
+            int best = -1;
+            for (int j = forward ? ref + 1 : ref - 1; forward ? j < hi : j > lo; j += forward ? 1 : -1) {
+                Extremum x = c.get(j);
+                double d = Math.abs(x.tick() - c.get(ref).tick());
+                if (d > dHi) {
+                    break;
+                }
+                if (x.max() && d >= dLo && (best < 0 || x.az() > c.get(best).az())) {
+                    best = j;
+                }
+            }
+            if (best < 0 || (deepestBetween(Math.min(ref, best), Math.max(ref, best), floor) < 0
+                    && !lost.crossable(ref, best))) {
+                return out;
+            }
+            out.add(best);
+            ref = best;
+        }
+        return out;
+    }
+
+    /** The deepest minimum strictly between candidates i and j standing {@code minSwing} below both; -1 if none. */
+    int deepestBetween(int i, int j, double minSwing) {
+        int best = -1;
+        for (int q = i + 1; q < j; q++) {
+            if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
+                best = q;
+            }
+        }
+        double floor = Math.min(c.get(i).az(), c.get(j).az()) - minSwing;
+        return best >= 0 && c.get(best).az() <= floor ? best : -1;
+    }
+
+    /** The accepted candidates as flags. */
+    boolean[] acceptedFlags() {
+        boolean[] acc = new boolean[c.size()];
+        for (int e : accepted) {
+            acc[e] = true;
+        }
+        return acc;
+    }
+
+    /** Extrema of walking strength: accepted by rules (a)-(c), or orphans. */
+    boolean[] strong() {
+        boolean[] out = acceptedFlags();
+        for (int e = 0; e < out.length; e++) {
+            out[e] |= orphan[e];
+        }
+        return out;
+    }
+
+    /** Re-accepts {@code span}'s candidates (a pass found them to be steps): no rejection, no orphan. */
+    void accept(boolean[] acc, Iterable<Integer> span) {
+        for (int e : span) {
+            reason[e] = null;
+            orphan[e] = false;
+            acc[e] = true;
+        }
+    }
+
+    /** Un-accepts the accepted candidates from..to (inclusive) that {@code keep} does not hold: left unpaired. */
+    void unpairExcept(boolean[] acc, int from, int to, List<Integer> keep) {
+        for (int e = from; e <= to; e++) {
+            if (acc[e] && !keep.contains(e)) {
+                reason[e] = RejectReason.UNPAIRED;
+                acc[e] = false;
+            }
+        }
+    }
+
+    static List<Integer> indices(boolean[] acc) {
+        List<Integer> out = new ArrayList<>();
+        for (int e = 0; e < acc.length; e++) {
+            if (acc[e]) {
+                out.add(e);
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Running count of places where extremum lines were lost: entry i counts them among candidates
+     * 0..i. Extremum lines alternate maximum/minimum and have consecutive lineSeq, so two of a kind
+     * in a row, or a lineSeq jump, means a lost line (or, rarely, an event line in between, which
+     * only costs a period sample). In raw mode the candidates' lineSeq advances with their ticks.
+     */
+    static int[] lineBreaks(List<Extremum> candidates) {
+        int[] out = new int[candidates.size()];
+        for (int i = 1; i < out.length; i++) {
+            Extremum a = candidates.get(i - 1);
+            Extremum c = candidates.get(i);
+            long ds = c.seq() - a.seq();
+            boolean lost = a.max() == c.max() || (ds != 1 && ds != (long) c.tick() - a.tick());
+            out[i] = out[i - 1] + (lost ? 1 : 0);
+        }
+        return out;
+    }
+}

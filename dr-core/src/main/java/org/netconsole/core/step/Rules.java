@@ -1,0 +1,138 @@
+package org.netconsole.core.step;
+
+/**
+ * Rules (a)-(c) of ALGORITHM.md section 2 with the adaptive threshold, in one pass over the candidates: the first
+ * pass of {@link StepDetector}. Rule (c) is applied as "keep the more extreme": of two maxima with no accepted
+ * minimum between, the higher stays, so a double peak or a lost line costs the weaker extremum, not the step.
+ *
+ * <p>A step period (maximum to maximum) enters the running median behind the minimum period only when no extremum
+ * line was lost between the two maxima: across a lost line it spans two steps, and at the start of a bout (median
+ * just reset) one such value sets the minimum period to a whole step period, so every other step is rejected and
+ * the periods measured then keep it there.
+ */
+final class Rules {
+    /**
+     * A candidate dropped by rule (b) or (c) is still evidence of walking (an extremum whose partner
+     * line was lost, or a double peak) when it reaches half the typical step excursion from the
+     * baseline during a walking bout; standing noise after a stop (swing reset) never qualifies.
+     */
+    static final double ORPHAN_SWING = 0.5;
+    /** Largest step period, relative to the learnt median, taken as cadence rather than as a lost step. */
+    private static final double MAX_PERIOD_JUMP = 1.6;
+    /**
+     * A step swinging this many times the running median of its bout (half-swings) starts the walk afresh: the
+     * pairs before were standing (weight shifts 30-70 mg peak to peak against 270-300 mg of walking on a real lower
+     * back), so their period and swing are forgotten. A walk's own first steps swing at least half as much.
+     */
+    private static final double SWING_JUMP = 2.5;
+
+    private Rules() {
+    }
+
+    /** Sets {@code s.accepted}, the rejections, orphans and each accepted candidate's period and threshold. */
+    static void apply(Candidates s) {
+        DetectorSettings set = s.settings;
+        var candidates = s.c;
+        var accepted = s.accepted;
+        // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
+        // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
+        Ring maxLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
+        Ring minLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
+        Ring swing = new Ring(set.swingWindow());
+        Ring period = new Ring(set.swingWindow());
+        double minPeriodTicks = set.minPeriodS() * s.rate;
+        double maxHalfTicks = s.maxHalfTicks();
+        double stopMinTicks = set.stopMinS() * s.rate;
+        int lastStepMaxTick = Integer.MIN_VALUE;
+        int lastStepMaxAt = -1;
+        for (int i = 0; i < candidates.size(); i++) {
+            Extremum c = candidates.get(i);
+            (c.max() ? maxLevels : minLevels).add(c.az());
+            double b;
+            if (maxLevels.size() > 0 && minLevels.size() > 0) {
+                b = (maxLevels.median() + minLevels.median()) / 2;
+            } else {
+                // first candidates: the acceleration's direction is roughly gravity's, so g*cos(tilt)
+                double norm = Math.sqrt(c.ax() * c.ax() + c.ay() * c.ay() + c.az() * c.az());
+                b = norm > 0 ? Extremum.G * c.az() / norm : Extremum.G;
+            }
+            Extremum last = accepted.isEmpty() ? null : candidates.get(accepted.get(accepted.size() - 1));
+            double medPeriod = period.median();
+            if (last != null && c.tick() - last.tick() > Math.max(stopMinTicks,
+                    set.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
+                swing.clear(); // a stop: the next bout may walk differently
+                period.clear();
+                medPeriod = Double.NaN;
+                lastStepMaxTick = Integer.MIN_VALUE;
+                lastStepMaxAt = -1;
+                last = null; // and alternation starts afresh: what came before the stop cannot pair across it
+            }
+            double sw = swing.median();
+            double d = Math.max(set.minDelta(), Double.isNaN(sw) ? 0 : set.relativeThreshold() * sw);
+            if (c.max() ? c.az() < b + d : c.az() > b - d) {
+                s.reason[i] = RejectReason.THRESHOLD;
+                continue;
+            }
+            // the firmware's extrema alternate: two of a kind next to each other are a lost line between them
+            boolean lostBetween = last != null && last.max() == c.max() && accepted.get(accepted.size() - 1) == i - 1
+                    && s.breaks[i - 1] != s.breaks[i];
+            if (last != null && last.max() == c.max() && !lostBetween) {
+                boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+                int weaker = i;
+                if (moreExtreme) {
+                    weaker = accepted.set(accepted.size() - 1, i);
+                }
+                if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
+                    s.orphan[weaker] = true;
+                }
+                s.reason[weaker] = RejectReason.ALTERNATION;
+                continue;
+            }
+            // two of a kind across lost lines: the extremum between them was lost; the first stays accepted, left
+            // unpaired (an orphan for gap compensation), and this one pairs with what follows
+            Extremum prevSame = lostBetween ? last
+                    : last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
+            double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : set.periodFraction() * medPeriod);
+            if (prevSame != null && c.tick() - prevSame.tick() < minP) {
+                if (swing.size() >= 2 && Math.abs(c.az() - b) > 2 * SWING_JUMP * sw) {
+                    // far beyond the small pairs whose beat set the minimum period: the walk starts here (a period
+                    // learnt on weight shifts is twice the walk's step, below)
+                    swing.clear();
+                    period.clear();
+                    lastStepMaxTick = Integer.MIN_VALUE;
+                } else {
+                    if (!Double.isNaN(sw) && Math.abs(c.az() - b) >= ORPHAN_SWING * sw) {
+                        s.orphan[i] = true;
+                    }
+                    s.reason[i] = RejectReason.MIN_PERIOD;
+                    continue;
+                }
+            }
+            accepted.add(i);
+            s.periodAt[i] = medPeriod;
+            s.deltaAt[i] = d;
+            if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
+                double half = (last.az() - c.az()) / 2;
+                if (swing.size() >= 2 && half > SWING_JUMP * swing.median()) {
+                    // the walk starts here: the small pairs before were weight shifts, and their slow beat learnt as
+                    // the cadence would make rule (b) reject every other step of the walk (a real lower back)
+                    swing.clear();
+                    period.clear();
+                    lastStepMaxTick = Integer.MIN_VALUE;
+                }
+                swing.add(half);
+                int p = last.tick() - lastStepMaxTick;
+                int lastAt = accepted.get(accepted.size() - 2);
+                // a period across a lost line, or well over the learnt one (a missed extremum), is a step lost
+                // in between, not the cadence, which does not halve from one step to the next; learnt, it would
+                // make rule (b) reject every other real step from then on
+                if (lastStepMaxTick != Integer.MIN_VALUE && p <= stopMinTicks && s.breaks[lastAt] == s.breaks[lastStepMaxAt]
+                        && (period.size() < 3 || p <= MAX_PERIOD_JUMP * period.median())) {
+                    period.add(p);
+                }
+                lastStepMaxTick = last.tick();
+                lastStepMaxAt = lastAt;
+            }
+        }
+    }
+}
