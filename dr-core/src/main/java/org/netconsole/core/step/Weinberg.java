@@ -1,15 +1,90 @@
 package org.netconsole.core.step;
 
+import java.util.ArrayList;
+import java.util.List;
+import org.netconsole.core.heading.Angles;
+
 /**
  * Weinberg's step length (ALGORITHM.md section 3): {@code L = K (Amax - Amin)^(1/4)}, Amax and Amin the filtered
  * vertical acceleration (m/s^2) at the step's maximum and minimum. The trajectory keeps the factor
  * {@code (Amax - Amin)^(1/4)} per step, so that a change of K rescales every step without re-detection.
+ *
+ * <p>Pivot steps ({@link #factors}): inside a U-turn the walker turns on the spot in short steps and the pelvis barely
+ * moves, but their swing, a third to a half of walking's, still gives 0.8-0.9 of a walking step by the fourth root.
+ * Weinberg's root is fitted to walking at different speeds, where the pelvis vaults over the stance leg; a pivot
+ * step is a smaller vault, and the inverted pendulum (Zijlstra and Hof 2003) makes a step's length grow with the
+ * square root of the pelvis' vertical excursion, itself the swing times the step period squared. So a step turning
+ * by {@link #PIVOT_DEG} or more gets the typical straight step's length scaled by {@code (T / T0) sqrt(A / A0)} (T
+ * its period, A its swing; T0 and A0 the session's straight steps' medians), never more than its Weinberg length.
+ * Corners and the calibration circle turn less per step (a 1 m circle at walking speed: under 30 deg) and keep
+ * Weinberg's length.
  */
 public final class Weinberg {
     /** K of a typical walker (paper Table II: 0.50-0.57 for the subjects of the published tests). */
     public static final double DEFAULT_K = 0.55;
 
+    /** A step turning by this much, deg (half the heading change from the step before to the step after), pivots. */
+    public static final double PIVOT_DEG = 40;
+    /** Steps turning under this much, deg, are straight walking: the reference of the pendulum scaling. */
+    static final double STRAIGHT_DEG = 15;
+    /** Least straight steps for the reference; with fewer every step keeps Weinberg's factor. */
+    static final int MIN_STRAIGHT = 6;
+
     private Weinberg() {
+    }
+
+    /**
+     * Each step's factor, pivot steps scaled as the class comment says. {@code hx}, {@code hy}: the tilt-compensated
+     * horizontal field at each step's maximum (index 2i) and minimum (2i + 1), uncalibrated (the turn per step is far
+     * larger than what hard iron bends); {@code stopTicks}: steps further apart (maximum to maximum) are different
+     * bouts, and no turn is measured across them.
+     */
+    public static double[] factors(DetectedSteps steps, double[] hx, double[] hy, double stopTicks) {
+        int n = steps.count();
+        double[] f = new double[n];
+        double[] swing = new double[n];
+        double[] psi = new double[n];
+        int[] tick = new int[n];
+        for (int i = 0; i < n; i++) {
+            double amax = steps.maxima().get(i).az();
+            double amin = steps.minima().get(i).az();
+            f[i] = factor(amax, amin);
+            swing[i] = Math.max(0, amax - amin);
+            psi[i] = Angles.mean2(Math.atan2(hy[2 * i], hx[2 * i]), Math.atan2(hy[2 * i + 1], hx[2 * i + 1]));
+            tick[i] = steps.maxima().get(i).tick();
+        }
+        double[] turn = new double[n]; // deg per step; NaN at bout ends
+        double[] period = new double[n];
+        List<Double> straightSwing = new ArrayList<>();
+        List<Double> straightPeriod = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            boolean before = i > 0 && tick[i] - tick[i - 1] <= stopTicks;
+            boolean after = i + 1 < n && tick[i + 1] - tick[i] <= stopTicks;
+            turn[i] = before && after ? Math.toDegrees(Math.abs(Angles.shortestArc(psi[i - 1], psi[i + 1]))) / 2 : Double.NaN;
+            period[i] = before && after ? (tick[i + 1] - tick[i - 1]) / 2.0 : before ? tick[i] - tick[i - 1]
+                    : after ? tick[i + 1] - tick[i] : Double.NaN;
+            if (turn[i] < STRAIGHT_DEG) {
+                straightSwing.add(swing[i]);
+                straightPeriod.add(period[i]);
+            }
+        }
+        if (straightSwing.size() < MIN_STRAIGHT) {
+            return f;
+        }
+        double a0 = median(straightSwing);
+        double t0 = median(straightPeriod);
+        double f0 = factor(a0, 0);
+        for (int i = 0; i < n; i++) {
+            if (turn[i] >= PIVOT_DEG && a0 > 0) {
+                f[i] = Math.min(f[i], f0 * (period[i] / t0) * Math.sqrt(swing[i] / a0));
+            }
+        }
+        return f;
+    }
+
+    private static double median(List<Double> v) {
+        double[] a = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+        return a.length % 2 == 1 ? a[a.length / 2] : (a[a.length / 2 - 1] + a[a.length / 2]) / 2;
     }
 
     /** {@code (Amax - Amin)^(1/4)}, 0 when the minimum is not below the maximum. */

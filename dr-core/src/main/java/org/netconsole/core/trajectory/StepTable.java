@@ -133,14 +133,12 @@ public final class StepTable {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
-        double[] f = new double[m];
         for (int i = 0; i < m; i++) {
-            Extremum mx = steps.maxima().get(i);
             Extremum mn = steps.minima().get(i);
             minSeq[i] = mn.seq();
             minTick[i] = mn.tick();
-            f[i] = Weinberg.factor(mx.az(), mn.az());
         }
+        double[] f = Weinberg.factors(steps, hx, hy, settings.stopMinS() * sampleRateHz);
         Gaps gaps = new Gaps(session, settings.minDelta());
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
