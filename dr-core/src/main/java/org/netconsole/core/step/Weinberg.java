@@ -2,7 +2,6 @@ package org.netconsole.core.step;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.core.heading.Angles;
 
 /**
  * Weinberg's step length (ALGORITHM.md section 3): {@code L = K (Amax - Amin)^(1/4)}, Amax and Amin the filtered
@@ -50,7 +49,8 @@ public final class Weinberg {
             double amin = steps.minima().get(i).az();
             f[i] = factor(amax, amin);
             swing[i] = Math.max(0, amax - amin);
-            psi[i] = Angles.mean2(Math.atan2(hy[2 * i], hx[2 * i]), Math.atan2(hy[2 * i + 1], hx[2 * i + 1]));
+            double a = Math.atan2(hy[2 * i], hx[2 * i]);
+            psi[i] = a + arc(a, Math.atan2(hy[2 * i + 1], hx[2 * i + 1])) / 2;
             tick[i] = steps.maxima().get(i).tick();
         }
         double[] turn = new double[n]; // deg per step; NaN at bout ends
@@ -60,7 +60,7 @@ public final class Weinberg {
         for (int i = 0; i < n; i++) {
             boolean before = i > 0 && tick[i] - tick[i - 1] <= stopTicks;
             boolean after = i + 1 < n && tick[i + 1] - tick[i] <= stopTicks;
-            turn[i] = before && after ? Math.toDegrees(Math.abs(Angles.shortestArc(psi[i - 1], psi[i + 1]))) / 2 : Double.NaN;
+            turn[i] = before && after ? Math.toDegrees(Math.abs(arc(psi[i - 1], psi[i + 1]))) / 2 : Double.NaN;
             period[i] = before && after ? (tick[i + 1] - tick[i - 1]) / 2.0 : before ? tick[i] - tick[i - 1]
                     : after ? tick[i + 1] - tick[i] : Double.NaN;
             if (turn[i] < STRAIGHT_DEG) {
@@ -80,6 +80,12 @@ public final class Weinberg {
             }
         }
         return f;
+    }
+
+    /** The signed difference b - a along the shorter arc, rad (as {@code heading.Angles}; step does not depend on heading). */
+    private static double arc(double a, double b) {
+        double d = Math.IEEEremainder(b - a, 2 * Math.PI);
+        return d == -Math.PI ? Math.PI : d;
     }
 
     private static double median(List<Double> v) {
