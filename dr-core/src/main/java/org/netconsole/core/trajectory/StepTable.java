@@ -12,6 +12,7 @@ import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 
 /**
  * The cached result of the expensive stages, laid out so that steps 3-6 (length, heading,
@@ -129,14 +130,12 @@ public final class StepTable {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
-        double[] f = new double[m];
         for (int i = 0; i < m; i++) {
-            Extremum mx = steps.maxima().get(i);
             Extremum mn = steps.minima().get(i);
             minSeq[i] = mn.seq();
             minTick[i] = mn.tick();
-            f[i] = Math.pow(Math.max(0, mx.az() - mn.az()), 0.25);
         }
+        double[] f = Weinberg.factors(steps, hx, hy, settings.stopMinS() * sampleRateHz);
         Gaps gaps = new Gaps(session, settings.minDelta());
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
