@@ -138,7 +138,7 @@ public final class TiltCompensation {
             psi = new double[n];
             CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
             for (int j = 0; j < n; j++) {
-                project(ext.get(j), ux[j], uy[j], uz[j], hx, hy, hz, j);
+                project(cols, j, ux[j], uy[j], uz[j], hx, hy, hz);
                 psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j]) ? psiGiven[j]
                         : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
             }
@@ -198,7 +198,7 @@ public final class TiltCompensation {
         }
         steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
         for (int k = 0; k < n; k++) {
-            project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
+            project(cols, k, ux[k], uy[k], uz[k], hx, hy, hz);
         }
     }
 
@@ -340,15 +340,18 @@ public final class TiltCompensation {
     }
 
     /** ALGORITHM.md section 4 steps 1-2 with gravity (gx, gy, gz). */
-    private static void project(Extremum e, double gx, double gy, double gz, double[] hx, double[] hy, double[] hzOut,
-                                int k) {
+    private static void project(ExtremumColumns e, int k, double gx, double gy, double gz, double[] hx, double[] hy,
+                                double[] hzOut) {
         double norm = Math.sqrt(gx * gx + gy * gy + gz * gz);
         double wx = gx / norm;
         double wy = gy / norm;
         double wz = gz / norm;
-        double hz = wx * e.mx() + wy * e.my() + wz * e.mz();
-        hy[k] = wy * e.mz() - wz * e.my();
-        hx[k] = e.mx() - wx * hz;
+        double mx = e.mx(k);
+        double my = e.my(k);
+        double mz = e.mz(k);
+        double hz = wx * mx + wy * my + wz * mz;
+        hy[k] = wy * mz - wz * my;
+        hx[k] = mx - wx * hz;
         hzOut[k] = hz;
     }
 }

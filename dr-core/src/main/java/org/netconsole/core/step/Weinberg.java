@@ -44,14 +44,16 @@ public final class Weinberg {
         double[] swing = new double[n];
         double[] psi = new double[n];
         int[] tick = new int[n];
+        ExtremumColumns maxima = ExtremumColumns.copyOf(steps.maxima()); // read in place, no record per step
+        ExtremumColumns minima = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < n; i++) {
-            double amax = steps.maxima().get(i).az();
-            double amin = steps.minima().get(i).az();
+            double amax = maxima.az(i);
+            double amin = minima.az(i);
             f[i] = factor(amax, amin);
             swing[i] = Math.max(0, amax - amin);
             double a = Math.atan2(hy[2 * i], hx[2 * i]);
             psi[i] = a + arc(a, Math.atan2(hy[2 * i + 1], hx[2 * i + 1])) / 2;
-            tick[i] = steps.maxima().get(i).tick();
+            tick[i] = maxima.tick(i);
         }
         double[] turn = new double[n]; // deg per step; NaN at bout ends
         double[] period = new double[n];

@@ -2,6 +2,7 @@ package org.netconsole.core.trajectory;
 
 import java.util.Arrays;
 import org.netconsole.core.step.DetectedSteps;
+import org.netconsole.core.step.ExtremumColumns;
 
 /**
  * Whether a tick lies within half a step of a walking extremum: one of a step, or an orphan
@@ -20,9 +21,11 @@ final class WalkingTest {
             orphans[i] = steps.orphans().get(i).tick();
         }
         ticks = new int[2 * m + orphans.length];
+        ExtremumColumns maxima = ExtremumColumns.copyOf(steps.maxima()); // read in place, no record per step
+        ExtremumColumns minima = ExtremumColumns.copyOf(steps.minima());
         for (int i = 0; i < m; i++) {
-            ticks[2 * i] = steps.maxima().get(i).tick();
-            ticks[2 * i + 1] = steps.minima().get(i).tick();
+            ticks[2 * i] = maxima.tick(i);
+            ticks[2 * i + 1] = minima.tick(i);
         }
         System.arraycopy(orphans, 0, ticks, 2 * m, orphans.length);
         Arrays.sort(ticks);
