@@ -86,4 +86,37 @@ class CalibrationCircleTest {
         assertThat(n.steps().stream().filter(s -> !s.calibration()).mapToDouble(GroundTruth.StepTruth::pace).min()
                 .orElseThrow()).isCloseTo(Scenarios.CORNER_PACE, offset(1e-9));
     }
+    /**
+     * The trunk leans into the track's bends (36.8 m at walking speed: 0.28 deg of balancing angle, half of it leant):
+     * the mean roll over the bends against the straights, where the gait's roll and sway average out.
+     */
+    @Test
+    void theTrunkLeansIntoTheTracksBends() {
+        ScenarioSpec spec = ScenarioSpec.track(1);
+        Scenarios.Layout layout = Scenarios.layout(spec);
+        Walk walk = Walk.generate(layout.plan(), spec.subject(), GaitShape.typical(spec.subject().placement(),
+                Rng.stream(2, "shape")), Rng.stream(2, "gait"));
+        double[] roll = new double[2];
+        double lean = 0;
+        int[] n = new int[2];
+        for (double t = walk.calibrationEndT() + 10; t < walk.duration() - 10; t += 1.0 / 30) {
+            double kappa = walk.path().curvatureAt(walk.sAt(t));
+            if (walk.envelopeAt(t) < 1 || Math.abs(kappa) > 0.05) {
+                continue; // starting, stopping, the calibration circle
+            }
+            org.netconsole.sim.sensor.Mat3 m = BodyMotion.bodyToNed(walk, t);
+            int bend = kappa == 0 ? 0 : 1;
+            roll[bend] += Math.toDegrees(Math.atan2(m.m21(), m.m22()));
+            n[bend]++;
+            if (bend == 1) {
+                double v = BodyMotion.speed(walk, t);
+                lean += 0.5 * Math.toDegrees(Math.atan(v * v * kappa / 9.80665));
+            }
+        }
+        assertThat(n[0]).isGreaterThan(1000);
+        assertThat(n[1]).isGreaterThan(1000);
+        lean /= n[1];
+        assertThat(Math.abs(lean)).isGreaterThan(0.1);
+        assertThat(roll[1] / n[1] - roll[0] / n[0]).isCloseTo(lean, offset(0.03));
+    }
 }

@@ -59,6 +59,7 @@ public final class StepTable {
     final double[] hxMin;
     final double[] hyMin;
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
+    final byte[] side; // not a stride slot: -1 (+1) its previous (next) step is a contiguous received one, else 0
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
     final double[] frac;
@@ -67,7 +68,7 @@ public final class StepTable {
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
                       boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
-                      boolean[] stride, int[] prev, int[] next, double[] frac, List<Stop> stops) {
+                      boolean[] stride, byte[] side, int[] prev, int[] next, double[] frac, List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -81,6 +82,7 @@ public final class StepTable {
         this.hxMin = hxMin;
         this.hyMin = hyMin;
         this.stride = stride;
+        this.side = side;
         this.prev = prev;
         this.next = next;
         this.frac = frac;
@@ -102,6 +104,7 @@ public final class StepTable {
         this.hxMin = t.hxMin;
         this.hyMin = t.hyMin;
         this.stride = t.stride;
+        this.side = t.side;
         this.prev = t.prev;
         this.next = t.next;
         this.frac = t.frac;
@@ -218,6 +221,7 @@ public final class StepTable {
         double[] hxMin = new double[total];
         double[] hyMin = new double[total];
         boolean[] stride = new boolean[total];
+        byte[] side = new byte[total];
         int[] prev = new int[total];
         int[] next = new int[total];
         double[] frac = new double[total];
@@ -250,11 +254,12 @@ public final class StepTable {
             hxMin[s] = hx[2 * g + 1];
             hyMin[s] = hy[2 * g + 1];
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
+            side[s] = stride[s] ? 0 : g > 0 && clean[g] ? (byte) -1 : g + 1 < m && clean[g + 1] ? (byte) 1 : 0;
             lastReceivedSlot = s;
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
-                hxMin, hyMin, stride, prev, next, frac, stops);
+                hxMin, hyMin, stride, side, prev, next, frac, stops);
     }
 
     /**
@@ -353,7 +358,10 @@ public final class StepTable {
      * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
      * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
      * (towards the leading leg at each heel strike), so single steps point alternately left and right
-     * of the direction walked, and four extrema a quarter-stride apart cancel that swing.
+     * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step without
+     * both neighbours (beside a hole of lost lines, at a bout's start or end) takes the four extrema of itself and
+     * the neighbour it has: alone it would point up to 3-5 degrees off, and the steps inferred in the hole next to it
+     * with it (one side of the swing not cancelled by the other's).
      *
      * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
      * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
@@ -406,6 +414,10 @@ public final class StepTable {
                 if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
                     mx += vx[i - 1] + ux[i + 1];
                     my += vy[i - 1] + uy[i + 1];
+                } else if (side[i] != 0) { // beside a hole or at a bout's edge: the stride of this and the other step
+                    int j = i + side[i];
+                    mx += ux[j] + vx[j];
+                    my += uy[j] + vy[j];
                 }
                 double nm = Math.sqrt(mx * mx + my * my);
                 if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's

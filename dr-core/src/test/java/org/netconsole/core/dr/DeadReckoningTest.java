@@ -281,6 +281,37 @@ class DeadReckoningTest {
         }
     }
 
+    /**
+     * The pelvis rolls at the stride frequency (3 deg): each step's own two extrema point 4-5 deg to one side,
+     * alternately left and right. A step beside a lost step (and at a bout's start or end) has no stride around
+     * it; it takes the four extrema of itself and its received neighbour, and the lost step's interpolated heading
+     * with it, instead of pointing off by the whole swing.
+     */
+    @Test
+    void stepsBesideALostStepKeepTheStridesHeading() {
+        Gait g = Gait.normal().withRollOscillation(3);
+        SyntheticWalk.Result w = SyntheticWalk.straight(60, 30, g, 13);
+        List<Message> all = w.exfil(0x8001, 1);
+        org.netconsole.core.step.DetectedSteps st = prepare(all).steps();
+        java.util.SortedSet<Long> drop = new java.util.TreeSet<>(java.util.Comparator.reverseOrder());
+        for (int i = 10; i < st.count() - 10; i += 15) { // both extrema of single steps
+            drop.add(st.maxima().get(i).seq());
+            drop.add(st.minima().get(i).seq());
+        }
+        List<Message> lossy = new ArrayList<>(all);
+        for (long q : drop) {
+            lossy.remove((int) q);
+        }
+        for (List<Message> msgs : List.of(all, lossy)) {
+            Trajectory t = prepare(msgs).trajectory(TrajectoryParams.defaults());
+            double worst = 0;
+            for (int i = 0; i < t.count(); i++) {
+                worst = Math.max(worst, Math.abs(Math.IEEEremainder(t.headingDeg()[i] - 30, 360)));
+            }
+            assertThat(worst).as("worst step heading error, %d steps inferred", t.interpolatedCount()).isLessThan(1.5);
+        }
+    }
+
     @Test
     void lostLinesAreCompensatedAndMarked() {
         Gait g = Gait.normal();

@@ -142,6 +142,81 @@ class TiltCompensationTest {
         assertThat(worst).isLessThan(1.0);
     }
 
+    /**
+     * Walking sways the pelvis sideways at the stride frequency (here 1 m/s^2); a stride of extrema cancels it. With
+     * one step's two extrema lost, the five extrema around the hole span a stride and a half and would tilt the
+     * gravity of the steps beside it by degrees: they take a whole stride on their own side instead.
+     */
+    @Test
+    void aLostStepDoesNotTiltTheStepsBesideIt() {
+        List<Extremum> ext = new ArrayList<>();
+        for (int k = 0; k < 40; k++) {
+            if (k == 20 || k == 21) {
+                continue; // both extrema of one step lost
+            }
+            boolean max = k % 2 == 0;
+            double sway = Math.sin(Math.PI / 2 * k + 0.6);
+            ext.add(new Extremum(max, 100 + 8 * k, k, 0, sway, G + (max ? 2 : -2), BH, 0, BZ)); // north: roll is heading
+        }
+        int n = ext.size();
+        boolean[] lost = new boolean[n];
+        lost[20] = true; // between extrema 19 and 22
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        TiltCompensation.compensate(ext, 30, 30, lost, hx, hy, new double[n]);
+        for (int k = 0; k < n; k++) {
+            assertThat(Math.toDegrees(Math.atan2(hy[k], hx[k]))).as("extremum %d", k)
+                    .isCloseTo(0, org.assertj.core.data.Offset.offset(0.2));
+        }
+    }
+
+    /**
+     * The trunk leans into a bend (here 0, 0.7 and all of the balancing angle atan(v^2 / (r g)) on a 6 m bend at the
+     * speed Weinberg gives the steps): a real attitude, which the stride mean's gravity follows, while the centripetal
+     * acceleration v^2/r is taken out of it. However far the walker leans, the heading is the sensor's.
+     */
+    @Test
+    void leaningIntoABendLeavesNoHeadingBias() {
+        for (double lean : new double[] {0, 0.7, 1}) {
+            List<Extremum> ext = new ArrayList<>();
+            List<Double> yaw = new ArrayList<>();
+            double v = TiltCompensation.TYPICAL_K * Math.pow(4, 0.25) / (16 / 30.0); // a step: 16 ticks at 30 Hz
+            double r = 6;
+            double ac = v * v / r;
+            double roll = lean * Math.atan(ac / G);
+            double pitch = Math.toRadians(8);
+            for (int k = 0; k < 120; k++) {
+                int tick = 100 + 8 * k;
+                double psi = Math.toRadians(20) + v / r * (tick - 100) / 30.0; // clockwise: to the right
+                boolean max = k % 2 == 0;
+                // reading = gravity - acceleration (NED), the acceleration v^2/r to the right of the walk
+                double[] f = body(ac * Math.sin(psi), -ac * Math.cos(psi), G + (max ? 2 : -2), psi, pitch, roll);
+                double[] m = body(BH, 0, BZ, psi, pitch, roll);
+                ext.add(new Extremum(max, tick, k, f[0], f[1], f[2], m[0], m[1], m[2]));
+                yaw.add(Math.toDegrees(psi));
+            }
+            int n = ext.size();
+            double[] hx = new double[n];
+            double[] hy = new double[n];
+            TiltCompensation.compensate(ext, 30, 30, new boolean[n], hx, hy, new double[n]);
+            double bias = 0;
+            for (int k = 10; k < n - 10; k++) {
+                bias += Math.IEEEremainder(Math.toDegrees(Math.atan2(hy[k], hx[k])) - yaw.get(k), 360) / (n - 20);
+            }
+            assertThat(bias).as("heading bias leaning %s of the balancing angle", lean)
+                    .isCloseTo(0, org.assertj.core.data.Offset.offset(0.05));
+        }
+    }
+
+    /** An NED vector in the body axes of a sensor at yaw, then pitch, then roll (radians). */
+    static double[] body(double n, double e, double d, double yaw, double pitch, double roll) {
+        double x1 = Math.cos(yaw) * n + Math.sin(yaw) * e;
+        double y1 = -Math.sin(yaw) * n + Math.cos(yaw) * e;
+        double x2 = Math.cos(pitch) * x1 - Math.sin(pitch) * d;
+        double z2 = Math.sin(pitch) * x1 + Math.cos(pitch) * d;
+        return new double[] {x2, Math.cos(roll) * y1 + Math.sin(roll) * z2, -Math.sin(roll) * y1 + Math.cos(roll) * z2};
+    }
+
     @Test
     void strideMeansSpanOneStrideOfWalkingOnly() {
         double[] a = new double[12];

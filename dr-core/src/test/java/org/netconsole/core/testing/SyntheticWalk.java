@@ -22,22 +22,33 @@ public final class SyntheticWalk {
     /** Gait and sensor set-up. Accelerations m/s^2, fields microtesla, angles degrees. */
     public record Gait(double stepHz, double stepLengthM, double vertAmp, double fwdAmp, double latAmp,
                        double noise, double pitchDeg, double rollDeg, double hardX, double hardY, double hardZ,
-                       double softX, double softY) {
+                       double softX, double softY, double rollOscDeg) {
         public static Gait normal() {
-            return new Gait(1.9, 0.72, 3.0, 1.5, 0.8, 0.05, 6, -4, 0, 0, 0, 1, 1);
+            return new Gait(1.9, 0.72, 3.0, 1.5, 0.8, 0.05, 6, -4, 0, 0, 0, 1, 1, 0);
+        }
+
+        /**
+         * The pelvis rolled by {@code deg} at the stride frequency (pelvic obliquity), peaking between the extrema: each
+         * step's own two extrema are then tilted alike, alternately one way and the other from step to step.
+         */
+        public Gait withRollOscillation(double deg) {
+            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitchDeg, rollDeg, hardX, hardY, hardZ,
+                    softX, softY, deg);
         }
 
         public Gait withAmplitude(double v, double f, double l) {
-            return new Gait(stepHz, stepLengthM, v, f, l, noise, pitchDeg, rollDeg, hardX, hardY, hardZ, softX, softY);
+            return new Gait(stepHz, stepLengthM, v, f, l, noise, pitchDeg, rollDeg, hardX, hardY, hardZ, softX, softY,
+                    rollOscDeg);
         }
 
         public Gait withHardIron(double x, double y, double z, double sx, double sy) {
-            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitchDeg, rollDeg, x, y, z, sx, sy);
+            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitchDeg, rollDeg, x, y, z, sx, sy,
+                    rollOscDeg);
         }
 
         public Gait withTilt(double pitch, double roll) {
             return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitch, roll, hardX, hardY, hardZ,
-                    softX, softY);
+                    softX, softY, rollOscDeg);
         }
     }
 
@@ -102,8 +113,9 @@ public final class SyntheticWalk {
                 double aN = af * Math.cos(psi) - al * Math.sin(psi);
                 double aE = af * Math.sin(psi) + al * Math.cos(psi);
                 double aD = -av;
-                double[] f = toSensor(-aN, -aE, G - aD, psi, th, ph);
-                double[] m = toSensor(bh, 0, bv, psi, th, ph);
+                double roll = ph + (s.walking() ? Math.toRadians(g.rollOscDeg()) * Math.sin(phase / 2) : 0);
+                double[] f = toSensor(-aN, -aE, G - aD, psi, th, roll);
+                double[] m = toSensor(bh, 0, bv, psi, th, roll);
                 ch[i][0] = (int) Math.round((f[0] + g.noise() * rnd.nextGaussian()) / G * 1000);
                 ch[i][1] = (int) Math.round((f[1] + g.noise() * rnd.nextGaussian()) / G * 1000);
                 ch[i][2] = (int) Math.round((f[2] + g.noise() * rnd.nextGaussian()) / G * 1000);
