@@ -88,7 +88,7 @@ public final class DeadReckoning {
             sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
         }
-        StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN);
+        StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span[0], span[1]);
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
         return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, sz, rate,
                 header != null, span[0], span[1], pitch);

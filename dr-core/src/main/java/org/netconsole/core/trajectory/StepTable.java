@@ -60,6 +60,7 @@ public final class StepTable {
     final double[] hyMin;
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
     final byte[] side; // not a stride slot: -1 (+1) its previous (next) step is a contiguous received one, else 0
+    final boolean[] onCircle; // slot inside the calibration walk (a circle): its lost steps keep turning with it
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
     final double[] frac;
@@ -68,7 +69,8 @@ public final class StepTable {
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
                       boolean[] interpolated, double[] hxMax, double[] hyMax, double[] hxMin, double[] hyMin,
-                      boolean[] stride, byte[] side, int[] prev, int[] next, double[] frac, List<Stop> stops) {
+                      boolean[] stride, byte[] side, boolean[] onCircle, int[] prev, int[] next, double[] frac,
+                      List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -83,6 +85,7 @@ public final class StepTable {
         this.hyMin = hyMin;
         this.stride = stride;
         this.side = side;
+        this.onCircle = onCircle;
         this.prev = prev;
         this.next = next;
         this.frac = frac;
@@ -105,6 +108,7 @@ public final class StepTable {
         this.hyMin = t.hyMin;
         this.stride = t.stride;
         this.side = t.side;
+        this.onCircle = t.onCircle;
         this.prev = t.prev;
         this.next = t.next;
         this.frac = t.frac;
@@ -132,6 +136,17 @@ public final class StepTable {
      */
     public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
                                   DetectorSettings settings, double sampleRateHz, double startEast, double startNorth) {
+        return build(steps, hx, hy, session, settings, sampleRateHz, startEast, startNorth, Double.NaN, Double.NaN);
+    }
+
+    /**
+     * {@link #build(DetectedSteps, double[], double[], SessionLines, DetectorSettings, double, double, double)} with
+     * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it walked the
+     * circle, so they keep turning at the circle's own rate even with received steps on one side only.
+     */
+    public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
+                                  DetectorSettings settings, double sampleRateHz, double startEast, double startNorth,
+                                  double circleFromS, double circleToS) {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
@@ -222,6 +237,7 @@ public final class StepTable {
         double[] hyMin = new double[total];
         boolean[] stride = new boolean[total];
         byte[] side = new byte[total];
+        boolean[] onCircle = new boolean[total];
         int[] prev = new int[total];
         int[] next = new int[total];
         double[] frac = new double[total];
@@ -240,6 +256,7 @@ public final class StepTable {
                     prev[s] = lastReceivedSlot;
                     next[s] = g < m ? s + (k - j) + 1 : -1; // the received slot that follows the run
                     frac[s] = (double) j / (k + 1);
+                    onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
                     hxMax[s] = hyMax[s] = hxMin[s] = hyMin[s] = Double.NaN;
                     s++;
                 }
@@ -248,6 +265,7 @@ public final class StepTable {
                 break;
             }
             timeS[s] = minTick[g] / sampleRateHz;
+            onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
             factor[s] = f[g];
             hxMax[s] = hx[2 * g];
             hyMax[s] = hy[2 * g];
@@ -259,7 +277,7 @@ public final class StepTable {
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hxMax, hyMax,
-                hxMin, hyMin, stride, side, prev, next, frac, stops);
+                hxMin, hyMin, stride, side, onCircle, prev, next, frac, stops);
     }
 
     /**
@@ -442,6 +460,7 @@ public final class StepTable {
         double x = e;
         double y = no;
         double dist = 0;
+        double circleRate = circleTurnRate(cos, sin);
         for (int i = 0; i < n; i++) {
             double h;
             if (interpolated[i]) {
@@ -449,8 +468,12 @@ public final class StepTable {
                 int from = prev[i] >= 0 ? prev[i] : next[i];
                 int to = next[i] >= 0 ? next[i] : prev[i];
                 double h0 = Angles.fastAtan2(sin[from], cos[from]);
-                double h1 = Angles.fastAtan2(sin[to], cos[to]);
-                h = h0 + frac[i] * (from == to ? 0 : continuedArc(cos, sin, from, to));
+                double w = onCircle[i] ? circleRate : Double.NaN;
+                if (from == to) { // on the circle it kept turning; elsewhere the one side's heading
+                    h = h0 + (Double.isNaN(w) ? 0 : w * (timeS[i] - timeS[from]));
+                } else {
+                    h = h0 + frac[i] * continuedArc(cos, sin, from, to, w);
+                }
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
             } else {
@@ -475,11 +498,29 @@ public final class StepTable {
     private static final int TURN_STEPS = 2;
 
     /**
+     * The calibration circle's turn rate, rad/s (clockwise positive): its received consecutive steps' turn over their
+     * time; NaN without a calibration walk or when it turns slower than {@link #MIN_TURN_RATE}.
+     */
+    private double circleTurnRate(double[] cos, double[] sin) {
+        double turn = 0;
+        double time = 0;
+        for (int i = 0; i + 1 < n; i++) {
+            if (onCircle[i] && onCircle[i + 1] && !interpolated[i] && !interpolated[i + 1]) {
+                turn += Angles.shortestArc(Angles.fastAtan2(sin[i], cos[i]), Angles.fastAtan2(sin[i + 1], cos[i + 1]));
+                time += timeS[i + 1] - timeS[i];
+            }
+        }
+        double w = time > 0 ? turn / time : Double.NaN;
+        return Math.abs(w) >= MIN_TURN_RATE ? w : Double.NaN;
+    }
+
+    /**
      * The turn from received slot {@code from} to {@code to} across the lost steps between them: the shorter arc,
      * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
-     * kept turning, and the shorter arc would walk them straight across it).
+     * kept turning, and the shorter arc would walk them straight across it), or when the lost steps walked the
+     * calibration circle, whose turn rate {@code circleRate} is (NaN: not on it).
      */
-    private double continuedArc(double[] cos, double[] sin, int from, int to) {
+    private double continuedArc(double[] cos, double[] sin, int from, int to, double circleRate) {
         double h0 = Angles.fastAtan2(sin[from], cos[from]);
         double h1 = Angles.fastAtan2(sin[to], cos[to]);
         double arc = Angles.shortestArc(h0, h1);
@@ -491,16 +532,19 @@ public final class StepTable {
         while (b < n - 1 && b - to < TURN_STEPS && !interpolated[b + 1]) {
             b++;
         }
-        if (a == from || b == to) {
+        double w = circleRate;
+        if (a != from && b != to) {
+            double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
+            double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
+            if (w0 * w1 > 0 && Math.min(Math.abs(w0), Math.abs(w1)) >= MIN_TURN_RATE
+                    && Math.abs(w0 - w1) <= 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
+                w = 0.5 * (w0 + w1);
+            }
+        }
+        if (Double.isNaN(w)) {
             return arc;
         }
-        double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
-        double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
-        if (!(w0 * w1 > 0) || Math.min(Math.abs(w0), Math.abs(w1)) < MIN_TURN_RATE
-                || Math.abs(w0 - w1) > 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
-            return arc;
-        }
-        double expected = 0.5 * (w0 + w1) * (timeS[to] - timeS[from]);
+        double expected = w * (timeS[to] - timeS[from]);
         return arc + 2 * Math.PI * Math.rint((expected - arc) / (2 * Math.PI));
     }
 
