@@ -519,6 +519,32 @@ class DeadReckoningTest {
         }
     }
 
+    /**
+     * A 40-line hole right after the start mark swallows the first 200 deg of the calibration circle with no received
+     * step before it: the steps inferred there walked the circle, turning at its rate, not a 14 m straight line off
+     * the first received step's heading.
+     */
+    @Test
+    void stepsLostAtTheCalibrationCirclesStartKeepTurningWithIt() {
+        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
+                new Segment(20, 0, true), new Segment(2, 0, false));
+        List<Message> all = markedCircleWalk(segs, 90, 39 * 30, 17);
+        List<Message> lossy = new ArrayList<>(all);
+        int mark = 0;
+        while (!(lossy.get(mark) instanceof Message.Exfil x && x.line() instanceof Line.Event)) {
+            mark++;
+        }
+        lossy.subList(mark + 1, mark + 41).clear();
+        Trajectory full = prepare(all).trajectory(TrajectoryParams.defaults());
+        PreparedSession holed = prepare(lossy);
+        assertThat(holed.calibrationSpanS()).isPresent();
+        Trajectory lost = holed.trajectory(TrajectoryParams.defaults());
+        assertThat(lost.interpolatedCount()).isGreaterThan(15);
+        assertThat(lost.timeS()[0]).isLessThan(5.0); // the hole's steps are on the circle, before its first received one
+        // 2.2 m (the circle's calibration from the part that arrived); 22 m with the hole walked straight
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(3.0);
+    }
+
     @Test
     void aLostCalibrationEndIsFoundFromTheTurn() {
         // a little more than one turn (390 degrees), as a walker closing the circle does
