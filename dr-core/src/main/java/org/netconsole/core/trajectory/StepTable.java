@@ -59,7 +59,8 @@ public final class StepTable {
     final double[] hxMin;
     final double[] hyMin;
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
-    final byte[] side; // not a stride slot: -1 (+1) its previous (next) step is a contiguous received one, else 0
+    final byte[] side; // beside a hole, not a stride slot: -1 (+1) its previous (next) step is a contiguous received
+    // one, -2 (+2) the two before (after) it too, else 0
     final boolean[] onCircle; // slot inside the calibration walk (a circle): its lost steps keep turning with it
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
@@ -272,7 +273,10 @@ public final class StepTable {
             hxMin[s] = hx[2 * g + 1];
             hyMin[s] = hy[2 * g + 1];
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
-            side[s] = stride[s] ? 0 : g > 0 && clean[g] ? (byte) -1 : g + 1 < m && clean[g + 1] ? (byte) 1 : 0;
+            // beside a hole whose lost steps are inferred (not at a bout's start or end: a start-up step or the
+            // closing step is no swing of the gait)
+            side[s] = stride[s] ? 0 : inferred[g + 1] > 0 && g > 0 && clean[g] ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
+                    : inferred[g] > 0 && g + 1 < m && clean[g + 1] ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1) : 0;
             lastReceivedSlot = s;
             s++;
         }
@@ -376,10 +380,10 @@ public final class StepTable {
      * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
      * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
      * (towards the leading leg at each heel strike), so single steps point alternately left and right
-     * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step without
-     * both neighbours (beside a hole of lost lines, at a bout's start or end) takes the four extrema of itself and
-     * the neighbour it has: alone it would point up to 3-5 degrees off, and the steps inferred in the hole next to it
-     * with it (one side of the swing not cancelled by the other's).
+     * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
+     * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
+     * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
+     * has none): h0 less that; with one, the mean of the two steps (half a step's turn behind or ahead).
      *
      * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
      * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
@@ -432,10 +436,18 @@ public final class StepTable {
                 if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
                     mx += vx[i - 1] + ux[i + 1];
                     my += vy[i - 1] + uy[i + 1];
-                } else if (side[i] != 0) { // beside a hole or at a bout's edge: the stride of this and the other step
+                } else if (side[i] == 1 || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
                     int j = i + side[i];
                     mx += ux[j] + vx[j];
                     my += uy[j] + vy[j];
+                } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
+                    int d = side[i] / 2;
+                    double h0 = Angles.fastAtan2(my, mx);
+                    double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
+                    double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
+                    double h = h0 - (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
+                    mx = Math.cos(h);
+                    my = Math.sin(h);
                 }
                 double nm = Math.sqrt(mx * mx + my * my);
                 if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
