@@ -142,8 +142,10 @@ public final class StepTable {
 
     /**
      * {@link #build(DetectedSteps, double[], double[], SessionLines, DetectorSettings, double, double, double)} with
-     * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it walked the
-     * circle, so they keep turning at the circle's own rate even with received steps on one side only.
+     * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it with
+     * received steps on one side only (the circle's start or end in a hole) walked the circle, so they keep turning
+     * at the circle's own rate. Holes with both sides keep the rule of {@link #continuedArc} (the circle's rate
+     * applied to them too moved the independent letter N seed 10 from 1.16 to 3.06 % path RMS; not traced).
      */
     public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
                                   DetectorSettings settings, double sampleRateHz, double startEast, double startNorth,
@@ -383,7 +385,8 @@ public final class StepTable {
      * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
      * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
      * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
-     * has none): h0 less that; with one, the mean of the two steps (half a step's turn behind or ahead).
+     * has none): h0 less that, unless it exceeds {@link #MAX_SWING} (a corner); with one, the mean of the two steps
+     * (half a step's turn behind or ahead).
      *
      * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
      * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
@@ -445,9 +448,11 @@ public final class StepTable {
                     double h0 = Angles.fastAtan2(my, mx);
                     double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
                     double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
-                    double h = h0 - (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
-                    mx = Math.cos(h);
-                    my = Math.sin(h);
+                    double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
+                    if (Math.abs(swing) <= MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
+                        mx = Math.cos(h0 - swing);
+                        my = Math.sin(h0 - swing);
+                    }
                 }
                 double nm = Math.sqrt(mx * mx + my * my);
                 if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
@@ -480,11 +485,11 @@ public final class StepTable {
                 int from = prev[i] >= 0 ? prev[i] : next[i];
                 int to = next[i] >= 0 ? next[i] : prev[i];
                 double h0 = Angles.fastAtan2(sin[from], cos[from]);
-                double w = onCircle[i] ? circleRate : Double.NaN;
-                if (from == to) { // on the circle it kept turning; elsewhere the one side's heading
-                    h = h0 + (Double.isNaN(w) ? 0 : w * (timeS[i] - timeS[from]));
+                if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
+                    // side's heading
+                    h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
                 } else {
-                    h = h0 + frac[i] * continuedArc(cos, sin, from, to, w);
+                    h = h0 + frac[i] * continuedArc(cos, sin, from, to);
                 }
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
@@ -503,6 +508,9 @@ public final class StepTable {
         return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist,
                 buf.field.disturbed(), buf.field.bridged());
     }
+
+    /** Largest stride-frequency swing of a step's heading taken out beside a hole, rad (pelvic roll of 2-4 deg: 3-6). */
+    static final double MAX_SWING = Math.toRadians(8);
 
     /** Least turn rate on both sides of a gap for its lost steps to keep turning, rad/s (a 3 m circle at 0.8 m/s: 0.27). */
     static final double MIN_TURN_RATE = 0.2;
@@ -529,10 +537,9 @@ public final class StepTable {
     /**
      * The turn from received slot {@code from} to {@code to} across the lost steps between them: the shorter arc,
      * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
-     * kept turning, and the shorter arc would walk them straight across it), or when the lost steps walked the
-     * calibration circle, whose turn rate {@code circleRate} is (NaN: not on it).
+     * kept turning, and the shorter arc would walk them straight across it).
      */
-    private double continuedArc(double[] cos, double[] sin, int from, int to, double circleRate) {
+    private double continuedArc(double[] cos, double[] sin, int from, int to) {
         double h0 = Angles.fastAtan2(sin[from], cos[from]);
         double h1 = Angles.fastAtan2(sin[to], cos[to]);
         double arc = Angles.shortestArc(h0, h1);
@@ -544,19 +551,16 @@ public final class StepTable {
         while (b < n - 1 && b - to < TURN_STEPS && !interpolated[b + 1]) {
             b++;
         }
-        double w = circleRate;
-        if (a != from && b != to) {
-            double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
-            double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
-            if (w0 * w1 > 0 && Math.min(Math.abs(w0), Math.abs(w1)) >= MIN_TURN_RATE
-                    && Math.abs(w0 - w1) <= 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
-                w = 0.5 * (w0 + w1);
-            }
-        }
-        if (Double.isNaN(w)) {
+        if (a == from || b == to) {
             return arc;
         }
-        double expected = w * (timeS[to] - timeS[from]);
+        double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
+        double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
+        if (!(w0 * w1 > 0) || Math.min(Math.abs(w0), Math.abs(w1)) < MIN_TURN_RATE
+                || Math.abs(w0 - w1) > 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
+            return arc;
+        }
+        double expected = 0.5 * (w0 + w1) * (timeS[to] - timeS[from]);
         return arc + 2 * Math.PI * Math.rint((expected - arc) / (2 * Math.PI));
     }
 
