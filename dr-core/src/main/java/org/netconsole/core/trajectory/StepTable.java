@@ -144,8 +144,7 @@ public final class StepTable {
      * {@link #build(DetectedSteps, double[], double[], SessionLines, DetectorSettings, double, double, double)} with
      * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it with
      * received steps on one side only (the circle's start or end in a hole) walked the circle, so they keep turning
-     * at the circle's own rate. Holes with both sides keep the rule of {@link #continuedArc} (the circle's rate
-     * applied to them too moved the independent letter N seed 10 from 1.16 to 3.06 % path RMS; not traced).
+     * at the circle's own rate; so do those with both sides ({@link #continuedArc}) when no stand lies in the hole.
      */
     public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
                                   DetectorSettings settings, double sampleRateHz, double startEast, double startNorth,
@@ -489,7 +488,7 @@ public final class StepTable {
                     // side's heading
                     h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
                 } else {
-                    h = h0 + frac[i] * continuedArc(cos, sin, from, to);
+                    h = h0 + frac[i] * continuedArc(cos, sin, from, to, onCircle[i] ? circleRate : Double.NaN);
                 }
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
@@ -539,7 +538,7 @@ public final class StepTable {
      * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
      * kept turning, and the shorter arc would walk them straight across it).
      */
-    private double continuedArc(double[] cos, double[] sin, int from, int to) {
+    private double continuedArc(double[] cos, double[] sin, int from, int to, double circleRate) {
         double h0 = Angles.fastAtan2(sin[from], cos[from]);
         double h1 = Angles.fastAtan2(sin[to], cos[to]);
         double arc = Angles.shortestArc(h0, h1);
@@ -551,16 +550,28 @@ public final class StepTable {
         while (b < n - 1 && b - to < TURN_STEPS && !interpolated[b + 1]) {
             b++;
         }
-        if (a == from || b == to) {
+        double w = Double.NaN;
+        if (a != from && b != to) {
+            double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
+            double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
+            if (w0 * w1 > 0 && Math.min(Math.abs(w0), Math.abs(w1)) >= MIN_TURN_RATE
+                    && Math.abs(w0 - w1) <= 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
+                w = 0.5 * (w0 + w1);
+            }
+        }
+        if (Double.isNaN(w) && !Double.isNaN(circleRate)) {
+            // on the calibration circle, when the hole was walked through (no stand in it: its steps as far apart
+            // as the received ones next to it)
+            double period = a != from ? (timeS[from] - timeS[a]) / (from - a)
+                    : b != to ? (timeS[b] - timeS[to]) / (b - to) : Double.NaN;
+            if ((timeS[to] - timeS[from]) / (to - from) <= 1.5 * period) {
+                w = circleRate;
+            }
+        }
+        if (Double.isNaN(w)) {
             return arc;
         }
-        double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
-        double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
-        if (!(w0 * w1 > 0) || Math.min(Math.abs(w0), Math.abs(w1)) < MIN_TURN_RATE
-                || Math.abs(w0 - w1) > 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
-            return arc;
-        }
-        double expected = 0.5 * (w0 + w1) * (timeS[to] - timeS[from]);
+        double expected = w * (timeS[to] - timeS[from]);
         return arc + 2 * Math.PI * Math.rint((expected - arc) / (2 * Math.PI));
     }
 
