@@ -125,16 +125,14 @@ public final class TiltCompensation {
             ok[k] = ext.get(k).accelerationPlausible();
         }
         double[][] acc = repairedAccelerations(ext, ok, boutStart, boutEnd);
-        boolean[] own = new boolean[n];
         for (int k = 0; k < n; k++) {
-            own[k] = strideMean(acc, k, boutStart[k], boutEnd[k], lostBefore, gx, gy, gz);
+            strideMean(acc, k, boutStart[k], boutEnd[k], gx, gy, gz);
         }
         double[] ux = gx.clone();
         double[] uy = gy.clone();
         double[] uz = gz.clone();
         if (psi == null) {
-            // first pass, for the turn rates: the stride means, steady at the bout edges and across holes
-            nearestStrideAcrossHoles(own, boutStart, boutEnd, ux, uy, uz);
+            // first pass, for the turn rates: the stride means, steady at the bout edges
             steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
             psi = new double[n];
             CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
@@ -198,32 +196,9 @@ public final class TiltCompensation {
                 uz[k] = cz;
             }
         }
-        nearestStrideAcrossHoles(own, boutStart, boutEnd, ux, uy, uz);
         steadyGravityAtBoutEdges(lostBefore, boutStart, boutEnd, ux, uy, uz);
         for (int k = 0; k < n; k++) {
             project(ext.get(k), ux[k], uy[k], uz[k], hx, hy, hz, k);
-        }
-    }
-
-    /**
-     * Gravity of the extrema with no whole stride of received extrema around them ({@code own} false) from the nearest
-     * one of their bout that has one (the attitude hardly changes in a few steps; its centripetal part is already out).
-     */
-    private static void nearestStrideAcrossHoles(boolean[] own, int[] boutStart, int[] boutEnd, double[] gx,
-                                                 double[] gy, double[] gz) {
-        for (int k = 0; k < own.length; k++) {
-            if (own[k]) {
-                continue;
-            }
-            for (int d = 1; k - d >= boutStart[k] || k + d <= boutEnd[k]; d++) {
-                int from = k - d >= boutStart[k] && own[k - d] ? k - d : k + d <= boutEnd[k] && own[k + d] ? k + d : -1;
-                if (from >= 0) {
-                    gx[k] = gx[from];
-                    gy[k] = gy[from];
-                    gz[k] = gz[from];
-                    break;
-                }
-            }
         }
     }
 
@@ -323,22 +298,13 @@ public final class TiltCompensation {
         return acc;
     }
 
-    /**
-     * Gravity of extremum k from the stride around it: the centred five-extremum window, else (a bout edge, or lines
-     * lost inside that window) four consecutive extrema holding k with no line lost between them, which span one
-     * stride too. A window across a hole spans the wrong phases: with a step's two extrema lost, five extrema cover a
-     * stride and a half, the lateral sway no longer cancels and tilts the three steps around the hole by 1-2 degrees
-     * (3-5 of heading). Returns false when there is no whole stride holding k (the bout's own extrema, or
-     * {@link #nearestStrideAcrossHoles}, stand in).
-     */
-    private static boolean strideMean(double[][] acc, int k, int boutStart, int boutEnd, boolean[] lostBefore,
-                                      double[] gx, double[] gy, double[] gz) {
+    private static void strideMean(double[][] acc, int k, int boutStart, int boutEnd, double[] gx, double[] gy,
+                                   double[] gz) {
         double x = 0;
         double y = 0;
         double z = 0;
         double sum = 0;
-        boolean own = true;
-        if (k - 2 >= boutStart && k + 2 <= boutEnd && received(lostBefore, k - 2, k + 2)) {
+        if (k - 2 >= boutStart && k + 2 <= boutEnd) {
             for (int i = k - 2; i <= k + 2; i++) {
                 double w = (i == k - 2 || i == k + 2) ? 0.5 : 1.0;
                 if (!Double.isNaN(acc[0][i])) {
@@ -349,18 +315,8 @@ public final class TiltCompensation {
                 }
             }
         } else {
-            // four consecutive extrema (one stride) holding k, the most centred first, else whatever the bout has
-            int from = -1;
-            for (int s : new int[] {k - 1, k - 2, k, k - 3}) {
-                if (s >= boutStart && s + 3 <= boutEnd && received(lostBefore, s, s + 3)) {
-                    from = s;
-                    break;
-                }
-            }
-            own = from >= 0;
-            if (from < 0) {
-                from = Math.max(boutStart, Math.min(k - 1, boutEnd - 3));
-            }
+            // bout edge: four consecutive extrema (one stride) holding k, else whatever the bout has
+            int from = Math.max(boutStart, Math.min(k - 1, boutEnd - 3));
             int to = Math.min(boutEnd, from + 3);
             for (int i = from; i <= to; i++) {
                 if (!Double.isNaN(acc[0][i])) {
@@ -376,22 +332,10 @@ public final class TiltCompensation {
             y = 0;
             z = 1;
             sum = 1;
-            own = false;
         }
         gx[k] = x / sum;
         gy[k] = y / sum;
         gz[k] = z / sum;
-        return own;
-    }
-
-    /** Whether no line was lost between extrema {@code from} and {@code to}. */
-    private static boolean received(boolean[] lostBefore, int from, int to) {
-        for (int i = from + 1; i <= to; i++) {
-            if (lostBefore[i]) {
-                return false;
-            }
-        }
-        return true;
     }
 
     /** ALGORITHM.md section 4 steps 1-2 with gravity (gx, gy, gz). */

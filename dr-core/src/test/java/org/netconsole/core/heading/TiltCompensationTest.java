@@ -143,34 +143,6 @@ class TiltCompensationTest {
     }
 
     /**
-     * Walking sways the pelvis sideways at the stride frequency (here 1 m/s^2); a stride of extrema cancels it. With
-     * one step's two extrema lost, the five extrema around the hole span a stride and a half and would tilt the
-     * gravity of the steps beside it by degrees: they take a whole stride on their own side instead.
-     */
-    @Test
-    void aLostStepDoesNotTiltTheStepsBesideIt() {
-        List<Extremum> ext = new ArrayList<>();
-        for (int k = 0; k < 40; k++) {
-            if (k == 20 || k == 21) {
-                continue; // both extrema of one step lost
-            }
-            boolean max = k % 2 == 0;
-            double sway = Math.sin(Math.PI / 2 * k + 0.6);
-            ext.add(new Extremum(max, 100 + 8 * k, k, 0, sway, G + (max ? 2 : -2), BH, 0, BZ)); // north: roll is heading
-        }
-        int n = ext.size();
-        boolean[] lost = new boolean[n];
-        lost[20] = true; // between extrema 19 and 22
-        double[] hx = new double[n];
-        double[] hy = new double[n];
-        TiltCompensation.compensate(ext, 30, 30, lost, hx, hy, new double[n]);
-        for (int k = 0; k < n; k++) {
-            assertThat(Math.toDegrees(Math.atan2(hy[k], hx[k]))).as("extremum %d", k)
-                    .isCloseTo(0, org.assertj.core.data.Offset.offset(0.2));
-        }
-    }
-
-    /**
      * The trunk leans into a bend (here 0, 0.7 and all of the balancing angle atan(v^2 / (r g)) on a 6 m bend at the
      * speed Weinberg gives the steps): a real attitude, which the stride mean's gravity follows, while the centripetal
      * acceleration v^2/r is taken out of it. However far the walker leans, the heading is the sensor's.
