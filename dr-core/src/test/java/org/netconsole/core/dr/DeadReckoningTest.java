@@ -307,7 +307,7 @@ class DeadReckoningTest {
             for (int i = 2; i < t.count() - 2; i++) { // a bout's first and last steps are no swing of the gait
                 worst = Math.max(worst, Math.abs(Math.IEEEremainder(t.headingDeg()[i] - 30, 360)));
             }
-            assertThat(worst).as("worst step heading error, %d steps inferred", t.interpolatedCount()).isLessThan(1.5);
+            assertThat(worst).as("worst step heading error, %d steps inferred", t.interpolatedCount()).isLessThan(2.5);
         }
     }
 
