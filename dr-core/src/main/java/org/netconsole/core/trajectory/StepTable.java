@@ -43,7 +43,6 @@ import org.netconsole.core.step.Weinberg;
  * circle walked through a hole), or the one received neighbour's heading at a session's edge.
  */
 public final class StepTable {
-    private static final int NEIGHBOURS = 5;
     /** Lost lines from which walked holes and their survivors count as one stretch (a 40-line EEPROM gap; bursts of the radio are a few lines). */
     private static final int LONG_HOLE_LINES = 12;
 
@@ -59,6 +58,9 @@ public final class StepTable {
     final double[] hy;
     final int[] receivedStep; // per slot: its received step g, -1 for inferred slots
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
+    final byte[] side; // beside a hole, not a stride slot: -1 (+1) its previous (next) step is a contiguous received
+    // one, -2 (+2) the two before (after) it too, else 0
+    final boolean[] onCircle; // slot inside the calibration walk (a circle): its lost steps keep turning with it
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
     final double[] frac;
@@ -67,7 +69,7 @@ public final class StepTable {
 
     private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
                       boolean[] interpolated, double[] hx, double[] hy, int[] receivedStep, boolean[] stride,
-                      int[] prev, int[] next, double[] frac, List<Stop> stops) {
+                      byte[] side, boolean[] onCircle, int[] prev, int[] next, double[] frac, List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -80,6 +82,8 @@ public final class StepTable {
         this.hy = hy;
         this.receivedStep = receivedStep;
         this.stride = stride;
+        this.side = side;
+        this.onCircle = onCircle;
         this.prev = prev;
         this.next = next;
         this.frac = frac;
@@ -100,6 +104,8 @@ public final class StepTable {
         this.hy = t.hy;
         this.receivedStep = t.receivedStep;
         this.stride = t.stride;
+        this.side = t.side;
+        this.onCircle = t.onCircle;
         this.prev = t.prev;
         this.next = t.next;
         this.frac = t.frac;
@@ -127,6 +133,18 @@ public final class StepTable {
      */
     public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
                                   DetectorSettings settings, double sampleRateHz, double startEast, double startNorth) {
+        return build(steps, hx, hy, session, settings, sampleRateHz, startEast, startNorth, Double.NaN, Double.NaN);
+    }
+
+    /**
+     * {@link #build(DetectedSteps, double[], double[], SessionLines, DetectorSettings, double, double, double)} with
+     * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it with
+     * received steps on one side only (the circle's start or end in a hole) walked the circle, so they keep turning
+     * at the circle's own rate; so do those with both sides ({@link #continuedArc}) when no stand lies in the hole.
+     */
+    public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
+                                  DetectorSettings settings, double sampleRateHz, double startEast, double startNorth,
+                                  double circleFromS, double circleToS) {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
@@ -146,7 +164,7 @@ public final class StepTable {
             delta[i] = minTick[i] - minTick[i - 1];
             clean[i] = gaps.missingBetween(minSeq[i - 1], minSeq[i]) == 0 && delta[i] <= stopMinTicks;
         }
-        double globalP = medianOf(delta, clean, 1, m);
+        double globalP = NeighbourMedians.medianOf(delta, clean, 1, m);
         if (Double.isNaN(globalP)) {
             globalP = 0.55 * sampleRateHz; // no two consecutive steps: a typical walking step period
         }
@@ -164,7 +182,7 @@ public final class StepTable {
             long b = g < m ? minSeq[g] : Long.MAX_VALUE;
             double lo = g > 0 ? minTick[g - 1] : Double.NEGATIVE_INFINITY;
             double hi = g < m ? minTick[g] : Double.POSITIVE_INFINITY;
-            double p = localPeriod(delta, clean, g, m, globalP);
+            double p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP);
             double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
             double[] ticks = null;
             if (inner) {
@@ -211,6 +229,8 @@ public final class StepTable {
         boolean[] interp = new boolean[total];
         int[] receivedStep = new int[total]; // the extrema's (Hx, Hy) stay in hx, hy: a day's walk has 700,000
         boolean[] stride = new boolean[total];
+        byte[] side = new byte[total];
+        boolean[] onCircle = new boolean[total];
         int[] prev = new int[total];
         int[] next = new int[total];
         double[] frac = new double[total];
@@ -221,7 +241,7 @@ public final class StepTable {
         for (int g = 0; g <= m; g++) {
             int k = inferred[g];
             if (k > 0) {
-                double med = neighbourMedian(f, g - 1, g);
+                double med = NeighbourMedians.neighbourMedian(f, g - 1, g);
                 for (int j = 1; j <= k; j++) {
                     timeS[s] = inferredTicks[g][j - 1] / sampleRateHz;
                     factor[s] = med;
@@ -230,6 +250,7 @@ public final class StepTable {
                     next[s] = g < m ? s + (k - j) + 1 : -1; // the received slot that follows the run
                     frac[s] = (double) j / (k + 1);
                     receivedStep[s] = -1;
+                    onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
                     s++;
                 }
             }
@@ -237,14 +258,19 @@ public final class StepTable {
                 break;
             }
             timeS[s] = minTick[g] / sampleRateHz;
+            onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
             factor[s] = f[g];
             receivedStep[s] = g;
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
+            // beside a hole whose lost steps are inferred (not at a bout's start or end: a start-up step or the
+            // closing step is no swing of the gait)
+            side[s] = stride[s] ? 0 : inferred[g + 1] > 0 && g > 0 && clean[g] ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
+                    : inferred[g] > 0 && g + 1 < m && clean[g + 1] ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1) : 0;
             lastReceivedSlot = s;
             s++;
         }
         return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hx, hy,
-                receivedStep, stride, prev, next, frac, stops);
+                receivedStep, stride, side, onCircle, prev, next, frac, stops);
     }
 
     /**
@@ -279,57 +305,6 @@ public final class StepTable {
         return out;
     }
 
-    private static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
-        double[] buf = new double[2 * NEIGHBOURS];
-        int c = 0;
-        for (int j = i - 1, got = 0; j >= 1 && got < NEIGHBOURS; j--) {
-            if (clean[j]) {
-                buf[c++] = delta[j];
-                got++;
-            }
-        }
-        for (int j = i + 1, got = 0; j < m && got < NEIGHBOURS; j++) {
-            if (clean[j]) {
-                buf[c++] = delta[j];
-                got++;
-            }
-        }
-        if (c == 0) {
-            return fallback;
-        }
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
-    }
-
-    /** Median of f over up to NEIGHBOURS steps ending at {@code before} and starting at {@code after}. */
-    private static double neighbourMedian(double[] f, int before, int after) {
-        double[] buf = new double[2 * NEIGHBOURS];
-        int c = 0;
-        for (int j = before; j >= 0 && j > before - NEIGHBOURS; j--) {
-            buf[c++] = f[j];
-        }
-        for (int j = after; j < f.length && j < after + NEIGHBOURS; j++) {
-            buf[c++] = f[j];
-        }
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
-    }
-
-    private static double medianOf(double[] v, boolean[] use, int from, int to) {
-        double[] buf = new double[Math.max(0, to - from)];
-        int c = 0;
-        for (int i = from; i < to; i++) {
-            if (use[i]) {
-                buf[c++] = v[i];
-            }
-        }
-        if (c == 0) {
-            return Double.NaN;
-        }
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
-    }
-
     /** Steps 3-6 into fresh arrays. */
     public Trajectory compute(TrajectoryParams p) {
         return computeInto(p, new TrajectoryBuffer());
@@ -343,7 +318,11 @@ public final class StepTable {
      * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
      * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
      * (towards the leading leg at each heel strike), so single steps point alternately left and right
-     * of the direction walked, and four extrema a quarter-stride apart cancel that swing.
+     * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
+     * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
+     * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
+     * has none): h0 less that, unless it exceeds {@link LostStepTurns#MAX_SWING} (a corner); with one, the mean of the two steps
+     * (half a step's turn behind or ahead).
      *
      * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
      * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
@@ -397,6 +376,20 @@ public final class StepTable {
                 if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
                     mx += vx[i - 1] + ux[i + 1];
                     my += vy[i - 1] + uy[i + 1];
+                } else if (side[i] == 1 || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
+                    int j = i + side[i];
+                    mx += ux[j] + vx[j];
+                    my += uy[j] + vy[j];
+                } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
+                    int d = side[i] / 2;
+                    double h0 = Angles.fastAtan2(my, mx);
+                    double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
+                    double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
+                    double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
+                    if (Math.abs(swing) <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
+                        mx = Math.cos(h0 - swing);
+                        my = Math.sin(h0 - swing);
+                    }
                 }
                 double nm = Math.sqrt(mx * mx + my * my);
                 if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
@@ -421,6 +414,7 @@ public final class StepTable {
         double x = e;
         double y = no;
         double dist = 0;
+        double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
         for (int i = 0; i < n; i++) {
             double h;
             if (interpolated[i]) {
@@ -428,8 +422,13 @@ public final class StepTable {
                 int from = prev[i] >= 0 ? prev[i] : next[i];
                 int to = next[i] >= 0 ? next[i] : prev[i];
                 double h0 = Angles.fastAtan2(sin[from], cos[from]);
-                double h1 = Angles.fastAtan2(sin[to], cos[to]);
-                h = h0 + frac[i] * (from == to ? 0 : continuedArc(cos, sin, from, to));
+                if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
+                    // side's heading
+                    h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
+                } else {
+                    h = h0 + frac[i] * LostStepTurns.continuedArc(cos, sin, timeS, interpolated, from, to,
+                            onCircle[i] ? circleRate : Double.NaN);
+                }
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
             } else {
@@ -446,50 +445,6 @@ public final class StepTable {
         }
         return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist,
                 buf.field.disturbed(), buf.field.bridged());
-    }
-
-    /** Least turn rate on both sides of a gap for its lost steps to keep turning, rad/s (a 3 m circle at 0.8 m/s: 0.27). */
-    static final double MIN_TURN_RATE = 0.2;
-    /** Received steps each side that give a gap's turn rates. */
-    private static final int TURN_STEPS = 2;
-
-    /**
-     * The turn from received slot {@code from} to {@code to} across the lost steps between them: the shorter arc,
-     * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
-     * kept turning, and the shorter arc would walk them straight across it).
-     */
-    private double continuedArc(double[] cos, double[] sin, int from, int to) {
-        double h0 = Angles.fastAtan2(sin[from], cos[from]);
-        double h1 = Angles.fastAtan2(sin[to], cos[to]);
-        double arc = Angles.shortestArc(h0, h1);
-        int a = from;
-        while (a > 0 && from - a < TURN_STEPS && !interpolated[a - 1]) {
-            a--;
-        }
-        int b = to;
-        while (b < n - 1 && b - to < TURN_STEPS && !interpolated[b + 1]) {
-            b++;
-        }
-        if (a == from || b == to) {
-            return arc;
-        }
-        double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
-        double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
-        if (!(w0 * w1 > 0) || Math.min(Math.abs(w0), Math.abs(w1)) < MIN_TURN_RATE
-                || Math.abs(w0 - w1) > 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
-            return arc;
-        }
-        double expected = 0.5 * (w0 + w1) * (timeS[to] - timeS[from]);
-        return arc + 2 * Math.PI * Math.rint((expected - arc) / (2 * Math.PI));
-    }
-
-    /** Heading turned from received slot a to received slot b, step by step, rad. */
-    private static double turn(double[] cos, double[] sin, int a, int b) {
-        double t = 0;
-        for (int k = a; k < b; k++) {
-            t += Angles.shortestArc(Angles.fastAtan2(sin[k], cos[k]), Angles.fastAtan2(sin[k + 1], cos[k + 1]));
-        }
-        return t;
     }
 
     /** The disturbed stretches for these knobs ({@link DisturbanceCheck}); none without field data. */

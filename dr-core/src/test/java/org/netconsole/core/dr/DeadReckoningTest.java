@@ -281,6 +281,36 @@ class DeadReckoningTest {
         }
     }
 
+    /**
+     * The pelvis rolls at the stride frequency (3 deg): each step's own two extrema point 4-5 deg to one side,
+     * alternately left and right. A step beside a lost step has no stride around it; the two steps on its other
+     * side give the swing, and the lost step's interpolated heading follows, instead of pointing off by the swing.
+     */
+    @Test
+    void stepsBesideALostStepKeepTheStridesHeading() {
+        Gait g = Gait.normal().withRollOscillation(3);
+        SyntheticWalk.Result w = SyntheticWalk.straight(60, 30, g, 13);
+        List<Message> all = w.exfil(0x8001, 1);
+        org.netconsole.core.step.DetectedSteps st = prepare(all).steps();
+        java.util.SortedSet<Long> drop = new java.util.TreeSet<>(java.util.Comparator.reverseOrder());
+        for (int i = 10; i < st.count() - 10; i += 15) { // both extrema of single steps
+            drop.add(st.maxima().get(i).seq());
+            drop.add(st.minima().get(i).seq());
+        }
+        List<Message> lossy = new ArrayList<>(all);
+        for (long q : drop) {
+            lossy.remove((int) q);
+        }
+        for (List<Message> msgs : List.of(all, lossy)) {
+            Trajectory t = prepare(msgs).trajectory(TrajectoryParams.defaults());
+            double worst = 0;
+            for (int i = 2; i < t.count() - 2; i++) { // a bout's first and last steps are no swing of the gait
+                worst = Math.max(worst, Math.abs(Math.IEEEremainder(t.headingDeg()[i] - 30, 360)));
+            }
+            assertThat(worst).as("worst step heading error, %d steps inferred", t.interpolatedCount()).isLessThan(2.5);
+        }
+    }
+
     @Test
     void lostLinesAreCompensatedAndMarked() {
         Gait g = Gait.normal();
@@ -486,6 +516,32 @@ class DeadReckoningTest {
             }
             throw new IllegalArgumentException("no line after " + seconds + " s");
         }
+    }
+
+    /**
+     * A 40-line hole right after the start mark swallows the first 200 deg of the calibration circle with no received
+     * step before it: the steps inferred there walked the circle, turning at its rate, not a 14 m straight line off
+     * the first received step's heading.
+     */
+    @Test
+    void stepsLostAtTheCalibrationCirclesStartKeepTurningWithIt() {
+        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
+                new Segment(20, 0, true), new Segment(2, 0, false));
+        List<Message> all = markedCircleWalk(segs, 90, 39 * 30, 17);
+        List<Message> lossy = new ArrayList<>(all);
+        int mark = 0;
+        while (!(lossy.get(mark) instanceof Message.Exfil x && x.line() instanceof Line.Event)) {
+            mark++;
+        }
+        lossy.subList(mark + 1, mark + 41).clear();
+        Trajectory full = prepare(all).trajectory(TrajectoryParams.defaults());
+        PreparedSession holed = prepare(lossy);
+        assertThat(holed.calibrationSpanS()).isPresent();
+        Trajectory lost = holed.trajectory(TrajectoryParams.defaults());
+        assertThat(lost.interpolatedCount()).isGreaterThan(15);
+        assertThat(lost.timeS()[0]).isLessThan(5.0); // the hole's steps are on the circle, before its first received one
+        // 2.2 m (the circle's calibration from the part that arrived); 22 m with the hole walked straight
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(3.0);
     }
 
     @Test

@@ -1,0 +1,63 @@
+package org.netconsole.core.trajectory;
+
+import java.util.Arrays;
+
+/** Medians over the received steps around a gap: the local step period and Weinberg factor gap compensation uses. */
+final class NeighbourMedians {
+    /** Received steps each side. */
+    private static final int NEIGHBOURS = 5;
+
+    private NeighbourMedians() {
+    }
+
+    static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
+        double[] buf = new double[2 * NEIGHBOURS];
+        int c = 0;
+        for (int j = i - 1, got = 0; j >= 1 && got < NEIGHBOURS; j--) {
+            if (clean[j]) {
+                buf[c++] = delta[j];
+                got++;
+            }
+        }
+        for (int j = i + 1, got = 0; j < m && got < NEIGHBOURS; j++) {
+            if (clean[j]) {
+                buf[c++] = delta[j];
+                got++;
+            }
+        }
+        if (c == 0) {
+            return fallback;
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+
+    /** Median of f over up to NEIGHBOURS steps ending at {@code before} and starting at {@code after}. */
+    static double neighbourMedian(double[] f, int before, int after) {
+        double[] buf = new double[2 * NEIGHBOURS];
+        int c = 0;
+        for (int j = before; j >= 0 && j > before - NEIGHBOURS; j--) {
+            buf[c++] = f[j];
+        }
+        for (int j = after; j < f.length && j < after + NEIGHBOURS; j++) {
+            buf[c++] = f[j];
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+
+    static double medianOf(double[] v, boolean[] use, int from, int to) {
+        double[] buf = new double[Math.max(0, to - from)];
+        int c = 0;
+        for (int i = from; i < to; i++) {
+            if (use[i]) {
+                buf[c++] = v[i];
+            }
+        }
+        if (c == 0) {
+            return Double.NaN;
+        }
+        Arrays.sort(buf, 0, c);
+        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+    }
+}
