@@ -33,7 +33,8 @@ class BundledLibrariesTest {
             List<String[]> libs = new ArrayList<>();
             JarEntry list = jar.getJarEntry("org/netconsole/app/gui/licences.tsv");
             assertThat(list).as("the licence list is in the jar").isNotNull();
-            try (BufferedReader r = new BufferedReader(new InputStreamReader(jar.getInputStream(list), StandardCharsets.UTF_8))) {
+            try (BufferedReader r =
+                    new BufferedReader(new InputStreamReader(jar.getInputStream(list), StandardCharsets.UTF_8))) {
                 for (String line; (line = r.readLine()) != null; ) {
                     if (!line.isBlank() && !line.startsWith("#")) {
                         libs.add(line.split("\t"));
@@ -44,14 +45,18 @@ class BundledLibrariesTest {
             TreeSet<String> used = new TreeSet<>();
             for (JarEntry e : Collections.list(jar.entries())) {
                 String n = e.getName();
-                if (!n.endsWith(".class") || n.startsWith("META-INF/") || n.startsWith("org/netconsole/")
+                if (!n.endsWith(".class")
+                        || n.startsWith("META-INF/")
+                        || n.startsWith("org/netconsole/")
                         || n.equals("module-info.class")) {
                     continue;
                 }
-                String pkg = n.contains("/") ? n.substring(0, n.lastIndexOf('/')).replace('/', '.') : "";
+                String pkg =
+                        n.contains("/") ? n.substring(0, n.lastIndexOf('/')).replace('/', '.') : "";
                 String owner = null;
                 for (String[] l : libs) {
-                    if ((pkg.equals(l[5]) || pkg.startsWith(l[5] + ".")) && (owner == null || l[5].length() > owner.length())) {
+                    if ((pkg.equals(l[5]) || pkg.startsWith(l[5] + "."))
+                            && (owner == null || l[5].length() > owner.length())) {
                         owner = l[5];
                     }
                 }
@@ -61,9 +66,13 @@ class BundledLibrariesTest {
                     used.add(owner);
                 }
             }
-            assertThat(unlisted).as("packages in the jar that Help > About does not list").isEmpty();
+            assertThat(unlisted)
+                    .as("packages in the jar that Help > About does not list")
+                    .isEmpty();
             for (String[] l : libs) {
-                assertThat(used).as(l[0] + " is listed: it has classes in the jar").contains(l[5]);
+                assertThat(used)
+                        .as(l[0] + " is listed: it has classes in the jar")
+                        .contains(l[5]);
                 assertThat(l[2]).as(l[0] + " version filled in by the build").doesNotContain("${");
                 String[] ga = l[0].split(":");
                 JarEntry pom = jar.getJarEntry("META-INF/maven/" + ga[0] + "/" + ga[1] + "/pom.properties");

@@ -30,8 +30,7 @@ class ConformanceTest {
     Path dir;
 
     /** What the generator put on the wire, for a frame that must decode. */
-    record Expected(long offset, String dialect, int am, int dest, Integer src, int group, String payload) {
-    }
+    record Expected(long offset, String dialect, int am, int dest, Integer src, int group, String payload) {}
 
     static int crc(byte[] b, int len) {
         int crc = 0;
@@ -119,8 +118,14 @@ class ConformanceTest {
                 f = java.util.Arrays.copyOf(f, 2 + rnd.nextInt(f.length - 3));
                 corruptedWritten++;
             } else {
-                expected.add(new Expected(capture.size(), v2 ? "tinyos2" : "tinyos1", am, dest, v2 ? src : null,
-                        group, HexFormat.of().formatHex(payload)));
+                expected.add(new Expected(
+                        capture.size(),
+                        v2 ? "tinyos2" : "tinyos1",
+                        am,
+                        dest,
+                        v2 ? src : null,
+                        group,
+                        HexFormat.of().formatHex(payload)));
             }
             capture.writeBytes(f);
             if (rnd.nextInt(15) == 0) { // line noise between frames
@@ -150,8 +155,13 @@ class ConformanceTest {
                 continue;
             }
             JsonNode n = JSON.readTree(line);
-            got.add(new Expected(n.get("offset").asLong(), n.get("dialect").asText(), n.get("am").asInt(),
-                    n.get("dest").asInt(), n.get("src").isNull() ? null : n.get("src").asInt(), n.get("group").asInt(),
+            got.add(new Expected(
+                    n.get("offset").asLong(),
+                    n.get("dialect").asText(),
+                    n.get("am").asInt(),
+                    n.get("dest").asInt(),
+                    n.get("src").isNull() ? null : n.get("src").asInt(),
+                    n.get("group").asInt(),
                     n.get("payload").asText()));
         }
         assertThat(corruptedWritten).isGreaterThan(100);

@@ -9,8 +9,8 @@ import java.util.List;
 import java.util.function.Supplier;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Main;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.listener.ListenerMain;
 import picocli.CommandLine;
 
@@ -46,7 +46,11 @@ class HelpTest {
         String help = w.toString().replaceAll("\\s+", " ");
         for (CommandLine sub : cl.getSubcommands().values()) {
             if (!sub.getCommandName().equals("help")) {
-                assertThat(help).contains(sub.getCommandSpec().usageMessage().description()[0].replaceAll("\\s+", " "));
+                assertThat(help)
+                        .contains(sub.getCommandSpec()
+                                .usageMessage()
+                                .description()[0]
+                                .replaceAll("\\s+", " "));
             }
         }
     }

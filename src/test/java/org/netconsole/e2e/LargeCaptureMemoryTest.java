@@ -14,11 +14,11 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.ChildJvm;
 import org.netconsole.app.Main;
 import org.netconsole.bench.SyntheticSession;
-import org.netconsole.listener.ListenerMain;
 import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.ChildJvm;
+import org.netconsole.listener.ListenerMain;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.ScenarioSpec;
@@ -36,6 +36,7 @@ class LargeCaptureMemoryTest {
 
     @TempDir
     static Path dir;
+
     static Path relay;
     static Path listener;
 
@@ -62,9 +63,10 @@ class LargeCaptureMemoryTest {
             for (int i = 0; i < n; i++) {
                 org.netconsole.core.msg.Line line = new org.netconsole.core.msg.Line.Sample(
                         org.netconsole.core.msg.Line.SampleKind.RAW, i + 1, 0, 0, 1000, 0, 0, 0);
-                org.netconsole.core.msg.Message m = new org.netconsole.core.msg.Message.NavDump(0x8001, 1, i & 0xFFFF, line);
-                out.write(org.netconsole.core.wire.FrameEncoder.encode(org.netconsole.core.wire.Packet.tinyos1(m.am(), 101,
-                        0x7D, m.encodePayload())));
+                org.netconsole.core.msg.Message m =
+                        new org.netconsole.core.msg.Message.NavDump(0x8001, 1, i & 0xFFFF, line);
+                out.write(org.netconsole.core.wire.FrameEncoder.encode(
+                        org.netconsole.core.wire.Packet.tinyos1(m.am(), 101, 0x7D, m.encodePayload())));
             }
         }
         return file;
@@ -78,7 +80,12 @@ class LargeCaptureMemoryTest {
 
     @Test
     void processOfA100MbCaptureCompletesWith128Mb() throws Exception {
-        ChildJvm.Result r = run("-Xmx128m", Main.class.getName(), "process", relay.toString(), "--out",
+        ChildJvm.Result r = run(
+                "-Xmx128m",
+                Main.class.getName(),
+                "process",
+                relay.toString(),
+                "--out",
                 dir.resolve("out").toString());
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("steps");
@@ -92,7 +99,12 @@ class LargeCaptureMemoryTest {
     void processOfA24HourSessionCompletesWith96Mb() throws Exception {
         Path day = dir.resolve("dr24h.uart");
         Files.write(day, SyntheticSession.capture(SyntheticSession.exfil(175_000, 0.02, 0.05, 1)));
-        ChildJvm.Result r = run("-Xmx96m", Main.class.getName(), "process", day.toString(), "--out",
+        ChildJvm.Result r = run(
+                "-Xmx96m",
+                Main.class.getName(),
+                "process",
+                day.toString(),
+                "--out",
                 dir.resolve("day").toString());
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("174998 steps");
@@ -103,8 +115,8 @@ class LargeCaptureMemoryTest {
         ChildJvm.Result s = run("-Xmx128m", ListenerMain.class.getName(), "stats", listener.toString(), "--json");
         assertThat(s.code()).as(s.err()).isZero();
         assertThat(s.out()).contains("\"offered\"");
-        ChildJvm.Result c = run("-Xmx128m", ListenerMain.class.getName(), "compare", listener.toString(),
-                relay.toString(), "--json");
+        ChildJvm.Result c = run(
+                "-Xmx128m", ListenerMain.class.getName(), "compare", listener.toString(), relay.toString(), "--json");
         assertThat(c.code()).as(c.err()).isIn(0, 1);
         assertThat(c.out()).contains("\"sessions\"");
     }
@@ -112,15 +124,23 @@ class LargeCaptureMemoryTest {
     @Test
     void runningOutOfMemoryIsOneLineAndExit4() throws Exception {
         // the relay side's distinct lines fit in 12 MB; the listener side's do not (a million lineSeqs)
-        ChildJvm.Result p = run("-Xmx12m", Main.class.getName(), "process", relay.toString(), "--out",
+        ChildJvm.Result p = run(
+                "-Xmx12m",
+                Main.class.getName(),
+                "process",
+                relay.toString(),
+                "--out",
                 dir.resolve("small").toString());
         assertThat(p.code()).as(p.err()).isZero();
         Path many = distinctDumpLines(dir.resolve("many.uart"), 1_000_000);
         ChildJvm.Result r = run("-Xmx16m", ListenerMain.class.getName(), "stats", many.toString());
         assertThat(r.code()).isEqualTo(4);
         // the progress bar redraws its line with carriage returns
-        assertThat(java.util.Arrays.stream(r.err().split("[\r\n]+")).filter(l -> !l.isBlank() && !l.startsWith("reading")))
-                .hasSize(1).allMatch(l -> l.startsWith("listener stats: not enough memory for " + dir.resolve("many.uart"))
-                        && l.contains("try java -Xmx") && !l.contains("Exception"));
+        assertThat(java.util.Arrays.stream(r.err().split("[\r\n]+"))
+                        .filter(l -> !l.isBlank() && !l.startsWith("reading")))
+                .hasSize(1)
+                .allMatch(l -> l.startsWith("listener stats: not enough memory for " + dir.resolve("many.uart"))
+                        && l.contains("try java -Xmx")
+                        && !l.contains("Exception"));
     }
 }

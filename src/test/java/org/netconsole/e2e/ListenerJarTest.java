@@ -32,12 +32,23 @@ class ListenerJarTest {
                 }
             }
         }
-        assertThat(packages).as("NetConsole's application, JFreeChart, the simulator")
-                .noneMatch(p -> p.equals("org.netconsole.app") || p.startsWith("org.netconsole.app.")
-                        || p.startsWith("org.jfree") || p.equals("org.netconsole.sim") || p.startsWith("org.netconsole.sim."));
-        for (String shared : List.of("org.netconsole.listener", "org.netconsole.core.wire", "org.netconsole.maps",
-                "org.netconsole.link.source", "org.netconsole.link.compare", "org.netconsole.toolkit", "picocli",
-                "com.fazecast.jSerialComm", "com.formdev.flatlaf")) {
+        assertThat(packages)
+                .as("NetConsole's application, JFreeChart, the simulator")
+                .noneMatch(p -> p.equals("org.netconsole.app")
+                        || p.startsWith("org.netconsole.app.")
+                        || p.startsWith("org.jfree")
+                        || p.equals("org.netconsole.sim")
+                        || p.startsWith("org.netconsole.sim."));
+        for (String shared : List.of(
+                "org.netconsole.listener",
+                "org.netconsole.core.wire",
+                "org.netconsole.maps",
+                "org.netconsole.link.source",
+                "org.netconsole.link.compare",
+                "org.netconsole.toolkit",
+                "picocli",
+                "com.fazecast.jSerialComm",
+                "com.formdev.flatlaf")) {
             assertThat(packages).as("listener.jar's packages").contains(shared);
         }
     }

@@ -32,9 +32,12 @@ class SharedOptionsTest {
     @ValueSource(strings = {"netconsole", "listener"})
     void everySourceAndDialectOptionIsLinksMixin(String jar) {
         List<String> found = declared(HelpTest.jar(jar).get(), new ArrayList<>());
-        assertThat(found).hasSizeGreaterThanOrEqualTo(jar.equals("netconsole") ? 4 : 3)
-                .allMatch(s -> s.endsWith(LinkOptions.class.getName() + "$Source")
-                        || s.endsWith(LinkOptions.class.getName() + "$OptionalSource")
-                        || s.endsWith(LinkOptions.class.getName() + "$DialectOption"), "declared in LinkOptions");
+        assertThat(found)
+                .hasSizeGreaterThanOrEqualTo(jar.equals("netconsole") ? 4 : 3)
+                .allMatch(
+                        s -> s.endsWith(LinkOptions.class.getName() + "$Source")
+                                || s.endsWith(LinkOptions.class.getName() + "$OptionalSource")
+                                || s.endsWith(LinkOptions.class.getName() + "$DialectOption"),
+                        "declared in LinkOptions");
     }
 }

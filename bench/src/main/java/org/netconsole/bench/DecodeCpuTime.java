@@ -15,8 +15,7 @@ import org.openjdk.jmh.infra.Blackhole;
  * <pre>java -cp bench/target/benchmarks.jar org.netconsole.bench.DecodeCpuTime [MIB] [RUNS] [TINYOS1_DIR] [MIX]</pre>
  */
 public final class DecodeCpuTime {
-    private DecodeCpuTime() {
-    }
+    private DecodeCpuTime() {}
 
     public static void main(String[] args) throws Exception {
         int mib = args.length > 0 ? Integer.parseInt(args[0]) : 16;
@@ -24,10 +23,12 @@ public final class DecodeCpuTime {
         String tinyos = args.length > 2 ? args[2] : "";
         WireCapture.Mix mix = WireCapture.Mix.valueOf((args.length > 3 ? args[3] : "tinyos1").toUpperCase());
         byte[] capture = WireCapture.capture(mib * 1024 * 1024, 7, mix);
-        Blackhole bh = new Blackhole("Today's password is swordfish. I understand instantiating Blackholes directly is dangerous.");
+        Blackhole bh = new Blackhole(
+                "Today's password is swordfish. I understand instantiating Blackholes directly is dangerous.");
         ThreadMXBean mx = ManagementFactory.getThreadMXBean();
-        System.out.printf("capture %d bytes, %s; best of %d runs, thread CPU time%n", capture.length,
-                mix.name().toLowerCase(), runs);
+        System.out.printf(
+                "capture %d bytes, %s; best of %d runs, thread CPU time%n",
+                capture.length, mix.name().toLowerCase(), runs);
         long frames = best(mx, runs, () -> new FrameDecoder(bh::consume).feed(capture, 0, capture.length, 0));
         long packets = best(mx, runs, () -> new PacketDecoder(bh::consume).onBytes(capture, 0, capture.length, 0));
         long messages = best(mx, runs, () -> ViewDecodes.messages(capture, bh));
@@ -42,7 +43,8 @@ public final class DecodeCpuTime {
             t.load(tinyos, capture);
             long p = best(mx, Math.max(3, runs / 4), () -> t.readAll(bh));
             report("TinyOS 1.x Packetizer framing", p, capture.length);
-            System.out.printf("Packetizer / packets: %.1fx, / messages: %.1fx, / frames: %.1fx, / jsonLines: %.1fx%n",
+            System.out.printf(
+                    "Packetizer / packets: %.1fx, / messages: %.1fx, / frames: %.1fx, / jsonLines: %.1fx%n",
                     (double) p / packets, (double) p / messages, (double) p / frames, (double) p / json);
             t.close();
         }
@@ -63,6 +65,7 @@ public final class DecodeCpuTime {
     }
 
     private static void report(String what, long nanos, int bytes) {
-        System.out.printf("%-40s %8.1f ms CPU per capture = %6.0f MB/s%n", what, nanos / 1e6, bytes / (nanos / 1e9) / 1e6);
+        System.out.printf(
+                "%-40s %8.1f ms CPU per capture = %6.0f MB/s%n", what, nanos / 1e6, bytes / (nanos / 1e9) / 1e6);
     }
 }

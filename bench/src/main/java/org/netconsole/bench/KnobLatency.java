@@ -5,15 +5,15 @@ import java.awt.image.BufferedImage;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
+import org.netconsole.app.gui.TrajectoryPainter;
 import org.netconsole.app.session.Knobs;
-import org.netconsole.toolkit.Palette;
 import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.session.SessionDocument;
-import org.netconsole.app.gui.TrajectoryPainter;
-import org.netconsole.toolkit.Viewport;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * Benchmark command for the knob-to-repaint latency (issue 4: <= 16 ms for a 2-hour session):
@@ -27,15 +27,18 @@ import org.netconsole.core.trajectory.Trajectory;
  * org.netconsole.bench.KnobLatency [steps] [moves]}.
  */
 public final class KnobLatency {
-    private KnobLatency() {
-    }
+    private KnobLatency() {}
 
     public static void main(String[] args) {
         int steps = args.length > 0 ? Integer.parseInt(args[0]) : 25_000;
         int moves = args.length > 1 ? Integer.parseInt(args[1]) : 400;
         System.setProperty("java.awt.headless", "true");
-        SessionAnalysis a = SessionAnalysis.prepare(SyntheticSession.exfil(steps, 0.02, 0.05, 3),
-                new SessionKey(0x8001, 1), DetectorSettings.DEFAULTS, p -> { }, () -> false);
+        SessionAnalysis a = SessionAnalysis.prepare(
+                SyntheticSession.exfil(steps, 0.02, 0.05, 3),
+                new SessionKey(0x8001, 1),
+                DetectorSettings.DEFAULTS,
+                p -> {},
+                () -> false);
         BufferedImage screen = new BufferedImage(1200, 800, BufferedImage.TYPE_INT_RGB);
         Knobs base = a.defaults();
         Trajectory first = a.compute(base);
@@ -56,9 +59,21 @@ public final class KnobLatency {
                 SessionAnalysis.Walk w = a.walk(doc.knobs());
                 var c = w.closure();
                 Graphics2D g = screen.createGraphics();
-                TrajectoryPainter.paint(g, 1200, 800, vp, Palette.LIGHT, w.shown(), a.prepared().table().stops(), null,
-                        Double.NaN, draft, c == null ? null
-                                : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
+                TrajectoryPainter.paint(
+                        g,
+                        1200,
+                        800,
+                        vp,
+                        Palette.LIGHT,
+                        w.shown(),
+                        a.prepared().table().stops(),
+                        null,
+                        Double.NaN,
+                        draft,
+                        c == null
+                                ? null
+                                : new TrajectoryPainter.LoopMark(
+                                        c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
                 g.dispose();
                 if (i >= 0) {
                     wall[i] = (System.nanoTime() - w0) / 1e6;
@@ -67,10 +82,18 @@ public final class KnobLatency {
             }
             Arrays.sort(wall);
             Arrays.sort(cpu);
-            System.out.printf("%s repaint%s, %d steps (%.0f m): wall median %.1f ms, p95 %.1f ms; "
-                            + "CPU median %.1f ms, p95 %.1f ms (%d knob moves)%n", draft ? "draft (while dragging)"
-                            : "full (on release)", closed ? " with the loop closed" : "", first.count(), first.distanceM(), wall[moves / 2],
-                    wall[moves * 95 / 100], cpu[moves / 2], cpu[moves * 95 / 100], moves);
+            System.out.printf(
+                    "%s repaint%s, %d steps (%.0f m): wall median %.1f ms, p95 %.1f ms; "
+                            + "CPU median %.1f ms, p95 %.1f ms (%d knob moves)%n",
+                    draft ? "draft (while dragging)" : "full (on release)",
+                    closed ? " with the loop closed" : "",
+                    first.count(),
+                    first.distanceM(),
+                    wall[moves / 2],
+                    wall[moves * 95 / 100],
+                    cpu[moves / 2],
+                    cpu[moves * 95 / 100],
+                    moves);
         }
     }
 }

@@ -5,12 +5,10 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
-import org.netconsole.app.session.Knobs;
 import org.netconsole.app.gui.MapBackdrop;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.gui.TrajectoryPainter;
-import org.netconsole.toolkit.Viewport;
+import org.netconsole.app.session.Knobs;
+import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
@@ -18,6 +16,8 @@ import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.MapDefinition;
 import org.netconsole.maps.PixelPoint;
 import org.netconsole.maps.PixelTransform;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 import org.openjdk.jmh.annotations.Benchmark;
 import org.openjdk.jmh.annotations.BenchmarkMode;
 import org.openjdk.jmh.annotations.Fork;
@@ -63,8 +63,8 @@ public class KnobRepaintBenchmark {
     @Setup(Level.Trial)
     public void prepare() {
         List<org.netconsole.core.msg.Message.Exfil> exfil = SyntheticSession.exfil(steps, 0.02, 0.05, 3);
-        analysis = SessionAnalysis.prepare(exfil, new SessionKey(0x8001, 1), DetectorSettings.DEFAULTS, p -> { },
-                () -> false);
+        analysis = SessionAnalysis.prepare(
+                exfil, new SessionKey(0x8001, 1), DetectorSettings.DEFAULTS, p -> {}, () -> false);
         base = analysis.defaults();
         Trajectory t = analysis.compute(base);
         vp = Viewport.fit(TrajectoryPainter.bounds(t), screen.getWidth(), screen.getHeight(), 40);
@@ -81,10 +81,12 @@ public class KnobRepaintBenchmark {
             g.dispose();
             var b = TrajectoryPainter.bounds(t);
             double mpp = Math.max(b.getWidth(), b.getHeight()) * 1.2 / side;
-            PixelTransform tr = PixelTransform.similarity(new PixelPoint(side / 2.0 - b.getCenterX() / mpp,
-                    side / 2.0 + b.getCenterY() / mpp), mpp, 0);
-            backdrop = new MapBackdrop(new GeoMap(new MapDefinition("bench", "bench", "", "bench.png", side, side, tr,
-                    null, List.of(), List.of()), img, false));
+            PixelTransform tr = PixelTransform.similarity(
+                    new PixelPoint(side / 2.0 - b.getCenterX() / mpp, side / 2.0 + b.getCenterY() / mpp), mpp, 0);
+            backdrop = new MapBackdrop(new GeoMap(
+                    new MapDefinition("bench", "bench", "", "bench.png", side, side, tr, null, List.of(), List.of()),
+                    img,
+                    false));
         }
         System.out.println("\nsteps: " + t.count() + " (" + t.interpolatedCount() + " interpolated), "
                 + Math.round(t.distanceM()) + " m");
@@ -116,13 +118,26 @@ public class KnobRepaintBenchmark {
         tick++;
         Knobs k = base.with(Knobs.Knob.K, 0.50 + (tick % 100) * 0.001)
                 .with(Knobs.Knob.X_OFF, (tick % 7) * 0.1)
-                .with(Knobs.Knob.ROTATION, tick % 360).withLoopClosed(closed);
+                .with(Knobs.Knob.ROTATION, tick % 360)
+                .withLoopClosed(closed);
         SessionAnalysis.Walk w = analysis.walk(k);
         var c = w.closure();
         Graphics2D g = screen.createGraphics();
-        TrajectoryPainter.paint(g, screen.getWidth(), screen.getHeight(), vp, Palette.LIGHT, w.shown(),
-                analysis.prepared().table().stops(), backdrop, Double.NaN, draft, c == null ? null
-                        : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
+        TrajectoryPainter.paint(
+                g,
+                screen.getWidth(),
+                screen.getHeight(),
+                vp,
+                Palette.LIGHT,
+                w.shown(),
+                analysis.prepared().table().stops(),
+                backdrop,
+                Double.NaN,
+                draft,
+                c == null
+                        ? null
+                        : new TrajectoryPainter.LoopMark(
+                                c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
         g.dispose();
         return screen.getRGB(600, 400);
     }

@@ -44,8 +44,12 @@ public class LoopClosureBenchmark {
 
     @Setup(Level.Trial)
     public void prepare() {
-        analysis = SessionAnalysis.prepare(SyntheticSession.exfil(steps, 0.02, 0.05, 3), new SessionKey(0x8001, 1),
-                DetectorSettings.DEFAULTS, p -> { }, () -> false);
+        analysis = SessionAnalysis.prepare(
+                SyntheticSession.exfil(steps, 0.02, 0.05, 3),
+                new SessionKey(0x8001, 1),
+                DetectorSettings.DEFAULTS,
+                p -> {},
+                () -> false);
         // fresh arrays, not the analysis' buffer: the closure's input stays as it is
         open = analysis.prepared().table().compute(analysis.params(analysis.defaults()));
         whole = LoopClosureBuffer.wholeWalk(open);
@@ -59,7 +63,8 @@ public class LoopClosureBenchmark {
     @Benchmark
     public double stepsThreeToSix() {
         tick++;
-        return analysis.compute(analysis.defaults().with(org.netconsole.app.session.Knobs.Knob.K,
-                0.50 + (tick % 100) * 0.001)).distanceM();
+        return analysis.compute(
+                        analysis.defaults().with(org.netconsole.app.session.Knobs.Knob.K, 0.50 + (tick % 100) * 0.001))
+                .distanceM();
     }
 }

@@ -11,17 +11,25 @@ import org.netconsole.sim.output.GroundTruth;
  * profiles"). Run: {@code java -cp bench/target/benchmarks.jar org.netconsole.bench.LossProfileReport}.
  */
 public final class LossProfileReport {
-    private LossProfileReport() {
-    }
+    private LossProfileReport() {}
 
     public static void main(String[] args) {
         System.out.println("profile seed lines missing loss% duplicates eepromCorrupted eepromLost corruptFrames");
         for (LossProfile p : new LossProfile[] {LossProfile.CLEAN, LossProfile.FIELD, LossProfile.HARSH}) {
             for (int seed = 0; seed < 6; seed++) {
-                GroundTruth.Summary s = FieldTest.run(ScenarioSpec.track(3), seed, p, Dialect.TINYOS1).truth()
+                GroundTruth.Summary s = FieldTest.run(ScenarioSpec.track(3), seed, p, Dialect.TINYOS1)
+                        .truth()
                         .summary();
-                System.out.printf("%s %d %d %d %.2f %d %d %d %d%n", p.name(), seed, s.lines(), s.linesMissing(),
-                        100 * s.lossShare(), s.duplicateCopies(), s.corruptedLines(), s.eepromLostLines(),
+                System.out.printf(
+                        "%s %d %d %d %.2f %d %d %d %d%n",
+                        p.name(),
+                        seed,
+                        s.lines(),
+                        s.linesMissing(),
+                        100 * s.lossShare(),
+                        s.duplicateCopies(),
+                        s.corruptedLines(),
+                        s.eepromLostLines(),
                         s.relayFramesCorrupted());
             }
         }

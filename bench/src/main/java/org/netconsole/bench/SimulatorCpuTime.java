@@ -13,8 +13,7 @@ import org.netconsole.sim.ScenarioSpec;
  * {@code java -cp bench/target/benchmarks.jar org.netconsole.bench.SimulatorCpuTime [runs]}.
  */
 public final class SimulatorCpuTime {
-    private SimulatorCpuTime() {
-    }
+    private SimulatorCpuTime() {}
 
     public static void main(String[] args) {
         int runs = args.length > 0 ? Integer.parseInt(args[0]) : 10;
@@ -23,8 +22,9 @@ public final class SimulatorCpuTime {
             long c0 = mx.getCurrentThreadCpuTime();
             long w0 = System.nanoTime();
             FieldTest.run(ScenarioSpec.track(3), i, LossProfile.FIELD, Dialect.TINYOS1);
-            System.out.printf("run %d: cpu %.0f ms, wall %.0f ms%n", i, (mx.getCurrentThreadCpuTime() - c0) / 1e6,
-                    (System.nanoTime() - w0) / 1e6);
+            System.out.printf(
+                    "run %d: cpu %.0f ms, wall %.0f ms%n",
+                    i, (mx.getCurrentThreadCpuTime() - c0) / 1e6, (System.nanoTime() - w0) / 1e6);
         }
     }
 }

@@ -16,8 +16,7 @@ import org.netconsole.core.wire.Packet;
  * stays independent of the simulator (whose realism is for the accuracy benchmark).
  */
 public final class SyntheticSession {
-    private SyntheticSession() {
-    }
+    private SyntheticSession() {}
 
     /** EXFIL messages for about {@code steps} steps, lineSeq wrapping as in the field. */
     public static List<Message.Exfil> exfil(int steps, double lossShare, double duplicateShare, long seed) {

@@ -54,7 +54,9 @@ public class TinyOsPacketizer {
         open = source.getMethod("open", loader.loadClass("net.tinyos.util.Messenger"));
         readPacket = source.getMethod("readPacket");
         close = source.getMethod("close");
-        sentinel = (byte[]) loader.loadClass("net.tinyos.packet.SerialByteSource").getField("SENTINEL").get(null);
+        sentinel = (byte[]) loader.loadClass("net.tinyos.packet.SerialByteSource")
+                .getField("SENTINEL")
+                .get(null);
         file = Files.createTempFile("packetizer", ".uart");
         Files.write(file, capture);
     }

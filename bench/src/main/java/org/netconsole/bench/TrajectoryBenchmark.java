@@ -57,7 +57,12 @@ public class TrajectoryBenchmark {
     @Benchmark
     public double rerunInto() {
         tick++;
-        TrajectoryParams p = new TrajectoryParams(0.50 + (tick % 100) * 0.001, 2.0, tick % 360, 0, 0,
+        TrajectoryParams p = new TrajectoryParams(
+                0.50 + (tick % 100) * 0.001,
+                2.0,
+                tick % 360,
+                0,
+                0,
                 new CompassCalibration(1.05, 1.0, 0.3 + (tick % 7) * 0.1, -0.2, "manual"));
         Trajectory t = table.computeInto(p, buffer);
         return t.distanceM() + t.endEast();
@@ -67,8 +72,8 @@ public class TrajectoryBenchmark {
     @Benchmark
     public double rerunAllocating() {
         tick++;
-        Trajectory t = table.compute(new TrajectoryParams(0.50 + (tick % 100) * 0.001, 2.0, tick % 360, 0, 0,
-                CompassCalibration.NONE));
+        Trajectory t = table.compute(
+                new TrajectoryParams(0.50 + (tick % 100) * 0.001, 2.0, tick % 360, 0, 0, CompassCalibration.NONE));
         return t.distanceM() + t.endEast();
     }
 }

@@ -18,15 +18,13 @@ import org.openjdk.jmh.infra.Blackhole;
  * 256 KiB (as a block's would be written out).
  */
 final class ViewDecodes {
-    private ViewDecodes() {
-    }
+    private ViewDecodes() {}
 
     /** Frames and table-decoded messages; returns the packets. */
     static long messages(byte[] capture, Blackhole bh) {
         FrameListener l = new FrameListener() {
             @Override
-            public void onFrame(Frame frame) {
-            }
+            public void onFrame(Frame frame) {}
 
             @Override
             public void onPacket(PacketView v) {
@@ -72,8 +70,7 @@ final class ViewDecodes {
         long[] written = {0};
         FrameListener l = new FrameListener() {
             @Override
-            public void onFrame(Frame frame) {
-            }
+            public void onFrame(Frame frame) {}
 
             @Override
             public void onPacket(PacketView v) {

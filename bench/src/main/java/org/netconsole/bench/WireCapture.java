@@ -20,11 +20,14 @@ import org.netconsole.core.wire.Packet;
  * <pre>java -cp bench/target/benchmarks.jar org.netconsole.bench.WireCapture OUT MIB [tinyos1|tinyos2|mixed] [SEED]</pre>
  */
 public final class WireCapture {
-    private WireCapture() {
-    }
+    private WireCapture() {}
 
     /** Which dialect the frames use. */
-    public enum Mix { TINYOS1, TINYOS2, MIXED }
+    public enum Mix {
+        TINYOS1,
+        TINYOS2,
+        MIXED
+    }
 
     public static void main(String[] args) throws IOException {
         if (args.length < 2) {
@@ -35,7 +38,8 @@ public final class WireCapture {
         long seed = args.length > 3 ? Long.parseLong(args[3]) : 7;
         byte[] capture = capture((int) (Double.parseDouble(args[1]) * 1024 * 1024), seed, mix);
         Files.write(Path.of(args[0]), capture);
-        System.err.println(args[0] + ": " + capture.length + " bytes, " + mix.name().toLowerCase());
+        System.err.println(
+                args[0] + ": " + capture.length + " bytes, " + mix.name().toLowerCase());
     }
 
     public static byte[] capture(int size, long seed, Mix mix) {
@@ -45,12 +49,27 @@ public final class WireCapture {
         while (out.size() < size) {
             Message m;
             if (rnd.nextInt(20) == 0) {
-                m = new Message.Telemetry(101 + rnd.nextInt(5), 0, 1, 0x0F, seq & 0xFFFF, seq * 100L, 100, 200, 2,
+                m = new Message.Telemetry(
+                        101 + rnd.nextInt(5),
+                        0,
+                        1,
+                        0x0F,
+                        seq & 0xFFFF,
+                        seq * 100L,
+                        100,
+                        200,
+                        2,
                         List.of(new Message.Neighbour(0, 200), new Message.Neighbour(0x8001, 90)));
             } else {
-                Line l = new Line.Sample(rnd.nextBoolean() ? Line.SampleKind.MAX : Line.SampleKind.MIN, seq * 7,
-                        rnd.nextInt(-300, 300), rnd.nextInt(-300, 300), 1000 + rnd.nextInt(-400, 400),
-                        rnd.nextInt(-2000, 2000), rnd.nextInt(-2000, 2000), rnd.nextInt(-5000, 5000));
+                Line l = new Line.Sample(
+                        rnd.nextBoolean() ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                        seq * 7,
+                        rnd.nextInt(-300, 300),
+                        rnd.nextInt(-300, 300),
+                        1000 + rnd.nextInt(-400, 400),
+                        rnd.nextInt(-2000, 2000),
+                        rnd.nextInt(-2000, 2000),
+                        rnd.nextInt(-5000, 5000));
                 m = new Message.Exfil(101, 0x8001, 1, 2, seq & 0xFFFF, l);
             }
             seq++;

@@ -10,8 +10,7 @@ import java.nio.file.NoSuchFileException;
  * JDK's FileSystemException message is often only a path (ours, a temporary file's).
  */
 public final class IoReason {
-    private IoReason() {
-    }
+    private IoReason() {}
 
     /**
      * Reading a file named on the command line: "no such file", "permission denied", or the system's reason in

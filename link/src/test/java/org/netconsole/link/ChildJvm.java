@@ -14,12 +14,10 @@ import java.util.concurrent.TimeUnit;
  * closed by {@code head}), kill -9, and a small tmpfs in a private mount namespace for a full disk.
  */
 public final class ChildJvm {
-    private ChildJvm() {
-    }
+    private ChildJvm() {}
 
     /** What a child printed and how it ended. */
-    public record Result(int code, String out, String err) {
-    }
+    public record Result(int code, String out, String err) {}
 
     /** The command line that runs {@code mainClass} with this test's classpath. */
     public static List<String> java(String mainClass, String... args) {
@@ -51,12 +49,17 @@ public final class ChildJvm {
         Path out = Files.createTempFile("child", ".out");
         Path err = Files.createTempFile("child", ".err");
         try {
-            Process p = new ProcessBuilder(cmd).redirectOutput(out.toFile()).redirectError(err.toFile()).start();
+            Process p = new ProcessBuilder(cmd)
+                    .redirectOutput(out.toFile())
+                    .redirectError(err.toFile())
+                    .start();
             if (!p.waitFor(timeout.toMillis(), TimeUnit.MILLISECONDS)) {
                 p.destroyForcibly();
                 throw new AssertionError("child did not end within " + timeout + ": " + cmd);
             }
-            return new Result(p.exitValue(), Files.readString(out, StandardCharsets.UTF_8),
+            return new Result(
+                    p.exitValue(),
+                    Files.readString(out, StandardCharsets.UTF_8),
                     Files.readString(err, StandardCharsets.UTF_8));
         } finally {
             Files.deleteIfExists(out);
@@ -72,8 +75,10 @@ public final class ChildJvm {
     /** Whether this machine lets us mount a tmpfs in a private mount namespace (root with unshare). */
     public static boolean canMountTmpfs() {
         try {
-            Result r = sh("unshare -m sh -c 'd=$(mktemp -d) && mount -t tmpfs -o size=64k tmpfs \"$d\" && umount \"$d\""
-                    + " && rmdir \"$d\" && echo ok'", Duration.ofSeconds(20));
+            Result r = sh(
+                    "unshare -m sh -c 'd=$(mktemp -d) && mount -t tmpfs -o size=64k tmpfs \"$d\" && umount \"$d\""
+                            + " && rmdir \"$d\" && echo ok'",
+                    Duration.ofSeconds(20));
             return r.code() == 0 && r.out().contains("ok");
         } catch (IOException | InterruptedException | AssertionError e) {
             return false;
@@ -85,8 +90,8 @@ public final class ChildJvm {
      * runs {@code body} there and prints its exit status as the last line of stdout ("exit N").
      */
     public static String inSmallTmpfs(Path mountPoint, int kib, String body) {
-        String inner = "mount -t tmpfs -o size=" + kib + "k tmpfs " + quote(mountPoint.toString()) + " && { "
-                + body + " ; echo \"exit $?\"; }";
+        String inner = "mount -t tmpfs -o size=" + kib + "k tmpfs " + quote(mountPoint.toString()) + " && { " + body
+                + " ; echo \"exit $?\"; }";
         return "unshare -m sh -c " + quote(inner);
     }
 }

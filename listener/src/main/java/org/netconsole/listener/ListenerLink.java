@@ -5,7 +5,6 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.function.Consumer;
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.source.ByteSink;
@@ -13,8 +12,9 @@ import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Dialect;
-import org.netconsole.listener.control.ControlClient;
 import org.netconsole.link.heard.DumpTracker;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.listener.control.ControlClient;
 
 /**
  * The sniffer base station's link, wired once for the GUI and the CLI: bytes from the source go to
@@ -37,8 +37,13 @@ public final class ListenerLink implements ByteSink, AutoCloseable {
      * @param recorder where to record, or null not to
      * @param dialect  the dialect commands are sent in (both are decoded)
      */
-    public ListenerLink(ByteSource source, SessionRecorder recorder, DumpTracker tracker, Dialect dialect,
-                        java.time.Duration ackWait, int resends) {
+    public ListenerLink(
+            ByteSource source,
+            SessionRecorder recorder,
+            DumpTracker tracker,
+            Dialect dialect,
+            java.time.Duration ackWait,
+            int resends) {
         this.source = source;
         this.recorder = recorder;
         this.tracker = tracker;
@@ -47,8 +52,8 @@ public final class ListenerLink implements ByteSink, AutoCloseable {
             t.setDaemon(true);
             return t;
         });
-        this.control = new ControlClient(source::write, dialect, scheduler, ackWait, resends,
-                ControlClient.seqFromClock());
+        this.control =
+                new ControlClient(source::write, dialect, scheduler, ackWait, resends, ControlClient.seqFromClock());
         this.decoder = new PacketDecoder(this::onPacket, control::onFrame, null);
     }
 

@@ -1,10 +1,9 @@
 package org.netconsole.listener;
 
-import org.netconsole.link.cli.LinkOptions;
-import picocli.CommandLine.Mixin;
 import java.nio.file.Path;
 import javax.swing.SwingUtilities;
 import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.LinkOptions;
 import org.netconsole.link.cli.types.InputFile;
 import org.netconsole.listener.gui.ListenerFrame;
 import org.netconsole.listener.map.Deployment;
@@ -13,29 +12,42 @@ import org.netconsole.maps.MapException;
 import org.netconsole.maps.MapLibrary;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** The Listener: GUI with no arguments, otherwise the named headless tool. */
-@Command(name = "listener", mixinStandardHelpOptions = true, version = "NetConsole Listener 0.1.0",
+@Command(
+        name = "listener",
+        mixinStandardHelpOptions = true,
+        version = "NetConsole Listener 0.1.0",
         description = "Sniffs the NavMote dump, compares it with what reached the RelayMote, controls NetMotes.",
         subcommands = {
-                CommandLine.HelpCommand.class,
-                org.netconsole.listener.cli.CaptureCommand.class,
-                org.netconsole.listener.cli.StatsCommand.class,
-                org.netconsole.listener.cli.CompareCommand.class,
-                org.netconsole.listener.cli.ControlCommand.class,
+            CommandLine.HelpCommand.class,
+            org.netconsole.listener.cli.CaptureCommand.class,
+            org.netconsole.listener.cli.StatsCommand.class,
+            org.netconsole.listener.cli.CompareCommand.class,
+            org.netconsole.listener.cli.ControlCommand.class,
         })
 public final class ListenerMain implements Runnable {
 
-    @Option(names = "--deployment", paramLabel = "FILE", converter = InputFile.Converter.class,
+    @Option(
+            names = "--deployment",
+            paramLabel = "FILE",
+            converter = InputFile.Converter.class,
             description = "deployment file (JSON: origin, spacing, netmotes, map); default a 10 m grid at the origin")
     Path deployment;
 
-    @Option(names = "--map", paramLabel = "SIDECAR|ID",
-            description = "a map to draw under the NetMotes: a sidecar file, or a bundled map id (stadium, building, test-area)")
+    @Option(
+            names = "--map",
+            paramLabel = "SIDECAR|ID",
+            description =
+                    "a map to draw under the NetMotes: a sidecar file, or a bundled map id (stadium, building, test-area)")
     String map;
 
-    @Option(names = "--record", paramLabel = "DIR", defaultValue = "recordings",
+    @Option(
+            names = "--record",
+            paramLabel = "DIR",
+            defaultValue = "recordings",
             description = "live sessions are recorded to DIR/<date-time>/; default ${DEFAULT-VALUE}")
     Path record;
 
@@ -46,7 +58,10 @@ public final class ListenerMain implements Runnable {
         CommandLine cl = Cli.newCommandLine(new ListenerMain());
         int code = Cli.runMain("listener", cl, args);
         CommandLine.ParseResult pr = cl.getParseResult();
-        boolean gui = code == 0 && pr != null && !pr.hasSubcommand() && !pr.isUsageHelpRequested()
+        boolean gui = code == 0
+                && pr != null
+                && !pr.hasSubcommand()
+                && !pr.isUsageHelpRequested()
                 && !pr.isVersionHelpRequested();
         if (!gui) {
             System.exit(code); // the GUI's window ends the JVM itself when it closes

@@ -7,12 +7,10 @@ import picocli.CommandLine;
 
 /** Runs the `listener` command line in this JVM, as the jar would, and keeps what it printed. */
 public final class ListenerCli {
-    private ListenerCli() {
-    }
+    private ListenerCli() {}
 
     /** The exit status and everything printed to stdout and stderr. */
-    public record Run(int exit, String out, String err) {
-    }
+    public record Run(int exit, String out, String err) {}
 
     public static Run cli(String... args) {
         StringWriter out = new StringWriter();

@@ -14,7 +14,10 @@ import org.netconsole.maps.geo.LocalTangentPlane;
 public final class Georeferencer {
 
     /** Transform model of a fit. */
-    public enum Model { SIMILARITY, AFFINE }
+    public enum Model {
+        SIMILARITY,
+        AFFINE
+    }
 
     /** One control point's misfit: where the transform puts its pixel vs where the operator said. */
     public record Residual(String label, PixelPoint pixel, LocalPoint stated, LocalPoint fitted) {
@@ -29,8 +32,13 @@ public final class Georeferencer {
      * and no anchor was given. {@code redundancy} is points minus the minimum needed: with 0 the
      * residuals are zero by construction and prove nothing.
      */
-    public record Fit(PixelTransform transform, Model model, LocalTangentPlane anchor,
-                      List<Residual> residuals, double rmsM, int redundancy) {
+    public record Fit(
+            PixelTransform transform,
+            Model model,
+            LocalTangentPlane anchor,
+            List<Residual> residuals,
+            double rmsM,
+            int redundancy) {
         public Fit {
             residuals = List.copyOf(residuals);
         }
@@ -40,8 +48,7 @@ public final class Georeferencer {
         }
     }
 
-    private Georeferencer() {
-    }
+    private Georeferencer() {}
 
     /** Similarity for 2 points, affine for 3 or more. */
     public static Fit fit(List<PixelControlPoint> points, LocalTangentPlane anchor) {
@@ -56,8 +63,8 @@ public final class Georeferencer {
     public static Fit fit(List<PixelControlPoint> points, LocalTangentPlane anchor, Model model) {
         int min = model == Model.SIMILARITY ? 2 : 3;
         if (points.size() < min) {
-            throw new IllegalArgumentException(model.name().toLowerCase() + " georeferencing needs at least "
-                    + min + " control points, got " + points.size());
+            throw new IllegalArgumentException(model.name().toLowerCase() + " georeferencing needs at least " + min
+                    + " control points, got " + points.size());
         }
         LocalTangentPlane plane = anchor;
         boolean anyGeo = points.stream().anyMatch(p -> p.geodetic() != null);
@@ -67,7 +74,11 @@ public final class Georeferencer {
                 throw new IllegalArgumentException("control points mix metres and lat/lon but the map has no "
                         + "geodetic anchor: set the anchor (lat/lon of the local origin) first");
             }
-            GeodeticPoint first = points.stream().filter(p -> p.geodetic() != null).findFirst().orElseThrow().geodetic();
+            GeodeticPoint first = points.stream()
+                    .filter(p -> p.geodetic() != null)
+                    .findFirst()
+                    .orElseThrow()
+                    .geodetic();
             plane = new LocalTangentPlane(new GeodeticPoint(first.latDeg(), first.lonDeg(), 0));
         }
         List<LocalPoint> targets = new ArrayList<>();

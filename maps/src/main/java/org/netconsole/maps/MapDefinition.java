@@ -9,10 +9,17 @@ import org.netconsole.maps.geo.LocalTangentPlane;
  * (lat/lon of the local origin, needed for GPX/KML and lat/lon GeoJSON), the control points the
  * transform was fitted from (kept so the fit can be reviewed and redone) and named landmarks.
  */
-public record MapDefinition(String id, String name, String description, String imageFile,
-                            int imageWidth, int imageHeight, PixelTransform transform,
-                            LocalTangentPlane anchor, List<PixelControlPoint> controlPoints,
-                            List<Landmark> landmarks) {
+public record MapDefinition(
+        String id,
+        String name,
+        String description,
+        String imageFile,
+        int imageWidth,
+        int imageHeight,
+        PixelTransform transform,
+        LocalTangentPlane anchor,
+        List<PixelControlPoint> controlPoints,
+        List<Landmark> landmarks) {
 
     public MapDefinition {
         if (id == null || !id.matches("[A-Za-z0-9][A-Za-z0-9._-]*")) {
@@ -46,11 +53,12 @@ public record MapDefinition(String id, String name, String description, String i
     }
 
     public MapDefinition withTransform(PixelTransform t, List<PixelControlPoint> points) {
-        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, t, anchor, points, landmarks);
+        return new MapDefinition(
+                id, name, description, imageFile, imageWidth, imageHeight, t, anchor, points, landmarks);
     }
 
     public MapDefinition withAnchor(LocalTangentPlane a) {
-        return new MapDefinition(id, name, description, imageFile, imageWidth, imageHeight, transform, a, controlPoints,
-                landmarks);
+        return new MapDefinition(
+                id, name, description, imageFile, imageWidth, imageHeight, transform, a, controlPoints, landmarks);
     }
 }

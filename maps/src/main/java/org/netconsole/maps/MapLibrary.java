@@ -27,7 +27,7 @@ public final class MapLibrary {
     static final String BUNDLED_DIR = "/org/netconsole/maps/bundled/";
 
     /** A map the library knows about, before its image is decoded. */
-    public record Entry(String id, String name, boolean bundled, boolean geodetic) { }
+    public record Entry(String id, String name, boolean bundled, boolean geodetic) {}
 
     private final Path userDir;
 
@@ -139,14 +139,20 @@ public final class MapLibrary {
      *
      * @param transform from {@link Georeferencer#fit} or {@link PixelTransform#similarity}
      */
-    public GeoMap importImage(Path image, String id, String name, PixelTransform transform,
-                              org.netconsole.maps.geo.LocalTangentPlane anchor,
-                              List<PixelControlPoint> controlPoints) throws MapException {
+    public GeoMap importImage(
+            Path image,
+            String id,
+            String name,
+            PixelTransform transform,
+            org.netconsole.maps.geo.LocalTangentPlane anchor,
+            List<PixelControlPoint> controlPoints)
+            throws MapException {
         if (userDir == null) {
             throw new MapException("no user map directory configured");
         }
         String lower = image.getFileName().toString().toLowerCase(Locale.ROOT);
-        String ext = lower.endsWith(".png") ? ".png" : lower.endsWith(".jpg") || lower.endsWith(".jpeg") ? ".jpg" : null;
+        String ext =
+                lower.endsWith(".png") ? ".png" : lower.endsWith(".jpg") || lower.endsWith(".jpeg") ? ".jpg" : null;
         if (ext == null) {
             throw new MapException("map image " + image + " must be PNG or JPEG");
         }
@@ -161,8 +167,17 @@ public final class MapLibrary {
         }
         MapDefinition d;
         try {
-            d = new MapDefinition(id, name, "imported from " + image.getFileName(), id + ext,
-                    img.getWidth(), img.getHeight(), transform, anchor, controlPoints, List.of());
+            d = new MapDefinition(
+                    id,
+                    name,
+                    "imported from " + image.getFileName(),
+                    id + ext,
+                    img.getWidth(),
+                    img.getHeight(),
+                    transform,
+                    anchor,
+                    controlPoints,
+                    List.of());
         } catch (IllegalArgumentException e) {
             throw new MapException(e.getMessage(), e);
         }

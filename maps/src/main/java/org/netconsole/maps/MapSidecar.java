@@ -29,26 +29,35 @@ public final class MapSidecar {
             .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .setSerializationInclusion(JsonInclude.Include.NON_NULL);
 
-    record Xy(Double x, Double y) { }
+    record Xy(Double x, Double y) {}
 
-    record En(Double east, Double north) { }
+    record En(Double east, Double north) {}
 
-    record Geo(Double latDeg, Double lonDeg, Double heightM) { }
+    record Geo(Double latDeg, Double lonDeg, Double heightM) {}
 
-    record Affine(Double ex, Double ey, Double e0, Double nx, Double ny, Double n0) { }
+    record Affine(Double ex, Double ey, Double e0, Double nx, Double ny, Double n0) {}
 
-    record Transform(Xy originPixel, Double metresPerPixel, Double rotationDeg, Affine affine) { }
+    record Transform(Xy originPixel, Double metresPerPixel, Double rotationDeg, Affine affine) {}
 
-    record Cp(String label, Xy pixel, En local, Geo geodetic) { }
+    record Cp(String label, Xy pixel, En local, Geo geodetic) {}
 
-    record Lm(String label, Double east, Double north) { }
+    record Lm(String label, Double east, Double north) {}
 
-    record Json(String format, Integer version, String id, String name, String description, String image,
-                Integer imageWidth, Integer imageHeight, Transform transform, Geo anchor, List<Cp> controlPoints,
-                List<Lm> landmarks) { }
+    record Json(
+            String format,
+            Integer version,
+            String id,
+            String name,
+            String description,
+            String image,
+            Integer imageWidth,
+            Integer imageHeight,
+            Transform transform,
+            Geo anchor,
+            List<Cp> controlPoints,
+            List<Lm> landmarks) {}
 
-    private MapSidecar() {
-    }
+    private MapSidecar() {}
 
     public static void write(MapDefinition d, OutputStream out) throws IOException {
         PixelTransform t = d.transform();
@@ -61,15 +70,34 @@ public final class MapSidecar {
         }
         List<Cp> cps = new ArrayList<>();
         for (PixelControlPoint p : d.controlPoints()) {
-            cps.add(new Cp(p.label(), new Xy(p.pixel().x(), p.pixel().y()),
-                    p.local() == null ? null : new En(p.local().east(), p.local().north()),
+            cps.add(new Cp(
+                    p.label(),
+                    new Xy(p.pixel().x(), p.pixel().y()),
+                    p.local() == null
+                            ? null
+                            : new En(p.local().east(), p.local().north()),
                     p.geodetic() == null ? null : geo(p.geodetic())));
         }
-        Json j = new Json(FORMAT, VERSION, d.id(), d.name(), d.description(), d.imageFile(),
-                d.imageWidth(), d.imageHeight(), tj, d.anchor() == null ? null : geo(d.anchor().anchor()),
+        Json j = new Json(
+                FORMAT,
+                VERSION,
+                d.id(),
+                d.name(),
+                d.description(),
+                d.imageFile(),
+                d.imageWidth(),
+                d.imageHeight(),
+                tj,
+                d.anchor() == null ? null : geo(d.anchor().anchor()),
                 cps.isEmpty() ? null : cps,
-                d.landmarks().isEmpty() ? null : d.landmarks().stream()
-                        .map(l -> new Lm(l.label(), l.position().east(), l.position().north())).toList());
+                d.landmarks().isEmpty()
+                        ? null
+                        : d.landmarks().stream()
+                                .map(l -> new Lm(
+                                        l.label(),
+                                        l.position().east(),
+                                        l.position().north()))
+                                .toList());
         JSON.writeValue(out, j);
     }
 
@@ -87,8 +115,12 @@ public final class MapSidecar {
             j = JSON.readValue(in, Json.class);
         } catch (JacksonException e) {
             String msg = e.getOriginalMessage();
-            throw new MapException("map sidecar " + where + " is not valid JSON: "
-                    + (msg == null ? e.getClass().getSimpleName() : msg.lines().findFirst().orElse("")), e);
+            throw new MapException(
+                    "map sidecar " + where + " is not valid JSON: "
+                            + (msg == null
+                                    ? e.getClass().getSimpleName()
+                                    : msg.lines().findFirst().orElse("")),
+                    e);
         } catch (IOException e) {
             throw new MapException("cannot read map sidecar " + where + ": " + e.getMessage(), e);
         }
@@ -111,10 +143,14 @@ public final class MapSidecar {
             List<PixelControlPoint> cps = new ArrayList<>();
             if (j.controlPoints() != null) {
                 for (Cp c : j.controlPoints()) {
-                    PixelPoint px = new PixelPoint(need(c.pixel() == null ? null : c.pixel().x(), "controlPoints.pixel.x"),
+                    PixelPoint px = new PixelPoint(
+                            need(c.pixel() == null ? null : c.pixel().x(), "controlPoints.pixel.x"),
                             need(c.pixel() == null ? null : c.pixel().y(), "controlPoints.pixel.y"));
-                    LocalPoint local = c.local() == null ? null
-                            : new LocalPoint(need(c.local().east(), "east"), need(c.local().north(), "north"));
+                    LocalPoint local = c.local() == null
+                            ? null
+                            : new LocalPoint(
+                                    need(c.local().east(), "east"),
+                                    need(c.local().north(), "north"));
                     GeodeticPoint g = c.geodetic() == null ? null : geodetic(c.geodetic(), "control point");
                     cps.add(new PixelControlPoint(c.label(), px, local, g));
                 }
@@ -122,13 +158,22 @@ public final class MapSidecar {
             List<Landmark> lms = new ArrayList<>();
             if (j.landmarks() != null) {
                 for (Lm l : j.landmarks()) {
-                    lms.add(new Landmark(l.label(), new LocalPoint(need(l.east(), "landmarks.east"),
-                            need(l.north(), "landmarks.north"))));
+                    lms.add(new Landmark(
+                            l.label(),
+                            new LocalPoint(need(l.east(), "landmarks.east"), need(l.north(), "landmarks.north"))));
                 }
             }
-            return new MapDefinition(j.id(), j.name(), j.description(), j.image(),
-                    j.imageWidth() == null ? 0 : j.imageWidth(), j.imageHeight() == null ? 0 : j.imageHeight(),
-                    t, anchor, cps, lms);
+            return new MapDefinition(
+                    j.id(),
+                    j.name(),
+                    j.description(),
+                    j.image(),
+                    j.imageWidth() == null ? 0 : j.imageWidth(),
+                    j.imageHeight() == null ? 0 : j.imageHeight(),
+                    t,
+                    anchor,
+                    cps,
+                    lms);
         } catch (IllegalArgumentException e) {
             throw new MapException("map sidecar " + where + ": " + e.getMessage(), e);
         }
@@ -140,19 +185,30 @@ public final class MapSidecar {
         }
         if (t.affine() != null) {
             Affine a = t.affine();
-            return new PixelTransform(need(a.ex(), "affine.ex"), need(a.ey(), "affine.ey"), need(a.e0(), "affine.e0"),
-                    need(a.nx(), "affine.nx"), need(a.ny(), "affine.ny"), need(a.n0(), "affine.n0"));
+            return new PixelTransform(
+                    need(a.ex(), "affine.ex"),
+                    need(a.ey(), "affine.ey"),
+                    need(a.e0(), "affine.e0"),
+                    need(a.nx(), "affine.nx"),
+                    need(a.ny(), "affine.ny"),
+                    need(a.n0(), "affine.n0"));
         }
         if (t.originPixel() == null) {
-            throw new IllegalArgumentException("transform needs 'originPixel', 'metresPerPixel' and 'rotationDeg', or 'affine'");
+            throw new IllegalArgumentException(
+                    "transform needs 'originPixel', 'metresPerPixel' and 'rotationDeg', or 'affine'");
         }
-        return PixelTransform.similarity(new PixelPoint(need(t.originPixel().x(), "originPixel.x"),
+        return PixelTransform.similarity(
+                new PixelPoint(
+                        need(t.originPixel().x(), "originPixel.x"),
                         need(t.originPixel().y(), "originPixel.y")),
-                need(t.metresPerPixel(), "metresPerPixel"), t.rotationDeg() == null ? 0 : t.rotationDeg());
+                need(t.metresPerPixel(), "metresPerPixel"),
+                t.rotationDeg() == null ? 0 : t.rotationDeg());
     }
 
     private static GeodeticPoint geodetic(Geo g, String what) {
-        return new GeodeticPoint(need(g.latDeg(), what + ".latDeg"), need(g.lonDeg(), what + ".lonDeg"),
+        return new GeodeticPoint(
+                need(g.latDeg(), what + ".latDeg"),
+                need(g.lonDeg(), what + ".lonDeg"),
                 g.heightM() == null ? 0 : g.heightM());
     }
 

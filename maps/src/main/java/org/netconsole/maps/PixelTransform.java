@@ -37,8 +37,8 @@ public record PixelTransform(double ex, double ey, double e0, double nx, double 
         double c = Math.cos(t) * metresPerPixel, s = Math.sin(t) * metresPerPixel;
         // image right = (cos t, -sin t), image up (= -y) = (sin t, cos t) in east/north
         double ex = c, ey = -s, nx = -s, ny = -c;
-        return new PixelTransform(ex, ey, -(ex * origin.x() + ey * origin.y()),
-                nx, ny, -(nx * origin.x() + ny * origin.y()));
+        return new PixelTransform(
+                ex, ey, -(ex * origin.x() + ey * origin.y()), nx, ny, -(nx * origin.x() + ny * origin.y()));
     }
 
     public LocalPoint toLocal(PixelPoint p) {

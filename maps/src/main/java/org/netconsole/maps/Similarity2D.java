@@ -79,27 +79,39 @@ public record Similarity2D(double scale, double angleRad, double tx, double ty) 
      * @throws IllegalArgumentException when the {@code from} points all lie at p0 (or the cross-covariance
      *         vanishes): rotation and scale are undetermined
      */
-    public static Similarity2D fitAbout(LocalPoint p0, LocalPoint q0, List<LocalPoint> from, List<LocalPoint> to,
-                                        boolean withScale) {
+    public static Similarity2D fitAbout(
+            LocalPoint p0, LocalPoint q0, List<LocalPoint> from, List<LocalPoint> to, boolean withScale) {
         return fitAbout(p0, q0, from, to, null, withScale);
     }
 
     /** {@link #fitAbout} with pair i counting {@code weight[i]} times (null: all once). */
-    public static Similarity2D fitAbout(LocalPoint p0, LocalPoint q0, List<LocalPoint> from, List<LocalPoint> to,
-                                        double[] weight, boolean withScale) {
+    public static Similarity2D fitAbout(
+            LocalPoint p0,
+            LocalPoint q0,
+            List<LocalPoint> from,
+            List<LocalPoint> to,
+            double[] weight,
+            boolean withScale) {
         if (from.size() != to.size()) {
             throw new IllegalArgumentException("point lists differ in length: " + from.size() + " vs " + to.size());
         }
         double[] sums = crossSums(from, to, weight, p0.east(), p0.north(), q0.east(), q0.north());
         if (!(sums[2] > 1e-12) || !(Math.hypot(sums[0], sums[1]) > 0)) {
-            throw new IllegalArgumentException("the points to fit lie at the fixed point: scale and rotation are undetermined");
+            throw new IllegalArgumentException(
+                    "the points to fit lie at the fixed point: scale and rotation are undetermined");
         }
         return solve(sums[0], sums[1], sums[2], p0.east(), p0.north(), q0.east(), q0.north(), withScale);
     }
 
     /** Weighted {sum p'.q', sum p' x q', sum |p'|^2} of the pairs relative to the centres (mpx, mpy) and (mqx, mqy). */
-    private static double[] crossSums(List<LocalPoint> from, List<LocalPoint> to, double[] weight, double mpx,
-                                      double mpy, double mqx, double mqy) {
+    private static double[] crossSums(
+            List<LocalPoint> from,
+            List<LocalPoint> to,
+            double[] weight,
+            double mpx,
+            double mpy,
+            double mqx,
+            double mqy) {
         double a = 0, b = 0, pp = 0;
         for (int i = 0; i < from.size(); i++) {
             double w = weight == null ? 1 : weight[i];
@@ -113,8 +125,8 @@ public record Similarity2D(double scale, double angleRad, double tx, double ty) 
     }
 
     /** The similarity from the sums, taking the centre (mpx, mpy) onto (mqx, mqy). */
-    private static Similarity2D solve(double a, double b, double pp, double mpx, double mpy, double mqx, double mqy,
-                                      boolean withScale) {
+    private static Similarity2D solve(
+            double a, double b, double pp, double mpx, double mpy, double mqx, double mqy, boolean withScale) {
         double angle = Math.atan2(b, a);
         double scale = withScale ? Math.hypot(a, b) / pp : 1.0;
         double c = Math.cos(angle) * scale, s = Math.sin(angle) * scale;

@@ -6,13 +6,13 @@ package org.netconsole.maps;
  * its magnetic field was disturbed (its compass heading not to be trusted) and whether that heading was
  * bridged from the undisturbed steps around it (dr-core's {@code DisturbanceCheck}).
  */
-public record TrackPoint(double timeS, double east, double north, boolean interpolated, boolean disturbed,
-                         boolean bridged) {
+public record TrackPoint(
+        double timeS, double east, double north, boolean interpolated, boolean disturbed, boolean bridged) {
 
     public TrackPoint {
         if (!Double.isFinite(timeS) || !Double.isFinite(east) || !Double.isFinite(north)) {
-            throw new IllegalArgumentException("track point must be finite, got t=" + timeS
-                    + " e=" + east + " n=" + north);
+            throw new IllegalArgumentException(
+                    "track point must be finite, got t=" + timeS + " e=" + east + " n=" + north);
         }
     }
 

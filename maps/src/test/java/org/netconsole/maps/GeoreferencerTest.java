@@ -34,8 +34,8 @@ class GeoreferencerTest {
     void affineRecoversNonUniformScaleAndReportsResiduals() {
         // a scan stretched 3% along x
         PixelTransform truth = new PixelTransform(0.103, 0.0, -5, 0.0, -0.1, 40);
-        List<PixelControlPoint> pts = new ArrayList<>(List.of(cp(truth, 0, 0), cp(truth, 800, 0),
-                cp(truth, 0, 600), cp(truth, 800, 600)));
+        List<PixelControlPoint> pts =
+                new ArrayList<>(List.of(cp(truth, 0, 0), cp(truth, 800, 0), cp(truth, 0, 600), cp(truth, 800, 600)));
         Georeferencer.Fit exact = Georeferencer.fit(pts, null);
         assertThat(exact.model()).isEqualTo(Georeferencer.Model.AFFINE);
         assertThat(exact.transform().metresPerPixelX()).isCloseTo(0.103, within(1e-12));
@@ -60,7 +60,8 @@ class GeoreferencerTest {
         for (int i = 0; i < 30; i++) {
             double x = rnd.nextDouble() * 1000, y = rnd.nextDouble() * 1000;
             LocalPoint l = truth.toLocal(x, y);
-            pts.add(PixelControlPoint.metres("n" + i, x + rnd.nextGaussian(), y + rnd.nextGaussian(), l.east(), l.north()));
+            pts.add(PixelControlPoint.metres(
+                    "n" + i, x + rnd.nextGaussian(), y + rnd.nextGaussian(), l.east(), l.north()));
         }
         Georeferencer.Fit fit = Georeferencer.fit(pts, null, Georeferencer.Model.SIMILARITY);
         assertThat(fit.transform().rotationDeg()).isCloseTo(12, within(0.2));
@@ -83,7 +84,8 @@ class GeoreferencerTest {
         assertThat(withAnchor.transform().metresPerPixel()).isCloseTo(0.5, within(1e-6));
 
         Georeferencer.Fit noAnchor = Georeferencer.fit(pts, null);
-        assertThat(noAnchor.anchor().anchor().latDeg()).isEqualTo(pts.get(0).geodetic().latDeg());
+        assertThat(noAnchor.anchor().anchor().latDeg())
+                .isEqualTo(pts.get(0).geodetic().latDeg());
         assertThat(noAnchor.transform().toLocal(50, 60).east()).isCloseTo(0, within(1e-6));
     }
 
@@ -96,7 +98,8 @@ class GeoreferencerTest {
                 .hasMessageContaining("same pixel");
         assertThatThrownBy(() -> Georeferencer.fit(List.of(cp(truth, 0, 0), cp(truth, 1, 1), cp(truth, 2, 2)), null))
                 .hasMessageContaining("one line");
-        assertThatThrownBy(() -> Georeferencer.fit(List.of(cp(truth, 0, 0),
-                PixelControlPoint.latLon("g", 5, 5, 1, 1)), null)).hasMessageContaining("anchor");
+        assertThatThrownBy(() ->
+                        Georeferencer.fit(List.of(cp(truth, 0, 0), PixelControlPoint.latLon("g", 5, 5, 1, 1)), null))
+                .hasMessageContaining("anchor");
     }
 }

@@ -29,9 +29,18 @@ class MapLibraryTest {
 
     @Test
     void sidecarRoundTripsSimilarityAffineAnchorAndControlPoints() throws Exception {
-        MapDefinition sim = new MapDefinition("yard", "Yard", "d", "yard.png", 640, 480,
-                PixelTransform.similarity(new PixelPoint(320.5, 240.25), 0.05, 12.5), LocalTangentPlane.at(46.2, 6.1),
-                List.of(PixelControlPoint.metres("door", 10, 20, 1.5, 2.5), PixelControlPoint.latLon("gate", 30, 40, 46.2001, 6.1002)),
+        MapDefinition sim = new MapDefinition(
+                "yard",
+                "Yard",
+                "d",
+                "yard.png",
+                640,
+                480,
+                PixelTransform.similarity(new PixelPoint(320.5, 240.25), 0.05, 12.5),
+                LocalTangentPlane.at(46.2, 6.1),
+                List.of(
+                        PixelControlPoint.metres("door", 10, 20, 1.5, 2.5),
+                        PixelControlPoint.latLon("gate", 30, 40, 46.2001, 6.1002)),
                 List.of(new Landmark("door B", new LocalPoint(3.25, -1.5))));
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         MapSidecar.write(sim, out);
@@ -49,14 +58,22 @@ class MapLibraryTest {
         out.reset();
         MapSidecar.write(aff, out);
         assertThat(out.toString(StandardCharsets.UTF_8)).contains("\"affine\"");
-        assertThat(MapSidecar.read(new ByteArrayInputStream(out.toByteArray()), "t").transform()).isEqualTo(aff.transform());
+        assertThat(MapSidecar.read(new ByteArrayInputStream(out.toByteArray()), "t")
+                        .transform())
+                .isEqualTo(aff.transform());
     }
 
     @Test
     void importThenLoadFromTheUserDirectory() throws Exception {
         Path img = png("plan.png", 200, 100);
         MapLibrary lib = new MapLibrary(dir.resolve("maps"));
-        lib.importImage(img, "plan", "Ground floor", PixelTransform.similarity(new PixelPoint(0, 100), 0.1, 0), null, List.of());
+        lib.importImage(
+                img,
+                "plan",
+                "Ground floor",
+                PixelTransform.similarity(new PixelPoint(0, 100), 0.1, 0),
+                null,
+                List.of());
         GeoMap m = lib.load("plan");
         assertThat(m.bundled()).isFalse();
         assertThat(m.image().getWidth()).isEqualTo(200);
@@ -68,11 +85,15 @@ class MapLibraryTest {
     void errorsNameTheFileAndTheProblem() throws Exception {
         Path maps = Files.createDirectories(dir.resolve("maps"));
         MapLibrary lib = new MapLibrary(maps);
-        assertThatThrownBy(() -> lib.load("nothing")).isInstanceOf(MapException.class).hasMessageContaining("no map with id 'nothing'");
+        assertThatThrownBy(() -> lib.load("nothing"))
+                .isInstanceOf(MapException.class)
+                .hasMessageContaining("no map with id 'nothing'");
 
         Files.writeString(maps.resolve("broken.map.json"), "{\"format\": \"netconsole-map\", \"version\": 1,");
-        assertThatThrownBy(() -> lib.load("broken")).isInstanceOf(MapException.class)
-                .hasMessageContaining("broken.map.json").hasMessageContaining("not valid JSON");
+        assertThatThrownBy(() -> lib.load("broken"))
+                .isInstanceOf(MapException.class)
+                .hasMessageContaining("broken.map.json")
+                .hasMessageContaining("not valid JSON");
         assertThat(lib.problems()).hasSize(1);
 
         Files.writeString(maps.resolve("other.map.json"), "{\"format\": \"geojson\"}");
@@ -87,13 +108,26 @@ class MapLibraryTest {
         Files.writeString(maps.resolve("noimg.png"), "not a png at all");
         assertThatThrownBy(() -> lib.load("noimg")).hasMessageContaining("not a readable PNG or JPEG");
 
-        ImageIO.write(new BufferedImage(12, 10, BufferedImage.TYPE_INT_RGB), "png", maps.resolve("noimg.png").toFile());
-        assertThatThrownBy(() -> lib.load("noimg")).hasMessageContaining("12x10 px").hasMessageContaining("10x10");
+        ImageIO.write(
+                new BufferedImage(12, 10, BufferedImage.TYPE_INT_RGB),
+                "png",
+                maps.resolve("noimg.png").toFile());
+        assertThatThrownBy(() -> lib.load("noimg"))
+                .hasMessageContaining("12x10 px")
+                .hasMessageContaining("10x10");
 
-        Files.writeString(maps.resolve("nomp.map.json"), sidecar.replace("\"metresPerPixel\":1,", "").replace("noimg", "nomp"));
+        Files.writeString(
+                maps.resolve("nomp.map.json"),
+                sidecar.replace("\"metresPerPixel\":1,", "").replace("noimg", "nomp"));
         assertThatThrownBy(() -> lib.load("nomp")).hasMessageContaining("missing 'metresPerPixel'");
 
-        assertThatThrownBy(() -> lib.importImage(Files.writeString(dir.resolve("x.gif"), "x"), "x", "x",
-                PixelTransform.similarity(new PixelPoint(0, 0), 1, 0), null, List.of())).hasMessageContaining("PNG or JPEG");
+        assertThatThrownBy(() -> lib.importImage(
+                        Files.writeString(dir.resolve("x.gif"), "x"),
+                        "x",
+                        "x",
+                        PixelTransform.similarity(new PixelPoint(0, 0), 1, 0),
+                        null,
+                        List.of()))
+                .hasMessageContaining("PNG or JPEG");
     }
 }

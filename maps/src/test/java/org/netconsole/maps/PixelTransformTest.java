@@ -32,10 +32,11 @@ class PixelTransformTest {
     }
 
     @Property(tries = 200)
-    void similarityRoundTripsAndReportsItsParameters(@ForAll @DoubleRange(min = -2000, max = 2000) double ox,
-                                                     @ForAll @DoubleRange(min = -2000, max = 2000) double oy,
-                                                     @ForAll @DoubleRange(min = 0.01, max = 5) double mpp,
-                                                     @ForAll @DoubleRange(min = -179, max = 179) double rot) {
+    void similarityRoundTripsAndReportsItsParameters(
+            @ForAll @DoubleRange(min = -2000, max = 2000) double ox,
+            @ForAll @DoubleRange(min = -2000, max = 2000) double oy,
+            @ForAll @DoubleRange(min = 0.01, max = 5) double mpp,
+            @ForAll @DoubleRange(min = -179, max = 179) double rot) {
         PixelTransform t = PixelTransform.similarity(new PixelPoint(ox, oy), mpp, rot);
         assertThat(t.metresPerPixel()).isCloseTo(mpp, within(1e-9 * mpp));
         assertThat(t.rotationDeg()).isCloseTo(rot, within(1e-7));

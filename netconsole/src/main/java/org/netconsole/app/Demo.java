@@ -1,11 +1,11 @@
 package org.netconsole.app;
 
+import org.netconsole.core.wire.Dialect;
 import org.netconsole.link.replay.CaptureTimeline;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.SimulationResult;
-import org.netconsole.core.wire.Dialect;
 
 /**
  * The bundled demo field test: the simulator's stadium walk (three laps of the 400 m track, paper
@@ -15,11 +15,11 @@ import org.netconsole.core.wire.Dialect;
 public final class Demo {
     /** Fixed, so every newcomer sees the same walk. */
     public static final long SEED = 1;
+
     public static final int LAPS = 3;
     public static final String NAME = "demo: simulated stadium walk, 3 laps";
 
-    private Demo() {
-    }
+    private Demo() {}
 
     /** Runs the simulator; off the EDT. */
     public static CaptureTimeline timeline(long startMicros) {

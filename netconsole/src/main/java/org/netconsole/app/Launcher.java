@@ -10,8 +10,7 @@ import org.netconsole.link.cli.Cli;
  * takes to load picocli and build its model), anything else is {@link Main#main}.
  */
 public final class Launcher {
-    private Launcher() {
-    }
+    private Launcher() {}
 
     public static void main(String[] args) {
         if (args.length > 0 && args[0].equals("decode")) {

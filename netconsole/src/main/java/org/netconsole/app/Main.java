@@ -9,18 +9,21 @@ import picocli.CommandLine.Command;
  * One jar for GUI and CLI (as JOSM does): with no subcommand the operator GUI opens,
  * otherwise the named headless tool runs.
  */
-@Command(name = "netconsole", mixinStandardHelpOptions = true, version = "NetConsole 0.1.0",
+@Command(
+        name = "netconsole",
+        mixinStandardHelpOptions = true,
+        version = "NetConsole 0.1.0",
         description = "NavMote dead-reckoning console: GUI (no arguments) and headless tools.",
         subcommands = {
-                CommandLine.HelpCommand.class,
-                org.netconsole.app.cli.DecodeCommand.class,
-                org.netconsole.app.cli.ProcessCommand.class,
-                org.netconsole.app.cli.CalibrateKCommand.class,
-                org.netconsole.app.cli.CalibrateCompassCommand.class,
-                org.netconsole.app.cli.AccuracyCommand.class,
-                org.netconsole.app.gui.GuiCommand.class,
-                org.netconsole.app.cli.GatewayCommand.class,
-                org.netconsole.app.cli.SimulateCommand.class,
+            CommandLine.HelpCommand.class,
+            org.netconsole.app.cli.DecodeCommand.class,
+            org.netconsole.app.cli.ProcessCommand.class,
+            org.netconsole.app.cli.CalibrateKCommand.class,
+            org.netconsole.app.cli.CalibrateCompassCommand.class,
+            org.netconsole.app.cli.AccuracyCommand.class,
+            org.netconsole.app.gui.GuiCommand.class,
+            org.netconsole.app.cli.GatewayCommand.class,
+            org.netconsole.app.cli.SimulateCommand.class,
         })
 public final class Main implements Runnable {
 
@@ -70,8 +73,7 @@ public final class Main implements Runnable {
     @Command(name = "netconsole", mixinStandardHelpOptions = true, version = "NetConsole 0.1.0")
     static final class Root implements Runnable {
         @Override
-        public void run() {
-        }
+        public void run() {}
     }
 
     /** Runs the command line and returns the exit code, for tests. */

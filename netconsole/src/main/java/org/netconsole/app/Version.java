@@ -6,8 +6,7 @@ import java.util.Properties;
 
 /** The software's own version (the Maven project version, filtered into a resource at build time). */
 public final class Version {
-    private Version() {
-    }
+    private Version() {}
 
     /** For example "0.1.0-SNAPSHOT"; "unknown" when the classes were not built by Maven. */
     public static String number() {

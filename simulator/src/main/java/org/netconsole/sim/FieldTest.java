@@ -22,10 +22,10 @@ import org.netconsole.sim.sensor.BodyIron;
 import org.netconsole.sim.sensor.Mounting;
 import org.netconsole.sim.sensor.RawSamples;
 import org.netconsole.sim.sensor.SensorConfig;
-import org.netconsole.sim.site.LocalField;
-import org.netconsole.sim.site.MagneticDipole;
 import org.netconsole.sim.sensor.SensorModel;
 import org.netconsole.sim.sensor.WeinbergCalibration;
+import org.netconsole.sim.site.LocalField;
+import org.netconsole.sim.site.MagneticDipole;
 import org.netconsole.sim.site.NetMoteGrid;
 import org.netconsole.sim.site.Vec2;
 import org.netconsole.sim.walker.GaitShape;
@@ -45,16 +45,15 @@ public final class FieldTest {
     /** Truth path sampling: every 3rd tick (0.1 s at 30 Hz). */
     public static final int PATH_EVERY_TICKS = 3;
 
-    private FieldTest() {
-    }
+    private FieldTest() {}
 
     public static SimulationResult run(ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect) {
         return run(spec, seed, profile, dialect, MagneticDisturbances.SITE);
     }
 
     /** A run in the given magnetic environment (the site's steel, strong sources along the walk, or none). */
-    public static SimulationResult run(ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect,
-                                       MagneticDisturbances magnetics) {
+    public static SimulationResult run(
+            ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect, MagneticDisturbances magnetics) {
         spec = spec.withCircle(Scenarios.drawCircle(spec, Rng.stream(seed, "calibration-circle")));
         Scenarios.Layout layout = Scenarios.layout(spec);
         Subject subject = spec.subject();
@@ -79,18 +78,23 @@ public final class FieldTest {
         List<MagneticDipole> dipoles = new ArrayList<>(magnetics.dipoles());
         if (magnetics.alongWalk()) {
             var path = layout.plan().path();
-            dipoles.addAll(MagneticDisturbances.alongPath(path, layout.calibrationLengthM(), path.length(), spec.field(),
-                    Rng.stream(seed, "magnetic")));
+            dipoles.addAll(MagneticDisturbances.alongPath(
+                    path, layout.calibrationLengthM(), path.length(), spec.field(), Rng.stream(seed, "magnetic")));
         }
-        List<LocalField> local = new ArrayList<>(magnetics.siteSteel() ? layout.site().anomalies() : List.of());
+        List<LocalField> local =
+                new ArrayList<>(magnetics.siteSteel() ? layout.site().anomalies() : List.of());
         local.addAll(dipoles);
         SensorConfig sensor = SensorConfig.of(spec.field(), iron, mounting, local);
         RawSamples samples = SensorModel.simulate(walk, sensor, Rng.stream(seed, "sensor-noise"));
 
         long globalAtZero = 3_600_000L + Rng.stream(seed, "clock").nextInt(600_000);
         Vec2 start = layout.start();
-        NavMoteFirmware.Session session = new NavMoteFirmware.Session(spec.navmote(), 3000,
-                (int) Math.round(start.east() * 10), (int) Math.round(start.north() * 10), globalAtZero,
+        NavMoteFirmware.Session session = new NavMoteFirmware.Session(
+                spec.navmote(),
+                3000,
+                (int) Math.round(start.east() * 10),
+                (int) Math.round(start.north() * 10),
+                globalAtZero,
                 spec.rawMode());
         List<NavMoteFirmware.EventMark> marks = new ArrayList<>();
         int calStartTick = -1;
@@ -105,14 +109,27 @@ public final class FieldTest {
         double sessionEnd = (samples.size() - 1) / rate;
 
         var deployment = layout.site().deployment();
-        DumpResult dump = DumpSimulator.run(lines, spec.navmote(), spec.session(),
-                t -> walk.positionAt(Math.min(t, walk.duration())), sessionEnd, deployment, profile,
+        DumpResult dump = DumpSimulator.run(
+                lines,
+                spec.navmote(),
+                spec.session(),
+                t -> walk.positionAt(Math.min(t, walk.duration())),
+                sessionEnd,
+                deployment,
+                profile,
                 Rng.stream(seed, "dump"));
-        EepromFaults.Outcome eeprom = EepromFaults.apply(dump.stores(), dump.storedBy(), profile,
-                Rng.stream(seed, "eeprom"));
+        EepromFaults.Outcome eeprom =
+                EepromFaults.apply(dump.stores(), dump.storedBy(), profile, Rng.stream(seed, "eeprom"));
         Backbone backbone = new Backbone(deployment);
-        List<RelayArrival> arrivals = new ArrayList<>(ExfilSimulator.run(eeprom.stores(), dump, backbone,
-                spec.navmote(), spec.session(), globalAtZero, profile, Rng.stream(seed, "exfil")));
+        List<RelayArrival> arrivals = new ArrayList<>(ExfilSimulator.run(
+                eeprom.stores(),
+                dump,
+                backbone,
+                spec.navmote(),
+                spec.session(),
+                globalAtZero,
+                profile,
+                Rng.stream(seed, "exfil")));
         addForeignTraffic(arrivals, deployment.netmotes(), profile, Rng.stream(seed, "foreign"));
 
         List<UartWriter.Outgoing> out = new ArrayList<>(arrivals.size());
@@ -120,13 +137,39 @@ public final class FieldTest {
             int dest = a.message() instanceof Message.Raw ? 0xFFFF : Backbone.RELAY;
             out.add(UartWriter.Outgoing.of(a.t(), a.lastHop(), dest, a.message()));
         }
-        UartWriter.Result relay = UartWriter.write(out, dialect, GROUP, profile.uartCorruptFrames(),
-                profile.uartNoisePerMinute(), profile.truncatedEnds(), Rng.stream(seed, "relay-uart"));
-        ListenerView.Capture listener = ListenerView.capture(dump.air(), dialect, GROUP, profile,
-                Rng.stream(seed, "listener"));
+        UartWriter.Result relay = UartWriter.write(
+                out,
+                dialect,
+                GROUP,
+                profile.uartCorruptFrames(),
+                profile.uartNoisePerMinute(),
+                profile.truncatedEnds(),
+                Rng.stream(seed, "relay-uart"));
+        ListenerView.Capture listener =
+                ListenerView.capture(dump.air(), dialect, GROUP, profile, Rng.stream(seed, "listener"));
 
-        GroundTruth truth = truth(spec, seed, profile, dialect, layout, walk, achieved, iron, mounting, calStartTick,
-                calEndTick, lines, dump, eeprom, backbone, arrivals, relay, listener, globalAtZero, rate, sensor,
+        GroundTruth truth = truth(
+                spec,
+                seed,
+                profile,
+                dialect,
+                layout,
+                walk,
+                achieved,
+                iron,
+                mounting,
+                calStartTick,
+                calEndTick,
+                lines,
+                dump,
+                eeprom,
+                backbone,
+                arrivals,
+                relay,
+                listener,
+                globalAtZero,
+                rate,
+                sensor,
                 dipoles);
         double[] times = new double[arrivals.size()];
         for (int i = 0; i < times.length; i++) {
@@ -153,8 +196,8 @@ public final class FieldTest {
                 payload[j] = (byte) rng.nextInt(256);
             }
             int am = rng.chance(0.5) ? 0xFA : 0x11;
-            arrivals.add(new RelayArrival(rng.uniform(t0, t1), netmotes.get(rng.nextInt(netmotes.size())),
-                    new Message.Raw(am, payload), -1));
+            arrivals.add(new RelayArrival(
+                    rng.uniform(t0, t1), netmotes.get(rng.nextInt(netmotes.size())), new Message.Raw(am, payload), -1));
         }
         arrivals.sort(java.util.Comparator.comparingDouble(RelayArrival::t));
     }
@@ -169,13 +212,29 @@ public final class FieldTest {
         return new Mounting(rng.gaussian(0, 3), pitch + rng.gaussian(0, 2), rng.gaussian(0, 2));
     }
 
-    private static GroundTruth truth(ScenarioSpec spec, long seed, LossProfile profile, Dialect dialect,
-                                     Scenarios.Layout layout, Walk walk, double[] achieved, BodyIron iron,
-                                     Mounting mounting, int calStartTick, int calEndTick, List<NavLine> lines,
-                                     DumpResult dump, EepromFaults.Outcome eeprom, Backbone backbone,
-                                     List<RelayArrival> arrivals, UartWriter.Result relay,
-                                     ListenerView.Capture listener, long globalAtZero, double rate,
-                                     SensorConfig sensor, List<MagneticDipole> dipoles) {
+    private static GroundTruth truth(
+            ScenarioSpec spec,
+            long seed,
+            LossProfile profile,
+            Dialect dialect,
+            Scenarios.Layout layout,
+            Walk walk,
+            double[] achieved,
+            BodyIron iron,
+            Mounting mounting,
+            int calStartTick,
+            int calEndTick,
+            List<NavLine> lines,
+            DumpResult dump,
+            EepromFaults.Outcome eeprom,
+            Backbone backbone,
+            List<RelayArrival> arrivals,
+            UartWriter.Result relay,
+            ListenerView.Capture listener,
+            long globalAtZero,
+            double rate,
+            SensorConfig sensor,
+            List<MagneticDipole> dipoles) {
         Subject s = spec.subject();
         var plan = layout.plan();
         var path = plan.path();
@@ -185,10 +244,22 @@ public final class FieldTest {
         for (Walk.Step st : walk.steps()) {
             Vec2 a = path.pointAt(st.sStart());
             Vec2 b = path.pointAt(st.sEnd());
-            steps.add(new GroundTruth.StepTruth(st.index(), r4(st.tStart()), r4(st.tEnd()),
-                    (int) Math.round(st.tStart() * rate), (int) Math.round(st.tEnd() * rate), r4(a.east()),
-                    r4(a.north()), r4(b.east()), r4(b.north()), r4(b.minus(a).headingDeg()), r4(st.length()),
-                    r4(st.pace()), st.calibration(), r4(achieved[st.index()]), st.closing(),
+            steps.add(new GroundTruth.StepTruth(
+                    st.index(),
+                    r4(st.tStart()),
+                    r4(st.tEnd()),
+                    (int) Math.round(st.tStart() * rate),
+                    (int) Math.round(st.tEnd() * rate),
+                    r4(a.east()),
+                    r4(a.north()),
+                    r4(b.east()),
+                    r4(b.north()),
+                    r4(b.minus(a).headingDeg()),
+                    r4(st.length()),
+                    r4(st.pace()),
+                    st.calibration(),
+                    r4(achieved[st.index()]),
+                    st.closing(),
                     GroundTruth.LocalFieldTruth.at(sensor, path.pointAt((st.sStart() + st.sEnd()) / 2))));
             total += st.length();
             if (!st.calibration()) {
@@ -198,8 +269,8 @@ public final class FieldTest {
         List<GroundTruth.StopTruth> stops = new ArrayList<>();
         for (Walk.Stand st : walk.stands()) {
             Vec2 p = path.pointAt(st.s());
-            stops.add(new GroundTruth.StopTruth(r4(st.tStart()), r4(st.tEnd()), r4(p.east()), r4(p.north()),
-                    st.reason()));
+            stops.add(new GroundTruth.StopTruth(
+                    r4(st.tStart()), r4(st.tEnd()), r4(p.east()), r4(p.north()), st.reason()));
         }
         List<GroundTruth.PathPoint> pathPts = new ArrayList<>();
         int nTicks = (int) Math.floor(walk.duration() * rate) + 1;
@@ -250,47 +321,125 @@ public final class FieldTest {
             if (corrupted[i]) {
                 corruptCount++;
             }
-            lt.add(new GroundTruth.LineTruth(i, l.lineSeq(), String.valueOf(l.line().kind()), l.line().tick(),
-                    r4(l.createdS()), List.copyOf(dump.storedBy().get(i)), dump.ackedBy()[i],
-                    eeprom.lostIndices().contains(i), copies[i], copies[i] > 0, corrupted[i]));
+            lt.add(new GroundTruth.LineTruth(
+                    i,
+                    l.lineSeq(),
+                    String.valueOf(l.line().kind()),
+                    l.line().tick(),
+                    r4(l.createdS()),
+                    List.copyOf(dump.storedBy().get(i)),
+                    dump.ackedBy()[i],
+                    eeprom.lostIndices().contains(i),
+                    copies[i],
+                    copies[i] > 0,
+                    corrupted[i]));
         }
         var dep = layout.site().deployment();
         List<GroundTruth.NodeTruth> nodes = new ArrayList<>();
         for (int id : dep.netmotes()) {
             Vec2 p = dep.position(id);
-            nodes.add(new GroundTruth.NodeTruth(id, NetMoteGrid.col(id), NetMoteGrid.row(id), r4(p.east()),
-                    r4(p.north()), backbone.connected(id) ? backbone.parent(id) : -1, backbone.hops(id)));
+            nodes.add(new GroundTruth.NodeTruth(
+                    id,
+                    NetMoteGrid.col(id),
+                    NetMoteGrid.row(id),
+                    r4(p.east()),
+                    r4(p.north()),
+                    backbone.connected(id) ? backbone.parent(id) : -1,
+                    backbone.hops(id)));
         }
-        GroundTruth.NetworkTruth network = new GroundTruth.NetworkTruth(dep.grid().spacingM(), dep.relay().east(),
-                dep.relay().north(), dep.backboneRangeM(), dep.dumpRangeM(), nodes);
+        GroundTruth.NetworkTruth network = new GroundTruth.NetworkTruth(
+                dep.grid().spacingM(),
+                dep.relay().east(),
+                dep.relay().north(),
+                dep.backboneRangeM(),
+                dep.dumpRangeM(),
+                nodes);
         int delivered = 0;
         for (boolean d : relay.delivered()) {
             if (d) {
                 delivered++;
             }
         }
-        GroundTruth.Summary summary = new GroundTruth.Summary(n, reached, n - reached, r6((n - reached) / (double) n),
-                dupCopies, corruptCount, eeprom.lostIndices().size(), delivered, relay.corruptedFrames(),
-                relay.noiseBytes(), exfilPackets, telemetryPackets, foreignPackets, listener.heard(),
+        GroundTruth.Summary summary = new GroundTruth.Summary(
+                n,
+                reached,
+                n - reached,
+                r6((n - reached) / (double) n),
+                dupCopies,
+                corruptCount,
+                eeprom.lostIndices().size(),
+                delivered,
+                relay.corruptedFrames(),
+                relay.noiseBytes(),
+                exfilPackets,
+                telemetryPackets,
+                foreignPackets,
+                listener.heard(),
                 PATH_EVERY_TICKS / rate);
         var field = spec.field();
-        GroundTruth.Magnetic magnetic = new GroundTruth.Magnetic(field.declinationDeg(), field.inclinationDeg(),
-                field.totalUt(), r6(field.horizontalUt()), round(iron.hardIronUt().toArray()),
-                roundAll(iron.softIron().toArray()), dipoles);
-        GroundTruth.MountingInfo mi = new GroundTruth.MountingInfo(r4(mounting.yawDeg()), r4(mounting.pitchDeg()),
-                r4(mounting.rollDeg()), r4(mounting.headingCorrectionDeg()));
+        GroundTruth.Magnetic magnetic = new GroundTruth.Magnetic(
+                field.declinationDeg(),
+                field.inclinationDeg(),
+                field.totalUt(),
+                r6(field.horizontalUt()),
+                round(iron.hardIronUt().toArray()),
+                roundAll(iron.softIron().toArray()),
+                dipoles);
+        GroundTruth.MountingInfo mi = new GroundTruth.MountingInfo(
+                r4(mounting.yawDeg()),
+                r4(mounting.pitchDeg()),
+                r4(mounting.rollDeg()),
+                r4(mounting.headingCorrectionDeg()));
         double calLen = layout.calibrationLengthM();
         // Times from the ticks that bracket the circle (the 'E' lines), not from its length.
-        GroundTruth.Calibration cal = new GroundTruth.Calibration(calStartTick >= 0, calStartTick, calEndTick,
-                calStartTick >= 0 ? r4(calStartTick / rate) : 0, calEndTick >= 0 ? r4(calEndTick / rate) : 0,
-                layout.calibrationRadiusM(), r4(calLen), calLen > 0 ? r4(spec.circle().speedMs()) : 0);
-        GroundTruth.SubjectInfo si = new GroundTruth.SubjectInfo(s.name(), s.k(), r4(s.cadenceHz()),
-                r4(s.stepLengthM()), s.legLengthM(), s.placement().id(), spec.pace(), spec.surfaceGain(),
-                s.weinbergScatter(), s.stepLengthCv(), s.stepTimeCv());
-        return new GroundTruth(GroundTruth.FORMAT_VERSION, spec.scenario().id(), seed, profile.name(), dialect.id(),
-                layout.site().name(), si, rate, spec.navmote(), spec.session(), globalAtZero,
-                layout.start().east(), layout.start().north(), layout.startHeadingDeg(), magnetic, mi, cal,
-                r4(total), r4(walkDist), r4(walk.duration()), steps.size(), steps, stops, pathPts, lt, network,
+        GroundTruth.Calibration cal = new GroundTruth.Calibration(
+                calStartTick >= 0,
+                calStartTick,
+                calEndTick,
+                calStartTick >= 0 ? r4(calStartTick / rate) : 0,
+                calEndTick >= 0 ? r4(calEndTick / rate) : 0,
+                layout.calibrationRadiusM(),
+                r4(calLen),
+                calLen > 0 ? r4(spec.circle().speedMs()) : 0);
+        GroundTruth.SubjectInfo si = new GroundTruth.SubjectInfo(
+                s.name(),
+                s.k(),
+                r4(s.cadenceHz()),
+                r4(s.stepLengthM()),
+                s.legLengthM(),
+                s.placement().id(),
+                spec.pace(),
+                spec.surfaceGain(),
+                s.weinbergScatter(),
+                s.stepLengthCv(),
+                s.stepTimeCv());
+        return new GroundTruth(
+                GroundTruth.FORMAT_VERSION,
+                spec.scenario().id(),
+                seed,
+                profile.name(),
+                dialect.id(),
+                layout.site().name(),
+                si,
+                rate,
+                spec.navmote(),
+                spec.session(),
+                globalAtZero,
+                layout.start().east(),
+                layout.start().north(),
+                layout.startHeadingDeg(),
+                magnetic,
+                mi,
+                cal,
+                r4(total),
+                r4(walkDist),
+                r4(walk.duration()),
+                steps.size(),
+                steps,
+                stops,
+                pathPts,
+                lt,
+                network,
                 summary);
     }
 

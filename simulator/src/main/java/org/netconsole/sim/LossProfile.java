@@ -26,24 +26,35 @@ package org.netconsole.sim;
  *                             forwards too (routing traffic of the backbone), per minute
  * @param listenerLoss         fraction of dump traffic the Listener base station misses
  */
-public record LossProfile(String name, double dumpLoss, double ackLoss, int eepromGaps, int eepromGapLines,
-                          double eepromCorruptPerMille, double exfilLossPerHop, double exfilDupPerHop,
-                          double uartCorruptFrames, double uartNoisePerMinute, boolean truncatedEnds,
-                          double listenerLoss, double foreignPerMinute) {
+public record LossProfile(
+        String name,
+        double dumpLoss,
+        double ackLoss,
+        int eepromGaps,
+        int eepromGapLines,
+        double eepromCorruptPerMille,
+        double exfilLossPerHop,
+        double exfilDupPerHop,
+        double uartCorruptFrames,
+        double uartNoisePerMinute,
+        boolean truncatedEnds,
+        double listenerLoss,
+        double foreignPerMinute) {
 
     public static final LossProfile CLEAN = new LossProfile("clean", 0, 0, 0, 0, 0, 0, 0, 0, 0, false, 0, 0);
-    public static final LossProfile FIELD = new LossProfile("field", 0.03, 0.02, 0, 0, 0, 0.006, 0.002,
-            0.005, 2, true, 0.01, 0.5);
-    public static final LossProfile HARSH = new LossProfile("harsh", 0.06, 0.05, 1, 40, 2, 0.014, 0.006,
-            0.012, 6, true, 0.03, 2);
+    public static final LossProfile FIELD =
+            new LossProfile("field", 0.03, 0.02, 0, 0, 0, 0.006, 0.002, 0.005, 2, true, 0.01, 0.5);
+    public static final LossProfile HARSH =
+            new LossProfile("harsh", 0.06, 0.05, 1, 40, 2, 0.014, 0.006, 0.012, 6, true, 0.03, 2);
 
     public static LossProfile byName(String name) {
         return switch (name.toLowerCase()) {
             case "clean" -> CLEAN;
             case "field" -> FIELD;
             case "harsh" -> HARSH;
-            default -> throw new IllegalArgumentException("unknown loss profile '" + name
-                    + "' (expected clean, field or harsh)");
+            default ->
+                throw new IllegalArgumentException(
+                        "unknown loss profile '" + name + "' (expected clean, field or harsh)");
         };
     }
 }

@@ -47,8 +47,8 @@ public record MagneticDisturbances(boolean siteSteel, boolean alongWalk, List<Ma
             case "none" -> NONE;
             case "site" -> SITE;
             case "strong" -> STRONG;
-            default -> throw new IllegalArgumentException("unknown disturbances '" + id
-                    + "' (expected none, site or strong)");
+            default ->
+                throw new IllegalArgumentException("unknown disturbances '" + id + "' (expected none, site or strong)");
         };
     }
 

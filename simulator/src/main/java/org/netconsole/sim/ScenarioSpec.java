@@ -37,11 +37,26 @@ import org.netconsole.sim.walker.WalkPlan;
  * @param radiusM         circle walk: the circle's radius
  * @param circle          the calibration circle's radius and speed ({@link Circle#DRAWN}: drawn per seed)
  */
-public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec2> points, Subject subject, double pace,
-                           List<WalkPlan.PaceChange> paceChanges, double surfaceGain, boolean calibrationWalk,
-                           boolean rawMode, int navmote, int session, EarthField field, BodyIron iron,
-                           Mounting mounting, double initialStandS, double finalStandS, double radiusM,
-                           Circle circle) {
+public record ScenarioSpec(
+        Scenario scenario,
+        double lengthM,
+        int laps,
+        List<Vec2> points,
+        Subject subject,
+        double pace,
+        List<WalkPlan.PaceChange> paceChanges,
+        double surfaceGain,
+        boolean calibrationWalk,
+        boolean rawMode,
+        int navmote,
+        int session,
+        EarthField field,
+        BodyIron iron,
+        Mounting mounting,
+        double initialStandS,
+        double finalStandS,
+        double radiusM,
+        Circle circle) {
 
     /** The scenario kinds. */
     public enum Scenario {
@@ -139,9 +154,15 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
         }
     }
 
-    private static ScenarioSpec base(Scenario s, double length, int laps, List<Vec2> points, boolean calibration,
-                                     Subject subject) {
-        return builder(s).lengthM(length).laps(laps).points(points).calibrationWalk(calibration).subject(subject).build();
+    private static ScenarioSpec base(
+            Scenario s, double length, int laps, List<Vec2> points, boolean calibration, Subject subject) {
+        return builder(s)
+                .lengthM(length)
+                .laps(laps)
+                .points(points)
+                .calibrationWalk(calibration)
+                .subject(subject)
+                .build();
     }
 
     /** A spec of {@code scenario} with the defaults of the factories (subject B, pace 1, calibration walk, ...). */
@@ -301,9 +322,26 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
         }
 
         public ScenarioSpec build() {
-            return new ScenarioSpec(scenario, lengthM, laps, points, subject, pace, paceChanges, surfaceGain,
-                    calibrationWalk, rawMode, navmote, session, field, iron, mounting, initialStandS, finalStandS,
-                    radiusM, circle);
+            return new ScenarioSpec(
+                    scenario,
+                    lengthM,
+                    laps,
+                    points,
+                    subject,
+                    pace,
+                    paceChanges,
+                    surfaceGain,
+                    calibrationWalk,
+                    rawMode,
+                    navmote,
+                    session,
+                    field,
+                    iron,
+                    mounting,
+                    initialStandS,
+                    finalStandS,
+                    radiusM,
+                    circle);
         }
     }
 
@@ -321,7 +359,12 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
 
     /** 10 m, U-turn, 10 m back with the sensor on the lower back, no calibration walk. */
     public static ScenarioSpec lowerBack() {
-        return base(Scenario.LOWER_BACK, 10, 1, List.of(), false,
+        return base(
+                Scenario.LOWER_BACK,
+                10,
+                1,
+                List.of(),
+                false,
                 Subject.tableII("B").withPlacement(Placement.LOWER_BACK));
     }
 
@@ -341,7 +384,8 @@ public record ScenarioSpec(Scenario scenario, double lengthM, int laps, List<Vec
 
     /** {@code laps} laps of a circle of radius {@code radiusM}. */
     public static ScenarioSpec circle(double radiusM, int laps) {
-        return base(Scenario.CIRCLE, 75, laps, List.of(), true, Subject.tableII("B")).withRadius(radiusM);
+        return base(Scenario.CIRCLE, 75, laps, List.of(), true, Subject.tableII("B"))
+                .withRadius(radiusM);
     }
 
     public ScenarioSpec withRadius(double m) {

@@ -46,12 +46,15 @@ public final class Scenarios {
     public static final double INDOOR_CORNER_M = 0.6;
 
     /** The site, the plan, and where the walk starts. */
-    public record Layout(Site site, WalkPlan plan, Vec2 start, double startHeadingDeg, double calibrationLengthM,
-                         double calibrationRadiusM) {
-    }
+    public record Layout(
+            Site site,
+            WalkPlan plan,
+            Vec2 start,
+            double startHeadingDeg,
+            double calibrationLengthM,
+            double calibrationRadiusM) {}
 
-    private Scenarios() {
-    }
+    private Scenarios() {}
 
     /**
      * The calibration circle of {@code spec} with what it leaves to the seed drawn from {@code rng}: radius
@@ -63,8 +66,8 @@ public final class Scenarios {
         double r = rng.uniform(CALIBRATION_RADIUS_RANGE_M[0], CALIBRATION_RADIUS_RANGE_M[1]);
         double vMax = Math.min(CALIBRATION_SPEED_RANGE_MS[1], spec.subject().speed() * spec.pace());
         double v = rng.uniform(CALIBRATION_SPEED_RANGE_MS[0], Math.max(CALIBRATION_SPEED_RANGE_MS[0], vMax));
-        return new ScenarioSpec.Circle(Double.isNaN(c.radiusM()) ? r : c.radiusM(),
-                Double.isNaN(c.speedMs()) ? v : c.speedMs());
+        return new ScenarioSpec.Circle(
+                Double.isNaN(c.radiusM()) ? r : c.radiusM(), Double.isNaN(c.speedMs()) ? v : c.speedMs());
     }
 
     /**
@@ -79,7 +82,9 @@ public final class Scenarios {
         switch (spec.scenario()) {
             case STRAIGHT -> {
                 site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
-                main = Path.from(Sites.TEST_AREA_START, 90).straight(spec.lengthM()).build();
+                main = Path.from(Sites.TEST_AREA_START, 90)
+                        .straight(spec.lengthM())
+                        .build();
             }
             case TRACK -> {
                 site = Sites.stadium();
@@ -88,21 +93,25 @@ public final class Scenarios {
             case LOWER_BACK -> {
                 site = Sites.testArea(Sites.TEST_AREA_START.east() + spec.lengthM() + 10);
                 double l = spec.lengthM();
-                main = Path.from(Sites.TEST_AREA_START, 90).straight(l).arc(U_TURN_RADIUS_M, -180).straight(l)
+                main = Path.from(Sites.TEST_AREA_START, 90)
+                        .straight(l)
+                        .arc(U_TURN_RADIUS_M, -180)
+                        .straight(l)
                         .build();
                 double turnLen = Math.PI * U_TURN_RADIUS_M;
                 paces.add(new WalkPlan.PaceChange(l - 1.0, U_TURN_PACE));
                 paces.add(new WalkPlan.PaceChange(l + turnLen + 0.5, 1.0));
             }
             case POLYLINE -> {
-                site = Sites.testArea(spec.points().stream().mapToDouble(Vec2::east).max().orElse(0) + 10);
+                site = Sites.testArea(
+                        spec.points().stream().mapToDouble(Vec2::east).max().orElse(0) + 10);
                 main = Path.polyline(spec.points(), 1.0);
             }
             case LETTER_N -> {
                 double h = spec.lengthM();
                 Vec2 a = Sites.LETTER_START;
-                List<Vec2> pts = List.of(a, a.plus(new Vec2(0, h)), a.plus(new Vec2(0.75 * h, 0)),
-                        a.plus(new Vec2(0.75 * h, h)));
+                List<Vec2> pts = List.of(
+                        a, a.plus(new Vec2(0, h)), a.plus(new Vec2(0.75 * h, 0)), a.plus(new Vec2(0.75 * h, h)));
                 site = Sites.testArea(a.east() + 0.75 * h + 10);
                 main = Path.polyline(pts, LETTER_CORNER_M);
                 slowCorners(main, paces);
@@ -112,22 +121,40 @@ public final class Scenarios {
                 double h = spec.lengthM();
                 double r = h / 2;
                 double bar = 0.2 * h;
-                main = Path.from(Sites.LETTER_START, 0).straight(h - LETTER_CORNER_M).arc(LETTER_CORNER_M, 90)
-                        .straight(bar).arc(r, 180).straight(bar + LETTER_CORNER_M).build();
+                main = Path.from(Sites.LETTER_START, 0)
+                        .straight(h - LETTER_CORNER_M)
+                        .arc(LETTER_CORNER_M, 90)
+                        .straight(bar)
+                        .arc(r, 180)
+                        .straight(bar + LETTER_CORNER_M)
+                        .build();
                 site = Sites.testArea(Sites.LETTER_START.east() + bar + LETTER_CORNER_M + r + 10);
                 slowCorners(main, paces);
             }
             case CIRCLE -> {
                 double r = spec.radiusM();
                 site = Sites.testArea(Sites.TEST_AREA_START.east() + 2 * r + 10);
-                main = Path.from(Sites.TEST_AREA_START, 90).arc(r, -360.0 * spec.laps()).build();
+                main = Path.from(Sites.TEST_AREA_START, 90)
+                        .arc(r, -360.0 * spec.laps())
+                        .build();
             }
             case BUILDING -> {
                 site = Sites.building();
-                List<Vec2> pts = List.of(new Vec2(3, 19.5), new Vec2(24, 19.5), new Vec2(24, 21), new Vec2(24, 26),
-                        new Vec2(21.5, 26), new Vec2(21.5, 23.5), new Vec2(24, 23.5), new Vec2(24, 21),
-                        new Vec2(24, 19.5), new Vec2(30, 19.5), new Vec2(45, 19.5), new Vec2(60, 19.5),
-                        new Vec2(60, 18), new Vec2(60, 4));
+                List<Vec2> pts = List.of(
+                        new Vec2(3, 19.5),
+                        new Vec2(24, 19.5),
+                        new Vec2(24, 21),
+                        new Vec2(24, 26),
+                        new Vec2(21.5, 26),
+                        new Vec2(21.5, 23.5),
+                        new Vec2(24, 23.5),
+                        new Vec2(24, 21),
+                        new Vec2(24, 19.5),
+                        new Vec2(30, 19.5),
+                        new Vec2(45, 19.5),
+                        new Vec2(60, 19.5),
+                        new Vec2(60, 18),
+                        new Vec2(60, 4));
                 main = Path.polyline(pts, INDOOR_CORNER_M);
                 var b = site.building().orElseThrow();
                 double sRoomIn = nearestS(main, b.door("room-120").centre(), 0);
@@ -152,10 +179,13 @@ public final class Scenarios {
         Path path = main;
         ScenarioSpec.Circle cc = spec.circle();
         double calRadius = Double.isNaN(cc.radiusM()) ? CALIBRATION_RADIUS_M : cc.radiusM();
-        double calPace = Double.isNaN(cc.speedMs()) ? CALIBRATION_PACE * spec.pace()
+        double calPace = Double.isNaN(cc.speedMs())
+                ? CALIBRATION_PACE * spec.pace()
                 : cc.speedMs() / spec.subject().speed();
         if (spec.calibrationWalk()) {
-            Path circle = Path.from(start, heading).arc(calRadius, 360.0 * CALIBRATION_TURNS).build();
+            Path circle = Path.from(start, heading)
+                    .arc(calRadius, 360.0 * CALIBRATION_TURNS)
+                    .build();
             calLen = circle.length();
             path = circle.then(main);
         }
@@ -168,8 +198,8 @@ public final class Scenarios {
             shifted.add(new WalkPlan.Stop(s.atS() + offset, s.durationS(), s.reason()));
         }
         List<WalkPlan.PaceChange> allPaces = new ArrayList<>();
-        allPaces.add(new WalkPlan.PaceChange(0, spec.calibrationWalk()
-                ? Math.max(0.4, Math.min(2.0, calPace)) : spec.pace()));
+        allPaces.add(new WalkPlan.PaceChange(
+                0, spec.calibrationWalk() ? Math.max(0.4, Math.min(2.0, calPace)) : spec.pace()));
         if (spec.calibrationWalk()) {
             allPaces.add(new WalkPlan.PaceChange(calLen, spec.pace()));
         }

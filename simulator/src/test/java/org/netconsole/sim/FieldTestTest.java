@@ -47,7 +47,9 @@ class FieldTestTest {
                 copies.merge(x.lineSeq(), 1, Integer::sum);
             }
             for (GroundTruth.LineTruth l : t.lines()) {
-                assertThat(copies.getOrDefault(l.lineSeq(), 0)).as("line %d", l.index()).isEqualTo(l.copiesAtRelay());
+                assertThat(copies.getOrDefault(l.lineSeq(), 0))
+                        .as("line %d", l.index())
+                        .isEqualTo(l.copiesAtRelay());
             }
         }
     }
@@ -68,7 +70,9 @@ class FieldTestTest {
         int cut = tl.bytesBy(mid);
         long before = java.util.Arrays.stream(times).filter(t -> t <= mid).count();
         // the prefix holds the frames sent by then (a corrupted one among them decodes to nothing)
-        long decoded = CaptureDecoding.of(java.util.Arrays.copyOf(r.relayCapture(), cut)).counters().packets();
+        long decoded = CaptureDecoding.of(java.util.Arrays.copyOf(r.relayCapture(), cut))
+                .counters()
+                .packets();
         assertThat(decoded).isBetween(before - 10, before);
         assertThat(r.listenerTimeline().totalBytes()).isEqualTo(r.listenerCapture().length);
     }

@@ -68,13 +68,16 @@ class FirmwareAndNetworkTest {
         SimulationResult raw = FieldTest.run(spec.withRawMode(true), 21, LossProfile.CLEAN, Dialect.TINYOS1);
         List<Line.Sample> rawLines = PhysicsTest.lines(raw).values().stream()
                 .filter(l -> l instanceof Line.Sample s && s.sampleKind() == Line.SampleKind.RAW)
-                .map(l -> (Line.Sample) l).toList();
+                .map(l -> (Line.Sample) l)
+                .toList();
         for (int i = 0; i < rawLines.size(); i++) {
             assertThat(rawLines.get(i).tick()).isEqualTo(i);
         }
         List<Line.Sample> expected = extremaFromRaw(rawLines);
         List<Line.Sample> actual = PhysicsTest.lines(ext).values().stream()
-                .filter(l -> l instanceof Line.Sample s && s.isExtremum()).map(l -> (Line.Sample) l).toList();
+                .filter(l -> l instanceof Line.Sample s && s.isExtremum())
+                .map(l -> (Line.Sample) l)
+                .toList();
         assertThat(expected).hasSizeGreaterThan(50);
         assertThat(actual).isEqualTo(expected);
     }
@@ -89,15 +92,19 @@ class FirmwareAndNetworkTest {
         assertThat(h.navmote()).isEqualTo(0x8001);
         assertThat(h.rateCentiHz()).isEqualTo(3000);
         assertThat(h.startXDm()).isEqualTo((int) Math.round(t.startEast() * 10));
-        List<Line.Event> ev = lines.values().stream().filter(l -> l instanceof Line.Event).map(l -> (Line.Event) l)
+        List<Line.Event> ev = lines.values().stream()
+                .filter(l -> l instanceof Line.Event)
+                .map(l -> (Line.Event) l)
                 .toList();
         assertThat(ev).extracting(Line.Event::code).containsExactly(1, 2);
         assertThat(ev.get(0).tick()).isEqualTo(t.calibration().startTick());
         assertThat(ev.get(1).tick()).isEqualTo(t.calibration().endTick());
-        List<GroundTruth.StepTruth> cal = t.steps().stream().filter(GroundTruth.StepTruth::calibration).toList();
+        List<GroundTruth.StepTruth> cal =
+                t.steps().stream().filter(GroundTruth.StepTruth::calibration).toList();
         assertThat(cal).isNotEmpty();
         assertThat(cal.get(0).tick()).isGreaterThanOrEqualTo(ev.get(0).tick());
-        assertThat(cal.get(cal.size() - 1).endTick()).isLessThanOrEqualTo(ev.get(1).tick());
+        assertThat(cal.get(cal.size() - 1).endTick())
+                .isLessThanOrEqualTo(ev.get(1).tick());
         // the circle covers all headings
         Set<Integer> octants = new HashSet<>();
         cal.forEach(s -> octants.add((int) (s.headingDeg() / 45) % 8));
@@ -143,8 +150,11 @@ class FirmwareAndNetworkTest {
                 switches++;
             }
             prevOrigin = x.origin();
-            int hops = r.truth().network().netmotes().stream().filter(n -> n.id() == x.origin()).findFirst()
-                    .orElseThrow().hops();
+            int hops = r.truth().network().netmotes().stream()
+                    .filter(n -> n.id() == x.origin())
+                    .findFirst()
+                    .orElseThrow()
+                    .hops();
             assertThat(x.hops()).isEqualTo(hops);
         }
         assertThat(lastSeq).hasSizeGreaterThan(2);

@@ -66,12 +66,21 @@ class GeometryAndWalkTest {
 
     @Test
     void stepsTileThePathInSpaceAndTime() {
-        Path path = Path.from(new Vec2(0, 0), 90).straight(30).arc(5, -90).straight(20).build();
-        WalkPlan plan = new WalkPlan(path, List.of(new WalkPlan.Stop(30, 2, "look")),
-                List.of(new WalkPlan.PaceChange(0, 1.0), new WalkPlan.PaceChange(38, 1.4)), 3, 4, 0);
+        Path path = Path.from(new Vec2(0, 0), 90)
+                .straight(30)
+                .arc(5, -90)
+                .straight(20)
+                .build();
+        WalkPlan plan = new WalkPlan(
+                path,
+                List.of(new WalkPlan.Stop(30, 2, "look")),
+                List.of(new WalkPlan.PaceChange(0, 1.0), new WalkPlan.PaceChange(38, 1.4)),
+                3,
+                4,
+                0);
         Subject subj = Subject.tableII("A");
-        Walk w = Walk.generate(plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")),
-                Rng.stream(1, "gait"));
+        Walk w = Walk.generate(
+                plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")), Rng.stream(1, "gait"));
         double s = 0;
         double t = 3;
         for (Walk.Step st : w.steps()) {
@@ -92,10 +101,16 @@ class GeometryAndWalkTest {
         assertThat(w.stands()).extracting(Walk.Stand::reason).containsExactly("start", "look", "end");
         assertThat(w.envelopeAt(w.stands().get(1).tStart() + 0.5)).isZero();
         // faster pace: longer and quicker steps
-        double normal = w.steps().stream().filter(x -> x.pace() == 1.0 && x.index() > 2 && x.sEnd() < 28)
-                .mapToDouble(x -> x.length() / x.duration()).average().orElseThrow();
-        double fast = w.steps().stream().filter(x -> x.pace() == 1.4 && x.sStart() > 40 && x.sEnd() < path.length() - 1)
-                .mapToDouble(x -> x.length() / x.duration()).average().orElseThrow();
+        double normal = w.steps().stream()
+                .filter(x -> x.pace() == 1.0 && x.index() > 2 && x.sEnd() < 28)
+                .mapToDouble(x -> x.length() / x.duration())
+                .average()
+                .orElseThrow();
+        double fast = w.steps().stream()
+                .filter(x -> x.pace() == 1.4 && x.sStart() > 40 && x.sEnd() < path.length() - 1)
+                .mapToDouble(x -> x.length() / x.duration())
+                .average()
+                .orElseThrow();
         assertThat(fast / normal).isCloseTo(1.4, offset(0.1));
     }
 
@@ -107,11 +122,11 @@ class GeometryAndWalkTest {
     @Test
     void weightShiftBeforeAndSettlingAfterABout() {
         Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();
-        WalkPlan plan = new WalkPlan(path, List.of(new WalkPlan.Stop(10, 4, "look")),
-                List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
+        WalkPlan plan = new WalkPlan(
+                path, List.of(new WalkPlan.Stop(10, 4, "look")), List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
         Subject subj = Subject.tableII("A");
-        Walk w = Walk.generate(plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")),
-                Rng.stream(1, "gait"));
+        Walk w = Walk.generate(
+                plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")), Rng.stream(1, "gait"));
         Walk.Stand look = w.stands().get(1);
         double dip = 0;
         double lateral = 0;

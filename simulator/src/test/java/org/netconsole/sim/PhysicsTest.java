@@ -56,12 +56,18 @@ class PhysicsTest {
             // the moving average lags by 3.5 samples; the maximum is in the first half of the step
             int a0 = st.tick() - 2;
             int a1 = st.tick() + dur / 2 + 4;
-            double amax = max.stream().filter(s -> s.tick() >= a0 && s.tick() <= a1).mapToInt(Line.Sample::az)
-                    .max().orElse(Integer.MIN_VALUE);
+            double amax = max.stream()
+                    .filter(s -> s.tick() >= a0 && s.tick() <= a1)
+                    .mapToInt(Line.Sample::az)
+                    .max()
+                    .orElse(Integer.MIN_VALUE);
             int m0 = st.tick() + dur / 4 + 2;
             int m1 = st.endTick() + 4;
-            double amin = min.stream().filter(s -> s.tick() >= m0 && s.tick() <= m1).mapToInt(Line.Sample::az)
-                    .min().orElse(Integer.MAX_VALUE);
+            double amin = min.stream()
+                    .filter(s -> s.tick() >= m0 && s.tick() <= m1)
+                    .mapToInt(Line.Sample::az)
+                    .min()
+                    .orElse(Integer.MAX_VALUE);
             dist += st.lengthM();
             if (amax > Integer.MIN_VALUE && amin < Integer.MAX_VALUE && amax > amin) {
                 sum += t.subject().k() * Math.pow((amax - amin) * G / 1000, 0.25);
@@ -71,11 +77,15 @@ class PhysicsTest {
         long walkSteps = t.steps().stream().filter(s -> !s.calibration()).count();
         assertThat(matched).isGreaterThan((int) (walkSteps * 8 / 10));
         // steps whose extrema were not found contribute nothing: compare per matched step
-        assertThat(sum / matched).isCloseTo(dist / t.steps().stream().filter(s -> !s.calibration()).count(),
-                org.assertj.core.data.Percentage.withPercentage(3));
+        assertThat(sum / matched)
+                .isCloseTo(
+                        dist / t.steps().stream().filter(s -> !s.calibration()).count(),
+                        org.assertj.core.data.Percentage.withPercentage(3));
         // the truth's own noise-free amplitudes satisfy it closely
-        double truthSum = t.steps().stream().filter(s -> !s.calibration())
-                .mapToDouble(s -> t.subject().k() * Math.pow(s.amplitudeMs2(), 0.25)).sum();
+        double truthSum = t.steps().stream()
+                .filter(s -> !s.calibration())
+                .mapToDouble(s -> t.subject().k() * Math.pow(s.amplitudeMs2(), 0.25))
+                .sum();
         assertThat(truthSum).isCloseTo(dist, org.assertj.core.data.Percentage.withPercentage(2));
     }
 
@@ -85,7 +95,8 @@ class PhysicsTest {
      */
     @Test
     void everyBoutEndsWithAHalfStepClosingStepAtItsStop() {
-        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1).truth();
+        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1)
+                .truth();
         List<GroundTruth.StepTruth> st = t.steps();
         int closing = 0;
         for (int i = 0; i < st.size(); i++) {
@@ -102,11 +113,12 @@ class PhysicsTest {
             assertThat(c.tEndS() - c.tStartS()).isCloseTo(last.tEndS() - last.tStartS(), offset(1e-3));
             // the bout still ends at its stop
             GroundTruth.StopTruth stop = t.stops().get(closing);
-            assertThat(Math.hypot(c.east() - stop.east(), c.north() - stop.north())).isLessThan(1e-3);
+            assertThat(Math.hypot(c.east() - stop.east(), c.north() - stop.north()))
+                    .isLessThan(1e-3);
             assertThat(stop.tStartS()).isGreaterThan(c.tEndS());
             // Weinberg for half a step: (1/2)^4 of the swing, within the per-step scatter
-            assertThat(t.subject().k() * Math.pow(c.amplitudeMs2(), 0.25)).isCloseTo(c.lengthM(),
-                    org.assertj.core.data.Percentage.withPercentage(12));
+            assertThat(t.subject().k() * Math.pow(c.amplitudeMs2(), 0.25))
+                    .isCloseTo(c.lengthM(), org.assertj.core.data.Percentage.withPercentage(12));
         }
         assertThat(closing).isEqualTo(2); // the calibration circle and the walk
         assertThat(t.stepCount()).isEqualTo(st.size());
@@ -116,13 +128,21 @@ class PhysicsTest {
     void verticalExcursionIsPhysical() {
         // Waist-worn accelerometers show about 0.1..0.4 g peak-to-peak of filtered vertical
         // acceleration in normal walking; cadence 1.6..2.1 steps/s.
-        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1).truth();
-        double[] amps = t.steps().stream().filter(s -> !s.calibration() && s.lengthM() > 0.6)
-                .mapToDouble(GroundTruth.StepTruth::amplitudeMs2).sorted().toArray();
+        GroundTruth t = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1)
+                .truth();
+        double[] amps = t.steps().stream()
+                .filter(s -> !s.calibration() && s.lengthM() > 0.6)
+                .mapToDouble(GroundTruth.StepTruth::amplitudeMs2)
+                .sorted()
+                .toArray();
         double median = amps[amps.length / 2] / G;
         assertThat(median).isBetween(0.1, 0.4);
-        double cadence = 1 / t.steps().stream().filter(s -> !s.calibration())
-                .mapToDouble(s -> s.tEndS() - s.tStartS()).average().orElseThrow();
+        double cadence = 1
+                / t.steps().stream()
+                        .filter(s -> !s.calibration())
+                        .mapToDouble(s -> s.tEndS() - s.tStartS())
+                        .average()
+                        .orElseThrow();
         assertThat(cadence).isBetween(1.6, 2.1);
     }
 
@@ -137,7 +157,8 @@ class PhysicsTest {
         double hz = wx * s.mx() + wy * s.my() + wz * s.mz();
         double hy = wy * s.mz() - wz * s.my();
         double hx = s.mx() - wx * hz;
-        double h = Math.toDegrees(Math.atan2(hy, hx)) + t.magnetic().declinationDeg()
+        double h = Math.toDegrees(Math.atan2(hy, hx))
+                + t.magnetic().declinationDeg()
                 + t.mounting().headingCorrectionDeg();
         return ((h % 360) + 360) % 360;
     }
@@ -145,11 +166,14 @@ class PhysicsTest {
     static double[] headingErrors(SimulationResult r) {
         GroundTruth t = r.truth();
         // extrema during the straight walk itself (after the calibration circle, away from the stops)
-        GroundTruth.StepTruth first = t.steps().stream().filter(s -> !s.calibration()).findFirst().orElseThrow();
+        GroundTruth.StepTruth first =
+                t.steps().stream().filter(s -> !s.calibration()).findFirst().orElseThrow();
         GroundTruth.StepTruth last = t.steps().get(t.steps().size() - 1);
         List<Double> err = new ArrayList<>();
         for (Line l : lines(r).values()) {
-            if (l instanceof Line.Sample s && s.isExtremum() && s.tick() > first.endTick() + 30
+            if (l instanceof Line.Sample s
+                    && s.isExtremum()
+                    && s.tick() > first.endTick() + 30
                     && s.tick() < last.tick() - 30) {
                 double e = tiltCompensatedHeading(s, t) - 90; // the walk heads east
                 err.add(((e + 540) % 360) - 180);
@@ -180,20 +204,27 @@ class PhysicsTest {
     void bodyIronBiasesTheUncalibratedHeadingAsTheDistortionPredicts() {
         // 2.5 uT of hard iron along the forward axis and 4 % soft iron: facing east, the forward axis
         // sees little of the Earth field, so this shifts the heading by several degrees.
-        BodyIron iron = new BodyIron(new org.netconsole.sim.sensor.Vec3(2.5, -1.0, 0.5),
+        BodyIron iron = new BodyIron(
+                new org.netconsole.sim.sensor.Vec3(2.5, -1.0, 0.5),
                 new org.netconsole.sim.sensor.Mat3(1.04, 0.01, 0, 0.01, 0.98, 0, 0, 0, 1.0));
-        ScenarioSpec spec = ScenarioSpec.straight(75).withMounting(new Mounting(0, 0, 0)).withIron(iron);
+        ScenarioSpec spec =
+                ScenarioSpec.straight(75).withMounting(new Mounting(0, 0, 0)).withIron(iron);
         SimulationResult r = FieldTest.run(spec, 9, LossProfile.CLEAN, Dialect.TINYOS1);
         GroundTruth t = r.truth();
         // A level sensor facing east sees softIron * field + hardIron; the tilt compensation then
         // yields this heading error.
-        org.netconsole.sim.sensor.Mat3 soft = org.netconsole.sim.sensor.Mat3.of(t.magnetic().softIron());
+        org.netconsole.sim.sensor.Mat3 soft =
+                org.netconsole.sim.sensor.Mat3.of(t.magnetic().softIron());
         double[] hard = t.magnetic().hardIronUt();
-        var field = new org.netconsole.sim.sensor.EarthField(t.magnetic().declinationDeg(),
-                t.magnetic().inclinationDeg(), t.magnetic().totalFieldUt()).ned();
+        var field = new org.netconsole.sim.sensor.EarthField(
+                        t.magnetic().declinationDeg(),
+                        t.magnetic().inclinationDeg(),
+                        t.magnetic().totalFieldUt())
+                .ned();
         var body = org.netconsole.sim.sensor.Mat3.rotZ(Math.toRadians(90)).transposeTimes(field);
         var m = soft.times(body).plus(new org.netconsole.sim.sensor.Vec3(hard[0], hard[1], hard[2]));
-        double predicted = Math.toDegrees(Math.atan2(-m.y(), m.x())) + t.magnetic().declinationDeg() - 90;
+        double predicted =
+                Math.toDegrees(Math.atan2(-m.y(), m.x())) + t.magnetic().declinationDeg() - 90;
         double mean = Arrays.stream(headingErrors(r)).average().orElseThrow();
         assertThat(Math.abs(predicted)).as("this seed's iron must matter").isGreaterThan(3.0);
         assertThat(mean).isCloseTo(predicted, org.assertj.core.data.Offset.offset(1.5));

@@ -56,7 +56,9 @@ class PropertiesTest {
             }
             reached += l.reached() ? 1 : 0;
         }
-        assertThat(corruptSeen).as("EEPROM corruption only touches channel bytes").isEmpty();
+        assertThat(corruptSeen)
+                .as("EEPROM corruption only touches channel bytes")
+                .isEmpty();
         assertThat(reached).isEqualTo(t.summary().linesReached());
         assertThat(d.of(Message.Malformed.class)).isEmpty();
         if (profile == LossProfile.CLEAN) {
@@ -74,20 +76,21 @@ class PropertiesTest {
         for (int k = 0; k < n; k++) {
             ch[2][k] = 1000 + (k % 16 < 8 ? k % 16 : 16 - k % 16) * 10; // a triangle: one max, one min per 16
         }
-        List<NavLine> lines = NavMoteFirmware.run(RawSamples.of(ch, 30),
-                new NavMoteFirmware.Session(0x8001, 3000, 0, 0, 0, true), List.of());
+        List<NavLine> lines = NavMoteFirmware.run(
+                RawSamples.of(ch, 30), new NavMoteFirmware.Session(0x8001, 3000, 0, 0, 0, true), List.of());
         assertThat(lines).hasSize(n + 1);
         NavLine last = lines.get(lines.size() - 1);
         assertThat(last.index()).isEqualTo(n);
         assertThat(last.lineSeq()).isEqualTo(n - 65536);
         assertThat(lines.get(65536).lineSeq()).isZero();
         assertThat(((Line.Sample) lines.get(65536).line()).tick()).isEqualTo(65535);
-        List<NavLine> ext = NavMoteFirmware.run(RawSamples.of(ch, 30),
-                new NavMoteFirmware.Session(0x8001, 3000, 0, 0, 0, false), List.of());
+        List<NavLine> ext = NavMoteFirmware.run(
+                RawSamples.of(ch, 30), new NavMoteFirmware.Session(0x8001, 3000, 0, 0, 0, false), List.of());
         // alternating maxima and minima, 2 per 16 samples, at the triangle's corners (MA lags 3.5)
         assertThat(ext.size() - 1).isBetween(2 * (n / 16) - 3, 2 * (n / 16) + 1);
         for (int i = 2; i < ext.size(); i++) {
-            assertThat(ext.get(i).line().kind()).isNotEqualTo(ext.get(i - 1).line().kind());
+            assertThat(ext.get(i).line().kind())
+                    .isNotEqualTo(ext.get(i - 1).line().kind());
         }
     }
 }

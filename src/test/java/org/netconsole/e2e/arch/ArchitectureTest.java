@@ -38,24 +38,44 @@ class ArchitectureTest {
             .importPackages("org.netconsole");
 
     /** The brief: dr-core is JDK only (no GUI, no serial library, no other module). */
-    static final ArchRule CORE_IS_JDK_ONLY = classes().that().resideInAPackage(CORE)
-            .should().onlyDependOnClassesThat().resideInAnyPackage("java..", CORE)
+    static final ArchRule CORE_IS_JDK_ONLY = classes()
+            .that()
+            .resideInAPackage(CORE)
+            .should()
+            .onlyDependOnClassesThat()
+            .resideInAnyPackage("java..", CORE)
             .because("dr-core is the pure core: JDK only");
 
-    static final ArchRule CORE_HAS_NO_GUI = noClasses().that().resideInAPackage(CORE)
-            .should().dependOnClassesThat().resideInAnyPackage("javax.swing..", "java.awt..")
+    static final ArchRule CORE_HAS_NO_GUI = noClasses()
+            .that()
+            .resideInAPackage(CORE)
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage("javax.swing..", "java.awt..")
             .because("dr-core runs headless under the CLI, the GUI and the listener");
 
-    static final ArchRule CORE_HAS_NO_SERIAL_OR_NETWORK = noClasses().that().resideInAPackage(CORE)
-            .should().dependOnClassesThat().resideInAnyPackage("com.fazecast..", "java.net..")
+    static final ArchRule CORE_HAS_NO_SERIAL_OR_NETWORK = noClasses()
+            .that()
+            .resideInAPackage(CORE)
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage("com.fazecast..", "java.net..")
             .because("bytes reach dr-core through ByteSource; the ports and sockets live in netconsole");
 
     /** Streams (IOException, byte-array streams) are allowed; files, paths and channels are not. */
-    static final ArchRule CORE_HAS_NO_FILE_IO = noClasses().that().resideInAPackage(CORE)
-            .should().dependOnClassesThat(resideInAnyPackage("java.nio.file..", "java.nio.channels..")
-                    .or(belongToAnyOf(java.io.File.class, java.io.FileInputStream.class,
-                            java.io.FileOutputStream.class, java.io.FileReader.class, java.io.FileWriter.class,
-                            java.io.RandomAccessFile.class, java.io.FileDescriptor.class)))
+    static final ArchRule CORE_HAS_NO_FILE_IO = noClasses()
+            .that()
+            .resideInAPackage(CORE)
+            .should()
+            .dependOnClassesThat(resideInAnyPackage("java.nio.file..", "java.nio.channels..")
+                    .or(belongToAnyOf(
+                            java.io.File.class,
+                            java.io.FileInputStream.class,
+                            java.io.FileOutputStream.class,
+                            java.io.FileReader.class,
+                            java.io.FileWriter.class,
+                            java.io.RandomAccessFile.class,
+                            java.io.FileDescriptor.class)))
             .because("dr-core is one pure function from bytes or lines to a trajectory; callers do the I/O");
 
     /**
@@ -64,8 +84,10 @@ class ArchitectureTest {
      * outside trajectory (the StepTable split of issue 16 §3); the ignore names only that record.
      */
     static final ArchRule CORE_PACKAGES_FREE_OF_CYCLES = slices().matching("org.netconsole.core.(*)..")
-            .should().beFreeOfCycles()
-            .ignoreDependency(resideInAPackage("org.netconsole.core.disturbance.."),
+            .should()
+            .beFreeOfCycles()
+            .ignoreDependency(
+                    resideInAPackage("org.netconsole.core.disturbance.."),
                     equivalentTo(org.netconsole.core.trajectory.Stop.class));
 
     /**
@@ -73,24 +95,33 @@ class ArchitectureTest {
      * classes (resolving every JDK class they touch tripled the test's time), so supertypes of JDK
      * classes are not in the import.
      */
-    static final DescribedPredicate<JavaClass> AWT_COMPONENT = DescribedPredicate.describe("are AWT components",
-            c -> {
-                try {
-                    return java.awt.Component.class.isAssignableFrom(
-                            Class.forName(c.getName(), false, ArchitectureTest.class.getClassLoader()));
-                } catch (ClassNotFoundException | LinkageError e) {
-                    return false;
-                }
-            });
+    static final DescribedPredicate<JavaClass> AWT_COMPONENT = DescribedPredicate.describe("are AWT components", c -> {
+        try {
+            return java.awt.Component.class.isAssignableFrom(
+                    Class.forName(c.getName(), false, ArchitectureTest.class.getClassLoader()));
+        } catch (ClassNotFoundException | LinkageError e) {
+            return false;
+        }
+    });
 
     /** Maps draws map images with Java2D but has no Swing or AWT component, and no application class. */
-    static final ArchRule MAPS_IS_SWING_FREE = noClasses().that().resideInAPackage("org.netconsole.maps..")
-            .should().dependOnClassesThat(resideInAnyPackage("javax.swing..", "java.awt.event..",
-                    "org.netconsole.app..", "org.netconsole.listener..").or(AWT_COMPONENT));
+    static final ArchRule MAPS_IS_SWING_FREE = noClasses()
+            .that()
+            .resideInAPackage("org.netconsole.maps..")
+            .should()
+            .dependOnClassesThat(resideInAnyPackage(
+                            "javax.swing..", "java.awt.event..", "org.netconsole.app..", "org.netconsole.listener..")
+                    .or(AWT_COMPONENT));
 
-    static final ArchRule SIMULATOR_HAS_NO_GUI = noClasses().that().resideInAPackage("org.netconsole.sim..")
-            .should().dependOnClassesThat().resideInAnyPackage(GUI_LIBRARIES)
-            .orShould().dependOnClassesThat().resideInAnyPackage("org.netconsole.app..", "org.netconsole.listener..")
+    static final ArchRule SIMULATOR_HAS_NO_GUI = noClasses()
+            .that()
+            .resideInAPackage("org.netconsole.sim..")
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage(GUI_LIBRARIES)
+            .orShould()
+            .dependOnClassesThat()
+            .resideInAnyPackage("org.netconsole.app..", "org.netconsole.listener..")
             .because("the simulator is the headless source of test data");
 
     /**
@@ -99,27 +130,53 @@ class ArchitectureTest {
      * (MapBackdrop, PaperCharts, Palette) and JFreeChart, until they move to the toolkit module (issue 16 §1).
      */
     static final ArchRule NETCONSOLE_NON_GUI_PACKAGES_USE_NO_GUI = noClasses()
-            .that().resideInAPackage("org.netconsole.app..")
-            .and().resideOutsideOfPackages("org.netconsole.app.gui..", "org.netconsole.app.report..")
-            .and().doNotHaveFullyQualifiedName("org.netconsole.app.Main")
-            .should().dependOnClassesThat().resideInAPackage("org.netconsole.app.gui..")
-            .orShould().dependOnClassesThat().resideInAnyPackage(GUI_LIBRARIES);
+            .that()
+            .resideInAPackage("org.netconsole.app..")
+            .and()
+            .resideOutsideOfPackages("org.netconsole.app.gui..", "org.netconsole.app.report..")
+            .and()
+            .doNotHaveFullyQualifiedName("org.netconsole.app.Main")
+            .should()
+            .dependOnClassesThat()
+            .resideInAPackage("org.netconsole.app.gui..")
+            .orShould()
+            .dependOnClassesThat()
+            .resideInAnyPackage(GUI_LIBRARIES);
 
     static final ArchRule LISTENER_USES_NO_NETCONSOLE_GUI = noClasses()
-            .that().resideInAPackage("org.netconsole.listener..")
-            .should().dependOnClassesThat().resideInAnyPackage("org.netconsole.app..", "org.netconsole.sim..",
-                    "org.jfree..")
+            .that()
+            .resideInAPackage("org.netconsole.listener..")
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage("org.netconsole.app..", "org.netconsole.sim..", "org.jfree..")
             .because("the listener depends on dr-core, maps, link and the Swing toolkit only (issue 16 §1)");
 
     /** link carries bytes for both applications: no Swing, no application class. */
-    static final ArchRule LINK_IS_HEADLESS = noClasses().that().resideInAPackage("org.netconsole.link..")
-            .should().dependOnClassesThat().resideInAnyPackage("javax.swing..", "java.awt..",
-                    "org.netconsole.app..", "org.netconsole.listener..", "org.netconsole.sim..");
+    static final ArchRule LINK_IS_HEADLESS = noClasses()
+            .that()
+            .resideInAPackage("org.netconsole.link..")
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage(
+                    "javax.swing..",
+                    "java.awt..",
+                    "org.netconsole.app..",
+                    "org.netconsole.listener..",
+                    "org.netconsole.sim..");
 
     /** toolkit is generic Swing: it knows no NetConsole package. */
-    static final ArchRule TOOLKIT_IS_GENERIC = noClasses().that().resideInAPackage("org.netconsole.toolkit..")
-            .should().dependOnClassesThat().resideInAnyPackage("org.netconsole.app..", "org.netconsole.listener..",
-                    "org.netconsole.link..", "org.netconsole.core..", "org.netconsole.sim..", "org.netconsole.maps..");
+    static final ArchRule TOOLKIT_IS_GENERIC = noClasses()
+            .that()
+            .resideInAPackage("org.netconsole.toolkit..")
+            .should()
+            .dependOnClassesThat()
+            .resideInAnyPackage(
+                    "org.netconsole.app..",
+                    "org.netconsole.listener..",
+                    "org.netconsole.link..",
+                    "org.netconsole.core..",
+                    "org.netconsole.sim..",
+                    "org.netconsole.maps..");
 
     @Test
     void coreIsJdkOnly() {
@@ -183,10 +240,12 @@ class ArchitectureTest {
         assertThatThrownBy(() -> CORE_HAS_NO_GUI.check(swing)).hasMessageContaining("javax.swing.JPanel");
         assertThatThrownBy(() -> CORE_IS_JDK_ONLY.check(swing)).hasMessageContaining("javax.swing.JPanel");
         JavaClasses files = new ClassFileImporter().importClasses(UsesFiles.class);
-        assertThatThrownBy(() -> CORE_HAS_NO_FILE_IO.check(files)).hasMessageContaining("java.nio.file.Files")
+        assertThatThrownBy(() -> CORE_HAS_NO_FILE_IO.check(files))
+                .hasMessageContaining("java.nio.file.Files")
                 .hasMessageContaining("java.io.FileInputStream");
         assertThatThrownBy(() -> CORE_HAS_NO_SERIAL_OR_NETWORK.check(files)).hasMessageContaining("java.net.Socket");
-        JavaClasses canvas = new ClassFileImporter().importClasses(org.netconsole.maps.archfixture.DrawsOnACanvas.class);
+        JavaClasses canvas =
+                new ClassFileImporter().importClasses(org.netconsole.maps.archfixture.DrawsOnACanvas.class);
         assertThatThrownBy(() -> MAPS_IS_SWING_FREE.check(canvas)).hasMessageContaining("java.awt.Canvas");
         JavaClasses cycle = new ClassFileImporter().importClasses(NeedsA.class, NeedsB.class);
         assertThatThrownBy(() -> CORE_PACKAGES_FREE_OF_CYCLES.check(cycle)).hasMessageContaining("Cycle detected");

@@ -16,21 +16,33 @@ final class FieldWalk {
     static final double G = 9.80665;
 
     /** Earth field and the body's magnetic distortion, sensor noise. */
-    record Environment(double fieldUt, double inclinationDeg, double declinationDeg,
-                       double[] hardIronUt, double[][] softIron, double accNoiseMg, double[] accBiasMg,
-                       double magNoiseUt) {
+    record Environment(
+            double fieldUt,
+            double inclinationDeg,
+            double declinationDeg,
+            double[] hardIronUt,
+            double[][] softIron,
+            double accNoiseMg,
+            double[] accBiasMg,
+            double magNoiseUt) {
         static Environment field(double declinationDeg) {
-            return new Environment(50.0, 66.0, declinationDeg, new double[] {2.2, -1.6, 0.9},
+            return new Environment(
+                    50.0,
+                    66.0,
+                    declinationDeg,
+                    new double[] {2.2, -1.6, 0.9},
                     new double[][] {{1.06, 0.015, 0.01}, {0.015, 0.95, -0.02}, {0.01, -0.02, 1.0}},
-                    4.0, new double[] {6.0, -5.0, 4.0}, 0.06);
+                    4.0,
+                    new double[] {6.0, -5.0, 4.0},
+                    0.06);
         }
 
         Environment withSoftIronXY(double xy) {
             double[][] s = {softIron[0].clone(), softIron[1].clone(), softIron[2].clone()};
             s[0][1] = xy;
             s[1][0] = xy;
-            return new Environment(fieldUt, inclinationDeg, declinationDeg, hardIronUt, s, accNoiseMg, accBiasMg,
-                    magNoiseUt);
+            return new Environment(
+                    fieldUt, inclinationDeg, declinationDeg, hardIronUt, s, accNoiseMg, accBiasMg, magNoiseUt);
         }
     }
 
@@ -132,7 +144,8 @@ final class FieldWalk {
         this.steps = List.copyOf(plan.steps);
         this.stands = List.copyOf(plan.stands);
         this.events = List.copyOf(plan.events);
-        this.amplitude = plan.amplitude.stream().mapToDouble(Double::doubleValue).toArray();
+        this.amplitude =
+                plan.amplitude.stream().mapToDouble(Double::doubleValue).toArray();
         this.samples = (int) Math.floor(plan.t * FS) + 1;
         this.sAt = new double[samples];
         this.raw = new int[samples][];
@@ -186,8 +199,12 @@ final class FieldWalk {
         double d = bD + l[2];
         double turn = Math.toDegrees(Math.atan2(e, n) - Math.atan2(bE, bN));
         turn = ((turn + 180) % 360 + 360) % 360 - 180;
-        return new double[] {Math.sqrt(n * n + e * e + d * d), Math.toDegrees(Math.atan2(d, Math.hypot(n, e))),
-                Math.sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]), turn};
+        return new double[] {
+            Math.sqrt(n * n + e * e + d * d),
+            Math.toDegrees(Math.atan2(d, Math.hypot(n, e))),
+            Math.sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]),
+            turn
+        };
     }
 
     /** {east, north} true at time t. */
@@ -212,7 +229,9 @@ final class FieldWalk {
         double min = 1e9;
         for (int i = 0; i < 720; i++) {
             double ph = 2 * Math.PI * i / 720.0;
-            double v = g1 * Math.cos(ph) + u.h2() * g2 * Math.cos(2 * ph + u.p2()) + u.h3() * g3 * Math.cos(3 * ph + u.p3());
+            double v = g1 * Math.cos(ph)
+                    + u.h2() * g2 * Math.cos(2 * ph + u.p2())
+                    + u.h3() * g3 * Math.cos(3 * ph + u.p3());
             max = Math.max(max, v);
             min = Math.min(min, v);
         }
@@ -333,7 +352,8 @@ final class FieldWalk {
             double roll = Math.toRadians(rollA[j]);
             double[] fb = toBody(fN, fE, fD, yaw, pitch, roll);
             double[] local = steel.isEmpty() ? null : Steel.sum(steel, pos[0], pos[1]);
-            double[] bb = local == null ? toBody(bN, bE, bD, yaw, pitch, roll)
+            double[] bb = local == null
+                    ? toBody(bN, bE, bD, yaw, pitch, roll)
                     : toBody(bN + local[0], bE + local[1], bD + local[2], yaw, pitch, roll);
             double[][] sI = env.softIron();
             double[] m = new double[3];

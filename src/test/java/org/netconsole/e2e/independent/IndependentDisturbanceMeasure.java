@@ -29,8 +29,8 @@ class IndependentDisturbanceMeasure {
     static List<TrackPoint> points(List<Operator.Row> rows, boolean flags) {
         List<TrackPoint> out = new ArrayList<>();
         for (Operator.Row r : rows) {
-            out.add(new TrackPoint(r.t(), r.east(), r.north(), r.interpolated(), flags && r.disturbed(),
-                    flags && r.bridged()));
+            out.add(new TrackPoint(
+                    r.t(), r.east(), r.north(), r.interpolated(), flags && r.disturbed(), flags && r.bridged()));
         }
         return out;
     }
@@ -71,7 +71,8 @@ class IndependentDisturbanceMeasure {
             List<ControlPoint> cps = new ArrayList<>();
             double circle = 2 * Math.PI * Trials.CIRCLE_R;
             cps.add(new ControlPoint("start", 0, start));
-            for (double s : new double[] {circle + 29 + 2 * Math.PI + 12 + Math.PI, circle + Trials.BUILDING_DOOR_S + 6}) {
+            for (double s :
+                    new double[] {circle + 29 + 2 * Math.PI + 12 + Math.PI, circle + Trials.BUILDING_DOOR_S + 6}) {
                 double time = Trials.timeAt(w, s);
                 double[] q = w.positionAt(time);
                 cps.add(new ControlPoint("corner", time, new LocalPoint(q[0], q[1])));
@@ -80,22 +81,63 @@ class IndependentDisturbanceMeasure {
             MapMatcher.Result fWeighted = MapMatcher.fit(points(bridged, true), start, cps, null);
             double fpRms = rms(w, fPlain.apply(points(bridged, false), start));
             double fwRms = rms(w, fWeighted.apply(points(bridged, true), start));
-            double[] v = {hk, hb, pk, pb, cPlain, cWeighted, fpRms, fwRms, Math.abs(fPlain.correction().rotationDeg()),
-                    Math.abs(fWeighted.correction().rotationDeg())};
+            double[] v = {
+                hk,
+                hb,
+                pk,
+                pb,
+                cPlain,
+                cWeighted,
+                fpRms,
+                fwRms,
+                Math.abs(fPlain.correction().rotationDeg()),
+                Math.abs(fWeighted.correction().rotationDeg())
+            };
             for (int i = 0; i < v.length; i++) {
                 sum[i] += v[i];
             }
-            System.out.println(String.format(Locale.ROOT, "MEASURE independent building-steel seed %d: truly %d hits %d"
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "MEASURE independent building-steel seed %d: truly %d hits %d"
                             + " false %d missed %d; bridged %d; heading RMS %.2f -> %.2f deg; path RMS %.2f -> %.2f m;"
                             + " closed plain %.2f weighted %.2f m; fit plain %.2f (rot %+.2f) weighted %.2f m (rot %+.2f)",
-                    seed, d[3], d[0], d[1], d[2], nb, hk, hb, pk, pb, cPlain, cWeighted, fpRms,
-                    fPlain.correction().rotationDeg(), fwRms, fWeighted.correction().rotationDeg()));
+                    seed,
+                    d[3],
+                    d[0],
+                    d[1],
+                    d[2],
+                    nb,
+                    hk,
+                    hb,
+                    pk,
+                    pb,
+                    cPlain,
+                    cWeighted,
+                    fpRms,
+                    fPlain.correction().rotationDeg(),
+                    fwRms,
+                    fWeighted.correction().rotationDeg()));
         }
-        System.out.println(String.format(Locale.ROOT, "MEASURE independent building-steel %d seeds: truly %d hits %d false %d"
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE independent building-steel %d seeds: truly %d hits %d false %d"
                         + " missed %d; mean heading RMS %.2f -> %.2f deg; mean path RMS %.2f -> %.2f m; closed plain %.2f"
-                        + " weighted %.2f m; fit plain %.2f weighted %.2f m (mean |rotation| %.2f / %.2f deg)", SEEDS, det[3],
-                det[0], det[1], det[2], sum[0] / SEEDS, sum[1] / SEEDS, sum[2] / SEEDS, sum[3] / SEEDS, sum[4] / SEEDS,
-                sum[5] / SEEDS, sum[6] / SEEDS, sum[7] / SEEDS, sum[8] / SEEDS, sum[9] / SEEDS));
+                        + " weighted %.2f m; fit plain %.2f weighted %.2f m (mean |rotation| %.2f / %.2f deg)",
+                SEEDS,
+                det[3],
+                det[0],
+                det[1],
+                det[2],
+                sum[0] / SEEDS,
+                sum[1] / SEEDS,
+                sum[2] / SEEDS,
+                sum[3] / SEEDS,
+                sum[4] / SEEDS,
+                sum[5] / SEEDS,
+                sum[6] / SEEDS,
+                sum[7] / SEEDS,
+                sum[8] / SEEDS,
+                sum[9] / SEEDS));
     }
 
     @Measurement
@@ -116,7 +158,13 @@ class IndependentDisturbanceMeasure {
                 }
             }
         }
-        System.out.println(String.format(Locale.ROOT, "MEASURE independent building-clean %d seeds: %d steps, %d flagged,"
-                + " %d of them next to a line corrupted in EEPROM", SEEDS, steps, flagged, explained));
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE independent building-clean %d seeds: %d steps, %d flagged,"
+                        + " %d of them next to a line corrupted in EEPROM",
+                SEEDS,
+                steps,
+                flagged,
+                explained));
     }
 }

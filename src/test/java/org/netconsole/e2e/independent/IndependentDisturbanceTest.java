@@ -28,16 +28,25 @@ class IndependentDisturbanceTest {
     static List<Operator.Row> process(Trials.Trial t, Path dir, double[] kr, String... extra) throws Exception {
         Path d = t.write(dir.resolve(t.name()));
         Path compass = d.resolve("compass.json");
-        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
-                compass.toString()).ok();
+        Operator.netconsole(
+                        "calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o", compass.toString())
+                .ok();
         if (kr[0] == 0) {
             double[] k = IndependentDrTest.operatorK(Subject.waistNormal(), 11, dir, compass);
             kr[0] = k[0];
             kr[1] = k[1];
         }
         Path out = d.resolve("out" + String.join("", extra));
-        List<String> args = new ArrayList<>(List.of("process", d.resolve("relay.uart").toString(), "--out",
-                out.toString(), "--k", Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+        List<String> args = new ArrayList<>(List.of(
+                "process",
+                d.resolve("relay.uart").toString(),
+                "--out",
+                out.toString(),
+                "--k",
+                Operator.fmt(kr[0]),
+                "--rotation",
+                Operator.fmt(kr[1]),
+                "--declination",
                 Operator.fmt(Trials.DECLINATION_DEG)));
         args.addAll(List.of(extra));
         Operator.netconsole(args.toArray(String[]::new)).ok();
@@ -120,15 +129,18 @@ class IndependentDisturbanceTest {
     @Test
     void cleanIndependentWalksDoNotFire() throws Exception {
         double[] kr = new double[2];
-        List<Trials.Trial> trials = List.of(Trials.buildingTrial(Subject.waistNormal(), Network.Config.field(), 1, false),
+        List<Trials.Trial> trials = List.of(
+                Trials.buildingTrial(Subject.waistNormal(), Network.Config.field(), 1, false),
                 Trials.buildingTrial(Subject.waistNormal(), Network.Config.field(), 2, false),
                 Trials.kTrial(Subject.waistNormal(), Network.Config.field(), 11),
                 Trials.track(Subject.waistNormal(), 1, Network.Config.field(), 12));
         for (Trials.Trial t : trials) {
             List<Operator.Row> rows = process(t, dir, kr);
             JsonNode m = summary(t, dir).at("/sessions/0/magnetic_disturbances");
-            System.out.println("INDEPENDENT clean " + t.name() + ": " + m.path("disturbed_steps").asInt()
-                    + " disturbed steps of " + m.path("judged_steps").asInt() + ", field " + m.path("reference_field_ut")
+            System.out.println("INDEPENDENT clean " + t.name() + ": "
+                    + m.path("disturbed_steps").asInt()
+                    + " disturbed steps of " + m.path("judged_steps").asInt() + ", field "
+                    + m.path("reference_field_ut")
                     + " uT (noise " + m.path("field_noise_ut") + "), dip " + m.path("reference_dip_deg") + " (noise "
                     + m.path("dip_noise_deg") + ") " + m.path("spans"));
             assertThat(m.path("judged_steps").asInt()).as(t.name()).isGreaterThan(30);
@@ -138,7 +150,8 @@ class IndependentDisturbanceTest {
             for (JsonNode sp : m.path("spans")) {
                 double from = sp.path("from_s").asDouble() - 1.2;
                 double to = sp.path("to_s").asDouble() + 1.2;
-                assertThat(corrupted.stream().anyMatch(c -> c >= from && c <= to)).as("%s: span %s", t.name(), sp)
+                assertThat(corrupted.stream().anyMatch(c -> c >= from && c <= to))
+                        .as("%s: span %s", t.name(), sp)
                         .isTrue();
             }
         }
@@ -150,9 +163,16 @@ class IndependentDisturbanceTest {
         }
         Trials.Trial t = Trials.oneAfterAnother("lowerback", lb, Network.Config.lossless(), 5);
         Path d = t.write(dir.resolve("lowerback"));
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        d.resolve("out").toString())
+                .ok();
         for (JsonNode s : Operator.summary(d.resolve("out")).path("sessions")) {
-            assertThat(s.at("/magnetic_disturbances/disturbed_steps").asInt()).as(s.path("file").asText()).isZero();
+            assertThat(s.at("/magnetic_disturbances/disturbed_steps").asInt())
+                    .as(s.path("file").asText())
+                    .isZero();
         }
     }
 
@@ -173,14 +193,28 @@ class IndependentDisturbanceTest {
             double hk = headingRms(w, kept);
             JsonNode md = summary(t, dir).at("/sessions/0/magnetic_disturbances");
             JsonNode spans = md.path("spans");
-            System.out.println("INDEPENDENT building steel seed " + seed + " reference: field " + md.path("reference_field_ut")
+            System.out.println("INDEPENDENT building steel seed " + seed + " reference: field "
+                    + md.path("reference_field_ut")
                     + " noise " + md.path("field_noise_ut") + " threshold " + md.path("field_threshold_ut") + ", dip "
                     + md.path("reference_dip_deg") + " noise " + md.path("dip_noise_deg") + " threshold "
                     + md.path("dip_threshold_deg"));
-            System.out.println(String.format(Locale.ROOT, "INDEPENDENT building steel seed %d: truly disturbed %d, hits %d,"
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "INDEPENDENT building steel seed %d: truly disturbed %d, hits %d,"
                             + " false alarms %d, missed %d; heading RMS %.2f -> %.2f deg, path RMS %.2f -> %.2f %%,"
-                            + " end %.2f -> %.2f %% (no bridge -> bridge); spans %s", seed, d[3], d[0], d[1], d[2], hk, hb,
-                    fk.rmsPct(), fb.rmsPct(), fk.endErrPct(), fb.endErrPct(), spans));
+                            + " end %.2f -> %.2f %% (no bridge -> bridge); spans %s",
+                    seed,
+                    d[3],
+                    d[0],
+                    d[1],
+                    d[2],
+                    hk,
+                    hb,
+                    fk.rmsPct(),
+                    fb.rmsPct(),
+                    fk.endErrPct(),
+                    fb.endErrPct(),
+                    spans));
             assertThat(d[0]).as("hits").isGreaterThan(3 * d[3] / 4);
             assertThat(d[1]).as("false alarms").isLessThanOrEqualTo((d[0] + d[1]) / 7);
             // bridging never makes a walk worse; on seed 1 a clean reference (noise 0.41 uT since the calibration
@@ -196,7 +230,9 @@ class IndependentDisturbanceTest {
             double jogTo = Trials.timeAt(w, 2 * Math.PI * Trials.CIRCLE_R + 12 + 2 * Math.PI + 3);
             for (Operator.Row r : bridged) {
                 if (r.t() > jogFrom + 0.6 && r.t() < jogTo - 0.6) {
-                    assertThat(r.bridged()).as("a jog step at %.1f s bridged", r.t()).isFalse();
+                    assertThat(r.bridged())
+                            .as("a jog step at %.1f s bridged", r.t())
+                            .isFalse();
                 }
             }
         }
@@ -205,7 +241,9 @@ class IndependentDisturbanceTest {
         // self-consistent circle (issue 12 section 1): noise 0.41 uT, hits 85 of 101-105, heading RMS 12.9 and
         // 11.3 deg without any bridging: the flanks are flagged too and every span runs over 16 steps
         assertThat(heading[1]).as("heading RMS over the seeds, bridged").isLessThanOrEqualTo(heading[0]);
-        assertThat(heading[0]).as("heading RMS over the seeds, without bridging").isLessThan(2 * 13.5);
+        assertThat(heading[0])
+                .as("heading RMS over the seeds, without bridging")
+                .isLessThan(2 * 13.5);
         System.out.println("INDEPENDENT building steel: bridged steps over the seeds " + bridgedSteps);
     }
 }

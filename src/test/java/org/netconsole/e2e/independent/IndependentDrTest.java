@@ -3,7 +3,6 @@ package org.netconsole.e2e.independent;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -30,31 +29,42 @@ class IndependentDrTest {
     static double[] operatorK(Subject u, long seed, Path dir, Path compass, Network.Config cfg) throws Exception {
         Trials.Trial k = Trials.kTrial(u, cfg, seed);
         Path kd = k.write(dir.resolve("k-walk"));
-        return Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG,
-                compass);
+        return Operator.calibrateK(
+                kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG, compass);
     }
 
     /** A track through docs/ACCURACY.md's operator procedure; returns the figures, K and rotation in {@code kr}. */
-    static Operator.Figures operatorTrack(Subject u, long kSeed, Trials.Trial t, Path dir, double[] kr) throws Exception {
+    static Operator.Figures operatorTrack(Subject u, long kSeed, Trials.Trial t, Path dir, double[] kr)
+            throws Exception {
         return operatorTrack(u, kSeed, t, dir, kr, Network.Config.field());
     }
 
     /** {@link #operatorTrack} with the K walk recorded with {@code kCfg}'s losses. */
-    static Operator.Figures operatorTrack(Subject u, long kSeed, Trials.Trial t, Path dir, double[] kr,
-                                          Network.Config kCfg) throws Exception {
+    static Operator.Figures operatorTrack(
+            Subject u, long kSeed, Trials.Trial t, Path dir, double[] kr, Network.Config kCfg) throws Exception {
         Path d = t.write(dir.resolve(t.name()));
         // 1. the compass calibration of the track session: its calibration walk, refined over the laps
         Path compass = d.resolve("compass.json");
-        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
-                compass.toString()).ok();
+        Operator.netconsole(
+                        "calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o", compass.toString())
+                .ok();
         // 2. K and the rotation from the 75 m walk, the rotation read with that calibration (same NavMote)
         double[] k = operatorK(u, kSeed, dir, compass, kCfg);
         System.arraycopy(k, 0, kr, 0, 2);
         // 3. process
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
-                Operator.fmt(k[0]), "--rotation", Operator.fmt(k[1]), "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        out.toString(),
+                        "--k",
+                        Operator.fmt(k[0]),
+                        "--rotation",
+                        Operator.fmt(k[1]),
+                        "--declination",
+                        Operator.fmt(Trials.DECLINATION_DEG))
+                .ok();
         Trials.Session s = t.sessions().get(0);
         return Operator.score(s.walk(), Operator.csv(out.resolve(label(s) + ".csv")));
     }
@@ -69,8 +79,7 @@ class IndependentDrTest {
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12);
         double[] kr = new double[2];
         Operator.Figures f = operatorTrack(u, 11, t, dir, kr);
-        System.out.println("INDEPENDENT track field: K " + kr[0] + " rot " + kr[1] + " " + f
-                + " lost " + lostShare(t));
+        System.out.println("INDEPENDENT track field: K " + kr[0] + " rot " + kr[1] + " " + f + " lost " + lostShare(t));
         assertThat(Math.abs(f.distanceErrPct())).as("distance error %").isLessThanOrEqualTo(1.0);
         assertThat(f.rmsPct()).as("path RMS %").isLessThanOrEqualTo(0.5);
         assertThat(f.headingMedianDeg()).as("heading median deg").isLessThanOrEqualTo(1.0);
@@ -114,8 +123,12 @@ class IndependentDrTest {
     /** 10 of 10 since the turn bridge and bout ends (docs/DEAD_RECKONING.md section 2); was 1 of 10. */
     @Test
     void lowerBackStepCounts() throws Exception {
-        List<Subject> subjects = List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
-                Subject.lowerBackShuffle(), Subject.waistNormal());
+        List<Subject> subjects = List.of(
+                Subject.lowerBackSlow(),
+                Subject.lowerBackFast(),
+                Subject.lowerBackTriple(),
+                Subject.lowerBackShuffle(),
+                Subject.waistNormal());
         List<Trials.Session> sessions = new ArrayList<>();
         int n = 1;
         for (Subject u : subjects) {
@@ -127,7 +140,8 @@ class IndependentDrTest {
         Trials.Trial t = Trials.oneAfterAnother("lowerback", sessions, Network.Config.lossless(), 5);
         Path d = t.write(dir.resolve("lowerback"));
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString())
+                .ok();
         int within = 0;
         StringBuilder report = new StringBuilder();
         for (int i = 0; i < sessions.size(); i++) {
@@ -141,8 +155,9 @@ class IndependentDrTest {
             report.append(String.format(" %s:%d/%d", s.walk().subject.name(), est, truth));
         }
         System.out.println("INDEPENDENT lowerback: " + within + "/" + sessions.size() + " within 5%:" + report);
-        assertThat(within).as("trials within 5%% of the true step count:" + report).isGreaterThanOrEqualTo(
-                (int) Math.ceil(0.9 * sessions.size()));
+        assertThat(within)
+                .as("trials within 5%% of the true step count:" + report)
+                .isGreaterThanOrEqualTo((int) Math.ceil(0.9 * sessions.size()));
     }
 
     /** K of the 75 m walk when only the line 'E' 1 is lost (a one-line EEPROM gap): the walk after 'E' 2 is still known. */
@@ -157,18 +172,27 @@ class IndependentDrTest {
                 e1 = q;
             }
         }
-        Trials.Trial gap = Trials.kTrial(u, Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, e1, 1})), 21);
-        double kFull = Operator.calibrateK(full.write(dir.resolve("kfull")).resolve("relay.uart"), 75.0,
-                Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
-        Operator.Run r = Operator.netconsole("calibrate-k", gap.write(dir.resolve("kgap")).resolve("relay.uart").toString(),
-                "--distance", "75");
+        Trials.Trial gap =
+                Trials.kTrial(u, Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, e1, 1})), 21);
+        double kFull = Operator.calibrateK(
+                full.write(dir.resolve("kfull")).resolve("relay.uart"),
+                75.0,
+                Trials.K_WALK_DIRECTION_DEG,
+                Trials.DECLINATION_DEG)[0];
+        Operator.Run r = Operator.netconsole(
+                "calibrate-k",
+                gap.write(dir.resolve("kgap")).resolve("relay.uart").toString(),
+                "--distance",
+                "75");
         System.out.println("INDEPENDENT calibrate-k, line E1 (seq " + e1 + ") lost: exit " + r.exit() + " K "
                 + r.out().trim() + " (" + r.err().trim() + "); with E1: " + kFull);
         assertThat(e1).as("line E1 in the lossless K walk").isNotNegative();
         assertThat(r.exit()).as("calibrate-k with line E1 lost: %s", r.err()).isZero();
         assertThat(r.out().trim()).as("calibrate-k prints K").matches("\\d+\\.\\d+");
         double kGap = Double.parseDouble(r.out().trim());
-        assertThat(Math.abs(kGap - kFull) / kFull).as("relative K change from one lost line").isLessThanOrEqualTo(0.02);
+        assertThat(Math.abs(kGap - kFull) / kFull)
+                .as("relative K change from one lost line")
+                .isLessThanOrEqualTo(0.02);
     }
 
     /** Field losses on the K walk (2 % lines, bursts) must not move K: gap compensation fills the lost steps. */
@@ -178,15 +202,27 @@ class IndependentDrTest {
         StringBuilder sb = new StringBuilder();
         double worst = 0;
         for (long seed : new long[] {11, 41, 51}) {
-            double kClean = Operator.calibrateK(Trials.kTrial(u, Network.Config.lossless(), seed)
-                    .write(dir.resolve("kc" + seed)).resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
+            double kClean = Operator.calibrateK(
+                    Trials.kTrial(u, Network.Config.lossless(), seed)
+                            .write(dir.resolve("kc" + seed))
+                            .resolve("relay.uart"),
+                    75.0,
+                    Trials.K_WALK_DIRECTION_DEG,
                     Trials.DECLINATION_DEG)[0];
             Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
-            double kField = Operator.calibrateK(ft.write(dir.resolve("kf" + seed)).resolve("relay.uart"), 75.0,
-                    Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+            double kField = Operator.calibrateK(
+                    ft.write(dir.resolve("kf" + seed)).resolve("relay.uart"),
+                    75.0,
+                    Trials.K_WALK_DIRECTION_DEG,
+                    Trials.DECLINATION_DEG)[0];
             worst = Math.max(worst, Math.abs(kField - kClean) / kClean);
-            sb.append(String.format(java.util.Locale.ROOT, " seed %d: lossless %.4f, field %.4f (%d lines lost);", seed,
-                    kClean, kField, ft.sets(0).missing.size()));
+            sb.append(String.format(
+                    java.util.Locale.ROOT,
+                    " seed %d: lossless %.4f, field %.4f (%d lines lost);",
+                    seed,
+                    kClean,
+                    kField,
+                    ft.sets(0).missing.size()));
         }
         System.out.println("INDEPENDENT calibrate-k lossless vs field:" + sb);
         assertThat(worst).as("relative K change from field losses:" + sb).isLessThanOrEqualTo(0.02);
@@ -199,11 +235,20 @@ class IndependentDrTest {
         List<List<Operator.Row>> rows = new ArrayList<>();
         for (boolean raw : new boolean[] {false, true}) {
             Trials.Session s = Trials.session(Trials.NAVMOTE, 12, w, raw);
-            Trials.Trial t = Trials.network(raw ? "raw" : "ext", List.of(s),
-                    List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101)),
-                    Network.Config.lossless(), 61);
+            Trials.Trial t = Trials.network(
+                    raw ? "raw" : "ext",
+                    List.of(s),
+                    List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                    List.of(List.of(101)),
+                    Network.Config.lossless(),
+                    61);
             Path d = t.write(dir.resolve(t.name()));
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            d.resolve("out").toString())
+                    .ok();
             rows.add(Operator.csv(d.resolve("out").resolve(label(s) + ".csv")));
         }
         List<Operator.Row> ext = rows.get(0);
@@ -212,12 +257,18 @@ class IndependentDrTest {
         double worstMm = 0;
         double worstHead = 0;
         for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
-            assertThat(raw.get(i).t()).as("step %d time", i + 1).isEqualTo(ext.get(i).t());
-            worstMm = Math.max(worstMm, 1000 * Math.abs(raw.get(i).length() - ext.get(i).length()));
+            assertThat(raw.get(i).t())
+                    .as("step %d time", i + 1)
+                    .isEqualTo(ext.get(i).t());
+            worstMm = Math.max(
+                    worstMm, 1000 * Math.abs(raw.get(i).length() - ext.get(i).length()));
             if (ext.get(i).length() >= 0.5) { // a turn's short steps swing a few mg: 1 mg is a per cent of their length
-                worstLen = Math.max(worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
+                worstLen = Math.max(
+                        worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
             }
-            worstHead = Math.max(worstHead, Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
+            worstHead = Math.max(
+                    worstHead,
+                    Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
         }
         System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
                 + worstLen + " (steps of 0.5 m or more), " + worstMm + " mm, worst heading " + worstHead);
@@ -231,9 +282,15 @@ class IndependentDrTest {
     /** A RelayMote speaking TinyOS 2.x only: reassembly must see exactly the lines that arrived. */
     @Test
     void tinyos2RelayCaptureReassemblesExactly() throws Exception {
-        Trials.Trial t = Trials.kTrial(Subject.waistNormal(), Network.Config.field().withV2Share(1.0), 71);
+        Trials.Trial t =
+                Trials.kTrial(Subject.waistNormal(), Network.Config.field().withV2Share(1.0), 71);
         Path d = t.write(dir.resolve("v2"));
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        d.resolve("out").toString())
+                .ok();
         JsonNode rep = Operator.summary(d.resolve("out")).get("sessions").get(0).get("reassembly");
         Trials.Sets truth = t.sets(0);
         assertThat(rep.get("received").asLong()).isEqualTo(truth.received);
@@ -245,13 +302,22 @@ class IndependentDrTest {
     @Test
     void fortyLineGapIsCompensated() throws Exception {
         Subject u = Subject.waistNormal();
-        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
-                Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)), false);
+        Trials.Session s = Trials.session(
+                Trials.NAVMOTE,
+                3,
+                Trials.kWalk(u, 81, FieldWalk.Environment.field(Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)),
+                false);
         List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
-        Trials.Trial clean = Trials.network("clean", List.of(s), once, List.of(List.of(101)), Network.Config.lossless(), 81);
+        Trials.Trial clean =
+                Trials.network("clean", List.of(s), once, List.of(List.of(101)), Network.Config.lossless(), 81);
         int from = s.lines().size() / 2;
-        Trials.Trial gap = Trials.network("gap", List.of(s), once, List.of(List.of(101)),
-                Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, from, 40})), 81);
+        Trials.Trial gap = Trials.network(
+                "gap",
+                List.of(s),
+                once,
+                List.of(List.of(101)),
+                Network.Config.lossless().withGaps(List.<int[]>of(new int[] {101, from, 40})),
+                81);
         assertThat(gap.sets(0).missing).hasSize(40);
         FieldWalk w = gap.sessions().get(0).walk();
         List<byte[]> lines = gap.sessions().get(0).lines();
@@ -260,12 +326,22 @@ class IndependentDrTest {
         List<List<Operator.Row>> rows = new ArrayList<>();
         for (Trials.Trial t : List.of(clean, gap)) {
             Path d = t.write(dir.resolve("gap" + rows.size()));
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString(),
-                    "--k", Operator.fmt(u.k()), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            d.resolve("out").toString(),
+                            "--k",
+                            Operator.fmt(u.k()),
+                            "--declination",
+                            Operator.fmt(Trials.DECLINATION_DEG))
+                    .ok();
             rows.add(Operator.csv(d.resolve("out").resolve(label(t.sessions().get(0)) + ".csv")));
         }
-        long trueInGap = w.steps.stream().filter(st -> st.tEnd() > t0 && st.tEnd() <= t1).count();
-        long cleanInGap = rows.get(0).stream().filter(r -> r.t() > t0 && r.t() <= t1).count();
+        long trueInGap =
+                w.steps.stream().filter(st -> st.tEnd() > t0 && st.tEnd() <= t1).count();
+        long cleanInGap =
+                rows.get(0).stream().filter(r -> r.t() > t0 && r.t() <= t1).count();
         long interp = rows.get(1).stream().filter(Operator.Row::interpolated).count();
         double dClean = rows.get(0).stream().mapToDouble(Operator.Row::length).sum();
         double dGap = rows.get(1).stream().mapToDouble(Operator.Row::length).sum();
@@ -273,9 +349,12 @@ class IndependentDrTest {
         Operator.Figures fg = Operator.score(w, rows.get(1));
         System.out.println("INDEPENDENT 40-line gap (" + String.format(java.util.Locale.ROOT, "%.1f-%.1f s", t0, t1)
                 + "): true steps in gap " + trueInGap + ", detected without the gap " + cleanInGap + ", interpolated "
-                + interp + "; distance " + dClean + " -> " + dGap + "; RMS " + fc.rmsPct() + "% -> " + fg.rmsPct() + "%");
+                + interp + "; distance " + dClean + " -> " + dGap + "; RMS " + fc.rmsPct() + "% -> " + fg.rmsPct()
+                + "%");
         // the tick span and local cadence resolve the step count to one step
-        assertThat(Math.abs(interp - trueInGap)).as("inferred steps vs true steps in the gap").isLessThanOrEqualTo(1);
+        assertThat(Math.abs(interp - trueInGap))
+                .as("inferred steps vs true steps in the gap")
+                .isLessThanOrEqualTo(1);
     }
 
     /**
@@ -285,25 +364,38 @@ class IndependentDrTest {
     @Test
     void scatteredLossesAreCompensated() throws Exception {
         Subject u = Subject.waistNormal();
-        Trials.Session s = Trials.session(Trials.NAVMOTE, 3, Trials.kWalk(u, 81, FieldWalk.Environment.field(
-                Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)), false);
+        Trials.Session s = Trials.session(
+                Trials.NAVMOTE,
+                3,
+                Trials.kWalk(u, 81, FieldWalk.Environment.field(Trials.DECLINATION_DEG), Trials.Circle.drawn(u, 81)),
+                false);
         List<double[]> once = List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY});
         int q = s.lines().size() / 2;
         List<int[]> holes = List.of(new int[] {101, q, 1}, new int[] {101, q + 3, 3}, new int[] {101, q + 7, 4});
         List<Integer> counts = new ArrayList<>();
         long interp = 0;
-        for (Network.Config cfg : List.of(Network.Config.lossless(), Network.Config.lossless().withGaps(holes))) {
-            Trials.Trial t = Trials.network("scatter" + counts.size(), List.of(s), once, List.of(List.of(101)), cfg, 81);
+        for (Network.Config cfg :
+                List.of(Network.Config.lossless(), Network.Config.lossless().withGaps(holes))) {
+            Trials.Trial t =
+                    Trials.network("scatter" + counts.size(), List.of(s), once, List.of(List.of(101)), cfg, 81);
             Path d = t.write(dir.resolve(t.name()));
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            d.resolve("out").toString())
+                    .ok();
             List<Operator.Row> rows = Operator.csv(d.resolve("out").resolve(label(s) + ".csv"));
             counts.add(rows.size());
             interp = rows.stream().filter(Operator.Row::interpolated).count();
         }
-        System.out.println("INDEPENDENT scattered losses (lines " + q + ", " + (q + 3) + "-" + (q + 5) + ", " + (q + 7) + "-"
+        System.out.println("INDEPENDENT scattered losses (lines " + q + ", " + (q + 3) + "-" + (q + 5) + ", " + (q + 7)
+                + "-"
                 + (q + 10) + " lost): steps " + counts.get(0) + " lossless, " + counts.get(1) + " with the holes ("
                 + interp + " interpolated)");
-        assertThat(Math.abs(counts.get(1) - counts.get(0))).as("step count change from scattered losses").isLessThanOrEqualTo(1);
+        assertThat(Math.abs(counts.get(1) - counts.get(0)))
+                .as("step count change from scattered losses")
+                .isLessThanOrEqualTo(1);
     }
 
     static int tick(byte[] l) {
@@ -317,9 +409,21 @@ class IndependentDrTest {
      */
     @Test
     void declinationSignIsEastPositive() throws Exception {
-        Subject calm = Subject.waistNormal().withYawOsc(0).withSway(0).withoutTiltOsc().withMountTilt(0, 0).withMountYaw(0);
-        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
-                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        Subject calm = Subject.waistNormal()
+                .withYawOsc(0)
+                .withSway(0)
+                .withoutTiltOsc()
+                .withMountTilt(0, 0)
+                .withMountYaw(0);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(
+                50.0,
+                66.0,
+                Trials.DECLINATION_DEG,
+                new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                4.0,
+                new double[3],
+                0.06);
         Trials.Trial t = Trials.kTrial(calm, Network.Config.lossless(), 91, noIron, Trials.Circle.drawn(calm, 91));
         Path d = t.write(dir.resolve("decl"));
         FieldWalk w = t.sessions().get(0).walk();
@@ -328,30 +432,47 @@ class IndependentDrTest {
         double meanRight = Double.NaN;
         for (double decl : new double[] {Trials.DECLINATION_DEG, -Trials.DECLINATION_DEG}) {
             Path out = d.resolve("out" + decl);
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--declination",
-                    Operator.fmt(decl)).ok();
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            out.toString(),
+                            "--declination",
+                            Operator.fmt(decl))
+                    .ok();
             double mean = Operator.csv(out.resolve(label(t.sessions().get(0)) + ".csv")).stream()
-                    .filter(r -> r.t() > e2 + 2).mapToDouble(r -> Operator.wrap(r.heading() - Trials.K_WALK_DIRECTION_DEG))
-                    .average().orElse(Double.NaN);
-            sb.append(String.format(java.util.Locale.ROOT, " --declination %+.1f: mean heading error %+.2f deg;", decl, mean));
+                    .filter(r -> r.t() > e2 + 2)
+                    .mapToDouble(r -> Operator.wrap(r.heading() - Trials.K_WALK_DIRECTION_DEG))
+                    .average()
+                    .orElse(Double.NaN);
+            sb.append(String.format(
+                    java.util.Locale.ROOT, " --declination %+.1f: mean heading error %+.2f deg;", decl, mean));
             if (decl == Trials.DECLINATION_DEG) {
                 meanRight = mean;
             }
         }
         System.out.println("INDEPENDENT declination:" + sb);
         // a sign error shows as twice the declination (12 deg); 2 deg leaves room for the small circle's tilt bias
-        assertThat(Math.abs(meanRight)).as("mean heading error with the right declination:" + sb).isLessThanOrEqualTo(2.0);
+        assertThat(Math.abs(meanRight))
+                .as("mean heading error with the right declination:" + sb)
+                .isLessThanOrEqualTo(2.0);
     }
 
     @Test
     void standingStillGivesNoSteps() throws Exception {
         Trials.Session s = Trials.session(Trials.NAVMOTE, 40, Trials.standing(Subject.lowerBackSlow(), 9), false);
-        Trials.Trial t = Trials.network("standing", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
-                List.of(List.of(101)), Network.Config.lossless(), 9);
+        Trials.Trial t = Trials.network(
+                "standing",
+                List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101)),
+                Network.Config.lossless(),
+                9);
         Path d = t.write(dir.resolve("standing"));
         Path out = d.resolve("out");
         Operator.Run r = Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString());
-        System.out.println("INDEPENDENT standing: exit " + r.exit() + " " + r.out().trim() + r.err().trim());
+        System.out.println("INDEPENDENT standing: exit " + r.exit() + " "
+                + r.out().trim() + r.err().trim());
         assertThat(r.exit()).isZero();
         List<Operator.Row> rows = Operator.csv(out.resolve(label(s) + ".csv"));
         assertThat(rows).as("steps while standing still").isEmpty();
@@ -361,12 +482,25 @@ class IndependentDrTest {
     void stopsProduceNoDistance() throws Exception {
         Subject u = Subject.waistNormal();
         Trials.Session s = Trials.session(Trials.NAVMOTE, 8, Trials.stopsWalk(u, 31), false);
-        Trials.Trial t = Trials.network("stops", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
-                List.of(List.of(101, 102)), Network.Config.field(), 31);
+        Trials.Trial t = Trials.network(
+                "stops",
+                List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)),
+                Network.Config.field(),
+                31);
         Path d = t.write(dir.resolve("stops"));
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
-                Operator.fmt(u.k()), "--declination", Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        out.toString(),
+                        "--k",
+                        Operator.fmt(u.k()),
+                        "--declination",
+                        Operator.fmt(Trials.DECLINATION_DEG))
+                .ok();
         List<Operator.Row> rows = Operator.csv(out.resolve(label(s) + ".csv"));
         Operator.Figures f = Operator.score(s.walk(), rows);
         double inStops = 0;

@@ -20,6 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
 class IndependentMatchingTest {
     /** The spoil of issue 7: start 5 m off (3 east, 4 north), K +10 %, rotation +8 deg. */
     static final double SPOIL_E = 3;
+
     static final double SPOIL_N = 4;
     static final double SPOIL_K = 1.10;
     static final double SPOIL_ROT = 8;
@@ -55,8 +56,15 @@ class IndependentMatchingTest {
      * One fit: the operator's (unspoilt) knobs, the generator's mounting correction (minus the
      * mounting yaw), and the fitted knobs from summary.json's {@code fit}.
      */
-    record Fit(double kOp, double rotOp, double rotMount, double startE, double startN, double k, double rot,
-               double residualRmsM) {
+    record Fit(
+            double kOp,
+            double rotOp,
+            double rotMount,
+            double startE,
+            double startN,
+            double k,
+            double rot,
+            double residualRmsM) {
         double startErrM() {
             return Math.hypot(startE - Trials.START_E, startN - Trials.START_N);
         }
@@ -85,8 +93,8 @@ class IndependentMatchingTest {
      */
     static double[] operatorKnobs(Subject u, long kSeed, Path d, Path dir, boolean refine) throws Exception {
         Path compass = d.resolve(refine ? "compass.json" : "compass-walk.json");
-        List<String> args = new ArrayList<>(List.of("calibrate-compass", d.resolve("relay.uart").toString(), "-o",
-                compass.toString()));
+        List<String> args = new ArrayList<>(
+                List.of("calibrate-compass", d.resolve("relay.uart").toString(), "-o", compass.toString()));
         if (refine) {
             args.add("--refine");
         }
@@ -97,9 +105,18 @@ class IndependentMatchingTest {
     /** process with the spoilt knobs and control points from the truth at {@code placement}; reads the fit. */
     static Fit fit(Subject u, Trials.Trial t, Path d, double[] kr, Placement placement) throws Exception {
         FieldWalk w = t.sessions().get(0).walk();
-        List<String> args = new ArrayList<>(List.of("process", d.resolve("relay.uart").toString(), "--out",
-                d.resolve("fit-" + placement).toString(), "--k", Operator.fmt(kr[0] * SPOIL_K), "--rotation",
-                Operator.fmt(kr[1] + SPOIL_ROT), "--declination", Operator.fmt(Trials.DECLINATION_DEG), "--start",
+        List<String> args = new ArrayList<>(List.of(
+                "process",
+                d.resolve("relay.uart").toString(),
+                "--out",
+                d.resolve("fit-" + placement).toString(),
+                "--k",
+                Operator.fmt(kr[0] * SPOIL_K),
+                "--rotation",
+                Operator.fmt(kr[1] + SPOIL_ROT),
+                "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG),
+                "--start",
                 Operator.fmt(Trials.START_E + SPOIL_E) + "," + Operator.fmt(Trials.START_N + SPOIL_N)));
         for (double time : placement.times(w)) {
             double[] p = w.positionAt(time);
@@ -108,8 +125,15 @@ class IndependentMatchingTest {
         }
         Operator.netconsole(args.toArray(String[]::new)).ok();
         JsonNode f = Operator.summary(d.resolve("fit-" + placement)).at("/sessions/0/fit");
-        return new Fit(kr[0], kr[1], -u.mountYawDeg(), f.get("start_east_m").asDouble(), f.get("start_north_m").asDouble(),
-                f.get("k").asDouble(), f.get("rotation_deg").asDouble(), f.get("residual_rms_m").asDouble());
+        return new Fit(
+                kr[0],
+                kr[1],
+                -u.mountYawDeg(),
+                f.get("start_east_m").asDouble(),
+                f.get("start_north_m").asDouble(),
+                f.get("k").asDouble(),
+                f.get("rotation_deg").asDouble(),
+                f.get("residual_rms_m").asDouble());
     }
 
     /** Path RMS in metres of the CSV in {@code out} against the walk's truth. */
@@ -129,8 +153,16 @@ class IndependentMatchingTest {
         double[] r = new double[3];
         for (boolean close : new boolean[] {false, true}) {
             Path out = d.resolve((close ? "closed" : "plain") + (refine ? "" : "-walk"));
-            List<String> args = new ArrayList<>(List.of("process", d.resolve("relay.uart").toString(), "--out",
-                    out.toString(), "--k", Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
+            List<String> args = new ArrayList<>(List.of(
+                    "process",
+                    d.resolve("relay.uart").toString(),
+                    "--out",
+                    out.toString(),
+                    "--k",
+                    Operator.fmt(kr[0]),
+                    "--rotation",
+                    Operator.fmt(kr[1]),
+                    "--declination",
                     Operator.fmt(Trials.DECLINATION_DEG)));
             if (!refine) {
                 args.add("--no-refine");
@@ -141,16 +173,28 @@ class IndependentMatchingTest {
             Operator.netconsole(args.toArray(String[]::new)).ok();
             r[close ? 1 : 0] = rmsM(s.walk(), out, s);
             if (close) {
-                r[2] = Operator.summary(out).at("/sessions/0/loop_closure/misclosure_m").asDouble();
+                r[2] = Operator.summary(out)
+                        .at("/sessions/0/loop_closure/misclosure_m")
+                        .asDouble();
             }
         }
         return r;
     }
 
     static String describe(Fit f) {
-        return String.format(Locale.ROOT, "start %.2f m, K %+.2f%% (operator %.4f, fitted %.4f), rotation %+.2f deg vs "
-                        + "operator's %+.2f, %+.2f vs mounting %+.2f, residual RMS %.2f m", f.startErrM(), f.kErrPct(),
-                f.kOp(), f.k(), f.rotErrDeg(), f.rotOp(), f.rotErrMountDeg(), f.rotMount(), f.residualRmsM());
+        return String.format(
+                Locale.ROOT,
+                "start %.2f m, K %+.2f%% (operator %.4f, fitted %.4f), rotation %+.2f deg vs "
+                        + "operator's %+.2f, %+.2f vs mounting %+.2f, residual RMS %.2f m",
+                f.startErrM(),
+                f.kErrPct(),
+                f.kOp(),
+                f.k(),
+                f.rotErrDeg(),
+                f.rotOp(),
+                f.rotErrMountDeg(),
+                f.rotMount(),
+                f.residualRmsM());
     }
 
     /**
@@ -178,16 +222,21 @@ class IndependentMatchingTest {
         // 195) made one step 1.95 m long: the fit took that 1.2 m in K (-0.90 %) and in the rotation. Since it is a
         // lost line (docs/DEAD_RECKONING.md section 1b) K is -0.10 % and the residual RMS 1.27 m (1.61)
         // (third session: +0.63)
-        assertThat(Math.abs(a.rotErrMountDeg())).as("rotation vs the mounting deg, start mark (measured 0.63)")
+        assertThat(Math.abs(a.rotErrMountDeg()))
+                .as("rotation vs the mounting deg, start mark (measured 0.63)")
                 .isLessThanOrEqualTo(0.75);
         // thirds: rotation meets the figure (-0.24 deg; +0.03 vs the mounting); the start does not: measured
         // 1.91 m, the unspoilt lap ends about 3 m from where it started (dead-reckoning drift the fit must
         // extrapolate over), and K +1.50 % (the three points span 2/3 of the lap only; bound with a margin for
         // changes elsewhere in the reconstruction)
         assertThat(Math.abs(b.rotErrDeg())).as("rotation error deg, thirds").isLessThanOrEqualTo(0.5);
-        assertThat(Math.abs(b.rotErrMountDeg())).as("rotation vs the mounting deg, thirds").isLessThanOrEqualTo(0.5);
+        assertThat(Math.abs(b.rotErrMountDeg()))
+                .as("rotation vs the mounting deg, thirds")
+                .isLessThanOrEqualTo(0.5);
         assertThat(b.startErrM()).as("start error m, thirds (measured 1.91)").isLessThanOrEqualTo(3.0);
-        assertThat(Math.abs(b.kErrPct())).as("K error %%, thirds (measured +1.50)").isLessThanOrEqualTo(2.0);
+        assertThat(Math.abs(b.kErrPct()))
+                .as("K error %%, thirds (measured +1.50)")
+                .isLessThanOrEqualTo(2.0);
     }
 
     /**
@@ -208,21 +257,33 @@ class IndependentMatchingTest {
             double[] kr = operatorKnobs(u, 11, d, dir, refine);
             double[] r = closure(t, d, kr, refine);
             rs[refine ? 0 : 1] = r;
-            System.out.println(String.format(Locale.ROOT, "INDEPENDENT matching 3 laps --close-loop, compass %s: "
-                            + "misclosure %.2f m, path RMS %.2f -> %.2f m (ratio %.2f)", refine ? "refined" : "walk alone",
-                    r[2], r[0], r[1], r[1] / r[0]));
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "INDEPENDENT matching 3 laps --close-loop, compass %s: "
+                            + "misclosure %.2f m, path RMS %.2f -> %.2f m (ratio %.2f)",
+                    refine ? "refined" : "walk alone",
+                    r[2],
+                    r[0],
+                    r[1],
+                    r[1] / r[0]));
         }
         for (boolean refine : new boolean[] {true, false}) {
             double[] r = rs[refine ? 0 : 1];
             if (refine) {
-                assertThat(r[1]).as("closed path RMS m, refined compass (measured 0.86)").isLessThanOrEqualTo(1.2);
+                assertThat(r[1])
+                        .as("closed path RMS m, refined compass (measured 0.86)")
+                        .isLessThanOrEqualTo(1.2);
             } else {
                 // issue 7: loop closure halves the path RMS error
-                assertThat(r[1] / r[0]).as("closed / plain path RMS, calibration walk alone").isLessThanOrEqualTo(0.5);
+                assertThat(r[1] / r[0])
+                        .as("closed / plain path RMS, calibration walk alone")
+                        .isLessThanOrEqualTo(0.5);
                 // measured 1.31 with the circle of 2 m walked at 0.8 pace and the percentile calibration; its circle
                 // at walking speed (r 2.48 m at 1.16 m/s, the trunk leaning into it) gave 2.36 with that calibration,
                 // 0.77 with the calibration walk's stride means through a conic (the default since)
-                assertThat(r[1]).as("closed path RMS m, calibration walk alone (measured 0.77)").isLessThanOrEqualTo(1.0);
+                assertThat(r[1])
+                        .as("closed path RMS m, calibration walk alone (measured 0.77)")
+                        .isLessThanOrEqualTo(1.0);
             }
         }
     }

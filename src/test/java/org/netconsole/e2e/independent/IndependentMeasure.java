@@ -4,8 +4,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.testing.Measurements.Measurement;
 
 /**
  * The measurement run behind docs/INDEPENDENT.md: the track figures for several seeds and with one
@@ -40,8 +40,13 @@ class IndependentMeasure {
         }
         double[] abs = err.stream().mapToDouble(Math::abs).toArray();
         double[] dev = err.stream().mapToDouble(e -> Math.abs(e - mean)).toArray();
-        return String.format(Locale.ROOT, "heading signed mean %+.2f, median |err| %.2f, median |err - mean| %.2f, "
-                        + "median |4-step mean| %.2f", mean, Operator.median(abs), Operator.median(dev),
+        return String.format(
+                Locale.ROOT,
+                "heading signed mean %+.2f, median |err| %.2f, median |err - mean| %.2f, "
+                        + "median |4-step mean| %.2f",
+                mean,
+                Operator.median(abs),
+                Operator.median(dev),
                 smooth.length == 0 ? Double.NaN : Operator.median(smooth));
     }
 
@@ -54,13 +59,15 @@ class IndependentMeasure {
     }
 
     /** {@code circleR}: the calibration circle's radius, walked at 0.8 pace once (NaN: each seed's own circle). */
-    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK, double circleR) throws Exception {
+    void track(String name, Subject u, FieldWalk.Environment env, long seed, boolean trueK, double circleR)
+            throws Exception {
         double[] kr;
         Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed, env, circle(u, seed, circleR));
         Path kd = kt.write(dir.resolve(name + "-k"));
         kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG);
         Path kout = kd.resolve("out");
-        Operator.netconsole("process", kd.resolve("relay.uart").toString(), "--out", kout.toString()).ok();
+        Operator.netconsole("process", kd.resolve("relay.uart").toString(), "--out", kout.toString())
+                .ok();
         List<Operator.Row> krows = Operator.csv(kout.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
         FieldWalk kw = kt.sessions().get(0).walk();
         double e2 = kw.events.get(1)[0];
@@ -68,20 +75,30 @@ class IndependentMeasure {
         long kTrue = kw.steps.stream().filter(st -> st.tStart() >= e2).count();
         StringBuilder lost = new StringBuilder();
         for (FieldWalk.Step st : kw.steps) {
-            if (st.tStart() >= e2 && krows.stream().noneMatch(r -> Math.abs(r.t() - st.tEnd()) < 0.45 * (st.tEnd() - st.tStart()) + 0.25)) {
+            if (st.tStart() >= e2
+                    && krows.stream()
+                            .noneMatch(r -> Math.abs(r.t() - st.tEnd()) < 0.45 * (st.tEnd() - st.tStart()) + 0.25)) {
                 lost.append(String.format(Locale.ROOT, " %.2f", st.tEnd()));
             }
         }
         if (lost.length() > 0) {
-            System.out.println("MEASURE " + name + " seed " + seed + " K-walk true steps (end s) with no step nearby:" + lost
-                    + "; E2 at " + e2 + ", walk starts " + kw.steps.stream().filter(st -> st.tStart() >= e2).findFirst().get().tStart()
-                    + ", ends " + kw.steps.get(kw.steps.size() - 1).tEnd());
+            System.out.println(
+                    "MEASURE " + name + " seed " + seed + " K-walk true steps (end s) with no step nearby:" + lost
+                            + "; E2 at " + e2 + ", walk starts "
+                            + kw.steps.stream()
+                                    .filter(st -> st.tStart() >= e2)
+                                    .findFirst()
+                                    .get()
+                                    .tStart()
+                            + ", ends " + kw.steps.get(kw.steps.size() - 1).tEnd());
         }
         StringBuilder ev = new StringBuilder();
         for (int q = 0; q < kt.sessions().get(0).lines().size(); q++) {
             byte[] l = kt.sessions().get(0).lines().get(q);
             if (l[0] == 'E') {
-                ev.append(" E").append(l[4]).append(kt.net().truth.get(0)[q].relayCopies.isEmpty() ? " lost" : " received");
+                ev.append(" E")
+                        .append(l[4])
+                        .append(kt.net().truth.get(0)[q].relayCopies.isEmpty() ? " lost" : " received");
             }
         }
         System.out.println("MEASURE " + name + " seed " + seed + " K-walk event lines:" + ev);
@@ -91,13 +108,31 @@ class IndependentMeasure {
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circle(u, seed + 1, circleR));
         Path d = t.write(dir.resolve(name));
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
-                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG)).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        out.toString(),
+                        "--k",
+                        Operator.fmt(kr[0]),
+                        "--rotation",
+                        Operator.fmt(kr[1]),
+                        "--declination",
+                        Operator.fmt(Trials.DECLINATION_DEG))
+                .ok();
         List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
         FieldWalk w = t.sessions().get(0).walk();
-        System.out.println(String.format(Locale.ROOT, "MEASURE %-22s seed %d K %.4f%s rot %+.2f (K walk: %d of %d steps after E2) %s; %s",
-                name, seed, kr[0], trueK ? " (true)" : "", kr[1], kSteps, kTrue, Operator.score(w, rows),
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE %-22s seed %d K %.4f%s rot %+.2f (K walk: %d of %d steps after E2) %s; %s",
+                name,
+                seed,
+                kr[0],
+                trueK ? " (true)" : "",
+                kr[1],
+                kSteps,
+                kTrue,
+                Operator.score(w, rows),
                 headingDetail(w, rows)));
     }
 
@@ -109,25 +144,54 @@ class IndependentMeasure {
             Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed);
             Path kd = kt.write(dir.resolve("ct-k" + seed));
             Path cal = kd.resolve("cal.json");
-            Operator.netconsole("calibrate-compass", kd.resolve("relay.uart").toString(), "-o", cal.toString()).ok();
+            Operator.netconsole("calibrate-compass", kd.resolve("relay.uart").toString(), "-o", cal.toString())
+                    .ok();
             Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1);
             Path d = t.write(dir.resolve("ct" + seed));
             FieldWalk w = t.sessions().get(0).walk();
             StringBuilder sb = new StringBuilder();
-            for (String[] variant : new String[][] {{"auto", "percentile"}, {cal.toString(), "percentile"},
-                    {"auto", "ellipse"}}) {
-                Operator.Run kr = Operator.netconsole("calibrate-k", kd.resolve("relay.uart").toString(), "--distance", "75",
-                        "--direction", Operator.fmt(Trials.K_WALK_DIRECTION_DEG), "--declination",
-                        Operator.fmt(Trials.DECLINATION_DEG), "--calibration", variant[0]).ok();
+            for (String[] variant :
+                    new String[][] {{"auto", "percentile"}, {cal.toString(), "percentile"}, {"auto", "ellipse"}}) {
+                Operator.Run kr = Operator.netconsole(
+                                "calibrate-k",
+                                kd.resolve("relay.uart").toString(),
+                                "--distance",
+                                "75",
+                                "--direction",
+                                Operator.fmt(Trials.K_WALK_DIRECTION_DEG),
+                                "--declination",
+                                Operator.fmt(Trials.DECLINATION_DEG),
+                                "--calibration",
+                                variant[0])
+                        .ok();
                 String[] l = kr.out().trim().split("\\s+");
                 Path out = d.resolve("out" + sb.length());
-                Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k", l[0],
-                        "--rotation", l[1], "--declination", Operator.fmt(Trials.DECLINATION_DEG), "--calibration",
-                        variant[0], "--calibration-method", variant[1]).ok();
+                Operator.netconsole(
+                                "process",
+                                d.resolve("relay.uart").toString(),
+                                "--out",
+                                out.toString(),
+                                "--k",
+                                l[0],
+                                "--rotation",
+                                l[1],
+                                "--declination",
+                                Operator.fmt(Trials.DECLINATION_DEG),
+                                "--calibration",
+                                variant[0],
+                                "--calibration-method",
+                                variant[1])
+                        .ok();
                 List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
                 Operator.Figures f = Operator.score(w, rows);
-                sb.append(String.format(Locale.ROOT, " [%s %s: rot %s, heading %.2f, RMS %.2f%%; %s]",
-                        variant[0].equals("auto") ? "auto" : "K-walk file", variant[1], l[1], f.headingMedianDeg(), f.rmsPct(),
+                sb.append(String.format(
+                        Locale.ROOT,
+                        " [%s %s: rot %s, heading %.2f, RMS %.2f%%; %s]",
+                        variant[0].equals("auto") ? "auto" : "K-walk file",
+                        variant[1],
+                        l[1],
+                        f.headingMedianDeg(),
+                        f.rmsPct(),
                         headingDetail(w, rows)));
             }
             System.out.println("MEASURE calibration transfer seed " + seed + ":" + sb);
@@ -137,10 +201,24 @@ class IndependentMeasure {
     @Measurement
     void headingResidual() throws Exception {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
-        FieldWalk.Environment clean = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, env.hardIronUt(),
-                env.withSoftIronXY(0).softIron(), 4.0, new double[3], 0.06);
-        FieldWalk.Environment noIron = new FieldWalk.Environment(50.0, 66.0, Trials.DECLINATION_DEG, new double[3],
-                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, 4.0, new double[3], 0.06);
+        FieldWalk.Environment clean = new FieldWalk.Environment(
+                50.0,
+                66.0,
+                Trials.DECLINATION_DEG,
+                env.hardIronUt(),
+                env.withSoftIronXY(0).softIron(),
+                4.0,
+                new double[3],
+                0.06);
+        FieldWalk.Environment noIron = new FieldWalk.Environment(
+                50.0,
+                66.0,
+                Trials.DECLINATION_DEG,
+                new double[3],
+                new double[][] {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                4.0,
+                new double[3],
+                0.06);
         Subject u = Subject.waistNormal();
         Subject calm = u.withYawOsc(0).withSway(0);
         track("r20 calm, no xy/bias", calm, clean, 11, false, 20.0);
@@ -157,10 +235,14 @@ class IndependentMeasure {
         for (long seed : new long[] {11, 41}) {
             Trials.Trial ft = Trials.kTrial(u, Network.Config.field(), seed);
             Path d = ft.write(dir.resolve("kf" + seed));
-            Operator.Run r = Operator.netconsole("calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75").ok();
+            Operator.Run r = Operator.netconsole(
+                            "calibrate-k", d.resolve("relay.uart").toString(), "--distance", "75")
+                    .ok();
             Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
             Path c = ct.write(dir.resolve("kc" + seed));
-            Operator.Run rc = Operator.netconsole("calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75").ok();
+            Operator.Run rc = Operator.netconsole(
+                            "calibrate-k", c.resolve("relay.uart").toString(), "--distance", "75")
+                    .ok();
             StringBuilder kinds = new StringBuilder();
             for (long q : ft.sets(0).missing) {
                 byte[] l = ft.sessions().get(0).lines().get((int) q);
@@ -168,13 +250,28 @@ class IndependentMeasure {
                 short az = (short) ((l[8] & 0xFF) | (l[9] & 0xFF) << 8);
                 kinds.append(String.format(Locale.ROOT, " %d:%c@%.2fs/%d", q, (char) l[0], tick / 30.0, az));
             }
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("o").toString()).ok();
-            Operator.netconsole("process", c.resolve("relay.uart").toString(), "--out", c.resolve("o").toString()).ok();
-            List<Operator.Row> fr = Operator.csv(d.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
-            List<Operator.Row> cr = Operator.csv(c.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            d.resolve("o").toString())
+                    .ok();
+            Operator.netconsole(
+                            "process",
+                            c.resolve("relay.uart").toString(),
+                            "--out",
+                            c.resolve("o").toString())
+                    .ok();
+            List<Operator.Row> fr =
+                    Operator.csv(d.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+            List<Operator.Row> cr =
+                    Operator.csv(c.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
             StringBuilder ft2 = new StringBuilder();
-            fr.stream().filter(Operator.Row::interpolated).forEach(x -> ft2.append(String.format(Locale.ROOT, " %.2f", x.t())));
-            System.out.println("MEASURE kwalk seed " + seed + ": field " + r.err().trim() + " | lossless " + rc.err().trim()
+            fr.stream()
+                    .filter(Operator.Row::interpolated)
+                    .forEach(x -> ft2.append(String.format(Locale.ROOT, " %.2f", x.t())));
+            System.out.println("MEASURE kwalk seed " + seed + ": field "
+                    + r.err().trim() + " | lossless " + rc.err().trim()
                     + " | process steps field " + fr.size() + " lossless " + cr.size() + " interpolated at" + ft2
                     + " | lost lines" + kinds);
         }
@@ -196,15 +293,21 @@ class IndependentMeasure {
         for (long seed = 101; seed < 101 + seeds; seed++) {
             Trials.Trial ct = Trials.kTrial(u, Network.Config.lossless(), seed);
             String keepC = System.getProperty("independent.dump");
-            double kc = Operator.calibrateK(ct.write((keepC == null ? dir : Path.of(keepC)).resolve("kc" + seed)).resolve("relay.uart"), 75.0,
-                    Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG)[0];
+            double kc = Operator.calibrateK(
+                    ct.write((keepC == null ? dir : Path.of(keepC)).resolve("kc" + seed))
+                            .resolve("relay.uart"),
+                    75.0,
+                    Trials.K_WALK_DIRECTION_DEG,
+                    Trials.DECLINATION_DEG)[0];
             int lines = ct.sessions().get(0).lines().size();
             int at = 10 + pick.nextInt(lines - 60);
             List<int[]> gap = List.of(new int[] {101, at, 40}, new int[] {102, at, 40});
             Trials.Trial ht = Trials.kTrial(u, Network.Config.harsh(gap), seed);
             String keep = System.getProperty("independent.dump");
             Path hd = ht.write((keep == null ? dir : Path.of(keep)).resolve("kh" + seed));
-            Operator.Run r = Operator.netconsole("calibrate-k", hd.resolve("relay.uart").toString(), "--distance", "75").ok();
+            Operator.Run r = Operator.netconsole(
+                            "calibrate-k", hd.resolve("relay.uart").toString(), "--distance", "75")
+                    .ok();
             double kh = Double.parseDouble(r.out().trim().split("\\s+")[0]);
             byte[] first = ct.sessions().get(0).lines().get(at);
             byte[] last = ct.sessions().get(0).lines().get(at + 39);
@@ -213,27 +316,51 @@ class IndependentMeasure {
             worst = Math.max(worst, Math.abs(err));
             within += Math.abs(err) <= 1 ? 1 : 0;
             if (Boolean.getBoolean("independent.kdetail")) {
-                Operator.netconsole("process", hd.resolve("relay.uart").toString(), "--out", hd.resolve("o").toString()).ok();
-                List<Operator.Row> rows = Operator.csv(hd.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
+                Operator.netconsole(
+                                "process",
+                                hd.resolve("relay.uart").toString(),
+                                "--out",
+                                hd.resolve("o").toString())
+                        .ok();
+                List<Operator.Row> rows =
+                        Operator.csv(hd.resolve("o").resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 3)));
                 String bins = stepDiff(w, rows);
                 StringBuilder holes = new StringBuilder();
                 long prev = -2;
                 for (long q : ht.sets(0).missing) {
                     if (q != prev + 1) {
-                        holes.append(String.format(Locale.ROOT, " %.1f", tick(ct.sessions().get(0).lines().get((int) q)) / 30.0));
+                        holes.append(String.format(
+                                Locale.ROOT,
+                                " %.1f",
+                                tick(ct.sessions().get(0).lines().get((int) q)) / 30.0));
                     }
                     prev = q;
                 }
-                System.out.println("MEASURE kharsh seed " + seed + " step diff:" + bins
-                        + " | holes start at" + holes);
+                System.out.println("MEASURE kharsh seed " + seed + " step diff:" + bins + " | holes start at" + holes);
             }
-            System.out.println(String.format(Locale.ROOT, "MEASURE kharsh seed %d: lossless %.4f, harsh %.4f (%+.2f%%), "
-                            + "%.1f%% lost, gap %.1f-%.1f s (E1 %.1f, E2 %.1f, walk %.1f-%.1f) | %s", seed, kc, kh, err,
-                    100.0 * ht.sets(0).missing.size() / lines, tick(first) / 30.0, tick(last) / 30.0, w.events.get(0)[0],
-                    w.events.get(1)[0], Trials.timeAt(w, 2 * Math.PI * Trials.CIRCLE_R), w.duration(), r.err().trim()));
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "MEASURE kharsh seed %d: lossless %.4f, harsh %.4f (%+.2f%%), "
+                            + "%.1f%% lost, gap %.1f-%.1f s (E1 %.1f, E2 %.1f, walk %.1f-%.1f) | %s",
+                    seed,
+                    kc,
+                    kh,
+                    err,
+                    100.0 * ht.sets(0).missing.size() / lines,
+                    tick(first) / 30.0,
+                    tick(last) / 30.0,
+                    w.events.get(0)[0],
+                    w.events.get(1)[0],
+                    Trials.timeAt(w, 2 * Math.PI * Trials.CIRCLE_R),
+                    w.duration(),
+                    r.err().trim()));
         }
-        System.out.println(String.format(Locale.ROOT, "MEASURE kharsh: %d of %d within 1%% of the lossless K, worst %.2f%%",
-                within, seeds, worst));
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE kharsh: %d of %d within 1%% of the lossless K, worst %.2f%%",
+                within,
+                seeds,
+                worst));
     }
 
     /**
@@ -246,7 +373,8 @@ class IndependentMeasure {
         double[] at = new double[n];
         for (int i = 0; i < n; i++) {
             FieldWalk.Step st = w.steps.get(i);
-            double next = i + 1 < n ? w.steps.get(i + 1).tEnd() - w.steps.get(i + 1).tStart() : st.tEnd() - st.tStart();
+            double next =
+                    i + 1 < n ? w.steps.get(i + 1).tEnd() - w.steps.get(i + 1).tStart() : st.tEnd() - st.tStart();
             at[i] = st.tEnd() + 0.25 * next + 3.5 / FieldWalk.FS;
         }
         int[] hits = new int[n];
@@ -283,20 +411,35 @@ class IndependentMeasure {
         java.util.Random pick = new java.util.Random(22);
         StringBuilder sum = new StringBuilder();
         for (long seed = 22; seed <= 102; seed += 20) {
-            int lines = Trials.kTrial(u, Network.Config.lossless(), seed - 1).sessions().get(0).lines().size();
+            int lines = Trials.kTrial(u, Network.Config.lossless(), seed - 1)
+                    .sessions()
+                    .get(0)
+                    .lines()
+                    .size();
             int at = 10 + pick.nextInt(lines - 60);
             Network.Config kCfg = Network.Config.harsh(List.of(new int[] {101, at, 40}, new int[] {102, at, 40}));
             Trials.Trial t = Trials.track(u, 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), seed);
             double[] kr = new double[2];
             Operator.Figures f = IndependentDrTest.operatorTrack(u, seed - 1, t, dir.resolve("s" + seed), kr, kCfg);
-            String row = String.format(Locale.ROOT, "| %d | %d | %.4f | %.2f | %+.2f | %.2f | %.2f | %.2f | %d / %d |", seed,
-                    at, kr[0], kr[1], f.distanceErrPct(), f.rmsPct(), f.headingMedianDeg(), f.endErrPct(), f.steps(),
+            String row = String.format(
+                    Locale.ROOT,
+                    "| %d | %d | %.4f | %.2f | %+.2f | %.2f | %.2f | %.2f | %d / %d |",
+                    seed,
+                    at,
+                    kr[0],
+                    kr[1],
+                    f.distanceErrPct(),
+                    f.rmsPct(),
+                    f.headingMedianDeg(),
+                    f.endErrPct(),
+                    f.steps(),
                     f.trueSteps());
             System.out.println("MEASURE trackharsh-kharsh " + row);
             sum.append('\n').append(row);
         }
-        System.out.println("MEASURE trackharsh-kharsh table (seed, K-walk gap line, K, rot, dist %, RMS %, heading, end %, "
-                + "steps):" + sum);
+        System.out.println(
+                "MEASURE trackharsh-kharsh table (seed, K-walk gap line, K, rot, dist %, RMS %, heading, end %, "
+                        + "steps):" + sum);
     }
 
     private static int tick(byte[] l) {
@@ -315,40 +458,55 @@ class IndependentMeasure {
         for (double turnPace : new double[] {0.5, 0.8, 1.0}) {
             List<Trials.Session> sessions = new ArrayList<>();
             int n = 1;
-            for (Subject s : List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
-                    Subject.lowerBackShuffle(), Subject.waistNormal())) {
+            for (Subject s : List.of(
+                    Subject.lowerBackSlow(),
+                    Subject.lowerBackFast(),
+                    Subject.lowerBackTriple(),
+                    Subject.lowerBackShuffle(),
+                    Subject.waistNormal())) {
                 for (double pace : new double[] {0.9, 1.1}) {
-                    sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(s, pace, turnPace, 100 + n), false));
+                    sessions.add(
+                            Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(s, pace, turnPace, 100 + n), false));
                     n++;
                 }
             }
             Trials.Trial t = Trials.oneAfterAnother("lowerback", sessions, Network.Config.lossless(), 5);
             Path d = t.write(dir.resolve("lb" + turnPace));
             Path out = d.resolve("out");
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString())
+                    .ok();
             StringBuilder sb = new StringBuilder();
             int within = 0;
             for (Trials.Session s : sessions) {
-                List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", s.navmote(), s.session())));
+                List<Operator.Row> rows =
+                        Operator.csv(out.resolve(String.format("%04x-%d.csv", s.navmote(), s.session())));
                 int est = rows.size();
                 if (turnPace == 1.0) {
                     StringBuilder lost = new StringBuilder();
                     for (FieldWalk.Step st : s.walk().steps) {
                         double half = 0.5 * (st.tEnd() - st.tStart());
                         if (rows.stream().noneMatch(r -> r.t() > st.tStart() - 0.1 && r.t() <= st.tEnd() + half)) {
-                            lost.append(String.format(Locale.ROOT, " %.2f-%.2f@%.1fm", st.tStart(), st.tEnd(), st.sStart()));
+                            lost.append(String.format(
+                                    Locale.ROOT, " %.2f-%.2f@%.1fm", st.tStart(), st.tEnd(), st.sStart()));
                         }
                     }
                     StringBuilder got = new StringBuilder();
                     rows.forEach(r -> got.append(String.format(Locale.ROOT, " %.2f", r.t())));
-                    System.out.println("MEASURE lowerback " + s.walk().subject.name() + " s" + s.session() + " true steps "
-                            + s.walk().steps.size() + " [" + s.walk().steps.get(0).tStart() + " .. "
+                    System.out.println("MEASURE lowerback " + s.walk().subject.name() + " s" + s.session()
+                            + " true steps "
+                            + s.walk().steps.size() + " ["
+                            + s.walk().steps.get(0).tStart() + " .. "
                             + s.walk().steps.get(s.walk().steps.size() - 1).tEnd() + "] without a detected step:" + lost
                             + " | detected:" + got);
                 }
                 int tr = s.walk().steps.size();
                 within += Math.abs(est - tr) <= 0.05 * tr ? 1 : 0;
-                sb.append(' ').append(s.walk().subject.name()).append(':').append(est).append('/').append(tr);
+                sb.append(' ')
+                        .append(s.walk().subject.name())
+                        .append(':')
+                        .append(est)
+                        .append('/')
+                        .append(tr);
             }
             System.out.println("MEASURE lowerback turn pace " + turnPace + ": " + within + "/10 within 5%:" + sb);
         }
@@ -363,14 +521,20 @@ class IndependentMeasure {
     @Measurement
     void rotationOverSeeds() throws Exception {
         Subject u = Subject.waistNormal();
-        for (FieldWalk.Environment env : List.of(FieldWalk.Environment.field(Trials.DECLINATION_DEG),
+        for (FieldWalk.Environment env : List.of(
+                FieldWalk.Environment.field(Trials.DECLINATION_DEG),
                 FieldWalk.Environment.field(Trials.DECLINATION_DEG).withSoftIronXY(0))) {
             String name = env.softIron()[0][1] == 0 ? "no soft-iron xy" : "field iron";
             Trials.Trial t = Trials.track(u, 3, Network.Config.field(), 12, env);
             Path d = t.write(dir.resolve("rot-track-" + name.length()));
             Path compass = d.resolve("compass.json");
-            Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
-                    compass.toString()).ok();
+            Operator.netconsole(
+                            "calibrate-compass",
+                            d.resolve("relay.uart").toString(),
+                            "--refine",
+                            "-o",
+                            compass.toString())
+                    .ok();
             for (boolean lossy : new boolean[] {true, false}) {
                 StringBuilder sb = new StringBuilder();
                 double sum = 0;
@@ -378,11 +542,19 @@ class IndependentMeasure {
                 double max = 0;
                 int n = 0;
                 for (long seed = 11; seed <= 121; seed += 10) {
-                    Trials.Trial kt = Trials.kTrial(u, lossy ? Network.Config.field() : Network.Config.lossless(), seed,
-                            env, Trials.Circle.drawn(u, seed));
+                    Trials.Trial kt = Trials.kTrial(
+                            u,
+                            lossy ? Network.Config.field() : Network.Config.lossless(),
+                            seed,
+                            env,
+                            Trials.Circle.drawn(u, seed));
                     Path kd = kt.write(dir.resolve("rot-k-" + name.length() + lossy + seed));
-                    double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
-                            Trials.DECLINATION_DEG, compass);
+                    double[] kr = Operator.calibrateK(
+                            kd.resolve("relay.uart"),
+                            75.0,
+                            Trials.K_WALK_DIRECTION_DEG,
+                            Trials.DECLINATION_DEG,
+                            compass);
                     double err = kr[1] + u.mountYawDeg();
                     sb.append(String.format(Locale.ROOT, " %+.2f", err));
                     sum += err;
@@ -390,9 +562,17 @@ class IndependentMeasure {
                     max = Math.max(max, Math.abs(err));
                     n++;
                 }
-                System.out.println(String.format(Locale.ROOT, "MEASURE rotation error (vs mounting %.1f) %s, %s, seeds "
-                                + "11..121:%s; mean %+.2f RMS %.2f max %.2f", -u.mountYawDeg(), name,
-                        lossy ? "field losses" : "lossless", sb, sum / n, Math.sqrt(sum2 / n), max));
+                System.out.println(String.format(
+                        Locale.ROOT,
+                        "MEASURE rotation error (vs mounting %.1f) %s, %s, seeds "
+                                + "11..121:%s; mean %+.2f RMS %.2f max %.2f",
+                        -u.mountYawDeg(),
+                        name,
+                        lossy ? "field losses" : "lossless",
+                        sb,
+                        sum / n,
+                        Math.sqrt(sum2 / n),
+                        max));
             }
         }
     }
@@ -430,19 +610,24 @@ class IndependentMeasure {
             for (int base : new int[] {100, 200, 300, 400, 500, 600}) {
                 List<Trials.Session> sessions = new ArrayList<>();
                 int n = 1;
-                for (Subject u : List.of(Subject.lowerBackSlow(), Subject.lowerBackFast(), Subject.lowerBackTriple(),
-                        Subject.lowerBackShuffle(), Subject.waistNormal())) {
+                for (Subject u : List.of(
+                        Subject.lowerBackSlow(),
+                        Subject.lowerBackFast(),
+                        Subject.lowerBackTriple(),
+                        Subject.lowerBackShuffle(),
+                        Subject.waistNormal())) {
                     for (double pace : new double[] {0.9, 1.1}) {
                         sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(u, pace, base + n), false));
                         n++;
                     }
                 }
                 String name = "lb" + base + (field ? "f" : "");
-                Trials.Trial t = Trials.oneAfterAnother(name, sessions,
-                        field ? Network.Config.field() : Network.Config.lossless(), base / 100 + 4);
+                Trials.Trial t = Trials.oneAfterAnother(
+                        name, sessions, field ? Network.Config.field() : Network.Config.lossless(), base / 100 + 4);
                 Path d = t.write(root.resolve(name));
                 Path out = d.resolve("out");
-                Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+                Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString())
+                        .ok();
                 StringBuilder sb = new StringBuilder();
                 int within = 0;
                 for (Trials.Session s : sessions) {
@@ -450,7 +635,12 @@ class IndependentMeasure {
                     int est = Operator.csv(out.resolve(label + ".csv")).size();
                     int tr = s.walk().steps.size();
                     within += Math.abs(est - tr) <= 0.05 * tr ? 1 : 0;
-                    sb.append(' ').append(s.walk().subject.name()).append(':').append(est).append('/').append(tr);
+                    sb.append(' ')
+                            .append(s.walk().subject.name())
+                            .append(':')
+                            .append(est)
+                            .append('/')
+                            .append(tr);
                     truth.append(name).append(' ').append(label).append(' ').append(tr);
                     s.walk().steps.forEach(st -> truth.append(String.format(Locale.ROOT, " %.2f", st.tEnd())));
                     truth.append('\n');
@@ -470,18 +660,30 @@ class IndependentMeasure {
         Trials.Trial t = Trials.oneAfterAnother("stands", stands, Network.Config.lossless(), 9);
         Path d = t.write(root.resolve("stands"));
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString()).ok();
+        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString())
+                .ok();
         StringBuilder sb = new StringBuilder();
         for (Trials.Session s : stands) {
             String label = String.format("%04x-%d", s.navmote(), s.session());
             List<Operator.Row> rows = Operator.csv(out.resolve(label + ".csv"));
             int inStands = 0;
             for (double[] st : s.walk().stands) {
-                inStands += (int) rows.stream().filter(r -> r.t() > st[0] + 1.0 && r.t() < st[1] - 0.5).count();
+                inStands += (int) rows.stream()
+                        .filter(r -> r.t() > st[0] + 1.0 && r.t() < st[1] - 0.5)
+                        .count();
             }
-            sb.append(String.format(Locale.ROOT, " %s %s: %d/%d steps, %d inside stands;", label, s.walk().subject.name(),
-                    rows.size(), s.walk().steps.size(), inStands));
-            truth.append("stands ").append(label).append(' ').append(s.walk().steps.size());
+            sb.append(String.format(
+                    Locale.ROOT,
+                    " %s %s: %d/%d steps, %d inside stands;",
+                    label,
+                    s.walk().subject.name(),
+                    rows.size(),
+                    s.walk().steps.size(),
+                    inStands));
+            truth.append("stands ")
+                    .append(label)
+                    .append(' ')
+                    .append(s.walk().steps.size());
             s.walk().steps.forEach(st -> truth.append(String.format(Locale.ROOT, " %.2f", st.tEnd())));
             truth.append('\n');
         }
@@ -513,13 +715,15 @@ class IndependentMeasure {
         for (Operator.Row r : rows) {
             double ze = r.east() - Trials.START_E, zn = r.north() - Trials.START_N;
             double[] p = w.positionAt(r.t());
-            ss += Math.pow(Trials.START_E + ar * ze - ai * zn - p[0], 2) + Math.pow(Trials.START_N + ai * ze + ar * zn - p[1], 2);
+            ss += Math.pow(Trials.START_E + ar * ze - ai * zn - p[0], 2)
+                    + Math.pow(Trials.START_N + ai * ze + ar * zn - p[1], 2);
         }
         Operator.Row end = rows.get(rows.size() - 1);
         double[] trueEnd = w.positionAt(end.t());
         double mis = Math.hypot(end.east() - trueEnd[0], end.north() - trueEnd[1]);
-        return new double[] {100 * (Math.hypot(ar, ai) - 1), -Math.toDegrees(Math.atan2(ai, ar)), Math.sqrt(ss / rows.size()),
-                mis};
+        return new double[] {
+            100 * (Math.hypot(ar, ai) - 1), -Math.toDegrees(Math.atan2(ai, ar)), Math.sqrt(ss / rows.size()), mis
+        };
     }
 
     /** Bearing (deg, compass sense: reconstruction minus truth) and range (%) error of the position at time t, from the start. */
@@ -558,23 +762,57 @@ class IndependentMeasure {
             Trials.Session s = t.sessions().get(0);
             FieldWalk w = s.walk();
             Path plain = d.resolve("plain");
-            Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
-                    Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
-                    Operator.fmt(Trials.DECLINATION_DEG)).ok();
+            Operator.netconsole(
+                            "process",
+                            d.resolve("relay.uart").toString(),
+                            "--out",
+                            plain.toString(),
+                            "--k",
+                            Operator.fmt(kr[0]),
+                            "--rotation",
+                            Operator.fmt(kr[1]),
+                            "--declination",
+                            Operator.fmt(Trials.DECLINATION_DEG))
+                    .ok();
             List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(s) + ".csv"));
             Operator.Figures f = Operator.score(w, rows);
             double[] split = errorSplit(w, rows);
-            double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
-            double[] third = bearingAt(w, rows, IndependentMatchingTest.Placement.THIRDS.times(w)[0]);
-            diag.append(String.format(Locale.ROOT, "MEASURE matching-diag | %d | %+.2f%% | %d/%d | %.2f | %+.2f / %+.2f%% | "
-                            + "%+.2f / %+.2f%% | %+.2f%% / %+.2f | %.2f |%n", seed, f.distanceErrPct(), f.steps(), f.trueSteps(),
-                    split[3], half[0], half[1], third[0], third[1], split[0], split[1], split[2]));
+            double[] half = bearingAt(
+                    w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+            double[] third =
+                    bearingAt(w, rows, IndependentMatchingTest.Placement.THIRDS.times(w)[0]);
+            diag.append(String.format(
+                    Locale.ROOT,
+                    "MEASURE matching-diag | %d | %+.2f%% | %d/%d | %.2f | %+.2f / %+.2f%% | "
+                            + "%+.2f / %+.2f%% | %+.2f%% / %+.2f | %.2f |%n",
+                    seed,
+                    f.distanceErrPct(),
+                    f.steps(),
+                    f.trueSteps(),
+                    split[3],
+                    half[0],
+                    half[1],
+                    third[0],
+                    third[1],
+                    split[0],
+                    split[1],
+                    split[2]));
             for (IndependentMatchingTest.Placement pl : IndependentMatchingTest.Placement.values()) {
                 IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, pl);
-                fits.append(String.format(Locale.ROOT, "MEASURE matching | %d | %s | %.4f | %+.2f | %.2f | %+.2f | %+.2f | "
-                                + "%+.2f | %+.2f | %.2f |%n", seed, pl == IndependentMatchingTest.Placement.SESSION_START
-                                ? "start mark" : "thirds", kr[0], kr[1], fit.startErrM(), fit.kErrPct(),
-                        100 * (fit.k() / u.k() - 1), fit.rotErrDeg(), fit.rotErrMountDeg(), fit.residualRmsM()));
+                fits.append(String.format(
+                        Locale.ROOT,
+                        "MEASURE matching | %d | %s | %.4f | %+.2f | %.2f | %+.2f | %+.2f | "
+                                + "%+.2f | %+.2f | %.2f |%n",
+                        seed,
+                        pl == IndependentMatchingTest.Placement.SESSION_START ? "start mark" : "thirds",
+                        kr[0],
+                        kr[1],
+                        fit.startErrM(),
+                        fit.kErrPct(),
+                        100 * (fit.k() / u.k() - 1),
+                        fit.rotErrDeg(),
+                        fit.rotErrMountDeg(),
+                        fit.residualRmsM()));
             }
             Trials.Trial t3 = Trials.track(u, 3, Network.Config.field(), seed);
             Path d3 = t3.write(dir.resolve("m3-" + seed));
@@ -594,25 +832,47 @@ class IndependentMeasure {
                 StringBuilder perLap = new StringBuilder();
                 for (int i = 0; i < 3; i++) {
                     double ta = Trials.timeAt(w3, circle + i * lap), tb = Trials.timeAt(w3, circle + (i + 1) * lap);
-                    double sum = p3.stream().filter(r -> r.t() > ta && r.t() <= tb).mapToDouble(Operator.Row::length).sum();
-                    perLap.append(String.format(Locale.ROOT, "%s%+.2f%%", i == 0 ? "" : " / ",
+                    double sum = p3.stream()
+                            .filter(r -> r.t() > ta && r.t() <= tb)
+                            .mapToDouble(Operator.Row::length)
+                            .sum();
+                    perLap.append(String.format(
+                            Locale.ROOT,
+                            "%s%+.2f%%",
+                            i == 0 ? "" : " / ",
                             100 * (sum / (w3.sAtTime(tb) - w3.sAtTime(ta)) - 1)));
                 }
-                laps.append(String.format(Locale.ROOT, "MEASURE closure | %d | %s | %.4f | %+.2f | %.2f | %.2f | %.2f | %.2f "
-                                + "| %+.2f%% | %s | %+.2f%% / %+.2f / %.2f | %.2f |%n", seed, refine ? "refined (default)" : "walk alone",
-                        kr3[0], kr3[1], c[2], c[0], c[1], c[1] / c[0], Operator.score(w3, p3).distanceErrPct(), perLap,
-                        sp[0], sp[1], sp[2], sc[2]));
+                laps.append(String.format(
+                        Locale.ROOT,
+                        "MEASURE closure | %d | %s | %.4f | %+.2f | %.2f | %.2f | %.2f | %.2f "
+                                + "| %+.2f%% | %s | %+.2f%% / %+.2f / %.2f | %.2f |%n",
+                        seed,
+                        refine ? "refined (default)" : "walk alone",
+                        kr3[0],
+                        kr3[1],
+                        c[2],
+                        c[0],
+                        c[1],
+                        c[1] / c[0],
+                        Operator.score(w3, p3).distanceErrPct(),
+                        perLap,
+                        sp[0],
+                        sp[1],
+                        sp[2],
+                        sc[2]));
             }
         }
         System.out.println("MEASURE matching | track seed | control points | operator K | operator rot | start err m "
                 + "| K err vs operator % | K err vs true % | rot err vs operator deg | rot err vs mounting deg "
                 + "| residual RMS m |");
         System.out.print(fits);
-        System.out.println("MEASURE matching-diag | track seed | distance err | steps | misclosure m | half-way bearing / "
-                + "range err | 1/3 bearing / range err | best similarity K / rot | RMS after it m |");
+        System.out.println(
+                "MEASURE matching-diag | track seed | distance err | steps | misclosure m | half-way bearing / "
+                        + "range err | 1/3 bearing / range err | best similarity K / rot | RMS after it m |");
         System.out.print(diag);
-        System.out.println("MEASURE closure | track seed | compass | operator K | operator rot | misclosure m | path RMS m "
-                + "| closed m | ratio | distance err | per lap | best similarity K / rot / RMS after it m | closed, after it m |");
+        System.out.println(
+                "MEASURE closure | track seed | compass | operator K | operator rot | misclosure m | path RMS m "
+                        + "| closed m | ratio | distance err | per lap | best similarity K / rot / RMS after it m | closed, after it m |");
         System.out.print(laps);
     }
 
@@ -637,7 +897,8 @@ class IndependentMeasure {
             matchingHeading("no pelvis yaw osc", u.withYawOsc(0), env, seed);
             matchingHeading("no walking sway", u.withSway(0), env, seed);
             matchingHeading("no tilt osc", u.withoutTiltOsc(), env, seed);
-            matchingHeading("none of the four", u.withYawOsc(0).withSway(0).withoutTiltOsc(), env.withSoftIronXY(0), seed);
+            matchingHeading(
+                    "none of the four", u.withYawOsc(0).withSway(0).withoutTiltOsc(), env.withSoftIronXY(0), seed);
         }
     }
 
@@ -647,19 +908,35 @@ class IndependentMeasure {
         Trials.Trial kt = Trials.kTrial(u, Network.Config.field(), seed - 1, env, Trials.Circle.drawn(u, seed - 1));
         Path kd = kt.write(dir.resolve("mhk-" + name.replace(' ', '_') + seed));
         Path compass = d.resolve("compass.json");
-        Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
-                compass.toString()).ok();
-        double[] kr = Operator.calibrateK(kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG,
-                Trials.DECLINATION_DEG, compass);
+        Operator.netconsole(
+                        "calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o", compass.toString())
+                .ok();
+        double[] kr = Operator.calibrateK(
+                kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG, compass);
         FieldWalk w = t.sessions().get(0).walk();
         Path plain = d.resolve("plain");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", plain.toString(), "--k",
-                Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG)).ok();
-        List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        plain.toString(),
+                        "--k",
+                        Operator.fmt(kr[0]),
+                        "--rotation",
+                        Operator.fmt(kr[1]),
+                        "--declination",
+                        Operator.fmt(Trials.DECLINATION_DEG))
+                .ok();
+        List<Operator.Row> rows =
+                Operator.csv(plain.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
         double circle = 2 * Math.PI * Trials.CIRCLE_R;
-        double[] bounds = {circle, circle + 84.39, circle + 84.39 + Math.PI * 36.8, circle + 2 * 84.39 + Math.PI * 36.8,
-                circle + 2 * 84.39 + 2 * Math.PI * 36.8};
+        double[] bounds = {
+            circle,
+            circle + 84.39,
+            circle + 84.39 + Math.PI * 36.8,
+            circle + 2 * 84.39 + Math.PI * 36.8,
+            circle + 2 * 84.39 + 2 * Math.PI * 36.8
+        };
         double[] sum = new double[4];
         int[] n = new int[4];
         double prevT = 0;
@@ -685,12 +962,24 @@ class IndependentMeasure {
             }
         }
         double[] trueE2 = w.positionAt(atE2.t());
-        double[] half = bearingAt(w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
-        IndependentMatchingTest.Fit fit = IndependentMatchingTest.fit(u, t, d, kr, IndependentMatchingTest.Placement.SESSION_START);
-        System.out.println(String.format(Locale.ROOT, "MEASURE matching-heading | %s | %d | %.2f | %+.2f / %+.2f / %+.2f / "
-                        + "%+.2f | %+.2f | %+.2f / %+.2f |", name, seed, Math.hypot(atE2.east() - trueE2[0],
-                        atE2.north() - trueE2[1]), sum[0] / n[0], sum[1] / n[1], sum[2] / n[2], sum[3] / n[3], half[0],
-                fit.rotErrDeg(), fit.rotErrMountDeg()));
+        double[] half = bearingAt(
+                w, rows, IndependentMatchingTest.Placement.SESSION_START.times(w)[1]);
+        IndependentMatchingTest.Fit fit =
+                IndependentMatchingTest.fit(u, t, d, kr, IndependentMatchingTest.Placement.SESSION_START);
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE matching-heading | %s | %d | %.2f | %+.2f / %+.2f / %+.2f / "
+                        + "%+.2f | %+.2f | %+.2f / %+.2f |",
+                name,
+                seed,
+                Math.hypot(atE2.east() - trueE2[0], atE2.north() - trueE2[1]),
+                sum[0] / n[0],
+                sum[1] / n[1],
+                sum[2] / n[2],
+                sum[3] / n[3],
+                half[0],
+                fit.rotErrDeg(),
+                fit.rotErrMountDeg()));
     }
 
     /**
@@ -709,9 +998,18 @@ class IndependentMeasure {
                 Operator.Figures op = IndependentWalksTest.run(kind, u, seed, dir, false);
                 Operator.Figures ref = IndependentWalksTest.run(kind, u, seed, dir, true);
                 Trials.Circle c = Trials.Circle.drawn(u, seed);
-                sb.append(String.format(Locale.ROOT, "%n  seed %d circle r %.2f v %.2f: %+.2f%% %.2f deg %.2f%% | ref "
-                        + "%+.2f%% %.2f deg %.2f%%", seed, c.radiusM(), c.speedMs(), op.distanceErrPct(),
-                        op.headingMedianDeg(), op.rmsPct(), ref.distanceErrPct(), ref.headingMedianDeg(), ref.rmsPct()));
+                sb.append(String.format(
+                        Locale.ROOT,
+                        "%n  seed %d circle r %.2f v %.2f: %+.2f%% %.2f deg %.2f%% | ref " + "%+.2f%% %.2f deg %.2f%%",
+                        seed,
+                        c.radiusM(),
+                        c.speedMs(),
+                        op.distanceErrPct(),
+                        op.headingMedianDeg(),
+                        op.rmsPct(),
+                        ref.distanceErrPct(),
+                        ref.headingMedianDeg(),
+                        ref.rmsPct()));
                 f[0][i] = Math.abs(op.distanceErrPct());
                 f[1][i] = op.headingMedianDeg();
                 f[2][i] = op.rmsPct();
@@ -719,9 +1017,18 @@ class IndependentMeasure {
                 f[4][i] = ref.headingMedianDeg();
                 f[5][i] = ref.rmsPct();
             }
-            System.out.println(String.format(Locale.ROOT, "MEASURE walk %s (worst / median): |distance| %s %%, heading "
-                    + "%s deg, path RMS %s %% | reference %s %%, %s deg, %s %%", kind, wm(f[0]), wm(f[1]), wm(f[2]),
-                    wm(f[3]), wm(f[4]), wm(f[5])) + sb);
+            System.out.println(String.format(
+                            Locale.ROOT,
+                            "MEASURE walk %s (worst / median): |distance| %s %%, heading "
+                                    + "%s deg, path RMS %s %% | reference %s %%, %s deg, %s %%",
+                            kind,
+                            wm(f[0]),
+                            wm(f[1]),
+                            wm(f[2]),
+                            wm(f[3]),
+                            wm(f[4]),
+                            wm(f[5]))
+                    + sb);
         }
     }
 
@@ -738,21 +1045,48 @@ class IndependentMeasure {
             for (double v : new double[] {0.8, 1.1, 1.4}) {
                 double[] m = new double[10];
                 for (int seed = 1; seed <= seeds; seed++) {
-                    Trials.Trial t = Trials.track(u, 1, Network.Config.lossless(), 100 + seed,
-                            FieldWalk.Environment.field(Trials.DECLINATION_DEG), Trials.Circle.of(r, v));
+                    Trials.Trial t = Trials.track(
+                            u,
+                            1,
+                            Network.Config.lossless(),
+                            100 + seed,
+                            FieldWalk.Environment.field(Trials.DECLINATION_DEG),
+                            Trials.Circle.of(r, v));
                     PreparedSession ps = IndependentStrideSpread.prepare(t, dir.resolve("c" + r + v + seed));
                     FieldWalk w = t.sessions().get(0).walk();
-                    org.netconsole.app.accuracy.CircleMetrics c = org.netconsole.app.accuracy.CircleMetrics.of(ps,
-                            w::positionAt, Trials.DECLINATION_DEG, -u.mountYawDeg());
-                    double[] f = {c.ratioBefore(), c.ratioAfter(), c.ratioTrue(), c.centreBeforePct(),
-                            c.centreAfterPct(), c.headingPercentile(), c.headingCircle(), c.headingTrue(),
-                            c.cyclePercentile(), c.cycleCircle()};
+                    org.netconsole.app.accuracy.CircleMetrics c = org.netconsole.app.accuracy.CircleMetrics.of(
+                            ps, w::positionAt, Trials.DECLINATION_DEG, -u.mountYawDeg());
+                    double[] f = {
+                        c.ratioBefore(),
+                        c.ratioAfter(),
+                        c.ratioTrue(),
+                        c.centreBeforePct(),
+                        c.centreAfterPct(),
+                        c.headingPercentile(),
+                        c.headingCircle(),
+                        c.headingTrue(),
+                        c.cyclePercentile(),
+                        c.cycleCircle()
+                    };
                     for (int i = 0; i < f.length; i++) {
                         m[i] += f[i] / seeds;
                     }
                 }
-                sb.append(String.format(Locale.ROOT, "%n| %.1f | %.1f | %.3f / %.3f / %.3f | %.1f / %.1f | %.2f / %.2f / "
-                        + "%.2f | %.2f / %.2f |", r, v, m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9]));
+                sb.append(String.format(
+                        Locale.ROOT,
+                        "%n| %.1f | %.1f | %.3f / %.3f / %.3f | %.1f / %.1f | %.2f / %.2f / " + "%.2f | %.2f / %.2f |",
+                        r,
+                        v,
+                        m[0],
+                        m[1],
+                        m[2],
+                        m[3],
+                        m[4],
+                        m[5],
+                        m[6],
+                        m[7],
+                        m[8],
+                        m[9]));
             }
         }
         System.out.println("MEASURE circles (r, v, axis ratio before / after / lap, centre % of R before / re-fitted, "

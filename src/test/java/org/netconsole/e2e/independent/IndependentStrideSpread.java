@@ -5,7 +5,6 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import org.netconsole.link.dump.PacketInput;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.heading.CalibrationRefiner;
@@ -15,6 +14,7 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.link.dump.PacketInput;
 
 /**
  * The measurement behind docs/DEAD_RECKONING.md "Heading bias on straights" (the walk's ellipse from
@@ -79,11 +79,14 @@ class IndependentStrideSpread {
         double[][] out = new double[2][2 * m];
         for (int i = 0; i < m; i++) {
             for (int j = 0; j < 2; j++) {
-                Extremum e = j == 0 ? ps.steps().maxima().get(i) : ps.steps().minima().get(i);
+                Extremum e = j == 0
+                        ? ps.steps().maxima().get(i)
+                        : ps.steps().minima().get(i);
                 double[] g = new double[3];
                 for (int q = e.tick() - 7; q <= e.tick(); q++) { // the line's 8 samples end at its tick
                     double[] a = attitude(w, q);
-                    double[] gb = FieldWalk.toBody(0, 0, 1, Math.toRadians(a[0]), Math.toRadians(a[1]), Math.toRadians(a[2]));
+                    double[] gb =
+                            FieldWalk.toBody(0, 0, 1, Math.toRadians(a[0]), Math.toRadians(a[1]), Math.toRadians(a[2]));
                     for (int c = 0; c < 3; c++) {
                         g[c] += gb[c];
                     }
@@ -108,7 +111,9 @@ class IndependentStrideSpread {
         int c = 0;
         for (int i = 0; i < ps.steps().count(); i++) {
             for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? ps.steps().maxima().get(i).tick() : ps.steps().minima().get(i).tick();
+                int tick = j == 0
+                        ? ps.steps().maxima().get(i).tick()
+                        : ps.steps().minima().get(i).tick();
                 double t = tick / ps.sampleRateHz();
                 if (!(t >= span[0] && t <= span[1])) {
                     x[c] = hx[2 * i + j];
@@ -120,8 +125,8 @@ class IndependentStrideSpread {
     }
 
     /** Mean step heading error (deg) per piece: straight 1, straight 2 of the track, or the K walk's straight. */
-    static double[] straights(FieldWalk w, PreparedSession ps, double[] hx, double[] hy, CompassCalibration cal,
-                              boolean track) {
+    static double[] straights(
+            FieldWalk w, PreparedSession ps, double[] hx, double[] hy, CompassCalibration cal, boolean track) {
         int m = ps.steps().count();
         double[] ux = new double[2 * m];
         double[] uy = new double[2 * m];
@@ -162,18 +167,33 @@ class IndependentStrideSpread {
         double[][] kf = kps.horizontalField();
         double[][] tt = trueTiltField(w, ps);
         double[][] ktt = trueTiltField(kw, kps);
-        CompassCalibration base = ps.autoCalibration(CompassCalibrator.Method.PERCENTILE, false).calibration();
+        CompassCalibration base =
+                ps.autoCalibration(CompassCalibrator.Method.PERCENTILE, false).calibration();
         double[][] single = outside(ps, f[0], f[1]);
         double[][] trueSingle = outside(ps, tt[0], tt[1]);
-        CompassCalibration[] cals = {CalibrationRefiner.refine(base, single[0], single[1], single[0].length).calibration(),
-                ps.refineOverWalk(base, ps.calibrationSpanS().get()[0], ps.calibrationSpanS().get()[1]).calibration(),
-                CalibrationRefiner.refine(base, trueSingle[0], trueSingle[1], trueSingle[0].length).calibration()};
+        CompassCalibration[] cals = {
+            CalibrationRefiner.refine(base, single[0], single[1], single[0].length)
+                    .calibration(),
+            ps.refineOverWalk(
+                            base,
+                            ps.calibrationSpanS().get()[0],
+                            ps.calibrationSpanS().get()[1])
+                    .calibration(),
+            CalibrationRefiner.refine(base, trueSingle[0], trueSingle[1], trueSingle[0].length)
+                    .calibration()
+        };
         StringBuilder sb = new StringBuilder();
         for (int v = 0; v < cals.length; v++) {
             double[] tr = straights(w, ps, v == 2 ? tt[0] : f[0], v == 2 ? tt[1] : f[1], cals[v], true);
             double[] k = straights(kw, kps, v == 2 ? ktt[0] : kf[0], v == 2 ? ktt[1] : kf[1], cals[v], false);
-            sb.append(String.format(Locale.ROOT, " | %+.2f / %+.2f / %+.2f, %.4f, %+.4f", tr[0], tr[1], k[0],
-                    cals[v].ysf() / cals[v].xsf(), cals[v].xy()));
+            sb.append(String.format(
+                    Locale.ROOT,
+                    " | %+.2f / %+.2f / %+.2f, %.4f, %+.4f",
+                    tr[0],
+                    tr[1],
+                    k[0],
+                    cals[v].ysf() / cals[v].xsf(),
+                    cals[v].xy()));
         }
         System.out.println(String.format(Locale.ROOT, "SPREAD | %s | %d%s |", name, seed, sb));
     }
@@ -183,12 +203,48 @@ class IndependentStrideSpread {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
         Subject calm = u.withYawOsc(0).withSway(0).withoutTiltOsc();
-        Subject pitchOnly = new Subject("pitch", u.k(), u.stepLength(), u.cadence(), u.h2(), u.p2(), u.h3(), u.p3(), 0,
-                u.pf(), 0, u.pl(), u.pitchOscDeg(), 0, 0, u.mountPitchDeg(), u.mountRollDeg(), u.mountYawDeg(),
-                u.scatter(), u.asym());
-        Subject rollOnly = new Subject("roll", u.k(), u.stepLength(), u.cadence(), u.h2(), u.p2(), u.h3(), u.p3(), 0,
-                u.pf(), 0, u.pl(), 0, u.rollOscDeg(), 0, u.mountPitchDeg(), u.mountRollDeg(), u.mountYawDeg(),
-                u.scatter(), u.asym());
+        Subject pitchOnly = new Subject(
+                "pitch",
+                u.k(),
+                u.stepLength(),
+                u.cadence(),
+                u.h2(),
+                u.p2(),
+                u.h3(),
+                u.p3(),
+                0,
+                u.pf(),
+                0,
+                u.pl(),
+                u.pitchOscDeg(),
+                0,
+                0,
+                u.mountPitchDeg(),
+                u.mountRollDeg(),
+                u.mountYawDeg(),
+                u.scatter(),
+                u.asym());
+        Subject rollOnly = new Subject(
+                "roll",
+                u.k(),
+                u.stepLength(),
+                u.cadence(),
+                u.h2(),
+                u.p2(),
+                u.h3(),
+                u.p3(),
+                0,
+                u.pf(),
+                0,
+                u.pl(),
+                0,
+                u.rollOscDeg(),
+                0,
+                u.mountPitchDeg(),
+                u.mountRollDeg(),
+                u.mountYawDeg(),
+                u.scatter(),
+                u.asym());
         System.out.println("SPREAD | variant | track seed | single extrema: straight 1 / straight 2 / K walk deg, "
                 + "ysf/xsf, xy | stride means (process) | true tilt, single extrema |");
         for (long seed : new long[] {22, 42}) {

@@ -31,28 +31,52 @@ class IndependentWalksTest {
         if (reference) {
             Trials.Trial lap = Trials.track(u, 1, Network.Config.lossless(), seed + 500);
             Path ld = lap.write(dir.resolve(tag + "-lap"));
-            Operator.netconsole("calibrate-compass", ld.resolve("relay.uart").toString(), "--refine", "-o",
-                    compass.toString()).ok();
+            Operator.netconsole(
+                            "calibrate-compass",
+                            ld.resolve("relay.uart").toString(),
+                            "--refine",
+                            "-o",
+                            compass.toString())
+                    .ok();
         } else {
-            Operator.netconsole("calibrate-compass", d.resolve("relay.uart").toString(), "--refine", "-o",
-                    compass.toString()).ok();
+            Operator.netconsole(
+                            "calibrate-compass",
+                            d.resolve("relay.uart").toString(),
+                            "--refine",
+                            "-o",
+                            compass.toString())
+                    .ok();
         }
         double[] kr = IndependentDrTest.operatorK(u, seed + 1000, dir.resolve(tag + "-k"), compass);
         Path out = d.resolve("out");
-        List<String> args = new ArrayList<>(List.of("process", d.resolve("relay.uart").toString(), "--out",
-                out.toString(), "--k", Operator.fmt(kr[0]), "--rotation", Operator.fmt(kr[1]), "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG), "--start", Trials.START_E + "," + Trials.START_N));
+        List<String> args = new ArrayList<>(List.of(
+                "process",
+                d.resolve("relay.uart").toString(),
+                "--out",
+                out.toString(),
+                "--k",
+                Operator.fmt(kr[0]),
+                "--rotation",
+                Operator.fmt(kr[1]),
+                "--declination",
+                Operator.fmt(Trials.DECLINATION_DEG),
+                "--start",
+                Trials.START_E + "," + Trials.START_N));
         if (reference) {
             args.add("--calibration");
             args.add(compass.toString());
         }
         Operator.netconsole(args.toArray(String[]::new)).ok();
         if (Boolean.getBoolean("independent.verbose")) {
-            System.out.println("  " + tag + ": K " + kr[0] + " rot " + kr[1] + " " + Operator.summary(out).toString());
+            System.out.println("  " + tag + ": K " + kr[0] + " rot " + kr[1] + " "
+                    + Operator.summary(out).toString());
         }
         Trials.Session s = t.sessions().get(0);
         FieldWalk w = s.walk();
-        return Operator.score(w, Operator.csv(out.resolve(IndependentDrTest.label(s) + ".csv")), w.events.get(1)[0]);
+        return Operator.score(
+                w,
+                Operator.csv(out.resolve(IndependentDrTest.label(s) + ".csv")),
+                w.events.get(1)[0]);
     }
 
     /**
@@ -75,14 +99,21 @@ class IndependentWalksTest {
         for (Trials.Walk kind : Trials.Walk.values()) {
             Operator.Figures f = run(kind, u, 7, dir, false);
             figures.add(f);
-            sb.append(String.format(Locale.ROOT, " %s: %+.2f%% %.2f%% %.2f deg;", kind, f.distanceErrPct(), f.rmsPct(),
+            sb.append(String.format(
+                    Locale.ROOT,
+                    " %s: %+.2f%% %.2f%% %.2f deg;",
+                    kind,
+                    f.distanceErrPct(),
+                    f.rmsPct(),
                     f.headingMedianDeg()));
         }
         System.out.println("INDEPENDENT walks, seed 7:" + sb); // every walk's figures before any bound fails
         for (Trials.Walk kind : Trials.Walk.values()) {
             Operator.Figures f = figures.get(kind.ordinal());
             double[] b = bounds[kind.ordinal()];
-            assertThat(Math.abs(f.distanceErrPct())).as(kind + " distance error %").isLessThanOrEqualTo(b[0]);
+            assertThat(Math.abs(f.distanceErrPct()))
+                    .as(kind + " distance error %")
+                    .isLessThanOrEqualTo(b[0]);
             assertThat(f.rmsPct()).as(kind + " path RMS %").isLessThanOrEqualTo(b[1]);
             assertThat(f.headingMedianDeg()).as(kind + " heading median deg").isLessThanOrEqualTo(b[2]);
         }

@@ -39,8 +39,10 @@ class IndependentWireTest {
                 continue;
             }
             JsonNode n = Operator.JSON.readTree(l);
-            d.add(n.get("offset").asLong() + " " + n.get("dialect").asText() + " " + n.get("am").asInt() + " "
-                    + n.get("dest").asInt() + " " + (n.get("src").isNull() ? "null" : n.get("src").asText()) + " "
+            d.add(n.get("offset").asLong() + " " + n.get("dialect").asText() + " "
+                    + n.get("am").asInt() + " "
+                    + n.get("dest").asInt() + " "
+                    + (n.get("src").isNull() ? "null" : n.get("src").asText()) + " "
                     + n.get("group").asInt() + " " + n.get("payload").asText());
         }
         return d;
@@ -51,7 +53,8 @@ class IndependentWireTest {
         Trials.Trial t = Trials.track(Subject.waistNormal(), 1, Network.Config.field(), 41);
         Path d = t.write(dir.resolve("decode"));
         for (String f : List.of("relay.uart", "listener.uart")) {
-            Operator.Run r = Operator.netconsole("decode", d.resolve(f).toString()).ok();
+            Operator.Run r =
+                    Operator.netconsole("decode", d.resolve(f).toString()).ok();
             List<Wire.Sent> sent = f.equals("relay.uart") ? t.net().relaySent : t.net().listenerSent;
             List<String> got = decoded(r.out());
             List<String> want = expected(sent);
@@ -60,8 +63,10 @@ class IndependentWireTest {
                 i++;
             }
             System.out.println("INDEPENDENT decode " + f + ": " + want.size() + " good frames, decoded " + got.size()
-                    + (i == want.size() && got.size() == want.size() ? ", identical" : ", first difference at #" + i
-                    + ": got " + (i < got.size() ? got.get(i) : "-") + " want " + (i < want.size() ? want.get(i) : "-")));
+                    + (i == want.size() && got.size() == want.size()
+                            ? ", identical"
+                            : ", first difference at #" + i + ": got " + (i < got.size() ? got.get(i) : "-") + " want "
+                                    + (i < want.size() ? want.get(i) : "-")));
             assertThat(got).as(f).containsExactlyElementsOf(want);
         }
         assertThat(t.net().relayCorrupted).isPositive();
@@ -97,11 +102,13 @@ class IndependentWireTest {
             TreeSet<Long> decidableMis = new TreeSet<>(truth.mismatched);
             decidableMis.removeAll(truth.unverifiableMismatched);
             String what = t.name() + " session " + s.session();
-            String diff = diff("missing", missing, decidableMissing) + diff("duplicates", dup, truth.duplicates)
+            String diff = diff("missing", missing, decidableMissing)
+                    + diff("duplicates", dup, truth.duplicates)
                     + diff("mismatched", mis, decidableMis);
             System.out.println("INDEPENDENT compare " + what + ": truth missing " + truth.missing.size()
                     + " (undecidable " + truth.undecidableMissing.size() + "), duplicates " + truth.duplicates.size()
-                    + ", mismatched " + truth.mismatched.size() + " (unverifiable " + truth.unverifiableMismatched.size()
+                    + ", mismatched " + truth.mismatched.size() + " (unverifiable "
+                    + truth.unverifiableMismatched.size()
                     + ")" + (diff.isEmpty() ? ": exact" : diff));
             assertThat(diff).as(what).isEmpty();
             assertThat(js.get("received").asLong()).as(what + " received").isEqualTo(truth.received);
@@ -134,7 +141,12 @@ class IndependentWireTest {
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.uart"));
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.jsonl"));
         // process's reassembly report: conflicting duplicates are the lines whose relay copies differ
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("out").toString()).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        d.resolve("out").toString())
+                .ok();
         JsonNode rep = Operator.summary(d.resolve("out")).get("sessions").get(0).get("reassembly");
         TreeSet<Long> conflicts = new TreeSet<>();
         rep.get("conflicts").forEach(c -> conflicts.add(c.get("seq").asLong()));
@@ -160,28 +172,45 @@ class IndependentWireTest {
 
     @Test
     void compareHarshTinyos2SnifferWithFortyLineGap() throws Exception {
-        Trials.Trial t = Trials.track(Subject.waistNormal(), 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), 22);
+        Trials.Trial t =
+                Trials.track(Subject.waistNormal(), 3, Network.Config.harsh(List.of(new int[] {410, 2200, 40})), 22);
         Path d = t.write(dir.resolve("harsh"));
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.uart"));
     }
 
     @Test
-    @EnabledIfSystemProperty(named = "independent.long", matches = "true", disabledReason = "26 s: run with -Dindependent.long=true")
+    @EnabledIfSystemProperty(
+            named = "independent.long",
+            matches = "true",
+            disabledReason = "26 s: run with -Dindependent.long=true")
     void compareAndProcessAcrossLineSeqWrap() throws Exception {
         // a 5-hour track session: more than 65,536 lines, lineSeq wraps
         Subject u = Subject.waistNormal();
         FieldWalk w = Trials.trackWalk(u, 60, 77);
         Trials.Session s = Trials.session(Trials.NAVMOTE, 9, w, false);
         assertThat(s.lines().size()).isGreaterThan(65536);
-        List<double[]> times = List.of(new double[] {0, w.duration() / 3}, new double[] {0, 2 * w.duration() / 3},
-                new double[] {0, Double.POSITIVE_INFINITY});
-        Trials.Trial t = Trials.network("wrap", List.of(s), times, List.of(List.of(101, 102), List.of(203, 410),
-                List.of(102, 305)), Network.Config.field(), 78);
+        List<double[]> times =
+                List.of(new double[] {0, w.duration() / 3}, new double[] {0, 2 * w.duration() / 3}, new double[] {
+                    0, Double.POSITIVE_INFINITY
+                });
+        Trials.Trial t = Trials.network(
+                "wrap",
+                List.of(s),
+                times,
+                List.of(List.of(101, 102), List.of(203, 410), List.of(102, 305)),
+                Network.Config.field(),
+                78);
         Path d = t.write(dir.resolve("wrap"));
         compareEqualsTruth(t, d.resolve("listener.uart"), d.resolve("relay.uart"));
         Path out = d.resolve("out");
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", out.toString(), "--k",
-                Operator.fmt(u.k())).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        out.toString(),
+                        "--k",
+                        Operator.fmt(u.k()))
+                .ok();
         JsonNode ses = Operator.summary(out).get("sessions").get(0);
         long missing = t.sets(0).missing.size();
         System.out.println("INDEPENDENT wrap: lines " + s.lines().size() + " truth missing " + missing
@@ -195,9 +224,20 @@ class IndependentWireTest {
     void processReadsOwnJsonlDumpLikeTheCapture() throws Exception {
         Trials.Trial t = Trials.kTrial(Subject.waistNormal(), Network.Config.field(), 51);
         Path d = t.write(dir.resolve("jsonl"));
-        Operator.netconsole("process", d.resolve("relay.uart").toString(), "--out", d.resolve("a").toString()).ok();
-        Operator.netconsole("process", d.resolve("relay.jsonl").toString(), "--out", d.resolve("b").toString()).ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.uart").toString(),
+                        "--out",
+                        d.resolve("a").toString())
+                .ok();
+        Operator.netconsole(
+                        "process",
+                        d.resolve("relay.jsonl").toString(),
+                        "--out",
+                        d.resolve("b").toString())
+                .ok();
         String name = String.format("%04x-%d.csv", Trials.NAVMOTE, 3);
-        assertThat(Files.readString(d.resolve("b").resolve(name))).isEqualTo(Files.readString(d.resolve("a").resolve(name)));
+        assertThat(Files.readString(d.resolve("b").resolve(name)))
+                .isEqualTo(Files.readString(d.resolve("a").resolve(name)));
     }
 }

@@ -33,21 +33,66 @@ final class Network {
     static final int AM_TELEMETRY = 0x35;
 
     /** Losses and faults. Probabilities per packet unless said. */
-    record Config(double dumpLoss, double ackLoss, Set<Integer> storesRepeats,
-                  double gbEnter, double gbLeave, double lossGood, double lossBad, double hopDuplicate,
-                  int corruptInEeprom, List<int[]> eepromGaps,
-                  double relayV2Share, double noise, double badFrames, double sharedFlags, double extraEscapes,
-                  double snifferMiss, Wire.Dialect snifferDialect) {
+    record Config(
+            double dumpLoss,
+            double ackLoss,
+            Set<Integer> storesRepeats,
+            double gbEnter,
+            double gbLeave,
+            double lossGood,
+            double lossBad,
+            double hopDuplicate,
+            int corruptInEeprom,
+            List<int[]> eepromGaps,
+            double relayV2Share,
+            double noise,
+            double badFrames,
+            double sharedFlags,
+            double extraEscapes,
+            double snifferMiss,
+            Wire.Dialect snifferDialect) {
         /** The issue's "2% line loss + duplicates + bad frames". */
         static Config field() {
-            return new Config(0.04, 0.06, Set.of(203, 410), 0.004, 0.25, 0.004, 0.5, 0.01,
-                    3, List.of(), 0.25, 0.01, 0.01, 0.05, 0.02, 0.03, Wire.Dialect.TINYOS1);
+            return new Config(
+                    0.04,
+                    0.06,
+                    Set.of(203, 410),
+                    0.004,
+                    0.25,
+                    0.004,
+                    0.5,
+                    0.01,
+                    3,
+                    List.of(),
+                    0.25,
+                    0.01,
+                    0.01,
+                    0.05,
+                    0.02,
+                    0.03,
+                    Wire.Dialect.TINYOS1);
         }
 
         /** 5% loss (and the caller adds a 40-line contiguous EEPROM gap). */
         static Config harsh(List<int[]> gaps) {
-            return new Config(0.08, 0.10, Set.of(203, 410), 0.008, 0.2, 0.01, 0.55, 0.015,
-                    5, gaps, 0.25, 0.02, 0.02, 0.05, 0.02, 0.05, Wire.Dialect.TINYOS2);
+            return new Config(
+                    0.08,
+                    0.10,
+                    Set.of(203, 410),
+                    0.008,
+                    0.2,
+                    0.01,
+                    0.55,
+                    0.015,
+                    5,
+                    gaps,
+                    0.25,
+                    0.02,
+                    0.02,
+                    0.05,
+                    0.02,
+                    0.05,
+                    Wire.Dialect.TINYOS2);
         }
 
         static Config lossless() {
@@ -55,30 +100,74 @@ final class Network {
         }
 
         Config withSniffer(double miss, Wire.Dialect d) {
-            return new Config(dumpLoss, ackLoss, storesRepeats, gbEnter, gbLeave, lossGood, lossBad, hopDuplicate,
-                    corruptInEeprom, eepromGaps, relayV2Share, noise, badFrames, sharedFlags, extraEscapes, miss, d);
+            return new Config(
+                    dumpLoss,
+                    ackLoss,
+                    storesRepeats,
+                    gbEnter,
+                    gbLeave,
+                    lossGood,
+                    lossBad,
+                    hopDuplicate,
+                    corruptInEeprom,
+                    eepromGaps,
+                    relayV2Share,
+                    noise,
+                    badFrames,
+                    sharedFlags,
+                    extraEscapes,
+                    miss,
+                    d);
         }
 
         Config withGaps(List<int[]> gaps) {
-            return new Config(dumpLoss, ackLoss, storesRepeats, gbEnter, gbLeave, lossGood, lossBad, hopDuplicate,
-                    corruptInEeprom, gaps, relayV2Share, noise, badFrames, sharedFlags, extraEscapes, snifferMiss,
+            return new Config(
+                    dumpLoss,
+                    ackLoss,
+                    storesRepeats,
+                    gbEnter,
+                    gbLeave,
+                    lossGood,
+                    lossBad,
+                    hopDuplicate,
+                    corruptInEeprom,
+                    gaps,
+                    relayV2Share,
+                    noise,
+                    badFrames,
+                    sharedFlags,
+                    extraEscapes,
+                    snifferMiss,
                     snifferDialect);
         }
 
         Config withV2Share(double share) {
-            return new Config(dumpLoss, ackLoss, storesRepeats, gbEnter, gbLeave, lossGood, lossBad, hopDuplicate,
-                    corruptInEeprom, eepromGaps, share, noise, badFrames, sharedFlags, extraEscapes, snifferMiss,
+            return new Config(
+                    dumpLoss,
+                    ackLoss,
+                    storesRepeats,
+                    gbEnter,
+                    gbLeave,
+                    lossGood,
+                    lossBad,
+                    hopDuplicate,
+                    corruptInEeprom,
+                    eepromGaps,
+                    share,
+                    noise,
+                    badFrames,
+                    sharedFlags,
+                    extraEscapes,
+                    snifferMiss,
                     snifferDialect);
         }
     }
 
     /** A NavMote session to dump: its lines in lineSeq order (index = unwrapped lineSeq). */
-    record SessionData(int navmote, int session, List<byte[]> lines) {
-    }
+    record SessionData(int navmote, int session, List<byte[]> lines) {}
 
     /** The NavMote meets the network: it may dump lines up to {@code upTo} (exclusive) to these NetMotes. */
-    record Contact(int sessionIndex, int upTo, List<Integer> inRange) {
-    }
+    record Contact(int sessionIndex, int upTo, List<Integer> inRange) {}
 
     /** Per line of one session, what really happened. */
     static final class LineTruth {
@@ -103,11 +192,21 @@ final class Network {
             StringBuilder sb = new StringBuilder();
             HexFormat hex = HexFormat.of();
             for (Wire.Sent s : relaySent) {
-                sb.append("{\"offset\":").append(s.offset()).append(",\"dialect\":\"").append(s.dialect())
-                        .append("\",\"am\":").append(s.am()).append(",\"dest\":").append(s.dest())
-                        .append(",\"src\":").append(s.src() == null ? "null" : s.src().toString())
-                        .append(",\"group\":").append(s.group()).append(",\"payload\":\"")
-                        .append(hex.formatHex(s.payload())).append("\"}\n");
+                sb.append("{\"offset\":")
+                        .append(s.offset())
+                        .append(",\"dialect\":\"")
+                        .append(s.dialect())
+                        .append("\",\"am\":")
+                        .append(s.am())
+                        .append(",\"dest\":")
+                        .append(s.dest())
+                        .append(",\"src\":")
+                        .append(s.src() == null ? "null" : s.src().toString())
+                        .append(",\"group\":")
+                        .append(s.group())
+                        .append(",\"payload\":\"")
+                        .append(hex.formatHex(s.payload()))
+                        .append("\"}\n");
             }
             Files.writeString(file, sb.toString(), StandardCharsets.UTF_8);
         }
@@ -130,8 +229,7 @@ final class Network {
     }
 
     /** EEPROM entry of a NetMote. */
-    private record Stored(int sessionIndex, int seq, byte[] line) {
-    }
+    private record Stored(int sessionIndex, int seq, byte[] line) {}
 
     Result run(List<SessionData> sessions, List<Contact> contacts) {
         Result res = new Result();
@@ -160,8 +258,11 @@ final class Network {
             int pending = c.upTo() - next[c.sessionIndex()];
             air.add(ping(sd, pending));
             for (int nm : order) {
-                air.add(new Pkt(AM_PING_REPLY, sd.navmote(), nm, le(nm, 2, 4000 - eeprom.get(nm).size(), 2,
-                        150 + rnd.nextInt(100), 1)));
+                air.add(new Pkt(
+                        AM_PING_REPLY,
+                        sd.navmote(),
+                        nm,
+                        le(nm, 2, 4000 - eeprom.get(nm).size(), 2, 150 + rnd.nextInt(100), 1)));
             }
             int failures = 0;
             int inRangeFor = 150 + rnd.nextInt(300);
@@ -170,8 +271,13 @@ final class Network {
                 int seq = next[c.sessionIndex()];
                 int nm = order.get(current);
                 byte[] line = sd.lines().get(seq);
-                air.add(new Pkt(AM_DUMP, nm, sd.navmote(), concat(le(sd.navmote(), 2, sd.session(), 1, 0, 1, seq & 0xFFFF, 2), line),
-                        c.sessionIndex(), seq));
+                air.add(new Pkt(
+                        AM_DUMP,
+                        nm,
+                        sd.navmote(),
+                        concat(le(sd.navmote(), 2, sd.session(), 1, 0, 1, seq & 0xFFFF, 2), line),
+                        c.sessionIndex(),
+                        seq));
                 sentHere++;
                 boolean got = rnd.nextDouble() >= cfg.dumpLoss();
                 boolean acked = false;
@@ -181,8 +287,13 @@ final class Network {
                         eeprom.get(nm).add(new Stored(c.sessionIndex(), seq, line.clone()));
                     }
                     truth[seq].storedBy.add(nm);
-                    air.add(new Pkt(AM_DUMP_ACK, sd.navmote(), nm, le(nm, 2, sd.navmote(), 2, sd.session(), 1, seq & 0xFFFF, 2),
-                            c.sessionIndex(), seq));
+                    air.add(new Pkt(
+                            AM_DUMP_ACK,
+                            sd.navmote(),
+                            nm,
+                            le(nm, 2, sd.navmote(), 2, sd.session(), 1, seq & 0xFFFF, 2),
+                            c.sessionIndex(),
+                            seq));
                     acked = rnd.nextDouble() >= cfg.ackLoss();
                 }
                 if (acked) {
@@ -199,7 +310,10 @@ final class Network {
                     sentHere = 0;
                     inRangeFor = 150 + rnd.nextInt(300);
                     air.add(ping(sd, c.upTo() - next[c.sessionIndex()]));
-                    air.add(new Pkt(AM_PING_REPLY, sd.navmote(), order.get(current),
+                    air.add(new Pkt(
+                            AM_PING_REPLY,
+                            sd.navmote(),
+                            order.get(current),
                             le(order.get(current), 2, 4000, 2, 180, 1)));
                 } else if (failures >= 8) {
                     failures = 0; // a lone NetMote: keep trying
@@ -230,8 +344,15 @@ final class Network {
                         continue;
                     }
                     SessionData sx = sessions.get(s.sessionIndex());
-                    Pkt p = new Pkt(AM_EXFIL, 0x007E, nm, concat(le(nm, 2, sx.navmote(), 2, sx.session(), 1,
-                            hops.get(nm), 1, s.seq() & 0xFFFF, 2), s.line()), s.sessionIndex(), s.seq());
+                    Pkt p = new Pkt(
+                            AM_EXFIL,
+                            0x007E,
+                            nm,
+                            concat(
+                                    le(nm, 2, sx.navmote(), 2, sx.session(), 1, hops.get(nm), 1, s.seq() & 0xFFFF, 2),
+                                    s.line()),
+                            s.sessionIndex(),
+                            s.seq());
                     route.add(p);
                     if (rnd.nextDouble() < cfg.hopDuplicate()) {
                         route.add(p); // a hop's ack was lost: the next hop got it twice
@@ -351,15 +472,37 @@ final class Network {
     }
 
     private Pkt ping(SessionData sd, int pending) {
-        return new Pkt(AM_PING, 0xFFFF, sd.navmote(), le(sd.navmote(), 2, sd.session(), 1,
-                Math.min(pending, 0xFFFF), 2, 87, 1));
+        return new Pkt(
+                AM_PING,
+                0xFFFF,
+                sd.navmote(),
+                le(sd.navmote(), 2, sd.session(), 1, Math.min(pending, 0xFFFF), 2, 87, 1));
     }
 
     private Pkt telemetry(int nm, int seq, boolean exfiltrating, int navmote) {
         int col = nm / 100;
         int row = nm % 100;
-        byte[] head = le(nm, 2, hops.get(nm) == 1 ? 0 : (nm + 1) % 10000, 2, hops.get(nm), 1, 0x0F, 1, seq & 0xFFFF, 2,
-                1_000_000L + seq * 250L, 4, col * 100, 2, row * 100, 2, exfiltrating ? 2 : 0, 1, 2, 1);
+        byte[] head = le(
+                nm,
+                2,
+                hops.get(nm) == 1 ? 0 : (nm + 1) % 10000,
+                2,
+                hops.get(nm),
+                1,
+                0x0F,
+                1,
+                seq & 0xFFFF,
+                2,
+                1_000_000L + seq * 250L,
+                4,
+                col * 100,
+                2,
+                row * 100,
+                2,
+                exfiltrating ? 2 : 0,
+                1,
+                2,
+                1);
         byte[] nb = le(navmote, 2, 120 + rnd.nextInt(100), 1, (nm + 100) % 10000, 2, 200, 1);
         return new Pkt(AM_TELEMETRY, 0x007E, nm, concat(head, nb));
     }

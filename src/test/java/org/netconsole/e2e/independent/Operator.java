@@ -11,8 +11,8 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Main;
+import org.netconsole.link.cli.Cli;
 import org.netconsole.listener.ListenerMain;
 import picocli.CommandLine;
 
@@ -32,8 +32,7 @@ final class Operator {
         }
     }
 
-    private Operator() {
-    }
+    private Operator() {}
 
     private static final org.netconsole.link.testing.JsonSchemas SUMMARY_SCHEMA =
             org.netconsole.link.testing.JsonSchemas.docs("summary.schema.json");
@@ -66,9 +65,17 @@ final class Operator {
     }
 
     /** calibrate-k with a compass calibration file for the rotation (null: the walk's own). */
-    static double[] calibrateK(Path capture, double distance, double directionDeg, double declinationDeg, Path compass) {
-        List<String> args = new ArrayList<>(List.of("calibrate-k", capture.toString(), "--distance", fmt(distance),
-                "--direction", fmt(directionDeg), "--declination", fmt(declinationDeg)));
+    static double[] calibrateK(
+            Path capture, double distance, double directionDeg, double declinationDeg, Path compass) {
+        List<String> args = new ArrayList<>(List.of(
+                "calibrate-k",
+                capture.toString(),
+                "--distance",
+                fmt(distance),
+                "--direction",
+                fmt(directionDeg),
+                "--declination",
+                fmt(declinationDeg)));
         if (compass != null) {
             args.add("--calibration");
             args.add(compass.toString());
@@ -83,8 +90,16 @@ final class Operator {
     }
 
     /** One row of process's CSV ({@code disturbed}, {@code bridged}: the magnetic disturbance flags, false when absent). */
-    record Row(int step, double t, double east, double north, double heading, double length, boolean interpolated,
-               boolean disturbed, boolean bridged) {
+    record Row(
+            int step,
+            double t,
+            double east,
+            double north,
+            double heading,
+            double length,
+            boolean interpolated,
+            boolean disturbed,
+            boolean bridged) {
         Row(int step, double t, double east, double north, double heading, double length, boolean interpolated) {
             this(step, t, east, north, heading, length, interpolated, false, false);
         }
@@ -94,20 +109,39 @@ final class Operator {
     static List<Row> csv(Path file) throws IOException {
         List<String> lines = Files.readAllLines(file);
         List<String> header = List.of(lines.get(0).split(","));
-        if (!header.subList(0, 2).equals(List.of("point", "t_s")) || !lines.get(1).startsWith("0,")) {
+        if (!header.subList(0, 2).equals(List.of("point", "t_s"))
+                || !lines.get(1).startsWith("0,")) {
             throw new AssertionError("bad CSV header " + lines.get(0) + " or no start row");
         }
-        int[] c = List.of("point", "t_s", "east_m", "north_m", "heading_deg", "length_m", "interpolated", "disturbed",
-                "bridged").stream().mapToInt(header::indexOf).toArray();
+        int[] c = List.of(
+                        "point",
+                        "t_s",
+                        "east_m",
+                        "north_m",
+                        "heading_deg",
+                        "length_m",
+                        "interpolated",
+                        "disturbed",
+                        "bridged")
+                .stream()
+                .mapToInt(header::indexOf)
+                .toArray();
         if (Arrays.stream(c).anyMatch(i -> i < 0)) {
             throw new AssertionError("CSV lacks a column: " + lines.get(0));
         }
         List<Row> rows = new ArrayList<>();
         for (String l : lines.subList(2, lines.size())) {
             String[] v = l.split(",");
-            rows.add(new Row(Integer.parseInt(v[c[0]]), Double.parseDouble(v[c[1]]), Double.parseDouble(v[c[2]]),
-                    Double.parseDouble(v[c[3]]), Double.parseDouble(v[c[4]]), Double.parseDouble(v[c[5]]),
-                    Boolean.parseBoolean(v[c[6]]), Boolean.parseBoolean(v[c[7]]), Boolean.parseBoolean(v[c[8]])));
+            rows.add(new Row(
+                    Integer.parseInt(v[c[0]]),
+                    Double.parseDouble(v[c[1]]),
+                    Double.parseDouble(v[c[2]]),
+                    Double.parseDouble(v[c[3]]),
+                    Double.parseDouble(v[c[4]]),
+                    Double.parseDouble(v[c[5]]),
+                    Boolean.parseBoolean(v[c[6]]),
+                    Boolean.parseBoolean(v[c[7]]),
+                    Boolean.parseBoolean(v[c[8]])));
         }
         return rows;
     }
@@ -117,14 +151,30 @@ final class Operator {
     }
 
     /** The paper's figures for one reconstructed session against the walk's truth. */
-    record Figures(double trueDistance, double distance, double distanceErrPct, double headingMedianDeg,
-                   double endErrPct, double rmsPct, int steps, int trueSteps, int interpolated) {
+    record Figures(
+            double trueDistance,
+            double distance,
+            double distanceErrPct,
+            double headingMedianDeg,
+            double endErrPct,
+            double rmsPct,
+            int steps,
+            int trueSteps,
+            int interpolated) {
         @Override
         public String toString() {
-            return String.format(Locale.ROOT,
+            return String.format(
+                    Locale.ROOT,
                     "distance %.1f m (true %.1f, %+.2f%%), heading median %.2f deg, end %.2f%%, path RMS %.2f%%, "
                             + "steps %d (true %d, %d interpolated)",
-                    distance, trueDistance, distanceErrPct, headingMedianDeg, endErrPct, rmsPct, steps, trueSteps,
+                    distance,
+                    trueDistance,
+                    distanceErrPct,
+                    headingMedianDeg,
+                    endErrPct,
+                    rmsPct,
+                    steps,
+                    trueSteps,
                     interpolated);
         }
     }
@@ -138,8 +188,10 @@ final class Operator {
         double dTrue = w.distance();
         double d = rows.stream().mapToDouble(Row::length).sum();
         double[] end = w.positionAt(w.duration());
-        double endE = rows.isEmpty() ? Trials.START_E : rows.get(rows.size() - 1).east();
-        double endN = rows.isEmpty() ? Trials.START_N : rows.get(rows.size() - 1).north();
+        double endE =
+                rows.isEmpty() ? Trials.START_E : rows.get(rows.size() - 1).east();
+        double endN =
+                rows.isEmpty() ? Trials.START_N : rows.get(rows.size() - 1).north();
         double endErr = Math.hypot(endE - end[0], endN - end[1]);
         double sq = 0;
         List<Double> headErr = new ArrayList<>();
@@ -159,8 +211,16 @@ final class Operator {
         double[] he = headErr.stream().mapToDouble(Double::doubleValue).sorted().toArray();
         double med = he.length == 0 ? Double.NaN : he[he.length / 2];
         int interp = (int) rows.stream().filter(Row::interpolated).count();
-        return new Figures(dTrue, d, 100 * (d - dTrue) / dTrue, med, 100 * endErr / dTrue, 100 * rms / dTrue,
-                rows.size(), w.steps.size(), interp);
+        return new Figures(
+                dTrue,
+                d,
+                100 * (d - dTrue) / dTrue,
+                med,
+                100 * endErr / dTrue,
+                100 * rms / dTrue,
+                rows.size(),
+                w.steps.size(),
+                interp);
     }
 
     static double wrap(double deg) {

@@ -9,8 +9,7 @@ import java.util.List;
  */
 final class Path2D {
     /** One piece: start point, start heading, length, curvature (1/m, + turns right). */
-    private record Piece(double e0, double n0, double h0Deg, double length, double curvature) {
-    }
+    private record Piece(double e0, double n0, double h0Deg, double length, double curvature) {}
 
     private final List<Piece> pieces = new ArrayList<>();
     private double e;

@@ -23,70 +23,275 @@ package org.netconsole.e2e.independent;
  * @param scatter    per-step Weinberg scatter (relative sd of L at a given amplitude)
  * @param asym       left/right step duration asymmetry (relative)
  */
-record Subject(String name, double k, double stepLength, double cadence,
-               double h2, double p2, double h3, double p3,
-               double fwd, double pf, double lat, double pl,
-               double pitchOscDeg, double rollOscDeg, double yawOscDeg,
-               double mountPitchDeg, double mountRollDeg, double mountYawDeg,
-               double scatter, double asym) {
+record Subject(
+        String name,
+        double k,
+        double stepLength,
+        double cadence,
+        double h2,
+        double p2,
+        double h3,
+        double p3,
+        double fwd,
+        double pf,
+        double lat,
+        double pl,
+        double pitchOscDeg,
+        double rollOscDeg,
+        double yawOscDeg,
+        double mountPitchDeg,
+        double mountRollDeg,
+        double mountYawDeg,
+        double scatter,
+        double asym) {
 
     /** Waist, normal adult (the track and K walks): double peaks, moderate sway. */
     static Subject waistNormal() {
-        return new Subject("waist-normal", 0.53, 0.72, 1.85, 0.55, 0.9, 0.25, 2.1,
-                0.65, -0.55, 0.35, 0.4, 1.8, 2.5, 2.0, 5.0, -3.0, 2.5, 0.025, 0.02);
+        return new Subject(
+                "waist-normal",
+                0.53,
+                0.72,
+                1.85,
+                0.55,
+                0.9,
+                0.25,
+                2.1,
+                0.65,
+                -0.55,
+                0.35,
+                0.4,
+                1.8,
+                2.5,
+                2.0,
+                5.0,
+                -3.0,
+                2.5,
+                0.025,
+                0.02);
     }
 
     /** Lower back, slow elderly walker: small vertical swing (about 0.13 g p-p), 1.55 Hz. */
     static Subject lowerBackSlow() {
-        return new Subject("lowerback-slow", 0.47, 0.50, 1.55, 0.45, 1.4, 0.6, 0.3,
-                0.8, -0.3, 0.55, 1.0, 1.2, 2.0, 2.5, 9.0, 2.0, -1.5, 0.03, 0.05);
+        return new Subject(
+                "lowerback-slow",
+                0.47,
+                0.50,
+                1.55,
+                0.45,
+                1.4,
+                0.6,
+                0.3,
+                0.8,
+                -0.3,
+                0.55,
+                1.0,
+                1.2,
+                2.0,
+                2.5,
+                9.0,
+                2.0,
+                -1.5,
+                0.03,
+                0.05);
     }
 
     /** Lower back, fast walker: large swing (about 0.45 g p-p), 2.15 Hz. */
     static Subject lowerBackFast() {
-        return new Subject("lowerback-fast", 0.56, 0.82, 2.15, 0.35, 0.2, 0.3, 1.7,
-                0.6, -0.8, 0.3, -0.6, 2.5, 3.0, 3.0, 7.0, -4.0, 3.0, 0.02, 0.02);
+        return new Subject(
+                "lowerback-fast",
+                0.56,
+                0.82,
+                2.15,
+                0.35,
+                0.2,
+                0.3,
+                1.7,
+                0.6,
+                -0.8,
+                0.3,
+                -0.6,
+                2.5,
+                3.0,
+                3.0,
+                7.0,
+                -4.0,
+                3.0,
+                0.02,
+                0.02);
     }
 
     /** Lower back, triple-peaked heel strike (strong 3rd harmonic), normal pace. */
     static Subject lowerBackTriple() {
-        return new Subject("lowerback-triple", 0.50, 0.62, 1.75, 0.3, 2.6, 0.85, 0.1,
-                0.7, -0.5, 0.45, 0.2, 1.5, 2.5, 2.0, 6.0, 1.0, 0.0, 0.03, 0.03);
+        return new Subject(
+                "lowerback-triple",
+                0.50,
+                0.62,
+                1.75,
+                0.3,
+                2.6,
+                0.85,
+                0.1,
+                0.7,
+                -0.5,
+                0.45,
+                0.2,
+                1.5,
+                2.5,
+                2.0,
+                6.0,
+                1.0,
+                0.0,
+                0.03,
+                0.03);
     }
 
     /** Lower back, short steps at a brisk cadence (about 0.2 g p-p), strong double peak. */
     static Subject lowerBackShuffle() {
-        return new Subject("lowerback-shuffle", 0.45, 0.52, 2.0, 0.75, 0.6, 0.2, 1.0,
-                0.5, -0.4, 0.5, 0.8, 1.0, 1.5, 1.5, 11.0, -2.0, 1.0, 0.03, 0.04);
+        return new Subject(
+                "lowerback-shuffle",
+                0.45,
+                0.52,
+                2.0,
+                0.75,
+                0.6,
+                0.2,
+                1.0,
+                0.5,
+                -0.4,
+                0.5,
+                0.8,
+                1.0,
+                1.5,
+                1.5,
+                11.0,
+                -2.0,
+                1.0,
+                0.03,
+                0.04);
     }
 
     /** The same subject with the pelvis yaw oscillation set to {@code deg} (sensitivity runs). */
     Subject withYawOsc(double deg) {
-        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, pitchOscDeg, rollOscDeg,
-                deg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym);
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd,
+                pf,
+                lat,
+                pl,
+                pitchOscDeg,
+                rollOscDeg,
+                deg,
+                mountPitchDeg,
+                mountRollDeg,
+                mountYawDeg,
+                scatter,
+                asym);
     }
 
     /** The same subject with another mounting tilt (sensitivity runs). */
     Subject withMountTilt(double pitchDeg, double rollDeg) {
-        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, pitchOscDeg, rollOscDeg,
-                yawOscDeg, pitchDeg, rollDeg, mountYawDeg, scatter, asym);
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd,
+                pf,
+                lat,
+                pl,
+                pitchOscDeg,
+                rollOscDeg,
+                yawOscDeg,
+                pitchDeg,
+                rollDeg,
+                mountYawDeg,
+                scatter,
+                asym);
     }
 
     /** The same subject with another mounting yaw (sensitivity runs). */
     Subject withMountYaw(double deg) {
-        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, pitchOscDeg, rollOscDeg,
-                yawOscDeg, mountPitchDeg, mountRollDeg, deg, scatter, asym);
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd,
+                pf,
+                lat,
+                pl,
+                pitchOscDeg,
+                rollOscDeg,
+                yawOscDeg,
+                mountPitchDeg,
+                mountRollDeg,
+                deg,
+                scatter,
+                asym);
     }
 
     /** The same subject with no pitch/roll oscillation (sensitivity runs). */
     Subject withoutTiltOsc() {
-        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl, 0, 0,
-                yawOscDeg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym);
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd,
+                pf,
+                lat,
+                pl,
+                0,
+                0,
+                yawOscDeg,
+                mountPitchDeg,
+                mountRollDeg,
+                mountYawDeg,
+                scatter,
+                asym);
     }
 
     /** The same subject with the horizontal walking accelerations scaled (sensitivity runs). */
     Subject withSway(double factor) {
-        return new Subject(name, k, stepLength, cadence, h2, p2, h3, p3, fwd * factor, pf, lat * factor, pl,
-                pitchOscDeg, rollOscDeg, yawOscDeg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym);
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd * factor,
+                pf,
+                lat * factor,
+                pl,
+                pitchOscDeg,
+                rollOscDeg,
+                yawOscDeg,
+                mountPitchDeg,
+                mountRollDeg,
+                mountYawDeg,
+                scatter,
+                asym);
     }
 }

@@ -20,8 +20,7 @@ final class Trials {
     /** Radius of the sensitivity runs' calibration circle when only a radius is given, m. */
     static final double CIRCLE_R = 2.0;
 
-    private Trials() {
-    }
+    private Trials() {}
 
     /**
      * The calibration circle as the subject walks it: radius (m), speed (m/s), turns. Told to "walk a small
@@ -180,7 +179,8 @@ final class Trials {
         double circle = p.length();
         p.straight(75.0);
         FieldWalk.Plan plan = circleStart(new FieldWalk.Plan(u, p, seed), u, c)
-                .walk(p.length(), s -> 1.0 + 0.05 * Math.sin((s - circle) / 12)).stand(4);
+                .walk(p.length(), s -> 1.0 + 0.05 * Math.sin((s - circle) / 12))
+                .stand(4);
         return new FieldWalk(plan, env, seed);
     }
 
@@ -192,12 +192,15 @@ final class Trials {
     /** {@code turnPace}: pace in the U-turn relative to the walk's. */
     static FieldWalk lowerBackWalk(Subject u, double pace, double turnPace, long seed) {
         double turnR = 0.35;
-        Path2D p = new Path2D(START_E, START_N, 200.0).straight(10).arc(turnR, 180).straight(10);
+        Path2D p =
+                new Path2D(START_E, START_N, 200.0).straight(10).arc(turnR, 180).straight(10);
         double turn = Math.PI * turnR;
-        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(4)
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed)
+                .stand(4)
                 .walk(10, s -> s < 1.2 ? pace * (0.75 + 0.25 * s / 1.2) : s > 8.8 ? pace * 0.8 : pace)
                 .walk(10 + turn, turnPace * pace)
-                .walk(p.length(), s -> s < 10 + turn + 1.2 ? pace * 0.8 : pace).stand(4);
+                .walk(p.length(), s -> s < 10 + turn + 1.2 ? pace * 0.8 : pace)
+                .stand(4);
         return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
     }
 
@@ -209,8 +212,14 @@ final class Trials {
         p.straight(30).arc(1.0, 90).straight(30);
         double turn = Math.PI / 2;
         FieldWalk.Plan plan = circleStart(new FieldWalk.Plan(u, p, seed), u, circle)
-                .walk(c + 12, 1.0).stand(8).walk(c + 30 + turn + 1.5, 0.95).stand(6).walk(c + 50, 1.05).stand(10)
-                .walk(p.length(), 1.0).stand(4);
+                .walk(c + 12, 1.0)
+                .stand(8)
+                .walk(c + 30 + turn + 1.5, 0.95)
+                .stand(6)
+                .walk(c + 50, 1.05)
+                .stand(10)
+                .walk(p.length(), 1.0)
+                .stand(4);
         return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed);
     }
 
@@ -220,7 +229,12 @@ final class Trials {
     static final double CORNER_PACE = 0.75;
 
     /** The walks of issue 12 that do not go round the compass, each after its calibration circle. */
-    enum Walk { LETTER_N, LETTER_D, CIRCLE, CORRIDORS }
+    enum Walk {
+        LETTER_N,
+        LETTER_D,
+        CIRCLE,
+        CORRIDORS
+    }
 
     /**
      * A walk that does not go round the compass, after the seed's calibration circle (field losses, dumped once
@@ -264,7 +278,8 @@ final class Trials {
                     if (legs[i][1] == 0) {
                         p.straight(legs[i][0]);
                     } else {
-                        corner(p.straight(legs[i][0] - 2 * CORNER_R), corners, circle).arc(CORNER_R, legs[i][1]);
+                        corner(p.straight(legs[i][0] - 2 * CORNER_R), corners, circle)
+                                .arc(CORNER_R, legs[i][1]);
                         corners.get(corners.size() - 1)[1] = p.length() - circle;
                     }
                 }
@@ -286,10 +301,17 @@ final class Trials {
             plan.walk(circle + st[0], pace).stand(st[1]);
         }
         plan.walk(p.length(), pace).stand(4);
-        Session s = session(NAVMOTE, 20 + kind.ordinal(), new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG),
-                seed), false);
-        return network(kind.name().toLowerCase(java.util.Locale.ROOT), List.of(s),
-                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101, 102)), cfg,
+        Session s = session(
+                NAVMOTE,
+                20 + kind.ordinal(),
+                new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed),
+                false);
+        return network(
+                kind.name().toLowerCase(java.util.Locale.ROOT),
+                List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)),
+                cfg,
                 seed * 13 + kind.ordinal());
     }
 
@@ -311,8 +333,21 @@ final class Trials {
      */
     static Path2D buildingPath() {
         Path2D p = new Path2D(START_E, START_N, 90).arc(CIRCLE_R, 360);
-        p.straight(12).arc(1, 90).straight(JOG_SIDE_M).arc(1, -90).straight(2).arc(1, -90).straight(JOG_SIDE_M)
-                .arc(1, 90).straight(14).arc(1, -90).straight(12).arc(1, -90).straight(32).arc(1, -90).straight(12)
+        p.straight(12)
+                .arc(1, 90)
+                .straight(JOG_SIDE_M)
+                .arc(1, -90)
+                .straight(2)
+                .arc(1, -90)
+                .straight(JOG_SIDE_M)
+                .arc(1, 90)
+                .straight(14)
+                .arc(1, -90)
+                .straight(12)
+                .arc(1, -90)
+                .straight(32)
+                .arc(1, -90)
+                .straight(12)
                 .arc(1, -90);
         return p;
     }
@@ -329,10 +364,12 @@ final class Trials {
         List<Steel> steel = new ArrayList<>(List.of(
                 Steel.column(e + 6, n - 1.2, 3, 800),
                 Steel.column(e + 15, n - 0.7, 1.8, 1400),
-                Steel.column(e + 35.5, n + 1.5, 3, 1600), Steel.column(e + 35.5, n - 1.0, 3, 1600),
+                Steel.column(e + 35.5, n + 1.5, 3, 1600),
+                Steel.column(e + 35.5, n - 1.0, 3, 1600),
                 Steel.along(e + 31.8, n + 6, e + 31.8, n + 7.5, 0.5, 500),
                 Steel.column(e + 27, n + 15.2, 3, 750),
-                Steel.along(e - 1.8, n + 7, e - 0.2, n + 7, 2.1, 350), Steel.column(e - 1.8, n + 7, 2.1, 350),
+                Steel.along(e - 1.8, n + 7, e - 0.2, n + 7, 2.1, 350),
+                Steel.column(e - 1.8, n + 7, 2.1, 350),
                 Steel.column(e - 0.2, n + 7, 2.1, -350)));
         // a steel-framed wall along 14 m of the west corridor's south side (reinforcement, a row of cabinets):
         // members across it, all magnetised alike, so the compass is turned the same way all along
@@ -346,16 +383,28 @@ final class Trials {
     static FieldWalk buildingWalk(Subject u, long seed, boolean steel) {
         Path2D p = buildingPath();
         double circle = 2 * Math.PI * CIRCLE_R;
-        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed).stand(5).event(1).walk(circle, 0.8).event(2).stand(3)
-                .walk(circle + BUILDING_DOOR_S, 1.0).stand(3).walk(p.length(), 1.0).stand(4);
-        return new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), steel ? buildingSteel() : List.of(),
-                seed);
+        FieldWalk.Plan plan = new FieldWalk.Plan(u, p, seed)
+                .stand(5)
+                .event(1)
+                .walk(circle, 0.8)
+                .event(2)
+                .stand(3)
+                .walk(circle + BUILDING_DOOR_S, 1.0)
+                .stand(3)
+                .walk(p.length(), 1.0)
+                .stand(4);
+        return new FieldWalk(
+                plan, FieldWalk.Environment.field(DECLINATION_DEG), steel ? buildingSteel() : List.of(), seed);
     }
 
     static Trial buildingTrial(Subject u, Network.Config cfg, long seed, boolean steel) {
         Session s = session(NAVMOTE, 9, buildingWalk(u, seed, steel), false);
-        return network(steel ? "building-steel" : "building", List.of(s),
-                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}), List.of(List.of(101, 102)), cfg,
+        return network(
+                steel ? "building-steel" : "building",
+                List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)),
+                cfg,
                 seed * 13 + 5);
     }
 
@@ -367,13 +416,26 @@ final class Trials {
     }
 
     static Session session(int navmote, int session, FieldWalk w, boolean raw) {
-        return new Session(navmote, session, w, w.lines(navmote, (int) Math.round(START_E * 10),
-                (int) Math.round(START_N * 10), 3_600_000L * session, raw));
+        return new Session(
+                navmote,
+                session,
+                w,
+                w.lines(
+                        navmote,
+                        (int) Math.round(START_E * 10),
+                        (int) Math.round(START_N * 10),
+                        3_600_000L * session,
+                        raw));
     }
 
     /** Dumps: contacts at the given times (the NavMote passes the NetMotes), NetMotes in range per contact. */
-    static Trial network(String name, List<Session> sessions, List<double[]> contactTimes, List<List<Integer>> inRange,
-                         Network.Config cfg, long seed) {
+    static Trial network(
+            String name,
+            List<Session> sessions,
+            List<double[]> contactTimes,
+            List<List<Integer>> inRange,
+            Network.Config cfg,
+            long seed) {
         List<Network.SessionData> sd = new ArrayList<>();
         for (Session s : sessions) {
             sd.add(new Network.SessionData(s.navmote(), s.session(), s.lines()));
@@ -442,7 +504,12 @@ final class Trials {
 
     static Trial kTrial(Subject u, Network.Config cfg, long seed, FieldWalk.Environment env, Circle c) {
         Session s = session(NAVMOTE, 3, kWalk(u, seed, env, c), false);
-        return network("k-walk", List.of(s), List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
-                List.of(List.of(101, 102)), cfg, seed * 17 + 3);
+        return network(
+                "k-walk",
+                List.of(s),
+                List.<double[]>of(new double[] {0, Double.POSITIVE_INFINITY}),
+                List.of(List.of(101, 102)),
+                cfg,
+                seed * 17 + 3);
     }
 }

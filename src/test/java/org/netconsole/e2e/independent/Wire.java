@@ -15,14 +15,15 @@ final class Wire {
     static final int ESC = 0x7D;
     static final int GROUP = 0x7D; // default group: it must itself be escaped on the wire
 
-    enum Dialect { TINYOS1, TINYOS2 }
+    enum Dialect {
+        TINYOS1,
+        TINYOS2
+    }
 
     /** A frame the decoder must report, exactly as PROTOCOL.md names its fields. */
-    record Sent(long offset, String dialect, int am, int dest, Integer src, int group, byte[] payload) {
-    }
+    record Sent(long offset, String dialect, int am, int dest, Integer src, int group, byte[] payload) {}
 
-    private Wire() {
-    }
+    private Wire() {}
 
     static int crc(byte[] b, int from, int to) {
         int crc = 0;
@@ -162,8 +163,14 @@ final class Wire {
             out.writeBytes(body);
             out.write(FLAG);
             lastWasFlag = true;
-            sent.add(new Sent(offset, d == Dialect.TINYOS1 ? "tinyos1" : "tinyos2", am, dest,
-                    d == Dialect.TINYOS1 ? null : src, group, payload.clone()));
+            sent.add(new Sent(
+                    offset,
+                    d == Dialect.TINYOS1 ? "tinyos1" : "tinyos2",
+                    am,
+                    dest,
+                    d == Dialect.TINYOS1 ? null : src,
+                    group,
+                    payload.clone()));
             return true;
         }
 

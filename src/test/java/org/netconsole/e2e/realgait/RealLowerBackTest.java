@@ -32,8 +32,9 @@ import picocli.CommandLine;
  */
 class RealLowerBackTest {
     static final ObjectMapper JSON = new ObjectMapper();
-    static final String[] STRAIGHT = {"HA001-Test5-Trial1", "HA001-Test5-Trial2", "MS001-Test5-Trial1",
-        "MS001-Test5-Trial2"};
+    static final String[] STRAIGHT = {
+        "HA001-Test5-Trial1", "HA001-Test5-Trial2", "MS001-Test5-Trial1", "MS001-Test5-Trial2"
+    };
 
     @TempDir
     Path dir;
@@ -49,8 +50,15 @@ class RealLowerBackTest {
             for (int[] x : bouts) {
                 b.append(' ').append(x[0]).append('/').append(x[1]);
             }
-            return String.format(Locale.ROOT, "%s: %d steps / %d footsteps, %d before the walk, bouts (ours/ref):%s, "
-                    + "%d outside bouts", name, steps, reference, beforeWalk, b, outside);
+            return String.format(
+                    Locale.ROOT,
+                    "%s: %d steps / %d footsteps, %d before the walk, bouts (ours/ref):%s, " + "%d outside bouts",
+                    name,
+                    steps,
+                    reference,
+                    beforeWalk,
+                    b,
+                    outside);
         }
     }
 
@@ -63,7 +71,8 @@ class RealLowerBackTest {
         assertThat(code).as("process %s: %s", name, err).isZero();
         List<Double> t = new ArrayList<>();
         try (Stream<Path> files = Files.list(out)) {
-            Path csv = files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow();
+            Path csv =
+                    files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow();
             List<String> rows = Files.readAllLines(csv);
             for (String r : rows.subList(2, rows.size())) { // after the header and the start (point 0)
                 t.add(Double.parseDouble(r.split(",")[1]));
@@ -131,6 +140,7 @@ class RealLowerBackTest {
      * step before the walk (branch dr-gait: 2 of 4 and 2 steps; main: none and 3).
      */
     static final int WITHIN_STRAIGHT = 3;
+
     static final int BEFORE_STRAIGHT = 0;
 
     /** The daily-activities trial: steps per walking bout against its footsteps. */
@@ -141,8 +151,8 @@ class RealLowerBackTest {
         for (int[] b : s.bouts()) {
             within += Math.abs(b[0] - b[1]) <= 0.05 * b[1] ? 1 : 0;
         }
-        System.out.println("REALGAIT daily activities: " + within + " of " + s.bouts().size() + " bouts within 5%; "
-                + s.line());
+        System.out.println(
+                "REALGAIT daily activities: " + within + " of " + s.bouts().size() + " bouts within 5%; " + s.line());
         assertThat(within).as(s.line()).isGreaterThanOrEqualTo(WITHIN_BOUTS);
     }
 
@@ -175,7 +185,7 @@ class RealLowerBackTest {
             }
             System.out.println("REALGAIT " + s.line());
         }
-        System.out.println("REALGAIT all: " + within + " of " + trials.size() + " trials within 5% over the whole trial, "
-                + boutsWithin + " of " + bouts + " bouts within 5%");
+        System.out.println("REALGAIT all: " + within + " of " + trials.size()
+                + " trials within 5% over the whole trial, " + boutsWithin + " of " + bouts + " bouts within 5%");
     }
 }

@@ -40,7 +40,8 @@ class RealUTurnTest {
 
         List<double[]> rows = new ArrayList<>(); // t, heading, length
         try (Stream<Path> files = Files.list(dir.resolve("count"))) {
-            List<String> lines = Files.readAllLines(files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow());
+            List<String> lines = Files.readAllLines(
+                    files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow());
             for (String r : lines.subList(1, lines.size())) {
                 String[] f = r.split(",");
                 rows.add(new double[] {Double.parseDouble(f[1]), Double.parseDouble(f[4]), Double.parseDouble(f[5])});
@@ -56,8 +57,9 @@ class RealUTurnTest {
             (turn >= 40 ? pivot : turn < 15 ? straight : new ArrayList<Double>()).add(rows.get(i)[2]);
         }
         double ratio = median(pivot) / median(straight);
-        System.out.printf("REALGAIT %s: %s; %d pivot steps, median %.3f m against %.3f m straight (%.2f)%n", NAME, s.line(),
-                pivot.size(), median(pivot), median(straight), ratio);
+        System.out.printf(
+                "REALGAIT %s: %s; %d pivot steps, median %.3f m against %.3f m straight (%.2f)%n",
+                NAME, s.line(), pivot.size(), median(pivot), median(straight), ratio);
         // Weinberg alone: 0.82 (0.622 / 0.754 m); with the pendulum's length for pivot steps 0.72
         assertThat(pivot).hasSizeGreaterThanOrEqualTo(8);
         assertThat(ratio).isLessThan(0.76);

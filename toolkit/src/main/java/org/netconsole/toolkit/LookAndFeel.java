@@ -7,8 +7,7 @@ import javax.swing.UIManager;
 
 /** The look both applications share: FlatLaf, light or dark (HiDPI-aware), one point larger than its default. */
 public final class LookAndFeel {
-    private LookAndFeel() {
-    }
+    private LookAndFeel() {}
 
     /** Installs FlatLaf; call on the EDT before creating components. */
     public static void install(boolean dark) {

@@ -16,6 +16,7 @@ import javax.swing.JComponent;
 public final class PanZoom {
     /** One wheel notch zooms by this factor. */
     public static final double WHEEL_STEP = 1.15;
+
     public static final String TOOLTIP = "Drag to pan, wheel to zoom, double-click to fit";
 
     private final JComponent canvas;
@@ -23,6 +24,7 @@ public final class PanZoom {
     private boolean fitPending = true;
     /** The operator panned or zoomed since the last fit: a resize keeps the view. */
     private boolean moved;
+
     private int fittedWidth;
     private int fittedHeight;
     private Point dragFrom;

@@ -43,8 +43,12 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
     public record Stall(long millis, long cpuMillis, String event, List<StackTraceElement> where) {
         @Override
         public String toString() {
-            StringBuilder b = new StringBuilder("EDT blocked for ").append(millis).append(" ms (")
-                    .append(cpuMillis).append(" ms CPU) by ").append(event);
+            StringBuilder b = new StringBuilder("EDT blocked for ")
+                    .append(millis)
+                    .append(" ms (")
+                    .append(cpuMillis)
+                    .append(" ms CPU) by ")
+                    .append(event);
             for (int i = 0; i < Math.min(where.size(), 90); i++) {
                 b.append("\n\tat ").append(where.get(i));
             }
@@ -156,8 +160,11 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
                 boolean paint = current instanceof java.awt.event.PaintEvent
                         || String.valueOf(current).contains("javax.swing.RepaintManager$ProcessingRunnable");
                 if (d > limitNanos && !exempt && !idleSeen && (waited != null || c > limitNanos && !paint)) {
-                    stalls.add(new Stall(TimeUnit.NANOSECONDS.toMillis(d), TimeUnit.NANOSECONDS.toMillis(c),
-                            String.valueOf(current), waited != null ? waited : busy != null ? busy : List.of()));
+                    stalls.add(new Stall(
+                            TimeUnit.NANOSECONDS.toMillis(d),
+                            TimeUnit.NANOSECONDS.toMillis(c),
+                            String.valueOf(current),
+                            waited != null ? waited : busy != null ? busy : List.of()));
                 }
             }
             busySince = 0;
@@ -221,7 +228,8 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
             for (StackTraceElement e : where) {
                 String c = e.getClassName();
                 if (c.equals("javax.swing.AbstractButton") && e.getMethodName().equals("doClick")) {
-                    return false; // Swing's own press feedback (68 ms at a menu accelerator), stretched by a busy machine
+                    return false; // Swing's own press feedback (68 ms at a menu accelerator), stretched by a busy
+                    // machine
                 }
                 if (c.startsWith("org.netconsole.")) {
                     return primitive;
@@ -229,17 +237,23 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
                 if (jvmOwn(c)) {
                     return false;
                 }
-                primitive |= c.equals("java.lang.Thread") || c.equals("java.lang.Object")
-                        || c.startsWith("java.util.concurrent.") || c.startsWith("jdk.internal.misc.");
+                primitive |= c.equals("java.lang.Thread")
+                        || c.equals("java.lang.Object")
+                        || c.startsWith("java.util.concurrent.")
+                        || c.startsWith("jdk.internal.misc.");
             }
             return false;
         }
 
         /** Java2D, fonts, AWT internals and class loading (which reads class files): the JVM's own waits. */
         private static boolean jvmOwn(String c) {
-            return c.startsWith("sun.java2d.") || c.startsWith("sun.font.") || c.startsWith("sun.awt.")
-                    || c.startsWith("jdk.internal.loader.") || c.equals("java.lang.ClassLoader")
-                    || c.startsWith("java.lang.invoke.") || c.equals("java.util.ServiceLoader");
+            return c.startsWith("sun.java2d.")
+                    || c.startsWith("sun.font.")
+                    || c.startsWith("sun.awt.")
+                    || c.startsWith("jdk.internal.loader.")
+                    || c.equals("java.lang.ClassLoader")
+                    || c.startsWith("java.lang.invoke.")
+                    || c.equals("java.util.ServiceLoader");
         }
 
         /** Waiting for the next event (in a queue pushed over this one, since this one's period is open). */
@@ -249,7 +263,8 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
             }
             for (StackTraceElement e : info.getStackTrace()) {
                 if (e.getClassName().startsWith("java.awt.")) {
-                    return e.getClassName().equals("java.awt.EventQueue") && e.getMethodName().equals("getNextEvent");
+                    return e.getClassName().equals("java.awt.EventQueue")
+                            && e.getMethodName().equals("getNextEvent");
                 }
             }
             return false;
@@ -257,8 +272,12 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
 
         private static boolean nativeIo(StackTraceElement top) {
             String c = top.getClassName();
-            return top.isNativeMethod() && (c.startsWith("java.io.") || c.startsWith("java.net.")
-                    || c.startsWith("sun.nio.") || c.startsWith("java.nio.") || c.startsWith("com.fazecast."));
+            return top.isNativeMethod()
+                    && (c.startsWith("java.io.")
+                            || c.startsWith("java.net.")
+                            || c.startsWith("sun.nio.")
+                            || c.startsWith("java.nio.")
+                            || c.startsWith("com.fazecast."));
         }
 
         /** The stalls since the last call. */
@@ -277,8 +296,9 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
     }
 
     private static WatchedQueue queue(ExtensionContext context) {
-        return context.getRoot().getStore(NS).getOrComputeIfAbsent(WatchedQueue.class,
-                k -> WatchedQueue.install(LIMIT_MS), WatchedQueue.class);
+        return context.getRoot()
+                .getStore(NS)
+                .getOrComputeIfAbsent(WatchedQueue.class, k -> WatchedQueue.install(LIMIT_MS), WatchedQueue.class);
     }
 
     @Override
@@ -303,8 +323,8 @@ public final class EdtWatchdog implements BeforeEachCallback, AfterEachCallback 
         }
         List<Stall> stalls = q.drain();
         if (!stalls.isEmpty()) {
-            StringBuilder b = new StringBuilder("the EDT was blocked for more than " + LIMIT_MS + " ms "
-                    + stalls.size() + " time(s) in " + context.getDisplayName() + ":");
+            StringBuilder b = new StringBuilder("the EDT was blocked for more than " + LIMIT_MS + " ms " + stalls.size()
+                    + " time(s) in " + context.getDisplayName() + ":");
             for (Stall s : stalls) {
                 b.append("\n").append(s);
             }

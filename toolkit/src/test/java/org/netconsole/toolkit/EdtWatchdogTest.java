@@ -96,21 +96,30 @@ class EdtWatchdogTest {
     }
 
     private static Events run(Class<?> c) {
-        return EngineTestKit.engine("junit-jupiter").selectors(selectClass(c)).execute().testEvents();
+        return EngineTestKit.engine("junit-jupiter")
+                .selectors(selectClass(c))
+                .execute()
+                .testEvents();
     }
 
     private static String failure(Events e) {
         List<Event> failed = e.failed().list();
         assertThat(failed).hasSize(1);
-        return failed.get(0).getPayload(org.junit.platform.engine.TestExecutionResult.class).orElseThrow()
-                .getThrowable().orElseThrow().getMessage();
+        return failed.get(0)
+                .getPayload(org.junit.platform.engine.TestExecutionResult.class)
+                .orElseThrow()
+                .getThrowable()
+                .orElseThrow()
+                .getMessage();
     }
 
     @Test
     void aTestThatSleepsOnTheEdtFailsAndTheFailureSaysWhere() {
         String m = failure(run(SleepsOnTheEdt.class));
-        assertThat(m).contains("the EDT was blocked for more than " + EdtWatchdog.LIMIT_MS + " ms")
-                .contains("java.lang.Thread.sleep").contains("EdtWatchdogTest$SleepsOnTheEdt");
+        assertThat(m)
+                .contains("the EDT was blocked for more than " + EdtWatchdog.LIMIT_MS + " ms")
+                .contains("java.lang.Thread.sleep")
+                .contains("EdtWatchdogTest$SleepsOnTheEdt");
     }
 
     @Test
@@ -125,6 +134,7 @@ class EdtWatchdogTest {
 
     @Test
     void shortEventsAndAnExemptBuildPass() {
-        run(LeavesTheEdtFree.class).assertStatistics(s -> s.started(1).succeeded(1).failed(0));
+        run(LeavesTheEdtFree.class)
+                .assertStatistics(s -> s.started(1).succeeded(1).failed(0));
     }
 }

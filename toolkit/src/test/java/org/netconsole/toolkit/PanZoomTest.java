@@ -45,8 +45,8 @@ class PanZoomTest {
         PanZoom p = PanZoom.install(c);
         Viewport before = p.fit(() -> world, 20);
         var under = before.toWorld(120, 80);
-        c.dispatchEvent(new MouseWheelEvent(c, MouseEvent.MOUSE_WHEEL, 0, 0, 120, 80, 0, false,
-                MouseWheelEvent.WHEEL_UNIT_SCROLL, 1, -1));
+        c.dispatchEvent(new MouseWheelEvent(
+                c, MouseEvent.MOUSE_WHEEL, 0, 0, 120, 80, 0, false, MouseWheelEvent.WHEEL_UNIT_SCROLL, 1, -1));
         Viewport after = p.viewport();
         assertThat(after.scale()).isCloseTo(before.scale() * PanZoom.WHEEL_STEP, within(1e-9));
         assertThat(after.toScreenX(under.getX())).isCloseTo(120, within(1e-9));
@@ -61,8 +61,8 @@ class PanZoomTest {
 
     private static void drag(JComponent c, int x0, int y0, int x1, int y1) {
         c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_PRESSED, 0, 0, x0, y0, 1, false, MouseEvent.BUTTON1));
-        c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_DRAGGED, 0, MouseEvent.BUTTON1_DOWN_MASK, x1, y1, 1, false,
-                MouseEvent.BUTTON1));
+        c.dispatchEvent(new MouseEvent(
+                c, MouseEvent.MOUSE_DRAGGED, 0, MouseEvent.BUTTON1_DOWN_MASK, x1, y1, 1, false, MouseEvent.BUTTON1));
         c.dispatchEvent(new MouseEvent(c, MouseEvent.MOUSE_RELEASED, 0, 0, x1, y1, 1, false, MouseEvent.BUTTON1));
     }
 }

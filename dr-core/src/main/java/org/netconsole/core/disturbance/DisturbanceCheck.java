@@ -117,8 +117,7 @@ public final class DisturbanceCheck {
         BLIND
     }
 
-    private DisturbanceCheck() {
-    }
+    private DisturbanceCheck() {}
 
     /** Scratch and results of one check, reused between runs; one per trajectory buffer (one thread). */
     public static final class Workspace {
@@ -182,9 +181,8 @@ public final class DisturbanceCheck {
      * @param field        per slot: Hz and the lateral turn cue ({@link FieldTrack#bySlot})
      * @param stops        the walk's stops
      */
-    public record Slots(int n, boolean[] interpolated, boolean[] stride, double[] timeS, FieldTrack field,
-                        List<Stop> stops) {
-    }
+    public record Slots(
+            int n, boolean[] interpolated, boolean[] stride, double[] timeS, FieldTrack field, List<Stop> stops) {}
 
     /** No check: every slot undisturbed (a table without field data). */
     public static void clear(int n, Workspace w) {
@@ -206,8 +204,15 @@ public final class DisturbanceCheck {
      * @param hMax    per slot, calibrated horizontal field magnitude |(Hx', Hy')| of the maximum, microtesla
      * @param hMin    likewise of the minimum
      */
-    public static void apply(Slots s, double[] lengthM, double[] hMax, double[] hMin, double[] cos, double[] sin,
-                             boolean bridge, Workspace w) {
+    public static void apply(
+            Slots s,
+            double[] lengthM,
+            double[] hMax,
+            double[] hMin,
+            double[] cos,
+            double[] sin,
+            boolean bridge,
+            Workspace w) {
         apply(s, lengthM, hMax, hMin, cos, sin, bridge, w, null);
     }
 
@@ -217,8 +222,16 @@ public final class DisturbanceCheck {
      * run is kept and only the bridges are worked out again (K, rotation, declination and the start move neither
      * F nor the dip; the GUI's knobs are mostly those).
      */
-    public static void apply(Slots s, double[] lengthM, double[] hMax, double[] hMin, double[] cos, double[] sin,
-                             boolean bridge, Workspace w, Object key) {
+    public static void apply(
+            Slots s,
+            double[] lengthM,
+            double[] hMax,
+            double[] hMin,
+            double[] cos,
+            double[] sin,
+            boolean bridge,
+            Workspace w,
+            Object key) {
         int n = s.n();
         if (key == null || w.detectedFor != s || !key.equals(w.detectedKey) || w.disturbed.length < n) {
             detect(s, hMax, hMin, w);
@@ -343,7 +356,11 @@ public final class DisturbanceCheck {
         // a lone received step between two disturbed stretches (two sources a few metres apart) is in both flanks:
         // their fields can cancel in F and the dip there and still turn the compass, and it anchors nothing
         for (int i = 1; i < n - 1; i++) {
-            if (!w.disturbed[i] && !interp[i] && w.disturbed[i - 1] && w.disturbed[i + 1] && !interp[i - 1]
+            if (!w.disturbed[i]
+                    && !interp[i]
+                    && w.disturbed[i - 1]
+                    && w.disturbed[i + 1]
+                    && !interp[i - 1]
                     && !interp[i + 1]) {
                 w.disturbed[i] = true;
             }
@@ -497,8 +514,8 @@ public final class DisturbanceCheck {
      * anchor heading {@code hA} / {@code hB} and no stop in between. A turn before the run (a corner, the
      * calibration circle) has its own centripetal force; in the level it would read as a turn inside.
      */
-    private static double lateralLevel(Slots s, int before, int after, double hA, double hB, double[] cos,
-                                       double[] sin, Workspace w) {
+    private static double lateralLevel(
+            Slots s, int before, int after, double hA, double hB, double[] cos, double[] sin, Workspace w) {
         double[] lat = s.field().lateral();
         double[] buf = w.scratch;
         int total = 0;
@@ -534,43 +551,11 @@ public final class DisturbanceCheck {
     }
 
     /** The last slot of the run of disturbed slots starting at i. */
-    private static int runEnd(boolean[] disturbed, int i, int n) {
+    static int runEnd(boolean[] disturbed, int i, int n) {
         int j = i;
         while (j + 1 < n && disturbed[j + 1]) {
             j++;
         }
         return j;
-    }
-
-    /**
-     * The disturbed stretches of the last {@link #apply} into {@code w} over slots with times {@code timeS}:
-     * runs of consecutive disturbed slots, with their worst departures.
-     */
-    public static DisturbanceReport report(Workspace w, int n, double[] timeS) {
-        List<DisturbanceReport.Span> spans = new java.util.ArrayList<>();
-        for (int i = 0; i < n; ) {
-            if (!w.disturbed[i]) {
-                i++;
-                continue;
-            }
-            int j = runEnd(w.disturbed, i, n);
-            double worstF = 0;
-            double worstD = 0;
-            int bridged = 0;
-            for (int q = i; q <= j; q++) {
-                if (Math.abs(w.fieldDevUt[q]) > Math.abs(worstF)) {
-                    worstF = w.fieldDevUt[q];
-                }
-                if (Math.abs(w.dipDevDeg[q]) > Math.abs(worstD)) {
-                    worstD = w.dipDevDeg[q];
-                }
-                bridged += w.bridged[q] ? 1 : 0;
-            }
-            spans.add(new DisturbanceReport.Span(i, j, timeS[i], timeS[j], worstF, worstD, bridged > 0, bridged,
-                    Bridge.values()[w.note[i]], w.note[i] == Bridge.OFF.ordinal() ? Double.NaN : w.turnDeg[i]));
-            i = j + 1;
-        }
-        return new DisturbanceReport(w.judged, w.referenceFieldUt, w.referenceDipDeg, w.fieldNoiseUt, w.dipNoiseDeg,
-                fieldThreshold(w.fieldNoiseUt), dipThreshold(w.dipNoiseDeg), spans);
     }
 }

@@ -14,9 +14,15 @@ import java.util.List;
  * @param dipThresholdDeg  departure of the dip that makes a step disturbed
  * @param spans            runs of disturbed steps, in time order
  */
-public record DisturbanceReport(int judged, double referenceFieldUt, double referenceDipDeg, double fieldNoiseUt,
-                                double dipNoiseDeg, double fieldThresholdUt, double dipThresholdDeg,
-                                List<Span> spans) {
+public record DisturbanceReport(
+        int judged,
+        double referenceFieldUt,
+        double referenceDipDeg,
+        double fieldNoiseUt,
+        double dipNoiseDeg,
+        double fieldThresholdUt,
+        double dipThresholdDeg,
+        List<Span> spans) {
     public DisturbanceReport {
         spans = List.copyOf(spans);
     }
@@ -37,8 +43,17 @@ public record DisturbanceReport(int judged, double referenceFieldUt, double refe
      * @param turnDeg      the largest turn the accelerometer showed inside it, degrees (NaN: not looked at,
      *                     the bridge failed before)
      */
-    public record Span(int firstStep, int lastStep, double fromS, double toS, double worstFieldUt, double worstDipDeg,
-                       boolean bridged, int bridgedSteps, DisturbanceCheck.Bridge bridge, double turnDeg) {
+    public record Span(
+            int firstStep,
+            int lastStep,
+            double fromS,
+            double toS,
+            double worstFieldUt,
+            double worstDipDeg,
+            boolean bridged,
+            int bridgedSteps,
+            DisturbanceCheck.Bridge bridge,
+            double turnDeg) {
         public int steps() {
             return lastStep - firstStep + 1;
         }
@@ -52,5 +67,53 @@ public record DisturbanceReport(int judged, double referenceFieldUt, double refe
     /** Steps whose heading was bridged. */
     public int bridgedSteps() {
         return spans.stream().mapToInt(Span::bridgedSteps).sum();
+    }
+
+    /**
+     * The disturbed stretches of the last {@link DisturbanceCheck#apply} into {@code w} over slots with times {@code timeS}:
+     * runs of consecutive disturbed slots, with their worst departures.
+     */
+    public static DisturbanceReport of(DisturbanceCheck.Workspace w, int n, double[] timeS) {
+        List<Span> spans = new java.util.ArrayList<>();
+        for (int i = 0; i < n; ) {
+            if (!w.disturbed[i]) {
+                i++;
+                continue;
+            }
+            int j = DisturbanceCheck.runEnd(w.disturbed, i, n);
+            double worstF = 0;
+            double worstD = 0;
+            int bridged = 0;
+            for (int q = i; q <= j; q++) {
+                if (Math.abs(w.fieldDevUt[q]) > Math.abs(worstF)) {
+                    worstF = w.fieldDevUt[q];
+                }
+                if (Math.abs(w.dipDevDeg[q]) > Math.abs(worstD)) {
+                    worstD = w.dipDevDeg[q];
+                }
+                bridged += w.bridged[q] ? 1 : 0;
+            }
+            spans.add(new Span(
+                    i,
+                    j,
+                    timeS[i],
+                    timeS[j],
+                    worstF,
+                    worstD,
+                    bridged > 0,
+                    bridged,
+                    DisturbanceCheck.Bridge.values()[w.note[i]],
+                    w.note[i] == DisturbanceCheck.Bridge.OFF.ordinal() ? Double.NaN : w.turnDeg[i]));
+            i = j + 1;
+        }
+        return new DisturbanceReport(
+                w.judged,
+                w.referenceFieldUt,
+                w.referenceDipDeg,
+                w.fieldNoiseUt,
+                w.dipNoiseDeg,
+                DisturbanceCheck.fieldThreshold(w.fieldNoiseUt),
+                DisturbanceCheck.dipThreshold(w.dipNoiseDeg),
+                spans);
     }
 }

@@ -75,7 +75,8 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         return out;
     }
 
-    private static boolean contiguous(ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, int from, int to) {
+    private static boolean contiguous(
+            ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, int from, int to) {
         for (int i = from + 1; i <= to; i++) {
             if (lostBefore[i] || cols.tick(i) - cols.tick(i - 1) > maxGapTicks) {
                 return false;

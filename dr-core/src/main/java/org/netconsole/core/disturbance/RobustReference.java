@@ -2,8 +2,7 @@ package org.netconsole.core.disturbance;
 
 /** The session's reference field (or dip) and its noise, from its own steps, robust to a walk mostly in steel. */
 final class RobustReference {
-    private RobustReference() {
-    }
+    private RobustReference() {}
 
     /** Inliers for the noise: within this many robust standard deviations of the reference. */
     static final double CLIP_SIGMA = 3.0;

@@ -14,11 +14,15 @@ import org.netconsole.core.heading.CompassCalibrator;
  *               ({@link org.netconsole.core.heading.CalibrationRefiner}); a given calibration is used as given
  */
 public record CalibrationChoice(Mode mode, CompassCalibration fixed, CompassCalibrator.Method method, boolean refine) {
-    public enum Mode { AUTO, NONE, FIXED }
+    public enum Mode {
+        AUTO,
+        NONE,
+        FIXED
+    }
 
     public static final CalibrationChoice AUTO = auto(CompassCalibrator.Method.CIRCLE);
-    public static final CalibrationChoice NONE = new CalibrationChoice(Mode.NONE, null, CompassCalibrator.Method.PERCENTILE,
-            false);
+    public static final CalibrationChoice NONE =
+            new CalibrationChoice(Mode.NONE, null, CompassCalibrator.Method.PERCENTILE, false);
 
     public CalibrationChoice {
         if (mode == null || (mode == Mode.FIXED) != (fixed != null)) {

@@ -15,8 +15,7 @@ import org.netconsole.core.step.ExtremumColumns;
  * ({@link #levelWithWalk}).
  */
 final class CircleAttitude {
-    private CircleAttitude() {
-    }
+    private CircleAttitude() {}
 
     /** Most re-runs of the calibration circle's centripetal correction. */
     static final int MAX_TURN_PASSES = 8;
@@ -31,8 +30,16 @@ final class CircleAttitude {
      * ring (a day's session costs about what it did: the one full pass there always was). Returns false, having
      * compensated nothing, when there is no circle to do it with.
      */
-    static boolean selfConsistentTurns(List<Extremum> ext, double maxGap, double rate, double weinbergK,
-                                       boolean[] lost, double[] span, double[] hx, double[] hy, double[] hz) {
+    static boolean selfConsistentTurns(
+            List<Extremum> ext,
+            double maxGap,
+            double rate,
+            double weinbergK,
+            boolean[] lost,
+            double[] span,
+            double[] hx,
+            double[] hy,
+            double[] hz) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (Double.isNaN(span[0]) || n == 0) {
@@ -106,8 +113,16 @@ final class CircleAttitude {
      * between them is taken out of the circle's (Hx, Hz) ({@link CircleRefit#apply}), so one calibration serves both
      * the circle's own steps and the walk. Returns that pitch (zero when there is no circle or nothing to compare).
      */
-    static CircleRefit.Pitch levelWithWalk(List<Extremum> ext, double rate, double[] span, double[] hx, double[] hy,
-                                           double[] hz, double[] sx, double[] sy, double[] sz) {
+    static CircleRefit.Pitch levelWithWalk(
+            List<Extremum> ext,
+            double rate,
+            double[] span,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            double[] sx,
+            double[] sy,
+            double[] sz) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (Double.isNaN(span[0])) {

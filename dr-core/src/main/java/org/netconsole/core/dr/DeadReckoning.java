@@ -5,8 +5,8 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
-import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CircleRefit;
+import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
@@ -31,8 +31,7 @@ import org.netconsole.core.trajectory.TrajectoryParams;
  * (steps 3-6, cheap, re-run on every knob move). {@link #run} does it all in one call.
  */
 public final class DeadReckoning {
-    private DeadReckoning() {
-    }
+    private DeadReckoning() {}
 
     /** Groups, unwraps and de-duplicates the EXFIL lines among {@code messages}; other messages are ignored. */
     public static List<SessionLines> reassemble(Iterable<? extends Message> messages) {
@@ -59,7 +58,8 @@ public final class DeadReckoning {
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
         // no local holds the candidates: their records would stay reachable for the rest of prepare
-        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extract(seen.lines(), seen.seq()), rate);
+        DetectedSteps steps =
+                new StepDetector(settings).detect(ExtremumExtractor.extract(seen.lines(), seen.seq()), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
@@ -88,8 +88,21 @@ public final class DeadReckoning {
         }
         StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span[0], span[1]);
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
-        return new PreparedSession(session, session.implausibleSeqs(), steps, table, hx, hy, hz, sx, sy, rate,
-                header != null, span[0], span[1], pitch);
+        return new PreparedSession(
+                session,
+                session.implausibleSeqs(),
+                steps,
+                table,
+                hx,
+                hy,
+                hz,
+                sx,
+                sy,
+                rate,
+                header != null,
+                span[0],
+                span[1],
+                pitch);
     }
 
     /**
@@ -129,13 +142,14 @@ public final class DeadReckoning {
                 note = "given";
             }
             default -> {
-                PreparedSession.AutoCalibration a = s.autoCalibration(p.calibration().method(), p.calibration().refine());
+                PreparedSession.AutoCalibration a = s.autoCalibration(
+                        p.calibration().method(), p.calibration().refine());
                 cal = a.calibration();
                 note = "auto: " + a.note();
             }
         }
-        TrajectoryParams tp = new TrajectoryParams(p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(),
-                p.startNorth(), cal, p.bridge());
+        TrajectoryParams tp = new TrajectoryParams(
+                p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(), p.startNorth(), cal, p.bridge());
         TrajectoryBuffer buf = new TrajectoryBuffer(); // one run of steps 3-6 gives the walk and its disturbances
         Trajectory t = s.table().computeInto(tp, buf);
         return new SessionResult(s, tp, t, note, s.table().disturbances(buf));
@@ -160,7 +174,8 @@ public final class DeadReckoning {
         double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
         double sum = s.table().factorSumOutside(span[0], span[1]);
         if (!(sum > 0)) {
-            throw new IllegalArgumentException("no steps detected in session " + s.key().label() + ": cannot calibrate K");
+            throw new IllegalArgumentException(
+                    "no steps detected in session " + s.key().label() + ": cannot calibrate K");
         }
         return distanceM / sum;
     }
@@ -221,17 +236,17 @@ public final class DeadReckoning {
             }
         }
         if (n == 0) {
-            throw new IllegalArgumentException("no steps detected in session " + s.key().label()
-                    + ": cannot calibrate the rotation");
+            throw new IllegalArgumentException(
+                    "no steps detected in session " + s.key().label() + ": cannot calibrate the rotation");
         }
         RobustDirection d = robustDirection(h, len, n);
         double rotation = Angles.deg360(directionDeg - Math.toDegrees(d.direction) + 180) - 180;
-        return new RotationEstimate(rotation, Math.toDegrees(d.standardError), n, d.outliers, Math.toDegrees(d.scatter));
+        return new RotationEstimate(
+                rotation, Math.toDegrees(d.standardError), n, d.outliers, Math.toDegrees(d.scatter));
     }
 
     /** A robust mean direction of unit vectors, radians. */
-    record RobustDirection(double direction, double standardError, double scatter, int outliers) {
-    }
+    record RobustDirection(double direction, double standardError, double scatter, int outliers) {}
 
     /**
      * Tukey biweight M-estimate of the mean direction of the first {@code n} headings {@code h}
@@ -299,7 +314,8 @@ public final class DeadReckoning {
         }
         double standardError = Double.NaN;
         if (blocks.size() >= 2) {
-            double m = blocks.stream().mapToDouble(Double::doubleValue).average().orElse(0);
+            double m =
+                    blocks.stream().mapToDouble(Double::doubleValue).average().orElse(0);
             double ss = blocks.stream().mapToDouble(x -> (x - m) * (x - m)).sum();
             standardError = Math.sqrt(ss / (blocks.size() - 1) / blocks.size());
         }

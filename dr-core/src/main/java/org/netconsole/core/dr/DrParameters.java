@@ -17,8 +17,15 @@ import org.netconsole.core.trajectory.TrajectoryParams;
  * @param bridge         bridge short magnetically disturbed stretches walked straight
  *                       ({@link TrajectoryParams#bridge()}; default {@value TrajectoryParams#DEFAULT_BRIDGE})
  */
-public record DrParameters(double k, double declinationDeg, double rotationDeg, double startEast, double startNorth,
-                           CalibrationChoice calibration, DetectorSettings detector, boolean bridge) {
+public record DrParameters(
+        double k,
+        double declinationDeg,
+        double rotationDeg,
+        double startEast,
+        double startNorth,
+        CalibrationChoice calibration,
+        DetectorSettings detector,
+        boolean bridge) {
     public DrParameters {
         if (calibration == null) {
             calibration = CalibrationChoice.AUTO;
@@ -29,18 +36,33 @@ public record DrParameters(double k, double declinationDeg, double rotationDeg, 
     }
 
     /** With the default bridging. */
-    public DrParameters(double k, double declinationDeg, double rotationDeg, double startEast, double startNorth,
-                        CalibrationChoice calibration, DetectorSettings detector) {
-        this(k, declinationDeg, rotationDeg, startEast, startNorth, calibration, detector, TrajectoryParams.DEFAULT_BRIDGE);
+    public DrParameters(
+            double k,
+            double declinationDeg,
+            double rotationDeg,
+            double startEast,
+            double startNorth,
+            CalibrationChoice calibration,
+            DetectorSettings detector) {
+        this(
+                k,
+                declinationDeg,
+                rotationDeg,
+                startEast,
+                startNorth,
+                calibration,
+                detector,
+                TrajectoryParams.DEFAULT_BRIDGE);
     }
 
     public static DrParameters defaults() {
-        return new DrParameters(Weinberg.DEFAULT_K, 0, 0, Double.NaN, Double.NaN,
-                CalibrationChoice.AUTO, DetectorSettings.DEFAULTS);
+        return new DrParameters(
+                Weinberg.DEFAULT_K, 0, 0, Double.NaN, Double.NaN, CalibrationChoice.AUTO, DetectorSettings.DEFAULTS);
     }
 
     public DrParameters withK(double newK) {
-        return new DrParameters(newK, declinationDeg, rotationDeg, startEast, startNorth, calibration, detector, bridge);
+        return new DrParameters(
+                newK, declinationDeg, rotationDeg, startEast, startNorth, calibration, detector, bridge);
     }
 
     public DrParameters withCalibration(CalibrationChoice c) {

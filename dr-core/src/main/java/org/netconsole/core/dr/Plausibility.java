@@ -13,15 +13,19 @@ public final class Plausibility {
     public static final double K_MAX = 3.0;
     /** K of walkers at the waist: paper Table II has 0.50-0.57; lower-back and slow walkers reach the ends. */
     public static final double K_USUAL_MIN = 0.3;
+
     public static final double K_USUAL_MAX = 0.8;
     /** Mean step length no walk has (a shuffle is 0.2 m a step, a run 1.5-2 m). */
     public static final double STEP_MIN_M = 0.15;
+
     public static final double STEP_MAX_M = 2.5;
     /** Mean step length of walking, slow to brisk. */
     public static final double STEP_USUAL_MIN_M = 0.3;
+
     public static final double STEP_USUAL_MAX_M = 1.2;
     /** Angles (declination, rotation, direction) are taken in -180..180 or 0..360. */
     public static final double ANGLE_MIN_DEG = -180;
+
     public static final double ANGLE_MAX_DEG = 360;
     /**
      * A map-matching fit that changes K by more than this share, or the rotation by more than
@@ -29,16 +33,17 @@ public final class Plausibility {
      * calibrate-k is good to a few per cent and the mounting offset to a few degrees.
      */
     public static final double FIT_K_SHARE = 0.20;
+
     public static final double FIT_ROTATION_DEG = 30;
     /** A time this far after the session's last line still counts as in it (the operator rounding up). */
     public static final double SESSION_SLACK_S = 1.0;
 
-    private Plausibility() {
-    }
+    private Plausibility() {}
 
     /** Refused, or only warned about. */
     public enum Severity {
-        IMPOSSIBLE, IMPLAUSIBLE
+        IMPOSSIBLE,
+        IMPLAUSIBLE
     }
 
     /** One rule's verdict: a sentence for the operator without a leading subject (callers add theirs). */
@@ -51,8 +56,9 @@ public final class Plausibility {
     /** Weinberg K as a knob. */
     public static Optional<Finding> k(double k) {
         if (!Double.isFinite(k) || k <= 0 || k > K_MAX) {
-            return impossible("K %s is not a Weinberg K (0 < K <= %s; walkers have %s-%s)", num(k), num(K_MAX),
-                    num(K_USUAL_MIN), num(K_USUAL_MAX));
+            return impossible(
+                    "K %s is not a Weinberg K (0 < K <= %s; walkers have %s-%s)",
+                    num(k), num(K_MAX), num(K_USUAL_MIN), num(K_USUAL_MAX));
         }
         if (k < K_USUAL_MIN || k > K_USUAL_MAX) {
             return implausible("K %s is outside the usual %s-%s", num(k), num(K_USUAL_MIN), num(K_USUAL_MAX));
@@ -71,17 +77,20 @@ public final class Plausibility {
     /** The mean step length of a walk: its distance over its steps. */
     public static Optional<Finding> meanStepLength(double metres) {
         if (!Double.isFinite(metres) || metres < STEP_MIN_M || metres > STEP_MAX_M) {
-            return impossible("a mean step of %s m, which no walk has (%s-%s m)", num(metres), num(STEP_MIN_M), num(STEP_MAX_M));
+            return impossible(
+                    "a mean step of %s m, which no walk has (%s-%s m)", num(metres), num(STEP_MIN_M), num(STEP_MAX_M));
         }
         if (metres < STEP_USUAL_MIN_M || metres > STEP_USUAL_MAX_M) {
-            return implausible("a mean step of %s m, outside the usual %s-%s m", num(metres), num(STEP_USUAL_MIN_M),
-                    num(STEP_USUAL_MAX_M));
+            return implausible(
+                    "a mean step of %s m, outside the usual %s-%s m",
+                    num(metres), num(STEP_USUAL_MIN_M), num(STEP_USUAL_MAX_M));
         }
         return Optional.empty();
     }
 
     /** A fit that moved K from {@code kBefore} to {@code kAfter} and the rotation by the difference of the two. */
-    public static Optional<Finding> fit(double kBefore, double kAfter, double rotationBeforeDeg, double rotationAfterDeg) {
+    public static Optional<Finding> fit(
+            double kBefore, double kAfter, double rotationBeforeDeg, double rotationAfterDeg) {
         double share = kAfter / kBefore - 1;
         double turn = wrap180(rotationAfterDeg - rotationBeforeDeg);
         boolean k = !(Math.abs(share) <= FIT_K_SHARE);
@@ -89,10 +98,13 @@ public final class Plausibility {
         if (!k && !rot) {
             return Optional.empty();
         }
-        String what = (k ? String.format(Locale.ROOT, "K by %+.0f %% (%s to %s)", 100 * share, num(kBefore), num(kAfter))
-                : "") + (k && rot ? " and " : "")
+        String what = (k
+                        ? String.format(Locale.ROOT, "K by %+.0f %% (%s to %s)", 100 * share, num(kBefore), num(kAfter))
+                        : "")
+                + (k && rot ? " and " : "")
                 + (rot ? String.format(Locale.ROOT, "the rotation by %+.1f deg", turn) : "");
-        return implausible("the fit moves %s, more than %s %% / %s deg: check the control points (times and places)",
+        return implausible(
+                "the fit moves %s, more than %s %% / %s deg: check the control points (times and places)",
                 what, num(100 * FIT_K_SHARE), num(FIT_ROTATION_DEG));
     }
 
@@ -102,11 +114,13 @@ public final class Plausibility {
      */
     public static Optional<Finding> timeInSession(double timeS, double sessionEndS) {
         if (!Double.isFinite(timeS) || timeS < 0) {
-            return impossible("t = %s s is before the session started (times are seconds since it started)", num(timeS));
+            return impossible(
+                    "t = %s s is before the session started (times are seconds since it started)", num(timeS));
         }
         if (timeS > sessionEndS + SESSION_SLACK_S) {
-            return impossible("t = %s s is after the session ended (its last line is at %s s)", num(timeS),
-                    String.format(Locale.ROOT, "%.1f", sessionEndS));
+            return impossible(
+                    "t = %s s is after the session ended (its last line is at %s s)",
+                    num(timeS), String.format(Locale.ROOT, "%.1f", sessionEndS));
         }
         return Optional.empty();
     }
@@ -138,7 +152,10 @@ public final class Plausibility {
         if (v == Math.rint(v) && Math.abs(v) < 1e15) {
             return Long.toString((long) v);
         }
-        return new java.math.BigDecimal(v).round(new java.math.MathContext(4)).stripTrailingZeros().toPlainString();
+        return new java.math.BigDecimal(v)
+                .round(new java.math.MathContext(4))
+                .stripTrailingZeros()
+                .toPlainString();
     }
 
     private static Optional<Finding> impossible(String format, Object... args) {

@@ -45,9 +45,21 @@ public final class PreparedSession {
     private final double calibEndS;
     private final CircleRefit.Pitch circlePitch;
 
-    PreparedSession(SessionLines lines, List<Long> implausible, DetectedSteps steps, StepTable table, double[] hx,
-                    double[] hy, double[] hz, double[] hxStride, double[] hyStride, double sampleRateHz,
-                    boolean headerReceived, double calibStartS, double calibEndS, CircleRefit.Pitch circlePitch) {
+    PreparedSession(
+            SessionLines lines,
+            List<Long> implausible,
+            DetectedSteps steps,
+            StepTable table,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            double[] hxStride,
+            double[] hyStride,
+            double sampleRateHz,
+            boolean headerReceived,
+            double calibStartS,
+            double calibEndS,
+            CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
         this.steps = steps;
@@ -129,8 +141,9 @@ public final class PreparedSession {
 
     /** Calibration from the session's own calibration walk. */
     public CompassCalibration calibrateFromWalk(CompassCalibrator.Method method) {
-        double[] span = calibrationSpanS().orElseThrow(() -> new CalibrationException(
-                "session " + key().label() + " has no calibration walk ('E' lines code 1 and 2); give --from/--to"));
+        double[] span = calibrationSpanS()
+                .orElseThrow(() -> new CalibrationException("session " + key().label()
+                        + " has no calibration walk ('E' lines code 1 and 2); give --from/--to"));
         return calibrate(span[0], span[1], method);
     }
 
@@ -157,8 +170,8 @@ public final class PreparedSession {
             return new AutoCalibration(base, note);
         }
         CalibrationRefiner.Result r = refineOverWalk(base, calibStartS, calibEndS);
-        return new AutoCalibration(r.calibration(), r.refined() ? note + ", " + r.reason() : note + "; not refined: "
-                + r.reason());
+        return new AutoCalibration(
+                r.calibration(), r.refined() ? note + ", " + r.reason() : note + "; not refined: " + r.reason());
     }
 
     /**
@@ -171,19 +184,34 @@ public final class PreparedSession {
         Field f = field(fromS, toS, false, hx, hy);
         Field s = field(fromS, toS, false, hxStride, hyStride);
         CompassCalibration fit = Double.isNaN(fromS) ? null : refitCircle(fromS, toS);
-        CompassCalibration circle = fit == null ? null : new CompassCalibration(fit.xsf(), fit.ysf(), fit.xoff(),
-                fit.yoff(), base.method().equals("circle") ? "circle" : base.method() + "+circle", fit.xy());
+        CompassCalibration circle = fit == null
+                ? null
+                : new CompassCalibration(
+                        fit.xsf(),
+                        fit.ysf(),
+                        fit.xoff(),
+                        fit.yoff(),
+                        base.method().equals("circle") ? "circle" : base.method() + "+circle",
+                        fit.xy());
         CompassCalibration b = circle != null ? circle : base;
         int evidence = Double.isNaN(fromS) ? 0 : count(fromS, toS, true);
-        CalibrationRefiner.Result r = CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(),
-                evidence, circle != null);
+        CalibrationRefiner.Result r =
+                CalibrationRefiner.refine(b, f.hx(), f.hy(), f.count(), s.hx(), s.hy(), evidence, circle != null);
         if (circle == null || (r.refined() && r.allHeadings())) {
             return r; // the walk's own ellipse stands on its own: the circle only placed the cut around it
         }
-        String note = String.format(Locale.ROOT, "calibration circle re-fitted (a conic through its stride means%s)",
+        String note = String.format(
+                Locale.ROOT,
+                "calibration circle re-fitted (a conic through its stride means%s)",
                 circlePitch.radians() != 0 ? ", " + circlePitch.note() : "; " + circlePitch.note());
-        return new CalibrationRefiner.Result(r.calibration(), true, r.points(), r.shiftUt(), r.radiusUt(),
-                r.allHeadings(), note + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
+        return new CalibrationRefiner.Result(
+                r.calibration(),
+                true,
+                r.points(),
+                r.shiftUt(),
+                r.radiusUt(),
+                r.allHeadings(),
+                note + (r.refined() ? "; " + r.reason() : "; walk: " + r.reason()));
     }
 
     /**
@@ -201,8 +229,7 @@ public final class PreparedSession {
     }
 
     /** The first {@code count} entries of hx, hy, hz: step extrema picked by {@link #field}. */
-    private record Field(double[] hx, double[] hy, double[] hz, int count) {
-    }
+    private record Field(double[] hx, double[] hy, double[] hz, int count) {}
 
     /**
      * The step extrema inside {@code [fromS, toS]} ({@code inside}) or outside it (NaN bounds: an
@@ -263,8 +290,7 @@ public final class PreparedSession {
     }
 
     /** An automatic calibration and how it came about. */
-    public record AutoCalibration(CompassCalibration calibration, String note) {
-    }
+    public record AutoCalibration(CompassCalibration calibration, String note) {}
 
     /** Tilt-compensated (Hx, Hy), microtesla, of every step extremum: [2i] maximum, [2i+1] minimum of step i. */
     public double[][] horizontalField() {
@@ -284,8 +310,8 @@ public final class PreparedSession {
      * Returns {NaN, NaN} when there is no mark, or the turn is not found, or a lone mark and no headings
      * ({@code hx} null).
      */
-    static double[] findCalibrationSpan(List<Line> lines, long[] seq, double rate, DetectedSteps steps, double[] hx,
-                                        double[] hy) {
+    static double[] findCalibrationSpan(
+            List<Line> lines, long[] seq, double rate, DetectedSteps steps, double[] hx, double[] hy) {
         double start = Double.NaN;
         double loneStart = Double.NaN;
         double loneEnd = Double.NaN;
@@ -351,6 +377,7 @@ public final class PreparedSession {
     static final double WALKING_AFTER_HOLE_S = 1.0;
     /** Walking that turns less than this a step is no calibration circle (r = 1.5 m: about 27 deg a step). */
     static final double STRAIGHT_TURN = Math.toRadians(10);
+
     static final int STRAIGHT_STEPS = 4;
 
     /**
@@ -366,8 +393,8 @@ public final class PreparedSession {
      * or no longer turning at the bout's end) the circle ends where the heading last completed a whole
      * turn: a circle walked twice is not cut at its first.
      */
-    private static double[] turnSpan(double[] t, long[] es, double[] hx, double[] hy, double from, int dir,
-                                     Holes holes) {
+    private static double[] turnSpan(
+            double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes) {
         int n = t.length;
         double[] turnAt = new double[n];
         double[] timeAt = new double[n];
@@ -410,10 +437,15 @@ public final class PreparedSession {
             double[] hole = holes.largest(es[prev], farSeq, dir);
             double edge = hole == null ? Double.NaN : hole[1];
             int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
-            if (hole != null && next >= 0 && next < n && ahead >= 0 && ahead < n
-                    && Math.abs(t[next] - hole[1]) < WALKING_AFTER_HOLE_S && noPause(t, next, ahead)
+            if (hole != null
+                    && next >= 0
+                    && next < n
+                    && ahead >= 0
+                    && ahead < n
+                    && Math.abs(t[next] - hole[1]) < WALKING_AFTER_HOLE_S
+                    && noPause(t, next, ahead)
                     && Math.abs(Angles.shortestArc(Math.atan2(hy[next], hx[next]), Math.atan2(hy[ahead], hx[ahead])))
-                    < STRAIGHT_STEPS * STRAIGHT_TURN) {
+                            < STRAIGHT_STEPS * STRAIGHT_TURN) {
                 // the hole runs into walking that goes straight, not round the circle: the next walk's start; the hole
                 // holds the circle's end, the stand and that start, so the lost mark lies inside it and its middle is
                 // the stand (the steps inferred there are placed at each bout's own side of it)
@@ -455,6 +487,7 @@ public final class PreparedSession {
 
     /** The end of a bout is the circle's when the heading turned at least {@link #TURNING_MIN_DEG} in its last this, s. */
     static final double TURNING_S = 3.0;
+
     static final double TURNING_MIN_DEG = 30.0;
 
     /** Holes of lost lines in the received lineSeq, for the calibration walk's edges. */
@@ -479,7 +512,9 @@ public final class PreparedSession {
                 long lost = Math.abs(seq[j + dir] - seq[j]) - 1;
                 if (lost > most) {
                     most = lost;
-                    at = new double[] {lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate};
+                    at = new double[] {
+                        lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate
+                    };
                 }
             }
             return at;

@@ -14,6 +14,5 @@ package org.netconsole.core.dr;
  * @param outliers          of those, steps left out as not pointing along the walk (weight 0)
  * @param scatterDeg        robust per-step scatter (1.4826 median absolute deviation), degrees
  */
-public record RotationEstimate(double rotationDeg, double standardErrorDeg, int steps, int outliers,
-                               double scatterDeg) {
-}
+public record RotationEstimate(
+        double rotationDeg, double standardErrorDeg, int steps, int outliers, double scatterDeg) {}

@@ -13,15 +13,19 @@ import org.netconsole.core.trajectory.TrajectoryParams;
  * @param calibrationNote  how the calibration was chosen, e.g. why AUTO fell back to none
  * @param disturbances     the magnetically disturbed stretches of {@code trajectory}
  */
-public record SessionResult(PreparedSession session, TrajectoryParams params, Trajectory trajectory,
-                            String calibrationNote, DisturbanceReport disturbances) {
+public record SessionResult(
+        PreparedSession session,
+        TrajectoryParams params,
+        Trajectory trajectory,
+        String calibrationNote,
+        DisturbanceReport disturbances) {
     /** With the disturbances worked out again for these knobs (one more run of steps 3-6). */
-    public SessionResult(PreparedSession session, TrajectoryParams params, Trajectory trajectory, String calibrationNote) {
+    public SessionResult(
+            PreparedSession session, TrajectoryParams params, Trajectory trajectory, String calibrationNote) {
         this(session, params, trajectory, calibrationNote, session.table().disturbances(params));
     }
 
     public CompassCalibration calibration() {
         return params.calibration();
     }
-
 }

@@ -2,8 +2,7 @@ package org.netconsole.core.heading;
 
 /** Angle helpers; radians inside, degrees at the interfaces. */
 public final class Angles {
-    private Angles() {
-    }
+    private Angles() {}
 
     /** The signed difference b - a along the shorter arc, in (-pi, pi]. */
     public static double shortestArc(double a, double b) {
@@ -43,8 +42,27 @@ public final class Angles {
             base = Math.PI / 4;
         }
         double z2 = z * z;
-        double p = z * (1 + z2 * (-1.0 / 3 + z2 * (1.0 / 5 + z2 * (-1.0 / 7 + z2 * (1.0 / 9 + z2 * (-1.0 / 11
-                + z2 * (1.0 / 13 + z2 * (-1.0 / 15 + z2 * (1.0 / 17)))))))));
+        double p = z
+                * (1
+                        + z2
+                                * (-1.0 / 3
+                                        + z2
+                                                * (1.0 / 5
+                                                        + z2
+                                                                * (-1.0 / 7
+                                                                        + z2
+                                                                                * (1.0 / 9
+                                                                                        + z2
+                                                                                                * (-1.0 / 11
+                                                                                                        + z2
+                                                                                                                * (1.0
+                                                                                                                                / 13
+                                                                                                                        + z2
+                                                                                                                                * (-1.0
+                                                                                                                                                / 15
+                                                                                                                                        + z2
+                                                                                                                                                * (1.0
+                                                                                                                                                        / 17)))))))));
         double a = base + p;
         if (swap) {
             a = Math.PI / 2 - a;

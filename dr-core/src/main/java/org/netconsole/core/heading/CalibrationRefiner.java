@@ -50,6 +50,7 @@ public final class CalibrationRefiner {
      * centre, though not its shape; two directions (out and back, an L) do not.
      */
     public static final int MAX_EMPTY_SECTORS = 3;
+
     static final double OUTLIER_MADS = 4.0;
     static final double MAX_SHIFT_OF_RADIUS = 0.25;
     static final double MAX_RATIO_CHANGE = 0.15;
@@ -77,12 +78,16 @@ public final class CalibrationRefiner {
      * @param allHeadings whether the walk filled every heading (an ellipse of its own), not only a centre
      * @param reason      why not, when not refined; else a one-line summary
      */
-    public record Result(CompassCalibration calibration, boolean refined, int points, double shiftUt, double radiusUt,
-                         boolean allHeadings, String reason) {
-    }
+    public record Result(
+            CompassCalibration calibration,
+            boolean refined,
+            int points,
+            double shiftUt,
+            double radiusUt,
+            boolean allHeadings,
+            String reason) {}
 
-    private CalibrationRefiner() {
-    }
+    private CalibrationRefiner() {}
 
     /** An ellipse of any orientation when the walk filled every sector, else a circle (the centre only). */
     private static EllipseFit.Ring ring(double[] x, double[] y, double[] w, boolean allHeadings) {
@@ -143,8 +148,8 @@ public final class CalibrationRefiner {
      * sectors between them with its corners, where a stride mean cuts the chord of the turn (3% inside the
      * ring for 45 deg a stride).
      */
-    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy,
-                                int baseEvidence) {
+    public static Result refine(
+            CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy, int baseEvidence) {
         return refine(base, hx, hy, n, sx, sy, baseEvidence, false);
     }
 
@@ -156,8 +161,15 @@ public final class CalibrationRefiner {
      * {@link #LEVELLED_EVIDENCE_FACTOR} times its extrema (one lap of a small circle is no better evidence than the
      * calibration circle, and it is walked leaning all the way).
      */
-    public static Result refine(CompassCalibration base, double[] hx, double[] hy, int n, double[] sx, double[] sy,
-                                int baseEvidence, boolean levelledCircle) {
+    public static Result refine(
+            CompassCalibration base,
+            double[] hx,
+            double[] hy,
+            int n,
+            double[] sx,
+            double[] sy,
+            int baseEvidence,
+            boolean levelledCircle) {
         double[] x = new double[n];
         double[] y = new double[n];
         for (int i = 0; i < n; i++) {
@@ -184,20 +196,55 @@ public final class CalibrationRefiner {
         int emptyRun = longestEmptyRun(count);
         boolean allHeadings = emptyRun == 0;
         if (levelledCircle && allHeadings && n < LEVELLED_EVIDENCE_FACTOR * baseEvidence) {
-            return new Result(base, false, n, 0, Double.NaN, true, String.format(Locale.ROOT, "the walk goes through "
-                    + "every heading but with %d extrema against the calibration circle's %d: the circle, levelled "
-                    + "with the walk, stands", n, baseEvidence));
+            return new Result(
+                    base,
+                    false,
+                    n,
+                    0,
+                    Double.NaN,
+                    true,
+                    String.format(
+                            Locale.ROOT,
+                            "the walk goes through "
+                                    + "every heading but with %d extrema against the calibration circle's %d: the circle, levelled "
+                                    + "with the walk, stands",
+                            n,
+                            baseEvidence));
         }
         if (!allHeadings && emptyRun <= MAX_EMPTY_SECTORS && levelledCircle) {
-            return new Result(base, false, n, 0, Double.NaN, false, String.format(Locale.ROOT, "the walk goes round "
-                    + "the compass in a few directions (at most %d deg without any), not every heading: the calibration "
-                    + "circle, levelled with the walk, stands", emptyRun * 360 / SECTORS));
+            return new Result(
+                    base,
+                    false,
+                    n,
+                    0,
+                    Double.NaN,
+                    false,
+                    String.format(
+                            Locale.ROOT,
+                            "the walk goes round "
+                                    + "the compass in a few directions (at most %d deg without any), not every heading: the calibration "
+                                    + "circle, levelled with the walk, stands",
+                            emptyRun * 360 / SECTORS));
         }
         if (emptyRun > MAX_EMPTY_SECTORS) {
-            return new Result(base, false, n, 0, Double.NaN, false, String.format(Locale.ROOT,
-                    "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
-                            + "without any)", (int) Arrays.stream(count).filter(c -> c >= MIN_PER_SECTOR).count(),
-                    SECTORS, 360 / SECTORS, MIN_PER_SECTOR, emptyRun * 360 / SECTORS));
+            return new Result(
+                    base,
+                    false,
+                    n,
+                    0,
+                    Double.NaN,
+                    false,
+                    String.format(
+                            Locale.ROOT,
+                            "the walk does not go round the compass (%d of %d sectors of %d deg with %d+ extrema, %d deg "
+                                    + "without any)",
+                            (int) Arrays.stream(count)
+                                    .filter(c -> c >= MIN_PER_SECTOR)
+                                    .count(),
+                            SECTORS,
+                            360 / SECTORS,
+                            MIN_PER_SECTOR,
+                            emptyRun * 360 / SECTORS));
         }
         if (allHeadings && sx != null) {
             // the ellipse from the stride means, cut around the base's ring as the single extrema were
@@ -270,12 +317,24 @@ public final class CalibrationRefiner {
         double scatter = ringScatter(e, x, y, w);
         boolean outweighs = allHeadings && used >= EVIDENCE_FACTOR * baseEvidence && scatter <= MAX_CLEAN_SCATTER;
         if (hasBase && differs && !outweighs) {
-            String evidence = baseEvidence < UNKNOWN_EVIDENCE ? String.format(Locale.ROOT, "%d walking extrema against "
-                    + "%d, ", used, baseEvidence) : "";
-            return new Result(base, false, used, shift, radius, allHeadings, String.format(Locale.ROOT,
-                    "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f, %sits "
-                            + "scatter %.1f%% of the radius): kept the calibration walk's", shift, ratio, evidence,
-                    100 * scatter));
+            String evidence = baseEvidence < UNKNOWN_EVIDENCE
+                    ? String.format(Locale.ROOT, "%d walking extrema against " + "%d, ", used, baseEvidence)
+                    : "";
+            return new Result(
+                    base,
+                    false,
+                    used,
+                    shift,
+                    radius,
+                    allHeadings,
+                    String.format(
+                            Locale.ROOT,
+                            "the walk's field differs from the calibration walk's (centre %.2f uT away, axis ratio %.3f, %sits "
+                                    + "scatter %.1f%% of the radius): kept the calibration walk's",
+                            shift,
+                            ratio,
+                            evidence,
+                            100 * scatter));
         }
         // The ring after the base is (B h + b - c)^T Q (B h + b - c) = 1 with B the base's (symmetric)
         // matrix: in the raw field, centre B^-1 (c - b) and shape B Q B. Its correction is the symmetric
@@ -286,14 +345,36 @@ public final class CalibrationRefiner {
         double[] cRaw = b.solve(e.cx() - base.xoff(), e.cy() - base.yoff());
         Sym2 t = qRaw.sqrt().scale(1 / Math.sqrt(qRaw.minEigenvalue()));
         double[] off = t.times(-cRaw[0], -cRaw[1]);
-        CompassCalibration c = new CompassCalibration(t.a(), t.d(), off[0], off[1],
-                hasBase ? base.method() + "+walk" : "walk", t.b());
-        return new Result(c, true, used, shift, radius, allHeadings, allHeadings ? String.format(Locale.ROOT,
-                "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f%s", used, shift,
-                ratio, differs ? String.format(Locale.ROOT, " (against %d on the calibration walk: the walk's evidence "
-                        + "outweighs it)", baseEvidence) : "") : String.format(Locale.ROOT, "centre refined over %d "
-                + "walking extrema in headings round the compass (at most %d deg without any): moved %.2f uT", used,
-                emptyRun * 360 / SECTORS, shift));
+        CompassCalibration c =
+                new CompassCalibration(t.a(), t.d(), off[0], off[1], hasBase ? base.method() + "+walk" : "walk", t.b());
+        return new Result(
+                c,
+                true,
+                used,
+                shift,
+                radius,
+                allHeadings,
+                allHeadings
+                        ? String.format(
+                                Locale.ROOT,
+                                "refined over %d walking extrema in all headings: centre moved %.2f uT, axis ratio %.3f%s",
+                                used,
+                                shift,
+                                ratio,
+                                differs
+                                        ? String.format(
+                                                Locale.ROOT,
+                                                " (against %d on the calibration walk: the walk's evidence "
+                                                        + "outweighs it)",
+                                                baseEvidence)
+                                        : "")
+                        : String.format(
+                                Locale.ROOT,
+                                "centre refined over %d "
+                                        + "walking extrema in headings round the compass (at most %d deg without any): moved %.2f uT",
+                                used,
+                                emptyRun * 360 / SECTORS,
+                                shift));
     }
 
     /** Median relative distance of the weighted points from the ring: a clean walk's field lies on it. */

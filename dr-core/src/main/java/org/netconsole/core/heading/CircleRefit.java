@@ -31,6 +31,7 @@ public final class CircleRefit {
     public static final int MIN_POINTS = 12;
     /** Heading sectors for the walk's Hz, and the fewest stride means that make one count. */
     static final int SECTORS = 12;
+
     static final int MIN_PER_SECTOR = 6;
     /** Largest pitch shift taken, as a share of the ring's radius (1.5 deg of pitch is about 5%). */
     static final double MAX_SHIFT_OF_RADIUS = 0.10;
@@ -51,8 +52,7 @@ public final class CircleRefit {
         }
     }
 
-    private CircleRefit() {
-    }
+    private CircleRefit() {}
 
     /** The circle's ring through its stride means (first {@code n}; NaN: none) as a calibration; null if none fits. */
     public static CompassCalibration refit(double[] sx, double[] sy, int n) {
@@ -69,8 +69,17 @@ public final class CircleRefit {
      * single extrema {@code (hx, hy, hz)} (its Hz swing and radius; first {@code nc} of each), and the walk's
      * stride means {@code (wx, wy, wz)} (first {@code nw}).
      */
-    public static Pitch pitch(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
-                              double[] wy, double[] wz, int nw) {
+    public static Pitch pitch(
+            double[] sx,
+            double[] sy,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            int nc,
+            double[] wx,
+            double[] wy,
+            double[] wz,
+            int nw) {
         return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, new boolean[wx.length], nw);
     }
 
@@ -82,8 +91,18 @@ public final class CircleRefit {
      * walk's stride means the first {@code nw} of {@code (wx, wy, wz)} not marked in {@code skip} (the circle's own),
      * evenly sampled down to {@link #WALK_SAMPLE}.
      */
-    public static Pitch pitch(double[] sx, double[] sy, double[] hx, double[] hy, double[] hz, int nc, double[] wx,
-                              double[] wy, double[] wz, boolean[] skip, int nw) {
+    public static Pitch pitch(
+            double[] sx,
+            double[] sy,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            int nc,
+            double[] wx,
+            double[] wy,
+            double[] wz,
+            boolean[] skip,
+            int nw) {
         double[][] p = finite(sx, sy, nc);
         EllipseFit.Ring ring = p[0].length < MIN_POINTS ? null : robustConic(p[0], p[1]);
         if (ring == null) {
@@ -117,7 +136,11 @@ public final class CircleRefit {
         int step = Math.max(1, nw / WALK_SAMPLE);
         for (int j = 0; j < nw; j++) {
             sectorOf[j] = -1;
-            if (j % step != 0 || skip[j] || Double.isNaN(wx[j]) || Double.isNaN(wz[j]) || turning(cal, wx, wy, skip, j)) {
+            if (j % step != 0
+                    || skip[j]
+                    || Double.isNaN(wx[j])
+                    || Double.isNaN(wz[j])
+                    || turning(cal, wx, wy, skip, j)) {
                 continue;
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
@@ -172,12 +195,25 @@ public final class CircleRefit {
         }
         double shift = -swing[0] / radius * e;
         if (!(Math.abs(shift) <= MAX_SHIFT_OF_RADIUS * radius)) {
-            return Pitch.none(sectors, String.format(Locale.ROOT, "the calibration circle's pitch against the walk's "
-                    + "(%.2f uT) is implausible: not taken", shift));
+            return Pitch.none(
+                    sectors,
+                    String.format(
+                            Locale.ROOT,
+                            "the calibration circle's pitch against the walk's "
+                                    + "(%.2f uT) is implausible: not taken",
+                            shift));
         }
-        return new Pitch(shift / swing[0], shift, sectors, String.format(Locale.ROOT, "calibration circle pitched "
-                + "%+.2f deg against the walk (its Hz in %d heading sectors): centre %+.2f uT along X",
-                Math.toDegrees(shift / swing[0]), sectors, shift));
+        return new Pitch(
+                shift / swing[0],
+                shift,
+                sectors,
+                String.format(
+                        Locale.ROOT,
+                        "calibration circle pitched "
+                                + "%+.2f deg against the walk (its Hz in %d heading sectors): centre %+.2f uT along X",
+                        Math.toDegrees(shift / swing[0]),
+                        sectors,
+                        shift));
     }
 
     /** Most a walk's heading may turn over a stride for its Hz to be the walk's attitude's (a bend of 7 m). */
@@ -194,7 +230,8 @@ public final class CircleRefit {
         if (a < 0 || b >= wx.length || skip[a] || skip[b] || Double.isNaN(wx[a]) || Double.isNaN(wx[b])) {
             return true;
         }
-        double d = Angles.shortestArc(Math.atan2(cal.y(wx[a], wy[a]), cal.x(wx[a], wy[a])),
+        double d = Angles.shortestArc(
+                Math.atan2(cal.y(wx[a], wy[a]), cal.x(wx[a], wy[a])),
                 Math.atan2(cal.y(wx[b], wy[b]), cal.x(wx[b], wy[b])));
         return Math.abs(Math.toDegrees(d)) > 2 * MAX_STRIDE_TURN_DEG;
     }

@@ -14,8 +14,13 @@ public record CompassCalibration(double xsf, double ysf, double xoff, double yof
     public static final CompassCalibration NONE = new CompassCalibration(1, 1, 0, 0, "none");
 
     public CompassCalibration {
-        if (!(xsf > 0) || !(ysf > 0) || !Double.isFinite(xsf) || !Double.isFinite(ysf) || !Double.isFinite(xoff)
-                || !Double.isFinite(yoff) || !Double.isFinite(xy)) {
+        if (!(xsf > 0)
+                || !(ysf > 0)
+                || !Double.isFinite(xsf)
+                || !Double.isFinite(ysf)
+                || !Double.isFinite(xoff)
+                || !Double.isFinite(yoff)
+                || !Double.isFinite(xy)) {
             throw new IllegalArgumentException("calibration needs positive finite scale factors and finite offsets");
         }
         if (!(xsf * ysf - xy * xy > 0)) {

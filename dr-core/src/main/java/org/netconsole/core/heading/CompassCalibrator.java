@@ -35,10 +35,13 @@ public final class CompassCalibrator {
      * levelled with the walk's ({@link CircleRefit}): the gait's attitude cancelled, which a circle at walking speed
      * needs (docs/ACCURACY.md "Issue 12 section 1"); here, without stride means, it is the percentile method.
      */
-    public enum Method { PERCENTILE, ELLIPSE, CIRCLE }
-
-    private CompassCalibrator() {
+    public enum Method {
+        PERCENTILE,
+        ELLIPSE,
+        CIRCLE
     }
+
+    private CompassCalibrator() {}
 
     /** Calibration from (Hx, Hy) alone, with no tilt-bias correction. */
     public static CompassCalibration calibrate(double[] hx, double[] hy, int n, Method method) {
@@ -203,9 +206,11 @@ public final class CompassCalibrator {
         // Turning through all headings puts the points on a ring; walking one way (with its yaw sway)
         // gives a blob or a short arc, whose angles seen from its own middle go all round too.
         if (inside > MAX_INSIDE_SHARE * x.length) {
-            throw new CalibrationException(String.format(java.util.Locale.ROOT,
+            throw new CalibrationException(String.format(
+                    java.util.Locale.ROOT,
                     "calibration span does not cover all headings: the field does not trace a circle "
-                            + "(%.0f%% of the points near its centre); walk a full small circle", 100.0 * inside / x.length));
+                            + "(%.0f%% of the points near its centre); walk a full small circle",
+                    100.0 * inside / x.length));
         }
         Arrays.sort(a);
         double gap = a[0] + 2 * Math.PI - a[a.length - 1];
@@ -214,9 +219,12 @@ public final class CompassCalibrator {
         }
         double gapDeg = Math.toDegrees(gap);
         if (gapDeg > MAX_HEADING_GAP_DEG) {
-            throw new CalibrationException(String.format(java.util.Locale.ROOT,
+            throw new CalibrationException(String.format(
+                    java.util.Locale.ROOT,
                     "calibration span does not cover all headings: %.0f degrees of the circle are missing "
-                            + "(at most %.0f allowed); walk a full small circle", gapDeg, MAX_HEADING_GAP_DEG));
+                            + "(at most %.0f allowed); walk a full small circle",
+                    gapDeg,
+                    MAX_HEADING_GAP_DEG));
         }
     }
 
@@ -225,7 +233,8 @@ public final class CompassCalibrator {
         java.util.Arrays.fill(w, 1.0);
         double[] e = EllipseFit.fit(x, y, w);
         if (e == null) {
-            throw new CalibrationException("calibration span does not fit an ellipse (field disturbed during the walk?)");
+            throw new CalibrationException(
+                    "calibration span does not fit an ellipse (field disturbed during the walk?)");
         }
         double xsf = Math.max(1, e[3] / e[2]);
         double ysf = Math.max(1, e[2] / e[3]);

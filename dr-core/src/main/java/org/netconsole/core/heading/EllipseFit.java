@@ -2,8 +2,7 @@ package org.netconsole.core.heading;
 
 /** Weighted least-squares rings: an axis-aligned ellipse (the model a static calibration can undo) or a circle. */
 final class EllipseFit {
-    private EllipseFit() {
-    }
+    private EllipseFit() {}
 
     /** The regressors of one point in the frame. */
     private interface Terms {

@@ -2,8 +2,7 @@ package org.netconsole.core.heading;
 
 /** Small dense linear systems of the calibration fits. */
 final class LinearSolve {
-    private LinearSolve() {
-    }
+    private LinearSolve() {}
 
     /** Gauss-Jordan with partial pivoting on an n x (n+1) augmented matrix; null if singular. */
     static double[] solve(double[][] m) {

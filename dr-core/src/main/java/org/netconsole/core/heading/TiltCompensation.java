@@ -59,12 +59,11 @@ public final class TiltCompensation {
      */
     public static final int EDGE_EXTREMA = 4;
 
-    private TiltCompensation() {
-    }
+    private TiltCompensation() {}
 
     /** {@link #compensate(List, double, double, boolean[], double[], double[], double[])} with no line lost. */
-    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double[] hx, double[] hy,
-                                  double[] hz) {
+    public static void compensate(
+            List<Extremum> ext, double maxGapTicks, double sampleRateHz, double[] hx, double[] hy, double[] hz) {
         compensate(ext, maxGapTicks, sampleRateHz, new boolean[ext.size()], hx, hy, hz);
     }
 
@@ -75,8 +74,14 @@ public final class TiltCompensation {
      * {@code lostBefore[k]}: lines were lost between extremum k-1 and k, so a gap there is the radio's,
      * not a stop (the walker did not start or stop there).
      */
-    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, boolean[] lostBefore,
-                                  double[] hx, double[] hy, double[] hz) {
+    public static void compensate(
+            List<Extremum> ext,
+            double maxGapTicks,
+            double sampleRateHz,
+            boolean[] lostBefore,
+            double[] hx,
+            double[] hy,
+            double[] hz) {
         compensate(ext, maxGapTicks, sampleRateHz, Weinberg.DEFAULT_K, lostBefore, null, hx, hy, hz);
     }
 
@@ -87,8 +92,16 @@ public final class TiltCompensation {
      * calibration that centres its ring); null: from a first pass of uncalibrated headings, tilted by the very
      * turn being corrected.
      */
-    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double weinbergK,
-                                  boolean[] lostBefore, double[] psi, double[] hx, double[] hy, double[] hz) {
+    public static void compensate(
+            List<Extremum> ext,
+            double maxGapTicks,
+            double sampleRateHz,
+            double weinbergK,
+            boolean[] lostBefore,
+            double[] psi,
+            double[] hx,
+            double[] hy,
+            double[] hz) {
         compensate(ext, maxGapTicks, sampleRateHz, weinbergK, lostBefore, null, psi, hx, hy, hz);
     }
 
@@ -98,9 +111,17 @@ public final class TiltCompensation {
      * replaced by {@code psi} wherever that is given and not NaN (the circle's own, converged); with
      * {@code turnCal} null, {@code psi} (if given) stands for all and there is no first pass.
      */
-    public static void compensate(List<Extremum> ext, double maxGapTicks, double sampleRateHz, double weinbergK,
-                                  boolean[] lostBefore, CompassCalibration turnCal, double[] psiGiven, double[] hx,
-                                  double[] hy, double[] hz) {
+    public static void compensate(
+            List<Extremum> ext,
+            double maxGapTicks,
+            double sampleRateHz,
+            double weinbergK,
+            boolean[] lostBefore,
+            CompassCalibration turnCal,
+            double[] psiGiven,
+            double[] hx,
+            double[] hy,
+            double[] hz) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext); // read in place: a day's walk has 700,000
         double[] psi = turnCal == null ? psiGiven : null;
@@ -139,7 +160,8 @@ public final class TiltCompensation {
             CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
             for (int j = 0; j < n; j++) {
                 project(cols, j, ux[j], uy[j], uz[j], hx, hy, hz);
-                psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j]) ? psiGiven[j]
+                psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j])
+                        ? psiGiven[j]
                         : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
             }
             System.arraycopy(gx, 0, ux, 0, n);
@@ -242,8 +264,8 @@ public final class TiltCompensation {
      * Gravity of the extrema whose stride means reach into the {@link #EDGE_EXTREMA} at a bout's start
      * or end taken from the first (last) stride mean clear of them, in bouts long enough to have one.
      */
-    private static void steadyGravityAtBoutEdges(boolean[] lostBefore, int[] boutStart, int[] boutEnd, double[] gx,
-                                                 double[] gy, double[] gz) {
+    private static void steadyGravityAtBoutEdges(
+            boolean[] lostBefore, int[] boutStart, int[] boutEnd, double[] gx, double[] gy, double[] gz) {
         int n = gx.length;
         for (int k = 0; k < n; k++) {
             // a bout the radio cut (lines lost across the gap) did not start or stop there
@@ -299,8 +321,8 @@ public final class TiltCompensation {
         return acc;
     }
 
-    private static void strideMean(double[][] acc, int k, int boutStart, int boutEnd, double[] gx, double[] gy,
-                                   double[] gz) {
+    private static void strideMean(
+            double[][] acc, int k, int boutStart, int boutEnd, double[] gx, double[] gy, double[] gz) {
         double x = 0;
         double y = 0;
         double z = 0;
@@ -340,8 +362,8 @@ public final class TiltCompensation {
     }
 
     /** ALGORITHM.md section 4 steps 1-2 with gravity (gx, gy, gz). */
-    private static void project(ExtremumColumns e, int k, double gx, double gy, double gz, double[] hx, double[] hy,
-                                double[] hzOut) {
+    private static void project(
+            ExtremumColumns e, int k, double gx, double gy, double gz, double[] hx, double[] hy, double[] hzOut) {
         double norm = Math.sqrt(gx * gx + gy * gy + gz * gz);
         double wx = gx / norm;
         double wy = gy / norm;

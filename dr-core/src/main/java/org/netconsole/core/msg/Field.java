@@ -17,8 +17,16 @@ package org.netconsole.core.msg;
  * @param scale  physical value per count (1 when the field is a count or an id)
  * @param unit   the physical unit of {@code value * scale}, "" when none
  */
-public record Field(String name, String label, int offset, int width, boolean signed, long min, long max,
-                    double scale, String unit) {
+public record Field(
+        String name,
+        String label,
+        int offset,
+        int width,
+        boolean signed,
+        long min,
+        long max,
+        double scale,
+        String unit) {
 
     static Field u8(String name, int offset) {
         return of(name, offset, 1, false);
@@ -42,8 +50,8 @@ public record Field(String name, String label, int offset, int width, boolean si
 
     private static Field of(String name, int offset, int width, boolean signed) {
         long span = 1L << (8 * width);
-        return new Field(name, name, offset, width, signed, signed ? -span / 2 : 0, signed ? span / 2 - 1 : span - 1,
-                1, "");
+        return new Field(
+                name, name, offset, width, signed, signed ? -span / 2 : 0, signed ? span / 2 - 1 : span - 1, 1, "");
     }
 
     /** The same field holding only {@code min..max}, named {@code label} in the error. */

@@ -75,7 +75,11 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             }
             LineLayout.TICK.check(tick);
             // One test, no array: this runs for every line decoded, before the JIT has optimised it.
-            if ((short) ax != ax || (short) ay != ay || (short) az != az || (short) mx != mx || (short) my != my
+            if ((short) ax != ax
+                    || (short) ay != ay
+                    || (short) az != az
+                    || (short) mx != mx
+                    || (short) my != my
                     || (short) mz != mz) {
                 for (int v : new int[] {ax, ay, az, mx, my, mz}) {
                     Bytes.check("channel", v, Short.MIN_VALUE, Short.MAX_VALUE);
@@ -147,11 +151,24 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
         int tick = LineLayout.TICK.readInt(b, off);
         LineLayout l = LineLayout.of(b[off]);
         return switch (l) {
-            case HEADER -> new Header(tick, l.fields().read(0, b, off), l.fields().read(1, b, off), l.fields().read(2, b, off), l.fields().read(3, b, off),
-                    l.fields().get(4).read(b, off));
-            case MAX, MIN, RAW -> new Sample(l == LineLayout.MAX ? SampleKind.MAX : l == LineLayout.MIN ? SampleKind.MIN
-                    : SampleKind.RAW, tick, l.fields().read(0, b, off), l.fields().read(1, b, off), l.fields().read(2, b, off), l.fields().read(3, b, off),
-                    l.fields().read(4, b, off), l.fields().read(5, b, off));
+            case HEADER ->
+                new Header(
+                        tick,
+                        l.fields().read(0, b, off),
+                        l.fields().read(1, b, off),
+                        l.fields().read(2, b, off),
+                        l.fields().read(3, b, off),
+                        l.fields().get(4).read(b, off));
+            case MAX, MIN, RAW ->
+                new Sample(
+                        l == LineLayout.MAX ? SampleKind.MAX : l == LineLayout.MIN ? SampleKind.MIN : SampleKind.RAW,
+                        tick,
+                        l.fields().read(0, b, off),
+                        l.fields().read(1, b, off),
+                        l.fields().read(2, b, off),
+                        l.fields().read(3, b, off),
+                        l.fields().read(4, b, off),
+                        l.fields().read(5, b, off));
             case EVENT -> new Event(tick, l.fields().read(0, b, off));
         };
     }

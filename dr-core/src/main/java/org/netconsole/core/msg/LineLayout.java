@@ -13,8 +13,13 @@ import static org.netconsole.core.msg.Field.u8;
  * reads its names and values from it.
  */
 public enum LineLayout {
-    HEADER('H', u16("navmote", 4), u16("rateCentiHz", 6).range("rateCentiHz", 1, 0xFFFF).scaled(0.01, "Hz"),
-            i16("startXDm", 8).scaled(0.1, "m"), i16("startYDm", 10).scaled(0.1, "m"), u32("sessionStartGlobalMs", 12)),
+    HEADER(
+            'H',
+            u16("navmote", 4),
+            u16("rateCentiHz", 6).range("rateCentiHz", 1, 0xFFFF).scaled(0.01, "Hz"),
+            i16("startXDm", 8).scaled(0.1, "m"),
+            i16("startYDm", 10).scaled(0.1, "m"),
+            u32("sessionStartGlobalMs", 12)),
     MAX('M', channels()),
     MIN('m', channels()),
     RAW('R', channels()),
@@ -23,6 +28,7 @@ public enum LineLayout {
 
     /** The dump format's key of the kind byte, written as a one-character string. */
     public static final String KIND = "kind";
+
     public static final Field TICK = u24("tick", 1).range("tick", 0, Line.MAX_TICK);
 
     private static final LineLayout[] BY_KIND = new LineLayout[256];
@@ -43,9 +49,14 @@ public enum LineLayout {
 
     /** ax, ay, az in milli-g, mx, my, mz in units of 10 nT. */
     private static Field[] channels() {
-        return new Field[] {i16("ax", 4).scaled(0.001, "g"), i16("ay", 6).scaled(0.001, "g"),
-                i16("az", 8).scaled(0.001, "g"), i16("mx", 10).scaled(10, "nT"), i16("my", 12).scaled(10, "nT"),
-                i16("mz", 14).scaled(10, "nT")};
+        return new Field[] {
+            i16("ax", 4).scaled(0.001, "g"),
+            i16("ay", 6).scaled(0.001, "g"),
+            i16("az", 8).scaled(0.001, "g"),
+            i16("mx", 10).scaled(10, "nT"),
+            i16("my", 12).scaled(10, "nT"),
+            i16("mz", 14).scaled(10, "nT")
+        };
     }
 
     /** The layout of kind byte {@code kind}, or null for a kind the protocol does not define. */

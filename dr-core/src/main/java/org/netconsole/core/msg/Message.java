@@ -147,8 +147,18 @@ public sealed interface Message {
     }
 
     /** NetMote -> ... -> RelayMote: the node's view of the network. */
-    record Telemetry(int node, int parent, int hops, int rfPower, int seq, long globalTimeMs, int xDm, int yDm,
-                     int flags, List<Neighbour> neighbours) implements Message {
+    record Telemetry(
+            int node,
+            int parent,
+            int hops,
+            int rfPower,
+            int seq,
+            long globalTimeMs,
+            int xDm,
+            int yDm,
+            int flags,
+            List<Neighbour> neighbours)
+            implements Message {
         public static final int NO_PARENT = 0xFFFF;
         public static final int FLAG_RECEIVING_DUMP = 1;
         public static final int FLAG_EXFILTRATING = 2;
@@ -181,8 +191,8 @@ public sealed interface Message {
         public byte[] encodePayload() {
             MessageType t = MessageType.TELEMETRY;
             int n = neighbours.size();
-            byte[] b = t.encode(MessageType.NEIGHBOUR_SIZE * n, node, parent, hops, rfPower, seq, globalTimeMs, xDm,
-                    yDm, flags, n);
+            byte[] b = t.encode(
+                    MessageType.NEIGHBOUR_SIZE * n, node, parent, hops, rfPower, seq, globalTimeMs, xDm, yDm, flags, n);
             for (int i = 0; i < n; i++) {
                 int at = t.length() + MessageType.NEIGHBOUR_SIZE * i;
                 MessageType.NEIGHBOUR.get(0).write(b, at, neighbours.get(i).id());
@@ -270,7 +280,8 @@ public sealed interface Message {
 
         @Override
         public String toString() {
-            return "Raw[am=0x" + Integer.toHexString(am) + ", payload=" + HexFormat.of().formatHex(payload) + "]";
+            return "Raw[am=0x" + Integer.toHexString(am) + ", payload="
+                    + HexFormat.of().formatHex(payload) + "]";
         }
     }
 
@@ -295,7 +306,9 @@ public sealed interface Message {
 
         @Override
         public boolean equals(Object o) {
-            return o instanceof Malformed m && m.am == am && Arrays.equals(m.payload, payload)
+            return o instanceof Malformed m
+                    && m.am == am
+                    && Arrays.equals(m.payload, payload)
                     && m.reason.equals(reason);
         }
 

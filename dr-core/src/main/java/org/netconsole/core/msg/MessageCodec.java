@@ -10,8 +10,7 @@ import org.netconsole.core.wire.Packet;
  * {@link MessageType#problem} gives.
  */
 public final class MessageCodec {
-    private MessageCodec() {
-    }
+    private MessageCodec() {}
 
     /** The PROTOCOL.md name of an AM type, or null when the protocol does not define it. */
     public static String typeName(int am) {
@@ -35,19 +34,52 @@ public final class MessageCodec {
         }
         try {
             return switch (t) {
-                case NAV_PING -> new Message.NavPing(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0), t.fields().read(3, p, 0));
-                case NAV_PING_REPLY -> new Message.NavPingReply(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0));
-                case NAV_DUMP -> new Message.NavDump(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(3, p, 0),
-                        Line.decodeValid(p, t.lineAt()));
-                case NAV_DUMP_ACK -> new Message.NavDumpAck(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0),
-                        t.fields().read(3, p, 0));
-                case EXFIL -> new Message.Exfil(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0), t.fields().read(3, p, 0),
-                        t.fields().read(4, p, 0), Line.decodeValid(p, t.lineAt()));
+                case NAV_PING ->
+                    new Message.NavPing(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0),
+                            t.fields().read(3, p, 0));
+                case NAV_PING_REPLY ->
+                    new Message.NavPingReply(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0));
+                case NAV_DUMP ->
+                    new Message.NavDump(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(3, p, 0),
+                            Line.decodeValid(p, t.lineAt()));
+                case NAV_DUMP_ACK ->
+                    new Message.NavDumpAck(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0),
+                            t.fields().read(3, p, 0));
+                case EXFIL ->
+                    new Message.Exfil(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0),
+                            t.fields().read(3, p, 0),
+                            t.fields().read(4, p, 0),
+                            Line.decodeValid(p, t.lineAt()));
                 case TELEMETRY -> telemetry(t, p);
-                case CONTROL -> new Message.Control(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0), t.fields().read(3, p, 0),
-                        t.fields().read(4, p, 0), t.fields().read(5, p, 0));
-                case CONTROL_ACK -> new Message.ControlAck(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0),
-                        t.fields().read(3, p, 0));
+                case CONTROL ->
+                    new Message.Control(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0),
+                            t.fields().read(3, p, 0),
+                            t.fields().read(4, p, 0),
+                            t.fields().read(5, p, 0));
+                case CONTROL_ACK ->
+                    new Message.ControlAck(
+                            t.fields().read(0, p, 0),
+                            t.fields().read(1, p, 0),
+                            t.fields().read(2, p, 0),
+                            t.fields().read(3, p, 0));
             };
         } catch (IllegalArgumentException e) { // a record's own check; the table's should have caught it
             return new Message.Malformed(am, p, e.getMessage());
@@ -63,7 +95,16 @@ public final class MessageCodec {
             int at = t.length() + MessageType.NEIGHBOUR_SIZE * i;
             neighbours.add(new Message.Neighbour(id.readInt(p, at), quality.readInt(p, at)));
         }
-        return new Message.Telemetry(t.fields().read(0, p, 0), t.fields().read(1, p, 0), t.fields().read(2, p, 0), t.fields().read(3, p, 0),
-                t.fields().read(4, p, 0), t.fields().get(5).read(p, 0), t.fields().read(6, p, 0), t.fields().read(7, p, 0), t.fields().read(8, p, 0), neighbours);
+        return new Message.Telemetry(
+                t.fields().read(0, p, 0),
+                t.fields().read(1, p, 0),
+                t.fields().read(2, p, 0),
+                t.fields().read(3, p, 0),
+                t.fields().read(4, p, 0),
+                t.fields().get(5).read(p, 0),
+                t.fields().read(6, p, 0),
+                t.fields().read(7, p, 0),
+                t.fields().read(8, p, 0),
+                neighbours);
     }
 }

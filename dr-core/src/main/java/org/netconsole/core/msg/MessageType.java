@@ -16,21 +16,59 @@ import java.util.List;
  * with decodes to a record, any other is {@link Message.Malformed} with its reason.
  */
 public enum MessageType {
-    NAV_PING(Message.AM_NAV_PING, 6, -1, u16("navmote", 0), u8("session", 2), u16("linesPending", 3),
+    NAV_PING(
+            Message.AM_NAV_PING,
+            6,
+            -1,
+            u16("navmote", 0),
+            u8("session", 2),
+            u16("linesPending", 3),
             u8("batteryDeciVolt", 5).scaled(0.1, "V")),
     NAV_PING_REPLY(Message.AM_NAV_PING_REPLY, 5, -1, u16("netmote", 0), u16("freeLines", 2), u8("linkQuality", 4)),
-    NAV_DUMP(Message.AM_NAV_DUMP, 22, 6, u16("navmote", 0), u8("session", 2),
-            u8("reserved", 3).range("reserved byte", 0, 0), u16("lineSeq", 4)),
-    NAV_DUMP_ACK(Message.AM_NAV_DUMP_ACK, 7, -1, u16("netmote", 0), u16("navmote", 2), u8("session", 4),
-            u16("lineSeq", 5)),
-    EXFIL(Message.AM_EXFIL, 24, 8, u16("origin", 0), u16("navmote", 2), u8("session", 4), u8("hops", 5),
+    NAV_DUMP(
+            Message.AM_NAV_DUMP,
+            22,
+            6,
+            u16("navmote", 0),
+            u8("session", 2),
+            u8("reserved", 3).range("reserved byte", 0, 0),
+            u16("lineSeq", 4)),
+    NAV_DUMP_ACK(
+            Message.AM_NAV_DUMP_ACK, 7, -1, u16("netmote", 0), u16("navmote", 2), u8("session", 4), u16("lineSeq", 5)),
+    EXFIL(
+            Message.AM_EXFIL,
+            24,
+            8,
+            u16("origin", 0),
+            u16("navmote", 2),
+            u8("session", 4),
+            u8("hops", 5),
             u16("lineSeq", 6)),
     /** 18 bytes, then {@code n} (its last field) neighbours of {@link #NEIGHBOUR} at 18. */
-    TELEMETRY(Message.AM_TELEMETRY, 18, -1, u16("node", 0), u16("parent", 2), u8("hops", 4), u8("rfPower", 5),
-            u16("seq", 6), u32("globalTimeMs", 8), i16("xDm", 12).scaled(0.1, "m"), i16("yDm", 14).scaled(0.1, "m"),
-            u8("flags", 16), u8("n", 17).range("neighbour count", 0, Message.Telemetry.MAX_NEIGHBOURS)),
-    CONTROL(Message.AM_CONTROL, 10, -1, u16("target", 0), u8("command", 2), u8("arg", 3), u16("seq", 4),
-            i16("xDm", 6).scaled(0.1, "m"), i16("yDm", 8).scaled(0.1, "m")),
+    TELEMETRY(
+            Message.AM_TELEMETRY,
+            18,
+            -1,
+            u16("node", 0),
+            u16("parent", 2),
+            u8("hops", 4),
+            u8("rfPower", 5),
+            u16("seq", 6),
+            u32("globalTimeMs", 8),
+            i16("xDm", 12).scaled(0.1, "m"),
+            i16("yDm", 14).scaled(0.1, "m"),
+            u8("flags", 16),
+            u8("n", 17).range("neighbour count", 0, Message.Telemetry.MAX_NEIGHBOURS)),
+    CONTROL(
+            Message.AM_CONTROL,
+            10,
+            -1,
+            u16("target", 0),
+            u8("command", 2),
+            u8("arg", 3),
+            u16("seq", 4),
+            i16("xDm", 6).scaled(0.1, "m"),
+            i16("yDm", 8).scaled(0.1, "m")),
     CONTROL_ACK(Message.AM_CONTROL_ACK, 6, -1, u16("node", 0), u16("seq", 2), u8("command", 4), u8("status", 5));
 
     /** The dump format's key of a message's line. */
@@ -38,8 +76,9 @@ public enum MessageType {
     /** The dump format's key of TELEMETRY's neighbour list. */
     public static final String NEIGHBOURS = "neighbours";
     /** One TELEMETRY neighbour, at {@code 18 + 3 i}. */
-    public static final List<Field> NEIGHBOUR = List.of(u16("id", 0).range("neighbour id", 0, 0xFFFF),
-            u8("quality", 2));
+    public static final List<Field> NEIGHBOUR =
+            List.of(u16("id", 0).range("neighbour id", 0, 0xFFFF), u8("quality", 2));
+
     public static final int NEIGHBOUR_SIZE = 3;
 
     private static final MessageType[] BY_AM = new MessageType[256];

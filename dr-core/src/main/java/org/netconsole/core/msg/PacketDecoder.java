@@ -20,7 +20,7 @@ public final class PacketDecoder implements ByteSink {
     private long unknownAm;
 
     public PacketDecoder(Consumer<ReceivedPacket> packets) {
-        this(packets, f -> { }, null);
+        this(packets, f -> {}, null);
     }
 
     /**

@@ -14,11 +14,15 @@ import org.netconsole.core.wire.PacketView;
  * @param packet     the packet itself
  * @param message    its decoded payload (never null; {@link Message.Raw} / {@link Message.Malformed} when not ours)
  */
-public record ReceivedPacket(long offset, long timeMicros, Frame.Kind kind, int token, Packet packet,
-                             Message message) {
+public record ReceivedPacket(long offset, long timeMicros, Frame.Kind kind, int token, Packet packet, Message message) {
 
     public static ReceivedPacket of(Frame frame) {
-        return new ReceivedPacket(frame.offset(), frame.timeMicros(), frame.kind(), frame.token(), frame.packet(),
+        return new ReceivedPacket(
+                frame.offset(),
+                frame.timeMicros(),
+                frame.kind(),
+                frame.token(),
+                frame.packet(),
                 MessageCodec.decode(frame.packet()));
     }
 

@@ -35,8 +35,7 @@ public final class SensorRange {
      */
     private static final double ROUNDING = 0.5;
 
-    private SensorRange() {
-    }
+    private SensorRange() {}
 
     /** Whether an acceleration along one body axis, milli-g, is a value the sensor can report. */
     public static boolean accelerationInRange(double mg) {

@@ -9,5 +9,4 @@ package org.netconsole.core.reassembly;
  * @param keptVotes copies agreeing with the kept content
  * @param byMajority true if the kept content had a strict majority, false if the first-arrived copy won a tie
  */
-public record Conflict(long seq, int copies, int variants, int keptVotes, boolean byMajority) {
-}
+public record Conflict(long seq, int copies, int variants, int keptVotes, boolean byMajority) {}

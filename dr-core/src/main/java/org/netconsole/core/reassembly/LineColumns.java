@@ -104,8 +104,8 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
         }
 
         LineColumns build() {
-            return new LineColumns(size == lo.length ? lo : Arrays.copyOf(lo, size),
-                    size == hi.length ? hi : Arrays.copyOf(hi, size));
+            return new LineColumns(
+                    size == lo.length ? lo : Arrays.copyOf(lo, size), size == hi.length ? hi : Arrays.copyOf(hi, size));
         }
     }
 }

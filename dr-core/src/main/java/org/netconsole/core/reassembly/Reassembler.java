@@ -160,7 +160,9 @@ public final class Reassembler {
                 firstTick = tick;
             } else {
                 // lines per tick so far: at most one per sample, events aside
-                double rate = prevTick > firstTick ? Math.min(1.0, (double) (prevSeq - firstSeq) / (prevTick - firstTick)) : 0.0;
+                double rate = prevTick > firstTick
+                        ? Math.min(1.0, (double) (prevSeq - firstSeq) / (prevTick - firstTick))
+                        : 0.0;
                 double predicted = prevSeq + rate * (tick - prevTick);
                 long base = Math.floorDiv((long) Math.floor(predicted), WRAP) * WRAP + c.seq16[i];
                 u = base;
@@ -206,8 +208,8 @@ public final class Reassembler {
             expectedNext = s + 1;
             r = j;
         }
-        ReassemblyReport report = new ReassemblyReport(key, c.total, kept, expectedNext, expectedNext - kept,
-                gaps, c.total - kept, conflicts);
+        ReassemblyReport report = new ReassemblyReport(
+                key, c.total, kept, expectedNext, expectedNext - kept, gaps, c.total - kept, conflicts);
         return new SessionLines(key, lines.build(), Arrays.copyOf(seqs, kept), report);
     }
 

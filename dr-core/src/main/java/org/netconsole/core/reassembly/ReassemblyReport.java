@@ -15,8 +15,15 @@ import java.util.List;
  * @param duplicates    copies dropped because the same line was already kept (copies - received)
  * @param conflicts     lines whose copies differ byte-wise
  */
-public record ReassemblyReport(SessionKey key, long copies, long received, long expected, long missing,
-                               List<SeqRange> missingRanges, long duplicates, List<Conflict> conflicts) {
+public record ReassemblyReport(
+        SessionKey key,
+        long copies,
+        long received,
+        long expected,
+        long missing,
+        List<SeqRange> missingRanges,
+        long duplicates,
+        List<Conflict> conflicts) {
     public ReassemblyReport {
         missingRanges = List.copyOf(missingRanges);
         conflicts = List.copyOf(conflicts);

@@ -20,7 +20,8 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
     /** The session header (line 0) if it arrived. */
     public java.util.Optional<Line.Header> header() {
         return !lines.isEmpty() && seq[0] == 0 && lines.get(0) instanceof Line.Header h
-                ? java.util.Optional.of(h) : java.util.Optional.empty();
+                ? java.util.Optional.of(h)
+                : java.util.Optional.empty();
     }
 
     public int size() {
@@ -77,7 +78,18 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
             }
         }
         ReassemblyReport r = report;
-        return new SessionLines(key, kept, keptSeq, new ReassemblyReport(r.key(), r.copies(), r.received() - bad.size(),
-                r.expected(), r.missing() + bad.size(), merged, r.duplicates(), r.conflicts()));
+        return new SessionLines(
+                key,
+                kept,
+                keptSeq,
+                new ReassemblyReport(
+                        r.key(),
+                        r.copies(),
+                        r.received() - bad.size(),
+                        r.expected(),
+                        r.missing() + bad.size(),
+                        merged,
+                        r.duplicates(),
+                        r.conflicts()));
     }
 }

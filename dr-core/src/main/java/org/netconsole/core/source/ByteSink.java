@@ -13,6 +13,5 @@ public interface ByteSink {
     void onBytes(byte[] data, int off, int len, long timeMicros);
 
     /** The source connected, lost its link, is retrying, or ended. Same thread as {@link #onBytes}. */
-    default void onStatus(SourceStatus status) {
-    }
+    default void onStatus(SourceStatus status) {}
 }

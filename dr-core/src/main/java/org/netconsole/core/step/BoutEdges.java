@@ -32,6 +32,7 @@ final class BoutEdges {
     static final double IMPACT = 0.3;
     /** The weight shift is a dip without a peak: its rise under this share of its dip (a heel strike's is over 0.6). */
     static final double DIP_RATIO = 0.5;
+
     static final double SETTLE_SWING = 0.15;
     static final double SETTLE_SWAY = 0.5;
     /**
@@ -41,17 +42,21 @@ final class BoutEdges {
     static final double LATE = 1.2;
     /** And never above 40 mg peak to peak (m/s^2): the settling measured on real lower backs is 10-36 mg. */
     static final double SETTLE_MAX = 0.4;
+
     static final int MIN_STEPS = 6;
     /** A pair of walking size swings at least this share of its bout's median (a weight-shift dip can reach half). */
     static final double WALKING = 0.6;
+
     static final int BEAT_MAX = 4;
     /** A faint heel strike (real gait initiation: 0.28 of the walk's rise) counts when it comes within FAINT_BEAT periods. */
     static final double FAINT = 0.2;
+
     static final double FAINT_BEAT = 1.2;
     /** The beat before a walk's first pair of walking size: at most this many of the bout's step periods apart. */
     static final double START_BEAT = 1.35;
     /** A pair this late after the last heel strike ({@link #LATE_FAR} periods) and under this share of its bout's swing is settling. */
     static final double LATE_SMALL = 0.35;
+
     static final double LATE_FAR = 1.3;
     static final int STAND_MAX = 4;
     /** A standing bout's pairs all swing under this share of the session's walking median (real weight shifts: 0.13-0.2). */
@@ -61,8 +66,7 @@ final class BoutEdges {
     /** Standing before a bout: candidates this long before its first maximum, ticks (2 s at 30 Hz). */
     private static final int STANDING_TICKS = 60;
 
-    private BoutEdges() {
-    }
+    private BoutEdges() {}
 
     /** The pairs kept; those dropped get {@link RejectReason#STANDING}. {@code bout[k]}: the bout index of pair k. */
     static List<StepPair> trim(Candidates s, List<StepPair> paired, int[] bout) {
@@ -99,7 +103,8 @@ final class BoutEdges {
         List<Double> per = new ArrayList<>();
         for (int k = 1; k < n; k++) {
             if (!edge[k] && bout[k - 1] == bout[k]) {
-                per.add((double) c.get(paired.get(k).max()).tick() - c.get(paired.get(k - 1).max()).tick());
+                per.add((double) c.get(paired.get(k).max()).tick()
+                        - c.get(paired.get(k - 1).max()).tick());
             }
         }
         double period = per.isEmpty() ? 0 : median(per);
@@ -134,11 +139,14 @@ final class BoutEdges {
                 while (strike > k && swing[strike] < 0.5 * boutSwing) {
                     strike--;
                 }
-                double spacing = c.get(paired.get(q).max()).tick() - c.get(paired.get(strike).max()).tick();
+                double spacing = c.get(paired.get(q).max()).tick()
+                        - c.get(paired.get(strike).max()).tick();
                 boolean all = !(spacing <= LATE * period);
                 // so late after the step before and so small it is no walking step, sway or not (the pelvis coming back
                 // over both feet sways too: a real lower back, 76 mg, 1.4 periods late)
-                boolean small = !(c.get(paired.get(q).max()).tick() - c.get(paired.get(q - 1).max()).tick() <= LATE_FAR * period);
+                boolean small = !(c.get(paired.get(q).max()).tick()
+                                - c.get(paired.get(q - 1).max()).tick()
+                        <= LATE_FAR * period);
                 for (int r = q; r <= e && (all || small); r++) {
                     all &= swing[r] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
                             && (r > q || Double.isNaN(sway[r]) || !(sway[r] >= SETTLE_SWAY * swayMed));
@@ -175,8 +183,15 @@ final class BoutEdges {
      * it and all before it are standing (weight shifts and fidgets come at their own
      * slow pace, 1.2 s apart on a real lower back walking 0.57 s steps; gait initiation keeps the beat).
      */
-    private static void offBeatStart(List<Extremum> c, List<StepPair> paired, int k, int e, double[] swing, double boutSwing,
-                                     double period, boolean[] drop) {
+    private static void offBeatStart(
+            List<Extremum> c,
+            List<StepPair> paired,
+            int k,
+            int e,
+            double[] swing,
+            double boutSwing,
+            double period,
+            boolean[] drop) {
         if (!(period > 0)) {
             return;
         }
@@ -194,7 +209,8 @@ final class BoutEdges {
             tops.add(az(c, paired.get(q).max()));
             bottoms.add(az(c, paired.get(q).min()));
             if (q > first) {
-                beat.add((double) c.get(paired.get(q).max()).tick() - c.get(paired.get(q - 1).max()).tick());
+                beat.add((double) c.get(paired.get(q).max()).tick()
+                        - c.get(paired.get(q - 1).max()).tick());
             }
         }
         if (beat.size() >= 3) {
@@ -203,7 +219,8 @@ final class BoutEdges {
         double top = median(tops);
         double mid = (top + median(bottoms)) / 2; // g cos(tilt): the walk's mean az, the standing level
         for (int q = first - 1; q >= k; q--) {
-            double d = c.get(paired.get(q + 1).max()).tick() - c.get(paired.get(q).max()).tick();
+            double d = c.get(paired.get(q + 1).max()).tick()
+                    - c.get(paired.get(q).max()).tick();
             // a heel strike rises over IMPACT of the walk's; a weaker one (gait initiation) must come right in the beat
             double rise = (az(c, paired.get(q).max()) - mid) / (top - mid);
             boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period;
@@ -222,8 +239,15 @@ final class BoutEdges {
      * sides (pivot steps of a turn that the turn bridge could not join stay): weight shifts before a walk, turning in
      * place after it, fidgets during a long stop.
      */
-    private static boolean standingBout(List<Extremum> c, List<StepPair> paired, int[] bout, int k, int e, double[] swing,
-                                        double swingMed, double rate) {
+    private static boolean standingBout(
+            List<Extremum> c,
+            List<StepPair> paired,
+            int[] bout,
+            int k,
+            int e,
+            double[] swing,
+            double swingMed,
+            double rate) {
         if (e - k + 1 > STAND_MAX) {
             return false;
         }
@@ -232,9 +256,14 @@ final class BoutEdges {
                 return false;
             }
         }
-        boolean before = k > 0 && c.get(paired.get(k).max()).tick() - c.get(paired.get(k - 1).min()).tick() <= TURN_S * rate;
+        boolean before = k > 0
+                && c.get(paired.get(k).max()).tick()
+                                - c.get(paired.get(k - 1).min()).tick()
+                        <= TURN_S * rate;
         boolean after = e + 1 < paired.size()
-                && c.get(paired.get(e + 1).max()).tick() - c.get(paired.get(e).min()).tick() <= TURN_S * rate;
+                && c.get(paired.get(e + 1).max()).tick()
+                                - c.get(paired.get(e).min()).tick()
+                        <= TURN_S * rate;
         return !(before && after);
     }
 

@@ -8,8 +8,7 @@ import java.util.List;
  * while they keep the bout's cadence ({@link #extend}) and the closing step of a bout ({@link #close}).
  */
 final class BoutEnds {
-    private BoutEnds() {
-    }
+    private BoutEnds() {}
 
     /**
      * Bout ends (docs/DEAD_RECKONING.md section 2): a walk slows into a stop and starts out of one over a step or
@@ -30,8 +29,10 @@ final class BoutEnds {
         boolean changed = false;
         for (int k = 0; k < steps.size(); k++) {
             double stop = set.stopMinS() * rate;
-            boolean startsBout = k == 0 || s.tick(steps.get(k).max()) - s.tick(steps.get(k - 1).max()) > stop;
-            boolean endsBout = k + 1 == steps.size() || s.tick(steps.get(k + 1).max()) - s.tick(steps.get(k).max()) > stop;
+            boolean startsBout = k == 0
+                    || s.tick(steps.get(k).max()) - s.tick(steps.get(k - 1).max()) > stop;
+            boolean endsBout = k + 1 == steps.size()
+                    || s.tick(steps.get(k + 1).max()) - s.tick(steps.get(k).max()) > stop;
             if (startsBout == endsBout) {
                 continue; // inside a bout, or a lone step: no cadence to follow
             }
@@ -43,7 +44,8 @@ final class BoutEnds {
             List<Integer> add = new ArrayList<>();
             if (endsBout) {
                 int hi = k + 1 < steps.size() ? steps.get(k + 1).max() : s.size();
-                List<Integer> max = s.chain(st.max(), hi, st.max(), p, ratio, true, floor, set.endMaxSteps(), Lost.NONE);
+                List<Integer> max =
+                        s.chain(st.max(), hi, st.max(), p, ratio, true, floor, set.endMaxSteps(), Lost.NONE);
                 int prev = st.max();
                 for (int m : max) {
                     add.add(s.deepestBetween(prev, m, floor));
@@ -68,8 +70,8 @@ final class BoutEnds {
                 s.unpairExcept(acc, st.max() + 1, add.get(add.size() - 1), add);
             } else {
                 int lo = k > 0 ? steps.get(k - 1).min() : -1;
-                List<Integer> max = new ArrayList<>(s.chain(lo, st.max(), st.max(), p, ratio, false, floor,
-                        set.endMaxSteps(), Lost.NONE));
+                List<Integer> max = new ArrayList<>(
+                        s.chain(lo, st.max(), st.max(), p, ratio, false, floor, set.endMaxSteps(), Lost.NONE));
                 // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
                 // else it is a standing wiggle in front of the first step's deep onset minimum
                 if (!max.isEmpty()) {
@@ -124,8 +126,13 @@ final class BoutEnds {
             int e = accepted.get(j);
             int before = accepted.get(j - 1);
             double period = s.periodAt[e];
-            if (s.reason[e] != RejectReason.UNPAIRED || !s.at(e).max() || s.at(before).max() || s.reason[before] != null
-                    || Double.isNaN(period) || period <= 0 || s.tick(e) - s.tick(before) > period) {
+            if (s.reason[e] != RejectReason.UNPAIRED
+                    || !s.at(e).max()
+                    || s.at(before).max()
+                    || s.reason[before] != null
+                    || Double.isNaN(period)
+                    || period <= 0
+                    || s.tick(e) - s.tick(before) > period) {
                 continue;
             }
             int until = j + 1 < accepted.size() ? accepted.get(j + 1) : s.size();

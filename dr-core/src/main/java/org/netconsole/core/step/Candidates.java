@@ -64,7 +64,9 @@ final class Candidates {
         int j = 0;
         while (j < accepted.size()) {
             int e = accepted.get(j);
-            if (c.get(e).max() && j + 1 < accepted.size() && !c.get(accepted.get(j + 1)).max()
+            if (c.get(e).max()
+                    && j + 1 < accepted.size()
+                    && !c.get(accepted.get(j + 1)).max()
                     && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
                 steps.add(new StepPair(e, accepted.get(j + 1)));
                 j += 2;
@@ -119,8 +121,8 @@ final class Candidates {
      * most {@code cap}, in search order. Heel strikes make the sharp maxima; the broad mid-stance minima wander, so
      * the rhythm is followed on the maxima and each step's minimum is the deepest one between two maxima.
      */
-    List<Integer> chain(int lo, int hi, int ref, double p0, double ratio, boolean forward, double floor, int cap,
-                        Lost lost) {
+    List<Integer> chain(
+            int lo, int hi, int ref, double p0, double ratio, boolean forward, double floor, int cap, Lost lost) {
         double dLo = p0 / ratio;
         double dHi = p0 * ratio;
         List<Integer> out = new ArrayList<>();
@@ -136,8 +138,9 @@ final class Candidates {
                     best = j;
                 }
             }
-            if (best < 0 || (deepestBetween(Math.min(ref, best), Math.max(ref, best), floor) < 0
-                    && !lost.crossable(ref, best))) {
+            if (best < 0
+                    || (deepestBetween(Math.min(ref, best), Math.max(ref, best), floor) < 0
+                            && !lost.crossable(ref, best))) {
                 return out;
             }
             out.add(best);

@@ -16,9 +16,14 @@ import java.util.Map;
  *                   bout's typical excursion. Mostly extrema whose partner line was lost, so gap
  *                   compensation can see that the subject walked there
  */
-public record DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long candidates,
-                            Map<RejectReason, Long> rejected, List<Extremum> orphans) {
-    public DetectedSteps(List<Extremum> maxima, List<Extremum> minima, long candidates, Map<RejectReason, Long> rejected) {
+public record DetectedSteps(
+        List<Extremum> maxima,
+        List<Extremum> minima,
+        long candidates,
+        Map<RejectReason, Long> rejected,
+        List<Extremum> orphans) {
+    public DetectedSteps(
+            List<Extremum> maxima, List<Extremum> minima, long candidates, Map<RejectReason, Long> rejected) {
         this(maxima, minima, candidates, rejected, List.of());
     }
 

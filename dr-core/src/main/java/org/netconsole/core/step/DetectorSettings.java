@@ -43,18 +43,40 @@ package org.netconsole.core.step;
  * @param endMinSwing       their peak-to-peak floor, m/s^2. Default 0.08 (8 mg): higher than the bridge's, as no
  *                          heading cue backs them.
  */
-public record DetectorSettings(double minDelta, double relativeThreshold, double minPeriodS, double periodFraction,
-                               double maxHalfStepS, double stopMinS, double stopFactor, int baselineWindow,
-                               int swingWindow, double turnMaxS, double turnMinDeg, double turnPeriodRatio,
-                               double turnMinSwing, int endMaxSteps, double endMinSwing) {
+public record DetectorSettings(
+        double minDelta,
+        double relativeThreshold,
+        double minPeriodS,
+        double periodFraction,
+        double maxHalfStepS,
+        double stopMinS,
+        double stopFactor,
+        int baselineWindow,
+        int swingWindow,
+        double turnMaxS,
+        double turnMinDeg,
+        double turnPeriodRatio,
+        double turnMinSwing,
+        int endMaxSteps,
+        double endMinSwing) {
     public static final DetectorSettings DEFAULTS = new Builder().build();
 
     public DetectorSettings {
-        if (!(minDelta >= 0) || !(relativeThreshold >= 0 && relativeThreshold < 1) || !(minPeriodS >= 0)
-                || !(periodFraction >= 0 && periodFraction < 1) || !(maxHalfStepS > 0) || !(stopMinS > 0)
-                || !(stopFactor >= 1) || baselineWindow < 1 || swingWindow < 1 || !(turnMaxS >= 0)
-                || !(turnMinDeg >= 0 && turnMinDeg <= 180) || !(turnPeriodRatio >= 1)
-                || !(turnMinSwing >= 0) || endMaxSteps < 0 || !(endMinSwing >= 0)) {
+        if (!(minDelta >= 0)
+                || !(relativeThreshold >= 0 && relativeThreshold < 1)
+                || !(minPeriodS >= 0)
+                || !(periodFraction >= 0 && periodFraction < 1)
+                || !(maxHalfStepS > 0)
+                || !(stopMinS > 0)
+                || !(stopFactor >= 1)
+                || baselineWindow < 1
+                || swingWindow < 1
+                || !(turnMaxS >= 0)
+                || !(turnMinDeg >= 0 && turnMinDeg <= 180)
+                || !(turnPeriodRatio >= 1)
+                || !(turnMinSwing >= 0)
+                || endMaxSteps < 0
+                || !(endMinSwing >= 0)) {
             throw new IllegalArgumentException("detector settings out of range: " + this);
         }
     }
@@ -87,8 +109,7 @@ public record DetectorSettings(double minDelta, double relativeThreshold, double
         private int endMaxSteps = 3;
         private double endMinSwing = 0.08;
 
-        private Builder() {
-        }
+        private Builder() {}
 
         private Builder(DetectorSettings d) {
             minDelta = d.minDelta;
@@ -171,9 +192,22 @@ public record DetectorSettings(double minDelta, double relativeThreshold, double
 
         /** The settings; out-of-range knobs throw {@link IllegalArgumentException}. */
         public DetectorSettings build() {
-            return new DetectorSettings(minDelta, relativeThreshold, minPeriodS, periodFraction, maxHalfStepS, stopMinS,
-                    stopFactor, baselineWindow, swingWindow, turnMaxS, turnMinDeg, turnPeriodRatio, turnMinSwing,
-                    endMaxSteps, endMinSwing);
+            return new DetectorSettings(
+                    minDelta,
+                    relativeThreshold,
+                    minPeriodS,
+                    periodFraction,
+                    maxHalfStepS,
+                    stopMinS,
+                    stopFactor,
+                    baselineWindow,
+                    swingWindow,
+                    turnMaxS,
+                    turnMinDeg,
+                    turnPeriodRatio,
+                    turnMinSwing,
+                    endMaxSteps,
+                    endMinSwing);
         }
     }
 }

@@ -11,8 +11,8 @@ import org.netconsole.core.msg.SensorRange;
  * @param tick sample index of the extremum
  * @param seq  unwrapped lineSeq of the line it came from (of the raw line at {@code tick} in raw mode)
  */
-public record Extremum(boolean max, int tick, long seq, double ax, double ay, double az,
-                       double mx, double my, double mz) {
+public record Extremum(
+        boolean max, int tick, long seq, double ax, double ay, double az, double mx, double my, double mz) {
     /** 1 g, m/s^2. */
     public static final double G = 9.80665;
     /** m/s^2 per milli-g. */
@@ -26,7 +26,8 @@ public record Extremum(boolean max, int tick, long seq, double ax, double ay, do
     }
 
     static boolean accelerationPlausible(double ax, double ay, double az) {
-        return SensorRange.accelerationInRange(ax / MS2_PER_MG) && SensorRange.accelerationInRange(ay / MS2_PER_MG)
+        return SensorRange.accelerationInRange(ax / MS2_PER_MG)
+                && SensorRange.accelerationInRange(ay / MS2_PER_MG)
                 && SensorRange.accelerationInRange(az / MS2_PER_MG);
     }
 }

@@ -15,6 +15,7 @@ import java.util.RandomAccess;
 public final class ExtremumColumns extends AbstractList<Extremum> implements RandomAccess {
     /** The least unit of each channel: a raw 8-sample sum's (a single line's value is 8 of them, exactly). */
     private static final double ACC_UNIT = Extremum.MS2_PER_MG / ExtremumExtractor.WINDOW;
+
     private static final double MAG_UNIT = Extremum.UT_PER_UNIT / ExtremumExtractor.WINDOW;
     private static final int SLICES = 8;
     private static final int SEQ_SLICE = 7;
@@ -104,8 +105,14 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
      * they are {@link #everyOther} of one list, else a copy.
      */
     public static ExtremumColumns pairs(List<Extremum> maxima, List<Extremum> minima) {
-        if (maxima instanceof ExtremumColumns a && minima instanceof ExtremumColumns b && a.block == b.block
-                && a.step == 2 && b.step == 2 && a.from == 0 && b.from == 1 && a.size == b.size
+        if (maxima instanceof ExtremumColumns a
+                && minima instanceof ExtremumColumns b
+                && a.block == b.block
+                && a.step == 2
+                && b.step == 2
+                && a.from == 0
+                && b.from == 1
+                && a.size == b.size
                 && a.entries == 2 * a.size) {
             return new ExtremumColumns(a, 0, 1, 2 * a.size);
         }
@@ -120,8 +127,8 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     @Override
     public Extremum get(int i) {
         int k = at(i);
-        return new Extremum(max[k], block[k], seqAt(k), ax.get(k), ay.get(k), az.get(k), mx.get(k), my.get(k),
-                mz.get(k));
+        return new Extremum(
+                max[k], block[k], seqAt(k), ax.get(k), ay.get(k), az.get(k), mx.get(k), my.get(k), mz.get(k));
     }
 
     private long seqAt(int k) {
@@ -244,8 +251,8 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         }
 
         /** The components of an {@link Extremum}, without making one. */
-        public Builder add(boolean isMax, int t, long s, double vax, double vay, double vaz, double vmx, double vmy,
-                           double vmz) {
+        public Builder add(
+                boolean isMax, int t, long s, double vax, double vay, double vaz, double vmx, double vmy, double vmz) {
             if (block == null) {
                 throw new IllegalStateException("built already");
             }
@@ -318,8 +325,8 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
             if (values == null) {
                 double k = Math.rint(v / unit);
                 // the same bits back (so no -0.0 becomes 0.0), within an int
-                if (Math.abs(k) <= Integer.MAX_VALUE && Double.doubleToRawLongBits((int) k * unit)
-                        == Double.doubleToRawLongBits(v)) {
+                if (Math.abs(k) <= Integer.MAX_VALUE
+                        && Double.doubleToRawLongBits((int) k * unit) == Double.doubleToRawLongBits(v)) {
                     units[base + i] = (int) k;
                     return;
                 }

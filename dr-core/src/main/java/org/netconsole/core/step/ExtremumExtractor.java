@@ -19,8 +19,7 @@ import org.netconsole.core.msg.Line;
 public final class ExtremumExtractor {
     static final int WINDOW = 8;
 
-    private ExtremumExtractor() {
-    }
+    private ExtremumExtractor() {}
 
     public static List<Extremum> extract(List<Line> lines, long[] seq) {
         List<Extremum> out = new ArrayList<>();
@@ -28,9 +27,17 @@ public final class ExtremumExtractor {
         for (int i = 0; i < lines.size(); i++) {
             if (lines.get(i) instanceof Line.Sample s && s.readable()) {
                 switch (s.sampleKind()) {
-                    case MAX, MIN -> out.add(new Extremum(s.sampleKind() == Line.SampleKind.MAX, s.tick(), seq[i],
-                            s.ax() * Extremum.MS2_PER_MG, s.ay() * Extremum.MS2_PER_MG, s.az() * Extremum.MS2_PER_MG,
-                            s.mx() * Extremum.UT_PER_UNIT, s.my() * Extremum.UT_PER_UNIT, s.mz() * Extremum.UT_PER_UNIT));
+                    case MAX, MIN ->
+                        out.add(new Extremum(
+                                s.sampleKind() == Line.SampleKind.MAX,
+                                s.tick(),
+                                seq[i],
+                                s.ax() * Extremum.MS2_PER_MG,
+                                s.ay() * Extremum.MS2_PER_MG,
+                                s.az() * Extremum.MS2_PER_MG,
+                                s.mx() * Extremum.UT_PER_UNIT,
+                                s.my() * Extremum.UT_PER_UNIT,
+                                s.mz() * Extremum.UT_PER_UNIT));
                     case RAW -> raw.add(s, seq[i], out);
                 }
             }
@@ -97,8 +104,16 @@ public final class ExtremumExtractor {
         private Extremum toExtremum(boolean max) {
             double a = Extremum.MS2_PER_MG / WINDOW;
             double m = Extremum.UT_PER_UNIT / WINDOW;
-            return new Extremum(max, prevTick, prevSeq, prevSums[0] * a, prevSums[1] * a, prevSums[2] * a,
-                    prevSums[3] * m, prevSums[4] * m, prevSums[5] * m);
+            return new Extremum(
+                    max,
+                    prevTick,
+                    prevSeq,
+                    prevSums[0] * a,
+                    prevSums[1] * a,
+                    prevSums[2] * a,
+                    prevSums[3] * m,
+                    prevSums[4] * m,
+                    prevSums[5] * m);
         }
     }
 }

@@ -26,8 +26,7 @@ final class Rules {
      */
     private static final double SWING_JUMP = 2.5;
 
-    private Rules() {
-    }
+    private Rules() {}
 
     /** Sets {@code s.accepted}, the rejections, orphans and each accepted candidate's period and threshold. */
     static void apply(Candidates s) {
@@ -58,8 +57,9 @@ final class Rules {
             }
             Extremum last = accepted.isEmpty() ? null : candidates.get(accepted.get(accepted.size() - 1));
             double medPeriod = period.median();
-            if (last != null && c.tick() - last.tick() > Math.max(stopMinTicks,
-                    set.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
+            if (last != null
+                    && c.tick() - last.tick()
+                            > Math.max(stopMinTicks, set.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
                 swing.clear(); // a stop: the next bout may walk differently
                 period.clear();
                 medPeriod = Double.NaN;
@@ -74,7 +74,9 @@ final class Rules {
                 continue;
             }
             // the firmware's extrema alternate: two of a kind next to each other are a lost line between them
-            boolean lostBetween = last != null && last.max() == c.max() && accepted.get(accepted.size() - 1) == i - 1
+            boolean lostBetween = last != null
+                    && last.max() == c.max()
+                    && accepted.get(accepted.size() - 1) == i - 1
                     && s.breaks[i - 1] != s.breaks[i];
             if (last != null && last.max() == c.max() && !lostBetween) {
                 boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
@@ -90,8 +92,11 @@ final class Rules {
             }
             // two of a kind across lost lines: the extremum between them was lost; the first stays accepted, left
             // unpaired (an orphan for gap compensation), and this one pairs with what follows
-            Extremum prevSame = lostBetween ? last
-                    : last == null ? null : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
+            Extremum prevSame = lostBetween
+                    ? last
+                    : last == null
+                            ? null
+                            : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : set.periodFraction() * medPeriod);
             if (prevSame != null && c.tick() - prevSame.tick() < minP) {
                 if (swing.size() >= 2 && Math.abs(c.az() - b) > 2 * SWING_JUMP * sw) {
@@ -126,7 +131,9 @@ final class Rules {
                 // a period across a lost line, or well over the learnt one (a missed extremum), is a step lost
                 // in between, not the cadence, which does not halve from one step to the next; learnt, it would
                 // make rule (b) reject every other real step from then on
-                if (lastStepMaxTick != Integer.MIN_VALUE && p <= stopMinTicks && s.breaks[lastAt] == s.breaks[lastStepMaxAt]
+                if (lastStepMaxTick != Integer.MIN_VALUE
+                        && p <= stopMinTicks
+                        && s.breaks[lastAt] == s.breaks[lastStepMaxAt]
                         && (period.size() < 3 || p <= MAX_PERIOD_JUMP * period.median())) {
                     period.add(p);
                 }

@@ -7,8 +7,7 @@ import java.util.List;
  * (gravity from the mean acceleration, the field projected on the plane normal to it).
  */
 final class StrideHeading {
-    private StrideHeading() {
-    }
+    private StrideHeading() {}
 
     /** A 3-vector (acceleration m/s^2 or field uT, body axes). */
     record Vec3(double x, double y, double z) {

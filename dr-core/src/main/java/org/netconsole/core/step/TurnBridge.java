@@ -50,7 +50,8 @@ final class TurnBridge {
             // were lost) has no cadence of its own: the next bout with one is the far side
             int kb = k + 1;
             double pb = s.boutPeriod(steps, kb, +1);
-            while (Double.isNaN(pb) && kb + 1 < steps.size()
+            while (Double.isNaN(pb)
+                    && kb + 1 < steps.size()
                     && s.tick(steps.get(kb + 1).max()) - s.tick(a.min()) <= set.turnMaxS() * rate) {
                 pb = s.boutPeriod(steps, ++kb, +1);
             }
@@ -85,8 +86,16 @@ final class TurnBridge {
 
     /** Maxima keeping the cadence into the gap between steps a and b, forward from a's maximum or backward from b's. */
     private List<Integer> chain(StepPair a, StepPair b, double p0, boolean forward) {
-        return s.chain(a.max(), b.max(), forward ? a.max() : b.max(), p0, set.turnPeriodRatio(), forward,
-                set.turnMinSwing(), Integer.MAX_VALUE, lost);
+        return s.chain(
+                a.max(),
+                b.max(),
+                forward ? a.max() : b.max(),
+                p0,
+                set.turnPeriodRatio(),
+                forward,
+                set.turnMinSwing(),
+                Integer.MAX_VALUE,
+                lost);
     }
 
     /**
@@ -115,7 +124,8 @@ final class TurnBridge {
         if (f != a.max() && s.tick(g) - s.tick(f) < pLo) {
             boolean keepF = g != b.max() && s.at(f).az() > s.at(g).az();
             List<Integer> first = meet(without(max, keepF ? -1 : f), without(back, keepF ? g : -1), p, pLo, pHi);
-            return first != null || g == b.max() ? first
+            return first != null || g == b.max()
+                    ? first
                     : meet(without(max, keepF ? f : -1), without(back, keepF ? -1 : g), p, pLo, pHi);
         }
         return meet(max, back, p, pLo, pHi);
@@ -140,7 +150,11 @@ final class TurnBridge {
             for (int q = f + 1; q < g; q++) {
                 double d1 = s.tick(q) - s.tick(f);
                 double d2 = s.tick(g) - s.tick(q);
-                if (s.at(q).max() && d1 >= pLo && d1 <= pHi && d2 >= pLo && d2 <= pHi
+                if (s.at(q).max()
+                        && d1 >= pLo
+                        && d1 <= pHi
+                        && d2 >= pLo
+                        && d2 <= pHi
                         && (best < 0 || s.at(q).az() > s.at(best).az())) {
                     best = q;
                 }

@@ -29,8 +29,7 @@ public final class Weinberg {
     /** Least straight steps for the reference; with fewer every step keeps Weinberg's factor. */
     static final int MIN_STRAIGHT = 6;
 
-    private Weinberg() {
-    }
+    private Weinberg() {}
 
     /**
      * Each step's factor, pivot steps scaled as the class comment says. {@code hx}, {@code hy}: the tilt-compensated
@@ -63,8 +62,9 @@ public final class Weinberg {
             boolean before = i > 0 && tick[i] - tick[i - 1] <= stopTicks;
             boolean after = i + 1 < n && tick[i + 1] - tick[i] <= stopTicks;
             turn[i] = before && after ? Math.toDegrees(Math.abs(arc(psi[i - 1], psi[i + 1]))) / 2 : Double.NaN;
-            period[i] = before && after ? (tick[i + 1] - tick[i - 1]) / 2.0 : before ? tick[i] - tick[i - 1]
-                    : after ? tick[i + 1] - tick[i] : Double.NaN;
+            period[i] = before && after
+                    ? (tick[i + 1] - tick[i - 1]) / 2.0
+                    : before ? tick[i] - tick[i - 1] : after ? tick[i + 1] - tick[i] : Double.NaN;
             if (turn[i] < STRAIGHT_DEG) {
                 straightSwing.add(swing[i]);
                 straightPeriod.add(period[i]);

@@ -205,7 +205,8 @@ final class Gaps {
         long[] seq = session.seq();
         List<Line> lines = session.lines();
         int j = i;
-        while (j + dir >= 0 && j + dir < seq.length
+        while (j + dir >= 0
+                && j + dir < seq.length
                 && Math.abs(lines.get(j + dir).tick() - lines.get(i).tick()) <= RATE_TICKS) {
             j += dir;
         }

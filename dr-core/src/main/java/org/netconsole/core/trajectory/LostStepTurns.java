@@ -8,8 +8,7 @@ import org.netconsole.core.heading.Angles;
  * {@link StepTable}; cos/sin the slots' heading vectors, valid on received slots.
  */
 final class LostStepTurns {
-    private LostStepTurns() {
-    }
+    private LostStepTurns() {}
 
     /** Largest stride-frequency swing of a step's heading taken out beside a hole, rad (pelvic roll of 2-4 deg: 3-6). */
     static final double MAX_SWING = Math.toRadians(8);
@@ -42,8 +41,8 @@ final class LostStepTurns {
      * plus whole turns when both sides turn the same way steadily (a circle walked through a hole: the lost steps
      * kept turning, and the shorter arc would walk them straight across it).
      */
-    static double continuedArc(double[] cos, double[] sin, double[] timeS, boolean[] interpolated, int from, int to,
-                               double circleRate) {
+    static double continuedArc(
+            double[] cos, double[] sin, double[] timeS, boolean[] interpolated, int from, int to, double circleRate) {
         int n = timeS.length;
         double h0 = Angles.fastAtan2(sin[from], cos[from]);
         double h1 = Angles.fastAtan2(sin[to], cos[to]);
@@ -60,7 +59,8 @@ final class LostStepTurns {
         if (a != from && b != to) {
             double w0 = turn(cos, sin, a, from) / (timeS[from] - timeS[a]);
             double w1 = turn(cos, sin, to, b) / (timeS[b] - timeS[to]);
-            if (w0 * w1 > 0 && Math.min(Math.abs(w0), Math.abs(w1)) >= MIN_TURN_RATE
+            if (w0 * w1 > 0
+                    && Math.min(Math.abs(w0), Math.abs(w1)) >= MIN_TURN_RATE
                     && Math.abs(w0 - w1) <= 0.5 * Math.max(Math.abs(w0), Math.abs(w1))) {
                 w = 0.5 * (w0 + w1);
             }
@@ -68,7 +68,8 @@ final class LostStepTurns {
         if (Double.isNaN(w) && !Double.isNaN(circleRate)) {
             // on the calibration circle, when the hole was walked through (no stand in it: its steps as far apart
             // as the received ones next to it)
-            double period = a != from ? (timeS[from] - timeS[a]) / (from - a)
+            double period = a != from
+                    ? (timeS[from] - timeS[a]) / (from - a)
                     : b != to ? (timeS[b] - timeS[to]) / (b - to) : Double.NaN;
             if ((timeS[to] - timeS[from]) / (to - from) <= 1.5 * period) {
                 w = circleRate;

@@ -7,8 +7,7 @@ final class NeighbourMedians {
     /** Received steps each side. */
     private static final int NEIGHBOURS = 5;
 
-    private NeighbourMedians() {
-    }
+    private NeighbourMedians() {}
 
     static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
         double[] buf = new double[2 * NEIGHBOURS];

@@ -67,9 +67,25 @@ public final class StepTable {
     final List<Stop> stops;
     final DisturbanceCheck.Slots fieldSlots; // null: no disturbance check
 
-    private StepTable(int n, int received, double rate, double e, double no, double[] timeS, double[] factor,
-                      boolean[] interpolated, double[] hx, double[] hy, int[] receivedStep, boolean[] stride,
-                      byte[] side, boolean[] onCircle, int[] prev, int[] next, double[] frac, List<Stop> stops) {
+    private StepTable(
+            int n,
+            int received,
+            double rate,
+            double e,
+            double no,
+            double[] timeS,
+            double[] factor,
+            boolean[] interpolated,
+            double[] hx,
+            double[] hy,
+            int[] receivedStep,
+            boolean[] stride,
+            byte[] side,
+            boolean[] onCircle,
+            int[] prev,
+            int[] next,
+            double[] frac,
+            List<Stop> stops) {
         this.n = n;
         this.received = received;
         this.sampleRateHz = rate;
@@ -110,8 +126,8 @@ public final class StepTable {
         this.next = t.next;
         this.frac = t.frac;
         this.stops = t.stops;
-        this.fieldSlots = new DisturbanceCheck.Slots(n, interpolated, stride, timeS, perStep.bySlot(interpolated, n),
-                stops);
+        this.fieldSlots =
+                new DisturbanceCheck.Slots(n, interpolated, stride, timeS, perStep.bySlot(interpolated, n), stops);
     }
 
     /**
@@ -131,8 +147,15 @@ public final class StepTable {
      * @param hy      likewise Hy
      * @param session the reassembled lines (for the gaps)
      */
-    public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
-                                  DetectorSettings settings, double sampleRateHz, double startEast, double startNorth) {
+    public static StepTable build(
+            DetectedSteps steps,
+            double[] hx,
+            double[] hy,
+            SessionLines session,
+            DetectorSettings settings,
+            double sampleRateHz,
+            double startEast,
+            double startNorth) {
         return build(steps, hx, hy, session, settings, sampleRateHz, startEast, startNorth, Double.NaN, Double.NaN);
     }
 
@@ -142,9 +165,17 @@ public final class StepTable {
      * received steps on one side only (the circle's start or end in a hole) walked the circle, so they keep turning
      * at the circle's own rate; so do those with both sides ({@link #continuedArc}) when no stand lies in the hole.
      */
-    public static StepTable build(DetectedSteps steps, double[] hx, double[] hy, SessionLines session,
-                                  DetectorSettings settings, double sampleRateHz, double startEast, double startNorth,
-                                  double circleFromS, double circleToS) {
+    public static StepTable build(
+            DetectedSteps steps,
+            double[] hx,
+            double[] hy,
+            SessionLines session,
+            DetectorSettings settings,
+            double sampleRateHz,
+            double startEast,
+            double startNorth,
+            double circleFromS,
+            double circleToS) {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
@@ -198,16 +229,23 @@ public final class StepTable {
                     // steps the cadence counts. Only where the link lost at least as many lines as got through: a
                     // stand after a walk writes noise lines between single lost ones, and those are not walking
                     long received = b - a - 1 - missing;
-                    long byTime = w[4] < 1 || missing < received ? Math.round(w[3] / p)
+                    long byTime = w[4] < 1 || missing < received
+                            ? Math.round(w[3] / p)
                             : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w[1] - w[0]) / p);
-                    k = (int) Math.max(0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
-                            byTime));
+                    k = (int) Math.max(
+                            0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)), byTime));
                     ticks = gaps.place(a, b, walking, k, lo, hi);
                 }
                 if (delta[g] - (k + 1) * p > stopTicks) {
                     stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
                     if (missing > 0) { // a stop between: the end of one bout and the start of the next
-                        double[] end = edge(gaps, walking, steps, g - 1, +1, steps.maxima().get(g).seq());
+                        double[] end = edge(
+                                gaps,
+                                walking,
+                                steps,
+                                g - 1,
+                                +1,
+                                steps.maxima().get(g).seq());
                         double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
                         if (end != null && start != null) {
                             ticks = concat(end, start);
@@ -264,13 +302,35 @@ public final class StepTable {
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
             // beside a hole whose lost steps are inferred (not at a bout's start or end: a start-up step or the
             // closing step is no swing of the gait)
-            side[s] = stride[s] ? 0 : inferred[g + 1] > 0 && g > 0 && clean[g] ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
-                    : inferred[g] > 0 && g + 1 < m && clean[g + 1] ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1) : 0;
+            side[s] = stride[s]
+                    ? 0
+                    : inferred[g + 1] > 0 && g > 0 && clean[g]
+                            ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
+                            : inferred[g] > 0 && g + 1 < m && clean[g + 1]
+                                    ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1)
+                                    : 0;
             lastReceivedSlot = s;
             s++;
         }
-        return new StepTable(total, m, sampleRateHz, startEast, startNorth, timeS, factor, interp, hx, hy,
-                receivedStep, stride, side, onCircle, prev, next, frac, stops);
+        return new StepTable(
+                total,
+                m,
+                sampleRateHz,
+                startEast,
+                startNorth,
+                timeS,
+                factor,
+                interp,
+                hx,
+                hy,
+                receivedStep,
+                stride,
+                side,
+                onCircle,
+                prev,
+                next,
+                frac,
+                stops);
     }
 
     /**
@@ -280,7 +340,8 @@ public final class StepTable {
      * placed over its holes, never before (after) that step's minimum. Null if the stretch runs
      * into the step at {@code limitSeq}: no standing in between, so not the edge of a bout.
      */
-    private static double[] edge(Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
+    private static double[] edge(
+            Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
         Extremum mx = steps.maxima().get(step);
         Extremum mn = steps.minima().get(step);
         // a bout's end is scanned from its last step's minimum: when that step was paired across a lost
@@ -295,7 +356,8 @@ public final class StepTable {
         if (k == 0) {
             return new double[0];
         }
-        return dir > 0 ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e[1])
+        return dir > 0
+                ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e[1])
                 : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[1], mn.tick());
     }
 
@@ -376,7 +438,8 @@ public final class StepTable {
                 if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
                     mx += vx[i - 1] + ux[i + 1];
                     my += vy[i - 1] + uy[i + 1];
-                } else if (side[i] == 1 || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
+                } else if (side[i] == 1
+                        || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
                     int j = i + side[i];
                     mx += ux[j] + vx[j];
                     my += uy[j] + vy[j];
@@ -386,7 +449,8 @@ public final class StepTable {
                     double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
                     double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
                     double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
-                    if (Math.abs(swing) <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
+                    if (Math.abs(swing)
+                            <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
                         mx = Math.cos(h0 - swing);
                         my = Math.sin(h0 - swing);
                     }
@@ -426,8 +490,16 @@ public final class StepTable {
                     // side's heading
                     h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
                 } else {
-                    h = h0 + frac[i] * LostStepTurns.continuedArc(cos, sin, timeS, interpolated, from, to,
-                            onCircle[i] ? circleRate : Double.NaN);
+                    h = h0
+                            + frac[i]
+                                    * LostStepTurns.continuedArc(
+                                            cos,
+                                            sin,
+                                            timeS,
+                                            interpolated,
+                                            from,
+                                            to,
+                                            onCircle[i] ? circleRate : Double.NaN);
                 }
                 cos[i] = Math.cos(h);
                 sin[i] = Math.sin(h);
@@ -443,8 +515,19 @@ public final class StepTable {
             double deg = h * (180 / Math.PI);
             headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
         }
-        return new Trajectory(n, timeS, east, north, headingDeg, lengthM, interpolated, e, no, dist,
-                buf.field.disturbed(), buf.field.bridged());
+        return new Trajectory(
+                n,
+                timeS,
+                east,
+                north,
+                headingDeg,
+                lengthM,
+                interpolated,
+                e,
+                no,
+                dist,
+                buf.field.disturbed(),
+                buf.field.bridged());
     }
 
     /** The disturbed stretches for these knobs ({@link DisturbanceCheck}); none without field data. */
@@ -456,7 +539,7 @@ public final class StepTable {
 
     /** The disturbed stretches of the last {@link #computeInto} of this table into {@code b}. */
     public DisturbanceReport disturbances(TrajectoryBuffer b) {
-        return DisturbanceCheck.report(b.field, n, timeS);
+        return DisturbanceReport.of(b.field, n, timeS);
     }
 
     /** Number of step slots, received and inferred. */

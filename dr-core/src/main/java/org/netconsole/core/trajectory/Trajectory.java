@@ -21,15 +21,45 @@ package org.netconsole.core.trajectory;
  * @param bridged     true for disturbed steps whose heading was bridged from the undisturbed steps around
  *                    them (walked straight through the disturbance), not measured
  */
-public record Trajectory(int count, double[] timeS, double[] east, double[] north, double[] headingDeg,
-                         double[] lengthM, boolean[] interpolated, double startEast, double startNorth,
-                         double distanceM, boolean[] disturbed, boolean[] bridged) {
+public record Trajectory(
+        int count,
+        double[] timeS,
+        double[] east,
+        double[] north,
+        double[] headingDeg,
+        double[] lengthM,
+        boolean[] interpolated,
+        double startEast,
+        double startNorth,
+        double distanceM,
+        boolean[] disturbed,
+        boolean[] bridged) {
 
     /** A walk with no disturbance check (no step flagged). */
-    public Trajectory(int count, double[] timeS, double[] east, double[] north, double[] headingDeg, double[] lengthM,
-                      boolean[] interpolated, double startEast, double startNorth, double distanceM) {
-        this(count, timeS, east, north, headingDeg, lengthM, interpolated, startEast, startNorth, distanceM,
-                new boolean[count], new boolean[count]);
+    public Trajectory(
+            int count,
+            double[] timeS,
+            double[] east,
+            double[] north,
+            double[] headingDeg,
+            double[] lengthM,
+            boolean[] interpolated,
+            double startEast,
+            double startNorth,
+            double distanceM) {
+        this(
+                count,
+                timeS,
+                east,
+                north,
+                headingDeg,
+                lengthM,
+                interpolated,
+                startEast,
+                startNorth,
+                distanceM,
+                new boolean[count],
+                new boolean[count]);
     }
 
     public double endEast() {

@@ -15,8 +15,14 @@ import org.netconsole.core.step.Weinberg;
  * @param bridge         bridge short magnetically disturbed stretches walked straight with the heading
  *                       around them ({@link org.netconsole.core.disturbance.DisturbanceCheck}); default on
  */
-public record TrajectoryParams(double k, double declinationDeg, double rotationDeg, double startEast,
-                               double startNorth, CompassCalibration calibration, boolean bridge) {
+public record TrajectoryParams(
+        double k,
+        double declinationDeg,
+        double rotationDeg,
+        double startEast,
+        double startNorth,
+        CompassCalibration calibration,
+        boolean bridge) {
     /** Bridging of disturbed stretches unless asked otherwise ({@code --no-bridge}). */
     public static final boolean DEFAULT_BRIDGE = true;
 
@@ -30,8 +36,13 @@ public record TrajectoryParams(double k, double declinationDeg, double rotationD
     }
 
     /** With the default bridging. */
-    public TrajectoryParams(double k, double declinationDeg, double rotationDeg, double startEast, double startNorth,
-                            CompassCalibration calibration) {
+    public TrajectoryParams(
+            double k,
+            double declinationDeg,
+            double rotationDeg,
+            double startEast,
+            double startNorth,
+            CompassCalibration calibration) {
         this(k, declinationDeg, rotationDeg, startEast, startNorth, calibration, DEFAULT_BRIDGE);
     }
 

@@ -24,8 +24,7 @@ public final class AckingSender {
     }
 
     /** How a send ended: acknowledged after {@code attempts} transmissions, or not. */
-    public record Result(boolean acked, int attempts, int token, String error) {
-    }
+    public record Result(boolean acked, int attempts, int token, String error) {}
 
     public static final Duration DEFAULT_TIMEOUT = Duration.ofSeconds(1);
     public static final int DEFAULT_RETRIES = 3;
@@ -44,8 +43,8 @@ public final class AckingSender {
         this(dialect, transport, scheduler, DEFAULT_TIMEOUT, DEFAULT_RETRIES);
     }
 
-    public AckingSender(Dialect dialect, Transport transport, ScheduledExecutorService scheduler, Duration timeout,
-                        int retries) {
+    public AckingSender(
+            Dialect dialect, Transport transport, ScheduledExecutorService scheduler, Duration timeout, int retries) {
         this.dialect = dialect;
         this.transport = transport;
         this.scheduler = scheduler;

@@ -31,8 +31,7 @@ public final class Crc16 {
         }
     }
 
-    private Crc16() {
-    }
+    private Crc16() {}
 
     /** CRC of {@code len} bytes of {@code data} from {@code off}. */
     public static int of(byte[] data, int off, int len) {
@@ -41,14 +40,20 @@ public final class Crc16 {
         int i = off;
         for (int end8 = off + len - 7; i < end8; i += 8) {
             long v = (long) LONGS.get(data, i); // byte i in the low bits
-            crc = t[7 * 256 + (((crc >>> 8) ^ (int) v) & 0xFF)] ^ t[6 * 256 + ((crc ^ (int) (v >>> 8)) & 0xFF)]
-                    ^ t[5 * 256 + ((int) (v >>> 16) & 0xFF)] ^ t[4 * 256 + ((int) (v >>> 24) & 0xFF)]
-                    ^ t[3 * 256 + ((int) (v >>> 32) & 0xFF)] ^ t[2 * 256 + ((int) (v >>> 40) & 0xFF)]
-                    ^ t[256 + ((int) (v >>> 48) & 0xFF)] ^ t[(int) (v >>> 56)];
+            crc = t[7 * 256 + (((crc >>> 8) ^ (int) v) & 0xFF)]
+                    ^ t[6 * 256 + ((crc ^ (int) (v >>> 8)) & 0xFF)]
+                    ^ t[5 * 256 + ((int) (v >>> 16) & 0xFF)]
+                    ^ t[4 * 256 + ((int) (v >>> 24) & 0xFF)]
+                    ^ t[3 * 256 + ((int) (v >>> 32) & 0xFF)]
+                    ^ t[2 * 256 + ((int) (v >>> 40) & 0xFF)]
+                    ^ t[256 + ((int) (v >>> 48) & 0xFF)]
+                    ^ t[(int) (v >>> 56)];
         }
         if (i < off + len - 3) {
             int v = data[i] & 0xFF ^ (crc >>> 8);
-            crc = t[3 * 256 + v] ^ t[2 * 256 + ((crc ^ data[i + 1]) & 0xFF)] ^ t[256 + (data[i + 2] & 0xFF)]
+            crc = t[3 * 256 + v]
+                    ^ t[2 * 256 + ((crc ^ data[i + 1]) & 0xFF)]
+                    ^ t[256 + (data[i + 2] & 0xFF)]
                     ^ t[data[i + 3] & 0xFF];
             i += 4;
         }

@@ -13,8 +13,16 @@ package org.netconsole.core.wire;
  * @param shortFrames     frames of fewer than 4 unescaped bytes, ignored
  * @param noiseBytes      bytes outside any frame (line noise before the first flag)
  */
-public record DecoderCounters(long bytes, long frames, long packets, long crcErrors, long oversize,
-                              long unknownProtocol, long malformed, long shortFrames, long noiseBytes) {
+public record DecoderCounters(
+        long bytes,
+        long frames,
+        long packets,
+        long crcErrors,
+        long oversize,
+        long unknownProtocol,
+        long malformed,
+        long shortFrames,
+        long noiseBytes) {
 
     public static final DecoderCounters ZERO = new DecoderCounters(0, 0, 0, 0, 0, 0, 0, 0, 0);
 
@@ -24,8 +32,15 @@ public record DecoderCounters(long bytes, long frames, long packets, long crcErr
     }
 
     public DecoderCounters plus(DecoderCounters o) {
-        return new DecoderCounters(bytes + o.bytes, frames + o.frames, packets + o.packets,
-                crcErrors + o.crcErrors, oversize + o.oversize, unknownProtocol + o.unknownProtocol,
-                malformed + o.malformed, shortFrames + o.shortFrames, noiseBytes + o.noiseBytes);
+        return new DecoderCounters(
+                bytes + o.bytes,
+                frames + o.frames,
+                packets + o.packets,
+                crcErrors + o.crcErrors,
+                oversize + o.oversize,
+                unknownProtocol + o.unknownProtocol,
+                malformed + o.malformed,
+                shortFrames + o.shortFrames,
+                noiseBytes + o.noiseBytes);
     }
 }

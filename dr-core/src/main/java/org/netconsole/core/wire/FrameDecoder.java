@@ -22,11 +22,13 @@ import java.util.HexFormat;
 public final class FrameDecoder {
     /** Largest frame, in unescaped bytes between the flags, that is kept (PROTOCOL.md section 2). */
     public static final int MAX_FRAME = 256;
+
     static final int FLAG = 0x7E;
     static final int ESCAPE = 0x7D;
     private static final int MIN_FRAME = 4;
     /** Pending {@code 7D 7E} readings per frame; past this a {@code 7D 7E} is a flag at once. */
     private static final int MAX_AMBIGUOUS = 8;
+
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
     private static final long ONES = 0x0101010101010101L;
     private static final long HIGHS = 0x8080808080808080L;
@@ -244,12 +246,28 @@ public final class FrameDecoder {
         int end = from + n - 2;
         switch (src[from] & 0xFF) {
             case 0x42 -> packetFrame(src, from, Dialect.TINYOS1, Frame.Kind.PACKET, -1, from + 1, end, timeMicros);
-            case 0x41 -> packetFrame(src, from, Dialect.TINYOS1, Frame.Kind.PACKET_ACK, src[from + 1] & 0xFF, from + 2,
-                    end, timeMicros);
+            case 0x41 ->
+                packetFrame(
+                        src,
+                        from,
+                        Dialect.TINYOS1,
+                        Frame.Kind.PACKET_ACK,
+                        src[from + 1] & 0xFF,
+                        from + 2,
+                        end,
+                        timeMicros);
             case 0x40 -> ackFrame(src, from, Dialect.TINYOS1, end, timeMicros);
             case 0x45 -> packetFrame(src, from, Dialect.TINYOS2, Frame.Kind.PACKET, -1, from + 1, end, timeMicros);
-            case 0x44 -> packetFrame(src, from, Dialect.TINYOS2, Frame.Kind.PACKET_ACK, src[from + 1] & 0xFF, from + 2,
-                    end, timeMicros);
+            case 0x44 ->
+                packetFrame(
+                        src,
+                        from,
+                        Dialect.TINYOS2,
+                        Frame.Kind.PACKET_ACK,
+                        src[from + 1] & 0xFF,
+                        from + 2,
+                        end,
+                        timeMicros);
             case 0x43 -> ackFrame(src, from, Dialect.TINYOS2, end, timeMicros);
             default -> {
                 unknownProtocol++;
@@ -284,39 +302,73 @@ public final class FrameDecoder {
 
     private void ackFrame(byte[] src, int from, Dialect dialect, int end, long timeMicros) {
         if (end - from != 2) {
-            malformed(src, from, end, timeMicros, dialect.id() + " ack frame of " + (end - from)
-                    + " bytes, expected protocol byte and token");
+            malformed(
+                    src,
+                    from,
+                    end,
+                    timeMicros,
+                    dialect.id() + " ack frame of " + (end - from) + " bytes, expected protocol byte and token");
             return;
         }
         frames++;
         listener.onFrame(new Frame(frameStart, timeMicros, Frame.Kind.ACK, dialect, src[from + 1] & 0xFF, null));
     }
 
-    private void packetFrame(byte[] src, int from, Dialect dialect, Frame.Kind kind, int token, int p, int end,
-                             long timeMicros) {
+    private void packetFrame(
+            byte[] src, int from, Dialect dialect, Frame.Kind kind, int token, int p, int end, long timeMicros) {
         if (dialect == Dialect.TINYOS1) {
             if (end - p < 5) {
-                malformed(src, from, end, timeMicros, "TOS_Msg of " + (end - p)
-                        + " bytes is shorter than its 5-byte header");
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg of " + (end - p) + " bytes is shorter than its 5-byte header");
                 return;
             }
             int length = src[p + 4] & 0xFF;
             if (length != end - p - 5) {
-                malformed(src, from, end, timeMicros, "TOS_Msg length field " + length
-                        + " does not match its " + (end - p - 5) + " data bytes");
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg length field " + length + " does not match its " + (end - p - 5) + " data bytes");
                 return;
             }
             if (length > Dialect.TINYOS1_MAX_PAYLOAD) {
-                malformed(src, from, end, timeMicros, "TOS_Msg of " + length + " data bytes, more than the "
-                        + Dialect.TINYOS1_MAX_PAYLOAD + " of PROTOCOL.md");
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg of " + length + " data bytes, more than the " + Dialect.TINYOS1_MAX_PAYLOAD
+                                + " of PROTOCOL.md");
                 return;
             }
-            view.set(frameStart, timeMicros, kind, dialect, token, src, from, p + 5, end, src[p + 2] & 0xFF,
-                    (src[p] & 0xFF) | (src[p + 1] & 0xFF) << 8, Packet.NO_SRC, src[p + 3] & 0xFF);
+            view.set(
+                    frameStart,
+                    timeMicros,
+                    kind,
+                    dialect,
+                    token,
+                    src,
+                    from,
+                    p + 5,
+                    end,
+                    src[p + 2] & 0xFF,
+                    (src[p] & 0xFF) | (src[p + 1] & 0xFF) << 8,
+                    Packet.NO_SRC,
+                    src[p + 3] & 0xFF);
         } else {
             if (end - p < 8) {
-                malformed(src, from, end, timeMicros, "serial packet of " + (end - p)
-                        + " bytes is shorter than its dispatch byte and 7-byte AM header");
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "serial packet of " + (end - p)
+                                + " bytes is shorter than its dispatch byte and 7-byte AM header");
                 return;
             }
             if (src[p] != 0x00) {
@@ -327,12 +379,27 @@ public final class FrameDecoder {
             }
             int length = src[p + 5] & 0xFF;
             if (length != end - p - 8) {
-                malformed(src, from, end, timeMicros, "serial AM length field " + length
-                        + " does not match its " + (end - p - 8) + " payload bytes");
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "serial AM length field " + length + " does not match its " + (end - p - 8) + " payload bytes");
                 return;
             }
-            view.set(frameStart, timeMicros, kind, dialect, token, src, from, p + 8, end, src[p + 7] & 0xFF,
-                    (src[p + 1] & 0xFF) << 8 | (src[p + 2] & 0xFF), (src[p + 3] & 0xFF) << 8 | (src[p + 4] & 0xFF),
+            view.set(
+                    frameStart,
+                    timeMicros,
+                    kind,
+                    dialect,
+                    token,
+                    src,
+                    from,
+                    p + 8,
+                    end,
+                    src[p + 7] & 0xFF,
+                    (src[p + 1] & 0xFF) << 8 | (src[p + 2] & 0xFF),
+                    (src[p + 3] & 0xFF) << 8 | (src[p + 4] & 0xFF),
                     src[p + 6] & 0xFF);
         }
         frames++;
@@ -360,7 +427,15 @@ public final class FrameDecoder {
     }
 
     public DecoderCounters counters() {
-        return new DecoderCounters(position - startPosition, frames, packets, crcErrors, oversize, unknownProtocol, malformed,
-                shortFrames, noiseBytes);
+        return new DecoderCounters(
+                position - startPosition,
+                frames,
+                packets,
+                crcErrors,
+                oversize,
+                unknownProtocol,
+                malformed,
+                shortFrames,
+                noiseBytes);
     }
 }

@@ -5,8 +5,7 @@ import java.util.function.IntPredicate;
 
 /** Builds frames of either dialect: header, CRC (LSB first), escaping and flags. Pure functions. */
 public final class FrameEncoder {
-    private FrameEncoder() {
-    }
+    private FrameEncoder() {}
 
     /** A mote-to-PC style frame: packet, no ack wanted. */
     public static byte[] encode(Packet p) {
@@ -72,7 +71,9 @@ public final class FrameEncoder {
     }
 
     private static void put(ByteArrayOutputStream out, int b, IntPredicate extraEscape) {
-        if (b == FrameDecoder.FLAG || b == FrameDecoder.ESCAPE || (b != (FrameDecoder.FLAG ^ 0x20) && extraEscape.test(b))) {
+        if (b == FrameDecoder.FLAG
+                || b == FrameDecoder.ESCAPE
+                || (b != (FrameDecoder.FLAG ^ 0x20) && extraEscape.test(b))) {
             out.write(FrameDecoder.ESCAPE);
             out.write(b ^ 0x20);
         } else {

@@ -7,7 +7,12 @@ package org.netconsole.core.wire;
 public interface FrameListener {
 
     /** Why a frame candidate was thrown away. */
-    enum Rejection { CRC, OVERSIZE, UNKNOWN_PROTOCOL, MALFORMED }
+    enum Rejection {
+        CRC,
+        OVERSIZE,
+        UNKNOWN_PROTOCOL,
+        MALFORMED
+    }
 
     void onFrame(Frame frame);
 
@@ -21,13 +26,11 @@ public interface FrameListener {
     }
 
     /** A frame candidate that was dropped; by default ignored (the counters keep the tally). */
-    default void onRejected(long offset, Rejection why) {
-    }
+    default void onRejected(long offset, Rejection why) {}
 
     /**
      * A good-CRC frame that is not a packet or ack we read (after {@link #onRejected} with
      * UNKNOWN_PROTOCOL or MALFORMED for it); by default ignored.
      */
-    default void onRawFrame(RawFrame frame) {
-    }
+    default void onRawFrame(RawFrame frame) {}
 }

@@ -93,14 +93,18 @@ public record Packet(Dialect dialect, int am, int dest, int src, int group, byte
 
     @Override
     public boolean equals(Object o) {
-        return o instanceof Packet p && p.dialect == dialect && p.am == am && p.dest == dest
-                && p.src == src && p.group == group && Arrays.equals(p.payload, payload);
+        return o instanceof Packet p
+                && p.dialect == dialect
+                && p.am == am
+                && p.dest == dest
+                && p.src == src
+                && p.group == group
+                && Arrays.equals(p.payload, payload);
     }
 
     @Override
     public int hashCode() {
-        return ((((dialect.hashCode() * 31 + am) * 31 + dest) * 31 + src) * 31 + group) * 31
-                + Arrays.hashCode(payload);
+        return ((((dialect.hashCode() * 31 + am) * 31 + dest) * 31 + src) * 31 + group) * 31 + Arrays.hashCode(payload);
     }
 
     @Override

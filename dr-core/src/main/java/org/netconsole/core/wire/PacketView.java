@@ -24,8 +24,20 @@ public final class PacketView {
     private int src;
     private int group;
 
-    void set(long offset, long timeMicros, Frame.Kind kind, Dialect dialect, int token, byte[] bytes, int contentStart,
-             int payloadStart, int payloadEnd, int am, int dest, int src, int group) {
+    void set(
+            long offset,
+            long timeMicros,
+            Frame.Kind kind,
+            Dialect dialect,
+            int token,
+            byte[] bytes,
+            int contentStart,
+            int payloadStart,
+            int payloadEnd,
+            int am,
+            int dest,
+            int src,
+            int group) {
         this.offset = offset;
         this.timeMicros = timeMicros;
         this.kind = kind;
@@ -73,7 +85,19 @@ public final class PacketView {
         for (int i = 0, len = p.payloadLength(); i < len; i++) {
             scratch[n++] = (byte) p.payloadByte(i);
         }
-        set(offset, timeMicros, kind, d, ack ? token : -1, scratch, 0, payload, n, p.am(), p.dest(), p.src(),
+        set(
+                offset,
+                timeMicros,
+                kind,
+                d,
+                ack ? token : -1,
+                scratch,
+                0,
+                payload,
+                n,
+                p.am(),
+                p.dest(),
+                p.src(),
                 p.group());
         return this;
     }

@@ -74,8 +74,11 @@ public record RawFrame(long offset, long timeMicros, byte[] content, String reas
 
     @Override
     public boolean equals(Object o) {
-        return o instanceof RawFrame r && r.offset == offset && r.timeMicros == timeMicros
-                && Arrays.equals(r.content, content) && r.reason.equals(reason);
+        return o instanceof RawFrame r
+                && r.offset == offset
+                && r.timeMicros == timeMicros
+                && Arrays.equals(r.content, content)
+                && r.reason.equals(reason);
     }
 
     @Override

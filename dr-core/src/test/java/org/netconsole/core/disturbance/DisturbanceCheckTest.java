@@ -76,12 +76,11 @@ class DisturbanceCheckTest {
             for (int i = 0; i < N; i++) {
                 out[i] = Math.toDegrees(Math.atan2(sin[i], cos[i]));
             }
-            return new Result(w, DisturbanceCheck.report(w, N, t), out);
+            return new Result(w, DisturbanceReport.of(w, N, t), out);
         }
     }
 
-    record Result(DisturbanceCheck.Workspace w, DisturbanceReport report, double[] heading) {
-    }
+    record Result(DisturbanceCheck.Workspace w, DisturbanceReport report, double[] heading) {}
 
     @Test
     void aCleanWalkHasNoDisturbedStepAndKeepsItsHeadings() {
@@ -161,7 +160,11 @@ class DisturbanceCheckTest {
         Result turned = new Walk(3).steel(100, 107, 6, 25).turn(102, 105, 90).run(true, List.of());
         assertThat(turned.report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.HEADINGS);
         // left and right again (a jog round an obstacle): same heading after, the accelerometer shows it
-        Result jog = new Walk(3).steel(100, 109, 6, 25).turn(101, 103, -90).turn(106, 108, 90).run(true, List.of());
+        Result jog = new Walk(3)
+                .steel(100, 109, 6, 25)
+                .turn(101, 103, -90)
+                .turn(106, 108, 90)
+                .run(true, List.of());
         DisturbanceReport.Span sp = jog.report().spans().get(0);
         assertThat(sp.bridge()).isEqualTo(DisturbanceCheck.Bridge.TURN);
         assertThat(sp.turnDeg()).isGreaterThan(30);
@@ -170,7 +173,9 @@ class DisturbanceCheckTest {
 
     @Test
     void longOrEdgeOrBlindStretchesAreNotBridgedAStopIsNoTurn() {
-        Result longRun = new Walk(4).steel(60, 60 + DisturbanceCheck.MAX_BRIDGE_STEPS + 2, 6, 20).run(true, List.of());
+        Result longRun = new Walk(4)
+                .steel(60, 60 + DisturbanceCheck.MAX_BRIDGE_STEPS + 2, 6, 20)
+                .run(true, List.of());
         assertThat(longRun.report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.LONG);
         Result edge = new Walk(4).steel(N - 5, N - 1, 6, 20).run(true, List.of());
         assertThat(edge.report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.EDGE);
@@ -178,7 +183,8 @@ class DisturbanceCheckTest {
         for (int i = 101; i <= 104; i++) {
             blind.lat[i] = Double.NaN; // lines lost there: no stride of accelerations
         }
-        assertThat(blind.run(true, List.of()).report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.BLIND);
+        assertThat(blind.run(true, List.of()).report().spans().get(0).bridge())
+                .isEqualTo(DisturbanceCheck.Bridge.BLIND);
         // standing at a steel door in the middle: bridged all the same (the heading after it is measured)
         Result door = new Walk(4).steel(100, 105, 6, 20).run(true, List.of(new Stop(0.55 * 103 + 0.1, 0.55 * 103 + 4)));
         assertThat(door.report().spans().get(0).bridge()).isEqualTo(DisturbanceCheck.Bridge.BRIDGED);
@@ -197,8 +203,13 @@ class DisturbanceCheckTest {
             cos[i] = Math.cos(Math.toRadians(walk.heading[i]));
             sin[i] = Math.sin(Math.toRadians(walk.heading[i]));
         }
-        DisturbanceCheck.Slots s = new DisturbanceCheck.Slots(N, walk.interp, new boolean[N], t,
-                new FieldTrack(walk.z.clone(), walk.z.clone(), walk.lat.clone()), List.of());
+        DisturbanceCheck.Slots s = new DisturbanceCheck.Slots(
+                N,
+                walk.interp,
+                new boolean[N],
+                t,
+                new FieldTrack(walk.z.clone(), walk.z.clone(), walk.lat.clone()),
+                List.of());
         DisturbanceCheck.Workspace w = new DisturbanceCheck.Workspace();
         double[] h = walk.h.clone();
         DisturbanceCheck.apply(s, len, h, h, cos.clone(), sin.clone(), true, w, "calibration A");

@@ -20,6 +20,7 @@ class CircleAttitudeTest {
     static final double RATE = 30;
     /** Horizontal and vertical (down) field, microtesla: 65 deg inclination. */
     static final double BH = 20;
+
     static final double BV = BH * Math.tan(Math.toRadians(65));
     /** Hard iron, microtesla: (6, -4) is 36% of the ring's radius away from its centre. */
     static final double[] HARD = {6, -4, 2};
@@ -42,8 +43,16 @@ class CircleAttitudeTest {
             double psi = omega * t;
             boolean max = k % 2 == 0;
             double az = G + (max ? swing / 2 : -swing / 2);
-            ext.add(new Extremum(max, (int) Math.round(100 + t * RATE), k, 0, -ac, az,
-                    BH * Math.cos(psi) + HARD[0], -BH * Math.sin(psi) + HARD[1], BV + HARD[2]));
+            ext.add(new Extremum(
+                    max,
+                    (int) Math.round(100 + t * RATE),
+                    k,
+                    0,
+                    -ac,
+                    az,
+                    BH * Math.cos(psi) + HARD[0],
+                    -BH * Math.sin(psi) + HARD[1],
+                    BV + HARD[2]));
         }
         return ext;
     }
@@ -84,7 +93,8 @@ class CircleAttitudeTest {
         // turn rates from uncalibrated, still tilted headings: the correction is wrong once per turn
         assertThat(r[0][0]).as("axis ratio, turn rates from the raw headings").isGreaterThan(1.05);
         assertThat(r[1][0]).as("axis ratio, self-consistent").isLessThan(1.005);
-        assertThat(Math.hypot(r[1][1] - CENTRE[0], r[1][2] - CENTRE[1])).as("centre off the hard iron, uT")
+        assertThat(Math.hypot(r[1][1] - CENTRE[0], r[1][2] - CENTRE[1]))
+                .as("centre off the hard iron, uT")
                 .isLessThan(0.1);
     }
 

@@ -1,8 +1,8 @@
 package org.netconsole.core.dr;
 
 import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.within;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.assertj.core.api.Assertions.within;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -31,12 +31,12 @@ class DeadReckoningTest {
         }
         // 12, 13: received candidates the detector rejected (no loss); 16, 17 received and 18 lost: a stand
         // that lost a line; 20-23 all lost: the radio; 25-39: 14 received, 1 lost (a stand)
-        long[] received = {10, 11, 12, 13, 14, 15, 16, 17, 19, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36,
-                37, 38, 40};
-        assertThat(DeadReckoning.lostBefore(ext, received)).containsExactly(false, false, false, false, false, true,
-                false);
+        long[] received = {
+            10, 11, 12, 13, 14, 15, 16, 17, 19, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 40
+        };
+        assertThat(DeadReckoning.lostBefore(ext, received))
+                .containsExactly(false, false, false, false, false, true, false);
     }
-
 
     private static PreparedSession prepare(List<Message> msgs) {
         List<SessionLines> s = DeadReckoning.reassemble(msgs);
@@ -68,8 +68,17 @@ class DeadReckoningTest {
         int done = 0;
         for (int i = lines.size() / 4; i < lines.size() && done < count; i++) {
             if (lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX) {
-                lines.set(i, new Line.Sample(x.sampleKind(), x.tick(), (short) (x.ax() ^ 0x7F00), x.ay(), x.az(), x.mx(),
-                        x.my(), x.mz()));
+                lines.set(
+                        i,
+                        new Line.Sample(
+                                x.sampleKind(),
+                                x.tick(),
+                                (short) (x.ax() ^ 0x7F00),
+                                x.ay(),
+                                x.az(),
+                                x.mx(),
+                                x.my(),
+                                x.mz()));
                 done++;
                 i += lines.size() / (2 * count);
             }
@@ -149,7 +158,9 @@ class DeadReckoningTest {
                 m1, with(lines.get(m1), 2, (short) (((Line.Sample) lines.get(m1)).az() ^ 0x7F00)),
                 m2, with(lines.get(m2), 2, -24000),
                 m3, with(lines.get(m3), 2, 2001));
-        corrupt.values().forEach(l -> assertThat(((Line.Sample) l).readable()).as("%s", l).isFalse());
+        corrupt.values()
+                .forEach(l ->
+                        assertThat(((Line.Sample) l).readable()).as("%s", l).isFalse());
         PreparedSession clean = prepare(w.exfil(0x8001, 1));
         PreparedSession bad = prepare(exfil(lines, corrupt, false));
         PreparedSession lost = prepare(exfil(lines, corrupt, true));
@@ -189,7 +200,8 @@ class DeadReckoningTest {
     void aRawSampleBeyondTheSensorRangeIsALostSample() {
         SyntheticWalk.Result w = rawWalk();
         PreparedSession bad = rawSampleCorruptedIsLost(w, 2, 2001); // az just beyond the 2 g range
-        assertThat(bad.steps().candidates()).isLessThan(prepare(w.exfil(0x8001, 1)).steps().candidates()); // mean restarted
+        assertThat(bad.steps().candidates())
+                .isLessThan(prepare(w.exfil(0x8001, 1)).steps().candidates()); // mean restarted
     }
 
     @Test
@@ -207,7 +219,9 @@ class DeadReckoningTest {
         assertThat(with(full, 5, 10_001).readable()).isTrue(); // the field is not tested (docs/DEAD_RECKONING.md 1b)
         Extremum e = ExtremumExtractor.extract(List.of(full), new long[] {1}).get(0);
         assertThat(e.accelerationPlausible()).isTrue(); // the same range after the conversion to m/s^2
-        assertThat(ExtremumExtractor.extract(List.of(with(full, 0, -2001)), new long[] {1}).get(0).accelerationPlausible())
+        assertThat(ExtremumExtractor.extract(List.of(with(full, 0, -2001)), new long[] {1})
+                        .get(0)
+                        .accelerationPlausible())
                 .isFalse();
     }
 
@@ -217,13 +231,14 @@ class DeadReckoningTest {
         PreparedSession clean = prepare(w.exfil(0x8001, 1));
         PreparedSession bad = prepare(withCorruptedAx(w, 2));
         assertThat(bad.implausibleLines()).isEmpty();
-        assertThat(bad.steps().maxima()).extracting(Extremum::tick)
+        assertThat(bad.steps().maxima())
+                .extracting(Extremum::tick)
                 .isEqualTo(clean.steps().maxima().stream().map(Extremum::tick).toList()); // az intact: same steps
         double[][] a = clean.horizontalField();
         double[][] b = bad.horizontalField();
         for (int k = 0; k < a[0].length; k++) {
-            double d = Math.toDegrees(org.netconsole.core.heading.Angles.shortestArc(Math.atan2(a[1][k], a[0][k]),
-                    Math.atan2(b[1][k], b[0][k])));
+            double d = Math.toDegrees(org.netconsole.core.heading.Angles.shortestArc(
+                    Math.atan2(a[1][k], a[0][k]), Math.atan2(b[1][k], b[0][k])));
             assertThat(Math.abs(d)).as("extremum %d", k).isLessThan(1.0);
         }
     }
@@ -260,7 +275,9 @@ class DeadReckoningTest {
             sy += len[i] * Math.sin(h[i]);
         }
         double netDisplacement = Math.toDegrees(Math.atan2(sy, sx));
-        assertThat(netDisplacement - 30).as("what a net displacement would give").isGreaterThan(2.0);
+        assertThat(netDisplacement - 30)
+                .as("what a net displacement would give")
+                .isGreaterThan(2.0);
         DeadReckoning.RobustDirection d = DeadReckoning.robustDirection(h, len, n);
         assertThat(Math.toDegrees(d.direction())).isCloseTo(30, within(0.3));
         assertThat(d.outliers()).isEqualTo(12);
@@ -277,7 +294,9 @@ class DeadReckoningTest {
             SyntheticWalk.Result w = SyntheticWalk.straight(40, heading, g, 3);
             Trajectory t = prepare(w.exfil(0x8001, 1)).trajectory(TrajectoryParams.defaults());
             double h = Math.toDegrees(Math.atan2(t.endEast(), t.endNorth()));
-            assertThat(Math.abs(Math.IEEEremainder(h - heading, 360))).as("heading %s", heading).isLessThan(1.0);
+            assertThat(Math.abs(Math.IEEEremainder(h - heading, 360)))
+                    .as("heading %s", heading)
+                    .isLessThan(1.0);
         }
     }
 
@@ -307,15 +326,24 @@ class DeadReckoningTest {
             for (int i = 2; i < t.count() - 2; i++) { // a bout's first and last steps are no swing of the gait
                 worst = Math.max(worst, Math.abs(Math.IEEEremainder(t.headingDeg()[i] - 30, 360)));
             }
-            assertThat(worst).as("worst step heading error, %d steps inferred", t.interpolatedCount()).isLessThan(2.5);
+            assertThat(worst)
+                    .as("worst step heading error, %d steps inferred", t.interpolatedCount())
+                    .isLessThan(2.5);
         }
     }
 
     @Test
     void lostLinesAreCompensatedAndMarked() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 3, true),
-                new Segment(1, 0, false)), 0, g, false, 11, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(new Segment(1, 0, false), new Segment(60, 3, true), new Segment(1, 0, false)),
+                0,
+                g,
+                false,
+                11,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         List<Message> lossy = new ArrayList<>(all);
         // a 40-line contiguous gap in the middle and every 37th line elsewhere
@@ -335,7 +363,8 @@ class DeadReckoningTest {
         assertThat(tl.interpolatedCount()).isGreaterThan(20);
         assertThat(tl.count()).isCloseTo(tf.count(), within(3));
         assertThat(tl.distanceM()).isCloseTo(w.trueDistance(), within(0.02 * w.trueDistance()));
-        double endErr = Math.hypot(tl.endEast() - w.east()[w.east().length - 1], tl.endNorth() - w.north()[w.north().length - 1]);
+        double endErr = Math.hypot(
+                tl.endEast() - w.east()[w.east().length - 1], tl.endNorth() - w.north()[w.north().length - 1]);
         assertThat(endErr).isLessThan(0.02 * w.trueDistance());
     }
 
@@ -344,15 +373,23 @@ class DeadReckoningTest {
         // Bursty links lose runs of lines and let single lines through between them; a surviving
         // extremum whose partner is lost pairs with nothing, yet the subject walked across the holes.
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 2, true),
-                new Segment(1, 0, false)), 0, g, false, 13, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(new Segment(1, 0, false), new Segment(60, 2, true), new Segment(1, 0, false)),
+                0,
+                g,
+                false,
+                13,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         int full = prepare(all).table().size();
         int[][] patterns = {{1, -2, 3, -1, 4}, {2, -1, 2, -1, 2, -1, 2}, {3, -1, 3, -1, 3}, {1, -1, 1, -1, 1, -1, 1}};
         for (int[] pattern : patterns) {
             for (double at : new double[] {15, 30.3, 45.6}) {
                 PreparedSession lost = prepare(lose(all, w, at, pattern));
-                assertThat(lost.table().size()).as("pattern %s at %s s", java.util.Arrays.toString(pattern), at)
+                assertThat(lost.table().size())
+                        .as("pattern %s at %s s", java.util.Arrays.toString(pattern), at)
                         .isBetween(full - 1, full + 1);
             }
         }
@@ -366,8 +403,15 @@ class DeadReckoningTest {
     @Test
     void holesWithWalkingSurvivorsBetweenThemAreWalkedAcrossTheSurvivorsToo() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(1, 0, false), new Segment(60, 2, true),
-                new Segment(1, 0, false)), 0, g, false, 13, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(new Segment(1, 0, false), new Segment(60, 2, true), new Segment(1, 0, false)),
+                0,
+                g,
+                false,
+                13,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         int full = prepare(all).table().size();
         int[] pattern = {1, -2, 3, -1, 4};
@@ -390,8 +434,19 @@ class DeadReckoningTest {
     @Test
     void stepsLostInACircleKeepTurning() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
-                new Segment(20, 0, true), new Segment(2, 0, false)), 0, g, false, 9, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(
+                        new Segment(2, 0, false),
+                        new Segment(36, 20, true),
+                        new Segment(20, 0, true),
+                        new Segment(2, 0, false)),
+                0,
+                g,
+                false,
+                9,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         List<Message> lossy = new ArrayList<>(all);
         int at = new Gaps().firstLineAfter(w, 18);
@@ -399,7 +454,8 @@ class DeadReckoningTest {
         Trajectory full = prepare(all).trajectory(TrajectoryParams.defaults());
         Trajectory lost = prepare(lossy).trajectory(TrajectoryParams.defaults());
         assertThat(lost.interpolatedCount()).isGreaterThan(15);
-        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(1.5);
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth()))
+                .isLessThan(1.5);
     }
 
     /**
@@ -408,10 +464,20 @@ class DeadReckoningTest {
      */
     @Test
     void theCircleMethodFitsTheStrideMeansAndRefusesWhatPercentileRefuses() {
-        PreparedSession s = prepare(markedCircleWalk(List.of(new Segment(2, 0, false), new Segment(36, 20, true),
-                new Segment(2, 0, false), new Segment(20, 0, true), new Segment(2, 0, false)), 60, 38 * 30, 9));
-        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
-        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE).method()).isEqualTo("percentile");
+        PreparedSession s = prepare(markedCircleWalk(
+                List.of(
+                        new Segment(2, 0, false),
+                        new Segment(36, 20, true),
+                        new Segment(2, 0, false),
+                        new Segment(20, 0, true),
+                        new Segment(2, 0, false)),
+                60,
+                38 * 30,
+                9));
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.CIRCLE).method())
+                .isEqualTo("circle");
+        assertThat(s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE).method())
+                .isEqualTo("percentile");
         assertThat(s.calibrate(2, 20, CompassCalibrator.Method.CIRCLE).method()).isEqualTo("circle");
         assertThatThrownBy(() -> s.calibrate(2, 8.5, CompassCalibrator.Method.PERCENTILE))
                 .isInstanceOf(org.netconsole.core.heading.CalibrationException.class);
@@ -422,8 +488,15 @@ class DeadReckoningTest {
     @Test
     void standingMakesNoStepsAndNoDistance() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(20, 0, true), new Segment(30, 0, false),
-                new Segment(20, 0, true)), 90, g, false, 5, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(new Segment(20, 0, true), new Segment(30, 0, false), new Segment(20, 0, true)),
+                90,
+                g,
+                false,
+                5,
+                0,
+                0,
+                null);
         PreparedSession s = prepare(w.exfil(0x8001, 1));
         assertThat(s.steps().count()).isBetween(w.trueSteps() - 2, w.trueSteps() + 1);
         assertThat(s.steps().rejectedTotal()).isGreaterThan(0);
@@ -440,7 +513,8 @@ class DeadReckoningTest {
         PreparedSession a = prepare(ext.exfil(0x8001, 1));
         PreparedSession b = prepare(raw.exfil(0x8001, 1));
         assertThat(b.steps().count()).isEqualTo(a.steps().count());
-        assertThat(b.table().factorSum()).isCloseTo(a.table().factorSum(), within(0.01 * a.table().factorSum()));
+        assertThat(b.table().factorSum())
+                .isCloseTo(a.table().factorSum(), within(0.01 * a.table().factorSum()));
     }
 
     @Test
@@ -451,19 +525,28 @@ class DeadReckoningTest {
         Trajectory b = s.trajectory(TrajectoryParams.defaults().withK(0.55 * 2));
         assertThat(b.distanceM()).isCloseTo(2 * a.distanceM(), within(1e-9));
         Trajectory c = s.trajectory(TrajectoryParams.defaults().withAngles(10, 80));
-        assertThat(c.headingDeg()[5]).isCloseTo(org.netconsole.core.heading.Angles.deg360(a.headingDeg()[5] + 90), within(1e-6));
+        assertThat(c.headingDeg()[5])
+                .isCloseTo(org.netconsole.core.heading.Angles.deg360(a.headingDeg()[5] + 90), within(1e-6));
         Trajectory d = s.trajectory(TrajectoryParams.defaults().withStart(100, -50));
         assertThat(d.east()[0] - a.east()[0]).isCloseTo(100, within(1e-9));
         assertThat(d.north()[0] - a.north()[0]).isCloseTo(-50, within(1e-9));
-        assertThat(s.trajectory(TrajectoryParams.defaults().withCalibration(new CompassCalibration(1, 1, 0, 0, "x"))).east())
+        assertThat(s.trajectory(TrajectoryParams.defaults().withCalibration(new CompassCalibration(1, 1, 0, 0, "x")))
+                        .east())
                 .containsExactly(a.east());
     }
 
     @Test
     void linesLostWhileStandingAreNotFilledWithSteps() {
         Gaps g = new Gaps();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(20, 0, true), new Segment(30, 0, false),
-                new Segment(20, 0, true)), 0, Gait.normal(), false, 5, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(new Segment(20, 0, true), new Segment(30, 0, false), new Segment(20, 0, true)),
+                0,
+                Gait.normal(),
+                false,
+                5,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         int standing = g.firstLineAfter(w, 35.0);
         List<Message> lossy = new ArrayList<>(all);
@@ -496,9 +579,11 @@ class DeadReckoningTest {
 
     /** A walk of {@code segs} with 5/-3/1 uT of hard iron, its calibration marks at ticks {@code start} and {@code end}. */
     private static List<Message> markedCircleWalk(List<Segment> segs, int start, int end, long seed) {
-        List<int[]> marks = List.of(new int[] {start, Line.Event.CALIBRATION_START}, new int[] {end, Line.Event.CALIBRATION_END});
+        List<int[]> marks =
+                List.of(new int[] {start, Line.Event.CALIBRATION_START}, new int[] {end, Line.Event.CALIBRATION_END});
         Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
-        return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, seed, 0, 0, marks).exfil(0x8001, 1));
+        return new ArrayList<>(
+                SyntheticWalk.generate(segs, 0, g, false, seed, 0, 0, marks).exfil(0x8001, 1));
     }
 
     /** Loses the 'E' lines of this code. */
@@ -525,8 +610,12 @@ class DeadReckoningTest {
      */
     @Test
     void stepsLostAtTheCalibrationCirclesStartKeepTurningWithIt() {
-        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
-                new Segment(20, 0, true), new Segment(2, 0, false));
+        List<Segment> segs = List.of(
+                new Segment(3, 0, false),
+                new Segment(36, 20, true),
+                new Segment(3, 0, false),
+                new Segment(20, 0, true),
+                new Segment(2, 0, false));
         List<Message> all = markedCircleWalk(segs, 90, 39 * 30, 17);
         List<Message> lossy = new ArrayList<>(all);
         int mark = 0;
@@ -539,16 +628,22 @@ class DeadReckoningTest {
         assertThat(holed.calibrationSpanS()).isPresent();
         Trajectory lost = holed.trajectory(TrajectoryParams.defaults());
         assertThat(lost.interpolatedCount()).isGreaterThan(15);
-        assertThat(lost.timeS()[0]).isLessThan(5.0); // the hole's steps are on the circle, before its first received one
+        assertThat(lost.timeS()[0])
+                .isLessThan(5.0); // the hole's steps are on the circle, before its first received one
         // 2.2 m (the circle's calibration from the part that arrived); 22 m with the hole walked straight
-        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth())).isLessThan(3.0);
+        assertThat(Math.hypot(lost.endEast() - full.endEast(), lost.endNorth() - full.endNorth()))
+                .isLessThan(3.0);
     }
 
     @Test
     void aLostCalibrationEndIsFoundFromTheTurn() {
         // a little more than one turn (390 degrees), as a walker closing the circle does
-        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(26, 15, true), new Segment(1, 0, false),
-                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<Segment> segs = List.of(
+                new Segment(2, 0, false),
+                new Segment(26, 15, true),
+                new Segment(1, 0, false),
+                new Segment(30, 0, true),
+                new Segment(2, 0, false));
         List<Message> msgs = markedCircleWalk(segs, 60, 28 * 30, 8);
         PreparedSession both = prepare(msgs);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
@@ -557,15 +652,23 @@ class DeadReckoningTest {
         double[] b = lone.calibrationSpanS().orElseThrow();
         assertThat(b[0]).isEqualTo(a[0]);
         assertThat(b[1]).isBetween(a[0] + 23, a[1]); // one full turn at 15 deg/s takes 24 s
-        assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff())
-                .isCloseTo(both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE).xoff(), within(0.5));
+        assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE)
+                        .xoff())
+                .isCloseTo(
+                        both.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE)
+                                .xoff(),
+                        within(0.5));
     }
 
     @Test
     void aLostEndOfACircleWalkedTwiceIsFoundAtThePauseAfterIt() {
         // two turns at 20 deg/s (36 s), a 3 s pause, then straight on: the first whole turn is not the end
-        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(3, 0, false),
-                new Segment(30, 0, true), new Segment(2, 0, false));
+        List<Segment> segs = List.of(
+                new Segment(2, 0, false),
+                new Segment(36, 20, true),
+                new Segment(3, 0, false),
+                new Segment(30, 0, true),
+                new Segment(2, 0, false));
         List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
         double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
@@ -580,7 +683,10 @@ class DeadReckoningTest {
      */
     @Test
     void aLostEndOfACircleWalkedOnWithoutAPauseIsItsLastWholeTurn() {
-        List<Segment> segs = List.of(new Segment(2, 0, false), new Segment(36, 20, true), new Segment(30, 0, true),
+        List<Segment> segs = List.of(
+                new Segment(2, 0, false),
+                new Segment(36, 20, true),
+                new Segment(30, 0, true),
                 new Segment(2, 0, false));
         List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
@@ -599,17 +705,26 @@ class DeadReckoningTest {
         // the hole: 40 consecutive lines from just before the start mark
         MarkHole h = MarkHole.of(circleStandWalk(30, 3), Line.Event.CALIBRATION_START, -5);
         assertThat(h.holed()[1]).isEqualTo(h.span()[1]);
-        assertThat(h.holed()[0]).as("span start").isLessThanOrEqualTo(h.span()[0] + 0.1).isGreaterThan(h.span()[0] - 2);
+        assertThat(h.holed()[0])
+                .as("span start")
+                .isLessThanOrEqualTo(h.span()[0] + 0.1)
+                .isGreaterThan(h.span()[0] - 2);
         assertThat(h.kRatio(50)).isCloseTo(1, within(0.01));
     }
 
     /** A 24 s calibration circle turning at {@code turnDegS}, a stand, a 30 s straight walk, both marks. */
     private static List<Message> circleStandWalk(double turnDegS, double standS) {
         Gait g = Gait.normal().withHardIron(5, -3, 1, 1.0, 1.0);
-        List<Segment> segs = List.of(new Segment(3, 0, false), new Segment(24, turnDegS, true), new Segment(standS, 0, false),
-                new Segment(30, 0, true), new Segment(3, 0, false));
-        List<int[]> marks = List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
-        return new ArrayList<>(SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks).exfil(0x8001, 1));
+        List<Segment> segs = List.of(
+                new Segment(3, 0, false),
+                new Segment(24, turnDegS, true),
+                new Segment(standS, 0, false),
+                new Segment(30, 0, true),
+                new Segment(3, 0, false));
+        List<int[]> marks =
+                List.of(new int[] {90, Line.Event.CALIBRATION_START}, new int[] {27 * 30, Line.Event.CALIBRATION_END});
+        return new ArrayList<>(
+                SyntheticWalk.generate(segs, 0, g, false, 8, 0, 0, marks).exfil(0x8001, 1));
     }
 
     /** A session with both marks, and the same with a 40-line hole over the mark {@code code}; their spans. */
@@ -625,7 +740,11 @@ class DeadReckoningTest {
             lossy.subList(at + from, at + from + 40).clear();
             PreparedSession both = prepare(msgs);
             PreparedSession lone = prepare(lossy);
-            return new MarkHole(both, lone, both.calibrationSpanS().orElseThrow(), lone.calibrationSpanS().orElseThrow());
+            return new MarkHole(
+                    both,
+                    lone,
+                    both.calibrationSpanS().orElseThrow(),
+                    lone.calibrationSpanS().orElseThrow());
         }
 
         /** K of the holed session over K of the whole one, for a walk of {@code metres}. */
@@ -644,7 +763,8 @@ class DeadReckoningTest {
         // a short stand (1.5 s), so that the hole runs into the walk
         MarkHole h = MarkHole.of(circleStandWalk(15, 1.5), Line.Event.CALIBRATION_END, -8);
         assertThat(h.holed()[0]).isEqualTo(h.span()[0]);
-        assertThat(h.holed()[1]).as("span end, the mark at %.2f s", h.span()[1])
+        assertThat(h.holed()[1])
+                .as("span end, the mark at %.2f s", h.span()[1])
                 .isBetween(h.span()[1] - 1.5, h.span()[1] + 3.0);
         assertThat(h.kRatio(21)).isCloseTo(1, within(0.02));
     }
@@ -658,8 +778,20 @@ class DeadReckoningTest {
     @Test
     void aHoleOverAStandAndAWalksStartHoldsTheStepsWalkedInIt() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(3, 0, false), new Segment(20, 0, true),
-                new Segment(6, 0, false), new Segment(25, 0, true), new Segment(4, 0, false)), 0, g, false, 23, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(
+                        new Segment(3, 0, false),
+                        new Segment(20, 0, true),
+                        new Segment(6, 0, false),
+                        new Segment(25, 0, true),
+                        new Segment(4, 0, false)),
+                0,
+                g,
+                false,
+                23,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         PreparedSession full = prepare(all);
         // the hole: from 2 s before the second walk starts (at 29 s), 40 lines
@@ -673,7 +805,8 @@ class DeadReckoningTest {
         lossy.subList(from, from + 40).clear();
         PreparedSession holed = prepare(lossy);
         assertThat(holed.table().inferredSteps()).as("steps inferred").isPositive();
-        assertThat(holed.table().size()).as("steps, lossless %d", full.table().size())
+        assertThat(holed.table().size())
+                .as("steps, lossless %d", full.table().size())
                 .isBetween(full.table().size() - 1, full.table().size() + 1);
         Trajectory t = holed.trajectory(TrajectoryParams.defaults());
         assertInferredOutside(t, 23.5, 28.5);
@@ -688,8 +821,20 @@ class DeadReckoningTest {
     @Test
     void stepsLostAtTheEdgesOfWalkingBoutsAreInferredOnTheirOwnSide() {
         Gait g = Gait.normal();
-        SyntheticWalk.Result w = SyntheticWalk.generate(List.of(new Segment(2, 0, false), new Segment(20, 0, true),
-                new Segment(6, 0, false), new Segment(20, 0, true), new Segment(4, 0, false)), 0, g, false, 21, 0, 0, null);
+        SyntheticWalk.Result w = SyntheticWalk.generate(
+                List.of(
+                        new Segment(2, 0, false),
+                        new Segment(20, 0, true),
+                        new Segment(6, 0, false),
+                        new Segment(20, 0, true),
+                        new Segment(4, 0, false)),
+                0,
+                g,
+                false,
+                21,
+                0,
+                0,
+                null);
         List<Message> all = w.exfil(0x8001, 1);
         PreparedSession full = prepare(all);
         org.netconsole.core.step.DetectedSteps st = full.steps();
@@ -725,7 +870,9 @@ class DeadReckoningTest {
         for (int i = 0; i < t.count(); i++) {
             if (t.interpolated()[i]) {
                 double ts = t.timeS()[i];
-                assertThat(ts < fromS || ts > toS).as("inferred step %d at %.2f s is not in the stop", i, ts).isTrue();
+                assertThat(ts < fromS || ts > toS)
+                        .as("inferred step %d at %.2f s is not in the stop", i, ts)
+                        .isTrue();
             }
         }
     }

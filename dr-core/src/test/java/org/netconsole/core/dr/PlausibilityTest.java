@@ -34,12 +34,14 @@ class PlausibilityTest {
         assertThat(Plausibility.angle(360)).isEmpty();
         assertThat(Plausibility.angle(400).orElseThrow().impossible()).isTrue();
         assertThat(Plausibility.angle(-181).orElseThrow().impossible()).isTrue();
-        assertThat(Plausibility.angle(Double.POSITIVE_INFINITY).orElseThrow().message()).contains("Infinity");
+        assertThat(Plausibility.angle(Double.POSITIVE_INFINITY).orElseThrow().message())
+                .contains("Infinity");
     }
 
     @Test
     void meanStepLength() {
-        assertThat(Plausibility.meanStepLength(0.045).orElseThrow().impossible()).isTrue(); // 75 m over a 1.2 km walk
+        assertThat(Plausibility.meanStepLength(0.045).orElseThrow().impossible())
+                .isTrue(); // 75 m over a 1.2 km walk
         assertThat(Plausibility.meanStepLength(3.0).orElseThrow().impossible()).isTrue();
         assertThat(Plausibility.meanStepLength(0.25).orElseThrow().severity()).isEqualTo(Severity.IMPLAUSIBLE);
         assertThat(Plausibility.meanStepLength(1.3).orElseThrow().severity()).isEqualTo(Severity.IMPLAUSIBLE);
@@ -55,9 +57,11 @@ class PlausibilityTest {
         assertThat(f.severity()).isEqualTo(Severity.IMPLAUSIBLE);
         assertThat(f.message()).contains("K by +116 %").contains("rotation by +96.4 deg");
         assertThat(Plausibility.fit(0.55, 0.55 * 1.19, 0, 29)).isEmpty();
-        assertThat(Plausibility.fit(0.55, 0.55 * 0.79, 0, 0).orElseThrow().message()).contains("K by -21 %")
+        assertThat(Plausibility.fit(0.55, 0.55 * 0.79, 0, 0).orElseThrow().message())
+                .contains("K by -21 %")
                 .doesNotContain("rotation");
-        assertThat(Plausibility.fit(0.55, 0.55, 0, -31).orElseThrow().message()).contains("rotation by -31.0 deg")
+        assertThat(Plausibility.fit(0.55, 0.55, 0, -31).orElseThrow().message())
+                .contains("rotation by -31.0 deg")
                 .doesNotContain("K by");
         // the rotation change is the short way round
         assertThat(Plausibility.fit(0.55, 0.55, 350, 10)).isEmpty();
@@ -70,8 +74,10 @@ class PlausibilityTest {
         assertThat(Plausibility.timeInSession(928, 927.5)).isEmpty(); // within the slack
         assertThat(Plausibility.timeInSession(99999, 927.5).orElseThrow().message())
                 .isEqualTo("t = 99999 s is after the session ended (its last line is at 927.5 s)");
-        assertThat(Plausibility.timeInSession(-1, 927.5).orElseThrow().impossible()).isTrue();
-        assertThat(Plausibility.timeInSession(Double.NaN, 927.5).orElseThrow().impossible()).isTrue();
+        assertThat(Plausibility.timeInSession(-1, 927.5).orElseThrow().impossible())
+                .isTrue();
+        assertThat(Plausibility.timeInSession(Double.NaN, 927.5).orElseThrow().impossible())
+                .isTrue();
     }
 
     @Test

@@ -24,9 +24,12 @@ class AnglesTest {
 
     @Test
     void shortestArcAndMean() {
-        assertThat(Angles.shortestArc(Math.toRadians(350), Math.toRadians(10))).isCloseTo(Math.toRadians(20), within(1e-12));
-        assertThat(Angles.shortestArc(Math.toRadians(10), Math.toRadians(350))).isCloseTo(Math.toRadians(-20), within(1e-12));
-        assertThat(Angles.deg360(Math.toDegrees(Angles.mean2(Math.toRadians(350), Math.toRadians(20))))).isCloseTo(5, within(1e-9));
+        assertThat(Angles.shortestArc(Math.toRadians(350), Math.toRadians(10)))
+                .isCloseTo(Math.toRadians(20), within(1e-12));
+        assertThat(Angles.shortestArc(Math.toRadians(10), Math.toRadians(350)))
+                .isCloseTo(Math.toRadians(-20), within(1e-12));
+        assertThat(Angles.deg360(Math.toDegrees(Angles.mean2(Math.toRadians(350), Math.toRadians(20)))))
+                .isCloseTo(5, within(1e-9));
         assertThat(Angles.deg360(-90)).isEqualTo(270);
     }
 }

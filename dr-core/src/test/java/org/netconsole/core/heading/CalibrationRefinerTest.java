@@ -60,7 +60,8 @@ class CalibrationRefinerTest {
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.calibration().method()).isEqualTo("percentile+walk");
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, rx, ry)).isLessThan(0.3);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, rx, ry))
+                .isLessThan(0.3);
         assertThat(r.radiusUt()).isCloseTo(R, within(1.0));
     }
 
@@ -92,7 +93,8 @@ class CalibrationRefinerTest {
         }
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.3);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R))
+                .isLessThan(0.3);
     }
 
     @Test
@@ -101,21 +103,26 @@ class CalibrationRefinerTest {
         // (2580 extrema, their field on one ring) are the better evidence
         CompassCalibration base = new CompassCalibration(1.2, 1, -2.4, 0, "circle");
         double[][] w = walk(stadiumLaps(3, 0), 2, 0, R, R, 8);
-        CalibrationRefiner.Result refused = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null,
-                w[0].length / 5);
+        CalibrationRefiner.Result refused =
+                CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, w[0].length / 5);
         assertThat(refused.refined()).as(refused.reason()).isFalse();
-        assertThat(refused.reason()).contains("differs from the calibration walk").contains("against " + w[0].length / 5);
+        assertThat(refused.reason())
+                .contains("differs from the calibration walk")
+                .contains("against " + w[0].length / 5);
         CalibrationRefiner.Result r = CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40);
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.reason()).contains("outweighs");
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2, 0, R, R)).isLessThan(0.3);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2, 0, R, R))
+                .isLessThan(0.3);
         // a field that does not lie on one ring (steel by the walk) is not clean evidence, however much of it
         Random rnd = new Random(9);
         for (int i = 0; i < w[0].length; i++) {
             w[0][i] += 2.5 * rnd.nextGaussian();
             w[1][i] += 2.5 * rnd.nextGaussian();
         }
-        assertThat(CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40).refined()).isFalse();
+        assertThat(CalibrationRefiner.refine(base, w[0], w[1], w[0].length, null, null, 40)
+                        .refined())
+                .isFalse();
     }
 
     @Test
@@ -129,11 +136,12 @@ class CalibrationRefinerTest {
         }
         CompassCalibration base = new CompassCalibration(1, 1, -2, -1, "circle");
         double[][] off = walk(h, 3.5, 0.98, R, R, 10);
-        CalibrationRefiner.Result moved = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80);
+        CalibrationRefiner.Result moved =
+                CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80);
         assertThat(moved.refined()).as(moved.reason()).isTrue();
         assertThat(moved.shiftUt()).isCloseTo(1.5, within(0.2));
-        CalibrationRefiner.Result kept = CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80,
-                true);
+        CalibrationRefiner.Result kept =
+                CalibrationRefiner.refine(base, off[0], off[1], off[0].length, null, null, 80, true);
         assertThat(kept.refined()).isFalse();
         assertThat(kept.calibration()).isSameAs(base);
         assertThat(kept.reason()).contains("levelled with the walk");
@@ -147,7 +155,8 @@ class CalibrationRefinerTest {
         assertThat(one.refined()).isFalse();
         assertThat(one.reason()).contains("every heading but with 120 extrema");
         double[][] laps = walk(stadiumLaps(3, 0), 3.5, 0.98, R, R, 11);
-        assertThat(CalibrationRefiner.refine(base, laps[0], laps[1], laps[0].length, null, null, 80, true).refined())
+        assertThat(CalibrationRefiner.refine(base, laps[0], laps[1], laps[0].length, null, null, 80, true)
+                        .refined())
                 .isTrue();
     }
 
@@ -171,7 +180,8 @@ class CalibrationRefinerTest {
         CalibrationRefiner.Result r = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length);
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.calibration().method()).isEqualTo("walk");
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R * 1.04, R)).isLessThan(0.4);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R * 1.04, R))
+                .isLessThan(0.4);
     }
 
     static List<Double> legs(int perLeg, double... headingsDeg) {
@@ -197,7 +207,8 @@ class CalibrationRefinerTest {
         assertThat(r.calibration().xsf()).isEqualTo(1.0);
         assertThat(r.calibration().ysf()).isEqualTo(1.0);
         assertThat(CompassCalibratorTest.maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R))
+                .isLessThan(0.2);
     }
 
     @Test
@@ -232,7 +243,8 @@ class CalibrationRefinerTest {
         assertThat(r.refined()).as(r.reason()).isTrue();
         assertThat(r.points()).isGreaterThan(400);
         assertThat(CompassCalibratorTest.maxHeadingError(base, cx, cy, R, R)).isGreaterThan(1.0);
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R)).isLessThan(0.2);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), cx, cy, R, R))
+                .isLessThan(0.2);
     }
 
     @Test
@@ -286,7 +298,8 @@ class CalibrationRefinerTest {
             double v = R * Math.sin(a);
             double hx = hx0 + soft[0][0] * u + soft[0][1] * v;
             double hy = hy0 + soft[1][0] * u + soft[1][1] * v;
-            worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(c.y(hx, hy), c.x(hx, hy))))));
+            worst = Math.max(
+                    worst, Math.abs(Math.toDegrees(Angles.shortestArc(a, Math.atan2(c.y(hx, hy), c.x(hx, hy))))));
         }
         return worst;
     }
@@ -306,8 +319,8 @@ class CalibrationRefinerTest {
         java.util.Arrays.fill(sx, 5 * R);
         java.util.Arrays.fill(sy, Double.NaN);
         CalibrationRefiner.Result plain = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length);
-        CalibrationRefiner.Result withStride = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length,
-                sx, sy);
+        CalibrationRefiner.Result withStride =
+                CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], w[0].length, sx, sy);
         assertThat(plain.refined()).isTrue();
         assertThat(plain.reason()).startsWith("centre refined");
         assertThat(withStride).isEqualTo(plain);
@@ -328,6 +341,7 @@ class CalibrationRefinerTest {
         }
         CalibrationRefiner.Result r = CalibrationRefiner.refine(CompassCalibration.NONE, w[0], w[1], n, sx, sy);
         assertThat(r.reason()).startsWith("refined over " + (n - 4) + " walking extrema in all headings");
-        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2.5, -1.8, R * 1.02, R)).isLessThan(0.01);
+        assertThat(CompassCalibratorTest.maxHeadingError(r.calibration(), 2.5, -1.8, R * 1.02, R))
+                .isLessThan(0.01);
     }
 }

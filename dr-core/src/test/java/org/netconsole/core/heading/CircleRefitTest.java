@@ -91,10 +91,12 @@ class CircleRefitTest {
     @Test
     void withoutWalkingAlongTheSensorsXThereIsNoPitchToTake() {
         // walking east-west only: the walk's Hz says nothing about the pitch
-        assertThat(pitch(Math.toRadians(0.8), 0.02, legs(40, 90, 270)).radians()).isZero();
+        assertThat(pitch(Math.toRadians(0.8), 0.02, legs(40, 90, 270)).radians())
+                .isZero();
         // no walk at all
         double[][] c = points(circle(60), 0.01, 0);
         assertThat(CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, new double[0], new double[0], new double[0], 0)
-                .radians()).isZero();
+                        .radians())
+                .isZero();
     }
 }

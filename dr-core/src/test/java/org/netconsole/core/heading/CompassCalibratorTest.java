@@ -51,7 +51,8 @@ class CompassCalibratorTest {
         assertThat(c.ysf()).isCloseTo(22.0 / 18, within(0.02));
         assertThat(c.xoff()).isCloseTo(-0.8 * 4, within(0.3));
         assertThat(c.yoff()).isCloseTo(0.8 * 3 * c.ysf(), within(0.3));
-        assertThat(maxHeadingError(c, 4, -3, 22, 18)).isLessThan(0.3 * maxHeadingError(CompassCalibration.NONE, 4, -3, 22, 18));
+        assertThat(maxHeadingError(c, 4, -3, 22, 18))
+                .isLessThan(0.3 * maxHeadingError(CompassCalibration.NONE, 4, -3, 22, 18));
     }
 
     @Test
@@ -66,9 +67,11 @@ class CompassCalibratorTest {
     void refusesASpanThatDoesNotCoverAllHeadings() {
         double[][] d = circle(100, 4, -3, 22, 18, 0, 250);
         assertThatThrownBy(() -> CompassCalibrator.calibrate(d[0], d[1], 100, CompassCalibrator.Method.PERCENTILE))
-                .isInstanceOf(CalibrationException.class).hasMessageContaining("does not cover all headings");
+                .isInstanceOf(CalibrationException.class)
+                .hasMessageContaining("does not cover all headings");
         assertThatThrownBy(() -> CompassCalibrator.calibrate(d[0], d[1], 5, CompassCalibrator.Method.ELLIPSE))
-                .isInstanceOf(CalibrationException.class).hasMessageContaining("at least");
+                .isInstanceOf(CalibrationException.class)
+                .hasMessageContaining("at least");
     }
 
     @Test
@@ -83,7 +86,8 @@ class CompassCalibratorTest {
         }
         for (CompassCalibrator.Method m : CompassCalibrator.Method.values()) {
             assertThatThrownBy(() -> CompassCalibrator.calibrate(x, y, 100, m))
-                    .isInstanceOf(CalibrationException.class).hasMessageContaining("does not cover all headings");
+                    .isInstanceOf(CalibrationException.class)
+                    .hasMessageContaining("does not cover all headings");
         }
     }
 

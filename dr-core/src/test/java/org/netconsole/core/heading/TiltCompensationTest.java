@@ -16,6 +16,7 @@ class TiltCompensationTest {
     static final double G = Extremum.G;
     /** Horizontal and vertical (down) field, microtesla: 65 deg inclination. */
     static final double BH = 20;
+
     static final double BZ = BH * Math.tan(Math.toRadians(65));
 
     /**
@@ -91,8 +92,8 @@ class TiltCompensationTest {
         List<Extremum> ext = new ArrayList<>();
         for (Extremum e : walkEast(a)) {
             int k = (int) e.seq();
-            ext.add(new Extremum(e.max(), e.tick() + (k >= 20 ? 40 : 0), e.seq(), e.ax(), e.ay(), e.az(), e.mx(), e.my(),
-                    e.mz()));
+            ext.add(new Extremum(
+                    e.max(), e.tick() + (k >= 20 ? 40 : 0), e.seq(), e.ax(), e.ay(), e.az(), e.mx(), e.my(), e.mz()));
         }
         int n = ext.size();
         double[][] stop = new double[3][n];
@@ -102,9 +103,10 @@ class TiltCompensationTest {
         lost[20] = true; // lines lost between the 20th and 21st: the walker went on
         TiltCompensation.compensate(ext, 30, 30, lost, cut[0], cut[1], cut[2]);
         // a stop: the extrema by the gap take the steady gravity (level, 90 deg); a cut: their own means
-        assertThat(Math.toDegrees(Math.atan2(stop[1][20], stop[0][20]))).isCloseTo(90.0,
-                org.assertj.core.data.Offset.offset(0.05));
-        assertThat(Math.abs(Math.toDegrees(Math.atan2(cut[1][20], cut[0][20])) - 90)).isGreaterThan(3);
+        assertThat(Math.toDegrees(Math.atan2(stop[1][20], stop[0][20])))
+                .isCloseTo(90.0, org.assertj.core.data.Offset.offset(0.05));
+        assertThat(Math.abs(Math.toDegrees(Math.atan2(cut[1][20], cut[0][20])) - 90))
+                .isGreaterThan(3);
         // away from the gap both are the same
         assertThat(cut[0][5]).isEqualTo(stop[0][5]);
     }
@@ -113,8 +115,8 @@ class TiltCompensationTest {
     @Test
     void anAccelerationBeyondTheSensorRangeDoesNotTiltItsNeighbours() {
         SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, SyntheticWalk.Gait.normal(), 5);
-        PreparedSession s = DeadReckoning.prepare(DeadReckoning.reassemble(w.exfil(0x8001, 1)).get(0),
-                DetectorSettings.DEFAULTS);
+        PreparedSession s = DeadReckoning.prepare(
+                DeadReckoning.reassemble(w.exfil(0x8001, 1)).get(0), DetectorSettings.DEFAULTS);
         DetectedSteps st = s.steps();
         List<Extremum> ext = new ArrayList<>();
         for (int i = 0; i < st.count(); i++) {
@@ -124,8 +126,18 @@ class TiltCompensationTest {
         List<Extremum> bad = new ArrayList<>(ext);
         for (int k : new int[] {ext.size() / 3, 2 * ext.size() / 3}) {
             Extremum e = ext.get(k);
-            bad.set(k, new Extremum(e.max(), e.tick(), e.seq(), -32473 * Extremum.MS2_PER_MG, e.ay(), e.az(), e.mx(),
-                    e.my(), e.mz()));
+            bad.set(
+                    k,
+                    new Extremum(
+                            e.max(),
+                            e.tick(),
+                            e.seq(),
+                            -32473 * Extremum.MS2_PER_MG,
+                            e.ay(),
+                            e.az(),
+                            e.mx(),
+                            e.my(),
+                            e.mz()));
             assertThat(bad.get(k).accelerationPlausible()).isFalse();
         }
         int n = ext.size();
@@ -136,8 +148,10 @@ class TiltCompensationTest {
         TiltCompensation.compensate(bad, gap, s.sampleRateHz(), b[0], b[1], b[2]);
         double worst = 0;
         for (int k = 0; k < n; k++) {
-            worst = Math.max(worst, Math.abs(Math.toDegrees(Angles.shortestArc(Math.atan2(a[1][k], a[0][k]),
-                    Math.atan2(b[1][k], b[0][k])))));
+            worst = Math.max(
+                    worst,
+                    Math.abs(Math.toDegrees(
+                            Angles.shortestArc(Math.atan2(a[1][k], a[0][k]), Math.atan2(b[1][k], b[0][k])))));
         }
         assertThat(worst).isLessThan(1.0);
     }
@@ -152,7 +166,9 @@ class TiltCompensationTest {
         for (double lean : new double[] {0, 0.7, 1}) {
             List<Extremum> ext = new ArrayList<>();
             List<Double> yaw = new ArrayList<>();
-            double v = org.netconsole.core.step.Weinberg.DEFAULT_K * Math.pow(4, 0.25) / (16 / 30.0); // a step: 16 ticks at 30 Hz
+            double v = org.netconsole.core.step.Weinberg.DEFAULT_K
+                    * Math.pow(4, 0.25)
+                    / (16 / 30.0); // a step: 16 ticks at 30 Hz
             double r = 6;
             double ac = v * v / r;
             double roll = lean * Math.atan(ac / G);
@@ -175,7 +191,8 @@ class TiltCompensationTest {
             for (int k = 10; k < n - 10; k++) {
                 bias += Math.IEEEremainder(Math.toDegrees(Math.atan2(hy[k], hx[k])) - yaw.get(k), 360) / (n - 20);
             }
-            assertThat(bias).as("heading bias leaning %s of the balancing angle", lean)
+            assertThat(bias)
+                    .as("heading bias leaning %s of the balancing angle", lean)
                     .isCloseTo(0, org.assertj.core.data.Offset.offset(0.05));
         }
     }
@@ -261,7 +278,12 @@ class TiltCompensationTest {
         TiltCompensation.compensate(ext, 30, 30, lost, hx, hy, new double[n]);
         double[] sx = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hx) : null;
         double[] sy = strideMeans ? TiltCompensation.strideMeans(ext, 30, lost, hy) : null;
-        return new Object[] {hx, hy, CalibrationRefiner.refine(CompassCalibration.NONE, hx, hy, n, sx, sy).calibration()};
+        return new Object[] {
+            hx,
+            hy,
+            CalibrationRefiner.refine(CompassCalibration.NONE, hx, hy, n, sx, sy)
+                    .calibration()
+        };
     }
 
     static double firstStraightError(Object[] r) {
@@ -277,8 +299,11 @@ class TiltCompensationTest {
         List<Extremum> rolled = stadiumWithRoll(2.5, 1.1);
         List<Extremum> calm = stadiumWithRoll(0, 1.1);
         double reference = firstStraightError(refined(calm, false));
-        assertThat(firstStraightError(refined(calm, true))).isCloseTo(reference, org.assertj.core.data.Offset.offset(0.05));
-        assertThat(Math.abs(firstStraightError(refined(rolled, false)) - reference)).isGreaterThan(0.3);
-        assertThat(firstStraightError(refined(rolled, true))).isCloseTo(reference, org.assertj.core.data.Offset.offset(0.1));
+        assertThat(firstStraightError(refined(calm, true)))
+                .isCloseTo(reference, org.assertj.core.data.Offset.offset(0.05));
+        assertThat(Math.abs(firstStraightError(refined(rolled, false)) - reference))
+                .isGreaterThan(0.3);
+        assertThat(firstStraightError(refined(rolled, true)))
+                .isCloseTo(reference, org.assertj.core.data.Offset.offset(0.1));
     }
 }

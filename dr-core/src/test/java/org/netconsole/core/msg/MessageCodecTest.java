@@ -34,33 +34,92 @@ class MessageCodecTest {
 
     @Provide
     Arbitrary<Line> lines() {
-        Arbitrary<Line> header = Combinators.combine(tick(), u16(), Arbitraries.integers().between(1, 0xFFFF), i16(),
-                i16(), Arbitraries.longs().between(0, 0xFFFFFFFFL)).as(Line.Header::new);
-        Arbitrary<Line> sample = Combinators.combine(Arbitraries.of(Line.SampleKind.class), tick(), i16(), i16(),
-                i16(), i16(), i16(), i16()).as(Line.Sample::new);
-        Arbitrary<Line> event = Combinators.combine(tick(), Arbitraries.integers().between(1, 3)).as(Line.Event::new);
+        Arbitrary<Line> header = Combinators.combine(
+                        tick(),
+                        u16(),
+                        Arbitraries.integers().between(1, 0xFFFF),
+                        i16(),
+                        i16(),
+                        Arbitraries.longs().between(0, 0xFFFFFFFFL))
+                .as(Line.Header::new);
+        Arbitrary<Line> sample = Combinators.combine(
+                        Arbitraries.of(Line.SampleKind.class), tick(), i16(), i16(), i16(), i16(), i16(), i16())
+                .as(Line.Sample::new);
+        Arbitrary<Line> event = Combinators.combine(
+                        tick(), Arbitraries.integers().between(1, 3))
+                .as(Line.Event::new);
         return Arbitraries.oneOf(header, sample, event);
     }
 
     @Provide
     Arbitrary<Message> messages() {
-        Arbitrary<Message.Neighbour> neighbour = Combinators.combine(u16(), u8()).as(Message.Neighbour::new);
+        Arbitrary<Message.Neighbour> neighbour =
+                Combinators.combine(u16(), u8()).as(Message.Neighbour::new);
         Arbitrary<Message> telemetry = Builders.withBuilder(() -> new Object[10])
-                .use(u16()).in((a, v) -> { a[0] = v; return a; })
-                .use(u16()).in((a, v) -> { a[1] = v; return a; })
-                .use(u8()).in((a, v) -> { a[2] = v; return a; })
-                .use(u8()).in((a, v) -> { a[3] = v; return a; })
-                .use(u16()).in((a, v) -> { a[4] = v; return a; })
-                .use(Arbitraries.longs().between(0, 0xFFFFFFFFL)).in((a, v) -> { a[5] = v; return a; })
-                .use(i16()).in((a, v) -> { a[6] = v; return a; })
-                .use(i16()).in((a, v) -> { a[7] = v; return a; })
-                .use(u8()).in((a, v) -> { a[8] = v; return a; })
-                .use(neighbour.list().ofMaxSize(3)).in((a, v) -> { a[9] = v; return a; })
+                .use(u16())
+                .in((a, v) -> {
+                    a[0] = v;
+                    return a;
+                })
+                .use(u16())
+                .in((a, v) -> {
+                    a[1] = v;
+                    return a;
+                })
+                .use(u8())
+                .in((a, v) -> {
+                    a[2] = v;
+                    return a;
+                })
+                .use(u8())
+                .in((a, v) -> {
+                    a[3] = v;
+                    return a;
+                })
+                .use(u16())
+                .in((a, v) -> {
+                    a[4] = v;
+                    return a;
+                })
+                .use(Arbitraries.longs().between(0, 0xFFFFFFFFL))
+                .in((a, v) -> {
+                    a[5] = v;
+                    return a;
+                })
+                .use(i16())
+                .in((a, v) -> {
+                    a[6] = v;
+                    return a;
+                })
+                .use(i16())
+                .in((a, v) -> {
+                    a[7] = v;
+                    return a;
+                })
+                .use(u8())
+                .in((a, v) -> {
+                    a[8] = v;
+                    return a;
+                })
+                .use(neighbour.list().ofMaxSize(3))
+                .in((a, v) -> {
+                    a[9] = v;
+                    return a;
+                })
                 .build(a -> {
                     @SuppressWarnings("unchecked")
                     List<Message.Neighbour> n = (List<Message.Neighbour>) a[9];
-                    return new Message.Telemetry((int) a[0], (int) a[1], (int) a[2], (int) a[3], (int) a[4],
-                            (long) a[5], (int) a[6], (int) a[7], (int) a[8], n);
+                    return new Message.Telemetry(
+                            (int) a[0],
+                            (int) a[1],
+                            (int) a[2],
+                            (int) a[3],
+                            (int) a[4],
+                            (long) a[5],
+                            (int) a[6],
+                            (int) a[7],
+                            (int) a[8],
+                            n);
                 });
         return Arbitraries.oneOf(
                 Combinators.combine(u16(), u8(), u16(), u8()).as(Message.NavPing::new),
@@ -107,16 +166,32 @@ class MessageCodecTest {
     @Test
     void exfilFieldsAtTheirProtocolOffsets() {
         // origin 0x0102, navmote 0x8001, session 3, hops 2, lineSeq 0x1234, line 'M' tick 0x000102
-        byte[] p = HexFormat.of().parseHex("0201" + "0180" + "03" + "02" + "3412"
-                + "4d" + "020100" + "e803" + "0000" + "3000" + "f401" + "0000" + "9cff");
+        byte[] p = HexFormat.of()
+                .parseHex("0201" + "0180" + "03" + "02" + "3412" + "4d" + "020100" + "e803" + "0000" + "3000" + "f401"
+                        + "0000" + "9cff");
         Message m = MessageCodec.decode(Message.AM_EXFIL, p);
-        assertThat(m).isEqualTo(new Message.Exfil(0x0102, 0x8001, 3, 2, 0x1234,
-                new Line.Sample(Line.SampleKind.MAX, 0x102, 1000, 0, 48, 500, 0, -100)));
+        assertThat(m)
+                .isEqualTo(new Message.Exfil(
+                        0x0102,
+                        0x8001,
+                        3,
+                        2,
+                        0x1234,
+                        new Line.Sample(Line.SampleKind.MAX, 0x102, 1000, 0, 48, 500, 0, -100)));
     }
 
     @Test
     void telemetryWithNeighboursIncludingANavMote() {
-        Message.Telemetry t = new Message.Telemetry(101, 0, 1, 0x0F, 7, 123456L, 100, 10, 1,
+        Message.Telemetry t = new Message.Telemetry(
+                101,
+                0,
+                1,
+                0x0F,
+                7,
+                123456L,
+                100,
+                10,
+                1,
                 List.of(new Message.Neighbour(0, 250), new Message.Neighbour(0x8001, 90)));
         byte[] p = t.encodePayload();
         assertThat(p).hasSize(18 + 6);

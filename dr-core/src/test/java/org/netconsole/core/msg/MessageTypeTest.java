@@ -16,17 +16,43 @@ import org.junit.jupiter.api.Test;
  * record encodes is where the table says, read back by the table.
  */
 class MessageTypeTest {
-    private static final Map<MessageType, Class<?>> RECORDS = Map.of(MessageType.NAV_PING, Message.NavPing.class,
-            MessageType.NAV_PING_REPLY, Message.NavPingReply.class, MessageType.NAV_DUMP, Message.NavDump.class,
-            MessageType.NAV_DUMP_ACK, Message.NavDumpAck.class, MessageType.EXFIL, Message.Exfil.class,
-            MessageType.TELEMETRY, Message.Telemetry.class, MessageType.CONTROL, Message.Control.class,
-            MessageType.CONTROL_ACK, Message.ControlAck.class);
+    private static final Map<MessageType, Class<?>> RECORDS = Map.of(
+            MessageType.NAV_PING,
+            Message.NavPing.class,
+            MessageType.NAV_PING_REPLY,
+            Message.NavPingReply.class,
+            MessageType.NAV_DUMP,
+            Message.NavDump.class,
+            MessageType.NAV_DUMP_ACK,
+            Message.NavDumpAck.class,
+            MessageType.EXFIL,
+            Message.Exfil.class,
+            MessageType.TELEMETRY,
+            Message.Telemetry.class,
+            MessageType.CONTROL,
+            Message.Control.class,
+            MessageType.CONTROL_ACK,
+            Message.ControlAck.class);
 
     @Test
     void fieldsTileEachPayloadAsTheProtocolLaysItOut() {
-        Map<MessageType, Integer> protocolLength = Map.of(MessageType.NAV_PING, 6, MessageType.NAV_PING_REPLY, 5,
-                MessageType.NAV_DUMP, 22, MessageType.NAV_DUMP_ACK, 7, MessageType.EXFIL, 24, MessageType.TELEMETRY,
-                18, MessageType.CONTROL, 10, MessageType.CONTROL_ACK, 6);
+        Map<MessageType, Integer> protocolLength = Map.of(
+                MessageType.NAV_PING,
+                6,
+                MessageType.NAV_PING_REPLY,
+                5,
+                MessageType.NAV_DUMP,
+                22,
+                MessageType.NAV_DUMP_ACK,
+                7,
+                MessageType.EXFIL,
+                24,
+                MessageType.TELEMETRY,
+                18,
+                MessageType.CONTROL,
+                10,
+                MessageType.CONTROL_ACK,
+                6);
         for (MessageType t : MessageType.values()) {
             int at = 0;
             for (Field f : t.fields().list()) {
@@ -57,7 +83,8 @@ class MessageTypeTest {
         for (MessageType t : MessageType.values()) {
             List<String> names = new ArrayList<>();
             for (Field f : t.fields().list()) {
-                if (f.min() != f.max() && !(t == MessageType.TELEMETRY && f.name().equals("n"))) {
+                if (f.min() != f.max()
+                        && !(t == MessageType.TELEMETRY && f.name().equals("n"))) {
                     names.add(f.name()); // a reserved byte and the neighbour count are no components
                 }
             }
@@ -72,12 +99,14 @@ class MessageTypeTest {
         assertThat(components(Line.Header.class)).isEqualTo(names("tick", LineLayout.HEADER));
         assertThat(components(Line.Sample.class)).isEqualTo(names("sampleKind", "tick", LineLayout.MAX));
         assertThat(components(Line.Event.class)).isEqualTo(names("tick", LineLayout.EVENT));
-        assertThat(components(Message.Neighbour.class)).isEqualTo(
-                MessageType.NEIGHBOUR.stream().map(Field::name).toList());
+        assertThat(components(Message.Neighbour.class))
+                .isEqualTo(MessageType.NEIGHBOUR.stream().map(Field::name).toList());
     }
 
     private static List<String> components(Class<?> record) {
-        return Arrays.stream(record.getRecordComponents()).map(RecordComponent::getName).toList();
+        return Arrays.stream(record.getRecordComponents())
+                .map(RecordComponent::getName)
+                .toList();
     }
 
     private static List<String> names(String first, LineLayout l) {
@@ -97,10 +126,21 @@ class MessageTypeTest {
     void everyValueARecordEncodesIsWhereTheTableReadsIt() throws Exception {
         SplittableRandom rnd = new SplittableRandom(16);
         for (int i = 0; i < 2000; i++) {
-            Message.Exfil x = new Message.Exfil(rnd.nextInt(65536), rnd.nextInt(65536), rnd.nextInt(256),
-                    rnd.nextInt(256), rnd.nextInt(65536), new Line.Sample(Line.SampleKind.RAW, rnd.nextInt(1 << 24),
-                    rnd.nextInt(-32768, 32768), rnd.nextInt(-32768, 32768), rnd.nextInt(-32768, 32768),
-                    rnd.nextInt(-32768, 32768), rnd.nextInt(-32768, 32768), rnd.nextInt(-32768, 32768)));
+            Message.Exfil x = new Message.Exfil(
+                    rnd.nextInt(65536),
+                    rnd.nextInt(65536),
+                    rnd.nextInt(256),
+                    rnd.nextInt(256),
+                    rnd.nextInt(65536),
+                    new Line.Sample(
+                            Line.SampleKind.RAW,
+                            rnd.nextInt(1 << 24),
+                            rnd.nextInt(-32768, 32768),
+                            rnd.nextInt(-32768, 32768),
+                            rnd.nextInt(-32768, 32768),
+                            rnd.nextInt(-32768, 32768),
+                            rnd.nextInt(-32768, 32768),
+                            rnd.nextInt(-32768, 32768)));
             byte[] p = x.encodePayload();
             long[] expected = {x.origin(), x.navmote(), x.session(), x.hops(), x.lineSeq()};
             for (int k = 0; k < expected.length; k++) {
@@ -109,12 +149,22 @@ class MessageTypeTest {
             Line.Sample s = (Line.Sample) x.line();
             long[] channels = {s.ax(), s.ay(), s.az(), s.mx(), s.my(), s.mz()};
             for (int k = 0; k < channels.length; k++) {
-                assertThat(LineLayout.RAW.fields().get(k).read(p, MessageType.EXFIL.lineAt())).isEqualTo(channels[k]);
+                assertThat(LineLayout.RAW.fields().get(k).read(p, MessageType.EXFIL.lineAt()))
+                        .isEqualTo(channels[k]);
             }
             assertThat(LineLayout.TICK.read(p, MessageType.EXFIL.lineAt())).isEqualTo(s.tick());
             assertThat(MessageCodec.decode(MessageType.EXFIL.am(), p)).isEqualTo(x);
         }
-        Message.Telemetry t = new Message.Telemetry(7, 0xFFFF, 2, 0x0F, 9, 0xFFFFFFFFL, -32768, 32767, 5,
+        Message.Telemetry t = new Message.Telemetry(
+                7,
+                0xFFFF,
+                2,
+                0x0F,
+                9,
+                0xFFFFFFFFL,
+                -32768,
+                32767,
+                5,
                 List.of(new Message.Neighbour(0x8001, 200), new Message.Neighbour(3, 0)));
         byte[] p = t.encodePayload();
         assertThat(MessageType.TELEMETRY.fields().get(5).read(p, 0)).isEqualTo(0xFFFFFFFFL);
@@ -132,9 +182,11 @@ class MessageTypeTest {
         assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length)).isEqualTo("reserved byte is not 0");
         dump[3] = 0;
         dump[6 + 4] = 9;
-        assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length)).isEqualTo("bad line: event code 9 is outside 1..3");
+        assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length))
+                .isEqualTo("bad line: event code 9 is outside 1..3");
         dump[6 + 15] = 1;
-        assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length)).isEqualTo("bad line: event line has non-zero padding");
+        assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length))
+                .isEqualTo("bad line: event line has non-zero padding");
         dump[6] = 'x';
         assertThat(MessageType.NAV_DUMP.problem(dump, 0, dump.length)).isEqualTo("bad line: unknown line kind 0x78");
         assertThat(MessageType.NAV_PING.problem(new byte[7], 0, 7)).isEqualTo("payload of 7 bytes, expected 6");

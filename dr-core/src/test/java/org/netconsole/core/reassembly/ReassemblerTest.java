@@ -24,7 +24,9 @@ class ReassemblerTest {
         r.add(0x8001, 4, 5, sample(5, 1));
         r.add(0x8001, 4, 1, sample(1, 1));
         List<SessionLines> s = r.finish();
-        assertThat(s).extracting(SessionLines::key).containsExactly(new SessionKey(0x8001, 4), new SessionKey(0x8002, 1));
+        assertThat(s)
+                .extracting(SessionLines::key)
+                .containsExactly(new SessionKey(0x8001, 4), new SessionKey(0x8002, 1));
         SessionLines a = s.get(0);
         assertThat(a.seq()).containsExactly(0, 1, 2, 5);
         assertThat(a.header()).isPresent();
@@ -67,7 +69,8 @@ class ReassemblerTest {
         SessionLines s = r.finish().get(0);
         assertThat(s.lines()).containsExactly(sample(0, 5), sample(1, 8), sample(2, 9));
         assertThat(s.report().duplicates()).isEqualTo(4);
-        assertThat(s.report().conflicts()).containsExactly(new Conflict(1, 3, 2, 2, true), new Conflict(2, 2, 2, 1, false));
+        assertThat(s.report().conflicts())
+                .containsExactly(new Conflict(1, 3, 2, 2, true), new Conflict(2, 2, 2, 1, false));
     }
 
     @Test
@@ -94,7 +97,8 @@ class ReassemblerTest {
             assertThat(s.lines().get(i).tick()).isEqualTo(2 * s.seq()[i]);
         }
         assertThat(s.report().conflicts()).isEmpty();
-        assertThat(s.report().received() + s.report().missing()).isEqualTo(s.report().expected());
+        assertThat(s.report().received() + s.report().missing())
+                .isEqualTo(s.report().expected());
         assertThat(s.report().missingRanges()).contains(new SeqRange(70_001, 70_299));
     }
 }

@@ -21,16 +21,21 @@ class DetectorSettingsTest {
 
     @Test
     void namedKnobsChangeOnlyThemselves() {
-        DetectorSettings d = DetectorSettings.DEFAULTS.toBuilder().minDelta(0.08).turnBridge(0, 60, 1.7, 0.02).build();
+        DetectorSettings d = DetectorSettings.DEFAULTS.toBuilder()
+                .minDelta(0.08)
+                .turnBridge(0, 60, 1.7, 0.02)
+                .build();
         assertThat(d.minDelta()).isEqualTo(0.08);
         assertThat(d.turnMaxS()).isZero();
         assertThat(d.turnMinSwing()).isEqualTo(0.02);
-        assertThat(d.toBuilder().minDelta(0.15).turnBridge(8, 60, 1.7, 0.05).build()).isEqualTo(DetectorSettings.DEFAULTS);
+        assertThat(d.toBuilder().minDelta(0.15).turnBridge(8, 60, 1.7, 0.05).build())
+                .isEqualTo(DetectorSettings.DEFAULTS);
     }
 
     @Test
     void outOfRangeKnobsAreRefused() {
-        assertThatThrownBy(() -> DetectorSettings.builder().relativeThreshold(1.5).build())
+        assertThatThrownBy(
+                        () -> DetectorSettings.builder().relativeThreshold(1.5).build())
                 .isInstanceOf(IllegalArgumentException.class);
         assertThatThrownBy(() -> DetectorSettings.builder().boutEnds(-1, 0.08).build())
                 .isInstanceOf(IllegalArgumentException.class);

@@ -25,8 +25,8 @@ class ExtremumColumnsTest {
             for (int c = 0; c < 3; c++) {
                 v[c] = (short) rnd.nextInt(-1500, 1500); // accelerations the sensor can report, mg
             }
-            Line.SampleKind kind = i < 4000 ? (i % 2 == 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN)
-                    : Line.SampleKind.RAW;
+            Line.SampleKind kind =
+                    i < 4000 ? (i % 2 == 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN) : Line.SampleKind.RAW;
             lines.add(new Line.Sample(kind, i + 1, v[0], v[1], v[2], v[3], v[4], v[5]));
         }
         return ExtremumExtractor.extract(lines, seq);
@@ -51,7 +51,8 @@ class ExtremumColumnsTest {
 
     @Test
     void valuesThatAreNoWholeUnitsAreKeptAsDoubles() {
-        List<Extremum> in = List.of(new Extremum(true, 1, 5, 9.0, -0.0, 12.5, Double.NaN, 1e300, 0.1),
+        List<Extremum> in = List.of(
+                new Extremum(true, 1, 5, 9.0, -0.0, 12.5, Double.NaN, 1e300, 0.1),
                 new Extremum(false, 9, 6, -0.0, 0.0, 7.25, 3.0, -1e-300, Double.MIN_VALUE),
                 new Extremum(true, 17, 7L + Integer.MAX_VALUE * 3L, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0));
         ExtremumColumns c = ExtremumColumns.copyOf(in);

@@ -71,7 +71,8 @@ class StepDetectorTest {
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(walk(30, 2.0, 2.5, 0, true), RATE);
         assertThat(s.count()).isEqualTo(30);
         assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 60);
-        assertThat(s.rejected().get(RejectReason.THRESHOLD) + s.rejected().get(RejectReason.ALTERNATION)).isEqualTo(60);
+        assertThat(s.rejected().get(RejectReason.THRESHOLD) + s.rejected().get(RejectReason.ALTERNATION))
+                .isEqualTo(60);
     }
 
     @Test
@@ -82,7 +83,10 @@ class StepDetectorTest {
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE);
         assertThat(s.count()).isEqualTo(40);
         assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 80); // every standing candidate
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(standing(0, 120, 0.04, 3), RATE).count()).isZero();
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(standing(0, 120, 0.04, 3), RATE)
+                        .count())
+                .isZero();
     }
 
     @Test
@@ -100,7 +104,8 @@ class StepDetectorTest {
         }
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(noisy, RATE);
         assertThat(s.count()).isBetween(19, 21);
-        assertThat(s.rejected().get(RejectReason.MIN_PERIOD) + s.rejected().get(RejectReason.ALTERNATION)).isGreaterThan(15);
+        assertThat(s.rejected().get(RejectReason.MIN_PERIOD) + s.rejected().get(RejectReason.ALTERNATION))
+                .isGreaterThan(15);
     }
 
     @Test
@@ -144,13 +149,19 @@ class StepDetectorTest {
             assertThat(s.minima().get(10).tick()).isEqualTo(seed >= 2 ? peak + 3 : peak + 8);
         }
         // a late bump (more than a step period after the last trough) stays unpaired
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(1.3 * period, 1.2), RATE).count())
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(settling(1.3 * period, 1.2), RATE)
+                        .count())
                 .isEqualTo(10);
         // a peak in rhythm whose settling swings less than rule (a)'s threshold (and the bout ends' floor,
         // DetectorSettings.endMinSwing): no step either
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 0.05), RATE).count())
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(settling(period / 2, 0.05), RATE)
+                        .count())
                 .isEqualTo(10);
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(settling(period / 2, 1.2), RATE).count())
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(settling(period / 2, 1.2), RATE)
+                        .count())
                 .isEqualTo(11);
     }
 
@@ -180,8 +191,16 @@ class StepDetectorTest {
             double swing = i >= 10 && i < 24 && i % 2 == 0 ? 0.05 : 1.8;
             int t = (int) Math.round(i * period + rnd.nextGaussian());
             out.add(new Extremum(true, t, seq++, 0, 0, Extremum.G + swing, 20, 0, 45));
-            out.add(new Extremum(false, (int) Math.round(t + period / 2 + 0.5 * rnd.nextGaussian()), seq++, 0, 0,
-                    Extremum.G - swing, 20, 0, 45));
+            out.add(new Extremum(
+                    false,
+                    (int) Math.round(t + period / 2 + 0.5 * rnd.nextGaussian()),
+                    seq++,
+                    0,
+                    0,
+                    Extremum.G - swing,
+                    20,
+                    0,
+                    45));
         }
         DetectedSteps s = new StepDetector(DetectorSettings.DEFAULTS).detect(out, RATE);
         long after = s.maxima().stream().filter(e -> e.tick() > 24.5 * period).count();
@@ -211,6 +230,7 @@ class StepDetectorTest {
         assertThat(s.count()).isGreaterThanOrEqualTo(28);
         assertThat(s.rejected().get(RejectReason.MIN_PERIOD)).isZero();
     }
+
     private static Extremum extAy(boolean max, int tick, double az, double ay) {
         return new Extremum(max, tick, tick, 0, ay, az, 20, 0, 45);
     }
@@ -289,13 +309,17 @@ class StepDetectorTest {
         c.add(extAy(true, last + 25, Extremum.G + 0.35, 0));
         c.add(extAy(false, last + 31, Extremum.G - 0.35, -0.6)); // sways like a step
         c.addAll(standing((last + 45) / RATE, (last + 150) / RATE, 0.01, 9));
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).isEqualTo(14);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
+                .isEqualTo(14);
         List<Extremum> inBeat = new ArrayList<>(standing(0, 2, 0.01, 8));
         steps(inBeat, 60, 14, 18, 1.4);
         inBeat.add(extAy(true, last + 18, Extremum.G + 0.35, 0));
         inBeat.add(extAy(false, last + 24, Extremum.G - 0.35, -0.6));
         inBeat.addAll(standing((last + 40) / RATE, (last + 150) / RATE, 0.01, 9));
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(inBeat, RATE).count()).isEqualTo(15);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(inBeat, RATE)
+                        .count())
+                .isEqualTo(15);
     }
 
     /**
@@ -310,9 +334,11 @@ class StepDetectorTest {
         int after = 30 + 17 * 16 + 120; // 4 s after the walk
         steps(c, after, 3, 20, 0.3);
         c.addAll(standing((after + 90) / RATE, (after + 200) / RATE, 0.01, 10));
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).isEqualTo(16);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
+                .isEqualTo(16);
         steps(c, after + 200, 16, 17, 1.5);
         c.sort(java.util.Comparator.comparingInt(Extremum::tick));
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).isEqualTo(35);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
+                .isEqualTo(35);
     }
 }

@@ -12,6 +12,7 @@ class StepDetectorTurnTest {
     private static final double RATE = 30;
     /** Horizontal and vertical geomagnetic field, microtesla (about 66 deg inclination). */
     private static final double H = 20;
+
     private static final double V = 45;
     /**
      * Standing: sigma of the 8-sample mean, m/s^2 (1.7 mg): a 5 mg rms accelerometer; the independent generator's
@@ -27,7 +28,8 @@ class StepDetectorTurnTest {
     }
 
     /** Steps at a cadence and half-swing; heading going linearly from h0 to h1 over them. Returns the end time. */
-    private static double walk(List<Extremum> out, double t, int steps, double stepHz, double halfSwing, double h0, double h1) {
+    private static double walk(
+            List<Extremum> out, double t, int steps, double stepHz, double halfSwing, double h0, double h1) {
         double p = 1 / stepHz;
         for (int i = 0; i < steps; i++) {
             double h = h0 + (h1 - h0) * (i + 0.5) / steps;
@@ -50,9 +52,12 @@ class StepDetectorTurnTest {
         return end;
     }
 
-    private static final DetectorSettings RULES_ONLY = DetectorSettings.builder().turnBridge(0, 60, 1.7, 0.02)
-            .boutEnds(0, 0.08).build();
-    private static final DetectorSettings BRIDGE_ONLY = DetectorSettings.builder().boutEnds(0, 0.08).build();
+    private static final DetectorSettings RULES_ONLY = DetectorSettings.builder()
+            .turnBridge(0, 60, 1.7, 0.02)
+            .boutEnds(0, 0.08)
+            .build();
+    private static final DetectorSettings BRIDGE_ONLY =
+            DetectorSettings.builder().boutEnds(0, 0.08).build();
 
     /** 12 steps, a U-turn of 4 short slow steps (12 mg half-swing, below the 15 mg floor), 12 steps back. */
     private static List<Extremum> uTurn(double turnHeadingDeg) {
@@ -66,17 +71,21 @@ class StepDetectorTurnTest {
     @Test
     void aUTurnWalkedInShortStepsIsCountedNotReadAsAStop() {
         List<Extremum> c = uTurn(180);
-        assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count()).as("rules (a)-(c) alone").isEqualTo(24);
+        assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count())
+                .as("rules (a)-(c) alone")
+                .isEqualTo(24);
         DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
         assertThat(s.count()).isEqualTo(28);
         assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).isEqualTo(28);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
+                .isEqualTo(28);
     }
 
     @Test
     void lowSwingRhythmWithoutAHeadingTurnIsNotBridged() {
         assertThat(new StepDetector(BRIDGE_ONLY).detect(uTurn(0), RATE).count()).isEqualTo(24);
-        assertThat(new StepDetector(BRIDGE_ONLY).detect(uTurn(40), RATE).count()).isEqualTo(24);
+        assertThat(new StepDetector(BRIDGE_ONLY).detect(uTurn(40), RATE).count())
+                .isEqualTo(24);
     }
 
     @Test
@@ -96,7 +105,11 @@ class StepDetectorTurnTest {
             t = stand(c, t, 3.0, NOISE, 0, seed);
             t = stand(c, t, 3.0, NOISE, 180, seed + 100); // turned on the spot between two noise spans
             walk(c, t, 12, 2.0, 2.0, 180, 180);
-            assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).as("seed %d", seed).isEqualTo(24);
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(c, RATE)
+                            .count())
+                    .as("seed %d", seed)
+                    .isEqualTo(24);
         }
     }
 
@@ -107,7 +120,8 @@ class StepDetectorTurnTest {
         t = walk(c, t, 2, 1.8, 0.08, 0, 0); // gait termination: 16 mg peak-to-peak, below rule (a)
         stand(c, t, 5.0, NOISE, 0, 7);
         assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count()).isEqualTo(12);
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).isEqualTo(14);
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
+                .isEqualTo(14);
     }
 
     @Test
@@ -117,7 +131,11 @@ class StepDetectorTurnTest {
             double t = stand(c, 0, 5.0, NOISE, 0, seed);
             t = walk(c, t, 12, 2.0, 2.0, 0, 0);
             stand(c, t, 10.0, NOISE, 0, seed + 50);
-            assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).as("seed %d", seed).isEqualTo(12);
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(c, RATE)
+                            .count())
+                    .as("seed %d", seed)
+                    .isEqualTo(12);
         }
     }
 
@@ -135,7 +153,11 @@ class StepDetectorTurnTest {
             c.add(ext(false, t + 0.25, Extremum.G - 2.0, 0));
             t = walk(c, t + 0.5, 11, 2.0, 2.0, 0, 0);
             stand(c, t, 5.0, NOISE, 0, seed + 50);
-            assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count()).as("seed %d", seed).isEqualTo(12);
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(c, RATE)
+                            .count())
+                    .as("seed %d", seed)
+                    .isEqualTo(12);
         }
     }
 
@@ -160,7 +182,9 @@ class StepDetectorTurnTest {
         c.remove(2 * 12 + 3); // the minimum of the second turn step
         DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
         assertThat(s.count()).isEqualTo(27); // the second turn step's maximum is left an orphan
-        assertThat(s.orphans()).extracting(Extremum::tick).contains(c.get(2 * 12 + 2).tick());
+        assertThat(s.orphans())
+                .extracting(Extremum::tick)
+                .contains(c.get(2 * 12 + 2).tick());
         assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());
     }
 
@@ -176,7 +200,9 @@ class StepDetectorTurnTest {
         t = walk(c, t, 1, 1.6, 2.0, 67.5, 90);
         t = walk(c, t, 4, 1.6, 0.12, 90, 180);
         walk(c, t, 12, 2.0, 2.0, 180, 180);
-        assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count()).as("rules (a)-(c) alone").isEqualTo(25);
+        assertThat(new StepDetector(RULES_ONLY).detect(c, RATE).count())
+                .as("rules (a)-(c) alone")
+                .isEqualTo(25);
         DetectedSteps s = new StepDetector(BRIDGE_ONLY).detect(c, RATE);
         assertThat(s.count()).isEqualTo(32);
         assertThat(s.rejectedTotal()).isEqualTo(s.candidates() - 2L * s.count());

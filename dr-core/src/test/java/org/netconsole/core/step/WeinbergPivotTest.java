@@ -14,8 +14,8 @@ class WeinbergPivotTest {
     private static final int PERIOD = 17; // ticks at 30 Hz
 
     /** Steps with the given heading (deg) and swing each, a step period apart; the field 40 uT along the heading. */
-    private static double[] walk(double[] headingDeg, double[] swing, List<Extremum> max, List<Extremum> min,
-                                 double[] hy) {
+    private static double[] walk(
+            double[] headingDeg, double[] swing, List<Extremum> max, List<Extremum> min, double[] hy) {
         double[] hx = new double[2 * headingDeg.length];
         for (int i = 0; i < headingDeg.length; i++) {
             int t = 30 + i * PERIOD;

@@ -24,14 +24,12 @@ import java.util.stream.Stream;
  * a name ending in {@code *} takes every measurement it starts.
  */
 public final class Measurements {
-    private Measurements() {
-    }
+    private Measurements() {}
 
     /** A measurement: an instance method with no parameters, run in a fresh temporary directory. */
     @Retention(RetentionPolicy.RUNTIME)
     @Target(ElementType.METHOD)
-    public @interface Measurement {
-    }
+    public @interface Measurement {}
 
     /** {@code <class> [<measurement> ...]}: the exec:java entry point of the measure profiles. */
     public static void main(String[] args) throws Exception {
@@ -45,14 +43,19 @@ public final class Measurements {
     public static void run(Class<?> type, String... names) throws Exception {
         List<Method> all = Arrays.stream(type.getDeclaredMethods())
                 .filter(m -> m.isAnnotationPresent(Measurement.class))
-                .sorted(Comparator.comparing(Method::getName)).toList();
+                .sorted(Comparator.comparing(Method::getName))
+                .toList();
         List<Method> chosen = new ArrayList<>();
         for (String n : names.length == 0 ? new String[] {"*"} : names) {
-            List<Method> hit = all.stream().filter(m -> n.endsWith("*")
-                    ? m.getName().startsWith(n.substring(0, n.length() - 1)) : m.getName().equals(n)).toList();
+            List<Method> hit = all.stream()
+                    .filter(m -> n.endsWith("*")
+                            ? m.getName().startsWith(n.substring(0, n.length() - 1))
+                            : m.getName().equals(n))
+                    .toList();
             if (hit.isEmpty()) {
                 throw new IllegalArgumentException("no measurement '" + n + "' in " + type.getSimpleName()
-                        + "; there are: " + String.join(", ", all.stream().map(Method::getName).toList()));
+                        + "; there are: "
+                        + String.join(", ", all.stream().map(Method::getName).toList()));
             }
             chosen.addAll(hit);
         }

@@ -16,13 +16,24 @@ public final class SyntheticWalk {
     public static final double RATE = 30.0;
 
     /** A stretch of walking (or standing) at a constant turn rate. */
-    public record Segment(double durationS, double turnRateDegS, boolean walking) {
-    }
+    public record Segment(double durationS, double turnRateDegS, boolean walking) {}
 
     /** Gait and sensor set-up. Accelerations m/s^2, fields microtesla, angles degrees. */
-    public record Gait(double stepHz, double stepLengthM, double vertAmp, double fwdAmp, double latAmp,
-                       double noise, double pitchDeg, double rollDeg, double hardX, double hardY, double hardZ,
-                       double softX, double softY, double rollOscDeg) {
+    public record Gait(
+            double stepHz,
+            double stepLengthM,
+            double vertAmp,
+            double fwdAmp,
+            double latAmp,
+            double noise,
+            double pitchDeg,
+            double rollDeg,
+            double hardX,
+            double hardY,
+            double hardZ,
+            double softX,
+            double softY,
+            double rollOscDeg) {
         public static Gait normal() {
             return new Gait(1.9, 0.72, 3.0, 1.5, 0.8, 0.05, 6, -4, 0, 0, 0, 1, 1, 0);
         }
@@ -32,29 +43,81 @@ public final class SyntheticWalk {
          * step's own two extrema are then tilted alike, alternately one way and the other from step to step.
          */
         public Gait withRollOscillation(double deg) {
-            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitchDeg, rollDeg, hardX, hardY, hardZ,
-                    softX, softY, deg);
+            return new Gait(
+                    stepHz,
+                    stepLengthM,
+                    vertAmp,
+                    fwdAmp,
+                    latAmp,
+                    noise,
+                    pitchDeg,
+                    rollDeg,
+                    hardX,
+                    hardY,
+                    hardZ,
+                    softX,
+                    softY,
+                    deg);
         }
 
         public Gait withAmplitude(double v, double f, double l) {
-            return new Gait(stepHz, stepLengthM, v, f, l, noise, pitchDeg, rollDeg, hardX, hardY, hardZ, softX, softY,
+            return new Gait(
+                    stepHz,
+                    stepLengthM,
+                    v,
+                    f,
+                    l,
+                    noise,
+                    pitchDeg,
+                    rollDeg,
+                    hardX,
+                    hardY,
+                    hardZ,
+                    softX,
+                    softY,
                     rollOscDeg);
         }
 
         public Gait withHardIron(double x, double y, double z, double sx, double sy) {
-            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitchDeg, rollDeg, x, y, z, sx, sy,
+            return new Gait(
+                    stepHz,
+                    stepLengthM,
+                    vertAmp,
+                    fwdAmp,
+                    latAmp,
+                    noise,
+                    pitchDeg,
+                    rollDeg,
+                    x,
+                    y,
+                    z,
+                    sx,
+                    sy,
                     rollOscDeg);
         }
 
         public Gait withTilt(double pitch, double roll) {
-            return new Gait(stepHz, stepLengthM, vertAmp, fwdAmp, latAmp, noise, pitch, roll, hardX, hardY, hardZ,
-                    softX, softY, rollOscDeg);
+            return new Gait(
+                    stepHz,
+                    stepLengthM,
+                    vertAmp,
+                    fwdAmp,
+                    latAmp,
+                    noise,
+                    pitch,
+                    roll,
+                    hardX,
+                    hardY,
+                    hardZ,
+                    softX,
+                    softY,
+                    rollOscDeg);
         }
     }
 
     /** What happened: the lines, true step count and walked distance, true position at every sample. */
-    public record Result(List<Line> lines, int trueSteps, double trueDistance, double[] east, double[] north,
-                         double[] headingDeg) {
+    public record Result(
+            List<Line> lines, int trueSteps, double trueDistance, double[] east, double[] north, double[] headingDeg) {
         /** EXFIL messages carrying the lines, lineSeq mod 65536. */
         public List<Message> exfil(int navmote, int session) {
             List<Message> out = new ArrayList<>();
@@ -65,11 +128,17 @@ public final class SyntheticWalk {
         }
     }
 
-    private SyntheticWalk() {
-    }
+    private SyntheticWalk() {}
 
-    public static Result generate(List<Segment> segments, double startHeadingDeg, Gait g, boolean raw, long seed,
-                                  double startE, double startN, List<int[]> events) {
+    public static Result generate(
+            List<Segment> segments,
+            double startHeadingDeg,
+            Gait g,
+            boolean raw,
+            long seed,
+            double startE,
+            double startN,
+            List<int[]> events) {
         Random rnd = new Random(seed);
         int total = 0;
         for (Segment s : segments) {
@@ -135,8 +204,8 @@ public final class SyntheticWalk {
                     lines.add(new Line.Event(evs.get(ev)[0], evs.get(ev)[1]));
                     ev++;
                 }
-                lines.add(new Line.Sample(Line.SampleKind.RAW, t, ch[t][0], ch[t][1], ch[t][2], ch[t][3], ch[t][4],
-                        ch[t][5]));
+                lines.add(new Line.Sample(
+                        Line.SampleKind.RAW, t, ch[t][0], ch[t][1], ch[t][2], ch[t][3], ch[t][4], ch[t][5]));
             }
         } else {
             long prev = 0;
@@ -162,8 +231,15 @@ public final class SyntheticWalk {
                             }
                             mean[c] = (int) Math.round(acc / 8.0);
                         }
-                        lines.add(new Line.Sample(sign > 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN, e, mean[0],
-                                mean[1], mean[2], mean[3], mean[4], mean[5]));
+                        lines.add(new Line.Sample(
+                                sign > 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                                e,
+                                mean[0],
+                                mean[1],
+                                mean[2],
+                                mean[3],
+                                mean[4],
+                                mean[5]));
                     }
                     sign = sNew;
                 }
@@ -191,7 +267,14 @@ public final class SyntheticWalk {
     /** Straight walk of about {@code metres} heading {@code headingDeg}. */
     public static Result straight(double metres, double headingDeg, Gait g, long seed) {
         double v = g.stepLengthM() * g.stepHz();
-        return generate(List.of(new Segment(1.0, 0, false), new Segment(metres / v, 0, true), new Segment(1.0, 0, false)),
-                headingDeg, g, false, seed, 0, 0, null);
+        return generate(
+                List.of(new Segment(1.0, 0, false), new Segment(metres / v, 0, true), new Segment(1.0, 0, false)),
+                headingDeg,
+                g,
+                false,
+                seed,
+                0,
+                0,
+                null);
     }
 }

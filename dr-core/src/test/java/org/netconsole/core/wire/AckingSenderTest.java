@@ -40,7 +40,8 @@ class AckingSenderTest {
         assertThat(first.get().attempts()).isEqualTo(1);
         assertThat(written).hasSize(2);
         assertThat(written.get(1).token()).isNotEqualTo(sent.token());
-        s.onFrame(new Frame(0, 0, Frame.Kind.ACK, Dialect.TINYOS1, written.get(1).token(), null));
+        s.onFrame(
+                new Frame(0, 0, Frame.Kind.ACK, Dialect.TINYOS1, written.get(1).token(), null));
         assertThat(second.get(1, TimeUnit.SECONDS).acked()).isTrue();
     }
 
@@ -58,7 +59,8 @@ class AckingSenderTest {
     void ackWithAnotherTokenIsIgnored() {
         AckingSender s = sender(Duration.ofSeconds(5));
         var f = s.send(Packet.tinyos1(0x36, 1, 0x7D, new byte[1]));
-        s.onFrame(new Frame(0, 0, Frame.Kind.ACK, Dialect.TINYOS1, written.get(0).token() + 1, null));
+        s.onFrame(
+                new Frame(0, 0, Frame.Kind.ACK, Dialect.TINYOS1, written.get(0).token() + 1, null));
         assertThat(f).isNotDone();
     }
 }

@@ -19,12 +19,16 @@ class FrameCodecPropertiesTest {
 
     @Provide
     Arbitrary<Packet> packets() {
-        Arbitrary<Packet> v1 = Combinators.combine(Arbitraries.integers().between(0, 255),
-                        Arbitraries.integers().between(0, 0xFFFF), Arbitraries.integers().between(0, 255),
+        Arbitrary<Packet> v1 = Combinators.combine(
+                        Arbitraries.integers().between(0, 255),
+                        Arbitraries.integers().between(0, 0xFFFF),
+                        Arbitraries.integers().between(0, 255),
                         Arbitraries.bytes().array(byte[].class).ofMaxSize(Dialect.TINYOS1_MAX_PAYLOAD))
                 .as(Packet::tinyos1);
-        Arbitrary<Packet> v2 = Combinators.combine(Arbitraries.integers().between(0, 255),
-                        Arbitraries.integers().between(0, 0xFFFF), Arbitraries.integers().between(0, 0xFFFF),
+        Arbitrary<Packet> v2 = Combinators.combine(
+                        Arbitraries.integers().between(0, 255),
+                        Arbitraries.integers().between(0, 0xFFFF),
+                        Arbitraries.integers().between(0, 0xFFFF),
                         Arbitraries.integers().between(0, 255),
                         Arbitraries.bytes().array(byte[].class).ofMaxSize(40))
                 .as(Packet::tinyos2);
@@ -37,8 +41,7 @@ class FrameCodecPropertiesTest {
     }
 
     @Property(tries = 300)
-    void randomPacketsSurviveRandomChunkingAndNoise(@ForAll("packetLists") List<Packet> packets,
-                                                     @ForAll long seed) {
+    void randomPacketsSurviveRandomChunkingAndNoise(@ForAll("packetLists") List<Packet> packets, @ForAll long seed) {
         Random rnd = new Random(seed);
         ByteArrayOutputStream stream = new ByteArrayOutputStream();
         for (Packet p : packets) {
@@ -49,10 +52,14 @@ class FrameCodecPropertiesTest {
                 stream.writeBytes(noise);
             }
             int style = rnd.nextInt(3);
-            stream.writeBytes(style == 0 ? FrameEncoder.encode(p)
-                    : style == 1 ? FrameEncoder.frame(FrameEncoder.content(p.dialect().packetNoAckByte(), -1, p),
-                    b -> rnd.nextInt(8) == 0)
-                    : FrameCodecTest.escapeEverything(FrameEncoder.encode(p)));
+            stream.writeBytes(
+                    style == 0
+                            ? FrameEncoder.encode(p)
+                            : style == 1
+                                    ? FrameEncoder.frame(
+                                            FrameEncoder.content(p.dialect().packetNoAckByte(), -1, p),
+                                            b -> rnd.nextInt(8) == 0)
+                                    : FrameCodecTest.escapeEverything(FrameEncoder.encode(p)));
         }
         byte[] bytes = stream.toByteArray();
         List<Packet> got = new ArrayList<>();

@@ -60,9 +60,11 @@ class FrameCodecTest {
         byte[] noise = hex("01 02 03");
         byte[] stream = concat(a, noise, b, a);
         List<Frame> frames = decodeAll(stream, null);
-        assertThat(frames).extracting(Frame::dialect)
+        assertThat(frames)
+                .extracting(Frame::dialect)
                 .containsExactly(Dialect.TINYOS1, Dialect.TINYOS2, Dialect.TINYOS1);
-        assertThat(frames).extracting(Frame::offset)
+        assertThat(frames)
+                .extracting(Frame::offset)
                 .containsExactly(0L, (long) a.length + noise.length, (long) a.length + noise.length + b.length);
     }
 
@@ -143,9 +145,14 @@ class FrameCodecTest {
     @Test
     void ackFramesAndPacketsWithAckCarryTheirToken() {
         Packet p = Packet.tinyos1(0x36, 0x0101, 0x7D, new byte[10]);
-        List<Frame> frames = decodeAll(concat(FrameEncoder.encodeWithAck(p, 0x7E),
-                FrameEncoder.encodeAck(Dialect.TINYOS1, 0x7E), FrameEncoder.encodeAck(Dialect.TINYOS2, 5)), null);
-        assertThat(frames).extracting(Frame::kind)
+        List<Frame> frames = decodeAll(
+                concat(
+                        FrameEncoder.encodeWithAck(p, 0x7E),
+                        FrameEncoder.encodeAck(Dialect.TINYOS1, 0x7E),
+                        FrameEncoder.encodeAck(Dialect.TINYOS2, 5)),
+                null);
+        assertThat(frames)
+                .extracting(Frame::kind)
                 .containsExactly(Frame.Kind.PACKET_ACK, Frame.Kind.ACK, Frame.Kind.ACK);
         assertThat(frames).extracting(Frame::token).containsExactly(0x7E, 0x7E, 5);
         assertThat(frames.get(0).packet()).isEqualTo(p);

@@ -27,8 +27,10 @@ class PacketViewTest {
             if (i % 3 == 0 && payload.length > 0) {
                 payload[0] = 0x7E; // escaped on the wire: the view lies in the decoder's buffer
             }
-            Packet p = i % 2 == 0 ? Packet.tinyos1(rnd.nextInt(256), rnd.nextInt(65536), rnd.nextInt(256), payload)
-                    : Packet.tinyos2(rnd.nextInt(256), rnd.nextInt(65536), rnd.nextInt(65536), rnd.nextInt(256), payload);
+            Packet p = i % 2 == 0
+                    ? Packet.tinyos1(rnd.nextInt(256), rnd.nextInt(65536), rnd.nextInt(256), payload)
+                    : Packet.tinyos2(
+                            rnd.nextInt(256), rnd.nextInt(65536), rnd.nextInt(65536), rnd.nextInt(256), payload);
             int token = i % 5 == 0 ? rnd.nextInt(256) : -1;
             Dialect d = p.dialect();
             contents.add(FrameEncoder.content(token < 0 ? d.packetNoAckByte() : d.packetAckByte(), token, p));
@@ -39,22 +41,22 @@ class PacketViewTest {
         List<Frame> frames = new ArrayList<>();
         byte[] scratch = new byte[PacketView.MAX_CONTENT];
         new FrameDecoder(new FrameListener() {
-            @Override
-            public void onFrame(Frame frame) {
-            }
+                    @Override
+                    public void onFrame(Frame frame) {}
 
-            @Override
-            public void onPacket(PacketView v) {
-                viewed.add(Arrays.copyOfRange(v.bytes(), v.contentStart(), v.payloadEnd()));
-                Frame f = v.frame();
-                frames.add(f);
-                PacketView again = new PacketView().of(v.offset(), v.timeMicros(), v.kind(), v.token(), f.packet(),
-                        scratch);
-                assertThat(Arrays.copyOfRange(scratch, again.contentStart(), again.payloadEnd()))
-                        .isEqualTo(viewed.get(viewed.size() - 1));
-                assertThat(again.headerStart()).isEqualTo(v.headerStart() - v.contentStart());
-            }
-        }).feed(wire.toByteArray());
+                    @Override
+                    public void onPacket(PacketView v) {
+                        viewed.add(Arrays.copyOfRange(v.bytes(), v.contentStart(), v.payloadEnd()));
+                        Frame f = v.frame();
+                        frames.add(f);
+                        PacketView again = new PacketView()
+                                .of(v.offset(), v.timeMicros(), v.kind(), v.token(), f.packet(), scratch);
+                        assertThat(Arrays.copyOfRange(scratch, again.contentStart(), again.payloadEnd()))
+                                .isEqualTo(viewed.get(viewed.size() - 1));
+                        assertThat(again.headerStart()).isEqualTo(v.headerStart() - v.contentStart());
+                    }
+                })
+                .feed(wire.toByteArray());
         List<Frame> byDefault = new ArrayList<>();
         new FrameDecoder(byDefault::add).feed(wire.toByteArray());
         assertThat(viewed).hasSize(sent.size());

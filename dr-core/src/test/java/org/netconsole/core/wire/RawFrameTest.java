@@ -49,13 +49,13 @@ class RawFrameTest {
     @Test
     void everyGoodCrcFrameThatIsNotAPacketIsDeliveredRaw() {
         byte[][] contents = {
-            hex("42 FF FF 0A 22 03 34 12"),          // 1.x length field 3, two data bytes
-            hex("42 01 00"),                          // 1.x shorter than its header
-            hex("45 01 FF FF 00 00 02 7D 06 AA BB"),  // 2.x dispatch 0x01, not AM
-            hex("45 00 FF FF 00 00 09 7D 06 AA BB"),  // 2.x AM length field 9, two bytes
-            hex("44 07 00 FF"),                       // 2.x packet-with-ack, header cut
-            hex("FF 42"),                             // unknown protocol (P_UNKNOWN answering 0x42)
-            hex("40 01 02"),                          // 1.x ack with a byte too many
+            hex("42 FF FF 0A 22 03 34 12"), // 1.x length field 3, two data bytes
+            hex("42 01 00"), // 1.x shorter than its header
+            hex("45 01 FF FF 00 00 02 7D 06 AA BB"), // 2.x dispatch 0x01, not AM
+            hex("45 00 FF FF 00 00 09 7D 06 AA BB"), // 2.x AM length field 9, two bytes
+            hex("44 07 00 FF"), // 2.x packet-with-ack, header cut
+            hex("FF 42"), // unknown protocol (P_UNKNOWN answering 0x42)
+            hex("40 01 02"), // 1.x ack with a byte too many
         };
         List<byte[]> wire = new ArrayList<>();
         for (byte[] c : contents) {
@@ -71,22 +71,24 @@ class RawFrameTest {
             assertThat(r.raw.get(i).content()).isEqualTo(contents[i]);
         }
         assertThat(r.raw.get(contents.length).content()).isEqualTo(longTosMsg);
-        assertThat(r.raw).extracting(RawFrame::reason).containsExactly(
-                "TOS_Msg length field 3 does not match its 2 data bytes",
-                "TOS_Msg of 2 bytes is shorter than its 5-byte header",
-                "dispatch byte 0x01 is not an AM packet (0x00)",
-                "serial AM length field 9 does not match its 2 payload bytes",
-                "serial packet of 2 bytes is shorter than its dispatch byte and 7-byte AM header",
-                "unknown protocol byte 0xFF",
-                "tinyos1 ack frame of 3 bytes, expected protocol byte and token",
-                "TOS_Msg of 40 data bytes, more than the 29 of PROTOCOL.md");
+        assertThat(r.raw)
+                .extracting(RawFrame::reason)
+                .containsExactly(
+                        "TOS_Msg length field 3 does not match its 2 data bytes",
+                        "TOS_Msg of 2 bytes is shorter than its 5-byte header",
+                        "dispatch byte 0x01 is not an AM packet (0x00)",
+                        "serial AM length field 9 does not match its 2 payload bytes",
+                        "serial packet of 2 bytes is shorter than its dispatch byte and 7-byte AM header",
+                        "unknown protocol byte 0xFF",
+                        "tinyos1 ack frame of 3 bytes, expected protocol byte and token",
+                        "TOS_Msg of 40 data bytes, more than the 29 of PROTOCOL.md");
         long offset = 0;
         for (int i = 0; i < wire.size(); i++) {
             assertThat(r.raw.get(i).offset()).isEqualTo(offset);
             offset += wire.get(i).length;
         }
         // The counters keep their meaning: these were and are malformed or unknown.
-        FrameDecoder d = new FrameDecoder(f -> { });
+        FrameDecoder d = new FrameDecoder(f -> {});
         d.feed(FrameCodecTest.concat(wire.toArray(byte[][]::new)));
         assertThat(d.counters().malformed()).isEqualTo(6);
         assertThat(d.counters().unknownProtocol()).isEqualTo(2);
@@ -154,7 +156,7 @@ class RawFrameTest {
                 ch.feed(stream, i, n, 0);
                 i += n;
             }
-            FrameDecoder w = new FrameDecoder(f -> { });
+            FrameDecoder w = new FrameDecoder(f -> {});
             w.feed(stream);
             assertThat(bytes.events).as("round %d byte by byte", round).isEqualTo(whole.events);
             assertThat(chunks.events).as("round %d in chunks", round).isEqualTo(whole.events);
@@ -171,7 +173,7 @@ class RawFrameTest {
         for (int round = 0; round < 40; round++) {
             byte[] stream = junkyStream(rnd, 300);
             Recorder whole = decode(stream);
-            FrameDecoder w = new FrameDecoder(f -> { });
+            FrameDecoder w = new FrameDecoder(f -> {});
             w.feed(stream);
             Recorder blocks = new Recorder();
             DecoderCounters sum = DecoderCounters.ZERO;
@@ -212,8 +214,12 @@ class RawFrameTest {
             rnd.nextBytes(payload);
             byte[] f = switch (kind) {
                 case 0 -> FrameEncoder.encode(Packet.tinyos2(rnd.nextInt(256), rnd.nextInt(65536), 3, 0x7D, payload));
-                case 1, 2, 3 -> FrameEncoder.encode(Packet.tinyos1(rnd.nextInt(256), rnd.nextInt(65536), 0x7D,
-                        java.util.Arrays.copyOf(payload, Math.min(payload.length, 29))));
+                case 1, 2, 3 ->
+                    FrameEncoder.encode(Packet.tinyos1(
+                            rnd.nextInt(256),
+                            rnd.nextInt(65536),
+                            0x7D,
+                            java.util.Arrays.copyOf(payload, Math.min(payload.length, 29))));
                 case 4 -> FrameEncoder.encodeWithAck(Packet.tinyos2(0x34, 1, 2, 0x7D, payload), rnd.nextInt(256));
                 case 5 -> { // raw: random content with a good CRC
                     byte[] c = new byte[1 + rnd.nextInt(40)];
@@ -221,8 +227,9 @@ class RawFrameTest {
                     c[0] = (byte) new int[] {0x42, 0x45, 0x41, 0x44, 0x40, 0xFF}[rnd.nextInt(6)];
                     yield FrameEncoder.frame(c, b -> false);
                 }
-                case 6 -> FrameCodecTest.escapeEverything(FrameEncoder.encode(
-                        Packet.tinyos1(0x5E, 0x5E7E, 0x7D, java.util.Arrays.copyOf(payload, Math.min(payload.length, 29)))));
+                case 6 ->
+                    FrameCodecTest.escapeEverything(FrameEncoder.encode(Packet.tinyos1(
+                            0x5E, 0x5E7E, 0x7D, java.util.Arrays.copyOf(payload, Math.min(payload.length, 29)))));
                 case 7 -> { // cut short, possibly right after an escape
                     byte[] whole = FrameEncoder.encode(Packet.tinyos2(0x7D, 0x7E7D, 0x7E, 0x7D, payload));
                     yield java.util.Arrays.copyOf(whole, 1 + rnd.nextInt(whole.length - 1));
@@ -239,8 +246,8 @@ class RawFrameTest {
                     yield big;
                 }
                 case 9 -> { // corrupted
-                    byte[] g = FrameEncoder.encode(Packet.tinyos1(0x34, 0, 0x7D, java.util.Arrays.copyOf(payload,
-                            Math.min(payload.length, 29))));
+                    byte[] g = FrameEncoder.encode(Packet.tinyos1(
+                            0x34, 0, 0x7D, java.util.Arrays.copyOf(payload, Math.min(payload.length, 29))));
                     g[1 + rnd.nextInt(g.length - 2)] ^= (byte) (1 << rnd.nextInt(8));
                     yield g;
                 }

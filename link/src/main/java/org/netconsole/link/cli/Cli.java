@@ -23,8 +23,7 @@ import picocli.CommandLine.UnmatchedArgumentException;
  * The exit codes are the table in the README ("Exit status").
  */
 public final class Cli {
-    private Cli() {
-    }
+    private Cli() {}
 
     /** Exit code for a finding the command reports (compare: lines missing) or a link that cannot be opened. */
     public static final int EXIT_FINDING = 1;
@@ -37,7 +36,6 @@ public final class Cli {
     /** Exit code when the reader of standard output went away ({@code | head}): 128 + SIGPIPE, as a shell shows it. */
     public static final int EXIT_PIPE_CLOSED = 141;
 
-
     public static CommandLine newCommandLine(Object command) {
         return configure(new CommandLine(command));
     }
@@ -47,8 +45,8 @@ public final class Cli {
         // picocli's own double converter takes NaN and reads 1e309 as Infinity; no knob is meant to be either
         cl.registerConverter(Double.class, new Numbers.Finite());
         cl.registerConverter(double.class, new Numbers.Finite());
-        cl.setExecutionExceptionHandler((ex, commandLine, parseResult) ->
-                report(commandLine.getErr(), commandLine.getCommandName(), ex));
+        cl.setExecutionExceptionHandler(
+                (ex, commandLine, parseResult) -> report(commandLine.getErr(), commandLine.getCommandName(), ex));
         cl.setParameterExceptionHandler((ex, args) -> {
             CommandLine c = ex.getCommandLine();
             c.getErr().println(c.getCommandName() + ": " + oneLine(ex));
@@ -79,10 +77,12 @@ public final class Cli {
             // a positional's converter names the value itself (a file: "capture.uart: no such file")
             return a instanceof OptionSpec o ? o.longestName() + ": " + tce.getMessage() : tce.getMessage();
         }
-        String hint = ex instanceof UnmatchedArgumentException u && !u.getSuggestions().isEmpty()
-                ? "did you mean " + String.join(" or ", u.getSuggestions()) + "? " : "";
-        return ex.getMessage() + " (" + hint + "see '" + ex.getCommandLine().getCommandSpec().qualifiedName()
-                + " --help')";
+        String hint = ex instanceof UnmatchedArgumentException u
+                        && !u.getSuggestions().isEmpty()
+                ? "did you mean " + String.join(" or ", u.getSuggestions()) + "? "
+                : "";
+        return ex.getMessage() + " (" + hint + "see '"
+                + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help')";
     }
 
     /** A program's arguments run against standard output and error; returns the exit code. */
@@ -103,7 +103,8 @@ public final class Cli {
      */
     public static int runMain(String program, Program run, String... args) {
         String command = args.length > 0 && !args[0].startsWith("-") ? program + " " + args[0] : program;
-        String rest = String.join(" ", java.util.Arrays.asList(args).subList(command.equals(program) ? 0 : 1, args.length));
+        String rest =
+                String.join(" ", java.util.Arrays.asList(args).subList(command.equals(program) ? 0 : 1, args.length));
         // Not a lambda: its bootstrap is start-up time of every command (decode's is a third of a second).
         Thread.setDefaultUncaughtExceptionHandler(new Thread.UncaughtExceptionHandler() {
             @Override
@@ -116,8 +117,8 @@ public final class Cli {
             }
         });
         Stdout out = new Stdout();
-        PrintWriter err = new PrintWriter(new OutputStreamWriter(System.err, java.nio.charset.Charset.defaultCharset()),
-                true);
+        PrintWriter err =
+                new PrintWriter(new OutputStreamWriter(System.err, java.nio.charset.Charset.defaultCharset()), true);
         try {
             int code = run.run(args, out, err);
             out.flush();
@@ -136,8 +137,14 @@ public final class Cli {
         long maxMb = Runtime.getRuntime().maxMemory() >> 20;
         long suggest = Math.max(256, Long.highestOneBit(Math.max(1, maxMb)) * 4);
         String what = args.isEmpty() ? "this" : args.length() > 100 ? args.substring(0, 97) + "..." : args;
-        System.err.println(String.format(Locale.ROOT, "%s: not enough memory for %s (heap limit %d MB); try java"
-                + " -Xmx%dm -jar %s.jar%s ...", command, what, maxMb, suggest, program,
+        System.err.println(String.format(
+                Locale.ROOT,
+                "%s: not enough memory for %s (heap limit %d MB); try java" + " -Xmx%dm -jar %s.jar%s ...",
+                command,
+                what,
+                maxMb,
+                suggest,
+                program,
                 command.equals(program) ? "" : command.substring(program.length())));
         System.err.flush();
         return EXIT_NO_MEMORY;
@@ -202,7 +209,9 @@ public final class Cli {
         }
         try {
             Path target = Files.readSymbolicLink(Path.of("/proc/self/fd/1"));
-            return target.isAbsolute() && !target.toString().startsWith("/proc/") ? target.toString() : "standard output";
+            return target.isAbsolute() && !target.toString().startsWith("/proc/")
+                    ? target.toString()
+                    : "standard output";
         } catch (IOException | UnsupportedOperationException | SecurityException e) {
             return "standard output";
         }

@@ -11,15 +11,18 @@ import picocli.CommandLine.Option;
  * mixins ({@code @Mixin LinkOptions.Source source;}): one spelling, one converter, one help text.
  */
 public final class LinkOptions {
-    static final String SOURCE_HELP = "serial@PORT[:BAUD] (57600 default), sf@HOST[:PORT], or a capture / JSON Lines"
-            + " file to replay";
+    static final String SOURCE_HELP =
+            "serial@PORT[:BAUD] (57600 default), sf@HOST[:PORT], or a capture / JSON Lines" + " file to replay";
 
-    private LinkOptions() {
-    }
+    private LinkOptions() {}
 
     /** {@code --source SPEC}, required. */
     public static final class Source {
-        @Option(names = "--source", required = true, paramLabel = "SPEC", converter = SourceArg.Converter.class,
+        @Option(
+                names = "--source",
+                required = true,
+                paramLabel = "SPEC",
+                converter = SourceArg.Converter.class,
                 description = SOURCE_HELP)
         SourceSpec spec;
 
@@ -30,7 +33,10 @@ public final class LinkOptions {
 
     /** {@code --source SPEC}, optional: connect at start; null when not given. */
     public static final class OptionalSource {
-        @Option(names = "--source", paramLabel = "SPEC", converter = SourceArg.Converter.class,
+        @Option(
+                names = "--source",
+                paramLabel = "SPEC",
+                converter = SourceArg.Converter.class,
                 description = SOURCE_HELP + ", opened at start")
         SourceSpec spec;
 
@@ -41,7 +47,10 @@ public final class LinkOptions {
 
     /** {@code --dialect tinyos1|tinyos2}: the framing of what the command writes (both are always decoded). */
     public static final class DialectOption {
-        @Option(names = "--dialect", defaultValue = "tinyos1", paramLabel = "tinyos1|tinyos2",
+        @Option(
+                names = "--dialect",
+                defaultValue = "tinyos1",
+                paramLabel = "tinyos1|tinyos2",
                 converter = Choices.DialectConverter.class,
                 description = "TinyOS dialect of the frames written (both are decoded); default ${DEFAULT-VALUE}")
         Dialect dialect;

@@ -3,9 +3,9 @@ package org.netconsole.link.compare;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
+import org.netconsole.core.msg.Message;
 import org.netconsole.link.BadInputException;
 import org.netconsole.link.dump.PacketInput;
-import org.netconsole.core.msg.Message;
 import org.netconsole.link.heard.DumpTracker;
 
 /**
@@ -39,9 +39,10 @@ public final class Compare {
         });
         if (used[0] == 0) {
             throw new BadInputException(listenerInput + ": no NAV_DUMP or NAV_DUMP_ACK packets"
-                    + (exfilOnListener[0] > 0 ? " but " + exfilOnListener[0]
-                    + " EXFIL: is this the RelayMote recording? (the listener recording comes first)"
-                    : " (" + ls.packets() + " packets): not a listener recording"));
+                    + (exfilOnListener[0] > 0
+                            ? " but " + exfilOnListener[0]
+                                    + " EXFIL: is this the RelayMote recording? (the listener recording comes first)"
+                            : " (" + ls.packets() + " packets): not a listener recording"));
         }
         long[] dumpOnRelay = {0};
         PacketInput.Summary rs = read(relayInput, p -> {
@@ -54,16 +55,18 @@ public final class Compare {
         if (unwrapper.copies() == 0) {
             // nothing to compare with: calling every line missing would blame the network for a wrong file
             throw new BadInputException(relayInput + ": no EXFIL among its " + rs.packets() + " packets"
-                    + (dumpOnRelay[0] > 0 ? " but " + dumpOnRelay[0]
-                    + " NAV_DUMP: is this the listener recording? (the RelayMote recording comes second)"
-                    : ": not a RelayMote recording of NavMote data"));
+                    + (dumpOnRelay[0] > 0
+                            ? " but " + dumpOnRelay[0]
+                                    + " NAV_DUMP: is this the listener recording? (the RelayMote recording comes second)"
+                            : ": not a RelayMote recording of NavMote data"));
         }
         List<SessionComparison> sessions = DumpComparison.compare(tracker.sessions(), unwrapper.finish());
-        return new CompareReport(summary(listenerInput, ls, used[0]), summary(relayInput, rs, unwrapper.copies()), sessions);
+        return new CompareReport(
+                summary(listenerInput, ls, used[0]), summary(relayInput, rs, unwrapper.copies()), sessions);
     }
 
-    private static PacketInput.Summary read(Path path, java.util.function.Consumer<org.netconsole.core.msg.ReceivedPacket> out)
-            throws IOException {
+    private static PacketInput.Summary read(
+            Path path, java.util.function.Consumer<org.netconsole.core.msg.ReceivedPacket> out) throws IOException {
         try {
             PacketInput.Summary s = PacketInput.read(path, out);
             if (s.packets() == 0) {
@@ -78,7 +81,12 @@ public final class Compare {
     }
 
     private static CompareReport.InputSummary summary(Path p, PacketInput.Summary s, long used) {
-        return new CompareReport.InputSummary(p.toString(), s.format() == PacketInput.Format.JSONL ? "jsonl" : "capture",
-                s.packets(), used, s.badLines(), s.gaps());
+        return new CompareReport.InputSummary(
+                p.toString(),
+                s.format() == PacketInput.Format.JSONL ? "jsonl" : "capture",
+                s.packets(),
+                used,
+                s.badLines(),
+                s.gaps());
     }
 }

@@ -23,8 +23,13 @@ public record CompareReport(InputSummary listenerInput, InputSummary relayInput,
      * @param gaps    holes the recorder marked in this recording (a full disk): what is missing there was
      *                received but not recorded
      */
-    public record InputSummary(String name, String format, long packets, long used, long rejectedLines,
-                               List<org.netconsole.link.record.RecordingGap> gaps) {
+    public record InputSummary(
+            String name,
+            String format,
+            long packets,
+            long used,
+            long rejectedLines,
+            List<org.netconsole.link.record.RecordingGap> gaps) {
         public InputSummary {
             gaps = List.copyOf(gaps);
         }

@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
-import java.util.SortedMap;
 import java.util.TreeMap;
 import java.util.TreeSet;
 import org.netconsole.core.reassembly.SeqRange;
@@ -27,17 +26,16 @@ import org.netconsole.link.heard.HeardSession;
 public final class DumpComparison {
     private static final HexFormat HEX = HexFormat.of();
 
-    private DumpComparison() {
-    }
+    private DumpComparison() {}
 
-    public static List<SessionComparison> compare(Map<SessionKey, HeardSession> heard,
-                                                  Map<SessionKey, List<RelayCopy>> relay) {
+    public static List<SessionComparison> compare(
+            Map<SessionKey, HeardSession> heard, Map<SessionKey, List<RelayCopy>> relay) {
         TreeSet<SessionKey> keys = new TreeSet<>(heard.keySet());
         keys.addAll(relay.keySet());
         List<SessionComparison> out = new ArrayList<>();
         for (SessionKey k : keys) {
-            out.add(compareSession(k, heard.getOrDefault(k, HeardSession.of(new TreeMap<>())),
-                    relay.getOrDefault(k, List.of())));
+            out.add(compareSession(
+                    k, heard.getOrDefault(k, HeardSession.of(new TreeMap<>())), relay.getOrDefault(k, List.of())));
         }
         return out;
     }
@@ -97,7 +95,9 @@ public final class DumpComparison {
                 }
                 for (int n : where) {
                     perNetMote.computeIfAbsent(n, x -> new long[3])[2]++;
-                    missingPerNetMote.computeIfAbsent(n, x -> new SeqRange.Runs()).add(seq);
+                    missingPerNetMote
+                            .computeIfAbsent(n, x -> new SeqRange.Runs())
+                            .add(seq);
                 }
             }
         }
@@ -115,7 +115,8 @@ public final class DumpComparison {
                 duplicates.add(seq);
                 duplicateCopies.put(seq, n);
             }
-            for (Integer origin : new TreeSet<>(cs.stream().map(RelayCopy::origin).toList())) {
+            for (Integer origin :
+                    new TreeSet<>(cs.stream().map(RelayCopy::origin).toList())) {
                 perNetMote.computeIfAbsent(origin, x -> new long[3])[1]++;
             }
             HeardLine l = heard.get(seq);
@@ -136,18 +137,38 @@ public final class DumpComparison {
             }
             if (!bad.isEmpty()) {
                 mismatched.add(seq);
-                mismatches.add(new SessionComparison.Mismatch(seq, HEX.formatHex(sent), bad, badOrigins,
-                        n - bad.size()));
+                mismatches.add(
+                        new SessionComparison.Mismatch(seq, HEX.formatHex(sent), bad, badOrigins, n - bad.size()));
             }
         }
 
         Map<Integer, SessionComparison.NetMoteBreakdown> byNetMote = new TreeMap<>();
-        perNetMote.forEach((n, c) -> byNetMote.put(n, new SessionComparison.NetMoteBreakdown(c[0], c[1], c[2],
-                missingPerNetMote.getOrDefault(n, new SeqRange.Runs()).build())));
-        return new SessionComparison(key, offered, downloaded, bySeq.size(), copyCount,
-                missing.build(), inferred, unattributed.build(), duplicates, duplicateCopies,
-                mismatched, mismatches, SeqRange.runs(unverified), unheard.build(), notAcked.build(), byNetMote,
-                !heard.isEmpty(), !copies.isEmpty());
+        perNetMote.forEach((n, c) -> byNetMote.put(
+                n,
+                new SessionComparison.NetMoteBreakdown(
+                        c[0],
+                        c[1],
+                        c[2],
+                        missingPerNetMote.getOrDefault(n, new SeqRange.Runs()).build())));
+        return new SessionComparison(
+                key,
+                offered,
+                downloaded,
+                bySeq.size(),
+                copyCount,
+                missing.build(),
+                inferred,
+                unattributed.build(),
+                duplicates,
+                duplicateCopies,
+                mismatched,
+                mismatches,
+                SeqRange.runs(unverified),
+                unheard.build(),
+                notAcked.build(),
+                byNetMote,
+                !heard.isEmpty(),
+                !copies.isEmpty());
     }
 
     /**

@@ -23,8 +23,7 @@ public final class ReassemblyUnwrapper implements RelayUnwrapper {
     private long copies;
 
     /** Identical copies: same lineSeq, bytes and origin NetMote. */
-    private record Key(int seq16, long lo, long hi, int origin) {
-    }
+    private record Key(int seq16, long lo, long hi, int origin) {}
 
     /** The first of a set of identical copies, and how many came. */
     private static final class Arrived {
@@ -53,7 +52,8 @@ public final class ReassemblyUnwrapper implements RelayUnwrapper {
             lo = lo << 8 | (b[i] & 0xFF);
             hi = hi << 8 | (b[8 + i] & 0xFF);
         }
-        Map<Key, Arrived> s = sessions.computeIfAbsent(new SessionKey(e.navmote(), e.session()), k -> new LinkedHashMap<>());
+        Map<Key, Arrived> s =
+                sessions.computeIfAbsent(new SessionKey(e.navmote(), e.session()), k -> new LinkedHashMap<>());
         Arrived a = s.get(new Key(e.lineSeq(), lo, hi, e.origin()));
         if (a == null) {
             s.put(new Key(e.lineSeq(), lo, hi, e.origin()), new Arrived(e.line().tick(), e.hops(), offset, b));
@@ -85,8 +85,9 @@ public final class ReassemblyUnwrapper implements RelayUnwrapper {
                 Arrived a = e.getValue();
                 long best = -1;
                 long bestDist = Long.MAX_VALUE;
-                for (int r = lowerBound(by16, (long) e.getKey().seq16() << 40); r < by16.length
-                        && by16[r] >>> 40 == e.getKey().seq16(); r++) {
+                for (int r = lowerBound(by16, (long) e.getKey().seq16() << 40);
+                        r < by16.length && by16[r] >>> 40 == e.getKey().seq16();
+                        r++) {
                     int i = (int) (by16[r] & 0xFFFFFFFFFFL);
                     long d = Math.abs((long) ticks[i] - a.tick);
                     if (d < bestDist) {

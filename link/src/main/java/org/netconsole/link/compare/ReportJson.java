@@ -13,8 +13,7 @@ import org.netconsole.core.reassembly.SeqRange;
 public final class ReportJson {
     private static final JsonFactory JSON = new JsonFactory();
 
-    private ReportJson() {
-    }
+    private ReportJson() {}
 
     public static String toJson(CompareReport r) {
         StringWriter w = new StringWriter();
@@ -119,7 +118,8 @@ public final class ReportJson {
         ranges(g, "unheard", s.unheard());
         ranges(g, "notAcknowledged", s.notAcknowledged());
         g.writeObjectFieldStart("byNetMote");
-        for (Map.Entry<Integer, SessionComparison.NetMoteBreakdown> e : s.byNetMote().entrySet()) {
+        for (Map.Entry<Integer, SessionComparison.NetMoteBreakdown> e :
+                s.byNetMote().entrySet()) {
             SessionComparison.NetMoteBreakdown b = e.getValue();
             g.writeObjectFieldStart(Integer.toString(e.getKey()));
             g.writeNumberField("acknowledged", b.acknowledged());

@@ -31,12 +31,25 @@ import org.netconsole.core.reassembly.SessionKey;
  * @param listenerHeard    the listener heard anything of this session
  * @param relayHeard       anything of this session reached the RelayMote
  */
-public record SessionComparison(SessionKey key, long offered, long downloaded, long received, long copies,
-                                List<SeqRange> missing, long missingInferred, List<SeqRange> missingUnattributed,
-                                List<Long> duplicates, Map<Long, Integer> duplicateCopies,
-                                List<Long> mismatched, List<Mismatch> mismatches, List<SeqRange> unverified,
-                                List<SeqRange> unheard, List<SeqRange> notAcknowledged,
-                                Map<Integer, NetMoteBreakdown> byNetMote, boolean listenerHeard, boolean relayHeard) {
+public record SessionComparison(
+        SessionKey key,
+        long offered,
+        long downloaded,
+        long received,
+        long copies,
+        List<SeqRange> missing,
+        long missingInferred,
+        List<SeqRange> missingUnattributed,
+        List<Long> duplicates,
+        Map<Long, Integer> duplicateCopies,
+        List<Long> mismatched,
+        List<Mismatch> mismatches,
+        List<SeqRange> unverified,
+        List<SeqRange> unheard,
+        List<SeqRange> notAcknowledged,
+        Map<Integer, NetMoteBreakdown> byNetMote,
+        boolean listenerHeard,
+        boolean relayHeard) {
     public SessionComparison {
         missing = List.copyOf(missing);
         missingUnattributed = List.copyOf(missingUnattributed);

@@ -50,12 +50,10 @@ public final class CaptureBlocks {
         }
     }
 
-    private record Block(byte[] in, AsciiBuffer out, DecoderCounters counters, long packets, long malformed,
-                         long raw) {
-    }
+    private record Block(
+            byte[] in, AsciiBuffer out, DecoderCounters counters, long packets, long malformed, long raw) {}
 
-    private CaptureBlocks() {
-    }
+    private CaptureBlocks() {}
 
     /**
      * How many of {@code wanted} workers fit in a quarter of the heap, each with a few blocks in
@@ -73,8 +71,9 @@ public final class CaptureBlocks {
         return decode(path, workers, format, out, BLOCK, MAX_BLOCK);
     }
 
-    static PacketInput.Summary decode(Path path, int workers, Format format, OutputStream out, int blockBytes,
-                                      int maxBlockBytes) throws IOException {
+    static PacketInput.Summary decode(
+            Path path, int workers, Format format, OutputStream out, int blockBytes, int maxBlockBytes)
+            throws IOException {
         // Inner classes, not lambdas, on this path: a lambda's first bootstrap costs decode's start-up.
         ExecutorService pool = Executors.newFixedThreadPool(workers, new ThreadFactory() {
             @Override
@@ -100,7 +99,8 @@ public final class CaptureBlocks {
             boolean first = true;
             while (true) {
                 // The bytes carried over (from the last cut on), then a block's worth read after them.
-                byte[] data = carry.length + blockBytes <= 2 * blockBytes ? take(inputs)
+                byte[] data = carry.length + blockBytes <= 2 * blockBytes
+                        ? take(inputs)
                         : new byte[carry.length + blockBytes];
                 System.arraycopy(carry, 0, data, 0, carry.length);
                 int got = in.readNBytes(data, carry.length, blockBytes);
@@ -155,8 +155,16 @@ public final class CaptureBlocks {
         } finally {
             pool.shutdownNow();
         }
-        return new PacketInput.Summary(PacketInput.Format.CAPTURE, totals.counters.bytes(), totals.counters,
-                totals.packets, 0, totals.malformed, totals.raw, java.util.Map.of(), PacketInput.sidecarGaps(path));
+        return new PacketInput.Summary(
+                PacketInput.Format.CAPTURE,
+                totals.counters.bytes(),
+                totals.counters,
+                totals.packets,
+                0,
+                totals.malformed,
+                totals.raw,
+                java.util.Map.of(),
+                PacketInput.sidecarGaps(path));
     }
 
     private static <T> T take(BlockingQueue<T> buffers) throws IOException {
@@ -259,8 +267,7 @@ public final class CaptureBlocks {
         }
 
         @Override
-        public void onFrame(Frame frame) {
-        }
+        public void onFrame(Frame frame) {}
 
         @Override
         public void onRawFrame(RawFrame frame) {

@@ -58,6 +58,7 @@ public final class DumpFormat {
     private static final byte[][][] KEYS = new byte[MessageType.values().length][][];
     /** Per line kind, its fields' keys after the tick: {@code ,"ax":}, ... */
     private static final byte[][][] LINE_KEYS = new byte[LineLayout.values().length][][];
+
     private static final byte[][] NEIGHBOUR_KEYS = keys(MessageType.NEIGHBOUR, true);
 
     static {
@@ -81,8 +82,7 @@ public final class DumpFormat {
         return k;
     }
 
-    private DumpFormat() {
-    }
+    private DumpFormat() {}
 
     /** JSON Lines: each packet and raw frame as its object and a newline, for {@link CaptureBlocks}. */
     public static final CaptureBlocks.Format LINES = new CaptureBlocks.Format() {
@@ -134,8 +134,16 @@ public final class DumpFormat {
             b.append(FIELDS);
             appendFields(b, t, bytes, p);
         }
-        appendCrc(b, crc(b.crc32c(), b.tail(), bytes, v.contentStart(), v.payloadEnd() - v.contentStart(), v.offset(),
-                v.timeMicros()));
+        appendCrc(
+                b,
+                crc(
+                        b.crc32c(),
+                        b.tail(),
+                        bytes,
+                        v.contentStart(),
+                        v.payloadEnd() - v.contentStart(),
+                        v.offset(),
+                        v.timeMicros()));
         b.append('}');
     }
 
@@ -155,8 +163,12 @@ public final class DumpFormat {
     }
 
     private static void appendCrc(AsciiBuffer b, int crc) {
-        b.append(CRC).appendHex(crc >>> 24).appendHex((crc >>> 16) & 0xFF).appendHex((crc >>> 8) & 0xFF)
-                .appendHex(crc & 0xFF).append('"');
+        b.append(CRC)
+                .appendHex(crc >>> 24)
+                .appendHex((crc >>> 16) & 0xFF)
+                .appendHex((crc >>> 8) & 0xFF)
+                .appendHex(crc & 0xFF)
+                .append('"');
     }
 
     /**
@@ -212,7 +224,8 @@ public final class DumpFormat {
                 }
                 int at = p + t.length() + MessageType.NEIGHBOUR_SIZE * k;
                 for (int i = 0; i < NEIGHBOUR_KEYS.length; i++) {
-                    b.append(NEIGHBOUR_KEYS[i]).append(MessageType.NEIGHBOUR.get(i).read(bytes, at));
+                    b.append(NEIGHBOUR_KEYS[i])
+                            .append(MessageType.NEIGHBOUR.get(i).read(bytes, at));
                 }
                 b.append('}');
             }

@@ -1,6 +1,5 @@
 package org.netconsole.link.dump;
 
-import org.netconsole.link.record.RecordingGap;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonToken;
@@ -15,6 +14,7 @@ import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
 import org.netconsole.core.wire.RawFrame;
+import org.netconsole.link.record.RecordingGap;
 
 /**
  * Reads one JSON Lines dump line strictly (docs/DUMP_FORMAT.md): one object, known keys only, each
@@ -33,6 +33,7 @@ public final class DumpLineReader {
     private static final class Gaps {
         static final ObjectMapper MAPPER = new ObjectMapper().enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
     }
+
     private static final HexFormat HEX = HexFormat.of();
     private final byte[] scratch = new byte[DumpFormat.MAX_CRC_INPUT];
 
@@ -130,8 +131,8 @@ public final class DumpLineReader {
                 case ACK -> token = (int) integer(p, "ackToken", 0, 0xFF);
                 case AM -> am = (int) integer(p, "am", 0, 0xFF);
                 case DEST -> dest = (int) integer(p, "dest", 0, 0xFFFF);
-                case SRC -> src = p.currentToken() == JsonToken.VALUE_NULL ? Packet.NO_SRC
-                        : (int) integer(p, "src", 0, 0xFFFF);
+                case SRC ->
+                    src = p.currentToken() == JsonToken.VALUE_NULL ? Packet.NO_SRC : (int) integer(p, "src", 0, 0xFFFF);
                 case GROUP -> group = (int) integer(p, "group", 0, 0xFF);
                 case PAYLOAD -> payload = hex(p, "payload");
                 case TYPE -> text(p, "type", true);
@@ -191,8 +192,8 @@ public final class DumpLineReader {
         if (crc != null && DumpFormat.crc(kind, token, packet, offset, tUs, scratch) != (int) Long.parseLong(crc, 16)) {
             throw new Reject("crc mismatch");
         }
-        return new Result(new ReceivedPacket(offset, tUs, kind, token, packet, MessageCodec.decode(packet)), null, null,
-                null);
+        return new Result(
+                new ReceivedPacket(offset, tUs, kind, token, packet, MessageCodec.decode(packet)), null, null, null);
     }
 
     /** A raw-frame line: offset, frame, error and the dialect its protocol byte names (null for none). */

@@ -18,8 +18,7 @@ public final class ListenFormat {
     private static final int LENGTH_OFFSET = 4;
     private static final int DATA_OFFSET = 5;
 
-    private ListenFormat() {
-    }
+    private ListenFormat() {}
 
     /** TinyOS Listen's lines, for {@link CaptureBlocks}. */
     public static final CaptureBlocks.Format LINES = new CaptureBlocks.Format() {
@@ -82,6 +81,8 @@ public final class ListenFormat {
     }
 
     private static void put(AsciiBuffer b, int v) {
-        b.append((char) HEX_UPPER[(v >>> 4) & 0xF]).append((char) HEX_UPPER[v & 0xF]).append(' ');
+        b.append((char) HEX_UPPER[(v >>> 4) & 0xF])
+                .append((char) HEX_UPPER[v & 0xF])
+                .append(' ');
     }
 }

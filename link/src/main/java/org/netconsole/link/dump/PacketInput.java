@@ -12,8 +12,6 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.function.Consumer;
 import java.util.function.LongConsumer;
-import org.netconsole.link.record.RecordingGap;
-import org.netconsole.link.cli.types.Plural;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
@@ -21,6 +19,8 @@ import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameListener;
 import org.netconsole.core.wire.RawFrame;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.record.RecordingGap;
 
 /**
  * Reads what the field team brings back: a raw UART capture or a JSON Lines decoded dump (told
@@ -37,10 +37,12 @@ public final class PacketInput {
     /** A dump line longer than this is not one of ours (ours are under 1 kB). */
     private static final int MAX_LINE = 1 << 16;
 
-    private PacketInput() {
-    }
+    private PacketInput() {}
 
-    public enum Format { CAPTURE, JSONL }
+    public enum Format {
+        CAPTURE,
+        JSONL
+    }
 
     /**
      * What a read found.
@@ -53,9 +55,16 @@ public final class PacketInput {
      * @param badLineReasons    badLines by reason ("bad am", "crc mismatch", "trailing data", ...), sorted
      * @param gaps     holes in the recording, as the recorder marked them
      */
-    public record Summary(Format format, long bytes, DecoderCounters frames, long packets, long badLines,
-                          long malformedMessages, long rawFrames, Map<String, Long> badLineReasons,
-                          List<RecordingGap> gaps) {
+    public record Summary(
+            Format format,
+            long bytes,
+            DecoderCounters frames,
+            long packets,
+            long badLines,
+            long malformedMessages,
+            long rawFrames,
+            Map<String, Long> badLineReasons,
+            List<RecordingGap> gaps) {
         public Summary {
             badLineReasons = java.util.Collections.unmodifiableMap(new TreeMap<>(badLineReasons));
             gaps = List.copyOf(gaps);
@@ -70,12 +79,12 @@ public final class PacketInput {
     }
 
     public static Summary read(Path path, Consumer<ReceivedPacket> out) throws IOException {
-        return read(path, out, b -> { });
+        return read(path, out, b -> {});
     }
 
     /** Reads {@code path}; {@code progress} gets the bytes read so far, now and then. */
     public static Summary read(Path path, Consumer<ReceivedPacket> out, LongConsumer progress) throws IOException {
-        return read(path, out, f -> { }, progress);
+        return read(path, out, f -> {}, progress);
     }
 
     /** Reads {@code path}; {@code raw} gets the good-CRC frames that are not packets, in stream order with the packets. */
@@ -94,7 +103,8 @@ public final class PacketInput {
             throw new InputException(path + ": empty file");
         }
         try {
-            return detect(path) == Format.JSONL ? readDump(path, size, out, raw, progress)
+            return detect(path) == Format.JSONL
+                    ? readDump(path, size, out, raw, progress)
                     : readCapture(path, out, raw, progress);
         } catch (java.nio.file.AccessDeniedException e) {
             throw new InputException(path + ": permission denied");
@@ -142,7 +152,8 @@ public final class PacketInput {
                 break; // a line cut by the end of the head is not judged
             }
             if (end || head[i] == '\n') {
-                if (i - from < MAX_LINE && couldBeObject(head, from, i)
+                if (i - from < MAX_LINE
+                        && couldBeObject(head, from, i)
                         && reader.read(head, from, i - from).rejected() == null) {
                     valid++;
                 }
@@ -186,24 +197,26 @@ public final class PacketInput {
         return true;
     }
 
-    private static Summary readCapture(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
-                                       LongConsumer progress) throws IOException {
+    private static Summary readCapture(
+            Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw, LongConsumer progress) throws IOException {
         long[] packets = {0};
         long[] rawFrames = {0};
-        PacketDecoder decoder = new PacketDecoder(p -> {
-            packets[0]++;
-            out.accept(p);
-        }, f -> { }, new FrameListener() {
-            @Override
-            public void onFrame(Frame frame) {
-            }
+        PacketDecoder decoder = new PacketDecoder(
+                p -> {
+                    packets[0]++;
+                    out.accept(p);
+                },
+                f -> {},
+                new FrameListener() {
+                    @Override
+                    public void onFrame(Frame frame) {}
 
-            @Override
-            public void onRawFrame(RawFrame frame) {
-                rawFrames[0]++;
-                raw.accept(frame);
-            }
-        });
+                    @Override
+                    public void onRawFrame(RawFrame frame) {
+                        rawFrames[0]++;
+                        raw.accept(frame);
+                    }
+                });
         long total = 0;
         try (InputStream in = Files.newInputStream(path)) {
             byte[] buf = new byte[CHUNK];
@@ -214,13 +227,22 @@ public final class PacketInput {
                 progress.accept(total);
             }
         }
-        return new Summary(Format.CAPTURE, total, decoder.frameCounters(), packets[0], 0,
-                decoder.malformedMessages(), rawFrames[0], Map.of(), sidecarGaps(path));
+        return new Summary(
+                Format.CAPTURE,
+                total,
+                decoder.frameCounters(),
+                packets[0],
+                0,
+                decoder.malformedMessages(),
+                rawFrames[0],
+                Map.of(),
+                sidecarGaps(path));
     }
 
     /** The holes the recorder noted for capture {@code path} in its sidecar, if there is one. */
     static List<RecordingGap> sidecarGaps(Path path) {
-        Path sidecar = path.resolveSibling(RecordingGap.sidecarName(path.getFileName().toString()));
+        Path sidecar =
+                path.resolveSibling(RecordingGap.sidecarName(path.getFileName().toString()));
         List<RecordingGap> gaps = new ArrayList<>();
         if (!Files.isRegularFile(sidecar)) {
             return gaps;
@@ -332,8 +354,9 @@ public final class PacketInput {
         }
     }
 
-    private static Summary readDump(Path path, long size, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw,
-                                    LongConsumer progress) throws IOException {
+    private static Summary readDump(
+            Path path, long size, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw, LongConsumer progress)
+            throws IOException {
         DumpLines lines = new DumpLines(out, raw);
         long read = 0;
         try (InputStream in = Files.newInputStream(path)) {
@@ -350,8 +373,16 @@ public final class PacketInput {
         }
         lines.endCarried(); // a last line without its newline
         progress.accept(size);
-        return new Summary(Format.JSONL, size, DecoderCounters.ZERO, lines.packets, lines.bad, lines.malformed,
-                lines.rawFrames, lines.reasons, lines.gaps);
+        return new Summary(
+                Format.JSONL,
+                size,
+                DecoderCounters.ZERO,
+                lines.packets,
+                lines.bad,
+                lines.malformed,
+                lines.rawFrames,
+                lines.reasons,
+                lines.gaps);
     }
 
     /**
@@ -363,7 +394,8 @@ public final class PacketInput {
         StringBuilder why = new StringBuilder();
         if (s.format() == Format.JSONL && s.badLines() > 0) {
             why.append("; ").append(Plural.of(s.badLines(), "dump line")).append(" rejected: ");
-            s.badLineReasons().forEach((k, v) -> why.append(v).append(' ').append(k).append(", "));
+            s.badLineReasons()
+                    .forEach((k, v) -> why.append(v).append(' ').append(k).append(", "));
             why.setLength(why.length() - 2);
         }
         return path + ": not a RelayMote capture or a NetConsole dump (no valid packet in "

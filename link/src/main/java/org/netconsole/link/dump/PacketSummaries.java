@@ -14,37 +14,62 @@ import org.netconsole.core.msg.MessageType;
 public final class PacketSummaries {
     private static final Field BATTERY = MessageType.NAV_PING.fields().get(3);
 
-    private PacketSummaries() {
-    }
+    private PacketSummaries() {}
 
     public static String summary(Message m) {
         if (m instanceof Message.NavPing p) {
-            return String.format("NavMote %s session %d, %d lines pending, battery %.1f %s",
-                    id(p.navmote()), p.session(), p.linesPending(), BATTERY.physical(p.batteryDeciVolt()), BATTERY.unit());
+            return String.format(
+                    "NavMote %s session %d, %d lines pending, battery %.1f %s",
+                    id(p.navmote()),
+                    p.session(),
+                    p.linesPending(),
+                    BATTERY.physical(p.batteryDeciVolt()),
+                    BATTERY.unit());
         } else if (m instanceof Message.NavPingReply r) {
-            return String.format("NetMote %s has room for %d lines, link quality %d/255",
+            return String.format(
+                    "NetMote %s has room for %d lines, link quality %d/255",
                     id(r.netmote()), r.freeLines(), r.linkQuality());
         } else if (m instanceof Message.NavDump d) {
-            return String.format("NavMote %s session %d line %d: %s", id(d.navmote()),
-                    d.session(), d.lineSeq(), line(d.line()));
+            return String.format(
+                    "NavMote %s session %d line %d: %s", id(d.navmote()), d.session(), d.lineSeq(), line(d.line()));
         } else if (m instanceof Message.NavDumpAck a) {
-            return String.format("NetMote %s stored NavMote %s session %d line %d",
+            return String.format(
+                    "NetMote %s stored NavMote %s session %d line %d",
                     id(a.netmote()), id(a.navmote()), a.session(), a.lineSeq());
         } else if (m instanceof Message.Exfil e) {
-            return String.format("NavMote %s session %d line %d from %s (%d hop%s): %s",
-                    id(e.navmote()), e.session(), e.lineSeq(), id(e.origin()), e.hops(), e.hops() == 1 ? "" : "s",
+            return String.format(
+                    "NavMote %s session %d line %d from %s (%d hop%s): %s",
+                    id(e.navmote()),
+                    e.session(),
+                    e.lineSeq(),
+                    id(e.origin()),
+                    e.hops(),
+                    e.hops() == 1 ? "" : "s",
                     line(e.line()));
         } else if (m instanceof Message.Telemetry t) {
-            return String.format("node %s parent %s, %d hop%s, RF 0x%02X, %s%s%s",
-                    id(t.node()), t.hasParent() ? id(t.parent()) : "none", t.hops(), t.hops() == 1 ? "" : "s", t.rfPower(),
-                    position(MessageType.TELEMETRY, 6, t.xDm(), t.yDm()), flags(t), t.neighbours().isEmpty() ? "" : ", hears " + t.neighbours().stream()
-                            .map(n -> id(n.id()) + " q" + n.quality()).collect(Collectors.joining(" ")));
+            return String.format(
+                    "node %s parent %s, %d hop%s, RF 0x%02X, %s%s%s",
+                    id(t.node()),
+                    t.hasParent() ? id(t.parent()) : "none",
+                    t.hops(),
+                    t.hops() == 1 ? "" : "s",
+                    t.rfPower(),
+                    position(MessageType.TELEMETRY, 6, t.xDm(), t.yDm()),
+                    flags(t),
+                    t.neighbours().isEmpty()
+                            ? ""
+                            : ", hears "
+                                    + t.neighbours().stream()
+                                            .map(n -> id(n.id()) + " q" + n.quality())
+                                            .collect(Collectors.joining(" ")));
         } else if (m instanceof Message.Control c) {
-            return String.format("to %s: command 0x%02X arg 0x%02X seq %d %s",
+            return String.format(
+                    "to %s: command 0x%02X arg 0x%02X seq %d %s",
                     id(c.target()), c.command(), c.arg(), c.seq(), position(MessageType.CONTROL, 4, c.xDm(), c.yDm()));
         } else if (m instanceof Message.ControlAck a) {
-            String st = a.status() == 0 ? "ok" : a.status() == 1 ? "unknown command"
-                    : a.status() == 2 ? "bad argument" : "status " + a.status();
+            String st = a.status() == 0
+                    ? "ok"
+                    : a.status() == 1 ? "unknown command" : a.status() == 2 ? "bad argument" : "status " + a.status();
             return String.format("node %s acks seq %d command 0x%02X: %s", id(a.node()), a.seq(), a.command(), st);
         } else if (m instanceof Message.Malformed x) {
             return "malformed: " + x.reason();
@@ -87,14 +112,20 @@ public final class PacketSummaries {
     static String line(Line l) {
         if (l instanceof Line.Header h) {
             LineLayout hl = LineLayout.HEADER;
-            return String.format("header, %.2f %s, start (%.1f %s, %.1f %s)", hl.fields().get(1).physical(h.rateCentiHz()),
-                    hl.fields().get(1).unit(), hl.fields().get(2).physical(h.startXDm()), hl.fields().get(2).unit(),
-                    hl.fields().get(3).physical(h.startYDm()), hl.fields().get(3).unit());
+            return String.format(
+                    "header, %.2f %s, start (%.1f %s, %.1f %s)",
+                    hl.fields().get(1).physical(h.rateCentiHz()),
+                    hl.fields().get(1).unit(),
+                    hl.fields().get(2).physical(h.startXDm()),
+                    hl.fields().get(2).unit(),
+                    hl.fields().get(3).physical(h.startYDm()),
+                    hl.fields().get(3).unit());
         } else if (l instanceof Line.Sample s) {
             return String.format("%c tick %d az %d mg", s.kind(), s.tick(), s.az());
         }
         Line.Event e = (Line.Event) l;
-        String what = e.code() == Line.Event.CALIBRATION_START ? "calibration start"
+        String what = e.code() == Line.Event.CALIBRATION_START
+                ? "calibration start"
                 : e.code() == Line.Event.CALIBRATION_END ? "calibration end" : "operator mark";
         return "event " + what + " tick " + e.tick();
     }

@@ -3,17 +3,16 @@ package org.netconsole.link.heard;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.SortedMap;
 import java.util.TreeMap;
 import java.util.concurrent.locks.ReentrantLock;
 import java.util.function.Consumer;
-import org.netconsole.link.dump.PacketSummaries;
-import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.link.dump.PacketSummaries;
 
 /**
  * The listener's view of the NavMote dump: every NAV_DUMP and NAV_DUMP_ACK it hears, per
@@ -27,15 +26,16 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         final SeqUnwrapper unwrapper = new SeqUnwrapper();
         final LineTable lines = new LineTable();
         long transmissions;
-        long lastDumpSeq = -1;      // the session's latest packet heard was a NAV_DUMP of this line (-1: not one)
-        long settledUpTo = -1;      // a NAV_PING with nothing pending came after this line
+        long lastDumpSeq = -1; // the session's latest packet heard was a NAV_DUMP of this line (-1: not one)
+        long settledUpTo = -1; // a NAV_PING with nothing pending came after this line
         int linesPending = -1;
         int battery = -1;
 
         /** No ack heard, but the NavMote behaved as if it got one (see {@link HeardLine#settled}). */
         boolean settled(long seq) {
-            return !lines.acked(seq) && (seq <= settledUpTo || seq == lines.maxSeq() && lines.transmissions(seq) == 1
-                    && lastDumpSeq == seq);
+            return !lines.acked(seq)
+                    && (seq <= settledUpTo
+                            || seq == lines.maxSeq() && lines.transmissions(seq) == 1 && lastDumpSeq == seq);
         }
 
         HeardSession view() {
@@ -105,7 +105,8 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
             packets++;
             changes++;
             Message m = p.message();
-            String type = m.typeName() != null ? m.typeName()
+            String type = m.typeName() != null
+                    ? m.typeName()
                     : m instanceof Message.Malformed ? "malformed" : String.format("AM 0x%02X", m.am());
             packetsByType.merge(type, 1L, Long::sum);
             if (m instanceof Message.NavDump d) {
@@ -123,7 +124,8 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                 long seq = s.unwrapper.unwrap(a.lineSeq());
                 int before = s.lines.ack(seq, a.netmote());
                 s.lastDumpSeq = -1;
-                NetMoteState n = netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
+                NetMoteState n =
+                        netmote(a.netmote(), p, "stored line " + seq + " of " + sessionLabel(a.navmote(), a.session()));
                 if (n != null && before == 0) {
                     n.linesStored++;
                 }
@@ -140,8 +142,14 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
             } else if (m instanceof Message.Exfil e) {
                 netmote(e.origin(), p, "exfiltrating " + sessionLabel(e.navmote(), e.session()));
             } else if (m instanceof Message.Telemetry t) {
-                NetMoteState n = netmote(t.node(), p, t.flag(Message.Telemetry.FLAG_RECEIVING_DUMP) ? "telemetry: receiving dump"
-                        : t.flag(Message.Telemetry.FLAG_EXFILTRATING) ? "telemetry: exfiltrating" : "telemetry");
+                NetMoteState n = netmote(
+                        t.node(),
+                        p,
+                        t.flag(Message.Telemetry.FLAG_RECEIVING_DUMP)
+                                ? "telemetry: receiving dump"
+                                : t.flag(Message.Telemetry.FLAG_EXFILTRATING)
+                                        ? "telemetry: exfiltrating"
+                                        : "telemetry");
                 if (n != null) {
                     n.rfPower = t.rfPower();
                     n.xDm = t.xDm();
@@ -155,9 +163,17 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                     case Message.Control.TELEMETRY_INTERVAL -> "TELEMETRY_INTERVAL";
                     default -> String.format("command 0x%02X", a.command());
                 };
-                netmote(a.node(), p, "acknowledged " + cmd + (a.status() == Message.ControlAck.OK ? ""
-                        : a.status() == Message.ControlAck.UNKNOWN_COMMAND ? " (unknown command)"
-                        : a.status() == Message.ControlAck.BAD_ARGUMENT ? " (bad argument)" : " (status " + a.status() + ")"));
+                netmote(
+                        a.node(),
+                        p,
+                        "acknowledged " + cmd
+                                + (a.status() == Message.ControlAck.OK
+                                        ? ""
+                                        : a.status() == Message.ControlAck.UNKNOWN_COMMAND
+                                                ? " (unknown command)"
+                                                : a.status() == Message.ControlAck.BAD_ARGUMENT
+                                                        ? " (bad argument)"
+                                                        : " (status " + a.status() + ")"));
             }
         } finally {
             lock.unlock();
@@ -260,8 +276,18 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
                 retrans = c[1];
                 acked = c[2];
                 unacked = c[3];
-                out.add(new SessionStats(e.getKey(), offered, s.transmissions, retrans, acked, unacked, byNetMote,
-                        t.minSeq(), t.maxSeq(), s.linesPending, s.battery));
+                out.add(new SessionStats(
+                        e.getKey(),
+                        offered,
+                        s.transmissions,
+                        retrans,
+                        acked,
+                        unacked,
+                        byNetMote,
+                        t.minSeq(),
+                        t.maxSeq(),
+                        s.linesPending,
+                        s.battery));
             }
             return out;
         } finally {
@@ -305,8 +331,8 @@ public final class DumpTracker implements Consumer<ReceivedPacket> {
         lock.lock();
         try {
             List<NetMoteActivity> out = new ArrayList<>();
-            netmotes.forEach((id, n) -> out.add(new NetMoteActivity(id, n.activity, n.micros, n.offset, n.rfPower, n.packets,
-                    n.linesStored, n.xDm, n.yDm)));
+            netmotes.forEach((id, n) -> out.add(new NetMoteActivity(
+                    id, n.activity, n.micros, n.offset, n.rfPower, n.packets, n.linesStored, n.xDm, n.yDm)));
             return out;
         } finally {
             lock.unlock();

@@ -18,8 +18,15 @@ import java.util.Map;
  *                      line is pending, or this is the last line heard, sent once, and nothing of the session
  *                      was heard after it (a NavMote that misses an ack sends the line again at once)
  */
-public record HeardLine(long seq, int tick, byte[] bytes, int transmissions, List<Integer> destinations,
-                        Map<Integer, Integer> ackedBy, boolean bytesDiffer, boolean settled) {
+public record HeardLine(
+        long seq,
+        int tick,
+        byte[] bytes,
+        int transmissions,
+        List<Integer> destinations,
+        Map<Integer, Integer> ackedBy,
+        boolean bytesDiffer,
+        boolean settled) {
     public HeardLine {
         bytes = bytes == null ? null : bytes.clone();
         destinations = List.copyOf(destinations);

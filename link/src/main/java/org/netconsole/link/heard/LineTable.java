@@ -44,7 +44,7 @@ final class LineTable {
     }
 
     private final TreeMap<Long, Page> pages = new TreeMap<>();
-    private final Map<Long, int[]> moreDestRuns = new HashMap<>();                 // seq -> {dest, count, ...} after the 2nd run
+    private final Map<Long, int[]> moreDestRuns = new HashMap<>(); // seq -> {dest, count, ...} after the 2nd run
     private final Map<Long, LinkedHashMap<Integer, Integer>> moreAckers = new HashMap<>(); // seq -> 3rd NetMote on
     private long size;
     private long maxSeq = -1;
@@ -254,8 +254,9 @@ final class LineTable {
 
     /** The highest heard lineSeq below {@code seq}, or -1. */
     long before(long seq) {
-        for (Map.Entry<Long, Page> e = pages.floorEntry(Math.floorDiv(seq - 1, PAGE)); e != null;
-             e = pages.lowerEntry(e.getKey())) {
+        for (Map.Entry<Long, Page> e = pages.floorEntry(Math.floorDiv(seq - 1, PAGE));
+                e != null;
+                e = pages.lowerEntry(e.getKey())) {
             long base = e.getKey() * PAGE;
             for (int i = (int) Math.min(PAGE - 1, seq - 1 - base); i >= 0; i--) {
                 if ((e.getValue().flags[i] & PRESENT) != 0) {
@@ -268,8 +269,9 @@ final class LineTable {
 
     /** The lowest heard lineSeq above {@code seq}, or -1. */
     long after(long seq) {
-        for (Map.Entry<Long, Page> e = pages.ceilingEntry(Math.floorDiv(seq + 1, PAGE)); e != null;
-             e = pages.higherEntry(e.getKey())) {
+        for (Map.Entry<Long, Page> e = pages.ceilingEntry(Math.floorDiv(seq + 1, PAGE));
+                e != null;
+                e = pages.higherEntry(e.getKey())) {
             long base = e.getKey() * PAGE;
             for (int i = (int) Math.max(0, seq + 1 - base); i < PAGE; i++) {
                 if ((e.getValue().flags[i] & PRESENT) != 0) {

@@ -13,8 +13,16 @@ package org.netconsole.link.heard;
  * @param xDm            position from its last TELEMETRY (decimetres east), or Integer.MIN_VALUE
  * @param yDm            position from its last TELEMETRY (decimetres north), or Integer.MIN_VALUE
  */
-public record NetMoteActivity(int id, String lastActivity, long lastHeardMicros, long lastOffset, int rfPower,
-                              long packets, long linesStored, int xDm, int yDm) {
+public record NetMoteActivity(
+        int id,
+        String lastActivity,
+        long lastHeardMicros,
+        long lastOffset,
+        int rfPower,
+        long packets,
+        long linesStored,
+        int xDm,
+        int yDm) {
     public static final int NO_POSITION = Integer.MIN_VALUE;
 
     public int col() {

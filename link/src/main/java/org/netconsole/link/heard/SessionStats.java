@@ -18,9 +18,18 @@ import org.netconsole.core.reassembly.SessionKey;
  * @param linesPending    lines the NavMote still held at its last NAV_PING heard, or -1
  * @param batteryDeciVolt its battery at that NAV_PING, or -1
  */
-public record SessionStats(SessionKey key, long offered, long transmissions, long retransmitted, long acknowledged,
-                           long unacknowledged, Map<Integer, Long> ackedByNetMote, long firstSeq, long lastSeq,
-                           int linesPending, int batteryDeciVolt) {
+public record SessionStats(
+        SessionKey key,
+        long offered,
+        long transmissions,
+        long retransmitted,
+        long acknowledged,
+        long unacknowledged,
+        Map<Integer, Long> ackedByNetMote,
+        long firstSeq,
+        long lastSeq,
+        int linesPending,
+        int batteryDeciVolt) {
     public SessionStats {
         ackedByNetMote = Map.copyOf(ackedByNetMote);
     }

@@ -11,23 +11,34 @@ import org.netconsole.link.dump.PacketSummaries;
 
 /** Per-session dump statistics as text (for people) or one JSON object (for tools). */
 public final class StatsFormat {
-    private StatsFormat() {
-    }
+    private StatsFormat() {}
 
     public static String text(DumpTracker t) {
         StringBuilder b = new StringBuilder();
         b.append(Plural.of(t.packets(), "packet")).append(" heard:");
-        new TreeMap<>(t.packetsByType()).forEach((k, v) -> b.append(' ').append(k).append(' ').append(v));
+        new TreeMap<>(t.packetsByType())
+                .forEach((k, v) -> b.append(' ').append(k).append(' ').append(v));
         b.append(System.lineSeparator());
         for (SessionStats s : t.sessionStats()) {
-            b.append(String.format("NavMote %s session %d: offered %s (%d NAV_DUMP, %d retransmitted),"
+            b.append(String.format(
+                    "NavMote %s session %d: offered %s (%d NAV_DUMP, %d retransmitted),"
                             + " acknowledged %d, not acknowledged %d, lineSeq %d..%d%s%n",
-                    PacketSummaries.id(s.key().navmote()), s.key().session(), Plural.of(s.offered(), "line"), s.transmissions(),
-                    s.retransmitted(), s.acknowledged(), s.unacknowledged(), s.firstSeq(), s.lastSeq(),
-                    s.linesPending() >= 0 ? ", " + Plural.of(s.linesPending(), "line") + " pending at its last ping" : ""));
+                    PacketSummaries.id(s.key().navmote()),
+                    s.key().session(),
+                    Plural.of(s.offered(), "line"),
+                    s.transmissions(),
+                    s.retransmitted(),
+                    s.acknowledged(),
+                    s.unacknowledged(),
+                    s.firstSeq(),
+                    s.lastSeq(),
+                    s.linesPending() >= 0
+                            ? ", " + Plural.of(s.linesPending(), "line") + " pending at its last ping"
+                            : ""));
             if (!s.ackedByNetMote().isEmpty()) {
                 b.append("  acknowledged by");
-                new TreeMap<>(s.ackedByNetMote()).forEach((n, c) -> b.append(String.format(" NetMote %d: %s;", n, Plural.of(c, "line"))));
+                new TreeMap<>(s.ackedByNetMote())
+                        .forEach((n, c) -> b.append(String.format(" NetMote %d: %s;", n, Plural.of(c, "line"))));
                 b.setLength(b.length() - 1);
                 b.append(System.lineSeparator());
             }
@@ -40,9 +51,16 @@ public final class StatsFormat {
         out.println("navmote,session,lineSeq,tick,kind,transmissions,sentTo,ackedBy");
         t.sessions().forEach((key, lines) -> {
             lines.forEach(l -> {
-                out.printf("%s,%d,%d,%s,%s,%d,%s,%s%n", PacketSummaries.id(key.navmote()), key.session(), l.seq(),
-                        l.tick() < 0 ? "" : Integer.toString(l.tick()), l.bytes() == null ? "" : String.valueOf((char) l.bytes()[0]),
-                        l.transmissions(), join(l.destinations()), join(l.ackedBy().keySet()));
+                out.printf(
+                        "%s,%d,%d,%s,%s,%d,%s,%s%n",
+                        PacketSummaries.id(key.navmote()),
+                        key.session(),
+                        l.seq(),
+                        l.tick() < 0 ? "" : Integer.toString(l.tick()),
+                        l.bytes() == null ? "" : String.valueOf((char) l.bytes()[0]),
+                        l.transmissions(),
+                        join(l.destinations()),
+                        join(l.ackedBy().keySet()));
             });
         });
         out.flush();

@@ -15,10 +15,14 @@ import java.util.Locale;
  * @param packetsMissed packets received but not in packets.jsonl
  * @param notesPending  holes whose mark could not be written into the recording yet
  */
-public record RecorderHealth(State state, Path folder, String error, long gaps, long bytesMissed, long packetsMissed,
-                             int notesPending) {
+public record RecorderHealth(
+        State state, Path folder, String error, long gaps, long bytesMissed, long packetsMissed, int notesPending) {
 
-    public enum State { OK, FAILING, GAPS }
+    public enum State {
+        OK,
+        FAILING,
+        GAPS
+    }
 
     public boolean ok() {
         return state == State.OK;
@@ -28,21 +32,35 @@ public record RecorderHealth(State state, Path folder, String error, long gaps, 
     public String line() {
         return switch (state) {
             case OK -> "REC ok";
-            case FAILING -> String.format(Locale.ROOT, "REC FAILING (%s): losing data, %,d bytes and %,d packets"
-                    + " missed so far, retrying", error, bytesMissed, packetsMissed);
-            case GAPS -> String.format(Locale.ROOT, "REC %d gap%s: %,d bytes and %,d packets missed (%s)%s", gaps,
-                    gaps == 1 ? "" : "s", bytesMissed, packetsMissed, error,
-                    notesPending > 0 ? "; " + notesPending + " hole(s) not yet marked in the files" : "");
+            case FAILING ->
+                String.format(
+                        Locale.ROOT,
+                        "REC FAILING (%s): losing data, %,d bytes and %,d packets" + " missed so far, retrying",
+                        error,
+                        bytesMissed,
+                        packetsMissed);
+            case GAPS ->
+                String.format(
+                        Locale.ROOT,
+                        "REC %d gap%s: %,d bytes and %,d packets missed (%s)%s",
+                        gaps,
+                        gaps == 1 ? "" : "s",
+                        bytesMissed,
+                        packetsMissed,
+                        error,
+                        notesPending > 0 ? "; " + notesPending + " hole(s) not yet marked in the files" : "");
         };
     }
 
     /** The log line for a change to this state: loud when writing starts failing and when it resumes. */
     public String changeLine() {
         return switch (state) {
-            case FAILING -> "error: recording in " + folder + " FAILING: " + error
-                    + "; received data is being lost, retrying with every write";
-            case GAPS -> "recording resumed in " + folder + "; " + line()
-                    + "; the hole is marked in packets.jsonl and capture.uart.gaps";
+            case FAILING ->
+                "error: recording in " + folder + " FAILING: " + error
+                        + "; received data is being lost, retrying with every write";
+            case GAPS ->
+                "recording resumed in " + folder + "; " + line()
+                        + "; the hole is marked in packets.jsonl and capture.uart.gaps";
             case OK -> "recording ok in " + folder;
         };
     }

@@ -28,8 +28,8 @@ public record RecordingGap(long fileOffset, long fromMicros, long toMicros, long
     /** Made on first use, not with the record: decode of a capture names the sidecar and loads neither. */
     private static final class Lazy {
         static final JsonFactory JSON = new JsonFactory();
-        static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss")
-                .withZone(ZoneId.systemDefault());
+        static final DateTimeFormatter TIME =
+                DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss").withZone(ZoneId.systemDefault());
     }
 
     /** The key that makes a JSON line a gap record rather than a packet. */
@@ -81,14 +81,19 @@ public record RecordingGap(long fileOffset, long fromMicros, long toMicros, long
                 return null;
             }
         }
-        return new RecordingGap(g.path("file_offset").asLong(-1), g.path("from_us").asLong(),
-                g.path("to_us").asLong(), g.path("bytes").asLong(), g.path("packets").asLong(-1),
+        return new RecordingGap(
+                g.path("file_offset").asLong(-1),
+                g.path("from_us").asLong(),
+                g.path("to_us").asLong(),
+                g.path("bytes").asLong(),
+                g.path("packets").asLong(-1),
                 g.path("error").asText(""));
     }
 
     /** One line for the user, e.g. "1,988 packets (61,234 bytes) missed 2026-12-13 10:42:01 - 10:43:05 (No space left on device)". */
     public String describe() {
-        String what = packets >= 0 ? String.format(Locale.ROOT, "%,d packets (%,d bytes)", packets, bytes)
+        String what = packets >= 0
+                ? String.format(Locale.ROOT, "%,d packets (%,d bytes)", packets, bytes)
                 : String.format(Locale.ROOT, "%,d bytes", bytes);
         String where = fileOffset >= 0 ? String.format(Locale.ROOT, " at byte %,d", fileOffset) : "";
         String when = fromMicros > 0 ? " " + time(fromMicros) + " - " + time(toMicros) : "";

@@ -1,7 +1,5 @@
 package org.netconsole.link.record;
 
-import org.netconsole.link.IoReason;
-import org.netconsole.link.dump.DumpFormat;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
@@ -24,6 +22,8 @@ import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.Consumer;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.link.IoReason;
+import org.netconsole.link.dump.DumpFormat;
 
 /**
  * Records field data as it arrives: every byte to {@code capture.uart} (exactly as read, so
@@ -73,6 +73,7 @@ public final class SessionRecorder implements Closeable {
     private final List<Consumer<RecorderHealth>> healthListeners = new CopyOnWriteArrayList<>();
     /** Volatile, read without the lock: the GUI's refresh must not wait for a write in progress. */
     private volatile RecorderHealth health;
+
     private long bytes;
     private long packets;
     private long streamBytes;
@@ -86,7 +87,7 @@ public final class SessionRecorder implements Closeable {
     private static final class Target {
         final String name;
         final RecordFile file;
-        long good;                   // length of what was completely written
+        long good; // length of what was completely written
         boolean failing;
         long gapFrom;
         long gapTo;
@@ -199,11 +200,14 @@ public final class SessionRecorder implements Closeable {
      * write; on failure cuts the file back to its last complete write and opens or extends its hole.
      * {@code streamAt}: offset in the RelayMote stream of what is written (a raw chunk, a packet's frame).
      */
-    private boolean append(Target f, ByteBuffer data, byte[] prefix, long t, long missedBytes, long missedPackets,
-                           long streamAt) {
+    private boolean append(
+            Target f, ByteBuffer data, byte[] prefix, long t, long missedBytes, long missedPackets, long streamAt) {
         ByteBuffer b = data;
         if (prefix != null) {
-            b = ByteBuffer.allocate(prefix.length + data.remaining()).put(prefix).put(data).flip();
+            b = ByteBuffer.allocate(prefix.length + data.remaining())
+                    .put(prefix)
+                    .put(data)
+                    .flip();
         }
         int n = b.remaining();
         try {
@@ -297,11 +301,12 @@ public final class SessionRecorder implements Closeable {
     }
 
     private void publish() {
-        RecorderHealth.State s = capture.failing || dump.failing ? RecorderHealth.State.FAILING
+        RecorderHealth.State s = capture.failing || dump.failing
+                ? RecorderHealth.State.FAILING
                 : gaps > 0 ? RecorderHealth.State.GAPS : RecorderHealth.State.OK;
         int pending = pendingNotes.size() + (capture.failing ? 1 : 0) + (dump.failing ? 1 : 0);
-        RecorderHealth h = new RecorderHealth(s, dir, lastError, gaps, bytesMissed, packetsMissed,
-                s == RecorderHealth.State.OK ? 0 : pending);
+        RecorderHealth h = new RecorderHealth(
+                s, dir, lastError, gaps, bytesMissed, packetsMissed, s == RecorderHealth.State.OK ? 0 : pending);
         boolean changed = h.state() != health.state();
         health = h;
         if (changed) { // listeners hear of transitions, not of every byte missed
@@ -344,7 +349,9 @@ public final class SessionRecorder implements Closeable {
         }
         writePendingNotes();
         publish();
-        try (RecordFile c = capture.file; RecordFile d = dump.file; RecordFile g = captureGaps) {
+        try (RecordFile c = capture.file;
+                RecordFile d = dump.file;
+                RecordFile g = captureGaps) {
             c.force();
             d.force();
             if (g != null) {
@@ -354,8 +361,8 @@ public final class SessionRecorder implements Closeable {
     }
 
     static RecordFile openChannel(Path file) throws IOException {
-        FileChannel ch = FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE,
-                StandardOpenOption.APPEND);
+        FileChannel ch =
+                FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.WRITE, StandardOpenOption.APPEND);
         return new RecordFile() {
             @Override
             public void writeFully(ByteBuffer b) throws IOException {

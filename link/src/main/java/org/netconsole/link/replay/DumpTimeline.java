@@ -4,10 +4,10 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.link.dump.PacketInput;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.link.dump.PacketInput;
 
 /**
  * A JSON Lines dump as a timeline: each packet is framed again (the same bytes the RelayMote
@@ -36,7 +36,8 @@ public final class DumpTimeline implements Timeline {
         long prev = 0;
         for (int i = 0; i < packets.size(); i++) {
             ReceivedPacket p = packets.get(i);
-            byte[] f = p.kind() == Frame.Kind.PACKET_ACK ? FrameEncoder.encodeWithAck(p.packet(), p.token())
+            byte[] f = p.kind() == Frame.Kind.PACKET_ACK
+                    ? FrameEncoder.encodeWithAck(p.packet(), p.token())
                     : FrameEncoder.encode(p.packet());
             frames.add(f);
             long t = p.timeMicros() != 0 ? p.timeMicros() : prev + CaptureTimeline.durationMicros(f.length, baud);

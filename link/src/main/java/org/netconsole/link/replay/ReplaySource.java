@@ -33,7 +33,7 @@ public final class ReplaySource implements ByteSource {
     private long anchorWallNanos;
     private long anchorDataMicros;
     private boolean endReported;
-    private RewindListener rewindListener = () -> { };
+    private RewindListener rewindListener = () -> {};
     private Thread thread;
 
     public ReplaySource(Timeline timeline, double speed) {
@@ -136,8 +136,8 @@ public final class ReplaySource implements ByteSource {
     }
 
     private void run(ByteSink sink) {
-        sink.onStatus(new SourceStatus(SourceStatus.State.CONNECTED, "replaying " + timeline.describe(),
-                startMicros()));
+        sink.onStatus(
+                new SourceStatus(SourceStatus.State.CONNECTED, "replaying " + timeline.describe(), startMicros()));
         while (true) {
             int from;
             int until;
@@ -171,8 +171,8 @@ public final class ReplaySource implements ByteSource {
                     from = next;
                     until = Math.min(timeline.size(), next + BATCH);
                 } else {
-                    long dueNanos = anchorWallNanos
-                            + (long) ((timeline.timeMicros(next) - anchorDataMicros) * 1000 / speed);
+                    long dueNanos =
+                            anchorWallNanos + (long) ((timeline.timeMicros(next) - anchorDataMicros) * 1000 / speed);
                     long wait = dueNanos - System.nanoTime();
                     if (wait > 0) {
                         waitQuietly(Math.min(wait, MAX_WAIT_NANOS));
@@ -184,14 +184,13 @@ public final class ReplaySource implements ByteSource {
                 rl = rewindListener;
             }
             if (from < 0) {
-                sink.onStatus(new SourceStatus(SourceStatus.State.ENDED, "end of " + timeline.describe(),
-                        endMicros()));
+                sink.onStatus(new SourceStatus(SourceStatus.State.ENDED, "end of " + timeline.describe(), endMicros()));
                 continue;
             }
             if (rewind) {
                 rl.onRewind();
-                sink.onStatus(new SourceStatus(SourceStatus.State.CONNECTED, "replaying " + timeline.describe(),
-                        startMicros()));
+                sink.onStatus(new SourceStatus(
+                        SourceStatus.State.CONNECTED, "replaying " + timeline.describe(), startMicros()));
             }
             for (int i = from; i < until; i++) {
                 int n = timeline.chunk(i, buf);

@@ -7,8 +7,7 @@ import org.netconsole.link.dump.PacketInput;
 
 /** Opens a recorded file for replay, whichever of the two formats it is. */
 public final class Replays {
-    private Replays() {
-    }
+    private Replays() {}
 
     /**
      * A timeline for {@code file}: a JSON Lines dump keeps its recorded times, a raw capture is

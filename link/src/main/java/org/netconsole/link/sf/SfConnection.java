@@ -80,8 +80,11 @@ public final class SfConnection implements Closeable {
             socket.setTcpNoDelay(true);
             socket.setKeepAlive(true);
             socket.setSoTimeout(0);
-            return new SfConnection(socket, new BufferedInputStream(socket.getInputStream()),
-                    new BufferedOutputStream(socket.getOutputStream()), negotiated);
+            return new SfConnection(
+                    socket,
+                    new BufferedInputStream(socket.getInputStream()),
+                    new BufferedOutputStream(socket.getOutputStream()),
+                    negotiated);
         } catch (IOException | RuntimeException e) {
             socket.close();
             throw e;
@@ -160,7 +163,8 @@ public final class SfConnection implements Closeable {
                     throw new java.io.EOFException("connection closed by the peer");
                 }
                 if (b == 0 && negotiated.version() == SfVersion.V2) {
-                    throw new SfProtocolException(SfProtocolException.Kind.BAD_PACKET,
+                    throw new SfProtocolException(
+                            SfProtocolException.Kind.BAD_PACKET,
                             "peer sent a 0-byte packet, which the TinyOS 2.x SerialForwarder protocol forbids");
                 }
                 want = b;

@@ -17,8 +17,7 @@ import java.net.SocketTimeoutException;
  * learns the server's version from the first two bytes and answers in kind.
  */
 public final class SfHandshake {
-    private SfHandshake() {
-    }
+    private SfHandshake() {}
 
     /** The 1.x version with the platform exchange; what TinyOS 1.x sends and what we send. */
     public static final int V1_PLATFORM_VERSION = '!';
@@ -32,18 +31,17 @@ public final class SfHandshake {
      * @param subVersion    the negotiated version byte (' ' or '!')
      * @param peerPlatform  the platform the peer announced (1.x '!' only), else {@link SfPlatform#UNKNOWN}
      */
-    public record Negotiated(SfVersion version, int subVersion, int peerPlatform) {
-    }
+    public record Negotiated(SfVersion version, int subVersion, int peerPlatform) {}
 
     /** The two bytes this side opens with. */
     public static byte[] opening(SfVersion version) {
-        return new byte[] {version.magic(),
-                (byte) (version == SfVersion.V1 ? V1_PLATFORM_VERSION : INITIAL_VERSION)};
+        return new byte[] {version.magic(), (byte) (version == SfVersion.V1 ? V1_PLATFORM_VERSION : INITIAL_VERSION)};
     }
 
     /** The 4-byte little-endian platform field. */
     public static byte[] platformBytes(int platform) {
-        return new byte[] {(byte) platform, (byte) (platform >>> 8), (byte) (platform >>> 16), (byte) (platform >>> 24)};
+        return new byte[] {(byte) platform, (byte) (platform >>> 8), (byte) (platform >>> 16), (byte) (platform >>> 24)
+        };
     }
 
     /**
@@ -103,9 +101,11 @@ public final class SfHandshake {
                 SfVersion spoken = SfVersion.ofMagic(got[0]);
                 if (spoken != version) {
                     if (spoken != null) {
-                        throw new SfProtocolException(SfProtocolException.Kind.WRONG_VERSION,
+                        throw new SfProtocolException(
+                                SfProtocolException.Kind.WRONG_VERSION,
                                 "client speaks the " + spoken.label() + " SerialForwarder protocol on a "
-                                        + version.label() + " port", spoken);
+                                        + version.label() + " port",
+                                spoken);
                     }
                     throw notSf("client", got);
                 }
@@ -152,9 +152,10 @@ public final class SfHandshake {
     // The lower version wins; below the first version is not a SerialForwarder.
     private static int agree(SfVersion version, int peerSub, String who) throws SfProtocolException {
         if (peerSub < INITIAL_VERSION) {
-            throw new SfProtocolException(SfProtocolException.Kind.NOT_SF,
-                    who + " sent " + version.label() + " SerialForwarder version byte 0x"
-                            + Integer.toHexString(peerSub) + ", below the first version ' '");
+            throw new SfProtocolException(
+                    SfProtocolException.Kind.NOT_SF,
+                    who + " sent " + version.label() + " SerialForwarder version byte 0x" + Integer.toHexString(peerSub)
+                            + ", below the first version ' '");
         }
         return Math.min(version == SfVersion.V1 ? V1_PLATFORM_VERSION : INITIAL_VERSION, peerSub);
     }
@@ -164,7 +165,8 @@ public final class SfHandshake {
     }
 
     private static SfProtocolException notSf(String who, byte[] peer) {
-        return new SfProtocolException(SfProtocolException.Kind.NOT_SF,
+        return new SfProtocolException(
+                SfProtocolException.Kind.NOT_SF,
                 who + " is not speaking a SerialForwarder protocol (first bytes 0x"
                         + String.format("%02X 0x%02X", peer[0] & 0xFF, peer[1] & 0xFF) + ", expected 'T' or 'U')");
     }
@@ -176,16 +178,18 @@ public final class SfHandshake {
             while (off < n) {
                 int r = in.read(b, off, n - off);
                 if (r < 0) {
-                    throw new SfProtocolException(SfProtocolException.Kind.NO_HANDSHAKE,
+                    throw new SfProtocolException(
+                            SfProtocolException.Kind.NO_HANDSHAKE,
                             who + " closed the connection during the SerialForwarder handshake");
                 }
                 off += r;
             }
         } catch (SocketTimeoutException e) {
-            throw new SfProtocolException(SfProtocolException.Kind.NO_HANDSHAKE,
-                    who + " sent no SerialForwarder handshake in time");
+            throw new SfProtocolException(
+                    SfProtocolException.Kind.NO_HANDSHAKE, who + " sent no SerialForwarder handshake in time");
         } catch (EOFException e) {
-            throw new SfProtocolException(SfProtocolException.Kind.NO_HANDSHAKE,
+            throw new SfProtocolException(
+                    SfProtocolException.Kind.NO_HANDSHAKE,
                     who + " closed the connection during the SerialForwarder handshake");
         }
         return b;

@@ -1,11 +1,10 @@
 package org.netconsole.link.sf;
 
+import java.util.Arrays;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
 import org.netconsole.core.wire.RawFrame;
-
-import java.util.Arrays;
 
 /**
  * What a SerialForwarder packet holds: the serial frame's content after the protocol byte, without
@@ -13,8 +12,7 @@ import java.util.Arrays;
  * serial AM header (dest BE, src BE, length, group, type) and the payload. Pure functions.
  */
 public final class SfPackets {
-    private SfPackets() {
-    }
+    private SfPackets() {}
 
     /** The SF packet bytes of {@code p} in its own dialect. */
     public static byte[] toSf(Packet p) {
@@ -87,29 +85,38 @@ public final class SfPackets {
     public static Packet parse(SfVersion version, byte[] sf) {
         if (version == SfVersion.V1) {
             if (sf.length < 5) {
-                throw new IllegalArgumentException("TOS_Msg of " + sf.length + " bytes is shorter than its 5-byte header");
+                throw new IllegalArgumentException(
+                        "TOS_Msg of " + sf.length + " bytes is shorter than its 5-byte header");
             }
             int length = sf[4] & 0xFF;
             if (length != sf.length - 5) {
-                throw new IllegalArgumentException("TOS_Msg length field " + length + " does not match its "
-                        + (sf.length - 5) + " data bytes");
+                throw new IllegalArgumentException(
+                        "TOS_Msg length field " + length + " does not match its " + (sf.length - 5) + " data bytes");
             }
-            return Packet.tinyos1(sf[2] & 0xFF, (sf[0] & 0xFF) | (sf[1] & 0xFF) << 8, sf[3] & 0xFF,
+            return Packet.tinyos1(
+                    sf[2] & 0xFF,
+                    (sf[0] & 0xFF) | (sf[1] & 0xFF) << 8,
+                    sf[3] & 0xFF,
                     Arrays.copyOfRange(sf, 5, sf.length));
         }
         if (sf.length < 8) {
-            throw new IllegalArgumentException("serial packet of " + sf.length + " bytes is shorter than its 8-byte header");
+            throw new IllegalArgumentException(
+                    "serial packet of " + sf.length + " bytes is shorter than its 8-byte header");
         }
         if (sf[0] != 0) {
-            throw new IllegalArgumentException("dispatch byte 0x" + Integer.toHexString(sf[0] & 0xFF)
-                    + " is not an AM packet (0x00)");
+            throw new IllegalArgumentException(
+                    "dispatch byte 0x" + Integer.toHexString(sf[0] & 0xFF) + " is not an AM packet (0x00)");
         }
         int length = sf[5] & 0xFF;
         if (length != sf.length - 8) {
-            throw new IllegalArgumentException("serial AM length field " + length + " does not match its "
-                    + (sf.length - 8) + " payload bytes");
+            throw new IllegalArgumentException(
+                    "serial AM length field " + length + " does not match its " + (sf.length - 8) + " payload bytes");
         }
-        return Packet.tinyos2(sf[7] & 0xFF, (sf[1] & 0xFF) << 8 | (sf[2] & 0xFF), (sf[3] & 0xFF) << 8 | (sf[4] & 0xFF),
-                sf[6] & 0xFF, Arrays.copyOfRange(sf, 8, sf.length));
+        return Packet.tinyos2(
+                sf[7] & 0xFF,
+                (sf[1] & 0xFF) << 8 | (sf[2] & 0xFF),
+                (sf[3] & 0xFF) << 8 | (sf[4] & 0xFF),
+                sf[6] & 0xFF,
+                Arrays.copyOfRange(sf, 8, sf.length));
     }
 }

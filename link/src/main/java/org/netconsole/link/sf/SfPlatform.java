@@ -8,13 +8,13 @@ package org.netconsole.link.sf;
  * (tos/platform/micaz/AM.h).
  */
 public final class SfPlatform {
-    private SfPlatform() {
-    }
+    private SfPlatform() {}
 
     /** "Not specified"; TinyOS refuses to connect when both sides say so. */
     public static final int UNKNOWN = 0;
     /** mica, mica2, mica2dot: the MICA2 RelayMote's TOS_Msg layout. */
     public static final int MICA2 = 1;
+
     public static final int TELOS = 2;
     public static final int MICAZ = 3;
 

@@ -1,10 +1,9 @@
 package org.netconsole.link.source;
 
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.SourceStatus;
-
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.SourceStatus;
 
 /**
  * Hands a source's bytes and status to several sinks (decoder, recorder, gateway), in the order

@@ -5,8 +5,7 @@ import java.time.Instant;
 
 /** Wall-clock time in microseconds since the epoch, the unit ByteSink timestamps use. */
 final class Micros {
-    private Micros() {
-    }
+    private Micros() {}
 
     static long now(Clock clock) {
         Instant t = clock.instant();

@@ -1,12 +1,11 @@
 package org.netconsole.link.source;
 
+import java.io.IOException;
+import java.time.Clock;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.source.SourceStatus.State;
-
-import java.io.IOException;
-import java.time.Clock;
 
 /**
  * The reader thread shared by the sources that hold one link and get it back when it is lost (a
@@ -48,8 +47,7 @@ abstract class ReconnectingSource<L> implements ByteSource {
     protected abstract String readOnce(L l, ByteSink sink);
 
     /** Called on the reader thread after a lost link is closed, before reconnecting. */
-    protected void linkLost() {
-    }
+    protected void linkLost() {}
 
     protected abstract String connectedMessage(L l);
 

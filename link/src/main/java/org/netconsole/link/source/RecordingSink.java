@@ -1,8 +1,8 @@
 package org.netconsole.link.source;
 
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.source.ByteSink;
+import org.netconsole.link.record.SessionRecorder;
 
 /**
  * Feeds a {@link SessionRecorder} from a byte source: every byte to the capture, every packet it

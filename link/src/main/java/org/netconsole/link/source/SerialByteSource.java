@@ -2,13 +2,12 @@ package org.netconsole.link.source;
 
 import com.fazecast.jSerialComm.SerialPort;
 import com.fazecast.jSerialComm.SerialPortInvalidPortException;
-import org.netconsole.core.source.ByteSink;
-
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Clock;
 import java.util.stream.Collectors;
+import org.netconsole.core.source.ByteSink;
 
 /**
  * A serial port through jSerialComm: any baud, 8N1, no flow control (PROTOCOL.md section 1).
@@ -88,8 +87,9 @@ public final class SerialByteSource extends ReconnectingSource<SerialPort> {
                 int n = p.writeBytes(data, data.length - off, off);
                 if (n <= 0) {
                     throw new IOException(describe() + ": write failed"
-                            + (n == 0 ? " (nothing drained the port for " + WRITE_TIMEOUT_MS + " ms)"
-                            : " (error " + p.getLastErrorCode() + ")"));
+                            + (n == 0
+                                    ? " (nothing drained the port for " + WRITE_TIMEOUT_MS + " ms)"
+                                    : " (error " + p.getLastErrorCode() + ")"));
                 }
                 off += n;
             }
@@ -149,20 +149,25 @@ public final class SerialByteSource extends ReconnectingSource<SerialPort> {
         }
         p.setComPortParameters(baud, 8, SerialPort.ONE_STOP_BIT, SerialPort.NO_PARITY);
         p.setFlowControl(SerialPort.FLOW_CONTROL_DISABLED);
-        p.setComPortTimeouts(SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
-                READ_TIMEOUT_MS, WRITE_TIMEOUT_MS);
+        p.setComPortTimeouts(
+                SerialPort.TIMEOUT_READ_SEMI_BLOCKING | SerialPort.TIMEOUT_WRITE_BLOCKING,
+                READ_TIMEOUT_MS,
+                WRITE_TIMEOUT_MS);
         if (p.openPort()) {
             return p;
         }
         int err = p.getLastErrorCode();
         String what = switch (err) {
-            case EAGAIN, EBUSY -> "port " + portName + " is busy: another program has it open"
-                    + " (a SerialForwarder, a terminal, ModemManager?)";
-            case EACCES, EPERM -> "permission denied on " + portName
-                    + " (on Linux add yourself to the 'dialout' group and log in again)";
+            case EAGAIN, EBUSY ->
+                "port " + portName + " is busy: another program has it open"
+                        + " (a SerialForwarder, a terminal, ModemManager?)";
+            case EACCES, EPERM ->
+                "permission denied on " + portName + " (on Linux add yourself to the 'dialout' group and log in again)";
             // jSerialComm reports 2 both for ENOENT and for "already open in this process".
-            case ENOENT -> isPath() && !Files.exists(Path.of(portName)) ? null
-                    : "port " + portName + " is busy: it is already open in this program";
+            case ENOENT ->
+                isPath() && !Files.exists(Path.of(portName))
+                        ? null
+                        : "port " + portName + " is busy: it is already open in this program";
             default -> "cannot open port " + portName + " (error " + err + ")";
         };
         if (what == null) {
@@ -172,7 +177,8 @@ public final class SerialByteSource extends ReconnectingSource<SerialPort> {
     }
 
     private IOException missing() {
-        String present = SerialPorts.list().stream().map(SerialPorts.PortInfo::path).collect(Collectors.joining(", "));
+        String present =
+                SerialPorts.list().stream().map(SerialPorts.PortInfo::path).collect(Collectors.joining(", "));
         return new IOException(describe() + ": port " + portName + " does not exist"
                 + (present.isEmpty() ? " (no serial ports found)" : " (ports present: " + present + ")"));
     }

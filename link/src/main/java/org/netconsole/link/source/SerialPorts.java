@@ -1,15 +1,13 @@
 package org.netconsole.link.source;
 
 import com.fazecast.jSerialComm.SerialPort;
-
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 
 /** The serial ports the system shows, with what the GUI's port picker needs to tell them apart. */
 public final class SerialPorts {
-    private SerialPorts() {
-    }
+    private SerialPorts() {}
 
     /**
      * One port.

@@ -1,16 +1,5 @@
 package org.netconsole.link.source;
 
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfHandshake;
-import org.netconsole.link.sf.SfPackets;
-import org.netconsole.link.sf.SfPlatform;
-import org.netconsole.link.sf.SfProtocolException;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameEncoder;
-
 import java.io.IOException;
 import java.net.ConnectException;
 import java.net.InetSocketAddress;
@@ -22,6 +11,16 @@ import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedQueue;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfProtocolException;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * A TinyOS SerialForwarder ({@code sf@HOST:PORT}), 1.x or 2.x: the version is read from the
@@ -111,8 +110,8 @@ public final class SfClientSource extends ReconnectingSource<SfConnection> {
                 try {
                     sf = SfPackets.toSf(f.packet().inDialect(c.version().dialect(), 0));
                 } catch (IllegalArgumentException e) {
-                    throw new IOException(describe() + ": packet does not fit the " + c.version().label()
-                            + " SerialForwarder: " + e.getMessage());
+                    throw new IOException(describe() + ": packet does not fit the "
+                            + c.version().label() + " SerialForwarder: " + e.getMessage());
                 }
                 c.writePacket(sf, true);
                 if (f.kind() == Frame.Kind.PACKET_ACK) {
@@ -157,8 +156,12 @@ public final class SfClientSource extends ReconnectingSource<SfConnection> {
         }
         silentReconnects++;
         lastPacketNanos = now; // the next connection gets its own time
-        return String.format(java.util.Locale.ROOT, "upstream silent: no packet for %.1f s (%s)", quiet / 1e9,
-                gapCount < silence.learnAfter() ? "too little traffic yet to know its pace"
+        return String.format(
+                java.util.Locale.ROOT,
+                "upstream silent: no packet for %.1f s (%s)",
+                quiet / 1e9,
+                gapCount < silence.learnAfter()
+                        ? "too little traffic yet to know its pace"
                         : String.format(java.util.Locale.ROOT, "the longest recent gap was %.1f s", longest / 1e9));
     }
 
@@ -220,8 +223,10 @@ public final class SfClientSource extends ReconnectingSource<SfConnection> {
     private String connectionMessage(SfConnection c, boolean again) {
         lastPacketNanos = System.nanoTime();
         SfHandshake.Negotiated n = c.negotiated();
-        StringBuilder b = new StringBuilder(describe()).append(again ? ": reconnected, " : ": connected, ")
-                .append(n.version().label()).append(" SerialForwarder");
+        StringBuilder b = new StringBuilder(describe())
+                .append(again ? ": reconnected, " : ": connected, ")
+                .append(n.version().label())
+                .append(" SerialForwarder");
         if (n.version() == SfVersion.V1 && n.subVersion() == SfHandshake.V1_PLATFORM_VERSION) {
             b.append(", platform ").append(SfPlatform.name(n.peerPlatform()));
             if (!SfPlatform.hasMica2Layout(n.peerPlatform())) {
@@ -229,8 +234,10 @@ public final class SfClientSource extends ReconnectingSource<SfConnection> {
             }
         }
         if (again && silentReconnects > 0) {
-            b.append(" after the upstream went silent (").append(silentReconnects).append(silentReconnects == 1
-                    ? " time; " : " times in a row; ").append("the next wait is longer)");
+            b.append(" after the upstream went silent (")
+                    .append(silentReconnects)
+                    .append(silentReconnects == 1 ? " time; " : " times in a row; ")
+                    .append("the next wait is longer)");
         }
         return b.toString();
     }

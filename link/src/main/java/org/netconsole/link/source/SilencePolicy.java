@@ -12,13 +12,18 @@ import java.time.Duration;
  */
 public record SilencePolicy(Duration floor, double factor, int learnAfter, Duration unlearned, Duration ceiling) {
     /** 30 s at least, 4 times the longest of the last gaps, 2 min until 8 gaps are known, at most 10 min. */
-    public static final SilencePolicy DEFAULT = new SilencePolicy(Duration.ofSeconds(30), 4, 8, Duration.ofMinutes(2),
-            Duration.ofMinutes(10));
+    public static final SilencePolicy DEFAULT =
+            new SilencePolicy(Duration.ofSeconds(30), 4, 8, Duration.ofMinutes(2), Duration.ofMinutes(10));
 
     public SilencePolicy {
-        if (floor.isNegative() || floor.isZero() || factor < 1 || learnAfter < 1 || unlearned.compareTo(floor) < 0
+        if (floor.isNegative()
+                || floor.isZero()
+                || factor < 1
+                || learnAfter < 1
+                || unlearned.compareTo(floor) < 0
                 || ceiling.compareTo(unlearned) < 0) {
-            throw new IllegalArgumentException("silence limits must be positive, factor >= 1, floor <= unlearned <= ceiling");
+            throw new IllegalArgumentException(
+                    "silence limits must be positive, factor >= 1, floor <= unlearned <= ceiling");
         }
     }
 
@@ -30,7 +35,8 @@ public record SilencePolicy(Duration floor, double factor, int learnAfter, Durat
      * @param silentReconnects reconnects for silence since the last packet
      */
     long limitNanos(long longestGapNanos, int gaps, int silentReconnects) {
-        long base = gaps < learnAfter ? unlearned.toNanos() : Math.max(floor.toNanos(), (long) (factor * longestGapNanos));
+        long base =
+                gaps < learnAfter ? unlearned.toNanos() : Math.max(floor.toNanos(), (long) (factor * longestGapNanos));
         long limit = base << Math.min(silentReconnects, 20);
         return Math.min(Math.max(base, limit), Math.max(base, ceiling.toNanos()));
     }

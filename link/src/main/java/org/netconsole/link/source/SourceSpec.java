@@ -1,10 +1,9 @@
 package org.netconsole.link.source;
 
-import org.netconsole.link.sf.SfVersion;
-
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Map;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * A byte source as the operator names it, in the TinyOS MOTECOM style:
@@ -23,8 +22,22 @@ public sealed interface SourceSpec {
 
     /** Baud rates TinyOS tools accept by platform name (net.tinyos.packet.BaudRate, TinyOS 2.x). */
     Map<String, Integer> PLATFORM_BAUD = Map.of(
-            "mica", 19200, "mica2", 57600, "mica2dot", 19200, "micaz", 57600, "iris", 57600,
-            "telos", 115200, "telosb", 115200, "tmote", 115200);
+            "mica",
+            19200,
+            "mica2",
+            57600,
+            "mica2dot",
+            19200,
+            "micaz",
+            57600,
+            "iris",
+            57600,
+            "telos",
+            115200,
+            "telosb",
+            115200,
+            "tmote",
+            115200);
 
     /** The canonical string, which {@link #parse} reads back to an equal spec. */
     String text();
@@ -76,7 +89,8 @@ public sealed interface SourceSpec {
      */
     static SourceSpec parse(String text) {
         if (text == null || text.isBlank()) {
-            throw new IllegalArgumentException("empty source (expected serial@PORT[:BAUD], sf@HOST[:PORT] or a capture file)");
+            throw new IllegalArgumentException(
+                    "empty source (expected serial@PORT[:BAUD], sf@HOST[:PORT] or a capture file)");
         }
         String s = text.strip();
         int at = s.indexOf('@');

@@ -1,10 +1,9 @@
 package org.netconsole.link.source;
 
-import org.netconsole.core.source.ByteSource;
-
 import java.io.IOException;
 import java.nio.file.Path;
 import java.time.Clock;
+import org.netconsole.core.source.ByteSource;
 
 /**
  * Opens a byte source from a source string ({@link SourceSpec}), for the GUI, the Listener and the

@@ -2,7 +2,6 @@ package org.netconsole.link.dump;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import org.netconsole.link.record.RecordingGap;
 import com.fasterxml.jackson.core.JsonEncoding;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
@@ -24,6 +23,7 @@ import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
 import org.netconsole.core.wire.RawFrame;
+import org.netconsole.link.record.RecordingGap;
 
 /** The JSON Lines dump reader: found by more than its first line, strict, and checked by its CRC. */
 class DumpReaderTest {
@@ -31,8 +31,18 @@ class DumpReaderTest {
     Path dir;
 
     static ReceivedPacket exfil(int seq, long offset, long tUs) {
-        Packet p = Packet.tinyos1(0x34, 0, 0x7D, new Message.Exfil(201, 0x8001, 2, 3, seq,
-                new Line.Sample(Line.SampleKind.MAX, 4242 + seq, -12, 30, 870, 52, -34, 4084)).encodePayload());
+        Packet p = Packet.tinyos1(
+                0x34,
+                0,
+                0x7D,
+                new Message.Exfil(
+                                201,
+                                0x8001,
+                                2,
+                                3,
+                                seq,
+                                new Line.Sample(Line.SampleKind.MAX, 4242 + seq, -12, 30, 870, 52, -34, 4084))
+                        .encodePayload());
         return new ReceivedPacket(offset, tUs, Frame.Kind.PACKET, -1, p, MessageCodec.decode(p));
     }
 
@@ -55,8 +65,10 @@ class DumpReaderTest {
 
     @Test
     void aDumpWithAByteOrderMarkIsReadWhole() throws Exception {
-        Path d = Files.write(dir.resolve("bom.jsonl"), ("\uFEFF" + line(exfil(1, 0, 0)) + "\n" + line(exfil(2, 34, 0))
-                + "\n").getBytes(StandardCharsets.UTF_8));
+        Path d = Files.write(
+                dir.resolve("bom.jsonl"),
+                ("\uFEFF" + line(exfil(1, 0, 0)) + "\n" + line(exfil(2, 34, 0)) + "\n")
+                        .getBytes(StandardCharsets.UTF_8));
         List<ReceivedPacket> got = new ArrayList<>();
         PacketInput.Summary s = PacketInput.read(d, got::add);
         assertThat(s.format()).isEqualTo(PacketInput.Format.JSONL);
@@ -100,10 +112,18 @@ class DumpReaderTest {
         PacketInput.Summary s = PacketInput.read(dump(content.toString()), got::add);
         assertThat(got).extracting(ReceivedPacket::offset).containsExactly(0L, 34L); // with and without a crc
         assertThat(s.badLines()).isEqualTo(bad.size());
-        assertThat(s.badLineReasons()).containsEntry("bad am", 1L).containsEntry("bad offset", 3L)
-                .containsEntry("trailing data", 2L).containsEntry("bad dest", 1L).containsEntry("bad group", 1L)
-                .containsEntry("bad dialect", 1L).containsEntry("bad payload", 1L).containsEntry("unknown key", 1L)
-                .containsEntry("duplicate key", 1L).containsEntry("crc mismatch", 1L).containsEntry("not an object", 1L);
+        assertThat(s.badLineReasons())
+                .containsEntry("bad am", 1L)
+                .containsEntry("bad offset", 3L)
+                .containsEntry("trailing data", 2L)
+                .containsEntry("bad dest", 1L)
+                .containsEntry("bad group", 1L)
+                .containsEntry("bad dialect", 1L)
+                .containsEntry("bad payload", 1L)
+                .containsEntry("unknown key", 1L)
+                .containsEntry("duplicate key", 1L)
+                .containsEntry("crc mismatch", 1L)
+                .containsEntry("not an object", 1L);
     }
 
     @Test
@@ -120,19 +140,27 @@ class DumpReaderTest {
             if (r.packet() != null) {
                 accepted++;
                 ReceivedPacket q = r.packet();
-                if (!(q.packet().equals(rp.packet()) && q.offset() == rp.offset() && q.timeMicros() == rp.timeMicros()
-                        && q.kind() == rp.kind() && q.token() == rp.token())) {
+                if (!(q.packet().equals(rp.packet())
+                        && q.offset() == rp.offset()
+                        && q.timeMicros() == rp.timeMicros()
+                        && q.kind() == rp.kind()
+                        && q.token() == rp.token())) {
                     changed++;
                 }
             }
         }
-        assertThat(changed).as("flips read as a different packet, of %d accepted", accepted).isZero();
+        assertThat(changed)
+                .as("flips read as a different packet, of %d accepted", accepted)
+                .isZero();
         assertThat(reader.read(line, 0, line.length).packet().packet()).isEqualTo(rp.packet());
     }
 
     @Test
     void aRawFrameLineIsReadStrictlyAndCheckedByItsCrc() {
-        RawFrame f = new RawFrame(1234, 1_765_000_000_000_001L, HexFormat.of().parseHex("4501ffff000002220601"),
+        RawFrame f = new RawFrame(
+                1234,
+                1_765_000_000_000_001L,
+                HexFormat.of().parseHex("4501ffff000002220601"),
                 "dispatch byte 0x01 is not an AM packet (0x00)");
         AsciiBuffer b = new AsciiBuffer(64);
         DumpFormat.append(b, f);
@@ -145,17 +173,22 @@ class DumpReaderTest {
             byte[] x = bytes.clone();
             x[bit / 8] ^= (byte) (1 << (bit % 8));
             RawFrame q = reader.read(x, 0, x.length).raw();
-            if (q != null && !(q.offset() == f.offset() && q.timeMicros() == f.timeMicros()
-                    && Arrays.equals(q.content(), f.content()))) {
+            if (q != null
+                    && !(q.offset() == f.offset()
+                            && q.timeMicros() == f.timeMicros()
+                            && Arrays.equals(q.content(), f.content()))) {
                 changed++;
             }
         }
         assertThat(changed).as("flips read as another frame").isZero();
         assertThat(reader.read(line.replace("tinyos2", "tinyos1")).rejected()).isEqualTo("bad dialect");
-        assertThat(reader.read(line.replace(",\"error\"", ",\"am\":1,\"error\"")).rejected())
+        assertThat(reader.read(line.replace(",\"error\"", ",\"am\":1,\"error\""))
+                        .rejected())
                 .isEqualTo("packet key in a frame line");
-        assertThat(reader.read(line.replace("4501ffff000002220601", "")).rejected()).isEqualTo("bad frame");
-        assertThat(reader.read(line.replaceFirst(",\"error\":\"[^\"]*\"", "")).rejected()).isEqualTo("missing error");
+        assertThat(reader.read(line.replace("4501ffff000002220601", "")).rejected())
+                .isEqualTo("bad frame");
+        assertThat(reader.read(line.replaceFirst(",\"error\":\"[^\"]*\"", "")).rejected())
+                .isEqualTo("missing error");
         // an unknown protocol byte names no dialect
         RawFrame unknown = new RawFrame(0, 0, new byte[] {(byte) 0xFF, 0x42}, "unknown protocol byte 0xff");
         b.reset();
@@ -168,21 +201,23 @@ class DumpReaderTest {
     void gapRecordsAreReportedNotCountedAsBad() throws Exception {
         RecordingGap gap = new RecordingGap(-1, 1_000_000, 2_000_000, 61_234, 1_988, "No space left on device");
         Path d = dump(line(exfil(1, 0, 0)) + "\n" + gap.toJsonLine() + "\n" + line(exfil(2, 34, 0)) + "\n");
-        PacketInput.Summary s = PacketInput.read(d, p -> { });
+        PacketInput.Summary s = PacketInput.read(d, p -> {});
         assertThat(s.packets()).isEqualTo(2);
         assertThat(s.badLines()).isZero();
         assertThat(s.gaps()).containsExactly(gap);
         // a capture's holes come from its sidecar
-        Path cap = Files.write(dir.resolve("capture.uart"), org.netconsole.core.wire.FrameEncoder.encode(exfil(1, 0, 0)
-                .packet()));
+        Path cap = Files.write(
+                dir.resolve("capture.uart"),
+                org.netconsole.core.wire.FrameEncoder.encode(exfil(1, 0, 0).packet()));
         RecordingGap hole = new RecordingGap(0, 1, 2, 3400, -1, "No space left on device");
         Files.writeString(dir.resolve("capture.uart.gaps"), hole.toJsonLine() + "\n");
-        assertThat(PacketInput.read(cap, p -> { }).gaps()).containsExactly(hole);
+        assertThat(PacketInput.read(cap, p -> {}).gaps()).containsExactly(hole);
     }
 
     @Test
     void aCaptureStartingWithABraceLineIsNotADump() throws Exception {
-        byte[] frame = org.netconsole.core.wire.FrameEncoder.encode(exfil(1, 0, 0).packet());
+        byte[] frame =
+                org.netconsole.core.wire.FrameEncoder.encode(exfil(1, 0, 0).packet());
         ByteArrayOutputStream b = new ByteArrayOutputStream();
         b.writeBytes("{\"hello\":1}\n".getBytes(StandardCharsets.UTF_8));
         for (int i = 0; i < 20; i++) {
@@ -190,6 +225,6 @@ class DumpReaderTest {
         }
         Path cap = Files.write(dir.resolve("c.uart"), b.toByteArray());
         assertThat(PacketInput.detect(cap)).isEqualTo(PacketInput.Format.CAPTURE);
-        assertThat(PacketInput.read(cap, p -> { }).packets()).isEqualTo(20);
+        assertThat(PacketInput.read(cap, p -> {}).packets()).isEqualTo(20);
     }
 }

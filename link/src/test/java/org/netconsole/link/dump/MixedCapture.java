@@ -16,8 +16,7 @@ import org.netconsole.core.wire.FrameEncoder;
 public final class MixedCapture {
     private static final int[] LENGTHS = {6, 5, 22, 7, 24, -1, 10, 6};
 
-    private MixedCapture() {
-    }
+    private MixedCapture() {}
 
     public static byte[] capture(int size, long seed) {
         SplittableRandom rnd = new SplittableRandom(seed);
@@ -117,8 +116,11 @@ public final class MixedCapture {
 
     private static void line(SplittableRandom rnd, byte[] p, int at) {
         int k = rnd.nextInt(100);
-        byte kind = k < 35 ? (byte) 'M' : k < 70 ? (byte) 'm' : k < 80 ? (byte) 'R' : k < 88 ? (byte) 'H'
-                : k < 96 ? (byte) 'E' : (byte) rnd.nextInt(256);
+        byte kind = k < 35
+                ? (byte) 'M'
+                : k < 70
+                        ? (byte) 'm'
+                        : k < 80 ? (byte) 'R' : k < 88 ? (byte) 'H' : k < 96 ? (byte) 'E' : (byte) rnd.nextInt(256);
         p[at] = kind;
         if (kind == 'H' && rnd.nextInt(10) == 0) {
             p[at + 6] = 0;

@@ -4,11 +4,11 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.MessageCodec;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
 
@@ -49,7 +49,8 @@ class DumpTrackerTest {
         HeardLine l1 = t.lines().get(s.key()).get(1L);
         assertThat(l1.destinations()).containsExactly(101, 101, 102);
         assertThat(l1.tick()).isEqualTo(8);
-        NetMoteActivity n102 = t.netmotes().stream().filter(n -> n.id() == 102).findFirst().orElseThrow();
+        NetMoteActivity n102 =
+                t.netmotes().stream().filter(n -> n.id() == 102).findFirst().orElseThrow();
         assertThat(n102.rfPower()).isEqualTo(0x0F);
         assertThat(n102.linesStored()).isEqualTo(1);
         assertThat(n102.lastActivity()).contains("receiving dump");
@@ -88,7 +89,9 @@ class DumpTrackerTest {
             }
         }
         var lines = t.lines().values().iterator().next();
-        assertThat(lines.keySet()).contains(0L, 99L, 69_900L, 69_950L, 110_000L, 110_010L).hasSize(100 + 51 + 11);
+        assertThat(lines.keySet())
+                .contains(0L, 99L, 69_900L, 69_950L, 110_000L, 110_010L)
+                .hasSize(100 + 51 + 11);
         assertThat(lines.get(110_005L).ackedBy()).containsKey(101);
     }
 

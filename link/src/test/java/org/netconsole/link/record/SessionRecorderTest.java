@@ -37,8 +37,8 @@ class SessionRecorderTest {
 
     static byte[] exfilFrame(int seq) {
         Line line = new Line.Sample(Line.SampleKind.MAX, 10 * seq, 1, 2, 1000 + seq, 4, 5, 6);
-        return FrameEncoder.encode(Packet.tinyos1(0x34, 0, 0x7D,
-                new Message.Exfil(101, 0x8001, 1, 2, seq, line).encodePayload()));
+        return FrameEncoder.encode(
+                Packet.tinyos1(0x34, 0, 0x7D, new Message.Exfil(101, 0x8001, 1, 2, seq, line).encodePayload()));
     }
 
     /** Feeds frames 0..n-1 as the gateway does: bytes first, then the packets decoded from them. */
@@ -87,7 +87,8 @@ class SessionRecorderTest {
             assertThat(rec.health().state()).isEqualTo(RecorderHealth.State.GAPS);
             assertThat(rec.health().packetsMissed()).isEqualTo(100);
         }
-        assertThat(changes).extracting(RecorderHealth::state)
+        assertThat(changes)
+                .extracting(RecorderHealth::state)
                 .containsExactly(RecorderHealth.State.FAILING, RecorderHealth.State.GAPS);
 
         // capture.uart: the stream with exactly the missed chunks cut out, and the sidecar says where
@@ -97,7 +98,8 @@ class SessionRecorderTest {
         byte[] expected = new byte[(int) (stream.length - (holeEnd - holeStart))];
         System.arraycopy(stream, 0, expected, 0, (int) holeStart);
         System.arraycopy(stream, (int) holeEnd, expected, (int) holeStart, (int) (stream.length - holeEnd));
-        assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(expected);
+        assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE)))
+                .isEqualTo(expected);
         List<String> notes = Files.readAllLines(folder.resolve(SessionRecorder.CAPTURE_GAPS_FILE));
         assertThat(notes).hasSize(1);
         RecordingGap g = RecordingGap.fromJson(JSON.readTree(notes.get(0)));
@@ -150,8 +152,9 @@ class SessionRecorderTest {
         RecordingGap g = RecordingGap.fromJson(JSON.readTree(lines.get(1)));
         assertThat(g.packets()).isEqualTo(2);
         assertThat(g.fromMicros()).isEqualTo(5_000_000L);
-        RecordingGap c = RecordingGap.fromJson(JSON.readTree(
-                Files.readAllLines(folder.resolve(SessionRecorder.CAPTURE_GAPS_FILE)).get(0)));
+        RecordingGap c = RecordingGap.fromJson(
+                JSON.readTree(Files.readAllLines(folder.resolve(SessionRecorder.CAPTURE_GAPS_FILE))
+                        .get(0)));
         assertThat(c.fileOffset()).isEqualTo(exfilFrame(0).length);
         assertThat(c.bytes()).isEqualTo(exfilFrame(1).length + exfilFrame(2).length);
     }
@@ -175,8 +178,11 @@ class SessionRecorderTest {
                 folders.add(f.get(20, TimeUnit.SECONDS));
             }
             assertThat(folders).hasSize(n);
-            assertThat(folders).contains(dir.resolve("2026-12-13T10-42-00"), dir.resolve("2026-12-13T10-42-00-2"),
-                    dir.resolve("2026-12-13T10-42-00-50"));
+            assertThat(folders)
+                    .contains(
+                            dir.resolve("2026-12-13T10-42-00"),
+                            dir.resolve("2026-12-13T10-42-00-2"),
+                            dir.resolve("2026-12-13T10-42-00-50"));
         } finally {
             pool.shutdownNow();
         }
@@ -214,13 +220,14 @@ class SessionRecorderTest {
 
     @Test
     void healthLinesSayWhatHappened() {
-        RecorderHealth failing = new RecorderHealth(RecorderHealth.State.FAILING, dir, "No space left on device", 1,
-                61_234, 1_988, 2);
-        assertThat(failing.line()).isEqualTo("REC FAILING (No space left on device): losing data, 61,234 bytes and"
-                + " 1,988 packets missed so far, retrying");
+        RecorderHealth failing =
+                new RecorderHealth(RecorderHealth.State.FAILING, dir, "No space left on device", 1, 61_234, 1_988, 2);
+        assertThat(failing.line())
+                .isEqualTo("REC FAILING (No space left on device): losing data, 61,234 bytes and"
+                        + " 1,988 packets missed so far, retrying");
         assertThat(failing.changeLine()).startsWith("error: recording in " + dir + " FAILING");
-        RecorderHealth gaps = new RecorderHealth(RecorderHealth.State.GAPS, dir, "No space left on device", 1,
-                61_234, 1_988, 0);
+        RecorderHealth gaps =
+                new RecorderHealth(RecorderHealth.State.GAPS, dir, "No space left on device", 1, 61_234, 1_988, 0);
         assertThat(gaps.line()).isEqualTo("REC 1 gap: 61,234 bytes and 1,988 packets missed (No space left on device)");
         assertThat(Arrays.asList(RecorderHealth.State.values())).hasSize(3);
     }

@@ -1,6 +1,7 @@
 package org.netconsole.link.sf;
 
-import org.junit.jupiter.api.Test;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.EOFException;
 import java.io.OutputStream;
@@ -10,9 +11,7 @@ import java.net.Socket;
 import java.time.Duration;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import org.junit.jupiter.api.Test;
 
 /** Both sides over a real loopback socket. */
 class SfConnectionTest {
@@ -27,9 +26,11 @@ class SfConnectionTest {
                     throw new RuntimeException(e);
                 }
             });
-            try (SfConnection client = SfConnection.connect(new Socket(ss.getInetAddress(), ss.getLocalPort()),
-                    SfPlatform.MICA2, Duration.ofSeconds(5));
-                 SfConnection srv = server.get(5, TimeUnit.SECONDS)) {
+            try (SfConnection client = SfConnection.connect(
+                            new Socket(ss.getInetAddress(), ss.getLocalPort()),
+                            SfPlatform.MICA2,
+                            Duration.ofSeconds(5));
+                    SfConnection srv = server.get(5, TimeUnit.SECONDS)) {
                 assertThat(client.version()).isEqualTo(SfVersion.V1);
                 assertThat(client.negotiated().peerPlatform()).isEqualTo(SfPlatform.MICA2);
                 assertThat(srv.negotiated().peerPlatform()).isEqualTo(SfPlatform.MICA2);
@@ -37,7 +38,8 @@ class SfConnectionTest {
                 assertThat(client.readPacket()).containsExactly(1, 2, 3);
                 client.writePacket(new byte[255], true);
                 assertThat(srv.readPacket()).hasSize(255);
-                assertThatThrownBy(() -> client.writePacket(new byte[256], true)).hasMessageContaining("1..255");
+                assertThatThrownBy(() -> client.writePacket(new byte[256], true))
+                        .hasMessageContaining("1..255");
                 client.close();
                 assertThatThrownBy(srv::readPacket).isInstanceOf(EOFException.class);
             }
@@ -59,9 +61,11 @@ class SfConnectionTest {
                     throw new RuntimeException(e);
                 }
             });
-            try (SfConnection client = SfConnection.connect(new Socket(ss.getInetAddress(), ss.getLocalPort()),
-                    SfPlatform.MICA2, Duration.ofSeconds(5));
-                 Socket server = raw.get(5, TimeUnit.SECONDS)) {
+            try (SfConnection client = SfConnection.connect(
+                            new Socket(ss.getInetAddress(), ss.getLocalPort()),
+                            SfPlatform.MICA2,
+                            Duration.ofSeconds(5));
+                    Socket server = raw.get(5, TimeUnit.SECONDS)) {
                 assertThat(server.getInputStream().readNBytes(2)).containsExactly('U', ' ');
                 client.setReadTimeout(Duration.ofMillis(50));
                 assertThat(client.readPacket()).isNull();
@@ -69,8 +73,10 @@ class SfConnectionTest {
                 server.getOutputStream().flush();
                 client.setReadTimeout(Duration.ofSeconds(5));
                 assertThat(client.readPacket()).containsExactly(9, 8, 7, 6);
-                assertThatThrownBy(client::readPacket).as("2.x forbids 0-byte packets")
-                        .isInstanceOfSatisfying(SfProtocolException.class,
+                assertThatThrownBy(client::readPacket)
+                        .as("2.x forbids 0-byte packets")
+                        .isInstanceOfSatisfying(
+                                SfProtocolException.class,
                                 e -> assertThat(e.kind()).isEqualTo(SfProtocolException.Kind.BAD_PACKET));
             }
         }

@@ -1,14 +1,13 @@
 package org.netconsole.link.sf;
 
-import org.junit.jupiter.api.Test;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.util.HexFormat;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import org.junit.jupiter.api.Test;
 
 /** The handshake bytes, checked against TinyOS's SFProtocol (1.x and 2.x). */
 class SfHandshakeTest {
@@ -55,7 +54,9 @@ class SfHandshakeTest {
         SfHandshake.Negotiated n = SfHandshake.serve(SfVersion.V2, SfPlatform.MICA2, in, out);
         assertThat(HEX.formatHex(out.toByteArray())).isEqualTo("55 20");
         assertThat(n).isEqualTo(new SfHandshake.Negotiated(SfVersion.V2, ' ', SfPlatform.UNKNOWN));
-        assertThat(in.read()).as("the byte after the handshake is left for the packet reader").isEqualTo(0xAA);
+        assertThat(in.read())
+                .as("the byte after the handshake is left for the packet reader")
+                .isEqualTo(0xAA);
     }
 
     @Test
@@ -68,7 +69,8 @@ class SfHandshakeTest {
                     assertThat(e.getMessage()).contains("TinyOS 2.x", "TinyOS 1.x port");
                 });
         assertThatThrownBy(() -> SfHandshake.serve(SfVersion.V2, 1, new ByteArrayInputStream(hex("54 21")), out))
-                .isInstanceOfSatisfying(SfProtocolException.class,
+                .isInstanceOfSatisfying(
+                        SfProtocolException.class,
                         e -> assertThat(e.peerVersion()).isEqualTo(SfVersion.V1));
     }
 
@@ -81,10 +83,12 @@ class SfHandshakeTest {
                     assertThat(e.getMessage()).contains("0x47 0x45");
                 });
         assertThatThrownBy(() -> SfHandshake.serve(SfVersion.V2, 1, new ByteArrayInputStream(hex("55")), out))
-                .isInstanceOfSatisfying(SfProtocolException.class,
+                .isInstanceOfSatisfying(
+                        SfProtocolException.class,
                         e -> assertThat(e.kind()).isEqualTo(SfProtocolException.Kind.NO_HANDSHAKE));
         assertThatThrownBy(() -> SfHandshake.serve(SfVersion.V1, 1, new ByteArrayInputStream(hex("54 1F")), out))
-                .isInstanceOfSatisfying(SfProtocolException.class,
+                .isInstanceOfSatisfying(
+                        SfProtocolException.class,
                         e -> assertThat(e.kind()).isEqualTo(SfProtocolException.Kind.NOT_SF));
     }
 

@@ -1,5 +1,9 @@
 package org.netconsole.link.sf;
 
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
 import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
 import net.jqwik.api.Combinators;
@@ -11,11 +15,6 @@ import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.Packet;
 
-import java.util.ArrayList;
-import java.util.List;
-
-import static org.assertj.core.api.Assertions.assertThat;
-
 /**
  * Any packet survives SF bytes and the re-framing into the serial stream unchanged (2.x payloads up
  * to 245 bytes: the serial decoder keeps frames of at most 256 unescaped bytes).
@@ -26,9 +25,15 @@ class SfPacketsPropertyTest {
     Arbitrary<Packet> packets() {
         Arbitrary<Integer> u8 = Arbitraries.integers().between(0, 0xFF);
         Arbitrary<Integer> u16 = Arbitraries.integers().between(0, 0xFFFF);
-        Arbitrary<Packet> v1 = Combinators.combine(u8, u16, u8, Arbitraries.bytes().array(byte[].class).ofMaxSize(29))
+        Arbitrary<Packet> v1 = Combinators.combine(
+                        u8, u16, u8, Arbitraries.bytes().array(byte[].class).ofMaxSize(29))
                 .as(Packet::tinyos1);
-        Arbitrary<Packet> v2 = Combinators.combine(u8, u16, u16, u8, Arbitraries.bytes().array(byte[].class).ofMaxSize(245))
+        Arbitrary<Packet> v2 = Combinators.combine(
+                        u8,
+                        u16,
+                        u16,
+                        u8,
+                        Arbitraries.bytes().array(byte[].class).ofMaxSize(245))
                 .as(Packet::tinyos2);
         return Arbitraries.oneOf(v1, v2);
     }

@@ -1,16 +1,15 @@
 package org.netconsole.link.sf;
 
-import org.junit.jupiter.api.Test;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.Packet;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import java.util.ArrayList;
 import java.util.HexFormat;
 import java.util.List;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.Packet;
 
 /** SF packet bytes against the PROTOCOL.md frame examples. */
 class SfPacketsTest {
@@ -24,7 +23,8 @@ class SfPacketsTest {
     void v1PacketIsTheTosMsg() {
         Packet p = Packet.tinyos1(0x0A, 0xFFFF, 0x22, new byte[] {0x34, 0x12});
         assertThat(HEX.formatHex(SfPackets.toSf(p))).isEqualTo("FF FF 0A 22 02 34 12");
-        assertThat(HEX.formatHex(SfPackets.toFrame(SfVersion.V1, SfPackets.toSf(p)))).isEqualTo(V1_FRAME);
+        assertThat(HEX.formatHex(SfPackets.toFrame(SfVersion.V1, SfPackets.toSf(p))))
+                .isEqualTo(V1_FRAME);
         assertThat(SfPackets.parse(SfVersion.V1, SfPackets.toSf(p))).isEqualTo(p);
     }
 
@@ -32,7 +32,8 @@ class SfPacketsTest {
     void v2PacketIsDispatchHeaderPayload() {
         Packet p = Packet.tinyos2(6, 0xBEEF, 0, 0x7D, new byte[] {1, 2, 3, 4, 5});
         assertThat(HEX.formatHex(SfPackets.toSf(p))).isEqualTo("00 BE EF 00 00 05 7D 06 01 02 03 04 05");
-        assertThat(HEX.formatHex(SfPackets.toFrame(SfVersion.V2, SfPackets.toSf(p)))).isEqualTo(V2_FRAME);
+        assertThat(HEX.formatHex(SfPackets.toFrame(SfVersion.V2, SfPackets.toSf(p))))
+                .isEqualTo(V2_FRAME);
         assertThat(SfPackets.parse(SfVersion.V2, SfPackets.toSf(p))).isEqualTo(p);
     }
 

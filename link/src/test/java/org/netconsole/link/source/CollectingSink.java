@@ -1,12 +1,11 @@
 package org.netconsole.link.source;
 
+import java.io.ByteArrayOutputStream;
+import java.util.List;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.FrameDecoder;
-
-import java.io.ByteArrayOutputStream;
-import java.util.List;
 
 /** Keeps what a source delivers: bytes, decoded frames, statuses, the threads and times seen. */
 public final class CollectingSink implements ByteSink {

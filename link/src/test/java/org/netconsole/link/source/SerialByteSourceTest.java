@@ -1,5 +1,14 @@
 package org.netconsole.link.source;
 
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.time.Duration;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -9,16 +18,6 @@ import org.netconsole.core.source.SourceStatus.State;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
 
-import java.io.IOException;
-import java.nio.file.Path;
-import java.time.Duration;
-import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
-import static org.awaitility.Awaitility.await;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
-
 /** SerialByteSource on a socat pty pair (the ptys are reached through symlinks, as jSerialComm allows). */
 @Timeout(value = 30, unit = TimeUnit.SECONDS)
 class SerialByteSourceTest {
@@ -26,6 +25,7 @@ class SerialByteSourceTest {
 
     @TempDir
     Path dir;
+
     SocatPty pty;
 
     @BeforeEach
@@ -51,7 +51,8 @@ class SerialByteSourceTest {
         CollectingSink mote = new CollectingSink();
         byte[] frame = FrameEncoder.encode(Packet.tinyos1(0x35, 0x7E, 0x7D, new byte[] {1, 2, 3}));
         long before = System.currentTimeMillis() * 1000;
-        try (SerialByteSource a = open(pty.a()); SerialByteSource b = open(pty.b())) {
+        try (SerialByteSource a = open(pty.a());
+                SerialByteSource b = open(pty.b())) {
             a.start(pc);
             b.start(mote);
             assertThat(a.describe()).isEqualTo("serial@" + pty.a() + ":57600");
@@ -80,8 +81,15 @@ class SerialByteSourceTest {
     void busyPortIsOneClearLine() throws Exception {
         // Another process holding the port's lock, as a running SerialForwarder would; it says
         // "locked" once it holds it.
-        Process holder = new ProcessBuilder("flock", "--exclusive", "--close", pty.a().toRealPath().toString(),
-                "sh", "-c", "echo locked; exec sleep 30").start();
+        Process holder = new ProcessBuilder(
+                        "flock",
+                        "--exclusive",
+                        "--close",
+                        pty.a().toRealPath().toString(),
+                        "sh",
+                        "-c",
+                        "echo locked; exec sleep 30")
+                .start();
         try {
             assertThat(new java.io.BufferedReader(new java.io.InputStreamReader(holder.getInputStream())).readLine())
                     .isEqualTo("locked");

@@ -51,18 +51,22 @@ public final class SocatPty implements AutoCloseable {
             throw new IllegalStateException("already plugged in");
         }
         process = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + a, "pty,raw,echo=0,link=" + b)
-                .redirectErrorStream(true).redirectOutput(dir.resolve("socat.log").toFile()).start();
+                .redirectErrorStream(true)
+                .redirectOutput(dir.resolve("socat.log").toFile())
+                .start();
         // socat creates the links once both ptys exist; there is no event to wait on.
         Process p = process;
         try {
-            await("socat's links " + a + " and " + b).atMost(Duration.ofSeconds(5)).pollInterval(Duration.ofMillis(10))
+            await("socat's links " + a + " and " + b)
+                    .atMost(Duration.ofSeconds(5))
+                    .pollInterval(Duration.ofMillis(10))
                     .until(() -> !p.isAlive() || Files.exists(a) && Files.exists(b));
         } catch (ConditionTimeoutException e) {
             // reported below with socat's own words
         }
         if (!(Files.exists(a) && Files.exists(b))) {
-            throw new IOException("socat did not create " + a + " and " + b + ": "
-                    + Files.readString(dir.resolve("socat.log")));
+            throw new IOException(
+                    "socat did not create " + a + " and " + b + ": " + Files.readString(dir.resolve("socat.log")));
         }
     }
 

@@ -1,22 +1,24 @@
 package org.netconsole.link.source;
 
-import org.junit.jupiter.api.Test;
-
-import java.nio.file.Path;
-
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
 
 class SourceSpecTest {
 
     @Test
     void serialAsTinyOsWritesIt() {
-        assertThat(SourceSpec.parse("serial@/dev/ttyUSB0:57600")).isEqualTo(new SourceSpec.Serial("/dev/ttyUSB0", 57600));
+        assertThat(SourceSpec.parse("serial@/dev/ttyUSB0:57600"))
+                .isEqualTo(new SourceSpec.Serial("/dev/ttyUSB0", 57600));
         assertThat(SourceSpec.parse("serial@COM3:19200")).isEqualTo(new SourceSpec.Serial("COM3", 19200));
         assertThat(SourceSpec.parse("serial@/dev/ttyUSB1")).isEqualTo(new SourceSpec.Serial("/dev/ttyUSB1", 57600));
-        assertThat(SourceSpec.parse("serial@/dev/ttyS0:mica2dot")).isEqualTo(new SourceSpec.Serial("/dev/ttyS0", 19200));
+        assertThat(SourceSpec.parse("serial@/dev/ttyS0:mica2dot"))
+                .isEqualTo(new SourceSpec.Serial("/dev/ttyS0", 19200));
         assertThat(SourceSpec.parse("SERIAL@/dev/ttyS0:MICA2")).isEqualTo(new SourceSpec.Serial("/dev/ttyS0", 57600));
-        assertThat(SourceSpec.parse("serial@/dev/ttyUSB0:250000")).isEqualTo(new SourceSpec.Serial("/dev/ttyUSB0", 250000));
+        assertThat(SourceSpec.parse("serial@/dev/ttyUSB0:250000"))
+                .isEqualTo(new SourceSpec.Serial("/dev/ttyUSB0", 250000));
     }
 
     @Test
@@ -36,7 +38,8 @@ class SourceSpecTest {
 
     @Test
     void filesAreReplays() {
-        assertThat(SourceSpec.parse("captures/walk.uart")).isEqualTo(new SourceSpec.Replay(Path.of("captures/walk.uart")));
+        assertThat(SourceSpec.parse("captures/walk.uart"))
+                .isEqualTo(new SourceSpec.Replay(Path.of("captures/walk.uart")));
         assertThat(SourceSpec.parse("file:run@2/packets.jsonl"))
                 .isEqualTo(new SourceSpec.Replay(Path.of("run@2/packets.jsonl")));
         assertThat(SourceSpec.parse("/data/run@2/capture.uart"))
@@ -58,7 +61,8 @@ class SourceSpecTest {
         assertThatThrownBy(() -> SourceSpec.parse("sf@host:abc")).hasMessageContaining("bad TCP port 'abc'");
         assertThatThrownBy(() -> SourceSpec.parse("sf@:9002")).hasMessageContaining("needs a host");
         assertThatThrownBy(() -> SourceSpec.parse("sf@::1:9002")).hasMessageContaining("brackets");
-        assertThatThrownBy(() -> SourceSpec.parse("network@host:10002")).hasMessageContaining("unknown source kind 'network@'");
+        assertThatThrownBy(() -> SourceSpec.parse("network@host:10002"))
+                .hasMessageContaining("unknown source kind 'network@'");
         assertThatThrownBy(() -> SourceSpec.parse("  ")).hasMessageContaining("empty source");
     }
 }

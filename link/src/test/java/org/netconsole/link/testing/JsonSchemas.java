@@ -26,8 +26,10 @@ public final class JsonSchemas {
     public static JsonSchemas docs(String name) {
         Path p = docsFile(name);
         try (InputStream in = Files.newInputStream(p)) {
-            return new JsonSchemas(name, SchemaRegistry.withDefaultDialect(SpecificationVersion.DRAFT_2020_12)
-                    .getSchema(in, InputFormat.JSON));
+            return new JsonSchemas(
+                    name,
+                    SchemaRegistry.withDefaultDialect(SpecificationVersion.DRAFT_2020_12)
+                            .getSchema(in, InputFormat.JSON));
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
@@ -41,12 +43,15 @@ public final class JsonSchemas {
                 return p;
             }
         }
-        throw new IllegalStateException("docs/" + name + " not found above " + Path.of("").toAbsolutePath());
+        throw new IllegalStateException(
+                "docs/" + name + " not found above " + Path.of("").toAbsolutePath());
     }
 
     /** What is wrong with {@code json} (empty: it is valid). */
     public List<String> errors(String json) {
-        return schema.validate(json, InputFormat.JSON).stream().map(Error::toString).toList();
+        return schema.validate(json, InputFormat.JSON).stream()
+                .map(Error::toString)
+                .toList();
     }
 
     /**

@@ -6,16 +6,16 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
-import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.link.record.SessionRecorder;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
-import org.netconsole.listener.ListenerLink;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.link.heard.DumpTracker;
 import org.netconsole.link.heard.StatsFormat;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.listener.ListenerLink;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -27,11 +27,17 @@ import picocli.CommandLine.Spec;
  * packet), prints each packet, and at the end the per-session dump statistics. Ends on Ctrl-C, after
  * {@code --seconds}, or when a replayed file ends.
  */
-@Command(name = "capture", mixinStandardHelpOptions = true,
+@Command(
+        name = "capture",
+        mixinStandardHelpOptions = true,
         description = "Records the NavMote dump traffic the sniffer hears and prints the per-session statistics.",
         exitCodeListHeading = "%nExit status:%n",
-        exitCodeList = {"0:recorded", "1:the source cannot be opened", "2:bad input",
-                "3:the recording could not be written completely (holes marked in it)"})
+        exitCodeList = {
+            "0:recorded",
+            "1:the source cannot be opened",
+            "2:bad input",
+            "3:the recording could not be written completely (holes marked in it)"
+        })
 public final class CaptureCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -39,7 +45,10 @@ public final class CaptureCommand implements Callable<Integer> {
     @Mixin
     SourceOptions sourceOptions;
 
-    @Option(names = "--out", defaultValue = "recordings", paramLabel = "DIR",
+    @Option(
+            names = "--out",
+            defaultValue = "recordings",
+            paramLabel = "DIR",
             description = "recordings go to DIR/<date-time>/ (capture.uart, packets.jsonl); default ${DEFAULT-VALUE}")
     Path out;
 
@@ -71,9 +80,12 @@ public final class CaptureCommand implements Callable<Integer> {
         if (!quiet) {
             link.addPacketListener(p -> {
                 Message m = p.message();
-                String type = m.typeName() != null ? m.typeName() : String.format("AM 0x%02X", p.packet().am());
-                o.printf("%10d %-14s to %-9s %s%n", p.offset(), type, PacketSummaries.id(p.packet().dest()),
-                        PacketSummaries.summary(m));
+                String type = m.typeName() != null
+                        ? m.typeName()
+                        : String.format("AM 0x%02X", p.packet().am());
+                o.printf(
+                        "%10d %-14s to %-9s %s%n",
+                        p.offset(), type, PacketSummaries.id(p.packet().dest()), PacketSummaries.summary(m));
                 o.flush();
             });
         }
@@ -109,8 +121,10 @@ public final class CaptureCommand implements Callable<Integer> {
         err.print(StatsFormat.text(tracker));
         err.println("recorded " + Plural.of(link.recorder().bytes(), "byte") + ", "
                 + Plural.of(link.recorder().packets(), "packet") + " in "
-                + link.recorder().folder() + (link.recorder().health().ok() ? ""
-                : "; INCOMPLETE: " + link.recorder().health().line()));
+                + link.recorder().folder()
+                + (link.recorder().health().ok()
+                        ? ""
+                        : "; INCOMPLETE: " + link.recorder().health().line()));
         err.flush();
     }
 }

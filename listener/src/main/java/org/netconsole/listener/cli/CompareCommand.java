@@ -15,11 +15,15 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** `listener compare LISTENER_INPUT RELAY_INPUT [--json]`: what the NavMote downloaded against what reached the RelayMote. */
-@Command(name = "compare", mixinStandardHelpOptions = true,
-        description = {"Compares what the NavMote downloaded (the listener's recording) with what reached the"
-                + " RelayMote, per (navmote, session): missing lines, duplicates, mismatched bytes, and where"
-                + " the missing lines were stored.",
-                "Each input is a raw capture or a JSON Lines dump. Definitions: docs/LISTENER.md."},
+@Command(
+        name = "compare",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Compares what the NavMote downloaded (the listener's recording) with what reached the"
+                    + " RelayMote, per (navmote, session): missing lines, duplicates, mismatched bytes, and where"
+                    + " the missing lines were stored.",
+            "Each input is a raw capture or a JSON Lines dump. Definitions: docs/LISTENER.md."
+        },
         exitCodeListHeading = "%nExit status:%n",
         exitCodeList = {"0:nothing missing", "1:lines missing", "2:bad input"})
 public final class CompareCommand implements Callable<Integer> {

@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.time.Duration;
 import java.util.concurrent.Callable;
 import java.util.concurrent.TimeUnit;
+import org.netconsole.core.msg.Message;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.link.cli.types.NavMoteId;
@@ -11,13 +12,11 @@ import org.netconsole.link.cli.types.NodeId;
 import org.netconsole.link.cli.types.Numbers;
 import org.netconsole.link.cli.types.ParsingConverter;
 import org.netconsole.link.dump.PacketSummaries;
-import org.netconsole.core.msg.Message;
+import org.netconsole.link.heard.DumpTracker;
 import org.netconsole.listener.ListenerLink;
-import org.netconsole.listener.control.ControlClient;
 import org.netconsole.listener.control.ControlOutcome;
 import org.netconsole.listener.control.ControlRequest;
 import org.netconsole.listener.control.PaPower;
-import org.netconsole.link.heard.DumpTracker;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -25,11 +24,17 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 
 /** `listener control ...`: CONTROL commands to NetMotes and NavMotes through the sniffer's base station. */
-@Command(name = "control", mixinStandardHelpOptions = true,
+@Command(
+        name = "control",
+        mixinStandardHelpOptions = true,
         description = "Sends a CONTROL command (packet-with-ack, retried) and shows the CONTROL_ACKs."
                 + " Broadcasts (--node all) need --yes.",
-        subcommands = {ControlCommand.Restart.class, ControlCommand.RfPower.class,
-                ControlCommand.TelemetryInterval.class, ControlCommand.NavReset.class},
+        subcommands = {
+            ControlCommand.Restart.class,
+            ControlCommand.RfPower.class,
+            ControlCommand.TelemetryInterval.class,
+            ControlCommand.NavReset.class
+        },
         exitCodeListHeading = "%nExit status:%n",
         exitCodeList = {"0:acknowledged ok", "1:no CONTROL_ACK, or a mote refused", "2:bad input or link"})
 public final class ControlCommand implements Runnable {
@@ -38,8 +43,8 @@ public final class ControlCommand implements Runnable {
 
     @Override
     public void run() {
-        throw new picocli.CommandLine.ParameterException(spec.commandLine(),
-                "missing command: restart, rf-power, telemetry-interval or nav-reset");
+        throw new picocli.CommandLine.ParameterException(
+                spec.commandLine(), "missing command: restart, rf-power, telemetry-interval or nav-reset");
     }
 
     /** Options every control command shares. */
@@ -50,11 +55,17 @@ public final class ControlCommand implements Runnable {
         @Option(names = "--yes", description = "confirm a broadcast to every NetMote")
         boolean yes;
 
-        @Option(names = "--ack-wait", defaultValue = "2000", paramLabel = "MS",
+        @Option(
+                names = "--ack-wait",
+                defaultValue = "2000",
+                paramLabel = "MS",
                 description = "how long to wait for the CONTROL_ACK before sending again; default ${DEFAULT-VALUE} ms")
         long ackWaitMs;
 
-        @Option(names = "--resends", defaultValue = "2", paramLabel = "N",
+        @Option(
+                names = "--resends",
+                defaultValue = "2",
+                paramLabel = "N",
                 description = "CONTROL resends when no CONTROL_ACK comes (each frame is also link-retried 3 times);"
                         + " default ${DEFAULT-VALUE}")
         int resends;
@@ -72,6 +83,7 @@ public final class ControlCommand implements Runnable {
     abstract static class Subcommand implements Callable<Integer> {
         @Spec
         CommandSpec spec;
+
         @Mixin
         Common common;
 
@@ -82,7 +94,11 @@ public final class ControlCommand implements Runnable {
 
     /** A subcommand addressed to one NetMote or all ({@code --node}). */
     abstract static class NodeSubcommand extends Subcommand {
-        @Option(names = "--node", required = true, paramLabel = "ID|all", converter = NodeId.Converter.class,
+        @Option(
+                names = "--node",
+                required = true,
+                paramLabel = "ID|all",
+                converter = NodeId.Converter.class,
                 description = "SerialID 0..9999, or all")
         NodeId node;
     }
@@ -93,11 +109,18 @@ public final class ControlCommand implements Runnable {
             throw new Cli.UserException(r.describe() + " reaches every mote: add --yes to confirm");
         }
         if (c.ackWaitMs <= 0 || c.resends < 0) {
-            throw new Cli.UserException(c.ackWaitMs <= 0 ? "--ack-wait: " + c.ackWaitMs + " is not above 0 ms"
-                    : "--resends: " + c.resends + " is negative");
+            throw new Cli.UserException(
+                    c.ackWaitMs <= 0
+                            ? "--ack-wait: " + c.ackWaitMs + " is not above 0 ms"
+                            : "--resends: " + c.resends + " is negative");
         }
-        ListenerLink link = new ListenerLink(c.source.open(), null, new DumpTracker(), c.source.dialect(),
-                Duration.ofMillis(c.ackWaitMs), c.resends);
+        ListenerLink link = new ListenerLink(
+                c.source.open(),
+                null,
+                new DumpTracker(),
+                c.source.dialect(),
+                Duration.ofMillis(c.ackWaitMs),
+                c.resends);
         SourceOptions.start(link);
         try {
             long t0 = System.nanoTime();
@@ -110,10 +133,16 @@ public final class ControlCommand implements Runnable {
                 throw new Cli.UserException("CONTROL did not complete: " + e.getMessage(), 1);
             }
             double s = (System.nanoTime() - t0) / 1e9;
-            out.printf("%s, seq %d: %s after %d frame%s%n", r.describe(), o.seq(),
-                    o.linkAcked() ? "base station acknowledged" : "no link ack", o.attempts(), o.attempts() == 1 ? "" : "s");
+            out.printf(
+                    "%s, seq %d: %s after %d frame%s%n",
+                    r.describe(),
+                    o.seq(),
+                    o.linkAcked() ? "base station acknowledged" : "no link ack",
+                    o.attempts(),
+                    o.attempts() == 1 ? "" : "s");
             for (Message.ControlAck a : o.acks()) {
-                out.printf("  CONTROL_ACK from %s: %s%n", PacketSummaries.id(a.node()), ControlOutcome.status(a.status()));
+                out.printf(
+                        "  CONTROL_ACK from %s: %s%n", PacketSummaries.id(a.node()), ControlOutcome.status(a.status()));
             }
             if (o.error() != null) {
                 out.printf("  %s%n", o.error());
@@ -134,12 +163,18 @@ public final class ControlCommand implements Runnable {
         }
     }
 
-    @Command(name = "rf-power", mixinStandardHelpOptions = true,
+    @Command(
+            name = "rf-power",
+            mixinStandardHelpOptions = true,
             description = "Sets the CC1000 RF output power (433 MHz labels; see docs/LISTENER.md).")
     static final class RfPower extends NodeSubcommand {
         @Option(names = "--dbm", paramLabel = "DBM", description = "output power in dBm, one of the table's values")
         Integer dbm;
-        @Option(names = "--pa", paramLabel = "0xNN", converter = PaRegister.class,
+
+        @Option(
+                names = "--pa",
+                paramLabel = "0xNN",
+                converter = PaRegister.class,
                 description = "raw PA_POW register value 0x01..0xFF instead of --dbm")
         Integer pa;
 
@@ -150,9 +185,11 @@ public final class ControlCommand implements Runnable {
                 throw new Cli.UserException("give exactly one of --dbm (" + PaPower.dbmChoices() + ") or --pa 0xNN");
             }
             if (dbm != null) {
-                reg = PaPower.forDbm(dbm).orElseThrow(() -> new Cli.UserException(
-                        dbm + " dBm is not a CC1000 setting we label at 433 MHz; choose one of " + PaPower.dbmChoices()
-                                + " dBm, or give --pa 0xNN")).paPow();
+                reg = PaPower.forDbm(dbm)
+                        .orElseThrow(() -> new Cli.UserException(
+                                dbm + " dBm is not a CC1000 setting we label at 433 MHz; choose one of "
+                                        + PaPower.dbmChoices() + " dBm, or give --pa 0xNN"))
+                        .paPow();
             } else {
                 reg = pa;
             }
@@ -160,7 +197,9 @@ public final class ControlCommand implements Runnable {
         }
     }
 
-    @Command(name = "telemetry-interval", mixinStandardHelpOptions = true,
+    @Command(
+            name = "telemetry-interval",
+            mixinStandardHelpOptions = true,
             description = "Sets how often NetMotes send TELEMETRY.")
     static final class TelemetryInterval extends NodeSubcommand {
         @Option(names = "--seconds", required = true, paramLabel = "S", description = "interval, 1..255 s")
@@ -175,13 +214,24 @@ public final class ControlCommand implements Runnable {
         }
     }
 
-    @Command(name = "nav-reset", mixinStandardHelpOptions = true,
+    @Command(
+            name = "nav-reset",
+            mixinStandardHelpOptions = true,
             description = "Starts a new tracking session on a NavMote at a start position.")
     static final class NavReset extends Subcommand {
-        @Option(names = "--navmote", required = true, paramLabel = "0x80NN", converter = NavMoteId.Converter.class,
+        @Option(
+                names = "--navmote",
+                required = true,
+                paramLabel = "0x80NN",
+                converter = NavMoteId.Converter.class,
                 description = "NavMote address 0x8000..0x80FF, e.g. 0x8001")
         NavMoteId navmote;
-        @Option(names = "--start", required = true, paramLabel = "E,N", converter = EastNorth.Converter.class,
+
+        @Option(
+                names = "--start",
+                required = true,
+                paramLabel = "E,N",
+                converter = EastNorth.Converter.class,
                 description = "start position in metres east,north of the deployment origin, within +-3276.7 m")
         EastNorth start;
 

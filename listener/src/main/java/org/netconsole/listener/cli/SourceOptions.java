@@ -1,14 +1,14 @@
 package org.netconsole.listener.cli;
 
 import java.io.IOException;
-import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.LinkOptions;
-import org.netconsole.link.source.SourceSpec;
-import org.netconsole.link.source.Sources;
-import org.netconsole.link.replay.ReplaySource;
-import org.netconsole.link.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.LinkOptions;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Replays;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
 import org.netconsole.listener.ListenerLink;
 import picocli.CommandLine.Mixin;
 
@@ -40,8 +40,9 @@ public final class SourceOptions {
     /** Opens (not starts) the source; replays run at full speed. */
     ByteSource open() {
         try {
-            return Sources.withReplay(p -> new ReplaySource(Replays.open(p, SourceSpec.DEFAULT_BAUD),
-                    ReplaySource.FULL_SPEED)).open(source.spec());
+            return Sources.withReplay(
+                            p -> new ReplaySource(Replays.open(p, SourceSpec.DEFAULT_BAUD), ReplaySource.FULL_SPEED))
+                    .open(source.spec());
         } catch (IllegalArgumentException | IOException e) {
             throw new Cli.UserException(e.getMessage());
         }

@@ -5,7 +5,6 @@ import java.util.List;
 import java.util.concurrent.Callable;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.InputFile;
-import org.netconsole.link.cli.types.Plural;
 import org.netconsole.link.dump.PacketInput;
 import org.netconsole.link.heard.DumpTracker;
 import org.netconsole.link.heard.StatsFormat;
@@ -16,7 +15,9 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** `listener stats INPUT`: the per-session dump statistics of a listener recording. */
-@Command(name = "stats", mixinStandardHelpOptions = true,
+@Command(
+        name = "stats",
+        mixinStandardHelpOptions = true,
         description = "Per NavMote session: lines offered, acknowledged, retransmitted, and by which NetMote,"
                 + " from a listener capture or JSON Lines dump.")
 public final class StatsCommand implements Callable<Integer> {
@@ -29,8 +30,10 @@ public final class StatsCommand implements Callable<Integer> {
     @Option(names = "--json", description = "print one JSON object")
     boolean json;
 
-    @Option(names = "--lines", description = "print one CSV row per line heard instead: navmote,session,lineSeq,"
-            + "tick,kind,transmissions,sentTo,ackedBy (NetMotes separated by ';', lineSeq unwrapped)")
+    @Option(
+            names = "--lines",
+            description = "print one CSV row per line heard instead: navmote,session,lineSeq,"
+                    + "tick,kind,transmissions,sentTo,ackedBy (NetMotes separated by ';', lineSeq unwrapped)")
     boolean lines;
 
     @Override
@@ -58,8 +61,9 @@ public final class StatsCommand implements Callable<Integer> {
         if (lines) {
             StatsFormat.linesCsv(t, spec.commandLine().getOut());
         } else {
-            spec.commandLine().getOut().print(json ? StatsFormat.json(t, s.gaps()) + System.lineSeparator()
-                    : StatsFormat.text(t));
+            spec.commandLine()
+                    .getOut()
+                    .print(json ? StatsFormat.json(t, s.gaps()) + System.lineSeparator() : StatsFormat.text(t));
         }
         spec.commandLine().getOut().flush();
         return 0;

@@ -29,6 +29,7 @@ import org.netconsole.core.wire.Packet;
 public final class ControlClient {
     /** CONTROL_ACKs cross the backbone; a few hops at tens of ms each fit well within this. */
     public static final Duration DEFAULT_ACK_WAIT = Duration.ofSeconds(2);
+
     public static final int DEFAULT_RESENDS = 2;
     public static final int GROUP = 0x7D;
 
@@ -56,13 +57,23 @@ public final class ControlClient {
         }
     }
 
-    public ControlClient(AckingSender.Transport transport, Dialect dialect, ScheduledExecutorService scheduler,
-                         Duration ackWait, int resends, int firstSeq) {
+    public ControlClient(
+            AckingSender.Transport transport,
+            Dialect dialect,
+            ScheduledExecutorService scheduler,
+            Duration ackWait,
+            int resends,
+            int firstSeq) {
         this(new AckingSender(dialect, transport, scheduler), dialect, scheduler, ackWait, resends, firstSeq);
     }
 
-    ControlClient(AckingSender link, Dialect dialect, ScheduledExecutorService scheduler, Duration ackWait, int resends,
-                  int firstSeq) {
+    ControlClient(
+            AckingSender link,
+            Dialect dialect,
+            ScheduledExecutorService scheduler,
+            Duration ackWait,
+            int resends,
+            int firstSeq) {
         this.link = link;
         this.dialect = dialect;
         this.scheduler = scheduler;
@@ -134,8 +145,10 @@ public final class ControlClient {
             }
             again = p.sends <= resends;
             if (!again) {
-                finish(p, "no CONTROL_ACK from " + org.netconsole.link.dump.PacketSummaries.id(p.request.target())
-                        + " after " + p.sends + " sends, " + millis(ackWait) + " each");
+                finish(
+                        p,
+                        "no CONTROL_ACK from " + org.netconsole.link.dump.PacketSummaries.id(p.request.target())
+                                + " after " + p.sends + " sends, " + millis(ackWait) + " each");
                 return;
             }
         }

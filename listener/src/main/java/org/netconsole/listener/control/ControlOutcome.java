@@ -13,8 +13,8 @@ import org.netconsole.core.msg.Message;
  * @param acks      CONTROL_ACKs received for this seq, in arrival order
  * @param error     why it failed, or null
  */
-public record ControlOutcome(ControlRequest request, int seq, boolean linkAcked, int attempts,
-                             List<Message.ControlAck> acks, String error) {
+public record ControlOutcome(
+        ControlRequest request, int seq, boolean linkAcked, int attempts, List<Message.ControlAck> acks, String error) {
     public ControlOutcome {
         acks = List.copyOf(acks);
     }

@@ -46,7 +46,8 @@ public record ControlRequest(int target, int command, int arg, int xDm, int yDm)
 
     public static ControlRequest navReset(int navmote, int xDm, int yDm) {
         if ((navmote & 0x8000) == 0 && navmote != BROADCAST) {
-            throw new IllegalArgumentException(String.format("NAV_RESET targets a NavMote (0x8000..0x80FF), not %d", navmote));
+            throw new IllegalArgumentException(
+                    String.format("NAV_RESET targets a NavMote (0x8000..0x80FF), not %d", navmote));
         }
         return new ControlRequest(navmote, Message.Control.NAV_RESET, 0, xDm, yDm);
     }

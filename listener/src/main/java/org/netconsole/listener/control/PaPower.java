@@ -14,8 +14,7 @@ import java.util.Optional;
  * shown without a dBm label.
  */
 public final class PaPower {
-    private PaPower() {
-    }
+    private PaPower() {}
 
     /** One register value and its output power. */
     public record Setting(int paPow, int dBm) {
@@ -31,10 +30,21 @@ public final class PaPower {
 
     /** Ascending output power. */
     public static final List<Setting> AT_433_MHZ = List.of(
-            new Setting(0x01, -20), new Setting(0x02, -18), new Setting(0x03, -15), new Setting(0x04, -12),
-            new Setting(0x05, -10), new Setting(0x06, -8), new Setting(0x07, -7), new Setting(0x08, -6),
-            new Setting(0x09, -5), new Setting(0x0A, -4), new Setting(0x0B, -3), new Setting(0x0C, -2),
-            new Setting(0x0E, -1), new Setting(0x0F, 0), new Setting(0xFF, 5));
+            new Setting(0x01, -20),
+            new Setting(0x02, -18),
+            new Setting(0x03, -15),
+            new Setting(0x04, -12),
+            new Setting(0x05, -10),
+            new Setting(0x06, -8),
+            new Setting(0x07, -7),
+            new Setting(0x08, -6),
+            new Setting(0x09, -5),
+            new Setting(0x0A, -4),
+            new Setting(0x0B, -3),
+            new Setting(0x0C, -2),
+            new Setting(0x0E, -1),
+            new Setting(0x0F, 0),
+            new Setting(0xFF, 5));
 
     public static Optional<Setting> forDbm(int dBm) {
         return AT_433_MHZ.stream().filter(s -> s.dBm() == dBm).findFirst();
@@ -49,11 +59,15 @@ public final class PaPower {
         if (paPow < 0) {
             return "unknown";
         }
-        return forRegister(paPow).map(s -> String.format("%+d dBm", s.dBm()))
+        return forRegister(paPow)
+                .map(s -> String.format("%+d dBm", s.dBm()))
                 .orElse(String.format("PA_POW 0x%02X", paPow));
     }
 
     public static String dbmChoices() {
-        return AT_433_MHZ.stream().map(s -> Integer.toString(s.dBm())).reduce((a, b) -> a + ", " + b).orElse("");
+        return AT_433_MHZ.stream()
+                .map(s -> Integer.toString(s.dBm()))
+                .reduce((a, b) -> a + ", " + b)
+                .orElse("");
     }
 }

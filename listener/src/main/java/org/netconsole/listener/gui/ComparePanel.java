@@ -22,13 +22,13 @@ import javax.swing.JTextArea;
 import javax.swing.JTextField;
 import javax.swing.ListSelectionModel;
 import javax.swing.SwingWorker;
-import org.netconsole.toolkit.ColumnTableModel.Column;
-import org.netconsole.toolkit.ListTableModel;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.link.compare.Compare;
 import org.netconsole.link.compare.CompareReport;
 import org.netconsole.link.compare.SessionComparison;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
 
 /**
  * The compare report (the paper's diagnostic) as a panel: pick the listener's and the RelayMote's
@@ -63,7 +63,9 @@ final class ComparePanel extends JPanel {
         c.gridwidth = 2;
         files.add(actions, c);
         add(files, BorderLayout.NORTH);
-        run.addActionListener(e -> compare(Path.of(listenerFile.getText().strip()), Path.of(relayFile.getText().strip())));
+        run.addActionListener(e -> compare(
+                Path.of(listenerFile.getText().strip()),
+                Path.of(relayFile.getText().strip())));
 
         table.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         table.setAutoCreateRowSorter(true);
@@ -98,7 +100,8 @@ final class ComparePanel extends JPanel {
         c.weightx = 0;
         JButton browse = new JButton("Browse\u2026");
         browse.addActionListener(e -> {
-            JFileChooser fc = new JFileChooser(field.getText().isBlank() ? null : Path.of(field.getText()).toFile());
+            JFileChooser fc = new JFileChooser(
+                    field.getText().isBlank() ? null : Path.of(field.getText()).toFile());
             if (fc.showOpenDialog(this) == JFileChooser.APPROVE_OPTION) {
                 field.setText(fc.getSelectedFile().getPath());
             }
@@ -139,8 +142,9 @@ final class ComparePanel extends JPanel {
         long dups = r.sessions().stream().mapToLong(s -> s.duplicates().size()).sum();
         long mism = r.sessions().stream().mapToLong(s -> s.mismatched().size()).sum();
         verdict.setText((r.anyMissing() ? r.totalMissing() + " lines missing" : "Nothing missing")
-                + String.format("  \u00b7  %d duplicated  \u00b7  %d mismatched  \u00b7  %d session%s", dups, mism,
-                r.sessions().size(), r.sessions().size() == 1 ? "" : "s"));
+                + String.format(
+                        "  \u00b7  %d duplicated  \u00b7  %d mismatched  \u00b7  %d session%s",
+                        dups, mism, r.sessions().size(), r.sessions().size() == 1 ? "" : "s"));
         if (!r.sessions().isEmpty()) {
             table.setRowSelectionInterval(0, 0);
         }
@@ -156,15 +160,24 @@ final class ComparePanel extends JPanel {
         StringBuilder b = new StringBuilder();
         b.append("Missing: ").append(ranges(s.missing())).append('\n');
         if (s.missingInferred() > 0) {
-            b.append("  (").append(s.missingInferred()).append(" with no ack heard: the NavMote was heard moving on past them)\n");
+            b.append("  (")
+                    .append(s.missingInferred())
+                    .append(" with no ack heard: the NavMote was heard moving on past them)\n");
         }
         b.append("Duplicated: ").append(list(s.duplicates())).append('\n');
         b.append("Mismatched: ").append(list(s.mismatched())).append('\n');
-        s.mismatches().stream().limit(20).forEach(m -> b.append(String.format("  line %d sent %s%n       got  %s from %s%n",
-                m.seq(), m.sent(), String.join(", ", m.received()), m.origins())));
+        s.mismatches().stream()
+                .limit(20)
+                .forEach(m -> b.append(String.format(
+                        "  line %d sent %s%n       got  %s from %s%n",
+                        m.seq(), m.sent(), String.join(", ", m.received()), m.origins())));
         b.append("Not heard by the listener: ").append(ranges(s.unheard())).append('\n');
-        b.append("Offered, no ack heard, not received: ").append(ranges(s.notAcknowledged())).append('\n');
-        b.append("Unverified (NAV_DUMP not heard): ").append(ranges(s.unverified())).append("\n");
+        b.append("Offered, no ack heard, not received: ")
+                .append(ranges(s.notAcknowledged()))
+                .append('\n');
+        b.append("Unverified (NAV_DUMP not heard): ")
+                .append(ranges(s.unverified()))
+                .append("\n");
         details.setText(b.toString());
         details.setCaretPosition(0);
     }
@@ -173,8 +186,9 @@ final class ComparePanel extends JPanel {
         if (rs.isEmpty()) {
             return "none";
         }
-        return SeqRange.total(rs) + " lines: " + rs.stream().limit(40).map(SeqRange::toString)
-                .collect(Collectors.joining(", ")) + (rs.size() > 40 ? ", \u2026" : "");
+        return SeqRange.total(rs) + " lines: "
+                + rs.stream().limit(40).map(SeqRange::toString).collect(Collectors.joining(", "))
+                + (rs.size() > 40 ? ", \u2026" : "");
     }
 
     private static String list(List<Long> v) {
@@ -203,7 +217,10 @@ final class ComparePanel extends JPanel {
                 Column.of("acked", Long.class, e -> e.getValue().acknowledged()),
                 Column.of("exfiltrated", Long.class, e -> e.getValue().exfiltrated()),
                 Column.of("missing", Long.class, e -> e.getValue().missing()),
-                Column.text("missing lines", e -> e.getValue().missingRanges().stream().map(SeqRange::toString)
-                        .collect(Collectors.joining(", "))));
+                Column.text(
+                        "missing lines",
+                        e -> e.getValue().missingRanges().stream()
+                                .map(SeqRange::toString)
+                                .collect(Collectors.joining(", "))));
     }
 }

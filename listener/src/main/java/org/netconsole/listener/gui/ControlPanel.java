@@ -23,13 +23,13 @@ import javax.swing.JSpinner;
 import javax.swing.JTextArea;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.link.heard.NetMoteActivity;
 import org.netconsole.listener.ListenerLink;
 import org.netconsole.listener.control.ControlOutcome;
 import org.netconsole.listener.control.ControlRequest;
 import org.netconsole.listener.control.PaPower;
-import org.netconsole.link.heard.NetMoteActivity;
 
 /**
  * The controls beside the NetMote map: restart, RF power, telemetry interval for the selected
@@ -43,7 +43,8 @@ final class ControlPanel extends JPanel {
     private final JLabel target = new JLabel("no NetMote selected");
     private final JLabel detail = new JLabel(" ");
     private final JCheckBox all = new JCheckBox("All NetMotes (broadcast 0xFFFF)");
-    private final JComboBox<PaPower.Setting> power = new JComboBox<>(PaPower.AT_433_MHZ.toArray(new PaPower.Setting[0]));
+    private final JComboBox<PaPower.Setting> power =
+            new JComboBox<>(PaPower.AT_433_MHZ.toArray(new PaPower.Setting[0]));
     private final JSpinner interval = new JSpinner(new SpinnerNumberModel(10, 1, 255, 1));
     private final JComboBox<String> navmote = new JComboBox<>();
     private final JSpinner startE = new JSpinner(new SpinnerNumberModel(0.0, -3276.7, 3276.7, 0.5));
@@ -62,7 +63,8 @@ final class ControlPanel extends JPanel {
         c.anchor = GridBagConstraints.WEST;
         c.fill = GridBagConstraints.HORIZONTAL;
         int y = 0;
-        target.setFont(target.getFont().deriveFont(java.awt.Font.BOLD, target.getFont().getSize2D() + 2f));
+        target.setFont(
+                target.getFont().deriveFont(java.awt.Font.BOLD, target.getFont().getSize2D() + 2f));
         add(form, c, 0, y++, 3, target);
         add(form, c, 0, y++, 3, detail);
         add(form, c, 0, y++, 3, all);
@@ -71,13 +73,14 @@ final class ControlPanel extends JPanel {
         add(form, c, 0, y, 1, new JLabel("Restart"));
         add(form, c, 2, y++, 1, restart);
         JButton setPower = new JButton("Set");
-        setPower.addActionListener(e -> sendToTarget(t -> ControlRequest.rfPower(t,
-                ((PaPower.Setting) power.getSelectedItem()).paPow())));
+        setPower.addActionListener(e ->
+                sendToTarget(t -> ControlRequest.rfPower(t, ((PaPower.Setting) power.getSelectedItem()).paPow())));
         add(form, c, 0, y, 1, new JLabel("RF power (433 MHz)"));
         add(form, c, 1, y, 1, power);
         add(form, c, 2, y++, 1, setPower);
         JButton setInterval = new JButton("Set");
-        setInterval.addActionListener(e -> sendToTarget(t -> ControlRequest.telemetryInterval(t, (Integer) interval.getValue())));
+        setInterval.addActionListener(
+                e -> sendToTarget(t -> ControlRequest.telemetryInterval(t, (Integer) interval.getValue())));
         add(form, c, 0, y, 1, new JLabel("Telemetry interval (s)"));
         add(form, c, 1, y, 1, interval);
         add(form, c, 2, y++, 1, setInterval);
@@ -128,17 +131,22 @@ final class ControlPanel extends JPanel {
             detail.setText("Click a NetMote on the map, or tick All NetMotes.");
         } else {
             target.setText("NetMote " + id);
-            detail.setText(String.format("<html>grid col %d, row %d  |  RF %s<br>%s</html>", id / 100, id % 100,
-                    a == null ? "unknown" : PaPower.describe(a.rfPower()), a == null ? "not heard yet"
-                            : "last heard " + when(a) + ": " + a.lastActivity()));
+            detail.setText(String.format(
+                    "<html>grid col %d, row %d  |  RF %s<br>%s</html>",
+                    id / 100,
+                    id % 100,
+                    a == null ? "unknown" : PaPower.describe(a.rfPower()),
+                    a == null ? "not heard yet" : "last heard " + when(a) + ": " + a.lastActivity()));
         }
     }
 
     /** Wall-clock time for live data; the byte offset for a capture, which carries no time. */
     static String when(NetMoteActivity a) {
         if (a.lastHeardMicros() > 0) {
-            return java.time.Instant.ofEpochMilli(a.lastHeardMicros() / 1000).atZone(java.time.ZoneId.systemDefault())
-                    .toLocalTime().format(HMS);
+            return java.time.Instant.ofEpochMilli(a.lastHeardMicros() / 1000)
+                    .atZone(java.time.ZoneId.systemDefault())
+                    .toLocalTime()
+                    .format(HMS);
         }
         return String.format("at byte %,d", a.lastOffset());
     }
@@ -176,8 +184,8 @@ final class ControlPanel extends JPanel {
             return;
         }
         try {
-            send(ControlRequest.navReset(id, (int) Math.round((Double) startE.getValue() * 10),
-                    (int) Math.round((Double) startN.getValue() * 10)));
+            send(ControlRequest.navReset(id, (int) Math.round((Double) startE.getValue() * 10), (int)
+                    Math.round((Double) startN.getValue() * 10)));
         } catch (IllegalArgumentException e) {
             append(e.getMessage());
         }
@@ -190,28 +198,39 @@ final class ControlPanel extends JPanel {
             return;
         }
         if (r.isBroadcast()) {
-            int ok = JOptionPane.showConfirmDialog(this, "Send " + r.describe() + "?\nEvery mote that hears it will act on it.",
-                    "Broadcast command", JOptionPane.OK_CANCEL_OPTION, JOptionPane.WARNING_MESSAGE);
+            int ok = JOptionPane.showConfirmDialog(
+                    this,
+                    "Send " + r.describe() + "?\nEvery mote that hears it will act on it.",
+                    "Broadcast command",
+                    JOptionPane.OK_CANCEL_OPTION,
+                    JOptionPane.WARNING_MESSAGE);
             if (ok != JOptionPane.OK_OPTION) {
                 append("Cancelled: " + r.describe());
                 return;
             }
         }
         append("Sending " + r.describe() + " ...");
-        l.control().send(r).whenComplete((o, ex) -> SwingUtilities.invokeLater(() -> {
-            if (ex != null) {
-                append("  failed: " + ex.getMessage());
-                return;
-            }
-            report(l, o);
-        }));
+        l.control()
+                .send(r)
+                .whenComplete((o, ex) -> SwingUtilities.invokeLater(() -> {
+                    if (ex != null) {
+                        append("  failed: " + ex.getMessage());
+                        return;
+                    }
+                    report(l, o);
+                }));
     }
 
     private void report(ListenerLink l, ControlOutcome o) {
-        StringBuilder b = new StringBuilder(String.format("  seq %d: %s, %d frame%s", o.seq(),
-                o.linkAcked() ? "base station ack" : "no base station ack", o.attempts(), o.attempts() == 1 ? "" : "s"));
+        StringBuilder b = new StringBuilder(String.format(
+                "  seq %d: %s, %d frame%s",
+                o.seq(),
+                o.linkAcked() ? "base station ack" : "no base station ack",
+                o.attempts(),
+                o.attempts() == 1 ? "" : "s"));
         for (Message.ControlAck a : o.acks()) {
-            b.append(String.format("%n  CONTROL_ACK from %s: %s", PacketSummaries.id(a.node()), ControlOutcome.status(a.status())));
+            b.append(String.format(
+                    "%n  CONTROL_ACK from %s: %s", PacketSummaries.id(a.node()), ControlOutcome.status(a.status())));
             if (o.request().command() == Message.Control.SET_RF_POWER && a.status() == Message.ControlAck.OK) {
                 l.tracker().noteRfPower(a.node(), o.request().arg());
             }

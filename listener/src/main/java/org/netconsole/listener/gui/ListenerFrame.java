@@ -23,18 +23,18 @@ import javax.swing.JToolBar;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import javax.swing.Timer;
-import org.netconsole.link.record.SessionRecorder;
-import org.netconsole.link.source.SerialPorts;
-import org.netconsole.link.source.SourceSpec;
-import org.netconsole.link.source.Sources;
-import org.netconsole.link.replay.ReplaySource;
-import org.netconsole.link.replay.Replays;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
-import org.netconsole.listener.ListenerLink;
 import org.netconsole.link.heard.DumpTracker;
 import org.netconsole.link.heard.SessionStats;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Replays;
+import org.netconsole.link.source.SerialPorts;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import org.netconsole.listener.ListenerLink;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
 
@@ -212,9 +212,11 @@ public final class ListenerFrame extends JFrame {
         new SwingWorker<ListenerLink, Void>() {
             @Override
             protected ListenerLink doInBackground() throws Exception {
-                ByteSource src = Sources.withReplay(p -> new ReplaySource(Replays.open(p, SourceSpec.DEFAULT_BAUD),
-                        ReplaySource.FULL_SPEED)).open(parsed);
-                SessionRecorder rec = parsed instanceof SourceSpec.Replay ? null : SessionRecorder.inNewFolder(recordBase);
+                ByteSource src = Sources.withReplay(p ->
+                                new ReplaySource(Replays.open(p, SourceSpec.DEFAULT_BAUD), ReplaySource.FULL_SPEED))
+                        .open(parsed);
+                SessionRecorder rec =
+                        parsed instanceof SourceSpec.Replay ? null : SessionRecorder.inNewFolder(recordBase);
                 ListenerLink l = new ListenerLink(src, rec, t);
                 l.addPacketListener(packets::offer);
                 l.addStatusListener(s -> SwingUtilities.invokeLater(() -> showStatus(s.state(), s.message())));
@@ -234,8 +236,10 @@ public final class ListenerFrame extends JFrame {
                     link = get();
                     connect.setText("Disconnect");
                     tabs.requestFocusInWindow();
-                    recording.setText(link.recorder() == null ? "replay (not recorded again)"
-                            : "rec: " + link.recorder().folder());
+                    recording.setText(
+                            link.recorder() == null
+                                    ? "replay (not recorded again)"
+                                    : "rec: " + link.recorder().folder());
                     if (link.status() == null) {
                         showStatus(SourceStatus.State.CONNECTED, link.source().describe());
                     }
@@ -267,7 +271,9 @@ public final class ListenerFrame extends JFrame {
         }
         connect.setText("Connect");
         connect.setEnabled(false);
-        showStatus(SourceStatus.State.DISCONNECTED, "disconnecting from " + l.source().describe());
+        showStatus(
+                SourceStatus.State.DISCONNECTED,
+                "disconnecting from " + l.source().describe());
         new SwingWorker<Void, Void>() {
             @Override
             protected Void doInBackground() {
@@ -278,7 +284,9 @@ public final class ListenerFrame extends JFrame {
             @Override
             protected void done() {
                 connect.setEnabled(true);
-                showStatus(SourceStatus.State.DISCONNECTED, "disconnected from " + l.source().describe());
+                showStatus(
+                        SourceStatus.State.DISCONNECTED,
+                        "disconnected from " + l.source().describe());
                 if (then != null) {
                     then.run();
                 }
@@ -288,12 +296,13 @@ public final class ListenerFrame extends JFrame {
 
     private void showStatus(SourceStatus.State s, String message) {
         statusText.setText(message);
-        statusDot.setForeground(switch (s) {
-            case CONNECTED -> new Color(0x1E8449);
-            case CONNECTING, RECONNECTING -> new Color(0xD68910);
-            case FAILED -> new Color(0xC0392B);
-            default -> Color.GRAY;
-        });
+        statusDot.setForeground(
+                switch (s) {
+                    case CONNECTED -> new Color(0x1E8449);
+                    case CONNECTING, RECONNECTING -> new Color(0xD68910);
+                    case FAILED -> new Color(0xC0392B);
+                    default -> Color.GRAY;
+                });
     }
 
     /** EDT: whether the views show everything collected so far (a test waits on it before a picture). */
@@ -319,16 +328,23 @@ public final class ListenerFrame extends JFrame {
                 SessionStats sel = st.get(row);
                 if (tabs.getSelectedIndex() == 1) {
                     // the per-line view costs a copy of the session's lines: only while it is visible
-                    strip.set(String.format("NavMote %s session %d: %,d lines offered, %,d acknowledged",
-                            org.netconsole.link.dump.PacketSummaries.id(sel.key().navmote()), sel.key().session(),
-                            sel.offered(), sel.acknowledged()), t.lines().get(sel.key()));
+                    strip.set(
+                            String.format(
+                                    "NavMote %s session %d: %,d lines offered, %,d acknowledged",
+                                    org.netconsole.link.dump.PacketSummaries.id(
+                                            sel.key().navmote()),
+                                    sel.key().session(),
+                                    sel.offered(),
+                                    sel.acknowledged()),
+                            t.lines().get(sel.key()));
                 }
             }
             map.setNodes(t.netmotes());
             if (map.selected() >= 0) {
                 controls.select(map.selected(), map.activity(map.selected()));
             }
-            controls.setNavMotes(List.copyOf(new TreeSet<>(st.stream().map(s -> s.key().navmote()).toList())));
+            controls.setNavMotes(List.copyOf(
+                    new TreeSet<>(st.stream().map(s -> s.key().navmote()).toList())));
             // last: re-selecting the session row above resets it (the selection listener), and every
             // tick would rebuild the views again
             shownChanges = ch;
@@ -342,22 +358,30 @@ public final class ListenerFrame extends JFrame {
                 offered += s.offered();
                 acked += s.acknowledged();
             }
-            counters.setText(String.format("%,d bytes  |  %,d packets  |  CRC errors %d  |  lines offered %,d, acknowledged %,d",
+            counters.setText(String.format(
+                    "%,d bytes  |  %,d packets  |  CRC errors %d  |  lines offered %,d, acknowledged %,d",
                     c.bytes(), t.packets(), c.crcErrors(), offered, acked));
             if (l.recorder() != null) {
                 // a recording that failed once stays marked: its hole is permanent
                 org.netconsole.link.record.RecorderHealth h = l.recorder().health();
                 recording.setText(h.ok() ? "rec: " + l.recorder().folder() : h.line());
-                recording.setForeground(h.ok() ? null : h.state() == org.netconsole.link.record.RecorderHealth.State.FAILING
-                        ? new Color(0xC62828) : new Color(0xB26A00));
+                recording.setForeground(
+                        h.ok()
+                                ? null
+                                : h.state() == org.netconsole.link.record.RecorderHealth.State.FAILING
+                                        ? new Color(0xC62828)
+                                        : new Color(0xB26A00));
             }
         }
     }
 
     private JTable findSessionTable() {
         java.awt.Component c = tabs.getComponentAt(1);
-        return c instanceof JSplitPane sp && sp.getTopComponent() instanceof JScrollPane scroll
-                && scroll.getViewport().getView() instanceof JTable table ? table : null;
+        return c instanceof JSplitPane sp
+                        && sp.getTopComponent() instanceof JScrollPane scroll
+                        && scroll.getViewport().getView() instanceof JTable table
+                ? table
+                : null;
     }
 
     private List<SessionStats> sessions() {

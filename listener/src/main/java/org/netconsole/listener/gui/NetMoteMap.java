@@ -20,8 +20,8 @@ import java.util.Map;
 import java.util.function.IntConsumer;
 import javax.swing.JComponent;
 import javax.swing.UIManager;
-import org.netconsole.listener.control.PaPower;
 import org.netconsole.link.heard.NetMoteActivity;
+import org.netconsole.listener.control.PaPower;
 import org.netconsole.listener.map.Deployment;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.PixelTransform;
@@ -111,7 +111,8 @@ final class NetMoteMap extends JComponent {
 
     /** Where NetMote {@code id} is drawn now, in pixels. */
     java.awt.Point screen(int id) {
-        return new java.awt.Point((int) Math.round(sx(deployment.east(id))), (int) Math.round(sy(deployment.north(id))));
+        return new java.awt.Point(
+                (int) Math.round(sx(deployment.east(id))), (int) Math.round(sy(deployment.north(id))));
     }
 
     private double sx(double east) {
@@ -129,8 +130,12 @@ final class NetMoteMap extends JComponent {
             return PanZoom.TOOLTIP;
         }
         NetMoteActivity a = nodes.get(id);
-        return String.format("<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>", id, id / 100,
-                id % 100, a == null ? "not heard" : "last heard " + ControlPanel.when(a) + ": " + a.lastActivity(),
+        return String.format(
+                "<html><b>NetMote %d</b> (col %d, row %d)<br>%s<br>RF power %s</html>",
+                id,
+                id / 100,
+                id % 100,
+                a == null ? "not heard" : "last heard " + ControlPanel.when(a) + ": " + a.lastActivity(),
                 a == null ? "unknown" : PaPower.describe(a.rfPower()));
     }
 
@@ -234,7 +239,9 @@ final class NetMoteMap extends JComponent {
         for (double e = deployment.originEast() + Math.floor((e0 - deployment.originEast()) / s) * s; e <= e1; e += s) {
             g.drawLine((int) Math.round(sx(e)), 0, (int) Math.round(sx(e)), getHeight());
         }
-        for (double n = deployment.originNorth() + Math.floor((n0 - deployment.originNorth()) / s) * s; n <= n1; n += s) {
+        for (double n = deployment.originNorth() + Math.floor((n0 - deployment.originNorth()) / s) * s;
+                n <= n1;
+                n += s) {
             g.drawLine(0, (int) Math.round(sy(n)), getWidth(), (int) Math.round(sy(n)));
         }
     }
@@ -242,8 +249,11 @@ final class NetMoteMap extends JComponent {
     private void drawNode(Graphics2D g, int id, NetMoteActivity a, Font base, Font small, Color fg) {
         double x = sx(deployment.east(id));
         double y = sy(deployment.north(id));
-        Color c = a == null ? OTHER : a.lastActivity().startsWith("exfil") ? EXFIL
-                : a.linesStored() > 0 || a.lastActivity().startsWith("receiving") ? STORING : OTHER;
+        Color c = a == null
+                ? OTHER
+                : a.lastActivity().startsWith("exfil")
+                        ? EXFIL
+                        : a.linesStored() > 0 || a.lastActivity().startsWith("receiving") ? STORING : OTHER;
         Ellipse2D dot = new Ellipse2D.Double(x - R, y - R, 2 * R, 2 * R);
         if (id == selected) {
             g.setColor(new Color(c.getRed(), c.getGreen(), c.getBlue(), 60));
@@ -258,8 +268,11 @@ final class NetMoteMap extends JComponent {
             g.fill(dot);
         }
         // short labels so neighbours stay readable; the tooltip and the side panel say more
-        String[] text = {Integer.toString(id), a == null ? "not heard" : "RF " + (a.rfPower() < 0 ? "?" : PaPower.describe(a.rfPower())),
-                a != null && a.linesStored() > 0 ? String.format("%,d lines", a.linesStored()) : null};
+        String[] text = {
+            Integer.toString(id),
+            a == null ? "not heard" : "RF " + (a.rfPower() < 0 ? "?" : PaPower.describe(a.rfPower())),
+            a != null && a.linesStored() > 0 ? String.format("%,d lines", a.linesStored()) : null
+        };
         Font[] fonts = {base.deriveFont(Font.BOLD), small, small};
         Color[] colors = {fg, OTHER.darker(), OTHER.darker()};
         double cellPx = deployment.spacing() * vp.scale();
@@ -287,8 +300,13 @@ final class NetMoteMap extends JComponent {
             float tx = (float) (x - fm.stringWidth(text[i]) / 2.0);
             if (map != null && bg != null) {
                 g.setColor(new Color(bg.getRed(), bg.getGreen(), bg.getBlue(), 200));
-                g.fillRoundRect((int) tx - 3, (int) (top + i * lh - fm.getAscent()), fm.stringWidth(text[i]) + 6,
-                        fm.getAscent() + fm.getDescent(), 6, 6);
+                g.fillRoundRect(
+                        (int) tx - 3,
+                        (int) (top + i * lh - fm.getAscent()),
+                        fm.stringWidth(text[i]) + 6,
+                        fm.getAscent() + fm.getDescent(),
+                        6,
+                        6);
             }
             g.setColor(colors[i]);
             g.drawString(text[i], tx, top + i * lh);

@@ -4,10 +4,10 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import org.netconsole.toolkit.ColumnTableModel;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel;
 
 /**
  * The live packet list: the reader thread {@link #offer}s packets, the EDT {@link #drain}s them in
@@ -16,12 +16,10 @@ import org.netconsole.core.msg.ReceivedPacket;
 final class PacketTableModel extends ColumnTableModel<PacketTableModel.Row> {
     static final int CAPACITY = 5000;
 
-    record Row(long n, long offset, String type, String dest, String summary) {
-    }
+    record Row(long n, long offset, String type, String dest, String summary) {}
 
     /** A row as the reader thread formats it, before the EDT numbers it. */
-    private record Pending(long offset, String type, String dest, String summary) {
-    }
+    private record Pending(long offset, String type, String dest, String summary) {}
 
     private final ConcurrentLinkedQueue<Pending> incoming = new ConcurrentLinkedQueue<>();
     private final ArrayDeque<Row> rows = new ArrayDeque<>();
@@ -43,8 +41,11 @@ final class PacketTableModel extends ColumnTableModel<PacketTableModel.Row> {
      */
     void offer(ReceivedPacket p) {
         Message m = p.message();
-        String type = m.typeName() != null ? m.typeName()
-                : m instanceof Message.Malformed ? "malformed" : String.format("AM 0x%02X", p.packet().am());
+        String type = m.typeName() != null
+                ? m.typeName()
+                : m instanceof Message.Malformed
+                        ? "malformed"
+                        : String.format("AM 0x%02X", p.packet().am());
         incoming.add(new Pending(p.offset(), type, PacketSummaries.id(p.packet().dest()), PacketSummaries.summary(m)));
     }
 

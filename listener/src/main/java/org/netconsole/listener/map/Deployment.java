@@ -64,9 +64,15 @@ public record Deployment(double originEast, double originNorth, double spacing, 
             for (JsonNode id : n.path("netmotes")) {
                 ids.add(id.asInt());
             }
-            Path map = n.hasNonNull("map") ? file.toAbsolutePath().getParent().resolve(n.get("map").asText()) : null;
-            return new Deployment(origin.path("east").asDouble(0), origin.path("north").asDouble(0),
-                    n.path("spacing").asDouble(DEFAULT_SPACING_M), ids, map);
+            Path map = n.hasNonNull("map")
+                    ? file.toAbsolutePath().getParent().resolve(n.get("map").asText())
+                    : null;
+            return new Deployment(
+                    origin.path("east").asDouble(0),
+                    origin.path("north").asDouble(0),
+                    n.path("spacing").asDouble(DEFAULT_SPACING_M),
+                    ids,
+                    map);
         } catch (IllegalArgumentException e) {
             throw new BadInputException(file + ": " + e.getMessage());
         }

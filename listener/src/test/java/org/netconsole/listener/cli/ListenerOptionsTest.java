@@ -23,20 +23,35 @@ class ListenerOptionsTest {
     void controlValuesNameTheirOption() {
         refused(cli("control", "restart", "--node", "abc", "--source", SOURCE), "restart: --node: ", "'abc'", "all");
         refused(cli("control", "restart", "--node", "12000", "--source", SOURCE), "restart: --node: ", "0..9999");
-        refused(cli("control", "nav-reset", "--navmote", "8001", "--start", "0,0", "--source", SOURCE),
-                "nav-reset: --navmote: ", "did you mean 0x8001?");
-        refused(cli("control", "nav-reset", "--navmote", "0x8001", "--start", "1;2", "--source", SOURCE),
-                "nav-reset: --start: ", "E,N");
-        refused(cli("control", "nav-reset", "--navmote", "0x8001", "--start", "4000,0", "--source", SOURCE),
-                "nav-reset: --start: ", "3276.7 m");
-        refused(cli("control", "rf-power", "--node", "101", "--pa", "0x100", "--source", SOURCE), "rf-power: --pa: ",
-                "0x100", "0x01..0xFF");
-        refused(cli("control", "restart", "--node", "101", "--ack-wait", "0", "--source", SOURCE),
-                "restart: --ack-wait: ", "0");
-        refused(cli("control", "restart", "--node", "101", "--resends", "-1", "--source", SOURCE),
-                "restart: --resends: ", "-1");
-        refused(cli("control", "restart", "--node", "101", "--dialect", "tinyos9", "--source", SOURCE),
-                "restart: --dialect: ", "tinyos9");
+        refused(
+                cli("control", "nav-reset", "--navmote", "8001", "--start", "0,0", "--source", SOURCE),
+                "nav-reset: --navmote: ",
+                "did you mean 0x8001?");
+        refused(
+                cli("control", "nav-reset", "--navmote", "0x8001", "--start", "1;2", "--source", SOURCE),
+                "nav-reset: --start: ",
+                "E,N");
+        refused(
+                cli("control", "nav-reset", "--navmote", "0x8001", "--start", "4000,0", "--source", SOURCE),
+                "nav-reset: --start: ",
+                "3276.7 m");
+        refused(
+                cli("control", "rf-power", "--node", "101", "--pa", "0x100", "--source", SOURCE),
+                "rf-power: --pa: ",
+                "0x100",
+                "0x01..0xFF");
+        refused(
+                cli("control", "restart", "--node", "101", "--ack-wait", "0", "--source", SOURCE),
+                "restart: --ack-wait: ",
+                "0");
+        refused(
+                cli("control", "restart", "--node", "101", "--resends", "-1", "--source", SOURCE),
+                "restart: --resends: ",
+                "-1");
+        refused(
+                cli("control", "restart", "--node", "101", "--dialect", "tinyos9", "--source", SOURCE),
+                "restart: --dialect: ",
+                "tinyos9");
         refused(cli("control", "restart", "--node", "101", "--source", "bogus@x"), "restart: --source: ", "bogus");
     }
 
@@ -53,6 +68,8 @@ class ListenerOptionsTest {
     void inputFilesAreNamedWithTheReason() {
         refused(cli("stats", "/nonexistent/netconsole.uart"), "stats: /nonexistent/netconsole.uart: no such file");
         refused(cli("compare", "/", "/nonexistent"), "compare: /: is a directory, not a file");
-        refused(cli("--deployment", "/nonexistent/dep.json"), "listener: --deployment: /nonexistent/dep.json: no such file");
+        refused(
+                cli("--deployment", "/nonexistent/dep.json"),
+                "listener: --deployment: /nonexistent/dep.json: no such file");
     }
 }

@@ -3,15 +3,11 @@ package org.netconsole.listener.compare;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.netconsole.listener.ListenerCli.cli;
 
-import org.netconsole.link.compare.Compare;
-import org.netconsole.link.compare.CompareReport;
-import org.netconsole.link.compare.SessionComparison;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.ByteArrayOutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
 import org.junit.jupiter.api.Test;
@@ -23,6 +19,9 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.compare.SessionComparison;
 import org.netconsole.listener.ListenerCli.Run;
 import org.netconsole.listener.field.ProtocolField;
 
@@ -115,13 +114,19 @@ class CompareTest {
         Air r = exfilAll(new Air(), 101, 0, 9);
         exfilAll(r, 101, 20, 49); // 10..19 lost on 101
         exfilAll(r, 102, 50, 94); // 95..99 lost on 102
-        Run run = cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(), "--json");
+        Run run = cli(
+                "compare",
+                l.write(dir.resolve("l")).toString(),
+                r.write(dir.resolve("r")).toString(),
+                "--json");
         assertThat(run.exit()).isEqualTo(1);
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("missing").toString()).isEqualTo("[[10,19],[95,99]]");
         assertThat(s.get("byNetMote").get("101").get("missing").asLong()).isEqualTo(10);
-        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString()).isEqualTo("[[10,19]]");
-        assertThat(s.get("byNetMote").get("102").get("missingRanges").toString()).isEqualTo("[[95,99]]");
+        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString())
+                .isEqualTo("[[10,19]]");
+        assertThat(s.get("byNetMote").get("102").get("missingRanges").toString())
+                .isEqualTo("[[95,99]]");
         assertThat(json(run).get("exitStatus").asInt()).isEqualTo(1);
     }
 
@@ -130,14 +135,22 @@ class CompareTest {
         Air l = new Air();
         dumpAll(l, 101, 0, 4);
         // line 5: stored by 101, ack lost for the NavMote (the listener heard it), sent again to 102
-        l.dump(101, 5, line(5)).ack(101, 5).dump(101, 5, line(5)).dump(102, 5, line(5)).ack(102, 5);
+        l.dump(101, 5, line(5))
+                .ack(101, 5)
+                .dump(101, 5, line(5))
+                .dump(102, 5, line(5))
+                .ack(102, 5);
         // line 6: the NavMote sent it twice to 101 (first ack lost), 101 stored it once
         l.dump(101, 6, line(6)).ack(101, 6).dump(101, 6, line(6)).ack(101, 6);
         dumpAll(l, 102, 7, 9);
         Air r = exfilAll(new Air(), 101, 0, 6);
         r.exfil(102, 5, line(5)); // the second copy of line 5, from 102
         exfilAll(r, 102, 7, 9);
-        Run run = cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(), "--json");
+        Run run = cli(
+                "compare",
+                l.write(dir.resolve("l")).toString(),
+                r.write(dir.resolve("r")).toString(),
+                "--json");
         assertThat(run.exit()).isZero();
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("duplicates").toString()).isEqualTo("[5]");
@@ -149,7 +162,8 @@ class CompareTest {
         assertThat(st.get("ackedByNetMote").get("101").asLong()).isEqualTo(7);
         assertThat(st.get("ackedByNetMote").get("102").asLong()).isEqualTo(4);
         Run perLine = cli("stats", dir.resolve("l").toString(), "--lines");
-        assertThat(perLine.out().lines()).contains("0x8001,2,5,35,M,3,101;101;102,101;102", "0x8001,2,6,42,M,2,101;101,101");
+        assertThat(perLine.out().lines())
+                .contains("0x8001,2,5,35,M,3,101;101;102,101;102", "0x8001,2,6,42,M,2,101;101,101");
     }
 
     @Test
@@ -158,7 +172,11 @@ class CompareTest {
         Air r = exfilAll(new Air(), 101, 0, 19);
         Line bad = new Line.Sample(Line.SampleKind.MAX, 7 * 12, 1, 2, 1100 ^ 0x40, 3, 4, 12);
         r.exfil(101, 12, bad); // a second, corrupted copy of line 12
-        Run run = cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(), "--json");
+        Run run = cli(
+                "compare",
+                l.write(dir.resolve("l")).toString(),
+                r.write(dir.resolve("r")).toString(),
+                "--json");
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("mismatched").toString()).isEqualTo("[12]");
         assertThat(s.get("duplicates").toString()).isEqualTo("[12]");
@@ -175,7 +193,11 @@ class CompareTest {
         Air r = new Air();
         exfilAll(r, 101, 65536 + 10, last); // the NetMote after the wrap arrives first
         exfilAll(r, 101, 0, 65530);
-        Run run = cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(), "--json");
+        Run run = cli(
+                "compare",
+                l.write(dir.resolve("l")).toString(),
+                r.write(dir.resolve("r")).toString(),
+                "--json");
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("missing").toString()).isEqualTo("[[65531,65545]]");
         assertThat(s.get("downloaded").asLong()).isEqualTo(last + 1);
@@ -188,7 +210,11 @@ class CompareTest {
         dumpAll(l, 101, 0, 9);
         dumpAll(l, 101, 15, 19); // the listener heard nothing of 10..14
         Air r = exfilAll(new Air(), 101, 0, 19);
-        Run run = cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(), "--json");
+        Run run = cli(
+                "compare",
+                l.write(dir.resolve("l")).toString(),
+                r.write(dir.resolve("r")).toString(),
+                "--json");
         JsonNode s = json(run).get("sessions").get(0);
         assertThat(s.get("missing")).isEmpty();
         assertThat(s.get("unheard").toString()).isEqualTo("[[10,14]]");
@@ -202,22 +228,41 @@ class CompareTest {
         // line 9's ack was not heard, but the NavMote did not send it again: it got the ack
         Air l = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9));
         Air r = exfilAll(new Air(), 101, 0, 8);
-        JsonNode s = json(cli("compare", l.write(dir.resolve("l")).toString(), r.write(dir.resolve("r")).toString(),
-                "--json")).get("sessions").get(0);
+        JsonNode s = json(cli(
+                        "compare",
+                        l.write(dir.resolve("l")).toString(),
+                        r.write(dir.resolve("r")).toString(),
+                        "--json"))
+                .get("sessions")
+                .get(0);
         assertThat(s.get("missing").toString()).isEqualTo("[[9,9]]");
-        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString()).isEqualTo("[[9,9]]");
+        assertThat(s.get("byNetMote").get("101").get("missingRanges").toString())
+                .isEqualTo("[[9,9]]");
 
         // sent three times without an ack: still on the NavMote
-        Air l2 = dumpAll(new Air(), 101, 0, 8).dump(101, 9, line(9)).dump(101, 9, line(9)).dump(101, 9, line(9));
-        JsonNode s2 = json(cli("compare", l2.write(dir.resolve("l2")).toString(), dir.resolve("r").toString(),
-                "--json")).get("sessions").get(0);
+        Air l2 = dumpAll(new Air(), 101, 0, 8)
+                .dump(101, 9, line(9))
+                .dump(101, 9, line(9))
+                .dump(101, 9, line(9));
+        JsonNode s2 = json(cli(
+                        "compare",
+                        l2.write(dir.resolve("l2")).toString(),
+                        dir.resolve("r").toString(),
+                        "--json"))
+                .get("sessions")
+                .get(0);
         assertThat(s2.get("missing")).isEmpty();
         assertThat(s2.get("notAcknowledged").toString()).isEqualTo("[[9,9]]");
 
         // ...unless a later NAV_PING says nothing is pending
         l2.put(Message.AM_NAV_PING, 0xFFFF, new Message.NavPing(NAV, SESSION, 0, 80));
-        JsonNode s3 = json(cli("compare", l2.write(dir.resolve("l3")).toString(), dir.resolve("r").toString(),
-                "--json")).get("sessions").get(0);
+        JsonNode s3 = json(cli(
+                        "compare",
+                        l2.write(dir.resolve("l3")).toString(),
+                        dir.resolve("r").toString(),
+                        "--json"))
+                .get("sessions")
+                .get(0);
         assertThat(s3.get("missing").toString()).isEqualTo("[[9,9]]");
     }
 
@@ -239,7 +284,10 @@ class CompareTest {
                 new String[] {"compare", l.toString(), r.toString(), "--bogus"})) {
             Run run = cli(args);
             assertThat(run.exit()).as(String.join(" ", args)).isEqualTo(2);
-            assertThat(run.err()).as(String.join(" ", args)).doesNotContain("Exception").doesNotContain("\tat ");
+            assertThat(run.err())
+                    .as(String.join(" ", args))
+                    .doesNotContain("Exception")
+                    .doesNotContain("\tat ");
             assertThat(run.err().lines().count()).as(run.err()).isBetween(1L, 2L);
             assertThat(run.out()).isEmpty();
         }
@@ -288,17 +336,34 @@ class CompareTest {
 
     @ParameterizedTest(name = "seed {0}: dump {1}, ack {2}, gap {3}, corrupt {4}, exfil loss {5}, dup {6}, uart {7}")
     @CsvSource({
-            "1, 0.00, 0.00, 0,  0.000, 0.000, 0.000, 0.000",
-            "2, 0.05, 0.03, 0,  0.002, 0.005, 0.003, 0.005",
-            "3, 0.10, 0.08, 40, 0.010, 0.010, 0.010, 0.010",
-            "4, 0.20, 0.15, 25, 0.020, 0.030, 0.020, 0.030",
-            "5, 0.03, 0.02, 0,  0.005, 0.002, 0.002, 0.004",
+        "1, 0.00, 0.00, 0,  0.000, 0.000, 0.000, 0.000",
+        "2, 0.05, 0.03, 0,  0.002, 0.005, 0.003, 0.005",
+        "3, 0.10, 0.08, 40, 0.010, 0.010, 0.010, 0.010",
+        "4, 0.20, 0.15, 25, 0.020, 0.030, 0.020, 0.030",
+        "5, 0.03, 0.02, 0,  0.005, 0.002, 0.002, 0.004",
     })
-    void exactOnAnIndependentGeneratorWithALosslessListener(long seed, double dump, double ack, int gap,
-                                                            double corrupt, double exfilLoss, double dup,
-                                                            double uart) throws Exception {
-        ProtocolField.Params p = new ProtocolField.Params(seed, 3000, 0, NAV, SESSION, List.of(101, 102, 203, 304),
-                dump, ack, 2, seed % 2 == 0, gap, corrupt, exfilLoss, dup, uart, 0.0, 0, seed % 3 == 0);
+    void exactOnAnIndependentGeneratorWithALosslessListener(
+            long seed, double dump, double ack, int gap, double corrupt, double exfilLoss, double dup, double uart)
+            throws Exception {
+        ProtocolField.Params p = new ProtocolField.Params(
+                seed,
+                3000,
+                0,
+                NAV,
+                SESSION,
+                List.of(101, 102, 203, 304),
+                dump,
+                ack,
+                2,
+                seed % 2 == 0,
+                gap,
+                corrupt,
+                exfilLoss,
+                dup,
+                uart,
+                0.0,
+                0,
+                seed % 3 == 0);
         ProtocolField.Result f = ProtocolField.run(p);
         SessionComparison s = compareField(f, dir).sessions().get(0);
         assertThat(expand(s.missing())).isEqualTo(f.missing());
@@ -312,8 +377,25 @@ class CompareTest {
     @ParameterizedTest(name = "seed {0}, listener loss {1}")
     @CsvSource({"11, 0.01", "12, 0.03", "13, 0.10"})
     void withALossyListenerOnlyTheUndecidableLinesDiffer(long seed, double listenerLoss) throws Exception {
-        ProtocolField.Params p = new ProtocolField.Params(seed, 3000, 0, NAV, SESSION, List.of(101, 102, 203),
-                0.05, 0.05, 2, true, 30, 0.01, 0.01, 0.01, 0.01, listenerLoss, 4, false);
+        ProtocolField.Params p = new ProtocolField.Params(
+                seed,
+                3000,
+                0,
+                NAV,
+                SESSION,
+                List.of(101, 102, 203),
+                0.05,
+                0.05,
+                2,
+                true,
+                30,
+                0.01,
+                0.01,
+                0.01,
+                0.01,
+                listenerLoss,
+                4,
+                false);
         ProtocolField.Result f = ProtocolField.run(p);
         SessionComparison s = compareField(f, dir).sessions().get(0);
         assertThat(new TreeSet<>(s.duplicates())).isEqualTo(f.duplicates()); // relay side only
@@ -333,8 +415,25 @@ class CompareTest {
 
     @Test
     void exactAcrossTheLineSeqWrap() throws Exception {
-        ProtocolField.Params p = new ProtocolField.Params(21, 66_500, 0, NAV, SESSION, List.of(101, 102),
-                0.02, 0.02, 2, true, 40, 0.002, 0.003, 0.003, 0.003, 0.0, 0, true);
+        ProtocolField.Params p = new ProtocolField.Params(
+                21,
+                66_500,
+                0,
+                NAV,
+                SESSION,
+                List.of(101, 102),
+                0.02,
+                0.02,
+                2,
+                true,
+                40,
+                0.002,
+                0.003,
+                0.003,
+                0.003,
+                0.0,
+                0,
+                true);
         ProtocolField.Result f = ProtocolField.run(p);
         SessionComparison s = compareField(f, dir).sessions().get(0);
         assertThat(expand(s.missing())).isEqualTo(f.missing());
@@ -345,8 +444,8 @@ class CompareTest {
 
     @Test
     void abandonedLinesAreNotAcknowledgedNotMissing() throws Exception {
-        ProtocolField.Params p = new ProtocolField.Params(31, 500, 0, NAV, SESSION, List.of(101, 102), 0, 0, 2, true,
-                0, 0, 0, 0, 0, 0, 5, false);
+        ProtocolField.Params p = new ProtocolField.Params(
+                31, 500, 0, NAV, SESSION, List.of(101, 102), 0, 0, 2, true, 0, 0, 0, 0, 0, 0, 5, false);
         ProtocolField.Result f = ProtocolField.run(p);
         CompareReport rep = compareField(f, dir);
         SessionComparison s = rep.sessions().get(0);

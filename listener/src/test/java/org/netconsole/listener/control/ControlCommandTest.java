@@ -17,6 +17,7 @@ import org.netconsole.listener.ListenerCli.Run;
 class ControlCommandTest {
     @TempDir
     Path dir;
+
     FakeMote mote;
 
     @BeforeEach
@@ -36,7 +37,10 @@ class ControlCommandTest {
     void restartOneNetMote() {
         Run r = cli("control", "restart", "--node", "101", "--source", mote.source());
         assertThat(r.exit()).as(r.out() + r.err()).isZero();
-        assertThat(r.out()).contains("RESTART to 101").contains("CONTROL_ACK from 101: ok").contains("done");
+        assertThat(r.out())
+                .contains("RESTART to 101")
+                .contains("CONTROL_ACK from 101: ok")
+                .contains("done");
         assertThat(mote.received).hasSize(1);
         Message.Control c = mote.received.get(0);
         assertThat(c.target()).isEqualTo(101);
@@ -60,12 +64,26 @@ class ControlCommandTest {
         assertThat(refused.err()).contains("--yes");
         assertThat(mote.received).isEmpty();
 
-        mote.answer = c -> List.of(new Message.ControlAck(101, c.seq(), c.command(), 0),
-                new Message.ControlAck(102, c.seq(), c.command(), 0), new Message.ControlAck(203, c.seq(), c.command(), 0));
-        Run r = cli("control", "rf-power", "--node", "all", "--dbm", "0", "--yes", "--ack-wait", "500",
-                "--source", mote.source());
+        mote.answer = c -> List.of(
+                new Message.ControlAck(101, c.seq(), c.command(), 0),
+                new Message.ControlAck(102, c.seq(), c.command(), 0),
+                new Message.ControlAck(203, c.seq(), c.command(), 0));
+        Run r = cli(
+                "control",
+                "rf-power",
+                "--node",
+                "all",
+                "--dbm",
+                "0",
+                "--yes",
+                "--ack-wait",
+                "500",
+                "--source",
+                mote.source());
         assertThat(r.exit()).as(r.out() + r.err()).isZero();
-        assertThat(r.out()).contains("CONTROL_ACK from 101: ok").contains("CONTROL_ACK from 102: ok")
+        assertThat(r.out())
+                .contains("CONTROL_ACK from 101: ok")
+                .contains("CONTROL_ACK from 102: ok")
                 .contains("CONTROL_ACK from 203: ok");
         Message.Control c = mote.received.get(0);
         assertThat(c.target()).isEqualTo(0xFFFF);
@@ -74,19 +92,33 @@ class ControlCommandTest {
 
     @Test
     void refusalAndSilenceAreFailures() {
-        mote.answer = c -> List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), Message.ControlAck.BAD_ARGUMENT));
+        mote.answer =
+                c -> List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), Message.ControlAck.BAD_ARGUMENT));
         Run bad = cli("control", "rf-power", "--node", "101", "--pa", "0x40", "--source", mote.source());
         assertThat(bad.exit()).isEqualTo(1);
         assertThat(bad.out()).contains("bad argument").contains("FAILED");
 
         mote.answer = c -> List.of();
-        Run silent = cli("control", "restart", "--node", "305", "--ack-wait", "300", "--resends", "1",
-                "--source", mote.source());
+        Run silent = cli(
+                "control",
+                "restart",
+                "--node",
+                "305",
+                "--ack-wait",
+                "300",
+                "--resends",
+                "1",
+                "--source",
+                mote.source());
         assertThat(silent.exit()).isEqualTo(1);
         assertThat(silent.out()).contains("no CONTROL_ACK from 305 after 2 sends");
         assertThat(mote.received.stream().filter(c -> c.target() == 305)).hasSize(2);
         // both sends carry the same seq, so a mote can tell a repeat
-        assertThat(mote.received.stream().filter(c -> c.target() == 305).map(Message.Control::seq).distinct()).hasSize(1);
+        assertThat(mote.received.stream()
+                        .filter(c -> c.target() == 305)
+                        .map(Message.Control::seq)
+                        .distinct())
+                .hasSize(1);
     }
 
     @Test
@@ -109,8 +141,12 @@ class ControlCommandTest {
                 new String[] {"control", "rf-power", "--node", "101", "--source", mote.source()},
                 new String[] {"control", "nav-reset", "--navmote", "101", "--start", "0,0", "--source", mote.source()},
                 new String[] {"control", "nav-reset", "--navmote", "0x8001", "--start", "x", "--source", mote.source()},
-                new String[] {"control", "telemetry-interval", "--node", "101", "--seconds", "0", "--source", mote.source()},
-                new String[] {"control", "restart", "--node", "101", "--source", "serial@" + dir.resolve("nope") + ":57600"},
+                new String[] {
+                    "control", "telemetry-interval", "--node", "101", "--seconds", "0", "--source", mote.source()
+                },
+                new String[] {
+                    "control", "restart", "--node", "101", "--source", "serial@" + dir.resolve("nope") + ":57600"
+                },
                 new String[] {"control", "restart", "--node", "101", "--source", "bogus@x"},
                 new String[] {"control", "restart", "--node", "101"})) {
             Run r = cli(args);

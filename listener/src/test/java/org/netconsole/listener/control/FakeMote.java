@@ -40,9 +40,13 @@ public final class FakeMote implements AutoCloseable {
         pcSide = dir.resolve("ttyPC");
         Path moteSide = dir.resolve("ttyMOTE");
         socat = new ProcessBuilder("socat", "pty,raw,echo=0,link=" + pcSide, "pty,raw,echo=0,link=" + moteSide)
-                .redirectErrorStream(true).redirectOutput(dir.resolve("socat.log").toFile()).start();
+                .redirectErrorStream(true)
+                .redirectOutput(dir.resolve("socat.log").toFile())
+                .start();
         // socat creates the links once both ptys exist; there is no event to wait on.
-        await("socat's pty pair").atMost(Duration.ofSeconds(5)).pollInterval(Duration.ofMillis(10))
+        await("socat's pty pair")
+                .atMost(Duration.ofSeconds(5))
+                .pollInterval(Duration.ofMillis(10))
                 .until(() -> Files.exists(pcSide) && Files.exists(moteSide));
         FileInputStream in = new FileInputStream(moteSide.toFile());
         out = new FileOutputStream(moteSide.toFile());
@@ -52,17 +56,19 @@ public final class FakeMote implements AutoCloseable {
                 handle(f);
             }
         });
-        reader = new Thread(() -> {
-            byte[] buf = new byte[256];
-            try {
-                int n;
-                while ((n = in.read(buf)) > 0) {
-                    dec.feed(buf, 0, n, 0);
-                }
-            } catch (IOException e) {
-                // socat went away: the test is over
-            }
-        }, "fake-mote");
+        reader = new Thread(
+                () -> {
+                    byte[] buf = new byte[256];
+                    try {
+                        int n;
+                        while ((n = in.read(buf)) > 0) {
+                            dec.feed(buf, 0, n, 0);
+                        }
+                    } catch (IOException e) {
+                        // socat went away: the test is over
+                    }
+                },
+                "fake-mote");
         reader.setDaemon(true);
         reader.start();
     }
@@ -79,8 +85,8 @@ public final class FakeMote implements AutoCloseable {
         if (MessageCodec.decode(f.packet()) instanceof Message.Control c) {
             received.add(c);
             for (Message.ControlAck a : answer.apply(c)) {
-                write(FrameEncoder.encode(Packet.tinyos1(Message.AM_CONTROL_ACK, 0x007E, Dialect.DEFAULT_GROUP,
-                        a.encodePayload())));
+                write(FrameEncoder.encode(
+                        Packet.tinyos1(Message.AM_CONTROL_ACK, 0x007E, Dialect.DEFAULT_GROUP, a.encodePayload())));
             }
         }
     }

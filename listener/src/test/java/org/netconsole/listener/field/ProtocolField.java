@@ -27,13 +27,28 @@ import org.netconsole.core.wire.Packet;
 public final class ProtocolField {
 
     /** The knobs; probabilities are per packet. */
-    public record Params(long seed, int lines, int firstLine, int navmote, int session, List<Integer> netmotes,
-                         double dumpLoss, double ackLoss, int missesBeforeSwitch, boolean netmoteDedupes,
-                         int eepromGapLines, double corruptPerLine, double exfilLoss, double exfilDup,
-                         double uartCorrupt, double listenerLoss, int abandonLast, boolean mixedDialects) {
+    public record Params(
+            long seed,
+            int lines,
+            int firstLine,
+            int navmote,
+            int session,
+            List<Integer> netmotes,
+            double dumpLoss,
+            double ackLoss,
+            int missesBeforeSwitch,
+            boolean netmoteDedupes,
+            int eepromGapLines,
+            double corruptPerLine,
+            double exfilLoss,
+            double exfilDup,
+            double uartCorrupt,
+            double listenerLoss,
+            int abandonLast,
+            boolean mixedDialects) {
         public static Params clean(long seed, int lines) {
-            return new Params(seed, lines, 0, 0x8001, 3, List.of(101, 102, 203), 0, 0, 2, true, 0, 0, 0, 0, 0, 0, 0,
-                    false);
+            return new Params(
+                    seed, lines, 0, 0x8001, 3, List.of(101, 102, 203), 0, 0, 2, true, 0, 0, 0, 0, 0, 0, 0, false);
         }
     }
 
@@ -47,7 +62,9 @@ public final class ProtocolField {
     public record Result(byte[] listenerCapture, byte[] relayCapture, Map<Long, LineTruth> truth) {
         public TreeSet<Long> missing() {
             TreeSet<Long> s = new TreeSet<>();
-            truth.values().stream().filter(t -> t.downloaded() && t.intactCopies() == 0).forEach(t -> s.add(t.seq()));
+            truth.values().stream()
+                    .filter(t -> t.downloaded() && t.intactCopies() == 0)
+                    .forEach(t -> s.add(t.seq()));
             return s;
         }
 
@@ -64,11 +81,9 @@ public final class ProtocolField {
         }
     }
 
-    private record Stored(long seq, byte[] bytes) {
-    }
+    private record Stored(long seq, byte[] bytes) {}
 
-    private ProtocolField() {
-    }
+    private ProtocolField() {}
 
     public static Result run(Params p) {
         Random rnd = new Random(p.seed());
@@ -91,18 +106,40 @@ public final class ProtocolField {
         while (idx < p.lines()) {
             long seq = p.firstLine() + idx;
             if (current < 0) {
-                hear(listener, p, rnd, Packet.tinyos1(Message.AM_NAV_PING, 0xFFFF, 0x7D,
-                        new Message.NavPing(p.navmote(), p.session(), Math.min(0xFFFF, p.lines() - idx), 88).encodePayload()));
+                hear(
+                        listener,
+                        p,
+                        rnd,
+                        Packet.tinyos1(
+                                Message.AM_NAV_PING,
+                                0xFFFF,
+                                0x7D,
+                                new Message.NavPing(p.navmote(), p.session(), Math.min(0xFFFF, p.lines() - idx), 88)
+                                        .encodePayload()));
                 current = p.netmotes().get(rnd.nextInt(p.netmotes().size()));
-                hear(listener, p, rnd, Packet.tinyos1(Message.AM_NAV_PING_REPLY, p.navmote(), 0x7D,
-                        new Message.NavPingReply(current, 30000, 200).encodePayload()));
+                hear(
+                        listener,
+                        p,
+                        rnd,
+                        Packet.tinyos1(
+                                Message.AM_NAV_PING_REPLY,
+                                p.navmote(),
+                                0x7D,
+                                new Message.NavPingReply(current, 30000, 200).encodePayload()));
                 misses = 0;
             }
             Line line = lines.get(idx);
             int seq16 = (int) (seq & 0xFFFF);
             offered.add(seq);
-            hear(listener, p, rnd, Packet.tinyos1(Message.AM_NAV_DUMP, current, 0x7D,
-                    new Message.NavDump(p.navmote(), p.session(), seq16, line).encodePayload()));
+            hear(
+                    listener,
+                    p,
+                    rnd,
+                    Packet.tinyos1(
+                            Message.AM_NAV_DUMP,
+                            current,
+                            0x7D,
+                            new Message.NavDump(p.navmote(), p.session(), seq16, line).encodePayload()));
             if (idx >= end) {
                 // out of range for good: nobody hears it; after a few tries the NavMote stops dumping,
                 // keeping this line and the rest in its flash (it never skips a line)
@@ -121,8 +158,15 @@ public final class ProtocolField {
                     lastStoredSeq = seq;
                 }
                 storedBy.computeIfAbsent(seq, k -> new LinkedHashSet<>()).add(current);
-                hear(listener, p, rnd, Packet.tinyos1(Message.AM_NAV_DUMP_ACK, p.navmote(), 0x7D,
-                        new Message.NavDumpAck(current, p.navmote(), p.session(), seq16).encodePayload()));
+                hear(
+                        listener,
+                        p,
+                        rnd,
+                        Packet.tinyos1(
+                                Message.AM_NAV_DUMP_ACK,
+                                p.navmote(),
+                                0x7D,
+                                new Message.NavDumpAck(current, p.navmote(), p.session(), seq16).encodePayload()));
                 acked = rnd.nextDouble() >= p.ackLoss();
             }
             if (acked) {
@@ -134,8 +178,16 @@ public final class ProtocolField {
         }
         // the listener also hears some of the network's own traffic
         for (int n : p.netmotes()) {
-            hear(listener, p, rnd, Packet.tinyos1(Message.AM_TELEMETRY, 0, 0x7D, new Message.Telemetry(n, 0, 1, 0x0F,
-                    1, 1000, n / 100 * 100, n % 100 * 100, 0, List.of()).encodePayload()));
+            hear(
+                    listener,
+                    p,
+                    rnd,
+                    Packet.tinyos1(
+                            Message.AM_TELEMETRY,
+                            0,
+                            0x7D,
+                            new Message.Telemetry(n, 0, 1, 0x0F, 1, 1000, n / 100 * 100, n % 100 * 100, 0, List.of())
+                                    .encodePayload()));
         }
 
         // EEPROM faults: one contiguous block lost on the first NetMote; bit flips in channel data
@@ -178,10 +230,11 @@ public final class ProtocolField {
                 int copies = rnd.nextDouble() < p.exfilDup() ? 2 : 1;
                 for (int c = 0; c < copies; c++) {
                     Line l = decodeLine(bytes);
-                    Message.Exfil e = new Message.Exfil(n, p.navmote(), p.session(), 1 + rnd.nextInt(4),
-                            (int) (s.seq() & 0xFFFF), l);
+                    Message.Exfil e = new Message.Exfil(
+                            n, p.navmote(), p.session(), 1 + rnd.nextInt(4), (int) (s.seq() & 0xFFFF), l);
                     Dialect d = p.mixedDialects() && rnd.nextBoolean() ? Dialect.TINYOS2 : Dialect.TINYOS1;
-                    Packet pk = d == Dialect.TINYOS1 ? Packet.tinyos1(Message.AM_EXFIL, 0x007E, 0x7D, e.encodePayload())
+                    Packet pk = d == Dialect.TINYOS1
+                            ? Packet.tinyos1(Message.AM_EXFIL, 0x007E, 0x7D, e.encodePayload())
                             : Packet.tinyos2(Message.AM_EXFIL, 0x007E, 0, 0x7D, e.encodePayload());
                     byte[] frame = FrameEncoder.encode(pk);
                     if (rnd.nextDouble() < p.uartCorrupt()) {
@@ -191,7 +244,8 @@ public final class ProtocolField {
                             frame[i] ^= 0x01;
                         }
                     } else {
-                        intact.computeIfAbsent(s.seq(), key -> new ArrayList<>()).add(bytes);
+                        intact.computeIfAbsent(s.seq(), key -> new ArrayList<>())
+                                .add(bytes);
                     }
                     relay.writeBytes(frame);
                     if (rnd.nextInt(50) == 0) {
@@ -207,8 +261,10 @@ public final class ProtocolField {
             byte[] sent = lines.get(i).encode();
             List<byte[]> got = intact.getOrDefault(seq, List.of());
             boolean corrupted = got.stream().anyMatch(b -> !Arrays.equals(b, sent));
-            truth.put(seq, new LineTruth(seq, storedBy.getOrDefault(seq, Set.of()), got.size(), corrupted,
-                    offered.contains(seq)));
+            truth.put(
+                    seq,
+                    new LineTruth(
+                            seq, storedBy.getOrDefault(seq, Set.of()), got.size(), corrupted, offered.contains(seq)));
         }
         return new Result(listener.toByteArray(), relay.toByteArray(), truth);
     }
@@ -245,9 +301,15 @@ public final class ProtocolField {
             } else {
                 tick += 3 + rnd.nextInt(10);
                 boolean max = (seq & 1) == 0;
-                out.add(new Line.Sample(max ? Line.SampleKind.MAX : Line.SampleKind.MIN, tick, rnd.nextInt(200) - 100,
-                        rnd.nextInt(200) - 100, max ? 1200 + rnd.nextInt(300) : 800 - rnd.nextInt(300),
-                        rnd.nextInt(400), rnd.nextInt(400) - 200, 4000 + rnd.nextInt(100)));
+                out.add(new Line.Sample(
+                        max ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                        tick,
+                        rnd.nextInt(200) - 100,
+                        rnd.nextInt(200) - 100,
+                        max ? 1200 + rnd.nextInt(300) : 800 - rnd.nextInt(300),
+                        rnd.nextInt(400),
+                        rnd.nextInt(400) - 200,
+                        4000 + rnd.nextInt(100)));
             }
         }
         return out;

@@ -4,14 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
-import org.netconsole.toolkit.EdtWatchdog;
-import org.netconsole.toolkit.LookAndFeel;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.sim.FieldTest;
-import org.netconsole.sim.LossProfile;
-import org.netconsole.sim.ScenarioSpec;
-import org.netconsole.sim.SimulationResult;
-import org.netconsole.sim.output.GroundTruth;
 import java.awt.GraphicsEnvironment;
 import java.awt.Point;
 import java.awt.event.MouseEvent;
@@ -28,12 +20,20 @@ import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.dump.PacketInput;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.wire.Dialect;
 import org.netconsole.link.compare.Compare;
 import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.dump.PacketInput;
 import org.netconsole.listener.control.FakeMote;
-import org.netconsole.core.msg.Message;
 import org.netconsole.listener.map.Deployment;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.sim.SimulationResult;
+import org.netconsole.sim.output.GroundTruth;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 
 /** Drives the Listener window under Xvfb and writes a screenshot of each view to target/screenshots/. */
 @org.junit.jupiter.api.extension.ExtendWith(EdtWatchdog.class)
@@ -98,10 +98,14 @@ class ListenerGuiTest {
         SimulationResult sim = FieldTest.run(ScenarioSpec.track(1), 4, LossProfile.HARSH, Dialect.TINYOS1);
         Path l = Files.write(dir.resolve("listener.uart"), sim.listenerCapture());
         Path r = Files.write(dir.resolve("capture.uart"), sim.relayCapture());
-        long expected = PacketInput.read(l, p -> { }).packets();
+        long expected = PacketInput.read(l, p -> {}).packets();
         GroundTruth.NetworkTruth net = sim.truth().network();
-        Deployment dep = new Deployment(0, 0, net.gridSpacingM(),
-                net.netmotes().stream().map(GroundTruth.NodeTruth::id).toList(), null);
+        Deployment dep = new Deployment(
+                0,
+                0,
+                net.gridSpacingM(),
+                net.netmotes().stream().map(GroundTruth.NodeTruth::id).toList(),
+                null);
         int someNetMote = net.netmotes().get(net.netmotes().size() / 2).id();
         org.netconsole.maps.GeoMap stadium = new org.netconsole.maps.MapLibrary(null).load("stadium");
         frame = EdtWatchdog.exempt("building the window", () -> {
@@ -130,12 +134,22 @@ class ListenerGuiTest {
             return null;
         });
         NetMoteMap map = onEdt(() -> find(frame.tabs().getSelectedComponent(), NetMoteMap.class));
-        waitFor(() -> onEdtUnchecked(() -> frame.viewsCurrent() && map.isShowing() && map.getWidth() > 0), 5_000,
+        waitFor(
+                () -> onEdtUnchecked(() -> frame.viewsCurrent() && map.isShowing() && map.getWidth() > 0),
+                5_000,
                 "the NetMote map laid out with the nodes");
         Point p = locate(map, someNetMote);
         onEdt(() -> {
-            map.dispatchEvent(new MouseEvent(map, MouseEvent.MOUSE_PRESSED, System.currentTimeMillis(), 0, p.x, p.y, 1,
-                    false, MouseEvent.BUTTON1));
+            map.dispatchEvent(new MouseEvent(
+                    map,
+                    MouseEvent.MOUSE_PRESSED,
+                    System.currentTimeMillis(),
+                    0,
+                    p.x,
+                    p.y,
+                    1,
+                    false,
+                    MouseEvent.BUTTON1));
             return null;
         });
         assertThat(onEdt(map::selected)).isEqualTo(someNetMote);
@@ -149,7 +163,8 @@ class ListenerGuiTest {
         CompareReport expect = Compare.standard().run(l, r);
         JTable compared = onEdt(() -> findTable(frame.comparePanel()));
         waitFor(() -> onEdtUnchecked(compared::getRowCount) == 1, 20_000, "the compare");
-        assertThat(onEdt(() -> compared.getValueAt(0, 4))).isEqualTo(expect.sessions().get(0).missingCount());
+        assertThat(onEdt(() -> compared.getValueAt(0, 4)))
+                .isEqualTo(expect.sessions().get(0).missingCount());
         assertThat(expect.sessions().get(0).missingCount()).isPositive();
         shot("listener-compare");
     }
@@ -159,7 +174,9 @@ class ListenerGuiTest {
         assumeFalse(GraphicsEnvironment.isHeadless(), "needs a display: run under xvfb-run -a");
         try (FakeMote mote = new FakeMote(dir)) {
             mote.answer = c -> c.target() == 0xFFFF
-                    ? List.of(new Message.ControlAck(101, c.seq(), c.command(), 0), new Message.ControlAck(102, c.seq(), c.command(), 0))
+                    ? List.of(
+                            new Message.ControlAck(101, c.seq(), c.command(), 0),
+                            new Message.ControlAck(102, c.seq(), c.command(), 0))
                     : List.of(new Message.ControlAck(c.target(), c.seq(), c.command(), 0));
             Deployment dep = new Deployment(0, 0, 10, List.of(101, 102, 201, 202), null);
             frame = EdtWatchdog.exempt("building the window", () -> {
@@ -204,7 +221,9 @@ class ListenerGuiTest {
             waitFor(() -> log.getText().contains("CONTROL_ACK from 101: ok"), 10_000, "the broadcast acks");
             assertThat(mote.received.get(1).target()).isEqualTo(0xFFFF);
             shot("listener-controls");
-            assertThat(Files.list(dir.resolve("rec")).count()).as("live links are recorded").isEqualTo(1);
+            assertThat(Files.list(dir.resolve("rec")).count())
+                    .as("live links are recorded")
+                    .isEqualTo(1);
         }
     }
 
@@ -233,7 +252,10 @@ class ListenerGuiTest {
     }
 
     void shotOfDialog(String name) throws Exception {
-        waitFor(() -> onEdtUnchecked(() -> dialog() != null && dialog().isValid()), 5_000, "the confirmation dialog laid out");
+        waitFor(
+                () -> onEdtUnchecked(() -> dialog() != null && dialog().isValid()),
+                5_000,
+                "the confirmation dialog laid out");
         javax.swing.JDialog d = onEdt(ListenerGuiTest::dialog);
         BufferedImage img = onEdt(() -> {
             BufferedImage i = new BufferedImage(d.getWidth(), d.getHeight(), BufferedImage.TYPE_INT_RGB);

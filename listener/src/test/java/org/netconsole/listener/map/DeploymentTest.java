@@ -16,7 +16,8 @@ class DeploymentTest {
 
     @Test
     void serialIdIsColumnAndRowOnTheGrid() throws Exception {
-        Path f = Files.writeString(dir.resolve("d.json"),
+        Path f = Files.writeString(
+                dir.resolve("d.json"),
                 "{\"origin\": {\"east\": 5, \"north\": -2.5}, \"spacing\": 12.5, \"netmotes\": [101, 2305]}");
         Deployment d = Deployment.read(f);
         assertThat(d.east(2305)).isEqualTo(5 + 23 * 12.5);
@@ -29,12 +30,16 @@ class DeploymentTest {
 
     @Test
     void badFilesAreOneLine() throws Exception {
-        assertThatThrownBy(() -> Deployment.read(dir.resolve("none.json"))).isInstanceOf(BadInputException.class)
+        assertThatThrownBy(() -> Deployment.read(dir.resolve("none.json")))
+                .isInstanceOf(BadInputException.class)
                 .hasMessageContaining("no such file");
         Path bad = Files.writeString(dir.resolve("bad.json"), "{\"spacing\": -1}");
-        assertThatThrownBy(() -> Deployment.read(bad)).isInstanceOf(BadInputException.class).hasMessageContaining("spacing");
+        assertThatThrownBy(() -> Deployment.read(bad))
+                .isInstanceOf(BadInputException.class)
+                .hasMessageContaining("spacing");
         Path junk = Files.writeString(dir.resolve("junk.json"), "not json");
-        assertThatThrownBy(() -> Deployment.read(junk)).isInstanceOf(BadInputException.class)
+        assertThatThrownBy(() -> Deployment.read(junk))
+                .isInstanceOf(BadInputException.class)
                 .hasMessageContaining("not a JSON deployment file");
         Path id = Files.writeString(dir.resolve("id.json"), "{\"netmotes\": [0]}");
         assertThatThrownBy(() -> Deployment.read(id)).hasMessageContaining("1..9999");
@@ -47,8 +52,10 @@ class DeploymentTest {
         assertThat(PaPower.forDbm(0).orElseThrow().paPow()).isEqualTo(0x0F);
         // one register per label, ascending power with the register value
         for (int i = 1; i < PaPower.AT_433_MHZ.size(); i++) {
-            assertThat(PaPower.AT_433_MHZ.get(i).dBm()).isGreaterThan(PaPower.AT_433_MHZ.get(i - 1).dBm());
-            assertThat(PaPower.AT_433_MHZ.get(i).paPow()).isGreaterThan(PaPower.AT_433_MHZ.get(i - 1).paPow());
+            assertThat(PaPower.AT_433_MHZ.get(i).dBm())
+                    .isGreaterThan(PaPower.AT_433_MHZ.get(i - 1).dBm());
+            assertThat(PaPower.AT_433_MHZ.get(i).paPow())
+                    .isGreaterThan(PaPower.AT_433_MHZ.get(i - 1).paPow());
         }
         assertThat(PaPower.describe(0x40)).isEqualTo("PA_POW 0x40");
         assertThat(PaPower.describe(0x0F)).isEqualTo("+0 dBm");

@@ -71,7 +71,11 @@ class SimulatorCompareTest {
     }
 
     /** How a compare relates to the truth. */
-    enum Verdict { EXACT, EXACT_WHERE_DECIDABLE, WRONG }
+    enum Verdict {
+        EXACT,
+        EXACT_WHERE_DECIDABLE,
+        WRONG
+    }
 
     /**
      * EXACT: the three sets equal the truth. EXACT_WHERE_DECIDABLE: duplicates equal, and every
@@ -90,8 +94,11 @@ class SimulatorCompareTest {
         missedMissing.removeAll(missing);
         TreeSet<Long> missedMism = new TreeSet<>(t.mismatched());
         missedMism.removeAll(mism);
-        boolean ok = dups && t.missing().containsAll(missing) && t.mismatched().containsAll(mism)
-                && expand(s.notAcknowledged()).containsAll(missedMissing) && expand(s.unverified()).containsAll(missedMism);
+        boolean ok = dups
+                && t.missing().containsAll(missing)
+                && t.mismatched().containsAll(mism)
+                && expand(s.notAcknowledged()).containsAll(missedMissing)
+                && expand(s.unverified()).containsAll(missedMism);
         return ok ? Verdict.EXACT_WHERE_DECIDABLE : Verdict.WRONG;
     }
 
@@ -118,8 +125,9 @@ class SimulatorCompareTest {
                     notes.append(String.format("  %s seed %d: %s%n", scenario, seed, v));
                 }
             }
-            System.out.printf("SWEEP %s: %s over %d captures, %d lines%n%s", profile.name(), count,
-                    Integer.parseInt(n), lines, notes);
+            System.out.printf(
+                    "SWEEP %s: %s over %d captures, %d lines%n%s",
+                    profile.name(), count, Integer.parseInt(n), lines, notes);
             assertThat(count.getOrDefault(Verdict.WRONG, 0)).isZero();
         }
     }
@@ -145,8 +153,10 @@ class SimulatorCompareTest {
         assertThat(t.mismatched()).containsAll(s.mismatched());
         // and where each missing line was stored (GroundTruth storedBy)
         java.util.Map<Long, java.util.Set<Integer>> ours = new java.util.TreeMap<>();
-        s.byNetMote().forEach((n, b) -> expand(b.missingRanges()).forEach(x ->
-                ours.computeIfAbsent(x, k -> new java.util.TreeSet<>()).add(n)));
+        s.byNetMote()
+                .forEach((n, b) -> expand(b.missingRanges())
+                        .forEach(x -> ours.computeIfAbsent(x, k -> new java.util.TreeSet<>())
+                                .add(n)));
         java.util.Map<Long, java.util.Set<Integer>> truth = new java.util.TreeMap<>();
         for (GroundTruth.LineTruth line : ((GroundTruth) r[2]).lines()) {
             if (t.missing().contains((long) line.index())) {
@@ -171,10 +181,20 @@ class SimulatorCompareTest {
         SessionComparison s = rep.sessions().get(0);
         Truth t = Truth.of(sim.truth());
         assertThat(rep.anyMissing()).isEqualTo(!t.missing().isEmpty());
-        System.out.printf("%s seed %d %s: lines %d, missing %d/%d, dup %d/%d, mismatched %d/%d, unheard %d, unverified %d%n",
-                scenario, seed, profile.name(), sim.truth().lines().size(), s.missingCount(), t.missing().size(),
-                s.duplicates().size(), t.duplicates().size(), s.mismatched().size(), t.mismatched().size(),
-                SeqRange.total(s.unheard()), s.unverifiedCount());
+        System.out.printf(
+                "%s seed %d %s: lines %d, missing %d/%d, dup %d/%d, mismatched %d/%d, unheard %d, unverified %d%n",
+                scenario,
+                seed,
+                profile.name(),
+                sim.truth().lines().size(),
+                s.missingCount(),
+                t.missing().size(),
+                s.duplicates().size(),
+                t.duplicates().size(),
+                s.mismatched().size(),
+                t.mismatched().size(),
+                SeqRange.total(s.unheard()),
+                s.unverifiedCount());
         return new Object[] {s, t, sim.truth()};
     }
 }

@@ -8,9 +8,17 @@ import org.netconsole.maps.LocalPoint;
  * with a width, a measured course (a straight of known length with distance marks), trees and
  * labelled points. All positions in local metres.
  */
-public record AreaPlan(String title, LocalPoint min, LocalPoint max, List<Polygon> lawns, List<Polygon> buildings,
-                       List<Polygon> water, List<Walkway> walkways, List<Course> courses, List<LocalPoint> trees,
-                       List<Marker> markers) {
+public record AreaPlan(
+        String title,
+        LocalPoint min,
+        LocalPoint max,
+        List<Polygon> lawns,
+        List<Polygon> buildings,
+        List<Polygon> water,
+        List<Walkway> walkways,
+        List<Course> courses,
+        List<LocalPoint> trees,
+        List<Marker> markers) {
 
     public AreaPlan {
         lawns = List.copyOf(lawns);
@@ -41,5 +49,5 @@ public record AreaPlan(String title, LocalPoint min, LocalPoint max, List<Polygo
         }
     }
 
-    public record Marker(String label, LocalPoint at) { }
+    public record Marker(String label, LocalPoint at) {}
 }

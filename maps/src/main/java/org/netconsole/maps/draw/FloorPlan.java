@@ -9,7 +9,8 @@ import org.netconsole.maps.LocalPoint;
  * architectural swing symbol). Walls are drawn near-black and doors as gaps, so the rendered plan
  * doubles as the walkable mask for the wall particle filter.
  */
-public record FloorPlan(String title, List<LocalPoint> outline, List<Space> spaces, List<Wall> walls, List<Door> doors) {
+public record FloorPlan(
+        String title, List<LocalPoint> outline, List<Space> spaces, List<Wall> walls, List<Door> doors) {
 
     /** {@code outline}: the building's footprint; what no space covers is drawn as not surveyed. */
     public FloorPlan {
@@ -27,11 +28,11 @@ public record FloorPlan(String title, List<LocalPoint> outline, List<Space> spac
     }
 
     /** A wall's centre line from a to b. */
-    public record Wall(LocalPoint a, LocalPoint b, double thicknessM) { }
+    public record Wall(LocalPoint a, LocalPoint b, double thicknessM) {}
 
     /**
      * An opening of {@code widthM} centred at {@code centre} in a wall running along
      * {@code wallBearingDeg}; the leaf swings to the side {@code swingLeft} of that bearing.
      */
-    public record Door(String label, LocalPoint centre, double widthM, double wallBearingDeg, boolean swingLeft) { }
+    public record Door(String label, LocalPoint centre, double widthM, double wallBearingDeg, boolean swingLeft) {}
 }

@@ -16,8 +16,7 @@ import org.netconsole.maps.LocalPoint;
  */
 public final class FloorPlanRenderer {
 
-    private FloorPlanRenderer() {
-    }
+    private FloorPlanRenderer() {}
 
     public static PlanCanvas render(FloorPlan plan, double metresPerPixel, double marginM, String[] notes) {
         double minE = Double.MAX_VALUE, minN = Double.MAX_VALUE, maxE = -Double.MAX_VALUE, maxN = -Double.MAX_VALUE;
@@ -39,8 +38,12 @@ public final class FloorPlanRenderer {
         }
         // room for a legend: (notes + 3) lines of about 23 px
         double titleM = (notes.length + 3) * 24 * metresPerPixel + marginM;
-        PlanCanvas c = new PlanCanvas(Math.floor(minE - marginM), Math.floor(minN - marginM - titleM),
-                Math.ceil(maxE + marginM), Math.ceil(maxN + marginM), metresPerPixel);
+        PlanCanvas c = new PlanCanvas(
+                Math.floor(minE - marginM),
+                Math.floor(minN - marginM - titleM),
+                Math.ceil(maxE + marginM),
+                Math.ceil(maxN + marginM),
+                metresPerPixel);
         c.background(Palette.PAPER);
         c.grid(5, Palette.GRID);
 
@@ -54,18 +57,25 @@ public final class FloorPlanRenderer {
         Area walls = new Area();
         for (FloorPlan.Wall w : plan.walls()) {
             BasicStroke st = new BasicStroke((float) w.thicknessM(), BasicStroke.CAP_SQUARE, BasicStroke.JOIN_MITER);
-            walls.add(new Area(st.createStrokedShape(new Line2D.Double(w.a().east(), w.a().north(), w.b().east(), w.b().north()))));
+            walls.add(new Area(st.createStrokedShape(
+                    new Line2D.Double(w.a().east(), w.a().north(), w.b().east(), w.b().north()))));
         }
         for (FloorPlan.Door d : plan.doors()) {
             walls.subtract(new Area(opening(d, 1.0)));
         }
         // corridors are open where they meet: another space's wall across a corridor's floor is not drawn
-        double thickest = plan.walls().stream().mapToDouble(FloorPlan.Wall::thicknessM).max().orElse(0);
+        double thickest = plan.walls().stream()
+                .mapToDouble(FloorPlan.Wall::thicknessM)
+                .max()
+                .orElse(0);
         for (FloorPlan.Space s : plan.spaces()) {
             if (s.corridor()) {
                 java.awt.geom.Rectangle2D r = PlanCanvas.polygon(s.outline()).getBounds2D();
-                walls.subtract(new Area(new java.awt.geom.Rectangle2D.Double(r.getX() + thickest, r.getY() + thickest,
-                        r.getWidth() - 2 * thickest, r.getHeight() - 2 * thickest)));
+                walls.subtract(new Area(new java.awt.geom.Rectangle2D.Double(
+                        r.getX() + thickest,
+                        r.getY() + thickest,
+                        r.getWidth() - 2 * thickest,
+                        r.getHeight() - 2 * thickest)));
             }
         }
         c.fill(walls, Palette.WALL);
@@ -76,11 +86,23 @@ public final class FloorPlanRenderer {
             LocalPoint ctr = centroid(s);
             double area = Math.abs(signedArea(s));
             // labels in mid grey: lighter than the wall threshold, so walks through a room's middle stay walkable
-            c.label(s.label(), new LocalPoint(ctr.east(), ctr.north() + 0.35), s.corridor() ? 0.7 : 0.85, Palette.INK_SOFT,
-                    true, PlanCanvas.Anchor.CENTER, null);
+            c.label(
+                    s.label(),
+                    new LocalPoint(ctr.east(), ctr.north() + 0.35),
+                    s.corridor() ? 0.7 : 0.85,
+                    Palette.INK_SOFT,
+                    true,
+                    PlanCanvas.Anchor.CENTER,
+                    null);
             if (!s.corridor()) {
-                c.label(String.format(Locale.ROOT, "%.1f m\u00b2", area), new LocalPoint(ctr.east(), ctr.north() - 0.6),
-                        0.6, Palette.INK_SOFT, false, PlanCanvas.Anchor.CENTER, null);
+                c.label(
+                        String.format(Locale.ROOT, "%.1f m\u00b2", area),
+                        new LocalPoint(ctr.east(), ctr.north() - 0.6),
+                        0.6,
+                        Palette.INK_SOFT,
+                        false,
+                        PlanCanvas.Anchor.CENTER,
+                        null);
             }
         }
         TrackRenderer.origin(c);
@@ -92,7 +114,8 @@ public final class FloorPlanRenderer {
         double b = Math.toRadians(d.wallBearingDeg());
         double ue = Math.sin(b), un = Math.cos(b); // along the wall
         double ve = -un, vn = ue; // left of the wall
-        java.awt.geom.AffineTransform t = new java.awt.geom.AffineTransform(ue, un, ve, vn, d.centre().east(), d.centre().north());
+        java.awt.geom.AffineTransform t = new java.awt.geom.AffineTransform(
+                ue, un, ve, vn, d.centre().east(), d.centre().north());
         return t.createTransformedShape(new Rectangle2D.Double(-d.widthM() / 2, -depth / 2, d.widthM(), depth));
     }
 
@@ -121,8 +144,12 @@ public final class FloorPlanRenderer {
         double endDeg = Math.toDegrees(Math.atan2(un, ue));
         double extent = ((endDeg - startDeg + 540) % 360) - 180;
         // Arc2D measures angles with y down; the world transform flips y, hence the negations
-        c.stroke(new Arc2D.Double(hinge.east() - len, hinge.north() - len, 2 * len, 2 * len,
-                -startDeg, -extent, Arc2D.OPEN), Palette.DOOR, 0.03, new float[] {0.12f, 0.08f});
+        c.stroke(
+                new Arc2D.Double(
+                        hinge.east() - len, hinge.north() - len, 2 * len, 2 * len, -startDeg, -extent, Arc2D.OPEN),
+                Palette.DOOR,
+                0.03,
+                new float[] {0.12f, 0.08f});
     }
 
     private static java.util.List<LocalPoint> concat(java.util.List<LocalPoint> a, java.util.List<LocalPoint> b) {

@@ -30,6 +30,5 @@ public final class Palette {
     public static final Color TREE = new Color(0x5E8C4E);
     public static final Color TITLE_FILL = new Color(0xFFFFFF);
 
-    private Palette() {
-    }
+    private Palette() {}
 }

@@ -24,7 +24,11 @@ import org.netconsole.maps.PixelTransform;
 public final class PlanCanvas implements AutoCloseable {
 
     /** Label placement relative to its point. */
-    public enum Anchor { CENTER, LEFT, RIGHT }
+    public enum Anchor {
+        CENTER,
+        LEFT,
+        RIGHT
+    }
 
     private final BufferedImage image;
     private final Graphics2D g;
@@ -38,10 +42,10 @@ public final class PlanCanvas implements AutoCloseable {
         int h = (int) Math.ceil((maxN - minN) / metresPerPixel);
         this.metresPerPixel = metresPerPixel;
         this.image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        this.transform = PixelTransform.similarity(new PixelPoint(-minE / metresPerPixel, maxN / metresPerPixel),
-                metresPerPixel, 0);
-        this.world = new AffineTransform(1 / metresPerPixel, 0, 0, -1 / metresPerPixel,
-                -minE / metresPerPixel, maxN / metresPerPixel);
+        this.transform = PixelTransform.similarity(
+                new PixelPoint(-minE / metresPerPixel, maxN / metresPerPixel), metresPerPixel, 0);
+        this.world = new AffineTransform(
+                1 / metresPerPixel, 0, 0, -1 / metresPerPixel, -minE / metresPerPixel, maxN / metresPerPixel);
         this.g = image.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
@@ -126,8 +130,15 @@ public final class PlanCanvas implements AutoCloseable {
     }
 
     /** Text at a pixel position, {@code sizePx} tall. */
-    public void labelPx(String text, PixelPoint at, float sizePx, Color c, boolean bold, Anchor anchor, Color halo,
-                        double angleDeg) {
+    public void labelPx(
+            String text,
+            PixelPoint at,
+            float sizePx,
+            Color c,
+            boolean bold,
+            Anchor anchor,
+            Color halo,
+            double angleDeg) {
         AffineTransform t = new AffineTransform();
         t.translate(at.x(), at.y());
         t.rotate(Math.toRadians(-angleDeg));
@@ -143,7 +154,9 @@ public final class PlanCanvas implements AutoCloseable {
         float y = (fm.getAscent() - fm.getDescent()) / 2f;
         if (halo != null) {
             g.setColor(halo);
-            Shape outline = g.getFont().createGlyphVector(g.getFontRenderContext(), text).getOutline(x, y);
+            Shape outline = g.getFont()
+                    .createGlyphVector(g.getFontRenderContext(), text)
+                    .getOutline(x, y);
             g.setStroke(new BasicStroke(Math.max(2f, sizePx / 6f), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
             g.draw(outline);
         }
@@ -192,7 +205,6 @@ public final class PlanCanvas implements AutoCloseable {
     public float textPx() {
         return (float) Math.max(12, Math.min(18, image.getWidth() / 80.0));
     }
-
 
     @Override
     public void close() {

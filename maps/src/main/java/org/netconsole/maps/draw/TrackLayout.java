@@ -19,8 +19,15 @@ import org.netconsole.maps.LocalPoint;
  *        back along the home straight from its end; the finish line itself is drawn at the end of
  *        the home straight, as in competition
  */
-public record TrackLayout(LocalPoint centre, double axisBearingDeg, double straightM, double lane1RadiusM,
-                          int lanes, double laneWidthM, double measuringOffsetM, double zeroFromBendM) {
+public record TrackLayout(
+        LocalPoint centre,
+        double axisBearingDeg,
+        double straightM,
+        double lane1RadiusM,
+        int lanes,
+        double laneWidthM,
+        double measuringOffsetM,
+        double zeroFromBendM) {
 
     /** World Athletics: lane 1 is measured 0.30 m outside a raised kerb. */
     public static final double KERB_TO_MEASURING_LINE_M = 0.30;
@@ -51,8 +58,8 @@ public record TrackLayout(LocalPoint centre, double axisBearingDeg, double strai
 
     public LocalPoint at(double u, double v) {
         double b = Math.toRadians(axisBearingDeg);
-        return new LocalPoint(centre.east() + u * Math.sin(b) - v * Math.cos(b),
-                centre.north() + u * Math.cos(b) + v * Math.sin(b));
+        return new LocalPoint(
+                centre.east() + u * Math.sin(b) - v * Math.cos(b), centre.north() + u * Math.cos(b) + v * Math.sin(b));
     }
 
     /** The stadium outline at distance r from the bend centres, in local metres. */

@@ -6,7 +6,6 @@ import java.awt.geom.Area;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Rectangle2D;
-import java.util.Locale;
 import org.netconsole.maps.LocalPoint;
 
 /**
@@ -18,8 +17,7 @@ import org.netconsole.maps.LocalPoint;
  */
 public final class TrackRenderer {
 
-    private TrackRenderer() {
-    }
+    private TrackRenderer() {}
 
     /**
      * The smallest north-up box holding the track, its 2 m apron and {@code marginM} around it,
@@ -31,8 +29,12 @@ public final class TrackRenderer {
         double hx = Math.abs(Math.sin(b)) * halfU + Math.abs(Math.cos(b)) * halfV;
         double hy = Math.abs(Math.cos(b)) * halfU + Math.abs(Math.sin(b)) * halfV;
         double titleM = 6 * 24 * metresPerPixel;
-        return new LocalPoint[] {new LocalPoint(Math.floor(t.centre().east() - hx), Math.floor(t.centre().north() - hy - titleM)),
-            new LocalPoint(Math.ceil(t.centre().east() + hx), Math.ceil(t.centre().north() + hy))};
+        return new LocalPoint[] {
+            new LocalPoint(
+                    Math.floor(t.centre().east() - hx), Math.floor(t.centre().north() - hy - titleM)),
+            new LocalPoint(
+                    Math.ceil(t.centre().east() + hx), Math.ceil(t.centre().north() + hy))
+        };
     }
 
     /** Draws the track on a canvas covering {@code min}..{@code max} (see {@link #extent}). */
@@ -51,8 +53,8 @@ public final class TrackRenderer {
         c.fill(infield, Palette.GRASS);
         Area inner = new Area(infield);
         for (double u = -t.straightM() / 2 - t.kerbRadiusM(); u < t.straightM() / 2 + t.kerbRadiusM(); u += 12) {
-            Area stripe = new Area(t.toLocal().createTransformedShape(
-                    new Rectangle2D.Double(u, -t.kerbRadiusM(), 6, 2 * t.kerbRadiusM())));
+            Area stripe = new Area(t.toLocal()
+                    .createTransformedShape(new Rectangle2D.Double(u, -t.kerbRadiusM(), 6, 2 * t.kerbRadiusM())));
             stripe.intersect(inner);
             c.fill(stripe, Palette.GRASS_STRIPE);
         }
@@ -72,13 +74,25 @@ public final class TrackRenderer {
             // upright for a runner arriving: text up = running direction
             c.labelRotated(Integer.toString(i), t.at(uf - 1.6, v), 0.9, Palette.TRACK_LINE, true, -t.axisBearingDeg());
         }
-        c.label("FINISH", t.at(uf, -t.outerRadiusM() - 3.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER,
+        c.label(
+                "FINISH",
+                t.at(uf, -t.outerRadiusM() - 3.2),
+                1.3,
+                Palette.INK,
+                true,
+                PlanCanvas.Anchor.CENTER,
                 Palette.PAPER);
         // the walk's start line (distance 0 of the marks), if not at the finish
         double[] z = t.alongLane1(0);
         if (Math.abs(z[0] - uf) > 0.5) {
             c.line(t.at(z[0], -t.kerbRadiusM()), t.at(z[0], -t.outerRadiusM()), Palette.TRACK_LINE, 0.05);
-            c.label("START", t.at(z[0], -t.outerRadiusM() - 3.2), 1.3, Palette.INK, true, PlanCanvas.Anchor.CENTER,
+            c.label(
+                    "START",
+                    t.at(z[0], -t.outerRadiusM() - 3.2),
+                    1.3,
+                    Palette.INK,
+                    true,
+                    PlanCanvas.Anchor.CENTER,
                     Palette.PAPER);
         }
 
@@ -100,9 +114,19 @@ public final class TrackRenderer {
             double du = p2[0] - p[0], dv = p2[1] - p[1], len = Math.hypot(du, dv);
             // tick across the lane (normal to the running direction), label on the infield side
             double nu = -dv / len, nv = du / len;
-            c.line(t.at(p[0] - 0.5 * nu, p[1] - 0.5 * nv), t.at(p[0] + 0.5 * nu, p[1] + 0.5 * nv), Palette.MEASURING_LINE, 0.12);
-            c.label(d + " m", t.at(p[0] + 2.6 * nu, p[1] + 2.6 * nv), 1.3, Palette.MEASURING_LINE, true,
-                    PlanCanvas.Anchor.CENTER, Palette.GRASS);
+            c.line(
+                    t.at(p[0] - 0.5 * nu, p[1] - 0.5 * nv),
+                    t.at(p[0] + 0.5 * nu, p[1] + 0.5 * nv),
+                    Palette.MEASURING_LINE,
+                    0.12);
+            c.label(
+                    d + " m",
+                    t.at(p[0] + 2.6 * nu, p[1] + 2.6 * nv),
+                    1.3,
+                    Palette.MEASURING_LINE,
+                    true,
+                    PlanCanvas.Anchor.CENTER,
+                    Palette.GRASS);
         }
 
         origin(c);

@@ -24,13 +24,22 @@ import org.netconsole.maps.geo.LocalTangentPlane;
  */
 public final class CsvWriter {
     /** The columns, in order, without the geodetic pair. */
-    public static final List<String> COLUMNS = List.of("point", "t_s", "time_utc", "east_m", "north_m", "heading_deg",
-            "length_m", "interpolated", "disturbed", "bridged");
-    private static final DateTimeFormatter SECOND = DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:ss")
-            .withZone(ZoneOffset.UTC);
+    public static final List<String> COLUMNS = List.of(
+            "point",
+            "t_s",
+            "time_utc",
+            "east_m",
+            "north_m",
+            "heading_deg",
+            "length_m",
+            "interpolated",
+            "disturbed",
+            "bridged");
 
-    private CsvWriter() {
-    }
+    private static final DateTimeFormatter SECOND =
+            DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:ss").withZone(ZoneOffset.UTC);
+
+    private CsvWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
@@ -52,7 +61,11 @@ public final class CsvWriter {
             }
             sb.append(',');
             Decimals.fixed(sb, track.lengthM(i), 3).append(',');
-            sb.append(track.interpolated(i)).append(',').append(track.disturbed(i)).append(',').append(track.bridged(i));
+            sb.append(track.interpolated(i))
+                    .append(',')
+                    .append(track.disturbed(i))
+                    .append(',')
+                    .append(track.bridged(i));
             if (plane != null) {
                 GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
                 sb.append(',');

@@ -7,8 +7,7 @@ package org.netconsole.maps.export;
 final class Decimals {
     private static final long[] SCALE = {1, 10, 100, 1_000, 10_000, 100_000, 1_000_000, 10_000_000, 100_000_000};
 
-    private Decimals() {
-    }
+    private Decimals() {}
 
     /** {@code v} rounded half-up to {@code decimals} (0..8) places, all of them written ("1.500"). */
     static StringBuilder fixed(StringBuilder sb, double v, int decimals) {

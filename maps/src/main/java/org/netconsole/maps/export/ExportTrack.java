@@ -49,10 +49,23 @@ public record ExportTrack(String name, Instant start, Trajectory walk, LocalTang
     public ExportTrack detached() {
         Trajectory w = walk;
         int n = w.count();
-        return new ExportTrack(name, start, new Trajectory(n, Arrays.copyOf(w.timeS(), n), Arrays.copyOf(w.east(), n),
-                Arrays.copyOf(w.north(), n), Arrays.copyOf(w.headingDeg(), n), Arrays.copyOf(w.lengthM(), n),
-                Arrays.copyOf(w.interpolated(), n), w.startEast(), w.startNorth(), w.distanceM(),
-                Arrays.copyOf(w.disturbed(), n), Arrays.copyOf(w.bridged(), n)), anchor);
+        return new ExportTrack(
+                name,
+                start,
+                new Trajectory(
+                        n,
+                        Arrays.copyOf(w.timeS(), n),
+                        Arrays.copyOf(w.east(), n),
+                        Arrays.copyOf(w.north(), n),
+                        Arrays.copyOf(w.headingDeg(), n),
+                        Arrays.copyOf(w.lengthM(), n),
+                        Arrays.copyOf(w.interpolated(), n),
+                        w.startEast(),
+                        w.startNorth(),
+                        w.distanceM(),
+                        Arrays.copyOf(w.disturbed(), n),
+                        Arrays.copyOf(w.bridged(), n)),
+                anchor);
     }
 
     public boolean geodetic() {

@@ -22,8 +22,7 @@ public final class GeoJsonWriter {
 
     private static final JsonFactory FACTORY = new JsonFactory();
 
-    private GeoJsonWriter() {
-    }
+    private GeoJsonWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();

@@ -20,8 +20,7 @@ public final class GpxWriter {
     static final String NS = "http://www.topografix.com/GPX/1/1";
     static final String XSI = "http://www.w3.org/2001/XMLSchema-instance";
 
-    private GpxWriter() {
-    }
+    private GpxWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.requireAnchor("GPX");

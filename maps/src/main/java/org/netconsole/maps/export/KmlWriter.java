@@ -18,8 +18,7 @@ public final class KmlWriter {
 
     static final String NS = "http://www.opengis.net/kml/2.2";
 
-    private KmlWriter() {
-    }
+    private KmlWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.requireAnchor("KML");
@@ -30,9 +29,14 @@ public final class KmlWriter {
             w.writeDefaultNamespace(NS);
             w.writeStartElement(NS, "Document");
             Xml.text(w, "name", track.name());
-            Xml.text(w, "description", String.format(java.util.Locale.ROOT,
-                    "Pedestrian dead reckoning reconstructed by NetConsole: %d positions, %.1f m",
-                    pts.size(), track.distanceM()));
+            Xml.text(
+                    w,
+                    "description",
+                    String.format(
+                            java.util.Locale.ROOT,
+                            "Pedestrian dead reckoning reconstructed by NetConsole: %d positions, %.1f m",
+                            pts.size(),
+                            track.distanceM()));
             w.writeStartElement(NS, "Style");
             w.writeAttribute("id", "trajectory");
             w.writeStartElement(NS, "LineStyle");
@@ -55,7 +59,10 @@ public final class KmlWriter {
                 StringBuilder sb = new StringBuilder("\n");
                 for (TrackPoint p : pts) {
                     GeodeticPoint g = plane.toGeodetic(p.position());
-                    sb.append(Xml.deg(g.lonDeg())).append(',').append(Xml.deg(g.latDeg())).append(",0\n");
+                    sb.append(Xml.deg(g.lonDeg()))
+                            .append(',')
+                            .append(Xml.deg(g.latDeg()))
+                            .append(",0\n");
                 }
                 Xml.text(w, "coordinates", sb.toString());
                 w.writeEndElement();

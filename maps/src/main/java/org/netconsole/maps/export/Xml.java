@@ -10,8 +10,7 @@ import javax.xml.stream.XMLStreamWriter;
 /** Small helpers over the JDK's StAX writer, shared by GPX and KML. */
 final class Xml {
 
-    private Xml() {
-    }
+    private Xml() {}
 
     private static XMLStreamWriter open(OutputStream out) throws IOException {
         try {

@@ -22,6 +22,7 @@ public record LocalTangentPlane(GeodeticPoint anchor) {
     public static final double F = 1.0 / 298.257223563;
     /** First eccentricity squared. */
     public static final double E2 = F * (2 - F);
+
     private static final double B = A * (1 - F);
     private static final double EP2 = E2 / (1 - E2);
 
@@ -30,8 +31,8 @@ public record LocalTangentPlane(GeodeticPoint anchor) {
             throw new IllegalArgumentException("anchor must not be null");
         }
         if (Math.abs(anchor.latDeg()) > 89.9) {
-            throw new IllegalArgumentException("a local tangent plane at the pole is not supported (lat "
-                    + anchor.latDeg() + ")");
+            throw new IllegalArgumentException(
+                    "a local tangent plane at the pole is not supported (lat " + anchor.latDeg() + ")");
         }
     }
 
@@ -66,9 +67,7 @@ public record LocalTangentPlane(GeodeticPoint anchor) {
         double sl = Math.sin(lat), cl = Math.cos(lat), so = Math.sin(lon), co = Math.cos(lon);
         double[] o = geodeticToEcef(anchor.latDeg(), anchor.lonDeg(), anchor.heightM());
         return new double[] {
-            o[0] - so * e - sl * co * n + cl * co * u,
-            o[1] + co * e - sl * so * n + cl * so * u,
-            o[2] + cl * n + sl * u
+            o[0] - so * e - sl * co * n + cl * co * u, o[1] + co * e - sl * so * n + cl * so * u, o[2] + cl * n + sl * u
         };
     }
 
@@ -78,9 +77,7 @@ public record LocalTangentPlane(GeodeticPoint anchor) {
         double sl = Math.sin(lat), cl = Math.cos(lat);
         double nRadius = A / Math.sqrt(1 - E2 * sl * sl);
         return new double[] {
-            (nRadius + h) * cl * Math.cos(lon),
-            (nRadius + h) * cl * Math.sin(lon),
-            (nRadius * (1 - E2) + h) * sl
+            (nRadius + h) * cl * Math.cos(lon), (nRadius + h) * cl * Math.sin(lon), (nRadius * (1 - E2) + h) * sl
         };
     }
 

@@ -44,7 +44,8 @@ public record KnobCorrection(double startEast, double startNorth, double kMultip
      * set; declination and compass calibration unchanged. Keep {@code p} for Undo.
      */
     public TrajectoryParams applyTo(TrajectoryParams p) {
-        return p.withK(applyToK(p.k())).withStart(startEast, startNorth)
+        return p.withK(applyToK(p.k()))
+                .withStart(startEast, startNorth)
                 .withAngles(p.declinationDeg(), applyToRotation(p.rotationDeg()));
     }
 

@@ -35,7 +35,8 @@ public record LoopClosure(double fromTimeS, double toTimeS) {
         if (steps.isEmpty()) {
             throw new IllegalArgumentException("loop closure needs a trajectory with steps");
         }
-        return new LoopClosure(Double.NEGATIVE_INFINITY, steps.get(steps.size() - 1).timeS());
+        return new LoopClosure(
+                Double.NEGATIVE_INFINITY, steps.get(steps.size() - 1).timeS());
     }
 
     /** The reconstructed gap: position at the end minus position at the start of the span. */
@@ -90,8 +91,16 @@ public record LoopClosure(double fromTimeS, double toTimeS) {
      * its length times {@code factor[i]} ({@link MatchWeights}: more for a step whose magnetic field was
      * disturbed, whose heading is the likelier culprit); all 1 is Bowditch's rule.
      */
-    Gap compassRule(double[] ts, double[] e, double[] no, double[] factor, int n, double startE, double startN,
-                    double[] outE, double[] outN) {
+    Gap compassRule(
+            double[] ts,
+            double[] e,
+            double[] no,
+            double[] factor,
+            int n,
+            double startE,
+            double startN,
+            double[] outE,
+            double[] outN) {
         double ae = at(ts, e, n, startE, fromTimeS), an = at(ts, no, n, startN, fromTimeS);
         double be = at(ts, e, n, startE, toTimeS), bn = at(ts, no, n, startN, toTimeS);
         double me = be - ae, mn = bn - an;
@@ -136,8 +145,7 @@ public record LoopClosure(double fromTimeS, double toTimeS) {
     }
 
     /** What {@link #compassRule} removed: the open end of the span, the misclosure, the span's path length. */
-    record Gap(LocalPoint openEnd, LocalPoint misclosure, double spanM) {
-    }
+    record Gap(LocalPoint openEnd, LocalPoint misclosure, double spanM) {}
 
     /**
      * Euclidean length. Not Math.hypot: its care against overflow costs about 20 ns a call, three calls

@@ -43,8 +43,8 @@ public final class LoopClosureBuffer {
             length = new double[n];
         }
         factor = MatchWeights.of(t, factor);
-        LoopClosure.Gap gap = lc.compassRule(t.timeS(), t.east(), t.north(), factor, n, t.startEast(), t.startNorth(),
-                east, north);
+        LoopClosure.Gap gap =
+                lc.compassRule(t.timeS(), t.east(), t.north(), factor, n, t.startEast(), t.startNorth(), east, north);
         // step vectors of the closed walk
         double qe = t.startEast(), qn = t.startNorth();
         double dist = 0;
@@ -57,8 +57,19 @@ public final class LoopClosureBuffer {
             qe = east[i];
             qn = north[i];
         }
-        Trajectory closed = new Trajectory(n, t.timeS(), east, north, heading, length, t.interpolated(), t.startEast(),
-                t.startNorth(), dist, t.disturbed(), t.bridged());
+        Trajectory closed = new Trajectory(
+                n,
+                t.timeS(),
+                east,
+                north,
+                heading,
+                length,
+                t.interpolated(),
+                t.startEast(),
+                t.startNorth(),
+                dist,
+                t.disturbed(),
+                t.bridged());
         return new ClosedWalk(closed, gap.openEnd(), gap.misclosure(), gap.spanM());
     }
 }

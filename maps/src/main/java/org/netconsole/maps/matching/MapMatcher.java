@@ -54,8 +54,14 @@ public final class MapMatcher {
      * @param closure the loop closure used, or null
      * @param misclosure the closure's gap after the correction (to be removed by the closure), or null
      */
-    public record Result(KnobCorrection correction, Mode mode, List<Residual> residuals, double rmsM,
-                         int redundancy, LoopClosure closure, LocalPoint misclosure) {
+    public record Result(
+            KnobCorrection correction,
+            Mode mode,
+            List<Residual> residuals,
+            double rmsM,
+            int redundancy,
+            LoopClosure closure,
+            LocalPoint misclosure) {
         public Result {
             residuals = List.copyOf(residuals);
         }
@@ -67,8 +73,7 @@ public final class MapMatcher {
         }
     }
 
-    private MapMatcher() {
-    }
+    private MapMatcher() {}
 
     /** Fits a dr-core trajectory with {@link Mode#forPoints}; the start is the one it was computed from. */
     public static Result fit(Trajectory t, List<ControlPoint> points, LoopClosure closure) {
@@ -88,8 +93,8 @@ public final class MapMatcher {
      * @throws IllegalArgumentException with nothing to fit, or when the control points fall on one
      *         reconstructed position so rotation and scale are undetermined
      */
-    public static Result fit(List<TrackPoint> steps, LocalPoint start, List<ControlPoint> points,
-                             LoopClosure closure, Mode mode) {
+    public static Result fit(
+            List<TrackPoint> steps, LocalPoint start, List<ControlPoint> points, LoopClosure closure, Mode mode) {
         if (points.isEmpty() && closure == null) {
             throw new IllegalArgumentException("nothing to fit: add a control point or a loop closure");
         }
@@ -165,10 +170,16 @@ public final class MapMatcher {
      * the turn). A plain fit would instead move the start by a share of the later points' dead-reckoning error.
      * Returns null when no point lies before the first step (the plain Umeyama fit applies).
      */
-    private static KnobCorrection anchoredAtStartMark(List<TrackPoint> steps, LocalPoint start, List<ControlPoint> points,
-                                                      List<LocalPoint> to, List<LocalPoint> from, double[] weight,
-                                                      boolean withK) {
-        double firstStep = steps.isEmpty() ? Double.POSITIVE_INFINITY : steps.get(0).timeS();
+    private static KnobCorrection anchoredAtStartMark(
+            List<TrackPoint> steps,
+            LocalPoint start,
+            List<ControlPoint> points,
+            List<LocalPoint> to,
+            List<LocalPoint> from,
+            double[] weight,
+            boolean withK) {
+        double firstStep =
+                steps.isEmpty() ? Double.POSITIVE_INFINITY : steps.get(0).timeS();
         double se = 0, sn = 0;
         int anchors = 0;
         for (int i = 0; i < points.size(); i++) {

@@ -29,8 +29,7 @@ public final class MatchWeights {
     /** Variance factor of a disturbed step whose heading was bridged. */
     public static final double BRIDGED = 1;
 
-    private MatchWeights() {
-    }
+    private MatchWeights() {}
 
     /** The factor of one step. */
     public static double of(boolean disturbed, boolean bridged) {

@@ -9,15 +9,14 @@ import org.netconsole.maps.TrackPoint;
 /** Position lookups on a reconstructed trajectory (step positions in time order after a start). */
 public final class Trajectories {
 
-    private Trajectories() {
-    }
+    private Trajectories() {}
 
     /** The steps of a dead-reckoning trajectory (dr-core) as track points, one per step. */
     public static List<TrackPoint> steps(Trajectory t) {
         List<TrackPoint> out = new ArrayList<>(t.count());
         for (int i = 0; i < t.count(); i++) {
-            out.add(new TrackPoint(t.timeS()[i], t.east()[i], t.north()[i], t.interpolated()[i], t.disturbed()[i],
-                    t.bridged()[i]));
+            out.add(new TrackPoint(
+                    t.timeS()[i], t.east()[i], t.north()[i], t.interpolated()[i], t.disturbed()[i], t.bridged()[i]));
         }
         return out;
     }
@@ -46,7 +45,9 @@ public final class Trajectories {
      */
     public static LocalPoint positionAt(List<TrackPoint> steps, LocalPoint start, double t) {
         if (steps.isEmpty() || t <= steps.get(0).timeS()) {
-            return steps.isEmpty() || t < steps.get(0).timeS() ? start : steps.get(0).position();
+            return steps.isEmpty() || t < steps.get(0).timeS()
+                    ? start
+                    : steps.get(0).position();
         }
         int lo = 0, hi = steps.size() - 1;
         if (t >= steps.get(hi).timeS()) {

@@ -43,7 +43,8 @@ public final class WalkableMask {
             for (int x = 0; x < w; x++) {
                 int rgb = row[x];
                 double alpha = ((rgb >>> 24) & 0xff) / 255.0;
-                double lum = (0.2126 * ((rgb >> 16) & 0xff) + 0.7152 * ((rgb >> 8) & 0xff) + 0.0722 * (rgb & 0xff)) / 255.0;
+                double lum =
+                        (0.2126 * ((rgb >> 16) & 0xff) + 0.7152 * ((rgb >> 8) & 0xff) + 0.0722 * (rgb & 0xff)) / 255.0;
                 if (alpha > 0.5 && lum < wallLuminance) {
                     wall.set(y * w + x);
                 }

@@ -38,9 +38,16 @@ public final class WallParticleFilter {
      *        scattered over the places reachable on foot within this distance of the best one
      *        before the step is tried once more
      */
-    public record Config(int particles, double startSigmaM, double lengthSigma, double headingSigmaDeg,
-                         double scaleSigma, double biasSigmaDeg, double biasCorrelationSteps, double relocateRadiusM,
-                         long seed) {
+    public record Config(
+            int particles,
+            double startSigmaM,
+            double lengthSigma,
+            double headingSigmaDeg,
+            double scaleSigma,
+            double biasSigmaDeg,
+            double biasCorrelationSteps,
+            double relocateRadiusM,
+            long seed) {
         public Config {
             if (particles < 10) {
                 throw new IllegalArgumentException("particle filter needs at least 10 particles");
@@ -69,10 +76,9 @@ public final class WallParticleFilter {
      *        is wrong there
      * @param meanEss mean effective sample size over the steps, as a fraction of the particles
      */
-    public record Result(List<TrackPoint> path, int blockedSteps, double meanEss) { }
+    public record Result(List<TrackPoint> path, int blockedSteps, double meanEss) {}
 
-    private WallParticleFilter() {
-    }
+    private WallParticleFilter() {}
 
     public static Result run(List<TrackPoint> steps, LocalPoint start, WalkableMask mask, Config cfg) {
         int n = cfg.particles(), m = steps.size();
@@ -200,9 +206,20 @@ public final class WallParticleFilter {
     static final int RETRIES = 2;
 
     /** Moves every particle by one step with {@code inflate} times the heading noise; returns the surviving weight. */
-    private static double move(double[] e, double[] no, double[] ne, double[] nn, double[] w, double[] scale,
-                               double[] bias, double len, double head, double inflate, WalkableMask mask, Config cfg,
-                               SplittableRandom rnd) {
+    private static double move(
+            double[] e,
+            double[] no,
+            double[] ne,
+            double[] nn,
+            double[] w,
+            double[] scale,
+            double[] bias,
+            double len,
+            double head,
+            double inflate,
+            WalkableMask mask,
+            Config cfg,
+            SplittableRandom rnd) {
         double alive = 0;
         for (int i = 0; i < e.length; i++) {
             // only the heading noise widens: widened length noise would let particles creep along a

@@ -42,16 +42,27 @@ final class SimulatedWalk {
 
     /** The true knobs: the subject's K, the field's declination, the mounting's heading correction, the true start. */
     DrParameters trueKnobs() {
-        return new DrParameters(truth.subject().k(), truth.magnetic().declinationDeg(),
-                truth.mounting().headingCorrectionDeg(), truth.startEast(), truth.startNorth(), CalibrationChoice.AUTO,
+        return new DrParameters(
+                truth.subject().k(),
+                truth.magnetic().declinationDeg(),
+                truth.mounting().headingCorrectionDeg(),
+                truth.startEast(),
+                truth.startNorth(),
+                CalibrationChoice.AUTO,
                 DetectorSettings.DEFAULTS);
     }
 
     /** The true knobs spoilt: start moved by (de, dn), K times kFactor, rotation plus rotDeg. */
     DrParameters spoiltKnobs(double de, double dn, double kFactor, double rotDeg) {
         DrParameters t = trueKnobs();
-        return new DrParameters(t.k() * kFactor, t.declinationDeg(), t.rotationDeg() + rotDeg, t.startEast() + de,
-                t.startNorth() + dn, t.calibration(), t.detector());
+        return new DrParameters(
+                t.k() * kFactor,
+                t.declinationDeg(),
+                t.rotationDeg() + rotDeg,
+                t.startEast() + de,
+                t.startNorth() + dn,
+                t.calibration(),
+                t.detector());
     }
 
     SessionResult reconstruct(DrParameters p) {
@@ -80,8 +91,11 @@ final class SimulatedWalk {
      * back at the start then), 0 without a calibration walk.
      */
     double walkStartS() {
-        return truth.stops().stream().filter(s -> s.reason().startsWith("calibration"))
-                .mapToDouble(GroundTruth.StopTruth::tEndS).findFirst().orElse(calibrationEndS());
+        return truth.stops().stream()
+                .filter(s -> s.reason().startsWith("calibration"))
+                .mapToDouble(GroundTruth.StopTruth::tEndS)
+                .findFirst()
+                .orElse(calibrationEndS());
     }
 
     /** When the calibration walk ended (0 without one). */

@@ -36,19 +36,29 @@ class SimulatorMatchingTest {
         MapMatcher.Result r = MapMatcher.fit(spoilt.trajectory(), cps, null);
         TrajectoryParams p = r.correction().applyTo(spoilt.params());
         DrParameters t = w.trueKnobs();
-        SessionResult rerun = w.reconstruct(new DrParameters(p.k(), p.declinationDeg(), p.rotationDeg(), p.startEast(),
-                p.startNorth(), t.calibration(), t.detector()));
+        SessionResult rerun = w.reconstruct(new DrParameters(
+                p.k(),
+                p.declinationDeg(),
+                p.rotationDeg(),
+                p.startEast(),
+                p.startNorth(),
+                t.calibration(),
+                t.detector()));
         // the GUI's preview (correction applied to the old positions) is what dead reckoning gives
-        List<TrackPoint> preview = r.apply(Trajectories.steps(spoilt.trajectory()), Trajectories.start(spoilt.trajectory()));
+        List<TrackPoint> preview =
+                r.apply(Trajectories.steps(spoilt.trajectory()), Trajectories.start(spoilt.trajectory()));
         List<TrackPoint> again = Trajectories.steps(rerun.trajectory());
         assertThat(again).hasSameSizeAs(preview);
         for (int i = 0; i < again.size(); i++) {
             // interpolated headings go through dr-core's fast atan2: agree to well below a millimetre
-            assertThat(again.get(i).position().distanceTo(preview.get(i).position())).isLessThan(1e-3);
+            assertThat(again.get(i).position().distanceTo(preview.get(i).position()))
+                    .isLessThan(1e-3);
         }
         // and the spoil (5 m, K +10 %, +8 deg) is undone: same knobs as fitting the unspoilt walk
-        TrajectoryParams fromRef = MapMatcher.fit(ref.trajectory(), cps, null).correction().applyTo(ref.params());
-        assertThat(Math.hypot(p.startEast() - fromRef.startEast(), p.startNorth() - fromRef.startNorth())).isLessThan(1e-6);
+        TrajectoryParams fromRef =
+                MapMatcher.fit(ref.trajectory(), cps, null).correction().applyTo(ref.params());
+        assertThat(Math.hypot(p.startEast() - fromRef.startEast(), p.startNorth() - fromRef.startNorth()))
+                .isLessThan(1e-6);
         assertThat(p.k() / fromRef.k()).isBetween(1 - 1e-9, 1 + 1e-9);
         assertThat(Math.abs(p.rotationDeg() - fromRef.rotationDeg())).isLessThan(1e-6);
         // and it is closer to the truth than the spoilt walk was

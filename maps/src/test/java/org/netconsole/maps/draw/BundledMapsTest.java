@@ -44,8 +44,9 @@ class BundledMapsTest {
                 }
                 ids.add(d.id());
             }
-            Files.writeString(OUT.resolve("index.txt"), "# bundled maps, drawn by BundledMapsTest (docs/MAPS.md)\n"
-                    + String.join("\n", ids) + "\n");
+            Files.writeString(
+                    OUT.resolve("index.txt"),
+                    "# bundled maps, drawn by BundledMapsTest (docs/MAPS.md)\n" + String.join("\n", ids) + "\n");
         }
         MapLibrary lib = new MapLibrary(null);
         assertThat(MapLibrary.bundledIds()).containsExactly("stadium", "building", "test-area");
@@ -58,8 +59,13 @@ class BundledMapsTest {
             assertClose(got.transform(), want.transform());
             assertThat(got.landmarks()).hasSameSizeAs(want.landmarks());
             for (int i = 0; i < want.landmarks().size(); i++) {
-                assertThat(got.landmarks().get(i).label()).isEqualTo(want.landmarks().get(i).label());
-                assertThat(got.landmarks().get(i).position().distanceTo(want.landmarks().get(i).position())).isLessThan(1e-9);
+                assertThat(got.landmarks().get(i).label())
+                        .isEqualTo(want.landmarks().get(i).label());
+                assertThat(got.landmarks()
+                                .get(i)
+                                .position()
+                                .distanceTo(want.landmarks().get(i).position()))
+                        .isLessThan(1e-9);
             }
         }
     }
@@ -91,7 +97,9 @@ class BundledMapsTest {
         List<LocalPoint> walk = walkedPath(ScenarioSpec.building());
         for (int i = 1; i < walk.size(); i++) {
             LocalPoint a = walk.get(i - 1), b = walk.get(i);
-            assertThat(mask.clear(a.east(), a.north(), b.east(), b.north())).as("walk at %s", b).isTrue();
+            assertThat(mask.clear(a.east(), a.north(), b.east(), b.north()))
+                    .as("walk at %s", b)
+                    .isTrue();
         }
         // and the plan does have walls where the walk turns: the corridor is closed to the south
         assertThat(mask.clear(10, 19.5, 10, 16)).isFalse();
@@ -117,8 +125,9 @@ class BundledMapsTest {
             var px = m.transform().toPixel(p);
             int rgb = m.image().getRGB((int) px.x(), (int) px.y()) & 0xffffff;
             int r = rgb >> 16, g = (rgb >> 8) & 0xff, b = rgb & 0xff;
-            assertThat(g > r + 15 && g > b + 15).as("lawn: pixel %06x at %s", rgb, p).isFalse();
+            assertThat(g > r + 15 && g > b + 15)
+                    .as("lawn: pixel %06x at %s", rgb, p)
+                    .isFalse();
         }
     }
-
 }

@@ -79,7 +79,8 @@ class ExportTest {
         assertThat(second.getElementsByTagNameNS(GpxWriter.NS, "time").item(0).getTextContent())
                 .isEqualTo("2026-12-13T10:42:01.500Z");
         assertThat(d.getElementsByTagNameNS(GpxWriter.NS, "type").getLength()).isEqualTo(2); // trk + 1 point
-        assertThat(d.getElementsByTagNameNS(GpxWriter.NS, "name").item(0).getTextContent()).isEqualTo("Square & <test>");
+        assertThat(d.getElementsByTagNameNS(GpxWriter.NS, "name").item(0).getTextContent())
+                .isEqualTo("Square & <test>");
     }
 
     @Test
@@ -89,7 +90,8 @@ class ExportTest {
                 + "<trkpt lat='1' lon='2'><type>a</type><time>2026-12-13T10:42:00Z</time></trkpt></trkseg></trk></gpx>";
         assertThatThrownBy(() -> gpxSchema().newValidator().validate(new StreamSource(new StringReader(bad))))
                 .isInstanceOf(SAXException.class);
-        String lon180 = "<gpx xmlns='http://www.topografix.com/GPX/1/1' version='1.1' creator='x'><wpt lat='1' lon='180'/></gpx>";
+        String lon180 =
+                "<gpx xmlns='http://www.topografix.com/GPX/1/1' version='1.1' creator='x'><wpt lat='1' lon='180'/></gpx>";
         assertThatThrownBy(() -> gpxSchema().newValidator().validate(new StreamSource(new StringReader(lon180))))
                 .isInstanceOf(SAXException.class);
     }
@@ -140,25 +142,32 @@ class ExportTest {
         assertThat(d.getDocumentElement().getLocalName()).isEqualTo("kml");
         NodeList lines = d.getElementsByTagNameNS(KmlWriter.NS, "LineString");
         assertThat(lines.getLength()).isEqualTo(1);
-        String coords = ((Element) lines.item(0)).getElementsByTagNameNS(KmlWriter.NS, "coordinates").item(0)
-                .getTextContent().strip();
+        String coords = ((Element) lines.item(0))
+                .getElementsByTagNameNS(KmlWriter.NS, "coordinates")
+                .item(0)
+                .getTextContent()
+                .strip();
         String[] tuples = coords.split("\\s+");
         assertThat(tuples).hasSize(41);
         String[] first = tuples[0].split(",");
         assertThat(Double.parseDouble(first[0])).isCloseTo(8.5417, within(1e-8));
         assertThat(Double.parseDouble(first[1])).isCloseTo(47.3769, within(1e-8));
-        assertThat(d.getElementsByTagNameNS(KmlWriter.NS, "Placemark").getLength()).isEqualTo(3);
-        assertThat(d.getElementsByTagNameNS(KmlWriter.NS, "begin").item(0).getTextContent()).isEqualTo("2026-12-13T10:42:00Z");
+        assertThat(d.getElementsByTagNameNS(KmlWriter.NS, "Placemark").getLength())
+                .isEqualTo(3);
+        assertThat(d.getElementsByTagNameNS(KmlWriter.NS, "begin").item(0).getTextContent())
+                .isEqualTo("2026-12-13T10:42:00Z");
     }
 
     @Test
     void csvHasOneRowPerPointAndLatLonWhenAnchored() throws Exception {
         String[] rows = new String(write(ExportFormat.CSV, track(ANCHOR)), StandardCharsets.UTF_8).split("\n");
-        assertThat(rows[0]).isEqualTo("point,t_s,time_utc,east_m,north_m,heading_deg,length_m,interpolated,disturbed,"
-                + "bridged,lat_deg,lon_deg");
+        assertThat(rows[0])
+                .isEqualTo("point,t_s,time_utc,east_m,north_m,heading_deg,length_m,interpolated,disturbed,"
+                        + "bridged,lat_deg,lon_deg");
         assertThat(rows).hasSize(42);
         // the start: no step, so no heading and no length; every time with its milliseconds
-        assertThat(rows[1]).startsWith("0,0.000,2026-12-13T10:42:00.000Z,0.000,0.000,,0.000,false,false,false,47.37690000,");
+        assertThat(rows[1])
+                .startsWith("0,0.000,2026-12-13T10:42:00.000Z,0.000,0.000,,0.000,false,false,false,47.37690000,");
         // point 25 is step 25, 3 m west of point 24
         assertThat(rows[26]).startsWith("25,37.500,2026-12-13T10:42:37.500Z,15.000,30.000,270.00,3.000,true,");
         String[] local = new String(write(ExportFormat.CSV, track(null)), StandardCharsets.UTF_8).split("\n");
@@ -181,7 +190,8 @@ class ExportTest {
         assertThat(rows[11]).endsWith(",false,false,false"); // point 10
         assertThat(rows[12]).endsWith(",false,true,false");
         assertThat(rows[13]).endsWith(",false,true,true");
-        JsonNode props = new ObjectMapper().readTree(write(ExportFormat.GEOJSON, disturbedTrack(null)))
+        JsonNode props = new ObjectMapper()
+                .readTree(write(ExportFormat.GEOJSON, disturbedTrack(null)))
                 .at("/features/0/properties");
         assertThat(props.get("disturbed").get(11).asBoolean()).isTrue();
         assertThat(props.get("disturbed").get(10).asBoolean()).isFalse();
@@ -189,7 +199,9 @@ class ExportTest {
         assertThat(props.get("bridged").get(11).asBoolean()).isFalse();
         assertThat(props.get("bridged")).hasSize(props.get("t_s").size());
         // a walk with no disturbed step has neither array (absent: none)
-        JsonNode clean = new ObjectMapper().readTree(write(ExportFormat.GEOJSON, track(null))).at("/features/0/properties");
+        JsonNode clean = new ObjectMapper()
+                .readTree(write(ExportFormat.GEOJSON, track(null)))
+                .at("/features/0/properties");
         assertThat(clean.has("disturbed")).isFalse();
         assertThat(clean.has("bridged")).isFalse();
         byte[] gpx = write(ExportFormat.GPX, disturbedTrack(ANCHOR));
@@ -205,7 +217,8 @@ class ExportTest {
     @Test
     void latLonFormatsNeedAnAnchor() {
         assertThatThrownBy(() -> write(ExportFormat.GPX, track(null)))
-                .isInstanceOf(IllegalStateException.class).hasMessageContaining("geodetic anchor");
+                .isInstanceOf(IllegalStateException.class)
+                .hasMessageContaining("geodetic anchor");
         assertThatThrownBy(() -> write(ExportFormat.KML, track(null))).hasMessageContaining("KML");
     }
 

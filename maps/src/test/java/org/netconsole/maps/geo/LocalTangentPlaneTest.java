@@ -25,7 +25,8 @@ class LocalTangentPlaneTest {
             cos2a = 1 - sinA * sinA;
             cos2sm = cos2a == 0 ? 0 : cosS - 2 * su1 * su2 / cos2a;
             double c = f / 16 * cos2a * (4 + f * (4 - 3 * cos2a));
-            double next = l + (1 - c) * f * sinA * (sigma + c * sinS * (cos2sm + c * cosS * (-1 + 2 * cos2sm * cos2sm)));
+            double next =
+                    l + (1 - c) * f * sinA * (sigma + c * sinS * (cos2sm + c * cosS * (-1 + 2 * cos2sm * cos2sm)));
             if (Math.abs(next - lambda) < 1e-13) {
                 lambda = next;
                 break;
@@ -35,8 +36,13 @@ class LocalTangentPlaneTest {
         double uSq = cos2a * (a * a - b * b) / (b * b);
         double bigA = 1 + uSq / 16384 * (4096 + uSq * (-768 + uSq * (320 - 175 * uSq)));
         double bigB = uSq / 1024 * (256 + uSq * (-128 + uSq * (74 - 47 * uSq)));
-        double ds = bigB * sinS * (cos2sm + bigB / 4 * (cosS * (-1 + 2 * cos2sm * cos2sm)
-                - bigB / 6 * cos2sm * (-3 + 4 * sinS * sinS) * (-3 + 4 * cos2sm * cos2sm)));
+        double ds = bigB
+                * sinS
+                * (cos2sm
+                        + bigB
+                                / 4
+                                * (cosS * (-1 + 2 * cos2sm * cos2sm)
+                                        - bigB / 6 * cos2sm * (-3 + 4 * sinS * sinS) * (-3 + 4 * cos2sm * cos2sm)));
         double s = b * bigA * (sigma - ds);
         double az = Math.toDegrees(Math.atan2(cu2 * Math.sin(lambda), cu1 * su2 - su1 * cu2 * Math.cos(lambda)));
         return new double[] {s, (az + 360) % 360};
@@ -74,7 +80,8 @@ class LocalTangentPlaneTest {
                     GeodeticPoint g = p.toGeodetic(e, n);
                     double[] ref = vincentyInverse(lat, 151.2, g.latDeg(), g.lonDeg());
                     double bound = d * d * d / (3 * rMin * rMin);
-                    assertThat(d - ref[0]).as("shortening at %s m, bearing %s, lat %s", d, bearing, lat)
+                    assertThat(d - ref[0])
+                            .as("shortening at %s m, bearing %s, lat %s", d, bearing, lat)
                             .isBetween(-1e-6, bound * 1.05 + 1e-6);
                     worst[k] = Math.max(worst[k], d - ref[0]);
                     double dAz = ((ref[1] - bearing + 540) % 360) - 180;

@@ -12,9 +12,17 @@ import org.netconsole.maps.TrackPoint;
 class DrAdapterTest {
 
     static Trajectory threeSteps() {
-        return new Trajectory(3, new double[] {1.0, 1.6, 2.2, 99}, new double[] {0.5, 1.0, 1.5, 99},
-                new double[] {0.1, 0.2, 0.3, 99}, new double[] {80, 80, 80, 0}, new double[] {0.5, 0.5, 0.5, 0},
-                new boolean[] {false, true, false, false}, 0, 0, 1.5);
+        return new Trajectory(
+                3,
+                new double[] {1.0, 1.6, 2.2, 99},
+                new double[] {0.5, 1.0, 1.5, 99},
+                new double[] {0.1, 0.2, 0.3, 99},
+                new double[] {80, 80, 80, 0},
+                new double[] {0.5, 0.5, 0.5, 0},
+                new boolean[] {false, true, false, false},
+                0,
+                0,
+                1.5);
     }
 
     @Test

@@ -41,8 +41,12 @@ class LoopClosureBufferTest {
         assertThat(closed.count()).isEqualTo(expected.size());
         for (int i = 0; i < expected.size(); i++) {
             // the same rule (LoopClosure.compassRule) on the list and on the arrays
-            assertThat(closed.east()[i]).as("east of step %d", i).isCloseTo(expected.get(i).east(), within(1e-9));
-            assertThat(closed.north()[i]).as("north of step %d", i).isCloseTo(expected.get(i).north(), within(1e-9));
+            assertThat(closed.east()[i])
+                    .as("east of step %d", i)
+                    .isCloseTo(expected.get(i).east(), within(1e-9));
+            assertThat(closed.north()[i])
+                    .as("north of step %d", i)
+                    .isCloseTo(expected.get(i).north(), within(1e-9));
             assertThat(closed.timeS()[i]).isEqualTo(expected.get(i).timeS());
             assertThat(closed.interpolated()[i]).isEqualTo(expected.get(i).interpolated());
         }
@@ -91,7 +95,8 @@ class LoopClosureBufferTest {
         // before the span nothing moves; after it every position moves by the whole misclosure
         assertThat(c.trajectory().east()[50]).isEqualTo(rec.get(50).east());
         int last = rec.size() - 1;
-        assertThat(rec.get(last).east() - c.trajectory().east()[last]).isCloseTo(c.misclosure().east(), within(1e-9));
+        assertThat(rec.get(last).east() - c.trajectory().east()[last])
+                .isCloseTo(c.misclosure().east(), within(1e-9));
     }
 
     @Test
@@ -100,8 +105,11 @@ class LoopClosureBufferTest {
         List<TrackPoint> longWalk = LAPS.reconstruct(LAPS.start, 0.95, -4, 0.03, 1, 2, 0, new Random(1));
         buffer.close(trajectory(longWalk, LAPS.start), LoopClosure.wholeWalk(longWalk));
         LocalPoint s = new LocalPoint(10, -5);
-        List<TrackPoint> shortWalk = new ArrayList<>(List.of(new TrackPoint(1, 10, -4, false),
-                new TrackPoint(2, 11, -4, true), new TrackPoint(3, 11, -4, false), new TrackPoint(4, 11.5, -5.5, false)));
+        List<TrackPoint> shortWalk = new ArrayList<>(List.of(
+                new TrackPoint(1, 10, -4, false),
+                new TrackPoint(2, 11, -4, true),
+                new TrackPoint(3, 11, -4, false),
+                new TrackPoint(4, 11.5, -5.5, false)));
         Trajectory t = trajectory(shortWalk, s);
         t.headingDeg()[2] = 123; // the dead-reckoning direction of a step the closure leaves at zero length
         ClosedWalk c = buffer.close(t, LoopClosureBuffer.wholeWalk(t));
@@ -115,6 +123,7 @@ class LoopClosureBufferTest {
     @Test
     void aWalkWithoutStepsCannotBeClosed() {
         Trajectory empty = trajectory(List.of(), new LocalPoint(0, 0));
-        assertThatThrownBy(() -> LoopClosureBuffer.wholeWalk(empty)).hasMessageContaining("needs a trajectory with steps");
+        assertThatThrownBy(() -> LoopClosureBuffer.wholeWalk(empty))
+                .hasMessageContaining("needs a trajectory with steps");
     }
 }

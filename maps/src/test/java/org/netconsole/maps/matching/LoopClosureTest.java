@@ -41,10 +41,13 @@ public class LoopClosureTest {
     void closedWalkEndsWhereItStarted() {
         List<TrackPoint> rec = LAPS.reconstruct(LAPS.start, 1.0, 0, 0.03, 1, 2, 30, new Random(4));
         LoopClosure lc = LoopClosure.wholeWalk(rec);
-        assertThat(lc.misclosure(rec, LAPS.start).distanceTo(new LocalPoint(0, 0))).isGreaterThan(1);
+        assertThat(lc.misclosure(rec, LAPS.start).distanceTo(new LocalPoint(0, 0)))
+                .isGreaterThan(1);
         List<TrackPoint> closed = lc.apply(rec, LAPS.start);
-        assertThat(closed.get(closed.size() - 1).position().distanceTo(LAPS.start)).isLessThan(1e-9);
-        assertThat(lc.misclosure(closed, LAPS.start).distanceTo(new LocalPoint(0, 0))).isLessThan(1e-9);
+        assertThat(closed.get(closed.size() - 1).position().distanceTo(LAPS.start))
+                .isLessThan(1e-9);
+        assertThat(lc.misclosure(closed, LAPS.start).distanceTo(new LocalPoint(0, 0)))
+                .isLessThan(1e-9);
     }
 
     /**
@@ -60,7 +63,9 @@ public class LoopClosureTest {
             List<TrackPoint> closed = LoopClosure.wholeWalk(rec).apply(rec, LAPS.start);
             double before = Trajectories.pathRms(rec, truth, LAPS.start);
             double after = Trajectories.pathRms(closed, truth, LAPS.start);
-            assertThat(after).as("seed %d: %.2f m -> %.2f m", seed, before, after).isLessThan(before / 2);
+            assertThat(after)
+                    .as("seed %d: %.2f m -> %.2f m", seed, before, after)
+                    .isLessThan(before / 2);
         }
     }
 
@@ -83,7 +88,8 @@ public class LoopClosureTest {
         List<TrackPoint> rec = LAPS.reconstruct(wrongStart, 1.1, 8, 0.03, 1, 2, 30, new Random(6));
         double t = LAPS.durationS();
         // two marks on the far straight's ends in the second lap, the start known
-        List<ControlPoint> cps = List.of(new ControlPoint("start", 0, LAPS.start),
+        List<ControlPoint> cps = List.of(
+                new ControlPoint("start", 0, LAPS.start),
                 new ControlPoint("far bend", 0.45 * t, Trajectories.positionAt(truth, LAPS.start, 0.45 * t)),
                 new ControlPoint("back", 0.6 * t, Trajectories.positionAt(truth, LAPS.start, 0.6 * t)));
         MapMatcher.Result r = MapMatcher.fit(rec, wrongStart, cps, LoopClosure.wholeWalk(rec));
@@ -91,9 +97,12 @@ public class LoopClosureTest {
         assertThat(r.correction().applyToK(1.1)).isCloseTo(1, within(0.01));
         assertThat(r.correction().applyToRotation(8)).isCloseTo(0, within(0.5));
         assertThat(Trajectories.pathRms(fitted, truth, LAPS.start))
-                .isLessThan(Trajectories.pathRms(MapMatcher.fit(rec, wrongStart, cps, null).apply(rec, wrongStart),
-                        truth, LAPS.start));
-        assertThat(fitted.get(fitted.size() - 1).position().distanceTo(r.correction().start())).isLessThan(1e-9);
+                .isLessThan(Trajectories.pathRms(
+                        MapMatcher.fit(rec, wrongStart, cps, null).apply(rec, wrongStart), truth, LAPS.start));
+        assertThat(fitted.get(fitted.size() - 1)
+                        .position()
+                        .distanceTo(r.correction().start()))
+                .isLessThan(1e-9);
     }
 
     @Test
@@ -119,6 +128,7 @@ public class LoopClosureTest {
         TrackPoint early = out.get(100), late = out.get(out.size() - 1);
         assertThat(early).isEqualTo(rec.get(100));
         assertThat(late.east()).isCloseTo(rec.get(rec.size() - 1).east() - m.east(), within(1e-9));
-        assertThat(lap2.misclosure(out, LAPS.start).distanceTo(new LocalPoint(0, 0))).isLessThan(0.02);
+        assertThat(lap2.misclosure(out, LAPS.start).distanceTo(new LocalPoint(0, 0)))
+                .isLessThan(0.02);
     }
 }

@@ -14,9 +14,15 @@ import org.netconsole.maps.TrackPoint;
 public class MapMatcherTest {
 
     /** An outdoor walk of about 700 m with six turns. */
-    public static final List<LocalPoint> ROUTE = List.of(new LocalPoint(0, 0), new LocalPoint(0, 120),
-            new LocalPoint(80, 120), new LocalPoint(80, 40), new LocalPoint(160, 40), new LocalPoint(160, 160),
+    public static final List<LocalPoint> ROUTE = List.of(
+            new LocalPoint(0, 0),
+            new LocalPoint(0, 120),
+            new LocalPoint(80, 120),
+            new LocalPoint(80, 40),
+            new LocalPoint(160, 40),
+            new LocalPoint(160, 160),
             new LocalPoint(20, 200));
+
     static final double STEP_M = 0.7;
     static final double PERIOD_S = 0.55;
     static final LocalPoint WRONG_START = new LocalPoint(3, 4); // 5 m off
@@ -42,7 +48,8 @@ public class MapMatcherTest {
         assertThat(r.correction().applyToRotation(8.0)).isCloseTo(0.0, within(1e-9));
         assertThat(r.rmsM()).isLessThan(1e-6);
         assertThat(r.redundancy()).isEqualTo(2);
-        assertThat(Trajectories.pathRms(r.apply(rec, WRONG_START), w.truth(), w.start)).isLessThan(1e-6);
+        assertThat(Trajectories.pathRms(r.apply(rec, WRONG_START), w.truth(), w.start))
+                .isLessThan(1e-6);
     }
 
     @Test
@@ -53,11 +60,12 @@ public class MapMatcherTest {
         MapMatcher.Result r = MapMatcher.fit(rec, WRONG_START, controlPoints(w, 0.3, 0.7, 0.9), null);
         KnobCorrection c = r.correction();
         // same random draws, new knob values: positions must equal the predicted correction
-        List<TrackPoint> rerun = w.reconstruct(c.start(), c.applyToK(k), c.applyToRotation(rot), 0.03, 2, 1, 40,
-                new Random(3));
+        List<TrackPoint> rerun =
+                w.reconstruct(c.start(), c.applyToK(k), c.applyToRotation(rot), 0.03, 2, 1, 40, new Random(3));
         List<TrackPoint> predicted = c.apply(rec, WRONG_START);
         for (int i = 0; i < rerun.size(); i++) {
-            assertThat(rerun.get(i).position().distanceTo(predicted.get(i).position())).isLessThan(1e-6);
+            assertThat(rerun.get(i).position().distanceTo(predicted.get(i).position()))
+                    .isLessThan(1e-6);
         }
     }
 
@@ -76,10 +84,13 @@ public class MapMatcherTest {
         double sigmaRw = STEP_M * Math.sqrt(n) * Math.hypot(lengthSigma, Math.toRadians(headingSigma));
         List<Double> startErrors = new ArrayList<>();
         for (int seed = 0; seed < 20; seed++) {
-            List<TrackPoint> rec = w.reconstruct(WRONG_START, 1.10, 8.0, lengthSigma, headingSigma, 0, 0, new Random(seed));
+            List<TrackPoint> rec =
+                    w.reconstruct(WRONG_START, 1.10, 8.0, lengthSigma, headingSigma, 0, 0, new Random(seed));
             MapMatcher.Result r = MapMatcher.fit(rec, WRONG_START, controlPoints(w, first, 0.6, 1.0), null);
             assertThat(r.correction().applyToK(1.10)).as("K, seed %d", seed).isCloseTo(1.0, within(0.01));
-            assertThat(r.correction().applyToRotation(8.0)).as("rotation, seed %d", seed).isCloseTo(0.0, within(0.5));
+            assertThat(r.correction().applyToRotation(8.0))
+                    .as("rotation, seed %d", seed)
+                    .isCloseTo(0.0, within(0.5));
             double startError = r.correction().start().distanceTo(w.start);
             assertThat(startError).as("start, seed %d", seed).isLessThan(3 * sigmaRw);
             startErrors.add(startError);
@@ -115,8 +126,8 @@ public class MapMatcherTest {
     void rigidModeKeepsK() {
         SyntheticWalk w = SyntheticWalk.along(ROUTE, STEP_M, PERIOD_S);
         List<TrackPoint> rec = w.reconstruct(WRONG_START, 1.0, 6, 0, 0, 0, 0, new Random(1));
-        MapMatcher.Result r = MapMatcher.fit(rec, WRONG_START, controlPoints(w, 0.3, 0.9), null,
-                MapMatcher.Mode.START_ROTATION);
+        MapMatcher.Result r =
+                MapMatcher.fit(rec, WRONG_START, controlPoints(w, 0.3, 0.9), null, MapMatcher.Mode.START_ROTATION);
         assertThat(r.correction().kMultiplier()).isEqualTo(1.0);
         assertThat(r.correction().rotationDeg()).isCloseTo(-6, within(1e-9));
         assertThat(r.correction().start().distanceTo(w.start)).isLessThan(1e-6);
@@ -129,8 +140,9 @@ public class MapMatcherTest {
         assertThatThrownBy(() -> MapMatcher.fit(rec, w.start, List.of(), null)).hasMessageContaining("nothing to fit");
         List<ControlPoint> same = List.of(ControlPoint.at(10, 1, 1), ControlPoint.at(10, 2, 2));
         assertThatThrownBy(() -> MapMatcher.fit(rec, w.start, same, null)).hasMessageContaining("one place");
-        assertThatThrownBy(() -> MapMatcher.fit(rec, w.start, List.of(ControlPoint.at(10, 1, 1)), null,
-                MapMatcher.Mode.START_ROTATION_K)).hasMessageContaining("at least 2");
+        assertThatThrownBy(() -> MapMatcher.fit(
+                        rec, w.start, List.of(ControlPoint.at(10, 1, 1)), null, MapMatcher.Mode.START_ROTATION_K))
+                .hasMessageContaining("at least 2");
     }
 
     @Test
@@ -159,15 +171,19 @@ public class MapMatcherTest {
             List<TrackPoint> rec = w.reconstruct(WRONG_START, 1.10, 8.0, 0.04, 2.0, 0, 0, new Random(seed));
             assertThat(cps.get(0).timeS()).isLessThan(rec.get(0).timeS());
             MapMatcher.Result r = MapMatcher.fit(rec, WRONG_START, cps, null);
-            assertThat(r.correction().start().distanceTo(w.start)).as("start, seed %d", seed).isLessThan(1e-9);
+            assertThat(r.correction().start().distanceTo(w.start))
+                    .as("start, seed %d", seed)
+                    .isLessThan(1e-9);
             assertThat(r.correction().applyToK(1.10)).as("K, seed %d", seed).isCloseTo(1.0, within(kBound));
-            assertThat(r.correction().applyToRotation(8.0)).as("rotation, seed %d", seed)
+            assertThat(r.correction().applyToRotation(8.0))
+                    .as("rotation, seed %d", seed)
                     .isCloseTo(0.0, within(angleBoundDeg));
             // the knobs it lands on do not depend on the knobs it started from
             List<TrackPoint> right = w.reconstruct(w.start, 1.0, 0.0, 0.04, 2.0, 0, 0, new Random(seed));
             MapMatcher.Result r2 = MapMatcher.fit(right, w.start, cps, null);
             assertThat(r2.correction().applyToK(1.0)).isCloseTo(r.correction().applyToK(1.10), within(1e-9));
-            assertThat(r2.correction().applyToRotation(0.0)).isCloseTo(r.correction().applyToRotation(8.0), within(1e-9));
+            assertThat(r2.correction().applyToRotation(0.0))
+                    .isCloseTo(r.correction().applyToRotation(8.0), within(1e-9));
         }
     }
 }

@@ -74,8 +74,19 @@ class MatchWeightsTest {
             no[i] = flagged.get(i).north();
             dist[i] = flagged.get(i).disturbed();
         }
-        var traj = new org.netconsole.core.trajectory.Trajectory(n, t, e, no, new double[n], new double[n],
-                new boolean[n], START.east(), START.north(), 0, dist, new boolean[n]);
+        var traj = new org.netconsole.core.trajectory.Trajectory(
+                n,
+                t,
+                e,
+                no,
+                new double[n],
+                new double[n],
+                new boolean[n],
+                START.east(),
+                START.north(),
+                0,
+                dist,
+                new boolean[n]);
         var closed = new LoopClosureBuffer().close(traj, LoopClosureBuffer.wholeWalk(traj));
         List<TrackPoint> list = LoopClosure.wholeWalk(flagged).apply(flagged, START);
         for (int i = 0; i < n; i++) {
@@ -100,8 +111,10 @@ class MatchWeightsTest {
         MapMatcher.Result w = MapMatcher.fit(flagged, START, cps, null);
         MapMatcher.Result p = MapMatcher.fit(unflagged, START, cps, null);
         // the walk's K and rotation were right: the weighted fit stays nearer 1 and 0
-        assertThat(Math.abs(w.correction().kMultiplier() - 1)).isLessThan(Math.abs(p.correction().kMultiplier() - 1));
-        assertThat(Math.abs(w.correction().rotationDeg())).isLessThan(Math.abs(p.correction().rotationDeg()));
+        assertThat(Math.abs(w.correction().kMultiplier() - 1))
+                .isLessThan(Math.abs(p.correction().kMultiplier() - 1));
+        assertThat(Math.abs(w.correction().rotationDeg()))
+                .isLessThan(Math.abs(p.correction().rotationDeg()));
     }
 
     @Test
@@ -112,8 +125,10 @@ class MatchWeightsTest {
         for (TrackPoint p : clean) {
             assertThat(MatchWeights.of(p.disturbed(), p.bridged())).isEqualTo(1.0);
         }
-        List<ControlPoint> cps = List.of(new ControlPoint("a", 33, new LocalPoint(52, 21)),
-                new ControlPoint("b", 99, new LocalPoint(51, 60)), new ControlPoint("c", 130, new LocalPoint(11, 63)));
+        List<ControlPoint> cps = List.of(
+                new ControlPoint("a", 33, new LocalPoint(52, 21)),
+                new ControlPoint("b", 99, new LocalPoint(51, 60)),
+                new ControlPoint("c", 130, new LocalPoint(11, 63)));
         for (ControlPoint cp : cps) {
             assertThat(MatchWeights.pointWeight(clean, START, ones, cp.timeS())).isEqualTo(1.0);
         }

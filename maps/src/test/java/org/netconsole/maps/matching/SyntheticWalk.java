@@ -13,7 +13,7 @@ import org.netconsole.maps.TrackPoint;
 public final class SyntheticWalk {
 
     /** One true step: when it ended, its length and heading (deg, clockwise from north). */
-    public record Step(double timeS, double lengthM, double headingDeg) { }
+    public record Step(double timeS, double lengthM, double headingDeg) {}
 
     public final LocalPoint start;
     public final List<Step> steps;
@@ -45,7 +45,8 @@ public final class SyntheticWalk {
             }
             double f = (s - cum[seg - 1]) / (cum[seg] - cum[seg - 1]);
             LocalPoint a = polyline.get(seg - 1), b = polyline.get(seg);
-            LocalPoint next = new LocalPoint(a.east() + f * (b.east() - a.east()), a.north() + f * (b.north() - a.north()));
+            LocalPoint next =
+                    new LocalPoint(a.east() + f * (b.east() - a.east()), a.north() + f * (b.north() - a.north()));
             double h = Math.toDegrees(Math.atan2(next.east() - pos.east(), next.north() - pos.north()));
             t += periodS;
             out.add(new Step(t, pos.distanceTo(next), h));
@@ -67,13 +68,22 @@ public final class SyntheticWalk {
      * {@code headingSigmaDeg} and a heading-dependent compass residual
      * {@code compassAmpDeg * sin(h + compassPhaseDeg)} (what an imperfect hard-iron calibration leaves).
      */
-    public List<TrackPoint> reconstruct(LocalPoint s, double kFactor, double rotationDeg, double lengthSigma,
-                                 double headingSigmaDeg, double compassAmpDeg, double compassPhaseDeg, Random rnd) {
+    public List<TrackPoint> reconstruct(
+            LocalPoint s,
+            double kFactor,
+            double rotationDeg,
+            double lengthSigma,
+            double headingSigmaDeg,
+            double compassAmpDeg,
+            double compassPhaseDeg,
+            Random rnd) {
         List<TrackPoint> out = new ArrayList<>();
         double e = s.east(), n = s.north();
         for (Step st : steps) {
             double l = st.lengthM() * kFactor * (1 + lengthSigma * rnd.nextGaussian());
-            double h = st.headingDeg() + rotationDeg + headingSigmaDeg * rnd.nextGaussian()
+            double h = st.headingDeg()
+                    + rotationDeg
+                    + headingSigmaDeg * rnd.nextGaussian()
                     + compassAmpDeg * Math.sin(Math.toRadians(st.headingDeg() + compassPhaseDeg));
             e += l * Math.sin(Math.toRadians(h));
             n += l * Math.cos(Math.toRadians(h));

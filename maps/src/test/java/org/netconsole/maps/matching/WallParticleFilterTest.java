@@ -46,8 +46,8 @@ class WallParticleFilterTest {
         return img;
     }
 
-    static final List<LocalPoint> ROUTE = List.of(new LocalPoint(5, 5), new LocalPoint(55, 5),
-            new LocalPoint(55, 35), new LocalPoint(5, 35));
+    static final List<LocalPoint> ROUTE =
+            List.of(new LocalPoint(5, 5), new LocalPoint(55, 5), new LocalPoint(55, 35), new LocalPoint(5, 35));
 
     @Test
     void maskClassesWallsAndSeesThroughCorridors() {
@@ -88,17 +88,20 @@ class WallParticleFilterTest {
         for (int seed = 0; seed < 3; seed++) {
             // indoor compass: 6 deg bias and 3 deg per-step noise, K 5% long
             List<TrackPoint> rec = w.reconstruct(w.start, 1.05, 6, 0.04, 3, 0, 0, new Random(seed));
-            WallParticleFilter.Result r = WallParticleFilter.run(rec, w.start, mask,
-                    WallParticleFilter.Config.defaults(seed));
+            WallParticleFilter.Result r =
+                    WallParticleFilter.run(rec, w.start, mask, WallParticleFilter.Config.defaults(seed));
             assertThat(r.path()).hasSize(rec.size());
             LocalPoint prev = w.start;
             for (TrackPoint p : r.path()) {
-                assertThat(mask.clear(prev.east(), prev.north(), p.east(), p.north())).isTrue();
+                assertThat(mask.clear(prev.east(), prev.north(), p.east(), p.north()))
+                        .isTrue();
                 prev = p.position();
             }
             double plain = Trajectories.pathRms(rec, truth, w.start);
             double filtered = Trajectories.pathRms(r.path(), truth, w.start);
-            assertThat(filtered).as("seed %d: plain %.2f m, filtered %.2f m", seed, plain, filtered).isLessThan(plain / 2);
+            assertThat(filtered)
+                    .as("seed %d: plain %.2f m, filtered %.2f m", seed, plain, filtered)
+                    .isLessThan(plain / 2);
             assertThat(r.blockedSteps()).isZero();
         }
     }

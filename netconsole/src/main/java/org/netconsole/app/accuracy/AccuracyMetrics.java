@@ -24,9 +24,17 @@ import org.netconsole.sim.output.GroundTruth;
  *                         length, moves the reconstruction from one step's time to the next: in a tight turn the
  *                         true step spanning the step's time points half a step further round)
  */
-public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, double distanceM, double distanceErrPct,
-                              double headingMedianDeg, double endErrPct, double pathRmsPct, double lossPct,
-                              double chordHeadingMedianDeg) {
+public record AccuracyMetrics(
+        int trueSteps,
+        int steps,
+        double trueDistanceM,
+        double distanceM,
+        double distanceErrPct,
+        double headingMedianDeg,
+        double endErrPct,
+        double pathRmsPct,
+        double lossPct,
+        double chordHeadingMedianDeg) {
 
     public static AccuracyMetrics of(Trajectory t, GroundTruth truth, double lossShare) {
         return of(t, truth, lossShare, Double.POSITIVE_INFINITY);
@@ -52,8 +60,10 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
                 }
             }
         }
-        double calFrom = truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
-        double calTo = truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
+        double calFrom =
+                truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
+        double calTo =
+                truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
         double[] herr = new double[t.count()];
         int nh = 0;
         double sq = 0;
@@ -72,8 +82,8 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
             }
             GroundTruth.StepTruth st = ts.get(j);
             if (time >= st.tStartS() && time <= st.tEndS() && !st.calibration()) {
-                herr[nh++] = Math.abs(Math.toDegrees(Angles.shortestArc(Math.toRadians(st.headingDeg()),
-                        Math.toRadians(t.headingDeg()[i]))));
+                herr[nh++] = Math.abs(Math.toDegrees(
+                        Angles.shortestArc(Math.toRadians(st.headingDeg()), Math.toRadians(t.headingDeg()[i]))));
             }
         }
         double median = median(herr, nh);
@@ -90,16 +100,24 @@ public record AccuracyMetrics(int trueSteps, int steps, double trueDistanceM, do
             if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
                 continue; // standing, or a step too short to have a direction
             }
-            cerr[nc++] = Math.abs(Math.toDegrees(Angles.shortestArc(Math.atan2(b[0] - a[0], b[1] - a[1]),
-                    Math.toRadians(t.headingDeg()[i]))));
+            cerr[nc++] = Math.abs(Math.toDegrees(
+                    Angles.shortestArc(Math.atan2(b[0] - a[0], b[1] - a[1]), Math.toRadians(t.headingDeg()[i]))));
         }
         double chord = median(cerr, nc);
         double[] end = positionAt(truth.path(), untilS);
         double endErr = Math.hypot(t.endEast() - end[0], t.endNorth() - end[1]);
         double rms = t.count() == 0 ? Double.NaN : Math.sqrt(sq / t.count());
-        return new AccuracyMetrics(trueSteps, t.count(), trueDist, t.distanceM(),
-                100 * (t.distanceM() - trueDist) / trueDist, median, 100 * endErr / trueDist, 100 * rms / trueDist,
-                100 * lossShare, chord);
+        return new AccuracyMetrics(
+                trueSteps,
+                t.count(),
+                trueDist,
+                t.distanceM(),
+                100 * (t.distanceM() - trueDist) / trueDist,
+                median,
+                100 * endErr / trueDist,
+                100 * rms / trueDist,
+                100 * lossShare,
+                chord);
     }
 
     private static double median(double[] v, int n) {

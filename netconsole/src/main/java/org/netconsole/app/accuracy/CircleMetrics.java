@@ -34,16 +34,24 @@ import org.netconsole.core.trajectory.TrajectoryParams;
  * @param cyclePercentile one-cycle-per-turn amplitude of the heading error, percentile calibration, deg
  * @param cycleCircle     the same, re-fitted calibration, deg
  */
-public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioTrue, double centreBeforePct,
-                            double centreAfterPct, double headingPercentile, double headingCircle, double headingTrue,
-                            double cyclePercentile, double cycleCircle) {
+public record CircleMetrics(
+        double ratioBefore,
+        double ratioAfter,
+        double ratioTrue,
+        double centreBeforePct,
+        double centreAfterPct,
+        double headingPercentile,
+        double headingCircle,
+        double headingTrue,
+        double cyclePercentile,
+        double cycleCircle) {
 
     /**
      * The figures for a prepared session (a circle, then a lap); {@code truePosition} maps seconds since the session
      * started to the true {east, north}; the trajectory uses the true declination and rotation.
      */
-    public static CircleMetrics of(PreparedSession s, DoubleFunction<double[]> truePosition, double declinationDeg,
-                                   double rotationDeg) {
+    public static CircleMetrics of(
+            PreparedSession s, DoubleFunction<double[]> truePosition, double declinationDeg, double rotationDeg) {
         double[] span = s.calibrationSpanS().orElseThrow();
         DetectedSteps st = s.steps();
         List<Extremum> ext = new ArrayList<>();
@@ -54,13 +62,19 @@ public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioT
         int n = ext.size();
         double[][] after = s.horizontalField();
         double[][] before = new double[3][n];
-        TiltCompensation.compensate(ext, DetectorSettings.DEFAULTS.maxHalfStepS() * s.sampleRateHz(), s.sampleRateHz(),
-                before[0], before[1], before[2]);
+        TiltCompensation.compensate(
+                ext,
+                DetectorSettings.DEFAULTS.maxHalfStepS() * s.sampleRateHz(),
+                s.sampleRateHz(),
+                before[0],
+                before[1],
+                before[2]);
         double[][] cb = inSpan(ext, s.sampleRateHz(), span, before[0], before[1]);
         double[][] ca = inSpan(ext, s.sampleRateHz(), span, after[0], after[1]);
         CompassCalibration ringBefore = CompassCalibrator.ring(cb[0], cb[1], 0, cb[0].length);
         CompassCalibration ringAfter = CompassCalibrator.ring(ca[0], ca[1], 0, ca[0].length);
-        CompassCalibration lap = s.refineOverWalk(CompassCalibration.NONE, span[0], span[1]).calibration();
+        CompassCalibration lap =
+                s.refineOverWalk(CompassCalibration.NONE, span[0], span[1]).calibration();
         CompassCalibration circle = s.refitCircle(span[0], span[1]);
         CompassCalibration percentile = s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE);
         double[] lc = centre(lap);
@@ -71,9 +85,17 @@ public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioT
         double[] h1 = heading(s, percentile, truePosition, declinationDeg, rotationDeg, span[1]);
         double[] h2 = heading(s, circle, truePosition, declinationDeg, rotationDeg, span[1]);
         double[] h3 = heading(s, lap, truePosition, declinationDeg, rotationDeg, span[1]);
-        return new CircleMetrics(ratio(ringBefore), ratio(ringAfter), ratio(lap),
+        return new CircleMetrics(
+                ratio(ringBefore),
+                ratio(ringAfter),
+                ratio(lap),
                 100 * distance(centre(ringBefore), centre(lap)) / radius,
-                100 * distance(centre(circle), centre(lap)) / radius, h1[0], h2[0], h3[0], h1[1], h2[1]);
+                100 * distance(centre(circle), centre(lap)) / radius,
+                h1[0],
+                h2[0],
+                h3[0],
+                h1[1],
+                h2[1]);
     }
 
     private static double[][] inSpan(List<Extremum> ext, double rate, double[] span, double[] hx, double[] hy) {
@@ -102,8 +124,9 @@ public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioT
     /** Where a calibration puts the origin, in the raw field. */
     static double[] centre(CompassCalibration c) {
         double det = c.xsf() * c.ysf() - c.xy() * c.xy();
-        return new double[] {(-c.ysf() * c.xoff() + c.xy() * c.yoff()) / det,
-                (-c.xsf() * c.yoff() + c.xy() * c.xoff()) / det};
+        return new double[] {
+            (-c.ysf() * c.xoff() + c.xy() * c.yoff()) / det, (-c.xsf() * c.yoff() + c.xy() * c.xoff()) / det
+        };
     }
 
     private static double distance(double[] a, double[] b) {
@@ -114,10 +137,15 @@ public record CircleMetrics(double ratioBefore, double ratioAfter, double ratioT
      * {median |error|, one-cycle amplitude} of the headings of the received steps after {@code fromS}, against the
      * direction of the true displacement since the previous step's time, deg.
      */
-    static double[] heading(PreparedSession s, CompassCalibration cal, DoubleFunction<double[]> truePosition,
-                            double declinationDeg, double rotationDeg, double fromS) {
-        Trajectory t = s.trajectory(new TrajectoryParams(Weinberg.DEFAULT_K, declinationDeg, rotationDeg,
-                Double.NaN, Double.NaN, cal));
+    static double[] heading(
+            PreparedSession s,
+            CompassCalibration cal,
+            DoubleFunction<double[]> truePosition,
+            double declinationDeg,
+            double rotationDeg,
+            double fromS) {
+        Trajectory t = s.trajectory(
+                new TrajectoryParams(Weinberg.DEFAULT_K, declinationDeg, rotationDeg, Double.NaN, Double.NaN, cal));
         double[] err = new double[t.count()];
         int m = 0;
         double c = 0;

@@ -9,12 +9,8 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.app.accuracy.AccuracyMetrics;
 import org.netconsole.app.accuracy.CircleMetrics;
-import org.netconsole.link.cli.types.CalibrationArg;
-import org.netconsole.link.cli.types.Choices;
-import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
@@ -25,6 +21,10 @@ import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.CalibrationArg;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
@@ -45,10 +45,14 @@ import picocli.CommandLine.Spec;
  * automatic compass calibration from the session's own calibration walk (the K walk's when the
  * session's was lost).
  */
-@Command(name = "accuracy", mixinStandardHelpOptions = true,
-        description = {"Measures dead-reckoning accuracy against simulated ground truth.",
-                "Distance, heading, end-point and path RMS errors for 3 track laps (field and harsh loss; harsh",
-                "with K from a harsh 75 m walk too), step counts for lower-back walks."})
+@Command(
+        name = "accuracy",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Measures dead-reckoning accuracy against simulated ground truth.",
+            "Distance, heading, end-point and path RMS errors for 3 track laps (field and harsh loss; harsh",
+            "with K from a harsh 75 m walk too), step counts for lower-back walks."
+        })
 public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--seeds", paramLabel = "N", description = "seeds per scenario (default ${DEFAULT-VALUE})")
     int seeds = 5;
@@ -59,7 +63,10 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--lowerback-trials", paramLabel = "N", description = "lower-back walks (default ${DEFAULT-VALUE})")
     int lowerBackTrials = 20;
 
-    @Option(names = "--calibration-method", paramLabel = "circle|percentile|ellipse", converter = Choices.MethodConverter.class,
+    @Option(
+            names = "--calibration-method",
+            paramLabel = "circle|percentile|ellipse",
+            converter = Choices.MethodConverter.class,
             description = "circle (default), percentile (the paper's) or ellipse; see process --calibration-method")
     CompassCalibrator.Method method = CompassCalibrator.Method.CIRCLE;
 
@@ -69,22 +76,34 @@ public final class AccuracyCommand implements Callable<Integer> {
     @Option(names = "--work", paramLabel = "DIR", description = "where the simulated captures go (default: a temp dir)")
     Path work;
 
-    @Option(names = "--tracks", negatable = true, defaultValue = "true", fallbackValue = "true",
+    @Option(
+            names = "--tracks",
+            negatable = true,
+            defaultValue = "true",
+            fallbackValue = "true",
             description = "the 3-lap track trials (default; --no-tracks: only --walks and the lower-back walks)")
     boolean tracks = true;
 
-    @Option(names = "--circles", description = "also the calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s "
-            + "against the ring of a stadium lap after it (--seeds sessions each, clean)")
+    @Option(
+            names = "--circles",
+            description = "also the calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s "
+                    + "against the ring of a stadium lap after it (--seeds sessions each, clean)")
     boolean circles;
 
-    @Option(names = "--walks", split = ",", paramLabel = "WALK",
+    @Option(
+            names = "--walks",
+            split = ",",
+            paramLabel = "WALK",
             description = "also walks that do not go round the compass, field loss, with the operator procedure and "
                     + "with the reference calibration: building, building-clean (no steel), letter-n, letter-d, circle "
                     + "(comma separated)")
     List<String> walks = new ArrayList<>();
 
-    @Option(names = "--day", description = "also a 24-hour session: 295 laps of the track (118 km) with field loss, "
-            + "seed --first-seed, the operator procedure as for the 3 laps (several minutes and a few GB of heap)")
+    @Option(
+            names = "--day",
+            description =
+                    "also a 24-hour session: 295 laps of the track (118 km) with field loss, "
+                            + "seed --first-seed, the operator procedure as for the 3 laps (several minutes and a few GB of heap)")
     boolean day;
 
     /** Laps of the 400 m track in the 24-hour session: 118 km at the simulator's walking speeds. */
@@ -94,8 +113,7 @@ public final class AccuracyCommand implements Callable<Integer> {
     CommandSpec spec;
 
     /** One trial's outcome. */
-    public record Trial(String scenario, long seed, double k, double rotationDeg, AccuracyMetrics m) {
-    }
+    public record Trial(String scenario, long seed, double k, double rotationDeg, AccuracyMetrics m) {}
 
     @Override
     public Integer call() throws IOException {
@@ -111,8 +129,13 @@ public final class AccuracyCommand implements Callable<Integer> {
         List<Trial> trials = new ArrayList<>();
         // the K walk is recorded with field loss (an operator repeats a badly damaged one), except in the last
         // scenario (issue 12 section 2): K from a harsh 75 m walk, 5 % loss and a 40-line EEPROM gap
-        String[][] scenarios = tracks ? new String[][] {{"track3-field", "field", "field"},
-            {"track3-harsh", "harsh", "field"}, {"track3-harsh-kharsh", "harsh", "harsh"}} : new String[0][];
+        String[][] scenarios = tracks
+                ? new String[][] {
+                    {"track3-field", "field", "field"},
+                    {"track3-harsh", "harsh", "field"},
+                    {"track3-harsh-kharsh", "harsh", "harsh"}
+                }
+                : new String[0][];
         List<ScenarioSpec> walkSpecs = new ArrayList<>();
         for (String w : walks) {
             walkSpecs.add(walkSpec(w));
@@ -127,8 +150,16 @@ public final class AccuracyCommand implements Callable<Integer> {
             }
         }
         if (day) {
-            Trial t = trial("day24h-field", ScenarioSpec.track(DAY_LAPS), MagneticDisturbances.SITE, LossProfile.FIELD,
-                    LossProfile.FIELD, firstSeed, dir, null, true);
+            Trial t = trial(
+                    "day24h-field",
+                    ScenarioSpec.track(DAY_LAPS),
+                    MagneticDisturbances.SITE,
+                    LossProfile.FIELD,
+                    LossProfile.FIELD,
+                    firstSeed,
+                    dir,
+                    null,
+                    true);
             trials.add(t);
             err.println(line(t));
             err.flush();
@@ -140,11 +171,21 @@ public final class AccuracyCommand implements Callable<Integer> {
                 String name = walks.get(i).toLowerCase(Locale.ROOT);
                 MagneticDisturbances m = walkMagnetics(name);
                 Trial t = trial(name, w, m, LossProfile.FIELD, LossProfile.FIELD, seed, dir, null);
-                Trial ref = trial(name + "-ref", w, m, LossProfile.FIELD, LossProfile.FIELD, seed, dir,
+                Trial ref = trial(
+                        name + "-ref",
+                        w,
+                        m,
+                        LossProfile.FIELD,
+                        LossProfile.FIELD,
+                        seed,
+                        dir,
                         referenceCalibration(w, seed, dir));
                 walkTrials.add(new Trial[] {t, ref});
-                err.println(line(t) + String.format(Locale.ROOT, " chord heading %.2f deg", t.m().chordHeadingMedianDeg()));
-                err.println(line(ref) + String.format(Locale.ROOT, " chord heading %.2f deg", ref.m().chordHeadingMedianDeg()));
+                err.println(
+                        line(t) + String.format(Locale.ROOT, " chord heading %.2f deg", t.m().chordHeadingMedianDeg()));
+                err.println(line(ref)
+                        + String.format(
+                                Locale.ROOT, " chord heading %.2f deg", ref.m().chordHeadingMedianDeg()));
                 err.flush();
             }
         }
@@ -152,11 +193,13 @@ public final class AccuracyCommand implements Callable<Integer> {
         for (long seed = firstSeed; seed < firstSeed + lowerBackTrials; seed++) {
             SimulationResult r = FieldTest.run(ScenarioSpec.lowerBack(), seed, LossProfile.FIELD, Dialect.TINYOS1);
             Path cap = write(dir, "lowerback-" + seed, r);
-            PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
-                    DetectorSettings.DEFAULTS);
-            lowerBack.add(new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
+            PreparedSession s = DeadReckoning.prepare(
+                    DrInputs.load(List.of(cap), null).sessions().get(0), DetectorSettings.DEFAULTS);
+            lowerBack.add(
+                    new int[] {(int) seed, r.truth().stepCount(), s.table().size()});
         }
-        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack)) + WalkTables.markdown(walkTrials)
+        String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack))
+                + WalkTables.markdown(walkTrials)
                 + (circles ? WalkTables.circles(circleTable(dir, err)) : "");
         out.print(md);
         out.flush();
@@ -164,7 +207,8 @@ public final class AccuracyCommand implements Callable<Integer> {
             try {
                 Files.writeString(markdown, md);
             } catch (IOException e) {
-                throw new Cli.UserException(markdown + ": cannot write (" + e.getMessage() + ")", Cli.EXIT_WRITE_FAILED);
+                throw new Cli.UserException(
+                        markdown + ": cannot write (" + e.getMessage() + ")", Cli.EXIT_WRITE_FAILED);
             }
         }
         return 0;
@@ -172,6 +216,7 @@ public final class AccuracyCommand implements Callable<Integer> {
 
     /** Radii and speeds of {@code --circles}. */
     static final double[] CIRCLE_RADII = {1.0, 1.5, 2.0, 3.0};
+
     static final double[] CIRCLE_SPEEDS = {0.8, 1.1, 1.4};
 
     /** Per radius and speed the mean of {@link CircleMetrics} over the seeds: {r, v, the ten figures}. */
@@ -183,22 +228,43 @@ public final class AccuracyCommand implements Callable<Integer> {
                 mean[0] = r;
                 mean[1] = v;
                 for (long seed = firstSeed; seed < firstSeed + seeds; seed++) {
-                    SimulationResult run = FieldTest.run(ScenarioSpec.track(1).withCircle(new ScenarioSpec.Circle(r, v)),
-                            seed, LossProfile.CLEAN, Dialect.TINYOS1);
+                    SimulationResult run = FieldTest.run(
+                            ScenarioSpec.track(1).withCircle(new ScenarioSpec.Circle(r, v)),
+                            seed,
+                            LossProfile.CLEAN,
+                            Dialect.TINYOS1);
                     Path cap = write(dir, "circle-" + r + "-" + v + "-" + seed, run);
-                    PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
-                            DetectorSettings.DEFAULTS);
+                    PreparedSession s = DeadReckoning.prepare(
+                            DrInputs.load(List.of(cap), null).sessions().get(0), DetectorSettings.DEFAULTS);
                     GroundTruth t = run.truth();
-                    CircleMetrics m = CircleMetrics.of(s, time -> AccuracyMetrics.truePosition(t, time),
-                            t.magnetic().declinationDeg(), t.mounting().headingCorrectionDeg());
-                    double[] f = {m.ratioBefore(), m.ratioAfter(), m.ratioTrue(), m.centreBeforePct(),
-                            m.centreAfterPct(), m.headingPercentile(), m.headingCircle(), m.headingTrue(),
-                            m.cyclePercentile(), m.cycleCircle()};
+                    CircleMetrics m = CircleMetrics.of(
+                            s,
+                            time -> AccuracyMetrics.truePosition(t, time),
+                            t.magnetic().declinationDeg(),
+                            t.mounting().headingCorrectionDeg());
+                    double[] f = {
+                        m.ratioBefore(),
+                        m.ratioAfter(),
+                        m.ratioTrue(),
+                        m.centreBeforePct(),
+                        m.centreAfterPct(),
+                        m.headingPercentile(),
+                        m.headingCircle(),
+                        m.headingTrue(),
+                        m.cyclePercentile(),
+                        m.cycleCircle()
+                    };
                     for (int i = 0; i < f.length; i++) {
                         mean[2 + i] += f[i] / seeds;
                     }
                 }
-                err.printf(Locale.ROOT, "circle r %.1f v %.1f: ratio %.3f -> %.3f (lap %.3f)%n", r, v, mean[2], mean[3],
+                err.printf(
+                        Locale.ROOT,
+                        "circle r %.1f v %.1f: ratio %.3f -> %.3f (lap %.3f)%n",
+                        r,
+                        v,
+                        mean[2],
+                        mean[3],
                         mean[4]);
                 err.flush();
                 rows.add(mean);
@@ -214,8 +280,9 @@ public final class AccuracyCommand implements Callable<Integer> {
             case "letter-n" -> ScenarioSpec.letterN(20);
             case "letter-d" -> ScenarioSpec.letterD(20);
             case "circle" -> ScenarioSpec.circle(4, 1);
-            default -> throw new Cli.UserException("--walks: unknown walk '" + name
-                    + "' (building, building-clean, letter-n, letter-d or circle)");
+            default ->
+                throw new Cli.UserException("--walks: unknown walk '" + name
+                        + "' (building, building-clean, letter-n, letter-d or circle)");
         };
     }
 
@@ -230,11 +297,11 @@ public final class AccuracyCommand implements Callable<Integer> {
      * fills every heading, clean.
      */
     static CompassCalibration referenceCalibration(ScenarioSpec spec, long seed, Path dir) throws IOException {
-        SimulationResult lap = FieldTest.run(ScenarioSpec.track(1).withSubject(spec.subject()), seed, LossProfile.CLEAN,
-                Dialect.TINYOS1);
+        SimulationResult lap = FieldTest.run(
+                ScenarioSpec.track(1).withSubject(spec.subject()), seed, LossProfile.CLEAN, Dialect.TINYOS1);
         Path cap = write(dir, "reference-" + seed, lap);
-        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
-                DetectorSettings.DEFAULTS);
+        PreparedSession s = DeadReckoning.prepare(
+                DrInputs.load(List.of(cap), null).sessions().get(0), DetectorSettings.DEFAULTS);
         return s.autoCalibration(CompassCalibrator.Method.CIRCLE, true).calibration();
     }
 
@@ -248,8 +315,15 @@ public final class AccuracyCommand implements Callable<Integer> {
      * to calibrate-k and process as a file, when not null), K and the rotation from a 75 m walk recorded with
      * {@code kProfile}, then process.
      */
-    Trial trial(String name, ScenarioSpec spec, MagneticDisturbances magnetics, LossProfile profile,
-                LossProfile kProfile, long seed, Path dir, CompassCalibration fixed)
+    Trial trial(
+            String name,
+            ScenarioSpec spec,
+            MagneticDisturbances magnetics,
+            LossProfile profile,
+            LossProfile kProfile,
+            long seed,
+            Path dir,
+            CompassCalibration fixed)
             throws IOException {
         return trial(name, spec, magnetics, profile, kProfile, seed, dir, fixed, false);
     }
@@ -258,8 +332,16 @@ public final class AccuracyCommand implements Callable<Integer> {
      * {@code receivedSpan}: measure the walk up to the last line that reached the relay (a 24-hour session
      * fills the NetMotes' EEPROMs; what was never received cannot be reconstructed).
      */
-    Trial trial(String name, ScenarioSpec spec, MagneticDisturbances magnetics, LossProfile profile,
-                LossProfile kProfile, long seed, Path dir, CompassCalibration fixed, boolean receivedSpan)
+    Trial trial(
+            String name,
+            ScenarioSpec spec,
+            MagneticDisturbances magnetics,
+            LossProfile profile,
+            LossProfile kProfile,
+            long seed,
+            Path dir,
+            CompassCalibration fixed,
+            boolean receivedSpan)
             throws IOException {
         // the scenario's capture, and the compass calibration process finds in it (the calibration walk,
         // refined over the laps), saved as calibrate-compass would
@@ -267,8 +349,8 @@ public final class AccuracyCommand implements Callable<Integer> {
         Path cap = write(dir, name + "-" + seed, run);
         DrOptions first = new DrOptions();
         first.method = method;
-        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
-                first.detector());
+        PreparedSession s = DeadReckoning.prepare(
+                DrInputs.load(List.of(cap), null).sessions().get(0), first.detector());
         SessionResult auto = DeadReckoning.reconstruct(s, first.parameters());
         // K and rotation: a 75 m straight walk of the same subject with the same sensor and mounting (the
         // simulator draws gait shape, body iron and mounting from the seed, each from its own stream, so
@@ -276,8 +358,8 @@ public final class AccuracyCommand implements Callable<Integer> {
         // calibration walk the operator would repeat if it came back badly damaged. The rotation is read
         // with the track's calibration (same NavMote, same iron): a straight walk cannot refine its own,
         // and its circle's residual at the walk's heading would go into the rotation.
-        SimulationResult cal = FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed,
-                kProfile, Dialect.TINYOS1);
+        SimulationResult cal =
+                FieldTest.run(ScenarioSpec.straight(75).withSubject(spec.subject()), seed, kProfile, Dialect.TINYOS1);
         Path calCap = write(dir, name + "-k-" + seed, cal);
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
@@ -289,8 +371,13 @@ public final class AccuracyCommand implements Callable<Integer> {
             Files.writeString(file, CalibrationFiles.toJson(compass).toString());
             knobs.calibration = new CalibrationArg(CalibrationArg.Mode.FILE, file);
         }
-        CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(List.of(calCap), 75.0, new SessionOption(),
-                DetectorSettings.DEFAULTS, straightDirection(cal.truth()), knobs);
+        CalibrateKCommand.KResult k = CalibrateKCommand.calibrate(
+                List.of(calCap),
+                75.0,
+                new SessionOption(),
+                DetectorSettings.DEFAULTS,
+                straightDirection(cal.truth()),
+                knobs);
         // the scenario through process, with that K and rotation
         DrOptions o = new DrOptions();
         o.k = k.k();
@@ -307,28 +394,46 @@ public final class AccuracyCommand implements Callable<Integer> {
         if (r.calibration() == CompassCalibration.NONE) {
             // neither the session's calibration walk nor its laps could calibrate: use the K walk's
             // (same subject and NavMote), as an operator would with calibrate-compass and --calibration FILE
-            PreparedSession ks = DeadReckoning.prepare(DrInputs.load(List.of(calCap), null).sessions().get(0),
-                    p.detector());
+            PreparedSession ks = DeadReckoning.prepare(
+                    DrInputs.load(List.of(calCap), null).sessions().get(0), p.detector());
             try {
-                r = DeadReckoning.reconstruct(s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));
+                r = DeadReckoning.reconstruct(
+                        s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));
             } catch (CalibrationException e) {
                 // neither walk can calibrate: stay uncalibrated
             }
         }
-        double until = !receivedSpan ? Double.POSITIVE_INFINITY : run.truth().lines().stream()
-                .filter(GroundTruth.LineTruth::reached).mapToDouble(GroundTruth.LineTruth::createdS).max()
-                .orElse(Double.POSITIVE_INFINITY);
+        double until = !receivedSpan
+                ? Double.POSITIVE_INFINITY
+                : run.truth().lines().stream()
+                        .filter(GroundTruth.LineTruth::reached)
+                        .mapToDouble(GroundTruth.LineTruth::createdS)
+                        .max()
+                        .orElse(Double.POSITIVE_INFINITY);
         if (receivedSpan) {
-            this.spec.commandLine().getErr().printf(Locale.ROOT, "%s seed %d: lines reached the relay up to %.2f h of %.2f h%n",
-                    name, seed, until / 3600, run.truth().durationS() / 3600);
+            this.spec
+                    .commandLine()
+                    .getErr()
+                    .printf(
+                            Locale.ROOT,
+                            "%s seed %d: lines reached the relay up to %.2f h of %.2f h%n",
+                            name,
+                            seed,
+                            until / 3600,
+                            run.truth().durationS() / 3600);
         }
-        return new Trial(name, seed, k.k(), k.rotationDeg(),
+        return new Trial(
+                name,
+                seed,
+                k.k(),
+                k.rotationDeg(),
                 AccuracyMetrics.of(r.trajectory(), run.truth(), s.report().shareLost(), until));
     }
 
     /** The straight leg's true direction: what the operator reads off the map. */
     static double straightDirection(GroundTruth t) {
-        List<GroundTruth.StepTruth> walk = t.steps().stream().filter(s -> !s.calibration()).toList();
+        List<GroundTruth.StepTruth> walk =
+                t.steps().stream().filter(s -> !s.calibration()).toList();
         GroundTruth.StepTruth a = walk.get(0);
         GroundTruth.StepTruth b = walk.get(walk.size() - 1);
         return Math.toDegrees(Math.atan2(b.east() - a.startEast(), b.north() - a.startNorth()));
@@ -342,9 +447,20 @@ public final class AccuracyCommand implements Callable<Integer> {
 
     private static String line(Trial t) {
         AccuracyMetrics m = t.m();
-        return String.format(Locale.ROOT, "%s seed %d: K %.4f rot %.2f loss %.1f%% steps %d/%d dist %+.2f%% "
-                        + "heading %.2f deg end %.2f%% rms %.2f%%", t.scenario(), t.seed(), t.k(), t.rotationDeg(),
-                m.lossPct(), m.steps(), m.trueSteps(), m.distanceErrPct(), m.headingMedianDeg(), m.endErrPct(),
+        return String.format(
+                Locale.ROOT,
+                "%s seed %d: K %.4f rot %.2f loss %.1f%% steps %d/%d dist %+.2f%% "
+                        + "heading %.2f deg end %.2f%% rms %.2f%%",
+                t.scenario(),
+                t.seed(),
+                t.k(),
+                t.rotationDeg(),
+                m.lossPct(),
+                m.steps(),
+                m.trueSteps(),
+                m.distanceErrPct(),
+                m.headingMedianDeg(),
+                m.endErrPct(),
                 m.pathRmsPct());
     }
 
@@ -355,20 +471,46 @@ public final class AccuracyCommand implements Callable<Integer> {
         sb.append("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
         for (Trial t : trials) {
             AccuracyMetrics m = t.m();
-            sb.append(String.format(Locale.ROOT, "| %s | %d | %.4f | %.2f | %.1f | %d / %d | %+.2f | %.2f | %.2f | %.2f |%n",
-                    t.scenario(), t.seed(), t.k(), t.rotationDeg(), m.lossPct(), m.steps(), m.trueSteps(),
-                    m.distanceErrPct(), m.headingMedianDeg(), m.endErrPct(), m.pathRmsPct()));
+            sb.append(String.format(
+                    Locale.ROOT,
+                    "| %s | %d | %.4f | %.2f | %.1f | %d / %d | %+.2f | %.2f | %.2f | %.2f |%n",
+                    t.scenario(),
+                    t.seed(),
+                    t.k(),
+                    t.rotationDeg(),
+                    m.lossPct(),
+                    m.steps(),
+                    m.trueSteps(),
+                    m.distanceErrPct(),
+                    m.headingMedianDeg(),
+                    m.endErrPct(),
+                    m.pathRmsPct()));
         }
         sb.append('\n');
-        sb.append("| scenario | trials | worst abs distance err % | median abs distance err % | worst heading median deg "
-                + "| worst path RMS % |\n| --- | --- | --- | --- | --- | --- |\n");
+        sb.append(
+                "| scenario | trials | worst abs distance err % | median abs distance err % | worst heading median deg "
+                        + "| worst path RMS % |\n| --- | --- | --- | --- | --- | --- |\n");
         for (String name : trials.stream().map(Trial::scenario).distinct().toList()) {
-            List<AccuracyMetrics> ms = trials.stream().filter(t -> t.scenario().equals(name)).map(Trial::m).toList();
-            double[] d = ms.stream().mapToDouble(m -> Math.abs(m.distanceErrPct())).sorted().toArray();
-            sb.append(String.format(Locale.ROOT, "| %s | %d | %.2f | %.2f | %.2f | %.2f |%n", name, ms.size(),
-                    d[d.length - 1], d[d.length / 2], ms.stream().mapToDouble(AccuracyMetrics::headingMedianDeg).max()
-                            .orElse(Double.NaN), ms.stream().mapToDouble(AccuracyMetrics::pathRmsPct).max()
-                            .orElse(Double.NaN)));
+            List<AccuracyMetrics> ms = trials.stream()
+                    .filter(t -> t.scenario().equals(name))
+                    .map(Trial::m)
+                    .toList();
+            double[] d = ms.stream()
+                    .mapToDouble(m -> Math.abs(m.distanceErrPct()))
+                    .sorted()
+                    .toArray();
+            sb.append(String.format(
+                    Locale.ROOT,
+                    "| %s | %d | %.2f | %.2f | %.2f | %.2f |%n",
+                    name,
+                    ms.size(),
+                    d[d.length - 1],
+                    d[d.length / 2],
+                    ms.stream()
+                            .mapToDouble(AccuracyMetrics::headingMedianDeg)
+                            .max()
+                            .orElse(Double.NaN),
+                    ms.stream().mapToDouble(AccuracyMetrics::pathRmsPct).max().orElse(Double.NaN)));
         }
         if (!lowerBack.isEmpty()) {
             int within = 0;
@@ -380,8 +522,12 @@ public final class AccuracyCommand implements Callable<Integer> {
                 }
                 rows.append(String.format(Locale.ROOT, "| %d | %d | %d | %+.1f |%n", lb[0], lb[1], lb[2], err));
             }
-            sb.append(String.format(Locale.ROOT, "%nLower-back 10 m / U-turn / 10 m (field loss): step count within 5%% "
-                    + "of the true heel strikes in %d of %d trials (%.0f%%).%n%n", within, lowerBack.size(),
+            sb.append(String.format(
+                    Locale.ROOT,
+                    "%nLower-back 10 m / U-turn / 10 m (field loss): step count within 5%% "
+                            + "of the true heel strikes in %d of %d trials (%.0f%%).%n%n",
+                    within,
+                    lowerBack.size(),
                     100.0 * within / lowerBack.size()));
             sb.append("| seed | true heel strikes | steps counted | error % |\n| --- | --- | --- | --- |\n");
             sb.append(rows);

@@ -7,18 +7,18 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Choices;
-import org.netconsole.link.cli.types.InputFile;
-import org.netconsole.link.cli.types.Numbers;
-import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.InputFile;
+import org.netconsole.link.cli.types.Numbers;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
@@ -27,34 +27,52 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code calibrate-compass CAPTURE [--from T --to T]}: Xsf, Ysf, Xoff, Yoff from a calibration walk. */
-@Command(name = "calibrate-compass", mixinStandardHelpOptions = true,
-        description = {"Prints the static compass calibration (Xsf, Ysf, Xoff, Yoff) from a calibration walk.",
-                "The walk is the span between the session's 'E' lines code 1 and 2, or --from/--to (seconds",
-                "since the session started).",
-                "Prints JSON usable by process --calibration FILE; refuses a span that does not cover all headings."})
+@Command(
+        name = "calibrate-compass",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Prints the static compass calibration (Xsf, Ysf, Xoff, Yoff) from a calibration walk.",
+            "The walk is the span between the session's 'E' lines code 1 and 2, or --from/--to (seconds",
+            "since the session started).",
+            "Prints JSON usable by process --calibration FILE; refuses a span that does not cover all headings."
+        })
 public final class CalibrateCompassCommand implements Callable<Integer> {
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
 
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
 
-    @Option(names = "--from", paramLabel = "T", converter = Numbers.NonNegative.class,
+    @Option(
+            names = "--from",
+            paramLabel = "T",
+            converter = Numbers.NonNegative.class,
             description = "span start, s since the session started")
     Double from;
 
-    @Option(names = "--to", paramLabel = "T", converter = Numbers.NonNegative.class,
+    @Option(
+            names = "--to",
+            paramLabel = "T",
+            converter = Numbers.NonNegative.class,
             description = "span end, s since the session started")
     Double to;
 
-    @Option(names = "--method", paramLabel = "circle|percentile|ellipse", converter = Choices.MethodConverter.class,
+    @Option(
+            names = "--method",
+            paramLabel = "circle|percentile|ellipse",
+            converter = Choices.MethodConverter.class,
             description = "circle (default), percentile (the paper's) or ellipse; see process --calibration-method")
     CompassCalibrator.Method method = CompassCalibrator.Method.CIRCLE;
 
-    @Option(names = "--refine", description = "refine over the session's walking outside the span when it goes "
-            + "through all headings (a track, a loop): the calibration to use for calibrate-k --direction")
+    @Option(
+            names = "--refine",
+            description = "refine over the session's walking outside the span when it goes "
+                    + "through all headings (a track, a loop): the calibration to use for calibrate-k --direction")
     boolean refine;
 
-    @Option(names = {"-o", "--save"}, paramLabel = "FILE", description = "also write the JSON to FILE")
+    @Option(
+            names = {"-o", "--save"},
+            paramLabel = "FILE",
+            description = "also write the JSON to FILE")
     Path save;
 
     @Mixin
@@ -70,7 +88,8 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
             throw new Cli.UserException("give both --from and --to, or neither (then the calibration marks are used)");
         }
         if (from != null && !(to > from)) {
-            throw new Cli.UserException("--to: " + Plausibility.num(to) + " is not after --from " + Plausibility.num(from));
+            throw new Cli.UserException(
+                    "--to: " + Plausibility.num(to) + " is not after --from " + Plausibility.num(from));
         }
         CompassCalibrator.Method m = method;
         DrInputs.Loaded loaded = DrInputs.load(inputs, null);
@@ -86,8 +105,10 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
             if (from != null) {
                 span = new double[] {from, to};
             } else {
-                span = s.calibrationSpanS().orElseThrow(() -> new Cli.UserException("session " + s.key().label()
-                        + " has no calibration walk ('E' lines code 1 and 2): give --from and --to"));
+                span = s.calibrationSpanS()
+                        .orElseThrow(
+                                () -> new Cli.UserException("session " + s.key().label()
+                                        + " has no calibration walk ('E' lines code 1 and 2): give --from and --to"));
             }
             c = s.calibrate(span[0], span[1], m);
         } catch (CalibrationException e) {

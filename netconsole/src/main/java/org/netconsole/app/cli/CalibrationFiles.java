@@ -5,15 +5,14 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.link.cli.Cli;
 
 /** The compass calibration JSON that calibrate-compass writes and --calibration FILE reads. */
 public final class CalibrationFiles {
     private static final ObjectMapper JSON = new ObjectMapper();
 
-    private CalibrationFiles() {
-    }
+    private CalibrationFiles() {}
 
     public static ObjectNode toJson(CompassCalibration c) {
         ObjectNode n = JSON.createObjectNode();
@@ -41,8 +40,13 @@ public final class CalibrationFiles {
             // "xy" (the cross term of a rotated soft-iron ellipse) is optional: files with the paper's four
             // numbers read as before
             double xy = n.has("xy") ? number(n, "xy", file) : 0;
-            return new CompassCalibration(number(n, "xsf", file), number(n, "ysf", file), number(n, "xoff", file),
-                    number(n, "yoff", file), "file", xy);
+            return new CompassCalibration(
+                    number(n, "xsf", file),
+                    number(n, "ysf", file),
+                    number(n, "xoff", file),
+                    number(n, "yoff", file),
+                    "file",
+                    xy);
         } catch (IllegalArgumentException e) {
             throw new Cli.UserException(file + ": " + e.getMessage());
         }

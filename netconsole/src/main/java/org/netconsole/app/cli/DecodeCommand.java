@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
+import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.InputFile;
 import org.netconsole.link.dump.AsciiBuffer;
@@ -19,7 +20,6 @@ import org.netconsole.link.dump.DumpFormat;
 import org.netconsole.link.dump.ListenFormat;
 import org.netconsole.link.dump.PacketInput;
 import org.netconsole.link.record.RecordingGap;
-import org.netconsole.core.wire.DecoderCounters;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -27,15 +27,23 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code decode CAPTURE...}: one JSON object per valid packet on stdout, counters on stderr. */
-@Command(name = "decode", mixinStandardHelpOptions = true,
-        description = {"Decodes RelayMote UART captures or JSON Lines dumps into JSON Lines on stdout.",
-                "One object per valid packet (and per good-CRC frame that is not a packet) in stream order;",
-                "counters as one JSON object on stderr.",
-                "With --format hex: one line per packet as TinyOS's Listen prints it (\"%%02X \" per byte)."},
+@Command(
+        name = "decode",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Decodes RelayMote UART captures or JSON Lines dumps into JSON Lines on stdout.",
+            "One object per valid packet (and per good-CRC frame that is not a packet) in stream order;",
+            "counters as one JSON object on stderr.",
+            "With --format hex: one line per packet as TinyOS's Listen prints it (\"%%02X \" per byte)."
+        },
         exitCodeListHeading = "%nExit status:%n",
-        exitCodeList = {"0:decoded", "2:bad input (missing, empty or foreign file)",
-                "3:standard output could not be written (a full disk): the output is incomplete",
-                "4:not enough memory", "141:the reader of standard output went away (| head)"})
+        exitCodeList = {
+            "0:decoded",
+            "2:bad input (missing, empty or foreign file)",
+            "3:standard output could not be written (a full disk): the output is incomplete",
+            "4:not enough memory",
+            "141:the reader of standard output went away (| head)"
+        })
 public final class DecodeCommand implements Callable<Integer> {
     // Output is written in blocks of about this size (whole lines).
     private static final int BLOCK = 1 << 16;
@@ -45,7 +53,10 @@ public final class DecodeCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
 
-    @Option(names = "--format", paramLabel = "json|hex", defaultValue = "json",
+    @Option(
+            names = "--format",
+            paramLabel = "json|hex",
+            defaultValue = "json",
             description = "json (JSON Lines, docs/DUMP_FORMAT.md; default) or hex (TinyOS Listen's lines)")
     String format;
 
@@ -164,13 +175,17 @@ public final class DecodeCommand implements Callable<Integer> {
                     if (workers > 1 && PacketInput.isCapture(in)) {
                         s = CaptureBlocks.decode(in, workers, lines, stdout);
                     } else {
-                        s = PacketInput.read(in, p -> {
-                            lines.packet(b, p);
-                            writeFull(b, stdout);
-                        }, f -> {
-                            lines.raw(b, f);
-                            writeFull(b, stdout);
-                        }, n -> { });
+                        s = PacketInput.read(
+                                in,
+                                p -> {
+                                    lines.packet(b, p);
+                                    writeFull(b, stdout);
+                                },
+                                f -> {
+                                    lines.raw(b, f);
+                                    writeFull(b, stdout);
+                                },
+                                n -> {});
                     }
                 } catch (PacketInput.InputException e) {
                     flush(b, stdout);
@@ -228,11 +243,21 @@ public final class DecodeCommand implements Callable<Integer> {
         return Cli.EXIT_WRITE_FAILED;
     }
 
-    static String countersJson(DecoderCounters c, long packets, long malformed, long bad, Map<String, Long> reasons,
-                               List<RecordingGap> gaps, long raw) {
+    static String countersJson(
+            DecoderCounters c,
+            long packets,
+            long malformed,
+            long bad,
+            Map<String, Long> reasons,
+            List<RecordingGap> gaps,
+            long raw) {
         StringBuilder r = new StringBuilder("{");
         for (Map.Entry<String, Long> e : reasons.entrySet()) {
-            r.append(r.length() > 1 ? "," : "").append('"').append(e.getKey()).append("\":").append(e.getValue());
+            r.append(r.length() > 1 ? "," : "")
+                    .append('"')
+                    .append(e.getKey())
+                    .append("\":")
+                    .append(e.getValue());
         }
         r.append('}');
         long gapPackets = 0;

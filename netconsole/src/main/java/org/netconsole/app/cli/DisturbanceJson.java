@@ -7,8 +7,7 @@ import org.netconsole.core.disturbance.DisturbanceReport;
 
 /** The magnetic disturbances of a session for summary.json and process's one line (docs/DEAD_RECKONING.md). */
 final class DisturbanceJson {
-    private DisturbanceJson() {
-    }
+    private DisturbanceJson() {}
 
     /** {@code magnetic_disturbances}: the reference, the thresholds and the disturbed spans (steps 1-based, as the CSV). */
     static void put(ObjectNode session, DisturbanceReport r, boolean bridging) {
@@ -50,22 +49,36 @@ final class DisturbanceJson {
             return "  magnetic field: too few steps to judge";
         }
         if (r.spans().isEmpty()) {
-            return String.format(Locale.ROOT, "  magnetic field: no disturbance (%.1f uT, dip %.1f deg, %d steps judged)",
-                    r.referenceFieldUt(), r.referenceDipDeg(), r.judged());
+            return String.format(
+                    Locale.ROOT,
+                    "  magnetic field: no disturbance (%.1f uT, dip %.1f deg, %d steps judged)",
+                    r.referenceFieldUt(),
+                    r.referenceDipDeg(),
+                    r.judged());
         }
         DisturbanceReport.Span worst = r.spans().get(0);
         for (DisturbanceReport.Span s : r.spans()) {
             if (Math.abs(s.worstFieldUt()) / r.fieldThresholdUt() + Math.abs(s.worstDipDeg()) / r.dipThresholdDeg()
                     > Math.abs(worst.worstFieldUt()) / r.fieldThresholdUt()
-                    + Math.abs(worst.worstDipDeg()) / r.dipThresholdDeg()) {
+                            + Math.abs(worst.worstDipDeg()) / r.dipThresholdDeg()) {
                 worst = s;
             }
         }
         int n = r.spans().size();
-        return String.format(Locale.ROOT, "  magnetic disturbances: %d span%s, %d steps (%d bridged); worst %+.1f uT, dip %+.1f"
-                        + " deg at %.1f-%.1f s (reference %.1f uT, dip %.1f deg)", n, n == 1 ? "" : "s", r.disturbedSteps(),
-                r.bridgedSteps(), worst.worstFieldUt(), worst.worstDipDeg(), worst.fromS(), worst.toS(),
-                r.referenceFieldUt(), r.referenceDipDeg());
+        return String.format(
+                Locale.ROOT,
+                "  magnetic disturbances: %d span%s, %d steps (%d bridged); worst %+.1f uT, dip %+.1f"
+                        + " deg at %.1f-%.1f s (reference %.1f uT, dip %.1f deg)",
+                n,
+                n == 1 ? "" : "s",
+                r.disturbedSteps(),
+                r.bridgedSteps(),
+                worst.worstFieldUt(),
+                worst.worstDipDeg(),
+                worst.fromS(),
+                worst.toS(),
+                r.referenceFieldUt(),
+                r.referenceDipDeg());
     }
 
     private static double round(double v, int decimals) {

@@ -8,13 +8,12 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.BiConsumer;
-import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.link.dump.PacketInput;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.reassembly.Reassembler;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.dump.PacketInput;
 
 /**
  * Reads captures and dumps into reassembled NavMote sessions for the dead-reckoning commands.
@@ -27,16 +26,14 @@ public final class DrInputs {
     static final long PROGRESS_BYTES = 8L << 20;
 
     /** What was read: the sessions and, per input, the reader's summary. */
-    public record Loaded(List<SessionLines> sessions, List<Path> paths, List<PacketInput.Summary> summaries,
-                         long exfil) {
-    }
+    public record Loaded(
+            List<SessionLines> sessions, List<Path> paths, List<PacketInput.Summary> summaries, long exfil) {}
 
-    private DrInputs() {
-    }
+    private DrInputs() {}
 
     /** Loads the inputs; {@code err} gets a progress bar when they are large (null: never). */
     public static Loaded load(List<Path> paths, PrintWriter err) {
-        return load(paths, err, (f, p) -> { });
+        return load(paths, err, (f, p) -> {});
     }
 
     /**
@@ -61,17 +58,20 @@ public final class DrInputs {
             long base = done;
             PacketInput.Summary s;
             try {
-                s = PacketInput.read(p, rp -> {
-                    tap.accept(p, rp);
-                    if (rp.message() instanceof Message.Exfil x) {
-                        r.add(x);
-                        exfil[0]++;
-                    }
-                }, bytes -> {
-                    if (bar != null) {
-                        bar.update(base + bytes);
-                    }
-                });
+                s = PacketInput.read(
+                        p,
+                        rp -> {
+                            tap.accept(p, rp);
+                            if (rp.message() instanceof Message.Exfil x) {
+                                r.add(x);
+                                exfil[0]++;
+                            }
+                        },
+                        bytes -> {
+                            if (bar != null) {
+                                bar.update(base + bytes);
+                            }
+                        });
             } catch (PacketInput.InputException e) {
                 throw new Cli.UserException(e.getMessage());
             } catch (IOException e) {
@@ -87,8 +87,9 @@ public final class DrInputs {
             bar.finish();
         }
         if (exfil[0] == 0) {
-            throw new Cli.UserException(String.join(", ", paths.stream().map(Path::toString).toList())
-                    + ": no NavMote data (no EXFIL lines among the packets)");
+            throw new Cli.UserException(
+                    String.join(", ", paths.stream().map(Path::toString).toList())
+                            + ": no NavMote data (no EXFIL lines among the packets)");
         }
         return new Loaded(r.finish(), List.copyOf(paths), summaries, exfil[0]);
     }

@@ -1,25 +1,5 @@
 package org.netconsole.app.cli;
 
-import org.netconsole.link.cli.LinkOptions;
-import picocli.CommandLine.Mixin;
-import org.netconsole.link.cli.Cli;
-import org.netconsole.link.cli.types.Choices;
-import org.netconsole.link.cli.types.PortOrOff;
-import org.netconsole.app.gateway.Gateway;
-import org.netconsole.app.gateway.GatewayConfig;
-import org.netconsole.link.record.SessionRecorder;
-import org.netconsole.link.source.FanOutSink;
-import org.netconsole.link.source.RecordingSink;
-import org.netconsole.link.source.SourceSpec;
-import org.netconsole.link.source.Sources;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.ByteSource;
-import picocli.CommandLine.Command;
-import picocli.CommandLine.Model.CommandSpec;
-import picocli.CommandLine.Option;
-import picocli.CommandLine.Spec;
-
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.net.InetAddress;
@@ -32,57 +12,107 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.netconsole.app.gateway.Gateway;
+import org.netconsole.app.gateway.GatewayConfig;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.ByteSource;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.LinkOptions;
+import org.netconsole.link.cli.types.Choices;
+import org.netconsole.link.cli.types.PortOrOff;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.sf.SfVersion;
+import org.netconsole.link.source.FanOutSink;
+import org.netconsole.link.source.RecordingSink;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 
 /**
  * {@code gateway --source serial@PORT:BAUD}: one process owns the serial port and serves it as a
  * TinyOS 1.x and 2.x SerialForwarder at once. Runs until interrupted (Ctrl-C) or for --duration.
  */
-@Command(name = "gateway", mixinStandardHelpOptions = true,
-        description = {"Serves one serial link to many consoles as a TinyOS 1.x and 2.x SerialForwarder.",
-                "Read-only unless --allow-write (the link-level acks motes ask for are",
-                "answered either way, as SerialForwarder does).",
-                "Exit status: 0 after a clean stop (--duration, Ctrl-C or SIGTERM: the",
-                "recording is flushed to disk and a final status line printed), 1 when the",
-                "serial port or a TCP port cannot be opened, 2 on bad arguments, 3 when",
-                "--record could not write everything received (a full disk: the holes are",
-                "marked in the recording)."})
+@Command(
+        name = "gateway",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Serves one serial link to many consoles as a TinyOS 1.x and 2.x SerialForwarder.",
+            "Read-only unless --allow-write (the link-level acks motes ask for are",
+            "answered either way, as SerialForwarder does).",
+            "Exit status: 0 after a clean stop (--duration, Ctrl-C or SIGTERM: the",
+            "recording is flushed to disk and a final status line printed), 1 when the",
+            "serial port or a TCP port cannot be opened, 2 on bad arguments, 3 when",
+            "--record could not write everything received (a full disk: the holes are",
+            "marked in the recording)."
+        })
 public final class GatewayCommand implements Callable<Integer> {
     private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss.SSS");
 
     @Mixin
     LinkOptions.Source source;
 
-    @Option(names = "--sf1", paramLabel = "PORT|off", defaultValue = "9001", converter = PortOrOff.Converter.class,
+    @Option(
+            names = "--sf1",
+            paramLabel = "PORT|off",
+            defaultValue = "9001",
+            converter = PortOrOff.Converter.class,
             description = "TinyOS 1.x SerialForwarder port (default ${DEFAULT-VALUE}; 0 = any free port; off)")
     PortOrOff sf1;
 
-    @Option(names = "--sf2", paramLabel = "PORT|off", defaultValue = "9002", converter = PortOrOff.Converter.class,
+    @Option(
+            names = "--sf2",
+            paramLabel = "PORT|off",
+            defaultValue = "9002",
+            converter = PortOrOff.Converter.class,
             description = "TinyOS 2.x SerialForwarder port (default ${DEFAULT-VALUE}; 0 = any free port; off)")
     PortOrOff sf2;
 
-    @Option(names = "--bind", paramLabel = "ADDR", defaultValue = "127.0.0.1", converter = Choices.AddressConverter.class,
+    @Option(
+            names = "--bind",
+            paramLabel = "ADDR",
+            defaultValue = "127.0.0.1",
+            converter = Choices.AddressConverter.class,
             description = "address to listen on (default ${DEFAULT-VALUE}; 0.0.0.0 exposes the motes to the network)")
     InetAddress bind;
 
-    @Option(names = "--allow-write", description = "pass packets from clients to the serial port (packet-with-ack, retried)")
+    @Option(
+            names = "--allow-write",
+            description = "pass packets from clients to the serial port (packet-with-ack, retried)")
     boolean allowWrite;
 
     @Mixin
     LinkOptions.DialectOption dialect;
 
-    @Option(names = "--queue", paramLabel = "PACKETS", defaultValue = "" + GatewayConfig.DEFAULT_QUEUE,
-            description = "per-client queue; a client that falls this far behind loses packets (default ${DEFAULT-VALUE})")
+    @Option(
+            names = "--queue",
+            paramLabel = "PACKETS",
+            defaultValue = "" + GatewayConfig.DEFAULT_QUEUE,
+            description =
+                    "per-client queue; a client that falls this far behind loses packets (default ${DEFAULT-VALUE})")
     int queue;
 
-    @Option(names = "--record", paramLabel = "DIR",
-            description = "record every byte read (capture.uart) and every packet (packets.jsonl) in a new folder under DIR")
+    @Option(
+            names = "--record",
+            paramLabel = "DIR",
+            description =
+                    "record every byte read (capture.uart) and every packet (packets.jsonl) in a new folder under DIR")
     Path record;
 
-    @Option(names = "--status-every", paramLabel = "SECONDS", defaultValue = "10",
+    @Option(
+            names = "--status-every",
+            paramLabel = "SECONDS",
+            defaultValue = "10",
             description = "print a status line this often (default ${DEFAULT-VALUE}; 0 = never)")
     int statusEvery;
 
-    @Option(names = "--duration", paramLabel = "SECONDS", defaultValue = "0",
+    @Option(
+            names = "--duration",
+            paramLabel = "SECONDS",
+            defaultValue = "0",
             description = "stop after this long (default 0: run until interrupted)")
     long duration;
 
@@ -95,7 +125,8 @@ public final class GatewayCommand implements Callable<Integer> {
         GatewayConfig config = config();
         SourceSpec sourceSpec = source.spec();
         if (sourceSpec instanceof SourceSpec.Replay) {
-            throw new Cli.UserException("--source must be a live link (serial@PORT[:BAUD] or sf@HOST[:PORT]), not a file");
+            throw new Cli.UserException(
+                    "--source must be a live link (serial@PORT[:BAUD] or sf@HOST[:PORT]), not a file");
         }
         Object logLock = new Object();
         java.util.function.Consumer<String> log = line -> {
@@ -113,9 +144,13 @@ public final class GatewayCommand implements Callable<Integer> {
             try {
                 gateway.start();
             } catch (Gateway.BindFailure e) {
-                throw new Cli.UserException(e.getMessage() + (e.getMessage().contains(" is taken")
-                        ? "; choose another with " + (e.version() == SfVersion.V1 ? "--sf1" : "--sf2")
-                        + " PORT or turn it off" : ""), 1);
+                throw new Cli.UserException(
+                        e.getMessage()
+                                + (e.getMessage().contains(" is taken")
+                                        ? "; choose another with " + (e.version() == SfVersion.V1 ? "--sf1" : "--sf2")
+                                                + " PORT or turn it off"
+                                        : ""),
+                        1);
             }
             List<ByteSink> sinks = new ArrayList<>();
             sinks.add(gateway);
@@ -129,19 +164,24 @@ public final class GatewayCommand implements Callable<Integer> {
                 recorder[0].addHealthListener(h -> log.accept(h.changeLine()));
             }
             AtomicBoolean recordFailed = new AtomicBoolean();
-            FanOutSink fan = new FanOutSink((sink, e) -> {
-                if (!(sink instanceof RecordingSink) || recordFailed.compareAndSet(false, true)) {
-                    log.accept("error: " + e.getMessage());
-                }
-            }, sinks.toArray(ByteSink[]::new));
+            FanOutSink fan = new FanOutSink(
+                    (sink, e) -> {
+                        if (!(sink instanceof RecordingSink) || recordFailed.compareAndSet(false, true)) {
+                            log.accept("error: " + e.getMessage());
+                        }
+                    },
+                    sinks.toArray(ByteSink[]::new));
             try {
                 link.start(fan);
             } catch (IOException e) {
                 throw new Cli.UserException(e.getMessage(), 1);
             }
             log.accept("gateway: " + link.describe() + " served as " + served(gateway) + " on "
-                    + config.bind().getHostAddress() + (config.allowWrite()
-                    ? ", client writes go to the motes as " + config.writeDialect().id() : ", read-only")
+                    + config.bind().getHostAddress()
+                    + (config.allowWrite()
+                            ? ", client writes go to the motes as "
+                                    + config.writeDialect().id()
+                            : ", read-only")
                     + (recorder[0] != null ? ", recording to " + recorder[0].folder() : ""));
             if (!config.bind().isLoopbackAddress()) {
                 log.accept("gateway: warning: listening on " + config.bind().getHostAddress()
@@ -203,7 +243,8 @@ public final class GatewayCommand implements Callable<Integer> {
             }
             if (r != null && !r.health().ok()) {
                 recordingIncomplete = true;
-                log.accept("gateway: the recording in " + r.folder() + " is incomplete: " + r.health().line());
+                log.accept("gateway: the recording in " + r.folder() + " is incomplete: "
+                        + r.health().line());
             }
         }
 
@@ -218,8 +259,9 @@ public final class GatewayCommand implements Callable<Integer> {
         return r == null ? "" : " | " + r.health().line();
     }
 
-    private void runUntilStopped(Stopper stopper, java.util.function.Supplier<String> statusLine,
-                                 java.util.function.Consumer<String> log) throws InterruptedException {
+    private void runUntilStopped(
+            Stopper stopper, java.util.function.Supplier<String> statusLine, java.util.function.Consumer<String> log)
+            throws InterruptedException {
         CountDownLatch stop = new CountDownLatch(1);
         String[] why = {null};
         // Ctrl-C and SIGTERM end the wait below, so the stop runs here and the exit status is the
@@ -272,8 +314,8 @@ public final class GatewayCommand implements Callable<Integer> {
 
     private GatewayConfig config() {
         if (queue < 1 || queue > GatewayConfig.MAX_QUEUE) {
-            throw new Cli.UserException("--queue: expected 1.." + GatewayConfig.MAX_QUEUE + " packets per client, not "
-                    + queue);
+            throw new Cli.UserException(
+                    "--queue: expected 1.." + GatewayConfig.MAX_QUEUE + " packets per client, not " + queue);
         }
         if (statusEvery < 0) {
             throw new Cli.UserException("--status-every: " + statusEvery + " is negative (0: no status lines)");
@@ -282,13 +324,17 @@ public final class GatewayCommand implements Callable<Integer> {
             throw new Cli.UserException("--duration: " + duration + " is negative (0: until interrupted)");
         }
         if (sf1.off() && sf2.off()) {
-            throw new Cli.UserException("--sf1 and --sf2 are both off: the gateway must serve at least one SerialForwarder"
-                    + " version");
+            throw new Cli.UserException(
+                    "--sf1 and --sf2 are both off: the gateway must serve at least one SerialForwarder" + " version");
         }
         if (!sf1.off() && sf1.port() > 0 && sf1.equals(sf2)) {
-            throw new Cli.UserException("--sf2: " + sf2 + " is --sf1's port too; the two versions need their own ports");
+            throw new Cli.UserException(
+                    "--sf2: " + sf2 + " is --sf1's port too; the two versions need their own ports");
         }
-        return GatewayConfig.defaults().withBind(bind).withPorts(sf1.port(), sf2.port()).withWrite(allowWrite, dialect.dialect())
+        return GatewayConfig.defaults()
+                .withBind(bind)
+                .withPorts(sf1.port(), sf2.port())
+                .withWrite(allowWrite, dialect.dialect())
                 .withQueue(queue);
     }
 }

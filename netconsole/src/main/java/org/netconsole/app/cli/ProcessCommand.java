@@ -16,20 +16,12 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.Callable;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.app.io.OutputFolder;
-import org.netconsole.link.cli.types.ControlPointArg;
-import org.netconsole.link.cli.types.InputFile;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.link.cli.types.SessionId;
-import org.netconsole.link.cli.types.TrajectoryFormat;
-import org.netconsole.link.dump.PacketInput;
-import org.netconsole.link.record.RecordingGap;
+import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
-import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.reassembly.Conflict;
 import org.netconsole.core.reassembly.ReassemblyReport;
@@ -39,6 +31,14 @@ import org.netconsole.core.step.RejectReason;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryParams;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.types.ControlPointArg;
+import org.netconsole.link.cli.types.InputFile;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.cli.types.SessionId;
+import org.netconsole.link.cli.types.TrajectoryFormat;
+import org.netconsole.link.dump.PacketInput;
+import org.netconsole.link.record.RecordingGap;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.export.ExportFormat;
 import org.netconsole.maps.export.ExportTrack;
@@ -56,13 +56,17 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 
 /** {@code process CAPTURE... --out DIR}: headless reconstruction of every NavMote session in the inputs. */
-@Command(name = "process", mixinStandardHelpOptions = true,
-        description = {"Reconstructs the trajectory of every NavMote session in captures or dumps.",
-                "Writes DIR/<navmote>-<session>.csv (the start, then one row per step), .geojson (local metres) and DIR/summary.json,",
-                "and with --report a self-contained HTML field-test report of the session.",
-                "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr.",
-                "Steps whose magnetic field departs from the session's are flagged (disturbed) and short straight",
-                "stretches of them bridged (--no-bridge to keep their compass headings)."})
+@Command(
+        name = "process",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Reconstructs the trajectory of every NavMote session in captures or dumps.",
+            "Writes DIR/<navmote>-<session>.csv (the start, then one row per step), .geojson (local metres) and DIR/summary.json,",
+            "and with --report a self-contained HTML field-test report of the session.",
+            "Knobs out of range are refused; unusual K, mean steps and fits are warned about on stderr.",
+            "Steps whose magnetic field departs from the session's are flagged (disturbed) and short straight",
+            "stretches of them bridged (--no-bridge to keep their compass headings)."
+        })
 public final class ProcessCommand implements Callable<Integer> {
     static final String SUMMARY = "summary.json";
     private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
@@ -70,50 +74,80 @@ public final class ProcessCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "output directory (created if missing); needed unless --report is given")
+    @Option(
+            names = "--out",
+            paramLabel = "DIR",
+            description = "output directory (created if missing); needed unless --report is given")
     Path out;
 
-    @Option(names = "--report", paramLabel = "FILE.html",
-            description = {"write the field-test report: one HTML file with the walk over the map, the paper's plots,",
-                    "the reassembly per NetMote, calibration, knobs, fit and loop closure (one session: --session",
-                    "when the input has several)"})
+    @Option(
+            names = "--report",
+            paramLabel = "FILE.html",
+            description = {
+                "write the field-test report: one HTML file with the walk over the map, the paper's plots,",
+                "the reassembly per NetMote, calibration, knobs, fit and loop closure (one session: --session",
+                "when the input has several)"
+            })
     Path report;
 
-    @Option(names = "--listener", paramLabel = "LISTENER_CAPTURE", converter = InputFile.Converter.class,
-            description = {"with --report: the Listener's recording of the dump (capture or JSON Lines), compared with the",
-                    "one CAPTURE as the Listener's compare does (downloaded, received, missing, per NetMote)"})
+    @Option(
+            names = "--listener",
+            paramLabel = "LISTENER_CAPTURE",
+            converter = InputFile.Converter.class,
+            description = {
+                "with --report: the Listener's recording of the dump (capture or JSON Lines), compared with the",
+                "one CAPTURE as the Listener's compare does (downloaded, received, missing, per NetMote)"
+            })
     Path listener;
 
-    @Option(names = "--map", paramLabel = "ID|FILE.map.json",
-            description = "the map the report draws the walk on: a bundled or user map id (stadium, building, test-area) or a sidecar")
+    @Option(
+            names = "--map",
+            paramLabel = "ID|FILE.map.json",
+            description =
+                    "the map the report draws the walk on: a bundled or user map id (stadium, building, test-area) or a sidecar")
     String map;
 
-    @Option(names = "--format", split = ",", paramLabel = "csv,geojson", converter = TrajectoryFormat.Converter.class,
+    @Option(
+            names = "--format",
+            split = ",",
+            paramLabel = "csv,geojson",
+            converter = TrajectoryFormat.Converter.class,
             description = "trajectory files to write (default csv,geojson)")
     List<TrajectoryFormat> formats = List.of(TrajectoryFormat.CSV, TrajectoryFormat.GEOJSON);
 
     @Mixin
     DrOptions dr;
 
-    @Option(names = "--control-point", paramLabel = "T:E,N", converter = ControlPointArg.Converter.class,
-            description = {"map matching: the subject certainly was at E,N (metres) at T (s since the session started);",
-                    "repeat: one point moves the start, two or more fit start, K and rotation (Umeyama). Needs one",
-                    "session (--session when the input has several); fitted knobs and residuals go to summary.json;",
-                    "T must fall inside the session, and a fit that moves K by more than 20 % or the rotation by",
-                    "more than 30 deg is warned about on stderr"})
+    @Option(
+            names = "--control-point",
+            paramLabel = "T:E,N",
+            converter = ControlPointArg.Converter.class,
+            description = {
+                "map matching: the subject certainly was at E,N (metres) at T (s since the session started);",
+                "repeat: one point moves the start, two or more fit start, K and rotation (Umeyama). Needs one",
+                "session (--session when the input has several); fitted knobs and residuals go to summary.json;",
+                "T must fall inside the session, and a fit that moves K by more than 20 % or the rotation by",
+                "more than 30 deg is warned about on stderr"
+            })
     List<ControlPointArg> controlPoints = List.of();
 
-    @Option(names = "--close-loop",
-            description = {"map matching: the walk ended where it started. The",
-                    "misclosure (end minus start) is removed along the",
-                    "walk in proportion to the distance walked (compass",
-                    "rule), in every session processed; the CSV/GeoJSON",
-                    "are the closed walk, summary.json has the misclosure.",
-                    "With --control-point: closed first, then the knobs",
-                    "are fitted to the closed walk"})
+    @Option(
+            names = "--close-loop",
+            description = {
+                "map matching: the walk ended where it started. The",
+                "misclosure (end minus start) is removed along the",
+                "walk in proportion to the distance walked (compass",
+                "rule), in every session processed; the CSV/GeoJSON",
+                "are the closed walk, summary.json has the misclosure.",
+                "With --control-point: closed first, then the knobs",
+                "are fitted to the closed walk"
+            })
     boolean closeLoop;
 
-    @Option(names = "--session", paramLabel = "NAVMOTE-SESSION", converter = SessionId.Converter.class,
+    @Option(
+            names = "--session",
+            paramLabel = "NAVMOTE-SESSION",
+            converter = SessionId.Converter.class,
             description = "process only this session (as in the output file names, e.g. 8001-1)")
     SessionId session;
 
@@ -130,8 +164,9 @@ public final class ProcessCommand implements Callable<Integer> {
             throw new Cli.UserException("nothing to write: give --out DIR, --report FILE.html or both");
         }
         if (listener != null && (report == null || inputs.size() != 1)) {
-            throw new Cli.UserException("--listener: compares the Listener's recording with one RelayMote CAPTURE for the"
-                    + " report: give --report and one CAPTURE");
+            throw new Cli.UserException(
+                    "--listener: compares the Listener's recording with one RelayMote CAPTURE for the"
+                            + " report: give --report and one CAPTURE");
         }
         org.netconsole.maps.GeoMap reportMap = map == null ? null : ProcessReport.loadMap(map);
         ProcessReport reporter = report == null ? null : new ProcessReport();
@@ -141,8 +176,8 @@ public final class ProcessCommand implements Callable<Integer> {
         for (String w : dr.warnings()) {
             warn(w);
         }
-        DrInputs.Loaded loaded = DrInputs.load(inputs, Terminal.progressTo(err),
-                reporter == null ? (f, p) -> { } : reporter.tap());
+        DrInputs.Loaded loaded =
+                DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? (f, p) -> {} : reporter.tap());
         for (int i = 0; i < loaded.paths().size(); i++) {
             for (RecordingGap g : loaded.summaries().get(i).gaps()) {
                 String gap = loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
@@ -169,9 +204,10 @@ public final class ProcessCommand implements Callable<Integer> {
             LoopClosure lc = null;
             if (closeLoop) {
                 if (r.trajectory().count() == 0) {
-                    throw new Cli.UserException("--close-loop: session " + sl.key().label()
-                            + " has no steps, there is no walk to close" + (sessions.size() > 1
-                            ? " (pick the sessions to close with --session)" : ""));
+                    throw new Cli.UserException(
+                            "--close-loop: session " + sl.key().label()
+                                    + " has no steps, there is no walk to close"
+                                    + (sessions.size() > 1 ? " (pick the sessions to close with --session)" : ""));
                 }
                 lc = LoopClosure.wholeWalk(Trajectories.steps(r.trajectory()));
             }
@@ -199,14 +235,17 @@ public final class ProcessCommand implements Callable<Integer> {
                 befores.add(null);
             }
         }
-        List<DisturbanceReport> disturbances = results.stream().map(SessionResult::disturbances).toList();
+        List<DisturbanceReport> disturbances =
+                results.stream().map(SessionResult::disturbances).toList();
         List<String> others = List.of();
         try {
             // no reader ever sees half a file: each is written aside and renamed, summary.json last
             OutputFolder folder = out == null ? null : new OutputFolder(out, SUMMARY);
             for (int i = 0; i < sessions.size(); i++) {
                 String base = sessions.get(i).key().label();
-                Trajectory t = closures.get(i) == null ? results.get(i).trajectory() : closures.get(i).trajectory();
+                Trajectory t = closures.get(i) == null
+                        ? results.get(i).trajectory()
+                        : closures.get(i).trajectory();
                 warnSteps(base, t, fits.get(i) != null);
                 if (folder == null) {
                     continue;
@@ -224,24 +263,34 @@ public final class ProcessCommand implements Callable<Integer> {
                 others = folder.others();
                 ObjectNode summary = summary(loaded, params, results, fits, closures);
                 for (int i = 0; i < results.size(); i++) {
-                    DisturbanceJson.put((ObjectNode) summary.get("sessions").get(i), disturbances.get(i), params.bridge());
+                    DisturbanceJson.put(
+                            (ObjectNode) summary.get("sessions").get(i), disturbances.get(i), params.bridge());
                 }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
                 folder.writeRecord(o -> JSON.writeValue(o, summary));
             }
         } catch (OutputFolder.WriteException e) {
-            throw new Cli.UserException(e.getMessage() + "; " + out + " holds no complete run (no " + SUMMARY + ")",
-                    Cli.EXIT_WRITE_FAILED);
+            throw new Cli.UserException(
+                    e.getMessage() + "; " + out + " holds no complete run (no " + SUMMARY + ")", Cli.EXIT_WRITE_FAILED);
         }
         if (!others.isEmpty()) {
             err.println("process: " + out + ": " + others.size() + " file" + (others.size() == 1 ? "" : "s")
                     + " from an earlier run kept, not part of this one: " + String.join(", ", others));
         }
         if (reporter != null) {
-            var model = reporter.model(inputs, results.get(0), befores.get(0), closures.get(0), fits.get(0),
-                    params.detector(), reportMap, warnings, "netconsole "
-                            + String.join(" ", spec.commandLine().getParseResult().originalArgs()));
+            var model = reporter.model(
+                    inputs,
+                    results.get(0),
+                    befores.get(0),
+                    closures.get(0),
+                    fits.get(0),
+                    params.detector(),
+                    reportMap,
+                    warnings,
+                    "netconsole "
+                            + String.join(
+                                    " ", spec.commandLine().getParseResult().originalArgs()));
             if (listener != null) {
                 model = ProcessReport.withListener(model, listener, inputs.get(0));
             }
@@ -252,23 +301,41 @@ public final class ProcessCommand implements Callable<Integer> {
             SessionResult r = results.get(i);
             Trajectory t = r.trajectory();
             int implausible = r.session().implausibleLines().size();
-            o.println(String.format(Locale.ROOT, "%s: %s (%d interpolated), %.1f m, %.1f%% lines lost%s, calibration %s",
-                    r.session().key().label(), Plural.of(t.count(), "step"), t.interpolatedCount(), t.distanceM(),
+            o.println(String.format(
+                    Locale.ROOT,
+                    "%s: %s (%d interpolated), %.1f m, %.1f%% lines lost%s, calibration %s",
+                    r.session().key().label(),
+                    Plural.of(t.count(), "step"),
+                    t.interpolatedCount(),
+                    t.distanceM(),
                     100 * r.session().report().shareLost(),
-                    implausible == 0 ? "" : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
+                    implausible == 0
+                            ? ""
+                            : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
                     r.calibration().method()));
             o.println(DisturbanceJson.line(disturbances.get(i)));
             Closed c = closures.get(i);
             if (c != null) {
-                o.println(String.format(Locale.ROOT, "  loop closed: misclosure %.2f m (east %.2f, north %.2f), %.2f%% of"
-                                + " %.1f m walked", c.misclosureM(), c.misclosure().east(), c.misclosure().north(),
-                        c.misclosurePct(), c.spanM()));
+                o.println(String.format(
+                        Locale.ROOT,
+                        "  loop closed: misclosure %.2f m (east %.2f, north %.2f), %.2f%% of" + " %.1f m walked",
+                        c.misclosureM(),
+                        c.misclosure().east(),
+                        c.misclosure().north(),
+                        c.misclosurePct(),
+                        c.spanM()));
             }
             MapMatcher.Result f = fits.get(i);
             if (f != null) {
-                o.println(String.format(Locale.ROOT, "  fitted to %s: start %.2f,%.2f, K %.4f, rotation %.2f deg,"
-                                + " residual RMS %.2f m", Plural.of(f.residuals().size(), "control point"), r.params().startEast(),
-                        r.params().startNorth(), r.params().k(), r.params().rotationDeg(), f.rmsM()));
+                o.println(String.format(
+                        Locale.ROOT,
+                        "  fitted to %s: start %.2f,%.2f, K %.4f, rotation %.2f deg," + " residual RMS %.2f m",
+                        Plural.of(f.residuals().size(), "control point"),
+                        r.params().startEast(),
+                        r.params().startNorth(),
+                        r.params().k(),
+                        r.params().rotationDeg(),
+                        f.rmsM()));
             }
         }
         o.flush();
@@ -279,7 +346,10 @@ public final class ProcessCommand implements Callable<Integer> {
     static List<ControlPoint> controlPoints(List<ControlPointArg> values) {
         List<ControlPoint> cps = new ArrayList<>();
         for (ControlPointArg v : values) {
-            cps.add(new ControlPoint(v.text(), v.timeS(), new LocalPoint(v.place().east(), v.place().north())));
+            cps.add(new ControlPoint(
+                    v.text(),
+                    v.timeS(),
+                    new LocalPoint(v.place().east(), v.place().north())));
         }
         return cps;
     }
@@ -288,18 +358,21 @@ public final class ProcessCommand implements Callable<Integer> {
     static void checkInside(List<ControlPoint> cps, PreparedSession s) {
         double end = Plausibility.sessionEndS(s);
         for (ControlPoint c : cps) {
-            Plausibility.timeInSession(c.timeS(), end).filter(Plausibility.Finding::impossible).ifPresent(f -> {
-                throw new Cli.UserException("--control-point " + c.label() + " (session " + s.key().label() + "): "
-                        + f.message());
-            });
+            Plausibility.timeInSession(c.timeS(), end)
+                    .filter(Plausibility.Finding::impossible)
+                    .ifPresent(f -> {
+                        throw new Cli.UserException("--control-point " + c.label() + " (session "
+                                + s.key().label() + "): " + f.message());
+                    });
         }
     }
 
     /** The mean step of each written walk against the usual range (a K or a capture that does not fit the walk). */
     private void warnSteps(String label, Trajectory t, boolean fitted) {
         if (t.count() > 0) {
-            Plausibility.meanStepLength(t.distanceM() / t.count()).ifPresent(f -> warn(label + ": the walk has "
-                    + f.message() + (fitted ? " (check the control points)" : " (check --k)")));
+            Plausibility.meanStepLength(t.distanceM() / t.count())
+                    .ifPresent(f -> warn(label + ": the walk has " + f.message()
+                            + (fitted ? " (check the control points)" : " (check --k)")));
         }
     }
 
@@ -334,8 +407,12 @@ public final class ProcessCommand implements Callable<Integer> {
         }
     }
 
-    static ObjectNode summary(DrInputs.Loaded loaded, DrParameters p, List<SessionResult> results,
-                              List<MapMatcher.Result> fits, List<Closed> closures) {
+    static ObjectNode summary(
+            DrInputs.Loaded loaded,
+            DrParameters p,
+            List<SessionResult> results,
+            List<MapMatcher.Result> fits,
+            List<Closed> closures) {
         ObjectNode root = JSON.createObjectNode();
         ArrayNode in = root.putArray("inputs");
         for (int i = 0; i < loaded.paths().size(); i++) {
@@ -384,7 +461,8 @@ public final class ProcessCommand implements Callable<Integer> {
         ArrayNode ss = root.putArray("sessions");
         for (int i = 0; i < results.size(); i++) {
             Closed c = closures.get(i);
-            ObjectNode n = sessionJson(results.get(i), c == null ? results.get(i).trajectory() : c.trajectory());
+            ObjectNode n =
+                    sessionJson(results.get(i), c == null ? results.get(i).trajectory() : c.trajectory());
             if (c != null) {
                 ObjectNode lc = n.putObject("loop_closure");
                 lc.put("from", "start");

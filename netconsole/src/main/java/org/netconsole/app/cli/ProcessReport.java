@@ -8,16 +8,9 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.BiConsumer;
-import org.netconsole.link.replay.CaptureTimeline;
-import org.netconsole.link.BadInputException;
-import org.netconsole.link.cli.Cli;
 import org.netconsole.app.Version;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.io.OutputFolder;
-import org.netconsole.core.reassembly.SessionKey;
-import org.netconsole.link.compare.Compare;
-import org.netconsole.link.compare.CompareReport;
-import org.netconsole.link.compare.ReportJson;
 import org.netconsole.app.report.Digests;
 import org.netconsole.app.report.HtmlReport;
 import org.netconsole.app.report.NetMoteOrigins;
@@ -27,8 +20,15 @@ import org.netconsole.app.session.Extrema;
 import org.netconsole.core.dr.SessionResult;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.TrajectoryParams;
+import org.netconsole.link.BadInputException;
+import org.netconsole.link.cli.Cli;
+import org.netconsole.link.compare.Compare;
+import org.netconsole.link.compare.CompareReport;
+import org.netconsole.link.compare.ReportJson;
+import org.netconsole.link.replay.CaptureTimeline;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.MapException;
@@ -43,7 +43,8 @@ import org.netconsole.maps.matching.MapMatcher;
  * (per-NetMote origins, the session clock) through a tap on the packets.
  */
 final class ProcessReport {
-    private static final com.fasterxml.jackson.databind.ObjectMapper JSON = new com.fasterxml.jackson.databind.ObjectMapper();
+    private static final com.fasterxml.jackson.databind.ObjectMapper JSON =
+            new com.fasterxml.jackson.databind.ObjectMapper();
     private final NetMoteOrigins origins = new NetMoteOrigins();
     private final SessionClock clock = new SessionClock();
 
@@ -57,8 +58,13 @@ final class ProcessReport {
         return (file, p) -> {
             if (p.timeMicros() == 0 && p.offset() >= 0) {
                 long start = captureStart.computeIfAbsent(file, ProcessReport::captureStartMicros);
-                p = new ReceivedPacket(p.offset(), start + CaptureTimeline.durationMicros(p.offset(),
-                        CaptureTimeline.BAUD_57600), p.kind(), p.token(), p.packet(), p.message());
+                p = new ReceivedPacket(
+                        p.offset(),
+                        start + CaptureTimeline.durationMicros(p.offset(), CaptureTimeline.BAUD_57600),
+                        p.kind(),
+                        p.token(),
+                        p.packet(),
+                        p.message());
             }
             clock.accept(p);
             if (p.message() instanceof Message.Exfil e) {
@@ -79,7 +85,8 @@ final class ProcessReport {
     /** {@code --map ID|FILE.map.json}: a map of the library (bundled or ~/.netconsole/maps) or a sidecar file. */
     static GeoMap loadMap(String map) {
         try {
-            return map.endsWith(".json") ? MapLibrary.loadFile(Path.of(map))
+            return map.endsWith(".json")
+                    ? MapLibrary.loadFile(Path.of(map))
                     : new MapLibrary(MapLibrary.defaultUserDir()).load(map);
         } catch (MapException e) {
             throw new Cli.UserException("--map: " + e.getMessage());
@@ -91,21 +98,42 @@ final class ProcessReport {
      * @param closed   the loop closure (null when open): closed walk, misclosure, distance
      * @param warnings the warnings printed for this session
      */
-    ReportModel model(List<Path> inputs, SessionResult r, TrajectoryParams before, ProcessCommand.Closed closed,
-                      MapMatcher.Result fit, DetectorSettings detector, GeoMap map, List<String> warnings,
-                      String commandLine) throws IOException {
+    ReportModel model(
+            List<Path> inputs,
+            SessionResult r,
+            TrajectoryParams before,
+            ProcessCommand.Closed closed,
+            MapMatcher.Result fit,
+            DetectorSettings detector,
+            GeoMap map,
+            List<String> warnings,
+            String commandLine)
+            throws IOException {
         List<ReportModel.Capture> captures = new ArrayList<>();
         for (Path p : inputs) {
             captures.add(new ReportModel.Capture(p.toString(), Files.size(p), Digests.sha256(p)));
         }
         var session = r.session();
-        var start = clock.start(session.key(), session.lines().header()).orElse(new SessionClock.Start(
-                Files.getLastModifiedTime(inputs.get(0)).toInstant(),
-                "capture file last modified: the capture holds no wall clock"));
-        var id = new ReportModel.Identity(session.key(), start.time(), start.basis(), captures,
-                Digests.lines(session.lines()), Version.describe(), Instant.now(), commandLine);
-        ClosedWalk closure = closed == null ? null : new ClosedWalk(closed.trajectory(),
-                new LocalPoint(r.trajectory().endEast(), r.trajectory().endNorth()), closed.misclosure(), closed.spanM());
+        var start = clock.start(session.key(), session.lines().header())
+                .orElse(new SessionClock.Start(
+                        Files.getLastModifiedTime(inputs.get(0)).toInstant(),
+                        "capture file last modified: the capture holds no wall clock"));
+        var id = new ReportModel.Identity(
+                session.key(),
+                start.time(),
+                start.basis(),
+                captures,
+                Digests.lines(session.lines()),
+                Version.describe(),
+                Instant.now(),
+                commandLine);
+        ClosedWalk closure = closed == null
+                ? null
+                : new ClosedWalk(
+                        closed.trajectory(),
+                        new LocalPoint(r.trajectory().endEast(), r.trajectory().endNorth()),
+                        closed.misclosure(),
+                        closed.spanM());
         ReportModel.Fit f = null;
         if (fit != null) {
             List<ControlPoint> points = new ArrayList<>();
@@ -114,11 +142,24 @@ final class ProcessReport {
                 points.add(fit.residuals().get(i).point());
                 res[i] = fit.residuals().get(i).errorM();
             }
-            f = new ReportModel.Fit(fit.mode().name().toLowerCase(Locale.ROOT), points, res, fit.rmsM(),
-                    fit.redundancy(), before);
+            f = new ReportModel.Fit(
+                    fit.mode().name().toLowerCase(Locale.ROOT), points, res, fit.rmsM(), fit.redundancy(), before);
         }
-        return new ReportModel(id, session, Extrema.of(session), r.params(), r.calibrationNote(), detector,
-                r.trajectory(), closure, f, origins.rows(session.lines()), map, null, r.disturbances(), warnings);
+        return new ReportModel(
+                id,
+                session,
+                Extrema.of(session),
+                r.params(),
+                r.calibrationNote(),
+                detector,
+                r.trajectory(),
+                closure,
+                f,
+                origins.rows(session.lines()),
+                map,
+                null,
+                r.disturbances(),
+                warnings);
     }
 
     /**
@@ -135,7 +176,9 @@ final class ProcessReport {
         CompareReportJson.Report r = CompareReportJson.report(JSON.readTree(ReportJson.toJson(c)));
         SessionKey key = m.identity().key();
         CompareReportJson.Session s = r.sessions().stream()
-                .filter(x -> x.navmote() == key.navmote() && x.session() == key.session()).findFirst().orElse(null);
+                .filter(x -> x.navmote() == key.navmote() && x.session() == key.session())
+                .findFirst()
+                .orElse(null);
         return m.withListener(new ReportModel.Listener(r.listener(), r.relay(), s));
     }
 

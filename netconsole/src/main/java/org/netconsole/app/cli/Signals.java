@@ -11,8 +11,7 @@ import java.util.function.Consumer;
  * Where the platform has no such signal (Windows: no TERM), that one is left alone.
  */
 final class Signals {
-    private Signals() {
-    }
+    private Signals() {}
 
     /** Calls {@code onSignal} with "SIGINT" or "SIGTERM" on a signal thread; returns the actions that restore. */
     @SuppressWarnings("restriction")

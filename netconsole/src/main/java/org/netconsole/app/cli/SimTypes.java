@@ -9,8 +9,7 @@ import org.netconsole.sim.walker.Subject;
 
 /** Converters for simulate's simulator-only choices (kept out of the shared cli.types: the listener has no simulator). */
 final class SimTypes {
-    private SimTypes() {
-    }
+    private SimTypes() {}
 
     static final class ScenarioConverter extends ParsingConverter<ScenarioSpec.Scenario> {
         @Override

@@ -1,13 +1,12 @@
 package org.netconsole.app.cli;
 
-import org.netconsole.link.cli.LinkOptions;
-import picocli.CommandLine.Mixin;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.netconsole.link.cli.Cli;
+import org.netconsole.link.cli.LinkOptions;
 import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.link.cli.types.NavMoteId;
 import org.netconsole.link.cli.types.Numbers;
@@ -27,22 +26,30 @@ import org.netconsole.sim.walker.Placement;
 import org.netconsole.sim.walker.Subject;
 import org.netconsole.sim.walker.WalkPlan;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.Model.CommandSpec;
 
 /** {@code netconsole simulate}: a simulated field test written as capture.uart, listener.uart and truth.json. */
-@Command(name = "simulate", mixinStandardHelpOptions = true,
-        description = {"Simulates a NavMote field test with its ground truth.",
-                "Writes DIR/capture.uart (RelayMote UART), DIR/listener.uart (Listener UART) and DIR/truth.json",
-                "(ground truth, docs/SIMULATOR.md)."})
+@Command(
+        name = "simulate",
+        mixinStandardHelpOptions = true,
+        description = {
+            "Simulates a NavMote field test with its ground truth.",
+            "Writes DIR/capture.uart (RelayMote UART), DIR/listener.uart (Listener UART) and DIR/truth.json",
+            "(ground truth, docs/SIMULATOR.md)."
+        })
 public final class SimulateCommand implements Callable<Integer> {
 
     @Spec
     CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "SCENARIO", converter = SimTypes.ScenarioConverter.class,
+    @Parameters(
+            index = "0",
+            paramLabel = "SCENARIO",
+            converter = SimTypes.ScenarioConverter.class,
             description = "straight, track, building, lowerback, polyline, letter-n, letter-d or circle")
     ScenarioSpec.Scenario scenario;
 
@@ -55,64 +62,105 @@ public final class SimulateCommand implements Callable<Integer> {
     @Mixin
     LinkOptions.DialectOption dialect;
 
-    @Option(names = "--loss-profile", defaultValue = "field", converter = SimTypes.LossProfileConverter.class,
+    @Option(
+            names = "--loss-profile",
+            defaultValue = "field",
+            converter = SimTypes.LossProfileConverter.class,
             description = "clean, field or harsh (default: ${DEFAULT-VALUE})")
     LossProfile lossProfile;
 
     @Option(names = "--laps", description = "track: number of 400 m laps (default 3); circle: laps (default 1)")
     Integer laps;
 
-    @Option(names = "--length", paramLabel = "M", converter = Numbers.Positive.class,
+    @Option(
+            names = "--length",
+            paramLabel = "M",
+            converter = Numbers.Positive.class,
             description = "straight: walk length (default 75); lowerback: leg length (default 10); "
                     + "letter-n, letter-d: the letter's height (default 20)")
     Double length;
 
-    @Option(names = "--radius", paramLabel = "M", converter = Numbers.Positive.class,
+    @Option(
+            names = "--radius",
+            paramLabel = "M",
+            converter = Numbers.Positive.class,
             description = "circle: the circle's radius (default 4)")
     Double radius;
 
-    @Option(names = "--circle-radius", paramLabel = "M", converter = Numbers.Positive.class,
+    @Option(
+            names = "--circle-radius",
+            paramLabel = "M",
+            converter = Numbers.Positive.class,
             description = "radius of the calibration circle, 0.5..20 (default: drawn per seed, 1.0..3.0)")
     Double circleRadius;
 
-    @Option(names = "--circle-speed", paramLabel = "M/S", converter = Numbers.Positive.class,
+    @Option(
+            names = "--circle-speed",
+            paramLabel = "M/S",
+            converter = Numbers.Positive.class,
             description = "walking speed on the calibration circle, 0.4..2.0 (default: drawn per seed, 0.8..1.4, "
                     + "at most the walk's)")
     Double circleSpeed;
 
-    @Option(names = "--points", paramLabel = "E,N;E,N;...", split = ";", converter = EastNorth.Converter.class,
+    @Option(
+            names = "--points",
+            paramLabel = "E,N;E,N;...",
+            split = ";",
+            converter = EastNorth.Converter.class,
             description = "polyline: waypoints in metres east,north of the test-area origin")
     List<EastNorth> points;
 
-    @Option(names = "--subject", defaultValue = "B", converter = SimTypes.SubjectConverter.class,
+    @Option(
+            names = "--subject",
+            defaultValue = "B",
+            converter = SimTypes.SubjectConverter.class,
             description = "paper Table II subject A, B or C (default: ${DEFAULT-VALUE})")
     Subject subject;
 
-    @Option(names = "--k", converter = Numbers.Positive.class,
+    @Option(
+            names = "--k",
+            converter = Numbers.Positive.class,
             description = "Weinberg K of the subject, 0.2..1.5 (default: Table II value)")
     Double k;
 
-    @Option(names = "--cadence", paramLabel = "HZ", converter = Numbers.Positive.class,
+    @Option(
+            names = "--cadence",
+            paramLabel = "HZ",
+            converter = Numbers.Positive.class,
             description = "steps per second at normal pace, 0.8..3")
     Double cadence;
 
-    @Option(names = "--step-length", paramLabel = "M", converter = Numbers.Positive.class,
+    @Option(
+            names = "--step-length",
+            paramLabel = "M",
+            converter = Numbers.Positive.class,
             description = "step length at normal pace, 0.2..1.3 m")
     Double stepLength;
 
-    @Option(names = "--pace", defaultValue = "1.0", converter = Numbers.Positive.class,
+    @Option(
+            names = "--pace",
+            defaultValue = "1.0",
+            converter = Numbers.Positive.class,
             description = "speed factor, 1 = normal (default: ${DEFAULT-VALUE})")
     double pace;
 
-    @Option(names = "--pace-change", paramLabel = "S:PACE", converter = PaceChangeArg.Converter.class,
+    @Option(
+            names = "--pace-change",
+            paramLabel = "S:PACE",
+            converter = PaceChangeArg.Converter.class,
             description = "from S metres along the scenario path (after the calibration walk) walk at PACE; repeatable")
     List<PaceChangeArg> paceChanges = new ArrayList<>();
 
-    @Option(names = "--placement", converter = SimTypes.PlacementConverter.class,
+    @Option(
+            names = "--placement",
+            converter = SimTypes.PlacementConverter.class,
             description = "waist or lower-back (lowerback scenario: lower-back)")
     Placement placement;
 
-    @Option(names = "--surface-gain", defaultValue = "1.0", converter = Numbers.Positive.class,
+    @Option(
+            names = "--surface-gain",
+            defaultValue = "1.0",
+            converter = Numbers.Positive.class,
             description = "vertical amplitude factor of the surface (paper: track ~1.05) (default: ${DEFAULT-VALUE})")
     double surfaceGain;
 
@@ -122,36 +170,55 @@ public final class SimulateCommand implements Callable<Integer> {
     @Option(names = "--raw", description = "raw mode: the NavMote records every sample as an 'R' line")
     boolean raw;
 
-    @Option(names = "--navmote", defaultValue = "0x8001", converter = NavMoteId.Converter.class,
+    @Option(
+            names = "--navmote",
+            defaultValue = "0x8001",
+            converter = NavMoteId.Converter.class,
             description = "NavMote address 0x8000..0x80FF (default: ${DEFAULT-VALUE})")
     NavMoteId navmote;
 
     @Option(names = "--session", defaultValue = "1", description = "session number 0..255 (default: ${DEFAULT-VALUE})")
     int session;
 
-    @Option(names = "--declination", paramLabel = "DEG", converter = Numbers.Angle.class,
+    @Option(
+            names = "--declination",
+            paramLabel = "DEG",
+            converter = Numbers.Angle.class,
             description = "magnetic declination, east positive, -180..180 (default -3.5)")
     Double declination;
 
-    @Option(names = "--inclination", paramLabel = "DEG", description = "magnetic inclination (dip), down positive, "
-            + "-90..90 (default 65)")
+    @Option(
+            names = "--inclination",
+            paramLabel = "DEG",
+            description = "magnetic inclination (dip), down positive, " + "-90..90 (default 65)")
     Double inclination;
 
-    @Option(names = "--total-field", paramLabel = "UT", converter = Numbers.Positive.class,
+    @Option(
+            names = "--total-field",
+            paramLabel = "UT",
+            converter = Numbers.Positive.class,
             description = "Earth field intensity in uT, below 100 (default 50)")
     Double totalField;
 
     @Option(names = "--no-body-iron", description = "no hard/soft iron distortion (an ideal compass mounting)")
     boolean noIron;
 
-    @Option(names = "--mounting", paramLabel = "YAW,PITCH,ROLL", converter = YawPitchRoll.Converter.class,
+    @Option(
+            names = "--mounting",
+            paramLabel = "YAW,PITCH,ROLL",
+            converter = YawPitchRoll.Converter.class,
             description = "mounting offsets in degrees (default: typical for the placement, drawn from the seed)")
     YawPitchRoll mounting;
 
-    @Option(names = "--disturbances", paramLabel = "none|site|strong", defaultValue = "site",
+    @Option(
+            names = "--disturbances",
+            paramLabel = "none|site|strong",
+            defaultValue = "site",
             converter = SimTypes.DisturbancesConverter.class,
-            description = {"magnetic environment: the site's own mild steel (default), none at all, or strong steel",
-                    "along the walk (columns, radiators, a steel-framed wall: 15-85 uT where the walk passes)"})
+            description = {
+                "magnetic environment: the site's own mild steel (default), none at all, or strong steel",
+                "along the walk (columns, radiators, a steel-framed wall: 15-85 uT where the walk passes)"
+            })
     MagneticDisturbances disturbances;
 
     @Override
@@ -164,12 +231,26 @@ public final class SimulateCommand implements Callable<Integer> {
             throw new Cli.UserException("cannot write " + out + ": " + e.getMessage(), Cli.EXIT_WRITE_FAILED);
         }
         GroundTruth t = r.truth();
-        String circle = t.calibration().present() ? String.format(java.util.Locale.ROOT,
-                " (calibration circle r %.2f m at %.2f m/s)", t.calibration().radiusM(), t.calibration().speedMs()) : "";
-        spec.commandLine().getOut().printf("%s: %s, %.1f m, %.0f s%s; %s, %d reached the relay (%.1f%% lost);"
-                        + " wrote %s%n", t.scenario(), Plural.of(t.stepCount(), "step"), t.totalDistanceM(), t.durationS(),
-                circle, Plural.of(t.summary().lines(), "line"), t.summary().linesReached(), 100 * t.summary().lossShare(),
-                out);
+        String circle = t.calibration().present()
+                ? String.format(
+                        java.util.Locale.ROOT,
+                        " (calibration circle r %.2f m at %.2f m/s)",
+                        t.calibration().radiusM(),
+                        t.calibration().speedMs())
+                : "";
+        spec.commandLine()
+                .getOut()
+                .printf(
+                        "%s: %s, %.1f m, %.0f s%s; %s, %d reached the relay (%.1f%% lost);" + " wrote %s%n",
+                        t.scenario(),
+                        Plural.of(t.stepCount(), "step"),
+                        t.totalDistanceM(),
+                        t.durationS(),
+                        circle,
+                        Plural.of(t.summary().lines(), "line"),
+                        t.summary().linesReached(),
+                        100 * t.summary().lossShare(),
+                        out);
         return 0;
     }
 
@@ -178,18 +259,24 @@ public final class SimulateCommand implements Callable<Integer> {
             case STRAIGHT -> option("--length", () -> ScenarioSpec.straight(length != null ? length : 75));
             case TRACK -> option("--laps", () -> ScenarioSpec.track(laps != null ? laps : 3));
             case BUILDING -> ScenarioSpec.building();
-            case LOWER_BACK -> option("--length", () -> ScenarioSpec.lowerBack().withLength(length != null ? length : 10));
+            case LOWER_BACK ->
+                option("--length", () -> ScenarioSpec.lowerBack().withLength(length != null ? length : 10));
             case POLYLINE -> {
                 if (points == null) {
                     throw new Cli.UserException("polyline needs --points E,N;E,N;...");
                 }
-                yield option("--points", () -> ScenarioSpec.polyline(points.stream()
-                        .map(p -> new Vec2(p.east(), p.north())).toList()));
+                yield option(
+                        "--points",
+                        () -> ScenarioSpec.polyline(points.stream()
+                                .map(p -> new Vec2(p.east(), p.north()))
+                                .toList()));
             }
             case LETTER_N -> option("--length", () -> ScenarioSpec.letterN(length != null ? length : 20));
             case LETTER_D -> option("--length", () -> ScenarioSpec.letterD(length != null ? length : 20));
-            case CIRCLE -> option("--radius/--laps", () -> ScenarioSpec.circle(radius != null ? radius : 4,
-                    laps != null ? laps : 1));
+            case CIRCLE ->
+                option(
+                        "--radius/--laps",
+                        () -> ScenarioSpec.circle(radius != null ? radius : 4, laps != null ? laps : 1));
         };
         Subject subj = subject.withPlacement(base.subject().placement());
         if (placement != null) {
@@ -201,10 +288,15 @@ public final class SimulateCommand implements Callable<Integer> {
         subj = cadence == null ? subj : option("--cadence", () -> sc.withCadence(cadence));
         Subject sl = subj;
         subj = stepLength == null ? subj : option("--step-length", () -> sl.withStepLength(stepLength));
-        List<WalkPlan.PaceChange> changes = option("--pace-change", () -> paceChanges.stream()
-                .map(c -> new WalkPlan.PaceChange(c.atM(), c.pace())).toList());
+        List<WalkPlan.PaceChange> changes = option(
+                "--pace-change",
+                () -> paceChanges.stream()
+                        .map(c -> new WalkPlan.PaceChange(c.atM(), c.pace()))
+                        .toList());
         Subject walker = subj;
-        ScenarioSpec s = option("--pace", () -> base.withPaceChanges(changes).withSubject(walker).withPace(pace));
+        ScenarioSpec s = option(
+                "--pace",
+                () -> base.withPaceChanges(changes).withSubject(walker).withPace(pace));
         ScenarioSpec s1 = s;
         s = option("--surface-gain", () -> s1.withSurfaceGain(surfaceGain)).withRawMode(raw);
         ScenarioSpec s2 = s;
@@ -214,16 +306,21 @@ public final class SimulateCommand implements Callable<Integer> {
         }
         if (circleRadius != null || circleSpeed != null) {
             ScenarioSpec s4 = s;
-            s = option("--circle-radius/--circle-speed", () -> s4.withCircle(new ScenarioSpec.Circle(
-                    circleRadius != null ? circleRadius : Double.NaN, circleSpeed != null ? circleSpeed : Double.NaN)));
+            s = option(
+                    "--circle-radius/--circle-speed",
+                    () -> s4.withCircle(new ScenarioSpec.Circle(
+                            circleRadius != null ? circleRadius : Double.NaN,
+                            circleSpeed != null ? circleSpeed : Double.NaN)));
         }
         if (declination != null || inclination != null || totalField != null) {
             var f = s.field();
             ScenarioSpec s3 = s;
-            s = option("--declination/--inclination/--total-field", () -> s3.withField(new EarthField(
-                    declination != null ? declination : f.declinationDeg(),
-                    inclination != null ? inclination : f.inclinationDeg(),
-                    totalField != null ? totalField : f.totalUt())));
+            s = option(
+                    "--declination/--inclination/--total-field",
+                    () -> s3.withField(new EarthField(
+                            declination != null ? declination : f.declinationDeg(),
+                            inclination != null ? inclination : f.inclinationDeg(),
+                            totalField != null ? totalField : f.totalUt())));
         }
         if (noIron) {
             s = s.withIron(org.netconsole.sim.sensor.BodyIron.none());

@@ -12,8 +12,7 @@ import java.nio.file.Path;
 final class Terminal {
     private static final Path STDERR_FD = Path.of("/proc/self/fd/2");
 
-    private Terminal() {
-    }
+    private Terminal() {}
 
     /** {@code err} when stderr is a terminal, else null (no progress bar). */
     static PrintWriter progressTo(PrintWriter err) {

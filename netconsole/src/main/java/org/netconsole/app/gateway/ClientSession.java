@@ -1,13 +1,12 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfVersion;
-
 import java.io.IOException;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicLong;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * One connected SerialForwarder client: a bounded queue of packets for it, filled by the serial
@@ -23,6 +22,7 @@ final class ClientSession {
      * tools send a command now and then; more than this is a client gone wrong or an attack.
      */
     static final double BURST = 1000;
+
     static final double RATE = 100;
 
     final long id;
@@ -120,7 +120,7 @@ final class ClientSession {
     }
 
     GatewayStatus.Client snapshot() {
-        return new GatewayStatus.Client(id, conn.peer(), version(), sinceMicros, sent.get(), dropped.get(),
-                queue.size(), received.get());
+        return new GatewayStatus.Client(
+                id, conn.peer(), version(), sinceMicros, sent.get(), dropped.get(), queue.size(), received.get());
     }
 }

@@ -1,21 +1,5 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfHandshake;
-import org.netconsole.link.sf.SfPackets;
-import org.netconsole.link.sf.SfProtocolException;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.SourceStatus;
-import org.netconsole.core.wire.AckingSender;
-import org.netconsole.core.wire.DecoderCounters;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.FrameListener;
-import org.netconsole.core.wire.Packet;
-import org.netconsole.core.wire.RawFrame;
-
 import java.io.EOFException;
 import java.io.IOException;
 import java.nio.channels.SocketChannel;
@@ -29,6 +13,21 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Consumer;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.SourceStatus;
+import org.netconsole.core.wire.AckingSender;
+import org.netconsole.core.wire.DecoderCounters;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.core.wire.RawFrame;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfProtocolException;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * One serial link served to many SerialForwarder clients, TinyOS 1.x and 2.x at once, like
@@ -161,8 +160,9 @@ public final class Gateway implements ByteSink, AutoCloseable {
 
                 @Override
                 public void onRefused(String peer, String why, SfProtocolException cause) {
-                    String kind = cause != null ? cause.kind().name() : why.startsWith("already") ? "full"
-                            : why.contains("in time") ? "late" : "other";
+                    String kind = cause != null
+                            ? cause.kind().name()
+                            : why.startsWith("already") ? "full" : why.contains("in time") ? "late" : "other";
                     refusals.accept(kind, "client " + peer + " refused: " + why + hint(cause));
                     refused.incrementAndGet(); // after the log line, so whoever sees the count sees why
                 }
@@ -207,9 +207,20 @@ public final class Gateway implements ByteSink, AutoCloseable {
             fwd += c.sent();
             drop += c.dropped();
         }
-        return new GatewayStatus(serialStatus, counters, counters.packets() + rawIn.get(), fwd, drop,
-                untranslatable.get(), acksSent.get(), fromClients.get(), writesRefused.get(), writesAcked.get(),
-                writesFailed.get(), refused.get(), clients);
+        return new GatewayStatus(
+                serialStatus,
+                counters,
+                counters.packets() + rawIn.get(),
+                fwd,
+                drop,
+                untranslatable.get(),
+                acksSent.get(),
+                fromClients.get(),
+                writesRefused.get(),
+                writesAcked.get(),
+                writesFailed.get(),
+                refused.get(),
+                clients);
     }
 
     @Override
@@ -403,8 +414,11 @@ public final class Gateway implements ByteSink, AutoCloseable {
     }
 
     private static String abusive() {
-        return String.format(java.util.Locale.ROOT, "sent more than %.0f packets at once or %.0f a second;"
-                + " disconnected", ClientSession.BURST, ClientSession.RATE);
+        return String.format(
+                java.util.Locale.ROOT,
+                "sent more than %.0f packets at once or %.0f a second;" + " disconnected",
+                ClientSession.BURST,
+                ClientSession.RATE);
     }
 
     private void refusedReadOnly(ClientSession s, int n) {
@@ -423,8 +437,7 @@ public final class Gateway implements ByteSink, AutoCloseable {
         }
         SfVersion other = e.peerVersion();
         int otherPort = port(other);
-        return otherPort > 0 ? "; connect it to port " + otherPort
-                : "; this gateway does not serve " + other.label();
+        return otherPort > 0 ? "; connect it to port " + otherPort : "; this gateway does not serve " + other.label();
     }
 
     private static String describeHandshake(SfConnection conn) {
@@ -448,8 +461,8 @@ public final class Gateway implements ByteSink, AutoCloseable {
         } catch (IllegalArgumentException e) {
             writesRefused.incrementAndGet();
             if (s.warnedBadPacket.compareAndSet(false, true)) {
-                log.accept("client #" + s.id + " sent a packet that is not a " + s.version().label()
-                        + " AM packet (" + e.getMessage() + "); dropped");
+                log.accept("client #" + s.id + " sent a packet that is not a "
+                        + s.version().label() + " AM packet (" + e.getMessage() + "); dropped");
             }
             return;
         }
@@ -475,8 +488,8 @@ public final class Gateway implements ByteSink, AutoCloseable {
         } catch (IllegalArgumentException e) {
             pendingWrites.decrementAndGet();
             writesFailed.incrementAndGet();
-            log.accept("client #" + s.id + ": packet cannot be sent as " + config.writeDialect().id()
-                    + ": " + e.getMessage());
+            log.accept("client #" + s.id + ": packet cannot be sent as "
+                    + config.writeDialect().id() + ": " + e.getMessage());
         }
     }
 
@@ -501,25 +514,32 @@ public final class Gateway implements ByteSink, AutoCloseable {
         for (ClientSession s : sessions) {
             long d = s.dropped.get();
             if (d > s.reportedDrops && now - s.reportNanos >= DROP_REPORT_NANOS) {
-                log.accept("client #" + s.id + " is not keeping up: " + (d - s.reportedDrops)
-                        + " packets dropped (" + d + " in all, queue of " + config.queuePackets() + ")");
+                log.accept("client #" + s.id + " is not keeping up: " + (d - s.reportedDrops) + " packets dropped (" + d
+                        + " in all, queue of " + config.queuePackets() + ")");
                 s.reportedDrops = d;
                 s.reportNanos = now;
             }
             if (s.isFull() && s.nanosSinceLastWrite() > config.stallTimeout().toNanos()) {
-                end(s, String.format(java.util.Locale.ROOT, "not reading for %.1f s", config.stallTimeout().toMillis() / 1000.0));
+                end(
+                        s,
+                        String.format(
+                                java.util.Locale.ROOT,
+                                "not reading for %.1f s",
+                                config.stallTimeout().toMillis() / 1000.0));
             }
         }
     }
 
     private void spawn(String name, Runnable body) {
-        Thread t = new Thread(() -> {
-            try {
-                body.run();
-            } finally {
-                threads.remove(Thread.currentThread());
-            }
-        }, name);
+        Thread t = new Thread(
+                () -> {
+                    try {
+                        body.run();
+                    } finally {
+                        threads.remove(Thread.currentThread());
+                    }
+                },
+                name);
         t.setDaemon(true);
         threads.add(t);
         t.start();

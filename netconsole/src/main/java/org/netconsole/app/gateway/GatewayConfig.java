@@ -1,11 +1,10 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfPlatform;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.wire.Dialect;
-
 import java.net.InetAddress;
 import java.time.Duration;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * How a gateway serves its serial link.
@@ -21,9 +20,17 @@ import java.time.Duration;
  * @param handshakeTimeout a client that has not finished its handshake by then is dropped
  * @param stallTimeout     a client whose queue stays full with nothing written for this long is dropped
  */
-public record GatewayConfig(InetAddress bind, int sf1Port, int sf2Port, boolean allowWrite, Dialect writeDialect,
-                            int queuePackets, int platform, int maxClients, Duration handshakeTimeout,
-                            Duration stallTimeout) {
+public record GatewayConfig(
+        InetAddress bind,
+        int sf1Port,
+        int sf2Port,
+        boolean allowWrite,
+        Dialect writeDialect,
+        int queuePackets,
+        int platform,
+        int maxClients,
+        Duration handshakeTimeout,
+        Duration stallTimeout) {
 
     public static final int OFF = -1;
 
@@ -46,10 +53,12 @@ public record GatewayConfig(InetAddress bind, int sf1Port, int sf2Port, boolean 
             throw new IllegalArgumentException("the gateway must serve at least one SerialForwarder version");
         }
         if (sf1Port > 0 && sf1Port == sf2Port) {
-            throw new IllegalArgumentException("the 1.x and 2.x SerialForwarder ports must differ (both " + sf1Port + ")");
+            throw new IllegalArgumentException(
+                    "the 1.x and 2.x SerialForwarder ports must differ (both " + sf1Port + ")");
         }
         if (queuePackets < 1 || queuePackets > MAX_QUEUE) {
-            throw new IllegalArgumentException("client queue must hold 1.." + MAX_QUEUE + " packets, not " + queuePackets);
+            throw new IllegalArgumentException(
+                    "client queue must hold 1.." + MAX_QUEUE + " packets, not " + queuePackets);
         }
         if (maxClients < 1) {
             throw new IllegalArgumentException("max clients must be at least 1");
@@ -64,9 +73,17 @@ public record GatewayConfig(InetAddress bind, int sf1Port, int sf2Port, boolean 
 
     /** Both versions on their TinyOS default ports, loopback, read-only. */
     public static GatewayConfig defaults() {
-        return new GatewayConfig(InetAddress.getLoopbackAddress(), SfVersion.V1.defaultPort(),
-                SfVersion.V2.defaultPort(), false, Dialect.TINYOS1, DEFAULT_QUEUE, SfPlatform.MICA2, 64,
-                Duration.ofSeconds(5), Duration.ofSeconds(30));
+        return new GatewayConfig(
+                InetAddress.getLoopbackAddress(),
+                SfVersion.V1.defaultPort(),
+                SfVersion.V2.defaultPort(),
+                false,
+                Dialect.TINYOS1,
+                DEFAULT_QUEUE,
+                SfPlatform.MICA2,
+                64,
+                Duration.ofSeconds(5),
+                Duration.ofSeconds(30));
     }
 
     public int port(SfVersion v) {
@@ -74,27 +91,63 @@ public record GatewayConfig(InetAddress bind, int sf1Port, int sf2Port, boolean 
     }
 
     public GatewayConfig withPorts(int sf1, int sf2) {
-        return new GatewayConfig(bind, sf1, sf2, allowWrite, writeDialect, queuePackets, platform, maxClients,
-                handshakeTimeout, stallTimeout);
+        return new GatewayConfig(
+                bind,
+                sf1,
+                sf2,
+                allowWrite,
+                writeDialect,
+                queuePackets,
+                platform,
+                maxClients,
+                handshakeTimeout,
+                stallTimeout);
     }
 
     public GatewayConfig withBind(InetAddress address) {
-        return new GatewayConfig(address, sf1Port, sf2Port, allowWrite, writeDialect, queuePackets, platform,
-                maxClients, handshakeTimeout, stallTimeout);
+        return new GatewayConfig(
+                address,
+                sf1Port,
+                sf2Port,
+                allowWrite,
+                writeDialect,
+                queuePackets,
+                platform,
+                maxClients,
+                handshakeTimeout,
+                stallTimeout);
     }
 
     public GatewayConfig withWrite(boolean allow, Dialect dialect) {
-        return new GatewayConfig(bind, sf1Port, sf2Port, allow, dialect, queuePackets, platform, maxClients,
-                handshakeTimeout, stallTimeout);
+        return new GatewayConfig(
+                bind,
+                sf1Port,
+                sf2Port,
+                allow,
+                dialect,
+                queuePackets,
+                platform,
+                maxClients,
+                handshakeTimeout,
+                stallTimeout);
     }
 
     public GatewayConfig withQueue(int packets) {
-        return new GatewayConfig(bind, sf1Port, sf2Port, allowWrite, writeDialect, packets, platform, maxClients,
-                handshakeTimeout, stallTimeout);
+        return new GatewayConfig(
+                bind,
+                sf1Port,
+                sf2Port,
+                allowWrite,
+                writeDialect,
+                packets,
+                platform,
+                maxClients,
+                handshakeTimeout,
+                stallTimeout);
     }
 
     public GatewayConfig withTimeouts(Duration handshake, Duration stall) {
-        return new GatewayConfig(bind, sf1Port, sf2Port, allowWrite, writeDialect, queuePackets, platform, maxClients,
-                handshake, stall);
+        return new GatewayConfig(
+                bind, sf1Port, sf2Port, allowWrite, writeDialect, queuePackets, platform, maxClients, handshake, stall);
     }
 }

@@ -1,10 +1,9 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfVersion;
+import java.util.List;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
-
-import java.util.List;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * A gateway's state at one moment, immutable, for the CLI's status line and the GUI's panel.
@@ -26,9 +25,20 @@ import java.util.List;
  * @param refused         connections refused: wrong version, no handshake, too many clients
  * @param clients         clients connected now
  */
-public record GatewayStatus(SourceStatus serial, DecoderCounters decoder, long packetsIn, long forwarded,
-                            long dropped, long untranslatable, long linkAcks, long fromClients, long writesRefused,
-                            long writesAcked, long writesFailed, long refused, List<Client> clients) {
+public record GatewayStatus(
+        SourceStatus serial,
+        DecoderCounters decoder,
+        long packetsIn,
+        long forwarded,
+        long dropped,
+        long untranslatable,
+        long linkAcks,
+        long fromClients,
+        long writesRefused,
+        long writesAcked,
+        long writesFailed,
+        long refused,
+        List<Client> clients) {
 
     /**
      * One connected client.
@@ -42,9 +52,15 @@ public record GatewayStatus(SourceStatus serial, DecoderCounters decoder, long p
      * @param queued     packets waiting in its queue now
      * @param received   packets it sent
      */
-    public record Client(long id, String peer, SfVersion version, long sinceMicros, long sent, long dropped,
-                         int queued, long received) {
-    }
+    public record Client(
+            long id,
+            String peer,
+            SfVersion version,
+            long sinceMicros,
+            long sent,
+            long dropped,
+            int queued,
+            long received) {}
 
     public GatewayStatus {
         clients = List.copyOf(clients);
@@ -59,8 +75,10 @@ public record GatewayStatus(SourceStatus serial, DecoderCounters decoder, long p
                 + (clients.size() == 1 ? "" : "s") + " | " + packetsIn + " packets in | "
                 + forwarded + " forwarded | " + dropped + " dropped | " + untranslatable + " untranslatable | "
                 + decoder.crcErrors() + " CRC errors"
-                + (fromClients > 0 ? " | client writes: " + writesAcked + " acked, " + writesFailed + " failed, "
-                + writesRefused + " refused" : "")
+                + (fromClients > 0
+                        ? " | client writes: " + writesAcked + " acked, " + writesFailed + " failed, " + writesRefused
+                                + " refused"
+                        : "")
                 + (refused > 0 ? " | " + refused + " connections refused" : "");
     }
 }

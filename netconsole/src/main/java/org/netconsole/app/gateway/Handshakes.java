@@ -1,9 +1,5 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfHandshake;
-import org.netconsole.link.sf.SfProtocolException;
-import org.netconsole.link.sf.SfVersion;
-
 import java.io.IOException;
 import java.net.BindException;
 import java.net.InetAddress;
@@ -21,6 +17,9 @@ import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.atomic.AtomicInteger;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfProtocolException;
+import org.netconsole.link.sf.SfVersion;
 
 /**
  * The gateway's listening ports and every handshake in progress, on one thread ("gw-accept"): a
@@ -103,11 +102,17 @@ final class Handshakes implements Runnable {
         } catch (BindException e) {
             ss.close();
             if (!isLocal(address)) {
-                throw new Gateway.BindFailure(v, port, "cannot listen on " + where + ": " + address.getHostAddress()
-                        + " is not an address of this machine (" + localAddresses() + ")");
+                throw new Gateway.BindFailure(
+                        v,
+                        port,
+                        "cannot listen on " + where + ": " + address.getHostAddress()
+                                + " is not an address of this machine (" + localAddresses() + ")");
             }
-            throw new Gateway.BindFailure(v, port, v.label() + " SerialForwarder port " + where + " is taken"
-                    + " (another SerialForwarder or gateway running?)");
+            throw new Gateway.BindFailure(
+                    v,
+                    port,
+                    v.label() + " SerialForwarder port " + where + " is taken"
+                            + " (another SerialForwarder or gateway running?)");
         } catch (IOException e) {
             ss.close();
             throw new Gateway.BindFailure(v, port, "cannot listen on " + where + ": " + e.getMessage());
@@ -208,7 +213,8 @@ final class Handshakes implements Runnable {
             if (k.isReadable()) {
                 int n = ch.read(p.in);
                 if (n < 0) {
-                    throw new SfProtocolException(SfProtocolException.Kind.NO_HANDSHAKE,
+                    throw new SfProtocolException(
+                            SfProtocolException.Kind.NO_HANDSHAKE,
                             "client closed the connection during the SerialForwarder handshake");
                 }
                 if (!p.in.hasRemaining()) {
@@ -239,7 +245,7 @@ final class Handshakes implements Runnable {
     // Finished handshakes: their keys are cancelled; the next selection deregisters them, and only
     // then may the channel go back to blocking mode for the session's threads.
     private void handOver() throws IOException {
-        selector.selectNow(k -> { }); // other keys' readiness is reported again next time
+        selector.selectNow(k -> {}); // other keys' readiness is reported again next time
         for (SelectionKey k : done) {
             Pending p = (Pending) k.attachment();
             SocketChannel ch = (SocketChannel) k.channel();
@@ -277,7 +283,8 @@ final class Handshakes implements Runnable {
             ch.configureBlocking(false);
             ch.socket().setTcpNoDelay(true);
             SfHandshake.ServerSide shake = new SfHandshake.ServerSide(v, config.platform());
-            Pending p = new Pending(v, shake, System.nanoTime() + config.handshakeTimeout().toNanos(), peer);
+            Pending p = new Pending(
+                    v, shake, System.nanoTime() + config.handshakeTimeout().toNanos(), peer);
             p.out = ByteBuffer.wrap(shake.opening());
             ch.write(p.out);
             if (!p.out.hasRemaining()) {
@@ -295,8 +302,12 @@ final class Handshakes implements Runnable {
         long now = System.nanoTime();
         for (SelectionKey k : new ArrayList<>(selector.keys())) {
             if (k.attachment() instanceof Pending p && now - p.deadlineNanos >= 0) {
-                refuse(k, p.peer, "sent no SerialForwarder handshake in time ("
-                        + config.handshakeTimeout().toMillis() / 1000.0 + " s)", null);
+                refuse(
+                        k,
+                        p.peer,
+                        "sent no SerialForwarder handshake in time ("
+                                + config.handshakeTimeout().toMillis() / 1000.0 + " s)",
+                        null);
             }
         }
     }

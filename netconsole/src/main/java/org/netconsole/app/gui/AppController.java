@@ -5,17 +5,17 @@ import java.nio.file.Path;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
-import org.netconsole.link.record.RecorderHealth;
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.app.model.DialectChoice;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.SnapshotPublisher;
-import org.netconsole.link.replay.ReplaySource;
-import org.netconsole.link.replay.Timeline;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
+import org.netconsole.link.record.RecorderHealth;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.link.replay.Timeline;
 
 /**
  * Wires one byte source at a time to the model, the recorder and the window; no Swing
@@ -30,9 +30,8 @@ import org.netconsole.core.source.SourceStatus;
 public final class AppController implements AutoCloseable {
 
     /** What the window shows about the source; immutable. */
-    public record SourceInfo(String description, boolean live, ReplaySource replay, Path recordingFolder,
-                             String recordingError) {
-    }
+    public record SourceInfo(
+            String description, boolean live, ReplaySource replay, Path recordingFolder, String recordingError) {}
 
     private final LiveModel model = new LiveModel();
     private volatile Path recordingBase;
@@ -57,8 +56,11 @@ public final class AppController implements AutoCloseable {
     public AppController(Path recordingBase, Consumer<ModelSnapshot> edtSnapshots) {
         this.recordingBase = recordingBase;
         this.edtSnapshots = edtSnapshots;
-        this.publisher = new SnapshotPublisher(model, SnapshotPublisher.MAX_HZ,
-                () -> live ? System.currentTimeMillis() * 1000 : Long.MIN_VALUE, this::publish);
+        this.publisher = new SnapshotPublisher(
+                model,
+                SnapshotPublisher.MAX_HZ,
+                () -> live ? System.currentTimeMillis() * 1000 : Long.MIN_VALUE,
+                this::publish);
     }
 
     /** Called on the publisher thread; hands the EDT only the newest snapshot, never a queue of them. */
@@ -130,8 +132,8 @@ public final class AppController implements AutoCloseable {
         try {
             start(s, rec);
             // live only once the link is open: while it opens, the window offers Cancel, not Disconnect
-            info.set(new SourceInfo(s.describe(), true, null, rec == null ? null : rec.folder(),
-                    rec == null ? null : rec.error()));
+            info.set(new SourceInfo(
+                    s.describe(), true, null, rec == null ? null : rec.folder(), rec == null ? null : rec.error()));
         } catch (IOException | RuntimeException e) {
             // a link that did not open leaves nothing live behind: the window goes back to Connect
             stop();
@@ -181,9 +183,15 @@ public final class AppController implements AutoCloseable {
     private void recorderHealthChanged(RecorderHealth h) {
         recorderHealth = h;
         if (!h.ok()) {
-            String why = h.state() == RecorderHealth.State.FAILING ? h.error() + "; received data is being lost"
-                    : String.format(java.util.Locale.ROOT, "%s, then resumed; %,d bytes and %,d packets missed, "
-                    + "the hole is marked in the recording", h.error(), h.bytesMissed(), h.packetsMissed());
+            String why = h.state() == RecorderHealth.State.FAILING
+                    ? h.error() + "; received data is being lost"
+                    : String.format(
+                            java.util.Locale.ROOT,
+                            "%s, then resumed; %,d bytes and %,d packets missed, "
+                                    + "the hole is marked in the recording",
+                            h.error(),
+                            h.bytesMissed(),
+                            h.packetsMissed());
             info.updateAndGet(i -> new SourceInfo(i.description(), i.live(), i.replay(), i.recordingFolder(), why));
         }
     }
@@ -194,7 +202,8 @@ public final class AppController implements AutoCloseable {
     }
 
     private void recordingFailed(String message) {
-        info.updateAndGet(i -> i.recordingError() != null ? i
+        info.updateAndGet(i -> i.recordingError() != null
+                ? i
                 : new SourceInfo(i.description(), i.live(), i.replay(), i.recordingFolder(), message));
     }
 
@@ -238,7 +247,8 @@ public final class AppController implements AutoCloseable {
                     recorder.addHealthListener(AppController.this::recorderHealthChanged);
                     Path dir = recorder.folder();
                     info.updateAndGet(i -> i.live() || i.replay() == null
-                            ? new SourceInfo(i.description(), i.live(), i.replay(), dir, i.recordingError()) : i);
+                            ? new SourceInfo(i.description(), i.live(), i.replay(), dir, i.recordingError())
+                            : i);
                 } catch (IOException e) {
                     failed = true;
                     failed("cannot create a recording folder under " + base + ": " + e.getMessage());
@@ -299,7 +309,7 @@ public final class AppController implements AutoCloseable {
     /** Closes the current source and its recording (flushed to disk). */
     public synchronized void stop() {
         try {
-            share(false, m -> { });
+            share(false, m -> {});
         } catch (IOException e) {
             // closing never fails
         }

@@ -35,11 +35,11 @@ final class BackgroundTask<T> extends SwingWorker<T, Void> {
 
     private final String title;
     private final Body<T> body;
-    private Consumer<T> onSuccess = t -> { };
-    private Consumer<Throwable> onFailure = e -> { };
-    private Runnable onCancel = () -> { };
-    private Consumer<T> onLateResult = t -> { };
-    private Runnable onDone = () -> { };
+    private Consumer<T> onSuccess = t -> {};
+    private Consumer<Throwable> onFailure = e -> {};
+    private Runnable onCancel = () -> {};
+    private Consumer<T> onLateResult = t -> {};
+    private Runnable onDone = () -> {};
     private volatile boolean cancelRequested;
     private volatile boolean determinate;
     private boolean interrupt = true;

@@ -13,14 +13,14 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import org.netconsole.toolkit.ListTableModel;
-import org.netconsole.toolkit.ColumnTableModel.Column;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.io.CompareReportJson.NetMoteBreakdown;
 import org.netconsole.app.io.CompareReportJson.Report;
 import org.netconsole.app.io.CompareReportJson.Session;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.model.SessionSummary;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
 
 /**
  * The Listener's compare report (what the NavMote downloaded against what reached the PC) as the
@@ -36,7 +36,8 @@ public final class CompareReportPanel extends JPanel {
             Column.of("Downloaded", Long.class, Session::downloaded),
             Column.of("Received", Long.class, Session::received),
             Column.of("Missing", Long.class, Session::missingCount),
-            Column.of(DataView.DUPLICATED, Long.class, s -> (long) s.duplicates().size()),
+            Column.of(
+                    DataView.DUPLICATED, Long.class, s -> (long) s.duplicates().size()),
             Column.of("Mismatched", Long.class, s -> (long) s.mismatched().size()),
             Column.text("Missing lineSeq", s -> ranges(s.missing(), 6)));
     private final ListTableModel<Map.Entry<Integer, NetMoteBreakdown>> netmotes = ListTableModel.of(
@@ -108,9 +109,16 @@ public final class CompareReportPanel extends JPanel {
         report = r;
         verdict.setText(verdict(r));
         verdict.setForeground(r.anyMissing() ? javax.swing.UIManager.getColor("Actions.Red") : null);
-        inputs.setText(String.format("listener %s (%s, %d of %d packets used)  ·  relay %s (%s, %d of %d packets used)",
-                r.listener().file(), r.listener().format(), r.listener().used(), r.listener().packets(),
-                r.relay().file(), r.relay().format(), r.relay().used(), r.relay().packets()));
+        inputs.setText(String.format(
+                "listener %s (%s, %d of %d packets used)  ·  relay %s (%s, %d of %d packets used)",
+                r.listener().file(),
+                r.listener().format(),
+                r.listener().used(),
+                r.listener().packets(),
+                r.relay().file(),
+                r.relay().format(),
+                r.relay().used(),
+                r.relay().packets()));
         sessions.replace(r.sessions());
         if (!r.sessions().isEmpty()) {
             sessionTable.setRowSelectionInterval(0, 0);
@@ -121,9 +129,15 @@ public final class CompareReportPanel extends JPanel {
 
     static String verdict(Report r) {
         var t = r.totals();
-        return String.format("%s  ·  %d downloaded, %d received  ·  %d duplicated  ·  %d mismatched  ·  %d session%s",
-                t.missing() > 0 ? t.missing() + " lines missing" : "Nothing missing", t.downloaded(), t.received(),
-                t.duplicates(), t.mismatched(), t.sessions(), t.sessions() == 1 ? "" : "s");
+        return String.format(
+                "%s  ·  %d downloaded, %d received  ·  %d duplicated  ·  %d mismatched  ·  %d session%s",
+                t.missing() > 0 ? t.missing() + " lines missing" : "Nothing missing",
+                t.downloaded(),
+                t.received(),
+                t.duplicates(),
+                t.mismatched(),
+                t.sessions(),
+                t.sessions() == 1 ? "" : "s");
     }
 
     private void showSelected() {
@@ -142,32 +156,52 @@ public final class CompareReportPanel extends JPanel {
     /** The selected session's lines in words, as the Data view's session details read. */
     static String details(Session s) {
         StringBuilder b = new StringBuilder();
-        b.append("NavMote ").append(PacketSummaries.id(s.navmote())).append(" session ").append(s.session());
+        b.append("NavMote ")
+                .append(PacketSummaries.id(s.navmote()))
+                .append(" session ")
+                .append(s.session());
         if (!s.listenerHeard()) {
             b.append("  (only the relay side knows this session)");
         } else if (!s.relayHeard()) {
             b.append("  (nothing of it reached the PC)");
         }
         b.append('\n');
-        b.append(String.format("offered      %d, downloaded %d, received %d (%d copies)%n", s.offered(), s.downloaded(),
-                s.received(), s.copies()));
-        b.append("missing      ").append(count(s.missingCount())).append(ranges(s.missing(), 40)).append('\n');
+        b.append(String.format(
+                "offered      %d, downloaded %d, received %d (%d copies)%n",
+                s.offered(), s.downloaded(), s.received(), s.copies()));
+        b.append("missing      ")
+                .append(count(s.missingCount()))
+                .append(ranges(s.missing(), 40))
+                .append('\n');
         if (s.missingInferred() > 0) {
-            b.append("             ").append(s.missingInferred())
+            b.append("             ")
+                    .append(s.missingInferred())
                     .append(" of them: no ack heard, the NavMote moved on\n");
         }
         if (!s.missingUnattributed().isEmpty()) {
-            b.append("unattributed ").append(ranges(s.missingUnattributed(), 40)).append('\n');
+            b.append("unattributed ")
+                    .append(ranges(s.missingUnattributed(), 40))
+                    .append('\n');
         }
         b.append("duplicated   ").append(list(s.duplicates())).append('\n');
         b.append("mismatched   ").append(list(s.mismatched())).append('\n');
-        s.mismatches().stream().limit(20).forEach(m -> b.append(String.format("  line %d sent %s%n         got  %s from %s%n",
-                m.lineSeq(), m.sent(), String.join(", ", m.received()), m.origins())));
-        b.append("unverified   ").append(count(s.unverifiedCount())).append(ranges(s.unverified(), 40)).append('\n');
-        b.append("unheard      ").append(count(CompareReportJson.total(s.unheard()))).append(ranges(s.unheard(), 40))
+        s.mismatches().stream()
+                .limit(20)
+                .forEach(m -> b.append(String.format(
+                        "  line %d sent %s%n         got  %s from %s%n",
+                        m.lineSeq(), m.sent(), String.join(", ", m.received()), m.origins())));
+        b.append("unverified   ")
+                .append(count(s.unverifiedCount()))
+                .append(ranges(s.unverified(), 40))
                 .append('\n');
-        b.append("not acked    ").append(count(CompareReportJson.total(s.notAcknowledged())))
-                .append(ranges(s.notAcknowledged(), 40)).append('\n');
+        b.append("unheard      ")
+                .append(count(CompareReportJson.total(s.unheard())))
+                .append(ranges(s.unheard(), 40))
+                .append('\n');
+        b.append("not acked    ")
+                .append(count(CompareReportJson.total(s.notAcknowledged())))
+                .append(ranges(s.notAcknowledged(), 40))
+                .append('\n');
         return b.toString();
     }
 
@@ -183,7 +217,8 @@ public final class CompareReportPanel extends JPanel {
         if (v.isEmpty()) {
             return "none";
         }
-        return count(v.size()) + v.stream().limit(60).map(String::valueOf).collect(Collectors.joining(", "))
+        return count(v.size())
+                + v.stream().limit(60).map(String::valueOf).collect(Collectors.joining(", "))
                 + (v.size() > 60 ? ", ..." : "");
     }
 

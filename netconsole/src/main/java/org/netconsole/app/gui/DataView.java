@@ -2,9 +2,9 @@ package org.netconsole.app.gui;
 
 import java.awt.BorderLayout;
 import java.awt.Component;
+import java.awt.Dialog;
 import java.awt.Dimension;
 import java.awt.Font;
-import java.awt.Dialog;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.ExecutionException;
@@ -24,14 +24,14 @@ import javax.swing.ListSelectionModel;
 import javax.swing.SwingUtilities;
 import javax.swing.SwingWorker;
 import javax.swing.table.TableCellRenderer;
-import org.netconsole.toolkit.ListTableModel;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.toolkit.ColumnTableModel.Column;
 import org.netconsole.app.io.CompareReportJson;
 import org.netconsole.app.model.ModelSnapshot;
-import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.app.model.SessionSummary;
 import org.netconsole.app.session.Format;
+import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
 
 /**
  * Data tab: per NavMote session, lines received / expected, missing ranges, duplicates, a
@@ -40,6 +40,7 @@ import org.netconsole.app.session.Format;
 public final class DataView extends JPanel {
     /** One word for it in every view, as the Listener's compare report: lines that arrived more than once. */
     static final String DUPLICATED = "Duplicated";
+
     static final String DUPLICATED_TIP = "<html><b>Duplicated</b>: lines received more than once, counted once each"
             + " (as the Listener's compare report counts them).<br>In brackets, the extra copies: a line received"
             + " three times is one duplicated line and two extra copies.</html>";
@@ -51,7 +52,7 @@ public final class DataView extends JPanel {
     private final CompareReportPanel compareReport = new CompareReportPanel();
     private JDialog compareWindow;
     private SessionKey selected;
-    private Consumer<SessionKey> selectionListener = k -> { };
+    private Consumer<SessionKey> selectionListener = k -> {};
     private boolean syncing;
 
     public DataView() {
@@ -156,7 +157,10 @@ public final class DataView extends JPanel {
     }
 
     private void showDetails() {
-        SessionSummary s = model.rows().stream().filter(r -> r.key().equals(selected)).findFirst().orElse(null);
+        SessionSummary s = model.rows().stream()
+                .filter(r -> r.key().equals(selected))
+                .findFirst()
+                .orElse(null);
         if (s == null) {
             details.setText("No NavMote session yet. Lines arrive in EXFIL packets once a NavMote has dumped "
                     + "to a NetMote.");
@@ -165,17 +169,25 @@ public final class DataView extends JPanel {
         StringBuilder b = new StringBuilder();
         b.append("NavMote ").append(Format.session(s.key())).append('\n');
         if (s.header() != null) {
-            b.append(String.format("header       %.2f Hz, start %.1f m E, %.1f m N%n", s.header().sampleRateHz(),
-                    s.header().startXDm() / 10.0, s.header().startYDm() / 10.0));
+            b.append(String.format(
+                    "header       %.2f Hz, start %.1f m E, %.1f m N%n",
+                    s.header().sampleRateHz(),
+                    s.header().startXDm() / 10.0,
+                    s.header().startYDm() / 10.0));
         } else {
             b.append("header       not received (line 0 missing)\n");
         }
-        b.append(String.format("lines        %d of %d received, %d missing (%s lost)%n", s.received(), s.expected(),
-                s.missingCount(), Format.percent(1 - s.completeness())));
-        b.append(String.format("duplicated   %s received more than once, %s in all%s%n",
-                Plural.of(s.duplicated(), "line"), Plural.of(s.duplicates(), "extra copy", "extra copies"),
-                s.conflicts() == 0 ? "" : "; " + Plural.of(s.conflicts(), "copy", "copies")
-                        + " differed from the first (the first is kept)"));
+        b.append(String.format(
+                "lines        %d of %d received, %d missing (%s lost)%n",
+                s.received(), s.expected(), s.missingCount(), Format.percent(1 - s.completeness())));
+        b.append(String.format(
+                "duplicated   %s received more than once, %s in all%s%n",
+                Plural.of(s.duplicated(), "line"),
+                Plural.of(s.duplicates(), "extra copy", "extra copies"),
+                s.conflicts() == 0
+                        ? ""
+                        : "; " + Plural.of(s.conflicts(), "copy", "copies")
+                                + " differed from the first (the first is kept)"));
         b.append("exfiltration ").append(s.exfiltrating() ? "running" : "idle").append('\n');
         b.append("missing      ").append(ranges(s.missing(), Integer.MAX_VALUE)).append('\n');
         if (!b.toString().equals(details.getText())) { // unchanged text keeps the operator's selection
@@ -219,8 +231,8 @@ public final class DataView extends JPanel {
     private void showCompareReport(Path file, CompareReportJson.Report r) {
         compareReport.show(r);
         if (compareWindow == null) {
-            compareWindow = new JDialog(SwingUtilities.getWindowAncestor(this), "Compare report",
-                    Dialog.ModalityType.MODELESS);
+            compareWindow =
+                    new JDialog(SwingUtilities.getWindowAncestor(this), "Compare report", Dialog.ModalityType.MODELESS);
             compareWindow.setContentPane(compareReport);
             compareWindow.setSize(1100, 640);
             compareWindow.setLocationRelativeTo(this);
@@ -259,9 +271,13 @@ public final class DataView extends JPanel {
                 Column.of("Received", Object.class, s -> s),
                 Column.text("Lines", s -> s.received() + " / " + s.expected()),
                 Column.text("Lost", s -> Format.percent(1 - s.completeness())),
-                Column.text(DUPLICATED, s -> s.duplicated() + (s.duplicates() != s.duplicated()
-                        ? " (" + Plural.of(s.duplicates(), "copy", "copies") + ")" : "")
-                        + (s.conflicts() > 0 ? ", " + s.conflicts() + " differ" : "")),
+                Column.text(
+                        DUPLICATED,
+                        s -> s.duplicated()
+                                + (s.duplicates() != s.duplicated()
+                                        ? " (" + Plural.of(s.duplicates(), "copy", "copies") + ")"
+                                        : "")
+                                + (s.conflicts() > 0 ? ", " + s.conflicts() + " differ" : "")),
                 Column.text("Exfiltration", s -> s.exfiltrating() ? "running" : "idle"),
                 Column.text("Missing lineSeq", s -> ranges(s.missing(), 6)));
     }

@@ -34,8 +34,8 @@ import org.commonmark.renderer.html.HtmlRenderer;
  */
 final class DocsWindow {
     /** The bundled pages: title and resource. */
-    static final List<String[]> PAGES = List.of(new String[] {"Operator window (docs/GUI.md)", "docs/GUI.md"},
-            new String[] {"README", "docs/README.md"});
+    static final List<String[]> PAGES = List.of(
+            new String[] {"Operator window (docs/GUI.md)", "docs/GUI.md"}, new String[] {"README", "docs/README.md"});
 
     private final Window owner;
     private final JEditorPane page = new JEditorPane();
@@ -49,11 +49,12 @@ final class DocsWindow {
         page.setName("docsPage");
         page.setEditable(false);
         page.setContentType("text/html");
-        page.addHyperlinkListener(e -> { // EDT
-            if (e.getEventType() == HyperlinkEvent.EventType.ACTIVATED) {
-                follow(e.getDescription());
-            }
-        });
+        page.addHyperlinkListener(
+                e -> { // EDT
+                    if (e.getEventType() == HyperlinkEvent.EventType.ACTIVATED) {
+                        follow(e.getDescription());
+                    }
+                });
         for (String[] p : PAGES) {
             chooser.addItem(p[0]);
         }
@@ -94,7 +95,8 @@ final class DocsWindow {
         }
         if (href.startsWith("#")) {
             page.scrollToReference(href.substring(1));
-        } else if (href.startsWith("http") && java.awt.Desktop.isDesktopSupported()
+        } else if (href.startsWith("http")
+                && java.awt.Desktop.isDesktopSupported()
                 && java.awt.Desktop.getDesktop().isSupported(java.awt.Desktop.Action.BROWSE)) {
             try {
                 java.awt.Desktop.getDesktop().browse(java.net.URI.create(href));

@@ -15,11 +15,14 @@ import java.util.function.Consumer;
 public final class EventLog {
     public static final int CAPACITY = 5000;
 
-    public enum Level { INFO, WARNING, ERROR }
+    public enum Level {
+        INFO,
+        WARNING,
+        ERROR
+    }
 
     /** One event; {@code text} is the line the status bar showed. */
-    public record Event(Instant time, Level level, String text) {
-    }
+    public record Event(Instant time, Level level, String text) {}
 
     private final Clock clock;
     private final ArrayDeque<Event> events = new ArrayDeque<>();

@@ -15,8 +15,8 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTable;
 import javax.swing.table.DefaultTableCellRenderer;
-import org.netconsole.toolkit.ListTableModel;
 import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
 
 /**
  * View > Event log: every event of the {@link EventLog} with its date and time, newest at the bottom
@@ -24,8 +24,8 @@ import org.netconsole.toolkit.ColumnTableModel.Column;
  * A modeless window, created once. EDT only.
  */
 final class EventLogWindow {
-    private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss")
-            .withZone(ZoneId.systemDefault());
+    private static final DateTimeFormatter TIME =
+            DateTimeFormatter.ofPattern("yyyy-MM-dd HH:mm:ss").withZone(ZoneId.systemDefault());
 
     private final EventLog log;
     private final Window owner;
@@ -44,10 +44,12 @@ final class EventLogWindow {
         table.setAutoResizeMode(JTable.AUTO_RESIZE_LAST_COLUMN);
         table.setDefaultRenderer(Object.class, new DefaultTableCellRenderer() {
             @Override
-            public Component getTableCellRendererComponent(JTable t, Object v, boolean sel, boolean focus, int r, int c) {
+            public Component getTableCellRendererComponent(
+                    JTable t, Object v, boolean sel, boolean focus, int r, int c) {
                 super.getTableCellRendererComponent(t, v, sel, focus, r, c);
                 EventLog.Level l = model.row(t.convertRowIndexToModel(r)).level();
-                Color fg = l == EventLog.Level.ERROR ? StatusBar.errorColor()
+                Color fg = l == EventLog.Level.ERROR
+                        ? StatusBar.errorColor()
                         : l == EventLog.Level.WARNING ? StatusBar.warningColor() : null;
                 if (!sel) {
                     setForeground(fg != null ? fg : t.getForeground());
@@ -56,11 +58,12 @@ final class EventLogWindow {
                 return this;
             }
         });
-        log.addListener(e -> { // EDT
-            if (dialog != null && dialog.isShowing()) {
-                refresh();
-            }
-        });
+        log.addListener(
+                e -> { // EDT
+                    if (dialog != null && dialog.isShowing()) {
+                        refresh();
+                    }
+                });
     }
 
     /** Opens (or brings up) the window. */

@@ -22,15 +22,15 @@ import javax.swing.JMenuItem;
 import javax.swing.JPopupMenu;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.SessionSummary;
+import org.netconsole.app.report.HtmlReport;
+import org.netconsole.app.report.SessionClock;
+import org.netconsole.app.report.SessionReports;
 import org.netconsole.app.session.ExportSettings;
 import org.netconsole.app.session.Format;
 import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.session.SessionCommand;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.Settings;
-import org.netconsole.app.report.HtmlReport;
-import org.netconsole.app.report.SessionClock;
-import org.netconsole.app.report.SessionReports;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.maps.export.ExportFormat;
@@ -48,6 +48,7 @@ final class ExportPresenter {
     private final UiAction png;
     /** File > Export report and the Export menu's last item: the session's field-test report. */
     final UiAction report;
+
     private final Supplier<AppController.SourceInfo> source;
     private final Supplier<org.netconsole.app.io.CompareReportJson.Report> compare;
     private final JButton button = new JButton("Export \u25BE");
@@ -60,10 +61,17 @@ final class ExportPresenter {
     private final TaskStrip tasks;
     private final Component parent;
 
-    ExportPresenter(SessionDocument doc, Settings settings, Supplier<SessionAnalysis> analysis,
-                    Supplier<ModelSnapshot> snapshot, Supplier<AppController.SourceInfo> source,
-                    Supplier<org.netconsole.app.io.CompareReportJson.Report> compare, TrajectoryView trajectory,
-                    StatusBar status, TaskStrip tasks, Component parent) {
+    ExportPresenter(
+            SessionDocument doc,
+            Settings settings,
+            Supplier<SessionAnalysis> analysis,
+            Supplier<ModelSnapshot> snapshot,
+            Supplier<AppController.SourceInfo> source,
+            Supplier<org.netconsole.app.io.CompareReportJson.Report> compare,
+            TrajectoryView trajectory,
+            StatusBar status,
+            TaskStrip tasks,
+            Component parent) {
         this.doc = doc;
         this.settings = settings;
         this.analysis = analysis;
@@ -79,8 +87,9 @@ final class ExportPresenter {
         }
         png = UiAction.of("PNG of the view (.png)", this::exportPng);
         report = UiAction.of("Field-test report (.html)...", this::exportReport)
-                .tip("one HTML file: the walk over the map, the paper's plots, reassembly per NetMote, calibration, knobs,"
-                        + " fit and loop closure");
+                .tip(
+                        "one HTML file: the walk over the map, the paper's plots, reassembly per NetMote, calibration, knobs,"
+                                + " fit and loop closure");
         button.setName("export");
         button.addActionListener(e -> menu().show(button, 0, button.getHeight())); // EDT
         doc.apply(new SessionCommand.SetExport(doc.export(), new ExportSettings(settings.exportFolder())));
@@ -96,7 +105,8 @@ final class ExportPresenter {
     }
 
     private JPopupMenu menu() {
-        boolean geo = trajectory.map() != null && trajectory.map().map().definition().hasAnchor();
+        boolean geo =
+                trajectory.map() != null && trajectory.map().map().definition().hasAnchor();
         JPopupMenu menu = new JPopupMenu();
         for (Map.Entry<ExportFormat, UiAction> e : formats.entrySet()) {
             boolean needs = e.getKey().needsAnchor();
@@ -114,8 +124,13 @@ final class ExportPresenter {
     private Path chooseSaveFile(String suggested) {
         Path folder = doc.export().folder();
         JFileChooser fc = new JFileChooser(folder == null ? null : folder.toFile());
-        fc.setSelectedFile(folder == null ? new java.io.File(suggested) : folder.resolve(suggested).toFile());
-        return fc.showSaveDialog(parent) == JFileChooser.APPROVE_OPTION ? fc.getSelectedFile().toPath() : null;
+        fc.setSelectedFile(
+                folder == null
+                        ? new java.io.File(suggested)
+                        : folder.resolve(suggested).toFile());
+        return fc.showSaveDialog(parent) == JFileChooser.APPROVE_OPTION
+                ? fc.getSelectedFile().toPath()
+                : null;
     }
 
     private void exportTrack(ExportFormat f) {
@@ -170,12 +185,22 @@ final class ExportPresenter {
             captures.add(src.recordingFolder().resolve("capture.uart"));
         }
         List<org.netconsole.app.model.PacketRecord> log = snapshot.get().packets(); // an O(1) view, read off the EDT
-        Iterable<org.netconsole.core.msg.Message> messages = () -> log.stream()
-                .map(org.netconsole.app.model.PacketRecord::message).iterator();
-        var request = new SessionReports(a.prepared(), a.extrema(), DetectorSettings.DEFAULTS, a.params(doc.knobs()),
-                a.calibrationNote(), doc.knobs().loopClosed(), doc.controlPoints(),
-                trajectory.map() == null ? null : trajectory.map().map(), messages, captures, sessionStartAndBasis(a.key()),
-                "NetConsole GUI, File > Export report (source: " + src.description() + ")", compare.get());
+        Iterable<org.netconsole.core.msg.Message> messages = () ->
+                log.stream().map(org.netconsole.app.model.PacketRecord::message).iterator();
+        var request = new SessionReports(
+                a.prepared(),
+                a.extrema(),
+                DetectorSettings.DEFAULTS,
+                a.params(doc.knobs()),
+                a.calibrationNote(),
+                doc.knobs().loopClosed(),
+                doc.controlPoints(),
+                trajectory.map() == null ? null : trajectory.map().map(),
+                messages,
+                captures,
+                sessionStartAndBasis(a.key()),
+                "NetConsole GUI, File > Export report (source: " + src.description() + ")",
+                compare.get());
         write("Writing report " + file.getFileName(), file, (out, p) -> {
             p.percent(10);
             var model = request.model();
@@ -195,19 +220,20 @@ final class ExportPresenter {
 
     private void write(String title, Path file, Writer w) {
         new BackgroundTask<Path>(title, p -> {
-            try (OutputStream out = new CancellableStream(Files.newOutputStream(file), p)) {
-                w.write(out, p);
-            } catch (IOException | RuntimeException e) {
-                Files.deleteIfExists(file); // no half-written file
-                throw e;
-            }
-            return file;
-        }).onSuccess(f -> {
-            status.info("exported " + f);
-            Path folder = f.toAbsolutePath().getParent();
-            doc.apply(new SessionCommand.SetExport(doc.export(), new ExportSettings(folder)));
-            settings.setExportFolder(folder);
-        })
+                    try (OutputStream out = new CancellableStream(Files.newOutputStream(file), p)) {
+                        w.write(out, p);
+                    } catch (IOException | RuntimeException e) {
+                        Files.deleteIfExists(file); // no half-written file
+                        throw e;
+                    }
+                    return file;
+                })
+                .onSuccess(f -> {
+                    status.info("exported " + f);
+                    Path folder = f.toAbsolutePath().getParent();
+                    doc.apply(new SessionCommand.SetExport(doc.export(), new ExportSettings(folder)));
+                    settings.setExportFolder(folder);
+                })
                 .onFailure(e -> status.error("export failed: " + e.getMessage()))
                 .onCancel(() -> status.setMessage("export of " + file.getFileName() + " cancelled"))
                 .start(tasks);
@@ -242,9 +268,14 @@ final class ExportPresenter {
      */
     ExportTrack exportTrack() {
         SessionAnalysis a = analysis.get();
-        var anchor = trajectory.map() != null ? trajectory.map().map().definition().anchor() : null;
-        return ExportTrack.of("NavMote " + Format.session(a.key()), sessionStart(a.key()), a.walk(doc.knobs()).shown(),
-                anchor).detached(); // the walk's buffer is the next knob move's; the file is written off the EDT
+        var anchor =
+                trajectory.map() != null ? trajectory.map().map().definition().anchor() : null;
+        return ExportTrack.of(
+                        "NavMote " + Format.session(a.key()),
+                        sessionStart(a.key()),
+                        a.walk(doc.knobs()).shown(),
+                        anchor)
+                .detached(); // the walk's buffer is the next knob move's; the file is written off the EDT
     }
 
     /**
@@ -259,8 +290,11 @@ final class ExportPresenter {
         ModelSnapshot snap = snapshot.get();
         SessionSummary s = snap.session(key);
         if (s != null && s.header() != null && snap.network().hasGlobalOffset()) {
-            return new SessionClock.Start(Instant.EPOCH.plus(s.header().sessionStartGlobalMs() * 1000
-                    + snap.network().globalOffsetMicros(), ChronoUnit.MICROS),
+            return new SessionClock.Start(
+                    Instant.EPOCH.plus(
+                            s.header().sessionStartGlobalMs() * 1000
+                                    + snap.network().globalOffsetMicros(),
+                            ChronoUnit.MICROS),
                     "session header on the network clock, offset from telemetry");
         }
         long first = s != null && s.firstMicros() > 0 ? s.firstMicros() : snap.nowMicros();

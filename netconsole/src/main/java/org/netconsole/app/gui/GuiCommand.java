@@ -2,20 +2,24 @@ package org.netconsole.app.gui;
 
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.netconsole.app.session.Settings;
+import org.netconsole.link.cli.LinkOptions;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
-import org.netconsole.link.cli.LinkOptions;
-import org.netconsole.app.session.Settings;
 
 /** {@code netconsole gui} (also what {@code netconsole} with no arguments runs): the operator window. */
-@Command(name = "gui", mixinStandardHelpOptions = true,
+@Command(
+        name = "gui",
+        mixinStandardHelpOptions = true,
         description = "Open the operator window (the default with no arguments).")
 public final class GuiCommand implements Callable<Integer> {
     @Mixin
     LinkOptions.OptionalSource source;
 
-    @Option(names = "--record-dir", paramLabel = "DIR",
+    @Option(
+            names = "--record-dir",
+            paramLabel = "DIR",
             description = "folder for per-connection recordings (default: the saved setting, ~/netconsole)")
     Path recordDir;
 

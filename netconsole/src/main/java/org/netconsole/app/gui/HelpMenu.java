@@ -24,8 +24,8 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JTable;
 import javax.swing.KeyStroke;
-import org.netconsole.toolkit.ListTableModel;
 import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
 
 /**
  * Help: Documentation (the bundled pages, F1), Keyboard shortcuts (read from the menus' own
@@ -37,12 +37,10 @@ final class HelpMenu {
      * One bundled third-party library, as listed in {@code licences.tsv}: its version is the one the build
      * used (a shaded jar keeps neither the libraries' manifests nor, for all of them, their Maven properties).
      */
-    record Library(String coordinates, String name, String version, String licence, String url, String javaPackage) {
-    }
+    record Library(String coordinates, String name, String version, String licence, String url, String javaPackage) {}
 
     /** One shortcut: the keys and what they do. */
-    record Shortcut(String keys, String action) {
-    }
+    record Shortcut(String keys, String action) {}
 
     private final Window owner;
     private final JMenuBar bar;
@@ -62,7 +60,8 @@ final class HelpMenu {
         UiAction doc = UiAction.of("Documentation", docs::show).tip("The operator's guide and the README, bundled");
         doc.putValue(javax.swing.Action.ACCELERATOR_KEY, KeyStroke.getKeyStroke(KeyEvent.VK_F1, 0));
         help.add(UiAction.named(new JMenuItem(doc), "docsItem"));
-        help.add(UiAction.named(new JMenuItem(UiAction.of("Keyboard shortcuts", this::showShortcuts)), "shortcutsItem"));
+        help.add(
+                UiAction.named(new JMenuItem(UiAction.of("Keyboard shortcuts", this::showShortcuts)), "shortcutsItem"));
         help.addSeparator();
         help.add(UiAction.named(new JMenuItem(UiAction.of("About NetConsole", this::showAbout)), "aboutItem"));
         return help;
@@ -100,7 +99,8 @@ final class HelpMenu {
         for (int i = 0; i < bar.getMenuCount(); i++) {
             collect(bar.getMenu(i), bar.getMenu(i).getText(), out);
         }
-        out.add(new Shortcut("Up / Down (Right / Left on a slider), wheel",
+        out.add(new Shortcut(
+                "Up / Down (Right / Left on a slider), wheel",
                 "Map matching knob: one step (0.1 m, K 0.001, 0.1 µT, 0.1°)"));
         out.add(new Shortcut("Shift + the same, Page Up / Down", "Map matching knob: ten steps"));
         out.add(new Shortcut("Type a value, Enter", "Map matching knob: that value (undoable)"));
@@ -132,8 +132,8 @@ final class HelpMenu {
 
     private void showShortcuts() {
         if (shortcuts == null) {
-            ListTableModel<Shortcut> m = ListTableModel.of(Column.text("Keys", Shortcut::keys),
-                    Column.text("Does", Shortcut::action));
+            ListTableModel<Shortcut> m =
+                    ListTableModel.of(Column.text("Keys", Shortcut::keys), Column.text("Does", Shortcut::action));
             m.replace(shortcuts(bar));
             JTable t = new JTable(m);
             t.setName("shortcutTable");
@@ -159,8 +159,10 @@ final class HelpMenu {
                     + ") on " + System.getProperty("os.name") + " " + System.getProperty("os.arch")
                     + ".\nBundled libraries and their licences:");
             top.add(text, BorderLayout.CENTER);
-            ListTableModel<Library> m = ListTableModel.of(Column.text("Library", Library::name),
-                    Column.text("Version", Library::version), Column.text("Licence", Library::licence),
+            ListTableModel<Library> m = ListTableModel.of(
+                    Column.text("Library", Library::name),
+                    Column.text("Version", Library::version),
+                    Column.text("Licence", Library::licence),
                     Column.text("Home page", Library::url));
             m.replace(libraries());
             JTable t = new JTable(m);

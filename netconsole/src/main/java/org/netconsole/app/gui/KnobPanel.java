@@ -9,7 +9,6 @@ import java.awt.Insets;
 import java.awt.event.ActionEvent;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import java.awt.event.MouseWheelEvent;
 import java.util.EnumMap;
 import java.util.List;
 import java.util.Map;
@@ -122,8 +121,9 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
         JSpinner sp = new JSpinner(sm);
         JSpinner.NumberEditor ed = new JSpinner.NumberEditor(sp, "0." + "0".repeat(k.decimals));
         ed.getTextField().setColumns(6);
-        ed.getTextField().setToolTipText("<html>Type a value (Enter), or step it: arrow keys or the wheel "
-                + stepText(k) + ",<br>Shift or Page Up / Down ten times that</html>");
+        ed.getTextField()
+                .setToolTipText("<html>Type a value (Enter), or step it: arrow keys or the wheel " + stepText(k)
+                        + ",<br>Shift or Page Up / Down ten times that</html>");
         sp.setEditor(ed);
         sp.setName("spinner." + k.name());
         label.setLabelFor(ed.getTextField());
@@ -170,7 +170,8 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
 
     /** Slider positions: one per step over the slider's span (10 000 for the start, 800 for K). */
     private static int sliderSteps(Knobs.Knob k) {
-        double[] r = k == Knobs.Knob.START_E || k == Knobs.Knob.START_N ? new double[] {-500, 500}
+        double[] r = k == Knobs.Knob.START_E || k == Knobs.Knob.START_N
+                ? new double[] {-500, 500}
                 : new double[] {k.sliderMin, k.sliderMax};
         return (int) Math.round((r[1] - r[0]) / k.step);
     }
@@ -182,13 +183,16 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
     private void fineControl(Knobs.Knob k, JComponent c) {
         InputMap im = c.getInputMap(JComponent.WHEN_FOCUSED);
         Object[][] keys = {
-                {KeyEvent.VK_UP, 1}, {KeyEvent.VK_RIGHT, 1}, {KeyEvent.VK_KP_UP, 1}, {KeyEvent.VK_KP_RIGHT, 1},
-                {KeyEvent.VK_DOWN, -1}, {KeyEvent.VK_LEFT, -1}, {KeyEvent.VK_KP_DOWN, -1}, {KeyEvent.VK_KP_LEFT, -1},
-                {KeyEvent.VK_PAGE_UP, COARSE}, {KeyEvent.VK_PAGE_DOWN, -COARSE}};
+            {KeyEvent.VK_UP, 1}, {KeyEvent.VK_RIGHT, 1}, {KeyEvent.VK_KP_UP, 1}, {KeyEvent.VK_KP_RIGHT, 1},
+            {KeyEvent.VK_DOWN, -1}, {KeyEvent.VK_LEFT, -1}, {KeyEvent.VK_KP_DOWN, -1}, {KeyEvent.VK_KP_LEFT, -1},
+            {KeyEvent.VK_PAGE_UP, COARSE}, {KeyEvent.VK_PAGE_DOWN, -COARSE}
+        };
         for (Object[] key : keys) {
             int code = (Integer) key[0];
             int steps = (Integer) key[1];
-            boolean horizontal = code == KeyEvent.VK_LEFT || code == KeyEvent.VK_RIGHT || code == KeyEvent.VK_KP_LEFT
+            boolean horizontal = code == KeyEvent.VK_LEFT
+                    || code == KeyEvent.VK_RIGHT
+                    || code == KeyEvent.VK_KP_LEFT
                     || code == KeyEvent.VK_KP_RIGHT;
             if (horizontal && !(c instanceof JSlider)) {
                 continue; // left / right move the caret in the spinner's text
@@ -204,13 +208,14 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
                 });
             }
         }
-        c.addMouseWheelListener(e -> { // EDT
-            int notches = -(int) Math.signum(e.getPreciseWheelRotation());
-            if (notches != 0) {
-                nudge(k, notches * (e.isShiftDown() ? COARSE : 1));
-            }
-            e.consume();
-        });
+        c.addMouseWheelListener(
+                e -> { // EDT
+                    int notches = -(int) Math.signum(e.getPreciseWheelRotation());
+                    if (notches != 0) {
+                        nudge(k, notches * (e.isShiftDown() ? COARSE : 1));
+                    }
+                    e.consume();
+                });
     }
 
     /**
@@ -429,6 +434,8 @@ public final class KnobPanel extends JPanel implements javax.swing.Scrollable {
 
     /** What knob {@code k}'s spinner shows. */
     String shown(Knobs.Knob k) {
-        return ((JSpinner.DefaultEditor) spinners.get(k).getEditor()).getTextField().getText();
+        return ((JSpinner.DefaultEditor) spinners.get(k).getEditor())
+                .getTextField()
+                .getText();
     }
 }

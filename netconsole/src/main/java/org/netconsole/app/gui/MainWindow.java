@@ -1,7 +1,5 @@
 package org.netconsole.app.gui;
 
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.LookAndFeel;
 import com.formdev.flatlaf.FlatLaf;
 import java.awt.BorderLayout;
 import java.awt.Color;
@@ -27,12 +25,14 @@ import javax.swing.JSplitPane;
 import javax.swing.JTabbedPane;
 import javax.swing.JToolBar;
 import org.netconsole.app.model.ModelSnapshot;
-import org.netconsole.link.replay.Timeline;
 import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.Settings;
 import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.link.replay.Timeline;
 import org.netconsole.maps.export.ExportTrack;
+import org.netconsole.toolkit.LookAndFeel;
+import org.netconsole.toolkit.Palette;
 
 /**
  * The operator's window: toolbar (source, port, baud, dialect, connect, replay controls), left
@@ -46,8 +46,7 @@ import org.netconsole.maps.export.ExportTrack;
  */
 public final class MainWindow extends JFrame {
     /** How the window is started. */
-    public record Options(Path recordingBase, Settings settings, String source, boolean demo) {
-    }
+    public record Options(Path recordingBase, Settings settings, String source, boolean demo) {}
 
     private final Options options;
     private final Settings settings;
@@ -90,16 +89,32 @@ public final class MainWindow extends JFrame {
         status.setOpenLog(eventWindow::show);
         matching = new MatchingPresenter(doc, this::analysis, status);
         knobs = new KnobPanel(doc, matching.undo, matching.redo);
-        sessions = new SessionPresenter(doc, settings, data, trajectory, plots, knobs, status,
-                () -> tabs.getSelectedComponent() == plots);
+        sessions = new SessionPresenter(
+                doc, settings, data, trajectory, plots, knobs, status, () -> tabs.getSelectedComponent() == plots);
         sessions.addWalkListener(matching::walkShown);
         matching.setFitListener(sessions::fitted);
         matching.install(knobs);
         maps = new MapPresenter(doc, settings, network, trajectory, status, tasks, this);
-        sources = new SourcePresenter(controller, settings, status, tasks, this, this::palette, options.source(),
+        sources = new SourcePresenter(
+                controller,
+                settings,
+                status,
+                tasks,
+                this,
+                this::palette,
+                options.source(),
                 () -> maps.restoreBundled("stadium"));
-        exports = new ExportPresenter(doc, settings, this::analysis, () -> snapshot, controller::sourceInfo,
-                () -> data.compareReport().report(), trajectory, status, tasks, this);
+        exports = new ExportPresenter(
+                doc,
+                settings,
+                this::analysis,
+                () -> snapshot,
+                controller::sourceInfo,
+                () -> data.compareReport().report(),
+                trajectory,
+                status,
+                tasks,
+                this);
         trajectory.addAction(exports.button());
         lists = new SessionListPanel(this::palette, this::selectSession, id -> network.select(id, false));
         network.setSelectionListener(lists::selectNode);
@@ -137,12 +152,13 @@ public final class MainWindow extends JFrame {
         root.add(bottom, BorderLayout.SOUTH);
         setContentPane(root);
         layout = new WindowLayout(this, settings, leftSplit, rightSplit, tabs);
-        tabs.addChangeListener(e -> { // EDT
-            layout.updateKnobVisibility();
-            if (tabs.getSelectedComponent() == plots) {
-                sessions.updatePlots();
-            }
-        });
+        tabs.addChangeListener(
+                e -> { // EDT
+                    layout.updateKnobVisibility();
+                    if (tabs.getSelectedComponent() == plots) {
+                        sessions.updatePlots();
+                    }
+                });
         addWindowListener(new WindowAdapter() {
             /** Called on the EDT once the window is gone: the link and its recording close on the link thread. */
             @Override
@@ -201,13 +217,17 @@ public final class MainWindow extends JFrame {
         edit.add(new JMenuItem(matching.clearPoints));
         bar.add(edit);
         JMenu view = new JMenu("View");
-        dark = UiAction.toggle("Dark mode", this::setDark).tip("Dark theme for a dim room; the map is dimmed, not inverted");
+        dark = UiAction.toggle("Dark mode", this::setDark)
+                .tip("Dark theme for a dim room; the map is dimmed, not inverted");
         dark.setSelected(settings.dark());
         view.add(UiAction.named(new JCheckBoxMenuItem(dark), "darkMode"));
         view.add(maps.menu());
         view.addSeparator();
-        view.add(UiAction.named(new JMenuItem(UiAction.of("Event log", eventWindow::show).ctrlShift(KeyEvent.VK_E)
-                .tip("Every connect, disconnect, warning and error, with its time")), "eventLogItem"));
+        view.add(UiAction.named(
+                new JMenuItem(UiAction.of("Event log", eventWindow::show)
+                        .ctrlShift(KeyEvent.VK_E)
+                        .tip("Every connect, disconnect, warning and error, with its time")),
+                "eventLogItem"));
         bar.add(view);
         help = new HelpMenu(this, bar);
         bar.add(help.menu());
@@ -274,8 +294,10 @@ public final class MainWindow extends JFrame {
     private static void splits(java.awt.Container c, java.util.Map<JSplitPane, int[]> out) {
         for (Component k : c.getComponents()) {
             if (k instanceof JSplitPane sp) {
-                out.put(sp, new int[] {sp.getDividerLocation(),
-                        sp.getOrientation() == JSplitPane.HORIZONTAL_SPLIT ? sp.getWidth() : sp.getHeight()});
+                out.put(sp, new int[] {
+                    sp.getDividerLocation(),
+                    sp.getOrientation() == JSplitPane.HORIZONTAL_SPLIT ? sp.getWidth() : sp.getHeight()
+                });
             }
             if (k instanceof java.awt.Container cc) {
                 splits(cc, out);
@@ -316,7 +338,7 @@ public final class MainWindow extends JFrame {
 
     /** Replays {@code timeline}; {@code sourceText} goes into the source field. Returns at once. */
     public void replay(Timeline timeline, String sourceText) {
-        sources.replay(timeline, sourceText, () -> { });
+        sources.replay(timeline, sourceText, () -> {});
     }
 
     /** The session that drives Data, Trajectory and Plots. */

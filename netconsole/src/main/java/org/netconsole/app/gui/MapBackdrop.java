@@ -7,11 +7,11 @@ import java.awt.RenderingHints;
 import java.awt.geom.AffineTransform;
 import java.awt.geom.Rectangle2D;
 import java.awt.image.BufferedImage;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.Viewport;
 import org.netconsole.maps.GeoMap;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.PixelTransform;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * A map image placed by its sidecar's pixel/metre transform, drawn under a view. The drawn layer
@@ -59,8 +59,11 @@ public final class MapBackdrop {
     public void paint(Graphics2D g, Viewport vp, Palette p, int width, int height) {
         // the layer is drawn at the device's pixels (2 per unit under uiScale 2), not stretched
         double dev = Math.max(1, g.getTransform().getScaleX());
-        if (cache == null || cache.getWidth() != (int) Math.ceil(width * dev)
-                || cache.getHeight() != (int) Math.ceil(height * dev) || !vp.equals(cachedVp) || p != cachedPalette) {
+        if (cache == null
+                || cache.getWidth() != (int) Math.ceil(width * dev)
+                || cache.getHeight() != (int) Math.ceil(height * dev)
+                || !vp.equals(cachedVp)
+                || p != cachedPalette) {
             cache = render(vp, p, width, height, dev);
             cachedVp = vp;
             cachedPalette = p;
@@ -69,16 +72,18 @@ public final class MapBackdrop {
     }
 
     private BufferedImage render(Viewport vp, Palette p, int width, int height, double dev) {
-        BufferedImage out = new BufferedImage(Math.max(1, (int) Math.ceil(width * dev)),
-                Math.max(1, (int) Math.ceil(height * dev)), BufferedImage.TYPE_INT_ARGB);
+        BufferedImage out = new BufferedImage(
+                Math.max(1, (int) Math.ceil(width * dev)),
+                Math.max(1, (int) Math.ceil(height * dev)),
+                BufferedImage.TYPE_INT_ARGB);
         Graphics2D g = out.createGraphics();
         g.scale(dev, dev);
         g.setRenderingHint(RenderingHints.KEY_INTERPOLATION, RenderingHints.VALUE_INTERPOLATION_BILINEAR);
         PixelTransform t = map.transform();
         double s = vp.scale();
         // pixel -> metres (sidecar) -> screen (viewport, y down)
-        AffineTransform at = new AffineTransform(s * t.ex(), -s * t.nx(), s * t.ey(), -s * t.ny(),
-                vp.originX() + s * t.e0(), vp.originY() - s * t.n0());
+        AffineTransform at = new AffineTransform(
+                s * t.ex(), -s * t.nx(), s * t.ey(), -s * t.ny(), vp.originX() + s * t.e0(), vp.originY() - s * t.n0());
         g.drawImage(map.image(), at, null);
         if (p.mapDim() > 0) {
             Composite c = g.getComposite();

@@ -10,9 +10,9 @@ import java.awt.geom.Rectangle2D;
 import java.awt.geom.RoundRectangle2D;
 import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.app.session.Format;
 import org.netconsole.toolkit.Palette;
 import org.netconsole.toolkit.Viewport;
-import org.netconsole.app.session.Format;
 
 /**
  * What the map views draw over the map at screen size, whatever the zoom: scale bar (bottom left),
@@ -24,8 +24,7 @@ final class MapDecorations {
     /** Smallest text on a map, at 1x: readable at arm's length. */
     static final float MIN_TEXT_PX = 12f;
 
-    private MapDecorations() {
-    }
+    private MapDecorations() {}
 
     /** The map text font: the view's font one point smaller, never under {@link #MIN_TEXT_PX}. */
     static Font text(Font base) {
@@ -49,8 +48,8 @@ final class MapDecorations {
         int x = 14;
         int y = height - 16;
         String label = Format.metres(len);
-        Rectangle2D box = new Rectangle2D.Double(x - 6, y - fm.getAscent() - 2, px + fm.stringWidth(label) + 18,
-                fm.getHeight() + 6);
+        Rectangle2D box = new Rectangle2D.Double(
+                x - 6, y - fm.getAscent() - 2, px + fm.stringWidth(label) + 18, fm.getHeight() + 6);
         backing(g, p, box);
         g.setStroke(new BasicStroke(2f));
         g.setColor(p.text());
@@ -95,7 +94,9 @@ final class MapDecorations {
         if (detail != null) {
             g.setFont(plain);
             g.setColor(p.textDim());
-            g.drawString(elide(detail, fp, w - 16), (float) box.getX() + 8,
+            g.drawString(
+                    elide(detail, fp, w - 16),
+                    (float) box.getX() + 8,
                     (float) box.getY() + 4 + fb.getHeight() + fp.getAscent());
         }
         g.setFont(base);
@@ -106,8 +107,8 @@ final class MapDecorations {
      * Coordinates in metres east along the bottom edge and north along the left one, every 1-2-5 step of at
      * least 90 px, kept off {@code avoid} (the scale bar, the legend); returns the boxes taken.
      */
-    static List<Rectangle2D> coordinates(Graphics2D g, Viewport vp, Palette p, int width, int height,
-                                         List<Rectangle2D> avoid) {
+    static List<Rectangle2D> coordinates(
+            Graphics2D g, Viewport vp, Palette p, int width, int height, List<Rectangle2D> avoid) {
         List<Rectangle2D> taken = new ArrayList<>();
         Font base = g.getFont();
         g.setFont(text(base));
@@ -118,23 +119,31 @@ final class MapDecorations {
         for (double e = Math.ceil(tl.getX() / step) * step; e <= br.getX(); e += step) {
             String s = number(e) + " m E";
             double x = vp.toScreenX(e) - fm.stringWidth(s) / 2.0;
-            Rectangle2D box = new Rectangle2D.Double(x - 3, height - fm.getHeight() - 4, fm.stringWidth(s) + 6,
-                    fm.getHeight() + 2);
+            Rectangle2D box = new Rectangle2D.Double(
+                    x - 3, height - fm.getHeight() - 4, fm.stringWidth(s) + 6, fm.getHeight() + 2);
             draw(g, p, fm, s, box, width, height, avoid, taken);
         }
         for (double n = Math.ceil(br.getY() / step) * step; n <= tl.getY(); n += step) {
             String s = number(n) + " m N";
             double y = vp.toScreenY(n);
-            Rectangle2D box = new Rectangle2D.Double(4, y - fm.getHeight() / 2.0 - 1, fm.stringWidth(s) + 6,
-                    fm.getHeight() + 2);
+            Rectangle2D box =
+                    new Rectangle2D.Double(4, y - fm.getHeight() / 2.0 - 1, fm.stringWidth(s) + 6, fm.getHeight() + 2);
             draw(g, p, fm, s, box, width, height, avoid, taken);
         }
         g.setFont(base);
         return taken;
     }
 
-    private static void draw(Graphics2D g, Palette p, FontMetrics fm, String s, Rectangle2D box, int width, int height,
-                             List<Rectangle2D> avoid, List<Rectangle2D> taken) {
+    private static void draw(
+            Graphics2D g,
+            Palette p,
+            FontMetrics fm,
+            String s,
+            Rectangle2D box,
+            int width,
+            int height,
+            List<Rectangle2D> avoid,
+            List<Rectangle2D> taken) {
         if (box.getMinX() < 0 || box.getMaxX() > width || box.getMinY() < 0 || box.getMaxY() > height) {
             return;
         }

@@ -46,8 +46,14 @@ final class MapPresenter {
     private final Map<String, JRadioButtonMenuItem> items = new LinkedHashMap<>();
     private javax.swing.ButtonGroup group = new javax.swing.ButtonGroup();
 
-    MapPresenter(SessionDocument doc, Settings settings, NetworkView network, TrajectoryView trajectory,
-                 StatusBar status, TaskStrip tasks, Component parent) {
+    MapPresenter(
+            SessionDocument doc,
+            Settings settings,
+            NetworkView network,
+            TrajectoryView trajectory,
+            StatusBar status,
+            TaskStrip tasks,
+            Component parent) {
         this.doc = doc;
         this.settings = settings;
         this.network = network;
@@ -73,8 +79,8 @@ final class MapPresenter {
 
     /** Lists the map library off the EDT (it reads the user folder and the bundled index), then fills the menu. */
     void listMaps() {
-        new BackgroundTask<List<MapLibrary.Entry>>("Listing maps",
-                p -> new MapLibrary(MapLibrary.defaultUserDir()).list())
+        new BackgroundTask<List<MapLibrary.Entry>>(
+                        "Listing maps", p -> new MapLibrary(MapLibrary.defaultUserDir()).list())
                 .onSuccess(list -> fillMenu(list, null))
                 .onFailure(e -> fillMenu(List.of(), e.getMessage()))
                 .start(null);
@@ -89,8 +95,8 @@ final class MapPresenter {
         items.put("", none);
         menu.add(none);
         for (MapLibrary.Entry en : maps) {
-            JRadioButtonMenuItem item = new JRadioButtonMenuItem(UiAction.of(en.name() + (en.bundled() ? " (bundled)" : ""),
-                    () -> choose(en.id())));
+            JRadioButtonMenuItem item = new JRadioButtonMenuItem(
+                    UiAction.of(en.name() + (en.bundled() ? " (bundled)" : ""), () -> choose(en.id())));
             item.setName("map." + en.id());
             group.add(item);
             items.put(en.id(), item);
@@ -143,8 +149,9 @@ final class MapPresenter {
             return; // the operator chose a map; keep it
         }
         new BackgroundTask<List<String>>("Listing bundled maps", p -> MapLibrary.bundledIds())
-                .onSuccess(ids -> ids.stream().filter(i -> i.contains(word)).findFirst().ifPresent(this::restore))
-                .onFailure(e -> { }) // no bundled maps in this build: the demo runs over the grid
+                .onSuccess(ids ->
+                        ids.stream().filter(i -> i.contains(word)).findFirst().ifPresent(this::restore))
+                .onFailure(e -> {}) // no bundled maps in this build: the demo runs over the grid
                 .start(null);
     }
 
@@ -168,7 +175,8 @@ final class MapPresenter {
 
     /** Called on a worker thread. */
     private static GeoMap read(String id) throws MapException {
-        return id.startsWith("file:") ? MapLibrary.loadFile(Path.of(id.substring(5)))
+        return id.startsWith("file:")
+                ? MapLibrary.loadFile(Path.of(id.substring(5)))
                 : new MapLibrary(MapLibrary.defaultUserDir()).load(id);
     }
 
@@ -196,7 +204,10 @@ final class MapPresenter {
         network.setMap(m);
         trajectory.setMap(m);
         settings.setMap(id);
-        status.setMessage(m == null ? "no map" : "map: " + m.name()
-                + (m.map().definition().hasAnchor() ? " (georeferenced)" : " (local metres only)"));
+        status.setMessage(
+                m == null
+                        ? "no map"
+                        : "map: " + m.name()
+                                + (m.map().definition().hasAnchor() ? " (georeferenced)" : " (local metres only)"));
     }
 }

@@ -5,12 +5,12 @@ import java.util.function.Supplier;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JToggleButton;
-import org.netconsole.link.cli.types.Plural;
 import org.netconsole.app.session.Format;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.link.cli.types.Plural;
 
 /**
  * The map-matching commands as actions: Undo, Redo, Fit, Close loop (a toggle), Clear points, and the
@@ -23,14 +23,16 @@ final class MatchingPresenter {
     final UiAction fit;
     /** "This walk ended where it started" (issue 7): the right panel's toggle and Edit > Close loop. */
     final UiAction closeLoop;
+
     final UiAction clearPoints;
     /** What the closure removes (or would remove), under the map-matching actions. */
     private final JLabel loopReadout = new JLabel(" ");
+
     private final SessionDocument doc;
     private final Supplier<SessionAnalysis> analysis;
     private final StatusBar status;
     /** Told the knobs before and after each fit (the guard rail on how far a fit moves them). */
-    private java.util.function.BiConsumer<Knobs, Knobs> fitListener = (b, a) -> { };
+    private java.util.function.BiConsumer<Knobs, Knobs> fitListener = (b, a) -> {};
 
     MatchingPresenter(SessionDocument doc, Supplier<SessionAnalysis> analysis, StatusBar status) {
         this.doc = doc;
@@ -41,7 +43,8 @@ final class MatchingPresenter {
         fit = UiAction.of("Fit", this::fitToControlPoints)
                 .tip("Fit start, rotation and K to the control points (one point: start only);"
                         + " to the closed walk when the loop is closed; undoable");
-        closeLoop = UiAction.toggle("Close loop", this::setLoopClosed).ctrl(KeyEvent.VK_L)
+        closeLoop = UiAction.toggle("Close loop", this::setLoopClosed)
+                .ctrl(KeyEvent.VK_L)
                 .tip("<html>This walk ended where it started: the misclosure (end minus start) is"
                         + "<br>removed along the walk by the compass rule, again after every knob change;"
                         + "<br>Fit then fits the knobs to the closed walk. Undoable (Ctrl+Z), Ctrl+L</html>");
@@ -59,7 +62,9 @@ final class MatchingPresenter {
 
     /** Fit, Close loop and Clear points under the knobs, and the loop readout. */
     void install(KnobPanel knobs) {
-        knobs.addActions(UiAction.named(new JButton(fit), "fit"), UiAction.named(new JToggleButton(closeLoop), "closeLoop"),
+        knobs.addActions(
+                UiAction.named(new JButton(fit), "fit"),
+                UiAction.named(new JToggleButton(closeLoop), "closeLoop"),
                 UiAction.named(new JButton(clearPoints), "clearPoints"));
         knobs.addReadout(loopReadout);
     }
@@ -88,10 +93,14 @@ final class MatchingPresenter {
             var r = a.fit(k, pts);
             var c = r.correction();
             Knobs after = SessionAnalysis.fitted(k, r);
-            status.info(String.format("fit to %s%s (%s): K x%.3f, rotation %+.1f°, "
-                    + "RMS %.2f m%s", Plural.of(pts.size(), "control point"),
-                    r.closure() != null ? " on the closed walk" : "", r.mode(),
-                    c.kMultiplier(), c.rotationDeg(), r.rmsM(),
+            status.info(String.format(
+                    "fit to %s%s (%s): K x%.3f, rotation %+.1f°, " + "RMS %.2f m%s",
+                    Plural.of(pts.size(), "control point"),
+                    r.closure() != null ? " on the closed walk" : "",
+                    r.mode(),
+                    c.kMultiplier(),
+                    c.rotationDeg(),
+                    r.rmsM(),
                     r.redundancy() > 0 ? "" : " (no redundancy: residuals are zero by construction)"));
             doc.editKnobs("fit", after, false);
             fitListener.accept(k, doc.knobs());
@@ -134,10 +143,12 @@ final class MatchingPresenter {
         var c = w.closure();
         Trajectory open = w.open();
         if (c != null) {
-            loopReadout.setText(String.format("<html>loop closed: <b>%.2f m</b> misclosure removed "
-                    + "(%.2f %% of %s walked)</html>", c.misclosureM(), c.misclosurePct(), Format.metres(c.spanM())));
+            loopReadout.setText(String.format(
+                    "<html>loop closed: <b>%.2f m</b> misclosure removed " + "(%.2f %% of %s walked)</html>",
+                    c.misclosureM(), c.misclosurePct(), Format.metres(c.spanM())));
         } else if (open.count() > 0) {
-            loopReadout.setText(String.format("<html>loop open: the walk ends %.2f m from its start</html>",
+            loopReadout.setText(String.format(
+                    "<html>loop open: the walk ends %.2f m from its start</html>",
                     Math.hypot(open.endEast() - open.startEast(), open.endNorth() - open.startNorth())));
         } else {
             loopReadout.setText("loop open (no steps yet)");

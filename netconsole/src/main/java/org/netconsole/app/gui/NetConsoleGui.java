@@ -7,8 +7,7 @@ import org.netconsole.toolkit.LookAndFeel;
 
 /** Starts the window: the shared look and feel ({@link LookAndFeel}), then the frame on the EDT. */
 public final class NetConsoleGui {
-    private NetConsoleGui() {
-    }
+    private NetConsoleGui() {}
 
     /** Opens the window and waits until it is closed and its link and recording are closed. */
     public static void launchAndWait(MainWindow.Options options) throws InterruptedException {

@@ -25,7 +25,9 @@ public final class NetworkLayout {
     public NetworkLayout(NetworkSnapshot net, double spacing) {
         Rectangle2D b = null;
         for (NodeInfo n : net.nodes()) {
-            Point2D p = n.hasTelemetry() ? new Point2D.Double(n.telemetry().xDm() / 10.0, n.telemetry().yDm() / 10.0)
+            Point2D p = n.hasTelemetry()
+                    ? new Point2D.Double(
+                            n.telemetry().xDm() / 10.0, n.telemetry().yDm() / 10.0)
                     : new Point2D.Double(n.gridCol() * spacing, n.gridRow() * spacing);
             nodes.put(n.id(), p);
             b = grow(b, p);

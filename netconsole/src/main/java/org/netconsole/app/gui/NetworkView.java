@@ -28,19 +28,19 @@ import javax.swing.JSplitPane;
 import javax.swing.JTable;
 import javax.swing.JTextArea;
 import javax.swing.ListSelectionModel;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.ListTableModel;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.toolkit.ColumnTableModel.Column;
-import org.netconsole.toolkit.PanZoom;
-import org.netconsole.toolkit.Viewport;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NavMoteInfo;
 import org.netconsole.app.model.NetworkSnapshot;
 import org.netconsole.app.model.NodeInfo;
-import org.netconsole.link.dump.PacketSummaries;
-import org.netconsole.core.msg.Message;
 import org.netconsole.app.session.Format;
+import org.netconsole.core.msg.Message;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel.Column;
+import org.netconsole.toolkit.ListTableModel;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.PanZoom;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * Network tab: the backbone over the map (parent links as arrows, neighbour links by quality,
@@ -57,7 +57,7 @@ public final class NetworkView extends JPanel {
     private Palette palette = Palette.LIGHT;
     private MapBackdrop map;
     private int selected = -1;
-    private IntConsumer selectionListener = id -> { };
+    private IntConsumer selectionListener = id -> {};
     private boolean syncing;
 
     public NetworkView() {
@@ -169,65 +169,15 @@ public final class NetworkView extends JPanel {
     private void updateDetails() {
         NodeInfo n = net.node(selected);
         if (n == null) {
-            NavMoteInfo nav = net.navMotes().stream().filter(x -> x.id() == selected).findFirst().orElse(null);
-            details.setText(nav == null ? "Click a node for its details." : navDetails(nav));
+            NavMoteInfo nav = net.navMotes().stream()
+                    .filter(x -> x.id() == selected)
+                    .findFirst()
+                    .orElse(null);
+            details.setText(nav == null ? "Click a node for its details." : NodeDetails.navMote(nav));
             return;
         }
-        details.setText(nodeDetails(n, net.nowMicros()));
+        details.setText(NodeDetails.node(n, net.nowMicros()));
         details.setCaretPosition(0);
-    }
-
-    static String nodeDetails(NodeInfo n, long now) {
-        StringBuilder b = new StringBuilder();
-        b.append(n.isRelay() ? "RelayMote " : "NetMote ").append(n.id()).append('\n');
-        b.append(String.format("grid cell  col %d, row %d%n", n.gridCol(), n.gridRow()));
-        b.append("state      ").append(n.stale() ? "stale (silent)" : "ok").append('\n');
-        b.append("last heard ").append(Format.ago(n.lastHeardMicros(), now)).append('\n');
-        b.append("interval   ").append(n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "--")
-                .append('\n');
-        b.append("telemetry  ").append(n.telemetryCount()).append(" packets\n");
-        b.append("all        ").append(n.packetCount()).append(" packets\n");
-        Message.Telemetry t = n.telemetry();
-        if (t != null) {
-            b.append("parent     ").append(t.hasParent() ? PacketSummaries.id(t.parent()) : "none").append('\n');
-            b.append("hops       ").append(t.hops()).append('\n');
-            b.append(String.format("RF power   0x%02X (PA_POW)%n", t.rfPower()));
-            b.append(String.format("position   %.1f m E, %.1f m N%n", t.xDm() / 10.0, t.yDm() / 10.0));
-            b.append("flags      ").append(flags(t)).append('\n');
-            b.append("neighbours\n");
-            for (Message.Neighbour nb : t.neighbours()) {
-                b.append(String.format("  %-7s q %3d/255%n", PacketSummaries.id(nb.id()), nb.quality()));
-            }
-        } else {
-            b.append("no telemetry yet (known as a parent or neighbour)\n");
-        }
-        return b.toString();
-    }
-
-    private static String navDetails(NavMoteInfo nav) {
-        StringBuilder b = new StringBuilder("NavMote ").append(PacketSummaries.id(nav.id())).append('\n');
-        b.append(nav.stale() ? "not heard by any NetMote now; last heard by\n" : "heard by\n");
-        for (NavMoteInfo.Sighting s : nav.heardBy()) {
-            b.append(String.format("  %-5d q %3d/255%n", s.netmote(), s.quality()));
-        }
-        return b.toString();
-    }
-
-    static String flags(Message.Telemetry t) {
-        List<String> f = new ArrayList<>();
-        if (t.flag(Message.Telemetry.FLAG_RECEIVING_DUMP)) {
-            f.add("receiving dump");
-        }
-        if (t.flag(Message.Telemetry.FLAG_EXFILTRATING)) {
-            f.add("exfiltrating");
-        }
-        if (t.flag(Message.Telemetry.FLAG_EEPROM_FULL)) {
-            f.add("EEPROM full");
-        }
-        if (t.flag(Message.Telemetry.FLAG_LOW_BATTERY)) {
-            f.add("low battery");
-        }
-        return f.isEmpty() ? "-" : String.join(", ", f);
     }
 
     /** Paints the network; the viewport is kept across snapshots so the operator's zoom stays. */
@@ -254,7 +204,11 @@ public final class NetworkView extends JPanel {
             double best = 14;
             int id = Integer.MIN_VALUE;
             for (var e : layout.nodes().entrySet()) {
-                double d = Point2D.distance(x, y, vp.toScreenX(e.getValue().getX()), vp.toScreenY(e.getValue().getY()));
+                double d = Point2D.distance(
+                        x,
+                        y,
+                        vp.toScreenX(e.getValue().getX()),
+                        vp.toScreenY(e.getValue().getY()));
                 if (d < best) {
                     best = d;
                     id = e.getKey();
@@ -283,13 +237,15 @@ public final class NetworkView extends JPanel {
             g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
             g.setColor(palette.background());
             g.fillRect(0, 0, getWidth(), getHeight());
-            vp = panZoom.fit(() -> {
-                var b = layout.bounds();
-                if (map != null) {
-                    b.add(map.world());
-                }
-                return b;
-            }, 72);
+            vp = panZoom.fit(
+                    () -> {
+                        var b = layout.bounds();
+                        if (map != null) {
+                            b.add(map.world());
+                        }
+                        return b;
+                    },
+                    72);
             if (map != null) {
                 map.paint(g, vp, palette, getWidth(), getHeight());
             } else {
@@ -505,8 +461,10 @@ public final class NetworkView extends JPanel {
 
         /** Screen angles from {@code p} to each of {@code ends} (nulls skipped). */
         private double[] angles(Point2D p, List<Point2D> ends) {
-            return ends.stream().filter(e -> e != null && e.distance(p) > 1)
-                    .mapToDouble(e -> Math.atan2(e.getY() - p.getY(), e.getX() - p.getX())).toArray();
+            return ends.stream()
+                    .filter(e -> e != null && e.distance(p) > 1)
+                    .mapToDouble(e -> Math.atan2(e.getY() - p.getY(), e.getX() - p.getX()))
+                    .toArray();
         }
 
         /** Labels drawn this paint, and the markers they must not cover. */
@@ -519,8 +477,8 @@ public final class NetworkView extends JPanel {
             for (String s : lines) {
                 w = Math.max(w, fm.stringWidth(s));
             }
-            Rectangle2D box = placer.place(p.getX(), p.getY(), r, w + 6, lines.length * fm.getHeight(),
-                    fm.getHeight(), links);
+            Rectangle2D box =
+                    placer.place(p.getX(), p.getY(), r, w + 6, lines.length * fm.getHeight(), fm.getHeight(), links);
             if (box == null) {
                 return false;
             }
@@ -537,8 +495,11 @@ public final class NetworkView extends JPanel {
         /** The counts and what the lines mean, top left; returns its box. */
         private Rectangle2D paintLegend(Graphics2D g) {
             long stale = net.nodes().stream().filter(NodeInfo::stale).count();
-            String s = String.format("%s (%d stale), %s · arrows: parent · amber: neighbour quality",
-                    Plural.of(net.nodes().size(), "node"), stale, Plural.of(net.navMotes().size(), "NavMote"));
+            String s = String.format(
+                    "%s (%d stale), %s · arrows: parent · amber: neighbour quality",
+                    Plural.of(net.nodes().size(), "node"),
+                    stale,
+                    Plural.of(net.navMotes().size(), "NavMote"));
             Font base = g.getFont();
             g.setFont(MapDecorations.text(base));
             FontMetrics fm = g.getFontMetrics();
@@ -559,11 +520,20 @@ public final class NetworkView extends JPanel {
                 Column.text("Grid", n -> n.gridCol() + "," + n.gridRow()),
                 Column.text("Parent", n -> n.parent() >= 0 ? PacketSummaries.id(n.parent()) : "-"),
                 Column.of("Hops", Integer.class, n -> n.hops() >= 0 ? n.hops() : null),
-                Column.text("RF", n -> n.telemetry() != null ? String.format("0x%02X", n.telemetry().rfPower()) : "-"),
-                Column.text("Neighbours", n -> n.telemetry() != null ? n.telemetry().neighbours().stream()
-                        .map(nb -> PacketSummaries.id(nb.id()) + " q" + nb.quality())
-                        .reduce((x, y) -> x + ", " + y).orElse("-") : "-"),
-                Column.text("Flags", n -> n.telemetry() != null ? flags(n.telemetry()) : "-"),
+                Column.text(
+                        "RF",
+                        n -> n.telemetry() != null
+                                ? String.format("0x%02X", n.telemetry().rfPower())
+                                : "-"),
+                Column.text(
+                        "Neighbours",
+                        n -> n.telemetry() != null
+                                ? n.telemetry().neighbours().stream()
+                                        .map(nb -> PacketSummaries.id(nb.id()) + " q" + nb.quality())
+                                        .reduce((x, y) -> x + ", " + y)
+                                        .orElse("-")
+                                : "-"),
+                Column.text("Flags", n -> n.telemetry() != null ? NodeDetails.flags(n.telemetry()) : "-"),
                 Column.text("Last heard", n -> Format.ago(n.lastHeardMicros(), net.nowMicros())),
                 Column.text("Interval", n -> n.intervalMicros() > 0 ? Format.duration(n.intervalMicros() / 1e6) : "-"),
                 Column.of("Telemetry", Integer.class, n -> (int) n.telemetryCount()),

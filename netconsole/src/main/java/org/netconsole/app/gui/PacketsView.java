@@ -7,7 +7,6 @@ import java.awt.Rectangle;
 import java.util.Arrays;
 import java.util.List;
 import java.util.TreeSet;
-import javax.swing.BorderFactory;
 import javax.swing.DefaultComboBoxModel;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
@@ -20,13 +19,13 @@ import javax.swing.JTextField;
 import javax.swing.JToggleButton;
 import javax.swing.event.DocumentEvent;
 import javax.swing.event.DocumentListener;
-import org.netconsole.toolkit.ColumnTableModel;
-import org.netconsole.link.cli.types.Plural;
-import org.netconsole.toolkit.ColumnTableModel.Column;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.PacketRecord;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.session.Format;
+import org.netconsole.link.cli.types.Plural;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.ColumnTableModel;
+import org.netconsole.toolkit.ColumnTableModel.Column;
 
 /**
  * Packets tab: the live packet table (time, dialect, AM type, source, destination, summary) with
@@ -123,9 +122,13 @@ public final class PacketsView extends JPanel {
     /** The counters line: after each snapshot and after each change of the filter (a replay that ended sends none). */
     private void showCounters() {
         ModelSnapshot s = snapshot;
-        counters.setText(String.format("%s · %d shown%s · %s · %s · %.1f pkt/s",
-                Plural.of(s.packets().size(), "packet"), model.count, pause.isSelected() ? " (paused)" : "",
-                Plural.of(s.counters().crcErrors(), "CRC error"), Plural.of(s.counters().malformed(), "malformed packet"),
+        counters.setText(String.format(
+                "%s · %d shown%s · %s · %s · %.1f pkt/s",
+                Plural.of(s.packets().size(), "packet"),
+                model.count,
+                pause.isSelected() ? " (paused)" : "",
+                Plural.of(s.counters().crcErrors(), "CRC error"),
+                Plural.of(s.counters().malformed(), "malformed packet"),
                 s.packetsPerSecond()));
     }
 
@@ -171,10 +174,15 @@ public final class PacketsView extends JPanel {
         PacketModel() {
             super(List.of(
                     Column.text("Time", p -> Format.clock(p.timeMicros())),
-                    Column.text("Dialect", p -> p.packet().dialect() == org.netconsole.core.wire.Dialect.TINYOS1 ? "1.x" : "2.x"),
+                    Column.text(
+                            "Dialect",
+                            p -> p.packet().dialect() == org.netconsole.core.wire.Dialect.TINYOS1 ? "1.x" : "2.x"),
                     Column.text("Type", PacketRecord::typeName),
-                    Column.text("Source", p -> p.packet().hasSrc() ? PacketSummaries.id(p.packet().src())
-                            : p.node() >= 0 ? PacketSummaries.id(p.node()) : "-"),
+                    Column.text(
+                            "Source",
+                            p -> p.packet().hasSrc()
+                                    ? PacketSummaries.id(p.packet().src())
+                                    : p.node() >= 0 ? PacketSummaries.id(p.node()) : "-"),
                     Column.text("Dest", p -> PacketSummaries.id(p.packet().dest())),
                     Column.text("Summary", PacketRecord::summary)));
         }

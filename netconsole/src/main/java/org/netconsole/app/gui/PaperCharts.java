@@ -13,7 +13,6 @@ import java.util.EnumSet;
 import java.util.List;
 import java.util.Set;
 import java.util.function.Predicate;
-import org.netconsole.toolkit.Palette;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.axis.NumberTickUnit;
@@ -29,6 +28,7 @@ import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.toolkit.Palette;
 
 /**
  * The paper's figures as JFreeChart charts, with no Swing: filtered vertical acceleration at the
@@ -41,7 +41,11 @@ import org.netconsole.core.trajectory.Trajectory;
  */
 public final class PaperCharts {
     /** The time plots, top to bottom in this order. */
-    public enum TimePlot { AZ, HEADING, STEP_LENGTH }
+    public enum TimePlot {
+        AZ,
+        HEADING,
+        STEP_LENGTH
+    }
 
     /** The time plots open on this many seconds of walking: a few dozen steps, as in Figs. 9-10. */
     public static final double FIRST_WINDOW_S = 30;
@@ -73,8 +77,7 @@ public final class PaperCharts {
      * @param samples horizontal-field samples (one per step extremum)
      * @param stride  every stride-th sample and heading is plotted (1: all; see {@link #setMaxScatterPoints})
      */
-    public record Circle(double radius, int samples, int stride) {
-    }
+    public record Circle(double radius, int samples, int stride) {}
 
     /** All three time plots stacked, as the Plots tab shows them. */
     public PaperCharts() {
@@ -104,7 +107,8 @@ public final class PaperCharts {
             timePlots.add(stepPlot, 2);
         }
         timeChart = new JFreeChart(null, JFreeChart.DEFAULT_TITLE_FONT, timePlots, true);
-        fieldPlot = new XYPlot(field, new NumberAxis("Hx (µT)"), new NumberAxis("Hy (µT)"), new XYLineAndShapeRenderer());
+        fieldPlot =
+                new XYPlot(field, new NumberAxis("Hx (µT)"), new NumberAxis("Hy (µT)"), new XYLineAndShapeRenderer());
         fieldPlot.setOrientation(PlotOrientation.VERTICAL);
         fieldPlot.setSeriesRenderingOrder(org.jfree.chart.plot.SeriesRenderingOrder.FORWARD);
         fieldChart = new JFreeChart("Hx-Hy before / after calibration", JFreeChart.DEFAULT_TITLE_FONT, fieldPlot, true);
@@ -456,7 +460,14 @@ public final class PaperCharts {
         Shape up = triangle(true);
         Shape down = triangle(false);
         Shape cross = cross();
-        style(azPlot, az, "all extrema", Palette.alpha(palette.textDim(), 0.5), null, new BasicStroke(0.6f), extremaLine);
+        style(
+                azPlot,
+                az,
+                "all extrema",
+                Palette.alpha(palette.textDim(), 0.5),
+                null,
+                new BasicStroke(0.6f),
+                extremaLine);
         style(azPlot, az, "accepted maxima", palette.maxima(), up, null, false);
         style(azPlot, az, "accepted minima", palette.minima(), down, null, false);
         style(azPlot, az, "rejected", palette.rejected(), cross, null, false);
@@ -470,8 +481,8 @@ public final class PaperCharts {
         style(fieldPlot, field, "fitted circle", palette.maxima(), null, new BasicStroke(1.5f), true);
     }
 
-    private static void style(XYPlot plot, DefaultXYDataset d, String key, Color c, Shape shape,
-                              java.awt.Stroke stroke, boolean line) {
+    private static void style(
+            XYPlot plot, DefaultXYDataset d, String key, Color c, Shape shape, java.awt.Stroke stroke, boolean line) {
         int i = d.indexOf(key);
         if (i < 0) {
             return;

@@ -8,17 +8,17 @@ import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import org.netconsole.toolkit.Palette;
 import org.jfree.chart.ChartMouseEvent;
 import org.jfree.chart.ChartMouseListener;
 import org.jfree.chart.ChartPanel;
 import org.jfree.chart.JFreeChart;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.ui.RectangleEdge;
+import org.netconsole.app.session.SessionAnalysis;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
-import org.netconsole.app.session.SessionAnalysis;
+import org.netconsole.toolkit.Palette;
 
 /**
  * Plots tab, in the paper's vocabulary: filtered vertical acceleration with accepted and rejected
@@ -36,10 +36,11 @@ public final class PlotsView extends JPanel {
     private final PaperCharts charts = new PaperCharts();
     private final ChartPanel timePanel;
     private final ChartPanel fieldPanel;
-    private static final String HINT = "click: time cursor · drag right: zoom in · drag left: whole session · wheel: zoom";
+    private static final String HINT =
+            "click: time cursor · drag right: zoom in · drag left: whole session · wheel: zoom";
     private final JLabel readout = new JLabel(HINT);
     private final JLabel fieldNote = new JLabel(" ");
-    private DoubleConsumer cursorListener = t -> { };
+    private DoubleConsumer cursorListener = t -> {};
     private SessionAnalysis analysis;
     /** Times of all extrema (s, ascending), to count how many the visible window holds. */
     private double[] extremaTimes = new double[0];
@@ -174,7 +175,8 @@ public final class PlotsView extends JPanel {
         boolean sameSession = analysis != null && a != null && analysis.key().equals(a.key());
         boolean keepZoom = sameSession && (firstWindow == null || !firstWindow.equals(visibleTime()));
         analysis = a;
-        extremaTimes = a == null ? charts.setExtrema(null, null, 1)
+        extremaTimes = a == null
+                ? charts.setExtrema(null, null, 1)
                 : charts.setExtrema(a.candidates(), a::isAccepted, a.sampleRateHz());
         if (a == null) {
             return;
@@ -194,7 +196,8 @@ public final class PlotsView extends JPanel {
         if (analysis == null || extremaTimes.length == 0) {
             return;
         }
-        firstWindow = PaperCharts.firstWindow(extremaTimes, analysis.prepared().calibrationSpanS().map(s -> s[1]));
+        firstWindow = PaperCharts.firstWindow(
+                extremaTimes, analysis.prepared().calibrationSpanS().map(s -> s[1]));
         charts.timePlots().getDomainAxis().setRange(firstWindow);
     }
 
@@ -229,7 +232,8 @@ public final class PlotsView extends JPanel {
 
     /** True when the visible window is sparse enough for the thin line through all extrema. */
     boolean extremaLineVisible() {
-        return PaperCharts.extremaLineVisible(extremaTimes, visibleTime(), Math.max(100, timePanel.getWidth() - 80)); // minus the range axis
+        return PaperCharts.extremaLineVisible(
+                extremaTimes, visibleTime(), Math.max(100, timePanel.getWidth() - 80)); // minus the range axis
     }
 
     /** The knob-dependent plots: heading, step length, calibrated field. */
@@ -238,10 +242,12 @@ public final class PlotsView extends JPanel {
             charts.setTrajectory(null, stops, null, cal);
             return;
         }
-        PaperCharts.Circle c = charts.setTrajectory(t, stops, analysis.prepared().horizontalField(), cal);
-        fieldNote.setText(String.format("<html>%s<br>offsets Xoff %.2f µT, Yoff %.2f µT<br>"
-                + "circle radius %.1f µT (median of %d samples)</html>", analysis.calibrationNote(),
-                cal.xoff(), cal.yoff(), c.radius(), c.samples()));
+        PaperCharts.Circle c =
+                charts.setTrajectory(t, stops, analysis.prepared().horizontalField(), cal);
+        fieldNote.setText(String.format(
+                "<html>%s<br>offsets Xoff %.2f µT, Yoff %.2f µT<br>"
+                        + "circle radius %.1f µT (median of %d samples)</html>",
+                analysis.calibrationNote(), cal.xoff(), cal.yoff(), c.radius(), c.samples()));
         charts.setExtremaLineVisible(extremaLineVisible());
     }
 
@@ -251,12 +257,10 @@ public final class PlotsView extends JPanel {
      */
     private static final class PlotsLayout implements java.awt.LayoutManager {
         @Override
-        public void addLayoutComponent(String name, java.awt.Component c) {
-        }
+        public void addLayoutComponent(String name, java.awt.Component c) {}
 
         @Override
-        public void removeLayoutComponent(java.awt.Component c) {
-        }
+        public void removeLayoutComponent(java.awt.Component c) {}
 
         @Override
         public java.awt.Dimension preferredLayoutSize(java.awt.Container parent) {

@@ -4,12 +4,12 @@ import java.awt.Dimension;
 import java.util.function.Supplier;
 import javax.swing.ButtonGroup;
 import javax.swing.JLabel;
+import javax.swing.JPanel;
 import javax.swing.JSlider;
 import javax.swing.JToggleButton;
-import javax.swing.JPanel;
 import javax.swing.Timer;
-import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.app.session.Format;
+import org.netconsole.link.replay.ReplaySource;
 
 /**
  * The replay's toolbar controls: Pause (a toggle action), 1x / 10x / Full (toggle actions, one
@@ -32,38 +32,43 @@ final class ReplayControls {
     ReplayControls(Supplier<ReplaySource> replay) {
         this.replay = replay;
         pause = UiAction.toggle("Pause", p -> {
-            ReplaySource r = replay.get();
-            if (r != null) {
-                r.setPaused(p);
-            }
-        }).tip("Pause / resume the replay");
+                    ReplaySource r = replay.get();
+                    if (r != null) {
+                        r.setPaused(p);
+                    }
+                })
+                .tip("Pause / resume the replay");
         for (int i = 0; i < SPEEDS.length; i++) {
             double s = SPEEDS[i];
             int me = i;
             speed[i] = UiAction.toggle(SPEED_LABELS[i], on -> {
-                for (int j = 0; j < speed.length; j++) {
-                    speed[j].setSelected(j == me); // one speed at a time, also when clicked twice
-                }
-                ReplaySource r = replay.get();
-                if (r != null) {
-                    r.setSpeed(s);
-                }
-            }).tip("Replay at " + (s == ReplaySource.FULL_SPEED ? "full speed" : SPEED_LABELS[i] + " the recorded pace"));
+                        for (int j = 0; j < speed.length; j++) {
+                            speed[j].setSelected(j == me); // one speed at a time, also when clicked twice
+                        }
+                        ReplaySource r = replay.get();
+                        if (r != null) {
+                            r.setSpeed(s);
+                        }
+                    })
+                    .tip("Replay at "
+                            + (s == ReplaySource.FULL_SPEED ? "full speed" : SPEED_LABELS[i] + " the recorded pace"));
         }
         speed[0].setSelected(true);
         seek.setName("seek");
         seek.setPreferredSize(new Dimension(200, seek.getPreferredSize().height));
         seek.setToolTipText("Seek in the replay");
-        seek.addChangeListener(e -> { // EDT
-            ReplaySource r = replay.get();
-            if (r != null && !seeking && !seek.getValueIsAdjusting()) {
-                r.seek(r.startMicros() + (r.endMicros() - r.startMicros()) * seek.getValue() / 1000);
-            }
-        });
+        seek.addChangeListener(
+                e -> { // EDT
+                    ReplaySource r = replay.get();
+                    if (r != null && !seeking && !seek.getValueIsAdjusting()) {
+                        r.seek(r.startMicros() + (r.endMicros() - r.startMicros()) * seek.getValue() / 1000);
+                    }
+                });
         position.setName("position");
         // as wide as the longest text it shows, so the toolbar does not jump while it counts
-        position.setPreferredSize(new Dimension(position.getFontMetrics(position.getFont())
-                .stringWidth("00:00:00 / 00:00:00 end") + 8, position.getPreferredSize().height));
+        position.setPreferredSize(new Dimension(
+                position.getFontMetrics(position.getFont()).stringWidth("00:00:00 / 00:00:00 end") + 8,
+                position.getPreferredSize().height));
         timer = new Timer(200, e -> update());
         timer.start();
     }
@@ -73,8 +78,8 @@ final class ReplayControls {
         group.add(SourcePresenter.toolButton(UiAction.named(new JToggleButton(pause), "pause")));
         ButtonGroup g = new ButtonGroup();
         for (int i = 0; i < speed.length; i++) {
-            JToggleButton b = SourcePresenter.toolButton(UiAction.named(new JToggleButton(speed[i]), "speed"
-                    + SPEED_LABELS[i]));
+            JToggleButton b =
+                    SourcePresenter.toolButton(UiAction.named(new JToggleButton(speed[i]), "speed" + SPEED_LABELS[i]));
             g.add(b);
             group.add(b);
         }
@@ -121,8 +126,9 @@ final class ReplayControls {
             }
             position.setText(Format.clockDuration((r.positionMicros() - r.startMicros()) / 1e6) + " / "
                     + Format.clockDuration(span / 1e6) + (r.atEnd() ? " end" : ""));
-            position.setToolTipText("replay position / length: " + Format.duration((r.positionMicros()
-                    - r.startMicros()) / 1e6) + " of " + Format.duration(span / 1e6));
+            position.setToolTipText(
+                    "replay position / length: " + Format.duration((r.positionMicros() - r.startMicros()) / 1e6)
+                            + " of " + Format.duration(span / 1e6));
         } else {
             position.setText("--");
         }

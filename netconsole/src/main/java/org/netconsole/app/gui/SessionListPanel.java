@@ -1,6 +1,5 @@
 package org.netconsole.app.gui;
 
-import org.netconsole.toolkit.Palette;
 import com.formdev.flatlaf.util.UIScale;
 import java.awt.Component;
 import java.awt.Dimension;
@@ -23,10 +22,11 @@ import javax.swing.UIManager;
 import javax.swing.border.Border;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.NodeInfo;
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.app.model.SessionSummary;
 import org.netconsole.app.session.Format;
 import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.link.dump.PacketSummaries;
+import org.netconsole.toolkit.Palette;
 
 /**
  * The left panel: what exists. NavMote sessions with the share of their lines received, and the
@@ -50,7 +50,8 @@ final class SessionListPanel extends JPanel {
         sessions.setName("sessions");
         sessions.setSelectionMode(ListSelectionModel.SINGLE_SELECTION);
         sessions.setCellRenderer(new RowRenderer<SessionSummary>(new int[] {0, 0, 0}, (ss, cols, row) -> {
-            cols[0].setText(PacketSummaries.id(ss.key().navmote()) + " s" + ss.key().session() + "  ");
+            cols[0].setText(
+                    PacketSummaries.id(ss.key().navmote()) + " s" + ss.key().session() + "  ");
             cols[1].setText(Format.percent(ss.completeness()));
             cols[1].setFont(cols[1].getFont().deriveFont(Font.BOLD));
             cols[2].setText(ss.exfiltrating() ? "  \u25BC" : "");
@@ -167,22 +168,25 @@ final class SessionListPanel extends JPanel {
             cols = new JLabel[widths.length];
             for (int i = 0; i < widths.length; i++) {
                 int w = widths[i];
-                cols[i] = w == 0 ? new JLabel() : new JLabel() {
-                    @Override
-                    public Dimension getPreferredSize() {
-                        return new Dimension(UIScale.scale(w), super.getPreferredSize().height);
-                    }
-                };
+                cols[i] = w == 0
+                        ? new JLabel()
+                        : new JLabel() {
+                            @Override
+                            public Dimension getPreferredSize() {
+                                return new Dimension(UIScale.scale(w), super.getPreferredSize().height);
+                            }
+                        };
                 add(cols[i]);
             }
         }
 
         @Override
-        public Component getListCellRendererComponent(JList<? extends T> list, T value, int index, boolean sel,
-                                                      boolean focus) {
+        public Component getListCellRendererComponent(
+                JList<? extends T> list, T value, int index, boolean sel, boolean focus) {
             selected = sel;
             setBackground(sel ? list.getSelectionBackground() : list.getBackground());
-            Border b = UIManager.getBorder(sel && focus ? "List.focusSelectedCellHighlightBorder" : "List.cellNoFocusBorder");
+            Border b = UIManager.getBorder(
+                    sel && focus ? "List.focusSelectedCellHighlightBorder" : "List.cellNoFocusBorder");
             setBorder(b != null ? b : BorderFactory.createEmptyBorder(1, 6, 1, 6));
             for (JLabel c : cols) {
                 c.setFont(list.getFont());

@@ -17,11 +17,11 @@ import org.netconsole.app.session.SessionCommand;
 import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.SessionIdentity;
 import org.netconsole.app.session.Settings;
-import org.netconsole.link.cli.types.Plural;
 import org.netconsole.core.dr.Plausibility;
-import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.link.cli.types.Plural;
 import org.netconsole.maps.matching.ControlPoint;
 
 /**
@@ -54,6 +54,7 @@ final class SessionPresenter {
     private SessionKey requestedKey;
     /** Counts the model's fresh starts; an analysis belongs to the epoch it was made in. */
     private int epoch;
+
     private int analysisEpoch;
     private long requestedLines = -1;
     private long lastReconstructNanos;
@@ -66,14 +67,22 @@ final class SessionPresenter {
     private SessionIdentity savedUnder;
     /** While the restore is applied: an edit, but not one to save again (its date stays). */
     private boolean restoring;
+
     private Plausibility.Finding fitFinding;
     private Knobs fitKnobs;
     private java.util.Set<String> warned = new java.util.HashSet<>();
     /** The mean step of fewer steps says little (a calibration walk still arriving). */
     private static final int MIN_STEPS_FOR_STRIDE = 20;
 
-    SessionPresenter(SessionDocument doc, Settings settings, DataView data, TrajectoryView trajectory, PlotsView plots,
-                     KnobPanel knobs, StatusBar status, BooleanSupplier plotsShown) {
+    SessionPresenter(
+            SessionDocument doc,
+            Settings settings,
+            DataView data,
+            TrajectoryView trajectory,
+            PlotsView plots,
+            KnobPanel knobs,
+            StatusBar status,
+            BooleanSupplier plotsShown) {
         this.doc = doc;
         this.settings = settings;
         this.data = data;
@@ -185,8 +194,12 @@ final class SessionPresenter {
         SwingWorker<SessionAnalysis, Void> w = new SwingWorker<>() {
             @Override
             protected SessionAnalysis doInBackground() {
-                return SessionAnalysis.prepare(() -> log.stream().map(PacketRecord::message).iterator(), key,
-                        DetectorSettings.DEFAULTS, this::setProgress, this::isCancelled);
+                return SessionAnalysis.prepare(
+                        () -> log.stream().map(PacketRecord::message).iterator(),
+                        key,
+                        DetectorSettings.DEFAULTS,
+                        this::setProgress,
+                        this::isCancelled);
             }
 
             @Override
@@ -230,9 +243,12 @@ final class SessionPresenter {
         }
         var steps = a.prepared().steps();
         int implausible = a.prepared().implausibleLines().size();
-        data.setHint(String.format("%s: %s from %s (%d rejected)%s; %s",
-                Format.session(a.key()), Plural.of(steps.count(), "step"),
-                Plural.of(steps.candidates(), "candidate extremum", "candidate extrema"), steps.rejectedTotal(),
+        data.setHint(String.format(
+                "%s: %s from %s (%d rejected)%s; %s",
+                Format.session(a.key()),
+                Plural.of(steps.count(), "step"),
+                Plural.of(steps.candidates(), "candidate extremum", "candidate extrema"),
+                steps.rejectedTotal(),
                 implausible == 0 ? "" : ", " + Plural.of(implausible, "implausible line") + " taken as lost",
                 a.calibrationNote()));
         plots.setAnalysis(a);
@@ -257,8 +273,10 @@ final class SessionPresenter {
             } finally {
                 restoring = false;
             }
-            status.info(String.format("%s: knobs restored from %s (%s); the right panel's Use computed values "
-                    + "(or Undo) gives the computed ones back", Format.session(a.key()), when(restored), what(restored)));
+            status.info(String.format(
+                    "%s: knobs restored from %s (%s); the right panel's Use computed values "
+                            + "(or Undo) gives the computed ones back",
+                    Format.session(a.key()), when(restored), what(restored)));
         }
     }
 
@@ -283,7 +301,8 @@ final class SessionPresenter {
     /** "13 Dec 2026 14:05". */
     private static String when(SessionIdentity.Saved s) {
         return java.time.format.DateTimeFormatter.ofPattern("d MMM yyyy HH:mm", java.util.Locale.ENGLISH)
-                .withZone(java.time.ZoneId.systemDefault()).format(s.savedAt());
+                .withZone(java.time.ZoneId.systemDefault())
+                .format(s.savedAt());
     }
 
     /** "K 0.5438, rotation 1.20°, loop closed". */
@@ -305,22 +324,30 @@ final class SessionPresenter {
             return;
         }
         if (restored != null && !k.equals(doc.defaults())) {
-            knobs.setRestored("Knobs restored from " + when(restored) + ": " + what(restored),
+            knobs.setRestored(
+                    "Knobs restored from " + when(restored) + ": " + what(restored),
                     "<html>Saved for this capture: " + a.identity().describe() + "</html>",
                     () -> doc.editKnobs("computed values", doc.defaults(), false));
         } else {
             knobs.setRestored(null, null, null);
         }
         Knobs d = doc.defaults();
-        String offsets = k.xOff() == d.xOff() && k.yOff() == d.yOff() ? ""
-                : String.format(java.util.Locale.ROOT, "\noffsets set by hand: Xoff %.2f, Yoff %.2f µT (computed %.2f, %.2f)",
-                        k.xOff(), k.yOff(), d.xOff(), d.yOff());
+        String offsets = k.xOff() == d.xOff() && k.yOff() == d.yOff()
+                ? ""
+                : String.format(
+                        java.util.Locale.ROOT,
+                        "\noffsets set by hand: Xoff %.2f, Yoff %.2f µT (computed %.2f, %.2f)",
+                        k.xOff(),
+                        k.yOff(),
+                        d.xOff(),
+                        d.yOff());
         knobs.setNote(a.calibrationNote() + offsets);
     }
 
     /** Called by Fit: the fit's own guard rail (K moved more than 20 %, the rotation more than 30°). */
     void fitted(Knobs before, Knobs after) {
-        fitFinding = Plausibility.fit(before.k(), after.k(), before.rotationDeg(), after.rotationDeg()).orElse(null);
+        fitFinding = Plausibility.fit(before.k(), after.k(), before.rotationDeg(), after.rotationDeg())
+                .orElse(null);
         fitKnobs = after;
         checkPlausibility(doc.knobs(), null);
     }
@@ -339,7 +366,8 @@ final class SessionPresenter {
         Plausibility.k(k.k()).ifPresent(f -> found.add(f.message()));
         Trajectory t = w != null ? w.open() : a.compute(k);
         if (t.count() >= MIN_STEPS_FOR_STRIDE) {
-            Plausibility.meanStepLength(t.distanceM() / t.count()).ifPresent(f -> found.add("the walk has " + f.message()));
+            Plausibility.meanStepLength(t.distanceM() / t.count())
+                    .ifPresent(f -> found.add("the walk has " + f.message()));
         }
         if (fitFinding != null && k.equals(fitKnobs)) {
             found.add(fitFinding.message());
@@ -372,8 +400,11 @@ final class SessionPresenter {
                 trajectory.setControlPoints(d.controlPoints());
                 int n = d.controlPoints().size();
                 if (c.aspect() == SessionDocument.Aspect.CONTROL_POINTS && !c.adjusting()) {
-                    status.setMessage(n == 0 ? "no control points"
-                            : Plural.of(n, "control point") + "; press Fit (right panel) to match the walk to them");
+                    status.setMessage(
+                            n == 0
+                                    ? "no control points"
+                                    : Plural.of(n, "control point")
+                                            + "; press Fit (right panel) to match the walk to them");
                     checkPlausibility(d.knobs(), null);
                 }
             }
@@ -391,10 +422,14 @@ final class SessionPresenter {
         SessionAnalysis.Walk w = recompute(k, adjusting, false);
         if (toggled) {
             // also after undo / redo: say what the walk on screen now is
-            status.setMessage(w.closure() != null
-                    ? String.format("loop closed: %.2f m misclosure removed (%.2f %% of %s walked)",
-                            w.closure().misclosureM(), w.closure().misclosurePct(), Format.metres(w.closure().spanM()))
-                    : "loop open: the walk as dead reckoning gives it");
+            status.setMessage(
+                    w.closure() != null
+                            ? String.format(
+                                    "loop closed: %.2f m misclosure removed (%.2f %% of %s walked)",
+                                    w.closure().misclosureM(),
+                                    w.closure().misclosurePct(),
+                                    Format.metres(w.closure().spanM()))
+                            : "loop open: the walk as dead reckoning gives it");
         }
         if (!adjusting) {
             showNotes(k);
@@ -426,11 +461,18 @@ final class SessionPresenter {
     private SessionAnalysis.Walk recompute(Knobs k, boolean adjusting, boolean newSession) {
         SessionAnalysis.Walk w = analysis.walk(k);
         var c = w.closure();
-        trajectory.setLoopMark(c == null ? null
-                : new TrajectoryPainter.LoopMark(c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
+        trajectory.setLoopMark(
+                c == null
+                        ? null
+                        : new TrajectoryPainter.LoopMark(
+                                c.openEnd().east(), c.openEnd().north(), c.misclosureM()));
         String method = analysis.params(k).calibration().method();
-        trajectory.setTrajectory(w.shown(), analysis.prepared().table().stops(),
-                method.equals("none") ? "compass uncalibrated" : "compass " + method, newSession, adjusting);
+        trajectory.setTrajectory(
+                w.shown(),
+                analysis.prepared().table().stops(),
+                method.equals("none") ? "compass uncalibrated" : "compass " + method,
+                newSession,
+                adjusting);
         shownClosed = k.loopClosed();
         for (WalkListener l : walkListeners) {
             l.walkShown(w);
@@ -448,7 +490,9 @@ final class SessionPresenter {
     /** The Plots tab came into view, or the knobs changed while it is shown. */
     void updatePlots() {
         if (analysis != null && plotsDirty) {
-            plots.setTrajectory(analysis.compute(doc.knobs()), analysis.prepared().table().stops(),
+            plots.setTrajectory(
+                    analysis.compute(doc.knobs()),
+                    analysis.prepared().table().stops(),
                     analysis.calibration(doc.knobs()));
             plotsDirty = false;
         }
@@ -460,8 +504,11 @@ final class SessionPresenter {
      */
     private void maybeFollow(ModelSnapshot s) {
         SessionKey key = selected;
-        if (key == null || !(trajectory.followLive() || analysis == null || !analysis.key().equals(key)
-                || analysisEpoch != epoch)) {
+        if (key == null
+                || !(trajectory.followLive()
+                        || analysis == null
+                        || !analysis.key().equals(key)
+                        || analysisEpoch != epoch)) {
             return;
         }
         SessionSummary ss = s.session(key);

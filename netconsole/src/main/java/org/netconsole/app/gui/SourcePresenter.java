@@ -19,18 +19,18 @@ import javax.swing.JPanel;
 import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.link.source.SerialPorts;
-import org.netconsole.link.source.SourceSpec;
-import org.netconsole.link.source.Sources;
+import org.netconsole.app.Demo;
 import org.netconsole.app.model.DialectChoice;
 import org.netconsole.app.model.ModelSnapshot;
-import org.netconsole.app.Demo;
-import org.netconsole.link.replay.Replays;
-import org.netconsole.link.replay.Timeline;
 import org.netconsole.app.session.Settings;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
+import org.netconsole.link.replay.Replays;
+import org.netconsole.link.replay.Timeline;
+import org.netconsole.link.source.SerialPorts;
+import org.netconsole.link.source.SourceSpec;
+import org.netconsole.link.source.Sources;
+import org.netconsole.toolkit.Palette;
 
 /**
  * Source and replay control: the toolbar's source field, port picker, baud, dialect, Connect,
@@ -42,7 +42,11 @@ import org.netconsole.core.source.SourceStatus;
  */
 final class SourcePresenter {
     /** What the Connect action would do now. */
-    private enum Pending { NONE, CONNECTING, DISCONNECTING }
+    private enum Pending {
+        NONE,
+        CONNECTING,
+        DISCONNECTING
+    }
 
     final UiAction connect;
     final UiAction share;
@@ -77,8 +81,15 @@ final class SourcePresenter {
      * @param initialSource the source given on the command line, or null
      * @param demoOpened    run on the EDT once the demo replays (to load its map)
      */
-    SourcePresenter(AppController controller, Settings settings, StatusBar status, TaskStrip tasks, Component parent,
-                    Supplier<Palette> palette, String initialSource, Runnable demoOpened) {
+    SourcePresenter(
+            AppController controller,
+            Settings settings,
+            StatusBar status,
+            TaskStrip tasks,
+            Component parent,
+            Supplier<Palette> palette,
+            String initialSource,
+            Runnable demoOpened) {
         this.controller = controller;
         this.settings = settings;
         this.status = status;
@@ -91,7 +102,8 @@ final class SourcePresenter {
                 .tip("Connect to the source (a port, a SerialForwarder or a file), or disconnect");
         share = UiAction.toggle("Share", this::share)
                 .tip("Share this connection with SerialForwarder clients (read-only, this machine only)");
-        openCapture = UiAction.of("Open capture...", this::chooseCapture).ctrl(java.awt.event.KeyEvent.VK_O)
+        openCapture = UiAction.of("Open capture...", this::chooseCapture)
+                .ctrl(java.awt.event.KeyEvent.VK_O)
                 .tip("Replay a raw capture or a JSON Lines dump");
         openDemo = UiAction.of("Open the demo field test", this::openDemo);
         recordingFolder = UiAction.of("Recording folder...", this::chooseRecordingFolder);
@@ -109,23 +121,27 @@ final class SourcePresenter {
         ports.setToolTipText("Serial ports with their descriptions; pick one to use it");
         ports.setRenderer(MainWindow.cells((JLabel c, Object v, boolean sel) ->
                 c.setText(v instanceof SerialPorts.PortInfo p ? p.label() : "no serial port")));
-        ports.addActionListener(e -> { // EDT
-            if (!syncing && ports.getSelectedItem() instanceof SerialPorts.PortInfo p) {
-                source.setSelectedItem("serial@" + p.path() + ":" + baudValue());
-            }
-        });
+        ports.addActionListener(
+                e -> { // EDT
+                    if (!syncing && ports.getSelectedItem() instanceof SerialPorts.PortInfo p) {
+                        source.setSelectedItem("serial@" + p.path() + ":" + baudValue());
+                    }
+                });
         baud.setEditable(true);
         baud.setName("baud");
         baud.setSelectedItem(Integer.toString(settings.baud()));
         baud.setPrototypeDisplayValue("115200");
-        baud.addActionListener(e -> { // EDT
-            Object s = source.getSelectedItem();
-            if (s instanceof String str && str.startsWith("serial@")) {
-                int colon = str.lastIndexOf(':');
-                String port = colon > "serial@".length() ? str.substring("serial@".length(), colon) : str.substring(7);
-                source.setSelectedItem("serial@" + port + ":" + baudValue());
-            }
-        });
+        baud.addActionListener(
+                e -> { // EDT
+                    Object s = source.getSelectedItem();
+                    if (s instanceof String str && str.startsWith("serial@")) {
+                        int colon = str.lastIndexOf(':');
+                        String port = colon > "serial@".length()
+                                ? str.substring("serial@".length(), colon)
+                                : str.substring(7);
+                        source.setSelectedItem("serial@" + port + ":" + baudValue());
+                    }
+                });
         dialect.setName("dialect");
         dialect.setToolTipText("Framing: auto accepts TinyOS 1.x and 2.x frame by frame");
         dialect.addActionListener(e -> controller.setDialect((DialectChoice) dialect.getSelectedItem())); // EDT
@@ -143,9 +159,11 @@ final class SourcePresenter {
         bar.setLayout(new WrapLayout(FlowLayout.LEFT, 6, 1));
         JLabel baudLabel = new JLabel("Baud");
         baudLabel.setLabelFor(baud);
-        bar.add(group(new JLabel("Source"), source, ports, toolButton(new JButton(refreshPorts)), baudLabel, baud,
-                dialect));
-        bar.add(group(toolButton(UiAction.named(new JButton(connect), "connect")), link,
+        bar.add(group(
+                new JLabel("Source"), source, ports, toolButton(new JButton(refreshPorts)), baudLabel, baud, dialect));
+        bar.add(group(
+                toolButton(UiAction.named(new JButton(connect), "connect")),
+                link,
                 toolButton(UiAction.named(new JToggleButton(share), "share"))));
         JPanel replayGroup = group(toolButton(UiAction.named(new JButton(openCapture), "openCapture")));
         replay.addTo(replayGroup);
@@ -215,7 +233,7 @@ final class SourcePresenter {
     private void connectOrDisconnect() {
         switch (pending) {
             case CONNECTING -> connecting.cancelTask();
-            case DISCONNECTING -> { }
+            case DISCONNECTING -> {}
             default -> {
                 if (controller.sourceInfo().live()) {
                     disconnect();
@@ -249,9 +267,10 @@ final class SourcePresenter {
         pending = Pending.CONNECTING;
         status.info("connecting to " + s.describe() + "...");
         connecting = new BackgroundTask<ByteSource>("Connecting to " + s.describe(), p -> {
-            controller.connect(s);
-            return s;
-        }).interruptible(false)
+                    controller.connect(s);
+                    return s;
+                })
+                .interruptible(false)
                 .onSuccess(x -> {
                     pending = Pending.NONE;
                     settings.setLastSource(spec.text());
@@ -279,12 +298,17 @@ final class SourcePresenter {
         pending = Pending.DISCONNECTING;
         updateControls();
         new BackgroundTask<Void>("Disconnecting", p -> {
-            controller.stop();
-            return null;
-        }).interruptible(false).cancellable(false)
-                .onSuccess(x -> status.info("disconnected from " + controller.sourceInfo().description()
-                        + (controller.sourceInfo().recordingFolder() != null
-                        ? "; recording closed: " + controller.sourceInfo().recordingFolder() : "")))
+                    controller.stop();
+                    return null;
+                })
+                .interruptible(false)
+                .cancellable(false)
+                .onSuccess(x -> status.info(
+                        "disconnected from " + controller.sourceInfo().description()
+                                + (controller.sourceInfo().recordingFolder() != null
+                                        ? "; recording closed: "
+                                                + controller.sourceInfo().recordingFolder()
+                                        : "")))
                 .onFailure(e -> status.error("disconnect: " + e.getMessage()))
                 .addDone(() -> {
                     pending = Pending.NONE;
@@ -295,8 +319,9 @@ final class SourcePresenter {
 
     private void share(boolean on) {
         share.setEnabled(false);
-        new BackgroundTask<String>(on ? "Sharing the link" : "Ending the share", p -> controller.share(on,
-                m -> SwingUtilities.invokeLater(() -> status.info("share: " + m))))
+        new BackgroundTask<String>(
+                        on ? "Sharing the link" : "Ending the share",
+                        p -> controller.share(on, m -> SwingUtilities.invokeLater(() -> status.info("share: " + m))))
                 .interruptible(false)
                 .onSuccess(status::info)
                 .onFailure(e -> status.error("cannot share: " + e.getMessage()))
@@ -305,7 +330,8 @@ final class SourcePresenter {
     }
 
     private void chooseCapture() {
-        Path last = settings.lastSource().startsWith("file:") ? Path.of(settings.lastSource().substring(5)).getParent()
+        Path last = settings.lastSource().startsWith("file:")
+                ? Path.of(settings.lastSource().substring(5)).getParent()
                 : null;
         JFileChooser fc = new JFileChooser(last == null ? null : last.toFile());
         fc.setDialogTitle("Open a capture or JSON Lines dump");
@@ -344,7 +370,7 @@ final class SourcePresenter {
         int b = baudValue();
         status.setMessage("reading " + file.getFileName() + "...");
         new BackgroundTask<Timeline>("Reading " + file.getFileName(), p -> Replays.open(file, b))
-                .onSuccess(t -> replay(t, "file:" + file, () -> { }))
+                .onSuccess(t -> replay(t, "file:" + file, () -> {}))
                 .onFailure(e -> status.error("cannot open: " + e.getMessage()))
                 .onCancel(() -> status.setMessage("reading " + file.getFileName() + " cancelled"))
                 .start(tasks);
@@ -370,9 +396,11 @@ final class SourcePresenter {
     void replay(Timeline timeline, String sourceText, Runnable then) {
         double speed = replay.selectedSpeed();
         new BackgroundTask<Void>("Starting the replay", p -> {
-            controller.replay(timeline, speed);
-            return null;
-        }).interruptible(false).cancellable(false)
+                    controller.replay(timeline, speed);
+                    return null;
+                })
+                .interruptible(false)
+                .cancellable(false)
                 .onSuccess(x -> {
                     replay.started();
                     if (sourceText != null) {
@@ -390,11 +418,12 @@ final class SourcePresenter {
     /** The Connect action's name, Share and the replay controls after a change of source. */
     void updateControls() {
         AppController.SourceInfo info = controller.sourceInfo();
-        connect.setName(switch (pending) {
-            case CONNECTING -> "Cancel";
-            case DISCONNECTING -> "Disconnecting...";
-            default -> info.live() ? "Disconnect" : "Connect";
-        });
+        connect.setName(
+                switch (pending) {
+                    case CONNECTING -> "Cancel";
+                    case DISCONNECTING -> "Disconnecting...";
+                    default -> info.live() ? "Disconnect" : "Connect";
+                });
         connect.setEnabled(pending != Pending.DISCONNECTING);
         share.setEnabled(info.live() && pending == Pending.NONE);
         share.setSelected(controller.sharing());
@@ -474,10 +503,12 @@ final class SourcePresenter {
         if (connecting != null) {
             connecting.cancelTask();
         }
-        CompletableFuture<Void> done = CompletableFuture.runAsync(() -> {
-            controller.close();
-            then.run();
-        }, linkThread);
+        CompletableFuture<Void> done = CompletableFuture.runAsync(
+                () -> {
+                    controller.close();
+                    then.run();
+                },
+                linkThread);
         linkThread.shutdown();
         return done;
     }

@@ -33,7 +33,9 @@ public final class StatusBar extends JPanel {
     static final int MIN_MESSAGE_PX = 360;
     /** The recording folder is shortened to this before the message gives anything up. */
     static final int MIN_RECORDING_PX = 110;
-    private static final DateTimeFormatter TIME = DateTimeFormatter.ofPattern("HH:mm:ss").withZone(ZoneId.systemDefault());
+
+    private static final DateTimeFormatter TIME =
+            DateTimeFormatter.ofPattern("HH:mm:ss").withZone(ZoneId.systemDefault());
 
     private final EventLog log;
     private final JLabel recording = label("recording");
@@ -43,7 +45,7 @@ public final class StatusBar extends JPanel {
     private final JLabel lines = label("lines");
     private final JLabel message = label("message");
     private final RecorderBadge recorder = new RecorderBadge();
-    private Runnable openLog = () -> { };
+    private Runnable openLog = () -> {};
     private EventLog.Level level = EventLog.Level.INFO;
 
     public StatusBar(EventLog log) {
@@ -101,20 +103,25 @@ public final class StatusBar extends JPanel {
             rec = "rec: " + src.recordingFolder();
             recording.setForeground(null);
         } else {
-            rec = src.replay() != null ? "replay (the file is the record)"
+            rec = src.replay() != null
+                    ? "replay (the file is the record)"
                     : src.live() ? "rec: waiting for the first byte" : "not recording";
             recording.setForeground(null);
         }
         recording.setText(rec);
         recording.setToolTipText(rec);
         bytes.setText(Format.bytes(s.counters().bytes()));
-        rate.setText(String.format("%.1f pkt/s · %s/s", s.packetsPerSecond(), Format.bytes(Math.round(s.bytesPerSecond()))));
-        crc.setText("CRC err " + s.counters().crcErrors() + (s.foreignDialect() > 0 ? " · other dialect "
-                + s.foreignDialect() : ""));
+        rate.setText(
+                String.format("%.1f pkt/s · %s/s", s.packetsPerSecond(), Format.bytes(Math.round(s.bytesPerSecond()))));
+        crc.setText("CRC err " + s.counters().crcErrors()
+                + (s.foreignDialect() > 0 ? " · other dialect " + s.foreignDialect() : ""));
         long received = s.linesReceived();
         long exp = s.linesExpected();
-        lines.setText(exp == 0 ? "lines 0" : String.format("lines %d/%d (%s lost)", received, exp,
-                Format.percent(1 - (double) received / exp)));
+        lines.setText(
+                exp == 0
+                        ? "lines 0"
+                        : String.format(
+                                "lines %d/%d (%s lost)", received, exp, Format.percent(1 - (double) received / exp)));
     }
 
     /** The recorder's health badge; null: nothing is being recorded. */
@@ -143,11 +150,12 @@ public final class StatusBar extends JPanel {
     private void show(EventLog.Level l, String m, EventLog.Event e) {
         level = l;
         message.setText(m);
-        message.setForeground(switch (l) {
-            case ERROR -> errorColor();
-            case WARNING -> warningColor();
-            case INFO -> null;
-        });
+        message.setForeground(
+                switch (l) {
+                    case ERROR -> errorColor();
+                    case WARNING -> warningColor();
+                    case INFO -> null;
+                });
         message.setToolTipText("<html>" + (e == null ? "" : TIME.format(e.time()) + "  ") + escape(m)
                 + "<br><i>click for the event log</i></html>");
     }
@@ -187,12 +195,10 @@ public final class StatusBar extends JPanel {
         private static final int GAP = 8;
 
         @Override
-        public void addLayoutComponent(String name, Component comp) {
-        }
+        public void addLayoutComponent(String name, Component comp) {}
 
         @Override
-        public void removeLayoutComponent(Component comp) {
-        }
+        public void removeLayoutComponent(Component comp) {}
 
         @Override
         public Dimension preferredLayoutSize(Container parent) {

@@ -8,8 +8,7 @@ import javax.swing.table.TableModel;
 
 /** Table helpers shared by the views (and the Listener's window). EDT only. */
 public final class Tables {
-    private Tables() {
-    }
+    private Tables() {}
 
     /** The header and the given model rows as tab-separated text, one line a row. */
     public static String tsv(TableModel m, int[] modelRows) {
@@ -33,7 +32,8 @@ public final class Tables {
         if (view.length == 0) {
             view = IntStream.range(0, t.getRowCount()).toArray();
         }
-        return tsv(t.getModel(), IntStream.of(view).map(t::convertRowIndexToModel).toArray());
+        return tsv(
+                t.getModel(), IntStream.of(view).map(t::convertRowIndexToModel).toArray());
     }
 
     /** A tooltip on the header of column {@code column} (model index) that says what it counts. */

@@ -23,6 +23,7 @@ final class TaskStrip extends JPanel {
         due = true;
         refresh();
     });
+
     private boolean due;
 
     TaskStrip() {

@@ -14,12 +14,12 @@ import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.awt.geom.RoundRectangle2D;
 import java.util.List;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.Viewport;
+import org.netconsole.app.session.Format;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
-import org.netconsole.app.session.Format;
 import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * Draws a trajectory over its map with plain Java2D (no Swing), so the window, PNG export and
@@ -38,15 +38,13 @@ public final class TrajectoryPainter {
     /** The start and end markers' radius, pixels. */
     static final int MARKER_RADIUS_PX = 8;
 
-    private TrajectoryPainter() {
-    }
+    private TrajectoryPainter() {}
 
     /**
      * What a loop closure removed, for the map: where the open walk ended (local metres) and the
      * misclosure's length. Drawn as the end marker's outline there and an arrow to the start.
      */
-    public record LoopMark(double openEndEast, double openEndNorth, double misclosureM) {
-    }
+    public record LoopMark(double openEndEast, double openEndNorth, double misclosureM) {}
 
     /** World bounds of the trajectory (start included), metres. */
     public static Rectangle2D bounds(Trajectory t) {
@@ -87,27 +85,55 @@ public final class TrajectoryPainter {
 
     public static Point2D positionAt(Trajectory t, double timeS) {
         int i = stepAt(t, timeS);
-        return i < 0 ? new Point2D.Double(t.startEast(), t.startNorth())
+        return i < 0
+                ? new Point2D.Double(t.startEast(), t.startNorth())
                 : new Point2D.Double(t.east()[i], t.north()[i]);
     }
 
     /**
      * @param cursorTimeS the linked time cursor, s since the session start, or NaN for none
      */
-    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
-                             List<Stop> stops, MapBackdrop map, double cursorTimeS) {
+    public static void paint(
+            Graphics2D g,
+            int width,
+            int height,
+            Viewport vp,
+            Palette p,
+            Trajectory t,
+            List<Stop> stops,
+            MapBackdrop map,
+            double cursorTimeS) {
         paint(g, width, height, vp, p, t, stops, map, cursorTimeS, false);
     }
 
     /** {@code draft}: the quicker drawing used while a knob is being dragged. */
-    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
-                             List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft) {
+    public static void paint(
+            Graphics2D g,
+            int width,
+            int height,
+            Viewport vp,
+            Palette p,
+            Trajectory t,
+            List<Stop> stops,
+            MapBackdrop map,
+            double cursorTimeS,
+            boolean draft) {
         paint(g, width, height, vp, p, t, stops, map, cursorTimeS, draft, null);
     }
 
     /** {@code loop}: the misclosure a loop closure removed from {@code t}, or null when the loop is open. */
-    public static void paint(Graphics2D g, int width, int height, Viewport vp, Palette p, Trajectory t,
-                             List<Stop> stops, MapBackdrop map, double cursorTimeS, boolean draft, LoopMark loop) {
+    public static void paint(
+            Graphics2D g,
+            int width,
+            int height,
+            Viewport vp,
+            Palette p,
+            Trajectory t,
+            List<Stop> stops,
+            MapBackdrop map,
+            double cursorTimeS,
+            boolean draft,
+            LoopMark loop) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
@@ -296,8 +322,13 @@ public final class TrajectoryPainter {
             if (s.durationS() >= 10) {
                 String label = Format.duration(s.durationS());
                 g.setColor(Palette.alpha(p.background(), 0.75));
-                g.fillRoundRect((int) (x + r + 2), (int) y - fm.getAscent() + 3, fm.stringWidth(label) + 6,
-                        fm.getHeight() - 2, 6, 6);
+                g.fillRoundRect(
+                        (int) (x + r + 2),
+                        (int) y - fm.getAscent() + 3,
+                        fm.stringWidth(label) + 6,
+                        fm.getHeight() - 2,
+                        6,
+                        6);
                 g.setColor(p.text());
                 g.drawString(label, (int) (x + r + 5), (int) y + 3);
             }
@@ -310,8 +341,8 @@ public final class TrajectoryPainter {
      * for an arrow between the markers (a few metres over a whole stadium) gets its label up-right of the
      * start instead, on a leader line, and the outline only where the start's ring does not hide it.
      */
-    private static void misclosure(Graphics2D g, Viewport vp, Palette p, LoopMark m, double sx, double sy,
-                                   int width, int height) {
+    private static void misclosure(
+            Graphics2D g, Viewport vp, Palette p, LoopMark m, double sx, double sy, int width, int height) {
         double ox = vp.toScreenX(m.openEndEast());
         double oy = vp.toScreenY(m.openEndNorth());
         double dx = sx - ox;
@@ -326,7 +357,8 @@ public final class TrajectoryPainter {
             g.setStroke(halo);
             g.draw(box);
             g.setColor(c);
-            g.setStroke(new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
+            g.setStroke(
+                    new BasicStroke(1.6f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {3f, 2f}, 0f));
             g.draw(box);
         }
         g.setFont(MapDecorations.text(g.getFont()));
@@ -422,8 +454,8 @@ public final class TrajectoryPainter {
     }
 
     /** As above, with the bridged steps (headings bridged over a magnetic disturbance) into {@code bridgedPath}. */
-    static void simplify(Trajectory t, Viewport vp, double tol, Path2D.Float solid, Path2D.Float dashed,
-                         Path2D.Float bridgedPath) {
+    static void simplify(
+            Trajectory t, Viewport vp, double tol, Path2D.Float solid, Path2D.Float dashed, Path2D.Float bridgedPath) {
         int n = t.count();
         double[] e = t.east();
         double[] no = t.north();

@@ -17,12 +17,12 @@ import javax.swing.JCheckBox;
 import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.Viewport;
-import org.netconsole.core.trajectory.Stop;
 import org.netconsole.app.session.Format;
+import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.maps.matching.ControlPoint;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * Trajectory tab: the walk over the map image, re-drawn on every knob move (the map layer is
@@ -56,18 +56,15 @@ public final class TrajectoryView extends JPanel {
     private List<ControlPoint> controlPoints = List.of();
     private ControlPointListener controlPointListener = new ControlPointListener() {
         @Override
-        public void added(ControlPoint p) {
-        }
+        public void added(ControlPoint p) {}
 
         @Override
-        public void moved(int index, ControlPoint to, boolean adjusting) {
-        }
+        public void moved(int index, ControlPoint to, boolean adjusting) {}
 
         @Override
-        public void removed(int index) {
-        }
+        public void removed(int index) {}
     };
-    private java.util.function.DoubleConsumer cursorListener = t -> { };
+    private java.util.function.DoubleConsumer cursorListener = t -> {};
     private final JLabel info = new JLabel(" ");
     private final JCheckBox follow = new JCheckBox("Follow live", true);
     private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
@@ -77,7 +74,7 @@ public final class TrajectoryView extends JPanel {
     private Palette palette = Palette.LIGHT;
     private double cursorTimeS = Double.NaN;
     private String message = "Select a session and press Reconstruct (Data tab), or open the demo.";
-    private StartDragListener startListener = (e, n, a) -> { };
+    private StartDragListener startListener = (e, n, a) -> {};
     private long lastPaintNanos;
     private boolean draft;
     private TrajectoryPainter.LoopMark loopMark;
@@ -207,16 +204,27 @@ public final class TrajectoryView extends JPanel {
         if (t != null) {
             // short enough for the header beside the buttons at the default window size
             int disturbed = t.disturbedCount();
-            String text = String.format("%s · %d steps, %d interpolated%s · %d stop%s · %s",
-                    Format.metres(t.distanceM()), t.count(), t.interpolatedCount(),
+            String text = String.format(
+                    "%s · %d steps, %d interpolated%s · %d stop%s · %s",
+                    Format.metres(t.distanceM()),
+                    t.count(),
+                    t.interpolatedCount(),
                     disturbed == 0 ? "" : String.format(" · %d disturbed, %d bridged", disturbed, t.bridgedCount()),
                     stops.size(),
-                    stops.size() == 1 ? "" : "s", Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
+                    stops.size() == 1 ? "" : "s",
+                    Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
             info.setText(text);
-            info.setToolTipText("<html>" + text + " walked" + (disturbed == 0 ? "" : String.format(
-                    "<br>%d steps magnetically disturbed (shaded), %d of them bridged with the heading around them"
-                            + " (dotted)", disturbed, t.bridgedCount())) + (loopMark == null ? "" : String.format(
-                    "<br>loop closed: %.2f m misclosure removed", loopMark.misclosureM())) + "<br>" + note + "</html>");
+            info.setToolTipText("<html>" + text + " walked"
+                    + (disturbed == 0
+                            ? ""
+                            : String.format(
+                                    "<br>%d steps magnetically disturbed (shaded), %d of them bridged with the heading around them"
+                                            + " (dotted)",
+                                    disturbed, t.bridgedCount()))
+                    + (loopMark == null
+                            ? ""
+                            : String.format("<br>loop closed: %.2f m misclosure removed", loopMark.misclosureM()))
+                    + "<br>" + note + "</html>");
         } else {
             info.setText(" ");
         }
@@ -259,8 +267,8 @@ public final class TrajectoryView extends JPanel {
 
     /** The view as a picture, for PNG export. */
     public BufferedImage image() {
-        BufferedImage img = new BufferedImage(Math.max(1, canvas.getWidth()), Math.max(1, canvas.getHeight()),
-                BufferedImage.TYPE_INT_RGB);
+        BufferedImage img = new BufferedImage(
+                Math.max(1, canvas.getWidth()), Math.max(1, canvas.getHeight()), BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setFont(getFont());
         canvas.paintAll(g);
@@ -278,6 +286,7 @@ public final class TrajectoryView extends JPanel {
         private boolean fitPending = true;
         /** The operator panned or zoomed since the last fit: a resize keeps the view. */
         private boolean moved;
+
         private int fittedWidth;
         private int fittedHeight;
         private boolean keepEndInView;
@@ -285,6 +294,7 @@ public final class TrajectoryView extends JPanel {
         private boolean draggingStart;
         /** The control point being placed: its time and where the walk is then (world), or NaN / null. */
         private double pendingTime = Double.NaN;
+
         private Point2D pendingFrom;
         private Point2D pendingTo;
         /** The control point whose cross is being dragged, or -1. */
@@ -309,16 +319,23 @@ public final class TrajectoryView extends JPanel {
          */
         void pickControlPointOrigin(int x, int y) {
             int i = nearestStep(x, y);
-            double ds = Point2D.distance(x, y, vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth()));
-            double di = i < 0 ? Double.POSITIVE_INFINITY
-                    : Point2D.distance(x, y, vp.toScreenX(trajectory.east()[i]), vp.toScreenY(trajectory.north()[i]));
+            double ds =
+                    Point2D.distance(x, y, vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth()));
+            double di = i < 0
+                    ? Double.POSITIVE_INFINITY
+                    : Point2D.distance(
+                            x,
+                            y,
+                            vp.toScreenX(trajectory.east()[i]),
+                            vp.toScreenY(trajectory.north()[i]));
             if ((ds <= TrajectoryPainter.MARKER_RADIUS_PX || ds < 15 && ds <= di)
                     && (trajectory.count() == 0 || trajectory.timeS()[0] > 0)) {
                 pendingTime = 0;
                 pendingFrom = new Point2D.Double(trajectory.startEast(), trajectory.startNorth());
             } else if (i >= 0) {
                 pendingTime = Math.max(0, trajectory.timeS()[i]);
-                pendingFrom = new Point2D.Double(trajectory.east()[i], trajectory.north()[i]);
+                pendingFrom =
+                        new Point2D.Double(trajectory.east()[i], trajectory.north()[i]);
             } else {
                 pendingTime = Double.NaN;
                 pendingFrom = null;
@@ -330,7 +347,11 @@ public final class TrajectoryView extends JPanel {
             int best = -1;
             double bd = 15;
             for (int i = 0; i < trajectory.count(); i++) {
-                double d = Point2D.distance(x, y, vp.toScreenX(trajectory.east()[i]), vp.toScreenY(trajectory.north()[i]));
+                double d = Point2D.distance(
+                        x,
+                        y,
+                        vp.toScreenX(trajectory.east()[i]),
+                        vp.toScreenY(trajectory.north()[i]));
                 if (d < bd) {
                     bd = d;
                     best = i;
@@ -379,8 +400,14 @@ public final class TrajectoryView extends JPanel {
                             return;
                         }
                     }
-                    draggingStart = trajectory != null && vp != null && Point2D.distance(e.getX(), e.getY(),
-                            vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth())) < 12;
+                    draggingStart = trajectory != null
+                            && vp != null
+                            && Point2D.distance(
+                                            e.getX(),
+                                            e.getY(),
+                                            vp.toScreenX(trajectory.startEast()),
+                                            vp.toScreenY(trajectory.startNorth()))
+                                    < 12;
                 }
 
                 @Override
@@ -434,8 +461,14 @@ public final class TrajectoryView extends JPanel {
 
                 @Override
                 public void mouseMoved(MouseEvent e) {
-                    boolean onStart = trajectory != null && vp != null && Point2D.distance(e.getX(), e.getY(),
-                            vp.toScreenX(trajectory.startEast()), vp.toScreenY(trajectory.startNorth())) < 12;
+                    boolean onStart = trajectory != null
+                            && vp != null
+                            && Point2D.distance(
+                                            e.getX(),
+                                            e.getY(),
+                                            vp.toScreenX(trajectory.startEast()),
+                                            vp.toScreenY(trajectory.startNorth()))
+                                    < 12;
                     setCursor(Cursor.getPredefinedCursor(onStart ? Cursor.MOVE_CURSOR : Cursor.DEFAULT_CURSOR));
                 }
 
@@ -475,7 +508,8 @@ public final class TrajectoryView extends JPanel {
                 fitPending = true; // the window was resized: fit again, unless the operator moved the view
             }
             if (fitPending || vp == null) {
-                Rectangle2D b = trajectory != null ? atLeast(TrajectoryPainter.bounds(trajectory))
+                Rectangle2D b = trajectory != null
+                        ? atLeast(TrajectoryPainter.bounds(trajectory))
                         : map != null ? map.world() : new Rectangle2D.Double(-50, -50, 100, 100);
                 vp = Viewport.fit(b, getWidth(), getHeight(), 40);
                 fitPending = false;
@@ -495,8 +529,8 @@ public final class TrajectoryView extends JPanel {
                 }
             }
             keepEndInView = false;
-            TrajectoryPainter.paint(g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft,
-                    loopMark);
+            TrajectoryPainter.paint(
+                    g, getWidth(), getHeight(), vp, palette, trajectory, stops, map, cursorTimeS, draft, loopMark);
             paintControlPoints(g);
             if (trajectory == null) {
                 g.setColor(palette.textDim());

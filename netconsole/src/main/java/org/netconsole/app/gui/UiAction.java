@@ -50,7 +50,9 @@ final class UiAction extends AbstractAction {
 
     /** Ctrl + Shift + {@code keyCode} in the whole window. */
     UiAction ctrlShift(int keyCode) {
-        putValue(ACCELERATOR_KEY, KeyStroke.getKeyStroke(keyCode, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK));
+        putValue(
+                ACCELERATOR_KEY,
+                KeyStroke.getKeyStroke(keyCode, InputEvent.CTRL_DOWN_MASK | InputEvent.SHIFT_DOWN_MASK));
         return this;
     }
 

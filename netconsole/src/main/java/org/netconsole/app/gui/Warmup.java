@@ -22,8 +22,7 @@ import org.jfree.data.xy.DefaultXYDataset;
  * over 100 ms in a fresh JVM. Draws into an image: no component is touched.
  */
 final class Warmup {
-    private Warmup() {
-    }
+    private Warmup() {}
 
     /** Runs on a daemon thread of its own; returns at once. */
     static void start() {
@@ -35,8 +34,11 @@ final class Warmup {
 
     private static void run() {
         try {
-            new HTMLEditorKit().read(new StringReader("<html><b>warm</b> up</html>"),
-                    new HTMLEditorKit().createDefaultDocument(), 0);
+            new HTMLEditorKit()
+                    .read(
+                            new StringReader("<html><b>warm</b> up</html>"),
+                            new HTMLEditorKit().createDefaultDocument(),
+                            0);
             DefaultXYDataset d = new DefaultXYDataset();
             double[][] xy = new double[2][500];
             for (int i = 0; i < 500; i++) {

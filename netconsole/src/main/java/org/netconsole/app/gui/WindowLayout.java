@@ -73,8 +73,8 @@ final class WindowLayout {
             GraphicsConfiguration gc = d.getDefaultConfiguration();
             Rectangle b = gc.getBounds();
             Insets in = Toolkit.getDefaultToolkit().getScreenInsets(gc);
-            out.add(new Rectangle(b.x + in.left, b.y + in.top, b.width - in.left - in.right,
-                    b.height - in.top - in.bottom));
+            out.add(new Rectangle(
+                    b.x + in.left, b.y + in.top, b.width - in.left - in.right, b.height - in.top - in.bottom));
         }
         return out;
     }

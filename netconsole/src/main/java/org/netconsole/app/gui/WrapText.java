@@ -15,6 +15,7 @@ import javax.swing.text.View;
 final class WrapText extends JTextArea {
     /** The width asked for before the first layout. */
     private final int initialWidth;
+
     private int laidOutWidth = -1;
 
     WrapText(int initialWidth) {

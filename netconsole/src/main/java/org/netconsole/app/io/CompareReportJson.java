@@ -21,8 +21,7 @@ import org.netconsole.app.model.SessionSummary;
 public final class CompareReportJson {
     private static final ObjectMapper JSON = new ObjectMapper();
 
-    private CompareReportJson() {
-    }
+    private CompareReportJson() {}
 
     /** A malformed report: the message is one line naming the file and what is wrong. */
     public static final class BadReportException extends IOException {
@@ -37,29 +36,40 @@ public final class CompareReportJson {
     }
 
     /** One input of the compare: the listener's recording or the RelayMote's. */
-    public record Input(String file, String format, long packets, long used) {
-    }
+    public record Input(String file, String format, long packets, long used) {}
 
     /** A received line whose bytes differ from what the NavMote sent. */
-    public record Mismatch(long lineSeq, String sent, List<String> received, List<Integer> origins, long goodCopies) {
-    }
+    public record Mismatch(long lineSeq, String sent, List<String> received, List<Integer> origins, long goodCopies) {}
 
     /** Where the lines of a session were stored and what reached the PC from there. */
-    public record NetMoteBreakdown(long acknowledged, long exfiltrated, long missing, List<SessionSummary.Range> missingRanges) {
-    }
+    public record NetMoteBreakdown(
+            long acknowledged, long exfiltrated, long missing, List<SessionSummary.Range> missingRanges) {}
 
     /** One NavMote session as the two recordings show it. */
-    public record Session(int navmote, int session, long offered, long downloaded, long received, long copies,
-                          List<SessionSummary.Range> missing, long missingCount, long missingInferred,
-                          List<SessionSummary.Range> missingUnattributed, List<Long> duplicates, List<Long> mismatched,
-                          List<Mismatch> mismatches, long unverifiedCount, List<SessionSummary.Range> unverified,
-                          List<SessionSummary.Range> unheard, List<SessionSummary.Range> notAcknowledged,
-                          Map<Integer, NetMoteBreakdown> byNetMote, boolean listenerHeard, boolean relayHeard) {
-    }
+    public record Session(
+            int navmote,
+            int session,
+            long offered,
+            long downloaded,
+            long received,
+            long copies,
+            List<SessionSummary.Range> missing,
+            long missingCount,
+            long missingInferred,
+            List<SessionSummary.Range> missingUnattributed,
+            List<Long> duplicates,
+            List<Long> mismatched,
+            List<Mismatch> mismatches,
+            long unverifiedCount,
+            List<SessionSummary.Range> unverified,
+            List<SessionSummary.Range> unheard,
+            List<SessionSummary.Range> notAcknowledged,
+            Map<Integer, NetMoteBreakdown> byNetMote,
+            boolean listenerHeard,
+            boolean relayHeard) {}
 
-    public record Totals(long sessions, long downloaded, long received, long missing, long duplicates,
-                         long mismatched) {
-    }
+    public record Totals(
+            long sessions, long downloaded, long received, long missing, long duplicates, long mismatched) {}
 
     /** The whole report; {@code exitStatus} 0 nothing missing, 1 lines missing. */
     public record Report(Input listener, Input relay, List<Session> sessions, Totals totals, int exitStatus) {
@@ -92,10 +102,16 @@ public final class CompareReportJson {
             sessions.add(session(s));
         }
         JsonNode t = object(root, "totals");
-        Totals totals = new Totals(num(t, "sessions"), num(t, "downloaded"), num(t, "received"), num(t, "missing"),
-                num(t, "duplicates"), num(t, "mismatched"));
-        return new Report(input(object(root, "listener")), input(object(root, "relay")), List.copyOf(sessions),
-                totals, (int) num(root, "exitStatus"));
+        Totals totals = new Totals(
+                num(t, "sessions"),
+                num(t, "downloaded"),
+                num(t, "received"),
+                num(t, "missing"),
+                num(t, "duplicates"),
+                num(t, "mismatched"));
+        return new Report(
+                input(object(root, "listener")), input(object(root, "relay")), List.copyOf(sessions), totals, (int)
+                        num(root, "exitStatus"));
     }
 
     private static Input input(JsonNode n) {
@@ -109,8 +125,12 @@ public final class CompareReportJson {
             array(m, "received").forEach(r -> received.add(r.asText()));
             List<Integer> origins = new ArrayList<>();
             array(m, "origins").forEach(o -> origins.add(o.asInt()));
-            mismatches.add(new Mismatch(num(m, "lineSeq"), text(m, "sent"), List.copyOf(received),
-                    List.copyOf(origins), num(m, "goodCopies")));
+            mismatches.add(new Mismatch(
+                    num(m, "lineSeq"),
+                    text(m, "sent"),
+                    List.copyOf(received),
+                    List.copyOf(origins),
+                    num(m, "goodCopies")));
         }
         Map<Integer, NetMoteBreakdown> by = new TreeMap<>();
         JsonNode b = object(s, "byNetMote");
@@ -123,15 +143,35 @@ public final class CompareReportJson {
                 throw new IllegalArgumentException("byNetMote key '" + e.getKey() + "' is not a SerialID");
             }
             JsonNode n = e.getValue();
-            by.put(id, new NetMoteBreakdown(num(n, "acknowledged"), num(n, "exfiltrated"), num(n, "missing"),
-                    ranges(n, "missingRanges")));
+            by.put(
+                    id,
+                    new NetMoteBreakdown(
+                            num(n, "acknowledged"),
+                            num(n, "exfiltrated"),
+                            num(n, "missing"),
+                            ranges(n, "missingRanges")));
         }
-        return new Session((int) num(s, "navmote"), (int) num(s, "session"), num(s, "offered"), num(s, "downloaded"),
-                num(s, "received"), num(s, "copies"), ranges(s, "missing"), num(s, "missingCount"),
-                num(s, "missingInferred"), ranges(s, "missingUnattributed"), longs(s, "duplicates"),
-                longs(s, "mismatched"), List.copyOf(mismatches), num(s, "unverifiedCount"), ranges(s, "unverified"),
-                ranges(s, "unheard"), ranges(s, "notAcknowledged"), java.util.Collections.unmodifiableMap(by),
-                bool(s, "listenerHeard"), bool(s, "relayHeard"));
+        return new Session(
+                (int) num(s, "navmote"),
+                (int) num(s, "session"),
+                num(s, "offered"),
+                num(s, "downloaded"),
+                num(s, "received"),
+                num(s, "copies"),
+                ranges(s, "missing"),
+                num(s, "missingCount"),
+                num(s, "missingInferred"),
+                ranges(s, "missingUnattributed"),
+                longs(s, "duplicates"),
+                longs(s, "mismatched"),
+                List.copyOf(mismatches),
+                num(s, "unverifiedCount"),
+                ranges(s, "unverified"),
+                ranges(s, "unheard"),
+                ranges(s, "notAcknowledged"),
+                java.util.Collections.unmodifiableMap(by),
+                bool(s, "listenerHeard"),
+                bool(s, "relayHeard"));
     }
 
     private static JsonNode field(JsonNode n, String name) {
@@ -196,7 +236,10 @@ public final class CompareReportJson {
     private static List<SessionSummary.Range> ranges(JsonNode n, String name) {
         List<SessionSummary.Range> out = new ArrayList<>();
         for (JsonNode r : array(n, name)) {
-            if (!r.isArray() || r.size() != 2 || !r.get(0).isIntegralNumber() || !r.get(1).isIntegralNumber()
+            if (!r.isArray()
+                    || r.size() != 2
+                    || !r.get(0).isIntegralNumber()
+                    || !r.get(1).isIntegralNumber()
                     || r.get(0).asLong() > r.get(1).asLong()) {
                 throw new IllegalArgumentException("'" + name + "' holds " + r + ", not a [from, to] range");
             }

@@ -29,6 +29,7 @@ import org.netconsole.link.IoReason;
 public final class OutputFolder {
     /** The files a run of `process` writes, besides the summary: {@code <navmote>-<session>.csv|geojson}. */
     private static final Pattern OURS = Pattern.compile("[0-9a-f]{4}-\\d+\\.(csv|geojson)");
+
     private static final String TEMP_PREFIX = ".netconsole-";
     private static final String TEMP_SUFFIX = ".tmp";
 
@@ -93,9 +94,10 @@ public final class OutputFolder {
     public static void writeFile(Path target, Content content) throws WriteException {
         Path tmp = null;
         try {
-            tmp = createTemp(target.toAbsolutePath().getParent(), target.getFileName().toString());
+            tmp = createTemp(
+                    target.toAbsolutePath().getParent(), target.getFileName().toString());
             try (FileChannel ch = FileChannel.open(tmp, StandardOpenOption.WRITE);
-                 OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), 1 << 16)) {
+                    OutputStream out = new BufferedOutputStream(Channels.newOutputStream(ch), 1 << 16)) {
                 content.write(new FilterOutputStream(out) {
                     @Override
                     public void write(byte[] b, int off, int len) throws IOException {
@@ -154,8 +156,8 @@ public final class OutputFolder {
 
     private static Path createTemp(Path dir, String name) throws IOException {
         for (int i = 0; ; i++) {
-            Path p = dir.resolve(TEMP_PREFIX + name + "-" + Long.toHexString(ThreadLocalRandom.current().nextLong())
-                    + TEMP_SUFFIX);
+            Path p = dir.resolve(TEMP_PREFIX + name + "-"
+                    + Long.toHexString(ThreadLocalRandom.current().nextLong()) + TEMP_SUFFIX);
             try {
                 return Files.createFile(p); // O_CREAT|O_EXCL: never opens what is already there, links included
             } catch (FileAlreadyExistsException e) {

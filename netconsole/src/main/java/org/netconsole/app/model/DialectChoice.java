@@ -4,7 +4,9 @@ import org.netconsole.core.wire.Dialect;
 
 /** Which framing the operator expects: both (auto, the default) or only one. */
 public enum DialectChoice {
-    AUTO("auto"), TINYOS1("TinyOS 1.x"), TINYOS2("TinyOS 2.x");
+    AUTO("auto"),
+    TINYOS1("TinyOS 1.x"),
+    TINYOS2("TinyOS 2.x");
 
     private final String label;
 

@@ -1,6 +1,5 @@
 package org.netconsole.app.model;
 
-import org.netconsole.core.reassembly.SessionKey;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
@@ -11,6 +10,7 @@ import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.SourceStatus;
 
@@ -132,8 +132,9 @@ public final class LiveModel implements ByteSink {
         publishedChanges = changes;
         generation++;
         NetworkSnapshot net = network.snapshot(nowMicros);
-        boolean exfiltrating = net.nodes().stream().anyMatch(n -> !n.stale() && n.telemetry() != null
-                && n.telemetry().flag(Message.Telemetry.FLAG_EXFILTRATING));
+        boolean exfiltrating = net.nodes().stream()
+                .anyMatch(n ->
+                        !n.stale() && n.telemetry() != null && n.telemetry().flag(Message.Telemetry.FLAG_EXFILTRATING));
         List<SessionSummary> ss = new ArrayList<>(sessions.size());
         for (SessionCollector c : sessions.values()) {
             // "running" needs the flag and this session's lines still coming within the rate window
@@ -150,8 +151,18 @@ public final class LiveModel implements ByteSink {
             packets += r[2];
         }
         double seconds = RATE_WINDOW_MICROS / 1e6;
-        return new ModelSnapshot(generation, epoch, nowMicros, decoder.frameCounters(), foreignDialect, net, log.view(), ss,
-                status, bytes / seconds, packets / seconds);
+        return new ModelSnapshot(
+                generation,
+                epoch,
+                nowMicros,
+                decoder.frameCounters(),
+                foreignDialect,
+                net,
+                log.view(),
+                ss,
+                status,
+                bytes / seconds,
+                packets / seconds);
     }
 
     /** The lines held for a session, in lineSeq order (for reconstruction off the EDT). */

@@ -1,7 +1,7 @@
 package org.netconsole.app.model;
 
-import org.netconsole.core.reassembly.SessionKey;
 import java.util.List;
+import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.source.SourceStatus;
 import org.netconsole.core.wire.DecoderCounters;
 
@@ -21,12 +21,21 @@ import org.netconsole.core.wire.DecoderCounters;
  * @param bytesPerSecond  bytes per second over the last {@link LiveModel#RATE_WINDOW_MICROS} of data time
  * @param packetsPerSecond packets per second over the same window
  */
-public record ModelSnapshot(long generation, long epoch, long nowMicros, DecoderCounters counters, long foreignDialect,
-                            NetworkSnapshot network, List<PacketRecord> packets, List<SessionSummary> sessions,
-                            SourceStatus status, double bytesPerSecond, double packetsPerSecond) {
+public record ModelSnapshot(
+        long generation,
+        long epoch,
+        long nowMicros,
+        DecoderCounters counters,
+        long foreignDialect,
+        NetworkSnapshot network,
+        List<PacketRecord> packets,
+        List<SessionSummary> sessions,
+        SourceStatus status,
+        double bytesPerSecond,
+        double packetsPerSecond) {
 
-    public static final ModelSnapshot EMPTY = new ModelSnapshot(0, 0, 0, DecoderCounters.ZERO, 0,
-            NetworkSnapshot.EMPTY, List.of(), List.of(), null, 0, 0);
+    public static final ModelSnapshot EMPTY = new ModelSnapshot(
+            0, 0, 0, DecoderCounters.ZERO, 0, NetworkSnapshot.EMPTY, List.of(), List.of(), null, 0, 0);
 
     public ModelSnapshot {
         sessions = List.copyOf(sessions);

@@ -18,6 +18,5 @@ public record NavMoteInfo(int id, List<Sighting> heardBy, long lastHeardMicros, 
     }
 
     /** NetMote {@code netmote} heard this NavMote with {@code quality} (0..255) at {@code timeMicros}. */
-    public record Sighting(int netmote, int quality, long timeMicros) {
-    }
+    public record Sighting(int netmote, int quality, long timeMicros) {}
 }

@@ -18,6 +18,7 @@ final class NetworkModel {
      * missed report is ordinary loss on a multi-hop path, three in a row mean it is gone or cut off.
      */
     static final int STALE_INTERVALS = 3;
+
     private static final int INTERVAL_HISTORY = 9;
 
     private final Map<Integer, NodeState> nodes = new TreeMap<>();
@@ -69,7 +70,8 @@ final class NetworkModel {
         for (Message.Neighbour n : t.neighbours()) {
             if (n.isNavMote()) {
                 navLastHeard.merge(n.id(), timeMicros, Math::max);
-                navLastSeen.computeIfAbsent(n.id(), k -> new TreeMap<>())
+                navLastSeen
+                        .computeIfAbsent(n.id(), k -> new TreeMap<>())
                         .put(t.node(), new NavMoteInfo.Sighting(t.node(), n.quality(), timeMicros));
             } else {
                 node(n.id());
@@ -114,10 +116,9 @@ final class NetworkModel {
         List<NodeInfo> out = new ArrayList<>(nodes.size());
         for (NodeState s : nodes.values()) {
             long interval = s.medianInterval() > 0 ? s.medianInterval() : networkInterval;
-            boolean stale = s.lastHeard < 0
-                    || (interval > 0 && nowMicros - s.lastHeard > STALE_INTERVALS * interval);
-            out.add(new NodeInfo(s.id, s.telemetry, s.lastHeard, s.telemetryCount, s.packetCount, s.medianInterval(),
-                    stale));
+            boolean stale = s.lastHeard < 0 || (interval > 0 && nowMicros - s.lastHeard > STALE_INTERVALS * interval);
+            out.add(new NodeInfo(
+                    s.id, s.telemetry, s.lastHeard, s.telemetryCount, s.packetCount, s.medianInterval(), stale));
         }
         List<NavMoteInfo> navs = new ArrayList<>();
         for (Map.Entry<Integer, Long> e : navLastHeard.entrySet()) {
@@ -136,7 +137,10 @@ final class NetworkModel {
             if (stale) {
                 // place it where it was last heard: the most recent sightings, by the latest reporting time
                 Map<Integer, NavMoteInfo.Sighting> seen = navLastSeen.getOrDefault(e.getKey(), Map.of());
-                long latest = seen.values().stream().mapToLong(NavMoteInfo.Sighting::timeMicros).max().orElse(-1);
+                long latest = seen.values().stream()
+                        .mapToLong(NavMoteInfo.Sighting::timeMicros)
+                        .max()
+                        .orElse(-1);
                 for (NavMoteInfo.Sighting s : seen.values()) {
                     if (latest - s.timeMicros() <= Math.max(0, networkInterval)) {
                         heardBy.add(s);
@@ -145,15 +149,21 @@ final class NetworkModel {
             }
             navs.add(new NavMoteInfo(e.getKey(), heardBy, e.getValue(), stale));
         }
-        long[] offsets = nodes.values().stream().filter(s -> s.telemetry != null)
-                .mapToLong(s -> s.lastTelemetry - s.telemetry.globalTimeMs() * 1000).sorted().toArray();
+        long[] offsets = nodes.values().stream()
+                .filter(s -> s.telemetry != null)
+                .mapToLong(s -> s.lastTelemetry - s.telemetry.globalTimeMs() * 1000)
+                .sorted()
+                .toArray();
         long offset = offsets.length == 0 ? Long.MIN_VALUE : offsets[offsets.length / 2];
         return new NetworkSnapshot(nowMicros, out, navs, offset);
     }
 
     /** Median of the nodes' telemetry intervals: the fallback for a node heard only once. */
     private long networkMedianInterval() {
-        long[] all = nodes.values().stream().mapToLong(NodeState::medianInterval).filter(v -> v > 0).sorted()
+        long[] all = nodes.values().stream()
+                .mapToLong(NodeState::medianInterval)
+                .filter(v -> v > 0)
+                .sorted()
                 .toArray();
         return all.length == 0 ? -1 : all[all.length / 2];
     }

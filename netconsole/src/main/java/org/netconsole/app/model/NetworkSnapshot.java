@@ -9,8 +9,8 @@ import java.util.List;
  *                           over the nodes' latest telemetry; {@link Long#MIN_VALUE} before any telemetry.
  *                           Turns a session header's sessionStartGlobalMs into a wall-clock time.
  */
-public record NetworkSnapshot(long nowMicros, List<NodeInfo> nodes, List<NavMoteInfo> navMotes,
-                              long globalOffsetMicros) {
+public record NetworkSnapshot(
+        long nowMicros, List<NodeInfo> nodes, List<NavMoteInfo> navMotes, long globalOffsetMicros) {
     public static final NetworkSnapshot EMPTY = new NetworkSnapshot(0, List.of(), List.of(), Long.MIN_VALUE);
 
     public NetworkSnapshot {

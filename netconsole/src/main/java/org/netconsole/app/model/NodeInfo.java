@@ -14,8 +14,14 @@ import org.netconsole.core.msg.Message;
  * @param intervalMicros  median gap between its telemetry packets, or -1 with fewer than two
  * @param stale           not heard for longer than {@link NetworkModel#STALE_INTERVALS} telemetry intervals
  */
-public record NodeInfo(int id, Message.Telemetry telemetry, long lastHeardMicros, long telemetryCount,
-                       long packetCount, long intervalMicros, boolean stale) {
+public record NodeInfo(
+        int id,
+        Message.Telemetry telemetry,
+        long lastHeardMicros,
+        long telemetryCount,
+        long packetCount,
+        long intervalMicros,
+        boolean stale) {
 
     /** Deployment grid cell from the SerialID (PROTOCOL.md section 3: id = 100*col + row). */
     public int gridCol() {

@@ -1,9 +1,9 @@
 package org.netconsole.app.model;
 
-import org.netconsole.link.dump.PacketSummaries;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.link.dump.PacketSummaries;
 
 /**
  * One decoded packet as the packet log keeps it.

@@ -1,6 +1,5 @@
 package org.netconsole.app.model;
 
-import org.netconsole.core.reassembly.SessionKey;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.BitSet;
@@ -9,6 +8,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import org.netconsole.core.msg.Line;
+import org.netconsole.core.reassembly.SessionKey;
 
 /**
  * Collects one session's lines as EXFIL packets bring them: unwraps the 16-bit lineSeq by
@@ -113,8 +113,17 @@ final class SessionCollector {
             }
             i = received.nextClearBit(next);
         }
-        return new SessionSummary(key, header, received.cardinality(), expected, gaps, duplicated.cardinality(),
-                duplicates, conflicts,
-                firstMicros, lastMicros, exfiltrating);
+        return new SessionSummary(
+                key,
+                header,
+                received.cardinality(),
+                expected,
+                gaps,
+                duplicated.cardinality(),
+                duplicates,
+                conflicts,
+                firstMicros,
+                lastMicros,
+                exfiltrating);
     }
 }

@@ -1,8 +1,8 @@
 package org.netconsole.app.model;
 
-import org.netconsole.core.reassembly.SessionKey;
 import java.util.List;
 import org.netconsole.core.msg.Line;
+import org.netconsole.core.reassembly.SessionKey;
 
 /**
  * How complete one session's line collection is; immutable.
@@ -21,9 +21,18 @@ import org.netconsole.core.msg.Line;
  * @param lastMicros   data time of the latest line received
  * @param exfiltrating a node currently reports it is exfiltrating and this session's lines are arriving
  */
-public record SessionSummary(SessionKey key, Line.Header header, long received, long expected,
-                             List<Range> missing, long duplicated, long duplicates, long conflicts, long firstMicros,
-                             long lastMicros, boolean exfiltrating) {
+public record SessionSummary(
+        SessionKey key,
+        Line.Header header,
+        long received,
+        long expected,
+        List<Range> missing,
+        long duplicated,
+        long duplicates,
+        long conflicts,
+        long firstMicros,
+        long lastMicros,
+        boolean exfiltrating) {
 
     public SessionSummary {
         missing = List.copyOf(missing);

@@ -30,14 +30,18 @@ public final class SnapshotPublisher implements AutoCloseable {
             return t;
         });
         long periodMicros = Math.round(1e6 / maxHz);
-        timer.scheduleAtFixedRate(() -> {
-            if (liveClock != null) {
-                model.advanceClock(liveClock.getAsLong());
-            }
-            if (model.dirty()) {
-                listener.accept(model.snapshot());
-            }
-        }, 0, periodMicros, TimeUnit.MICROSECONDS);
+        timer.scheduleAtFixedRate(
+                () -> {
+                    if (liveClock != null) {
+                        model.advanceClock(liveClock.getAsLong());
+                    }
+                    if (model.dirty()) {
+                        listener.accept(model.snapshot());
+                    }
+                },
+                0,
+                periodMicros,
+                TimeUnit.MICROSECONDS);
     }
 
     @Override

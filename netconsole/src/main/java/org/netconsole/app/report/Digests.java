@@ -11,8 +11,7 @@ import org.netconsole.core.reassembly.SessionLines;
 
 /** SHA-256 digests that name what a report was made from. */
 public final class Digests {
-    private Digests() {
-    }
+    private Digests() {}
 
     /** The SHA-256 of a file's bytes, in lower-case hex (as {@code sha256sum} prints it). */
     public static String sha256(Path file) throws IOException {

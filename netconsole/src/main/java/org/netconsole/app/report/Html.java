@@ -62,7 +62,13 @@ final class Html {
 
     /** {@code <tag>escaped text</tag>}. */
     Html el(String tag, String text) {
-        sb.append('<').append(tag).append('>').append(esc(text)).append("</").append(tag.split(" ")[0]).append('>');
+        sb.append('<')
+                .append(tag)
+                .append('>')
+                .append(esc(text))
+                .append("</")
+                .append(tag.split(" ")[0])
+                .append('>');
         return this;
     }
 
@@ -92,8 +98,9 @@ final class Html {
 
     /** A count with its noun: "1 line", "1,204 lines". */
     static String n(long v, String singular, String plural) {
-        return "<data value=\"" + v + "\">" + String.format(Locale.ROOT, "%,d", v).replace(",", "\u2009") + NBSP
-                + esc(v == 1 ? singular : plural) + "</data>";
+        return "<data value=\"" + v + "\">"
+                + String.format(Locale.ROOT, "%,d", v).replace(",", "\u2009") + NBSP + esc(v == 1 ? singular : plural)
+                + "</data>";
     }
 
     static String n(String id, long v, String singular, String plural) {
@@ -107,9 +114,10 @@ final class Html {
 
     /** A wall-clock time, readable, its ISO form in the time element. */
     static String time(Instant t) {
-        return t == null ? "<span class=\"na\">unknown</span>"
+        return t == null
+                ? "<span class=\"na\">unknown</span>"
                 : "<time datetime=\"" + t.truncatedTo(java.time.temporal.ChronoUnit.SECONDS) + "\">" + TIME.format(t)
-                + "</time>";
+                        + "</time>";
     }
 
     /** Minutes and seconds: "14 min 05 s" (its value in seconds). */
@@ -118,7 +126,8 @@ final class Html {
             return "<span class=\"na\">n/a</span>";
         }
         long t = Math.round(s);
-        String text = t >= 3600 ? String.format(Locale.ROOT, "%d h %02d min %02d s", t / 3600, t / 60 % 60, t % 60)
+        String text = t >= 3600
+                ? String.format(Locale.ROOT, "%d h %02d min %02d s", t / 3600, t / 60 % 60, t % 60)
                 : t >= 60 ? String.format(Locale.ROOT, "%d min %02d s", t / 60, t % 60) : t + NBSP + "s";
         return "<data value=\"" + s + "\">" + text.replace(" ", NBSP) + "</data>";
     }
@@ -144,8 +153,9 @@ final class Html {
 
     /** A PNG as an image element with a data: URI; {@code alt} is its text for readers that cannot see it. */
     static String img(ReportFigures.Png png, String id, String alt) {
-        return "<img id=\"" + id + "\" src=\"data:image/png;base64," + Base64.getEncoder().encodeToString(png.data())
-                + "\" width=\"" + png.width() + "\" height=\"" + png.height() + "\" alt=\"" + esc(alt) + "\">";
+        return "<img id=\"" + id + "\" src=\"data:image/png;base64,"
+                + Base64.getEncoder().encodeToString(png.data()) + "\" width=\"" + png.width() + "\" height=\""
+                + png.height() + "\" alt=\"" + esc(alt) + "\">";
     }
 
     /** A NavMote or NetMote id as the window shows it: 0x8001. */

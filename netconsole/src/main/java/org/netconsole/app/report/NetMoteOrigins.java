@@ -33,8 +33,15 @@ public final class NetMoteOrigins {
      * @param hopsMax  most hops
      * @param ranges   its lines as unwrapped lineSeq runs
      */
-    public record Row(int netMote, long copies, long lines, long repeats, long shared, int hopsMin, int hopsMax,
-                      List<SeqRange> ranges) {
+    public record Row(
+            int netMote,
+            long copies,
+            long lines,
+            long repeats,
+            long shared,
+            int hopsMin,
+            int hopsMax,
+            List<SeqRange> ranges) {
         public Row {
             ranges = List.copyOf(ranges);
         }
@@ -42,7 +49,10 @@ public final class NetMoteOrigins {
 
     public void add(Message.Exfil e) {
         SessionKey key = new SessionKey(e.navmote(), e.session());
-        long packed = (long) e.origin() << 48 | (long) e.hops() << 40 | (long) e.lineSeq() << 24 | e.line().tick();
+        long packed = (long) e.origin() << 48
+                | (long) e.hops() << 40
+                | (long) e.lineSeq() << 24
+                | e.line().tick();
         int n = counts.getOrDefault(key, 0);
         long[] a = copies.get(key);
         if (a == null || n == a.length) {
@@ -100,8 +110,15 @@ public final class NetMoteOrigins {
             long[] st = stats.get(e.getKey());
             BitSet shared = (BitSet) mine.clone();
             shared.and(twice);
-            out.add(new Row(e.getKey(), st[0], mine.cardinality(), st[0] - mine.cardinality(), shared.cardinality(),
-                    (int) st[1], (int) st[2], runs(mine)));
+            out.add(new Row(
+                    e.getKey(),
+                    st[0],
+                    mine.cardinality(),
+                    st[0] - mine.cardinality(),
+                    shared.cardinality(),
+                    (int) st[1],
+                    (int) st[2],
+                    runs(mine)));
         }
         return out;
     }

@@ -15,12 +15,12 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.data.Range;
 import org.netconsole.app.gui.MapBackdrop;
 import org.netconsole.app.gui.PaperCharts;
-import org.netconsole.toolkit.Palette;
 import org.netconsole.app.gui.TrajectoryPainter;
-import org.netconsole.toolkit.Viewport;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /**
  * The report's pictures, drawn by the GUI's own painters in the light palette: the walk over the map
@@ -33,16 +33,15 @@ public final class ReportFigures {
     static final int WIDTH = 880;
     /** Pixels drawn per CSS pixel. */
     static final int SCALE = 2;
+
     private static final Font FONT = new Font(Font.SANS_SERIF, Font.PLAIN, 14);
     /** Dots per scatter series: about 20 per pixel column of a figure, far more than the eye separates. */
     static final int MAX_SCATTER = 20_000;
 
-    private ReportFigures() {
-    }
+    private ReportFigures() {}
 
     /** A PNG image and the size it is shown at, CSS pixels. */
-    public record Png(byte[] data, int width, int height) {
-    }
+    public record Png(byte[] data, int width, int height) {}
 
     /**
      * All the report's figures.
@@ -50,9 +49,14 @@ public final class ReportFigures {
      * @param azWindowS the time window of {@code az}, s since the session start ({from, to}), or null without extrema
      * @param circle    the calibrated field's circle (radius, samples)
      */
-    public record Figures(Png trajectory, Png az, double[] azWindowS, Png heading, Png stepLength, Png field,
-                          PaperCharts.Circle circle) {
-    }
+    public record Figures(
+            Png trajectory,
+            Png az,
+            double[] azWindowS,
+            Png heading,
+            Png stepLength,
+            Png field,
+            PaperCharts.Circle circle) {}
 
     public static Figures render(ReportModel m) {
         Trajectory walk = m.walk();
@@ -71,9 +75,11 @@ public final class ReportFigures {
         Png azPng = null;
         double[] window = null;
         if (all.length > 0) {
-            Range r = PaperCharts.firstWindow(all, m.session().calibrationSpanS().map(s -> s[1]));
-            var near = candidates.stream().filter(e -> e.tick() / rate >= r.getLowerBound() - 2
-                    && e.tick() / rate <= r.getUpperBound() + 2).toList();
+            Range r =
+                    PaperCharts.firstWindow(all, m.session().calibrationSpanS().map(s -> s[1]));
+            var near = candidates.stream()
+                    .filter(e -> e.tick() / rate >= r.getLowerBound() - 2 && e.tick() / rate <= r.getUpperBound() + 2)
+                    .toList();
             PaperCharts az = new PaperCharts(EnumSet.of(PaperCharts.TimePlot.AZ));
             az.setStyle(Palette.LIGHT, FONT);
             double[] times = az.setExtrema(near, m.extrema()::isAccepted, rate);
@@ -90,8 +96,14 @@ public final class ReportFigures {
         steps.setStyle(Palette.LIGHT, FONT);
         steps.setMaxScatterPoints(MAX_SCATTER);
         steps.setTrajectory(walk, stops, hxy, cal);
-        return new Figures(trajectory(m), azPng, window, chart(heading.timeChart(), WIDTH, 300),
-                chart(steps.timeChart(), WIDTH, 300), chart(heading.fieldChart(), 440, 440), circle);
+        return new Figures(
+                trajectory(m),
+                azPng,
+                window,
+                chart(heading.timeChart(), WIDTH, 300),
+                chart(steps.timeChart(), WIDTH, 300),
+                chart(heading.fieldChart(), 440, 440),
+                circle);
     }
 
     /** The walk drawn over the map, fitted to the walk as the Trajectory tab fits it; the height follows its shape. */
@@ -103,12 +115,16 @@ public final class ReportFigures {
         h = Math.max(420, Math.min(1000, h));
         Viewport vp = Viewport.fit(b, WIDTH, h, margin);
         MapBackdrop map = m.map() == null ? null : new MapBackdrop(m.map());
-        TrajectoryPainter.LoopMark loop = m.closure() == null ? null : new TrajectoryPainter.LoopMark(
-                m.closure().openEnd().east(), m.closure().openEnd().north(), m.closure().misclosureM());
+        TrajectoryPainter.LoopMark loop = m.closure() == null
+                ? null
+                : new TrajectoryPainter.LoopMark(
+                        m.closure().openEnd().east(),
+                        m.closure().openEnd().north(),
+                        m.closure().misclosureM());
         int height = h;
         return draw(WIDTH, h, g -> {
-            TrajectoryPainter.paint(g, WIDTH, height, vp, Palette.LIGHT, t, m.session().table().stops(), map, Double.NaN,
-                    false, loop);
+            TrajectoryPainter.paint(
+                    g, WIDTH, height, vp, Palette.LIGHT, t, m.session().table().stops(), map, Double.NaN, false, loop);
             if (m.fit() != null) {
                 TrajectoryPainter.controlPoints(g, vp, Palette.LIGHT, t, m.fit().points());
             }

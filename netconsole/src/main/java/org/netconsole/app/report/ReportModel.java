@@ -33,10 +33,21 @@ import org.netconsole.maps.matching.ControlPoint;
  * @param disturbances    the magnetically disturbed stretches of {@code walk} (docs/DEAD_RECKONING.md)
  * @param warnings        plausibility warnings about the knobs or the fit (empty: none)
  */
-public record ReportModel(Identity identity, PreparedSession session, Extrema extrema, TrajectoryParams params,
-                          String calibrationNote, DetectorSettings detector, Trajectory walk, ClosedWalk closure,
-                          Fit fit, List<NetMoteOrigins.Row> netMotes, GeoMap map, Listener listener,
-                          DisturbanceReport disturbances, List<String> warnings) {
+public record ReportModel(
+        Identity identity,
+        PreparedSession session,
+        Extrema extrema,
+        TrajectoryParams params,
+        String calibrationNote,
+        DetectorSettings detector,
+        Trajectory walk,
+        ClosedWalk closure,
+        Fit fit,
+        List<NetMoteOrigins.Row> netMotes,
+        GeoMap map,
+        Listener listener,
+        DisturbanceReport disturbances,
+        List<String> warnings) {
     public ReportModel {
         netMotes = List.copyOf(netMotes);
         warnings = List.copyOf(warnings);
@@ -44,8 +55,21 @@ public record ReportModel(Identity identity, PreparedSession session, Extrema ex
 
     /** The same report with the listener comparison {@code l}. */
     public ReportModel withListener(Listener l) {
-        return new ReportModel(identity, session, extrema, params, calibrationNote, detector, walk, closure, fit, netMotes,
-                map, l, disturbances, warnings);
+        return new ReportModel(
+                identity,
+                session,
+                extrema,
+                params,
+                calibrationNote,
+                detector,
+                walk,
+                closure,
+                fit,
+                netMotes,
+                map,
+                l,
+                disturbances,
+                warnings);
     }
 
     /** The walk drawn on the map: closed when the loop is closed. */
@@ -64,16 +88,22 @@ public record ReportModel(Identity identity, PreparedSession session, Extrema ex
      * @param generated  when the report was made
      * @param producedBy how it was made (the command line, or the GUI)
      */
-    public record Identity(SessionKey key, Instant start, String startBasis, List<Capture> captures,
-                           String linesSha256, String software, Instant generated, String producedBy) {
+    public record Identity(
+            SessionKey key,
+            Instant start,
+            String startBasis,
+            List<Capture> captures,
+            String linesSha256,
+            String software,
+            Instant generated,
+            String producedBy) {
         public Identity {
             captures = List.copyOf(captures);
         }
     }
 
     /** A capture file read: its name as given, its size, and the SHA-256 of its bytes. */
-    public record Capture(String name, long bytes, String sha256) {
-    }
+    public record Capture(String name, long bytes, String sha256) {}
 
     /**
      * Map matching to control points.
@@ -86,16 +116,21 @@ public record ReportModel(Identity identity, PreparedSession session, Extrema ex
      * @param redundancy equations minus unknowns of the fit (-1: not fitted)
      * @param before     the knobs before the fit, or null when not known
      */
-    public record Fit(String mode, List<ControlPoint> points, double[] residualsM, double rmsM, int redundancy,
-                      TrajectoryParams before) {
+    public record Fit(
+            String mode,
+            List<ControlPoint> points,
+            double[] residualsM,
+            double rmsM,
+            int redundancy,
+            TrajectoryParams before) {
         public Fit {
             points = List.copyOf(points);
             residualsM = residualsM.clone();
         }
 
         /** The residuals of {@code points} against {@code shown} (the walk as drawn). */
-        public static Fit of(String mode, List<ControlPoint> points, Trajectory shown, int redundancy,
-                             TrajectoryParams before) {
+        public static Fit of(
+                String mode, List<ControlPoint> points, Trajectory shown, int redundancy, TrajectoryParams before) {
             double[] r = new double[points.size()];
             double sum = 0;
             for (int i = 0; i < r.length; i++) {
@@ -109,7 +144,8 @@ public record ReportModel(Identity identity, PreparedSession session, Extrema ex
     }
 
     /** The Listener's compare of this session (docs/LISTENER.md), with the two recordings it read. */
-    public record Listener(CompareReportJson.Input listenerInput, CompareReportJson.Input relayInput,
-                           CompareReportJson.Session session) {
-    }
+    public record Listener(
+            CompareReportJson.Input listenerInput,
+            CompareReportJson.Input relayInput,
+            CompareReportJson.Session session) {}
 }

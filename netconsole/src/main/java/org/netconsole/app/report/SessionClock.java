@@ -22,8 +22,7 @@ public final class SessionClock {
     private final Map<SessionKey, Long> firstArrival = new HashMap<>();
 
     /** A start and what it was read from, in words. */
-    public record Start(Instant time, String basis) {
-    }
+    public record Start(Instant time, String basis) {}
 
     public void accept(ReceivedPacket p) {
         if (p.timeMicros() <= 0) {
@@ -38,14 +37,19 @@ public final class SessionClock {
 
     /** The start of {@code key}, or empty when the recording carries no arrival times. */
     public Optional<Start> start(SessionKey key, Optional<Line.Header> header) {
-        long[] offsets = offsetByNode.values().stream().mapToLong(Long::longValue).sorted().toArray();
+        long[] offsets = offsetByNode.values().stream()
+                .mapToLong(Long::longValue)
+                .sorted()
+                .toArray();
         if (header.isPresent() && offsets.length > 0) {
             long micros = header.get().sessionStartGlobalMs() * 1000 + offsets[offsets.length / 2];
-            return Optional.of(new Start(Instant.EPOCH.plus(micros, ChronoUnit.MICROS),
+            return Optional.of(new Start(
+                    Instant.EPOCH.plus(micros, ChronoUnit.MICROS),
                     "session header on the network clock, offset from telemetry"));
         }
         Long first = firstArrival.get(key);
-        return first == null ? Optional.empty()
+        return first == null
+                ? Optional.empty()
                 : Optional.of(new Start(Instant.EPOCH.plus(first, ChronoUnit.MICROS), "arrival of its first line"));
     }
 }

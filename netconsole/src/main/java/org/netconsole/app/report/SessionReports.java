@@ -39,10 +39,20 @@ import org.netconsole.maps.matching.LoopClosureBuffer;
  * @param producedBy     how the report was asked for
  * @param compare        the Listener's compare report opened in the Data view, or null
  */
-public record SessionReports(PreparedSession session, Extrema extrema, DetectorSettings detector, TrajectoryParams params,
-                             String calibrationNote, boolean loopClosed, List<ControlPoint> points, GeoMap map,
-                             Iterable<? extends Message> messages, List<Path> captures, SessionClock.Start start,
-                             String producedBy, CompareReportJson.Report compare) {
+public record SessionReports(
+        PreparedSession session,
+        Extrema extrema,
+        DetectorSettings detector,
+        TrajectoryParams params,
+        String calibrationNote,
+        boolean loopClosed,
+        List<ControlPoint> points,
+        GeoMap map,
+        Iterable<? extends Message> messages,
+        List<Path> captures,
+        SessionClock.Start start,
+        String producedBy,
+        CompareReportJson.Report compare) {
     public SessionReports {
         points = List.copyOf(points);
         captures = List.copyOf(captures);
@@ -52,12 +62,14 @@ public record SessionReports(PreparedSession session, Extrema extrema, DetectorS
     public ReportModel model() throws IOException {
         Trajectory walk = session.trajectory(params);
         ClosedWalk closure = loopClosed && walk.count() > 0
-                ? new LoopClosureBuffer().close(walk, LoopClosureBuffer.wholeWalk(walk)) : null;
+                ? new LoopClosureBuffer().close(walk, LoopClosureBuffer.wholeWalk(walk))
+                : null;
         Trajectory shown = closure == null ? walk : closure.trajectory();
         ReportModel.Fit fit = points.isEmpty() ? null : ReportModel.Fit.of(null, points, shown, -1, null);
         NetMoteOrigins origins = new NetMoteOrigins();
         for (Message m : messages) {
-            if (m instanceof Message.Exfil e && e.navmote() == session.key().navmote()
+            if (m instanceof Message.Exfil e
+                    && e.navmote() == session.key().navmote()
                     && e.session() == session.key().session()) {
                 origins.add(e);
             }
@@ -74,15 +86,40 @@ public record SessionReports(PreparedSession session, Extrema extrema, DetectorS
             Plausibility.meanStepLength(shown.distanceM() / shown.count())
                     .ifPresent(f -> warnings.add("the walk has " + f.message() + " (check K)"));
         }
-        var id = new ReportModel.Identity(session.key(), start.time(), start.basis(), files,
-                Digests.lines(session.lines()), Version.describe(), Instant.now(), producedBy);
+        var id = new ReportModel.Identity(
+                session.key(),
+                start.time(),
+                start.basis(),
+                files,
+                Digests.lines(session.lines()),
+                Version.describe(),
+                Instant.now(),
+                producedBy);
         ReportModel.Listener listener = null;
         if (compare != null) {
             var key = session.key();
-            listener = new ReportModel.Listener(compare.listener(), compare.relay(), compare.sessions().stream()
-                    .filter(x -> x.navmote() == key.navmote() && x.session() == key.session()).findFirst().orElse(null));
+            listener = new ReportModel.Listener(
+                    compare.listener(),
+                    compare.relay(),
+                    compare.sessions().stream()
+                            .filter(x -> x.navmote() == key.navmote() && x.session() == key.session())
+                            .findFirst()
+                            .orElse(null));
         }
-        return new ReportModel(id, session, extrema, params, calibrationNote, detector, walk, closure, fit,
-                origins.rows(session.lines()), map, listener, session.table().disturbances(params), warnings);
+        return new ReportModel(
+                id,
+                session,
+                extrema,
+                params,
+                calibrationNote,
+                detector,
+                walk,
+                closure,
+                fit,
+                origins.rows(session.lines()),
+                map,
+                listener,
+                session.table().disturbances(params),
+                warnings);
     }
 }

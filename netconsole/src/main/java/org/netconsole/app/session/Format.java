@@ -6,11 +6,10 @@ import java.time.format.DateTimeFormatter;
 
 /** Numbers with their units, the same way in every view. */
 public final class Format {
-    private static final DateTimeFormatter CLOCK = DateTimeFormatter.ofPattern("HH:mm:ss.SSS")
-            .withZone(ZoneId.systemDefault());
+    private static final DateTimeFormatter CLOCK =
+            DateTimeFormatter.ofPattern("HH:mm:ss.SSS").withZone(ZoneId.systemDefault());
 
-    private Format() {
-    }
+    private Format() {}
 
     public static String bytes(long b) {
         if (b < 1000) {
@@ -43,7 +42,8 @@ public final class Format {
             return "--:--";
         }
         long s = (long) seconds;
-        return s >= 3600 ? String.format("%d:%02d:%02d", s / 3600, s % 3600 / 60, s % 60)
+        return s >= 3600
+                ? String.format("%d:%02d:%02d", s / 3600, s % 3600 / 60, s % 60)
                 : String.format("%d:%02d", s / 60, s % 60);
     }
 

@@ -15,12 +15,25 @@ package org.netconsole.app.session;
  *                    can express), kept here so that closing the loop is one undoable edit among the
  *                    knob edits and is saved with them
  */
-public record Knobs(double startEast, double startNorth, double k, double xOff, double yOff, double rotationDeg,
-                    double declinationDeg, boolean loopClosed) {
+public record Knobs(
+        double startEast,
+        double startNorth,
+        double k,
+        double xOff,
+        double yOff,
+        double rotationDeg,
+        double declinationDeg,
+        boolean loopClosed) {
 
     /** The knobs with the loop open (the walk as dead reckoning gives it). */
-    public Knobs(double startEast, double startNorth, double k, double xOff, double yOff, double rotationDeg,
-                 double declinationDeg) {
+    public Knobs(
+            double startEast,
+            double startNorth,
+            double k,
+            double xOff,
+            double yOff,
+            double rotationDeg,
+            double declinationDeg) {
         this(startEast, startNorth, k, xOff, yOff, rotationDeg, declinationDeg, false);
     }
 
@@ -53,8 +66,15 @@ public record Knobs(double startEast, double startNorth, double k, double xOff, 
         public final double step;
         public final int decimals;
 
-        Knob(String label, String unit, double min, double max, double sliderMin, double sliderMax, double step,
-             int decimals) {
+        Knob(
+                String label,
+                String unit,
+                double min,
+                double max,
+                double sliderMin,
+                double sliderMax,
+                double step,
+                int decimals) {
             this.label = label;
             this.unit = unit;
             this.min = min;

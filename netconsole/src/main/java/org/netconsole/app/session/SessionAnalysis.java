@@ -57,13 +57,18 @@ public final class SessionAnalysis {
         this.identity = SessionIdentity.of(prepared.lines());
         PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.CIRCLE, true);
         CompassCalibration cal = auto.calibration();
-        String note = String.format(java.util.Locale.ROOT, "compass: %s; Xsf %.3f, Ysf %.3f%s", auto.note(), cal.xsf(),
-                cal.ysf(), cal.xy() == 0 ? "" : String.format(java.util.Locale.ROOT, ", xy %.3f", cal.xy()));
+        String note = String.format(
+                java.util.Locale.ROOT,
+                "compass: %s; Xsf %.3f, Ysf %.3f%s",
+                auto.note(),
+                cal.xsf(),
+                cal.ysf(),
+                cal.xy() == 0 ? "" : String.format(java.util.Locale.ROOT, ", xy %.3f", cal.xy()));
         this.autoCalibration = cal;
         this.calibrationNote = note;
         var table = prepared.table();
-        this.defaults = new Knobs(table.headerEast(), table.headerNorth(), Weinberg.DEFAULT_K, cal.xoff(),
-                cal.yoff(), 0, 0);
+        this.defaults =
+                new Knobs(table.headerEast(), table.headerNorth(), Weinberg.DEFAULT_K, cal.xoff(), cal.yoff(), 0, 0);
     }
 
     /**
@@ -71,8 +76,12 @@ public final class SessionAnalysis {
      * used). {@code progress} gets 0..100; {@code cancelled} is polled between stages. Returns null
      * when cancelled. Runs on a worker thread.
      */
-    public static SessionAnalysis prepare(Iterable<? extends Message> messages, SessionKey key,
-                                          DetectorSettings settings, IntConsumer progress, BooleanSupplier cancelled) {
+    public static SessionAnalysis prepare(
+            Iterable<? extends Message> messages,
+            SessionKey key,
+            DetectorSettings settings,
+            IntConsumer progress,
+            BooleanSupplier cancelled) {
         progress.accept(5);
         List<Message> mine = new ArrayList<>();
         for (Message m : messages) {
@@ -84,7 +93,9 @@ public final class SessionAnalysis {
             return null;
         }
         progress.accept(25);
-        SessionLines lines = DeadReckoning.reassemble(mine).stream().filter(s -> s.key().equals(key)).findFirst()
+        SessionLines lines = DeadReckoning.reassemble(mine).stream()
+                .filter(s -> s.key().equals(key))
+                .findFirst()
                 .orElseThrow(() -> new IllegalArgumentException("no lines of session " + key.label() + " yet"));
         if (cancelled.getAsBoolean()) {
             return null;
@@ -128,14 +139,20 @@ public final class SessionAnalysis {
 
     /** The calibration the knobs describe: the walk's scale factors with the knobs' offsets. */
     public CompassCalibration calibration(Knobs k) {
-        return new CompassCalibration(autoCalibration.xsf(), autoCalibration.ysf(), k.xOff(), k.yOff(),
+        return new CompassCalibration(
+                autoCalibration.xsf(),
+                autoCalibration.ysf(),
+                k.xOff(),
+                k.yOff(),
                 k.xOff() == autoCalibration.xoff() && k.yOff() == autoCalibration.yoff()
-                        ? autoCalibration.method() : "manual", autoCalibration.xy());
+                        ? autoCalibration.method()
+                        : "manual",
+                autoCalibration.xy());
     }
 
     public TrajectoryParams params(Knobs k) {
-        return new TrajectoryParams(k.k(), k.declinationDeg(), k.rotationDeg(), k.startEast(), k.startNorth(),
-                calibration(k));
+        return new TrajectoryParams(
+                k.k(), k.declinationDeg(), k.rotationDeg(), k.startEast(), k.startNorth(), calibration(k));
     }
 
     /**
@@ -167,8 +184,8 @@ public final class SessionAnalysis {
      */
     public MapMatcher.Result fit(Knobs k, List<ControlPoint> points) {
         if (points.isEmpty()) {
-            throw new IllegalArgumentException("no control points: drag from the walk to where it was with the"
-                    + " Control points tool first");
+            throw new IllegalArgumentException(
+                    "no control points: drag from the walk to where it was with the" + " Control points tool first");
         }
         Trajectory open = compute(k);
         LoopClosure closure = k.loopClosed() && open.count() > 0 ? LoopClosureBuffer.wholeWalk(open) : null;
@@ -178,7 +195,8 @@ public final class SessionAnalysis {
     /** The knobs after a fit: start, K and rotation set; offsets, declination and the loop closure kept. */
     public static Knobs fitted(Knobs k, MapMatcher.Result r) {
         var c = r.correction();
-        return k.with(Knobs.Knob.START_E, c.startEast()).with(Knobs.Knob.START_N, c.startNorth())
+        return k.with(Knobs.Knob.START_E, c.startEast())
+                .with(Knobs.Knob.START_N, c.startNorth())
                 .with(Knobs.Knob.K, c.applyToK(k.k()))
                 .with(Knobs.Knob.ROTATION, wrap180(c.applyToRotation(k.rotationDeg())));
     }

@@ -152,7 +152,8 @@ public sealed interface SessionCommand {
 
         @Override
         public SessionCommand foldInto(SessionCommand earlier) {
-            return earlier instanceof MoveControlPoint e && e.index == index ? new MoveControlPoint(index, e.from, to)
+            return earlier instanceof MoveControlPoint e && e.index == index
+                    ? new MoveControlPoint(index, e.from, to)
                     : null;
         }
 

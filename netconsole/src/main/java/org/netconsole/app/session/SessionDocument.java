@@ -23,21 +23,25 @@ public final class SessionDocument {
 
     /** Which part of the document changed. */
     public enum Aspect {
-        KNOBS, CONTROL_POINTS, MAP, EXPORT,
+        KNOBS,
+        CONTROL_POINTS,
+        MAP,
+        EXPORT,
         /** A session was opened or grew: new computed defaults (and a new history when opened). */
         SESSION
     }
 
     /** Why it changed. */
     public enum Cause {
-        EDIT, UNDO, REDO,
+        EDIT,
+        UNDO,
+        REDO,
         /** Not the operator's edit (a session opened, a saved setting restored); not in the history. */
         SYSTEM
     }
 
     /** One change; {@code adjusting} while a drag goes on (the final change of a drag has it false). */
-    public record Change(Aspect aspect, Cause cause, boolean adjusting) {
-    }
+    public record Change(Aspect aspect, Cause cause, boolean adjusting) {}
 
     /** Called on the thread that changed the document (the EDT in the GUI), after the change. */
     @FunctionalInterface
@@ -210,14 +214,20 @@ public final class SessionDocument {
     /** The start marker dragged: start E and N together. */
     public void editStart(double east, double north, boolean adjusting) {
         Knobs now = state.knobs();
-        execute(new SessionCommand.SetKnobs("start", now, now.with(Knobs.Knob.START_E, clamp(Knobs.Knob.START_E, east))
-                .with(Knobs.Knob.START_N, clamp(Knobs.Knob.START_N, north))), adjusting);
+        execute(
+                new SessionCommand.SetKnobs(
+                        "start",
+                        now,
+                        now.with(Knobs.Knob.START_E, clamp(Knobs.Knob.START_E, east))
+                                .with(Knobs.Knob.START_N, clamp(Knobs.Knob.START_N, north))),
+                adjusting);
     }
 
     /** "This walk ended where it started", on or off: one edit among the knob edits. */
     public void setLoopClosed(boolean closed) {
         Knobs now = state.knobs();
-        execute(new SessionCommand.SetKnobs(closed ? "close loop" : "open loop", now, now.withLoopClosed(closed)),
+        execute(
+                new SessionCommand.SetKnobs(closed ? "close loop" : "open loop", now, now.withLoopClosed(closed)),
                 false);
     }
 
@@ -230,7 +240,10 @@ public final class SessionDocument {
     }
 
     public void removeControlPoint(int index) {
-        execute(new SessionCommand.RemoveControlPoint(index, state.controlPoints().get(index)), false);
+        execute(
+                new SessionCommand.RemoveControlPoint(
+                        index, state.controlPoints().get(index)),
+                false);
     }
 
     public void clearControlPoints() {

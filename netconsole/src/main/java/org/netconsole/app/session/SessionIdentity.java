@@ -46,8 +46,11 @@ public record SessionIdentity(SessionKey key, long startGlobalMs, String digest)
 
     /** "0x8001 session 1, started at 12345.678 s network time": for tooltips. */
     public String describe() {
-        return Format.session(key) + (startGlobalMs < 0 ? " (no header received)"
-                : String.format(java.util.Locale.ROOT, ", started at %.3f s network time", startGlobalMs / 1000.0))
+        return Format.session(key)
+                + (startGlobalMs < 0
+                        ? " (no header received)"
+                        : String.format(
+                                java.util.Locale.ROOT, ", started at %.3f s network time", startGlobalMs / 1000.0))
                 + ", lines digest " + digest;
     }
 

@@ -90,8 +90,7 @@ public final class Settings {
     }
 
     /** Where the window was and where its left divider sat. */
-    public record Layout(int x, int y, int width, int height, int leftDivider) {
-    }
+    public record Layout(int x, int y, int width, int height, int leftDivider) {}
 
     /** The saved window layout, or empty when never saved (or damaged). */
     public Optional<Layout> layout() {
@@ -110,8 +109,7 @@ public final class Settings {
     }
 
     /** How a capture's saved knobs are stored: the knobs by name, the loop closure, when. */
-    record StoredKnobs(String saved, Map<Knobs.Knob, Double> knobs, boolean loopClosed) {
-    }
+    record StoredKnobs(String saved, Map<Knobs.Knob, Double> knobs, boolean loopClosed) {}
 
     /**
      * The knobs the operator set for the capture {@code id}, or null. Entries are keyed by the capture's
@@ -123,12 +121,16 @@ public final class Settings {
         if (v == null) {
             return null;
         }
-        Optional<StoredKnobs> k = v.startsWith("{") ? read(v, StoredKnobs.class)
+        Optional<StoredKnobs> k = v.startsWith("{")
+                ? read(v, StoredKnobs.class)
                 : migrate(legacyKnobs(v), s -> node.put(id.storageKey(), write(s)));
         try {
-            return k.filter(s -> s.saved() != null && s.knobs() != null && !s.knobs().containsKey(null)
-                    && !s.knobs().containsValue(null))
-                    .map(s -> new SessionIdentity.Saved(s.knobs(), s.loopClosed(), Instant.parse(s.saved()))).orElse(null);
+            return k.filter(s -> s.saved() != null
+                            && s.knobs() != null
+                            && !s.knobs().containsKey(null)
+                            && !s.knobs().containsValue(null))
+                    .map(s -> new SessionIdentity.Saved(s.knobs(), s.loopClosed(), Instant.parse(s.saved())))
+                    .orElse(null);
         } catch (java.time.format.DateTimeParseException e) {
             return null; // a hand-edited time: the computed values are used
         }
@@ -154,8 +156,14 @@ public final class Settings {
     private static Optional<Layout> legacyLayout(String v) {
         String[] p = v.split(",");
         try {
-            return p.length != 5 ? Optional.empty() : Optional.of(new Layout(Integer.parseInt(p[0]),
-                    Integer.parseInt(p[1]), Integer.parseInt(p[2]), Integer.parseInt(p[3]), Integer.parseInt(p[4])));
+            return p.length != 5
+                    ? Optional.empty()
+                    : Optional.of(new Layout(
+                            Integer.parseInt(p[0]),
+                            Integer.parseInt(p[1]),
+                            Integer.parseInt(p[2]),
+                            Integer.parseInt(p[3]),
+                            Integer.parseInt(p[4])));
         } catch (NumberFormatException e) {
             return Optional.empty();
         }

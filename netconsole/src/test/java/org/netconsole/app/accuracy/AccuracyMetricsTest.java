@@ -14,12 +14,14 @@ import org.netconsole.sim.output.GroundTruth;
 
 /** The figures against the truth, over the whole walk and over the span that reached the relay. */
 class AccuracyMetricsTest {
-    private static final GroundTruth TRUTH = FieldTest.run(ScenarioSpec.straight(40), 3, LossProfile.CLEAN,
-            Dialect.TINYOS1).truth();
+    private static final GroundTruth TRUTH = FieldTest.run(
+                    ScenarioSpec.straight(40), 3, LossProfile.CLEAN, Dialect.TINYOS1)
+            .truth();
 
     /** The truth's own steps that end by {@code untilS}, as a reconstruction would give them. */
     private static Trajectory truthSteps(double untilS) {
-        List<GroundTruth.StepTruth> st = TRUTH.steps().stream().filter(s -> s.tEndS() <= untilS).toList();
+        List<GroundTruth.StepTruth> st =
+                TRUTH.steps().stream().filter(s -> s.tEndS() <= untilS).toList();
         int n = st.size();
         double[] t = new double[n];
         double[] e = new double[n];
@@ -59,7 +61,7 @@ class AccuracyMetricsTest {
         assertThat(span.distanceErrPct()).isCloseTo(0, within(1e-9));
         assertThat(span.endErrPct()).isLessThan(100 * 0.8 / span.trueDistanceM()); // the step under way at untilS
         assertThat(whole.endErrPct()).isGreaterThan(30);
-        assertThat(span.pathRmsPct()).isCloseTo(whole.pathRmsPct() * whole.trueDistanceM() / span.trueDistanceM(),
-                within(1e-9));
+        assertThat(span.pathRmsPct())
+                .isCloseTo(whole.pathRmsPct() * whole.trueDistanceM() / span.trueDistanceM(), within(1e-9));
     }
 }

@@ -14,14 +14,14 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Main;
-import org.netconsole.link.dump.PacketInput;
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.FrameEncoder;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.link.dump.PacketInput;
+import org.netconsole.link.record.SessionRecorder;
 import picocli.CommandLine;
 
 public class DecodeCommandTest {
@@ -58,7 +58,8 @@ public class DecodeCommandTest {
     /** Runs {@code args} through {@link Main#execute} and through {@link Main#commandLine}; they must agree. */
     public static Run bothPaths(String... args) {
         Run jar = asTheJar(args);
-        assertThat(jar).as("%s as the jar runs it and through picocli", String.join(" ", args))
+        assertThat(jar)
+                .as("%s as the jar runs it and through picocli", String.join(" ", args))
                 .isEqualTo(throughPicocli(args));
         return jar;
     }
@@ -84,8 +85,10 @@ public class DecodeCommandTest {
     @Test
     void protocolExamplesDecodeWithOffsetsAndKeys() throws Exception {
         Path f = dir.resolve("ex.uart");
-        Files.write(f, HexFormat.of().parseHex("7e42ffff0a2202341272817e"
-                + "0102" + "7e4500beef0000057d5d060102030405b68b7e"));
+        Files.write(
+                f,
+                HexFormat.of()
+                        .parseHex("7e42ffff0a2202341272817e" + "0102" + "7e4500beef0000057d5d060102030405b68b7e"));
         Run r = decode(f.toString());
         assertThat(r.code()).isZero();
         List<JsonNode> lines = r.lines();
@@ -111,8 +114,8 @@ public class DecodeCommandTest {
 
     @Test
     void exfilLineFieldsUseProtocolNames() throws Exception {
-        Message.Exfil x = new Message.Exfil(201, 0x8001, 2, 3, 17,
-                new Line.Sample(Line.SampleKind.MIN, 4242, -12, 30, 870, 2100, -310, 4020));
+        Message.Exfil x = new Message.Exfil(
+                201, 0x8001, 2, 3, 17, new Line.Sample(Line.SampleKind.MIN, 4242, -12, 30, 870, 2100, -310, 4020));
         Path f = dir.resolve("x.uart");
         Files.write(f, FrameEncoder.encode(Packet.tinyos1(x.am(), 0, 0x7D, x.encodePayload())));
         JsonNode n = decode(f.toString()).lines().get(0);
@@ -131,10 +134,18 @@ public class DecodeCommandTest {
     @Test
     void dumpWrittenByTheRecorderDecodesToTheSamePackets() throws Exception {
         List<byte[]> frames = List.of(
-                FrameEncoder.encode(Packet.tinyos1(0x35, 0, 0x7D, new Message.Telemetry(101, 0, 1, 15, 1, 99, 100, 0,
-                        0, List.of()).encodePayload())),
-                FrameEncoder.encode(Packet.tinyos2(0x34, 0, 101, 0x7D, new Message.Exfil(101, 0x8001, 1, 1, 0,
-                        new Line.Header(0, 0x8001, 3000, 0, 0, 5)).encodePayload())));
+                FrameEncoder.encode(Packet.tinyos1(
+                        0x35,
+                        0,
+                        0x7D,
+                        new Message.Telemetry(101, 0, 1, 15, 1, 99, 100, 0, 0, List.of()).encodePayload())),
+                FrameEncoder.encode(Packet.tinyos2(
+                        0x34,
+                        0,
+                        101,
+                        0x7D,
+                        new Message.Exfil(101, 0x8001, 1, 1, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 5))
+                                .encodePayload())));
         Path capture = dir.resolve("c.uart");
         Path rec = dir.resolve("rec");
         try (SessionRecorder recorder = new SessionRecorder(rec)) {
@@ -142,8 +153,8 @@ public class DecodeCommandTest {
             for (byte[] f : frames) {
                 recorder.onBytes(f, 0, f.length);
                 d.onBytes(f, 0, f.length, 1_000_000L);
-                Files.write(capture, f, java.nio.file.StandardOpenOption.CREATE,
-                        java.nio.file.StandardOpenOption.APPEND);
+                Files.write(
+                        capture, f, java.nio.file.StandardOpenOption.CREATE, java.nio.file.StandardOpenOption.APPEND);
             }
         }
         assertThat(Files.readAllBytes(rec.resolve(SessionRecorder.CAPTURE_FILE)))
@@ -153,13 +164,16 @@ public class DecodeCommandTest {
         PacketInput.read(capture, fromCapture::add);
         PacketInput.Summary s = PacketInput.read(rec.resolve(SessionRecorder.DUMP_FILE), fromDump::add);
         assertThat(s.format()).isEqualTo(PacketInput.Format.JSONL);
-        assertThat(fromDump).extracting(ReceivedPacket::packet)
-                .containsExactlyElementsOf(fromCapture.stream().map(ReceivedPacket::packet).toList());
+        assertThat(fromDump)
+                .extracting(ReceivedPacket::packet)
+                .containsExactlyElementsOf(
+                        fromCapture.stream().map(ReceivedPacket::packet).toList());
         assertThat(fromDump).extracting(ReceivedPacket::timeMicros).containsOnly(1_000_000L);
         // and `decode` of the dump prints the same objects as `decode` of the capture (time, and the crc that
         // covers it, aside)
         List<JsonNode> a = decode(capture.toString()).lines();
-        List<JsonNode> b = decode(rec.resolve(SessionRecorder.DUMP_FILE).toString()).lines();
+        List<JsonNode> b =
+                decode(rec.resolve(SessionRecorder.DUMP_FILE).toString()).lines();
         for (JsonNode n : b) {
             ((com.fasterxml.jackson.databind.node.ObjectNode) n).remove(List.of("t_us", "crc"));
         }

@@ -25,12 +25,14 @@ import org.netconsole.link.dump.PacketInput;
 class DecodeGoldenTest {
     private static final String JSON_SHA = "be2fbd6fb1b8132376bae52a56542e216f81693aab16d6fc1eefd3a28de4641f";
     private static final String HEX_SHA = "796170757665fa6b4263fc776de3fe4026f903542d9b6be7a7b9d55e28027eb2";
-    private static final String COUNTERS = "{\"bytes\":3145755,\"frames\":98231,\"packets\":95091,\"crcErrors\":2488,\"oversize\":0,"
-            + "\"unknownProtocol\":2336,\"malformedFrames\":1296,\"shortFrames\":554,\"noiseBytes\":0,\"malformedMessages\":8490,"
-            + "\"badDumpLines\":0,\"badDumpLineReasons\":{},\"recordingGaps\":0,\"gapPackets\":0,\"gapBytes\":0,\"rawFrames\":3632}";
+    private static final String COUNTERS =
+            "{\"bytes\":3145755,\"frames\":98231,\"packets\":95091,\"crcErrors\":2488,\"oversize\":0,"
+                    + "\"unknownProtocol\":2336,\"malformedFrames\":1296,\"shortFrames\":554,\"noiseBytes\":0,\"malformedMessages\":8490,"
+                    + "\"badDumpLines\":0,\"badDumpLineReasons\":{},\"recordingGaps\":0,\"gapPackets\":0,\"gapBytes\":0,\"rawFrames\":3632}";
 
     @TempDir
     static Path dir;
+
     static Path capture;
 
     @BeforeAll
@@ -62,13 +64,17 @@ class DecodeGoldenTest {
     void onOneThreadThroughTheRecordsTheBytesAreTheSame() throws Exception {
         AsciiBuffer json = new AsciiBuffer(1 << 20);
         AsciiBuffer hex = new AsciiBuffer(1 << 20);
-        PacketInput.read(capture, p -> {
-            DumpFormat.LINES.packet(json, p);
-            ListenFormat.LINES.packet(hex, p);
-        }, f -> {
-            DumpFormat.LINES.raw(json, f);
-            ListenFormat.LINES.raw(hex, f);
-        }, n -> { });
+        PacketInput.read(
+                capture,
+                p -> {
+                    DumpFormat.LINES.packet(json, p);
+                    ListenFormat.LINES.packet(hex, p);
+                },
+                f -> {
+                    DumpFormat.LINES.raw(json, f);
+                    ListenFormat.LINES.raw(hex, f);
+                },
+                n -> {});
         assertThat(sha(json.toByteArray())).isEqualTo(JSON_SHA);
         assertThat(sha(hex.toByteArray())).isEqualTo(HEX_SHA);
     }

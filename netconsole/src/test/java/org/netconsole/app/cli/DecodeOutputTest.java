@@ -18,16 +18,16 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import org.netconsole.link.ChildJvm;
 import org.netconsole.app.Main;
-import org.netconsole.link.dump.AsciiBuffer;
-import org.netconsole.link.dump.DumpFormat;
-import org.netconsole.link.record.RecordingGap;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.MessageCodec;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.wire.Frame;
 import org.netconsole.core.wire.Packet;
+import org.netconsole.link.ChildJvm;
+import org.netconsole.link.dump.AsciiBuffer;
+import org.netconsole.link.dump.DumpFormat;
+import org.netconsole.link.record.RecordingGap;
 import picocli.CommandLine;
 
 /**
@@ -41,8 +41,10 @@ class DecodeOutputTest {
     Path dir;
 
     private static String decodeCmd(Path cap, boolean picocli) {
-        return ChildJvm.shell(picocli ? ChildJvm.java(Main.class.getName(), "decode", "--", cap.toString())
-                : ChildJvm.java(Main.class.getName(), "decode", cap.toString()));
+        return ChildJvm.shell(
+                picocli
+                        ? ChildJvm.java(Main.class.getName(), "decode", "--", cap.toString())
+                        : ChildJvm.java(Main.class.getName(), "decode", cap.toString()));
     }
 
     @ParameterizedTest(name = "through picocli: {0}")
@@ -51,8 +53,9 @@ class DecodeOutputTest {
         Path cap = SimulatedLap.write(dir, 1).capture();
         ChildJvm.Result r = ChildJvm.sh(decodeCmd(cap, picocli) + " > /dev/full", Duration.ofSeconds(60));
         assertThat(r.code()).isEqualTo(3);
-        assertThat(r.err().strip()).isEqualTo("decode: cannot write to /dev/full: No space left on device"
-                + " (the output is incomplete)");
+        assertThat(r.err().strip())
+                .isEqualTo(
+                        "decode: cannot write to /dev/full: No space left on device" + " (the output is incomplete)");
     }
 
     @ParameterizedTest(name = "through picocli: {0}")
@@ -66,8 +69,9 @@ class DecodeOutputTest {
                 + ChildJvm.quote(out.toString()) + " | od -An -c; (exit $code)";
         ChildJvm.Result r = ChildJvm.sh(ChildJvm.inSmallTmpfs(mnt, 32, body), Duration.ofSeconds(60));
         assertThat(r.out()).contains("exit 3");
-        assertThat(r.err().strip()).isEqualTo("decode: cannot write to " + out + ": No space left on device"
-                + " (the output is incomplete)");
+        assertThat(r.err().strip())
+                .isEqualTo(
+                        "decode: cannot write to " + out + ": No space left on device" + " (the output is incomplete)");
     }
 
     @ParameterizedTest(name = "through picocli: {0}")
@@ -76,8 +80,10 @@ class DecodeOutputTest {
         Path cap = SimulatedLap.write(dir, 1).capture();
         Path code = dir.resolve("code");
         Path err = dir.resolve("err");
-        ChildJvm.Result r = ChildJvm.sh("{ " + decodeCmd(cap, picocli) + " 2> " + ChildJvm.quote(err.toString()) + "; echo $? > "
-                + ChildJvm.quote(code.toString()) + "; } | head -n 1", Duration.ofSeconds(60));
+        ChildJvm.Result r = ChildJvm.sh(
+                "{ " + decodeCmd(cap, picocli) + " 2> " + ChildJvm.quote(err.toString()) + "; echo $? > "
+                        + ChildJvm.quote(code.toString()) + "; } | head -n 1",
+                Duration.ofSeconds(60));
         assertThat(r.out().lines()).hasSize(1);
         assertThat(r.out()).startsWith("{\"offset\":");
         assertThat(Files.readString(code).strip()).isEqualTo("141");
@@ -109,8 +115,8 @@ class DecodeOutputTest {
             code = Main.execute(new String[] {"decode", cap.toString()}, out, new PrintWriter(err, true));
         }
         assertThat(code).isEqualTo(3);
-        assertThat(err.toString().strip()).isEqualTo("decode: cannot write to standard output: write error"
-                + " (the output is incomplete)");
+        assertThat(err.toString().strip())
+                .isEqualTo("decode: cannot write to standard output: write error" + " (the output is incomplete)");
     }
 
     @ParameterizedTest(name = "through picocli: {0}")
@@ -118,8 +124,8 @@ class DecodeOutputTest {
     void runningOutOfMemoryIsOneLineAndExit4(boolean picocli) throws Exception {
         // a dump of a packet and 300,000 recording gaps: decode keeps the gaps to report them
         Path dump = dir.resolve("gaps.jsonl");
-        Packet p = Packet.tinyos1(0x35, 0, 0x7D, new Message.Telemetry(101, 0, 1, 15, 1, 99, 100, 0, 0, List.of())
-                .encodePayload());
+        Packet p = Packet.tinyos1(
+                0x35, 0, 0x7D, new Message.Telemetry(101, 0, 1, 15, 1, 99, 100, 0, 0, List.of()).encodePayload());
         AsciiBuffer line = new AsciiBuffer(256);
         DumpFormat.LINES.packet(line, new ReceivedPacket(0, 0, Frame.Kind.PACKET, -1, p, MessageCodec.decode(p)));
         try (var w = Files.newBufferedWriter(dump)) {
@@ -129,20 +135,26 @@ class DecodeOutputTest {
                 w.write('\n');
             }
         }
-        List<String> cmd = new ArrayList<>(picocli ? ChildJvm.java(Main.class.getName(), "decode", "--", dump.toString())
-                : ChildJvm.java(Main.class.getName(), "decode", dump.toString()));
+        List<String> cmd = new ArrayList<>(
+                picocli
+                        ? ChildJvm.java(Main.class.getName(), "decode", "--", dump.toString())
+                        : ChildJvm.java(Main.class.getName(), "decode", dump.toString()));
         cmd.add(1, "-Xmx16m");
         ChildJvm.Result r = ChildJvm.run(cmd, Duration.ofSeconds(60));
         assertThat(r.code()).as(r.err()).isEqualTo(4);
-        assertThat(r.err().lines()).hasSize(1).allMatch(l -> l.startsWith("netconsole decode: not enough memory for ")
-                && l.contains(dump.toString()) && l.contains("try java -Xmx"));
+        assertThat(r.err().lines())
+                .hasSize(1)
+                .allMatch(l -> l.startsWith("netconsole decode: not enough memory for ")
+                        && l.contains(dump.toString())
+                        && l.contains("try java -Xmx"));
     }
 
     @Test
     void decodeAndProcessAgreeOnABadFile() throws Exception { // DrCommandsTest.run: decode both ways
         Path bad = Files.write(dir.resolve("noise.bin"), new byte[] {1, 2, 3, 4, 5, 6, 7, 8, 9});
         DrCommandsTest.Run d = DrCommandsTest.run("decode", bad.toString());
-        DrCommandsTest.Run p = DrCommandsTest.run("process", bad.toString(), "--out", dir.resolve("o").toString());
+        DrCommandsTest.Run p = DrCommandsTest.run(
+                "process", bad.toString(), "--out", dir.resolve("o").toString());
         assertThat(d.code()).isEqualTo(2);
         assertThat(p.code()).isEqualTo(2);
         String line = bad + ": not a RelayMote capture or a NetConsole dump (no valid packet in 9 bytes)";

@@ -34,15 +34,19 @@ class DecodeStartupTest {
         assertThat(r.out()).contains("\"crc\"");
         List<String> loaded = Files.readAllLines(log);
         assertThat(loaded).anyMatch(l -> l.contains("org.netconsole.link.dump.DumpFormat "));
-        assertThat(loaded).noneMatch(l -> l.contains(" picocli.CommandLine "))
+        assertThat(loaded)
+                .noneMatch(l -> l.contains(" picocli.CommandLine "))
                 .noneMatch(l -> l.contains("com.fasterxml.jackson"))
                 .noneMatch(l -> l.contains("org.netconsole") && l.contains("$$Lambda"));
     }
 
     @Test
     void stringsAreConcatenatedWithoutInvokedynamic() throws Exception {
-        for (Class<?> c : List.of(DecodeCommand.class, org.netconsole.link.dump.DumpFormat.class,
-                org.netconsole.core.msg.MessageType.class, org.netconsole.core.wire.FrameDecoder.class)) {
+        for (Class<?> c : List.of(
+                DecodeCommand.class,
+                org.netconsole.link.dump.DumpFormat.class,
+                org.netconsole.core.msg.MessageType.class,
+                org.netconsole.core.wire.FrameDecoder.class)) {
             try (var in = c.getResourceAsStream(c.getSimpleName() + ".class")) {
                 String bytes = new String(in.readAllBytes(), java.nio.charset.StandardCharsets.ISO_8859_1);
                 assertThat(bytes).as("%s", c).doesNotContain("makeConcatWithConstants");

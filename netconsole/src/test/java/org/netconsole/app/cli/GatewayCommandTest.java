@@ -1,17 +1,8 @@
 package org.netconsole.app.cli;
 
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.Timeout;
-import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.app.Main;
-import org.netconsole.link.record.SessionRecorder;
-import org.netconsole.link.source.CollectingSink;
-import org.netconsole.link.source.SerialByteSource;
-import org.netconsole.link.source.SfClientSource;
-import org.netconsole.link.source.SocatPty;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.Packet;
-import picocli.CommandLine;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.PrintWriter;
 import java.io.StringWriter;
@@ -26,18 +17,25 @@ import java.util.concurrent.TimeUnit;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import java.util.stream.Stream;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.awaitility.Awaitility.await;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.app.Main;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.link.record.SessionRecorder;
+import org.netconsole.link.source.CollectingSink;
+import org.netconsole.link.source.SerialByteSource;
+import org.netconsole.link.source.SfClientSource;
+import org.netconsole.link.source.SocatPty;
+import picocli.CommandLine;
 
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
 class GatewayCommandTest {
     @TempDir
     Path dir;
 
-    record Run(int code, String out, String err) {
-    }
+    record Run(int code, String out, String err) {}
 
     static Run run(String... args) {
         StringWriter out = new StringWriter();
@@ -57,7 +55,8 @@ class GatewayCommandTest {
         Run replay = run("gateway", "--source", dir.resolve("capture.uart").toString());
         assertThat(replay.code()).isEqualTo(2);
         assertThat(replay.err()).contains("must be a live link");
-        assertThat(run("gateway", "--source", "serial@/dev/x", "--sf1", "off", "--sf2", "off").err())
+        assertThat(run("gateway", "--source", "serial@/dev/x", "--sf1", "off", "--sf2", "off")
+                        .err())
                 .contains("at least one SerialForwarder version");
     }
 
@@ -66,15 +65,18 @@ class GatewayCommandTest {
         Run r = run("gateway", "--source", "serial@/dev/ttyUSB0", "--queue", "2000000000");
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err().strip()).isEqualTo("gateway: --queue: expected 1..65536 packets per client, not 2000000000");
-        assertThat(run("gateway", "--source", "serial@/dev/ttyUSB0", "--queue", "0").code()).isEqualTo(2);
+        assertThat(run("gateway", "--source", "serial@/dev/ttyUSB0", "--queue", "0")
+                        .code())
+                .isEqualTo(2);
     }
 
     @Test
     void bindingToAnAddressThisMachineLacksSaysSoAndExits1() {
         Run r = run("gateway", "--source", "serial@/dev/null", "--bind", "192.0.2.1", "--sf1", "0", "--sf2", "0");
         assertThat(r.code()).isEqualTo(1);
-        assertThat(r.err().strip()).startsWith("gateway: cannot listen on 192.0.2.1:0: 192.0.2.1 is not an address"
-                + " of this machine").doesNotContain("taken", "--sf1");
+        assertThat(r.err().strip())
+                .startsWith("gateway: cannot listen on 192.0.2.1:0: 192.0.2.1 is not an address" + " of this machine")
+                .doesNotContain("taken", "--sf1");
     }
 
     @Test
@@ -82,7 +84,8 @@ class GatewayCommandTest {
         Run r = run("gateway", "--source", "serial@" + dir.resolve("ttyUSB9") + ":57600", "--sf1", "0", "--sf2", "0");
         assertThat(r.code()).isEqualTo(1);
         assertThat(r.err().lines().count()).isEqualTo(1);
-        assertThat(r.err()).startsWith("gateway: serial@" + dir.resolve("ttyUSB9") + ":57600: port ")
+        assertThat(r.err())
+                .startsWith("gateway: serial@" + dir.resolve("ttyUSB9") + ":57600: port ")
                 .contains("does not exist");
     }
 
@@ -91,9 +94,10 @@ class GatewayCommandTest {
         try (ServerSocket taken = new ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
             Run r = run("gateway", "--source", "serial@/dev/null", "--sf1", "" + taken.getLocalPort(), "--sf2", "0");
             assertThat(r.code()).isEqualTo(1);
-            assertThat(r.err().strip()).isEqualTo("gateway: TinyOS 1.x SerialForwarder port 127.0.0.1:"
-                    + taken.getLocalPort() + " is taken (another SerialForwarder or gateway running?);"
-                    + " choose another with --sf1 PORT or turn it off");
+            assertThat(r.err().strip())
+                    .isEqualTo("gateway: TinyOS 1.x SerialForwarder port 127.0.0.1:"
+                            + taken.getLocalPort() + " is taken (another SerialForwarder or gateway running?);"
+                            + " choose another with --sf1 PORT or turn it off");
         }
     }
 
@@ -105,23 +109,40 @@ class GatewayCommandTest {
             CommandLine cl = Main.commandLine();
             cl.setOut(new PrintWriter(out, true));
             Path rec = dir.resolve("rec");
-            CompletableFuture<Integer> code = CompletableFuture.supplyAsync(() -> cl.execute("gateway",
-                    "--source", "serial@" + pty.a() + ":57600", "--sf1", "0", "--sf2", "off", "--record", rec.toString(),
-                    "--duration", "3", "--status-every", "1"));
+            CompletableFuture<Integer> code = CompletableFuture.supplyAsync(() -> cl.execute(
+                    "gateway",
+                    "--source",
+                    "serial@" + pty.a() + ":57600",
+                    "--sf1",
+                    "0",
+                    "--sf2",
+                    "off",
+                    "--record",
+                    rec.toString(),
+                    "--duration",
+                    "3",
+                    "--status-every",
+                    "1"));
             Pattern port = Pattern.compile("TinyOS 1.x SerialForwarder port (\\d+)");
-            await("banner").atMost(Duration.ofSeconds(10)).until(() -> port.matcher(out.toString()).find());
+            await("banner")
+                    .atMost(Duration.ofSeconds(10))
+                    .until(() -> port.matcher(out.toString()).find());
             Matcher m = port.matcher(out.toString());
             assertThat(m.find()).isTrue();
             assertThat(out.toString()).contains("read-only", "recording to " + rec);
             CollectingSink client = new CollectingSink();
             byte[] frame = FrameEncoder.encode(Packet.tinyos1(0x35, 0x7E, 0x7D, new byte[] {1, 2}));
             try (SfClientSource sf = new SfClientSource("127.0.0.1", Integer.parseInt(m.group(1)));
-                 SerialByteSource mote = new SerialByteSource(pty.b().toString(), 57600)) {
+                    SerialByteSource mote = new SerialByteSource(pty.b().toString(), 57600)) {
                 sf.start(client);
                 mote.start(new CollectingSink());
-                await("client registered").atMost(Duration.ofSeconds(10)).until(() -> out.toString().contains("client #1"));
+                await("client registered")
+                        .atMost(Duration.ofSeconds(10))
+                        .until(() -> out.toString().contains("client #1"));
                 mote.write(frame);
-                await("packet through the gateway").atMost(Duration.ofSeconds(10)).until(() -> client.frames.size() == 1);
+                await("packet through the gateway")
+                        .atMost(Duration.ofSeconds(10))
+                        .until(() -> client.frames.size() == 1);
             }
             assertThat(code.get(20, TimeUnit.SECONDS)).isZero();
             assertThat(out.toString()).contains("1 packets in", "gateway: stopped");
@@ -130,8 +151,10 @@ class GatewayCommandTest {
                 sessions = s.toList();
             }
             assertThat(sessions).hasSize(1);
-            assertThat(Files.readAllBytes(sessions.get(0).resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(frame);
-            assertThat(Files.readAllLines(sessions.get(0).resolve(SessionRecorder.DUMP_FILE))).hasSize(1);
+            assertThat(Files.readAllBytes(sessions.get(0).resolve(SessionRecorder.CAPTURE_FILE)))
+                    .isEqualTo(frame);
+            assertThat(Files.readAllLines(sessions.get(0).resolve(SessionRecorder.DUMP_FILE)))
+                    .hasSize(1);
         }
     }
 }

@@ -29,7 +29,10 @@ class KWalkStandTest {
 
     private double k(LossProfile loss) throws Exception {
         Path cap = dir.resolve(loss.name() + ".uart");
-        Files.write(cap, FieldTest.run(ScenarioSpec.straight(75), 10, loss, Dialect.TINYOS1).relayCapture());
+        Files.write(
+                cap,
+                FieldTest.run(ScenarioSpec.straight(75), 10, loss, Dialect.TINYOS1)
+                        .relayCapture());
         var r = DrCommandsTest.run("calibrate-k", cap.toString(), "--distance", "75");
         assertThat(r.code()).as(r.err()).isZero();
         return Double.parseDouble(r.out().strip());

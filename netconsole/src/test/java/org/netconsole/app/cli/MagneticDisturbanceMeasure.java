@@ -54,21 +54,44 @@ class MagneticDisturbanceMeasure {
                 tot[1] += hb;
                 tot[2] += pk;
                 tot[3] += pb;
-                System.out.println(String.format(Locale.ROOT, "MEASURE sim %s seed %d: truly %d hits %d false %d missed %d;"
-                                + " bridged %d; heading RMS %.2f -> %.2f deg; path RMS %.2f -> %.2f m", name, seed, d[3], d[0],
-                        d[1], d[2], bridged, hk, hb, pk, pb));
+                System.out.println(String.format(
+                        Locale.ROOT,
+                        "MEASURE sim %s seed %d: truly %d hits %d false %d missed %d;"
+                                + " bridged %d; heading RMS %.2f -> %.2f deg; path RMS %.2f -> %.2f m",
+                        name,
+                        seed,
+                        d[3],
+                        d[0],
+                        d[1],
+                        d[2],
+                        bridged,
+                        hk,
+                        hb,
+                        pk,
+                        pb));
             }
-            System.out.println(String.format(Locale.ROOT, "MEASURE sim %s all %d seeds: truly %d hits %d false %d missed %d;"
-                            + " mean heading RMS %.2f -> %.2f deg; mean path RMS %.2f -> %.2f m", name, SEEDS, sum[3], sum[0],
-                    sum[1], sum[2], tot[0] / SEEDS, tot[1] / SEEDS, tot[2] / SEEDS, tot[3] / SEEDS));
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "MEASURE sim %s all %d seeds: truly %d hits %d false %d missed %d;"
+                            + " mean heading RMS %.2f -> %.2f deg; mean path RMS %.2f -> %.2f m",
+                    name,
+                    SEEDS,
+                    sum[3],
+                    sum[0],
+                    sum[1],
+                    sum[2],
+                    tot[0] / SEEDS,
+                    tot[1] / SEEDS,
+                    tot[2] / SEEDS,
+                    tot[3] / SEEDS));
         }
     }
 
     @Measurement
     void falseAlarmsOnCleanWalks() throws Exception {
-        record W(String name, ScenarioSpec spec, MagneticDisturbances m) {
-        }
-        for (W w : List.of(new W("track3", ScenarioSpec.track(3), MagneticDisturbances.NONE),
+        record W(String name, ScenarioSpec spec, MagneticDisturbances m) {}
+        for (W w : List.of(
+                new W("track3", ScenarioSpec.track(3), MagneticDisturbances.NONE),
                 new W("straight75", ScenarioSpec.straight(75), MagneticDisturbances.NONE),
                 new W("lowerback", ScenarioSpec.lowerBack(), MagneticDisturbances.NONE),
                 new W("building-none", ScenarioSpec.building(), MagneticDisturbances.NONE),
@@ -87,8 +110,16 @@ class MagneticDisturbanceMeasure {
                     bridged += t.bridgedCount();
                     truly += d[0];
                 }
-                System.out.println(String.format(Locale.ROOT, "MEASURE sim clean %s %s %d seeds: %d steps, %d flagged"
-                        + " (%d of them truly disturbed), %d bridged", w.name(), p.name(), SEEDS, steps, flagged, truly,
+                System.out.println(String.format(
+                        Locale.ROOT,
+                        "MEASURE sim clean %s %s %d seeds: %d steps, %d flagged"
+                                + " (%d of them truly disturbed), %d bridged",
+                        w.name(),
+                        p.name(),
+                        SEEDS,
+                        steps,
+                        flagged,
+                        truly,
                         bridged));
             }
         }
@@ -124,8 +155,8 @@ class MagneticDisturbanceMeasure {
         // the control-point fit on the building walk: start mark, half-way and end (true positions)
         double[] acc = new double[4];
         for (long seed = 1; seed <= SEEDS; seed++) {
-            SimulatedSteel s = SimulatedSteel.run(dir, ScenarioSpec.building(), seed, LossProfile.FIELD,
-                    MagneticDisturbances.STRONG);
+            SimulatedSteel s = SimulatedSteel.run(
+                    dir, ScenarioSpec.building(), seed, LossProfile.FIELD, MagneticDisturbances.STRONG);
             Trajectory t = s.trajectory();
             GroundTruth truth = s.sim().truth();
             double end = t.timeS()[t.count() - 1];
@@ -143,16 +174,31 @@ class MagneticDisturbanceMeasure {
                 double after = rms(r.apply(pts, start), truth);
                 acc[j++] += after;
                 acc[j++] += Math.abs(r.correction().rotationDeg());
-                line += String.format(Locale.ROOT, " %s: K x%.4f rotation %+.2f deg residual %.2f m path RMS %.2f m;",
-                        flags ? "weighted" : "plain", r.correction().kMultiplier(), r.correction().rotationDeg(), r.rmsM(),
+                line += String.format(
+                        Locale.ROOT,
+                        " %s: K x%.4f rotation %+.2f deg residual %.2f m path RMS %.2f m;",
+                        flags ? "weighted" : "plain",
+                        r.correction().kMultiplier(),
+                        r.correction().rotationDeg(),
+                        r.rmsM(),
                         after);
             }
-            System.out.println(String.format(Locale.ROOT, "MEASURE sim fit building seed %d (open walk %.2f m):%s", seed,
-                    rms(points(t, true), truth), line));
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "MEASURE sim fit building seed %d (open walk %.2f m):%s",
+                    seed,
+                    rms(points(t, true), truth),
+                    line));
         }
-        System.out.println(String.format(Locale.ROOT, "MEASURE sim fit building %d seeds: mean path RMS after the fit"
-                        + " plain %.2f m weighted %.2f m; mean |rotation| plain %.2f weighted %.2f deg", SEEDS, acc[0] / SEEDS,
-                acc[2] / SEEDS, acc[1] / SEEDS, acc[3] / SEEDS));
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE sim fit building %d seeds: mean path RMS after the fit"
+                        + " plain %.2f m weighted %.2f m; mean |rotation| plain %.2f weighted %.2f deg",
+                SEEDS,
+                acc[0] / SEEDS,
+                acc[2] / SEEDS,
+                acc[1] / SEEDS,
+                acc[3] / SEEDS));
         // loop closure on a rectangle walked back to its start with steel along it
         ScenarioSpec loop = SimulatedSteel.polyline(10, 20, 90, 20, 90, 35, 10, 35, 10, 20);
         double[] c = new double[3];
@@ -168,11 +214,24 @@ class MagneticDisturbanceMeasure {
             c[0] += open;
             c[1] += plain;
             c[2] += weighted;
-            System.out.println(String.format(Locale.ROOT, "MEASURE sim closure rectangle seed %d: %d disturbed (%d bridged);"
-                    + " path RMS open %.2f m, closed plain %.2f m, closed weighted %.2f m", seed, t.disturbedCount(),
-                    t.bridgedCount(), open, plain, weighted));
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "MEASURE sim closure rectangle seed %d: %d disturbed (%d bridged);"
+                            + " path RMS open %.2f m, closed plain %.2f m, closed weighted %.2f m",
+                    seed,
+                    t.disturbedCount(),
+                    t.bridgedCount(),
+                    open,
+                    plain,
+                    weighted));
         }
-        System.out.println(String.format(Locale.ROOT, "MEASURE sim closure rectangle %d seeds: mean path RMS open %.2f m,"
-                + " closed plain %.2f m, closed weighted %.2f m", SEEDS, c[0] / SEEDS, c[1] / SEEDS, c[2] / SEEDS));
+        System.out.println(String.format(
+                Locale.ROOT,
+                "MEASURE sim closure rectangle %d seeds: mean path RMS open %.2f m,"
+                        + " closed plain %.2f m, closed weighted %.2f m",
+                SEEDS,
+                c[0] / SEEDS,
+                c[1] / SEEDS,
+                c[2] / SEEDS));
     }
 }

@@ -29,14 +29,18 @@ class MagneticDisturbanceTest {
 
     @Test
     void cleanWalksDoNotFireAndAreReconstructedAsWithoutTheCheck() throws Exception {
-        record Walk(ScenarioSpec spec, long seed) {
-        }
-        List<Walk> walks = List.of(new Walk(ScenarioSpec.track(3), 1), new Walk(ScenarioSpec.straight(75), 1),
-                new Walk(ScenarioSpec.straight(75), 2), new Walk(ScenarioSpec.lowerBack(), 1),
-                new Walk(ScenarioSpec.lowerBack(), 2), new Walk(ScenarioSpec.building(), 1),
+        record Walk(ScenarioSpec spec, long seed) {}
+        List<Walk> walks = List.of(
+                new Walk(ScenarioSpec.track(3), 1),
+                new Walk(ScenarioSpec.straight(75), 1),
+                new Walk(ScenarioSpec.straight(75), 2),
+                new Walk(ScenarioSpec.lowerBack(), 1),
+                new Walk(ScenarioSpec.lowerBack(), 2),
+                new Walk(ScenarioSpec.building(), 1),
                 new Walk(ScenarioSpec.building(), 2));
         for (Walk w : walks) {
-            SimulatedSteel s = SimulatedSteel.run(dir, w.spec(), w.seed(), LossProfile.FIELD, MagneticDisturbances.NONE);
+            SimulatedSteel s =
+                    SimulatedSteel.run(dir, w.spec(), w.seed(), LossProfile.FIELD, MagneticDisturbances.NONE);
             Trajectory t = s.trajectory();
             String what = w.spec().scenario() + " seed " + w.seed();
             assertThat(t.disturbedCount()).as(what).isZero();
@@ -52,11 +56,15 @@ class MagneticDisturbanceTest {
     @Test
     void steelAlongABuildingWalkIsFlaggedWithFewFalseAlarms() throws Exception {
         for (long seed = 1; seed <= 3; seed++) {
-            SimulatedSteel s = SimulatedSteel.run(dir, ScenarioSpec.building(), seed, LossProfile.FIELD,
-                    MagneticDisturbances.STRONG);
+            SimulatedSteel s = SimulatedSteel.run(
+                    dir, ScenarioSpec.building(), seed, LossProfile.FIELD, MagneticDisturbances.STRONG);
             int[] d = s.detection(s.trajectory());
-            assertThat(d[0]).as("seed %d: hits of %d truly disturbed", seed, d[3]).isGreaterThan(d[3] / 2);
-            assertThat(d[1]).as("seed %d: false alarms of %d flagged", seed, d[0] + d[1]).isLessThanOrEqualTo((d[0] + d[1]) / 7);
+            assertThat(d[0])
+                    .as("seed %d: hits of %d truly disturbed", seed, d[3])
+                    .isGreaterThan(d[3] / 2);
+            assertThat(d[1])
+                    .as("seed %d: false alarms of %d flagged", seed, d[0] + d[1])
+                    .isLessThanOrEqualTo((d[0] + d[1]) / 7);
             DisturbanceReport r = s.result().disturbances();
             assertThat(r.spans()).isNotEmpty();
             assertThat(r.disturbedSteps()).isEqualTo(s.trajectory().disturbedCount());
@@ -70,8 +78,8 @@ class MagneticDisturbanceTest {
         double headingBridged = 0;
         double headingKept = 0;
         for (long seed = 1; seed <= 8; seed++) {
-            SimulatedSteel s = SimulatedSteel.run(dir, ScenarioSpec.straight(150), seed, LossProfile.FIELD,
-                    MagneticDisturbances.STRONG);
+            SimulatedSteel s = SimulatedSteel.run(
+                    dir, ScenarioSpec.straight(150), seed, LossProfile.FIELD, MagneticDisturbances.STRONG);
             Trajectory bridged = s.with(true);
             double hb = s.headingRms(bridged);
             double pb = s.pathRms(bridged);
@@ -79,7 +87,9 @@ class MagneticDisturbanceTest {
             double hk = s.headingRms(kept);
             double pk = s.pathRms(kept);
             assertThat(bridged.bridgedCount()).as("seed %d", seed).isGreaterThan(15);
-            assertThat(hb).as("seed %d heading RMS bridged vs kept %.2f", seed, hk).isLessThanOrEqualTo(hk);
+            assertThat(hb)
+                    .as("seed %d heading RMS bridged vs kept %.2f", seed, hk)
+                    .isLessThanOrEqualTo(hk);
             pathBridged += pb;
             pathKept += pk;
             headingBridged += hb;
@@ -87,9 +97,12 @@ class MagneticDisturbanceTest {
         }
         // summed over the seeds: which runs can be bridged hangs on which lines the radio lost in them (BLIND), and
         // that on every line written before (the stand's own extrema, issue 12 section 3, moved seed 4's losses)
-        assertThat(headingBridged).as("heading RMS summed over the seeds, kept %.2f", headingKept)
+        assertThat(headingBridged)
+                .as("heading RMS summed over the seeds, kept %.2f", headingKept)
                 .isLessThan(0.8 * headingKept);
-        assertThat(pathBridged).as("path RMS summed over the seeds, kept %.2f m", pathKept).isLessThan(pathKept);
+        assertThat(pathBridged)
+                .as("path RMS summed over the seeds, kept %.2f m", pathKept)
+                .isLessThan(pathKept);
     }
 
     @Test
@@ -107,44 +120,59 @@ class MagneticDisturbanceTest {
                 var st = j.trueStep(t.timeS()[i]);
                 if (st != null && !st.calibration() && Math.abs(st.headingDeg() - 90) > 20) {
                     jogSteps++;
-                    assertThat(t.bridged()[i]).as("seed %d: jog step %d bridged", seed, i).isFalse();
+                    assertThat(t.bridged()[i])
+                            .as("seed %d: jog step %d bridged", seed, i)
+                            .isFalse();
                 }
             }
             assertThat(jogSteps).isGreaterThan(5);
             DisturbanceReport rj = j.result().disturbances();
             assertThat(rj.spans()).as("seed %d", seed).isNotEmpty();
             // the same heading before and after the jog: where a span holds all of it, only the accelerometer tells
-            byTurn += (int) rj.spans().stream().filter(sp -> sp.bridge() == DisturbanceCheck.Bridge.TURN).count();
+            byTurn += (int) rj.spans().stream()
+                    .filter(sp -> sp.bridge() == DisturbanceCheck.Bridge.TURN)
+                    .count();
             SimulatedSteel l = SimulatedSteel.run(dir, line, seed, LossProfile.FIELD, SimulatedSteel.twoBeams());
             Trajectory lt = l.trajectory();
             assertThat(lt.disturbedCount()).as("seed %d", seed).isGreaterThan(5);
             lineDisturbed += lt.disturbedCount();
             lineBridged += lt.bridgedCount();
-            assertThat(l.result().disturbances().spans()).allSatisfy(sp ->
-                    assertThat(sp.bridge()).isNotEqualTo(DisturbanceCheck.Bridge.TURN));
+            assertThat(l.result().disturbances().spans())
+                    .allSatisfy(sp -> assertThat(sp.bridge()).isNotEqualTo(DisturbanceCheck.Bridge.TURN));
         }
         assertThat(byTurn).as("jogs refused by the accelerometer").isGreaterThan(0);
         // over the seeds (one seed's two runs, three steps apart, leave no clean anchor between them: HEADINGS)
-        assertThat(lineBridged).as("straight walk: bridged of %d disturbed", lineDisturbed)
+        assertThat(lineBridged)
+                .as("straight walk: bridged of %d disturbed", lineDisturbed)
                 .isGreaterThanOrEqualTo(lineDisturbed / 2);
     }
 
     @Test
     void processReportsTheSpansAndNoBridgeKeepsTheCompassHeadings() throws Exception {
         Path cap = dir.resolve("b.uart");
-        Files.write(cap, FieldTest.run(ScenarioSpec.building(), 3, LossProfile.FIELD, Dialect.TINYOS1,
-                MagneticDisturbances.STRONG).relayCapture());
+        Files.write(
+                cap,
+                FieldTest.run(
+                                ScenarioSpec.building(),
+                                3,
+                                LossProfile.FIELD,
+                                Dialect.TINYOS1,
+                                MagneticDisturbances.STRONG)
+                        .relayCapture());
         for (boolean bridge : new boolean[] {true, false}) {
             Path out = dir.resolve("out-" + bridge);
             StringWriter so = new StringWriter();
             CommandLine cl = Main.commandLine();
             cl.setOut(new PrintWriter(so, true));
             cl.setErr(new PrintWriter(new StringWriter(), true));
-            int code = bridge ? cl.execute("process", cap.toString(), "--out", out.toString())
+            int code = bridge
+                    ? cl.execute("process", cap.toString(), "--out", out.toString())
                     : cl.execute("process", cap.toString(), "--out", out.toString(), "--no-bridge");
             assertThat(code).isZero();
-            assertThat(so.toString()).containsPattern("magnetic disturbances: \\d+ spans, \\d+ steps \\(\\d+ bridged\\)");
-            JsonNode sum = new ObjectMapper().readTree(out.resolve("summary.json").toFile());
+            assertThat(so.toString())
+                    .containsPattern("magnetic disturbances: \\d+ spans, \\d+ steps \\(\\d+ bridged\\)");
+            JsonNode sum =
+                    new ObjectMapper().readTree(out.resolve("summary.json").toFile());
             assertThat(sum.at("/parameters/bridge_disturbances").asBoolean()).isEqualTo(bridge);
             JsonNode m = sum.at("/sessions/0/magnetic_disturbances");
             assertThat(m.path("bridging").asBoolean()).isEqualTo(bridge);
@@ -152,24 +180,40 @@ class MagneticDisturbanceTest {
             assertThat(spans.size()).isGreaterThan(2);
             int steps = 0;
             for (JsonNode sp : spans) {
-                assertThat(sp.path("to_s").asDouble()).isGreaterThanOrEqualTo(sp.path("from_s").asDouble());
-                assertThat(sp.path("steps").asInt()).isEqualTo(sp.path("last_step").asInt() - sp.path("first_step").asInt() + 1);
-                assertThat(Math.abs(sp.path("worst_field_ut").asDouble()) > m.path("field_threshold_ut").asDouble()
-                        || Math.abs(sp.path("worst_dip_deg").asDouble()) > m.path("dip_threshold_deg").asDouble() / 2)
-                        .as("span %s", sp).isTrue();
-                assertThat(sp.path("bridge").asText()).isEqualTo(bridge ? sp.path("bridge").asText() : "off");
+                assertThat(sp.path("to_s").asDouble())
+                        .isGreaterThanOrEqualTo(sp.path("from_s").asDouble());
+                assertThat(sp.path("steps").asInt())
+                        .isEqualTo(sp.path("last_step").asInt()
+                                - sp.path("first_step").asInt()
+                                + 1);
+                assertThat(Math.abs(sp.path("worst_field_ut").asDouble())
+                                        > m.path("field_threshold_ut").asDouble()
+                                || Math.abs(sp.path("worst_dip_deg").asDouble())
+                                        > m.path("dip_threshold_deg").asDouble() / 2)
+                        .as("span %s", sp)
+                        .isTrue();
+                assertThat(sp.path("bridge").asText())
+                        .isEqualTo(bridge ? sp.path("bridge").asText() : "off");
                 steps += sp.path("steps").asInt();
             }
             assertThat(m.path("disturbed_steps").asInt()).isEqualTo(steps);
             assertThat(m.path("bridged_steps").asInt() > 0).isEqualTo(bridge);
             List<String> csv = Files.readAllLines(out.resolve("8001-1.csv"));
-            long flagged = csv.stream().skip(2).filter(r -> r.split(",")[8].equals("true")).count();
-            long bridgedRows = csv.stream().skip(2).filter(r -> r.split(",")[9].equals("true")).count();
+            long flagged = csv.stream()
+                    .skip(2)
+                    .filter(r -> r.split(",")[8].equals("true"))
+                    .count();
+            long bridgedRows = csv.stream()
+                    .skip(2)
+                    .filter(r -> r.split(",")[9].equals("true"))
+                    .count();
             assertThat(flagged).isEqualTo(steps);
             assertThat(bridgedRows).isEqualTo(m.path("bridged_steps").asInt());
-            JsonNode geo = new ObjectMapper().readTree(out.resolve("8001-1.geojson").toFile());
+            JsonNode geo =
+                    new ObjectMapper().readTree(out.resolve("8001-1.geojson").toFile());
             JsonNode props = geo.at("/features/0/properties");
-            assertThat(props.path("disturbed").size()).isEqualTo(csv.size() - 1); // the start, then every step, as the CSV
+            assertThat(props.path("disturbed").size())
+                    .isEqualTo(csv.size() - 1); // the start, then every step, as the CSV
             int g = 0;
             for (JsonNode b : props.path("disturbed")) {
                 g += b.asBoolean() ? 1 : 0;

@@ -29,8 +29,13 @@ class ProcessCloseLoopTest {
         List<String> lines = Files.readAllLines(file);
         for (String l : lines.subList(2, lines.size())) {
             String[] c = l.split(",");
-            rows.add(new double[] {Double.parseDouble(c[1]), Double.parseDouble(c[3]), Double.parseDouble(c[4]),
-                    Double.parseDouble(c[5]), Double.parseDouble(c[6])});
+            rows.add(new double[] {
+                Double.parseDouble(c[1]),
+                Double.parseDouble(c[3]),
+                Double.parseDouble(c[4]),
+                Double.parseDouble(c[5]),
+                Double.parseDouble(c[6])
+            });
         }
         return rows;
     }
@@ -60,7 +65,8 @@ class ProcessCloseLoopTest {
     }
 
     DrCommandsTest.Run process(Path cap, String name, List<String> extra) {
-        List<String> args = new ArrayList<>(List.of("process", cap.toString(), "--out", dir.resolve(name).toString()));
+        List<String> args = new ArrayList<>(
+                List.of("process", cap.toString(), "--out", dir.resolve(name).toString()));
         args.addAll(extra);
         return DrCommandsTest.run(args.toArray(String[]::new));
     }
@@ -72,9 +78,15 @@ class ProcessCloseLoopTest {
         GroundTruth t = lap.truth();
         String file = lap.label();
         // the true knobs but the compass left uncalibrated: a heading-dependent error, so the lap does not close
-        List<String> knobs = List.of("--k", Double.toString(t.subject().k()), "--rotation",
-                Double.toString(t.mounting().headingCorrectionDeg()), "--declination",
-                Double.toString(t.magnetic().declinationDeg()), "--calibration", "none");
+        List<String> knobs = List.of(
+                "--k",
+                Double.toString(t.subject().k()),
+                "--rotation",
+                Double.toString(t.mounting().headingCorrectionDeg()),
+                "--declination",
+                Double.toString(t.magnetic().declinationDeg()),
+                "--calibration",
+                "none");
         DrCommandsTest.Run plainRun = process(cap, "plain", knobs);
         assertThat(plainRun.code()).as(plainRun.err()).isZero();
         List<String> withClosure = new ArrayList<>(knobs);
@@ -85,7 +97,8 @@ class ProcessCloseLoopTest {
 
         List<double[]> plain = csv(dir.resolve("plain").resolve(file + ".csv"));
         List<double[]> closed = csv(dir.resolve("closed").resolve(file + ".csv"));
-        JsonNode s = JSON.readTree(dir.resolve("closed").resolve("summary.json").toFile()).at("/sessions/0");
+        JsonNode s = JSON.readTree(dir.resolve("closed").resolve("summary.json").toFile())
+                .at("/sessions/0");
         double e0 = s.at("/start/east_m").asDouble();
         double n0 = s.at("/start/north_m").asDouble();
         double[] end = plain.get(plain.size() - 1);
@@ -114,14 +127,21 @@ class ProcessCloseLoopTest {
             assertThat(Math.hypot(pe - r[1], pn - r[2])).isLessThan(0.05);
         }
         assertThat(s.get("distance_m").asDouble()).isCloseTo(sum, within(0.05 + 0.001 * closed.size()));
-        JsonNode coords = JSON.readTree(dir.resolve("closed").resolve(file + ".geojson").toFile())
+        JsonNode coords = JSON.readTree(
+                        dir.resolve("closed").resolve(file + ".geojson").toFile())
                 .at("/features/0/geometry/coordinates");
-        assertThat(coords.get(coords.size() - 1).get(0).asDouble()).isCloseTo(coords.get(0).get(0).asDouble(), within(0.002));
-        assertThat(coords.get(coords.size() - 1).get(1).asDouble()).isCloseTo(coords.get(0).get(1).asDouble(), within(0.002));
+        assertThat(coords.get(coords.size() - 1).get(0).asDouble())
+                .isCloseTo(coords.get(0).get(0).asDouble(), within(0.002));
+        assertThat(coords.get(coords.size() - 1).get(1).asDouble())
+                .isCloseTo(coords.get(0).get(1).asDouble(), within(0.002));
         // and, the lap having really ended at its start, it is nearer the truth
         double before = rms(plain, t), after = rms(closed, t);
-        System.out.printf(Locale.ROOT, "close-loop track lap: misclosure %.2f m, path RMS %.2f -> %.2f m%n",
-                Math.hypot(misE, misN), before, after);
+        System.out.printf(
+                Locale.ROOT,
+                "close-loop track lap: misclosure %.2f m, path RMS %.2f -> %.2f m%n",
+                Math.hypot(misE, misN),
+                before,
+                after);
         assertThat(after).isLessThan(before);
     }
 
@@ -133,9 +153,15 @@ class ProcessCloseLoopTest {
         GroundTruth t = lap.truth();
         String file = lap.label();
         double t0 = t.calibration().endS();
-        List<String> args = new ArrayList<>(List.of("--k", Double.toString(t.subject().k() * 1.1), "--rotation",
-                Double.toString(t.mounting().headingCorrectionDeg() + 8), "--declination",
-                Double.toString(t.magnetic().declinationDeg()), "--start", (t.startEast() + 3) + "," + (t.startNorth() + 4),
+        List<String> args = new ArrayList<>(List.of(
+                "--k",
+                Double.toString(t.subject().k() * 1.1),
+                "--rotation",
+                Double.toString(t.mounting().headingCorrectionDeg() + 8),
+                "--declination",
+                Double.toString(t.magnetic().declinationDeg()),
+                "--start",
+                (t.startEast() + 3) + "," + (t.startNorth() + 4),
                 "--close-loop"));
         List<double[]> cps = new ArrayList<>();
         for (double f : new double[] {0.3, 0.6, 0.9}) {
@@ -148,7 +174,8 @@ class ProcessCloseLoopTest {
         DrCommandsTest.Run r = process(cap, "fit", args);
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("loop closed", "fitted to 3 control points");
-        JsonNode s = JSON.readTree(dir.resolve("fit").resolve("summary.json").toFile()).at("/sessions/0");
+        JsonNode s = JSON.readTree(dir.resolve("fit").resolve("summary.json").toFile())
+                .at("/sessions/0");
         List<double[]> rows = csv(dir.resolve("fit").resolve(file + ".csv"));
         double e0 = s.at("/fit/start_east_m").asDouble();
         double n0 = s.at("/fit/start_north_m").asDouble();
@@ -161,17 +188,26 @@ class ProcessCloseLoopTest {
             assertThat(res.get(i).get("error_m").asDouble())
                     .isCloseTo(Math.hypot(p[0] - cps.get(i)[1], p[1] - cps.get(i)[2]), within(0.01));
         }
-        assertThat(s.at("/fit/k").asDouble()).isCloseTo(t.subject().k(), within(0.03 * t.subject().k()));
+        assertThat(s.at("/fit/k").asDouble())
+                .isCloseTo(t.subject().k(), within(0.03 * t.subject().k()));
     }
 
     @Test
     void aSessionWithoutStepsIsAOneLineError() throws Exception {
-        SyntheticWalk.Result standing = SyntheticWalk.generate(List.of(new SyntheticWalk.Segment(20, 0, false)), 0,
-                SyntheticWalk.Gait.normal(), false, 5, 0, 0, List.of());
+        SyntheticWalk.Result standing = SyntheticWalk.generate(
+                List.of(new SyntheticWalk.Segment(20, 0, false)),
+                0,
+                SyntheticWalk.Gait.normal(),
+                false,
+                5,
+                0,
+                0,
+                List.of());
         List<Message> msgs = new ArrayList<>(standing.exfil(0x8002, 1));
         Path one = dir.resolve("standing.uart");
         Files.write(one, DrCommandsTest.capture(msgs, 0));
-        msgs.addAll(SyntheticWalk.straight(30, 0, SyntheticWalk.Gait.normal(), 2).exfil(0x8001, 1));
+        msgs.addAll(
+                SyntheticWalk.straight(30, 0, SyntheticWalk.Gait.normal(), 2).exfil(0x8001, 1));
         Path two = dir.resolve("two.uart");
         Files.write(two, DrCommandsTest.capture(msgs, 0));
         for (Path cap : List.of(one, two)) {
@@ -179,11 +215,24 @@ class ProcessCloseLoopTest {
             assertThat(r.code()).as(r.out()).isEqualTo(2);
             assertThat(r.err().trim().lines()).as(r.err()).hasSize(1);
             assertThat(r.err()).contains("--close-loop", "8002-1", "no steps").doesNotContain("Exception");
-            assertThat(Files.exists(dir.resolve("o").resolve("8001-1.csv"))).as("nothing written").isFalse();
+            assertThat(Files.exists(dir.resolve("o").resolve("8001-1.csv")))
+                    .as("nothing written")
+                    .isFalse();
         }
-        assertThat(DrCommandsTest.run("process", two.toString(), "--out", dir.resolve("o").toString(), "--close-loop",
-                "--session", "8001-1").code()).isZero();
-        JsonNode lc = JSON.readTree(dir.resolve("o").resolve("summary.json").toFile()).at("/sessions/0/loop_closure");
-        assertThat(lc.get("misclosure_m").asDouble()).as("a 30 m straight walk does not close").isGreaterThan(25);
+        assertThat(DrCommandsTest.run(
+                                "process",
+                                two.toString(),
+                                "--out",
+                                dir.resolve("o").toString(),
+                                "--close-loop",
+                                "--session",
+                                "8001-1")
+                        .code())
+                .isZero();
+        JsonNode lc =
+                JSON.readTree(dir.resolve("o").resolve("summary.json").toFile()).at("/sessions/0/loop_closure");
+        assertThat(lc.get("misclosure_m").asDouble())
+                .as("a 30 m straight walk does not close")
+                .isGreaterThan(25);
     }
 }

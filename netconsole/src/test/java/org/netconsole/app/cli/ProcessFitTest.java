@@ -47,7 +47,10 @@ class ProcessFitTest {
         DrCommandsTest.Run r = DrCommandsTest.run(args.toArray(String[]::new));
         assertThat(r.code()).as(r.err()).isZero();
         assertThat(r.out()).contains("fitted to 3 control points");
-        return JSON.readTree(out.resolve("summary.json").toFile()).get("sessions").get(0).get("fit");
+        return JSON.readTree(out.resolve("summary.json").toFile())
+                .get("sessions")
+                .get(0)
+                .get("fit");
     }
 
     @Test
@@ -66,31 +69,43 @@ class ProcessFitTest {
         double k = t.subject().k();
         double rot = t.mounting().headingCorrectionDeg();
         String decl = Double.toString(t.magnetic().declinationDeg());
-        List<String> right = new ArrayList<>(List.of("--k", Double.toString(k), "--rotation", Double.toString(rot),
-                "--declination", decl));
+        List<String> right = new ArrayList<>(
+                List.of("--k", Double.toString(k), "--rotation", Double.toString(rot), "--declination", decl));
         right.addAll(cps);
-        List<String> spoilt = new ArrayList<>(List.of("--k", Double.toString(k * 1.10), "--rotation",
-                Double.toString(rot + 8), "--declination", decl, "--start",
+        List<String> spoilt = new ArrayList<>(List.of(
+                "--k",
+                Double.toString(k * 1.10),
+                "--rotation",
+                Double.toString(rot + 8),
+                "--declination",
+                decl,
+                "--start",
                 (t.startEast() + 3) + "," + (t.startNorth() + 4)));
         spoilt.addAll(cps);
         JsonNode a = process(cap, "right", right);
         JsonNode b = process(cap, "spoilt", spoilt);
         // the fit is a similarity, and so is the spoil: both land on the same knobs
         assertThat(b.get("k").asDouble()).isCloseTo(a.get("k").asDouble(), within(1e-6));
-        assertThat(b.get("rotation_deg").asDouble()).isCloseTo(a.get("rotation_deg").asDouble(), within(1e-6));
-        assertThat(b.get("start_east_m").asDouble()).isCloseTo(a.get("start_east_m").asDouble(), within(1e-6));
-        assertThat(b.get("start_north_m").asDouble()).isCloseTo(a.get("start_north_m").asDouble(), within(1e-6));
+        assertThat(b.get("rotation_deg").asDouble())
+                .isCloseTo(a.get("rotation_deg").asDouble(), within(1e-6));
+        assertThat(b.get("start_east_m").asDouble())
+                .isCloseTo(a.get("start_east_m").asDouble(), within(1e-6));
+        assertThat(b.get("start_north_m").asDouble())
+                .isCloseTo(a.get("start_north_m").asDouble(), within(1e-6));
         // and near the truth, as far as one lap's dead reckoning allows (docs/ACCURACY.md has the figures)
         assertThat(b.get("k").asDouble()).isCloseTo(k, within(0.02 * k));
         assertThat(b.get("rotation_deg").asDouble()).isCloseTo(rot, within(1.5));
-        assertThat(Math.hypot(b.get("start_east_m").asDouble() - t.startEast(),
-                b.get("start_north_m").asDouble() - t.startNorth())).isLessThan(2.0);
+        assertThat(Math.hypot(
+                        b.get("start_east_m").asDouble() - t.startEast(),
+                        b.get("start_north_m").asDouble() - t.startNorth()))
+                .isLessThan(2.0);
         assertThat(b.get("residuals")).hasSize(3);
         // the CSV is the fitted trajectory
         List<String> csv = Files.readAllLines(dir.resolve("spoilt").resolve(lap.label() + ".csv"));
         String[] last = csv.get(csv.size() - 1).split(",");
         double[] end = truePosition(t, Double.parseDouble(last[1]));
-        assertThat(Math.hypot(Double.parseDouble(last[3]) - end[0], Double.parseDouble(last[4]) - end[1])).isLessThan(3.0);
+        assertThat(Math.hypot(Double.parseDouble(last[3]) - end[0], Double.parseDouble(last[4]) - end[1]))
+                .isLessThan(3.0);
     }
 
     @Test
@@ -98,10 +113,15 @@ class ProcessFitTest {
         SimulationResult sim = FieldTest.run(ScenarioSpec.straight(20), 1, LossProfile.FIELD, Dialect.TINYOS1);
         Path cap = dir.resolve("s.uart");
         Files.write(cap, sim.relayCapture());
-        for (String[] bad : new String[][] {{"--control-point", "12"}, {"--control-point", "x:1,2"},
-                {"--control-point", "5:1;2"}, {"--control-point", "-3:1,2"},
-                {"--control-point", "5:1,2", "--control-point", "5:1,2"}}) {
-            List<String> args = new ArrayList<>(List.of("process", cap.toString(), "--out", dir.resolve("o").toString()));
+        for (String[] bad : new String[][] {
+            {"--control-point", "12"},
+            {"--control-point", "x:1,2"},
+            {"--control-point", "5:1;2"},
+            {"--control-point", "-3:1,2"},
+            {"--control-point", "5:1,2", "--control-point", "5:1,2"}
+        }) {
+            List<String> args = new ArrayList<>(
+                    List.of("process", cap.toString(), "--out", dir.resolve("o").toString()));
             args.addAll(List.of(bad));
             DrCommandsTest.Run r = DrCommandsTest.run(args.toArray(String[]::new));
             assertThat(r.code()).as(String.join(" ", bad)).isEqualTo(2);

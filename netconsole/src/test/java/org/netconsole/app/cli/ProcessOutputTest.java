@@ -19,10 +19,10 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.ChildJvm;
 import org.netconsole.app.Main;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.testing.SyntheticWalk;
+import org.netconsole.link.ChildJvm;
 
 /** `process` never leaves half a file, never follows a symlink, and its summary.json describes its own files. */
 @Timeout(value = 120, unit = TimeUnit.SECONDS)
@@ -75,8 +75,8 @@ class ProcessOutputTest {
         assertThat(files).containsExactly(label + ".csv", label + ".geojson");
         assertThat(sum.get("other_files").get(0).asText()).isEqualTo("8002-7.csv");
         assertThat(r.err()).contains("1 file from an earlier run kept, not part of this one: 8002-7.csv");
-        assertThat(names(out)).containsExactly(label + ".csv", label + ".geojson", "8002-7.csv", "notes.txt",
-                "summary.json");
+        assertThat(names(out))
+                .containsExactly(label + ".csv", label + ".geojson", "8002-7.csv", "notes.txt", "summary.json");
         assertThat(Files.readAllLines(out.resolve(label + ".csv")).size()) // the header, the start, the steps
                 .isEqualTo(sum.at("/sessions/0/steps/total").asInt() + 2);
     }
@@ -91,8 +91,9 @@ class ProcessOutputTest {
             if (sum.has("files")) {
                 sum.get("files").forEach(f -> listed.add(f.asText()));
             } else { // a summary that does not list its files describes these
-                sum.get("sessions").forEach(n -> listed.addAll(List.of(n.get("file").asText() + ".csv",
-                        n.get("file").asText() + ".geojson")));
+                sum.get("sessions")
+                        .forEach(n -> listed.addAll(List.of(
+                                n.get("file").asText() + ".csv", n.get("file").asText() + ".geojson")));
             }
             assertThat(present).containsAll(listed);
         }
@@ -104,12 +105,20 @@ class ProcessOutputTest {
                 int columns = org.netconsole.maps.export.CsvWriter.COLUMNS.size();
                 assertThat(csv.lines().skip(1)).as(n).allMatch(l -> l.split(",").length == columns);
                 if (listed.contains(n)) {
-                    assertThat(csv.lines().count()).as(n).isEqualTo(sum.at("/sessions/0/steps/total").asLong() + 2);
+                    assertThat(csv.lines().count())
+                            .as(n)
+                            .isEqualTo(sum.at("/sessions/0/steps/total").asLong() + 2);
                 }
             } else if (n.endsWith(".geojson")) {
-                assertThat(JSON.readTree(p.toFile()).at("/features/0/geometry/type").asText()).as(n).isNotEmpty();
+                assertThat(JSON.readTree(p.toFile())
+                                .at("/features/0/geometry/type")
+                                .asText())
+                        .as(n)
+                        .isNotEmpty();
             } else {
-                assertThat(n).as("only outputs, the summary and our temporary files").matches("summary\\.json|\\..*\\.tmp");
+                assertThat(n)
+                        .as("only outputs, the summary and our temporary files")
+                        .matches("summary\\.json|\\..*\\.tmp");
             }
         }
     }
@@ -126,8 +135,11 @@ class ProcessOutputTest {
         for (int attempt = 0; attempt < 2; attempt++) {
             try (WatchService w = FileSystems.getDefault().newWatchService()) {
                 out.register(w, StandardWatchEventKinds.ENTRY_CREATE, StandardWatchEventKinds.ENTRY_MODIFY);
-                Process p = new ProcessBuilder(ChildJvm.java(Main.class.getName(), "process", cap.toString(), "--out",
-                        out.toString())).redirectErrorStream(true).redirectOutput(dir.resolve("child.log").toFile()).start();
+                Process p = new ProcessBuilder(
+                                ChildJvm.java(Main.class.getName(), "process", cap.toString(), "--out", out.toString()))
+                        .redirectErrorStream(true)
+                        .redirectOutput(dir.resolve("child.log").toFile())
+                        .start();
                 try {
                     boolean created = false;
                     while (!created && p.isAlive()) {
@@ -142,7 +154,9 @@ class ProcessOutputTest {
                     }
                     p.destroyForcibly(); // SIGKILL while the first output is being written (created or rewritten)
                     assertThat(p.waitFor(30, TimeUnit.SECONDS)).isTrue();
-                    assertThat(created).as("the child wrote an output before it ended").isTrue();
+                    assertThat(created)
+                            .as("the child wrote an output before it ended")
+                            .isTrue();
                 } finally {
                     p.destroyForcibly();
                 }
@@ -162,13 +176,18 @@ class ProcessOutputTest {
         Path cap = lap();
         Path mnt = Files.createDirectories(dir.resolve("small"));
         Path out = mnt.resolve("out");
-        String body = ChildJvm.shell(ChildJvm.java(Main.class.getName(), "process", cap.toString(), "--out", out.toString()))
-                + "; code=$?; ls -a " + ChildJvm.quote(out.toString()) + "; (exit $code)";
+        String body =
+                ChildJvm.shell(ChildJvm.java(Main.class.getName(), "process", cap.toString(), "--out", out.toString()))
+                        + "; code=$?; ls -a " + ChildJvm.quote(out.toString()) + "; (exit $code)";
         ChildJvm.Result r = ChildJvm.sh(ChildJvm.inSmallTmpfs(mnt, 16, body), Duration.ofSeconds(60));
         assertThat(r.out()).contains("exit 3");
         assertThat(r.err().strip().lines()).hasSize(1);
-        assertThat(r.err()).contains("process: cannot write " + out.resolve(""), "No space left on device",
-                "holds no complete run (no summary.json)").doesNotContain("Exception");
+        assertThat(r.err())
+                .contains(
+                        "process: cannot write " + out.resolve(""),
+                        "No space left on device",
+                        "holds no complete run (no summary.json)")
+                .doesNotContain("Exception");
         assertThat(r.out()).doesNotContain("summary.json").doesNotContain(".tmp");
         assertThat(Files.exists(mnt.resolve("out"), LinkOption.NOFOLLOW_LINKS)).isFalse(); // it was on the tmpfs
     }

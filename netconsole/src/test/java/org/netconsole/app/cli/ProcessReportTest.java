@@ -23,8 +23,8 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Version;
-import org.netconsole.link.dump.PacketInput;
 import org.netconsole.core.msg.Message;
+import org.netconsole.link.dump.PacketInput;
 
 /**
  * {@code process --report}: the field-test report read back with an HTML parser. Every section is there,
@@ -36,6 +36,7 @@ class ProcessReportTest {
 
     @TempDir
     static Path dir;
+
     static SimulatedLap lap;
     static Document report;
     static JsonNode summary;
@@ -44,12 +45,26 @@ class ProcessReportTest {
     @BeforeAll
     static void processALapWithControlPoints() throws Exception {
         lap = SimulatedLap.write(dir, 5);
-        run = DrCommandsTest.run("process", lap.capture().toString(), "--out", dir.resolve("out").toString(),
-                "--report", dir.resolve("report.html").toString(), "--map", "stadium", "--k", "0.55",
-                "--control-point", "0:40,20", "--control-point", "200:99,93.6");
+        run = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                "--out",
+                dir.resolve("out").toString(),
+                "--report",
+                dir.resolve("report.html").toString(),
+                "--map",
+                "stadium",
+                "--k",
+                "0.55",
+                "--control-point",
+                "0:40,20",
+                "--control-point",
+                "200:99,93.6");
         assertThat(run.code()).as(run.err()).isZero();
         report = Jsoup.parse(dir.resolve("report.html").toFile(), "UTF-8");
-        summary = JSON.readTree(dir.resolve("out/summary.json").toFile()).path("sessions").get(0);
+        summary = JSON.readTree(dir.resolve("out/summary.json").toFile())
+                .path("sessions")
+                .get(0);
     }
 
     static double value(String id) {
@@ -67,7 +82,9 @@ class ProcessReportTest {
             assertThat(s.tagName()).isEqualTo("section");
             assertThat(s.selectFirst("h2")).as("heading of #" + id).isNotNull();
         }
-        assertThat(report.getElementById("listener")).as("no listener capture given").isNull();
+        assertThat(report.getElementById("listener"))
+                .as("no listener capture given")
+                .isNull();
         assertThat(report.getElementById("netmotes")).isNotNull();
         assertThat(report.select("figure")).hasSize(5);
         assertThat(report.select("figure > figcaption")).hasSize(5);
@@ -96,16 +113,21 @@ class ProcessReportTest {
 
     @Test
     void nothingIsFetchedAndNoScriptRuns() {
-        assertThat(report.select("script, link, iframe, object, embed, base, video, audio, source")).isEmpty();
+        assertThat(report.select("script, link, iframe, object, embed, base, video, audio, source"))
+                .isEmpty();
         for (Element e : report.select("[src], [href]")) {
             String url = e.hasAttr("src") ? e.attr("src") : e.attr("href");
-            assertThat(url).as(e.outerHtml().substring(0, Math.min(80, e.outerHtml().length())))
+            assertThat(url)
+                    .as(e.outerHtml().substring(0, Math.min(80, e.outerHtml().length())))
                     .matches("(data:image/png;base64,.*|#[a-z0-9-]+)");
         }
         String css = report.select("style").html();
         assertThat(css).doesNotContain("url(").doesNotContain("@import");
-        report.getAllElements().forEach(e -> e.attributes().forEach(a ->
-                assertThat(a.getKey()).as("event handler on " + e.tagName()).doesNotStartWith("on")));
+        report.getAllElements()
+                .forEach(e -> e.attributes()
+                        .forEach(a -> assertThat(a.getKey())
+                                .as("event handler on " + e.tagName())
+                                .doesNotStartWith("on")));
     }
 
     @Test
@@ -119,8 +141,9 @@ class ProcessReportTest {
             }
         }
         // dimensionless: K and the compass scale factors and cross term only
-        assertThat(report.select("data.unitless").eachAttr("id")).allMatch(id -> id.isEmpty()
-                || List.of("k", "fit-k", "xsf", "ysf", "xy").contains(id));
+        assertThat(report.select("data.unitless").eachAttr("id"))
+                .allMatch(id -> id.isEmpty()
+                        || List.of("k", "fit-k", "xsf", "ysf", "xy").contains(id));
     }
 
     @Test
@@ -135,39 +158,57 @@ class ProcessReportTest {
         assertThat(value("implausible")).isEqualTo(ra.path("implausible").asDouble());
         StringBuilder ranges = new StringBuilder();
         for (JsonNode r : ra.path("missing_ranges")) {
-            ranges.append(ranges.length() == 0 ? "" : ", ").append(r.get(0).asLong() == r.get(1).asLong()
-                    ? r.get(0).asText() : r.get(0).asText() + "\u2013" + r.get(1).asText());
+            ranges.append(ranges.length() == 0 ? "" : ", ")
+                    .append(
+                            r.get(0).asLong() == r.get(1).asLong()
+                                    ? r.get(0).asText()
+                                    : r.get(0).asText() + "\u2013" + r.get(1).asText());
         }
         assertThat(ra.path("missing_ranges").size()).isPositive();
         assertThat(report.getElementById("missing-ranges").text()).isEqualTo(ranges.toString());
         assertThat(value("distance")).isEqualTo(summary.path("distance_m").asDouble());
-        assertThat(value("steps-total")).isEqualTo(summary.path("steps").path("total").asDouble());
-        assertThat(value("steps-received")).isEqualTo(summary.path("steps").path("received").asDouble());
-        assertThat(value("steps-interpolated")).isEqualTo(summary.path("steps").path("interpolated").asDouble());
-        assertThat(value("candidates")).isEqualTo(summary.path("steps").path("candidate_extrema").asDouble());
-        summary.path("steps").path("rejected_extrema").fields().forEachRemaining(e ->
-                assertThat(value("rejected-" + e.getKey())).isEqualTo(e.getValue().asDouble()));
-        assertThat(value("start-east")).isEqualTo(summary.path("start").path("east_m").asDouble());
-        assertThat(value("end-north")).isEqualTo(summary.path("end").path("north_m").asDouble());
+        assertThat(value("steps-total"))
+                .isEqualTo(summary.path("steps").path("total").asDouble());
+        assertThat(value("steps-received"))
+                .isEqualTo(summary.path("steps").path("received").asDouble());
+        assertThat(value("steps-interpolated"))
+                .isEqualTo(summary.path("steps").path("interpolated").asDouble());
+        assertThat(value("candidates"))
+                .isEqualTo(summary.path("steps").path("candidate_extrema").asDouble());
+        summary.path("steps")
+                .path("rejected_extrema")
+                .fields()
+                .forEachRemaining(e -> assertThat(value("rejected-" + e.getKey()))
+                        .isEqualTo(e.getValue().asDouble()));
+        assertThat(value("start-east"))
+                .isEqualTo(summary.path("start").path("east_m").asDouble());
+        assertThat(value("end-north"))
+                .isEqualTo(summary.path("end").path("north_m").asDouble());
         JsonNode fit = summary.path("fit");
         assertThat(value("fit-k")).isEqualTo(fit.path("k").asDouble());
         assertThat(value("k")).isEqualTo(fit.path("k").asDouble());
         assertThat(value("fit-rotation")).isEqualTo(fit.path("rotation_deg").asDouble());
-        assertThat(value("fit-residual-rms")).isEqualTo(fit.path("residual_rms_m").asDouble());
+        assertThat(value("fit-residual-rms"))
+                .isEqualTo(fit.path("residual_rms_m").asDouble());
         JsonNode cal = summary.path("calibration");
         assertThat(value("xoff")).isEqualTo(cal.path("xoff").asDouble());
         assertThat(value("ysf")).isEqualTo(cal.path("ysf").asDouble());
-        assertThat(report.getElementById("heading").text()).contains(cal.path("note").asText());
+        assertThat(report.getElementById("heading").text())
+                .contains(cal.path("note").asText());
         assertThat(report.select("#summary aside.warnings")).isEmpty();
     }
 
     @Test
     void theIdentityNamesTheCaptureByItsDigestAndTheSoftwareByItsVersion() throws Exception {
-        String sha = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256")
-                .digest(Files.readAllBytes(lap.capture())));
+        String sha = HexFormat.of()
+                .formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(lap.capture())));
         String header = report.selectFirst("header").text();
-        assertThat(header).contains("NavMote 0x8001 · session 1").contains(lap.capture().toString()).contains(sha)
-                .contains("NetConsole " + Version.number()).contains("process " + lap.capture() + " --out");
+        assertThat(header)
+                .contains("NavMote 0x8001 · session 1")
+                .contains(lap.capture().toString())
+                .contains(sha)
+                .contains("NetConsole " + Version.number())
+                .contains("process " + lap.capture() + " --out");
         assertThat(Version.number()).matches("\\d+\\.\\d+\\.\\d+.*");
         assertThat(report.getElementById("lines-sha256").text()).matches("[0-9a-f]{64}");
         // a raw capture is timed as the GUI's replay times it (57600 baud back from the file's time): the session
@@ -191,7 +232,8 @@ class ProcessReportTest {
         for (Element r : rows) {
             var cells = r.select("td");
             int netMote = Integer.parseInt(cells.get(0).text());
-            assertThat(Long.parseLong(cells.get(1).selectFirst("data").attr("value"))).as("copies from " + netMote)
+            assertThat(Long.parseLong(cells.get(1).selectFirst("data").attr("value")))
+                    .as("copies from " + netMote)
                     .isEqualTo(copies.get(netMote));
             long lines = Long.parseLong(cells.get(2).selectFirst("data").attr("value"));
             long repeats = Long.parseLong(cells.get(3).selectFirst("data").attr("value"));
@@ -207,11 +249,19 @@ class ProcessReportTest {
     @Test
     void aClosedLoopReportsSummaryJsonsMisclosureAndAReportAloneNeedsNoOut() throws Exception {
         Path html = dir.resolve("closed.html");
-        var r = DrCommandsTest.run("process", lap.capture().toString(), "--out", dir.resolve("closed").toString(),
-                "--report", html.toString(), "--close-loop");
+        var r = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                "--out",
+                dir.resolve("closed").toString(),
+                "--report",
+                html.toString(),
+                "--close-loop");
         assertThat(r.code()).as(r.err()).isZero();
         Document d = Jsoup.parse(html.toFile(), "UTF-8");
-        JsonNode lc = JSON.readTree(dir.resolve("closed/summary.json").toFile()).path("sessions").get(0)
+        JsonNode lc = JSON.readTree(dir.resolve("closed/summary.json").toFile())
+                .path("sessions")
+                .get(0)
                 .path("loop_closure");
         assertThat(Double.parseDouble(d.getElementById("loop-misclosure").attr("value")))
                 .isEqualTo(lc.path("misclosure_m").asDouble());
@@ -222,7 +272,11 @@ class ProcessReportTest {
 
         Path alone = dir.resolve("alone");
         Files.createDirectories(alone);
-        r = DrCommandsTest.run("process", lap.capture().toString(), "--report", alone.resolve("r.html").toString());
+        r = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                "--report",
+                alone.resolve("r.html").toString());
         assertThat(r.code()).as(r.err()).isZero();
         try (var files = Files.list(alone)) {
             assertThat(files.map(p -> p.getFileName().toString()).toList()).containsExactly("r.html");
@@ -240,13 +294,20 @@ class ProcessReportTest {
         Files.createDirectories(folder.resolve("inside"));
         r = DrCommandsTest.run("process", lap.capture().toString(), "--report", folder.toString());
         assertThat(r.code()).isEqualTo(org.netconsole.link.cli.Cli.EXIT_WRITE_FAILED);
-        assertThat(r.err().strip()).startsWith("process: --report: cannot write " + folder).doesNotContain("\n");
+        assertThat(r.err().strip())
+                .startsWith("process: --report: cannot write " + folder)
+                .doesNotContain("\n");
         assertThat(folder.resolve("inside")).isDirectory();
         try (var files = Files.list(dir)) {
             assertThat(files.map(p -> p.getFileName().toString())).noneMatch(n -> n.endsWith(".tmp"));
         }
-        r = DrCommandsTest.run("process", lap.capture().toString(), "--report", dir.resolve("x.html").toString(),
-                "--map", "no-such-map");
+        r = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                "--report",
+                dir.resolve("x.html").toString(),
+                "--map",
+                "no-such-map");
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err().strip()).startsWith("process: --map: ").doesNotContain("\n");
         assertThat(dir.resolve("x.html")).doesNotExist();
@@ -257,11 +318,18 @@ class ProcessReportTest {
 
     @Test
     void aReportIsAboutOneSession() throws Exception {
-        var two = org.netconsole.sim.FieldTest.run(org.netconsole.sim.ScenarioSpec.straight(20).withNavMote(0x8001, 2), 8,
-                org.netconsole.sim.LossProfile.CLEAN, org.netconsole.core.wire.Dialect.TINYOS1);
+        var two = org.netconsole.sim.FieldTest.run(
+                org.netconsole.sim.ScenarioSpec.straight(20).withNavMote(0x8001, 2),
+                8,
+                org.netconsole.sim.LossProfile.CLEAN,
+                org.netconsole.core.wire.Dialect.TINYOS1);
         Path second = dir.resolve("second.uart");
         Files.write(second, two.relayCapture());
-        var r = DrCommandsTest.run("process", lap.capture().toString(), second.toString(), "--report",
+        var r = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                second.toString(),
+                "--report",
                 dir.resolve("two.html").toString());
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err().strip()).contains("choose one with --session").doesNotContain("\n");
@@ -271,29 +339,46 @@ class ProcessReportTest {
     void theListenerComparisonIsTheListenersCompare() throws Exception {
         Path[] harsh = ReportFixture.harshLapWithListener(dir);
         Path html = dir.resolve("listener.html");
-        var r = DrCommandsTest.run("process", harsh[0].toString(), "--report", html.toString(), "--listener",
-                harsh[1].toString());
+        var r = DrCommandsTest.run(
+                "process", harsh[0].toString(), "--report", html.toString(), "--listener", harsh[1].toString());
         assertThat(r.code()).as(r.err()).isZero();
         Document d = Jsoup.parse(html.toFile(), "UTF-8");
-        var c = org.netconsole.link.compare.Compare.standard().run(harsh[1], harsh[0]).sessions().get(0);
+        var c = org.netconsole.link.compare.Compare.standard()
+                .run(harsh[1], harsh[0])
+                .sessions()
+                .get(0);
         assertThat(c.missingCount()).as("harsh losses lose downloaded lines").isPositive();
         assertThat(d.getElementById("listener")).isNotNull();
         assertThat(d.select("nav a[href=#listener]")).hasSize(1);
-        assertThat(Double.parseDouble(d.getElementById("cmp-downloaded").attr("value"))).isEqualTo(c.downloaded());
-        assertThat(Double.parseDouble(d.getElementById("cmp-received").attr("value"))).isEqualTo(c.received());
-        assertThat(Double.parseDouble(d.getElementById("cmp-missing").attr("value"))).isEqualTo(c.missingCount());
-        assertThat(Double.parseDouble(d.getElementById("cmp-duplicates").attr("value"))).isEqualTo(c.duplicates().size());
-        assertThat(Double.parseDouble(d.getElementById("cmp-mismatched").attr("value"))).isEqualTo(c.mismatched().size());
-        assertThat(d.select("#listener table").get(1).select("tbody tr")).hasSize(c.byNetMote().size());
+        assertThat(Double.parseDouble(d.getElementById("cmp-downloaded").attr("value")))
+                .isEqualTo(c.downloaded());
+        assertThat(Double.parseDouble(d.getElementById("cmp-received").attr("value")))
+                .isEqualTo(c.received());
+        assertThat(Double.parseDouble(d.getElementById("cmp-missing").attr("value")))
+                .isEqualTo(c.missingCount());
+        assertThat(Double.parseDouble(d.getElementById("cmp-duplicates").attr("value")))
+                .isEqualTo(c.duplicates().size());
+        assertThat(Double.parseDouble(d.getElementById("cmp-mismatched").attr("value")))
+                .isEqualTo(c.mismatched().size());
+        assertThat(d.select("#listener table").get(1).select("tbody tr"))
+                .hasSize(c.byNetMote().size());
         // the relay side of the compare is the reassembly's: the same lines received
-        assertThat(c.received()).isEqualTo((long) Double.parseDouble(d.getElementById("lines-received").attr("value")));
+        assertThat(c.received()).isEqualTo((long)
+                Double.parseDouble(d.getElementById("lines-received").attr("value")));
 
-        r = DrCommandsTest.run("process", harsh[0].toString(), "--report", html.toString(), "--listener",
-                harsh[0].toString());
+        r = DrCommandsTest.run(
+                "process", harsh[0].toString(), "--report", html.toString(), "--listener", harsh[0].toString());
         assertThat(r.code()).isEqualTo(2);
-        assertThat(r.err().strip()).startsWith("process: --listener: ").contains("is this the RelayMote recording?")
+        assertThat(r.err().strip())
+                .startsWith("process: --listener: ")
+                .contains("is this the RelayMote recording?")
                 .doesNotContain("\n");
-        r = DrCommandsTest.run("process", harsh[0].toString(), "--out", dir.resolve("o").toString(), "--listener",
+        r = DrCommandsTest.run(
+                "process",
+                harsh[0].toString(),
+                "--out",
+                dir.resolve("o").toString(),
+                "--listener",
                 harsh[1].toString());
         assertThat(r.code()).isEqualTo(2);
         assertThat(r.err().strip()).startsWith("process: --listener: ").contains("give --report");
@@ -303,14 +388,24 @@ class ProcessReportTest {
     void theMagneticDisturbancesAreSummaryJsonsAndTheFiguresShadeThem() throws Exception {
         Path steel = ReportFixture.buildingPastSteel(dir);
         Path html = dir.resolve("steel.html");
-        var r = DrCommandsTest.run("process", steel.toString(), "--out", dir.resolve("steel").toString(), "--report",
-                html.toString(), "--map", "building");
+        var r = DrCommandsTest.run(
+                "process",
+                steel.toString(),
+                "--out",
+                dir.resolve("steel").toString(),
+                "--report",
+                html.toString(),
+                "--map",
+                "building");
         assertThat(r.code()).as(r.err()).isZero();
         Document d = Jsoup.parse(html.toFile(), "UTF-8");
-        JsonNode md = JSON.readTree(dir.resolve("steel/summary.json").toFile()).path("sessions").get(0)
+        JsonNode md = JSON.readTree(dir.resolve("steel/summary.json").toFile())
+                .path("sessions")
+                .get(0)
                 .path("magnetic_disturbances");
         assertThat(md.path("spans").size()).as("the steel disturbs the walk").isPositive();
-        assertThat(Double.parseDouble(d.getElementById("dist-judged").attr("value"))).isEqualTo(md.path("judged_steps").asDouble());
+        assertThat(Double.parseDouble(d.getElementById("dist-judged").attr("value")))
+                .isEqualTo(md.path("judged_steps").asDouble());
         assertThat(Double.parseDouble(d.getElementById("dist-steps").attr("value")))
                 .isEqualTo(md.path("disturbed_steps").asDouble());
         assertThat(Double.parseDouble(d.getElementById("dist-bridged").attr("value")))
@@ -320,26 +415,35 @@ class ProcessReportTest {
         for (int i = 0; i < rows.size(); i++) {
             JsonNode span = md.path("spans").get(i);
             var cells = rows.get(i).select("data");
-            assertThat(Double.parseDouble(cells.get(0).attr("value"))).isCloseTo(span.path("from_s").asDouble(), within(5e-4));
-            assertThat(Double.parseDouble(cells.get(2).attr("value"))).isEqualTo(span.path("steps").asDouble());
+            assertThat(Double.parseDouble(cells.get(0).attr("value")))
+                    .isCloseTo(span.path("from_s").asDouble(), within(5e-4));
+            assertThat(Double.parseDouble(cells.get(2).attr("value")))
+                    .isEqualTo(span.path("steps").asDouble());
             assertThat(rows.get(i).text()).contains(span.path("bridged").asBoolean() ? "bridged" : "compass kept");
         }
         assertThat(d.select("#trajectory .legend").text()).contains("magnetically disturbed");
         assertThat(d.select("#heading figcaption").first().text()).contains("Shaded: the magnetically disturbed");
         // the figures draw them: the shading's light raspberry on the heading plot, the bridged steps' dots on the walk
-        assertThat(pixels(d, "fig-heading", ProcessReportTest::shading)).as("shaded heading plot").isGreaterThan(20_000);
-        assertThat(pixels(d, "fig-trajectory", ProcessReportTest::raspberry)).as("bridged steps").isGreaterThan(100);
+        assertThat(pixels(d, "fig-heading", ProcessReportTest::shading))
+                .as("shaded heading plot")
+                .isGreaterThan(20_000);
+        assertThat(pixels(d, "fig-trajectory", ProcessReportTest::raspberry))
+                .as("bridged steps")
+                .isGreaterThan(100);
         // and a clean walk says so, with nothing shaded
         assertThat(report.getElementById("disturbances").text()).contains("No step's field departed");
         assertThat(report.select("#heading figcaption").first().text()).doesNotContain("Shaded");
         assertThat(pixels(report, "fig-heading", ProcessReportTest::shading)).isZero();
-        assertThat(pixels(report, "fig-trajectory", ProcessReportTest::raspberry)).as("antialiased edges only").isLessThan(20);
+        assertThat(pixels(report, "fig-trajectory", ProcessReportTest::raspberry))
+                .as("antialiased edges only")
+                .isLessThan(20);
     }
 
     /** Pixels of the embedded image {@code id} whose colour passes {@code test}. */
     static int pixels(Document d, String id, java.util.function.IntPredicate test) throws Exception {
         String src = d.getElementById(id).attr("src");
-        BufferedImage b = ImageIO.read(new ByteArrayInputStream(Base64.getDecoder().decode(src.substring(src.indexOf(',') + 1))));
+        BufferedImage b =
+                ImageIO.read(new ByteArrayInputStream(Base64.getDecoder().decode(src.substring(src.indexOf(',') + 1))));
         int n = 0;
         for (int y = 0; y < b.getHeight(); y++) {
             for (int x = 0; x < b.getWidth(); x++) {

@@ -36,11 +36,18 @@ record SimulatedSteel(SimulationResult sim, PreparedSession session, SessionResu
         SimulationResult sim = FieldTest.run(spec, seed, profile, Dialect.TINYOS1, m);
         Path cap = Files.createTempFile(dir, "steel", ".uart");
         Files.write(cap, sim.relayCapture());
-        PreparedSession s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0),
+        PreparedSession s = DeadReckoning.prepare(
+                DrInputs.load(List.of(cap), null).sessions().get(0),
                 DrParameters.defaults().detector());
         GroundTruth t = sim.truth();
-        DrParameters p = new DrParameters(t.subject().k(), t.magnetic().declinationDeg(),
-                t.mounting().headingCorrectionDeg(), Double.NaN, Double.NaN, null, null);
+        DrParameters p = new DrParameters(
+                t.subject().k(),
+                t.magnetic().declinationDeg(),
+                t.mounting().headingCorrectionDeg(),
+                Double.NaN,
+                Double.NaN,
+                null,
+                null);
         return new SimulatedSteel(sim, s, DeadReckoning.reconstruct(s, p));
     }
 
@@ -55,7 +62,8 @@ record SimulatedSteel(SimulationResult sim, PreparedSession session, SessionResu
 
     /** Two ceiling-high steel objects 4 m apart around east 41, north 21 (a jog there stays inside their field). */
     static MagneticDisturbances twoBeams() {
-        return MagneticDisturbances.with(List.of(new MagneticDipole(new Vec2(39, 21.3), 2.5, 100, -150, 450),
+        return MagneticDisturbances.with(List.of(
+                new MagneticDipole(new Vec2(39, 21.3), 2.5, 100, -150, 450),
                 new MagneticDipole(new Vec2(43, 21.3), 2.5, -150, 100, 450)));
     }
 
@@ -108,7 +116,8 @@ record SimulatedSteel(SimulationResult sim, PreparedSession session, SessionResu
             if (s == null || s.calibration() || t.interpolated()[i]) {
                 continue;
             }
-            double e = Math.toDegrees(Angles.shortestArc(Math.toRadians(s.headingDeg()), Math.toRadians(t.headingDeg()[i])));
+            double e = Math.toDegrees(
+                    Angles.shortestArc(Math.toRadians(s.headingDeg()), Math.toRadians(t.headingDeg()[i])));
             ss += e * e;
             n++;
         }
@@ -118,6 +127,7 @@ record SimulatedSteel(SimulationResult sim, PreparedSession session, SessionResu
     /** RMS of the position error at every step's time, metres. */
     double pathRms(Trajectory t) {
         return org.netconsole.app.accuracy.AccuracyMetrics.of(t, sim.truth(), 0).pathRmsPct()
-                * sim.truth().totalDistanceM() / 100;
+                * sim.truth().totalDistanceM()
+                / 100;
     }
 }

@@ -22,8 +22,16 @@ class SummarySchemaTest {
     void everyKeyIsSnakeCaseAndTheSchemaRefusesAnyOther() throws Exception {
         SimulatedLap lap = SimulatedLap.write(dir, 3);
         Path out = dir.resolve("out");
-        DrCommandsTest.Run r = DrCommandsTest.run("process", lap.capture().toString(), "--out", out.toString(),
-                "--close-loop", "--control-point", "0:40,20", "--control-point", "100:60,30");
+        DrCommandsTest.Run r = DrCommandsTest.run(
+                "process",
+                lap.capture().toString(),
+                "--out",
+                out.toString(),
+                "--close-loop",
+                "--control-point",
+                "0:40,20",
+                "--control-point",
+                "100:60,30");
         assertThat(r.code()).as(r.err()).isZero(); // run() has checked it against the schema
         JsonNode sum = JSON.readTree(out.resolve(ProcessCommand.SUMMARY).toFile());
         assertThat(sum.at("/sessions/0/fit").isObject()).isTrue();

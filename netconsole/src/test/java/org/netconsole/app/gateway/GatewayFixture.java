@@ -2,14 +2,13 @@ package org.netconsole.app.gateway;
 
 import static org.awaitility.Awaitility.await;
 
-import org.junit.jupiter.api.AfterEach;
-import org.netconsole.link.sf.SfVersion;
-
 import java.io.IOException;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
+import org.junit.jupiter.api.AfterEach;
+import org.netconsole.link.sf.SfVersion;
 
 /** What the gateway tests share: a log, things to close after each test, a started gateway, clients. */
 abstract class GatewayFixture {

@@ -1,22 +1,8 @@
 package org.netconsole.app.gateway;
 
-import org.junit.jupiter.api.Tag;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.source.ReconnectPolicy;
-import org.netconsole.link.source.SerialByteSource;
-import org.netconsole.link.source.SocatPty;
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfPlatform;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.Packet;
-import org.netconsole.link.sf.SfPackets;
-import org.netconsole.sim.FieldTest;
-import org.netconsole.sim.LossProfile;
-import org.netconsole.sim.ScenarioSpec;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.lang.management.ManagementFactory;
@@ -33,10 +19,23 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.atomic.AtomicLongArray;
 import java.util.concurrent.locks.LockSupport;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.awaitility.Awaitility.await;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
+import org.junit.jupiter.api.Tag;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfVersion;
+import org.netconsole.link.source.ReconnectPolicy;
+import org.netconsole.link.source.SerialByteSource;
+import org.netconsole.link.source.SocatPty;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.ScenarioSpec;
 
 /**
  * Load test of the gateway, loopback only, bounded in time and packet count: a RelayMote capture
@@ -60,6 +59,7 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 class GatewayLoadTest {
     /** 57600 baud, 8N1: 10 bits a byte on the wire. */
     static final int LINE_BYTES_PER_SECOND = 57600 / 10;
+
     static final long HISTOGRAM_BUCKET_NANOS = 10_000; // 10 us
     static final int HISTOGRAM_BUCKETS = 200_000; // up to 2 s
 
@@ -74,7 +74,9 @@ class GatewayLoadTest {
         boolean line = !"max".equalsIgnoreCase(System.getProperty("gateway.load.rate", "line"));
         int maxPackets = Integer.getInteger("gateway.load.maxPackets", 3_000_000);
         String capturePath = System.getProperty("gateway.load.capture", "");
-        Capture capture = capturePath.isEmpty() ? Capture.simulated() : Capture.of(capturePath, Files.readAllBytes(Path.of(capturePath)));
+        Capture capture = capturePath.isEmpty()
+                ? Capture.simulated()
+                : Capture.of(capturePath, Files.readAllBytes(Path.of(capturePath)));
         Report r = run(dir, capture, seconds, clients, line, maxPackets);
         String text = r.text();
         Path out = Path.of("target", "gateway-load.txt");
@@ -100,7 +102,8 @@ class GatewayLoadTest {
      */
     record Capture(String name, byte[] bytes, int[] chunkEnds, List<Packet> packets) {
         static Capture simulated() {
-            byte[] b = FieldTest.run(ScenarioSpec.track(3), 1L, LossProfile.FIELD, Dialect.TINYOS1).relayCapture();
+            byte[] b = FieldTest.run(ScenarioSpec.track(3), 1L, LossProfile.FIELD, Dialect.TINYOS1)
+                    .relayCapture();
             return of("simulator track, 3 laps, seed 1, field loss profile", b);
         }
 
@@ -129,7 +132,8 @@ class GatewayLoadTest {
             if (d2.counters().packets() != 2L * packets.size()) {
                 throw new IllegalArgumentException(name + ": does not loop cleanly");
             }
-            return new Capture(name, bytes, ends.stream().mapToInt(Integer::intValue).toArray(), packets);
+            return new Capture(
+                    name, bytes, ends.stream().mapToInt(Integer::intValue).toArray(), packets);
         }
     }
 
@@ -155,7 +159,8 @@ class GatewayLoadTest {
             List<Integer> idx = new ArrayList<>();
             for (int i = 0; i < capture.packets().size(); i++) {
                 try {
-                    exp.add(SfPackets.toSf(capture.packets().get(i).inDialect(conn.version().dialect(), 0)));
+                    exp.add(SfPackets.toSf(
+                            capture.packets().get(i).inDialect(conn.version().dialect(), 0)));
                     idx.add(i);
                 } catch (IllegalArgumentException untranslatable) {
                     // not carried to this version
@@ -206,12 +211,33 @@ class GatewayLoadTest {
         }
     }
 
-    record Report(String capture, int seconds, int clients, boolean line, long sent, long bytes, double elapsedS,
-                  long decoded, long crcErrors, long expected, long delivered, long lost, long dropped, long mismatched,
-                  double p50Ms, double p99Ms, double p999Ms, double maxMs, long heapStartBytes, long heapMaxBytes,
-                  long heapEndBytes, double cpuPercent) {
+    record Report(
+            String capture,
+            int seconds,
+            int clients,
+            boolean line,
+            long sent,
+            long bytes,
+            double elapsedS,
+            long decoded,
+            long crcErrors,
+            long expected,
+            long delivered,
+            long lost,
+            long dropped,
+            long mismatched,
+            double p50Ms,
+            double p99Ms,
+            double p999Ms,
+            double maxMs,
+            long heapStartBytes,
+            long heapMaxBytes,
+            long heapEndBytes,
+            double cpuPercent) {
         String text() {
-            return String.format(Locale.ROOT, """
+            return String.format(
+                    Locale.ROOT,
+                    """
                     gateway load test: %d clients (half TinyOS 1.x, half 2.x), %s, %d s requested, %.1f s run
                       capture   : %s, replayed in a loop
                       serial in : %d packets, %d bytes written (%.0f packets/s, %.0f bytes/s); gateway decoded %d, CRC errors %d
@@ -219,10 +245,33 @@ class GatewayLoadTest {
                       latency   : p50 %.2f ms, p99 %.2f ms, p99.9 %.2f ms, max %.2f ms (pty write -> client socket read)
                       heap used after GC: start %.1f MiB, max after any GC during the run %.1f MiB, end %.1f MiB
                       process CPU: %.0f%% of one core (gateway, %d clients and the feeder in one JVM; socat not counted)
-                    """, clients, line ? "line rate (57600 baud 8N1, 5760 bytes/s)" : "unpaced (as fast as the pty takes it)",
-                    seconds, elapsedS, capture, sent, bytes, sent / elapsedS, bytes / elapsedS, decoded, crcErrors,
-                    delivered, expected, delivered / elapsedS, lost, dropped, mismatched, p50Ms, p99Ms, p999Ms, maxMs,
-                    heapStartBytes / 1048576.0, heapMaxBytes / 1048576.0, heapEndBytes / 1048576.0, cpuPercent, clients);
+                    """,
+                    clients,
+                    line ? "line rate (57600 baud 8N1, 5760 bytes/s)" : "unpaced (as fast as the pty takes it)",
+                    seconds,
+                    elapsedS,
+                    capture,
+                    sent,
+                    bytes,
+                    sent / elapsedS,
+                    bytes / elapsedS,
+                    decoded,
+                    crcErrors,
+                    delivered,
+                    expected,
+                    delivered / elapsedS,
+                    lost,
+                    dropped,
+                    mismatched,
+                    p50Ms,
+                    p99Ms,
+                    p999Ms,
+                    maxMs,
+                    heapStartBytes / 1048576.0,
+                    heapMaxBytes / 1048576.0,
+                    heapEndBytes / 1048576.0,
+                    cpuPercent,
+                    clients);
         }
     }
 
@@ -230,7 +279,8 @@ class GatewayLoadTest {
             throws Exception {
         MemoryMXBean mem = ManagementFactory.getMemoryMXBean();
         var os = (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
-        long perSecond = line ? (long) LINE_BYTES_PER_SECOND * capture.packets().size() / capture.bytes().length + 1
+        long perSecond = line
+                ? (long) LINE_BYTES_PER_SECOND * capture.packets().size() / capture.bytes().length + 1
                 : Long.MAX_VALUE / 1000;
         int cap = (int) Math.min(maxPackets, line ? perSecond * (seconds + 5) : maxPackets);
         AtomicLongArray sendNanos = new AtomicLongArray(cap);
@@ -239,13 +289,15 @@ class GatewayLoadTest {
             ReconnectPolicy policy = ReconnectPolicy.DEFAULT;
             SerialByteSource link = new SerialByteSource(pty.a().toString(), 57600, policy, Clock.systemUTC());
             SerialByteSource feeder = new SerialByteSource(pty.b().toString(), 57600, policy, Clock.systemUTC());
-            Gateway g = new Gateway(GatewayConfig.defaults().withPorts(0, 0).withWrite(false, Dialect.TINYOS1), null,
-                    l -> {
+            Gateway g =
+                    new Gateway(GatewayConfig.defaults().withPorts(0, 0).withWrite(false, Dialect.TINYOS1), null, l -> {
                         synchronized (log) {
                             log.add(l);
                         }
                     });
-            try (link; feeder; g) {
+            try (link;
+                    feeder;
+                    g) {
                 g.start();
                 link.start(g);
                 feeder.start(new org.netconsole.link.source.CollectingSink());
@@ -255,7 +307,9 @@ class GatewayLoadTest {
                     clients.add(c);
                     c.thread.start();
                 }
-                await("clients").atMost(Duration.ofSeconds(10)).until(() -> g.status().clients().size() == nClients);
+                await("clients")
+                        .atMost(Duration.ofSeconds(10))
+                        .until(() -> g.status().clients().size() == nClients);
                 System.gc();
                 long heapStart = mem.getHeapMemoryUsage().getUsed();
                 long heapMax = heapStart;
@@ -312,9 +366,13 @@ class GatewayLoadTest {
                 }
                 long totalSent = sent;
                 try {
-                    await("clients drain").atMost(Duration.ofSeconds(30)).until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent))
+                    await("clients drain")
+                            .atMost(Duration.ofSeconds(30))
+                            .until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent))
                                     || g.status().dropped() > 0);
-                    await("last packets").atMost(Duration.ofSeconds(2)).until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent)));
+                    await("last packets")
+                            .atMost(Duration.ofSeconds(2))
+                            .until(() -> clients.stream().allMatch(c -> c.received >= c.expectedAfter(totalSent)));
                 } catch (org.awaitility.core.ConditionTimeoutException timedOut) {
                     // lost packets are counted below
                 }
@@ -345,10 +403,29 @@ class GatewayLoadTest {
                         all[i] += c.histogram[i];
                     }
                 }
-                return new Report(capture.name(), seconds, nClients, line, totalSent, bytes, elapsed,
-                        st.decoder().packets(), st.decoder().crcErrors(), due, delivered, lost, st.dropped(),
-                        mismatched, pct(all, 0.5), pct(all, 0.99), pct(all, 0.999), maxMs, heapStart, heapMax,
-                        heapEnd, 100.0 * cpu / (elapsed * 1e9));
+                return new Report(
+                        capture.name(),
+                        seconds,
+                        nClients,
+                        line,
+                        totalSent,
+                        bytes,
+                        elapsed,
+                        st.decoder().packets(),
+                        st.decoder().crcErrors(),
+                        due,
+                        delivered,
+                        lost,
+                        st.dropped(),
+                        mismatched,
+                        pct(all, 0.5),
+                        pct(all, 0.99),
+                        pct(all, 0.999),
+                        maxMs,
+                        heapStart,
+                        heapMax,
+                        heapEnd,
+                        100.0 * cpu / (elapsed * 1e9));
             }
         }
     }

@@ -1,13 +1,8 @@
 package org.netconsole.app.gateway;
 
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.Timeout;
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfHandshake;
-import org.netconsole.link.sf.SfPlatform;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.FrameEncoder;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -21,10 +16,14 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
-import static org.awaitility.Awaitility.await;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfHandshake;
+import org.netconsole.link.sf.SfPlatform;
+import org.netconsole.link.sf.SfVersion;
 
 /** Issue 13 section 3, case by case on loopback: clients that try to push the gateway over. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -32,8 +31,17 @@ class GatewayRobustnessTest extends GatewayFixture {
 
     static GatewayConfig config(int maxClients, Duration handshake) {
         GatewayConfig d = GatewayConfig.defaults();
-        return new GatewayConfig(d.bind(), 0, 0, false, Dialect.TINYOS1, d.queuePackets(), d.platform(), maxClients,
-                handshake, d.stallTimeout());
+        return new GatewayConfig(
+                d.bind(),
+                0,
+                0,
+                false,
+                Dialect.TINYOS1,
+                d.queuePackets(),
+                d.platform(),
+                maxClients,
+                handshake,
+                d.stallTimeout());
     }
 
     Socket raw(int port) throws IOException {
@@ -44,7 +52,9 @@ class GatewayRobustnessTest extends GatewayFixture {
     }
 
     static long gatewayThreads() {
-        return Thread.getAllStackTraces().keySet().stream().filter(t -> t.getName().startsWith("gw-")).count();
+        return Thread.getAllStackTraces().keySet().stream()
+                .filter(t -> t.getName().startsWith("gw-"))
+                .count();
     }
 
     @Test
@@ -54,7 +64,11 @@ class GatewayRobustnessTest extends GatewayFixture {
         for (int i = 0; i < 12; i++) {
             sockets.add(raw(g.port(SfVersion.V2))); // none has handshaken yet
         }
-        await("7 refused at accept").atMost(WAIT).untilAsserted(() -> assertThat(g.status().refused() == 7).as(() -> "refused " + g.status().refused()).isTrue());
+        await("7 refused at accept")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(g.status().refused() == 7)
+                        .as(() -> "refused " + g.status().refused())
+                        .isTrue());
         List<Socket> admitted = new ArrayList<>();
         for (Socket s : sockets) {
             byte[] opening = s.getInputStream().readNBytes(2);
@@ -69,7 +83,9 @@ class GatewayRobustnessTest extends GatewayFixture {
         }
         await("the 5 handshaken").atMost(WAIT).until(() -> g.status().clients().size() == 5);
         Socket sixth = raw(g.port(SfVersion.V1));
-        assertThat(sixth.getInputStream().read()).as("closed at once, no opening").isEqualTo(-1);
+        assertThat(sixth.getInputStream().read())
+                .as("closed at once, no opening")
+                .isEqualTo(-1);
         assertThat(g.status().clients()).hasSize(5);
         assertThat(log).anySatisfy(l -> assertThat(l).contains("refused: already 5 clients"));
         // One leaves: its place is free again.
@@ -86,7 +102,11 @@ class GatewayRobustnessTest extends GatewayFixture {
         for (int i = 0; i < 300; i++) {
             raw(i % 2 == 0 ? g.port(SfVersion.V1) : g.port(SfVersion.V2)); // connect, say nothing
         }
-        await("236 refused over the limit").atMost(WAIT).untilAsserted(() -> assertThat(g.status().refused() == 236).as(() -> "refused " + g.status().refused()).isTrue());
+        await("236 refused over the limit")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(g.status().refused() == 236)
+                        .as(() -> "refused " + g.status().refused())
+                        .isTrue());
         // The accept/handshake thread and the timer: not one thread per connection.
         assertThat(gatewayThreads() - before).isLessThanOrEqualTo(2);
         assertThat(log.stream().filter(l -> l.contains("refused"))).hasSizeLessThanOrEqualTo(2);
@@ -104,9 +124,13 @@ class GatewayRobustnessTest extends GatewayFixture {
             garbage.getOutputStream().write("GET / HTTP/1.0\r\n\r\n".getBytes());
             await("garbage refused").atMost(WAIT).until(() -> g.status().refused() == 2);
         }
-        await("both reasons in the log").atMost(WAIT).until(() -> log.stream().filter(l -> l.contains("refused")).count() == 2);
-        assertThat(log).anySatisfy(l -> assertThat(l).contains("speaks the TinyOS 2.x SerialForwarder protocol"))
-                .anySatisfy(l -> assertThat(l).contains("not speaking a SerialForwarder protocol (first bytes 0x47 0x45"));
+        await("both reasons in the log")
+                .atMost(WAIT)
+                .until(() -> log.stream().filter(l -> l.contains("refused")).count() == 2);
+        assertThat(log)
+                .anySatisfy(l -> assertThat(l).contains("speaks the TinyOS 2.x SerialForwarder protocol"))
+                .anySatisfy(
+                        l -> assertThat(l).contains("not speaking a SerialForwarder protocol (first bytes 0x47 0x45"));
     }
 
     @Test
@@ -138,10 +162,10 @@ class GatewayRobustnessTest extends GatewayFixture {
         assertThatThrownBy(() -> GatewayConfig.defaults().withQueue(2_000_000_000))
                 .hasMessageContaining("1..65536");
         try (ServerSocket ss = new ServerSocket(0, 1, InetAddress.getLoopbackAddress());
-             Socket a = new Socket(InetAddress.getLoopbackAddress(), ss.getLocalPort());
-             Socket b = ss.accept()) {
-            SfConnection conn = SfConnection.established(b,
-                    new SfHandshake.Negotiated(SfVersion.V2, SfHandshake.INITIAL_VERSION, SfPlatform.UNKNOWN));
+                Socket a = new Socket(InetAddress.getLoopbackAddress(), ss.getLocalPort());
+                Socket b = ss.accept()) {
+            SfConnection conn = SfConnection.established(
+                    b, new SfHandshake.Negotiated(SfVersion.V2, SfHandshake.INITIAL_VERSION, SfPlatform.UNKNOWN));
             var mx = (com.sun.management.ThreadMXBean) java.lang.management.ManagementFactory.getThreadMXBean();
             long id = Thread.currentThread().getId();
             long before = mx.getThreadAllocatedBytes(id);
@@ -175,10 +199,16 @@ class GatewayRobustnessTest extends GatewayFixture {
         await("the client sees its socket closed").atMost(WAIT).until(() -> c.failure != null);
         await("the place is free").atMost(WAIT).until(() -> g.status().clients().isEmpty());
         // the session leaves the status before its leaving is logged (another thread)
-        await("the leaving logged").atMost(WAIT).untilAsserted(() -> assertThat(lines.stream().anyMatch(
-                l -> l.contains("internal error") && l.contains("log sink broken"))).as(lines::toString).isTrue());
+        await("the leaving logged")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(lines.stream()
+                                .anyMatch(l -> l.contains("internal error") && l.contains("log sink broken")))
+                        .as(lines::toString)
+                        .isTrue());
         Socket next = raw(g.port(SfVersion.V2));
-        assertThat(next.getInputStream().readNBytes(2)).as("the one place is free again").containsExactly('U', ' ');
+        assertThat(next.getInputStream().readNBytes(2))
+                .as("the one place is free again")
+                .containsExactly('U', ' ');
     }
 
     @Test
@@ -200,19 +230,29 @@ class GatewayRobustnessTest extends GatewayFixture {
         } catch (IOException e) {
             // the gateway hung up on it
         }
-        await("the flooding client dropped").atMost(WAIT).until(() -> g.status().clients().size() == 1);
-        await("its dropping logged").atMost(WAIT).untilAsserted(() -> assertThat(log.stream().anyMatch(
-                l -> l.contains("packets at once") && l.contains("disconnected"))).as(log::toString).isTrue());
-        assertThat(g.status().fromClients()).as("counted, then cut off").isLessThan(sent).isGreaterThan(1000);
+        await("the flooding client dropped")
+                .atMost(WAIT)
+                .until(() -> g.status().clients().size() == 1);
+        await("its dropping logged")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(
+                                log.stream().anyMatch(l -> l.contains("packets at once") && l.contains("disconnected")))
+                        .as(log::toString)
+                        .isTrue());
+        assertThat(g.status().fromClients())
+                .as("counted, then cut off")
+                .isLessThan(sent)
+                .isGreaterThan(1000);
         feed(g, FrameEncoder.encode(GatewayTest.v1(1)));
         await("the other client still served").atMost(WAIT).until(() -> listener.packets.size() == 1);
     }
 
     @Test
     void bindingToAnAddressThisMachineLacksSaysSo() throws Exception {
-        Gateway g = new Gateway(config(64, Duration.ofSeconds(5)).withBind(InetAddress.getByName("192.0.2.1")),
-                null, log::add);
-        assertThatThrownBy(g::start).isInstanceOf(Gateway.BindFailure.class)
+        Gateway g = new Gateway(
+                config(64, Duration.ofSeconds(5)).withBind(InetAddress.getByName("192.0.2.1")), null, log::add);
+        assertThatThrownBy(g::start)
+                .isInstanceOf(Gateway.BindFailure.class)
                 .hasMessageStartingWith("cannot listen on 192.0.2.1:0: 192.0.2.1 is not an address of this machine")
                 .hasMessageContaining("127.0.0.1")
                 .hasMessageNotContaining("taken");

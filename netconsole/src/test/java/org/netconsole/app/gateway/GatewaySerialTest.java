@@ -1,23 +1,8 @@
 package org.netconsole.app.gateway;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.BeforeEach;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.Timeout;
-import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.source.CollectingSink;
-import org.netconsole.link.source.ReconnectPolicy;
-import org.netconsole.link.source.SerialByteSource;
-import org.netconsole.link.source.SocatPty;
-import org.netconsole.link.sf.SfPackets;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.SourceStatus;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.Packet;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.nio.file.Path;
@@ -27,10 +12,24 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.awaitility.Awaitility.await;
-import static org.junit.jupiter.api.Assumptions.assumeTrue;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.SourceStatus;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfVersion;
+import org.netconsole.link.source.CollectingSink;
+import org.netconsole.link.source.ReconnectPolicy;
+import org.netconsole.link.source.SerialByteSource;
+import org.netconsole.link.source.SocatPty;
 
 /** The gateway on a real (pty) serial link: clients across an unplug, and the write path with acks. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -40,6 +39,7 @@ class GatewaySerialTest {
 
     @TempDir
     Path dir;
+
     SocatPty pty;
     final List<String> log = new CopyOnWriteArrayList<>();
     final List<AutoCloseable> open = new ArrayList<>();
@@ -108,7 +108,9 @@ class GatewaySerialTest {
         mote.close();
 
         pty.unplug();
-        await("serial RECONNECTING").atMost(WAIT).until(() -> g.status().serial().state() == SourceStatus.State.RECONNECTING);
+        await("serial RECONNECTING")
+                .atMost(WAIT)
+                .until(() -> g.status().serial().state() == SourceStatus.State.RECONNECTING);
         assertThat(g.status().clients()).hasSize(2);
         pty.replug();
         await("serial CONNECTED").atMost(WAIT).until(() -> g.status().serial().state() == SourceStatus.State.CONNECTED);
@@ -129,8 +131,8 @@ class GatewaySerialTest {
     @Test
     void clientWritesReachTheMoteAsPacketWithAck() throws Exception {
         SerialByteSource link = serial(pty.a());
-        Gateway g = keep(new Gateway(GatewayConfig.defaults().withPorts(0, 0).withWrite(true, Dialect.TINYOS1),
-                link::write, log::add));
+        Gateway g = keep(new Gateway(
+                GatewayConfig.defaults().withPorts(0, 0).withWrite(true, Dialect.TINYOS1), link::write, log::add));
         g.start();
         link.start(g);
         AckingMote moteSink = new AckingMote();
@@ -143,8 +145,11 @@ class GatewaySerialTest {
         // A 2.x CONTROL from the client goes to the 1.x mote as a 1.x packet-with-ack.
         Packet control = Packet.tinyos2(0x36, 0x0065, 0x0000, 0x7D, new byte[] {0x65, 0, 1, 0, 7, 0, 0, 0, 0, 0});
         c2.conn.writePacket(SfPackets.toSf(control), true);
-        await("write acked").atMost(WAIT).untilAsserted(
-                () -> assertThat(g.status().writesAcked()).as("writes acked; log: %s", log).isEqualTo(1));
+        await("write acked")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(g.status().writesAcked())
+                        .as("writes acked; log: %s", log)
+                        .isEqualTo(1));
         assertThat(moteSink.frames).hasSize(1);
         Frame f = moteSink.frames.get(0);
         assertThat(f.kind()).isEqualTo(Frame.Kind.PACKET_ACK);

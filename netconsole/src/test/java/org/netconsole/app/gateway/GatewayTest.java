@@ -1,16 +1,10 @@
 package org.netconsole.app.gateway;
 
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.Timeout;
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfPackets;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.Packet;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 import java.io.ByteArrayOutputStream;
-import java.io.IOException;
 import java.io.InputStream;
 import java.net.InetAddress;
 import java.net.ServerSocket;
@@ -20,10 +14,14 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
-import static org.awaitility.Awaitility.await;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPackets;
+import org.netconsole.link.sf.SfVersion;
 
 /** The gateway fed directly with serial bytes (no pty): fan-out, translation, refusals, slow clients. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -61,7 +59,11 @@ class GatewayTest extends GatewayFixture {
             g.onBytes(bytes, off, Math.min(7, bytes.length - off), 1_000_000L);
         }
         for (RawSfClient c : List.of(a1, b1, a2, b2)) {
-            await("300 packets").atMost(WAIT).untilAsserted(() -> assertThat(c.packets.size() == 300).as(() -> "got " + c.packets.size()).isTrue());
+            await("300 packets")
+                    .atMost(WAIT)
+                    .untilAsserted(() -> assertThat(c.packets.size() == 300)
+                            .as(() -> "got " + c.packets.size())
+                            .isTrue());
         }
         for (int i = 0; i < 300; i++) {
             Packet p = sent.get(i);
@@ -78,7 +80,8 @@ class GatewayTest extends GatewayFixture {
         assertThat(st.decoder().packets()).isEqualTo(300);
         assertThat(st.forwarded()).isEqualTo(1200);
         assertThat(st.dropped()).isZero();
-        assertThat(st.clients()).extracting(GatewayStatus.Client::version)
+        assertThat(st.clients())
+                .extracting(GatewayStatus.Client::version)
                 .containsExactlyInAnyOrder(SfVersion.V1, SfVersion.V1, SfVersion.V2, SfVersion.V2);
         assertThat(st.line()).contains("4 clients", "300 packets in", "1200 forwarded", "0 dropped");
     }
@@ -98,15 +101,16 @@ class GatewayTest extends GatewayFixture {
 
     /** Good-CRC frames a SerialForwarder forwards though they are not packets of PROTOCOL.md. */
     static final byte[][] EDGE_1X = {
-        hex("42 01 00 34 7D 03 AA BB"),           // TOS_Msg length field 3, two data bytes
-        hex("42 01 00"),                           // shorter than its header
-        hex("41 09 01 00 34 7D 01 AA BB"),         // with ack, length field 1, two data bytes
+        hex("42 01 00 34 7D 03 AA BB"), // TOS_Msg length field 3, two data bytes
+        hex("42 01 00"), // shorter than its header
+        hex("41 09 01 00 34 7D 01 AA BB"), // with ack, length field 1, two data bytes
     };
+
     static final byte[][] EDGE_2X = {
-        hex("45 01 FF FF 00 00 02 22 06 01 02"),  // dispatch 0x01: not AM
-        hex("45 00 FF FF 00 00 09 7D 06 AA"),     // AM length field 9, one byte
-        hex("44 05 02 00 01"),                     // with ack, dispatch 0x02, cut header
-        hex("45 7E 7D"),                           // dispatch 0x7E, escaped on the wire
+        hex("45 01 FF FF 00 00 02 22 06 01 02"), // dispatch 0x01: not AM
+        hex("45 00 FF FF 00 00 09 7D 06 AA"), // AM length field 9, one byte
+        hex("44 05 02 00 01"), // with ack, dispatch 0x02, cut header
+        hex("45 7E 7D"), // dispatch 0x7E, escaped on the wire
     };
 
     static byte[] hex(String s) {
@@ -141,8 +145,16 @@ class GatewayTest extends GatewayFixture {
         serial.writeBytes(FrameEncoder.frame(hex("FF 42"), b -> false)); // unknown protocol: not a packet frame
         serial.writeBytes(FrameEncoder.encode(v1(1)));
         feed(g, serial.toByteArray());
-        await("1.x client: 3 edge frames, the long TOS_Msg, the packet").atMost(WAIT).untilAsserted(() -> assertThat(c1.packets.size() == 5).as(() -> "got " + c1.packets.size()).isTrue());
-        await("2.x client: 4 edge frames, the long TOS_Msg, the packet").atMost(WAIT).untilAsserted(() -> assertThat(c2.packets.size() == 6).as(() -> "got " + c2.packets.size()).isTrue());
+        await("1.x client: 3 edge frames, the long TOS_Msg, the packet")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(c1.packets.size() == 5)
+                        .as(() -> "got " + c1.packets.size())
+                        .isTrue());
+        await("2.x client: 4 edge frames, the long TOS_Msg, the packet")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(c2.packets.size() == 6)
+                        .as(() -> "got " + c2.packets.size())
+                        .isTrue());
         for (int i = 0; i < EDGE_1X.length; i++) {
             assertThat(c1.packets.get(i)).isEqualTo(after(EDGE_1X[i]));
         }
@@ -173,10 +185,13 @@ class GatewayTest extends GatewayFixture {
         feed(g, FrameEncoder.encodeWithAck(v1(3), 0x21));
         feed(g, FrameEncoder.encodeWithAck(v2(4), 0x7E));
         feed(g, FrameEncoder.frame(EDGE_2X[2], b -> false)); // not a packet, but it asks for an ack
-        feed(g, FrameEncoder.encode(v1(5)));                  // asks for none
+        feed(g, FrameEncoder.encode(v1(5))); // asks for none
         await("three acks").atMost(WAIT).until(() -> written.size() == 3);
-        assertThat(written).containsExactly(FrameEncoder.encodeAck(Dialect.TINYOS1, 0x21),
-                FrameEncoder.encodeAck(Dialect.TINYOS2, 0x7E), FrameEncoder.encodeAck(Dialect.TINYOS2, 0x05));
+        assertThat(written)
+                .containsExactly(
+                        FrameEncoder.encodeAck(Dialect.TINYOS1, 0x21),
+                        FrameEncoder.encodeAck(Dialect.TINYOS2, 0x7E),
+                        FrameEncoder.encodeAck(Dialect.TINYOS2, 0x05));
         assertThat(g.status().linkAcks()).isEqualTo(3);
         // Without a transport nothing is written (and nothing fails).
         Gateway silent = gateway(ephemeral());
@@ -194,9 +209,11 @@ class GatewayTest extends GatewayFixture {
             assertThat(in.read()).as("gateway hangs up").isEqualTo(-1);
         }
         await("refusal logged").atMost(WAIT).until(() -> g.status().refused() == 1);
-        assertThat(log).anySatisfy(l -> assertThat(l).contains(
-                "refused: client speaks the TinyOS 2.x SerialForwarder protocol on a TinyOS 1.x port; connect it to port "
-                        + g.port(SfVersion.V2)));
+        assertThat(log)
+                .anySatisfy(l -> assertThat(l)
+                        .contains(
+                                "refused: client speaks the TinyOS 2.x SerialForwarder protocol on a TinyOS 1.x port; connect it to port "
+                                        + g.port(SfVersion.V2)));
         assertThat(g.status().clients()).isEmpty();
     }
 
@@ -225,8 +242,9 @@ class GatewayTest extends GatewayFixture {
             Gateway g = new Gateway(GatewayConfig.defaults().withPorts(0, taken.getLocalPort()), null, log::add);
             assertThatThrownBy(g::start).isInstanceOfSatisfying(Gateway.BindFailure.class, e -> {
                 assertThat(e.version()).isEqualTo(SfVersion.V2);
-                assertThat(e.getMessage()).isEqualTo("TinyOS 2.x SerialForwarder port 127.0.0.1:" + taken.getLocalPort()
-                        + " is taken (another SerialForwarder or gateway running?)");
+                assertThat(e.getMessage())
+                        .isEqualTo("TinyOS 2.x SerialForwarder port 127.0.0.1:" + taken.getLocalPort()
+                                + " is taken (another SerialForwarder or gateway running?)");
             });
             g.close();
         }
@@ -264,13 +282,18 @@ class GatewayTest extends GatewayFixture {
         assertThat(droppedDead).isPositive();
         assertThat(droppedFor(g, SfVersion.V1)).isZero();
         // the client is gone from the status before its leaving is logged (another thread)
-        await("the dead client's leaving logged").atMost(WAIT).until(() -> log.stream().anyMatch(l -> l.contains("left (not reading for 0.5 s)")));
+        await("the dead client's leaving logged")
+                .atMost(WAIT)
+                .until(() -> log.stream().anyMatch(l -> l.contains("left (not reading for 0.5 s)")));
         GatewayStatus st = g.status();
         assertThat(st.dropped()).isPositive();
         assertThat(st.clients().get(0).sent()).isEqualTo(total);
     }
 
     private static long droppedFor(Gateway g, SfVersion v) {
-        return g.status().clients().stream().filter(c -> c.version() == v).mapToLong(GatewayStatus.Client::dropped).sum();
+        return g.status().clients().stream()
+                .filter(c -> c.version() == v)
+                .mapToLong(GatewayStatus.Client::dropped)
+                .sum();
     }
 }

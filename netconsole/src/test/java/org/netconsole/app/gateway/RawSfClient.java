@@ -1,13 +1,12 @@
 package org.netconsole.app.gateway;
 
-import org.netconsole.link.sf.SfConnection;
-import org.netconsole.link.sf.SfPlatform;
-
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.Socket;
 import java.time.Duration;
 import java.util.List;
+import org.netconsole.link.sf.SfConnection;
+import org.netconsole.link.sf.SfPlatform;
 
 /** A SerialForwarder client that keeps every packet it reads, as a TinyOS tool would see them. */
 final class RawSfClient implements AutoCloseable {
@@ -29,19 +28,21 @@ final class RawSfClient implements AutoCloseable {
         }
         s.connect(new java.net.InetSocketAddress(InetAddress.getLoopbackAddress(), port));
         conn = SfConnection.connect(s, SfPlatform.MICA2, Duration.ofSeconds(5));
-        reader = new Thread(() -> {
-            try {
-                while (true) {
-                    byte[] p = conn.readPacket();
-                    if (p != null) {
-                        arrivalNanos.add(System.nanoTime());
-                        packets.add(p);
+        reader = new Thread(
+                () -> {
+                    try {
+                        while (true) {
+                            byte[] p = conn.readPacket();
+                            if (p != null) {
+                                arrivalNanos.add(System.nanoTime());
+                                packets.add(p);
+                            }
+                        }
+                    } catch (IOException e) {
+                        failure = e;
                     }
-                }
-            } catch (IOException e) {
-                failure = e;
-            }
-        }, "test-sf-client");
+                },
+                "test-sf-client");
         reader.setDaemon(true);
         reader.start();
     }

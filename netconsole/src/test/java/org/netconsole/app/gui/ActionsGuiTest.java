@@ -10,7 +10,6 @@ import java.awt.geom.Point2D;
 import java.nio.file.Path;
 import javax.swing.AbstractButton;
 import javax.swing.JComponent;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.core.MouseButton;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;
@@ -18,6 +17,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.session.SessionDocument;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /**
  * The window's commands are shared Actions: the menu item, the button and the shortcut of one command
@@ -29,6 +29,7 @@ import org.netconsole.app.session.SessionDocument;
 class ActionsGuiTest {
     @TempDir
     Path dir;
+
     MainWindow w;
     FrameFixture f;
 
@@ -86,7 +87,8 @@ class ActionsGuiTest {
         f = new FrameFixture(w);
         SessionDocument doc = w.document();
         // one Action behind the button and the menu item of each command
-        assertThat(button("closeLoop").getAction()).isSameAs(button("closeLoopItem").getAction());
+        assertThat(button("closeLoop").getAction())
+                .isSameAs(button("closeLoopItem").getAction());
         assertThat(button("undo").getAction()).isSameAs(button("undoItem").getAction());
         assertThat(button("redo").getAction()).isSameAs(button("redoItem").getAction());
         assertThat(button("fit").getAction()).isSameAs(button("fitItem").getAction());
@@ -128,7 +130,12 @@ class ActionsGuiTest {
         assertThat(moved.position().east() - placed.position().east()).isPositive();
         assertThat(doc.undoName()).isEqualTo("move control point"); // the whole drag: one edit
         Point2D movedCross = onEdt(() -> w.trajectoryView().screenOfControlPoint(0));
-        f.robot().click(canvas, new Point((int) movedCross.getX(), (int) movedCross.getY()), MouseButton.RIGHT_BUTTON, 1);
+        f.robot()
+                .click(
+                        canvas,
+                        new Point((int) movedCross.getX(), (int) movedCross.getY()),
+                        MouseButton.RIGHT_BUTTON,
+                        1);
         await("the point removed", () -> doc.controlPoints().isEmpty(), 5);
         assertThat(onEdt(() -> w.trajectoryView().controlPoints())).isEmpty();
         // Ctrl+Z three times: the removal, the move, the placing

@@ -11,12 +11,12 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.TestFrames;
 import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.source.ByteSource;
 import org.netconsole.core.source.SourceStatus;
+import org.netconsole.link.record.SessionRecorder;
 
 /** The controller without a window: a live source is recorded byte for byte and packet by packet. */
 class AppControllerTest {
@@ -37,8 +37,7 @@ class AppControllerTest {
         }
 
         @Override
-        public void close() {
-        }
+        public void close() {}
     }
 
     @Test
@@ -62,9 +61,12 @@ class AppControllerTest {
             Path folder = c.sourceInfo().recordingFolder();
             assertThat(folder).startsWith(dir);
             // flushed per packet: the files hold everything before the source is even closed
-            assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(bytes);
-            assertThat(Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE))).hasSize(20);
-            await("a snapshot with the 20 packets").atMost(Duration.ofSeconds(5))
+            assertThat(Files.readAllBytes(folder.resolve(SessionRecorder.CAPTURE_FILE)))
+                    .isEqualTo(bytes);
+            assertThat(Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE)))
+                    .hasSize(20);
+            await("a snapshot with the 20 packets")
+                    .atMost(Duration.ofSeconds(5))
                     .until(() -> last.get() != null && last.get().packets().size() >= 20);
             assertThat(last.get().packets()).hasSize(20);
             assertThat(last.get().status().state()).isEqualTo(SourceStatus.State.CONNECTED);
@@ -77,11 +79,13 @@ class AppControllerTest {
 
     @Test
     void aChangedRecordingFolderTakesEffectAtTheNextConnection(@TempDir Path dir) throws Exception {
-        try (AppController c = new AppController(dir.resolve("first"), s -> { })) {
+        try (AppController c = new AppController(dir.resolve("first"), s -> {})) {
             TestSource a = new TestSource();
             c.connect(a);
             c.setRecordingBase(dir.resolve("second")); // while connected: this connection keeps its folder
-            byte[] bytes = new TestFrames().add(TestFrames.telemetry(101, 0, 1, 0, 0, List.of())).bytes();
+            byte[] bytes = new TestFrames()
+                    .add(TestFrames.telemetry(101, 0, 1, 0, 0, List.of()))
+                    .bytes();
             a.sink.onBytes(bytes, 0, bytes.length, 10);
             assertThat(c.sourceInfo().recordingFolder()).startsWith(dir.resolve("first"));
             c.stop();
@@ -100,10 +104,15 @@ class AppControllerTest {
         long start = 1_600_000_000_000_000L; // September 2020: far from the wall clock
         byte[] capture = FieldCapture.build(6, 40, 55);
         try (AppController c = new AppController(null, last::set)) {
-            var r = c.replay(new org.netconsole.link.replay.CaptureTimeline("old.uart", capture, 57600, start),
+            var r = c.replay(
+                    new org.netconsole.link.replay.CaptureTimeline("old.uart", capture, 57600, start),
                     org.netconsole.link.replay.ReplaySource.FULL_SPEED);
-            await("the replay ended").atMost(Duration.ofSeconds(10)).until(() -> r.atEnd() && last.get() != null
-                    && last.get().status() != null && last.get().status().state() == SourceStatus.State.ENDED);
+            await("the replay ended")
+                    .atMost(Duration.ofSeconds(10))
+                    .until(() -> r.atEnd()
+                            && last.get() != null
+                            && last.get().status() != null
+                            && last.get().status().state() == SourceStatus.State.ENDED);
             // nodes go stale by the replay's time: the publisher never moves a replay's clock to now
             assertThat(last.get().nowMicros()).isEqualTo(r.endMicros());
             assertThat(last.get().network().nodes()).noneMatch(n -> n.stale() && n.telemetry() != null);
@@ -117,7 +126,7 @@ class AppControllerTest {
     void aRecordingFolderThatCannotBeCreatedRefusesTheConnection(@TempDir Path dir) throws Exception {
         Path notADir = dir.resolve("file");
         Files.writeString(notADir, "x");
-        try (AppController c = new AppController(notADir, s -> { })) {
+        try (AppController c = new AppController(notADir, s -> {})) {
             try {
                 c.connect(new TestSource());
                 throw new AssertionError("a recording folder under a plain file cannot be created");

@@ -6,12 +6,12 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.io.CompareReportJson;
-import org.netconsole.app.model.SessionSummary.Range;
 import org.netconsole.app.io.CompareReportJson.Report;
+import org.netconsole.app.model.SessionSummary.Range;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /**
  * The Listener's compare report in the Data view, on a hand-written fixture that follows
@@ -23,7 +23,8 @@ class CompareReportPanelTest {
     Path dir;
 
     static Path fixture() throws Exception {
-        return Path.of(CompareReportPanelTest.class.getResource("/compare/report.json").toURI());
+        return Path.of(
+                CompareReportPanelTest.class.getResource("/compare/report.json").toURI());
     }
 
     @Test
@@ -44,8 +45,10 @@ class CompareReportPanelTest {
         assertThat(s.byNetMote().get(101).missingRanges()).isEqualTo(s.missing());
         assertThat(r.sessions().get(1).listenerHeard()).isFalse();
         // the totals the fixture states agree with its sessions
-        assertThat(r.sessions().stream().mapToLong(x -> x.missingCount()).sum()).isEqualTo(r.totals().missing());
-        assertThat(r.sessions().stream().mapToLong(x -> x.received()).sum()).isEqualTo(r.totals().received());
+        assertThat(r.sessions().stream().mapToLong(x -> x.missingCount()).sum())
+                .isEqualTo(r.totals().missing());
+        assertThat(r.sessions().stream().mapToLong(x -> x.received()).sum())
+                .isEqualTo(r.totals().received());
     }
 
     @Test
@@ -54,10 +57,15 @@ class CompareReportPanelTest {
         CompareReportPanel p = EdtWatchdog.exempt("building the panel", CompareReportPanel::new);
         SwingUtilities.invokeAndWait(() -> {
             p.show(r);
-            assertThat(p.verdictText()).startsWith("42 lines missing").contains("649 downloaded, 622 received")
-                    .contains("3 duplicated").contains("1 mismatched").contains("3 sessions");
-            assertThat(p.inputsText()).isEqualTo("listener listener.uart (capture, 1262 of 1310 packets used)  ·  "
-                    + "relay capture.uart (capture, 527 of 702 packets used)");
+            assertThat(p.verdictText())
+                    .startsWith("42 lines missing")
+                    .contains("649 downloaded, 622 received")
+                    .contains("3 duplicated")
+                    .contains("1 mismatched")
+                    .contains("3 sessions");
+            assertThat(p.inputsText())
+                    .isEqualTo("listener listener.uart (capture, 1262 of 1310 packets used)  ·  "
+                            + "relay capture.uart (capture, 527 of 702 packets used)");
             var t = p.sessionTable();
             assertThat(t.getRowCount()).isEqualTo(3);
             assertThat(t.getValueAt(0, 0)).isEqualTo("0x8001");
@@ -67,16 +75,20 @@ class CompareReportPanelTest {
             assertThat(t.getValueAt(0, 5)).isEqualTo(3L);
             assertThat(t.getValueAt(0, 6)).isEqualTo(1L);
             assertThat(t.getValueAt(0, 7)).isEqualTo("1, 13-52, 74");
-            assertThat(p.detailsText()).contains("missing      42 lines: 1, 13-52, 74")
-                    .contains("3 of them: no ack heard").contains("duplicated   3 lines: 2, 3, 10")
-                    .contains("line 84 sent 4dd800009dffa5ff4a0476f5fbfce10f").contains("from [101]");
+            assertThat(p.detailsText())
+                    .contains("missing      42 lines: 1, 13-52, 74")
+                    .contains("3 of them: no ack heard")
+                    .contains("duplicated   3 lines: 2, 3, 10")
+                    .contains("line 84 sent 4dd800009dffa5ff4a0476f5fbfce10f")
+                    .contains("from [101]");
             assertThat(p.netmoteTable().getRowCount()).isEqualTo(2);
             assertThat(p.netmoteTable().getModel().getValueAt(0, 0)).isEqualTo(101);
             assertThat(p.netmoteTable().getModel().getValueAt(0, 3)).isEqualTo(42L);
             assertThat(p.netmoteTable().getModel().getValueAt(0, 4)).isEqualTo("1, 13-52, 74");
             // the relay-only session
             t.setRowSelectionInterval(1, 1);
-            assertThat(p.detailsText()).contains("only the relay side knows this session")
+            assertThat(p.detailsText())
+                    .contains("only the relay side knows this session")
                     .contains("missing      none");
             assertThat(p.netmoteTable().getModel().getValueAt(0, 2)).isEqualTo(15L);
             t.setRowSelectionInterval(2, 2);
@@ -87,14 +99,16 @@ class CompareReportPanelTest {
     @Test
     void aFileThatIsNotAReportSaysWhatIsWrongInOneLine() throws Exception {
         Path notJson = Files.writeString(dir.resolve("a.json"), "{\"sessions\": [");
-        assertThatThrownBy(() -> CompareReportJson.read(notJson)).isInstanceOf(CompareReportJson.BadReportException.class)
+        assertThatThrownBy(() -> CompareReportJson.read(notJson))
+                .isInstanceOf(CompareReportJson.BadReportException.class)
                 .hasMessageStartingWith(notJson + ": not JSON");
         Path stats = Files.writeString(dir.resolve("stats.json"), "{\"sessions\": []}");
-        assertThatThrownBy(() -> CompareReportJson.read(stats)).hasMessage(stats
-                + ": not a listener compare report: no 'totals'");
+        assertThatThrownBy(() -> CompareReportJson.read(stats))
+                .hasMessage(stats + ": not a listener compare report: no 'totals'");
         String bad = Files.readString(fixture()).replace("[13, 52]", "[52, 13]");
         Path badRange = Files.writeString(dir.resolve("bad.json"), bad);
-        assertThatThrownBy(() -> CompareReportJson.read(badRange)).hasMessageContaining("[52,13], not a [from, to] range")
+        assertThatThrownBy(() -> CompareReportJson.read(badRange))
+                .hasMessageContaining("[52,13], not a [from, to] range")
                 .satisfies(e -> assertThat(e.getMessage()).doesNotContain("\n"));
     }
 }

@@ -10,13 +10,13 @@ import java.net.Socket;
 import java.nio.file.Path;
 import javax.swing.AbstractButton;
 import javax.swing.JLabel;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /**
  * Connect runs off the EDT: a refused connection returns the controls to Connect and says why; a
@@ -28,6 +28,7 @@ import org.junit.jupiter.api.io.TempDir;
 class ConnectGuiTest {
     @TempDir
     Path dir;
+
     MainWindow w;
     FrameFixture f;
 
@@ -96,7 +97,10 @@ class ConnectGuiTest {
             assertThat(text("connect")).isEqualTo("Connect");
             assertThat(text("status.message")).endsWith("cancelled");
             // the attempt ends by itself (handshake timeout) and leaves nothing live
-            await("the attempt ended", () -> !w.controller().sourceInfo().live() && !w.tasks().isShowing(), 15);
+            await(
+                    "the attempt ended",
+                    () -> !w.controller().sourceInfo().live() && !w.tasks().isShowing(),
+                    15);
             assertThat(text("connect")).isEqualTo("Connect");
         }
     }

@@ -8,10 +8,10 @@ import java.awt.Component;
 import javax.swing.JCheckBoxMenuItem;
 import javax.swing.JMenu;
 import javax.swing.JSplitPane;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.netconsole.link.replay.CaptureTimeline;
 import org.netconsole.link.replay.ReplaySource;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /**
  * View > Dark mode while the window runs: every split keeps its place (the Network view's details pane
@@ -19,8 +19,6 @@ import org.netconsole.link.replay.ReplaySource;
  * mark of the theme shown.
  */
 class DarkModeGuiTest extends WindowTest {
-
-
 
     /**
      * Switches the theme as View > Dark mode does. Every component's UI is rebuilt on the EDT (FlatLaf), like
@@ -54,7 +52,8 @@ class DarkModeGuiTest extends WindowTest {
         });
         await("all nodes", () -> w.snapshot().network().nodes().size() == 13, 10);
         int[] before = layout();
-        JCheckBoxMenuItem item = onEdt(() -> (JCheckBoxMenuItem) ((JMenu) w.getJMenuBar().getMenu(2)).getItem(0));
+        JCheckBoxMenuItem item =
+                onEdt(() -> (JCheckBoxMenuItem) ((JMenu) w.getJMenuBar().getMenu(2)).getItem(0));
         assertThat(onEdt(item::isSelected)).isFalse();
         switchTheme(w, true);
         assertThat(onEdt(() -> w.palette().dark())).isTrue();
@@ -90,9 +89,15 @@ class DarkModeGuiTest extends WindowTest {
             Component details = h.getRightComponent();
             Component table = v.getBottomComponent();
             JSplitPane right = (JSplitPane) w.tabs().getParent();
-            return new int[] {h.getLeftComponent().getWidth(), details.getWidth(), details.isShowing() ? 1 : 0,
-                    v.getTopComponent().getHeight(), table.getHeight(), right.getDividerSize(),
-                    right.getRightComponent().isVisible() ? 1 : 0};
+            return new int[] {
+                h.getLeftComponent().getWidth(),
+                details.getWidth(),
+                details.isShowing() ? 1 : 0,
+                v.getTopComponent().getHeight(),
+                table.getHeight(),
+                right.getDividerSize(),
+                right.getRightComponent().isVisible() ? 1 : 0
+            };
         });
     }
 }

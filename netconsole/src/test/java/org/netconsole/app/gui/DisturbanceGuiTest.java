@@ -6,8 +6,6 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import org.netconsole.toolkit.EdtWatchdog;
-import org.netconsole.toolkit.LookAndFeel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.session.Settings;
@@ -17,6 +15,8 @@ import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
 import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 
 /**
  * A building walk past strong steel, replayed in the window: the disturbed stretches shaded on the
@@ -32,8 +32,15 @@ class DisturbanceGuiTest {
     void aDisturbedBuildingWalkIsShadedOnTheMapAndTheHeadingPlot() throws Exception {
         GuiTestSupport.assumeDisplay();
         Path capture = dir.resolve("building-steel.uart");
-        Files.write(capture, FieldTest.run(ScenarioSpec.building(), 3, LossProfile.FIELD, Dialect.TINYOS1,
-                MagneticDisturbances.STRONG).relayCapture());
+        Files.write(
+                capture,
+                FieldTest.run(
+                                ScenarioSpec.building(),
+                                3,
+                                LossProfile.FIELD,
+                                Dialect.TINYOS1,
+                                MagneticDisturbances.STRONG)
+                        .relayCapture());
         for (int[] size : new int[][] {{1600, 1000}, {1366, 768}}) {
             for (boolean dark : new boolean[] {false, true}) {
                 shoot(capture, size[0], size[1], dark);
@@ -66,16 +73,24 @@ class DisturbanceGuiTest {
                 w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
                 return null;
             });
-            await("the end of the replay", () -> w.controller().sourceInfo().replay().atEnd()
-                    && !w.snapshot().sessions().isEmpty(), 30);
+            await(
+                    "the end of the replay",
+                    () -> w.controller().sourceInfo().replay().atEnd()
+                            && !w.snapshot().sessions().isEmpty(),
+                    30);
             onEdt(() -> {
                 w.reconstruct(w.snapshot().sessions().get(0).key());
                 return null;
             });
-            await("the whole session reconstructed", () -> w.analysis() != null
-                    && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received()
-                    && w.trajectoryView().trajectory() != null
-                    && w.trajectoryView().trajectory().count() == w.analysis().prepared().table().size(), 30);
+            await(
+                    "the whole session reconstructed",
+                    () -> w.analysis() != null
+                            && w.analysis().prepared().lines().size()
+                                    == w.snapshot().sessions().get(0).received()
+                            && w.trajectoryView().trajectory() != null
+                            && w.trajectoryView().trajectory().count()
+                                    == w.analysis().prepared().table().size(),
+                    30);
             Trajectory t = onEdt(() -> w.trajectoryView().trajectory());
             assertThat(t.disturbedCount()).as("steel along the corridor").isGreaterThan(10);
             assertThat(t.bridgedCount()).as("some of it walked straight").isGreaterThan(0);
@@ -86,7 +101,8 @@ class DisturbanceGuiTest {
                 return null;
             });
             GuiTestSupport.awaitSettled(w, "the Trajectory tab");
-            GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "trajectory-disturbed" + tag + ".png"));
+            GuiTestSupport.png(
+                    w.getRootPane(), Path.of("target", "screenshots", "trajectory-disturbed" + tag + ".png"));
             // the heading plot around the first disturbed stretches
             double first = firstDisturbedS(t);
             onEdt(() -> {
@@ -94,7 +110,10 @@ class DisturbanceGuiTest {
                 w.plotsView().showTime(first - 8, first + 32);
                 return null;
             });
-            await("the disturbance shading on the plots", () -> !w.plotsView().disturbanceShading().isEmpty(), 10);
+            await(
+                    "the disturbance shading on the plots",
+                    () -> !w.plotsView().disturbanceShading().isEmpty(),
+                    10);
             GuiTestSupport.awaitSettled(w, "the Plots tab");
             GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "plots-disturbed" + tag + ".png"));
         } finally {

@@ -15,8 +15,8 @@ import javax.swing.JMenuItem;
 import org.jsoup.Jsoup;
 import org.jsoup.nodes.Document;
 import org.junit.jupiter.api.Test;
-import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
@@ -27,8 +27,6 @@ import org.netconsole.sim.ScenarioSpec;
  * control point, map), written in a background task; its numbers are the window's.
  */
 class ExportReportGuiTest extends WindowTest {
-
-
 
     @Test
     void theReportIsTheSessionAsShown() throws Exception {
@@ -51,8 +49,13 @@ class ExportReportGuiTest extends WindowTest {
             w.controller().sourceInfo().replay().setSpeed(ReplaySource.FULL_SPEED);
             return null;
         });
-        await("the session reconstructed", () -> w.controller().sourceInfo().replay().atEnd() && w.analysis() != null
-                && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        await(
+                "the session reconstructed",
+                () -> w.controller().sourceInfo().replay().atEnd()
+                        && w.analysis() != null
+                        && w.analysis().prepared().lines().size()
+                                == w.snapshot().sessions().get(0).received(),
+                30);
         onEdt(() -> {
             w.document().chooseMap("stadium");
             w.dataView().compareReport().show(compare);
@@ -71,41 +74,65 @@ class ExportReportGuiTest extends WindowTest {
         double[] shown = onEdt(() -> {
             w.exportReport(html);
             var t = w.trajectoryView().trajectory();
-            return new double[] {t.distanceM(), t.count(), w.trajectoryView().loopMark().misclosureM(),
-                    w.trajectoryView().residualsM()[0], w.document().knobs().k()};
+            return new double[] {
+                t.distanceM(),
+                t.count(),
+                w.trajectoryView().loopMark().misclosureM(),
+                w.trajectoryView().residualsM()[0],
+                w.document().knobs().k()
+            };
         });
         JLabel message = onEdt(() -> (JLabel) find(w, "status.message"));
         await("the report written", () -> message.getText().startsWith("exported " + html), 60);
 
         Document d = Jsoup.parse(html.toFile(), "UTF-8");
-        assertThat(Double.parseDouble(d.getElementById("distance").attr("value"))).isEqualTo(shown[0]);
-        assertThat(Double.parseDouble(d.getElementById("steps-total").attr("value"))).isEqualTo(shown[1]);
-        assertThat(Double.parseDouble(d.getElementById("loop-misclosure").attr("value"))).isEqualTo(shown[2]);
-        assertThat(Double.parseDouble(d.getElementById("fit-residual-rms").attr("value"))).isEqualTo(shown[3]);
+        assertThat(Double.parseDouble(d.getElementById("distance").attr("value")))
+                .isEqualTo(shown[0]);
+        assertThat(Double.parseDouble(d.getElementById("steps-total").attr("value")))
+                .isEqualTo(shown[1]);
+        assertThat(Double.parseDouble(d.getElementById("loop-misclosure").attr("value")))
+                .isEqualTo(shown[2]);
+        assertThat(Double.parseDouble(d.getElementById("fit-residual-rms").attr("value")))
+                .isEqualTo(shown[3]);
         assertThat(Double.parseDouble(d.getElementById("k").attr("value"))).isEqualTo(shown[4]);
-        assertThat(d.select("#matching tbody tr").last().text()).contains("1.50 m").doesNotContain("0.00 m");
-        String sha = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(capture)));
+        assertThat(d.select("#matching tbody tr").last().text())
+                .contains("1.50 m")
+                .doesNotContain("0.00 m");
+        String sha =
+                HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(capture)));
         String header = d.selectFirst("header").text();
-        assertThat(header).contains(capture.toString()).contains(sha).contains("NetConsole GUI, File > Export report")
+        assertThat(header)
+                .contains(capture.toString())
+                .contains(sha)
+                .contains("NetConsole GUI, File > Export report")
                 .contains("session header on the network clock");
         assertThat(d.getElementById("summary").text()).contains("Closed walk over Stadium");
         assertThat(d.select("img")).hasSize(5);
         assertThat(d.select("#netmotes tbody tr")).hasSizeGreaterThan(3);
         var cs = compare.sessions().get(0);
-        assertThat(Double.parseDouble(d.getElementById("cmp-downloaded").attr("value"))).isEqualTo(cs.downloaded());
-        assertThat(Double.parseDouble(d.getElementById("cmp-missing").attr("value"))).isEqualTo(cs.missingCount());
+        assertThat(Double.parseDouble(d.getElementById("cmp-downloaded").attr("value")))
+                .isEqualTo(cs.downloaded());
+        assertThat(Double.parseDouble(d.getElementById("cmp-missing").attr("value")))
+                .isEqualTo(cs.missingCount());
 
         // the command line's report of the same capture names the same session the same way
         Path cli = dir.resolve("cli.html");
-        assertThat(org.netconsole.app.Main.run("process", capture.toString(), "--report", cli.toString(), "--listener",
-                listener.toString())).isZero();
+        assertThat(org.netconsole.app.Main.run(
+                        "process", capture.toString(), "--report", cli.toString(), "--listener", listener.toString()))
+                .isZero();
         Document c = Jsoup.parse(cli.toFile(), "UTF-8");
-        assertThat(c.selectFirst("header time").attr("datetime")).isEqualTo(d.selectFirst("header time").attr("datetime"));
-        assertThat(c.getElementById("lines-sha256").text()).isEqualTo(d.getElementById("lines-sha256").text());
+        assertThat(c.selectFirst("header time").attr("datetime"))
+                .isEqualTo(d.selectFirst("header time").attr("datetime"));
+        assertThat(c.getElementById("lines-sha256").text())
+                .isEqualTo(d.getElementById("lines-sha256").text());
         assertThat(c.select("#netmotes").text()).isEqualTo(d.select("#netmotes").text());
-        assertThat(c.select("#reassembly table.kv").text()).isEqualTo(d.select("#reassembly table.kv").text());
-        assertThat(c.select("#listener table").text()).isEqualTo(d.select("#listener table").text());
-        assertThat(c.select("#disturbances").text()).isEqualTo(d.select("#disturbances").text()).contains("Steps judged");
+        assertThat(c.select("#reassembly table.kv").text())
+                .isEqualTo(d.select("#reassembly table.kv").text());
+        assertThat(c.select("#listener table").text())
+                .isEqualTo(d.select("#listener table").text());
+        assertThat(c.select("#disturbances").text())
+                .isEqualTo(d.select("#disturbances").text())
+                .contains("Steps judged");
 
         // a report that cannot be written says so, and leaves nothing
         Path nowhere = dir.resolve("missing/report.html");

@@ -16,8 +16,7 @@ import org.netconsole.core.msg.Message;
 final class FieldCapture {
     static final int NAV = 0x8001;
 
-    private FieldCapture() {
-    }
+    private FieldCapture() {}
 
     static byte[] build(int rounds, int lostFrom, int lostTo) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
@@ -35,8 +34,16 @@ final class FieldCapture {
                     if (col == navCol && (row == 2 || row == 3)) {
                         nb.add(new Message.Neighbour(NAV, row == 2 ? 200 : 120));
                     }
-                    Message.Telemetry t = new Message.Telemetry(id, parent, col, 0x0F, seq++, r * 10_000L,
-                            col * 100, row * 100, r % 4 == 3 && col == 3 ? Message.Telemetry.FLAG_EXFILTRATING : 0,
+                    Message.Telemetry t = new Message.Telemetry(
+                            id,
+                            parent,
+                            col,
+                            0x0F,
+                            seq++,
+                            r * 10_000L,
+                            col * 100,
+                            row * 100,
+                            r % 4 == 3 && col == 3 ? Message.Telemetry.FLAG_EXFILTRATING : 0,
                             nb);
                     out.writeBytes(TestFrames.frame(t));
                 }
@@ -45,9 +52,17 @@ final class FieldCapture {
                 if (line >= lostFrom && line <= lostTo) {
                     continue;
                 }
-                Line l = line == 0 ? new Line.Header(0, NAV, 3000, 100, 200, 0)
-                        : new Line.Sample(line % 2 == 1 ? Line.SampleKind.MAX : Line.SampleKind.MIN, line * 15,
-                        0, 0, line % 2 == 1 ? 1250 : 780, 2000, 0, 4000);
+                Line l = line == 0
+                        ? new Line.Header(0, NAV, 3000, 100, 200, 0)
+                        : new Line.Sample(
+                                line % 2 == 1 ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                                line * 15,
+                                0,
+                                0,
+                                line % 2 == 1 ? 1250 : 780,
+                                2000,
+                                0,
+                                4000);
                 out.writeBytes(TestFrames.frame(new Message.Exfil(301, NAV, 1, 3, line, l)));
             }
         }

@@ -21,8 +21,6 @@ import org.netconsole.maps.matching.ControlPoint;
  */
 class GuardRailsGuiTest extends WindowTest {
 
-
-
     @Test
     void implausibleValuesGetABadgeAndALineInTheEventLog() throws Exception {
         w = GuiTestSupport.open(dir, "badge", false, true);
@@ -46,7 +44,9 @@ class GuardRailsGuiTest extends WindowTest {
             w.document().editKnob(Knobs.Knob.K, 0.2, false);
             return null;
         });
-        assertThat(onEdt(() -> w.knobs().warningText())).contains("a mean step of").contains("outside the usual 0.3-1.2 m");
+        assertThat(onEdt(() -> w.knobs().warningText()))
+                .contains("a mean step of")
+                .contains("outside the usual 0.3-1.2 m");
         onEdt(() -> {
             w.document().undo();
             w.document().undo();
@@ -63,7 +63,9 @@ class GuardRailsGuiTest extends WindowTest {
             w.fitToControlPoints();
             return null;
         });
-        assertThat(onEdt(() -> w.knobs().warningText())).contains("the fit moves").contains("check the control points");
+        assertThat(onEdt(() -> w.knobs().warningText()))
+                .contains("the fit moves")
+                .contains("check the control points");
         assertThat(onEdt(() -> w.status().level())).isEqualTo(EventLog.Level.WARNING);
         // undone, the fit's warning goes with it
         onEdt(() -> {
@@ -110,9 +112,10 @@ class GuardRailsGuiTest extends WindowTest {
         GuiTestSupport.demoToTheEnd(w);
         await("the stadium map", () -> w.trajectoryView().map() != null, 10);
         await("the map menu filled", () -> MainWindowGuiTest.find(menuPopup("Map"), "map.stadium") != null, 10);
-        JRadioButtonMenuItem stadium = onEdt(() -> (JRadioButtonMenuItem) MainWindowGuiTest.find(menuPopup("Map"),
-                "map.stadium"));
-        JRadioButtonMenuItem none = onEdt(() -> (JRadioButtonMenuItem) MainWindowGuiTest.find(menuPopup("Map"), "map.none"));
+        JRadioButtonMenuItem stadium =
+                onEdt(() -> (JRadioButtonMenuItem) MainWindowGuiTest.find(menuPopup("Map"), "map.stadium"));
+        JRadioButtonMenuItem none =
+                onEdt(() -> (JRadioButtonMenuItem) MainWindowGuiTest.find(menuPopup("Map"), "map.none"));
         assertThat(onEdt(stadium::isSelected)).isTrue();
         assertThat(onEdt(none::isSelected)).isFalse();
         JRadioButtonMenuItem noneItem = none;
@@ -136,11 +139,14 @@ class GuardRailsGuiTest extends WindowTest {
             return null;
         });
         await("About", () -> w.help().about() != null && w.help().about().isShowing(), 5);
-        javax.swing.JTable t = onEdt(() -> (javax.swing.JTable) MainWindowGuiTest.find(w.help().about().getContentPane(),
-                "licenceTable"));
+        javax.swing.JTable t = onEdt(() ->
+                (javax.swing.JTable) MainWindowGuiTest.find(w.help().about().getContentPane(), "licenceTable"));
         assertThat(onEdt(t::getRowCount)).isEqualTo(HelpMenu.libraries().size());
-        assertThat(onEdt(() -> ((javax.swing.JLabel) MainWindowGuiTest.find(w.help().about().getContentPane(),
-                "aboutVersion")).getText())).startsWith("NetConsole ").doesNotContain("${");
+        assertThat(onEdt(() -> ((javax.swing.JLabel)
+                                MainWindowGuiTest.find(w.help().about().getContentPane(), "aboutVersion"))
+                        .getText()))
+                .startsWith("NetConsole ")
+                .doesNotContain("${");
     }
 
     @Test
@@ -173,7 +179,8 @@ class GuardRailsGuiTest extends WindowTest {
                 return m.getPopupMenu();
             }
             for (int j = 0; j < m.getItemCount(); j++) {
-                if (m.getItem(j) instanceof javax.swing.JMenu sub && sub.getText().equals(text)) {
+                if (m.getItem(j) instanceof javax.swing.JMenu sub
+                        && sub.getText().equals(text)) {
                     return sub.getPopupMenu();
                 }
             }

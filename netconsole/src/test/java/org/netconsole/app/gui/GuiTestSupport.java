@@ -9,21 +9,19 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.concurrent.Callable;
-
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.prefs.Preferences;
 import javax.imageio.ImageIO;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.EdtWatchdog;
-import org.netconsole.toolkit.LookAndFeel;
 import org.awaitility.Awaitility;
 import org.netconsole.app.session.Settings;
+import org.netconsole.toolkit.EdtWatchdog;
+import org.netconsole.toolkit.LookAndFeel;
 
 /** Opens real windows under a display (xvfb-run in CI); skips when there is none. */
 final class GuiTestSupport {
-    private GuiTestSupport() {
-    }
+    private GuiTestSupport() {}
 
     static void assumeDisplay() {
         assumeFalse(GraphicsEnvironment.isHeadless(), "no display: run under xvfb-run -a");
@@ -84,21 +82,33 @@ final class GuiTestSupport {
      */
     static void replayToTheEnd(MainWindow w, byte[] capture, String name) throws Exception {
         onEdt(() -> {
-            w.replay(new org.netconsole.link.replay.CaptureTimeline(name, capture, 57600, 1_700_000_000_000_000L),
+            w.replay(
+                    new org.netconsole.link.replay.CaptureTimeline(name, capture, 57600, 1_700_000_000_000_000L),
                     "file:" + name);
             return null;
         });
-        await("the replay of " + name, () -> w.controller().sourceInfo().replay() != null
-                && w.controller().sourceInfo().description().contains(name), 20);
+        await(
+                "the replay of " + name,
+                () -> w.controller().sourceInfo().replay() != null
+                        && w.controller().sourceInfo().description().contains(name),
+                20);
         onEdt(() -> {
             w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
             return null;
         });
-        await("the end of " + name, () -> w.controller().sourceInfo().replay().atEnd() && w.snapshot().status() != null
-                && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
-        await("the session of " + name + " reconstructed", () -> w.analysis() != null
-                && !w.snapshot().sessions().isEmpty()
-                && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        await(
+                "the end of " + name,
+                () -> w.controller().sourceInfo().replay().atEnd()
+                        && w.snapshot().status() != null
+                        && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED,
+                20);
+        await(
+                "the session of " + name + " reconstructed",
+                () -> w.analysis() != null
+                        && !w.snapshot().sessions().isEmpty()
+                        && w.analysis().prepared().lines().size()
+                                == w.snapshot().sessions().get(0).received(),
+                30);
         // the follow-live timer's last reconstruction may still be due: an edit before it would race it
         await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
@@ -110,11 +120,19 @@ final class GuiTestSupport {
             w.controller().sourceInfo().replay().setSpeed(org.netconsole.link.replay.ReplaySource.FULL_SPEED);
             return null;
         });
-        await("the end of the demo", () -> w.controller().sourceInfo().replay().atEnd()
-                && w.snapshot().status() != null
-                && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED, 20);
-        await("the demo session reconstructed", () -> w.analysis() != null && !w.snapshot().sessions().isEmpty()
-                && w.analysis().prepared().lines().size() == w.snapshot().sessions().get(0).received(), 30);
+        await(
+                "the end of the demo",
+                () -> w.controller().sourceInfo().replay().atEnd()
+                        && w.snapshot().status() != null
+                        && w.snapshot().status().state() == org.netconsole.core.source.SourceStatus.State.ENDED,
+                20);
+        await(
+                "the demo session reconstructed",
+                () -> w.analysis() != null
+                        && !w.snapshot().sessions().isEmpty()
+                        && w.analysis().prepared().lines().size()
+                                == w.snapshot().sessions().get(0).received(),
+                30);
         await("the reconstructions settled", () -> onEdt(w::sessionsSettled), 30);
     }
 
@@ -135,7 +153,8 @@ final class GuiTestSupport {
         String[] wh = v.split("x");
         java.awt.Dimension d = new java.awt.Dimension(Integer.parseInt(wh[0]), Integer.parseInt(wh[1]));
         java.awt.Rectangle s = screen();
-        org.junit.jupiter.api.Assumptions.assumeTrue(s.width == d.width && s.height == d.height,
+        org.junit.jupiter.api.Assumptions.assumeTrue(
+                s.width == d.width && s.height == d.height,
                 "this run is for a " + v + " screen; the display is " + s.width + "x" + s.height);
         return d;
     }
@@ -168,7 +187,9 @@ final class GuiTestSupport {
 
     /** Waits until {@code cond}, evaluated on the EDT (where the GUI's state lives), holds. */
     static void await(String what, Callable<Boolean> cond, long seconds) {
-        Awaitility.await(what).atMost(Duration.ofSeconds(seconds)).pollInterval(Duration.ofMillis(20))
+        Awaitility.await(what)
+                .atMost(Duration.ofSeconds(seconds))
+                .pollInterval(Duration.ofMillis(20))
                 .until(() -> onEdt(cond));
     }
 
@@ -177,9 +198,12 @@ final class GuiTestSupport {
      * out), no background task on screen, and the replay position (a 200 ms timer) showing the end.
      */
     static void awaitSettled(MainWindow w, String what) {
-        Awaitility.await(what + " settled").atMost(Duration.ofSeconds(10)).pollInterval(Duration.ofMillis(20))
+        Awaitility.await(what + " settled")
+                .atMost(Duration.ofSeconds(10))
+                .pollInterval(Duration.ofMillis(20))
                 .untilAsserted(() -> org.assertj.core.api.Assertions.assertThat(onEdt(() -> unsettled(w)))
-                        .as("what is not settled yet").isEmpty());
+                        .as("what is not settled yet")
+                        .isEmpty());
     }
 
     /** What keeps {@code w} from its final picture (empty: nothing). */
@@ -196,7 +220,10 @@ final class GuiTestSupport {
         if (isVisible(find(w.getRootPane(), TaskStrip.class, null))) {
             sb.append("a background task is shown; ");
         }
-        if (replay != null && replay.atEnd() && position != null && !position.getText().contains("end")) {
+        if (replay != null
+                && replay.atEnd()
+                && position != null
+                && !position.getText().contains("end")) {
             sb.append("the replay position says ").append(position.getText()).append("; ");
         }
         return sb.toString();
@@ -229,8 +256,10 @@ final class GuiTestSupport {
     static Path png(JComponent c, Path file) throws Exception {
         BufferedImage img = onEdt(() -> {
             double scale = screenScale(c);
-            BufferedImage b = new BufferedImage((int) Math.round(c.getWidth() * scale),
-                    (int) Math.round(c.getHeight() * scale), BufferedImage.TYPE_INT_RGB);
+            BufferedImage b = new BufferedImage(
+                    (int) Math.round(c.getWidth() * scale),
+                    (int) Math.round(c.getHeight() * scale),
+                    BufferedImage.TYPE_INT_RGB);
             java.awt.Graphics2D g = b.createGraphics();
             g.scale(scale, scale);
             c.paint(g);

@@ -23,9 +23,6 @@ import org.netconsole.sim.ScenarioSpec;
  */
 class KnobMemoryGuiTest extends WindowTest {
 
-
-
-
     @Test
     void knobsTurnedOnACaptureComeBackForThatCaptureOnlyWithANoticeAndOneClickBack() throws Exception {
         Settings settings = GuiTestSupport.freshSettings("memory");
@@ -43,9 +40,14 @@ class KnobMemoryGuiTest extends WindowTest {
         await("the knobs restored", () -> w.document().knobs().k() == 0.6012, 10);
         Knobs k = onEdt(() -> w.document().knobs());
         assertThat(k).isEqualTo(computed.with(Knobs.Knob.K, 0.6012));
-        assertThat(onEdt(() -> w.knobs().restoredNotice())).startsWith("Knobs restored from ").contains("K 0.6012");
-        assertThat(onEdt(() -> w.events().events())).anySatisfy(e -> assertThat(e.text()).contains("knobs restored from"));
-        assertThat(onEdt(() -> w.document().canUndo())).as("the restore is an edit Undo takes back").isTrue();
+        assertThat(onEdt(() -> w.knobs().restoredNotice()))
+                .startsWith("Knobs restored from ")
+                .contains("K 0.6012");
+        assertThat(onEdt(() -> w.events().events()))
+                .anySatisfy(e -> assertThat(e.text()).contains("knobs restored from"));
+        assertThat(onEdt(() -> w.document().canUndo()))
+                .as("the restore is an edit Undo takes back")
+                .isTrue();
         // one click back to the computed values, itself undoable
         onEdt(() -> {
             ((JButton) MainWindowGuiTest.find(w, "useComputed")).doClick(0);
@@ -60,10 +62,12 @@ class KnobMemoryGuiTest extends WindowTest {
         assertThat(onEdt(() -> w.document().knobs().k())).isEqualTo(0.6012);
         // another capture of NavMote 0x8001 session 1 (another walk, another day): nothing inherited
         var key = onEdt(() -> w.analysis().key());
-        byte[] other = FieldTest.run(ScenarioSpec.track(1), 2, LossProfile.FIELD, Dialect.TINYOS1).relayCapture();
+        byte[] other = FieldTest.run(ScenarioSpec.track(1), 2, LossProfile.FIELD, Dialect.TINYOS1)
+                .relayCapture();
         GuiTestSupport.replayToTheEnd(w, other, "other-day.uart");
         assertThat(onEdt(() -> w.analysis().key())).isEqualTo(key); // the same NavMote and session number ...
-        assertThat(onEdt(() -> w.document().knobs())).isEqualTo(onEdt(() -> w.document().defaults())); // ... its own knobs
+        assertThat(onEdt(() -> w.document().knobs()))
+                .isEqualTo(onEdt(() -> w.document().defaults())); // ... its own knobs
         assertThat(onEdt(() -> w.knobs().restoredNotice())).isNull();
     }
 

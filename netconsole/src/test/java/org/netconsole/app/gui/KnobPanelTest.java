@@ -7,11 +7,11 @@ import java.util.List;
 import javax.swing.JButton;
 import javax.swing.JSpinner;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.ExtendWith;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionDocument;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /** The knob panel as a view of the session document (no window is shown; Swing components work headless). */
 @ExtendWith(EdtWatchdog.class)
@@ -90,16 +90,26 @@ class KnobPanelTest {
             doc.editKnob(Knobs.Knob.K, 0.55, false);
             int history = doc.undoDepth();
             // the arrow keys on the K spinner: 0.001 a press, Shift ten times that
-            javax.swing.JFormattedTextField kField = ((JSpinner.DefaultEditor) p.spinner(Knobs.Knob.K).getEditor())
-                    .getTextField();
+            javax.swing.JFormattedTextField kField =
+                    ((JSpinner.DefaultEditor) p.spinner(Knobs.Knob.K).getEditor()).getTextField();
             press(kField, java.awt.event.KeyEvent.VK_UP, 0);
             assertThat(doc.knobs().k()).isEqualTo(0.551);
             press(kField, java.awt.event.KeyEvent.VK_UP, java.awt.event.InputEvent.SHIFT_DOWN_MASK);
             assertThat(doc.knobs().k()).isEqualTo(0.561);
             // the wheel on the slider: one notch down is one step down
             javax.swing.JSlider kSlider = p.slider(Knobs.Knob.K);
-            kSlider.dispatchEvent(new java.awt.event.MouseWheelEvent(kSlider, java.awt.event.MouseEvent.MOUSE_WHEEL,
-                    0, 0, 5, 5, 0, false, java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL, 3, 1));
+            kSlider.dispatchEvent(new java.awt.event.MouseWheelEvent(
+                    kSlider,
+                    java.awt.event.MouseEvent.MOUSE_WHEEL,
+                    0,
+                    0,
+                    5,
+                    5,
+                    0,
+                    false,
+                    java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL,
+                    3,
+                    1));
             assertThat(doc.knobs().k()).isEqualTo(0.560);
             // a burst of steps is one undo step
             p.endNudge();
@@ -118,7 +128,8 @@ class KnobPanelTest {
             doc.editKnobs("fit", doc.knobs().with(Knobs.Knob.K, 1.1634), false);
             assertThat(doc.knobs().k()).isEqualTo(1.1634);
             assertThat(p.shown(Knobs.Knob.K)).endsWith("1634");
-            assertThat(p.slider(Knobs.Knob.K).getValue()).isEqualTo(p.slider(Knobs.Knob.K).getMaximum());
+            assertThat(p.slider(Knobs.Knob.K).getValue())
+                    .isEqualTo(p.slider(Knobs.Knob.K).getMaximum());
         });
     }
 

@@ -23,14 +23,17 @@ class LabelPlacerTest {
         }
         List<Rectangle2D> boxes = new ArrayList<>();
         for (int i = 0; i < n; i++) {
-            double[] links = i == 0 ? new double[] {0} : i == n - 1 ? new double[] {Math.PI} : new double[] {0, Math.PI};
+            double[] links =
+                    i == 0 ? new double[] {0} : i == n - 1 ? new double[] {Math.PI} : new double[] {0, Math.PI};
             boxes.add(p.place(i * spacing, 0, R, w, h, links));
         }
         assertThat(boxes).doesNotContainNull();
         for (int i = 0; i < n; i++) {
             assertThat(boxes.get(i).intersects(marker(i * spacing, 0))).isFalse();
             for (int j = i + 1; j < n; j++) {
-                assertThat(boxes.get(i).intersects(boxes.get(j))).as("labels %d and %d", i, j).isFalse();
+                assertThat(boxes.get(i).intersects(boxes.get(j)))
+                        .as("labels %d and %d", i, j)
+                        .isFalse();
             }
         }
         // the end node has its only link to the left: its label goes to the right
@@ -58,7 +61,8 @@ class LabelPlacerTest {
 
     @Test
     void clearanceIsTheAngleToTheNearestLink() {
-        assertThat(LabelPlacer.clearance(Math.PI / 2, new double[] {0, Math.PI})).isCloseTo(Math.PI / 2, within());
+        assertThat(LabelPlacer.clearance(Math.PI / 2, new double[] {0, Math.PI}))
+                .isCloseTo(Math.PI / 2, within());
         assertThat(LabelPlacer.clearance(0, new double[] {Math.PI})).isCloseTo(Math.PI, within());
         assertThat(LabelPlacer.clearance(-3, new double[] {3})).isCloseTo(2 * Math.PI - 6, within());
     }

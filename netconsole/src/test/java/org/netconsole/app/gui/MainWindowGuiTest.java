@@ -7,15 +7,13 @@ import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 import javax.swing.JTable;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.Test;
-import org.netconsole.link.replay.CaptureTimeline;
-import org.netconsole.link.replay.ReplaySource;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;
+import org.netconsole.link.replay.CaptureTimeline;
+import org.netconsole.link.replay.ReplaySource;
 
 /** Drives the real window under a display: replay a capture and see the network and sessions appear. */
 class MainWindowGuiTest extends WindowTest {
-
-
 
     /** The demo replayed to its end, the Trajectory tab shown ({@link #w}, closed after each test). */
     MainWindow demoOnTheTrajectoryTab(String name) throws Exception {
@@ -44,13 +42,20 @@ class MainWindowGuiTest extends WindowTest {
             return null;
         });
         await("all 13 nodes", () -> w.snapshot().network().nodes().size() == 13, 10);
-        await("the session", () -> !w.snapshot().sessions().isEmpty()
-                && w.snapshot().sessions().get(0).received() == 144 - 16, 10);
+        await(
+                "the session",
+                () -> !w.snapshot().sessions().isEmpty()
+                        && w.snapshot().sessions().get(0).received() == 144 - 16,
+                10);
         JTable nodeTable = onEdt(() -> (JTable) find(w, "nodeTable"));
         assertThat(onEdt(nodeTable::getRowCount)).isEqualTo(13);
         JTable packets = onEdt(() -> (JTable) find(w, "packetTable"));
-        await("packet rows", () -> packets.getRowCount() == w.snapshot().packets().size(), 5);
-        assertThat(onEdt(() -> w.snapshot().sessions().get(0).missing().toString())).contains("40", "55");
+        await(
+                "packet rows",
+                () -> packets.getRowCount() == w.snapshot().packets().size(),
+                5);
+        assertThat(onEdt(() -> w.snapshot().sessions().get(0).missing().toString()))
+                .contains("40", "55");
     }
 
     @Test
@@ -86,7 +91,8 @@ class MainWindowGuiTest extends WindowTest {
             var t = w.analysis().compute(w.document().knobs());
             int a = t.count() / 4;
             int b = 3 * t.count() / 4;
-            return new double[][] {{t.east()[a], t.north()[a], t.timeS()[a]}, {t.east()[b], t.north()[b], t.timeS()[b]}};
+            return new double[][] {{t.east()[a], t.north()[a], t.timeS()[a]}, {t.east()[b], t.north()[b], t.timeS()[b]}
+            };
         });
         Knobs good = onEdt(() -> w.document().knobs());
         // the operator's knobs drift: 15 degrees of rotation and K too large
@@ -95,8 +101,12 @@ class MainWindowGuiTest extends WindowTest {
             return null;
         });
         Knobs drift = good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60);
-        await("the drifted walk drawn", () -> w.document().knobs().equals(drift)
-                && w.trajectoryView().trajectory().distanceM() == w.analysis().compute(drift).distanceM(), 5);
+        await(
+                "the drifted walk drawn",
+                () -> w.document().knobs().equals(drift)
+                        && w.trajectoryView().trajectory().distanceM()
+                                == w.analysis().compute(drift).distanceM(),
+                5);
         GuiTestSupport.awaitSettled(w, "the drifted walk");
         FrameFixture f = new FrameFixture(w);
         try {
@@ -110,7 +120,8 @@ class MainWindowGuiTest extends WindowTest {
                 });
                 java.awt.geom.Point2D to = onEdt(() -> w.trajectoryView().screenOf(p[0], p[1]));
                 f.robot().pressMouse(canvas, new java.awt.Point((int) from.getX(), (int) from.getY()));
-                f.robot().moveMouse(canvas, (int) ((from.getX() + to.getX()) / 2), (int) ((from.getY() + to.getY()) / 2));
+                f.robot().moveMouse(canvas, (int) ((from.getX() + to.getX()) / 2), (int)
+                        ((from.getY() + to.getY()) / 2));
                 f.robot().moveMouse(canvas, (int) to.getX(), (int) to.getY());
                 f.robot().releaseMouseButtons();
             }
@@ -125,7 +136,8 @@ class MainWindowGuiTest extends WindowTest {
             f.robot().moveMouse(canvas, (int) mark.getX(), (int) mark.getY());
             f.robot().releaseMouseButtons();
             await("the start mark", () -> w.trajectoryView().controlPoints().size() == 3, 5);
-            assertThat(onEdt(() -> w.trajectoryView().controlPoints().get(2).timeS())).isZero();
+            assertThat(onEdt(() -> w.trajectoryView().controlPoints().get(2).timeS()))
+                    .isZero();
             double startEast = onEdt(() -> w.document().knobs().startEast());
             f.button("fit").click();
             Knobs fitted = onEdt(() -> w.document().knobs());
@@ -140,7 +152,8 @@ class MainWindowGuiTest extends WindowTest {
             // drawn beside the points are those of the closed walk after the fit
             f.toggleButton("closeLoop").click();
             await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
-            var expected = onEdt(() -> w.analysis().fit(w.document().knobs(), w.trajectoryView().controlPoints()));
+            var expected = onEdt(() ->
+                    w.analysis().fit(w.document().knobs(), w.trajectoryView().controlPoints()));
             assertThat(expected.closure()).isNotNull();
             Knobs beforeFit = onEdt(() -> w.document().knobs());
             f.button("fit").click();
@@ -151,7 +164,8 @@ class MainWindowGuiTest extends WindowTest {
             double[] shown = onEdt(() -> w.trajectoryView().residualsM());
             assertThat(shown).hasSize(3);
             for (int i = 0; i < 3; i++) {
-                assertThat(shown[i]).isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(1e-6));
+                assertThat(shown[i])
+                        .isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(1e-6));
             }
             double[] end = drawn();
             assertThat(gap(end)).isLessThan(1e-9);
@@ -190,8 +204,9 @@ class MainWindowGuiTest extends WindowTest {
         FrameFixture f = new FrameFixture(w);
         try {
             assertThat(onEdt(() -> w.trajectoryView().loopMark())).isNull();
-            f.label("loopReadout").requireText(java.util.regex.Pattern.compile(".*loop open: the walk ends "
-                    + String.format("%.2f", misclosure) + " m.*"));
+            f.label("loopReadout")
+                    .requireText(java.util.regex.Pattern.compile(
+                            ".*loop open: the walk ends " + String.format("%.2f", misclosure) + " m.*"));
             f.toggleButton("closeLoop").click();
             await("the loop closed", () -> w.trajectoryView().loopMark() != null, 5);
             double[] closed = drawn();
@@ -202,14 +217,16 @@ class MainWindowGuiTest extends WindowTest {
             assertThat(mark.openEndEast()).isEqualTo(open[0]);
             assertThat(mark.openEndNorth()).isEqualTo(open[1]);
             String shown = String.format("%.2f m", misclosure);
-            f.label("loopReadout").requireText(java.util.regex.Pattern.compile(
-                    ".*loop closed: <b>" + shown + "</b> misclosure removed.*"));
+            f.label("loopReadout")
+                    .requireText(java.util.regex.Pattern.compile(
+                            ".*loop closed: <b>" + shown + "</b> misclosure removed.*"));
             assertThat(f.label("status.message").text()).startsWith("loop closed: " + shown + " misclosure removed");
             assertThat(onEdt(() -> w.trajectoryView().trajectoryInfo()))
                     .contains("loop closed: " + shown + " misclosure removed");
             f.toggleButton("closeLoop").requireSelected();
             assertThat(onEdt(() -> w.document().knobs().loopClosed())).isTrue();
-            // a knob change keeps the walk closed; the misclosure it removes scales with K (a similarity about the start)
+            // a knob change keeps the walk closed; the misclosure it removes scales with K (a similarity about the
+            // start)
             javax.swing.JSlider k = f.slider("slider.K").target();
             f.slider("slider.K").slideTo(Math.min(k.getMaximum(), onEdt(k::getValue) + 400));
             await("K applied", () -> w.document().knobs().k() > 0.55, 5);
@@ -245,7 +262,8 @@ class MainWindowGuiTest extends WindowTest {
             // the export writes the walk drawn: closed
             var track = onEdt(() -> w.exportTrack());
             var last = track.points().get(track.points().size() - 1);
-            assertThat(Math.hypot(last.east() - open[2], last.north() - open[3])).isLessThan(1e-9);
+            assertThat(Math.hypot(last.east() - open[2], last.north() - open[3]))
+                    .isLessThan(1e-9);
         } finally {
             f.cleanUp();
             w = null;

@@ -6,12 +6,12 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.util.List;
-import org.netconsole.toolkit.Viewport;
 import org.junit.jupiter.api.Test;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.PacketRecord;
 import org.netconsole.app.model.TestFrames;
 import org.netconsole.core.msg.Message;
+import org.netconsole.toolkit.Viewport;
 
 /** The window's pure logic, without a display. */
 class PresenterLogicTest {
@@ -34,10 +34,19 @@ class PresenterLogicTest {
     @Test
     void nodesArePlacedByTelemetryOrGridAndNavMotesBetweenTheirNetMotes() {
         LiveModel m = new LiveModel();
-        byte[] a = TestFrames.frame(new Message.Telemetry(101, 0, 1, 0x0F, 1, 0, 100, 100, 0,
+        byte[] a = TestFrames.frame(new Message.Telemetry(
+                101,
+                0,
+                1,
+                0x0F,
+                1,
+                0,
+                100,
+                100,
+                0,
                 List.of(new Message.Neighbour(0x8001, 255), new Message.Neighbour(102, 200))));
-        byte[] b = TestFrames.frame(new Message.Telemetry(103, 0, 1, 0x0F, 1, 0, 100, 300, 0,
-                List.of(new Message.Neighbour(0x8001, 85))));
+        byte[] b = TestFrames.frame(
+                new Message.Telemetry(103, 0, 1, 0x0F, 1, 0, 100, 300, 0, List.of(new Message.Neighbour(0x8001, 85))));
         m.onBytes(a, 0, a.length, 1);
         m.onBytes(b, 0, b.length, 2);
         NetworkLayout l = new NetworkLayout(m.snapshot().network(), 10);
@@ -67,5 +76,4 @@ class PresenterLogicTest {
         assertThat(PacketFilter.parseNode(" ")).isEqualTo(-1);
         assertThatThrownBy(() -> PacketFilter.parseNode("70000")).hasMessageContaining("outside");
     }
-
 }

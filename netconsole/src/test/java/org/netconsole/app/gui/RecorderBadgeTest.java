@@ -9,11 +9,11 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
 import javax.swing.SwingUtilities;
-import org.netconsole.toolkit.LookAndFeel;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.record.RecorderHealth;
 import org.netconsole.app.model.ModelSnapshot;
+import org.netconsole.link.record.RecorderHealth;
+import org.netconsole.toolkit.LookAndFeel;
 
 /** The recorder's badge: green while every byte is written, red while writes fail, amber for a hole. */
 class RecorderBadgeTest {
@@ -22,10 +22,22 @@ class RecorderBadgeTest {
 
     @Test
     void showsTheStateAndKeepsTheGapInTheTooltip() throws Exception {
-        RecorderHealth failing = new RecorderHealth(RecorderHealth.State.FAILING, dir,
-                "cannot write packets.jsonl: No space left on device", 1, 61_234, 1_988, 2);
-        RecorderHealth gaps = new RecorderHealth(RecorderHealth.State.GAPS, dir,
-                "cannot write packets.jsonl: No space left on device", 1, 61_234, 1_988, 0);
+        RecorderHealth failing = new RecorderHealth(
+                RecorderHealth.State.FAILING,
+                dir,
+                "cannot write packets.jsonl: No space left on device",
+                1,
+                61_234,
+                1_988,
+                2);
+        RecorderHealth gaps = new RecorderHealth(
+                RecorderHealth.State.GAPS,
+                dir,
+                "cannot write packets.jsonl: No space left on device",
+                1,
+                61_234,
+                1_988,
+                0);
         AtomicReference<String[]> seen = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
             RecorderBadge b = new RecorderBadge();
@@ -56,10 +68,22 @@ class RecorderBadgeTest {
         SwingUtilities.invokeAndWait(() -> {
             LookAndFeel.install(false);
             StatusBar bar = new StatusBar(new EventLog(java.time.Clock.systemUTC()));
-            bar.update(ModelSnapshot.EMPTY, new AppController.SourceInfo("serial@/dev/ttyUSB0", true, null, dir,
-                    "cannot write packets.jsonl: No space left on device; received data is being lost"));
-            bar.showRecorder(new RecorderHealth(RecorderHealth.State.FAILING, dir,
-                    "cannot write packets.jsonl: No space left on device", 1, 61_234, 1_988, 2));
+            bar.update(
+                    ModelSnapshot.EMPTY,
+                    new AppController.SourceInfo(
+                            "serial@/dev/ttyUSB0",
+                            true,
+                            null,
+                            dir,
+                            "cannot write packets.jsonl: No space left on device; received data is being lost"));
+            bar.showRecorder(new RecorderHealth(
+                    RecorderHealth.State.FAILING,
+                    dir,
+                    "cannot write packets.jsonl: No space left on device",
+                    1,
+                    61_234,
+                    1_988,
+                    2));
             bar.setSize(1400, 28);
             bar.doLayout();
             BufferedImage img = new BufferedImage(1400, 28, BufferedImage.TYPE_INT_RGB);
@@ -75,11 +99,13 @@ class RecorderBadgeTest {
 
     @Test
     void theControllerExposesTheRecordersHealth() throws Exception {
-        try (AppController c = new AppController(dir, s -> { })) {
+        try (AppController c = new AppController(dir, s -> {})) {
             assertThat(c.recorderHealth()).isNull();
             AppControllerTest.TestSource src = new AppControllerTest.TestSource();
             c.connect(src);
-            assertThat(c.recorderHealth()).as("no recording before the first byte").isNull();
+            assertThat(c.recorderHealth())
+                    .as("no recording before the first byte")
+                    .isNull();
             src.sink.onBytes(new byte[] {0x7e}, 0, 1, 0);
             assertThat(c.recorderHealth().state()).isEqualTo(RecorderHealth.State.OK);
             assertThat(c.recorderHealth().folder()).isEqualTo(c.sourceInfo().recordingFolder());

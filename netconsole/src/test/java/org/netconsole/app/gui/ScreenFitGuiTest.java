@@ -27,16 +27,15 @@ class ScreenFitGuiTest extends WindowTest {
     /** The laptop screens of the issue; each is tried when the display is at least that large. */
     static final Dimension[] LAPTOPS = {new Dimension(1280, 720), new Dimension(1366, 768), new Dimension(1440, 900)};
 
-
-
-
     @Test
     void theWindowSizesItselfToTheScreenAndEveryViewIsUsableThere() throws Exception {
         w = GuiTestSupport.open(dir, "fit", false, true);
         GuiTestSupport.demoToTheEnd(w);
         Rectangle screen = GuiTestSupport.screen();
         Rectangle b = onEdt(w::getBounds);
-        assertThat(screen.contains(b)).as("window %s inside the screen %s", b, screen).isTrue();
+        assertThat(screen.contains(b))
+                .as("window %s inside the screen %s", b, screen)
+                .isTrue();
         if (screen.width < WindowLayout.FILL_BELOW.width || screen.height < WindowLayout.FILL_BELOW.height) {
             assertThat(b.getSize()).as("a laptop screen is filled").isEqualTo(screen.getSize());
         }
@@ -59,10 +58,13 @@ class ScreenFitGuiTest extends WindowTest {
                 w.validate();
                 return null;
             });
-            await("the layout at " + d.width + "x" + d.height, () -> {
-                w.validate();
-                return toolbarFits();
-            }, 5);
+            await(
+                    "the layout at " + d.width + "x" + d.height,
+                    () -> {
+                        w.validate();
+                        return toolbarFits();
+                    },
+                    5);
             everyViewUsable(d.width + "x" + d.height);
         }
         assertThat(tried).isPositive();
@@ -85,10 +87,11 @@ class ScreenFitGuiTest extends WindowTest {
             // the whole line fits, or what is cut off is in the tooltip
             String text = message.getToolTipText();
             assertThat(text).contains("/dev/netconsole-no-such-port");
-            assertThat(message.getWidth()).isGreaterThanOrEqualTo(Math.min(StatusBar.MIN_MESSAGE_PX,
-                    message.getPreferredSize().width));
+            assertThat(message.getWidth())
+                    .isGreaterThanOrEqualTo(Math.min(StatusBar.MIN_MESSAGE_PX, message.getPreferredSize().width));
             assertThat(w.status().level()).isEqualTo(EventLog.Level.ERROR);
-            assertThat(((javax.swing.AbstractButton) MainWindowGuiTest.find(w, "connect")).getText()).isEqualTo("Connect");
+            assertThat(((javax.swing.AbstractButton) MainWindowGuiTest.find(w, "connect")).getText())
+                    .isEqualTo("Connect");
             assertThat(MainWindowGuiTest.find(w, "share").isEnabled()).isFalse();
             assertThat(w.events().events()).anySatisfy(e -> {
                 assertThat(e.level()).isEqualTo(EventLog.Level.ERROR);
@@ -108,7 +111,8 @@ class ScreenFitGuiTest extends WindowTest {
             return false;
         }
         for (Component group : bar.getComponents()) {
-            if (group.getX() + group.getWidth() > bar.getWidth() || group.getY() + group.getHeight() > bar.getHeight()) {
+            if (group.getX() + group.getWidth() > bar.getWidth()
+                    || group.getY() + group.getHeight() > bar.getHeight()) {
                 return false;
             }
         }
@@ -127,7 +131,8 @@ class ScreenFitGuiTest extends WindowTest {
         assertThat(c.isShowing()).as(what + " showing").isTrue();
         Rectangle r = SwingUtilities.convertRectangle(c.getParent(), c.getBounds(), w.getRootPane());
         assertThat(new Rectangle(w.getRootPane().getSize()).contains(r))
-                .as("%s %s inside the window %s", what, r, w.getRootPane().getSize()).isTrue();
+                .as("%s %s inside the window %s", what, r, w.getRootPane().getSize())
+                .isTrue();
         assertThat(r.width).as(what + " width").isGreaterThan(20);
         assertThat(r.height).as(what + " height").isGreaterThan(8);
     }
@@ -138,11 +143,12 @@ class ScreenFitGuiTest extends WindowTest {
      */
     private void everyViewUsable(String at) throws Exception {
         String[][] parts = {
-                {"Network", "networkCanvas", "nodeTable", "nodeDetails"},
-                {"Packets", "packetTable", "packetNode", "packetCounters"},
-                {"Data", "sessionTable", "sessionDetails", "reconstruct", "openCompareReport"},
-                {"Trajectory", "trajectoryCanvas", "export", "slider.K", "spinner.K"},
-                {"Plots", "timePlots", "fieldPlot", "fieldNote", "plotsWhole", "slider.K"}};
+            {"Network", "networkCanvas", "nodeTable", "nodeDetails"},
+            {"Packets", "packetTable", "packetNode", "packetCounters"},
+            {"Data", "sessionTable", "sessionDetails", "reconstruct", "openCompareReport"},
+            {"Trajectory", "trajectoryCanvas", "export", "slider.K", "spinner.K"},
+            {"Plots", "timePlots", "fieldPlot", "fieldNote", "plotsWhole", "slider.K"}
+        };
         List<String> problems = new ArrayList<>();
         for (String[] p : parts) {
             onEdt(() -> {
@@ -159,15 +165,21 @@ class ScreenFitGuiTest extends WindowTest {
             });
             List<String> found;
             try {
-                found = org.awaitility.Awaitility.await(at + " " + p[0] + " usable").atMost(Duration.ofSeconds(5))
-                        .pollInterval(Duration.ofMillis(50)).until(check, List::isEmpty);
+                found = org.awaitility.Awaitility.await(at + " " + p[0] + " usable")
+                        .atMost(Duration.ofSeconds(5))
+                        .pollInterval(Duration.ofMillis(50))
+                        .until(check, List::isEmpty);
             } catch (org.awaitility.core.ConditionTimeoutException e) {
                 found = check.call();
             }
             if (!found.isEmpty()) { // what it looked like, for the report
                 problems.addAll(found);
-                GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "fit-problem-"
-                        + at.replace(' ', '-') + "-" + p[0].toLowerCase() + ".png"));
+                GuiTestSupport.png(
+                        w.getRootPane(),
+                        Path.of(
+                                "target",
+                                "screenshots",
+                                "fit-problem-" + at.replace(' ', '-') + "-" + p[0].toLowerCase() + ".png"));
             }
         }
         assertThat(problems).isEmpty();
@@ -182,7 +194,6 @@ class ScreenFitGuiTest extends WindowTest {
         assertThat(canvas.width).as(at + " trajectory canvas width").isGreaterThan(500);
     }
 
-
     /** The named parts that are not shown with room to use them. EDT only. */
     private List<String> unusable(String where, List<String> names) {
         List<String> out = new ArrayList<>();
@@ -193,7 +204,8 @@ class ScreenFitGuiTest extends WindowTest {
                 continue;
             }
             Rectangle r = visibleBounds(c);
-            if (r.width < Math.min(40, c.getPreferredSize().width) || r.height < Math.min(16, c.getPreferredSize().height)) {
+            if (r.width < Math.min(40, c.getPreferredSize().width)
+                    || r.height < Math.min(16, c.getPreferredSize().height)) {
                 out.add(where + ": " + n + " only " + r.width + "x" + r.height + " visible");
             }
         }

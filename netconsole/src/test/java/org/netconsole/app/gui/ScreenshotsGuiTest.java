@@ -7,9 +7,9 @@ import java.awt.Dimension;
 import java.nio.file.Path;
 import javax.swing.JComponent;
 import javax.swing.JMenu;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /**
  * Writes a PNG of every tab on the demo field test, light and dark, at 1600 x 1000 and at 1366 x 768
@@ -30,7 +30,8 @@ class ScreenshotsGuiTest {
     void everyViewLightAndDarkAtBothSizes() throws Exception {
         GuiTestSupport.assumeDisplay();
         java.awt.Rectangle screen = GuiTestSupport.screen();
-        org.junit.jupiter.api.Assumptions.assumeTrue(screen.width >= LARGE.width && screen.height >= LARGE.height,
+        org.junit.jupiter.api.Assumptions.assumeTrue(
+                screen.width >= LARGE.width && screen.height >= LARGE.height,
                 "the screenshots need a 1600 x 1000 screen");
         for (boolean dark : new boolean[] {false, true}) {
             MainWindow w = GuiTestSupport.open(dir, "shots", dark, true, LARGE);
@@ -96,7 +97,10 @@ class ScreenshotsGuiTest {
                     ((JMenu) view.getItem(1)).doClick(0);
                     return null;
                 });
-                await("the Map menu", () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(), 20);
+                await(
+                        "the Map menu",
+                        () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(),
+                        20);
                 // a screen capture: the X server must have drawn the popups, which nothing here can await
                 Thread.sleep(300);
                 screenShot(w, "view-menu" + theme);
@@ -105,8 +109,11 @@ class ScreenshotsGuiTest {
                     w.eventWindow().show();
                     return null;
                 });
-                await("the event log laid out", () -> w.eventWindow().dialog().isShowing()
-                        && w.eventWindow().dialog().isValid(), 5);
+                await(
+                        "the event log laid out",
+                        () -> w.eventWindow().dialog().isShowing()
+                                && w.eventWindow().dialog().isValid(),
+                        5);
                 shot(w.eventWindow().dialog().getRootPane(), "event-log" + theme);
                 // the Listener's compare report opened from the Data view (the test fixture)
                 onEdt(() -> {
@@ -114,8 +121,12 @@ class ScreenshotsGuiTest {
                     w.dataView().openCompareReport(CompareReportPanelTest.fixture());
                     return null;
                 });
-                await("the compare report window laid out", () -> w.dataView().compareWindow() != null
-                        && w.dataView().compareWindow().isShowing() && w.dataView().compareWindow().isValid(), 10);
+                await(
+                        "the compare report window laid out",
+                        () -> w.dataView().compareWindow() != null
+                                && w.dataView().compareWindow().isShowing()
+                                && w.dataView().compareWindow().isValid(),
+                        10);
                 shot(w.dataView().compareWindow().getRootPane(), "compare-report" + theme);
             } finally {
                 onEdt(() -> {
@@ -140,9 +151,18 @@ class ScreenshotsGuiTest {
             var at = w.trajectoryView().screenOf(t.startEast(), t.startNorth());
             var c = w.trajectoryView().canvas();
             for (int i = 0; i < 13; i++) {
-                c.dispatchEvent(new java.awt.event.MouseWheelEvent(c, java.awt.event.MouseEvent.MOUSE_WHEEL,
-                        System.currentTimeMillis(), 0, (int) at.getX(), (int) at.getY(), 0, false,
-                        java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL, 1, -1));
+                c.dispatchEvent(new java.awt.event.MouseWheelEvent(
+                        c,
+                        java.awt.event.MouseEvent.MOUSE_WHEEL,
+                        System.currentTimeMillis(),
+                        0,
+                        (int) at.getX(),
+                        (int) at.getY(),
+                        0,
+                        false,
+                        java.awt.event.MouseWheelEvent.WHEEL_UNIT_SCROLL,
+                        1,
+                        -1));
             }
             return null;
         });
@@ -154,12 +174,14 @@ class ScreenshotsGuiTest {
         java.awt.Rectangle r = onEdt(w::getBounds);
         java.awt.image.BufferedImage img = new java.awt.Robot().createScreenCapture(r);
         java.nio.file.Files.createDirectories(Path.of("target", "screenshots"));
-        javax.imageio.ImageIO.write(img, "png", Path.of("target", "screenshots", name + ".png").toFile());
+        javax.imageio.ImageIO.write(
+                img, "png", Path.of("target", "screenshots", name + ".png").toFile());
     }
 
     /** {@code name}.png (with @2x under HiDPI) in target/screenshots. */
     static void shot(JComponent c, String name) throws Exception {
         double scale = onEdt(() -> GuiTestSupport.screenScale(c));
-        GuiTestSupport.png(c, Path.of("target", "screenshots", name + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
+        GuiTestSupport.png(
+                c, Path.of("target", "screenshots", name + (scale != 1 ? "@" + (int) scale + "x" : "") + ".png"));
     }
 }

@@ -11,13 +11,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import javax.swing.JLabel;
-import org.netconsole.toolkit.EdtWatchdog;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.netconsole.app.model.TestFrames;
 import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.link.source.SocatPty;
-import org.netconsole.app.model.TestFrames;
+import org.netconsole.toolkit.EdtWatchdog;
 
 /** A socat pty pair as the RelayMote's cable: connect from the toolbar, unplug, see the reconnect. */
 @org.junit.jupiter.api.extension.ExtendWith(EdtWatchdog.class)
@@ -58,10 +58,11 @@ class SerialReconnectGuiTest {
                 f.button("connect").click();
                 Path folder = w.controller().sourceInfo().recordingFolder();
                 // every byte received, before and after the unplug, is in the recording
-                long frames = Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE)).size();
+                long frames = Files.readAllLines(folder.resolve(SessionRecorder.DUMP_FILE))
+                        .size();
                 assertThat(frames).isEqualTo(5);
-                assertThat(Files.size(folder.resolve(SessionRecorder.CAPTURE_FILE))).isEqualTo(
-                        5L * TestFrames.frame(TestFrames.telemetry(101, 0, 1, 1, 0, List.of())).length);
+                assertThat(Files.size(folder.resolve(SessionRecorder.CAPTURE_FILE)))
+                        .isEqualTo(5L * TestFrames.frame(TestFrames.telemetry(101, 0, 1, 1, 0, List.of())).length);
             } finally {
                 f.cleanUp();
             }

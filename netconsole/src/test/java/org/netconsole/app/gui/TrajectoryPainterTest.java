@@ -7,13 +7,13 @@ import java.awt.geom.Path2D;
 import java.awt.geom.PathIterator;
 import java.util.ArrayList;
 import java.util.List;
-import org.netconsole.toolkit.Palette;
-import org.netconsole.toolkit.Viewport;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
 import net.jqwik.api.constraints.IntRange;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.toolkit.Palette;
+import org.netconsole.toolkit.Viewport;
 
 /** The painter's path simplification keeps every step within tolerance of what is drawn. */
 class TrajectoryPainterTest {
@@ -60,11 +60,12 @@ class TrajectoryPainterTest {
     }
 
     @Property(tries = 40)
-    void everyStepIsWithinToleranceOfTheDrawnPath(@ForAll @IntRange(min = 2, max = 3000) int n,
-                                                   @ForAll @DoubleRange(min = -0.1, max = 0.1) double turn,
-                                                   @ForAll @DoubleRange(min = 0, max = 0.5) double noise,
-                                                   @ForAll @DoubleRange(min = 0.05, max = 40) double scale,
-                                                   @ForAll @IntRange(min = 0, max = 50) int gapEvery) {
+    void everyStepIsWithinToleranceOfTheDrawnPath(
+            @ForAll @IntRange(min = 2, max = 3000) int n,
+            @ForAll @DoubleRange(min = -0.1, max = 0.1) double turn,
+            @ForAll @DoubleRange(min = 0, max = 0.5) double noise,
+            @ForAll @DoubleRange(min = 0.05, max = 40) double scale,
+            @ForAll @IntRange(min = 0, max = 50) int gapEvery) {
         Trajectory t = walk(n, turn, noise, n * 31L + gapEvery, gapEvery);
         Viewport vp = new Viewport(scale, 600, 400);
         Path2D.Float solid = new Path2D.Float();
@@ -112,8 +113,8 @@ class TrajectoryPainterTest {
     }
 
     private static java.awt.image.BufferedImage paint(Trajectory t, Viewport vp, TrajectoryPainter.LoopMark m) {
-        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(600, 400,
-                java.awt.image.BufferedImage.TYPE_INT_RGB);
+        java.awt.image.BufferedImage img =
+                new java.awt.image.BufferedImage(600, 400, java.awt.image.BufferedImage.TYPE_INT_RGB);
         java.awt.Graphics2D g = img.createGraphics();
         g.setFont(new java.awt.Font(java.awt.Font.SANS_SERIF, java.awt.Font.PLAIN, 12));
         TrajectoryPainter.paint(g, 600, 400, vp, Palette.LIGHT, t, List.of(), null, Double.NaN, false, m);
@@ -157,7 +158,9 @@ class TrajectoryPainterTest {
         // an open end off the view still gets its label inside it
         java.awt.image.BufferedImage edge = paint(t, vp, new TrajectoryPainter.LoopMark(-400, 0, 400));
         // (its frame's top edge, above the arrow's shaft along y = 300)
-        assertThat(count(edge, end, 40, 290, 4)).as("the label's frame at the left edge").isPositive();
+        assertThat(count(edge, end, 40, 290, 4))
+                .as("the label's frame at the left edge")
+                .isPositive();
         assertThat(count(marked, end, 40, 290, 4)).isZero();
     }
 
@@ -189,14 +192,24 @@ class TrajectoryPainterTest {
         int xDisturbed = (int) vp.toScreenX(0.7 * 23);
         int xClean = (int) vp.toScreenX(0.7 * 12);
         int y = (int) vp.toScreenY(0) - 4;
-        assertThat(tinted(with.getRGB(xDisturbed, y), band)).as("shaded beside a disturbed step").isTrue();
-        assertThat(tinted(with.getRGB(xClean, y), band)).as("not beside a clean one").isFalse();
-        assertThat(tinted(without.getRGB(xDisturbed, y), band)).as("not without the flags").isFalse();
+        assertThat(tinted(with.getRGB(xDisturbed, y), band))
+                .as("shaded beside a disturbed step")
+                .isTrue();
+        assertThat(tinted(with.getRGB(xClean, y), band))
+                .as("not beside a clean one")
+                .isFalse();
+        assertThat(tinted(without.getRGB(xDisturbed, y), band))
+                .as("not without the flags")
+                .isFalse();
         // on the line: the bridged steps in the disturbance hue (dotted), the others in the received blue
         int xBridged = (int) vp.toScreenX(0.7 * 27);
         int yLine = (int) vp.toScreenY(0);
-        assertThat(count(with, band, xBridged, yLine, 6)).as("bridged steps in the disturbance hue").isGreaterThan(3);
-        assertThat(count(with, Palette.LIGHT.received(), xBridged, yLine, 6)).as("not in the received blue").isZero();
+        assertThat(count(with, band, xBridged, yLine, 6))
+                .as("bridged steps in the disturbance hue")
+                .isGreaterThan(3);
+        assertThat(count(with, Palette.LIGHT.received(), xBridged, yLine, 6))
+                .as("not in the received blue")
+                .isZero();
         assertThat(count(without, Palette.LIGHT.received(), xBridged, yLine, 6)).isGreaterThan(3);
     }
 

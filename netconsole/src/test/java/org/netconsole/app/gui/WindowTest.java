@@ -14,6 +14,7 @@ import org.netconsole.toolkit.EdtWatchdog;
 abstract class WindowTest {
     @TempDir
     Path dir;
+
     MainWindow w;
 
     @BeforeEach

@@ -3,10 +3,10 @@ package org.netconsole.app.model;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.List;
-import org.netconsole.core.reassembly.SessionKey;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
+import org.netconsole.core.reassembly.SessionKey;
 
 class LiveModelTest {
     private static final int NAV = 0x8001;
@@ -39,8 +39,11 @@ class LiveModelTest {
     @Test
     void telemetryBuildsTheNetworkWithParentsHopsAndNavMotes() {
         LiveModel m = new LiveModel();
-        feed(m, TestFrames.frame(TestFrames.telemetry(101, 0, 1, 1, 0,
-                List.of(new Message.Neighbour(201, 230), new Message.Neighbour(NAV, 120)))), 1_000_000);
+        feed(
+                m,
+                TestFrames.frame(TestFrames.telemetry(
+                        101, 0, 1, 1, 0, List.of(new Message.Neighbour(201, 230), new Message.Neighbour(NAV, 120)))),
+                1_000_000);
         feed(m, TestFrames.frame(TestFrames.telemetry(201, 101, 2, 1, 0, List.of())), 1_500_000);
         ModelSnapshot s = m.snapshot();
         NodeInfo n101 = s.network().node(101);
@@ -138,7 +141,13 @@ class LiveModelTest {
         LiveModel m = new LiveModel();
         m.setDialect(DialectChoice.TINYOS1);
         Message t = TestFrames.telemetry(101, 0, 1, 1, 0, List.of());
-        feed(m, new TestFrames().addRaw(TestFrames.frame(t)).addRaw(TestFrames.frame2(t, 101)).bytes(), 1);
+        feed(
+                m,
+                new TestFrames()
+                        .addRaw(TestFrames.frame(t))
+                        .addRaw(TestFrames.frame2(t, 101))
+                        .bytes(),
+                1);
         assertThat(m.snapshot().packets()).hasSize(1);
         assertThat(m.snapshot().foreignDialect()).isEqualTo(1);
     }

@@ -20,10 +20,10 @@ public final class TestFrames {
         return FrameEncoder.encode(Packet.tinyos2(m.am(), 0x007E, src, Dialect.DEFAULT_GROUP, m.encodePayload()));
     }
 
-    public static Message.Telemetry telemetry(int node, int parent, int hops, int seq, int flags,
-                                              List<Message.Neighbour> nbs) {
-        return new Message.Telemetry(node, parent, hops, 0x0F, seq, seq * 10_000L, node / 100 * 100, node % 100 * 100,
-                flags, nbs);
+    public static Message.Telemetry telemetry(
+            int node, int parent, int hops, int seq, int flags, List<Message.Neighbour> nbs) {
+        return new Message.Telemetry(
+                node, parent, hops, 0x0F, seq, seq * 10_000L, node / 100 * 100, node % 100 * 100, flags, nbs);
     }
 
     public static Message.Exfil exfil(int origin, int navmote, int session, int seq, Line line) {
@@ -31,8 +31,15 @@ public final class TestFrames {
     }
 
     public static Line sample(int tick) {
-        return new Line.Sample(tick % 2 == 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN, tick, 10, 20,
-                tick % 2 == 0 ? 1300 : 700, 200, 0, 400);
+        return new Line.Sample(
+                tick % 2 == 0 ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                tick,
+                10,
+                20,
+                tick % 2 == 0 ? 1300 : 700,
+                200,
+                0,
+                400);
     }
 
     public TestFrames add(Message m) {

@@ -30,18 +30,31 @@ class ReportBrowserTest {
     Path dir;
 
     private void chromium(Path profile, String... args) throws Exception {
-        List<String> cmd = new ArrayList<>(List.of(CHROMIUM.toString(), "--headless", "--no-sandbox", "--disable-gpu",
-                "--disable-quic", "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                "--disable-sync", "--hide-scrollbars", "--user-data-dir=" + profile));
+        List<String> cmd = new ArrayList<>(List.of(
+                CHROMIUM.toString(),
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                "--hide-scrollbars",
+                "--user-data-dir=" + profile));
         cmd.addAll(List.of(args));
-        Process p = new ProcessBuilder(cmd).redirectErrorStream(true).redirectOutput(dir.resolve("chromium.log").toFile())
+        Process p = new ProcessBuilder(cmd)
+                .redirectErrorStream(true)
+                .redirectOutput(dir.resolve("chromium.log").toFile())
                 .start();
         // a guard against a browser that never exits, not a measurement
         if (!p.waitFor(180, TimeUnit.SECONDS)) {
             p.destroyForcibly();
             throw new AssertionError("chromium did not finish: " + String.join(" ", cmd));
         }
-        assertThat(p.exitValue()).as(Files.readString(dir.resolve("chromium.log"))).isZero();
+        assertThat(p.exitValue())
+                .as(Files.readString(dir.resolve("chromium.log")))
+                .isZero();
     }
 
     @Test
@@ -54,7 +67,10 @@ class ReportBrowserTest {
         Path pdf = out.resolve("report.pdf");
         Files.deleteIfExists(png);
         Files.deleteIfExists(pdf);
-        chromium(dir.resolve("profile1"), "--window-size=1280,4000", "--screenshot=" + png.toAbsolutePath(),
+        chromium(
+                dir.resolve("profile1"),
+                "--window-size=1280,4000",
+                "--screenshot=" + png.toAbsolutePath(),
                 report.toUri().toString());
         BufferedImage shot = ImageIO.read(png.toFile());
         assertThat(shot.getWidth()).isEqualTo(1280);
@@ -74,7 +90,10 @@ class ReportBrowserTest {
         assertThat(blue).as("walk-blue pixels").isGreaterThan(2000);
         assertThat(red).as("track-red pixels").isGreaterThan(2000);
 
-        chromium(dir.resolve("profile2"), "--no-pdf-header-footer", "--print-to-pdf=" + pdf.toAbsolutePath(),
+        chromium(
+                dir.resolve("profile2"),
+                "--no-pdf-header-footer",
+                "--print-to-pdf=" + pdf.toAbsolutePath(),
                 report.toUri().toString());
         String text = new String(Files.readAllBytes(pdf), StandardCharsets.ISO_8859_1);
         assertThat(text).startsWith("%PDF-");

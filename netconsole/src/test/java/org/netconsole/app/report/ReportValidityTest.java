@@ -25,6 +25,7 @@ import org.xml.sax.SAXParseException;
 class ReportValidityTest {
     @TempDir
     static Path dir;
+
     static SimpleDocumentValidator validator;
     static List<String> problems = new ArrayList<>();
 
@@ -63,7 +64,9 @@ class ReportValidityTest {
     void theReportIsValidHtml5WithoutAWarning() throws Exception {
         Path[] reports = ReportFixture.reports(dir);
         for (Path r : reports) {
-            assertThat(check(Files.readAllBytes(r))).as(r.getFileName().toString()).isEmpty();
+            assertThat(check(Files.readAllBytes(r)))
+                    .as(r.getFileName().toString())
+                    .isEmpty();
         }
     }
 
@@ -73,7 +76,11 @@ class ReportValidityTest {
                 + "<table><tr><td>1 m</td></table><img src=\"data:image/png;base64,AA==\"><p id=\"a\"></p>"
                 + "<p id=\"a\"></p><center>x</center></body></html>";
         List<String> found = check(bad.getBytes(StandardCharsets.UTF_8));
-        assertThat(String.join("\n", found)).contains("alt").contains("Duplicate ID").contains("center")
-                .contains("colour").contains("lang");
+        assertThat(String.join("\n", found))
+                .contains("alt")
+                .contains("Duplicate ID")
+                .contains("center")
+                .contains("colour")
+                .contains("lang");
     }
 }

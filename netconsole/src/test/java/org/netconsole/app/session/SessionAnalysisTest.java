@@ -8,16 +8,16 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.netconsole.app.Demo;
+import org.netconsole.app.gui.TrajectoryPainter;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.PacketRecord;
-import org.netconsole.app.gui.TrajectoryPainter;
-import org.netconsole.app.Demo;
-import org.netconsole.link.replay.Timeline;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
+import org.netconsole.link.replay.Timeline;
 import org.netconsole.maps.LocalPoint;
 import org.netconsole.maps.matching.ControlPoint;
 import org.netconsole.maps.matching.LoopClosure;
@@ -48,7 +48,8 @@ public class SessionAnalysisTest {
     void defaultsComeFromTheHeaderAndTheDistanceScalesWithK() {
         SessionKey key = demo.sessions().get(0).key();
         List<Integer> progress = new ArrayList<>();
-        SessionAnalysis a = SessionAnalysis.prepare(messages, key, DetectorSettings.DEFAULTS, progress::add, () -> false);
+        SessionAnalysis a =
+                SessionAnalysis.prepare(messages, key, DetectorSettings.DEFAULTS, progress::add, () -> false);
         var header = demo.session(key).header();
         assertThat(a.defaults().startEast()).isEqualTo(header.startXDm() / 10.0);
         assertThat(a.defaults().startNorth()).isEqualTo(header.startYDm() / 10.0);
@@ -60,7 +61,8 @@ public class SessionAnalysisTest {
         assertThat(a.compute(a.defaults().with(Knobs.Knob.K, 0.66)).distanceM() / d)
                 .isCloseTo(0.66 / 0.55, org.assertj.core.data.Offset.offset(1e-9));
         // the start knob moves the whole walk
-        Trajectory moved = a.compute(a.defaults().with(Knobs.Knob.START_E, a.defaults().startEast() + 5));
+        Trajectory moved =
+                a.compute(a.defaults().with(Knobs.Knob.START_E, a.defaults().startEast() + 5));
         assertThat(moved.east()[moved.count() - 1] - a.compute(a.defaults()).east()[moved.count() - 1])
                 .isCloseTo(5, org.assertj.core.data.Offset.offset(1e-9));
         // the offsets knobs keep the walk's scale factors
@@ -74,8 +76,8 @@ public class SessionAnalysisTest {
 
     @Test
     void theClosedWalkEndsAtTheStartIsTheMapsClosureAndStaysClosedAsTheKnobsMove() {
-        SessionAnalysis a = SessionAnalysis.prepare(messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS,
-                p -> { }, () -> false);
+        SessionAnalysis a = SessionAnalysis.prepare(
+                messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS, p -> {}, () -> false);
         Knobs k = a.defaults().withLoopClosed(true);
         SessionAnalysis.Walk open = a.walk(a.defaults());
         assertThat(open.closure()).isNull();
@@ -107,8 +109,8 @@ public class SessionAnalysisTest {
 
     @Test
     void withTheLoopClosedFitMatchesTheClosedWalkAsTheCliDoesAndItsResidualsAreTheWalkShownAfterIt() {
-        SessionAnalysis a = SessionAnalysis.prepare(messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS,
-                p -> { }, () -> false);
+        SessionAnalysis a = SessionAnalysis.prepare(
+                messages, demo.sessions().get(0).key(), DetectorSettings.DEFAULTS, p -> {}, () -> false);
         // the truth at three times: the closed walk with the computed knobs; the operator's knobs are off
         Knobs good = a.defaults().withLoopClosed(true);
         Trajectory t = a.walk(good).shown();
@@ -116,7 +118,9 @@ public class SessionAnalysisTest {
         for (int i : new int[] {t.count() / 5, t.count() / 2, 4 * t.count() / 5}) {
             pts.add(ControlPoint.at(t.timeS()[i], t.east()[i] + 0.3 * (i % 3), t.north()[i] - 0.2));
         }
-        Knobs off = good.with(Knobs.Knob.K, 0.6).with(Knobs.Knob.ROTATION, 7).with(Knobs.Knob.START_E, good.startEast() + 4);
+        Knobs off = good.with(Knobs.Knob.K, 0.6)
+                .with(Knobs.Knob.ROTATION, 7)
+                .with(Knobs.Knob.START_E, good.startEast() + 4);
         MapMatcher.Result r = a.fit(off, pts);
         assertThat(r.closure()).isNotNull();
         // the CLI's call (process --close-loop --control-point): closure of the whole walk, then the fit
@@ -132,7 +136,9 @@ public class SessionAnalysisTest {
         Trajectory after = a.walk(fitted).shown();
         for (MapMatcher.Residual res : r.residuals()) {
             var drawn = TrajectoryPainter.positionAt(after, res.point().timeS());
-            assertThat(drawn.distance(res.point().position().east(), res.point().position().north()))
+            assertThat(drawn.distance(
+                            res.point().position().east(),
+                            res.point().position().north()))
                     .isCloseTo(res.errorM(), offset(1e-6));
         }
         // with the loop open the same points give another fit: the closure is part of it
@@ -143,8 +149,10 @@ public class SessionAnalysisTest {
     @Test
     void cancellingReturnsNothingAndAnUnknownSessionIsOneClearError() {
         SessionKey key = demo.sessions().get(0).key();
-        assertThat(SessionAnalysis.prepare(messages, key, DetectorSettings.DEFAULTS, p -> { }, () -> true)).isNull();
-        assertThatThrownBy(() -> SessionAnalysis.prepare(messages, new SessionKey(0x8002, 9), DetectorSettings.DEFAULTS,
-                p -> { }, () -> false)).hasMessageContaining("no lines of session 8002-9");
+        assertThat(SessionAnalysis.prepare(messages, key, DetectorSettings.DEFAULTS, p -> {}, () -> true))
+                .isNull();
+        assertThatThrownBy(() -> SessionAnalysis.prepare(
+                        messages, new SessionKey(0x8002, 9), DetectorSettings.DEFAULTS, p -> {}, () -> false))
+                .hasMessageContaining("no lines of session 8002-9");
     }
 }

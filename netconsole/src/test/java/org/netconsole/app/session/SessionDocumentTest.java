@@ -66,8 +66,9 @@ class SessionDocumentTest {
         d.editKnob(Knobs.Knob.K, 0.55, false);
         assertThat(d.canUndo()).isFalse();
         // the final, unchanged value of a drag is still heard, not adjusting (a full repaint after the drafts)
-        assertThat(heard).containsExactly(new SessionDocument.Change(SessionDocument.Aspect.KNOBS,
-                SessionDocument.Cause.EDIT, false));
+        assertThat(heard)
+                .containsExactly(
+                        new SessionDocument.Change(SessionDocument.Aspect.KNOBS, SessionDocument.Cause.EDIT, false));
         d.editKnob(Knobs.Knob.K, 0.57, true);
         d.editKnob(Knobs.Knob.K, 0.55, true); // dragged back to where it started
         d.editKnob(Knobs.Knob.K, 0.55, false);
@@ -85,8 +86,8 @@ class SessionDocumentTest {
         assertThat(d.knobs().loopClosed()).isTrue(); // knob edits keep the closure
         assertThat(d.undoName()).isEqualTo("fit");
         d.undo();
-        assertThat(d.knobs()).isEqualTo(START.with(Knobs.Knob.K, 0.58).withLoopClosed(true)
-                .with(Knobs.Knob.ROTATION, 5));
+        assertThat(d.knobs())
+                .isEqualTo(START.with(Knobs.Knob.K, 0.58).withLoopClosed(true).with(Knobs.Knob.ROTATION, 5));
         d.undo();
         assertThat(d.knobs().rotationDeg()).isZero();
         assertThat(d.knobs().loopClosed()).isTrue();
@@ -150,9 +151,14 @@ class SessionDocumentTest {
         assertThat(d.mapId()).isEmpty();
         d.redo();
         assertThat(d.mapId()).isEqualTo("stadium");
-        assertThat(heard).extracting(SessionDocument.Change::cause).containsExactly(SessionDocument.Cause.EDIT,
-                SessionDocument.Cause.EDIT, SessionDocument.Cause.UNDO, SessionDocument.Cause.UNDO,
-                SessionDocument.Cause.REDO);
+        assertThat(heard)
+                .extracting(SessionDocument.Change::cause)
+                .containsExactly(
+                        SessionDocument.Cause.EDIT,
+                        SessionDocument.Cause.EDIT,
+                        SessionDocument.Cause.UNDO,
+                        SessionDocument.Cause.UNDO,
+                        SessionDocument.Cause.REDO);
         assertThat(heard).extracting(SessionDocument.Change::aspect).containsOnly(SessionDocument.Aspect.MAP);
         d.addControlPoint(A);
         // another session: new knobs, no points, no history; the map stays

@@ -17,7 +17,8 @@ import org.netconsole.core.reassembly.SessionLines;
 class SettingsAndFormatTest {
 
     @Test
-    void savedKnobsAreKeyedByTheCapturesIdentityKeepOnlyWhatTheOperatorChangedAndIgnoreDamagedValues() throws Exception {
+    void savedKnobsAreKeyedByTheCapturesIdentityKeepOnlyWhatTheOperatorChangedAndIgnoreDamagedValues()
+            throws Exception {
         Preferences p = new MemoryPreferences().node("org/netconsole/test/settings");
         try {
             Settings s = new Settings(p);
@@ -26,8 +27,11 @@ class SettingsAndFormatTest {
             SessionIdentity day2 = new SessionIdentity(new SessionKey(0x8001, 1), 86_405_000, "ba9876543210");
             Knobs defaults = new Knobs(40, 20, 0.55, -1.7, -1.3, 0, 0);
             // nothing changed: nothing worth saving
-            assertThat(SessionIdentity.Saved.diff(defaults, defaults, Instant.EPOCH)).isNull();
-            Knobs mine = defaults.with(Knobs.Knob.K, 0.5438).with(Knobs.Knob.ROTATION, 1.25).withLoopClosed(true);
+            assertThat(SessionIdentity.Saved.diff(defaults, defaults, Instant.EPOCH))
+                    .isNull();
+            Knobs mine = defaults.with(Knobs.Knob.K, 0.5438)
+                    .with(Knobs.Knob.ROTATION, 1.25)
+                    .withLoopClosed(true);
             Instant at = Instant.parse("2026-12-13T14:05:00Z");
             SessionIdentity.Saved saved = SessionIdentity.Saved.diff(defaults, mine, at);
             assertThat(saved.values()).containsOnlyKeys(Knobs.Knob.K, Knobs.Knob.ROTATION);
@@ -37,8 +41,10 @@ class SettingsAndFormatTest {
             assertThat(back.savedAt()).isEqualTo(at);
             // restored over another capture's computed values: the offsets nobody turned are that capture's
             Knobs full = new Knobs(40, 20, 0.55, 0.8, 1.6, 0, 0);
-            assertThat(back.over(full)).isEqualTo(full.with(Knobs.Knob.K, 0.5438).with(Knobs.Knob.ROTATION, 1.25)
-                    .withLoopClosed(true));
+            assertThat(back.over(full))
+                    .isEqualTo(full.with(Knobs.Knob.K, 0.5438)
+                            .with(Knobs.Knob.ROTATION, 1.25)
+                            .withLoopClosed(true));
             // another day's session 1 of the same NavMote inherits nothing
             assertThat(s.savedKnobs(day2)).isNull();
             // forgotten when nothing differs any more
@@ -77,14 +83,22 @@ class SettingsAndFormatTest {
             // the format before JSON: read once, stored again as JSON
             p.node("savedKnobs").put(id.storageKey(), "saved=2026-12-13T14:05:00Z;K=0.5438;ROTATION=1.25;loop=closed");
             SessionIdentity.Saved old = s.savedKnobs(id);
-            assertThat(old).isEqualTo(new SessionIdentity.Saved(java.util.Map.of(Knobs.Knob.K, 0.5438,
-                    Knobs.Knob.ROTATION, 1.25), true, at));
-            assertThat(json.readTree(p.node("savedKnobs").get(id.storageKey(), null)).path("knobs").path("ROTATION")
-                    .asDouble()).isEqualTo(1.25);
+            assertThat(old)
+                    .isEqualTo(new SessionIdentity.Saved(
+                            java.util.Map.of(Knobs.Knob.K, 0.5438, Knobs.Knob.ROTATION, 1.25), true, at));
+            assertThat(json.readTree(p.node("savedKnobs").get(id.storageKey(), null))
+                            .path("knobs")
+                            .path("ROTATION")
+                            .asDouble())
+                    .isEqualTo(1.25);
             assertThat(new Settings(p).savedKnobs(id)).isEqualTo(old);
             // damaged JSON, an unknown knob, a bad time: the computed values
-            for (String bad : new String[] {"{\"saved\":", "{\"saved\":\"2026-12-13T14:05:00Z\",\"knobs\":{\"KAY\":1}}",
-                    "{\"saved\":\"yesterday\",\"knobs\":{}}", "{\"knobs\":{\"K\":0.5}}"}) {
+            for (String bad : new String[] {
+                "{\"saved\":",
+                "{\"saved\":\"2026-12-13T14:05:00Z\",\"knobs\":{\"KAY\":1}}",
+                "{\"saved\":\"yesterday\",\"knobs\":{}}",
+                "{\"knobs\":{\"K\":0.5}}"
+            }) {
                 p.node("savedKnobs").put(id.storageKey(), bad);
                 assertThat(s.savedKnobs(id)).as(bad).isNull();
             }
@@ -92,7 +106,8 @@ class SettingsAndFormatTest {
             assertThat(s.layout()).isEmpty();
             p.put("layout", "10,20,1200,800,300"); // x,y,w,h,left before JSON
             assertThat(s.layout()).contains(new Settings.Layout(10, 20, 1200, 800, 300));
-            assertThat(json.readTree(p.get("layout", "")).path("left_divider").asInt()).isEqualTo(300);
+            assertThat(json.readTree(p.get("layout", "")).path("left_divider").asInt())
+                    .isEqualTo(300);
             s.setLayout(new Settings.Layout(-5, 0, 1366, 768, 240));
             assertThat(new Settings(p).layout()).contains(new Settings.Layout(-5, 0, 1366, 768, 240));
             p.put("layout", "10,20,1200");
@@ -110,8 +125,15 @@ class SettingsAndFormatTest {
         Line.Header h2 = new Line.Header(0, 0x8001, 3000, 400, 200, 86_405_000); // the next day
         List<Line> first = new ArrayList<>();
         for (int i = 1; i < 40; i++) {
-            first.add(new Line.Sample(i % 2 == 1 ? Line.SampleKind.MAX : Line.SampleKind.MIN, 15 * i, 0, 0,
-                    i % 2 == 1 ? 1250 : 780, 2000, 0, 4000));
+            first.add(new Line.Sample(
+                    i % 2 == 1 ? Line.SampleKind.MAX : Line.SampleKind.MIN,
+                    15 * i,
+                    0,
+                    0,
+                    i % 2 == 1 ? 1250 : 780,
+                    2000,
+                    0,
+                    4000));
         }
         SessionIdentity partial = SessionIdentity.of(lines(h1, first.subList(0, 12)));
         SessionIdentity full = SessionIdentity.of(lines(h1, first));
@@ -148,5 +170,4 @@ class SettingsAndFormatTest {
         assertThat(Format.clockDuration(245)).isEqualTo("4:05");
         assertThat(Format.clockDuration(3729)).isEqualTo("1:02:09");
     }
-
 }

@@ -57,7 +57,7 @@ class DumpFormatTest {
         ByteArrayOutputStream blocks = new ByteArrayOutputStream();
         CaptureBlocks.decode(cap, 3, DumpFormat.LINES, blocks, 1000, 3000);
         AsciiBuffer one = new AsciiBuffer(1 << 16);
-        PacketInput.read(cap, p -> DumpFormat.LINES.packet(one, p), f -> DumpFormat.LINES.raw(one, f), n -> { });
+        PacketInput.read(cap, p -> DumpFormat.LINES.packet(one, p), f -> DumpFormat.LINES.raw(one, f), n -> {});
         assertThat(blocks.toString(StandardCharsets.UTF_8)).isEqualTo(resource("every.jsonl"));
         assertThat(one.toString()).isEqualTo(resource("every.jsonl"));
     }
@@ -96,7 +96,9 @@ class DumpFormatTest {
             }
             AsciiBuffer b = new AsciiBuffer(64);
             DumpFormat.append(b, p);
-            assertThat(out.toString(StandardCharsets.UTF_8)).isEqualTo(b.toString()).contains("\"t_us\":");
+            assertThat(out.toString(StandardCharsets.UTF_8))
+                    .isEqualTo(b.toString())
+                    .contains("\"t_us\":");
         }
     }
 
@@ -108,28 +110,40 @@ class DumpFormatTest {
             StringBuilder s = new StringBuilder();
             for (int k = rnd.nextInt(12); k > 0; k--) {
                 int kind = rnd.nextInt(5);
-                s.append(switch (kind) {
-                    case 0 -> (char) rnd.nextInt(0x20);
-                    case 1 -> "\"\\/".charAt(rnd.nextInt(3));
-                    case 2 -> (char) rnd.nextInt(0x80, 0x800);
-                    case 3 -> (char) rnd.nextInt(0x20, 0x80);
-                    default -> "\u00e9\u20ac".charAt(rnd.nextInt(2));
-                });
+                s.append(
+                        switch (kind) {
+                            case 0 -> (char) rnd.nextInt(0x20);
+                            case 1 -> "\"\\/".charAt(rnd.nextInt(3));
+                            case 2 -> (char) rnd.nextInt(0x80, 0x800);
+                            case 3 -> (char) rnd.nextInt(0x20, 0x80);
+                            default -> "\u00e9\u20ac".charAt(rnd.nextInt(2));
+                        });
             }
             ByteArrayOutputStream out = new ByteArrayOutputStream();
             try (JsonGenerator g = json.createGenerator(out)) {
                 g.writeString(s.toString());
             }
             assertThat(new AsciiBuffer(4).appendJsonString(s.toString()).toByteArray())
-                    .as("%s", s).isEqualTo(out.toByteArray());
+                    .as("%s", s)
+                    .isEqualTo(out.toByteArray());
         }
     }
 
     @Test
     void numbersAreWrittenAsLongToStringWritesThem() {
         SplittableRandom rnd = new SplittableRandom(9);
-        List<Long> values = new ArrayList<>(List.of(0L, 9L, 10L, 99L, 100L, -1L, -10L, Long.MAX_VALUE,
-                Long.MIN_VALUE, 999_999_999_999_999_999L, 1_000_000_000_000_000_000L));
+        List<Long> values = new ArrayList<>(List.of(
+                0L,
+                9L,
+                10L,
+                99L,
+                100L,
+                -1L,
+                -10L,
+                Long.MAX_VALUE,
+                Long.MIN_VALUE,
+                999_999_999_999_999_999L,
+                1_000_000_000_000_000_000L));
         for (int i = 0; i < 5000; i++) {
             values.add(rnd.nextLong() >> rnd.nextInt(64));
         }
@@ -151,19 +165,21 @@ class DumpFormatTest {
         assertThat(r.code()).isZero();
         String[] lines = r.out().split("\n");
         assertThat(lines).hasSize(3);
-        assertThat(lines[1]).isEqualTo("{\"offset\":" + good.length + ",\"dialect\":\"tinyos2\","
-                + "\"frame\":\"4501ffff000002220601\",\"error\":\"dispatch byte 0x01 is not an AM packet (0x00)\","
-                + "\"crc\":\"" + crc(HexFormat.of().parseHex("4501ffff000002220601"), good.length, 0) + "\"}");
-        assertThat(lines[2]).startsWith("{\"offset\":" + (good.length + notAm.length)
-                + ",\"dialect\":\"tinyos1\",\"frame\":\"42000000001e0000")
+        assertThat(lines[1])
+                .isEqualTo("{\"offset\":" + good.length + ",\"dialect\":\"tinyos2\","
+                        + "\"frame\":\"4501ffff000002220601\",\"error\":\"dispatch byte 0x01 is not an AM packet (0x00)\","
+                        + "\"crc\":\"" + crc(HexFormat.of().parseHex("4501ffff000002220601"), good.length, 0) + "\"}");
+        assertThat(lines[2])
+                .startsWith("{\"offset\":" + (good.length + notAm.length)
+                        + ",\"dialect\":\"tinyos1\",\"frame\":\"42000000001e0000")
                 .endsWith("\",\"error\":\"TOS_Msg of 30 data bytes, more than the 29 of PROTOCOL.md\",\"crc\":\""
                         + crc(longTosMsg, good.length + notAm.length, 0) + "\"}");
-        assertThat(r.err()).contains("\"packets\":1,", "\"malformedFrames\":1,", "\"unknownProtocol\":1,",
-                "\"rawFrames\":2}");
+        assertThat(r.err())
+                .contains("\"packets\":1,", "\"malformedFrames\":1,", "\"unknownProtocol\":1,", "\"rawFrames\":2}");
         // Reading the dump back: one packet, the raw lines counted as such, not as bad lines.
         Path dump = dir.resolve("raw.jsonl");
         Files.writeString(dump, r.out());
-        PacketInput.Summary s = PacketInput.read(dump, p -> { });
+        PacketInput.Summary s = PacketInput.read(dump, p -> {});
         assertThat(s.packets()).isEqualTo(1);
         assertThat(s.rawFrames()).isEqualTo(2);
         assertThat(s.badLines()).isZero();
@@ -173,9 +189,11 @@ class DumpFormatTest {
         assertThat(again.out()).isEqualTo(r.out());
         assertThat(again.err()).contains("\"packets\":1,", "\"badDumpLines\":0,", "\"rawFrames\":2}");
         // a raw line whose bytes changed is rejected by its crc; one without a crc still reads
-        Files.writeString(dump, lines[0] + "\n" + lines[1].replace("0601", "0602") + "\n"
-                + lines[2].replaceFirst(",\"crc\":\"[0-9a-f]{8}\"", "") + "\n");
-        s = PacketInput.read(dump, p -> { });
+        Files.writeString(
+                dump,
+                lines[0] + "\n" + lines[1].replace("0601", "0602") + "\n"
+                        + lines[2].replaceFirst(",\"crc\":\"[0-9a-f]{8}\"", "") + "\n");
+        s = PacketInput.read(dump, p -> {});
         assertThat(s.rawFrames()).isEqualTo(1);
         assertThat(s.badLineReasons()).containsExactly(java.util.Map.entry("crc mismatch", 1L));
         // A capture of raw frames only is still a capture.
@@ -190,7 +208,8 @@ class DumpFormatTest {
         // TOS_Msg length field (TinyOS 1.x AbstractSource.check cuts or lowers it), an unknown protocol.
         byte[] v1 = HexFormat.of().parseHex("7e42ffff0a2202341272817e");
         byte[] v2 = HexFormat.of().parseHex("7e4500beef0000057d5d060102030405b68b7e");
-        byte[] withAck = FrameEncoder.frame(HexFormat.of().parseHex("4109010034 7d 02 aabb".replace(" ", "")), b -> false);
+        byte[] withAck =
+                FrameEncoder.frame(HexFormat.of().parseHex("4109010034 7d 02 aabb".replace(" ", "")), b -> false);
         byte[] ack = FrameEncoder.frame(HexFormat.of().parseHex("4009"), b -> false);
         byte[] notAm = FrameEncoder.frame(HexFormat.of().parseHex("4501ffff000002220601"), b -> false);
         byte[] lengthTooSmall = FrameEncoder.frame(HexFormat.of().parseHex("420100347d01aabbcc"), b -> false);
@@ -200,14 +219,16 @@ class DumpFormatTest {
         Files.write(cap, concat(v1, v2, withAck, ack, notAm, lengthTooSmall, lengthTooBig, unknown));
         Run r = decode("--format", "hex", cap.toString());
         assertThat(r.code()).isZero();
-        assertThat(r.out()).isEqualTo(String.join("\n",
-                "FF FF 0A 22 02 34 12 ",
-                "00 BE EF 00 00 05 7D 06 01 02 03 04 05 ",
-                "01 00 34 7D 02 AA BB ",
-                "01 FF FF 00 00 02 22 06 01 ",
-                "01 00 34 7D 01 AA ",
-                "01 00 34 7D 02 AA BB ",
-                ""));
+        assertThat(r.out())
+                .isEqualTo(String.join(
+                        "\n",
+                        "FF FF 0A 22 02 34 12 ",
+                        "00 BE EF 00 00 05 7D 06 01 02 03 04 05 ",
+                        "01 00 34 7D 02 AA BB ",
+                        "01 FF FF 00 00 02 22 06 01 ",
+                        "01 00 34 7D 01 AA ",
+                        "01 00 34 7D 02 AA BB ",
+                        ""));
     }
 
     @Test

@@ -8,10 +8,10 @@ import java.time.Duration;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.netconsole.link.record.SessionRecorder;
 import org.netconsole.app.model.LiveModel;
 import org.netconsole.app.model.ModelSnapshot;
 import org.netconsole.app.model.TestFrames;
+import org.netconsole.link.record.SessionRecorder;
 
 class DumpTimelineTest {
     @Test
@@ -38,7 +38,8 @@ class DumpTimelineTest {
         LiveModel replayed = new LiveModel();
         try (ReplaySource r = new ReplaySource(dump, ReplaySource.FULL_SPEED)) {
             r.start(replayed);
-            await("30 packets replayed").atMost(Duration.ofSeconds(5))
+            await("30 packets replayed")
+                    .atMost(Duration.ofSeconds(5))
                     .until(() -> replayed.snapshot().packets().size() >= 30);
         }
         ModelSnapshot a = live.snapshot();

@@ -67,10 +67,14 @@ class ReplaySourceTest {
         LiveModel m = new LiveModel();
         try (ReplaySource r = new ReplaySource(new CaptureTimeline("t", data, 5760, 0), 1.0)) {
             r.start(m);
-            await("the first bytes").atMost(Duration.ofSeconds(5)).until(() -> m.snapshot().counters().bytes() > 0);
+            await("the first bytes")
+                    .atMost(Duration.ofSeconds(5))
+                    .until(() -> m.snapshot().counters().bytes() > 0);
             // 0.3 s at 576 bytes/s are about 170 bytes, far from all of them
-            await("real-time pacing: under half the capture for 0.3 s").during(Duration.ofMillis(300))
-                    .atMost(Duration.ofSeconds(2)).until(() -> m.snapshot().counters().bytes() < data.length / 2);
+            await("real-time pacing: under half the capture for 0.3 s")
+                    .during(Duration.ofMillis(300))
+                    .atMost(Duration.ofSeconds(2))
+                    .until(() -> m.snapshot().counters().bytes() < data.length / 2);
             r.setSpeed(ReplaySource.FULL_SPEED);
             awaitBytes(m, data.length);
         }
@@ -86,11 +90,15 @@ class ReplaySourceTest {
             awaitBytes(m, data.length);
             r.setPaused(true);
             r.seek(r.startMicros() + (r.endMicros() - r.startMicros()) / 2);
-            await("the rewind to half-way").atMost(Duration.ofSeconds(5)).untilAsserted(() -> assertThat(
-                    m.snapshot().counters().bytes()).isBetween(data.length / 2L - 64, data.length / 2L + 64));
+            await("the rewind to half-way")
+                    .atMost(Duration.ofSeconds(5))
+                    .untilAsserted(() -> assertThat(m.snapshot().counters().bytes())
+                            .isBetween(data.length / 2L - 64, data.length / 2L + 64));
             long half = m.snapshot().counters().bytes();
             assertThat(r.isPaused()).isTrue();
-            await("paused: nothing more for 0.1 s").during(Duration.ofMillis(100)).atMost(Duration.ofSeconds(2))
+            await("paused: nothing more for 0.1 s")
+                    .during(Duration.ofMillis(100))
+                    .atMost(Duration.ofSeconds(2))
                     .until(() -> m.snapshot().counters().bytes() == half);
             r.setPaused(false);
             awaitBytes(m, data.length);
@@ -99,7 +107,8 @@ class ReplaySourceTest {
     }
 
     private static void awaitBytes(LiveModel m, long n) {
-        await(n + " bytes replayed").atMost(Duration.ofSeconds(10))
+        await(n + " bytes replayed")
+                .atMost(Duration.ofSeconds(10))
                 .untilAsserted(() -> assertThat(m.snapshot().counters().bytes()).isEqualTo(n));
     }
 

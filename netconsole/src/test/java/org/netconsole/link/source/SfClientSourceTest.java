@@ -1,19 +1,8 @@
 package org.netconsole.link.source;
 
-import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.Timeout;
-import org.netconsole.app.gateway.Gateway;
-import org.netconsole.app.gateway.GatewayConfig;
-import org.netconsole.link.sf.SfVersion;
-import org.netconsole.core.source.ByteSink;
-import org.netconsole.core.source.SourceStatus.State;
-import org.netconsole.core.wire.AckingSender;
-import org.netconsole.core.wire.Dialect;
-import org.netconsole.core.wire.Frame;
-import org.netconsole.core.wire.FrameDecoder;
-import org.netconsole.core.wire.FrameEncoder;
-import org.netconsole.core.wire.Packet;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 import java.io.IOException;
 import java.net.InetAddress;
@@ -28,10 +17,20 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
-
-import static org.assertj.core.api.Assertions.assertThat;
-import static org.assertj.core.api.Assertions.assertThatThrownBy;
-import static org.awaitility.Awaitility.await;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+import org.netconsole.app.gateway.Gateway;
+import org.netconsole.app.gateway.GatewayConfig;
+import org.netconsole.core.source.ByteSink;
+import org.netconsole.core.source.SourceStatus.State;
+import org.netconsole.core.wire.AckingSender;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
+import org.netconsole.core.wire.FrameEncoder;
+import org.netconsole.core.wire.Packet;
+import org.netconsole.link.sf.SfVersion;
 
 /** SfClientSource against our gateway (both versions) and against things that are not SerialForwarders. */
 @Timeout(value = 60, unit = TimeUnit.SECONDS)
@@ -50,8 +49,10 @@ class SfClientSourceTest {
     }
 
     private Gateway gateway(int sf1, int sf2) throws IOException {
-        Gateway g = new Gateway(GatewayConfig.defaults().withPorts(sf1, sf2).withWrite(true, Dialect.TINYOS1),
-                serialWrites::add, line -> { });
+        Gateway g = new Gateway(
+                GatewayConfig.defaults().withPorts(sf1, sf2).withWrite(true, Dialect.TINYOS1),
+                serialWrites::add,
+                line -> {});
         g.start();
         open.add(g);
         return g;
@@ -82,7 +83,8 @@ class SfClientSourceTest {
         await("2 frames each").atMost(WAIT).until(() -> k1.frames.size() == 2 && k2.frames.size() == 2);
         assertThat(k1.frames).extracting(Frame::packet).containsExactly(p1, p2.inDialect(Dialect.TINYOS1, 0));
         assertThat(k2.frames).extracting(Frame::packet).containsExactly(p1.inDialect(Dialect.TINYOS2, 0), p2);
-        assertThat(k1.bytes()).as("the bytes a 1.x serial line would carry")
+        assertThat(k1.bytes())
+                .as("the bytes a 1.x serial line would carry")
                 .isEqualTo(concat(FrameEncoder.encode(p1), FrameEncoder.encode(p2.inDialect(Dialect.TINYOS1, 0))));
         assertThat(k1.statuses.get(0).message()).contains("TinyOS 1.x SerialForwarder", "platform mica2");
         assertThat(k2.statuses.get(0).message()).contains("TinyOS 2.x SerialForwarder");
@@ -158,8 +160,8 @@ class SfClientSourceTest {
     @Test
     void anUpstreamThatFallsSilentIsReconnectedAndTheStatusSaysWhy() throws Exception {
         Gateway g = gateway(GatewayConfig.OFF, 0);
-        SilencePolicy quick = new SilencePolicy(Duration.ofMillis(300), 4, 5, Duration.ofMillis(600),
-                Duration.ofSeconds(3));
+        SilencePolicy quick =
+                new SilencePolicy(Duration.ofMillis(300), 4, 5, Duration.ofMillis(600), Duration.ofSeconds(3));
         SfClientSource s = new SfClientSource("127.0.0.1", g.port(SfVersion.V2), FAST, Clock.systemUTC(), quick);
         open.add(s);
         CollectingSink k = new CollectingSink();
@@ -171,12 +173,24 @@ class SfClientSourceTest {
         var ticks = feeder.scheduleAtFixedRate(() -> g.onBytes(f, 0, f.length, 1), 0, 20, TimeUnit.MILLISECONDS);
         await("traffic learnt").atMost(WAIT).until(() -> k.frames.size() >= 20);
         ticks.cancel(false); // the upstream keeps its socket open and sends nothing more
-        await("silence taken for a lost link").atMost(WAIT).untilAsserted(() -> assertThat(k.statuses.stream().anyMatch(
-                st -> st.state() == State.RECONNECTING && st.message().contains("upstream silent: no packet for"))).as(() -> k.statuses.toString()).isTrue());
-        await("reconnected").atMost(WAIT).untilAsserted(() -> assertThat(k.statuses.stream().anyMatch(
-                st -> st.state() == State.CONNECTED && st.message().contains("after the upstream went silent"))).as(() -> k.statuses.toString()).isTrue());
+        await("silence taken for a lost link")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(k.statuses.stream()
+                                .anyMatch(st -> st.state() == State.RECONNECTING
+                                        && st.message().contains("upstream silent: no packet for")))
+                        .as(() -> k.statuses.toString())
+                        .isTrue());
+        await("reconnected")
+                .atMost(WAIT)
+                .untilAsserted(() -> assertThat(k.statuses.stream()
+                                .anyMatch(st -> st.state() == State.CONNECTED
+                                        && st.message().contains("after the upstream went silent")))
+                        .as(() -> k.statuses.toString())
+                        .isTrue());
         int before = k.frames.size();
-        await("the new connection registered").atMost(WAIT).until(() -> g.status().clients().size() == 1);
+        await("the new connection registered")
+                .atMost(WAIT)
+                .until(() -> g.status().clients().size() == 1);
         g.onBytes(f, 0, f.length, 1);
         await("packets again").atMost(WAIT).until(() -> k.frames.size() > before);
     }

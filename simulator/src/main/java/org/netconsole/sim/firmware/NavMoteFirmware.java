@@ -16,29 +16,36 @@ public final class NavMoteFirmware {
     public static final int FIFO = 8;
 
     /** An 'E' line to write when the session reaches {@code tick}. */
-    public record EventMark(int tick, int code) {
-    }
+    public record EventMark(int tick, int code) {}
 
     /** Session parameters for the header line. */
-    public record Session(int navmote, int rateCentiHz, int startXDm, int startYDm, long sessionStartGlobalMs,
-                          boolean rawMode) {
-    }
+    public record Session(
+            int navmote, int rateCentiHz, int startXDm, int startYDm, long sessionStartGlobalMs, boolean rawMode) {}
 
-    private NavMoteFirmware() {
-    }
+    private NavMoteFirmware() {}
 
     public static List<NavLine> run(RawSamples samples, Session session, List<EventMark> events) {
         double rate = session.rateCentiHz() / 100.0;
         List<NavLine> out = new ArrayList<>();
-        out.add(new NavLine(0, new Line.Header(0, session.navmote(), session.rateCentiHz(), session.startXDm(),
-                session.startYDm(), session.sessionStartGlobalMs()), 0));
+        out.add(new NavLine(
+                0,
+                new Line.Header(
+                        0,
+                        session.navmote(),
+                        session.rateCentiHz(),
+                        session.startXDm(),
+                        session.startYDm(),
+                        session.sessionStartGlobalMs()),
+                0));
         int n = samples.size();
         long[] sum = new long[6];
         long prevSumZ = 0;
         int sign = 0;
         int[] prevMeans = new int[6];
         int ev = 0;
-        List<EventMark> marks = events.stream().sorted((a, b) -> Integer.compare(a.tick(), b.tick())).toList();
+        List<EventMark> marks = events.stream()
+                .sorted((a, b) -> Integer.compare(a.tick(), b.tick()))
+                .toList();
         for (int k = 0; k < n; k++) {
             while (ev < marks.size() && marks.get(ev).tick() <= k) {
                 out.add(new NavLine(out.size(), new Line.Event(k, marks.get(ev).code()), k / rate));
@@ -52,8 +59,10 @@ public final class NavMoteFirmware {
             }
             if (session.rawMode()) {
                 int[] r = samples.row(k);
-                out.add(new NavLine(out.size(), new Line.Sample(Line.SampleKind.RAW, k, r[0], r[1], r[2], r[3], r[4],
-                        r[5]), k / rate));
+                out.add(new NavLine(
+                        out.size(),
+                        new Line.Sample(Line.SampleKind.RAW, k, r[0], r[1], r[2], r[3], r[4], r[5]),
+                        k / rate));
                 continue;
             }
             if (k < FIFO - 1) {
@@ -75,7 +84,8 @@ public final class NavMoteFirmware {
             }
         }
         while (ev < marks.size()) { // marks after the last sample still close the session's record
-            out.add(new NavLine(out.size(), new Line.Event(Math.max(0, n - 1), marks.get(ev).code()), n / rate));
+            out.add(new NavLine(
+                    out.size(), new Line.Event(Math.max(0, n - 1), marks.get(ev).code()), n / rate));
             ev++;
         }
         return out;

@@ -17,11 +17,9 @@ import org.netconsole.sim.output.CaptureTimeline;
  */
 public final class ListenerView {
     /** The capture, how many air packets it carries intact, and when its frames were sent. */
-    public record Capture(byte[] bytes, int heard, int sent, CaptureTimeline timeline) {
-    }
+    public record Capture(byte[] bytes, int heard, int sent, CaptureTimeline timeline) {}
 
-    private ListenerView() {
-    }
+    private ListenerView() {}
 
     public static Capture capture(List<AirPacket> air, Dialect dialect, int group, LossProfile profile, Rng rng) {
         List<UartWriter.Outgoing> heard = new ArrayList<>();
@@ -30,8 +28,14 @@ public final class ListenerView {
                 heard.add(UartWriter.Outgoing.of(p.t(), p.src(), p.dest(), p.message()));
             }
         }
-        UartWriter.Result r = UartWriter.write(heard, dialect, group, profile.uartCorruptFrames(),
-                profile.uartNoisePerMinute(), profile.truncatedEnds(), rng);
+        UartWriter.Result r = UartWriter.write(
+                heard,
+                dialect,
+                group,
+                profile.uartCorruptFrames(),
+                profile.uartNoisePerMinute(),
+                profile.truncatedEnds(),
+                rng);
         int ok = 0;
         for (boolean d : r.delivered()) {
             if (d) {

@@ -35,7 +35,8 @@ public final class Backbone {
                     ns.add(b);
                 }
             }
-            ns.sort(Comparator.comparingDouble((Integer b) -> position(a).distance(position(b))).thenComparing(b -> b));
+            ns.sort(Comparator.comparingDouble((Integer b) -> position(a).distance(position(b)))
+                    .thenComparing(b -> b));
             neighbours.put(a, ns);
         }
         hops.put(RELAY, 0);

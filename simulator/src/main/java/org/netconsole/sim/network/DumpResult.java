@@ -14,7 +14,11 @@ import java.util.Map;
  * @param dumpTimes    per NetMote, times of NAV_DUMP receptions (the coordinator keeps exfil quiet then)
  * @param endT         when the NavMote stopped (all lines acked, or it gave up)
  */
-public record DumpResult(List<AirPacket> air, Map<Integer, List<StoredLine>> stores, List<List<Integer>> storedBy,
-                         int[] ackedBy, Map<Integer, List<double[]>> heard, Map<Integer, List<Double>> dumpTimes,
-                         double endT) {
-}
+public record DumpResult(
+        List<AirPacket> air,
+        Map<Integer, List<StoredLine>> stores,
+        List<List<Integer>> storedBy,
+        int[] ackedBy,
+        Map<Integer, List<double[]>> heard,
+        Map<Integer, List<Double>> dumpTimes,
+        double endT) {}

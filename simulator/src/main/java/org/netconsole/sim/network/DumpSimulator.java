@@ -38,16 +38,22 @@ public final class DumpSimulator {
     /** 9-V lithium battery, fresh. */
     public static final int BATTERY_DECIVOLT = 90;
 
-    private DumpSimulator() {
-    }
+    private DumpSimulator() {}
 
     /**
      * @param lines     the session's lines, in order
      * @param position  NavMote ground position at session time t
      * @param sessionEnd when the NavMote stops recording
      */
-    public static DumpResult run(List<NavLine> lines, int navmote, int session, DoubleFunction<Vec2> position,
-                                 double sessionEnd, Deployment deployment, LossProfile profile, Rng rng) {
+    public static DumpResult run(
+            List<NavLine> lines,
+            int navmote,
+            int session,
+            DoubleFunction<Vec2> position,
+            double sessionEnd,
+            Deployment deployment,
+            LossProfile profile,
+            Rng rng) {
         List<AirPacket> air = new ArrayList<>();
         Map<Integer, List<StoredLine>> stores = new TreeMap<>();
         for (int id : deployment.netmotes()) {
@@ -85,7 +91,10 @@ public final class DumpSimulator {
                 for (int i = next; i < lines.size() && lines.get(i).createdS() <= t; i++) {
                     pending++;
                 }
-                air.add(new AirPacket(t, navmote, 0xFFFF,
+                air.add(new AirPacket(
+                        t,
+                        navmote,
+                        0xFFFF,
                         new Message.NavPing(navmote, session, Math.min(pending, 0xFFFF), BATTERY_DECIVOLT)));
                 int best = -1;
                 double bestQ = 0;
@@ -100,7 +109,8 @@ public final class DumpSimulator {
                         continue; // the reply did not make it back
                     }
                     int free = Math.max(0, EEPROM_LINES - stores.get(id).size());
-                    air.add(new AirPacket(replyT, id, navmote, new Message.NavPingReply(id, free, Radio.qualityByte(q))));
+                    air.add(new AirPacket(
+                            replyT, id, navmote, new Message.NavPingReply(id, free, Radio.qualityByte(q))));
                     replyT += 0.006;
                     if (free > 0 && q > bestQ) {
                         best = id;
@@ -117,8 +127,8 @@ public final class DumpSimulator {
                 continue;
             }
             NavLine line = lines.get(next);
-            air.add(new AirPacket(t, navmote, current, new Message.NavDump(navmote, session, line.lineSeq(),
-                    line.line())));
+            air.add(new AirPacket(
+                    t, navmote, current, new Message.NavDump(navmote, session, line.lineSeq(), line.line())));
             double q = Radio.quality(p.distance(deployment.position(current)), range);
             boolean stored = rng.chance(q * (1 - profile.dumpLoss()));
             boolean acked = false;
@@ -127,8 +137,8 @@ public final class DumpSimulator {
                 dumpTimes.get(current).add(t);
                 stores.get(current).add(new StoredLine(line.index(), bytes[line.index()], t + 0.02));
                 storedBy.get(line.index()).add(current);
-                air.add(new AirPacket(t + 0.02, current, navmote,
-                        new Message.NavDumpAck(current, navmote, session, line.lineSeq())));
+                air.add(new AirPacket(
+                        t + 0.02, current, navmote, new Message.NavDumpAck(current, navmote, session, line.lineSeq())));
                 // The ack is short and sent right back, so it is lost less often than the line itself; the
                 // profile's ackLoss holds at full link quality and triples at the edge of range.
                 acked = !rng.chance(profile.ackLoss() * (1 + 2 * (1 - q)));

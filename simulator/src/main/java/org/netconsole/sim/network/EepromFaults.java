@@ -18,15 +18,12 @@ import org.netconsole.sim.Rng;
 public final class EepromFaults {
 
     /** Stores after the faults, which line indices vanished and which copies were corrupted. */
-    public record Outcome(Map<Integer, List<StoredLine>> stores, Set<Integer> lostIndices,
-                          List<int[]> corrupted) {
-    }
+    public record Outcome(Map<Integer, List<StoredLine>> stores, Set<Integer> lostIndices, List<int[]> corrupted) {}
 
-    private EepromFaults() {
-    }
+    private EepromFaults() {}
 
-    public static Outcome apply(Map<Integer, List<StoredLine>> stores, List<List<Integer>> storedBy,
-                                LossProfile profile, Rng rng) {
+    public static Outcome apply(
+            Map<Integer, List<StoredLine>> stores, List<List<Integer>> storedBy, LossProfile profile, Rng rng) {
         Map<Integer, List<StoredLine>> out = new TreeMap<>();
         stores.forEach((k, v) -> out.put(k, new ArrayList<>(v)));
         Set<Integer> lost = new HashSet<>();

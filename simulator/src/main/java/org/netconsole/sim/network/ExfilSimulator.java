@@ -32,20 +32,25 @@ public final class ExfilSimulator {
     /** CC1000 PA_POW 0x0F = 0 dBm. */
     public static final int RF_POWER = 0x0F;
 
-    private ExfilSimulator() {
-    }
+    private ExfilSimulator() {}
 
-    private record Item(double t, long order, int node, Message message, int lineIndex, boolean own) {
-    }
+    private record Item(double t, long order, int node, Message message, int lineIndex, boolean own) {}
 
     /**
      * @param navmote         the NavMote id, reported as a neighbour by NetMotes that heard it
      * @param globalAtZeroMs  the network clock at session time 0
      */
-    public static List<RelayArrival> run(Map<Integer, List<StoredLine>> stores, DumpResult dump, Backbone backbone,
-                                         int navmote, int session, long globalAtZeroMs, LossProfile profile,
-                                         Rng rng) {
-        PriorityQueue<Item> pq = new PriorityQueue<>(Comparator.comparingDouble(Item::t).thenComparingLong(Item::order));
+    public static List<RelayArrival> run(
+            Map<Integer, List<StoredLine>> stores,
+            DumpResult dump,
+            Backbone backbone,
+            int navmote,
+            int session,
+            long globalAtZeroMs,
+            LossProfile profile,
+            Rng rng) {
+        PriorityQueue<Item> pq =
+                new PriorityQueue<>(Comparator.comparingDouble(Item::t).thenComparingLong(Item::order));
         long[] order = {0};
         Map<Integer, List<double[]>> busy = new HashMap<>();
         for (int n : backbone.deployment().netmotes()) {
@@ -98,8 +103,16 @@ public final class ExfilSimulator {
                 }
                 int s = seq.merge(n, 1, Integer::sum) & 0xFFFF;
                 boolean eepromFull = stores.getOrDefault(n, List.of()).size() >= DumpSimulator.EEPROM_LINES;
-                m = telemetry(n, s, it.t(), backbone, dump, navmote, globalAtZeroMs + clockError.get(n),
-                        lastOwnDeparture.getOrDefault(n, Double.NEGATIVE_INFINITY) > it.t(), eepromFull);
+                m = telemetry(
+                        n,
+                        s,
+                        it.t(),
+                        backbone,
+                        dump,
+                        navmote,
+                        globalAtZeroMs + clockError.get(n),
+                        lastOwnDeparture.getOrDefault(n, Double.NEGATIVE_INFINITY) > it.t(),
+                        eepromFull);
                 pq.add(new Item(it.t() + TELEMETRY_INTERVAL_S, order[0]++, n, null, -1, true));
             }
             double start = Math.max(it.t(), linkFree.getOrDefault(n, Double.NEGATIVE_INFINITY));
@@ -110,8 +123,13 @@ public final class ExfilSimulator {
                 lastOwnDeparture.put(n, dep);
                 Item nextOwn = own.get(n).poll();
                 if (nextOwn != null) {
-                    pq.add(new Item(Math.max(dep, nextOwn.t()), nextOwn.order(), n, nextOwn.message(),
-                            nextOwn.lineIndex(), true));
+                    pq.add(new Item(
+                            Math.max(dep, nextOwn.t()),
+                            nextOwn.order(),
+                            n,
+                            nextOwn.message(),
+                            nextOwn.lineIndex(),
+                            true));
                 }
             }
             if (m instanceof Message.Exfil x) {
@@ -146,9 +164,16 @@ public final class ExfilSimulator {
         return out;
     }
 
-    private static Message.Telemetry telemetry(int n, int seq, double t, Backbone backbone, DumpResult dump,
-                                               int navmote, long globalAtZeroMs, boolean exfiltrating,
-                                               boolean eepromFull) {
+    private static Message.Telemetry telemetry(
+            int n,
+            int seq,
+            double t,
+            Backbone backbone,
+            DumpResult dump,
+            int navmote,
+            long globalAtZeroMs,
+            boolean exfiltrating,
+            boolean eepromFull) {
         int flags = eepromFull ? Message.Telemetry.FLAG_EEPROM_FULL : 0;
         double from = t - TELEMETRY_INTERVAL_S;
         boolean dumping = dump.dumpTimes().get(n).stream().anyMatch(x -> x > from && x <= t);
@@ -170,21 +195,32 @@ public final class ExfilSimulator {
         }
         int parent = backbone.parent(n);
         double range = backbone.deployment().backboneRangeM();
-        ns.add(new Message.Neighbour(parent, Radio.qualityByte(
-                Radio.quality(backbone.position(n).distance(backbone.position(parent)), range))));
+        ns.add(new Message.Neighbour(
+                parent,
+                Radio.qualityByte(Radio.quality(backbone.position(n).distance(backbone.position(parent)), range))));
         for (int b : backbone.neighbours(n)) {
             if (ns.size() >= Message.Telemetry.MAX_NEIGHBOURS) {
                 break;
             }
             if (b != parent) {
-                ns.add(new Message.Neighbour(b, Radio.qualityByte(
-                        Radio.quality(backbone.position(n).distance(backbone.position(b)), range))));
+                ns.add(new Message.Neighbour(
+                        b,
+                        Radio.qualityByte(Radio.quality(backbone.position(n).distance(backbone.position(b)), range))));
             }
         }
         var pos = backbone.position(n);
         long global = Math.max(0, globalAtZeroMs + Math.round(t * 1000)) & 0xFFFFFFFFL;
-        return new Message.Telemetry(n, parent, backbone.hops(n), RF_POWER, seq, global,
-                (int) Math.round(pos.east() * 10), (int) Math.round(pos.north() * 10), flags, ns);
+        return new Message.Telemetry(
+                n,
+                parent,
+                backbone.hops(n),
+                RF_POWER,
+                seq,
+                global,
+                (int) Math.round(pos.east() * 10),
+                (int) Math.round(pos.north() * 10),
+                flags,
+                ns);
     }
 
     /** Merges dump receptions into busy intervals [first, last + quiet]. */

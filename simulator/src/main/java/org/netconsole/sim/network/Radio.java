@@ -5,8 +5,7 @@ package org.netconsole.sim.network;
  * the range (a simple "grey zone" model of low-power 433 MHz links near the ground).
  */
 public final class Radio {
-    private Radio() {
-    }
+    private Radio() {}
 
     /** Probability that a packet over {@code d} metres is received, for a link of {@code range}. */
     public static double quality(double d, double range) {

@@ -29,14 +29,18 @@ public final class UartWriter {
      * The capture bytes and, per outgoing packet, whether its frame is intact and the offset where
      * its frame (with any noise burst before it) starts.
      */
-    public record Result(byte[] bytes, boolean[] delivered, int[] offsets, long noiseBytes, int corruptedFrames) {
-    }
+    public record Result(byte[] bytes, boolean[] delivered, int[] offsets, long noiseBytes, int corruptedFrames) {}
 
-    private UartWriter() {
-    }
+    private UartWriter() {}
 
-    public static Result write(List<Outgoing> packets, Dialect dialect, int group, double corruptFraction,
-                               double noisePerMinute, boolean truncatedEnds, Rng rng) {
+    public static Result write(
+            List<Outgoing> packets,
+            Dialect dialect,
+            int group,
+            double corruptFraction,
+            double noisePerMinute,
+            boolean truncatedEnds,
+            Rng rng) {
         // (the capture may also start with the tail of a frame sent before it began)
         ByteArrayOutputStream out = new ByteArrayOutputStream(packets.size() * 40 + 64);
         boolean[] delivered = new boolean[packets.size()];
@@ -50,7 +54,9 @@ public final class UartWriter {
             out.write(f, cut, f.length - cut); // the tail of a frame that began before the capture
             // (counted with the first frame's bytes in the timeline)
         }
-        double span = packets.isEmpty() ? 0 : packets.get(packets.size() - 1).t() - packets.get(0).t();
+        double span = packets.isEmpty()
+                ? 0
+                : packets.get(packets.size() - 1).t() - packets.get(0).t();
         double noisePerFrame = packets.isEmpty() ? 0 : noisePerMinute * (span / 60) / packets.size();
         for (int i = 0; i < packets.size(); i++) {
             offsets[i] = out.size();
@@ -80,7 +86,8 @@ public final class UartWriter {
     }
 
     public static byte[] frame(Outgoing o, Dialect dialect, int group) {
-        Packet p = dialect == Dialect.TINYOS1 ? Packet.tinyos1(o.am(), o.dest(), group, o.payload())
+        Packet p = dialect == Dialect.TINYOS1
+                ? Packet.tinyos1(o.am(), o.dest(), group, o.payload())
                 : Packet.tinyos2(o.am(), o.dest(), o.src() & 0xFFFF, group, o.payload());
         return FrameEncoder.encode(p);
     }

@@ -10,8 +10,7 @@ public final class OutputFiles {
     public static final String LISTENER_CAPTURE = "listener.uart";
     public static final String TRUTH = "truth.json";
 
-    private OutputFiles() {
-    }
+    private OutputFiles() {}
 
     public static void write(Path dir, byte[] relayCapture, byte[] listenerCapture, GroundTruth truth)
             throws IOException {

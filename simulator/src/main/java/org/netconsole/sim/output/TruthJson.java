@@ -14,8 +14,7 @@ public final class TruthJson {
             .enable(SerializationFeature.INDENT_OUTPUT)
             .disable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES);
 
-    private TruthJson() {
-    }
+    private TruthJson() {}
 
     public static byte[] toBytes(GroundTruth truth) {
         try {

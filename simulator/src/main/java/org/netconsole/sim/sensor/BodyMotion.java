@@ -14,8 +14,7 @@ public final class BodyMotion {
     /** Step for the finite differences: small against the ~0.5 s step, large against rounding. */
     private static final double H = 1.0 / 240;
 
-    private BodyMotion() {
-    }
+    private BodyMotion() {}
 
     /** Kinematic acceleration (north, east, down), m/s^2. */
     public static Vec3 accelerationNed(Walk walk, double t) {

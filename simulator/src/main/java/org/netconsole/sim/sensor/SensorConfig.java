@@ -17,9 +17,16 @@ import org.netconsole.sim.site.Vec2;
  * @param magRangeUt    magnetometer full scale (DMC-SX: 100 uT)
  * @param anomalies     local disturbances of the field (steel indoors: the site's and the scenario's)
  */
-public record SensorConfig(double sampleRateHz, EarthField field, BodyIron iron, Mounting mounting,
-                           double accelNoiseMg, double magNoiseUt, double accelRangeMg, double magRangeUt,
-                           List<LocalField> anomalies) {
+public record SensorConfig(
+        double sampleRateHz,
+        EarthField field,
+        BodyIron iron,
+        Mounting mounting,
+        double accelNoiseMg,
+        double magNoiseUt,
+        double accelRangeMg,
+        double magRangeUt,
+        List<LocalField> anomalies) {
     public static final double G = 9.80665;
 
     public SensorConfig {

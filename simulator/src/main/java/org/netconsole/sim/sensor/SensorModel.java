@@ -12,8 +12,7 @@ public final class SensorModel {
     /** Soft-tissue jitter correlation time: skin and clothing motion sits at ~5..15 Hz. */
     private static final double JITTER_TAU_S = 0.03;
 
-    private SensorModel() {
-    }
+    private SensorModel() {}
 
     /** Sensor-to-NED rotation at t (body attitude times mounting). */
     public static Mat3 sensorToNed(Walk walk, Mounting mounting, double t) {

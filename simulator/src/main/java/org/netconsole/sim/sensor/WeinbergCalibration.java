@@ -13,8 +13,7 @@ import org.netconsole.sim.walker.Walk;
 public final class WeinbergCalibration {
     private static final int WINDOW = 8;
 
-    private WeinbergCalibration() {
-    }
+    private WeinbergCalibration() {}
 
     /** Returns the achieved amplitudes (noise-free Amax - Amin per step, m/s^2). */
     public static double[] calibrate(Walk walk, double rateHz, double[] target) {

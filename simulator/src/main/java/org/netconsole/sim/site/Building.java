@@ -14,18 +14,18 @@ public record Building(String name, Rect outline, List<Rect> corridors, List<Roo
     }
 
     /** A named room. */
-    public record Room(String name, Rect area) {
-    }
+    public record Room(String name, Rect area) {}
 
     /**
      * A door: its centre on the wall, its width, and the heading (degrees) a walker faces when
      * passing through it in the direction the scenario uses.
      */
-    public record Door(String name, Vec2 centre, double widthM, double throughHeadingDeg) {
-    }
+    public record Door(String name, Vec2 centre, double widthM, double throughHeadingDeg) {}
 
     public Door door(String name) {
-        return doors.stream().filter(d -> d.name().equals(name)).findFirst()
+        return doors.stream()
+                .filter(d -> d.name().equals(name))
+                .findFirst()
                 .orElseThrow(() -> new IllegalArgumentException("no door " + name));
     }
 }

@@ -9,8 +9,8 @@ import java.util.List;
  * @param backboneRangeM NetMote-to-NetMote radio range used to build the backbone tree
  * @param dumpRangeM     NavMote-to-NetMote range (a waist-worn mote is shadowed by the body)
  */
-public record Deployment(NetMoteGrid grid, List<Integer> netmotes, Vec2 relay, double backboneRangeM,
-                         double dumpRangeM) {
+public record Deployment(
+        NetMoteGrid grid, List<Integer> netmotes, Vec2 relay, double backboneRangeM, double dumpRangeM) {
     public Deployment {
         netmotes = List.copyOf(netmotes);
         if (netmotes.isEmpty()) {

@@ -39,7 +39,10 @@ public record MagneticDipole(Vec2 position, double heightM, double northAm2, dou
         }
         double r3 = r * r * r;
         double mr = (northAm2 * rn + eastAm2 * re + downAm2 * rd) / (r * r);
-        return new double[] {MU0_4PI_UT * (3 * mr * rn - northAm2) / r3, MU0_4PI_UT * (3 * mr * re - eastAm2) / r3,
-                MU0_4PI_UT * (3 * mr * rd - downAm2) / r3};
+        return new double[] {
+            MU0_4PI_UT * (3 * mr * rn - northAm2) / r3,
+            MU0_4PI_UT * (3 * mr * re - eastAm2) / r3,
+            MU0_4PI_UT * (3 * mr * rd - downAm2) / r3
+        };
     }
 }

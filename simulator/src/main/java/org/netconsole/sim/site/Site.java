@@ -9,8 +9,14 @@ import java.util.Optional;
  * TELEMETRY positions (in decimetres) and the ground truth, so a map drawn from these records lines
  * up with the simulated data.
  */
-public record Site(String name, Rect bounds, Deployment deployment, Optional<StadiumTrack> track,
-                   Optional<Building> building, List<Rect> openAreas, List<MagneticAnomaly> anomalies) {
+public record Site(
+        String name,
+        Rect bounds,
+        Deployment deployment,
+        Optional<StadiumTrack> track,
+        Optional<Building> building,
+        List<Rect> openAreas,
+        List<MagneticAnomaly> anomalies) {
     public Site {
         openAreas = List.copyOf(openAreas);
         anomalies = List.copyOf(anomalies);

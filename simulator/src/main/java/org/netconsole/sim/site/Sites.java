@@ -12,8 +12,7 @@ import java.util.Optional;
  * NavMote-to-NetMote range of 20 m (reception certain within 10 m, fading out to 20 m; the walker passes NetMotes 10 m away).
  */
 public final class Sites {
-    private Sites() {
-    }
+    private Sites() {}
 
     public static final double BACKBONE_RANGE_M = 14.5;
     public static final double DUMP_RANGE_M = 20.0;
@@ -59,8 +58,14 @@ public final class Sites {
         Deployment d = new Deployment(grid, ids, new Vec2(0, 20), BACKBONE_RANGE_M, DUMP_RANGE_M);
         double east = lastCol * grid.spacingM();
         Rect walkway = new Rect(5, 17, east + 5, 23);
-        return new Site("test-area", new Rect(0, 0, east + 10, 40), d, Optional.empty(), Optional.empty(),
-                List.of(walkway), List.of());
+        return new Site(
+                "test-area",
+                new Rect(0, 0, east + 10, 40),
+                d,
+                Optional.empty(),
+                Optional.empty(),
+                List.of(walkway),
+                List.of());
     }
 
     /** Start of the walks in the test area. */
@@ -86,12 +91,14 @@ public final class Sites {
         ids.add(NetMoteGrid.serialId(6, 1));
         Deployment d = new Deployment(grid, ids, new Vec2(0, 20), BACKBONE_RANGE_M, DUMP_RANGE_M);
         Rect outline = new Rect(-2, 0, 70, 31);
-        Building b = new Building("Hall",
+        Building b = new Building(
+                "Hall",
                 outline,
                 // main corridor first (maps label it), then the side corridor, then the lobby
                 List.of(new Rect(-2, 18, 68, 21), new Rect(58.5, 2, 61.5, 18), new Rect(-2, 14, 10, 25)),
                 List.of(new Building.Room("Room 120", new Rect(20, 21, 28, 29))),
-                List.of(new Building.Door("room-120", new Vec2(24, 21), 0.9, 0),
+                List.of(
+                        new Building.Door("room-120", new Vec2(24, 21), 0.9, 0),
                         new Building.Door("fire-door-1", new Vec2(30, 19.5), 1.6, 90),
                         new Building.Door("fire-door-2", new Vec2(45, 19.5), 1.6, 90),
                         new Building.Door("side-corridor", new Vec2(60, 18), 1.2, 180)));

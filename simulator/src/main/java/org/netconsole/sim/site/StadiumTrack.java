@@ -34,8 +34,12 @@ public record StadiumTrack(Vec2 homeStraightStart, double straightM, double radi
 
     /** One lap from the start of the home straight, heading east, anticlockwise (left turns). */
     public Path lap() {
-        return Path.from(homeStraightStart, 90).straight(straightM).arc(radiusM, -180).straight(straightM)
-                .arc(radiusM, -180).build();
+        return Path.from(homeStraightStart, 90)
+                .straight(straightM)
+                .arc(radiusM, -180)
+                .straight(straightM)
+                .arc(radiusM, -180)
+                .build();
     }
 
     /** {@code laps} consecutive laps. */

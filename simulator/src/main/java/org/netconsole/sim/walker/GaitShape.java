@@ -24,9 +24,20 @@ import org.netconsole.sim.Rng;
  * @param sway               postural sway terms (see {@link #sway()}); quiet standing sways the trunk by
  *                           a few tenths of a degree at 0.1..0.6 Hz
  */
-public record GaitShape(double peakDelay, double second, double secondPhase, double third, double thirdPhase,
-                        double speedFluctuation, double lateralSwayM, double pelvisYawDeg, double pelvisPitchDeg,
-                        double pelvisRollDeg, double forwardLeanDeg, double softTissueMg, double[] sway) {
+public record GaitShape(
+        double peakDelay,
+        double second,
+        double secondPhase,
+        double third,
+        double thirdPhase,
+        double speedFluctuation,
+        double lateralSwayM,
+        double pelvisYawDeg,
+        double pelvisPitchDeg,
+        double pelvisRollDeg,
+        double forwardLeanDeg,
+        double softTissueMg,
+        double[] sway) {
 
     public GaitShape {
         sway = sway.clone();
@@ -51,8 +62,10 @@ public record GaitShape(double peakDelay, double second, double secondPhase, dou
         double pitchAmp = placement == Placement.LOWER_BACK ? 1.0 : 1.5;
         return new GaitShape(
                 rng.uniform(0.06, 0.12),
-                rng.uniform(0.25, 0.45), rng.uniform(0.0, 0.1),
-                rng.uniform(0.15, 0.30), rng.uniform(0.0, 0.1),
+                rng.uniform(0.25, 0.45),
+                rng.uniform(0.0, 0.1),
+                rng.uniform(0.15, 0.30),
+                rng.uniform(0.0, 0.1),
                 rng.uniform(0.06, 0.10),
                 rng.uniform(0.015, 0.025),
                 rng.uniform(3.0, 5.0),

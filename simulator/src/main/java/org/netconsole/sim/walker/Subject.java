@@ -19,9 +19,17 @@ package org.netconsole.sim.walker;
  *                        three subjects, slow walks show no consistent bias; -0.08 per unit pace gives
  *                        -2.4 % at 1.3x normal speed)
  */
-public record Subject(String name, double legLengthM, double k, double cadenceHz, double stepLengthM,
-                      double stepLengthCv, double stepTimeCv, double weinbergScatter, Placement placement,
-                      double fastPaceBias) {
+public record Subject(
+        String name,
+        double legLengthM,
+        double k,
+        double cadenceHz,
+        double stepLengthM,
+        double stepLengthCv,
+        double stepTimeCv,
+        double weinbergScatter,
+        Placement placement,
+        double fastPaceBias) {
     public Subject {
         if (!(k > 0.2 && k < 1.5)) {
             throw new IllegalArgumentException("Weinberg K " + k + " is implausible (paper: 0.50..0.57)");
@@ -32,7 +40,11 @@ public record Subject(String name, double legLengthM, double k, double cadenceHz
         if (!(stepLengthM >= 0.2 && stepLengthM <= 1.3)) {
             throw new IllegalArgumentException("step length " + stepLengthM + " m is outside 0.2..1.3");
         }
-        if (stepLengthCv < 0 || stepTimeCv < 0 || weinbergScatter < 0 || stepLengthCv > 0.2 || stepTimeCv > 0.2
+        if (stepLengthCv < 0
+                || stepTimeCv < 0
+                || weinbergScatter < 0
+                || stepLengthCv > 0.2
+                || stepTimeCv > 0.2
                 || weinbergScatter > 0.2) {
             throw new IllegalArgumentException("variability parameters must be in 0..0.2");
         }
@@ -61,25 +73,64 @@ public record Subject(String name, double legLengthM, double k, double cadenceHz
             }
             default -> throw new IllegalArgumentException("Table II has subjects A, B and C, not " + id);
         }
-        return new Subject(id.toUpperCase(), leg, k, 1.9 * Math.sqrt(1.0 / leg), 0.70 * leg, 0.03, 0.02, 0.03,
-                Placement.WAIST, -0.08);
+        return new Subject(
+                id.toUpperCase(),
+                leg,
+                k,
+                1.9 * Math.sqrt(1.0 / leg),
+                0.70 * leg,
+                0.03,
+                0.02,
+                0.03,
+                Placement.WAIST,
+                -0.08);
     }
 
     public Subject withK(double newK) {
-        return new Subject(name, legLengthM, newK, cadenceHz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter,
-                placement, fastPaceBias);
+        return new Subject(
+                name,
+                legLengthM,
+                newK,
+                cadenceHz,
+                stepLengthM,
+                stepLengthCv,
+                stepTimeCv,
+                weinbergScatter,
+                placement,
+                fastPaceBias);
     }
 
     public Subject withPlacement(Placement p) {
-        return new Subject(name, legLengthM, k, cadenceHz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, p, fastPaceBias);
+        return new Subject(
+                name,
+                legLengthM,
+                k,
+                cadenceHz,
+                stepLengthM,
+                stepLengthCv,
+                stepTimeCv,
+                weinbergScatter,
+                p,
+                fastPaceBias);
     }
 
     public Subject withCadence(double hz) {
-        return new Subject(name, legLengthM, k, hz, stepLengthM, stepLengthCv, stepTimeCv, weinbergScatter, placement, fastPaceBias);
+        return new Subject(
+                name,
+                legLengthM,
+                k,
+                hz,
+                stepLengthM,
+                stepLengthCv,
+                stepTimeCv,
+                weinbergScatter,
+                placement,
+                fastPaceBias);
     }
 
     public Subject withStepLength(double m) {
-        return new Subject(name, legLengthM, k, cadenceHz, m, stepLengthCv, stepTimeCv, weinbergScatter, placement, fastPaceBias);
+        return new Subject(
+                name, legLengthM, k, cadenceHz, m, stepLengthCv, stepTimeCv, weinbergScatter, placement, fastPaceBias);
     }
 
     /** Relative error of K * (Amax - Amin)^(1/4) against the true step length at this pace. */

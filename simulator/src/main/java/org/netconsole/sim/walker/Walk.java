@@ -18,8 +18,16 @@ public final class Walk {
      * A true step: from heel strike {@code tStart} for {@code duration} s, from sStart along the path;
      * {@code closing} marks a bout's closing step (see {@link #CLOSING_FRACTION}).
      */
-    public record Step(int index, double tStart, double duration, double sStart, double length, double pace,
-                       boolean calibration, int bout, boolean closing) {
+    public record Step(
+            int index,
+            double tStart,
+            double duration,
+            double sStart,
+            double length,
+            double pace,
+            boolean calibration,
+            int bout,
+            boolean closing) {
         public double tEnd() {
             return tStart + duration;
         }
@@ -30,8 +38,7 @@ public final class Walk {
     }
 
     /** A stand-still period (the start, a stop, the end). */
-    public record Stand(double tStart, double tEnd, double s, String reason) {
-    }
+    public record Stand(double tStart, double tEnd, double s, String reason) {}
 
     private static final int STAND = 0;
     private static final int LEAD_IN = 1;
@@ -52,9 +59,11 @@ public final class Walk {
      * true step (a hand labeller counts its heel strike) with its own Weinberg amplitude.
      */
     static final double CLOSING_FRACTION = 0.5;
+
     private static final double G = 9.80665;
     /** Weight shift before a bout: the last 0.5 s of the stand, pelvis 70 mg down, 2 cm sideways (real: +27 / -75 mg). */
     static final double SHIFT_S = 0.5;
+
     static final double SHIFT_DIP_G = 0.07;
     static final double SHIFT_LATERAL_M = 0.02;
     /**
@@ -62,6 +71,7 @@ public final class Walk {
      * NavMote's 8-sample mean (real lower backs: 16-31 mg at the lines; issue 12: 10-20 mg).
      */
     static final double SETTLE_G = 0.03;
+
     static final double SETTLE_HZ = 2.5;
     static final double SETTLE_TAU_S = 0.25;
 
@@ -138,7 +148,9 @@ public final class Walk {
             int last = st.size() - 1;
             bouts.add(new int[] {first, last});
             double outDur = LEAD * st.get(last).duration();
-            pieces.add(new double[] {t, LEAD_OUT, last, sB, last + 1, 1 / st.get(last).duration()});
+            pieces.add(new double[] {
+                t, LEAD_OUT, last, sB, last + 1, 1 / st.get(last).duration()
+            });
             t += outDur;
             if (calibration) {
                 calEnd = t;
@@ -189,12 +201,26 @@ public final class Walk {
             boolean boutStart = boutFirst[j] == j;
             boolean boutEnd = boutLast[j] == j;
             double speed = cur.length() / cur.duration();
-            v0[j] = boutStart ? 0 : (1 + shape.speedFluctuation()) * 0.5
-                    * (speed + steps.get(j - 1).length() / steps.get(j - 1).duration());
-            v1[j] = boutEnd ? 0 : (1 + shape.speedFluctuation()) * 0.5
-                    * (speed + steps.get(j + 1).length() / steps.get(j + 1).duration());
-            f0[j] = boutStart ? 1 / cur.duration() : 0.5 * (1 / cur.duration() + 1 / steps.get(j - 1).duration());
-            f1[j] = boutEnd ? 1 / cur.duration() : 0.5 * (1 / cur.duration() + 1 / steps.get(j + 1).duration());
+            v0[j] = boutStart
+                    ? 0
+                    : (1 + shape.speedFluctuation())
+                            * 0.5
+                            * (speed
+                                    + steps.get(j - 1).length()
+                                            / steps.get(j - 1).duration());
+            v1[j] = boutEnd
+                    ? 0
+                    : (1 + shape.speedFluctuation())
+                            * 0.5
+                            * (speed
+                                    + steps.get(j + 1).length()
+                                            / steps.get(j + 1).duration());
+            f0[j] = boutStart
+                    ? 1 / cur.duration()
+                    : 0.5 * (1 / cur.duration() + 1 / steps.get(j - 1).duration());
+            f1[j] = boutEnd
+                    ? 1 / cur.duration()
+                    : 0.5 * (1 / cur.duration() + 1 / steps.get(j + 1).duration());
         }
         calibrationStartT = calStart;
         calibrationEndT = calEnd;
@@ -373,7 +399,8 @@ public final class Walk {
      */
     public double waveform(double phase) {
         double x = 2 * Math.PI * (phase - shape.peakDelay());
-        return StrictMath.cos(x) + shape.second() * StrictMath.cos(2 * (x - 2 * Math.PI * shape.secondPhase()))
+        return StrictMath.cos(x)
+                + shape.second() * StrictMath.cos(2 * (x - 2 * Math.PI * shape.secondPhase()))
                 + shape.third() * StrictMath.cos(3 * (x - 2 * Math.PI * shape.thirdPhase()));
     }
 
@@ -432,7 +459,10 @@ public final class Walk {
         }
         double after = t - pieceT0[i];
         if (i > 0) {
-            out += SETTLE_G * G * StrictMath.exp(-after / SETTLE_TAU_S) * StrictMath.sin(2 * Math.PI * SETTLE_HZ * after);
+            out += SETTLE_G
+                    * G
+                    * StrictMath.exp(-after / SETTLE_TAU_S)
+                    * StrictMath.sin(2 * Math.PI * SETTLE_HZ * after);
         }
         return out;
     }

@@ -12,8 +12,13 @@ import org.netconsole.sim.site.Path;
  * @param initialStandS standing still before the first step (the NavMote is switched on)
  * @param finalStandS   standing still after the last step (the session keeps recording)
  */
-public record WalkPlan(Path path, List<Stop> stops, List<PaceChange> paces, double initialStandS,
-                       double finalStandS, double calibrationEndS) {
+public record WalkPlan(
+        Path path,
+        List<Stop> stops,
+        List<PaceChange> paces,
+        double initialStandS,
+        double finalStandS,
+        double calibrationEndS) {
 
     /** Stand still for {@code durationS} when reaching arc length {@code atS} (a door, a look around). */
     public record Stop(double atS, double durationS, String reason) {
@@ -38,7 +43,9 @@ public record WalkPlan(Path path, List<Stop> stops, List<PaceChange> paces, doub
 
     public WalkPlan {
         stops = stops.stream().sorted(Comparator.comparingDouble(Stop::atS)).toList();
-        paces = paces.stream().sorted(Comparator.comparingDouble(PaceChange::fromS)).toList();
+        paces = paces.stream()
+                .sorted(Comparator.comparingDouble(PaceChange::fromS))
+                .toList();
         for (Stop s : stops) {
             if (s.atS() <= 0 || s.atS() >= path.length()) {
                 throw new IllegalArgumentException("stop at " + s.atS() + " m is not inside the path");

@@ -13,7 +13,9 @@ public record CalibrationArg(Mode mode, Path file) {
     public static final CalibrationArg NONE = new CalibrationArg(Mode.NONE, null);
 
     public enum Mode {
-        AUTO, NONE, FILE
+        AUTO,
+        NONE,
+        FILE
     }
 
     public CalibrationArg {

@@ -6,8 +6,7 @@ import org.netconsole.core.wire.Dialect;
 
 /** Converters for the enums options name in lower case (the message lists the choices). */
 public final class Choices {
-    private Choices() {
-    }
+    private Choices() {}
 
     /** "tinyos1|tinyos2" (--dialect). */
     public static final class DialectConverter extends ParsingConverter<Dialect> {
@@ -25,8 +24,9 @@ public final class Choices {
                 case "circle" -> CompassCalibrator.Method.CIRCLE;
                 case "percentile" -> CompassCalibrator.Method.PERCENTILE;
                 case "ellipse" -> CompassCalibrator.Method.ELLIPSE;
-                default -> throw new IllegalArgumentException("unknown method '" + text
-                        + "' (expected circle, percentile or ellipse)");
+                default ->
+                    throw new IllegalArgumentException(
+                            "unknown method '" + text + "' (expected circle, percentile or ellipse)");
             };
         }
     }

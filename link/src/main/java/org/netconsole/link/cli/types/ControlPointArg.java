@@ -11,8 +11,8 @@ public record ControlPointArg(double timeS, EastNorth place, String text) {
         String t = text.strip();
         int colon = t.indexOf(':');
         if (colon < 0) {
-            throw new IllegalArgumentException("expected T:E,N (seconds:metres east,north), e.g. 312.5:40,-3, not '"
-                    + t + "'");
+            throw new IllegalArgumentException(
+                    "expected T:E,N (seconds:metres east,north), e.g. 312.5:40,-3, not '" + t + "'");
         }
         String ts = t.substring(0, colon).strip();
         double time;
@@ -22,8 +22,8 @@ public record ControlPointArg(double timeS, EastNorth place, String text) {
             time = Double.NaN;
         }
         if (!Double.isFinite(time) || time < 0) {
-            throw new IllegalArgumentException("time must be seconds since the session started (0 or more), not '"
-                    + ts + "' in '" + t + "'");
+            throw new IllegalArgumentException(
+                    "time must be seconds since the session started (0 or more), not '" + ts + "' in '" + t + "'");
         }
         return new ControlPointArg(time, EastNorth.parse(t.substring(colon + 1)), t);
     }

@@ -12,7 +12,8 @@ public record EastNorth(double east, double north) {
     public static EastNorth parse(String text) {
         double[] v = Numbers.tuple(text, ",", 2);
         if (v == null) {
-            throw new IllegalArgumentException("expected E,N in metres east,north, e.g. 12.5,-3, not '" + text.strip() + "'");
+            throw new IllegalArgumentException(
+                    "expected E,N in metres east,north, e.g. 12.5,-3, not '" + text.strip() + "'");
         }
         return new EastNorth(v[0], v[1]);
     }

@@ -2,10 +2,7 @@ package org.netconsole.link.cli.types;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.FileSystemException;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 
 /**
@@ -13,8 +10,7 @@ import java.nio.file.Path;
  * work: a file that cannot be opened is one line naming it and why. Options take the {@link Converter}.
  */
 public final class InputFile {
-    private InputFile() {
-    }
+    private InputFile() {}
 
     /** {@code path} if it can be opened for reading; otherwise "path: why". */
     public static Path check(Path path) {

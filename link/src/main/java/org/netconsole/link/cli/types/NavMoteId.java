@@ -9,8 +9,8 @@ public record NavMoteId(int address) {
 
     public NavMoteId {
         if (address < MIN || address > MAX) {
-            throw new IllegalArgumentException(String.format(Locale.ROOT,
-                    "0x%04x is not a NavMote address (0x8000..0x80FF)", address));
+            throw new IllegalArgumentException(
+                    String.format(Locale.ROOT, "0x%04x is not a NavMote address (0x8000..0x80FF)", address));
         }
     }
 
@@ -25,8 +25,8 @@ public record NavMoteId(int address) {
         if (a < MIN || a > MAX) {
             // "8001" is how file names write 0x8001: say so rather than read it as decimal 8001
             String hint = t.matches("(?i)80[0-9a-f]{2}") ? "; did you mean 0x" + t + "?" : "";
-            throw new IllegalArgumentException(t + " is not a NavMote address (0x8000..0x80FF, decimal 32768..33023"
-                    + hint + ")");
+            throw new IllegalArgumentException(
+                    t + " is not a NavMote address (0x8000..0x80FF, decimal 32768..33023" + hint + ")");
         }
         return new NavMoteId((int) a);
     }

@@ -8,8 +8,7 @@ import org.netconsole.core.dr.Plausibility;
  * 1e309 as Infinity), with the range each kind of knob has.
  */
 public final class Numbers {
-    private Numbers() {
-    }
+    private Numbers() {}
 
     /** A finite decimal number; {@code unit} (may be empty) goes into the message. */
     public static double finite(String text, String unit) {

@@ -5,8 +5,9 @@ public record PaceChangeArg(double atM, double pace) {
     public static PaceChangeArg parse(String text) {
         double[] v = Numbers.tuple(text, ":", 2);
         if (v == null || v[0] < 0 || !(v[1] > 0)) {
-            throw new IllegalArgumentException("expected S:PACE (metres along the path, 0 or more : a speed factor above 0,"
-                    + " 1 = normal), e.g. 40:1.3, not '" + text.strip() + "'");
+            throw new IllegalArgumentException(
+                    "expected S:PACE (metres along the path, 0 or more : a speed factor above 0,"
+                            + " 1 = normal), e.g. 40:1.3, not '" + text.strip() + "'");
         }
         return new PaceChangeArg(v[0], v[1]);
     }

@@ -4,8 +4,7 @@ import org.netconsole.link.source.SourceSpec;
 
 /** "serial@PORT[:BAUD]", "sf@HOST[:PORT]" or a capture file (--source), read as {@link SourceSpec#parse} does. */
 public final class SourceArg {
-    private SourceArg() {
-    }
+    private SourceArg() {}
 
     public static final class Converter extends ParsingConverter<SourceSpec> {
         @Override

@@ -4,7 +4,8 @@ import java.util.Locale;
 
 /** The trajectory files process writes (--format csv,geojson); the id is the option value and the extension. */
 public enum TrajectoryFormat {
-    CSV, GEOJSON;
+    CSV,
+    GEOJSON;
 
     public String id() {
         return name().toLowerCase(Locale.ROOT);

@@ -1,7 +1,5 @@
 package org.netconsole.link.cli.types;
 
-import org.netconsole.link.IoReason;
-
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
@@ -10,13 +8,16 @@ import java.nio.file.FileSystemException;
 import java.nio.file.NoSuchFileException;
 import org.junit.jupiter.api.Test;
 import org.netconsole.core.reassembly.SessionKey;
+import org.netconsole.link.IoReason;
 import picocli.CommandLine.TypeConversionException;
 
 /** The shared option types: what each accepts and the one-line message for what it does not. */
 class TypesTest {
 
     private static void bad(ParsingConverter<?> c, String text, String message) {
-        assertThatThrownBy(() -> c.convert(text)).isInstanceOf(TypeConversionException.class).hasMessageContaining(message);
+        assertThatThrownBy(() -> c.convert(text))
+                .isInstanceOf(TypeConversionException.class)
+                .hasMessageContaining(message);
     }
 
     @Test
@@ -113,16 +114,19 @@ class TypesTest {
         assertThat(new Numbers.WeinbergK().convert("0.9")).isEqualTo(0.9); // warned by the command, not refused
         bad(new Numbers.WeinbergK(), "50", "not a Weinberg K");
         assertThat(Numbers.integer("0xFF", 1, 255, "a byte")).isEqualTo(255);
-        assertThatThrownBy(() -> Numbers.integer("256", 1, 255, "a byte 1..255")).hasMessage("256 is not a byte 1..255");
+        assertThatThrownBy(() -> Numbers.integer("256", 1, 255, "a byte 1..255"))
+                .hasMessage("256 is not a byte 1..255");
     }
 
     @Test
     void choices() {
         assertThat(new TrajectoryFormat.Converter().convert("GeoJSON")).isEqualTo(TrajectoryFormat.GEOJSON);
         bad(new TrajectoryFormat.Converter(), "kml", "expected csv or geojson");
-        assertThat(new Choices.DialectConverter().convert("TinyOS2")).isEqualTo(org.netconsole.core.wire.Dialect.TINYOS2);
+        assertThat(new Choices.DialectConverter().convert("TinyOS2"))
+                .isEqualTo(org.netconsole.core.wire.Dialect.TINYOS2);
         bad(new Choices.DialectConverter(), "tinyos3", "expected tinyos1 or tinyos2");
-        assertThat(new Choices.MethodConverter().convert("Circle")).isEqualTo(org.netconsole.core.heading.CompassCalibrator.Method.CIRCLE);
+        assertThat(new Choices.MethodConverter().convert("Circle"))
+                .isEqualTo(org.netconsole.core.heading.CompassCalibrator.Method.CIRCLE);
         bad(new Choices.MethodConverter(), "conic", "expected circle, percentile or ellipse");
         assertThat(new CalibrationArg.Converter().convert("AUTO")).isEqualTo(CalibrationArg.AUTO);
         assertThat(new CalibrationArg.Converter().convert("none")).isEqualTo(CalibrationArg.NONE);
@@ -136,8 +140,10 @@ class TypesTest {
         assertThat(IoReason.of(new FileSystemException("a.uart", null, "Input/output error")))
                 .isEqualTo("input/output error");
         // writing: what is missing is the folder; a write that fails says why in the system's words
-        assertThat(IoReason.ofWrite(new NoSuchFileException("/data/out/.netconsole-x.tmp"))).isEqualTo("no such folder");
-        assertThat(IoReason.ofWrite(new java.io.IOException("No space left on device"))).isEqualTo("No space left on device");
+        assertThat(IoReason.ofWrite(new NoSuchFileException("/data/out/.netconsole-x.tmp")))
+                .isEqualTo("no such folder");
+        assertThat(IoReason.ofWrite(new java.io.IOException("No space left on device")))
+                .isEqualTo("No space left on device");
         assertThat(IoReason.ofWrite(new FileSystemException("/data/x.tmp", null, "Read-only file system")))
                 .isEqualTo("Read-only file system");
         assertThat(IoReason.ofWrite(new java.io.IOException())).isEqualTo("IOException");
