@@ -121,8 +121,12 @@ class ExportReportGuiTest extends WindowTest {
                         "process", capture.toString(), "--report", cli.toString(), "--listener", listener.toString()))
                 .isZero();
         Document c = Jsoup.parse(cli.toFile(), "UTF-8");
-        assertThat(c.selectFirst("header time").attr("datetime"))
-                .isEqualTo(d.selectFirst("header time").attr("datetime"));
+        // the session's start on the same basis; the two reads of a capture without timestamps may place it a
+        // fraction of a second apart, which the whole seconds shown can round either way
+        assertThat(java.time.Instant.parse(c.selectFirst("header time").attr("datetime")))
+                .isCloseTo(
+                        java.time.Instant.parse(d.selectFirst("header time").attr("datetime")),
+                        org.assertj.core.api.Assertions.within(1, java.time.temporal.ChronoUnit.SECONDS));
         assertThat(c.getElementById("lines-sha256").text())
                 .isEqualTo(d.getElementById("lines-sha256").text());
         assertThat(c.select("#netmotes").text()).isEqualTo(d.select("#netmotes").text());

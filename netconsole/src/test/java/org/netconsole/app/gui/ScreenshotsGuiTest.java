@@ -93,14 +93,16 @@ class ScreenshotsGuiTest {
                     return m;
                 });
                 await("the View menu", () -> view.getPopupMenu().isShowing(), 20);
+                // the submenu opened by its selection path: a click toggles it, so a pointer left resting where the
+                // View menu opens (hover opens it first) would close it again
+                JMenu map = (JMenu) view.getItem(1);
                 onEdt(() -> {
-                    ((JMenu) view.getItem(1)).doClick(0);
+                    javax.swing.MenuSelectionManager.defaultManager().setSelectedPath(new javax.swing.MenuElement[] {
+                        w.getJMenuBar(), view, view.getPopupMenu(), map, map.getPopupMenu()
+                    });
                     return null;
                 });
-                await(
-                        "the Map menu",
-                        () -> ((JMenu) view.getItem(1)).getPopupMenu().isShowing(),
-                        20);
+                await("the Map menu", () -> map.getPopupMenu().isShowing(), 20);
                 // a screen capture: the X server must have drawn the popups, which nothing here can await
                 Thread.sleep(300);
                 screenShot(w, "view-menu" + theme);
