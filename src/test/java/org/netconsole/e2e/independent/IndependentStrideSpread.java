@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
@@ -105,7 +106,7 @@ class IndependentStrideSpread {
 
     /** The extrema outside the calibration walk, as PreparedSession hands them to the refinement. */
     static double[][] outside(PreparedSession ps, double[] hx, double[] hy) {
-        double[] span = ps.calibrationSpanS().orElseThrow();
+        TimeSpan span = ps.calibrationSpanS().orElseThrow();
         double[] x = new double[hx.length];
         double[] y = new double[hy.length];
         int c = 0;
@@ -115,7 +116,7 @@ class IndependentStrideSpread {
                         ? ps.steps().maxima().get(i).tick()
                         : ps.steps().minima().get(i).tick();
                 double t = tick / ps.sampleRateHz();
-                if (!(t >= span[0] && t <= span[1])) {
+                if (!span.contains(t)) {
                     x[c] = hx[2 * i + j];
                     y[c++] = hy[2 * i + j];
                 }
@@ -176,8 +177,8 @@ class IndependentStrideSpread {
                     .calibration(),
             ps.refineOverWalk(
                             base,
-                            ps.calibrationSpanS().get()[0],
-                            ps.calibrationSpanS().get()[1])
+                            ps.calibrationSpanS().get().fromS(),
+                            ps.calibrationSpanS().get().toS())
                     .calibration(),
             CalibrationRefiner.refine(base, trueSingle[0], trueSingle[1], trueSingle[0].length)
                     .calibration()

@@ -36,13 +36,13 @@ final class CircleAttitude {
             double rate,
             double weinbergK,
             boolean[] lost,
-            double[] span,
+            TimeSpan span,
             double[] hx,
             double[] hy,
             double[] hz) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
-        if (Double.isNaN(span[0]) || n == 0) {
+        if (!span.exists() || n == 0) {
             return false;
         }
         // the circle's bouts: from its first extremum back, and its last forward, to a pause
@@ -50,7 +50,7 @@ final class CircleAttitude {
         int last = -1;
         for (int k = 0; k < n; k++) {
             double t = cols.tick(k) / rate;
-            if (t >= span[0] && t <= span[1]) {
+            if (span.contains(t)) {
                 first = first < 0 ? k : first;
                 last = k;
             }
@@ -116,7 +116,7 @@ final class CircleAttitude {
     static CircleRefit.Pitch levelWithWalk(
             List<Extremum> ext,
             double rate,
-            double[] span,
+            TimeSpan span,
             double[] hx,
             double[] hy,
             double[] hz,
@@ -125,14 +125,14 @@ final class CircleAttitude {
             double[] sz) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
-        if (Double.isNaN(span[0])) {
+        if (!span.exists()) {
             return CircleRefit.Pitch.none(0, "no calibration circle");
         }
         boolean[] in = new boolean[n];
         int nc = 0;
         for (int k = 0; k < n; k++) {
             double t = cols.tick(k) / rate;
-            in[k] = t >= span[0] && t <= span[1];
+            in[k] = span.contains(t);
             nc += in[k] ? 1 : 0;
         }
         double[][] c = new double[5][nc];

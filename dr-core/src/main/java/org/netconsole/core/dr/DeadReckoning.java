@@ -67,9 +67,9 @@ public final class DeadReckoning {
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
         // the calibration marks; a lone one needs the headings to find the circle's other end
-        double[] span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, null, null);
+        TimeSpan span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, null, null);
         boolean compensated = false;
-        if (Double.isNaN(span[0]) && session.lines().stream().anyMatch(l -> l instanceof Line.Event)) {
+        if (!span.exists() && session.lines().stream().anyMatch(l -> l instanceof Line.Event)) {
             TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
             compensated = true;
             span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, hx, hy);
@@ -86,7 +86,8 @@ public final class DeadReckoning {
             sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
         }
-        StepTable table = StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span[0], span[1]);
+        StepTable table =
+                StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span.fromS(), span.toS());
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
         return new PreparedSession(
                 session,
@@ -100,8 +101,7 @@ public final class DeadReckoning {
                 sy,
                 rate,
                 header != null,
-                span[0],
-                span[1],
+                span,
                 pitch);
     }
 
@@ -171,8 +171,8 @@ public final class DeadReckoning {
      * out: D is the length of the walk proper.
      */
     public static double calibrateK(PreparedSession s, double distanceM) {
-        double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
-        double sum = s.table().factorSumOutside(span[0], span[1]);
+        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
+        double sum = s.table().factorSumOutside(span.fromS(), span.toS());
         if (!(sum > 0)) {
             throw new IllegalArgumentException(
                     "no steps detected in session " + s.key().label() + ": cannot calibrate K");
@@ -217,14 +217,14 @@ public final class DeadReckoning {
      */
     public static RotationEstimate estimateRotation(PreparedSession s, TrajectoryParams p, double directionDeg) {
         Trajectory t = s.trajectory(p.withAngles(p.declinationDeg(), 0));
-        double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
+        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
         int n = 0;
         double[] h = new double[t.count()];
         double[] len = new double[t.count()];
         for (boolean withInferred : new boolean[] {false, true}) {
             n = 0;
             for (int i = 0; i < t.count(); i++) {
-                boolean inCalibration = t.timeS()[i] >= span[0] && t.timeS()[i] <= span[1];
+                boolean inCalibration = span.contains(t.timeS()[i]);
                 if (!inCalibration && (withInferred || !t.interpolated()[i]) && t.lengthM()[i] > 0) {
                     h[n] = Math.toRadians(t.headingDeg()[i]);
                     len[n] = t.lengthM()[i];

@@ -41,8 +41,7 @@ public final class PreparedSession {
     private final double[] hyStride;
     private final double sampleRateHz;
     private final boolean headerReceived;
-    private final double calibStartS;
-    private final double calibEndS;
+    private final TimeSpan calibration;
     private final CircleRefit.Pitch circlePitch;
 
     PreparedSession(
@@ -57,8 +56,7 @@ public final class PreparedSession {
             double[] hyStride,
             double sampleRateHz,
             boolean headerReceived,
-            double calibStartS,
-            double calibEndS,
+            TimeSpan calibration,
             CircleRefit.Pitch circlePitch) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
@@ -71,8 +69,7 @@ public final class PreparedSession {
         this.hyStride = hyStride;
         this.sampleRateHz = sampleRateHz;
         this.headerReceived = headerReceived;
-        this.calibStartS = calibStartS;
-        this.calibEndS = calibEndS;
+        this.calibration = calibration;
         this.circlePitch = circlePitch;
     }
 
@@ -115,8 +112,8 @@ public final class PreparedSession {
     }
 
     /** The calibration walk ('E' code 1 to code 2), seconds, if the session marks one. */
-    public Optional<double[]> calibrationSpanS() {
-        return Double.isNaN(calibStartS) ? Optional.empty() : Optional.of(new double[] {calibStartS, calibEndS});
+    public Optional<TimeSpan> calibrationSpanS() {
+        return calibration.exists() ? Optional.of(calibration) : Optional.empty();
     }
 
     /** Steps 3-6 for these knobs. */
@@ -141,10 +138,10 @@ public final class PreparedSession {
 
     /** Calibration from the session's own calibration walk. */
     public CompassCalibration calibrateFromWalk(CompassCalibrator.Method method) {
-        double[] span = calibrationSpanS()
+        TimeSpan span = calibrationSpanS()
                 .orElseThrow(() -> new CalibrationException("session " + key().label()
                         + " has no calibration walk ('E' lines code 1 and 2); give --from/--to"));
-        return calibrate(span[0], span[1], method);
+        return calibrate(span.fromS(), span.toS(), method);
     }
 
     /**
@@ -169,7 +166,7 @@ public final class PreparedSession {
         if (!refine) {
             return new AutoCalibration(base, note);
         }
-        CalibrationRefiner.Result r = refineOverWalk(base, calibStartS, calibEndS);
+        CalibrationRefiner.Result r = refineOverWalk(base, calibration.fromS(), calibration.toS());
         return new AutoCalibration(
                 r.calibration(), r.refined() ? note + ", " + r.reason() : note + "; not refined: " + r.reason());
     }
@@ -307,15 +304,15 @@ public final class PreparedSession {
      * two marks arrived (each is one line, and lines get lost), the other end is found from the
      * headings ({@link #turnSpan}). Hard iron smaller than the horizontal field leaves the origin inside
      * the ring, so the (uncalibrated) heading counts one revolution per circle.
-     * Returns {NaN, NaN} when there is no mark, or the turn is not found, or a lone mark and no headings
+     * Returns {@link TimeSpan#NONE} when there is no mark, or the turn is not found, or a lone mark and no headings
      * ({@code hx} null).
      */
-    static double[] findCalibrationSpan(
+    static TimeSpan findCalibrationSpan(
             List<Line> lines, long[] seq, double rate, DetectedSteps steps, double[] hx, double[] hy) {
         double start = Double.NaN;
         double loneStart = Double.NaN;
         double loneEnd = Double.NaN;
-        List<double[]> spans = new ArrayList<>();
+        List<TimeSpan> spans = new ArrayList<>();
         for (Line l : lines) {
             if (l instanceof Line.Event e) {
                 if (e.code() == Line.Event.CALIBRATION_START) {
@@ -325,7 +322,7 @@ public final class PreparedSession {
                     start = e.tick() / rate;
                 } else if (e.code() == Line.Event.CALIBRATION_END) {
                     if (!Double.isNaN(start)) {
-                        spans.add(new double[] {start, e.tick() / rate});
+                        spans.add(new TimeSpan(start, e.tick() / rate));
                         start = Double.NaN;
                     } else {
                         loneEnd = e.tick() / rate; // an end whose start was lost
@@ -340,7 +337,7 @@ public final class PreparedSession {
             return spans.get(spans.size() - 1); // a re-done calibration replaces a bad one
         }
         if (hx == null) {
-            return new double[] {Double.NaN, Double.NaN}; // the caller has no headings yet
+            return TimeSpan.NONE; // the caller has no headings yet
         }
         int n = hx.length;
         double[] t = new double[n];
@@ -355,18 +352,18 @@ public final class PreparedSession {
         }
         Holes holes = new Holes(lines, seq, rate);
         if (!Double.isNaN(loneStart)) {
-            double[] span = turnSpan(t, es, hx, hy, loneStart, +1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes);
             if (span != null) {
                 return span;
             }
         }
         if (!Double.isNaN(loneEnd)) {
-            double[] span = turnSpan(t, es, hx, hy, loneEnd, -1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneEnd, -1, holes);
             if (span != null) {
                 return span;
             }
         }
-        return new double[] {Double.NaN, Double.NaN};
+        return TimeSpan.NONE;
     }
 
     /** Least turn that counts as the calibration circle when the walk around it stops or pauses. */
@@ -393,7 +390,7 @@ public final class PreparedSession {
      * or no longer turning at the bout's end) the circle ends where the heading last completed a whole
      * turn: a circle walked twice is not cut at its first.
      */
-    private static double[] turnSpan(
+    private static TimeSpan turnSpan(
             double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes) {
         int n = t.length;
         double[] turnAt = new double[n];
@@ -434,27 +431,27 @@ public final class PreparedSession {
         if (!walkedOn && turning) {
             int next = dir > 0 ? prev + 1 : prev - 1; // the first extremum after the pause, if any
             long farSeq = next >= 0 && next < n ? es[next] : dir > 0 ? Long.MAX_VALUE : Long.MIN_VALUE;
-            double[] hole = holes.largest(es[prev], farSeq, dir);
-            double edge = hole == null ? Double.NaN : hole[1];
+            Hole hole = holes.largest(es[prev], farSeq, dir);
+            double edge = hole == null ? Double.NaN : hole.beyondS();
             int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
             if (hole != null
                     && next >= 0
                     && next < n
                     && ahead >= 0
                     && ahead < n
-                    && Math.abs(t[next] - hole[1]) < WALKING_AFTER_HOLE_S
+                    && Math.abs(t[next] - hole.beyondS()) < WALKING_AFTER_HOLE_S
                     && noPause(t, next, ahead)
                     && Math.abs(Angles.shortestArc(Math.atan2(hy[next], hx[next]), Math.atan2(hy[ahead], hx[ahead])))
                             < STRAIGHT_STEPS * STRAIGHT_TURN) {
                 // the hole runs into walking that goes straight, not round the circle: the next walk's start; the hole
                 // holds the circle's end, the stand and that start, so the lost mark lies inside it and its middle is
                 // the stand (the steps inferred there are placed at each bout's own side of it)
-                edge = (hole[0] + hole[1]) / 2;
+                edge = (hole.nearS() + hole.beyondS()) / 2;
             }
             // a bout that ends in a hole ends where the lost mark is, however little of its turn arrived
             if (!Double.isNaN(edge) || Math.abs(turn) >= MIN_CIRCLE_TURN) {
                 edge = Double.isNaN(edge) ? t[prev] : edge;
-                return dir > 0 ? new double[] {from, edge} : new double[] {edge, from};
+                return dir > 0 ? new TimeSpan(from, edge) : new TimeSpan(edge, from);
             }
         }
         // whole turns walked: a turn of n circles shows a little less than n * 360 deg between its extrema
@@ -466,7 +463,7 @@ public final class PreparedSession {
         double target = Math.min(whole * 2 * Math.PI, most) - Math.toRadians(WHOLE_TURN_SLACK_DEG);
         for (int j = 0; j < m; j++) {
             if (Math.abs(turnAt[j]) >= target) {
-                return dir > 0 ? new double[] {from, timeAt[j]} : new double[] {timeAt[j], from};
+                return dir > 0 ? new TimeSpan(from, timeAt[j]) : new TimeSpan(timeAt[j], from);
             }
         }
         return null;
@@ -490,21 +487,23 @@ public final class PreparedSession {
 
     static final double TURNING_MIN_DEG = 30.0;
 
+    /** A hole of lost lines: the time of its near side and of the received line beyond it, s. */
+    private record Hole(double nearS, double beyondS) {}
+
     /** Holes of lost lines in the received lineSeq, for the calibration walk's edges. */
     private record Holes(List<Line> lines, long[] seq, double rate) {
         /**
          * The largest hole (most lines lost) between the bout edge at lineSeq {@code edgeSeq} and
-         * {@code farSeq}, in direction dir: {time of its near side, time of the received line beyond it}. The
-         * lost mark is most likely there; smaller holes in the pause are the circle's or the stand's random
-         * losses. Null when no line was lost there.
+         * {@code farSeq}, in direction dir. The lost mark is most likely there; smaller holes in the pause are
+         * the circle's or the stand's random losses. Null when no line was lost there.
          */
-        double[] largest(long edgeSeq, long farSeq, int dir) {
+        Hole largest(long edgeSeq, long farSeq, int dir) {
             int i = java.util.Arrays.binarySearch(seq, edgeSeq);
             if (i < 0) {
                 return null;
             }
             long most = 0;
-            double[] at = null;
+            Hole at = null;
             for (int j = i; j + dir >= 0 && j + dir < seq.length; j += dir) {
                 if (dir > 0 ? seq[j] >= farSeq : seq[j] <= farSeq) {
                     break;
@@ -512,9 +511,7 @@ public final class PreparedSession {
                 long lost = Math.abs(seq[j + dir] - seq[j]) - 1;
                 if (lost > most) {
                     most = lost;
-                    at = new double[] {
-                        lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate
-                    };
+                    at = new Hole(lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate);
                 }
             }
             return at;

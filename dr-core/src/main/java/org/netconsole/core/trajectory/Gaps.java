@@ -64,13 +64,20 @@ final class Gaps {
     }
 
     /**
-     * For the holes strictly between received lines a and b: {start tick, end tick, lost lines,
-     * lost time, least walked share of a hole} counting only what may have been walked. A hole whose received neighbours both
+     * The holes strictly between two received lines, counting only what may have been walked: from
+     * {@code startTick} (the received line before the first hole) to {@code endTick} (the one after the
+     * last), {@code walkedLines} lost lines and {@code walkedTime} ticks of them walked, and the least
+     * walked share of any one hole ({@code leastShare}, 1 when every hole was walked all through).
+     */
+    record WalkingWindow(double startTick, double endTick, double walkedLines, double walkedTime, double leastShare) {}
+
+    /**
+     * For the holes strictly between received lines a and b: their {@link WalkingWindow}. A hole whose received neighbours both
      * show the subject standing (no step extremum near them) is taken as standing: the NavMote
      * makes noise extrema while the subject stands, and losing some of them loses no step. A hole
      * with walking on one side only (a start or a stop inside it) counts half.
      */
-    double[] walkingWindow(long a, long b, WalkingTest walking) {
+    WalkingWindow walkingWindow(long a, long b, WalkingTest walking) {
         int i = upper(a);
         int j = upper(b) - 1;
         double lines = 0;
@@ -82,8 +89,15 @@ final class Gaps {
             time += (tickAfter[h] - tickBefore[h]) * share;
             least = Math.min(least, share);
         }
-        return new double[] {tickBefore[i], tickAfter[j], lines, time, least};
+        return new WalkingWindow(tickBefore[i], tickAfter[j], lines, time, least);
     }
+
+    /**
+     * What {@link #edgeStretch} finds: the {@code steps} lost in the stretch, the tick where the subject
+     * stands ({@code edgeTick}), and whether the scan ran into a received step beyond instead
+     * ({@code reachedLimit}: no standing in between).
+     */
+    record EdgeStretch(int steps, double edgeTick, boolean reachedLimit) {}
 
     /**
      * Steps lost in the walking stretch beyond a bout's outermost received step: from the
@@ -94,12 +108,11 @@ final class Gaps {
      * bout's last step (dir +1), or before the first step's minimum less the first step itself
      * (dir -1: a pair too, or two when it was paired across a lost pair, two minima in a row
      * keeping the deeper one: no gap inference covers a step lost inside the first step). A lone maximum is the heel-strike peak that ends a
-     * walk (or a wiggle of the lead-out): no step. Returns {steps, tick of the standing line
-     * (or of the session's last/first line), 1 if the scan reached {@code limitSeq} (a
-     * received step beyond) instead, else 0}. Raw lines end the stretch: lost raw samples are
-     * not extrema.
+     * walk (or a wiggle of the lead-out): no step. The edge tick is the standing line's (or the
+     * session's last/first line's); the limit is reached at {@code limitSeq} (a received step
+     * beyond). Raw lines end the stretch: lost raw samples are not extrema.
      */
-    double[] edgeStretch(long fromSeq, int dir, long limitSeq, int stepMax, int stepMin, WalkingTest walking) {
+    EdgeStretch edgeStretch(long fromSeq, int dir, long limitSeq, int stepMax, int stepMin, WalkingTest walking) {
         long[] seq = session.seq();
         List<Line> lines = session.lines();
         int i = Arrays.binarySearch(seq, fromSeq);
@@ -188,7 +201,7 @@ final class Gaps {
             }
         }
         int steps = lost == 0 ? 0 : dir > 0 ? pairs : Math.max(0, pairs - 1);
-        return new double[] {steps, edgeTick, reachedLimit ? 1 : 0};
+        return new EdgeStretch(steps, edgeTick, reachedLimit);
     }
 
     /** Time over which {@link #lineRate} is measured, ticks: two seconds at 30 Hz, four steps. */

@@ -220,18 +220,20 @@ public final class StepTable {
                 long missing = gaps.missingBetween(a, b);
                 int k = 0;
                 if (missing > 0) {
-                    double[] w = gaps.walkingWindow(a, b, walking);
+                    Gaps.WalkingWindow w = gaps.walkingWindow(a, b, walking);
                     // each lost step has two extrema, each either lost or received as an orphan
-                    double extrema = w[2] + walking.orphansBetween(lo, hi);
+                    double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
                     // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
                     // from the first's start to the last's end, the walking lines surviving between them included (the
                     // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
                     // steps the cadence counts. Only where the link lost at least as many lines as got through: a
                     // stand after a walk writes noise lines between single lost ones, and those are not walking
                     long received = b - a - 1 - missing;
-                    long byTime = w[4] < 1 || missing < received
-                            ? Math.round(w[3] / p)
-                            : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w[1] - w[0]) / p);
+                    long byTime = w.leastShare() < 1 || missing < received
+                            ? Math.round(w.walkedTime() / p)
+                            : missing >= LONG_HOLE_LINES
+                                    ? Long.MAX_VALUE
+                                    : Math.round((w.endTick() - w.startTick()) / p);
                     k = (int) Math.max(
                             0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)), byTime));
                     ticks = gaps.place(a, b, walking, k, lo, hi);
@@ -348,17 +350,17 @@ public final class StepTable {
         // line pair (its maximum, a lost minimum, a maximum dropped by alternation, its minimum), the
         // step lost inside it is already inferred in the gap before it, bounded by cadence
         long fromSeq = mn.seq();
-        double[] e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick(), walking);
-        if (e[2] > 0) {
+        Gaps.EdgeStretch e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick(), walking);
+        if (e.reachedLimit()) {
             return null; // no standing line between two steps: not the edge of a bout
         }
-        int k = (int) e[0];
+        int k = e.steps();
         if (k == 0) {
             return new double[0];
         }
         return dir > 0
-                ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e[1])
-                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e[1], mn.tick());
+                ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e.edgeTick())
+                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e.edgeTick(), mn.tick());
     }
 
     private static double[] concat(double[] x, double[] y) {

@@ -81,7 +81,7 @@ class CircleAttitudeTest {
         boolean[] lost = new boolean[n];
         TiltCompensation.compensate(ext, 30, RATE, lost, hx, hy, hz);
         double[] before = ring(hx, hy);
-        double[] span = {ext.get(0).tick() / RATE, ext.get(n - 1).tick() / RATE};
+        TimeSpan span = new TimeSpan(ext.get(0).tick() / RATE, ext.get(n - 1).tick() / RATE);
         CircleAttitude.selfConsistentTurns(ext, 30, RATE, Weinberg.DEFAULT_K, lost, span, hx, hy, hz);
         return new double[][] {before, ring(hx, hy)};
     }

@@ -648,10 +648,10 @@ class DeadReckoningTest {
         PreparedSession both = prepare(msgs);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
         PreparedSession lone = prepare(msgs);
-        double[] a = both.calibrationSpanS().orElseThrow();
-        double[] b = lone.calibrationSpanS().orElseThrow();
-        assertThat(b[0]).isEqualTo(a[0]);
-        assertThat(b[1]).isBetween(a[0] + 23, a[1]); // one full turn at 15 deg/s takes 24 s
+        TimeSpan a = both.calibrationSpanS().orElseThrow();
+        TimeSpan b = lone.calibrationSpanS().orElseThrow();
+        assertThat(b.fromS()).isEqualTo(a.fromS());
+        assertThat(b.toS()).isBetween(a.fromS() + 23, a.toS()); // one full turn at 15 deg/s takes 24 s
         assertThat(lone.calibrateFromWalk(org.netconsole.core.heading.CompassCalibrator.Method.PERCENTILE)
                         .xoff())
                 .isCloseTo(
@@ -671,9 +671,9 @@ class DeadReckoningTest {
                 new Segment(2, 0, false));
         List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
-        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
-        assertThat(b[0]).isEqualTo(2.0);
-        assertThat(b[1]).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
+        TimeSpan b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b.fromS()).isEqualTo(2.0);
+        assertThat(b.toS()).isBetween(37.0, 39.0); // the bout's last extremum, not 20 s (the first whole turn)
     }
 
     /**
@@ -690,9 +690,9 @@ class DeadReckoningTest {
                 new Segment(2, 0, false));
         List<Message> msgs = markedCircleWalk(segs, 60, 38 * 30, 9);
         dropMarks(msgs, Line.Event.CALIBRATION_END);
-        double[] b = prepare(msgs).calibrationSpanS().orElseThrow();
-        assertThat(b[0]).isEqualTo(2.0);
-        assertThat(b[1]).isBetween(36.5, 39.5);
+        TimeSpan b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b.fromS()).isEqualTo(2.0);
+        assertThat(b.toS()).isBetween(36.5, 39.5);
     }
 
     /**
@@ -704,11 +704,11 @@ class DeadReckoningTest {
     void aStartMarkLostInAHoleKeepsTheWholeTwoTurnCircle() {
         // the hole: 40 consecutive lines from just before the start mark
         MarkHole h = MarkHole.of(circleStandWalk(30, 3), Line.Event.CALIBRATION_START, -5);
-        assertThat(h.holed()[1]).isEqualTo(h.span()[1]);
-        assertThat(h.holed()[0])
+        assertThat(h.holed().toS()).isEqualTo(h.span().toS());
+        assertThat(h.holed().fromS())
                 .as("span start")
-                .isLessThanOrEqualTo(h.span()[0] + 0.1)
-                .isGreaterThan(h.span()[0] - 2);
+                .isLessThanOrEqualTo(h.span().fromS() + 0.1)
+                .isGreaterThan(h.span().fromS() - 2);
         assertThat(h.kRatio(50)).isCloseTo(1, within(0.01));
     }
 
@@ -728,7 +728,7 @@ class DeadReckoningTest {
     }
 
     /** A session with both marks, and the same with a 40-line hole over the mark {@code code}; their spans. */
-    private record MarkHole(PreparedSession both, PreparedSession lone, double[] span, double[] holed) {
+    private record MarkHole(PreparedSession both, PreparedSession lone, TimeSpan span, TimeSpan holed) {
         static MarkHole of(List<Message> msgs, int code, int from) {
             int at = -1;
             for (int i = 0; i < msgs.size(); i++) {
@@ -762,10 +762,10 @@ class DeadReckoningTest {
     void anEndMarkLostInAHoleThatRunsIntoTheWalkEndsTheCircleInsideIt() {
         // a short stand (1.5 s), so that the hole runs into the walk
         MarkHole h = MarkHole.of(circleStandWalk(15, 1.5), Line.Event.CALIBRATION_END, -8);
-        assertThat(h.holed()[0]).isEqualTo(h.span()[0]);
-        assertThat(h.holed()[1])
-                .as("span end, the mark at %.2f s", h.span()[1])
-                .isBetween(h.span()[1] - 1.5, h.span()[1] + 3.0);
+        assertThat(h.holed().fromS()).isEqualTo(h.span().fromS());
+        assertThat(h.holed().toS())
+                .as("span end, the mark at %.2f s", h.span().toS())
+                .isBetween(h.span().toS() - 1.5, h.span().toS() + 3.0);
         assertThat(h.kRatio(21)).isCloseTo(1, within(0.02));
     }
 

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.function.DoubleFunction;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
@@ -52,7 +53,7 @@ public record CircleMetrics(
      */
     public static CircleMetrics of(
             PreparedSession s, DoubleFunction<double[]> truePosition, double declinationDeg, double rotationDeg) {
-        double[] span = s.calibrationSpanS().orElseThrow();
+        TimeSpan span = s.calibrationSpanS().orElseThrow();
         DetectedSteps st = s.steps();
         List<Extremum> ext = new ArrayList<>();
         for (int i = 0; i < st.count(); i++) {
@@ -73,18 +74,18 @@ public record CircleMetrics(
         double[][] ca = inSpan(ext, s.sampleRateHz(), span, after[0], after[1]);
         CompassCalibration ringBefore = CompassCalibrator.ring(cb[0], cb[1], 0, cb[0].length);
         CompassCalibration ringAfter = CompassCalibrator.ring(ca[0], ca[1], 0, ca[0].length);
-        CompassCalibration lap =
-                s.refineOverWalk(CompassCalibration.NONE, span[0], span[1]).calibration();
-        CompassCalibration circle = s.refitCircle(span[0], span[1]);
+        CompassCalibration lap = s.refineOverWalk(CompassCalibration.NONE, span.fromS(), span.toS())
+                .calibration();
+        CompassCalibration circle = s.refitCircle(span.fromS(), span.toS());
         CompassCalibration percentile = s.calibrateFromWalk(CompassCalibrator.Method.PERCENTILE);
         double[] lc = centre(lap);
         double radius = 0;
         for (int i = 0; i < ca[0].length; i++) {
             radius += Math.hypot(ca[0][i] - lc[0], ca[1][i] - lc[1]) / ca[0].length;
         }
-        double[] h1 = heading(s, percentile, truePosition, declinationDeg, rotationDeg, span[1]);
-        double[] h2 = heading(s, circle, truePosition, declinationDeg, rotationDeg, span[1]);
-        double[] h3 = heading(s, lap, truePosition, declinationDeg, rotationDeg, span[1]);
+        double[] h1 = heading(s, percentile, truePosition, declinationDeg, rotationDeg, span.toS());
+        double[] h2 = heading(s, circle, truePosition, declinationDeg, rotationDeg, span.toS());
+        double[] h3 = heading(s, lap, truePosition, declinationDeg, rotationDeg, span.toS());
         return new CircleMetrics(
                 ratio(ringBefore),
                 ratio(ringAfter),
@@ -98,13 +99,13 @@ public record CircleMetrics(
                 h2[1]);
     }
 
-    private static double[][] inSpan(List<Extremum> ext, double rate, double[] span, double[] hx, double[] hy) {
+    private static double[][] inSpan(List<Extremum> ext, double rate, TimeSpan span, double[] hx, double[] hy) {
         double[] x = new double[hx.length];
         double[] y = new double[hy.length];
         int c = 0;
         for (int k = 0; k < ext.size(); k++) {
             double t = ext.get(k).tick() / rate;
-            if (t >= span[0] && t <= span[1]) {
+            if (span.contains(t)) {
                 x[c] = hx[k];
                 y[c++] = hy[k];
             }

@@ -10,6 +10,7 @@ import java.util.concurrent.Callable;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
@@ -100,31 +101,31 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
             });
         }
         CompassCalibration c;
-        double[] span;
+        TimeSpan span;
         try {
             if (from != null) {
-                span = new double[] {from, to};
+                span = new TimeSpan(from, to);
             } else {
                 span = s.calibrationSpanS()
                         .orElseThrow(
                                 () -> new Cli.UserException("session " + s.key().label()
                                         + " has no calibration walk ('E' lines code 1 and 2): give --from and --to"));
             }
-            c = s.calibrate(span[0], span[1], m);
+            c = s.calibrate(span.fromS(), span.toS(), m);
         } catch (CalibrationException e) {
             throw new Cli.UserException("session " + s.key().label() + ": " + e.getMessage());
         }
         String refinement = null;
         if (refine) {
-            CalibrationRefiner.Result r = s.refineOverWalk(c, span[0], span[1]);
+            CalibrationRefiner.Result r = s.refineOverWalk(c, span.fromS(), span.toS());
             c = r.calibration();
             refinement = r.refined() ? r.reason() : "not refined: " + r.reason();
             spec.commandLine().getErr().println("session " + s.key().label() + ": " + refinement);
         }
         ObjectNode n = CalibrationFiles.toJson(c);
         n.put("session", s.key().label());
-        n.put("from_s", span[0]);
-        n.put("to_s", span[1]);
+        n.put("from_s", span.fromS());
+        n.put("to_s", span.toS());
         if (refinement != null) {
             n.put("refinement", refinement);
         }

@@ -12,6 +12,7 @@ import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.RotationEstimate;
 import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Weinberg;
 import org.netconsole.link.cli.Cli;
@@ -175,11 +176,11 @@ public final class CalibrateKCommand implements Callable<Integer> {
             throw new Cli.UserException("session " + s.key().label() + ": no steps detected, cannot calibrate K");
         }
         double k = DeadReckoning.calibrateK(s, distance);
-        double[] span = s.calibrationSpanS().orElse(new double[] {Double.NaN, Double.NaN});
+        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
         int walkSteps = 0;
         for (int i = 0; i < s.table().size(); i++) {
             double t = s.table().timeS(i);
-            walkSteps += t >= span[0] && t <= span[1] ? 0 : 1;
+            walkSteps += span.contains(t) ? 0 : 1;
         }
         RotationEstimate rotation = null;
         if (direction != null) {

@@ -556,7 +556,8 @@ public final class ProcessCommand implements Callable<Integer> {
         ObjectNode cal = n.putObject("calibration");
         cal.setAll(CalibrationFiles.toJson(r.calibration()));
         cal.put("note", r.calibrationNote());
-        s.calibrationSpanS().ifPresent(sp -> cal.putArray("walk_s").add(sp[0]).add(sp[1]));
+        s.calibrationSpanS()
+                .ifPresent(sp -> cal.putArray("walk_s").add(sp.fromS()).add(sp.toS()));
         return n;
     }
 }

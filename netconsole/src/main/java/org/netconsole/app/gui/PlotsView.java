@@ -15,6 +15,7 @@ import org.jfree.chart.JFreeChart;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.ui.RectangleEdge;
 import org.netconsole.app.session.SessionAnalysis;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
@@ -197,7 +198,7 @@ public final class PlotsView extends JPanel {
             return;
         }
         firstWindow = PaperCharts.firstWindow(
-                extremaTimes, analysis.prepared().calibrationSpanS().map(s -> s[1]));
+                extremaTimes, analysis.prepared().calibrationSpanS().map(TimeSpan::toS));
         charts.timePlots().getDomainAxis().setRange(firstWindow);
     }
 

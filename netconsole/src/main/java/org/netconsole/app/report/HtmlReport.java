@@ -345,7 +345,8 @@ public final class HtmlReport {
                 .raw(row("Field samples", Html.n(f.circle().samples(), "sample", "samples")));
         m.session()
                 .calibrationSpanS()
-                .ifPresent(s -> h.raw(row("Calibration walk", Html.q(s[0], 1, "s") + " to " + Html.q(s[1], 1, "s"))));
+                .ifPresent(s ->
+                        h.raw(row("Calibration walk", Html.q(s.fromS(), 1, "s") + " to " + Html.q(s.toS(), 1, "s"))));
         h.raw("</tbody></table>\n<p class=\"note\">").text(m.calibrationNote()).raw("</p></div></div>\n</section>\n");
     }
 

@@ -16,6 +16,7 @@ import org.jfree.data.Range;
 import org.netconsole.app.gui.MapBackdrop;
 import org.netconsole.app.gui.PaperCharts;
 import org.netconsole.app.gui.TrajectoryPainter;
+import org.netconsole.core.dr.TimeSpan;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
@@ -76,7 +77,7 @@ public final class ReportFigures {
         double[] window = null;
         if (all.length > 0) {
             Range r =
-                    PaperCharts.firstWindow(all, m.session().calibrationSpanS().map(s -> s[1]));
+                    PaperCharts.firstWindow(all, m.session().calibrationSpanS().map(TimeSpan::toS));
             var near = candidates.stream()
                     .filter(e -> e.tick() / rate >= r.getLowerBound() - 2 && e.tick() / rate <= r.getUpperBound() + 2)
                     .toList();

@@ -32,7 +32,7 @@ class PlotsViewTest {
         SwingUtilities.invokeAndWait(() -> {
             v.setAnalysis(a);
             v.setTrajectory(a.compute(a.defaults()), a.prepared().table().stops(), a.calibration(a.defaults()));
-            double calEnd = a.prepared().calibrationSpanS().orElseThrow()[1];
+            double calEnd = a.prepared().calibrationSpanS().orElseThrow().toS();
             Range w = v.visibleTime();
             assertThat(w.getLowerBound()).isEqualTo(calEnd);
             assertThat(w.getLength()).isCloseTo(PlotsView.FIRST_WINDOW_S, org.assertj.core.data.Offset.offset(1e-9));
