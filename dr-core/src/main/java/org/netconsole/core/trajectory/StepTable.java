@@ -6,8 +6,6 @@ import java.util.List;
 import org.netconsole.core.disturbance.DisturbanceCheck;
 import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.disturbance.FieldTrack;
-import org.netconsole.core.heading.Angles;
-import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
@@ -15,10 +13,10 @@ import org.netconsole.core.step.Extremum;
 import org.netconsole.core.step.Weinberg;
 
 /**
- * The cached result of the expensive stages, laid out so that steps 3-6 (length, heading,
- * gap compensation, positions) are a few passes over primitive arrays: {@link #compute} allocates
- * nothing per step, and {@link #computeInto} nothing at all. Immutable once built; safe to share
- * between threads.
+ * The cached result of the expensive stages and of gap compensation ({@link #build}), laid out so
+ * that steps 3-6 (length, heading, positions: {@link TrajectoryIntegration}) are a few passes over
+ * primitive arrays: {@link #compute} allocates nothing per step, and {@link #computeInto} nothing at
+ * all. Immutable once built; safe to share between threads.
  *
  * <p>Slots are the received steps plus the steps inferred over gaps of lost lines (ALGORITHM.md
  * section 5). Between two received steps a and b (times of their minima, Δ apart) with lines
@@ -163,7 +161,7 @@ public final class StepTable {
      * {@link #build(DetectedSteps, double[], double[], SessionLines, DetectorSettings, double, double, double)} with
      * the calibration walk from {@code circleFromS} to {@code circleToS} (NaN: none): steps lost inside it with
      * received steps on one side only (the circle's start or end in a hole) walked the circle, so they keep turning
-     * at the circle's own rate; so do those with both sides ({@link #continuedArc}) when no stand lies in the hole.
+     * at the circle's own rate; so do those with both sides ({@link LostStepTurns#continuedArc}) when no stand lies in the hole.
      */
     public static StepTable build(
             DetectedSteps steps,
@@ -377,159 +375,10 @@ public final class StepTable {
     /**
      * Steps 3-6 into a caller-owned buffer (grown if needed, never shrunk); no allocation once the
      * buffer is big enough. The time and interpolated arrays of the result are this table's own.
-     *
-     * <p>A step's heading is the circular mean of its two extremum headings, widened to one whole
-     * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
-     * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
-     * (towards the leading leg at each heel strike), so single steps point alternately left and right
-     * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
-     * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
-     * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
-     * has none): h0 less that, unless it exceeds {@link LostStepTurns#MAX_SWING} (a corner); with one, the mean of the two steps
-     * (half a step's turn behind or ahead).
-     *
-     * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
-     * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
+     * {@link TrajectoryIntegration} says how the headings are taken.
      */
     public Trajectory computeInto(TrajectoryParams p, TrajectoryBuffer buf) {
-        buf.ensure(n);
-        final double[] east = buf.east;
-        final double[] north = buf.north;
-        final double[] headingDeg = buf.headingDeg;
-        final double[] lengthM = buf.lengthM;
-        final double[] cos = buf.cos;
-        final double[] sin = buf.sin;
-        CompassCalibration c = p.calibration();
-        final double xsf = c.xsf();
-        final double ysf = c.ysf();
-        final double xoff = c.xoff();
-        final double yoff = c.yoff();
-        final double xy = c.xy();
-        double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
-        final double ct = Math.cos(turn);
-        final double st = Math.sin(turn);
-        final double k = p.k();
-        final double[] ux = buf.ux;
-        final double[] uy = buf.uy;
-        final double[] vx = buf.vx;
-        final double[] vy = buf.vy;
-        for (int i = 0; i < n; i++) {
-            lengthM[i] = k * factor[i];
-            if (!interpolated[i]) {
-                int a = 2 * receivedStep[i]; // the step's maximum, a + 1 its minimum
-                double ax = xsf * hx[a] + xy * hy[a] + xoff;
-                double ay = xy * hx[a] + ysf * hy[a] + yoff;
-                double bx = xsf * hx[a + 1] + xy * hy[a + 1] + xoff;
-                double by = xy * hx[a + 1] + ysf * hy[a + 1] + yoff;
-                double ha = Math.sqrt(ax * ax + ay * ay);
-                double hb = Math.sqrt(bx * bx + by * by);
-                buf.hMax[i] = ha;
-                buf.hMin[i] = hb;
-                double na = 1 / ha;
-                double nb = 1 / hb;
-                ux[i] = ax * na; // unit vector of the maximum's azimuth
-                uy[i] = ay * na;
-                vx[i] = bx * nb; // and of the minimum's
-                vy[i] = by * nb;
-            }
-        }
-        for (int i = 0; i < n; i++) {
-            if (!interpolated[i]) {
-                double mx = ux[i] + vx[i];
-                double my = uy[i] + vy[i];
-                if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
-                    mx += vx[i - 1] + ux[i + 1];
-                    my += vy[i - 1] + uy[i + 1];
-                } else if (side[i] == 1
-                        || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
-                    int j = i + side[i];
-                    mx += ux[j] + vx[j];
-                    my += uy[j] + vy[j];
-                } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
-                    int d = side[i] / 2;
-                    double h0 = Angles.fastAtan2(my, mx);
-                    double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
-                    double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
-                    double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
-                    if (Math.abs(swing)
-                            <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
-                        mx = Math.cos(h0 - swing);
-                        my = Math.sin(h0 - swing);
-                    }
-                }
-                double nm = Math.sqrt(mx * mx + my * my);
-                if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
-                    mx = ux[i];
-                    my = uy[i];
-                    nm = 1;
-                }
-                mx /= nm;
-                my /= nm;
-                // azimuth = atan2(Hy', Hx') + turn: (cos, sin) of the sum
-                cos[i] = mx * ct - my * st;
-                sin[i] = my * ct + mx * st;
-            }
-        }
-        if (fieldSlots == null) {
-            DisturbanceCheck.clear(n, buf.field);
-        } else { // flags disturbed steps, bridges short straight ones (their cos, sin)
-            DisturbanceCheck.apply(fieldSlots, lengthM, buf.hMax, buf.hMin, cos, sin, p.bridge(), buf.field, c);
-        }
-        double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
-        double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
-        double x = e;
-        double y = no;
-        double dist = 0;
-        double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
-        for (int i = 0; i < n; i++) {
-            double h;
-            if (interpolated[i]) {
-                // a run before the first received step or after the last has one side to go by
-                int from = prev[i] >= 0 ? prev[i] : next[i];
-                int to = next[i] >= 0 ? next[i] : prev[i];
-                double h0 = Angles.fastAtan2(sin[from], cos[from]);
-                if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
-                    // side's heading
-                    h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
-                } else {
-                    h = h0
-                            + frac[i]
-                                    * LostStepTurns.continuedArc(
-                                            cos,
-                                            sin,
-                                            timeS,
-                                            interpolated,
-                                            from,
-                                            to,
-                                            onCircle[i] ? circleRate : Double.NaN);
-                }
-                cos[i] = Math.cos(h);
-                sin[i] = Math.sin(h);
-            } else {
-                h = Angles.fastAtan2(sin[i], cos[i]);
-            }
-            double len = lengthM[i];
-            x += len * sin[i];
-            y += len * cos[i];
-            east[i] = x;
-            north[i] = y;
-            dist += len;
-            double deg = h * (180 / Math.PI);
-            headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
-        }
-        return new Trajectory(
-                n,
-                timeS,
-                east,
-                north,
-                headingDeg,
-                lengthM,
-                interpolated,
-                e,
-                no,
-                dist,
-                buf.field.disturbed(),
-                buf.field.bridged());
+        return TrajectoryIntegration.run(this, p, buf);
     }
 
     /** The disturbed stretches for these knobs ({@link DisturbanceCheck}); none without field data. */

@@ -1,0 +1,185 @@
+package org.netconsole.core.trajectory;
+
+import org.netconsole.core.disturbance.DisturbanceCheck;
+import org.netconsole.core.heading.Angles;
+import org.netconsole.core.heading.CompassCalibration;
+
+/**
+ * Steps 3-6 of the paper's flow over a {@link StepTable}'s slots, received and inferred: step length
+ * (Weinberg), heading (calibrated compass, declination and rotation, the disturbance check), positions.
+ * Reads the table's arrays in place and writes only into the caller's buffer.
+ *
+ * <p>A step's heading is the circular mean of its two extremum headings, widened to one whole
+ * stride (the previous step's minimum and the next step's maximum too) where the neighbours are
+ * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
+ * (towards the leading leg at each heel strike), so single steps point alternately left and right
+ * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
+ * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
+ * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
+ * has none): h0 less that, unless it exceeds {@link LostStepTurns#MAX_SWING} (a corner); with one, the mean of the two steps
+ * (half a step's turn behind or ahead).
+ *
+ * <p>Headings are kept as unit vectors: a circular mean is the direction of the sum of unit vectors, and declination plus rotation is one precomputed
+ * rotation, so the only trigonometry per step is the atan2 for the reported degrees.
+ */
+final class TrajectoryIntegration {
+    private TrajectoryIntegration() {}
+
+    /** {@link StepTable#computeInto}. */
+    static Trajectory run(StepTable table, TrajectoryParams p, TrajectoryBuffer buf) {
+        final int n = table.n;
+        final double[] factor = table.factor;
+        final boolean[] interpolated = table.interpolated;
+        final int[] receivedStep = table.receivedStep;
+        final double[] hx = table.hx;
+        final double[] hy = table.hy;
+        final boolean[] stride = table.stride;
+        final byte[] side = table.side;
+        final double[] timeS = table.timeS;
+        final boolean[] onCircle = table.onCircle;
+        final int[] prev = table.prev;
+        final int[] next = table.next;
+        final double[] frac = table.frac;
+        final DisturbanceCheck.Slots fieldSlots = table.fieldSlots;
+        final double headerEast = table.headerEast;
+        final double headerNorth = table.headerNorth;
+        buf.ensure(n);
+        final double[] east = buf.east;
+        final double[] north = buf.north;
+        final double[] headingDeg = buf.headingDeg;
+        final double[] lengthM = buf.lengthM;
+        final double[] cos = buf.cos;
+        final double[] sin = buf.sin;
+        CompassCalibration c = p.calibration();
+        final double xsf = c.xsf();
+        final double ysf = c.ysf();
+        final double xoff = c.xoff();
+        final double yoff = c.yoff();
+        final double xy = c.xy();
+        double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
+        final double ct = Math.cos(turn);
+        final double st = Math.sin(turn);
+        final double k = p.k();
+        final double[] ux = buf.ux;
+        final double[] uy = buf.uy;
+        final double[] vx = buf.vx;
+        final double[] vy = buf.vy;
+        for (int i = 0; i < n; i++) {
+            lengthM[i] = k * factor[i];
+            if (!interpolated[i]) {
+                int a = 2 * receivedStep[i]; // the step's maximum, a + 1 its minimum
+                double ax = xsf * hx[a] + xy * hy[a] + xoff;
+                double ay = xy * hx[a] + ysf * hy[a] + yoff;
+                double bx = xsf * hx[a + 1] + xy * hy[a + 1] + xoff;
+                double by = xy * hx[a + 1] + ysf * hy[a + 1] + yoff;
+                double ha = Math.sqrt(ax * ax + ay * ay);
+                double hb = Math.sqrt(bx * bx + by * by);
+                buf.hMax[i] = ha;
+                buf.hMin[i] = hb;
+                double na = 1 / ha;
+                double nb = 1 / hb;
+                ux[i] = ax * na; // unit vector of the maximum's azimuth
+                uy[i] = ay * na;
+                vx[i] = bx * nb; // and of the minimum's
+                vy[i] = by * nb;
+            }
+        }
+        for (int i = 0; i < n; i++) {
+            if (!interpolated[i]) {
+                double mx = ux[i] + vx[i];
+                double my = uy[i] + vy[i];
+                if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
+                    mx += vx[i - 1] + ux[i + 1];
+                    my += vy[i - 1] + uy[i + 1];
+                } else if (side[i] == 1
+                        || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
+                    int j = i + side[i];
+                    mx += ux[j] + vx[j];
+                    my += uy[j] + vy[j];
+                } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
+                    int d = side[i] / 2;
+                    double h0 = Angles.fastAtan2(my, mx);
+                    double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
+                    double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
+                    double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
+                    if (Math.abs(swing)
+                            <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
+                        mx = Math.cos(h0 - swing);
+                        my = Math.sin(h0 - swing);
+                    }
+                }
+                double nm = Math.sqrt(mx * mx + my * my);
+                if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
+                    mx = ux[i];
+                    my = uy[i];
+                    nm = 1;
+                }
+                mx /= nm;
+                my /= nm;
+                // azimuth = atan2(Hy', Hx') + turn: (cos, sin) of the sum
+                cos[i] = mx * ct - my * st;
+                sin[i] = my * ct + mx * st;
+            }
+        }
+        if (fieldSlots == null) {
+            DisturbanceCheck.clear(n, buf.field);
+        } else { // flags disturbed steps, bridges short straight ones (their cos, sin)
+            DisturbanceCheck.apply(fieldSlots, lengthM, buf.hMax, buf.hMin, cos, sin, p.bridge(), buf.field, c);
+        }
+        double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
+        double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
+        double x = e;
+        double y = no;
+        double dist = 0;
+        double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
+        for (int i = 0; i < n; i++) {
+            double h;
+            if (interpolated[i]) {
+                // a run before the first received step or after the last has one side to go by
+                int from = prev[i] >= 0 ? prev[i] : next[i];
+                int to = next[i] >= 0 ? next[i] : prev[i];
+                double h0 = Angles.fastAtan2(sin[from], cos[from]);
+                if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
+                    // side's heading
+                    h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
+                } else {
+                    h = h0
+                            + frac[i]
+                                    * LostStepTurns.continuedArc(
+                                            cos,
+                                            sin,
+                                            timeS,
+                                            interpolated,
+                                            from,
+                                            to,
+                                            onCircle[i] ? circleRate : Double.NaN);
+                }
+                cos[i] = Math.cos(h);
+                sin[i] = Math.sin(h);
+            } else {
+                h = Angles.fastAtan2(sin[i], cos[i]);
+            }
+            double len = lengthM[i];
+            x += len * sin[i];
+            y += len * cos[i];
+            east[i] = x;
+            north[i] = y;
+            dist += len;
+            double deg = h * (180 / Math.PI);
+            headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
+        }
+        return new Trajectory(
+                n,
+                timeS,
+                east,
+                north,
+                headingDeg,
+                lengthM,
+                interpolated,
+                e,
+                no,
+                dist,
+                buf.field.disturbed(),
+                buf.field.bridged());
+    }
+}
