@@ -237,7 +237,24 @@ class IndependentWireTest {
                         d.resolve("b").toString())
                 .ok();
         String name = String.format("%04x-%d.csv", Trials.NAVMOTE, 3);
-        assertThat(Files.readString(d.resolve("b").resolve(name)))
-                .isEqualTo(Files.readString(d.resolve("a").resolve(name)));
+        // the same walk; only the wall-clock column differs: the dump carries the time each packet arrived, the
+        // bare capture has none and is timed from its file
+        assertThat(withoutTimeUtc(d.resolve("b").resolve(name)))
+                .isEqualTo(withoutTimeUtc(d.resolve("a").resolve(name)))
+                .hasSizeGreaterThan(50);
+    }
+
+    /** The CSV's rows without the time_utc column. */
+    private static java.util.List<String> withoutTimeUtc(Path csv) throws java.io.IOException {
+        java.util.List<String> lines = Files.readAllLines(csv);
+        int col = java.util.List.of(lines.get(0).split(",", -1)).indexOf("time_utc");
+        assertThat(col).isPositive();
+        return lines.stream()
+                .map(l -> {
+                    java.util.List<String> f = new java.util.ArrayList<>(java.util.List.of(l.split(",", -1)));
+                    f.remove(col);
+                    return String.join(",", f);
+                })
+                .toList();
     }
 }

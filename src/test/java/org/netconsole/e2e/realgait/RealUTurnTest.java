@@ -42,9 +42,13 @@ class RealUTurnTest {
         try (Stream<Path> files = Files.list(dir.resolve("count"))) {
             List<String> lines = Files.readAllLines(
                     files.filter(p -> p.toString().endsWith(".csv")).findFirst().orElseThrow());
-            for (String r : lines.subList(1, lines.size())) {
+            List<String> header = List.of(lines.get(0).split(","));
+            int t = header.indexOf("t_s");
+            int h = header.indexOf("heading_deg");
+            int len = header.indexOf("length_m");
+            for (String r : lines.subList(2, lines.size())) { // row 1 is the start, not a step
                 String[] f = r.split(",");
-                rows.add(new double[] {Double.parseDouble(f[1]), Double.parseDouble(f[4]), Double.parseDouble(f[5])});
+                rows.add(new double[] {Double.parseDouble(f[t]), Double.parseDouble(f[h]), Double.parseDouble(f[len])});
             }
         }
         List<Double> pivot = new ArrayList<>();
