@@ -217,11 +217,9 @@ class IndependentMatchingTest {
         assertThat(a.startErrM()).as("start error m, start mark").isLessThanOrEqualTo(0.5);
         assertThat(Math.abs(a.kErrPct())).as("K error %%, start mark").isLessThanOrEqualTo(1.0);
         assertThat(Math.abs(a.rotErrDeg())).as("rotation error deg, start mark").isLessThanOrEqualTo(0.5);
-        // vs the mounting: +0.65 deg, the reconstruction's own bearing error at the half-way point (as on 4 of the
-        // 10 seeds of docs/INDEPENDENT.md, 0.56-0.72). It read +0.28 while a corrupted az (a -30 g minimum, lineSeq
-        // 195) made one step 1.95 m long: the fit took that 1.2 m in K (-0.90 %) and in the rotation. Since it is a
-        // lost line (docs/DEAD_RECKONING.md section 1b) K is -0.10 % and the residual RMS 1.27 m (1.61)
-        // (third session: +0.63)
+        // vs the mounting: +0.63 deg, the reconstruction's own bearing error at the half-way point (as on 4 of the
+        // 10 seeds of docs/INDEPENDENT.md, 0.56-0.72). A corrupted az (a -30 g minimum, lineSeq 195) is a lost line
+        // (docs/DEAD_RECKONING.md section 1b): were it a step, its 1.95 m would go into K and the rotation
         assertThat(Math.abs(a.rotErrMountDeg()))
                 .as("rotation vs the mounting deg, start mark (measured 0.63)")
                 .isLessThanOrEqualTo(0.75);

@@ -137,7 +137,7 @@ class RealLowerBackTest {
     /**
      * Measured 2026-12-20 (docs/ACCURACY.md): 10/10, 9/9, 10/10, 10/9 (3 of 4: MS001-Test5-Trial2 keeps a last pair in
      * the walk's beat with lateral sway after the reference's last heel strike, which we take for a closing step), no
-     * step before the walk (branch dr-gait: 2 of 4 and 2 steps; main: none and 3).
+     * step before the walk.
      */
     static final int WITHIN_STRAIGHT = 3;
 
@@ -157,7 +157,7 @@ class RealLowerBackTest {
     }
 
     /**
-     * 2 of 6 (7/7 4/6 18/18 14/17 8/9 7/8; branch dr-gait 3 of 6): the bouts at 93.8 s and 119.9 s lost a pair that had
+     * 2 of 6 (7/7 4/6 18/18 14/17 8/9 7/8): the bouts at 93.8 s and 119.9 s lost a pair that had
      * stood in for a heel strike the lower back does not show (a weight shift 1.1 s, 1.7 periods, before the walk's
      * next step; a lone pair after sitting down), 28.7 s a faint first heel strike.
      */
