@@ -28,10 +28,18 @@ public final class GuiCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws InterruptedException {
-        Settings settings = Settings.user();
-        Path base = recordDir != null ? recordDir : settings.recordingBase();
-        String spec = source.spec() == null ? null : source.spec().text();
-        NetConsoleGui.launchAndWait(new MainWindow.Options(base, settings, spec, !noDemo && spec == null));
+        NetConsoleGui.launchAndWait(options(Settings.user()));
         return 0;
+    }
+
+    /**
+     * The window's options from the command line; also when picocli never parsed one ({@code netconsole} with no
+     * arguments runs this command directly, its mixin then unset).
+     */
+    MainWindow.Options options(Settings settings) {
+        Path base = recordDir != null ? recordDir : settings.recordingBase();
+        String spec =
+                source == null || source.spec() == null ? null : source.spec().text();
+        return new MainWindow.Options(base, settings, spec, !noDemo && spec == null);
     }
 }
