@@ -27,8 +27,7 @@ final class NeighbourMedians {
         if (c == 0) {
             return fallback;
         }
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+        return sortedMedian(buf, c);
     }
 
     /** Median of f over up to NEIGHBOURS steps ending at {@code before} and starting at {@code after}. */
@@ -41,8 +40,7 @@ final class NeighbourMedians {
         for (int j = after; j < f.length && j < after + NEIGHBOURS; j++) {
             buf[c++] = f[j];
         }
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+        return sortedMedian(buf, c);
     }
 
     static double medianOf(double[] v, boolean[] use, int from, int to) {
@@ -56,6 +54,11 @@ final class NeighbourMedians {
         if (c == 0) {
             return Double.NaN;
         }
+        return sortedMedian(buf, c);
+    }
+
+    /** Median of the first c values of buf (reorders them). */
+    private static double sortedMedian(double[] buf, int c) {
         Arrays.sort(buf, 0, c);
         return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
     }
