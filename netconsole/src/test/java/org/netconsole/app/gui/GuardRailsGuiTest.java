@@ -11,6 +11,7 @@ import javax.swing.JRadioButtonMenuItem;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.Test;
 import org.netconsole.app.session.Knobs;
+import org.netconsole.app.session.SessionDocument;
 import org.netconsole.maps.matching.ControlPoint;
 
 /**
@@ -85,6 +86,19 @@ class GuardRailsGuiTest extends WindowTest {
         });
         GuiTestSupport.awaitSettled(w, "the Trajectory tab");
         Knobs before = onEdt(() -> w.document().knobs());
+        // the drag is over when the document hears its closing (not adjusting) edit: undoing earlier,
+        // while X events of the drag are still on their way, would race the drag
+        java.util.concurrent.atomic.AtomicBoolean dragClosed = new java.util.concurrent.atomic.AtomicBoolean();
+        onEdt(() -> {
+            w.document().addListener((d, c) -> {
+                if (c.aspect() == SessionDocument.Aspect.KNOBS
+                        && c.cause() == SessionDocument.Cause.EDIT
+                        && !c.adjusting()) {
+                    dragClosed.set(true);
+                }
+            });
+            return null;
+        });
         FrameFixture f = new FrameFixture(w);
         try {
             javax.swing.JComponent canvas = onEdt(() -> w.trajectoryView().canvas());
@@ -93,6 +107,7 @@ class GuardRailsGuiTest extends WindowTest {
             f.robot().moveMouse(canvas, (int) s.getX() + 20, (int) s.getY() - 10);
             f.robot().moveMouse(canvas, (int) s.getX() + 40, (int) s.getY() - 20);
             f.robot().releaseMouseButtons();
+            await("the drag closed", dragClosed::get, 5);
             await("the start moved", () -> w.document().knobs().startEast() > before.startEast() + 1, 5);
             assertThat(onEdt(() -> w.document().knobs().startNorth())).isGreaterThan(before.startNorth());
             onEdt(() -> {
