@@ -123,7 +123,14 @@ class ActionsGuiTest {
         await("a control point", () -> doc.controlPoints().size() == 1, 5);
         var placed = onEdt(() -> doc.controlPoints().get(0));
         Point2D cross = onEdt(() -> w.trajectoryView().screenOfControlPoint(0));
-        drag(canvas, cross, new Point2D.Double(cross.getX() + 25, cross.getY() + 25), MouseButton.LEFT_BUTTON);
+        GuiTestSupport.dragged(
+                w,
+                SessionDocument.Aspect.CONTROL_POINTS,
+                () -> drag(
+                        canvas,
+                        cross,
+                        new Point2D.Double(cross.getX() + 25, cross.getY() + 25),
+                        MouseButton.LEFT_BUTTON));
         await("the point moved", () -> !doc.controlPoints().get(0).equals(placed), 5);
         var moved = onEdt(() -> doc.controlPoints().get(0));
         assertThat(moved.timeS()).isEqualTo(placed.timeS()); // moving keeps its time on the walk

@@ -86,28 +86,16 @@ class GuardRailsGuiTest extends WindowTest {
         });
         GuiTestSupport.awaitSettled(w, "the Trajectory tab");
         Knobs before = onEdt(() -> w.document().knobs());
-        // the drag is over when the document hears its closing (not adjusting) edit: undoing earlier,
-        // while X events of the drag are still on their way, would race the drag
-        java.util.concurrent.atomic.AtomicBoolean dragClosed = new java.util.concurrent.atomic.AtomicBoolean();
-        onEdt(() -> {
-            w.document().addListener((d, c) -> {
-                if (c.aspect() == SessionDocument.Aspect.KNOBS
-                        && c.cause() == SessionDocument.Cause.EDIT
-                        && !c.adjusting()) {
-                    dragClosed.set(true);
-                }
-            });
-            return null;
-        });
         FrameFixture f = new FrameFixture(w);
         try {
             javax.swing.JComponent canvas = onEdt(() -> w.trajectoryView().canvas());
             java.awt.geom.Point2D s = onEdt(() -> w.trajectoryView().screenOf(before.startEast(), before.startNorth()));
-            f.robot().pressMouse(canvas, new java.awt.Point((int) s.getX(), (int) s.getY()));
-            f.robot().moveMouse(canvas, (int) s.getX() + 20, (int) s.getY() - 10);
-            f.robot().moveMouse(canvas, (int) s.getX() + 40, (int) s.getY() - 20);
-            f.robot().releaseMouseButtons();
-            await("the drag closed", dragClosed::get, 5);
+            GuiTestSupport.dragged(w, SessionDocument.Aspect.KNOBS, () -> {
+                f.robot().pressMouse(canvas, new java.awt.Point((int) s.getX(), (int) s.getY()));
+                f.robot().moveMouse(canvas, (int) s.getX() + 20, (int) s.getY() - 10);
+                f.robot().moveMouse(canvas, (int) s.getX() + 40, (int) s.getY() - 20);
+                f.robot().releaseMouseButtons();
+            });
             await("the start moved", () -> w.document().knobs().startEast() > before.startEast() + 1, 5);
             assertThat(onEdt(() -> w.document().knobs().startNorth())).isGreaterThan(before.startNorth());
             onEdt(() -> {

@@ -15,6 +15,7 @@ import javax.imageio.ImageIO;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.awaitility.Awaitility;
+import org.netconsole.app.session.SessionDocument;
 import org.netconsole.app.session.Settings;
 import org.netconsole.toolkit.EdtWatchdog;
 import org.netconsole.toolkit.LookAndFeel;
@@ -191,6 +192,25 @@ final class GuiTestSupport {
                 .atMost(Duration.ofSeconds(seconds))
                 .pollInterval(Duration.ofMillis(20))
                 .until(() -> onEdt(cond));
+    }
+
+    /**
+     * Runs the mouse {@code gesture} (a drag) and waits until the document heard the operator's closing
+     * (not adjusting) edit of {@code aspect}: an assertion or an undo made earlier, while X events of the
+     * drag are still on their way, would race the drag.
+     */
+    static void dragged(MainWindow w, SessionDocument.Aspect aspect, Runnable gesture) throws Exception {
+        java.util.concurrent.atomic.AtomicBoolean closed = new java.util.concurrent.atomic.AtomicBoolean();
+        onEdt(() -> {
+            w.document().addListener((d, c) -> {
+                if (c.aspect() == aspect && c.cause() == SessionDocument.Cause.EDIT && !c.adjusting()) {
+                    closed.set(true);
+                }
+            });
+            return null;
+        });
+        gesture.run();
+        await("the drag's closing edit", closed::get, 5);
     }
 
     /**

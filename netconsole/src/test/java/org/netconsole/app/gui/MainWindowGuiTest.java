@@ -112,7 +112,9 @@ class MainWindowGuiTest extends WindowTest {
         try {
             f.toggleButton("controlPointTool").click();
             javax.swing.JComponent canvas = onEdt(() -> w.trajectoryView().canvas());
-            for (double[] p : truth) {
+            for (int i = 0; i < truth.length; i++) {
+                double[] p = truth[i];
+                int placed = i + 1;
                 java.awt.geom.Point2D from = onEdt(() -> {
                     var t = w.trajectoryView().trajectory();
                     var pos = TrajectoryPainter.positionAt(t, p[2]);
@@ -124,8 +126,12 @@ class MainWindowGuiTest extends WindowTest {
                         ((from.getY() + to.getY()) / 2));
                 f.robot().moveMouse(canvas, (int) to.getX(), (int) to.getY());
                 f.robot().releaseMouseButtons();
+                // the next drag only after this one's point is placed: X delivers the events late under load
+                await(
+                        "control point " + placed,
+                        () -> w.trajectoryView().controlPoints().size() == placed,
+                        5);
             }
-            await("two control points", () -> w.trajectoryView().controlPoints().size() == 2, 5);
             // and the start mark: a drag from the start marker is a control point before the first step
             java.awt.geom.Point2D mark = onEdt(() -> {
                 var t = w.trajectoryView().trajectory();
