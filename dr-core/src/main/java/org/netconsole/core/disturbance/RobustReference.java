@@ -1,5 +1,7 @@
 package org.netconsole.core.disturbance;
 
+import org.netconsole.core.stats.Medians;
+
 /** The session's reference field (or dip) and its noise, from its own steps, robust to a walk mostly in steel. */
 final class RobustReference {
     private RobustReference() {}
@@ -63,7 +65,6 @@ final class RobustReference {
 
     /** Median of the first m values (reorders them). */
     static double median(double[] v, int m) {
-        java.util.Arrays.sort(v, 0, m);
-        return m % 2 == 1 ? v[m / 2] : (v[m / 2 - 1] + v[m / 2]) / 2;
+        return Medians.ofFirst(v, m);
     }
 }

@@ -12,6 +12,7 @@ import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.Reassembler;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
@@ -323,8 +324,6 @@ public final class DeadReckoning {
     }
 
     private static double median(double[] v, int n) {
-        double[] c = Arrays.copyOf(v, n);
-        Arrays.sort(c);
-        return n % 2 == 1 ? c[n / 2] : 0.5 * (c[n / 2 - 1] + c[n / 2]);
+        return Medians.ofCopy(v, n);
     }
 }

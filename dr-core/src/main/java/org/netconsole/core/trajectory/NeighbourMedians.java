@@ -1,6 +1,6 @@
 package org.netconsole.core.trajectory;
 
-import java.util.Arrays;
+import org.netconsole.core.stats.Medians;
 
 /** Medians over the received steps around a gap: the local step period and Weinberg factor gap compensation uses. */
 final class NeighbourMedians {
@@ -59,7 +59,6 @@ final class NeighbourMedians {
 
     /** Median of the first c values of buf (reorders them). */
     private static double sortedMedian(double[] buf, int c) {
-        Arrays.sort(buf, 0, c);
-        return c % 2 == 1 ? buf[c / 2] : (buf[c / 2 - 1] + buf[c / 2]) / 2;
+        return Medians.ofFirst(buf, c);
     }
 }

@@ -1,8 +1,8 @@
 package org.netconsole.app.accuracy;
 
-import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.sim.output.GroundTruth;
 
@@ -121,8 +121,7 @@ public record AccuracyMetrics(
     }
 
     private static double median(double[] v, int n) {
-        Arrays.sort(v, 0, n);
-        return n == 0 ? Double.NaN : n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+        return Medians.ofFirst(v, n);
     }
 
     /** The true {east, north} of a simulated walk at time t. */
