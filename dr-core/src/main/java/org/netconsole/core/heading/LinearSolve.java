@@ -1,11 +1,11 @@
 package org.netconsole.core.heading;
 
 /** Small dense linear systems of the calibration fits. */
-final class LinearSolve {
+public final class LinearSolve {
     private LinearSolve() {}
 
     /** Gauss-Jordan with partial pivoting on an n x (n+1) augmented matrix; null if singular. */
-    static double[] solve(double[][] m) {
+    public static double[] solve(double[][] m) {
         int n = m.length;
         for (int col = 0; col < n; col++) {
             int piv = col;

@@ -11,6 +11,7 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import org.netconsole.app.accuracy.AccuracyMetrics;
 import org.netconsole.app.accuracy.CircleMetrics;
+import org.netconsole.app.accuracy.HeadingDecomposition;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
@@ -89,6 +90,12 @@ public final class AccuracyCommand implements Callable<Integer> {
             description = "also the calibration circle at r 1.0, 1.5, 2, 3 m and 0.8, 1.1, 1.4 m/s "
                     + "against the ring of a stadium lap after it (--seeds sessions each, clean)")
     boolean circles;
+
+    @Option(
+            names = "--heading-floor",
+            description = "with --walks: where each walk's heading error comes from (the circle's calibration, "
+                    + "the reference, the true calibration of a NavMote without iron), true rotation")
+    boolean headingFloor;
 
     @Option(
             names = "--walks",
@@ -200,7 +207,8 @@ public final class AccuracyCommand implements Callable<Integer> {
         }
         String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack))
                 + WalkTables.markdown(walkTrials)
-                + (circles ? WalkTables.circles(circleTable(dir, err)) : "");
+                + (circles ? WalkTables.circles(circleTable(dir, err)) : "")
+                + (headingFloor ? headingFloorTable(dir) : "");
         out.print(md);
         out.flush();
         if (markdown != null) {
@@ -287,6 +295,18 @@ public final class AccuracyCommand implements Callable<Integer> {
     }
 
     /** The magnetic environment of a --walks walk: building-clean has not even the site's steel. */
+    private String headingFloorTable(Path dir) throws IOException {
+        List<HeadingDecomposition[][]> perWalk = new ArrayList<>();
+        for (String w : walks) {
+            HeadingDecomposition[][] seedsOf = new HeadingDecomposition[seeds][];
+            for (int i = 0; i < seeds; i++) {
+                seedsOf[i] = HeadingFloor.trial(w.toLowerCase(Locale.ROOT), walkSpec(w), firstSeed + i, dir);
+            }
+            perWalk.add(seedsOf);
+        }
+        return HeadingFloor.markdown(walks, perWalk);
+    }
+
     static MagneticDisturbances walkMagnetics(String name) {
         return name.equalsIgnoreCase("building-clean") ? MagneticDisturbances.NONE : MagneticDisturbances.SITE;
     }
