@@ -264,5 +264,36 @@
         </plugins>
       </build>
     </profile>
+    <profile>
+      <!-- mvn -B -q -pl netconsole -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <id>measure-circle</id>
+      <activation>
+        <property>
+          <name>measure</name>
+          <value>CircleGravityMeasure</value>
+        </property>
+      </activation>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <executions>
+              <execution>
+                <id>measure</id>
+                <phase>test</phase>
+                <goals>
+                  <goal>java</goal>
+                </goals>
+                <configuration>
+                  <mainClass>org.netconsole.core.testing.Measurements</mainClass>
+                  <commandlineArgs>org.netconsole.app.cli.CircleGravityMeasure ${measure.args}</commandlineArgs>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
   </profiles>
 </project>
