@@ -63,6 +63,8 @@ final class BoutEdges {
     static final double STAND_SWING = 0.3;
     /** Pivot steps the turn bridge left alone lie within this many seconds of walking on both sides (the bridge's 8 s). */
     static final double TURN_S = 8.0;
+    /** Seconds of candidates after a walk's last pair that show the body standing (a recording cut mid-walk shows none). */
+    static final double STANDS_S = 1.0;
     /** Standing before a bout: candidates this long before its first maximum, ticks (2 s at 30 Hz). */
     private static final int STANDING_TICKS = 60;
 
@@ -159,6 +161,9 @@ final class BoutEdges {
                     break;
                 }
             }
+            if (settlesInBeat(c, paired, e, swing, sway, swingMed, swayMed, rate)) {
+                drop[e] = true;
+            }
             k = e + 1;
         }
         List<StepPair> out = new ArrayList<>(n);
@@ -231,6 +236,31 @@ final class BoutEdges {
                 return;
             }
         }
+    }
+
+    /**
+     * The body settling 0.3-0.4 s after the last heel strike, in the walk's cadence (issue 12: 10-20 mg peak to peak,
+     * no lateral sway): the last pair {@code e} of a bout after which the walk has ended (no other pair within
+     * {@link #TURN_S}, so no turn) and the recording goes on while the body stands, swinging like settling (under
+     * {@link #SETTLE_SWING} of the walking median and {@link #SETTLE_MAX}) and swaying under {@link #SETTLE_SWAY} of
+     * the walking median sway. A closing step sways the pelvis over the other foot and stays.
+     */
+    private static boolean settlesInBeat(
+            List<Extremum> c,
+            List<StepPair> paired,
+            int e,
+            double[] swing,
+            double[] sway,
+            double swingMed,
+            double swayMed,
+            double rate) {
+        int min = paired.get(e).min();
+        boolean ended = e + 1 == paired.size()
+                || c.get(paired.get(e + 1).max()).tick() - c.get(min).tick() > TURN_S * rate;
+        return ended
+                && c.get(c.size() - 1).tick() - c.get(min).tick() > STANDS_S * rate
+                && swing[e] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
+                && sway[e] < SETTLE_SWAY * swayMed;
     }
 
     /**

@@ -341,4 +341,43 @@ class StepDetectorTest {
         assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
                 .isEqualTo(35);
     }
+
+    /**
+     * Issue 12 section 3: after a walk's last heel strike the body settles 0.3-0.4 s later, 10-20 mg peak to peak,
+     * without the alternating lateral sway of the steps (+-60 mg at their minima here). It keeps the walk's cadence,
+     * so the bout ends would take it for a slowing step: at cadences of 0.5-0.63 s and settling 0.3-0.43 s after
+     * the last maximum it is no step. The same bump swaying like a step (the trailing foot brought alongside) stays.
+     */
+    @Test
+    void settlingInTheCadenceWithoutLateralSwayIsNoStep() {
+        for (int period : new int[] {15, 17, 19}) {
+            for (int delay : new int[] {9, 11, 13}) {
+                for (double pp : new double[] {0.1, 0.2, 0.3}) {
+                    String what = "period " + period + " delay " + delay + " p-p " + pp;
+                    assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                                    .detect(settlingAfter(period, delay, pp, 0), RATE)
+                                    .count())
+                            .as(what)
+                            .isEqualTo(14);
+                }
+            }
+        }
+        // swaying to the other side like the next step would: the closing step, counted (by the bout ends)
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(settlingAfter(15, 13, 0.2, 0.6), RATE)
+                        .count())
+                .isEqualTo(15);
+    }
+
+    /** 14 steps of {@code period} ticks, then a bump {@code delay} ticks after the last maximum, its minimum at lateral ay. */
+    private static List<Extremum> settlingAfter(int period, int delay, double pp, double ay) {
+        List<Extremum> c = new ArrayList<>(standing(0, 2, 0.02, 11));
+        int t0 = 66;
+        steps(c, t0, 14, period, 1.5);
+        int last = t0 + period * 13;
+        c.add(extAy(true, last + delay, Extremum.G + pp / 2, 0));
+        c.add(extAy(false, last + delay + 4, Extremum.G - pp / 2, ay));
+        c.addAll(standing((last + delay + 7) / RATE, (last + delay + 200) / RATE, 0.02, 12));
+        return c;
+    }
 }
