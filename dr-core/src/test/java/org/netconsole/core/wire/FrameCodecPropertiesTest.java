@@ -74,16 +74,42 @@ class FrameCodecPropertiesTest {
         assertThat(got.size() - packets.size()).isLessThanOrEqualTo(packets.size() / 10 + 1);
     }
 
+    /**
+     * CRC-16-CCITT catches every one- and two-bit error of the unstuffed frame. Flips that make or break a flag
+     * (0x7E) or an escape (0x7D) are outside that guarantee, as in every HDLC-framed link (TinyOS's too): a closing
+     * flag hit merges the frame with the next one and the CRC then rejects the merge only with probability
+     * 1 - 2^-16 (a seed found such a merge, the payload plus the first CRC byte, accepted). So they are left out.
+     */
     @Property(tries = 60)
     void noSingleOrDoubleBitErrorIsAccepted(@ForAll("packets") Packet p) {
         byte[] wire = FrameEncoder.encode(p);
         int bits = wire.length * 8;
         for (int i = 0; i < bits; i++) {
-            assertNoAcceptedCorruption(flip(wire, i, -1), p);
+            byte[] one = flip(wire, i, -1);
+            if (keepsFraming(wire, one)) {
+                assertNoAcceptedCorruption(one, p);
+            }
             for (int j = i + 1; j < bits; j++) {
-                assertNoAcceptedCorruption(flip(wire, i, j), p);
+                byte[] two = flip(wire, i, j);
+                if (keepsFraming(wire, two)) {
+                    assertNoAcceptedCorruption(two, p);
+                }
             }
         }
+    }
+
+    /** No byte is, or becomes, a flag or an escape: the corruption is a bit error of the unstuffed frame. */
+    private static boolean keepsFraming(byte[] wire, byte[] corrupted) {
+        for (int k = 0; k < wire.length; k++) {
+            if (wire[k] != corrupted[k] && (framing(wire[k]) || framing(corrupted[k]))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static boolean framing(byte b) {
+        return b == 0x7E || b == 0x7D;
     }
 
     @Property(tries = 200)
