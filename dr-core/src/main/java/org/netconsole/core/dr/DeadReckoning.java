@@ -58,8 +58,7 @@ public final class DeadReckoning {
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
         // no local holds the candidates: their records would stay reachable for the rest of prepare
-        DetectedSteps steps =
-                new StepDetector(settings).detect(ExtremumExtractor.extract(seen.lines(), seen.seq()), rate);
+        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extract(seen), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
@@ -67,12 +66,12 @@ public final class DeadReckoning {
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
         // the calibration marks; a lone one needs the headings to find the circle's other end
-        TimeSpan span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, null, null);
+        TimeSpan span = PreparedSession.findCalibrationSpan(seen, rate, steps, null, null);
         boolean compensated = false;
-        if (!span.exists() && session.lines().stream().anyMatch(l -> l instanceof Line.Event)) {
+        if (!span.exists() && hasEvent(session)) {
             TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
             compensated = true;
-            span = PreparedSession.findCalibrationSpan(seen.lines(), seen.seq(), rate, steps, hx, hy);
+            span = PreparedSession.findCalibrationSpan(seen, rate, steps, hx, hy);
         }
         if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz) && !compensated) {
             TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
@@ -103,6 +102,15 @@ public final class DeadReckoning {
                 header != null,
                 span,
                 pitch);
+    }
+
+    private static boolean hasEvent(SessionLines s) {
+        for (int i = 0; i < s.size(); i++) {
+            if (s.kind(i) == 'E') {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

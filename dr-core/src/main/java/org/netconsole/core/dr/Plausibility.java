@@ -128,8 +128,8 @@ public final class Plausibility {
     /** When the session ended: its last received line, seconds since it started (the times control points use). */
     public static double sessionEndS(PreparedSession s) {
         int last = 0;
-        for (org.netconsole.core.msg.Line l : s.lines().lines()) {
-            last = Math.max(last, l.tick());
+        for (int i = 0; i < s.lines().size(); i++) {
+            last = Math.max(last, s.lines().tick(i));
         }
         return last / s.sampleRateHz();
     }

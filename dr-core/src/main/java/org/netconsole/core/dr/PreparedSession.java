@@ -308,24 +308,25 @@ public final class PreparedSession {
      * ({@code hx} null).
      */
     static TimeSpan findCalibrationSpan(
-            List<Line> lines, long[] seq, double rate, DetectedSteps steps, double[] hx, double[] hy) {
+            SessionLines lines, double rate, DetectedSteps steps, double[] hx, double[] hy) {
         double start = Double.NaN;
         double loneStart = Double.NaN;
         double loneEnd = Double.NaN;
         List<TimeSpan> spans = new ArrayList<>();
-        for (Line l : lines) {
-            if (l instanceof Line.Event e) {
-                if (e.code() == Line.Event.CALIBRATION_START) {
+        for (int i = 0; i < lines.size(); i++) {
+            if (lines.kind(i) == 'E') {
+                int code = lines.eventCode(i);
+                if (code == Line.Event.CALIBRATION_START) {
                     if (!Double.isNaN(start)) {
                         loneStart = start; // a start whose end was lost
                     }
-                    start = e.tick() / rate;
-                } else if (e.code() == Line.Event.CALIBRATION_END) {
+                    start = lines.tick(i) / rate;
+                } else if (code == Line.Event.CALIBRATION_END) {
                     if (!Double.isNaN(start)) {
-                        spans.add(new TimeSpan(start, e.tick() / rate));
+                        spans.add(new TimeSpan(start, lines.tick(i) / rate));
                         start = Double.NaN;
                     } else {
-                        loneEnd = e.tick() / rate; // an end whose start was lost
+                        loneEnd = lines.tick(i) / rate; // an end whose start was lost
                     }
                 }
             }
@@ -350,7 +351,7 @@ public final class PreparedSession {
             es[2 * i] = max.seq(i);
             es[2 * i + 1] = min.seq(i);
         }
-        Holes holes = new Holes(lines, seq, rate);
+        Holes holes = new Holes(lines, lines.seq(), rate);
         if (!Double.isNaN(loneStart)) {
             TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes);
             if (span != null) {
@@ -491,7 +492,7 @@ public final class PreparedSession {
     private record Hole(double nearS, double beyondS) {}
 
     /** Holes of lost lines in the received lineSeq, for the calibration walk's edges. */
-    private record Holes(List<Line> lines, long[] seq, double rate) {
+    private record Holes(SessionLines lines, long[] seq, double rate) {
         /**
          * The largest hole (most lines lost) between the bout edge at lineSeq {@code edgeSeq} and
          * {@code farSeq}, in direction dir. The lost mark is most likely there; smaller holes in the pause are
@@ -511,7 +512,7 @@ public final class PreparedSession {
                 long lost = Math.abs(seq[j + dir] - seq[j]) - 1;
                 if (lost > most) {
                     most = lost;
-                    at = new Hole(lines.get(j).tick() / rate, lines.get(j + dir).tick() / rate);
+                    at = new Hole(lines.tick(j) / rate, lines.tick(j + dir) / rate);
                 }
             }
             return at;

@@ -16,6 +16,11 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
 
     byte[] encode();
 
+    /** {@link #encode()} into {@code b[0..16)}. */
+    default void encodeInto(byte[] b) {
+        System.arraycopy(encode(), 0, b, 0, SIZE);
+    }
+
     /** Kinds of {@link Sample} line. */
     enum SampleKind {
         /** 'M': maximum of the 8-sample moving average of az, channels are 8-sample means. */
@@ -102,12 +107,32 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
          * NavMote wrote it, and step detection and gap compensation take it as lost.
          */
         public boolean readable() {
-            return sampleKind == SampleKind.RAW ? SensorRange.rawReading(ax, ay, az) : SensorRange.stepReading(az);
+            return readable(sampleKind == SampleKind.RAW, ax, ay, az);
+        }
+
+        /** {@link #readable()} of a raw ({@code raw}) or extremum sample with these accelerations. */
+        public static boolean readable(boolean raw, int ax, int ay, int az) {
+            return raw ? SensorRange.rawReading(ax, ay, az) : SensorRange.stepReading(az);
         }
 
         @Override
         public byte[] encode() {
             return sampleKind.layout().encode(tick, ax, ay, az, mx, my, mz);
+        }
+
+        /** As {@link #encode()}, without an array per line (the reassembler packs each line it receives). */
+        @Override
+        public void encodeInto(byte[] b) {
+            LineLayout l = sampleKind.layout();
+            b[0] = (byte) l.kind();
+            LineLayout.TICK.write(b, 0, tick);
+            Fields f = l.fields();
+            f.get(0).write(b, 0, ax);
+            f.get(1).write(b, 0, ay);
+            f.get(2).write(b, 0, az);
+            f.get(3).write(b, 0, mx);
+            f.get(4).write(b, 0, my);
+            f.get(5).write(b, 0, mz);
         }
     }
 

@@ -8,8 +8,8 @@ import org.netconsole.core.msg.Line;
 
 /**
  * An immutable list of lines held as their 16 bytes (two longs, 16 bytes a line against 52 for a {@link Line}
- * record and its reference: a day's session has 350,000 lines), each decoded again when read. Only lines that
- * decode back to themselves are held so, which every line that came off the wire does ({@link #copyOf}).
+ * record and its reference: a day's session has 350,000 lines), each decoded again when read; the accessors
+ * ({@link #tick}, {@link #kind}, {@link #i16}) read one field without decoding.
  */
 final class LineColumns extends AbstractList<Line> implements RandomAccess {
     private final long[] lo;
@@ -21,24 +21,29 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
     }
 
     /**
-     * {@code lines} as columns (itself if it is already), or {@code List.copyOf(lines)} when a line does not
-     * decode back to itself.
+     * {@code lines} as columns (itself if it is already). Every {@link Line} decodes back from its bytes (its
+     * components are checked as the wire's are); one that did not would be a bug, refused here.
      */
-    static List<Line> copyOf(List<Line> lines) {
+    static LineColumns copyOf(List<Line> lines) {
         if (lines instanceof LineColumns c) {
             return c;
         }
         Builder b = new Builder(lines.size());
         for (Line l : lines) {
             byte[] bytes = l.encode();
-            try {
-                if (!Line.decode(bytes, 0).equals(l)) {
-                    return List.copyOf(lines);
-                }
-            } catch (RuntimeException e) {
-                return List.copyOf(lines);
+            if (!Line.decode(bytes, 0).equals(l)) {
+                throw new IllegalArgumentException("line does not decode back to itself: " + l);
             }
             b.add(bytes);
+        }
+        return b.build();
+    }
+
+    /** These lines at indices {@code at}, ascending, without decoding them. */
+    LineColumns subset(int[] at) {
+        Builder b = new Builder(at.length);
+        for (int i : at) {
+            b.add(lo[i], hi[i]);
         }
         return b.build();
     }
@@ -56,6 +61,24 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
     /** Line {@code i}'s tick without decoding it (bytes 1..3, little-endian; PROTOCOL.md section 5). */
     int tick(int i) {
         return tickOf(lo[i]);
+    }
+
+    /** Line {@code i}'s kind byte ('H', 'M', 'm', 'R', 'E') without decoding it. */
+    char kind(int i) {
+        return (char) (lo[i] >>> 56);
+    }
+
+    /**
+     * Line {@code i}'s signed 16-bit little-endian field at byte {@code off} (4..14, even; PROTOCOL.md section 5):
+     * a sample's channel, read from the packed longs.
+     */
+    int i16(int i, int off) {
+        return (short) (byteAt(i, off) | byteAt(i, off + 1) << 8);
+    }
+
+    /** Line {@code i}'s unsigned byte {@code off}. */
+    int byteAt(int i, int off) {
+        return (int) ((off < 8 ? lo[i] >>> (56 - 8 * off) : hi[i] >>> (120 - 8 * off)) & 0xFF);
     }
 
     static int tickOf(long lo) {

@@ -33,6 +33,7 @@ public final class Reassembler {
     private int lastNavmote = -1;
     private int lastSession = -1;
     private Copies last;
+    private final byte[] scratch = new byte[Line.SIZE]; // each line's bytes while it is packed
 
     /**
      * The distinct copies of one session, in order of first arrival: the line bytes as two longs,
@@ -121,7 +122,8 @@ public final class Reassembler {
             lastNavmote = navmote;
             lastSession = session;
         }
-        last.add(lineSeq16, line.encode());
+        line.encodeInto(scratch);
+        last.add(lineSeq16, scratch);
     }
 
     /** The sessions seen so far, in (navmote, session) order. */

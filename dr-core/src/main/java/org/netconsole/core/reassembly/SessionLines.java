@@ -28,6 +28,52 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
         return lines.size();
     }
 
+    // Per-line accessors: read from the packed columns, without a Line record per read (a day's session is
+    // read this way by a dozen passes).
+
+    private LineColumns columns() {
+        return (LineColumns) lines;
+    }
+
+    /** {@code lines().get(i).tick()}. */
+    public int tick(int i) {
+        return columns().tick(i);
+    }
+
+    /** {@code lines().get(i).kind()}: 'H', 'M', 'm', 'R' or 'E'. */
+    public char kind(int i) {
+        return columns().kind(i);
+    }
+
+    /** Whether line i is a sample ('M', 'm' or 'R'). */
+    public boolean isSample(int i) {
+        char k = kind(i);
+        return k == 'M' || k == 'm' || k == 'R';
+    }
+
+    /**
+     * Channel {@code c} of sample line i, in line units: 0 ax, 1 ay, 2 az (milli-g), 3 mx, 4 my, 5 mz (10 nT), as
+     * {@link Line.Sample}'s components.
+     */
+    public int channel(int i, int c) {
+        if (c < 0 || c > 5) {
+            throw new IndexOutOfBoundsException("channel " + c);
+        }
+        return columns().i16(i, 4 + 2 * c);
+    }
+
+    /** The code of event line i ({@link Line.Event#code()}). */
+    public int eventCode(int i) {
+        return columns().byteAt(i, 4);
+    }
+
+    /** Whether line i is a sample the sensor can report ({@link Line.Sample#readable()}). */
+    public boolean readableSample(int i) {
+        char k = kind(i);
+        return (k == 'M' || k == 'm' || k == 'R')
+                && Line.Sample.readable(k == 'R', channel(i, 0), channel(i, 1), channel(i, 2));
+    }
+
     /**
      * lineSeq of the implausible sample lines: az beyond what the sensor can report
      * ({@link Line.Sample#readable()}, {@link org.netconsole.core.msg.SensorRange}), ascending.
@@ -35,7 +81,7 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
     public List<Long> implausibleSeqs() {
         List<Long> out = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
-            if (lines.get(i) instanceof Line.Sample s && !s.readable()) {
+            if (isSample(i) && !readableSample(i)) {
                 out.add(seq[i]);
             }
         }
@@ -53,16 +99,17 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
         if (bad.isEmpty()) {
             return this;
         }
-        List<Line> kept = new ArrayList<>(lines.size() - bad.size());
-        long[] keptSeq = new long[lines.size() - bad.size()];
+        int[] keptAt = new int[lines.size() - bad.size()];
+        long[] keptSeq = new long[keptAt.length];
         for (int i = 0, j = 0, b = 0; i < lines.size(); i++) {
             if (b < bad.size() && bad.get(b) == seq[i]) {
                 b++;
                 continue;
             }
-            kept.add(lines.get(i));
+            keptAt[j] = i;
             keptSeq[j++] = seq[i];
         }
+        List<Line> kept = columns().subset(keptAt);
         List<SeqRange> ranges = new ArrayList<>(report.missingRanges());
         for (SeqRange r : SeqRange.runs(bad)) {
             ranges.add(r);

@@ -3,6 +3,7 @@ package org.netconsole.core.step;
 import java.util.ArrayList;
 import java.util.List;
 import org.netconsole.core.msg.Line;
+import org.netconsole.core.reassembly.SessionLines;
 
 /**
  * Candidate extrema from a session's lines, in lineSeq order: 'M'/'m' lines as they are
@@ -21,25 +22,33 @@ public final class ExtremumExtractor {
 
     private ExtremumExtractor() {}
 
+    /** {@link #extract(SessionLines)} of lines that belong to no session (tests, one-off lines). */
     public static List<Extremum> extract(List<Line> lines, long[] seq) {
-        List<Extremum> out = new ArrayList<>();
+        return extract(new SessionLines(null, lines, seq, null));
+    }
+
+    /** The candidates of a session, read from its line columns (no {@link Line} record per line). */
+    public static List<Extremum> extract(SessionLines lines) {
+        long[] seq = lines.seq();
+        List<Extremum> out = new ArrayList<>(lines.size()); // at most one candidate per line
         RawState raw = new RawState();
         for (int i = 0; i < lines.size(); i++) {
-            if (lines.get(i) instanceof Line.Sample s && s.readable()) {
-                switch (s.sampleKind()) {
-                    case MAX, MIN ->
-                        out.add(new Extremum(
-                                s.sampleKind() == Line.SampleKind.MAX,
-                                s.tick(),
-                                seq[i],
-                                s.ax() * Extremum.MS2_PER_MG,
-                                s.ay() * Extremum.MS2_PER_MG,
-                                s.az() * Extremum.MS2_PER_MG,
-                                s.mx() * Extremum.UT_PER_UNIT,
-                                s.my() * Extremum.UT_PER_UNIT,
-                                s.mz() * Extremum.UT_PER_UNIT));
-                    case RAW -> raw.add(s, seq[i], out);
+            char kind = lines.kind(i);
+            if (kind == 'M' || kind == 'm') {
+                if (lines.readableSample(i)) {
+                    out.add(new Extremum(
+                            kind == 'M',
+                            lines.tick(i),
+                            seq[i],
+                            lines.channel(i, 0) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 1) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 2) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 3) * Extremum.UT_PER_UNIT,
+                            lines.channel(i, 4) * Extremum.UT_PER_UNIT,
+                            lines.channel(i, 5) * Extremum.UT_PER_UNIT));
                 }
+            } else if (kind == 'R' && lines.readableSample(i)) {
+                raw.add(lines, i, out);
             }
         }
         return out;
@@ -59,22 +68,26 @@ public final class ExtremumExtractor {
         private int sign;
         private boolean havePrev;
 
-        void add(Line.Sample s, long seq, List<Extremum> out) {
-            if (lastTick >= 0 && s.tick() != lastTick + 1) {
+        void add(SessionLines lines, int i, List<Extremum> out) {
+            int tick = lines.tick(i);
+            long seq = lines.seq()[i];
+            if (lastTick >= 0 && tick != lastTick + 1) {
                 count = 0; // a lost sample: restart the average
                 java.util.Arrays.fill(sum, 0);
                 havePrev = false;
                 sign = 0;
             }
-            lastTick = s.tick();
+            lastTick = tick;
             int slot = count % WINDOW;
-            int[] v = {s.ax(), s.ay(), s.az(), s.mx(), s.my(), s.mz()};
+            int[] v = fifo[slot];
             if (count >= WINDOW) {
                 for (int c = 0; c < 6; c++) {
                     sum[c] -= fifo[slot][c];
                 }
             }
-            fifo[slot] = v;
+            for (int c = 0; c < 6; c++) {
+                v[c] = lines.channel(i, c);
+            }
             fifoSeq[slot] = seq;
             for (int c = 0; c < 6; c++) {
                 sum[c] += v[c];
@@ -96,7 +109,7 @@ public final class ExtremumExtractor {
             }
             System.arraycopy(sum, 0, prevSums, 0, 6);
             prevAvgAz = avgAz;
-            prevTick = s.tick();
+            prevTick = tick;
             prevSeq = seq;
             havePrev = true;
         }

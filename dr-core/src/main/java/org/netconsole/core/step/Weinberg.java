@@ -1,7 +1,6 @@
 package org.netconsole.core.step;
 
-import java.util.ArrayList;
-import java.util.List;
+import java.util.Arrays;
 
 /**
  * Weinberg's step length (ALGORITHM.md section 3): {@code L = K (Amax - Amin)^(1/4)}, Amax and Amin the filtered
@@ -56,8 +55,9 @@ public final class Weinberg {
         }
         double[] turn = new double[n]; // deg per step; NaN at bout ends
         double[] period = new double[n];
-        List<Double> straightSwing = new ArrayList<>();
-        List<Double> straightPeriod = new ArrayList<>();
+        double[] straightSwing = new double[n]; // primitive: a day's walk has 150,000 steps
+        double[] straightPeriod = new double[n];
+        int straight = 0;
         for (int i = 0; i < n; i++) {
             boolean before = i > 0 && tick[i] - tick[i - 1] <= stopTicks;
             boolean after = i + 1 < n && tick[i + 1] - tick[i] <= stopTicks;
@@ -66,15 +66,15 @@ public final class Weinberg {
                     ? (tick[i + 1] - tick[i - 1]) / 2.0
                     : before ? tick[i] - tick[i - 1] : after ? tick[i + 1] - tick[i] : Double.NaN;
             if (turn[i] < STRAIGHT_DEG) {
-                straightSwing.add(swing[i]);
-                straightPeriod.add(period[i]);
+                straightSwing[straight] = swing[i];
+                straightPeriod[straight++] = period[i];
             }
         }
-        if (straightSwing.size() < MIN_STRAIGHT) {
+        if (straight < MIN_STRAIGHT) {
             return f;
         }
-        double a0 = median(straightSwing);
-        double t0 = median(straightPeriod);
+        double a0 = median(straightSwing, straight);
+        double t0 = median(straightPeriod, straight);
         double f0 = factor(a0, 0);
         for (int i = 0; i < n; i++) {
             if (turn[i] >= PIVOT_DEG && a0 > 0) {
@@ -90,8 +90,10 @@ public final class Weinberg {
         return d == -Math.PI ? Math.PI : d;
     }
 
-    private static double median(List<Double> v) {
-        double[] a = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
+    /** The median of {@code v[0..n)}. */
+    private static double median(double[] v, int n) {
+        double[] a = Arrays.copyOf(v, n);
+        Arrays.sort(a);
         return a.length % 2 == 1 ? a[a.length / 2] : (a[a.length / 2 - 1] + a[a.length / 2]) / 2;
     }
 

@@ -2,7 +2,6 @@ package org.netconsole.core.trajectory;
 
 import java.util.Arrays;
 import java.util.List;
-import org.netconsole.core.msg.Line;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.Extremum;
@@ -38,8 +37,8 @@ final class Gaps {
             cumMissing[i + 1] = cumMissing[i] + r.get(i).count();
             int before = Arrays.binarySearch(seq, first[i] - 1);
             int after = Arrays.binarySearch(seq, last[i] + 1);
-            tickBefore[i] = before >= 0 ? session.lines().get(before).tick() : 0;
-            tickAfter[i] = after >= 0 ? session.lines().get(after).tick() : tickBefore[i];
+            tickBefore[i] = before >= 0 ? session.tick(before) : 0;
+            tickAfter[i] = after >= 0 ? session.tick(after) : tickBefore[i];
         }
     }
 
@@ -114,13 +113,13 @@ final class Gaps {
      */
     EdgeStretch edgeStretch(long fromSeq, int dir, long limitSeq, int stepMax, int stepMin, WalkingTest walking) {
         long[] seq = session.seq();
-        List<Line> lines = session.lines();
+        SessionLines lines = session;
         int i = Arrays.binarySearch(seq, fromSeq);
         // kinds in scan order: 1 maximum, -1 minimum, 0 a lost line (kind from alternation below)
         int[] kind = new int[16];
         int n = 0;
         long lost = 0;
-        kind[n++] = lines.get(i) instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.MAX ? 1 : -1;
+        kind[n++] = lines.kind(i) == 'M' ? 1 : -1;
         long prevSeq = fromSeq;
         int j = i + dir;
         boolean reachedLimit = false;
@@ -129,11 +128,11 @@ final class Gaps {
                 reachedLimit = true; // the next bout's first step: no standing line in between
                 break;
             }
-            Line l = lines.get(j);
-            if (l instanceof Line.Sample x && x.sampleKind() == Line.SampleKind.RAW) {
+            char k = lines.kind(j);
+            if (k == 'R') {
                 break;
             }
-            boolean sample = l instanceof Line.Sample;
+            boolean sample = k == 'M' || k == 'm';
             if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                 break;
             }
@@ -144,19 +143,19 @@ final class Gaps {
             lost += gap;
             prevSeq = seq[j];
             if (sample) { // header and event lines: neither walking nor standing
-                kind = push(kind, n++, ((Line.Sample) l).sampleKind() == Line.SampleKind.MAX ? 1 : -1);
+                kind = push(kind, n++, k == 'M' ? 1 : -1);
             }
         }
         boolean inside = j >= 0 && j < seq.length;
         int end = inside ? j : j - dir;
-        double edgeTick = lines.get(end).tick();
+        double edgeTick = lines.tick(end);
         // A hole between the stretch's last walking line and the standing line holds the walk's end (or
         // start) and the beginning of the stand: the line counts tell how much of it was walked
         // (walkedLines). Lines lost there are not all steps, nor all standing.
         if (inside && !reachedLimit) {
             long gap = Math.abs(seq[j] - prevSeq) - 1;
             int near = Arrays.binarySearch(seq, prevSeq);
-            double span = Math.abs(lines.get(j).tick() - lines.get(near).tick());
+            double span = Math.abs(lines.tick(j) - lines.tick(near));
             if (gap > 0 && span < RATE_HOLE_TICKS) {
                 // too short to weigh: at a walk's end the last step's trough may be lost just before the
                 // subject settles, so these lines count; at its start they are the stand's
@@ -173,7 +172,7 @@ final class Gaps {
                     kind = push(kind, n++, 0);
                 }
                 lost += w;
-                edgeTick = lines.get(near).tick() + dir * walked;
+                edgeTick = lines.tick(near) + dir * walked;
             }
         }
         if (dir < 0) {
@@ -216,14 +215,12 @@ final class Gaps {
      */
     double lineRate(int i, int dir) {
         long[] seq = session.seq();
-        List<Line> lines = session.lines();
+        int ti = session.tick(i);
         int j = i;
-        while (j + dir >= 0
-                && j + dir < seq.length
-                && Math.abs(lines.get(j + dir).tick() - lines.get(i).tick()) <= RATE_TICKS) {
+        while (j + dir >= 0 && j + dir < seq.length && Math.abs(session.tick(j + dir) - ti) <= RATE_TICKS) {
             j += dir;
         }
-        double ticks = Math.abs(lines.get(j).tick() - lines.get(i).tick());
+        double ticks = Math.abs(session.tick(j) - ti);
         return ticks < RATE_TICKS / 4.0 ? Double.NaN : Math.abs(seq[j] - seq[i]) / ticks;
     }
 
@@ -254,21 +251,22 @@ final class Gaps {
      * (further in {@code dir}), where the subject stands. A weak last step's trough, too
      * shallow to be an orphan, still dips below it; the standing noise does not.
      */
-    private boolean walkingLine(List<Line> lines, int j, int dir, int stepMax, int stepMin) {
-        Line.Sample line = (Line.Sample) lines.get(j);
-        if (line.tick() == stepMax || line.tick() == stepMin) {
+    private boolean walkingLine(SessionLines lines, int j, int dir, int stepMax, int stepMin) {
+        int tick = lines.tick(j);
+        if (tick == stepMax || tick == stepMin) {
             return true;
         }
         double[] az = new double[STANDING_LINES];
         int c = 0;
         for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
-            if (lines.get(q) instanceof Line.Sample x && x.sampleKind() != Line.SampleKind.RAW) {
-                az[c++] = x.az();
+            char k = lines.kind(q);
+            if (k == 'M' || k == 'm') {
+                az[c++] = lines.channel(q, 2);
             }
         }
         Arrays.sort(az, 0, c);
         double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
-        double beyond = (line.az() - level) * Extremum.MS2_PER_MG * (line.sampleKind() == Line.SampleKind.MAX ? 1 : -1);
+        double beyond = (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG * (lines.kind(j) == 'M' ? 1 : -1);
         return beyond >= standingWander;
     }
 
@@ -314,12 +312,11 @@ final class Gaps {
     private double standingRate(WalkingTest walking) {
         if (standingRate < 0) {
             long[] seq = session.seq();
-            List<Line> lines = session.lines();
             double lines0 = 0;
             double ticks = 0;
             for (int i = 1; i < seq.length; i++) {
-                double t0 = lines.get(i - 1).tick();
-                double t1 = lines.get(i).tick();
+                double t0 = session.tick(i - 1);
+                double t1 = session.tick(i);
                 if (t1 > t0 && !walking.near(t0, 1.5) && !walking.near(t1, 1.5) && !walking.near((t0 + t1) / 2, 1.5)) {
                     lines0 += seq[i] - seq[i - 1];
                     ticks += t1 - t0;

@@ -9,7 +9,7 @@ import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
-import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.ExtremumColumns;
 import org.netconsole.core.step.Weinberg;
 
 /**
@@ -177,10 +177,10 @@ public final class StepTable {
         int m = steps.count();
         long[] minSeq = new long[m];
         double[] minTick = new double[m];
+        ExtremumColumns minima = ExtremumColumns.copyOf(steps.minima()); // read in place, no record per step
         for (int i = 0; i < m; i++) {
-            Extremum mn = steps.minima().get(i);
-            minSeq[i] = mn.seq();
-            minTick[i] = mn.tick();
+            minSeq[i] = minima.seq(i);
+            minTick[i] = minima.tick(i);
         }
         double[] f = Weinberg.factors(steps, hx, hy, settings.stopMinS() * sampleRateHz);
         Gaps gaps = new Gaps(session, settings.minDelta());
@@ -245,7 +245,7 @@ public final class StepTable {
                                 steps,
                                 g - 1,
                                 +1,
-                                steps.maxima().get(g).seq());
+                                ExtremumColumns.copyOf(steps.maxima()).seq(g));
                         double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
                         if (end != null && start != null) {
                             ticks = concat(end, start);
@@ -342,13 +342,14 @@ public final class StepTable {
      */
     private static double[] edge(
             Gaps gaps, WalkingTest walking, DetectedSteps steps, int step, int dir, long limitSeq) {
-        Extremum mx = steps.maxima().get(step);
-        Extremum mn = steps.minima().get(step);
+        ExtremumColumns mx = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns mn = ExtremumColumns.copyOf(steps.minima());
         // a bout's end is scanned from its last step's minimum: when that step was paired across a lost
         // line pair (its maximum, a lost minimum, a maximum dropped by alternation, its minimum), the
         // step lost inside it is already inferred in the gap before it, bounded by cadence
-        long fromSeq = mn.seq();
-        Gaps.EdgeStretch e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(), mn.tick(), walking);
+        long fromSeq = mn.seq(step);
+        int minTick = mn.tick(step);
+        Gaps.EdgeStretch e = gaps.edgeStretch(fromSeq, dir, limitSeq, mx.tick(step), minTick, walking);
         if (e.reachedLimit()) {
             return null; // no standing line between two steps: not the edge of a bout
         }
@@ -357,8 +358,8 @@ public final class StepTable {
             return new double[0];
         }
         return dir > 0
-                ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, mn.tick(), e.edgeTick())
-                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e.edgeTick(), mn.tick());
+                ? gaps.place(fromSeq, Long.MAX_VALUE, walking, k, minTick, e.edgeTick())
+                : gaps.place(Long.MIN_VALUE, fromSeq, walking, k, e.edgeTick(), minTick);
     }
 
     private static double[] concat(double[] x, double[] y) {

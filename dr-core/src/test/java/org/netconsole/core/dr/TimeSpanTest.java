@@ -25,7 +25,12 @@ class TimeSpanTest {
 
     @Test
     void aSessionWithoutMarksHasNoCalibrationSpan() {
-        assertThat(PreparedSession.findCalibrationSpan(java.util.List.of(), new long[0], 30, null, null, null))
+        assertThat(PreparedSession.findCalibrationSpan(
+                        new org.netconsole.core.reassembly.SessionLines(null, java.util.List.of(), new long[0], null),
+                        30,
+                        null,
+                        null,
+                        null))
                 .isEqualTo(TimeSpan.NONE);
     }
 }

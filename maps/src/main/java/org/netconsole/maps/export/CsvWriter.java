@@ -36,8 +36,8 @@ public final class CsvWriter {
             "disturbed",
             "bridged");
 
-    private static final DateTimeFormatter SECOND =
-            DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:ss").withZone(ZoneOffset.UTC);
+    private static final DateTimeFormatter MINUTE =
+            DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:").withZone(ZoneOffset.UTC);
 
     private CsvWriter() {}
 
@@ -47,9 +47,13 @@ public final class CsvWriter {
         w.write(String.join(",", COLUMNS));
         w.write(plane == null ? "\n" : ",lat_deg,lon_deg\n");
         UtcMillis utc = new UtcMillis(track.start());
-        StringBuilder sb = new StringBuilder(128);
+        // rows gather in one builder, handed to the writer in blocks: no String per row
+        StringBuilder sb = new StringBuilder(FLUSH_CHARS + 256);
+        char[] block = new char[FLUSH_CHARS + 256];
         for (int i = 0; i < track.size(); i++) {
-            sb.setLength(0);
+            if (sb.length() >= FLUSH_CHARS) {
+                flush(sb, block, w);
+            }
             double t = track.timeS(i);
             sb.append(i).append(',');
             Decimals.fixed(sb, t, 3).append(',');
@@ -72,16 +76,29 @@ public final class CsvWriter {
                 Decimals.fixed(sb, geo.latDeg(), 8).append(',');
                 Decimals.fixed(sb, geo.lonDeg(), 8);
             }
-            w.append(sb.append('\n'));
+            sb.append('\n');
         }
+        flush(sb, block, w);
         w.flush();
     }
 
-    /** ISO 8601 UTC with milliseconds ("2026-12-13T10:42:37.500Z"); the second's text is formatted once. */
+    private static final int FLUSH_CHARS = 1 << 14;
+
+    private static void flush(StringBuilder sb, char[] block, Writer w) throws IOException {
+        char[] b = sb.length() <= block.length ? block : new char[sb.length()];
+        sb.getChars(0, sb.length(), b, 0);
+        w.write(b, 0, sb.length());
+        sb.setLength(0);
+    }
+
+    /**
+     * ISO 8601 UTC with milliseconds ("2026-12-13T10:42:37.500Z"); the minute's text is formatted once (a day's
+     * walk crosses 86,400 seconds, and the formatter costs more than the rest of a row).
+     */
     private static final class UtcMillis {
         private final long startMs;
-        private long second = Long.MIN_VALUE;
-        private String secondText;
+        private long minute = Long.MIN_VALUE;
+        private String minuteText; // "2026-12-13T10:42:"
 
         UtcMillis(Instant start) {
             this.startMs = start.toEpochMilli();
@@ -90,12 +107,14 @@ public final class CsvWriter {
         StringBuilder append(StringBuilder sb, double timeS) {
             long ms = startMs + Math.round(timeS * 1000);
             long s = Math.floorDiv(ms, 1000);
-            if (s != second) {
-                second = s;
-                secondText = SECOND.format(Instant.ofEpochSecond(s));
+            long m = Math.floorDiv(s, 60);
+            if (m != minute) {
+                minute = m;
+                minuteText = MINUTE.format(Instant.ofEpochSecond(60 * m));
             }
+            int second = (int) Math.floorMod(s, 60);
             int milli = (int) Math.floorMod(ms, 1000);
-            sb.append(secondText).append('.');
+            sb.append(minuteText).append(second < 10 ? "0" : "").append(second).append('.');
             if (milli < 100) {
                 sb.append(milli < 10 ? "00" : "0");
             }

@@ -27,7 +27,7 @@ public final class GeoJsonWriter {
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
         int n = track.size();
-        StringBuilder sb = new StringBuilder(24);
+        NumberText sb = new NumberText();
         try (JsonGenerator g = FACTORY.createGenerator(out, JsonEncoding.UTF8)) {
             g.configure(JsonGenerator.Feature.AUTO_CLOSE_TARGET, false);
             g.useDefaultPrettyPrinter();
@@ -94,7 +94,7 @@ public final class GeoJsonWriter {
         out.flush();
     }
 
-    private static void position(JsonGenerator g, StringBuilder sb, LocalTangentPlane plane, ExportTrack track, int i)
+    private static void position(JsonGenerator g, NumberText sb, LocalTangentPlane plane, ExportTrack track, int i)
             throws IOException {
         g.writeStartArray();
         if (plane == null) {
@@ -108,9 +108,24 @@ public final class GeoJsonWriter {
         g.writeEndArray();
     }
 
-    private static void number(JsonGenerator g, StringBuilder sb, double v, int decimals) throws IOException {
-        sb.setLength(0);
-        Decimals.fixed(sb, v, decimals);
-        g.writeNumber(sb.toString());
+    private static void number(JsonGenerator g, NumberText text, double v, int decimals) throws IOException {
+        text.write(g, v, decimals);
+    }
+
+    /** One number's text at a time, handed over as characters, not a String: a day's walk writes a million. */
+    private static final class NumberText {
+        private final StringBuilder sb = new StringBuilder(24);
+        private char[] chars = new char[24];
+
+        void write(JsonGenerator g, double v, int decimals) throws IOException {
+            sb.setLength(0);
+            Decimals.fixed(sb, v, decimals);
+            int n = sb.length();
+            if (n > chars.length) {
+                chars = new char[n];
+            }
+            sb.getChars(0, n, chars, 0);
+            g.writeNumber(chars, 0, n);
+        }
     }
 }

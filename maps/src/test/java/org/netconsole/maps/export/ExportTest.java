@@ -174,6 +174,29 @@ class ExportTest {
         assertThat(local[0]).isEqualTo(String.join(",", CsvWriter.COLUMNS));
     }
 
+    @Test
+    void csvTimesCrossSecondsMinutesAndDaysAsIso8601() throws Exception {
+        // a day's walk: steps across second, minute, hour and day (and a leap day) boundaries, long rows among them
+        Instant start = Instant.parse("2028-02-28T23:58:58.250Z");
+        List<TrackPoint> pts = new ArrayList<>();
+        double t = 0;
+        for (int i = 0; i < 3000; i++) {
+            pts.add(new TrackPoint(t, 1e5 + i, -1e5 - i, i % 7 == 0));
+            t += i % 100 == 0 ? 3599.999 : 0.7005;
+        }
+        ExportTrack track = new ExportTrack("day", start, pts, ANCHOR);
+        String[] rows = new String(write(ExportFormat.CSV, track), StandardCharsets.UTF_8).split("\n");
+        assertThat(rows).hasSize(pts.size() + 1);
+        for (int i = 0; i < pts.size(); i++) {
+            Instant at = start.plusMillis(Math.round(track.timeS(i) * 1000));
+            String iso = java.time.format.DateTimeFormatter.ofPattern("uuuu-MM-dd'T'HH:mm:ss.SSS'Z'")
+                    .withZone(java.time.ZoneOffset.UTC)
+                    .format(at);
+            assertThat(rows[i + 1].split(",")[2]).as("point %d", i).isEqualTo(iso);
+        }
+        assertThat(rows[pts.size()]).contains(",2028-03-0"); // past the leap day
+    }
+
     /** The same square with steps 11-13 magnetically disturbed, 12 and 13 of them bridged. */
     static ExportTrack disturbedTrack(LocalTangentPlane anchor) {
         List<TrackPoint> pts = new ArrayList<>(track(anchor).points());

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -69,7 +70,25 @@ import picocli.CommandLine.Spec;
         })
 public final class ProcessCommand implements Callable<Integer> {
     static final String SUMMARY = "summary.json";
-    private static final ObjectMapper JSON = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+    /**
+     * The summary's mapper, made on first use: making it loads some 400 classes, which {@link #call} has another
+     * thread do while this one reads the capture.
+     */
+    private static final class Json {
+        static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
+
+        /** Makes the mapper and has it write a small summary-like tree (its serializers load on first use). */
+        static void warmUp() {
+            ObjectNode n = MAPPER.createObjectNode();
+            n.put("k", 0.5).put("n", 1L).put("s", "").putArray("a").add(true);
+            try {
+                MAPPER.writeValue(OutputStream.nullOutputStream(), n);
+            } catch (IOException e) {
+                // nothing is written anywhere: the summary's own write reports any real failure
+            }
+        }
+    }
 
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
     List<Path> inputs;
@@ -126,7 +145,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 "map matching: the subject certainly was at E,N (metres) at T (s since the session started);",
                 "repeat: one point moves the start, two or more fit start, K and rotation (Umeyama). Needs one",
                 "session (--session when the input has several); fitted knobs and residuals go to summary.json;",
-                "T must fall inside the session, and a fit that moves K by more than 20 % or the rotation by",
+                "T must fall inside the session, and a fit that moves K by more than 20 %% or the rotation by",
                 "more than 30 deg is warned about on stderr"
             })
     List<ControlPointArg> controlPoints = List.of();
@@ -160,6 +179,9 @@ public final class ProcessCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         InputFile.checkAll(inputs);
+        Thread warm = new Thread(Json::warmUp, "process-json-warm-up");
+        warm.setDaemon(true);
+        warm.start();
         if (out == null && report == null) {
             throw new Cli.UserException("nothing to write: give --out DIR, --report FILE.html or both");
         }
@@ -241,6 +263,7 @@ public final class ProcessCommand implements Callable<Integer> {
         try {
             // no reader ever sees half a file: each is written aside and renamed, summary.json last
             OutputFolder folder = out == null ? null : new OutputFolder(out, SUMMARY);
+            List<OutputFolder.Entry> files = new ArrayList<>();
             for (int i = 0; i < sessions.size(); i++) {
                 String base = sessions.get(i).key().label();
                 Trajectory t = closures.get(i) == null
@@ -253,13 +276,14 @@ public final class ProcessCommand implements Callable<Integer> {
                 // the GUI's export writers: one layout per format (docs/MAPS.md, "Trajectory files")
                 ExportTrack track = ExportTrack.of("NavMote " + base, t0, t, null);
                 if (fmt.contains(TrajectoryFormat.CSV)) {
-                    folder.write(base + ".csv", o -> ExportFormat.CSV.write(track, o));
+                    files.add(new OutputFolder.Entry(base + ".csv", o -> ExportFormat.CSV.write(track, o)));
                 }
                 if (fmt.contains(TrajectoryFormat.GEOJSON)) {
-                    folder.write(base + ".geojson", o -> ExportFormat.GEOJSON.write(track, o));
+                    files.add(new OutputFolder.Entry(base + ".geojson", o -> ExportFormat.GEOJSON.write(track, o)));
                 }
             }
             if (folder != null) {
+                folder.writeAll(files);
                 others = folder.others();
                 ObjectNode summary = summary(loaded, params, results, fits, closures);
                 for (int i = 0; i < results.size(); i++) {
@@ -268,7 +292,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
-                folder.writeRecord(o -> JSON.writeValue(o, summary));
+                folder.writeRecord(o -> Json.MAPPER.writeValue(o, summary));
             }
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(
@@ -413,7 +437,7 @@ public final class ProcessCommand implements Callable<Integer> {
             List<SessionResult> results,
             List<MapMatcher.Result> fits,
             List<Closed> closures) {
-        ObjectNode root = JSON.createObjectNode();
+        ObjectNode root = Json.MAPPER.createObjectNode();
         ArrayNode in = root.putArray("inputs");
         for (int i = 0; i < loaded.paths().size(); i++) {
             PacketInput.Summary s = loaded.summaries().get(i);
@@ -430,7 +454,7 @@ public final class ProcessCommand implements Callable<Integer> {
             ArrayNode gaps = n.putArray("recording_gaps");
             for (RecordingGap g : s.gaps()) {
                 try {
-                    gaps.add(JSON.readTree(g.toJsonLine()).get(RecordingGap.KEY));
+                    gaps.add(Json.MAPPER.readTree(g.toJsonLine()).get(RecordingGap.KEY));
                 } catch (IOException e) {
                     throw new IllegalStateException("a gap's own JSON does not parse", e);
                 }
@@ -502,7 +526,7 @@ public final class ProcessCommand implements Callable<Integer> {
     /** {@code t}: the walk as written (the reconstruction, or its loop closure). */
     static ObjectNode sessionJson(SessionResult r, Trajectory t) {
         PreparedSession s = r.session();
-        ObjectNode n = JSON.createObjectNode();
+        ObjectNode n = Json.MAPPER.createObjectNode();
         n.put("navmote", String.format("0x%04x", s.key().navmote()));
         n.put("session", s.key().session());
         n.put("file", s.key().label());

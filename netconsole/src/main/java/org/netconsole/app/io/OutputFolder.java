@@ -15,6 +15,10 @@ import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import java.util.concurrent.ThreadLocalRandom;
 import java.util.regex.Pattern;
 import org.netconsole.link.IoReason;
@@ -85,6 +89,79 @@ public final class OutputFolder {
     public void write(String name, Content content) throws WriteException {
         writeFile(dir.resolve(name), content);
         written.add(name);
+    }
+
+    /** A file of the run: its name in the folder and what it holds. */
+    public record Entry(String name, Content content) {}
+
+    /**
+     * Writes the files as {@link #write} does, several at once (one per core: a day's CSV and GeoJSON take about as
+     * long each, and each ends in a sync); they are listed as written in the given order. When some fail, the first
+     * of them in that order is thrown once every write has ended.
+     */
+    public void writeAll(List<Entry> files) throws WriteException {
+        int threads = Math.min(files.size(), Runtime.getRuntime().availableProcessors());
+        if (threads <= 1) {
+            for (Entry f : files) {
+                write(f.name(), f.content());
+            }
+            return;
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+            Thread t = new Thread(r, "output-writer");
+            t.setDaemon(true);
+            return t;
+        });
+        try {
+            List<Future<Void>> done = new ArrayList<>();
+            for (Entry f : files) {
+                done.add(pool.submit(() -> {
+                    writeFile(dir.resolve(f.name()), f.content());
+                    return null;
+                }));
+            }
+            Throwable first = null;
+            for (int i = 0; i < files.size(); i++) {
+                try {
+                    awaitDone(done.get(i));
+                    if (first == null) {
+                        written.add(files.get(i).name());
+                    }
+                } catch (ExecutionException e) {
+                    first = first == null ? e.getCause() : first;
+                }
+            }
+            if (first instanceof WriteException w) {
+                throw w;
+            } else if (first instanceof RuntimeException r) {
+                throw r;
+            } else if (first instanceof Error err) {
+                throw err; // an OutOfMemoryError among them: the command's own handler says so
+            } else if (first != null) {
+                throw new IllegalStateException(first);
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    /** Waits for {@code f}, through interrupts (a write in progress is finished, not abandoned half-synced). */
+    private static void awaitDone(Future<Void> f) throws ExecutionException {
+        boolean interrupted = false;
+        try {
+            while (true) {
+                try {
+                    f.get();
+                    return;
+                } catch (InterruptedException e) {
+                    interrupted = true;
+                }
+            }
+        } finally {
+            if (interrupted) {
+                Thread.currentThread().interrupt();
+            }
+        }
     }
 
     /**

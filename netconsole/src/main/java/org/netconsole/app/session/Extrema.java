@@ -27,7 +27,7 @@ public final class Extrema {
     /** The extrema of the lines {@code prepared} was prepared from. */
     public static Extrema of(PreparedSession prepared) {
         SessionLines lines = prepared.lines();
-        return new Extrema(ExtremumExtractor.extract(lines.lines(), lines.seq()), prepared);
+        return new Extrema(ExtremumExtractor.extract(lines), prepared);
     }
 
     private static long key(Extremum e) {
