@@ -18,6 +18,9 @@ public final class AsciiBuffer {
     private static final byte[] HEX_PAIRS = new byte[512];
     // Two ASCII digits for each of 0..99: half as many divisions as one digit at a time.
     private static final byte[] PAIRS = new byte[200];
+    private static final int[] POWERS_OF_TEN = {
+        1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000
+    };
 
     static {
         for (int i = 0; i < 256; i++) {
@@ -36,6 +39,9 @@ public final class AsciiBuffer {
     private final byte[] content = new byte[PacketView.MAX_CONTENT];
     private final CRC32C crc = new CRC32C();
     private final byte[] tail = new byte[16];
+    // A line's keys and numbers before appendPairs writes them: a TELEMETRY's 10 fields and 3 neighbours at most.
+    private final byte[][] keys = new byte[32][];
+    private final long[] values = new long[32];
 
     public AsciiBuffer(int capacity) {
         buf = new byte[Math.max(64, capacity)];
@@ -120,10 +126,7 @@ public final class AsciiBuffer {
             out[at++] = '-';
             v = -v;
         }
-        int end = at
-                + (v < 100000
-                        ? v < 100 ? v < 10 ? 1 : 2 : v < 1000 ? 3 : v < 10000 ? 4 : 5
-                        : v < 10000000 ? v < 1000000 ? 6 : 7 : v < 100000000 ? 8 : v < 1000000000 ? 9 : 10);
+        int end = at + digits(v);
         int p = end;
         while (v >= 100) {
             int q = v / 100;
@@ -142,6 +145,17 @@ public final class AsciiBuffer {
         return this;
     }
 
+    /**
+     * How many decimal digits {@code v >= 0} has, from its bit length (log10 2 ~ 1233 / 4096) and one
+     * comparison. Not a chain of comparisons: the JIT compiles a branch a run has not yet taken as a
+     * trap, and the first offset with one more digit (past 10 MB of a capture) would then send every
+     * writer back to the interpreter to be compiled again.
+     */
+    static int digits(int v) {
+        int t = (32 - Integer.numberOfLeadingZeros(v | 1)) * 1233 >>> 12;
+        return Math.max(1, t + (v >= POWERS_OF_TEN[t] ? 1 : 0));
+    }
+
     /** The view {@link DumpFormat} and {@link ListenFormat} write a packet held as records through (its bytes in a scratch array). */
     PacketView view(ReceivedPacket p) {
         return view.of(p.offset(), p.timeMicros(), p.kind(), p.token(), p.packet(), content);
@@ -155,6 +169,24 @@ public final class AsciiBuffer {
     /** Sixteen scratch bytes for a writer's use within one append (a line crc's offset and time). */
     byte[] tail() {
         return tail;
+    }
+
+    /** Scratch for a writer's keys within one append ({@link #appendPairs}). */
+    byte[][] keys() {
+        return keys;
+    }
+
+    /** Scratch for a writer's numbers within one append ({@link #appendPairs}). */
+    long[] values() {
+        return values;
+    }
+
+    /** {@code keys[i]} then {@code values[i]} in decimal, for each {@code i < n}: one loop, one number writer. */
+    AsciiBuffer appendPairs(byte[][] keys, long[] values, int n) {
+        for (int i = 0; i < n; i++) {
+            append(keys[i]).append(values[i]);
+        }
+        return this;
     }
 
     /** One byte as two lowercase hex digits. */

@@ -7,6 +7,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.util.zip.CRC32C;
 import org.netconsole.core.msg.Field;
+import org.netconsole.core.msg.Fields;
 import org.netconsole.core.msg.LineLayout;
 import org.netconsole.core.msg.MessageType;
 import org.netconsole.core.msg.ReceivedPacket;
@@ -35,29 +36,37 @@ public final class DumpFormat {
     private static final byte[] DIALECT_1 = ascii(",\"dialect\":\"tinyos1\"");
     private static final byte[] DIALECT_2 = ascii(",\"dialect\":\"tinyos2\"");
     private static final byte[] DIALECT_NULL = ascii(",\"dialect\":null");
-    private static final byte[] ACK_TOKEN = ascii(",\"ackToken\":");
     private static final byte[] AM = ascii(",\"am\":");
+    // The keys before a packet's numbers, with the constants between them.
+    private static final byte[] DIALECT_1_AM = ascii(",\"dialect\":\"tinyos1\",\"am\":");
+    private static final byte[] DIALECT_2_AM = ascii(",\"dialect\":\"tinyos2\",\"am\":");
+    private static final byte[] DIALECT_1_ACK = ascii(",\"dialect\":\"tinyos1\",\"ackToken\":");
+    private static final byte[] DIALECT_2_ACK = ascii(",\"dialect\":\"tinyos2\",\"ackToken\":");
     private static final byte[] DEST = ascii(",\"dest\":");
     private static final byte[] SRC = ascii(",\"src\":");
-    private static final byte[] SRC_NULL = ascii(",\"src\":null");
     private static final byte[] GROUP = ascii(",\"group\":");
+    private static final byte[] SRC_NULL_GROUP = ascii(",\"src\":null,\"group\":");
     private static final byte[] PAYLOAD = ascii(",\"payload\":\"");
     private static final byte[] TYPE_NULL = ascii("\",\"type\":null");
     private static final byte[] FIELDS_NULL = ascii(",\"fields\":null");
-    private static final byte[] FIELDS = ascii(",\"fields\":");
     private static final byte[] ERROR = ascii(",\"error\":");
     private static final byte[] FRAME = ascii(",\"frame\":\"");
     private static final byte[] CRC = ascii(",\"crc\":\"");
-    private static final byte[] LINE_KIND = ascii(",\"" + MessageType.LINE + "\":{\"" + LineLayout.KIND + "\":\"");
-    private static final byte[] TICK = ascii("\"," + "\"" + LineLayout.TICK.name() + "\":");
-    private static final byte[] NEIGHBOURS = ascii(",\"" + MessageType.NEIGHBOURS + "\":[");
+    private static final byte[] LINE_END = ascii("}}");
+    private static final byte[] FIELDS_END = ascii("}");
+    private static final byte[] FIRST_NEIGHBOUR = ascii(",\"" + MessageType.NEIGHBOURS + "\":[{\"id\":");
+    private static final byte[] NEXT_NEIGHBOUR = ascii("},{\"id\":");
+    private static final byte[] NEIGHBOURS_END = ascii("}]}");
+    private static final byte[] NO_NEIGHBOURS = ascii(",\"" + MessageType.NEIGHBOURS + "\":[]}");
     // protocol byte, token, the longer (2.x) header, a 255-byte payload, offset and t_us
     static final int MAX_CRC_INPUT = PacketView.MAX_CONTENT + 16;
     private static final byte[][] TYPES = new byte[256][];
-    /** Per message type, its fields' keys: {@code {"navmote":}, {@code ,"session":}, ... */
+    /** Per message type, its fields' keys: {@code ","type":"NAV_PING","fields":{"navmote":}, {@code ,"session":}, ... */
     private static final byte[][][] KEYS = new byte[MessageType.values().length][][];
     /** Per line kind, its fields' keys after the tick: {@code ,"ax":}, ... */
     private static final byte[][][] LINE_KEYS = new byte[LineLayout.values().length][][];
+    /** Per line kind, the key of its tick: {@code ,"line":{"kind":"M","tick":}. */
+    private static final byte[][] LINE_TICK = new byte[LineLayout.values().length][];
 
     private static final byte[][] NEIGHBOUR_KEYS = keys(MessageType.NEIGHBOUR, true);
 
@@ -67,10 +76,14 @@ public final class DumpFormat {
             TYPES[am] = t == null ? TYPE_NULL : ascii("\",\"type\":\"" + t.name() + "\"");
         }
         for (MessageType t : MessageType.values()) {
-            KEYS[t.ordinal()] = keys(t.fields().list(), true);
+            byte[][] k = keys(t.fields().list(), true);
+            k[0] = ascii("\",\"type\":\"" + t.name() + "\",\"fields\":" + new String(k[0], StandardCharsets.US_ASCII));
+            KEYS[t.ordinal()] = k;
         }
         for (LineLayout l : LineLayout.values()) {
             LINE_KEYS[l.ordinal()] = keys(l.fields().list(), false);
+            LINE_TICK[l.ordinal()] = ascii(",\"" + MessageType.LINE + "\":{\"" + LineLayout.KIND + "\":\"" + l.kind()
+                    + "\",\"" + LineLayout.TICK.name() + "\":");
         }
     }
 
@@ -104,35 +117,53 @@ public final class DumpFormat {
         append(b, b.view(rp));
     }
 
-    /** One packet where its bytes lie, as one JSON object, no newline. */
+    /**
+     * One packet where its bytes lie, as one JSON object, no newline. Its numbers and the keys before
+     * them are gathered first and written by one loop ({@link AsciiBuffer#appendPairs}), the numbers
+     * before the payload and those after it: the JIT compiles one copy of the number writer instead
+     * of one per key, which is most of what a whole `decode` run spends compiling.
+     */
     public static void append(AsciiBuffer b, PacketView v) {
-        b.append(OFFSET).append(v.offset());
+        byte[][] k = b.keys();
+        long[] x = b.values();
+        int n = 0;
+        k[n] = OFFSET;
+        x[n++] = v.offset();
         if (v.timeMicros() != 0) {
-            b.append(T_US).append(v.timeMicros());
+            k[n] = T_US;
+            x[n++] = v.timeMicros();
         }
-        b.append(v.dialect() == Dialect.TINYOS1 ? DIALECT_1 : DIALECT_2);
+        boolean one = v.dialect() == Dialect.TINYOS1;
         if (v.kind() == Frame.Kind.PACKET_ACK) {
-            b.append(ACK_TOKEN).append(v.token());
-        }
-        b.append(AM).append(v.am()).append(DEST).append(v.dest());
-        if (v.src() != Packet.NO_SRC) {
-            b.append(SRC).append(v.src());
+            k[n] = one ? DIALECT_1_ACK : DIALECT_2_ACK;
+            x[n++] = v.token();
+            k[n] = AM;
         } else {
-            b.append(SRC_NULL);
+            k[n] = one ? DIALECT_1_AM : DIALECT_2_AM;
         }
+        x[n++] = v.am();
+        k[n] = DEST;
+        x[n++] = v.dest();
+        if (v.src() != Packet.NO_SRC) {
+            k[n] = SRC;
+            x[n++] = v.src();
+            k[n] = GROUP;
+        } else {
+            k[n] = SRC_NULL_GROUP;
+        }
+        x[n++] = v.group();
         byte[] bytes = v.bytes();
         int p = v.payloadStart();
-        int n = v.payloadLength();
-        b.append(GROUP).append(v.group()).append(PAYLOAD).appendHex(bytes, p, n).append(TYPES[v.am()]);
+        int len = v.payloadLength();
+        b.appendPairs(k, x, n).append(PAYLOAD).appendHex(bytes, p, len);
         MessageType t = MessageType.of(v.am());
-        String bad = t == null ? null : t.problem(bytes, p, n);
+        String bad = t == null ? null : t.problem(bytes, p, len);
         if (t == null) {
-            b.append(FIELDS_NULL);
+            b.append(TYPES[v.am()]).append(FIELDS_NULL);
         } else if (bad != null) {
-            b.append(FIELDS_NULL).append(ERROR).appendJsonString(bad);
+            b.append(TYPES[v.am()]).append(FIELDS_NULL).append(ERROR).appendJsonString(bad);
         } else {
-            b.append(FIELDS);
-            appendFields(b, t, bytes, p);
+            b.appendPairs(k, x, fields(k, x, t, bytes, p)).append(fieldsEnd(t, bytes, p));
         }
         appendCrc(
                 b,
@@ -207,41 +238,55 @@ public final class DumpFormat {
         g.writeRaw(new String(b.toByteArray(), StandardCharsets.UTF_8));
     }
 
-    /** A valid payload's {@code fields} object, by its type's layout. */
-    private static void appendFields(AsciiBuffer b, MessageType t, byte[] bytes, int p) {
+    /**
+     * A valid payload's keys and numbers, from {@code ","type":"...","fields":{"first":} on, by its
+     * type's layout (then its line's, or TELEMETRY's neighbours'), into {@code k} and {@code x};
+     * returns how many. {@link #fieldsEnd} closes them.
+     */
+    private static int fields(byte[][] k, long[] x, MessageType t, byte[] bytes, int p) {
         byte[][] keys = KEYS[t.ordinal()];
-        for (int i = 0, n = t.fields().count(); i < n; i++) {
-            b.append(keys[i]).append(t.fields().get(i).read(bytes, p));
+        Fields f = t.fields();
+        int n = 0;
+        for (int i = 0, count = f.count(); i < count; i++) {
+            k[n] = keys[i];
+            x[n++] = f.get(i).read(bytes, p);
         }
         if (t.lineAt() >= 0) {
-            appendLine(b, bytes, p + t.lineAt());
-        } else if (t == MessageType.TELEMETRY) {
-            b.append(NEIGHBOURS);
-            int count = (int) t.fields().get(t.fields().count() - 1).read(bytes, p);
-            for (int k = 0; k < count; k++) {
-                if (k > 0) {
-                    b.append(',');
-                }
-                int at = p + t.length() + MessageType.NEIGHBOUR_SIZE * k;
-                for (int i = 0; i < NEIGHBOUR_KEYS.length; i++) {
-                    b.append(NEIGHBOUR_KEYS[i])
-                            .append(MessageType.NEIGHBOUR.get(i).read(bytes, at));
-                }
-                b.append('}');
+            int at = p + t.lineAt();
+            LineLayout l = LineLayout.of(bytes[at]);
+            k[n] = LINE_TICK[l.ordinal()];
+            x[n++] = LineLayout.TICK.read(bytes, at);
+            byte[][] lineKeys = LINE_KEYS[l.ordinal()];
+            Fields lf = l.fields();
+            for (int i = 0, count = lf.count(); i < count; i++) {
+                k[n] = lineKeys[i];
+                x[n++] = lf.get(i).read(bytes, at);
             }
-            b.append(']');
+        } else if (t == MessageType.TELEMETRY) {
+            int count = neighbours(t, bytes, p);
+            for (int j = 0; j < count; j++) {
+                int at = p + t.length() + MessageType.NEIGHBOUR_SIZE * j;
+                for (int i = 0; i < NEIGHBOUR_KEYS.length; i++) {
+                    k[n] = i > 0 ? NEIGHBOUR_KEYS[i] : j > 0 ? NEXT_NEIGHBOUR : FIRST_NEIGHBOUR;
+                    x[n++] = MessageType.NEIGHBOUR.get(i).read(bytes, at);
+                }
+            }
         }
-        b.append('}');
+        return n;
     }
 
-    /** A valid line at {@code bytes[at]}: {@code ,"line":{"kind":"M","tick":...}}. */
-    private static void appendLine(AsciiBuffer b, byte[] bytes, int at) {
-        LineLayout l = LineLayout.of(bytes[at]);
-        b.append(LINE_KIND).append(l.kind()).append(TICK).append(LineLayout.TICK.read(bytes, at));
-        byte[][] keys = LINE_KEYS[l.ordinal()];
-        for (int i = 0, n = l.fields().count(); i < n; i++) {
-            b.append(keys[i]).append(l.fields().get(i).read(bytes, at));
+    /** What closes {@link #fields}: the line's object, the neighbour list, the fields' object. */
+    private static byte[] fieldsEnd(MessageType t, byte[] bytes, int p) {
+        if (t.lineAt() >= 0) {
+            return LINE_END;
         }
-        b.append('}');
+        if (t == MessageType.TELEMETRY) {
+            return neighbours(t, bytes, p) > 0 ? NEIGHBOURS_END : NO_NEIGHBOURS;
+        }
+        return FIELDS_END;
+    }
+
+    private static int neighbours(MessageType t, byte[] bytes, int p) {
+        return (int) t.fields().get(t.fields().count() - 1).read(bytes, p);
     }
 }

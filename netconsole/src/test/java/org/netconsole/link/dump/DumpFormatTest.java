@@ -147,6 +147,11 @@ class DumpFormatTest {
         for (int i = 0; i < 5000; i++) {
             values.add(rnd.nextLong() >> rnd.nextInt(64));
         }
+        long p = 1;
+        for (int digits = 1; digits <= 19; digits++, p *= 10) { // each digit count, on both sides
+            values.addAll(List.of(p - 1, p, p + 1, -p + 1, -p, -p - 1));
+        }
+        values.addAll(List.of((long) Integer.MAX_VALUE, (long) Integer.MIN_VALUE, Integer.MAX_VALUE + 1L));
         for (long v : values) {
             assertThat(new AsciiBuffer(1).append(v).toString()).isEqualTo(Long.toString(v));
         }
