@@ -25,15 +25,17 @@ import org.netconsole.core.wire.PacketView;
 import org.netconsole.core.wire.RawFrame;
 
 /**
- * Decodes and formats a capture file on several threads: the file is cut into blocks of about a
- * mebibyte at flags where a decoder's state does not depend on what came before
+ * Decodes and formats a capture file on several threads: the file is cut into blocks of about
+ * 64 KiB at flags where a decoder's state does not depend on what came before
  * (FrameDecoder#lastBlockStart), each block is decoded and formatted on a worker into its own
  * buffer, and the buffers are written in stream order, on the caller's thread only (so the caller
  * sees every write that fails). The output is byte for byte that of one decoder over the whole
  * file. Memory: a few blocks in flight.
  */
 public final class CaptureBlocks {
-    static final int BLOCK = 1 << 18;
+    // Small blocks: their output buffers (about ten times a block, a few in flight) are memory the
+    // process touches for the first time, and 4 MB of it cost more CPU than the extra blocks do.
+    static final int BLOCK = 1 << 16;
     // A region this long with no flag to cut at (line noise, a dead link) is decoded in one piece.
     private static final int MAX_BLOCK = 64 << 20;
 
