@@ -42,7 +42,7 @@ class CaptureBlocksTest {
 
         AsciiBuffer seq = new AsciiBuffer(1 << 16);
         PacketInput.Summary one = PacketInput.read(file, p -> FORMAT.packet(seq, p), f -> FORMAT.raw(seq, f), n -> {});
-        for (int block : new int[] {37, 200, 1000, 1 << 18}) {
+        for (int block : new int[] {37, 200, 1000, CaptureBlocks.BLOCK, 1 << 18}) {
             for (int workers : new int[] {1, 3}) {
                 ByteArrayOutputStream out = new ByteArrayOutputStream();
                 PacketInput.Summary s = CaptureBlocks.decode(file, workers, FORMAT, out, block, 3000);
