@@ -5,6 +5,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.ByteArrayOutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.HexFormat;
 import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -37,22 +38,43 @@ class CaptureBlocksTest {
         java.util.Arrays.fill(stretch, (byte) 0x33);
         cap.writeBytes(stretch);
         cap.writeBytes(EveryMessageCapture.capture());
-        Path file = dir.resolve("c.uart");
-        Files.write(file, cap.toByteArray());
+        PacketInput.Summary one =
+                assertBlocksDecodeAsOne(cap.toByteArray(), new int[] {37, 200, 1000, CaptureBlocks.BLOCK, 1 << 18});
+        assertThat(one.rawFrames()).isPositive();
+        assertThat(one.frames().noiseBytes()).isEqualTo(3);
+    }
 
+    @Test
+    void aCaptureThatEndsInsideAFrameDecodesAsOneDecoderDecodesIt() throws Exception {
+        byte[] whole = EveryMessageCapture.capture();
+        byte[] frame = FrameEncoder.frame(HexFormat.of().parseHex("42ffff0a7d227e34"), b -> true); // escapes
+        for (String end : new String[] {"", "7d", "7d7e", "7e7d", "7e42"}) {
+            for (int cut = 1; cut < frame.length; cut += 3) {
+                ByteArrayOutputStream cap = new ByteArrayOutputStream();
+                cap.writeBytes(whole);
+                cap.writeBytes(java.util.Arrays.copyOf(frame, cut)); // the last frame cut short
+                cap.writeBytes(HexFormat.of().parseHex(end));
+                assertBlocksDecodeAsOne(cap.toByteArray(), new int[] {37, 200, CaptureBlocks.BLOCK});
+            }
+        }
+    }
+
+    /** The output and counters of {@code capture} in blocks of each size, on 1 and 3 threads, are one decoder's. */
+    private PacketInput.Summary assertBlocksDecodeAsOne(byte[] capture, int[] blocks) throws Exception {
+        Path file = dir.resolve("c.uart");
+        Files.write(file, capture);
         AsciiBuffer seq = new AsciiBuffer(1 << 16);
         PacketInput.Summary one = PacketInput.read(file, p -> FORMAT.packet(seq, p), f -> FORMAT.raw(seq, f), n -> {});
-        for (int block : new int[] {37, 200, 1000, CaptureBlocks.BLOCK, 1 << 18}) {
+        for (int block : blocks) {
             for (int workers : new int[] {1, 3}) {
                 ByteArrayOutputStream out = new ByteArrayOutputStream();
                 PacketInput.Summary s = CaptureBlocks.decode(file, workers, FORMAT, out, block, 3000);
                 assertThat(out.toString())
-                        .as("block %d, %d workers", block, workers)
+                        .as("block %d, %d workers, %d bytes", block, workers, capture.length)
                         .isEqualTo(seq.toString());
                 assertThat(s).isEqualTo(one);
             }
         }
-        assertThat(one.rawFrames()).isPositive();
-        assertThat(one.frames().noiseBytes()).isEqualTo(3);
+        return one;
     }
 }
