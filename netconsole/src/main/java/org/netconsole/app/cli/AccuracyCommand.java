@@ -12,6 +12,7 @@ import java.util.concurrent.Callable;
 import org.netconsole.app.accuracy.AccuracyMetrics;
 import org.netconsole.app.accuracy.CircleMetrics;
 import org.netconsole.app.accuracy.HeadingDecomposition;
+import org.netconsole.app.accuracy.StepClasses;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
@@ -297,14 +298,17 @@ public final class AccuracyCommand implements Callable<Integer> {
     /** The magnetic environment of a --walks walk: building-clean has not even the site's steel. */
     private String headingFloorTable(Path dir) throws IOException {
         List<HeadingDecomposition[][]> perWalk = new ArrayList<>();
+        StringBuilder classes = new StringBuilder();
         for (String w : walks) {
             HeadingDecomposition[][] seedsOf = new HeadingDecomposition[seeds][];
+            List<StepClasses.StepError> steps = new ArrayList<>();
             for (int i = 0; i < seeds; i++) {
-                seedsOf[i] = HeadingFloor.trial(w.toLowerCase(Locale.ROOT), walkSpec(w), firstSeed + i, dir);
+                seedsOf[i] = HeadingFloor.trial(w.toLowerCase(Locale.ROOT), walkSpec(w), firstSeed + i, dir, steps);
             }
             perWalk.add(seedsOf);
+            classes.append(StepClasses.markdown(w, steps));
         }
-        return HeadingFloor.markdown(walks, perWalk);
+        return HeadingFloor.markdown(walks, perWalk) + classes;
     }
 
     static MagneticDisturbances walkMagnetics(String name) {

@@ -8,12 +8,14 @@ import java.util.List;
 import java.util.Locale;
 import java.util.function.ToDoubleFunction;
 import org.netconsole.app.accuracy.HeadingDecomposition;
+import org.netconsole.app.accuracy.StepClasses;
 import org.netconsole.core.dr.CalibrationChoice;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.sim.FieldTest;
@@ -31,7 +33,8 @@ import org.netconsole.sim.sensor.Mounting;
  * heading differ: the session as recorded with the circle's calibration and with the reference (a clean lap of the
  * same NavMote), then the same walk by a NavMote without body iron (the same mounting, gait and noise: the true
  * calibration is the identity) calibrated by nothing, by its own circle, and with the site's steel. Each is split
- * by {@link HeadingDecomposition} into the calibration's share and the per-step share.
+ * by {@link HeadingDecomposition} into the calibration's share and the per-step share; the true calibration's
+ * steps are also collected by {@link StepClasses}.
  */
 final class HeadingFloor {
     /** The variants, in table order. */
@@ -52,7 +55,9 @@ final class HeadingFloor {
     private HeadingFloor() {}
 
     /** The decomposition of every variant for one walk and seed. */
-    static HeadingDecomposition[] trial(String walk, ScenarioSpec spec, long seed, Path dir) throws IOException {
+    static HeadingDecomposition[] trial(
+            String walk, ScenarioSpec spec, long seed, Path dir, List<StepClasses.StepError> classes)
+            throws IOException {
         SimulationResult run = FieldTest.run(spec, seed, LossProfile.FIELD, Dialect.TINYOS1, MagneticDisturbances.SITE);
         GroundTruth.MountingInfo mi = run.truth().mounting();
         ScenarioSpec ironFree =
@@ -84,8 +89,11 @@ final class HeadingFloor {
             } else if (v == Variant.TRUE || v == Variant.TRUE_STEEL) {
                 p = p.withCalibration(CalibrationChoice.of(CompassCalibration.NONE));
             }
-            out[v.ordinal()] =
-                    HeadingDecomposition.of(DeadReckoning.reconstruct(s, p).trajectory(), r.truth());
+            Trajectory t = DeadReckoning.reconstruct(s, p).trajectory();
+            out[v.ordinal()] = HeadingDecomposition.of(t, r.truth());
+            if (v == Variant.TRUE) {
+                classes.addAll(StepClasses.of(t, r.truth()));
+            }
         }
         return out;
     }
