@@ -1,5 +1,6 @@
 package org.netconsole.app.accuracy;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.stats.Medians;
@@ -87,21 +88,11 @@ public record AccuracyMetrics(
             }
         }
         double median = median(herr, nh);
-        double[] cerr = new double[t.count()];
+        List<ChordStep> chordSteps = chordSteps(t, truth);
+        double[] cerr = new double[chordSteps.size()];
         int nc = 0;
-        for (int i = 1; i < t.count(); i++) {
-            double t0 = t.timeS()[i - 1];
-            double t1 = t.timeS()[i];
-            if (t.interpolated()[i] || (t1 >= calFrom && t0 <= calTo)) {
-                continue;
-            }
-            double[] a = positionAt(truth.path(), t0);
-            double[] b = positionAt(truth.path(), t1);
-            if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
-                continue; // standing, or a step too short to have a direction
-            }
-            cerr[nc++] = Math.abs(Math.toDegrees(
-                    Angles.shortestArc(Math.atan2(b[0] - a[0], b[1] - a[1]), Math.toRadians(t.headingDeg()[i]))));
+        for (ChordStep c : chordSteps) {
+            cerr[nc++] = Math.abs(c.errorDeg());
         }
         double chord = median(cerr, nc);
         double[] end = positionAt(truth.path(), untilS);
@@ -118,6 +109,36 @@ public record AccuracyMetrics(
                 100 * rms / trueDist,
                 100 * lossShare,
                 chord);
+    }
+
+    /**
+     * A received step outside the calibration walk whose true displacement since the previous step's time is long
+     * enough to have a direction: its slot, that direction (radians) and the step's heading less it (degrees).
+     */
+    record ChordStep(int index, double dirRad, double errorDeg) {}
+
+    /** The steps the chord heading is measured on (standing and too-short steps left out), in order. */
+    static List<ChordStep> chordSteps(Trajectory t, GroundTruth truth) {
+        double calFrom =
+                truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
+        double calTo =
+                truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
+        List<ChordStep> out = new ArrayList<>();
+        for (int i = 1; i < t.count(); i++) {
+            double t0 = t.timeS()[i - 1];
+            double t1 = t.timeS()[i];
+            if (t.interpolated()[i] || (t1 >= calFrom && t0 <= calTo)) {
+                continue;
+            }
+            double[] a = positionAt(truth.path(), t0);
+            double[] b = positionAt(truth.path(), t1);
+            if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
+                continue; // standing, or a step too short to have a direction
+            }
+            double dir = Math.atan2(b[0] - a[0], b[1] - a[1]);
+            out.add(new ChordStep(i, dir, Math.toDegrees(Angles.shortestArc(dir, Math.toRadians(t.headingDeg()[i])))));
+        }
+        return out;
     }
 
     private static double median(double[] v, int n) {

@@ -1,9 +1,7 @@
 package org.netconsole.app.accuracy;
 
-import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.LinearSolve;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.sim.output.GroundTruth;
@@ -27,30 +25,12 @@ public record HeadingDecomposition(int steps, double medianDeg, double meanDeg, 
 
     /** The decomposition of a reconstruction against the simulator's truth. */
     public static HeadingDecomposition of(Trajectory t, GroundTruth truth) {
-        double calFrom =
-                truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
-        double calTo =
-                truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
-        List<double[]> e = new ArrayList<>();
-        for (int i = 1; i < t.count(); i++) {
-            double t0 = t.timeS()[i - 1];
-            double t1 = t.timeS()[i];
-            if (t.interpolated()[i] || (t1 >= calFrom && t0 <= calTo)) {
-                continue;
-            }
-            double[] a = AccuracyMetrics.positionAt(truth.path(), t0);
-            double[] b = AccuracyMetrics.positionAt(truth.path(), t1);
-            if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
-                continue; // standing, or a step too short to have a direction
-            }
-            double dir = Math.atan2(b[0] - a[0], b[1] - a[1]);
-            e.add(new double[] {dir, Math.toDegrees(Angles.shortestArc(dir, Math.toRadians(t.headingDeg()[i])))});
-        }
-        double[] dir = new double[e.size()];
-        double[] err = new double[e.size()];
+        List<AccuracyMetrics.ChordStep> steps = AccuracyMetrics.chordSteps(t, truth);
+        double[] dir = new double[steps.size()];
+        double[] err = new double[steps.size()];
         for (int i = 0; i < dir.length; i++) {
-            dir[i] = e.get(i)[0];
-            err[i] = e.get(i)[1];
+            dir[i] = steps.get(i).dirRad();
+            err[i] = steps.get(i).errorDeg();
         }
         return of(dir, err);
     }

@@ -46,10 +46,6 @@ public final class StepClasses {
     /** The classified errors of one reconstruction. */
     public static List<StepError> of(Trajectory t, GroundTruth truth) {
         List<GroundTruth.StepTruth> ts = truth.steps();
-        double calFrom =
-                truth.calibration().present() ? truth.calibration().startTick() / truth.sampleRateHz() : Double.NaN;
-        double calTo =
-                truth.calibration().present() ? truth.calibration().endTick() / truth.sampleRateHz() : Double.NaN;
         int m = ts.size();
         int[] fromStart = new int[m];
         int[] toEnd = new int[m];
@@ -64,26 +60,16 @@ public final class StepClasses {
         List<Kind> kinds = new ArrayList<>();
         List<double[]> err = new ArrayList<>();
         int j = 0;
-        for (int i = 1; i < t.count(); i++) {
-            double t0 = t.timeS()[i - 1];
-            double t1 = t.timeS()[i];
-            if (t.interpolated()[i] || (t1 >= calFrom && t0 <= calTo)) {
-                continue;
-            }
-            double[] a = AccuracyMetrics.positionAt(truth.path(), t0);
-            double[] b = AccuracyMetrics.positionAt(truth.path(), t1);
-            if (Math.hypot(b[0] - a[0], b[1] - a[1]) < 0.2) {
-                continue; // standing, or a step too short to have a direction (as HeadingDecomposition)
-            }
-            while (j < m - 1 && ts.get(j).tEndS() < t1) {
+        for (AccuracyMetrics.ChordStep c : AccuracyMetrics.chordSteps(t, truth)) {
+            int i = c.index();
+            while (j < m - 1 && ts.get(j).tEndS() < t.timeS()[i]) {
                 j++;
             }
-            GroundTruth.StepTruth st = ts.get(j);
             double h = Math.toRadians(t.headingDeg()[i]);
-            double chord = Math.toDegrees(Angles.shortestArc(Math.atan2(b[0] - a[0], b[1] - a[1]), h));
-            double own = Math.toDegrees(Angles.shortestArc(Math.toRadians(st.headingDeg()), h));
+            double own =
+                    Math.toDegrees(Angles.shortestArc(Math.toRadians(ts.get(j).headingDeg()), h));
             kinds.add(kind(t, i, ts, j, fromStart, toEnd));
-            err.add(new double[] {chord, own, turnPerStep(ts, j)});
+            err.add(new double[] {c.errorDeg(), own, turnPerStep(ts, j)});
         }
         double mc = 0;
         double mo = 0;
