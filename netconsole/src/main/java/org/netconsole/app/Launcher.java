@@ -16,7 +16,18 @@ public final class Launcher {
         if (args.length > 0 && args[0].equals("decode")) {
             System.exit(Cli.runMain("netconsole", new PlainDecode(), args));
         }
+        if (quickCompilationFor(args)) {
+            QuickCompilation.requestInBackground();
+        }
         Main.main(args);
+    }
+
+    /**
+     * {@code process} is a batch run of seconds: C1 alone finishes it sooner ({@link QuickCompilation}). The GUI,
+     * the gateway and the accuracy runs live long enough for C2 to pay.
+     */
+    static boolean quickCompilationFor(String[] args) {
+        return args.length > 0 && args[0].equals("process");
     }
 
     /** Not a lambda: its bootstrap would cost decode's start-up. */

@@ -1,0 +1,55 @@
+package org.netconsole.app;
+
+import java.lang.management.ManagementFactory;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import javax.management.ObjectName;
+
+/**
+ * A batch run of a few seconds ({@code process} of a day's capture) spends more CPU in HotSpot's optimising
+ * compiler (C2) than C2's code gives back before the run ends: measured, {@code process} of the 24-hour capture
+ * took half the CPU time with the quick compiler (C1) alone. A jar cannot pass {@code -XX:TieredStopAtLevel=1},
+ * so this asks the running JVM for it: a compiler directive that excludes C2 for every method, added through
+ * HotSpot's DiagnosticCommand MBean (what {@code jcmd PID Compiler.directives_add FILE} does). On a separate
+ * daemon thread, because loading the management classes takes about 150 ms that the reading of the capture
+ * need not wait for. On a JVM without that MBean nothing happens: the run is only slower.
+ */
+final class QuickCompilation {
+    private static final String DIRECTIVE = "[{ match: \"*.*\", c2: { Exclude: true } }]";
+
+    private QuickCompilation() {}
+
+    /** Starts asking for C1 only, in the background. */
+    static void requestInBackground() {
+        Thread t = new Thread(QuickCompilation::request, "quick-compilation");
+        t.setDaemon(true);
+        t.start();
+    }
+
+    /** @return true when the JVM took the directive */
+    static boolean request() {
+        Path file = null;
+        try {
+            file = Files.createTempFile("netconsole-c1-", ".json");
+            Files.writeString(file, DIRECTIVE, StandardCharsets.US_ASCII);
+            Object answer = ManagementFactory.getPlatformMBeanServer()
+                    .invoke(
+                            new ObjectName("com.sun.management:type=DiagnosticCommand"),
+                            "compilerDirectivesAdd",
+                            new Object[] {new String[] {file.toString()}},
+                            new String[] {String[].class.getName()});
+            return String.valueOf(answer).contains("1 compiler directives added");
+        } catch (Exception | LinkageError e) { // not HotSpot, no management module, no temp dir: only slower
+            return false;
+        } finally {
+            if (file != null) {
+                try {
+                    Files.deleteIfExists(file);
+                } catch (java.io.IOException ignored) {
+                    // a temp file of 45 bytes left behind
+                }
+            }
+        }
+    }
+}
