@@ -1,5 +1,9 @@
 package org.netconsole.core.msg;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
+
 /**
  * One field of a message payload or a line (PROTOCOL.md sections 4 and 5): its name as the protocol
  * and the dump format spell it, where it lies, how wide it is, whether it is signed, the range a
@@ -27,6 +31,10 @@ public record Field(
         long max,
         double scale,
         String unit) {
+
+    private static final VarHandle SHORTS =
+            MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
+    private static final VarHandle INTS = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
 
     static Field u8(String name, int offset) {
         return of(name, offset, 1, false);
@@ -73,12 +81,12 @@ public record Field(
     /** The field's value in the payload or line that starts at {@code base}. */
     public long read(byte[] b, int base) {
         int i = base + offset;
-        int lo = b[i] & 0xFF;
+        // One little-endian load per field (a line holds a dozen): fewer loads and bounds checks.
         return switch (width) {
-            case 1 -> signed ? (byte) lo : lo;
-            case 2 -> signed ? (short) (lo | (b[i + 1] & 0xFF) << 8) : lo | (b[i + 1] & 0xFF) << 8;
-            case 3 -> lo | (b[i + 1] & 0xFF) << 8 | (b[i + 2] & 0xFF) << 16;
-            default -> (lo | (b[i + 1] & 0xFF) << 8 | (b[i + 2] & 0xFF) << 16 | (long) (b[i + 3] & 0xFF) << 24);
+            case 1 -> signed ? b[i] : b[i] & 0xFF;
+            case 2 -> signed ? (short) SHORTS.get(b, i) : (short) SHORTS.get(b, i) & 0xFFFF;
+            case 3 -> (short) SHORTS.get(b, i) & 0xFFFF | (b[i + 2] & 0xFF) << 16;
+            default -> (int) INTS.get(b, i) & 0xFFFFFFFFL;
         };
     }
 

@@ -49,6 +49,7 @@ public final class FrameDecoder {
     private final int[] ambiguousAt = new int[MAX_AMBIGUOUS];
     private final long[] ambiguousOffset = new long[MAX_AMBIGUOUS];
     private int ambiguous;
+    private int unstuffed;
 
     private long frames;
     private long packets;
@@ -110,19 +111,18 @@ public final class FrameDecoder {
                 int copyEnd = end - i <= room ? end : i + room;
                 int k;
                 if (len == 0 && ambiguous == 0) {
-                    // A whole frame in this chunk with nothing escaped is read where it lies, no copy.
-                    int look = end - i <= room ? end : i + room + 1; // the content and its closing flag
-                    k = nextSpecial(data, i, look);
-                    if (k < look && data[k] == (byte) FLAG) {
-                        deliver(data, i, k - i, timeMicros);
+                    // The common case, a whole frame in this chunk: unescaped in one pass.
+                    k = unstuff(data, i, end);
+                    if (k >= 0) {
+                        if (unstuffed > 0) {
+                            deliver(buf, 0, unstuffed, timeMicros);
+                        }
                         frameStart = base + k; // the closing flag opens the next frame
                         i = k + 1;
                         continue;
                     }
-                    k = Math.min(k, copyEnd);
-                } else {
-                    k = nextSpecial(data, i, copyEnd);
                 }
+                k = nextSpecial(data, i, copyEnd);
                 System.arraycopy(data, i, buf, len, k - i);
                 this.len = len + k - i;
                 i = k;
@@ -180,6 +180,57 @@ public final class FrameDecoder {
             } else {
                 buf[len++] = (byte) b;
             }
+        }
+    }
+
+    /**
+     * Unescapes the frame starting at {@code data[from]} into {@code buf}, eight bytes a step between
+     * escapes; returns the index of its closing flag (its length in {@link #unstuffed}), or -1 when
+     * the chunk ends first, the frame is longer than {@link #MAX_FRAME} or it holds a {@code 7D 7E}:
+     * those the state machine reads from {@code from} again, as if this had not run.
+     */
+    private int unstuff(byte[] data, int from, int end) {
+        final byte[] out = buf;
+        int j = from;
+        int n = 0;
+        while (true) {
+            if (j <= end - 8 && n <= MAX_FRAME - 8) {
+                long v = (long) LONGS.get(data, j);
+                long f = v ^ FLAGS;
+                long e = v ^ ESCAPES;
+                long hit = ((f - ONES) & ~f | (e - ONES) & ~e) & HIGHS;
+                LONGS.set(out, n, v); // bytes past a special one are overwritten or never read
+                if (hit == 0) {
+                    j += 8;
+                    n += 8;
+                    continue;
+                }
+                int k = Long.numberOfTrailingZeros(hit) >>> 3;
+                j += k;
+                n += k;
+            } else {
+                if (j >= end) {
+                    return -1;
+                }
+                byte x = data[j];
+                if (x != (byte) FLAG && x != (byte) ESCAPE) {
+                    if (n == MAX_FRAME) {
+                        return -1;
+                    }
+                    out[n++] = x;
+                    j++;
+                    continue;
+                }
+            }
+            if (data[j] == (byte) FLAG) {
+                unstuffed = n;
+                return j;
+            }
+            if (j + 1 >= end || n == MAX_FRAME || data[j + 1] == (byte) FLAG) {
+                return -1;
+            }
+            out[n++] = (byte) (data[j + 1] ^ 0x20);
+            j += 2;
         }
     }
 
@@ -317,33 +368,9 @@ public final class FrameDecoder {
     private void packetFrame(
             byte[] src, int from, Dialect dialect, Frame.Kind kind, int token, int p, int end, long timeMicros) {
         if (dialect == Dialect.TINYOS1) {
-            if (end - p < 5) {
-                malformed(
-                        src,
-                        from,
-                        end,
-                        timeMicros,
-                        "TOS_Msg of " + (end - p) + " bytes is shorter than its 5-byte header");
-                return;
-            }
-            int length = src[p + 4] & 0xFF;
-            if (length != end - p - 5) {
-                malformed(
-                        src,
-                        from,
-                        end,
-                        timeMicros,
-                        "TOS_Msg length field " + length + " does not match its " + (end - p - 5) + " data bytes");
-                return;
-            }
-            if (length > Dialect.TINYOS1_MAX_PAYLOAD) {
-                malformed(
-                        src,
-                        from,
-                        end,
-                        timeMicros,
-                        "TOS_Msg of " + length + " data bytes, more than the " + Dialect.TINYOS1_MAX_PAYLOAD
-                                + " of PROTOCOL.md");
+            int length = end - p - 5;
+            if (length < 0 || (src[p + 4] & 0xFF) != length || length > Dialect.TINYOS1_MAX_PAYLOAD) {
+                badPacket(src, from, dialect, p, end, timeMicros);
                 return;
             }
             view.set(
@@ -361,30 +388,9 @@ public final class FrameDecoder {
                     Packet.NO_SRC,
                     src[p + 3] & 0xFF);
         } else {
-            if (end - p < 8) {
-                malformed(
-                        src,
-                        from,
-                        end,
-                        timeMicros,
-                        "serial packet of " + (end - p)
-                                + " bytes is shorter than its dispatch byte and 7-byte AM header");
-                return;
-            }
-            if (src[p] != 0x00) {
-                unknownProtocol++; // a dispatch other than AM: not ours to read
-                listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
-                raw(src, from, end, timeMicros, "dispatch byte 0x" + hex2(src[p]) + " is not an AM packet (0x00)");
-                return;
-            }
-            int length = src[p + 5] & 0xFF;
-            if (length != end - p - 8) {
-                malformed(
-                        src,
-                        from,
-                        end,
-                        timeMicros,
-                        "serial AM length field " + length + " does not match its " + (end - p - 8) + " payload bytes");
+            int length = end - p - 8;
+            if (length < 0 || src[p] != 0x00 || (src[p + 5] & 0xFF) != length) {
+                badPacket(src, from, dialect, p, end, timeMicros);
                 return;
             }
             view.set(
@@ -405,6 +411,56 @@ public final class FrameDecoder {
         frames++;
         packets++;
         listener.onPacket(view);
+    }
+
+    // Why a packet frame's header does not fit it, in the order the checks are made; apart from the
+    // hot path above so that it stays small enough to be inlined.
+    private void badPacket(byte[] src, int from, Dialect dialect, int p, int end, long timeMicros) {
+        if (dialect == Dialect.TINYOS1) {
+            int length = end - p < 5 ? -1 : src[p + 4] & 0xFF;
+            if (length < 0) {
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg of " + (end - p) + " bytes is shorter than its 5-byte header");
+            } else if (length != end - p - 5) {
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg length field " + length + " does not match its " + (end - p - 5) + " data bytes");
+            } else {
+                malformed(
+                        src,
+                        from,
+                        end,
+                        timeMicros,
+                        "TOS_Msg of " + length + " data bytes, more than the " + Dialect.TINYOS1_MAX_PAYLOAD
+                                + " of PROTOCOL.md");
+            }
+        } else if (end - p < 8) {
+            malformed(
+                    src,
+                    from,
+                    end,
+                    timeMicros,
+                    "serial packet of " + (end - p) + " bytes is shorter than its dispatch byte and 7-byte AM header");
+        } else if (src[p] != 0x00) {
+            unknownProtocol++; // a dispatch other than AM: not ours to read
+            listener.onRejected(frameStart, FrameListener.Rejection.UNKNOWN_PROTOCOL);
+            raw(src, from, end, timeMicros, "dispatch byte 0x" + hex2(src[p]) + " is not an AM packet (0x00)");
+        } else {
+            int length = src[p + 5] & 0xFF;
+            malformed(
+                    src,
+                    from,
+                    end,
+                    timeMicros,
+                    "serial AM length field " + length + " does not match its " + (end - p - 8) + " payload bytes");
+        }
     }
 
     private void malformed(byte[] src, int from, int end, long timeMicros, String reason) {
