@@ -117,7 +117,10 @@ public final class FrameDecoder {
                         if (unstuffed > 0) {
                             deliver(buf, 0, unstuffed, timeMicros);
                         }
-                        frameStart = base + k; // the closing flag opens the next frame
+                        while (k + 1 < end && data[k + 1] == (byte) FLAG) {
+                            k++; // back-to-back flags: the empty frames between them are nothing
+                        }
+                        frameStart = base + k; // the last flag opens the next frame
                         i = k + 1;
                         continue;
                     }
