@@ -57,6 +57,10 @@ public final class Crc16 {
                     ^ t[data[i + 3] & 0xFF];
             i += 4;
         }
+        if (i < off + len - 1) {
+            crc = t[256 + ((data[i] ^ (crc >>> 8)) & 0xFF)] ^ t[(crc ^ data[i + 1]) & 0xFF];
+            i += 2;
+        }
         for (int end = off + len; i < end; i++) {
             crc = ((crc << 8) ^ t[((crc >>> 8) ^ data[i]) & 0xFF]) & 0xFFFF;
         }
