@@ -24,7 +24,8 @@ public final class Launcher {
 
     /**
      * {@code process} is a batch run of seconds: C1 alone finishes it sooner ({@link QuickCompilation}). The GUI,
-     * the gateway and the accuracy runs live long enough for C2 to pay.
+     * the gateway and the accuracy runs live long enough for C2 to pay. Asked here, at the jar's entry, not in the
+     * process command: the directive holds for the whole JVM, and tests and the GUI run process inside theirs.
      */
     static boolean quickCompilationFor(String[] args) {
         return args.length > 0 && args[0].equals("process");

@@ -69,9 +69,7 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
 
     /** Whether line i is a sample the sensor can report ({@link Line.Sample#readable()}). */
     public boolean readableSample(int i) {
-        char k = kind(i);
-        return (k == 'M' || k == 'm' || k == 'R')
-                && Line.Sample.readable(k == 'R', channel(i, 0), channel(i, 1), channel(i, 2));
+        return isSample(i) && Line.Sample.readable(kind(i) == 'R', channel(i, 0), channel(i, 1), channel(i, 2));
     }
 
     /**

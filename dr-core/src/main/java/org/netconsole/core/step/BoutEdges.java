@@ -3,6 +3,7 @@ package org.netconsole.core.step;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.stats.Medians;
 
 /**
  * Issue 12 section 3: steps at a walking bout's edges that real lower-back recordings show are not
@@ -358,7 +359,6 @@ final class BoutEdges {
     }
 
     private static double median(List<Double> v) {
-        double[] a = v.stream().mapToDouble(Double::doubleValue).sorted().toArray();
-        return a.length % 2 == 1 ? a[a.length / 2] : (a[a.length / 2 - 1] + a[a.length / 2]) / 2;
+        return Medians.ofFirst(v.stream().mapToDouble(Double::doubleValue).toArray(), v.size());
     }
 }

@@ -1,6 +1,6 @@
 package org.netconsole.core.step;
 
-import java.util.Arrays;
+import org.netconsole.core.stats.Medians;
 
 /**
  * Weinberg's step length (ALGORITHM.md section 3): {@code L = K (Amax - Amin)^(1/4)}, Amax and Amin the filtered
@@ -92,9 +92,7 @@ public final class Weinberg {
 
     /** The median of {@code v[0..n)}. */
     private static double median(double[] v, int n) {
-        double[] a = Arrays.copyOf(v, n);
-        Arrays.sort(a);
-        return a.length % 2 == 1 ? a[a.length / 2] : (a[a.length / 2 - 1] + a[a.length / 2]) / 2;
+        return Medians.ofCopy(v, n);
     }
 
     /** {@code (Amax - Amin)^(1/4)}, 0 when the minimum is not below the maximum. */

@@ -4,6 +4,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.reassembly.SeqRange;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.Extremum;
 
 /** Missing lineSeq ranges with the ticks of the received lines around each, for quick queries. */
@@ -264,8 +265,7 @@ final class Gaps {
                 az[c++] = lines.channel(q, 2);
             }
         }
-        Arrays.sort(az, 0, c);
-        double level = c % 2 == 1 ? az[c / 2] : (az[c / 2 - 1] + az[c / 2]) / 2.0;
+        double level = Medians.ofFirst(az, c);
         double beyond = (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG * (lines.kind(j) == 'M' ? 1 : -1);
         return beyond >= standingWander;
     }

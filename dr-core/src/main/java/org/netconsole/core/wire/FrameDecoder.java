@@ -199,9 +199,7 @@ public final class FrameDecoder {
         while (true) {
             if (j <= end - 8 && n <= MAX_FRAME - 8) {
                 long v = (long) LONGS.get(data, j);
-                long f = v ^ FLAGS;
-                long e = v ^ ESCAPES;
-                long hit = ((f - ONES) & ~f | (e - ONES) & ~e) & HIGHS;
+                long hit = specials(v);
                 LONGS.set(out, n, v); // bytes past a special one are overwritten or never read
                 if (hit == 0) {
                     j += 8;
@@ -241,11 +239,7 @@ public final class FrameDecoder {
     static int nextSpecial(byte[] data, int from, int limit) {
         int i = from;
         for (; i + 8 <= limit; i += 8) {
-            long v = (long) LONGS.get(data, i);
-            long f = v ^ FLAGS;
-            long e = v ^ ESCAPES;
-            // Lowest byte that is zero in f or e (exact for the lowest one, which is all we use).
-            long hit = ((f - ONES) & ~f | (e - ONES) & ~e) & HIGHS;
+            long hit = specials((long) LONGS.get(data, i));
             if (hit != 0) {
                 return i + (Long.numberOfTrailingZeros(hit) >>> 3);
             }
@@ -257,6 +251,16 @@ public final class FrameDecoder {
             }
         }
         return limit;
+    }
+
+    /**
+     * The high bit of each byte of {@code v} (eight bytes, little-endian) that is a flag or an escape: exact for the
+     * lowest such byte, which is all the callers use (a borrow may mark a byte above it too).
+     */
+    private static long specials(long v) {
+        long f = v ^ FLAGS;
+        long e = v ^ ESCAPES;
+        return ((f - ONES) & ~f | (e - ONES) & ~e) & HIGHS;
     }
 
     private void finishFrame(long timeMicros) {

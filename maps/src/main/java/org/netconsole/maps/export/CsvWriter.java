@@ -49,10 +49,9 @@ public final class CsvWriter {
         UtcMillis utc = new UtcMillis(track.start());
         // rows gather in one builder, handed to the writer in blocks: no String per row
         StringBuilder sb = new StringBuilder(FLUSH_CHARS + 256);
-        char[] block = new char[FLUSH_CHARS + 256];
         for (int i = 0; i < track.size(); i++) {
             if (sb.length() >= FLUSH_CHARS) {
-                flush(sb, block, w);
+                flush(sb, w);
             }
             double t = track.timeS(i);
             sb.append(i).append(',');
@@ -78,16 +77,14 @@ public final class CsvWriter {
             }
             sb.append('\n');
         }
-        flush(sb, block, w);
+        flush(sb, w);
         w.flush();
     }
 
     private static final int FLUSH_CHARS = 1 << 14;
 
-    private static void flush(StringBuilder sb, char[] block, Writer w) throws IOException {
-        char[] b = sb.length() <= block.length ? block : new char[sb.length()];
-        sb.getChars(0, sb.length(), b, 0);
-        w.write(b, 0, sb.length());
+    private static void flush(StringBuilder sb, Writer w) throws IOException {
+        w.append(sb);
         sb.setLength(0);
     }
 

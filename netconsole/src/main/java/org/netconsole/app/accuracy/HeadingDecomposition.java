@@ -1,8 +1,8 @@
 package org.netconsole.app.accuracy;
 
-import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.heading.LinearSolve;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.sim.output.GroundTruth;
 
@@ -85,8 +85,6 @@ public record HeadingDecomposition(int steps, double medianDeg, double meanDeg, 
     }
 
     private static double median(double[] v) {
-        Arrays.sort(v);
-        int n = v.length;
-        return n % 2 == 1 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+        return Medians.ofFirst(v, v.length);
     }
 }

@@ -295,7 +295,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         };
     }
 
-    /** The magnetic environment of a --walks walk: building-clean has not even the site's steel. */
+    /** The --heading-floor tables: per walk the variants' decompositions over the seeds, then the step classes. */
     private String headingFloorTable(Path dir) throws IOException {
         List<HeadingDecomposition[][]> perWalk = new ArrayList<>();
         StringBuilder classes = new StringBuilder();
@@ -311,6 +311,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         return HeadingFloor.markdown(walks, perWalk) + classes;
     }
 
+    /** The magnetic environment of a --walks walk: building-clean has not even the site's steel. */
     static MagneticDisturbances walkMagnetics(String name) {
         return name.equalsIgnoreCase("building-clean") ? MagneticDisturbances.NONE : MagneticDisturbances.SITE;
     }

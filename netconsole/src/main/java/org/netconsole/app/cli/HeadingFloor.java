@@ -14,6 +14,7 @@ import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.wire.Dialect;
@@ -123,11 +124,8 @@ final class HeadingFloor {
     }
 
     private static double median(HeadingDecomposition[][] seeds, int v, ToDoubleFunction<HeadingDecomposition> f) {
-        double[] x = Arrays.stream(seeds)
-                .mapToDouble(s -> f.applyAsDouble(s[v]))
-                .sorted()
-                .toArray();
-        int n = x.length;
-        return n % 2 == 1 ? x[n / 2] : (x[n / 2 - 1] + x[n / 2]) / 2;
+        double[] x =
+                Arrays.stream(seeds).mapToDouble(s -> f.applyAsDouble(s[v])).toArray();
+        return Medians.ofFirst(x, x.length);
     }
 }
