@@ -57,6 +57,8 @@ public final class PaperCharts {
     private final DefaultXYDataset heading = new DefaultXYDataset();
     private final DefaultXYDataset steps = new DefaultXYDataset();
     private final DefaultXYDataset field = new DefaultXYDataset();
+    // a dataset of its own, drawn after the points: one renderer draws all its series' lines before any shapes
+    private final DefaultXYDataset fittedCircle = new DefaultXYDataset();
     private final XYPlot azPlot;
     private final XYPlot headingPlot;
     private final XYPlot stepPlot;
@@ -112,6 +114,9 @@ public final class PaperCharts {
                 new XYPlot(field, new NumberAxis("Hx (µT)"), new NumberAxis("Hy (µT)"), new XYLineAndShapeRenderer());
         fieldPlot.setOrientation(PlotOrientation.VERTICAL);
         fieldPlot.setSeriesRenderingOrder(org.jfree.chart.plot.SeriesRenderingOrder.FORWARD);
+        fieldPlot.setDataset(1, fittedCircle);
+        fieldPlot.setRenderer(1, new XYLineAndShapeRenderer());
+        fieldPlot.setDatasetRenderingOrder(org.jfree.chart.plot.DatasetRenderingOrder.FORWARD);
         fieldChart = new JFreeChart("Hx-Hy before / after calibration", JFreeChart.DEFAULT_TITLE_FONT, fieldPlot, true);
         for (XYPlot p : new XYPlot[] {azPlot, headingPlot, stepPlot}) {
             ValueMarker m = new ValueMarker(Double.NaN);
@@ -310,9 +315,10 @@ public final class PaperCharts {
         for (String k : new String[] {"step length", "interpolated"}) {
             steps.removeSeries(k);
         }
-        for (String k : new String[] {"before", "after", "fitted circle"}) {
+        for (String k : new String[] {"before", "after"}) {
             field.removeSeries(k);
         }
+        fittedCircle.removeSeries("fitted circle");
         stepPlot.clearDomainMarkers();
         stepPlot.addDomainMarker(cursors.get(2));
         if (t == null) {
@@ -375,7 +381,7 @@ public final class PaperCharts {
         }
         field.addSeries("before", every(hxy.series(), stride));
         field.addSeries("after", every(after, stride));
-        field.addSeries("fitted circle", circle);
+        fittedCircle.addSeries("fitted circle", circle);
         double span = 1;
         for (double[] a : new double[][] {hxy.hx(), hxy.hy(), after[0], after[1]}) {
             for (double v : a) {
@@ -478,7 +484,7 @@ public final class PaperCharts {
         style(stepPlot, steps, "interpolated", palette.interpolated(), dot, null, false);
         style(fieldPlot, field, "before", palette.rejected(), dot, null, false);
         style(fieldPlot, field, "after", palette.received(), dot, null, false);
-        style(fieldPlot, field, "fitted circle", palette.maxima(), null, new BasicStroke(1.5f), true);
+        style(fieldPlot, fittedCircle, "fitted circle", palette.maxima(), null, new BasicStroke(1.5f), true);
     }
 
     private static void style(
@@ -487,7 +493,7 @@ public final class PaperCharts {
         if (i < 0) {
             return;
         }
-        XYLineAndShapeRenderer r = (XYLineAndShapeRenderer) plot.getRenderer();
+        XYLineAndShapeRenderer r = (XYLineAndShapeRenderer) plot.getRendererForDataset(d);
         r.setSeriesPaint(i, c);
         r.setSeriesLinesVisible(i, line);
         r.setSeriesShapesVisible(i, shape != null);
