@@ -308,7 +308,9 @@ public final class PreparedSession {
     }
 
     /**
-     * Longest a calibration circle may take, s: two turns of a 3 m circle at 0.8 m/s take 47 s.
+     * Longest a calibration circle may take, s: two turns of a 3 m circle at 0.8 m/s take 47 s. Walked once each way
+     * each direction may take as long (two turns each way of that circle take 94 s): the lone-mark search restarts the
+     * clock where a first direction of at least {@link #MIN_CIRCLE_TURN} reverses.
      */
     static final double MAX_CIRCLE_S = 90.0;
 
@@ -420,13 +422,18 @@ public final class PreparedSession {
         double[] extent = new double[3];
         double segFrom = 0;
         double far = 0;
+        double farS = from;
+        double reversalS = from;
         int seg = 0;
+        double[] mostAt = new double[n];
         for (int i = 0; i < n; i++) {
             int k = dir > 0 ? i : n - 1 - i;
             if (dir > 0 ? t[k] < from : t[k] > from) {
                 continue;
             }
-            if (Math.abs(t[k] - from) > MAX_CIRCLE_S) {
+            // each direction of a circle walked once each way is a circle of its own, and gets as long
+            double since = seg == 1 && extent[0] >= MIN_CIRCLE_TURN ? reversalS : from;
+            if (Math.abs(t[k] - since) > MAX_CIRCLE_S) {
                 walkedOn = true; // no pause within the longest circle
                 break;
             }
@@ -438,9 +445,12 @@ public final class PreparedSession {
                 most = Math.max(most, Math.abs(turn));
                 if (Math.abs(turn - segFrom) > Math.abs(far - segFrom)) {
                     far = turn;
+                    farS = t[k];
                 } else if (Math.abs(far - turn) > REVERSAL_TURN && seg < extent.length - 1) {
                     segFrom = far;
+                    reversalS = farS;
                     far = turn;
+                    farS = t[k];
                     seg++;
                 }
                 extent[seg] = Math.abs(far - segFrom);
@@ -448,11 +458,21 @@ public final class PreparedSession {
             segAt[m] = seg;
             segTurn[m] = Math.abs(turn - segFrom);
             turnAt[m] = turn;
+            mostAt[m] = most;
             timeAt[m++] = t[k];
             prev = k;
         }
         if (prev < 0) {
             return null;
+        }
+        boolean bothWays = extent[0] >= MIN_CIRCLE_TURN && extent[1] >= MIN_CIRCLE_TURN;
+        if (!bothWays && Math.abs(timeAt[m - 1] - from) > MAX_CIRCLE_S) {
+            // the second direction did not make a circle: walking on past the longest one-way circle
+            while (m > 1 && Math.abs(timeAt[m - 1] - from) > MAX_CIRCLE_S) {
+                m--;
+            }
+            most = mostAt[m - 1];
+            walkedOn = true;
         }
         int back = m - 1;
         while (back > 0 && Math.abs(timeAt[m - 1] - timeAt[back - 1]) <= TURNING_S) {
@@ -460,7 +480,6 @@ public final class PreparedSession {
         }
         boolean turning = Math.abs(turnAt[m - 1] - turnAt[back]) >= Math.toRadians(TURNING_MIN_DEG);
         // walked once each way, the net turn comes back to nought: its whole turns are the second direction's
-        boolean bothWays = extent[0] >= MIN_CIRCLE_TURN && extent[1] >= MIN_CIRCLE_TURN;
         if (!walkedOn && turning) {
             int next = dir > 0 ? prev + 1 : prev - 1; // the first extremum after the pause, if any
             long farSeq = next >= 0 && next < n ? es[next] : dir > 0 ? Long.MAX_VALUE : Long.MIN_VALUE;

@@ -695,6 +695,27 @@ class DeadReckoningTest {
         assertThat(b.toS()).isBetween(39.0, 42.5); // one whole turn back: 18 s into the second direction's 20
     }
 
+    /**
+     * Two turns each way of a 3 m circle at 0.8 m/s (15.3 deg/s: 47 s a direction, 94 s in all, over the one-way
+     * {@code MAX_CIRCLE_S}), its end mark lost, a pause after it: each direction gets the one-way limit, so the span
+     * ends at the pause, not where the one-way limit cut it off (91 s) as walked on.
+     */
+    @Test
+    void aLostEndOfALongCircleWalkedBothWaysIsFoundAtThePauseAfterIt() {
+        List<Segment> segs = List.of(
+                new Segment(2, 0, false),
+                new Segment(47, 15.3, true),
+                new Segment(47, -15.3, true),
+                new Segment(3, 0, false),
+                new Segment(30, 0, true),
+                new Segment(2, 0, false));
+        List<Message> msgs = markedCircleWalk(segs, 60, 96 * 30, 9);
+        dropMarks(msgs, Line.Event.CALIBRATION_END);
+        TimeSpan b = prepare(msgs).calibrationSpanS().orElseThrow();
+        assertThat(b.fromS()).isEqualTo(2.0);
+        assertThat(b.toS()).isBetween(95.0, 97.0);
+    }
+
     /** The span found for a both-ways circle whose end mark was lost, {@code pause} (null: none) before the walk. */
     private static TimeSpan bothWaysLostEnd(Segment pause) {
         List<Segment> segs = new ArrayList<>(
