@@ -2,6 +2,8 @@ package org.netconsole.core.dr;
 
 import java.util.Arrays;
 import java.util.List;
+import org.netconsole.core.heading.Angles;
+import org.netconsole.core.heading.BothWaysCircle;
 import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
@@ -27,8 +29,9 @@ final class CircleAttitude {
      * the turn rates are read off the corrected field through the calibration circle's own ring (centre and
      * shape, {@link CompassCalibrator#ring}), the circle is compensated again with them, and so on until the
      * ring stops moving, on the circle's own bouts; then the whole session once, its turn rates read through that
-     * ring (a day's session costs about what it did: the one full pass there always was). Returns false, having
-     * compensated nothing, when there is no circle to do it with.
+     * ring (a day's session costs about what it did: the one full pass there always was); the circle's extrema off
+     * that ring are marked in {@code strays}. Returns false, having compensated nothing, when there is no circle to do
+     * it with.
      */
     static boolean selfConsistentTurns(
             List<Extremum> ext,
@@ -39,7 +42,8 @@ final class CircleAttitude {
             TimeSpan span,
             double[] hx,
             double[] hy,
-            double[] hz) {
+            double[] hz,
+            boolean[] strays) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (!span.exists() || n == 0) {
@@ -74,19 +78,13 @@ final class CircleAttitude {
         double[] bz = new double[m];
         TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, null, bx, by, bz); // raw turn rates
         double[] psi = new double[m];
-        CompassCalibration ring = null;
-        for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
-            CompassCalibration next = CompassCalibrator.ring(bx, by, first - a, last - a + 1);
-            if (next == null) {
-                break;
-            }
-            boolean converged = ring != null && CompassCalibrator.centreDistance(ring, next) < TURN_CONVERGED_UT;
-            ring = next;
-            if (converged) {
-                break;
-            }
-            headings(ring, bx, by, psi);
-            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+        int from = first - a;
+        int to = last - a + 1;
+        int at = reversal(bout, maxGap, lostIn, bx, by, from, to);
+        CompassCalibration ring =
+                at < 0 ? null : eachWay(bout, maxGap, rate, weinbergK, lostIn, from, at, to, bx, by, bz, psi);
+        if (ring == null) {
+            ring = oneWay(bout, maxGap, rate, weinbergK, lostIn, from, to, bx, by, bz, psi);
         }
         if (ring == null) {
             return false;
@@ -99,15 +97,197 @@ final class CircleAttitude {
             System.arraycopy(psi, 0, all, a, m);
             TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, ring, all, hx, hy, hz);
         }
+        markStrays(ring, first, last, hx, hy, strays);
         return true;
     }
 
-    private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {
-        for (int k = 0; k < psi.length; k++) {
-            psi[k] = Math.atan2(c.y(hx[k], hy[k]), c.x(hx[k], hy[k]));
+    /**
+     * Marks the circle's extrema {@code first..last} whose field lies more than {@link CompassCalibrator#OFF_RING} off
+     * its ring (a share of the radius): a line corrupted on a magnetometer channel, or steel passed close by. Whatever
+     * window holds one is no reading of the circle's field.
+     */
+    private static void markStrays(
+            CompassCalibration ring, int first, int last, double[] hx, double[] hy, boolean[] strays) {
+        boolean[] off = offRing(ring, Arrays.copyOfRange(hx, first, last + 1), Arrays.copyOfRange(hy, first, last + 1));
+        System.arraycopy(off, 0, strays, first, off.length);
+    }
+
+    /** Which of the points (hx, hy) lie more than {@link CompassCalibrator#OFF_RING} of its median radius off ring c. */
+    private static boolean[] offRing(CompassCalibration c, double[] hx, double[] hy) {
+        int n = hx.length;
+        double[] r = new double[n];
+        for (int k = 0; k < n; k++) {
+            r[k] = Math.hypot(c.x(hx[k], hy[k]), c.y(hx[k], hy[k]));
+        }
+        double[] sorted = r.clone();
+        Arrays.sort(sorted);
+        double radius = sorted[n / 2];
+        boolean[] off = new boolean[n];
+        for (int k = 0; k < n; k++) {
+            off[k] = Math.abs(r[k] / radius - 1) > CompassCalibrator.OFF_RING;
+        }
+        return off;
+    }
+    /** Sets to NaN the stride means ({@link TiltCompensation#strideMeans}: two extrema each side) that hold a stray. */
+    static void dropStrays(boolean[] strays, double[]... strideMeans) {
+        for (int k = 0; k < strays.length; k++) {
+            if (strays[k]) {
+                for (int i = Math.max(0, k - 2); i <= Math.min(strays.length - 1, k + 2); i++) {
+                    for (double[] s : strideMeans) {
+                        s[i] = Double.NaN;
+                    }
+                }
+            }
         }
     }
 
+    /** The one-way loop: the turn rates read through one ring through all the circle's extrema; null if none fits. */
+    private static CompassCalibration oneWay(
+            List<Extremum> bout,
+            double maxGap,
+            double rate,
+            double weinbergK,
+            boolean[] lostIn,
+            int from,
+            int to,
+            double[] bx,
+            double[] by,
+            double[] bz,
+            double[] psi) {
+        CompassCalibration ring = null;
+        for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
+            CompassCalibration next = CompassCalibrator.ring(bx, by, from, to);
+            if (next == null) {
+                break;
+            }
+            boolean converged = ring != null && CompassCalibrator.centreDistance(ring, next) < TURN_CONVERGED_UT;
+            ring = next;
+            if (converged) {
+                break;
+            }
+            headings(ring, bx, by, psi);
+            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+        }
+        return ring;
+    }
+
+    /**
+     * The loop for a circle walked once each way, reversing at {@code at}: each direction's turn rates read through
+     * its own ring (one shape, a centre each, {@link CompassCalibrator#ringsEachWay}). One ring through both lies
+     * between them, by the lean and the centripetal error that flip with the turn, so its headings swing once a turn
+     * and so would the turn rates. Returns the ring of the two centres' mean (for the rest of the session's turn
+     * rates), or null, having left the bout's field as it is, when no pair of rings fits.
+     */
+    private static CompassCalibration eachWay(
+            List<Extremum> bout,
+            double maxGap,
+            double rate,
+            double weinbergK,
+            boolean[] lostIn,
+            int from,
+            int at,
+            int to,
+            double[] bx,
+            double[] by,
+            double[] bz,
+            double[] psi) {
+        CompassCalibration[] rings = null;
+        for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
+            CompassCalibration[] next = CompassCalibrator.ringsEachWay(bx, by, from, at, to);
+            if (next == null) {
+                break;
+            }
+            boolean converged = rings != null
+                    && Math.max(
+                                    CompassCalibrator.centreDistance(rings[0], next[0]),
+                                    CompassCalibrator.centreDistance(rings[1], next[1]))
+                            < TURN_CONVERGED_UT;
+            rings = next;
+            if (converged) {
+                break;
+            }
+            headings(rings[0], bx, by, psi);
+            double[] back = new double[psi.length];
+            headings(rings[1], bx, by, back);
+            // the second direction's headings made continuous with the first's at the reversal: turn rates are
+            // differences, and a window across the reversal must not see the step between the two rings
+            double shift = Angles.shortestArc(back[at], psi[at]);
+            for (int k = at; k < psi.length; k++) {
+                psi[k] = back[k] + shift;
+            }
+            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+        }
+        return rings == null ? null : rings[2];
+    }
+
+    /**
+     * Where the circle's extrema {@code from..to-1} reverse their turn, or -1 when they were walked one way: the step
+     * in the stride means' apparent roll ({@link BothWaysCircle#reversal}) when the turns on either side, read through
+     * one ring, go at least {@link BothWaysCircle#MIN_TURN_EACH_WAY} each in opposite directions and the clockwise one
+     * reads the lower roll (its centripetal acceleration points right, the accelerometer reads gravity less it).
+     */
+    static int reversal(
+            List<Extremum> bout, double maxGap, boolean[] lostIn, double[] bx, double[] by, int from, int to) {
+        int m = bout.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(bout);
+        double[] ay = new double[m];
+        double[] az = new double[m];
+        for (int k = 0; k < m; k++) {
+            ay[k] = cols.ay(k);
+            az[k] = cols.az(k);
+        }
+        double[] say = TiltCompensation.strideMeans(bout, maxGap, lostIn, ay);
+        double[] saz = TiltCompensation.strideMeans(bout, maxGap, lostIn, az);
+        double[] roll = new double[m];
+        for (int k = 0; k < m; k++) {
+            roll[k] = Math.atan2(say[k], saz[k]);
+        }
+        double[] r = BothWaysCircle.reversal(roll, from, to, CircleRefit.MIN_POINTS);
+        int at = r == null ? -1 : (int) r[0];
+        CompassCalibration[] rings = at < 0 ? null : CompassCalibrator.ringsEachWay(bx, by, from, at, to);
+        if (rings == null) {
+            return -1;
+        }
+        double before = turn(rings[0], bx, by, from, at);
+        double after = turn(rings[1], bx, by, at, to);
+        boolean opposite = Math.signum(before) == -Math.signum(after);
+        boolean clockwiseLower = (before > 0) == (r[1] < r[2]);
+        double least = BothWaysCircle.MIN_TURN_EACH_WAY;
+        return opposite && clockwiseLower && Math.abs(before) >= least && Math.abs(after) >= least ? at : -1;
+    }
+
+    /** The unwrapped turn of the points {@code from..to-1} seen through {@code c}, radians. */
+    private static double turn(CompassCalibration c, double[] hx, double[] hy, int from, int to) {
+        double turn = 0;
+        for (int k = from + 1; k < to; k++) {
+            turn += Angles.shortestArc(
+                    Math.atan2(c.y(hx[k - 1], hy[k - 1]), c.x(hx[k - 1], hy[k - 1])),
+                    Math.atan2(c.y(hx[k], hy[k]), c.x(hx[k], hy[k])));
+        }
+        return turn;
+    }
+
+    /**
+     * The headings of (hx, hy) through {@code c}; a stray's (more than {@link CompassCalibrator#OFF_RING} off the ring)
+     * interpolated between its neighbours': a turn rate is read over two extrema each side, and one corrupted line
+     * would otherwise put a turn of up to half a circle into four of its neighbours' centripetal corrections.
+     */
+    private static void headings(CompassCalibration c, double[] hx, double[] hy, double[] psi) {
+        boolean[] off = offRing(c, hx, hy);
+        int before = -1;
+        for (int k = 0; k < psi.length; k++) {
+            psi[k] = Math.atan2(c.y(hx[k], hy[k]), c.x(hx[k], hy[k]));
+            if (!off[k]) {
+                if (before >= 0 && k - before > 1) {
+                    double arc = Angles.shortestArc(psi[before], psi[k]);
+                    for (int i = before + 1; i < k; i++) {
+                        psi[i] = psi[before] + arc * (i - before) / (k - before);
+                    }
+                }
+                before = k;
+            }
+        }
+    }
     /**
      * Levels the calibration circle's extrema with the walk's attitude: the pitch {@link CircleRefit#pitch} finds
      * between them is taken out of the circle's (Hx, Hz) ({@link CircleRefit#apply}), so one calibration serves both
@@ -122,7 +302,8 @@ final class CircleAttitude {
             double[] hz,
             double[] sx,
             double[] sy,
-            double[] sz) {
+            double[] sz,
+            boolean[] strays) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         if (!span.exists()) {
@@ -135,9 +316,12 @@ final class CircleAttitude {
             in[k] = span.contains(t);
             nc += in[k] ? 1 : 0;
         }
+        for (int k = 0; k < n; k++) {
+            nc -= in[k] && strays[k] ? 1 : 0;
+        }
         double[][] c = new double[5][nc];
         for (int k = 0, i = 0; k < n; k++) {
-            if (in[k]) {
+            if (in[k] && !strays[k]) {
                 c[0][i] = sx[k];
                 c[1][i] = sy[k];
                 c[2][i] = hx[k];

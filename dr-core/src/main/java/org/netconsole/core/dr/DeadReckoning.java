@@ -74,17 +74,20 @@ public final class DeadReckoning {
             compensated = true;
             span = PreparedSession.findCalibrationSpan(seen, rate, steps, hx, hy);
         }
-        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz) && !compensated) {
+        boolean[] strays = new boolean[ext.size()]; // the circle's extrema off its ring
+        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz, strays) && !compensated) {
             TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
         }
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         double[] sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
-        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, span, hx, hy, hz, sx, sy, sz);
+        CircleAttitude.dropStrays(strays, sx, sy, sz);
+        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, span, hx, hy, hz, sx, sy, sz, strays);
         if (pitch.radians() != 0) {
             sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx, sx); // the unlevelled ones are done with
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
+            CircleAttitude.dropStrays(strays, sx, sz);
         }
         StepTable table =
                 StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span.fromS(), span.toS());

@@ -47,6 +47,47 @@ public final class BothWaysCircle {
     private BothWaysCircle() {}
 
     /**
+     * Where a circle walked once each way reverses, from the stride means' apparent roll {@code roll} (radians,
+     * per extremum; NaN: none) over {@code from..to-1}: the centripetal acceleration points into the turn, so the
+     * accelerometer reads gravity tilted out of it by what the trunk's lean does not take up, one way for a
+     * clockwise turn and the other way back, a step in the roll. The step is the split that best fits the roll by
+     * one level before it and one after (least squares); each side must hold {@code least} finite values. Returns
+     * the first index of the second part and the two levels {at, before, after}, or null. Whether there is a
+     * reversal at all the caller decides from the turns on either side: a circle walked one way has a best split
+     * too.
+     */
+    public static double[] reversal(double[] roll, int from, int to, int least) {
+        int n = 0;
+        double total = 0;
+        for (int k = from; k < to; k++) {
+            if (!Double.isNaN(roll[k])) {
+                n++;
+                total += roll[k];
+            }
+        }
+        double best = 0;
+        double[] r = null;
+        double sum = 0;
+        int before = 0;
+        for (int k = from; k < to; k++) {
+            if (before >= least && n - before >= least) {
+                double a = sum / before;
+                double b = (total - sum) / (n - before);
+                double gain = (a - b) * (a - b) * before * (n - before) / n; // the squares the step explains
+                if (gain > best) {
+                    best = gain;
+                    r = new double[] {k, a, b};
+                }
+            }
+            if (!Double.isNaN(roll[k])) {
+                before++;
+                sum += roll[k];
+            }
+        }
+        return r;
+    }
+
+    /**
      * Where the turn of the points (in time order), seen through {@code provisional}, reverses: the point farthest
      * (in unwrapped heading) from the first; null unless both parts turn at least {@link #MIN_TURN_EACH_WAY}.
      */
@@ -89,6 +130,7 @@ public final class BothWaysCircle {
         }
         double[] w = new double[x.length];
         Arrays.fill(w, 1.0);
+        EllipseFit.dropStrays(x, y, w); // a corrupted line's stride means
         // the stride means whose window straddles the reversal mix the two directions' offsets
         for (int i = Math.max(0, s.at() - REVERSAL_GUARD); i < Math.min(x.length, s.at() + REVERSAL_GUARD); i++) {
             w[i] = 0;

@@ -274,6 +274,7 @@ public final class CircleRefit {
     static EllipseFit.Ring robustConic(double[] x, double[] y) {
         double[] w = new double[x.length];
         Arrays.fill(w, 1.0);
+        EllipseFit.dropStrays(x, y, w); // a corrupted line's stride means
         EllipseFit.Ring e = EllipseFit.conic(x, y, w);
         if (e == null) {
             return null;
@@ -285,7 +286,7 @@ public final class CircleRefit {
         double limit = CalibrationRefiner.outlierLimit(dev, dev.length);
         int kept = 0;
         for (int i = 0; i < x.length; i++) {
-            w[i] = dev[i] <= limit ? 1 : 0;
+            w[i] = w[i] > 0 && dev[i] <= limit ? 1 : 0;
             kept += (int) w[i];
         }
         EllipseFit.Ring f = kept >= MIN_POINTS ? EllipseFit.conic(x, y, w) : e;

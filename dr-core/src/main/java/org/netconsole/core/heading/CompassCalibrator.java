@@ -25,6 +25,14 @@ public final class CompassCalibrator {
     /** Fewest samples a calibration needs (a circle of about 10 steps). */
     public static final int MIN_SAMPLES = 16;
     /**
+     * A single extremum this far off its ring, as a share of the radius, is no reading of the circle's field: the
+     * gait's roll moves one by about a tenth, the uncorrected centripetal tilt of a circle walked both ways by a fifth
+     * each way of one ring through both; a line corrupted on a magnetometer channel, or steel passed close by, by
+     * several radii, and one such point drags a least-squares conic and with it every turn rate read through it.
+     */
+    public static final double OFF_RING = 0.5;
+
+    /**
      * Largest share of points allowed within half the radius of the provisional centre. On a ring
      * there are none (noise aside); a uniform blob has about 20%, a straight walk's arc over 30%.
      */
@@ -170,11 +178,34 @@ public final class CompassCalibrator {
         double[] y = Arrays.copyOfRange(hy, from, to);
         double[] w = new double[x.length];
         Arrays.fill(w, 1.0);
-        EllipseFit.Ring e = EllipseFit.conic(x, y, w);
-        if (e == null || !(e.axisRatio() < 2)) {
-            e = EllipseFit.Ring.circle(EllipseFit.circle(x, y, w));
+        EllipseFit.Ring[] r = EllipseFit.withoutStrays(x, y, w, x.length, v -> EllipseFit.oneRing(x, y, v));
+        return r == null ? null : r[0].calibration("ring");
+    }
+
+    /**
+     * The rings of a circle walked once each way, the points {@code from..at-1} one way and {@code at..to-1} back:
+     * one shape (the sensor's soft iron, whichever way it turns), a centre each ({@link BothWaysCircle}). Returns
+     * {first, second, their mean centre} as calibrations, or null when the fit is singular or no ellipse.
+     */
+    public static CompassCalibration[] ringsEachWay(double[] hx, double[] hy, int from, int at, int to) {
+        double[] x = Arrays.copyOfRange(hx, from, to);
+        double[] y = Arrays.copyOfRange(hy, from, to);
+        double[] w = new double[x.length];
+        Arrays.fill(w, 1.0);
+        EllipseFit.dropStrays(x, y, w); // one stray can keep the pair from fitting at all
+        // the extrema whose stride means straddle the reversal mix the two directions' tilts
+        int lo = Math.max(0, at - from - BothWaysCircle.REVERSAL_GUARD);
+        Arrays.fill(w, lo, Math.max(lo, Math.min(x.length, at - from + BothWaysCircle.REVERSAL_GUARD)), 0.0);
+        EllipseFit.Ring[] r =
+                EllipseFit.withoutStrays(x, y, w, at - from, v -> EllipseFit.sharedShape(x, y, v, at - from));
+        if (r == null || !(r[0].axisRatio() < 2)) {
+            return null;
         }
-        return e == null ? null : e.calibration("ring");
+        EllipseFit.Ring mean = new EllipseFit.Ring(
+                (r[0].cx() + r[1].cx()) / 2,
+                (r[0].cy() + r[1].cy()) / 2,
+                r[0].q().scale(0.5).plus(r[1].q().scale(0.5)));
+        return new CompassCalibration[] {r[0].calibration("ring"), r[1].calibration("ring"), mean.calibration("ring")};
     }
 
     /** Distance between the ring centres of two calibrations (where each maps to the origin), uT. */

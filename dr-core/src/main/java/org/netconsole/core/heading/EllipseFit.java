@@ -1,6 +1,7 @@
 package org.netconsole.core.heading;
 
 import java.util.Arrays;
+import java.util.function.Function;
 
 /** Weighted least-squares rings: an axis-aligned ellipse (the model a static calibration can undo) or a circle. */
 final class EllipseFit {
@@ -247,5 +248,46 @@ final class EllipseFit {
                     new Ring(f.mx() + f.s() * centre[0], f.my() + f.s() * centre[1], q.scale(1 / (g * f.s() * f.s())));
         }
         return rings;
+    }
+
+    /** A conic through the weighted points, a circle when they do not fit an ellipse; null if neither fits. */
+    static Ring[] oneRing(double[] x, double[] y, double[] w) {
+        Ring e = conic(x, y, w);
+        if (e == null || !(e.axisRatio() < 2)) {
+            e = Ring.circle(circle(x, y, w));
+        }
+        return e == null ? null : new Ring[] {e};
+    }
+
+    /**
+     * The rings {@code fit} gives for the weights {@code w} (points before {@code at} on the first, the rest on the
+     * last), refitted without the point farthest off its ring while that is more than {@link CompassCalibrator#OFF_RING} off, for at
+     * most a quarter of the points.
+     */
+    static Ring[] withoutStrays(double[] x, double[] y, double[] w, int at, Function<double[], Ring[]> fit) {
+        for (int dropped = 0; ; dropped++) {
+            Ring[] r = fit.apply(w);
+            if (r == null || dropped >= x.length / 4) {
+                return r;
+            }
+            int worst = -1;
+            double most = CompassCalibrator.OFF_RING;
+            for (int i = 0; i < x.length; i++) {
+                double d = w[i] > 0 ? r[i < at ? 0 : r.length - 1].deviation(x[i], y[i]) : 0;
+                if (d > most) {
+                    most = d;
+                    worst = i;
+                }
+            }
+            if (worst < 0) {
+                return r;
+            }
+            w[worst] = 0;
+        }
+    }
+
+    /** Marks (weight 0) the points {@link CompassCalibrator#OFF_RING} off the one ring through all ({@link #oneRing}). */
+    static void dropStrays(double[] x, double[] y, double[] w) {
+        withoutStrays(x, y, w, x.length, v -> oneRing(x, y, v));
     }
 }
