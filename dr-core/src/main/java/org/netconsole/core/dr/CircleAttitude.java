@@ -76,15 +76,15 @@ final class CircleAttitude {
         double[] bx = new double[m];
         double[] by = new double[m];
         double[] bz = new double[m];
-        TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, null, bx, by, bz); // raw turn rates
+        Bout bo = new Bout(bout, maxGap, rate, weinbergK, lostIn, bx, by, bz);
+        bo.compensate(null); // raw turn rates
         double[] psi = new double[m];
         int from = first - a;
         int to = last - a + 1;
         int at = reversal(bout, maxGap, lostIn, bx, by, from, to);
-        CompassCalibration ring =
-                at < 0 ? null : eachWay(bout, maxGap, rate, weinbergK, lostIn, from, at, to, bx, by, bz, psi);
+        CompassCalibration ring = at < 0 ? null : eachWay(bo, from, at, to, psi);
         if (ring == null) {
-            ring = oneWay(bout, maxGap, rate, weinbergK, lostIn, from, to, bx, by, bz, psi);
+            ring = oneWay(bo, from, to, psi);
         }
         if (ring == null) {
             return false;
@@ -141,22 +141,27 @@ final class CircleAttitude {
         }
     }
 
-    /** The one-way loop: the turn rates read through one ring through all the circle's extrema; null if none fits. */
-    private static CompassCalibration oneWay(
-            List<Extremum> bout,
+    /** The circle's walking bout and its field, compensated in place ({@link TiltCompensation}). */
+    private record Bout(
+            List<Extremum> ext,
             double maxGap,
             double rate,
             double weinbergK,
-            boolean[] lostIn,
-            int from,
-            int to,
-            double[] bx,
-            double[] by,
-            double[] bz,
-            double[] psi) {
+            boolean[] lost,
+            double[] hx,
+            double[] hy,
+            double[] hz) {
+        /** With the turn rates from the headings {@code psi} (null: the raw field's). */
+        void compensate(double[] psi) {
+            TiltCompensation.compensate(ext, maxGap, rate, weinbergK, lost, psi, hx, hy, hz);
+        }
+    }
+
+    /** The one-way loop: the turn rates read through one ring through all the circle's extrema; null if none fits. */
+    private static CompassCalibration oneWay(Bout b, int from, int to, double[] psi) {
         CompassCalibration ring = null;
         for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
-            CompassCalibration next = CompassCalibrator.ring(bx, by, from, to);
+            CompassCalibration next = CompassCalibrator.ring(b.hx(), b.hy(), from, to);
             if (next == null) {
                 break;
             }
@@ -165,8 +170,8 @@ final class CircleAttitude {
             if (converged) {
                 break;
             }
-            headings(ring, bx, by, psi);
-            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+            headings(ring, b.hx(), b.hy(), psi);
+            b.compensate(psi);
         }
         return ring;
     }
@@ -178,22 +183,10 @@ final class CircleAttitude {
      * and so would the turn rates. Returns the ring of the two centres' mean (for the rest of the session's turn
      * rates), or null, having left the bout's field as it is, when no pair of rings fits.
      */
-    private static CompassCalibration eachWay(
-            List<Extremum> bout,
-            double maxGap,
-            double rate,
-            double weinbergK,
-            boolean[] lostIn,
-            int from,
-            int at,
-            int to,
-            double[] bx,
-            double[] by,
-            double[] bz,
-            double[] psi) {
+    private static CompassCalibration eachWay(Bout b, int from, int at, int to, double[] psi) {
         CompassCalibration[] rings = null;
         for (int pass = 0; pass < MAX_TURN_PASSES; pass++) {
-            CompassCalibration[] next = CompassCalibrator.ringsEachWay(bx, by, from, at, to);
+            CompassCalibration[] next = CompassCalibrator.ringsEachWay(b.hx(), b.hy(), from, at, to);
             if (next == null) {
                 break;
             }
@@ -206,16 +199,16 @@ final class CircleAttitude {
             if (converged) {
                 break;
             }
-            headings(rings[0], bx, by, psi);
+            headings(rings[0], b.hx(), b.hy(), psi);
             double[] back = new double[psi.length];
-            headings(rings[1], bx, by, back);
+            headings(rings[1], b.hx(), b.hy(), back);
             // the second direction's headings made continuous with the first's at the reversal: turn rates are
             // differences, and a window across the reversal must not see the step between the two rings
             double shift = Angles.shortestArc(back[at], psi[at]);
             for (int k = at; k < psi.length; k++) {
                 psi[k] = back[k] + shift;
             }
-            TiltCompensation.compensate(bout, maxGap, rate, weinbergK, lostIn, psi, bx, by, bz);
+            b.compensate(psi);
         }
         return rings == null ? null : rings[2];
     }

@@ -113,11 +113,10 @@ class CircleAttitudeTest {
      * which moves each direction's ring sideways like hard iron, the other way for the other direction.
      */
     static List<Extremum> bothWays(double radius, double period, double swing) {
-        double length = Weinberg.length(Weinberg.DEFAULT_K, swing, 0);
-        double v = length / period;
+        int half = circle(radius, period, swing).size(); // two turns
+        double v = Weinberg.length(Weinberg.DEFAULT_K, swing, 0) / period;
         double omega = v / radius;
         double ac = v * omega;
-        int half = (int) Math.round(2 * 2 * Math.PI / omega / (period / 2));
         List<Extremum> ext = new ArrayList<>();
         double psi = 0;
         for (int k = 0; k < 2 * half; k++) {
