@@ -57,9 +57,9 @@ public final class Reassembler {
             index = new int[Integer.highestOneBit(capacity) * 4]; // at most half full
         }
 
-        void add(int seq, byte[] line) {
-            long l = LineColumns.high(line, 0);
-            long h = LineColumns.high(line, 8);
+        void add(int seq, byte[] line, int off) {
+            long l = LineColumns.high(line, off);
+            long h = LineColumns.high(line, off + 8);
             total++;
             int mask = index.length - 1;
             for (int slot = hash(seq, l, h) & mask; ; slot = (slot + 1) & mask) {
@@ -148,6 +148,15 @@ public final class Reassembler {
     }
 
     public void add(int navmote, int session, int lineSeq16, Line line) {
+        line.encodeInto(scratch);
+        add(navmote, session, lineSeq16, scratch, 0);
+    }
+
+    /**
+     * A line as its 16 bytes at {@code line[off]}, as received (a valid line: one {@link Line} decodes from and
+     * encodes back to), so that a capture's reader makes no record per line.
+     */
+    public void add(int navmote, int session, int lineSeq16, byte[] line, int off) {
         if (lineSeq16 < 0 || lineSeq16 > 0xFFFF) {
             throw new IllegalArgumentException("lineSeq " + lineSeq16 + " is not 16-bit");
         }
@@ -162,8 +171,7 @@ public final class Reassembler {
             lastNavmote = navmote;
             lastSession = session;
         }
-        line.encodeInto(scratch);
-        last.add(lineSeq16, scratch);
+        last.add(lineSeq16, line, off);
     }
 
     /** The sessions seen so far, in (navmote, session) order. */

@@ -14,11 +14,15 @@ import java.util.TreeMap;
 import java.util.function.Consumer;
 import java.util.function.LongConsumer;
 import org.netconsole.core.msg.Message;
+import org.netconsole.core.msg.MessageType;
 import org.netconsole.core.msg.PacketDecoder;
 import org.netconsole.core.msg.ReceivedPacket;
+import org.netconsole.core.source.ByteSink;
 import org.netconsole.core.wire.DecoderCounters;
 import org.netconsole.core.wire.Frame;
+import org.netconsole.core.wire.FrameDecoder;
 import org.netconsole.core.wire.FrameListener;
+import org.netconsole.core.wire.PacketView;
 import org.netconsole.core.wire.RawFrame;
 import org.netconsole.link.cli.types.Plural;
 import org.netconsole.link.record.RecordingGap;
@@ -93,6 +97,82 @@ public final class PacketInput {
     /** Reads {@code path}; {@code raw} gets the good-CRC frames that are not packets, in stream order with the packets. */
     public static Summary read(Path path, Consumer<ReceivedPacket> out, Consumer<RawFrame> raw, LongConsumer progress)
             throws IOException {
+        long size = sizeOf(path);
+        try {
+            return detect(path) == Format.JSONL
+                    ? readDump(path, size, out, raw, progress)
+                    : readCapture(path, out, raw, progress);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new InputException(path + ": permission denied");
+        }
+    }
+
+    /**
+     * A capture's well-formed messages where their bytes lie: {@code type} is the packet's AM type, its payload
+     * checked against the type's layout; the view is valid during the call only.
+     */
+    public interface Messages {
+        void message(PacketView v, MessageType type);
+    }
+
+    /**
+     * As {@link #read(Path, Consumer, LongConsumer)} with the same summary, but a capture's packets are not made into
+     * records (a 24-hour capture's 300,000 packets were 75 MB of them): those of a known type whose payload fits
+     * go to {@code messages} as they lie in the frame. A dump's packets are records already: they go to
+     * {@code dumpPackets}.
+     */
+    public static Summary readMessages(
+            Path path, Messages messages, Consumer<ReceivedPacket> dumpPackets, LongConsumer progress)
+            throws IOException {
+        long size = sizeOf(path);
+        try {
+            if (detect(path) == Format.JSONL) {
+                return readDump(path, size, dumpPackets, f -> {}, progress);
+            }
+            MessageTally tally = new MessageTally(messages);
+            FrameDecoder decoder = new FrameDecoder(tally);
+            return captureSummary(path, feed(path, decoder::feed, progress), decoder.counters(), tally);
+        } catch (java.nio.file.AccessDeniedException e) {
+            throw new InputException(path + ": permission denied");
+        }
+    }
+
+    /** The packets, malformed messages and raw frames of a capture read by {@link #readMessages}. */
+    private static final class MessageTally implements FrameListener {
+        final Messages messages;
+        long packets;
+        long malformed;
+        long raw;
+
+        MessageTally(Messages messages) {
+            this.messages = messages;
+        }
+
+        @Override
+        public void onPacket(PacketView v) {
+            packets++;
+            MessageType t = MessageType.of(v.am());
+            if (t == null) {
+                return; // a packet of a type the protocol does not define: counted, nothing to decode
+            }
+            // the check MessageCodec makes before it decodes a record: a packet it makes Malformed is counted so here
+            if (t.problem(v.bytes(), v.payloadStart(), v.payloadLength()) != null) {
+                malformed++;
+            } else {
+                messages.message(v, t);
+            }
+        }
+
+        @Override
+        public void onFrame(Frame frame) {} // an ack frame: no packet
+
+        @Override
+        public void onRawFrame(RawFrame frame) {
+            raw++;
+        }
+    }
+
+    private static long sizeOf(Path path) throws InputException, IOException {
         if (Files.isDirectory(path)) {
             throw new InputException(path + ": is a directory");
         }
@@ -105,13 +185,7 @@ public final class PacketInput {
         if (size == 0) {
             throw new InputException(path + ": empty file");
         }
-        try {
-            return detect(path) == Format.JSONL
-                    ? readDump(path, size, out, raw, progress)
-                    : readCapture(path, out, raw, progress);
-        } catch (java.nio.file.AccessDeniedException e) {
-            throw new InputException(path + ": permission denied");
-        }
+        return size;
     }
 
     /** Whether {@code path} is a readable, non-empty capture (not a dump); false lets {@link #read} say what is wrong. */
@@ -153,7 +227,7 @@ public final class PacketInput {
         DumpLineReader reader = null; // made for the first line that could be one: a capture seldom has any
         long valid = 0;
         long[] frames = {0};
-        org.netconsole.core.wire.FrameDecoder decoder = new org.netconsole.core.wire.FrameDecoder(
+        FrameDecoder decoder = new FrameDecoder(
                 new org.netconsole.core.wire.FrameListener() { // not a lambda: decode's start-up
                     @Override
                     public void onFrame(org.netconsole.core.wire.Frame f) {
@@ -240,16 +314,7 @@ public final class PacketInput {
                         raw.accept(frame);
                     }
                 });
-        long total = 0;
-        try (InputStream in = Files.newInputStream(path)) {
-            byte[] buf = new byte[CHUNK];
-            int n;
-            while ((n = in.read(buf)) > 0) {
-                decoder.onBytes(buf, 0, n, 0L);
-                total += n;
-                progress.accept(total);
-            }
-        }
+        long total = feed(path, decoder, progress);
         return new Summary(
                 Format.CAPTURE,
                 total,
@@ -260,6 +325,27 @@ public final class PacketInput {
                 rawFrames[0],
                 Map.of(),
                 sidecarGaps(path));
+    }
+
+    private static Summary captureSummary(Path path, long bytes, DecoderCounters counters, MessageTally t)
+            throws IOException {
+        return new Summary(
+                Format.CAPTURE, bytes, counters, t.packets, 0, t.malformed, t.raw, Map.of(), sidecarGaps(path));
+    }
+
+    /** The capture's bytes into {@code sink}, a chunk at a time; returns how many. */
+    private static long feed(Path path, ByteSink sink, LongConsumer progress) throws IOException {
+        long total = 0;
+        try (InputStream in = Files.newInputStream(path)) {
+            byte[] buf = new byte[CHUNK];
+            int n;
+            while ((n = in.read(buf)) > 0) {
+                sink.onBytes(buf, 0, n, 0L);
+                total += n;
+                progress.accept(total);
+            }
+        }
+        return total;
     }
 
     /** The holes the recorder noted for capture {@code path} in its sidecar, if there is one. */

@@ -8,11 +8,15 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.function.BiConsumer;
+import java.util.function.Consumer;
+import java.util.function.LongConsumer;
+import org.netconsole.core.msg.Field;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.msg.MessageType;
 import org.netconsole.core.msg.ReceivedPacket;
 import org.netconsole.core.reassembly.Reassembler;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.wire.PacketView;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.dump.PacketInput;
 
@@ -32,14 +36,17 @@ public final class DrInputs {
 
     private DrInputs() {}
 
-    /** Loads the inputs; {@code err} gets a progress bar when they are large (null: never). */
+    /**
+     * Loads the inputs; {@code err} gets a progress bar when they are large (null: never). A capture's lines go
+     * from the frames' bytes to the reassembler, with no record per packet.
+     */
     public static Loaded load(List<Path> paths, PrintWriter err) {
-        return load(paths, err, (f, p) -> {});
+        return load(paths, err, null);
     }
 
     /**
      * As {@link #load(List, PrintWriter)}; {@code tap} sees every packet read, in order, with the file it came from
-     * (the report's tallies).
+     * (the report's tallies), as a record; null: no tap.
      */
     public static Loaded load(List<Path> paths, PrintWriter err, BiConsumer<Path, ReceivedPacket> tap) {
         long total = 0;
@@ -59,21 +66,24 @@ public final class DrInputs {
         for (Path p : paths) {
             long base = done;
             PacketInput.Summary s;
+            Consumer<ReceivedPacket> packets = rp -> {
+                if (tap != null) {
+                    tap.accept(p, rp);
+                }
+                if (rp.message() instanceof Message.Exfil x) {
+                    r.add(x);
+                    exfil[0]++;
+                }
+            };
+            LongConsumer progress = bytes -> {
+                if (bar != null) {
+                    bar.update(base + bytes);
+                }
+            };
             try {
-                s = PacketInput.read(
-                        p,
-                        rp -> {
-                            tap.accept(p, rp);
-                            if (rp.message() instanceof Message.Exfil x) {
-                                r.add(x);
-                                exfil[0]++;
-                            }
-                        },
-                        bytes -> {
-                            if (bar != null) {
-                                bar.update(base + bytes);
-                            }
-                        });
+                s = tap != null
+                        ? PacketInput.read(p, packets, progress)
+                        : PacketInput.readMessages(p, (v, type) -> addExfil(r, v, type, exfil), packets, progress);
             } catch (PacketInput.InputException e) {
                 throw new Cli.UserException(e.getMessage());
             } catch (IOException e) {
@@ -94,6 +104,27 @@ public final class DrInputs {
                             + ": no NavMote data (no EXFIL lines among the packets)");
         }
         return new Loaded(r.finish(), List.copyOf(paths), summaries, exfil[0]);
+    }
+
+    /** An EXFIL message's line, from its bytes (a well-formed payload: {@link MessageType#problem} found nothing). */
+    private static void addExfil(Reassembler r, PacketView v, MessageType type, long[] exfil) {
+        if (type == MessageType.EXFIL) {
+            byte[] b = v.bytes();
+            int p = v.payloadStart();
+            r.add((int) NAVMOTE.read(b, p), (int) SESSION.read(b, p), (int) LINE_SEQ.read(b, p), b, p + type.lineAt());
+            exfil[0]++;
+        }
+    }
+
+    private static final Field NAVMOTE = exfilField("navmote");
+    private static final Field SESSION = exfilField("session");
+    private static final Field LINE_SEQ = exfilField("lineSeq");
+
+    private static Field exfilField(String name) {
+        return MessageType.EXFIL.fields().list().stream()
+                .filter(f -> f.name().equals(name))
+                .findFirst()
+                .orElseThrow();
     }
 
     /** A one-line text progress bar, redrawn with a carriage return at most once per percent. */

@@ -199,7 +199,7 @@ public final class ProcessCommand implements Callable<Integer> {
             warn(w);
         }
         DrInputs.Loaded loaded =
-                DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? (f, p) -> {} : reporter.tap());
+                DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? null : reporter.tap());
         for (int i = 0; i < loaded.paths().size(); i++) {
             for (RecordingGap g : loaded.summaries().get(i).gaps()) {
                 String gap = loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
