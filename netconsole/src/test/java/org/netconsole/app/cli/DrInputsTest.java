@@ -22,14 +22,11 @@ class DrInputsTest {
     @Property(tries = 30)
     void linesFromTheFramesBytesMakeTheSessionsRecordsMake(
             @ForAll long seed, @ForAll @IntRange(min = 1, max = 60000) int size) throws Exception {
-        Path file = Files.createTempFile("drinputs-", ".uart");
+        byte[] capture = MixedCapture.capture(size, seed);
+        // twice: each line again, as a NetMote that relays a dump twice sends it
+        Path file = Files.write(Files.createTempFile("drinputs-", ".uart"), concat(capture, capture));
         try {
-            byte[] capture = MixedCapture.capture(size, seed);
-            // twice: each line again, as a NetMote that relays a dump twice sends it
-            Files.write(file, concat(capture, capture));
-            Object viaRecords = loaded(file, true);
-            Object viaBytes = loaded(file, false);
-            assertThat(viaBytes).isEqualTo(viaRecords);
+            assertThat(loaded(file, false)).isEqualTo(loaded(file, true));
         } finally {
             Files.delete(file);
         }
