@@ -13,8 +13,9 @@ import java.util.Map;
  * <p>Passes over one shared {@link Candidates} state, in order: rules (a)-(c) ({@link Rules}); the turn bridge
  * ({@link TurnBridge}) and the bout ends ({@link BoutEnds}), which take the short, low-swing steps of a turn and
  * of a bout's start and end that rule (a) rejected; pairing into steps and the closing step of each bout; the
- * bout edges ({@link BoutEdges}), which drop what real gait shows is standing; and the steps the lateral sway
- * shows were missed inside a walk ({@link SwaySteps}) (docs/DEAD_RECKONING.md section 2).
+ * bout edges ({@link BoutEdges}), which drop what real gait shows is standing; the strides rules (a)-(c) read as one
+ * half step ({@link StrideSteps}); and the steps the lateral sway shows were missed inside a walk ({@link SwaySteps})
+ * (docs/DEAD_RECKONING.md section 2).
  */
 public final class StepDetector {
     private final DetectorSettings settings;
@@ -37,6 +38,7 @@ public final class StepDetector {
             paired.sort(Comparator.comparingInt(st -> candidates.get(st.max()).tick()));
         }
         paired = BoutEdges.trim(s, paired, s.bouts(paired));
+        paired = StrideSteps.fill(s, paired); // the strides read as one half step
         paired = SwaySteps.fill(
                 s, paired, s.bouts(paired)); // after the edges: its small steps must not move their medians
         return result(s, paired);

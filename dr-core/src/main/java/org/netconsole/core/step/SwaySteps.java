@@ -133,7 +133,7 @@ final class SwaySteps {
     }
 
     /** Sagittal tilt of the 8-sample mean acceleration, deg (X forward, Z down: gravity along +Z when upright). */
-    private static double pitchDeg(Extremum x) {
+    static double pitchDeg(Extremum x) {
         return Math.toDegrees(Math.atan2(x.ax(), x.az()));
     }
 

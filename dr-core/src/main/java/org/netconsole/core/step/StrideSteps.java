@@ -1,0 +1,202 @@
+package org.netconsole.core.step;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import java.util.TreeSet;
+import org.netconsole.core.stats.Medians;
+
+/**
+ * Issue 12 section 3: a stride read as one half step. A step's minimum (mid-stance) comes before the next heel
+ * strike, so a maximum whose minimum lies more than the walk's step period after it has the other foot's heel strike
+ * between them, too weak for rule (a) (a real post-stroke lower back: maxima 1.1-1.3 s before their minima at a 0.85
+ * s step period, the paretic heel strike 30-40 mg above its own minimum). Where that maximum, the minimum and the
+ * next maximum span two step periods of the walk's own beat, and the stride swings like the walk's steps, the highest
+ * maximum between them that keeps the beat and has a minimum of its own before it splits the stride into its two
+ * steps (docs/DEAD_RECKONING.md section 2, "Strides read as one half step"). A slowed single step spans under two
+ * periods and stays as it was; so does a small sway or fidget away from walking. After {@link BoutEdges}, whose
+ * medians its small steps must not move; before {@link SwaySteps}.
+ */
+final class StrideSteps {
+    /**
+     * The stride is two steps when it spans 2P / SHORTER .. 2P x LONGER of the walk's beat P: over 1.74 P, longer than
+     * one step slowed into a turn ({@code turnPeriodRatio} 1.7), and under 2.6 P, short of three steps.
+     */
+    static final double SHORTER = 1.15;
+
+    static final double LONGER = 1.3;
+    /** The walk's beat: from the strides of up to this many paired steps on each side. */
+    static final int BEAT_STEPS = 8;
+    /** ... within this many seconds of the stride (a pass of a 10 m walk and the turn at its end). */
+    static final double BEAT_WINDOW_S = 15;
+
+    private StrideSteps() {}
+
+    /** The pairs with the strides split, in time order. */
+    static List<StepPair> fill(Candidates s, List<StepPair> paired) {
+        // the extrema of walking strength no pass discarded: the pairs' and those rules (a)-(c) accepted unpaired
+        TreeSet<Integer> strong = new TreeSet<>();
+        int[] pairOfMax = new int[s.size()];
+        Arrays.fill(pairOfMax, -1);
+        for (int k = 0; k < paired.size(); k++) {
+            strong.add(paired.get(k).max());
+            strong.add(paired.get(k).min());
+            pairOfMax[paired.get(k).max()] = k;
+        }
+        for (int e : s.accepted) {
+            if (s.reason[e] == RejectReason.UNPAIRED) {
+                strong.add(e);
+            }
+        }
+        double[] maxTicks = new double[paired.size()];
+        for (int k = 0; k < paired.size(); k++) {
+            maxTicks[k] = s.tick(paired.get(k).max());
+        }
+        List<StepPair> out = new ArrayList<>(paired);
+        boolean[] drop = new boolean[paired.size()];
+        boolean added = false;
+        Integer m1 = strong.isEmpty() ? null : strong.first();
+        while (m1 != null) {
+            Integer m3 = strong.higher(m1);
+            while (m3 != null && !s.at(m3).max()) {
+                m3 = strong.higher(m3);
+            }
+            if (m3 == null) {
+                break;
+            }
+            Integer m2 = strong.lower(m3);
+            int k = s.at(m1).max() ? pairOfMax[m1] : -1;
+            // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
+            boolean open = m2 > m1
+                    && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
+                    && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
+            StepPair[] split = s.at(m1).max() && open
+                    ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3)))
+                    : null;
+            if (split != null) {
+                if (k >= 0) {
+                    drop[k] = true;
+                    int own = paired.get(k).min();
+                    if (own != split[0].min() && own != split[1].min()) {
+                        s.reason[own] = RejectReason.ALTERNATION; // rule (c): a deeper minimum took its place
+                    }
+                }
+                out.add(split[0]);
+                out.add(split[1]);
+                added = true;
+            }
+            m1 = m3;
+        }
+        if (!added) {
+            return paired;
+        }
+        List<StepPair> kept = new ArrayList<>(out.size());
+        for (int k = 0; k < out.size(); k++) {
+            if (k >= paired.size() || !drop[k]) {
+                kept.add(out.get(k));
+            }
+        }
+        kept.sort(Comparator.comparingInt(StepPair::max));
+        return kept;
+    }
+
+    /** The two steps of the stride m1 (maximum), m2 (minimum), m3 (next maximum), or null when it is one step. */
+    private static StepPair[] split(Candidates s, int m1, int m2, int m3, Beat beat) {
+        double p = beat.period();
+        int t1 = s.tick(m1);
+        int t2 = s.tick(m2);
+        int t3 = s.tick(m3);
+        if (Double.isNaN(p)
+                || t2 - t1 <= p // the minimum before the next heel strike: one step
+                || t3 - t1 < 2 * p / SHORTER
+                || t3 - t1 > 2 * p * LONGER
+                || s.breaks[m1] != s.breaks[m3]
+                || s.at(m1).az() - s.at(m2).az() < BoutEdges.WALKING * beat.swing()) {
+            return null;
+        }
+        double floor = s.settings.endMinSwing();
+        double minP = Math.max(s.settings.minPeriodS() * s.rate, s.settings.periodFraction() * p);
+        double tilt = (SwaySteps.pitchDeg(s.at(m1)) + SwaySteps.pitchDeg(s.at(m3))) / 2;
+        double maxHalf = s.maxHalfTicks();
+        int best = -1;
+        for (int e = m1 + 1; e < m2; e++) {
+            Extremum x = s.at(e);
+            if (!x.max()
+                    || x.tick() - t1 < minP
+                    || t3 - x.tick() < minP
+                    || t2 - x.tick() > maxHalf
+                    || x.az() - s.at(m2).az() < floor
+                    || Math.abs(SwaySteps.pitchDeg(x) - tilt) > SwaySteps.MAX_TILT_CHANGE_DEG
+                    || (best >= 0 && x.az() <= s.at(best).az())) {
+                continue;
+            }
+            int before = s.deepestBetween(m1, e, floor);
+            if (before >= 0 && s.tick(before) - t1 <= maxHalf) {
+                best = e;
+            }
+        }
+        if (best < 0) {
+            return null;
+        }
+        int before = s.deepestBetween(m1, best, floor);
+        for (int e : new int[] {m1, before, best, m2}) {
+            s.reason[e] = null;
+            s.orphan[e] = false;
+        }
+        return new StepPair[] {new StepPair(m1, before), new StepPair(best, m2)};
+    }
+
+    /** The walk's step period P (ticks) and its steps' median swing (maximum to minimum, m/s^2) around a stride. */
+    record Beat(double period, double swing) {}
+
+    /**
+     * The walk around ticks from..to, from up to {@link #BEAT_STEPS} paired steps on each side that walk on (both
+     * spacings to the next two under the stop time): P their median half stride (max to max over two steps; a
+     * hemiplegic walker's steps alternate long and short), and their median swing. NaN without any.
+     */
+    private static Beat beat(Candidates s, List<StepPair> paired, double[] maxTicks, int from, int to) {
+        double stop = s.settings.stopMinS() * s.rate;
+        double window = BEAT_WINDOW_S * s.rate;
+        double[] halves = new double[2 * BEAT_STEPS];
+        double[] swings = new double[2 * BEAT_STEPS];
+        int n = 0;
+        int at = lowerBound(maxTicks, from);
+        for (int k = at - 1, taken = 0; k >= 2 && taken < BEAT_STEPS && from - maxTicks[k] <= window; k--) {
+            if (maxTicks[k] - maxTicks[k - 1] <= stop && maxTicks[k - 1] - maxTicks[k - 2] <= stop) {
+                swings[n] = swing(s, paired.get(k));
+                halves[n++] = (maxTicks[k] - maxTicks[k - 2]) / 2;
+                taken++;
+            }
+        }
+        at = lowerBound(maxTicks, to + 1);
+        for (int k = at, taken = 0; k + 2 < maxTicks.length && taken < BEAT_STEPS && maxTicks[k] - to <= window; k++) {
+            if (maxTicks[k + 1] - maxTicks[k] <= stop && maxTicks[k + 2] - maxTicks[k + 1] <= stop) {
+                swings[n] = swing(s, paired.get(k));
+                halves[n++] = (maxTicks[k + 2] - maxTicks[k]) / 2;
+                taken++;
+            }
+        }
+        return n == 0
+                ? new Beat(Double.NaN, Double.NaN)
+                : new Beat(Medians.ofFirst(halves, n), Medians.ofFirst(swings, n));
+    }
+
+    private static double swing(Candidates s, StepPair st) {
+        return s.at(st.max()).az() - s.at(st.min()).az();
+    }
+
+    private static int lowerBound(double[] sorted, double x) {
+        int lo = 0;
+        int hi = sorted.length;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (sorted[mid] < x) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+}
