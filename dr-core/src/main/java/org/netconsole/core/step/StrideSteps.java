@@ -49,7 +49,7 @@ final class StrideSteps {
                 strong.add(e);
             }
         }
-        double[] maxTicks = new double[paired.size()];
+        int[] maxTicks = new int[paired.size()];
         for (int k = 0; k < paired.size(); k++) {
             maxTicks[k] = s.tick(paired.get(k).max());
         }
@@ -155,25 +155,25 @@ final class StrideSteps {
      * spacings to the next two under the stop time): P their median half stride (max to max over two steps; a
      * hemiplegic walker's steps alternate long and short), and their median swing. NaN without any.
      */
-    private static Beat beat(Candidates s, List<StepPair> paired, double[] maxTicks, int from, int to) {
+    private static Beat beat(Candidates s, List<StepPair> paired, int[] maxTicks, int from, int to) {
         double stop = s.settings.stopMinS() * s.rate;
         double window = BEAT_WINDOW_S * s.rate;
         double[] halves = new double[2 * BEAT_STEPS];
         double[] swings = new double[2 * BEAT_STEPS];
         int n = 0;
-        int at = lowerBound(maxTicks, from);
+        int at = firstFrom(maxTicks, from);
         for (int k = at - 1, taken = 0; k >= 2 && taken < BEAT_STEPS && from - maxTicks[k] <= window; k--) {
             if (maxTicks[k] - maxTicks[k - 1] <= stop && maxTicks[k - 1] - maxTicks[k - 2] <= stop) {
                 swings[n] = swing(s, paired.get(k));
-                halves[n++] = (maxTicks[k] - maxTicks[k - 2]) / 2;
+                halves[n++] = (maxTicks[k] - maxTicks[k - 2]) / 2.0;
                 taken++;
             }
         }
-        at = lowerBound(maxTicks, to + 1);
+        at = firstFrom(maxTicks, to + 1);
         for (int k = at, taken = 0; k + 2 < maxTicks.length && taken < BEAT_STEPS && maxTicks[k] - to <= window; k++) {
             if (maxTicks[k + 1] - maxTicks[k] <= stop && maxTicks[k + 2] - maxTicks[k + 1] <= stop) {
                 swings[n] = swing(s, paired.get(k));
-                halves[n++] = (maxTicks[k + 2] - maxTicks[k]) / 2;
+                halves[n++] = (maxTicks[k + 2] - maxTicks[k]) / 2.0;
                 taken++;
             }
         }
@@ -186,17 +186,9 @@ final class StrideSteps {
         return s.at(st.max()).az() - s.at(st.min()).az();
     }
 
-    private static int lowerBound(double[] sorted, double x) {
-        int lo = 0;
-        int hi = sorted.length;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (sorted[mid] < x) {
-                lo = mid + 1;
-            } else {
-                hi = mid;
-            }
-        }
-        return lo;
+    /** The first index of {@code ticks} (distinct, ascending) at or after {@code tick}. */
+    private static int firstFrom(int[] ticks, int tick) {
+        int at = Arrays.binarySearch(ticks, tick);
+        return at >= 0 ? at : -at - 1;
     }
 }
