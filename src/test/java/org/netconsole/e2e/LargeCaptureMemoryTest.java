@@ -109,7 +109,8 @@ class LargeCaptureMemoryTest {
                 "--out",
                 dir.resolve("day").toString());
         assertThat(r.code()).as(r.err()).isZero();
-        assertThat(r.out()).contains("144998 steps");
+        // all 145,000: the two whose noisy extremum failed rule (a) are strides read as one half step (StrideSteps)
+        assertThat(r.out()).contains("145000 steps");
     }
 
     @Test
