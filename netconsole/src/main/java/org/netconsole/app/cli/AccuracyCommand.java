@@ -152,12 +152,7 @@ public final class AccuracyCommand implements Callable<Integer> {
                 : new String[0][];
         List<ScenarioSpec> walkSpecs = new ArrayList<>();
         for (String w : walks) {
-            ScenarioSpec ws = walkSpec(w);
-            walkSpecs.add(
-                    bothWays
-                            ? ws.withCircle(new ScenarioSpec.Circle(
-                                    ws.circle().radiusM(), ws.circle().speedMs(), true))
-                            : ws);
+            walkSpecs.add(walkSpec(w, bothWays));
         }
         for (String[] sc : scenarios) {
             LossProfile profile = LossProfile.byName(sc[1]);
@@ -220,7 +215,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         String md = (trials.isEmpty() ? "" : markdown(trials, lowerBack))
                 + WalkTables.markdown(walkTrials)
                 + (circles ? WalkTables.circles(circleTable(dir, err)) : "")
-                + (headingFloor ? headingFloorTable(dir) : "");
+                + (headingFloor ? headingFloorTable(walkSpecs, dir) : "");
         out.print(md);
         out.flush();
         if (markdown != null) {
@@ -293,6 +288,15 @@ public final class AccuracyCommand implements Callable<Integer> {
         return rows;
     }
 
+    /** The --walks walk {@code name}, its calibration circle walked once each way when {@code bothWays}. */
+    static ScenarioSpec walkSpec(String name, boolean bothWays) {
+        ScenarioSpec ws = walkSpec(name);
+        return bothWays
+                ? ws.withCircle(new ScenarioSpec.Circle(
+                        ws.circle().radiusM(), ws.circle().speedMs(), true))
+                : ws;
+    }
+
     static ScenarioSpec walkSpec(String name) {
         return switch (name.toLowerCase(Locale.ROOT)) {
             case "building" -> ScenarioSpec.building();
@@ -307,14 +311,16 @@ public final class AccuracyCommand implements Callable<Integer> {
     }
 
     /** The --heading-floor tables: per walk the variants' decompositions over the seeds, then the step classes. */
-    private String headingFloorTable(Path dir) throws IOException {
+    private String headingFloorTable(List<ScenarioSpec> walkSpecs, Path dir) throws IOException {
         List<HeadingDecomposition[][]> perWalk = new ArrayList<>();
         StringBuilder classes = new StringBuilder();
-        for (String w : walks) {
+        for (int j = 0; j < walks.size(); j++) {
+            String w = walks.get(j);
             HeadingDecomposition[][] seedsOf = new HeadingDecomposition[seeds][];
             List<StepClasses.StepError> steps = new ArrayList<>();
             for (int i = 0; i < seeds; i++) {
-                seedsOf[i] = HeadingFloor.trial(w.toLowerCase(Locale.ROOT), walkSpec(w), firstSeed + i, dir, steps);
+                seedsOf[i] =
+                        HeadingFloor.trial(w.toLowerCase(Locale.ROOT), walkSpecs.get(j), firstSeed + i, dir, steps);
             }
             perWalk.add(seedsOf);
             classes.append(StepClasses.markdown(w, steps));

@@ -34,6 +34,16 @@ class HeadingFloorTest {
         assertThat(md).contains("| letter-n | true calibration (no iron, no steel) |");
     }
 
+    /** --both-ways reaches every --walks table, the floor's too: the circle walked once each way, as drawn. */
+    @Test
+    void aBothWaysWalkIsTheSameWalkWithItsCircleWalkedBothWays() {
+        org.netconsole.sim.ScenarioSpec one = AccuracyCommand.walkSpec("letter-n", false);
+        org.netconsole.sim.ScenarioSpec both = AccuracyCommand.walkSpec("letter-n", true);
+        assertThat(one.circle().bothWays()).isFalse();
+        assertThat(both.circle().bothWays()).isTrue();
+        assertThat(both.withCircle(one.circle())).isEqualTo(one);
+    }
+
     private static double medianAbs(java.util.List<StepClasses.StepError> steps, StepClasses.Kind kind) {
         double[] v = steps.stream()
                 .filter(s -> s.kind() == kind)
