@@ -56,8 +56,8 @@ public final class StepTable {
     final double[] hy;
     final int[] receivedStep; // per slot: its received step g, -1 for inferred slots
     final boolean[] stride; // received slot whose neighbours on both sides are contiguous received steps
-    final byte[] side; // beside a hole, not a stride slot: -1 (+1) its previous (next) step is a contiguous received
-    // one, -2 (+2) the two before (after) it too, else 0
+    final byte[] side; // beside a hole or at a bout's edge, not a stride slot: -1 (+1) its previous (next) step is a
+    // contiguous received one, -2 (+2) the two before (after) it too, else 0
     final boolean[] onCircle; // slot inside the calibration walk (a circle): its lost steps keep turning with it
     final int[] prev; // for inferred slots: the received slots around the gap
     final int[] next;
@@ -300,13 +300,14 @@ public final class StepTable {
             factor[s] = f[g];
             receivedStep[s] = g;
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
-            // beside a hole whose lost steps are inferred (not at a bout's start or end: a start-up step or the
-            // closing step is no swing of the gait)
+            // beside a hole, or a bout's first or last step: its own two extrema swing with the pelvis'
+            // stride-frequency
+            // yaw and roll (4-5 deg) as in the middle of the bout; the contiguous steps on its other side take it out
             side[s] = stride[s]
                     ? 0
-                    : inferred[g + 1] > 0 && g > 0 && clean[g]
+                    : (g + 1 == m || !clean[g + 1]) && g > 0 && clean[g]
                             ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
-                            : inferred[g] > 0 && g + 1 < m && clean[g + 1]
+                            : (g == 0 || !clean[g]) && g + 1 < m && clean[g + 1]
                                     ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1)
                                     : 0;
             lastReceivedSlot = s;

@@ -14,7 +14,8 @@ import org.netconsole.core.heading.CompassCalibration;
  * received and contiguous: the pelvis turns a few degrees left and right at the stride frequency
  * (towards the leading leg at each heel strike), so single steps point alternately left and right
  * of the direction walked, and four extrema a quarter-stride apart cancel that swing. A step beside a hole of
- * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it. With two received steps on its other side, its heading h0
+ * lost steps would point up to 3-5 degrees off, and the steps inferred in the hole next to it with it; so would a
+ * bout's first or last step (after or before a stand). With two received steps on its other side, its heading h0
  * and theirs h1, h2 (nearest first) give the swing as the second difference (h0 - 2 h1 + h2) / 4 (a steady turn
  * has none): h0 less that, unless it exceeds {@link LostStepTurns#MAX_SWING} (a corner); with one, the mean of the two steps
  * (half a step's turn behind or ahead).

@@ -301,6 +301,25 @@ class DeadReckoningTest {
     }
 
     /**
+     * A bout's first and last steps have no whole stride around them: their own two extrema point 4-5 deg off with
+     * the pelvis' stride-frequency roll. Taken with their contiguous neighbour (and the swing of the two steps on that
+     * side out, as beside a hole) they point along the walk too.
+     */
+    @Test
+    void aBoutsFirstAndLastStepsKeepTheStridesHeading() {
+        Gait g = Gait.normal().withRollOscillation(3);
+        for (long seed : new long[] {13, 14}) {
+            SyntheticWalk.Result w = SyntheticWalk.straight(30, 30, g, seed);
+            Trajectory t = prepare(w.exfil(0x8001, 1)).trajectory(TrajectoryParams.defaults());
+            for (int i : new int[] {0, 1, t.count() - 2, t.count() - 1}) {
+                assertThat(Math.abs(Math.IEEEremainder(t.headingDeg()[i] - 30, 360)))
+                        .as("seed %d step %d of %d", seed, i, t.count())
+                        .isLessThan(2.0);
+            }
+        }
+    }
+
+    /**
      * The pelvis rolls at the stride frequency (3 deg): each step's own two extrema point 4-5 deg to one side,
      * alternately left and right. A step beside a lost step has no stride around it; the two steps on its other
      * side give the swing, and the lost step's interpolated heading follows, instead of pointing off by the swing.
