@@ -95,9 +95,9 @@ class ExportReportGuiTest extends WindowTest {
         assertThat(Double.parseDouble(d.getElementById("fit-residual-rms").attr("value")))
                 .isEqualTo(shown[3]);
         assertThat(Double.parseDouble(d.getElementById("k").attr("value"))).isEqualTo(shown[4]);
-        assertThat(d.select("#matching tbody tr").last().text())
-                .contains("1.50 m")
-                .doesNotContain("0.00 m");
+        // the residual cell (the row's north may read 80.00 m, which holds "0.00 m" too)
+        assertThat(d.select("#matching tbody tr").last().select("td").last().text())
+                .isEqualTo("1.50 m");
         String sha =
                 HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(capture)));
         String header = d.selectFirst("header").text();
