@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
 import java.util.List;
-import java.util.TreeSet;
+import java.util.stream.IntStream;
 import org.netconsole.core.stats.Medians;
 
 /**
@@ -36,19 +36,21 @@ final class StrideSteps {
     /** The pairs with the strides split, in time order. */
     static List<StepPair> fill(Candidates s, List<StepPair> paired) {
         // the extrema of walking strength no pass discarded: the pairs' and those rules (a)-(c) accepted unpaired
-        TreeSet<Integer> strong = new TreeSet<>();
+        boolean[] isStrong = new boolean[s.size()];
         int[] pairOfMax = new int[s.size()];
         Arrays.fill(pairOfMax, -1);
         for (int k = 0; k < paired.size(); k++) {
-            strong.add(paired.get(k).max());
-            strong.add(paired.get(k).min());
+            isStrong[paired.get(k).max()] = true;
+            isStrong[paired.get(k).min()] = true;
             pairOfMax[paired.get(k).max()] = k;
         }
         for (int e : s.accepted) {
             if (s.reason[e] == RejectReason.UNPAIRED) {
-                strong.add(e);
+                isStrong[e] = true;
             }
         }
+        int[] strong =
+                IntStream.range(0, isStrong.length).filter(e -> isStrong[e]).toArray();
         int[] maxTicks = new int[paired.size()];
         for (int k = 0; k < paired.size(); k++) {
             maxTicks[k] = s.tick(paired.get(k).max());
@@ -56,16 +58,17 @@ final class StrideSteps {
         List<StepPair> out = new ArrayList<>(paired);
         boolean[] drop = new boolean[paired.size()];
         boolean added = false;
-        Integer m1 = strong.isEmpty() ? null : strong.first();
-        while (m1 != null) {
-            Integer m3 = strong.higher(m1);
-            while (m3 != null && !s.at(m3).max()) {
-                m3 = strong.higher(m3);
+        for (int i = 0, j; i < strong.length; i = j) {
+            int m1 = strong[i];
+            j = i + 1;
+            while (j < strong.length && !s.at(strong[j]).max()) {
+                j++;
             }
-            if (m3 == null) {
+            if (j == strong.length) {
                 break;
             }
-            Integer m2 = strong.lower(m3);
+            int m3 = strong[j];
+            int m2 = strong[j - 1];
             int k = s.at(m1).max() ? pairOfMax[m1] : -1;
             // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
             boolean open = m2 > m1
@@ -86,7 +89,6 @@ final class StrideSteps {
                 out.add(split[1]);
                 added = true;
             }
-            m1 = m3;
         }
         if (!added) {
             return paired;

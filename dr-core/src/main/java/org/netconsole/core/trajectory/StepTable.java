@@ -301,8 +301,7 @@ public final class StepTable {
             receivedStep[s] = g;
             stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
             // beside a hole, or a bout's first or last step: its own two extrema swing with the pelvis'
-            // stride-frequency
-            // yaw and roll (4-5 deg) as in the middle of the bout; the contiguous steps on its other side take it out
+            // stride-frequency yaw and roll (4-5 deg); the contiguous steps on its other side take that out
             side[s] = stride[s]
                     ? 0
                     : (g + 1 == m || !clean[g + 1]) && g > 0 && clean[g]
