@@ -151,7 +151,7 @@ public final class CircleRefit {
                     || skip[j]
                     || Double.isNaN(wx[j])
                     || Double.isNaN(wz[j])
-                    || turning(cal, wx, wy, skip, j)) {
+                    || (turning(cal, wx, wy, skip, j) && !steadyTurn(cal, wx, wy, skip, j))) {
                 continue;
             }
             double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
@@ -245,6 +245,89 @@ public final class CircleRefit {
                 Math.atan2(cal.y(wx[a], wy[a]), cal.x(wx[a], wy[a])),
                 Math.atan2(cal.y(wx[b], wy[b]), cal.x(wx[b], wy[b])));
         return Math.abs(Math.toDegrees(d)) > 2 * MAX_STRIDE_TURN_DEG;
+    }
+
+    /** Most a stride's turn may differ from the stride's own on a steady turn, as a share of it. */
+    static final double STEADY_RATE_SHARE = 0.5;
+    /** Most extrema a steady turn's stride may be apart from the next one read (lost lines between). */
+    static final int MAX_STRIDE_GAP = 12;
+
+    /**
+     * Whether stride mean {@code j} turns as part of a steady turn of a full revolution or more (counting the lap's
+     * first and last strides, on which no stride mean is centred): every stride of it turns the same way by within
+     * {@link #STEADY_RATE_SHARE} of {@code j}'s own turn. On such a turn the trunk's lean and the centripetal tilt are steady, so their Hz goes with the sideways
+     * axis of the sensor ({@code sin psi}) all round the compass, which the pitch's {@code cos psi} fit over sectors
+     * weighing alike does not see; a corner or a half circle puts the lean into a few sectors only.
+     */
+    static boolean steadyTurn(CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, int j) {
+        int a = j - 4;
+        int b = j + 4;
+        if (a < 0 || b >= wx.length || !readable(wx, skip, a) || !readable(wx, skip, b)) {
+            return false;
+        }
+        double own = Angles.shortestArc(heading(cal, wx, wy, a), heading(cal, wx, wy, b)) / (b - a);
+        if (Math.abs(Math.toDegrees(own)) * 8 <= 2 * MAX_STRIDE_TURN_DEG) {
+            return false;
+        }
+        // a lap's first and last strides have no stride mean centred on them: one stride's turn each end is the lap's
+        double credit = 2 * (b - j) * Math.abs(own);
+        double turned = Math.abs(own) * (b - a);
+        int[] reach = {a, b};
+        for (int side = 0; side < 2; side++) {
+            int dir = side == 0 ? -1 : 1;
+            int from = reach[side];
+            while (turned + credit < 2 * Math.PI) {
+                int to = next(wx, skip, from, dir);
+                boolean end = to == from;
+                if (end) {
+                    to = last(wx, skip, from, dir); // the bout's last part-stride, its rate swung by the pelvis' yaw
+                }
+                if (to == from) {
+                    break;
+                }
+                double d = dir * Angles.shortestArc(heading(cal, wx, wy, from), heading(cal, wx, wy, to));
+                double rate = d / Math.abs(to - from);
+                if (Math.abs(rate - own) > (end ? 1 : STEADY_RATE_SHARE) * Math.abs(own)) {
+                    break;
+                }
+                turned += Math.abs(d);
+                from = to;
+                if (end) {
+                    break;
+                }
+            }
+            reach[side] = from;
+        }
+        // and one stride per heading sector at least: a pivot is no lap, whatever it turns
+        return turned + credit >= 2 * Math.PI && reach[1] - reach[0] + 2 * (b - j) >= 4 * SECTORS;
+    }
+
+    /** The stride mean a stride on from {@code from} along {@code dir}, or the next readable within the gap; else from. */
+    private static int next(double[] wx, boolean[] skip, int from, int dir) {
+        for (int to = from + 4 * dir; to >= 0 && to < wx.length && Math.abs(to - from) <= MAX_STRIDE_GAP; to += dir) {
+            if (readable(wx, skip, to)) {
+                return to;
+            }
+        }
+        return from;
+    }
+
+    /** The farthest readable stride mean less than a stride on from {@code from} along {@code dir}; else from. */
+    private static int last(double[] wx, boolean[] skip, int from, int dir) {
+        for (int to = from + 3 * dir; to != from; to -= dir) {
+            if (to >= 0 && to < wx.length && readable(wx, skip, to)) {
+                return to;
+            }
+        }
+        return from;
+    }
+
+    private static boolean readable(double[] wx, boolean[] skip, int k) {
+        return !skip[k] && !Double.isNaN(wx[k]);
+    }
+
+    private static double heading(CompassCalibration cal, double[] wx, double[] wy, int k) {
+        return Math.atan2(cal.y(wx[k], wy[k]), cal.x(wx[k], wy[k]));
     }
 
     /**

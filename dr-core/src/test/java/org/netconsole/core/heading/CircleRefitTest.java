@@ -99,4 +99,51 @@ class CircleRefitTest {
                         .radians())
                 .isZero();
     }
+
+    /** A walk round and round at {@code degPerExtremum}, its trunk leaning into the turn by {@code lean} (rad). */
+    static double[][] leaningTurn(double from, int n, double degPerExtremum, double lean) {
+        double[] psi = new double[n];
+        for (int i = 0; i < n; i++) {
+            psi[i] = Math.toRadians(from + degPerExtremum * i);
+        }
+        double[][] w = points(psi, 0, 0.02);
+        for (int i = 0; i < n; i++) {
+            w[2][i] += BH * lean * Math.sin(psi[i]); // the lean turns the body's iron about the walking direction
+        }
+        return w;
+    }
+
+    @Test
+    void aCircleWalksSteadyTurnShowsTheCirclesPitchThroughItsLean() {
+        double p = Math.toRadians(0.8);
+        double[][] c = points(circle(60), p, 0.02);
+        // three laps of a 4 m circle, 20 deg a stride, leaning 2 deg into it
+        double[][] w = leaningTurn(10, 216, 5, Math.toRadians(2));
+        CircleRefit.Pitch found = CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], 216);
+        assertThat(found.walkSectors()).isEqualTo(CircleRefit.SECTORS);
+        assertThat(found.radians()).isCloseTo(p, within(Math.toRadians(0.03)));
+    }
+
+    @Test
+    void aCornerOrAHalfCircleIsNoSteadyTurn() {
+        CompassCalibration cal = CircleRefit.refit(points(circle(60), 0, 0)[0], points(circle(60), 0, 0)[1], 60);
+        double[][] round = leaningTurn(0, 100, 5, 0); // 495 deg
+        double[][] half = leaningTurn(0, 40, 5, 0); // 195 deg
+        assertThat(CircleRefit.steadyTurn(cal, round[0], round[1], new boolean[100], 50))
+                .isTrue();
+        assertThat(CircleRefit.steadyTurn(cal, half[0], half[1], new boolean[40], 20))
+                .isFalse();
+        // a pivot: 320 deg in five strides, round the compass but no lap of lean
+        double[][] pivot = leaningTurn(0, 20, 17, 0);
+        assertThat(CircleRefit.steadyTurn(cal, pivot[0], pivot[1], new boolean[20], 10))
+                .isFalse();
+        // a full turn, but a tight corner in the middle of gentle bends: not steady
+        double[] psi = new double[100];
+        for (int i = 1; i < 100; i++) {
+            psi[i] = psi[i - 1] + Math.toRadians(i >= 45 && i < 55 ? 12 : 3);
+        }
+        double[][] corner = points(psi, 0, 0);
+        assertThat(CircleRefit.steadyTurn(cal, corner[0], corner[1], new boolean[100], 50))
+                .isFalse();
+    }
 }
