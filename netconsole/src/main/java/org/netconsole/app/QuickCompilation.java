@@ -38,11 +38,8 @@ final class QuickCompilation {
      * here. The child is stopped if this JVM is (SIGTERM; Ctrl-C reaches both).
      */
     static Optional<Integer> relaunch() {
-        if (isChild()) {
-            return Optional.empty(); // before ProcessHandle: its first use costs the child 20 ms
-        }
         ProcessHandle.Info self = ProcessHandle.current().info();
-        if (self.command().isEmpty() || self.arguments().isEmpty()) {
+        if (isChild() || self.command().isEmpty() || self.arguments().isEmpty()) {
             return Optional.empty();
         }
         Process child;
