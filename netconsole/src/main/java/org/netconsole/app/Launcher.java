@@ -22,21 +22,14 @@ public final class Launcher {
             System.exit(Cli.runMain("netconsole", new PlainDecode(), args));
         }
         if (quickCompilationFor(args)) {
-            java.util.Optional<Integer> child = QuickCompilation.relaunch();
-            if (child.isPresent()) {
-                System.exit(child.get());
-            }
             ProcessWarmUp.startInBackground();
-            if (!QuickCompilation.isChild()) {
-                QuickCompilation.requestInBackground();
-            }
+            QuickCompilation.requestInBackground();
         }
         Main.main(args);
     }
 
     /**
-     * {@code process} is a batch run of seconds: C1 alone finishes it sooner ({@link QuickCompilation}: a child JVM
-     * with the flag, else a directive in this one), and its code
+     * {@code process} is a batch run of seconds: C1 alone finishes it sooner ({@link QuickCompilation}), and its code
      * is best loaded and warmed on the second core while the main thread reads the capture ({@link ProcessWarmUp}). The GUI,
      * the gateway and the accuracy runs live long enough for C2 to pay. Asked here, at the jar's entry, not in the
      * process command: the directive holds for the whole JVM, and tests and the GUI run process inside theirs.

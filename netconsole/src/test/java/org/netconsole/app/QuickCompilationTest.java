@@ -50,20 +50,6 @@ class QuickCompilationTest {
     }
 
     @Test
-    void theChildRunsThisJvmsCommandLineWithTheFlagBeforeTheUsersOptions() {
-        assertThat(QuickCompilation.command("/jdk/bin/java", new String[] {"-Xmx96m", "-jar", "n.jar", "process", "a"}))
-                .containsExactly(
-                        "/jdk/bin/java",
-                        "-XX:TieredStopAtLevel=1",
-                        "-D" + QuickCompilation.CHILD + "=true",
-                        "-Xmx96m",
-                        "-jar",
-                        "n.jar",
-                        "process",
-                        "a");
-    }
-
-    @Test
     void onlyProcessAsksForIt() {
         assertThat(Launcher.quickCompilationFor(new String[] {"process", "x.uart"}))
                 .isTrue();
