@@ -131,7 +131,8 @@ public final class PacketInput {
             }
             MessageTally tally = new MessageTally(messages);
             FrameDecoder decoder = new FrameDecoder(tally);
-            return captureSummary(path, feed(path, decoder::feed, progress), decoder.counters(), tally);
+            long bytes = feed(path, decoder::feed, progress);
+            return captureSummary(path, bytes, decoder.counters(), tally.packets, tally.malformed, tally.raw);
         } catch (java.nio.file.AccessDeniedException e) {
             throw new InputException(path + ": permission denied");
         }
@@ -315,22 +316,15 @@ public final class PacketInput {
                     }
                 });
         long total = feed(path, decoder, progress);
-        return new Summary(
-                Format.CAPTURE,
-                total,
-                decoder.frameCounters(),
-                packets[0],
-                0,
-                decoder.malformedMessages(),
-                rawFrames[0],
-                Map.of(),
-                sidecarGaps(path));
+        return captureSummary(
+                path, total, decoder.frameCounters(), packets[0], decoder.malformedMessages(), rawFrames[0]);
     }
 
-    private static Summary captureSummary(Path path, long bytes, DecoderCounters counters, MessageTally t)
+    /** A capture's summary, whichever way its packets were read (records or views). */
+    private static Summary captureSummary(
+            Path path, long bytes, DecoderCounters counters, long packets, long malformed, long raw)
             throws IOException {
-        return new Summary(
-                Format.CAPTURE, bytes, counters, t.packets, 0, t.malformed, t.raw, Map.of(), sidecarGaps(path));
+        return new Summary(Format.CAPTURE, bytes, counters, packets, 0, malformed, raw, Map.of(), sidecarGaps(path));
     }
 
     /** The capture's bytes into {@code sink}, a chunk at a time; returns how many. */
