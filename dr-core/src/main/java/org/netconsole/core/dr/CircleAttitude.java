@@ -8,6 +8,7 @@ import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.heading.TiltCompensation;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.step.ExtremumColumns;
 
@@ -112,22 +113,21 @@ final class CircleAttitude {
         System.arraycopy(off, 0, strays, first, off.length);
     }
 
-    /** Which of the points (hx, hy) lie more than {@link CompassCalibrator#OFF_RING} of its median radius off ring c. */
+    /** Which of the points (hx, hy) are strays ({@link CompassCalibrator#stray}) off ring c, its median radius. */
     private static boolean[] offRing(CompassCalibration c, double[] hx, double[] hy) {
         int n = hx.length;
         double[] r = new double[n];
         for (int k = 0; k < n; k++) {
             r[k] = Math.hypot(c.x(hx[k], hy[k]), c.y(hx[k], hy[k]));
         }
-        double[] sorted = r.clone();
-        Arrays.sort(sorted);
-        double radius = sorted[n / 2];
+        double radius = Medians.ofCopy(r, n);
         boolean[] off = new boolean[n];
         for (int k = 0; k < n; k++) {
-            off[k] = Math.abs(r[k] / radius - 1) > CompassCalibrator.OFF_RING;
+            off[k] = CompassCalibrator.stray(Math.abs(r[k] / radius - 1));
         }
         return off;
     }
+
     /** Sets to NaN the stride means ({@link TiltCompensation#strideMeans}: two extrema each side) that hold a stray. */
     static void dropStrays(boolean[] strays, double[]... strideMeans) {
         for (int k = 0; k < strays.length; k++) {

@@ -406,6 +406,34 @@ public final class PreparedSession {
      * or no longer turning at the bout's end) the circle ends where the heading last completed a whole
      * turn: a circle walked twice is not cut at its first.
      */
+    /**
+     * The directions of a calibration walk's turn so far (a circle walked once each way reverses once, a turn back by
+     * more than {@link #REVERSAL_TURN}): which direction (0, 1, then 2 for whatever follows), the turn it started at,
+     * its farthest turn and when, when the last reversal was, and how far the first two directions turned, radians.
+     */
+    private record Directions(
+            int index, double start, double far, double farS, double reversalS, double first, double second) {
+        static Directions from(double s) {
+            return new Directions(0, 0, 0, s, s, 0, 0);
+        }
+
+        /** With the heading's turn reaching {@code turn} at {@code s}. */
+        Directions after(double turn, double s) {
+            if (Math.abs(turn - start) > Math.abs(far - start)) {
+                return extended(index, start, turn, s, reversalS);
+            }
+            if (Math.abs(far - turn) > REVERSAL_TURN && index < 2) {
+                return extended(index + 1, far, turn, s, farS);
+            }
+            return this;
+        }
+
+        private Directions extended(int i, double st, double f, double fs, double rev) {
+            double extent = Math.abs(f - st);
+            return new Directions(i, st, f, fs, rev, i == 0 ? extent : first, i == 1 ? extent : second);
+        }
+    }
+
     private static TimeSpan turnSpan(
             double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes) {
         int n = t.length;
@@ -416,15 +444,10 @@ public final class PreparedSession {
         int prev = -1;
         double most = 0;
         boolean walkedOn = false;
-        // the turn's reversals, for a circle walked once each way: extent of each direction, and each extremum's own
+        // the turn's reversals, for a circle walked once each way: each extremum's direction and turn within it
         int[] segAt = new int[n];
         double[] segTurn = new double[n];
-        double[] extent = new double[3];
-        double segFrom = 0;
-        double far = 0;
-        double farS = from;
-        double reversalS = from;
-        int seg = 0;
+        Directions d = Directions.from(from);
         double[] mostAt = new double[n];
         for (int i = 0; i < n; i++) {
             int k = dir > 0 ? i : n - 1 - i;
@@ -432,7 +455,7 @@ public final class PreparedSession {
                 continue;
             }
             // each direction of a circle walked once each way is a circle of its own, and gets as long
-            double since = seg == 1 && extent[0] >= MIN_CIRCLE_TURN ? reversalS : from;
+            double since = d.index() == 1 && d.first() >= MIN_CIRCLE_TURN ? d.reversalS() : from;
             if (Math.abs(t[k] - since) > MAX_CIRCLE_S) {
                 walkedOn = true; // no pause within the longest circle
                 break;
@@ -443,20 +466,10 @@ public final class PreparedSession {
                 }
                 turn += Angles.shortestArc(Math.atan2(hy[prev], hx[prev]), Math.atan2(hy[k], hx[k]));
                 most = Math.max(most, Math.abs(turn));
-                if (Math.abs(turn - segFrom) > Math.abs(far - segFrom)) {
-                    far = turn;
-                    farS = t[k];
-                } else if (Math.abs(far - turn) > REVERSAL_TURN && seg < extent.length - 1) {
-                    segFrom = far;
-                    reversalS = farS;
-                    far = turn;
-                    farS = t[k];
-                    seg++;
-                }
-                extent[seg] = Math.abs(far - segFrom);
+                d = d.after(turn, t[k]);
             }
-            segAt[m] = seg;
-            segTurn[m] = Math.abs(turn - segFrom);
+            segAt[m] = d.index();
+            segTurn[m] = Math.abs(turn - d.start());
             turnAt[m] = turn;
             mostAt[m] = most;
             timeAt[m++] = t[k];
@@ -465,7 +478,7 @@ public final class PreparedSession {
         if (prev < 0) {
             return null;
         }
-        boolean bothWays = extent[0] >= MIN_CIRCLE_TURN && extent[1] >= MIN_CIRCLE_TURN;
+        boolean bothWays = d.first() >= MIN_CIRCLE_TURN && d.second() >= MIN_CIRCLE_TURN;
         if (!bothWays && Math.abs(timeAt[m - 1] - from) > MAX_CIRCLE_S) {
             // the second direction did not make a circle: walking on past the longest one-way circle
             while (m > 1 && Math.abs(timeAt[m - 1] - from) > MAX_CIRCLE_S) {
@@ -507,13 +520,13 @@ public final class PreparedSession {
             }
         }
         // whole turns walked: a turn of n circles shows a little less than n * 360 deg between its extrema
-        double whole = Math.floor(((bothWays ? extent[1] : most) + 2 * Math.PI - MIN_CIRCLE_TURN) / (2 * Math.PI));
+        double whole = Math.floor(((bothWays ? d.second() : most) + 2 * Math.PI - MIN_CIRCLE_TURN) / (2 * Math.PI));
         if (whole < 1) {
             return null;
         }
         // where the last of them was complete (less a little: the heading's per-extremum scatter)
         double target =
-                Math.min(whole * 2 * Math.PI, bothWays ? extent[1] : most) - Math.toRadians(WHOLE_TURN_SLACK_DEG);
+                Math.min(whole * 2 * Math.PI, bothWays ? d.second() : most) - Math.toRadians(WHOLE_TURN_SLACK_DEG);
         for (int j = 0; j < m; j++) {
             if (bothWays ? segAt[j] == 1 && segTurn[j] >= target : Math.abs(turnAt[j]) >= target) {
                 return dir > 0 ? new TimeSpan(from, timeAt[j]) : new TimeSpan(timeAt[j], from);

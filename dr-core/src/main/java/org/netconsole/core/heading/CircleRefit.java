@@ -255,9 +255,10 @@ public final class CircleRefit {
     /**
      * Whether stride mean {@code j} turns as part of a steady turn of a full revolution or more (counting the lap's
      * first and last strides, on which no stride mean is centred): every stride of it turns the same way by within
-     * {@link #STEADY_RATE_SHARE} of {@code j}'s own turn. On such a turn the trunk's lean and the centripetal tilt are steady, so their Hz goes with the sideways
-     * axis of the sensor ({@code sin psi}) all round the compass, which the pitch's {@code cos psi} fit over sectors
-     * weighing alike does not see; a corner or a half circle puts the lean into a few sectors only.
+     * {@link #STEADY_RATE_SHARE} of {@code j}'s own turn. On such a turn the trunk's lean and the centripetal tilt
+     * are steady, so their Hz goes with the sideways axis of the sensor ({@code sin psi}) all round the compass,
+     * which the pitch's {@code cos psi} fit over sectors weighing alike does not see; a corner or a half circle puts
+     * the lean into a few sectors only.
      */
     static boolean steadyTurn(CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, int j) {
         int a = j - 4;

@@ -32,6 +32,11 @@ public final class CompassCalibrator {
      */
     public static final double OFF_RING = 0.5;
 
+    /** The one stray test: a point whose distance from its ring's centre is {@code deviation} off the radius, relative. */
+    public static boolean stray(double deviation) {
+        return deviation > OFF_RING;
+    }
+
     /**
      * Largest share of points allowed within half the radius of the provisional centre. On a ring
      * there are none (noise aside); a uniform blob has about 20%, a straight walk's arc over 30%.

@@ -261,8 +261,8 @@ final class EllipseFit {
 
     /**
      * The rings {@code fit} gives for the weights {@code w} (points before {@code at} on the first, the rest on the
-     * last), refitted without the point farthest off its ring while that is more than {@link CompassCalibrator#OFF_RING} off, for at
-     * most a quarter of the points.
+     * last), refitted without the point farthest off its ring while that one is a stray
+     * ({@link CompassCalibrator#stray}), for at most a quarter of the points.
      */
     static Ring[] withoutStrays(double[] x, double[] y, double[] w, int at, Function<double[], Ring[]> fit) {
         for (int dropped = 0; ; dropped++) {
@@ -271,7 +271,7 @@ final class EllipseFit {
                 return r;
             }
             int worst = -1;
-            double most = CompassCalibrator.OFF_RING;
+            double most = 0;
             for (int i = 0; i < x.length; i++) {
                 double d = w[i] > 0 ? r[i < at ? 0 : r.length - 1].deviation(x[i], y[i]) : 0;
                 if (d > most) {
@@ -279,14 +279,14 @@ final class EllipseFit {
                     worst = i;
                 }
             }
-            if (worst < 0) {
+            if (worst < 0 || !CompassCalibrator.stray(most)) {
                 return r;
             }
             w[worst] = 0;
         }
     }
 
-    /** Marks (weight 0) the points {@link CompassCalibrator#OFF_RING} off the one ring through all ({@link #oneRing}). */
+    /** Marks (weight 0) the strays ({@link CompassCalibrator#stray}) off the one ring through all ({@link #oneRing}). */
     static void dropStrays(double[] x, double[] y, double[] w) {
         withoutStrays(x, y, w, x.length, v -> oneRing(x, y, v));
     }
