@@ -38,7 +38,23 @@ public final class Launcher {
         return args.length > 0 && args[0].equals("process");
     }
 
-    /** The decode's classes initialised on the other core while this one reads the arguments (not a lambda either). */
+    /**
+     * What C2 does not inline into decode's hot methods: the number writer, the frame decoder's unescaping and
+     * delivery, the packet view's setter and the line crc, each compiled once on its own instead. Inlined, they make
+     * C2's compiles of the few hot methods several times larger, and in a run of well under a second that compile
+     * time (on the second core, beside the workers) costs more than the calls (measured: about a tenth of decode's
+     * CPU; docs/PERFORMANCE.md, branch speed14). The same as {@code -XX:InlineSmallCode=500}, which a jar cannot pass.
+     */
+    static final String DECODE_DIRECTIVE = "[{ match: \"org/netconsole/*.*\", inline: ["
+            + "\"-org/netconsole/link/dump/AsciiBuffer.append(J)Lorg/netconsole/link/dump/AsciiBuffer;\", "
+            + "\"-org/netconsole/link/dump/AsciiBuffer.append(I)Lorg/netconsole/link/dump/AsciiBuffer;\", "
+            + "\"-org/netconsole/core/wire/PacketView.set\", \"-org/netconsole/core/wire/FrameDecoder.unstuff\", "
+            + "\"-org/netconsole/core/wire/FrameDecoder.deliver\", \"-org/netconsole/link/dump/DumpFormat.crc\"] }]";
+
+    /**
+     * The decode's classes initialised on the other core while this one reads the arguments, then the decode's
+     * compiler directive, before C2 compiles the hot methods (not a lambda either).
+     */
     private static final class DecodeClasses implements Runnable {
         @Override
         public void run() {
@@ -46,6 +62,7 @@ public final class Launcher {
                 CaptureBlocks.initialiseClasses();
             } catch (Throwable e) { // no stack trace from here: the main thread meets the same failure and says it
             }
+            CompilerDirectives.add(DECODE_DIRECTIVE);
         }
     }
 

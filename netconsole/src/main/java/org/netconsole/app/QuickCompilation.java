@@ -11,9 +11,10 @@ import javax.management.ObjectName;
  * compiler (C2) than C2's code gives back before the run ends: measured, {@code process} of the 24-hour capture
  * took half the CPU time with the quick compiler (C1) alone. A jar cannot pass {@code -XX:TieredStopAtLevel=1},
  * so this asks the running JVM for it: a compiler directive that excludes C2 for every method, added through
- * HotSpot's DiagnosticCommand MBean (what {@code jcmd PID Compiler.directives_add FILE} does). On a separate
- * daemon thread, because loading the management classes takes about 150 ms that the reading of the capture
- * need not wait for. On a JVM without that MBean nothing happens: the run is only slower.
+ * {@link CompilerDirectives} (what {@code jcmd PID Compiler.directives_add FILE} does), or HotSpot's DiagnosticCommand
+ * MBean where that is closed (about 150 ms of management classes and a NIO temp file). On a separate daemon thread,
+ * so that the reading of the capture need not wait for it. On a JVM without either nothing happens: the run is only
+ * slower.
  */
 final class QuickCompilation {
     private static final String DIRECTIVE = "[{ match: \"*.*\", c2: { Exclude: true } }]";
@@ -29,6 +30,11 @@ final class QuickCompilation {
 
     /** @return true when the JVM took the directive */
     static boolean request() {
+        // the JVM's own command entry first (a few ms, as java -jar opens it); the MBean server when that is closed
+        return CompilerDirectives.add(DIRECTIVE) || throughMBeanServer();
+    }
+
+    private static boolean throughMBeanServer() {
         Path file = null;
         try {
             file = Files.createTempFile("netconsole-c1-", ".json");
@@ -39,7 +45,7 @@ final class QuickCompilation {
                             "compilerDirectivesAdd",
                             new Object[] {new String[] {file.toString()}},
                             new String[] {String[].class.getName()});
-            return String.valueOf(answer).contains("1 compiler directives added");
+            return CompilerDirectives.added(answer);
         } catch (Exception | LinkageError e) { // not HotSpot, no management module, no temp dir: only slower
             return false;
         } finally {

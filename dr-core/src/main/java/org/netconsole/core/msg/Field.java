@@ -34,7 +34,6 @@ public record Field(
 
     private static final VarHandle SHORTS =
             MethodHandles.byteArrayViewVarHandle(short[].class, ByteOrder.LITTLE_ENDIAN);
-    private static final VarHandle INTS = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
 
     static Field u8(String name, int offset) {
         return of(name, offset, 1, false);
@@ -81,13 +80,17 @@ public record Field(
     /** The field's value in the payload or line that starts at {@code base}. */
     public long read(byte[] b, int base) {
         int i = base + offset;
-        // One little-endian load per field (a line holds a dozen): fewer loads and bounds checks.
-        return switch (width) {
-            case 1 -> signed ? b[i] : b[i] & 0xFF;
-            case 2 -> signed ? (short) SHORTS.get(b, i) : (short) SHORTS.get(b, i) & 0xFFFF;
-            case 3 -> (short) SHORTS.get(b, i) & 0xFFFF | (b[i + 2] & 0xFF) << 16;
-            default -> (int) INTS.get(b, i) & 0xFFFFFFFFL;
-        };
+        if (width == 1) {
+            return signed ? b[i] : b[i] & 0xFF;
+        }
+        // Little-endian u16 loads at two places only: each VarHandle site is a tree the JIT parses and a short
+        // decode compiles (four sites, and a VarHandle class for ints, cost more than the second load of a u32).
+        int low = (short) SHORTS.get(b, i);
+        if (width == 2) {
+            return signed ? low : low & 0xFFFF;
+        }
+        int high = width == 3 ? b[i + 2] & 0xFF : (short) SHORTS.get(b, i + 2);
+        return (low & 0xFFFF | high << 16) & 0xFFFFFFFFL;
     }
 
     /** The value as an int (every field but a u32). */

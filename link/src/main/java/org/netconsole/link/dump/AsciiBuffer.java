@@ -197,6 +197,21 @@ public final class AsciiBuffer {
         return this;
     }
 
+    /** {@code v} as eight lowercase hex digits, most significant first. */
+    public AsciiBuffer appendHex32(int v) {
+        ensure(8);
+        byte[] out = buf;
+        int at = size;
+        for (int shift = 24; shift >= 0; shift -= 8) {
+            int x = 2 * ((v >>> shift) & 0xFF);
+            out[at] = HEX_PAIRS[x];
+            out[at + 1] = HEX_PAIRS[x + 1];
+            at += 2;
+        }
+        size = at;
+        return this;
+    }
+
     public AsciiBuffer appendHex(byte[] bytes) {
         return appendHex(bytes, 0, bytes.length);
     }

@@ -166,7 +166,8 @@ public final class DumpFormat {
         } else if (bad != null) {
             b.append(TYPES[v.am()]).append(FIELDS_NULL).append(ERROR).appendJsonString(bad);
         } else {
-            b.appendPairs(k, x, fields(k, x, t, bytes, p)).append(fieldsEnd(t, bytes, p));
+            n = fields(k, x, t, bytes, p);
+            b.appendPairs(k, x, n).append(k[n]);
         }
         appendCrc(
                 b,
@@ -198,12 +199,7 @@ public final class DumpFormat {
     }
 
     private static void appendCrc(AsciiBuffer b, int crc) {
-        b.append(CRC)
-                .appendHex(crc >>> 24)
-                .appendHex((crc >>> 16) & 0xFF)
-                .appendHex((crc >>> 8) & 0xFF)
-                .appendHex(crc & 0xFF)
-                .append('"');
+        b.append(CRC).appendHex32(crc).append('"');
     }
 
     /**
@@ -245,7 +241,8 @@ public final class DumpFormat {
     /**
      * A valid payload's keys and numbers, from {@code ","type":"...","fields":{"first":} on, by its
      * type's layout (then its line's, or TELEMETRY's neighbours'), into {@code k} and {@code x};
-     * returns how many. {@link #fieldsEnd} closes them.
+     * returns how many, {@code n}, with what closes them in {@code k[n]} (the line's object, the neighbour
+     * list, the fields' object): read here, where the neighbours are counted once.
      */
     private static int fields(byte[][] k, long[] x, MessageType t, byte[] bytes, int p) {
         byte[][] keys = KEYS[t.ordinal()];
@@ -266,8 +263,9 @@ public final class DumpFormat {
                 k[n] = lineKeys[i];
                 x[n++] = lf.get(i).read(bytes, at);
             }
+            k[n] = LINE_END;
         } else if (t == MessageType.TELEMETRY) {
-            int count = neighbours(t, bytes, p);
+            int count = (int) x[n - 1]; // the last field counts the neighbours
             for (int j = 0; j < count; j++) {
                 int at = p + t.length() + MessageType.NEIGHBOUR_SIZE * j;
                 for (int i = 0; i < NEIGHBOUR_KEYS.length; i++) {
@@ -275,22 +273,10 @@ public final class DumpFormat {
                     x[n++] = MessageType.NEIGHBOUR.get(i).read(bytes, at);
                 }
             }
+            k[n] = count > 0 ? NEIGHBOURS_END : NO_NEIGHBOURS;
+        } else {
+            k[n] = FIELDS_END;
         }
         return n;
-    }
-
-    /** What closes {@link #fields}: the line's object, the neighbour list, the fields' object. */
-    private static byte[] fieldsEnd(MessageType t, byte[] bytes, int p) {
-        if (t.lineAt() >= 0) {
-            return LINE_END;
-        }
-        if (t == MessageType.TELEMETRY) {
-            return neighbours(t, bytes, p) > 0 ? NEIGHBOURS_END : NO_NEIGHBOURS;
-        }
-        return FIELDS_END;
-    }
-
-    private static int neighbours(MessageType t, byte[] bytes, int p) {
-        return (int) t.fields().get(t.fields().count() - 1).read(bytes, p);
     }
 }
