@@ -39,17 +39,31 @@ public final class Launcher {
     }
 
     /**
-     * What C2 does not inline into decode's hot methods: the number writer, the frame decoder's unescaping and
-     * delivery, the packet view's setter and the line crc, each compiled once on its own instead. Inlined, they make
-     * C2's compiles of the few hot methods several times larger, and in a run of well under a second that compile
-     * time (on the second core, beside the workers) costs more than the calls (measured: about a tenth of decode's
-     * CPU; docs/PERFORMANCE.md, branch speed14). The same as {@code -XX:InlineSmallCode=500}, which a jar cannot pass.
+     * What C2 does not inline into decode's hot methods: the number, pair and hex writers, the frame decoder's
+     * unescaping, delivery and packet parsing, the two CRCs, the packet view's setter, a payload's fields and their
+     * check; each is compiled once on its own instead. Inlined, they make C2's compiles of the few hot methods
+     * several times larger, and in a run of well under a second that compile time (on the second core, beside the
+     * workers) costs more than the calls: measured, about a fifth of decode's CPU (docs/PERFORMANCE.md, branch
+     * speed14), like {@code -XX:InlineSmallCode=500}, which a jar cannot pass.
      */
     static final String DECODE_DIRECTIVE = "[{ match: \"org/netconsole/*.*\", inline: ["
-            + "\"-org/netconsole/link/dump/AsciiBuffer.append(J)Lorg/netconsole/link/dump/AsciiBuffer;\", "
-            + "\"-org/netconsole/link/dump/AsciiBuffer.append(I)Lorg/netconsole/link/dump/AsciiBuffer;\", "
-            + "\"-org/netconsole/core/wire/PacketView.set\", \"-org/netconsole/core/wire/FrameDecoder.unstuff\", "
-            + "\"-org/netconsole/core/wire/FrameDecoder.deliver\", \"-org/netconsole/link/dump/DumpFormat.crc\"] }]";
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(J)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(I)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.appendPairs")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.appendHex([BII)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/DumpFormat.crc")
+            + dontInline("org/netconsole/link/dump/DumpFormat.fields")
+            + dontInline("org/netconsole/core/msg/MessageType.problem")
+            + dontInline("org/netconsole/core/msg/Field.read")
+            + dontInline("org/netconsole/core/wire/Crc16.of([BII)I")
+            + dontInline("org/netconsole/core/wire/PacketView.set")
+            + dontInline("org/netconsole/core/wire/FrameDecoder.unstuff")
+            + dontInline("org/netconsole/core/wire/FrameDecoder.deliver")
+            + "\"-org/netconsole/core/wire/FrameDecoder.packetFrame\"] }]";
+
+    private static String dontInline(String method) {
+        return "\"-" + method + "\", ";
+    }
 
     /**
      * The decode's classes initialised on the other core while this one reads the arguments, then the decode's
