@@ -38,7 +38,37 @@ public final class Launcher {
         return args.length > 0 && args[0].equals("process");
     }
 
-    /** The decode's classes initialised on the other core while this one reads the arguments (not a lambda either). */
+    /**
+     * What C2 does not inline into decode's hot methods: the number, pair and hex writers, the frame decoder's
+     * unescaping, delivery and packet parsing, the two CRCs, the packet view's setter, a payload's fields and their
+     * check; each is compiled once on its own instead. Inlined, they make C2's compiles of the few hot methods
+     * several times larger, and in a run of well under a second that compile time (on the second core, beside the
+     * workers) costs more than the calls: measured, about a fifth of decode's CPU (docs/PERFORMANCE.md, branch
+     * speed14), like {@code -XX:InlineSmallCode=500}, which a jar cannot pass.
+     */
+    static final String DECODE_DIRECTIVE = "[{ match: \"org/netconsole/*.*\", inline: ["
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(J)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(I)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.appendPairs")
+            + dontInline("org/netconsole/link/dump/AsciiBuffer.appendHex([BII)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/link/dump/DumpFormat.crc")
+            + dontInline("org/netconsole/link/dump/DumpFormat.fields")
+            + dontInline("org/netconsole/core/msg/MessageType.problem")
+            + dontInline("org/netconsole/core/msg/Field.read")
+            + dontInline("org/netconsole/core/wire/Crc16.of([BII)I")
+            + dontInline("org/netconsole/core/wire/PacketView.set")
+            + dontInline("org/netconsole/core/wire/FrameDecoder.unstuff")
+            + dontInline("org/netconsole/core/wire/FrameDecoder.deliver")
+            + "\"-org/netconsole/core/wire/FrameDecoder.packetFrame\"] }]";
+
+    private static String dontInline(String method) {
+        return "\"-" + method + "\", ";
+    }
+
+    /**
+     * The decode's classes initialised on the other core while this one reads the arguments, then the decode's
+     * compiler directive, before C2 compiles the hot methods (not a lambda either).
+     */
     private static final class DecodeClasses implements Runnable {
         @Override
         public void run() {
@@ -46,6 +76,7 @@ public final class Launcher {
                 CaptureBlocks.initialiseClasses();
             } catch (Throwable e) { // no stack trace from here: the main thread meets the same failure and says it
             }
+            CompilerDirectives.add(DECODE_DIRECTIVE);
         }
     }
 
