@@ -12,7 +12,8 @@ back and forth along a 12 m walkway for about a minute (a U-turn every 10 m), wi
 Writes per subject <name>.jsonl (the session as a NetConsole JSON Lines dump, readable by `netconsole process`)
 and <name>.json (the reference). Conversion as in mobgap_to_navmote.py (polyphase resampling to 30 Hz, NavMote
 body frame X forward / Y right / Z down, gravity-positive mg, the firmware's extremum rule), except that the
-recording's own magnetometer is used (uT to 10 nT units).
+recording's own magnetometer is used (uT to 10 nT units). The Parkinson's subjects S011-S020 walked the same
+protocol without the mat: their trials carry the shank reference alone (population "Parkinson", no "mat_check").
 
 Reference footsteps: the GAITRite mat sees only the straight middle of each pass, so the whole trial's
 footsteps (first toe-off to last heel strike: U-turns, pivot steps, the first and last steps included) are the
@@ -23,7 +24,8 @@ shank heel strike within 0.2 s (the json's "mat_check": all for the healthy elde
 and the other way: within each pass over the mat the shank
 heel strikes should number about the mat's contacts ("shank_ics_on_mat" against "gaitrite_ics"; the shank finds 0.9-1.0
 of them, the mat's first and last contacts lying at its edges). S023 has 85 against 59: a paretic shank's second
-swing peak makes extra footsteps there, so its reference overcounts (by about 40 %).
+swing peak makes extra footsteps there (right 103 swings, left 55): alternated() merges them (158 -> 109 footsteps);
+S012 (Parkinson's, left 88 against right 58) likewise (146 -> 116).
 
 Usage: uniss_to_navmote.py DATA_DIR OUT_DIR   (DATA_DIR: Attachments/01_data). Needs numpy and scipy.
 """
@@ -53,6 +55,22 @@ def shank_footsteps(mimu, fs):
             m = p + int(np.argmin(g[p:p + int(0.4 * fs)]))
             out.append((p / fs, m / fs, leg[0]))
     return sorted(out)
+
+
+def alternated(steps):
+    """Feet alternate: when one leg has over 10 % more swings than the other (S012, S023: a paretic or shuffling
+    shank's second peak), two swings of that leg with none of the other leg between them and closer than 0.7 of the
+    stride (the larger leg median) are one swing. Balanced trials are left as they are."""
+    legs = {leg: [s[0] for s in steps if s[2] == leg] for leg in 'RL'}
+    if abs(len(legs['R']) - len(legs['L'])) <= 0.1 * min(len(legs['R']), len(legs['L'])):
+        return steps
+    stride = max(float(np.median(np.diff(legs[leg]))) for leg in 'RL')
+    out = []
+    for s in steps:
+        if out and out[-1][2] == s[2] and s[0] - out[-1][0] < 0.7 * stride:
+            continue  # the first peak of a swing keeps its heel strike search window's start
+        out.append(s)
+    return out
 
 
 def mat_passes(mat):
@@ -89,32 +107,40 @@ def main(data, out_dir):
         p = os.path.join(data, f'GaitRite-{pop}.mat')
         mats[pop] = sio.loadmat(p, squeeze_me=True, simplify_cells=True)['GaitRite']
     subjects = [(f'S{i:03d}', 'Elderly', i - 1) for i in range(1, 11)] + \
+               [(f'S{i:03d}', 'Parkinson', None) for i in range(11, 21)] + \
                [(f'S{i:03d}', 'Stroke', i - 21) for i in range(21, 30)]
     session = 1
     for name, pop, idx in subjects:
         path = os.path.join(data, f'{name}-dataMIMU.mat')
-        if not os.path.exists(path) or idx >= len(mats[pop]):
+        if not os.path.exists(path) or (idx is not None and idx >= len(mats[pop])):
+            print(f"UNISS-{name} ({pop}): no recording" + ("" if os.path.exists(path) else f" ({path} missing)"))
             continue
         mimu = sio.loadmat(path, squeeze_me=True, simplify_cells=True)['MIMU']
         fs = int(mimu['Fs'])
         lb = mimu['LowerBack']
         samples = navmote_samples(np.asarray(lb['acc'], float), np.asarray(lb['mag'], float), fs)
         lines = navmote_lines(samples, session)
-        steps = shank_footsteps(mimu, fs)
+        raw = shank_footsteps(mimu, fs)
+        steps = alternated(raw)
         ics = [round(s[1], 3) for s in steps]
-        mat = [float(x) for ic in mats[pop][idx]['Initial_Contact'] for x in np.atleast_1d(ic)]
-        matched = sum(1 for x in mat if any(abs(x - y) <= 0.2 for y in ics))
-        on_mat = sum(1 for p in mat_passes(sorted(mat)) for x in ics if p[0] - 0.1 <= x <= p[-1] + 0.1)
+        legs = {leg: sum(1 for s in steps if s[2] == leg) for leg in 'RL'}
         ref = {"trial": f"UNISS-{name}", "population": pop,
                "source": "bckxpsq/Gait-Temporal-Parameters-Estimation-on-Accelerometry-Data-in-Hemiplegic-Subjects "
                          "(MIT), UNISS-UNIGE, APDM Opal lower back and shanks, GAITRite",
                "navmote": 0x8010, "session": session, "rate_hz": FS, "duration_s": round(len(samples) / FS, 3),
                "bouts": [{"start": ics[0], "end": ics[-1], "ics": ics, "steps": len(ics)}],
-               "reference_steps": len(ics),
-               "mat_check": {"gaitrite_ics": len(mat), "matched_within_0.2s": matched, "shank_ics_on_mat": on_mat}}
+               "reference_steps": len(ics), "shank_swings": legs,
+               "shank_swings_before_alternation": len(raw)}
+        check = "no mat"
+        if idx is not None:
+            mat = [float(x) for ic in mats[pop][idx]['Initial_Contact'] for x in np.atleast_1d(ic)]
+            matched = sum(1 for x in mat if any(abs(x - y) <= 0.2 for y in ics))
+            on_mat = sum(1 for p in mat_passes(sorted(mat)) for x in ics if p[0] - 0.1 <= x <= p[-1] + 0.1)
+            ref["mat_check"] = {"gaitrite_ics": len(mat), "matched_within_0.2s": matched, "shank_ics_on_mat": on_mat}
+            check = f"mat {matched}/{len(mat)} matched, {on_mat} shank footsteps on the mat"
         write_trial(out_dir, f'UNISS-{name}', lines, session, ref)
-        print(f"UNISS-{name} ({pop}): {len(samples) / FS:.1f} s, {len(lines)} lines, {len(ics)} footsteps, "
-              f"mat {matched}/{len(mat)} matched, {on_mat} shank footsteps on the mat")
+        print(f"UNISS-{name} ({pop}): {len(samples) / FS:.1f} s, {len(lines)} lines, {len(ics)} footsteps "
+              f"(right {legs['R']}, left {legs['L']}), {check}")
         session += 1
 
 

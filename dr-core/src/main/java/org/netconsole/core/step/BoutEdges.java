@@ -48,7 +48,17 @@ final class BoutEdges {
     /** A pair of walking size swings at least this share of its bout's median (a weight-shift dip can reach half). */
     static final double WALKING = 0.6;
 
-    static final int BEAT_MAX = 4;
+    /**
+     * Pairs before the walk's first of walking size that the beat judges: a Parkinsonian walk (UNISS S020) takes 5
+     * steps to reach it (swings 38, 51, 70, 92, 111 mg against 160), behind a weight shift in front of them.
+     */
+    static final int BEAT_MAX = 8;
+    /**
+     * A bout of at most this many pairs before the walk (no pair kept before it), the stop after it seen (no line
+     * lost), is standing: a walk does not stop after one or two steps, a weight shift or standing up before it does (UNISS S011: a 53 mg pair 2 s before the walk's first heel strike; mobgap HA001 and HA002 daily
+     * activities: a 620 mg pair, rising from a chair, 2 s before the walk).
+     */
+    static final int LONE_MAX = 2;
     /** A faint heel strike (real gait initiation: 0.28 of the walk's rise) counts when it comes within FAINT_BEAT periods. */
     static final double FAINT = 0.2;
 
@@ -133,7 +143,7 @@ final class BoutEdges {
             }
             double boutSwing = own >= 3 ? Medians.ofFirst(pick, own) : swingMed;
             offBeatStart(c, paired, k, e, swing, boutSwing, period, drop);
-            if (standingBout(c, paired, bout, k, e, swing, swingMed, rate)) {
+            if (standingBout(c, paired, bout, k, e, swing, swingMed, rate, s.breaks, walked(drop, k))) {
                 for (int q = k; q <= e; q++) {
                     drop[q] = true;
                 }
@@ -279,7 +289,7 @@ final class BoutEdges {
                     - c.get(paired.get(q).max()).tick();
             // a heel strike rises over IMPACT of the walk's; a weaker one (gait initiation) must come right in the beat
             double rise = (az(c, paired.get(q).max()) - mid) / (top - mid);
-            boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period;
+            boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period && q + 1 == first;
             if (d > START_BEAT * period || d < period / START_BEAT || !strike) {
                 for (int r = k; r <= q; r++) {
                     drop[r] = true;
@@ -318,7 +328,8 @@ final class BoutEdges {
      * Bout [k, e] is standing when it has at most {@link #STAND_MAX} pairs, all swinging under {@link #STAND_SWING} of
      * the session's walking median, and it does not lie between two other bouts within {@link #TURN_S} of it on both
      * sides (pivot steps of a turn that the turn bridge could not join stay): weight shifts before a walk, turning in
-     * place after it, fidgets during a long stop.
+     * place after it, fidgets during a long stop. And when it has at most {@link #LONE_MAX} pairs of any size, no pair
+     * before it is kept (before the walk) and no line is lost until the next bout: one or two steps and a stand.
      */
     private static boolean standingBout(
             List<Extremum> c,
@@ -328,14 +339,11 @@ final class BoutEdges {
             int e,
             double[] swing,
             double swingMed,
-            double rate) {
+            double rate,
+            int[] breaks,
+            boolean walked) {
         if (e - k + 1 > STAND_MAX) {
             return false;
-        }
-        for (int q = k; q <= e; q++) {
-            if (!(swing[q] < STAND_SWING * swingMed)) {
-                return false;
-            }
         }
         boolean before = k > 0
                 && c.get(paired.get(k).max()).tick()
@@ -345,7 +353,31 @@ final class BoutEdges {
                 && c.get(paired.get(e + 1).max()).tick()
                                 - c.get(paired.get(e).min()).tick()
                         <= TURN_S * rate;
-        return !(before && after);
+        // no line lost up to the next bout's first heel strike: the stop after a lone bout is seen standing
+        int next = e + 1 < paired.size() ? paired.get(e + 1).max() : c.size() - 1;
+        boolean seen = breaks[next] == breaks[paired.get(k).max()];
+        return !(before && after) && all(swing, k, e, STAND_SWING * swingMed)
+                || !walked && e - k + 1 <= LONE_MAX && seen;
+    }
+
+    /** Whether a pair before k is kept: the walk has begun. */
+    private static boolean walked(boolean[] drop, int k) {
+        for (int q = 0; q < k; q++) {
+            if (!drop[q]) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** Whether pairs k..e all swing under {@code limit}. */
+    private static boolean all(double[] swing, int k, int e, double limit) {
+        for (int q = k; q <= e; q++) {
+            if (!(swing[q] < limit)) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** Drops up to START_MAX pairs at the start of bout [k, e] whose maximum shows no heel-strike impact. */

@@ -13,7 +13,8 @@ import java.util.Map;
  * <p>Passes over one shared {@link Candidates} state, in order: rules (a)-(c) ({@link Rules}); the turn bridge
  * ({@link TurnBridge}) and the bout ends ({@link BoutEnds}), which take the short, low-swing steps of a turn and
  * of a bout's start and end that rule (a) rejected; pairing into steps and the closing step of each bout; the
- * bout edges ({@link BoutEdges}), which drop what real gait shows is standing; the strides rules (a)-(c) read as one
+ * bout edges ({@link BoutEdges}), which drop what real gait shows is standing; the bumps of a very slow walk that the
+ * lateral sway shows are more than two to a stride ({@link SwayStride}); the strides rules (a)-(c) read as one
  * half step ({@link StrideSteps}); and the steps the lateral sway shows were missed inside a walk ({@link SwaySteps})
  * (docs/DEAD_RECKONING.md section 2).
  */
@@ -37,6 +38,7 @@ public final class StepDetector {
         if (BoutEnds.close(s, paired)) {
             paired.sort(Comparator.comparingInt(st -> candidates.get(st.max()).tick()));
         }
+        paired = SwayStride.thin(s, paired); // before the edges: they judge by the walk's period
         paired = BoutEdges.trim(s, paired, s.bouts(paired));
         paired = StrideSteps.fill(s, paired); // the strides read as one half step
         paired = SwaySteps.fill(
