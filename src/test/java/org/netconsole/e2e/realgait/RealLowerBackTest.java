@@ -143,6 +143,27 @@ class RealLowerBackTest {
 
     static final int BEFORE_STRAIGHT = 0;
 
+    /**
+     * Two Parkinson's walks back and forth along the UNISS-UNIGE walkway (NOTICE.md): footsteps within 5 % and no step
+     * while standing before the walk. Before branch gait8 each counted one: a lone weight shift 2 s before the walk
+     * (S011), a faint weight shift in front of a walk that takes five steps to reach its swing (S020).
+     */
+    @Test
+    void parkinsonWalksCountTheirFootstepsAndNothingBefore() throws IOException {
+        StringBuilder sb = new StringBuilder();
+        int within = 0;
+        int before = 0;
+        for (String name : new String[] {"UNISS-S011", "UNISS-S020"}) {
+            Score s = resource(name);
+            within += s.within5() ? 1 : 0;
+            before += s.beforeWalk();
+            sb.append("\n  ").append(s.line());
+        }
+        System.out.println("REALGAIT Parkinson's walks:" + sb);
+        assertThat(within).as("trials within 5%%:%s", sb).isEqualTo(2);
+        assertThat(before).as("steps while standing before the walk:%s", sb).isZero();
+    }
+
     /** The daily-activities trial: steps per walking bout against its footsteps. */
     @Test
     void dailyActivitiesBouts() throws IOException {
