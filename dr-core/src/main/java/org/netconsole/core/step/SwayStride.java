@@ -79,12 +79,15 @@ final class SwayStride {
             return false;
         }
         int stride = minLag;
+        double best = correlation(y, minLag);
         for (int lag = minLag + 1; lag <= maxLag; lag++) {
-            if (correlation(y, lag) > correlation(y, stride)) {
+            double r = correlation(y, lag);
+            if (r > best) {
                 stride = lag;
+                best = r;
             }
         }
-        double atStride = correlation(y, stride) / zero;
+        double atStride = best / zero;
         double atHalf = correlation(y, (int) Math.round(stride / 2.0)) / zero;
         double atTwoSteps = correlation(y, (int) Math.round(2 * period / grid)) / zero;
         // the sway repeats at that stride, lies on the other side half a stride later, and does not repeat every
