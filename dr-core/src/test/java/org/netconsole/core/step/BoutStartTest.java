@@ -1,10 +1,11 @@
 package org.netconsole.core.step;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.core.step.StepFixtures.ext;
+import static org.netconsole.core.step.StepFixtures.standing;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -16,25 +17,10 @@ class BoutStartTest {
     private static final double RATE = 30;
     private static final int PERIOD = 18; // 0.6 s steps
 
-    private static Extremum ext(boolean max, int tick, double az) {
-        return new Extremum(max, tick, tick, 0, 0, az, 20, 0, 45);
-    }
-
-    private static List<Extremum> standing(int from, int to, long seed) {
-        Random rnd = new Random(seed);
-        List<Extremum> out = new ArrayList<>();
-        boolean max = true;
-        for (int t = from; t < to; t += 2 + rnd.nextInt(3)) {
-            out.add(ext(max, t, Extremum.G + (max ? 1 : -1) * Math.abs(0.02 * rnd.nextGaussian())));
-            max = !max;
-        }
-        return out;
-    }
-
     /** A pair from tick t: maximum {@code up} above g, minimum {@code down} below it, half a step later. */
     private static void pair(List<Extremum> c, int t, double up, double down) {
-        c.add(ext(true, t, Extremum.G + up));
-        c.add(ext(false, t + PERIOD / 2, Extremum.G - down));
+        c.add(ext(true, t, Extremum.G + up, 0));
+        c.add(ext(false, t + PERIOD / 2, Extremum.G - down, 0));
     }
 
     /** {@code n} steps of walking swing (1.6 m/s^2) from tick t; returns the tick after them. */

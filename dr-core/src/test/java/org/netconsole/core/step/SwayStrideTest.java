@@ -1,10 +1,11 @@
 package org.netconsole.core.step;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.core.step.StepFixtures.ext;
+import static org.netconsole.core.step.StepFixtures.standing;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -15,21 +16,6 @@ import org.junit.jupiter.api.Test;
  */
 class SwayStrideTest {
     private static final double RATE = 30;
-
-    private static Extremum ext(boolean max, int tick, double az, double ay) {
-        return new Extremum(max, tick, tick, 0, ay, az, 20, 0, 45);
-    }
-
-    private static List<Extremum> standing(int from, int to, long seed) {
-        Random rnd = new Random(seed);
-        List<Extremum> out = new ArrayList<>();
-        boolean max = true;
-        for (int t = from; t < to; t += 2 + rnd.nextInt(3)) {
-            out.add(ext(max, t, Extremum.G + (max ? 1 : -1) * Math.abs(0.02 * rnd.nextGaussian()), 0));
-            max = !max;
-        }
-        return out;
-    }
 
     /**
      * {@code strides} strides of {@code strideTicks}, each with {@code bumps} bumps swinging 1.6 m/s^2 at uneven
