@@ -1,10 +1,11 @@
 package org.netconsole.core.step;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.netconsole.core.step.StepFixtures.ext;
+import static org.netconsole.core.step.StepFixtures.standing;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -17,23 +18,9 @@ class SwayStepsTest {
     private static final double RATE = 30;
     private static final int PERIOD = 18; // 0.6 s steps
 
-    private static Extremum ext(boolean max, int tick, double az, double ay) {
-        return ext(max, tick, 0, az, ay);
-    }
-
-    private static Extremum ext(boolean max, int tick, double ax, double az, double ay) {
+    /** An extremum with forward acceleration {@code ax} (the trunk's sagittal tilt). */
+    private static Extremum leaning(boolean max, int tick, double ax, double az, double ay) {
         return new Extremum(max, tick, tick, ax, ay, az, 20, 0, 45);
-    }
-
-    private static List<Extremum> standing(int from, int to, long seed) {
-        Random rnd = new Random(seed);
-        List<Extremum> out = new ArrayList<>();
-        boolean max = true;
-        for (int t = from; t < to; t += 2 + rnd.nextInt(3)) {
-            out.add(ext(max, t, Extremum.G + (max ? 1 : -1) * Math.abs(0.02 * rnd.nextGaussian()), 0));
-            max = !max;
-        }
-        return out;
     }
 
     /**
@@ -50,7 +37,7 @@ class SwayStepsTest {
             double maxAz = strong ? 1.5 : i < 12 ? 1.0 : pareticAz;
             double minAz = strong ? -1.5 : -0.9;
             boolean weak = !strong && i >= 12;
-            c.add(ext(true, t, weak ? pareticAx : 0, Extremum.G + maxAz, strong ? 0.8 : weak ? pareticAy : -0.8));
+            c.add(leaning(true, t, weak ? pareticAx : 0, Extremum.G + maxAz, strong ? 0.8 : weak ? pareticAy : -0.8));
             c.add(ext(false, t + PERIOD / 2, Extremum.G + minAz, 0));
         }
         c.addAll(standing(t0 + PERIOD * 29, t0 + PERIOD * 29 + 120, 4));
