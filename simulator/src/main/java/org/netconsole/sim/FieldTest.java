@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.firmware.NavLine;
 import org.netconsole.sim.firmware.NavMoteFirmware;
@@ -70,6 +71,7 @@ public final class FieldTest {
             double bias = subject.weinbergBias(walk.steps().get(i).pace());
             target[i] = spec.surfaceGain() * StrictMath.pow(l * (1 + e) * (1 + bias) / subject.k(), 4);
         }
+        closingSwings(walk, target);
         double[] achieved = WeinbergCalibration.calibrate(walk, rate, target);
 
         Rng body = Rng.stream(seed, "body");
@@ -207,6 +209,22 @@ public final class FieldTest {
      * the walking direction, a few degrees of pitch and roll. Lower back: the belt on the sacrum sits
      * on a surface inclined forward, about 8 deg of nose-down pitch.
      */
+    /** A closing step's swing is {@link Walk#CLOSING_SWING} of its bout's median regular step, not Weinberg's. */
+    static void closingSwings(Walk walk, double[] target) {
+        List<Walk.Step> st = walk.steps();
+        int first = 0;
+        for (int i = 0; i < st.size(); i++) {
+            if (!st.get(i).closing()) {
+                continue;
+            }
+            if (i > first) {
+                double[] own = Arrays.copyOfRange(target, first, i);
+                target[i] = Walk.CLOSING_SWING * Medians.ofFirst(own, own.length);
+            }
+            first = i + 1;
+        }
+    }
+
     static Mounting typicalMounting(Placement placement, Rng rng) {
         double pitch = placement == Placement.LOWER_BACK ? -8 : 2;
         return new Mounting(rng.gaussian(0, 3), pitch + rng.gaussian(0, 2), rng.gaussian(0, 2));

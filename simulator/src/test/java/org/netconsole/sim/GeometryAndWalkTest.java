@@ -150,4 +150,28 @@ class GeometryAndWalkTest {
         }
         assertThat(mid / 9.80665).isLessThan(0.001);
     }
+
+    /** After the closing step's minimum the body stands over both feet: the lead-out carries no further heel strike. */
+    @Test
+    void theLeadOutAfterAClosingStepIsStill() {
+        Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();
+        WalkPlan plan = new WalkPlan(
+                path, List.of(new WalkPlan.Stop(10, 4, "look")), List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
+        Subject subj = Subject.tableII("A");
+        Walk w = Walk.generate(
+                plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")), Rng.stream(1, "gait"));
+        java.util.Arrays.fill(w.amplitudes(), 1.0);
+        Walk.Step closing =
+                w.steps().stream().filter(Walk.Step::closing).findFirst().orElseThrow();
+        double walking = 0;
+        for (double t = closing.tStart(); t < closing.tEnd(); t += 0.01) {
+            walking = Math.max(walking, Math.abs(w.verticalAccel(t)));
+        }
+        assertThat(walking).isGreaterThan(0.5);
+        double after = closing.tEnd() + 0.06 * closing.duration();
+        for (double t = after; t < after + 0.15 * closing.duration(); t += 0.005) {
+            assertThat(w.envelopeAt(t)).isPositive();
+            assertThat(w.verticalAccel(t)).isZero();
+        }
+    }
 }

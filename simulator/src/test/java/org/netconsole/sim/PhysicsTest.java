@@ -14,6 +14,7 @@ import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.output.GroundTruth;
 import org.netconsole.sim.sensor.BodyIron;
 import org.netconsole.sim.sensor.Mounting;
+import org.netconsole.sim.walker.Walk;
 
 /** The simulated signals obey the physics the PC side relies on. */
 class PhysicsTest {
@@ -91,7 +92,8 @@ class PhysicsTest {
 
     /**
      * Every bout ends with a closing step: half the last step's length, the last step's duration,
-     * ending where the plan puts the stop, with the amplitude Weinberg gives a half step.
+     * ending where the plan puts the stop, swinging {@code Walk.CLOSING_SWING} of the bout's median step (not the
+     * 1/16 Weinberg gives a half step: real bout ends swing 0.56-0.78 of the walk's median).
      */
     @Test
     void everyBoutEndsWithAHalfStepClosingStepAtItsStop() {
@@ -116,12 +118,57 @@ class PhysicsTest {
             assertThat(Math.hypot(c.east() - stop.east(), c.north() - stop.north()))
                     .isLessThan(1e-3);
             assertThat(stop.tStartS()).isGreaterThan(c.tEndS());
-            // Weinberg for half a step: (1/2)^4 of the swing, within the per-step scatter
-            assertThat(t.subject().k() * Math.pow(c.amplitudeMs2(), 0.25))
-                    .isCloseTo(c.lengthM(), org.assertj.core.data.Percentage.withPercentage(12));
+            int from = i - 1;
+            while (from > 0 && !st.get(from - 1).closing()) {
+                from--;
+            }
+            double[] own = st.subList(from, i).stream()
+                    .mapToDouble(GroundTruth.StepTruth::amplitudeMs2)
+                    .sorted()
+                    .toArray();
+            double median = own[own.length / 2];
+            assertThat(c.amplitudeMs2() / median).isCloseTo(Walk.CLOSING_SWING, offset(0.05));
         }
         assertThat(closing).isEqualTo(2); // the calibration circle and the walk
         assertThat(t.stepCount()).isEqualTo(st.size());
+    }
+
+    /**
+     * The bout's end as real lower backs show it (mobgap HA001/MS001 Test5, docs/SIMULATOR.md "Bout end"): the pair
+     * after the last regular heel strike and the closing step's pair swing 0.67-0.94 and 0.56-0.78 of the walk's
+     * median pair, not the (0.8)^4 and (1/2)^4 that Weinberg gives a shortened last step and a half step.
+     */
+    @Test
+    void theLastStepsSwingLikeARealBoutEnd() {
+        SimulationResult r = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1);
+        List<GroundTruth.StepTruth> st = r.truth().steps();
+        List<Line.Sample> max = extrema(r, Line.SampleKind.MAX);
+        List<Line.Sample> min = extrema(r, Line.SampleKind.MIN);
+        double[] swing = new double[st.size()];
+        for (int i = 0; i < st.size(); i++) {
+            GroundTruth.StepTruth s = st.get(i);
+            int dur = s.endTick() - s.tick();
+            int a0 = s.tick() - 2;
+            int a1 = s.tick() + dur / 2 + 4;
+            int hi = max.stream()
+                    .filter(x -> x.tick() >= a0 && x.tick() <= a1)
+                    .mapToInt(Line.Sample::az)
+                    .max()
+                    .orElse(0);
+            int m0 = s.tick() + dur / 4 + 2;
+            int m1 = s.endTick() + 4;
+            int lo = min.stream()
+                    .filter(x -> x.tick() >= m0 && x.tick() <= m1)
+                    .mapToInt(Line.Sample::az)
+                    .min()
+                    .orElse(hi);
+            swing[i] = hi - lo;
+        }
+        int last = st.size() - 1;
+        assertThat(st.get(last).closing()).isTrue();
+        double median = Arrays.stream(swing, last - 20, last - 2).sorted().toArray()[9];
+        assertThat(swing[last - 1] / median).isBetween(0.6, 1.1);
+        assertThat(swing[last] / median).isBetween(0.5, 0.85);
     }
 
     @Test

@@ -53,12 +53,27 @@ public final class Walk {
      */
     private static final double END_STEP_FRACTION = 0.8;
     /**
+     * The last regular step of a bout is near steady: on 4 straight real lower-back walks that end standing (mobgap
+     * HA001/MS001 Test5) its extremum pair swings 0.67-0.94 of the walk's median (median 0.81), which Weinberg reads
+     * as 0.90-0.98 of a step (docs/SIMULATOR.md "Bout end").
+     */
+    static final double LAST_STEP_FRACTION = 0.95;
+    /**
      * Gait termination ends with a closing step: after the last heel strike of a bout the trailing
      * foot is brought alongside the leading one, so the pelvis, midway between the feet at that heel
      * strike, moves forward half the last step's length and comes to rest over both feet. It is a
-     * true step (a hand labeller counts its heel strike) with its own Weinberg amplitude.
+     * true step (a hand labeller counts its heel strike). Its extremum pair, the last heel strike's impact and the
+     * pelvis's rise over both feet, does not follow Weinberg: it swings {@link #CLOSING_SWING} of the bout's median
+     * (Weinberg would give a half step (1/2)^4 = 1/16 of it, flatter than any real bout end).
      */
     static final double CLOSING_FRACTION = 0.5;
+    /**
+     * The closing pair's swing, share of the bout's median: on 18 real lower-back bout ends (mobgap, standing after)
+     * 0.11-2.34, median 0.66; on the 4 straight walks 0.56-0.78 (its maximum 0.11-0.44, its minimum 0.65-1.19 step
+     * periods after the last heel strike), its minimum as far below the standing level after the walk as a walking
+     * step's (0.37-0.89 of its swing; walking 0.4-0.6).
+     */
+    public static final double CLOSING_SWING = 0.65;
 
     private static final double G = 9.80665;
     /** Weight shift before a bout: the last 0.5 s of the stand, pelvis 70 mg down, 2 cm sideways (real: +27 / -75 mg). */
@@ -268,8 +283,8 @@ public final class Walk {
         while (true) {
             double pace = plan.paceAt(sA + sum);
             double l = subject.stepLengthM() * Math.sqrt(pace);
-            if (sum + l * (1 + END_STEP_FRACTION / 2) >= d) {
-                double last = END_STEP_FRACTION * l * (1 + subject.stepLengthCv() * rng.gaussian());
+            if (sum + l * (1 + LAST_STEP_FRACTION / 2) >= d) {
+                double last = LAST_STEP_FRACTION * l * (1 + subject.stepLengthCv() * rng.gaussian());
                 out.add(new double[] {last, duration(pace, rng)});
                 sum += last;
                 break;
@@ -420,10 +435,24 @@ public final class Walk {
         double d = x - j;
         int near = clampStep((int) Math.floor(x), ref);
         if (Math.abs(d) >= 0.15) {
-            return amplitude[near];
+            return ownAmplitude(near, x - near);
         }
         double w = smoother((d + 0.15) / 0.3);
-        return amplitude[clampStep(j - 1, ref)] * (1 - w) + amplitude[clampStep(j, ref)] * w;
+        int before = clampStep(j - 1, ref);
+        int after = clampStep(j, ref);
+        return ownAmplitude(before, x - before) * (1 - w) + ownAmplitude(after, x - after) * w;
+    }
+
+    /**
+     * Step j's amplitude at {@code u} = x - j of {@link #amplitudeAtTime} (its maximum in the first half, its minimum
+     * in the second): after a closing step's minimum the body stands over both feet, so the lead-out carries no
+     * further heel strike.
+     */
+    private double ownAmplitude(int j, double u) {
+        if (!steps.get(j).closing()) {
+            return amplitude[j];
+        }
+        return amplitude[j] * (1 - smoother((u - 0.85) / 0.3));
     }
 
     private int clampStep(int j, int ref) {
