@@ -121,12 +121,7 @@ class GeometryAndWalkTest {
      */
     @Test
     void weightShiftBeforeAndSettlingAfterABout() {
-        Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();
-        WalkPlan plan = new WalkPlan(
-                path, List.of(new WalkPlan.Stop(10, 4, "look")), List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
-        Subject subj = Subject.tableII("A");
-        Walk w = Walk.generate(
-                plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")), Rng.stream(1, "gait"));
+        Walk w = lookWalk();
         Walk.Stand look = w.stands().get(1);
         double dip = 0;
         double lateral = 0;
@@ -151,15 +146,20 @@ class GeometryAndWalkTest {
         assertThat(mid / 9.80665).isLessThan(0.001);
     }
 
-    /** After the closing step's minimum the body stands over both feet: the lead-out carries no further heel strike. */
-    @Test
-    void theLeadOutAfterAClosingStepIsStill() {
+    /** 20 m east with a 4 s stop at 10 m ("look"), subject A. */
+    private static Walk lookWalk() {
         Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();
         WalkPlan plan = new WalkPlan(
                 path, List.of(new WalkPlan.Stop(10, 4, "look")), List.of(new WalkPlan.PaceChange(0, 1.0)), 3, 4, 0);
         Subject subj = Subject.tableII("A");
-        Walk w = Walk.generate(
+        return Walk.generate(
                 plan, subj, GaitShape.typical(subj.placement(), Rng.stream(1, "shape")), Rng.stream(1, "gait"));
+    }
+
+    /** After the closing step's minimum the body stands over both feet: the lead-out carries no further heel strike. */
+    @Test
+    void theLeadOutAfterAClosingStepIsStill() {
+        Walk w = lookWalk();
         java.util.Arrays.fill(w.amplitudes(), 1.0);
         Walk.Step closing =
                 w.steps().stream().filter(Walk.Step::closing).findFirst().orElseThrow();

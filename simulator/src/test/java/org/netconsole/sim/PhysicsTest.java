@@ -39,6 +39,30 @@ class PhysicsTest {
         return out;
     }
 
+    /**
+     * A true step's extremum pair (mg): the highest maximum in its first half, the lowest minimum after its first
+     * quarter (the moving average lags by 3.5 samples); MIN_VALUE / MAX_VALUE where none.
+     */
+    static int[] pair(GroundTruth.StepTruth st, List<Line.Sample> max, List<Line.Sample> min) {
+        int dur = st.endTick() - st.tick();
+        int a0 = st.tick() - 2;
+        int a1 = st.tick() + dur / 2 + 4;
+        int m0 = st.tick() + dur / 4 + 2;
+        int m1 = st.endTick() + 4;
+        return new int[] {
+            max.stream()
+                    .filter(s -> s.tick() >= a0 && s.tick() <= a1)
+                    .mapToInt(Line.Sample::az)
+                    .max()
+                    .orElse(Integer.MIN_VALUE),
+            min.stream()
+                    .filter(s -> s.tick() >= m0 && s.tick() <= m1)
+                    .mapToInt(Line.Sample::az)
+                    .min()
+                    .orElse(Integer.MAX_VALUE)
+        };
+    }
+
     @Test
     void weinbergHoldsOnAverageOverTheTrueSteps() {
         ScenarioSpec spec = ScenarioSpec.straight(100);
@@ -53,22 +77,9 @@ class PhysicsTest {
             if (st.calibration()) {
                 continue;
             }
-            int dur = st.endTick() - st.tick();
-            // the moving average lags by 3.5 samples; the maximum is in the first half of the step
-            int a0 = st.tick() - 2;
-            int a1 = st.tick() + dur / 2 + 4;
-            double amax = max.stream()
-                    .filter(s -> s.tick() >= a0 && s.tick() <= a1)
-                    .mapToInt(Line.Sample::az)
-                    .max()
-                    .orElse(Integer.MIN_VALUE);
-            int m0 = st.tick() + dur / 4 + 2;
-            int m1 = st.endTick() + 4;
-            double amin = min.stream()
-                    .filter(s -> s.tick() >= m0 && s.tick() <= m1)
-                    .mapToInt(Line.Sample::az)
-                    .min()
-                    .orElse(Integer.MAX_VALUE);
+            int[] pair = pair(st, max, min);
+            double amax = pair[0];
+            double amin = pair[1];
             dist += st.lengthM();
             if (amax > Integer.MIN_VALUE && amin < Integer.MAX_VALUE && amax > amin) {
                 sum += t.subject().k() * Math.pow((amax - amin) * G / 1000, 0.25);
@@ -146,23 +157,8 @@ class PhysicsTest {
         List<Line.Sample> min = extrema(r, Line.SampleKind.MIN);
         double[] swing = new double[st.size()];
         for (int i = 0; i < st.size(); i++) {
-            GroundTruth.StepTruth s = st.get(i);
-            int dur = s.endTick() - s.tick();
-            int a0 = s.tick() - 2;
-            int a1 = s.tick() + dur / 2 + 4;
-            int hi = max.stream()
-                    .filter(x -> x.tick() >= a0 && x.tick() <= a1)
-                    .mapToInt(Line.Sample::az)
-                    .max()
-                    .orElse(0);
-            int m0 = s.tick() + dur / 4 + 2;
-            int m1 = s.endTick() + 4;
-            int lo = min.stream()
-                    .filter(x -> x.tick() >= m0 && x.tick() <= m1)
-                    .mapToInt(Line.Sample::az)
-                    .min()
-                    .orElse(hi);
-            swing[i] = hi - lo;
+            int[] pair = pair(st.get(i), max, min);
+            swing[i] = pair[0] > Integer.MIN_VALUE && pair[1] < Integer.MAX_VALUE ? pair[0] - pair[1] : 0;
         }
         int last = st.size() - 1;
         assertThat(st.get(last).closing()).isTrue();

@@ -47,9 +47,8 @@ public final class Walk {
     /** Gait initiation and termination: the sway starts before the first heel strike (fraction of a step). */
     private static final double LEAD = 0.25;
     /**
-     * First and last steps of a bout are shorter than steady ones (gait initiation/termination: the
-     * first step reaches roughly 80 % of the steady step length, steady state follows within a step
-     * or two).
+     * The first step of a bout is shorter than steady ones (gait initiation: it reaches roughly 80 % of
+     * the steady step length, steady state follows within a step or two).
      */
     private static final double END_STEP_FRACTION = 0.8;
     /**
@@ -71,7 +70,7 @@ public final class Walk {
      * The closing pair's swing, share of the bout's median: on 18 real lower-back bout ends (mobgap, standing after)
      * 0.11-2.34, median 0.66; on the 4 straight walks 0.56-0.78 (its maximum 0.11-0.44, its minimum 0.65-1.19 step
      * periods after the last heel strike), its minimum as far below the standing level after the walk as a walking
-     * step's (0.37-0.89 of its swing; walking 0.4-0.6).
+     * step's (0.33-0.89 of its swing in 9 of 15 ends; walking 0.4-0.6).
      */
     public static final double CLOSING_SWING = 0.65;
 
