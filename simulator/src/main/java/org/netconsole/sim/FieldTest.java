@@ -204,11 +204,6 @@ public final class FieldTest {
         arrivals.sort(java.util.Comparator.comparingDouble(RelayArrival::t));
     }
 
-    /**
-     * Mounting offsets: a belt-worn box is never exactly aligned. Waist: yaw within a few degrees of
-     * the walking direction, a few degrees of pitch and roll. Lower back: the belt on the sacrum sits
-     * on a surface inclined forward, about 8 deg of nose-down pitch.
-     */
     /** A closing step's swing is {@link Walk#CLOSING_SWING} of its bout's median regular step, not Weinberg's. */
     static void closingSwings(Walk walk, double[] target) {
         List<Walk.Step> st = walk.steps();
@@ -225,6 +220,11 @@ public final class FieldTest {
         }
     }
 
+    /**
+     * Mounting offsets: a belt-worn box is never exactly aligned. Waist: yaw within a few degrees of
+     * the walking direction, a few degrees of pitch and roll. Lower back: the belt on the sacrum sits
+     * on a surface inclined forward, about 8 deg of nose-down pitch.
+     */
     static Mounting typicalMounting(Placement placement, Rng rng) {
         double pitch = placement == Placement.LOWER_BACK ? -8 : 2;
         return new Mounting(rng.gaussian(0, 3), pitch + rng.gaussian(0, 2), rng.gaussian(0, 2));

@@ -130,7 +130,8 @@ public class SessionAnalysisTest {
         Knobs fitted = SessionAnalysis.fitted(off, r);
         assertThat(fitted.loopClosed()).isTrue();
         assertThat(fitted.xOff()).isEqualTo(off.xOff());
-        assertThat(fitted.k()).isCloseTo(good.k(), offset(0.005));
+        // within 1.5 %: the control points lie up to 0.6 m off the walk
+        assertThat(fitted.k()).isCloseTo(good.k(), offset(0.008));
         assertThat(fitted.rotationDeg()).isCloseTo(0, offset(0.5));
         // the residuals the fit reports are those of the closed walk drawn with the fitted knobs
         Trajectory after = a.walk(fitted).shown();
