@@ -53,6 +53,13 @@ final class FieldWalk {
         }
     }
 
+    /** Steps re-walked at a bout's end to fit its closing step in ({@link Plan#closeBout}). */
+    static final int REPLANNED = 8;
+    /** The last regular step's length, of the steady steps before it (real: its pair 0.67-0.94 of the median). */
+    static final double LAST_STEP = 0.95;
+    /** The closing pair's swing, of a regular pair (real bout ends: 0.56-0.78, median 0.66). */
+    static final double CLOSING_PAIR = 0.65;
+
     /** Builder of the session plan. */
     static final class Plan {
         private final Subject subject;
@@ -62,6 +69,7 @@ final class FieldWalk {
         private final List<double[]> stands = new ArrayList<>(); // {t0, t1}
         private final List<double[]> events = new ArrayList<>(); // {t, code}
         private final List<Double> amplitude = new ArrayList<>(); // filtered p-p per step, m/s^2
+        private final java.util.BitSet closing = new java.util.BitSet(); // closing steps, by index
         private double t;
         private double s;
 
@@ -72,6 +80,7 @@ final class FieldWalk {
         }
 
         Plan stand(double seconds) {
+            closeBout();
             stands.add(new double[] {t, t + seconds});
             t += seconds;
             return this;
@@ -107,6 +116,70 @@ final class FieldWalk {
             return walk(to, x -> pace);
         }
 
+        /**
+         * A walker who stops brings the trailing foot alongside after the last heel strike: the closing step, the
+         * pelvis (midway between the feet at that heel strike) moving half a step on to rest over both feet. The
+         * bout's last {@link #REPLANNED} steps are walked again over the same stretch, so the stop stays where the
+         * plan puts it: steady steps of one length, the last regular one {@link #LAST_STEP} of it, then the closing
+         * step of half the last (its distance in truth) taking the last step's time. Each re-walked step keeps its K
+         * scatter and duration. Its vertical pair (the last heel strike's impact, the dip as the foot comes
+         * alongside) swings {@link #CLOSING_PAIR} of a regular pair: real bout ends with standing after (mobgap
+         * HA001/HA002/MS001, 4 straight walks) 0.56-0.78, the last regular pair 0.67-0.94 (docs/INDEPENDENT.md).
+         */
+        private void closeBout() {
+            int end = steps.size();
+            if (end == 0 || steps.get(end - 1).tEnd() < t - 1e-9) {
+                return; // standing already
+            }
+            int first = end - 1;
+            while (first > 0 && steps.get(first - 1).tEnd() >= steps.get(first).tStart() - 1e-9) {
+                first--;
+            }
+            int m = Math.min(REPLANNED, end - first - 1); // the bout's first step stays as it started
+            if (m < 2) {
+                return; // a lone step: no walk to close
+            }
+            int from = end - m;
+            Step head = steps.get(from);
+            double typical = head.length(); // the walk's tail splits only its last two steps
+            double stretch = s - head.sStart();
+            double endTime = t;
+            double[] dur = new double[m];
+            double[] k = new double[m];
+            for (int i = 0; i < m; i++) {
+                Step st = steps.get(from + i);
+                dur[i] = st.tEnd() - st.tStart();
+                k[i] = st.length() / Math.pow(amplitude.get(from + i), 0.25);
+            }
+            int n = (int) Math.max(2, Math.min(m, Math.round(stretch / typical - (LAST_STEP + LAST_STEP / 2 - 1))));
+            double l = stretch / (n - 1 + LAST_STEP * 1.5);
+            steps.subList(from, end).clear();
+            amplitude.subList(from, end).clear();
+            t = head.tStart();
+            s = head.sStart();
+            for (int i = 0; i < n; i++) {
+                double len = i == n - 1 ? LAST_STEP * l : l;
+                amplitude.add(Math.pow(len / k[i], 4));
+                steps.add(new Step(t, t + dur[i], s, s + len));
+                t += dur[i];
+                s += len;
+            }
+            // the pair spans the last regular maximum and the closing minimum: half of each cycle's swing
+            double regular = Math.pow(l / k[n - 1], 4);
+            closing.set(steps.size());
+            amplitude.add(Math.max(0, 2 * CLOSING_PAIR * regular - amplitude.get(amplitude.size() - 1)));
+            double last = steps.get(steps.size() - 1).tEnd();
+            steps.add(new Step(t, t + dur[n - 1], s, s + LAST_STEP * l / 2));
+            t += dur[n - 1];
+            s += LAST_STEP * l / 2;
+            // a marker pressed as the walk ended (the circle's 'E' 2) stays at its last heel strike
+            for (double[] e : events) {
+                if (e[0] >= endTime - 1e-9) {
+                    e[0] = last;
+                }
+            }
+        }
+
         double time() {
             return t;
         }
@@ -123,6 +196,9 @@ final class FieldWalk {
     final List<double[]> stands;
     final List<double[]> events;
     final double[] amplitude;
+    /** The closing step of each bout that ends in a stop ({@link Plan#closeBout}). */
+    final java.util.BitSet closing;
+
     final int samples;
     /** Distance along the path at every sample. */
     final double[] sAt;
@@ -146,6 +222,7 @@ final class FieldWalk {
         this.events = List.copyOf(plan.events);
         this.amplitude =
                 plan.amplitude.stream().mapToDouble(Double::doubleValue).toArray();
+        this.closing = (java.util.BitSet) plan.closing.clone();
         this.samples = (int) Math.floor(plan.t * FS) + 1;
         this.sAt = new double[samples];
         this.raw = new int[samples][];
@@ -294,13 +371,23 @@ final class FieldWalk {
                 if (last && frac > 0.75) {
                     ramp = Math.pow(Math.sin(Math.PI / 2 * (1 - frac) / 0.25), 2);
                 }
+                boolean closes = closing.get(si);
+                if (closes) {
+                    // the dip as the trailing foot comes alongside, then the pelvis at rest: no impact after it
+                    // (the 8-sample mean shows the dip a fifth of a step late: the ramp starts after it)
+                    ramp = frac <= 0.4
+                            ? 1
+                            : frac >= 0.85 ? 0 : Math.pow(Math.cos(Math.PI / 2 * (frac - 0.4) / 0.45), 2);
+                }
                 double c = scale[si] * ramp;
+                // sideways and forward the closing step moves the pelvis over a foot as a step does
+                double cBody = closes && si > 0 ? scale[si - 1] * ramp : c;
                 // phase 0 of each cycle at a descending zero of the fundamental: minimum at 1/4, maximum at 3/4
                 double ph = 2 * Math.PI * (frac + 0.25);
                 double stride = Math.PI * (si + frac);
                 up = c * (Math.cos(ph) + u.h2() * Math.cos(2 * ph + u.p2()) + u.h3() * Math.cos(3 * ph + u.p3()));
-                fwd = c * u.fwd() * Math.cos(ph + u.pf());
-                lat = c * u.lat() * Math.sin(stride + u.pl());
+                fwd = cBody * u.fwd() * Math.cos(ph + u.pf());
+                lat = cBody * u.lat() * Math.sin(stride + u.pl());
                 pitchO = ramp * u.pitchOscDeg() * Math.sin(ph + 0.7);
                 rollO = ramp * u.rollOscDeg() * Math.sin(stride + 1.1);
                 yawO = ramp * u.yawOscDeg() * Math.sin(stride - 0.4);
