@@ -105,9 +105,12 @@ final class FieldWalk {
                 // Weinberg with scatter: this step's filtered swing for its true length
                 double kStep = subject.k() * (1 + subject.scatter() * rnd.nextGaussian());
                 amplitude.add(Math.pow(len / kStep, 4));
-                steps.add(new Step(t, t + dur, s, s + len));
+                // from standing the first foot goes a step ahead, the pelvis (midway between the feet) half of it
+                boolean first = steps.isEmpty() || steps.get(steps.size() - 1).tEnd() < t - 1e-9;
+                double travel = first ? len / 2 : len;
+                steps.add(new Step(t, t + dur, s, s + travel));
                 t += dur;
-                s += len;
+                s += travel;
             }
             return this;
         }
