@@ -45,13 +45,20 @@ public final class DeadReckoning {
         return r.finish();
     }
 
+    /** {@link #prepare(SessionLines, DetectorSettings, double)} before K is known: the typical K. */
+    public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
+        return prepare(session, settings, Weinberg.DEFAULT_K);
+    }
+
     /**
      * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
-     * Weinberg with {@link Weinberg#DEFAULT_K}, not the K knob: steps 3-6 stay a function of the knobs alone
-     * (the GUI's K slider and {@code process --k} give the same headings).
+     * Weinberg with {@code speedK}, the operator's calibrated K: a turn's centripetal acceleration goes with the
+     * speed, and real walkers' K spreads by a fifth around the typical one, which on a circle walked one way is
+     * about 0.1 deg of heading per 1 % of K (docs/DEAD_RECKONING.md). Steps 3-6 do not read it: a K that differs
+     * from {@code speedK} changes the lengths at once and the headings only when prepared again.
      */
-    public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
-        double k = Weinberg.DEFAULT_K;
+    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
+        double k = speedK;
         Line.Header header = session.header().orElse(null);
         double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;

@@ -432,12 +432,14 @@ public final class AccuracyCommand implements Callable<Integer> {
             o.calibration = new CalibrationArg(CalibrationArg.Mode.FILE, file);
         }
         DrParameters p = o.parameters();
+        // as process --k does: the circle's centripetal correction with the calibrated K's speed
+        s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector(), p.k());
         SessionResult r = DeadReckoning.reconstruct(s, p);
         if (r.calibration() == CompassCalibration.NONE) {
             // neither the session's calibration walk nor its laps could calibrate: use the K walk's
             // (same subject and NavMote), as an operator would with calibrate-compass and --calibration FILE
             PreparedSession ks = DeadReckoning.prepare(
-                    DrInputs.load(List.of(calCap), null).sessions().get(0), p.detector());
+                    DrInputs.load(List.of(calCap), null).sessions().get(0), p.detector(), p.k());
             try {
                 r = DeadReckoning.reconstruct(
                         s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));

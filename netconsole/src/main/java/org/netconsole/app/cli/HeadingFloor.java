@@ -77,10 +77,10 @@ final class HeadingFloor {
             };
             Path cap = dir.resolve(walk + "-floor-" + seed + "-" + v.ordinal() + ".uart");
             Files.write(cap, r.relayCapture());
-            PreparedSession s = DeadReckoning.prepare(
-                    DrInputs.load(List.of(cap), null).sessions().get(0), DetectorSettings.DEFAULTS);
             DrOptions o = new DrOptions();
             o.k = r.truth().subject().k();
+            PreparedSession s = DeadReckoning.prepare(
+                    DrInputs.load(List.of(cap), null).sessions().get(0), DetectorSettings.DEFAULTS, o.k);
             o.declination = r.truth().magnetic().declinationDeg();
             o.rotation = mi.headingCorrectionDeg();
             o.start = new EastNorth(r.truth().startEast(), r.truth().startNorth());

@@ -220,7 +220,7 @@ public final class ProcessCommand implements Callable<Integer> {
         List<TrajectoryParams> befores = new ArrayList<>();
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (SessionLines sl : sessions) {
-            PreparedSession prepared = DeadReckoning.prepare(sl, params.detector());
+            PreparedSession prepared = DeadReckoning.prepare(sl, params.detector(), params.k());
             checkInside(cps, prepared);
             SessionResult r = DeadReckoning.reconstruct(prepared, params);
             LoopClosure lc = null;
