@@ -20,7 +20,6 @@ import org.netconsole.app.session.Settings;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
-import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.link.cli.types.Plural;
 import org.netconsole.maps.matching.ControlPoint;
@@ -74,8 +73,6 @@ final class SessionPresenter {
     private java.util.Set<String> warned = new java.util.HashSet<>();
     /** The mean step of fewer steps says little (a calibration walk still arriving). */
     private static final int MIN_STEPS_FOR_STRIDE = 20;
-    /** A K this much off the prepared one prepares the session again (its headings move ~0.1 deg per 1 %). */
-    private static final double SPEED_K_TOLERANCE = 0.002;
 
     SessionPresenter(
             SessionDocument doc,
@@ -193,9 +190,6 @@ final class SessionPresenter {
         requestedKey = key;
         requestedLines = summary == null ? 0 : summary.received();
         int requestEpoch = epoch;
-        // the same session again keeps the operator's K for the turns' centripetal correction
-        double speedK =
-                analysis != null && analysis.key().equals(key) ? doc.knobs().k() : Weinberg.DEFAULT_K;
         data.setHint("reconstructing " + Format.session(key) + "...");
         SwingWorker<SessionAnalysis, Void> w = new SwingWorker<>() {
             @Override
@@ -204,7 +198,6 @@ final class SessionPresenter {
                         () -> log.stream().map(PacketRecord::message).iterator(),
                         key,
                         DetectorSettings.DEFAULTS,
-                        speedK,
                         this::setProgress,
                         this::isCancelled);
             }
@@ -442,9 +435,6 @@ final class SessionPresenter {
             showNotes(k);
             if (!restoring) {
                 save(k);
-            }
-            if (Math.abs(k.k() / analysis.speedK() - 1) > SPEED_K_TOLERANCE) {
-                reconstruct(analysis.key()); // the headings follow the new K's speed in the turns
             }
         }
     }

@@ -38,7 +38,6 @@ public final class SessionAnalysis {
     private final Extrema extrema;
     private final TrajectoryBuffer buffer = new TrajectoryBuffer();
     private final LoopClosureBuffer closer = new LoopClosureBuffer();
-    private final double speedK;
 
     /**
      * The walk for one set of knobs: {@code open} as steps 3-6 give it and, when the loop closure is on
@@ -52,9 +51,8 @@ public final class SessionAnalysis {
         }
     }
 
-    private SessionAnalysis(PreparedSession prepared, Extrema extrema, double speedK) {
+    private SessionAnalysis(PreparedSession prepared, Extrema extrema) {
         this.prepared = prepared;
-        this.speedK = speedK;
         this.extrema = extrema;
         this.identity = SessionIdentity.of(prepared.lines());
         PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.CIRCLE, true);
@@ -84,17 +82,6 @@ public final class SessionAnalysis {
             DetectorSettings settings,
             IntConsumer progress,
             BooleanSupplier cancelled) {
-        return prepare(messages, key, settings, Weinberg.DEFAULT_K, progress, cancelled);
-    }
-
-    /** As above, the turns' centripetal correction with the speed of Weinberg {@code speedK} (the K knob). */
-    public static SessionAnalysis prepare(
-            Iterable<? extends Message> messages,
-            SessionKey key,
-            DetectorSettings settings,
-            double speedK,
-            IntConsumer progress,
-            BooleanSupplier cancelled) {
         progress.accept(5);
         List<Message> mine = new ArrayList<>();
         for (Message m : messages) {
@@ -114,19 +101,14 @@ public final class SessionAnalysis {
             return null;
         }
         progress.accept(45);
-        PreparedSession p = DeadReckoning.prepare(lines, settings, speedK);
+        PreparedSession p = DeadReckoning.prepare(lines, settings);
         if (cancelled.getAsBoolean()) {
             return null;
         }
         progress.accept(85);
         Extrema extrema = Extrema.of(p);
         progress.accept(100);
-        return new SessionAnalysis(p, extrema, speedK);
-    }
-
-    /** The K whose speed sized the turns' centripetal correction in {@link #prepared()}. */
-    public double speedK() {
-        return speedK;
+        return new SessionAnalysis(p, extrema);
     }
 
     public PreparedSession prepared() {

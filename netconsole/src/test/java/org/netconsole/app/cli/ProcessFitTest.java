@@ -84,14 +84,15 @@ class ProcessFitTest {
         spoilt.addAll(cps);
         JsonNode a = process(cap, "right", right);
         JsonNode b = process(cap, "spoilt", spoilt);
-        // the fit is a similarity, and so is the spoil: both land on the same knobs
-        assertThat(b.get("k").asDouble()).isCloseTo(a.get("k").asDouble(), within(1e-6));
+        // the fit is a similarity, and so is the spoil: both land on the same knobs, but for the spoilt K's
+        // speed in the turns' centripetal correction (measured: 3e-5 of K, 7 cm of start)
+        assertThat(b.get("k").asDouble()).isCloseTo(a.get("k").asDouble(), within(2e-4));
         assertThat(b.get("rotation_deg").asDouble())
-                .isCloseTo(a.get("rotation_deg").asDouble(), within(1e-6));
+                .isCloseTo(a.get("rotation_deg").asDouble(), within(0.05));
         assertThat(b.get("start_east_m").asDouble())
-                .isCloseTo(a.get("start_east_m").asDouble(), within(1e-6));
+                .isCloseTo(a.get("start_east_m").asDouble(), within(0.1));
         assertThat(b.get("start_north_m").asDouble())
-                .isCloseTo(a.get("start_north_m").asDouble(), within(1e-6));
+                .isCloseTo(a.get("start_north_m").asDouble(), within(0.1));
         // and near the truth, as far as one lap's dead reckoning allows (docs/ACCURACY.md has the figures)
         assertThat(b.get("k").asDouble()).isCloseTo(k, within(0.02 * k));
         assertThat(b.get("rotation_deg").asDouble()).isCloseTo(rot, within(1.5));

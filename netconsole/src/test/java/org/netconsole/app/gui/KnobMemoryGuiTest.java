@@ -38,10 +38,8 @@ class KnobMemoryGuiTest extends WindowTest {
         w = GuiTestSupport.open(dir, settings, true, null);
         GuiTestSupport.demoToTheEnd(w);
         await("the knobs restored", () -> w.document().knobs().k() == 0.6012, 10);
-        // the operator's K also sizes the turns' centripetal correction: the offsets are computed again with it
-        await("prepared with the restored K", () -> w.analysis().speedK() == 0.6012, 30);
         Knobs k = onEdt(() -> w.document().knobs());
-        assertThat(k).isEqualTo(onEdt(() -> w.document().defaults()).with(Knobs.Knob.K, 0.6012));
+        assertThat(k).isEqualTo(computed.with(Knobs.Knob.K, 0.6012));
         assertThat(onEdt(() -> w.knobs().restoredNotice()))
                 .startsWith("Knobs restored from ")
                 .contains("K 0.6012");
@@ -55,7 +53,6 @@ class KnobMemoryGuiTest extends WindowTest {
             ((JButton) MainWindowGuiTest.find(w, "useComputed")).doClick(0);
             return null;
         });
-        await("prepared with the computed K", () -> w.analysis().speedK() == computed.k(), 30);
         assertThat(onEdt(() -> w.document().knobs())).isEqualTo(computed);
         assertThat(onEdt(() -> w.knobs().restoredNotice())).isNull();
         onEdt(() -> {
