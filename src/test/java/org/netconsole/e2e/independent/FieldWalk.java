@@ -300,6 +300,11 @@ final class FieldWalk {
                 double stride = Math.PI * (si + frac);
                 up = c * (Math.cos(ph) + u.h2() * Math.cos(2 * ph + u.p2()) + u.h3() * Math.cos(3 * ph + u.p3()));
                 fwd = c * u.fwd() * Math.cos(ph + u.pf());
+                // the speed and distance that forward acceleration gives (the step's own distance unchanged): the
+                // within-step speed swing is in the centripetal acceleration and the lean of a turn too
+                double w = 2 * Math.PI / (st.tEnd() - st.tStart());
+                v += c * u.fwd() / w * Math.sin(ph + u.pf());
+                s -= c * u.fwd() / (w * w) * (Math.cos(ph + u.pf()) - Math.cos(Math.PI / 2 + u.pf()));
                 lat = c * u.lat() * Math.sin(stride + u.pl());
                 pitchO = ramp * u.pitchOscDeg() * Math.sin(ph + 0.7);
                 rollO = ramp * u.rollOscDeg() * Math.sin(stride + 1.1);

@@ -215,7 +215,10 @@ class IndependentDisturbanceTest {
                     fk.endErrPct(),
                     fb.endErrPct(),
                     spans));
-            assertThat(d[0]).as("hits").isGreaterThan(3 * d[3] / 4);
+            // more than two thirds: with the forward acceleration leading the vertical, as on real lower backs, the
+            // session's reference field is noisier (0.74 / 0.98 uT on seeds 1 / 2, was 0.48 / 0.57), so fewer of the
+            // steel's flanks pass the threshold: hits 80 of 104 and 72 of 105 (were 85 of 102 and 85 of 105)
+            assertThat(d[0]).as("hits").isGreaterThan(2 * d[3] / 3);
             assertThat(d[1]).as("false alarms").isLessThanOrEqualTo((d[0] + d[1]) / 7);
             // bridging never makes a walk worse; on seed 1 a clean reference (noise 0.41 uT since the calibration
             // circle at walking speed) flags the steel's flanks too, its spans run over 16 steps and none is bridged

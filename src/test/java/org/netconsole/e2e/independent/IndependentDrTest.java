@@ -256,23 +256,40 @@ class IndependentDrTest {
         double worstLen = 0;
         double worstMm = 0;
         double worstHead = 0;
+        int moved = 0;
+        int movedAt = -2;
         for (int i = 0; i < Math.min(ext.size(), raw.size()); i++) {
-            assertThat(raw.get(i).t())
-                    .as("step %d time", i + 1)
-                    .isEqualTo(ext.get(i).t());
+            // a flat trough (the U-turn's half-pace step of this triple-peaked walker, whose forward acceleration
+            // leads the vertical as on real lower backs: 8 samples within 1 mg) ties in the firmware's 1 mg floor
+            // but not in the PC's exact mean, so the two may take its minimum 4 samples apart: one step of 35,
+            // 0.133 s (the generator without the forward lead had no such trough: every time equal); that step's and
+            // the next one's headings are read 4 samples apart in the turn: 2.1 and 1.9 deg
+            double head =
+                    Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading()));
+            if (raw.get(i).t() != ext.get(i).t()) {
+                moved++;
+                movedAt = i;
+                assertThat(Math.abs(raw.get(i).t() - ext.get(i).t()))
+                        .as("step %d time", i + 1)
+                        .isLessThanOrEqualTo(0.134);
+            }
+            if (i == movedAt || i == movedAt + 1) {
+                assertThat(head).as("step %d heading", i + 1).isLessThanOrEqualTo(2.5);
+                head = 0;
+            }
             worstMm = Math.max(
                     worstMm, 1000 * Math.abs(raw.get(i).length() - ext.get(i).length()));
             if (ext.get(i).length() >= 0.5) { // a turn's short steps swing a few mg: 1 mg is a per cent of their length
                 worstLen = Math.max(
                         worstLen, Math.abs(raw.get(i).length() / ext.get(i).length() - 1));
             }
-            worstHead = Math.max(
-                    worstHead,
-                    Math.abs(Operator.wrap(raw.get(i).heading() - ext.get(i).heading())));
+            worstHead = Math.max(worstHead, head);
         }
-        System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, worst length "
+        System.out.println("INDEPENDENT raw vs extremum: " + ext.size() + " / " + raw.size() + " steps, " + moved
+                + " minimum moved, of the others worst length "
                 + worstLen + " (steps of 0.5 m or more), " + worstMm + " mm, worst heading " + worstHead);
         assertThat(raw).hasSameSizeAs(ext);
+        assertThat(moved).as("steps whose minimum moved").isLessThanOrEqualTo(1);
         // the firmware's integer mean (a shift) and the PC's mean differ by under 1 mg / 10 nT
         assertThat(worstLen).isLessThanOrEqualTo(0.003);
         assertThat(worstMm).isLessThanOrEqualTo(5);

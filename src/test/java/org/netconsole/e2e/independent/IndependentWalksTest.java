@@ -93,12 +93,16 @@ class IndependentWalksTest {
     @Test
     void lettersCircleAndCorridorsAfterACircleAtWalkingSpeed() throws Exception {
         Subject u = Subject.waistNormal();
-        // walk: {|distance| %, path RMS %, heading median deg} bounds; measured in the comments
+        // walk: {|distance| %, path RMS %, heading median deg} bounds; measured in the comments. Since the pelvis's
+        // forward acceleration leads the vertical and carries the within-step speed swing (as on real lower backs)
+        // the circle-decided one-way heading is worse on N and the circle walk, better on the corridors (before:
+        // N -0.10%, 0.77%, 0.73 deg; D -0.35%, 0.64%, 0.58 deg; circle +0.70%, 1.26%, 0.47 deg; corridors +0.54%,
+        // 0.38%, 1.18 deg): the bounds are re-set on the physical figures, docs/ACCURACY.md "Branch physind"
         double[][] bounds = {
-            {1.0, 1.0, 0.85}, // N: -0.01%, 0.82%, 0.81 deg
-            {1.0, 0.8, 0.75}, // D: -0.31%, 0.59%, 0.68 deg
-            {1.0, 1.4, 0.6}, // circle: +0.67%, 1.25%, 0.47 deg (the K walk's K +0.55% since dr-gait's bout edges)
-            {1.0, 0.5, 1.4}, // corridors: +0.58%, 0.30%, 1.22 deg
+            {1.0, 1.25, 1.4}, // N: -0.09%, 1.17%, 1.31 deg
+            {1.0, 0.8, 0.75}, // D: +0.15%, 0.63%, 0.61 deg
+            {1.0, 1.4, 0.9}, // circle: +0.89%, 1.28%, 0.84 deg
+            {1.0, 0.5, 0.7}, // corridors: +0.36%, 0.42%, 0.60 deg
         };
         StringBuilder sb = new StringBuilder();
         List<Operator.Figures> figures = new ArrayList<>();

@@ -13,7 +13,10 @@ package org.netconsole.e2e.independent;
  * @param cadence    steps per second at normal pace
  * @param h2         2nd harmonic of vertical acceleration, relative amplitude; {@code p2} its phase (rad)
  * @param h3         3rd harmonic; {@code p3} its phase
- * @param fwd        forward acceleration / vertical (same scale); {@code pf} its phase vs vertical (rad)
+ * @param fwd        forward acceleration / vertical (same scale); {@code pf} its phase vs vertical (rad): the
+ *                   forward acceleration's fundamental peaks {@code pf} before the vertical's (real lower backs,
+ *                   UNISS-UNIGE healthy elderly: 1.4-2.35 rad, amplitude 0.6-1.2 of the vertical's), so the pelvis is
+ *                   fastest about when the vertical acceleration peaks and slowest about its minimum
  * @param lat        lateral acceleration (stride frequency) / vertical; {@code pl} phase
  * @param pitchOscDeg body pitch oscillation at step frequency, deg
  * @param rollOscDeg  body roll oscillation at stride frequency, deg
@@ -56,8 +59,8 @@ record Subject(
                 0.9,
                 0.25,
                 2.1,
-                0.65,
-                -0.55,
+                0.9,
+                2.0,
                 0.35,
                 0.4,
                 1.8,
@@ -81,8 +84,8 @@ record Subject(
                 1.4,
                 0.6,
                 0.3,
-                0.8,
-                -0.3,
+                1.05,
+                2.2,
                 0.55,
                 1.0,
                 1.2,
@@ -106,8 +109,8 @@ record Subject(
                 0.2,
                 0.3,
                 1.7,
-                0.6,
-                -0.8,
+                0.85,
+                2.2,
                 0.3,
                 -0.6,
                 2.5,
@@ -131,8 +134,8 @@ record Subject(
                 2.6,
                 0.85,
                 0.1,
-                0.7,
-                -0.5,
+                0.95,
+                2.1,
                 0.45,
                 0.2,
                 1.5,
@@ -156,8 +159,8 @@ record Subject(
                 0.6,
                 0.2,
                 1.0,
-                0.5,
-                -0.4,
+                1.0,
+                2.1,
                 0.5,
                 0.8,
                 1.0,
