@@ -53,7 +53,9 @@ public final class DeadReckoning {
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings) {
         double k = Weinberg.DEFAULT_K;
         Line.Header header = session.header().orElse(null);
-        double rate = header != null ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
+        // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
+        double rate =
+                header != null && header.plausibleRate() ? header.sampleRateHz() : PreparedSession.DEFAULT_RATE_HZ;
         double startE = header != null ? header.startXDm() / 10.0 : 0;
         double startN = header != null ? header.startYDm() / 10.0 : 0;
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation

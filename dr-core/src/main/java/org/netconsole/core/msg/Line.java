@@ -63,6 +63,17 @@ public sealed interface Line permits Line.Header, Line.Sample, Line.Event {
             return rateCentiHz / 100.0;
         }
 
+        /**
+         * Whether {@link #sampleRateHz()} is one the firmware's rule can walk at: the 8-sample mean's first null
+         * (rate / 8) above walking's 3 Hz (paper III-B), so at least 24 Hz, and at most twice the DMC-SX's 30 Hz that
+         * step detection's periods are set at. A NetMote's EEPROM fault re-framed with a good CRC can flip the rate's
+         * high byte (3000 -> 28856 or 30136 centi-Hz: every time a tenth, the walk read as a 2.7 s burst).
+         */
+        public boolean plausibleRate() {
+            double hz = sampleRateHz();
+            return hz >= 24 && hz <= 60;
+        }
+
         @Override
         public byte[] encode() {
             return LineLayout.HEADER.encode(tick, navmote, rateCentiHz, startXDm, startYDm, sessionStartGlobalMs);

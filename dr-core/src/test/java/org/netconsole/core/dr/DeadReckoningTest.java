@@ -175,6 +175,27 @@ class DeadReckoningTest {
         assertThat(lost.report().missing()).isEqualTo(3);
     }
 
+    @Test
+    void aHeaderWhoseRateNoNavMoteSamplesAtIsReadAtTheUsualRate() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(40, 72, Gait.normal(), 5);
+        List<Line> lines = w.lines();
+        Line.Header h = (Line.Header) lines.get(0);
+        assertThat(h.sampleRateHz()).isEqualTo(PreparedSession.DEFAULT_RATE_HZ);
+        PreparedSession clean = prepare(w.exfil(0x8001, 1));
+        // the rate's high byte flipped in a NetMote's EEPROM (good CRC): 3000 -> 30136 centi-Hz
+        Line.Header bad = new Line.Header(
+                h.tick(), h.navmote(), h.rateCentiHz() ^ 0x7E00, h.startXDm(), h.startYDm(), h.sessionStartGlobalMs());
+        assertThat(bad.plausibleRate()).isFalse();
+        PreparedSession read = prepare(exfil(lines, Map.of(0, bad), false));
+        assertThat(read.sampleRateHz()).isEqualTo(PreparedSession.DEFAULT_RATE_HZ);
+        assertSameReconstruction(clean, read);
+        // a rate the firmware can walk at is the NavMote's own
+        Line.Header at50 =
+                new Line.Header(h.tick(), h.navmote(), 5000, h.startXDm(), h.startYDm(), h.sessionStartGlobalMs());
+        assertThat(at50.plausibleRate()).isTrue();
+        assertThat(prepare(exfil(lines, Map.of(0, at50), false)).sampleRateHz()).isEqualTo(50.0);
+    }
+
     /** A 20 m raw-mode walk (lossless). */
     private static SyntheticWalk.Result rawWalk() {
         List<Segment> segs = List.of(new Segment(1.0, 0, false), new Segment(20, 0, true), new Segment(1.0, 0, false));
