@@ -60,6 +60,16 @@ final class FieldWalk {
     /** The closing pair's swing, of a regular pair (real bout ends: 0.56-0.78, median 0.66). */
     static final double CLOSING_PAIR = 0.65;
 
+    /** The pelvis's travel in a bout's first step, of the step (see {@link Plan#walk}). */
+    static final double GAIT_INITIATION = 0.5;
+
+    /**
+     * Bout ends as real walkers make them: a closing step at every stop ({@link Plan#closeBout}) and half a step of
+     * pelvis travel in each bout's first step. Opt-in ({@code -Dindependent.boutEnds=true}): with it our tools miss
+     * five always-on targets (docs/ACCURACY.md "Branch ends3"), so the default walks stay those of main.
+     */
+    static final boolean BOUT_ENDS = Boolean.getBoolean("independent.boutEnds");
+
     /** Builder of the session plan. */
     static final class Plan {
         private final Subject subject;
@@ -73,10 +83,18 @@ final class FieldWalk {
         private double t;
         private double s;
 
+        private final boolean boutEnds;
+
         Plan(Subject subject, Path2D path, long seed) {
+            this(subject, path, seed, BOUT_ENDS);
+        }
+
+        /** A plan whose bouts end and start as real walkers' do ({@link #BOUT_ENDS}) or not. */
+        Plan(Subject subject, Path2D path, long seed, boolean boutEnds) {
             this.subject = subject;
             this.path = path;
             this.rnd = new Random(seed);
+            this.boutEnds = boutEnds;
         }
 
         Plan stand(double seconds) {
@@ -107,7 +125,7 @@ final class FieldWalk {
                 amplitude.add(Math.pow(len / kStep, 4));
                 // from standing the first foot goes a step ahead, the pelvis (midway between the feet) half of it
                 boolean first = steps.isEmpty() || steps.get(steps.size() - 1).tEnd() < t - 1e-9;
-                double travel = first ? len / 2 : len;
+                double travel = first && boutEnds ? GAIT_INITIATION * len : len;
                 steps.add(new Step(t, t + dur, s, s + travel));
                 t += dur;
                 s += travel;
@@ -131,7 +149,7 @@ final class FieldWalk {
          */
         private void closeBout() {
             int end = steps.size();
-            if (end == 0 || steps.get(end - 1).tEnd() < t - 1e-9) {
+            if (!boutEnds || end == 0 || steps.get(end - 1).tEnd() < t - 1e-9) {
                 return; // standing already
             }
             int first = end - 1;

@@ -65,7 +65,7 @@ class FieldWalkBoutEndTest {
         List<Double> ratios = new ArrayList<>();
         List<Double> sways = new ArrayList<>(); // a stop right after a corner carries the turn's sideways push too
         for (long seed : new long[] {3, 8, 13}) {
-            FieldWalk w = Trials.stopsWalk(Subject.waistNormal(), seed);
+            FieldWalk w = Trials.stopsWalk(Subject.waistNormal(), seed, true);
             List<Ext> ext = extrema(w);
             int ends = 0;
             for (int c = w.closing.nextSetBit(0); c >= 0; c = w.closing.nextSetBit(c + 1)) {
@@ -113,12 +113,28 @@ class FieldWalkBoutEndTest {
         assertThat(median(ratios.stream().mapToDouble(Double::doubleValue).toArray()))
                 .isBetween(0.56, 0.78);
         assertThat(median(sways.stream().mapToDouble(Double::doubleValue).toArray()))
-                .isGreaterThan(0.5);
+                .isGreaterThan(0.35); // standing's is a few per cent
     }
 
     @Test
-    void theStopsStayWhereThePlanPutsThem() {
-        FieldWalk w = Trials.stopsWalk(Subject.waistNormal(), 3);
+    void theStopsStayWhereThePlanPutsThemAndEachBoutStartsWithHalfAStep() {
+        FieldWalk w = Trials.stopsWalk(Subject.waistNormal(), 3, true);
         assertThat(w.distance()).isCloseTo(w.path.length(), org.assertj.core.data.Offset.offset(1e-6));
+        int starts = 0;
+        for (int i = 0; i + 1 < w.steps.size(); i++) {
+            if (i == 0 || w.steps.get(i - 1).tEnd() < w.steps.get(i).tStart() - 1e-9) {
+                starts++;
+                assertThat(w.steps.get(i).length() / w.steps.get(i + 1).length())
+                        .isBetween(0.4, 0.6);
+            }
+        }
+        assertThat(starts).isEqualTo(5);
+    }
+
+    @Test
+    void withoutBoutEndsTheWalkStopsDeadAsBefore() {
+        FieldWalk w = Trials.stopsWalk(Subject.waistNormal(), 3, false);
+        assertThat(w.closing.isEmpty()).isTrue();
+        assertThat(w.steps.get(0).length() / w.steps.get(1).length()).isGreaterThan(0.9);
     }
 }

@@ -221,12 +221,17 @@ final class Trials {
 
     /** An L-shaped walk with three stops (fidgeting while standing). */
     static FieldWalk stopsWalk(Subject u, long seed) {
+        return stopsWalk(u, seed, FieldWalk.BOUT_ENDS);
+    }
+
+    /** {@link #stopsWalk(Subject, long)} with real bout ends or without ({@link FieldWalk#BOUT_ENDS}). */
+    static FieldWalk stopsWalk(Subject u, long seed, boolean boutEnds) {
         Circle circle = Circle.drawn(u, seed);
         Path2D p = new Path2D(START_E, START_N, 140.0).arc(circle.radiusM(), 360 * circle.turns());
         double c = p.length();
         p.straight(30).arc(1.0, 90).straight(30);
         double turn = Math.PI / 2;
-        FieldWalk.Plan plan = circleStart(new FieldWalk.Plan(u, p, seed), u, circle)
+        FieldWalk.Plan plan = circleStart(new FieldWalk.Plan(u, p, seed, boutEnds), u, circle)
                 .walk(c + 12, 1.0)
                 .stand(8)
                 .walk(c + 30 + turn + 1.5, 0.95)
