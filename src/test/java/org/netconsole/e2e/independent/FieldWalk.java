@@ -65,8 +65,8 @@ final class FieldWalk {
 
     /**
      * Bout ends as real walkers make them: a closing step at every stop ({@link Plan#closeBout}) and half a step of
-     * pelvis travel in each bout's first step. Opt-in ({@code -Dindependent.boutEnds=true}): with it our tools miss
-     * five always-on targets (docs/ACCURACY.md "Branch ends3"), so the default walks stay those of main.
+     * pelvis travel in each bout's first step. Opt-in ({@code -Dindependent.boutEnds=true}): with it seven always-on tests
+     * fail (docs/ACCURACY.md "Branch ends3": our tools miss their targets), so the default walks stay main's.
      */
     static final boolean BOUT_ENDS = Boolean.getBoolean("independent.boutEnds");
 
