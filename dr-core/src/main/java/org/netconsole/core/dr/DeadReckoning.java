@@ -58,7 +58,6 @@ public final class DeadReckoning {
      * from {@code speedK} changes the lengths at once and the headings only when prepared again.
      */
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
-        double k = speedK;
         Line.Header header = session.header().orElse(null);
         // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
         double rate =
@@ -79,13 +78,14 @@ public final class DeadReckoning {
         TimeSpan span = PreparedSession.findCalibrationSpan(seen, rate, steps, null, null);
         boolean compensated = false;
         if (!span.exists() && hasEvent(session)) {
-            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+            TiltCompensation.compensate(ext, maxGap, rate, speedK, lost, null, hx, hy, hz);
             compensated = true;
             span = PreparedSession.findCalibrationSpan(seen, rate, steps, hx, hy);
         }
         boolean[] strays = new boolean[ext.size()]; // the circle's extrema off its ring
-        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, k, lost, span, hx, hy, hz, strays) && !compensated) {
-            TiltCompensation.compensate(ext, maxGap, rate, k, lost, null, hx, hy, hz);
+        if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, speedK, lost, span, hx, hy, hz, strays)
+                && !compensated) {
+            TiltCompensation.compensate(ext, maxGap, rate, speedK, lost, null, hx, hy, hz);
         }
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);

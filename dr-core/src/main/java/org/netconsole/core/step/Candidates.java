@@ -50,6 +50,11 @@ final class Candidates {
         return c.get(i).tick();
     }
 
+    /** A pair's swing: its maximum's az above its minimum's. */
+    double swing(StepPair p) {
+        return c.get(p.max()).az() - c.get(p.min()).az();
+    }
+
     double maxHalfTicks() {
         return settings.maxHalfStepS() * rate;
     }

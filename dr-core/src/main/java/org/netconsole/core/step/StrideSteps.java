@@ -166,7 +166,7 @@ final class StrideSteps {
         int at = firstFrom(maxTicks, from);
         for (int k = at - 1, taken = 0; k >= 2 && taken < BEAT_STEPS && from - maxTicks[k] <= window; k--) {
             if (maxTicks[k] - maxTicks[k - 1] <= stop && maxTicks[k - 1] - maxTicks[k - 2] <= stop) {
-                swings[n] = swing(s, paired.get(k));
+                swings[n] = s.swing(paired.get(k));
                 halves[n++] = (maxTicks[k] - maxTicks[k - 2]) / 2.0;
                 taken++;
             }
@@ -174,7 +174,7 @@ final class StrideSteps {
         at = firstFrom(maxTicks, to + 1);
         for (int k = at, taken = 0; k + 2 < maxTicks.length && taken < BEAT_STEPS && maxTicks[k] - to <= window; k++) {
             if (maxTicks[k + 1] - maxTicks[k] <= stop && maxTicks[k + 2] - maxTicks[k + 1] <= stop) {
-                swings[n] = swing(s, paired.get(k));
+                swings[n] = s.swing(paired.get(k));
                 halves[n++] = (maxTicks[k + 2] - maxTicks[k]) / 2.0;
                 taken++;
             }
@@ -182,10 +182,6 @@ final class StrideSteps {
         return n == 0
                 ? new Beat(Double.NaN, Double.NaN)
                 : new Beat(Medians.ofFirst(halves, n), Medians.ofFirst(swings, n));
-    }
-
-    private static double swing(Candidates s, StepPair st) {
-        return s.at(st.max()).az() - s.at(st.min()).az();
     }
 
     /** The first index of {@code ticks} (distinct, ascending) at or after {@code tick}. */

@@ -103,7 +103,7 @@ final class SwayStride {
         for (int q = k; q <= e; q++) {
             order[q - k] = q;
         }
-        Arrays.sort(order, Comparator.comparingDouble(q -> -swing(s, paired.get(q))));
+        Arrays.sort(order, Comparator.comparingDouble(q -> -s.swing(paired.get(q))));
         double lo = 0;
         double hi = stride * grid / 2.0;
         for (int i = 0; i < 20; i++) {
@@ -135,10 +135,6 @@ final class SwayStride {
             }
         }
         return kept.size();
-    }
-
-    private static double swing(Candidates s, StepPair p) {
-        return s.at(p.max()).az() - s.at(p.min()).az();
     }
 
     /** ay of the candidates from..to, linearly interpolated every {@code grid} ticks, its mean removed. */
