@@ -221,6 +221,16 @@ public final class ProcessCommand implements Callable<Integer> {
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (SessionLines sl : sessions) {
             PreparedSession prepared = DeadReckoning.prepare(sl, params.detector(), params.k());
+            // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
+            sl.header()
+                    .filter(h -> !h.plausibleRate())
+                    .ifPresent(h -> warn(String.format(
+                            Locale.ROOT,
+                            "%s: the header's sample rate %.2f Hz is not one a NavMote samples at (24-60 Hz), a"
+                                    + " corrupted line: read at %.0f Hz",
+                            sl.key().label(),
+                            h.sampleRateHz(),
+                            prepared.sampleRateHz())));
             checkInside(cps, prepared);
             SessionResult r = DeadReckoning.reconstruct(prepared, params);
             LoopClosure lc = null;

@@ -48,6 +48,37 @@ class DrCommandsTest {
         return new Run(r.code(), r.out(), r.err());
     }
 
+    @Test
+    void aCorruptedHeaderRateIsReadAtTheUsualRateAndSaidSo() throws Exception {
+        List<Message> msgs = new ArrayList<>(
+                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfil(0x8001, 1));
+        Message.Exfil first = (Message.Exfil) msgs.get(0);
+        Line.Header h = (Line.Header) first.line();
+        // the rate's high byte flipped in a NetMote's EEPROM (good CRC): 3000 -> 30136 centi-Hz
+        msgs.set(
+                0,
+                new Message.Exfil(
+                        first.origin(),
+                        first.navmote(),
+                        first.session(),
+                        first.hops(),
+                        first.lineSeq(),
+                        new Line.Header(
+                                h.tick(),
+                                h.navmote(),
+                                h.rateCentiHz() ^ 0x7E00,
+                                h.startXDm(),
+                                h.startYDm(),
+                                h.sessionStartGlobalMs())));
+        Path out = dir.resolve("o");
+        Run r = run("process", write("h.uart", capture(msgs, 0)).toString(), "--out", out.toString());
+        assertThat(r.code()).as(r.err()).isZero();
+        assertThat(r.err())
+                .contains(
+                        "process: warning: 8001-1: the header's sample rate 301.36 Hz is not one a NavMote samples at")
+                .contains("read at 30 Hz");
+    }
+
     static final org.netconsole.link.testing.JsonSchemas SUMMARY_SCHEMA =
             org.netconsole.link.testing.JsonSchemas.docs("summary.schema.json");
 
