@@ -125,6 +125,20 @@ public final class Plausibility {
         return Optional.empty();
     }
 
+    /**
+     * The session's header rate, where it is one no NavMote samples at (24-60 Hz): a line corrupted with a good CRC,
+     * which {@link DeadReckoning#prepare} reads at the usual rate instead (the walk's times then rest on that).
+     */
+    public static Optional<Finding> headerRate(PreparedSession s) {
+        return s.lines()
+                .header()
+                .filter(h -> !h.plausibleRate())
+                .flatMap(h -> implausible(
+                        "the header's sample rate %s Hz is not one a NavMote samples at (24-60 Hz), a corrupted"
+                                + " line: read at %s Hz",
+                        String.format(Locale.ROOT, "%.2f", h.sampleRateHz()), num(s.sampleRateHz())));
+    }
+
     /** When the session ended: its last received line, seconds since it started (the times control points use). */
     public static double sessionEndS(PreparedSession s) {
         int last = 0;

@@ -189,6 +189,11 @@ class DeadReckoningTest {
         PreparedSession read = prepare(exfil(lines, Map.of(0, bad), false));
         assertThat(read.sampleRateHz()).isEqualTo(PreparedSession.DEFAULT_RATE_HZ);
         assertSameReconstruction(clean, read);
+        // and said, for the CLI's warning and the GUI's badge
+        assertThat(Plausibility.headerRate(read).orElseThrow().message())
+                .isEqualTo("the header's sample rate 301.36 Hz is not one a NavMote samples at (24-60 Hz), a corrupted"
+                        + " line: read at 30 Hz");
+        assertThat(Plausibility.headerRate(clean)).isEmpty();
         // a rate the firmware can walk at is the NavMote's own
         Line.Header at50 =
                 new Line.Header(h.tick(), h.navmote(), 5000, h.startXDm(), h.startYDm(), h.sessionStartGlobalMs());

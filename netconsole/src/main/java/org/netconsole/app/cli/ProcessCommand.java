@@ -222,15 +222,7 @@ public final class ProcessCommand implements Callable<Integer> {
         for (SessionLines sl : sessions) {
             PreparedSession prepared = DeadReckoning.prepare(sl, params.detector(), params.k());
             // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
-            sl.header()
-                    .filter(h -> !h.plausibleRate())
-                    .ifPresent(h -> warn(String.format(
-                            Locale.ROOT,
-                            "%s: the header's sample rate %.2f Hz is not one a NavMote samples at (24-60 Hz), a"
-                                    + " corrupted line: read at %.0f Hz",
-                            sl.key().label(),
-                            h.sampleRateHz(),
-                            prepared.sampleRateHz())));
+            Plausibility.headerRate(prepared).ifPresent(f -> warn(sl.key().label() + ": " + f.message()));
             checkInside(cps, prepared);
             SessionResult r = DeadReckoning.reconstruct(prepared, params);
             LoopClosure lc = null;

@@ -364,6 +364,7 @@ final class SessionPresenter {
         }
         List<String> found = new ArrayList<>();
         Plausibility.k(k.k()).ifPresent(f -> found.add(f.message()));
+        Plausibility.headerRate(a.prepared()).ifPresent(f -> found.add(f.message()));
         Trajectory t = w != null ? w.open() : a.compute(k);
         if (t.count() >= MIN_STEPS_FOR_STRIDE) {
             Plausibility.meanStepLength(t.distanceM() / t.count())

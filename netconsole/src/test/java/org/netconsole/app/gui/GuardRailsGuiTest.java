@@ -10,8 +10,12 @@ import java.util.Random;
 import javax.swing.JRadioButtonMenuItem;
 import org.assertj.swing.fixture.FrameFixture;
 import org.junit.jupiter.api.Test;
+import org.netconsole.app.model.TestFrames;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionDocument;
+import org.netconsole.core.msg.Line;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.testing.SyntheticWalk;
 import org.netconsole.maps.matching.ControlPoint;
 
 /**
@@ -150,6 +154,40 @@ class GuardRailsGuiTest extends WindowTest {
                         .getText()))
                 .startsWith("NetConsole ")
                 .doesNotContain("${");
+    }
+
+    @Test
+    void aHeaderRateNoNavMoteSamplesAtGetsABadgeAndALineInTheEventLog() throws Exception {
+        java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream();
+        for (Message m :
+                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfil(0x8001, 1)) {
+            if (m instanceof Message.Exfil x && x.line() instanceof Line.Header h) {
+                // the rate's high byte flipped in a NetMote's EEPROM (good CRC): 3000 -> 30136 centi-Hz
+                m = new Message.Exfil(
+                        x.origin(),
+                        x.navmote(),
+                        x.session(),
+                        x.hops(),
+                        x.lineSeq(),
+                        new Line.Header(
+                                h.tick(),
+                                h.navmote(),
+                                h.rateCentiHz() ^ 0x7E00,
+                                h.startXDm(),
+                                h.startYDm(),
+                                h.sessionStartGlobalMs()));
+            }
+            b.writeBytes(TestFrames.frame(m));
+        }
+        w = GuiTestSupport.open(dir, "rate", false, false);
+        GuiTestSupport.replayToTheEnd(w, b.toByteArray(), "rate.uart");
+        String said = "the header's sample rate 301.36 Hz is not one a NavMote samples at (24-60 Hz), a corrupted"
+                + " line: read at 30 Hz";
+        assertThat(onEdt(() -> w.knobs().warningText())).contains(said);
+        assertThat(onEdt(() -> w.events().events())).anySatisfy(e -> {
+            assertThat(e.level()).isEqualTo(EventLog.Level.WARNING);
+            assertThat(e.text()).contains("0x8001 session 1: " + said);
+        });
     }
 
     @Test
