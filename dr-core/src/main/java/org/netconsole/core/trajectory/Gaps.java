@@ -20,10 +20,12 @@ final class Gaps {
 
     final SessionLines session;
     final double standingWander;
+    private final StandEdges stands;
 
     Gaps(SessionLines session, double standingWander) {
         this.session = session;
         this.standingWander = standingWander;
+        this.stands = new StandEdges(session, standingWander);
         List<SeqRange> r = session.report().missingRanges();
         int g = r.size();
         first = new long[g];
@@ -67,9 +69,11 @@ final class Gaps {
      * The holes strictly between two received lines, counting only what may have been walked: from
      * {@code startTick} (the received line before the first hole) to {@code endTick} (the one after the
      * last), {@code walkedLines} lost lines and {@code walkedTime} ticks of them walked, and the least
-     * walked share of any one hole ({@code leastShare}, 1 when every hole was walked all through).
+     * walked share of any one hole ({@code leastShare}, 1 when every hole was walked all through), and the side that
+     * hole was walked on ({@code walkSide}: -1 before it, +1 after it, 0 both or neither).
      */
-    record WalkingWindow(double startTick, double endTick, double walkedLines, double walkedTime, double leastShare) {}
+    record WalkingWindow(
+            double startTick, double endTick, double walkedLines, double walkedTime, double leastShare, int walkSide) {}
 
     /**
      * For the holes strictly between received lines a and b: their {@link WalkingWindow}. A hole whose received neighbours both
@@ -83,13 +87,18 @@ final class Gaps {
         double lines = 0;
         double time = 0;
         double least = 1;
+        int side = 0;
         for (int h = i; h <= j; h++) {
             double share = walkedShare(h, walking);
             lines += (last[h] - first[h] + 1) * share;
             time += (tickAfter[h] - tickBefore[h]) * share;
-            least = Math.min(least, share);
+            if (share < least) {
+                least = share;
+                int sd = walkingSide(h, walking);
+                side = sd == 2 ? 0 : sd;
+            }
         }
-        return new WalkingWindow(tickBefore[i], tickAfter[j], lines, time, least);
+        return new WalkingWindow(tickBefore[i], tickAfter[j], lines, time, least, side);
     }
 
     /**
@@ -167,7 +176,8 @@ final class Gaps {
                     lost += gap;
                 }
             } else if (gap > 0) {
-                double walked = walkedTicks(gap, span, lineRate(near, -dir), standingRate(walking));
+                double walked = walkedTicks(upper(Math.min(prevSeq, seq[j])), dir > 0 ? -1 : +1, walking);
+                walked = Double.isNaN(walked) ? span / 2 : walked;
                 long w = Math.min(gap, Math.round(walked * lineRate(near, -dir)));
                 for (long q = 0; q < w; q++) {
                     kind = push(kind, n++, 0);
@@ -226,17 +236,58 @@ final class Gaps {
     }
 
     /**
-     * Ticks walked inside a hole of {@code lost} lines and {@code span} ticks between walking (written at
-     * {@code walking} lines per tick) and standing ({@code standing}): lost = walking * w + standing *
-     * (span - w). When the two rates are too alike to tell (within a quarter), half the hole, as for a hole
-     * with walking on one side in {@link #walkingWindow}.
+     * Ticks walked in hole h with walking on {@code side} of it (-1 before, +1 after, 0 both: a stop inside) and
+     * standing in the rest: its lost lines are the walking side's own line rate ({@link #lineRate}) over the walked
+     * time plus what a stand writes over the rest, at the session's standing rate less what a stand writes fewer
+     * next to a bout's edge ({@link StandEdges#edgeDeficits}; the edge of the stand the hole cuts into counts for its part
+     * in the hole). With the two rates within a quarter of each other, half the hole; NaN when a rate is unknown.
      */
-    static double walkedTicks(long lost, double span, double walking, double standing) {
-        if (!(walking > 0) || !(standing > 0) || Math.abs(walking - standing) < 0.25 * Math.max(walking, standing)) {
+    double walkedTicks(int h, int side, WalkingTest walking) {
+        double tb = tickBefore[h];
+        double ta = tickAfter[h];
+        double span = ta - tb;
+        long lost = last[h] - first[h] + 1;
+        long[] seq = session.seq();
+        int before = Arrays.binarySearch(seq, first[h] - 1);
+        int after = Arrays.binarySearch(seq, last[h] + 1);
+        double ra = side <= 0 && before >= 0 ? lineRate(before, -1) : Double.NaN;
+        double rb = side >= 0 && after >= 0 ? lineRate(after, +1) : Double.NaN;
+        double rw = Double.isNaN(ra) ? rb : Double.isNaN(rb) ? ra : Math.min(ra, rb);
+        double rs = standingRate(walking);
+        if (!(rw > 0) || !(rs > 0)) {
+            return Double.NaN;
+        }
+        if (Math.abs(rw - rs) < 0.25 * Math.max(rw, rs)) {
             return span / 2;
         }
-        double w = (lost - standing * span) / (walking - standing);
-        return Math.max(0, Math.min(span, w));
+        // a stop wholly inside a hole walked on both sides is weighed at the plain rate: the half steps beside its
+        // edges are in the edge windows as measured (before a first walking extremum), which such a hole splits
+        // differently (DeadReckoningTest#anEndMarkLostInAHoleThatRunsIntoTheWalkEndsTheCircleInsideIt)
+        double[] d = side == 0 ? new double[2] : stands.edgeDeficits(walking, rs);
+        double e0 = side > 0 ? stands.settleStart(before) : Double.NaN; // where the stand the hole cuts into began
+        double e1 = side < 0 ? stands.standEdge(after, +1, walking) : Double.NaN; // the bout that starts after it
+        boolean falls =
+                rs > rw; // the lines predicted fall (rise) with the walked time when standing writes more (fewer)
+        double atSpan = rw * span - lost;
+        double atZero = StandEdges.standLines(side, span, tb, ta, e0, e1, rs, d) - lost;
+        if (falls ? atSpan >= 0 : atSpan <= 0) {
+            return span; // as many lines as walking writes, or more: walked all through
+        }
+        if (falls ? atZero <= 0 : atZero >= 0) {
+            return 0;
+        }
+        double lo = 0;
+        double hi = span;
+        for (int it = 0; it < 40; it++) {
+            double w = (lo + hi) / 2;
+            double f = rw * w + StandEdges.standLines(side, span - w, tb, ta, e0, e1, rs, d) - lost;
+            if ((f > 0) == falls) {
+                lo = w;
+            } else {
+                hi = w;
+            }
+        }
+        return (lo + hi) / 2;
     }
 
     private static int[] push(int[] a, int at, int v) {
@@ -270,16 +321,14 @@ final class Gaps {
         return beyond >= standingWander;
     }
 
-    /** Received neighbours of hole h that show walking: 0, 1 or 2. */
     /** Least hole, ticks, whose lost lines are weighed against the line rates (below it the ends decide). */
     private static final double RATE_HOLE_TICKS = 45;
 
     /**
-     * The share of hole h that was walked. No walking extremum near either end: none. Otherwise, for a hole
-     * of at least {@link #RATE_HOLE_TICKS}, what its lost lines say against the walking line rate at its
-     * walking end(s) and the session's standing rate ({@link #walkedTicks}): a hole that swallowed a stop
-     * or a start holds more lines per second than walking writes, a walked one as many. For short holes
-     * (or rates unknown) half per walking end, as before.
+     * The share of hole h that was walked. No walking near either end: none. Otherwise, for a hole of at least
+     * {@link #RATE_HOLE_TICKS}, what its lost lines say against the line rates ({@link #walkedTicks}) with walking on
+     * the side(s) {@link #walkingSide} finds: a hole that swallowed a stop or a start holds more lines per second than
+     * walking writes, a walked one as many. For short holes (or rates unknown) half per walking end.
      */
     private double walkedShare(int h, WalkingTest walking) {
         boolean a = walking.near(tickBefore[h]);
@@ -288,19 +337,37 @@ final class Gaps {
             return 0;
         }
         double span = tickAfter[h] - tickBefore[h];
-        double rs = standingRate(walking);
-        if (span >= RATE_HOLE_TICKS && rs > 0) {
-            long[] seq = session.seq();
-            int before = Arrays.binarySearch(seq, first[h] - 1);
-            int after = Arrays.binarySearch(seq, last[h] + 1);
-            double ra = a && before >= 0 ? lineRate(before, -1) : Double.NaN;
-            double rb = b && after >= 0 ? lineRate(after, +1) : Double.NaN;
-            double rw = Double.isNaN(ra) ? rb : Double.isNaN(rb) ? ra : Math.min(ra, rb);
-            if (rw > 0) {
-                return walkedTicks(last[h] - first[h] + 1, span, rw, rs) / span;
+        if (span >= RATE_HOLE_TICKS) {
+            int side = walkingSide(h, walking);
+            double w = side == 2 ? 0 : walkedTicks(h, side, walking);
+            if (!Double.isNaN(w)) {
+                return w / span;
             }
         }
         return ((a ? 1 : 0) + (b ? 1 : 0)) / 2.0;
+    }
+
+    /**
+     * The side(s) of hole h with walking: -1 only before it, +1 only after it, 0 both, 2 neither. A side walks when
+     * its received line next to the hole is a walking extremum, or lies near one ({@link WalkingTest#near}) with no
+     * evidence of standing there ({@link StandEdges#standsAt}): a stop needs that evidence, not just missing lines.
+     */
+    int walkingSide(int h, WalkingTest walking) {
+        long[] seq = session.seq();
+        boolean a = walksAt(Arrays.binarySearch(seq, first[h] - 1), -1, tickBefore[h], walking);
+        boolean b = walksAt(Arrays.binarySearch(seq, last[h] + 1), +1, tickAfter[h], walking);
+        return a && b ? 0 : a ? -1 : b ? 1 : 2;
+    }
+
+    private boolean walksAt(int i, int dir, double tick, WalkingTest walking) {
+        if (i < 0) {
+            return walking.near(tick);
+        }
+        if (stands.standsAt(i, dir) >= 0) {
+            return false; // a line next to a hole pairs with the far side's into an orphan: the swings decide
+        }
+        char k = session.kind(i);
+        return ((k == 'M' || k == 'm') && walking.at(session.tick(i))) || walking.near(tick);
     }
 
     private double standingRate = -1;
@@ -327,10 +394,6 @@ final class Gaps {
         return standingRate;
     }
 
-    private int ends(int h, WalkingTest walking) {
-        return (walking.near(tickBefore[h]) ? 1 : 0) + (walking.near(tickAfter[h]) ? 1 : 0);
-    }
-
     /**
      * Ticks for k steps lost in the holes strictly between received lines a and b, within
      * (lo, hi): the steps were lost where the lines were, so they are spread evenly over the
@@ -344,9 +407,18 @@ final class Gaps {
         double[] from = new double[j - i + 1];
         double[] weight = new double[j - i + 1];
         double total = 0;
+        double[] to = new double[j - i + 1];
         for (int h = i; h <= j; h++) {
-            from[h - i] = Math.max(lo, tickBefore[h]);
-            weight[h - i] = Math.max(0, Math.min(hi, tickAfter[h]) - from[h - i]) * walkedShare(h, walking);
+            // a hole walked on one side only was walked next to it: its steps go there, not over the stand
+            double share = walkedShare(h, walking);
+            int side = share > 0 && share < 1 ? walkingSide(h, walking) : 0;
+            double w = share * (tickAfter[h] - tickBefore[h]);
+            double f = side == 1 ? tickAfter[h] - w : tickBefore[h];
+            double t = side == -1 ? tickBefore[h] + w : tickAfter[h];
+            double factor = side == 1 || side == -1 ? 1 : share;
+            from[h - i] = Math.max(lo, f);
+            to[h - i] = Math.min(hi, t);
+            weight[h - i] = Math.max(0, to[h - i] - from[h - i]) * factor;
             total += weight[h - i];
         }
         double[] out = new double[k];
@@ -365,8 +437,7 @@ final class Gaps {
                 h++;
             }
             double share = weight[h] > 0 ? (target - before) / weight[h] : 0.5;
-            double to = Math.min(hi, tickAfter[i + h]);
-            out[q - 1] = from[h] + share * (to - from[h]);
+            out[q - 1] = from[h] + share * (to[h] - from[h]);
         }
         return out;
     }

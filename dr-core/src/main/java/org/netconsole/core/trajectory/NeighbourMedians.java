@@ -10,19 +10,31 @@ final class NeighbourMedians {
     private NeighbourMedians() {}
 
     static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback) {
+        return localPeriod(delta, clean, i, m, fallback, 0);
+    }
+
+    /**
+     * The local period on one side of gap i only ({@code side} -1 the steps before it, +1 those after it, 0 both): a
+     * hole walked on one side was walked at that side's cadence (a calibration circle's slower steps before a stand,
+     * the walk after it). Both sides when that side has fewer than two gap-free steps.
+     */
+    static double localPeriod(double[] delta, boolean[] clean, int i, int m, double fallback, int side) {
         double[] buf = new double[2 * NEIGHBOURS];
         int c = 0;
-        for (int j = i - 1, got = 0; j >= 1 && got < NEIGHBOURS; j--) {
+        for (int j = i - 1, got = 0; side <= 0 && j >= 1 && got < NEIGHBOURS; j--) {
             if (clean[j]) {
                 buf[c++] = delta[j];
                 got++;
             }
         }
-        for (int j = i + 1, got = 0; j < m && got < NEIGHBOURS; j++) {
+        for (int j = i + 1, got = 0; side >= 0 && j < m && got < NEIGHBOURS; j++) {
             if (clean[j]) {
                 buf[c++] = delta[j];
                 got++;
             }
+        }
+        if (side != 0 && c < 2) {
+            return localPeriod(delta, clean, i, m, fallback, 0);
         }
         if (c == 0) {
             return fallback;

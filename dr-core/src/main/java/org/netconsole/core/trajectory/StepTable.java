@@ -219,6 +219,9 @@ public final class StepTable {
                 int k = 0;
                 if (missing > 0) {
                     Gaps.WalkingWindow w = gaps.walkingWindow(a, b, walking);
+                    if (w.walkSide() != 0) { // a start or a stop in the hole: its steps at the walking side's cadence
+                        p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP, w.walkSide());
+                    }
                     // each lost step has two extrema, each either lost or received as an orphan
                     double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
                     // holes that were all walked (walking at both ends, as many lines as walking writes) are walked

@@ -48,6 +48,27 @@ final class WalkingTest {
         return near(tick, 1.0);
     }
 
+    /** Whether a walking extremum lies exactly at this tick. */
+    boolean at(int tick) {
+        return Arrays.binarySearch(ticks, tick) >= 0;
+    }
+
+    /** The walking extremum nearest the tick in direction dir (-1 at or before it, +1 at or after it); NaN if none. */
+    double nearest(double tick, int dir) {
+        int k = Arrays.binarySearch(ticks, (int) Math.round(tick));
+        if (k >= 0) {
+            return ticks[k];
+        }
+        int ins = -k - 1;
+        int j = dir > 0 ? ins : ins - 1;
+        return j >= 0 && j < ticks.length ? ticks[j] : Double.NaN;
+    }
+
+    /** Walking extrema in tick order (steps' and orphans'); the caller must not change them. */
+    int[] ticks() {
+        return ticks;
+    }
+
     /** Orphan extrema with a < tick < b. */
     int orphansBetween(double a, double b) {
         return firstAbove(b - 0.5) - firstAbove(a + 0.5);

@@ -907,6 +907,64 @@ class DeadReckoningTest {
     }
 
     /**
+     * Issue 12 section 2 on made-up lines: a stand writes noise extrema at 0.5 a tick in its middle, but only 0.25 in
+     * the 1.5 s after a walk (the body settling) and before the next (the weight shift). A 40-line hole over a short
+     * stand between two walks and the second walk's start holds those thin edges. Weighed at the middle's rate (the
+     * session's standing rate) its lines would say three steps more were walked; the session's received bout edges
+     * (before the first walk, after the last) say how thin a stand's edges are.
+     */
+    @Test
+    void aHoleOverAStandsThinEdgesHoldsTheStepsWalkedInIt() {
+        List<Line> lines = new ArrayList<>();
+        lines.add(new Line.Header(0, 0x8001, 3000, 0, 0, 1000));
+        int t = stand(lines, 0, 180, false, true);
+        t = walk(lines, t, 600);
+        t = stand(lines, t, 90, true, true);
+        t = walk(lines, t, 600);
+        stand(lines, t, 360, true, false);
+        List<Message> all = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            all.add(new Message.Exfil(101, 0x8001, 1, 1, i, lines.get(i)));
+        }
+        PreparedSession full = prepare(all);
+        int from = -1;
+        for (int i = 0; i < all.size() && from < 0; i++) {
+            if (all.get(i) instanceof Message.Exfil x && x.line().tick() >= 790) {
+                from = i;
+            }
+        }
+        List<Message> lossy = new ArrayList<>(all);
+        lossy.subList(from, from + 40).clear();
+        PreparedSession holed = prepare(lossy);
+        assertThat(holed.table().inferredSteps()).as("steps inferred").isPositive();
+        assertThat(holed.table().size())
+                .as("steps, lossless %d", full.table().size())
+                .isBetween(full.table().size() - 1, full.table().size() + 1);
+    }
+
+    /** Standing noise from tick t for n ticks: pairs of small extrema, thinner in the 45 ticks beside a walk. */
+    private static int stand(List<Line> out, int t, int n, boolean afterWalk, boolean beforeWalk) {
+        int q = t;
+        while (q + 4 <= t + n) {
+            boolean thin = (afterWalk && q < t + 45) || (beforeWalk && q >= t + n - 45);
+            out.add(new Line.Sample(Line.SampleKind.MAX, q, -90, -30, 1002 + q % 3, 2000, 0, 4000));
+            out.add(new Line.Sample(Line.SampleKind.MIN, q + (thin ? 4 : 2), -90, -30, 998 - q % 2, 2000, 0, 4000));
+            q += thin ? 8 : 4;
+        }
+        return t + n;
+    }
+
+    /** Walking from tick t for n ticks: a step every 16 ticks, its heel strike's maximum and the dip, swaying. */
+    private static int walk(List<Line> out, int t, int n) {
+        for (int q = t, s = 0; q + 16 <= t + n; q += 16, s++) {
+            int sway = s % 2 == 0 ? 60 : -60;
+            out.add(new Line.Sample(Line.SampleKind.MAX, q + 4, -150, sway, 1250, 2000, 0, 4000));
+            out.add(new Line.Sample(Line.SampleKind.MIN, q + 12, -60, -sway, 750, 2000, 0, 4000));
+        }
+        return t + n;
+    }
+
+    /**
      * Steps whose lines are lost at the edges of walking bouts (the last step's minimum before a
      * stop, the first step's minimum after it, the session's last) are inferred, and on their own side of
      * the stop: a calibration walk's end mark often falls in such a stop, and calibrate-k must not
