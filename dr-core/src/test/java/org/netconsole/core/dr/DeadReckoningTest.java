@@ -886,22 +886,8 @@ class DeadReckoningTest {
                 0,
                 0,
                 null);
-        List<Message> all = w.exfil(0x8001, 1);
-        PreparedSession full = prepare(all);
         // the hole: from 2 s before the second walk starts (at 29 s), 40 lines
-        int from = -1;
-        for (int i = 0; i < all.size() && from < 0; i++) {
-            if (all.get(i) instanceof Message.Exfil x && x.line().tick() >= 27 * SyntheticWalk.RATE) {
-                from = i;
-            }
-        }
-        List<Message> lossy = new ArrayList<>(all);
-        lossy.subList(from, from + 40).clear();
-        PreparedSession holed = prepare(lossy);
-        assertThat(holed.table().inferredSteps()).as("steps inferred").isPositive();
-        assertThat(holed.table().size())
-                .as("steps, lossless %d", full.table().size())
-                .isBetween(full.table().size() - 1, full.table().size() + 1);
+        PreparedSession holed = holedAsLossless(w.exfil(0x8001, 1), (int) (27 * SyntheticWalk.RATE));
         Trajectory t = holed.trajectory(TrajectoryParams.defaults());
         assertInferredOutside(t, 23.5, 28.5);
     }
@@ -926,10 +912,15 @@ class DeadReckoningTest {
         for (int i = 0; i < lines.size(); i++) {
             all.add(new Message.Exfil(101, 0x8001, 1, 1, i, lines.get(i)));
         }
+        holedAsLossless(all, 790);
+    }
+
+    /** {@code all} with 40 lines lost from tick {@code fromTick}: steps inferred, as many steps as without loss (+-1). */
+    private static PreparedSession holedAsLossless(List<Message> all, int fromTick) {
         PreparedSession full = prepare(all);
         int from = -1;
         for (int i = 0; i < all.size() && from < 0; i++) {
-            if (all.get(i) instanceof Message.Exfil x && x.line().tick() >= 790) {
+            if (all.get(i) instanceof Message.Exfil x && x.line().tick() >= fromTick) {
                 from = i;
             }
         }
@@ -940,6 +931,7 @@ class DeadReckoningTest {
         assertThat(holed.table().size())
                 .as("steps, lossless %d", full.table().size())
                 .isBetween(full.table().size() - 1, full.table().size() + 1);
+        return holed;
     }
 
     /** Standing noise from tick t for n ticks: pairs of small extrema, thinner in the 45 ticks beside a walk. */
