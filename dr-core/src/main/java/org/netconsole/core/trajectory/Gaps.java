@@ -266,8 +266,8 @@ final class Gaps {
         double[] d = side == 0 ? new double[2] : stands.edgeDeficits(walking, rs);
         double e0 = side > 0 ? stands.settleStart(before) : Double.NaN; // where the stand the hole cuts into began
         double e1 = side < 0 ? stands.standEdge(after, +1, walking) : Double.NaN; // the bout that starts after it
-        boolean falls =
-                rs > rw; // the lines predicted fall (rise) with the walked time when standing writes more (fewer)
+        // the lines predicted fall (rise) with the walked time when standing writes more (fewer)
+        boolean falls = rs > rw;
         double atSpan = rw * span - lost;
         double atZero = StandEdges.standLines(side, span, tb, ta, e0, e1, rs, d) - lost;
         if (falls ? atSpan >= 0 : atSpan <= 0) {
