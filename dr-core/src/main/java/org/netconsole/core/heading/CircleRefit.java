@@ -32,7 +32,11 @@ public final class CircleRefit {
     /** Heading sectors for the walk's Hz, and the fewest stride means that make one count. */
     static final int SECTORS = 12;
 
-    static final int MIN_PER_SECTOR = 6;
+    /**
+     * One stride of stride means (a left and a right step's maximum and minimum) makes a sector count: a building's
+     * cross legs between corners keep 1-5 that do not turn, and they are the only walking along the sensor's X there.
+     */
+    static final int MIN_PER_SECTOR = 4;
     /** Largest pitch shift taken, as a share of the ring's radius (1.5 deg of pitch is about 5%). */
     static final double MAX_SHIFT_OF_RADIUS = 0.10;
     /** Least spread of the walk's headings along the sensor's X axis (sector-weighted variance of cos psi). */

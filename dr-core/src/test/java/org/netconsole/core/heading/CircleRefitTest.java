@@ -100,6 +100,27 @@ class CircleRefitTest {
                 .isZero();
     }
 
+    @Test
+    void aShortCrossLegBetweenCorridorsShowsThePitch() {
+        // a building: a corridor with the field along the sensor's Y, out and back, and one short cross leg; of the
+        // leg's stride means those a stride clear of its corners do not turn: 4 (one stride) show the pitch, 3 do not
+        double p = Math.toRadians(0.8);
+        double[] corridor = legs(60, 85);
+        double[] back = legs(60, 265);
+        for (int leg : new int[] {12, 11}) {
+            double[] walk = new double[corridor.length + leg + back.length];
+            System.arraycopy(corridor, 0, walk, 0, corridor.length);
+            System.arraycopy(legs(leg, 15), 0, walk, corridor.length, leg);
+            System.arraycopy(back, 0, walk, corridor.length + leg, back.length);
+            CircleRefit.Pitch found = pitch(p, 0.02, walk);
+            if (leg == 12) {
+                assertThat(found.radians()).isCloseTo(p, within(Math.toRadians(0.05)));
+            } else {
+                assertThat(found.radians()).isZero();
+            }
+        }
+    }
+
     /** A walk round and round at {@code degPerExtremum}, its trunk leaning into the turn by {@code lean} (rad). */
     static double[][] leaningTurn(double from, int n, double degPerExtremum, double lean) {
         double[] psi = new double[n];

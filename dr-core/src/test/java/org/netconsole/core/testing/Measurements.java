@@ -68,7 +68,7 @@ public final class Measurements {
             } catch (InvocationTargetException e) {
                 throw e.getCause() instanceof Exception x ? x : e;
             } finally {
-                delete(dir);
+                if (!Boolean.getBoolean("measure.keep")) delete(dir);
             }
         }
     }
