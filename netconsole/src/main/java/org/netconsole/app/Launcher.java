@@ -2,6 +2,7 @@ package org.netconsole.app;
 
 import java.io.PrintWriter;
 import org.netconsole.app.cli.DecodeCommand;
+import org.netconsole.app.cli.ProcessPrefetch;
 import org.netconsole.app.cli.ProcessWarmUp;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.dump.CaptureBlocks;
@@ -21,11 +22,13 @@ public final class Launcher {
             classes.start();
             System.exit(Cli.runMain("netconsole", new PlainDecode(), args));
         }
+        ProcessPrefetch prefetch = null;
         if (quickCompilationFor(args)) {
-            ProcessWarmUp.startInBackground();
+            prefetch = ProcessPrefetch.start(args);
+            ProcessWarmUp.startInBackground(); // measured: the prefetch runs later stages sooner with it
             QuickCompilation.requestInBackground();
         }
-        Main.main(args);
+        Main.main(args, prefetch);
     }
 
     /**

@@ -1,6 +1,8 @@
 package org.netconsole.app;
 
 import java.io.PrintWriter;
+import org.netconsole.app.cli.ProcessCommand;
+import org.netconsole.app.cli.ProcessPrefetch;
 import org.netconsole.link.cli.Cli;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -28,7 +30,12 @@ import picocli.CommandLine.Command;
 public final class Main implements Runnable {
 
     public static void main(String[] args) {
-        System.exit(Cli.runMain("netconsole", Main::execute, args));
+        main(args, null);
+    }
+
+    /** As {@link #main}, with the work {@code process} may find done ahead (null: none). */
+    static void main(String[] args, ProcessPrefetch prefetch) {
+        System.exit(Cli.runMain("netconsole", (a, out, err) -> execute(a, out, err, prefetch), args));
     }
 
     /**
@@ -38,13 +45,18 @@ public final class Main implements Runnable {
      * Returns the exit code; tests run it in process.
      */
     public static int execute(String[] args, PrintWriter out, PrintWriter err) {
+        return execute(args, out, err, null);
+    }
+
+    /** As {@link #execute(String[], PrintWriter, PrintWriter)}; {@code prefetch} is handed to {@code process}. */
+    public static int execute(String[] args, PrintWriter out, PrintWriter err, ProcessPrefetch prefetch) {
         if (args.length > 0 && args[0].equals("decode")) {
             Integer rc = org.netconsole.app.cli.DecodeCommand.runPlain(args, out, err);
             if (rc != null) {
                 return rc;
             }
         }
-        CommandLine cl = args.length > 0 ? single(args[0]) : null;
+        CommandLine cl = args.length > 0 ? single(args[0], prefetch) : null;
         return (cl != null ? cl : commandLine()).setOut(out).setErr(err).execute(args);
     }
 
@@ -53,13 +65,17 @@ public final class Main implements Runnable {
      * not build every command's model (a third of a second before `decode` reads a byte). Null
      * when NAME is not a subcommand.
      */
-    static CommandLine single(String name) {
+    static CommandLine single(String name, ProcessPrefetch prefetch) {
         for (Class<?> c : Main.class.getAnnotation(Command.class).subcommands()) {
             Command cmd = c.getAnnotation(Command.class);
             if (cmd != null && cmd.name().equals(name) && c != CommandLine.HelpCommand.class) {
                 CommandLine cl = new CommandLine(new Root());
                 try {
-                    cl.addSubcommand(name, CommandLine.defaultFactory().create(c));
+                    Object command = CommandLine.defaultFactory().create(c);
+                    if (command instanceof ProcessCommand p) {
+                        p.prefetched(prefetch);
+                    }
+                    cl.addSubcommand(name, command);
                 } catch (Exception e) {
                     return null;
                 }

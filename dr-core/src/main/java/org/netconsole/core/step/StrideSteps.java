@@ -56,6 +56,7 @@ final class StrideSteps {
             maxTicks[k] = s.tick(paired.get(k).max());
         }
         List<StepPair> out = new ArrayList<>(paired);
+        double[][] work = {new double[2 * BEAT_STEPS], new double[2 * BEAT_STEPS]}; // beat's, reused each stride
         boolean[] drop = new boolean[paired.size()];
         boolean added = false;
         for (int i = 0, j; i < strong.length; i = j) {
@@ -75,7 +76,7 @@ final class StrideSteps {
                     && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
                     && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
             StepPair[] split = s.at(m1).max() && open
-                    ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3)))
+                    ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
                     : null;
             if (split != null) {
                 if (k >= 0) {
@@ -152,16 +153,23 @@ final class StrideSteps {
     /** The walk's step period P (ticks) and its steps' median swing (maximum to minimum, m/s^2) around a stride. */
     record Beat(double period, double swing) {}
 
+    /** What {@link #split} reads as one step without the beat's medians (NaN, as without a beat). */
+    private static final Beat ONE_STEP = new Beat(Double.NaN, Double.NaN);
+
     /**
      * The walk around ticks from..to, from up to {@link #BEAT_STEPS} paired steps on each side that walk on (both
      * spacings to the next two under the stop time): P their median half stride (max to max over two steps; a
-     * hemiplegic walker's steps alternate long and short), and their median swing. NaN without any.
+     * hemiplegic walker's steps alternate long and short), and their median swing. NaN without any, and
+     * {@link #ONE_STEP} when the stride's minimum at {@code minTick} comes no later after {@code from} than the
+     * shortest half stride: the median P is no shorter, so {@link #split} reads one step. {@code work}: two arrays of
+     * 2 x {@link #BEAT_STEPS}, overwritten.
      */
-    private static Beat beat(Candidates s, List<StepPair> paired, int[] maxTicks, int from, int to) {
+    private static Beat beat(
+            Candidates s, List<StepPair> paired, int[] maxTicks, int from, int to, int minTick, double[][] work) {
         double stop = s.settings.stopMinS() * s.rate;
         double window = BEAT_WINDOW_S * s.rate;
-        double[] halves = new double[2 * BEAT_STEPS];
-        double[] swings = new double[2 * BEAT_STEPS];
+        double[] halves = work[0];
+        double[] swings = work[1];
         int n = 0;
         int at = firstFrom(maxTicks, from);
         for (int k = at - 1, taken = 0; k >= 2 && taken < BEAT_STEPS && from - maxTicks[k] <= window; k--) {
@@ -179,8 +187,15 @@ final class StrideSteps {
                 taken++;
             }
         }
-        return n == 0
-                ? new Beat(Double.NaN, Double.NaN)
+        if (n == 0) {
+            return ONE_STEP;
+        }
+        double shortest = halves[0];
+        for (int i = 1; i < n; i++) {
+            shortest = Math.min(shortest, halves[i]);
+        }
+        return minTick - from <= shortest
+                ? ONE_STEP // the usual step: most strides end here, a day's walk 135,000 times
                 : new Beat(Medians.ofFirst(halves, n), Medians.ofFirst(swings, n));
     }
 

@@ -78,6 +78,12 @@ final class SwayStride {
         if (minLag > maxLag || !(zero > 0)) {
             return false;
         }
+        double atTwoSteps = correlation(y, (int) Math.round(2 * period / grid)) / zero;
+        // no lag's correlation exceeds zero x n / (n - lag) (Cauchy-Schwarz; the margin covers the sums' rounding): a
+        // sway that repeats every two detected steps this well leaves no stride to find (a day's healthy walk)
+        if (atTwoSteps >= 0.5 * y.length / (y.length - maxLag) * (1 + 1e-6)) {
+            return false;
+        }
         int stride = minLag;
         double best = correlation(y, minLag);
         for (int lag = minLag + 1; lag <= maxLag; lag++) {
@@ -89,7 +95,6 @@ final class SwayStride {
         }
         double atStride = best / zero;
         double atHalf = correlation(y, (int) Math.round(stride / 2.0)) / zero;
-        double atTwoSteps = correlation(y, (int) Math.round(2 * period / grid)) / zero;
         // the sway repeats at that stride, lies on the other side half a stride later, and does not repeat every
         // two detected steps
         if (!(atStride >= MIN_CORRELATION && atHalf < 0 && atTwoSteps < 0.5 * atStride)) {
@@ -143,17 +148,27 @@ final class SwayStride {
         int len = (s.tick(to) - t0) / grid + 1;
         double[] y = new double[len];
         int i = from;
+        // candidates i and j = min(i + 1, to), read again only when i moves (a few grid points each)
+        int j = Math.min(i + 1, to);
+        int ti = s.tick(i);
+        int tj = s.tick(j);
+        double ayi = s.at(i).ay();
+        double ayj = s.at(j).ay();
         double sum = 0;
         for (int g = 0; g < len; g++) {
             int t = t0 + g * grid;
-            while (i + 1 < to && s.tick(i + 1) <= t) {
-                i++;
+            if (i + 1 < to && tj <= t) {
+                while (i + 1 < to && s.tick(i + 1) <= t) {
+                    i++;
+                }
+                j = Math.min(i + 1, to);
+                ti = s.tick(i);
+                tj = s.tick(j);
+                ayi = s.at(i).ay();
+                ayj = s.at(j).ay();
             }
-            int j = Math.min(i + 1, to);
-            int ti = s.tick(i);
-            int tj = s.tick(j);
             double f = tj > ti ? Math.min(1, Math.max(0, (t - ti) / (double) (tj - ti))) : 0;
-            y[g] = s.at(i).ay() + f * (s.at(j).ay() - s.at(i).ay());
+            y[g] = ayi + f * (ayj - ayi);
             sum += y[g];
         }
         double mean = sum / len;

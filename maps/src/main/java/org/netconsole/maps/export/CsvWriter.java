@@ -1,11 +1,7 @@
 package org.netconsole.maps.export;
 
-import java.io.BufferedWriter;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.io.OutputStreamWriter;
-import java.io.Writer;
-import java.nio.charset.StandardCharsets;
 import java.time.Instant;
 import java.time.ZoneOffset;
 import java.time.format.DateTimeFormatter;
@@ -43,15 +39,14 @@ public final class CsvWriter {
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
-        Writer w = new BufferedWriter(new OutputStreamWriter(out, StandardCharsets.UTF_8), 1 << 16);
-        w.write(String.join(",", COLUMNS));
-        w.write(plane == null ? "\n" : ",lat_deg,lon_deg\n");
+        // every character is ASCII (numbers, flags, the column names), so the rows are built as their UTF-8 bytes
+        // and handed to the stream in blocks: no String per row and no character encoder
+        AsciiText sb = new AsciiText(FLUSH_BYTES + 256);
+        sb.append(String.join(",", COLUMNS)).append(plane == null ? "\n" : ",lat_deg,lon_deg\n");
         UtcMillis utc = new UtcMillis(track.start());
-        // rows gather in one builder, handed to the writer in blocks: no String per row
-        StringBuilder sb = new StringBuilder(FLUSH_CHARS + 256);
         for (int i = 0; i < track.size(); i++) {
-            if (sb.length() >= FLUSH_CHARS) {
-                flush(sb, w);
+            if (sb.length() >= FLUSH_BYTES) {
+                flush(sb, out);
             }
             double t = track.timeS(i);
             sb.append(i).append(',');
@@ -77,15 +72,15 @@ public final class CsvWriter {
             }
             sb.append('\n');
         }
-        flush(sb, w);
-        w.flush();
+        flush(sb, out);
+        out.flush();
     }
 
-    private static final int FLUSH_CHARS = 1 << 14;
+    private static final int FLUSH_BYTES = 1 << 16;
 
-    private static void flush(StringBuilder sb, Writer w) throws IOException {
-        w.append(sb);
-        sb.setLength(0);
+    private static void flush(AsciiText sb, OutputStream out) throws IOException {
+        sb.writeTo(out);
+        sb.clear();
     }
 
     /**
@@ -101,7 +96,7 @@ public final class CsvWriter {
             this.startMs = start.toEpochMilli();
         }
 
-        StringBuilder append(StringBuilder sb, double timeS) {
+        AsciiText append(AsciiText sb, double timeS) {
             long ms = startMs + Math.round(timeS * 1000);
             long s = Math.floorDiv(ms, 1000);
             long m = Math.floorDiv(s, 60);
@@ -111,11 +106,14 @@ public final class CsvWriter {
             }
             int second = (int) Math.floorMod(s, 60);
             int milli = (int) Math.floorMod(ms, 1000);
-            sb.append(minuteText).append(second < 10 ? "0" : "").append(second).append('.');
+            sb.append(minuteText)
+                    .append(second < 10 ? "0" : "")
+                    .append((long) second)
+                    .append('.');
             if (milli < 100) {
                 sb.append(milli < 10 ? "00" : "0");
             }
-            return sb.append(milli).append('Z');
+            return sb.append((long) milli).append('Z');
         }
     }
 }

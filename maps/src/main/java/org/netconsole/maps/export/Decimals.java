@@ -10,7 +10,7 @@ final class Decimals {
     private Decimals() {}
 
     /** {@code v} rounded half-up to {@code decimals} (0..8) places, all of them written ("1.500"). */
-    static StringBuilder fixed(StringBuilder sb, double v, int decimals) {
+    static AsciiText fixed(AsciiText sb, double v, int decimals) {
         long scale = SCALE[decimals];
         long r = Math.round(Math.abs(v) * scale);
         if (v < 0 && r != 0) {
@@ -26,9 +26,5 @@ final class Decimals {
             sb.append('0');
         }
         return sb.append(frac);
-    }
-
-    static String fixed(double v, int decimals) {
-        return fixed(new StringBuilder(16), v, decimals).toString();
     }
 }

@@ -114,17 +114,17 @@ public final class GeoJsonWriter {
 
     /** One number's text at a time, handed over as characters, not a String: a day's walk writes a million. */
     private static final class NumberText {
-        private final StringBuilder sb = new StringBuilder(24);
+        private final AsciiText sb = new AsciiText(24);
         private char[] chars = new char[24];
 
         void write(JsonGenerator g, double v, int decimals) throws IOException {
-            sb.setLength(0);
+            sb.clear();
             Decimals.fixed(sb, v, decimals);
             int n = sb.length();
             if (n > chars.length) {
                 chars = new char[n];
             }
-            sb.getChars(0, n, chars, 0);
+            sb.getChars(0, chars);
             g.writeNumber(chars, 0, n);
         }
     }

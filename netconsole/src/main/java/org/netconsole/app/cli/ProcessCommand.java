@@ -176,6 +176,14 @@ public final class ProcessCommand implements Callable<Integer> {
     /** The warnings printed, for the report. */
     private final List<String> warnings = new ArrayList<>();
 
+    /** The plain run's work begun at the jar's entry; null: none. */
+    private ProcessPrefetch prefetch;
+
+    /** Hands this run the work {@link ProcessPrefetch} began for it (the jar's entry does); null: none. */
+    public void prefetched(ProcessPrefetch p) {
+        prefetch = p;
+    }
+
     @Override
     public Integer call() throws IOException {
         InputFile.checkAll(inputs);
@@ -198,8 +206,13 @@ public final class ProcessCommand implements Callable<Integer> {
         for (String w : dr.warnings()) {
             warn(w);
         }
-        DrInputs.Loaded loaded =
-                DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? null : reporter.tap());
+        // taken ahead only without a tap (no report) and without a progress bar (ProcessPrefetch.start)
+        ProcessPrefetch pre = reporter == null ? prefetch : null;
+        DrInputs.Loaded loaded = pre == null ? null : pre.loaded(inputs);
+        if (loaded == null) {
+            pre = null;
+            loaded = DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? null : reporter.tap());
+        }
         for (int i = 0; i < loaded.paths().size(); i++) {
             for (RecordingGap g : loaded.summaries().get(i).gaps()) {
                 String gap = loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
@@ -218,9 +231,14 @@ public final class ProcessCommand implements Callable<Integer> {
         List<MapMatcher.Result> fits = new ArrayList<>();
         List<Closed> closures = new ArrayList<>();
         List<TrajectoryParams> befores = new ArrayList<>();
+        if (sessions != loaded.sessions()) {
+            pre = null; // the prefetched work is indexed by all the sessions
+        }
         // all sessions first, so a session that cannot be closed stops the run before any file is written
-        for (SessionLines sl : sessions) {
-            PreparedSession prepared = DeadReckoning.prepare(sl, params.detector(), params.k());
+        for (int i = 0; i < sessions.size(); i++) {
+            SessionLines sl = sessions.get(i);
+            PreparedSession ahead = pre == null ? null : pre.prepared(i, params);
+            PreparedSession prepared = ahead != null ? ahead : DeadReckoning.prepare(sl, params.detector(), params.k());
             // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
             sl.header()
                     .filter(h -> !h.plausibleRate())
@@ -232,7 +250,10 @@ public final class ProcessCommand implements Callable<Integer> {
                             h.sampleRateHz(),
                             prepared.sampleRateHz())));
             checkInside(cps, prepared);
-            SessionResult r = DeadReckoning.reconstruct(prepared, params);
+            SessionResult r = pre == null ? null : pre.result(i, params);
+            if (r == null || r.session() != prepared) {
+                r = DeadReckoning.reconstruct(prepared, params);
+            }
             LoopClosure lc = null;
             if (closeLoop) {
                 if (r.trajectory().count() == 0) {
