@@ -1,7 +1,6 @@
 package org.netconsole.app;
 
 import java.io.PrintWriter;
-import org.netconsole.app.cli.ProcessCommand;
 import org.netconsole.app.cli.ProcessPrefetch;
 import org.netconsole.link.cli.Cli;
 import picocli.CommandLine;
@@ -72,9 +71,7 @@ public final class Main implements Runnable {
                 CommandLine cl = new CommandLine(new Root());
                 try {
                     Object command = CommandLine.defaultFactory().create(c);
-                    if (command instanceof ProcessCommand p) {
-                        p.prefetched(prefetch);
-                    }
+                    ProcessPrefetch.handTo(command, prefetch);
                     cl.addSubcommand(name, command);
                 } catch (Exception e) {
                     return null;

@@ -19,7 +19,6 @@ import java.util.Set;
 import java.util.concurrent.Callable;
 import org.netconsole.app.io.OutputFolder;
 import org.netconsole.core.disturbance.DisturbanceReport;
-import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
@@ -176,13 +175,8 @@ public final class ProcessCommand implements Callable<Integer> {
     /** The warnings printed, for the report. */
     private final List<String> warnings = new ArrayList<>();
 
-    /** The plain run's work begun at the jar's entry; null: none. */
-    private ProcessPrefetch prefetch;
-
-    /** Hands this run the work {@link ProcessPrefetch} began for it (the jar's entry does); null: none. */
-    public void prefetched(ProcessPrefetch p) {
-        prefetch = p;
-    }
+    /** The plain run's work begun at the jar's entry ({@link ProcessPrefetch#handTo}); null: none. */
+    ProcessPrefetch prefetch;
 
     @Override
     public Integer call() throws IOException {
@@ -206,13 +200,11 @@ public final class ProcessCommand implements Callable<Integer> {
         for (String w : dr.warnings()) {
             warn(w);
         }
-        // taken ahead only without a tap (no report) and without a progress bar (ProcessPrefetch.start)
-        ProcessPrefetch pre = reporter == null ? prefetch : null;
-        DrInputs.Loaded loaded = pre == null ? null : pre.loaded(inputs);
-        if (loaded == null) {
-            pre = null;
-            loaded = DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? null : reporter.tap());
-        }
+        // taken ahead only without a report's tap (and a progress bar: ProcessPrefetch.start)
+        DrInputs.Loaded ahead = reporter == null && prefetch != null ? prefetch.loaded(inputs) : null;
+        DrInputs.Loaded loaded = ahead != null
+                ? ahead
+                : DrInputs.load(inputs, Terminal.progressTo(err), reporter == null ? null : reporter.tap());
         for (int i = 0; i < loaded.paths().size(); i++) {
             for (RecordingGap g : loaded.summaries().get(i).gaps()) {
                 String gap = loaded.paths().get(i) + ": RECORDING GAP: " + g.describe()
@@ -222,7 +214,7 @@ public final class ProcessCommand implements Callable<Integer> {
             }
         }
         Instant t0 = Files.getLastModifiedTime(inputs.get(0)).toInstant();
-        List<ControlPoint> cps = controlPoints(controlPoints);
+        List<ControlPoint> cps = ControlPoints.of(controlPoints);
         List<SessionLines> sessions = loaded.sessions();
         if (session != null || !cps.isEmpty() || report != null) {
             sessions = List.of(SessionOption.pick(session, sessions));
@@ -231,14 +223,11 @@ public final class ProcessCommand implements Callable<Integer> {
         List<MapMatcher.Result> fits = new ArrayList<>();
         List<Closed> closures = new ArrayList<>();
         List<TrajectoryParams> befores = new ArrayList<>();
-        if (sessions != loaded.sessions()) {
-            pre = null; // the prefetched work is indexed by all the sessions
-        }
+        ProcessPrefetch pre = ahead != null && sessions == ahead.sessions() ? prefetch : null; // by all sessions
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (int i = 0; i < sessions.size(); i++) {
             SessionLines sl = sessions.get(i);
-            PreparedSession ahead = pre == null ? null : pre.prepared(i, params);
-            PreparedSession prepared = ahead != null ? ahead : DeadReckoning.prepare(sl, params.detector(), params.k());
+            PreparedSession prepared = ProcessPrefetch.prepare(pre, i, sl, params);
             // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
             sl.header()
                     .filter(h -> !h.plausibleRate())
@@ -249,11 +238,8 @@ public final class ProcessCommand implements Callable<Integer> {
                             sl.key().label(),
                             h.sampleRateHz(),
                             prepared.sampleRateHz())));
-            checkInside(cps, prepared);
-            SessionResult r = pre == null ? null : pre.result(i, params);
-            if (r == null || r.session() != prepared) {
-                r = DeadReckoning.reconstruct(prepared, params);
-            }
+            ControlPoints.checkInside(cps, prepared);
+            SessionResult r = ProcessPrefetch.reconstruct(pre, i, prepared, params);
             LoopClosure lc = null;
             if (closeLoop) {
                 if (r.trajectory().count() == 0) {
@@ -391,31 +377,6 @@ public final class ProcessCommand implements Callable<Integer> {
         }
         o.flush();
         return 0;
-    }
-
-    /** The --control-point values as the matcher takes them. */
-    static List<ControlPoint> controlPoints(List<ControlPointArg> values) {
-        List<ControlPoint> cps = new ArrayList<>();
-        for (ControlPointArg v : values) {
-            cps.add(new ControlPoint(
-                    v.text(),
-                    v.timeS(),
-                    new LocalPoint(v.place().east(), v.place().north())));
-        }
-        return cps;
-    }
-
-    /** A control point outside the session (after its last line) cannot be matched to the walk: refused. */
-    static void checkInside(List<ControlPoint> cps, PreparedSession s) {
-        double end = Plausibility.sessionEndS(s);
-        for (ControlPoint c : cps) {
-            Plausibility.timeInSession(c.timeS(), end)
-                    .filter(Plausibility.Finding::impossible)
-                    .ifPresent(f -> {
-                        throw new Cli.UserException("--control-point " + c.label() + " (session "
-                                + s.key().label() + "): " + f.message());
-                    });
-        }
     }
 
     /** The mean step of each written walk against the usual range (a K or a capture that does not fit the walk). */

@@ -160,6 +160,25 @@ public final class ProcessPrefetch {
         return d == null ? null : d.loaded();
     }
 
+    /** Hands {@code p} to {@code command} when it is a {@code process} command (the jar's entry: {@code Main}). */
+    public static void handTo(Object command, ProcessPrefetch p) {
+        if (command instanceof ProcessCommand c) {
+            c.prefetch = p;
+        }
+    }
+
+    /** Session {@code i} prepared as {@code process} prepares it: taken from {@code pre} (null: none) when it can be. */
+    static PreparedSession prepare(ProcessPrefetch pre, int i, SessionLines sl, DrParameters p) {
+        PreparedSession s = pre == null ? null : pre.prepared(i, p);
+        return s != null ? s : DeadReckoning.prepare(sl, p.detector(), p.k());
+    }
+
+    /** {@code s} (session {@code i}) reconstructed with {@code p}: taken from {@code pre} (null: none) when it can be. */
+    static SessionResult reconstruct(ProcessPrefetch pre, int i, PreparedSession s, DrParameters p) {
+        SessionResult r = pre == null ? null : pre.result(i, p);
+        return r != null && r.session() == s ? r : DeadReckoning.reconstruct(s, p);
+    }
+
     /** Whether a command took the inputs read here (for tests). */
     boolean taken() {
         return taken;
