@@ -65,10 +65,10 @@ final class FieldWalk {
 
     /**
      * Bout ends as real walkers make them: a closing step at every stop ({@link Plan#closeBout}) and half a step of
-     * pelvis travel in each bout's first step. Opt-in ({@code -Dindependent.boutEnds=true}): with it seven always-on tests
-     * fail (docs/ACCURACY.md "Branch ends3": our tools miss their targets), so the default walks stay main's.
+     * pelvis travel in each bout's first step. The default; {@code -Dindependent.boutEnds=false} walks stop dead after
+     * their last heel strike and start with a whole step of travel, as before branch ends4 (docs/INDEPENDENT.md).
      */
-    static final boolean BOUT_ENDS = Boolean.getBoolean("independent.boutEnds");
+    static final boolean BOUT_ENDS = !"false".equals(System.getProperty("independent.boutEnds"));
 
     /** Builder of the session plan. */
     static final class Plan {

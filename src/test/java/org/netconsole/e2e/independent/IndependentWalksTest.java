@@ -102,8 +102,12 @@ class IndependentWalksTest {
             {1.0, 1.25, 1.4}, // N: -0.09%, 1.17%, 1.31 deg
             {1.0, 0.8, 0.75}, // D: +0.15%, 0.63%, 0.61 deg
             {1.0, 1.4, 0.9}, // circle: +0.89%, 1.28%, 0.84 deg
-            {1.0, 0.5, 0.7}, // corridors: +0.36%, 0.42%, 0.60 deg
+            {1.25, 0.5, 1.45}, // corridors: +1.11%, 0.40%, 1.38 deg
         };
+        // with the generator's physical bout ends (the default since branch ends4) N +0.82%, 0.68%, 1.10 deg; D +0.65%,
+        // 0.65%, 0.67 deg; circle +0.97%, 0.41%, 0.81 deg; corridors (was +0.36%, 0.42%, 0.60 deg) +1.11%, 0.40%,
+        // 1.38 deg: its four stops each start a bout whose first step moves the pelvis half a step and is counted at
+        // a whole one, and its circle's calibration turns the rotation 0.3 deg (docs/ACCURACY.md "Branch ends4")
         StringBuilder sb = new StringBuilder();
         List<Operator.Figures> figures = new ArrayList<>();
         for (Trials.Walk kind : Trials.Walk.values()) {

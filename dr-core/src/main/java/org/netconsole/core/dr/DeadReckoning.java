@@ -21,6 +21,7 @@ import org.netconsole.core.step.ExtremumExtractor;
 import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.StepTable;
+import org.netconsole.core.trajectory.Stop;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.trajectory.TrajectoryBuffer;
 import org.netconsole.core.trajectory.TrajectoryParams;
@@ -189,17 +190,46 @@ public final class DeadReckoning {
     /**
      * K from a walk of known length (ALGORITHM.md section 3), with lost steps filled in by gap
      * compensation so that lost lines do not inflate K: {@code K = D / sum((Amax-Amin)^(1/4))}.
-     * Steps of the session's calibration walk (between 'E' lines 1 and 2), if it has one, are left
-     * out: D is the length of the walk proper.
+     * Steps of the session's calibration walk (between 'E' lines 1 and 2, through its bout's end:
+     * {@link #calibrationBout}), if it has one, are left out: D is the length of the walk proper.
      */
     public static double calibrateK(PreparedSession s, double distanceM) {
-        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
+        TimeSpan span = calibrationBout(s);
         double sum = s.table().factorSumOutside(span.fromS(), span.toS());
         if (!(sum > 0)) {
             throw new IllegalArgumentException(
                     "no steps detected in session " + s.key().label() + ": cannot calibrate K");
         }
         return distanceM / sum;
+    }
+
+    /**
+     * Longest from the calibration walk's end mark to the stop that ends its bout, s. The operator presses the mark
+     * as the subject arrives, at about the last heel strike; the rows that come after it before the stand are the
+     * circle's: that heel strike's dip and the closing step (the trailing foot brought alongside), whose pair comes
+     * 0.65-1.19 step periods after the last heel strike on real lower backs (mobgap, docs/SIMULATOR.md "Bout end").
+     * Two step periods of a slow walker (0.7 s): a subject who walks on without stopping has no stop this close.
+     */
+    public static final double CLOSING_AFTER_MARK_S = 1.5;
+
+    /**
+     * The calibration walk as K and the rotation leave it out: the marked span ({@link
+     * PreparedSession#calibrationSpanS}), through its bout's last row when a stop begins within {@link
+     * #CLOSING_AFTER_MARK_S} after the end mark; {@link TimeSpan#NONE} without a calibration walk.
+     */
+    public static TimeSpan calibrationBout(PreparedSession s) {
+        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
+        if (!span.exists()) {
+            return span;
+        }
+        for (Stop stop : s.table().stops()) { // in time order; a stop's start is its bout's last row
+            if (stop.startS() > span.toS()) {
+                return stop.startS() <= span.toS() + CLOSING_AFTER_MARK_S
+                        ? new TimeSpan(span.fromS(), stop.startS())
+                        : span;
+            }
+        }
+        return span;
     }
 
     /**
@@ -239,7 +269,7 @@ public final class DeadReckoning {
      */
     public static RotationEstimate estimateRotation(PreparedSession s, TrajectoryParams p, double directionDeg) {
         Trajectory t = s.trajectory(p.withAngles(p.declinationDeg(), 0));
-        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
+        TimeSpan span = calibrationBout(s);
         int n = 0;
         double[] h = new double[t.count()];
         double[] len = new double[t.count()];

@@ -122,7 +122,10 @@ final class TrajectoryIntegration {
                 sin[i] = my * ct + mx * st;
             }
         }
-        if (fieldSlots == null) {
+        // without a compass calibration the field the sensor sees carries the body's hard iron, a vector turning
+        // with the walker: its magnitude and dip change with heading (a 10 m walk and back reads two levels), so
+        // there is no heading-free reference to depart from
+        if (fieldSlots == null || c.equals(CompassCalibration.NONE)) {
             DisturbanceCheck.clear(n, buf.field);
         } else { // flags disturbed steps, bridges short straight ones (their cos, sin)
             DisturbanceCheck.apply(fieldSlots, lengthM, buf.hMax, buf.hMin, cos, sin, p.bridge(), buf.field, c);

@@ -176,7 +176,7 @@ public final class CalibrateKCommand implements Callable<Integer> {
             throw new Cli.UserException("session " + s.key().label() + ": no steps detected, cannot calibrate K");
         }
         double k = DeadReckoning.calibrateK(s, distance);
-        TimeSpan span = s.calibrationSpanS().orElse(TimeSpan.NONE);
+        TimeSpan span = DeadReckoning.calibrationBout(s);
         int walkSteps = 0;
         for (int i = 0; i < s.table().size(); i++) {
             double t = s.table().timeS(i);

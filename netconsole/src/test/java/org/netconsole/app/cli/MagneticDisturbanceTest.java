@@ -14,6 +14,11 @@ import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.app.Main;
 import org.netconsole.core.disturbance.DisturbanceCheck;
 import org.netconsole.core.disturbance.DisturbanceReport;
+import org.netconsole.core.dr.CalibrationChoice;
+import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.DrParameters;
+import org.netconsole.core.dr.SessionResult;
+import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.FieldTest;
@@ -44,7 +49,13 @@ class MagneticDisturbanceTest {
             Trajectory t = s.trajectory();
             String what = w.spec().scenario() + " seed " + w.seed();
             assertThat(t.disturbedCount()).as(what).isZero();
-            assertThat(s.result().disturbances().judged()).as(what).isGreaterThan(DisturbanceCheck.MIN_STEPS - 1);
+            // the lower-back walk has no calibration circle: an uncalibrated compass is not judged
+            boolean calibrated = !s.result().calibration().method().equals("none");
+            assertThat(calibrated).as(what).isEqualTo(!w.spec().equals(ScenarioSpec.lowerBack()));
+            assertThat(s.result().disturbances().judged())
+                    .as(what)
+                    .isGreaterThan(calibrated ? DisturbanceCheck.MIN_STEPS - 1 : -1)
+                    .isLessThanOrEqualTo(calibrated ? Integer.MAX_VALUE : 0);
             Trajectory off = s.with(false);
             for (int i = 0; i < t.count(); i++) {
                 assertThat(t.headingDeg()[i]).as(what).isEqualTo(off.headingDeg()[i]);
@@ -71,6 +82,38 @@ class MagneticDisturbanceTest {
             assertThat(r.spans()).isNotEmpty();
             assertThat(r.disturbedSteps()).isEqualTo(s.trajectory().disturbedCount());
         }
+    }
+
+    /**
+     * Without a compass calibration the body's hard iron turns with the walker: the field's magnitude and dip change
+     * with heading (a 10 m walk and back reads two levels a few uT apart, the independent generator's lower backs),
+     * so nothing is judged, and process says why.
+     */
+    @Test
+    void anUncalibratedCompassIsNotJudged() throws Exception {
+        SimulatedSteel s =
+                SimulatedSteel.run(dir, ScenarioSpec.building(), 1, LossProfile.FIELD, MagneticDisturbances.STRONG);
+        assertThat(s.result().disturbances().judged()).isGreaterThan(DisturbanceCheck.MIN_STEPS);
+        assertThat(s.trajectory().disturbedCount()).isPositive();
+        DrParameters none =
+                new DrParameters(0.55, 0, 0, Double.NaN, Double.NaN, CalibrationChoice.NONE, DetectorSettings.DEFAULTS);
+        SessionResult r = DeadReckoning.reconstruct(s.session(), none);
+        assertThat(r.disturbances().judged()).isZero();
+        assertThat(r.trajectory().disturbedCount()).isZero();
+        Path cap = dir.resolve("steel.uart");
+        Files.write(cap, s.sim().relayCapture());
+        StringWriter out = new StringWriter();
+        CommandLine cl = Main.commandLine();
+        cl.setOut(new PrintWriter(out));
+        assertThat(cl.execute(
+                        "process",
+                        cap.toString(),
+                        "--calibration",
+                        "none",
+                        "--out",
+                        dir.resolve("o").toString()))
+                .isZero();
+        assertThat(out.toString()).contains("magnetic field: not judged (compass uncalibrated)");
     }
 
     @Test
