@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.Locale;
 import org.netconsole.core.disturbance.DisturbanceReport;
+import org.netconsole.core.heading.CompassCalibration;
 
 /** The magnetic disturbances of a session for summary.json and process's one line (docs/DEAD_RECKONING.md). */
 final class DisturbanceJson {
@@ -41,6 +42,11 @@ final class DisturbanceJson {
                 o.put("accelerometer_turn_deg", round(s.turnDeg(), 1));
             }
         }
+    }
+
+    /** {@link #line(DisturbanceReport)}, or why nothing was judged: no compass calibration (its field turns with heading). */
+    static String line(DisturbanceReport r, CompassCalibration c) {
+        return c.equals(CompassCalibration.NONE) ? "  magnetic field: not judged (compass uncalibrated)" : line(r);
     }
 
     /** process's line for a session: how much of the walk was disturbed and the worst of it. */

@@ -24,7 +24,6 @@ import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.SessionResult;
-import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.reassembly.Conflict;
 import org.netconsole.core.reassembly.ReassemblyReport;
 import org.netconsole.core.reassembly.SeqRange;
@@ -344,10 +343,7 @@ public final class ProcessCommand implements Callable<Integer> {
                             ? ""
                             : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
                     r.calibration().method()));
-            o.println(
-                    r.calibration().equals(CompassCalibration.NONE)
-                            ? "  magnetic field: not judged (compass uncalibrated)"
-                            : DisturbanceJson.line(disturbances.get(i)));
+            o.println(DisturbanceJson.line(disturbances.get(i), r.calibration()));
             Closed c = closures.get(i);
             if (c != null) {
                 o.println(String.format(
