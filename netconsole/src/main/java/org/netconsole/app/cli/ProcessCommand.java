@@ -342,7 +342,7 @@ public final class ProcessCommand implements Callable<Integer> {
                             ? ""
                             : String.format(Locale.ROOT, " (+%d implausible, taken as lost)", implausible),
                     r.calibration().method()));
-            o.println(DisturbanceJson.line(disturbances.get(i)));
+            o.println(DisturbanceJson.line(disturbances.get(i), r.calibration()));
             Closed c = closures.get(i);
             if (c != null) {
                 o.println(String.format(
