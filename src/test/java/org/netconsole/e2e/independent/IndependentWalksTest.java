@@ -101,9 +101,12 @@ class IndependentWalksTest {
         double[][] bounds = {
             {1.0, 1.25, 1.4}, // N: -0.09%, 1.17%, 1.31 deg
             {1.0, 0.8, 0.75}, // D: +0.15%, 0.63%, 0.61 deg
-            {1.0, 1.4, 0.9}, // circle: +0.89%, 1.28%, 0.84 deg
-            {1.25, 0.5, 1.45}, // corridors: +1.11%, 0.40%, 1.38 deg
+            {1.0, 1.4, 1.0}, // circle: +0.97%, 0.46%, 0.94 deg
+            {1.25, 0.5, 1.45}, // corridors: +1.11%, 0.37%, 1.14 deg
         };
+        // the circle's pitch levelled from one stride per heading sector (branch heading11) moves seed 7's circle walk
+        // 0.81 -> 0.94 deg and its corridors 1.38 -> 1.14 deg; over 10 seeds one way the circle walk's median 0.75 ->
+        // 0.80, corridors 0.90 both, ours 1.23 -> 0.81 (docs/ACCURACY.md "Main at the end of the tenth session")
         // with the generator's physical bout ends (the default since branch ends4) N +0.82%, 0.68%, 1.10 deg; D +0.65%,
         // 0.65%, 0.67 deg; circle +0.97%, 0.41%, 0.81 deg; corridors (was +0.36%, 0.42%, 0.60 deg) +1.11%, 0.40%,
         // 1.38 deg: its four stops each start a bout whose first step moves the pelvis half a step and is counted at
