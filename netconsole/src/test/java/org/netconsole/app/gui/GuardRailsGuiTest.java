@@ -188,6 +188,12 @@ class GuardRailsGuiTest extends WindowTest {
             assertThat(e.level()).isEqualTo(EventLog.Level.WARNING);
             assertThat(e.text()).contains("0x8001 session 1: " + said);
         });
+        onEdt(() -> {
+            w.tabs().setSelectedIndex(w.tabs().indexOfTab("Trajectory"));
+            return null;
+        });
+        GuiTestSupport.awaitSettled(w, "the Trajectory tab");
+        GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "header-rate-badge.png"));
     }
 
     @Test
