@@ -119,6 +119,11 @@ public sealed interface Message {
             }
         }
 
+        /** The same packet carrying {@code other} (a line corrupted in a NetMote, as fault injection makes it). */
+        public Exfil withLine(Line other) {
+            return new Exfil(origin, navmote, session, hops, lineSeq, other);
+        }
+
         public int am() {
             return AM_EXFIL;
         }

@@ -126,6 +126,26 @@ public final class SyntheticWalk {
             }
             return out;
         }
+
+        /**
+         * {@link #exfil} with the header's rate corrupted as a NetMote's EEPROM fault does it under a good CRC: the
+         * rate's high byte flipped, 3000 -> 30136 centi-Hz.
+         */
+        public List<Message> exfilWithCorruptedRate(int navmote, int session) {
+            List<Message> out = exfil(navmote, session);
+            Message.Exfil x = (Message.Exfil) out.get(0);
+            Line.Header h = (Line.Header) x.line();
+            out.set(
+                    0,
+                    x.withLine(new Line.Header(
+                            h.tick(),
+                            h.navmote(),
+                            h.rateCentiHz() ^ 0x7E00,
+                            h.startXDm(),
+                            h.startYDm(),
+                            h.sessionStartGlobalMs())));
+            return out;
+        }
     }
 
     private SyntheticWalk() {}

@@ -50,26 +50,8 @@ class DrCommandsTest {
 
     @Test
     void aCorruptedHeaderRateIsReadAtTheUsualRateAndSaidSo() throws Exception {
-        List<Message> msgs = new ArrayList<>(
-                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfil(0x8001, 1));
-        Message.Exfil first = (Message.Exfil) msgs.get(0);
-        Line.Header h = (Line.Header) first.line();
-        // the rate's high byte flipped in a NetMote's EEPROM (good CRC): 3000 -> 30136 centi-Hz
-        msgs.set(
-                0,
-                new Message.Exfil(
-                        first.origin(),
-                        first.navmote(),
-                        first.session(),
-                        first.hops(),
-                        first.lineSeq(),
-                        new Line.Header(
-                                h.tick(),
-                                h.navmote(),
-                                h.rateCentiHz() ^ 0x7E00,
-                                h.startXDm(),
-                                h.startYDm(),
-                                h.sessionStartGlobalMs())));
+        List<Message> msgs =
+                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfilWithCorruptedRate(0x8001, 1);
         Path out = dir.resolve("o");
         Run r = run("process", write("h.uart", capture(msgs, 0)).toString(), "--out", out.toString());
         assertThat(r.code()).as(r.err()).isZero();
@@ -176,21 +158,15 @@ class DrCommandsTest {
             if (x.line() instanceof Line.Sample s && s.isExtremum()) { // az high byte flipped in EEPROM
                 msgs.set(
                         i,
-                        new Message.Exfil(
-                                x.origin(),
-                                x.navmote(),
-                                x.session(),
-                                x.hops(),
-                                x.lineSeq(),
-                                new Line.Sample(
-                                        s.sampleKind(),
-                                        s.tick(),
-                                        s.ax(),
-                                        s.ay(),
-                                        (short) (s.az() ^ 0x6000),
-                                        s.mx(),
-                                        s.my(),
-                                        s.mz())));
+                        x.withLine(new Line.Sample(
+                                s.sampleKind(),
+                                s.tick(),
+                                s.ax(),
+                                s.ay(),
+                                (short) (s.az() ^ 0x6000),
+                                s.mx(),
+                                s.my(),
+                                s.mz())));
                 bad.add((long) x.lineSeq());
             }
         }

@@ -13,7 +13,6 @@ import org.junit.jupiter.api.Test;
 import org.netconsole.app.model.TestFrames;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionDocument;
-import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.testing.SyntheticWalk;
 import org.netconsole.maps.matching.ControlPoint;
@@ -160,23 +159,7 @@ class GuardRailsGuiTest extends WindowTest {
     void aHeaderRateNoNavMoteSamplesAtGetsABadgeAndALineInTheEventLog() throws Exception {
         java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream();
         for (Message m :
-                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfil(0x8001, 1)) {
-            if (m instanceof Message.Exfil x && x.line() instanceof Line.Header h) {
-                // the rate's high byte flipped in a NetMote's EEPROM (good CRC): 3000 -> 30136 centi-Hz
-                m = new Message.Exfil(
-                        x.origin(),
-                        x.navmote(),
-                        x.session(),
-                        x.hops(),
-                        x.lineSeq(),
-                        new Line.Header(
-                                h.tick(),
-                                h.navmote(),
-                                h.rateCentiHz() ^ 0x7E00,
-                                h.startXDm(),
-                                h.startYDm(),
-                                h.sessionStartGlobalMs()));
-            }
+                SyntheticWalk.straight(20, 90, SyntheticWalk.Gait.normal(), 4).exfilWithCorruptedRate(0x8001, 1)) {
             b.writeBytes(TestFrames.frame(m));
         }
         w = GuiTestSupport.open(dir, "rate", false, false);
