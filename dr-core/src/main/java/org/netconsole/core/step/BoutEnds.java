@@ -2,6 +2,7 @@ package org.netconsole.core.step;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.netconsole.core.stats.Medians;
 
 /**
  * The passes of {@link StepDetector} at the ends of walking bouts where rule (a) ended them early: steps added
@@ -14,7 +15,8 @@ final class BoutEnds {
      * Bout ends (docs/DEAD_RECKONING.md section 2): a walk slows into a stop and starts out of one over a step or
      * two whose swing fails rule (a). Up to {@code endMaxSteps} such steps are added at each end of a bout of at
      * least two steps when they keep its cadence (the chain of maxima of the turn bridge) and swing at least
-     * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out.
+     * {@code endMinSwing} peak-to-peak; with no heading cue here, that floor is what keeps standing noise out. At a
+     * bout's end each added step also needs a walking cue ({@link #walkingCues}).
      * Rewrites {@code s.accepted}.
      */
     static void extend(Candidates s) {
@@ -67,6 +69,11 @@ final class BoutEnds {
                 } else {
                     add.remove(add.size() - 1); // a maximum with no minimum is no step
                 }
+                int keep = walkingCues(s, steps, k, add);
+                if (keep == 0) {
+                    continue;
+                }
+                add.subList(keep, add.size()).clear();
                 s.unpairExcept(acc, st.max() + 1, add.get(add.size() - 1), add);
             } else {
                 int lo = k > 0 ? steps.get(k - 1).min() : -1;
@@ -155,5 +162,76 @@ final class BoutEnds {
             added = true;
         }
         return added;
+    }
+
+    /** The bout's last steps that set the walking cues' scale (up to this many, at least three). */
+    static final int CUE_STEPS = 5;
+    /**
+     * An added end step swinging under this share of its bout's median swing is settling-sized: real lower backs'
+     * extra pairs after the walk 0.05-0.29, their real last steps 0.27-0.74 (the independent generator's bump 0.05-0.08).
+     */
+    static final double CUE_SMALL = 0.2;
+    /** Lateral sway comparable to the bout's: from this share of its median sway ... */
+    static final double CUE_SWAY = 0.5;
+    /** ... to this many times it (beyond, ay has shifted as the body comes to rest over both feet: no alternation). */
+    static final double CUE_SWAY_MAX = 3.0;
+
+    /**
+     * Issue 12 section 3: keeps of the end steps {@code add} (step k's minimum, then each added step's maximum and
+     * minimum) those before the first with no walking cue, and returns how many entries of {@code add} stay (0: none
+     * of the added steps). The body settling after the last heel strike keeps the walk's beat but is small and does
+     * not sway: a walking step takes the pelvis over the other foot, so its minimum's ay lies on the other side of
+     * the two before it, by a share of the bout's sway. A small pair without that sway is no step. The forward pulse
+     * (ax) is no cue here: real lower backs' extra pairs after the walk carry as much of it as their steps.
+     */
+    static int walkingCues(Candidates s, List<StepPair> steps, int k, List<Integer> add) {
+        double stop = s.settings.stopMinS() * s.rate;
+        int from = k;
+        while (from > 0
+                && k - from + 1 < CUE_STEPS
+                && s.tick(steps.get(from).max()) - s.tick(steps.get(from - 1).max()) <= stop) {
+            from--;
+        }
+        int n = k - from + 1;
+        if (n < 3) {
+            return add.size();
+        }
+        List<Integer> mins = new ArrayList<>();
+        for (int j = from; j < k; j++) {
+            mins.add(steps.get(j).min());
+        }
+        mins.add(add.get(0)); // step k's minimum as the added steps have it
+        double[] sway = new double[n - 2];
+        double[] swing = new double[n];
+        for (int j = 2; j < n; j++) {
+            sway[j - 2] = sway(s, mins.get(j), mins.get(j - 1), mins.get(j - 2));
+        }
+        for (int j = from; j <= k; j++) {
+            swing[j - from] =
+                    s.at(steps.get(j).max()).az() - s.at(steps.get(j).min()).az();
+        }
+        double swayMed = Medians.ofFirst(sway, n - 2);
+        double swingMed = Medians.ofFirst(swing, n);
+        if (!(swayMed > 0)) {
+            return add.size(); // a bout without alternating sway (a shuffle) gives no scale
+        }
+        for (int j = 1; j + 1 < add.size(); j += 2) {
+            int mn = add.get(j + 1);
+            double ratio = sway(s, mn, mins.get(mins.size() - 1), mins.get(mins.size() - 2)) / swayMed;
+            mins.add(mn);
+            boolean small = s.at(add.get(j)).az() - s.at(mn).az() < CUE_SMALL * swingMed;
+            if (small && !(ratio >= CUE_SWAY && ratio <= CUE_SWAY_MAX)) {
+                return j == 1 ? 0 : j;
+            }
+        }
+        return add.size();
+    }
+
+    /** Sway at minimum a after b and d: how far a lies from their mean when the three alternate, else 0. */
+    private static double sway(Candidates s, int a, int b, int d) {
+        double ya = s.at(a).ay();
+        double yb = s.at(b).ay();
+        double yd = s.at(d).ay();
+        return Math.signum(ya - yb) == Math.signum(yb - yd) ? 0 : Math.abs(ya - (yb + yd) / 2);
     }
 }

@@ -380,4 +380,42 @@ class StepDetectorTest {
         c.addAll(standing((last + delay + 7) / RATE, (last + delay + 200) / RATE, 0.02, 12));
         return c;
     }
+
+    /**
+     * Issue 12 section 3, at a short stop (docs/ACCURACY.md "Branch ends5"): the body settling one step period after
+     * the last heel strike, on the walk's beat, 20 mg peak to peak without lateral sway, then the walk goes on after
+     * 2 s. The bout ends would take the bump for a slowing step; it has no walking cue (sway), so it is no step. The
+     * same bump swaying to the other side like the next step stays: a small last step.
+     */
+    @Test
+    void aSettlingBumpInTheBeatWithoutSwayAtAStopIsNoStep() {
+        for (int period : new int[] {15, 17, 19}) {
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(bumpBeforeStop(period, 0), RATE)
+                            .count())
+                    .as("period %d", period)
+                    .isEqualTo(28);
+            // the last walking minimum sways to -0.6 (the 14th step): the other side is +0.6
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(bumpBeforeStop(period, 0.6), RATE)
+                            .count())
+                    .as("period %d, swaying", period)
+                    .isEqualTo(29);
+        }
+    }
+
+    /** 14 steps, a bump one period after the last maximum (its minimum at lateral ay), 2 s standing, 14 steps. */
+    private static List<Extremum> bumpBeforeStop(int period, double ay) {
+        List<Extremum> c = new ArrayList<>(standing(0, 2, 0.02, 11));
+        int t0 = 66;
+        steps(c, t0, 14, period, 1.5);
+        int bump = t0 + period * 14;
+        c.add(extAy(true, bump, Extremum.G + 0.1, 0));
+        c.add(extAy(false, bump + period / 2, Extremum.G - 0.1, ay));
+        int back = bump + period / 2 + 3 + 2 * (int) RATE;
+        c.addAll(standing((bump + period / 2 + 3) / RATE, back / RATE, 0.02, 12));
+        steps(c, back + 3, 14, period, 1.5);
+        c.addAll(standing((back + 3 + period * 14) / RATE, (back + 3 + period * 14 + 200) / RATE, 0.02, 13));
+        return c;
+    }
 }
