@@ -471,7 +471,7 @@ final class SessionPresenter {
         trajectory.setTrajectory(
                 w.shown(),
                 analysis.prepared().table().stops(),
-                method.equals("none") ? "compass uncalibrated" : "compass " + method,
+                method.equals("none") ? "compass uncalibrated (magnetic field not judged)" : "compass " + method,
                 newSession,
                 adjusting);
         shownClosed = k.loopClosed();

@@ -176,6 +176,10 @@ class GuardRailsGuiTest extends WindowTest {
             return null;
         });
         GuiTestSupport.awaitSettled(w, "the Trajectory tab");
+        // no calibration walk: as process says, the field is not judged for disturbances (the body's iron turns with
+        // it)
+        assertThat(onEdt(() -> w.trajectoryView().trajectoryInfo()))
+                .contains("compass uncalibrated (magnetic field not judged)");
         GuiTestSupport.png(w.getRootPane(), Path.of("target", "screenshots", "header-rate-badge.png"));
     }
 
