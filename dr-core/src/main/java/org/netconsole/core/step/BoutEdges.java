@@ -429,10 +429,18 @@ final class BoutEdges {
         if (k < 2 || bout[k - 1] != bout[k] || bout[k - 2] != bout[k]) {
             return Double.NaN;
         }
-        double a = c.get(paired.get(k).min()).ay();
-        double b = c.get(paired.get(k - 1).min()).ay();
-        double d = c.get(paired.get(k - 2).min()).ay();
-        // a drift to one side (the pelvis coming back over both feet) is no sway: walking turns back
+        return alternatingSway(
+                c.get(paired.get(k).min()).ay(),
+                c.get(paired.get(k - 1).min()).ay(),
+                c.get(paired.get(k - 2).min()).ay());
+    }
+
+    /**
+     * How far a minimum's ay {@code a} lies from the mean of the two minima's before it ({@code b}, then {@code d})
+     * when the three alternate, else 0: a drift to one side (the pelvis coming back over both feet) is no sway,
+     * walking turns back.
+     */
+    static double alternatingSway(double a, double b, double d) {
         return Math.signum(a - b) == Math.signum(b - d) ? 0 : Math.abs(a - (b + d) / 2);
     }
 

@@ -227,11 +227,8 @@ final class BoutEnds {
         return add.size();
     }
 
-    /** Sway at minimum a after b and d: how far a lies from their mean when the three alternate, else 0. */
+    /** Sway at candidate minimum a after b and d ({@link BoutEdges#alternatingSway}). */
     private static double sway(Candidates s, int a, int b, int d) {
-        double ya = s.at(a).ay();
-        double yb = s.at(b).ay();
-        double yd = s.at(d).ay();
-        return Math.signum(ya - yb) == Math.signum(yb - yd) ? 0 : Math.abs(ya - (yb + yd) / 2);
+        return BoutEdges.alternatingSway(s.at(a).ay(), s.at(b).ay(), s.at(d).ay());
     }
 }
