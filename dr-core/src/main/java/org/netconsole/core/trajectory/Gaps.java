@@ -239,7 +239,7 @@ final class Gaps {
      * Ticks walked in hole h with walking on {@code side} of it (-1 before, +1 after, 0 both: a stop inside) and
      * standing in the rest: its lost lines are the walking side's own line rate ({@link #lineRate}) over the walked
      * time plus what a stand writes over the rest, at the session's standing rate less what a stand writes fewer
-     * next to a bout's edge ({@link StandEdges#edgeDeficits}; the edge of the stand the hole cuts into counts for its part
+     * next to a bout's edge ({@link StandEdges#edgeDeficit}; the edge of the stand the hole cuts into counts for its part
      * in the hole). With the two rates within a quarter of each other, half the hole; NaN when a rate is unknown.
      */
     double walkedTicks(int h, int side, WalkingTest walking) {
@@ -263,7 +263,7 @@ final class Gaps {
         // a stop wholly inside a hole walked on both sides is weighed at the plain rate: the half steps beside its
         // edges are in the edge windows as measured (before a first walking extremum), which such a hole splits
         // differently (DeadReckoningTest#anEndMarkLostInAHoleThatRunsIntoTheWalkEndsTheCircleInsideIt)
-        double[] d = side == 0 ? new double[2] : stands.edgeDeficits(walking, rs);
+        double d = side == 0 ? 0 : stands.edgeDeficit(walking, rs);
         double e0 = side > 0 ? stands.settleStart(before) : Double.NaN; // where the stand the hole cuts into began
         double e1 = side < 0 ? stands.standEdge(after, +1, walking) : Double.NaN; // the bout that starts after it
         // the lines predicted fall (rise) with the walked time when standing writes more (fewer)

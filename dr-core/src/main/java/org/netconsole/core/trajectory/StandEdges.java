@@ -21,10 +21,10 @@ final class StandEdges {
     }
 
     /**
-     * Lines a stand of s ticks in a hole writes: rs a tick less each bout edge's deficit {@code d} (after an end,
-     * before a start) for the share of that edge's window inside the stand.
+     * Lines a stand of s ticks in a hole writes: rs a tick less the bout edges' deficit {@code d} ({@link
+     * #edgeDeficit}) for the share of each edge's window (after an end, before a start) inside the stand.
      */
-    static double standLines(int side, double s, double tb, double ta, double e0, double e1, double rs, double[] d) {
+    static double standLines(int side, double s, double tb, double ta, double e0, double e1, double rs, double d) {
         double endShare;
         double startShare;
         if (side > 0) { // the stand [tb, tb + s], the walk after it
@@ -37,14 +37,14 @@ final class StandEdges {
             endShare = Math.min(1, s / (2.0 * EDGE_TICKS));
             startShare = endShare;
         }
-        return Math.max(0, rs * s - d[0] * endShare - d[1] * startShare);
+        return Math.max(0, rs * s - d * endShare - d * startShare);
     }
 
     private static double overlap(double a0, double a1, double b0, double b1) {
         return Math.max(0, Math.min(a1, b1) - Math.max(a0, b0));
     }
 
-    private double[] deficits;
+    private double deficit = Double.NaN;
 
     /**
      * Lines a stand writes fewer than the standing rate says over the {@link #EDGE_TICKS} after a bout's last walking
@@ -54,8 +54,8 @@ final class StandEdges {
      * the noise extrema depends on the sensor's noise and the subject. lineSeq counts lost lines too, so a window
      * needs only its two ends received.
      */
-    double[] edgeDeficits(WalkingTest walking, double rs) {
-        if (deficits == null) {
+    double edgeDeficit(WalkingTest walking, double rs) {
+        if (Double.isNaN(deficit)) {
             int[] t = walking.ticks();
             int n = session.size();
             double[] ends = new double[2 * t.length];
@@ -82,10 +82,9 @@ final class StandEdges {
             // both kinds of edge pooled: a K walk has one or two of each received, and they thin alike
             System.arraycopy(starts, 0, ends, ne, ns);
             double most = Double.isNaN(rs) ? 0 : rs * EDGE_TICKS;
-            double d = ne + ns > 0 ? Math.max(0, Math.min(most, Medians.ofFirst(ends, ne + ns))) : 0;
-            deficits = new double[] {d, d};
+            deficit = ne + ns > 0 ? Math.max(0, Math.min(most, Medians.ofFirst(ends, ne + ns))) : 0;
         }
-        return deficits;
+        return deficit;
     }
 
     /** rs times the window [t0, t1] less the lines written in it; NaN unless received lines lie within 3 ticks of both ends. */

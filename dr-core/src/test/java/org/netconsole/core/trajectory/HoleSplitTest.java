@@ -11,8 +11,8 @@ class HoleSplitTest {
 
     @Test
     void aStandsEdgesWriteTheirMeasuredDeficitFewerLines() {
-        double[] none = {0, 0};
-        double[] thin = {6, 6}; // the session's received bout edges wrote 6 lines fewer than RS in their 45 ticks
+        double none = 0;
+        double thin = 6; // the session's received bout edges wrote 6 lines fewer than RS in their 45 ticks
         // a 90-tick stand before a walk's start, the stand begun 10 ticks before the hole (its settling partly seen)
         double plain = StandEdges.standLines(1, 90, 100, 300, 90, Double.NaN, RS, none);
         double edged = StandEdges.standLines(1, 90, 100, 300, 90, Double.NaN, RS, thin);
