@@ -123,12 +123,7 @@ class IndependentDrTest {
     /** 10 of 10 since the turn bridge and bout ends (docs/DEAD_RECKONING.md section 2); was 1 of 10; 8 with physical ends. */
     @Test
     void lowerBackStepCounts() throws Exception {
-        List<Subject> subjects = List.of(
-                Subject.lowerBackSlow(),
-                Subject.lowerBackFast(),
-                Subject.lowerBackTriple(),
-                Subject.lowerBackShuffle(),
-                Subject.waistNormal());
+        List<Subject> subjects = Subject.lowerBackSet();
         List<Trials.Session> sessions = new ArrayList<>();
         int n = 1;
         for (Subject u : subjects) {

@@ -458,12 +458,7 @@ class IndependentMeasure {
         for (double turnPace : new double[] {0.5, 0.8, 1.0}) {
             List<Trials.Session> sessions = new ArrayList<>();
             int n = 1;
-            for (Subject s : List.of(
-                    Subject.lowerBackSlow(),
-                    Subject.lowerBackFast(),
-                    Subject.lowerBackTriple(),
-                    Subject.lowerBackShuffle(),
-                    Subject.waistNormal())) {
+            for (Subject s : Subject.lowerBackSet()) {
                 for (double pace : new double[] {0.9, 1.1}) {
                     sessions.add(
                             Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(s, pace, turnPace, 100 + n), false));
@@ -610,12 +605,7 @@ class IndependentMeasure {
             for (int base : new int[] {100, 200, 300, 400, 500, 600}) {
                 List<Trials.Session> sessions = new ArrayList<>();
                 int n = 1;
-                for (Subject u : List.of(
-                        Subject.lowerBackSlow(),
-                        Subject.lowerBackFast(),
-                        Subject.lowerBackTriple(),
-                        Subject.lowerBackShuffle(),
-                        Subject.waistNormal())) {
+                for (Subject u : Subject.lowerBackSet()) {
                     for (double pace : new double[] {0.9, 1.1}) {
                         sessions.add(Trials.session(Trials.NAVMOTE, n, Trials.lowerBackWalk(u, pace, base + n), false));
                         n++;

@@ -20,12 +20,7 @@ class IndependentPelvisMeasure {
 
     @Measurement
     void pelvis() {
-        for (Subject u : List.of(
-                Subject.waistNormal(),
-                Subject.lowerBackSlow(),
-                Subject.lowerBackFast(),
-                Subject.lowerBackTriple(),
-                Subject.lowerBackShuffle())) {
+        for (Subject u : Subject.lowerBackSet()) {
             FieldWalk w = Trials.lowerBackWalk(u, 1.0, 1);
             double re = 0;
             double im = 0;

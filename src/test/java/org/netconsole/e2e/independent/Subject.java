@@ -148,6 +148,12 @@ record Subject(
                 0.03);
     }
 
+    /** The lower-back walkers the step-count sets walk, in their session order, and the waist walker beside them. */
+    static java.util.List<Subject> lowerBackSet() {
+        return java.util.List.of(
+                lowerBackSlow(), lowerBackFast(), lowerBackTriple(), lowerBackShuffle(), waistNormal());
+    }
+
     /** Lower back, short steps at a brisk cadence (about 0.2 g p-p), strong double peak. */
     static Subject lowerBackShuffle() {
         return new Subject(
