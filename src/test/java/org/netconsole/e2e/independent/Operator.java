@@ -37,8 +37,21 @@ final class Operator {
     private static final org.netconsole.link.testing.JsonSchemas SUMMARY_SCHEMA =
             org.netconsole.link.testing.JsonSchemas.docs("summary.schema.json");
 
+    /**
+     * The operator's magnetic inclination for process, calibrate-k and calibrate-compass ({@code
+     * -Dindependent.inclination=DEG}, the generator's is 66; absent: not given, as the README's procedure allows).
+     */
+    static final String INCLINATION = System.getProperty("independent.inclination");
+
     /** netconsole; a {@code process --out DIR} that succeeds has its summary.json checked against the schema. */
     static Run netconsole(String... args) {
+        if (INCLINATION != null
+                && args.length > 0
+                && List.of("process", "calibrate-k", "calibrate-compass").contains(args[0])) {
+            args = java.util.stream.Stream.concat(
+                            Arrays.stream(args), java.util.stream.Stream.of("--inclination", INCLINATION))
+                    .toArray(String[]::new);
+        }
         Run r = run(Main.commandLine(), args);
         if (r.exit() == 0) {
             SUMMARY_SCHEMA.checkOutput("process", "summary.json", args);

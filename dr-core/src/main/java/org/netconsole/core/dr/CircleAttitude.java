@@ -7,6 +7,7 @@ import org.netconsole.core.heading.BothWaysCircle;
 import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
+import org.netconsole.core.heading.LeanIron;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.Extremum;
@@ -281,6 +282,38 @@ final class CircleAttitude {
             }
         }
     }
+    /**
+     * Takes the body's iron turned by the trunk's lean out of the calibration circle's Hy ({@link LeanIron}), with the
+     * site's inclination; the walk's attitude is the rest of the session's. Returns what it took.
+     */
+    static LeanIron.Shift unlean(
+            List<Extremum> ext,
+            double maxGap,
+            boolean[] lost,
+            double rate,
+            TimeSpan span,
+            double inclinationDeg,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            boolean[] strays) {
+        if (!span.exists()) {
+            return LeanIron.Shift.none("no calibration circle for the inclination");
+        }
+        int n = ext.size();
+        ExtremumColumns cols = ExtremumColumns.copyOf(ext);
+        boolean[] in = new boolean[n];
+        double[] roll = new double[n];
+        for (int k = 0; k < n; k++) {
+            in[k] = span.contains(cols.tick(k) / rate);
+            roll[k] = LeanIron.roll(cols.mx(k), cols.my(k), cols.mz(k), hx[k], hy[k], hz[k]);
+        }
+        double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
+        double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
+        dropStrays(strays, sx, sy);
+        return LeanIron.apply(inclinationDeg, roll, in, sx, sy, hx, hz, hy);
+    }
+
     /**
      * Levels the calibration circle's extrema with the walk's attitude: the pitch {@link CircleRefit#pitch} finds
      * between them is taken out of the circle's (Hx, Hz) ({@link CircleRefit#apply}), so one calibration serves both

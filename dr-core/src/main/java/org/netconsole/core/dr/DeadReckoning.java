@@ -7,6 +7,7 @@ import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.LeanIron;
 import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.msg.Message;
@@ -59,6 +60,16 @@ public final class DeadReckoning {
      * from {@code speedK} changes the lengths at once and the headings only when prepared again.
      */
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
+        return prepare(session, settings, speedK, Double.NaN);
+    }
+
+    /**
+     * {@link #prepare(SessionLines, DetectorSettings, double)} with the site's magnetic inclination (deg, the dip below
+     * the horizontal; NaN: not known): the body's iron turned by the trunk's lean is then taken out of the calibration
+     * circle ({@link LeanIron}), which on a circle walked one way is a sideways offset no fit of the circle can find.
+     */
+    public static PreparedSession prepare(
+            SessionLines session, DetectorSettings settings, double speedK, double inclinationDeg) {
         Line.Header header = session.header().orElse(null);
         // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
         double rate =
@@ -88,6 +99,10 @@ public final class DeadReckoning {
                 && !compensated) {
             TiltCompensation.compensate(ext, maxGap, rate, speedK, lost, null, hx, hy, hz);
         }
+        // before the stride means: the circle's ring and its pitch are read from the unleaned field
+        LeanIron.Shift lean = Double.isNaN(inclinationDeg)
+                ? null
+                : CircleAttitude.unlean(ext, maxGap, lost, rate, span, inclinationDeg, hx, hy, hz, strays);
         // the walk's refinement fits its ellipse to stride means (TiltCompensation.strideMeans says why)
         double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx);
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
@@ -115,7 +130,8 @@ public final class DeadReckoning {
                 rate,
                 header != null,
                 span,
-                pitch);
+                pitch,
+                lean);
     }
 
     private static boolean hasEvent(SessionLines s) {

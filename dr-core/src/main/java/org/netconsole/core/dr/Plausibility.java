@@ -74,6 +74,14 @@ public final class Plausibility {
         return Optional.empty();
     }
 
+    /** The site's magnetic inclination (dip below the horizontal, degrees; negative south of the magnetic equator). */
+    public static Optional<Finding> inclination(double deg) {
+        if (!Double.isFinite(deg) || !(Math.abs(deg) < 90)) {
+            return impossible("%s is not a magnetic inclination (-90 < I < 90 degrees)", num(deg));
+        }
+        return Optional.empty();
+    }
+
     /** The mean step length of a walk: its distance over its steps. */
     public static Optional<Finding> meanStepLength(double metres) {
         if (!Double.isFinite(metres) || metres < STEP_MIN_M || metres > STEP_MAX_M) {

@@ -12,6 +12,7 @@ import org.netconsole.core.heading.CircleRefit;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.heading.HorizontalField;
+import org.netconsole.core.heading.LeanIron;
 import org.netconsole.core.msg.Line;
 import org.netconsole.core.reassembly.ReassemblyReport;
 import org.netconsole.core.reassembly.SessionKey;
@@ -45,6 +46,7 @@ public final class PreparedSession {
     private final boolean headerReceived;
     private final TimeSpan calibration;
     private final CircleRefit.Pitch circlePitch;
+    private final LeanIron.Shift lean; // null: no inclination given
 
     PreparedSession(
             SessionLines lines,
@@ -59,7 +61,8 @@ public final class PreparedSession {
             double sampleRateHz,
             boolean headerReceived,
             TimeSpan calibration,
-            CircleRefit.Pitch circlePitch) {
+            CircleRefit.Pitch circlePitch,
+            LeanIron.Shift lean) {
         this.lines = lines;
         this.implausible = List.copyOf(implausible);
         this.steps = steps;
@@ -73,6 +76,7 @@ public final class PreparedSession {
         this.headerReceived = headerReceived;
         this.calibration = calibration;
         this.circlePitch = circlePitch;
+        this.lean = lean;
     }
 
     public SessionKey key() {
@@ -213,7 +217,8 @@ public final class PreparedSession {
                                 both.split().firstDeg(),
                                 both.split().secondDeg(),
                                 both.apartUt()),
-                circlePitch.radians() != 0 ? ", " + circlePitch.note() : "; " + circlePitch.note());
+                (circlePitch.radians() != 0 ? ", " + circlePitch.note() : "; " + circlePitch.note())
+                        + (lean == null ? "" : "; " + lean.note()));
         return new CalibrationRefiner.Result(
                 r.calibration(),
                 true,
@@ -231,6 +236,11 @@ public final class PreparedSession {
     public CompassCalibration refitCircle(double fromS, double toS) {
         Field in = field(fromS, toS, true, hxStride, hyStride);
         return CircleRefit.refit(in.hx(), in.hy(), in.count());
+    }
+
+    /** The lean-turned iron taken out of the calibration circle ({@link LeanIron}); null without an inclination. */
+    public LeanIron.Shift circleLean() {
+        return lean;
     }
 
     /** The calibration circle's pitch against the walk's, taken out of its extrema when the session was prepared. */

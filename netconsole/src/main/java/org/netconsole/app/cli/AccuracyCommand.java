@@ -22,11 +22,13 @@ import org.netconsole.core.heading.CalibrationException;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.CalibrationArg;
 import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.EastNorth;
+import org.netconsole.link.cli.types.Numbers;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
@@ -112,6 +114,14 @@ public final class AccuracyCommand implements Callable<Integer> {
             description = "with --walks: the calibration circle walked once each way (its turns clockwise, then as "
                     + "many counter-clockwise), the README's recommended procedure; default: one way")
     boolean bothWays;
+
+    @Option(
+            names = "--inclination",
+            paramLabel = "DEG",
+            converter = Numbers.Inclination.class,
+            description = "the operator's magnetic inclination for every session (the simulator's is 65; another value "
+                    + "measures an operator's error): process --inclination; default: not given")
+    Double inclination;
 
     @Option(
             names = "--day",
@@ -391,8 +401,12 @@ public final class AccuracyCommand implements Callable<Integer> {
         Path cap = write(dir, name + "-" + seed, run);
         DrOptions first = new DrOptions();
         first.method = method;
+        first.inclination = inclination;
         PreparedSession s = DeadReckoning.prepare(
-                DrInputs.load(List.of(cap), null).sessions().get(0), first.detector());
+                DrInputs.load(List.of(cap), null).sessions().get(0),
+                first.detector(),
+                Weinberg.DEFAULT_K,
+                first.inclinationDeg());
         SessionResult auto = DeadReckoning.reconstruct(s, first.parameters());
         // K and rotation: a 75 m straight walk of the same subject with the same sensor and mounting (the
         // simulator draws gait shape, body iron and mounting from the seed, each from its own stream, so
@@ -406,6 +420,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
+        knobs.inclination = inclination;
         CompassCalibration compass = fixed != null ? fixed : auto.calibration();
         Path file = null;
         if (compass != CompassCalibration.NONE) {
@@ -426,6 +441,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
+        o.inclination = inclination;
         // the walk starts at a mark the operator knows (a lost header line would put it at the origin)
         o.start = new EastNorth(run.truth().startEast(), run.truth().startNorth());
         if (fixed != null && file != null) {
@@ -433,13 +449,14 @@ public final class AccuracyCommand implements Callable<Integer> {
         }
         DrParameters p = o.parameters();
         // as process --k does: the circle's centripetal correction with the calibrated K's speed
-        s = DeadReckoning.prepare(DrInputs.load(List.of(cap), null).sessions().get(0), p.detector(), p.k());
+        s = DeadReckoning.prepare(
+                DrInputs.load(List.of(cap), null).sessions().get(0), p.detector(), p.k(), o.inclinationDeg());
         SessionResult r = DeadReckoning.reconstruct(s, p);
         if (r.calibration() == CompassCalibration.NONE) {
             // neither the session's calibration walk nor its laps could calibrate: use the K walk's
             // (same subject and NavMote), as an operator would with calibrate-compass and --calibration FILE
             PreparedSession ks = DeadReckoning.prepare(
-                    DrInputs.load(List.of(calCap), null).sessions().get(0), p.detector(), p.k());
+                    DrInputs.load(List.of(calCap), null).sessions().get(0), p.detector(), p.k(), o.inclinationDeg());
             try {
                 r = DeadReckoning.reconstruct(
                         s, p.withCalibration(CalibrationChoice.of(ks.calibrateFromWalk(o.method()))));

@@ -16,6 +16,7 @@ import org.netconsole.core.heading.CalibrationRefiner;
 import org.netconsole.core.heading.CompassCalibration;
 import org.netconsole.core.heading.CompassCalibrator;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.InputFile;
@@ -71,6 +72,16 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
     boolean refine;
 
     @Option(
+            names = "--inclination",
+            paramLabel = "DEG",
+            converter = Numbers.Inclination.class,
+            description =
+                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
+                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
+                            + "taken out of the calibration circle (default: not known, not taken out)")
+    Double inclination;
+
+    @Option(
             names = {"-o", "--save"},
             paramLabel = "FILE",
             description = "also write the JSON to FILE")
@@ -94,7 +105,11 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
         }
         CompassCalibrator.Method m = method;
         DrInputs.Loaded loaded = DrInputs.load(inputs, null);
-        PreparedSession s = DeadReckoning.prepare(session.pick(loaded.sessions()), DetectorSettings.DEFAULTS);
+        PreparedSession s = DeadReckoning.prepare(
+                session.pick(loaded.sessions()),
+                DetectorSettings.DEFAULTS,
+                Weinberg.DEFAULT_K,
+                inclination == null ? Double.NaN : inclination);
         if (from != null) {
             Plausibility.timeInSession(from, Plausibility.sessionEndS(s)).ifPresent(f -> {
                 throw new Cli.UserException("--from (session " + s.key().label() + "): " + f.message());

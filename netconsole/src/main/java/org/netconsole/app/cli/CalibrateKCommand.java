@@ -65,6 +65,16 @@ public final class CalibrateKCommand implements Callable<Integer> {
     double declination;
 
     @Option(
+            names = "--inclination",
+            paramLabel = "DEG",
+            converter = Numbers.Inclination.class,
+            description =
+                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
+                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
+                            + "taken out of the calibration circle (default: not known, not taken out)")
+    Double inclination;
+
+    @Option(
             names = "--calibration",
             paramLabel = "auto|none|FILE",
             converter = CalibrationArg.Converter.class,
@@ -98,6 +108,7 @@ public final class CalibrateKCommand implements Callable<Integer> {
         DrOptions o = new DrOptions();
         o.declination = declination;
         o.calibration = calibration;
+        o.inclination = inclination;
         KResult r = calibrate(inputs, distance, session, DetectorSettings.DEFAULTS, direction, o);
         for (String w : plausibility(r, distance)) {
             spec.commandLine().getErr().println("calibrate-k: warning: " + w);
@@ -171,7 +182,8 @@ public final class CalibrateKCommand implements Callable<Integer> {
             throw new Cli.UserException("--distance must be a positive number of metres, not " + distance);
         }
         DrInputs.Loaded loaded = DrInputs.load(inputs, null);
-        PreparedSession s = DeadReckoning.prepare(which.pick(loaded.sessions()), detector);
+        PreparedSession s = DeadReckoning.prepare(
+                which.pick(loaded.sessions()), detector, Weinberg.DEFAULT_K, knobs.inclinationDeg());
         if (s.table().size() == 0) {
             throw new Cli.UserException("session " + s.key().label() + ": no steps detected, cannot calibrate K");
         }

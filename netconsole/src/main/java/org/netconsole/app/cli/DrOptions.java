@@ -34,6 +34,16 @@ public final class DrOptions {
     double declination;
 
     @Option(
+            names = "--inclination",
+            paramLabel = "DEG",
+            converter = Numbers.Inclination.class,
+            description =
+                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
+                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
+                            + "taken out of the calibration circle (default: not known, not taken out)")
+    Double inclination;
+
+    @Option(
             names = "--rotation",
             paramLabel = "DEG",
             converter = Numbers.Angle.class,
@@ -125,6 +135,15 @@ public final class DrOptions {
             case NONE -> CalibrationChoice.NONE;
             case FILE -> CalibrationChoice.of(CalibrationFiles.read(calibration.file()));
         };
+    }
+
+    /** The inclination given, degrees; NaN when not given. */
+    public double inclinationDeg() {
+        if (inclination == null) {
+            return Double.NaN;
+        }
+        refuse("--inclination", Plausibility.inclination(inclination));
+        return inclination;
     }
 
     public DrParameters parameters() {

@@ -19,6 +19,7 @@ import java.util.Set;
 import java.util.concurrent.Callable;
 import org.netconsole.app.io.OutputFolder;
 import org.netconsole.core.disturbance.DisturbanceReport;
+import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.dr.PreparedSession;
@@ -227,7 +228,9 @@ public final class ProcessCommand implements Callable<Integer> {
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (int i = 0; i < sessions.size(); i++) {
             SessionLines sl = sessions.get(i);
-            PreparedSession prepared = ProcessPrefetch.prepare(pre, i, sl, params);
+            PreparedSession prepared = dr.inclination == null
+                    ? ProcessPrefetch.prepare(pre, i, sl, params)
+                    : DeadReckoning.prepare(sl, params.detector(), params.k(), dr.inclinationDeg());
             // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
             Plausibility.headerRate(prepared).ifPresent(f -> warn(sl.key().label() + ": " + f.message()));
             ControlPoints.checkInside(cps, prepared);
@@ -295,6 +298,9 @@ public final class ProcessCommand implements Callable<Integer> {
                 folder.writeAll(files);
                 others = folder.others();
                 ObjectNode summary = summary(loaded, params, results, fits, closures);
+                if (dr.inclination != null) {
+                    ((ObjectNode) summary.get("parameters")).put("inclination_deg", dr.inclination);
+                }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
                 folder.writeRecord(o -> Json.MAPPER.writeValue(o, summary));
@@ -446,6 +452,7 @@ public final class ProcessCommand implements Callable<Integer> {
         par.put("k", p.k());
         par.put("declination_deg", p.declinationDeg());
         par.put("rotation_deg", p.rotationDeg());
+
         if (!Double.isNaN(p.startEast())) {
             par.put("start_east_m", p.startEast());
             par.put("start_north_m", p.startNorth());

@@ -137,6 +137,15 @@ public final class Numbers {
         }
     }
 
+    /** A magnetic inclination in degrees, -90 < I < 90 ({@link Plausibility#inclination}). */
+    public static final class Inclination extends ParsingConverter<Double> {
+        @Override
+        protected Double parse(String text) {
+            double v = finite(text, "degrees");
+            return check(v, Plausibility.inclination(v));
+        }
+    }
+
     /** Weinberg K: refused when impossible ({@link Plausibility#k}); the command warns when unusual. */
     public static final class WeinbergK extends ParsingConverter<Double> {
         @Override
