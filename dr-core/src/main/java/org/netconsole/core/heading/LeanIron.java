@@ -12,14 +12,14 @@ import org.netconsole.core.stats.Medians;
  * lambda (the walk does not), and the tilt compensation turns the sensor's reading, the Earth's field through the
  * soft iron plus the hard iron, by that lean. To first order the level field's Hy then moves by
  * {@code lambda (Vz - S_yy Fv)}: {@code Vz = S_zz Fv + h_z} is the measured vertical (the circle's Hz), {@code S_yy Fv}
- * the Earth's vertical as the sensor's Y channel reads it; soft iron coupling Y into X moves Hx by
- * {@code lambda S_xy Fv}. On a one-way circle of constant lean that is a constant
+ * the Earth's vertical as the sensor's Y channel reads it. On a one-way circle of constant lean that is a constant
  * sideways offset of the ring, exactly what a sideways hard iron does, so no fit of the circle alone can find it. The
- * ring's shape gives {@code S_yy Bh} and {@code S_xy Bh} and the inclination I the ratio {@code Fv / Bh = tan I}: with I
+ * ring gives {@code S_yy Bh} (its extent along Y) and the inclination I the ratio {@code Fv / Bh = tan I}: with I
  * known the offset is known. Its sensitivity to I is {@code lambda S_yy Bh / cos^2 I} per radian: at 66 deg, a 5 deg
  * lean and a 20 uT ring, 0.19 uT (half a degree of heading, once per turn) per degree of inclination, so the
- * inclination must be known to a few tenths of a degree (docs/DEAD_RECKONING.md). Soft iron coupling the sensor's Y
- * and Z is not modelled.
+ * inclination must be known to a few tenths of a degree (docs/DEAD_RECKONING.md). Left in: soft iron coupling the
+ * sensor's Y into X ({@code lambda S_xy Fv} along X; taken out too, it made the independent generator's walks worse)
+ * and Y with Z.
  */
 public final class LeanIron {
     private LeanIron() {}
@@ -51,7 +51,7 @@ public final class LeanIron {
     }
 
     /**
-     * Takes the lean-turned iron out of the circle's extrema marked {@code in} (their Hx and Hy, in place), each by its own
+     * Takes the lean-turned iron out of the circle's extrema marked {@code in} (their Hy, in place), each by its own
      * roll against the walk's. {@code roll}: each extremum's gravity roll ({@link #roll}); the walk's attitude is the
      * median roll of the extrema not marked. {@code (sx, sy)}: the stride means of (Hx, Hy), for the circle's ring
      * ({@link TiltCompensation#strideMeans}); {@code (hx, hy, hz)} the single extrema's field. A circle walked once each
@@ -95,7 +95,11 @@ public final class LeanIron {
         if (nc < CircleRefit.MIN_POINTS || nw == 0) {
             return Shift.none("no walk beside the calibration circle to read the lean against");
         }
-        if (CircleRefit.bothWays(cx, cy, nc) != null) {
+        double walkRoll = Medians.ofCopy(wr, nw);
+        double firstHalf = Medians.ofCopy(cr, nc / 2) - walkRoll;
+        double secondHalf = Medians.ofCopy(Arrays.copyOfRange(cr, nc / 2, nc), nc - nc / 2) - walkRoll;
+        // the halves leaning opposite ways: walked both ways, whether or not its two rings were told apart
+        if (CircleRefit.bothWays(cx, cy, nc) != null || firstHalf * secondHalf < 0) {
             // each direction's lean turns the iron the other way: the mean of the two centres has none of it
             return Shift.none("calibration circle walked both ways: its lean-turned iron cancels, none taken out");
         }
@@ -103,11 +107,9 @@ public final class LeanIron {
         if (r == null) {
             return Shift.none("the calibration circle has no ring for the lean");
         }
-        // the ring's shape is the horizontal soft iron times Bh, [[S_xx, -S_xy], [-S_xy, S_yy]] Bh (symmetric: Hy is
-        // the
-        // sensor's -Y); a stride mean of a turning circle's extrema lies inside it by the mean cosine of their headings
-        // about the stride's (0.95 at 30 deg a step)
-        Sym2 root = r.q().sqrt();
+        // the ring's half-extent along Y, S_yy Bh: a stride mean of a turning circle's extrema lies inside it by the
+        // mean cosine of their headings about the stride's (0.95 at 30 deg a step)
+        Sym2 q = r.q();
         CompassCalibration cal = r.calibration("ring");
         double[] shrink = new double[nc];
         for (int i = 0; i < nc; i++) {
@@ -123,19 +125,13 @@ public final class LeanIron {
             }
             shrink[i] = Math.hypot(ux, uy);
         }
-        double f = Medians.ofCopy(shrink, nc) * root.det();
-        double syy = root.a() / f; // S_yy Bh
-        double sxy = -root.b() / f; // -S_xy Bh
-        // Fv / Bh: the inclination's tangent, its sign the measured vertical's
-        double dip = Math.signum(Medians.ofCopy(cz, nc)) * Math.tan(Math.toRadians(inclinationDeg));
+        double extentY = Math.sqrt(q.a() / q.det()) / Medians.ofCopy(shrink, nc);
         double vz = Medians.ofCopy(cz, nc);
-        double earth = dip * syy;
-        double walkRoll = Medians.ofCopy(wr, nw);
+        // Fv / Bh is the inclination's tangent, its sign the measured vertical's
+        double earth = Math.signum(vz) * extentY * Math.tan(Math.toRadians(inclinationDeg));
         double per = vz - earth;
         for (int k = 0; k < n; k++) {
             if (in[k] && !Double.isNaN(roll[k])) {
-                // the Earth's vertical the lean turned into the sensor's Y, as its X and Y channels read it
-                hx[k] += (roll[k] - walkRoll) * dip * sxy;
                 hy[k] -= (roll[k] - walkRoll) * per;
             }
         }

@@ -104,7 +104,8 @@ class LeanIronTest {
         assertThat(Math.toDegrees(s.leanRad())).isCloseTo(6, within(1e-9));
         assertThat(s.earthUt()).isCloseTo(0.95 * -BH * Math.tan(Math.toRadians(INCLINATION)), within(0.15));
         assertThat(ring(a).yoff() - level.yoff()).isCloseTo(0, within(0.03));
-        assertThat(ring(a).xoff() - level.xoff()).isCloseTo(0, within(0.03));
+        // along X only S_xy's lambda Fv (0.07 uT), left in
+        assertThat(ring(a).xoff()).isCloseTo(leaning.xoff(), within(0.01));
     }
 
     @Test
