@@ -401,7 +401,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         Path cap = write(dir, name + "-" + seed, run);
         DrOptions first = new DrOptions();
         first.method = method;
-        first.inclination = inclination;
+        first.inclination.degrees = inclination;
         PreparedSession s = DeadReckoning.prepare(
                 DrInputs.load(List.of(cap), null).sessions().get(0),
                 first.detector(),
@@ -420,7 +420,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
-        knobs.inclination = inclination;
+        knobs.inclination.degrees = inclination;
         CompassCalibration compass = fixed != null ? fixed : auto.calibration();
         Path file = null;
         if (compass != CompassCalibration.NONE) {
@@ -441,7 +441,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
-        o.inclination = inclination;
+        o.inclination.degrees = inclination;
         // the walk starts at a mark the operator knows (a lost header line would put it at the origin)
         o.start = new EastNorth(run.truth().startEast(), run.truth().startNorth());
         if (fixed != null && file != null) {

@@ -71,15 +71,8 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
                     + "through all headings (a track, a loop): the calibration to use for calibrate-k --direction")
     boolean refine;
 
-    @Option(
-            names = "--inclination",
-            paramLabel = "DEG",
-            converter = Numbers.Inclination.class,
-            description =
-                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
-                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
-                            + "taken out of the calibration circle (default: not known, not taken out)")
-    Double inclination;
+    @Mixin
+    InclinationOption inclination;
 
     @Option(
             names = {"-o", "--save"},
@@ -106,10 +99,7 @@ public final class CalibrateCompassCommand implements Callable<Integer> {
         CompassCalibrator.Method m = method;
         DrInputs.Loaded loaded = DrInputs.load(inputs, null);
         PreparedSession s = DeadReckoning.prepare(
-                session.pick(loaded.sessions()),
-                DetectorSettings.DEFAULTS,
-                Weinberg.DEFAULT_K,
-                inclination == null ? Double.NaN : inclination);
+                session.pick(loaded.sessions()), DetectorSettings.DEFAULTS, Weinberg.DEFAULT_K, inclination.deg());
         if (from != null) {
             Plausibility.timeInSession(from, Plausibility.sessionEndS(s)).ifPresent(f -> {
                 throw new Cli.UserException("--from (session " + s.key().label() + "): " + f.message());

@@ -64,15 +64,8 @@ public final class CalibrateKCommand implements Callable<Integer> {
             description = "magnetic declination for --direction, -180..360 (default 0)")
     double declination;
 
-    @Option(
-            names = "--inclination",
-            paramLabel = "DEG",
-            converter = Numbers.Inclination.class,
-            description =
-                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
-                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
-                            + "taken out of the calibration circle (default: not known, not taken out)")
-    Double inclination;
+    @Mixin
+    InclinationOption inclination;
 
     @Option(
             names = "--calibration",

@@ -14,6 +14,7 @@ import org.netconsole.link.cli.types.CalibrationArg;
 import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.EastNorth;
 import org.netconsole.link.cli.types.Numbers;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 
 /** The dead-reckoning knobs shared by process and the accuracy benchmark (a picocli mixin). */
@@ -33,15 +34,8 @@ public final class DrOptions {
             description = "magnetic declination, east positive, -180..360 (default 0)")
     double declination;
 
-    @Option(
-            names = "--inclination",
-            paramLabel = "DEG",
-            converter = Numbers.Inclination.class,
-            description =
-                    "the site's magnetic inclination (dip, degrees, -90..90, negative south of the magnetic equator; NOAA's "
-                            + "calculator gives it beside the declination): the body's iron turned by the trunk's lean is then "
-                            + "taken out of the calibration circle (default: not known, not taken out)")
-    Double inclination;
+    @Mixin
+    InclinationOption inclination = new InclinationOption();
 
     @Option(
             names = "--rotation",
@@ -139,11 +133,7 @@ public final class DrOptions {
 
     /** The inclination given, degrees; NaN when not given. */
     public double inclinationDeg() {
-        if (inclination == null) {
-            return Double.NaN;
-        }
-        refuse("--inclination", Plausibility.inclination(inclination));
-        return inclination;
+        return inclination.deg();
     }
 
     public DrParameters parameters() {

@@ -228,7 +228,7 @@ public final class ProcessCommand implements Callable<Integer> {
         // all sessions first, so a session that cannot be closed stops the run before any file is written
         for (int i = 0; i < sessions.size(); i++) {
             SessionLines sl = sessions.get(i);
-            PreparedSession prepared = dr.inclination == null
+            PreparedSession prepared = !dr.inclination.given()
                     ? ProcessPrefetch.prepare(pre, i, sl, params)
                     : DeadReckoning.prepare(sl, params.detector(), params.k(), dr.inclinationDeg());
             // dr-core reads a rate no NavMote samples at as the usual one: say so, it is a corrupted header
@@ -298,8 +298,8 @@ public final class ProcessCommand implements Callable<Integer> {
                 folder.writeAll(files);
                 others = folder.others();
                 ObjectNode summary = summary(loaded, params, results, fits, closures);
-                if (dr.inclination != null) {
-                    ((ObjectNode) summary.get("parameters")).put("inclination_deg", dr.inclination);
+                if (dr.inclination.given()) {
+                    ((ObjectNode) summary.get("parameters")).put("inclination_deg", dr.inclinationDeg());
                 }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
