@@ -238,11 +238,6 @@ public final class PreparedSession {
         return CircleRefit.refit(in.hx(), in.hy(), in.count());
     }
 
-    /** The lean-turned iron taken out of the calibration circle ({@link LeanIron}); null without an inclination. */
-    public LeanIron.Shift circleLean() {
-        return lean;
-    }
-
     /** The calibration circle's pitch against the walk's, taken out of its extrema when the session was prepared. */
     public CircleRefit.Pitch circlePitch() {
         return circlePitch;

@@ -28,7 +28,6 @@ import org.netconsole.link.cli.Cli;
 import org.netconsole.link.cli.types.CalibrationArg;
 import org.netconsole.link.cli.types.Choices;
 import org.netconsole.link.cli.types.EastNorth;
-import org.netconsole.link.cli.types.Numbers;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
@@ -36,6 +35,7 @@ import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.SimulationResult;
 import org.netconsole.sim.output.GroundTruth;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
@@ -115,13 +115,9 @@ public final class AccuracyCommand implements Callable<Integer> {
                     + "many counter-clockwise), the README's recommended procedure; default: one way")
     boolean bothWays;
 
-    @Option(
-            names = "--inclination",
-            paramLabel = "DEG",
-            converter = Numbers.Inclination.class,
-            description = "the operator's magnetic inclination for every session (the simulator's is 65; another value "
-                    + "measures an operator's error): process --inclination; default: not given")
-    Double inclination;
+    /** Given to every session as process --inclination (the simulator's field dips 65 deg). */
+    @Mixin
+    InclinationOption inclination = new InclinationOption();
 
     @Option(
             names = "--day",
@@ -401,7 +397,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         Path cap = write(dir, name + "-" + seed, run);
         DrOptions first = new DrOptions();
         first.method = method;
-        first.inclination.degrees = inclination;
+        first.inclination = inclination;
         PreparedSession s = DeadReckoning.prepare(
                 DrInputs.load(List.of(cap), null).sessions().get(0),
                 first.detector(),
@@ -420,7 +416,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         DrOptions knobs = new DrOptions();
         knobs.declination = cal.truth().magnetic().declinationDeg();
         knobs.method = method;
-        knobs.inclination.degrees = inclination;
+        knobs.inclination = inclination;
         CompassCalibration compass = fixed != null ? fixed : auto.calibration();
         Path file = null;
         if (compass != CompassCalibration.NONE) {
@@ -441,7 +437,7 @@ public final class AccuracyCommand implements Callable<Integer> {
         o.declination = run.truth().magnetic().declinationDeg();
         o.rotation = k.rotationDeg();
         o.method = method;
-        o.inclination.degrees = inclination;
+        o.inclination = inclination;
         // the walk starts at a mark the operator knows (a lost header line would put it at the origin)
         o.start = new EastNorth(run.truth().startEast(), run.truth().startNorth());
         if (fixed != null && file != null) {
