@@ -20,6 +20,7 @@ import org.netconsole.app.session.Settings;
 import org.netconsole.core.dr.Plausibility;
 import org.netconsole.core.reassembly.SessionKey;
 import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.trajectory.Trajectory;
 import org.netconsole.link.cli.types.Plural;
 import org.netconsole.maps.matching.ControlPoint;
@@ -70,6 +71,9 @@ final class SessionPresenter {
 
     private Plausibility.Finding fitFinding;
     private Knobs fitKnobs;
+    /** The operator's last edit is saved again once the session is prepared with its K (its computed offsets). */
+    private boolean saveWhenPrepared;
+
     private java.util.Set<String> warned = new java.util.HashSet<>();
     /** The mean step of fewer steps says little (a calibration walk still arriving). */
     private static final int MIN_STEPS_FOR_STRIDE = 20;
@@ -190,6 +194,8 @@ final class SessionPresenter {
         requestedKey = key;
         requestedLines = summary == null ? 0 : summary.received();
         int requestEpoch = epoch;
+        // the session shown keeps the operator's K for its turns' centripetal correction; a new one starts typical
+        double speedK = sameSession(key) ? doc.knobs().k() : Weinberg.DEFAULT_K;
         data.setHint("reconstructing " + Format.session(key) + "...");
         SwingWorker<SessionAnalysis, Void> w = new SwingWorker<>() {
             @Override
@@ -198,6 +204,7 @@ final class SessionPresenter {
                         () -> log.stream().map(PacketRecord::message).iterator(),
                         key,
                         DetectorSettings.DEFAULTS,
+                        speedK,
                         this::setProgress,
                         this::isCancelled);
             }
@@ -254,6 +261,22 @@ final class SessionPresenter {
         plots.setAnalysis(a);
         recompute(doc.knobs(), false, newSession);
         showNotes(doc.knobs());
+        prepareForK(doc.knobs());
+    }
+
+    private boolean sameSession(SessionKey key) {
+        return analysis != null && analysis.key().equals(key) && analysisEpoch == epoch;
+    }
+
+    /**
+     * The headings as {@code process --k} gives them: a turn's centripetal correction goes with the speed, so a
+     * K other than the one the session was prepared with prepares it again (about 0.1 deg per 1 % of K on a circle
+     * walked one way). A reconstruction running takes it up when it ends ({@link #show} asks again).
+     */
+    private void prepareForK(Knobs k) {
+        if (analysis != null && worker == null && k.k() != analysis.speedK() && sameSession(analysis.key())) {
+            reconstruct(analysis.key());
+        }
     }
 
     /**
@@ -263,6 +286,7 @@ final class SessionPresenter {
      * offers the computed values back with one click.
      */
     private void open(SessionAnalysis a) {
+        saveWhenPrepared = false;
         doc.open(a.defaults(), a.defaults());
         restored = settings.savedKnobs(a.identity());
         savedUnder = restored == null ? null : a.identity();
@@ -296,6 +320,13 @@ final class SessionPresenter {
         }
         doc.regrow(a.defaults());
         doc.apply(new SessionCommand.SetKnobs("new defaults", current, next));
+        if (current.equals(fitKnobs)) {
+            fitKnobs = next; // the fit's K and rotation are still on: its finding stays
+        }
+        if (saveWhenPrepared && next.k() == a.speedK()) {
+            saveWhenPrepared = false;
+            save(next);
+        }
     }
 
     /** "13 Dec 2026 14:05". */
@@ -436,7 +467,10 @@ final class SessionPresenter {
             showNotes(k);
             if (!restoring) {
                 save(k);
+                // a K the session is not prepared with moves the computed offsets: saved again against them
+                saveWhenPrepared = k.k() != analysis.speedK();
             }
+            prepareForK(k);
         }
     }
 

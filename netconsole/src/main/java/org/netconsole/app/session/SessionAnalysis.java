@@ -31,6 +31,7 @@ import org.netconsole.maps.matching.MapMatcher;
  */
 public final class SessionAnalysis {
     private final PreparedSession prepared;
+    private final double speedK;
     private final CompassCalibration autoCalibration;
     private final String calibrationNote;
     private final Knobs defaults;
@@ -51,8 +52,9 @@ public final class SessionAnalysis {
         }
     }
 
-    private SessionAnalysis(PreparedSession prepared, Extrema extrema) {
+    private SessionAnalysis(PreparedSession prepared, double speedK, Extrema extrema) {
         this.prepared = prepared;
+        this.speedK = speedK;
         this.extrema = extrema;
         this.identity = SessionIdentity.of(prepared.lines());
         PreparedSession.AutoCalibration auto = prepared.autoCalibration(CompassCalibrator.Method.CIRCLE, true);
@@ -71,15 +73,27 @@ public final class SessionAnalysis {
                 new Knobs(table.headerEast(), table.headerNorth(), Weinberg.DEFAULT_K, cal.xoff(), cal.yoff(), 0, 0);
     }
 
+    /** {@link #prepare(Iterable, SessionKey, DetectorSettings, double, IntConsumer, BooleanSupplier)} with the typical K. */
+    public static SessionAnalysis prepare(
+            Iterable<? extends Message> messages,
+            SessionKey key,
+            DetectorSettings settings,
+            IntConsumer progress,
+            BooleanSupplier cancelled) {
+        return prepare(messages, key, settings, Weinberg.DEFAULT_K, progress, cancelled);
+    }
+
     /**
      * Prepares session {@code key} from the messages received so far (only its EXFIL lines are
-     * used). {@code progress} gets 0..100; {@code cancelled} is polled between stages. Returns null
+     * used), the turns' centripetal correction sized with {@code speedK} as {@code process --k} does.
+     * {@code progress} gets 0..100; {@code cancelled} is polled between stages. Returns null
      * when cancelled. Runs on a worker thread.
      */
     public static SessionAnalysis prepare(
             Iterable<? extends Message> messages,
             SessionKey key,
             DetectorSettings settings,
+            double speedK,
             IntConsumer progress,
             BooleanSupplier cancelled) {
         progress.accept(5);
@@ -101,14 +115,19 @@ public final class SessionAnalysis {
             return null;
         }
         progress.accept(45);
-        PreparedSession p = DeadReckoning.prepare(lines, settings);
+        PreparedSession p = DeadReckoning.prepare(lines, settings, speedK);
         if (cancelled.getAsBoolean()) {
             return null;
         }
         progress.accept(85);
         Extrema extrema = Extrema.of(p);
         progress.accept(100);
-        return new SessionAnalysis(p, extrema);
+        return new SessionAnalysis(p, speedK, extrema);
+    }
+
+    /** The K whose speed sized the turns' centripetal correction (the headings); steps 3-6 take any K. */
+    public double speedK() {
+        return speedK;
     }
 
     public PreparedSession prepared() {

@@ -1,6 +1,7 @@
 package org.netconsole.app.gui;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.within;
 import static org.netconsole.app.gui.GuiTestSupport.await;
 import static org.netconsole.app.gui.GuiTestSupport.onEdt;
 
@@ -38,8 +39,17 @@ class KnobMemoryGuiTest extends WindowTest {
         w = GuiTestSupport.open(dir, settings, true, null);
         GuiTestSupport.demoToTheEnd(w);
         await("the knobs restored", () -> w.document().knobs().k() == 0.6012, 10);
+        // the restored K prepares the session again (its turns' centripetal correction): computed offsets for it
+        await(
+                "the session prepared for the restored K",
+                () -> onEdt(() -> w.analysis().speedK() == 0.6012 && w.sessionsSettled()),
+                30);
         Knobs k = onEdt(() -> w.document().knobs());
-        assertThat(k).isEqualTo(computed.with(Knobs.Knob.K, 0.6012));
+        Knobs computedForK = onEdt(() -> w.document().defaults());
+        assertThat(k).isEqualTo(computedForK.with(Knobs.Knob.K, 0.6012));
+        assertThat(computedForK.k()).isEqualTo(computed.k());
+        assertThat(computedForK.xOff()).isCloseTo(computed.xOff(), within(0.05));
+        assertThat(computedForK.yOff()).isCloseTo(computed.yOff(), within(0.05));
         assertThat(onEdt(() -> w.knobs().restoredNotice()))
                 .startsWith("Knobs restored from ")
                 .contains("K 0.6012");
@@ -53,6 +63,10 @@ class KnobMemoryGuiTest extends WindowTest {
             ((JButton) MainWindowGuiTest.find(w, "useComputed")).doClick(0);
             return null;
         });
+        await(
+                "the typical K's preparation",
+                () -> onEdt(() -> w.analysis().speedK() == computed.k() && w.sessionsSettled()),
+                30);
         assertThat(onEdt(() -> w.document().knobs())).isEqualTo(computed);
         assertThat(onEdt(() -> w.knobs().restoredNotice())).isNull();
         onEdt(() -> {
@@ -60,6 +74,7 @@ class KnobMemoryGuiTest extends WindowTest {
             return null;
         });
         assertThat(onEdt(() -> w.document().knobs().k())).isEqualTo(0.6012);
+        await("the restored K's preparation", () -> onEdt(w::sessionsSettled), 30);
         // another capture of NavMote 0x8001 session 1 (another walk, another day): nothing inherited
         var key = onEdt(() -> w.analysis().key());
         byte[] other = FieldTest.run(ScenarioSpec.track(1), 2, LossProfile.FIELD, Dialect.TINYOS1)

@@ -100,12 +100,18 @@ class MainWindowGuiTest extends WindowTest {
             w.document().editKnobs("drift", good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60), false);
             return null;
         });
-        Knobs drift = good.with(Knobs.Knob.ROTATION, 15).with(Knobs.Knob.K, 0.60);
+        // K 0.60 prepares the session again: the offsets nobody turned take that K's computed values
+        await("the drifted K prepared", () -> onEdt(() -> w.analysis().speedK() == 0.60 && w.sessionsSettled()), 30);
+        Knobs drift = onEdt(() -> w.document().knobs());
+        assertThat(drift)
+                .isEqualTo(good.with(Knobs.Knob.ROTATION, 15)
+                        .with(Knobs.Knob.K, 0.60)
+                        .with(Knobs.Knob.X_OFF, drift.xOff())
+                        .with(Knobs.Knob.Y_OFF, drift.yOff()));
         await(
                 "the drifted walk drawn",
-                () -> w.document().knobs().equals(drift)
-                        && w.trajectoryView().trajectory().distanceM()
-                                == w.analysis().compute(drift).distanceM(),
+                () -> w.trajectoryView().trajectory().distanceM()
+                        == w.analysis().compute(drift).distanceM(),
                 5);
         GuiTestSupport.awaitSettled(w, "the drifted walk");
         FrameFixture f = new FrameFixture(w);
@@ -166,12 +172,23 @@ class MainWindowGuiTest extends WindowTest {
             Knobs closedFit = onEdt(() -> w.document().knobs());
             assertThat(closedFit.loopClosed()).isTrue();
             assertThat(closedFit.rotationDeg()).isCloseTo(0, org.assertj.core.data.Offset.offset(2.0));
-            assertThat(closedFit).isEqualTo(SessionAnalysis.fitted(beforeFit, expected));
+            // the fit's K prepares the session again; the offsets the operator never turned follow it
+            await("the fit's K prepared", () -> onEdt(w::sessionsSettled), 30);
+            Knobs computed = onEdt(() -> w.document().defaults());
+            assertThat(closedFit.with(Knobs.Knob.X_OFF, computed.xOff()).with(Knobs.Knob.Y_OFF, computed.yOff()))
+                    .isEqualTo(SessionAnalysis.fitted(beforeFit, expected)
+                            .with(Knobs.Knob.X_OFF, computed.xOff())
+                            .with(Knobs.Knob.Y_OFF, computed.yOff()));
+            assertThat(onEdt(() -> w.document().knobs()))
+                    .isEqualTo(
+                            closedFit.with(Knobs.Knob.X_OFF, computed.xOff()).with(Knobs.Knob.Y_OFF, computed.yOff()));
             double[] shown = onEdt(() -> w.trajectoryView().residualsM());
             assertThat(shown).hasSize(3);
             for (int i = 0; i < 3; i++) {
+                // the closed walk's (the open one's are metres off); prepared again for the fit's K, its headings
+                // moved by hundredths of a degree
                 assertThat(shown[i])
-                        .isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(1e-6));
+                        .isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(0.05));
             }
             double[] end = drawn();
             assertThat(gap(end)).isLessThan(1e-9);
@@ -238,11 +255,19 @@ class MainWindowGuiTest extends WindowTest {
             await("K applied", () -> w.document().knobs().k() > 0.55, 5);
             double kNew = onEdt(() -> w.document().knobs().k());
             assertThat(gap(drawn())).isLessThan(1e-9);
-            assertThat(onEdt(() -> w.trajectoryView().loopMark().misclosureM()))
-                    .isCloseTo(misclosure * kNew / 0.55, org.assertj.core.data.Offset.offset(1e-6));
+            // at once a similarity about the start; then prepared again for the new K (its turns' centripetal
+            // correction), the headings move by hundredths of a degree and the walk stays closed
+            await("K prepared", () -> onEdt(w::sessionsSettled), 30);
+            assertThat(onEdt(() -> w.analysis().speedK())).isEqualTo(kNew);
+            assertThat(gap(drawn())).isLessThan(1e-9);
+            double misclosureNew = onEdt(() -> w.trajectoryView().loopMark().misclosureM());
+            assertThat(misclosureNew)
+                    .isEqualTo(onEdt(() ->
+                            w.analysis().walk(w.document().knobs()).closure().misclosureM()));
             // undo takes the K move back first, the walk still closed ...
             f.button("undo").click();
             await("undo of K", () -> w.document().knobs().k() == 0.55, 5);
+            await("K 0.55 prepared", () -> onEdt(w::sessionsSettled), 30);
             assertThat(gap(drawn())).isLessThan(1e-9);
             assertThat(drawn()[4]).isEqualTo(closed[4]);
             // ... then the closure: the open walk exactly as it was
@@ -258,11 +283,12 @@ class MainWindowGuiTest extends WindowTest {
             f.toggleButton("closeLoop").requireSelected();
             f.button("redo").click();
             await("redo of K", () -> w.document().knobs().k() == kNew, 5);
+            await("K prepared again", () -> onEdt(w::sessionsSettled), 30);
             assertThat(gap(drawn())).isLessThan(1e-9);
             // Edit > Close loop is the same constraint (and undoable like the toggle)
             f.menuItemWithPath("Edit", "Close loop").click();
             await("opened from the menu", () -> !w.document().knobs().loopClosed(), 5);
-            assertThat(gap(drawn())).isCloseTo(misclosure * kNew / 0.55, org.assertj.core.data.Offset.offset(1e-6));
+            assertThat(gap(drawn())).isCloseTo(misclosureNew, org.assertj.core.data.Offset.offset(1e-6));
             f.button("undo").click();
             await("undo of the menu's edit", () -> w.document().knobs().loopClosed(), 5);
             // the export writes the walk drawn: closed
