@@ -43,6 +43,8 @@ public final class PacketInput {
     private static final int STEP = 1 << 17;
     /** A dump line longer than this is not one of ours (ours are under 1 kB). */
     private static final int MAX_LINE = 1 << 16;
+    /** How much {@link #detect} gives the frame decoder at a time while the first frame would decide. */
+    private static final int DECIDING_PIECE = 1 << 10;
 
     private PacketInput() {}
 
@@ -257,7 +259,7 @@ public final class PacketInput {
                 }
                 from = i + 1;
                 if (i - judged >= 1 << 16 || end) { // decide on 64 kB when it can be decided there
-                    decoder.feed(head, judged, i - judged, 0);
+                    feedUntilDecided(decoder, head, judged, i, valid, frames);
                     judged = i;
                     if (valid > 0 || frames[0] > 0) {
                         break;
@@ -266,6 +268,22 @@ public final class PacketInput {
             }
         }
         return valid > 0 && valid >= frames[0] ? Format.JSONL : Format.CAPTURE;
+    }
+
+    /**
+     * {@code head[from, to)} to the frame decoder. With no valid dump line in it the first frame decides (a capture),
+     * so the rest is not decoded: this runs in the interpreter on the main thread before any block can start, and a
+     * capture's first frame lies in its first bytes (64 kB decoded there cost about 30 ms of start-up).
+     */
+    private static void feedUntilDecided(
+            FrameDecoder decoder, byte[] head, int from, int to, long valid, long[] frames) {
+        if (valid > 0) {
+            decoder.feed(head, from, to - from, 0); // lines and frames are counted against each other
+            return;
+        }
+        for (int at = from; at < to && frames[0] == 0; at += DECIDING_PIECE) {
+            decoder.feed(head, at, Math.min(DECIDING_PIECE, to - at), 0);
+        }
     }
 
     private static int bomLength(byte[] b, int n) {

@@ -227,4 +227,24 @@ class DumpReaderTest {
         assertThat(PacketInput.detect(cap)).isEqualTo(PacketInput.Format.CAPTURE);
         assertThat(PacketInput.read(cap, p -> {}).packets()).isEqualTo(20);
     }
+
+    @Test
+    void aFrameBeforeADumpsLinesIsWeighedAgainstThemNotDecidingAlone() throws Exception {
+        // detect stops decoding at a capture's first frame only while no dump line is valid
+        byte[] frame =
+                org.netconsole.core.wire.FrameEncoder.encode(exfil(1, 0, 0).packet());
+        ByteArrayOutputStream b = new ByteArrayOutputStream();
+        b.writeBytes(frame);
+        b.writeBytes("\n".getBytes(StandardCharsets.UTF_8));
+        for (int i = 0; i < 3; i++) {
+            b.writeBytes((line(exfil(i, 34L * i, 0)) + "\n").getBytes(StandardCharsets.UTF_8));
+        }
+        assertThat(PacketInput.detect(Files.write(dir.resolve("d.jsonl"), b.toByteArray())))
+                .isEqualTo(PacketInput.Format.JSONL);
+        for (int i = 0; i < 3; i++) { // more frames than valid lines: a capture
+            b.writeBytes(frame);
+        }
+        assertThat(PacketInput.detect(Files.write(dir.resolve("c.uart"), b.toByteArray())))
+                .isEqualTo(PacketInput.Format.CAPTURE);
+    }
 }
