@@ -50,10 +50,10 @@ public final class Launcher {
      * speed14), like {@code -XX:InlineSmallCode=500}, which a jar cannot pass.
      */
     static final String DECODE_DIRECTIVE = "[{ match: \"org/netconsole/*.*\", inline: ["
-            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(J)Lorg/netconsole/link/dump/AsciiBuffer;")
-            + dontInline("org/netconsole/link/dump/AsciiBuffer.append(I)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/core/text/AsciiBytes.append(J)Lorg/netconsole/core/text/AsciiBytes;")
+            + dontInline("org/netconsole/core/text/AsciiBytes.append(I)Lorg/netconsole/core/text/AsciiBytes;")
             + dontInline("org/netconsole/link/dump/AsciiBuffer.appendPairs")
-            + dontInline("org/netconsole/link/dump/AsciiBuffer.appendHex([BII)Lorg/netconsole/link/dump/AsciiBuffer;")
+            + dontInline("org/netconsole/core/text/AsciiBytes.appendHex([BII)Lorg/netconsole/core/text/AsciiBytes;")
             + dontInline("org/netconsole/link/dump/DumpFormat.crc")
             + dontInline("org/netconsole/link/dump/DumpFormat.fields")
             + dontInline("org/netconsole/core/msg/MessageType.problem")

@@ -75,4 +75,29 @@ class CompilerDirectivesTest {
         assertThat(p.waitFor(60, TimeUnit.SECONDS)).isTrue();
         return buf.toString(StandardCharsets.UTF_8);
     }
+
+    @Test
+    void everyMethodDecodesDirectiveNamesExists() throws Exception {
+        // HotSpot takes a directive naming a class or method that does not exist (after a rename) and does nothing
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("\"-([\\w/$]+)\\.(\\w+)(\\([^\"]*)?\"")
+                .matcher(Launcher.DECODE_DIRECTIVE);
+        int named = 0;
+        while (m.find()) {
+            Class<?> c = Class.forName(m.group(1).replace('/', '.'));
+            String signature = m.group(3);
+            boolean found = false;
+            for (java.lang.reflect.Method method : c.getDeclaredMethods()) {
+                found |= method.getName().equals(m.group(2))
+                        && (signature == null || signature.equals(descriptor(method)));
+            }
+            assertThat(found).as(m.group()).isTrue();
+            named++;
+        }
+        assertThat(named).isEqualTo(13);
+    }
+
+    private static String descriptor(java.lang.reflect.Method method) {
+        return java.lang.invoke.MethodType.methodType(method.getReturnType(), method.getParameterTypes())
+                .toMethodDescriptorString();
+    }
 }

@@ -1,6 +1,6 @@
 package org.netconsole.link.dump;
 
-import static org.netconsole.link.dump.AsciiBuffer.ascii;
+import static org.netconsole.core.text.AsciiBytes.ascii;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import java.io.IOException;

@@ -6,6 +6,7 @@ import java.time.Instant;
 import java.time.ZoneOffset;
 import java.time.format.DateTimeFormatter;
 import java.util.List;
+import org.netconsole.core.text.AsciiBytes;
 import org.netconsole.maps.geo.GeodeticPoint;
 import org.netconsole.maps.geo.LocalTangentPlane;
 
@@ -41,11 +42,11 @@ public final class CsvWriter {
         LocalTangentPlane plane = track.anchor();
         // every character is ASCII (numbers, flags, the column names), so the rows are built as their UTF-8 bytes
         // and handed to the stream in blocks: no String per row and no character encoder
-        AsciiText sb = new AsciiText(FLUSH_BYTES + 256);
+        AsciiBytes sb = new AsciiBytes(FLUSH_BYTES + 256);
         sb.append(String.join(",", COLUMNS)).append(plane == null ? "\n" : ",lat_deg,lon_deg\n");
         UtcMillis utc = new UtcMillis(track.start());
         for (int i = 0; i < track.size(); i++) {
-            if (sb.length() >= FLUSH_BYTES) {
+            if (sb.size() >= FLUSH_BYTES) {
                 flush(sb, out);
             }
             double t = track.timeS(i);
@@ -78,9 +79,8 @@ public final class CsvWriter {
 
     private static final int FLUSH_BYTES = 1 << 16;
 
-    private static void flush(AsciiText sb, OutputStream out) throws IOException {
-        sb.writeTo(out);
-        sb.clear();
+    private static void flush(AsciiBytes sb, OutputStream out) throws IOException {
+        sb.writeTo(out); // and empties it
     }
 
     /**
@@ -96,7 +96,7 @@ public final class CsvWriter {
             this.startMs = start.toEpochMilli();
         }
 
-        AsciiText append(AsciiText sb, double timeS) {
+        AsciiBytes append(AsciiBytes sb, double timeS) {
             long ms = startMs + Math.round(timeS * 1000);
             long s = Math.floorDiv(ms, 1000);
             long m = Math.floorDiv(s, 60);

@@ -1,5 +1,7 @@
 package org.netconsole.maps.export;
 
+import org.netconsole.core.text.AsciiBytes;
+
 /**
  * Fixed-point text of a number, without String.format's or BigDecimal's cost: the trajectory files of a
  * 24-hour session hold 350,000 positions, and the general formatters cost more than the reconstruction.
@@ -10,7 +12,7 @@ final class Decimals {
     private Decimals() {}
 
     /** {@code v} rounded half-up to {@code decimals} (0..8) places, all of them written ("1.500"). */
-    static AsciiText fixed(AsciiText sb, double v, int decimals) {
+    static AsciiBytes fixed(AsciiBytes sb, double v, int decimals) {
         long scale = SCALE[decimals];
         long r = Math.round(Math.abs(v) * scale);
         if (v < 0 && r != 0) {

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonGenerator;
 import java.io.IOException;
 import java.io.OutputStream;
+import org.netconsole.core.text.AsciiBytes;
 import org.netconsole.maps.geo.GeodeticPoint;
 import org.netconsole.maps.geo.LocalTangentPlane;
 
@@ -114,13 +115,13 @@ public final class GeoJsonWriter {
 
     /** One number's text at a time, handed over as characters, not a String: a day's walk writes a million. */
     private static final class NumberText {
-        private final AsciiText sb = new AsciiText(24);
+        private final AsciiBytes sb = new AsciiBytes(24);
         private char[] chars = new char[24];
 
         void write(JsonGenerator g, double v, int decimals) throws IOException {
-            sb.clear();
+            sb.reset();
             Decimals.fixed(sb, v, decimals);
-            int n = sb.length();
+            int n = sb.size();
             if (n > chars.length) {
                 chars = new char[n];
             }
