@@ -176,7 +176,8 @@ final class BoutEdges {
                     break;
                 }
             }
-            if (settlesInBeat(c, paired, e, swing, sway, swingMed, swayMed, rate)) {
+            if (settlesInBeat(c, paired, e, swing, sway, swingMed, swayMed, rate)
+                    || settlesAtStop(s, paired, k, e, swing, boutSwing)) {
                 drop[e] = true;
             }
             k = e + 1;
@@ -322,6 +323,28 @@ final class BoutEdges {
                 && c.get(c.size() - 1).tick() - c.get(min).tick() > STANDS_S * rate
                 && swing[e] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
                 && sway[e] < SETTLE_SWAY * swayMed;
+    }
+
+    /**
+     * The body settling right after a closing step at a stop (issue 12 section 3: 10-20 mg peak to peak): the last
+     * pair {@code e} of bout [k, e], right after a pair of walking size (half the bout's swing), the body standing after it (no pair for {@link #STANDS_S}), no line lost
+     * between its maximum and minimum (a lost line there may have held its deeper minimum), swinging under {@link #SETTLE_SWING} of the bout's walking swing and
+     * {@link #SETTLE_MAX}, is no step whatever its sway: at a stop the pelvis comes to rest over both feet and ay
+     * shifts with it, which the sway measure cannot tell from alternation. Real bout ends' last steps swing 0.27-0.74
+     * of their bout, real steps inside walks at least 0.17; the settling after a closing step 0.05-0.29 (docs/ACCURACY.md
+     * "Branch ends5", "Branch dist12").
+     */
+    private static boolean settlesAtStop(
+            Candidates s, List<StepPair> paired, int k, int e, double[] swing, double boutSwing) {
+        if (e - k < 3
+                || !(swing[e] < Math.min(SETTLE_SWING * boutSwing, SETTLE_MAX))
+                || !(swing[e - 1] >= 0.5 * boutSwing)) {
+            return false; // a walk fading out over several small steps keeps them (the bout ends' chain)
+        }
+        int min = paired.get(e).min();
+        int until = e + 1 < paired.size() ? paired.get(e + 1).max() : s.size() - 1;
+        return s.tick(until) - s.tick(min) > STANDS_S * s.rate
+                && s.breaks[paired.get(e).max()] == s.breaks[min];
     }
 
     /**

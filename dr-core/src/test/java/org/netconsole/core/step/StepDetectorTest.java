@@ -362,9 +362,16 @@ class StepDetectorTest {
                 }
             }
         }
-        // swaying to the other side like the next step would: the closing step, counted (by the bout ends)
+        // swaying to the other side like the next step would, but of settling size (a fifteenth of the walk's
+        // swing; real closing steps swing 0.56-0.78 of their bout, the settling after them 0.11-0.26): no step
+        // (settlesAtStop, branch dist12)
         assertThat(new StepDetector(DetectorSettings.DEFAULTS)
                         .detect(settlingAfter(15, 13, 0.2, 0.6), RATE)
+                        .count())
+                .isEqualTo(14);
+        // swinging like a small last step (a fifth of the walk's) and swaying: counted (by the bout ends)
+        assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                        .detect(settlingAfter(15, 13, 0.6, 0.6), RATE)
                         .count())
                 .isEqualTo(15);
     }
@@ -384,8 +391,8 @@ class StepDetectorTest {
     /**
      * Issue 12 section 3, at a short stop (docs/ACCURACY.md "Branch ends5"): the body settling one step period after
      * the last heel strike, on the walk's beat, 20 mg peak to peak without lateral sway, then the walk goes on after
-     * 2 s. The bout ends would take the bump for a slowing step; it has no walking cue (sway), so it is no step. The
-     * same bump swaying to the other side like the next step stays: a small last step.
+     * 2 s. The bout ends would take the bump for a slowing step; it has no walking cue (sway), so it is no step, nor
+     * when it sways (of settling size). A bump swinging like a small last step and swaying stays.
      */
     @Test
     void aSettlingBumpInTheBeatWithoutSwayAtAStopIsNoStep() {
@@ -395,23 +402,35 @@ class StepDetectorTest {
                             .count())
                     .as("period %d", period)
                     .isEqualTo(28);
-            // the last walking minimum sways to -0.6 (the 14th step): the other side is +0.6
+            // the last walking minimum sways to -0.6 (the 14th step): the other side is +0.6; a bump of settling size
+            // (a fifteenth of the walk's swing) swaying so is still no step (settlesAtStop, branch dist12), one
+            // swinging like a small last step (a fifth) is
             assertThat(new StepDetector(DetectorSettings.DEFAULTS)
                             .detect(bumpBeforeStop(period, 0.6), RATE)
                             .count())
                     .as("period %d, swaying", period)
+                    .isEqualTo(28);
+            assertThat(new StepDetector(DetectorSettings.DEFAULTS)
+                            .detect(bumpBeforeStop(period, 0.6, 0.3), RATE)
+                            .count())
+                    .as("period %d, a small last step", period)
                     .isEqualTo(29);
         }
     }
 
     /** 14 steps, a bump one period after the last maximum (its minimum at lateral ay), 2 s standing, 14 steps. */
     private static List<Extremum> bumpBeforeStop(int period, double ay) {
+        return bumpBeforeStop(period, ay, 0.1);
+    }
+
+    /** {@link #bumpBeforeStop(int, double)} with the bump {@code half} m/s^2 either side of g. */
+    private static List<Extremum> bumpBeforeStop(int period, double ay, double half) {
         List<Extremum> c = new ArrayList<>(standing(0, 2, 0.02, 11));
         int t0 = 66;
         steps(c, t0, 14, period, 1.5);
         int bump = t0 + period * 14;
-        c.add(extAy(true, bump, Extremum.G + 0.1, 0));
-        c.add(extAy(false, bump + period / 2, Extremum.G - 0.1, ay));
+        c.add(extAy(true, bump, Extremum.G + half, 0));
+        c.add(extAy(false, bump + period / 2, Extremum.G - half, ay));
         int back = bump + period / 2 + 3 + 2 * (int) RATE;
         c.addAll(standing((bump + period / 2 + 3) / RATE, back / RATE, 0.02, 12));
         steps(c, back + 3, 14, period, 1.5);
