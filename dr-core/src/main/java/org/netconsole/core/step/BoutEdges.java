@@ -326,12 +326,14 @@ final class BoutEdges {
     }
 
     /**
-     * The body settling right after a closing step at a stop (issue 12 section 3: 10-20 mg peak to peak): the last
-     * pair {@code e} of bout [k, e], right after a pair of walking size (half the bout's swing), the body standing after it (no pair for {@link #STANDS_S}), no line lost
-     * between its maximum and minimum (a lost line there may have held its deeper minimum), swinging under {@link #SETTLE_SWING} of the bout's walking swing and
-     * {@link #SETTLE_MAX}, is no step whatever its sway: at a stop the pelvis comes to rest over both feet and ay
-     * shifts with it, which the sway measure cannot tell from alternation. Real bout ends' last steps swing 0.27-0.74
-     * of their bout, real steps inside walks at least 0.17; the settling after a closing step 0.05-0.29 (docs/ACCURACY.md
+     * The body settling right after a closing step at a stop inside a session (issue 12 section 3: 10-20 mg peak to
+     * peak): the last pair {@code e} of bout [k, e], right after a pair of walking size (half the bout's swing), the
+     * body standing after it (no pair for {@link #STANDS_S}, and a walk after that: the walk's end is
+     * {@link #settlesInBeat}'s), no line lost between its maximum and minimum (a lost line there may have held a
+     * deeper minimum), swinging under {@link #SETTLE_SWING} of the bout's walking swing and {@link #SETTLE_MAX}, is no
+     * step whatever its sway: at a stop the pelvis comes to rest over both feet and ay shifts with it, which the sway
+     * measure cannot tell from alternation. Real bout ends' last steps swing 0.27-0.74 of their bout, real steps
+     * inside walks at least 0.17; the settling after a closing step 0.11-0.26 (docs/ACCURACY.md "Branch ends2",
      * "Branch ends5", "Branch dist12").
      */
     private static boolean settlesAtStop(
@@ -341,9 +343,11 @@ final class BoutEdges {
                 || !(swing[e - 1] >= 0.5 * boutSwing)) {
             return false; // a walk fading out over several small steps keeps them (the bout ends' chain)
         }
+        if (e + 1 == paired.size()) {
+            return false; // the walk's end: settlesInBeat judges it
+        }
         int min = paired.get(e).min();
-        int until = e + 1 < paired.size() ? paired.get(e + 1).max() : s.size() - 1;
-        return s.tick(until) - s.tick(min) > STANDS_S * s.rate
+        return s.tick(paired.get(e + 1).max()) - s.tick(min) > STANDS_S * s.rate
                 && s.breaks[paired.get(e).max()] == s.breaks[min];
     }
 
