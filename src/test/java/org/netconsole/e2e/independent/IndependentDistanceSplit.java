@@ -35,15 +35,9 @@ class IndependentDistanceSplit {
     }
 
     private void print(String name, long seed, Trials.Trial t, Subject u) throws Exception {
-        Path d = t.write(dir.resolve(name + seed));
-        Path out = d.resolve("out");
-        Operator.netconsole(
-                        "process",
-                        d.resolve("relay.uart").toString(),
-                        "--out",
-                        out.toString(),
-                        "--k",
-                        Operator.fmt(u.k()))
+        Path out = t.write(dir.resolve(name + seed)).resolve("out");
+        String relay = out.resolveSibling("relay.uart").toString();
+        Operator.netconsole("process", relay, "--out", out.toString(), "--k", Operator.fmt(u.k()))
                 .ok();
         Trials.Session s = t.sessions().get(0);
         FieldWalk w = s.walk();
