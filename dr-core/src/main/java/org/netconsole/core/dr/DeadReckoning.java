@@ -53,12 +53,17 @@ public final class DeadReckoning {
 
     /**
      * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
-     * Weinberg with {@code speedK}, the operator's calibrated K: a turn's centripetal acceleration goes with the
+     * Weinberg with {@code givenK}, the operator's calibrated K (held to Plausibility's usual band): a turn's centripetal acceleration goes with the
      * speed, and real walkers' K spreads by a fifth around the typical one, which on a circle walked one way is
      * about 0.1 deg of heading per 1 % of K (docs/DEAD_RECKONING.md). Steps 3-6 do not read it: a K that differs
-     * from {@code speedK} changes the lengths at once and the headings only when prepared again.
+     * from {@code givenK} changes the lengths at once and the headings only when prepared again.
      */
-    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
+    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double givenK) {
+        // a mistyped K (the knob and --k accept up to Plausibility.K_MAX, with a warning) must not size the turns'
+        // correction (at K 3 a circle's headings turn by up to 177 deg): outside the usual band, the band's end
+        double speedK = Double.isFinite(givenK)
+                ? Math.max(Plausibility.K_USUAL_MIN, Math.min(Plausibility.K_USUAL_MAX, givenK))
+                : givenK;
         Line.Header header = session.header().orElse(null);
         // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
         double rate =

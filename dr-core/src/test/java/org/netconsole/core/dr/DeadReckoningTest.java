@@ -50,6 +50,24 @@ class DeadReckoningTest {
     }
 
     @Test
+    void aKOutsideTheUsualBandSizesTheTurnsCorrectionAtTheBandsEnd() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(60, 45, Gait.normal(), 3);
+        SessionLines lines = DeadReckoning.reassemble(w.exfil(0x8001, 1)).get(0);
+        TrajectoryParams p = TrajectoryParams.defaults();
+        double[] atEnd = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, Plausibility.K_USUAL_MAX)
+                .trajectory(p)
+                .headingDeg();
+        double[] mistyped = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, Plausibility.K_MAX)
+                .trajectory(p)
+                .headingDeg();
+        double[] typical = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, 0.55)
+                .trajectory(p)
+                .headingDeg();
+        assertThat(mistyped).containsExactly(atEnd);
+        assertThat(typical).as("inside the band K sizes it").isNotEqualTo(atEnd);
+    }
+
+    @Test
     void straightWalkGivesStepsDistanceAndHeading() {
         Gait g = Gait.normal();
         SyntheticWalk.Result w = SyntheticWalk.straight(100, 60, g, 7);

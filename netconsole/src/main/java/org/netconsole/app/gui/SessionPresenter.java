@@ -274,7 +274,11 @@ final class SessionPresenter {
      * walked one way). A reconstruction running takes it up when it ends ({@link #show} asks again).
      */
     private void prepareForK(Knobs k) {
-        if (analysis != null && worker == null && k.k() != analysis.speedK() && sameSession(analysis.key())) {
+        if (analysis != null
+                && worker == null
+                && k.k() != analysis.speedK()
+                && analysis.key().equals(selected) // not one whose own reconstruction failed
+                && sameSession(analysis.key())) {
             reconstruct(analysis.key());
         }
     }

@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Test;
 import org.netconsole.app.model.PacketRecord;
 import org.netconsole.app.session.Knobs;
 import org.netconsole.app.session.SessionAnalysis;
+import org.netconsole.app.session.Settings;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Weinberg;
@@ -66,6 +67,35 @@ class SpeedKGuiTest extends WindowTest {
                 () -> onEdt(() -> w.analysis().speedK() == Weinberg.DEFAULT_K && w.sessionsSettled()),
                 30);
         assertThat(onEdt(() -> shown().headingDeg())).containsExactly(typical);
+    }
+
+    @Test
+    void anUndoneKSavesOnlyTheOperatorsKnobsOnceTheSessionIsPreparedAgain() throws Exception {
+        byte[] capture = FieldTest.run(ScenarioSpec.circle(2.0, 3), 4, LossProfile.FIELD, Dialect.TINYOS1)
+                .relayCapture();
+        Settings settings = GuiTestSupport.freshSettings("speedk-saved");
+        w = GuiTestSupport.open(dir, settings, false, null);
+        GuiTestSupport.replayToTheEnd(w, capture, "circle.uart");
+        double xOff = onEdt(() -> w.document().knobs().xOff()) + 0.5;
+        onEdt(() -> {
+            w.document().editKnob(Knobs.Knob.X_OFF, xOff, false); // the operator turns Xoff ...
+            w.document().editKnob(Knobs.Knob.K, 0.62, false); // ... then K
+            return null;
+        });
+        await("K 0.62 prepared", () -> onEdt(() -> w.analysis().speedK() == 0.62 && w.sessionsSettled()), 30);
+        onEdt(() -> {
+            // back to K 0.55 with the Yoff computed for it: while K 0.62's computed values are the defaults, that
+            // Yoff looks turned; prepared again for 0.55 it is the computed one, and what is saved says so
+            w.document().undo();
+            return null;
+        });
+        await(
+                "K 0.55 prepared",
+                () -> onEdt(() -> w.analysis().speedK() == Weinberg.DEFAULT_K && w.sessionsSettled()),
+                30);
+        var saved = onEdt(() -> settings.savedKnobs(w.analysis().identity()));
+        assertThat(saved).isNotNull();
+        assertThat(saved.values()).containsOnlyKeys(Knobs.Knob.X_OFF).containsEntry(Knobs.Knob.X_OFF, xOff);
     }
 
     private Trajectory shown() {
