@@ -3,6 +3,11 @@ package org.netconsole.core.dr;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.Executor;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
 import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CircleRefit;
@@ -59,6 +64,52 @@ public final class DeadReckoning {
      * from {@code speedK} changes the lengths at once and the headings only when prepared again.
      */
     public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
+        return prepare(session, settings, speedK, null);
+    }
+
+    /**
+     * {@link #reconstruct}{@code (}{@link #prepare}{@code (session, p.detector(), p.k()), p)}, the same result, with the
+     * automatic calibration (when {@code p} asks for it) run on {@code beside} while this thread builds the step table:
+     * it reads the steps and the per-extremum field, not the table, and it is the longest stage after step detection
+     * (the walk's refinement: a day's walk has 270,000 extrema). Both only read what they share.
+     */
+    public static SessionResult prepareAndReconstruct(SessionLines session, DrParameters p, Executor beside) {
+        if (p.calibration().mode() != CalibrationChoice.Mode.AUTO) {
+            return reconstruct(prepare(session, p.detector(), p.k()), p);
+        }
+        List<CompletableFuture<PreparedSession.AutoCalibration>> auto = new ArrayList<>(1);
+        // classes, not lambdas: a cold JVM links each lambda for milliseconds, here on the critical path
+        PreparedSession s = prepare(session, p.detector(), p.k(), new Consumer<>() {
+            @Override
+            public void accept(PreparedSession bare) {
+                auto.add(CompletableFuture.supplyAsync(
+                        new Supplier<>() {
+                            @Override
+                            public PreparedSession.AutoCalibration get() {
+                                return bare.autoCalibration(
+                                        p.calibration().method(),
+                                        p.calibration().refine());
+                            }
+                        },
+                        beside));
+            }
+        });
+        try {
+            return reconstruct(s, p, auto.get(0).join());
+        } catch (CompletionException e) { // what the same call on this thread would have thrown
+            if (e.getCause() instanceof RuntimeException r) {
+                throw r;
+            }
+            if (e.getCause() instanceof Error r) {
+                throw r;
+            }
+            throw e;
+        }
+    }
+
+    /** {@code beforeTable} (null: none) is handed the session without its step table, just before that is built. */
+    private static PreparedSession prepare(
+            SessionLines session, DetectorSettings settings, double speedK, Consumer<PreparedSession> beforeTable) {
         Line.Header header = session.header().orElse(null);
         // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
         double rate =
@@ -99,23 +150,15 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
             CircleAttitude.dropStrays(strays, sx, sz);
         }
+        PreparedSession bare = new PreparedSession(
+                session, session.implausibleSeqs(), steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch);
+        if (beforeTable != null) {
+            beforeTable.accept(bare);
+        }
         StepTable table =
                 StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span.fromS(), span.toS());
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
-        return new PreparedSession(
-                session,
-                session.implausibleSeqs(),
-                steps,
-                table,
-                hx,
-                hy,
-                hz,
-                sx,
-                sy,
-                rate,
-                header != null,
-                span,
-                pitch);
+        return bare.withTable(table);
     }
 
     private static boolean hasEvent(SessionLines s) {
@@ -153,6 +196,11 @@ public final class DeadReckoning {
 
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */
     public static SessionResult reconstruct(PreparedSession s, DrParameters p) {
+        return reconstruct(s, p, null);
+    }
+
+    /** {@code auto}: {@code s}'s automatic calibration for {@code p}, worked out already; null: work it out here. */
+    private static SessionResult reconstruct(PreparedSession s, DrParameters p, PreparedSession.AutoCalibration auto) {
         CompassCalibration cal;
         String note;
         switch (p.calibration().mode()) {
@@ -165,8 +213,10 @@ public final class DeadReckoning {
                 note = "given";
             }
             default -> {
-                PreparedSession.AutoCalibration a = s.autoCalibration(
-                        p.calibration().method(), p.calibration().refine());
+                PreparedSession.AutoCalibration a = auto != null
+                        ? auto
+                        : s.autoCalibration(
+                                p.calibration().method(), p.calibration().refine());
                 cal = a.calibration();
                 note = "auto: " + a.note();
             }

@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Executor;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.DrParameters;
 import org.netconsole.core.dr.PreparedSession;
@@ -119,15 +120,26 @@ public final class ProcessPrefetch {
             List<PreparedSession> prepared = new ArrayList<>();
             List<SessionResult> results = new ArrayList<>();
             for (SessionLines sl : loaded.sessions()) {
-                PreparedSession s = DeadReckoning.prepare(sl, params.detector(), params.k());
-                prepared.add(s);
-                results.add(DeadReckoning.reconstruct(s, params));
+                // the calibration beside the step table: the second core is free by now
+                SessionResult r = DeadReckoning.prepareAndReconstruct(sl, params, BESIDE);
+                prepared.add(r.session());
+                results.add(r);
             }
             done.complete(new Done(loaded, prepared, results));
         } catch (Throwable e) { // bad input, a small heap: the command does it itself and says what is wrong
             done.complete(null);
         }
     }
+
+    /** Runs each task on a daemon thread of its own (one a session). Not a lambda: see {@link #begin}. */
+    static final Executor BESIDE = new Executor() {
+        @Override
+        public void execute(Runnable r) {
+            Thread t = new Thread(r, "process-calibration");
+            t.setDaemon(true);
+            t.start();
+        }
+    };
 
     /** Waits for the thread (through interrupts, which are kept); null when it failed. */
     private Done await() {

@@ -90,8 +90,7 @@ public final class ProcessWarmUp {
         List<MapMatcher.Result> fits = new ArrayList<>();
         List<ProcessCommand.Closed> closures = new ArrayList<>();
         for (SessionLines sl : loaded.sessions()) {
-            SessionResult r =
-                    DeadReckoning.reconstruct(DeadReckoning.prepare(sl, params.detector(), params.k()), params);
+            SessionResult r = DeadReckoning.prepareAndReconstruct(sl, params, ProcessPrefetch.BESIDE);
             ExportTrack track = ExportTrack.of("warm-up", Instant.EPOCH, r.trajectory(), null);
             ExportFormat.CSV.write(track, OutputStream.nullOutputStream());
             ExportFormat.GEOJSON.write(track, OutputStream.nullOutputStream());
