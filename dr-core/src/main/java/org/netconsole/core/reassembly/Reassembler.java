@@ -214,7 +214,7 @@ public final class Reassembler {
                         ? Math.min(1.0, (double) (prevSeq - firstSeq) / (prevTick - firstTick))
                         : 0.0;
                 double predicted = prevSeq + rate * (tick - prevTick);
-                long base = Math.floorDiv((long) Math.floor(predicted), WRAP) * WRAP + c.seq16[i];
+                long base = Math.floorDiv(floor(predicted), WRAP) * WRAP + c.seq16[i];
                 u = base;
                 for (long cand = base - WRAP; cand <= base + WRAP; cand += WRAP) {
                     if (cand >= 0 && Math.abs(cand - predicted) < Math.abs(u - predicted)) {
@@ -261,6 +261,15 @@ public final class Reassembler {
         ReassemblyReport report = new ReassemblyReport(
                 key, c.total, kept, expectedNext, expectedNext - kept, gaps, c.total - kept, conflicts);
         return new SessionLines(key, lines.build(), kept == n ? seqs : Arrays.copyOf(seqs, kept), report);
+    }
+
+    /**
+     * {@code (long) Math.floor(x)} for a finite x within the range of long: process's JIT (C1) has no intrinsic for
+     * Math.floor and calls StrictMath's, once a line (30 ms a day's session).
+     */
+    static long floor(double x) {
+        long f = (long) x;
+        return f > x ? f - 1 : f;
     }
 
     /**

@@ -126,7 +126,7 @@ final class BoutEnds {
      * unpaired, as before. Adds the steps to {@code paired}; true if it added any.
      */
     static boolean close(Candidates s, List<StepPair> paired) {
-        List<Integer> accepted = s.accepted;
+        IntList accepted = s.accepted;
         double maxHalfTicks = s.maxHalfTicks();
         boolean added = false;
         for (int j = 1; j < accepted.size(); j++) {

@@ -24,7 +24,12 @@ final class Candidates {
     /** And rule (a)'s threshold then, m/s^2. */
     final double[] deltaAt;
     /** Indices of the accepted candidates, in time order. */
-    List<Integer> accepted = new ArrayList<>();
+    IntList accepted = new IntList();
+    /** Each candidate's tick, az and kind, read in place by the cadence helpers here (no record per read). */
+    private final int[] ticks;
+
+    private final double[] azs;
+    private final boolean[] maxima;
 
     Candidates(List<Extremum> candidates, DetectorSettings settings, double rate) {
         int n = candidates.size();
@@ -36,6 +41,15 @@ final class Candidates {
         breaks = lineBreaks(candidates);
         periodAt = new double[n];
         deltaAt = new double[n];
+        ticks = new int[n];
+        azs = new double[n];
+        maxima = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            Extremum e = candidates.get(i);
+            ticks[i] = e.tick();
+            azs[i] = e.az();
+            maxima[i] = e.max();
+        }
     }
 
     int size() {
@@ -47,12 +61,12 @@ final class Candidates {
     }
 
     int tick(int i) {
-        return c.get(i).tick();
+        return ticks[i];
     }
 
     /** A pair's swing: its maximum's az above its minimum's. */
     double swing(StepPair p) {
-        return c.get(p.max()).az() - c.get(p.min()).az();
+        return azs[p.max()] - azs[p.min()];
     }
 
     double maxHalfTicks() {
@@ -65,14 +79,14 @@ final class Candidates {
      */
     List<StepPair> pairs(boolean mark) {
         double maxHalfTicks = maxHalfTicks();
-        List<StepPair> steps = new ArrayList<>();
+        List<StepPair> steps = new ArrayList<>(accepted.size() / 2 + 1);
         int j = 0;
         while (j < accepted.size()) {
             int e = accepted.get(j);
-            if (c.get(e).max()
+            if (maxima[e]
                     && j + 1 < accepted.size()
-                    && !c.get(accepted.get(j + 1)).max()
-                    && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
+                    && !maxima[accepted.get(j + 1)]
+                    && ticks[accepted.get(j + 1)] - ticks[e] <= maxHalfTicks) {
                 steps.add(new StepPair(e, accepted.get(j + 1)));
                 j += 2;
             } else {
@@ -134,12 +148,11 @@ final class Candidates {
         while (out.size() < cap) {
             int best = -1;
             for (int j = forward ? ref + 1 : ref - 1; forward ? j < hi : j > lo; j += forward ? 1 : -1) {
-                Extremum x = c.get(j);
-                double d = Math.abs(x.tick() - c.get(ref).tick());
+                double d = Math.abs(ticks[j] - ticks[ref]);
                 if (d > dHi) {
                     break;
                 }
-                if (x.max() && d >= dLo && (best < 0 || x.az() > c.get(best).az())) {
+                if (maxima[j] && d >= dLo && (best < 0 || azs[j] > azs[best])) {
                     best = j;
                 }
             }
@@ -158,19 +171,19 @@ final class Candidates {
     int deepestBetween(int i, int j, double minSwing) {
         int best = -1;
         for (int q = i + 1; q < j; q++) {
-            if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
+            if (!maxima[q] && (best < 0 || azs[q] < azs[best])) {
                 best = q;
             }
         }
-        double floor = Math.min(c.get(i).az(), c.get(j).az()) - minSwing;
-        return best >= 0 && c.get(best).az() <= floor ? best : -1;
+        double floor = Math.min(azs[i], azs[j]) - minSwing;
+        return best >= 0 && azs[best] <= floor ? best : -1;
     }
 
     /** The accepted candidates as flags. */
     boolean[] acceptedFlags() {
         boolean[] acc = new boolean[c.size()];
-        for (int e : accepted) {
-            acc[e] = true;
+        for (int j = 0; j < accepted.size(); j++) {
+            acc[accepted.get(j)] = true;
         }
         return acc;
     }
@@ -203,8 +216,12 @@ final class Candidates {
         }
     }
 
-    static List<Integer> indices(boolean[] acc) {
-        List<Integer> out = new ArrayList<>();
+    static IntList indices(boolean[] acc) {
+        int n = 0;
+        for (boolean a : acc) {
+            n += a ? 1 : 0;
+        }
+        IntList out = new IntList(n);
         for (int e = 0; e < acc.length; e++) {
             if (acc[e]) {
                 out.add(e);

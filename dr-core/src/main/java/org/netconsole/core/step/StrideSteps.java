@@ -44,7 +44,8 @@ final class StrideSteps {
             isStrong[paired.get(k).min()] = true;
             pairOfMax[paired.get(k).max()] = k;
         }
-        for (int e : s.accepted) {
+        for (int j = 0; j < s.accepted.size(); j++) {
+            int e = s.accepted.get(j);
             if (s.reason[e] == RejectReason.UNPAIRED) {
                 isStrong[e] = true;
             }

@@ -135,4 +135,17 @@ class ReassemblerTest {
         }
         return r.finish();
     }
+
+    @Test
+    void floorIsMathFloorAsALong() {
+        Random r = new Random(3);
+        List<Double> xs = new ArrayList<>(List.of(0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 65535.999, -65536.0, 1e15 + 0.5));
+        for (int k = 0; k < 10_000; k++) {
+            xs.add((r.nextDouble() - 0.5) * (k % 2 == 0 ? 10 : 1e12));
+            xs.add((double) (r.nextInt(2_000_000) - 1_000_000)); // whole numbers
+        }
+        for (double x : xs) {
+            assertThat(Reassembler.floor(x)).as("floor(%s)", x).isEqualTo((long) Math.floor(x));
+        }
+    }
 }
