@@ -184,7 +184,7 @@ public final class DeadReckoning {
             long a = ext.seq(k - 1);
             long b = ext.seq(k);
             int ia = ib; // this extremum's predecessor was the last one's
-            ib = Arrays.binarySearch(seq, b);
+            ib = searchFrom(seq, b, ia >= 0 ? ia : -ia - 1);
             if (ia >= 0 && ib >= 0) {
                 long received = ib - ia - 1;
                 long missing = b - a - 1 - received;
@@ -192,6 +192,22 @@ public final class DeadReckoning {
             }
         }
         return lost;
+    }
+
+    /**
+     * {@code Arrays.binarySearch(sorted, key)}, galloping forward from index {@code from} (the last search's place: the
+     * next extremum's line is a few lines on, and a day's session has 262,000 of them).
+     */
+    static int searchFrom(long[] sorted, long key, int from) {
+        int n = sorted.length;
+        if (from >= n || sorted[from] > key) {
+            return Arrays.binarySearch(sorted, key);
+        }
+        int step = 1;
+        while (from + step < n && sorted[from + step] < key) {
+            step *= 2;
+        }
+        return Arrays.binarySearch(sorted, from + step / 2, Math.min(n, from + step + 1), key);
     }
 
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */

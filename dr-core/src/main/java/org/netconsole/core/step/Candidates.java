@@ -24,7 +24,7 @@ final class Candidates {
     /** And rule (a)'s threshold then, m/s^2. */
     final double[] deltaAt;
     /** Indices of the accepted candidates, in time order. */
-    IntList accepted = new IntList();
+    IntList accepted;
     /** Each candidate's tick, az and kind, read in place by the cadence helpers here (no record per read). */
     private final int[] ticks;
 
@@ -36,6 +36,7 @@ final class Candidates {
         this.c = candidates;
         this.settings = settings;
         this.rate = rate;
+        accepted = new IntList(n); // rules (a)-(c) accept most of a walk's candidates
         reason = new RejectReason[n];
         orphan = new boolean[n];
         breaks = lineBreaks(candidates);
@@ -103,22 +104,48 @@ final class Candidates {
     int[] bouts(List<StepPair> paired) {
         int n = paired.size();
         int[] out = new int[n];
-        double[] gaps = new double[Math.max(0, n - 1)];
+        int[] gaps = new int[Math.max(0, n - 1)]; // whole ticks: the middle one is the sorted doubles' middle one
         int g = 0;
         for (int k = 1; k < n; k++) {
-            double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
+            int d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             if (d <= settings.stopMinS() * rate) {
                 gaps[g++] = d;
             }
         }
-        Arrays.sort(gaps, 0, g);
-        double p = g == 0 ? 0 : gaps[g / 2];
+        double p = g == 0 ? 0 : kth(gaps, g, g / 2);
         double stop = Math.max(settings.stopMinS() * rate, settings.stopFactor() * p);
         for (int k = 1; k < n; k++) {
             double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             out[k] = out[k - 1] + (d > stop ? 1 : 0);
         }
         return out;
+    }
+
+    /**
+     * The {@code k}-th smallest (from 0) of the first {@code n} values, as {@code Arrays.sort} would place it: counted
+     * when they span a few seconds of ticks (a bout's step spacings: a day's walk has 135,000), else sorted in place.
+     */
+    static int kth(int[] v, int n, int k) {
+        int lo = Integer.MAX_VALUE;
+        int hi = Integer.MIN_VALUE;
+        for (int i = 0; i < n; i++) {
+            lo = Math.min(lo, v[i]);
+            hi = Math.max(hi, v[i]);
+        }
+        if ((long) hi - lo >= 1 << 16) {
+            Arrays.sort(v, 0, n);
+            return v[k];
+        }
+        int[] count = new int[hi - lo + 1];
+        for (int i = 0; i < n; i++) {
+            count[v[i] - lo]++;
+        }
+        for (int x = 0, seen = 0; ; x++) {
+            seen += count[x];
+            if (seen > k) {
+                return lo + x;
+            }
+        }
     }
 
     /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */

@@ -38,6 +38,23 @@ class DeadReckoningTest {
                 .containsExactly(false, false, false, false, false, true, false);
     }
 
+    @Test
+    void searchFromFindsWhatABinarySearchFinds() {
+        java.util.Random r = new java.util.Random(5);
+        for (int trial = 0; trial < 200; trial++) {
+            long[] sorted =
+                    r.longs(r.nextInt(300), 0, 2_000).distinct().sorted().toArray();
+            for (int q = 0; q < 50; q++) {
+                long key = r.nextInt(2_100) - 50;
+                int from = r.nextInt(sorted.length + 2);
+                int expected = java.util.Arrays.binarySearch(sorted, key);
+                assertThat(DeadReckoning.searchFrom(sorted, key, from))
+                        .as("key %d from %d", key, from)
+                        .isEqualTo(expected);
+            }
+        }
+    }
+
     private static PreparedSession prepare(List<Message> msgs) {
         List<SessionLines> s = DeadReckoning.reassemble(msgs);
         assertThat(s).hasSize(1);

@@ -5,7 +5,8 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import org.junit.jupiter.api.Test;
 
-class IntListTest {
+/** The detector state's plumbing: its int list of accepted candidates and its order statistic. */
+class CandidatesTest {
     @Test
     void growsKeepsOrderAndSetsAsAList() {
         IntList l = new IntList(1);
@@ -28,5 +29,19 @@ class IntListTest {
         assertThat(l.size()).isEqualTo(3);
         assertThat(new int[] {l.get(0), l.get(1), l.get(2)}).containsExactly(1, 2, 4);
         assertThat(Candidates.indices(new boolean[0]).isEmpty()).isTrue();
+    }
+
+    @Test
+    void kthIsTheSortedArraysEntry() {
+        java.util.Random r = new java.util.Random(7);
+        for (int trial = 0; trial < 300; trial++) {
+            int n = 1 + r.nextInt(200);
+            int spread = trial % 3 == 0 ? 1 << 20 : 1 + r.nextInt(100); // counted, and sorted beyond 2^16
+            int[] v = r.ints(n, -spread / 2, spread / 2 + 1).toArray();
+            int[] sorted = v.clone();
+            java.util.Arrays.sort(sorted);
+            int k = r.nextInt(n);
+            assertThat(Candidates.kth(v.clone(), n, k)).isEqualTo(sorted[k]);
+        }
     }
 }
