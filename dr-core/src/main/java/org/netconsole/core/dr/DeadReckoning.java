@@ -119,7 +119,7 @@ public final class DeadReckoning {
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
         // no local holds the candidates: their records would stay reachable for the rest of prepare
-        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extract(seen), rate);
+        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extractColumns(seen), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];

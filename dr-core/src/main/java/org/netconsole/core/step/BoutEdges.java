@@ -83,7 +83,7 @@ final class BoutEdges {
 
     /** The pairs kept; those dropped get {@link RejectReason#STANDING}. {@code bout[k]}: the bout index of pair k. */
     static List<StepPair> trim(Candidates s, List<StepPair> paired, int[] bout) {
-        List<Extremum> c = s.c;
+        Candidates c = s;
         double rate = s.rate;
         int n = paired.size();
         if (n < MIN_STEPS) {
@@ -115,8 +115,8 @@ final class BoutEdges {
         m = 0;
         for (int k = 1; k < n; k++) {
             if (!edge[k] && bout[k - 1] == bout[k]) {
-                pick[m++] = (double) c.get(paired.get(k).max()).tick()
-                        - c.get(paired.get(k - 1).max()).tick();
+                pick[m++] = (double) c.tick(paired.get(k).max())
+                        - c.tick(paired.get(k - 1).max());
             }
         }
         double period = m == 0 ? 0 : Medians.ofFirst(pick, m);
@@ -156,14 +156,13 @@ final class BoutEdges {
                 while (strike > k && swing[strike] < 0.5 * boutSwing) {
                     strike--;
                 }
-                double spacing = c.get(paired.get(q).max()).tick()
-                        - c.get(paired.get(strike).max()).tick();
+                double spacing =
+                        c.tick(paired.get(q).max()) - c.tick(paired.get(strike).max());
                 boolean all = !(spacing <= LATE * period);
                 // so late after the step before and so small it is no walking step, sway or not (the pelvis coming back
                 // over both feet sways too: a real lower back, 76 mg, 1.4 periods late)
-                boolean small = !(c.get(paired.get(q).max()).tick()
-                                - c.get(paired.get(q - 1).max()).tick()
-                        <= LATE_FAR * period);
+                boolean small =
+                        !(c.tick(paired.get(q).max()) - c.tick(paired.get(q - 1).max()) <= LATE_FAR * period);
                 for (int r = q; r <= e && (all || small); r++) {
                     all &= swing[r] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
                             && (r > q || Double.isNaN(sway[r]) || !(sway[r] >= SETTLE_SWAY * swayMed));
@@ -222,9 +221,7 @@ final class BoutEdges {
     private static StepPair firstStrike(Candidates s, int shift, int next, double period, double swingMed) {
         int best = -1;
         for (int i = shift + 1; i < next; i++) {
-            if (s.at(i).max()
-                    && s.reason[i] == RejectReason.MIN_PERIOD
-                    && (best < 0 || s.at(i).az() > s.at(best).az())) {
+            if (s.isMax(i) && s.reason[i] == RejectReason.MIN_PERIOD && (best < 0 || s.az(i) > s.az(best))) {
                 best = i;
             }
         }
@@ -237,7 +234,7 @@ final class BoutEdges {
                 && d <= START_BEAT * period
                 && d >= period / START_BEAT
                 && s.tick(min) - s.tick(best) <= s.maxHalfTicks()
-                && s.at(best).az() - s.at(min).az() >= IMPACT * swingMed;
+                && s.az(best) - s.az(min) >= IMPACT * swingMed;
         return strike ? new StepPair(best, min) : null;
     }
 
@@ -250,7 +247,7 @@ final class BoutEdges {
      * slow pace, 1.2 s apart on a real lower back walking 0.57 s steps; gait initiation keeps the beat).
      */
     private static void offBeatStart(
-            List<Extremum> c,
+            Candidates c,
             List<StepPair> paired,
             int k,
             int e,
@@ -275,8 +272,8 @@ final class BoutEdges {
             tops.add(az(c, paired.get(q).max()));
             bottoms.add(az(c, paired.get(q).min()));
             if (q > first) {
-                beat.add((double) c.get(paired.get(q).max()).tick()
-                        - c.get(paired.get(q - 1).max()).tick());
+                beat.add((double) c.tick(paired.get(q).max())
+                        - c.tick(paired.get(q - 1).max()));
             }
         }
         if (beat.size() >= 3) {
@@ -285,8 +282,7 @@ final class BoutEdges {
         double top = median(tops);
         double mid = (top + median(bottoms)) / 2; // g cos(tilt): the walk's mean az, the standing level
         for (int q = first - 1; q >= k; q--) {
-            double d = c.get(paired.get(q + 1).max()).tick()
-                    - c.get(paired.get(q).max()).tick();
+            double d = c.tick(paired.get(q + 1).max()) - c.tick(paired.get(q).max());
             // a heel strike rises over IMPACT of the walk's; a weaker one (gait initiation) must come right in the beat
             double rise = (az(c, paired.get(q).max()) - mid) / (top - mid);
             boolean strike = rise >= IMPACT || rise >= FAINT && d <= FAINT_BEAT * period && q + 1 == first;
@@ -307,7 +303,7 @@ final class BoutEdges {
      * the walking median sway. A closing step sways the pelvis over the other foot and stays.
      */
     private static boolean settlesInBeat(
-            List<Extremum> c,
+            Candidates c,
             List<StepPair> paired,
             int e,
             double[] swing,
@@ -316,10 +312,9 @@ final class BoutEdges {
             double swayMed,
             double rate) {
         int min = paired.get(e).min();
-        boolean ended = e + 1 == paired.size()
-                || c.get(paired.get(e + 1).max()).tick() - c.get(min).tick() > TURN_S * rate;
+        boolean ended = e + 1 == paired.size() || c.tick(paired.get(e + 1).max()) - c.tick(min) > TURN_S * rate;
         return ended
-                && c.get(c.size() - 1).tick() - c.get(min).tick() > STANDS_S * rate
+                && c.tick(c.size() - 1) - c.tick(min) > STANDS_S * rate
                 && swing[e] < Math.min(SETTLE_SWING * swingMed, SETTLE_MAX)
                 && sway[e] < SETTLE_SWAY * swayMed;
     }
@@ -332,7 +327,7 @@ final class BoutEdges {
      * before it is kept (before the walk) and no line is lost until the next bout: one or two steps and a stand.
      */
     private static boolean standingBout(
-            List<Extremum> c,
+            Candidates c,
             List<StepPair> paired,
             int[] bout,
             int k,
@@ -345,14 +340,10 @@ final class BoutEdges {
         if (e - k + 1 > STAND_MAX) {
             return false;
         }
-        boolean before = k > 0
-                && c.get(paired.get(k).max()).tick()
-                                - c.get(paired.get(k - 1).min()).tick()
-                        <= TURN_S * rate;
+        boolean before =
+                k > 0 && c.tick(paired.get(k).max()) - c.tick(paired.get(k - 1).min()) <= TURN_S * rate;
         boolean after = e + 1 < paired.size()
-                && c.get(paired.get(e + 1).max()).tick()
-                                - c.get(paired.get(e).min()).tick()
-                        <= TURN_S * rate;
+                && c.tick(paired.get(e + 1).max()) - c.tick(paired.get(e).min()) <= TURN_S * rate;
         // no line lost up to the next bout's first heel strike: the stop after a lone bout is seen standing
         int next = e + 1 < paired.size() ? paired.get(e + 1).max() : c.size() - 1;
         boolean seen = breaks[next] == breaks[paired.get(k).max()];
@@ -381,7 +372,7 @@ final class BoutEdges {
     }
 
     /** Drops up to START_MAX pairs at the start of bout [k, e] whose maximum shows no heel-strike impact. */
-    private static void trimStart(List<Extremum> c, List<StepPair> paired, int k, int e, boolean[] drop) {
+    private static void trimStart(Candidates c, List<StepPair> paired, int k, int e, boolean[] drop) {
         int first = paired.get(k).max();
         double level = standingLevel(c, first);
         if (Double.isNaN(level) || e - k + 1 < 2 * START_MAX + 2) {
@@ -406,12 +397,12 @@ final class BoutEdges {
     }
 
     /** Median az of the candidates in the {@link #STANDING_TICKS} before candidate {@code first}; NaN if under 4. */
-    private static double standingLevel(List<Extremum> c, int first) {
-        int t = c.get(first).tick();
+    private static double standingLevel(Candidates c, int first) {
+        int t = c.tick(first);
         double[] v = new double[64];
         int m = 0;
-        for (int i = first - 1; i >= 0 && t - c.get(i).tick() <= STANDING_TICKS && m < v.length; i--) {
-            v[m++] = c.get(i).az();
+        for (int i = first - 1; i >= 0 && t - c.tick(i) <= STANDING_TICKS && m < v.length; i--) {
+            v[m++] = c.az(i);
         }
         if (m < 4) {
             return Double.NaN;
@@ -425,14 +416,14 @@ final class BoutEdges {
      * when the three alternate (walking sways left and right, so it lies far on one side), 0 when they drift one
      * way; NaN without two such minima.
      */
-    private static double sway(List<Extremum> c, List<StepPair> paired, int[] bout, int k) {
+    private static double sway(Candidates c, List<StepPair> paired, int[] bout, int k) {
         if (k < 2 || bout[k - 1] != bout[k] || bout[k - 2] != bout[k]) {
             return Double.NaN;
         }
         return alternatingSway(
-                c.get(paired.get(k).min()).ay(),
-                c.get(paired.get(k - 1).min()).ay(),
-                c.get(paired.get(k - 2).min()).ay());
+                c.ay(paired.get(k).min()),
+                c.ay(paired.get(k - 1).min()),
+                c.ay(paired.get(k - 2).min()));
     }
 
     /**
@@ -444,8 +435,8 @@ final class BoutEdges {
         return Math.signum(a - b) == Math.signum(b - d) ? 0 : Math.abs(a - (b + d) / 2);
     }
 
-    private static double az(List<Extremum> c, int i) {
-        return c.get(i).az();
+    private static double az(Candidates c, int i) {
+        return c.az(i);
     }
 
     private static double median(List<Double> v) {

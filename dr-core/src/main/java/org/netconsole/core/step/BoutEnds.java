@@ -57,14 +57,14 @@ final class BoutEnds {
                 // the last maximum's own minimum: the deepest within half a (tolerant) period after it
                 int last = -1;
                 for (int q = prev + 1; q < hi && s.tick(q) - s.tick(prev) <= 0.5 * ratio * p; q++) {
-                    if (!s.at(q).max() && (last < 0 || s.at(q).az() < s.at(last).az())) {
+                    if (!s.isMax(q) && (last < 0 || s.az(q) < s.az(last))) {
                         last = q;
                     }
                 }
                 if (max.isEmpty()) {
                     continue;
                 }
-                if (last >= 0 && s.at(last).az() <= s.at(prev).az() - floor) {
+                if (last >= 0 && s.az(last) <= s.az(prev) - floor) {
                     add.add(last);
                 } else {
                     add.remove(add.size() - 1); // a maximum with no minimum is no step
@@ -85,7 +85,7 @@ final class BoutEnds {
                     int first = max.get(max.size() - 1);
                     boolean rises = false;
                     for (int q = first - 1; q > lo && s.tick(first) - s.tick(q) <= 0.5 * ratio * p; q--) {
-                        rises |= !s.at(q).max() && s.at(q).az() <= s.at(first).az() - floor;
+                        rises |= !s.isMax(q) && s.az(q) <= s.az(first) - floor;
                     }
                     if (!rises) {
                         max.remove(max.size() - 1);
@@ -134,8 +134,8 @@ final class BoutEnds {
             int before = accepted.get(j - 1);
             double period = s.periodAt[e];
             if (s.reason[e] != RejectReason.UNPAIRED
-                    || !s.at(e).max()
-                    || s.at(before).max()
+                    || !s.isMax(e)
+                    || s.isMax(before)
                     || s.reason[before] != null
                     || Double.isNaN(period)
                     || period <= 0
@@ -146,11 +146,11 @@ final class BoutEnds {
             double window = Math.min(period, maxHalfTicks);
             int best = -1;
             for (int ci = e + 1; ci < until && s.tick(ci) - s.tick(e) <= window; ci++) {
-                if (!s.at(ci).max() && (best < 0 || s.at(ci).az() < s.at(best).az())) {
+                if (!s.isMax(ci) && (best < 0 || s.az(ci) < s.az(best))) {
                     best = ci;
                 }
             }
-            if (best < 0 || s.at(e).az() - s.at(best).az() < s.deltaAt[e]) {
+            if (best < 0 || s.az(e) - s.az(best) < s.deltaAt[e]) {
                 continue;
             }
             if (s.breaks[best] != s.breaks[before]) {
@@ -207,8 +207,7 @@ final class BoutEnds {
             sway[j - 2] = sway(s, mins.get(j), mins.get(j - 1), mins.get(j - 2));
         }
         for (int j = from; j <= k; j++) {
-            swing[j - from] =
-                    s.at(steps.get(j).max()).az() - s.at(steps.get(j).min()).az();
+            swing[j - from] = s.az(steps.get(j).max()) - s.az(steps.get(j).min());
         }
         double swayMed = Medians.ofFirst(sway, n - 2);
         double swingMed = Medians.ofFirst(swing, n);
@@ -219,7 +218,7 @@ final class BoutEnds {
             int mn = add.get(j + 1);
             double ratio = sway(s, mn, mins.get(mins.size() - 1), mins.get(mins.size() - 2)) / swayMed;
             mins.add(mn);
-            boolean small = s.at(add.get(j)).az() - s.at(mn).az() < CUE_SMALL * swingMed;
+            boolean small = s.az(add.get(j)) - s.az(mn) < CUE_SMALL * swingMed;
             if (small && !(ratio >= CUE_SWAY && ratio <= CUE_SWAY_MAX)) {
                 return j == 1 ? 0 : j;
             }
@@ -229,6 +228,6 @@ final class BoutEnds {
 
     /** Sway at candidate minimum a after b and d ({@link BoutEdges#alternatingSway}). */
     private static double sway(Candidates s, int a, int b, int d) {
-        return BoutEdges.alternatingSway(s.at(a).ay(), s.at(b).ay(), s.at(d).ay());
+        return BoutEdges.alternatingSway(s.ay(a), s.ay(b), s.ay(d));
     }
 }

@@ -25,11 +25,15 @@ final class Candidates {
     final double[] deltaAt;
     /** Indices of the accepted candidates, in time order. */
     IntList accepted;
-    /** Each candidate's tick, az and kind, read in place by the cadence helpers here (no record per read). */
+    /**
+     * Each candidate's tick, kind, az and ay, what the passes read of it, as columns: no record per read (a day's walk
+     * has 262,000 candidates, which the extractor hands over as {@link ExtremumColumns}, not as records).
+     */
     private final int[] ticks;
 
-    private final double[] azs;
     private final boolean[] maxima;
+    private final double[] azs;
+    private final double[] ays;
 
     Candidates(List<Extremum> candidates, DetectorSettings settings, double rate) {
         int n = candidates.size();
@@ -43,13 +47,24 @@ final class Candidates {
         periodAt = new double[n];
         deltaAt = new double[n];
         ticks = new int[n];
-        azs = new double[n];
         maxima = new boolean[n];
-        for (int i = 0; i < n; i++) {
-            Extremum e = candidates.get(i);
-            ticks[i] = e.tick();
-            azs[i] = e.az();
-            maxima[i] = e.max();
+        azs = new double[n];
+        ays = new double[n];
+        if (candidates instanceof ExtremumColumns cols) {
+            for (int i = 0; i < n; i++) {
+                ticks[i] = cols.tick(i);
+                maxima[i] = cols.max(i);
+                azs[i] = cols.az(i);
+                ays[i] = cols.ay(i);
+            }
+        } else {
+            for (int i = 0; i < n; i++) {
+                Extremum e = candidates.get(i);
+                ticks[i] = e.tick();
+                maxima[i] = e.max();
+                azs[i] = e.az();
+                ays[i] = e.ay();
+            }
         }
     }
 
@@ -57,12 +72,43 @@ final class Candidates {
         return c.size();
     }
 
+    /** Candidate {@code i} as a record (made anew when the candidates are columns: for what reads more than below). */
     Extremum at(int i) {
         return c.get(i);
     }
 
     int tick(int i) {
         return ticks[i];
+    }
+
+    boolean isMax(int i) {
+        return maxima[i];
+    }
+
+    double az(int i) {
+        return azs[i];
+    }
+
+    double ay(int i) {
+        return ays[i];
+    }
+
+    /** Appends candidate {@code i} to {@code b} as it is, from the columns when they are (no record). */
+    void addTo(ExtremumColumns.Builder b, int i) {
+        if (c instanceof ExtremumColumns cols) {
+            b.add(
+                    cols.max(i),
+                    cols.tick(i),
+                    cols.seq(i),
+                    cols.ax(i),
+                    cols.ay(i),
+                    cols.az(i),
+                    cols.mx(i),
+                    cols.my(i),
+                    cols.mz(i));
+        } else {
+            b.add(c.get(i));
+        }
     }
 
     /** A pair's swing: its maximum's az above its minimum's. */
@@ -265,6 +311,15 @@ final class Candidates {
      */
     static int[] lineBreaks(List<Extremum> candidates) {
         int[] out = new int[candidates.size()];
+        if (candidates instanceof ExtremumColumns cols) {
+            for (int i = 1; i < out.length; i++) {
+                long ds = cols.seq(i) - cols.seq(i - 1);
+                boolean lost =
+                        cols.max(i - 1) == cols.max(i) || (ds != 1 && ds != (long) cols.tick(i) - cols.tick(i - 1));
+                out[i] = out[i - 1] + (lost ? 1 : 0);
+            }
+            return out;
+        }
         for (int i = 1; i < out.length; i++) {
             Extremum a = candidates.get(i - 1);
             Extremum c = candidates.get(i);

@@ -54,6 +54,41 @@ public final class ExtremumExtractor {
         return out;
     }
 
+    /**
+     * {@link #extract(SessionLines)} as columns, with no {@link Extremum} record per candidate (a day's session has
+     * 262,000, which live through all of step detection): equal entries in the same order.
+     */
+    public static ExtremumColumns extractColumns(SessionLines lines) {
+        long[] seq = lines.seq();
+        ExtremumColumns.Builder out = new ExtremumColumns.Builder(lines.size()); // at most one candidate per line
+        RawState raw = new RawState();
+        List<Extremum> fromRaw = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            char kind = lines.kind(i);
+            if (kind == 'M' || kind == 'm') {
+                if (lines.readableSample(i)) {
+                    out.add(
+                            kind == 'M',
+                            lines.tick(i),
+                            seq[i],
+                            lines.channel(i, 0) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 1) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 2) * Extremum.MS2_PER_MG,
+                            lines.channel(i, 3) * Extremum.UT_PER_UNIT,
+                            lines.channel(i, 4) * Extremum.UT_PER_UNIT,
+                            lines.channel(i, 5) * Extremum.UT_PER_UNIT);
+                }
+            } else if (kind == 'R' && lines.readableSample(i)) {
+                raw.add(lines, i, fromRaw);
+                for (Extremum e : fromRaw) {
+                    out.add(e);
+                }
+                fromRaw.clear();
+            }
+        }
+        return out.build();
+    }
+
     /** The PC-side twin of the on-board FIFO; works in integer line units so sums are exact. */
     private static final class RawState {
         private final int[][] fifo = new int[WINDOW][6];

@@ -31,7 +31,6 @@ final class Rules {
     /** Sets {@code s.accepted}, the rejections, orphans and each accepted candidate's period and threshold. */
     static void apply(Candidates s) {
         DetectorSettings set = s.settings;
-        var candidates = s.c;
         var accepted = s.accepted;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
@@ -44,47 +43,51 @@ final class Rules {
         double stopMinTicks = set.stopMinS() * s.rate;
         int lastStepMaxTick = Integer.MIN_VALUE;
         int lastStepMaxAt = -1;
-        for (int i = 0; i < candidates.size(); i++) {
-            Extremum c = candidates.get(i);
-            (c.max() ? maxLevels : minLevels).add(c.az());
+        for (int i = 0; i < s.size(); i++) {
+            // candidate i's tick, kind and az; candidates are indices (no record per read)
+            int cTick = s.tick(i);
+            boolean cMax = s.isMax(i);
+            double cAz = s.az(i);
+            (cMax ? maxLevels : minLevels).add(cAz);
             double b;
             if (maxLevels.size() > 0 && minLevels.size() > 0) {
                 b = (maxLevels.median() + minLevels.median()) / 2;
             } else {
                 // first candidates: the acceleration's direction is roughly gravity's, so g*cos(tilt)
+                Extremum c = s.at(i);
                 double norm = Math.sqrt(c.ax() * c.ax() + c.ay() * c.ay() + c.az() * c.az());
                 b = norm > 0 ? Extremum.G * c.az() / norm : Extremum.G;
             }
-            Extremum last = accepted.isEmpty() ? null : candidates.get(accepted.get(accepted.size() - 1));
+            int last = accepted.isEmpty() ? -1 : accepted.get(accepted.size() - 1);
             double medPeriod = period.median();
-            if (last != null
-                    && c.tick() - last.tick()
+            if (last >= 0
+                    && cTick - s.tick(last)
                             > Math.max(stopMinTicks, set.stopFactor() * (Double.isNaN(medPeriod) ? 0 : medPeriod))) {
                 swing.clear(); // a stop: the next bout may walk differently
                 period.clear();
                 medPeriod = Double.NaN;
                 lastStepMaxTick = Integer.MIN_VALUE;
                 lastStepMaxAt = -1;
-                last = null; // and alternation starts afresh: what came before the stop cannot pair across it
+                last = -1; // and alternation starts afresh: what came before the stop cannot pair across it
             }
             double sw = swing.median();
             double d = Math.max(set.minDelta(), Double.isNaN(sw) ? 0 : set.relativeThreshold() * sw);
-            if (c.max() ? c.az() < b + d : c.az() > b - d) {
+            if (cMax ? cAz < b + d : cAz > b - d) {
                 s.reason[i] = RejectReason.THRESHOLD;
                 continue;
             }
             // the firmware's extrema alternate: two of a kind next to each other are a lost line between them
-            boolean lostBetween = last != null
-                    && last.max() == c.max()
+            boolean lostBetween = last >= 0
+                    && s.isMax(last) == cMax
                     && accepted.get(accepted.size() - 1) == i - 1
                     && s.breaks[i - 1] != s.breaks[i];
-            if (last != null && last.max() == c.max() && !lostBetween) {
-                boolean moreExtreme = c.max() ? c.az() > last.az() : c.az() < last.az();
+            if (last >= 0 && s.isMax(last) == cMax && !lostBetween) {
+                boolean moreExtreme = cMax ? cAz > s.az(last) : cAz < s.az(last);
                 int weaker = i;
                 if (moreExtreme) {
                     weaker = accepted.set(accepted.size() - 1, i);
                 }
-                if (!Double.isNaN(sw) && Math.abs(candidates.get(weaker).az() - b) >= ORPHAN_SWING * sw) {
+                if (!Double.isNaN(sw) && Math.abs(s.az(weaker) - b) >= ORPHAN_SWING * sw) {
                     s.orphan[weaker] = true;
                 }
                 s.reason[weaker] = RejectReason.ALTERNATION;
@@ -92,21 +95,18 @@ final class Rules {
             }
             // two of a kind across lost lines: the extremum between them was lost; the first stays accepted, left
             // unpaired (an orphan for gap compensation), and this one pairs with what follows
-            Extremum prevSame = lostBetween
-                    ? last
-                    : last == null
-                            ? null
-                            : accepted.size() >= 2 ? candidates.get(accepted.get(accepted.size() - 2)) : null;
+            int prevSame =
+                    lostBetween ? last : last < 0 ? -1 : accepted.size() >= 2 ? accepted.get(accepted.size() - 2) : -1;
             double minP = Math.max(minPeriodTicks, Double.isNaN(medPeriod) ? 0 : set.periodFraction() * medPeriod);
-            if (prevSame != null && c.tick() - prevSame.tick() < minP) {
-                if (swing.size() >= 2 && Math.abs(c.az() - b) > 2 * SWING_JUMP * sw) {
+            if (prevSame >= 0 && cTick - s.tick(prevSame) < minP) {
+                if (swing.size() >= 2 && Math.abs(cAz - b) > 2 * SWING_JUMP * sw) {
                     // far beyond the small pairs whose beat set the minimum period: the walk starts here (a period
                     // learnt on weight shifts is twice the walk's step, below)
                     swing.clear();
                     period.clear();
                     lastStepMaxTick = Integer.MIN_VALUE;
                 } else {
-                    if (!Double.isNaN(sw) && Math.abs(c.az() - b) >= ORPHAN_SWING * sw) {
+                    if (!Double.isNaN(sw) && Math.abs(cAz - b) >= ORPHAN_SWING * sw) {
                         s.orphan[i] = true;
                     }
                     s.reason[i] = RejectReason.MIN_PERIOD;
@@ -116,8 +116,8 @@ final class Rules {
             accepted.add(i);
             s.periodAt[i] = medPeriod;
             s.deltaAt[i] = d;
-            if (!c.max() && last != null && c.tick() - last.tick() <= maxHalfTicks) {
-                double half = (last.az() - c.az()) / 2;
+            if (!cMax && last >= 0 && cTick - s.tick(last) <= maxHalfTicks) {
+                double half = (s.az(last) - cAz) / 2;
                 if (swing.size() >= 2 && half > SWING_JUMP * swing.median()) {
                     // the walk starts here: the small pairs before were weight shifts, and their slow beat learnt as
                     // the cadence would make rule (b) reject every other step of the walk (a real lower back)
@@ -126,7 +126,7 @@ final class Rules {
                     lastStepMaxTick = Integer.MIN_VALUE;
                 }
                 swing.add(half);
-                int p = last.tick() - lastStepMaxTick;
+                int p = s.tick(last) - lastStepMaxTick;
                 int lastAt = accepted.get(accepted.size() - 2);
                 // a period across a lost line, or well over the learnt one (a missed extremum), is a step lost
                 // in between, not the cadence, which does not halve from one step to the next; learnt, it would
@@ -137,7 +137,7 @@ final class Rules {
                         && (period.size() < 3 || p <= MAX_PERIOD_JUMP * period.median())) {
                     period.add(p);
                 }
-                lastStepMaxTick = last.tick();
+                lastStepMaxTick = s.tick(last);
                 lastStepMaxAt = lastAt;
             }
         }

@@ -36,7 +36,7 @@ public final class StepDetector {
         }
         List<StepPair> paired = s.pairs(true);
         if (BoutEnds.close(s, paired)) {
-            paired.sort(Comparator.comparingInt(st -> candidates.get(st.max()).tick()));
+            paired.sort(Comparator.comparingInt(st -> s.tick(st.max())));
         }
         paired = SwayStride.thin(s, paired); // before the edges: they judge by the walk's period
         paired = BoutEdges.trim(s, paired, s.bouts(paired));
@@ -49,8 +49,8 @@ public final class StepDetector {
     private static DetectedSteps result(Candidates s, List<StepPair> paired) {
         ExtremumColumns.Builder pairs = new ExtremumColumns.Builder(2 * paired.size()); // a day's walk: 350,000 steps
         for (StepPair st : paired) {
-            pairs.add(s.at(st.max()));
-            pairs.add(s.at(st.min()));
+            s.addTo(pairs, st.max());
+            s.addTo(pairs, st.min());
         }
         long[] rejected = new long[RejectReason.values().length];
         List<Extremum> orphans = new ArrayList<>();

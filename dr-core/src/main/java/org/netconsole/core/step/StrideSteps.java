@@ -63,7 +63,7 @@ final class StrideSteps {
         for (int i = 0, j; i < strong.length; i = j) {
             int m1 = strong[i];
             j = i + 1;
-            while (j < strong.length && !s.at(strong[j]).max()) {
+            while (j < strong.length && !s.isMax(strong[j])) {
                 j++;
             }
             if (j == strong.length) {
@@ -71,12 +71,12 @@ final class StrideSteps {
             }
             int m3 = strong[j];
             int m2 = strong[j - 1];
-            int k = s.at(m1).max() ? pairOfMax[m1] : -1;
+            int k = s.isMax(m1) ? pairOfMax[m1] : -1;
             // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
             boolean open = m2 > m1
                     && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
                     && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
-            StepPair[] split = s.at(m1).max() && open
+            StepPair[] split = s.isMax(m1) && open
                     ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
                     : null;
             if (split != null) {
@@ -116,7 +116,7 @@ final class StrideSteps {
                 || t3 - t1 < 2 * p / SHORTER
                 || t3 - t1 > 2 * p * LONGER
                 || s.breaks[m1] != s.breaks[m3]
-                || s.at(m1).az() - s.at(m2).az() < BoutEdges.WALKING * beat.swing()) {
+                || s.az(m1) - s.az(m2) < BoutEdges.WALKING * beat.swing()) {
             return null;
         }
         double floor = s.settings.endMinSwing();
@@ -125,14 +125,13 @@ final class StrideSteps {
         double maxHalf = s.maxHalfTicks();
         int best = -1;
         for (int e = m1 + 1; e < m2; e++) {
-            Extremum x = s.at(e);
-            if (!x.max()
-                    || x.tick() - t1 < minP
-                    || t3 - x.tick() < minP
-                    || t2 - x.tick() > maxHalf
-                    || x.az() - s.at(m2).az() < floor
-                    || Math.abs(SwaySteps.pitchDeg(x) - tilt) > SwaySteps.MAX_TILT_CHANGE_DEG
-                    || (best >= 0 && x.az() <= s.at(best).az())) {
+            if (!s.isMax(e)
+                    || s.tick(e) - t1 < minP
+                    || t3 - s.tick(e) < minP
+                    || t2 - s.tick(e) > maxHalf
+                    || s.az(e) - s.az(m2) < floor
+                    || Math.abs(SwaySteps.pitchDeg(s.at(e)) - tilt) > SwaySteps.MAX_TILT_CHANGE_DEG
+                    || (best >= 0 && s.az(e) <= s.az(best))) {
                 continue;
             }
             int before = s.deepestBetween(m1, e, floor);

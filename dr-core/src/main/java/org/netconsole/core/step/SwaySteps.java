@@ -100,13 +100,12 @@ final class SwaySteps {
         double floor = s.settings.endMinSwing();
         int best = -1;
         for (int e = a.max() + 1; e < b.max(); e++) {
-            Extremum x = s.at(e);
-            if (!x.max()
-                    || x.tick() - ta < p / RATIO
-                    || tb - x.tick() < p / RATIO
-                    || Math.abs(x.ay() - side) < OTHER_SIDE * alt
-                    || Math.abs(pitchDeg(x) - tilt) > MAX_TILT_CHANGE_DEG
-                    || (best >= 0 && x.az() <= s.at(best).az())) {
+            if (!s.isMax(e)
+                    || s.tick(e) - ta < p / RATIO
+                    || tb - s.tick(e) < p / RATIO
+                    || Math.abs(s.ay(e) - side) < OTHER_SIDE * alt
+                    || Math.abs(pitchDeg(s.at(e)) - tilt) > MAX_TILT_CHANGE_DEG
+                    || (best >= 0 && s.az(e) <= s.az(best))) {
                 continue;
             }
             if (s.deepestBetween(a.max(), e, floor) >= 0 && s.deepestBetween(e, b.max(), floor) >= 0) {
@@ -138,6 +137,6 @@ final class SwaySteps {
     }
 
     private static double ay(Candidates s, StepPair st) {
-        return s.at(st.max()).ay();
+        return s.ay(st.max());
     }
 }

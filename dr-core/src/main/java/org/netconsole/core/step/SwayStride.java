@@ -152,8 +152,8 @@ final class SwayStride {
         int j = Math.min(i + 1, to);
         int ti = s.tick(i);
         int tj = s.tick(j);
-        double ayi = s.at(i).ay();
-        double ayj = s.at(j).ay();
+        double ayi = s.ay(i);
+        double ayj = s.ay(j);
         double sum = 0;
         for (int g = 0; g < len; g++) {
             int t = t0 + g * grid;
@@ -164,8 +164,8 @@ final class SwayStride {
                 j = Math.min(i + 1, to);
                 ti = s.tick(i);
                 tj = s.tick(j);
-                ayi = s.at(i).ay();
-                ayj = s.at(j).ay();
+                ayi = s.ay(i);
+                ayj = s.ay(j);
             }
             double f = tj > ti ? Math.min(1, Math.max(0, (t - ti) / (double) (tj - ti))) : 0;
             y[g] = ayi + f * (ayj - ayi);

@@ -122,7 +122,7 @@ final class TurnBridge {
         int f = max.get(max.size() - 1);
         int g = back.get(0);
         if (f != a.max() && s.tick(g) - s.tick(f) < pLo) {
-            boolean keepF = g != b.max() && s.at(f).az() > s.at(g).az();
+            boolean keepF = g != b.max() && s.az(f) > s.az(g);
             List<Integer> first = meet(without(max, keepF ? -1 : f), without(back, keepF ? g : -1), p, pLo, pHi);
             return first != null || g == b.max()
                     ? first
@@ -150,12 +150,12 @@ final class TurnBridge {
             for (int q = f + 1; q < g; q++) {
                 double d1 = s.tick(q) - s.tick(f);
                 double d2 = s.tick(g) - s.tick(q);
-                if (s.at(q).max()
+                if (s.isMax(q)
                         && d1 >= pLo
                         && d1 <= pHi
                         && d2 >= pLo
                         && d2 <= pHi
-                        && (best < 0 || s.at(q).az() > s.at(best).az())) {
+                        && (best < 0 || s.az(q) > s.az(best))) {
                     best = q;
                 }
             }
