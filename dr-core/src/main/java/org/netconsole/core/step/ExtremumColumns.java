@@ -253,6 +253,36 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         /** The components of an {@link Extremum}, without making one. */
         public Builder add(
                 boolean isMax, int t, long s, double vax, double vay, double vaz, double vmx, double vmy, double vmz) {
+            int i = begin(isMax, t, s);
+            ax.set(i, vax);
+            ay.set(i, vay);
+            az.set(i, vaz);
+            mx.set(i, vmx);
+            my.set(i, vmy);
+            mz.set(i, vmz);
+            size++;
+            return this;
+        }
+
+        /**
+         * An extremum read off one line: its channels in line units, the values {@code c * MS2_PER_MG} and {@code c *
+         * UT_PER_UNIT} ({@link ExtremumExtractor}) without {@link #add}'s round trip: a line unit is 8 of the columns'
+         * units, a power of two, so {@code 8c * (unit / 8)} is that very double.
+         */
+        public Builder addLine(boolean isMax, int t, long s, int lax, int lay, int laz, int lmx, int lmy, int lmz) {
+            int i = begin(isMax, t, s);
+            ax.setUnits(i, ExtremumExtractor.WINDOW * lax);
+            ay.setUnits(i, ExtremumExtractor.WINDOW * lay);
+            az.setUnits(i, ExtremumExtractor.WINDOW * laz);
+            mx.setUnits(i, ExtremumExtractor.WINDOW * lmx);
+            my.setUnits(i, ExtremumExtractor.WINDOW * lmy);
+            mz.setUnits(i, ExtremumExtractor.WINDOW * lmz);
+            size++;
+            return this;
+        }
+
+        /** Room for entry {@code size}, its kind, tick and lineSeq written; returns its index. */
+        private int begin(boolean isMax, int t, long s) {
             if (block == null) {
                 throw new IllegalStateException("built already");
             }
@@ -276,14 +306,7 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
             } else {
                 block[SEQ_SLICE * capacity + i] = (int) (s - seqBase);
             }
-            ax.set(i, vax);
-            ay.set(i, vay);
-            az.set(i, vaz);
-            mx.set(i, vmx);
-            my.set(i, vmy);
-            mz.set(i, vmz);
-            size++;
-            return this;
+            return i;
         }
 
         public int size() {
@@ -318,6 +341,15 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
             } else {
                 units = block;
                 base = at;
+            }
+        }
+
+        /** Entry {@code i} as {@code k} whole units. */
+        void setUnits(int i, int k) {
+            if (values == null) {
+                units[base + i] = k;
+            } else {
+                values[i] = k * unit;
             }
         }
 

@@ -67,16 +67,16 @@ public final class ExtremumExtractor {
             char kind = lines.kind(i);
             if (kind == 'M' || kind == 'm') {
                 if (lines.readableSample(i)) {
-                    out.add(
+                    out.addLine(
                             kind == 'M',
                             lines.tick(i),
                             seq[i],
-                            lines.channel(i, 0) * Extremum.MS2_PER_MG,
-                            lines.channel(i, 1) * Extremum.MS2_PER_MG,
-                            lines.channel(i, 2) * Extremum.MS2_PER_MG,
-                            lines.channel(i, 3) * Extremum.UT_PER_UNIT,
-                            lines.channel(i, 4) * Extremum.UT_PER_UNIT,
-                            lines.channel(i, 5) * Extremum.UT_PER_UNIT);
+                            lines.channel(i, 0),
+                            lines.channel(i, 1),
+                            lines.channel(i, 2),
+                            lines.channel(i, 3),
+                            lines.channel(i, 4),
+                            lines.channel(i, 5));
                 }
             } else if (kind == 'R' && lines.readableSample(i)) {
                 raw.add(lines, i, fromRaw);
