@@ -150,15 +150,17 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
             CircleAttitude.dropStrays(strays, sx, sz);
         }
+        List<Long> implausible = session.implausibleSeqs();
         PreparedSession bare = new PreparedSession(
-                session, session.implausibleSeqs(), steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch);
+                session, implausible, steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch);
         if (beforeTable != null) {
             beforeTable.accept(bare);
         }
         StepTable table =
                 StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span.fromS(), span.toS());
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
-        return bare.withTable(table);
+        return new PreparedSession(
+                session, implausible, steps, table, hx, hy, hz, sx, sy, rate, header != null, span, pitch);
     }
 
     private static boolean hasEvent(SessionLines s) {

@@ -75,24 +75,6 @@ public final class PreparedSession {
         this.circlePitch = circlePitch;
     }
 
-    /** This session with {@code t} for its step table ({@link DeadReckoning#prepare} builds it last). */
-    PreparedSession withTable(StepTable t) {
-        return new PreparedSession(
-                lines,
-                implausible,
-                steps,
-                t,
-                hx,
-                hy,
-                hz,
-                hxStride,
-                hyStride,
-                sampleRateHz,
-                headerReceived,
-                calibration,
-                circlePitch);
-    }
-
     public SessionKey key() {
         return lines.key();
     }
