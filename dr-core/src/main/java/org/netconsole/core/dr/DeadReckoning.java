@@ -3,6 +3,11 @@ package org.netconsole.core.dr;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.Executor;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
 import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.heading.Angles;
 import org.netconsole.core.heading.CircleRefit;
@@ -54,13 +59,13 @@ public final class DeadReckoning {
 
     /**
      * The expensive stages for one session. The tilt compensation's centripetal correction takes its speed from
-     * Weinberg with {@code speedK}, the operator's calibrated K: a turn's centripetal acceleration goes with the
+     * Weinberg with {@code givenK}, the operator's calibrated K (held to Plausibility's usual band): a turn's centripetal acceleration goes with the
      * speed, and real walkers' K spreads by a fifth around the typical one, which on a circle walked one way is
      * about 0.1 deg of heading per 1 % of K (docs/DEAD_RECKONING.md). Steps 3-6 do not read it: a K that differs
-     * from {@code speedK} changes the lengths at once and the headings only when prepared again.
+     * from {@code givenK} changes the lengths at once and the headings only when prepared again.
      */
-    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double speedK) {
-        return prepare(session, settings, speedK, Double.NaN);
+    public static PreparedSession prepare(SessionLines session, DetectorSettings settings, double givenK) {
+        return prepare(session, settings, givenK, Double.NaN);
     }
 
     /**
@@ -69,7 +74,62 @@ public final class DeadReckoning {
      * circle ({@link LeanIron}), which on a circle walked one way is a sideways offset no fit of the circle can find.
      */
     public static PreparedSession prepare(
-            SessionLines session, DetectorSettings settings, double speedK, double inclinationDeg) {
+            SessionLines session, DetectorSettings settings, double givenK, double inclinationDeg) {
+        return prepare(session, settings, givenK, inclinationDeg, null);
+    }
+
+    /**
+     * {@link #reconstruct}{@code (}{@link #prepare}{@code (session, p.detector(), p.k()), p)}, the same result, with the
+     * automatic calibration (when {@code p} asks for it) run on {@code beside} while this thread builds the step table:
+     * it reads the steps and the per-extremum field, not the table, and it is the longest stage after step detection
+     * (the walk's refinement: a day's walk has 270,000 extrema). Both only read what they share.
+     */
+    public static SessionResult prepareAndReconstruct(SessionLines session, DrParameters p, Executor beside) {
+        if (p.calibration().mode() != CalibrationChoice.Mode.AUTO) {
+            return reconstruct(prepare(session, p.detector(), p.k()), p);
+        }
+        List<CompletableFuture<PreparedSession.AutoCalibration>> auto = new ArrayList<>(1);
+        // classes, not lambdas: a cold JVM links each lambda for milliseconds, here on the critical path
+        PreparedSession s = prepare(session, p.detector(), p.k(), Double.NaN, new Consumer<>() {
+            @Override
+            public void accept(PreparedSession bare) {
+                auto.add(CompletableFuture.supplyAsync(
+                        new Supplier<>() {
+                            @Override
+                            public PreparedSession.AutoCalibration get() {
+                                return bare.autoCalibration(
+                                        p.calibration().method(),
+                                        p.calibration().refine());
+                            }
+                        },
+                        beside));
+            }
+        });
+        try {
+            return reconstruct(s, p, auto.get(0).join());
+        } catch (CompletionException e) { // what the same call on this thread would have thrown
+            if (e.getCause() instanceof RuntimeException r) {
+                throw r;
+            }
+            if (e.getCause() instanceof Error r) {
+                throw r;
+            }
+            throw e;
+        }
+    }
+
+    /** {@code beforeTable} (null: none) is handed the session without its step table, just before that is built. */
+    private static PreparedSession prepare(
+            SessionLines session,
+            DetectorSettings settings,
+            double givenK,
+            double inclinationDeg,
+            Consumer<PreparedSession> beforeTable) {
+        // a mistyped K (the knob and --k accept up to Plausibility.K_MAX, with a warning) must not size the turns'
+        // correction (at K 3 a circle's headings turn by up to 177 deg): outside the usual band, the band's end
+        double speedK = Double.isFinite(givenK)
+                ? Math.max(Plausibility.K_USUAL_MIN, Math.min(Plausibility.K_USUAL_MAX, givenK))
+                : givenK;
         Line.Header header = session.header().orElse(null);
         // a header's rate no NavMote samples at is a corrupted one: the usual rate, as for a lost header
         double rate =
@@ -79,7 +139,7 @@ public final class DeadReckoning {
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
         SessionLines seen = session.implausibleAsLost();
         // no local holds the candidates: their records would stay reachable for the rest of prepare
-        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extract(seen), rate);
+        DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extractColumns(seen), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
         double[] hx = new double[ext.size()];
         double[] hy = new double[ext.size()];
@@ -114,24 +174,17 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
             CircleAttitude.dropStrays(strays, sx, sz);
         }
+        List<Long> implausible = session.implausibleSeqs();
+        PreparedSession bare = new PreparedSession(
+                session, implausible, steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch, lean);
+        if (beforeTable != null) {
+            beforeTable.accept(bare);
+        }
         StepTable table =
                 StepTable.build(steps, hx, hy, seen, settings, rate, startE, startN, span.fromS(), span.toS());
         table = table.withFieldTrack(FieldTrack.of(ext, hz, maxGap, lost)); // magnetic disturbances, steps 3-6
         return new PreparedSession(
-                session,
-                session.implausibleSeqs(),
-                steps,
-                table,
-                hx,
-                hy,
-                hz,
-                sx,
-                sy,
-                rate,
-                header != null,
-                span,
-                pitch,
-                lean);
+                session, implausible, steps, table, hx, hy, hz, sx, sy, rate, header != null, span, pitch, lean);
     }
 
     private static boolean hasEvent(SessionLines s) {
@@ -157,7 +210,7 @@ public final class DeadReckoning {
             long a = ext.seq(k - 1);
             long b = ext.seq(k);
             int ia = ib; // this extremum's predecessor was the last one's
-            ib = Arrays.binarySearch(seq, b);
+            ib = searchFrom(seq, b, ia >= 0 ? ia : -ia - 1);
             if (ia >= 0 && ib >= 0) {
                 long received = ib - ia - 1;
                 long missing = b - a - 1 - received;
@@ -167,8 +220,29 @@ public final class DeadReckoning {
         return lost;
     }
 
+    /**
+     * {@code Arrays.binarySearch(sorted, key)}, galloping forward from index {@code from} (the last search's place: the
+     * next extremum's line is a few lines on, and a day's session has 262,000 of them).
+     */
+    static int searchFrom(long[] sorted, long key, int from) {
+        int n = sorted.length;
+        if (from >= n || sorted[from] > key) {
+            return Arrays.binarySearch(sorted, key);
+        }
+        int step = 1;
+        while (from + step < n && sorted[from + step] < key) {
+            step *= 2;
+        }
+        return Arrays.binarySearch(sorted, from + step / 2, Math.min(n, from + step + 1), key);
+    }
+
     /** Resolves the calibration choice and the start for one prepared session and runs steps 3-6. */
     public static SessionResult reconstruct(PreparedSession s, DrParameters p) {
+        return reconstruct(s, p, null);
+    }
+
+    /** {@code auto}: {@code s}'s automatic calibration for {@code p}, worked out already; null: work it out here. */
+    private static SessionResult reconstruct(PreparedSession s, DrParameters p, PreparedSession.AutoCalibration auto) {
         CompassCalibration cal;
         String note;
         switch (p.calibration().mode()) {
@@ -181,8 +255,10 @@ public final class DeadReckoning {
                 note = "given";
             }
             default -> {
-                PreparedSession.AutoCalibration a = s.autoCalibration(
-                        p.calibration().method(), p.calibration().refine());
+                PreparedSession.AutoCalibration a = auto != null
+                        ? auto
+                        : s.autoCalibration(
+                                p.calibration().method(), p.calibration().refine());
                 cal = a.calibration();
                 note = "auto: " + a.note();
             }

@@ -24,35 +24,96 @@ final class Candidates {
     /** And rule (a)'s threshold then, m/s^2. */
     final double[] deltaAt;
     /** Indices of the accepted candidates, in time order. */
-    List<Integer> accepted = new ArrayList<>();
+    IntList accepted;
+    /**
+     * Each candidate's tick, kind, az and ay, what the passes read of it, as columns: no record per read (a day's walk
+     * has 262,000 candidates, which the extractor hands over as {@link ExtremumColumns}, not as records).
+     */
+    private final int[] ticks;
+
+    private final boolean[] maxima;
+    private final double[] azs;
+    private final double[] ays;
 
     Candidates(List<Extremum> candidates, DetectorSettings settings, double rate) {
         int n = candidates.size();
         this.c = candidates;
         this.settings = settings;
         this.rate = rate;
+        accepted = new IntList(n); // rules (a)-(c) accept most of a walk's candidates
         reason = new RejectReason[n];
         orphan = new boolean[n];
         breaks = lineBreaks(candidates);
         periodAt = new double[n];
         deltaAt = new double[n];
+        ticks = new int[n];
+        maxima = new boolean[n];
+        azs = new double[n];
+        ays = new double[n];
+        if (candidates instanceof ExtremumColumns cols) {
+            for (int i = 0; i < n; i++) {
+                ticks[i] = cols.tick(i);
+                maxima[i] = cols.max(i);
+                azs[i] = cols.az(i);
+                ays[i] = cols.ay(i);
+            }
+        } else {
+            for (int i = 0; i < n; i++) {
+                Extremum e = candidates.get(i);
+                ticks[i] = e.tick();
+                maxima[i] = e.max();
+                azs[i] = e.az();
+                ays[i] = e.ay();
+            }
+        }
     }
 
     int size() {
         return c.size();
     }
 
+    /** Candidate {@code i} as a record (made anew when the candidates are columns: for what reads more than below). */
     Extremum at(int i) {
         return c.get(i);
     }
 
     int tick(int i) {
-        return c.get(i).tick();
+        return ticks[i];
+    }
+
+    boolean isMax(int i) {
+        return maxima[i];
+    }
+
+    double az(int i) {
+        return azs[i];
+    }
+
+    double ay(int i) {
+        return ays[i];
+    }
+
+    /** Appends candidate {@code i} to {@code b} as it is, from the columns when they are (no record). */
+    void addTo(ExtremumColumns.Builder b, int i) {
+        if (c instanceof ExtremumColumns cols) {
+            b.add(
+                    cols.max(i),
+                    cols.tick(i),
+                    cols.seq(i),
+                    cols.ax(i),
+                    cols.ay(i),
+                    cols.az(i),
+                    cols.mx(i),
+                    cols.my(i),
+                    cols.mz(i));
+        } else {
+            b.add(c.get(i));
+        }
     }
 
     /** A pair's swing: its maximum's az above its minimum's. */
     double swing(StepPair p) {
-        return c.get(p.max()).az() - c.get(p.min()).az();
+        return azs[p.max()] - azs[p.min()];
     }
 
     double maxHalfTicks() {
@@ -65,14 +126,14 @@ final class Candidates {
      */
     List<StepPair> pairs(boolean mark) {
         double maxHalfTicks = maxHalfTicks();
-        List<StepPair> steps = new ArrayList<>();
+        List<StepPair> steps = new ArrayList<>(accepted.size() / 2 + 1);
         int j = 0;
         while (j < accepted.size()) {
             int e = accepted.get(j);
-            if (c.get(e).max()
+            if (maxima[e]
                     && j + 1 < accepted.size()
-                    && !c.get(accepted.get(j + 1)).max()
-                    && c.get(accepted.get(j + 1)).tick() - c.get(e).tick() <= maxHalfTicks) {
+                    && !maxima[accepted.get(j + 1)]
+                    && ticks[accepted.get(j + 1)] - ticks[e] <= maxHalfTicks) {
                 steps.add(new StepPair(e, accepted.get(j + 1)));
                 j += 2;
             } else {
@@ -89,22 +150,48 @@ final class Candidates {
     int[] bouts(List<StepPair> paired) {
         int n = paired.size();
         int[] out = new int[n];
-        double[] gaps = new double[Math.max(0, n - 1)];
+        int[] gaps = new int[Math.max(0, n - 1)]; // whole ticks: the middle one is the sorted doubles' middle one
         int g = 0;
         for (int k = 1; k < n; k++) {
-            double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
+            int d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             if (d <= settings.stopMinS() * rate) {
                 gaps[g++] = d;
             }
         }
-        Arrays.sort(gaps, 0, g);
-        double p = g == 0 ? 0 : gaps[g / 2];
+        double p = g == 0 ? 0 : kth(gaps, g, g / 2);
         double stop = Math.max(settings.stopMinS() * rate, settings.stopFactor() * p);
         for (int k = 1; k < n; k++) {
             double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             out[k] = out[k - 1] + (d > stop ? 1 : 0);
         }
         return out;
+    }
+
+    /**
+     * The {@code k}-th smallest (from 0) of the first {@code n} values, as {@code Arrays.sort} would place it: counted
+     * when they span a few seconds of ticks (a bout's step spacings: a day's walk has 135,000), else sorted in place.
+     */
+    static int kth(int[] v, int n, int k) {
+        int lo = Integer.MAX_VALUE;
+        int hi = Integer.MIN_VALUE;
+        for (int i = 0; i < n; i++) {
+            lo = Math.min(lo, v[i]);
+            hi = Math.max(hi, v[i]);
+        }
+        if ((long) hi - lo >= 1 << 16) {
+            Arrays.sort(v, 0, n);
+            return v[k];
+        }
+        int[] count = new int[hi - lo + 1];
+        for (int i = 0; i < n; i++) {
+            count[v[i] - lo]++;
+        }
+        for (int x = 0, seen = 0; ; x++) {
+            seen += count[x];
+            if (seen > k) {
+                return lo + x;
+            }
+        }
     }
 
     /** Median max-to-max spacing of up to {@code swingWindow} contiguous steps from step k going {@code dir}; NaN if none. */
@@ -134,12 +221,11 @@ final class Candidates {
         while (out.size() < cap) {
             int best = -1;
             for (int j = forward ? ref + 1 : ref - 1; forward ? j < hi : j > lo; j += forward ? 1 : -1) {
-                Extremum x = c.get(j);
-                double d = Math.abs(x.tick() - c.get(ref).tick());
+                double d = Math.abs(ticks[j] - ticks[ref]);
                 if (d > dHi) {
                     break;
                 }
-                if (x.max() && d >= dLo && (best < 0 || x.az() > c.get(best).az())) {
+                if (maxima[j] && d >= dLo && (best < 0 || azs[j] > azs[best])) {
                     best = j;
                 }
             }
@@ -158,19 +244,19 @@ final class Candidates {
     int deepestBetween(int i, int j, double minSwing) {
         int best = -1;
         for (int q = i + 1; q < j; q++) {
-            if (!c.get(q).max() && (best < 0 || c.get(q).az() < c.get(best).az())) {
+            if (!maxima[q] && (best < 0 || azs[q] < azs[best])) {
                 best = q;
             }
         }
-        double floor = Math.min(c.get(i).az(), c.get(j).az()) - minSwing;
-        return best >= 0 && c.get(best).az() <= floor ? best : -1;
+        double floor = Math.min(azs[i], azs[j]) - minSwing;
+        return best >= 0 && azs[best] <= floor ? best : -1;
     }
 
     /** The accepted candidates as flags. */
     boolean[] acceptedFlags() {
         boolean[] acc = new boolean[c.size()];
-        for (int e : accepted) {
-            acc[e] = true;
+        for (int j = 0; j < accepted.size(); j++) {
+            acc[accepted.get(j)] = true;
         }
         return acc;
     }
@@ -203,8 +289,12 @@ final class Candidates {
         }
     }
 
-    static List<Integer> indices(boolean[] acc) {
-        List<Integer> out = new ArrayList<>();
+    static IntList indices(boolean[] acc) {
+        int n = 0;
+        for (boolean a : acc) {
+            n += a ? 1 : 0;
+        }
+        IntList out = new IntList(n);
         for (int e = 0; e < acc.length; e++) {
             if (acc[e]) {
                 out.add(e);
@@ -221,6 +311,15 @@ final class Candidates {
      */
     static int[] lineBreaks(List<Extremum> candidates) {
         int[] out = new int[candidates.size()];
+        if (candidates instanceof ExtremumColumns cols) {
+            for (int i = 1; i < out.length; i++) {
+                long ds = cols.seq(i) - cols.seq(i - 1);
+                boolean lost =
+                        cols.max(i - 1) == cols.max(i) || (ds != 1 && ds != (long) cols.tick(i) - cols.tick(i - 1));
+                out[i] = out[i - 1] + (lost ? 1 : 0);
+            }
+            return out;
+        }
         for (int i = 1; i < out.length; i++) {
             Extremum a = candidates.get(i - 1);
             Extremum c = candidates.get(i);

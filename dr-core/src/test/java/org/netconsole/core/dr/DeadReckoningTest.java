@@ -38,6 +38,23 @@ class DeadReckoningTest {
                 .containsExactly(false, false, false, false, false, true, false);
     }
 
+    @Test
+    void searchFromFindsWhatABinarySearchFinds() {
+        java.util.Random r = new java.util.Random(5);
+        for (int trial = 0; trial < 200; trial++) {
+            long[] sorted =
+                    r.longs(r.nextInt(300), 0, 2_000).distinct().sorted().toArray();
+            for (int q = 0; q < 50; q++) {
+                long key = r.nextInt(2_100) - 50;
+                int from = r.nextInt(sorted.length + 2);
+                int expected = java.util.Arrays.binarySearch(sorted, key);
+                assertThat(DeadReckoning.searchFrom(sorted, key, from))
+                        .as("key %d from %d", key, from)
+                        .isEqualTo(expected);
+            }
+        }
+    }
+
     private static PreparedSession prepare(List<Message> msgs) {
         List<SessionLines> s = DeadReckoning.reassemble(msgs);
         assertThat(s).hasSize(1);
@@ -47,6 +64,24 @@ class DeadReckoningTest {
     private static double kFromStraight(Gait g) {
         SyntheticWalk.Result cal = SyntheticWalk.straight(75, 30, g, 1);
         return DeadReckoning.calibrateK(prepare(cal.exfil(0x8001, 1)), cal.trueDistance());
+    }
+
+    @Test
+    void aKOutsideTheUsualBandSizesTheTurnsCorrectionAtTheBandsEnd() {
+        SyntheticWalk.Result w = SyntheticWalk.straight(60, 45, Gait.normal(), 3);
+        SessionLines lines = DeadReckoning.reassemble(w.exfil(0x8001, 1)).get(0);
+        TrajectoryParams p = TrajectoryParams.defaults();
+        double[] atEnd = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, Plausibility.K_USUAL_MAX)
+                .trajectory(p)
+                .headingDeg();
+        double[] mistyped = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, Plausibility.K_MAX)
+                .trajectory(p)
+                .headingDeg();
+        double[] typical = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, 0.55)
+                .trajectory(p)
+                .headingDeg();
+        assertThat(mistyped).containsExactly(atEnd);
+        assertThat(typical).as("inside the band K sizes it").isNotEqualTo(atEnd);
     }
 
     @Test
