@@ -30,10 +30,9 @@ public final class FrameDecoder {
     private static final int MAX_AMBIGUOUS = 8;
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
-    private static final long ONES = 0x0101010101010101L;
     private static final long HIGHS = 0x8080808080808080L;
-    private static final long FLAGS = 0x7E7E7E7E7E7E7E7EL;
-    private static final long ESCAPES = 0x7D7D7D7D7D7D7D7DL;
+    private static final long SPECIAL_BITS = 0x7C7C7C7C7C7C7C7CL;
+    private static final long SPECIAL_HIGH = 0xFBFBFBFBFBFBFBFBL;
 
     private final FrameListener listener;
     private final byte[] buf = new byte[MAX_FRAME];
@@ -50,6 +49,9 @@ public final class FrameDecoder {
     private final long[] ambiguousOffset = new long[MAX_AMBIGUOUS];
     private int ambiguous;
     private int unstuffed;
+    // The chunk being fed: its stream offset minus its array offset, and its time.
+    private long chunkBase;
+    private long chunkTime;
 
     private long frames;
     private long packets;
@@ -102,30 +104,22 @@ public final class FrameDecoder {
      */
     public void feed(byte[] data, int off, int n, long timeMicros) {
         long base = position - off;
+        chunkBase = base;
+        chunkTime = timeMicros;
         final int end = off + n;
         int i = off;
         while (i < end) {
             if (inFrame && !escape && !overflow) {
+                if (len == 0 && ambiguous == 0) {
+                    i = wholeFrames(data, i, end);
+                    if (i == end) {
+                        break;
+                    }
+                }
                 int len = this.len;
                 int room = MAX_FRAME - len;
                 int copyEnd = end - i <= room ? end : i + room;
-                int k;
-                if (len == 0 && ambiguous == 0) {
-                    // The common case, a whole frame in this chunk: unescaped in one pass.
-                    k = unstuff(data, i, end);
-                    if (k >= 0) {
-                        if (unstuffed > 0) {
-                            deliver(buf, 0, unstuffed, timeMicros);
-                        }
-                        while (k + 1 < end && data[k + 1] == (byte) FLAG) {
-                            k++; // back-to-back flags: the empty frames between them are nothing
-                        }
-                        frameStart = base + k; // the last flag opens the next frame
-                        i = k + 1;
-                        continue;
-                    }
-                }
-                k = nextSpecial(data, i, copyEnd);
+                int k = nextSpecial(data, i, copyEnd);
                 System.arraycopy(data, i, buf, len, k - i);
                 this.len = len + k - i;
                 i = k;
@@ -137,6 +131,31 @@ public final class FrameDecoder {
             i++;
         }
         position += n;
+    }
+
+    /**
+     * The common case, whole frames in this chunk from {@code data[i]} (just after a flag): each unescaped in one
+     * pass and delivered. Returns where the first frame it cannot take so starts (the state machine's), or {@code
+     * end}. Apart from {@link #feed} and with the chunk's base and time in fields, so that its loops hold few values.
+     */
+    private int wholeFrames(byte[] data, int i, int end) {
+        while (true) {
+            int k = unstuff(data, i, end);
+            if (k < 0) {
+                return i;
+            }
+            if (unstuffed > 0) {
+                deliver(buf, 0, unstuffed, chunkTime);
+            }
+            while (k + 1 < end && data[k + 1] == (byte) FLAG) {
+                k++; // back-to-back flags: the empty frames between them are nothing
+            }
+            frameStart = chunkBase + k; // the last flag opens the next frame
+            i = k + 1;
+            if (i == end) {
+                return i;
+            }
+        }
     }
 
     // The byte-at-a-time state machine: flags, escapes, noise, overflow (kept out of feed's loop so
@@ -197,19 +216,25 @@ public final class FrameDecoder {
         int j = from;
         int n = 0;
         while (true) {
-            if (j <= end - 8 && n <= MAX_FRAME - 8) {
+            // Clean words in a counted loop of its own: one induction variable (the output lags the input by the
+            // escapes so far), no safepoint poll, few live values.
+            int lag = j - n;
+            int limit = Math.min(end - 8, lag + MAX_FRAME - 8);
+            long hit = 0;
+            for (; j <= limit; j += 8) {
                 long v = (long) LONGS.get(data, j);
-                long hit = specials(v);
-                LONGS.set(out, n, v); // bytes past a special one are overwritten or never read
-                if (hit == 0) {
-                    j += 8;
-                    n += 8;
-                    continue;
+                LONGS.set(out, j - lag, v); // bytes past a special one are overwritten or never read
+                hit = specials(v);
+                if (hit != 0) {
+                    break;
                 }
-                int k = Long.numberOfTrailingZeros(hit) >>> 3;
-                j += k;
-                n += k;
+            }
+            if (hit != 0) {
+                j += Long.numberOfTrailingZeros(hit) >>> 3;
+                n = j - lag;
             } else {
+                n = j - lag;
+                // Under eight bytes left in the chunk or in the frame: one at a time.
                 if (j >= end) {
                     return -1;
                 }
@@ -254,13 +279,12 @@ public final class FrameDecoder {
     }
 
     /**
-     * The high bit of each byte of {@code v} (eight bytes, little-endian) that is a flag or an escape: exact for the
-     * lowest such byte, which is all the callers use (a borrow may mark a byte above it too).
+     * The high bit of each byte of {@code v} that is a flag or an escape, exactly: bits 2-6 set and bit 7 clear (the
+     * subtraction, which cannot borrow across bytes) picks 7C-7F, bit 0 unlike bit 1 picks 7D and 7E of those. Three
+     * constants, so that the loops that call it keep their values in registers.
      */
-    private static long specials(long v) {
-        long f = v ^ FLAGS;
-        long e = v ^ ESCAPES;
-        return ((f - ONES) & ~f | (e - ONES) & ~e) & HIGHS;
+    static long specials(long v) {
+        return ~((SPECIAL_HIGH - (v & SPECIAL_BITS)) | v) & ((v ^ (v >>> 1)) << 7) & HIGHS;
     }
 
     private void finishFrame(long timeMicros) {
