@@ -308,7 +308,7 @@ public final class FrameDecoder {
     }
 
     private static boolean crcMatches(byte[] src, int from, int n) {
-        return Crc16.of(src, from, n - 2) == ((src[from + n - 2] & 0xFF) | (src[from + n - 1] & 0xFF) << 8);
+        return Crc16.endsInOwnCrc(src, from, n);
     }
 
     /** One frame's unescaped content {@code src[from, from + n)}, CRC last: checked, parsed, delivered. */
