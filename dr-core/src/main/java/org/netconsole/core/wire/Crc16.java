@@ -108,15 +108,7 @@ public final class Crc16 {
         int crc = 0;
         int i = off;
         for (int end8 = off + len - 7; i < end8; i += 8) {
-            long v = (long) LONGS.get(data, i); // byte i in the low bits
-            crc = t[7 * 256 + (((crc >>> 8) ^ (int) v) & 0xFF)]
-                    ^ t[6 * 256 + ((crc ^ (int) (v >>> 8)) & 0xFF)]
-                    ^ t[5 * 256 + ((int) (v >>> 16) & 0xFF)]
-                    ^ t[4 * 256 + ((int) (v >>> 24) & 0xFF)]
-                    ^ t[3 * 256 + ((int) (v >>> 32) & 0xFF)]
-                    ^ t[2 * 256 + ((int) (v >>> 40) & 0xFF)]
-                    ^ t[256 + ((int) (v >>> 48) & 0xFF)]
-                    ^ t[(int) (v >>> 56)];
+            crc = step((long) LONGS.get(data, i), crc); // byte i in the low bits
         }
         if (i < off + len - 3) {
             int v = data[i] & 0xFF ^ (crc >>> 8);

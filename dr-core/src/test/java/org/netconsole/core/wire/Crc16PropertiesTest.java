@@ -9,24 +9,14 @@ import net.jqwik.api.constraints.IntRange;
 
 /**
  * A frame's CRC check read as the CRC of all its bytes against a residue tells good frames from bad exactly as the
- * CRC of the bytes before the last two does, computed bit by bit (the oracle), at every offset and length.
+ * CRC of the bytes before the last two does, computed bit by bit ({@link RawFrameTest}'s oracle), at every offset
+ * and length.
  */
 class Crc16PropertiesTest {
 
-    private static int bitwise(byte[] b, int off, int n) {
-        int crc = 0;
-        for (int i = off; i < off + n; i++) {
-            crc ^= (b[i] & 0xFF) << 8;
-            for (int k = 0; k < 8; k++) {
-                crc = (crc & 0x8000) != 0 ? (crc << 1) ^ 0x1021 : crc << 1;
-            }
-            crc &= 0xFFFF;
-        }
-        return crc;
-    }
-
     private static boolean oracle(byte[] b, int off, int n) {
-        return n >= 2 && bitwise(b, off, n - 2) == ((b[off + n - 2] & 0xFF) | (b[off + n - 1] & 0xFF) << 8);
+        return n >= 2
+                && RawFrameTest.bitwise(b, off, n - 2) == ((b[off + n - 2] & 0xFF) | (b[off + n - 1] & 0xFF) << 8);
     }
 
     @Property(tries = 2000)
@@ -36,7 +26,7 @@ class Crc16PropertiesTest {
         byte[] b = new byte[off + n + rnd.nextInt(3)];
         rnd.nextBytes(b);
         if (n >= 2 && rnd.nextInt(3) > 0) { // a good frame, then now and then one bit or byte wrong
-            int crc = bitwise(b, off, n - 2);
+            int crc = RawFrameTest.bitwise(b, off, n - 2);
             b[off + n - 2] = (byte) crc;
             b[off + n - 1] = (byte) (crc >>> 8);
             if (rnd.nextInt(4) == 0) {
@@ -44,7 +34,7 @@ class Crc16PropertiesTest {
             }
         }
         assertThat(Crc16.endsInOwnCrc(b, off, n)).isEqualTo(oracle(b, off, n));
-        assertThat(Crc16.of(b, off, n)).isEqualTo(bitwise(b, off, n));
+        assertThat(Crc16.of(b, off, n)).isEqualTo(RawFrameTest.bitwise(b, off, n));
     }
 
     @Property(tries = 500)
@@ -52,7 +42,7 @@ class Crc16PropertiesTest {
         Random rnd = new Random(seed);
         byte[] b = new byte[n];
         rnd.nextBytes(b);
-        int crc = bitwise(b, 0, n - 2);
+        int crc = RawFrameTest.bitwise(b, 0, n - 2);
         b[n - 2] = (byte) crc;
         b[n - 1] = (byte) (crc >>> 8);
         assertThat(Crc16.endsInOwnCrc(b, 0, n)).isTrue();

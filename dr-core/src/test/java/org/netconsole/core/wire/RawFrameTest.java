@@ -124,7 +124,7 @@ class RawFrameTest {
         }
     }
 
-    private static int bitwise(byte[] b, int off, int len) {
+    static int bitwise(byte[] b, int off, int len) {
         int crc = 0;
         for (int i = off; i < off + len; i++) {
             crc ^= (b[i] & 0xFF) << 8;
