@@ -34,9 +34,14 @@ class IndependentRollMeasure {
         int seeds = Integer.getInteger("independent.seeds", 10);
         double g = Extremum.G;
         double arm = FieldWalk.leverArm(u);
+        double kScale = Double.parseDouble(System.getProperty("roll.kScale", "1"));
         for (int seed = 1; seed <= seeds; seed++) {
             Trials.Circle c = Trials.Circle.drawn(u, seed);
-            Trials.Trial t = Trials.track(u, 1, Network.Config.lossless(), seed);
+            // -Droll.walk=LETTER_N (etc.): that walk's circle instead of the track's; -Droll.kScale: K times that
+            String kind = System.getProperty("roll.walk");
+            Trials.Trial t = kind == null
+                    ? Trials.track(u, 1, Network.Config.lossless(), seed)
+                    : Trials.walk(Trials.Walk.valueOf(kind), u, Network.Config.lossless(), seed);
             FieldWalk w = t.sessions().get(0).walk();
             PreparedSession ps = IndependentStrideSpread.prepare(t, dir.resolve("roll" + seed));
             TimeSpan span = ps.calibrationSpanS().orElseThrow();
@@ -115,7 +120,9 @@ class IndependentRollMeasure {
                 double omegaEst = turnEst / dt;
                 double omegaTrue = turnTrue / dt;
                 double vEst = Weinberg.length(
-                                u.k(), ext.get(k & ~1).az(), ext.get(k | 1).az())
+                                kScale * u.k(),
+                                ext.get(k & ~1).az(),
+                                ext.get(k | 1).az())
                         / (2 * dt / (b - a));
                 double vTrue = (w.sAt[ext.get(b).tick()] - w.sAt[ext.get(a).tick()]) / dt;
                 double lamApp = Math.atan2(gy, gz);
