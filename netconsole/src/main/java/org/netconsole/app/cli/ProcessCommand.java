@@ -452,7 +452,6 @@ public final class ProcessCommand implements Callable<Integer> {
         par.put("k", p.k());
         par.put("declination_deg", p.declinationDeg());
         par.put("rotation_deg", p.rotationDeg());
-
         if (!Double.isNaN(p.startEast())) {
             par.put("start_east_m", p.startEast());
             par.put("start_north_m", p.startNorth());

@@ -274,12 +274,9 @@ final class SessionPresenter {
      * walked one way). A reconstruction running takes it up when it ends ({@link #show} asks again).
      */
     private void prepareForK(Knobs k) {
-        if (analysis != null
-                && worker == null
-                && k.k() != analysis.speedK()
-                && analysis.key().equals(selected) // not one whose own reconstruction failed
-                && sameSession(analysis.key())) {
-            reconstruct(analysis.key());
+        // the selected session only: not one shown while the selected one's own reconstruction failed
+        if (worker == null && sameSession(selected) && k.k() != analysis.speedK()) {
+            reconstruct(selected);
         }
     }
 

@@ -28,11 +28,7 @@ class SpeedKGuiTest extends WindowTest {
 
     @Test
     void settingKPreparesTheHeadingsAsProcessWithThatKDoes() throws Exception {
-        // a circle walked one way: every step turns, so the correction shows in every heading
-        byte[] capture = FieldTest.run(ScenarioSpec.circle(2.0, 3), 4, LossProfile.FIELD, Dialect.TINYOS1)
-                .relayCapture();
-        w = GuiTestSupport.open(dir, GuiTestSupport.freshSettings("speedk"), false, null);
-        GuiTestSupport.replayToTheEnd(w, capture, "circle.uart");
+        openOnACircle(GuiTestSupport.freshSettings("speedk"));
         assertThat(onEdt(() -> w.analysis().speedK())).isEqualTo(Weinberg.DEFAULT_K);
         double[] typical = onEdt(() -> shown().headingDeg().clone());
 
@@ -40,10 +36,7 @@ class SpeedKGuiTest extends WindowTest {
             w.document().editKnob(Knobs.Knob.K, 0.62, false); // the operator's edit, as the spinner makes it
             return null;
         });
-        await(
-                "the session prepared again for K 0.62",
-                () -> onEdt(() -> w.analysis().speedK() == 0.62 && w.sessionsSettled()),
-                30);
+        awaitPreparedFor(0.62);
         Trajectory gui = onEdt(this::shown);
         List<Message> messages = onEdt(
                 () -> w.snapshot().packets().stream().map(PacketRecord::message).toList());
@@ -62,40 +55,47 @@ class SpeedKGuiTest extends WindowTest {
             w.document().undo();
             return null;
         });
-        await(
-                "the typical K's preparation back",
-                () -> onEdt(() -> w.analysis().speedK() == Weinberg.DEFAULT_K && w.sessionsSettled()),
-                30);
+        awaitPreparedFor(Weinberg.DEFAULT_K);
         assertThat(onEdt(() -> shown().headingDeg())).containsExactly(typical);
     }
 
     @Test
     void anUndoneKSavesOnlyTheOperatorsKnobsOnceTheSessionIsPreparedAgain() throws Exception {
-        byte[] capture = FieldTest.run(ScenarioSpec.circle(2.0, 3), 4, LossProfile.FIELD, Dialect.TINYOS1)
-                .relayCapture();
         Settings settings = GuiTestSupport.freshSettings("speedk-saved");
-        w = GuiTestSupport.open(dir, settings, false, null);
-        GuiTestSupport.replayToTheEnd(w, capture, "circle.uart");
+        openOnACircle(settings);
         double xOff = onEdt(() -> w.document().knobs().xOff()) + 0.5;
         onEdt(() -> {
             w.document().editKnob(Knobs.Knob.X_OFF, xOff, false); // the operator turns Xoff ...
             w.document().editKnob(Knobs.Knob.K, 0.62, false); // ... then K
             return null;
         });
-        await("K 0.62 prepared", () -> onEdt(() -> w.analysis().speedK() == 0.62 && w.sessionsSettled()), 30);
+        awaitPreparedFor(0.62);
         onEdt(() -> {
             // back to K 0.55 with the Yoff computed for it: while K 0.62's computed values are the defaults, that
             // Yoff looks turned; prepared again for 0.55 it is the computed one, and what is saved says so
             w.document().undo();
             return null;
         });
-        await(
-                "K 0.55 prepared",
-                () -> onEdt(() -> w.analysis().speedK() == Weinberg.DEFAULT_K && w.sessionsSettled()),
-                30);
+        awaitPreparedFor(Weinberg.DEFAULT_K);
         var saved = onEdt(() -> settings.savedKnobs(w.analysis().identity()));
         assertThat(saved).isNotNull();
         assertThat(saved.values()).containsOnlyKeys(Knobs.Knob.X_OFF).containsEntry(Knobs.Knob.X_OFF, xOff);
+    }
+
+    /** The window on a circle walked one way: every step turns, so the correction shows in every heading. */
+    private void openOnACircle(Settings settings) throws Exception {
+        byte[] capture = FieldTest.run(ScenarioSpec.circle(2.0, 3), 4, LossProfile.FIELD, Dialect.TINYOS1)
+                .relayCapture();
+        w = GuiTestSupport.open(dir, settings, false, null);
+        GuiTestSupport.replayToTheEnd(w, capture, "circle.uart");
+    }
+
+    /** Waits until the session shown was prepared with {@code k} and nothing else is due. */
+    private void awaitPreparedFor(double k) {
+        await(
+                "the session prepared for K " + k,
+                () -> onEdt(() -> w.analysis().speedK() == k && w.sessionsSettled()),
+                30);
     }
 
     private Trajectory shown() {
