@@ -89,17 +89,18 @@ public final class Crc16 {
         return crc == RESIDUE[(data[end - 2] ^ data[end - 1]) & 0xFF];
     }
 
-    /** One eight-byte step: the register {@code crc} after the bytes of {@code v} (byte 0 in the low bits). */
+    /**
+     * One eight-byte step: the register {@code crc} after the bytes of {@code v} (byte 0 in the low bits). The six
+     * look-ups that do not depend on the register are XORed first, as a tree, and the two that do last: the chain
+     * from one step's register to the next is then two look-ups and two XORs, not two look-ups and seven XORs in a
+     * row (the JIT keeps the source's order), and a frame's four steps are bound by that chain.
+     */
     private static int step(long v, int crc) {
         final char[] t = T;
-        return t[7 * 256 + (((crc >>> 8) ^ (int) v) & 0xFF)]
-                ^ t[6 * 256 + ((crc ^ (int) (v >>> 8)) & 0xFF)]
-                ^ t[5 * 256 + ((int) (v >>> 16) & 0xFF)]
-                ^ t[4 * 256 + ((int) (v >>> 24) & 0xFF)]
-                ^ t[3 * 256 + ((int) (v >>> 32) & 0xFF)]
-                ^ t[2 * 256 + ((int) (v >>> 40) & 0xFF)]
-                ^ t[256 + ((int) (v >>> 48) & 0xFF)]
-                ^ t[(int) (v >>> 56)];
+        int rest = (t[5 * 256 + ((int) (v >>> 16) & 0xFF)] ^ t[4 * 256 + ((int) (v >>> 24) & 0xFF)])
+                ^ (t[3 * 256 + ((int) (v >>> 32) & 0xFF)] ^ t[2 * 256 + ((int) (v >>> 40) & 0xFF)])
+                ^ (t[256 + ((int) (v >>> 48) & 0xFF)] ^ t[(int) (v >>> 56)]);
+        return rest ^ (t[7 * 256 + (((crc >>> 8) ^ (int) v) & 0xFF)] ^ t[6 * 256 + ((crc ^ (int) (v >>> 8)) & 0xFF)]);
     }
 
     /** CRC of {@code len} bytes of {@code data} from {@code off}. */

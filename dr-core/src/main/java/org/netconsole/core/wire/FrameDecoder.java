@@ -210,15 +210,22 @@ public final class FrameDecoder {
      * escapes; returns the index of its closing flag (its length in {@link #unstuffed}), or -1 when
      * the chunk ends first, the frame is longer than {@link #MAX_FRAME} or it holds a {@code 7D 7E}:
      * those the state machine reads from {@code from} again, as if this had not run.
+     *
+     * <p>One way through for every frame, whatever a run met first: a special byte is the closing flag
+     * or an escape, and an escape is always taken the same way. One that cannot be read here (the
+     * chunk's last byte, or {@code 7D 7E}) only ends the scan, by a mask on its limit, not a branch of
+     * its own; so the one way out but the flag is the scan finding nothing, which every chunk's end
+     * takes. (A branch a run has not yet taken is compiled as a trap and, once taken, sends the method
+     * back to be compiled again: the rare exits the loop had were two or three recompiles a JVM.)
+     * Frames ending in a chunk's last eight bytes, or longer than {@code MAX_FRAME - 8}, go to the
+     * state machine.
      */
     private int unstuff(byte[] data, int from, int end) {
         final byte[] out = buf;
         int j = from;
-        int n = 0;
+        int lag = from; // j minus the output index: the output lags the input by the escapes so far
         while (true) {
-            // Clean words in a counted loop of its own: one induction variable (the output lags the input by the
-            // escapes so far), no safepoint poll, few live values.
-            int lag = j - n;
+            // Clean words in a counted loop of its own: one induction variable, no safepoint poll, few live values.
             int limit = Math.min(end - 8, lag + MAX_FRAME - 8);
             long hit = 0;
             for (; j <= limit; j += 8) {
@@ -229,33 +236,20 @@ public final class FrameDecoder {
                     break;
                 }
             }
-            if (hit != 0) {
-                j += Long.numberOfTrailingZeros(hit) >>> 3;
-                n = j - lag;
-            } else {
-                n = j - lag;
-                // Under eight bytes left in the chunk or in the frame: one at a time.
-                if (j >= end) {
-                    return -1;
-                }
-                byte x = data[j];
-                if (x != (byte) FLAG && x != (byte) ESCAPE) {
-                    if (n == MAX_FRAME) {
-                        return -1;
-                    }
-                    out[n++] = x;
-                    j++;
-                    continue;
-                }
-            }
-            if (data[j] == (byte) FLAG) {
-                unstuffed = n;
-                return j;
-            }
-            if (j + 1 >= end || n == MAX_FRAME || data[j + 1] == (byte) FLAG) {
+            if (hit == 0) {
                 return -1;
             }
-            out[n++] = (byte) (data[j + 1] ^ 0x20);
+            j += Long.numberOfTrailingZeros(hit) >>> 3; // at most the chunk's last byte
+            if (data[j] == (byte) FLAG) {
+                unstuffed = j - lag;
+                return j;
+            }
+            byte x = data[Math.min(j + 1, end - 1)];
+            out[j - lag] = (byte) (x ^ 0x20);
+            // -1 when the escape is the chunk's last byte or x is a flag: lag then sinks far below the input, so
+            // the next scan's limit is below j and it ends at once.
+            int stop = ((((x ^ FLAG) & 0xFF) - 1) | (end - 2 - j)) >> 31;
+            lag += 1 + (stop & (Integer.MIN_VALUE / 2));
             j += 2;
         }
     }

@@ -133,4 +133,46 @@ class FrameDecoderSlicesPropertiesTest {
         assertThat(decode(capture, () -> rnd.nextInt(1, 600))).isEqualTo(whole);
         assertThat(decode(capture, () -> 1)).isEqualTo(whole);
     }
+
+    /**
+     * The one pass's edges: frames near {@link FrameDecoder#MAX_FRAME} (where its word scan stops eight bytes
+     * short of the frame's room), escapes in a frame's last words and as a chunk's last byte, {@code 7D 7E} in
+     * every position of a word, all cut in slices that end right after an escape or a few bytes before a flag.
+     */
+    @Property(tries = 200)
+    void framesAtTheOnePasssEdgesDecodeAsOneByteAtATime(@ForAll long seed) {
+        Random rnd = new Random(seed);
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        for (int k = rnd.nextInt(1, 12); k > 0; k--) {
+            byte[] content = new byte[rnd.nextInt(FrameDecoder.MAX_FRAME - 20, FrameDecoder.MAX_FRAME + 3)];
+            rnd.nextBytes(content);
+            content[0] = 0x42;
+            for (int e = rnd.nextInt(0, 4); e > 0; e--) {
+                content[content.length - 1 - rnd.nextInt(Math.min(24, content.length))] = 0x7D; // escaped on the wire
+            }
+            byte[] f = FrameEncoder.frame(content, b -> false);
+            if (rnd.nextInt(3) == 0) {
+                int at = rnd.nextInt(1, f.length - 1);
+                f[at] = 0x7D; // an escape the next byte cannot follow: a flag or the chunk's end
+                f[at + 1] = 0x7E;
+            }
+            out.writeBytes(f);
+        }
+        byte[] capture = out.toByteArray();
+        Decoded bytewise = decode(capture, () -> 1);
+        assertThat(decode(capture, () -> capture.length)).isEqualTo(bytewise);
+        // slices that end at an escape, or within eight bytes of a special byte
+        int[] from = {0};
+        IntSupplier edges = () -> {
+            int i = from[0];
+            int next = i + 1;
+            while (next < capture.length && capture[next - 1] != 0x7D && rnd.nextInt(40) != 0) {
+                next++;
+            }
+            next = Math.min(capture.length, next + (rnd.nextBoolean() ? 0 : rnd.nextInt(0, 9)));
+            from[0] = next;
+            return next - i;
+        };
+        assertThat(decode(capture, edges)).isEqualTo(bytewise);
+    }
 }
