@@ -67,6 +67,19 @@ public class AsciiBytes {
         return this;
     }
 
+    /** {@code n} bytes of ASCII text from {@code text[off]}. */
+    public final AsciiBytes append(byte[] text, int off, int n) {
+        ensure(n);
+        System.arraycopy(text, off, buf, size, n);
+        size += n;
+        return this;
+    }
+
+    /** The text from {@code from} to the end into {@code dst} at {@code at} (at least that much room). */
+    public final void copyTail(int from, byte[] dst, int at) {
+        System.arraycopy(buf, from, dst, at, size - from);
+    }
+
     public final AsciiBytes append(char ascii) {
         ensure(1);
         buf[size++] = (byte) ascii;

@@ -136,6 +136,7 @@ public final class DumpFormat {
             k[n] = T_US;
             x[n++] = v.timeMicros();
         }
+        int header = n;
         boolean one = v.dialect() == Dialect.TINYOS1;
         if (v.kind() == Frame.Kind.PACKET_ACK) {
             k[n] = one ? DIALECT_1_ACK : DIALECT_2_ACK;
@@ -158,7 +159,7 @@ public final class DumpFormat {
         byte[] bytes = v.bytes();
         int p = v.payloadStart();
         int len = v.payloadLength();
-        b.appendPairs(k, x, n).append(PAYLOAD).appendHex(bytes, p, len);
+        b.appendPairs(k, x, header).appendPairs(k, x, header, n, b.header()).append(PAYLOAD).appendHex(bytes, p, len);
         MessageType t = MessageType.of(v.am());
         String bad = t == null ? null : t.problem(bytes, p, len);
         if (t == null) {
@@ -167,7 +168,7 @@ public final class DumpFormat {
             b.append(TYPES[v.am()]).append(FIELDS_NULL).append(ERROR).appendJsonString(bad);
         } else {
             n = fields(k, x, t, bytes, p);
-            b.appendPairs(k, x, n).append(k[n]);
+            b.appendPairs(k, x, 0, n, b.fields()).append(k[n]);
         }
         appendCrc(
                 b,
