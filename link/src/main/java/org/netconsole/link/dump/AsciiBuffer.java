@@ -71,6 +71,7 @@ public final class AsciiBuffer extends AsciiBytes {
         final long[] values = new long[32];
         /** The text's length after each pair. */
         final int[] ends = new int[32];
+
         byte[] text = new byte[512];
         int n;
     }

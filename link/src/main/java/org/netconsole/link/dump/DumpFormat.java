@@ -159,7 +159,10 @@ public final class DumpFormat {
         byte[] bytes = v.bytes();
         int p = v.payloadStart();
         int len = v.payloadLength();
-        b.appendPairs(k, x, header).appendPairs(k, x, header, n, b.header()).append(PAYLOAD).appendHex(bytes, p, len);
+        b.appendPairs(k, x, header)
+                .appendPairs(k, x, header, n, b.header())
+                .append(PAYLOAD)
+                .appendHex(bytes, p, len);
         MessageType t = MessageType.of(v.am());
         String bad = t == null ? null : t.problem(bytes, p, len);
         if (t == null) {

@@ -52,25 +52,27 @@ class DumpFormatRepeatsPropertiesTest {
             Packet p = rnd.nextInt(4) == 0
                     ? Packet.tinyos2(m.am(), rnd.nextInt(2), 101, 0x7D, payload)
                     : Packet.tinyos1(m.am(), rnd.nextInt(2), 0x7D + rnd.nextInt(2), payload);
-            capture.writeBytes(rnd.nextInt(5) == 0 ? FrameEncoder.encodeWithAck(p, rnd.nextInt(2)) : FrameEncoder.encode(p));
+            capture.writeBytes(
+                    rnd.nextInt(5) == 0 ? FrameEncoder.encodeWithAck(p, rnd.nextInt(2)) : FrameEncoder.encode(p));
         }
         AsciiBuffer reused = new AsciiBuffer(64);
         List<String> got = new ArrayList<>();
         List<String> fresh = new ArrayList<>();
         new FrameDecoder(new FrameListener() {
-            @Override
-            public void onFrame(Frame frame) {}
+                    @Override
+                    public void onFrame(Frame frame) {}
 
-            @Override
-            public void onPacket(PacketView v) {
-                int before = reused.size();
-                DumpFormat.LINES.packet(reused, v);
-                got.add(reused.toString().substring(before));
-                AsciiBuffer one = new AsciiBuffer(64);
-                DumpFormat.LINES.packet(one, v);
-                fresh.add(one.toString());
-            }
-        }).feed(capture.toByteArray());
+                    @Override
+                    public void onPacket(PacketView v) {
+                        int before = reused.size();
+                        DumpFormat.LINES.packet(reused, v);
+                        got.add(reused.toString().substring(before));
+                        AsciiBuffer one = new AsciiBuffer(64);
+                        DumpFormat.LINES.packet(one, v);
+                        fresh.add(one.toString());
+                    }
+                })
+                .feed(capture.toByteArray());
         assertThat(got).isNotEmpty().isEqualTo(fresh);
     }
 }
