@@ -114,11 +114,15 @@ class IndependentRingMeasure {
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, y);
         double[] cx = new double[in.size()];
         double[] cy = new double[in.size()];
+        double[] hx = new double[in.size()];
+        double[] hy = new double[in.size()];
         for (int i = 0; i < in.size(); i++) {
             cx[i] = sx[in.get(i)];
             cy[i] = sy[in.get(i)];
+            hx[i] = x[in.get(i)];
+            hy[i] = y[in.get(i)];
         }
-        CompassCalibration c = CircleRefit.refit(cx, cy, in.size());
+        CompassCalibration c = CircleRefit.refit(cx, cy, hx, hy, in.size());
         return c == null ? new double[] {Double.NaN, Double.NaN} : centre(c);
     }
 
@@ -151,13 +155,32 @@ class IndependentRingMeasure {
             }
             default -> {}
         }
+        boolean clean = "clean".equals(System.getProperty("ring.acc"));
         return new FieldWalk.Environment(
-                e.fieldUt(), e.inclinationDeg(), e.declinationDeg(), h, s, e.accNoiseMg(), e.accBiasMg(), e.magNoiseUt());
+                e.fieldUt(),
+                e.inclinationDeg(),
+                e.declinationDeg(),
+                h,
+                s,
+                clean ? 0 : e.accNoiseMg(),
+                clean ? new double[3] : e.accBiasMg(),
+                e.magNoiseUt());
+    }
+
+    /** The waist subject, {@code -Dring.subject=noscatter|noasym|steady}: without the per-step K scatter, etc. */
+    static Subject subject() {
+        Subject u = Subject.waistNormal();
+        String v = System.getProperty("ring.subject", "");
+        double scatter = v.equals("noscatter") || v.equals("steady") ? 0 : u.scatter();
+        double asym = v.equals("noasym") || v.equals("steady") ? 0 : u.asym();
+        return new Subject(u.name(), u.k(), u.stepLength(), u.cadence(), u.h2(), u.p2(), u.h3(), u.p3(), u.fwd(),
+                u.pf(), u.lat(), u.pl(), u.pitchOscDeg(), u.rollOscDeg(), u.yawOscDeg(), u.mountPitchDeg(),
+                u.mountRollDeg(), u.mountYawDeg(), scatter, asym);
     }
 
     @Measurement
     void ring() throws Exception {
-        Subject u = Subject.waistNormal();
+        Subject u = subject();
         int seeds = Integer.getInteger("independent.seeds", 10);
         FieldWalk.Environment env = environment();
         String kind = System.getProperty("ring.walk");
@@ -179,7 +202,7 @@ class IndependentRingMeasure {
         List<double[]> rows = new ArrayList<>();
         for (int seed = 1; seed <= seeds; seed++) {
             Trials.Circle c = Trials.Circle.drawn(u, seed);
-            if (kind != null && System.getProperty("ring.iron") != null) {
+            if (kind != null && (System.getProperty("ring.iron") != null || System.getProperty("ring.acc") != null)) {
                 throw new IllegalArgumentException("-Dring.walk takes the walk's own environment: no -Dring.iron");
             }
             Trials.Trial t = kind == null
@@ -269,6 +292,10 @@ class IndependentRingMeasure {
             double[] px = ps.horizontalField().hx();
             double[] py = ps.horizontalField().hy();
             double[] pFit = fitted(ext, maxGap, px, py, in);
+            int edge = Integer.getInteger("ring.edge", 6);
+            List<Integer> inner = in.subList(edge, in.size() - edge);
+            double[] pInner = fitted(ext, maxGap, px, py, inner);
+            double[] mInner = fitted(ext, maxGap, mxs, mys, inner);
             // the attitude error the walk shares: production's field less the true gravity's, on straight walking
             double bx = 0;
             double by = 0;
@@ -286,6 +313,28 @@ class IndependentRingMeasure {
             }
             bx /= Math.max(1, nb);
             by /= Math.max(1, nb);
+            if (Integer.getInteger("ring.trace", 0) == seed) {
+                double[] dx = new double[n];
+                double[] dy = new double[n];
+                for (int k = 0; k < n; k++) {
+                    dx[k] = px[k] - mxs[k];
+                    dy[k] = py[k] - mys[k];
+                }
+                double[] sdx = TiltCompensation.strideMeans(ext, maxGap, new boolean[n], dx);
+                double[] sdy = TiltCompensation.strideMeans(ext, maxGap, new boolean[n], dy);
+                for (int k : in) {
+                    System.out.println(String.format(
+                            Locale.ROOT,
+                            "RING trace %d t %.2f yaw %.0f ours-true dHx %+.3f dHy %+.3f uT, stride means %+.3f %+.3f",
+                            k,
+                            ext.get(k).tick() / 30.0,
+                            Math.toDegrees(yawExt[k]),
+                            px[k] - mxs[k],
+                            py[k] - mys[k],
+                            sdx[k],
+                            sdy[k]));
+                }
+            }
             double[] f = centre(ps.refitCircle(span.fromS(), span.toS()));
             double[] f66 = centre(ps66.refitCircle(span.fromS(), span.toS()));
             double[] row = {
@@ -297,6 +346,7 @@ class IndependentRingMeasure {
                 mFit[0] - tFit[0], mFit[1] - tFit[1],
                 pFit[0] - mFit[0] - bx, pFit[1] - mFit[1] - by,
                 f[0] - pFit[0], f[1] - pFit[1],
+                pInner[0] - mInner[0] - bx, pInner[1] - mInner[1] - by,
                 f[0] - r0[0] - bx, f[1] - r0[1] - by,
                 f66[0] - r0[0] - bx, f66[1] - r0[1] - by,
                 bx, by
@@ -307,6 +357,7 @@ class IndependentRingMeasure {
                     "RING seed %d r %.2f v %.2f n %d (straights %d) roll %+.2f pitch %+.2f deg | lean A %+.3f/%+.3f |"
                             + " sampling+fit A@ext %+.3f/%+.3f (single %+.3f/%+.3f) | gait T %+.3f/%+.3f (single"
                             + " %+.3f/%+.3f) | lines M %+.3f/%+.3f | ours P %+.3f/%+.3f | strays+levelling F %+.3f/%+.3f |"
+                            + " ours inner %+.3f/%+.3f |"
                             + " total %+.3f/%+.3f | total --inclination 66 %+.3f/%+.3f | straights' bias %+.3f/%+.3f",
                     seed,
                     c.radiusM(),
@@ -317,10 +368,11 @@ class IndependentRingMeasure {
                     Math.toDegrees(pitchMean),
                     row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8], row[9], row[10],
                     row[11], row[12], row[13], row[14], row[15], row[16], row[17], row[18], row[19], row[20],
-                    row[21]));
+                    row[21], row[22], row[23]));
         }
         String[] names = {
-            "lean A", "sampling+fit", "single", "gait T", "gait single", "lines M", "ours P", "strays+lev F", "total",
+            "lean A", "sampling+fit", "single", "gait T", "gait single", "lines M", "ours P", "strays+lev F", "ours inner",
+            "total",
             "total66", "straights"
         };
         StringBuilder sb = new StringBuilder("RING median (signed) dX/dY:");

@@ -72,6 +72,92 @@ public final class CircleRefit {
         return both != null ? both.calibration() : ring.calibration("circle");
     }
 
+    /**
+     * {@link #refit(double[], double[], int)} with each stride mean first put back on the ring it was taken from
+     * ({@link #unshrink}): {@code (hx, hy)} the single extrema the stride means {@code (sx, sy)} were taken over, index
+     * for index (the first {@code n}, in time order, consecutive).
+     */
+    public static CompassCalibration refit(double[] sx, double[] sy, double[] hx, double[] hy, int n) {
+        if (!UNSHRINK) {
+            return refit(sx, sy, n);
+        }
+        double[][] p = finite(sx, sy, n);
+        if (p[0].length < MIN_POINTS) {
+            return null;
+        }
+        EllipseFit.Ring ring = robustConic(p[0], p[1]);
+        double[] ux = Arrays.copyOf(sx, n);
+        double[] uy = Arrays.copyOf(sy, n);
+        for (int pass = 0; pass < UNSHRINK_PASSES && ring != null; pass++) {
+            unshrink(ring.calibration("circle"), sx, sy, hx, hy, n, ux, uy);
+            double[][] q = finite(ux, uy, n);
+            ring = q[0].length < MIN_POINTS ? null : robustConic(q[0], q[1]);
+        }
+        if (ring == null) {
+            return null;
+        }
+        double[][] q = finite(ux, uy, n);
+        BothWaysCircle.Fit both = BothWaysCircle.fit(q[0], q[1], ring);
+        return both != null ? both.calibration() : ring.calibration("circle");
+    }
+
+    static final boolean UNSHRINK = !"false".equals(System.getProperty("nc.unshrink"));
+
+    /** Passes of {@link #unshrink} and refit: the second moves the centre by under a hundredth of a microtesla. */
+    static final int UNSHRINK_PASSES = 2;
+
+    /**
+     * Each stride mean put back on the ring. A stride mean of the field over a turning stride lies inside the ring, on
+     * the chord of the stride's headings: at the ring's radius times the length of the mean of the unit vectors of its
+     * extrema's headings (weights 1/2, 1, 1, 1, 1/2). On a steady circle every stride is shrunk alike, which moves no
+     * centre; but a bout's first and last strides turn less (the first step from standing carries half a step of
+     * pelvis travel, the closing step half) and sit farther out, all at the heading where the circle starts and ends:
+     * the conic's centre moves away from it, up to 0.06 uT on a tight circle (docs/ACCURACY.md "Branch ring13").
+     * In the frame of {@code cal} (the ring made a circle) each stride mean is scaled out from the centre by one over
+     * that length; left as it is where its extrema are not all finite.
+     */
+    static void unshrink(
+            CompassCalibration cal,
+            double[] sx,
+            double[] sy,
+            double[] hx,
+            double[] hy,
+            int n,
+            double[] outX,
+            double[] outY) {
+        double[] w = {0.5, 1, 1, 1, 0.5};
+        double det = cal.xsf() * cal.ysf() - cal.xy() * cal.xy();
+        for (int k = 0; k < n; k++) {
+            outX[k] = sx[k];
+            outY[k] = sy[k];
+            if (Double.isNaN(sx[k]) || Double.isNaN(sy[k]) || k < 2 || k + 2 >= n) {
+                continue;
+            }
+            double ex = 0;
+            double ey = 0;
+            boolean ok = true;
+            for (int i = k - 2; i <= k + 2 && ok; i++) {
+                double x = cal.x(hx[i], hy[i]);
+                double y = cal.y(hx[i], hy[i]);
+                double r = Math.hypot(x, y);
+                ok = r > 0 && Double.isFinite(r);
+                ex += w[i - k + 2] * x / r / 4;
+                ey += w[i - k + 2] * y / r / 4;
+            }
+            double rho = Math.hypot(ex, ey);
+            if (!ok || !(rho > MIN_CHORD)) {
+                continue;
+            }
+            double x = cal.x(sx[k], sy[k]) / rho - cal.xoff();
+            double y = cal.y(sx[k], sy[k]) / rho - cal.yoff();
+            outX[k] = (cal.ysf() * x - cal.xy() * y) / det;
+            outY[k] = (-cal.xy() * x + cal.xsf() * y) / det;
+        }
+    }
+
+    /** Shortest chord (of the radius) a stride mean is scaled back from: a stride turning by over 120 deg is no walk. */
+    static final double MIN_CHORD = 0.5;
+
     /** The circle's two-part fit when it was walked once each way ({@link BothWaysCircle}); null otherwise. */
     public static BothWaysCircle.Fit bothWays(double[] sx, double[] sy, int n) {
         double[][] p = finite(sx, sy, n);
