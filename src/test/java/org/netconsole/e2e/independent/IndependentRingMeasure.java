@@ -122,8 +122,52 @@ class IndependentRingMeasure {
             hx[i] = x[in.get(i)];
             hy[i] = y[in.get(i)];
         }
-        CompassCalibration c = CircleRefit.refit(cx, cy, hx, hy, in.size());
+        CompassCalibration c = CircleRefit.refit(cx, cy, in.size());
+        for (int pass = 0; pass < UNSHRINK_PASSES && c != null; pass++) {
+            double[][] u = unshrink(c, cx, cy, hx, hy);
+            c = CircleRefit.refit(u[0], u[1], in.size());
+        }
         return c == null ? new double[] {Double.NaN, Double.NaN} : centre(c);
+    }
+
+    /**
+     * {@code -Dring.unshrink=N}: N passes of {@link #unshrink} before each fit (0, production's fit, by default): the
+     * stage A@ext then shows what is left of the fit's bias once each stride mean is put back on the ring.
+     */
+    static final int UNSHRINK_PASSES = Integer.getInteger("ring.unshrink", 0);
+
+    /**
+     * Each stride mean {@code (sx, sy)} put back on the ring {@code cal} makes a circle: a stride mean over a turning
+     * stride lies on the chord of its extrema's headings, at the ring's radius times the length of the mean of their
+     * unit vectors (weights 1/2, 1, 1, 1, 1/2); a bout's first and last strides turn less (half a step of pelvis
+     * travel) and sit farther out, at the heading where the circle starts and ends. Scaled out by one over that length.
+     */
+    static double[][] unshrink(CompassCalibration cal, double[] sx, double[] sy, double[] hx, double[] hy) {
+        int n = sx.length;
+        double[] w = {0.5, 1, 1, 1, 0.5};
+        double det = cal.xsf() * cal.ysf() - cal.xy() * cal.xy();
+        double[] ox = sx.clone();
+        double[] oy = sy.clone();
+        for (int k = 2; k + 2 < n; k++) {
+            if (Double.isNaN(sx[k])) {
+                continue;
+            }
+            double ex = 0;
+            double ey = 0;
+            for (int i = k - 2; i <= k + 2; i++) {
+                double x = cal.x(hx[i], hy[i]);
+                double y = cal.y(hx[i], hy[i]);
+                double r = Math.hypot(x, y);
+                ex += w[i - k + 2] * x / r / 4;
+                ey += w[i - k + 2] * y / r / 4;
+            }
+            double rho = Math.hypot(ex, ey);
+            double x = cal.x(sx[k], sy[k]) / rho - cal.xoff();
+            double y = cal.y(sx[k], sy[k]) / rho - cal.yoff();
+            ox[k] = (cal.ysf() * x - cal.xy() * y) / det;
+            oy[k] = (-cal.xy() * x + cal.xsf() * y) / det;
+        }
+        return new double[][] {ox, oy};
     }
 
     /** The conic through the single extrema {@code in} (no stride means). */

@@ -235,8 +235,7 @@ public final class PreparedSession {
      */
     public CompassCalibration refitCircle(double fromS, double toS) {
         Field in = field(fromS, toS, true, hxStride, hyStride);
-        Field single = field(fromS, toS, true, hx, hy);
-        return CircleRefit.refit(in.hx(), in.hy(), single.hx(), single.hy(), in.count());
+        return CircleRefit.refit(in.hx(), in.hy(), in.count());
     }
 
     /** The calibration circle's pitch against the walk's, taken out of its extrema when the session was prepared. */
