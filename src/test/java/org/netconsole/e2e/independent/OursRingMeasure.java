@@ -1,0 +1,229 @@
+package org.netconsole.e2e.independent;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.netconsole.core.dr.DeadReckoning;
+import org.netconsole.core.dr.PreparedSession;
+import org.netconsole.core.dr.TimeSpan;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.DetectorSettings;
+import org.netconsole.core.step.Extremum;
+import org.netconsole.core.testing.Measurements.Measurement;
+import org.netconsole.core.wire.Dialect;
+import org.netconsole.link.dump.PacketInput;
+import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.MagneticDisturbances;
+import org.netconsole.sim.ScenarioSpec;
+import org.netconsole.sim.Scenarios;
+import org.netconsole.sim.SimulationResult;
+import org.netconsole.sim.LossProfile;
+import org.netconsole.sim.Rng;
+import org.netconsole.sim.sensor.BodyIron;
+import org.netconsole.sim.sensor.Mat3;
+import org.netconsole.sim.sensor.Mounting;
+import org.netconsole.sim.sensor.SensorModel;
+import org.netconsole.sim.sensor.Vec3;
+import org.netconsole.sim.walker.GaitShape;
+import org.netconsole.sim.walker.Walk;
+
+/**
+ * {@link IndependentRingMeasure}'s split on OUR simulator (docs/ACCURACY.md "Branch ring13"): the accuracy command's
+ * walk ({@code -Dring.walk=letter-n|letter-d|circle}, default letter-n) per seed, lossless, prepared at the subject's
+ * true K; its truth rebuilt as {@code FieldTest.run} builds it (the walk, the body's iron, the mounting from the
+ * seed's streams). Stages against R0, the analytic ring at the sensor's mean attitude on the walk's straights: A the
+ * same at the circle's mean attitude (the iron turned by the lean), T the extrema's noiseless field through the true
+ * attitude of their windows, M the received lines with the true gravity, P production's field less the straights'
+ * (production - true gravity) offset, F production's centre. Prints OURS lines; asserts nothing:
+ * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=OursRingMeasure}.
+ */
+class OursRingMeasure {
+    final Path dir;
+
+    OursRingMeasure(Path dir) {
+        this.dir = dir;
+    }
+
+    /** FieldTest.typicalMounting for a waist NavMote (package-private there): the same draws in the same order. */
+    static Mounting waistMounting(Rng rng) {
+        return new Mounting(rng.gaussian(0, 3), 2 + rng.gaussian(0, 2), rng.gaussian(0, 2));
+    }
+
+    static double[] reading(BodyIron iron, Vec3 bNed, Mat3 r) {
+        Vec3 m = iron.apply(r.transposeTimes(bNed));
+        return new double[] {m.x(), m.y(), m.z()};
+    }
+
+    static double[] gravity(Mat3 r) {
+        Vec3 g = r.transposeTimes(new Vec3(0, 0, 1));
+        return new double[] {g.x(), g.y(), g.z()};
+    }
+
+    /** The analytic ring at the sensor attitude whose gravity reads {@code g} (sensor frame), round the compass. */
+    static double[] analytic(BodyIron iron, Vec3 bNed, double[] g) {
+        double pitch = Math.atan2(-g[0], Math.hypot(g[1], g[2]));
+        double roll = Math.atan2(g[1], g[2]);
+        double[] x = new double[360];
+        double[] y = new double[360];
+        for (int i = 0; i < 360; i++) {
+            Mat3 r = Mat3.fromEuler(Math.toRadians(i), pitch, roll);
+            double[] h = IndependentRingMeasure.project(reading(iron, bNed, r), gravity(r));
+            x[i] = h[0];
+            y[i] = h[1];
+        }
+        return IndependentRingMeasure.centre(org.netconsole.core.heading.CompassCalibrator.ring(x, y, 0, 360));
+    }
+
+    @Measurement
+    void ring() throws Exception {
+        int seeds = Integer.getInteger("ring.seeds", 8);
+        String name = System.getProperty("ring.walk", "letter-n");
+        double maxGap = DetectorSettings.DEFAULTS.maxHalfStepS() * 30.0;
+        List<double[]> rows = new ArrayList<>();
+        for (int seed = 1; seed <= seeds; seed++) {
+            ScenarioSpec spec = switch (name) {
+                case "letter-d" -> ScenarioSpec.letterD(20);
+                case "circle" -> ScenarioSpec.circle(4, 1);
+                default -> ScenarioSpec.letterN(20);
+            };
+            SimulationResult run =
+                    FieldTest.run(spec, seed, LossProfile.CLEAN, Dialect.TINYOS1, MagneticDisturbances.NONE);
+            // the truth as FieldTest.run draws it
+            ScenarioSpec s = spec.withCircle(Scenarios.drawCircle(spec, Rng.stream(seed, "calibration-circle")));
+            Scenarios.Layout layout = Scenarios.layout(s);
+            GaitShape shape = GaitShape.typical(s.subject().placement(), Rng.stream(seed, "shape"));
+            Walk walk = Walk.generate(layout.plan(), s.subject(), shape, Rng.stream(seed, "gait"));
+            Rng body = Rng.stream(seed, "body");
+            BodyIron iron = BodyIron.typical(body);
+            Mounting mounting = waistMounting(body);
+            Vec3 bNed = s.field().ned();
+            Path cap = dir.resolve("ours" + seed + ".uart");
+            Files.write(cap, run.relayCapture());
+            List<Message> msgs = new ArrayList<>();
+            PacketInput.read(cap, rp -> msgs.add(rp.message()));
+            List<SessionLines> sessions = DeadReckoning.reassemble(msgs);
+            SessionLines lines = sessions.stream()
+                    .max((a, b) -> Integer.compare(a.size(), b.size()))
+                    .orElseThrow();
+            PreparedSession ps = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, s.subject().k());
+            TimeSpan span = ps.calibrationSpanS().orElseThrow();
+            List<Extremum> ext = new ArrayList<>();
+            for (int i = 0; i < ps.steps().count(); i++) {
+                ext.add(ps.steps().maxima().get(i));
+                ext.add(ps.steps().minima().get(i));
+            }
+            int n = ext.size();
+            List<Integer> in = new ArrayList<>();
+            for (int k = 0; k < n; k++) {
+                if (span.contains(ext.get(k).tick() / ps.sampleRateHz())) {
+                    in.add(k);
+                }
+            }
+            double[] tx = new double[n];
+            double[] ty = new double[n];
+            double[] mx = new double[n];
+            double[] my = new double[n];
+            double[][] gw = new double[n][];
+            for (int k = 0; k < n; k++) {
+                Extremum e = ext.get(k);
+                double[] m = new double[3];
+                double[] g = new double[3];
+                for (int q = e.tick() - 7; q <= e.tick(); q++) {
+                    double t = Math.max(0, Math.min(walk.duration(), q / 30.0));
+                    Mat3 r = SensorModel.sensorToNed(walk, mounting, t);
+                    double[] mq = reading(iron, bNed, r);
+                    double[] gq = gravity(r);
+                    for (int i = 0; i < 3; i++) {
+                        m[i] += mq[i] / 8;
+                        g[i] += gq[i] / 8;
+                    }
+                }
+                gw[k] = g;
+                double[] h = IndependentRingMeasure.project(m, g);
+                tx[k] = h[0];
+                ty[k] = h[1];
+                double[] hm = IndependentRingMeasure.project(new double[] {e.mx(), e.my(), e.mz()}, g);
+                mx[k] = hm[0];
+                my[k] = hm[1];
+            }
+            double[] px = ps.horizontalField().hx();
+            double[] py = ps.horizontalField().hy();
+            double[] gc = new double[3];
+            for (int k : in) {
+                for (int i = 0; i < 3; i++) {
+                    gc[i] += gw[k][i] / in.size();
+                }
+            }
+            // the straights: windows of 13 extrema without curvature, outside the circle
+            double[] gs = new double[3];
+            double bx = 0;
+            double by = 0;
+            int nb = 0;
+            for (int k = 6; k < n - 6; k++) {
+                boolean ok = !in.contains(k) && ext.get(k + 6).tick() - ext.get(k - 6).tick() < 6 * 30;
+                for (int j = ext.get(k - 6).tick() - 7; j <= ext.get(k + 6).tick() && ok; j++) {
+                    ok = walk.path().curvatureAt(walk.sAt(j / 30.0)) == 0;
+                }
+                if (ok) {
+                    bx += px[k] - mx[k];
+                    by += py[k] - my[k];
+                    for (int i = 0; i < 3; i++) {
+                        gs[i] += gw[k][i];
+                    }
+                    nb++;
+                }
+            }
+            bx /= Math.max(1, nb);
+            by /= Math.max(1, nb);
+            double[] r0 = analytic(iron, bNed, gs);
+            double[] ra = analytic(iron, bNed, gc);
+            double[] tFit = IndependentRingMeasure.fitted(ext, maxGap, tx, ty, in);
+            double[] mFit = IndependentRingMeasure.fitted(ext, maxGap, mx, my, in);
+            double[] pFit = IndependentRingMeasure.fitted(ext, maxGap, px, py, in);
+            double[] f = IndependentRingMeasure.centre(ps.refitCircle(span.fromS(), span.toS()));
+            double lean = Math.toDegrees(Math.atan2(gc[1], gc[2]) - Math.atan2(gs[1], gs[2]));
+            double[] row = {
+                ra[0] - r0[0], ra[1] - r0[1],
+                tFit[0] - ra[0], tFit[1] - ra[1],
+                mFit[0] - tFit[0], mFit[1] - tFit[1],
+                pFit[0] - mFit[0] - bx, pFit[1] - mFit[1] - by,
+                f[0] - pFit[0], f[1] - pFit[1],
+                f[0] - r0[0] - bx, f[1] - r0[1] - by,
+                bx, by
+            };
+            rows.add(row);
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "OURS %s seed %d r %.2f v %.2f n %d (straights %d) lean %+.2f deg | lean A %+.3f/%+.3f | sampling,"
+                            + " gait, fit T %+.3f/%+.3f | lines M %+.3f/%+.3f | ours P %+.3f/%+.3f | strays+levelling F"
+                            + " %+.3f/%+.3f | total %+.3f/%+.3f | straights' bias %+.3f/%+.3f",
+                    name,
+                    seed,
+                    s.circle().radiusM(),
+                    s.circle().speedMs(),
+                    in.size(),
+                    nb,
+                    lean,
+                    row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8], row[9], row[10],
+                    row[11], row[12], row[13]));
+        }
+        String[] names = {"lean A", "T", "lines M", "ours P", "F", "total", "straights"};
+        StringBuilder sb = new StringBuilder("OURS median (signed) dX/dY:");
+        for (int q = 0; q < names.length; q++) {
+            double[] xs = new double[rows.size()];
+            double[] ys = new double[rows.size()];
+            for (int i = 0; i < rows.size(); i++) {
+                xs[i] = rows.get(i)[2 * q];
+                ys[i] = rows.get(i)[2 * q + 1];
+            }
+            Arrays.sort(xs);
+            Arrays.sort(ys);
+            sb.append(String.format(Locale.ROOT, " | %s %+.3f/%+.3f", names[q], xs[xs.length / 2], ys[ys.length / 2]));
+        }
+        System.out.println(sb);
+    }
+}
