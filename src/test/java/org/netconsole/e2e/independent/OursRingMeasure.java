@@ -186,6 +186,104 @@ class OursRingMeasure {
             double[] pFit = IndependentRingMeasure.fitted(ext, maxGap, px, py, in);
             double[] f = IndependentRingMeasure.centre(ps.refitCircle(span.fromS(), span.toS()));
             double lean = Math.toDegrees(Math.atan2(gc[1], gc[2]) - Math.atan2(gs[1], gs[2]));
+            // the circle's centripetal: the truth's sideways kinematic acceleration at the sensor (8-sample windows,
+            // stride means) against production's v_est omega_est (Weinberg at the true K, turn rate off the headings
+            // about the circle's mean field), extrema 6 or more from the circle's ends
+            double cxm = 0;
+            double cym = 0;
+            for (int k : in) {
+                cxm += px[k] / in.size();
+                cym += py[k] / in.size();
+            }
+            double[] latTrue = new double[n];
+            for (int k = 0; k < n; k++) {
+                double sum = 0;
+                for (int q = ext.get(k).tick() - 7; q <= ext.get(k).tick(); q++) {
+                    double t = Math.max(0, Math.min(walk.duration(), q / 30.0));
+                    Mat3 r = SensorModel.sensorToNed(walk, mounting, t);
+                    Vec3 fs = SensorModel.specificForce(walk, mounting, t);
+                    Vec3 fn = r.times(fs);
+                    Vec3 xn = r.times(new Vec3(1, 0, 0));
+                    double hn = xn.x() / Math.hypot(xn.x(), xn.y());
+                    double he = xn.y() / Math.hypot(xn.x(), xn.y());
+                    // kinematic a = gravity - specific force (NED, down positive), along the sensor's right
+                    sum += (-fn.x()) * (-he) + (-fn.y()) * hn;
+                }
+                latTrue[k] = sum / 8;
+            }
+            double[] wts = {0.125, 0.25, 0.25, 0.25, 0.125};
+            double sTrue = 0;
+            double sEst = 0;
+            double sV = 0;
+            double sW = 0;
+            double sRoll = 0;
+            double sPitch = 0;
+            int cnt = 0;
+            for (int idx = 6; idx < in.size() - 6; idx++) {
+                int k = in.get(idx);
+                double lt = 0;
+                for (int i = -2; i <= 2; i++) {
+                    lt += wts[i + 2] * latTrue[k + i];
+                }
+                double turn = 0;
+                double turnTrue = 0;
+                for (int i = k - 2; i < k + 2; i++) {
+                    turn += org.netconsole.core.heading.Angles.shortestArc(
+                            Math.atan2(py[i] - cym, px[i] - cxm), Math.atan2(py[i + 1] - cym, px[i + 1] - cxm));
+                    turnTrue += Math.toRadians(walk.headingAt(ext.get(i + 1).tick() / 30.0)
+                            - walk.headingAt(ext.get(i).tick() / 30.0));
+                }
+                double dt = (ext.get(k + 2).tick() - ext.get(k - 2).tick()) / 30.0;
+                double v = org.netconsole.core.step.Weinberg.length(
+                                s.subject().k(), ext.get(k & ~1).az(), ext.get(k | 1).az())
+                        / (2 * dt / 4);
+                double vt = (walk.sAt(ext.get(k + 2).tick() / 30.0) - walk.sAt(ext.get(k - 2).tick() / 30.0)) / dt;
+                // the turn runs clockwise in the sensor's (Hx, Hy) as psi falls: the centripetal's sign follows
+                // production's gravity for k: the stride mean of the accelerations plus v_est omega_est along the
+                // horizontal right axis (TiltCompensation's second pass, one iteration), its roll against the truth's
+                double[] ga = new double[3];
+                double[] gt = new double[3];
+                for (int i = -2; i <= 2; i++) {
+                    Extremum e = ext.get(k + i);
+                    ga[0] += wts[i + 2] * e.ax();
+                    ga[1] += wts[i + 2] * e.ay();
+                    ga[2] += wts[i + 2] * e.az();
+                    for (int c = 0; c < 3; c++) {
+                        gt[c] += wts[i + 2] * gw[k + i][c];
+                    }
+                }
+                double ac = v * turn / dt;
+                double nrm = Math.sqrt(ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2]);
+                double wx = ga[0] / nrm;
+                double wy = ga[1] / nrm;
+                double wz = ga[2] / nrm;
+                double rx = wy * (-wx * wz) - wz * (-wx * wy);
+                double ry = wz * (1 - wx * wx) - wx * (-wx * wz);
+                double rz = wx * (-wx * wy) - wy * (1 - wx * wx);
+                double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
+                double[] gc2 = {ga[0] + ac * rx / rn, ga[1] + ac * ry / rn, ga[2] + ac * rz / rn};
+                sRoll += Math.atan2(gc2[1], gc2[2]) - Math.atan2(gt[1], gt[2]);
+                sPitch += Math.atan2(-gc2[0], Math.hypot(gc2[1], gc2[2])) - Math.atan2(-gt[0], Math.hypot(gt[1], gt[2]));
+                sEst += -v * turn / dt;
+                sTrue += lt;
+                sV += v / vt;
+                sW += turn / -turnTrue;
+                cnt++;
+            }
+            System.out.println(String.format(
+                    Locale.ROOT,
+                    "OURS %s seed %d centripetal: true sideways %+.4f, v_est omega_est %+.4f m/s^2 (est/true %.3f),"
+                            + " v_est/v_true %.3f, omega_est/omega_true %.3f | circle's gravity roll error %+.3f deg, pitch"
+                            + " %+.3f deg",
+                    name,
+                    seed,
+                    sTrue / cnt,
+                    sEst / cnt,
+                    sEst / sTrue,
+                    sV / cnt,
+                    sW / cnt,
+                    Math.toDegrees(sRoll / cnt),
+                    Math.toDegrees(sPitch / cnt)));
             double[] row = {
                 ra[0] - r0[0], ra[1] - r0[1],
                 tFit[0] - ra[0], tFit[1] - ra[1],
