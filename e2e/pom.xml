@@ -11,6 +11,11 @@
   <artifactId>e2e</artifactId>
   <name>NetConsole end-to-end tests (sources in the top-level src/test)</name>
 
+  <properties>
+    <!-- the measure profile's package: the independent generator's measurements, or org.netconsole.e2e.ours -->
+    <measure.package>org.netconsole.e2e.independent</measure.package>
+  </properties>
+
   <dependencies>
     <dependency>
       <groupId>org.netconsole</groupId>
@@ -114,7 +119,8 @@
       </build>
     </profile>
     <profile>
-      <!-- mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=<Class>: runs a measurement command -->
+      <!-- mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=<Class>: runs a measurement command (of
+           e2e.independent; -Dmeasure.package=org.netconsole.e2e.ours for those on our simulator) -->
       <id>measure</id>
       <activation>
         <property>
@@ -135,7 +141,7 @@
                 </goals>
                 <configuration>
                   <mainClass>org.netconsole.core.testing.Measurements</mainClass>
-                  <commandlineArgs>org.netconsole.e2e.independent.${measure} ${measure.args}</commandlineArgs>
+                  <commandlineArgs>${measure.package}.${measure} ${measure.args}</commandlineArgs>
                 </configuration>
               </execution>
             </executions>

@@ -1,4 +1,4 @@
-package org.netconsole.e2e.independent;
+package org.netconsole.e2e.ours;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -9,6 +9,9 @@ import java.util.Locale;
 import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.TimeSpan;
+import org.netconsole.core.heading.CircleRefit;
+import org.netconsole.core.heading.CompassCalibration;
+import org.netconsole.core.heading.TiltCompensation;
 import org.netconsole.core.msg.Message;
 import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
@@ -32,20 +35,54 @@ import org.netconsole.sim.walker.GaitShape;
 import org.netconsole.sim.walker.Walk;
 
 /**
- * {@link IndependentRingMeasure}'s split on OUR simulator (docs/ACCURACY.md "Branch ring13"): the accuracy command's
+ * {@code e2e.independent.IndependentRingMeasure}'s split on OUR simulator (in its own package: the independent generator
+ * shares no code with the simulator) (docs/ACCURACY.md "Branch ring13"): the accuracy command's
  * walk ({@code -Dring.walk=letter-n|letter-d|circle}, default letter-n) per seed, lossless, prepared at the subject's
  * true K; its truth rebuilt as {@code FieldTest.run} builds it (the walk, the body's iron, the mounting from the
  * seed's streams). Stages against R0, the analytic ring at the sensor's mean attitude on the walk's straights: A the
  * same at the circle's mean attitude (the iron turned by the lean), T the extrema's noiseless field through the true
  * attitude of their windows, M the received lines with the true gravity, P production's field less the straights'
  * (production - true gravity) offset, F production's centre. Prints OURS lines; asserts nothing:
- * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=OursRingMeasure}.
+ * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure.package=org.netconsole.e2e.ours -Dmeasure=OursRingMeasure}.
  */
 class OursRingMeasure {
     final Path dir;
 
     OursRingMeasure(Path dir) {
         this.dir = dir;
+    }
+
+    /** ALGORITHM.md section 4's projection of reading m with gravity g: {Hx, Hy, Hz}. */
+    static double[] project(double[] m, double[] g) {
+        double norm = Math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        double wx = g[0] / norm;
+        double wy = g[1] / norm;
+        double wz = g[2] / norm;
+        double hz = wx * m[0] + wy * m[1] + wz * m[2];
+        return new double[] {m[0] - wx * hz, wy * m[2] - wz * m[1], hz};
+    }
+
+    /** The centre of the ring a calibration maps onto the origin. */
+    static double[] centre(CompassCalibration c) {
+        double det = c.xsf() * c.ysf() - c.xy() * c.xy();
+        return new double[] {
+            (c.ysf() * -c.xoff() - c.xy() * -c.yoff()) / det, (-c.xy() * -c.xoff() + c.xsf() * -c.yoff()) / det
+        };
+    }
+
+    /** The ring production fits ({@link CircleRefit#refit}) to the stride means of (x, y) over the extrema in. */
+    static double[] fitted(List<Extremum> ext, double maxGap, double[] x, double[] y, List<Integer> in) {
+        boolean[] lost = new boolean[ext.size()];
+        double[] sx = TiltCompensation.strideMeans(ext, maxGap, lost, x);
+        double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, y);
+        double[] cx = new double[in.size()];
+        double[] cy = new double[in.size()];
+        for (int i = 0; i < in.size(); i++) {
+            cx[i] = sx[in.get(i)];
+            cy[i] = sy[in.get(i)];
+        }
+        CompassCalibration c = CircleRefit.refit(cx, cy, in.size());
+        return c == null ? new double[] {Double.NaN, Double.NaN} : centre(c);
     }
 
     /** FieldTest.typicalMounting for a waist NavMote (package-private there): the same draws in the same order. */
@@ -71,11 +108,11 @@ class OursRingMeasure {
         double[] y = new double[360];
         for (int i = 0; i < 360; i++) {
             Mat3 r = Mat3.fromEuler(Math.toRadians(i), pitch, roll);
-            double[] h = IndependentRingMeasure.project(reading(iron, bNed, r), gravity(r));
+            double[] h = project(reading(iron, bNed, r), gravity(r));
             x[i] = h[0];
             y[i] = h[1];
         }
-        return IndependentRingMeasure.centre(org.netconsole.core.heading.CompassCalibrator.ring(x, y, 0, 360));
+        return centre(org.netconsole.core.heading.CompassCalibrator.ring(x, y, 0, 360));
     }
 
     @Measurement
@@ -143,10 +180,10 @@ class OursRingMeasure {
                     }
                 }
                 gw[k] = g;
-                double[] h = IndependentRingMeasure.project(m, g);
+                double[] h = project(m, g);
                 tx[k] = h[0];
                 ty[k] = h[1];
-                double[] hm = IndependentRingMeasure.project(new double[] {e.mx(), e.my(), e.mz()}, g);
+                double[] hm = project(new double[] {e.mx(), e.my(), e.mz()}, g);
                 mx[k] = hm[0];
                 my[k] = hm[1];
             }
@@ -181,10 +218,10 @@ class OursRingMeasure {
             by /= Math.max(1, nb);
             double[] r0 = analytic(iron, bNed, gs);
             double[] ra = analytic(iron, bNed, gc);
-            double[] tFit = IndependentRingMeasure.fitted(ext, maxGap, tx, ty, in);
-            double[] mFit = IndependentRingMeasure.fitted(ext, maxGap, mx, my, in);
-            double[] pFit = IndependentRingMeasure.fitted(ext, maxGap, px, py, in);
-            double[] f = IndependentRingMeasure.centre(ps.refitCircle(span.fromS(), span.toS()));
+            double[] tFit = fitted(ext, maxGap, tx, ty, in);
+            double[] mFit = fitted(ext, maxGap, mx, my, in);
+            double[] pFit = fitted(ext, maxGap, px, py, in);
+            double[] f = centre(ps.refitCircle(span.fromS(), span.toS()));
             double lean = Math.toDegrees(Math.atan2(gc[1], gc[2]) - Math.atan2(gs[1], gs[2]));
             // the circle's centripetal: the truth's sideways kinematic acceleration at the sensor (8-sample windows,
             // stride means) against production's v_est omega_est (Weinberg at the true K, turn rate off the headings
@@ -264,10 +301,10 @@ class OursRingMeasure {
                 double[] gc2 = {ga[0] + ac * rx / rn, ga[1] + ac * ry / rn, ga[2] + ac * rz / rn};
                 sRoll += Math.atan2(gc2[1], gc2[2]) - Math.atan2(gt[1], gt[2]);
                 sPitch += Math.atan2(-gc2[0], Math.hypot(gc2[1], gc2[2])) - Math.atan2(-gt[0], Math.hypot(gt[1], gt[2]));
-                sEst += -v * turn / dt;
+                sEst += v * turn / dt;
                 sTrue += lt;
                 sV += v / vt;
-                sW += turn / -turnTrue;
+                sW += turn / turnTrue;
                 cnt++;
             }
             System.out.println(String.format(
