@@ -217,9 +217,27 @@ class IndependentRingMeasure {
         String v = System.getProperty("ring.subject", "");
         double scatter = v.equals("noscatter") || v.equals("steady") ? 0 : u.scatter();
         double asym = v.equals("noasym") || v.equals("steady") ? 0 : u.asym();
-        return new Subject(u.name(), u.k(), u.stepLength(), u.cadence(), u.h2(), u.p2(), u.h3(), u.p3(), u.fwd(),
-                u.pf(), u.lat(), u.pl(), u.pitchOscDeg(), u.rollOscDeg(), u.yawOscDeg(), u.mountPitchDeg(),
-                u.mountRollDeg(), u.mountYawDeg(), scatter, asym);
+        return new Subject(
+                u.name(),
+                u.k(),
+                u.stepLength(),
+                u.cadence(),
+                u.h2(),
+                u.p2(),
+                u.h3(),
+                u.p3(),
+                u.fwd(),
+                u.pf(),
+                u.lat(),
+                u.pl(),
+                u.pitchOscDeg(),
+                u.rollOscDeg(),
+                u.yawOscDeg(),
+                u.mountPitchDeg(),
+                u.mountRollDeg(),
+                u.mountYawDeg(),
+                scatter,
+                asym);
     }
 
     @Measurement
@@ -345,7 +363,8 @@ class IndependentRingMeasure {
             double by = 0;
             int nb = 0;
             for (int k = 6; k < n - 6; k++) {
-                boolean ok = !in.contains(k) && ext.get(k + 6).tick() - ext.get(k - 6).tick() < 6 * FieldWalk.FS;
+                boolean ok = !in.contains(k)
+                        && ext.get(k + 6).tick() - ext.get(k - 6).tick() < 6 * FieldWalk.FS;
                 for (int j = ext.get(k - 6).tick() - 7; j <= ext.get(k + 6).tick() && ok; j++) {
                     ok = w.path.at(w.sAt[j])[3] == 0;
                 }
@@ -382,18 +401,30 @@ class IndependentRingMeasure {
             double[] f = centre(ps.refitCircle(span.fromS(), span.toS()));
             double[] f66 = centre(ps66.refitCircle(span.fromS(), span.toS()));
             double[] row = {
-                ra[0] - r0[0], ra[1] - r0[1],
-                aExt[0] - ra[0], aExt[1] - ra[1],
-                aSingle[0] - ra[0], aSingle[1] - ra[1],
-                tFit[0] - aExt[0], tFit[1] - aExt[1],
-                tSingle[0] - aSingle[0], tSingle[1] - aSingle[1],
-                mFit[0] - tFit[0], mFit[1] - tFit[1],
-                pFit[0] - mFit[0] - bx, pFit[1] - mFit[1] - by,
-                f[0] - pFit[0], f[1] - pFit[1],
-                pInner[0] - mInner[0] - bx, pInner[1] - mInner[1] - by,
-                f[0] - r0[0] - bx, f[1] - r0[1] - by,
-                f66[0] - r0[0] - bx, f66[1] - r0[1] - by,
-                bx, by
+                ra[0] - r0[0],
+                ra[1] - r0[1],
+                aExt[0] - ra[0],
+                aExt[1] - ra[1],
+                aSingle[0] - ra[0],
+                aSingle[1] - ra[1],
+                tFit[0] - aExt[0],
+                tFit[1] - aExt[1],
+                tSingle[0] - aSingle[0],
+                tSingle[1] - aSingle[1],
+                mFit[0] - tFit[0],
+                mFit[1] - tFit[1],
+                pFit[0] - mFit[0] - bx,
+                pFit[1] - mFit[1] - by,
+                f[0] - pFit[0],
+                f[1] - pFit[1],
+                pInner[0] - mInner[0] - bx,
+                pInner[1] - mInner[1] - by,
+                f[0] - r0[0] - bx,
+                f[1] - r0[1] - by,
+                f66[0] - r0[0] - bx,
+                f66[1] - r0[1] - by,
+                bx,
+                by
             };
             rows.add(row);
             System.out.println(String.format(
@@ -410,14 +441,44 @@ class IndependentRingMeasure {
                     nb,
                     Math.toDegrees(rollMean),
                     Math.toDegrees(pitchMean),
-                    row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8], row[9], row[10],
-                    row[11], row[12], row[13], row[14], row[15], row[16], row[17], row[18], row[19], row[20],
-                    row[21], row[22], row[23]));
+                    row[0],
+                    row[1],
+                    row[2],
+                    row[3],
+                    row[4],
+                    row[5],
+                    row[6],
+                    row[7],
+                    row[8],
+                    row[9],
+                    row[10],
+                    row[11],
+                    row[12],
+                    row[13],
+                    row[14],
+                    row[15],
+                    row[16],
+                    row[17],
+                    row[18],
+                    row[19],
+                    row[20],
+                    row[21],
+                    row[22],
+                    row[23]));
         }
         String[] names = {
-            "lean A", "sampling+fit", "single", "gait T", "gait single", "lines M", "ours P", "strays+lev F", "ours inner",
+            "lean A",
+            "sampling+fit",
+            "single",
+            "gait T",
+            "gait single",
+            "lines M",
+            "ours P",
+            "strays+lev F",
+            "ours inner",
             "total",
-            "total66", "straights"
+            "total66",
+            "straights"
         };
         StringBuilder sb = new StringBuilder("RING median (signed) dX/dY:");
         for (int q = 0; q < names.length; q++) {
@@ -429,8 +490,7 @@ class IndependentRingMeasure {
             }
             Arrays.sort(xs);
             Arrays.sort(ys);
-            sb.append(String.format(
-                    Locale.ROOT, " | %s %+.3f/%+.3f", names[q], xs[xs.length / 2], ys[ys.length / 2]));
+            sb.append(String.format(Locale.ROOT, " | %s %+.3f/%+.3f", names[q], xs[xs.length / 2], ys[ys.length / 2]));
         }
         System.out.println(sb);
     }

@@ -20,12 +20,12 @@ import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.link.dump.PacketInput;
 import org.netconsole.sim.FieldTest;
+import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
+import org.netconsole.sim.Rng;
 import org.netconsole.sim.ScenarioSpec;
 import org.netconsole.sim.Scenarios;
 import org.netconsole.sim.SimulationResult;
-import org.netconsole.sim.LossProfile;
-import org.netconsole.sim.Rng;
 import org.netconsole.sim.sensor.BodyIron;
 import org.netconsole.sim.sensor.Mat3;
 import org.netconsole.sim.sensor.Mounting;
@@ -146,7 +146,8 @@ class OursRingMeasure {
             SessionLines lines = sessions.stream()
                     .max((a, b) -> Integer.compare(a.size(), b.size()))
                     .orElseThrow();
-            PreparedSession ps = DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, s.subject().k());
+            PreparedSession ps = DeadReckoning.prepare(
+                    lines, DetectorSettings.DEFAULTS, s.subject().k());
             TimeSpan span = ps.calibrationSpanS().orElseThrow();
             List<Extremum> ext = new ArrayList<>();
             for (int i = 0; i < ps.steps().count(); i++) {
@@ -201,7 +202,8 @@ class OursRingMeasure {
             double by = 0;
             int nb = 0;
             for (int k = 6; k < n - 6; k++) {
-                boolean ok = !in.contains(k) && ext.get(k + 6).tick() - ext.get(k - 6).tick() < 6 * 30;
+                boolean ok = !in.contains(k)
+                        && ext.get(k + 6).tick() - ext.get(k - 6).tick() < 6 * 30;
                 for (int j = ext.get(k - 6).tick() - 7; j <= ext.get(k + 6).tick() && ok; j++) {
                     ok = walk.path().curvatureAt(walk.sAt(j / 30.0)) == 0;
                 }
@@ -272,9 +274,13 @@ class OursRingMeasure {
                 }
                 double dt = (ext.get(k + 2).tick() - ext.get(k - 2).tick()) / 30.0;
                 double v = org.netconsole.core.step.Weinberg.length(
-                                s.subject().k(), ext.get(k & ~1).az(), ext.get(k | 1).az())
+                                s.subject().k(),
+                                ext.get(k & ~1).az(),
+                                ext.get(k | 1).az())
                         / (2 * dt / 4);
-                double vt = (walk.sAt(ext.get(k + 2).tick() / 30.0) - walk.sAt(ext.get(k - 2).tick() / 30.0)) / dt;
+                double vt = (walk.sAt(ext.get(k + 2).tick() / 30.0)
+                                - walk.sAt(ext.get(k - 2).tick() / 30.0))
+                        / dt;
                 // the turn runs clockwise in the sensor's (Hx, Hy) as psi falls: the centripetal's sign follows
                 // production's gravity for k: the stride mean of the accelerations plus v_est omega_est along the
                 // horizontal right axis (TiltCompensation's second pass, one iteration), its roll against the truth's
@@ -300,7 +306,8 @@ class OursRingMeasure {
                 double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
                 double[] gc2 = {ga[0] + ac * rx / rn, ga[1] + ac * ry / rn, ga[2] + ac * rz / rn};
                 sRoll += Math.atan2(gc2[1], gc2[2]) - Math.atan2(gt[1], gt[2]);
-                sPitch += Math.atan2(-gc2[0], Math.hypot(gc2[1], gc2[2])) - Math.atan2(-gt[0], Math.hypot(gt[1], gt[2]));
+                sPitch +=
+                        Math.atan2(-gc2[0], Math.hypot(gc2[1], gc2[2])) - Math.atan2(-gt[0], Math.hypot(gt[1], gt[2]));
                 sEst += v * turn / dt;
                 sTrue += lt;
                 sV += v / vt;
@@ -322,13 +329,20 @@ class OursRingMeasure {
                     Math.toDegrees(sRoll / cnt),
                     Math.toDegrees(sPitch / cnt)));
             double[] row = {
-                ra[0] - r0[0], ra[1] - r0[1],
-                tFit[0] - ra[0], tFit[1] - ra[1],
-                mFit[0] - tFit[0], mFit[1] - tFit[1],
-                pFit[0] - mFit[0] - bx, pFit[1] - mFit[1] - by,
-                f[0] - pFit[0], f[1] - pFit[1],
-                f[0] - r0[0] - bx, f[1] - r0[1] - by,
-                bx, by
+                ra[0] - r0[0],
+                ra[1] - r0[1],
+                tFit[0] - ra[0],
+                tFit[1] - ra[1],
+                mFit[0] - tFit[0],
+                mFit[1] - tFit[1],
+                pFit[0] - mFit[0] - bx,
+                pFit[1] - mFit[1] - by,
+                f[0] - pFit[0],
+                f[1] - pFit[1],
+                f[0] - r0[0] - bx,
+                f[1] - r0[1] - by,
+                bx,
+                by
             };
             rows.add(row);
             System.out.println(String.format(
@@ -343,8 +357,20 @@ class OursRingMeasure {
                     in.size(),
                     nb,
                     lean,
-                    row[0], row[1], row[2], row[3], row[4], row[5], row[6], row[7], row[8], row[9], row[10],
-                    row[11], row[12], row[13]));
+                    row[0],
+                    row[1],
+                    row[2],
+                    row[3],
+                    row[4],
+                    row[5],
+                    row[6],
+                    row[7],
+                    row[8],
+                    row[9],
+                    row[10],
+                    row[11],
+                    row[12],
+                    row[13]));
         }
         String[] names = {"lean A", "T", "lines M", "ours P", "F", "total", "straights"};
         StringBuilder sb = new StringBuilder("OURS median (signed) dX/dY:");
