@@ -66,12 +66,13 @@ public final class FieldTest {
         Rng wr = Rng.stream(seed, "weinberg");
         double[] target = new double[walk.steps().size()];
         for (int i = 0; i < target.length; i++) {
-            double l = walk.steps().get(i).length();
+            // Weinberg reads the swing of the step walked after the heel strike, not the initiation before it
+            double l = walk.steps().get(i).length() - walk.initiationM(i);
             double e = subject.weinbergScatter() * wr.gaussian();
             double bias = subject.weinbergBias(walk.steps().get(i).pace());
             target[i] = spec.surfaceGain() * StrictMath.pow(l * (1 + e) * (1 + bias) / subject.k(), 4);
         }
-        closingSwings(walk, target);
+        boutEndSwings(walk, target);
         double[] achieved = WeinbergCalibration.calibrate(walk, rate, target);
 
         Rng body = Rng.stream(seed, "body");
@@ -204,8 +205,12 @@ public final class FieldTest {
         arrivals.sort(java.util.Comparator.comparingDouble(RelayArrival::t));
     }
 
-    /** A closing step's swing is {@link Walk#CLOSING_SWING} of its bout's median regular step, not Weinberg's. */
-    static void closingSwings(Walk walk, double[] target) {
+    /**
+     * A bout's first and closing steps swing {@link Walk#FIRST_SWING} and {@link Walk#CLOSING_SWING} of its median
+     * regular step, not Weinberg's (the first heel strike arrests the fall of gait initiation; the closing pair is
+     * the last impact and the rise over both feet).
+     */
+    static void boutEndSwings(Walk walk, double[] target) {
         List<Walk.Step> st = walk.steps();
         int first = 0;
         for (int i = 0; i < st.size(); i++) {
@@ -214,7 +219,12 @@ public final class FieldTest {
             }
             if (i > first) {
                 double[] own = Arrays.copyOfRange(target, first, i);
-                target[i] = Walk.CLOSING_SWING * Medians.ofFirst(own, own.length);
+                double median = Medians.ofFirst(own, own.length);
+                target[i] = Walk.CLOSING_SWING * median;
+                // a bout of one or two regular steps has no walking median to lift its first step to
+                if (i - first >= 3) {
+                    target[first] = Walk.FIRST_SWING * median;
+                }
             }
             first = i + 1;
         }

@@ -37,6 +37,15 @@ public final class Walk {
         }
     }
 
+    /**
+     * Gait initiation: from standing over both feet, the first swing leg's toe-off starts the body moving; at the
+     * first heel strike the pelvis lies midway between the feet, so it has travelled half the first step before
+     * that heel strike, and it is already moving (docs/SIMULATOR.md "Bout start"). That travel belongs to the
+     * bout's first step's record (its start point is where the pelvis stood), which keeps the true step count one
+     * per heel strike as before.
+     */
+    static final double INITIATION_FRACTION = 0.5;
+
     /** A stand-still period (the start, a stop, the end). */
     public record Stand(double tStart, double tEnd, double s, String reason) {}
 
@@ -73,6 +82,14 @@ public final class Walk {
      * step's (0.33-0.89 of its swing in 9 of 15 ends; walking 0.4-0.6).
      */
     public static final double CLOSING_SWING = 0.65;
+    /**
+     * The first heel strike's pair swing, share of the bout's median: at gait initiation the body falls forward off
+     * the stance leg during the first swing and the first heel strike arrests that fall, so its impact is nearly a
+     * walking step's, not Weinberg's for the shorter first step ((0.8)^4 = 0.41). Real lower backs (mobgap, 14 bouts
+     * from standing, tools/realgait/bout_ends.py): 0.10-1.09, median 0.69 (straight walks 0.59-1.00); its maximum
+     * 0.46-0.92 of the walk's over standing (median 0.70, +49..+113 mg).
+     */
+    public static final double FIRST_SWING = 0.7;
 
     private static final double G = 9.80665;
     /** Weight shift before a bout: the last 0.5 s of the stand, pelvis 70 mg down, 2 cm sideways (real: +27 / -75 mg). */
@@ -111,6 +128,10 @@ public final class Walk {
     private final double calibrationStartT;
     private final double calibrationEndT;
     private final double[] amplitude;
+    /** Per step: the pelvis travel before its heel strike that its record holds (a bout's first step), m. */
+    private final double[] initiation;
+    /** Per step: when that travel starts (the first swing leg's toe-off), s. */
+    private final double[] initiationT0;
 
     private Walk(WalkPlan plan, Subject subject, GaitShape shape, Rng rng) {
         this.path = plan.path();
@@ -121,6 +142,7 @@ public final class Walk {
         List<Stand> sd = new ArrayList<>();
         List<double[]> pieces = new ArrayList<>(); // t0, kind, step, s, phase0, rate
         List<int[]> bouts = new ArrayList<>();
+        List<double[]> inits = new ArrayList<>(); // per bout: initiation travel, its start time
         double t = 0;
         double calStart = -1;
         double calEnd = -1;
@@ -144,15 +166,21 @@ public final class Walk {
             boolean calibration = plan.calibrationEndS() > 0 && sB <= plan.calibrationEndS() + 1e-9;
             int first = st.size();
             List<double[]> ls = stepLengths(sA, sB, rng);
+            double init = ls.remove(0)[0];
             double leadDur = LEAD * ls.get(0)[1];
+            // the first swing takes about a step; it starts inside the stand before (its weight shift), never
+            // before the stand does
+            Stand before = sd.get(sd.size() - 1);
+            double initDur = Math.min(ls.get(0)[1], leadDur + 0.8 * (before.tEnd() - before.tStart()));
+            inits.add(new double[] {init, t + leadDur - initDur});
             if (calibration && calStart < 0) {
-                calStart = t;
+                calStart = t + leadDur - initDur;
             }
             pieces.add(new double[] {t, LEAD_IN, first, sA, first - LEAD, 1 / ls.get(0)[1]});
             t += leadDur;
             double s = sA;
             for (int i = 0; i < ls.size(); i++) {
-                double len = ls.get(i)[0];
+                double len = ls.get(i)[0] + (i == 0 ? init : 0);
                 double dur = ls.get(i)[1];
                 st.add(new Step(st.size(), t, dur, s, len, plan.paceAt(s), calibration, b, i == ls.size() - 1));
                 pieces.add(new double[] {t, STEP, st.size() - 1, s, st.size() - 1, 0});
@@ -196,6 +224,12 @@ public final class Walk {
         }
         boutFirst = new int[steps.size()];
         boutLast = new int[steps.size()];
+        initiation = new double[steps.size()];
+        initiationT0 = new double[steps.size()];
+        for (int b = 0; b < bouts.size(); b++) {
+            initiation[bouts.get(b)[0]] = inits.get(b)[0];
+            initiationT0[bouts.get(b)[0]] = inits.get(b)[1];
+        }
         for (int[] bt : bouts) {
             for (int i = bt[0]; i <= bt[1]; i++) {
                 boutFirst[i] = bt[0];
@@ -203,8 +237,9 @@ public final class Walk {
             }
         }
         // Per step: speed and phase rate at its start and end heel strikes. Speed is zero where a
-        // bout starts or ends, else the mean of both steps' speeds, raised because the body is
-        // fastest in double support. The phase rate is continuous across heel strikes.
+        // bout ends, else the mean of both steps' speeds (at a bout's first heel strike the initiation's and
+        // the first step's), raised because the body is fastest in double support. The phase rate is
+        // continuous across heel strikes.
         int n2 = steps.size();
         v0 = new double[n2];
         v1 = new double[n2];
@@ -214,20 +249,22 @@ public final class Walk {
             Step cur = steps.get(j);
             boolean boutStart = boutFirst[j] == j;
             boolean boutEnd = boutLast[j] == j;
-            double speed = cur.length() / cur.duration();
+            double speed = (cur.length() - initiation[j]) / cur.duration();
             v0[j] = boutStart
-                    ? 0
+                    ? (1 + shape.speedFluctuation())
+                            * 0.5
+                            * (speed + initiation[j] / (cur.tStart() - initiationT0[j]))
                     : (1 + shape.speedFluctuation())
                             * 0.5
                             * (speed
-                                    + steps.get(j - 1).length()
+                                    + (steps.get(j - 1).length() - initiation[j - 1])
                                             / steps.get(j - 1).duration());
             v1[j] = boutEnd
                     ? 0
                     : (1 + shape.speedFluctuation())
                             * 0.5
                             * (speed
-                                    + steps.get(j + 1).length()
+                                    + (steps.get(j + 1).length() - initiation[j + 1])
                                             / steps.get(j + 1).duration());
             f0[j] = boutStart
                     ? 1 / cur.duration()
@@ -247,10 +284,11 @@ public final class Walk {
     }
 
     /**
-     * Lengths and durations of the steps covering [sA, sB], the closing step last: it takes
-     * {@link #CLOSING_FRACTION} of the last regular step's length and that step's duration (the
-     * trailing leg swings at the same cadence), and the regular steps are scaled so that the bout,
-     * closing step included, ends exactly at sB.
+     * The initiation's travel (first, duration 0) and the lengths and durations of the steps covering [sA, sB],
+     * the closing step last: the initiation takes {@link #INITIATION_FRACTION} of the first step's length, the
+     * closing step {@link #CLOSING_FRACTION} of the last regular step's and that step's duration (the trailing leg
+     * swings at the same cadence), and the steps are scaled so that the bout, initiation and closing step
+     * included, ends exactly at sB.
      */
     private List<double[]> stepLengths(double sA, double sB, Rng rng) {
         List<double[]> out = regularSteps(sA, sB, rng);
@@ -259,11 +297,12 @@ public final class Walk {
         for (double[] x : out) {
             sum += x[0];
         }
-        double scale = (sB - sA) / (sum + CLOSING_FRACTION * last[0]);
+        double scale = (sB - sA) / (sum + CLOSING_FRACTION * last[0] + INITIATION_FRACTION * out.get(0)[0]);
         for (double[] x : out) {
             x[0] *= scale;
         }
         out.add(new double[] {CLOSING_FRACTION * last[0], last[1]});
+        out.add(0, new double[] {INITIATION_FRACTION * out.get(0)[0], 0});
         return out;
     }
 
@@ -362,16 +401,39 @@ public final class Walk {
         return i + 1 < pieceT0.length ? pieceT0[i + 1] : end;
     }
 
+    /** The pelvis travel before step j's heel strike that its record holds (a bout's first step; else 0), m. */
+    public double initiationM(int j) {
+        return initiation[j];
+    }
+
     /** Distance along the path at time t. */
     public double sAt(double t) {
         int i = piece(t);
+        if (pieceKind[i] == STAND && i + 1 < pieceT0.length && pieceKind[i + 1] == LEAD_IN) {
+            return initiationS(pieceStep[i + 1], t);
+        }
+        if (pieceKind[i] == LEAD_IN) {
+            return initiationS(pieceStep[i], t);
+        }
         if (pieceKind[i] != STEP) {
             return pieceS[i];
         }
         Step st = steps.get(pieceStep[i]);
         double u = Math.max(0, Math.min(1, (t - st.tStart()) / st.duration()));
         int j = st.index();
-        return st.sStart() + quintic(0, v0[j] * st.duration(), st.length(), v1[j] * st.duration(), u);
+        double h = initiation[j];
+        return st.sStart() + h + quintic(0, v0[j] * st.duration(), st.length() - h, v1[j] * st.duration(), u);
+    }
+
+    /** The initiation of the bout whose first step is j: from rest at its start to v0[j] at the heel strike. */
+    private double initiationS(int j, double t) {
+        Step st = steps.get(j);
+        double dur = st.tStart() - initiationT0[j];
+        if (t <= initiationT0[j] || dur <= 0) {
+            return st.sStart();
+        }
+        double u = Math.min(1, (t - initiationT0[j]) / dur);
+        return st.sStart() + quintic(0, 0, initiation[j], v0[j] * dur, u);
     }
 
     /** Gait phase at t: 0 at the first heel strike, +1 per step, frozen while standing. */
