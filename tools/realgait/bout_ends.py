@@ -90,12 +90,19 @@ def bout(lines, ics, stand_before=None, stand_after=None):
     r['walk_max'] = statistics.median([p[0] - ref for p in inner]) if ref is not None else None
     r['walk_swing'] = statistics.median([p[0] - p[1] for p in inner])
     r['first'] = pair(0) if stand_before is not None else None
+    if stand_before is not None:
+        # the fall before the first heel strike: the deepest minimum in the 0.6 s before it, against the walk's dips
+        pre = extreme(lines, 'm', ics[0] - 0.6, ics[0] + 0.1, min)
+        r['pre'] = pre[0] - stand_before if pre else None
+        r['walk_dip'] = statistics.median([p[1] - stand_before for p in inner])
     r['closing'] = pair(len(ics) - 1) if stand_after is not None else None
     return r
 
 
 def fmt(r):
     out = []
+    if r.get('pre') is not None:
+        out.append(f"fall before {r['pre']:+.0f} mg ({r['pre'] / r['walk_dip']:.2f} of walk's dips {r['walk_dip']:+.0f})")
     for key, stand in (('first', 'stand0'), ('closing', 'stand1')):
         p = r.get(key)
         if not p or p[1] is None:
@@ -139,7 +146,8 @@ def real(data):
 def collect(r, firsts, closings):
     if r.get('first') and r['first'][1] is not None and r['walk_max']:
         p = r['first']
-        firsts.append(((p[0] - r['stand0']) / r['walk_max'], (p[0] - p[1]) / r['walk_swing'], p[0] - r['stand0']))
+        firsts.append(((p[0] - r['stand0']) / r['walk_max'], (p[0] - p[1]) / r['walk_swing'], p[0] - r['stand0'],
+                       r['pre'] / r['walk_dip'] if r.get('pre') is not None and r['walk_dip'] < 0 else float('nan')))
     if r.get('closing') and r['closing'][1] is not None:
         p = r['closing']
         closings.append(((p[0] - p[1]) / r['walk_swing'],))
@@ -151,7 +159,7 @@ def summary(firsts, closings):
         return f'{xs[0]:.2f}..{xs[-1]:.2f} (median {statistics.median(xs):.2f}, n {len(xs)})' if xs else '-'
 
     print(f'FIRST heel strike: rise/walk max {rng([f[0] for f in firsts])}, pair swing/walk {rng([f[1] for f in firsts])}, '
-          f'rise mg {rng([f[2] for f in firsts])}')
+          f'rise mg {rng([f[2] for f in firsts])}, fall before/walk dip {rng([f[3] for f in firsts if f[3] == f[3]])}')
     print(f'CLOSING pair swing/walk {rng([c[0] for c in closings])}')
 
 

@@ -146,6 +146,40 @@ class GeometryAndWalkTest {
         assertThat(mid / 9.80665).isLessThan(0.001);
     }
 
+    /**
+     * Gait initiation: standing over both feet, the pelvis is midway between them at the first heel strike, so it
+     * has travelled about half the first step before it, from rest, and it is moving when the heel lands (before,
+     * it stood still until the first heel strike and started from zero speed there). The bout's first step's record
+     * holds that travel, so the steps still tile the path.
+     */
+    @Test
+    void theFirstSwingMovesThePelvisHalfAStepBeforeTheFirstHeelStrike() {
+        Walk w = lookWalk();
+        int bouts = 0;
+        for (Walk.Step st : w.steps()) {
+            if (st.index() > 0 && !w.steps().get(st.index() - 1).closing()) {
+                assertThat(w.initiationM(st.index())).isZero();
+                continue;
+            }
+            bouts++;
+            double own = st.length() - w.initiationM(st.index());
+            double travel = w.sAt(st.tStart()) - st.sStart();
+            assertThat(travel).isCloseTo(w.initiationM(st.index()), offset(1e-9));
+            assertThat(travel / own).isBetween(0.4, 0.6);
+            // from rest: still a second before, moving forward only, faster than half the step's mean at the heel strike
+            assertThat(w.sAt(st.tStart() - 1.0)).isEqualTo(st.sStart());
+            double prev = st.sStart();
+            for (double t = st.tStart() - 1.0; t <= st.tStart(); t += 0.01) {
+                assertThat(w.sAt(t)).isGreaterThanOrEqualTo(prev - 1e-12);
+                prev = w.sAt(t);
+            }
+            double h = 1e-3;
+            double speed = (w.sAt(st.tStart() + h) - w.sAt(st.tStart() - h)) / (2 * h);
+            assertThat(speed).isGreaterThan(0.5 * own / st.duration());
+        }
+        assertThat(bouts).isEqualTo(2);
+    }
+
     /** 20 m east with a 4 s stop at 10 m ("look"), subject A. */
     private static Walk lookWalk() {
         Path path = Path.from(new Vec2(0, 0), 90).straight(20).build();

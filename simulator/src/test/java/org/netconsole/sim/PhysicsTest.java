@@ -167,6 +167,52 @@ class PhysicsTest {
         assertThat(swing[last] / median).isBetween(0.5, 0.85);
     }
 
+    /**
+     * Gait initiation as real lower backs show it (mobgap, 14 bouts from standing, tools/realgait/bout_ends.py; the
+     * clean straight walks in brackets): the first heel strike arrests the fall of the first swing, its maximum rising
+     * 0.46-0.92 of the walk's maxima over standing (median 0.70) and its pair swinging 0.59-1.00 of the walk's
+     * (median 0.69), not the (0.8)^4 = 0.41 Weinberg gives the shorter first step (before: rise 0.13-0.47, swing
+     * 0.30-0.58, so step detection took it for a weight shift); the fall before it reaches 0.47-0.52 of a walking dip.
+     */
+    @Test
+    void theFirstHeelStrikeLandsLikeARealGaitInitiation() {
+        SimulationResult r = FieldTest.run(ScenarioSpec.straight(75), 3, LossProfile.CLEAN, Dialect.TINYOS1);
+        List<GroundTruth.StepTruth> st = r.truth().steps();
+        List<Line.Sample> max = extrema(r, Line.SampleKind.MAX);
+        List<Line.Sample> min = extrema(r, Line.SampleKind.MIN);
+        List<Line.Sample> all = new ArrayList<>(max);
+        all.addAll(min);
+        int bouts = 0;
+        for (int first = 0; first < st.size(); first++) {
+            if (first > 0 && !st.get(first - 1).closing()) {
+                continue;
+            }
+            int end = first;
+            while (!st.get(end).closing()) {
+                end++;
+            }
+            int tick = st.get(first).tick();
+            // standing: the lines 2.5-0.7 s before the first heel strike (before the weight shift and the first swing)
+            double standing = median(all.stream()
+                    .filter(s -> s.tick() >= tick - 75 && s.tick() <= tick - 21)
+                    .mapToDouble(Line.Sample::az)
+                    .toArray());
+            double[] rise = new double[end - first - 3];
+            double[] swing = new double[rise.length];
+            for (int i = first + 2; i < end - 1; i++) {
+                int[] p = pair(st.get(i), max, min);
+                rise[i - first - 2] = p[0] - standing;
+                swing[i - first - 2] = p[0] - p[1];
+            }
+            int[] p = pair(st.get(first), max, min);
+            assertThat((p[0] - standing) / median(rise)).as("bout %d's first rise", bouts).isBetween(0.45, 1.0);
+            assertThat((p[0] - p[1]) / median(swing)).as("bout %d's first swing", bouts).isBetween(0.55, 1.05);
+            bouts++;
+            first = end;
+        }
+        assertThat(bouts).isEqualTo(2); // the calibration circle and the walk
+    }
+
     @Test
     void verticalExcursionIsPhysical() {
         // Waist-worn accelerometers show about 0.1..0.4 g peak-to-peak of filtered vertical
