@@ -166,7 +166,8 @@ class GeometryAndWalkTest {
             double travel = w.sAt(st.tStart()) - st.sStart();
             assertThat(travel).isCloseTo(w.initiationM(st.index()), offset(1e-9));
             assertThat(travel / own).isBetween(0.4, 0.6);
-            // from rest: still a second before, moving forward only, faster than half the step's mean at the heel strike
+            // from rest: still a second before, moving forward only, faster than half the step's mean at the heel
+            // strike
             assertThat(w.sAt(st.tStart() - 1.0)).isEqualTo(st.sStart());
             double prev = st.sStart();
             for (double t = st.tStart() - 1.0; t <= st.tStart(); t += 0.01) {

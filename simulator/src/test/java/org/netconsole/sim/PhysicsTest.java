@@ -205,8 +205,12 @@ class PhysicsTest {
                 swing[i - first - 2] = p[0] - p[1];
             }
             int[] p = pair(st.get(first), max, min);
-            assertThat((p[0] - standing) / median(rise)).as("bout %d's first rise", bouts).isBetween(0.45, 1.0);
-            assertThat((p[0] - p[1]) / median(swing)).as("bout %d's first swing", bouts).isBetween(0.55, 1.05);
+            assertThat((p[0] - standing) / median(rise))
+                    .as("bout %d's first rise", bouts)
+                    .isBetween(0.45, 1.0);
+            assertThat((p[0] - p[1]) / median(swing))
+                    .as("bout %d's first swing", bouts)
+                    .isBetween(0.55, 1.05);
             bouts++;
             first = end;
         }

@@ -251,9 +251,7 @@ public final class Walk {
             boolean boutEnd = boutLast[j] == j;
             double speed = (cur.length() - initiation[j]) / cur.duration();
             v0[j] = boutStart
-                    ? (1 + shape.speedFluctuation())
-                            * 0.5
-                            * (speed + initiation[j] / (cur.tStart() - initiationT0[j]))
+                    ? (1 + shape.speedFluctuation()) * 0.5 * (speed + initiation[j] / (cur.tStart() - initiationT0[j]))
                     : (1 + shape.speedFluctuation())
                             * 0.5
                             * (speed
