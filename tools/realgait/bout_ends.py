@@ -2,7 +2,8 @@
 """Gait initiation and termination at the NavMote's lines (issue 12, docs/ACCURACY.md "Branch ends13").
 
 Per bout that starts (and, for the closing pair, ends) standing: the standing level (median az of the lines
-0.5-2.5 s before the first heel strike; after the last one for the end), and in mg over it
+0.5-2.5 s before the first heel strike, at least 0.5 s of them; 1.5-3.5 s after the last one for the end), and in mg
+over it
 - first: the first heel strike's maximum (largest 'M' within 0.45 s after the first IC) and its pair's swing
   (that maximum less the smallest 'm' before the second IC + 0.2 s);
 - walk: the same for the bout's inner heel strikes (IC 2 .. n-1), median;
@@ -132,7 +133,10 @@ def real(data):
                 continue
             prev_end = bouts[i - 1]['ics'][-1] if i > 0 else -1e9
             next_start = bouts[i + 1]['ics'][0] if i + 1 < len(bouts) else 1e9
-            s0 = standing(lines, ics[0] - 2.5, ics[0] - 0.5) if ics[0] - prev_end > 3.5 and ics[0] > 2.5 else None
+            # standing: up to 2 s before the 0.5 s ahead of the first IC, at least 0.5 s of it (UNISS starts walking
+            # 0.4-2.6 s into its recordings)
+            t0 = max(0.1, prev_end + 1.5, ics[0] - 2.5)
+            s0 = standing(lines, t0, ics[0] - 0.5) if ics[0] - 0.5 - t0 >= 0.5 else None
             s1 = (standing(lines, ics[-1] + 1.5, ics[-1] + 3.5)
                   if next_start - ics[-1] > 4.0 and end - ics[-1] > 3.5 else None)
             r = bout(lines, ics, s0, s1)

@@ -85,9 +85,10 @@ public final class Walk {
     /**
      * The first heel strike's pair swing, share of the bout's median: at gait initiation the body falls forward off
      * the stance leg during the first swing and the first heel strike arrests that fall, so its impact is nearly a
-     * walking step's, not Weinberg's for the shorter first step ((0.8)^4 = 0.41). Real lower backs (mobgap, 14 bouts
-     * from standing, tools/realgait/bout_ends.py): 0.10-1.09, median 0.69 (straight walks 0.59-1.00); its maximum
-     * 0.46-0.92 of the walk's over standing (median 0.70, +49..+113 mg).
+     * walking step's, not Weinberg's for the shorter first step ((0.8)^4 = 0.41). Real lower backs
+     * (tools/realgait/bout_ends.py): mobgap, 14 bouts from standing, 0.10-1.09, median 0.69 (straight walks
+     * 0.59-1.00), its maximum 0.46-0.92 of the walk's over standing (median 0.70, +49..+113 mg); UNISS-UNIGE, 18
+     * walks, swing median 0.66, rise median 0.76.
      */
     public static final double FIRST_SWING = 0.7;
 
