@@ -186,9 +186,10 @@ class MainWindowGuiTest extends WindowTest {
             assertThat(shown).hasSize(3);
             for (int i = 0; i < 3; i++) {
                 // the closed walk's (the open one's are metres off); prepared again for the fit's K, its headings
-                // moved by hundredths of a degree
+                // moved by hundredths of a degree: the points 0.03-0.05 m on main's demo walk, 0.02-0.11 m since the
+                // simulator's gait initiation moves the body before each bout's first heel strike (branch ends13)
                 assertThat(shown[i])
-                        .isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(0.05));
+                        .isCloseTo(expected.residuals().get(i).errorM(), org.assertj.core.data.Offset.offset(0.15));
             }
             double[] end = drawn();
             assertThat(gap(end)).isLessThan(1e-9);
