@@ -421,7 +421,7 @@ public final class Walk {
         double u = Math.max(0, Math.min(1, (t - st.tStart()) / st.duration()));
         int j = st.index();
         double h = initiation[j];
-        return st.sStart() + h + quintic(0, v0[j] * st.duration(), st.length() - h, v1[j] * st.duration(), u);
+        return st.sStart() + h + Curves.quintic(0, v0[j] * st.duration(), st.length() - h, v1[j] * st.duration(), u);
     }
 
     /** The initiation of the bout whose first step is j: from rest at its start to v0[j] at the heel strike. */
@@ -432,7 +432,7 @@ public final class Walk {
             return st.sStart();
         }
         double u = Math.min(1, (t - initiationT0[j]) / dur);
-        return st.sStart() + quintic(0, 0, initiation[j], v0[j] * dur, u);
+        return st.sStart() + Curves.quintic(0, 0, initiation[j], v0[j] * dur, u);
     }
 
     /** Gait phase at t: 0 at the first heel strike, +1 per step, frozen while standing. */
@@ -445,7 +445,7 @@ public final class Walk {
                 Step st = steps.get(pieceStep[i]);
                 double u = Math.max(0, Math.min(1, (t - st.tStart()) / st.duration()));
                 int j = st.index();
-                yield j + quintic(0, f0[j] * st.duration(), 1, f1[j] * st.duration(), u);
+                yield j + Curves.quintic(0, f0[j] * st.duration(), 1, f1[j] * st.duration(), u);
             }
         };
     }
@@ -456,8 +456,8 @@ public final class Walk {
         return switch (pieceKind[i]) {
             case STAND -> 0;
             case STEP -> 1;
-            case LEAD_IN -> smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
-            default -> 1 - smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
+            case LEAD_IN -> Curves.smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
+            default -> 1 - Curves.smoother((t - pieceT0[i]) / (pieceEnd(i) - pieceT0[i]));
         };
     }
 
@@ -497,7 +497,7 @@ public final class Walk {
         if (Math.abs(d) >= 0.15) {
             return ownAmplitude(near, x - near);
         }
-        double w = smoother((d + 0.15) / 0.3);
+        double w = Curves.smoother((d + 0.15) / 0.3);
         int before = clampStep(j - 1, ref);
         int after = clampStep(j, ref);
         return ownAmplitude(before, x - before) * (1 - w) + ownAmplitude(after, x - after) * w;
@@ -512,7 +512,7 @@ public final class Walk {
         if (!steps.get(j).closing()) {
             return amplitude[j];
         }
-        return amplitude[j] * (1 - smoother((u - 0.85) / 0.3));
+        return amplitude[j] * (1 - Curves.smoother((u - 0.85) / 0.3));
     }
 
     private int clampStep(int j, int ref) {
@@ -592,28 +592,5 @@ public final class Walk {
     /** Direction of travel at t, degrees clockwise from north (the path tangent). */
     public double headingAt(double t) {
         return path.headingAt(sAt(t));
-    }
-
-    /** Quintic Hermite with zero end accelerations, on u in [0, 1]. */
-    static double quintic(double p0, double v0, double p1, double v1, double u) {
-        double u2 = u * u;
-        double u3 = u2 * u;
-        double u4 = u3 * u;
-        double u5 = u4 * u;
-        double h0 = 1 - 10 * u3 + 15 * u4 - 6 * u5;
-        double h1 = u - 6 * u3 + 8 * u4 - 3 * u5;
-        double h4 = -4 * u3 + 7 * u4 - 3 * u5;
-        double h5 = 10 * u3 - 15 * u4 + 6 * u5;
-        return p0 * h0 + v0 * h1 + v1 * h4 + p1 * h5;
-    }
-
-    static double smoother(double x) {
-        if (x <= 0) {
-            return 0;
-        }
-        if (x >= 1) {
-            return 1;
-        }
-        return x * x * x * (x * (6 * x - 15) + 10);
     }
 }
