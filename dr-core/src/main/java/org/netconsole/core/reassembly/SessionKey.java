@@ -13,6 +13,18 @@ public record SessionKey(int navmote, int session) implements Comparable<Session
         return String.format("%04x-%d", navmote, session);
     }
 
+    // written out, as the record's own would compute them: its generated ones link an ObjectMethods call site on
+    // first use, milliseconds at the start of every reading (the reassembler's map of sessions)
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof SessionKey k && k.navmote == navmote && k.session == session;
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * navmote + session;
+    }
+
     @Override
     public int compareTo(SessionKey o) {
         return navmote != o.navmote ? Integer.compare(navmote, o.navmote) : Integer.compare(session, o.session);

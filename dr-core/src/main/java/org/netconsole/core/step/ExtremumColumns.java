@@ -26,6 +26,7 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     private final int step;
     private final boolean[] max;
     private final int entries; // in the columns (a view may show fewer)
+    private final int slice; // each slice's length in the block: entries, or a builder's capacity a little above
     // one array of SLICES slices of entries: tick, the six channels in units, lineSeq - seqBase (a heap of 1 MB
     // regions holds a 1.4 MB array in two)
     private final int[] block;
@@ -44,6 +45,7 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         from = 0;
         step = 1;
         entries = b.size;
+        slice = b.capacity;
         max = b.max;
         block = b.block;
         seqBase = b.seqBase;
@@ -63,6 +65,7 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         this.step = step;
         max = c.max;
         entries = c.entries;
+        slice = c.slice;
         block = c.block;
         seqBase = c.seqBase;
         seq = c.seq;
@@ -132,7 +135,7 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
     }
 
     private long seqAt(int k) {
-        return seq != null ? seq[k] : seqBase + block[SEQ_SLICE * entries + k];
+        return seq != null ? seq[k] : seqBase + block[SEQ_SLICE * slice + k];
     }
 
     private int at(int i) {
@@ -241,7 +244,9 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
             if (block == null) {
                 throw new IllegalStateException("built already");
             }
-            if (size != capacity) {
+            // a little room left is kept: the extractor's builder is sized by the session's lines, a few more than its
+            // candidates, and the copy of a day's 8 MB block to drop them costs more than it frees
+            if (capacity - size > capacity / 8) {
                 resize(size);
             }
         }

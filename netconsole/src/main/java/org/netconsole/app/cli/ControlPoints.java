@@ -27,6 +27,9 @@ final class ControlPoints {
 
     /** A control point outside the session (after its last line) cannot be matched to the walk: refused. */
     static void checkInside(List<ControlPoint> cps, PreparedSession s) {
+        if (cps.isEmpty()) {
+            return; // the session's end is a pass over its lines, on the plain run's critical path
+        }
         double end = Plausibility.sessionEndS(s);
         for (ControlPoint c : cps) {
             Plausibility.timeInSession(c.timeS(), end)

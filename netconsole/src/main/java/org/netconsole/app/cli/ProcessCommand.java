@@ -82,6 +82,11 @@ public final class ProcessCommand implements Callable<Integer> {
         static void warmUp() {
             ObjectNode n = MAPPER.createObjectNode();
             n.put("k", 0.5).put("n", 1L).put("s", "").putArray("a").add(true);
+            // the file lists' classes as call() puts them (List.copyOf's two kinds, others' ArrayList): a collection
+            // class's serializer is made on its first use, else at the run's very end
+            n.putPOJO("f2", List.copyOf(List.of("a.csv", "a.geojson")));
+            n.putPOJO("fn", List.copyOf(List.of("a.csv", "a.geojson", "b.csv")));
+            n.putPOJO("o", new ArrayList<>(List.of("c.csv")));
             try {
                 MAPPER.writeValue(OutputStream.nullOutputStream(), n);
             } catch (IOException e) {
@@ -202,6 +207,9 @@ public final class ProcessCommand implements Callable<Integer> {
             warn(w);
         }
         // taken ahead only without a report's tap (and a progress bar: ProcessPrefetch.start)
+        if (reporter == null && prefetch != null) {
+            prefetch.expect(params); // the knobs compared while the thread still works
+        }
         DrInputs.Loaded ahead = reporter == null && prefetch != null ? prefetch.loaded(inputs) : null;
         DrInputs.Loaded loaded = ahead != null
                 ? ahead

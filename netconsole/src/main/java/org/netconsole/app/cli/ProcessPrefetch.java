@@ -32,6 +32,11 @@ public final class ProcessPrefetch {
     private final DrParameters params = DrParameters.defaults();
     private final CompletableFuture<Done> done = new CompletableFuture<>();
     private volatile boolean taken;
+    // the command's knobs as compared by expect (the main thread's only): a record's first equals links its
+    // ObjectMethods call site for milliseconds, which after the wait would be on the run's critical path
+    private DrParameters expected;
+    private boolean sameDetector;
+    private boolean sameParams;
 
     /** What the thread computed: the inputs read and, per session in order, the prepared session and its result. */
     private record Done(DrInputs.Loaded loaded, List<PreparedSession> prepared, List<SessionResult> results) {}
@@ -161,6 +166,17 @@ public final class ProcessPrefetch {
         }
     }
 
+    /** Compares {@code p}, the knobs {@link #prepared} and {@link #result} will be asked for, with these: before the wait. */
+    void expect(DrParameters p) {
+        sameDetector = sameDetector(p);
+        sameParams = p.equals(params);
+        expected = p;
+    }
+
+    private boolean sameDetector(DrParameters p) {
+        return p.detector().equals(params.detector()) && Double.compare(p.k(), params.k()) == 0;
+    }
+
     /** The inputs as {@link DrInputs#load} reads them without a tap or a progress bar; null when not these. */
     DrInputs.Loaded loaded(List<Path> paths) {
         if (!inputs.equals(paths)) {
@@ -202,7 +218,7 @@ public final class ProcessPrefetch {
      */
     PreparedSession prepared(int i, DrParameters p) {
         Done d = await();
-        return d != null && p.detector().equals(params.detector()) && Double.compare(p.k(), params.k()) == 0
+        return d != null && (p == expected ? sameDetector : sameDetector(p))
                 ? d.prepared().get(i)
                 : null;
     }
@@ -210,6 +226,6 @@ public final class ProcessPrefetch {
     /** Session {@code i} of {@link #loaded} as {@link DeadReckoning#reconstruct} makes it with {@code p}; null for other knobs. */
     SessionResult result(int i, DrParameters p) {
         Done d = await();
-        return d != null && p.equals(params) ? d.results().get(i) : null;
+        return d != null && (p == expected ? sameParams : p.equals(params)) ? d.results().get(i) : null;
     }
 }
