@@ -103,7 +103,7 @@ public final class Weinberg {
     }
 
     /** The signed difference b - a along the shorter arc, rad (as {@code heading.Angles}; step does not depend on heading). */
-    private static double arc(double a, double b) {
+    static double arc(double a, double b) {
         double d = b - a;
         // within half a turn the remainder is d itself (the nearest multiple of 2 pi is 0; at pi exactly the tie
         // goes to the even 0): IEEEremainder is a native call where process's JIT (C1) has no intrinsic

@@ -22,6 +22,34 @@ class AnglesTest {
         }
     }
 
+    /** The remainder form shortestArc had, computed in full for every difference. */
+    static double remainderArc(double a, double b) {
+        double d = Math.IEEEremainder(b - a, 2 * Math.PI);
+        return d == -Math.PI ? Math.PI : d;
+    }
+
+    @Test
+    void shortestArcIsTheRemainderBitForBit() {
+        double pi = Math.PI;
+        double[] edges = {0.0, -0.0, pi, -pi, Math.nextUp(pi), Math.nextDown(pi), Math.nextUp(-pi),
+            Math.nextDown(-pi), 2 * pi, -2 * pi, 3 * pi, -3 * pi, 1e-300, -1e-300, 1e9, Double.MIN_VALUE,
+            Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (double a : new double[] {0.0, -0.0, 1.0, -pi, pi, Math.nextUp(pi)}) {
+            for (double d : edges) {
+                assertThat(Double.doubleToRawLongBits(Angles.shortestArc(a, a + d)))
+                        .as("a %s, b %s", a, a + d)
+                        .isEqualTo(Double.doubleToRawLongBits(remainderArc(a, a + d)));
+            }
+        }
+        Random r = new Random(3);
+        for (int i = 0; i < 200_000; i++) {
+            double a = (r.nextDouble() - 0.5) * 8 * pi;
+            double b = (r.nextDouble() - 0.5) * 8 * pi;
+            assertThat(Double.doubleToRawLongBits(Angles.shortestArc(a, b)))
+                    .isEqualTo(Double.doubleToRawLongBits(remainderArc(a, b)));
+        }
+    }
+
     @Test
     void shortestArcAndMean() {
         assertThat(Angles.shortestArc(Math.toRadians(350), Math.toRadians(10)))

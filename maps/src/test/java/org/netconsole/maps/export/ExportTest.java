@@ -197,6 +197,27 @@ class ExportTest {
         assertThat(rows[pts.size()]).contains(",2028-03-0"); // past the leap day
     }
 
+    @Test
+    void aCsvSplitInHalvesIsTheWholeOneByteForByte() throws Exception {
+        // a long walk (the split's halves meet mid-minute, mid-block), with and without the geodetic pair
+        Instant start = Instant.parse("2026-12-13T10:42:59.875Z");
+        List<TrackPoint> pts = new ArrayList<>();
+        double t = 0;
+        for (int i = 0; i < 3001; i++) {
+            pts.add(new TrackPoint(t, 3.25 * Math.sin(i * 0.01) + i * 0.6, -0.7 * i, i % 11 == 0, i % 13 == 0, i % 26 == 0));
+            t += 0.5 + (i % 5) * 0.0625;
+        }
+        for (LocalTangentPlane anchor : new LocalTangentPlane[] {null, ANCHOR}) {
+            ExportTrack track = new ExportTrack("long", start, pts, anchor);
+            ByteArrayOutputStream whole = new ByteArrayOutputStream();
+            CsvWriter.write(track, whole, Integer.MAX_VALUE);
+            ByteArrayOutputStream split = new ByteArrayOutputStream();
+            CsvWriter.write(track, split, 2);
+            assertThat(split.toByteArray()).isEqualTo(whole.toByteArray());
+            assertThat(new String(whole.toByteArray(), StandardCharsets.UTF_8).split("\n")).hasSize(3002);
+        }
+    }
+
     /** The same square with steps 11-13 magnetically disturbed, 12 and 13 of them bridged. */
     static ExportTrack disturbedTrack(LocalTangentPlane anchor) {
         List<TrackPoint> pts = new ArrayList<>(track(anchor).points());
