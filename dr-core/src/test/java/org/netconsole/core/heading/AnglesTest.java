@@ -31,9 +31,27 @@ class AnglesTest {
     @Test
     void shortestArcIsTheRemainderBitForBit() {
         double pi = Math.PI;
-        double[] edges = {0.0, -0.0, pi, -pi, Math.nextUp(pi), Math.nextDown(pi), Math.nextUp(-pi),
-            Math.nextDown(-pi), 2 * pi, -2 * pi, 3 * pi, -3 * pi, 1e-300, -1e-300, 1e9, Double.MIN_VALUE,
-            Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        double[] edges = {
+            0.0,
+            -0.0,
+            pi,
+            -pi,
+            Math.nextUp(pi),
+            Math.nextDown(pi),
+            Math.nextUp(-pi),
+            Math.nextDown(-pi),
+            2 * pi,
+            -2 * pi,
+            3 * pi,
+            -3 * pi,
+            1e-300,
+            -1e-300,
+            1e9,
+            Double.MIN_VALUE,
+            Double.NaN,
+            Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY
+        };
         for (double a : new double[] {0.0, -0.0, 1.0, -pi, pi, Math.nextUp(pi)}) {
             for (double d : edges) {
                 assertThat(Double.doubleToRawLongBits(Angles.shortestArc(a, a + d)))

@@ -15,8 +15,7 @@ class WeinbergTest {
             double b = i % 1000 == 0 ? a + (i % 3000 == 0 ? pi : -pi) : (r.nextDouble() - 0.5) * 8 * pi;
             double d = Math.IEEEremainder(b - a, 2 * pi);
             double expected = d == -pi ? pi : d;
-            assertThat(Double.doubleToRawLongBits(Weinberg.arc(a, b)))
-                    .isEqualTo(Double.doubleToRawLongBits(expected));
+            assertThat(Double.doubleToRawLongBits(Weinberg.arc(a, b))).isEqualTo(Double.doubleToRawLongBits(expected));
         }
     }
 

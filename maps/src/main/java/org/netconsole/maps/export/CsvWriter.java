@@ -82,8 +82,7 @@ public final class CsvWriter {
     }
 
     /** Rows {@code from} to {@code to} (exclusive) after what {@code sb} holds, all of it written to {@code out}. */
-    private static void rows(ExportTrack track, int from, int to, AsciiBytes sb, OutputStream out)
-            throws IOException {
+    private static void rows(ExportTrack track, int from, int to, AsciiBytes sb, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
         UtcMillis utc = new UtcMillis(track.start());
         for (int i = from; i < to; i++) {

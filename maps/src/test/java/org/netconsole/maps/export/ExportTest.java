@@ -204,7 +204,8 @@ class ExportTest {
         List<TrackPoint> pts = new ArrayList<>();
         double t = 0;
         for (int i = 0; i < 3001; i++) {
-            pts.add(new TrackPoint(t, 3.25 * Math.sin(i * 0.01) + i * 0.6, -0.7 * i, i % 11 == 0, i % 13 == 0, i % 26 == 0));
+            pts.add(new TrackPoint(
+                    t, 3.25 * Math.sin(i * 0.01) + i * 0.6, -0.7 * i, i % 11 == 0, i % 13 == 0, i % 26 == 0));
             t += 0.5 + (i % 5) * 0.0625;
         }
         for (LocalTangentPlane anchor : new LocalTangentPlane[] {null, ANCHOR}) {
@@ -214,7 +215,8 @@ class ExportTest {
             ByteArrayOutputStream split = new ByteArrayOutputStream();
             CsvWriter.write(track, split, 2);
             assertThat(split.toByteArray()).isEqualTo(whole.toByteArray());
-            assertThat(new String(whole.toByteArray(), StandardCharsets.UTF_8).split("\n")).hasSize(3002);
+            assertThat(new String(whole.toByteArray(), StandardCharsets.UTF_8).split("\n"))
+                    .hasSize(3002);
         }
     }
 

@@ -2,6 +2,7 @@ package org.netconsole.app.cli;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.file.Path;
@@ -10,12 +11,15 @@ import org.netconsole.link.cli.Cli;
 
 /** The compass calibration JSON that calibrate-compass writes and --calibration FILE reads. */
 public final class CalibrationFiles {
-    private static final ObjectMapper JSON = new ObjectMapper();
-
     private CalibrationFiles() {}
 
+    /** Made when a file is read: process's summary writes a calibration without a mapper ({@link PrettyJson} says why). */
+    private static final class Reader {
+        static final ObjectMapper JSON = new ObjectMapper();
+    }
+
     public static ObjectNode toJson(CompassCalibration c) {
-        ObjectNode n = JSON.createObjectNode();
+        ObjectNode n = JsonNodeFactory.instance.objectNode();
         n.put("xsf", c.xsf());
         n.put("ysf", c.ysf());
         n.put("xoff", c.xoff());
@@ -29,7 +33,7 @@ public final class CalibrationFiles {
     public static CompassCalibration read(Path file) {
         JsonNode n;
         try {
-            n = JSON.readTree(file.toFile());
+            n = Reader.JSON.readTree(file.toFile());
         } catch (IOException e) {
             throw new Cli.UserException(file + ": not a compass calibration file (" + firstLine(e.getMessage()) + ")");
         }

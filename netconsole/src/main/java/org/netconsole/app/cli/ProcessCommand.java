@@ -3,9 +3,9 @@ package org.netconsole.app.cli;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SerializationFeature;
 import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -75,24 +75,16 @@ public final class ProcessCommand implements Callable<Integer> {
      * The summary's mapper, made on first use: making it loads some 400 classes, which {@link #call} has another
      * thread do while this one reads the capture.
      */
+    /** The mapper of summary.json's gaps and of trees {@link PrettyJson} does not write: made on first use only. */
     static final class Json {
         static final ObjectMapper MAPPER = new ObjectMapper().enable(SerializationFeature.INDENT_OUTPUT);
 
-        /** Makes the mapper and has it write a small summary-like tree (its serializers load on first use). */
-        static void warmUp() {
-            ObjectNode n = MAPPER.createObjectNode();
-            n.put("k", 0.5).put("n", 1L).put("s", "").putArray("a").add(true);
-            // the file lists' classes as call() puts them (List.copyOf's two kinds, others' ArrayList): a collection
-            // class's serializer is made on its first use, else at the run's very end
-            n.putPOJO("f2", List.copyOf(List.of("a.csv", "a.geojson")));
-            n.putPOJO("fn", List.copyOf(List.of("a.csv", "a.geojson", "b.csv")));
-            n.putPOJO("o", new ArrayList<>(List.of("c.csv")));
-            try {
-                MAPPER.writeValue(OutputStream.nullOutputStream(), n);
-            } catch (IOException e) {
-                // nothing is written anywhere: the summary's own write reports any real failure
-            }
-        }
+        private Json() {}
+    }
+
+    /** The summary's nodes: the mapper's own factory, without making the mapper ({@link PrettyJson} says why). */
+    static ObjectNode objectNode() {
+        return JsonNodeFactory.instance.objectNode();
     }
 
     @Parameters(arity = "1..*", paramLabel = "CAPTURE", description = "capture file(s) or JSON Lines dumps")
@@ -187,9 +179,6 @@ public final class ProcessCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         InputFile.checkAll(inputs);
-        Thread warm = new Thread(Json::warmUp, "process-json-warm-up");
-        warm.setDaemon(true);
-        warm.start();
         if (out == null && report == null) {
             throw new Cli.UserException("nothing to write: give --out DIR, --report FILE.html or both");
         }
@@ -311,7 +300,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 }
                 summary.putPOJO("files", folder.written());
                 summary.putPOJO("other_files", others);
-                folder.writeRecord(o -> Json.MAPPER.writeValue(o, summary));
+                folder.writeRecord(o -> PrettyJson.write(o, summary));
             }
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(
@@ -432,7 +421,7 @@ public final class ProcessCommand implements Callable<Integer> {
             List<SessionResult> results,
             List<MapMatcher.Result> fits,
             List<Closed> closures) {
-        ObjectNode root = Json.MAPPER.createObjectNode();
+        ObjectNode root = objectNode();
         ArrayNode in = root.putArray("inputs");
         for (int i = 0; i < loaded.paths().size(); i++) {
             PacketInput.Summary s = loaded.summaries().get(i);
@@ -524,7 +513,7 @@ public final class ProcessCommand implements Callable<Integer> {
     /** {@code t}: the walk as written (the reconstruction, or its loop closure). */
     static ObjectNode sessionJson(SessionResult r, Trajectory t) {
         PreparedSession s = r.session();
-        ObjectNode n = Json.MAPPER.createObjectNode();
+        ObjectNode n = objectNode();
         n.put("navmote", String.format("0x%04x", s.key().navmote()));
         n.put("session", s.key().session());
         n.put("file", s.key().label());

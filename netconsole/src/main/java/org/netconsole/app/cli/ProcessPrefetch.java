@@ -226,6 +226,8 @@ public final class ProcessPrefetch {
     /** Session {@code i} of {@link #loaded} as {@link DeadReckoning#reconstruct} makes it with {@code p}; null for other knobs. */
     SessionResult result(int i, DrParameters p) {
         Done d = await();
-        return d != null && (p == expected ? sameParams : p.equals(params)) ? d.results().get(i) : null;
+        return d != null && (p == expected ? sameParams : p.equals(params))
+                ? d.results().get(i)
+                : null;
     }
 }

@@ -102,7 +102,7 @@ public final class ProcessWarmUp {
         for (SessionResult r : results) {
             DisturbanceJson.line(r.disturbances()); // process prints one line per session
         }
-        ProcessCommand.Json.MAPPER.writeValue(OutputStream.nullOutputStream(), summary);
+        PrettyJson.write(OutputStream.nullOutputStream(), summary);
         return results;
     }
 }
