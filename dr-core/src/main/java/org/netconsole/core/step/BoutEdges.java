@@ -111,7 +111,7 @@ final class BoutEdges {
         if (m < MIN_STEPS) {
             return paired;
         }
-        double swingMed = Medians.ofFirst(pick, m);
+        double swingMed = Medians.select(pick, m); // the whole session's: pick is refilled after each
         m = 0;
         for (int k = 1; k < n; k++) {
             if (!edge[k] && bout[k - 1] == bout[k]) {
@@ -119,14 +119,14 @@ final class BoutEdges {
                         - c.tick(paired.get(k - 1).max());
             }
         }
-        double period = m == 0 ? 0 : Medians.ofFirst(pick, m);
+        double period = m == 0 ? 0 : Medians.select(pick, m);
         m = 0;
         for (int k = 0; k < n; k++) {
             if (!edge[k] && !Double.isNaN(sway[k])) {
                 pick[m++] = sway[k];
             }
         }
-        double swayMed = m == 0 ? Double.NaN : Medians.ofFirst(pick, m);
+        double swayMed = m == 0 ? Double.NaN : Medians.select(pick, m);
         boolean[] drop = new boolean[n];
         int k = 0;
         while (k < n) {

@@ -1,5 +1,6 @@
 package org.netconsole.core.step;
 
+import java.util.Arrays;
 import org.netconsole.core.stats.Medians;
 
 /**
@@ -115,7 +116,7 @@ public final class Weinberg {
 
     /** The median of {@code v[0..n)}. */
     private static double median(double[] v, int n) {
-        return Medians.ofCopy(v, n);
+        return Medians.select(Arrays.copyOf(v, n), n);
     }
 
     /** {@code (Amax - Amin)^(1/4)}, 0 when the minimum is not below the maximum. */
