@@ -183,6 +183,61 @@ public final class Reassembler {
         return out;
     }
 
+    /**
+     * {@code Arrays.sort(keys)}, for non-negative keys (here a value above the arrival index) a radix sort over the
+     * bits that differ, 11 at a time. A day's session, 262,000 lines arriving out of tick order through several
+     * NetMotes, sorts in a few passes where the comparison sort took 20 ms on the critical path; longs have one sorted
+     * order, so the result is the same array.
+     */
+    static void sortKeys(long[] keys) {
+        int n = keys.length;
+        long or = 0;
+        long and = -1;
+        for (long k : keys) {
+            or |= k;
+            and &= k;
+        }
+        if (n < RADIX_FROM || or < 0) {
+            Arrays.sort(keys);
+            return;
+        }
+        long varying = or ^ and;
+        long[] from = keys;
+        long[] to = new long[n];
+        int[] count = new int[1 << RADIX_BITS];
+        int top = 64 - Long.numberOfLeadingZeros(varying);
+        for (int shift = 0; shift < top; shift += RADIX_BITS) {
+            if (((varying >>> shift) & RADIX_MASK) == 0) {
+                continue; // every key has the same digit here
+            }
+            Arrays.fill(count, 0);
+            for (int i = 0; i < n; i++) {
+                count[(int) (from[i] >>> shift) & RADIX_MASK]++;
+            }
+            int sum = 0;
+            for (int d = 0; d < count.length; d++) {
+                int c = count[d];
+                count[d] = sum;
+                sum += c;
+            }
+            for (int i = 0; i < n; i++) {
+                long k = from[i];
+                to[count[(int) (k >>> shift) & RADIX_MASK]++] = k;
+            }
+            long[] t = from;
+            from = to;
+            to = t;
+        }
+        if (from != keys) {
+            System.arraycopy(from, 0, keys, 0, n);
+        }
+    }
+
+    private static final int RADIX_BITS = 11;
+    private static final int RADIX_MASK = (1 << RADIX_BITS) - 1;
+    /** Fewer keys sort as quickly by comparison. */
+    static final int RADIX_FROM = 4096;
+
     /** Reassembles one session from its distinct copies, in order of first arrival. */
     private static SessionLines reassemble(SessionKey key, Copies c) {
         int n = c.size;
@@ -194,7 +249,7 @@ public final class Reassembler {
         for (int i = 0; i < n; i++) {
             keys[i] = (long) c.tick(i) << 24 | i;
         }
-        Arrays.sort(keys);
+        sortKeys(keys);
         long[] unwrapped = new long[n];
         long prevSeq = -1;
         int prevTick = 0;
@@ -232,7 +287,7 @@ public final class Reassembler {
         for (int i = 0; i < n; i++) {
             keys[i] = unwrapped[i] << 24 | i;
         }
-        Arrays.sort(keys);
+        sortKeys(keys);
         LineColumns.Builder lines = new LineColumns.Builder(n); // a line that was decoded once decodes again
         long[] seqs = unwrapped; // read no more: the keys hold it
         int kept = 0;

@@ -148,4 +148,28 @@ class ReassemblerTest {
             assertThat(Reassembler.floor(x)).as("floor(%s)", x).isEqualTo((long) Math.floor(x));
         }
     }
+
+    @Test
+    void theKeysSortAsArraysSortSortsThem() {
+        Random r = new Random(13);
+        for (int trial = 0; trial < 60; trial++) {
+            int n = trial < 5 ? trial * 1000 : Reassembler.RADIX_FROM - 10 + r.nextInt(40_000);
+            long[] keys = new long[n];
+            for (int i = 0; i < n; i++) {
+                keys[i] = switch (trial % 4) {
+                    case 0 -> (long) (r.nextInt(1 << 24)) << 24 | i; // ticks above arrival indices
+                    case 1 -> (long) (i / 3 + r.nextInt(50)) << 24 | i; // nearly in order, NetMotes interleaved
+                    case 2 -> r.nextLong() >>> 1; // any non-negative
+                    default -> r.nextInt(5); // ties
+                };
+            }
+            if (trial == 7) {
+                keys[n / 2] = -1; // a negative key: the comparison sort
+            }
+            long[] expected = keys.clone();
+            java.util.Arrays.sort(expected);
+            Reassembler.sortKeys(keys);
+            assertThat(keys).as("trial %d", trial).containsExactly(expected);
+        }
+    }
 }
