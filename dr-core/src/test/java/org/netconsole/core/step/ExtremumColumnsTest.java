@@ -78,4 +78,25 @@ class ExtremumColumnsTest {
         assertThatThrownBy(() -> b.add(in.get(0))).isInstanceOf(IllegalStateException.class);
         assertThatThrownBy(() -> max.get(1000)).isInstanceOf(IndexOutOfBoundsException.class);
     }
+
+    @Test
+    void aBuilderWithRoomLeftBuildsTheSameColumns() {
+        List<Extremum> in = fromLines(9);
+        // room for an eighth more (kept, not copied away) and for far more (trimmed), and the exact size
+        for (int capacity : new int[] {in.size() + in.size() / 9, 3 * in.size(), in.size()}) {
+            ExtremumColumns.Builder b = new ExtremumColumns.Builder(capacity);
+            in.forEach(b::add);
+            ExtremumColumns c = b.build();
+            assertThat(c).as("capacity %d", capacity).containsExactlyElementsOf(in);
+            for (int i = 0; i < in.size(); i++) {
+                assertThat(c.seq(i)).isEqualTo(in.get(i).seq());
+                assertThat(c.tick(i)).isEqualTo(in.get(i).tick());
+            }
+            ExtremumColumns odd = c.size() % 2 == 0 ? c : ExtremumColumns.copyOf(in.subList(0, in.size() - 1));
+            ExtremumColumns minima = odd.everyOther(1);
+            for (int i = 0; i < minima.size(); i++) {
+                assertThat(minima.get(i)).isEqualTo(in.get(2 * i + 1));
+            }
+        }
+    }
 }
