@@ -30,20 +30,48 @@ final class Rules {
 
     /** Sets {@code s.accepted}, the rejections, orphans and each accepted candidate's period and threshold. */
     static void apply(Candidates s) {
-        DetectorSettings set = s.settings;
-        var accepted = s.accepted;
+        Pass pass = new Pass(s);
+        for (int i = 0; i < s.size(); i++) {
+            pass.candidate(i);
+        }
+    }
+
+    /**
+     * The pass's running state, candidate by candidate. The loop's body is a method of its own, called once a
+     * candidate: a day's session has 262,000, and a loop inside a method called once runs interpreted for its first
+     * 60,000 or more iterations (until the JIT's on-stack replacement), where a method called per candidate is
+     * compiled after a few hundred calls (the warm-up's lap makes them).
+     */
+    private static final class Pass {
+        private final Candidates s;
+        private final DetectorSettings set;
+        private final IntList accepted;
         // Baseline: midway between the typical maximum and the typical minimum of the last candidates,
         // a level that tracks g*cos(tilt) whether the subject walks (clusters apart) or stands (together).
-        Ring maxLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
-        Ring minLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
-        Ring swing = new Ring(set.swingWindow());
-        Ring period = new Ring(set.swingWindow());
-        double minPeriodTicks = set.minPeriodS() * s.rate;
-        double maxHalfTicks = s.maxHalfTicks();
-        double stopMinTicks = set.stopMinS() * s.rate;
-        int lastStepMaxTick = Integer.MIN_VALUE;
-        int lastStepMaxAt = -1;
-        for (int i = 0; i < s.size(); i++) {
+        private final Ring maxLevels;
+        private final Ring minLevels;
+        private final Ring swing;
+        private final Ring period;
+        private final double minPeriodTicks;
+        private final double maxHalfTicks;
+        private final double stopMinTicks;
+        private int lastStepMaxTick = Integer.MIN_VALUE;
+        private int lastStepMaxAt = -1;
+
+        Pass(Candidates s) {
+            this.s = s;
+            set = s.settings;
+            accepted = s.accepted;
+            maxLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
+            minLevels = new Ring(Math.max(1, set.baselineWindow() / 2));
+            swing = new Ring(set.swingWindow());
+            period = new Ring(set.swingWindow());
+            minPeriodTicks = set.minPeriodS() * s.rate;
+            maxHalfTicks = s.maxHalfTicks();
+            stopMinTicks = set.stopMinS() * s.rate;
+        }
+
+        void candidate(int i) {
             // candidate i's tick, kind and az; candidates are indices (no record per read)
             int cTick = s.tick(i);
             boolean cMax = s.isMax(i);
@@ -74,7 +102,7 @@ final class Rules {
             double d = Math.max(set.minDelta(), Double.isNaN(sw) ? 0 : set.relativeThreshold() * sw);
             if (cMax ? cAz < b + d : cAz > b - d) {
                 s.reason[i] = RejectReason.THRESHOLD;
-                continue;
+                return;
             }
             // the firmware's extrema alternate: two of a kind next to each other are a lost line between them
             boolean lostBetween = last >= 0
@@ -91,7 +119,7 @@ final class Rules {
                     s.orphan[weaker] = true;
                 }
                 s.reason[weaker] = RejectReason.ALTERNATION;
-                continue;
+                return;
             }
             // two of a kind across lost lines: the extremum between them was lost; the first stays accepted, left
             // unpaired (an orphan for gap compensation), and this one pairs with what follows
@@ -110,7 +138,7 @@ final class Rules {
                         s.orphan[i] = true;
                     }
                     s.reason[i] = RejectReason.MIN_PERIOD;
-                    continue;
+                    return;
                 }
             }
             accepted.add(i);
