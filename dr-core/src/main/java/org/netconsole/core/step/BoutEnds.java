@@ -30,84 +30,100 @@ final class BoutEnds {
         double floor = set.endMinSwing();
         boolean changed = false;
         for (int k = 0; k < steps.size(); k++) {
-            double stop = set.stopMinS() * rate;
-            boolean startsBout = k == 0
-                    || s.tick(steps.get(k).max()) - s.tick(steps.get(k - 1).max()) > stop;
-            boolean endsBout = k + 1 == steps.size()
-                    || s.tick(steps.get(k + 1).max()) - s.tick(steps.get(k).max()) > stop;
-            if (startsBout == endsBout) {
-                continue; // inside a bout, or a lone step: no cadence to follow
-            }
-            double p = s.boutPeriod(steps, k, endsBout ? -1 : +1);
-            if (Double.isNaN(p)) {
-                continue;
-            }
-            StepPair st = steps.get(k);
-            List<Integer> add = new ArrayList<>();
-            if (endsBout) {
-                int hi = k + 1 < steps.size() ? steps.get(k + 1).max() : s.size();
-                List<Integer> max =
-                        s.chain(st.max(), hi, st.max(), p, ratio, true, floor, set.endMaxSteps(), Lost.NONE);
-                int prev = st.max();
-                for (int m : max) {
-                    add.add(s.deepestBetween(prev, m, floor));
-                    add.add(m);
-                    prev = m;
-                }
-                // the last maximum's own minimum: the deepest within half a (tolerant) period after it
-                int last = -1;
-                for (int q = prev + 1; q < hi && s.tick(q) - s.tick(prev) <= 0.5 * ratio * p; q++) {
-                    if (!s.isMax(q) && (last < 0 || s.az(q) < s.az(last))) {
-                        last = q;
-                    }
-                }
-                if (max.isEmpty()) {
-                    continue;
-                }
-                if (last >= 0 && s.az(last) <= s.az(prev) - floor) {
-                    add.add(last);
-                } else {
-                    add.remove(add.size() - 1); // a maximum with no minimum is no step
-                }
-                int keep = walkingCues(s, steps, k, add);
-                if (keep == 0) {
-                    continue;
-                }
-                add.subList(keep, add.size()).clear();
-                s.unpairExcept(acc, st.max() + 1, add.get(add.size() - 1), add);
-            } else {
-                int lo = k > 0 ? steps.get(k - 1).min() : -1;
-                List<Integer> max = new ArrayList<>(
-                        s.chain(lo, st.max(), st.max(), p, ratio, false, floor, set.endMaxSteps(), Lost.NONE));
-                // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
-                // else it is a standing wiggle in front of the first step's deep onset minimum
-                if (!max.isEmpty()) {
-                    int first = max.get(max.size() - 1);
-                    boolean rises = false;
-                    for (int q = first - 1; q > lo && s.tick(first) - s.tick(q) <= 0.5 * ratio * p; q--) {
-                        rises |= !s.isMax(q) && s.az(q) <= s.az(first) - floor;
-                    }
-                    if (!rises) {
-                        max.remove(max.size() - 1);
-                    }
-                }
-                int next = st.max();
-                for (int m : max) {
-                    add.add(s.deepestBetween(m, next, floor));
-                    add.add(m);
-                    next = m;
-                }
-                if (max.isEmpty()) {
-                    continue;
-                }
-                s.unpairExcept(acc, max.get(max.size() - 1), st.max() - 1, add);
-            }
-            s.accept(acc, add);
-            changed |= !add.isEmpty();
+            changed |= extendAt(s, set, rate, steps, acc, ratio, floor, k);
         }
         if (changed) {
             s.accepted = Candidates.indices(acc);
         }
+    }
+
+    /**
+     * {@link #extend}'s step {@code k}: the steps it adds at a bout's end accepted in {@code acc}; whether it added
+     * any. A method of its own, called once a step: a loop inside a method called once runs interpreted for its
+     * first 60,000 or more iterations (until the JIT's on-stack replacement), a day's walk has 135,000 steps.
+     */
+    private static boolean extendAt(
+            Candidates s,
+            DetectorSettings set,
+            double rate,
+            List<StepPair> steps,
+            boolean[] acc,
+            double ratio,
+            double floor,
+            int k) {
+        double stop = set.stopMinS() * rate;
+        boolean startsBout =
+                k == 0 || s.tick(steps.get(k).max()) - s.tick(steps.get(k - 1).max()) > stop;
+        boolean endsBout = k + 1 == steps.size()
+                || s.tick(steps.get(k + 1).max()) - s.tick(steps.get(k).max()) > stop;
+        if (startsBout == endsBout) {
+            return false; // inside a bout, or a lone step: no cadence to follow
+        }
+        double p = s.boutPeriod(steps, k, endsBout ? -1 : +1);
+        if (Double.isNaN(p)) {
+            return false;
+        }
+        StepPair st = steps.get(k);
+        List<Integer> add = new ArrayList<>();
+        if (endsBout) {
+            int hi = k + 1 < steps.size() ? steps.get(k + 1).max() : s.size();
+            List<Integer> max = s.chain(st.max(), hi, st.max(), p, ratio, true, floor, set.endMaxSteps(), Lost.NONE);
+            int prev = st.max();
+            for (int m : max) {
+                add.add(s.deepestBetween(prev, m, floor));
+                add.add(m);
+                prev = m;
+            }
+            // the last maximum's own minimum: the deepest within half a (tolerant) period after it
+            int last = -1;
+            for (int q = prev + 1; q < hi && s.tick(q) - s.tick(prev) <= 0.5 * ratio * p; q++) {
+                if (!s.isMax(q) && (last < 0 || s.az(q) < s.az(last))) {
+                    last = q;
+                }
+            }
+            if (max.isEmpty()) {
+                return false;
+            }
+            if (last >= 0 && s.az(last) <= s.az(prev) - floor) {
+                add.add(last);
+            } else {
+                add.remove(add.size() - 1); // a maximum with no minimum is no step
+            }
+            int keep = walkingCues(s, steps, k, add);
+            if (keep == 0) {
+                return false;
+            }
+            add.subList(keep, add.size()).clear();
+            s.unpairExcept(acc, st.max() + 1, add.get(add.size() - 1), add);
+        } else {
+            int lo = k > 0 ? steps.get(k - 1).min() : -1;
+            List<Integer> max = new ArrayList<>(
+                    s.chain(lo, st.max(), st.max(), p, ratio, false, floor, set.endMaxSteps(), Lost.NONE));
+            // the earliest maximum must rise from a minimum of its own, within half a (wide) period before it:
+            // else it is a standing wiggle in front of the first step's deep onset minimum
+            if (!max.isEmpty()) {
+                int first = max.get(max.size() - 1);
+                boolean rises = false;
+                for (int q = first - 1; q > lo && s.tick(first) - s.tick(q) <= 0.5 * ratio * p; q--) {
+                    rises |= !s.isMax(q) && s.az(q) <= s.az(first) - floor;
+                }
+                if (!rises) {
+                    max.remove(max.size() - 1);
+                }
+            }
+            int next = st.max();
+            for (int m : max) {
+                add.add(s.deepestBetween(m, next, floor));
+                add.add(m);
+                next = m;
+            }
+            if (max.isEmpty()) {
+                return false;
+            }
+            s.unpairExcept(acc, max.get(max.size() - 1), st.max() - 1, add);
+        }
+        s.accept(acc, add);
+        return !add.isEmpty();
     }
 
     /**
