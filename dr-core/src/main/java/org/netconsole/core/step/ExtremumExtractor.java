@@ -64,29 +64,39 @@ public final class ExtremumExtractor {
         RawState raw = new RawState();
         List<Extremum> fromRaw = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
-            char kind = lines.kind(i);
-            if (kind == 'M' || kind == 'm') {
-                if (lines.readableSample(i)) {
-                    out.addLine(
-                            kind == 'M',
-                            lines.tick(i),
-                            seq[i],
-                            lines.channel(i, 0),
-                            lines.channel(i, 1),
-                            lines.channel(i, 2),
-                            lines.channel(i, 3),
-                            lines.channel(i, 4),
-                            lines.channel(i, 5));
-                }
-            } else if (kind == 'R' && lines.readableSample(i)) {
-                raw.add(lines, i, fromRaw);
-                for (Extremum e : fromRaw) {
-                    out.add(e);
-                }
-                fromRaw.clear();
-            }
+            addLine(lines, seq, i, raw, fromRaw, out);
         }
         return out.build();
+    }
+
+    /**
+     * Line {@code i}'s candidates into {@code out}. A method of its own, called once a line: a loop inside a method
+     * called once runs interpreted for its first 60,000 or more iterations (until the JIT's on-stack replacement),
+     * a day's session has 262,000 lines.
+     */
+    private static void addLine(
+            SessionLines lines, long[] seq, int i, RawState raw, List<Extremum> fromRaw, ExtremumColumns.Builder out) {
+        char kind = lines.kind(i);
+        if (kind == 'M' || kind == 'm') {
+            if (lines.readableSample(i)) {
+                out.addLine(
+                        kind == 'M',
+                        lines.tick(i),
+                        seq[i],
+                        lines.channel(i, 0),
+                        lines.channel(i, 1),
+                        lines.channel(i, 2),
+                        lines.channel(i, 3),
+                        lines.channel(i, 4),
+                        lines.channel(i, 5));
+            }
+        } else if (kind == 'R' && lines.readableSample(i)) {
+            raw.add(lines, i, fromRaw);
+            for (Extremum e : fromRaw) {
+                out.add(e);
+            }
+            fromRaw.clear();
+        }
     }
 
     /** The PC-side twin of the on-board FIFO; works in integer line units so sums are exact. */

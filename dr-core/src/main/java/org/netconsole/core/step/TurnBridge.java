@@ -37,51 +37,60 @@ final class TurnBridge {
         boolean[] acc = s.acceptedFlags();
         boolean changed = false;
         for (int k = 0; k + 1 < steps.size(); k++) {
-            StepPair a = steps.get(k);
-            StepPair b = steps.get(k + 1);
-            if (s.tick(b.max()) - s.tick(a.max()) <= set.stopMinS() * rate) {
-                continue; // within a bout (the cheap test first: most step pairs are)
-            }
-            double pa = s.boutPeriod(steps, k, -1);
-            if (Double.isNaN(pa)) {
-                continue;
-            }
-            // a lone step inside the turn (one pivot step that passed rule (a), or a step whose neighbours' lines
-            // were lost) has no cadence of its own: the next bout with one is the far side
-            int kb = k + 1;
-            double pb = s.boutPeriod(steps, kb, +1);
-            while (Double.isNaN(pb)
-                    && kb + 1 < steps.size()
-                    && s.tick(steps.get(kb + 1).max()) - s.tick(a.min()) <= set.turnMaxS() * rate) {
-                pb = s.boutPeriod(steps, ++kb, +1);
-            }
-            if (Double.isNaN(pb)) {
-                continue;
-            }
-            b = steps.get(kb);
-            int t0 = s.tick(a.min());
-            int t1 = s.tick(b.max());
-            double stop = Math.max(set.stopMinS() * rate, set.stopFactor() * pa);
-            if (s.tick(b.max()) - s.tick(a.max()) <= stop || t1 - t0 > set.turnMaxS() * rate) {
-                continue; // not a stop, or too long for a turn
-            }
-            if (StrideHeading.turnDeg(s.c, steps, k, kb) < set.turnMinDeg()) {
-                continue;
-            }
-            List<Integer> fwd = chain(a, b, pa, true);
-            List<Integer> bwd = chain(a, b, pb, false);
-            List<Integer> span = join(a, b, fwd, bwd, Math.max(pa, pb));
-            if (span == null) {
-                continue;
-            }
-            // the span's extrema are the chain's: what rules (a)-(c) accepted there and the chain left out goes
-            s.unpairExcept(acc, a.max() + 1, b.max() - 1, span);
-            s.accept(acc, span);
-            changed = true;
+            changed |= bridgeAt(steps, acc, rate, k);
         }
         if (changed) {
             s.accepted = Candidates.indices(acc);
         }
+    }
+
+    /**
+     * {@link #run}'s stop after step {@code k}: bridged in {@code acc} when it is a turn; whether it was. A method of
+     * its own, called once a step: a loop inside a method called once runs interpreted for its first 60,000 or more
+     * iterations (until the JIT's on-stack replacement), a day's walk has 135,000 steps.
+     */
+    private boolean bridgeAt(List<StepPair> steps, boolean[] acc, double rate, int k) {
+        StepPair a = steps.get(k);
+        StepPair b = steps.get(k + 1);
+        if (s.tick(b.max()) - s.tick(a.max()) <= set.stopMinS() * rate) {
+            return false; // within a bout (the cheap test first: most step pairs are)
+        }
+        double pa = s.boutPeriod(steps, k, -1);
+        if (Double.isNaN(pa)) {
+            return false;
+        }
+        // a lone step inside the turn (one pivot step that passed rule (a), or a step whose neighbours' lines
+        // were lost) has no cadence of its own: the next bout with one is the far side
+        int kb = k + 1;
+        double pb = s.boutPeriod(steps, kb, +1);
+        while (Double.isNaN(pb)
+                && kb + 1 < steps.size()
+                && s.tick(steps.get(kb + 1).max()) - s.tick(a.min()) <= set.turnMaxS() * rate) {
+            pb = s.boutPeriod(steps, ++kb, +1);
+        }
+        if (Double.isNaN(pb)) {
+            return false;
+        }
+        b = steps.get(kb);
+        int t0 = s.tick(a.min());
+        int t1 = s.tick(b.max());
+        double stop = Math.max(set.stopMinS() * rate, set.stopFactor() * pa);
+        if (s.tick(b.max()) - s.tick(a.max()) <= stop || t1 - t0 > set.turnMaxS() * rate) {
+            return false; // not a stop, or too long for a turn
+        }
+        if (StrideHeading.turnDeg(s.c, steps, k, kb) < set.turnMinDeg()) {
+            return false;
+        }
+        List<Integer> fwd = chain(a, b, pa, true);
+        List<Integer> bwd = chain(a, b, pb, false);
+        List<Integer> span = join(a, b, fwd, bwd, Math.max(pa, pb));
+        if (span == null) {
+            return false;
+        }
+        // the span's extrema are the chain's: what rules (a)-(c) accepted there and the chain left out goes
+        s.unpairExcept(acc, a.max() + 1, b.max() - 1, span);
+        s.accept(acc, span);
+        return true;
     }
 
     /** Maxima keeping the cadence into the gap between steps a and b, forward from a's maximum or backward from b's. */
