@@ -129,21 +129,29 @@ final class Candidates {
         List<StepPair> steps = new ArrayList<>(accepted.size() / 2 + 1);
         int j = 0;
         while (j < accepted.size()) {
-            int e = accepted.get(j);
-            if (maxima[e]
-                    && j + 1 < accepted.size()
-                    && !maxima[accepted.get(j + 1)]
-                    && ticks[accepted.get(j + 1)] - ticks[e] <= maxHalfTicks) {
-                steps.add(new StepPair(e, accepted.get(j + 1)));
-                j += 2;
-            } else {
-                if (mark) {
-                    reason[e] = RejectReason.UNPAIRED;
-                }
-                j++;
-            }
+            j += pairAt(j, steps, mark, maxHalfTicks);
         }
         return steps;
+    }
+
+    /**
+     * {@link #pairs}' accepted candidate {@code j}: its pair added to {@code steps} (2: both taken) or, unpaired,
+     * marked when asked (1). A method of its own, called once a candidate: the loop runs once a pass over a day's
+     * 262,000, which inside a method called a few times runs interpreted until the JIT's on-stack replacement.
+     */
+    private int pairAt(int j, List<StepPair> steps, boolean mark, double maxHalfTicks) {
+        int e = accepted.get(j);
+        if (maxima[e]
+                && j + 1 < accepted.size()
+                && !maxima[accepted.get(j + 1)]
+                && ticks[accepted.get(j + 1)] - ticks[e] <= maxHalfTicks) {
+            steps.add(new StepPair(e, accepted.get(j + 1)));
+            return 2;
+        }
+        if (mark) {
+            reason[e] = RejectReason.UNPAIRED;
+        }
+        return 1;
     }
 
     /** Bout index of each pair: a new bout after a stop (max-to-max over the stop time of the median period). */
