@@ -207,17 +207,26 @@ public final class DeadReckoning {
         boolean[] lost = new boolean[ext.size()];
         int ib = ext.size() == 0 ? -1 : Arrays.binarySearch(seq, ext.seq(0));
         for (int k = 1; k < ext.size(); k++) {
-            long a = ext.seq(k - 1);
-            long b = ext.seq(k);
-            int ia = ib; // this extremum's predecessor was the last one's
-            ib = searchFrom(seq, b, ia >= 0 ? ia : -ia - 1);
-            if (ia >= 0 && ib >= 0) {
-                long received = ib - ia - 1;
-                long missing = b - a - 1 - received;
-                lost[k] = missing > 0 && missing >= received;
-            }
+            ib = lostAt(ext, seq, k, ib, lost); // this extremum's predecessor was the last one's
         }
         return lost;
+    }
+
+    /**
+     * {@link #lostBefore}'s extremum {@code k}, {@code ia} its predecessor's search result: sets {@code lost[k]},
+     * returns its own. A method of its own, called once an extremum: a loop inside a method called once runs
+     * interpreted for its first 60,000 or more iterations (until the JIT's on-stack replacement).
+     */
+    private static int lostAt(ExtremumColumns ext, long[] seq, int k, int ia, boolean[] lost) {
+        long a = ext.seq(k - 1);
+        long b = ext.seq(k);
+        int ib = searchFrom(seq, b, ia >= 0 ? ia : -ia - 1);
+        if (ia >= 0 && ib >= 0) {
+            long received = ib - ia - 1;
+            long missing = b - a - 1 - received;
+            lost[k] = missing > 0 && missing >= received;
+        }
+        return ib;
     }
 
     /**

@@ -52,10 +52,7 @@ final class Candidates {
         ays = new double[n];
         if (candidates instanceof ExtremumColumns cols) {
             for (int i = 0; i < n; i++) {
-                ticks[i] = cols.tick(i);
-                maxima[i] = cols.max(i);
-                azs[i] = cols.az(i);
-                ays[i] = cols.ay(i);
+                read(cols, i);
             }
         } else {
             for (int i = 0; i < n; i++) {
@@ -66,6 +63,17 @@ final class Candidates {
                 ays[i] = e.ay();
             }
         }
+    }
+
+    /**
+     * Candidate {@code i}'s columns read in. A method of its own, called once a candidate: a loop inside a method
+     * called once runs interpreted for its first 60,000 or more iterations (until the JIT's on-stack replacement).
+     */
+    private void read(ExtremumColumns cols, int i) {
+        ticks[i] = cols.tick(i);
+        maxima[i] = cols.max(i);
+        azs[i] = cols.az(i);
+        ays[i] = cols.ay(i);
     }
 
     int size() {
