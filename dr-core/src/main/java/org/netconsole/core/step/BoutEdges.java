@@ -405,11 +405,12 @@ final class BoutEdges {
         if (Double.isNaN(level) || e - k + 1 < 2 * START_MAX + 2) {
             return;
         }
-        List<Double> rise = new ArrayList<>();
+        // unboxed, and a selection: a day's walk has bouts of thousands of steps
+        double[] rise = new double[e - k - START_MAX + 1];
         for (int q = k + START_MAX; q <= e; q++) {
-            rise.add(az(c, paired.get(q).max()) - level);
+            rise[q - k - START_MAX] = az(c, paired.get(q).max()) - level;
         }
-        double med = median(rise);
+        double med = Medians.select(rise, rise.length);
         if (!(med > 0)) {
             return;
         }

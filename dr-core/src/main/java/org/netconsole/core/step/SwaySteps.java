@@ -67,8 +67,9 @@ final class SwaySteps {
                     s.tick(paired.get(k).max()) - s.tick(paired.get(k - 1).max());
             alternation[k - from - 1] = Math.abs(ay(s, paired.get(k)) - ay(s, paired.get(k - 1)));
         }
-        double p = Medians.ofFirst(periods, m);
-        double alt = Math.max(Medians.ofFirst(alternation, m), MIN_ALTERNATION);
+        // a selection, not a sort: a day's walk has bouts of thousands of steps (the arrays are not read after)
+        double p = Medians.select(periods, m);
+        double alt = Math.max(Medians.select(alternation, m), MIN_ALTERNATION);
         out.add(paired.get(from));
         for (int k = from + 1; k <= to; k++) {
             StepPair a = out.get(out.size() - 1);
