@@ -1,5 +1,6 @@
 package org.netconsole.core.step;
 
+import java.util.Arrays;
 import org.netconsole.core.stats.Medians;
 
 /**
@@ -103,14 +104,19 @@ public final class Weinberg {
     }
 
     /** The signed difference b - a along the shorter arc, rad (as {@code heading.Angles}; step does not depend on heading). */
-    private static double arc(double a, double b) {
-        double d = Math.IEEEremainder(b - a, 2 * Math.PI);
+    static double arc(double a, double b) {
+        double d = b - a;
+        // within half a turn the remainder is d itself (the nearest multiple of 2 pi is 0; at pi exactly the tie
+        // goes to the even 0): IEEEremainder is a native call where process's JIT (C1) has no intrinsic
+        if (!(Math.abs(d) <= Math.PI)) {
+            d = Math.IEEEremainder(d, 2 * Math.PI);
+        }
         return d == -Math.PI ? Math.PI : d;
     }
 
     /** The median of {@code v[0..n)}. */
     private static double median(double[] v, int n) {
-        return Medians.ofCopy(v, n);
+        return Medians.select(Arrays.copyOf(v, n), n);
     }
 
     /** {@code (Amax - Amin)^(1/4)}, 0 when the minimum is not below the maximum. */
