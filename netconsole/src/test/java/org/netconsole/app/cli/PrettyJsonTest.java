@@ -47,6 +47,7 @@ class PrettyJsonTest {
         ObjectNode root = JsonNodeFactory.instance.objectNode();
         root.put("text", "plain").put("escapes", "q\" b\\ n\n t\t r\r f\f b\b nul\u0000 us\u001f del\u007f /");
         root.put("unicode", "Zürich 東京 \uD83D\uDE00");
+        root.put("lone surrogate", "a\uD800b").put("lone low surrogate", "\uDC00 end");
         root.put("int", 42).put("negative", -7).put("long", Long.MIN_VALUE).put("max", Long.MAX_VALUE);
         root.put("true", true).put("false", false).putNull("null");
         root.putObject("empty object");
@@ -107,7 +108,6 @@ class PrettyJsonTest {
         others.add(JsonNodeFactory.instance.objectNode().put("float", 1.1f));
         others.add(JsonNodeFactory.instance.objectNode().put("decimal", new java.math.BigDecimal("1.10")));
         others.add(JsonNodeFactory.instance.objectNode().put("binary", new byte[] {1, 2, 3}));
-        others.add(JsonNodeFactory.instance.objectNode().put("lone surrogate", "a\uD800b"));
         others.add(JsonNodeFactory.instance.objectNode().putPOJO("not strings", List.of(1, 2)));
         others.add(JsonNodeFactory.instance.objectNode().putPOJO("a record", new Pair(1, "b")));
         for (ObjectNode n : others) {
