@@ -139,23 +139,33 @@ public final class FrameDecoder {
      * end}. Apart from {@link #feed} and with the chunk's base and time in fields, so that its loops hold few values.
      */
     private int wholeFrames(byte[] data, int i, int end) {
-        while (true) {
-            int k = unstuff(data, i, end);
-            if (k < 0) {
-                return i;
-            }
-            if (unstuffed > 0) {
-                deliver(buf, 0, unstuffed, chunkTime);
-            }
-            while (k + 1 < end && data[k + 1] == (byte) FLAG) {
-                k++; // back-to-back flags: the empty frames between them are nothing
-            }
-            frameStart = chunkBase + k; // the last flag opens the next frame
-            i = k + 1;
-            if (i == end) {
-                return i;
+        // The loop runs once per chunk, so it stays interpreted until an OSR compile (tens of thousands of frames
+        // into the run); its body, a method called once per frame, is compiled after a few hundred.
+        for (int next; (next = wholeFrame(data, i, end)) >= 0; i = next) {
+            if (next == end) {
+                return end;
             }
         }
+        return i;
+    }
+
+    /**
+     * One whole frame from {@code data[i]} (just after a flag) unescaped and delivered: returns the index just past
+     * the flag that opens the next frame, or -1 when the state machine must take this one ({@link #unstuff}).
+     */
+    private int wholeFrame(byte[] data, int i, int end) {
+        int k = unstuff(data, i, end);
+        if (k < 0) {
+            return -1;
+        }
+        if (unstuffed > 0) {
+            deliver(buf, 0, unstuffed, chunkTime);
+        }
+        while (k + 1 < end && data[k + 1] == (byte) FLAG) {
+            k++; // back-to-back flags: the empty frames between them are nothing
+        }
+        frameStart = chunkBase + k; // the last flag opens the next frame
+        return k + 1;
     }
 
     // The byte-at-a-time state machine: flags, escapes, noise, overflow (kept out of feed's loop so
