@@ -161,8 +161,11 @@ public final class FrameDecoder {
         if (unstuffed > 0) {
             deliver(buf, 0, unstuffed, chunkTime);
         }
-        while (k + 1 < end && data[k + 1] == (byte) FLAG) {
-            k++; // back-to-back flags: the empty frames between them are nothing
+        // Back-to-back flags: the empty frames between them are nothing. One test, no rare exit of its own: the
+        // chunk ending right after a flag (once a chunk) sets the mask, and a branch first taken after C2 compiled
+        // this would be a trap and a recompile (measured: one a run with the two tests).
+        while (((data[Math.min(k + 1, end - 1)] ^ (byte) FLAG) | ((end - 2 - k) >> 31)) == 0) {
+            k++;
         }
         frameStart = chunkBase + k; // the last flag opens the next frame
         return k + 1;
