@@ -175,4 +175,43 @@ class FrameDecoderSlicesPropertiesTest {
         };
         assertThat(decode(capture, edges)).isEqualTo(bytewise);
     }
+
+    /**
+     * Frames with runs of one to four extra flags between them, cut into slices that end right after a flag, inside a
+     * run or right after it: the one pass skips a run up to the slice's end (its masked test) and must name the same
+     * frame starts (rejection offsets) and frames as the byte-at-a-time state machine.
+     */
+    @Property(tries = 300)
+    void flagRunsAtSliceEndsDecodeAsOneByteAtATime(@ForAll long seed) {
+        Random rnd = new Random(seed);
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        List<Integer> flags = new ArrayList<>();
+        for (int k = 0; k < 60; k++) {
+            byte[] payload = new byte[rnd.nextInt(0, 30)];
+            rnd.nextBytes(payload);
+            byte[] f = FrameEncoder.encode(Packet.tinyos1(rnd.nextInt(256), rnd.nextInt(0x10000), 0x7D, payload));
+            if (rnd.nextInt(4) == 0) {
+                f[rnd.nextInt(1, f.length - 1)] ^= 0x01; // a CRC error: rejected at its frame start
+            }
+            out.writeBytes(f);
+            for (int n = rnd.nextInt(0, 5); n > 0; n--) {
+                out.write(0x7E);
+            }
+        }
+        byte[] capture = out.toByteArray();
+        for (int i = 0; i < capture.length; i++) {
+            if (capture[i] == 0x7E) {
+                flags.add(i + 1);
+            }
+        }
+        int[] cuts = {0};
+        Decoded sliced = decode(capture, () -> {
+            // the next slice ends just after a randomly chosen later flag
+            int from = cuts[0];
+            int later = flags.stream().filter(e -> e > from).skip(rnd.nextInt(0, 4)).findFirst().orElse(capture.length);
+            cuts[0] = later;
+            return Math.max(1, later - from);
+        });
+        assertThat(sliced).isEqualTo(decode(capture, () -> 1));
+    }
 }
