@@ -59,39 +59,13 @@ final class StrideSteps {
         List<StepPair> out = new ArrayList<>(paired);
         double[][] work = {new double[2 * BEAT_STEPS], new double[2 * BEAT_STEPS]}; // beat's, reused each stride
         boolean[] drop = new boolean[paired.size()];
-        boolean added = false;
-        for (int i = 0, j; i < strong.length; i = j) {
-            int m1 = strong[i];
-            j = i + 1;
-            while (j < strong.length && !s.isMax(strong[j])) {
-                j++;
-            }
-            if (j == strong.length) {
-                break;
-            }
-            int m3 = strong[j];
-            int m2 = strong[j - 1];
-            int k = s.isMax(m1) ? pairOfMax[m1] : -1;
-            // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
-            boolean open = m2 > m1
-                    && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
-                    && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
-            StepPair[] split = s.isMax(m1) && open
-                    ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
-                    : null;
-            if (split != null) {
-                if (k >= 0) {
-                    drop[k] = true;
-                    int own = paired.get(k).min();
-                    if (own != split[0].min() && own != split[1].min()) {
-                        s.reason[own] = RejectReason.ALTERNATION; // rule (c): a deeper minimum took its place
-                    }
-                }
-                out.add(split[0]);
-                out.add(split[1]);
-                added = true;
-            }
+        // the stride's body is a method of its own, called once a stride: compiled by invocation rather than
+        // interpreted until this day-long loop's OSR compile
+        int i = 0;
+        while (i < strong.length) {
+            i = strideAt(s, paired, strong, pairOfMax, maxTicks, work, drop, out, i);
         }
+        boolean added = out.size() > paired.size(); // out holds the pairs, then two per split stride
         if (!added) {
             return paired;
         }
@@ -103,6 +77,52 @@ final class StrideSteps {
         }
         kept.sort(Comparator.comparingInt(StepPair::max));
         return kept;
+    }
+
+    /**
+     * The stride from strong[i] (a maximum) to the next strong maximum, split into two steps (into out, its pair
+     * dropped) when the beat shows two; the index of that next maximum, or strong.length without one.
+     */
+    private static int strideAt(
+            Candidates s,
+            List<StepPair> paired,
+            int[] strong,
+            int[] pairOfMax,
+            int[] maxTicks,
+            double[][] work,
+            boolean[] drop,
+            List<StepPair> out,
+            int i) {
+        int m1 = strong[i];
+        int j = i + 1;
+        while (j < strong.length && !s.isMax(strong[j])) {
+            j++;
+        }
+        if (j == strong.length) {
+            return j;
+        }
+        int m3 = strong[j];
+        int m2 = strong[j - 1];
+        int k = s.isMax(m1) ? pairOfMax[m1] : -1;
+        // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
+        boolean open = m2 > m1
+                && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
+                && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
+        StepPair[] split = s.isMax(m1) && open
+                ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
+                : null;
+        if (split != null) {
+            if (k >= 0) {
+                drop[k] = true;
+                int own = paired.get(k).min();
+                if (own != split[0].min() && own != split[1].min()) {
+                    s.reason[own] = RejectReason.ALTERNATION; // rule (c): a deeper minimum took its place
+                }
+            }
+            out.add(split[0]);
+            out.add(split[1]);
+        }
+        return j;
     }
 
     /** The two steps of the stride m1 (maximum), m2 (minimum), m3 (next maximum), or null when it is one step. */

@@ -62,26 +62,38 @@ final class SwaySteps {
         }
         double[] periods = new double[m];
         double[] alternation = new double[m];
+        // each loop's body is a method of its own, called once a pair: compiled by invocation rather than
+        // interpreted until the loop's OSR compile (a day's walk has bouts of thousands of pairs)
         for (int k = from + 1; k <= to; k++) {
-            periods[k - from - 1] =
-                    s.tick(paired.get(k).max()) - s.tick(paired.get(k - 1).max());
-            alternation[k - from - 1] = Math.abs(ay(s, paired.get(k)) - ay(s, paired.get(k - 1)));
+            periodAt(s, paired, from, k, periods, alternation);
         }
         // a selection, not a sort: a day's walk has bouts of thousands of steps (the arrays are not read after)
         double p = Medians.select(periods, m);
         double alt = Math.max(Medians.select(alternation, m), MIN_ALTERNATION);
         out.add(paired.get(from));
         for (int k = from + 1; k <= to; k++) {
-            StepPair a = out.get(out.size() - 1);
-            StepPair b = paired.get(k);
-            StepPair[] split = split(s, a, b, p, alt);
-            if (split == null) {
-                out.add(b);
-            } else {
-                out.set(out.size() - 1, split[0]);
-                out.add(split[1]);
-                out.add(b);
-            }
+            pairAt(s, paired.get(k), p, alt, out);
+        }
+    }
+
+    /** Pair k's period and sway change since pair k - 1, into the bout's arrays. */
+    private static void periodAt(
+            Candidates s, List<StepPair> paired, int from, int k, double[] periods, double[] alternation) {
+        periods[k - from - 1] =
+                s.tick(paired.get(k).max()) - s.tick(paired.get(k - 1).max());
+        alternation[k - from - 1] = Math.abs(ay(s, paired.get(k)) - ay(s, paired.get(k - 1)));
+    }
+
+    /** Pair b after out's last, with the step the sway shows missed between them (the last re-paired). */
+    private static void pairAt(Candidates s, StepPair b, double p, double alt, List<StepPair> out) {
+        StepPair a = out.get(out.size() - 1);
+        StepPair[] split = split(s, a, b, p, alt);
+        if (split == null) {
+            out.add(b);
+        } else {
+            out.set(out.size() - 1, split[0]);
+            out.add(split[1]);
+            out.add(b);
         }
     }
 

@@ -190,8 +190,7 @@ public final class StepTable {
         double[] delta = new double[m];
         boolean[] clean = new boolean[m];
         for (int i = 1; i < m; i++) {
-            delta[i] = minTick[i] - minTick[i - 1];
-            clean[i] = gaps.missingBetween(minSeq[i - 1], minSeq[i]) == 0 && delta[i] <= stopMinTicks;
+            cleanAt(gaps, minSeq, minTick, stopMinTicks, delta, clean, i);
         }
         double globalP = NeighbourMedians.medianOf(delta, clean, 1, m);
         if (Double.isNaN(globalP)) {
@@ -207,59 +206,23 @@ public final class StepTable {
             if (m == 0 || (inner && clean[g])) {
                 continue; // consecutive steps, nothing lost, no pause: the common case
             }
-            long a = g > 0 ? minSeq[g - 1] : Long.MIN_VALUE;
-            long b = g < m ? minSeq[g] : Long.MAX_VALUE;
-            double lo = g > 0 ? minTick[g - 1] : Double.NEGATIVE_INFINITY;
-            double hi = g < m ? minTick[g] : Double.POSITIVE_INFINITY;
-            double p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP);
-            double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
-            double[] ticks = null;
-            if (inner) {
-                long missing = gaps.missingBetween(a, b);
-                int k = 0;
-                if (missing > 0) {
-                    Gaps.WalkingWindow w = gaps.walkingWindow(a, b, walking);
-                    if (w.walkSide() != 0) { // a start or a stop in the hole: its steps at the walking side's cadence
-                        p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP, w.walkSide());
-                    }
-                    // each lost step has two extrema, each either lost or received as an orphan
-                    double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
-                    // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
-                    // from the first's start to the last's end, the walking lines surviving between them included (the
-                    // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
-                    // steps the cadence counts. Only where the link lost at least as many lines as got through: a
-                    // stand after a walk writes noise lines between single lost ones, and those are not walking
-                    long received = b - a - 1 - missing;
-                    long byTime = w.leastShare() < 1 || missing < received
-                            ? Math.round(w.walkedTime() / p)
-                            : missing >= LONG_HOLE_LINES
-                                    ? Long.MAX_VALUE
-                                    : Math.round((w.endTick() - w.startTick()) / p);
-                    k = (int) Math.max(
-                            0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)), byTime));
-                    ticks = gaps.place(a, b, walking, k, lo, hi);
-                }
-                if (delta[g] - (k + 1) * p > stopTicks) {
-                    stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
-                    if (missing > 0) { // a stop between: the end of one bout and the start of the next
-                        double[] end = edge(
-                                gaps,
-                                walking,
-                                steps,
-                                g - 1,
-                                +1,
-                                ExtremumColumns.copyOf(steps.maxima()).seq(g));
-                        double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
-                        if (end != null && start != null) {
-                            ticks = concat(end, start);
-                        }
-                    }
-                }
-            } else if (g == m) {
-                ticks = edge(gaps, walking, steps, m - 1, +1, Long.MAX_VALUE);
-            } else {
-                ticks = edge(gaps, walking, steps, 0, -1, Long.MIN_VALUE);
-            }
+            // the rest of the body is a method of its own, called once a hole or stop: compiled by invocation rather
+            // than interpreted until this day-long loop's OSR compile
+            double[] ticks = gapTicks(
+                    steps,
+                    settings,
+                    sampleRateHz,
+                    m,
+                    g,
+                    minSeq,
+                    minTick,
+                    delta,
+                    clean,
+                    globalP,
+                    stopMinTicks,
+                    gaps,
+                    walking,
+                    stops);
             int k = ticks == null ? 0 : ticks.length;
             inferredTicks[g] = ticks;
             inferred[g] = k;
@@ -298,20 +261,22 @@ public final class StepTable {
             if (g == m) {
                 break;
             }
-            timeS[s] = minTick[g] / sampleRateHz;
-            onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
-            factor[s] = f[g];
-            receivedStep[s] = g;
-            stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
-            // beside a hole, or a bout's first or last step: its own two extrema swing with the pelvis'
-            // stride-frequency yaw and roll (4-5 deg); the contiguous steps on its other side take that out
-            side[s] = stride[s]
-                    ? 0
-                    : (g + 1 == m || !clean[g + 1]) && g > 0 && clean[g]
-                            ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
-                            : (g == 0 || !clean[g]) && g + 1 < m && clean[g + 1]
-                                    ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1)
-                                    : 0;
+            receivedAt(
+                    minTick,
+                    f,
+                    clean,
+                    sampleRateHz,
+                    circleFromS,
+                    circleToS,
+                    m,
+                    g,
+                    s,
+                    timeS,
+                    onCircle,
+                    factor,
+                    receivedStep,
+                    stride,
+                    side);
             lastReceivedSlot = s;
             s++;
         }
@@ -334,6 +299,117 @@ public final class StepTable {
                 next,
                 frac,
                 stops);
+    }
+
+    /** Step i's period since step i-1, and whether nothing was lost and no pause lies between them. */
+    private static void cleanAt(
+            Gaps gaps, long[] minSeq, double[] minTick, double stopMinTicks, double[] delta, boolean[] clean, int i) {
+        delta[i] = minTick[i] - minTick[i - 1];
+        clean[i] = gaps.missingBetween(minSeq[i - 1], minSeq[i]) == 0 && delta[i] <= stopMinTicks;
+    }
+
+    /** Slot s: received step g. */
+    private static void receivedAt(
+            double[] minTick,
+            double[] f,
+            boolean[] clean,
+            double sampleRateHz,
+            double circleFromS,
+            double circleToS,
+            int m,
+            int g,
+            int s,
+            double[] timeS,
+            boolean[] onCircle,
+            double[] factor,
+            int[] receivedStep,
+            boolean[] stride,
+            byte[] side) {
+        timeS[s] = minTick[g] / sampleRateHz;
+        onCircle[s] = timeS[s] >= circleFromS && timeS[s] <= circleToS;
+        factor[s] = f[g];
+        receivedStep[s] = g;
+        stride[s] = g > 0 && g + 1 < m && clean[g] && clean[g + 1];
+        // beside a hole, or a bout's first or last step: its own two extrema swing with the pelvis'
+        // stride-frequency yaw and roll (4-5 deg); the contiguous steps on its other side take that out
+        side[s] = stride[s]
+                ? 0
+                : (g + 1 == m || !clean[g + 1]) && g > 0 && clean[g]
+                        ? (byte) (g > 1 && clean[g - 1] ? -2 : -1)
+                        : (g == 0 || !clean[g]) && g + 1 < m && clean[g + 1]
+                                ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1)
+                                : 0;
+    }
+
+    /** The ticks of the steps inferred in gap g (between step g-1 and step g), null for none; a stop into stops. */
+    private static double[] gapTicks(
+            DetectedSteps steps,
+            DetectorSettings settings,
+            double sampleRateHz,
+            int m,
+            int g,
+            long[] minSeq,
+            double[] minTick,
+            double[] delta,
+            boolean[] clean,
+            double globalP,
+            double stopMinTicks,
+            Gaps gaps,
+            WalkingTest walking,
+            List<Stop> stops) {
+        boolean inner = g > 0 && g < m;
+        long a = g > 0 ? minSeq[g - 1] : Long.MIN_VALUE;
+        long b = g < m ? minSeq[g] : Long.MAX_VALUE;
+        double lo = g > 0 ? minTick[g - 1] : Double.NEGATIVE_INFINITY;
+        double hi = g < m ? minTick[g] : Double.POSITIVE_INFINITY;
+        double p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP);
+        double stopTicks = Math.max(stopMinTicks, settings.stopFactor() * p);
+        double[] ticks = null;
+        if (inner) {
+            long missing = gaps.missingBetween(a, b);
+            int k = 0;
+            if (missing > 0) {
+                Gaps.WalkingWindow w = gaps.walkingWindow(a, b, walking);
+                if (w.walkSide() != 0) { // a start or a stop in the hole: its steps at the walking side's cadence
+                    p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP, w.walkSide());
+                }
+                // each lost step has two extrema, each either lost or received as an orphan
+                double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
+                // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
+                // from the first's start to the last's end, the walking lines surviving between them included (the
+                // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
+                // steps the cadence counts. Only where the link lost at least as many lines as got through: a
+                // stand after a walk writes noise lines between single lost ones, and those are not walking
+                long received = b - a - 1 - missing;
+                long byTime = w.leastShare() < 1 || missing < received
+                        ? Math.round(w.walkedTime() / p)
+                        : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w.endTick() - w.startTick()) / p);
+                k = (int) Math.max(
+                        0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)), byTime));
+                ticks = gaps.place(a, b, walking, k, lo, hi);
+            }
+            if (delta[g] - (k + 1) * p > stopTicks) {
+                stops.add(new Stop(minTick[g - 1] / sampleRateHz, minTick[g] / sampleRateHz));
+                if (missing > 0) { // a stop between: the end of one bout and the start of the next
+                    double[] end = edge(
+                            gaps,
+                            walking,
+                            steps,
+                            g - 1,
+                            +1,
+                            ExtremumColumns.copyOf(steps.maxima()).seq(g));
+                    double[] start = edge(gaps, walking, steps, g, -1, minSeq[g - 1]);
+                    if (end != null && start != null) {
+                        ticks = concat(end, start);
+                    }
+                }
+            }
+        } else if (g == m) {
+            ticks = edge(gaps, walking, steps, m - 1, +1, Long.MAX_VALUE);
+        } else {
+            ticks = edge(gaps, walking, steps, 0, -1, Long.MIN_VALUE);
+        }
+        return ticks;
     }
 
     /**

@@ -29,18 +29,9 @@ final class TrajectoryIntegration {
     /** {@link StepTable#computeInto}. */
     static Trajectory run(StepTable table, TrajectoryParams p, TrajectoryBuffer buf) {
         final int n = table.n;
-        final double[] factor = table.factor;
         final boolean[] interpolated = table.interpolated;
-        final int[] receivedStep = table.receivedStep;
-        final double[] hx = table.hx;
-        final double[] hy = table.hy;
-        final boolean[] stride = table.stride;
-        final byte[] side = table.side;
         final double[] timeS = table.timeS;
         final boolean[] onCircle = table.onCircle;
-        final int[] prev = table.prev;
-        final int[] next = table.next;
-        final double[] frac = table.frac;
         final DisturbanceCheck.Slots fieldSlots = table.fieldSlots;
         final double headerEast = table.headerEast;
         final double headerNorth = table.headerNorth;
@@ -61,66 +52,13 @@ final class TrajectoryIntegration {
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
         final double k = p.k();
-        final double[] ux = buf.ux;
-        final double[] uy = buf.uy;
-        final double[] vx = buf.vx;
-        final double[] vy = buf.vy;
+        // each loop's body is a method of its own, called once a slot: compiled after a few hundred calls (the
+        // pipeline's warm-up makes them) instead of interpreted until the loop's OSR compile after ~60,000 slots
         for (int i = 0; i < n; i++) {
-            lengthM[i] = k * factor[i];
-            if (!interpolated[i]) {
-                int a = 2 * receivedStep[i]; // the step's maximum, a + 1 its minimum
-                double ax = xsf * hx[a] + xy * hy[a] + xoff;
-                double ay = xy * hx[a] + ysf * hy[a] + yoff;
-                double bx = xsf * hx[a + 1] + xy * hy[a + 1] + xoff;
-                double by = xy * hx[a + 1] + ysf * hy[a + 1] + yoff;
-                double ha = Math.sqrt(ax * ax + ay * ay);
-                double hb = Math.sqrt(bx * bx + by * by);
-                buf.hMax[i] = ha;
-                buf.hMin[i] = hb;
-                double na = 1 / ha;
-                double nb = 1 / hb;
-                ux[i] = ax * na; // unit vector of the maximum's azimuth
-                uy[i] = ay * na;
-                vx[i] = bx * nb; // and of the minimum's
-                vy[i] = by * nb;
-            }
+            unitAt(table, buf, k, xsf, ysf, xoff, yoff, xy, i);
         }
         for (int i = 0; i < n; i++) {
-            if (!interpolated[i]) {
-                double mx = ux[i] + vx[i];
-                double my = uy[i] + vy[i];
-                if (stride[i]) { // one whole stride: the previous minimum and the next maximum too
-                    mx += vx[i - 1] + ux[i + 1];
-                    my += vy[i - 1] + uy[i + 1];
-                } else if (side[i] == 1
-                        || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
-                    int j = i + side[i];
-                    mx += ux[j] + vx[j];
-                    my += uy[j] + vy[j];
-                } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
-                    int d = side[i] / 2;
-                    double h0 = Angles.fastAtan2(my, mx);
-                    double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
-                    double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
-                    double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
-                    if (Math.abs(swing)
-                            <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
-                        mx = Math.cos(h0 - swing);
-                        my = Math.sin(h0 - swing);
-                    }
-                }
-                double nm = Math.sqrt(mx * mx + my * my);
-                if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
-                    mx = ux[i];
-                    my = uy[i];
-                    nm = 1;
-                }
-                mx /= nm;
-                my /= nm;
-                // azimuth = atan2(Hy', Hx') + turn: (cos, sin) of the sum
-                cos[i] = mx * ct - my * st;
-                sin[i] = my * ct + mx * st;
-            }
+            meanAt(table, buf, ct, st, i);
         }
         // without a compass calibration the field the sensor sees carries the body's hard iron, a vector turning
         // with the walker: its magnitude and dip change with heading (a 10 m walk and back reads two levels), so
@@ -137,32 +75,7 @@ final class TrajectoryIntegration {
         double dist = 0;
         double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
         for (int i = 0; i < n; i++) {
-            double h;
-            if (interpolated[i]) {
-                // a run before the first received step or after the last has one side to go by
-                int from = prev[i] >= 0 ? prev[i] : next[i];
-                int to = next[i] >= 0 ? next[i] : prev[i];
-                double h0 = Angles.fastAtan2(sin[from], cos[from]);
-                if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
-                    // side's heading
-                    h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
-                } else {
-                    h = h0
-                            + frac[i]
-                                    * LostStepTurns.continuedArc(
-                                            cos,
-                                            sin,
-                                            timeS,
-                                            interpolated,
-                                            from,
-                                            to,
-                                            onCircle[i] ? circleRate : Double.NaN);
-                }
-                cos[i] = Math.cos(h);
-                sin[i] = Math.sin(h);
-            } else {
-                h = Angles.fastAtan2(sin[i], cos[i]);
-            }
+            double h = headingAt(table, buf, circleRate, i);
             double len = lengthM[i];
             x += len * sin[i];
             y += len * cos[i];
@@ -185,5 +98,114 @@ final class TrajectoryIntegration {
                 dist,
                 buf.field.disturbed(),
                 buf.field.bridged());
+    }
+
+    /** Slot i's length, and for a received step its extrema's calibrated field and unit vectors. */
+    private static void unitAt(
+            StepTable table,
+            TrajectoryBuffer buf,
+            double k,
+            double xsf,
+            double ysf,
+            double xoff,
+            double yoff,
+            double xy,
+            int i) {
+        final double[] hx = table.hx;
+        final double[] hy = table.hy;
+        buf.lengthM[i] = k * table.factor[i];
+        if (!table.interpolated[i]) {
+            int a = 2 * table.receivedStep[i]; // the step's maximum, a + 1 its minimum
+            double ax = xsf * hx[a] + xy * hy[a] + xoff;
+            double ay = xy * hx[a] + ysf * hy[a] + yoff;
+            double bx = xsf * hx[a + 1] + xy * hy[a + 1] + xoff;
+            double by = xy * hx[a + 1] + ysf * hy[a + 1] + yoff;
+            double ha = Math.sqrt(ax * ax + ay * ay);
+            double hb = Math.sqrt(bx * bx + by * by);
+            buf.hMax[i] = ha;
+            buf.hMin[i] = hb;
+            double na = 1 / ha;
+            double nb = 1 / hb;
+            buf.ux[i] = ax * na; // unit vector of the maximum's azimuth
+            buf.uy[i] = ay * na;
+            buf.vx[i] = bx * nb; // and of the minimum's
+            buf.vy[i] = by * nb;
+        }
+    }
+
+    /** A received slot i's heading (cos, sin): its steps' mean direction turned by declination and rotation. */
+    private static void meanAt(StepTable table, TrajectoryBuffer buf, double ct, double st, int i) {
+        if (table.interpolated[i]) {
+            return;
+        }
+        final double[] ux = buf.ux;
+        final double[] uy = buf.uy;
+        final double[] vx = buf.vx;
+        final double[] vy = buf.vy;
+        final byte[] side = table.side;
+        double mx = ux[i] + vx[i];
+        double my = uy[i] + vy[i];
+        if (table.stride[i]) { // one whole stride: the previous minimum and the next maximum too
+            mx += vx[i - 1] + ux[i + 1];
+            my += vy[i - 1] + uy[i + 1];
+        } else if (side[i] == 1 || side[i] == -1) { // beside a hole or at a bout's edge: this and the other step
+            int j = i + side[i];
+            mx += ux[j] + vx[j];
+            my += uy[j] + vy[j];
+        } else if (side[i] != 0) { // and two steps on that side: the swing taken out, the turn kept
+            int d = side[i] / 2;
+            double h0 = Angles.fastAtan2(my, mx);
+            double h1 = Angles.fastAtan2(uy[i + d] + vy[i + d], ux[i + d] + vx[i + d]);
+            double h2 = Angles.fastAtan2(uy[i + 2 * d] + vy[i + 2 * d], ux[i + 2 * d] + vx[i + 2 * d]);
+            double swing = (Angles.shortestArc(h1, h0) - Angles.shortestArc(h2, h1)) / 4;
+            if (Math.abs(swing)
+                    <= LostStepTurns.MAX_SWING) { // more is a turn begun or ended (a corner), not the gait's
+                mx = Math.cos(h0 - swing);
+                my = Math.sin(h0 - swing);
+            }
+        }
+        double nm = Math.sqrt(mx * mx + my * my);
+        if (nm < 1e-9) { // opposite headings: no mean, keep the maximum's
+            mx = ux[i];
+            my = uy[i];
+            nm = 1;
+        }
+        mx /= nm;
+        my /= nm;
+        // azimuth = atan2(Hy', Hx') + turn: (cos, sin) of the sum
+        buf.cos[i] = mx * ct - my * st;
+        buf.sin[i] = my * ct + mx * st;
+    }
+
+    /** Slot i's heading, rad; an inferred slot's (cos, sin) set from the received steps around its run. */
+    private static double headingAt(StepTable table, TrajectoryBuffer buf, double circleRate, int i) {
+        final double[] cos = buf.cos;
+        final double[] sin = buf.sin;
+        final boolean[] interpolated = table.interpolated;
+        double h;
+        if (interpolated[i]) {
+            final int[] prev = table.prev;
+            final int[] next = table.next;
+            final boolean[] onCircle = table.onCircle;
+            final double[] timeS = table.timeS;
+            // a run before the first received step or after the last has one side to go by
+            int from = prev[i] >= 0 ? prev[i] : next[i];
+            int to = next[i] >= 0 ? next[i] : prev[i];
+            double h0 = Angles.fastAtan2(sin[from], cos[from]);
+            if (from == to) { // on the calibration circle it kept turning at the circle's rate; elsewhere the one
+                // side's heading
+                h = h0 + (onCircle[i] && !Double.isNaN(circleRate) ? circleRate * (timeS[i] - timeS[from]) : 0);
+            } else {
+                h = h0
+                        + table.frac[i]
+                                * LostStepTurns.continuedArc(
+                                        cos, sin, timeS, interpolated, from, to, onCircle[i] ? circleRate : Double.NaN);
+            }
+            cos[i] = Math.cos(h);
+            sin[i] = Math.sin(h);
+        } else {
+            h = Angles.fastAtan2(sin[i], cos[i]);
+        }
+        return h;
     }
 }
