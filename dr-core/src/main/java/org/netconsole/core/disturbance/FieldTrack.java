@@ -34,21 +34,33 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         int m = ext.size() / 2;
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] ay = new double[ext.size()];
+        // each loop's body is a method of its own, called once an extremum (a step): compiled by invocation rather
+        // than interpreted until the loop's OSR compile after ~60,000 iterations
         for (int k = 0; k < ext.size(); k++) {
-            ay[k] = cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+            ay[k] = ayAt(cols, k);
         }
         double[] sm = strideMeans(ext, maxGapTicks, lostBefore, ay);
         double[] zMax = new double[m];
         double[] zMin = new double[m];
         double[] lat = new double[m];
         for (int i = 0; i < m; i++) {
-            zMax[i] = hz[2 * i];
-            zMin[i] = hz[2 * i + 1];
-            double a = sm[2 * i];
-            double b = sm[2 * i + 1];
-            lat[i] = Double.isNaN(a) ? b : Double.isNaN(b) ? a : (a + b) / 2;
+            stepAt(hz, sm, zMax, zMin, lat, i);
         }
         return new FieldTrack(zMax, zMin, lat);
+    }
+
+    /** Extremum k's lateral acceleration, NaN where its acceleration is not plausible. */
+    private static double ayAt(ExtremumColumns cols, int k) {
+        return cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+    }
+
+    /** Step i's vertical field at its two extrema and its lateral stride mean. */
+    private static void stepAt(double[] hz, double[] sm, double[] zMax, double[] zMin, double[] lat, int i) {
+        zMax[i] = hz[2 * i];
+        zMin[i] = hz[2 * i + 1];
+        double a = sm[2 * i];
+        double b = sm[2 * i + 1];
+        lat[i] = Double.isNaN(a) ? b : Double.isNaN(b) ? a : (a + b) / 2;
     }
 
     /**
@@ -64,14 +76,20 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         double[] five = TiltCompensation.strideMeans(cols, maxGapTicks, lostBefore, v);
         double[] out = five; // each entry is read before it is replaced
         for (int k = 0; k < n; k++) {
-            for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
-                if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
-                    double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
-                    out[k] = sum / 4; // NaN if one of them is not a reading
-                }
-            }
+            fourMeanAt(cols, maxGapTicks, lostBefore, v, out, n, k);
         }
         return out;
+    }
+
+    /** Where extremum k has no five-extremum mean: the first gap-free four holding it. */
+    private static void fourMeanAt(
+            ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, double[] v, double[] out, int n, int k) {
+        for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
+            if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
+                double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
+                out[k] = sum / 4; // NaN if one of them is not a reading
+            }
+        }
     }
 
     private static boolean contiguous(

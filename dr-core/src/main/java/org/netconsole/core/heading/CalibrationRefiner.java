@@ -180,26 +180,21 @@ public final class CalibrationRefiner {
             boolean levelledCircle) {
         double[] x = new double[n];
         double[] y = new double[n];
+        // each loop's body is a method of its own, called once an extremum: compiled by invocation rather than
+        // interpreted until the loop's OSR compile after ~60,000 of a day's 260,000 extrema
         for (int i = 0; i < n; i++) {
-            x[i] = base.x(hx[i], hy[i]);
-            y[i] = base.y(hx[i], hy[i]);
+            calibratedAt(base, hx, hy, x, y, i);
         }
         // a first, robust cut around the base's ring: wild values (corrupted lines) would pull an algebraic fit
         double[] radii = new double[n];
         for (int i = 0; i < n; i++) {
-            radii[i] = Math.hypot(x[i], y[i]);
+            radii[i] = radiusAt(x, y, i);
         }
         double medianRadius = median(radii, n);
         int[] sector = new int[n];
         int[] count = new int[SECTORS];
         for (int i = 0; i < n; i++) {
-            if (radii[i] < 0.5 * medianRadius || radii[i] > 1.5 * medianRadius) {
-                sector[i] = -1;
-                continue;
-            }
-            double a = Math.atan2(y[i], x[i]) + Math.PI;
-            sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
-            count[sector[i]]++;
+            sectorAt(x, y, radii, medianRadius, sector, count, i);
         }
         int emptyRun = longestEmptyRun(count);
         boolean allHeadings = emptyRun == 0;
@@ -258,35 +253,26 @@ public final class CalibrationRefiner {
         if (allHeadings && sx != null) {
             // the ellipse from the stride means, cut around the base's ring as the single extrema were
             for (int i = 0; i < n; i++) {
-                x[i] = Double.isNaN(sx[i]) ? 0 : base.x(sx[i], sy[i]);
-                y[i] = Double.isNaN(sx[i]) ? 0 : base.y(sx[i], sy[i]);
-                radii[i] = Double.isNaN(sx[i]) ? Double.NaN : Math.hypot(x[i], y[i]);
+                strideMeanAt(base, sx, sy, x, y, radii, i);
             }
             int m = 0;
             double[] kept = w; // the weights come after: a day's walk has 700,000 points
             for (int i = 0; i < n; i++) {
-                if (!Double.isNaN(radii[i])) {
-                    kept[m++] = radii[i];
-                }
+                m = keptAt(radii, kept, m, i);
             }
             double r = median(kept, m);
             for (int i = 0; i < n; i++) {
-                sector[i] = Double.isNaN(radii[i]) || radii[i] < 0.5 * r || radii[i] > 1.5 * r ? -1 : 0;
+                sector[i] = ringCutAt(radii, r, i);
             }
         }
         for (int i = 0; i < n; i++) {
-            w[i] = sector[i] < 0 ? 0 : 1.0;
+            w[i] = weightAt(sector, i);
         }
         if (!allHeadings) {
             // a centre from a few directions: each sector weighs no more than a walked sector opposite it
             // (three directions 120 deg apart have none: their legs keep their weight)
             for (int i = 0; i < n; i++) {
-                if (sector[i] >= 0) {
-                    int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
-                    if (opp >= MIN_PER_SECTOR) {
-                        w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
-                    }
-                }
+                oppositeAt(sector, count, w, i);
             }
         }
         EllipseFit.Ring e = ring(x, y, w, allHeadings);
@@ -297,18 +283,12 @@ public final class CalibrationRefiner {
         double[] kept = radii; // the radii are done with
         int k = 0;
         for (int i = 0; i < n; i++) {
-            if (w[i] > 0) {
-                kept[k++] = e.deviation(x[i], y[i]);
-            }
+            k = deviationAt(e, x, y, w, kept, k, i);
         }
         double limit = outlierLimit(kept, k);
         int used = 0;
         for (int i = 0; i < n; i++) {
-            if (w[i] == 0 || e.deviation(x[i], y[i]) > limit) {
-                w[i] = 0;
-            } else {
-                used++;
-            }
+            used += outlierCutAt(e, x, y, w, limit, i);
         }
         e = ring(x, y, w, allHeadings);
         if (e == null) {
@@ -390,10 +370,81 @@ public final class CalibrationRefiner {
     static double ringScatter(EllipseFit.Ring e, double[] x, double[] y, double[] w, double[] dev) {
         int k = 0;
         for (int i = 0; i < x.length; i++) {
-            if (w[i] > 0) {
-                dev[k++] = e.deviation(x[i], y[i]);
-            }
+            k = deviationAt(e, x, y, w, dev, k, i);
         }
         return median(dev, k);
+    }
+
+    /** Extremum i's field after the base calibration. */
+    private static void calibratedAt(CompassCalibration base, double[] hx, double[] hy, double[] x, double[] y, int i) {
+        x[i] = base.x(hx[i], hy[i]);
+        y[i] = base.y(hx[i], hy[i]);
+    }
+
+    private static double radiusAt(double[] x, double[] y, int i) {
+        return Math.hypot(x[i], y[i]);
+    }
+
+    /** Extremum i's heading sector (counted), -1 off the base's ring. */
+    private static void sectorAt(
+            double[] x, double[] y, double[] radii, double medianRadius, int[] sector, int[] count, int i) {
+        if (radii[i] < 0.5 * medianRadius || radii[i] > 1.5 * medianRadius) {
+            sector[i] = -1;
+            return;
+        }
+        double a = Math.atan2(y[i], x[i]) + Math.PI;
+        sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
+        count[sector[i]]++;
+    }
+
+    /** Extremum i's stride mean after the base calibration (0, 0 and a NaN radius without one). */
+    private static void strideMeanAt(
+            CompassCalibration base, double[] sx, double[] sy, double[] x, double[] y, double[] radii, int i) {
+        x[i] = Double.isNaN(sx[i]) ? 0 : base.x(sx[i], sy[i]);
+        y[i] = Double.isNaN(sx[i]) ? 0 : base.y(sx[i], sy[i]);
+        radii[i] = Double.isNaN(sx[i]) ? Double.NaN : Math.hypot(x[i], y[i]);
+    }
+
+    /** The count kept after radius i (kept when a number). */
+    private static int keptAt(double[] radii, double[] kept, int m, int i) {
+        if (!Double.isNaN(radii[i])) {
+            kept[m++] = radii[i];
+        }
+        return m;
+    }
+
+    private static int ringCutAt(double[] radii, double r, int i) {
+        return Double.isNaN(radii[i]) || radii[i] < 0.5 * r || radii[i] > 1.5 * r ? -1 : 0;
+    }
+
+    private static double weightAt(int[] sector, int i) {
+        return sector[i] < 0 ? 0 : 1.0;
+    }
+
+    /** Extremum i's weight no more than the walked sector opposite its own. */
+    private static void oppositeAt(int[] sector, int[] count, double[] w, int i) {
+        if (sector[i] >= 0) {
+            int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
+            if (opp >= MIN_PER_SECTOR) {
+                w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+            }
+        }
+    }
+
+    /** The count kept after point i (its distance from the ring kept when weighted). */
+    private static int deviationAt(EllipseFit.Ring e, double[] x, double[] y, double[] w, double[] dev, int k, int i) {
+        if (w[i] > 0) {
+            dev[k++] = e.deviation(x[i], y[i]);
+        }
+        return k;
+    }
+
+    /** 1 when point i keeps its weight, 0 when it had none or lies beyond the limit (its weight then 0). */
+    private static int outlierCutAt(EllipseFit.Ring e, double[] x, double[] y, double[] w, double limit, int i) {
+        if (w[i] == 0 || e.deviation(x[i], y[i]) > limit) {
+            w[i] = 0;
+            return 0;
+        }
+        return 1;
     }
 }

@@ -149,21 +149,10 @@ public final class CircleRefit {
         double[] cosSum = new double[SECTORS];
         int[] count = new int[SECTORS];
         int step = Math.max(1, nw / WALK_SAMPLE);
+        // the walk's loops' bodies are methods of their own, called once an extremum: compiled by invocation rather
+        // than interpreted until the loop's OSR compile after ~60,000 of a day's extrema
         for (int j = 0; j < nw; j++) {
-            sectorOf[j] = -1;
-            if (j % step != 0
-                    || skip[j]
-                    || Double.isNaN(wx[j])
-                    || Double.isNaN(wz[j])
-                    || (turning(cal, wx, wy, skip, j) && !steadyTurn(cal, wx, wy, skip, j))) {
-                continue;
-            }
-            double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
-            int k = Math.min(SECTORS - 1, (int) ((a + Math.PI) / (2 * Math.PI) * SECTORS));
-            sectorOf[j] = k;
-            resid[j] = wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
-            cosSum[k] += Math.cos(a);
-            count[k]++;
+            walkAt(cal, wx, wy, wz, skip, swing, step, sectorOf, resid, cosSum, count, j);
         }
         double[][] res = new double[SECTORS][];
         int[] fill = new int[SECTORS];
@@ -171,9 +160,7 @@ public final class CircleRefit {
             res[k] = new double[count[k]];
         }
         for (int j = 0; j < nw; j++) {
-            if (sectorOf[j] >= 0) {
-                res[sectorOf[j]][fill[sectorOf[j]]++] = resid[j];
-            }
+            residualAt(sectorOf, resid, res, fill, j);
         }
         // residual = dc0 + e cos(psi) per sector, each sector weighing alike (a long leg is not more evidence
         // of the pitch than a short one); dc0 only when the sectors differ along X
@@ -229,6 +216,42 @@ public final class CircleRefit {
                         Math.toDegrees(shift / swing[0]),
                         sectors,
                         shift));
+    }
+
+    /** Walk extremum j's heading sector (-1: not sampled, not read) and its Hz off the circle's swing. */
+    private static void walkAt(
+            CompassCalibration cal,
+            double[] wx,
+            double[] wy,
+            double[] wz,
+            boolean[] skip,
+            double[] swing,
+            int step,
+            int[] sectorOf,
+            double[] resid,
+            double[] cosSum,
+            int[] count,
+            int j) {
+        sectorOf[j] = -1;
+        if (j % step != 0
+                || skip[j]
+                || Double.isNaN(wx[j])
+                || Double.isNaN(wz[j])
+                || (turning(cal, wx, wy, skip, j) && !steadyTurn(cal, wx, wy, skip, j))) {
+            return;
+        }
+        double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
+        int k = Math.min(SECTORS - 1, (int) ((a + Math.PI) / (2 * Math.PI) * SECTORS));
+        sectorOf[j] = k;
+        resid[j] = wz[j] - (swing[0] + swing[1] * Math.cos(a) + swing[2] * Math.sin(a));
+        cosSum[k] += Math.cos(a);
+        count[k]++;
+    }
+
+    private static void residualAt(int[] sectorOf, double[] resid, double[][] res, int[] fill, int j) {
+        if (sectorOf[j] >= 0) {
+            res[sectorOf[j]][fill[sectorOf[j]]++] = resid[j];
+        }
     }
 
     /** Most a walk's heading may turn over a stride for its Hz to be the walk's attitude's (a bend of 7 m). */

@@ -408,7 +408,7 @@ final class BoutEdges {
         // unboxed, and a selection: a day's walk has bouts of thousands of steps
         double[] rise = new double[e - k - START_MAX + 1];
         for (int q = k + START_MAX; q <= e; q++) {
-            rise[q - k - START_MAX] = az(c, paired.get(q).max()) - level;
+            rise[q - k - START_MAX] = riseAt(c, paired, level, q); // a method: compiled by invocation, not OSR
         }
         double med = Medians.select(rise, rise.length);
         if (!(med > 0)) {
@@ -422,6 +422,11 @@ final class BoutEdges {
             }
             drop[q] = true;
         }
+    }
+
+    /** Pair q's maximum above the standing level. */
+    private static double riseAt(Candidates c, List<StepPair> paired, double level, int q) {
+        return az(c, paired.get(q).max()) - level;
     }
 
     /** Median az of the candidates in the {@link #STANDING_TICKS} before candidate {@code first}; NaN if under 4. */
