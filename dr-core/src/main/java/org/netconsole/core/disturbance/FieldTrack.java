@@ -34,33 +34,40 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         int m = ext.size() / 2;
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] ay = new double[ext.size()];
-        // each loop's body is a method of its own, called once an extremum (a step): compiled by invocation rather
-        // than interpreted until the loop's OSR compile after ~60,000 iterations
-        for (int k = 0; k < ext.size(); k++) {
-            ay[k] = ayAt(cols, k);
+        // each loop is a method over CHUNK extrema (steps) at a time: compiled by invocation rather than interpreted
+        // until the loop's OSR compile after ~60,000 iterations; the same order as one loop
+        for (int k = 0; k < ay.length; k += CHUNK) {
+            lateral(cols, ay, k, Math.min(ay.length, k + CHUNK));
         }
         double[] sm = strideMeans(ext, maxGapTicks, lostBefore, ay);
         double[] zMax = new double[m];
         double[] zMin = new double[m];
         double[] lat = new double[m];
-        for (int i = 0; i < m; i++) {
-            stepAt(hz, sm, zMax, zMin, lat, i);
+        for (int i = 0; i < m; i += CHUNK) {
+            steps(hz, sm, zMax, zMin, lat, i, Math.min(m, i + CHUNK));
         }
         return new FieldTrack(zMax, zMin, lat);
     }
 
-    /** Extremum k's lateral acceleration, NaN where its acceleration is not plausible. */
-    private static double ayAt(ExtremumColumns cols, int k) {
-        return cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+    /** Extrema or steps a method takes at a time. */
+    private static final int CHUNK = 64;
+
+    /** Extrema from..to-1: their lateral acceleration, NaN where it is not plausible. */
+    private static void lateral(ExtremumColumns cols, double[] ay, int from, int to) {
+        for (int k = from; k < to; k++) {
+            ay[k] = cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+        }
     }
 
-    /** Step i's vertical field at its two extrema and its lateral stride mean. */
-    private static void stepAt(double[] hz, double[] sm, double[] zMax, double[] zMin, double[] lat, int i) {
-        zMax[i] = hz[2 * i];
-        zMin[i] = hz[2 * i + 1];
-        double a = sm[2 * i];
-        double b = sm[2 * i + 1];
-        lat[i] = Double.isNaN(a) ? b : Double.isNaN(b) ? a : (a + b) / 2;
+    /** Steps from..to-1: the vertical field at their two extrema and their lateral stride mean. */
+    private static void steps(double[] hz, double[] sm, double[] zMax, double[] zMin, double[] lat, int from, int to) {
+        for (int i = from; i < to; i++) {
+            zMax[i] = hz[2 * i];
+            zMin[i] = hz[2 * i + 1];
+            double a = sm[2 * i];
+            double b = sm[2 * i + 1];
+            lat[i] = Double.isNaN(a) ? b : Double.isNaN(b) ? a : (a + b) / 2;
+        }
     }
 
     /**
@@ -75,10 +82,24 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] five = TiltCompensation.strideMeans(cols, maxGapTicks, lostBefore, v);
         double[] out = five; // each entry is read before it is replaced
-        for (int k = 0; k < n; k++) {
-            fourMeanAt(cols, maxGapTicks, lostBefore, v, out, n, k);
+        for (int k = 0; k < n; k += CHUNK) {
+            fourMeans(cols, maxGapTicks, lostBefore, v, out, n, k, Math.min(n, k + CHUNK));
         }
         return out;
+    }
+
+    private static void fourMeans(
+            ExtremumColumns cols,
+            double maxGapTicks,
+            boolean[] lostBefore,
+            double[] v,
+            double[] out,
+            int n,
+            int from,
+            int to) {
+        for (int k = from; k < to; k++) {
+            fourMeanAt(cols, maxGapTicks, lostBefore, v, out, n, k);
+        }
     }
 
     /** Where extremum k has no five-extremum mean: the first gap-free four holding it. */

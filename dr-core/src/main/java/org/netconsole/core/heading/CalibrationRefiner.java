@@ -180,21 +180,20 @@ public final class CalibrationRefiner {
             boolean levelledCircle) {
         double[] x = new double[n];
         double[] y = new double[n];
-        // each loop's body is a method of its own, called once an extremum: compiled by invocation rather than
-        // interpreted until the loop's OSR compile after ~60,000 of a day's 260,000 extrema
-        for (int i = 0; i < n; i++) {
-            calibratedAt(base, hx, hy, x, y, i);
+        // each pass is a method over CHUNK extrema at a time: compiled by invocation, not interpreted until OSR
+        for (int i = 0; i < n; i += CHUNK) {
+            calibrated(base, hx, hy, x, y, i, Math.min(n, i + CHUNK));
         }
         // a first, robust cut around the base's ring: wild values (corrupted lines) would pull an algebraic fit
         double[] radii = new double[n];
-        for (int i = 0; i < n; i++) {
-            radii[i] = radiusAt(x, y, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            radii(x, y, radii, i, Math.min(n, i + CHUNK));
         }
         double medianRadius = median(radii, n);
         int[] sector = new int[n];
         int[] count = new int[SECTORS];
-        for (int i = 0; i < n; i++) {
-            sectorAt(x, y, radii, medianRadius, sector, count, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            sectors(x, y, radii, medianRadius, sector, count, i, Math.min(n, i + CHUNK));
         }
         int emptyRun = longestEmptyRun(count);
         boolean allHeadings = emptyRun == 0;
@@ -252,27 +251,27 @@ public final class CalibrationRefiner {
         double[] w = new double[n];
         if (allHeadings && sx != null) {
             // the ellipse from the stride means, cut around the base's ring as the single extrema were
-            for (int i = 0; i < n; i++) {
-                strideMeanAt(base, sx, sy, x, y, radii, i);
+            for (int i = 0; i < n; i += CHUNK) {
+                strideMeans(base, sx, sy, x, y, radii, i, Math.min(n, i + CHUNK));
             }
             int m = 0;
             double[] kept = w; // the weights come after: a day's walk has 700,000 points
-            for (int i = 0; i < n; i++) {
-                m = keptAt(radii, kept, m, i);
+            for (int i = 0; i < n; i += CHUNK) {
+                m = kept(radii, kept, m, i, Math.min(n, i + CHUNK));
             }
             double r = median(kept, m);
-            for (int i = 0; i < n; i++) {
-                sector[i] = ringCutAt(radii, r, i);
+            for (int i = 0; i < n; i += CHUNK) {
+                ringCut(radii, r, sector, i, Math.min(n, i + CHUNK));
             }
         }
-        for (int i = 0; i < n; i++) {
-            w[i] = weightAt(sector, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            weights(sector, w, i, Math.min(n, i + CHUNK));
         }
         if (!allHeadings) {
             // a centre from a few directions: each sector weighs no more than a walked sector opposite it
             // (three directions 120 deg apart have none: their legs keep their weight)
-            for (int i = 0; i < n; i++) {
-                oppositeAt(sector, count, w, i);
+            for (int i = 0; i < n; i += CHUNK) {
+                opposite(sector, count, w, i, Math.min(n, i + CHUNK));
             }
         }
         EllipseFit.Ring e = ring(x, y, w, allHeadings);
@@ -282,13 +281,13 @@ public final class CalibrationRefiner {
         // second pass without the points far off the ring
         double[] kept = radii; // the radii are done with
         int k = 0;
-        for (int i = 0; i < n; i++) {
-            k = deviationAt(e, x, y, w, kept, k, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            k = deviations(e, x, y, w, kept, k, i, Math.min(n, i + CHUNK));
         }
         double limit = outlierLimit(kept, k);
         int used = 0;
-        for (int i = 0; i < n; i++) {
-            used += outlierCutAt(e, x, y, w, limit, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            used += outlierCut(e, x, y, w, limit, i, Math.min(n, i + CHUNK));
         }
         e = ring(x, y, w, allHeadings);
         if (e == null) {
@@ -369,82 +368,121 @@ public final class CalibrationRefiner {
      */
     static double ringScatter(EllipseFit.Ring e, double[] x, double[] y, double[] w, double[] dev) {
         int k = 0;
-        for (int i = 0; i < x.length; i++) {
-            k = deviationAt(e, x, y, w, dev, k, i);
+        for (int i = 0; i < x.length; i += CHUNK) {
+            k = deviations(e, x, y, w, dev, k, i, Math.min(x.length, i + CHUNK));
         }
         return median(dev, k);
     }
 
-    /** Extremum i's field after the base calibration. */
-    private static void calibratedAt(CompassCalibration base, double[] hx, double[] hy, double[] x, double[] y, int i) {
-        x[i] = base.x(hx[i], hy[i]);
-        y[i] = base.y(hx[i], hy[i]);
-    }
+    /**
+     * The extrema a pass's method takes at a time: the method is compiled by invocation once about a hundred chunks
+     * went through (a day's 260,000 extrema), where a day-long loop would run interpreted until its OSR compile after
+     * 60,000 iterations. Each pass visits the extrema in the same order as one loop would.
+     */
+    private static final int CHUNK = 64;
 
-    private static double radiusAt(double[] x, double[] y, int i) {
-        return Math.hypot(x[i], y[i]);
-    }
-
-    /** Extremum i's heading sector (counted), -1 off the base's ring. */
-    private static void sectorAt(
-            double[] x, double[] y, double[] radii, double medianRadius, int[] sector, int[] count, int i) {
-        if (radii[i] < 0.5 * medianRadius || radii[i] > 1.5 * medianRadius) {
-            sector[i] = -1;
-            return;
+    /** Extrema from..to-1: their field after the base calibration. */
+    private static void calibrated(
+            CompassCalibration base, double[] hx, double[] hy, double[] x, double[] y, int from, int to) {
+        for (int i = from; i < to; i++) {
+            x[i] = base.x(hx[i], hy[i]);
+            y[i] = base.y(hx[i], hy[i]);
         }
-        double a = Math.atan2(y[i], x[i]) + Math.PI;
-        sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
-        count[sector[i]]++;
     }
 
-    /** Extremum i's stride mean after the base calibration (0, 0 and a NaN radius without one). */
-    private static void strideMeanAt(
-            CompassCalibration base, double[] sx, double[] sy, double[] x, double[] y, double[] radii, int i) {
-        x[i] = Double.isNaN(sx[i]) ? 0 : base.x(sx[i], sy[i]);
-        y[i] = Double.isNaN(sx[i]) ? 0 : base.y(sx[i], sy[i]);
-        radii[i] = Double.isNaN(sx[i]) ? Double.NaN : Math.hypot(x[i], y[i]);
+    private static void radii(double[] x, double[] y, double[] radii, int from, int to) {
+        for (int i = from; i < to; i++) {
+            radii[i] = Math.hypot(x[i], y[i]);
+        }
     }
 
-    /** The count kept after radius i (kept when a number). */
-    private static int keptAt(double[] radii, double[] kept, int m, int i) {
-        if (!Double.isNaN(radii[i])) {
-            kept[m++] = radii[i];
+    /** Extrema from..to-1: their heading sector (counted), -1 off the base's ring. */
+    private static void sectors(
+            double[] x, double[] y, double[] radii, double medianRadius, int[] sector, int[] count, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (radii[i] < 0.5 * medianRadius || radii[i] > 1.5 * medianRadius) {
+                sector[i] = -1;
+                continue;
+            }
+            double a = Math.atan2(y[i], x[i]) + Math.PI;
+            sector[i] = Math.min(SECTORS - 1, (int) (a / (2 * Math.PI) * SECTORS));
+            count[sector[i]]++;
+        }
+    }
+
+    /** Extrema from..to-1: their stride means after the base calibration (0, 0 and a NaN radius without one). */
+    private static void strideMeans(
+            CompassCalibration base,
+            double[] sx,
+            double[] sy,
+            double[] x,
+            double[] y,
+            double[] radii,
+            int from,
+            int to) {
+        for (int i = from; i < to; i++) {
+            x[i] = Double.isNaN(sx[i]) ? 0 : base.x(sx[i], sy[i]);
+            y[i] = Double.isNaN(sx[i]) ? 0 : base.y(sx[i], sy[i]);
+            radii[i] = Double.isNaN(sx[i]) ? Double.NaN : Math.hypot(x[i], y[i]);
+        }
+    }
+
+    /** The count kept after radii from..to-1 (those that are numbers kept from index m on). */
+    private static int kept(double[] radii, double[] kept, int m, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (!Double.isNaN(radii[i])) {
+                kept[m++] = radii[i];
+            }
         }
         return m;
     }
 
-    private static int ringCutAt(double[] radii, double r, int i) {
-        return Double.isNaN(radii[i]) || radii[i] < 0.5 * r || radii[i] > 1.5 * r ? -1 : 0;
+    private static void ringCut(double[] radii, double r, int[] sector, int from, int to) {
+        for (int i = from; i < to; i++) {
+            sector[i] = Double.isNaN(radii[i]) || radii[i] < 0.5 * r || radii[i] > 1.5 * r ? -1 : 0;
+        }
     }
 
-    private static double weightAt(int[] sector, int i) {
-        return sector[i] < 0 ? 0 : 1.0;
+    private static void weights(int[] sector, double[] w, int from, int to) {
+        for (int i = from; i < to; i++) {
+            w[i] = sector[i] < 0 ? 0 : 1.0;
+        }
     }
 
-    /** Extremum i's weight no more than the walked sector opposite its own. */
-    private static void oppositeAt(int[] sector, int[] count, double[] w, int i) {
-        if (sector[i] >= 0) {
-            int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
-            if (opp >= MIN_PER_SECTOR) {
-                w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+    /** Extrema from..to-1: each weight no more than the walked sector opposite its own. */
+    private static void opposite(int[] sector, int[] count, double[] w, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (sector[i] >= 0) {
+                int opp = count[(sector[i] + SECTORS / 2) % SECTORS];
+                if (opp >= MIN_PER_SECTOR) {
+                    w[i] = Math.min(1.0, (double) opp / count[sector[i]]);
+                }
             }
         }
     }
 
-    /** The count kept after point i (its distance from the ring kept when weighted). */
-    private static int deviationAt(EllipseFit.Ring e, double[] x, double[] y, double[] w, double[] dev, int k, int i) {
-        if (w[i] > 0) {
-            dev[k++] = e.deviation(x[i], y[i]);
+    /** The count kept after points from..to-1 (the weighted ones' distance from the ring kept from index k on). */
+    private static int deviations(
+            EllipseFit.Ring e, double[] x, double[] y, double[] w, double[] dev, int k, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (w[i] > 0) {
+                dev[k++] = e.deviation(x[i], y[i]);
+            }
         }
         return k;
     }
 
-    /** 1 when point i keeps its weight, 0 when it had none or lies beyond the limit (its weight then 0). */
-    private static int outlierCutAt(EllipseFit.Ring e, double[] x, double[] y, double[] w, double limit, int i) {
-        if (w[i] == 0 || e.deviation(x[i], y[i]) > limit) {
-            w[i] = 0;
-            return 0;
+    /** How many of points from..to-1 keep their weight; those without one or beyond the limit get weight 0. */
+    private static int outlierCut(
+            EllipseFit.Ring e, double[] x, double[] y, double[] w, double limit, int from, int to) {
+        int used = 0;
+        for (int i = from; i < to; i++) {
+            if (w[i] == 0 || e.deviation(x[i], y[i]) > limit) {
+                w[i] = 0;
+            } else {
+                used++;
+            }
         }
-        return 1;
+        return used;
     }
 }

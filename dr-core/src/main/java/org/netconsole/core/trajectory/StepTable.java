@@ -189,8 +189,8 @@ public final class StepTable {
         // gap-free step periods, for the local cadence
         double[] delta = new double[m];
         boolean[] clean = new boolean[m];
-        for (int i = 1; i < m; i++) {
-            cleanAt(gaps, minSeq, minTick, stopMinTicks, delta, clean, i);
+        for (int i = 1; i < m; i += CHUNK) { // CHUNK steps a call: compiled by invocation, not interpreted until OSR
+            clean(gaps, minSeq, minTick, stopMinTicks, delta, clean, i, Math.min(m, i + CHUNK));
         }
         double globalP = NeighbourMedians.medianOf(delta, clean, 1, m);
         if (Double.isNaN(globalP)) {
@@ -299,6 +299,23 @@ public final class StepTable {
                 next,
                 frac,
                 stops);
+    }
+
+    /** Steps a method takes at a time. */
+    private static final int CHUNK = 64;
+
+    private static void clean(
+            Gaps gaps,
+            long[] minSeq,
+            double[] minTick,
+            double stopMinTicks,
+            double[] delta,
+            boolean[] clean,
+            int from,
+            int to) {
+        for (int i = from; i < to; i++) {
+            cleanAt(gaps, minSeq, minTick, stopMinTicks, delta, clean, i);
+        }
     }
 
     /** Step i's period since step i-1, and whether nothing was lost and no pause lies between them. */

@@ -52,13 +52,14 @@ final class TrajectoryIntegration {
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
         final double k = p.k();
-        // each loop's body is a method of its own, called once a slot: compiled after a few hundred calls (the
-        // pipeline's warm-up makes them) instead of interpreted until the loop's OSR compile after ~60,000 slots
-        for (int i = 0; i < n; i++) {
-            unitAt(table, buf, k, xsf, ysf, xoff, yoff, xy, i);
+        // each loop is a method over CHUNK slots at a time, its body one more called once a slot: compiled by
+        // invocation (the pipeline's warm-up makes most calls) instead of interpreted until the loop's OSR compile
+        // after ~60,000 slots; the slots in the same order as one loop
+        for (int i = 0; i < n; i += CHUNK) {
+            units(table, buf, k, xsf, ysf, xoff, yoff, xy, i, Math.min(n, i + CHUNK));
         }
-        for (int i = 0; i < n; i++) {
-            meanAt(table, buf, ct, st, i);
+        for (int i = 0; i < n; i += CHUNK) {
+            means(table, buf, ct, st, i, Math.min(n, i + CHUNK));
         }
         // without a compass calibration the field the sensor sees carries the body's hard iron, a vector turning
         // with the walker: its magnitude and dip change with heading (a 10 m walk and back reads two levels), so
@@ -70,21 +71,12 @@ final class TrajectoryIntegration {
         }
         double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
         double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
-        double x = e;
-        double y = no;
-        double dist = 0;
+        double[] walked = {e, no, 0}; // east, north and distance so far
         double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
-        for (int i = 0; i < n; i++) {
-            double h = headingAt(table, buf, circleRate, i);
-            double len = lengthM[i];
-            x += len * sin[i];
-            y += len * cos[i];
-            east[i] = x;
-            north[i] = y;
-            dist += len;
-            double deg = h * (180 / Math.PI);
-            headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
+        for (int i = 0; i < n; i += CHUNK) {
+            positions(table, buf, circleRate, walked, i, Math.min(n, i + CHUNK));
         }
+        double dist = walked[2];
         return new Trajectory(
                 n,
                 timeS,
@@ -98,6 +90,59 @@ final class TrajectoryIntegration {
                 dist,
                 buf.field.disturbed(),
                 buf.field.bridged());
+    }
+
+    /** Slots a method takes at a time: a day's 130,000 slots call it about 2,000 times. */
+    private static final int CHUNK = 64;
+
+    private static void units(
+            StepTable table,
+            TrajectoryBuffer buf,
+            double k,
+            double xsf,
+            double ysf,
+            double xoff,
+            double yoff,
+            double xy,
+            int from,
+            int to) {
+        for (int i = from; i < to; i++) {
+            unitAt(table, buf, k, xsf, ysf, xoff, yoff, xy, i);
+        }
+    }
+
+    private static void means(StepTable table, TrajectoryBuffer buf, double ct, double st, int from, int to) {
+        for (int i = from; i < to; i++) {
+            meanAt(table, buf, ct, st, i);
+        }
+    }
+
+    /** Slots from..to-1: heading, and position walked on from {@code walked} (east, north, distance; updated). */
+    private static void positions(
+            StepTable table, TrajectoryBuffer buf, double circleRate, double[] walked, int from, int to) {
+        final double[] lengthM = buf.lengthM;
+        final double[] cos = buf.cos;
+        final double[] sin = buf.sin;
+        final double[] east = buf.east;
+        final double[] north = buf.north;
+        final double[] headingDeg = buf.headingDeg;
+        double x = walked[0];
+        double y = walked[1];
+        double dist = walked[2];
+        for (int i = from; i < to; i++) {
+            double h = headingAt(table, buf, circleRate, i);
+            double len = lengthM[i];
+            x += len * sin[i];
+            y += len * cos[i];
+            east[i] = x;
+            north[i] = y;
+            dist += len;
+            double deg = h * (180 / Math.PI);
+            headingDeg[i] = deg < 0 ? deg + 360.0 : deg;
+        }
+        walked[0] = x;
+        walked[1] = y;
+        walked[2] = dist;
     }
 
     /** Slot i's length, and for a received step its extrema's calibrated field and unit vectors. */
