@@ -85,35 +85,44 @@ public final class CsvWriter {
     private static void rows(ExportTrack track, int from, int to, AsciiBytes sb, OutputStream out) throws IOException {
         LocalTangentPlane plane = track.anchor();
         UtcMillis utc = new UtcMillis(track.start());
+        // a row is a method of its own, called once a row: compiled after a few hundred rows instead of
+        // interpreted until this loop's OSR compile after ~60,000 (a day's CSV has 130,000 rows)
         for (int i = from; i < to; i++) {
-            if (sb.size() >= FLUSH_BYTES) {
-                flush(sb, out);
-            }
-            double t = track.timeS(i);
-            sb.append(i).append(',');
-            Decimals.fixed(sb, t, 3).append(',');
-            utc.append(sb, t).append(',');
-            Decimals.fixed(sb, track.east(i), 3).append(',');
-            Decimals.fixed(sb, track.north(i), 3).append(',');
-            if (i > 0) { // the start has no step: no heading
-                Decimals.fixed(sb, track.headingDeg(i), 2);
-            }
-            sb.append(',');
-            Decimals.fixed(sb, track.lengthM(i), 3).append(',');
-            sb.append(track.interpolated(i))
-                    .append(',')
-                    .append(track.disturbed(i))
-                    .append(',')
-                    .append(track.bridged(i));
-            if (plane != null) {
-                GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
-                sb.append(',');
-                Decimals.fixed(sb, geo.latDeg(), 8).append(',');
-                Decimals.fixed(sb, geo.lonDeg(), 8);
-            }
-            sb.append('\n');
+            row(track, plane, utc, sb, out, i);
         }
         flush(sb, out);
+    }
+
+    /** Row i after what {@code sb} holds (flushed to {@code out} first when full). */
+    private static void row(
+            ExportTrack track, LocalTangentPlane plane, UtcMillis utc, AsciiBytes sb, OutputStream out, int i)
+            throws IOException {
+        if (sb.size() >= FLUSH_BYTES) {
+            flush(sb, out);
+        }
+        double t = track.timeS(i);
+        sb.append(i).append(',');
+        Decimals.fixed(sb, t, 3).append(',');
+        utc.append(sb, t).append(',');
+        Decimals.fixed(sb, track.east(i), 3).append(',');
+        Decimals.fixed(sb, track.north(i), 3).append(',');
+        if (i > 0) { // the start has no step: no heading
+            Decimals.fixed(sb, track.headingDeg(i), 2);
+        }
+        sb.append(',');
+        Decimals.fixed(sb, track.lengthM(i), 3).append(',');
+        sb.append(track.interpolated(i))
+                .append(',')
+                .append(track.disturbed(i))
+                .append(',')
+                .append(track.bridged(i));
+        if (plane != null) {
+            GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
+            sb.append(',');
+            Decimals.fixed(sb, geo.latDeg(), 8).append(',');
+            Decimals.fixed(sb, geo.lonDeg(), 8);
+        }
+        sb.append('\n');
     }
 
     /** Rows from which the CSV is split in two halves built at once (a walk of a few minutes is written whole). */
