@@ -130,21 +130,20 @@ public final class TiltCompensation {
         double[] gz = new double[n];
         int[] boutStart = new int[n];
         int[] boutEnd = new int[n];
-        for (int k = 0, start = 0; k < n; k++) {
-            if (k > 0 && cols.tick(k) - cols.tick(k - 1) > maxGapTicks) {
-                start = k;
-            }
-            boutStart[k] = start;
+        // the day-long loops: the light ones as methods over CHUNK extrema a call, the heavy bodies as methods called
+        // once an extremum, all compiled by invocation instead of interpreted until the loop's OSR compile after
+        // ~60,000 of a day's 260,000 extrema; the extrema in the same order as one loop
+        int start = 0;
+        for (int k = 0; k < n; k += CHUNK) {
+            start = boutStarts(cols, maxGapTicks, boutStart, start, k, Math.min(n, k + CHUNK));
         }
-        for (int k = n - 1, end = n - 1; k >= 0; k--) {
-            if (k < n - 1 && cols.tick(k + 1) - cols.tick(k) > maxGapTicks) {
-                end = k;
-            }
-            boutEnd[k] = end;
+        int end = n - 1;
+        for (int k = n - 1; k >= 0; k -= CHUNK) {
+            end = boutEnds(cols, maxGapTicks, boutEnd, end, n, k, Math.max(-1, k - CHUNK));
         }
         boolean[] ok = new boolean[n];
-        for (int k = 0; k < n; k++) {
-            ok[k] = cols.accelerationPlausible(k);
+        for (int k = 0; k < n; k += CHUNK) {
+            plausible(cols, ok, k, Math.min(n, k + CHUNK));
         }
         // the accelerations read in place; a copy only where one was corrupted and is replaced
         double[][] acc = allTrue(ok) ? null : repairedAccelerations(ext, ok, boutStart, boutEnd);
@@ -156,68 +155,155 @@ public final class TiltCompensation {
             psi = new double[n];
             CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
             for (int j = 0; j < n; j++) {
-                int s = steadySource(j, lostBefore, boutStart, boutEnd, n);
-                project(cols, j, gx[s], gy[s], gz[s], hx, hy, hz);
-                psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j])
-                        ? psiGiven[j]
-                        : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
+                firstPassAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, psiGiven, psi, c, j);
             }
         }
         // second pass: each stride mean without its own centripetal part, then the edges' from the steady ones
         for (int k = 0; k < n; k++) {
-            int a = Math.max(boutStart[k], k - 2);
-            int b = Math.min(boutEnd[k], k + 2);
-            if (b - a < 2 || !ok[k & ~1] || !ok[Math.min(n - 1, k | 1)]) {
-                continue; // no turn rate from fewer than three extrema; no step length from a corrupted az
-            }
-            double turn = 0;
-            for (int i = a; i < b; i++) {
-                turn += Angles.shortestArc(psi[i], psi[i + 1]);
-            }
-            double dt = (cols.tick(b) - cols.tick(a)) / sampleRateHz;
-            double omega = turn / dt; // rad/s, clockwise positive
-            double stepLength = Weinberg.length(weinbergK, cols.az(k & ~1), cols.az(Math.min(n - 1, k | 1)));
-            double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
-            double ac = v * omega;
-            // reading = gravity - acceleration; the centripetal part points right when turning clockwise, along the
-            // horizontal right axis w x (X projected on the horizontal plane). That axis is taken from the corrected
-            // vertical, so once more from the first correction: from the reading itself it is tilted by the very
-            // turn (0.15 deg of tilt left at 1.7 m/s^2, 0.5% of the ring's radius). Corrected in place: only k's own
-            // stride mean is read here
-            double cx = gx[k];
-            double cy = gy[k];
-            double cz = gz[k];
-            boolean done = false;
-            for (int pass = 0; pass < 2; pass++) {
-                double norm = Math.sqrt(cx * cx + cy * cy + cz * cz);
-                double wx = cx / norm;
-                double wy = cy / norm;
-                double wz = cz / norm;
-                double fx = 1 - wx * wx;
-                double fy = -wx * wy;
-                double fz = -wx * wz;
-                double rx = wy * fz - wz * fy;
-                double ry = wz * fx - wx * fz;
-                double rz = wx * fy - wy * fx;
-                double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
-                if (rn < 1e-9) {
-                    break; // X axis vertical: no forward direction
-                }
-                cx = gx[k] + ac * rx / rn;
-                cy = gy[k] + ac * ry / rn;
-                cz = gz[k] + ac * rz / rn;
-                done = true;
-            }
-            if (done) {
-                gx[k] = cx;
-                gy[k] = cy;
-                gz[k] = cz;
-            }
+            centripetalAt(cols, sampleRateHz, weinbergK, boutStart, boutEnd, ok, psi, n, gx, gy, gz, k);
         }
         for (int k = 0; k < n; k++) {
-            int s = steadySource(k, lostBefore, boutStart, boutEnd, n);
-            project(cols, k, gx[s], gy[s], gz[s], hx, hy, hz);
+            projectAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, k);
         }
+    }
+
+    /** Extrema a light pass's method takes at a time. */
+    private static final int CHUNK = 64;
+
+    /** Extrema from..to-1: the first extremum of their bout, {@code start} that of the one before; the last's. */
+    private static int boutStarts(
+            ExtremumColumns cols, double maxGapTicks, int[] boutStart, int start, int from, int to) {
+        for (int k = from; k < to; k++) {
+            if (k > 0 && cols.tick(k) - cols.tick(k - 1) > maxGapTicks) {
+                start = k;
+            }
+            boutStart[k] = start;
+        }
+        return start;
+    }
+
+    /** Extrema from down to to+1: the last extremum of their bout, {@code end} that of the one after; the last's. */
+    private static int boutEnds(
+            ExtremumColumns cols, double maxGapTicks, int[] boutEnd, int end, int n, int from, int to) {
+        for (int k = from; k > to; k--) {
+            if (k < n - 1 && cols.tick(k + 1) - cols.tick(k) > maxGapTicks) {
+                end = k;
+            }
+            boutEnd[k] = end;
+        }
+        return end;
+    }
+
+    private static void plausible(ExtremumColumns cols, boolean[] ok, int from, int to) {
+        for (int k = from; k < to; k++) {
+            ok[k] = cols.accelerationPlausible(k);
+        }
+    }
+
+    /** Extremum j's field on its steady stride mean, and its heading for the turn rates. */
+    private static void firstPassAt(
+            ExtremumColumns cols,
+            boolean[] lostBefore,
+            int[] boutStart,
+            int[] boutEnd,
+            int n,
+            double[] gx,
+            double[] gy,
+            double[] gz,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            double[] psiGiven,
+            double[] psi,
+            CompassCalibration c,
+            int j) {
+        int s = steadySource(j, lostBefore, boutStart, boutEnd, n);
+        project(cols, j, gx[s], gy[s], gz[s], hx, hy, hz);
+        psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j])
+                ? psiGiven[j]
+                : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
+    }
+
+    /** Extremum k's stride mean without its own centripetal part (in place). */
+    private static void centripetalAt(
+            ExtremumColumns cols,
+            double sampleRateHz,
+            double weinbergK,
+            int[] boutStart,
+            int[] boutEnd,
+            boolean[] ok,
+            double[] psi,
+            int n,
+            double[] gx,
+            double[] gy,
+            double[] gz,
+            int k) {
+        int a = Math.max(boutStart[k], k - 2);
+        int b = Math.min(boutEnd[k], k + 2);
+        if (b - a < 2 || !ok[k & ~1] || !ok[Math.min(n - 1, k | 1)]) {
+            return; // no turn rate from fewer than three extrema; no step length from a corrupted az
+        }
+        double turn = 0;
+        for (int i = a; i < b; i++) {
+            turn += Angles.shortestArc(psi[i], psi[i + 1]);
+        }
+        double dt = (cols.tick(b) - cols.tick(a)) / sampleRateHz;
+        double omega = turn / dt; // rad/s, clockwise positive
+        double stepLength = Weinberg.length(weinbergK, cols.az(k & ~1), cols.az(Math.min(n - 1, k | 1)));
+        double v = stepLength / (2 * dt / (b - a)); // b - a half steps in dt
+        double ac = v * omega;
+        // reading = gravity - acceleration; the centripetal part points right when turning clockwise, along the
+        // horizontal right axis w x (X projected on the horizontal plane). That axis is taken from the corrected
+        // vertical, so once more from the first correction: from the reading itself it is tilted by the very
+        // turn (0.15 deg of tilt left at 1.7 m/s^2, 0.5% of the ring's radius). Corrected in place: only k's own
+        // stride mean is read here
+        double cx = gx[k];
+        double cy = gy[k];
+        double cz = gz[k];
+        boolean done = false;
+        for (int pass = 0; pass < 2; pass++) {
+            double norm = Math.sqrt(cx * cx + cy * cy + cz * cz);
+            double wx = cx / norm;
+            double wy = cy / norm;
+            double wz = cz / norm;
+            double fx = 1 - wx * wx;
+            double fy = -wx * wy;
+            double fz = -wx * wz;
+            double rx = wy * fz - wz * fy;
+            double ry = wz * fx - wx * fz;
+            double rz = wx * fy - wy * fx;
+            double rn = Math.sqrt(rx * rx + ry * ry + rz * rz);
+            if (rn < 1e-9) {
+                break; // X axis vertical: no forward direction
+            }
+            cx = gx[k] + ac * rx / rn;
+            cy = gy[k] + ac * ry / rn;
+            cz = gz[k] + ac * rz / rn;
+            done = true;
+        }
+        if (done) {
+            gx[k] = cx;
+            gy[k] = cy;
+            gz[k] = cz;
+        }
+    }
+
+    /** Extremum k's field on its steady stride mean. */
+    private static void projectAt(
+            ExtremumColumns cols,
+            boolean[] lostBefore,
+            int[] boutStart,
+            int[] boutEnd,
+            int n,
+            double[] gx,
+            double[] gy,
+            double[] gz,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            int k) {
+        int s = steadySource(k, lostBefore, boutStart, boutEnd, n);
+        project(cols, k, gx[s], gy[s], gz[s], hx, hy, hz);
     }
 
     /**
