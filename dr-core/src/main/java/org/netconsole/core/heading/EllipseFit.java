@@ -18,25 +18,53 @@ final class EllipseFit {
      */
     private record Frame(double mx, double my, double s) {
         static Frame of(double[] x, double[] y, double[] w) {
-            double sw = 0;
-            double mx = 0;
-            double my = 0;
-            for (int i = 0; i < x.length; i++) {
-                sw += w[i];
-                mx += w[i] * x[i];
-                my += w[i] * y[i];
+            // the sums over CHUNK points a call, in the same order: a method compiled by invocation, where a loop over
+            // a
+            // day's 260,000 points would run interpreted until its OSR compile after 60,000
+            double[] sums = new double[3]; // weight, weighted x, weighted y
+            for (int i = 0; i < x.length; i += CHUNK) {
+                weightedSums(x, y, w, sums, i, Math.min(x.length, i + CHUNK));
             }
+            double sw = sums[0];
+            double mx = sums[1];
+            double my = sums[2];
             if (!(sw > 0)) {
                 return null;
             }
             mx /= sw;
             my /= sw;
             double s = 0;
-            for (int i = 0; i < x.length; i++) {
-                s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
+            for (int i = 0; i < x.length; i += CHUNK) {
+                s = radiusSum(x, y, w, mx, my, s, i, Math.min(x.length, i + CHUNK));
             }
             s /= sw;
             return s > 0 ? new Frame(mx, my, s) : null;
+        }
+
+        /** Points a sum's method takes at a time. */
+        private static final int CHUNK = 64;
+
+        private static void weightedSums(double[] x, double[] y, double[] w, double[] sums, int from, int to) {
+            double sw = sums[0];
+            double mx = sums[1];
+            double my = sums[2];
+            for (int i = from; i < to; i++) {
+                sw += w[i];
+                mx += w[i] * x[i];
+                my += w[i] * y[i];
+            }
+            sums[0] = sw;
+            sums[1] = mx;
+            sums[2] = my;
+        }
+
+        /** {@code s} plus points from..to-1's weighted distance from (mx, my). */
+        private static double radiusSum(
+                double[] x, double[] y, double[] w, double mx, double my, double s, int from, int to) {
+            for (int i = from; i < to; i++) {
+                s += w[i] * Math.hypot(x[i] - mx, y[i] - my);
+            }
+            return s;
         }
 
         /** Weighted least squares of {@code sum c_k r_k(u, v) = 1}; null if singular. */
@@ -44,18 +72,23 @@ final class EllipseFit {
             double[][] m = new double[n][n + 1];
             double[] r = new double[n];
             for (int i = 0; i < x.length; i++) {
-                if (w[i] == 0) {
-                    continue;
-                }
-                terms.fill((x[i] - mx) / s, (y[i] - my) / s, r);
-                for (int p = 0; p < n; p++) {
-                    for (int q = 0; q < n; q++) {
-                        m[p][q] += w[i] * r[p] * r[q];
-                    }
-                    m[p][n] += w[i] * r[p];
-                }
+                addPoint(x, y, w, n, terms, m, r, i); // a method: compiled by invocation, not OSR
             }
             return LinearSolve.solve(m);
+        }
+
+        /** Point i's weighted terms into the normal equations m. */
+        private void addPoint(double[] x, double[] y, double[] w, int n, Terms terms, double[][] m, double[] r, int i) {
+            if (w[i] == 0) {
+                return;
+            }
+            terms.fill((x[i] - mx) / s, (y[i] - my) / s, r);
+            for (int p = 0; p < n; p++) {
+                for (int q = 0; q < n; q++) {
+                    m[p][q] += w[i] * r[p] * r[q];
+                }
+                m[p][n] += w[i] * r[p];
+            }
         }
     }
 
