@@ -334,7 +334,22 @@ public final class TiltCompensation {
             List<Extremum> ext, double maxGapTicks, boolean[] lostBefore, double[] v, double[] out) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
-        for (int k = 0; k < n; k++) {
+        for (int k = 0; k < n; k += CHUNK) { // CHUNK extrema a call: compiled by invocation, not interpreted until OSR
+            strideMeans(cols, maxGapTicks, lostBefore, v, out, n, k, Math.min(n, k + CHUNK));
+        }
+        return out;
+    }
+
+    private static void strideMeans(
+            ExtremumColumns cols,
+            double maxGapTicks,
+            boolean[] lostBefore,
+            double[] v,
+            double[] out,
+            int n,
+            int from,
+            int to) {
+        for (int k = from; k < to; k++) {
             out[k] = Double.NaN;
             if (k < 2 || k + 2 >= n) {
                 continue;
@@ -347,7 +362,6 @@ public final class TiltCompensation {
                 out[k] = (0.5 * v[k - 2] + v[k - 1] + v[k] + v[k + 1] + 0.5 * v[k + 2]) / 4;
             }
         }
-        return out;
     }
 
     /**
