@@ -39,22 +39,18 @@ final class StrideSteps {
         boolean[] isStrong = new boolean[s.size()];
         int[] pairOfMax = new int[s.size()];
         Arrays.fill(pairOfMax, -1);
-        for (int k = 0; k < paired.size(); k++) {
-            isStrong[paired.get(k).max()] = true;
-            isStrong[paired.get(k).min()] = true;
-            pairOfMax[paired.get(k).max()] = k;
+        // the day-long loops as methods over CHUNK items a call: compiled by invocation, not interpreted until OSR
+        for (int k = 0; k < paired.size(); k += CHUNK) {
+            strongPairs(paired, isStrong, pairOfMax, k, Math.min(paired.size(), k + CHUNK));
         }
-        for (int j = 0; j < s.accepted.size(); j++) {
-            int e = s.accepted.get(j);
-            if (s.reason[e] == RejectReason.UNPAIRED) {
-                isStrong[e] = true;
-            }
+        for (int j = 0; j < s.accepted.size(); j += CHUNK) {
+            strongUnpaired(s, isStrong, j, Math.min(s.accepted.size(), j + CHUNK));
         }
         int[] strong =
                 IntStream.range(0, isStrong.length).filter(e -> isStrong[e]).toArray();
         int[] maxTicks = new int[paired.size()];
-        for (int k = 0; k < paired.size(); k++) {
-            maxTicks[k] = s.tick(paired.get(k).max());
+        for (int k = 0; k < paired.size(); k += CHUNK) {
+            maxTicks(s, paired, maxTicks, k, Math.min(paired.size(), k + CHUNK));
         }
         List<StepPair> out = new ArrayList<>(paired);
         double[][] work = {new double[2 * BEAT_STEPS], new double[2 * BEAT_STEPS]}; // beat's, reused each stride
@@ -77,6 +73,32 @@ final class StrideSteps {
         }
         kept.sort(Comparator.comparingInt(StepPair::max));
         return kept;
+    }
+
+    /** Pairs or extrema a light loop's method takes at a time. */
+    private static final int CHUNK = 64;
+
+    private static void strongPairs(List<StepPair> paired, boolean[] isStrong, int[] pairOfMax, int from, int to) {
+        for (int k = from; k < to; k++) {
+            isStrong[paired.get(k).max()] = true;
+            isStrong[paired.get(k).min()] = true;
+            pairOfMax[paired.get(k).max()] = k;
+        }
+    }
+
+    private static void strongUnpaired(Candidates s, boolean[] isStrong, int from, int to) {
+        for (int j = from; j < to; j++) {
+            int e = s.accepted.get(j);
+            if (s.reason[e] == RejectReason.UNPAIRED) {
+                isStrong[e] = true;
+            }
+        }
+    }
+
+    private static void maxTicks(Candidates s, List<StepPair> paired, int[] maxTicks, int from, int to) {
+        for (int k = from; k < to; k++) {
+            maxTicks[k] = s.tick(paired.get(k).max());
+        }
     }
 
     /**

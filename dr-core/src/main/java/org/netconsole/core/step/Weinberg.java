@@ -43,20 +43,17 @@ public final class Weinberg {
         double[] psi = new double[n];
         ExtremumColumns maxima = ExtremumColumns.copyOf(steps.maxima()); // read in place, no record per step
         ExtremumColumns minima = ExtremumColumns.copyOf(steps.minima());
+        // each day-long loop's body a method of its own, called once a step: compiled by invocation rather than
+        // interpreted until the loop's OSR compile after ~60,000 steps
         for (int i = 0; i < n; i++) {
-            f[i] = factor(maxima.az(i), minima.az(i));
-            double a = Math.atan2(hy[2 * i], hx[2 * i]);
-            psi[i] = a + arc(a, Math.atan2(hy[2 * i + 1], hx[2 * i + 1])) / 2;
+            factorAt(maxima, minima, hx, hy, f, psi, i);
         }
         // swing, turn and period are recomputed where they are needed, not kept: a day's walk has 150,000 steps
         double[] straightSwing = new double[n];
         double[] straightPeriod = new double[n];
         int straight = 0;
         for (int i = 0; i < n; i++) {
-            if (turn(maxima, psi, i, stopTicks) < STRAIGHT_DEG) {
-                straightSwing[straight] = swing(maxima, minima, i);
-                straightPeriod[straight++] = period(maxima, i, stopTicks);
-            }
+            straight = straightAt(maxima, minima, psi, stopTicks, straightSwing, straightPeriod, straight, i);
         }
         if (straight < MIN_STRAIGHT) {
             return f;
@@ -65,12 +62,50 @@ public final class Weinberg {
         double t0 = median(straightPeriod, straight);
         double f0 = factor(a0, 0);
         for (int i = 0; i < n; i++) {
-            if (turn(maxima, psi, i, stopTicks) >= PIVOT_DEG && a0 > 0) {
-                f[i] = Math.min(
-                        f[i], f0 * (period(maxima, i, stopTicks) / t0) * Math.sqrt(swing(maxima, minima, i) / a0));
-            }
+            pivotAt(maxima, minima, psi, stopTicks, a0, t0, f0, f, i);
         }
         return f;
+    }
+
+    /** Step i's Weinberg factor and heading. */
+    private static void factorAt(
+            ExtremumColumns maxima, ExtremumColumns minima, double[] hx, double[] hy, double[] f, double[] psi, int i) {
+        f[i] = factor(maxima.az(i), minima.az(i));
+        double a = Math.atan2(hy[2 * i], hx[2 * i]);
+        psi[i] = a + arc(a, Math.atan2(hy[2 * i + 1], hx[2 * i + 1])) / 2;
+    }
+
+    /** The straight steps counted after step i (its swing and period kept from index straight on when straight). */
+    private static int straightAt(
+            ExtremumColumns maxima,
+            ExtremumColumns minima,
+            double[] psi,
+            double stopTicks,
+            double[] straightSwing,
+            double[] straightPeriod,
+            int straight,
+            int i) {
+        if (turn(maxima, psi, i, stopTicks) < STRAIGHT_DEG) {
+            straightSwing[straight] = swing(maxima, minima, i);
+            straightPeriod[straight++] = period(maxima, i, stopTicks);
+        }
+        return straight;
+    }
+
+    /** Step i's factor no longer than the walk's straight steps make it at its period and swing, in a pivot. */
+    private static void pivotAt(
+            ExtremumColumns maxima,
+            ExtremumColumns minima,
+            double[] psi,
+            double stopTicks,
+            double a0,
+            double t0,
+            double f0,
+            double[] f,
+            int i) {
+        if (turn(maxima, psi, i, stopTicks) >= PIVOT_DEG && a0 > 0) {
+            f[i] = Math.min(f[i], f0 * (period(maxima, i, stopTicks) / t0) * Math.sqrt(swing(maxima, minima, i) / a0));
+        }
     }
 
     private static double swing(ExtremumColumns maxima, ExtremumColumns minima, int i) {
