@@ -306,4 +306,39 @@ class TiltCompensationTest {
         assertThat(firstStraightError(refined(rolled, true)))
                 .isCloseTo(reference, org.assertj.core.data.Offset.offset(0.1));
     }
+
+    /**
+     * The stride means are computed 64 extrema a call (speed20): across those seams, a pause and a lost line on and
+     * beside them, each entry is still the five-extremum window over one gap-free stretch, else NaN.
+     */
+    @Test
+    void strideMeansAcrossChunkSeamsAreTheWindowsOfOneLoop() {
+        int n = 200;
+        List<Extremum> ext = new ArrayList<>();
+        double[] v = new double[n];
+        boolean[] lost = new boolean[n];
+        int tick = 0;
+        for (int k = 0; k < n; k++) {
+            tick += k == 64 || k == 131 ? 100 : 8; // pauses right on a seam and past the second
+            ext.add(new Extremum(k % 2 == 0, tick, k, 0, 0, G, 0, -BH, BZ));
+            v[k] = Math.sin(0.37 * k) + 0.01 * k;
+        }
+        lost[127] = true; // a lost line just before the seam at 128
+        double maxGap = 20;
+        double[] out = TiltCompensation.strideMeans(ext, maxGap, lost, v, new double[n]);
+        for (int k = 0; k < n; k++) {
+            boolean walking = k >= 2 && k + 2 < n;
+            for (int i = k - 1; walking && i <= k + 2; i++) {
+                walking = !lost[i] && ext.get(i).tick() - ext.get(i - 1).tick() <= maxGap;
+            }
+            double expected = walking ? (0.5 * v[k - 2] + v[k - 1] + v[k] + v[k + 1] + 0.5 * v[k + 2]) / 4 : Double.NaN;
+            assertThat(Double.doubleToLongBits(out[k]))
+                    .as("extremum %d", k)
+                    .isEqualTo(Double.doubleToLongBits(expected));
+        }
+        assertThat(out[64]).isNaN();
+        assertThat(out[62]).isNaN();
+        assertThat(out[127]).isNaN();
+        assertThat(out[100]).isNotNaN();
+    }
 }
