@@ -34,21 +34,40 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         int m = ext.size() / 2;
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] ay = new double[ext.size()];
-        for (int k = 0; k < ext.size(); k++) {
-            ay[k] = cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+        // each loop is a method over CHUNK extrema (steps) at a time: compiled by invocation rather than interpreted
+        // until the loop's OSR compile after ~60,000 iterations; the same order as one loop
+        for (int k = 0; k < ay.length; k += CHUNK) {
+            lateral(cols, ay, k, Math.min(ay.length, k + CHUNK));
         }
         double[] sm = strideMeans(ext, maxGapTicks, lostBefore, ay);
         double[] zMax = new double[m];
         double[] zMin = new double[m];
         double[] lat = new double[m];
-        for (int i = 0; i < m; i++) {
+        for (int i = 0; i < m; i += CHUNK) {
+            steps(hz, sm, zMax, zMin, lat, i, Math.min(m, i + CHUNK));
+        }
+        return new FieldTrack(zMax, zMin, lat);
+    }
+
+    /** Extrema or steps a method takes at a time. */
+    private static final int CHUNK = 64;
+
+    /** Extrema from..to-1: their lateral acceleration, NaN where it is not plausible. */
+    private static void lateral(ExtremumColumns cols, double[] ay, int from, int to) {
+        for (int k = from; k < to; k++) {
+            ay[k] = cols.accelerationPlausible(k) ? cols.ay(k) : Double.NaN;
+        }
+    }
+
+    /** Steps from..to-1: the vertical field at their two extrema and their lateral stride mean. */
+    private static void steps(double[] hz, double[] sm, double[] zMax, double[] zMin, double[] lat, int from, int to) {
+        for (int i = from; i < to; i++) {
             zMax[i] = hz[2 * i];
             zMin[i] = hz[2 * i + 1];
             double a = sm[2 * i];
             double b = sm[2 * i + 1];
             lat[i] = Double.isNaN(a) ? b : Double.isNaN(b) ? a : (a + b) / 2;
         }
-        return new FieldTrack(zMax, zMin, lat);
     }
 
     /**
@@ -63,15 +82,35 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] five = TiltCompensation.strideMeans(cols, maxGapTicks, lostBefore, v);
         double[] out = five; // each entry is read before it is replaced
-        for (int k = 0; k < n; k++) {
-            for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
-                if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
-                    double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
-                    out[k] = sum / 4; // NaN if one of them is not a reading
-                }
-            }
+        for (int k = 0; k < n; k += CHUNK) {
+            fourMeans(cols, maxGapTicks, lostBefore, v, out, n, k, Math.min(n, k + CHUNK));
         }
         return out;
+    }
+
+    private static void fourMeans(
+            ExtremumColumns cols,
+            double maxGapTicks,
+            boolean[] lostBefore,
+            double[] v,
+            double[] out,
+            int n,
+            int from,
+            int to) {
+        for (int k = from; k < to; k++) {
+            fourMeanAt(cols, maxGapTicks, lostBefore, v, out, n, k);
+        }
+    }
+
+    /** Where extremum k has no five-extremum mean: the first gap-free four holding it. */
+    private static void fourMeanAt(
+            ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, double[] v, double[] out, int n, int k) {
+        for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
+            if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
+                double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
+                out[k] = sum / 4; // NaN if one of them is not a reading
+            }
+        }
     }
 
     private static boolean contiguous(

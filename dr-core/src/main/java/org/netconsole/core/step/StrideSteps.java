@@ -39,59 +39,29 @@ final class StrideSteps {
         boolean[] isStrong = new boolean[s.size()];
         int[] pairOfMax = new int[s.size()];
         Arrays.fill(pairOfMax, -1);
-        for (int k = 0; k < paired.size(); k++) {
-            isStrong[paired.get(k).max()] = true;
-            isStrong[paired.get(k).min()] = true;
-            pairOfMax[paired.get(k).max()] = k;
+        // the day-long loops as methods over CHUNK items a call: compiled by invocation, not interpreted until OSR
+        for (int k = 0; k < paired.size(); k += CHUNK) {
+            strongPairs(paired, isStrong, pairOfMax, k, Math.min(paired.size(), k + CHUNK));
         }
-        for (int j = 0; j < s.accepted.size(); j++) {
-            int e = s.accepted.get(j);
-            if (s.reason[e] == RejectReason.UNPAIRED) {
-                isStrong[e] = true;
-            }
+        for (int j = 0; j < s.accepted.size(); j += CHUNK) {
+            strongUnpaired(s, isStrong, j, Math.min(s.accepted.size(), j + CHUNK));
         }
         int[] strong =
                 IntStream.range(0, isStrong.length).filter(e -> isStrong[e]).toArray();
         int[] maxTicks = new int[paired.size()];
-        for (int k = 0; k < paired.size(); k++) {
-            maxTicks[k] = s.tick(paired.get(k).max());
+        for (int k = 0; k < paired.size(); k += CHUNK) {
+            maxTicks(s, paired, maxTicks, k, Math.min(paired.size(), k + CHUNK));
         }
         List<StepPair> out = new ArrayList<>(paired);
         double[][] work = {new double[2 * BEAT_STEPS], new double[2 * BEAT_STEPS]}; // beat's, reused each stride
         boolean[] drop = new boolean[paired.size()];
-        boolean added = false;
-        for (int i = 0, j; i < strong.length; i = j) {
-            int m1 = strong[i];
-            j = i + 1;
-            while (j < strong.length && !s.isMax(strong[j])) {
-                j++;
-            }
-            if (j == strong.length) {
-                break;
-            }
-            int m3 = strong[j];
-            int m2 = strong[j - 1];
-            int k = s.isMax(m1) ? pairOfMax[m1] : -1;
-            // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
-            boolean open = m2 > m1
-                    && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
-                    && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
-            StepPair[] split = s.isMax(m1) && open
-                    ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
-                    : null;
-            if (split != null) {
-                if (k >= 0) {
-                    drop[k] = true;
-                    int own = paired.get(k).min();
-                    if (own != split[0].min() && own != split[1].min()) {
-                        s.reason[own] = RejectReason.ALTERNATION; // rule (c): a deeper minimum took its place
-                    }
-                }
-                out.add(split[0]);
-                out.add(split[1]);
-                added = true;
-            }
+        // the stride's body is a method of its own, called once a stride: compiled by invocation rather than
+        // interpreted until this day-long loop's OSR compile
+        int i = 0;
+        while (i < strong.length) {
+            i = strideAt(s, paired, strong, pairOfMax, maxTicks, work, drop, out, i);
         }
+        boolean added = out.size() > paired.size(); // out holds the pairs, then two per split stride
         if (!added) {
             return paired;
         }
@@ -103,6 +73,78 @@ final class StrideSteps {
         }
         kept.sort(Comparator.comparingInt(StepPair::max));
         return kept;
+    }
+
+    /** Pairs or extrema a light loop's method takes at a time. */
+    private static final int CHUNK = 64;
+
+    private static void strongPairs(List<StepPair> paired, boolean[] isStrong, int[] pairOfMax, int from, int to) {
+        for (int k = from; k < to; k++) {
+            isStrong[paired.get(k).max()] = true;
+            isStrong[paired.get(k).min()] = true;
+            pairOfMax[paired.get(k).max()] = k;
+        }
+    }
+
+    private static void strongUnpaired(Candidates s, boolean[] isStrong, int from, int to) {
+        for (int j = from; j < to; j++) {
+            int e = s.accepted.get(j);
+            if (s.reason[e] == RejectReason.UNPAIRED) {
+                isStrong[e] = true;
+            }
+        }
+    }
+
+    private static void maxTicks(Candidates s, List<StepPair> paired, int[] maxTicks, int from, int to) {
+        for (int k = from; k < to; k++) {
+            maxTicks[k] = s.tick(paired.get(k).max());
+        }
+    }
+
+    /**
+     * The stride from strong[i] (a maximum) to the next strong maximum, split into two steps (into out, its pair
+     * dropped) when the beat shows two; the index of that next maximum, or strong.length without one.
+     */
+    private static int strideAt(
+            Candidates s,
+            List<StepPair> paired,
+            int[] strong,
+            int[] pairOfMax,
+            int[] maxTicks,
+            double[][] work,
+            boolean[] drop,
+            List<StepPair> out,
+            int i) {
+        int m1 = strong[i];
+        int j = i + 1;
+        while (j < strong.length && !s.isMax(strong[j])) {
+            j++;
+        }
+        if (j == strong.length) {
+            return j;
+        }
+        int m3 = strong[j];
+        int m2 = strong[j - 1];
+        int k = s.isMax(m1) ? pairOfMax[m1] : -1;
+        // the stride's last minimum closes the first maximum's step, or no step (rules (a)-(c) left it unpaired)
+        boolean open = m2 > m1
+                && (k >= 0 || s.reason[m1] == RejectReason.UNPAIRED)
+                && (k >= 0 && paired.get(k).min() == m2 || s.reason[m2] == RejectReason.UNPAIRED);
+        StepPair[] split = s.isMax(m1) && open
+                ? split(s, m1, m2, m3, beat(s, paired, maxTicks, s.tick(m1), s.tick(m3), s.tick(m2), work))
+                : null;
+        if (split != null) {
+            if (k >= 0) {
+                drop[k] = true;
+                int own = paired.get(k).min();
+                if (own != split[0].min() && own != split[1].min()) {
+                    s.reason[own] = RejectReason.ALTERNATION; // rule (c): a deeper minimum took its place
+                }
+            }
+            out.add(split[0]);
+            out.add(split[1]);
+        }
+        return j;
     }
 
     /** The two steps of the stride m1 (maximum), m2 (minimum), m3 (next maximum), or null when it is one step. */
