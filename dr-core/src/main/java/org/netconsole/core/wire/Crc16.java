@@ -61,12 +61,21 @@ public final class Crc16 {
         int end = off + len;
         int crc = step((long) LONGS.get(data, off), 0);
         int i = off + 8;
-        // One loop test for every length: each frame takes it both ways, so no frame length is a branch the
-        // compiler has not seen (nested tests per length trapped and recompiled this and its two callers once a
-        // run when the first frame outside 16-32 bytes came).
-        while (end - i >= 8) {
+        if (end - i >= 8) {
             crc = step((long) LONGS.get(data, i), crc);
             i += 8;
+            if (end - i >= 8) {
+                crc = step((long) LONGS.get(data, i), crc);
+                i += 8;
+                if (end - i >= 8) {
+                    crc = step((long) LONGS.get(data, i), crc);
+                    i += 8;
+                    while (end - i >= 8) {
+                        crc = step((long) LONGS.get(data, i), crc);
+                        i += 8;
+                    }
+                }
+            }
         }
         int k = end - i;
         if (k > 0) {
