@@ -208,7 +208,11 @@ class FrameDecoderSlicesPropertiesTest {
         Decoded sliced = decode(capture, () -> {
             // the next slice ends just after a randomly chosen later flag
             int from = cuts[0];
-            int later = flags.stream().filter(e -> e > from).skip(rnd.nextInt(0, 4)).findFirst().orElse(capture.length);
+            int later = flags.stream()
+                    .filter(e -> e > from)
+                    .skip(rnd.nextInt(0, 4))
+                    .findFirst()
+                    .orElse(capture.length);
             cuts[0] = later;
             return Math.max(1, later - from);
         });
