@@ -271,73 +271,17 @@ public final class PreparedSession {
         double[] x = new double[size];
         double[] y = new double[size];
         double[] z = fz == null ? null : new double[size];
-        int c = 0;
         ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
         ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
-        int n = steps.count();
-        for (int i = 0; i < n; i += COUNT_CHUNK) { // a method over 64 steps a call: compiled by invocation, not OSR
-            c = field(max, min, fromS, toS, inside, fx, fy, fz, x, y, z, c, i, Math.min(n, i + COUNT_CHUNK));
-        }
+        int c = StepSpans.field(max, min, steps.count(), sampleRateHz, fromS, toS, inside, fx, fy, fz, x, y, z);
         return new Field(x, y, z, c);
-    }
-
-    /** Steps from..to-1's extrema inside (or outside) fromS..toS appended from index c on; the count after. */
-    private int field(
-            ExtremumColumns max,
-            ExtremumColumns min,
-            double fromS,
-            double toS,
-            boolean inside,
-            double[] fx,
-            double[] fy,
-            double[] fz,
-            double[] x,
-            double[] y,
-            double[] z,
-            int c,
-            int from,
-            int to) {
-        for (int i = from; i < to; i++) {
-            for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? max.tick(i) : min.tick(i);
-                double t = tick / sampleRateHz;
-                if ((t >= fromS && t <= toS) == inside) {
-                    x[c] = fx[2 * i + j];
-                    y[c] = fy[2 * i + j];
-                    if (z != null) {
-                        z[c] = fz[2 * i + j];
-                    }
-                    c++;
-                }
-            }
-        }
-        return c;
     }
 
     /** How many step extrema lie inside {@code [fromS, toS]} ({@code inside}) or outside it. */
     private int count(double fromS, double toS, boolean inside) {
-        int c = 0;
         ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
         ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
-        int n = steps.count();
-        for (int i = 0; i < n; i += COUNT_CHUNK) { // a method over 64 steps a call: compiled by invocation, not OSR
-            c += count(max, min, fromS, toS, inside, i, Math.min(n, i + COUNT_CHUNK));
-        }
-        return c;
-    }
-
-    private static final int COUNT_CHUNK = 64;
-
-    /** How many of steps from..to-1's extrema lie inside (or outside) fromS..toS. */
-    private int count(
-            ExtremumColumns max, ExtremumColumns min, double fromS, double toS, boolean inside, int from, int to) {
-        int c = 0;
-        for (int i = from; i < to; i++) {
-            double a = max.tick(i) / sampleRateHz;
-            double b = min.tick(i) / sampleRateHz;
-            c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
-        }
-        return c;
+        return StepSpans.count(max, min, steps.count(), sampleRateHz, fromS, toS, inside);
     }
 
     /** An automatic calibration and how it came about. */
