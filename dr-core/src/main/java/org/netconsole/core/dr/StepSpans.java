@@ -14,7 +14,10 @@ final class StepSpans {
 
     private StepSpans() {}
 
-    /** Steps 0..n-1's extrema inside (or outside) fromS..toS written to (x, y, z) from index 0; how many. */
+    /**
+     * Steps 0..n-1's extrema inside (or outside) fromS..toS written to (x, y, z) from index 0 (x null: only counted,
+     * z null: no Hz); how many.
+     */
     static int field(
             ExtremumColumns max,
             ExtremumColumns min,
@@ -36,7 +39,7 @@ final class StepSpans {
         return c;
     }
 
-    /** How many of steps 0..n-1's extrema lie inside (or outside) fromS..toS. */
+    /** How many of steps 0..n-1's extrema lie inside (or outside) fromS..toS: {@link #field} writing nothing. */
     static int count(
             ExtremumColumns max,
             ExtremumColumns min,
@@ -45,11 +48,7 @@ final class StepSpans {
             double fromS,
             double toS,
             boolean inside) {
-        int c = 0;
-        for (int i = 0; i < n; i += CHUNK) {
-            c += count(max, min, sampleRateHz, fromS, toS, inside, i, Math.min(n, i + CHUNK));
-        }
-        return c;
+        return field(max, min, n, sampleRateHz, fromS, toS, inside, null, null, null, null, null, null);
     }
 
     /** Steps from..to-1's extrema inside (or outside) fromS..toS appended from index c on; the count after. */
@@ -74,33 +73,16 @@ final class StepSpans {
                 int tick = j == 0 ? max.tick(i) : min.tick(i);
                 double t = tick / sampleRateHz;
                 if ((t >= fromS && t <= toS) == inside) {
-                    x[c] = fx[2 * i + j];
-                    y[c] = fy[2 * i + j];
-                    if (z != null) {
-                        z[c] = fz[2 * i + j];
+                    if (x != null) {
+                        x[c] = fx[2 * i + j];
+                        y[c] = fy[2 * i + j];
+                        if (z != null) {
+                            z[c] = fz[2 * i + j];
+                        }
                     }
                     c++;
                 }
             }
-        }
-        return c;
-    }
-
-    /** How many of steps from..to-1's extrema lie inside (or outside) fromS..toS. */
-    private static int count(
-            ExtremumColumns max,
-            ExtremumColumns min,
-            double sampleRateHz,
-            double fromS,
-            double toS,
-            boolean inside,
-            int from,
-            int to) {
-        int c = 0;
-        for (int i = from; i < to; i++) {
-            double a = max.tick(i) / sampleRateHz;
-            double b = min.tick(i) / sampleRateHz;
-            c += ((a >= fromS && a <= toS) == inside ? 1 : 0) + ((b >= fromS && b <= toS) == inside ? 1 : 0);
         }
         return c;
     }

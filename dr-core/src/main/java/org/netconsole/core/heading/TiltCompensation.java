@@ -217,8 +217,7 @@ public final class TiltCompensation {
             double[] psi,
             CompassCalibration c,
             int j) {
-        int s = steadySource(j, lostBefore, boutStart, boutEnd, n);
-        project(cols, j, gx[s], gy[s], gz[s], hx, hy, hz);
+        projectAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, j);
         psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j])
                 ? psiGiven[j]
                 : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
