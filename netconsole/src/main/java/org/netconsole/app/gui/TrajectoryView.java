@@ -15,7 +15,6 @@ import java.util.List;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
 import javax.swing.JComponent;
-import javax.swing.JLabel;
 import javax.swing.JPanel;
 import org.netconsole.app.session.Format;
 import org.netconsole.core.trajectory.Stop;
@@ -65,7 +64,7 @@ public final class TrajectoryView extends JPanel {
         public void removed(int index) {}
     };
     private java.util.function.DoubleConsumer cursorListener = t -> {};
-    private final JLabel info = new JLabel(" ");
+    private final FittingLabel info = new FittingLabel();
     private final JCheckBox follow = new JCheckBox("Follow live", true);
     private final JPanel actions = new JPanel(new FlowLayout(FlowLayout.LEFT, 6, 4));
     private Trajectory trajectory;
@@ -202,18 +201,33 @@ public final class TrajectoryView extends JPanel {
             canvas.keepEndInView = true;
         }
         if (t != null) {
-            // short enough for the header beside the buttons at the default window size
+            // the whole summary, and shorter wordings of it for a narrow window (the whole one stays in the tooltip)
             int disturbed = t.disturbedCount();
+            String distance = Format.metres(t.distanceM());
+            String stopText = String.format("%d stop%s", stops.size(), stops.size() == 1 ? "" : "s");
+            String duration = Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]);
             String text = String.format(
-                    "%s · %d steps, %d interpolated%s · %d stop%s · %s",
-                    Format.metres(t.distanceM()),
+                    "%s · %d steps, %d interpolated%s · %s · %s",
+                    distance,
                     t.count(),
                     t.interpolatedCount(),
                     disturbed == 0 ? "" : String.format(" · %d disturbed, %d bridged", disturbed, t.bridgedCount()),
-                    stops.size(),
-                    stops.size() == 1 ? "" : "s",
-                    Format.duration(t.count() == 0 ? 0 : t.timeS()[t.count() - 1]));
-            info.setText(text);
+                    stopText,
+                    duration);
+            String shorter = String.format(
+                    "%s · %d steps (%d interp.%s) · %s · %s",
+                    distance,
+                    t.count(),
+                    t.interpolatedCount(),
+                    disturbed == 0 ? "" : String.format(", %d disturbed", disturbed),
+                    stopText,
+                    duration);
+            // disturbed steps matter more to the operator than the duration
+            String fewer = disturbed == 0
+                    ? String.format("%s · %d steps · %s · %s", distance, t.count(), stopText, duration)
+                    : String.format("%s · %d steps · %d disturbed", distance, t.count(), disturbed);
+            String shortest = String.format("%s · %d steps · %s", distance, t.count(), duration);
+            info.setTexts(List.of(text, shorter, fewer, shortest));
             info.setToolTipText("<html>" + text + " walked"
                     + (disturbed == 0
                             ? ""
@@ -226,7 +240,8 @@ public final class TrajectoryView extends JPanel {
                             : String.format("<br>loop closed: %.2f m misclosure removed", loopMark.misclosureM()))
                     + "<br>" + note + "</html>");
         } else {
-            info.setText(" ");
+            info.setTexts(List.of(" "));
+            info.setToolTipText(null);
         }
         canvas.repaint();
     }

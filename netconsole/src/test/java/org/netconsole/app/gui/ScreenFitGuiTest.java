@@ -192,6 +192,16 @@ class ScreenFitGuiTest extends WindowTest {
         Rectangle canvas = onEdt(() -> visibleBounds(w.trajectoryView().canvas()));
         assertThat(canvas.height).as(at + " trajectory canvas height").isGreaterThan(300);
         assertThat(canvas.width).as(at + " trajectory canvas width").isGreaterThan(500);
+        // the summary above the map is whole in some wording, not cut with an ellipsis (the full one in its tooltip)
+        onEdt(() -> {
+            javax.swing.JLabel info = (javax.swing.JLabel) MainWindowGuiTest.find(w, "trajectoryInfo");
+            var insets = info.getInsets();
+            assertThat(info.getFontMetrics(info.getFont()).stringWidth(info.getText()))
+                    .as("%s trajectory summary '%s' in its %d px", at, info.getText(), info.getWidth())
+                    .isLessThanOrEqualTo(info.getWidth() - insets.left - insets.right);
+            assertThat(info.getToolTipText()).contains(" steps, ").contains(" interpolated");
+            return null;
+        });
     }
 
     /** The named parts that are not shown with room to use them. EDT only. */
