@@ -1,6 +1,7 @@
 package org.netconsole.app;
 
 import java.io.PrintWriter;
+import org.netconsole.app.cli.PlainProcess;
 import org.netconsole.app.cli.ProcessPrefetch;
 import org.netconsole.link.cli.Cli;
 import picocli.CommandLine;
@@ -34,12 +35,27 @@ public final class Main implements Runnable {
 
     /** As {@link #main}, with the work {@code process} may find done ahead (null: none). */
     static void main(String[] args, ProcessPrefetch prefetch) {
-        System.exit(Cli.runMain("netconsole", (a, out, err) -> execute(a, out, err, prefetch), args));
+        System.exit(Cli.runMain("netconsole", new Execute(prefetch), args));
+    }
+
+    /** Not a lambda: the JVM's first lambda links for tens of ms on the main thread before a command starts. */
+    private static final class Execute implements Cli.Program {
+        private final ProcessPrefetch prefetch;
+
+        Execute(ProcessPrefetch prefetch) {
+            this.prefetch = prefetch;
+        }
+
+        @Override
+        public int run(String[] args, PrintWriter out, PrintWriter err) {
+            return execute(args, out, err, prefetch);
+        }
     }
 
     /**
      * Runs {@code args} as {@link #main} does, against {@code out} and {@code err}: plain
-     * {@code decode FILE...} without picocli ({@link org.netconsole.app.cli.DecodeCommand#runPlain}),
+     * {@code decode FILE...} and {@code process CAPTURE... --out DIR} without picocli
+     * ({@link org.netconsole.app.cli.DecodeCommand#runPlain}, {@link PlainProcess}),
      * {@code NAME ...} with only that subcommand's model, anything else with the whole command line.
      * Returns the exit code; tests run it in process.
      */
@@ -51,6 +67,12 @@ public final class Main implements Runnable {
     public static int execute(String[] args, PrintWriter out, PrintWriter err, ProcessPrefetch prefetch) {
         if (args.length > 0 && args[0].equals("decode")) {
             Integer rc = org.netconsole.app.cli.DecodeCommand.runPlain(args, out, err);
+            if (rc != null) {
+                return rc;
+            }
+        }
+        if (args.length > 0 && args[0].equals("process")) {
+            Integer rc = PlainProcess.run(args, out, err, prefetch);
             if (rc != null) {
                 return rc;
             }

@@ -176,6 +176,11 @@ public final class ProcessCommand implements Callable<Integer> {
     /** The plain run's work begun at the jar's entry ({@link ProcessPrefetch#handTo}); null: none. */
     ProcessPrefetch prefetch;
 
+    /** Standard output and error when run without picocli ({@link PlainProcess}); null: the command line's. */
+    PrintWriter plainOut;
+
+    PrintWriter plainErr;
+
     @Override
     public Integer call() throws IOException {
         InputFile.checkAll(inputs);
@@ -191,7 +196,7 @@ public final class ProcessCommand implements Callable<Integer> {
         ProcessReport reporter = report == null ? null : new ProcessReport();
         Set<TrajectoryFormat> fmt = EnumSet.copyOf(formats);
         DrParameters params = dr.parameters();
-        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter err = stderr();
         for (String w : dr.warnings()) {
             warn(w);
         }
@@ -328,7 +333,7 @@ public final class ProcessCommand implements Callable<Integer> {
             }
             ProcessReport.write(report, model);
         }
-        PrintWriter o = spec.commandLine().getOut();
+        PrintWriter o = plainOut != null ? plainOut : spec.commandLine().getOut();
         for (int i = 0; i < results.size(); i++) {
             SessionResult r = results.get(i);
             Trajectory t = r.trajectory();
@@ -385,9 +390,13 @@ public final class ProcessCommand implements Callable<Integer> {
 
     private void warn(String message) {
         warnings.add(message);
-        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter err = stderr();
         err.println("process: warning: " + message);
         err.flush();
+    }
+
+    private PrintWriter stderr() {
+        return plainErr != null ? plainErr : spec.commandLine().getErr();
     }
 
     /**
