@@ -5,12 +5,7 @@ import java.io.OutputStream;
 import java.time.Instant;
 import java.time.ZoneOffset;
 import java.time.format.DateTimeFormatter;
-import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
-import java.util.concurrent.Callable;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.FutureTask;
 import org.netconsole.core.text.AsciiBytes;
 import org.netconsole.maps.geo.GeodeticPoint;
 import org.netconsole.maps.geo.LocalTangentPlane;
@@ -44,7 +39,7 @@ public final class CsvWriter {
     private CsvWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
-        write(track, out, SPLIT_ROWS);
+        write(track, out, SecondHalf.SPLIT_ROWS);
     }
 
     /** {@link #write(ExportTrack, OutputStream)} split in halves from {@code splitRows} points on (tests: any). */
@@ -55,28 +50,24 @@ public final class CsvWriter {
         AsciiBytes sb = new AsciiBytes(FLUSH_BYTES + 256);
         sb.append(String.join(",", COLUMNS)).append(plane == null ? "\n" : ",lat_deg,lon_deg\n");
         int n = track.size();
-        if (n < splitRows || Runtime.getRuntime().availableProcessors() < 2) {
+        if (!SecondHalf.splits(n, splitRows)) {
             rows(track, 0, n, sb, out);
         } else {
-            // a day's CSV is process's last and longest file (beside the GeoJSON, which takes two thirds of its
-            // time): its second half is built on a thread of its own while this one writes the first. Each row
-            // depends on its point alone, so the bytes are the same
+            // a day's CSV is one of process's last and longest files: its second half is built on a thread of its
+            // own while this one writes the first
             int half = n / 2;
-            FutureTask<Blocks> second = new FutureTask<>(new Callable<>() {
-                @Override
-                public Blocks call() throws IOException {
-                    Blocks b = new Blocks();
-                    rows(track, half, n, new AsciiBytes(FLUSH_BYTES + 256), b);
-                    return b;
-                }
-            });
-            Thread t = new Thread(second, "csv-rows");
-            t.setDaemon(true);
-            t.start();
+            SecondHalf second = SecondHalf.start(
+                    "csv-rows",
+                    new SecondHalf.Rows() {
+                        @Override
+                        public void write(int from, int to, OutputStream o) throws IOException {
+                            rows(track, from, to, new AsciiBytes(FLUSH_BYTES + 256), o);
+                        }
+                    },
+                    half,
+                    n);
             rows(track, 0, half, sb, out); // on a failure the other thread ends on its own: its rows are dropped
-            for (byte[] block : join(second).blocks) {
-                out.write(block);
-            }
+            second.writeTo(out);
         }
         out.flush();
     }
@@ -123,54 +114,6 @@ public final class CsvWriter {
             Decimals.fixed(sb, geo.lonDeg(), 8);
         }
         sb.append('\n');
-    }
-
-    /** Rows from which the CSV is split in two halves built at once (a walk of a few minutes is written whole). */
-    static final int SPLIT_ROWS = 20_000;
-
-    /** The bytes written to it, kept in the blocks they came in. */
-    private static final class Blocks extends OutputStream {
-        final List<byte[]> blocks = new ArrayList<>();
-
-        @Override
-        public void write(int b) {
-            blocks.add(new byte[] {(byte) b});
-        }
-
-        @Override
-        public void write(byte[] b, int off, int len) {
-            blocks.add(Arrays.copyOfRange(b, off, off + len));
-        }
-    }
-
-    /** The task's result, waiting through interrupts (kept); its failure as this thread's. */
-    private static Blocks join(FutureTask<Blocks> task) throws IOException {
-        boolean interrupted = false;
-        try {
-            while (true) {
-                try {
-                    return task.get();
-                } catch (InterruptedException e) {
-                    interrupted = true;
-                } catch (ExecutionException e) {
-                    Throwable c = e.getCause();
-                    if (c instanceof IOException io) {
-                        throw io;
-                    }
-                    if (c instanceof RuntimeException r) {
-                        throw r;
-                    }
-                    if (c instanceof Error r) {
-                        throw r;
-                    }
-                    throw new IOException(c);
-                }
-            }
-        } finally {
-            if (interrupted) {
-                Thread.currentThread().interrupt();
-            }
-        }
     }
 
     private static final int FLUSH_BYTES = 1 << 16;

@@ -138,11 +138,26 @@ public record ExportTrack(String name, Instant start, Trajectory walk, LocalTang
     /** Path length in metres along the points. */
     public double distanceM() {
         double d = 0;
-        for (int i = 1; i < size(); i++) {
+        int n = size();
+        for (int from = 1; from < n; from += CHUNK) {
+            d = distanceM(d, from, Math.min(n, from + CHUNK));
+        }
+        return d;
+    }
+
+    /**
+     * {@code d} plus the lengths of the legs ending at points {@code from} to {@code to} (exclusive), in order. A
+     * method over {@value #CHUNK} legs a call: compiled by invocation after a hundred calls, where the one loop over a
+     * day's 135,000 legs ran interpreted until its OSR compile at the end of {@code process}.
+     */
+    private double distanceM(double d, int from, int to) {
+        for (int i = from; i < to; i++) {
             d += Math.hypot(east(i) - east(i - 1), north(i) - north(i - 1));
         }
         return d;
     }
+
+    private static final int CHUNK = 64;
 
     LocalTangentPlane requireAnchor(String format) {
         if (anchor == null) {

@@ -26,11 +26,17 @@ public final class GeoJsonWriter {
     private GeoJsonWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
+        write(track, out, SecondHalf.SPLIT_ROWS);
+    }
+
+    /** {@link #write(ExportTrack, OutputStream)}, the positions split in halves from {@code splitRows} on (tests: any). */
+    static void write(ExportTrack track, OutputStream out, int splitRows) throws IOException {
         LocalTangentPlane plane = track.anchor();
         int n = track.size();
         NumberText sb = new NumberText();
         try (JsonGenerator g = FACTORY.createGenerator(out, JsonEncoding.UTF8)) {
             g.configure(JsonGenerator.Feature.AUTO_CLOSE_TARGET, false);
+            g.configure(JsonGenerator.Feature.FLUSH_PASSED_TO_STREAM, false); // values() hands it over, nothing more
             g.useDefaultPrettyPrinter();
             g.writeStartObject();
             g.writeStringField("type", "FeatureCollection");
@@ -48,9 +54,7 @@ public final class GeoJsonWriter {
             } else {
                 g.writeStringField("type", "LineString");
                 g.writeArrayFieldStart("coordinates");
-                for (int i = 0; i < n; i++) {
-                    position(g, sb, plane, track, i);
-                }
+                values(g, out, track, Column.POSITION, splitRows);
                 g.writeEndArray();
             }
             g.writeEndObject();
@@ -65,25 +69,17 @@ public final class GeoJsonWriter {
             g.writeFieldName("distance_m");
             number(g, sb, track.distanceM(), 3);
             g.writeArrayFieldStart("t_s");
-            for (int i = 0; i < n; i++) {
-                number(g, sb, track.timeS(i), 3);
-            }
+            values(g, out, track, Column.TIME, splitRows);
             g.writeEndArray();
             g.writeArrayFieldStart("interpolated");
-            for (int i = 0; i < n; i++) {
-                g.writeBoolean(track.interpolated(i));
-            }
+            values(g, out, track, Column.INTERPOLATED, splitRows);
             g.writeEndArray();
             if (track.anyDisturbed()) { // absent: no magnetic disturbance (350,000 booleans less a day)
                 g.writeArrayFieldStart("disturbed");
-                for (int i = 0; i < n; i++) {
-                    g.writeBoolean(track.disturbed(i));
-                }
+                values(g, out, track, Column.DISTURBED, splitRows);
                 g.writeEndArray();
                 g.writeArrayFieldStart("bridged");
-                for (int i = 0; i < n; i++) {
-                    g.writeBoolean(track.bridged(i));
-                }
+                values(g, out, track, Column.BRIDGED, splitRows);
                 g.writeEndArray();
             }
             g.writeEndObject();
@@ -93,6 +89,94 @@ public final class GeoJsonWriter {
             g.writeRaw('\n');
         }
         out.flush();
+    }
+
+    /**
+     * The values of an open array, one per point, in the default pretty printer's inline layout ({@code [ a, b ]}:
+     * the space before the first value, ", " between them; the generator, which counted none, closes it with " ]"),
+     * written as ASCII bytes past the generator: its per-value calls took most of a day's GeoJSON time. The
+     * positions' second half on a thread of its own from {@code splitRows} points.
+     */
+    private static void values(JsonGenerator g, OutputStream out, ExportTrack track, Column c, int splitRows)
+            throws IOException {
+        g.flush(); // what the generator holds goes first
+        int n = track.size();
+        SecondHalf.Rows rows = new SecondHalf.Rows() {
+            @Override
+            public void write(int from, int to, OutputStream o) throws IOException {
+                AsciiBytes b = new AsciiBytes(FLUSH_BYTES + 256);
+                for (int i = from; i < to; i++) {
+                    if (b.size() >= FLUSH_BYTES) {
+                        b.writeTo(o);
+                    }
+                    // one call a value: compiled after a few hundred values, not interpreted until an OSR compile
+                    c.append(b.append(i == 0 ? FIRST : NEXT), track, i);
+                }
+                b.writeTo(o);
+            }
+        };
+        if (c == Column.POSITION && SecondHalf.splits(n, splitRows)) {
+            int half = n / 2;
+            SecondHalf second = SecondHalf.start("geojson-rows", rows, half, n);
+            rows.write(0, half, out); // on a failure the other thread ends on its own: its values are dropped
+            second.writeTo(out);
+        } else {
+            rows.write(0, n, out);
+        }
+    }
+
+    private static final int FLUSH_BYTES = 1 << 16;
+    private static final byte[] FIRST = AsciiBytes.ascii(" ");
+    private static final byte[] NEXT = AsciiBytes.ascii(", ");
+
+    /** The per-point arrays, each value's text as the generator writes it. */
+    private enum Column {
+        /** [east, north] in metres (mm), or [lon, lat] in degrees (8 decimals) with an anchor. */
+        POSITION {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                LocalTangentPlane plane = track.anchor();
+                b.append(OPEN);
+                if (plane == null) {
+                    Decimals.fixed(b, track.east(i), 3).append(NEXT);
+                    Decimals.fixed(b, track.north(i), 3);
+                } else {
+                    GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
+                    Decimals.fixed(b, geo.lonDeg(), 8).append(NEXT);
+                    Decimals.fixed(b, geo.latDeg(), 8);
+                }
+                b.append(CLOSE);
+            }
+        },
+        TIME {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                Decimals.fixed(b, track.timeS(i), 3);
+            }
+        },
+        INTERPOLATED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.interpolated(i));
+            }
+        },
+        DISTURBED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.disturbed(i));
+            }
+        },
+        BRIDGED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.bridged(i));
+            }
+        };
+
+        private static final byte[] OPEN = AsciiBytes.ascii("[ ");
+        private static final byte[] CLOSE = AsciiBytes.ascii(" ]");
+
+        abstract void append(AsciiBytes b, ExportTrack track, int i);
     }
 
     private static void position(JsonGenerator g, NumberText sb, LocalTangentPlane plane, ExportTrack track, int i)
