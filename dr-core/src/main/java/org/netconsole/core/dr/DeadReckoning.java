@@ -137,7 +137,8 @@ public final class DeadReckoning {
         double startE = header != null ? header.startXDm() / 10.0 : 0;
         double startN = header != null ? header.startYDm() / 10.0 : 0;
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
-        SessionLines seen = session.implausibleAsLost();
+        List<Long> implausible = session.implausibleSeqs(); // a pass over the day's lines: once
+        SessionLines seen = session.implausibleAsLost(implausible);
         // no local holds the candidates: their records would stay reachable for the rest of prepare
         DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extractColumns(seen), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
@@ -174,7 +175,6 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
             CircleAttitude.dropStrays(strays, sx, sz);
         }
-        List<Long> implausible = session.implausibleSeqs();
         PreparedSession bare = new PreparedSession(
                 session, implausible, steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch, lean);
         if (beforeTable != null) {

@@ -78,13 +78,27 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
      */
     public List<Long> implausibleSeqs() {
         List<Long> out = new ArrayList<>();
-        for (int i = 0; i < lines.size(); i++) {
+        int n = lines.size();
+        for (int from = 0; from < n; from += CHUNK) {
+            implausibleSeqs(from, Math.min(n, from + CHUNK), out);
+        }
+        return out;
+    }
+
+    /**
+     * {@link #implausibleSeqs()} of lines {@code from} to {@code to} (exclusive), added to {@code out}. A method over
+     * {@value #CHUNK} lines a call: compiled by invocation after a hundred calls, where one loop over a day's 262,000
+     * lines ran interpreted until its OSR compile.
+     */
+    private void implausibleSeqs(int from, int to, List<Long> out) {
+        for (int i = from; i < to; i++) {
             if (isSample(i) && !readableSample(i)) {
                 out.add(seq[i]);
             }
         }
-        return out;
     }
+
+    private static final int CHUNK = 64;
 
     /**
      * These lines as step detection and gap compensation see them: the {@link #implausibleSeqs()} lines
@@ -93,7 +107,11 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
      * can use ({@link org.netconsole.core.msg.SensorRange}). This object itself when there are none.
      */
     public SessionLines implausibleAsLost() {
-        List<Long> bad = implausibleSeqs();
+        return implausibleAsLost(implausibleSeqs());
+    }
+
+    /** {@link #implausibleAsLost()} when {@code bad} is already known: these lines' {@link #implausibleSeqs()}. */
+    public SessionLines implausibleAsLost(List<Long> bad) {
         if (bad.isEmpty()) {
             return this;
         }

@@ -57,6 +57,32 @@ class ReassemblerTest {
     }
 
     @Test
+    void implausibleLinesAcrossTheScanSeamsAreThoseOfEveryLine() {
+        // the scan goes 64 lines a call: implausible lines on both sides of its seams, at the ends, and events
+        Reassembler r = new Reassembler();
+        r.add(0x8001, 4, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 0));
+        java.util.Set<Integer> bad = java.util.Set.of(1, 63, 64, 65, 127, 128, 200, 299);
+        for (int seq = 1; seq < 300; seq++) {
+            r.add(0x8001, 4, seq, seq == 100 ? new Line.Event(seq, 1) : sample(seq, bad.contains(seq) ? -24000 : 1000));
+        }
+        SessionLines a = r.finish().get(0);
+        List<Long> expected = new ArrayList<>();
+        for (int i = 0; i < a.size(); i++) {
+            if (a.lines().get(i) instanceof Line.Sample x && !x.readable()) {
+                expected.add(a.seq()[i]);
+            }
+        }
+        assertThat(expected).hasSize(bad.size());
+        assertThat(a.implausibleSeqs()).isEqualTo(expected);
+        SessionLines seen = a.implausibleAsLost(a.implausibleSeqs());
+        SessionLines own = a.implausibleAsLost();
+        assertThat(seen.seq()).isEqualTo(own.seq());
+        assertThat(seen.lines()).isEqualTo(own.lines());
+        assertThat(seen.report()).isEqualTo(own.report());
+        assertThat(seen.seq()).hasSize(300 - bad.size());
+    }
+
+    @Test
     void duplicatesDropAndConflictsGoToTheMajorityOrTheFirst() {
         Reassembler r = new Reassembler();
         r.add(1, 0, 0, sample(0, 5));

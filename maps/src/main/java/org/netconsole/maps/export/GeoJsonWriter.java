@@ -33,7 +33,6 @@ public final class GeoJsonWriter {
     static void write(ExportTrack track, OutputStream out, int splitRows) throws IOException {
         LocalTangentPlane plane = track.anchor();
         int n = track.size();
-        NumberText sb = new NumberText();
         try (JsonGenerator g = FACTORY.createGenerator(out, JsonEncoding.UTF8)) {
             g.configure(JsonGenerator.Feature.AUTO_CLOSE_TARGET, false);
             g.configure(JsonGenerator.Feature.FLUSH_PASSED_TO_STREAM, false); // values() hands it over, nothing more
@@ -50,7 +49,9 @@ public final class GeoJsonWriter {
             if (n == 1) {
                 g.writeStringField("type", "Point");
                 g.writeFieldName("coordinates");
-                position(g, sb, plane, track, 0);
+                AsciiBytes point = new AsciiBytes(64);
+                Column.POSITION.append(point, track, 0);
+                g.writeRawValue(point.toString()); // a value of its own: the generator's layout around it
             } else {
                 g.writeStringField("type", "LineString");
                 g.writeArrayFieldStart("coordinates");
@@ -67,7 +68,7 @@ public final class GeoJsonWriter {
                 g.writeNumberField("anchor_lon", plane.anchor().lonDeg());
             }
             g.writeFieldName("distance_m");
-            number(g, sb, track.distanceM(), 3);
+            g.writeNumber(Decimals.fixed(new AsciiBytes(24), track.distanceM(), 3).toString());
             g.writeArrayFieldStart("t_s");
             values(g, out, track, Column.TIME, splitRows);
             g.writeEndArray();
@@ -177,40 +178,5 @@ public final class GeoJsonWriter {
         private static final byte[] CLOSE = AsciiBytes.ascii(" ]");
 
         abstract void append(AsciiBytes b, ExportTrack track, int i);
-    }
-
-    private static void position(JsonGenerator g, NumberText sb, LocalTangentPlane plane, ExportTrack track, int i)
-            throws IOException {
-        g.writeStartArray();
-        if (plane == null) {
-            number(g, sb, track.east(i), 3);
-            number(g, sb, track.north(i), 3);
-        } else {
-            GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
-            number(g, sb, geo.lonDeg(), 8);
-            number(g, sb, geo.latDeg(), 8);
-        }
-        g.writeEndArray();
-    }
-
-    private static void number(JsonGenerator g, NumberText text, double v, int decimals) throws IOException {
-        text.write(g, v, decimals);
-    }
-
-    /** One number's text at a time, handed over as characters, not a String: a day's walk writes a million. */
-    private static final class NumberText {
-        private final AsciiBytes sb = new AsciiBytes(24);
-        private char[] chars = new char[24];
-
-        void write(JsonGenerator g, double v, int decimals) throws IOException {
-            sb.reset();
-            Decimals.fixed(sb, v, decimals);
-            int n = sb.size();
-            if (n > chars.length) {
-                chars = new char[n];
-            }
-            sb.getChars(0, chars);
-            g.writeNumber(chars, 0, n);
-        }
     }
 }
