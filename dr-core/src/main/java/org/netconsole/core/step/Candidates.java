@@ -51,8 +51,8 @@ final class Candidates {
         azs = new double[n];
         ays = new double[n];
         if (candidates instanceof ExtremumColumns cols) {
-            for (int i = 0; i < n; i++) {
-                read(cols, i);
+            for (int i = 0; i < n; i += CHUNK) {
+                read(cols, i, Math.min(n, i + CHUNK));
             }
         } else {
             for (int i = 0; i < n; i++) {
@@ -66,14 +66,17 @@ final class Candidates {
     }
 
     /**
-     * Candidate {@code i}'s columns read in. A method of its own, called once a candidate: a loop inside a method
-     * called once runs interpreted for its first 60,000 or more iterations (until the JIT's on-stack replacement).
+     * Candidates {@code from} to {@code to} (exclusive) read in from their columns. A method over {@link #CHUNK} of
+     * them a call: a loop inside a method called once runs interpreted for its first 60,000 or more iterations (until
+     * the JIT's on-stack replacement), this one is compiled by invocation after a hundred calls.
      */
-    private void read(ExtremumColumns cols, int i) {
-        ticks[i] = cols.tick(i);
-        maxima[i] = cols.max(i);
-        azs[i] = cols.az(i);
-        ays[i] = cols.ay(i);
+    private void read(ExtremumColumns cols, int from, int to) {
+        for (int i = from; i < to; i++) {
+            ticks[i] = cols.tick(i);
+            maxima[i] = cols.max(i);
+            azs[i] = cols.az(i);
+            ays[i] = cols.ay(i);
+        }
     }
 
     int size() {
@@ -168,19 +171,38 @@ final class Candidates {
         int[] out = new int[n];
         int[] gaps = new int[Math.max(0, n - 1)]; // whole ticks: the middle one is the sorted doubles' middle one
         int g = 0;
-        for (int k = 1; k < n; k++) {
+        // both passes over CHUNK pairs a call: compiled by invocation, where one loop over a day's 135,000 pairs ran
+        // interpreted until its OSR compile
+        for (int k = 1; k < n; k += CHUNK) {
+            g = gaps(paired, k, Math.min(n, k + CHUNK), gaps, g);
+        }
+        double p = g == 0 ? 0 : kth(gaps, g, g / 2);
+        double stop = Math.max(settings.stopMinS() * rate, settings.stopFactor() * p);
+        for (int k = 1; k < n; k += CHUNK) {
+            boutsFrom(paired, k, Math.min(n, k + CHUNK), stop, out);
+        }
+        return out;
+    }
+
+    private static final int CHUNK = 64;
+
+    /** The spacings up to a stop before pairs {@code from} to {@code to} (exclusive), from {@code gaps[g]}; the new g. */
+    private int gaps(List<StepPair> paired, int from, int to, int[] gaps, int g) {
+        for (int k = from; k < to; k++) {
             int d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             if (d <= settings.stopMinS() * rate) {
                 gaps[g++] = d;
             }
         }
-        double p = g == 0 ? 0 : kth(gaps, g, g / 2);
-        double stop = Math.max(settings.stopMinS() * rate, settings.stopFactor() * p);
-        for (int k = 1; k < n; k++) {
+        return g;
+    }
+
+    /** {@link #bouts}' index of pairs {@code from} to {@code to} (exclusive), each from the one before it. */
+    private void boutsFrom(List<StepPair> paired, int from, int to, double stop, int[] out) {
+        for (int k = from; k < to; k++) {
             double d = tick(paired.get(k).max()) - tick(paired.get(k - 1).max());
             out[k] = out[k - 1] + (d > stop ? 1 : 0);
         }
-        return out;
     }
 
     /**
@@ -328,15 +350,12 @@ final class Candidates {
     static int[] lineBreaks(List<Extremum> candidates) {
         int[] out = new int[candidates.size()];
         if (candidates instanceof ExtremumColumns cols) {
-            for (int i = 1; i < out.length; i++) {
-                long ds = cols.seq(i) - cols.seq(i - 1);
-                boolean lost =
-                        cols.max(i - 1) == cols.max(i) || (ds != 1 && ds != (long) cols.tick(i) - cols.tick(i - 1));
-                out[i] = out[i - 1] + (lost ? 1 : 0);
+            for (int i = 1; i < out.length; i += CHUNK) {
+                lineBreaks(cols, i, Math.min(out.length, i + CHUNK), out);
             }
             return out;
         }
-        for (int i = 1; i < out.length; i++) {
+        for (int i = 1; i < out.length; i++) { // a gap's few candidates: no columns
             Extremum a = candidates.get(i - 1);
             Extremum c = candidates.get(i);
             long ds = c.seq() - a.seq();
@@ -344,5 +363,14 @@ final class Candidates {
             out[i] = out[i - 1] + (lost ? 1 : 0);
         }
         return out;
+    }
+
+    /** {@link #lineBreaks} of candidates {@code from} to {@code to} (exclusive), each from the one before it. */
+    private static void lineBreaks(ExtremumColumns cols, int from, int to, int[] out) {
+        for (int i = from; i < to; i++) {
+            long ds = cols.seq(i) - cols.seq(i - 1);
+            boolean lost = cols.max(i - 1) == cols.max(i) || (ds != 1 && ds != (long) cols.tick(i) - cols.tick(i - 1));
+            out[i] = out[i - 1] + (lost ? 1 : 0);
+        }
     }
 }

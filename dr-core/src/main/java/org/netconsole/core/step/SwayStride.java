@@ -147,21 +147,43 @@ final class SwayStride {
         int t0 = s.tick(from);
         int len = (s.tick(to) - t0) / grid + 1;
         double[] y = new double[len];
+        // a bout's grid in methods over CHUNK points a call: compiled by invocation after a hundred calls, where one
+        // loop over a day's long bouts ran interpreted until its OSR compile (and was compiled again bout after bout)
         int i = from;
-        // candidates i and j = min(i + 1, to), read again only when i moves (a few grid points each)
-        int j = Math.min(i + 1, to);
+        for (int g = 0; g < len; g += CHUNK) {
+            i = interpolate(s, i, to, t0, grid, y, g, Math.min(len, g + CHUNK));
+        }
+        double sum = 0;
+        for (int g = 0; g < len; g += CHUNK) {
+            sum = sum(y, g, Math.min(len, g + CHUNK), sum); // the same additions in the same order
+        }
+        double mean = sum / len;
+        for (int g = 0; g < len; g += CHUNK) {
+            subtract(y, g, Math.min(len, g + CHUNK), mean);
+        }
+        return y;
+    }
+
+    private static final int CHUNK = 64;
+
+    /**
+     * Grid points {@code from} to {@code to} (exclusive) of {@link #lateral}, {@code i} the candidate at or before the
+     * first: ay interpolated between candidates i and j = min(i + 1, last), read again only when i moves (a few grid
+     * points each). Returns the candidate at or before the last point.
+     */
+    private static int interpolate(Candidates s, int i, int last, int t0, int grid, double[] y, int from, int to) {
+        int j = Math.min(i + 1, last);
         int ti = s.tick(i);
         int tj = s.tick(j);
         double ayi = s.ay(i);
         double ayj = s.ay(j);
-        double sum = 0;
-        for (int g = 0; g < len; g++) {
+        for (int g = from; g < to; g++) {
             int t = t0 + g * grid;
-            if (i + 1 < to && tj <= t) {
-                while (i + 1 < to && s.tick(i + 1) <= t) {
+            if (i + 1 < last && tj <= t) {
+                while (i + 1 < last && s.tick(i + 1) <= t) {
                     i++;
                 }
-                j = Math.min(i + 1, to);
+                j = Math.min(i + 1, last);
                 ti = s.tick(i);
                 tj = s.tick(j);
                 ayi = s.ay(i);
@@ -169,13 +191,21 @@ final class SwayStride {
             }
             double f = tj > ti ? Math.min(1, Math.max(0, (t - ti) / (double) (tj - ti))) : 0;
             y[g] = ayi + f * (ayj - ayi);
-            sum += y[g];
         }
-        double mean = sum / len;
-        for (int g = 0; g < len; g++) {
+        return i;
+    }
+
+    private static void subtract(double[] y, int from, int to, double mean) {
+        for (int g = from; g < to; g++) {
             y[g] -= mean;
         }
-        return y;
+    }
+
+    private static double sum(double[] y, int from, int to, double sum) {
+        for (int g = from; g < to; g++) {
+            sum += y[g];
+        }
+        return sum;
     }
 
     /** Mean product of y with itself {@code lag} samples later. */
