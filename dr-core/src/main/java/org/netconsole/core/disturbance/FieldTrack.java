@@ -81,46 +81,43 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext);
         double[] five = TiltCompensation.strideMeans(cols, maxGapTicks, lostBefore, v);
-        double[] out = five; // each entry is read before it is replaced
+        FourMeans four = new FourMeans(cols, maxGapTicks, lostBefore, v, five); // each entry read before replaced
         for (int k = 0; k < n; k += CHUNK) {
-            fourMeans(cols, maxGapTicks, lostBefore, v, out, n, k, Math.min(n, k + CHUNK));
+            four.fill(k, Math.min(n, k + CHUNK));
         }
-        return out;
+        return five;
     }
 
-    private static void fourMeans(
-            ExtremumColumns cols,
-            double maxGapTicks,
-            boolean[] lostBefore,
-            double[] v,
-            double[] out,
-            int n,
-            int from,
-            int to) {
-        for (int k = from; k < to; k++) {
-            fourMeanAt(cols, maxGapTicks, lostBefore, v, out, n, k);
-        }
-    }
-
-    /** Where extremum k has no five-extremum mean: the first gap-free four holding it. */
-    private static void fourMeanAt(
-            ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, double[] v, double[] out, int n, int k) {
-        for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
-            if (from >= 0 && from + 3 < n && contiguous(cols, maxGapTicks, lostBefore, from, from + 3)) {
-                double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
-                out[k] = sum / 4; // NaN if one of them is not a reading
+    /**
+     * {@link #strideMeans}' second pass: where extremum k has no five-extremum mean in {@code out}, the mean of the
+     * first four gap-free consecutive extrema of {@code v} holding it.
+     */
+    private record FourMeans(ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, double[] v, double[] out) {
+        /** Extrema from..to-1. */
+        void fill(int from, int to) {
+            for (int k = from; k < to; k++) {
+                at(k);
             }
         }
-    }
 
-    private static boolean contiguous(
-            ExtremumColumns cols, double maxGapTicks, boolean[] lostBefore, int from, int to) {
-        for (int i = from + 1; i <= to; i++) {
-            if (lostBefore[i] || cols.tick(i) - cols.tick(i - 1) > maxGapTicks) {
-                return false;
+        private void at(int k) {
+            int n = cols.size();
+            for (int from = k - 3; from <= k && Double.isNaN(out[k]); from++) {
+                if (from >= 0 && from + 3 < n && contiguous(from, from + 3)) {
+                    double sum = v[from] + v[from + 1] + v[from + 2] + v[from + 3];
+                    out[k] = sum / 4; // NaN if one of them is not a reading
+                }
             }
         }
-        return true;
+
+        private boolean contiguous(int from, int to) {
+            for (int i = from + 1; i <= to; i++) {
+                if (lostBefore[i] || cols.tick(i) - cols.tick(i - 1) > maxGapTicks) {
+                    return false;
+                }
+            }
+            return true;
+        }
     }
 
     /** Number of steps. */

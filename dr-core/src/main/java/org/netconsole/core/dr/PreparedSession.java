@@ -273,7 +273,12 @@ public final class PreparedSession {
         double[] z = fz == null ? null : new double[size];
         ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
         ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
-        int c = StepSpans.field(max, min, steps.count(), sampleRateHz, fromS, toS, inside, fx, fy, fz, x, y, z);
+        int c = StepSpans.field(
+                max,
+                min,
+                steps.count(),
+                new StepSpans.Span(sampleRateHz, fromS, toS, inside),
+                new StepSpans.Pick(fx, fy, fz, x, y, z));
         return new Field(x, y, z, c);
     }
 
@@ -281,7 +286,7 @@ public final class PreparedSession {
     private int count(double fromS, double toS, boolean inside) {
         ExtremumColumns max = ExtremumColumns.copyOf(steps.maxima());
         ExtremumColumns min = ExtremumColumns.copyOf(steps.minima());
-        return StepSpans.count(max, min, steps.count(), sampleRateHz, fromS, toS, inside);
+        return StepSpans.count(max, min, steps.count(), new StepSpans.Span(sampleRateHz, fromS, toS, inside));
     }
 
     /** An automatic calibration and how it came about. */

@@ -15,69 +15,52 @@ final class StepSpans {
     private StepSpans() {}
 
     /**
-     * Steps 0..n-1's extrema inside (or outside) fromS..toS written to (x, y, z) from index 0 (x null: only counted,
-     * z null: no Hz); how many.
+     * A span of the session's time at its sample rate: the extrema inside {@code fromS..toS} ({@code inside}) or
+     * outside it.
      */
-    static int field(
-            ExtremumColumns max,
-            ExtremumColumns min,
-            int n,
-            double sampleRateHz,
-            double fromS,
-            double toS,
-            boolean inside,
-            double[] fx,
-            double[] fy,
-            double[] fz,
-            double[] x,
-            double[] y,
-            double[] z) {
+    record Span(double sampleRateHz, double fromS, double toS, boolean inside) {
+        boolean holds(int tick) {
+            double t = tick / sampleRateHz;
+            return (t >= fromS && t <= toS) == inside;
+        }
+    }
+
+    /**
+     * Where picked extrema are read and written: (fx, fy, fz) per extremum (step i's maximum at 2i, its minimum at
+     * 2i + 1), (x, y, z) from index 0; x null: only counted, z null: no Hz.
+     */
+    record Pick(double[] fx, double[] fy, double[] fz, double[] x, double[] y, double[] z) {
+        static final Pick COUNT = new Pick(null, null, null, null, null, null);
+    }
+
+    /** Steps 0..n-1's extrema inside (or outside) the span picked into {@code pick}; how many. */
+    static int field(ExtremumColumns max, ExtremumColumns min, int n, Span span, Pick pick) {
         int c = 0;
         for (int i = 0; i < n; i += CHUNK) {
-            c = field(max, min, sampleRateHz, fromS, toS, inside, fx, fy, fz, x, y, z, c, i, Math.min(n, i + CHUNK));
+            c = field(max, min, span, pick, c, i, Math.min(n, i + CHUNK));
         }
         return c;
     }
 
-    /** How many of steps 0..n-1's extrema lie inside (or outside) fromS..toS: {@link #field} writing nothing. */
-    static int count(
-            ExtremumColumns max,
-            ExtremumColumns min,
-            int n,
-            double sampleRateHz,
-            double fromS,
-            double toS,
-            boolean inside) {
-        return field(max, min, n, sampleRateHz, fromS, toS, inside, null, null, null, null, null, null);
+    /** How many of steps 0..n-1's extrema lie inside (or outside) the span: {@link #field} writing nothing. */
+    static int count(ExtremumColumns max, ExtremumColumns min, int n, Span span) {
+        return field(max, min, n, span, Pick.COUNT);
     }
 
-    /** Steps from..to-1's extrema inside (or outside) fromS..toS appended from index c on; the count after. */
+    /** Steps from..to-1's extrema inside (or outside) the span appended from index c on; the count after. */
     private static int field(
-            ExtremumColumns max,
-            ExtremumColumns min,
-            double sampleRateHz,
-            double fromS,
-            double toS,
-            boolean inside,
-            double[] fx,
-            double[] fy,
-            double[] fz,
-            double[] x,
-            double[] y,
-            double[] z,
-            int c,
-            int from,
-            int to) {
+            ExtremumColumns max, ExtremumColumns min, Span span, Pick pick, int c, int from, int to) {
+        final double[] x = pick.x;
+        final double[] y = pick.y;
+        final double[] z = pick.z;
         for (int i = from; i < to; i++) {
             for (int j = 0; j < 2; j++) {
-                int tick = j == 0 ? max.tick(i) : min.tick(i);
-                double t = tick / sampleRateHz;
-                if ((t >= fromS && t <= toS) == inside) {
+                if (span.holds(j == 0 ? max.tick(i) : min.tick(i))) {
                     if (x != null) {
-                        x[c] = fx[2 * i + j];
-                        y[c] = fy[2 * i + j];
+                        x[c] = pick.fx[2 * i + j];
+                        y[c] = pick.fy[2 * i + j];
                         if (z != null) {
-                            z[c] = fz[2 * i + j];
+                            z[c] = pick.fz[2 * i + j];
                         }
                     }
                     c++;

@@ -35,19 +35,8 @@ final class TrajectoryIntegration {
         final DisturbanceCheck.Slots fieldSlots = table.fieldSlots;
         final double headerEast = table.headerEast;
         final double headerNorth = table.headerNorth;
-        buf.ensure(n);
-        final double[] east = buf.east;
-        final double[] north = buf.north;
-        final double[] headingDeg = buf.headingDeg;
-        final double[] lengthM = buf.lengthM;
-        final double[] cos = buf.cos;
-        final double[] sin = buf.sin;
+        buf.ensure(n); // the arrays read below are the buffer's after this
         CompassCalibration c = p.calibration();
-        final double xsf = c.xsf();
-        final double ysf = c.ysf();
-        final double xoff = c.xoff();
-        final double yoff = c.yoff();
-        final double xy = c.xy();
         double turn = Math.toRadians(p.declinationDeg() + p.rotationDeg());
         final double ct = Math.cos(turn);
         final double st = Math.sin(turn);
@@ -56,7 +45,7 @@ final class TrajectoryIntegration {
         // invocation (the pipeline's warm-up makes most calls) instead of interpreted until the loop's OSR compile
         // after ~60,000 slots; the slots in the same order as one loop
         for (int i = 0; i < n; i += CHUNK) {
-            units(table, buf, k, xsf, ysf, xoff, yoff, xy, i, Math.min(n, i + CHUNK));
+            units(table, buf, k, c, i, Math.min(n, i + CHUNK));
         }
         for (int i = 0; i < n; i += CHUNK) {
             means(table, buf, ct, st, i, Math.min(n, i + CHUNK));
@@ -67,12 +56,13 @@ final class TrajectoryIntegration {
         if (fieldSlots == null || c.equals(CompassCalibration.NONE)) {
             DisturbanceCheck.clear(n, buf.field);
         } else { // flags disturbed steps, bridges short straight ones (their cos, sin)
-            DisturbanceCheck.apply(fieldSlots, lengthM, buf.hMax, buf.hMin, cos, sin, p.bridge(), buf.field, c);
+            DisturbanceCheck.apply(
+                    fieldSlots, buf.lengthM, buf.hMax, buf.hMin, buf.cos, buf.sin, p.bridge(), buf.field, c);
         }
         double e = Double.isNaN(p.startEast()) ? headerEast : p.startEast();
         double no = Double.isNaN(p.startNorth()) ? headerNorth : p.startNorth();
         double[] walked = {e, no, 0}; // east, north and distance so far
-        double circleRate = LostStepTurns.circleRate(cos, sin, timeS, onCircle, interpolated);
+        double circleRate = LostStepTurns.circleRate(buf.cos, buf.sin, timeS, onCircle, interpolated);
         for (int i = 0; i < n; i += CHUNK) {
             positions(table, buf, circleRate, walked, i, Math.min(n, i + CHUNK));
         }
@@ -80,10 +70,10 @@ final class TrajectoryIntegration {
         return new Trajectory(
                 n,
                 timeS,
-                east,
-                north,
-                headingDeg,
-                lengthM,
+                buf.east,
+                buf.north,
+                buf.headingDeg,
+                buf.lengthM,
                 interpolated,
                 e,
                 no,
@@ -95,19 +85,9 @@ final class TrajectoryIntegration {
     /** Slots a method takes at a time: a day's 130,000 slots call it about 2,000 times. */
     private static final int CHUNK = 64;
 
-    private static void units(
-            StepTable table,
-            TrajectoryBuffer buf,
-            double k,
-            double xsf,
-            double ysf,
-            double xoff,
-            double yoff,
-            double xy,
-            int from,
-            int to) {
+    private static void units(StepTable table, TrajectoryBuffer buf, double k, CompassCalibration c, int from, int to) {
         for (int i = from; i < to; i++) {
-            unitAt(table, buf, k, xsf, ysf, xoff, yoff, xy, i);
+            unitAt(table, buf, k, c, i);
         }
     }
 
@@ -146,16 +126,12 @@ final class TrajectoryIntegration {
     }
 
     /** Slot i's length, and for a received step its extrema's calibrated field and unit vectors. */
-    private static void unitAt(
-            StepTable table,
-            TrajectoryBuffer buf,
-            double k,
-            double xsf,
-            double ysf,
-            double xoff,
-            double yoff,
-            double xy,
-            int i) {
+    private static void unitAt(StepTable table, TrajectoryBuffer buf, double k, CompassCalibration c, int i) {
+        final double xsf = c.xsf();
+        final double ysf = c.ysf();
+        final double xoff = c.xoff();
+        final double yoff = c.yoff();
+        final double xy = c.xy();
         final double[] hx = table.hx;
         final double[] hy = table.hy;
         buf.lengthM[i] = k * table.factor[i];
