@@ -61,16 +61,46 @@ public final class Reassembler {
             long l = LineColumns.high(line, off);
             long h = LineColumns.high(line, off + 8);
             total++;
-            int mask = index.length - 1;
-            for (int slot = hash(seq, l, h) & mask; ; slot = (slot + 1) & mask) {
-                int e = index[slot] - 1;
+            int e = probe(index, seq, l, h);
+            if (e >= 0) {
+                count[e]++;
+            } else {
+                append(seq, l, h, -e - 1);
+            }
+        }
+
+        /**
+         * The entry of the line (seq, l, h) in {@code idx}, or -(slot + 1) of the free slot it goes to. A line's
+         * probe starts in its lineSeq's own run of slots (length / 65536, at least 2), the line's hash picking one:
+         * lines come in lineSeq order and their copies soon after them, so the probes walk the index in order, a
+         * cache line at a time, where a hash over the whole index made a cache miss of almost every line (most of
+         * the reassembly of a day's 262,000; a day holds each lineSeq four times, its wraps, in a run of 16). A full
+         * run goes on from a slot the hash picks anywhere (so lines that all claim one lineSeq cost no more than
+         * before). With no removals a line is at the first slot of its sequence that was free: found before the
+         * first free one. Which slot only decides how soon it is found: the entries and their order are the same.
+         */
+        private int probe(int[] idx, int seq, long l, long h) {
+            int mask = idx.length - 1;
+            int run = Math.max(2, idx.length >>> 16); // a power of two, as the index's length
+            int x = hash(seq, l, h);
+            int start = (seq * run) & mask;
+            for (int k = 0; k < run; k++) {
+                int slot = start + ((x + k) & (run - 1));
+                int e = idx[slot] - 1;
                 if (e < 0) {
-                    append(seq, l, h, slot);
-                    return;
+                    return -slot - 1;
                 }
                 if (lo[e] == l && hi[e] == h && seq16[e] == seq) {
-                    count[e]++;
-                    return;
+                    return e;
+                }
+            }
+            for (int slot = (x >>> 16) & mask; ; slot = (slot + 1) & mask) {
+                int e = idx[slot] - 1;
+                if (e < 0) {
+                    return -slot - 1;
+                }
+                if (lo[e] == l && hi[e] == h && seq16[e] == seq) {
+                    return e;
                 }
             }
         }
@@ -95,13 +125,8 @@ public final class Reassembler {
 
         private void rehash() {
             int[] bigger = new int[2 * index.length];
-            int mask = bigger.length - 1;
-            for (int e = 0; e < size; e++) {
-                int slot = hash(seq16[e], lo[e], hi[e]) & mask;
-                while (bigger[slot] != 0) {
-                    slot = (slot + 1) & mask;
-                }
-                bigger[slot] = e + 1;
+            for (int e = 0; e < size; e++) { // distinct lines: each probe ends at a free slot
+                bigger[-probe(bigger, seq16[e], lo[e], hi[e]) - 1] = e + 1;
             }
             index = bigger;
         }

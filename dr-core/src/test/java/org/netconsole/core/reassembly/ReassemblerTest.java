@@ -83,6 +83,37 @@ class ReassemblerTest {
     }
 
     @Test
+    @org.junit.jupiter.api.Timeout(20)
+    void everyCopyIsFoundHoweverManyLinesShareItsLineSeq() {
+        // the index probes a lineSeq's own run of slots first, then anywhere: 3,000 lines claiming lineSeq 5 (a NavMote
+        // gone wrong) and a session's wraps, each line's copies arriving among the others'
+        for (int[] shape : new int[][] {{3000, 0}, {200_000, 1}}) {
+            List<Line> lines = new ArrayList<>();
+            for (int i = 0; i < shape[0]; i++) {
+                lines.add(sample(shape[1] == 0 ? 100 * i : i, 1000 + i % 977));
+            }
+            Reassembler once = new Reassembler();
+            Reassembler thrice = new Reassembler(shape[0]);
+            for (int i = 0; i < lines.size(); i++) {
+                int seq = shape[1] == 0 ? 5 : i & 0xFFFF;
+                once.add(0x8001, 4, seq, lines.get(i));
+                thrice.add(0x8001, 4, seq, lines.get(i));
+                if (i >= 2) { // the copies of the line two before
+                    thrice.add(0x8001, 4, shape[1] == 0 ? 5 : (i - 2) & 0xFFFF, lines.get(i - 2));
+                    thrice.add(0x8001, 4, shape[1] == 0 ? 5 : (i - 2) & 0xFFFF, lines.get(i - 2));
+                }
+            }
+            SessionLines a = once.finish().get(0);
+            SessionLines b = thrice.finish().get(0);
+            assertThat(b.seq()).isEqualTo(a.seq());
+            assertThat(b.lines()).isEqualTo(a.lines());
+            assertThat(b.report().received()).isEqualTo(a.report().received());
+            assertThat(b.report().copies()).isEqualTo(a.report().copies() + 2L * (shape[0] - 2));
+            assertThat(b.report().duplicates()).isEqualTo(a.report().duplicates() + 2L * (shape[0] - 2));
+        }
+    }
+
+    @Test
     void duplicatesDropAndConflictsGoToTheMajorityOrTheFirst() {
         Reassembler r = new Reassembler();
         r.add(1, 0, 0, sample(0, 5));
