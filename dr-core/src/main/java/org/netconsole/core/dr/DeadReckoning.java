@@ -206,10 +206,22 @@ public final class DeadReckoning {
         ExtremumColumns ext = ExtremumColumns.copyOf(extrema);
         boolean[] lost = new boolean[ext.size()];
         int ib = ext.size() == 0 ? -1 : Arrays.binarySearch(seq, ext.seq(0));
-        for (int k = 1; k < ext.size(); k++) {
-            ib = lostAt(ext, seq, k, ib, lost); // this extremum's predecessor was the last one's
+        int n = ext.size();
+        for (int k = 1; k < n; k += CHUNK) {
+            ib = lostBefore(ext, seq, k, Math.min(n, k + CHUNK), ib, lost);
         }
         return lost;
+    }
+
+    /** Extrema a method of {@link #lostBefore} takes at a time: compiled by invocation, not interpreted until OSR. */
+    private static final int CHUNK = 64;
+
+    /** {@link #lostBefore}'s extrema from..to-1, {@code ib} the search result of from's predecessor; to-1's. */
+    private static int lostBefore(ExtremumColumns ext, long[] seq, int from, int to, int ib, boolean[] lost) {
+        for (int k = from; k < to; k++) {
+            ib = lostAt(ext, seq, k, ib, lost); // this extremum's predecessor was the last one's
+        }
+        return ib;
     }
 
     /**

@@ -139,10 +139,19 @@ final class Candidates {
         double maxHalfTicks = maxHalfTicks();
         List<StepPair> steps = new ArrayList<>(accepted.size() / 2 + 1);
         int j = 0;
-        while (j < accepted.size()) {
-            j += pairAt(j, steps, mark, maxHalfTicks);
+        int n = accepted.size();
+        while (j < n) {
+            j = pairs(j, Math.min(n, j + CHUNK), steps, mark, maxHalfTicks);
         }
         return steps;
+    }
+
+    /** {@link #pairs}' accepted candidates from {@code j} on while before {@code until}; the next one's place. */
+    private int pairs(int j, int until, List<StepPair> steps, boolean mark, double maxHalfTicks) {
+        while (j < until) {
+            j += pairAt(j, steps, mark, maxHalfTicks);
+        }
+        return j;
     }
 
     /**

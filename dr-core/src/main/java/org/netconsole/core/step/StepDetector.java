@@ -48,20 +48,14 @@ public final class StepDetector {
 
     private static DetectedSteps result(Candidates s, List<StepPair> paired) {
         ExtremumColumns.Builder pairs = new ExtremumColumns.Builder(2 * paired.size()); // a day's walk: 350,000 steps
-        for (StepPair st : paired) {
-            s.addTo(pairs, st.max());
-            s.addTo(pairs, st.min());
+        // both loops over CHUNK items a call: compiled by invocation, not interpreted until their OSR compile
+        for (int k = 0; k < paired.size(); k += CHUNK) {
+            addPairs(s, paired, k, Math.min(paired.size(), k + CHUNK), pairs);
         }
         long[] rejected = new long[RejectReason.values().length];
         List<Extremum> orphans = new ArrayList<>();
-        for (int i = 0; i < s.size(); i++) {
-            RejectReason r = s.reason[i];
-            if (r != null) {
-                rejected[r.ordinal()]++;
-            }
-            if (r == RejectReason.UNPAIRED || (s.orphan[i] && r != null)) {
-                orphans.add(s.at(i));
-            }
+        for (int i = 0; i < s.size(); i += CHUNK) {
+            tally(s, i, Math.min(s.size(), i + CHUNK), rejected, orphans);
         }
         Map<RejectReason, Long> byReason = new EnumMap<>(RejectReason.class);
         for (RejectReason r : RejectReason.values()) {
@@ -70,5 +64,29 @@ public final class StepDetector {
         orphans.sort(Comparator.comparingInt(Extremum::tick));
         ExtremumColumns both = pairs.build();
         return new DetectedSteps(both.everyOther(0), both.everyOther(1), s.size(), byReason, orphans);
+    }
+
+    private static final int CHUNK = 64;
+
+    /** Pairs from..to-1's maximum and minimum appended to {@code b}. */
+    private static void addPairs(Candidates s, List<StepPair> paired, int from, int to, ExtremumColumns.Builder b) {
+        for (int k = from; k < to; k++) {
+            StepPair st = paired.get(k);
+            s.addTo(b, st.max());
+            s.addTo(b, st.min());
+        }
+    }
+
+    /** Candidates from..to-1's rejections counted by reason, the orphans among them added. */
+    private static void tally(Candidates s, int from, int to, long[] rejected, List<Extremum> orphans) {
+        for (int i = from; i < to; i++) {
+            RejectReason r = s.reason[i];
+            if (r != null) {
+                rejected[r.ordinal()]++;
+            }
+            if (r == RejectReason.UNPAIRED || (s.orphan[i] && r != null)) {
+                orphans.add(s.at(i));
+            }
+        }
     }
 }

@@ -20,17 +20,53 @@ final class WalkingTest {
         for (int i = 0; i < orphans.length; i++) {
             orphans[i] = steps.orphans().get(i).tick();
         }
-        ticks = new int[2 * m + orphans.length];
+        Arrays.sort(orphans);
         ExtremumColumns maxima = ExtremumColumns.copyOf(steps.maxima()); // read in place, no record per step
         ExtremumColumns minima = ExtremumColumns.copyOf(steps.minima());
-        for (int i = 0; i < m; i++) {
-            ticks[2 * i] = maxima.tick(i);
-            ticks[2 * i + 1] = minima.tick(i);
+        int[] walk = new int[2 * m];
+        boolean sorted = true;
+        for (int i = 0; i < m; i += CHUNK) {
+            sorted &= fill(maxima, minima, walk, i, Math.min(m, i + CHUNK));
         }
-        System.arraycopy(orphans, 0, ticks, 2 * m, orphans.length);
-        Arrays.sort(ticks);
-        Arrays.sort(orphans);
+        // the steps come in time order, a maximum before its minimum: merged with the orphans, the sorted array
+        // the sort of the whole would make (a day's 270,000 ticks sorted again took 10 ms on the critical path)
+        ticks = sorted ? merge(walk, orphans) : sortedConcat(walk, orphans);
         this.reach = reach;
+    }
+
+    /** Extrema a method takes at a time: compiled by invocation, not interpreted until the loop's OSR compile. */
+    private static final int CHUNK = 64;
+
+    /** Steps from..to-1's ticks into {@code walk}; whether they are in order, with the step before from too. */
+    private static boolean fill(ExtremumColumns maxima, ExtremumColumns minima, int[] walk, int from, int to) {
+        boolean sorted = true;
+        for (int i = from; i < to; i++) {
+            walk[2 * i] = maxima.tick(i);
+            walk[2 * i + 1] = minima.tick(i);
+            sorted &= (i == 0 || walk[2 * i - 1] <= walk[2 * i]) && walk[2 * i] <= walk[2 * i + 1];
+        }
+        return sorted;
+    }
+
+    /** Two ascending arrays as one. */
+    static int[] merge(int[] a, int[] b) {
+        int[] out = new int[a.length + b.length];
+        int i = 0;
+        int j = 0;
+        int k = 0;
+        while (i < a.length && j < b.length) {
+            out[k++] = a[i] <= b[j] ? a[i++] : b[j++];
+        }
+        System.arraycopy(a, i, out, k, a.length - i);
+        System.arraycopy(b, j, out, k + a.length - i, b.length - j);
+        return out;
+    }
+
+    private static int[] sortedConcat(int[] a, int[] b) {
+        int[] out = Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, out, a.length, b.length);
+        Arrays.sort(out);
+        return out;
     }
 
     /** Whether a walking extremum lies within {@code factor} times the reach of the tick. */
