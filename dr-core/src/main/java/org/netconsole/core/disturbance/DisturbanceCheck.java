@@ -258,6 +258,60 @@ public final class DisturbanceCheck {
     }
 
     /** The flags, departures and reference of {@link #apply}, for these field magnitudes. */
+    private static final int CHUNK = 64;
+
+    /** Received slots from..to-1's F (the mean of the extrema's magnitudes) and dip (of the mean H and Z field). */
+    private static void deviations(
+            boolean[] interp,
+            boolean[] stride,
+            double[] hMax,
+            double[] hMin,
+            double[] zMax,
+            double[] zMin,
+            Workspace w,
+            int from,
+            int to) {
+        for (int i = from; i < to; i++) {
+            if (interp[i]) {
+                continue;
+            }
+            // one arctangent a step: the re-run of a 24-hour session has 175,000 of them
+            double f = field(hMax[i], zMax[i]) + field(hMin[i], zMin[i]);
+            double h = hMax[i] + hMin[i];
+            double z = zMax[i] + zMin[i];
+            int c = 2;
+            if (stride[i]) {
+                f += field(hMin[i - 1], zMin[i - 1]) + field(hMax[i + 1], zMax[i + 1]);
+                h += hMin[i - 1] + hMax[i + 1];
+                z += zMin[i - 1] + zMax[i + 1];
+                c = 4;
+            }
+            w.fieldDevUt[i] = f / c;
+            w.dipDevDeg[i] = Angles.fastAtan2(z, h) * (180 / Math.PI);
+        }
+    }
+
+    /** Received slots from..to-1 judged (of n), prevDip the received slot before from (-1: none); to's. */
+    private static int judge(
+            boolean[] interp, double tf, double td, Workspace w, int prevDip, int from, int to, int n) {
+        for (int i = from; i < to; i++) {
+            if (interp[i]) {
+                continue;
+            }
+            // NaN (a zero horizontal field) compares false: not judged rather than disturbed
+            boolean dip = Math.abs(w.dipDevDeg[i]) > td;
+            int nextRx = i + 1;
+            while (nextRx < n && interp[nextRx]) {
+                nextRx++;
+            }
+            boolean dipNear = (prevDip >= 0 && Math.abs(w.dipDevDeg[prevDip]) > td)
+                    || (nextRx < n && Math.abs(w.dipDevDeg[nextRx]) > td);
+            w.disturbed[i] = Math.abs(w.fieldDevUt[i]) > tf || (dip && dipNear);
+            prevDip = i;
+        }
+        return prevDip;
+    }
+
     private static void detect(Slots s, double[] hMax, double[] hMin, Workspace w) {
         int n = s.n();
         clear(n, w);
@@ -274,24 +328,8 @@ public final class DisturbanceCheck {
         // per received slot: F and dip over the extrema of its heading window (held in the deviation arrays)
         double[] zMax = s.field().hzMax();
         double[] zMin = s.field().hzMin();
-        for (int i = 0; i < n; i++) {
-            if (interp[i]) {
-                continue;
-            }
-            // F: the mean of the extrema's magnitudes; dip: that of the mean horizontal and vertical field (one
-            // arctangent a step: the re-run of a 24-hour session has 175,000 of them)
-            double f = field(hMax[i], zMax[i]) + field(hMin[i], zMin[i]);
-            double h = hMax[i] + hMin[i];
-            double z = zMax[i] + zMin[i];
-            int c = 2;
-            if (s.stride()[i]) {
-                f += field(hMin[i - 1], zMin[i - 1]) + field(hMax[i + 1], zMax[i + 1]);
-                h += hMin[i - 1] + hMax[i + 1];
-                z += zMin[i - 1] + zMax[i + 1];
-                c = 4;
-            }
-            w.fieldDevUt[i] = f / c;
-            w.dipDevDeg[i] = Angles.fastAtan2(z, h) * (180 / Math.PI);
+        for (int i = 0; i < n; i += CHUNK) { // CHUNK slots a call: compiled by invocation, not interpreted until OSR
+            deviations(interp, s.stride(), hMax, hMin, zMax, zMin, w, i, Math.min(n, i + CHUNK));
         }
         int every = Math.max(1, (received + SAMPLE - 1) / SAMPLE);
         int m = 0;
@@ -326,20 +364,8 @@ public final class DisturbanceCheck {
                 w.judged++;
             }
         }
-        for (int i = 0, prevDip = -1; i < n; i++) {
-            if (interp[i]) {
-                continue;
-            }
-            // NaN (a zero horizontal field) compares false: not judged rather than disturbed
-            boolean dip = Math.abs(w.dipDevDeg[i]) > td;
-            int nextRx = i + 1;
-            while (nextRx < n && interp[nextRx]) {
-                nextRx++;
-            }
-            boolean dipNear = (prevDip >= 0 && Math.abs(w.dipDevDeg[prevDip]) > td)
-                    || (nextRx < n && Math.abs(w.dipDevDeg[nextRx]) > td);
-            w.disturbed[i] = Math.abs(w.fieldDevUt[i]) > tf || (dip && dipNear);
-            prevDip = i;
+        for (int i = 0, prevDip = -1; i < n; i += CHUNK) {
+            prevDip = judge(interp, tf, td, w, prevDip, i, Math.min(n, i + CHUNK), n);
         }
         // the flanks of a disturbed stretch: its neighbours while they depart by half the thresholds
         for (int pass = 0; pass < 2; pass++) {

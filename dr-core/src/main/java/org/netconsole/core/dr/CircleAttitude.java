@@ -53,13 +53,12 @@ final class CircleAttitude {
         }
         // the circle's bouts: from its first extremum back, and its last forward, to a pause
         int first = -1;
+        for (int k = 0; k < n && first < 0; k += CHUNK) {
+            first = firstIn(cols, rate, span, k, Math.min(n, k + CHUNK));
+        }
         int last = -1;
-        for (int k = 0; k < n; k++) {
-            double t = cols.tick(k) / rate;
-            if (span.contains(t)) {
-                first = first < 0 ? k : first;
-                last = k;
-            }
+        for (int k = n; k > 0 && last < 0; k -= CHUNK) {
+            last = lastIn(cols, rate, span, Math.max(0, k - CHUNK), k);
         }
         if (first < 0 || last - first < CompassCalibrator.MIN_SAMPLES) {
             return false;
@@ -337,26 +336,66 @@ final class CircleAttitude {
         }
         boolean[] in = new boolean[n];
         int nc = 0;
-        for (int k = 0; k < n; k++) {
-            double t = cols.tick(k) / rate;
-            in[k] = span.contains(t);
-            nc += in[k] ? 1 : 0;
-        }
-        for (int k = 0; k < n; k++) {
-            nc -= in[k] && strays[k] ? 1 : 0;
+        for (int k = 0; k < n; k += CHUNK) {
+            nc += inside(cols, rate, span, in, strays, k, Math.min(n, k + CHUNK));
         }
         double[][] c = new double[5][nc];
-        for (int k = 0, i = 0; k < n; k++) {
-            if (in[k] && !strays[k]) {
-                c[0][i] = sx[k];
-                c[1][i] = sy[k];
-                c[2][i] = hx[k];
-                c[3][i] = hy[k];
-                c[4][i++] = hz[k];
-            }
+        double[][] src = {sx, sy, hx, hy, hz};
+        for (int k = 0, i = 0; k < n; k += CHUNK) {
+            i = pick(in, strays, src, c, i, k, Math.min(n, k + CHUNK));
         }
         CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, sx, sy, sz, in, n);
         CircleRefit.apply(p.radians(), hx, hz, in);
         return p;
+    }
+
+    /**
+     * Extrema a method below takes at a time: compiled by invocation, where one loop over a day's 270,000 extrema ran
+     * interpreted until its OSR compile.
+     */
+    private static final int CHUNK = 64;
+
+    /** The first of extrema from..to-1 inside the span; -1 if none. */
+    private static int firstIn(ExtremumColumns cols, double rate, TimeSpan span, int from, int to) {
+        for (int k = from; k < to; k++) {
+            if (span.contains(cols.tick(k) / rate)) {
+                return k;
+            }
+        }
+        return -1;
+    }
+
+    /** The last of extrema from..to-1 inside the span; -1 if none. */
+    private static int lastIn(ExtremumColumns cols, double rate, TimeSpan span, int from, int to) {
+        for (int k = to - 1; k >= from; k--) {
+            if (span.contains(cols.tick(k) / rate)) {
+                return k;
+            }
+        }
+        return -1;
+    }
+
+    /** Extrema from..to-1 inside the span marked in {@code in}; how many of them are no strays. */
+    private static int inside(
+            ExtremumColumns cols, double rate, TimeSpan span, boolean[] in, boolean[] strays, int from, int to) {
+        int nc = 0;
+        for (int k = from; k < to; k++) {
+            in[k] = span.contains(cols.tick(k) / rate);
+            nc += in[k] && !strays[k] ? 1 : 0;
+        }
+        return nc;
+    }
+
+    /** Extrema from..to-1 inside the span and no strays: their values of each {@code src} array into {@code dst}'s. */
+    private static int pick(boolean[] in, boolean[] strays, double[][] src, double[][] dst, int i, int from, int to) {
+        for (int k = from; k < to; k++) {
+            if (in[k] && !strays[k]) {
+                for (int c = 0; c < src.length; c++) {
+                    dst[c][i] = src[c][k];
+                }
+                i++;
+            }
+        }
+        return i;
     }
 }

@@ -48,8 +48,7 @@ final class StepSpans {
     }
 
     /** Steps from..to-1's extrema inside (or outside) the span appended from index c on; the count after. */
-    private static int field(
-            ExtremumColumns max, ExtremumColumns min, Span span, Pick pick, int c, int from, int to) {
+    private static int field(ExtremumColumns max, ExtremumColumns min, Span span, Pick pick, int c, int from, int to) {
         final double[] x = pick.x;
         final double[] y = pick.y;
         final double[] z = pick.z;

@@ -68,7 +68,8 @@ public final class GeoJsonWriter {
                 g.writeNumberField("anchor_lon", plane.anchor().lonDeg());
             }
             g.writeFieldName("distance_m");
-            g.writeNumber(Decimals.fixed(new AsciiBytes(24), track.distanceM(), 3).toString());
+            g.writeNumber(
+                    Decimals.fixed(new AsciiBytes(24), track.distanceM(), 3).toString());
             g.writeArrayFieldStart("t_s");
             values(g, out, track, Column.TIME, splitRows);
             g.writeEndArray();

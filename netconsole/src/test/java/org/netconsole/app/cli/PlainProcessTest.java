@@ -22,8 +22,10 @@ class PlainProcessTest {
 
     @Test
     void onlyAPlainDirIsTakenWithoutPicocli() {
-        assertThat(PlainProcess.outDir(new String[] {"process", "a", "--out", "o"})).isEqualTo(Path.of("o"));
-        assertThat(PlainProcess.outDir(new String[] {"process", "--out=o/p", "a"})).isEqualTo(Path.of("o/p"));
+        assertThat(PlainProcess.outDir(new String[] {"process", "a", "--out", "o"}))
+                .isEqualTo(Path.of("o"));
+        assertThat(PlainProcess.outDir(new String[] {"process", "--out=o/p", "a"}))
+                .isEqualTo(Path.of("o/p"));
         for (String[] other : List.of(
                 new String[] {"process", "a"},
                 new String[] {"process", "a", "--out"},
@@ -82,8 +84,12 @@ class PlainProcessTest {
         Path garbage = Files.writeString(dir.resolve("garbage.uart"), "{ this is no capture");
         for (String[] bad : List.of(
                 new String[] {"process", cap.toString(), "--out", file.toString()},
-                new String[] {"process", cap.toString(), "--out", file.resolve("below").toString()},
-                new String[] {"process", garbage.toString(), "--out", dir.resolve("g").toString()})) {
+                new String[] {
+                    "process", cap.toString(), "--out", file.resolve("below").toString()
+                },
+                new String[] {
+                    "process", garbage.toString(), "--out", dir.resolve("g").toString()
+                })) {
             Output p = plain(bad);
             assertThat(p.code()).as(String.join(" ", bad)).isNotZero();
             assertThat(p.err()).startsWith("process: ").hasLineCount(1);
