@@ -27,7 +27,7 @@ public final class PlainProcess {
         ProcessCommand c = new ProcessCommand();
         c.inputs = new ArrayList<>(inputs);
         c.out = dir;
-        c.dr = new DrOptions();
+        c.dr = new DrOptions(); // no option given: the knobs are the defaults, the prefetch's own (PlainProcessTest)
         c.prefetch = prefetch;
         c.plainOut = out;
         c.plainErr = err;

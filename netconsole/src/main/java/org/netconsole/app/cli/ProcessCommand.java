@@ -195,7 +195,8 @@ public final class ProcessCommand implements Callable<Integer> {
         org.netconsole.maps.GeoMap reportMap = map == null ? null : ProcessReport.loadMap(map);
         ProcessReport reporter = report == null ? null : new ProcessReport();
         Set<TrajectoryFormat> fmt = EnumSet.copyOf(formats);
-        DrParameters params = dr.parameters();
+        // the plain form (PlainProcess) has no knobs: the defaults, as the prefetch's own object
+        DrParameters params = plainOut != null && prefetch != null ? prefetch.params() : dr.parameters();
         PrintWriter err = stderr();
         for (String w : dr.warnings()) {
             warn(w);

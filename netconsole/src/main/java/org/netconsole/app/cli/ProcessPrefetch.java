@@ -168,9 +168,18 @@ public final class ProcessPrefetch {
 
     /** Compares {@code p}, the knobs {@link #prepared} and {@link #result} will be asked for, with these: before the wait. */
     void expect(DrParameters p) {
-        sameDetector = sameDetector(p);
-        sameParams = p.equals(params);
+        sameDetector = p == params || sameDetector(p);
+        sameParams = p == params || p.equals(params);
         expected = p;
+    }
+
+    /**
+     * The knobs this works with: {@link DrParameters#defaults()}, those of {@code process} without options, as this
+     * very object, so that {@link #expect} need not compare them (the records' first {@code equals} links their
+     * ObjectMethods call sites: 60 ms of CPU while this thread reads the capture).
+     */
+    DrParameters params() {
+        return params;
     }
 
     private boolean sameDetector(DrParameters p) {
