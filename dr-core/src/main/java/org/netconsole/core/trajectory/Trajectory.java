@@ -71,23 +71,35 @@ public record Trajectory(
     }
 
     public int interpolatedCount() {
+        return countSet(interpolated, count);
+    }
+
+    /**
+     * How many of the first n flags are set, over {@link #CHUNK} a call: compiled by invocation, where one loop over a
+     * day's 135,000 steps ran interpreted at the end of {@code process} (the summary, the GeoJSON).
+     */
+    private static int countSet(boolean[] flags, int n) {
         int c = 0;
-        for (int i = 0; i < count; i++) {
-            if (interpolated[i]) {
+        for (int i = 0; i < n; i += CHUNK) {
+            c += countSet(flags, i, Math.min(n, i + CHUNK));
+        }
+        return c;
+    }
+
+    private static int countSet(boolean[] flags, int from, int to) {
+        int c = 0;
+        for (int i = from; i < to; i++) {
+            if (flags[i]) {
                 c++;
             }
         }
         return c;
     }
 
+    private static final int CHUNK = 64;
+
     public int disturbedCount() {
-        int c = 0;
-        for (int i = 0; i < count; i++) {
-            if (disturbed[i]) {
-                c++;
-            }
-        }
-        return c;
+        return countSet(disturbed, count);
     }
 
     public int bridgedCount() {

@@ -25,11 +25,23 @@ public record ExportTrack(String name, Instant start, Trajectory walk, LocalTang
         if (start == null) {
             throw new IllegalArgumentException("export needs the start instant of the trajectory");
         }
-        for (int i = 1; i < walk.count(); i++) {
-            if (walk.timeS()[i] < walk.timeS()[i - 1]) {
-                throw new IllegalArgumentException("track points must be in time order (point " + (i + 1) + ")");
+        int n = walk.count();
+        for (int i = 1; i < n; i += CHUNK) {
+            int bad = outOfOrder(walk.timeS(), i, Math.min(n, i + CHUNK));
+            if (bad >= 0) {
+                throw new IllegalArgumentException("track points must be in time order (point " + (bad + 1) + ")");
             }
         }
+    }
+
+    /** The first of steps from..to-1 earlier than the step before it; -1 if none. */
+    private static int outOfOrder(double[] timeS, int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (timeS[i] < timeS[i - 1]) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     /**

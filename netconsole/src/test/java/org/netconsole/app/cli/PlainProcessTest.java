@@ -83,14 +83,18 @@ class PlainProcessTest {
         assertThat(new DrOptions().parameters()).isEqualTo(org.netconsole.core.dr.DrParameters.defaults());
         assertThat(new DrOptions().warnings()).isEmpty();
         Path cap = SimulatedLap.write(dir, 5).capture();
-        String[] args = {"process", cap.toString(), "--out", dir.resolve("ahead").toString()};
+        String[] args = {
+            "process", cap.toString(), "--out", dir.resolve("ahead").toString()
+        };
         ProcessPrefetch pre = ProcessPrefetch.begin(List.of(cap));
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         assertThat(PlainProcess.run(args, new PrintWriter(out, true), new PrintWriter(err, true), pre))
                 .isZero();
         assertThat(pre.taken()).isTrue();
-        Output alone = plain(new String[] {"process", cap.toString(), "--out", dir.resolve("alone").toString()});
+        Output alone = plain(new String[] {
+            "process", cap.toString(), "--out", dir.resolve("alone").toString()
+        });
         assertThat(out.toString()).isEqualTo(alone.out());
         assertThat(err.toString()).isEqualTo(alone.err());
         assertThat(run(args, true).files()).isEqualTo(alone.files()); // the same folder again: the same files
