@@ -133,17 +133,26 @@ public record FieldTrack(double[] hzMax, double[] hzMin, double[] lateral) {
         double[] zMax = new double[slots];
         double[] zMin = new double[slots];
         double[] lat = new double[slots];
+        FieldTrack out = new FieldTrack(zMax, zMin, lat);
         int g = 0;
-        for (int s = 0; s < slots; s++) {
+        for (int s = 0; s < slots; s += CHUNK) {
+            g = bySlot(interpolated, out, g, s, Math.min(slots, s + CHUNK));
+        }
+        return out;
+    }
+
+    /** Slots from..to-1 of {@link #bySlot} into {@code out}, {@code g} the step of the first received one; the next. */
+    private int bySlot(boolean[] interpolated, FieldTrack out, int g, int from, int to) {
+        for (int s = from; s < to; s++) {
             if (interpolated[s] || g >= steps()) {
-                zMax[s] = zMin[s] = lat[s] = Double.NaN;
+                out.hzMax[s] = out.hzMin[s] = out.lateral[s] = Double.NaN;
             } else {
-                zMax[s] = hzMax[g];
-                zMin[s] = hzMin[g];
-                lat[s] = lateral[g];
+                out.hzMax[s] = hzMax[g];
+                out.hzMin[s] = hzMin[g];
+                out.lateral[s] = lateral[g];
                 g++;
             }
         }
-        return new FieldTrack(zMax, zMin, lat);
+        return g;
     }
 }

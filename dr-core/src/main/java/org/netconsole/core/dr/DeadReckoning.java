@@ -188,12 +188,7 @@ public final class DeadReckoning {
     }
 
     private static boolean hasEvent(SessionLines s) {
-        for (int i = 0; i < s.size(); i++) {
-            if (s.kind(i) == 'E') {
-                return true;
-            }
-        }
-        return false;
+        return s.nextEvent(0) >= 0;
     }
 
     /**

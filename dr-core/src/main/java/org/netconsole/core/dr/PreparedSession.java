@@ -318,21 +318,20 @@ public final class PreparedSession {
         double loneStart = Double.NaN;
         double loneEnd = Double.NaN;
         List<TimeSpan> spans = new ArrayList<>();
-        for (int i = 0; i < lines.size(); i++) {
-            if (lines.kind(i) == 'E') {
-                int code = lines.eventCode(i);
-                if (code == Line.Event.CALIBRATION_START) {
-                    if (!Double.isNaN(start)) {
-                        loneStart = start; // a start whose end was lost
-                    }
-                    start = lines.tick(i) / rate;
-                } else if (code == Line.Event.CALIBRATION_END) {
-                    if (!Double.isNaN(start)) {
-                        spans.add(new TimeSpan(start, lines.tick(i) / rate));
-                        start = Double.NaN;
-                    } else {
-                        loneEnd = lines.tick(i) / rate; // an end whose start was lost
-                    }
+        // events only: a scan over 64 lines a call (compiled by invocation), not a day's 262,000 interpreted
+        for (int i = lines.nextEvent(0); i >= 0; i = lines.nextEvent(i + 1)) {
+            int code = lines.eventCode(i);
+            if (code == Line.Event.CALIBRATION_START) {
+                if (!Double.isNaN(start)) {
+                    loneStart = start; // a start whose end was lost
+                }
+                start = lines.tick(i) / rate;
+            } else if (code == Line.Event.CALIBRATION_END) {
+                if (!Double.isNaN(start)) {
+                    spans.add(new TimeSpan(start, lines.tick(i) / rate));
+                    start = Double.NaN;
+                } else {
+                    loneEnd = lines.tick(i) / rate; // an end whose start was lost
                 }
             }
         }

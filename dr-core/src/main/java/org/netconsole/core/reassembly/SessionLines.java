@@ -62,6 +62,30 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
         return columns().i16(i, 4 + 2 * c);
     }
 
+    /**
+     * The first event line ('E') from line {@code from} on; -1 if none. Over {@link #CHUNK} lines a call: compiled by
+     * invocation, where one loop over a day's 262,000 lines ran interpreted until its OSR compile.
+     */
+    public int nextEvent(int from) {
+        int n = lines.size();
+        for (int k = from; k < n; k += CHUNK) {
+            int e = eventIn(k, Math.min(n, k + CHUNK));
+            if (e >= 0) {
+                return e;
+            }
+        }
+        return -1;
+    }
+
+    private int eventIn(int from, int to) {
+        for (int i = from; i < to; i++) {
+            if (kind(i) == 'E') {
+                return i;
+            }
+        }
+        return -1;
+    }
+
     /** The code of event line i ({@link Line.Event#code()}). */
     public int eventCode(int i) {
         return columns().byteAt(i, 4);

@@ -214,9 +214,17 @@ final class SwayStride {
             return 0;
         }
         double sum = 0;
-        for (int g = 0; g + lag < y.length; g++) {
-            sum += y[g] * y[g + lag];
+        int n = y.length - lag;
+        for (int g = 0; g < n; g += CHUNK) {
+            sum = products(y, lag, g, Math.min(n, g + CHUNK), sum); // the same additions in the same order
         }
         return sum / (y.length - lag);
+    }
+
+    private static double products(double[] y, int lag, int from, int to, double sum) {
+        for (int g = from; g < to; g++) {
+            sum += y[g] * y[g + lag];
+        }
+        return sum;
     }
 }

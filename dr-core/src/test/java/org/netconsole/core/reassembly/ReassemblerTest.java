@@ -57,13 +57,18 @@ class ReassemblerTest {
     }
 
     @Test
-    void implausibleLinesAcrossTheScanSeamsAreThoseOfEveryLine() {
+    void implausibleAndEventLinesAcrossTheScanSeamsAreThoseOfEveryLine() {
         // the scan goes 64 lines a call: implausible lines on both sides of its seams, at the ends, and events
         Reassembler r = new Reassembler();
         r.add(0x8001, 4, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 0));
         java.util.Set<Integer> bad = java.util.Set.of(1, 63, 64, 65, 127, 128, 200, 299);
+        java.util.Set<Integer> events = java.util.Set.of(100, 191, 192, 298);
         for (int seq = 1; seq < 300; seq++) {
-            r.add(0x8001, 4, seq, seq == 100 ? new Line.Event(seq, 1) : sample(seq, bad.contains(seq) ? -24000 : 1000));
+            r.add(
+                    0x8001,
+                    4,
+                    seq,
+                    events.contains(seq) ? new Line.Event(seq, 1) : sample(seq, bad.contains(seq) ? -24000 : 1000));
         }
         SessionLines a = r.finish().get(0);
         List<Long> expected = new ArrayList<>();
@@ -73,6 +78,18 @@ class ReassemblerTest {
             }
         }
         assertThat(expected).hasSize(bad.size());
+        List<Integer> eventLines = new ArrayList<>();
+        for (int i = 0; i < a.size(); i++) {
+            if (a.kind(i) == 'E') {
+                eventLines.add(i);
+            }
+        }
+        List<Integer> found = new ArrayList<>();
+        for (int i = a.nextEvent(0); i >= 0; i = a.nextEvent(i + 1)) {
+            found.add(i);
+        }
+        assertThat(found).isEqualTo(eventLines).hasSize(events.size());
+        assertThat(a.nextEvent(a.size())).isEqualTo(-1);
         assertThat(a.implausibleSeqs()).isEqualTo(expected);
         SessionLines seen = a.implausibleAsLost(a.implausibleSeqs());
         SessionLines own = a.implausibleAsLost();
