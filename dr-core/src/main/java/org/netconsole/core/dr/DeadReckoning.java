@@ -137,7 +137,8 @@ public final class DeadReckoning {
         double startE = header != null ? header.startXDm() / 10.0 : 0;
         double startN = header != null ? header.startYDm() / 10.0 : 0;
         // corrupted lines (az beyond the sensor's range) are lost lines for steps and gap compensation
-        SessionLines seen = session.implausibleAsLost();
+        List<Long> implausible = session.implausibleSeqs(); // a pass over the day's lines: once
+        SessionLines seen = session.implausibleAsLost(implausible);
         // no local holds the candidates: their records would stay reachable for the rest of prepare
         DetectedSteps steps = new StepDetector(settings).detect(ExtremumExtractor.extractColumns(seen), rate);
         ExtremumColumns ext = ExtremumColumns.pairs(steps.maxima(), steps.minima()); // the steps' own columns
@@ -174,7 +175,6 @@ public final class DeadReckoning {
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);
             CircleAttitude.dropStrays(strays, sx, sz);
         }
-        List<Long> implausible = session.implausibleSeqs();
         PreparedSession bare = new PreparedSession(
                 session, implausible, steps, null, hx, hy, hz, sx, sy, rate, header != null, span, pitch, lean);
         if (beforeTable != null) {
@@ -188,12 +188,7 @@ public final class DeadReckoning {
     }
 
     private static boolean hasEvent(SessionLines s) {
-        for (int i = 0; i < s.size(); i++) {
-            if (s.kind(i) == 'E') {
-                return true;
-            }
-        }
-        return false;
+        return s.nextEvent(0) >= 0;
     }
 
     /**
@@ -206,10 +201,22 @@ public final class DeadReckoning {
         ExtremumColumns ext = ExtremumColumns.copyOf(extrema);
         boolean[] lost = new boolean[ext.size()];
         int ib = ext.size() == 0 ? -1 : Arrays.binarySearch(seq, ext.seq(0));
-        for (int k = 1; k < ext.size(); k++) {
-            ib = lostAt(ext, seq, k, ib, lost); // this extremum's predecessor was the last one's
+        int n = ext.size();
+        for (int k = 1; k < n; k += CHUNK) {
+            ib = lostBefore(ext, seq, k, Math.min(n, k + CHUNK), ib, lost);
         }
         return lost;
+    }
+
+    /** Extrema a method of {@link #lostBefore} takes at a time: compiled by invocation, not interpreted until OSR. */
+    private static final int CHUNK = 64;
+
+    /** {@link #lostBefore}'s extrema from..to-1, {@code ib} the search result of from's predecessor; to-1's. */
+    private static int lostBefore(ExtremumColumns ext, long[] seq, int from, int to, int ib, boolean[] lost) {
+        for (int k = from; k < to; k++) {
+            ib = lostAt(ext, seq, k, ib, lost); // this extremum's predecessor was the last one's
+        }
+        return ib;
     }
 
     /**

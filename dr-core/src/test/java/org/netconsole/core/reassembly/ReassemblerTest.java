@@ -57,6 +57,80 @@ class ReassemblerTest {
     }
 
     @Test
+    void implausibleAndEventLinesAcrossTheScanSeamsAreThoseOfEveryLine() {
+        // the scan goes 64 lines a call: implausible lines on both sides of its seams, at the ends, and events
+        Reassembler r = new Reassembler();
+        r.add(0x8001, 4, 0, new Line.Header(0, 0x8001, 3000, 0, 0, 0));
+        java.util.Set<Integer> bad = java.util.Set.of(1, 63, 64, 65, 127, 128, 200, 299);
+        java.util.Set<Integer> events = java.util.Set.of(100, 191, 192, 298);
+        for (int seq = 1; seq < 300; seq++) {
+            r.add(
+                    0x8001,
+                    4,
+                    seq,
+                    events.contains(seq) ? new Line.Event(seq, 1) : sample(seq, bad.contains(seq) ? -24000 : 1000));
+        }
+        SessionLines a = r.finish().get(0);
+        List<Long> expected = new ArrayList<>();
+        for (int i = 0; i < a.size(); i++) {
+            if (a.lines().get(i) instanceof Line.Sample x && !x.readable()) {
+                expected.add(a.seq()[i]);
+            }
+        }
+        assertThat(expected).hasSize(bad.size());
+        List<Integer> eventLines = new ArrayList<>();
+        for (int i = 0; i < a.size(); i++) {
+            if (a.kind(i) == 'E') {
+                eventLines.add(i);
+            }
+        }
+        List<Integer> found = new ArrayList<>();
+        for (int i = a.nextEvent(0); i >= 0; i = a.nextEvent(i + 1)) {
+            found.add(i);
+        }
+        assertThat(found).isEqualTo(eventLines).hasSize(events.size());
+        assertThat(a.nextEvent(a.size())).isEqualTo(-1);
+        assertThat(a.implausibleSeqs()).isEqualTo(expected);
+        SessionLines seen = a.implausibleAsLost(a.implausibleSeqs());
+        SessionLines own = a.implausibleAsLost();
+        assertThat(seen.seq()).isEqualTo(own.seq());
+        assertThat(seen.lines()).isEqualTo(own.lines());
+        assertThat(seen.report()).isEqualTo(own.report());
+        assertThat(seen.seq()).hasSize(300 - bad.size());
+    }
+
+    @Test
+    @org.junit.jupiter.api.Timeout(20)
+    void everyCopyIsFoundHoweverManyLinesShareItsLineSeq() {
+        // the index probes a lineSeq's own run of slots first, then anywhere: 3,000 lines claiming lineSeq 5 (a NavMote
+        // gone wrong) and a session's wraps, each line's copies arriving among the others'
+        for (int[] shape : new int[][] {{3000, 0}, {200_000, 1}}) {
+            List<Line> lines = new ArrayList<>();
+            for (int i = 0; i < shape[0]; i++) {
+                lines.add(sample(shape[1] == 0 ? 100 * i : i, 1000 + i % 977));
+            }
+            Reassembler once = new Reassembler();
+            Reassembler thrice = new Reassembler(shape[0]);
+            for (int i = 0; i < lines.size(); i++) {
+                int seq = shape[1] == 0 ? 5 : i & 0xFFFF;
+                once.add(0x8001, 4, seq, lines.get(i));
+                thrice.add(0x8001, 4, seq, lines.get(i));
+                if (i >= 2) { // the copies of the line two before
+                    thrice.add(0x8001, 4, shape[1] == 0 ? 5 : (i - 2) & 0xFFFF, lines.get(i - 2));
+                    thrice.add(0x8001, 4, shape[1] == 0 ? 5 : (i - 2) & 0xFFFF, lines.get(i - 2));
+                }
+            }
+            SessionLines a = once.finish().get(0);
+            SessionLines b = thrice.finish().get(0);
+            assertThat(b.seq()).isEqualTo(a.seq());
+            assertThat(b.lines()).isEqualTo(a.lines());
+            assertThat(b.report().received()).isEqualTo(a.report().received());
+            assertThat(b.report().copies()).isEqualTo(a.report().copies() + 2L * (shape[0] - 2));
+            assertThat(b.report().duplicates()).isEqualTo(a.report().duplicates() + 2L * (shape[0] - 2));
+        }
+    }
+
+    @Test
     void duplicatesDropAndConflictsGoToTheMajorityOrTheFirst() {
         Reassembler r = new Reassembler();
         r.add(1, 0, 0, sample(0, 5));

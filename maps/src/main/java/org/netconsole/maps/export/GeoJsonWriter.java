@@ -26,11 +26,16 @@ public final class GeoJsonWriter {
     private GeoJsonWriter() {}
 
     public static void write(ExportTrack track, OutputStream out) throws IOException {
+        write(track, out, SecondHalf.SPLIT_ROWS);
+    }
+
+    /** {@link #write(ExportTrack, OutputStream)}, the positions split in halves from {@code splitRows} on (tests: any). */
+    static void write(ExportTrack track, OutputStream out, int splitRows) throws IOException {
         LocalTangentPlane plane = track.anchor();
         int n = track.size();
-        NumberText sb = new NumberText();
         try (JsonGenerator g = FACTORY.createGenerator(out, JsonEncoding.UTF8)) {
             g.configure(JsonGenerator.Feature.AUTO_CLOSE_TARGET, false);
+            g.configure(JsonGenerator.Feature.FLUSH_PASSED_TO_STREAM, false); // values() hands it over, nothing more
             g.useDefaultPrettyPrinter();
             g.writeStartObject();
             g.writeStringField("type", "FeatureCollection");
@@ -44,13 +49,13 @@ public final class GeoJsonWriter {
             if (n == 1) {
                 g.writeStringField("type", "Point");
                 g.writeFieldName("coordinates");
-                position(g, sb, plane, track, 0);
+                AsciiBytes point = new AsciiBytes(64);
+                Column.POSITION.append(point, track, 0);
+                g.writeRawValue(point.toString()); // a value of its own: the generator's layout around it
             } else {
                 g.writeStringField("type", "LineString");
                 g.writeArrayFieldStart("coordinates");
-                for (int i = 0; i < n; i++) {
-                    position(g, sb, plane, track, i);
-                }
+                values(g, out, track, Column.POSITION, splitRows);
                 g.writeEndArray();
             }
             g.writeEndObject();
@@ -63,27 +68,20 @@ public final class GeoJsonWriter {
                 g.writeNumberField("anchor_lon", plane.anchor().lonDeg());
             }
             g.writeFieldName("distance_m");
-            number(g, sb, track.distanceM(), 3);
+            g.writeNumber(
+                    Decimals.fixed(new AsciiBytes(24), track.distanceM(), 3).toString());
             g.writeArrayFieldStart("t_s");
-            for (int i = 0; i < n; i++) {
-                number(g, sb, track.timeS(i), 3);
-            }
+            values(g, out, track, Column.TIME, splitRows);
             g.writeEndArray();
             g.writeArrayFieldStart("interpolated");
-            for (int i = 0; i < n; i++) {
-                g.writeBoolean(track.interpolated(i));
-            }
+            values(g, out, track, Column.INTERPOLATED, splitRows);
             g.writeEndArray();
             if (track.anyDisturbed()) { // absent: no magnetic disturbance (350,000 booleans less a day)
                 g.writeArrayFieldStart("disturbed");
-                for (int i = 0; i < n; i++) {
-                    g.writeBoolean(track.disturbed(i));
-                }
+                values(g, out, track, Column.DISTURBED, splitRows);
                 g.writeEndArray();
                 g.writeArrayFieldStart("bridged");
-                for (int i = 0; i < n; i++) {
-                    g.writeBoolean(track.bridged(i));
-                }
+                values(g, out, track, Column.BRIDGED, splitRows);
                 g.writeEndArray();
             }
             g.writeEndObject();
@@ -95,38 +93,91 @@ public final class GeoJsonWriter {
         out.flush();
     }
 
-    private static void position(JsonGenerator g, NumberText sb, LocalTangentPlane plane, ExportTrack track, int i)
+    /**
+     * The values of an open array, one per point, in the default pretty printer's inline layout ({@code [ a, b ]}:
+     * the space before the first value, ", " between them; the generator, which counted none, closes it with " ]"),
+     * written as ASCII bytes past the generator: its per-value calls took most of a day's GeoJSON time. The
+     * positions' second half on a thread of its own from {@code splitRows} points.
+     */
+    private static void values(JsonGenerator g, OutputStream out, ExportTrack track, Column c, int splitRows)
             throws IOException {
-        g.writeStartArray();
-        if (plane == null) {
-            number(g, sb, track.east(i), 3);
-            number(g, sb, track.north(i), 3);
-        } else {
-            GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
-            number(g, sb, geo.lonDeg(), 8);
-            number(g, sb, geo.latDeg(), 8);
-        }
-        g.writeEndArray();
-    }
-
-    private static void number(JsonGenerator g, NumberText text, double v, int decimals) throws IOException {
-        text.write(g, v, decimals);
-    }
-
-    /** One number's text at a time, handed over as characters, not a String: a day's walk writes a million. */
-    private static final class NumberText {
-        private final AsciiBytes sb = new AsciiBytes(24);
-        private char[] chars = new char[24];
-
-        void write(JsonGenerator g, double v, int decimals) throws IOException {
-            sb.reset();
-            Decimals.fixed(sb, v, decimals);
-            int n = sb.size();
-            if (n > chars.length) {
-                chars = new char[n];
+        g.flush(); // what the generator holds goes first
+        int n = track.size();
+        SecondHalf.Rows rows = new SecondHalf.Rows() {
+            @Override
+            public void write(int from, int to, OutputStream o) throws IOException {
+                AsciiBytes b = new AsciiBytes(FLUSH_BYTES + 256);
+                for (int i = from; i < to; i++) {
+                    if (b.size() >= FLUSH_BYTES) {
+                        b.writeTo(o);
+                    }
+                    // one call a value: compiled after a few hundred values, not interpreted until an OSR compile
+                    c.append(b.append(i == 0 ? FIRST : NEXT), track, i);
+                }
+                b.writeTo(o);
             }
-            sb.getChars(0, chars);
-            g.writeNumber(chars, 0, n);
+        };
+        if (c == Column.POSITION && SecondHalf.splits(n, splitRows)) {
+            int half = n / 2;
+            SecondHalf second = SecondHalf.start("geojson-rows", rows, half, n);
+            rows.write(0, half, out); // on a failure the other thread ends on its own: its values are dropped
+            second.writeTo(out);
+        } else {
+            rows.write(0, n, out);
         }
+    }
+
+    private static final int FLUSH_BYTES = 1 << 16;
+    private static final byte[] FIRST = AsciiBytes.ascii(" ");
+    private static final byte[] NEXT = AsciiBytes.ascii(", ");
+
+    /** The per-point arrays, each value's text as the generator writes it. */
+    private enum Column {
+        /** [east, north] in metres (mm), or [lon, lat] in degrees (8 decimals) with an anchor. */
+        POSITION {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                LocalTangentPlane plane = track.anchor();
+                b.append(OPEN);
+                if (plane == null) {
+                    Decimals.fixed(b, track.east(i), 3).append(NEXT);
+                    Decimals.fixed(b, track.north(i), 3);
+                } else {
+                    GeodeticPoint geo = plane.toGeodetic(track.east(i), track.north(i));
+                    Decimals.fixed(b, geo.lonDeg(), 8).append(NEXT);
+                    Decimals.fixed(b, geo.latDeg(), 8);
+                }
+                b.append(CLOSE);
+            }
+        },
+        TIME {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                Decimals.fixed(b, track.timeS(i), 3);
+            }
+        },
+        INTERPOLATED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.interpolated(i));
+            }
+        },
+        DISTURBED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.disturbed(i));
+            }
+        },
+        BRIDGED {
+            @Override
+            void append(AsciiBytes b, ExportTrack track, int i) {
+                b.append(track.bridged(i));
+            }
+        };
+
+        private static final byte[] OPEN = AsciiBytes.ascii("[ ");
+        private static final byte[] CLOSE = AsciiBytes.ascii(" ]");
+
+        abstract void append(AsciiBytes b, ExportTrack track, int i);
     }
 }
