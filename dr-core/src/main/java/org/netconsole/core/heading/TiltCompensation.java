@@ -42,6 +42,13 @@ import org.netconsole.core.step.Weinberg;
  * {@link #EDGE_EXTREMA} at each end of a bout take the gravity of the nearest stride mean clear of
  * them; bouts too short to have one keep their own.
  *
+ * <p>On a straight the trunk's mean attitude hardly changes for seconds, but one stride mean also holds what is left of
+ * that stride's walking accelerations: steps differ in length, push-off and sway (and left from right), and 0.1
+ * m/s^2 left over tilts gravity by 0.6 deg. Where the headings, read through a ring, stay within
+ * {@link #STEADY_TURN_RAD} for three strides, the corrected stride means are averaged once more over two strides
+ * ({@link #STEADY_HALF}): the per-step heading scatter of a straight falls by a fifth on both generators (docs/ACCURACY.md
+ * "Branch head14").
+ *
  * <p>An extremum whose accelerometer reads beyond the DMC-SX's range on any axis
  * ({@link Extremum#accelerationPlausible()}, the rule of {@link org.netconsole.core.msg.SensorRange}) is not a
  * reading: an 8-sample mean of clipped samples cannot leave the range, so such a line was corrupted (a byte
@@ -125,6 +132,7 @@ public final class TiltCompensation {
         int n = ext.size();
         ExtremumColumns cols = ExtremumColumns.copyOf(ext); // read in place: a day's walk has 700,000
         double[] psi = turnCal == null ? psiGiven : null;
+        boolean ringHeadings = turnCal != null;
         double[] gx = new double[n];
         double[] gy = new double[n];
         double[] gz = new double[n];
@@ -162,9 +170,91 @@ public final class TiltCompensation {
         for (int k = 0; k < n; k++) {
             centripetalAt(cols, sampleRateHz, weinbergK, boutStart, boutEnd, ok, psi, n, gx, gy, gz, k);
         }
-        for (int k = 0; k < n; k++) {
-            projectAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, k);
+        // third pass: where the walk goes straight, the stride means averaged over two more strides; only with
+        // headings read through a ring (the raw field's are no headings: hard iron stronger than the horizontal field
+        // holds them within a few degrees while the walker goes round a circle), and not on the calibration circle's
+        // bout (its given headings), whose ring is being solved for
+        double[] sx = gx;
+        double[] sy = gy;
+        double[] sz = gz;
+        if (ringHeadings) {
+            sx = gx.clone();
+            sy = gy.clone();
+            sz = gz.clone();
+            for (int k = 0; k < n; k++) {
+                steadyAt(lostBefore, boutStart, boutEnd, psi, psiGiven, gx, gy, gz, sx, sy, sz, k);
+            }
         }
+        for (int k = 0; k < n; k++) {
+            projectAt(cols, lostBefore, boutStart, boutEnd, n, sx, sy, sz, hx, hy, hz, k);
+        }
+    }
+
+    /**
+     * Half-width, in stride means, of the second window over them on a straight: nine stride means (two strides,
+     * weights (1/2, 1, ..., 1, 1/2)/8), thirteen extrema in all.
+     */
+    static final int STEADY_HALF = 4;
+
+    /**
+     * A stretch counts as straight when each of its extrema reads a heading under this from the first of the same
+     * phase of the stride (three strides, about 3 s, in all): at 1.3 m/s that is under 0.4 deg of lean into a bend.
+     */
+    static final double STEADY_TURN_RAD = Math.toRadians(10);
+
+    /**
+     * Extremum k's gravity averaged over the stride means of {@link #STEADY_HALF} extrema either side (written into
+     * sx, sy, sz; gx, gy, gz, the centripetally corrected stride means, are only read) where the walk goes straight,
+     * lost no line and stays clear of its bout's {@link #EDGE_EXTREMA}; else its own stride mean.
+     *
+     * <p>Why: on a straight the trunk's mean attitude changes slowly (postural sway, a few tenths of a degree over
+     * seconds), but one stride mean also holds that stride's own walking accelerations at its five extrema. They
+     * cancel for a perfectly periodic gait only; real steps differ in length, push-off and sway from one to the
+     * next, and left from right, and 0.1 m/s^2 left over tilts gravity by 0.6 deg, over a degree of heading at 65
+     * deg inclination. A mean over three strides has a smaller share of that scatter and the same attitude. Not in
+     * a turn, where the lean follows the turn rate from stride to stride, nor at a stop or a start.
+     */
+    private static void steadyAt(
+            boolean[] lostBefore,
+            int[] boutStart,
+            int[] boutEnd,
+            double[] psi,
+            double[] psiGiven,
+            double[] gx,
+            double[] gy,
+            double[] gz,
+            double[] sx,
+            double[] sy,
+            double[] sz,
+            int k) {
+        int reach = STEADY_HALF + 2; // each stride mean spans two extrema either side of its own
+        if (k - reach < boutStart[k] + EDGE_EXTREMA || k + reach > boutEnd[k] - EDGE_EXTREMA) {
+            return;
+        }
+        for (int i = k - reach + 1; i <= k + reach; i++) {
+            if (lostBefore[i] || (psiGiven != null && !Double.isNaN(psiGiven[i]))) {
+                return;
+            }
+        }
+        // every extremum against the first of its phase of the stride (the pelvis's own yaw swing cancels), so that
+        // a turn and its way back (a circle walked once each way) is no straight; NaN (no heading) counts as turning
+        for (int i = k - reach + 4; i <= k + reach; i++) {
+            if (!(Math.abs(Angles.shortestArc(psi[k - reach + (i - k + reach) % 4], psi[i])) <= STEADY_TURN_RAD)) {
+                return;
+            }
+        }
+        double x = 0;
+        double y = 0;
+        double z = 0;
+        for (int i = k - STEADY_HALF; i <= k + STEADY_HALF; i++) {
+            double w = (i == k - STEADY_HALF || i == k + STEADY_HALF) ? 0.5 : 1.0;
+            x += w * gx[i];
+            y += w * gy[i];
+            z += w * gz[i];
+        }
+        sx[k] = x / (2 * STEADY_HALF);
+        sy[k] = y / (2 * STEADY_HALF);
+        sz[k] = z / (2 * STEADY_HALF);
     }
 
     /** Extrema a light pass's method takes at a time. */

@@ -10,6 +10,7 @@ import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
+import org.netconsole.core.step.Weinberg;
 import org.netconsole.core.testing.SyntheticWalk;
 
 class TiltCompensationTest {
@@ -44,6 +45,81 @@ class TiltCompensationTest {
             h[k] = Math.toDegrees(Math.atan2(hy[k], hx[k]));
         }
         return h;
+    }
+
+    /**
+     * Straight walking whose steps differ: each extremum's forward acceleration (braking at the maximum, push-off at
+     * the minimum, 1 m/s^2) varies by 15 % from step to step, as real steps do. One stride mean keeps about 0.1
+     * m/s^2 of it, 0.6 deg of pitch, over a degree of heading at 65 deg inclination on a step walked east; on a
+     * straight the gravity is averaged over three strides: RMS 0.53 deg, 0.68 with one stride mean.
+     */
+    @Test
+    void stepToStepScatterOfTheWalkingAccelerationsIsAveragedOnAStraight() {
+        java.util.Random rnd = new java.util.Random(12);
+        double[] a = new double[240];
+        for (int k = 0; k < a.length; k++) {
+            a[k] = (k % 2 == 0 ? -1 : 1) * (1 + 0.15 * rnd.nextGaussian());
+        }
+        List<Extremum> ext = walkEast(a);
+        int n = ext.size();
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        // the turn rates read through a ring, as the session's pass does (the identity: this sensor has no iron)
+        TiltCompensation.compensate(
+                ext, 30, 30, Weinberg.DEFAULT_K, new boolean[n], CompassCalibration.NONE, null, hx, hy, new double[n]);
+        double[] h = new double[n];
+        for (int k = 0; k < n; k++) {
+            h[k] = Math.toDegrees(Math.atan2(hy[k], hx[k]));
+        }
+        double sq = 0;
+        int rows = 0;
+        for (int k = 21; k + 3 < a.length - 20; k += 2) { // a step's heading: previous minimum to next maximum
+            double e = 0;
+            double c = 0;
+            for (int i = k; i <= k + 3; i++) {
+                e += Math.sin(Math.toRadians(h[i]));
+                c += Math.cos(Math.toRadians(h[i]));
+            }
+            double err = Math.toDegrees(Math.atan2(e, c)) - 90;
+            sq += err * err;
+            rows++;
+        }
+        assertThat(Math.sqrt(sq / rows)).isLessThan(0.6);
+    }
+
+    /**
+     * A walk that turns keeps each extremum's own stride mean: the trunk's lean follows the turn rate from stride
+     * to stride. Three strides of a 45 deg/s turn inside a straight walk: the turning extrema read the same field
+     * with and without straight stretches around them.
+     */
+    @Test
+    void aTurningStretchKeepsItsOwnStrideMeans() {
+        java.util.Random rnd = new java.util.Random(3);
+        int n = 120;
+        List<Extremum> ext = new ArrayList<>();
+        double psi = 0;
+        for (int k = 0; k < n; k++) {
+            boolean max = k % 2 == 0;
+            if (k >= 50 && k < 62) {
+                psi += Math.toRadians(45) * 8 / 30.0; // 8 ticks an extremum
+            }
+            double f = (max ? -1 : 1) * (1 + 0.15 * rnd.nextGaussian());
+            double[] m = body(BH, 0, BZ, psi, 0, 0);
+            ext.add(new Extremum(max, 100 + 8 * k, k, -f, 0, G + (max ? 2 : -2), m[0], m[1], m[2]));
+        }
+        double[] hx = new double[n];
+        double[] hy = new double[n];
+        double[] hz = new double[n];
+        TiltCompensation.compensate(ext, 30, 30, new boolean[n], hx, hy, hz);
+        // the same extrema cut to the turn and two strides either side: no straight stretch to average over
+        List<Extremum> cut = ext.subList(42, 70);
+        double[] cx = new double[cut.size()];
+        double[] cy = new double[cut.size()];
+        TiltCompensation.compensate(cut, 30, 30, new boolean[cut.size()], cx, cy, new double[cut.size()]);
+        for (int k = 52; k < 60; k++) {
+            assertThat(hx[k]).as("extremum %d", k).isCloseTo(cx[k - 42], org.assertj.core.data.Offset.offset(1e-9));
+            assertThat(hy[k]).as("extremum %d", k).isCloseTo(cy[k - 42], org.assertj.core.data.Offset.offset(1e-9));
+        }
     }
 
     @Test
