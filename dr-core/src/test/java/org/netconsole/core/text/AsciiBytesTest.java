@@ -52,6 +52,27 @@ class AsciiBytesTest {
         }
     }
 
+    /**
+     * The table writer copies four digits whatever a number's length: the bytes past a short number must be
+     * overwritten by what follows, in one buffer of many numbers, at every digit count and either sign.
+     */
+    @Test
+    void numbersInARunAreEachWrittenAsIntegerToStringWrites() {
+        AsciiBytes b = new AsciiBytes(16);
+        StringBuilder expected = new StringBuilder();
+        for (int v = -100_000; v <= 100_000; v++) {
+            b.append(v).append(',');
+            expected.append(v).append(',');
+        }
+        for (int p = 1; p <= 1_000_000_000; p *= 10) {
+            for (int v : new int[] {p - 1, p, p + 1, -p + 1, -p, -p - 1, 99_999_999 + p, 100_000_000 - p}) {
+                b.append(v).append((long) v).append(';');
+                expected.append(v).append(v).append(';');
+            }
+        }
+        assertThat(b.toString()).isEqualTo(expected.toString());
+    }
+
     @Test
     void textHexAndJsonStrings() {
         AsciiBytes b = new AsciiBytes(1)
