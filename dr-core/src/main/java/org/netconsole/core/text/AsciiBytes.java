@@ -18,8 +18,6 @@ public class AsciiBytes {
     private static final byte[] HEX_PAIRS = new byte[512];
     // Two ASCII digits for each of 0..99: half as many divisions as one digit at a time.
     private static final byte[] PAIRS = new byte[200];
-    // Four ASCII digits for each of 0..9999, zero-padded: a number under 10^8 is one or two look-ups of four.
-    private static final byte[] QUADS = new byte[40000];
     private static final int[] POWERS_OF_TEN = {
         1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000, 1000000000
     };
@@ -32,10 +30,6 @@ public class AsciiBytes {
         for (int i = 0; i < 100; i++) {
             PAIRS[2 * i] = (byte) ('0' + i / 10);
             PAIRS[2 * i + 1] = (byte) ('0' + i % 10);
-        }
-        for (int i = 0; i < 10000; i++) {
-            System.arraycopy(PAIRS, 2 * (i / 100), QUADS, 4 * i, 2);
-            System.arraycopy(PAIRS, 2 * (i % 100), QUADS, 4 * i + 2, 2);
         }
     }
 
@@ -148,33 +142,9 @@ public class AsciiBytes {
         ensure(11);
         byte[] out = buf;
         int at = size;
-        // The sign and the digit count without a branch: decode's accelerometer and magnetometer fields are
-        // of either sign and 1-4 digits at random, and a mispredicted branch cost more than the digits.
-        int negative = v >>> 31;
-        out[at] = '-'; // a digit overwrites it when v >= 0
-        at += negative;
-        v = (v ^ -negative) + negative;
-        if (v < 100_000_000) {
-            // Four digits are copied from the table whatever the count: those past the number lie beyond the
-            // size (room for 11 was made) and the next append overwrites them.
-            int high = v < 10_000 ? v : v / 10_000;
-            int d = digits(high);
-            int q = 4 * high + 4 - d;
-            out[at] = QUADS[q];
-            out[at + 1] = QUADS[q + 1];
-            out[at + 2] = QUADS[q + 2];
-            out[at + 3] = QUADS[q + 3];
-            at += d;
-            if (high != v) {
-                int low = 4 * (v - 10_000 * high);
-                out[at] = QUADS[low];
-                out[at + 1] = QUADS[low + 1];
-                out[at + 2] = QUADS[low + 2];
-                out[at + 3] = QUADS[low + 3];
-                at += 4;
-            }
-            size = at;
-            return this;
+        if (v < 0) {
+            out[at++] = '-';
+            v = -v;
         }
         int end = at + digits(v);
         int p = end;
