@@ -80,15 +80,17 @@ public record Field(
     /** The field's value in the payload or line that starts at {@code base}. */
     public long read(byte[] b, int base) {
         int i = base + offset;
+        // The 16-bit fields first (ten of an EXFIL's thirteen reads): one test before their load, not two.
+        if (width == 2) {
+            int v = (short) SHORTS.get(b, i);
+            return signed ? v : v & 0xFFFF;
+        }
         if (width == 1) {
             return signed ? b[i] : b[i] & 0xFF;
         }
-        // Little-endian u16 loads at two places only: each VarHandle site is a tree the JIT parses and a short
-        // decode compiles (four sites, and a VarHandle class for ints, cost more than the second load of a u32).
-        int low = (short) SHORTS.get(b, i);
-        if (width == 2) {
-            return signed ? low : low & 0xFFFF;
-        }
+        // A u24 or u32 (one or none a message): its low half from bytes, so that the u16 loads stay at two sites (each
+        // VarHandle site is a tree the JIT parses and a short decode compiles).
+        int low = b[i] & 0xFF | (b[i + 1] & 0xFF) << 8;
         int high = width == 3 ? b[i + 2] & 0xFF : (short) SHORTS.get(b, i + 2);
         return (low & 0xFFFF | high << 16) & 0xFFFFFFFFL;
     }
