@@ -28,6 +28,7 @@ public final class FrameDecoder {
     private static final int MIN_FRAME = 4;
     /** Pending {@code 7D 7E} readings per frame; past this a {@code 7D 7E} is a flag at once. */
     private static final int MAX_AMBIGUOUS = 8;
+
     private static final int FRAMES_A_CALL = 64;
 
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
