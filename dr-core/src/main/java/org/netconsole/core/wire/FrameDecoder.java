@@ -29,8 +29,6 @@ public final class FrameDecoder {
     /** Pending {@code 7D 7E} readings per frame; past this a {@code 7D 7E} is a flag at once. */
     private static final int MAX_AMBIGUOUS = 8;
 
-    private static final int FRAMES_A_CALL = 64;
-
     private static final VarHandle LONGS = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
     private static final long HIGHS = 0x8080808080808080L;
     private static final long SPECIAL_BITS = 0x7C7C7C7C7C7C7C7CL;
@@ -141,29 +139,14 @@ public final class FrameDecoder {
      * end}. Apart from {@link #feed} and with the chunk's base and time in fields, so that its loops hold few values.
      */
     private int wholeFrames(byte[] data, int i, int end) {
-        // A chunk's frames 64 a call: the frame loop is then compiled by invocation, after a few hundred calls, with
-        // its body in it, not by an OSR compile of a loop run once a chunk, whose shape (what it inlines, when)
-        // depends on where in the run it happens (a megabyte chunk: one such loop for all of it).
-        int r;
-        while ((r = someFrames(data, i, end)) < 0) {
-            i = ~r;
-        }
-        return r;
-    }
-
-    /** Up to {@link #FRAMES_A_CALL} of {@link #wholeFrames}: what it returns, or {@code ~index} of the next frame. */
-    private int someFrames(byte[] data, int i, int end) {
-        for (int f = 0; f < FRAMES_A_CALL; f++) {
-            int next = wholeFrame(data, i, end);
-            if (next < 0) {
-                return i;
-            }
+        // The loop runs once per chunk, so it stays interpreted until an OSR compile (tens of thousands of frames
+        // into the run); its body, a method called once per frame, is compiled after a few hundred.
+        for (int next; (next = wholeFrame(data, i, end)) >= 0; i = next) {
             if (next == end) {
                 return end;
             }
-            i = next;
         }
-        return ~i;
+        return i;
     }
 
     /**

@@ -40,18 +40,10 @@ public final class PacketView {
             int group) {
         this.offset = offset;
         this.timeMicros = timeMicros;
-        // A reference store costs the collector's barriers; a decoder passes the same kind, dialect and buffer frame
-        // after frame, so a compare (a load and a branch) is all most frames pay.
-        if (this.kind != kind) {
-            this.kind = kind;
-        }
-        if (this.dialect != dialect) {
-            this.dialect = dialect;
-        }
+        this.kind = kind;
+        this.dialect = dialect;
         this.token = token;
-        if (this.bytes != bytes) {
-            this.bytes = bytes;
-        }
+        this.bytes = bytes;
         this.contentStart = contentStart;
         this.payloadStart = payloadStart;
         this.payloadEnd = payloadEnd;

@@ -218,35 +218,4 @@ class FrameDecoderSlicesPropertiesTest {
         });
         assertThat(sliced).isEqualTo(decode(capture, () -> 1));
     }
-
-    /**
-     * Runs of whole frames far longer than the one pass takes in a call (64): packets of both dialects whose payloads
-     * escape now and then, a CRC error or an extra flag between some, fed whole and in large slices. Every frame of
-     * the run, the one on each call's seam included, must come out once, in order, as one byte at a time.
-     */
-    @Property(tries = 100)
-    void longRunsOfWholeFramesDecodeAsOneByteAtATime(@ForAll long seed) {
-        Random rnd = new Random(seed);
-        ByteArrayOutputStream out = new ByteArrayOutputStream();
-        for (int k = rnd.nextInt(60, 300); k > 0; k--) {
-            boolean v1 = rnd.nextBoolean();
-            byte[] payload = new byte[rnd.nextInt(0, v1 ? 30 : 60)];
-            rnd.nextBytes(payload);
-            byte[] f = v1
-                    ? FrameEncoder.encode(Packet.tinyos1(rnd.nextInt(256), rnd.nextInt(0x10000), 0x7D, payload))
-                    : FrameEncoder.encode(Packet.tinyos2(rnd.nextInt(256), rnd.nextInt(0x10000), 101, 0x7D, payload));
-            if (rnd.nextInt(30) == 0) {
-                f[rnd.nextInt(1, f.length - 1)] ^= 0x01; // a CRC error
-            }
-            out.writeBytes(f);
-            if (rnd.nextInt(20) == 0) {
-                out.write(0x7E);
-            }
-        }
-        byte[] capture = out.toByteArray();
-        Decoded bytewise = decode(capture, () -> 1);
-        assertThat(bytewise.counters().packets()).isGreaterThan(50);
-        assertThat(decode(capture, () -> capture.length)).isEqualTo(bytewise);
-        assertThat(decode(capture, () -> rnd.nextInt(500, 5000))).isEqualTo(bytewise);
-    }
 }
