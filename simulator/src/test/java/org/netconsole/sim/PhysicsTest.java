@@ -13,12 +13,35 @@ import org.netconsole.core.msg.Message;
 import org.netconsole.core.wire.Dialect;
 import org.netconsole.sim.output.GroundTruth;
 import org.netconsole.sim.sensor.BodyIron;
+import org.netconsole.sim.sensor.BodyMotion;
 import org.netconsole.sim.sensor.Mounting;
+import org.netconsole.sim.walker.GaitShape;
 import org.netconsole.sim.walker.Walk;
 
 /** The simulated signals obey the physics the PC side relies on. */
 class PhysicsTest {
     private static final double G = 9.80665;
+
+    @Test
+    void theTrunkDoesNotSpinWhereThePathAfterTheCalibrationCircleRestartsItsHeading() {
+        // the circle ends at 90 + 720 deg and the walk starts at 90: the same attitude. The sensor's lever arm
+        // (omega^2 r, alpha r) stays that of the gait's pelvic rotation, under half a g (2.3 m/s^2 at most as the
+        // rotation relaxes in the lead-out), through the junction (seed 4's sample beside it read 2.9e5 m/s^2, clipped
+        // to 2 g: a 129 mg extremum pair in the stand, one step too many)
+        for (long seed = 1; seed <= 8; seed++) {
+            ScenarioSpec spec = ScenarioSpec.building();
+            spec = spec.withCircle(Scenarios.drawCircle(spec, Rng.stream(seed, "calibration-circle")));
+            GaitShape shape = GaitShape.typical(spec.subject().placement(), Rng.stream(seed, "shape"));
+            Walk walk = Walk.generate(Scenarios.layout(spec).plan(), spec.subject(), shape, Rng.stream(seed, "gait"));
+            double lever = spec.subject().placement().leverArmM();
+            double worst = 0;
+            for (double t = walk.calibrationEndT() - 2; t < walk.calibrationEndT() + 1; t += 1.0 / 960) {
+                double a = BodyMotion.leverArmNed(walk, t, lever, BodyMotion.bodyToNed(walk, t)).norm();
+                worst = Math.max(worst, a);
+            }
+            assertThat(worst).as("seed %d: %.3f", seed, worst).isLessThan(0.5 * G);
+        }
+    }
 
     /** All lines of a clean run by lineSeq (the clean profile delivers every line). */
     static TreeMap<Integer, Line> lines(SimulationResult r) {

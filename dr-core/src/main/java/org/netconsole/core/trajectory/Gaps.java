@@ -102,6 +102,37 @@ final class Gaps {
     }
 
     /**
+     * The most steps the holes strictly between received lines a and b can hold by their extrema alone, where each
+     * is short (under {@link #RATE_HOLE_TICKS}: too short for the line rates to weigh) and has evidence of standing on
+     * one side ({@link #walkingSide}): a lost step is a maximum and a minimum of walking size, each lost or received
+     * as an orphan, and the line on the standing side is neither. So one such hole holds at most half its lost lines
+     * and the walking side's neighbour if that is an orphan (a neighbour that is half of a received step is taken):
+     * a single line lost where a stand meets a bout (the weight shift's dip before the first heel strike, the
+     * standing level before the dip) is no step. {@link Long#MAX_VALUE} when a hole is walked on both sides, long, or
+     * beside a line that is no extremum.
+     */
+    long stepsAtMost(long a, long b, WalkingTest walking) {
+        long[] seq = session.seq();
+        long most = 0;
+        for (int h = upper(a), j = upper(b) - 1; h <= j; h++) {
+            int side = walkingSide(h, walking);
+            if (tickAfter[h] - tickBefore[h] >= RATE_HOLE_TICKS || side == 0) {
+                return Long.MAX_VALUE;
+            }
+            if (side == 2) {
+                continue; // standing on both sides: walkedShare counts none of it either
+            }
+            int i = Arrays.binarySearch(seq, side < 0 ? first[h] - 1 : last[h] + 1);
+            char k = i >= 0 ? session.kind(i) : 'R';
+            if (k != 'M' && k != 'm') {
+                return Long.MAX_VALUE;
+            }
+            most += (last[h] - first[h] + 1 + (walking.orphanAt(session.tick(i)) ? 1 : 0)) / 2;
+        }
+        return most;
+    }
+
+    /**
      * What {@link #edgeStretch} finds: the {@code steps} lost in the stretch, the tick where the subject
      * stands ({@code edgeTick}), and whether the scan ran into a received step beyond instead
      * ({@code reachedLimit}: no standing in between).

@@ -26,7 +26,8 @@ import org.netconsole.core.step.Weinberg;
  * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
  * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
  * received neighbours both show standing (no step or orphan extremum near) count for nothing,
- * half if one side does (see {@code Gaps.walkingWindow}). The inferred steps are spread over the
+ * half if one side does (see {@code Gaps.walkingWindow}); a short hole with evidence of standing on one side holds at
+ * most the steps its own extrema can pair ({@code Gaps.stepsAtMost}). The inferred steps are spread over the
  * holes' walking time ({@code Gaps.place}), not over the whole interval between a and b.
  *
  * <p>Where there is no received step on one side to bound them by cadence - before a session's
@@ -402,7 +403,10 @@ public final class StepTable {
                         ? Math.round(w.walkedTime() / p)
                         : missing >= LONG_HOLE_LINES ? Long.MAX_VALUE : Math.round((w.endTick() - w.startTick()) / p);
                 k = (int) Math.max(
-                        0, Math.min(Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)), byTime));
+                        0,
+                        Math.min(
+                                Math.min(Math.round(delta[g] / p) - 1, (long) Math.ceil(extrema / 2)),
+                                Math.min(byTime, gaps.stepsAtMost(a, b, walking))));
                 ticks = gaps.place(a, b, walking, k, lo, hi);
             }
             if (delta[g] - (k + 1) * p > stopTicks) {

@@ -64,6 +64,11 @@ final class WalkingTest {
         return j >= 0 && j < ticks.length ? ticks[j] : Double.NaN;
     }
 
+    /** Whether an orphan (a walking extremum that is no half of a received step) lies exactly at this tick. */
+    boolean orphanAt(int tick) {
+        return Arrays.binarySearch(orphans, tick) >= 0;
+    }
+
     /** Walking extrema in tick order (steps' and orphans'); the caller must not change them. */
     int[] ticks() {
         return ticks;

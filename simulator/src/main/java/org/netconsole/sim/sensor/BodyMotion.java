@@ -84,11 +84,19 @@ public final class BodyMotion {
         if (forwardM == 0) {
             return Vec3.ZERO;
         }
-        double y0 = Math.toRadians(attitudeDeg(walk, t - H)[0]);
-        double y1 = Math.toRadians(attitudeDeg(walk, t)[0]);
-        double y2 = Math.toRadians(attitudeDeg(walk, t + H)[0]);
-        double omega = (y2 - y0) / (2 * H);
-        double alpha = (y2 - 2 * y1 + y0) / (H * H);
+        // the yaw's differences, not its values: the path after the calibration circle restarts its heading whole
+        // turns lower (810 -> 90 deg), the same attitude, not a turn in 1/120 s (the sample beside it read 2.9e5 m/s^2)
+        double y1 = attitudeDeg(walk, t)[0];
+        double d0 = Math.toRadians(wrapDeg(attitudeDeg(walk, t - H)[0] - y1));
+        double d2 = Math.toRadians(wrapDeg(attitudeDeg(walk, t + H)[0] - y1));
+        double omega = (d2 - d0) / (2 * H);
+        double alpha = (d2 + d0) / (H * H);
         return bodyToNed.times(new Vec3(-omega * omega * forwardM, alpha * forwardM, 0));
+    }
+
+    /** An angle difference in (-180, 180] degrees. */
+    static double wrapDeg(double d) {
+        double w = d - 360 * Math.floor((d + 180) / 360);
+        return w == -180 ? 180 : w;
     }
 }

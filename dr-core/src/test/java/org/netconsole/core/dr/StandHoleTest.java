@@ -1,0 +1,104 @@
+package org.netconsole.core.dr;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.netconsole.core.msg.Line;
+import org.netconsole.core.msg.Message;
+import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.step.DetectorSettings;
+
+/**
+ * Issue 12 section 2 on made-up lines: a single line lost where a short stand inside a walk (a door: 1.6 s, under the
+ * bout split's three periods) meets the walk is no step. The survivor on the stand's side is a standing line, the one
+ * on the walk's side half of a received step: the lost line alone cannot be a step's maximum and minimum.
+ */
+class StandHoleTest {
+    private static final int STAND = 48;
+
+    @Test
+    void aLineLostBetweenADoorStandAndTheFirstHeelStrikeIsNoStep() {
+        List<Line> lines = doorWalk();
+        int firstStrike = firstWalkLineAfter(lines, 180 + 600 + STAND - 1);
+        assertLosingIsLossless(lines, firstStrike - 1); // the stand's last line, a minimum
+    }
+
+    @Test
+    void aLineLostBetweenTheLastStepAndADoorStandIsNoStep() {
+        List<Line> lines = doorWalk();
+        int lastMin = firstWalkLineAfter(lines, 180 + 600 + STAND - 1) - 2 * (STAND / 4) - 1;
+        assertThat(lines.get(lastMin).tick()).isLessThan(180 + 600);
+        assertLosingIsLossless(lines, lastMin + 1); // the stand's first line, a maximum
+    }
+
+    @Test
+    void aLostMinimumBesideAnOrphanMaximumIsStillAStep() {
+        // the walk's last minimum lost: its maximum is left an orphan, and with it the lost line is a step
+        List<Line> lines = doorWalk();
+        int lastMin = firstWalkLineAfter(lines, 180 + 600 + STAND - 1) - 2 * (STAND / 4) - 1;
+        assertLosingIsLossless(lines, lastMin);
+    }
+
+    private static void assertLosingIsLossless(List<Line> lines, int lost) {
+        PreparedSession full = prepare(lines, -1);
+        PreparedSession holed = prepare(lines, lost);
+        assertThat(holed.report().missing()).isEqualTo(1);
+        assertThat(holed.table().size())
+                .as("steps, lossless %d", full.table().size())
+                .isEqualTo(full.table().size());
+    }
+
+    /** Stand 6 s, walk 20 s, a door stand of {@link #STAND} ticks, walk 20 s, stand 12 s. */
+    private static List<Line> doorWalk() {
+        List<Line> lines = new ArrayList<>();
+        lines.add(new Line.Header(0, 0x8001, 3000, 0, 0, 1000));
+        int t = stand(lines, 0, 180);
+        t = walk(lines, t, 600);
+        t = stand(lines, t, STAND);
+        t = walk(lines, t, 600);
+        stand(lines, t, 360);
+        return lines;
+    }
+
+    private static int firstWalkLineAfter(List<Line> lines, int tick) {
+        for (int i = 0; i < lines.size(); i++) {
+            if (lines.get(i).tick() > tick) {
+                return i;
+            }
+        }
+        throw new AssertionError("no line after " + tick);
+    }
+
+    private static PreparedSession prepare(List<Line> lines, int lost) {
+        List<Message> msgs = new ArrayList<>();
+        for (int i = 0; i < lines.size(); i++) {
+            if (i != lost) {
+                msgs.add(new Message.Exfil(101, 0x8001, 1, 1, i, lines.get(i)));
+            }
+        }
+        List<SessionLines> s = DeadReckoning.reassemble(msgs);
+        assertThat(s).hasSize(1);
+        return DeadReckoning.prepare(s.get(0), DetectorSettings.DEFAULTS);
+    }
+
+    /** Standing noise from tick t for n ticks: pairs of extrema 2-5 mg apart, a maximum first. */
+    private static int stand(List<Line> out, int t, int n) {
+        for (int q = t; q + 4 <= t + n; q += 4) {
+            out.add(new Line.Sample(Line.SampleKind.MAX, q, -90, -30, 1002 + q % 3, 2000, 0, 4000));
+            out.add(new Line.Sample(Line.SampleKind.MIN, q + 2, -90, -30, 998 - q % 2, 2000, 0, 4000));
+        }
+        return t + n;
+    }
+
+    /** Walking from tick t for n ticks: a step every 16 ticks, its heel strike's maximum and the dip, swaying. */
+    private static int walk(List<Line> out, int t, int n) {
+        for (int q = t, s = 0; q + 16 <= t + n; q += 16, s++) {
+            int sway = s % 2 == 0 ? 60 : -60;
+            out.add(new Line.Sample(Line.SampleKind.MAX, q + 4, -150, sway, 1250, 2000, 0, 4000));
+            out.add(new Line.Sample(Line.SampleKind.MIN, q + 12, -60, -sway, 750, 2000, 0, 4000));
+        }
+        return t + n;
+    }
+}
