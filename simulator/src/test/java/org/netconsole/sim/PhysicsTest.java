@@ -36,7 +36,8 @@ class PhysicsTest {
             double lever = spec.subject().placement().leverArmM();
             double worst = 0;
             for (double t = walk.calibrationEndT() - 2; t < walk.calibrationEndT() + 1; t += 1.0 / 960) {
-                double a = BodyMotion.leverArmNed(walk, t, lever, BodyMotion.bodyToNed(walk, t)).norm();
+                double a = BodyMotion.leverArmNed(walk, t, lever, BodyMotion.bodyToNed(walk, t))
+                        .norm();
                 worst = Math.max(worst, a);
             }
             assertThat(worst).as("seed %d: %.3f", seed, worst).isLessThan(0.5 * G);
