@@ -484,6 +484,22 @@ public final class PreparedSession {
             Hole hole = holes.largest(es[prev], farSeq, dir);
             double edge = hole == null ? Double.NaN : hole.beyondS();
             int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
+            int behind = prev - dir * 2 * STRAIGHT_STEPS;
+            if (hole != null
+                    && ahead >= 0
+                    && ahead < n
+                    && behind >= 0
+                    && behind < n
+                    && noPause(t, next, ahead)
+                    && Math.abs(t[next] - hole.beyondS()) < WALKING_AFTER_HOLE_S
+                    && turnsOn(hx, hy, behind, prev, next, ahead)) {
+                // the walk after the hole turns on as the circle did before it: the hole was inside the circle (an
+                // EEPROM gap), and the lost mark lies at the pause after the rest of it
+                TimeSpan rest = turnSpan(t, es, hx, hy, t[next], dir, holes);
+                if (rest != null) {
+                    return dir > 0 ? new TimeSpan(from, rest.toS()) : new TimeSpan(rest.fromS(), from);
+                }
+            }
             if (hole != null
                     && next >= 0
                     && next < n
@@ -518,6 +534,13 @@ public final class PreparedSession {
             }
         }
         return null;
+    }
+
+    /** Whether the walk from extremum c to d turns the way it did from a to b, at least half as fast (a steady circle). */
+    private static boolean turnsOn(double[] hx, double[] hy, int a, int b, int c, int d) {
+        double before = Angles.shortestArc(Math.atan2(hy[a], hx[a]), Math.atan2(hy[b], hx[b]));
+        double after = Angles.shortestArc(Math.atan2(hy[c], hx[c]), Math.atan2(hy[d], hx[d]));
+        return Math.abs(before) >= STRAIGHT_STEPS * STRAIGHT_TURN && after / before >= 0.5;
     }
 
     /** Whether the extrema from index a to b (either order) follow each other within {@link #BOUT_GAP_S}. */
