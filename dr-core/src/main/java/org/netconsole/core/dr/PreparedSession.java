@@ -353,13 +353,13 @@ public final class PreparedSession {
         }
         Holes holes = new Holes(lines, lines.seq(), rate);
         if (!Double.isNaN(loneStart)) {
-            TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes, 0);
             if (span != null) {
                 return span;
             }
         }
         if (!Double.isNaN(loneEnd)) {
-            TimeSpan span = turnSpan(t, es, hx, hy, loneEnd, -1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneEnd, -1, holes, 0);
             if (span != null) {
                 return span;
             }
@@ -420,7 +420,7 @@ public final class PreparedSession {
     }
 
     private static TimeSpan turnSpan(
-            double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes) {
+            double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes, double carried) {
         int n = t.length;
         double[] turnAt = new double[n];
         double[] timeAt = new double[n];
@@ -485,17 +485,15 @@ public final class PreparedSession {
             double edge = hole == null ? Double.NaN : hole.beyondS();
             int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
             int behind = prev - dir * 2 * STRAIGHT_STEPS;
+            boolean inRange = ahead >= 0 && ahead < n && behind >= 0 && behind < n;
             if (hole != null
-                    && ahead >= 0
-                    && ahead < n
-                    && behind >= 0
-                    && behind < n
+                    && inRange
                     && noPause(t, next, ahead)
                     && Math.abs(t[next] - hole.beyondS()) < WALKING_AFTER_HOLE_S
                     && turnsOn(hx, hy, behind, prev, next, ahead)) {
                 // the walk after the hole turns on as the circle did before it: the hole was inside the circle (an
-                // EEPROM gap), and the lost mark lies at the pause after the rest of it
-                TimeSpan rest = turnSpan(t, es, hx, hy, t[next], dir, holes);
+                // EEPROM gap), and the lost mark lies at the pause after the rest of it (its turn so far carried on)
+                TimeSpan rest = turnSpan(t, es, hx, hy, t[next], dir, holes, carried + Math.abs(turn));
                 if (rest != null) {
                     return dir > 0 ? new TimeSpan(from, rest.toS()) : new TimeSpan(rest.fromS(), from);
                 }
@@ -515,7 +513,7 @@ public final class PreparedSession {
                 edge = (hole.nearS() + hole.beyondS()) / 2;
             }
             // a bout that ends in a hole ends where the lost mark is, however little of its turn arrived
-            if (!Double.isNaN(edge) || Math.abs(turn) >= MIN_CIRCLE_TURN || bothWays) {
+            if (!Double.isNaN(edge) || Math.abs(turn) + carried >= MIN_CIRCLE_TURN || bothWays) {
                 edge = Double.isNaN(edge) ? t[prev] : edge;
                 return dir > 0 ? new TimeSpan(from, edge) : new TimeSpan(edge, from);
             }
