@@ -357,13 +357,13 @@ public final class PreparedSession {
         }
         Holes holes = new Holes(lines, lines.seq(), rate);
         if (!Double.isNaN(loneStart)) {
-            TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneStart, +1, holes, 0);
             if (span != null) {
                 return span;
             }
         }
         if (!Double.isNaN(loneEnd)) {
-            TimeSpan span = turnSpan(t, es, hx, hy, loneEnd, -1, holes);
+            TimeSpan span = turnSpan(t, es, hx, hy, loneEnd, -1, holes, 0);
             if (span != null) {
                 return span;
             }
@@ -424,7 +424,7 @@ public final class PreparedSession {
     }
 
     private static TimeSpan turnSpan(
-            double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes) {
+            double[] t, long[] es, double[] hx, double[] hy, double from, int dir, Holes holes, double carried) {
         int n = t.length;
         double[] turnAt = new double[n];
         double[] timeAt = new double[n];
@@ -488,6 +488,20 @@ public final class PreparedSession {
             Hole hole = holes.largest(es[prev], farSeq, dir);
             double edge = hole == null ? Double.NaN : hole.beyondS();
             int ahead = next + dir * 2 * STRAIGHT_STEPS; // the same kind of extremum, STRAIGHT_STEPS steps on
+            int behind = prev - dir * 2 * STRAIGHT_STEPS;
+            boolean inRange = ahead >= 0 && ahead < n && behind >= 0 && behind < n;
+            if (hole != null
+                    && inRange
+                    && noPause(t, next, ahead)
+                    && Math.abs(t[next] - hole.beyondS()) < WALKING_AFTER_HOLE_S
+                    && turnsOn(hx, hy, behind, prev, next, ahead)) {
+                // the walk after the hole turns on as the circle did before it: the hole was inside the circle (an
+                // EEPROM gap), and the lost mark lies at the pause after the rest of it (its turn so far carried on)
+                TimeSpan rest = turnSpan(t, es, hx, hy, t[next], dir, holes, carried + Math.abs(turn));
+                if (rest != null) {
+                    return dir > 0 ? new TimeSpan(from, rest.toS()) : new TimeSpan(rest.fromS(), from);
+                }
+            }
             if (hole != null
                     && next >= 0
                     && next < n
@@ -503,7 +517,7 @@ public final class PreparedSession {
                 edge = (hole.nearS() + hole.beyondS()) / 2;
             }
             // a bout that ends in a hole ends where the lost mark is, however little of its turn arrived
-            if (!Double.isNaN(edge) || Math.abs(turn) >= MIN_CIRCLE_TURN || bothWays) {
+            if (!Double.isNaN(edge) || Math.abs(turn) + carried >= MIN_CIRCLE_TURN || bothWays) {
                 edge = Double.isNaN(edge) ? t[prev] : edge;
                 return dir > 0 ? new TimeSpan(from, edge) : new TimeSpan(edge, from);
             }
@@ -522,6 +536,13 @@ public final class PreparedSession {
             }
         }
         return null;
+    }
+
+    /** Whether the walk from extremum c to d turns the way it did from a to b, at least half as fast (a steady circle). */
+    private static boolean turnsOn(double[] hx, double[] hy, int a, int b, int c, int d) {
+        double before = Angles.shortestArc(Math.atan2(hy[a], hx[a]), Math.atan2(hy[b], hx[b]));
+        double after = Angles.shortestArc(Math.atan2(hy[c], hx[c]), Math.atan2(hy[d], hx[d]));
+        return Math.abs(before) >= STRAIGHT_STEPS * STRAIGHT_TURN && after / before >= 0.5;
     }
 
     /** Whether the extrema from index a to b (either order) follow each other within {@link #BOUT_GAP_S}. */
