@@ -148,12 +148,12 @@ public final class DeadReckoning {
         boolean[] lost = lostBefore(ext, seen.seq());
         double maxGap = settings.maxHalfStepS() * rate;
         // the calibration marks; a lone one needs the headings to find the circle's other end
-        TimeSpan span = PreparedSession.findCalibrationSpan(seen, rate, steps, null, null);
+        TimeSpan span = CalibrationSpan.findCalibrationSpan(seen, rate, steps, null, null);
         boolean compensated = false;
         if (!span.exists() && hasEvent(session)) {
             TiltCompensation.compensate(ext, maxGap, rate, speedK, lost, null, hx, hy, hz);
             compensated = true;
-            span = PreparedSession.findCalibrationSpan(seen, rate, steps, hx, hy);
+            span = CalibrationSpan.findCalibrationSpan(seen, rate, steps, hx, hy);
         }
         boolean[] strays = new boolean[ext.size()]; // the circle's extrema off its ring
         if (!CircleAttitude.selfConsistentTurns(ext, maxGap, rate, speedK, lost, span, hx, hy, hz, strays)

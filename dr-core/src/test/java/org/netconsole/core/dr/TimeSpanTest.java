@@ -25,7 +25,7 @@ class TimeSpanTest {
 
     @Test
     void aSessionWithoutMarksHasNoCalibrationSpan() {
-        assertThat(PreparedSession.findCalibrationSpan(
+        assertThat(CalibrationSpan.findCalibrationSpan(
                         new org.netconsole.core.reassembly.SessionLines(null, java.util.List.of(), new long[0], null),
                         30,
                         null,
