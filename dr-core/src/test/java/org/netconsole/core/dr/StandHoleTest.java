@@ -92,13 +92,8 @@ class StandHoleTest {
         return t + n;
     }
 
-    /** Walking from tick t for n ticks: a step every 16 ticks, its heel strike's maximum and the dip, swaying. */
+    /** Walking from tick t for n ticks: {@link DeadReckoningTest}'s steps. */
     private static int walk(List<Line> out, int t, int n) {
-        for (int q = t, s = 0; q + 16 <= t + n; q += 16, s++) {
-            int sway = s % 2 == 0 ? 60 : -60;
-            out.add(new Line.Sample(Line.SampleKind.MAX, q + 4, -150, sway, 1250, 2000, 0, 4000));
-            out.add(new Line.Sample(Line.SampleKind.MIN, q + 12, -60, -sway, 750, 2000, 0, 4000));
-        }
-        return t + n;
+        return DeadReckoningTest.walk(out, t, n);
     }
 }
