@@ -158,35 +158,34 @@ public final class TiltCompensation {
         for (int k = 0; k < n; k++) {
             strideMean(cols, acc, k, boutStart[k], boutEnd[k], gx, gy, gz);
         }
+        Bouts bouts = new Bouts(lostBefore, boutStart, boutEnd, n);
+        Axes g = new Axes(gx, gy, gz);
+        Axes h = new Axes(hx, hy, hz);
         if (psi == null) {
             // first pass, for the turn rates: the stride means, steady at the bout edges
             psi = new double[n];
             CompassCalibration c = turnCal == null ? CompassCalibration.NONE : turnCal;
             for (int j = 0; j < n; j++) {
-                firstPassAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, psiGiven, psi, c, j);
+                firstPassAt(cols, bouts, g, h, psiGiven, psi, c, j);
             }
         }
         // second pass: each stride mean without its own centripetal part, then the edges' from the steady ones
         for (int k = 0; k < n; k++) {
-            centripetalAt(cols, sampleRateHz, weinbergK, boutStart, boutEnd, ok, psi, n, gx, gy, gz, k);
+            centripetalAt(cols, sampleRateHz, weinbergK, bouts, ok, psi, g, k);
         }
         // third pass: where the walk goes straight, the stride means averaged over two more strides; only with
         // headings read through a ring (the raw field's are no headings: hard iron stronger than the horizontal field
         // holds them within a few degrees while the walker goes round a circle), and not on the calibration circle's
         // bout (its given headings), whose ring is being solved for
-        double[] sx = gx;
-        double[] sy = gy;
-        double[] sz = gz;
+        Axes steady = g;
         if (ringHeadings) {
-            sx = gx.clone();
-            sy = gy.clone();
-            sz = gz.clone();
+            steady = new Axes(gx.clone(), gy.clone(), gz.clone());
             for (int k = 0; k < n; k++) {
-                steadyAt(lostBefore, boutStart, boutEnd, psi, psiGiven, gx, gy, gz, sx, sy, sz, k);
+                steadyAt(bouts, psi, psiGiven, g, steady, k);
             }
         }
         for (int k = 0; k < n; k++) {
-            projectAt(cols, lostBefore, boutStart, boutEnd, n, sx, sy, sz, hx, hy, hz, k);
+            projectAt(cols, bouts, steady, h, k);
         }
     }
 
@@ -214,19 +213,13 @@ public final class TiltCompensation {
      * deg inclination. A mean over three strides has a smaller share of that scatter and the same attitude. Not in
      * a turn, where the lean follows the turn rate from stride to stride, nor at a stop or a start.
      */
-    private static void steadyAt(
-            boolean[] lostBefore,
-            int[] boutStart,
-            int[] boutEnd,
-            double[] psi,
-            double[] psiGiven,
-            double[] gx,
-            double[] gy,
-            double[] gz,
-            double[] sx,
-            double[] sy,
-            double[] sz,
-            int k) {
+    private static void steadyAt(Bouts bouts, double[] psi, double[] psiGiven, Axes g, Axes s, int k) {
+        int[] boutStart = bouts.start();
+        int[] boutEnd = bouts.end();
+        boolean[] lostBefore = bouts.lostBefore();
+        double[] gx = g.x();
+        double[] gy = g.y();
+        double[] gz = g.z();
         int reach = STEADY_HALF + 2; // each stride mean spans two extrema either side of its own
         if (k - reach < boutStart[k] + EDGE_EXTREMA || k + reach > boutEnd[k] - EDGE_EXTREMA) {
             return;
@@ -252,9 +245,9 @@ public final class TiltCompensation {
             y += w * gy[i];
             z += w * gz[i];
         }
-        sx[k] = x / (2 * STEADY_HALF);
-        sy[k] = y / (2 * STEADY_HALF);
-        sz[k] = z / (2 * STEADY_HALF);
+        s.x()[k] = x / (2 * STEADY_HALF);
+        s.y()[k] = y / (2 * STEADY_HALF);
+        s.z()[k] = z / (2 * STEADY_HALF);
     }
 
     /** Extrema a light pass's method takes at a time. */
@@ -293,24 +286,17 @@ public final class TiltCompensation {
     /** Extremum j's field on its steady stride mean, and its heading for the turn rates. */
     private static void firstPassAt(
             ExtremumColumns cols,
-            boolean[] lostBefore,
-            int[] boutStart,
-            int[] boutEnd,
-            int n,
-            double[] gx,
-            double[] gy,
-            double[] gz,
-            double[] hx,
-            double[] hy,
-            double[] hz,
+            Bouts bouts,
+            Axes g,
+            Axes h,
             double[] psiGiven,
             double[] psi,
             CompassCalibration c,
             int j) {
-        projectAt(cols, lostBefore, boutStart, boutEnd, n, gx, gy, gz, hx, hy, hz, j);
-        psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j])
-                ? psiGiven[j]
-                : Math.atan2(c.y(hx[j], hy[j]), c.x(hx[j], hy[j]));
+        projectAt(cols, bouts, g, h, j);
+        double hx = h.x()[j];
+        double hy = h.y()[j];
+        psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j]) ? psiGiven[j] : Math.atan2(c.y(hx, hy), c.x(hx, hy));
     }
 
     /** Extremum k's stride mean without its own centripetal part (in place). */
@@ -318,15 +304,17 @@ public final class TiltCompensation {
             ExtremumColumns cols,
             double sampleRateHz,
             double weinbergK,
-            int[] boutStart,
-            int[] boutEnd,
+            Bouts bouts,
             boolean[] ok,
             double[] psi,
-            int n,
-            double[] gx,
-            double[] gy,
-            double[] gz,
+            Axes g,
             int k) {
+        int n = bouts.n();
+        int[] boutStart = bouts.start();
+        int[] boutEnd = bouts.end();
+        double[] gx = g.x();
+        double[] gy = g.y();
+        double[] gz = g.z();
         int a = Math.max(boutStart[k], k - 2);
         int b = Math.min(boutEnd[k], k + 2);
         if (b - a < 2 || !ok[k & ~1] || !ok[Math.min(n - 1, k | 1)]) {
@@ -378,22 +366,16 @@ public final class TiltCompensation {
     }
 
     /** Extremum k's field on its steady stride mean. */
-    private static void projectAt(
-            ExtremumColumns cols,
-            boolean[] lostBefore,
-            int[] boutStart,
-            int[] boutEnd,
-            int n,
-            double[] gx,
-            double[] gy,
-            double[] gz,
-            double[] hx,
-            double[] hy,
-            double[] hz,
-            int k) {
-        int s = steadySource(k, lostBefore, boutStart, boutEnd, n);
-        project(cols, k, gx[s], gy[s], gz[s], hx, hy, hz);
+    private static void projectAt(ExtremumColumns cols, Bouts bouts, Axes g, Axes h, int k) {
+        int s = steadySource(k, bouts.lostBefore(), bouts.start(), bouts.end(), bouts.n());
+        project(cols, k, g.x()[s], g.y()[s], g.z()[s], h.x(), h.y(), h.z());
     }
+
+    /** The extrema's bouts: lines lost before each, each one's bout's first and last extremum, how many extrema. */
+    private record Bouts(boolean[] lostBefore, int[] start, int[] end, int n) {}
+
+    /** A per-extremum vector as three columns (gravity, or the tilt-compensated field). */
+    private record Axes(double[] x, double[] y, double[] z) {}
 
     /**
      * The stride mean of a per-extremum quantity {@code v} (the tilt-compensated Hx or Hy): the same
