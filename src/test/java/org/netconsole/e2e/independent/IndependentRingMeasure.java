@@ -217,27 +217,7 @@ class IndependentRingMeasure {
         String v = System.getProperty("ring.subject", "");
         double scatter = v.equals("noscatter") || v.equals("steady") ? 0 : u.scatter();
         double asym = v.equals("noasym") || v.equals("steady") ? 0 : u.asym();
-        return new Subject(
-                u.name(),
-                u.k(),
-                u.stepLength(),
-                u.cadence(),
-                u.h2(),
-                u.p2(),
-                u.h3(),
-                u.p3(),
-                u.fwd(),
-                u.pf(),
-                u.lat(),
-                u.pl(),
-                u.pitchOscDeg(),
-                u.rollOscDeg(),
-                u.yawOscDeg(),
-                u.mountPitchDeg(),
-                u.mountRollDeg(),
-                u.mountYawDeg(),
-                scatter,
-                asym);
+        return u.withGaitScatter(scatter, asym);
     }
 
     @Measurement

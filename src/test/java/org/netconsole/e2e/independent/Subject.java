@@ -303,4 +303,29 @@ record Subject(
                 scatter,
                 asym);
     }
+
+    /** The same subject with its step-to-step scatter and left/right asymmetry set (sensitivity runs). */
+    Subject withGaitScatter(double scatter, double asym) {
+        return new Subject(
+                name,
+                k,
+                stepLength,
+                cadence,
+                h2,
+                p2,
+                h3,
+                p3,
+                fwd,
+                pf,
+                lat,
+                pl,
+                pitchOscDeg,
+                rollOscDeg,
+                yawOscDeg,
+                mountPitchDeg,
+                mountRollDeg,
+                mountYawDeg,
+                scatter,
+                asym);
+    }
 }
