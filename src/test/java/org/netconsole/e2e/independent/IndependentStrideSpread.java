@@ -204,48 +204,9 @@ class IndependentStrideSpread {
         FieldWalk.Environment env = FieldWalk.Environment.field(Trials.DECLINATION_DEG);
         Subject u = Subject.waistNormal();
         Subject calm = u.withYawOsc(0).withSway(0).withoutTiltOsc();
-        Subject pitchOnly = new Subject(
-                "pitch",
-                u.k(),
-                u.stepLength(),
-                u.cadence(),
-                u.h2(),
-                u.p2(),
-                u.h3(),
-                u.p3(),
-                0,
-                u.pf(),
-                0,
-                u.pl(),
-                u.pitchOscDeg(),
-                0,
-                0,
-                u.mountPitchDeg(),
-                u.mountRollDeg(),
-                u.mountYawDeg(),
-                u.scatter(),
-                u.asym());
-        Subject rollOnly = new Subject(
-                "roll",
-                u.k(),
-                u.stepLength(),
-                u.cadence(),
-                u.h2(),
-                u.p2(),
-                u.h3(),
-                u.p3(),
-                0,
-                u.pf(),
-                0,
-                u.pl(),
-                0,
-                u.rollOscDeg(),
-                0,
-                u.mountPitchDeg(),
-                u.mountRollDeg(),
-                u.mountYawDeg(),
-                u.scatter(),
-                u.asym());
+        // The stride-periodic swings alone, with no sway and no pelvis yaw beside them.
+        Subject pitchOnly = calm.withTiltOsc(u.pitchOscDeg(), 0);
+        Subject rollOnly = calm.withTiltOsc(0, u.rollOscDeg());
         System.out.println("SPREAD | variant | track seed | single extrema: straight 1 / straight 2 / K walk deg, "
                 + "ysf/xsf, xy | stride means (process) | true tilt, single extrema |");
         for (long seed : new long[] {22, 42}) {

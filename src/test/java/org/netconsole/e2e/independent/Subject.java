@@ -256,6 +256,11 @@ record Subject(
 
     /** The same subject with no pitch/roll oscillation (sensitivity runs). */
     Subject withoutTiltOsc() {
+        return withTiltOsc(0, 0);
+    }
+
+    /** The same subject with its stride-periodic pitch and roll swings set (sensitivity runs). */
+    Subject withTiltOsc(double pitchDeg, double rollDeg) {
         return new Subject(
                 name,
                 k,
@@ -269,8 +274,8 @@ record Subject(
                 pf,
                 lat,
                 pl,
-                0,
-                0,
+                pitchDeg,
+                rollDeg,
                 yawOscDeg,
                 mountPitchDeg,
                 mountRollDeg,
