@@ -57,14 +57,58 @@ final class PrettyJson {
         out.close(); // Jackson's AUTO_CLOSE_TARGET
     }
 
+    /**
+     * {@code root}'s fields written ahead as {@link #bytes} writes them, the object left open for fields known only
+     * later ({@link Head#close}); null when the tree is not ours.
+     */
+    static Head head(ObjectNode root) throws IOException {
+        ByteArrayOutputStream out = new ByteArrayOutputStream(1 << 12);
+        JsonGenerator g = FACTORY.createGenerator(out, JsonEncoding.UTF8);
+        g.setPrettyPrinter(new DefaultPrettyPrinter());
+        g.writeStartObject();
+        return fields(g, root) ? new Head(g, out) : null;
+    }
+
+    /** An object whose first fields are written: the generator waits, open, on the thread that wrote them. */
+    static final class Head {
+        private final JsonGenerator g;
+        private final ByteArrayOutputStream out;
+
+        private Head(JsonGenerator g, ByteArrayOutputStream out) {
+            this.g = g;
+            this.out = out;
+        }
+
+        /**
+         * The whole object's bytes, {@code tail}'s fields after the head's: what {@link #bytes} gives for the head's
+         * tree with them put last; null when {@code tail} is not ours.
+         */
+        byte[] close(ObjectNode tail) throws IOException {
+            try (g) {
+                if (!fields(g, tail)) {
+                    return null;
+                }
+                g.writeEndObject();
+            }
+            return out.toByteArray();
+        }
+    }
+
+    private static boolean fields(JsonGenerator g, ObjectNode o) throws IOException {
+        for (Map.Entry<String, JsonNode> e : o.properties()) {
+            g.writeFieldName(e.getKey());
+            if (!value(g, e.getValue())) {
+                return false;
+            }
+        }
+        return true;
+    }
+
     private static boolean value(JsonGenerator g, JsonNode n) throws IOException {
         if (n instanceof ObjectNode o) {
             g.writeStartObject();
-            for (Map.Entry<String, JsonNode> e : o.properties()) {
-                g.writeFieldName(e.getKey());
-                if (!value(g, e.getValue())) {
-                    return false;
-                }
+            if (!fields(g, o)) {
+                return false;
             }
             g.writeEndObject();
         } else if (n instanceof ArrayNode a) {

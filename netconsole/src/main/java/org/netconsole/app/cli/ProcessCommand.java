@@ -298,15 +298,33 @@ public final class ProcessCommand implements Callable<Integer> {
                 }
             }
             if (folder != null) {
-                folder.writeAll(files);
-                others = folder.others();
-                ObjectNode summary = summary(loaded, params, results, fits, closures);
-                if (dr.inclination.given()) {
-                    ((ObjectNode) summary.get("parameters")).put("inclination_deg", dr.inclinationDeg());
+                OutputFolder.Writes writes = folder.start(files);
+                // summary.json but for its file lists built and rendered here while the files are written beside
+                ObjectNode summary;
+                PrettyJson.Head head;
+                try {
+                    summary = summary(loaded, params, results, fits, closures);
+                    if (dr.inclination.given()) {
+                        ((ObjectNode) summary.get("parameters")).put("inclination_deg", dr.inclinationDeg());
+                    }
+                    head = PrettyJson.head(summary);
+                } finally {
+                    writes.await(); // no write left running, whatever happened here
                 }
-                summary.putPOJO("files", folder.written());
-                summary.putPOJO("other_files", others);
-                folder.writeRecord(o -> PrettyJson.write(o, summary));
+                others = folder.others();
+                ObjectNode lists = objectNode();
+                lists.putPOJO("files", folder.written());
+                lists.putPOJO("other_files", others);
+                byte[] json = head == null ? null : head.close(lists);
+                if (json == null) { // not PrettyJson's tree: the whole of it through the mapper
+                    summary.setAll(lists);
+                    folder.writeRecord(o -> PrettyJson.write(o, summary));
+                } else {
+                    folder.writeRecord(o -> {
+                        o.write(json);
+                        o.close();
+                    });
+                }
             }
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(

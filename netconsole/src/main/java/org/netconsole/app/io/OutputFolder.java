@@ -100,48 +100,78 @@ public final class OutputFolder {
      * of them in that order is thrown once every write has ended.
      */
     public void writeAll(List<Entry> files) throws WriteException {
+        start(files).await();
+    }
+
+    /**
+     * Starts the writes of {@link #writeAll} and returns at once (with one core, or one file, it writes them first):
+     * the caller works beside them, then {@link Writes#await awaits} them, which lists them and throws as
+     * {@link #writeAll} does.
+     */
+    public Writes start(List<Entry> files) throws WriteException {
         int threads = Math.min(files.size(), Runtime.getRuntime().availableProcessors());
         if (threads <= 1) {
             for (Entry f : files) {
                 write(f.name(), f.content());
             }
-            return;
+            return new Writes(files, null, null);
         }
         ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
             Thread t = new Thread(r, "output-writer");
             t.setDaemon(true);
             return t;
         });
-        try {
-            List<Future<Void>> done = new ArrayList<>();
-            for (Entry f : files) {
-                done.add(pool.submit(() -> {
-                    writeFile(dir.resolve(f.name()), f.content());
-                    return null;
-                }));
+        List<Future<Void>> done = new ArrayList<>();
+        for (Entry f : files) {
+            done.add(pool.submit(() -> {
+                writeFile(dir.resolve(f.name()), f.content());
+                return null;
+            }));
+        }
+        return new Writes(files, pool, done);
+    }
+
+    /** The writes {@link #start} began. */
+    public final class Writes {
+        private final List<Entry> files;
+        private final ExecutorService pool;
+        private final List<Future<Void>> done;
+
+        private Writes(List<Entry> files, ExecutorService pool, List<Future<Void>> done) {
+            this.files = files;
+            this.pool = pool;
+            this.done = done;
+        }
+
+        /** Waits for every write to end; when some failed, throws the first of them in the files' order. */
+        public void await() throws WriteException {
+            if (pool == null) {
+                return; // written by start itself
             }
-            Throwable first = null;
-            for (int i = 0; i < files.size(); i++) {
-                try {
-                    awaitDone(done.get(i));
-                    if (first == null) {
-                        written.add(files.get(i).name());
+            try {
+                Throwable first = null;
+                for (int i = 0; i < files.size(); i++) {
+                    try {
+                        awaitDone(done.get(i));
+                        if (first == null) {
+                            written.add(files.get(i).name());
+                        }
+                    } catch (ExecutionException e) {
+                        first = first == null ? e.getCause() : first;
                     }
-                } catch (ExecutionException e) {
-                    first = first == null ? e.getCause() : first;
                 }
+                if (first instanceof WriteException w) {
+                    throw w;
+                } else if (first instanceof RuntimeException r) {
+                    throw r;
+                } else if (first instanceof Error err) {
+                    throw err; // an OutOfMemoryError among them: the command's own handler says so
+                } else if (first != null) {
+                    throw new IllegalStateException(first);
+                }
+            } finally {
+                pool.shutdownNow();
             }
-            if (first instanceof WriteException w) {
-                throw w;
-            } else if (first instanceof RuntimeException r) {
-                throw r;
-            } else if (first instanceof Error err) {
-                throw err; // an OutOfMemoryError among them: the command's own handler says so
-            } else if (first != null) {
-                throw new IllegalStateException(first);
-            }
-        } finally {
-            pool.shutdownNow();
         }
     }
 
