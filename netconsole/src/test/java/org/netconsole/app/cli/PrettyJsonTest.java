@@ -103,6 +103,36 @@ class PrettyJsonTest {
     }
 
     @Test
+    void anObjectWrittenAheadAndClosedWithItsLastFieldsIsTheWholeTreesBytes() throws Exception {
+        ObjectNode root = JsonNodeFactory.instance.objectNode();
+        root.put("text", "plain \u00e9").put("int", 3).put("double", 0.1).putNull("null");
+        root.putArray("ranges").addArray().add(1).add(2);
+        root.putObject("nested").put("b", true).putArray("empty");
+        for (List<List<String>> lists : List.of(
+                List.of(List.<String>of(), List.<String>of()),
+                List.of(List.of("8001-1.csv", "8001-1.geojson"), List.of("8002-1.csv")))) {
+            PrettyJson.Head head = PrettyJson.head(root.deepCopy());
+            ObjectNode tail = JsonNodeFactory.instance.objectNode();
+            tail.putPOJO("files", lists.get(0));
+            tail.putPOJO("other_files", lists.get(1));
+            byte[] closed = head.close(tail);
+            ObjectNode whole = root.deepCopy();
+            whole.putPOJO("files", lists.get(0));
+            whole.putPOJO("other_files", lists.get(1));
+            assertThat(closed).isEqualTo(jackson(whole)).isEqualTo(PrettyJson.bytes(whole));
+        }
+        PrettyJson.Head empty = PrettyJson.head(JsonNodeFactory.instance.objectNode());
+        assertThat(empty.close(JsonNodeFactory.instance.objectNode()))
+                .isEqualTo(jackson(JsonNodeFactory.instance.objectNode()));
+        // a head or a tail it does not know: null, the caller writes the whole tree through the mapper
+        assertThat(PrettyJson.head(JsonNodeFactory.instance.objectNode().put("float", 1.1f)))
+                .isNull();
+        assertThat(PrettyJson.head(root.deepCopy())
+                        .close(JsonNodeFactory.instance.objectNode().putPOJO("not strings", List.of(1))))
+                .isNull();
+    }
+
+    @Test
     void aTreeItDoesNotKnowIsLeftToJackson() throws Exception {
         List<ObjectNode> others = new ArrayList<>();
         others.add(JsonNodeFactory.instance.objectNode().put("float", 1.1f));

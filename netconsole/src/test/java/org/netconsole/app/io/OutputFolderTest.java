@@ -56,6 +56,41 @@ class OutputFolderTest {
     }
 
     @Test
+    void startedWritesLetTheCallerWorkAndAreListedOnceAwaited() throws Exception {
+        OutputFolder f = new OutputFolder(dir, "summary.json");
+        CountDownLatch callerWorked = new CountDownLatch(1);
+        boolean[] waited = {false};
+        OutputFolder.Writes w = f.start(List.of(
+                new OutputFolder.Entry("8001-1.csv", o -> {
+                    try { // the caller's work goes on while this file is being written
+                        waited[0] = callerWorked.await(30, TimeUnit.SECONDS);
+                    } catch (InterruptedException e) {
+                        Thread.currentThread().interrupt();
+                    }
+                    o.write('a');
+                }),
+                new OutputFolder.Entry("8001-1.geojson", text("b"))));
+        if (Runtime.getRuntime().availableProcessors() >= 2) {
+            assertThat(f.written()).isEmpty(); // listed only once awaited
+        }
+        callerWorked.countDown();
+        w.await();
+        assertThat(f.written()).containsExactly("8001-1.csv", "8001-1.geojson");
+        assertThat(Files.readString(dir.resolve("8001-1.csv"))).isEqualTo("a");
+        if (Runtime.getRuntime().availableProcessors() >= 2) {
+            assertThat(waited[0]).isTrue();
+        }
+        OutputFolder.Writes failing = f.start(List.of(
+                new OutputFolder.Entry("8002-1.csv", o -> {
+                    throw new IOException("disk full");
+                }),
+                new OutputFolder.Entry("8002-1.geojson", text("c"))));
+        assertThatThrownBy(failing::await)
+                .isInstanceOf(OutputFolder.WriteException.class)
+                .hasMessageContaining("8002-1.csv");
+    }
+
+    @Test
     void theFirstFailureInTheFilesOrderIsThrown() throws Exception {
         OutputFolder f = new OutputFolder(dir, "summary.json");
         assertThatThrownBy(() -> f.writeAll(List.of(
