@@ -228,7 +228,8 @@
                   <mainClass>org.netconsole.app.Launcher</mainClass>
                   <manifestEntries>
                     <Multi-Release>true</Multi-Release>
-                    <!-- no Add-Opens: app.CompilerDirectives opens what it needs itself, off the main thread -->
+                    <!-- app.CompilerDirectives: the JVM's diagnostic-command entry, for compiler directives -->
+                    <Add-Opens>java.management/sun.management jdk.management/com.sun.management.internal</Add-Opens>
                   </manifestEntries>
                 </transformer>
               </transformers>

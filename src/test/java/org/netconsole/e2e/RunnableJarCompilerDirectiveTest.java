@@ -13,8 +13,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.netconsole.bench.WireCapture;
 
 /**
- * {@code java -jar netconsole.jar decode} adds its compiler directive (app.CompilerDirectives, which opens the JDK
- * packages it needs itself: the manifest has no Add-Opens), and C2's inlining decisions show the directive's refusals. Needs the jar: runs
+ * {@code java -jar netconsole.jar decode} adds its compiler directive (app.CompilerDirectives): the jar's manifest
+ * opens the JDK packages it needs, and C2's inlining decisions show the directive's refusals. Needs the jar: runs
  * in {@code mvn verify}.
  */
 class RunnableJarCompilerDirectiveTest {

@@ -4,11 +4,7 @@ import java.io.File;
 import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.lang.invoke.MethodHandle;
-import java.lang.invoke.MethodHandles;
-import java.lang.invoke.MethodType;
 import java.lang.reflect.Constructor;
-import java.lang.reflect.Field;
 import java.lang.reflect.Method;
 import java.nio.charset.StandardCharsets;
 
@@ -61,8 +57,6 @@ final class CompilerDirectives {
 
     /** A diagnostic command run in this JVM by the JDK's implementation of the DiagnosticCommand MBean. */
     private static Object execute(String command) throws ReflectiveOperationException {
-        openToUs("java.management", "sun.management");
-        openToUs("jdk.management", "com.sun.management.internal");
         Method vm = Class.forName("sun.management.ManagementFactoryHelper").getDeclaredMethod("getVMManagement");
         vm.setAccessible(true);
         // its class initialiser loads the native library the command entry lives in
@@ -73,37 +67,5 @@ final class CompilerDirectives {
         Method run = impl.getDeclaredMethod("executeDiagnosticCommand", String.class);
         run.setAccessible(true);
         return run.invoke(make.newInstance(vm.invoke(null)), command);
-    }
-
-    /**
-     * Opens {@code pkg} of {@code module} to this class's module, as {@code --add-opens} or the manifest's
-     * {@code Add-Opens} would: through the JDK's own {@code Module.implAddOpens}, reached by the trusted lookup
-     * ({@code Lookup.IMPL_LOOKUP}, read with {@code sun.misc.Unsafe}, which jdk.unsupported opens to every module).
-     * Only for this JVM's run; a JDK without them throws, and the directive is not added.
-     */
-    static void openToUs(String module, String pkg) throws ReflectiveOperationException {
-        Module m = ModuleLayer.boot().findModule(module).orElse(null);
-        Module us = CompilerDirectives.class.getModule();
-        if (m == null || m.isOpen(pkg, us)) {
-            return; // absent: the lookups below fail and say so; opened already (tests, --add-opens)
-        }
-        Class<?> unsafeClass = Class.forName("sun.misc.Unsafe");
-        Field theUnsafe = unsafeClass.getDeclaredField("theUnsafe");
-        theUnsafe.setAccessible(true);
-        Object unsafe = theUnsafe.get(null);
-        Field impl = MethodHandles.Lookup.class.getDeclaredField("IMPL_LOOKUP");
-        Object base = unsafeClass.getMethod("staticFieldBase", Field.class).invoke(unsafe, impl);
-        Object offset = unsafeClass.getMethod("staticFieldOffset", Field.class).invoke(unsafe, impl);
-        MethodHandles.Lookup trusted = (MethodHandles.Lookup)
-                unsafeClass.getMethod("getObject", Object.class, long.class).invoke(unsafe, base, offset);
-        MethodHandle open = trusted.findVirtual(
-                Module.class, "implAddOpens", MethodType.methodType(void.class, String.class, Module.class));
-        try {
-            open.invoke(m, pkg, us);
-        } catch (RuntimeException | Error e) {
-            throw e;
-        } catch (Throwable e) { // implAddOpens declares none
-            throw new ReflectiveOperationException(e);
-        }
     }
 }

@@ -23,15 +23,7 @@ final class QuickCompilation {
 
     /** Starts asking for C1 only, in the background. */
     static void requestInBackground() {
-        // not a method reference: the JVM's first lambda costs tens of ms to link on the main thread
-        Thread t = new Thread(
-                new Runnable() {
-                    @Override
-                    public void run() {
-                        request();
-                    }
-                },
-                "quick-compilation");
+        Thread t = new Thread(QuickCompilation::request, "quick-compilation");
         t.setDaemon(true);
         t.start();
     }

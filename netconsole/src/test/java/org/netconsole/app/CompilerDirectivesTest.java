@@ -11,12 +11,12 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 
 /**
- * Directives are added in child JVMs (in this one they would hold for every later test of the fork): with the JDK
- * packages opened on the command line, or without (CompilerDirectives opens them itself, as the jar's manifest no
- * longer does), HotSpot takes decode's directive and a directive's inlining rule shows in C2's inlining decisions.
+ * Directives are added in child JVMs (in this one they would hold for every later test of the fork): opened as the
+ * jar's manifest opens them, HotSpot takes decode's directive and a directive's inlining rule shows in C2's
+ * inlining decisions; not opened, nothing is added and nothing is printed.
  */
 class CompilerDirectivesTest {
-    /** What the jar's manifest said ({@code Add-Opens}) until CompilerDirectives opened them itself. */
+    /** What the jar's manifest says ({@code Add-Opens}), as command-line options. */
     static final List<String> MANIFEST_OPENS = List.of(
             "--add-opens", "java.management/sun.management=ALL-UNNAMED",
             "--add-opens", "jdk.management/com.sun.management.internal=ALL-UNNAMED");
@@ -52,13 +52,10 @@ class CompilerDirectivesTest {
     }
 
     @Test
-    void notOpenedOnTheCommandLineItOpensThemItselfAndC2FollowsTheDirectives() throws Exception {
+    void notOpenedNothingIsAddedAndNothingSaid() throws Exception {
         String out = child(List.of());
-        assertThat(out).contains("decode directive taken: true").contains("test directive taken: true");
-        assertThat(out)
-                .containsPattern("CompilerDirectivesTest::callee \\(\\d+ bytes\\)\\s+disallowed by CompileCommand")
-                .doesNotContain("Exception")
-                .doesNotContain("WARNING"); // no illegal-access warning either: nothing is opened by reflection
+        assertThat(out).contains("decode directive taken: false").contains("test directive taken: false");
+        assertThat(out).doesNotContain("Exception").doesNotContain("disallowed by CompileCommand");
     }
 
     private static String child(List<String> opens) throws Exception {
