@@ -6,7 +6,12 @@ public final class Angles {
 
     /** The signed difference b - a along the shorter arc, in (-pi, pi]. */
     public static double shortestArc(double a, double b) {
-        double d = b - a;
+        // strictly within half a turn the difference itself; the rest apart and no local, so that C1 inlines this
+        // (called per extremum; C1 refuses an inlinee larger than 35 bytes, or one with more than a few stack slots)
+        return Math.abs(b - a) < Math.PI ? b - a : wrapped(b - a);
+    }
+
+    private static double wrapped(double d) {
         // within half a turn the remainder is d itself (the nearest multiple of 2 pi is 0; at pi exactly the tie
         // goes to the even 0): IEEEremainder is a native call where process's JIT (C1) has no intrinsic
         if (!(Math.abs(d) <= Math.PI)) {

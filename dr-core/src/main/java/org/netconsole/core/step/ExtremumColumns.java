@@ -134,15 +134,30 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
                 max[k], block[k], seqAt(k), ax.get(k), ay.get(k), az.get(k), mx.get(k), my.get(k), mz.get(k));
     }
 
+    // The accessors below are kept under C1's inlining limits (35 bytes of bytecode at the first level, a tenth less
+    // each level deeper; a few slots of operand stack): every pass reads its columns through them, tens of millions
+    // of calls in a day's session, and a call C1 did not inline costs more than what it does (PrintInlining shows
+    // them). The same values, the same failures.
     private long seqAt(int k) {
-        return seq != null ? seq[k] : seqBase + block[SEQ_SLICE * slice + k];
+        if (seq == null) {
+            return seqInBlock(k);
+        }
+        return seq[k];
+    }
+
+    private long seqInBlock(int k) {
+        return block[SEQ_SLICE * slice + k] + seqBase; // in this order the operand stack C1 allows an inlinee
     }
 
     private int at(int i) {
         if (i < 0 || i >= size) {
-            throw new IndexOutOfBoundsException("index " + i + " of " + size);
+            throw outOfRange(i);
         }
         return from + i * step;
+    }
+
+    private IndexOutOfBoundsException outOfRange(int i) {
+        return new IndexOutOfBoundsException("index " + i + " of " + size);
     }
 
     @Override
@@ -336,7 +351,14 @@ public final class ExtremumColumns extends AbstractList<Extremum> implements Ran
         }
 
         double get(int i) {
-            return values != null ? values[i] : units[base + i] * unit;
+            if (values == null) { // two methods: each under C1's inlining limit (ExtremumColumns.at says why)
+                return inUnits(i);
+            }
+            return values[i];
+        }
+
+        private double inUnits(int i) {
+            return units[base + i] * unit;
         }
 
         /** Into a block of columns of {@code n} entries at {@code at} (the builder copied the slice already). */

@@ -56,8 +56,12 @@ public class AsciiBytes {
     /** Room for {@code n} more bytes. */
     public final void ensure(int n) {
         if (size + n > buf.length) {
-            buf = Arrays.copyOf(buf, Math.max(buf.length * 2, size + n));
+            grow(n); // apart: ensure stays under C1's inlining limit, called for every value written
         }
+    }
+
+    private void grow(int n) {
+        buf = Arrays.copyOf(buf, Math.max(buf.length * 2, size + n));
     }
 
     public final AsciiBytes append(byte[] constant) {
