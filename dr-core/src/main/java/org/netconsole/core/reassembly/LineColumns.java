@@ -73,7 +73,7 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
      * a sample's channel, read from the packed longs.
      */
     int i16(int i, int off) {
-        return (short) (byteAt(i, off) | byteAt(i, off + 1) << 8);
+        return (short) (byteAt(i, off + 1) << 8 | byteAt(i, off)); // this order: four stack slots, C1 inlines it
     }
 
     /** Line {@code i}'s unsigned byte {@code off}. */
@@ -82,7 +82,8 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
     }
 
     static int tickOf(long lo) {
-        return (int) (lo >>> 48 & 0xFF | (lo >>> 40 & 0xFF) << 8 | (lo >>> 32 & 0xFF) << 16);
+        // bytes 1..3 little-endian: bytes 0..3 as an int, reversed, without byte 0; small enough for C1 to inline
+        return Integer.reverseBytes((int) (lo >>> 32)) >>> 8;
     }
 
     static long high(byte[] line, int off) {

@@ -57,9 +57,13 @@ public record SessionLines(SessionKey key, List<Line> lines, long[] seq, Reassem
      */
     public int channel(int i, int c) {
         if (c < 0 || c > 5) {
-            throw new IndexOutOfBoundsException("channel " + c);
+            throw noChannel(c); // apart: this stays under C1's inlining limit (called per line and channel)
         }
-        return columns().i16(i, 4 + 2 * c);
+        return columns().i16(i, c * 2 + 4); // in this order four stack slots, which C1 allows an inlinee
+    }
+
+    private static IndexOutOfBoundsException noChannel(int c) {
+        return new IndexOutOfBoundsException("channel " + c);
     }
 
     /**

@@ -86,7 +86,8 @@ public class AsciiBytes {
 
     public final AsciiBytes append(char ascii) {
         ensure(1);
-        buf[size++] = (byte) ascii;
+        buf[size] = (byte) ascii; // not buf[size++]: fewer stack slots, which C1 counts against inlining
+        size++;
         return this;
     }
 

@@ -79,6 +79,16 @@ class LineColumnsTest {
     }
 
     @Test
+    void aLinesTickIsItsBytesOneToThreeLittleEndianForEveryValue() {
+        java.util.SplittableRandom rnd = new java.util.SplittableRandom(13);
+        for (int i = 0; i < 100_000; i++) {
+            long lo = i < 4 ? new long[] {0, -1, Long.MIN_VALUE, Long.MAX_VALUE}[i] : rnd.nextLong();
+            long bytes = (lo >>> 48 & 0xFF) | (lo >>> 40 & 0xFF) << 8 | (lo >>> 32 & 0xFF) << 16; // the layout's own
+            assertThat(LineColumns.tickOf(lo)).as(Long.toHexString(lo)).isEqualTo((int) bytes);
+        }
+    }
+
+    @Test
     void accessorsReadWhatTheRecordsHold() {
         List<Line> in = everyKind(3);
         SessionLines s = session(in);
