@@ -78,7 +78,15 @@ final class LineColumns extends AbstractList<Line> implements RandomAccess {
 
     /** Line {@code i}'s unsigned byte {@code off}. */
     int byteAt(int i, int off) {
-        return (int) ((off < 8 ? lo[i] >>> (56 - 8 * off) : hi[i] >>> (120 - 8 * off)) & 0xFF);
+        return off < 8 ? loByte(i, off) : hiByte(i, off); // in halves of four stack slots: C1 inlines them
+    }
+
+    private int loByte(int i, int off) {
+        return (int) (lo[i] >>> (7 - off << 3)) & 0xFF; // the shift 56 - 8 off
+    }
+
+    private int hiByte(int i, int off) {
+        return (int) (hi[i] >>> (15 - off << 3)) & 0xFF; // the shift 120 - 8 off
     }
 
     static int tickOf(long lo) {
