@@ -234,7 +234,9 @@ final class StrideSteps {
         }
         double shortest = halves[0];
         for (int i = 1; i < n; i++) {
-            shortest = Math.min(shortest, halves[i]);
+            // Math.min's own value: halves of tick differences are neither NaN nor -0.0, and Math.min(double) is a
+            // call C1 does not inline (its NaN and signed-zero cases make it too large)
+            shortest = halves[i] < shortest ? halves[i] : shortest;
         }
         return minTick - from <= shortest
                 ? ONE_STEP // the usual step: most strides end here, a day's walk 135,000 times
