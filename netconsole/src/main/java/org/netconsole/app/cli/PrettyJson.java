@@ -94,6 +94,22 @@ final class PrettyJson {
         }
     }
 
+    /**
+     * {@code root} with {@code tail}'s fields put last, to {@code out} as {@link #write(OutputStream, JsonNode)}
+     * writes it: {@code head} ({@code root}'s fields written ahead; null: none) closed with them, or the whole tree
+     * when either is not ours.
+     */
+    static void write(OutputStream out, Head head, ObjectNode root, ObjectNode tail) throws IOException {
+        byte[] b = head == null ? null : head.close(tail);
+        if (b == null) {
+            root.setAll(tail);
+            write(out, root);
+            return;
+        }
+        out.write(b);
+        out.close(); // Jackson's AUTO_CLOSE_TARGET
+    }
+
     private static boolean fields(JsonGenerator g, ObjectNode o) throws IOException {
         for (Map.Entry<String, JsonNode> e : o.properties()) {
             g.writeFieldName(e.getKey());

@@ -315,16 +315,7 @@ public final class ProcessCommand implements Callable<Integer> {
                 ObjectNode lists = objectNode();
                 lists.putPOJO("files", folder.written());
                 lists.putPOJO("other_files", others);
-                byte[] json = head == null ? null : head.close(lists);
-                if (json == null) { // not PrettyJson's tree: the whole of it through the mapper
-                    summary.setAll(lists);
-                    folder.writeRecord(o -> PrettyJson.write(o, summary));
-                } else {
-                    folder.writeRecord(o -> {
-                        o.write(json);
-                        o.close();
-                    });
-                }
+                folder.writeRecord(o -> PrettyJson.write(o, head, summary, lists));
             }
         } catch (OutputFolder.WriteException e) {
             throw new Cli.UserException(
