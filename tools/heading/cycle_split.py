@@ -14,8 +14,10 @@ read of the ring's error at the K walk: ~0 when both rotations see the same step
 constant, one and two cycles per turn; the one cycle into the ring centre's X (sensor forward: the circle's pitch)
 and Y (sideways) offsets against the reference, X again into the centre before CircleRefit.pitch levelled it and
 the levelling's shift (summary.json's note). Every term is evaluated as the walk sees it: term(theta_i) -
-term(theta_K). Printed per walk and seed: mean e and median |e| (numeric), then per term the mean over the
-walk's steps; then per walk the median over seeds of |mean| of each.
+term(theta_K). Printed per walk and seed: mean e and median |e| (numeric), the model's mean (D from the ring process
+used, the rotation's term from the K walk through the compass file: numeric less model is that file's ring less
+process's at theta_K, calibrate-compass preparing at the default K, process at the calibrated one), then per term the
+mean over the walk's steps; then per walk the median over seeds of |mean| of each.
 
   java -jar netconsole/target/netconsole.jar accuracy --seeds 8 --no-tracks --lowerback-trials 0 \
       --walks letter-n,letter-d,building,circle --work DIR 2> DIR.log
