@@ -133,6 +133,37 @@ final class Gaps {
     }
 
     /**
+     * Orphans beside the holes strictly between received lines a and b: a lost step's extremum that got through lies
+     * next to the hole its other half was lost in (a step's maximum and minimum are consecutive extremum lines), so an
+     * orphan whose neighbouring extrema were both received (the weight shift's dip before a first heel strike after a
+     * stop, a settling bump) is no half of a lost step. Each orphan counted once, also when it lies between two holes.
+     */
+    int orphansBeside(long a, long b, WalkingTest walking) {
+        long[] seq = session.seq();
+        int n = 0;
+        long counted = Long.MIN_VALUE;
+        for (int h = upper(a), j = upper(b) - 1; h <= j; h++) {
+            for (int dir = -1; dir <= 1; dir += 2) {
+                int i = Arrays.binarySearch(seq, dir < 0 ? first[h] - 1 : last[h] + 1);
+                // header and event lines between a step's two extrema are neither
+                while (i >= 0 && seq[i] > a && seq[i] < b && !extremum(session.kind(i))) {
+                    int next = i + dir; // a hole beyond: that hole's own neighbours are judged with it
+                    i = next >= 0 && next < seq.length && seq[next] == seq[i] + dir ? next : -1;
+                }
+                if (i >= 0 && seq[i] > a && seq[i] < b && seq[i] != counted && walking.orphanAt(session.tick(i))) {
+                    n++;
+                    counted = seq[i];
+                }
+            }
+        }
+        return n;
+    }
+
+    private static boolean extremum(char kind) {
+        return kind == 'M' || kind == 'm';
+    }
+
+    /**
      * What {@link #edgeStretch} finds: the {@code steps} lost in the stretch, the tick where the subject
      * stands ({@code edgeTick}), and whether the scan ran into a received step beyond instead
      * ({@code reachedLimit}: no standing in between).

@@ -23,7 +23,8 @@ import org.netconsole.core.step.Weinberg;
  * missing between their minima, the number of lost steps is
  * {@code min(round(Δ/P) - 1, ceil((missing + orphans)/2), round(W/P))}: P the local cadence
  * (median step period of up to 5 gap-free neighbours on each side), each lost step had two
- * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
+ * extrema, each either lost or received as an orphan beside a hole ({@link DetectedSteps#orphans()};
+ * {@code Gaps.orphansBeside}: an orphan between received lines is no half of a lost step), and W the
  * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
  * received neighbours both show standing (no step or orphan extremum near) count for nothing,
  * half if one side does (see {@code Gaps.walkingWindow}); a short hole with evidence of standing on one side holds at
@@ -391,8 +392,8 @@ public final class StepTable {
                 if (w.walkSide() != 0) { // a start or a stop in the hole: its steps at the walking side's cadence
                     p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP, w.walkSide());
                 }
-                // each lost step has two extrema, each either lost or received as an orphan
-                double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
+                // each lost step has two extrema, each either lost or received as an orphan next to its hole
+                double extrema = w.walkedLines() + gaps.orphansBeside(a, b, walking);
                 // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
                 // from the first's start to the last's end, the walking lines surviving between them included (the
                 // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose

@@ -109,23 +109,4 @@ final class WalkingTest {
     int[] ticks() {
         return ticks;
     }
-
-    /** Orphan extrema with a < tick < b. */
-    int orphansBetween(double a, double b) {
-        return firstAbove(b - 0.5) - firstAbove(a + 0.5);
-    }
-
-    private int firstAbove(double t) {
-        int lo = 0;
-        int hi = orphans.length;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (orphans[mid] > t) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
-        }
-        return lo;
-    }
 }

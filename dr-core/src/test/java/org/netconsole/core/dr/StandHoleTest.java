@@ -41,6 +41,31 @@ class StandHoleTest {
         assertLosingIsLossless(lines, lastMin);
     }
 
+    @Test
+    void theWeightShiftsDipIsNoHalfOfAStepLostAfterTheFirstHeelStrike() {
+        // after the door stand the weight shift's dip (an orphan: its maximum at the standing level), then the first
+        // heel strike, whose minimum and the next step's maximum are lost: the pair across the hole is one received
+        // step, the two lost lines one more; the dip beside received lines on both sides is no half of a third
+        List<Line> lines = new ArrayList<>();
+        lines.add(new Line.Header(0, 0x8001, 3000, 0, 0, 1000));
+        int t = stand(lines, 0, 180);
+        t = walk(lines, t, 600);
+        t = stand(lines, t, STAND - 12);
+        // the dip 12 ticks after the standing maximum before it (too far to pair), 11 before the first heel strike
+        lines.add(new Line.Sample(Line.SampleKind.MAX, t, -90, -30, 1001, 2000, 0, 4000));
+        lines.add(new Line.Sample(Line.SampleKind.MIN, t + 12, -300, 100, 850, 2000, 0, 4000));
+        int firstStrike = lines.size();
+        t = walk(lines, t + 19, 600);
+        stand(lines, t, 360);
+        assertThat(lines.get(firstStrike).tick()).isEqualTo(180 + 600 + STAND - 12 + 23);
+        PreparedSession full = prepare(lines, -1, -1);
+        PreparedSession holed = prepare(lines, firstStrike + 1, firstStrike + 2);
+        assertThat(holed.report().missing()).isEqualTo(2);
+        assertThat(holed.table().size())
+                .as("steps, lossless %d", full.table().size())
+                .isEqualTo(full.table().size());
+    }
+
     private static void assertLosingIsLossless(List<Line> lines, int lost) {
         PreparedSession full = prepare(lines, -1);
         PreparedSession holed = prepare(lines, lost);
@@ -72,9 +97,14 @@ class StandHoleTest {
     }
 
     private static PreparedSession prepare(List<Line> lines, int lost) {
+        return prepare(lines, lost, lost);
+    }
+
+    /** The session of the lines, lines {@code from..to} lost (none when negative). */
+    private static PreparedSession prepare(List<Line> lines, int from, int to) {
         List<Message> msgs = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
-            if (i != lost) {
+            if (i < from || i > to) {
                 msgs.add(new Message.Exfil(101, 0x8001, 1, 1, i, lines.get(i)));
             }
         }
