@@ -19,6 +19,14 @@ import java.util.Map;
  * (docs/DEAD_RECKONING.md section 2).
  */
 public final class StepDetector {
+    /**
+     * The body settling after a bout's closing step swings under this share of the walking median peak to peak, and
+     * under {@link #SETTLE_MAX_MS2} (real lower backs: 10-36 mg; BoutEdges' bounds, for gap compensation's edges).
+     */
+    public static final double SETTLE_SWING = BoutEdges.SETTLE_SWING;
+
+    public static final double SETTLE_MAX_MS2 = BoutEdges.SETTLE_MAX;
+
     private final DetectorSettings settings;
 
     public StepDetector(DetectorSettings settings) {

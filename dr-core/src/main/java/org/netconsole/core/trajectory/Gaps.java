@@ -20,11 +20,15 @@ final class Gaps {
 
     final SessionLines session;
     final double standingWander;
+    /** A maximum after a bout's last step rising less over the standing level is the body settling, m/s^2. */
+    final double settle;
+
     private final StandEdges stands;
 
-    Gaps(SessionLines session, double standingWander) {
+    Gaps(SessionLines session, double standingWander, double settle) {
         this.session = session;
         this.standingWander = standingWander;
+        this.settle = settle;
         this.stands = new StandEdges(session, standingWander);
         List<SeqRange> r = session.report().missingRanges();
         int g = r.size();
@@ -208,6 +212,9 @@ final class Gaps {
             if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                 break;
             }
+            if (dir > 0 && k == 'M' && settles(lines, j)) {
+                break; // the body settling after the closing step: the stand begins (its lost lines no step)
+            }
             long gap = Math.abs(seq[j] - prevSeq) - 1;
             for (long q = 0; q < gap; q++) {
                 kind = push(kind, n++, 0);
@@ -381,6 +388,23 @@ final class Gaps {
         double level = Medians.ofFirst(az, c);
         double beyond = (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG * (lines.kind(j) == 'M' ? 1 : -1);
         return beyond >= standingWander;
+    }
+
+    /**
+     * Whether maximum line j after a bout's last step is the body settling: rising over the standing level after it
+     * (the median az of the next {@link #STANDING_LINES} extrema) by less than {@link #settle}, what settling swings
+     * peak to peak (a closing step's heel strike rises more: the trailing foot lands).
+     */
+    private boolean settles(SessionLines lines, int j) {
+        double[] az = new double[STANDING_LINES];
+        int c = 0;
+        for (int q = j + 1; q < lines.size() && c < az.length; q++) {
+            char k = lines.kind(q);
+            if (k == 'M' || k == 'm') {
+                az[c++] = lines.channel(q, 2);
+            }
+        }
+        return c > 0 && (lines.channel(j, 2) - Medians.ofFirst(az, c)) * Extremum.MS2_PER_MG < settle;
     }
 
     /** Least hole, ticks, whose lost lines are weighed against the line rates (below it the ends decide). */

@@ -7,9 +7,11 @@ import org.netconsole.core.disturbance.DisturbanceCheck;
 import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.ExtremumColumns;
+import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.step.Weinberg;
 
 /**
@@ -185,7 +187,7 @@ public final class StepTable {
             minTick[i] = minima.tick(i);
         }
         double[] f = Weinberg.factors(steps, hx, hy, settings.stopMinS() * sampleRateHz);
-        Gaps gaps = new Gaps(session, settings.minDelta());
+        Gaps gaps = new Gaps(session, settings.minDelta(), settleBound(steps));
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
         // gap-free step periods, for the local cadence
@@ -358,6 +360,25 @@ public final class StepTable {
                         : (g == 0 || !clean[g]) && g + 1 < m && clean[g + 1]
                                 ? (byte) (g + 2 < m && clean[g + 2] ? 2 : 1)
                                 : 0;
+    }
+
+    /**
+     * The most a maximum after a bout's last step rises over the standing level when it is the body settling, not a
+     * heel strike: what settling swings peak to peak ({@link StepDetector#SETTLE_SWING} of the walking median, at
+     * most {@link StepDetector#SETTLE_MAX_MS2}); 0 without steps.
+     */
+    private static double settleBound(DetectedSteps steps) {
+        int n = steps.count();
+        if (n == 0) {
+            return 0;
+        }
+        ExtremumColumns mx = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns mn = ExtremumColumns.copyOf(steps.minima());
+        double[] swing = new double[n];
+        for (int i = 0; i < n; i++) {
+            swing[i] = mx.az(i) - mn.az(i);
+        }
+        return Math.min(StepDetector.SETTLE_SWING * Medians.select(swing, n), StepDetector.SETTLE_MAX_MS2);
     }
 
     /** The ticks of the steps inferred in gap g (between step g-1 and step g), null for none; a stop into stops. */

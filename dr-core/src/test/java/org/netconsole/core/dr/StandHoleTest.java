@@ -66,6 +66,30 @@ class StandHoleTest {
                 .isEqualTo(full.table().size());
     }
 
+    @Test
+    void theBodySettlingAfterTheClosingStepIsNoStepLostBeforeIt() {
+        // the walk's last step's lines lost, then the body settling (a 28 mg bump over the stand, its minimum lost)
+        // and the stand: the lost lines before the bump are the last step, the bump and its lost minimum no second
+        List<Line> lines = new ArrayList<>();
+        lines.add(new Line.Header(0, 0x8001, 3000, 0, 0, 1000));
+        int t = stand(lines, 0, 180);
+        t = walk(lines, t, 600);
+        int lastStep = lines.size() - 2;
+        lines.add(new Line.Sample(Line.SampleKind.MAX, t + 8, -90, -30, 1028, 2000, 0, 4000));
+        lines.add(new Line.Sample(Line.SampleKind.MIN, t + 12, -90, -30, 1000, 2000, 0, 4000));
+        stand(lines, t + 16, 360);
+        PreparedSession full = prepare(lines, -1, -1);
+        PreparedSession holed = prepare(lines, lastStep, lastStep + 1);
+        PreparedSession settled = prepare(lines, lastStep, lastStep + 1, lastStep + 3);
+        assertThat(holed.table().size())
+                .as("the last step's lines lost")
+                .isEqualTo(full.table().size());
+        assertThat(settled.report().missing()).isEqualTo(3);
+        assertThat(settled.table().size())
+                .as("the settling's minimum lost too, lossless %d", full.table().size())
+                .isEqualTo(full.table().size());
+    }
+
     private static void assertLosingIsLossless(List<Line> lines, int lost) {
         PreparedSession full = prepare(lines, -1);
         PreparedSession holed = prepare(lines, lost);
@@ -100,11 +124,12 @@ class StandHoleTest {
         return prepare(lines, lost, lost);
     }
 
-    /** The session of the lines, lines {@code from..to} lost (none when negative). */
-    private static PreparedSession prepare(List<Line> lines, int from, int to) {
+    /** The session of the lines, lines {@code from..to} lost (none when negative), and line {@code also}. */
+    private static PreparedSession prepare(List<Line> lines, int from, int to, int... also) {
         List<Message> msgs = new ArrayList<>();
         for (int i = 0; i < lines.size(); i++) {
-            if (i < from || i > to) {
+            final int at = i;
+            if ((i < from || i > to) && java.util.Arrays.stream(also).noneMatch(x -> x == at)) {
                 msgs.add(new Message.Exfil(101, 0x8001, 1, 1, i, lines.get(i)));
             }
         }
