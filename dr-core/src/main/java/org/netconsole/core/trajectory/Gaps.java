@@ -212,7 +212,9 @@ final class Gaps {
             if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                 break;
             }
-            if (dir > 0 && k == 'M' && settles(lines, j)) {
+            // the first maximum after the bout's last step is its closing step's heel strike, however faint (26 mg:
+            // independent N both ways seed 1); a faint one after lost lines is the settling
+            if (dir > 0 && k == 'M' && n + Math.abs(seq[j] - prevSeq) - 2 >= 2 && settles(lines, j)) {
                 break; // the body settling after the closing step: the stand begins (its lost lines no step)
             }
             long gap = Math.abs(seq[j] - prevSeq) - 1;
