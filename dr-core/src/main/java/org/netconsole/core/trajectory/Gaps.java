@@ -20,11 +20,15 @@ final class Gaps {
 
     final SessionLines session;
     final double standingWander;
+    /** A maximum after a bout's last step rising less over the standing level is the body settling, m/s^2. */
+    final double settle;
+
     private final StandEdges stands;
 
-    Gaps(SessionLines session, double standingWander) {
+    Gaps(SessionLines session, double standingWander, double settle) {
         this.session = session;
         this.standingWander = standingWander;
+        this.settle = settle;
         this.stands = new StandEdges(session, standingWander);
         List<SeqRange> r = session.report().missingRanges();
         int g = r.size();
@@ -133,6 +137,37 @@ final class Gaps {
     }
 
     /**
+     * Orphans beside the holes strictly between received lines a and b: a lost step's extremum that got through lies
+     * next to the hole its other half was lost in (a step's maximum and minimum are consecutive extremum lines), so an
+     * orphan whose neighbouring extrema were both received (the weight shift's dip before a first heel strike after a
+     * stop, a settling bump) is no half of a lost step. Each orphan counted once, also when it lies between two holes.
+     */
+    int orphansBeside(long a, long b, WalkingTest walking) {
+        long[] seq = session.seq();
+        int n = 0;
+        long counted = Long.MIN_VALUE;
+        for (int h = upper(a), j = upper(b) - 1; h <= j; h++) {
+            for (int dir = -1; dir <= 1; dir += 2) {
+                int i = Arrays.binarySearch(seq, dir < 0 ? first[h] - 1 : last[h] + 1);
+                // header and event lines between a step's two extrema are neither
+                while (i >= 0 && seq[i] > a && seq[i] < b && !extremum(session.kind(i))) {
+                    int next = i + dir; // a hole beyond: that hole's own neighbours are judged with it
+                    i = next >= 0 && next < seq.length && seq[next] == seq[i] + dir ? next : -1;
+                }
+                if (i >= 0 && seq[i] > a && seq[i] < b && seq[i] != counted && walking.orphanAt(session.tick(i))) {
+                    n++;
+                    counted = seq[i];
+                }
+            }
+        }
+        return n;
+    }
+
+    private static boolean extremum(char kind) {
+        return kind == 'M' || kind == 'm';
+    }
+
+    /**
      * What {@link #edgeStretch} finds: the {@code steps} lost in the stretch, the tick where the subject
      * stands ({@code edgeTick}), and whether the scan ran into a received step beyond instead
      * ({@code reachedLimit}: no standing in between).
@@ -176,6 +211,11 @@ final class Gaps {
             boolean sample = k == 'M' || k == 'm';
             if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                 break;
+            }
+            // the first maximum after the bout's last step is its closing step's heel strike, however faint (26 mg:
+            // independent N both ways seed 1); a faint one after lost lines is the settling
+            if (dir > 0 && k == 'M' && n + Math.abs(seq[j] - prevSeq) - 2 >= 2 && settles(lines, j)) {
+                break; // the body settling after the closing step: the stand begins (its lost lines no step)
             }
             long gap = Math.abs(seq[j] - prevSeq) - 1;
             for (long q = 0; q < gap; q++) {
@@ -350,6 +390,23 @@ final class Gaps {
         double level = Medians.ofFirst(az, c);
         double beyond = (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG * (lines.kind(j) == 'M' ? 1 : -1);
         return beyond >= standingWander;
+    }
+
+    /**
+     * Whether maximum line j after a bout's last step is the body settling: rising over the standing level after it
+     * (the median az of the next {@link #STANDING_LINES} extrema) by less than {@link #settle}, what settling swings
+     * peak to peak (a closing step's heel strike rises more: the trailing foot lands).
+     */
+    private boolean settles(SessionLines lines, int j) {
+        double[] az = new double[STANDING_LINES];
+        int c = 0;
+        for (int q = j + 1; q < lines.size() && c < az.length; q++) {
+            char k = lines.kind(q);
+            if (k == 'M' || k == 'm') {
+                az[c++] = lines.channel(q, 2);
+            }
+        }
+        return c > 0 && (lines.channel(j, 2) - Medians.ofFirst(az, c)) * Extremum.MS2_PER_MG < settle;
     }
 
     /** Least hole, ticks, whose lost lines are weighed against the line rates (below it the ends decide). */

@@ -7,9 +7,11 @@ import org.netconsole.core.disturbance.DisturbanceCheck;
 import org.netconsole.core.disturbance.DisturbanceReport;
 import org.netconsole.core.disturbance.FieldTrack;
 import org.netconsole.core.reassembly.SessionLines;
+import org.netconsole.core.stats.Medians;
 import org.netconsole.core.step.DetectedSteps;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.ExtremumColumns;
+import org.netconsole.core.step.StepDetector;
 import org.netconsole.core.step.Weinberg;
 
 /**
@@ -23,7 +25,8 @@ import org.netconsole.core.step.Weinberg;
  * missing between their minima, the number of lost steps is
  * {@code min(round(Δ/P) - 1, ceil((missing + orphans)/2), round(W/P))}: P the local cadence
  * (median step period of up to 5 gap-free neighbours on each side), each lost step had two
- * extrema, each either lost or received as an orphan ({@link DetectedSteps#orphans()}), and W the
+ * extrema, each either lost or received as an orphan beside a hole ({@link DetectedSteps#orphans()};
+ * {@code Gaps.orphansBeside}: an orphan between received lines is no half of a lost step), and W the
  * time span the holes cover, so a stop next to a hole is not filled with steps. Holes whose
  * received neighbours both show standing (no step or orphan extremum near) count for nothing,
  * half if one side does (see {@code Gaps.walkingWindow}); a short hole with evidence of standing on one side holds at
@@ -184,7 +187,7 @@ public final class StepTable {
             minTick[i] = minima.tick(i);
         }
         double[] f = Weinberg.factors(steps, hx, hy, settings.stopMinS() * sampleRateHz);
-        Gaps gaps = new Gaps(session, settings.minDelta());
+        Gaps gaps = new Gaps(session, settings.minDelta(), settleBound(steps));
         WalkingTest walking = new WalkingTest(steps, settings.maxHalfStepS() * sampleRateHz);
         double stopMinTicks = settings.stopMinS() * sampleRateHz;
         // gap-free step periods, for the local cadence
@@ -359,6 +362,25 @@ public final class StepTable {
                                 : 0;
     }
 
+    /**
+     * The most a maximum after a bout's last step rises over the standing level when it is the body settling, not a
+     * heel strike: what settling swings peak to peak ({@link StepDetector#SETTLE_SWING} of the walking median, at
+     * most {@link StepDetector#SETTLE_MAX_MS2}); 0 without steps.
+     */
+    private static double settleBound(DetectedSteps steps) {
+        int n = steps.count();
+        if (n == 0) {
+            return 0;
+        }
+        ExtremumColumns mx = ExtremumColumns.copyOf(steps.maxima());
+        ExtremumColumns mn = ExtremumColumns.copyOf(steps.minima());
+        double[] swing = new double[n];
+        for (int i = 0; i < n; i++) {
+            swing[i] = mx.az(i) - mn.az(i);
+        }
+        return Math.min(StepDetector.SETTLE_SWING * Medians.select(swing, n), StepDetector.SETTLE_MAX_MS2);
+    }
+
     /** The ticks of the steps inferred in gap g (between step g-1 and step g), null for none; a stop into stops. */
     private static double[] gapTicks(
             DetectedSteps steps,
@@ -391,8 +413,8 @@ public final class StepTable {
                 if (w.walkSide() != 0) { // a start or a stop in the hole: its steps at the walking side's cadence
                     p = NeighbourMedians.localPeriod(delta, clean, g, m, globalP, w.walkSide());
                 }
-                // each lost step has two extrema, each either lost or received as an orphan
-                double extrema = w.walkedLines() + walking.orphansBetween(lo, hi);
+                // each lost step has two extrema, each either lost or received as an orphan next to its hole
+                double extrema = w.walkedLines() + gaps.orphansBeside(a, b, walking);
                 // holes that were all walked (walking at both ends, as many lines as walking writes) are walked
                 // from the first's start to the last's end, the walking lines surviving between them included (the
                 // holes' own time misses the survivors' share); many lines lost there are one walked stretch whose
