@@ -25,6 +25,7 @@ public final class StepDetector {
      */
     public static final double SETTLE_SWING = BoutEdges.SETTLE_SWING;
 
+    /** The most the body settling swings peak to peak, m/s^2, whatever the walking median. */
     public static final double SETTLE_MAX_MS2 = BoutEdges.SETTLE_MAX;
 
     private final DetectorSettings settings;
