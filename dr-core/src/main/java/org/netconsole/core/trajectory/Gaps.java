@@ -208,16 +208,17 @@ final class Gaps {
             if (k == 'R') {
                 break;
             }
-            boolean sample = k == 'M' || k == 'm';
+            boolean sample = extremum(k);
             if (sample && !walkingLine(lines, j, dir, stepMax, stepMin)) {
                 break;
             }
+            long gap = Math.abs(seq[j] - prevSeq) - 1;
             // the first maximum after the bout's last step is its closing step's heel strike, however faint (26 mg:
-            // independent N both ways seed 1); a faint one after lost lines is the settling
-            if (dir > 0 && k == 'M' && n + Math.abs(seq[j] - prevSeq) - 2 >= 2 && settles(lines, j)) {
+            // independent N both ways seed 1); a faint one with two lines or more (received or lost) between it and
+            // the edge step's minimum is the settling
+            if (dir > 0 && k == 'M' && n - 1 + gap >= 2 && settles(lines, j)) {
                 break; // the body settling after the closing step: the stand begins (its lost lines no step)
             }
-            long gap = Math.abs(seq[j] - prevSeq) - 1;
             for (long q = 0; q < gap; q++) {
                 kind = push(kind, n++, 0);
             }
@@ -379,15 +380,7 @@ final class Gaps {
         if (tick == stepMax || tick == stepMin) {
             return true;
         }
-        double[] az = new double[STANDING_LINES];
-        int c = 0;
-        for (int q = j; q >= 0 && q < lines.size() && c < az.length; q += dir) {
-            char k = lines.kind(q);
-            if (k == 'M' || k == 'm') {
-                az[c++] = lines.channel(q, 2);
-            }
-        }
-        double level = Medians.ofFirst(az, c);
+        double level = standingLevel(lines, j, dir);
         double beyond = (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG * (lines.kind(j) == 'M' ? 1 : -1);
         return beyond >= standingWander;
     }
@@ -398,15 +391,23 @@ final class Gaps {
      * peak to peak (a closing step's heel strike rises more: the trailing foot lands).
      */
     private boolean settles(SessionLines lines, int j) {
+        double level = standingLevel(lines, j + 1, +1);
+        return !Double.isNaN(level) && (lines.channel(j, 2) - level) * Extremum.MS2_PER_MG < settle;
+    }
+
+    /**
+     * The standing level, mg: the median az of the first {@link #STANDING_LINES} extremum lines from line
+     * {@code from} on (further in {@code dir}); NaN when there are none.
+     */
+    private static double standingLevel(SessionLines lines, int from, int dir) {
         double[] az = new double[STANDING_LINES];
         int c = 0;
-        for (int q = j + 1; q < lines.size() && c < az.length; q++) {
-            char k = lines.kind(q);
-            if (k == 'M' || k == 'm') {
+        for (int q = from; q >= 0 && q < lines.size() && c < az.length; q += dir) {
+            if (extremum(lines.kind(q))) {
                 az[c++] = lines.channel(q, 2);
             }
         }
-        return c > 0 && (lines.channel(j, 2) - Medians.ofFirst(az, c)) * Extremum.MS2_PER_MG < settle;
+        return Medians.ofFirst(az, c);
     }
 
     /** Least hole, ticks, whose lost lines are weighed against the line rates (below it the ends decide). */
@@ -455,7 +456,7 @@ final class Gaps {
             return false; // a line next to a hole pairs with the far side's into an orphan: the swings decide
         }
         char k = session.kind(i);
-        return ((k == 'M' || k == 'm') && walking.at(session.tick(i))) || walking.near(tick);
+        return (extremum(k) && walking.at(session.tick(i))) || walking.near(tick);
     }
 
     private double standingRate = -1;
