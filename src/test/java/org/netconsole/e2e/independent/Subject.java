@@ -1,5 +1,7 @@
 package org.netconsole.e2e.independent;
 
+import java.util.function.Consumer;
+
 /**
  * A walker and the way the NavMote sits on them. Vertical acceleration is a harmonic gait model
  * (inverted pendulum: fundamental at the step frequency, plus subject-specific 2nd/3rd harmonics
@@ -181,77 +183,20 @@ record Subject(
 
     /** The same subject with the pelvis yaw oscillation set to {@code deg} (sensitivity runs). */
     Subject withYawOsc(double deg) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd,
-                pf,
-                lat,
-                pl,
-                pitchOscDeg,
-                rollOscDeg,
-                deg,
-                mountPitchDeg,
-                mountRollDeg,
-                mountYawDeg,
-                scatter,
-                asym);
+        return varied(v -> v.yawOscDeg = deg);
     }
 
     /** The same subject with another mounting tilt (sensitivity runs). */
     Subject withMountTilt(double pitchDeg, double rollDeg) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd,
-                pf,
-                lat,
-                pl,
-                pitchOscDeg,
-                rollOscDeg,
-                yawOscDeg,
-                pitchDeg,
-                rollDeg,
-                mountYawDeg,
-                scatter,
-                asym);
+        return varied(v -> {
+            v.mountPitchDeg = pitchDeg;
+            v.mountRollDeg = rollDeg;
+        });
     }
 
     /** The same subject with another mounting yaw (sensitivity runs). */
     Subject withMountYaw(double deg) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd,
-                pf,
-                lat,
-                pl,
-                pitchOscDeg,
-                rollOscDeg,
-                yawOscDeg,
-                mountPitchDeg,
-                mountRollDeg,
-                deg,
-                scatter,
-                asym);
+        return varied(v -> v.mountYawDeg = deg);
     }
 
     /** The same subject with no pitch/roll oscillation (sensitivity runs). */
@@ -261,76 +206,86 @@ record Subject(
 
     /** The same subject with its stride-periodic pitch and roll swings set (sensitivity runs). */
     Subject withTiltOsc(double pitchDeg, double rollDeg) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd,
-                pf,
-                lat,
-                pl,
-                pitchDeg,
-                rollDeg,
-                yawOscDeg,
-                mountPitchDeg,
-                mountRollDeg,
-                mountYawDeg,
-                scatter,
-                asym);
+        return varied(v -> {
+            v.pitchOscDeg = pitchDeg;
+            v.rollOscDeg = rollDeg;
+        });
     }
 
     /** The same subject with the horizontal walking accelerations scaled (sensitivity runs). */
     Subject withSway(double factor) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd * factor,
-                pf,
-                lat * factor,
-                pl,
-                pitchOscDeg,
-                rollOscDeg,
-                yawOscDeg,
-                mountPitchDeg,
-                mountRollDeg,
-                mountYawDeg,
-                scatter,
-                asym);
+        return varied(v -> {
+            v.fwd = fwd * factor;
+            v.lat = lat * factor;
+        });
     }
 
     /** The same subject with its step-to-step scatter and left/right asymmetry set (sensitivity runs). */
     Subject withGaitScatter(double scatter, double asym) {
-        return new Subject(
-                name,
-                k,
-                stepLength,
-                cadence,
-                h2,
-                p2,
-                h3,
-                p3,
-                fwd,
-                pf,
-                lat,
-                pl,
-                pitchOscDeg,
-                rollOscDeg,
-                yawOscDeg,
-                mountPitchDeg,
-                mountRollDeg,
-                mountYawDeg,
-                scatter,
-                asym);
+        return varied(v -> {
+            v.scatter = scatter;
+            v.asym = asym;
+        });
+    }
+
+    /** This subject with {@code change} made to its values: the with-methods' one copy of the record. */
+    private Subject varied(Consumer<Values> change) {
+        Values v = new Values(this);
+        change.accept(v);
+        return v.subject();
+    }
+
+    /** A subject's values, some of them to be changed ({@link #varied}). */
+    private static final class Values {
+        String name;
+        double k, stepLength, cadence, h2, p2, h3, p3, fwd, pf, lat, pl;
+        double pitchOscDeg, rollOscDeg, yawOscDeg, mountPitchDeg, mountRollDeg, mountYawDeg, scatter, asym;
+
+        Values(Subject s) {
+            name = s.name;
+            k = s.k;
+            stepLength = s.stepLength;
+            cadence = s.cadence;
+            h2 = s.h2;
+            p2 = s.p2;
+            h3 = s.h3;
+            p3 = s.p3;
+            fwd = s.fwd;
+            pf = s.pf;
+            lat = s.lat;
+            pl = s.pl;
+            pitchOscDeg = s.pitchOscDeg;
+            rollOscDeg = s.rollOscDeg;
+            yawOscDeg = s.yawOscDeg;
+            mountPitchDeg = s.mountPitchDeg;
+            mountRollDeg = s.mountRollDeg;
+            mountYawDeg = s.mountYawDeg;
+            scatter = s.scatter;
+            asym = s.asym;
+        }
+
+        Subject subject() {
+            return new Subject(
+                    name,
+                    k,
+                    stepLength,
+                    cadence,
+                    h2,
+                    p2,
+                    h3,
+                    p3,
+                    fwd,
+                    pf,
+                    lat,
+                    pl,
+                    pitchOscDeg,
+                    rollOscDeg,
+                    yawOscDeg,
+                    mountPitchDeg,
+                    mountRollDeg,
+                    mountYawDeg,
+                    scatter,
+                    asym);
+        }
     }
 }
