@@ -197,6 +197,11 @@ final class Gaps {
         long lost = 0;
         kind[n++] = lines.kind(i) == 'M' ? 1 : -1;
         long prevSeq = fromSeq;
+        // n and lost as of the last extremum line taken: an event line (the walk's start or end mark) between it and
+        // the standing line is neither walking nor standing, so the lines lost on either side of it are one hole
+        int nAtExtremum = n;
+        long lostAtExtremum = 0;
+        long seqAtExtremum = fromSeq;
         int j = i + dir;
         boolean reachedLimit = false;
         for (; j >= 0 && j < seq.length; j += dir) {
@@ -226,6 +231,9 @@ final class Gaps {
             prevSeq = seq[j];
             if (sample) { // header and event lines: neither walking nor standing
                 kind = push(kind, n++, k == 'M' ? 1 : -1);
+                nAtExtremum = n;
+                lostAtExtremum = lost;
+                seqAtExtremum = seq[j];
             }
         }
         boolean inside = j >= 0 && j < seq.length;
@@ -235,8 +243,11 @@ final class Gaps {
         // start) and the beginning of the stand: the line counts tell how much of it was walked
         // (walkedLines). Lines lost there are not all steps, nor all standing.
         if (inside && !reachedLimit) {
-            long gap = Math.abs(seq[j] - prevSeq) - 1;
+            n = nAtExtremum;
+            lost = lostAtExtremum;
+            prevSeq = seqAtExtremum;
             int near = Arrays.binarySearch(seq, prevSeq);
+            long gap = Math.abs(seq[j] - prevSeq) - Math.abs(j - near); // lost lines only, not the event lines between
             double span = Math.abs(lines.tick(j) - lines.tick(near));
             if (gap > 0 && span < RATE_HOLE_TICKS) {
                 // too short to weigh: at a walk's end the last step's trough may be lost just before the

@@ -90,6 +90,28 @@ class StandHoleTest {
                 .isEqualTo(full.table().size());
     }
 
+    @Test
+    void theStandsLineLostAfterTheWalksStartMarkIsNoStep() {
+        // the operator's start mark, then the stand's last maximum (lost), the weight shift's dip, the first heel
+        // strike (independent circle walk seed 3, line 52): the lost line lies between the stand and the dip with only
+        // the event line between it and the stand, so it is the stand's, not a heel strike before the dip
+        List<Line> lines = new ArrayList<>();
+        lines.add(new Line.Header(0, 0x8001, 3000, 0, 0, 1000));
+        int t = stand(lines, 0, 180);
+        lines.add(new Line.Event(t, 1));
+        lines.add(new Line.Sample(Line.SampleKind.MAX, t + 2, -90, -30, 1001, 2000, 0, 4000));
+        int lost = lines.size() - 1;
+        lines.add(new Line.Sample(Line.SampleKind.MIN, t + 9, -300, 100, 850, 2000, 0, 4000));
+        t = walk(lines, t + 14, 600);
+        stand(lines, t, 360);
+        PreparedSession full = prepare(lines, -1);
+        PreparedSession holed = prepare(lines, lost);
+        assertThat(holed.report().missing()).isEqualTo(1);
+        assertThat(holed.table().size())
+                .as("steps, lossless %d", full.table().size())
+                .isEqualTo(full.table().size());
+    }
+
     private static void assertLosingIsLossless(List<Line> lines, int lost) {
         PreparedSession full = prepare(lines, -1);
         PreparedSession holed = prepare(lines, lost);
