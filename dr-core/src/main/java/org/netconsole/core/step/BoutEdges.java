@@ -176,7 +176,7 @@ final class BoutEdges {
                 }
             }
             if (settlesInBeat(c, paired, e, swing, sway, swingMed, swayMed, rate)
-                    || settlesAtStop(s, paired, k, e, swing, boutSwing, swayMed)) {
+                    || settlesAtStop(s, paired, k, e, swing, boutSwing)) {
                 drop[e] = true;
             }
             k = e + 1;
@@ -323,9 +323,8 @@ final class BoutEdges {
     /**
      * The body settling right after a closing step at a stop inside a session (issue 12 section 3: 10-20 mg peak to
      * peak): the last pair {@code e} of bout [k, e], right after a pair of walking size (half the bout's swing), the
-     * body standing after it (no pair for {@link #STANDS_S}; at the walk's end, the recording going on that long, its
-     * minimum's ay at the stand's after it: independent circle walk seed 3, a 25 mg pair 0.7 s after the closing step
-     * whose ay the sway test read as alternation), no line lost between its maximum and minimum (a lost line there may have held a
+     * body standing after it (no pair for {@link #STANDS_S}, and a walk after that: the walk's end is
+     * {@link #settlesInBeat}'s), no line lost between its maximum and minimum (a lost line there may have held a
      * deeper minimum), swinging under {@link #SETTLE_SWING} of the bout's walking swing and {@link #SETTLE_MAX}, is no
      * step whatever its sway: at a stop the pelvis comes to rest over both feet and ay shifts with it, which the sway
      * measure cannot tell from alternation. Real bout ends' last steps swing 0.27-0.74 of their bout, real steps
@@ -333,30 +332,18 @@ final class BoutEdges {
      * "Branch ends5", "Branch dist12").
      */
     private static boolean settlesAtStop(
-            Candidates s, List<StepPair> paired, int k, int e, double[] swing, double boutSwing, double swayMed) {
+            Candidates s, List<StepPair> paired, int k, int e, double[] swing, double boutSwing) {
         if (e - k < 3
                 || !(swing[e] < Math.min(SETTLE_SWING * boutSwing, SETTLE_MAX))
                 || !(swing[e - 1] >= 0.5 * boutSwing)) {
             return false; // a walk fading out over several small steps keeps them (the bout ends' chain)
         }
-        int min = paired.get(e).min();
-        boolean end = e + 1 == paired.size();
-        int next = end ? s.size() - 1 : paired.get(e + 1).max();
-        // at the walk's end, the recording going on: the pelvis at rest over both feet puts the settling's minimum at
-        // the stand's own ay (alternation against the steps before it cannot tell), a closing step's sways off it
-        return s.tick(next) - s.tick(min) > STANDS_S * s.rate
-                && s.breaks[paired.get(e).max()] == s.breaks[min]
-                && (!end || Math.abs(s.ay(min) - standingAy(s, min)) < SETTLE_SWAY * swayMed);
-    }
-
-    /** Median ay of the candidates in the {@link #STANDING_TICKS} after candidate {@code i}; NaN if none. */
-    private static double standingAy(Candidates c, int i) {
-        double[] v = new double[64];
-        int m = 0;
-        for (int q = i + 1; q < c.size() && c.tick(q) - c.tick(i) <= STANDING_TICKS && m < v.length; q++) {
-            v[m++] = c.ay(q);
+        if (e + 1 == paired.size()) {
+            return false; // the walk's end: settlesInBeat judges it
         }
-        return m == 0 ? Double.NaN : Medians.ofFirst(v, m);
+        int min = paired.get(e).min();
+        return s.tick(paired.get(e + 1).max()) - s.tick(min) > STANDS_S * s.rate
+                && s.breaks[paired.get(e).max()] == s.breaks[min];
     }
 
     /**

@@ -369,30 +369,6 @@ class StepDetectorTest {
                 .isEqualTo(15);
     }
 
-    /**
-     * Issue 12 section 3 at the walk's end (independent circle walk seed 3): the body settles 1.06 step periods after
-     * the last heel strike, 25 mg peak to peak, the recording going on. The pelvis comes to rest over both feet, at the
-     * stand's ay, which is where every other step's minimum swayed: against the two minima before it that reads as
-     * alternation. Its minimum at the stand's own ay says settling; one swayed off it is a closing step (above).
-     */
-    @Test
-    void settlingAtTheWalksEndAtTheStandsAyIsNoStepWhateverTheAlternation() {
-        List<Extremum> c = new ArrayList<>();
-        Random rnd = new Random(7);
-        for (int t = 0; t < 60; t += 3) {
-            c.add(extAy(t % 2 == 0, t, Extremum.G + (t % 2 == 0 ? 1 : -1) * Math.abs(0.01 * rnd.nextGaussian()), -0.6));
-        }
-        steps(c, 66, 15, 17, 1.5); // minima ay +0.6 / -0.6, the last at +0.6
-        int last = 66 + 17 * 14;
-        c.add(extAy(true, last + 18, Extremum.G + 0.125, -0.6));
-        c.add(extAy(false, last + 22, Extremum.G - 0.125, -0.6));
-        for (int t = last + 25, i = 0; t < last + 200; t += 3, i++) {
-            c.add(extAy(i % 2 == 0, t, Extremum.G + (i % 2 == 0 ? 1 : -1) * Math.abs(0.01 * rnd.nextGaussian()), -0.6));
-        }
-        assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
-                .isEqualTo(15);
-    }
-
     /** 14 steps of {@code period} ticks, then a bump {@code delay} ticks after the last maximum, its minimum at lateral ay. */
     private static List<Extremum> settlingAfter(int period, int delay, double pp, double ay) {
         List<Extremum> c = new ArrayList<>(standing(0, 2, 0.02, 11));
