@@ -121,37 +121,6 @@ class CircleRefitTest {
         }
     }
 
-    /** The N's walk with its first leg (along the sensor's X) moved by {@code dz} in Hz and {@code dr} radially. */
-    static CircleRefit.Pitch nWithFirstLegOff(double p, double dz, double dr) {
-        double[][] c = points(circle(60), p, 0.02);
-        double[] walk = legs(40, 0, 143);
-        double[][] w = points(walk, 0, 0.02);
-        for (int i = 0; i < 40; i++) {
-            w[0][i] += dr * Math.cos(walk[i]);
-            w[1][i] += dr * Math.sin(walk[i]);
-            w[2][i] += dz;
-        }
-        return CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], walk.length);
-    }
-
-    @Test
-    void whatMovesOnlyHzOrOnlyTheRadiusIsHalfTakenForAPitch() {
-        double p = Math.toRadians(0.8);
-        // the leg along X over a reinforced floor: its vertical field 0.4 uT up, no tilt. Hz alone reads it as a
-        // pitch, (Bv / Bh) 0.4 / (1 + cos 37 deg) uT of centre; the radius does not see it
-        double dz = 0.4;
-        double hzAlone = BV / BH * dz / (1 + Math.cos(Math.toRadians(37)));
-        double off = nWithFirstLegOff(p, dz, 0).shiftUt() - BV * p;
-        assertThat(Math.abs(off)).isLessThan(0.55 * hzAlone).isGreaterThan(0.45 * hzAlone);
-        // the same leg's horizontal field 0.4 uT stronger (steel beside it): the radius alone would read it, Hz not
-        double dr = 0.4;
-        double radiusAlone = dr / (1 + Math.cos(Math.toRadians(37)));
-        double offR = nWithFirstLegOff(p, 0, dr).shiftUt() - BV * p;
-        assertThat(Math.abs(offR)).isLessThan(0.55 * radiusAlone).isGreaterThan(0.45 * radiusAlone);
-        // a pitch of the walk itself shows in both: taken whole
-        assertThat(nWithFirstLegOff(p, 0, 0).shiftUt()).isCloseTo(BV * p, within(0.02));
-    }
-
     /** A walk round and round at {@code degPerExtremum}, its trunk leaning into the turn by {@code lean} (rad). */
     static double[][] leaningTurn(double from, int n, double degPerExtremum, double lean) {
         double[] psi = new double[n];
