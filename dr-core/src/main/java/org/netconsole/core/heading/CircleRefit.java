@@ -155,60 +155,55 @@ public final class CircleRefit {
             walkAt(cal, wx, wy, wz, skip, swing, step, sectorOf, resid, cosSum, count, j);
         }
         double[][] res = new double[SECTORS][];
-        double[][] rad = new double[SECTORS][];
-        double[] gSum = new double[SECTORS];
         int[] fill = new int[SECTORS];
         for (int k = 0; k < SECTORS; k++) {
             res[k] = new double[count[k]];
-            rad[k] = new double[count[k]];
         }
         for (int j = 0; j < nw; j++) {
-            sortAt(cal, wx, wy, sectorOf, resid, res, rad, gSum, fill, j);
+            residualAt(sectorOf, resid, res, fill, j);
         }
         // residual = dc0 + e cos(psi) per sector, each sector weighing alike (a long leg is not more evidence
-        // of the pitch than a short one); dc0 only when the sectors differ along X. The walk's radius through the
-        // circle's ring likewise: rho + d g(psi), d the walk's centre less the circle's along the sensor's X
-        Fit zFit = new Fit();
-        Fit rFit = new Fit();
+        // of the pitch than a short one); dc0 only when the sectors differ along X
+        double s1 = 0;
+        double sc = 0;
+        double scc = 0;
+        double sr = 0;
+        double src = 0;
+        int sectors = 0;
         for (int k = 0; k < SECTORS; k++) {
-            if (count[k] >= MIN_PER_SECTOR) {
-                zFit.add(cosSum[k] / count[k], CalibrationRefiner.median(res[k], count[k]));
-                rFit.add(gSum[k] / count[k], CalibrationRefiner.median(rad[k], count[k]));
+            if (count[k] < MIN_PER_SECTOR) {
+                continue;
             }
+            double c = cosSum[k] / count[k];
+            double r = CalibrationRefiner.median(res[k], count[k]);
+            s1++;
+            sc += c;
+            scc += c * c;
+            sr += r;
+            src += r * c;
+            sectors++;
         }
-        int sectors = zFit.n;
         if (sectors == 0) {
             return Pitch.none(0, "no walking to compare the calibration circle's pitch with");
         }
-        double fromHz;
-        double fromRadius;
-        String seen;
-        if (sectors >= 2 && zFit.spread() >= MIN_COS_SPREAD) {
-            // a pitch shows in both, the radius Bv / Bh times as strongly as Hz, and a stride's tilt jitter alike
-            // in each; what moves only one (a floor's vertical anomaly, the circle's Hz swing against its ring's
-            // shape, the leg's horizontal field) has no known share: the two weigh alike
-            fromHz = -swing[0] / radius * zFit.slope();
-            fromRadius = rFit.slope();
-            seen = "Hz and radius";
-        } else if (zFit.scc / zFit.n >= 0.25) {
-            // one direction: the field's vertical taken as the circle's (the walk's radius has its pace's shrink)
-            fromHz = -swing[0] / radius * zFit.src / zFit.scc;
-            fromRadius = fromHz;
-            seen = "Hz";
+        double spread = scc / s1 - (sc / s1) * (sc / s1);
+        double e;
+        if (sectors >= 2 && spread >= MIN_COS_SPREAD) {
+            e = (s1 * src - sc * sr) / (s1 * scc - sc * sc);
+        } else if (scc / s1 >= 0.25) {
+            e = src / scc; // one direction: the field's vertical taken as the circle's
         } else {
             return Pitch.none(sectors, "the walk's headings do not show the calibration circle's pitch");
         }
-        double shift = (fromHz + fromRadius) / 2;
-        // either beyond a pitch's reach: steel by the walk, not its attitude
-        double larger = Math.abs(fromHz) >= Math.abs(fromRadius) ? fromHz : fromRadius;
-        if (!(Math.abs(larger) <= MAX_SHIFT_OF_RADIUS * radius)) {
+        double shift = -swing[0] / radius * e;
+        if (!(Math.abs(shift) <= MAX_SHIFT_OF_RADIUS * radius)) {
             return Pitch.none(
                     sectors,
                     String.format(
                             Locale.ROOT,
                             "the calibration circle's pitch against the walk's "
                                     + "(%.2f uT) is implausible: not taken",
-                            larger));
+                            shift));
         }
         return new Pitch(
                 shift / swing[0],
@@ -217,9 +212,8 @@ public final class CircleRefit {
                 String.format(
                         Locale.ROOT,
                         "calibration circle pitched "
-                                + "%+.2f deg against the walk (its %s in %d heading sectors): centre %+.2f uT along X",
+                                + "%+.2f deg against the walk (its Hz in %d heading sectors): centre %+.2f uT along X",
                         Math.toDegrees(shift / swing[0]),
-                        seen,
                         sectors,
                         shift));
     }
@@ -254,54 +248,9 @@ public final class CircleRefit {
         count[k]++;
     }
 
-    /**
-     * Walk extremum j's Hz residual and radius through the circle's ring into its sector's lists, and {@code g}: how
-     * much a shift of the walk's field along the sensor's X moves that radius (cos psi for a round ring).
-     */
-    private static void sortAt(
-            CompassCalibration cal,
-            double[] wx,
-            double[] wy,
-            int[] sectorOf,
-            double[] resid,
-            double[][] res,
-            double[][] rad,
-            double[] gSum,
-            int[] fill,
-            int j) {
-        int k = sectorOf[j];
-        if (k >= 0) {
-            double x = cal.x(wx[j], wy[j]);
-            double y = cal.y(wx[j], wy[j]);
-            double r = Math.hypot(x, y);
-            rad[k][fill[k]] = r;
-            res[k][fill[k]++] = resid[j];
-            gSum[k] += (cal.xsf() * x + cal.xy() * y) / r;
-        }
-    }
-
-    /** A straight line {@code y = a + slope x} through sector values, each weighing alike. */
-    private static final class Fit {
-        int n;
-        double sc;
-        double scc;
-        double sr;
-        double src;
-
-        void add(double x, double y) {
-            n++;
-            sc += x;
-            scc += x * x;
-            sr += y;
-            src += x * y;
-        }
-
-        double spread() {
-            return scc / n - (sc / n) * (sc / n);
-        }
-
-        double slope() {
-            return (n * src - sc * sr) / (n * scc - sc * sc);
+    private static void residualAt(int[] sectorOf, double[] resid, double[][] res, int[] fill, int j) {
+        if (sectorOf[j] >= 0) {
+            res[sectorOf[j]][fill[sectorOf[j]]++] = resid[j];
         }
     }
 
