@@ -24,9 +24,9 @@ public final class Launcher {
         }
         ProcessPrefetch prefetch = null;
         if (quickCompilationFor(args)) {
+            QuickCompilation.requestInBackground(); // first: every compile after it is C1's quick one
             prefetch = ProcessPrefetch.start(args);
             ProcessWarmUp.startInBackground(); // measured: the prefetch runs later stages sooner with it
-            QuickCompilation.requestInBackground();
         }
         Main.main(args, prefetch);
     }

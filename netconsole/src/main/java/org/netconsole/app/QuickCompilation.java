@@ -14,7 +14,7 @@ import javax.management.ObjectName;
  * {@link CompilerDirectives} (what {@code jcmd PID Compiler.directives_add FILE} does), or HotSpot's DiagnosticCommand
  * MBean where that is closed (about 150 ms of management classes and a NIO temp file). On a separate daemon thread,
  * so that the reading of the capture need not wait for it. On a JVM without either nothing happens: the run is only
- * slower.
+ * slower. First of all it sets the flag itself where it can ({@link QuickTier}).
  */
 final class QuickCompilation {
     private static final String DIRECTIVE = "[{ match: \"*.*\", c2: { Exclude: true } }]";
@@ -28,8 +28,15 @@ final class QuickCompilation {
         t.start();
     }
 
-    /** @return true when the JVM took the directive */
+    /** @return true when the JVM took the flag ({@link QuickTier}) or, failing that, the directive */
     static boolean request() {
+        // the flag itself first: C1 without its profiling tier, where the directive leaves C1 compiling each warm
+        // method twice (with full profiling, then without once C2 refuses it)
+        return QuickTier.request() || requestDirective();
+    }
+
+    /** @return true when the JVM took the directive */
+    static boolean requestDirective() {
         // the JVM's own command entry first (a few ms, as java -jar opens it); the MBean server when that is closed
         return CompilerDirectives.add(DIRECTIVE) || throughMBeanServer();
     }
