@@ -6,6 +6,7 @@ import java.io.RandomAccessFile;
 import java.lang.reflect.Field;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
+import java.util.List;
 
 /**
  * {@code -XX:TieredStopAtLevel=1} set in the running JVM, which a jar cannot pass. The compiler directive ({@link
@@ -24,19 +25,18 @@ import java.nio.file.Path;
 final class QuickTier {
     private static final String FLAG = "TieredStopAtLevel";
     private static final long DEFAULT_LEVEL = 4;
-    private static final String[] SYMBOLS = {
-        "gHotSpotVMStructs",
-        "gHotSpotVMStructEntryArrayStride",
-        "gHotSpotVMStructEntryTypeNameOffset",
-        "gHotSpotVMStructEntryFieldNameOffset",
-        "gHotSpotVMStructEntryIsStaticOffset",
-        "gHotSpotVMStructEntryOffsetOffset",
-        "gHotSpotVMStructEntryAddressOffset",
-        "gHotSpotVMTypes",
-        "gHotSpotVMTypeEntryArrayStride",
-        "gHotSpotVMTypeEntryTypeNameOffset",
-        "gHotSpotVMTypeEntrySizeOffset"
-    };
+    private static final List<String> SYMBOLS = List.of(
+            "gHotSpotVMStructs",
+            "gHotSpotVMStructEntryArrayStride",
+            "gHotSpotVMStructEntryTypeNameOffset",
+            "gHotSpotVMStructEntryFieldNameOffset",
+            "gHotSpotVMStructEntryIsStaticOffset",
+            "gHotSpotVMStructEntryOffsetOffset",
+            "gHotSpotVMStructEntryAddressOffset",
+            "gHotSpotVMTypes",
+            "gHotSpotVMTypeEntryArrayStride",
+            "gHotSpotVMTypeEntryTypeNameOffset",
+            "gHotSpotVMTypeEntrySizeOffset");
 
     private QuickTier() {}
 
@@ -115,7 +115,7 @@ final class QuickTier {
          * file is not a 64-bit little-endian shared object whose first segment loads at 0), the scan ending once all
          * are found. Read with java.io: NIO's channels would initialise for milliseconds on this thread.
          */
-        long[] symbols(String[] names) throws IOException {
+        long[] symbols(List<String> names) throws IOException {
             try (RandomAccessFile f = new RandomAccessFile(file.toFile(), "r")) {
                 Bytes h = Bytes.read(f, 0, 64);
                 if (h.i32(0) != 0x464C457F || h.b[4] != 2 || h.b[5] != 1 || h.i16(16) != 3) {
@@ -154,20 +154,20 @@ final class QuickTier {
             return false;
         }
 
-        private static long[] lookUp(Bytes syms, int entry, Bytes strs, String[] names) {
-            byte[][] wanted = new byte[names.length][];
-            for (int k = 0; k < names.length; k++) {
-                wanted[k] = names[k].getBytes(StandardCharsets.US_ASCII);
+        private static long[] lookUp(Bytes syms, int entry, Bytes strs, List<String> names) {
+            byte[][] wanted = new byte[names.size()][];
+            for (int k = 0; k < wanted.length; k++) {
+                wanted[k] = names.get(k).getBytes(StandardCharsets.US_ASCII);
             }
-            long[] value = new long[names.length];
+            long[] value = new long[wanted.length];
             int found = 0;
-            for (int at = 0; entry > 0 && at + entry <= syms.b.length && found < names.length; at += entry) {
+            for (int at = 0; entry > 0 && at + entry <= syms.b.length && found < wanted.length; at += entry) {
                 int name = syms.i32(at);
                 // every wanted name starts "gHotSpotVM": most symbols differ at their first byte
                 if (name <= 0 || name >= strs.b.length || strs.b[name] != 'g') {
                     continue;
                 }
-                for (int k = 0; k < names.length; k++) {
+                for (int k = 0; k < wanted.length; k++) {
                     if (value[k] == 0 && named(strs.b, name, wanted[k])) {
                         value[k] = syms.i64(at + 8);
                         found++;
@@ -175,7 +175,7 @@ final class QuickTier {
                     }
                 }
             }
-            return found == names.length ? value : null;
+            return found == wanted.length ? value : null;
         }
 
         private static boolean named(byte[] strs, int at, byte[] name) {
