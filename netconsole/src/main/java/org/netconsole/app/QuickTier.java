@@ -38,10 +38,16 @@ final class QuickTier {
             "gHotSpotVMTypeEntryTypeNameOffset",
             "gHotSpotVMTypeEntrySizeOffset");
 
+    /** {@code java -Dnetconsole.quickTier=false -jar ...} leaves the JVM's flag alone (the directive still applies). */
+    static final String OFF_SWITCH = "netconsole.quickTier";
+
     private QuickTier() {}
 
     /** @return true when the flag now reads 1 (set here); false when anything did not check out (nothing written) */
     static boolean request() {
+        if ("false".equals(System.getProperty(OFF_SWITCH))) {
+            return false; // an operator who distrusts the write into the JVM's memory: only slower
+        }
         try {
             if (!"amd64".equals(System.getProperty("os.arch")) && !"aarch64".equals(System.getProperty("os.arch"))) {
                 return false;

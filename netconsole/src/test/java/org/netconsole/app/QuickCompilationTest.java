@@ -64,6 +64,13 @@ class QuickCompilationTest {
     }
 
     @Test
+    void theOffSwitchLeavesTheFlagAloneAndTheDirectiveStillApplies() throws Exception {
+        String out = child("flag", "-D" + QuickTier.OFF_SWITCH + "=false");
+        assertThat(out).contains("taken: true").contains("level: 4");
+        assertThat(compiles(out, 4)).isZero();
+    }
+
+    @Test
     void theJvmTakesTheDirectiveAndCompilesNothingWithC2Afterwards() throws Exception {
         String out = child("directive");
         assertThat(out).contains("taken: true").contains("level: 4");
