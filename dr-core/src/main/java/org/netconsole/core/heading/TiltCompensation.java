@@ -40,7 +40,8 @@ import org.netconsole.core.step.Weinberg;
  * heading; measured on the simulator, the first step of a bout was 15-20 degrees off). The body's
  * attitude hardly changes in two steps, so the extrema whose stride means reach into the
  * {@link #EDGE_EXTREMA} at each end of a bout take the gravity of the nearest stride mean clear of
- * them; bouts too short to have one keep their own.
+ * them; bouts too short to have one keep their own. Closing steps after a turn take the roll of the walk before it
+ * ({@link EdgeRoll}): the stride mean they borrow leans into the turn, they do not.
  *
  * <p>On a straight the trunk's mean attitude hardly changes for seconds, but one stride mean also holds what is left of
  * that stride's walking accelerations: steps differ in length, push-off and sway (and left from right), and 0.1
@@ -185,7 +186,23 @@ public final class TiltCompensation {
             }
         }
         for (int k = 0; k < n; k++) {
-            projectAt(cols, bouts, steady, h, k);
+            if (ringHeadings) {
+                projectEdgeAt(cols, bouts, steady, psi, h, k);
+            } else {
+                projectAt(cols, bouts, steady, h, k);
+            }
+        }
+    }
+
+    /** {@link #projectAt}, a closing step upright where its steady source leans into a turn ({@link EdgeRoll}). */
+    private static void projectEdgeAt(ExtremumColumns cols, Bouts bouts, Axes g, double[] psi, Axes h, int k) {
+        int s = steadySource(k, bouts.lostBefore(), bouts.start(), bouts.end(), bouts.n());
+        int r = EdgeRoll.uprightSource(psi, bouts.start()[k], bouts.end()[k], k, s);
+        if (r < 0) {
+            project(cols, k, g.x()[s], g.y()[s], g.z()[s], h.x(), h.y(), h.z());
+        } else {
+            double[] u = EdgeRoll.compose(g.x(), g.y(), g.z(), s, r);
+            project(cols, k, u[0], u[1], u[2], h.x(), h.y(), h.z());
         }
     }
 
