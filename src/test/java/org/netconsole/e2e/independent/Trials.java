@@ -268,6 +268,11 @@ final class Trials {
 
     /** {@link #walk(Walk, Subject, Network.Config, long)} with the circle walked once each way if {@code bothWays}. */
     static Trial walk(Walk kind, Subject u, Network.Config cfg, long seed, boolean bothWays) {
+        return walk(kind, u, cfg, seed, bothWays, FieldWalk.Environment.field(DECLINATION_DEG));
+    }
+
+    /** {@link #walk(Walk, Subject, Network.Config, long, boolean)} in {@code env} (its iron, noise and biases). */
+    static Trial walk(Walk kind, Subject u, Network.Config cfg, long seed, boolean bothWays, FieldWalk.Environment env) {
         Circle c = bothWays ? Circle.drawn(u, seed).bothWaysRound() : Circle.drawn(u, seed);
         double heading = switch (kind) {
             case LETTER_N, LETTER_D -> 0;
@@ -329,7 +334,7 @@ final class Trials {
         Session s = session(
                 NAVMOTE,
                 20 + kind.ordinal(),
-                new FieldWalk(plan, FieldWalk.Environment.field(DECLINATION_DEG), seed),
+                new FieldWalk(plan, env, seed),
                 false);
         return network(
                 kind.name().toLowerCase(java.util.Locale.ROOT),
