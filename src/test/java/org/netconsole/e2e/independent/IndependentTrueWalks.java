@@ -59,8 +59,8 @@ class IndependentTrueWalks {
             for (int i = 0; i < seeds; i++) {
                 long seed = i + 1;
                 String tag = kind.name().toLowerCase(Locale.ROOT) + seed + (bothWays ? "-2w" : "") + "-true";
-                Trials.Trial k = Trials.kTrial(
-                        u, Network.Config.field(), seed + 1000, env, Trials.Circle.drawn(u, seed + 1000));
+                Trials.Trial k =
+                        Trials.kTrial(u, Network.Config.field(), seed + 1000, env, Trials.Circle.drawn(u, seed + 1000));
                 Path kd = k.write(dir.resolve(tag + "-k"));
                 double[] kr = Operator.calibrateK(
                         kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG, compass);

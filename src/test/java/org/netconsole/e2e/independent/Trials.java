@@ -272,7 +272,8 @@ final class Trials {
     }
 
     /** {@link #walk(Walk, Subject, Network.Config, long, boolean)} in {@code env} (its iron, noise and biases). */
-    static Trial walk(Walk kind, Subject u, Network.Config cfg, long seed, boolean bothWays, FieldWalk.Environment env) {
+    static Trial walk(
+            Walk kind, Subject u, Network.Config cfg, long seed, boolean bothWays, FieldWalk.Environment env) {
         Circle c = bothWays ? Circle.drawn(u, seed).bothWaysRound() : Circle.drawn(u, seed);
         double heading = switch (kind) {
             case LETTER_N, LETTER_D -> 0;
@@ -331,11 +332,7 @@ final class Trials {
             plan.walk(circle + st[0], pace).stand(st[1]);
         }
         plan.walk(p.length(), pace).stand(4);
-        Session s = session(
-                NAVMOTE,
-                20 + kind.ordinal(),
-                new FieldWalk(plan, env, seed),
-                false);
+        Session s = session(NAVMOTE, 20 + kind.ordinal(), new FieldWalk(plan, env, seed), false);
         return network(
                 kind.name().toLowerCase(java.util.Locale.ROOT),
                 List.of(s),
