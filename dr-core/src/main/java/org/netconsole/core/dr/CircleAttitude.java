@@ -321,6 +321,7 @@ final class CircleAttitude {
     static CircleRefit.Pitch levelWithWalk(
             List<Extremum> ext,
             double rate,
+            double maxGap,
             TimeSpan span,
             double[] hx,
             double[] hy,
@@ -344,7 +345,11 @@ final class CircleAttitude {
         for (int k = 0, i = 0; k < n; k += CHUNK) {
             i = pick(in, strays, src, c, i, k, Math.min(n, k + CHUNK));
         }
-        CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, sx, sy, sz, in, n);
+        int[] tick = new int[n];
+        for (int k = 0; k < n; k += CHUNK) {
+            ticks(cols, tick, k, Math.min(n, k + CHUNK));
+        }
+        CircleRefit.Pitch p = CircleRefit.pitch(c[0], c[1], c[2], c[3], c[4], nc, sx, sy, sz, in, tick, maxGap, n);
         CircleRefit.apply(p.radians(), hx, hz, in);
         return p;
     }
@@ -354,6 +359,13 @@ final class CircleAttitude {
      * interpreted until its OSR compile.
      */
     private static final int CHUNK = 64;
+
+    /** Extrema from..to-1's ticks into {@code tick}. */
+    private static void ticks(ExtremumColumns cols, int[] tick, int from, int to) {
+        for (int k = from; k < to; k++) {
+            tick[k] = cols.tick(k);
+        }
+    }
 
     /** The first of extrema from..to-1 inside the span; -1 if none. */
     private static int firstIn(ExtremumColumns cols, double rate, TimeSpan span, int from, int to) {

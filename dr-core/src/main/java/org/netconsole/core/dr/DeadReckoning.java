@@ -169,7 +169,7 @@ public final class DeadReckoning {
         double[] sy = TiltCompensation.strideMeans(ext, maxGap, lost, hy);
         double[] sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz);
         CircleAttitude.dropStrays(strays, sx, sy, sz);
-        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, span, hx, hy, hz, sx, sy, sz, strays);
+        CircleRefit.Pitch pitch = CircleAttitude.levelWithWalk(ext, rate, maxGap, span, hx, hy, hz, sx, sy, sz, strays);
         if (pitch.radians() != 0) {
             sx = TiltCompensation.strideMeans(ext, maxGap, lost, hx, sx); // the unlevelled ones are done with
             sz = TiltCompensation.strideMeans(ext, maxGap, lost, hz, sz);

@@ -118,6 +118,29 @@ public final class CircleRefit {
             double[] wz,
             boolean[] skip,
             int nw) {
+        return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, skip, null, 0, nw);
+    }
+
+    /**
+     * {@link #pitch(double[], double[], double[], double[], double[], int, double[], double[], double[], boolean[],
+     * int)} with the walk's extrema's ticks {@code tick} (null: not known) and the longest gap between two of one
+     * walking bout, ticks: a steady turn's lap then reaches its bout's first and last extrema across stride means a
+     * lost line left unreadable ({@link #steadyTurn}).
+     */
+    public static Pitch pitch(
+            double[] sx,
+            double[] sy,
+            double[] hx,
+            double[] hy,
+            double[] hz,
+            int nc,
+            double[] wx,
+            double[] wy,
+            double[] wz,
+            boolean[] skip,
+            int[] tick,
+            double maxGapTicks,
+            int nw) {
         double[][] p = finite(sx, sy, nc);
         EllipseFit.Ring ring = p[0].length < MIN_POINTS ? null : robustConic(p[0], p[1]);
         if (ring == null) {
@@ -152,7 +175,7 @@ public final class CircleRefit {
         // the walk's loops' bodies are methods of their own, called once an extremum: compiled by invocation rather
         // than interpreted until the loop's OSR compile after ~60,000 of a day's extrema
         for (int j = 0; j < nw; j++) {
-            walkAt(cal, wx, wy, wz, skip, swing, step, sectorOf, resid, cosSum, count, j);
+            walkAt(cal, wx, wy, wz, skip, new Bouts(tick, maxGapTicks), swing, step, sectorOf, resid, cosSum, count, j);
         }
         double[][] res = new double[SECTORS][];
         int[] fill = new int[SECTORS];
@@ -225,6 +248,7 @@ public final class CircleRefit {
             double[] wy,
             double[] wz,
             boolean[] skip,
+            Bouts bouts,
             double[] swing,
             int step,
             int[] sectorOf,
@@ -237,7 +261,7 @@ public final class CircleRefit {
                 || skip[j]
                 || Double.isNaN(wx[j])
                 || Double.isNaN(wz[j])
-                || (turning(cal, wx, wy, skip, j) && !steadyTurn(cal, wx, wy, skip, j))) {
+                || (turning(cal, wx, wy, skip, j) && !steadyTurn(cal, wx, wy, skip, bouts, j))) {
             return;
         }
         double a = Math.atan2(cal.y(wx[j], wy[j]), cal.x(wx[j], wy[j]));
@@ -288,6 +312,35 @@ public final class CircleRefit {
      * the lean into a few sectors only.
      */
     static boolean steadyTurn(CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, int j) {
+        return steadyTurn(cal, wx, wy, skip, new Bouts(null, 0), j);
+    }
+
+    /**
+     * The walk's extrema's ticks (null: not known) and the longest gap inside one walking bout, ticks. A lost line in
+     * a bout's first or last stride leaves up to four more stride means unreadable there (each spans two extrema
+     * either side): the lap still turned through them.
+     */
+    record Bouts(int[] tick, double maxGapTicks) {
+        /**
+         * The bout's first (dir -1) or last (+1) extremum on from {@code k} (ticks apart within the gap, no skip), at
+         * most {@link #MAX_STRIDE_GAP} extrema on: no more than the lap's steady strides bridge inside it.
+         */
+        int edge(boolean[] skip, int k, int dir) {
+            int e = k;
+            while (tick != null
+                    && e + dir >= 0
+                    && e + dir < tick.length
+                    && Math.abs(e + dir - k) <= MAX_STRIDE_GAP
+                    && !skip[e + dir]
+                    && Math.abs(tick[e + dir] - tick[e]) <= maxGapTicks) {
+                e += dir;
+            }
+            return e;
+        }
+    }
+
+    static boolean steadyTurn(
+            CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, Bouts bouts, int j) {
         int a = j - 4;
         int b = j + 4;
         if (a < 0 || b >= wx.length || !readable(wx, skip, a) || !readable(wx, skip, b)) {
@@ -304,6 +357,7 @@ public final class CircleRefit {
         for (int side = 0; side < 2; side++) {
             int dir = side == 0 ? -1 : 1;
             int from = reach[side];
+            boolean steady = true;
             while (turned + credit < 2 * Math.PI) {
                 int to = next(wx, skip, from, dir);
                 boolean end = to == from;
@@ -316,6 +370,7 @@ public final class CircleRefit {
                 double d = dir * Angles.shortestArc(heading(cal, wx, wy, from), heading(cal, wx, wy, to));
                 double rate = d / Math.abs(to - from);
                 if (Math.abs(rate - own) > (end ? 1 : STEADY_RATE_SHARE) * Math.abs(own)) {
+                    steady = false;
                     break;
                 }
                 turned += Math.abs(d);
@@ -325,9 +380,24 @@ public final class CircleRefit {
                 }
             }
             reach[side] = from;
+            if (steady && bouts.tick() != null) {
+                credit += Math.abs(own) * beyondCredit(bouts, skip, a, b, from, dir);
+            }
         }
         // and one stride per heading sector at least: a pivot is no lap, whatever it turns
         return turned + credit >= 2 * Math.PI && reach[1] - reach[0] + 2 * (b - j) >= 4 * SECTORS;
+    }
+
+    /**
+     * Extrema of turn between the lap's last readable stride mean {@code from} and its bout's edge beyond the two the
+     * credit counts already, from the ticks at the lap's own extremum spacing (over {@code a..b}): lost extrema
+     * turned too.
+     */
+    private static double beyondCredit(Bouts bouts, boolean[] skip, int a, int b, int from, int dir) {
+        int[] t = bouts.tick();
+        double spacing = (double) (t[b] - t[a]) / (b - a);
+        int edge = bouts.edge(skip, from, dir);
+        return Math.max(0, Math.abs(t[edge] - t[from]) / spacing - 2);
     }
 
     /** The stride mean a stride on from {@code from} along {@code dir}, or the next readable within the gap; else from. */
