@@ -347,6 +347,9 @@ public final class CircleRefit {
             return false;
         }
         double own = Angles.shortestArc(heading(cal, wx, wy, a), heading(cal, wx, wy, b)) / (b - a);
+        // rates per tick when the ticks are known: a lost line's extrema turned too, uncounted in the stride means
+        int[] t = bouts.tick();
+        double ownRate = t != null ? own * (b - a) / (t[b] - t[a]) : own;
         if (Math.abs(Math.toDegrees(own)) * 8 <= 2 * MAX_STRIDE_TURN_DEG) {
             return false;
         }
@@ -368,8 +371,8 @@ public final class CircleRefit {
                     break;
                 }
                 double d = dir * Angles.shortestArc(heading(cal, wx, wy, from), heading(cal, wx, wy, to));
-                double rate = d / Math.abs(to - from);
-                if (Math.abs(rate - own) > (end ? 1 : STEADY_RATE_SHARE) * Math.abs(own)) {
+                double rate = d / (t != null ? Math.abs(t[to] - t[from]) : Math.abs(to - from));
+                if (Math.abs(rate - ownRate) > (end ? 1 : STEADY_RATE_SHARE) * Math.abs(ownRate)) {
                     steady = false;
                     break;
                 }
