@@ -167,4 +167,99 @@ class CircleRefitTest {
         assertThat(CircleRefit.steadyTurn(cal, corner[0], corner[1], new boolean[100], 50))
                 .isFalse();
     }
+
+    /**
+     * One lap, 5.1 deg an extremum, 8 ticks apart (352 deg from its first extremum to its last, the half steps
+     * beyond them the rest); a lost line (two extrema) in its first and in its last stride:
+     * the stride means whose window holds it are unreadable (NaN), as {@link TiltCompensation#strideMeans} leaves
+     * them. Headings from the ticks: the lost extrema turned too. {@code [0..2]}: x, y, z; {@code [3]}: ticks.
+     */
+    static double[][] lapWithLostEdges(double lean) {
+        int n = 66;
+        double[] t = new double[n];
+        for (int i = 1; i < n; i++) {
+            t[i] = t[i - 1] + (i == 2 || i == 62 ? 24 : 8);
+        }
+        double[] psi = new double[n];
+        for (int i = 0; i < n; i++) {
+            psi[i] = Math.toRadians(10 + 5.1 * t[i] / 8);
+        }
+        double[][] w = points(psi, 0, 0.02);
+        for (int i = 0; i < n; i++) {
+            w[2][i] += BH * lean * Math.sin(psi[i]);
+            if (i < 4 || i >= 60) {
+                w[0][i] = Double.NaN;
+                w[1][i] = Double.NaN;
+                w[2][i] = Double.NaN;
+            }
+        }
+        return new double[][] {w[0], w[1], w[2], t};
+    }
+
+    static int[] ticks(double[] t) {
+        int[] k = new int[t.length];
+        for (int i = 0; i < t.length; i++) {
+            k[i] = (int) t[i];
+        }
+        return k;
+    }
+
+    @Test
+    void aLapReachesItsBoutsEdgesAcrossStrideMeansALostLineLeftUnreadable() {
+        CompassCalibration cal = CircleRefit.refit(points(circle(60), 0, 0)[0], points(circle(60), 0, 0)[1], 60);
+        double[][] w = lapWithLostEdges(0);
+        boolean[] skip = new boolean[w[0].length];
+        // the readable stride means turn 281 deg, 321 with one stride's credit each end: short of a lap without the
+        // bout's edges (372)
+        assertThat(CircleRefit.steadyTurn(cal, w[0], w[1], skip, 30)).isFalse();
+        CircleRefit.Bouts bouts = new CircleRefit.Bouts(ticks(w[3]), 30);
+        assertThat(CircleRefit.steadyTurn(cal, w[0], w[1], skip, bouts, 30)).isTrue();
+        // a hole longer than a half step ends the bout: the turn beyond it is not the lap's (342)
+        int[] holed = ticks(w[3]);
+        for (int i = 62; i < holed.length; i++) {
+            holed[i] += 200;
+        }
+        assertThat(CircleRefit.steadyTurn(cal, w[0], w[1], skip, new CircleRefit.Bouts(holed, 30), 30))
+                .isFalse();
+    }
+
+    @Test
+    void aOneLapWalkWithLostLinesAtItsEndsStillLevelsTheCircle() {
+        double p = Math.toRadians(0.8);
+        double[][] c = points(circle(60), p, 0.02);
+        double[][] w = lapWithLostEdges(0);
+        int n = w[0].length;
+        CircleRefit.Pitch unread = CircleRefit.pitch(c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], n);
+        assertThat(unread.radians()).isZero();
+        CircleRefit.Pitch found = CircleRefit.pitch(
+                c[0], c[1], c[0], c[1], c[2], 60, w[0], w[1], w[2], new boolean[n], ticks(w[3]), 30, n);
+        assertThat(found.radians()).isCloseTo(p, within(Math.toRadians(0.03)));
+    }
+
+    @Test
+    void twoLostLinesInsideALapDoNotBreakItsSteadyRate() {
+        CompassCalibration cal = CircleRefit.refit(points(circle(60), 0, 0)[0], points(circle(60), 0, 0)[1], 60);
+        // one lap at 5.1 deg an extremum; lines lost before extrema 30 and 32 (two extrema each)
+        int n = 70;
+        int[] t = new int[n];
+        for (int i = 1; i < n; i++) {
+            t[i] = t[i - 1] + (i == 30 || i == 32 ? 24 : 8);
+        }
+        double[] psi = new double[n];
+        for (int i = 0; i < n; i++) {
+            psi[i] = Math.toRadians(5.1 * t[i] / 8);
+        }
+        double[][] w = points(psi, 0, 0);
+        for (int i = 0; i < n; i++) {
+            if (i < 2 || i >= n - 2 || (i >= 28 && i < 34)) {
+                w[0][i] = Double.NaN;
+                w[1][i] = Double.NaN;
+            }
+        }
+        boolean[] skip = new boolean[n];
+        // across the hole, 7 stride means apart, it turned 11 extrema's worth: 8.0 deg a received extremum
+        assertThat(CircleRefit.steadyTurn(cal, w[0], w[1], skip, 50)).isFalse();
+        assertThat(CircleRefit.steadyTurn(cal, w[0], w[1], skip, new CircleRefit.Bouts(t, 30), 50))
+                .isTrue();
+    }
 }
