@@ -339,8 +339,7 @@ public final class CircleRefit {
         }
     }
 
-    static boolean steadyTurn(
-            CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, Bouts bouts, int j) {
+    static boolean steadyTurn(CompassCalibration cal, double[] wx, double[] wy, boolean[] skip, Bouts bouts, int j) {
         int a = j - 4;
         int b = j + 4;
         if (a < 0 || b >= wx.length || !readable(wx, skip, a) || !readable(wx, skip, b)) {
