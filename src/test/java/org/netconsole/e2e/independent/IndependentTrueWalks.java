@@ -86,7 +86,9 @@ class IndependentTrueWalks {
                 Trials.Session s = t.sessions().get(0);
                 FieldWalk w = s.walk();
                 Operator.Figures op = Operator.score(
-                        w, Operator.csv(out.resolve(IndependentDrTest.label(s) + ".csv")), w.events.get(1)[0]);
+                        w,
+                        Operator.csv(out.resolve(IndependentDrTest.label(s) + ".csv")),
+                        w.events.get(1)[0]);
                 sb.append(String.format(
                         Locale.ROOT,
                         "%n  seed %d rot %.2f: %+.2f%% %.2f deg %.2f%%",
