@@ -12,7 +12,8 @@ import org.netconsole.core.testing.Measurements.Measurement;
  * the K walk, processed with the subject's true K, its rows given to the truth step whose time span holds them, and
  * the difference of rows against truth summed per position in the bout (first, second, inner, last regular, the
  * closing step) and for rows in no step (inside a stand). A measurement command, asserts nothing:
- * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentDistanceSplit [-Dindependent.seeds=10]}.
+ * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure=IndependentDistanceSplit [-Dindependent.seeds=10]
+ * [-Dindependent.bothWays=true]} (the walks after the calibration circle walked once each way).
  */
 class IndependentDistanceSplit {
     final Path dir;
@@ -25,11 +26,12 @@ class IndependentDistanceSplit {
     void split() throws Exception {
         Subject u = Subject.waistNormal();
         int seeds = Integer.getInteger("independent.seeds", 10);
+        boolean bothWays = Boolean.getBoolean("independent.bothWays");
         for (int i = 1; i <= seeds; i++) {
             Trials.Trial k = Trials.kTrial(u, Network.Config.field(), i + 1000);
             print("k-walk", i, k, u);
             for (Trials.Walk kind : Trials.Walk.values()) {
-                print(kind.name().toLowerCase(Locale.ROOT), i, Trials.walk(kind, u, Network.Config.field(), i), u);
+                print(kind.name().toLowerCase(Locale.ROOT), i, Trials.walk(kind, u, Network.Config.field(), i, bothWays), u);
             }
         }
     }
