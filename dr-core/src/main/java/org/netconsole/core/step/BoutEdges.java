@@ -43,12 +43,6 @@ final class BoutEdges {
     static final double LATE = 1.2;
     /** And never above 40 mg peak to peak (m/s^2): the settling measured on real lower backs is 10-36 mg. */
     static final double SETTLE_MAX = 0.4;
-    /**
-     * The pair before a settling pair ends the walk when it swings at least this share of the bout's: the least of
-     * real bout ends' last pairs (0.27-0.74, docs/ACCURACY.md "Branch ends5"); a closing pair of 0.43 (the independent
-     * circle walk once each way, seed 3, before a 10 mg settling pair read as a 0.30 m step) is one.
-     */
-    static final double LAST_PAIR = 0.27;
 
     static final int MIN_STEPS = 6;
     /** A pair of walking size swings at least this share of its bout's median (a weight-shift dip can reach half). */
@@ -328,8 +322,7 @@ final class BoutEdges {
 
     /**
      * The body settling right after a closing step at a stop inside a session (issue 12 section 3: 10-20 mg peak to
-     * peak): the last pair {@code e} of bout [k, e], right after the walk's last pair (at least {@link #LAST_PAIR} of the
-     * bout's swing), the
+     * peak): the last pair {@code e} of bout [k, e], right after a pair of walking size (half the bout's swing), the
      * body standing after it (no pair for {@link #STANDS_S}, and a walk after that: the walk's end is
      * {@link #settlesInBeat}'s), no line lost between its maximum and minimum (a lost line there may have held a
      * deeper minimum), swinging under {@link #SETTLE_SWING} of the bout's walking swing and {@link #SETTLE_MAX}, is no
@@ -342,7 +335,7 @@ final class BoutEdges {
             Candidates s, List<StepPair> paired, int k, int e, double[] swing, double boutSwing) {
         if (e - k < 3
                 || !(swing[e] < Math.min(SETTLE_SWING * boutSwing, SETTLE_MAX))
-                || !(swing[e - 1] >= LAST_PAIR * boutSwing)) {
+                || !(swing[e - 1] >= 0.5 * boutSwing)) {
             return false; // a walk fading out over several small steps keeps them (the bout ends' chain)
         }
         if (e + 1 == paired.size()) {

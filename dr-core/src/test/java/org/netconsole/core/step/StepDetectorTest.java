@@ -411,34 +411,6 @@ class StepDetectorTest {
         }
     }
 
-    /**
-     * Issue 12 (independent circle walk once each way, seed 3, the calibration circle's end): the closing pair swings
-     * 0.43 of the walk's (real bout ends' last pairs 0.27-0.74), then the body settles one period later, 10 mg peak
-     * to peak, its minimum swaying like a step's; 3 s standing, then the walk goes on. The settling is no step (a 0.30
-     * m row): the pair before it ended the walk though it swings under half the walk's.
-     */
-    @Test
-    void settlingAfterAClosingPairUnderHalfTheWalksSwingIsNoStep() {
-        for (int period : new int[] {15, 17, 19}) {
-            List<Extremum> c = new ArrayList<>(standing(0, 2, 0.02, 11));
-            int t0 = 66;
-            steps(c, t0, 14, period, 1.5); // the 14th minimum at ay -0.6
-            int closing = t0 + period * 14;
-            c.add(extAy(true, closing, Extremum.G + 0.75, 0));
-            c.add(extAy(false, closing + period / 2, Extremum.G - 0.55, 0.6));
-            int settle = closing + period;
-            c.add(extAy(true, settle, Extremum.G + 0.08, 0));
-            c.add(extAy(false, settle + 4, Extremum.G - 0.02, -0.6));
-            int back = settle + 7 + 3 * (int) RATE;
-            c.addAll(standing((settle + 7) / RATE, back / RATE, 0.01, 12));
-            steps(c, back + 3, 14, period, 1.5);
-            c.addAll(standing((back + 3 + period * 14) / RATE, (back + 3 + period * 14 + 200) / RATE, 0.02, 13));
-            assertThat(new StepDetector(DetectorSettings.DEFAULTS).detect(c, RATE).count())
-                    .as("period %d", period)
-                    .isEqualTo(29);
-        }
-    }
-
     /** 14 steps, a bump one period after the last maximum (its minimum at lateral ay), 2 s standing, 14 steps. */
     private static List<Extremum> bumpBeforeStop(int period, double ay) {
         return bumpBeforeStop(period, ay, 0.1);
