@@ -31,7 +31,11 @@ class IndependentDistanceSplit {
             Trials.Trial k = Trials.kTrial(u, Network.Config.field(), i + 1000);
             print("k-walk", i, k, u);
             for (Trials.Walk kind : Trials.Walk.values()) {
-                print(kind.name().toLowerCase(Locale.ROOT), i, Trials.walk(kind, u, Network.Config.field(), i, bothWays), u);
+                print(
+                        kind.name().toLowerCase(Locale.ROOT),
+                        i,
+                        Trials.walk(kind, u, Network.Config.field(), i, bothWays),
+                        u);
             }
         }
     }
