@@ -41,7 +41,10 @@ import org.netconsole.sim.walker.Walk;
  * clockwise of the sensor's horizontal X), the centripetal a_c (the centre of mass's acceleration across its velocity), the
  * horizontal kinematic acceleration along the sensor's horizontal X from the centre of mass and from the lever arm, and
  * the Hx that the forward part moves (true field through the true gravity with and without it); grouped into the
- * calibration circle, the walk's turns and its straights. Prints YAW lines; asserts nothing:
+ * calibration circle, the walk's turns and its straights (stride means clear of a bout's edges). Also production's Hx
+ * less the line's magnetometer through the window's true gravity, split into the lines' own stride means against the
+ * true gravity's, TiltCompensation's centripetal correction, and the true stride mean against the window's. Prints YAW
+ * lines; asserts nothing:
  * {@code mvn -B -q -pl e2e -am test -DskipTests -Dmeasure.package=org.netconsole.e2e.ours -Dmeasure=OursYawMeasure}.
  */
 class OursYawMeasure {
@@ -133,9 +136,9 @@ class OursYawMeasure {
             int n = ext.size();
             double[] px = ps.horizontalField().hx();
             double[][] win = new double[n][];
+            double[][] gw = new double[3][n];
             for (int k = 0; k < n; k++) {
-                double[] sum = new double[8];
-                double[] gw = new double[3];
+                double[] sum = new double[11];
                 for (int q = ext.get(k).tick() - 7; q <= ext.get(k).tick(); q++) {
                     double t = Math.max(0, Math.min(walk.duration(), q / 30.0));
                     double[] v = sample(walk, mounting, iron, bNed, t);
@@ -144,16 +147,40 @@ class OursYawMeasure {
                         sum[i] += v[i] / 8;
                     }
                     for (int i = 0; i < 3; i++) {
-                        gw[i] += g[i] / 8;
+                        gw[i][k] += g[i] / 8;
                     }
                 }
-                // production's Hx less the line's magnetometer through the window's true gravity: what production's
-                // gravity (stride mean, centripetal out along the right axis) moves, every cause at once
-                Extremum e = ext.get(k);
-                sum[7] = px[k] - OursRingMeasure.project(new double[] {e.mx(), e.my(), e.mz()}, gw)[0];
                 win[k] = sum;
             }
-            double[][] acc = new double[3][9];
+            // production's Hx less the line's magnetometer through the window's true gravity (every cause in
+            // production's gravity at once), split: the lines' stride means against the true gravity's (the
+            // accelerations they hold), production's centripetal correction, the true stride mean against the window's
+            double maxGap = DetectorSettings.DEFAULTS.maxHalfStepS() * 30.0;
+            boolean[] lost = new boolean[n];
+            double[][] raw = new double[3][n];
+            for (int k = 0; k < n; k++) {
+                raw[0][k] = ext.get(k).ax();
+                raw[1][k] = ext.get(k).ay();
+                raw[2][k] = ext.get(k).az();
+            }
+            double[][] rs = new double[3][];
+            double[][] ts = new double[3][];
+            for (int i = 0; i < 3; i++) {
+                rs[i] = org.netconsole.core.heading.TiltCompensation.strideMeans(ext, maxGap, lost, raw[i]);
+                ts[i] = org.netconsole.core.heading.TiltCompensation.strideMeans(ext, maxGap, lost, gw[i]);
+            }
+            for (int k = 0; k < n; k++) {
+                Extremum e = ext.get(k);
+                double[] m = {e.mx(), e.my(), e.mz()};
+                double hw = OursRingMeasure.project(m, new double[] {gw[0][k], gw[1][k], gw[2][k]})[0];
+                double hr = OursRingMeasure.project(m, new double[] {rs[0][k], rs[1][k], rs[2][k]})[0];
+                double ht = OursRingMeasure.project(m, new double[] {ts[0][k], ts[1][k], ts[2][k]})[0];
+                win[k][7] = px[k] - hw;
+                win[k][8] = hr - ht;
+                win[k][9] = px[k] - hr;
+                win[k][10] = ht - hw;
+            }
+            double[][] acc = new double[3][12];
             for (int k = 6; k < n - 6; k++) {
                 if (ext.get(k + 2).tick() - ext.get(k - 2).tick() > 3 * 30) {
                     continue; // not one stride of steady walking
@@ -172,35 +199,36 @@ class OursYawMeasure {
                 if (grp < 0) {
                     continue;
                 }
-                double[] sm = new double[8];
+                double[] sm = new double[11];
                 for (int i = -2; i <= 2; i++) {
-                    for (int c = 0; c < 8; c++) {
+                    for (int c = 0; c < 11; c++) {
                         sm[c] += wts[i + 2] * win[k + i][c];
                     }
                 }
-                if (Double.isNaN(sm[0])) {
-                    continue;
+                if (java.util.Arrays.stream(sm).anyMatch(Double::isNaN)) {
+                    continue; // no velocity, or no stride mean (a bout's edge)
                 }
-                for (int c = 0; c < 8; c++) {
+                for (int c = 0; c < 11; c++) {
                     acc[grp][c] += sm[c];
                 }
-                acc[grp][8]++;
+                acc[grp][11]++;
             }
             for (int gI = 0; gI < 3; gI++) {
-                double c = Math.max(1, acc[gI][8]);
+                double c = Math.max(1, acc[gI][11]);
                 double d = acc[gI][0] / c;
                 double ac = acc[gI][1] / c;
                 System.out.println(String.format(
                         Locale.ROOT,
                         "YAW %s%s seed %d mount yaw %+.2f deg | %-18s (%3.0f stride means): delta %+.2f deg, a_c %+.3f,"
                                 + " -a_c sin(delta) %+.4f, forward COM %+.4f, lever arm %+.4f m/s^2 | Hx moved: COM"
-                                + " %+.3f, lever arm %+.3f, -a_c sin(delta) %+.3f uT | production's gravity %+.3f uT",
+                                + " %+.3f, lever arm %+.3f, -a_c sin(delta) %+.3f uT | production's gravity %+.3f uT: lines' stride"
+                                + " means %+.3f, centripetal correction %+.3f, true stride mean less window %+.3f",
                         name,
                         bothWays ? " both ways" : "",
                         seed,
                         mounting.yawDeg(),
                         groups[gI],
-                        acc[gI][8],
+                        acc[gI][11],
                         d,
                         ac,
                         -ac * Math.sin(Math.toRadians(d)),
@@ -209,7 +237,10 @@ class OursYawMeasure {
                         acc[gI][4] / c,
                         acc[gI][5] / c,
                         acc[gI][6] / c,
-                        acc[gI][7] / c));
+                        acc[gI][7] / c,
+                        acc[gI][8] / c,
+                        acc[gI][9] / c,
+                        acc[gI][10] / c));
             }
         }
     }
