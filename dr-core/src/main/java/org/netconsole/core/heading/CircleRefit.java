@@ -95,7 +95,7 @@ public final class CircleRefit {
             double[] wy,
             double[] wz,
             int nw) {
-        return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, new boolean[wx.length], nw);
+        return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, new boolean[wx.length], null, 0, nw);
     }
 
     /** Most walking stride means the pitch is read from: a day's session has 700,000; an even sample suffices. */
@@ -104,28 +104,9 @@ public final class CircleRefit {
     /**
      * {@link #pitch(double[], double[], double[], double[], double[], int, double[], double[], double[], int)} with the
      * walk's stride means the first {@code nw} of {@code (wx, wy, wz)} not marked in {@code skip} (the circle's own),
-     * evenly sampled down to {@link #WALK_SAMPLE}.
-     */
-    public static Pitch pitch(
-            double[] sx,
-            double[] sy,
-            double[] hx,
-            double[] hy,
-            double[] hz,
-            int nc,
-            double[] wx,
-            double[] wy,
-            double[] wz,
-            boolean[] skip,
-            int nw) {
-        return pitch(sx, sy, hx, hy, hz, nc, wx, wy, wz, skip, null, 0, nw);
-    }
-
-    /**
-     * {@link #pitch(double[], double[], double[], double[], double[], int, double[], double[], double[], boolean[],
-     * int)} with the walk's extrema's ticks {@code tick} (null: not known) and the longest gap between two of one
-     * walking bout, ticks: a steady turn's lap then reaches its bout's first and last extrema across stride means a
-     * lost line left unreadable ({@link #steadyTurn}).
+     * evenly sampled down to {@link #WALK_SAMPLE}; and with the walk's extrema's ticks {@code tick} (null: not known)
+     * and the longest gap between two of one walking bout, ticks: a steady turn's lap then reaches its bout's first and
+     * last extrema across stride means a lost line left unreadable ({@link #steadyTurn}).
      */
     public static Pitch pitch(
             double[] sx,
