@@ -10,6 +10,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
@@ -79,6 +80,20 @@ class GatewayShutdownTest {
         }
     }
 
+    // Whether this JVM inherited SIGINT as ignored (Linux: bit 1 of SigIgn in /proc/self/status); false elsewhere.
+    private static boolean sigintIgnoredHere() {
+        try {
+            for (String l : Files.readAllLines(Path.of("/proc/self/status"))) {
+                if (l.startsWith("SigIgn:")) {
+                    return (Long.parseLong(l.substring(7).trim(), 16) & 0x2) != 0;
+                }
+            }
+        } catch (IOException | RuntimeException e) {
+            // no /proc: a terminal's defaults assumed
+        }
+        return false;
+    }
+
     // Lines in the recording's dump so far, 0 while there is none.
     private static long recorded(Path rec) {
         try (Stream<Path> s = Files.list(rec)) {
@@ -105,7 +120,13 @@ class GatewayShutdownTest {
         upstream.start();
         Path rec = dir.resolve("rec");
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        ProcessBuilder pb = new ProcessBuilder(
+        List<String> cmd = new ArrayList<>();
+        if (sigintIgnoredHere()) {
+            // a build started in the background of a non-interactive shell ignores SIGINT, and the child would
+            // inherit that: the operator's Ctrl-C comes from a terminal, where SIGINT is at its default
+            cmd.addAll(List.of("env", "--default-signal=INT"));
+        }
+        cmd.addAll(List.of(
                 java,
                 "-cp",
                 System.getProperty("java.class.path"),
@@ -120,7 +141,8 @@ class GatewayShutdownTest {
                 "--record",
                 rec.toString(),
                 "--status-every",
-                "0");
+                "0"));
+        ProcessBuilder pb = new ProcessBuilder(cmd);
         pb.redirectErrorStream(true);
         child = pb.start();
         Output out = new Output(child.getInputStream());
