@@ -155,8 +155,9 @@ public final class CircleRefit {
         int step = Math.max(1, nw / WALK_SAMPLE);
         // the walk's loops' bodies are methods of their own, called once an extremum: compiled by invocation rather
         // than interpreted until the loop's OSR compile after ~60,000 of a day's extrema
+        Bouts bouts = new Bouts(tick, maxGapTicks);
         for (int j = 0; j < nw; j++) {
-            walkAt(cal, wx, wy, wz, skip, new Bouts(tick, maxGapTicks), swing, step, sectorOf, resid, cosSum, count, j);
+            walkAt(cal, wx, wy, wz, skip, bouts, swing, step, sectorOf, resid, cosSum, count, j);
         }
         double[][] res = new double[SECTORS][];
         int[] fill = new int[SECTORS];

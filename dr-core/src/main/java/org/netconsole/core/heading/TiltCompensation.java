@@ -185,24 +185,9 @@ public final class TiltCompensation {
                 steadyAt(bouts, psi, psiGiven, g, steady, k);
             }
         }
+        double[] edgePsi = ringHeadings ? psi : null;
         for (int k = 0; k < n; k++) {
-            if (ringHeadings) {
-                projectEdgeAt(cols, bouts, steady, psi, h, k);
-            } else {
-                projectAt(cols, bouts, steady, h, k);
-            }
-        }
-    }
-
-    /** {@link #projectAt}, a closing step upright where its steady source leans into a turn ({@link EdgeRoll}). */
-    private static void projectEdgeAt(ExtremumColumns cols, Bouts bouts, Axes g, double[] psi, Axes h, int k) {
-        int s = steadySource(k, bouts.lostBefore(), bouts.start(), bouts.end(), bouts.n());
-        int r = EdgeRoll.uprightSource(psi, bouts.start()[k], bouts.end()[k], k, s);
-        if (r < 0) {
-            project(cols, k, g.x()[s], g.y()[s], g.z()[s], h.x(), h.y(), h.z());
-        } else {
-            double[] u = EdgeRoll.compose(g.x(), g.y(), g.z(), s, r);
-            project(cols, k, u[0], u[1], u[2], h.x(), h.y(), h.z());
+            projectAt(cols, bouts, steady, edgePsi, h, k);
         }
     }
 
@@ -310,7 +295,7 @@ public final class TiltCompensation {
             double[] psi,
             CompassCalibration c,
             int j) {
-        projectAt(cols, bouts, g, h, j);
+        projectAt(cols, bouts, g, null, h, j);
         double hx = h.x()[j];
         double hy = h.y()[j];
         psi[j] = psiGiven != null && !Double.isNaN(psiGiven[j]) ? psiGiven[j] : Math.atan2(c.y(hx, hy), c.x(hx, hy));
@@ -382,10 +367,19 @@ public final class TiltCompensation {
         }
     }
 
-    /** Extremum k's field on its steady stride mean. */
-    private static void projectAt(ExtremumColumns cols, Bouts bouts, Axes g, Axes h, int k) {
+    /**
+     * Extremum k's field on its steady stride mean; with headings through a ring ({@code psi}, null: none) a closing
+     * step upright where that stride mean leans into a turn ({@link EdgeRoll}).
+     */
+    private static void projectAt(ExtremumColumns cols, Bouts bouts, Axes g, double[] psi, Axes h, int k) {
         int s = steadySource(k, bouts.lostBefore(), bouts.start(), bouts.end(), bouts.n());
-        project(cols, k, g.x()[s], g.y()[s], g.z()[s], h.x(), h.y(), h.z());
+        int r = psi == null ? -1 : EdgeRoll.uprightSource(psi, bouts.start()[k], bouts.end()[k], k, s);
+        if (r < 0) {
+            project(cols, k, g.x()[s], g.y()[s], g.z()[s], h.x(), h.y(), h.z());
+        } else {
+            double[] u = EdgeRoll.compose(g.x(), g.y(), g.z(), s, r);
+            project(cols, k, u[0], u[1], u[2], h.x(), h.y(), h.z());
+        }
     }
 
     /** The extrema's bouts: lines lost before each, each one's bout's first and last extremum, how many extrema. */
