@@ -37,19 +37,7 @@ class IndependentDisturbanceTest {
             kr[1] = k[1];
         }
         Path out = d.resolve("out" + String.join("", extra));
-        List<String> args = new ArrayList<>(List.of(
-                "process",
-                d.resolve("relay.uart").toString(),
-                "--out",
-                out.toString(),
-                "--k",
-                Operator.fmt(kr[0]),
-                "--rotation",
-                Operator.fmt(kr[1]),
-                "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG)));
-        args.addAll(List.of(extra));
-        Operator.netconsole(args.toArray(String[]::new)).ok();
+        Operator.process(d.resolve("relay.uart"), out, kr[0], kr[1], extra).ok();
         return Operator.csv(out.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
     }
 

@@ -53,18 +53,7 @@ class IndependentDrTest {
         System.arraycopy(k, 0, kr, 0, 2);
         // 3. process
         Path out = d.resolve("out");
-        Operator.netconsole(
-                        "process",
-                        d.resolve("relay.uart").toString(),
-                        "--out",
-                        out.toString(),
-                        "--k",
-                        Operator.fmt(k[0]),
-                        "--rotation",
-                        Operator.fmt(k[1]),
-                        "--declination",
-                        Operator.fmt(Trials.DECLINATION_DEG))
-                .ok();
+        Operator.process(d.resolve("relay.uart"), out, k[0], k[1]).ok();
         Trials.Session s = t.sessions().get(0);
         return Operator.score(s.walk(), Operator.csv(out.resolve(label(s) + ".csv")));
     }

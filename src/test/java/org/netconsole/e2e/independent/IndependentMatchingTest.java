@@ -153,24 +153,15 @@ class IndependentMatchingTest {
         double[] r = new double[3];
         for (boolean close : new boolean[] {false, true}) {
             Path out = d.resolve((close ? "closed" : "plain") + (refine ? "" : "-walk"));
-            List<String> args = new ArrayList<>(List.of(
-                    "process",
-                    d.resolve("relay.uart").toString(),
-                    "--out",
-                    out.toString(),
-                    "--k",
-                    Operator.fmt(kr[0]),
-                    "--rotation",
-                    Operator.fmt(kr[1]),
-                    "--declination",
-                    Operator.fmt(Trials.DECLINATION_DEG)));
+            List<String> flags = new ArrayList<>();
             if (!refine) {
-                args.add("--no-refine");
+                flags.add("--no-refine");
             }
             if (close) {
-                args.add("--close-loop");
+                flags.add("--close-loop");
             }
-            Operator.netconsole(args.toArray(String[]::new)).ok();
+            Operator.process(d.resolve("relay.uart"), out, kr[0], kr[1], flags.toArray(String[]::new))
+                    .ok();
             r[close ? 1 : 0] = rmsM(s.walk(), out, s);
             if (close) {
                 r[2] = Operator.summary(out)

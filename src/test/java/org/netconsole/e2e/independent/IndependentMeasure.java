@@ -108,18 +108,7 @@ class IndependentMeasure {
         Trials.Trial t = Trials.track(u, 3, Network.Config.field(), seed + 1, env, circle(u, seed + 1, circleR));
         Path d = t.write(dir.resolve(name));
         Path out = d.resolve("out");
-        Operator.netconsole(
-                        "process",
-                        d.resolve("relay.uart").toString(),
-                        "--out",
-                        out.toString(),
-                        "--k",
-                        Operator.fmt(kr[0]),
-                        "--rotation",
-                        Operator.fmt(kr[1]),
-                        "--declination",
-                        Operator.fmt(Trials.DECLINATION_DEG))
-                .ok();
+        Operator.process(d.resolve("relay.uart"), out, kr[0], kr[1]).ok();
         List<Operator.Row> rows = Operator.csv(out.resolve(String.format("%04x-%d.csv", Trials.NAVMOTE, 7)));
         FieldWalk w = t.sessions().get(0).walk();
         System.out.println(String.format(
@@ -752,18 +741,7 @@ class IndependentMeasure {
             Trials.Session s = t.sessions().get(0);
             FieldWalk w = s.walk();
             Path plain = d.resolve("plain");
-            Operator.netconsole(
-                            "process",
-                            d.resolve("relay.uart").toString(),
-                            "--out",
-                            plain.toString(),
-                            "--k",
-                            Operator.fmt(kr[0]),
-                            "--rotation",
-                            Operator.fmt(kr[1]),
-                            "--declination",
-                            Operator.fmt(Trials.DECLINATION_DEG))
-                    .ok();
+            Operator.process(d.resolve("relay.uart"), plain, kr[0], kr[1]).ok();
             List<Operator.Row> rows = Operator.csv(plain.resolve(IndependentDrTest.label(s) + ".csv"));
             Operator.Figures f = Operator.score(w, rows);
             double[] split = errorSplit(w, rows);
@@ -905,18 +883,7 @@ class IndependentMeasure {
                 kd.resolve("relay.uart"), 75.0, Trials.K_WALK_DIRECTION_DEG, Trials.DECLINATION_DEG, compass);
         FieldWalk w = t.sessions().get(0).walk();
         Path plain = d.resolve("plain");
-        Operator.netconsole(
-                        "process",
-                        d.resolve("relay.uart").toString(),
-                        "--out",
-                        plain.toString(),
-                        "--k",
-                        Operator.fmt(kr[0]),
-                        "--rotation",
-                        Operator.fmt(kr[1]),
-                        "--declination",
-                        Operator.fmt(Trials.DECLINATION_DEG))
-                .ok();
+        Operator.process(d.resolve("relay.uart"), plain, kr[0], kr[1]).ok();
         List<Operator.Row> rows =
                 Operator.csv(plain.resolve(IndependentDrTest.label(t.sessions().get(0)) + ".csv"));
         double circle = 2 * Math.PI * Trials.CIRCLE_R;

@@ -67,17 +67,11 @@ class IndependentTrueWalks {
                 Trials.Trial t = Trials.walk(kind, u, Network.Config.field(), seed, bothWays, env);
                 Path d = t.write(dir.resolve(tag));
                 Path out = d.resolve("out");
-                Operator.netconsole(
-                                "process",
-                                d.resolve("relay.uart").toString(),
-                                "--out",
-                                out.toString(),
-                                "--k",
-                                Operator.fmt(kr[0]),
-                                "--rotation",
-                                Operator.fmt(kr[1]),
-                                "--declination",
-                                Operator.fmt(Trials.DECLINATION_DEG),
+                Operator.process(
+                                d.resolve("relay.uart"),
+                                out,
+                                kr[0],
+                                kr[1],
                                 "--start",
                                 Trials.START_E + "," + Trials.START_N,
                                 "--calibration",

@@ -55,24 +55,13 @@ class IndependentWalksTest {
         }
         double[] kr = IndependentDrTest.operatorK(u, seed + 1000, dir.resolve(tag + "-k"), compass);
         Path out = d.resolve("out");
-        List<String> args = new ArrayList<>(List.of(
-                "process",
-                d.resolve("relay.uart").toString(),
-                "--out",
-                out.toString(),
-                "--k",
-                Operator.fmt(kr[0]),
-                "--rotation",
-                Operator.fmt(kr[1]),
-                "--declination",
-                Operator.fmt(Trials.DECLINATION_DEG),
-                "--start",
-                Trials.START_E + "," + Trials.START_N));
+        List<String> more = new ArrayList<>(List.of("--start", Trials.START_E + "," + Trials.START_N));
         if (reference) {
-            args.add("--calibration");
-            args.add(compass.toString());
+            more.add("--calibration");
+            more.add(compass.toString());
         }
-        Operator.netconsole(args.toArray(String[]::new)).ok();
+        Operator.process(d.resolve("relay.uart"), out, kr[0], kr[1], more.toArray(String[]::new))
+                .ok();
         if (Boolean.getBoolean("independent.verbose")) {
             System.out.println("  " + tag + ": K " + kr[0] + " rot " + kr[1] + " "
                     + Operator.summary(out).toString());

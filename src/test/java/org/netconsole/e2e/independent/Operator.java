@@ -59,6 +59,26 @@ final class Operator {
         return r;
     }
 
+    /**
+     * The operator's {@code process} of {@code capture} into {@code out} with K and the rotation calibrate-k gave and the
+     * site's declination, then {@code more}: the command every trial here runs, through {@link #netconsole}.
+     */
+    static Run process(Path capture, Path out, double k, double rotation, String... more) {
+        List<String> args = new ArrayList<>(List.of(
+                "process",
+                capture.toString(),
+                "--out",
+                out.toString(),
+                "--k",
+                fmt(k),
+                "--rotation",
+                fmt(rotation),
+                "--declination",
+                fmt(Trials.DECLINATION_DEG)));
+        args.addAll(List.of(more));
+        return netconsole(args.toArray(String[]::new));
+    }
+
     static Run listener(String... args) {
         return run(Cli.newCommandLine(new ListenerMain()), args);
     }
