@@ -2,6 +2,7 @@ package org.netconsole.e2e.ours;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -140,20 +141,9 @@ class OursRingMeasure {
             Vec3 bNed = s.field().ned();
             Path cap = dir.resolve("ours" + seed + ".uart");
             Files.write(cap, run.relayCapture());
-            List<Message> msgs = new ArrayList<>();
-            PacketInput.read(cap, rp -> msgs.add(rp.message()));
-            List<SessionLines> sessions = DeadReckoning.reassemble(msgs);
-            SessionLines lines = sessions.stream()
-                    .max((a, b) -> Integer.compare(a.size(), b.size()))
-                    .orElseThrow();
-            PreparedSession ps = DeadReckoning.prepare(
-                    lines, DetectorSettings.DEFAULTS, s.subject().k());
+            PreparedSession ps = preparedLargest(cap, s.subject().k());
             TimeSpan span = ps.calibrationSpanS().orElseThrow();
-            List<Extremum> ext = new ArrayList<>();
-            for (int i = 0; i < ps.steps().count(); i++) {
-                ext.add(ps.steps().maxima().get(i));
-                ext.add(ps.steps().minima().get(i));
-            }
+            List<Extremum> ext = extrema(ps);
             int n = ext.size();
             List<Integer> in = new ArrayList<>();
             for (int k = 0; k < n; k++) {
@@ -386,5 +376,25 @@ class OursRingMeasure {
             sb.append(String.format(Locale.ROOT, " | %s %+.3f/%+.3f", names[q], xs[xs.length / 2], ys[ys.length / 2]));
         }
         System.out.println(sb);
+    }
+
+    /** The capture's largest session prepared at Weinberg K {@code k}, as process would (DetectorSettings.DEFAULTS). */
+    static PreparedSession preparedLargest(Path cap, double k) throws IOException {
+        List<Message> msgs = new ArrayList<>();
+        PacketInput.read(cap, rp -> msgs.add(rp.message()));
+        SessionLines lines = DeadReckoning.reassemble(msgs).stream()
+                .max((a, b) -> Integer.compare(a.size(), b.size()))
+                .orElseThrow();
+        return DeadReckoning.prepare(lines, DetectorSettings.DEFAULTS, k);
+    }
+
+    /** The session's step extrema in walk order: each step's maximum, then its minimum. */
+    static List<Extremum> extrema(PreparedSession ps) {
+        List<Extremum> ext = new ArrayList<>();
+        for (int i = 0; i < ps.steps().count(); i++) {
+            ext.add(ps.steps().maxima().get(i));
+            ext.add(ps.steps().minima().get(i));
+        }
+        return ext;
     }
 }

@@ -2,19 +2,14 @@ package org.netconsole.e2e.ours;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.netconsole.core.dr.DeadReckoning;
 import org.netconsole.core.dr.PreparedSession;
 import org.netconsole.core.dr.TimeSpan;
-import org.netconsole.core.msg.Message;
-import org.netconsole.core.reassembly.SessionLines;
 import org.netconsole.core.step.DetectorSettings;
 import org.netconsole.core.step.Extremum;
 import org.netconsole.core.testing.Measurements.Measurement;
 import org.netconsole.core.wire.Dialect;
-import org.netconsole.link.dump.PacketInput;
 import org.netconsole.sim.FieldTest;
 import org.netconsole.sim.LossProfile;
 import org.netconsole.sim.MagneticDisturbances;
@@ -120,19 +115,9 @@ class OursYawMeasure {
             Vec3 bNed = s.field().ned();
             Path cap = dir.resolve("yaw" + seed + ".uart");
             Files.write(cap, run.relayCapture());
-            List<Message> msgs = new ArrayList<>();
-            PacketInput.read(cap, rp -> msgs.add(rp.message()));
-            SessionLines lines = DeadReckoning.reassemble(msgs).stream()
-                    .max((a, b) -> Integer.compare(a.size(), b.size()))
-                    .orElseThrow();
-            PreparedSession ps = DeadReckoning.prepare(
-                    lines, DetectorSettings.DEFAULTS, s.subject().k());
+            PreparedSession ps = OursRingMeasure.preparedLargest(cap, s.subject().k());
             TimeSpan span = ps.calibrationSpanS().orElseThrow();
-            List<Extremum> ext = new ArrayList<>();
-            for (int i = 0; i < ps.steps().count(); i++) {
-                ext.add(ps.steps().maxima().get(i));
-                ext.add(ps.steps().minima().get(i));
-            }
+            List<Extremum> ext = OursRingMeasure.extrema(ps);
             int n = ext.size();
             double[] px = ps.horizontalField().hx();
             double[][] win = new double[n][];
