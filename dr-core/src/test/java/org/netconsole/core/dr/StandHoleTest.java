@@ -104,12 +104,7 @@ class StandHoleTest {
         lines.add(new Line.Sample(Line.SampleKind.MIN, t + 9, -300, 100, 850, 2000, 0, 4000));
         t = walk(lines, t + 14, 600);
         stand(lines, t, 360);
-        PreparedSession full = prepare(lines, -1);
-        PreparedSession holed = prepare(lines, lost);
-        assertThat(holed.report().missing()).isEqualTo(1);
-        assertThat(holed.table().size())
-                .as("steps, lossless %d", full.table().size())
-                .isEqualTo(full.table().size());
+        assertLosingIsLossless(lines, lost);
     }
 
     private static void assertLosingIsLossless(List<Line> lines, int lost) {
