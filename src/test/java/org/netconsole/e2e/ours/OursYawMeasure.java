@@ -115,7 +115,8 @@ class OursYawMeasure {
             Vec3 bNed = s.field().ned();
             Path cap = dir.resolve("yaw" + seed + ".uart");
             Files.write(cap, run.relayCapture());
-            PreparedSession ps = OursRingMeasure.preparedLargest(cap, s.subject().k());
+            PreparedSession ps =
+                    OursRingMeasure.preparedLargest(cap, s.subject().k());
             TimeSpan span = ps.calibrationSpanS().orElseThrow();
             List<Extremum> ext = OursRingMeasure.extrema(ps);
             int n = ext.size();
